@@ -1,0 +1,194 @@
+#include "sim/environment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace mvdc::sim {
+
+namespace {
+
+void check_contact(const ContactParams& c) {
+  if (!(c.stiffness > 0.0) || !std::isfinite(c.stiffness)) {
+    throw std::invalid_argument("Environment: contact stiffness must be > 0 N/m, got " + std::to_string(c.stiffness));
+  }
+  if (!(c.damping >= 0.0) || !std::isfinite(c.damping)) {
+    throw std::invalid_argument("Environment: contact damping must be >= 0 N*s/m, got " + std::to_string(c.damping));
+  }
+}
+
+btTransform make_pose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  const Eigen::Quaterniond n = q.normalized();
+  return btTransform(btQuaternion(n.x(), n.y(), n.z(), n.w()), to_bt(p));
+}
+
+}  // namespace
+
+Environment::Environment(World& world, RobotModel& robot) : world_(world), robot_(robot) {
+  world_.add_participant(this);
+}
+
+Environment::~Environment() {
+  world_.remove_participant(this);
+  for (Object& o : objects_) {
+    if (o.inserted) world_.bullet().removeCollisionObject(o.body.get());
+  }
+}
+
+Environment::ObjectId Environment::add_box(const Eigen::Vector3d& center, const Eigen::Vector3d& half_extents,
+                                           const ContactParams& contact, const Eigen::Quaterniond& orientation) {
+  if (!(half_extents.minCoeff() > 0.0) || !half_extents.allFinite()) {
+    throw std::invalid_argument("Environment::add_box: half extents must be > 0 m");
+  }
+  auto box = std::make_unique<btBoxShape>(to_bt(half_extents));
+  box->setMargin(0.0);  // exact faces and edges (the default 0.04 m margin rounds the edges)
+  return add_object(std::move(box), make_pose(center, orientation), contact);
+}
+
+Environment::ObjectId Environment::add_plane(const Eigen::Vector3d& normal, double offset,
+                                             const ContactParams& contact) {
+  if (!(normal.norm() > 0.0) || !normal.allFinite() || !std::isfinite(offset)) {
+    throw std::invalid_argument("Environment::add_plane: the normal must be a finite non-zero vector");
+  }
+  auto plane = std::make_unique<btStaticPlaneShape>(to_bt(normal.normalized()), offset);
+  btTransform pose;
+  pose.setIdentity();
+  return add_object(std::move(plane), pose, contact);
+}
+
+Environment::ObjectId Environment::add_object(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
+                                              const ContactParams& contact) {
+  check_contact(contact);
+  Object o;
+  o.shape = std::move(shape);
+  o.body = std::make_unique<btCollisionObject>();
+  o.body->setCollisionShape(o.shape.get());
+  o.body->setWorldTransform(pose);
+  // Static, and no solver response: the penalty hook is the only contact force.
+  o.body->setCollisionFlags(o.body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
+                            btCollisionObject::CF_NO_CONTACT_RESPONSE);
+  o.body->setUserPointer(this);
+  o.body->setUserIndex(static_cast<int>(objects_.size()));
+  o.contact = contact;
+  objects_.push_back(std::move(o));
+  const ObjectId id = static_cast<ObjectId>(objects_.size()) - 1;
+  insert(id);
+  return id;
+}
+
+Environment::Object& Environment::object(ObjectId id) {
+  if (id < 0 || id >= size()) {
+    throw std::out_of_range("Environment: no object with id " + std::to_string(id));
+  }
+  return objects_[static_cast<std::size_t>(id)];
+}
+
+const Environment::Object& Environment::object(ObjectId id) const {
+  return const_cast<Environment*>(this)->object(id);
+}
+
+void Environment::remove(ObjectId id) {
+  Object& o = object(id);
+  if (!o.inserted) return;
+  // Destroys the pair's manifold immediately (bullet-notes §5).
+  world_.bullet().removeCollisionObject(o.body.get());
+  o.inserted = false;
+}
+
+void Environment::insert(ObjectId id) {
+  Object& o = object(id);
+  if (o.inserted) return;
+  world_.bullet().addCollisionObject(o.body.get(), btBroadphaseProxy::StaticFilter,
+                                     btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  o.inserted = true;
+}
+
+bool Environment::inserted(ObjectId id) const { return object(id).inserted; }
+
+void Environment::set_pose(ObjectId id, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) {
+  Object& o = object(id);
+  o.body->setWorldTransform(make_pose(position, orientation));
+  if (o.inserted) world_.bullet().updateSingleAabb(o.body.get());
+}
+
+const Eigen::Vector3d& Environment::contact_force(ObjectId id) const { return object(id).force; }
+
+double Environment::penetration(ObjectId id) const { return object(id).penetration; }
+
+void Environment::before_physics_step(double h) {
+  (void)h;
+  // Bullet cleared all link forces at the end of the previous stepSimulation call.
+  applied_force_.setZero();
+  applied_torque_.setZero();
+}
+
+void Environment::during_physics_step(double h) {
+  (void)h;
+  force_.setZero();
+  penetration_ = 0.0;
+  in_contact_ = false;
+  for (Object& o : objects_) {
+    o.force.setZero();
+    o.penetration = 0.0;
+  }
+
+  const btCollisionObject* tool = robot_.tool_collider();
+  const double radius = robot_.tip_radius();
+  const Eigen::Vector3d p_tool = robot_.tool_point_world();
+  const Eigen::Vector3d v_tool = robot_.tool_jacobian_world() * robot_.joint_velocities();
+
+  btDispatcher* dispatcher = world_.bullet().getDispatcher();
+  const int n_manifolds = dispatcher->getNumManifolds();
+  for (int i = 0; i < n_manifolds; ++i) {
+    const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
+    const btCollisionObject* other = nullptr;
+    double sign = 1.0;  // m_normalWorldOnB points from B toward A
+    if (m->getBody0() == tool) {
+      other = m->getBody1();
+    } else if (m->getBody1() == tool) {
+      other = m->getBody0();
+      sign = -1.0;
+    } else {
+      continue;
+    }
+    if (other->getUserPointer() != this) continue;
+    const int id = other->getUserIndex();
+    if (id < 0 || id >= size()) continue;
+
+    // One aggregated spring per pair: the deepest manifold point, once.
+    double depth = -std::numeric_limits<double>::infinity();
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = m->getContactPoint(k);
+      if (-pt.getDistance() > depth) {
+        depth = -pt.getDistance();
+        normal = sign * to_eigen(pt.m_normalWorldOnB);  // outward normal of the object, toward the tool
+      }
+    }
+    const double pen = depth - radius;  // tool point inside the true geometry
+    if (!(pen > 0.0)) continue;
+    Object& o = objects_[static_cast<std::size_t>(id)];
+    const double v_n = normal.dot(v_tool);
+    const double f = std::max(0.0, o.contact.stiffness * pen - o.contact.damping * v_n);
+    o.force += f * normal;
+    o.penetration = std::max(o.penetration, pen);
+    force_ += f * normal;
+    penetration_ = std::max(penetration_, pen);
+    in_contact_ = true;
+  }
+
+  // Apply at the tool point: link force plus the torque about the link COM (Bullet link frames are
+  // COM frames). Only the change relative to what this stepSimulation call already added.
+  btMultiBody* mb = robot_.multibody();
+  const int link = robot_.tool_link();
+  const Eigen::Vector3d com = to_eigen(mb->localPosToWorld(link, btVector3(0, 0, 0)));
+  const Eigen::Vector3d torque = (p_tool - com).cross(force_);
+  mb->addLinkForce(link, to_bt(force_ - applied_force_));
+  mb->addLinkTorque(link, to_bt(torque - applied_torque_));
+  applied_force_ = force_;
+  applied_torque_ = torque;
+}
+
+}  // namespace mvdc::sim

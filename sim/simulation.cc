@@ -1,0 +1,77 @@
+#include "sim/simulation.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace mvdc::sim {
+
+Simulation::Simulation(const SimulationConfig& config, const RobotFactory& make_robot) : config_(config) {
+  if (!(config.control_dt > 0.0)) {
+    throw std::invalid_argument("Simulation: control_dt must be > 0 s, got " + std::to_string(config.control_dt));
+  }
+  if (config.substeps < 1) {
+    throw std::invalid_argument("Simulation: substeps must be >= 1, got " + std::to_string(config.substeps));
+  }
+  world_ = std::make_unique<World>(config.gravity);
+  robot_ = make_robot(*world_);
+  if (!robot_) throw std::invalid_argument("Simulation: the robot factory returned no robot");
+  environment_ = std::make_unique<Environment>(*world_, *robot_);
+  force_sensor_ = std::make_unique<ForceSensor>(config.force_sensor, config.control_dt, robot_->task_axes());
+  proximity_.reserve(kMaxProximityChannels);
+  sensed_ = SensorSignals(robot_->task_axes());
+  true_force_.setZero(robot_->task_axes());
+}
+
+Simulation::Simulation(const SimulationConfig& config, const PlanarArmParams& arm)
+    : Simulation(config, [&arm](World& w) -> std::unique_ptr<RobotModel> { return std::make_unique<PlanarArm>(w, arm); }) {}
+
+Simulation::~Simulation() = default;
+
+void Simulation::set_joint_state(const JointVector& q, const JointVector& dq) {
+  robot_->set_joint_state(q, dq);
+  measure_proximity();
+}
+
+int Simulation::add_proximity_sensor(const Eigen::Vector3d& direction, double max_range) {
+  if (proximity_channels() >= kMaxProximityChannels) {
+    throw std::invalid_argument("Simulation: at most " + std::to_string(kMaxProximityChannels) +
+                                " proximity channels");
+  }
+  proximity_.emplace_back(*world_, *robot_, direction, max_range);
+  const int channel = proximity_channels() - 1;
+  sensed_.proximity[static_cast<std::size_t>(channel)] = proximity_.back().measure();
+  return channel;
+}
+
+const ProximitySensor& Simulation::proximity_sensor(int channel) const {
+  if (channel < 0 || channel >= proximity_channels()) {
+    throw std::out_of_range("Simulation: no proximity channel " + std::to_string(channel));
+  }
+  return proximity_[static_cast<std::size_t>(channel)];
+}
+
+void Simulation::advance(const JointVector& tau) {
+  if (tau.size() != robot_->dof()) {
+    throw std::invalid_argument("Simulation::advance: tau has " + std::to_string(tau.size()) +
+                                " entries, the robot has " + std::to_string(robot_->dof()) + " joints");
+  }
+  robot_->apply_joint_torques(tau);
+  world_->step(config_.control_dt, config_.substeps);
+  ++steps_;
+  true_force_world_ = environment_->contact_force();
+  true_force_ = robot_->task_force(true_force_world_);
+  sensed_.force = force_sensor_->update(true_force_);
+  measure_proximity();
+}
+
+RobotState Simulation::state() const {
+  RobotState s;
+  robot_->fill_state(s);
+  return s;
+}
+
+void Simulation::measure_proximity() {
+  for (std::size_t i = 0; i < proximity_.size(); ++i) sensed_.proximity[i] = proximity_[i].measure();
+}
+
+}  // namespace mvdc::sim

@@ -1,0 +1,92 @@
+// One simulated robot in its world: advances one control period at a time. A scenario runner
+// drives it as  fill_state() / sensed() -> controller -> advance(tau). No YAML, no controller.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/robot_state.h"
+#include "framework/sensor_signals.h"
+#include "framework/types.h"
+#include "sim/environment.h"
+#include "sim/force_sensor.h"
+#include "sim/planar_arm.h"
+#include "sim/proximity_sensor.h"
+#include "sim/robot_model.h"
+#include "sim/world.h"
+
+namespace mvdc::sim {
+
+struct SimulationConfig {
+  double control_dt = 1e-3;  ///< control period, s (zero-order hold on the torque)
+  int substeps = 1;          ///< physics steps per control period (physics dt = control_dt / substeps)
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  ///< m/s^2, world
+  ForceSensorParams force_sensor;
+};
+
+class Simulation {
+ public:
+  /// Builds the robot inside the simulation's world.
+  using RobotFactory = std::function<std::unique_ptr<RobotModel>(World&)>;
+
+  /// Throws std::invalid_argument on a bad config (control_dt <= 0, substeps < 1, force sensor).
+  Simulation(const SimulationConfig& config, const RobotFactory& make_robot);
+  /// Convenience: the planar arm.
+  Simulation(const SimulationConfig& config, const PlanarArmParams& arm);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Sets the robot's joint state (rad, rad/s) and refreshes the proximity readings.
+  void set_joint_state(const JointVector& q, const JointVector& dq);
+
+  /// Adds a proximity channel (index = return value = SensorSignals::proximity slot), measured
+  /// now and after every advance(). At most kMaxProximityChannels. direction: world; range: m.
+  int add_proximity_sensor(const Eigen::Vector3d& direction, double max_range);
+
+  /// One control period: holds tau (N*m, on top of the robot's gravity compensation) for
+  /// `substeps` physics steps, then updates the true force and the sensor outputs.
+  void advance(const JointVector& tau);
+
+  /// Robot state now (filled by the robot).
+  void fill_state(RobotState& state) const { robot_->fill_state(state); }
+  RobotState state() const;
+  /// What the controller sees: force-sensor output (task axes, N) and proximity distances (m).
+  const SensorSignals& sensed() const { return sensed_; }
+  /// True contact force of the environment ON the tool during the last physics step: task axes / world.
+  const AxisVector& true_force() const { return true_force_; }
+  const Eigen::Vector3d& true_force_world() const { return true_force_world_; }
+
+  double time() const { return static_cast<double>(steps_) * config_.control_dt; }  ///< s
+  long steps() const { return steps_; }  ///< control periods advanced
+  double control_dt() const { return config_.control_dt; }
+  const SimulationConfig& config() const { return config_; }
+
+  World& world() { return *world_; }
+  RobotModel& robot() { return *robot_; }
+  const RobotModel& robot() const { return *robot_; }
+  Environment& environment() { return *environment_; }
+  ForceSensor& force_sensor() { return *force_sensor_; }
+  const ProximitySensor& proximity_sensor(int channel) const;
+  int proximity_channels() const { return static_cast<int>(proximity_.size()); }
+
+ private:
+  void measure_proximity();
+
+  SimulationConfig config_;
+  // Declaration order = construction order; destruction runs backwards (world last).
+  std::unique_ptr<World> world_;
+  std::unique_ptr<RobotModel> robot_;
+  std::unique_ptr<Environment> environment_;
+  std::unique_ptr<ForceSensor> force_sensor_;
+  std::vector<ProximitySensor> proximity_;
+  SensorSignals sensed_;
+  AxisVector true_force_;
+  Eigen::Vector3d true_force_world_ = Eigen::Vector3d::Zero();
+  long steps_ = 0;
+};
+
+}  // namespace mvdc::sim

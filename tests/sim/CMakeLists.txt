@@ -1,0 +1,12 @@
+# Tests of the Bullet simulator (mvdc_sim). Added by tests/CMakeLists.txt when MVDC_BUILD_SIM.
+if(NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif()
+include(GoogleTest)
+
+foreach(name IN ITEMS planar_arm_test free_motion_test contact_test force_sensor_test proximity_sensor_test)
+  add_executable(sim_${name} ${name}.cc)
+  target_link_libraries(sim_${name} PRIVATE mvdc_sim GTest::gtest_main)
+  mvdc_set_warnings(sim_${name})
+  gtest_discover_tests(sim_${name} DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,179 @@
+// Penalty contact: static pressing on the paper's workpiece, removal / re-contact, damping, plane.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "sim/simulation.h"
+
+namespace mvdc::sim {
+namespace {
+
+constexpr double kK = 5.0e4;       // N/m
+constexpr double kSurface = -0.5;  // m, top face of the workpiece
+
+JointVector jv(double a, double b) {
+  JointVector v(2);
+  v << a, b;
+  return v;
+}
+
+// The paper's workpiece: top face z = -0.5, x in [0.3, 0.7].
+Environment::ObjectId add_workpiece(Environment& env, double damping = 0.0) {
+  return env.add_box(Eigen::Vector3d(0.5, 0.0, kSurface - 0.05), Eigen::Vector3d(0.2, 0.1, 0.05),
+                     ContactParams{kK, damping});
+}
+
+void start_at(Simulation& sim, double x, double z) {
+  AxisVector x0(2);
+  x0 << x, z;
+  sim.set_joint_state(sim.robot().inverse_kinematics(x0), jv(0, 0));
+}
+
+// Presses down with F (N) through J^T (0, -F) with joint damping kd (N*m*s/rad); the robot
+// compensates its own gravity.
+JointVector press(const Simulation& sim, double F, double kd) {
+  const RobotState s = sim.state();
+  Eigen::Vector2d f(0.0, -F);
+  const Eigen::Vector2d tau = s.J.transpose() * f - kd * Eigen::Vector2d(s.dq[0], s.dq[1]);
+  return jv(tau[0], tau[1]);
+}
+
+class StaticPressing : public ::testing::TestWithParam<int> {};
+
+TEST_P(StaticPressing, ForceIsKTimesPenetrationAndEqualsTheCommand) {
+  const double F = 10.0;
+  SimulationConfig cfg;
+  cfg.substeps = GetParam();
+  cfg.force_sensor.dead_time = 0.01;
+  Simulation sim(cfg, PlanarArmParams{});
+  const auto box = add_workpiece(sim.environment());
+  start_at(sim, 0.5, kSurface + 0.001);
+
+  // No contact before touching.
+  sim.advance(press(sim, F, 5.0));
+  EXPECT_EQ(sim.true_force_world().norm(), 0.0);
+
+  double us = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.advance(press(sim, F, 5.0));
+    us += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    if (sim.environment().in_contact()) {
+      const double fz = sim.true_force_world().z();
+      ASSERT_NEAR(fz / (kK * sim.environment().penetration()), 1.0, 1e-12) << "k=" << k;
+    }
+  }
+  const Environment& env = sim.environment();
+  const double fz = sim.true_force_world().z();
+  const double pen = env.penetration();
+  const double pen_geometric = kSurface - sim.robot().tool_point_world().z();
+  std::printf("[ measured ] substeps %d: F_z %.9f N, pen %.9f mm, F/(K pen) %.12f, F/(K pen_geometric) %.9f, "
+              "%.2f us per control period\n",
+              GetParam(), fz, pen * 1e3, fz / (kK * pen), fz / (kK * pen_geometric), us / 1500);
+  EXPECT_NEAR(fz / (kK * pen), 1.0, 1e-6);
+  EXPECT_NEAR(fz / (kK * pen_geometric), 1.0, 1e-6);  // the tool point's own depth below the face
+  EXPECT_NEAR(fz, F, 1e-6 * F);
+  EXPECT_NEAR(sim.true_force_world().x(), 0.0, 1e-12);  // frictionless, flat face
+  EXPECT_NEAR(sim.true_force()[1], fz, 0.0);            // task axes (x, z)
+  EXPECT_NEAR(sim.sensed().force[1], F, 1e-6 * F);      // delayed by 10 ms, long settled
+  EXPECT_NEAR(env.contact_force(box).z(), fz, 0.0);
+
+  // Contact loss: from the next step on the force is exactly zero and the tool falls.
+  sim.environment().remove(box);
+  EXPECT_FALSE(sim.environment().inserted(box));
+  const double z0 = sim.robot().tool_point_world().z();
+  double vz_prev = sim.state().dx[1];
+  for (int k = 0; k < 50; ++k) {
+    sim.advance(press(sim, F, 5.0));
+    ASSERT_EQ(sim.true_force_world().x(), 0.0);
+    ASSERT_EQ(sim.true_force_world().z(), 0.0) << "k=" << k;
+    ASSERT_FALSE(sim.environment().in_contact());
+    const double vz = sim.state().dx[1];
+    if (k < 20) {
+      EXPECT_LT(vz, vz_prev) << "the tool must accelerate downward, k=" << k;
+    }
+    vz_prev = vz;
+  }
+  const double drop = z0 - sim.robot().tool_point_world().z();
+  std::printf("[ measured ] drop in 50 ms after removal at %.0f N: %.2f mm\n", F, drop * 1e3);
+  EXPECT_GT(drop, 0.01);
+  // The sensor still shows the pre-removal force for the dead time, then zero.
+  EXPECT_EQ(sim.sensed().force[1], 0.0);
+
+  // Re-contact: put the box back, its face just below the tool, and press again.
+  const double z_tool = sim.robot().tool_point_world().z();
+  sim.environment().set_pose(box, Eigen::Vector3d(0.5, 0.0, z_tool - 0.0005 - 0.05));
+  sim.environment().insert(box);
+  sim.advance(press(sim, F, 50.0));
+  for (int k = 0; k < 3000; ++k) sim.advance(press(sim, F, 5.0));
+  EXPECT_NEAR(sim.true_force_world().z(), F, 1e-5 * F);
+  EXPECT_NEAR(sim.true_force_world().z() / (kK * sim.environment().penetration()), 1.0, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Substeps, StaticPressing, ::testing::Values(1, 10));
+
+TEST(Contact, NoForceWhileTheToolPointIsAboveTheFace) {
+  // The tip sphere (r = 5 mm) already overlaps the box when the tool point is 2 mm above it: the
+  // radius is accounted for, so there is no force until the tool point itself crosses the face.
+  SimulationConfig cfg;
+  PlanarArmParams p;
+  Simulation sim(cfg, p);
+  add_workpiece(sim.environment());
+  start_at(sim, 0.5, kSurface + 0.002);
+  sim.advance(jv(0, 0));
+  EXPECT_EQ(sim.true_force_world().norm(), 0.0);
+  EXPECT_FALSE(sim.environment().in_contact());
+  start_at(sim, 0.5, kSurface - 0.0002);
+  sim.advance(jv(0, 0));
+  EXPECT_NEAR(sim.environment().penetration(), 0.0002, 1e-12);
+  EXPECT_NEAR(sim.true_force_world().z(), kK * 0.0002, 1e-8);
+}
+
+TEST(Contact, DampingAddsToTheSpringWhileApproaching) {
+  const double D = 50.0;
+  SimulationConfig cfg;
+  Simulation sim(cfg, PlanarArmParams{});
+  add_workpiece(sim.environment(), D);
+  start_at(sim, 0.5, kSurface + 0.0005);
+  // Drop onto the face with the press command; check f = K pen - D v_n on the first contact steps.
+  bool checked = false;
+  for (int k = 0; k < 200 && !checked; ++k) {
+    const double vz_before = sim.state().dx[1];  // velocity the hook sees (start of the step)
+    sim.advance(press(sim, 20.0, 0.0));
+    if (sim.environment().in_contact()) {
+      const double expected = kK * sim.environment().penetration() - D * vz_before;
+      EXPECT_LT(vz_before, 0.0);
+      EXPECT_NEAR(sim.true_force_world().z(), expected, 1e-9 * std::abs(expected));
+      EXPECT_GT(sim.true_force_world().z(), kK * sim.environment().penetration());
+      checked = true;
+    }
+  }
+  EXPECT_TRUE(checked);
+}
+
+TEST(Contact, InfinitePlane) {
+  const double F = 20.0;
+  SimulationConfig cfg;
+  Simulation sim(cfg, PlanarArmParams{});
+  sim.environment().add_plane(Eigen::Vector3d(0, 0, 1), kSurface, ContactParams{kK, 0.0});
+  start_at(sim, 0.5, kSurface + 0.001);
+  for (int k = 0; k < 1500; ++k) sim.advance(press(sim, F, 5.0));
+  EXPECT_NEAR(sim.true_force_world().z(), F, 1e-6 * F);
+  EXPECT_NEAR(sim.environment().penetration(), F / kK, 1e-6 * F / kK);
+  EXPECT_NEAR(kSurface - sim.robot().tool_point_world().z(), F / kK, 1e-6 * F / kK);
+}
+
+TEST(Contact, RejectsBadParameters) {
+  Simulation sim(SimulationConfig{}, PlanarArmParams{});
+  EXPECT_THROW(sim.environment().add_box(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.0, 0.1)),
+               std::invalid_argument);
+  EXPECT_THROW(sim.environment().add_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1), ContactParams{-1.0, 0}),
+               std::invalid_argument);
+  EXPECT_THROW(sim.environment().remove(7), std::out_of_range);
+  EXPECT_THROW(sim.advance(JointVector::Zero(3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
