@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(mvdc VERSION 0.1.0 DESCRIPTION "Force control with multiple virtual dynamics" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MVDC_BUILD_SIM "Build the Bullet simulator and the mvdc command line tool" ON)
+option(MVDC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MVDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MVDC_WERROR "Treat compiler warnings as errors" OFF)
+
+include(GNUInstallDirs)
+include(cmake/warnings.cmake)
+
+# framework/ depends on these three only (never on Bullet or sim/).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(fmt 9 REQUIRED)
+
+add_subdirectory(framework)       # defines mvdc_core (libmvdc.so)
+add_subdirectory(layers)          # adds the built-in node types to mvdc_core
+add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_core
+
+if(MVDC_BUILD_SIM)
+  add_subdirectory(sim)
+  add_subdirectory(sim/cli)       # the mvdc command line tool
+endif()
+
+if(MVDC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/install.cmake)

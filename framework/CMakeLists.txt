@@ -1,0 +1,26 @@
+# mvdc_core (libmvdc.so): the framework plus the built-in layers and virtual forces.
+# Shared, so that plugins and the host share one registry and one copy of every type.
+add_library(mvdc_core SHARED
+  builtins.cc
+  config_node.cc
+  controller.cc
+  diagnostics.cc
+  graph.cc
+  graph_builder.cc
+  graph_printer.cc
+  graph_state.cc
+  msd_integrator.cc
+  node.cc
+  param_decl.cc
+  plugin_loader.cc
+  reference_doc.cc
+  registry.cc
+)
+add_library(mvdc::core ALIAS mvdc_core)
+set_target_properties(mvdc_core PROPERTIES OUTPUT_NAME mvdc VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                           EXPORT_NAME core)
+target_include_directories(mvdc_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mvdc>)
+target_link_libraries(mvdc_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE ${CMAKE_DL_LIBS})
+mvdc_set_warnings(mvdc_core)

@@ -1,0 +1,22 @@
+// Explicit registration of the built-in types (a static linker would drop self-registering
+// objects; tests/framework/registry_test.cc checks every name is here).
+#include "framework/registry.h"
+#include "layers/impedance.h"
+#include "layers/target.h"
+#include "layers/virtual_dynamics.h"
+#include "virtual_forces/delayed_external_force.h"
+#include "virtual_forces/force_error_integral.h"
+#include "virtual_forces/proximity_force.h"
+
+namespace mvdc {
+
+void register_builtins(Registry& registry) {
+  registry.add_node_type(target_type());
+  registry.add_node_type(virtual_dynamics_type());
+  registry.add_node_type(impedance_type());
+  registry.add_virtual_force_type(delayed_external_force_type());
+  registry.add_virtual_force_type(force_error_integral_type());
+  registry.add_virtual_force_type(proximity_force_type());
+}
+
+}  // namespace mvdc

@@ -1,0 +1,251 @@
+#include "framework/config_node.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace mvdc {
+
+namespace {
+
+SourceMark to_mark(const YAML::Mark& m, const std::shared_ptr<const std::string>& file) {
+  if (m.line < 0 || m.column < 0) return SourceMark{file, 0, 0};
+  return SourceMark{file, m.line + 1, m.column + 1};
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
+                       SourceMark fallback)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+      fallback_(std::move(fallback)) {}
+
+SourceMark ConfigNode::mark() const {
+  if (node_.IsDefined()) {
+    SourceMark m = to_mark(node_.Mark(), file_);
+    // An empty value ("key:" with nothing after it) has no position of its own.
+    if (m.line > 0 && !node_.IsNull()) return m;
+    if (m.line > 0 && fallback_.line == 0) return m;
+  }
+  if (fallback_.line > 0) return fallback_;
+  return SourceMark{file_, 0, 0};
+}
+
+ConfigNode ConfigNode::at(std::size_t i) const {
+  return ConfigNode(node_[i], file_, fmt::format("{}[{}]", path_, i), mark());
+}
+
+std::vector<std::pair<ConfigNode, ConfigNode>> ConfigNode::entries() const {
+  std::vector<std::pair<ConfigNode, ConfigNode>> out;
+  if (!node_.IsMap()) return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+    ConfigNode k(it->first, file_, child_path(key));
+    ConfigNode v(it->second, file_, child_path(key), k.mark());
+    out.emplace_back(std::move(k), std::move(v));
+  }
+  return out;
+}
+
+std::optional<ConfigNode> ConfigNode::find(std::string_view key) const {
+  if (!node_.IsMap()) return std::nullopt;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      ConfigNode k(it->first, file_, child_path(key));
+      return ConfigNode(it->second, file_, child_path(key), k.mark());
+    }
+  }
+  return std::nullopt;
+}
+
+std::string ConfigNode::child_path(std::string_view key) const {
+  if (path_.empty()) return std::string(key);
+  return fmt::format("{}.{}", path_, key);
+}
+
+std::string ConfigNode::text() const { return node_.IsScalar() ? node_.Scalar() : std::string(); }
+
+std::string ConfigNode::describe() const {
+  if (is_null()) return "nothing";
+  if (node_.IsMap()) return "a mapping";
+  if (node_.IsSequence()) return fmt::format("a list of {}", node_.size());
+  return fmt::format("'{}'", node_.Scalar());
+}
+
+namespace {
+ConfigNode parse_text(const std::string& text, const std::string& name) {
+  auto file = std::make_shared<const std::string>(name);
+  try {
+    return ConfigNode(YAML::Load(text), file, "");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({Diagnostic{to_mark(e.mark, file), "", fmt::format("YAML syntax: {}", e.msg)}});
+  }
+}
+}  // namespace
+
+ConfigNode load_yaml_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "",
+                                  "cannot open file"}});
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parse_text(buffer.str(), path);
+}
+
+ConfigNode load_yaml_string(const std::string& text, const std::string& name) {
+  return parse_text(text, name);
+}
+
+MappingReader::MappingReader(const ConfigNode& node, Diagnostics& diagnostics)
+    : node_(node), diagnostics_(diagnostics) {
+  if (!node.is_map()) {
+    diagnostics_.error(node.mark(), node.path(), fmt::format("expected a mapping, found {}", node.describe()));
+    return;
+  }
+  ok_ = true;
+  entries_ = node.entries();
+  // duplicate keys: yaml-cpp 0.7 keeps both silently
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (entries_[i].first.text() == entries_[j].first.text()) {
+        const SourceMark first = entries_[j].first.mark();
+        diagnostics_.error(entries_[i].first.mark(), entries_[i].first.path(),
+                           fmt::format("duplicate key '{}' (first defined at line {})",
+                                       entries_[i].first.text(), first.line));
+        break;
+      }
+    }
+  }
+}
+
+std::optional<ConfigNode> MappingReader::take(std::string_view key) {
+  allow(key);
+  if (!ok_) return std::nullopt;
+  return node_.find(key);
+}
+
+std::optional<ConfigNode> MappingReader::require(std::string_view key, std::string_view what) {
+  auto v = take(key);
+  if (!v && ok_) {
+    diagnostics_.error(node_.mark(), node_.child_path(key),
+                       what.empty() ? std::string("missing required key")
+                                    : fmt::format("missing required key ({})", what));
+  }
+  return v;
+}
+
+void MappingReader::allow(std::string_view key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+}
+
+void MappingReader::finish() {
+  if (!ok_) return;
+  for (const auto& [k, v] : entries_) {
+    const std::string key = k.text();
+    if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
+    const std::string near = closest_name(key, known_);
+    std::vector<std::string> sorted = known_;
+    std::sort(sorted.begin(), sorted.end());
+    std::string message = near.empty() ? fmt::format("unknown key '{}'", key)
+                                       : fmt::format("unknown key '{}' (did you mean '{}'?)", key, near);
+    message += fmt::format("; valid keys: {}", join_names(sorted));
+    diagnostics_.error(k.mark(), k.path(), message);
+  }
+}
+
+std::optional<double> read_number(const ConfigNode& node, Diagnostics& diagnostics) {
+  double value = 0.0;
+  if (node.is_scalar()) {
+    const std::string& s = node.yaml().Scalar();
+    // yaml-cpp would accept "true" as nothing numeric; reject booleans and text explicitly
+    if (YAML::convert<double>::decode(node.yaml(), value) && s != "true" && s != "false") {
+      if (!std::isfinite(value)) {
+        diagnostics.error(node.mark(), node.path(), fmt::format("expected a finite number, found '{}'", s));
+        return std::nullopt;
+      }
+      return value;
+    }
+  }
+  diagnostics.error(node.mark(), node.path(), fmt::format("expected a number, found {}", node.describe()));
+  return std::nullopt;
+}
+
+std::optional<long> read_integer(const ConfigNode& node, Diagnostics& diagnostics) {
+  long value = 0;
+  if (node.is_scalar() && YAML::convert<long>::decode(node.yaml(), value)) return value;
+  diagnostics.error(node.mark(), node.path(), fmt::format("expected an integer, found {}", node.describe()));
+  return std::nullopt;
+}
+
+std::optional<bool> read_bool(const ConfigNode& node, Diagnostics& diagnostics) {
+  bool value = false;
+  if (node.is_scalar() && YAML::convert<bool>::decode(node.yaml(), value)) return value;
+  diagnostics.error(node.mark(), node.path(), fmt::format("expected true or false, found {}", node.describe()));
+  return std::nullopt;
+}
+
+std::optional<std::string> read_string(const ConfigNode& node, Diagnostics& diagnostics) {
+  if (node.is_scalar() && !node.is_null()) return node.yaml().Scalar();
+  diagnostics.error(node.mark(), node.path(), fmt::format("expected a name, found {}", node.describe()));
+  return std::nullopt;
+}
+
+std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node,
+                                                         Diagnostics& diagnostics) {
+  if (!node.is_sequence()) {
+    diagnostics.error(node.mark(), node.path(), fmt::format("expected a list of names, found {}", node.describe()));
+    return std::nullopt;
+  }
+  std::vector<std::string> out;
+  bool ok = true;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    auto s = read_string(node.at(i), diagnostics);
+    if (s) out.push_back(*s); else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::string closest_name(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) out += ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+}  // namespace mvdc

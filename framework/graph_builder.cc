@@ -1,0 +1,360 @@
+#include "framework/graph_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "framework/plugin_loader.h"
+
+namespace mvdc {
+
+namespace {
+
+bool valid_name(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// A node as read from YAML, before ordering and construction.
+struct NodeDraft {
+  std::string name;
+  ConfigNode config;
+  const NodeType* type = nullptr;
+  std::optional<ConfigNode> reference_node;
+  std::string reference_name;
+  int reference = -1;
+  std::optional<ConfigNode> axes_node;
+  std::vector<int> axis_index;
+  std::vector<std::string> axis_names;
+  ParamValues params;
+  struct ForceDraft {
+    std::string label;
+    ConfigNode config;
+    const VirtualForceType* type = nullptr;
+    ParamValues params;
+  };
+  std::vector<ForceDraft> forces;
+};
+
+std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnostics) {
+  auto names = read_string_list(node, diagnostics);
+  if (!names) return {};
+  if (names->empty() || names->size() > static_cast<std::size_t>(kMaxAxes)) {
+    diagnostics.error(node.mark(), node.path(), fmt::format("expected 1 to {} axis names, found {}", kMaxAxes, names->size()));
+    return {};
+  }
+  for (std::size_t i = 0; i < names->size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if ((*names)[i] == (*names)[j]) {
+        diagnostics.error(node.at(i).mark(), node.at(i).path(), fmt::format("axis '{}' is listed twice", (*names)[i]));
+        return {};
+      }
+    }
+    if (!valid_name((*names)[i])) {
+      diagnostics.error(node.at(i).mark(), node.at(i).path(), fmt::format("'{}' is not a valid axis name", (*names)[i]));
+      return {};
+    }
+  }
+  return *names;
+}
+
+void read_forces(const ConfigNode& list, const Registry& registry, int axes, NodeDraft& draft,
+                 Diagnostics& diagnostics) {
+  if (!list.is_sequence()) {
+    diagnostics.error(list.mark(), list.path(), fmt::format("expected a list of virtual forces, found {}", list.describe()));
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const ConfigNode entry = list.at(i);
+    MappingReader reader(entry, diagnostics);
+    if (!reader.ok()) continue;
+    NodeDraft::ForceDraft force;
+    force.config = entry;
+    auto type_node = reader.require("type", "a virtual force type");
+    if (!type_node) { reader.finish(); continue; }
+    auto type_name = read_string(*type_node, diagnostics);
+    if (!type_name) continue;
+    force.type = registry.find_virtual_force_type(*type_name);
+    if (!force.type) {
+      diagnostics.error(type_node->mark(), type_node->path(),
+                        fmt::format("unknown virtual force type '{}'; valid types: {}", *type_name,
+                                    join_names(registry.virtual_force_type_names())));
+      continue;
+    }
+    force.label = force.type->name;
+    if (auto name_node = reader.take("name")) {
+      if (auto label = read_string(*name_node, diagnostics)) {
+        if (valid_name(*label)) force.label = *label;
+        else diagnostics.error(name_node->mark(), name_node->path(), fmt::format("'{}' is not a valid name (letters, digits, _)", *label));
+      }
+    }
+    for (const auto& other : draft.forces) {
+      if (other.label == force.label) {
+        diagnostics.error(entry.mark(), entry.path(),
+                          fmt::format("two virtual forces of node '{}' are named '{}'; give each a distinct `name:`",
+                                      draft.name, force.label));
+      }
+    }
+    force.params = read_params(force.type->params, reader, axes, diagnostics);
+    reader.finish();
+    draft.forces.push_back(std::move(force));
+  }
+}
+
+// Follows references from `start`; returns the cycle as names if `start` is on one.
+std::vector<std::string> cycle_from(const std::vector<NodeDraft>& drafts, int start) {
+  std::vector<int> seen;
+  int at = start;
+  while (at >= 0) {
+    if (std::find(seen.begin(), seen.end(), at) != seen.end()) {
+      if (at != start) return {};  // a cycle further up, reported from one of its members
+      std::vector<std::string> names;
+      for (int i : seen) names.push_back(drafts[static_cast<std::size_t>(i)].name);
+      names.push_back(drafts[static_cast<std::size_t>(start)].name);
+      return names;
+    }
+    seen.push_back(at);
+    at = drafts[static_cast<std::size_t>(at)].reference;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir,
+                                         Diagnostics& diagnostics) {
+  const std::size_t errors_before = diagnostics.size();
+  MappingReader top(root, diagnostics);
+  if (!top.ok()) return nullptr;
+  top.allow("description");
+
+  // axes and control period
+  std::vector<std::string> axis_names;
+  if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]")) axis_names = read_axes(*axes_node, diagnostics);
+  double control_period = 0.001;
+  if (auto period_node = top.take("control_period")) {
+    if (auto v = read_number(*period_node, diagnostics)) {
+      if (*v <= 0.0) diagnostics.error(period_node->mark(), period_node->path(), fmt::format("must be positive, found {:g}", *v));
+      else control_period = *v;
+    }
+  }
+
+  // plugins first, so their types are known to the nodes
+  // declared before the registry so that, on every return path, the registry (holding plugin
+  // code) and every object built from it are destroyed before the plugins are unloaded
+  std::vector<std::shared_ptr<PluginLibrary>> plugins;
+  auto registry_owner = std::make_shared<Registry>(Registry::with_builtins());
+  Registry& registry = *registry_owner;
+  if (auto plugins_node = top.take("plugins")) {
+    if (auto paths = read_string_list(*plugins_node, diagnostics)) {
+      for (std::size_t i = 0; i < paths->size(); ++i) {
+        std::filesystem::path p((*paths)[i]);
+        if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+        try {
+          plugins.push_back(load_plugin(p.lexically_normal().string(), registry));
+        } catch (const std::exception& e) {
+          diagnostics.error(plugins_node->at(i).mark(), plugins_node->at(i).path(), e.what());
+        }
+      }
+    }
+  }
+
+  // nodes as drafts
+  std::vector<NodeDraft> drafts;
+  auto nodes_node = top.require("nodes", "a mapping from node name to node");
+  top.finish();
+  if (nodes_node) {
+    MappingReader nodes_reader(*nodes_node, diagnostics);
+    if (nodes_reader.ok()) {
+      for (const auto& [key, value] : nodes_node->entries()) {
+        nodes_reader.allow(key.text());
+        NodeDraft draft;
+        draft.name = key.text();
+        draft.config = value;
+        if (!valid_name(draft.name)) {
+          diagnostics.error(key.mark(), key.path(), fmt::format("'{}' is not a valid node name (letters, digits, _)", draft.name));
+        }
+        if (std::any_of(drafts.begin(), drafts.end(), [&](const NodeDraft& d) { return d.name == draft.name; })) {
+          continue;  // duplicate key, already reported by the reader
+        }
+        MappingReader reader(value, diagnostics);
+        if (!reader.ok()) continue;
+        auto type_node = reader.require("type", "a node type");
+        if (type_node) {
+          if (auto type_name = read_string(*type_node, diagnostics)) {
+            draft.type = registry.find_node_type(*type_name);
+            if (!draft.type) {
+              diagnostics.error(type_node->mark(), type_node->path(),
+                                fmt::format("unknown node type '{}'; valid types: {}", *type_name,
+                                            join_names(registry.node_type_names())));
+            }
+          }
+        }
+        // the node's axes: the graph's, or a subset
+        draft.axes_node = reader.take("axes");
+        if (draft.axes_node && !axis_names.empty()) {
+          draft.axis_names = read_axes(*draft.axes_node, diagnostics);
+          for (std::size_t i = 0; i < draft.axis_names.size(); ++i) {
+            auto it = std::find(axis_names.begin(), axis_names.end(), draft.axis_names[i]);
+            if (it == axis_names.end()) {
+              diagnostics.error(draft.axes_node->at(i).mark(), draft.axes_node->at(i).path(),
+                                fmt::format("axis '{}' is not an axis of the graph ({})", draft.axis_names[i], join_names(axis_names)));
+              draft.axis_names.clear();
+              break;
+            }
+          }
+        } else {
+          draft.axis_names = axis_names;
+        }
+        for (const auto& a : draft.axis_names) {
+          draft.axis_index.push_back(static_cast<int>(std::find(axis_names.begin(), axis_names.end(), a) - axis_names.begin()));
+        }
+        if (!draft.type || draft.axis_names.empty()) {
+          // without a type or axes nothing else can be checked; still flag unknown structure keys
+          reader.allow("reference");
+          reader.allow("virtual_forces");
+          if (draft.type) for (const auto& p : draft.type->params) reader.allow(p.name);
+          if (draft.type) reader.finish();
+          drafts.push_back(std::move(draft));
+          continue;
+        }
+        const int axes = static_cast<int>(draft.axis_names.size());
+        if (draft.type->role == NodeRole::kSource) {
+          if (auto r = reader.take("reference")) {
+            diagnostics.error(r->mark(), r->path(), fmt::format("a node of type '{}' has no reference", draft.type->name));
+          }
+        } else {
+          draft.reference_node = reader.require("reference", "the node or target this node follows");
+          if (draft.reference_node) {
+            if (auto ref = read_string(*draft.reference_node, diagnostics)) draft.reference_name = *ref;
+          }
+        }
+        if (draft.type->role == NodeRole::kVirtual) {
+          if (auto forces = reader.take("virtual_forces")) read_forces(*forces, registry, axes, draft, diagnostics);
+        }
+        draft.params = read_params(draft.type->params, reader, axes, diagnostics);
+        reader.finish();
+        drafts.push_back(std::move(draft));
+      }
+    }
+  }
+
+  // resolve references
+  std::vector<std::string> names;
+  for (const auto& d : drafts) names.push_back(d.name);
+  for (auto& d : drafts) {
+    if (d.reference_name.empty()) continue;
+    auto it = std::find(names.begin(), names.end(), d.reference_name);
+    if (it == names.end()) {
+      diagnostics.error(d.reference_node->mark(), d.reference_node->path(),
+                        fmt::format("unknown node '{}'; nodes: {}", d.reference_name, join_names(names)));
+      continue;
+    }
+    const int index = static_cast<int>(it - names.begin());
+    const NodeDraft& ref = drafts[static_cast<std::size_t>(index)];
+    if (ref.type && ref.type->role == NodeRole::kCommand) {
+      diagnostics.error(d.reference_node->mark(), d.reference_node->path(),
+                        fmt::format("'{}' is a command node (type {}) and cannot be a reference", ref.name, ref.type->name));
+      continue;
+    }
+    d.reference = index;
+  }
+  // cycles, each reported once with the whole cycle
+  std::vector<bool> on_cycle(drafts.size(), false);
+  for (std::size_t i = 0; i < drafts.size(); ++i) {
+    if (on_cycle[i]) continue;
+    std::vector<std::string> cycle = cycle_from(drafts, static_cast<int>(i));
+    if (cycle.empty()) continue;
+    for (const auto& n : cycle) on_cycle[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin())] = true;
+    std::string text;
+    for (std::size_t k = 0; k < cycle.size(); ++k) text += (k ? " -> " : "") + cycle[k];
+    diagnostics.error(drafts[i].reference_node->mark(), drafts[i].reference_node->path(),
+                      fmt::format("reference cycle: {}", text));
+  }
+  // dimension of each node against its reference
+  for (const auto& d : drafts) {
+    if (d.reference < 0 || d.axis_names.empty()) continue;
+    const NodeDraft& ref = drafts[static_cast<std::size_t>(d.reference)];
+    if (ref.axis_names.empty() || ref.axis_names == d.axis_names) continue;
+    const ConfigNode& at = d.axes_node ? *d.axes_node : *d.reference_node;
+    diagnostics.error(at.mark(), at.path(),
+                      fmt::format("dimension mismatch: node '{}' has axes [{}] but its reference '{}' has axes [{}]",
+                                  d.name, join_names(d.axis_names), ref.name, join_names(ref.axis_names)));
+  }
+  if (nodes_node && nodes_node->is_map()) {
+    const bool has_command = std::any_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) {
+      return d.type && d.type->role == NodeRole::kCommand;
+    });
+    if (!drafts.empty() && !has_command) {
+      diagnostics.error(nodes_node->mark(), nodes_node->path(),
+                        "the graph has no command node (type impedance) to turn its motion into torque");
+    }
+    if (drafts.empty()) diagnostics.error(nodes_node->mark(), nodes_node->path(), "the graph has no nodes");
+  }
+  if (diagnostics.size() != errors_before) return nullptr;
+
+  // evaluation order: by depth from the sources, file order within a depth
+  std::vector<int> depth(drafts.size(), 0);
+  for (std::size_t i = 0; i < drafts.size(); ++i) {
+    for (int at = drafts[i].reference; at >= 0; at = drafts[static_cast<std::size_t>(at)].reference) ++depth[i];
+  }
+  std::vector<int> order(drafts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)]; });
+  std::vector<int> position(drafts.size());
+  for (std::size_t k = 0; k < order.size(); ++k) position[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+
+  // construct
+  std::vector<GraphNode> nodes;
+  for (int index : order) {
+    NodeDraft& d = drafts[static_cast<std::size_t>(index)];
+    GraphNode node;
+    node.name = d.name;
+    node.type = d.type->name;
+    node.role = d.type->role;
+    node.reference = d.reference >= 0 ? position[static_cast<std::size_t>(d.reference)] : -1;
+    node.axis_index = d.axis_index;
+    node.axis_names = d.axis_names;
+    node.mark = d.config.mark();
+    BuildContext ctx{d.params, d.axis_names, control_period, diagnostics, d.config, d.name};
+    node.impl = d.type->make(ctx);
+    for (auto& f : d.forces) {
+      GraphForce force;
+      force.label = f.label;
+      force.type = f.type->name;
+      const std::string full = d.name + "." + f.label;
+      BuildContext fctx{f.params, d.axis_names, control_period, diagnostics, f.config, full};
+      force.impl = f.type->make(fctx);
+      force.params = std::move(f.params);
+      if (force.impl) node.forces.push_back(std::move(force));
+    }
+    node.params = std::move(d.params);
+    if (node.impl) nodes.push_back(std::move(node));
+  }
+  if (diagnostics.size() != errors_before) return nullptr;
+  return std::make_shared<const Graph>(std::move(plugins), std::move(registry_owner), axis_names, control_period, std::move(nodes),
+                                       root.file() ? *root.file() : std::string());
+}
+
+std::shared_ptr<const Graph> load_graph_file(const std::string& path) {
+  ConfigNode root = load_yaml_file(path);
+  Diagnostics diagnostics;
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  auto graph = build_graph(root, base.empty() ? "." : base, diagnostics);
+  diagnostics.throw_if_any();
+  return graph;
+}
+
+std::shared_ptr<const Graph> load_graph_string(const std::string& text, const std::string& name,
+                                               const std::string& base_dir) {
+  ConfigNode root = load_yaml_string(text, name);
+  Diagnostics diagnostics;
+  auto graph = build_graph(root, base_dir, diagnostics);
+  diagnostics.throw_if_any();
+  return graph;
+}
+
+}  // namespace mvdc

@@ -1,0 +1,36 @@
+#include "framework/graph_state.h"
+
+namespace mvdc {
+
+GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count) {
+  const std::size_t n = graph.nodes().size();
+  motion.resize(n);
+  force_sum.resize(n);
+  sensed_force.resize(n);
+  tool_position.resize(n);
+  tool_velocity.resize(n);
+  jacobian.resize(n);
+  std::size_t forces = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int axes = graph.nodes()[i].axes();
+    motion[i].resize(axes);
+    force_sum[i].setZero(axes);
+    sensed_force[i].setZero(axes);
+    tool_position[i].setZero(axes);
+    tool_velocity[i].setZero(axes);
+    jacobian[i].setZero(axes, joint_count);
+    forces += graph.nodes()[i].forces.size();
+  }
+  force_value.resize(forces);
+  std::size_t k = 0;
+  for (const GraphNode& node : graph.nodes()) {
+    for (std::size_t f = 0; f < node.forces.size(); ++f) force_value[k++].setZero(node.axes());
+  }
+  pool.assign(graph.state_size(), 0.0);
+  observables.assign(graph.observable_names().size(), 0.0);
+  node_task_force.setZero(graph.axes());
+  output.task_force.setZero(graph.axes());
+  output.torque.setZero(joint_count);
+}
+
+}  // namespace mvdc

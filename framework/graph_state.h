@@ -1,0 +1,33 @@
+// All mutable state of one running graph, allocated once from its Graph (Model/Data split).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "framework/control_output.h"
+#include "framework/graph.h"
+
+namespace mvdc {
+
+struct GraphState {
+  explicit GraphState(const Graph& graph, int joints);
+
+  std::vector<NodeMotion> motion;         ///< per node, evaluation order
+  std::vector<double> pool;               ///< node and virtual-force state (Graph offsets)
+  std::vector<AxisVector> force_sum;      ///< per node: summed virtual force of the last step, N
+  std::vector<AxisVector> force_value;    ///< per node, per force (flattened in graph order), N
+  std::vector<double> observables;        ///< Graph::observable_names() values after the last step
+
+  // scratch, sized once
+  std::vector<AxisVector> sensed_force;   ///< per node: sensors.force on the node's axes
+  std::vector<AxisVector> tool_position;  ///< per node: tool position on its axes
+  std::vector<AxisVector> tool_velocity;
+  std::vector<TaskJacobian> jacobian;     ///< per node: Jacobian rows of its axes
+  AxisVector node_task_force;
+
+  ControlOutput output;
+  std::uint64_t steps = 0;  ///< control periods advanced since reset
+  int joints = 0;
+};
+
+}  // namespace mvdc

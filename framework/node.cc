@@ -1,0 +1,21 @@
+#include "framework/node.h"
+
+#include "framework/virtual_force.h"
+
+#include <algorithm>
+
+namespace mvdc {
+
+void Node::advance(const NodeMotion*, const AxisVector&, double, NodeMotion&, std::span<double>) const {}
+
+void Node::command(const CommandContext&, std::span<double>, AxisVector& task_force, JointVector&) const {
+  task_force.setZero();
+}
+
+void VirtualForce::reset(std::span<double> state) const { std::fill(state.begin(), state.end(), 0.0); }
+
+void VirtualForce::observe(std::span<const double>, std::span<double> out) const {
+  std::fill(out.begin(), out.end(), 0.0);
+}
+
+}  // namespace mvdc

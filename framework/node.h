@@ -1,0 +1,62 @@
+// A node of the graph: a source of motion (target), a virtual object (virtual dynamics) or a
+// command node (impedance) that turns its reference's motion into task force and joint torque.
+//
+// A built Node holds parameters only and is immutable; its mutable state lives in the GraphState
+// (`state_size()` doubles). advance() and command() run inside the real-time step: they must not
+// allocate, lock or do I/O.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/node_motion.h"
+#include "framework/robot_state.h"
+
+namespace mvdc {
+
+enum class NodeRole {
+  kSource,   ///< no reference, no virtual forces (target, trajectory)
+  kVirtual,  ///< a reference and a list of virtual forces (virtual dynamics)
+  kCommand,  ///< a reference; produces the command (impedance); cannot be a reference
+};
+
+/// Inputs of a reset: the robot at the start, the tool on the node's axes.
+struct ResetContext {
+  const RobotState& robot;
+  const AxisVector& tool_position;  ///< m, node axes
+  const NodeMotion* reference;      ///< reference's initial motion (null for sources)
+};
+
+/// Inputs of a command evaluation.
+struct CommandContext {
+  const RobotState& robot;
+  const NodeMotion& reference;     ///< the motion to follow, node axes
+  const AxisVector& tool_position; ///< m, node axes
+  const AxisVector& tool_velocity; ///< m/s, node axes
+  const TaskJacobian& jacobian;    ///< rows of the node's axes, node axes x joints
+  double dt;                       ///< control period, s
+};
+
+class Node {
+ public:
+  virtual ~Node() = default;
+
+  virtual std::size_t state_size() const { return 0; }
+  /// Initial motion of the node and its state.
+  virtual void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const = 0;
+  /// Source and virtual nodes: advance by one period `dt` (s) under the summed virtual `force`
+  /// (N, node axes). `reference` has already advanced (null for sources).
+  virtual void advance(const NodeMotion* reference, const AxisVector& force, double dt,
+                       NodeMotion& self, std::span<double> state) const;
+  /// Command nodes: task force (N, node axes) and joint torque (N*m, all joints; already sized
+  /// and zeroed).
+  virtual void command(const CommandContext& context, std::span<double> state,
+                       AxisVector& task_force, JointVector& torque) const;
+  /// Values derived at build time, for `mvdc graph` (e.g. {"damping", "diag(44.7, 44.7)"}).
+  virtual std::vector<std::pair<std::string, std::string>> derived_values() const { return {}; }
+};
+
+}  // namespace mvdc

@@ -1,0 +1,26 @@
+// What the controller reads of its sensors each control step (hardware-neutral).
+#pragma once
+
+#include <array>
+#include <limits>
+
+#include "framework/types.h"
+
+namespace mvdc {
+
+/// Sensed signals at one control instant.
+///
+/// Force sign convention (docs/architecture.md): `force` is the force that the ENVIRONMENT exerts
+/// ON the end-effector, world frame, on the graph's task axes. Pressing down on a floor reads
+/// force.z > 0. A robot that reports the force it applies to the environment (Franka's
+/// O_F_ext_hat_K) must be negated once by its adapter before it reaches the controller.
+struct SensorSignals {
+  AxisVector force;  ///< N, size = task axes
+  /// Proximity distances in m along each channel's direction; +infinity means nothing in range.
+  std::array<double, kMaxProximityChannels> proximity;
+
+  SensorSignals() { proximity.fill(std::numeric_limits<double>::infinity()); }
+  explicit SensorSignals(int axes) : SensorSignals() { force.setZero(axes); }
+};
+
+}  // namespace mvdc

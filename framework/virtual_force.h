@@ -1,0 +1,53 @@
+// A virtual force: anything turned into a force that drives a virtual object (MVDC).
+//
+// A built VirtualForce holds parameters only and is immutable; its mutable state (ring buffers,
+// integrals, on/off flags) lives in the GraphState as `state_size()` doubles that the framework
+// allocates once and passes in. compute() is called once per control period inside the real-time
+// step: it must not allocate, lock or do I/O.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "framework/node_motion.h"
+#include "framework/robot_state.h"
+#include "framework/sensor_signals.h"
+
+namespace mvdc {
+
+/// Inputs of one virtual-force evaluation.
+struct ForceContext {
+  const RobotState& robot;
+  const SensorSignals& sensors;
+  const AxisVector& sensed_force;  ///< sensors.force on the owning node's axes, N
+  const NodeMotion& self;          ///< owning node's motion at the start of the period
+  const NodeMotion* reference;     ///< its reference's motion (null for none)
+  double dt;                       ///< control period, s
+};
+
+class VirtualForce {
+ public:
+  virtual ~VirtualForce() = default;
+
+  /// Number of doubles of state this force needs; fixed at build time.
+  virtual std::size_t state_size() const { return 0; }
+  /// Sets the initial state (default: all zero).
+  virtual void reset(std::span<double> state) const;
+  /// Computes the force on the node's axes into `force` (already sized and zeroed), N.
+  void compute(const ForceContext& context, std::span<double> state, AxisVector& force) const {
+    force.setZero();
+    do_compute(context, state, force);
+  }
+  /// Names of observable state values (e.g. "integral.z", "active.z"), fixed at build time.
+  virtual std::vector<std::string> observable_names() const { return {}; }
+  /// Writes the observable values (one per name) from `state`.
+  virtual void observe(std::span<const double> state, std::span<double> out) const;
+
+ protected:
+  virtual void do_compute(const ForceContext& context, std::span<double> state,
+                          AxisVector& force) const = 0;
+};
+
+}  // namespace mvdc

@@ -1,0 +1,69 @@
+#include "layers/virtual_dynamics.h"
+
+#include "layers/damping.h"
+
+namespace mvdc {
+
+void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const {
+  Eigen::Map<Eigen::VectorXd> e(state.data(), axes_), de(state.data() + axes_, axes_);
+  const NodeMotion& ref = *context.reference;
+  if (start_ == Start::kTool) {
+    // at the tool, at rest (DESIGN.md: every virtual object starts at the end-effector)
+    self.x = context.tool_position;
+    self.dx.setZero();
+    e = self.x - ref.x;
+    de = -ref.dx;
+  } else {
+    self.x = ref.x;
+    self.dx = ref.dx;
+    e.setZero();
+    de.setZero();
+  }
+  self.ddx = ref.ddx;
+}
+
+void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& force, double,
+                              NodeMotion& self, std::span<double> state) const {
+  Eigen::Map<Eigen::VectorXd> e_map(state.data(), axes_), de_map(state.data() + axes_, axes_);
+  AxisVector e = e_map, de = de_map, dde;
+  integrator_.step(e, de, force);
+  integrator_.acceleration(e, de, force, dde);
+  e_map = e;
+  de_map = de;
+  self.x = reference->x + e;
+  self.dx = reference->dx + de;
+  self.ddx = reference->ddx + dde;
+}
+
+NodeType virtual_dynamics_type() {
+  NodeType t;
+  t.name = "virtual_dynamics";
+  t.summary = "a virtual mass-spring-damper relative to its reference, driven by its virtual forces (paper eqs 1, 3)";
+  t.role = NodeRole::kVirtual;
+  t.params = {
+      with_default(positive(axis_matrix_param("mass", "kg", "virtual mass M")), 1.0),
+      required(non_negative(axis_matrix_param("stiffness", "N/m", "virtual stiffness K toward the reference"))),
+  };
+  add_damping_params(t.params);
+  t.params.push_back(with_default(choice_param("integrator", {"semi_implicit_euler", "exact"},
+                                               "semi-implicit Euler, or the exact zero-order-hold discretization"),
+                                  std::string("semi_implicit_euler")));
+  t.params.push_back(with_default(choice_param("initial", {"tool", "reference"},
+                                               "start at the tool position at rest, or on the reference"),
+                                  std::string("tool")));
+  t.make = [](const BuildContext& ctx) -> std::unique_ptr<Node> {
+    const AxisMatrix& mass = ctx.params.matrix("mass");
+    const AxisMatrix& stiffness = ctx.params.matrix("stiffness");
+    auto damping = resolve_damping(ctx, mass, stiffness);
+    if (!damping) return nullptr;
+    const Integrator method =
+        ctx.params.choice("integrator") == "exact" ? Integrator::kExact : Integrator::kSemiImplicitEuler;
+    const auto start = ctx.params.choice("initial") == "reference" ? VirtualDynamics::Start::kReference
+                                                                   : VirtualDynamics::Start::kTool;
+    return std::make_unique<VirtualDynamics>(MsdIntegrator(method, mass, *damping, stiffness, ctx.control_period),
+                                             start, ctx.axes(), *damping);
+  };
+  return t;
+}
+
+}  // namespace mvdc

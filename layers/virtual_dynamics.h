@@ -1,0 +1,38 @@
+// `virtual_dynamics`: a virtual mass-spring-damper relative to its reference (paper eqs 1, 3):
+//
+//   M (x'' - x_ref'') + D (x' - x_ref') + K (x - x_ref) = sum of its virtual forces
+//
+// State: the relative position e = x - x_ref and velocity e' (2 x axes doubles). The relative
+// dynamics do not depend on the reference's motion, so e is integrated on its own and
+// x = x_ref + e after the reference has advanced.
+#pragma once
+
+#include "framework/msd_integrator.h"
+#include "framework/registry.h"
+
+namespace mvdc {
+
+class VirtualDynamics final : public Node {
+ public:
+  enum class Start { kTool, kReference };
+  VirtualDynamics(MsdIntegrator integrator, Start start, int axes, AxisMatrix damping)
+      : integrator_(std::move(integrator)), start_(start), axes_(axes), damping_(std::move(damping)) {}
+
+  std::size_t state_size() const override { return 2 * static_cast<std::size_t>(axes_); }
+  void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
+  void advance(const NodeMotion* reference, const AxisVector& force, double dt, NodeMotion& self,
+               std::span<double> state) const override;
+  std::vector<std::pair<std::string, std::string>> derived_values() const override {
+    return {{"damping", format_matrix(damping_) + " N*s/m"}};
+  }
+
+ private:
+  MsdIntegrator integrator_;
+  Start start_;
+  int axes_;
+  AxisMatrix damping_;  ///< resolved D, N*s/m
+};
+
+NodeType virtual_dynamics_type();
+
+}  // namespace mvdc

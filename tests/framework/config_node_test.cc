@@ -1,0 +1,3 @@
+#include "framework/config_node.h"
+#include <gtest/gtest.h>
+TEST(ConfigNode, Placeholder) { EXPECT_TRUE(true); }

@@ -1,0 +1,1 @@
+target_sources(mvdc_core PRIVATE delayed_external_force.cc force_error_integral.cc proximity_force.cc)

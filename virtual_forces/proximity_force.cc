@@ -1,0 +1,54 @@
+#include "virtual_forces/proximity_force.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace mvdc {
+
+double ProximityForce::damping_at(double distance) const {
+  if (!(distance < p_.range)) return 0.0;  // beyond range, +inf or NaN: no reading
+  const double closeness = 1.0 - std::max(distance, 0.0) / p_.range;
+  return p_.damping * std::pow(closeness, p_.exponent);
+}
+
+void ProximityForce::do_compute(const ForceContext& context, std::span<double>, AxisVector& force) const {
+  const double c = damping_at(context.sensors.proximity[static_cast<std::size_t>(p_.channel)]);
+  const double approach = context.self.dx.dot(p_.direction);
+  if (c > 0.0 && approach > 0.0) force = -c * approach * p_.direction;
+}
+
+VirtualForceType proximity_force_type() {
+  VirtualForceType t;
+  t.name = "proximity";
+  t.summary = "a damper on the approach speed toward a sensed object, growing as the distance shrinks (preemptive impact reduction)";
+  t.params = {
+      with_default(non_negative(integer_param("channel", "proximity channel index in SensorSignals::proximity")), 0.0),
+      required(axis_vector_param("direction", "", "sensing direction u (normalized), from the tool toward the object")),
+      required(positive(number_param("range", "m", "distance at which braking starts"))),
+      required(non_negative(number_param("damping", "N*s/m", "c_max, the damping at zero distance"))),
+      with_default(positive(number_param("exponent", "", "shape p of c(d) = c_max (1 - d/range)^p")), 2.0),
+  };
+  t.make = [](const BuildContext& ctx) -> std::unique_ptr<VirtualForce> {
+    ProximityForce::Params p;
+    p.channel = static_cast<int>(ctx.params.integer("channel"));
+    if (p.channel >= kMaxProximityChannels) {
+      ctx.error("channel", fmt::format("must be below {}, found {}", kMaxProximityChannels, p.channel));
+      return nullptr;
+    }
+    p.direction = ctx.params.vector("direction");
+    const double norm = p.direction.norm();
+    if (!(norm > 0.0)) {
+      ctx.error("direction", "must not be zero");
+      return nullptr;
+    }
+    p.direction /= norm;
+    p.range = ctx.params.number("range");
+    p.damping = ctx.params.number("damping");
+    p.exponent = ctx.params.number("exponent");
+    return std::make_unique<ProximityForce>(std::move(p));
+  };
+  return t;
+}
+
+}  // namespace mvdc
