@@ -2,6 +2,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -173,6 +175,79 @@ TEST(Contact, RejectsBadParameters) {
                std::invalid_argument);
   EXPECT_THROW(sim.environment().remove(7), std::out_of_range);
   EXPECT_THROW(sim.advance(JointVector::Zero(3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
+
+namespace mvdc::sim {
+namespace {
+
+// Joint-space inertia of the paper arm (l = 0.5 m, m = 1 kg, COM mid-link, I = m l^2/12).
+Eigen::Matrix2d mass_matrix(double q2) {
+  const double l1 = 0.5, a2 = 0.25, m2 = 1.0, I = 1.0 * 0.25 / 12.0, a1 = 0.25, m1 = 1.0;
+  Eigen::Matrix2d M;
+  M(0, 0) = m1 * a1 * a1 + I + m2 * (l1 * l1 + a2 * a2 + 2 * l1 * a2 * std::cos(q2)) + I;
+  M(0, 1) = M(1, 0) = m2 * (a2 * a2 + l1 * a2 * std::cos(q2)) + I;
+  M(1, 1) = m2 * a2 * a2 + I;
+  return M;
+}
+
+struct StepResponse {
+  double first_peak = 0.0;  // N
+  double period = 0.0;      // s, mean over the first 5 periods
+  double decay = 0.0;       // (peak 6 - F1) / (peak 1 - F1)
+  double m_eff = 0.0;       // kg, 1 / (J M^-1 J^T)_zz
+};
+
+// Settles at 10 N, then steps the command to 20 N without joint damping; samples f_z every 0.1 ms.
+StepResponse force_step(double D) {
+  SimulationConfig cfg;
+  cfg.control_dt = 1e-4;
+  Simulation sim(cfg, PlanarArmParams{});
+  add_workpiece(sim.environment(), D);
+  start_at(sim, 0.5, kSurface + 0.0001);
+  for (int k = 0; k < 10000; ++k) sim.advance(press(sim, 10.0, 5.0));
+  StepResponse r;
+  const RobotState s = sim.state();
+  r.m_eff = 1.0 / (s.J * mass_matrix(s.q[1]).inverse() * s.J.transpose())(1, 1);
+  std::vector<double> f;
+  for (int k = 0; k < 1200; ++k) {
+    sim.advance(press(sim, 20.0, 0.0));
+    f.push_back(sim.true_force_world().z());
+  }
+  std::vector<double> peaks, up_crossings;
+  for (std::size_t k = 1; k + 1 < f.size(); ++k) {
+    if (f[k] > 20.0 && f[k] >= f[k - 1] && f[k] > f[k + 1]) peaks.push_back(f[k]);
+    if (f[k - 1] < 20.0 && f[k] >= 20.0) {  // interpolated upward crossing of the new mean
+      up_crossings.push_back((static_cast<double>(k) - (f[k] - 20.0) / (f[k] - f[k - 1])) * cfg.control_dt);
+    }
+  }
+  r.first_peak = peaks.at(0);
+  r.decay = (peaks.at(5) - 20.0) / (peaks.at(0) - 20.0);
+  r.period = (up_crossings.at(6) - up_crossings.at(1)) / 5.0;
+  return r;
+}
+
+TEST(ContactDynamics, ForceStepIsTheIdealSpringMassSystem) {
+  const StepResponse r = force_step(0.0);
+  const double T_ideal = 2 * std::numbers::pi * std::sqrt(r.m_eff / kK);
+  std::printf("[ measured ] force step 10->20 N, D = 0: m_eff %.4f kg, period %.3f ms (ideal %.3f), first peak %.3f N, "
+              "decay over 5 periods %.4f\n",
+              r.m_eff, r.period * 1e3, T_ideal * 1e3, r.first_peak, r.decay);
+  EXPECT_NEAR(r.period, T_ideal, 0.005 * T_ideal);
+  EXPECT_NEAR(r.first_peak, 30.0, 0.3);
+  EXPECT_NEAR(r.decay, 1.0, 0.03);  // no artificial damping
+}
+
+TEST(ContactDynamics, DampingGivesTheAnalyticDecay) {
+  const double D = 20.0;
+  const StepResponse r = force_step(D);
+  const double zeta = D / (2 * std::sqrt(kK * r.m_eff));
+  const double expected = std::exp(-2 * std::numbers::pi * zeta * 5 / std::sqrt(1 - zeta * zeta));
+  std::printf("[ measured ] force step 10->20 N, D = %.0f: zeta %.4f, decay over 5 periods %.4f (analytic %.4f)\n", D,
+              zeta, r.decay, expected);
+  EXPECT_NEAR(r.decay, expected, 0.05 * expected);
 }
 
 }  // namespace
