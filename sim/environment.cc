@@ -142,7 +142,7 @@ void Environment::during_physics_step(double h) {
   btDispatcher* dispatcher = world_.bullet().getDispatcher();
   const int n_manifolds = dispatcher->getNumManifolds();
   for (int i = 0; i < n_manifolds; ++i) {
-    const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
+    btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
     const btCollisionObject* other = nullptr;
     double sign = 1.0;  // m_normalWorldOnB points from B toward A
     if (m->getBody0() == tool) {
@@ -167,6 +167,11 @@ void Environment::during_physics_step(double h) {
         normal = sign * to_eigen(pt.m_normalWorldOnB);  // outward normal of the object, toward the tool
       }
     }
+    // Bullet keeps old points that are still within its breaking threshold (e.g. the top-face point
+    // after the deepest face changed to a side face near an edge) and refreshes them with their old
+    // normal. The solver never uses these pairs (CF_NO_CONTACT_RESPONSE), so drop the points: the
+    // next narrow phase then reports the current geometry only.
+    m->clearManifold();
     const double pen = depth - radius;  // tool point inside the true geometry
     if (!(pen > 0.0)) continue;
     Object& o = objects_[static_cast<std::size_t>(id)];

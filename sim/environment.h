@@ -7,8 +7,10 @@
 // reaches the true surface, and the boxes keep their true geometry for ray casts.
 //
 // The force is computed inside World's solveConstraints() hook from the current manifold, one
-// aggregated spring per (tool, object) pair (its deepest point), and applied to the tool link as
-// link force + torque. Objects carry CF_NO_CONTACT_RESPONSE, so Bullet's solver never acts on them.
+// aggregated spring per (tool, object) pair (its deepest point; the hook then clears the pair's
+// manifold, so no stale points survive into the next step), and applied to the tool link as
+// link force + torque. Near an edge the depth and normal are those of the nearest face (point-in-
+// box penalty). Objects carry CF_NO_CONTACT_RESPONSE, so Bullet's solver never acts on them.
 // Only the robot's tool collider makes contact; other robot links pass through.
 #pragma once
 

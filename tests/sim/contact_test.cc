@@ -1,6 +1,7 @@
 // Penalty contact: static pressing on the paper's workpiece, removal / re-contact, damping, plane.
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <numbers>
 #include <vector>
@@ -248,6 +249,60 @@ TEST(ContactDynamics, DampingGivesTheAnalyticDecay) {
   std::printf("[ measured ] force step 10->20 N, D = %.0f: zeta %.4f, decay over 5 periods %.4f (analytic %.4f)\n", D,
               zeta, r.decay, expected);
   EXPECT_NEAR(r.decay, expected, 0.05 * expected);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
+
+namespace mvdc::sim {
+namespace {
+
+TEST(Contact, SlidingToolSeesTheCurrentDepthAndLosesContactPastTheEdge) {
+  // Press with 10 N while a lateral force drags the tool along +x over the edge at x = 0.7. The
+  // penetration the hook uses must be the tool point's depth below the NEAREST face at the start of
+  // each step (no stale manifold points: Bullet keeps the top-face point after the nearest face has
+  // become the side face), and contact must end once the tool point leaves the box.
+  Simulation sim(SimulationConfig{}, PlanarArmParams{});
+  add_workpiece(sim.environment());
+  start_at(sim, 0.65, kSurface + 0.0001);
+  double max_err = 0.0;
+  bool left = false;
+  int steps_top = 0, steps_side = 0;
+  for (int k = 0; k < 3000 && !left; ++k) {
+    const Eigen::Vector3d p = sim.robot().tool_point_world();
+    const RobotState s = sim.state();
+    const Eigen::Vector2d tau = s.J.transpose() * Eigen::Vector2d(5.0, -10.0) -
+                                5.0 * Eigen::Vector2d(s.dq[0], s.dq[1]);
+    sim.advance(jv(tau[0], tau[1]));
+    const double below_top = kSurface - p.z(), inside_side = 0.7 - p.x();
+    const Eigen::Vector3d f = sim.true_force_world();
+    if (below_top > 0.0 && inside_side > 0.0) {
+      ASSERT_TRUE(sim.environment().in_contact()) << "k=" << k;
+      const double depth = std::min(below_top, inside_side);
+      max_err = std::max(max_err, std::abs(sim.environment().penetration() - depth));
+      if (below_top < inside_side) {
+        ++steps_top;
+        EXPECT_NEAR(f.x(), 0.0, 1e-9);
+        EXPECT_NEAR(f.z(), kK * depth, 1e-6);
+      } else {
+        ++steps_side;
+        EXPECT_NEAR(f.x(), kK * depth, 1e-6);
+        EXPECT_NEAR(f.z(), 0.0, 1e-9);
+      }
+    }
+    if (inside_side < 0.0) {
+      EXPECT_FALSE(sim.environment().in_contact()) << "x = " << p.x();
+      EXPECT_EQ(f.norm(), 0.0);
+      left = true;
+    }
+  }
+  std::printf("[ measured ] sliding over the edge: %d steps on the top face, %d on the side face, "
+              "max |pen - nearest-face depth| %.3g m\n",
+              steps_top, steps_side, max_err);
+  EXPECT_TRUE(left);
+  EXPECT_GT(steps_top, 50);
+  EXPECT_GE(steps_side, 1);
+  EXPECT_LT(max_err, 1e-12);
 }
 
 }  // namespace
