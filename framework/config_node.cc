@@ -33,12 +33,26 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
+const SourceMark* MarkOverrides::find(const YAML::Node& node) const {
+  for (const auto& [n, m] : entries) {
+    if (n.is(node)) return &m;
+  }
+  return nullptr;
+}
+
 ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
-                       SourceMark fallback)
+                       SourceMark fallback, std::shared_ptr<const MarkOverrides> overrides)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
-      fallback_(std::move(fallback)) {}
+      fallback_(std::move(fallback)), overrides_(std::move(overrides)) {}
+
+ConfigNode ConfigNode::with_overrides(std::shared_ptr<const MarkOverrides> overrides) const {
+  return ConfigNode(node_, file_, path_, fallback_, std::move(overrides));
+}
 
 SourceMark ConfigNode::mark() const {
+  if (overrides_ && node_.IsDefined()) {
+    if (const SourceMark* m = overrides_->find(node_)) return *m;
+  }
   if (node_.IsDefined()) {
     SourceMark m = to_mark(node_.Mark(), file_);
     // An empty value ("key:" with nothing after it) has no position of its own.
@@ -50,7 +64,7 @@ SourceMark ConfigNode::mark() const {
 }
 
 ConfigNode ConfigNode::at(std::size_t i) const {
-  return ConfigNode(node_[i], file_, fmt::format("{}[{}]", path_, i), mark());
+  return ConfigNode(node_[i], file_, fmt::format("{}[{}]", path_, i), mark(), overrides_);
 }
 
 std::vector<std::pair<ConfigNode, ConfigNode>> ConfigNode::entries() const {
@@ -58,8 +72,8 @@ std::vector<std::pair<ConfigNode, ConfigNode>> ConfigNode::entries() const {
   if (!node_.IsMap()) return out;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
-    ConfigNode k(it->first, file_, child_path(key));
-    ConfigNode v(it->second, file_, child_path(key), k.mark());
+    ConfigNode k(it->first, file_, child_path(key), {}, overrides_);
+    ConfigNode v(it->second, file_, child_path(key), k.mark(), overrides_);
     out.emplace_back(std::move(k), std::move(v));
   }
   return out;
@@ -69,8 +83,8 @@ std::optional<ConfigNode> ConfigNode::find(std::string_view key) const {
   if (!node_.IsMap()) return std::nullopt;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     if (it->first.IsScalar() && it->first.Scalar() == key) {
-      ConfigNode k(it->first, file_, child_path(key));
-      return ConfigNode(it->second, file_, child_path(key), k.mark());
+      ConfigNode k(it->first, file_, child_path(key), {}, overrides_);
+      return ConfigNode(it->second, file_, child_path(key), k.mark(), overrides_);
     }
   }
   return std::nullopt;

@@ -17,11 +17,20 @@
 
 namespace mvdc {
 
+/// Positions of values that did not come from the file they sit in (command-line `--set`
+/// overrides, scenario `cases:`): looked up by node identity before the node's own mark.
+struct MarkOverrides {
+  std::vector<std::pair<YAML::Node, SourceMark>> entries;
+  const SourceMark* find(const YAML::Node& node) const;
+};
+
 class ConfigNode {
  public:
   ConfigNode() = default;
   ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
-             SourceMark fallback = {});
+             SourceMark fallback = {}, std::shared_ptr<const MarkOverrides> overrides = nullptr);
+  /// The same value, with marks of overridden values taken from `overrides`.
+  ConfigNode with_overrides(std::shared_ptr<const MarkOverrides> overrides) const;
 
   const YAML::Node& yaml() const { return node_; }
   const std::string& path() const { return path_; }
@@ -53,6 +62,7 @@ class ConfigNode {
   std::shared_ptr<const std::string> file_;
   std::string path_;
   SourceMark fallback_;
+  std::shared_ptr<const MarkOverrides> overrides_;
 };
 
 /// Parses a YAML file. A missing file or a syntax error throws ConfigError with its position.

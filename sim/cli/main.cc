@@ -1,27 +1,51 @@
-// mvdc: validate, list and (with the simulator) run controller graphs and scenarios.
+// mvdc: validate, list, run and sweep controller graphs and scenarios.
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
-// 1 any other failure.
+// 1 any other failure, 130 interrupted (SIGINT; finished cases are kept whole).
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
 #include "framework/reference_doc.h"
+#include "sim/runner/atomic_file.h"
+#include "sim/runner/plot.h"
+#include "sim/runner/runner.h"
+#include "sim/runner/scenario.h"
+#include "sim/runner/sweep.h"
 
 namespace {
 
+namespace fs = std::filesystem;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_sigint(int) { g_cancel.store(true); }
+
+// A scenario has a robot or a controller; a graph has nodes.
+bool is_scenario(const std::string& file) {
+  const mvdc::ConfigNode root = mvdc::load_yaml_file(file);
+  return root.find("controller") || root.find("robot");
+}
 
 int validate(const std::vector<std::string>& files) {
   int status = 0;
   for (const auto& file : files) {
     try {
-      auto graph = mvdc::load_graph_file(file);
-      std::cout << file << ": ok (" << graph->nodes().size() << " nodes)\n";
+      if (is_scenario(file)) {
+        auto cases = mvdc::sim::load_scenario(file, {});
+        std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case)\n" : " cases)\n");
+      } else {
+        auto graph = mvdc::load_graph_file(file);
+        std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
+      }
     } catch (const mvdc::ConfigError& e) {
       std::cerr << e.what() << '\n';
       status = kExitBadInput;
@@ -31,14 +55,95 @@ int validate(const std::vector<std::string>& files) {
 }
 
 int print_graph(const std::string& file, bool dot) {
-  try {
-    auto graph = mvdc::load_graph_file(file);
-    std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
-    return 0;
-  } catch (const mvdc::ConfigError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitBadInput;
+  auto graph = mvdc::load_graph_file(file);
+  std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
+  return 0;
+}
+
+// Fails early, before any run, when the output directory cannot be written.
+void check_writable(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create output directory '{}': {}", dir, ec.message()));
+  mvdc::sim::AtomicFile probe((fs::path(dir) / ".write-test").string());
+}
+
+std::string default_out_dir(const std::string& scenario) {
+  return (fs::path("out") / fs::path(scenario).stem()).string();
+}
+
+double metric(const mvdc::sim::Metrics& m, const std::string& name) {
+  for (const auto& [k, v] : m) if (k == name) return v;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+int run(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
+        std::string out_dir, bool no_plot) {
+  if (out_dir.empty()) out_dir = default_out_dir(scenario);
+  mvdc::sim::ScenarioOptions options{sets, cases};
+  auto loaded = mvdc::sim::load_scenario(scenario, options);  // every error before any run
+  const std::string effective = mvdc::sim::effective_scenario_yaml(scenario, sets);
+  check_writable(out_dir);
+  mvdc::sim::write_file_atomically((fs::path(out_dir) / "effective.yaml").string(), effective);
+  std::vector<mvdc::sim::SweepRun> rows;
+  std::vector<std::pair<std::string, std::string>> traces;
+  fmt::print("{:<16} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", "peak [N]", "settle [s]", "ss err [N]", "ripple [N]", "late p-p");
+  for (const auto& c : loaded) {
+    mvdc::sim::RunOptions ro;
+    ro.case_dir = (fs::path(out_dir) / c.name).string();
+    ro.progress = true;
+    ro.write_plot = !no_plot;
+    ro.cancel = &g_cancel;
+    auto result = mvdc::sim::run_case(c, ro);
+    if (!result.completed) {
+      std::cerr << "mvdc: interrupted; finished cases are kept in " << out_dir << '\n';
+      return kExitInterrupted;
+    }
+    if (!result.plot_note.empty() && !no_plot) std::cerr << "  " << c.name << ": " << result.plot_note << '\n';
+    fmt::print("{:<16} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, metric(result.metrics, "peak_force"),
+               metric(result.metrics, "settling_time"), metric(result.metrics, "steady_state_error"),
+               metric(result.metrics, "ripple"), metric(result.metrics, "late_ripple"));
+    std::fflush(stdout);
+    traces.emplace_back(c.name, (fs::path(ro.case_dir) / "trace.csv").string());
+    mvdc::sim::SweepRun row;
+    row.index = static_cast<long>(rows.size());
+    row.case_name = c.name;
+    row.result = std::move(result);
+    rows.push_back(std::move(row));
   }
+  mvdc::sim::write_file_atomically((fs::path(out_dir) / "summary.csv").string(), mvdc::sim::sweep_summary_csv({}, rows, true));
+  if (loaded.size() > 1 && !no_plot && loaded.front().outputs.plot && loaded.front().outputs.trace) {
+    const auto& m = loaded.front().metrics;
+    const std::string axis = m.axis >= 0 ? loaded.front().graph->axis_names()[static_cast<std::size_t>(m.axis)] : "z";
+    std::string error;
+    if (!mvdc::sim::plot_force_comparison(traces, axis, m.desired_force, fs::path(scenario).filename().string(),
+                                          (fs::path(out_dir) / "comparison.png").string(), error)) {
+      std::cerr << "  comparison plot: " << error << '\n';
+    }
+  }
+  std::cout << "outputs in " << out_dir << '\n';
+  return 0;
+}
+
+int sweep(const std::string& scenario, const std::vector<std::string>& params, const std::vector<std::string>& sets,
+          const std::vector<std::string>& cases, int jobs, const std::string& shard, std::string out_dir, bool traces) {
+  if (out_dir.empty()) out_dir = (fs::path("out") / (fs::path(scenario).stem().string() + "_sweep")).string();
+  mvdc::sim::SweepOptions o;
+  for (const auto& p : params) o.params.push_back(mvdc::sim::parse_sweep_param(p));
+  o.scenario = {sets, cases};
+  o.jobs = jobs;
+  if (!shard.empty()) std::tie(o.shard, o.shards) = mvdc::sim::parse_shard(shard);
+  o.out_dir = out_dir;
+  o.traces = traces;
+  o.cancel = &g_cancel;
+  check_writable(out_dir);
+  auto runs = mvdc::sim::run_sweep(scenario, o);
+  if (g_cancel.load()) {
+    std::cerr << "mvdc: interrupted; no summary written\n";
+    return kExitInterrupted;
+  }
+  std::cout << runs.size() << " runs; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';
+  return 0;
 }
 
 }  // namespace
@@ -48,8 +153,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::string> validate_files;
-  auto* validate_cmd = app.add_subcommand("validate", "check graph files; every error as FILE:LINE:COL, exit status 2");
-  validate_cmd->add_option("files", validate_files, "graph YAML files")->required()->check(CLI::ExistingFile);
+  auto* validate_cmd = app.add_subcommand("validate", "check graph and scenario files; every error as FILE:LINE:COL, exit status 2");
+  validate_cmd->add_option("files", validate_files, "YAML files")->required()->check(CLI::ExistingFile);
 
   std::string graph_file;
   bool dot = false;
@@ -59,12 +164,34 @@ int main(int argc, char** argv) {
 
   auto* reference_cmd = app.add_subcommand("reference", "print the YAML reference (Markdown) of every built-in type");
 
+  std::string scenario, out_dir, shard;
+  std::vector<std::string> sets, cases, params;
+  bool no_plot = false, traces = false;
+  int jobs = 1;
+  auto* run_cmd = app.add_subcommand("run", "simulate a scenario: DIR/<case>/trace.csv, summary.json, trace.png");
+  run_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
+  run_cmd->add_option("--set", sets, "override PATH=VALUE before validation (repeatable)");
+  run_cmd->add_option("--case", cases, "run only this case (repeatable)");
+  run_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>)");
+  run_cmd->add_flag("--no-plot", no_plot, "skip the PNG plots");
+
+  auto* sweep_cmd = app.add_subcommand("sweep", "run a parameter grid in parallel: DIR/summary.csv, one row per run");
+  sweep_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
+  sweep_cmd->add_option("--param", params, "PATH=v1,v2,... one axis of the grid (repeatable)")->required();
+  sweep_cmd->add_option("--set", sets, "override PATH=VALUE for every run (repeatable)");
+  sweep_cmd->add_option("--case", cases, "sweep only this case (repeatable)");
+  sweep_cmd->add_option("--jobs,-j", jobs, "threads")->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--shard", shard, "K/N: run the K-th of N equal slices of the grid (cluster job arrays)");
+  sweep_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>_sweep)");
+  sweep_cmd->add_flag("--traces", traces, "also write every run's trace, summary and plot under DIR/runs/<run>/");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  std::signal(SIGINT, on_sigint);
   try {
     if (*validate_cmd) return validate(validate_files);
     if (*graph_cmd) return print_graph(graph_file, dot);
@@ -72,6 +199,11 @@ int main(int argc, char** argv) {
       std::cout << mvdc::yaml_reference_markdown(mvdc::Registry::with_builtins());
       return 0;
     }
+    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot);
+    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces);
+  } catch (const mvdc::ConfigError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "mvdc: error: " << e.what() << '\n';
     return 1;

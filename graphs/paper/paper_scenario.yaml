@@ -1,0 +1,35 @@
+# The paper scenario (DESIGN.md §5): the planar 2-link arm presses a stiff workpiece with the
+# MVDFC graph of graphs/mvdfc.yaml, the force sensor 10 ms late. One case, zeta = 3 in both
+# virtual layers: the controller holds 10 N.
+description: MVDFC on the paper's 2-link arm, dead time 10 ms, zeta = 3
+duration: 3.0                    # s
+physics_substeps: 1              # physics steps per 1 ms control period (ZOH torque)
+
+robot:
+  type: planar_2link
+  link_lengths: [0.5, 0.5]       # m
+  link_masses: [1.0, 1.0]        # kg, COM mid-link, I = m l^2 / 12
+  tip_radius: 0.005              # m; the tool point is the sphere centre
+  gravity_compensation: true     # the robot compensates its own gravity (like a Panda under FCI)
+  initial_tool_position: [0.5, -0.45]   # at rest; elbow near (0.0024, -0.5), link 1 hanging down
+
+environment:
+  objects:
+    workpiece:                   # top face at z = -0.5, x in [0.3, 0.7]
+      type: box
+      center: [0.5, 0.0, -0.55]
+      size: [0.4, 0.2, 0.1]      # m, full extents
+      stiffness: 50000           # N/m, the paper's K_z
+      damping: 0                 # no contact damping, no friction
+
+sensors:
+  force:
+    dead_time: 0.01              # s, the paper's T
+    cutoff_frequency: 0          # Hz, no filter
+    noise_std: 0                 # N
+
+controller: ../mvdfc.yaml        # target -> force_control -> admittance -> impedance
+
+outputs:
+  trace: true
+  plot: true

@@ -1,0 +1,14 @@
+# mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
+add_library(mvdc_runner STATIC
+  atomic_file.cc
+  metrics.cc
+  overrides.cc
+  plot.cc
+  runner.cc
+  scenario.cc
+  sweep.cc
+  trace_writer.cc
+)
+target_link_libraries(mvdc_runner PUBLIC mvdc_sim mvdc_core)
+target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})
+mvdc_set_warnings(mvdc_runner)

@@ -1,0 +1,115 @@
+#include "sim/runner/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace mvdc::sim {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
+  const std::size_t n = s.t.size();
+  const double fd = in.desired_force;
+  const double sign = fd < 0.0 ? -1.0 : 1.0;
+  const double band = in.settle_band * std::abs(fd);
+  // the judged window ends at the first contact loss, or at the end of the run
+  std::size_t end = n;
+  if (in.loss_time >= 0.0) {
+    end = static_cast<std::size_t>(std::lower_bound(s.t.begin(), s.t.end(), in.loss_time - 1e-12) - s.t.begin());
+  }
+  auto index_at = [&](double time) {
+    return static_cast<std::size_t>(std::lower_bound(s.t.begin(), s.t.end(), time - 1e-12) - s.t.begin());
+  };
+  // f along the pressing direction
+  auto f = [&](std::size_t i) { return sign * s.force[i]; };
+
+  double peak = 0.0;
+  std::size_t first_contact = n, reach = n, on = n;
+  bool finite = true;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (!std::isfinite(s.force[i]) || !std::isfinite(s.position[i])) finite = false;
+    peak = std::max(peak, f(i));
+    if (first_contact == n && f(i) > 0.0) first_contact = i;
+    if (reach == n && fd != 0.0 && f(i) >= std::abs(fd)) reach = i;
+    if (on == n && !s.active.empty() && s.active[i] != 0.0) on = i;
+  }
+  double impact = kNaN;
+  if (first_contact < n) {
+    impact = 0.0;
+    const std::size_t stop = std::min(end, index_at(s.t[first_contact] + 0.1));
+    for (std::size_t i = first_contact; i < stop; ++i) impact = std::max(impact, f(i));
+  }
+  double overshoot = kNaN, ripple = kNaN;
+  if (reach < end) {
+    double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
+    for (std::size_t i = reach; i < end; ++i) { hi = std::max(hi, f(i)); lo = std::min(lo, f(i)); }
+    overshoot = 100.0 * std::max(0.0, hi - std::abs(fd)) / std::abs(fd);
+    ripple = hi - lo;
+  }
+  double settling = kNaN;
+  if (on < end && fd != 0.0) {
+    std::size_t last_out = n;
+    for (std::size_t i = on; i < end; ++i) if (std::abs(s.force[i] - fd) > band) last_out = i;
+    if (last_out == n) settling = 0.0;
+    else if (last_out + 1 < end) settling = s.t[last_out + 1] - s.t[on];
+  }
+  double steady = kNaN, late_ripple = kNaN;
+  if (end > 0) {
+    const double t_end = s.t[end - 1];
+    const std::size_t from = index_at(t_end - 0.3 + 1e-9);
+    double sum = 0.0;
+    for (std::size_t i = from; i < end; ++i) sum += s.force[i] - fd;
+    steady = sum / static_cast<double>(end - from);
+    const std::size_t late = index_at(t_end - 0.5 + 1e-9);
+    double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
+    for (std::size_t i = late; i < end; ++i) { hi = std::max(hi, s.force[i]); lo = std::min(lo, s.force[i]); }
+    late_ripple = hi - lo;
+  }
+  // after contact loss: motion along the pressing direction, + = away from the environment
+  double toward = kNaN, away = kNaN, moved_50ms = kNaN;
+  if (in.loss_time >= 0.0 && end < n) {
+    const double z0 = s.position[end];
+    const std::size_t stop = std::min(n, index_at(in.loss_time + 0.5 + 1e-9));
+    toward = 0.0;
+    away = 0.0;
+    for (std::size_t i = end; i < stop; ++i) {
+      const double d = sign * (s.position[i] - z0);
+      away = std::max(away, d);
+      toward = std::max(toward, -d);
+    }
+    const std::size_t i50 = std::min(n - 1, index_at(in.loss_time + 0.05));
+    moved_50ms = sign * (s.position[i50] - z0);
+  }
+  return {
+      {"desired_force", fd},
+      {"peak_force", peak},
+      {"overshoot_percent", overshoot},
+      {"settling_time", settling},
+      {"steady_state_error", steady},
+      {"ripple", ripple},
+      {"late_ripple", late_ripple},
+      {"peak_impact_force", impact},
+      {"contact_time", first_contact < n ? s.t[first_contact] : kNaN},
+      {"integral_on_time", on < n ? s.t[on] : kNaN},
+      {"loss_excursion_toward", toward},
+      {"loss_excursion_away", away},
+      {"loss_displacement_50ms", moved_50ms},
+      {"finite", finite ? 1.0 : 0.0},
+  };
+}
+
+std::string metrics_to_json(const Metrics& metrics, const std::string& case_name) {
+  std::string out = fmt::format("{{\n  \"case\": \"{}\"", case_name);
+  for (const auto& [name, value] : metrics) {
+    if (std::isfinite(value)) out += fmt::format(",\n  \"{}\": {:.9g}", name, value);
+    else out += fmt::format(",\n  \"{}\": null", name);
+  }
+  return out + "\n}\n";
+}
+
+}  // namespace mvdc::sim

@@ -1,0 +1,130 @@
+#include "sim/runner/overrides.h"
+
+#include <fmt/format.h>
+
+namespace mvdc::sim {
+
+namespace {
+
+struct Segment {
+  std::string key;
+  std::vector<std::size_t> indices;  // key[1][2]
+};
+
+bool split_path(const std::string& path, std::vector<Segment>& out) {
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = path.find('.', start);
+    std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    Segment seg;
+    const std::size_t bracket = part.find('[');
+    seg.key = part.substr(0, bracket);
+    if (seg.key.empty()) return false;
+    std::size_t at = bracket;
+    while (at != std::string::npos && at < part.size()) {
+      const std::size_t close = part.find(']', at);
+      if (part[at] != '[' || close == std::string::npos || close == at + 1) return false;
+      const std::string digits = part.substr(at + 1, close - at - 1);
+      if (digits.find_first_not_of("0123456789") != std::string::npos) return false;
+      seg.indices.push_back(std::stoul(digits));
+      at = close + 1 < part.size() ? close + 1 : std::string::npos;
+    }
+    out.push_back(std::move(seg));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return !out.empty();
+}
+
+// Records the position of `value` and of everything inside it.
+void record(const YAML::Node& value, const Override& o, MarkOverrides& marks) {
+  SourceMark m = o.mark;
+  if (o.value_file && value.Mark().line >= 0) m = SourceMark{o.value_file, value.Mark().line + 1, value.Mark().column + 1};
+  marks.entries.emplace_back(value, m);
+  if (value.IsSequence()) {
+    for (std::size_t i = 0; i < value.size(); ++i) record(value[i], o, marks);
+  } else if (value.IsMap()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      record(it->first, o, marks);
+      record(it->second, o, marks);
+    }
+  }
+}
+
+}  // namespace
+
+Override parse_set_argument(const std::string& argument) {
+  const auto file = std::make_shared<const std::string>("--set " + argument);
+  const std::size_t eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError({Diagnostic{SourceMark{file, 1, 1}, "", "expected PATH=VALUE, e.g. sensors.force.dead_time=0.02"}});
+  }
+  Override o;
+  o.path = argument.substr(0, eq);
+  o.mark = SourceMark{file, 1, static_cast<int>(eq) + 2};
+  std::vector<Segment> segments;
+  if (!split_path(o.path, segments)) {
+    throw ConfigError({Diagnostic{SourceMark{file, 1, 1}, o.path, "not a key path (dotted keys, [i] for list elements)"}});
+  }
+  try {
+    o.value = YAML::Load(argument.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({Diagnostic{o.mark, o.path, fmt::format("YAML syntax in the value: {}", e.msg)}});
+  }
+  return o;
+}
+
+void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks, Diagnostics& diagnostics) {
+  std::vector<Segment> segments;
+  if (!split_path(override.path, segments)) {
+    diagnostics.error(override.mark, override.path, "not a key path (dotted keys, [i] for list elements)");
+    return;
+  }
+  YAML::Node node = root;
+  std::string walked;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& seg = segments[s];
+    const bool last_key = s + 1 == segments.size() && seg.indices.empty();
+    walked += (walked.empty() ? "" : ".") + seg.key;
+    if (!node.IsMap()) {
+      diagnostics.error(override.mark, override.path, fmt::format("'{}' is not a mapping", walked.substr(0, walked.rfind('.'))));
+      return;
+    }
+    const YAML::Node& const_node = node;
+    const bool exists = static_cast<bool>(const_node[seg.key]);
+    if (!exists && !last_key) {
+      diagnostics.error(override.mark, override.path, fmt::format("no key '{}' to set", walked));
+      return;
+    }
+    if (last_key) {
+      node[seg.key] = override.value;
+      // record both the value and its key (a new key has no position of its own)
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar() && it->first.Scalar() == seg.key) {
+          record(it->second, override, marks);
+          marks.entries.emplace_back(it->first, override.mark);
+        }
+      }
+      return;
+    }
+    YAML::Node child = node[seg.key];
+    node.reset(child);
+    for (std::size_t k = 0; k < seg.indices.size(); ++k) {
+      const std::size_t i = seg.indices[k];
+      walked += fmt::format("[{}]", i);
+      if (!node.IsSequence() || i >= node.size()) {
+        diagnostics.error(override.mark, override.path, fmt::format("no list element '{}' to set", walked));
+        return;
+      }
+      if (s + 1 == segments.size() && k + 1 == seg.indices.size()) {
+        node[i] = override.value;
+        record(node[i], override, marks);
+        return;
+      }
+      YAML::Node element = node[i];
+      node.reset(element);
+    }
+  }
+}
+
+}  // namespace mvdc::sim

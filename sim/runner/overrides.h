@@ -1,0 +1,32 @@
+// `--set PATH=VALUE` and scenario `cases:`: values written into a parsed YAML tree before
+// validation. PATH is dotted mapping keys, with [i] for a list element (`events[0].time`).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/config_node.h"
+
+namespace mvdc::sim {
+
+struct Override {
+  std::string path;   ///< "controller.nodes.admittance.damping_ratio"
+  YAML::Node value;   ///< parsed YAML value
+  SourceMark mark;    ///< where it came from (the --set argument, or the case entry in the file)
+  /// When set (cases: values written in a file), every node of the value keeps its own position
+  /// in this file; otherwise all of them point at `mark`.
+  std::shared_ptr<const std::string> value_file;
+};
+
+/// Parses "PATH=VALUE" (VALUE is YAML: `3`, `[0, 10]`, `exact`). The mark's "file" is the
+/// argument itself. Throws ConfigError for a missing '=', an empty path or bad YAML.
+Override parse_set_argument(const std::string& argument);
+
+/// Writes `override` into the tree under `root` (intermediate keys must exist; the last key may
+/// be new) and records its marks in `marks`. The value node is shared, not copied: apply each
+/// parsed override to one tree only (the loader parses files and arguments afresh per case). Reports a path that does not exist to `diagnostics`.
+void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks,
+                    Diagnostics& diagnostics);
+
+}  // namespace mvdc::sim

@@ -1,0 +1,228 @@
+#include "sim/runner/runner.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "framework/controller.h"
+#include "sim/runner/plot.h"
+#include "sim/runner/trace_writer.h"
+#include "sim/simulation.h"
+
+namespace mvdc::sim {
+
+namespace {
+
+// Where each quantity of a row comes from, decided once before the run.
+struct TraceLayout {
+  std::vector<std::string> columns;
+  std::vector<int> motion_nodes;            // node indices whose positions are traced
+  int force_values = 0;                     // virtual-force values (per force, per axis)
+  int active_column = -1;                   // index into observables of the metrics integral's on/off
+};
+
+TraceLayout make_layout(const Graph& graph, const ScenarioCase& c) {
+  TraceLayout l;
+  const auto& axes = graph.axis_names();
+  l.columns.push_back("t");
+  for (const auto& a : axes) l.columns.push_back("ee." + a);
+  for (const auto& a : axes) l.columns.push_back("ee_velocity." + a);
+  for (const auto& a : axes) l.columns.push_back("f_ext." + a);
+  for (const auto& a : axes) l.columns.push_back("f_sensed." + a);
+  for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
+    const GraphNode& n = graph.nodes()[i];
+    if (n.role == NodeRole::kCommand) continue;
+    l.motion_nodes.push_back(static_cast<int>(i));
+    for (const auto& a : n.axis_names) l.columns.push_back(n.name + "." + a);
+  }
+  for (const GraphNode& n : graph.nodes()) {
+    for (const GraphForce& f : n.forces) {
+      for (const auto& a : n.axis_names) {
+        l.columns.push_back(n.name + "." + f.label + "." + a);
+        ++l.force_values;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < graph.observable_names().size(); ++k) {
+    l.columns.push_back(graph.observable_names()[k]);
+    const std::string suffix = ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?"));
+    const std::string& name = graph.observable_names()[k];
+    if (l.active_column < 0 && name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      l.active_column = static_cast<int>(k);
+    }
+  }
+  for (const auto& a : axes) l.columns.push_back("f_cmd." + a);
+  l.columns.push_back("tau.1");
+  l.columns.push_back("tau.2");
+  for (std::size_t p = 0; p < c.proximity.size(); ++p) l.columns.push_back(fmt::format("proximity.{}", p));
+  l.columns.push_back("contact");
+  l.columns.push_back("faults");
+  return l;
+}
+
+}  // namespace
+
+RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const Graph& graph = *c.graph;
+  const int axes = graph.axes();
+
+  // the world: robot, objects, sensors
+  SimulationConfig config;
+  config.control_dt = c.control_period;
+  config.substeps = c.physics_substeps;
+  config.gravity = c.gravity;
+  config.force_sensor = c.force_sensor;
+  Simulation sim(config, c.robot.arm);
+  std::vector<Environment::ObjectId> ids;
+  for (const ObjectSpec& o : c.objects) {
+    const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox
+                                         ? sim.environment().add_box(o.center, o.half_extents, o.contact)
+                                         : sim.environment().add_plane(o.normal, o.offset, o.contact);
+    if (!o.present) sim.environment().remove(id);
+    ids.push_back(id);
+  }
+  for (const ProximitySpec& p : c.proximity) sim.add_proximity_sensor(p.direction, p.range);
+  JointVector q0(2), dq0 = JointVector::Zero(2);
+  if (c.robot.initial_joint_positions) {
+    q0 = *c.robot.initial_joint_positions;
+  } else {
+    AxisVector x0(2);
+    x0 << (*c.robot.initial_tool_position)[0], (*c.robot.initial_tool_position)[1];
+    try {
+      q0 = sim.robot().inverse_kinematics(x0);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("{}: robot.initial_tool_position: {}", c.source, e.what()));
+    }
+  }
+  sim.set_joint_state(q0, dq0);
+
+  RobotState robot;
+  robot.resize(axes, 2);
+  sim.fill_state(robot);
+  Controller controller(c.graph, 2);
+  controller.reset(robot);
+
+  // outputs
+  const bool write = !options.case_dir.empty();
+  if (write) fs::create_directories(options.case_dir);
+  const TraceLayout layout = make_layout(graph, c);
+  std::unique_ptr<TraceWriter> trace;
+  if (write && options.write_trace && c.outputs.trace) {
+    trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns);
+  }
+
+  const long steps = std::lround(c.duration / c.control_period);
+  MetricSeries series;
+  series.t.reserve(static_cast<std::size_t>(steps));
+  series.force.reserve(static_cast<std::size_t>(steps));
+  series.position.reserve(static_cast<std::size_t>(steps));
+  const int m_axis = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
+  double loss_time = -1.0;
+  for (const EventSpec& e : c.events) {
+    if (e.action == EventSpec::Action::kRemove && c.objects[static_cast<std::size_t>(e.object_index)].present) {
+      loss_time = e.time;
+      break;
+    }
+  }
+
+  RunResult result;
+  result.case_name = c.name;
+  std::vector<double> row(layout.columns.size());
+  std::size_t next_event = 0;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const bool tty = options.progress && ::isatty(STDERR_FILENO);
+  long last_percent = -1;
+  for (long k = 0; k < steps; ++k) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return result;
+    const double t = static_cast<double>(k) * c.control_period;
+    // scheduled events at or before this control instant
+    while (next_event < c.events.size() && c.events[next_event].time <= t + 1e-9) {
+      const EventSpec& e = c.events[next_event++];
+      const auto id = ids[static_cast<std::size_t>(e.object_index)];
+      if (e.action == EventSpec::Action::kRemove) sim.environment().remove(id);
+      else sim.environment().insert(id);
+    }
+    sim.fill_state(robot);
+    const SensorSignals& sensed = sim.sensed();
+    const ControlOutput& out = controller.step(robot, sensed, c.control_period);
+    if (!out.ok()) ++result.fault_steps;
+    const AxisVector& true_force = sim.true_force();
+
+    series.t.push_back(t);
+    series.force.push_back(true_force[m_axis]);
+    series.position.push_back(robot.x[m_axis]);
+    if (layout.active_column >= 0) series.active.push_back(controller.state().observables[static_cast<std::size_t>(layout.active_column)]);
+    if (trace) {
+      std::size_t col = 0;
+      row[col++] = t;
+      for (int a = 0; a < axes; ++a) row[col++] = robot.x[a];
+      for (int a = 0; a < axes; ++a) row[col++] = robot.dx[a];
+      for (int a = 0; a < axes; ++a) row[col++] = true_force[a];
+      for (int a = 0; a < axes; ++a) row[col++] = sensed.force[a];
+      for (int i : layout.motion_nodes) {
+        const NodeMotion& m = controller.motion(i);
+        for (int a = 0; a < m.x.size(); ++a) row[col++] = m.x[a];
+      }
+      for (const AxisVector& v : controller.state().force_value) {
+        for (int a = 0; a < v.size(); ++a) row[col++] = v[a];
+      }
+      for (double v : controller.state().observables) row[col++] = v;
+      for (int a = 0; a < axes; ++a) row[col++] = out.task_force[a];
+      row[col++] = out.torque[0];
+      row[col++] = out.torque[1];
+      for (std::size_t p = 0; p < c.proximity.size(); ++p) row[col++] = sensed.proximity[p];
+      row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
+      row[col++] = static_cast<double>(out.faults);
+      trace->row(row);
+    }
+    sim.advance(out.torque);
+    if (tty) {
+      const long percent = (k + 1) * 100 / steps;
+      if (percent != last_percent) {
+        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent, t + c.control_period, c.duration);
+        last_percent = percent;
+      }
+    }
+  }
+  result.steps = steps;
+  if (tty) std::fprintf(stderr, "\n");
+
+  MetricsInput in;
+  in.desired_force = c.metrics.desired_force;
+  in.settle_band = c.metrics.settle_band;
+  in.loss_time = loss_time;
+  result.metrics = compute_metrics(series, in);
+  result.completed = true;
+  if (!write) return result;
+
+  if (trace) trace->finish();
+  write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), metrics_to_json(result.metrics, c.name));
+  write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
+  if (trace && options.write_plot && c.outputs.plot) {
+    PlotRequest p;
+    p.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
+    p.png = (fs::path(options.case_dir) / "trace.png").string();
+    p.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
+    p.axis = graph.axis_names()[static_cast<std::size_t>(m_axis)];
+    p.desired_force = c.metrics.desired_force;
+    for (int i : layout.motion_nodes) {
+      const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
+      if (n.role == NodeRole::kVirtual) p.node_columns.push_back(n.name + "." + p.axis);
+    }
+    p.loss_time = loss_time;
+    if (!plot_trace(p, result.plot_note)) {}
+  }
+  if (options.progress) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    std::fprintf(stderr, "  %s: %.2f s simulated in %.2f s\n", c.name.c_str(), c.duration, wall);
+  }
+  return result;
+}
+
+}  // namespace mvdc::sim

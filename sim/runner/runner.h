@@ -1,0 +1,34 @@
+// Runs one scenario case: the controller graph in the loop with the Bullet simulation, writing
+// DIR/<case>/trace.csv, summary.json, trace.png and effective.yaml (each atomically).
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "sim/runner/metrics.h"
+#include "sim/runner/scenario.h"
+
+namespace mvdc::sim {
+
+struct RunOptions {
+  std::string case_dir;        ///< where this case's files go; empty: write nothing
+  bool write_trace = true;     ///< also subject to the scenario's outputs.trace
+  bool write_plot = true;      ///< also subject to outputs.plot
+  bool progress = false;       ///< a progress line on stderr
+  const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
+};
+
+struct RunResult {
+  std::string case_name;
+  Metrics metrics;
+  bool completed = false;      ///< false when cancelled
+  std::string plot_note;       ///< why no plot was drawn, if none was
+  long steps = 0;
+  long fault_steps = 0;        ///< control steps that reported a fault
+};
+
+/// Throws std::runtime_error for a scenario that cannot start (e.g. unreachable initial pose) or
+/// an output that cannot be written.
+RunResult run_case(const ScenarioCase& scenario, const RunOptions& options);
+
+}  // namespace mvdc::sim

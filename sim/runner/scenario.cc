@@ -1,0 +1,474 @@
+#include "sim/runner/scenario.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "framework/graph_builder.h"
+#include "sim/runner/overrides.h"
+
+namespace mvdc::sim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// --- small typed readers on top of framework/config_node.h -------------------------------------
+
+std::optional<double> read_bounded(const ConfigNode& node, Diagnostics& d, double min, bool strict,
+                                   const char* what) {
+  auto v = read_number(node, d);
+  if (!v) return std::nullopt;
+  if (strict ? !(*v > min) : !(*v >= min)) {
+    d.error(node.mark(), node.path(), fmt::format("must be {}, found {:g}", what, *v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> read_positive(const ConfigNode& n, Diagnostics& d) { return read_bounded(n, d, 0.0, true, "positive"); }
+std::optional<double> read_non_negative(const ConfigNode& n, Diagnostics& d) { return read_bounded(n, d, 0.0, false, "non-negative"); }
+
+template <int N>
+std::optional<Eigen::Matrix<double, N, 1>> read_fixed(const ConfigNode& node, Diagnostics& d) {
+  if (!node.is_sequence() || static_cast<int>(node.size()) != N) {
+    d.error(node.mark(), node.path(), fmt::format("expected a list of {} numbers, found {}", N, node.describe()));
+    return std::nullopt;
+  }
+  Eigen::Matrix<double, N, 1> out;
+  bool ok = true;
+  for (int i = 0; i < N; ++i) {
+    auto v = read_number(node.at(static_cast<std::size_t>(i)), d);
+    if (v) out[i] = *v; else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+template <typename T, typename Read>
+void read_into(MappingReader& r, std::string_view key, T& target, Read read) {
+  if (auto node = r.take(key)) {
+    if (auto v = read(*node)) target = *v;
+  }
+}
+
+// --- sections ------------------------------------------------------------------------------
+
+void read_robot(const ConfigNode& node, RobotSpec& robot, Diagnostics& d) {
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  if (auto t = r.require("type", "planar_2link")) {
+    if (auto name = read_string(*t, d)) {
+      if (*name != "planar_2link") d.error(t->mark(), t->path(), fmt::format("unknown robot type '{}'; valid types: planar_2link", *name));
+      robot.type = *name;
+    }
+  }
+  if (auto n = r.take("link_lengths")) {
+    if (auto v = read_fixed<2>(*n, d)) {
+      if ((v->array() > 0.0).all()) { robot.arm.l1 = (*v)[0]; robot.arm.l2 = (*v)[1]; }
+      else d.error(n->mark(), n->path(), "link lengths must be positive");
+    }
+  }
+  if (auto n = r.take("link_masses")) {
+    if (auto v = read_fixed<2>(*n, d)) {
+      if ((v->array() > 0.0).all()) { robot.arm.m1 = (*v)[0]; robot.arm.m2 = (*v)[1]; }
+      else d.error(n->mark(), n->path(), "link masses must be positive");
+    }
+  }
+  read_into(r, "tip_radius", robot.arm.tip_radius, [&](const ConfigNode& n) { return read_positive(n, d); });
+  read_into(r, "gravity_compensation", robot.arm.gravity_compensation, [&](const ConfigNode& n) { return read_bool(n, d); });
+  auto tool = r.take("initial_tool_position");
+  auto joints = r.take("initial_joint_positions");
+  if (tool && joints) d.error(joints->mark(), joints->path(), "give either initial_tool_position or initial_joint_positions, not both");
+  if (tool) robot.initial_tool_position = read_fixed<2>(*tool, d);
+  if (joints) robot.initial_joint_positions = read_fixed<2>(*joints, d);
+  if (!tool && !joints) d.error(node.mark(), node.child_path("initial_tool_position"), "missing required key (or initial_joint_positions)");
+  r.finish();
+}
+
+void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o, Diagnostics& d) {
+  o.name = name;
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  std::string type = "box";
+  if (auto t = r.require("type", "box or plane")) {
+    if (auto s = read_string(*t, d)) {
+      type = *s;
+      if (type != "box" && type != "plane") d.error(t->mark(), t->path(), fmt::format("unknown object type '{}'; valid types: box, plane", type));
+    }
+  }
+  if (type == "plane") {
+    o.kind = ObjectSpec::Kind::kPlane;
+    if (auto n = r.require("normal")) {
+      if (auto v = read_fixed<3>(*n, d)) {
+        if (v->norm() > 0.0) o.normal = v->normalized();
+        else d.error(n->mark(), n->path(), "must not be zero");
+      }
+    }
+    read_into(r, "offset", o.offset, [&](const ConfigNode& n) { return read_number(n, d); });
+  } else {
+    if (auto n = r.require("center")) {
+      if (auto v = read_fixed<3>(*n, d)) o.center = *v;
+    }
+    if (auto n = r.require("size", "full extents along x, y, z in m")) {
+      if (auto v = read_fixed<3>(*n, d)) {
+        if ((v->array() > 0.0).all()) o.half_extents = 0.5 * *v;
+        else d.error(n->mark(), n->path(), "every extent must be positive");
+      }
+    }
+  }
+  if (auto n = r.require("stiffness", "contact stiffness in N/m")) {
+    if (auto v = read_positive(*n, d)) o.contact.stiffness = *v;
+  }
+  read_into(r, "damping", o.contact.damping, [&](const ConfigNode& n) { return read_non_negative(n, d); });
+  read_into(r, "present", o.present, [&](const ConfigNode& n) { return read_bool(n, d); });
+  r.finish();
+}
+
+void read_environment(const ConfigNode& node, std::vector<ObjectSpec>& objects, Diagnostics& d) {
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  if (auto list = r.require("objects", "a mapping from object name to object")) {
+    MappingReader objects_reader(*list, d);
+    if (objects_reader.ok()) {
+      for (const auto& [key, value] : list->entries()) {
+        objects_reader.allow(key.text());
+        if (std::any_of(objects.begin(), objects.end(), [&](const ObjectSpec& o) { return o.name == key.text(); })) continue;
+        ObjectSpec o;
+        read_object(key.text(), value, o, d);
+        objects.push_back(o);
+      }
+    }
+  }
+  r.finish();
+}
+
+void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  if (auto force = r.take("force")) {
+    MappingReader f(*force, d);
+    if (f.ok()) {
+      read_into(f, "dead_time", c.force_sensor.dead_time, [&](const ConfigNode& n) { return read_non_negative(n, d); });
+      read_into(f, "cutoff_frequency", c.force_sensor.cutoff_hz, [&](const ConfigNode& n) { return read_non_negative(n, d); });
+      read_into(f, "time_constant", c.force_sensor.time_constant, [&](const ConfigNode& n) { return read_non_negative(n, d); });
+      read_into(f, "noise_std", c.force_sensor.noise_std, [&](const ConfigNode& n) { return read_non_negative(n, d); });
+      if (auto n = f.take("seed")) {
+        if (auto v = read_integer(*n, d)) {
+          if (*v < 0) d.error(n->mark(), n->path(), "must be non-negative");
+          else c.force_sensor.seed = static_cast<std::uint64_t>(*v);
+        }
+      }
+      if (c.force_sensor.cutoff_hz > 0.0 && c.force_sensor.time_constant > 0.0) {
+        d.error(force->mark(), force->child_path("time_constant"), "give either cutoff_frequency or time_constant, not both");
+      }
+      f.finish();
+    }
+  }
+  if (auto list = r.take("proximity")) {
+    if (!list->is_sequence()) {
+      d.error(list->mark(), list->path(), fmt::format("expected a list of proximity sensors, found {}", list->describe()));
+    } else {
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        MappingReader p(list->at(i), d);
+        if (!p.ok()) continue;
+        ProximitySpec spec;
+        if (auto n = p.require("direction", "a world-frame direction from the tool")) {
+          if (auto v = read_fixed<3>(*n, d)) {
+            if (v->norm() > 0.0) spec.direction = v->normalized();
+            else d.error(n->mark(), n->path(), "must not be zero");
+          }
+        }
+        if (auto n = p.require("range", "m")) {
+          if (auto v = read_positive(*n, d)) spec.range = *v;
+        }
+        p.finish();
+        c.proximity.push_back(spec);
+      }
+      if (c.proximity.size() > static_cast<std::size_t>(kMaxProximityChannels)) {
+        d.error(list->mark(), list->path(), fmt::format("at most {} proximity sensors", kMaxProximityChannels));
+      }
+    }
+  }
+  r.finish();
+}
+
+void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
+  if (!list.is_sequence()) {
+    d.error(list.mark(), list.path(), fmt::format("expected a list of events, found {}", list.describe()));
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MappingReader r(list.at(i), d);
+    if (!r.ok()) continue;
+    EventSpec e;
+    if (auto t = r.require("time", "s")) {
+      if (auto v = read_non_negative(*t, d)) e.time = *v;
+    }
+    auto remove = r.take("remove");
+    auto insert = r.take("insert");
+    const std::optional<ConfigNode>& which = remove ? remove : insert;
+    if (remove && insert) d.error(insert->mark(), insert->path(), "an event either removes or inserts one object");
+    if (!which) {
+      d.error(list.at(i).mark(), list.at(i).child_path("remove"), "missing required key (remove: OBJECT or insert: OBJECT)");
+    } else if (auto name = read_string(*which, d)) {
+      e.action = remove ? EventSpec::Action::kRemove : EventSpec::Action::kInsert;
+      e.object = *name;
+      for (std::size_t k = 0; k < c.objects.size(); ++k) if (c.objects[k].name == *name) e.object_index = static_cast<int>(k);
+      if (e.object_index < 0) {
+        std::vector<std::string> names;
+        for (const auto& o : c.objects) names.push_back(o.name);
+        d.error(which->mark(), which->path(), fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
+      }
+    }
+    r.finish();
+    c.events.push_back(e);
+  }
+  std::stable_sort(c.events.begin(), c.events.end(), [](const EventSpec& a, const EventSpec& b) { return a.time < b.time; });
+}
+
+void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  read_into(r, "trace", o.trace, [&](const ConfigNode& n) { return read_bool(n, d); });
+  read_into(r, "plot", o.plot, [&](const ConfigNode& n) { return read_bool(n, d); });
+  r.finish();
+}
+
+// The force axis and desired force from the graph's first force_error_integral.
+void default_metrics(const Graph& graph, MetricsSpec& m) {
+  for (const GraphNode& node : graph.nodes()) {
+    for (const GraphForce& force : node.forces) {
+      if (force.type != "force_error_integral") continue;
+      const AxisVector& fd = force.params.vector("desired_force");
+      Eigen::Index best = 0;
+      fd.cwiseAbs().maxCoeff(&best);
+      m.axis = node.axis_index[static_cast<std::size_t>(best)];
+      m.desired_force = fd[best];
+      return;
+    }
+  }
+}
+
+void read_metrics(const ConfigNode& node, const Graph* graph, MetricsSpec& m, Diagnostics& d) {
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  if (auto a = r.take("axis")) {
+    if (auto name = read_string(*a, d); name && graph) {
+      const auto& axes = graph->axis_names();
+      auto it = std::find(axes.begin(), axes.end(), *name);
+      if (it == axes.end()) d.error(a->mark(), a->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
+      else m.axis = static_cast<int>(it - axes.begin());
+    }
+  }
+  read_into(r, "desired_force", m.desired_force, [&](const ConfigNode& n) { return read_number(n, d); });
+  read_into(r, "settle_band", m.settle_band, [&](const ConfigNode& n) { return read_positive(n, d); });
+  r.finish();
+}
+
+// --- one case ------------------------------------------------------------------------------
+
+struct LoadedTrees {
+  ConfigNode root;
+  std::optional<ConfigNode> controller_file;  // when `controller:` names a file
+  std::shared_ptr<MarkOverrides> marks = std::make_shared<MarkOverrides>();
+};
+
+std::string base_dir_of(const std::string& path) {
+  const std::string dir = fs::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
+// Loads the scenario afresh, the controller file it names, and applies the overrides.
+LoadedTrees load_trees(const std::string& path, const std::string& case_name,
+                       const std::vector<std::string>& sets, Diagnostics& d) {
+  LoadedTrees t;
+  t.root = load_yaml_file(path);
+  if (auto c = t.root.find("controller"); c && c->is_scalar()) {
+    fs::path p(c->text());
+    if (p.is_relative()) p = fs::path(base_dir_of(path)) / p;
+    try {
+      t.controller_file = load_yaml_file(p.lexically_normal().string());
+    } catch (const ConfigError& e) {
+      for (const auto& diag : e.diagnostics()) {
+        d.error(diag.mark.line > 0 ? diag.mark : c->mark(), diag.path.empty() ? c->path() : diag.path,
+                diag.mark.line > 0 ? diag.message : fmt::format("{}: {}", p.string(), diag.message));
+      }
+    }
+  }
+  auto apply = [&](const Override& o) {
+    const std::string prefix = "controller.";
+    if (t.controller_file && o.path.rfind(prefix, 0) == 0) {
+      Override inner = o;
+      inner.path = o.path.substr(prefix.size());
+      apply_override(t.controller_file->yaml(), inner, *t.marks, d);
+    } else {
+      apply_override(t.root.yaml(), o, *t.marks, d);
+    }
+  };
+  // the case's overrides first, then the command line's
+  if (!case_name.empty()) {
+    if (auto cases = t.root.find("cases")) {
+      if (auto entry = cases->find(case_name); entry && entry->is_map()) {
+        for (const auto& [key, value] : entry->entries()) {
+          Override o{key.text(), value.yaml(), key.mark(), t.root.file()};
+          apply(o);
+        }
+      }
+    }
+  }
+  for (const std::string& s : sets) {
+    try {
+      apply(parse_set_argument(s));
+    } catch (const ConfigError& e) {
+      for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
+    }
+  }
+  t.root = t.root.with_overrides(t.marks);
+  if (t.controller_file) t.controller_file = t.controller_file->with_overrides(t.marks);
+  return t;
+}
+
+std::string emit_effective(const LoadedTrees& t, bool keep_cases) {
+  YAML::Node out(YAML::NodeType::Map);
+  for (auto it = t.root.yaml().begin(); it != t.root.yaml().end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (key == "cases" && !keep_cases) continue;
+    if (key == "controller" && t.controller_file) out[key] = t.controller_file->yaml();
+    else out[key] = it->second;
+  }
+  YAML::Emitter e;
+  e << out;
+  return std::string(e.c_str()) + "\n";
+}
+
+ScenarioCase read_case(const std::string& path, const std::string& name, const LoadedTrees& t, Diagnostics& d) {
+  ScenarioCase c;
+  c.name = name.empty() ? "default" : name;
+  c.source = path;
+  MappingReader r(t.root, d);
+  if (!r.ok()) return c;
+  r.allow("description");
+  r.allow("cases");  // read by the loader
+  if (auto n = r.require("duration", "s")) {
+    if (auto v = read_positive(*n, d)) c.duration = *v;
+  }
+  auto period_node = r.take("control_period");
+  if (auto n = r.take("physics_substeps")) {
+    if (auto v = read_integer(*n, d)) {
+      if (*v < 1 || *v > 1000) d.error(n->mark(), n->path(), fmt::format("must be 1 to 1000, found {}", *v));
+      else c.physics_substeps = static_cast<int>(*v);
+    }
+  }
+  if (auto n = r.take("gravity")) {
+    if (auto v = read_fixed<3>(*n, d)) c.gravity = *v;
+  }
+  if (auto n = r.require("robot")) read_robot(*n, c.robot, d);
+  if (auto n = r.take("environment")) read_environment(*n, c.objects, d);
+  if (auto n = r.take("sensors")) read_sensors(*n, c, d);
+  // controller: a file path or an inline graph
+  if (auto n = r.require("controller", "a graph file path or an inline graph")) {
+    if (n->is_scalar()) {
+      if (t.controller_file) {
+        c.graph = build_graph(*t.controller_file, base_dir_of(*t.controller_file->file()), d);
+      }
+    } else {
+      c.graph = build_graph(*n, base_dir_of(path), d);
+    }
+  }
+  if (c.graph) {
+    c.control_period = c.graph->control_period();
+    default_metrics(*c.graph, c.metrics);
+    if (c.graph->axis_names() != std::vector<std::string>{"x", "z"}) {
+      d.error(t.root.mark(), "controller.axes",
+              fmt::format("the planar_2link robot has task axes [x, z], the controller has [{}]", join_names(c.graph->axis_names())));
+    }
+  }
+  if (period_node) {
+    if (auto v = read_positive(*period_node, d); v && c.graph && std::abs(*v - c.graph->control_period()) > 1e-12) {
+      d.error(period_node->mark(), period_node->path(),
+              fmt::format("{:g} s differs from the controller's control_period {:g} s", *v, c.graph->control_period()));
+    }
+  }
+  if (auto n = r.take("events")) read_events(*n, c, d);
+  if (auto n = r.take("outputs")) read_outputs(*n, c.outputs, d);
+  if (auto n = r.take("metrics")) read_metrics(*n, c.graph.get(), c.metrics, d);
+  r.finish();
+  // the force sensor's dead time must be a whole number of control periods
+  const double samples = c.force_sensor.dead_time / c.control_period;
+  if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
+    auto s = t.root.find("sensors");
+    auto f = s ? s->find("force") : std::nullopt;
+    auto dt = f ? f->find("dead_time") : std::nullopt;
+    d.error(dt ? dt->mark() : t.root.mark(), "sensors.force.dead_time",
+            fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time, c.control_period));
+  }
+  c.effective_yaml = emit_effective(t, false);
+  return c;
+}
+
+void dedupe_and_throw(const Diagnostics& d) {
+  std::vector<Diagnostic> unique;
+  std::set<std::string> seen;
+  for (const auto& diag : d.list()) {
+    if (seen.insert(diag.to_string()).second) unique.push_back(diag);
+  }
+  if (!unique.empty()) throw ConfigError(std::move(unique));
+}
+
+}  // namespace
+
+std::vector<std::string> scenario_case_names(const std::string& path) {
+  ConfigNode root = load_yaml_file(path);
+  std::vector<std::string> names;
+  Diagnostics d;
+  if (auto cases = root.find("cases")) {
+    MappingReader r(*cases, d);
+    if (r.ok()) {
+      for (const auto& [key, value] : cases->entries()) {
+        r.allow(key.text());
+        if (!value.is_map()) d.error(value.mark(), value.path(), fmt::format("expected a mapping of PATH: value overrides, found {}", value.describe()));
+        if (std::find(names.begin(), names.end(), key.text()) == names.end()) names.push_back(key.text());
+      }
+      if (names.empty()) d.error(cases->mark(), cases->path(), "no cases");
+    }
+  }
+  d.throw_if_any();
+  if (names.empty()) names.push_back("default");
+  return names;
+}
+
+std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
+  std::vector<std::string> names = scenario_case_names(path);
+  const bool has_cases = !(names.size() == 1 && names[0] == "default" && !load_yaml_file(path).find("cases"));
+  if (!options.cases.empty()) {
+    Diagnostics d;
+    for (const auto& wanted : options.cases) {
+      if (std::find(names.begin(), names.end(), wanted) == names.end()) {
+        d.error(SourceMark{std::make_shared<const std::string>(path), 0, 0}, "cases",
+                fmt::format("unknown case '{}'; cases: {}", wanted, join_names(names)));
+      }
+    }
+    d.throw_if_any();
+    names = options.cases;
+  }
+  Diagnostics d;
+  std::vector<ScenarioCase> out;
+  for (const auto& name : names) {
+    LoadedTrees trees = load_trees(path, has_cases ? name : std::string(), options.sets, d);
+    out.push_back(read_case(path, has_cases ? name : std::string(), trees, d));
+  }
+  dedupe_and_throw(d);
+  return out;
+}
+
+std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets) {
+  Diagnostics d;
+  LoadedTrees trees = load_trees(path, std::string(), sets, d);
+  dedupe_and_throw(d);
+  return emit_effective(trees, true);
+}
+
+}  // namespace mvdc::sim

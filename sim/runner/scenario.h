@@ -1,0 +1,94 @@
+// A scenario file: robot, environment, sensors, the controller graph, events, duration, outputs,
+// and named `cases:` (sets of overrides) — loaded strictly, one ScenarioCase per case
+// (docs/scenarios.md describes the format).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/graph.h"
+#include "sim/environment.h"
+#include "sim/force_sensor.h"
+#include "sim/planar_arm.h"
+
+namespace mvdc::sim {
+
+struct RobotSpec {
+  std::string type = "planar_2link";
+  PlanarArmParams arm;
+  std::optional<Eigen::Vector2d> initial_tool_position;    ///< (x, z), m
+  std::optional<Eigen::Vector2d> initial_joint_positions;  ///< rad
+};
+
+struct ObjectSpec {
+  std::string name;
+  enum class Kind { kBox, kPlane } kind = Kind::kBox;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();        ///< box centre, m
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< box, m
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< plane outward normal
+  double offset = 0.0;                                     ///< plane: n.p <= offset is inside, m
+  ContactParams contact;
+  bool present = true;  ///< in the world at t = 0
+};
+
+struct ProximitySpec {
+  Eigen::Vector3d direction = -Eigen::Vector3d::UnitZ();  ///< world, from the tool
+  double range = 0.3;                                     ///< m
+};
+
+struct EventSpec {
+  double time = 0.0;  ///< s
+  enum class Action { kRemove, kInsert } action = Action::kRemove;
+  std::string object;
+  int object_index = -1;
+};
+
+struct OutputSpec {
+  bool trace = true;
+  bool plot = true;
+};
+
+/// Which axis and force the metrics judge (default: from the graph's first force_error_integral).
+struct MetricsSpec {
+  int axis = -1;                 ///< index among the graph's axes
+  double desired_force = 0.0;    ///< N
+  double settle_band = 0.02;     ///< fraction of |desired_force|
+};
+
+struct ScenarioCase {
+  std::string name;           ///< case name ("default" without `cases:`)
+  std::string source;         ///< scenario file
+  double duration = 0.0;      ///< s
+  double control_period = 0.001;
+  int physics_substeps = 1;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  RobotSpec robot;
+  std::vector<ObjectSpec> objects;
+  ForceSensorParams force_sensor;
+  std::vector<ProximitySpec> proximity;
+  std::vector<EventSpec> events;  ///< sorted by time
+  OutputSpec outputs;
+  MetricsSpec metrics;
+  std::shared_ptr<const Graph> graph;
+  std::string effective_yaml;  ///< the configuration that ran (controller inlined, overrides applied)
+};
+
+struct ScenarioOptions {
+  std::vector<std::string> sets;            ///< "PATH=VALUE" overrides, applied after the case's
+  std::vector<std::string> cases;           ///< run only these (empty: all)
+};
+
+/// Loads every selected case. Throws ConfigError listing every error (exit status 2 material).
+std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options);
+
+/// The scenario with only the --set overrides applied and the controller inlined (cases kept).
+std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets);
+
+/// The case names of a scenario file, in file order ({"default"} without `cases:`).
+std::vector<std::string> scenario_case_names(const std::string& path);
+
+}  // namespace mvdc::sim

@@ -1,0 +1,48 @@
+// `mvdc sweep`: a parameter grid over a scenario's cases, run in parallel, one summary row per run.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "sim/runner/runner.h"
+
+namespace mvdc::sim {
+
+struct SweepParam {
+  std::string path;                 ///< dotted key path, as for --set
+  std::vector<std::string> values;  ///< YAML texts
+};
+
+/// Parses "PATH=v1,v2,..." (commas inside [] or {} do not split). Throws ConfigError.
+SweepParam parse_sweep_param(const std::string& argument);
+/// Parses "K/N" with 1 <= K <= N. Throws ConfigError.
+std::pair<int, int> parse_shard(const std::string& argument);
+
+struct SweepOptions {
+  std::vector<SweepParam> params;
+  ScenarioOptions scenario;  ///< --set and --case
+  int jobs = 1;
+  int shard = 1, shards = 1;
+  std::string out_dir;
+  bool traces = false;       ///< also write each run's trace, summary and plot under out_dir/runs/<run>/
+  bool progress = true;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct SweepRun {
+  long index = 0;                   ///< global run number over the whole grid
+  std::string case_name;
+  std::vector<std::string> values;  ///< one per param
+  RunResult result;
+};
+
+/// Loads and validates every run of this shard first (all errors before any run), then runs them
+/// on `jobs` threads and writes out_dir/summary.csv atomically. Shard 1 of N writes the header,
+/// the others only rows, so `cat` of the shards in order is the unsharded table.
+std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);
+
+/// summary.csv text for runs (with the header when `header`).
+std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header);
+
+}  // namespace mvdc::sim
