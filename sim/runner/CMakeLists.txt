@@ -4,6 +4,7 @@ add_library(mvdc_runner STATIC
   metrics.cc
   overrides.cc
   plot.cc
+  robot_spec.cc
   runner.cc
   scenario.cc
   sweep.cc

@@ -26,7 +26,7 @@ struct TraceLayout {
   int active_column = -1;                   // index into observables of the metrics integral's on/off
 };
 
-TraceLayout make_layout(const Graph& graph, const ScenarioCase& c) {
+TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   TraceLayout l;
   const auto& axes = graph.axis_names();
   l.columns.push_back("t");
@@ -57,8 +57,7 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c) {
     }
   }
   for (const auto& a : axes) l.columns.push_back("f_cmd." + a);
-  l.columns.push_back("tau.1");
-  l.columns.push_back("tau.2");
+  for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("tau.{}", j + 1));
   for (std::size_t p = 0; p < c.proximity.size(); ++p) l.columns.push_back(fmt::format("proximity.{}", p));
   l.columns.push_back("contact");
   l.columns.push_back("faults");
@@ -78,7 +77,8 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   config.substeps = c.physics_substeps;
   config.gravity = c.gravity;
   config.force_sensor = c.force_sensor;
-  Simulation sim(config, c.robot.arm);
+  Simulation sim(config, robot_factory(c.robot));
+  const int joints = sim.robot().dof();
   std::vector<Environment::ObjectId> ids;
   for (const ObjectSpec& o : c.objects) {
     const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox
@@ -88,30 +88,24 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     ids.push_back(id);
   }
   for (const ProximitySpec& p : c.proximity) sim.add_proximity_sensor(p.direction, p.range);
-  JointVector q0(2), dq0 = JointVector::Zero(2);
-  if (c.robot.initial_joint_positions) {
-    q0 = *c.robot.initial_joint_positions;
-  } else {
-    AxisVector x0(2);
-    x0 << (*c.robot.initial_tool_position)[0], (*c.robot.initial_tool_position)[1];
-    try {
-      q0 = sim.robot().inverse_kinematics(x0);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(fmt::format("{}: robot.initial_tool_position: {}", c.source, e.what()));
-    }
+  JointVector q0;
+  try {
+    q0 = initial_joint_positions(sim.robot(), c.robot);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));
   }
-  sim.set_joint_state(q0, dq0);
+  sim.set_joint_state(q0, JointVector::Zero(joints));
 
   RobotState robot;
-  robot.resize(axes, 2);
+  robot.resize(axes, joints);
   sim.fill_state(robot);
-  Controller controller(c.graph, 2);
+  Controller controller(c.graph, joints);
   controller.reset(robot);
 
   // outputs
   const bool write = !options.case_dir.empty();
   if (write) fs::create_directories(options.case_dir);
-  const TraceLayout layout = make_layout(graph, c);
+  const TraceLayout layout = make_layout(graph, c, joints);
   std::unique_ptr<TraceWriter> trace;
   if (write && options.write_trace && c.outputs.trace) {
     trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns);
@@ -174,8 +168,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       }
       for (double v : controller.state().observables) row[col++] = v;
       for (int a = 0; a < axes; ++a) row[col++] = out.task_force[a];
-      row[col++] = out.torque[0];
-      row[col++] = out.torque[1];
+      for (int j = 0; j < joints; ++j) row[col++] = out.torque[j];
       for (std::size_t p = 0; p < c.proximity.size(); ++p) row[col++] = sensed.proximity[p];
       row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
       row[col++] = static_cast<double>(out.faults);

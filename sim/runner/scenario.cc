@@ -8,6 +8,7 @@
 
 #include "framework/graph_builder.h"
 #include "sim/runner/overrides.h"
+#include "sim/runner/robot_spec.h"
 
 namespace mvdc::sim {
 
@@ -55,38 +56,6 @@ void read_into(MappingReader& r, std::string_view key, T& target, Read read) {
 }
 
 // --- sections ------------------------------------------------------------------------------
-
-void read_robot(const ConfigNode& node, RobotSpec& robot, Diagnostics& d) {
-  MappingReader r(node, d);
-  if (!r.ok()) return;
-  if (auto t = r.require("type", "planar_2link")) {
-    if (auto name = read_string(*t, d)) {
-      if (*name != "planar_2link") d.error(t->mark(), t->path(), fmt::format("unknown robot type '{}'; valid types: planar_2link", *name));
-      robot.type = *name;
-    }
-  }
-  if (auto n = r.take("link_lengths")) {
-    if (auto v = read_fixed<2>(*n, d)) {
-      if ((v->array() > 0.0).all()) { robot.arm.l1 = (*v)[0]; robot.arm.l2 = (*v)[1]; }
-      else d.error(n->mark(), n->path(), "link lengths must be positive");
-    }
-  }
-  if (auto n = r.take("link_masses")) {
-    if (auto v = read_fixed<2>(*n, d)) {
-      if ((v->array() > 0.0).all()) { robot.arm.m1 = (*v)[0]; robot.arm.m2 = (*v)[1]; }
-      else d.error(n->mark(), n->path(), "link masses must be positive");
-    }
-  }
-  read_into(r, "tip_radius", robot.arm.tip_radius, [&](const ConfigNode& n) { return read_positive(n, d); });
-  read_into(r, "gravity_compensation", robot.arm.gravity_compensation, [&](const ConfigNode& n) { return read_bool(n, d); });
-  auto tool = r.take("initial_tool_position");
-  auto joints = r.take("initial_joint_positions");
-  if (tool && joints) d.error(joints->mark(), joints->path(), "give either initial_tool_position or initial_joint_positions, not both");
-  if (tool) robot.initial_tool_position = read_fixed<2>(*tool, d);
-  if (joints) robot.initial_joint_positions = read_fixed<2>(*joints, d);
-  if (!tool && !joints) d.error(node.mark(), node.child_path("initial_tool_position"), "missing required key (or initial_joint_positions)");
-  r.finish();
-}
 
 void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o, Diagnostics& d) {
   o.name = name;
@@ -365,7 +334,7 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.take("gravity")) {
     if (auto v = read_fixed<3>(*n, d)) c.gravity = *v;
   }
-  if (auto n = r.require("robot")) read_robot(*n, c.robot, d);
+  if (auto n = r.require("robot")) read_robot(*n, base_dir_of(path), c.robot, d);
   if (auto n = r.take("environment")) read_environment(*n, c.objects, d);
   if (auto n = r.take("sensors")) read_sensors(*n, c, d);
   // controller: a file path or an inline graph
@@ -381,9 +350,11 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (c.graph) {
     c.control_period = c.graph->control_period();
     default_metrics(*c.graph, c.metrics);
-    if (c.graph->axis_names() != std::vector<std::string>{"x", "z"}) {
+    const std::vector<std::string> robot_axes = robot_task_axes(c.robot);
+    if (!robot_axes.empty() && c.graph->axis_names() != robot_axes) {
       d.error(t.root.mark(), "controller.axes",
-              fmt::format("the planar_2link robot has task axes [x, z], the controller has [{}]", join_names(c.graph->axis_names())));
+              fmt::format("the robot has task axes [{}], the controller has [{}]", join_names(robot_axes),
+                          join_names(c.graph->axis_names())));
     }
   }
   if (period_node) {

@@ -14,15 +14,9 @@
 #include "sim/environment.h"
 #include "sim/force_sensor.h"
 #include "sim/planar_arm.h"
+#include "sim/runner/robot_spec.h"
 
 namespace mvdc::sim {
-
-struct RobotSpec {
-  std::string type = "planar_2link";
-  PlanarArmParams arm;
-  std::optional<Eigen::Vector2d> initial_tool_position;    ///< (x, z), m
-  std::optional<Eigen::Vector2d> initial_joint_positions;  ///< rad
-};
 
 struct ObjectSpec {
   std::string name;

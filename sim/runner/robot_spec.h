@@ -1,0 +1,32 @@
+// The `robot:` section of a scenario: which arm, its parameters and its initial configuration;
+// and how to build it inside a Simulation.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/config_node.h"
+#include "framework/types.h"
+#include "sim/planar_arm.h"
+#include "sim/simulation.h"
+
+namespace mvdc::sim {
+
+struct RobotSpec {
+  std::string type = "planar_2link";
+  PlanarArmParams arm;                            ///< planar_2link
+  std::optional<AxisVector> initial_tool_position;     ///< on the task axes, m (IK)
+  std::optional<JointVector> initial_joint_positions;  ///< rad
+};
+
+/// Reads `robot:` strictly; files it names are relative to `base_dir`.
+void read_robot(const ConfigNode& node, const std::string& base_dir, RobotSpec& robot, Diagnostics& diagnostics);
+/// The task axes the robot offers ({} when unknown because of an earlier error).
+std::vector<std::string> robot_task_axes(const RobotSpec& robot);
+/// Builds the robot inside a Simulation's world.
+Simulation::RobotFactory robot_factory(const RobotSpec& robot);
+/// The initial joint positions: given, or by IK from the initial tool position.
+JointVector initial_joint_positions(const RobotModel& model, const RobotSpec& robot);
+
+}  // namespace mvdc::sim
