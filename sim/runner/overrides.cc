@@ -75,9 +75,10 @@ Override parse_set_argument(const std::string& argument) {
 }
 
 void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks, Diagnostics& diagnostics) {
+  const std::string shown = override.display_prefix + override.path;
   std::vector<Segment> segments;
   if (!split_path(override.path, segments)) {
-    diagnostics.error(override.mark, override.path, "not a key path (dotted keys, [i] for list elements)");
+    diagnostics.error(override.mark, shown, "not a key path (dotted keys, [i] for list elements)");
     return;
   }
   YAML::Node node = root;
@@ -85,15 +86,15 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const Segment& seg = segments[s];
     const bool last_key = s + 1 == segments.size() && seg.indices.empty();
-    walked += (walked.empty() ? "" : ".") + seg.key;
+    walked += (walked.empty() ? override.display_prefix : ".") + seg.key;
     if (!node.IsMap()) {
-      diagnostics.error(override.mark, override.path, fmt::format("'{}' is not a mapping", walked.substr(0, walked.rfind('.'))));
+      diagnostics.error(override.mark, shown, fmt::format("'{}' is not a mapping", walked.substr(0, walked.rfind('.'))));
       return;
     }
     const YAML::Node& const_node = node;
     const bool exists = static_cast<bool>(const_node[seg.key]);
     if (!exists && !last_key) {
-      diagnostics.error(override.mark, override.path, fmt::format("no key '{}' to set", walked));
+      diagnostics.error(override.mark, shown, fmt::format("no key '{}' to set", walked));
       return;
     }
     if (last_key) {
@@ -113,7 +114,7 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
       const std::size_t i = seg.indices[k];
       walked += fmt::format("[{}]", i);
       if (!node.IsSequence() || i >= node.size()) {
-        diagnostics.error(override.mark, override.path, fmt::format("no list element '{}' to set", walked));
+        diagnostics.error(override.mark, shown, fmt::format("no list element '{}' to set", walked));
         return;
       }
       if (s + 1 == segments.size() && k + 1 == seg.indices.size()) {

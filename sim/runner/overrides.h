@@ -17,6 +17,8 @@ struct Override {
   /// When set (cases: values written in a file), every node of the value keeps its own position
   /// in this file; otherwise all of them point at `mark`.
   std::shared_ptr<const std::string> value_file;
+  /// Prefix of `path` in messages when it was stripped to address a sub-tree ("controller.").
+  std::string display_prefix;
 };
 
 /// Parses "PATH=VALUE" (VALUE is YAML: `3`, `[0, 10]`, `exact`). The mark's "file" is the

@@ -10,12 +10,15 @@
 #include "framework/types.h"
 #include "sim/planar_arm.h"
 #include "sim/simulation.h"
+#include "sim/urdf_arm.h"
 
 namespace mvdc::sim {
 
 struct RobotSpec {
   std::string type = "planar_2link";
   PlanarArmParams arm;                            ///< planar_2link
+  UrdfArmParams urdf;                             ///< urdf (urdf.chain is loaded while reading)
+  std::string urdf_path;                          ///< urdf: the file, resolved against the scenario's folder
   std::optional<AxisVector> initial_tool_position;     ///< on the task axes, m (IK)
   std::optional<JointVector> initial_joint_positions;  ///< rad
 };

@@ -272,6 +272,7 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name,
     if (t.controller_file && o.path.rfind(prefix, 0) == 0) {
       Override inner = o;
       inner.path = o.path.substr(prefix.size());
+      inner.display_prefix = prefix;
       apply_override(t.controller_file->yaml(), inner, *t.marks, d);
     } else {
       apply_override(t.root.yaml(), o, *t.marks, d);
@@ -352,7 +353,9 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
     default_metrics(*c.graph, c.metrics);
     const std::vector<std::string> robot_axes = robot_task_axes(c.robot);
     if (!robot_axes.empty() && c.graph->axis_names() != robot_axes) {
-      d.error(t.root.mark(), "controller.axes",
+      const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");
+      const auto axes_node = graph_root.find("axes");
+      d.error(axes_node ? axes_node->mark() : graph_root.mark(), axes_node ? axes_node->path() : "controller.axes",
               fmt::format("the robot has task axes [{}], the controller has [{}]", join_names(robot_axes),
                           join_names(c.graph->axis_names())));
     }

@@ -1,0 +1,12 @@
+duration: 1.0
+robot:
+  type: planar_2link
+  initial_tool_position: [0.5, -0.45]
+controller:
+  axes: [x, z]
+  nodes:
+    target: {type: target, position: [0.5, -0.505]}
+    impedance:
+      type: impedance
+      reference: target
+      stiffness: -5

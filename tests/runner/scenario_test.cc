@@ -1,0 +1,140 @@
+// Scenario loading: cases, --set overrides (also into a controller file), strict errors.
+#include "sim/runner/scenario.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "sim/runner/sweep.h"
+#include "test_paths.h"
+
+namespace mvdc::sim {
+namespace {
+
+using test::source_path;
+
+const std::string kPaper = source_path("graphs/paper/paper_scenario.yaml");
+const std::string kSweep = source_path("graphs/paper/damping_sweep.yaml");
+
+double node_ratio(const ScenarioCase& c, const std::string& node, int axis = 1) {
+  const int i = c.graph->find(node);
+  return c.graph->nodes()[static_cast<std::size_t>(i)].params.vector("damping_ratio")[axis];
+}
+
+std::string error_of(const std::string& path, const ScenarioOptions& options) {
+  try {
+    load_scenario(path, options);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Scenario, PaperScenarioHasTheDesignNumbers) {
+  auto cases = load_scenario(kPaper, {});
+  ASSERT_EQ(cases.size(), 1u);
+  const ScenarioCase& c = cases[0];
+  EXPECT_EQ(c.name, "default");
+  EXPECT_DOUBLE_EQ(c.duration, 3.0);
+  EXPECT_DOUBLE_EQ(c.control_period, 0.001);
+  EXPECT_DOUBLE_EQ(c.force_sensor.dead_time, 0.01);
+  ASSERT_EQ(c.objects.size(), 1u);
+  EXPECT_EQ(c.objects[0].name, "workpiece");
+  EXPECT_DOUBLE_EQ(c.objects[0].contact.stiffness, 50000.0);
+  EXPECT_DOUBLE_EQ(c.objects[0].center.z() + c.objects[0].half_extents.z(), -0.5);  // top face
+  EXPECT_EQ(c.graph->axis_names(), (std::vector<std::string>{"x", "z"}));
+  EXPECT_EQ(c.metrics.axis, 1);
+  EXPECT_DOUBLE_EQ(c.metrics.desired_force, 10.0);
+  EXPECT_DOUBLE_EQ(node_ratio(c, "admittance"), 3.0);
+}
+
+TEST(Scenario, CasesOverrideTheControllerFile) {
+  auto cases = load_scenario(kSweep, {});
+  ASSERT_EQ(cases.size(), 4u);
+  for (int z = 1; z <= 4; ++z) {
+    const ScenarioCase& c = cases[static_cast<std::size_t>(z - 1)];
+    EXPECT_EQ(c.name, "zeta_" + std::to_string(z));
+    EXPECT_DOUBLE_EQ(node_ratio(c, "admittance"), z);
+    EXPECT_DOUBLE_EQ(node_ratio(c, "force_control"), z);
+  }
+}
+
+TEST(Scenario, SetOverridesAfterTheCase) {
+  ScenarioOptions o;
+  o.sets = {"sensors.force.dead_time=0.02", "controller.nodes.admittance.damping_ratio=3",
+            "controller.nodes.force_control.damping_ratio=[2, 5]"};
+  o.cases = {"zeta_1"};
+  auto cases = load_scenario(kSweep, o);
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_DOUBLE_EQ(cases[0].force_sensor.dead_time, 0.02);
+  EXPECT_DOUBLE_EQ(node_ratio(cases[0], "admittance"), 3.0);  // the command line wins over the case
+  EXPECT_DOUBLE_EQ(node_ratio(cases[0], "force_control", 0), 2.0);
+  EXPECT_DOUBLE_EQ(node_ratio(cases[0], "force_control", 1), 5.0);
+}
+
+TEST(Scenario, SetCanAddAKeyTheFileLacks) {
+  auto cases = load_scenario(kPaper, {{"controller.nodes.admittance.integrator=exact"}, {}});
+  const auto& node = cases[0].graph->nodes()[static_cast<std::size_t>(cases[0].graph->find("admittance"))];
+  EXPECT_EQ(node.params.choice("integrator"), "exact");
+}
+
+// The "file" of a --set error is the argument; the column counts within it (1-based).
+TEST(Scenario, BadSetValuePointsAtTheArgument) {
+  EXPECT_EQ(error_of(kPaper, {{"controller.nodes.admittance.mass=-1"}, {}}),
+            "--set controller.nodes.admittance.mass=-1:1:34: error: nodes.admittance.mass: must be positive, found -1");
+  EXPECT_EQ(error_of(kPaper, {{"sensors.force.dead_time=abc"}, {}}),
+            "--set sensors.force.dead_time=abc:1:25: error: sensors.force.dead_time: expected a number, found 'abc'");
+  EXPECT_EQ(error_of(kPaper, {{"sensor.force.dead_time=0.02"}, {}}),
+            "--set sensor.force.dead_time=0.02:1:24: error: sensor.force.dead_time: no key 'sensor' to set");
+  EXPECT_EQ(error_of(kPaper, {{"duration"}, {}}),
+            "--set duration:1:1: error: expected PATH=VALUE, e.g. sensors.force.dead_time=0.02");
+  // a typo in the last key is reported as the unknown key it is, at the argument
+  EXPECT_EQ(error_of(kPaper, {{"controller.nodes.admittance.stifness=3"}, {}}),
+            "--set controller.nodes.admittance.stifness=3:1:38: error: nodes.admittance.stifness: unknown key 'stifness' "
+            "(did you mean 'stiffness'?); valid keys: axes, damping, damping_ratio, initial, integrator, mass, reference, "
+            "stiffness, type, virtual_forces");
+}
+
+TEST(Scenario, UnknownCaseListsTheCases) {
+  EXPECT_EQ(error_of(kSweep, {{}, {"zeta_9"}}),
+            kSweep + ": error: cases: unknown case 'zeta_9'; cases: zeta_1, zeta_2, zeta_3, zeta_4");
+}
+
+TEST(Scenario, EffectiveYamlInlinesTheControllerAndReloads) {
+  test::TempDir dir;
+  auto cases = load_scenario(kSweep, {{"sensors.force.dead_time=0.02"}, {"zeta_2"}});
+  const std::string path = dir / "effective.yaml";
+  std::ofstream(path) << cases[0].effective_yaml;
+  auto again = load_scenario(path, {});
+  ASSERT_EQ(again.size(), 1u);  // cases are gone: it is the configuration that ran
+  EXPECT_DOUBLE_EQ(again[0].force_sensor.dead_time, 0.02);
+  EXPECT_DOUBLE_EQ(node_ratio(again[0], "admittance"), 2.0);
+  EXPECT_EQ(again[0].graph->nodes().size(), cases[0].graph->nodes().size());
+}
+
+// Every file in tests/runner/bad_scenarios/NAME.yaml fails with exactly NAME.expected.
+TEST(Scenario, BadScenarioCorpus) {
+  const std::filesystem::path dir = source_path("tests/runner/bad_scenarios");
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string relative = "tests/runner/bad_scenarios/" + entry.path().filename().string();
+    std::string expected = test::read_text(entry.path().string().substr(0, entry.path().string().size() - 5) + ".expected");
+    while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+    SCOPED_TRACE(relative);
+    std::string actual;
+    try {
+      load_scenario(relative, {});
+      actual = "no error";
+    } catch (const ConfigError& e) {
+      actual = e.what();
+    }
+    EXPECT_EQ(actual, expected);
+    ++count;
+  }
+  EXPECT_GE(count, 8);
+}
+
+}  // namespace
+}  // namespace mvdc::sim

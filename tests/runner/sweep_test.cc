@@ -1,0 +1,75 @@
+// mvdc sweep: the grid equals individual runs; shards concatenate; threads change nothing.
+#include "sim/runner/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+
+namespace mvdc::sim {
+namespace {
+
+using test::source_path;
+
+const std::string kSweep = source_path("graphs/paper/damping_sweep.yaml");
+
+SweepOptions options(const std::string& out, int jobs, int shard = 1, int shards = 1) {
+  SweepOptions o;
+  o.params = {parse_sweep_param("controller.nodes.admittance.damping_ratio=2,3,4")};
+  o.scenario.sets = {"duration=0.8"};
+  o.scenario.cases = {"zeta_2", "zeta_3"};
+  o.jobs = jobs;
+  o.shard = shard;
+  o.shards = shards;
+  o.out_dir = out;
+  o.progress = false;
+  return o;
+}
+
+TEST(Sweep, RowsEqualIndividualRuns) {
+  test::TempDir dir;
+  auto runs = run_sweep(kSweep, options(dir / "all", 2));
+  ASSERT_EQ(runs.size(), 6u);  // 2 cases x 3 values, cases outermost
+  EXPECT_EQ(runs[4].case_name, "zeta_3");
+  EXPECT_EQ(runs[4].values[0], "3");
+  auto single = load_scenario(kSweep, {{"duration=0.8", "controller.nodes.admittance.damping_ratio=3"}, {"zeta_3"}});
+  const RunResult alone = run_case(single.front(), {});
+  ASSERT_EQ(alone.metrics.size(), runs[4].result.metrics.size());
+  for (std::size_t i = 0; i < alone.metrics.size(); ++i) {
+    const double a = alone.metrics[i].second, b = runs[4].result.metrics[i].second;
+    EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << alone.metrics[i].first;
+  }
+}
+
+TEST(Sweep, ShardsConcatenateToTheFullTableAndThreadsChangeNothing) {
+  test::TempDir dir;
+  run_sweep(kSweep, options(dir / "one", 1));
+  run_sweep(kSweep, options(dir / "two", 2));
+  run_sweep(kSweep, options(dir / "s1", 1, 1, 3));
+  run_sweep(kSweep, options(dir / "s2", 1, 2, 3));
+  run_sweep(kSweep, options(dir / "s3", 2, 3, 3));
+  const std::string full = test::read_text(dir / "one/summary.csv");
+  EXPECT_EQ(std::count(full.begin(), full.end(), '\n'), 7);  // header + 6 rows
+  EXPECT_EQ(full, test::read_text(dir / "two/summary.csv"));
+  EXPECT_EQ(full, test::read_text(dir / "s1/summary.csv") + test::read_text(dir / "s2/summary.csv") +
+                      test::read_text(dir / "s3/summary.csv"));
+}
+
+TEST(Sweep, ArgumentErrors) {
+  auto message = [](auto f) {
+    try {
+      f();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([] { parse_shard("3/2"); }), "--shard 3/2:1:1: error: expected K/N with 1 <= K <= N, e.g. 2/4");
+  EXPECT_EQ(message([] { parse_sweep_param("a.b"); }),
+            "--param a.b:1:1: error: expected PATH=v1,v2,... e.g. controller.nodes.admittance.damping_ratio=1,2,3");
+  const SweepParam p = parse_sweep_param("controller.nodes.target.position=[0.5, -0.5],[0.4, -0.5]");
+  ASSERT_EQ(p.values.size(), 2u);
+  EXPECT_EQ(p.values[1], "[0.4, -0.5]");
+}
+
+}  // namespace
+}  // namespace mvdc::sim
