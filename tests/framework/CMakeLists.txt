@@ -1,1 +1,12 @@
-mvdc_add_test(framework_tests SOURCES config_node_test.cc LIBS mvdc_core)
+# Framework: YAML reading, registry, reference doc, graph files and the bad-input corpus, Controller.
+mvdc_add_test(framework_tests
+  SOURCES config_node_test.cc registry_test.cc reference_doc_test.cc graph_files_test.cc controller_test.cc
+  LIBS mvdc_core)
+
+# Real-time: its own executable, because it replaces the global allocation functions.
+mvdc_add_test(framework_realtime_tests SOURCES realtime_test.cc LIBS mvdc_core)
+
+# Prints the YAML reference without the simulator: mvdc_print_reference > docs/yaml-reference.md
+add_executable(mvdc_print_reference print_reference.cc)
+target_link_libraries(mvdc_print_reference PRIVATE mvdc_core)
+mvdc_set_warnings(mvdc_print_reference)

@@ -1,0 +1,15 @@
+axes: [x, z]
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.505]
+  admittance:
+    type: virtual_dynamics
+    reference: target
+    mass: [[1, 2], [2, 1]]
+    stiffness: 500
+    damping: 40
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000

@@ -1,0 +1,2 @@
+axes: [x, z]
+control_period: 0.001

@@ -1,0 +1,16 @@
+axes: [x, z]
+nodes:
+  target:
+    type: target
+  admittance:
+    type: virtual_dynamics
+    reference: target
+    mass: 1
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: delayed_external_force
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000

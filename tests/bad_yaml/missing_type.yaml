@@ -1,0 +1,12 @@
+axes: [x, z]
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.505]
+  admittance:
+    reference: target
+    stiffness: 500
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000

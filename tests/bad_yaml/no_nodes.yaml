@@ -1,0 +1,2 @@
+axes: [x, z]
+nodes: {}

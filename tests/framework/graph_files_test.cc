@@ -1,0 +1,161 @@
+// Every graph under graphs/ loads; every case of the bad-input corpus tests/bad_yaml/ reports
+// exactly its NAME.expected ("tests/bad_yaml/NAME.yaml:LINE:COL: error: KEY.PATH: message" lines). A
+// NAME.known_bug file beside them names a framework bug: NAME.expected then holds the correct output
+// and the case is skipped (with the reason) until the framework produces it.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "framework/controller.h"
+#include "framework/graph_builder.h"
+
+namespace mvdc {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Paths in messages are as given, relative to the repository root (the tests' working directory;
+// set here too so that the binary can be run from anywhere).
+class InSourceDir : public ::testing::Test {
+ protected:
+  void SetUp() override { fs::current_path(MVDC_SOURCE_DIR); }
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A scenario (simulator input) has a top-level `controller:` or `robot:`; a graph file has neither.
+bool is_scenario(const fs::path& p) {
+  try {
+    const YAML::Node root = YAML::LoadFile(p.string());
+    return root.IsMap() && (root["controller"] || root["robot"]);
+  } catch (const YAML::Exception&) {
+    return false;  // a broken file is a graph that must fail the test below
+  }
+}
+
+std::vector<std::string> graph_files() {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(MVDC_SOURCE_DIR) / "graphs")) {
+    if (!entry.is_regular_file()) continue;
+    const auto ext = entry.path().extension();
+    if (ext != ".yaml" && ext != ".yml") continue;
+    if (is_scenario(entry.path())) continue;
+    out.push_back(fs::relative(entry.path(), MVDC_SOURCE_DIR).string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST_F(InSourceDir, EveryGraphFileLoads) {
+  const auto files = graph_files();
+  EXPECT_GE(files.size(), 3u) << "graphs/mvdfc.yaml, graphs/mvdfc_proximity.yaml, graphs/series_admittance_impedance.yaml";
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    std::shared_ptr<const Graph> graph;
+    try {
+      graph = load_graph_file(f);
+    } catch (const ConfigError& e) {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    ASSERT_NE(graph, nullptr);
+    EXPECT_EQ(graph->source(), f);
+    // and it runs: a controller over it steps cleanly from rest
+    Controller controller(graph, graph->axes());
+    RobotState robot;
+    robot.resize(graph->axes(), graph->axes());
+    robot.J.setIdentity();
+    robot.has_orientation = true;  // for graphs whose impedance holds the orientation
+    controller.reset(robot);
+    SensorSignals sensors(graph->axes());
+    EXPECT_TRUE(controller.step(robot, sensors, graph->control_period()).ok());
+  }
+}
+
+TEST_F(InSourceDir, MvdfcGraphHasThePaperStructure) {
+  auto graph = load_graph_file("graphs/mvdfc.yaml");
+  ASSERT_EQ(graph->nodes().size(), 4u);
+  EXPECT_EQ(graph->nodes()[0].name, "target");
+  EXPECT_EQ(graph->nodes()[1].name, "force_control");
+  EXPECT_EQ(graph->nodes()[2].name, "admittance");
+  EXPECT_EQ(graph->nodes()[3].name, "impedance");
+  EXPECT_EQ(graph->nodes()[3].reference, 2);
+  EXPECT_EQ(graph->nodes()[2].reference, 1);
+  EXPECT_EQ(graph->nodes()[1].reference, 0);
+}
+
+// ---- the bad-input corpus ----
+
+std::vector<std::string> bad_cases() {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(fs::path(MVDC_SOURCE_DIR) / "tests" / "bad_yaml")) {
+    if (entry.path().extension() == ".yaml") out.push_back(entry.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class BadYaml : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { fs::current_path(MVDC_SOURCE_DIR); }
+};
+
+TEST_P(BadYaml, ReportsExactlyTheExpectedErrors) {
+  const std::string name = GetParam();
+  const std::string file = "tests/bad_yaml/" + name + ".yaml";
+  const fs::path expected_path = fs::path("tests/bad_yaml") / (name + ".expected");
+  ASSERT_TRUE(fs::exists(expected_path)) << "missing " << expected_path;
+  std::string expected = read_text(expected_path);
+  while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+  // every expected line names this file with a 1-based line and column and a key path (a syntax
+  // error has none: "YAML syntax" stands in its place)
+  const std::regex line_format("^" + std::regex_replace(file, std::regex(R"([.])"), R"(\.)") +
+                               R"(:[1-9][0-9]*:[1-9][0-9]*: error: ([A-Za-z0-9_.\[\]-]+|YAML syntax): .+$)");
+  std::istringstream lines(expected);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_TRUE(std::regex_match(line, line_format)) << "malformed expected line: " << line;
+  }
+  std::string actual;
+  try {
+    load_graph_file(file);
+    actual = "<loaded without error>";
+  } catch (const ConfigError& e) {
+    actual = e.what();
+  }
+  // NAME.known_bug: NAME.expected holds the correct output; the framework does not produce it yet
+  const fs::path known_bug = fs::path("tests/bad_yaml") / (name + ".known_bug");
+  if (fs::exists(known_bug)) {
+    if (actual != expected) GTEST_SKIP() << "known framework bug: " << read_text(known_bug) << "actual output:\n" << actual;
+    FAIL() << "fixed: " << known_bug << " can be deleted";
+  }
+  EXPECT_EQ(actual, expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadYaml, ::testing::ValuesIn(bad_cases()),
+                         [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
+
+TEST(BadYamlCorpus, IsLargeEnough) { EXPECT_GE(bad_cases().size(), 30u); }
+
+TEST(GraphFile, MissingFileIsAConfigError) {
+  try {
+    load_graph_file("no/such/graph.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "no/such/graph.yaml: error: cannot open file");
+  }
+}
+
+}  // namespace
+}  // namespace mvdc

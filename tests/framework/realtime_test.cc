@@ -1,0 +1,277 @@
+// Real-time: Controller::step performs no heap allocation. This executable replaces every global
+// operator new / delete (plain, array, nothrow, aligned, sized) and, on glibc, malloc / calloc /
+// realloc / free / aligned allocators (Eigen allocates through malloc, not operator new) with
+// counting versions; counting is switched on only around the step loop. It is its own executable so
+// that the override touches no other test.
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/framework/test_support.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_new_calls{0};
+std::atomic<long> g_malloc_calls{0};
+
+void count_new() {
+  if (g_counting.load(std::memory_order_relaxed)) g_new_calls.fetch_add(1, std::memory_order_relaxed);
+}
+
+void* checked(void* p) {
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+void* aligned(std::size_t size, std::align_val_t al) {
+  const std::size_t a = static_cast<std::size_t>(al);
+  void* p = nullptr;
+  if (posix_memalign(&p, a < sizeof(void*) ? sizeof(void*) : a, size ? size : 1) != 0) return nullptr;
+  return p;
+}
+}  // namespace
+
+// ---- operator new / delete, every replaceable form ----
+void* operator new(std::size_t n) { count_new(); return checked(std::malloc(n ? n : 1)); }
+void* operator new[](std::size_t n) { count_new(); return checked(std::malloc(n ? n : 1)); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { count_new(); return std::malloc(n ? n : 1); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { count_new(); return std::malloc(n ? n : 1); }
+void* operator new(std::size_t n, std::align_val_t a) { count_new(); return checked(aligned(n, a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { count_new(); return checked(aligned(n, a)); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { count_new(); return aligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { count_new(); return aligned(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+
+// ---- the C allocator (glibc: the __libc_ entry points are the real implementation) ----
+#if defined(__GLIBC__)
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+static void count_malloc() {
+  if (g_counting.load(std::memory_order_relaxed)) g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
+}
+void* malloc(std::size_t n) { count_malloc(); return __libc_malloc(n); }
+void* calloc(std::size_t n, std::size_t m) { count_malloc(); return __libc_calloc(n, m); }
+void* realloc(void* p, std::size_t n) { count_malloc(); return __libc_realloc(p, n); }
+void free(void* p) { __libc_free(p); }
+void* memalign(std::size_t a, std::size_t n) { count_malloc(); return __libc_memalign(a, n); }
+void* aligned_alloc(std::size_t a, std::size_t n) { count_malloc(); return __libc_memalign(a, n); }
+int posix_memalign(void** out, std::size_t a, std::size_t n) {
+  count_malloc();
+  void* p = __libc_memalign(a, n);
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}
+#endif
+
+namespace mvdc {
+namespace {
+
+using test::fake_robot;
+using test::graph_from;
+using test::vec;
+
+// Proximity, full matrices with the exact integrator, a filtered dead time, posture null space.
+const char* kRich = R"(
+axes: [x, z]
+control_period: 0.001
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.505]
+  approach:
+    type: virtual_dynamics
+    reference: target
+    mass: [[1, 0.2], [0.2, 1.5]]
+    stiffness: [[500, 50], [50, 400]]
+    damping: [[40, 5], [5, 30]]
+    integrator: exact
+    virtual_forces:
+      - type: proximity
+        direction: [0, -1]
+        range: 0.05
+        damping: 400
+      - type: proximity
+        name: side
+        channel: 1
+        direction: [1, 0]
+        range: 0.02
+        damping: 100
+        exponent: 1
+  force_control:
+    type: virtual_dynamics
+    reference: approach
+    stiffness: 500
+    damping_ratio: [3, 1]
+    integrator: exact
+    virtual_forces:
+      - type: force_error_integral
+        gain: [0, 20]
+        desired_force: [0, 10]
+        clamp: 50
+  admittance:
+    type: virtual_dynamics
+    reference: force_control
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: delayed_external_force
+        dead_time: 0.01
+        cutoff_frequency: 30
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: [[5000, 100], [100, 4000]]
+    damping: 140
+    posture_stiffness: 5
+    posture_damping: 0.5
+)";
+
+const char* kOrientation = R"(
+axes: [x, y, z]
+nodes:
+  target:
+    type: target
+    position: [0.4, 0, 0.3]
+  admittance:
+    type: virtual_dynamics
+    reference: target
+    stiffness: 500
+    integrator: exact
+    virtual_forces:
+      - type: delayed_external_force
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 3000
+    orientation_stiffness: 50
+    orientation_damping: 2
+    posture_stiffness: 1
+)";
+
+struct Input {
+  RobotState robot;
+  SensorSignals sensors;
+  double dt;
+};
+
+// 10 000 steps: force ramps, contact on and off (the integral switches), proximity readings coming
+// and going, now and then a missed cycle (dt = 2 periods) and a few bad inputs (faults).
+std::vector<Input> make_inputs(int axes, int joints) {
+  std::vector<Input> in;
+  in.reserve(10000);
+  for (int k = 0; k < 10000; ++k) {
+    Input i{fake_robot(AxisVector::Zero(axes), joints), SensorSignals(axes), 0.001};
+    for (int a = 0; a < axes; ++a) {
+      i.robot.x[a] = 0.3 + 0.01 * std::sin(0.003 * k + a);
+      i.robot.dx[a] = 0.03 * std::cos(0.003 * k + a);
+    }
+    for (int j = 0; j < joints; ++j) {
+      i.robot.q[j] = 0.2 * j + 0.1 * std::sin(0.001 * k);
+      i.robot.dq[j] = 0.1 * std::cos(0.001 * k);
+      for (int a = 0; a < axes; ++a) i.robot.J(a, j) += 0.1 * std::sin(a + j + 0.001 * k);
+    }
+    i.robot.has_orientation = true;
+    i.robot.J_angular.setZero(3, joints);
+    for (int j = 0; j < joints; ++j) i.robot.J_angular(j % 3, j) = 1.0;
+    i.robot.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * std::sin(0.002 * k), Eigen::Vector3d::UnitZ()));
+    const int phase = (k / 700) % 3;  // free, pressing, lost contact
+    const double fz = phase == 1 ? 0.02 * (k % 700) : (phase == 2 ? 0.1 : 0.0);
+    i.sensors.force.setZero(axes);
+    i.sensors.force[axes - 1] = fz;
+    i.sensors.force[0] = 0.5 * std::sin(0.01 * k);
+    i.sensors.proximity[0] = (k % 500) < 250 ? 0.06 - 0.0002 * (k % 250) : std::numeric_limits<double>::infinity();
+    i.sensors.proximity[1] = 0.001 * (k % 40);
+    if (k % 113 == 0) i.dt = 0.002;
+    if (k % 997 == 0) i.dt = 0.0015;                         // bad period
+    if (k % 1999 == 0) i.sensors.force[0] = std::nan("");    // bad force
+    in.push_back(std::move(i));
+  }
+  return in;
+}
+
+struct Counts {
+  long news, mallocs;
+  std::uint32_t faults_seen;
+  bool active_seen;
+};
+
+Counts run_counting(const std::shared_ptr<const Graph>& graph, int joints, const char* observable) {
+  Controller controller(graph, joints);
+  const auto inputs = make_inputs(graph->axes(), joints);
+  controller.reset(inputs[1].robot);
+  const std::size_t obs = observable ? test::observable_index(*graph, observable) : 0;
+  std::uint32_t faults = 0;
+  bool active = false;
+  g_new_calls = 0;
+  g_malloc_calls = 0;
+  g_counting = true;
+  for (const Input& in : inputs) {
+    const ControlOutput& out = controller.step(in.robot, in.sensors, in.dt);
+    faults |= out.faults;
+    if (observable && controller.state().observables[obs] != 0.0) active = true;
+  }
+  g_counting = false;
+  return {g_new_calls.load(), g_malloc_calls.load(), faults, active};
+}
+
+TEST(Realtime, CountingAllocatorSeesAllocationsOutsideTheLoop) {
+  g_new_calls = 0;
+  g_malloc_calls = 0;
+  g_counting = true;
+  auto* p = new std::vector<double>(100);
+  void* q = std::malloc(64);
+  g_counting = false;
+  delete p;
+  std::free(q);
+  EXPECT_GE(g_new_calls.load(), 2);
+#if defined(__GLIBC__)
+  EXPECT_GE(g_malloc_calls.load(), 3);
+#endif
+}
+
+TEST(Realtime, MvdfcGraphStepAllocatesNothing) {
+  auto graph = load_graph_file(std::string(MVDC_SOURCE_DIR) + "/graphs/mvdfc.yaml");
+  const Counts c = run_counting(graph, 2, "force_control.force_error_integral.active.z");
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_TRUE(c.active_seen) << "the integral should have switched on";
+  EXPECT_EQ(c.faults_seen, kFaultBadPeriod | kFaultBadForceSignal) << "the bad inputs were exercised";
+}
+
+TEST(Realtime, ProximityFullMatrixExactGraphStepAllocatesNothing) {
+  const Counts c = run_counting(graph_from(kRich), 3, "force_control.force_error_integral.active.z");
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_TRUE(c.active_seen);
+}
+
+TEST(Realtime, OrientationHoldGraphStepAllocatesNothing) {
+  const Counts c = run_counting(graph_from(kOrientation), 4, nullptr);
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+}
+
+}  // namespace
+}  // namespace mvdc

@@ -1,0 +1,72 @@
+// The registry: every built-in type is registered explicitly (framework/builtins.cc), and a name
+// cannot be registered twice.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "framework/registry.h"
+
+namespace mvdc {
+namespace {
+
+TEST(Registry, EveryBuiltinIsRegistered) {
+  const Registry r = Registry::with_builtins();
+  EXPECT_EQ(r.node_type_names(), (std::vector<std::string>{"target", "virtual_dynamics", "impedance"}));
+  EXPECT_EQ(r.virtual_force_type_names(),
+            (std::vector<std::string>{"delayed_external_force", "force_error_integral", "proximity"}));
+  ASSERT_NE(r.find_node_type("target"), nullptr);
+  EXPECT_EQ(r.find_node_type("target")->role, NodeRole::kSource);
+  ASSERT_NE(r.find_node_type("virtual_dynamics"), nullptr);
+  EXPECT_EQ(r.find_node_type("virtual_dynamics")->role, NodeRole::kVirtual);
+  ASSERT_NE(r.find_node_type("impedance"), nullptr);
+  EXPECT_EQ(r.find_node_type("impedance")->role, NodeRole::kCommand);
+  for (const char* name : {"delayed_external_force", "force_error_integral", "proximity"}) {
+    const VirtualForceType* t = r.find_virtual_force_type(name);
+    ASSERT_NE(t, nullptr) << name;
+    EXPECT_EQ(t->origin, "built-in");
+    EXPECT_TRUE(static_cast<bool>(t->make)) << name;
+    EXPECT_FALSE(t->summary.empty()) << name;
+  }
+  for (const auto& t : r.node_types()) {
+    EXPECT_EQ(t->origin, "built-in");
+    EXPECT_TRUE(static_cast<bool>(t->make)) << t->name;
+  }
+  EXPECT_EQ(r.find_node_type("proximity"), nullptr) << "node and force names live apart";
+  EXPECT_EQ(r.find_virtual_force_type("target"), nullptr);
+}
+
+TEST(Registry, DuplicateNodeTypeThrows) {
+  Registry r = Registry::with_builtins();
+  NodeType t;
+  t.name = "virtual_dynamics";
+  try {
+    r.add_node_type(t);
+    FAIL() << "expected DuplicateTypeError";
+  } catch (const DuplicateTypeError& e) {
+    EXPECT_STREQ(e.what(), "node type 'virtual_dynamics' is already registered (by built-in)");
+  }
+  EXPECT_EQ(r.node_types().size(), 3u);
+}
+
+TEST(Registry, DuplicateVirtualForceTypeNamesTheFirstOrigin) {
+  Registry r;
+  r.set_origin("plugins/libfirst.so");
+  VirtualForceType t;
+  t.name = "spring";
+  r.add_virtual_force_type(t);
+  r.set_origin("plugins/libsecond.so");
+  EXPECT_THROW(r.add_virtual_force_type(t), DuplicateTypeError);
+  try {
+    r.add_virtual_force_type(t);
+  } catch (const std::invalid_argument& e) {  // DuplicateTypeError is an invalid_argument
+    EXPECT_STREQ(e.what(), "virtual force type 'spring' is already registered (by plugins/libfirst.so)");
+  }
+  EXPECT_EQ(r.find_virtual_force_type("spring")->origin, "plugins/libfirst.so");
+  // registering the built-ins into a registry that has them already fails the same way
+  Registry twice = Registry::with_builtins();
+  EXPECT_THROW(register_builtins(twice), DuplicateTypeError);
+}
+
+}  // namespace
+}  // namespace mvdc

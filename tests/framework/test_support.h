@@ -1,0 +1,89 @@
+// Helpers shared by the framework, layers and virtual_forces tests: a fake robot and sensors, graphs
+// from inline YAML, and lookups of node state, virtual-force values and observables by name.
+#pragma once
+
+#include <cstring>
+#include <initializer_list>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "framework/controller.h"
+#include "framework/graph_builder.h"
+
+namespace mvdc::test {
+
+inline AxisVector vec(std::initializer_list<double> values) {
+  AxisVector v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
+
+/// A robot whose first min(axes, joints) joints move the task axes one to one (J = [I 0]), at
+/// task position `x`, at rest.
+inline RobotState fake_robot(const AxisVector& x, int joints = -1) {
+  RobotState r;
+  const int axes = static_cast<int>(x.size());
+  const int n = joints < 0 ? axes : joints;
+  r.resize(axes, n);
+  r.x = x;
+  for (int i = 0; i < std::min(axes, n); ++i) r.J(i, i) = 1.0;
+  return r;
+}
+
+inline SensorSignals sensors_with_force(const AxisVector& force) {
+  SensorSignals s(static_cast<int>(force.size()));
+  s.force = force;
+  return s;
+}
+
+/// A graph from inline YAML; errors throw ConfigError naming "<test>".
+inline std::shared_ptr<const Graph> graph_from(const std::string& yaml) {
+  return load_graph_string(yaml, "<test>");
+}
+
+inline int node_index(const Graph& graph, std::string_view name) {
+  const int i = graph.find(name);
+  if (i < 0) throw std::invalid_argument("no node " + std::string(name));
+  return i;
+}
+
+/// The state doubles of a node (a virtual_dynamics node: e then e').
+inline std::span<const double> node_state(const Controller& c, std::string_view name) {
+  const GraphNode& node = c.graph().nodes()[static_cast<std::size_t>(node_index(c.graph(), name))];
+  return {c.state().pool.data() + node.state_offset, node.state_size};
+}
+
+/// The value of virtual force number `k` of node `name` after the last step, N.
+inline const AxisVector& force_value(const Controller& c, std::string_view name, std::size_t k = 0) {
+  std::size_t flat = 0;
+  for (const GraphNode& node : c.graph().nodes()) {
+    if (node.name == name) return c.state().force_value[flat + k];
+    flat += node.forces.size();
+  }
+  throw std::invalid_argument("no node " + std::string(name));
+}
+
+inline std::size_t observable_index(const Graph& graph, std::string_view name) {
+  const auto& names = graph.observable_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return i;
+  }
+  throw std::invalid_argument("no observable " + std::string(name));
+}
+
+inline double observable(const Controller& c, std::string_view name) {
+  return c.state().observables[observable_index(c.graph(), name)];
+}
+
+/// Bitwise equality of two Eigen vectors (sizes and every bit of every entry).
+template <typename A, typename B>
+bool bitwise_equal(const A& a, const B& b) {
+  return a.size() == b.size() &&
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
+}
+
+}  // namespace mvdc::test
