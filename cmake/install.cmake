@@ -1,5 +1,18 @@
 # install() + exported targets: an outside project does find_package(mvdc) and links mvdc::core.
+#
+# Layout under the prefix:
+#   lib/libmvdc.so*                          the core library (framework + built-in types)
+#   include/mvdc/{framework,layers,virtual_forces}/*.h
+#                                            mvdc::core's include dir is include/mvdc, so
+#                                            `#include "framework/controller.h"` works as in-tree
+#   lib/cmake/mvdc/mvdc{Config,ConfigVersion,Targets}.cmake
+#   bin/mvdc                                 the command line tool (with MVDC_BUILD_SIM)
+# The build tree exports the same targets (build/mvdcTargets.cmake), so a plugin can also be built
+# against an uninstalled build with -Dmvdc_DIR=<build>.
 include(CMakePackageConfigHelpers)
+
+# The public headers use C++20 (std::span): every consumer of mvdc::core compiles as C++20.
+target_compile_features(mvdc_core PUBLIC cxx_std_20)
 
 install(TARGETS mvdc_core EXPORT mvdcTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -9,7 +22,14 @@ foreach(dir framework layers virtual_forces)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mvdc/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
+# An installed tool finds the installed libmvdc.so in any prefix (not only in the linker's paths).
+if(TARGET mvdc)
+  file(RELATIVE_PATH _mvdc_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+  set_target_properties(mvdc PROPERTIES INSTALL_RPATH "$ORIGIN/${_mvdc_bin_to_lib}")
+endif()
+
 install(EXPORT mvdcTargets NAMESPACE mvdc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)
+export(EXPORT mvdcTargets NAMESPACE mvdc:: FILE ${PROJECT_BINARY_DIR}/mvdcTargets.cmake)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mvdcConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/mvdcConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Configures and builds mvdc into build/ (RelWithDebInfo, -j2), reusing an existing build tree.
+#   MVDC_BUILD_DIR   build tree (default: <repo>/build)
+#   MVDC_BUILD_TYPE  CMake build type (default: RelWithDebInfo)
+#   MVDC_JOBS        parallel jobs (default: 2)
+#   extra arguments are passed to the CMake configure step, e.g. -DMVDC_WERROR=ON
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${MVDC_BUILD_DIR:-$root/build}
+type=${MVDC_BUILD_TYPE:-RelWithDebInfo}
+jobs=${MVDC_JOBS:-2}
+
+# A build tree configured from another checkout cannot be reused: start it again.
+cache=$build/CMakeCache.txt
+if [[ -f $cache ]]; then
+  home=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$cache")
+  if [[ -n $home && $(cd "$home" 2>/dev/null && pwd -P) != $(cd "$root" && pwd -P) ]]; then
+    echo "build: $build was configured for $home; starting it again"
+    rm -rf "$build"
+  fi
+fi
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="$type" "$@"
+cmake --build "$build" -j "$jobs"

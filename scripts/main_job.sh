@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, checks every graph and prints the paper's
+# controller; when the paper scenario and `mvdc run` exist, runs the paper simulation with plots.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+build=${MVDC_BUILD_DIR:-$root/build}
+
+bash scripts/setup.sh
+bash scripts/build.sh
+
+mvdc=$build/sim/cli/mvdc
+
+echo "==> mvdc validate graphs/*.yaml"
+"$mvdc" validate graphs/*.yaml
+
+echo "==> mvdc graph graphs/mvdfc.yaml"
+"$mvdc" graph graphs/mvdfc.yaml
+
+# The paper simulation (docs/reproduction.md): the damping sweep with its plots.
+paper_scenario=graphs/paper/damping_sweep.yaml
+paper_out=out/damping_sweep
+has_run() {  # the CLI lists a `run` subcommand and `mvdc run --help` works
+  "$mvdc" --help 2>/dev/null | grep -Eq '^[[:space:]]+run([[:space:]]|$)' && "$mvdc" run --help >/dev/null 2>&1
+}
+if [[ -f $paper_scenario ]] && has_run; then
+  echo "==> mvdc run $paper_scenario --out $paper_out"
+  "$mvdc" run "$paper_scenario" --out "$paper_out"
+  echo "results in $root/$paper_out"
+else
+  echo "==> paper simulation skipped ($paper_scenario or \`mvdc run\` not there yet)"
+fi

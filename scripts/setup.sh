@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages mvdc needs (docs/dependencies.md says why each one is there).
+# Idempotent: installs only what is missing, and touches nothing when everything is present.
+# Runs as root (or through passwordless sudo), non-interactively. Debian packages only: the build
+# downloads nothing.
+set -euo pipefail
+
+packages=(
+  build-essential   # g++ 12, make
+  cmake             # >= 3.25
+  pkg-config        # finds Bullet's bullet-float64.pc
+  libeigen3-dev     # Eigen 3.4: every vector and matrix of the framework
+  libyaml-cpp-dev   # yaml-cpp 0.7: graph and scenario files
+  libfmt-dev        # fmt 9: messages and formatting
+  libgtest-dev      # GoogleTest 1.12
+  googletest        # GoogleTest/GMock sources (CMake package files)
+  libgmock-dev      # GMock 1.12
+  libbenchmark-dev  # Google Benchmark: step() timing
+  libcli11-dev      # CLI11: the mvdc command line
+  libbullet-dev     # Bullet 3.24 incl. the double-precision build (bullet-float64.pc)
+  liburdfdom-dev    # URDF robot models
+  gnuplot-nox       # plots of simulation results (no X11)
+  fonts-dejavu-core # a font for the text in gnuplot's PNG plots
+  clang             # clang 14: libFuzzer harnesses and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
+  libclang-rt-14-dev # clang's libFuzzer, ASan and UBSan runtimes
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [[ $status == installed ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo=()
+if ((EUID != 0)); then
+  if command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+    sudo=(sudo -n)
+  else
+    echo "setup: error: missing packages (${missing[*]}); run this script as root" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -q
+"${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# run_install_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX BUILD_TYPE
+#
+# 1. installs the built project into a fresh temporary prefix;
+# 2. configures and builds tests/install/consumer and examples/plugins against that prefix only;
+# 3. runs the consumer on graphs/mvdfc.yaml and on the example plugin's graph (pointed at the
+#    plugin just built), which checks the plugin's numbers; the installed CLI validates it too.
+# Everything lives in one unique temporary directory, removed on exit.
+set -euo pipefail
+
+build=$1 src=$2 cmake=$3 cxx=$4 type=$5
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/mvdc-install-test.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+
+run() {  # run LOG COMMAND...: quiet unless it fails
+  local log=$1
+  shift
+  if ! "$@" >"$log" 2>&1; then
+    echo "FAILED: $*" >&2
+    cat "$log" >&2
+    exit 1
+  fi
+}
+
+echo "== install into $prefix"
+run "$tmp/install.log" "$cmake" --install "$build" --prefix "$prefix"
+for f in lib/cmake/mvdc/mvdcConfig.cmake lib/cmake/mvdc/mvdcTargets.cmake include/mvdc/framework/controller.h \
+         include/mvdc/framework/plugin_api.h include/mvdc/layers/virtual_dynamics.h \
+         include/mvdc/virtual_forces/force_error_integral.h; do
+  [[ -f $prefix/$f ]] || { echo "FAILED: $f is not installed" >&2; exit 1; }
+done
+ls "$prefix"/lib/libmvdc.so* >/dev/null
+
+# Only the temporary prefix may provide mvdc: no package registries, no build tree.
+configure() {  # configure SOURCE BINARY
+  run "$2.configure.log" "$cmake" -S "$1" -B "$2" -DCMAKE_BUILD_TYPE="$type" -DCMAKE_CXX_COMPILER="$cxx" \
+    -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+    -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
+  local found
+  found=$(sed -n 's/^mvdc_DIR:PATH=//p' "$2/CMakeCache.txt")
+  [[ $found == "$prefix"/* ]] || { echo "FAILED: $1 found mvdc at '$found', not in $prefix" >&2; exit 1; }
+  run "$2.build.log" "$cmake" --build "$2" -j 2
+}
+
+echo "== consumer: configure + build against the prefix"
+configure "$src/tests/install/consumer" "$tmp/consumer"
+echo "== example plugin: configure + build against the prefix"
+configure "$src/examples/plugins" "$tmp/plugin"
+plugin=$tmp/plugin/deadband_external_force.so
+[[ -f $plugin ]] || { echo "FAILED: $plugin was not built" >&2; exit 1; }
+
+# the example graph, with its plugin path pointed at the plugin just built
+graph=$tmp/deadband_admittance.yaml
+sed "s#^plugins: .*#plugins: [$plugin]#" "$src/examples/plugins/deadband_admittance.yaml" >"$graph"
+grep -qF "plugins: [$plugin]" "$graph" || { echo "FAILED: no plugins: line in the example graph" >&2; exit 1; }
+
+echo "== consumer run"
+"$tmp/consumer/mvdc_consumer" "$src/graphs/mvdfc.yaml" "$graph"
+
+if [[ -x $prefix/bin/mvdc ]]; then
+  echo "== installed mvdc validate (plugin graph)"
+  "$prefix/bin/mvdc" validate "$graph"
+fi
+echo "install test passed"
