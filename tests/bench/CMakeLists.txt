@@ -1,0 +1,34 @@
+# Benchmarks (Google Benchmark) and their assertions. Added by tests/CMakeLists.txt when
+# MVDC_BUILD_BENCHMARKS. scripts/bench.sh builds them in Release and prints the table
+# (docs/performance.md). CTest runs each benchmark once, briefly, to prove it works; only
+# mvdc_bench_check asserts anything (zero allocations per step, bitwise-equal outputs).
+find_package(benchmark REQUIRED)
+
+# the counting allocator must be linked into each executable (it replaces operator new)
+add_executable(mvdc_bench_check bench_check.cc alloc_counter.cc)
+target_link_libraries(mvdc_bench_check PRIVATE mvdc_core)
+
+add_executable(mvdc_bench_graph bench_graph.cc alloc_counter.cc)
+target_link_libraries(mvdc_bench_graph PRIVATE mvdc_core benchmark::benchmark)
+
+set(_mvdc_bench_targets mvdc_bench_check mvdc_bench_graph)
+if(MVDC_BUILD_SIM)
+  add_executable(mvdc_bench_sim bench_sim.cc alloc_counter.cc)
+  target_link_libraries(mvdc_bench_sim PRIVATE mvdc_runner mvdc_sim mvdc_core benchmark::benchmark)
+  list(APPEND _mvdc_bench_targets mvdc_bench_sim)
+endif()
+
+foreach(t IN LISTS _mvdc_bench_targets)
+  target_compile_definitions(${t} PRIVATE MVDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
+  mvdc_set_warnings(${t})
+endforeach()
+
+add_test(NAME bench_check COMMAND mvdc_bench_check)
+# Google Benchmark 1.7.1: --benchmark_min_time is a plain number of seconds
+add_test(NAME bench_graph_smoke COMMAND mvdc_bench_graph --benchmark_min_time=0.01)
+if(MVDC_BUILD_SIM)
+  add_test(NAME bench_sim_smoke COMMAND mvdc_bench_sim --benchmark_min_time=0.01)
+  set_tests_properties(bench_sim_smoke PROPERTIES TIMEOUT 300)
+endif()
+set_tests_properties(bench_graph_smoke PROPERTIES TIMEOUT 300)
