@@ -18,10 +18,14 @@ add_library(mvdc_sim STATIC
   environment.cc
   force_sensor.cc
   proximity_sensor.cc
-  simulation.cc)
+  simulation.cc
+  urdf_arm.cc)
 set_target_properties(mvdc_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(mvdc_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_features(mvdc_sim PUBLIC cxx_std_20)
 target_link_libraries(mvdc_sim PUBLIC PkgConfig::BULLET64 Eigen3::Eigen)
+# URDF arms (sim/urdf_arm.cc): Debian's liburdfdom-dev, through its pkg-config file (urdfdom + console_bridge).
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+target_link_libraries(mvdc_sim PRIVATE PkgConfig::URDFDOM)
 mvdc_set_warnings(mvdc_sim)

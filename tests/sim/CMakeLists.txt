@@ -10,3 +10,7 @@ foreach(name IN ITEMS planar_arm_test free_motion_test contact_test force_sensor
   mvdc_set_warnings(sim_${name})
   gtest_discover_tests(sim_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# URDF arms (sim/urdf_arm.h) and the `type: urdf` robot section.
+mvdc_add_test(sim_urdf_arm_test SOURCES urdf_arm_test.cc LIBS mvdc_sim)
+mvdc_add_test(sim_urdf_scenario_test SOURCES urdf_scenario_test.cc LIBS mvdc_runner)

@@ -1,0 +1,206 @@
+// Serial arms loaded from URDF (urdfdom) into the simulator as a fixed-base btMultiBody.
+//
+// UrdfChain is the model: the chain of joints from the base link to the tool link, read once from
+// the file, with its own forward kinematics, Jacobians and gravity torque (no Bullet). UrdfArm is
+// the simulated robot (a RobotModel) built from a chain.
+//
+// What a URDF becomes (docs/robots.md):
+// - The robot is the subtree under `base_link` (default: the URDF root), welded to the world at
+//   `base_position` (world frame, base axes parallel to the world's).
+// - The degrees of freedom are the revolute, continuous and prismatic joints on the path from the
+//   base link to the tool link, in path order (q_1 nearest the base). Fixed joints on that path
+//   merge their links rigidly into the moving body before them. Every link not on the path (a
+//   hand, fingers, a side branch) is locked rigidly to the path link it hangs from, at joint
+//   position 0 (its mass counts; its joints are not degrees of freedom).
+// - Each moving body's mass, COM and full inertia tensor are the sum of its merged <inertial>s;
+//   the btMultiBody link frame is that body's principal-axis COM frame. A body with no mass gets
+//   1e-6 kg and principal moments below 1e-9 kg*m^2 are raised to 1e-9 (Bullet needs both > 0).
+// - Joint position limits (<limit lower upper>) become btMultiBodyJointLimitConstraints (not for
+//   continuous joints); effort limits clamp the joint torque (see apply_joint_torques). Velocity
+//   limits, <dynamics>, <safety_controller>, <transmission>, <collision> and <visual> are not used:
+//   only the tip sphere around the tool point touches the environment (sim/environment.h).
+// - Angles in rad, lengths in m, torques in N*m (N for prismatic joints).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sim/robot_model.h"
+
+class btMultiBodyJointLimitConstraint;
+
+namespace mvdc::sim {
+
+/// A URDF that cannot be used; what() says which file, link or joint and why.
+class UrdfError : public std::invalid_argument {
+ public:
+  /// What the error is about (a scenario reader points at the matching key).
+  enum class Kind { kFile, kBaseLink, kToolLink, kJoint };
+  UrdfError(Kind kind, const std::string& message) : std::invalid_argument(message), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+/// Joint friction of Gaz et al. (RA-L 2019, Table I), per joint j:
+///   tau_f,j(dq) = phi1/(1 + exp(-phi2 (dq + phi3))) - phi1/(1 + exp(-phi2 phi3)),
+/// a smooth Coulomb-like torque with tau_f(0) = 0 that opposes the motion: the simulated joint
+/// receives -tau_f(dq). N*m, s/rad, rad/s.
+struct JointFriction {
+  JointVector phi1, phi2, phi3;
+  /// The Panda's identified values (7 joints).
+  static JointFriction panda();
+  JointVector torque(const JointVector& dq) const;  ///< tau_f (the arm gets -tau_f)
+};
+
+/// Per moving joint of the chain.
+struct UrdfJoint {
+  std::string name;
+  std::string child_link;
+  bool prismatic = false;
+  bool continuous = false;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< previous joint frame (or base link) -> this joint frame at q = 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< unit, in this joint frame
+  double lower = 0.0, upper = 0.0;   ///< position limits (not for continuous joints)
+  double effort = 0.0;               ///< |tau| limit, N*m or N; 0 = none
+  double velocity = 0.0;             ///< from the URDF, informational (not enforced)
+  // the moving body = the child link and everything rigidly attached to it, in this joint frame
+  double mass = 0.0;                                       ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();           ///< m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       ///< about the COM, kg*m^2
+};
+
+class UrdfChain {
+ public:
+  /// Parses `urdf_path` and extracts the chain base_link -> tool_link (base_link empty: the URDF's
+  /// root link). Throws UrdfError: missing/unreadable file, XML/URDF parse error (urdfdom's message),
+  /// unknown link, tool link not under the base link, floating/planar/mimic joint on the chain,
+  /// a chain without a moving joint, more than kMaxJoints joints.
+  static std::shared_ptr<const UrdfChain> load(const std::string& urdf_path, const std::string& tool_link,
+                                               const std::string& base_link = {});
+
+  int dof() const { return static_cast<int>(joints_.size()); }
+  const std::vector<UrdfJoint>& joints() const { return joints_; }
+  const std::string& path() const { return path_; }
+  const std::string& robot_name() const { return robot_name_; }
+  const std::string& base_link() const { return base_link_; }
+  const std::string& tool_link() const { return tool_link_; }
+  /// Tool-link frame in the last joint frame (fixed joints after the last moving joint).
+  const Eigen::Isometry3d& tool_link_in_last() const { return tool_in_last_; }
+  /// Joints of the robot subtree that are not degrees of freedom (locked at 0 and merged).
+  const std::vector<std::string>& locked_joints() const { return locked_joints_; }
+  /// Every link name in the file, sorted.
+  const std::vector<std::string>& link_names() const { return link_names_; }
+  /// Mass of the links merged into the fixed base (they do not move), kg.
+  double base_mass() const { return base_mass_; }
+
+  /// Joint frames (index 0..dof-1) in the base-link frame at q.
+  void joint_frames(const JointVector& q, std::vector<Eigen::Isometry3d>& frames) const;
+  /// Tool-link frame in the base-link frame at q.
+  Eigen::Isometry3d tool_link_pose(const JointVector& q) const;
+  /// 6 x dof geometric Jacobian of the point p (base-link frame) rigidly attached to the last body:
+  /// rows 0-2 linear velocity, rows 3-5 angular velocity, both in the base-link frame.
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> jacobian(const JointVector& q, const Eigen::Vector3d& p) const;
+  /// G(q) = -sum_b m_b J_cb(q)^T g for gravity g (m/s^2, base-link frame): the torque that holds the
+  /// arm still.
+  JointVector gravity_torque(const JointVector& q, const Eigen::Vector3d& g) const;
+
+ private:
+  UrdfChain() = default;
+  std::string path_, robot_name_, base_link_, tool_link_;
+  std::vector<UrdfJoint> joints_;
+  Eigen::Isometry3d tool_in_last_ = Eigen::Isometry3d::Identity();
+  std::vector<std::string> locked_joints_;
+  std::vector<std::string> link_names_;
+  double base_mass_ = 0.0;
+};
+
+struct UrdfArmParams {
+  std::shared_ptr<const UrdfChain> chain;  ///< required
+  Eigen::Vector3d tool_offset = Eigen::Vector3d::Zero();  ///< tool point in the tool-link frame, m
+  double tip_radius = 0.005;                ///< tip sphere radius, m (> 0)
+  std::vector<std::string> task_axes{"x", "y", "z"};  ///< world axes of the task vector, any of x, y, z once each
+  bool gravity_compensation = true;         ///< robot-side G(q) every physics step
+  bool torque_limits = true;                ///< clamp the joint torque to the URDF effort limits
+  bool joint_limits = true;                 ///< Bullet joint-limit constraints from the URDF
+  std::optional<JointFriction> friction;    ///< joint friction model (off when empty)
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  ///< base link origin, world, m
+};
+
+class UrdfArm final : public RobotModel {
+ public:
+  /// Throws std::invalid_argument on bad parameters (no chain, tip radius <= 0, bad task axes,
+  /// friction sizes).
+  UrdfArm(World& world, UrdfArmParams params);
+  ~UrdfArm() override;
+  UrdfArm(const UrdfArm&) = delete;
+  UrdfArm& operator=(const UrdfArm&) = delete;
+
+  const UrdfArmParams& params() const { return params_; }
+  const UrdfChain& chain() const { return *params_.chain; }
+
+  // RobotModel
+  int dof() const override { return chain().dof(); }
+  int task_axes() const override { return static_cast<int>(axis_index_.size()); }
+  const std::vector<std::string>& axis_names() const override { return params_.task_axes; }
+  JointVector joint_positions() const override;
+  JointVector joint_velocities() const override;
+  void set_joint_state(const JointVector& q, const JointVector& dq) override;
+  /// The controller's torque (N*m), held until the next call. The physics receives
+  ///   clamp(tau + G(q), -effort, effort) - tau_friction(dq)
+  /// i.e. the effort limit applies to the TOTAL motor torque (controller + gravity compensation),
+  /// as on a real joint; the friction is the joint's own and is not limited.
+  void apply_joint_torques(const JointVector& tau) override;
+  const JointVector& commanded_joint_torques() const override { return tau_; }
+  /// The motor torque of the last physics step after the effort clamp (without friction), N*m.
+  const JointVector& applied_joint_torques() const { return applied_; }
+  /// Physics steps in which at least one joint hit its effort limit.
+  long saturated_steps() const { return saturated_steps_; }
+  void set_gravity_compensation(bool on) override { params_.gravity_compensation = on; }
+  bool gravity_compensation() const override { return params_.gravity_compensation; }
+  JointVector gravity_torque() const override;
+  /// Fills q, dq, the tool point on the task axes, its velocity, the task Jacobian and the
+  /// orientation fields (tool-link frame in the world, its angular velocity and J_angular).
+  void fill_state(RobotState& state) const override;
+  Eigen::Vector3d tool_point_world() const override;
+  PointJacobian tool_jacobian_world() const override;
+  AxisVector task_force(const Eigen::Vector3d& f_world) const override;
+  btMultiBody* multibody() override { return mb_.get(); }
+  int tool_link() const override { return dof() - 1; }
+  const btCollisionObject* tool_collider() const override { return tip_.get(); }
+  double tip_radius() const override { return params_.tip_radius; }
+
+  // StepParticipant
+  void before_physics_step(double h) override;
+
+  /// Tool-link frame in the world at q (the orientation the impedance holds).
+  Eigen::Isometry3d tool_link_pose_world(const JointVector& q) const;
+  /// Tool point in the world at q.
+  Eigen::Vector3d tool_point_world(const JointVector& q) const;
+  /// Bullet's world pose of a moving body's principal COM frame (for consistency checks).
+  Eigen::Isometry3d bullet_link_pose(int body) const;
+  /// The principal COM frame of a body in its joint frame (what Bullet's link frame is).
+  const Eigen::Isometry3d& body_com_frame(int body) const { return com_frames_[static_cast<std::size_t>(body)]; }
+
+ private:
+  World& world_;
+  UrdfArmParams params_;
+  std::vector<int> axis_index_;  // world axis (0, 1, 2) of each task axis
+  std::vector<Eigen::Isometry3d> com_frames_;
+  std::unique_ptr<btMultiBody> mb_;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
+  std::unique_ptr<btSphereShape> sphere_;
+  std::unique_ptr<btCompoundShape> tip_shape_;
+  std::unique_ptr<btMultiBodyLinkCollider> tip_;
+  JointVector tau_, applied_;
+  long saturated_steps_ = 0;
+};
+
+}  // namespace mvdc::sim
