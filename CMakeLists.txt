@@ -13,6 +13,7 @@ option(MVDC_BUILD_SIM "Build the Bullet simulator and the mvdc command line tool
 option(MVDC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MVDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MVDC_WERROR "Treat compiler warnings as errors" OFF)
+option(MVDC_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)

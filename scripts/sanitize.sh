@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The whole project and its test suite under AddressSanitizer + UndefinedBehaviorSanitizer
+# (docs/reliability.md): a Debug -O1 build in build-asan/, then ctest; exits non-zero on any
+# failure, a sanitizer report included (UBSan does not recover, ASan aborts; leaks count).
+#   MVDC_SANITIZE_BUILD_DIR  build tree (default: <repo>/build-asan)
+#   MVDC_SANITIZE_CXX        compiler (default: clang++ when installed, else g++)
+#   MVDC_JOBS                parallel jobs (default: 2)
+# Left out, and why:
+#   - the benchmarks (MVDC_BUILD_BENCHMARKS=OFF): timing programs, and bench_check replaces
+#     operator new to count allocations, which fights the sanitizer's allocator; scripts/bench.sh
+#     and scripts/test.sh run them.
+#   - the install test (ctest -LE install): it builds an outside consumer and plugin without the
+#     sanitizer flags against this instrumented libmvdc.so, which cannot link; scripts/test.sh
+#     runs it.
+# Plugins are dlopen'ed MODULE libraries: the in-tree test plugins get the same flags because
+# they are built in this tree (CMAKE_CXX_FLAGS).
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/sanitize_env.sh"
+build=${MVDC_SANITIZE_BUILD_DIR:-$root/build-asan}
+
+start=$SECONDS
+sanitize_configure "$build"
+cmake --build "$build" -j "$jobs"
+echo "sanitize: build ($(basename "$cxx"), $sanitize_flags) took $((SECONDS - start)) s"
+
+start=$SECONDS
+status=0
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE install || status=$?
+echo "sanitize: ctest exited with $status after $((SECONDS - start)) s"
+exit "$status"

@@ -1,0 +1,165 @@
+// Fuzz regressions (docs/reliability.md): every input in tests/fuzz/regressions/<target>/ is
+// replayed through the fuzz target that found it (tests/fuzz/targets.h), and must not be a
+// finding; the inputs of known findings also have a test of their own asserting the right
+// behaviour (a ConfigError with a position), DISABLED_ while the loader still gets it wrong.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "framework/diagnostics.h"
+#include "tests/fuzz/targets.h"
+
+#ifdef MVDC_FUZZ_WITH_SIM
+#include "sim/runner/overrides.h"
+#include "sim/runner/scenario.h"
+#endif
+
+namespace mvdc::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Inputs of a target, sorted; files named *.disabled are known findings still open (each has a
+// DISABLED_ test below) and are left out of the replay until the loader is fixed.
+std::vector<fs::path> inputs(const std::string& target) {
+  std::vector<fs::path> out;
+  const fs::path dir = fs::path(MVDC_FUZZ_REGRESSIONS) / target;
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() != ".disabled" && e.path().filename() != "README.md") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class FuzzRegressions : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { setup_fixture(MVDC_SOURCE_DIR); }
+};
+
+void replay(const std::string& target, Result (*check)(std::string_view)) {
+  for (const fs::path& p : inputs(target)) {
+    SCOPED_TRACE(p.string());
+    const Result r = check(read(p));
+    EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
+  }
+}
+
+TEST_F(FuzzRegressions, GraphInputs) { replay("graph", check_graph); }
+TEST_F(FuzzRegressions, ScenarioInputs) { replay("scenario", check_scenario); }
+TEST_F(FuzzRegressions, ArgumentInputs) { replay("arguments", check_arguments); }
+
+// The harnesses themselves: a good graph is accepted, junk is a ConfigError, not a finding.
+TEST_F(FuzzRegressions, HarnessSmoke) {
+  EXPECT_EQ(check_graph(read(fs::path(MVDC_SOURCE_DIR) / "graphs/mvdfc.yaml")).outcome, Outcome::kAccepted);
+  EXPECT_EQ(check_graph("axes: [x\n").outcome, Outcome::kRejected);
+  EXPECT_EQ(check_graph("plugins: [x.so]\n").outcome, Outcome::kSkipped);
+#ifdef MVDC_FUZZ_WITH_SIM
+  const Result paper = check_scenario(read(fs::path(MVDC_SOURCE_DIR) / "graphs/paper/paper_scenario.yaml"));
+  EXPECT_EQ(paper.outcome, Outcome::kAccepted) << paper.what;
+  EXPECT_EQ(check_scenario("duration: [").outcome, Outcome::kRejected);
+  EXPECT_EQ(check_arguments("duration=2").outcome, Outcome::kAccepted);
+  EXPECT_EQ(check_arguments("=").outcome, Outcome::kRejected);
+#endif
+}
+
+#ifdef MVDC_FUZZ_WITH_SIM
+
+fs::path regression(const std::string& name) { return fs::path(MVDC_FUZZ_REGRESSIONS) / name; }
+
+// A ConfigError whose diagnostics include one at `line` (> 0) of the input.
+void expect_config_error_at(const std::function<void()>& load, int line) {
+  try {
+    load();
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    bool at_line = false;
+    for (const Diagnostic& d : e.diagnostics()) at_line = at_line || (d.mark.line == line && d.mark.column > 0);
+    EXPECT_TRUE(at_line) << "no diagnostic at line " << line << ":\n" << e.what();
+  }
+}
+
+// Finding 1 (fuzz_arguments): a list index too large for unsigned long in a --set path throws
+// std::out_of_range from std::stoul in split_path (sim/runner/overrides.cc), past every
+// `catch (const ConfigError&)`: `mvdc run --set 'events[99999999999999999999].time=1'` ends in
+// "terminate called after throwing an instance of 'std::out_of_range'" instead of exit status 2.
+TEST_F(FuzzRegressions, DISABLED_SetListIndexTooLargeIsAConfigError) {
+  const std::string argument = read(regression("arguments/set_list_index_overflows.disabled"));
+  expect_config_error_at([&] { (void)sim::parse_set_argument(argument); }, 1);
+  setenv("MVDC_FUZZ_STRICT", "1", 1);
+  const Result r = check_arguments(argument);
+  unsetenv("MVDC_FUZZ_STRICT");
+  EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
+}
+
+// Finding 1 through a scenario's `cases:` (the same split_path, reached from load_trees): the
+// error belongs at the key, line 3.
+TEST_F(FuzzRegressions, DISABLED_CaseListIndexTooLargeIsAConfigError) {
+  const std::string path = regression("scenario/case_list_index_overflows.yaml.disabled").string();
+  expect_config_error_at([&] { (void)sim::load_scenario(path, {}); }, 3);
+}
+
+// Finding 2 (fuzz_arguments): a --set value that contains itself through an alias
+// (`description=&a [*a]`) makes record() in sim/runner/overrides.cc recurse until the stack
+// overflows (SIGSEGV). Either outcome is right: accepted (record() stops at a node it has seen)
+// or a ConfigError at the value; never a crash.
+TEST_F(FuzzRegressions, DISABLED_SetValueThatContainsItselfDoesNotCrash) {
+  const std::string argument = read(regression("arguments/set_value_contains_itself.disabled"));
+  setenv("MVDC_FUZZ_STRICT", "1", 1);
+  const Result r = check_arguments(argument);
+  unsetenv("MVDC_FUZZ_STRICT");
+  EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
+}
+
+// Finding 2 through a scenario's `cases:` (line 3: `description: &a [*a]`).
+TEST_F(FuzzRegressions, DISABLED_CaseValueThatContainsItselfDoesNotCrash) {
+  const std::string path = regression("scenario/case_value_contains_itself.yaml.disabled").string();
+  try {
+    (void)sim::load_scenario(path, {});
+  } catch (const ConfigError& e) {
+    SUCCEED() << e.what();  // the scenario misses duration, robot and controller anyway
+  }
+}
+
+// Finding 3 (fuzz_arguments, a timeout): a 470-byte --set value whose lists share nodes through
+// aliases (`[&a0 [1, 1], &a1 [*a0, *a0], ... &a25 [*a24, *a24]]`) makes record() visit 2^26
+// nodes and store a MarkOverrides entry for each (minutes and gigabytes). Must load in well under
+// a second (record() visits each node once).
+TEST_F(FuzzRegressions, DISABLED_SetValueSharingNodesLoadsQuickly) {
+  const std::string argument = read(regression("arguments/set_value_shares_nodes_exponentially.disabled"));
+  setenv("MVDC_FUZZ_STRICT", "1", 1);
+  const auto start = std::chrono::steady_clock::now();
+  const Result r = check_arguments(argument);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  unsetenv("MVDC_FUZZ_STRICT");
+  EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
+  EXPECT_LT(seconds, 2.0);
+}
+
+// Finding 3 through a scenario's `cases:`.
+TEST_F(FuzzRegressions, DISABLED_CaseValueSharingNodesLoadsQuickly) {
+  const std::string path = regression("scenario/case_value_shares_nodes_exponentially.yaml.disabled").string();
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW((void)sim::load_scenario(path, {}), ConfigError);  // no duration, robot, controller
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+}
+
+#endif  // MVDC_FUZZ_WITH_SIM
+
+}  // namespace
+}  // namespace mvdc::fuzz
