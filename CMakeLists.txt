@@ -30,6 +30,7 @@ add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_cor
 if(MVDC_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
+  add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
   add_subdirectory(sim/cli)       # the mvdc command line tool
 endif()
 

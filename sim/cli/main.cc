@@ -14,6 +14,7 @@
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
 #include "framework/reference_doc.h"
+#include "sim/analysis/commands.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
@@ -185,6 +186,24 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>_sweep)");
   sweep_cmd->add_flag("--traces", traces, "also write every run's trace, summary and plot under DIR/runs/<run>/");
 
+  mvdc::analysis::AnalyzeCommand analyze_opts;
+  auto* analyze_cmd = app.add_subcommand("analyze", "linearize the in-contact loop: poles, damping and delay margin per axis (docs/analysis.md)");
+  analyze_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
+  analyze_cmd->add_option("--case", cases, "analyse only this case (repeatable)");
+  analyze_cmd->add_option("--set", sets, "override PATH=VALUE before validation (repeatable)");
+  analyze_cmd->add_option("--format", analyze_opts.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+
+  mvdc::analysis::StabilityMapCommand map_opts;
+  auto* map_cmd = app.add_subcommand("stability-map", "grid of (parameter, dead time) -> predicted (and --simulate: simulated) stability; CSV + PNG");
+  map_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
+  map_cmd->add_option("--param", map_opts.param, "PATH=v1,v2,... the parameter axis (case=a,b,...: the scenario's cases)")->required();
+  map_cmd->add_option("--delay", map_opts.delay, "FROM:TO:STEP force-sensor dead times, s")->required();
+  map_cmd->add_flag("--simulate", map_opts.simulate, "also simulate every cell and judge sustained oscillation");
+  map_cmd->add_option("--case", cases, "the case to map (default: the first)");
+  map_cmd->add_option("--set", sets, "override PATH=VALUE for every cell (repeatable)");
+  map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
+  map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -201,6 +220,8 @@ int main(int argc, char** argv) {
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot);
     if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces);
+    if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
+    if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
   } catch (const mvdc::ConfigError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

@@ -1,0 +1,12 @@
+# mvdc_analysis: linearization of a scenario's in-contact loop, delay margins, stability maps
+# (docs/analysis.md).
+add_library(mvdc_analysis STATIC
+  analyze.cc
+  commands.cc
+  delay_margin.cc
+  linearize.cc
+  stability_map.cc
+)
+target_link_libraries(mvdc_analysis PUBLIC mvdc_runner mvdc_sim mvdc_core)
+target_include_directories(mvdc_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+mvdc_set_warnings(mvdc_analysis)

@@ -1,0 +1,72 @@
+#include "sim/analysis/commands.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "sim/analysis/analyze.h"
+#include "sim/analysis/stability_map.h"
+
+namespace mvdc::analysis {
+
+int analyze_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
+                    const AnalyzeCommand& command) {
+  if (command.format != "text" && command.format != "json") {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--format " + command.format), 1, 1}, "",
+                                  "expected text or json"}});
+  }
+  auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
+  std::vector<AnalysisReport> reports;
+  for (const auto& c : loaded) reports.push_back(analyze_case(c));  // every case, or the first error
+  std::cout << (command.format == "json" ? report_json(reports) : report_text(reports));
+  return 0;
+}
+
+int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
+                          const StabilityMapCommand& command, const std::atomic<bool>* cancel) {
+  namespace fs = std::filesystem;
+  StabilityMapOptions o;
+  o.param = sim::parse_sweep_param(command.param);
+  o.delays = parse_delay_range(command.delay);
+  o.scenario = {sets, cases};
+  if (cases.size() > 1 || (o.param.path == "case" && !cases.empty())) {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "", "a stability map is drawn for one case"}});
+  }
+  o.simulate = command.simulate;
+  o.jobs = command.jobs;
+  o.out_dir = command.out_dir.empty() ? (fs::path("out") / (fs::path(scenario).stem().string() + "_stability_map")).string() : command.out_dir;
+  o.cancel = cancel;
+  std::string note;
+  auto cells = stability_map(scenario, o, note);
+  if (cancel && cancel->load()) {
+    std::cerr << "mvdc: interrupted; no map written\n";
+    return 130;
+  }
+  // a compact table: margin per value, and the simulated boundary
+  fmt::print("{:<24} {:>14} {:>14} {:>18}\n", o.param.path.size() > 24 ? "value" : o.param.path, "margin [ms]", "contin. [ms]",
+             o.simulate ? "sim. boundary [ms]" : "");
+  const std::size_t nd = o.delays.size();
+  for (std::size_t i = 0; i < o.param.values.size(); ++i) {
+    const MapCell& first = cells[i * nd];
+    std::string boundary;
+    if (o.simulate) {
+      boundary = "none in range";
+      for (std::size_t j = 0; j < nd; ++j) {
+        if (!cells[i * nd + j].verdict.unstable) continue;
+        boundary = fmt::format("{:.1f}..{:.1f}", j ? cells[i * nd + j - 1].dead_time * 1e3 : 0.0, cells[i * nd + j].dead_time * 1e3);
+        break;
+      }
+    }
+    auto ms = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v * 1e3) : std::string("inf"); };
+    fmt::print("{:<24} {:>14} {:>14} {:>18}\n", first.value, ms(first.margin), ms(first.continuous_margin), boundary);
+  }
+  std::cout << "map in " << (fs::path(o.out_dir) / "stability_map.csv").string();
+  if (note.empty()) std::cout << " and " << (fs::path(o.out_dir) / "stability_map.png").string();
+  std::cout << '\n';
+  if (!note.empty()) std::cerr << "  " << note << '\n';
+  return 0;
+}
+
+}  // namespace mvdc::analysis

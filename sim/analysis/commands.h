@@ -1,0 +1,28 @@
+// The `mvdc analyze` and `mvdc stability-map` subcommands (called from sim/cli/main.cc).
+// Bad input throws mvdc::ConfigError (exit status 2); other failures std::exception (1).
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace mvdc::analysis {
+
+struct AnalyzeCommand {
+  std::string format = "text";      ///< text | json
+};
+
+struct StabilityMapCommand {
+  std::string param;                ///< PATH=v1,v2,...
+  std::string delay;                ///< FROM:TO:STEP
+  bool simulate = false;
+  int jobs = 2;
+  std::string out_dir;              ///< default out/<scenario>_stability_map
+};
+
+int analyze_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
+                    const AnalyzeCommand& command);
+int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
+                          const StabilityMapCommand& command, const std::atomic<bool>* cancel);
+
+}  // namespace mvdc::analysis

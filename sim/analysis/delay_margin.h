@@ -1,0 +1,57 @@
+// Delay margin of a linear loop closed through one dead time (docs/analysis.md).
+//
+// Continuous time:  x' = A x + B u,  y = C x,  u(t) = y(t - T)      (u, y: m-vectors)
+//   characteristic function  det(sI - A) det(I - e^{-sT} H(s)) = P(s) + Q(s) e^{-sT} (m = 1),
+//   H(s) = C (sI - A)^-1 B. A root on the imaginary axis s = j w needs e^{jwT} to be an eigenvalue
+//   of H(jw): |lambda(H(jw))| = 1 (the crossing frequencies; for m = 1 the roots of
+//   |P(jw)|^2 - |Q(jw)|^2) and T = (arg lambda + 2 pi k) / w. The smallest such T >= 0 is where a
+//   loop that is stable at T = 0 first loses stability.
+// Discrete time:  x[k+1] = Phi x[k] + Gamma u[k],  y[k] = C x[k],  u[k] = y[k - n]
+//   the same on the unit circle z = e^{j theta}: |lambda(H(e^{j theta}))| = 1, n = arg lambda / theta.
+#pragma once
+
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace mvdc::analysis {
+
+struct Crossing {
+  double frequency = 0.0;  ///< w, rad/s (continuous) or theta / dt (discrete)
+  double delay = 0.0;      ///< smallest T >= 0 at which the root sits at j w, s
+};
+
+struct DelayMargin {
+  enum class Kind {
+    kFinite,                ///< stable at T = 0, loses stability at `margin`
+    kDelayIndependent,      ///< stable at T = 0 and no crossing: stable for every T
+    kUnstableWithoutDelay,  ///< unstable already at T = 0 (margin = 0)
+  };
+  Kind kind = Kind::kDelayIndependent;
+  double margin = std::numeric_limits<double>::infinity();  ///< s
+  double frequency = std::numeric_limits<double>::quiet_NaN();  ///< rad/s of the destabilizing root
+  std::vector<Crossing> crossings;  ///< every imaginary-axis crossing found, by frequency
+};
+
+std::string kind_name(DelayMargin::Kind kind);
+
+/// Eigenvalues of A + B C (the loop at T = 0).
+Eigen::VectorXcd closed_loop_poles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C);
+
+/// Continuous-time delay margin. Frequencies are scanned on a log grid spanning the open- and
+/// closed-loop pole magnitudes (x1e-4 .. x1e3) and refined by bisection.
+DelayMargin continuous_delay_margin(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C);
+
+/// Discrete-time delay margin of the sampled loop with period dt: margin = n_c dt with n_c the
+/// (fractional) smallest delay in samples at which a root reaches the unit circle.
+DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
+                                  double dt);
+
+/// Largest |z| of the sampled loop closed through exactly n samples of delay (augmented
+/// shift-register model): < 1 means stable.
+double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C, int n);
+
+}  // namespace mvdc::analysis

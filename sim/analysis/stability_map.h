@@ -1,0 +1,68 @@
+// `mvdc stability-map`: (parameter value, dead time) -> predicted stable / unstable and margin;
+// optionally every cell simulated and judged by the sustained-oscillation criterion below.
+// Writes DIR/stability_map.csv and DIR/stability_map.png (docs/analysis.md).
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "sim/runner/scenario.h"
+#include "sim/runner/sweep.h"
+
+namespace mvdc::analysis {
+
+/// Sustained oscillation in a simulated run: the contact force on the metrics axis is non-finite;
+/// or its peak-to-peak over the last `window` s exceeds `floor` N and either is at least `ratio`
+/// times its peak-to-peak over the window `gap` s earlier (an oscillation that does not decay) or
+/// the contact opens (force 0) within that last window (a bouncing limit cycle, whatever its trend).
+struct OscillationCriterion {
+  double window = 0.5;  ///< s
+  double gap = 1.0;     ///< s
+  double floor = 0.05;  ///< N
+  double ratio = 0.9;
+};
+
+struct SimulatedVerdict {
+  bool unstable = false;
+  double late_p2p = 0.0;     ///< N, the last window
+  double earlier_p2p = 0.0;  ///< N, the window `gap` earlier
+  bool contact_opened = false;  ///< the force reached 0 in the last window
+};
+
+/// Runs the case (no files) and judges it.
+SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& scenario, const OscillationCriterion& criterion = {},
+                                    const std::atomic<bool>* cancel = nullptr);
+
+/// Parses FROM:TO:STEP (s) into the list of dead times. Throws ConfigError.
+std::vector<double> parse_delay_range(const std::string& argument);
+
+struct StabilityMapOptions {
+  sim::SweepParam param;           ///< PATH=v1,v2,... (PATH "case": the values name the scenario's cases)
+  std::vector<double> delays;      ///< s
+  sim::ScenarioOptions scenario;   ///< --set and --case (one case)
+  bool simulate = false;
+  int jobs = 1;
+  std::string out_dir;
+  OscillationCriterion criterion;
+  bool progress = true;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct MapCell {
+  std::string value;      ///< the parameter's value text
+  double dead_time = 0.0; ///< s
+  double margin = 0.0;    ///< s, predicted (sampled loop); inf when delay-independent
+  double continuous_margin = 0.0;
+  bool predicted_stable = false;
+  bool simulated = false;
+  SimulatedVerdict verdict;
+};
+
+/// Computes the grid, writes the CSV and the PNG (the PNG only when gnuplot is there; `plot_note`
+/// says why not). Throws ConfigError for bad input.
+std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& options, std::string& plot_note);
+
+std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells);
+
+}  // namespace mvdc::analysis

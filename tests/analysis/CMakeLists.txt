@@ -1,0 +1,15 @@
+# The stability analysis: closed-form delay margins, the paper scenario against simulation, bad input.
+add_library(mvdc_test_opaque_plugin MODULE opaque_plugin.cc)
+target_link_libraries(mvdc_test_opaque_plugin PRIVATE mvdc_core)
+set_target_properties(mvdc_test_opaque_plugin PROPERTIES
+  PREFIX "" OUTPUT_NAME opaque_plugin LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+mvdc_set_warnings(mvdc_test_opaque_plugin)
+
+mvdc_add_test(analysis_tests SOURCES delay_margin_test.cc analyze_test.cc LIBS mvdc_analysis)
+target_compile_definitions(analysis_tests PRIVATE OPAQUE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_opaque_plugin>"
+                                                  MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(analysis_tests mvdc_test_opaque_plugin mvdc)
+
+# The paper scenario's predicted margins against simulated boundaries (bisection, ~30 runs of 3 s).
+mvdc_add_test(analysis_validation_tests SOURCES validation_test.cc LIBS mvdc_analysis)

@@ -1,0 +1,198 @@
+// The analysis of scenario cases: the paper scenario's operating point and margins, a single
+// admittance layer against its closed form, bad input, and the CLI.
+#include <sys/wait.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "framework/diagnostics.h"
+#include "sim/analysis/analyze.h"
+#include "sim/runner/scenario.h"
+#include "tests/runner/test_paths.h"
+
+namespace mvdc::analysis {
+namespace {
+
+using test::source_path;
+
+sim::ScenarioCase load_one(const std::string& file, const std::vector<std::string>& sets = {}, const std::string& c = {}) {
+  sim::ScenarioOptions o;
+  o.sets = sets;
+  if (!c.empty()) o.cases = {c};
+  return sim::load_scenario(file, o).front();
+}
+
+std::string write_file(const test::TempDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kSingleAdmittance = R"(duration: 3.0
+robot:
+  type: planar_2link
+  link_lengths: [0.5, 0.5]
+  link_masses: [1.0, 1.0]
+  tip_radius: 0.005
+  gravity_compensation: true
+  initial_tool_position: [0.5, -0.45]
+environment:
+  objects:
+    spring:
+      type: box
+      center: [0.5, 0.0, -0.55]
+      size: [0.4, 0.2, 0.1]
+      stiffness: 5000
+      damping: 0
+sensors:
+  force:
+    dead_time: 0.01
+controller:
+  axes: [x, z]
+  control_period: 0.001
+  nodes:
+    target:
+      type: target
+      position: [0.5, -0.51]
+    admittance:
+      type: virtual_dynamics
+      reference: target
+      mass: 1
+      stiffness: 500
+      damping_ratio: 0.5
+      virtual_forces:
+        - type: delayed_external_force
+    impedance:
+      type: impedance
+      reference: admittance
+      stiffness: 1000000
+      damping_ratio: 1
+      mass: 0.333
+)";
+
+TEST(Analyze, PaperScenarioOperatingPointAndInertia) {
+  const AnalysisReport r = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
+  const auto& op = r.lin.op;
+  EXPECT_NEAR(op.contact_force[1], 10.0, 1e-9);  // the integral holds F_d
+  EXPECT_NEAR(op.contact_force[0], 0.0, 1e-12);
+  EXPECT_NEAR(op.penetration, 10.0 / 50000.0, 1e-12);
+  EXPECT_NEAR(op.tool_position[0], 0.5, 1e-12);
+  EXPECT_NEAR(op.tool_position[1], -0.5 - 10.0 / 50000.0, 1e-12);
+  EXPECT_EQ(op.object, "workpiece");
+  ASSERT_EQ(r.axes.size(), 2u);
+  EXPECT_NEAR(r.axes[1].task_inertia, 0.333, 0.002);  // measured by tests/sim at the pressing pose
+  EXPECT_FALSE(r.axes[0].force_loop);
+  EXPECT_TRUE(r.axes[1].force_loop);
+  EXPECT_EQ(r.continuous.kind, DelayMargin::Kind::kFinite);
+  EXPECT_EQ(r.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_TRUE(r.configured_stable);  // zeta = 3 holds 10 N at T = 10 ms (the paper)
+  EXPECT_GT(r.sampled.margin, 0.010);
+  for (const AxisReport& ax : r.axes) {
+    for (const auto& p : ax.poles) EXPECT_LT(p.real(), 0.0);
+  }
+}
+
+TEST(Analyze, MarginGrowsWithDamping) {
+  double previous = 0.0;
+  for (int zeta = 1; zeta <= 4; ++zeta) {
+    const AnalysisReport r = analyze_case(load_one(source_path("graphs/paper/damping_sweep.yaml"), {}, "zeta_" + std::to_string(zeta)));
+    EXPECT_GT(r.sampled.margin, previous) << zeta;
+    previous = r.sampled.margin;
+  }
+}
+
+// One admittance layer pressing a spring through the dead time, the robot following it rigidly
+// (K_di = 1e6 N/m): M s^2 + D s + K + k e^{-sT} = 0 with k = K_di K_e / (K_di + K_e).
+TEST(Analyze, SingleAdmittanceLayerMatchesClosedFormCriticalDelay) {
+  test::TempDir dir;
+  const AnalysisReport r = analyze_case(load_one(write_file(dir, "single.yaml", kSingleAdmittance)));
+  const double M = 1.0, K = 500.0, D = 2.0 * 0.5 * std::sqrt(K * M), Ke = 5000.0, Kdi = 1e6;
+  const double k = Kdi * Ke / (Kdi + Ke);
+  const double b = D * D - 2.0 * M * K, c = K * K - k * k;
+  const double w = std::sqrt((-b + std::sqrt(b * b - 4.0 * M * M * c)) / (2.0 * M * M));
+  const std::complex<double> e = -std::complex<double>(K - M * w * w, D * w) / k;
+  double phase = std::fmod(-std::arg(e), 2.0 * std::numbers::pi);
+  if (phase < 0.0) phase += 2.0 * std::numbers::pi;
+  const double expected = phase / w;
+  ASSERT_EQ(r.continuous.kind, DelayMargin::Kind::kFinite);
+  EXPECT_NEAR(r.continuous.margin, expected, 0.01 * expected);
+  std::printf("[ closed form ] single admittance on a 5 kN/m spring: T* %.4f ms, continuous analysis %.4f ms, sampled %.4f ms\n",
+              expected * 1e3, r.continuous.margin * 1e3, r.sampled.margin * 1e3);
+}
+
+TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
+  try {
+    analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.45]"}));
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("no contact at the operating point"), std::string::npos) << what;
+    EXPECT_NE(what.find("nodes.target.position"), std::string::npos) << what;
+    EXPECT_NE(what.find(": error: "), std::string::npos) << what;
+    EXPECT_GT(e.diagnostics().front().mark.line, 0) << what;
+  }
+}
+
+TEST(Analyze, PluginForceIsRefusedByName) {
+  test::TempDir dir;
+  std::string text = kSingleAdmittance;
+  text.replace(text.find("        - type: delayed_external_force"), std::string("        - type: delayed_external_force").size(),
+               "        - type: opaque_force");
+  text.replace(text.find("  control_period: 0.001"), std::string("  control_period: 0.001").size(),
+               std::string("  control_period: 0.001\n  plugins: [\"") + OPAQUE_PLUGIN_PATH + "\"]");
+  const std::string file = write_file(dir, "plugin.yaml", text);
+  try {
+    analyze_case(load_one(file));
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'opaque_force'"), std::string::npos) << what;
+    EXPECT_NE(what.find("node 'admittance'"), std::string::npos) << what;
+    EXPECT_NE(what.find("cannot linearize"), std::string::npos) << what;
+    EXPECT_NE(what.find("plugin.yaml:"), std::string::npos) << what;
+  }
+}
+
+int run_cli(const std::string& args, std::string& out, std::string& err, const test::TempDir& dir) {
+  const std::string cmd = std::string(MVDC_CLI) + " " + args + " >" + (dir / "out.txt") + " 2>" + (dir / "err.txt");
+  const int status = std::system(cmd.c_str());
+  out = test::read_text(dir / "out.txt");
+  err = test::read_text(dir / "err.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(AnalyzeCli, JsonHasTheMarginPerAxisAndBadInputExitsTwo) {
+  test::TempDir dir;
+  std::string out, err;
+  ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/damping_sweep.yaml") + " --case zeta_1 --format json", out, err, dir), 0) << err;
+  EXPECT_NE(out.find("\"delay_margin_s\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"axis\": \"z\", \"force_loop\": true"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"axis\": \"x\", \"force_loop\": false, \"delay_independent\": true, \"delay_margin_s\": null"), std::string::npos) << out;
+  ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml"), out, err, dir), 0) << err;
+  EXPECT_NE(out.find("delay margin:"), std::string::npos) << out;
+  EXPECT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") + " --set 'controller.nodes.target.position=[0.5, -0.45]'",
+                    out, err, dir), 2);
+  EXPECT_NE(err.find(": error: "), std::string::npos) << err;
+  EXPECT_NE(err.find("no contact"), std::string::npos) << err;
+}
+
+TEST(StabilityMapCli, PredictionOnlyWritesCsv) {
+  test::TempDir dir;
+  std::string out, err;
+  ASSERT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
+                        " --case zeta_1 --param controller.nodes.admittance.damping_ratio=1,3 --delay 0:0.03:0.01 --out " + (dir / "map"),
+                    out, err, dir), 0) << err;
+  const std::string csv = test::read_text(dir / "map/stability_map.csv");
+  EXPECT_EQ(csv.rfind("controller.nodes.admittance.damping_ratio,dead_time_s,predicted_margin_s", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4) << csv;
+  EXPECT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") + " --param x=1 --delay 0:-1:1 --out " + (dir / "m2"),
+                    out, err, dir), 2);
+}
+
+}  // namespace
+}  // namespace mvdc::analysis
