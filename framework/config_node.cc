@@ -108,7 +108,7 @@ namespace {
 ConfigNode parse_text(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   try {
-    return ConfigNode(YAML::Load(text), file, "");
+    return ConfigNode(YAML::Load(text), file, "", SourceMark{file, 1, 1});
   } catch (const YAML::Exception& e) {
     throw ConfigError({Diagnostic{to_mark(e.mark, file), "", fmt::format("YAML syntax: {}", e.msg)}});
   }
@@ -132,6 +132,11 @@ ConfigNode load_yaml_string(const std::string& text, const std::string& name) {
 
 MappingReader::MappingReader(const ConfigNode& node, Diagnostics& diagnostics)
     : node_(node), diagnostics_(diagnostics) {
+  // an empty value or an empty file reads as an empty mapping: its missing keys are reported
+  if (node.is_null()) {
+    ok_ = true;
+    return;
+  }
   if (!node.is_map()) {
     diagnostics_.error(node.mark(), node.path(), fmt::format("expected a mapping, found {}", node.describe()));
     return;

@@ -15,12 +15,25 @@ enum Fault : std::uint32_t {
   kFaultBadForceSignal = 1u << 2,   ///< wrong size or non-finite force: virtual objects held
   kFaultNonFiniteState = 1u << 3,   ///< a node or virtual force produced a non-finite value: held
   kFaultNonFiniteCommand = 1u << 4, ///< a command node produced a non-finite value: zero torque
+  kFaultStaleForce = 1u << 5,       ///< no new force sample for safety.max_force_age periods: virtual objects held
+  kFaultBadProximity = 1u << 6,     ///< a proximity reading was NaN or negative: treated as no reading / 0
+  kFaultPluginError = 1u << 7,      ///< a node or virtual force threw inside the step: its output zeroed / held
+};
+
+/// Limit bits: a safety limit acted this step (not a fault; the command was shaped).
+enum Limit : std::uint32_t {
+  kLimitNone = 0,
+  kLimitTorque = 1u << 0,         ///< a joint torque was saturated at safety.max_torque
+  kLimitTorqueRate = 1u << 1,     ///< a joint torque change was limited by safety.max_torque_rate
+  kLimitVirtualSpeed = 1u << 2,   ///< a virtual object's speed was clamped
+  kLimitVirtualOffset = 1u << 3,  ///< a virtual object was pulled back to safety.max_offset from the tool
 };
 
 struct ControlOutput {
   AxisVector task_force;  ///< commanded force at the tool, N, world frame, graph axes
   JointVector torque;     ///< joint torque to add on top of the robot's gravity compensation, N*m
   std::uint32_t faults = kFaultNone;  ///< Fault bits of this step
+  std::uint32_t limits = kLimitNone;  ///< Limit bits of this step
 
   bool ok() const { return faults == kFaultNone; }
 };

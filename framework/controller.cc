@@ -1,6 +1,8 @@
 #include "framework/controller.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,17 +17,36 @@ std::span<double> slice(std::vector<double>& pool, std::size_t offset, std::size
 
 }  // namespace
 
+namespace {
+// Checks the graph's per-joint limits against the robot's joint count before any state exists.
+int checked_joints(const Graph& graph, int joints) {
+  if (joints <= 0 || joints > kMaxJoints) {
+    throw std::invalid_argument(fmt::format("joint count {} is outside 1..{}", joints, kMaxJoints));
+  }
+  const auto& limit = graph.safety().max_torque;
+  if (limit.size() > 1 && static_cast<int>(limit.size()) != joints) {
+    throw ConfigError({Diagnostic{graph.safety().max_torque_mark, "safety.max_torque",
+                                  fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)",
+                                              limit.size(), joints)}});
+  }
+  return joints;
+}
+}  // namespace
+
 Controller::Controller(std::shared_ptr<const Graph> graph, int joints)
     : graph_(graph ? std::move(graph) : throw std::invalid_argument("Controller needs a graph")),
-      state_(*graph_, joints > 0 && joints <= kMaxJoints
-                          ? joints
-                          : throw std::invalid_argument(fmt::format("joint count {} is outside 1..{}", joints, kMaxJoints))) {}
+      state_(*graph_, checked_joints(*graph_, joints)) {}
 
 bool Controller::check_robot(const RobotState& robot) const {
   const int axes = graph_->axes();
   const int joints = state_.joints;
   if (robot.q.size() != joints || robot.dq.size() != joints || robot.x.size() != axes ||
       robot.dx.size() != axes || robot.J.rows() != axes || robot.J.cols() != joints) {
+    return false;
+  }
+  if (robot.has_orientation &&
+      (robot.J_angular.cols() != joints || !robot.J_angular.allFinite() || !robot.orientation.coeffs().allFinite() ||
+       !robot.angular_velocity.allFinite())) {
     return false;
   }
   return robot.q.allFinite() && robot.dq.allFinite() && robot.x.allFinite() && robot.dx.allFinite() &&
@@ -70,6 +91,10 @@ void Controller::reset(const RobotState& robot) {
   state_.output.task_force.setZero();
   state_.output.torque.setZero();
   state_.output.faults = kFaultNone;
+  state_.output.limits = kLimitNone;
+  state_.last_torque.setZero();
+  state_.force_age = 0;
+  state_.last_force_sample = 0;
   state_.steps = 0;
   update_observables();
 }
@@ -86,7 +111,13 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
     for (const GraphForce& force : node.forces) {
       AxisVector& value = state_.force_value[k++];
       ForceContext context{robot, sensors, state_.sensed_force[i], state_.motion[i], reference, dt};
-      force.impl->compute(context, slice(state_.pool, force.state_offset, force.state_size), value);
+      try {
+        force.impl->compute(context, slice(state_.pool, force.state_offset, force.state_size), value);
+      } catch (...) {
+        // a plugin that throws: its force is zero this period (no exception leaves the step)
+        state_.output.faults |= kFaultPluginError;
+        value.setZero();
+      }
       if (!value.allFinite()) {
         state_.output.faults |= kFaultNonFiniteState;
         value.setZero();
@@ -99,35 +130,86 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
     const GraphNode& node = nodes[i];
     if (node.role == NodeRole::kCommand) continue;
     const NodeMotion* reference = node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
-    node.impl->advance(reference, state_.force_sum[i], dt, state_.motion[i],
-                       slice(state_.pool, node.state_offset, node.state_size));
+    const std::span<double> node_state = slice(state_.pool, node.state_offset, node.state_size);
+    try {
+      node.impl->advance(reference, state_.force_sum[i], dt, state_.motion[i], node_state);
+    } catch (...) {
+      state_.output.faults |= kFaultPluginError;
+    }
     NodeMotion& m = state_.motion[i];
     if (!m.x.allFinite() || !m.dx.allFinite() || !m.ddx.allFinite()) state_.output.faults |= kFaultNonFiniteState;
+    const SafetyLimits& safety = graph_->safety();
+    if (node.role == NodeRole::kVirtual && safety.limits_virtual_objects()) {
+      LimitContext context{reference, state_.tool_position[i], safety.max_virtual_speed, safety.max_offset};
+      const unsigned acted = node.impl->limit(context, m, node_state);
+      if (acted & kNodeLimitSpeed) state_.output.limits |= kLimitVirtualSpeed;
+      if (acted & kNodeLimitOffset) state_.output.limits |= kLimitVirtualOffset;
+    }
   }
 }
 
-void Controller::compute_command(const RobotState& robot, double dt) {
+void Controller::compute_command(const RobotState& robot, double dt, bool held) {
   const auto& nodes = graph_->nodes();
-  state_.output.task_force.setZero();
-  state_.output.torque.setZero();
+  ControlOutput& out = state_.output;
+  out.task_force.setZero();
+  out.torque.setZero();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
     if (node.role != NodeRole::kCommand) continue;
-    const NodeMotion& reference = state_.motion[static_cast<std::size_t>(node.reference)];
-    CommandContext context{robot, reference, state_.tool_position[i], state_.tool_velocity[i], state_.jacobian[i], dt};
-    state_.node_task_force.setZero(node.axes());
-    JointVector torque = JointVector::Zero(state_.joints);
-    node.impl->command(context, slice(state_.pool, node.state_offset, node.state_size), state_.node_task_force, torque);
-    for (int a = 0; a < node.axes(); ++a) {
-      state_.output.task_force[node.axis_index[static_cast<std::size_t>(a)]] += state_.node_task_force[a];
+    const NodeMotion* reference = &state_.motion[static_cast<std::size_t>(node.reference)];
+    if (held) {
+      // virtual objects hold: follow the reference's position at rest
+      state_.held_reference.x = reference->x;
+      state_.held_reference.dx.setZero(reference->x.size());
+      state_.held_reference.ddx.setZero(reference->x.size());
+      reference = &state_.held_reference;
     }
-    state_.output.torque += torque;
+    CommandContext context{robot, *reference, state_.tool_position[i], state_.tool_velocity[i], state_.jacobian[i], dt};
+    state_.node_task_force.setZero(node.axes());
+    state_.node_torque.setZero(state_.joints);
+    try {
+      node.impl->command(context, slice(state_.pool, node.state_offset, node.state_size), state_.node_task_force,
+                         state_.node_torque);
+    } catch (...) {
+      out.faults |= kFaultPluginError;
+      state_.node_task_force.setZero();
+      state_.node_torque.setZero();
+    }
+    for (int a = 0; a < node.axes(); ++a) {
+      out.task_force[node.axis_index[static_cast<std::size_t>(a)]] += state_.node_task_force[a];
+    }
+    out.torque += state_.node_torque;
   }
-  if (!state_.output.torque.allFinite() || !state_.output.task_force.allFinite()) {
-    state_.output.faults |= kFaultNonFiniteCommand;
-    state_.output.torque.setZero();
-    state_.output.task_force.setZero();
+  if (!out.torque.allFinite() || !out.task_force.allFinite()) {
+    out.faults |= kFaultNonFiniteCommand;
+    out.torque.setZero();
+    out.task_force.setZero();
   }
+  apply_torque_limits(dt);
+}
+
+void Controller::apply_torque_limits(double dt) {
+  ControlOutput& out = state_.output;
+  const SafetyLimits& safety = graph_->safety();
+  // rate first (real arms reject discontinuities), then saturation
+  if (safety.max_torque_rate > 0.0) {
+    const double step = safety.max_torque_rate * dt;
+    for (int j = 0; j < state_.joints; ++j) {
+      const double lo = state_.last_torque[j] - step, hi = state_.last_torque[j] + step;
+      if (out.torque[j] < lo || out.torque[j] > hi) {
+        out.torque[j] = std::clamp(out.torque[j], lo, hi);
+        out.limits |= kLimitTorqueRate;
+      }
+    }
+  }
+  for (int j = 0; j < state_.joints; ++j) {
+    const double m = state_.max_torque[j];
+    if (std::abs(out.torque[j]) > m) {
+      out.torque[j] = std::clamp(out.torque[j], -m, m);
+      out.limits |= kLimitTorque;
+    }
+  }
+  state_.last_torque = out.torque;
 }
 
 void Controller::update_observables() {
@@ -140,14 +222,43 @@ void Controller::update_observables() {
   }
 }
 
-const ControlOutput& Controller::step(const RobotState& robot, const SensorSignals& sensors, double dt) {
+bool Controller::check_force(const SensorSignals& sensors) {
+  const SafetyLimits& safety = graph_->safety();
+  if (sensors.force.size() != graph_->axes() || !sensors.force.allFinite()) return false;
+  if (safety.max_force > 0.0 && sensors.force.cwiseAbs().maxCoeff() > safety.max_force) return false;
+  if (safety.max_force_age > 0) {
+    if (sensors.force_sample != state_.last_force_sample || state_.steps == 0) {
+      state_.last_force_sample = sensors.force_sample;
+      state_.force_age = 0;
+    } else if (++state_.force_age >= safety.max_force_age) {
+      state_.output.faults |= kFaultStaleForce;
+      return false;
+    }
+  }
+  return true;
+}
+
+const ControlOutput& Controller::step(const RobotState& robot, const SensorSignals& raw_sensors, double dt) {
   ControlOutput& out = state_.output;
   out.faults = kFaultNone;
+  out.limits = kLimitNone;
   if (!check_robot(robot)) {
+    // no trustworthy state to act on: no torque (the robot keeps compensating its gravity)
     out.faults |= kFaultBadRobotState;
     out.task_force.setZero();
     out.torque.setZero();
+    state_.last_torque.setZero();
     return out;
+  }
+  // proximity: NaN is no reading, a negative distance is touching
+  SensorSignals& sensors = state_.sensors;
+  sensors.force = raw_sensors.force;
+  sensors.force_sample = raw_sensors.force_sample;
+  for (std::size_t p = 0; p < sensors.proximity.size(); ++p) {
+    double d = raw_sensors.proximity[p];
+    if (std::isnan(d)) { d = std::numeric_limits<double>::infinity(); out.faults |= kFaultBadProximity; }
+    else if (d < 0.0) { d = 0.0; out.faults |= kFaultBadProximity; }
+    sensors.proximity[p] = d;
   }
   gather_tool(robot);
   // the number of control periods in dt (a missed cycle counts twice)
@@ -155,16 +266,16 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   const double ratio = dt / period;
   const double periods = std::round(ratio);
   const bool period_ok = std::isfinite(ratio) && periods >= 1.0 && std::abs(ratio - periods) <= 1e-6 * periods;
-  const bool force_ok = sensors.force.size() == graph_->axes() && sensors.force.allFinite();
   if (!period_ok) out.faults |= kFaultBadPeriod;
-  if (!force_ok) out.faults |= kFaultBadForceSignal;
+  const bool force_ok = check_force(sensors);
+  if (!force_ok && !(out.faults & kFaultStaleForce)) out.faults |= kFaultBadForceSignal;
   if (period_ok && force_ok) {
     const long count = static_cast<long>(periods);
     for (long s = 0; s < count; ++s) advance_virtual(robot, sensors, period);
     state_.steps += static_cast<std::uint64_t>(count);
   }
-  // with bad inputs the virtual objects hold and the command nodes keep following them
-  compute_command(robot, period);
+  // with bad inputs the virtual objects hold and the command nodes follow them at rest
+  compute_command(robot, period, !(period_ok && force_ok));
   update_observables();
   return out;
 }

@@ -47,7 +47,9 @@ class Controller {
   bool check_robot(const RobotState& robot) const;
   void gather_tool(const RobotState& robot);
   void advance_virtual(const RobotState& robot, const SensorSignals& sensors, double dt);
-  void compute_command(const RobotState& robot, double dt);
+  bool check_force(const SensorSignals& sensors);
+  void compute_command(const RobotState& robot, double dt, bool held);
+  void apply_torque_limits(double dt);
   void update_observables();
 
   std::shared_ptr<const Graph> graph_;

@@ -7,9 +7,10 @@ namespace mvdc {
 
 Graph::Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_ptr<const Registry> registry,
              std::vector<std::string> axis_names, double control_period, std::vector<GraphNode> nodes,
-             std::string source)
+             std::string source, SafetyLimits safety)
     : plugins_(std::move(plugins)), registry_(std::move(registry)), axis_names_(std::move(axis_names)),
-      control_period_(control_period), nodes_(std::move(nodes)), source_(std::move(source)) {
+      control_period_(control_period), nodes_(std::move(nodes)), source_(std::move(source)),
+      safety_(std::move(safety)) {
   // lay out the state pool and the observables once
   std::size_t offset = 0;
   for (GraphNode& node : nodes_) {

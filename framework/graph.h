@@ -8,6 +8,7 @@
 
 #include "framework/node.h"
 #include "framework/param_decl.h"
+#include "framework/safety_limits.h"
 #include "framework/virtual_force.h"
 
 namespace mvdc {
@@ -47,7 +48,7 @@ class Graph {
  public:
   Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_ptr<const Registry> registry,
         std::vector<std::string> axis_names,
-        double control_period, std::vector<GraphNode> nodes, std::string source);
+        double control_period, std::vector<GraphNode> nodes, std::string source, SafetyLimits safety = {});
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
   ~Graph();
@@ -61,6 +62,7 @@ class Graph {
   /// Every virtual force's observable, "node.label.value", in node then force order.
   const std::vector<std::string>& observable_names() const { return observable_names_; }
   const std::string& source() const { return source_; }         ///< file it was built from
+  const SafetyLimits& safety() const { return safety_; }
   /// The types the graph was built with (built-ins and its plugins').
   const Registry& registry() const { return *registry_; }
 
@@ -74,6 +76,7 @@ class Graph {
   std::size_t state_size_ = 0;
   std::vector<std::string> observable_names_;
   std::string source_;
+  SafetyLimits safety_;
 };
 
 }  // namespace mvdc

@@ -35,8 +35,10 @@ struct NodeDraft {
     ConfigNode config;
     const VirtualForceType* type = nullptr;
     ParamValues params;
+    bool clean = true;
   };
   std::vector<ForceDraft> forces;
+  bool clean = true;  // its own keys read without error: its factory may run
 };
 
 std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnostics) {
@@ -73,6 +75,7 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     if (!reader.ok()) continue;
     NodeDraft::ForceDraft force;
     force.config = entry;
+    const std::size_t errors_at_start = diagnostics.size();
     auto type_node = reader.require("type", "a virtual force type");
     if (!type_node) { reader.finish(); continue; }
     auto type_name = read_string(*type_node, diagnostics);
@@ -100,6 +103,7 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     }
     force.params = read_params(force.type->params, reader, axes, diagnostics);
     reader.finish();
+    force.clean = diagnostics.size() == errors_at_start;
     draft.forces.push_back(std::move(force));
   }
 }
@@ -142,6 +146,9 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     }
   }
 
+  SafetyLimits safety;
+  if (auto safety_node = top.take("safety")) read_safety_limits(*safety_node, safety, diagnostics);
+
   // plugins first, so their types are known to the nodes
   // declared before the registry so that, on every return path, the registry (holding plugin
   // code) and every object built from it are destroyed before the plugins are unloaded
@@ -180,6 +187,7 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
         if (std::any_of(drafts.begin(), drafts.end(), [&](const NodeDraft& d) { return d.name == draft.name; })) {
           continue;  // duplicate key, already reported by the reader
         }
+        const std::size_t errors_at_start = diagnostics.size();
         MappingReader reader(value, diagnostics);
         if (!reader.ok()) continue;
         auto type_node = reader.require("type", "a node type");
@@ -235,8 +243,11 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
         if (draft.type->role == NodeRole::kVirtual) {
           if (auto forces = reader.take("virtual_forces")) read_forces(*forces, registry, axes, draft, diagnostics);
         }
+        const std::size_t errors_before_params = diagnostics.size();
         draft.params = read_params(draft.type->params, reader, axes, diagnostics);
         reader.finish();
+        // the node's own parameters are usable when they and its structure read cleanly
+        draft.clean = diagnostics.size() == errors_before_params && errors_before_params == errors_at_start;
         drafts.push_back(std::move(draft));
       }
     }
@@ -288,13 +299,31 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     const bool has_command = std::any_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) {
       return d.type && d.type->role == NodeRole::kCommand;
     });
-    if (!drafts.empty() && !has_command) {
+    const bool all_typed = std::all_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) { return d.type != nullptr; });
+    if (!drafts.empty() && !has_command && all_typed) {
       diagnostics.error(nodes_node->mark(), nodes_node->path(),
                         "the graph has no command node (type impedance) to turn its motion into torque");
     }
     if (drafts.empty()) diagnostics.error(nodes_node->mark(), nodes_node->path(), "the graph has no nodes");
   }
-  if (diagnostics.size() != errors_before) return nullptr;
+  if (diagnostics.size() != errors_before) {
+    // still run the type-specific checks of every node and force that read cleanly, so all the
+    // errors of a file come out in one pass; nothing is kept
+    for (NodeDraft& d : drafts) {
+      if (!d.type || d.axis_names.empty()) continue;
+      if (d.clean) {
+        BuildContext ctx{d.params, d.axis_names, control_period, diagnostics, d.config, d.name};
+        auto discarded = d.type->make(ctx);
+      }
+      for (auto& f : d.forces) {
+        if (!f.clean) continue;
+        const std::string full = d.name + "." + f.label;
+        BuildContext fctx{f.params, d.axis_names, control_period, diagnostics, f.config, full};
+        auto discarded = f.type->make(fctx);
+      }
+    }
+    return nullptr;
+  }
 
   // evaluation order: by depth from the sources, file order within a depth
   std::vector<int> depth(drafts.size(), 0);
@@ -336,7 +365,7 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   }
   if (diagnostics.size() != errors_before) return nullptr;
   return std::make_shared<const Graph>(std::move(plugins), std::move(registry_owner), axis_names, control_period, std::move(nodes),
-                                       root.file() ? *root.file() : std::string());
+                                       root.file() ? *root.file() : std::string(), std::move(safety));
 }
 
 std::shared_ptr<const Graph> load_graph_file(const std::string& path) {

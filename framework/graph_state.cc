@@ -1,5 +1,7 @@
 #include "framework/graph_state.h"
 
+#include <limits>
+
 namespace mvdc {
 
 GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count) {
@@ -31,6 +33,13 @@ GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count
   node_task_force.setZero(graph.axes());
   output.task_force.setZero(graph.axes());
   output.torque.setZero(joint_count);
+  node_torque.setZero(joint_count);
+  sensors = SensorSignals(graph.axes());
+  held_reference.resize(graph.axes());
+  max_torque = JointVector::Constant(joint_count, std::numeric_limits<double>::infinity());
+  const auto& limit = graph.safety().max_torque;
+  for (int j = 0; j < joint_count && !limit.empty(); ++j) max_torque[j] = limit.size() == 1 ? limit[0] : limit[static_cast<std::size_t>(j)];
+  last_torque.setZero(joint_count);
 }
 
 }  // namespace mvdc

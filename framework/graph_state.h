@@ -6,6 +6,7 @@
 
 #include "framework/control_output.h"
 #include "framework/graph.h"
+#include "framework/sensor_signals.h"
 
 namespace mvdc {
 
@@ -24,6 +25,15 @@ struct GraphState {
   std::vector<AxisVector> tool_velocity;
   std::vector<TaskJacobian> jacobian;     ///< per node: Jacobian rows of its axes
   AxisVector node_task_force;
+  JointVector node_torque;
+  SensorSignals sensors;                  ///< the step's inputs after sanitizing (proximity)
+  NodeMotion held_reference;              ///< a reference at rest, while virtual objects hold
+
+  // safety state
+  JointVector max_torque;                 ///< per joint, N*m (+inf = none)
+  JointVector last_torque;                ///< the previous step's output, for the rate limit
+  std::uint64_t last_force_sample = 0;
+  long force_age = 0;                     ///< periods since the force sample counter last changed
 
   ControlOutput output;
   std::uint64_t steps = 0;  ///< control periods advanced since reset

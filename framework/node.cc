@@ -12,6 +12,8 @@ void Node::command(const CommandContext&, std::span<double>, AxisVector& task_fo
   task_force.setZero();
 }
 
+unsigned Node::limit(const LimitContext&, NodeMotion&, std::span<double>) const { return kNodeLimitNone; }
+
 void VirtualForce::reset(std::span<double> state) const { std::fill(state.begin(), state.end(), 0.0); }
 
 void VirtualForce::observe(std::span<const double>, std::span<double> out) const {

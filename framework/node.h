@@ -40,6 +40,17 @@ struct CommandContext {
   double dt;                       ///< control period, s
 };
 
+/// Inputs of the virtual-object limits (graph `safety:`), applied after each advance.
+struct LimitContext {
+  const NodeMotion* reference;
+  const AxisVector& tool_position;  ///< m, node axes
+  double max_speed;                 ///< m/s, 0 = none
+  double max_offset;                ///< m from the tool, 0 = none
+};
+
+/// Which limit acted (bits).
+enum NodeLimit : unsigned { kNodeLimitNone = 0, kNodeLimitSpeed = 1, kNodeLimitOffset = 2 };
+
 class Node {
  public:
   virtual ~Node() = default;
@@ -55,6 +66,9 @@ class Node {
   /// and zeroed).
   virtual void command(const CommandContext& context, std::span<double> state,
                        AxisVector& task_force, JointVector& torque) const;
+  /// Virtual objects: clamps the motion to the limits (consistently with the node's own state);
+  /// returns the NodeLimit bits that acted. Default: no limits.
+  virtual unsigned limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const;
   /// Values derived at build time, for `mvdc graph` (e.g. {"damping", "diag(44.7, 44.7)"}).
   virtual std::vector<std::pair<std::string, std::string>> derived_values() const { return {}; }
 };

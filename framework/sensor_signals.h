@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <limits>
 
 #include "framework/types.h"
@@ -18,6 +19,9 @@ struct SensorSignals {
   AxisVector force;  ///< N, size = task axes
   /// Proximity distances in m along each channel's direction; +infinity means nothing in range.
   std::array<double, kMaxProximityChannels> proximity;
+  /// Increments with every new force sample (0 = not counted). With safety.max_force_age set, a
+  /// counter that stops changing for that many periods makes the force stale.
+  std::uint64_t force_sample = 0;
 
   SensorSignals() { proximity.fill(std::numeric_limits<double>::infinity()); }
   explicit SensorSignals(int axes) : SensorSignals() { force.setZero(axes); }

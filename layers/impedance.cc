@@ -43,8 +43,10 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
   task_force.noalias() -= gains_.stiffness * (context.tool_position - ref.x);
   torque.noalias() = context.jacobian.transpose() * task_force;
 
-  const bool hold_orientation = gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0;
-  if (hold_orientation && robot.has_orientation) {
+  // the orientation is held when asked and the robot state carries it (checked at reset)
+  const bool hold_orientation = (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) &&
+                                robot.has_orientation && robot.J_angular.cols() == robot.q.size();
+  if (hold_orientation) {
     const Eigen::Quaterniond held(state[kMaxJoints + 0], state[kMaxJoints + 1], state[kMaxJoints + 2],
                                   state[kMaxJoints + 3]);
     Eigen::Quaterniond error = robot.orientation * held.conjugate();

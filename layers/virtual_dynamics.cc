@@ -35,6 +35,28 @@ void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& for
   self.ddx = reference->ddx + dde;
 }
 
+unsigned VirtualDynamics::limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const {
+  unsigned acted = kNodeLimitNone;
+  const double speed = self.dx.norm();
+  if (context.max_speed > 0.0 && speed > context.max_speed) {
+    self.dx *= context.max_speed / speed;
+    acted |= kNodeLimitSpeed;
+  }
+  AxisVector offset = self.x - context.tool_position;
+  const double distance = offset.norm();
+  if (context.max_offset > 0.0 && distance > context.max_offset) {
+    self.x = context.tool_position + offset * (context.max_offset / distance);
+    acted |= kNodeLimitOffset;
+  }
+  if (acted != kNodeLimitNone) {
+    // keep the relative state consistent with the clamped motion
+    Eigen::Map<Eigen::VectorXd> e(state.data(), axes_), de(state.data() + axes_, axes_);
+    e = self.x - context.reference->x;
+    de = self.dx - context.reference->dx;
+  }
+  return acted;
+}
+
 NodeType virtual_dynamics_type() {
   NodeType t;
   t.name = "virtual_dynamics";

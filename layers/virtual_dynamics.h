@@ -22,6 +22,7 @@ class VirtualDynamics final : public Node {
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
   void advance(const NodeMotion* reference, const AxisVector& force, double dt, NodeMotion& self,
                std::span<double> state) const override;
+  unsigned limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const override;
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
     return {{"damping", format_matrix(damping_) + " N*s/m"}};
   }

@@ -61,6 +61,7 @@ void Simulation::advance(const JointVector& tau) {
   true_force_world_ = environment_->contact_force();
   true_force_ = robot_->task_force(true_force_world_);
   sensed_.force = force_sensor_->update(true_force_);
+  ++sensed_.force_sample;  // one new sample per control period
   measure_proximity();
 }
 

@@ -23,7 +23,9 @@ void DelayedExternalForce::do_compute(const ForceContext& context, std::span<dou
   // the oldest slot is the sample of `delay_` periods ago
   const std::size_t read = (write + 1) % slots;
   for (std::size_t a = 0; a < n; ++a) {
-    filter[a] += alpha_ * (ring[read * n + a] - filter[a]);
+    const double u = ring[read * n + a];
+    // without a filter the output is the delayed sample itself, bit for bit
+    filter[a] = alpha_ == 1.0 ? u : filter[a] + alpha_ * (u - filter[a]);
     force[static_cast<Eigen::Index>(a)] = gain_[static_cast<Eigen::Index>(a)] * filter[a];
   }
   index = static_cast<double>(read);

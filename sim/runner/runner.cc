@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -61,8 +62,49 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   for (std::size_t p = 0; p < c.proximity.size(); ++p) l.columns.push_back(fmt::format("proximity.{}", p));
   l.columns.push_back("contact");
   l.columns.push_back("faults");
+  l.columns.push_back("limits");
   return l;
 }
+
+// What the controller sees: the sensors' output with the active injected faults applied.
+class FaultInjector {
+ public:
+  explicit FaultInjector(const std::vector<EventSpec>& events) {
+    for (const EventSpec& e : events) if (e.action == EventSpec::Action::kFault) faults_.push_back({e, false, {}});
+  }
+  void apply(double t, const SensorSignals& real, SensorSignals& seen) {
+    seen = real;
+    for (Active& a : faults_) {
+      const EventSpec& e = a.event;
+      const bool on = t + 1e-9 >= e.time && t + 1e-9 < e.time + e.duration;
+      if (!on) { a.started = false; continue; }
+      if (!a.started) { a.held = real; a.started = true; }  // the last value before the fault
+      const bool force = e.sensor == EventSpec::Sensor::kForce;
+      const int count = force ? static_cast<int>(real.force.size()) : kMaxProximityChannels;
+      for (int k = 0; k < count; ++k) {
+        if (e.channel >= 0 && k != e.channel) continue;
+        double& value = force ? seen.force[k] : seen.proximity[static_cast<std::size_t>(k)];
+        const double held = force ? a.held.force[k] : a.held.proximity[static_cast<std::size_t>(k)];
+        switch (e.fault) {
+          case EventSpec::Fault::kNaN: value = std::numeric_limits<double>::quiet_NaN(); break;
+          case EventSpec::Fault::kFreeze:
+          case EventSpec::Fault::kDropout: value = held; break;
+          case EventSpec::Fault::kSpike: value += e.magnitude; break;
+        }
+      }
+      // a dropout delivers no new samples: the counter stops
+      if (force && e.fault == EventSpec::Fault::kDropout) seen.force_sample = a.held.force_sample;
+    }
+  }
+
+ private:
+  struct Active {
+    EventSpec event;
+    bool started;
+    SensorSignals held;
+  };
+  std::vector<Active> faults_;
+};
 
 }  // namespace
 
@@ -129,6 +171,8 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   result.case_name = c.name;
   std::vector<double> row(layout.columns.size());
   std::size_t next_event = 0;
+  FaultInjector injector(c.events);
+  SensorSignals seen(axes);
   const auto wall_start = std::chrono::steady_clock::now();
   const bool tty = options.progress && ::isatty(STDERR_FILENO);
   long last_percent = -1;
@@ -138,12 +182,14 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     // scheduled events at or before this control instant
     while (next_event < c.events.size() && c.events[next_event].time <= t + 1e-9) {
       const EventSpec& e = c.events[next_event++];
+      if (e.action == EventSpec::Action::kFault) continue;  // applied by the injector
       const auto id = ids[static_cast<std::size_t>(e.object_index)];
       if (e.action == EventSpec::Action::kRemove) sim.environment().remove(id);
       else sim.environment().insert(id);
     }
     sim.fill_state(robot);
-    const SensorSignals& sensed = sim.sensed();
+    injector.apply(t, sim.sensed(), seen);
+    const SensorSignals& sensed = seen;
     const ControlOutput& out = controller.step(robot, sensed, c.control_period);
     if (!out.ok()) ++result.fault_steps;
     const AxisVector& true_force = sim.true_force();
@@ -172,6 +218,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       for (std::size_t p = 0; p < c.proximity.size(); ++p) row[col++] = sensed.proximity[p];
       row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
       row[col++] = static_cast<double>(out.faults);
+      row[col++] = static_cast<double>(out.limits);
       trace->row(row);
     }
     sim.advance(out.torque);

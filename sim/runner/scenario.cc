@@ -164,6 +164,48 @@ void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
   r.finish();
 }
 
+void read_fault(MappingReader& r, const ConfigNode& kind, EventSpec& e, const ScenarioCase& c, Diagnostics& d) {
+  e.action = EventSpec::Action::kFault;
+  if (auto name = read_string(kind, d)) {
+    const std::vector<std::string> kinds{"nan", "freeze", "dropout", "spike"};
+    const auto it = std::find(kinds.begin(), kinds.end(), *name);
+    if (it == kinds.end()) d.error(kind.mark(), kind.path(), fmt::format("unknown fault '{}'; valid faults: {}", *name, join_names(kinds)));
+    else e.fault = static_cast<EventSpec::Fault>(it - kinds.begin());
+  }
+  if (auto n = r.require("sensor", "force or proximity")) {
+    if (auto name = read_string(*n, d)) {
+      if (*name == "force") e.sensor = EventSpec::Sensor::kForce;
+      else if (*name == "proximity") e.sensor = EventSpec::Sensor::kProximity;
+      else d.error(n->mark(), n->path(), fmt::format("unknown sensor '{}'; valid sensors: force, proximity", *name));
+    }
+  }
+  if (auto n = r.require("duration", "s")) {
+    if (auto v = read_positive(*n, d)) e.duration = *v;
+  }
+  if (auto n = r.take("magnitude")) {
+    if (auto v = read_number(*n, d)) e.magnitude = *v;
+  } else if (e.fault == EventSpec::Fault::kSpike) {
+    d.error(r.node().mark(), r.node().child_path("magnitude"), "missing required key (a spike adds this to the signal)");
+  }
+  if (auto n = r.take("channel")) {
+    // a force axis by name, or a proximity channel by index
+    if (e.sensor == EventSpec::Sensor::kForce) {
+      if (auto name = read_string(*n, d); name && c.graph) {
+        const auto& axes = c.graph->axis_names();
+        const auto it = std::find(axes.begin(), axes.end(), *name);
+        if (it == axes.end()) d.error(n->mark(), n->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
+        else e.channel = static_cast<int>(it - axes.begin());
+      }
+    } else if (auto v = read_integer(*n, d)) {
+      if (*v < 0 || *v >= static_cast<long>(c.proximity.size())) {
+        d.error(n->mark(), n->path(), fmt::format("no proximity channel {} ({} configured)", *v, c.proximity.size()));
+      } else {
+        e.channel = static_cast<int>(*v);
+      }
+    }
+  }
+}
+
 void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
   if (!list.is_sequence()) {
     d.error(list.mark(), list.path(), fmt::format("expected a list of events, found {}", list.describe()));
@@ -178,18 +220,25 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
     }
     auto remove = r.take("remove");
     auto insert = r.take("insert");
-    const std::optional<ConfigNode>& which = remove ? remove : insert;
-    if (remove && insert) d.error(insert->mark(), insert->path(), "an event either removes or inserts one object");
-    if (!which) {
-      d.error(list.at(i).mark(), list.at(i).child_path("remove"), "missing required key (remove: OBJECT or insert: OBJECT)");
-    } else if (auto name = read_string(*which, d)) {
-      e.action = remove ? EventSpec::Action::kRemove : EventSpec::Action::kInsert;
-      e.object = *name;
-      for (std::size_t k = 0; k < c.objects.size(); ++k) if (c.objects[k].name == *name) e.object_index = static_cast<int>(k);
-      if (e.object_index < 0) {
-        std::vector<std::string> names;
-        for (const auto& o : c.objects) names.push_back(o.name);
-        d.error(which->mark(), which->path(), fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
+    auto fault = r.take("fault");
+    const int kinds = (remove ? 1 : 0) + (insert ? 1 : 0) + (fault ? 1 : 0);
+    if (kinds > 1) {
+      d.error(list.at(i).mark(), list.at(i).path(), "an event either removes or inserts one object, or injects one fault");
+    } else if (kinds == 0) {
+      d.error(list.at(i).mark(), list.at(i).child_path("remove"), "missing required key (remove: OBJECT, insert: OBJECT or fault: KIND)");
+    } else if (fault) {
+      read_fault(r, *fault, e, c, d);
+    } else {
+      const ConfigNode& which = remove ? *remove : *insert;
+      if (auto name = read_string(which, d)) {
+        e.action = remove ? EventSpec::Action::kRemove : EventSpec::Action::kInsert;
+        e.object = *name;
+        for (std::size_t k = 0; k < c.objects.size(); ++k) if (c.objects[k].name == *name) e.object_index = static_cast<int>(k);
+        if (e.object_index < 0) {
+          std::vector<std::string> names;
+          for (const auto& o : c.objects) names.push_back(o.name);
+          d.error(which.mark(), which.path(), fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
+        }
       }
     }
     r.finish();

@@ -36,9 +36,15 @@ struct ProximitySpec {
 
 struct EventSpec {
   double time = 0.0;  ///< s
-  enum class Action { kRemove, kInsert } action = Action::kRemove;
+  enum class Action { kRemove, kInsert, kFault } action = Action::kRemove;
   std::string object;
   int object_index = -1;
+  // fault injection (action kFault): what the controller sees from `time` for `duration`
+  enum class Fault { kNaN, kFreeze, kDropout, kSpike } fault = Fault::kNaN;
+  enum class Sensor { kForce, kProximity } sensor = Sensor::kForce;
+  double duration = 0.0;   ///< s
+  double magnitude = 0.0;  ///< spike: added to every selected value (N, or m for proximity)
+  int channel = -1;        ///< force: axis index (-1 = all axes); proximity: channel (-1 = all)
 };
 
 struct OutputSpec {

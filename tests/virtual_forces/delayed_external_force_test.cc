@@ -99,10 +99,6 @@ TEST_P(DelayedExternalForceShift, ShiftsByTheDeadTime) {
 
 // With no filter and gain 1 the delayed force must be the sample of step k - n bit for bit.
 TEST_P(DelayedExternalForceShift, IsABitwiseExactShift) {
-  GTEST_SKIP() << "framework bug, virtual_forces/delayed_external_force.cc:100: without a filter (alpha = 1) "
-                  "the output is y + 1 * (u - y), not u; after a large sample a small one loses its low bits "
-                  "(measured: 46 of 300 steps differ, up to 3e6 ulp). Fix: y = (alpha == 1) ? u : y + alpha (u - y). "
-                  "Remove this skip when fixed.";
   const ShiftResult r = run_shift(GetParam());
   EXPECT_EQ(r.mismatches, 0) << "worst " << r.worst_ulps << " ulp";
 }
