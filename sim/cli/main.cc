@@ -1,4 +1,4 @@
-// mvdc: validate, list, run and sweep controller graphs and scenarios.
+// mvdc: validate, list, run, sweep and analyze controller graphs and scenarios.
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
 // 1 any other failure, 130 interrupted (SIGINT; finished cases are kept whole).
 #include <csignal>
@@ -140,7 +140,8 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   check_writable(out_dir);
   auto runs = mvdc::sim::run_sweep(scenario, o);
   if (g_cancel.load()) {
-    std::cerr << "mvdc: interrupted; no summary written\n";
+    std::cerr << "mvdc: interrupted; the " << runs.size() << " finished runs are in "
+              << (fs::path(out_dir) / "summary.partial.csv").string() << '\n';
     return kExitInterrupted;
   }
   std::cout << runs.size() << " runs; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';

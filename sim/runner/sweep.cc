@@ -148,9 +148,13 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   bool complete = true;
   for (const auto& r : runs) complete = complete && r.result.completed;
   if (!complete) {
-    // interrupted: keep nothing half-done; finished runs' own files (--traces) stay whole
+    // interrupted: the finished runs are kept in summary.partial.csv (never summary.csv, so a
+    // partial table cannot pass for the whole one); their own files (--traces) are whole
     std::vector<SweepRun> finished;
     for (auto& r : runs) if (r.result.completed) finished.push_back(std::move(r));
+    if (!o.out_dir.empty()) {
+      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true));
+    }
     return finished;
   }
   if (!o.out_dir.empty()) {

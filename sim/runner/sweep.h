@@ -39,7 +39,8 @@ struct SweepRun {
 
 /// Loads and validates every run of this shard first (all errors before any run), then runs them
 /// on `jobs` threads and writes out_dir/summary.csv atomically. Shard 1 of N writes the header,
-/// the others only rows, so `cat` of the shards in order is the unsharded table.
+/// the others only rows, so `cat` of the shards in order is the unsharded table. When cancelled,
+/// the finished runs go to out_dir/summary.partial.csv instead, and only they are returned.
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);
 
 /// summary.csv text for runs (with the header when `header`).

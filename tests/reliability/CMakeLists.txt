@@ -6,3 +6,7 @@ set_target_properties(mvdc_test_misbehaving_plugin PROPERTIES PREFIX "lib")
 mvdc_add_test(reliability_tests SOURCES faults_test.cc safety_limits_test.cc fault_injection_test.cc LIBS mvdc_runner)
 target_compile_definitions(reliability_tests PRIVATE MVDC_MISBEHAVING_PLUGIN="$<TARGET_FILE:mvdc_test_misbehaving_plugin>")
 add_dependencies(reliability_tests mvdc_test_misbehaving_plugin)
+
+mvdc_add_test(interrupt_tests SOURCES interrupt_test.cc)
+target_compile_definitions(interrupt_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(interrupt_tests mvdc)
