@@ -105,15 +105,56 @@ std::string ConfigNode::describe() const {
 }
 
 namespace {
+
+// Depth-first walk with the current path on a stack: a node on its own path is a cycle.
+bool walk_tree(const YAML::Node& node, std::vector<YAML::Node>& path, std::size_t& visits, std::size_t limit,
+               std::string& problem) {
+  if (++visits > limit) {
+    problem = fmt::format("the document expands to more than {} values (YAML aliases)", limit);
+    return false;
+  }
+  for (const YAML::Node& p : path) {
+    if (p.is(node)) {
+      problem = "a YAML alias makes a value contain itself";
+      return false;
+    }
+  }
+  if (!node.IsSequence() && !node.IsMap()) return true;
+  path.push_back(node);
+  bool ok = true;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; ok && i < node.size(); ++i) ok = walk_tree(node[i], path, visits, limit, problem);
+  } else {
+    for (auto it = node.begin(); ok && it != node.end(); ++it) {
+      ok = walk_tree(it->first, path, visits, limit, problem) && walk_tree(it->second, path, visits, limit, problem);
+    }
+  }
+  path.pop_back();
+  return ok;
+}
+
 ConfigNode parse_text(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
+  YAML::Node root;
   try {
-    return ConfigNode(YAML::Load(text), file, "", SourceMark{file, 1, 1});
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError({Diagnostic{to_mark(e.mark, file), "", fmt::format("YAML syntax: {}", e.msg)}});
   }
+  const std::string problem = check_tree_shape(root);
+  if (!problem.empty()) throw ConfigError({Diagnostic{SourceMark{file, 1, 1}, "", problem}});
+  return ConfigNode(root, file, "", SourceMark{file, 1, 1});
 }
+
 }  // namespace
+
+std::string check_tree_shape(const YAML::Node& root, std::size_t limit) {
+  std::vector<YAML::Node> path;
+  std::size_t visits = 0;
+  std::string problem;
+  walk_tree(root, path, visits, limit, problem);
+  return problem;
+}
 
 ConfigNode load_yaml_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -65,7 +65,13 @@ class ConfigNode {
   std::shared_ptr<const MarkOverrides> overrides_;
 };
 
-/// Parses a YAML file. A missing file or a syntax error throws ConfigError with its position.
+/// Checks that a parsed tree is a finite tree: YAML aliases may make a value contain itself, or
+/// share nodes so often that walking it would take exponential time. Returns "" when fine, else
+/// what is wrong. At most `limit` node visits.
+std::string check_tree_shape(const YAML::Node& root, std::size_t limit = 1000000);
+
+/// Parses a YAML file. A missing file, a syntax error or a value that contains itself (aliases)
+/// throws ConfigError with its position.
 ConfigNode load_yaml_file(const std::string& path);
 /// Parses YAML text; `name` stands for the file name in messages.
 ConfigNode load_yaml_string(const std::string& text, const std::string& name);

@@ -25,7 +25,8 @@ bool split_path(const std::string& path, std::vector<Segment>& out) {
       const std::size_t close = part.find(']', at);
       if (part[at] != '[' || close == std::string::npos || close == at + 1) return false;
       const std::string digits = part.substr(at + 1, close - at - 1);
-      if (digits.find_first_not_of("0123456789") != std::string::npos) return false;
+      // at most 9 digits: any real list is shorter, and std::stoul cannot overflow
+      if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
       seg.indices.push_back(std::stoul(digits));
       at = close + 1 < part.size() ? close + 1 : std::string::npos;
     }
@@ -36,19 +37,29 @@ bool split_path(const std::string& path, std::vector<Segment>& out) {
   return !out.empty();
 }
 
-// Records the position of `value` and of everything inside it.
-void record(const YAML::Node& value, const Override& o, MarkOverrides& marks) {
+// Records the position of `value` and of everything inside it, each node once (YAML aliases can
+// share a node many times over, or make a list that contains itself).
+void record(const YAML::Node& value, const Override& o, MarkOverrides& marks, std::vector<YAML::Node>& seen) {
+  for (const YAML::Node& n : seen) {
+    if (n.is(value)) return;
+  }
+  seen.push_back(value);
   SourceMark m = o.mark;
   if (o.value_file && value.Mark().line >= 0) m = SourceMark{o.value_file, value.Mark().line + 1, value.Mark().column + 1};
   marks.entries.emplace_back(value, m);
   if (value.IsSequence()) {
-    for (std::size_t i = 0; i < value.size(); ++i) record(value[i], o, marks);
+    for (std::size_t i = 0; i < value.size(); ++i) record(value[i], o, marks, seen);
   } else if (value.IsMap()) {
     for (auto it = value.begin(); it != value.end(); ++it) {
-      record(it->first, o, marks);
-      record(it->second, o, marks);
+      record(it->first, o, marks, seen);
+      record(it->second, o, marks, seen);
     }
   }
+}
+
+void record(const YAML::Node& value, const Override& o, MarkOverrides& marks) {
+  std::vector<YAML::Node> seen;
+  record(value, o, marks, seen);
 }
 
 }  // namespace
@@ -70,6 +81,9 @@ Override parse_set_argument(const std::string& argument) {
     o.value = YAML::Load(argument.substr(eq + 1));
   } catch (const YAML::Exception& e) {
     throw ConfigError({Diagnostic{o.mark, o.path, fmt::format("YAML syntax in the value: {}", e.msg)}});
+  }
+  if (const std::string problem = check_tree_shape(o.value, 100000); !problem.empty()) {
+    throw ConfigError({Diagnostic{o.mark, o.path, problem}});
   }
   return o;
 }

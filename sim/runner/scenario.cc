@@ -103,10 +103,11 @@ void read_environment(const ConfigNode& node, std::vector<ObjectSpec>& objects, 
     MappingReader objects_reader(*list, d);
     if (objects_reader.ok()) {
       for (const auto& [key, value] : list->entries()) {
-        objects_reader.allow(key.text());
-        if (std::any_of(objects.begin(), objects.end(), [&](const ObjectSpec& o) { return o.name == key.text(); })) continue;
+        const std::string name = key.text();
+        objects_reader.allow(name);
+        if (std::any_of(objects.begin(), objects.end(), [&](const ObjectSpec& o) { return o.name == name; })) continue;
         ObjectSpec o;
-        read_object(key.text(), value, o, d);
+        read_object(name, value, o, d);
         objects.push_back(o);
       }
     }
