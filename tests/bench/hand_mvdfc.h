@@ -186,7 +186,8 @@ class HandMvdfc {
       const long count = static_cast<long>(periods);
       for (long s = 0; s < count; ++s) advance(in);
     }
-    command(in);
+    // with bad inputs the virtual objects hold and the impedance follows its reference at rest
+    command(in, !(period_ok && force_ok));
     return out_;
   }
 
@@ -259,7 +260,9 @@ class HandMvdfc {
     add_force(force_control_sum, integral_force);
     ring_[index_] = in.force;
     const int read = (index_ + 1) % (kDelay + 1);
-    filter_ += p_.alpha * (ring_[static_cast<std::size_t>(read)] - filter_);
+    // without a filter the delayed sample itself, bit for bit
+    if (p_.alpha == 1.0) filter_ = ring_[static_cast<std::size_t>(read)];
+    else filter_ += p_.alpha * (ring_[static_cast<std::size_t>(read)] - filter_);
     index_ = read;
     Mat<N> admittance_sum;
     add_force(admittance_sum, p_.input_gain.cwiseProduct(filter_));
@@ -269,9 +272,10 @@ class HandMvdfc {
     advance_layer(admittance_, force_control_.motion, admittance_sum);
   }
 
-  void command(const HandInput<N, J>& in) {
+  void command(const HandInput<N, J>& in, bool held) {
     const Motion& ref = admittance_.motion;
-    Mat<N> task_force = mul(negative_impedance_damping_, Mat<N>(in.dx - ref.dx));
+    Mat<N> task_force = held ? mul(negative_impedance_damping_, Mat<N>(in.dx))
+                             : mul(negative_impedance_damping_, Mat<N>(in.dx - ref.dx));
     task_force -= mul(p_.impedance_stiffness, Mat<N>(in.x - ref.x));
     const Mat<J> torque = mul_transposed(in.jacobian, task_force);
     out_.task_force.setZero();
