@@ -21,6 +21,8 @@ packages=(
   liburdfdom-dev    # URDF robot models
   gnuplot-nox       # plots of simulation results (no X11)
   fonts-dejavu-core # a font for the text in gnuplot's PNG plots
+  clang             # clang 14: libFuzzer harnesses and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
+  libclang-rt-14-dev # clang's libFuzzer, ASan and UBSan runtimes
 )
 
 missing=()

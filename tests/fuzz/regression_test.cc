@@ -1,11 +1,10 @@
 // Fuzz regressions (docs/reliability.md): every input in tests/fuzz/regressions/<target>/ is
 // replayed through the fuzz target that found it (tests/fuzz/targets.h), and must not be a
-// finding; the inputs of known findings also have a test of their own asserting the right
-// behaviour (a ConfigError with a position), DISABLED_ while the loader still gets it wrong.
+// finding; each finding also has a test of its own asserting the right behaviour (a ConfigError
+// with a position). A finding still open: its file named *.disabled, its test DISABLED_.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -41,7 +40,7 @@ std::vector<fs::path> inputs(const std::string& target) {
   const fs::path dir = fs::path(MVDC_FUZZ_REGRESSIONS) / target;
   if (!fs::is_directory(dir)) return out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file() && e.path().extension() != ".disabled" && e.path().filename() != "README.md") out.push_back(e.path());
+    if (e.is_regular_file() && e.path().extension() != "" && e.path().filename() != "README.md") out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -94,68 +93,59 @@ void expect_config_error_at(const std::function<void()>& load, int line) {
   }
 }
 
-// Finding 1 (fuzz_arguments): a list index too large for unsigned long in a --set path throws
-// std::out_of_range from std::stoul in split_path (sim/runner/overrides.cc), past every
-// `catch (const ConfigError&)`: `mvdc run --set 'events[99999999999999999999].time=1'` ends in
-// "terminate called after throwing an instance of 'std::out_of_range'" instead of exit status 2.
-TEST_F(FuzzRegressions, DISABLED_SetListIndexTooLargeIsAConfigError) {
-  const std::string argument = read(regression("arguments/set_list_index_overflows.disabled"));
+// Finding 1 (fuzz_arguments; fixed in 8929d47): a list index too large for unsigned long in a
+// --set path made std::stoul in split_path (sim/runner/overrides.cc) throw std::out_of_range past
+// every `catch (const ConfigError&)`: `mvdc run --set 'events[99999999999999999999].time=1'`
+// terminated instead of exiting with status 2.
+TEST_F(FuzzRegressions, SetListIndexTooLargeIsAConfigError) {
+  const std::string argument = read(regression("arguments/set_list_index_overflows"));
   expect_config_error_at([&] { (void)sim::parse_set_argument(argument); }, 1);
-  setenv("MVDC_FUZZ_STRICT", "1", 1);
   const Result r = check_arguments(argument);
-  unsetenv("MVDC_FUZZ_STRICT");
   EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
 }
 
 // Finding 1 through a scenario's `cases:` (the same split_path, reached from load_trees): the
 // error belongs at the key, line 3.
-TEST_F(FuzzRegressions, DISABLED_CaseListIndexTooLargeIsAConfigError) {
-  const std::string path = regression("scenario/case_list_index_overflows.yaml.disabled").string();
+TEST_F(FuzzRegressions, CaseListIndexTooLargeIsAConfigError) {
+  const std::string path = regression("scenario/case_list_index_overflows.yaml").string();
   expect_config_error_at([&] { (void)sim::load_scenario(path, {}); }, 3);
 }
 
-// Finding 2 (fuzz_arguments): a --set value that contains itself through an alias
-// (`description=&a [*a]`) makes record() in sim/runner/overrides.cc recurse until the stack
-// overflows (SIGSEGV). Either outcome is right: accepted (record() stops at a node it has seen)
-// or a ConfigError at the value; never a crash.
-TEST_F(FuzzRegressions, DISABLED_SetValueThatContainsItselfDoesNotCrash) {
-  const std::string argument = read(regression("arguments/set_value_contains_itself.disabled"));
-  setenv("MVDC_FUZZ_STRICT", "1", 1);
+// Finding 2 (fuzz_arguments; fixed in 8929d47): a --set value that contains itself through an
+// alias (`description=&a [*a]`) made record() in sim/runner/overrides.cc recurse until the stack
+// overflowed (SIGSEGV). Now a ConfigError at the argument.
+TEST_F(FuzzRegressions, SetValueThatContainsItselfIsAConfigError) {
+  const std::string argument = read(regression("arguments/set_value_contains_itself"));
+  expect_config_error_at([&] { (void)sim::parse_set_argument(argument); }, 1);
   const Result r = check_arguments(argument);
-  unsetenv("MVDC_FUZZ_STRICT");
   EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
 }
 
-// Finding 2 through a scenario's `cases:` (line 3: `description: &a [*a]`).
-TEST_F(FuzzRegressions, DISABLED_CaseValueThatContainsItselfDoesNotCrash) {
-  const std::string path = regression("scenario/case_value_contains_itself.yaml.disabled").string();
-  try {
-    (void)sim::load_scenario(path, {});
-  } catch (const ConfigError& e) {
-    SUCCEED() << e.what();  // the scenario misses duration, robot and controller anyway
-  }
+// Finding 2 through a scenario's `cases:` (`description: &a [*a]`): refused when the file is read.
+TEST_F(FuzzRegressions, CaseValueThatContainsItselfIsAConfigError) {
+  const std::string path = regression("scenario/case_value_contains_itself.yaml").string();
+  expect_config_error_at([&] { (void)sim::load_scenario(path, {}); }, 1);
 }
 
-// Finding 3 (fuzz_arguments, a timeout): a 470-byte --set value whose lists share nodes through
-// aliases (`[&a0 [1, 1], &a1 [*a0, *a0], ... &a25 [*a24, *a24]]`) makes record() visit 2^26
-// nodes and store a MarkOverrides entry for each (minutes and gigabytes). Must load in well under
-// a second (record() visits each node once).
-TEST_F(FuzzRegressions, DISABLED_SetValueSharingNodesLoadsQuickly) {
-  const std::string argument = read(regression("arguments/set_value_shares_nodes_exponentially.disabled"));
-  setenv("MVDC_FUZZ_STRICT", "1", 1);
+// Finding 3 (fuzz_arguments, a timeout; fixed in 8929d47): a 470-byte --set value whose lists
+// share nodes through aliases (`[&a0 [1, 1], &a1 [*a0, *a0], ... &a25 [*a24, *a24]]`) made
+// record() visit 2^26 nodes and store a MarkOverrides entry for each (minutes and gigabytes).
+// Now a ConfigError, in well under a second.
+TEST_F(FuzzRegressions, SetValueSharingNodesIsAQuickConfigError) {
+  const std::string argument = read(regression("arguments/set_value_shares_nodes_exponentially"));
   const auto start = std::chrono::steady_clock::now();
+  expect_config_error_at([&] { (void)sim::parse_set_argument(argument); }, 1);
   const Result r = check_arguments(argument);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  unsetenv("MVDC_FUZZ_STRICT");
   EXPECT_NE(r.outcome, Outcome::kFinding) << r.what;
   EXPECT_LT(seconds, 2.0);
 }
 
 // Finding 3 through a scenario's `cases:`.
-TEST_F(FuzzRegressions, DISABLED_CaseValueSharingNodesLoadsQuickly) {
-  const std::string path = regression("scenario/case_value_shares_nodes_exponentially.yaml.disabled").string();
+TEST_F(FuzzRegressions, CaseValueSharingNodesIsAQuickConfigError) {
+  const std::string path = regression("scenario/case_value_shares_nodes_exponentially.yaml").string();
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_THROW((void)sim::load_scenario(path, {}), ConfigError);  // no duration, robot, controller
+  expect_config_error_at([&] { (void)sim::load_scenario(path, {}); }, 1);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
 

@@ -9,7 +9,6 @@
 #include <memory>
 #include <stdexcept>
 #include <typeinfo>
-#include <vector>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -87,64 +86,6 @@ void write_file(const fs::path& path, std::string_view text) {
 }
 
 #ifdef MVDC_FUZZ_WITH_SIM
-// --- known open findings --------------------------------------------------------------------
-// Inputs that reach a finding already reported and covered by a DISABLED_ test in
-// regression_test.cc are skipped, so that the short CI run does not rediscover them every time.
-// MVDC_FUZZ_STRICT=1 turns this off. Remove an entry together with the fix of its finding.
-
-// Finding 1: a list index of 20+ digits in a --set/cases: path makes std::stoul throw
-// std::out_of_range (sim/runner/overrides.cc, split_path).
-bool has_huge_index(std::string_view input) {
-  for (std::size_t at = input.find('['); at != std::string_view::npos; at = input.find('[', at + 1)) {
-    std::size_t digits = 0;
-    while (at + 1 + digits < input.size() && input[at + 1 + digits] >= '0' && input[at + 1 + digits] <= '9') ++digits;
-    if (digits >= 20) return true;
-  }
-  return false;
-}
-
-// Findings 2 and 3: record() in sim/runner/overrides.cc walks a --set/cases: value as a tree,
-// with no memory of the nodes it has seen: a value that contains itself (`&a [*a]`) recurses
-// until the stack overflows, one that shares nodes through aliases takes exponential time.
-// Skipped: values in which some node is reached twice.
-bool reaches_a_node_twice(const YAML::Node& node, std::vector<YAML::Node>& seen) {
-  if (!node.IsSequence() && !node.IsMap()) return false;
-  for (const YAML::Node& p : seen) {
-    if (p.is(node)) return true;
-  }
-  seen.push_back(node);
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      if (reaches_a_node_twice(node[i], seen)) return true;
-    }
-  } else {
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      if (reaches_a_node_twice(it->first, seen) || reaches_a_node_twice(it->second, seen)) return true;
-    }
-  }
-  return false;
-}
-bool shares_nodes(const std::string& yaml, const char* under = nullptr) {
-  try {
-    YAML::Node root = YAML::Load(yaml);
-    if (under) {
-      if (!root.IsMap()) return false;
-      const YAML::Node& const_root = root;
-      root.reset(const_root[under]);
-      if (!root) return false;
-    }
-    std::vector<YAML::Node> seen;
-    return reaches_a_node_twice(root, seen);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-bool strict() {
-  const char* env = std::getenv("MVDC_FUZZ_STRICT");
-  return env && std::string_view(env) == "1";
-}
-
 fs::path scenario_path() { return fs::path(fixture_dir()) / "r/graphs/paper/scenario.yaml"; }
 fs::path paper_scenario_path() { return fs::path(fixture_dir()) / "r/graphs/paper/paper_scenario.yaml"; }
 
@@ -208,9 +149,6 @@ Result check_scenario(std::string_view input) {
   for (std::string_view word : {"plugins", "dev/", "proc/", "sys/"}) {
     if (mentions(input, word)) return {Outcome::kSkipped, fmt::format("mentions {}", word)};
   }
-  if (!strict() && (has_huge_index(input) || shares_nodes(std::string(input), "cases"))) {
-    return {Outcome::kSkipped, "a known open finding (see regression_test.cc)"};
-  }
   const fs::path path = scenario_path();
   write_file(path, input);
   return guard([&] {
@@ -229,12 +167,6 @@ Result check_scenario(std::string_view input) {
 
 Result check_arguments(std::string_view input) {
   const std::string argument(input);
-  if (!strict()) {
-    const std::size_t eq = argument.find('=');
-    if (has_huge_index(input) || (eq != std::string::npos && shares_nodes(argument.substr(eq + 1)))) {
-      return {Outcome::kSkipped, "a known open finding (see regression_test.cc)"};
-    }
-  }
   Result worst{Outcome::kRejected, {}};
   auto merge = [&](Result r) {
     if (worst.outcome == Outcome::kFinding) return;

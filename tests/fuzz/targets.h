@@ -5,9 +5,6 @@
 // Each check_* function feeds one input to a loader. Bad input must end in mvdc::ConfigError
 // (or be accepted); anything else — another exception type, a crash, a sanitizer report, a hang —
 // is a finding. The functions catch everything and return the finding as text.
-//
-// Inputs that reach a finding already reported (a DISABLED_ test in regression_test.cc) are
-// skipped, so that the short CI run stays about new findings; MVDC_FUZZ_STRICT=1 feeds them too.
 #pragma once
 
 #include <string>
