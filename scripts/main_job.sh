@@ -12,8 +12,8 @@ bash scripts/build.sh
 
 mvdc=$build/sim/cli/mvdc
 
-echo "==> mvdc validate graphs/*.yaml"
-"$mvdc" validate graphs/*.yaml
+echo "==> mvdc validate graphs/*.yaml graphs/paper/*.yaml"
+"$mvdc" validate graphs/*.yaml graphs/paper/*.yaml
 
 echo "==> mvdc graph graphs/mvdfc.yaml"
 "$mvdc" graph graphs/mvdfc.yaml
@@ -21,13 +21,6 @@ echo "==> mvdc graph graphs/mvdfc.yaml"
 # The paper simulation (docs/reproduction.md): the damping sweep with its plots.
 paper_scenario=graphs/paper/damping_sweep.yaml
 paper_out=out/damping_sweep
-has_run() {  # the CLI lists a `run` subcommand and `mvdc run --help` works
-  "$mvdc" --help 2>/dev/null | grep -Eq '^[[:space:]]+run([[:space:]]|$)' && "$mvdc" run --help >/dev/null 2>&1
-}
-if [[ -f $paper_scenario ]] && has_run; then
-  echo "==> mvdc run $paper_scenario --out $paper_out"
-  "$mvdc" run "$paper_scenario" --out "$paper_out"
-  echo "results in $root/$paper_out"
-else
-  echo "==> paper simulation skipped ($paper_scenario or \`mvdc run\` not there yet)"
-fi
+echo "==> mvdc run $paper_scenario --out $paper_out"
+"$mvdc" run "$paper_scenario" --out "$paper_out"
+echo "results in $root/$paper_out (comparison.png: every case's force; <case>/trace.png, summary.json, trace.csv)"

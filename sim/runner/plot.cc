@@ -50,7 +50,22 @@ bool run_gnuplot(const std::string& script_path, const std::string& png, std::st
 
 }  // namespace
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+// Searches PATH itself: std::system() would ignore SIGINT while its shell runs, and an
+// interrupt arriving then would be lost.
+bool gnuplot_available() {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t colon = dirs.find(':', start);
+    const std::string dir = dirs.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  return false;
+}
 
 bool plot_trace(const PlotRequest& r, std::string& error) {
   if (!gnuplot_available()) {
