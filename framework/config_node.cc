@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -34,8 +35,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 const SourceMark* MarkOverrides::find(const YAML::Node& node) const {
-  for (const auto& [n, m] : entries) {
-    if (n.is(node)) return &m;
+  // the latest first: a second override of a path writes into the first one's node
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+    if (it->first.is(node)) return &it->second;
   }
   return nullptr;
 }
@@ -157,6 +159,12 @@ std::string check_tree_shape(const YAML::Node& root, std::size_t limit) {
 }
 
 ConfigNode load_yaml_file(const std::string& path) {
+  // a folder opens as a stream on Linux and reads as nothing: say what it is
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "",
+                                  "is a directory, not a YAML file"}});
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "",
@@ -297,6 +305,11 @@ std::string closest_name(std::string_view word, const std::vector<std::string>& 
     }
   }
   return best;
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::string near = closest_name(word, candidates);
+  return near.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", near);
 }
 
 std::string join_names(const std::vector<std::string>& names) {

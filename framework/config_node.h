@@ -112,6 +112,8 @@ std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node,
 
 /// The closest name to `word` among `candidates` (edit distance <= 2), or "".
 std::string closest_name(std::string_view word, const std::vector<std::string>& candidates);
+/// " (did you mean 'NAME'?)" for the closest candidate, or "" when none is close.
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 /// "a, b, c"
 std::string join_names(const std::vector<std::string>& names);
 

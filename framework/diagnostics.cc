@@ -11,12 +11,17 @@ std::string SourceMark::to_string() const {
 }
 
 std::string Diagnostic::to_string() const {
-  if (path.empty()) return fmt::format("{}: error: {}", mark.to_string(), message);
-  return fmt::format("{}: error: {}: {}", mark.to_string(), path, message);
+  const char* kind = warning ? "warning" : "error";
+  if (path.empty()) return fmt::format("{}: {}: {}", mark.to_string(), kind, message);
+  return fmt::format("{}: {}: {}: {}", mark.to_string(), kind, path, message);
 }
 
 void Diagnostics::error(SourceMark mark, std::string path, std::string message) {
   list_.push_back({std::move(mark), std::move(path), std::move(message)});
+}
+
+void Diagnostics::warning(SourceMark mark, std::string path, std::string message) {
+  warnings_.push_back({std::move(mark), std::move(path), std::move(message), true});
 }
 
 std::string Diagnostics::to_string() const {

@@ -17,19 +17,24 @@ struct SourceMark {
   std::string to_string() const;  ///< "file:line:col" (or "file" / "<input>" when unknown)
 };
 
-/// One configuration error: where, which key path, what is wrong.
+/// One configuration error (or warning): where, which key path, what is wrong.
 struct Diagnostic {
   SourceMark mark;
   std::string path;     ///< dotted key path, e.g. "nodes.admittance.stiffness"
   std::string message;  ///< what was expected and what was found
+  /// A warning: valid, but almost certainly not what was meant (docs/reliability.md lists them).
+  bool warning = false;
 
-  std::string to_string() const;  ///< "file:line:col: error: path: message"
+  std::string to_string() const;  ///< "file:line:col: error: path: message" (or "warning:")
 };
 
 /// Collects all errors of one pass, so a user sees every mistake of a file at once.
 class Diagnostics {
  public:
   void error(SourceMark mark, std::string path, std::string message);
+  /// Records a warning; warnings never make throw_if_any() throw.
+  void warning(SourceMark mark, std::string path, std::string message);
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
   bool empty() const { return list_.empty(); }
   std::size_t size() const { return list_.size(); }
   const std::vector<Diagnostic>& list() const { return list_; }
@@ -39,6 +44,7 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> list_;
+  std::vector<Diagnostic> warnings_;
 };
 
 /// Thrown by every loader for bad input; what() holds all diagnostics, one per line.

@@ -83,7 +83,8 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     force.type = registry.find_virtual_force_type(*type_name);
     if (!force.type) {
       diagnostics.error(type_node->mark(), type_node->path(),
-                        fmt::format("unknown virtual force type '{}'; valid types: {}", *type_name,
+                        fmt::format("unknown virtual force type '{}'{}; valid types: {}", *type_name,
+                                    did_you_mean(*type_name, registry.virtual_force_type_names()),
                                     join_names(registry.virtual_force_type_names())));
       continue;
     }
@@ -196,7 +197,8 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
             draft.type = registry.find_node_type(*type_name);
             if (!draft.type) {
               diagnostics.error(type_node->mark(), type_node->path(),
-                                fmt::format("unknown node type '{}'; valid types: {}", *type_name,
+                                fmt::format("unknown node type '{}'{}; valid types: {}", *type_name,
+                                            did_you_mean(*type_name, registry.node_type_names()),
                                             join_names(registry.node_type_names())));
             }
           }
@@ -261,7 +263,8 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     auto it = std::find(names.begin(), names.end(), d.reference_name);
     if (it == names.end()) {
       diagnostics.error(d.reference_node->mark(), d.reference_node->path(),
-                        fmt::format("unknown node '{}'; nodes: {}", d.reference_name, join_names(names)));
+                        fmt::format("unknown node '{}'{}; nodes: {}", d.reference_name, did_you_mean(d.reference_name, names),
+                                    join_names(names)));
       continue;
     }
     const int index = static_cast<int>(it - names.begin());

@@ -51,7 +51,10 @@ std::string graph_to_dot(const Graph& graph) {
   std::string out = "digraph mvdc {\n  rankdir=TB;\n  node [shape=box, fontname=\"Helvetica\"];\n";
   for (const GraphNode& n : graph.nodes()) {
     std::string label = fmt::format("{}\\n({})", n.name, n.type);
-    for (const GraphForce& f : n.forces) label += fmt::format("\\n+ {}", f.label);
+    // each force by its type, and by its name when it has one of its own
+    for (const GraphForce& f : n.forces) {
+      label += f.label == f.type ? fmt::format("\\n+ {}", f.type) : fmt::format("\\n+ {} ({})", f.label, f.type);
+    }
     const char* shape = n.role == NodeRole::kSource ? "ellipse" : (n.role == NodeRole::kCommand ? "doubleoctagon" : "box");
     out += fmt::format("  \"{}\" [label=\"{}\", shape={}];\n", n.name, label, shape);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 namespace mvdc::sim {
@@ -107,7 +108,7 @@ void PlanarArm::set_joint_state(const JointVector& q, const JointVector& dq) {
 
 JointVector PlanarArm::inverse_kinematics(const AxisVector& x) const {
   if (x.size() != 2) {
-    throw std::invalid_argument("PlanarArm::inverse_kinematics: expected (x, z), got " +
+    throw std::invalid_argument("the planar arm's inverse kinematics expects (x, z), got " +
                                 std::to_string(x.size()) + " entries");
   }
   const Eigen::Vector2d q = inverse_kinematics(Eigen::Vector2d(x[0], x[1]), Elbow::kDown);
@@ -167,11 +168,13 @@ void PlanarArm::before_physics_step(double h) {
   for (int i = 0; i < 2; ++i) mb_->addJointTorque(i, tau[i]);
 }
 
-Eigen::Vector2d PlanarArm::forward_kinematics(const Eigen::Vector2d& q) const {
-  const double l1 = params_.l1, l2 = params_.l2;
+Eigen::Vector2d PlanarArm::forward_kinematics(const Eigen::Vector2d& q) const { return forward_kinematics(params_, q); }
+
+Eigen::Vector2d PlanarArm::forward_kinematics(const PlanarArmParams& params, const Eigen::Vector2d& q) {
+  const double l1 = params.l1, l2 = params.l2;
   const double q12 = q[0] + q[1];
-  return {params_.base_position.x() + l1 * std::cos(q[0]) + l2 * std::cos(q12),
-          params_.base_position.z() - (l1 * std::sin(q[0]) + l2 * std::sin(q12))};
+  return {params.base_position.x() + l1 * std::cos(q[0]) + l2 * std::cos(q12),
+          params.base_position.z() - (l1 * std::sin(q[0]) + l2 * std::sin(q12))};
 }
 
 Eigen::Matrix2d PlanarArm::jacobian(const Eigen::Vector2d& q) const {
@@ -199,14 +202,21 @@ Eigen::Vector2d PlanarArm::gravity_torque(const Eigen::Vector2d& q, const Eigen:
 }
 
 Eigen::Vector2d PlanarArm::inverse_kinematics(const Eigen::Vector2d& x, Elbow elbow) const {
-  const double l1 = params_.l1, l2 = params_.l2;
+  return inverse_kinematics(params_, x, elbow);
+}
+
+Eigen::Vector2d PlanarArm::inverse_kinematics(const PlanarArmParams& params, const Eigen::Vector2d& x, Elbow elbow) {
+  const double l1 = params.l1, l2 = params.l2;
   // In the plane coordinates (u, w) = (x - bx, -(z - bz)) the arm is the textbook 2-link arm.
-  const double u = x[0] - params_.base_position.x();
-  const double w = -(x[1] - params_.base_position.z());
+  const double u = x[0] - params.base_position.x();
+  const double w = -(x[1] - params.base_position.z());
   const double c2 = (u * u + w * w - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (!(c2 >= -1.0 - 1e-12 && c2 <= 1.0 + 1e-12)) {
-    throw std::invalid_argument("PlanarArm::inverse_kinematics: tool position (" + std::to_string(x[0]) + ", " +
-                                std::to_string(x[1]) + ") m is out of reach");
+    std::ostringstream message;
+    message << "(x, z) = (" << x[0] << ", " << x[1] << ") m is out of reach: it is " << std::hypot(u, w)
+            << " m from the base at (" << params.base_position.x() << ", " << params.base_position.z()
+            << "), the arm reaches from " << std::abs(l1 - l2) << " to " << l1 + l2 << " m";
+    throw std::invalid_argument(message.str());
   }
   const double q2_abs = std::acos(std::clamp(c2, -1.0, 1.0));
   const double q2 = elbow == Elbow::kDown ? -q2_abs : q2_abs;

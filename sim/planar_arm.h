@@ -76,6 +76,9 @@ class PlanarArm final : public RobotModel {
   Eigen::Vector2d gravity_torque(const Eigen::Vector2d& q, const Eigen::Vector3d& g) const;
   /// IK for (x, z) world with the chosen elbow. Throws std::invalid_argument if unreachable.
   Eigen::Vector2d inverse_kinematics(const Eigen::Vector2d& x, Elbow elbow) const;
+  /// The same closed forms without an arm in a world (scenario validation uses them at load time).
+  static Eigen::Vector2d forward_kinematics(const PlanarArmParams& params, const Eigen::Vector2d& q);
+  static Eigen::Vector2d inverse_kinematics(const PlanarArmParams& params, const Eigen::Vector2d& x, Elbow elbow);
 
  private:
   World& world_;

@@ -30,6 +30,7 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   StabilityMapOptions o;
   o.param = sim::parse_sweep_param(command.param);
   o.delays = parse_delay_range(command.delay);
+  o.delay_argument = command.delay;
   o.scenario = {sets, cases};
   if (cases.size() > 1 || (o.param.path == "case" && !cases.empty())) {
     throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "", "a stability map is drawn for one case"}});

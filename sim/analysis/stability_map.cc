@@ -207,6 +207,13 @@ std::string stability_map_csv(const std::string& param_path, const std::vector<M
 
 std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
   if (o.delays.empty()) throw argument_error("--delay", "", "no dead times");
+  const double cell_count = static_cast<double>(o.param.values.size()) * static_cast<double>(o.delays.size());
+  if (cell_count > static_cast<double>(sim::kMaxSweepRuns)) {
+    throw argument_error("--param", o.param.shown().substr(8),
+                         fmt::format("{} values x {} dead times = {:.4g} cells; a map has at most {} (each cell is loaded and "
+                                     "validated before the first is simulated)",
+                                     o.param.values.size(), o.delays.size(), cell_count, sim::kMaxSweepRuns));
+  }
   std::vector<std::string> cases = o.scenario.cases.empty() ? sim::scenario_case_names(scenario) : o.scenario.cases;
   const std::string case_name = cases.front();
   // the prediction per parameter value (the margin does not depend on the configured dead time)
@@ -216,8 +223,18 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
     sim::ScenarioOptions so = o.scenario;
     so.cases = {case_name};
     if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
-    else so.sets.push_back(o.param.path + "=" + value);
+    else so.params.emplace_back(o.param.shown(), o.param.path + "=" + value);
     auto loaded = sim::load_scenario(scenario, so);
+    // every dead time a whole number of the case's control periods (the sensor delays by samples)
+    const double period = loaded.front().control_period;
+    for (double T : o.delays) {
+      const double samples = T / period;
+      if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
+        throw argument_error("--delay", o.delay_argument,
+                             fmt::format("{:g} s is not a multiple of the control period {:g} s: FROM and STEP must be multiples of it",
+                                         T, period));
+      }
+    }
     const AnalysisReport r = analyze_case(loaded.front());
     for (double T : o.delays) {
       MapCell c;
@@ -229,7 +246,7 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
       cells.push_back(c);
       if (o.simulate) {
         sim::ScenarioOptions run = so;
-        run.sets.push_back(fmt::format("sensors.force.dead_time={:.9g}", T));
+        run.params.emplace_back("--delay " + o.delay_argument, fmt::format("sensors.force.dead_time={:.9g}", T));
         to_run.push_back(std::move(sim::load_scenario(scenario, run).front()));  // every error before any run
       }
     }

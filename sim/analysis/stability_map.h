@@ -40,6 +40,7 @@ std::vector<double> parse_delay_range(const std::string& argument);
 struct StabilityMapOptions {
   sim::SweepParam param;           ///< PATH=v1,v2,... (PATH "case": the values name the scenario's cases)
   std::vector<double> delays;      ///< s
+  std::string delay_argument;      ///< the --delay argument as given, for messages
   sim::ScenarioOptions scenario;   ///< --set and --case (one case)
   bool simulate = false;
   int jobs = 1;

@@ -2,5 +2,6 @@
 find_package(CLI11 REQUIRED)
 add_executable(mvdc main.cc)
 target_link_libraries(mvdc PRIVATE mvdc_analysis mvdc_runner mvdc_core CLI11::CLI11)
+target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}")
 mvdc_set_warnings(mvdc)
 install(TARGETS mvdc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

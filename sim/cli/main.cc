@@ -1,6 +1,7 @@
 // mvdc: validate, list, run, sweep and analyze controller graphs and scenarios.
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
 // 1 any other failure, 130 interrupted (SIGINT; finished cases are kept whole).
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
+#include "framework/plugin_api.h"
 #include "framework/reference_doc.h"
 #include "sim/analysis/commands.h"
 #include "sim/runner/atomic_file.h"
@@ -36,13 +38,29 @@ bool is_scenario(const std::string& file) {
   return root.find("controller") || root.find("robot");
 }
 
-int validate(const std::vector<std::string>& files) {
+// Prints the warnings on stderr (`FILE:LINE:COL: warning: ...`), or with --werror throws them as
+// errors (exit status 2, nothing run or written).
+void report_warnings(const std::vector<mvdc::Diagnostic>& warnings, bool werror) {
+  if (werror && !warnings.empty()) {
+    std::vector<mvdc::Diagnostic> errors = warnings;
+    for (auto& e : errors) e.warning = false;
+    throw mvdc::ConfigError(std::move(errors));
+  }
+  for (const auto& w : warnings) std::cerr << w.to_string() << '\n';
+}
+
+int validate(const std::vector<std::string>& files, bool werror) {
   int status = 0;
   for (const auto& file : files) {
     try {
       if (is_scenario(file)) {
-        auto cases = mvdc::sim::load_scenario(file, {});
-        std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case)\n" : " cases)\n");
+        std::vector<mvdc::Diagnostic> warnings;
+        mvdc::sim::ScenarioOptions options;
+        options.warnings = &warnings;
+        auto cases = mvdc::sim::load_scenario(file, options);
+        report_warnings(warnings, werror);
+        std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case" : " cases")
+                  << (warnings.empty() ? ")\n" : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
       } else {
         auto graph = mvdc::load_graph_file(file);
         std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
@@ -56,6 +74,15 @@ int validate(const std::vector<std::string>& files) {
 }
 
 int print_graph(const std::string& file, bool dot) {
+  if (is_scenario(file)) {
+    const mvdc::ConfigNode root = mvdc::load_yaml_file(file);
+    const auto controller = root.find("controller");
+    const std::string hint = controller && controller->is_scalar()
+                                 ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
+                                 : std::string(" (mvdc validate checks a scenario)");
+    throw mvdc::ConfigError({mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
+                                              "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
+  }
   auto graph = mvdc::load_graph_file(file);
   std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
   return 0;
@@ -79,29 +106,43 @@ double metric(const mvdc::sim::Metrics& m, const std::string& name) {
 }
 
 int run(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-        std::string out_dir, bool no_plot) {
+        std::string out_dir, bool no_plot, bool werror) {
   if (out_dir.empty()) out_dir = default_out_dir(scenario);
+  std::vector<mvdc::Diagnostic> warnings;
   mvdc::sim::ScenarioOptions options{sets, cases};
+  options.warnings = &warnings;
   auto loaded = mvdc::sim::load_scenario(scenario, options);  // every error before any run
+  report_warnings(warnings, werror);
   const std::string effective = mvdc::sim::effective_scenario_yaml(scenario, sets);
   check_writable(out_dir);
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "effective.yaml").string(), effective);
   std::vector<mvdc::sim::SweepRun> rows;
   std::vector<std::pair<std::string, std::string>> traces;
-  fmt::print("{:<16} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", "peak [N]", "settle [s]", "ss err [N]", "ripple [N]", "late p-p");
+  std::size_t width = 16;  // the case column fits the longest name
+  for (const auto& c : loaded) width = std::max(width, c.name.size());
+  fmt::print("{:<{}} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", width, "peak [N]", "settle [s]", "ss err [N]", "ripple [N]", "late p-p");
+  std::vector<std::string> failures;
   for (const auto& c : loaded) {
     mvdc::sim::RunOptions ro;
     ro.case_dir = (fs::path(out_dir) / c.name).string();
     ro.progress = true;
     ro.write_plot = !no_plot;
     ro.cancel = &g_cancel;
-    auto result = mvdc::sim::run_case(c, ro);
+    mvdc::sim::RunResult result;
+    try {
+      result = mvdc::sim::run_case(c, ro);
+    } catch (const std::exception& e) {
+      // this case failed while running; the other cases still run and keep their outputs
+      failures.push_back(fmt::format("case {}: {}", c.name, e.what()));
+      std::cerr << "mvdc: error: " << failures.back() << '\n';
+      continue;
+    }
     if (!result.completed) {
       std::cerr << "mvdc: interrupted; finished cases are kept in " << out_dir << '\n';
       return kExitInterrupted;
     }
     if (!result.plot_note.empty() && !no_plot) std::cerr << "  " << c.name << ": " << result.plot_note << '\n';
-    fmt::print("{:<16} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, metric(result.metrics, "peak_force"),
+    fmt::print("{:<{}} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, width, metric(result.metrics, "peak_force"),
                metric(result.metrics, "settling_time"), metric(result.metrics, "steady_state_error"),
                metric(result.metrics, "ripple"), metric(result.metrics, "late_ripple"));
     std::fflush(stdout);
@@ -111,6 +152,14 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
     row.case_name = c.name;
     row.result = std::move(result);
     rows.push_back(std::move(row));
+  }
+  if (!failures.empty()) {
+    // the finished cases' table under a name that cannot pass for the whole run's
+    const std::string partial = (fs::path(out_dir) / "summary.partial.csv").string();
+    mvdc::sim::write_file_atomically(partial, mvdc::sim::sweep_summary_csv({}, rows, true));
+    std::cerr << fmt::format("mvdc: {} of {} cases failed; the {} finished case{} are in {}\n", failures.size(), loaded.size(),
+                             rows.size(), rows.size() == 1 ? "" : "s", partial);
+    return 1;
   }
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "summary.csv").string(), mvdc::sim::sweep_summary_csv({}, rows, true));
   if (loaded.size() > 1 && !no_plot && loaded.front().outputs.plot && loaded.front().outputs.trace) {
@@ -127,7 +176,8 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
 }
 
 int sweep(const std::string& scenario, const std::vector<std::string>& params, const std::vector<std::string>& sets,
-          const std::vector<std::string>& cases, int jobs, const std::string& shard, std::string out_dir, bool traces) {
+          const std::vector<std::string>& cases, int jobs, const std::string& shard, std::string out_dir, bool traces,
+          bool werror) {
   if (out_dir.empty()) out_dir = (fs::path("out") / (fs::path(scenario).stem().string() + "_sweep")).string();
   mvdc::sim::SweepOptions o;
   for (const auto& p : params) o.params.push_back(mvdc::sim::parse_sweep_param(p));
@@ -137,14 +187,25 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   o.out_dir = out_dir;
   o.traces = traces;
   o.cancel = &g_cancel;
-  check_writable(out_dir);
-  auto runs = mvdc::sim::run_sweep(scenario, o);
+  // after every run is validated, before the first starts
+  o.on_warnings = [werror, out_dir](const std::vector<mvdc::Diagnostic>& warnings) {
+    report_warnings(warnings, werror);
+    check_writable(out_dir);
+  };
+  std::vector<mvdc::sim::SweepRun> runs;
+  try {
+    runs = mvdc::sim::run_sweep(scenario, o);
+  } catch (const mvdc::sim::SweepFailure& e) {
+    std::cerr << "mvdc: error: " << e.what() << '\n';
+    return 1;
+  }
+  auto count = [](std::size_t n) { return fmt::format("{} run{}", n, n == 1 ? "" : "s"); };
   if (g_cancel.load()) {
-    std::cerr << "mvdc: interrupted; the " << runs.size() << " finished runs are in "
+    std::cerr << "mvdc: interrupted; the " << count(runs.size()) << " finished are in "
               << (fs::path(out_dir) / "summary.partial.csv").string() << '\n';
     return kExitInterrupted;
   }
-  std::cout << runs.size() << " runs; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';
+  std::cout << count(runs.size()) << "; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';
   return 0;
 }
 
@@ -153,10 +214,14 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
 int main(int argc, char** argv) {
   CLI::App app{"mvdc: force control with multiple virtual dynamics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", fmt::format("mvdc {} (plugin ABI {})", MVDC_VERSION, mvdc::kPluginAbiVersion),
+                       "print the version and the plugin ABI version, and exit");
+  bool werror = false;
 
   std::vector<std::string> validate_files;
   auto* validate_cmd = app.add_subcommand("validate", "check graph and scenario files; every error as FILE:LINE:COL, exit status 2");
-  validate_cmd->add_option("files", validate_files, "YAML files")->required()->check(CLI::ExistingFile);
+  validate_cmd->add_option("files", validate_files, "YAML files")->required();
+  validate_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2)");
 
   std::string graph_file;
   bool dot = false;
@@ -176,6 +241,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--case", cases, "run only this case (repeatable)");
   run_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>)");
   run_cmd->add_flag("--no-plot", no_plot, "skip the PNG plots");
+  run_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2, nothing run)");
 
   auto* sweep_cmd = app.add_subcommand("sweep", "run a parameter grid in parallel: DIR/summary.csv, one row per run");
   sweep_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
@@ -186,6 +252,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--shard", shard, "K/N: run the K-th of N equal slices of the grid (cluster job arrays)");
   sweep_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>_sweep)");
   sweep_cmd->add_flag("--traces", traces, "also write every run's trace, summary and plot under DIR/runs/<run>/");
+  sweep_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2, nothing run)");
 
   mvdc::analysis::AnalyzeCommand analyze_opts;
   auto* analyze_cmd = app.add_subcommand("analyze", "linearize the in-contact loop: poles, damping and delay margin per axis (docs/analysis.md)");
@@ -213,14 +280,14 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_sigint);
   try {
-    if (*validate_cmd) return validate(validate_files);
+    if (*validate_cmd) return validate(validate_files, werror);
     if (*graph_cmd) return print_graph(graph_file, dot);
     if (*reference_cmd) {
       std::cout << mvdc::yaml_reference_markdown(mvdc::Registry::with_builtins());
       return 0;
     }
-    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot);
-    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces);
+    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror);
+    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, werror);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
   } catch (const mvdc::ConfigError& e) {

@@ -7,6 +7,7 @@ add_library(mvdc_runner STATIC
   robot_spec.cc
   runner.cc
   scenario.cc
+  scenario_checks.cc
   sweep.cc
   trace_writer.cc
 )

@@ -44,10 +44,16 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
     const std::size_t stop = std::min(end, index_at(s.t[first_contact] + 0.1));
     for (std::size_t i = first_contact; i < stop; ++i) impact = std::max(impact, f(i));
   }
+  // overshoot and ripple from the first time f reaches F_d; a force that converges from below
+  // never reaches it: then from the first time it enters the settle band (overshoot 0)
+  std::size_t ripple_from = reach;
+  if (reach == n && fd != 0.0) {
+    for (std::size_t i = 0; i < end && ripple_from == n; ++i) if (std::abs(s.force[i] - fd) <= band) ripple_from = i;
+  }
   double overshoot = kNaN, ripple = kNaN;
-  if (reach < end) {
+  if (ripple_from < end) {
     double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
-    for (std::size_t i = reach; i < end; ++i) { hi = std::max(hi, f(i)); lo = std::min(lo, f(i)); }
+    for (std::size_t i = ripple_from; i < end; ++i) { hi = std::max(hi, f(i)); lo = std::min(lo, f(i)); }
     overshoot = 100.0 * std::max(0.0, hi - std::abs(fd)) / std::abs(fd);
     ripple = hi - lo;
   }

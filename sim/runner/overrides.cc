@@ -1,10 +1,16 @@
 #include "sim/runner/overrides.h"
 
+#include <algorithm>
+#include <iterator>
+
 #include <fmt/format.h>
 
 namespace mvdc::sim {
 
 namespace {
+
+// The sections of a scenario (and of its controller) that may be absent, all their keys defaulted.
+constexpr const char* kOptionalSections[] = {"outputs", "metrics", "sensors", "sensors.force", "controller.safety"};
 
 struct Segment {
   std::string key;
@@ -64,8 +70,8 @@ void record(const YAML::Node& value, const Override& o, MarkOverrides& marks) {
 
 }  // namespace
 
-Override parse_set_argument(const std::string& argument) {
-  const auto file = std::make_shared<const std::string>("--set " + argument);
+Override parse_set_argument(const std::string& argument, const std::string& shown_as) {
+  const auto file = std::make_shared<const std::string>(shown_as.empty() ? "--set " + argument : shown_as);
   const std::size_t eq = argument.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw ConfigError({Diagnostic{SourceMark{file, 1, 1}, "", "expected PATH=VALUE, e.g. sensors.force.dead_time=0.02"}});
@@ -108,8 +114,21 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
     const YAML::Node& const_node = node;
     const bool exists = static_cast<bool>(const_node[seg.key]);
     if (!exists && !last_key) {
-      diagnostics.error(override.mark, shown, fmt::format("no key '{}' to set", walked));
-      return;
+      // an optional section with defaults may be absent from the file: create it
+      const bool optional_section = seg.indices.empty() && std::find(std::begin(kOptionalSections), std::end(kOptionalSections), walked) != std::end(kOptionalSections);
+      if (!optional_section) {
+        std::vector<std::string> keys;
+        for (auto it = const_node.begin(); it != const_node.end(); ++it) if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
+        diagnostics.error(override.mark, shown, fmt::format("no key '{}' to set{}", walked, did_you_mean(seg.key, keys)));
+        return;
+      }
+      node[seg.key] = YAML::Node(YAML::NodeType::Map);
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar() && it->first.Scalar() == seg.key) {
+          marks.entries.emplace_back(it->first, override.mark);
+          marks.entries.emplace_back(it->second, override.mark);
+        }
+      }
     }
     if (last_key) {
       node[seg.key] = override.value;

@@ -23,10 +23,12 @@ struct Override {
 
 /// Parses "PATH=VALUE" (VALUE is YAML: `3`, `[0, 10]`, `exact`). The mark's "file" is the
 /// argument itself. Throws ConfigError for a missing '=', an empty path or bad YAML.
-Override parse_set_argument(const std::string& argument);
+/// `shown_as` names the argument in messages (default "--set ARGUMENT").
+Override parse_set_argument(const std::string& argument, const std::string& shown_as = {});
 
-/// Writes `override` into the tree under `root` (intermediate keys must exist; the last key may
-/// be new) and records its marks in `marks`. The value node is shared, not copied: apply each
+/// Writes `override` into the tree under `root` (intermediate keys must exist, except the optional
+/// sections with defaults — outputs, metrics, sensors, sensors.force, controller.safety — which
+/// are created; the last key may be new) and records its marks in `marks`. The value node is shared, not copied: apply each
 /// parsed override to one tree only (the loader parses files and arguments afresh per case). Reports a path that does not exist to `diagnostics`.
 void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks,
                     Diagnostics& diagnostics);

@@ -134,7 +134,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   try {
     q0 = initial_joint_positions(sim.robot(), c.robot);
   } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));
+    throw std::runtime_error(fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));  // checked at load
   }
   sim.set_joint_state(q0, JointVector::Zero(joints));
 
@@ -249,6 +249,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     p.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
     p.png = (fs::path(options.case_dir) / "trace.png").string();
     p.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
+    if (!options.title_note.empty()) p.title += " — " + options.title_note;
     p.axis = graph.axis_names()[static_cast<std::size_t>(m_axis)];
     p.desired_force = c.metrics.desired_force;
     for (int i : layout.motion_nodes) {

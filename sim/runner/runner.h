@@ -16,6 +16,7 @@ struct RunOptions {
   bool write_plot = true;      ///< also subject to outputs.plot
   bool progress = false;       ///< a progress line on stderr
   const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
+  std::string title_note = {}; ///< added to the plot title (a sweep run's parameter values)
 };
 
 struct RunResult {

@@ -9,6 +9,7 @@
 #include "framework/graph_builder.h"
 #include "sim/runner/overrides.h"
 #include "sim/runner/robot_spec.h"
+#include "sim/runner/scenario_checks.h"
 
 namespace mvdc::sim {
 
@@ -301,8 +302,8 @@ std::string base_dir_of(const std::string& path) {
 }
 
 // Loads the scenario afresh, the controller file it names, and applies the overrides.
-LoadedTrees load_trees(const std::string& path, const std::string& case_name,
-                       const std::vector<std::string>& sets, Diagnostics& d) {
+LoadedTrees load_trees(const std::string& path, const std::string& case_name, const std::vector<std::string>& sets,
+                       const std::vector<std::pair<std::string, std::string>>& params, Diagnostics& d) {
   LoadedTrees t;
   t.root = load_yaml_file(path);
   if (auto c = t.root.find("controller"); c && c->is_scalar()) {
@@ -346,16 +347,27 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name,
       for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
     }
   }
+  for (const auto& [given, assignment] : params) {
+    try {
+      apply(parse_set_argument(assignment, given));
+    } catch (const ConfigError& e) {
+      for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
+    }
+  }
   t.root = t.root.with_overrides(t.marks);
   if (t.controller_file) t.controller_file = t.controller_file->with_overrides(t.marks);
   return t;
 }
 
-std::string emit_effective(const LoadedTrees& t, bool keep_cases) {
+// keep_cases false: one case's configuration, which names the case (`name:`) so that running
+// the file again gives the same case name.
+std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::string& case_name) {
   YAML::Node out(YAML::NodeType::Map);
+  if (!keep_cases && !case_name.empty()) out["name"] = case_name;
   for (auto it = t.root.yaml().begin(); it != t.root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (key == "cases" && !keep_cases) continue;
+    if (key == "name" && !keep_cases && !case_name.empty()) continue;
     if (key == "controller" && t.controller_file) out[key] = t.controller_file->yaml();
     else out[key] = it->second;
   }
@@ -368,10 +380,19 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   ScenarioCase c;
   c.name = name.empty() ? "default" : name;
   c.source = path;
+  const std::size_t errors_at_start = d.size();
   MappingReader r(t.root, d);
   if (!r.ok()) return c;
   r.allow("description");
   r.allow("cases");  // read by the loader
+  if (auto n = r.take("name")) {
+    // the case name of a file without cases: (an effective.yaml written for one case has it)
+    if (auto s = read_string(*n, d)) {
+      if (t.root.find("cases")) d.error(n->mark(), n->path(), "a scenario with cases: names each case by its key; remove name:");
+      else if (s->empty() || *s == "." || *s == ".." || s->find('/') != std::string::npos) d.error(n->mark(), n->path(), fmt::format("'{}' is not a case name (it names a folder: no '/', not '.' or '..')", *s));
+      else if (name.empty()) c.name = *s;
+    }
+  }
   if (auto n = r.require("duration", "s")) {
     if (auto v = read_positive(*n, d)) c.duration = *v;
   }
@@ -429,8 +450,21 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
     d.error(dt ? dt->mark() : t.root.mark(), "sensors.force.dead_time",
             fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time, c.control_period));
   }
-  c.effective_yaml = emit_effective(t, false);
+  if (d.size() == errors_at_start) {
+    const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");
+    check_scenario_case(c, t.root, graph_root, d);
+  }
+  c.effective_yaml = emit_effective(t, false, name.empty() ? (c.name == "default" ? std::string() : c.name) : name);
   return c;
+}
+
+// Every warning once, in order, appended to `out` (when given).
+void collect_warnings(const Diagnostics& d, std::vector<Diagnostic>* out) {
+  if (!out) return;
+  for (const auto& w : d.warnings()) {
+    const std::string text = w.to_string();
+    if (std::none_of(out->begin(), out->end(), [&](const Diagnostic& o) { return o.to_string() == text; })) out->push_back(w);
+  }
 }
 
 void dedupe_and_throw(const Diagnostics& d) {
@@ -472,7 +506,7 @@ std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioO
     for (const auto& wanted : options.cases) {
       if (std::find(names.begin(), names.end(), wanted) == names.end()) {
         d.error(SourceMark{std::make_shared<const std::string>(path), 0, 0}, "cases",
-                fmt::format("unknown case '{}'; cases: {}", wanted, join_names(names)));
+                fmt::format("unknown case '{}'{}; cases: {}", wanted, did_you_mean(wanted, names), join_names(names)));
       }
     }
     d.throw_if_any();
@@ -481,18 +515,19 @@ std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioO
   Diagnostics d;
   std::vector<ScenarioCase> out;
   for (const auto& name : names) {
-    LoadedTrees trees = load_trees(path, has_cases ? name : std::string(), options.sets, d);
+    LoadedTrees trees = load_trees(path, has_cases ? name : std::string(), options.sets, options.params, d);
     out.push_back(read_case(path, has_cases ? name : std::string(), trees, d));
   }
   dedupe_and_throw(d);
+  collect_warnings(d, options.warnings);
   return out;
 }
 
 std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets) {
   Diagnostics d;
-  LoadedTrees trees = load_trees(path, std::string(), sets, d);
+  LoadedTrees trees = load_trees(path, std::string(), sets, {}, d);
   dedupe_and_throw(d);
-  return emit_effective(trees, true);
+  return emit_effective(trees, true, std::string());
 }
 
 }  // namespace mvdc::sim

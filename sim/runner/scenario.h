@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -80,9 +81,15 @@ struct ScenarioCase {
 struct ScenarioOptions {
   std::vector<std::string> sets;            ///< "PATH=VALUE" overrides, applied after the case's
   std::vector<std::string> cases;           ///< run only these (empty: all)
+  /// A sweep's values: (the argument as shown in messages, e.g. "--param PATH=v1,v2", and the
+  /// "PATH=VALUE" of this run), applied after `sets`.
+  std::vector<std::pair<std::string, std::string>> params = {};
+  /// When set, every warning of the load (docs/reliability.md) is appended here, each once.
+  std::vector<Diagnostic>* warnings = nullptr;
 };
 
-/// Loads every selected case. Throws ConfigError listing every error (exit status 2 material).
+/// Loads every selected case and checks everything that can be checked before a run's first step.
+/// Throws ConfigError listing every error (exit status 2 material).
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options);
 
 /// The scenario with only the --set overrides applied and the controller inlined (cases kept).

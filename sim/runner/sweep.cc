@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -28,6 +29,7 @@ SweepParam parse_sweep_param(const std::string& argument) {
     throw argument_error("--param", argument, "expected PATH=v1,v2,... e.g. controller.nodes.admittance.damping_ratio=1,2,3");
   }
   SweepParam p;
+  p.given = argument;
   p.path = argument.substr(0, eq);
   std::string current;
   int depth = 0;
@@ -46,6 +48,13 @@ SweepParam parse_sweep_param(const std::string& argument) {
     if (v.empty()) throw argument_error("--param", argument, "empty value in the list");
   }
   return p;
+}
+
+std::string SweepParam::shown() const {
+  if (!given.empty()) return "--param " + given;
+  std::string out = "--param " + path + "=";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + values[i];
+  return out;
 }
 
 std::pair<int, int> parse_shard(const std::string& argument) {
@@ -68,7 +77,8 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
   for (const SweepRun& r : runs) {
     out += fmt::format("{},{}", r.index, r.case_name);
     for (const auto& v : r.values) out += "," + (v.find(',') != std::string::npos ? "\"" + v + "\"" : v);
-    for (const auto& [name, value] : r.result.metrics) out += std::isfinite(value) ? fmt::format(",{}", value) : std::string(",");
+    // 9 significant digits, as summary.json: what the simulation resolves, without float noise
+    for (const auto& [name, value] : r.result.metrics) out += std::isfinite(value) ? fmt::format(",{:.9g}", value) : std::string(",");
     out += "\n";
   }
   return out;
@@ -78,15 +88,28 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   namespace fs = std::filesystem;
   // the grid: cases outermost, then the params, first param slowest
   std::vector<std::string> cases = o.scenario.cases.empty() ? scenario_case_names(scenario) : o.scenario.cases;
-  long grid = 1;
-  for (const auto& p : o.params) grid *= static_cast<long>(p.values.size());
+  // the grid's size, refused before anything is loaded when this shard would hold too many runs
+  double grid_size = 1.0;
+  for (const auto& p : o.params) grid_size *= static_cast<double>(p.values.size());
+  const double total_size = grid_size * static_cast<double>(cases.size());
+  if (total_size / o.shards > static_cast<double>(kMaxSweepRuns)) {
+    std::string flags;
+    for (const auto& p : o.params) flags += fmt::format("{}{} values", flags.empty() ? "" : " x ", p.values.size());
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--param"), 0, 0}, "",
+                                  fmt::format("{} case{} x {} = {:.4g} runs, {:.4g} in this shard; a sweep runs at most {} per shard "
+                                              "(every run is loaded and validated before the first starts): split it with --shard K/N",
+                                              cases.size(), cases.size() == 1 ? "" : "s", flags, total_size, total_size / o.shards,
+                                              kMaxSweepRuns)}});
+  }
+  const long grid = static_cast<long>(grid_size);
   const long total = grid * static_cast<long>(cases.size());
   const long begin = total * (o.shard - 1) / o.shards;
   const long end = total * o.shard / o.shards;
 
-  // load and validate every run of this shard before running any
+  // load and validate every run of this shard before running any; every error of every run
   std::vector<SweepRun> runs;
   std::vector<ScenarioCase> loaded;
+  std::vector<Diagnostic> errors, warnings;
   for (long index = begin; index < end; ++index) {
     SweepRun run;
     run.index = index;
@@ -100,19 +123,29 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       values[p] = o.params[p].values[static_cast<std::size_t>(rest % count)];
       rest /= count;
     }
-    for (std::size_t p = 0; p < o.params.size(); ++p) so.sets.push_back(o.params[p].path + "=" + values[p]);
+    for (std::size_t p = 0; p < o.params.size(); ++p) so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
+    so.warnings = &warnings;
     run.values = values;
-    auto scenario_case = load_scenario(scenario, so);
-    loaded.push_back(std::move(scenario_case.front()));
+    try {
+      auto scenario_case = load_scenario(scenario, so);
+      loaded.push_back(std::move(scenario_case.front()));
+    } catch (const ConfigError& e) {
+      for (const Diagnostic& diag : e.diagnostics()) {
+        const std::string text = diag.to_string();
+        if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; })) errors.push_back(diag);
+      }
+    }
     runs.push_back(std::move(run));
   }
+  if (!errors.empty()) throw ConfigError(std::move(errors));
+  if (o.on_warnings) o.on_warnings(warnings);
   if (!o.out_dir.empty()) fs::create_directories(o.out_dir);
 
   // run on a pool of threads; each run owns its world and controller
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
-  std::exception_ptr failure;
+  std::vector<std::string> failures(runs.size());
   const bool tty = ::isatty(STDERR_FILENO);
   auto worker = [&] {
     for (std::size_t i = next++; i < runs.size(); i = next++) {
@@ -121,11 +154,14 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
         RunOptions ro;
         if (o.traces && !o.out_dir.empty()) ro.case_dir = (fs::path(o.out_dir) / "runs" / std::to_string(runs[i].index)).string();
         ro.cancel = o.cancel;
+        for (std::size_t p = 0; p < o.params.size(); ++p) {
+          ro.title_note += fmt::format("{}{}={}", p ? ", " : "", o.params[p].path, runs[i].values[p]);
+        }
         runs[i].result = run_case(loaded[i], ro);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        if (!failure) failure = std::current_exception();
-        return;
+      } catch (const std::exception& e) {
+        // this run failed; the others go on, and the finished ones are kept
+        failures[i] = e.what();
+        runs[i].result.completed = false;
       }
       const std::size_t finished = ++done;
       if (o.progress) {
@@ -144,7 +180,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, runs.size()))));
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::string failed;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!failures[i].empty()) failed += fmt::format("{}run {} ({}): {}", failed.empty() ? "" : "\n", runs[i].index, runs[i].case_name, failures[i]);
+  }
   bool complete = true;
   for (const auto& r : runs) complete = complete && r.result.completed;
   if (!complete) {
@@ -154,6 +193,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     for (auto& r : runs) if (r.result.completed) finished.push_back(std::move(r));
     if (!o.out_dir.empty()) {
       write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true));
+    }
+    if (!failed.empty()) {
+      throw SweepFailure(fmt::format("{}\nthe {} finished run{} are in {}", failed, finished.size(), finished.size() == 1 ? "" : "s",
+                                     (fs::path(o.out_dir) / "summary.partial.csv").string()));
     }
     return finished;
   }

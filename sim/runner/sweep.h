@@ -2,6 +2,8 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,10 @@ namespace mvdc::sim {
 struct SweepParam {
   std::string path;                 ///< dotted key path, as for --set
   std::vector<std::string> values;  ///< YAML texts
+  std::string given = {};           ///< the --param argument as given, for messages (empty: PATH=v1,v2,...)
+
+  /// "--param PATH=v1,v2,...": how messages name this parameter.
+  std::string shown() const;
 };
 
 /// Parses "PATH=v1,v2,..." (commas inside [] or {} do not split). Throws ConfigError.
@@ -28,6 +34,18 @@ struct SweepOptions {
   bool traces = false;       ///< also write each run's trace, summary and plot under out_dir/runs/<run>/
   bool progress = true;
   const std::atomic<bool>* cancel = nullptr;
+  /// Called once with the warnings of every run after validation, before any run (may throw).
+  std::function<void(const std::vector<Diagnostic>&)> on_warnings = {};
+};
+
+/// The most runs one sweep shard may hold (each is loaded and validated before the first starts).
+inline constexpr long kMaxSweepRuns = 100'000;
+
+/// A run that failed while running (its outputs could not be written, say); the message names
+/// every failed run, and the finished runs are in out_dir/summary.partial.csv.
+class SweepFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct SweepRun {
@@ -37,8 +55,10 @@ struct SweepRun {
   RunResult result;
 };
 
-/// Loads and validates every run of this shard first (all errors before any run), then runs them
-/// on `jobs` threads and writes out_dir/summary.csv atomically. Shard 1 of N writes the header,
+/// Loads and validates every run of this shard first (all errors of all runs before any run), then
+/// runs them on `jobs` threads and writes out_dir/summary.csv atomically. A run that fails does
+/// not stop the others: the finished ones go to out_dir/summary.partial.csv and SweepFailure is
+/// thrown. Shard 1 of N writes the header,
 /// the others only rows, so `cat` of the shards in order is the unsharded table. When cancelled,
 /// the finished runs go to out_dir/summary.partial.csv instead, and only they are returned.
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);

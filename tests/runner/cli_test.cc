@@ -8,6 +8,8 @@
 
 #include "test_paths.h"
 
+namespace test = mvdc::test;
+
 namespace {
 
 struct Result {
@@ -15,8 +17,9 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& arguments) {
-  const std::string command = std::string(MVDC_CLI) + " " + arguments + " 2>&1";
+// `redirect`: the shell redirections (default: stderr with stdout)
+Result run(const std::string& arguments, const std::string& redirect = "2>&1") {
+  const std::string command = std::string(MVDC_CLI) + " " + arguments + " " + redirect;
   std::FILE* pipe = ::popen(command.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -61,6 +64,176 @@ TEST(Cli, UnwritableOutputFailsBeforeAnyRun) {
   const Result r = run("run graphs/paper/paper_scenario.yaml --out /proc/mvdc-cannot-write");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("cannot create output directory '/proc/mvdc-cannot-write'"), std::string::npos) << r.output;
+}
+
+
+// --- one way of reporting every problem (issue 18) ---------------------------------------------
+
+// stderr only, to check that warnings go there
+Result run_stderr(const std::string& arguments) { return run(arguments, "2>&1 >/dev/null"); }
+Result run_stdout(const std::string& arguments) { return run(arguments, "2>/dev/null"); }
+
+TEST(Cli, MissingFileAndDirectoryAreReportedAlikeByEveryCommand) {
+  for (const char* command : {"validate", "graph", "run", "analyze"}) {
+    Result r = run(std::string(command) + " no/such.yaml");
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_EQ(r.output, "no/such.yaml: error: cannot open file\n") << command;
+    r = run(std::string(command) + " graphs");
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_EQ(r.output, "graphs: error: is a directory, not a YAML file\n") << command;
+  }
+  mvdc::test::TempDir dir;
+  const Result r = run("sweep graphs --param duration=1 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "graphs: error: is a directory, not a YAML file\n");
+}
+
+TEST(Cli, ControllerThatIsADirectoryGivesOneError) {
+  const Result r = run("validate tests/runner/bad_scenarios/controller_is_directory.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, test::read_text("tests/runner/bad_scenarios/controller_is_directory.expected"));
+}
+
+TEST(Cli, MissingControllerFileGivesOneError) {
+  const Result r = run("validate tests/runner/bad_scenarios/missing_controller_file.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, test::read_text("tests/runner/bad_scenarios/missing_controller_file.expected"));
+}
+
+TEST(Cli, UnknownCaseSuggestsTheClosest) {
+  mvdc::test::TempDir dir;
+  const Result r = run("run graphs/paper/damping_sweep.yaml --case zeta2 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "graphs/paper/damping_sweep.yaml: error: cases: unknown case 'zeta2' (did you mean 'zeta_2'?); cases: zeta_1, "
+                      "zeta_2, zeta_3, zeta_4\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(Cli, ParamErrorsAreReportedAsParam) {
+  mvdc::test::TempDir dir;
+  const Result r = run("sweep graphs/paper/paper_scenario.yaml --param sensors.force.dead_tim=0.01,0.02 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "--param sensors.force.dead_tim=0.01,0.02:1:24: error: sensors.force.dead_tim: unknown key 'dead_tim' (did you "
+                      "mean 'dead_time'?); valid keys: cutoff_frequency, dead_time, noise_std, seed, time_constant\n");
+}
+
+TEST(Cli, DelayStepMustBeAMultipleOfTheControlPeriod) {
+  mvdc::test::TempDir dir;
+  const Result r = run("stability-map graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.damping_ratio=2,3 "
+                       "--delay 0:0.01:0.0015 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "--delay 0:0.01:0.0015:1:1: error: 0.0015 s is not a multiple of the control period 0.001 s: FROM and STEP must "
+                      "be multiples of it\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(Cli, GraphOnAScenarioSaysSo) {
+  const Result r = run("graph graphs/paper/paper_scenario.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "graphs/paper/paper_scenario.yaml: error: a scenario, not a controller graph; mvdc graph prints a graph file: "
+                      "its controller is ../mvdfc.yaml (relative to the scenario's folder)\n");
+}
+
+TEST(Cli, VersionPrintsTheVersionAndThePluginAbi) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, "mvdc 0.1.0 (plugin ABI 1)\n");
+}
+
+TEST(Cli, ValidateRejectsWhatRunWouldReject) {
+  for (const char* name : {"unreachable_tool_position", "safety_torque_size", "huge_duration", "unreachable_in_second_case"}) {
+    const std::string file = std::string("tests/runner/bad_scenarios/") + name;
+    Result r = run("validate " + file + ".yaml");
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_EQ(r.output, test::read_text(file + ".expected")) << name;
+    mvdc::test::TempDir dir;
+    r = run("run " + file + ".yaml --out " + (dir / "out"));
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_EQ(r.output, test::read_text(file + ".expected")) << name;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << name;
+  }
+}
+
+TEST(Cli, WarningsGoToStderrAndWerrorMakesThemErrors) {
+  const std::string file = "tests/runner/warning_scenarios/event_after_end.yaml";
+  const std::string warning = test::read_text("tests/runner/warning_scenarios/event_after_end.expected");
+  Result r = run_stderr("validate " + file);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, warning);
+  r = run_stdout("validate " + file);
+  EXPECT_EQ(r.output, file + ": ok (scenario, 1 case, 1 warning)\n");
+  r = run("validate --werror " + file);
+  EXPECT_EQ(r.status, 2);
+  std::string as_error = warning;
+  as_error.replace(as_error.find(": warning: "), 11, ": error: ");
+  EXPECT_EQ(r.output, as_error);
+  mvdc::test::TempDir dir;
+  r = run("run --werror " + file + " --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, as_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  r = run("sweep --werror " + file + " --param duration=1,2.5 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, as_error);
+}
+
+TEST(Cli, AFailedCaseKeepsTheFinishedCases) {
+  mvdc::test::TempDir dir;
+  // zeta_2's folder cannot be created: a file is in its place
+  std::filesystem::create_directories(dir / "out");
+  { std::FILE* f = std::fopen((dir / "out/zeta_2").c_str(), "w"); std::fputs("in the way\n", f); std::fclose(f); }
+  const Result r = run("run graphs/paper/damping_sweep.yaml --case zeta_1 --case zeta_2 --case zeta_3 --set duration=0.05 --no-plot --out " +
+                       (dir / "out"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("mvdc: error: case zeta_2: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mvdc: 1 of 3 cases failed; the 2 finished cases are in " + (dir / "out/summary.partial.csv")), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/zeta_1/summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/zeta_3/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/summary.csv"));
+  const std::string partial = test::read_text(dir / "out/summary.partial.csv");
+  EXPECT_NE(partial.find("\n0,zeta_1,"), std::string::npos) << partial;
+  EXPECT_NE(partial.find("\n1,zeta_3,"), std::string::npos) << partial;
+}
+
+TEST(Cli, RunTableAlignsLongCaseNames) {
+  mvdc::test::TempDir dir;
+  {
+    std::FILE* f = std::fopen((dir / "long.yaml").c_str(), "w");
+    const std::string text = test::read_text("graphs/paper/paper_scenario.yaml");
+    std::fputs(text.substr(0, text.find("controller:")).c_str(), f);
+    std::fprintf(f, "controller: %s\ncases:\n  a_case_with_a_rather_long_name: {}\n  b: {}\n", (std::string(MVDC_SOURCE_DIR) + "/graphs/mvdfc.yaml").c_str());
+    std::fclose(f);
+  }
+  const Result r = run_stdout("run " + (dir / "long.yaml") + " --set duration=0.05 --no-plot --out " + (dir / "out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < r.output.size();) {
+    const std::size_t nl = r.output.find('\n', at);
+    lines.push_back(r.output.substr(at, nl - at));
+    at = nl + 1;
+  }
+  ASSERT_GE(lines.size(), 3u) << r.output;
+  // every row as long as the header: the columns line up
+  EXPECT_EQ(lines[1].size(), lines[0].size()) << r.output;
+  EXPECT_EQ(lines[2].size(), lines[0].size()) << r.output;
+  EXPECT_EQ(lines[0].find("peak [N]"), std::string("a_case_with_a_rather_long_name").size() + 3) << r.output;
+}
+
+TEST(Cli, OneRunIsOneRun) {
+  mvdc::test::TempDir dir;
+  const Result r = run_stdout("sweep graphs/paper/paper_scenario.yaml --param duration=0.05 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, "1 run; summary in " + (dir / "out/summary.csv") + "\n");
+}
+
+TEST(Cli, SetIntoAnAbsentOutputsSection) {
+  mvdc::test::TempDir dir;
+  const Result r = run("run graphs/paper/contact_loss.yaml --case zeta2_4 --set duration=0.05 --set outputs.plot=false --set outputs.trace=false "
+                       "--out " + (dir / "out"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/zeta2_4/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/zeta2_4/trace.csv"));
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ TEST(Scenario, BadSetValuePointsAtTheArgument) {
   EXPECT_EQ(error_of(kPaper, {{"sensors.force.dead_time=abc"}, {}}),
             "--set sensors.force.dead_time=abc:1:25: error: sensors.force.dead_time: expected a number, found 'abc'");
   EXPECT_EQ(error_of(kPaper, {{"sensor.force.dead_time=0.02"}, {}}),
-            "--set sensor.force.dead_time=0.02:1:24: error: sensor.force.dead_time: no key 'sensor' to set");
+            "--set sensor.force.dead_time=0.02:1:24: error: sensor.force.dead_time: no key 'sensor' to set (did you mean 'sensors'?)");
   EXPECT_EQ(error_of(kPaper, {{"duration"}, {}}),
             "--set duration:1:1: error: expected PATH=VALUE, e.g. sensors.force.dead_time=0.02");
   // a typo in the last key is reported as the unknown key it is, at the argument
@@ -98,7 +98,7 @@ TEST(Scenario, BadSetValuePointsAtTheArgument) {
 
 TEST(Scenario, UnknownCaseListsTheCases) {
   EXPECT_EQ(error_of(kSweep, {{}, {"zeta_9"}}),
-            kSweep + ": error: cases: unknown case 'zeta_9'; cases: zeta_1, zeta_2, zeta_3, zeta_4");
+            kSweep + ": error: cases: unknown case 'zeta_9' (did you mean 'zeta_1'?); cases: zeta_1, zeta_2, zeta_3, zeta_4");
 }
 
 TEST(Scenario, EffectiveYamlInlinesTheControllerAndReloads) {

@@ -1,0 +1,238 @@
+#include "sim/runner/scenario_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace mvdc::sim {
+
+namespace {
+
+// The node at `keys` under `root`, if every key exists. (Never assign one ConfigNode to another
+// here: a YAML::Node assignment writes into the tree it refers to.)
+std::optional<ConfigNode> find_path(const ConfigNode& root, const char* const* key, const char* const* end) {
+  if (key == end) return root;
+  if (!root.is_map()) return std::nullopt;
+  const std::optional<ConfigNode> child = root.find(*key);
+  if (!child) return std::nullopt;
+  return find_path(*child, key + 1, end);
+}
+std::optional<ConfigNode> find_path(const ConfigNode& root, std::initializer_list<const char*> keys) {
+  return find_path(root, keys.begin(), keys.end());
+}
+
+// A located report: the node at `keys` if it exists, else `fallback`.
+struct Where {
+  SourceMark mark;
+  std::string path;
+};
+Where where(const ConfigNode& root, std::initializer_list<const char*> keys, const std::string& fallback_path) {
+  if (auto n = find_path(root, keys)) return {n->mark(), n->path()};
+  return {root.mark(), fallback_path};
+}
+
+// World axis index of a task axis name (x, y, z), or -1 for any other axis.
+int world_axis(const std::string& name) {
+  if (name == "x") return 0;
+  if (name == "y") return 1;
+  if (name == "z") return 2;
+  return -1;
+}
+
+int robot_joints(const RobotSpec& robot) {
+  if (robot.type == "planar_2link") return 2;
+  if (robot.type == "urdf" && robot.urdf.chain) return robot.urdf.chain->dof();
+  return -1;
+}
+
+// The tool point at t = 0 in the world frame, m (nullopt when it cannot be computed).
+std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
+  if (robot.type == "planar_2link") {
+    Eigen::Vector2d xz;
+    if (robot.initial_tool_position) xz = Eigen::Vector2d((*robot.initial_tool_position)[0], (*robot.initial_tool_position)[1]);
+    else if (robot.initial_joint_positions) {
+      const JointVector& q = *robot.initial_joint_positions;
+      xz = PlanarArm::forward_kinematics(robot.arm, Eigen::Vector2d(q[0], q[1]));
+    } else {
+      return std::nullopt;
+    }
+    return Eigen::Vector3d(xz[0], robot.arm.base_position.y(), xz[1]);
+  }
+  if (robot.type == "urdf" && robot.urdf.chain && robot.initial_joint_positions) {
+    return Eigen::Vector3d(robot.urdf.chain->tool_link_pose(*robot.initial_joint_positions) * robot.urdf.tool_offset +
+                           robot.urdf.base_position);
+  }
+  return std::nullopt;
+}
+
+// How deep the point p lies inside the object, m (<= 0: outside or on the surface).
+double depth_inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
+  if (o.kind == ObjectSpec::Kind::kPlane) return o.offset - o.normal.dot(p);
+  const Eigen::Vector3d gap = o.half_extents - (p - o.center).cwiseAbs();
+  return gap.minCoeff();
+}
+
+// Whether the ray p + t d (t >= 0, any length) meets the object.
+bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
+  if (depth_inside(o, p) >= 0.0) return true;
+  if (o.kind == ObjectSpec::Kind::kPlane) return o.normal.dot(d) < 0.0;
+  double t_near = 0.0, t_far = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = o.center[a] - o.half_extents[a], hi = o.center[a] + o.half_extents[a];
+    if (d[a] == 0.0) {
+      if (p[a] < lo || p[a] > hi) return false;
+      continue;
+    }
+    double t0 = (lo - p[a]) / d[a], t1 = (hi - p[a]) / d[a];
+    if (t0 > t1) std::swap(t0, t1);
+    t_near = std::max(t_near, t0);
+    t_far = std::min(t_far, t1);
+  }
+  return t_near <= t_far;
+}
+
+// Whether the object can push the tool along world axis `axis` with sign `sign` (+1 / -1): the
+// contact force on the tool is along the outward normal of the surface it touches, so a plane
+// pushes along its normal and a box along the normal of a face the tool starts in front of.
+bool can_push(const ObjectSpec& o, const Eigen::Vector3d& tool, int axis, double sign) {
+  if (o.kind == ObjectSpec::Kind::kPlane) return sign * o.normal[axis] > 0.0;
+  if (depth_inside(o, tool) > 0.0) return sign * (tool[axis] - o.center[axis]) > 0.0;  // pushed out (warned on its own)
+  return sign > 0.0 ? tool[axis] >= o.center[axis] + o.half_extents[axis] : tool[axis] <= o.center[axis] - o.half_extents[axis];
+}
+
+std::string vec3(const Eigen::Vector3d& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }
+
+void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
+  // the run's length: every step is kept for the metrics
+  const double steps = c.duration / c.control_period;
+  if (steps > static_cast<double>(kMaxRunSteps)) {
+    const Where w = where(root, {"duration"}, "duration");
+    d.error(w.mark, w.path,
+            fmt::format("{:g} s is {:.4g} control steps of {:g} s; a run has at most {} steps (the metrics keep every "
+                        "step in memory): shorten the run or lengthen the control period",
+                        c.duration, steps, c.control_period, kMaxRunSteps));
+  }
+  // the initial pose, with the robot's own inverse kinematics
+  if (c.robot.type == "planar_2link" && c.robot.initial_tool_position) {
+    const AxisVector& x = *c.robot.initial_tool_position;
+    try {
+      PlanarArm::inverse_kinematics(c.robot.arm, Eigen::Vector2d(x[0], x[1]), Elbow::kDown);
+    } catch (const std::invalid_argument& e) {
+      const Where w = where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position");
+      d.error(w.mark, w.path, e.what());
+    }
+  }
+  // joint counts: the controller's fixed-capacity vectors, and the graph's per-joint limits
+  const int joints = robot_joints(c.robot);
+  if (joints > kMaxJoints) {
+    const Where w = where(root, {"robot", "urdf"}, "robot.urdf");
+    d.error(w.mark, w.path, fmt::format("the chain has {} joints; the controller handles at most {}", joints, kMaxJoints));
+  }
+  const auto& max_torque = c.graph->safety().max_torque;
+  if (joints > 0 && max_torque.size() > 1 && static_cast<int>(max_torque.size()) != joints) {
+    const Where w = where(graph_root, {"safety", "max_torque"}, "safety.max_torque");
+    d.error(w.mark, w.path,
+            fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)", max_torque.size(), joints));
+  }
+}
+
+void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
+  const std::optional<Eigen::Vector3d> tool = initial_tool_point(c.robot);
+  const Where robot_pose = c.robot.initial_tool_position ? where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position")
+                                                         : where(root, {"robot", "initial_joint_positions"}, "robot.initial_joint_positions");
+  // the tool starts inside an object that is present at t = 0
+  if (tool) {
+    for (const ObjectSpec& o : c.objects) {
+      const double depth = depth_inside(o, *tool);
+      if (!o.present || depth <= 0.0) continue;
+      d.warning(robot_pose.mark, robot_pose.path,
+                fmt::format("the tool starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N at t = 0",
+                            depth, o.name, vec3(*tool), o.contact.stiffness * depth));
+    }
+  }
+  // proximity sensors that look away from every object
+  if (tool) {
+    const auto list = find_path(root, {"sensors", "proximity"});
+    for (std::size_t i = 0; i < c.proximity.size(); ++i) {
+      const ProximitySpec& p = c.proximity[i];
+      bool meets = false;
+      for (const ObjectSpec& o : c.objects) meets = meets || ray_meets(o, *tool, p.direction);
+      if (meets) continue;
+      const std::optional<ConfigNode> direction =
+          list && list->is_sequence() && i < list->size() ? list->at(i).find("direction") : std::nullopt;
+      const SourceMark mark = direction ? direction->mark() : root.mark();
+      const std::string path = direction ? direction->path() : fmt::format("sensors.proximity[{}].direction", i);
+      d.warning(mark, path,
+                fmt::format("the ray {} from the tool's start {} m meets no object: proximity.{} never reads a distance",
+                            vec3(p.direction), vec3(*tool), i));
+    }
+  }
+  // events that never happen (the last control instant is (steps - 1) * period)
+  if (const auto events = find_path(root, {"events"}); events && events->is_sequence()) {
+    const double last = (std::round(c.duration / c.control_period) - 1.0) * c.control_period;
+    for (std::size_t i = 0; i < events->size(); ++i) {
+      const auto time = events->at(i).find("time");
+      Diagnostics ignored;
+      const auto t = time ? read_number(*time, ignored) : std::nullopt;
+      if (!t || *t <= last + 1e-9) continue;
+      d.warning(time->mark(), time->path(),
+                fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
+    }
+  }
+  // the graph against the scenario: proximity channels, impedance stiffness, desired forces
+  for (const GraphNode& node : c.graph->nodes()) {
+    if (node.type == "impedance" && node.params.has("stiffness")) {
+      const AxisMatrix& k = node.params.matrix("stiffness");
+      std::vector<std::string> zero;
+      for (int a = 0; a < k.rows(); ++a) if (k(a, a) == 0.0) zero.push_back(node.axis_names[static_cast<std::size_t>(a)]);
+      if (!zero.empty()) {
+        d.warning(node.params.mark("stiffness"), node.params.path("stiffness"),
+                  fmt::format("zero on axis {}: the impedance does not pull the tool toward '{}' there", join_names(zero),
+                              node.reference >= 0 ? c.graph->nodes()[static_cast<std::size_t>(node.reference)].name : node.name));
+      }
+    }
+    for (const GraphForce& force : node.forces) {
+      if (force.type == "proximity" && force.params.has("channel")) {
+        const long channel = force.params.integer("channel");
+        if (channel >= static_cast<long>(c.proximity.size())) {
+          d.warning(force.params.mark("channel"), force.params.path("channel"),
+                    fmt::format("no proximity sensor fills channel {} ({} configured under sensors.proximity): the force never acts",
+                                channel, c.proximity.size()));
+        }
+      }
+      if (force.type == "force_error_integral" && force.params.has("desired_force") && tool) {
+        const AxisVector& fd = force.params.vector("desired_force");
+        for (int a = 0; a < fd.size(); ++a) {
+          const std::string& axis_name = node.axis_names[static_cast<std::size_t>(a)];
+          const int axis = world_axis(axis_name);
+          if (fd[a] == 0.0 || axis < 0) continue;
+          const double sign = fd[a] > 0.0 ? 1.0 : -1.0;
+          bool reachable = false;
+          for (const ObjectSpec& o : c.objects) reachable = reachable || can_push(o, *tool, axis, sign);
+          if (reachable) continue;
+          d.warning(force.params.mark("desired_force"), force.params.path("desired_force"),
+                    fmt::format("{:g} N on {} cannot be reached: no object can push the tool toward {}{} from its start {} m "
+                                "(the force on the tool is along the outward normal of the surface it touches)",
+                                fd[a], axis_name, sign > 0.0 ? "+" : "-", axis_name, vec3(*tool)));
+        }
+      }
+    }
+  }
+  (void)graph_root;
+}
+
+}  // namespace
+
+void check_scenario_case(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
+  if (!c.graph || !(c.duration > 0.0) || !(c.control_period > 0.0)) return;
+  const std::size_t errors = d.size();
+  check_errors(c, root, graph_root, d);
+  if (d.size() == errors) check_warnings(c, root, graph_root, d);
+}
+
+}  // namespace mvdc::sim

@@ -1,0 +1,8 @@
+name: mine
+duration: 1.0
+robot:
+  type: planar_2link
+  initial_tool_position: [0.5, -0.45]
+controller: ../../../graphs/mvdfc.yaml
+cases:
+  a: {}
