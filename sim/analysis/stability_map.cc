@@ -82,7 +82,11 @@ bool draw_map(const std::string& param_path, const std::vector<std::string>& val
   script += "set xtics (";
   for (std::size_t i = 0; i < nv; ++i) script += fmt::format("{}{} {}", i ? ", " : "", quoted(values[i]), i);
   script += ")\n";
-  script += "set palette defined (0 '#f4c7b8', 1 '#cfe6c9')\nset cbrange [0:1]\nunset colorbox\nset key below horizontal\n";
+  script += "set palette defined (0 '#f4c7b8', 1 '#cfe6c9')\nset cbrange [0:1]\nunset colorbox\n\n";
+  // the key in its own band under the x label, one entry per line (gnuplot's `below` key can
+  // overlap the label)
+  const int entries = simulated ? 4 : 1;
+  script += fmt::format("set bmargin {}\nset key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3\n", 4 + entries);
   script += fmt::format("plot {} using 1:2:3 with image notitle, ", quoted(base + ".grid"));
   script += fmt::format("{} using 1:2 with linespoints lw 2 pt 7 lc 'black' title 'predicted margin (shaded: predicted stable / unstable)'", quoted(base + ".pred"));
   if (simulated) {

@@ -306,7 +306,29 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name, co
                        const std::vector<std::pair<std::string, std::string>>& params, Diagnostics& d) {
   LoadedTrees t;
   t.root = load_yaml_file(path);
-  if (auto c = t.root.find("controller"); c && c->is_scalar()) {
+  // the case's overrides first, then the command line's
+  std::vector<Override> overrides;
+  if (!case_name.empty()) {
+    if (auto cases = t.root.find("cases")) {
+      if (auto entry = cases->find(case_name); entry && entry->is_map()) {
+        for (const auto& [key, value] : entry->entries()) overrides.push_back(Override{key.text(), value.yaml(), key.mark(), t.root.file(), {}});
+      }
+    }
+  }
+  auto parse = [&](const std::string& assignment, const std::string& shown_as) {
+    try {
+      overrides.push_back(parse_set_argument(assignment, shown_as));
+    } catch (const ConfigError& e) {
+      for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
+    }
+  };
+  for (const std::string& s : sets) parse(s, std::string());
+  for (const auto& [given, assignment] : params) parse(assignment, given);
+  // `controller:` itself first: it names the file that `controller.` paths reach into
+  for (const Override& o : overrides) {
+    if (o.path == "controller") apply_override(t.root.yaml(), o, *t.marks, d);
+  }
+  if (auto c = t.root.with_overrides(t.marks).find("controller"); c && c->is_scalar()) {
     fs::path p(c->text());
     if (p.is_relative()) p = fs::path(base_dir_of(path)) / p;
     try {
@@ -318,8 +340,9 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name, co
       }
     }
   }
-  auto apply = [&](const Override& o) {
-    const std::string prefix = "controller.";
+  const std::string prefix = "controller.";
+  for (const Override& o : overrides) {
+    if (o.path == "controller") continue;
     if (t.controller_file && o.path.rfind(prefix, 0) == 0) {
       Override inner = o;
       inner.path = o.path.substr(prefix.size());
@@ -327,31 +350,6 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name, co
       apply_override(t.controller_file->yaml(), inner, *t.marks, d);
     } else {
       apply_override(t.root.yaml(), o, *t.marks, d);
-    }
-  };
-  // the case's overrides first, then the command line's
-  if (!case_name.empty()) {
-    if (auto cases = t.root.find("cases")) {
-      if (auto entry = cases->find(case_name); entry && entry->is_map()) {
-        for (const auto& [key, value] : entry->entries()) {
-          Override o{key.text(), value.yaml(), key.mark(), t.root.file()};
-          apply(o);
-        }
-      }
-    }
-  }
-  for (const std::string& s : sets) {
-    try {
-      apply(parse_set_argument(s));
-    } catch (const ConfigError& e) {
-      for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
-    }
-  }
-  for (const auto& [given, assignment] : params) {
-    try {
-      apply(parse_set_argument(assignment, given));
-    } catch (const ConfigError& e) {
-      for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
     }
   }
   t.root = t.root.with_overrides(t.marks);

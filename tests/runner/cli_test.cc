@@ -100,6 +100,14 @@ TEST(Cli, MissingControllerFileGivesOneError) {
   EXPECT_EQ(r.output, test::read_text("tests/runner/bad_scenarios/missing_controller_file.expected"));
 }
 
+TEST(Cli, SetControllerToAWrongPathGivesOneError) {
+  mvdc::test::TempDir dir;
+  const Result r = run("run graphs/paper/paper_scenario.yaml --set controller=../nope.yaml --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "--set controller=../nope.yaml:1:12: error: controller: graphs/paper/../nope.yaml: cannot open file\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Cli, UnknownCaseSuggestsTheClosest) {
   mvdc::test::TempDir dir;
   const Result r = run("run graphs/paper/damping_sweep.yaml --case zeta2 --out " + (dir / "out"));
