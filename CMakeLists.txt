@@ -14,6 +14,7 @@ option(MVDC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MVDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MVDC_WERROR "Treat compiler warnings as errors" OFF)
 option(MVDC_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+option(MVDC_PYTHON "Build the Python module mvdc when pybind11 is found (needs MVDC_BUILD_SIM)" ON)
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
@@ -32,6 +33,9 @@ if(MVDC_BUILD_SIM)
   add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
   add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
   add_subdirectory(sim/cli)       # the mvdc command line tool
+  if(MVDC_PYTHON)
+    add_subdirectory(python)      # the Python module mvdc (pybind11)
+  endif()
 endif()
 
 if(MVDC_BUILD_TESTS)

@@ -35,12 +35,13 @@ sanitize_configure() {  # sanitize_configure BUILD_DIR
       rm -rf "$build"
     fi
   fi
-  # Debug (assertions on) at -O1: about 2-3x slower than the release build instead of 10x
+  # Debug (assertions on) at -O1: about 2-3x slower than the release build instead of 10x.
+  # No Python module: an ASan-instrumented extension cannot be loaded into an uninstrumented python3.
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$cxx" \
     -DCMAKE_CXX_FLAGS="$sanitize_flags" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitize_link" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize_link" \
     -DCMAKE_MODULE_LINKER_FLAGS="$sanitize_link" \
-    -DMVDC_BUILD_TESTS=ON -DMVDC_BUILD_BENCHMARKS=OFF -DMVDC_FUZZ="$sanitize_fuzz" >/dev/null
+    -DMVDC_BUILD_TESTS=ON -DMVDC_BUILD_BENCHMARKS=OFF -DMVDC_FUZZ="$sanitize_fuzz" -DMVDC_PYTHON=OFF >/dev/null
 }
 
 # a report fails the test: ASan aborts, UBSan halts; leaks count

@@ -152,8 +152,10 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (write && options.write_trace && c.outputs.trace) {
     trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns);
   }
+  TraceSink* const sink = options.trace_sink;
 
   const long steps = std::lround(c.duration / c.control_period);
+  if (sink) sink->begin(layout.columns, steps);
   MetricSeries series;
   series.t.reserve(static_cast<std::size_t>(steps));
   series.force.reserve(static_cast<std::size_t>(steps));
@@ -198,7 +200,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     series.force.push_back(true_force[m_axis]);
     series.position.push_back(robot.x[m_axis]);
     if (layout.active_column >= 0) series.active.push_back(controller.state().observables[static_cast<std::size_t>(layout.active_column)]);
-    if (trace) {
+    if (trace || sink) {
       std::size_t col = 0;
       row[col++] = t;
       for (int a = 0; a < axes; ++a) row[col++] = robot.x[a];
@@ -219,7 +221,8 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
       row[col++] = static_cast<double>(out.faults);
       row[col++] = static_cast<double>(out.limits);
-      trace->row(row);
+      if (trace) trace->row(row);
+      if (sink) sink->row(row);
     }
     sim.advance(out.torque);
     if (tty) {

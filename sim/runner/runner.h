@@ -7,6 +7,7 @@
 
 #include "sim/runner/metrics.h"
 #include "sim/runner/scenario.h"
+#include "sim/runner/trace_sink.h"
 
 namespace mvdc::sim {
 
@@ -16,6 +17,7 @@ struct RunOptions {
   bool write_plot = true;      ///< also subject to outputs.plot
   bool progress = false;       ///< a progress line on stderr
   const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
+  TraceSink* trace_sink = nullptr;  ///< also receives every trace row, with or without case_dir
 };
 
 struct RunResult {

@@ -1,0 +1,50 @@
+"""mvdc: force control with multiple virtual dynamics, from Python.
+
+The same graphs, simulations and analyses as the ``mvdc`` command (docs/python.md):
+
+    import mvdc
+    graph = mvdc.load_graph("graphs/mvdfc.yaml", set={"nodes.admittance.damping_ratio": 2})
+    print(graph)                                   # as `mvdc graph`
+    ctl = mvdc.Controller(graph, joints=2)         # the real-time controller
+    results = mvdc.run("graphs/paper/damping_sweep.yaml")
+    results["zeta_3"].trace["f_ext.z"], results["zeta_3"].summary
+    rows = mvdc.sweep("graphs/paper/damping_sweep.yaml", params={"duration": [1, 2]}, jobs=2)
+    mvdc.analyze("graphs/paper/damping_sweep.yaml", case="zeta_3")
+
+Bad input raises mvdc.ConfigError (a ValueError) with the ``file:line:col: error: ...`` text.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Union
+
+from . import _core
+from ._core import FAULTS, LIMITS, Controller, Graph, Plugin
+from .errors import ConfigError, Diagnostic
+from .overrides import SetArg, set_arguments
+from .runs import RunResult, analyze, run, sweep
+
+__all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS", "Plugin", "RunResult",
+           "analyze", "load_graph", "load_plugin", "run", "sweep", "validate"]
+
+
+def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None) -> Graph:
+    """Loads, validates and builds a graph file; ``set`` overrides values first, like ``--set``
+    (``{"nodes.admittance.damping_ratio": 2}``). Plugins the graph names under ``plugins:`` are
+    loaded as by the CLI. Raises ConfigError listing every error."""
+    return _core._load_graph(os.fspath(path), set_arguments(set))
+
+
+def validate(path: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:
+    """Checks a graph or scenario file as ``mvdc validate`` does: ``{"kind": "graph", "nodes": 4}`` or
+    ``{"kind": "scenario", "cases": ["zeta_1", ...]}``; raises ConfigError listing every error."""
+    return _core._validate(os.fspath(path))
+
+
+def load_plugin(path: Union[str, "os.PathLike[str]"]) -> Plugin:
+    """Loads a plugin shared library on its own and lists the types it adds (``.node_types``,
+    ``.virtual_force_types``). Raises RuntimeError with the CLI's message for a missing file, a
+    missing entry point, an ABI mismatch or a type name that is already taken. Graphs load the
+    plugins they name themselves; this checks one before use."""
+    return _core._load_plugin(os.fspath(path))

@@ -1,0 +1,16 @@
+// The pieces of the Python extension mvdc._core, one per file (python/src/).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <pybind11/pybind11.h>
+
+namespace mvdc::python {
+
+void bind_errors(pybind11::module_& m);      // ConfigError translation (errors.cc)
+void bind_graph(pybind11::module_& m);       // Graph, load_graph, validate, load_plugin (graph_bindings.cc)
+void bind_controller(pybind11::module_& m);  // Controller (controller_bindings.cc)
+void bind_runner(pybind11::module_& m);      // run, sweep, analyze (runner_bindings.cc)
+
+}  // namespace mvdc::python

@@ -1,0 +1,204 @@
+// mvdc.Controller: the real-time Controller driven from Python with numpy arrays. The robot state
+// and sensor signals live in the binding, sized once; a step copies the arrays in and returns a new
+// torque array (the only object it creates).
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "framework/controller.h"
+#include "python/src/bindings.h"
+#include "python/src/graph_handle.h"
+#include "python/src/numpy_convert.h"
+
+namespace py = pybind11;
+
+namespace mvdc::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+std::string shape_text(const Array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += fmt::format("{}{}", i ? ", " : "", a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+template <typename Vector>
+void copy_vector(const char* call, const char* name, const Array& a, Vector& v, const char* what) {
+  if (a.ndim() != 1 || a.shape(0) != v.size()) {
+    throw py::value_error(fmt::format("{}: {} has shape {}, expected ({},) ({})", call, name, shape_text(a), v.size(), what));
+  }
+  const double* p = a.data();
+  for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = p[i];
+}
+
+class PyController {
+ public:
+  PyController(const GraphHandle& graph, int joints)
+      : graph_(graph.graph), controller_(graph.graph, joints), sensors_(graph.graph->axes()) {
+    robot_.resize(graph_->axes(), joints);
+  }
+
+  void reset(const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J) {
+    load_robot("Controller.reset", q, dq, x, dx, J);
+    controller_.reset(robot_);
+  }
+
+  Array step(const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J, const Array& force,
+             std::optional<double> dt, const std::optional<Array>& proximity, std::uint64_t force_sample) {
+    constexpr const char* call = "Controller.step";
+    load_robot(call, q, dq, x, dx, J);
+    copy_vector(call, "force", force, sensors_.force, "one per task axis, N");
+    sensors_.proximity.fill(std::numeric_limits<double>::infinity());
+    if (proximity) {
+      const Array& p = *proximity;
+      if (p.ndim() != 1 || p.shape(0) > kMaxProximityChannels) {
+        throw py::value_error(fmt::format("{}: proximity has shape {}, expected (n,) with n <= {}", call, shape_text(p),
+                                          kMaxProximityChannels));
+      }
+      for (py::ssize_t i = 0; i < p.shape(0); ++i) sensors_.proximity[static_cast<std::size_t>(i)] = p.data()[i];
+    }
+    sensors_.force_sample = force_sample;
+    const ControlOutput& out = controller_.step(robot_, sensors_, dt ? *dt : graph_->control_period());
+    Array torque(out.torque.size());
+    double* t = torque.mutable_data();
+    for (Eigen::Index j = 0; j < out.torque.size(); ++j) t[j] = out.torque[j];
+    return torque;
+  }
+
+  const Controller& controller() const { return controller_; }
+  const GraphHandle graph() const { return GraphHandle{graph_}; }
+  int joints() const { return static_cast<int>(robot_.q.size()); }
+
+  int node_index(const py::object& node) const {
+    if (py::isinstance<py::int_>(node)) {
+      const int i = node.cast<int>();
+      if (i < 0 || i >= static_cast<int>(graph_->nodes().size())) {
+        throw py::index_error(fmt::format("node index {} is outside 0..{}", i, graph_->nodes().size() - 1));
+      }
+      return i;
+    }
+    const std::string name = node.cast<std::string>();
+    const int i = graph_->find(name);
+    if (i < 0) throw py::key_error(fmt::format("no node '{}' in the graph", name));
+    return i;
+  }
+
+ private:
+  void load_robot(const char* call, const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J) {
+    copy_vector(call, "q", q, robot_.q, "one per joint, rad");
+    copy_vector(call, "dq", dq, robot_.dq, "one per joint, rad/s");
+    copy_vector(call, "x", x, robot_.x, "one per task axis, m");
+    copy_vector(call, "dx", dx, robot_.dx, "one per task axis, m/s");
+    if (J.ndim() != 2 || J.shape(0) != robot_.J.rows() || J.shape(1) != robot_.J.cols()) {
+      throw py::value_error(fmt::format("{}: J has shape {}, expected ({}, {}) (task axes x joints)", call, shape_text(J),
+                                        robot_.J.rows(), robot_.J.cols()));
+    }
+    const double* p = J.data();
+    for (Eigen::Index i = 0; i < robot_.J.rows(); ++i)
+      for (Eigen::Index j = 0; j < robot_.J.cols(); ++j) robot_.J(i, j) = p[i * robot_.J.cols() + j];
+  }
+
+  std::shared_ptr<const Graph> graph_;
+  Controller controller_;
+  RobotState robot_;
+  SensorSignals sensors_;
+};
+
+py::dict bit_names(bool faults) {
+  py::dict d;
+  if (faults) {
+    d["bad_period"] = static_cast<unsigned>(kFaultBadPeriod);
+    d["bad_robot_state"] = static_cast<unsigned>(kFaultBadRobotState);
+    d["bad_force_signal"] = static_cast<unsigned>(kFaultBadForceSignal);
+    d["non_finite_state"] = static_cast<unsigned>(kFaultNonFiniteState);
+    d["non_finite_command"] = static_cast<unsigned>(kFaultNonFiniteCommand);
+    d["stale_force"] = static_cast<unsigned>(kFaultStaleForce);
+    d["bad_proximity"] = static_cast<unsigned>(kFaultBadProximity);
+    d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
+  } else {
+    d["torque"] = static_cast<unsigned>(kLimitTorque);
+    d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
+    d["virtual_speed"] = static_cast<unsigned>(kLimitVirtualSpeed);
+    d["virtual_offset"] = static_cast<unsigned>(kLimitVirtualOffset);
+  }
+  return d;
+}
+
+}  // namespace
+
+void bind_controller(py::module_& m) {
+  m.attr("FAULTS") = bit_names(true);
+  m.attr("LIMITS") = bit_names(false);
+
+  py::class_<PyController>(m, "Controller", R"doc(
+Controller(graph, joints): one running instance of a graph for a robot with `joints` joints.
+
+The same real-time Controller the simulator and a 1 kHz torque loop use: all state is allocated
+here, step() allocates nothing in C++ and returns the joint torque as a new numpy array.
+
+Arrays (float64, or anything numpy converts): q, dq (joints,) in rad and rad/s; x, dx (axes,) the
+tool position (m) and velocity (m/s) on the graph's task axes, world frame; J (axes, joints) the
+task Jacobian (dx = J dq); force (axes,) the force the environment exerts ON the tool, N (pressing
+down on a floor reads f_z > 0).
+
+    ctl = mvdc.Controller(mvdc.load_graph("graphs/mvdfc.yaml"), joints=2)
+    ctl.reset(q, dq, x, dx, J)
+    tau = ctl.step(q, dq, x, dx, J, force)      # every control period
+    ctl.faults, ctl.task_force, ctl.motion("admittance")["x"]
+
+A wrong array shape raises ValueError and changes nothing. Non-finite values do not raise: the
+step reports them in `faults` (mvdc.FAULTS names the bits) and commands zero torque or holds the
+virtual objects, as in C++ (docs/reliability.md).)doc")
+      .def(py::init<const GraphHandle&, int>(), py::arg("graph"), py::arg("joints"),
+           "Allocates the state of `graph` for a robot with `joints` joints (1..12).")
+      .def("reset", &PyController::reset, py::arg("q"), py::arg("dq"), py::arg("x"), py::arg("dx"), py::arg("J"),
+           "Starts a task: every virtual object at the tool position x at rest, every virtual force's state cleared.")
+      .def("step", &PyController::step, py::arg("q"), py::arg("dq"), py::arg("x"), py::arg("dx"), py::arg("J"),
+           py::arg("force"), py::arg("dt") = py::none(), py::arg("proximity") = py::none(), py::arg("force_sample") = 0,
+           R"doc(One control step; returns the joint torque (joints,), N*m, to add on top of gravity compensation.
+
+dt: s, a positive multiple of graph.control_period (default: one period); proximity: distances in m
+per proximity channel (inf = nothing in range); force_sample: a counter that increments with every
+new force sample (0 = not counted; used by safety.max_force_age).)doc")
+      .def_property_readonly("graph", &PyController::graph)
+      .def_property_readonly("joints", &PyController::joints)
+      .def_property_readonly("torque", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.torque); },
+                             "Joint torque of the last step, N*m.")
+      .def_property_readonly("task_force", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.task_force); },
+                             "Commanded force at the tool of the last step, N, world frame, graph axes.")
+      .def_property_readonly("faults", [](const PyController& c) { return c.controller().state().output.faults; },
+                             "Fault bits of the last step (mvdc.FAULTS); 0 = none.")
+      .def_property_readonly("limits", [](const PyController& c) { return c.controller().state().output.limits; },
+                             "Safety-limit bits that acted in the last step (mvdc.LIMITS).")
+      .def_property_readonly("steps", [](const PyController& c) { return c.controller().state().steps; },
+                             "Control periods advanced since reset.")
+      .def_property_readonly("observables", [](const PyController& c) {
+            py::dict d;
+            const auto& names = c.controller().graph().observable_names();
+            const auto& values = c.controller().state().observables;
+            for (std::size_t k = 0; k < names.size(); ++k) d[py::str(names[k])] = values[k];
+            return d;
+          }, "Every virtual force's observable after the last step, by graph.observable_names.")
+      .def("motion", [](const PyController& c, const py::object& node) {
+            const NodeMotion& motion = c.controller().motion(c.node_index(node));
+            py::dict d;
+            d["x"] = vector_to_numpy(motion.x);
+            d["dx"] = vector_to_numpy(motion.dx);
+            d["ddx"] = vector_to_numpy(motion.ddx);
+            return d;
+          }, py::arg("node"),
+          "Motion of a node (name or index in graph order) after the last step: dict of x (m), dx (m/s), ddx (m/s^2) "
+          "on the node's axes, world frame.")
+      .def("__repr__", [](const PyController& c) {
+        return fmt::format("<mvdc.Controller '{}': {} joints, {} steps>", c.controller().graph().source(), c.joints(),
+                           c.controller().state().steps);
+      });
+}
+
+}  // namespace mvdc::python

@@ -1,0 +1,29 @@
+// mvdc::ConfigError -> mvdc.ConfigError (a ValueError defined in python/mvdc/errors.py), carrying
+// every diagnostic with its file, 1-based line and column.
+#include <exception>
+
+#include "framework/diagnostics.h"
+#include "python/src/bindings.h"
+
+namespace py = pybind11;
+
+namespace mvdc::python {
+
+void bind_errors(py::module_&) {
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const mvdc::ConfigError& e) {
+      py::object cls = py::module_::import("mvdc.errors").attr("ConfigError");
+      py::list diagnostics;
+      for (const Diagnostic& d : e.diagnostics()) {
+        py::object file = d.mark.file ? py::object(py::str(*d.mark.file)) : py::object(py::none());
+        diagnostics.append(py::make_tuple(file, d.mark.line, d.mark.column, d.path, d.message, d.to_string()));
+      }
+      py::object error = cls(py::str(e.what()), diagnostics);
+      PyErr_SetObject(cls.ptr(), error.ptr());
+    }
+  });
+}
+
+}  // namespace mvdc::python

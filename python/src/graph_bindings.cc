@@ -1,0 +1,192 @@
+// mvdc.Graph, mvdc.load_graph, mvdc.validate and mvdc.load_plugin.
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "framework/graph_builder.h"
+#include "framework/graph_printer.h"
+#include "framework/plugin_loader.h"
+#include "python/src/bindings.h"
+#include "python/src/graph_handle.h"
+#include "python/src/numpy_convert.h"
+#include "sim/runner/overrides.h"
+#include "sim/runner/scenario.h"
+
+namespace py = pybind11;
+
+namespace mvdc::python {
+
+namespace {
+
+const char* role_name(NodeRole role) {
+  switch (role) {
+    case NodeRole::kSource: return "source";
+    case NodeRole::kVirtual: return "virtual";
+    case NodeRole::kCommand: return "command";
+  }
+  return "";
+}
+
+py::object param_value(const ParamValue& v) {
+  if (!v.present) return py::none();
+  switch (v.decl->kind) {
+    case ParamKind::kNumber: return py::float_(v.number);
+    case ParamKind::kInteger: return py::int_(v.integer);
+    case ParamKind::kBoolean: return py::bool_(v.boolean);
+    case ParamKind::kChoice: return py::str(v.text);
+    case ParamKind::kAxisVector: return vector_to_numpy(v.vector);
+    case ParamKind::kAxisMatrix: return matrix_to_numpy(v.matrix);
+  }
+  return py::none();
+}
+
+py::dict params_dict(const ParamValues& params) {
+  py::dict d;
+  for (const ParamValue& v : params.all()) d[py::str(v.decl->name)] = param_value(v);
+  return d;
+}
+
+py::list node_list(const Graph& graph) {
+  py::list out;
+  for (const GraphNode& n : graph.nodes()) {
+    py::dict node;
+    node["name"] = n.name;
+    node["type"] = n.type;
+    node["role"] = role_name(n.role);
+    node["reference"] = n.reference >= 0 ? py::object(py::str(graph.nodes()[static_cast<std::size_t>(n.reference)].name))
+                                         : py::object(py::none());
+    node["axes"] = n.axis_names;
+    node["params"] = params_dict(n.params);
+    py::list forces;
+    for (const GraphForce& f : n.forces) {
+      py::dict force;
+      force["label"] = f.label;
+      force["type"] = f.type;
+      force["params"] = params_dict(f.params);
+      forces.append(force);
+    }
+    node["virtual_forces"] = forces;
+    out.append(node);
+  }
+  return out;
+}
+
+// A graph file with `--set`-style overrides applied before validation (as `mvdc run --set` does
+// for a scenario); every error, the overrides' included, in one ConfigError.
+std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const std::vector<std::string>& sets) {
+  if (sets.empty()) return load_graph_file(path);
+  ConfigNode root = load_yaml_file(path);
+  auto marks = std::make_shared<MarkOverrides>();
+  Diagnostics diagnostics;
+  for (const std::string& s : sets) {
+    try {
+      sim::apply_override(root.yaml(), sim::parse_set_argument(s), *marks, diagnostics);
+    } catch (const ConfigError& e) {
+      for (const auto& d : e.diagnostics()) diagnostics.error(d.mark, d.path, d.message);
+    }
+  }
+  diagnostics.throw_if_any();
+  root = root.with_overrides(marks);
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  auto graph = build_graph(root, base.empty() ? "." : base, diagnostics);
+  diagnostics.throw_if_any();
+  return graph;
+}
+
+// A plugin loaded on its own, to list and check its types (a graph loads its own plugins).
+struct PluginHandle {
+  std::shared_ptr<PluginLibrary> library;  // first: destroyed (unloaded) after the registry
+  std::shared_ptr<Registry> registry;
+  std::vector<std::string> node_types;
+  std::vector<std::string> virtual_force_types;
+};
+
+}  // namespace
+
+void bind_graph(py::module_& m) {
+  py::class_<GraphHandle>(m, "Graph", R"doc(
+A built, validated, immutable controller graph (load it with mvdc.load_graph).
+
+str(graph) is the listing `mvdc graph FILE` prints: every node in evaluation order with every
+parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
+      .def_property_readonly("axes", [](const GraphHandle& g) { return g.graph->axis_names(); },
+                             "Task axis names in graph order, e.g. ['x', 'z'].")
+      .def_property_readonly("control_period", [](const GraphHandle& g) { return g.graph->control_period(); },
+                             "Control period, s.")
+      .def_property_readonly("nodes", [](const GraphHandle& g) { return node_list(*g.graph); },
+                             "Nodes in evaluation order, each a dict: name, type, role ('source', 'virtual' or "
+                             "'command'), reference (name or None), axes, params (after defaults; vectors and "
+                             "matrices as numpy arrays), virtual_forces (label, type, params).")
+      .def_property_readonly("node_names", [](const GraphHandle& g) {
+            std::vector<std::string> names;
+            for (const GraphNode& n : g.graph->nodes()) names.push_back(n.name);
+            return names;
+          }, "Node names in evaluation order.")
+      .def_property_readonly("observable_names", [](const GraphHandle& g) { return g.graph->observable_names(); },
+                             "Every virtual force's observable, 'node.label.value', as Controller.observables keys.")
+      .def_property_readonly("source", [](const GraphHandle& g) { return g.graph->source(); },
+                             "The file the graph was built from.")
+      .def("to_dot", [](const GraphHandle& g) { return graph_to_dot(*g.graph); },
+           "Graphviz dot text, as `mvdc graph --dot` prints.")
+      .def("__str__", [](const GraphHandle& g) { return graph_to_text(*g.graph); })
+      .def("__repr__", [](const GraphHandle& g) {
+        std::string axes;
+        for (const auto& a : g.graph->axis_names()) axes += (axes.empty() ? "" : ", ") + a;
+        return fmt::format("<mvdc.Graph '{}': {} nodes, axes [{}]>", g.graph->source(), g.graph->nodes().size(), axes);
+      });
+
+  m.def("_load_graph", [](const std::string& path, const std::vector<std::string>& sets) {
+        return GraphHandle{load_graph_with_sets(path, sets)};
+      }, py::arg("path"), py::arg("sets"));
+
+  m.def("_validate", [](const std::string& path) {
+        // a scenario has a robot or a controller, a graph has nodes (as `mvdc validate` decides)
+        const ConfigNode root = load_yaml_file(path);
+        py::dict out;
+        if (root.find("controller") || root.find("robot")) {
+          const auto cases = sim::load_scenario(path, {});
+          std::vector<std::string> names;
+          for (const auto& c : cases) names.push_back(c.name);
+          out["kind"] = "scenario";
+          out["cases"] = names;
+        } else {
+          const auto graph = load_graph_file(path);
+          out["kind"] = "graph";
+          out["nodes"] = graph->nodes().size();
+        }
+        return out;
+      }, py::arg("path"));
+
+  py::class_<PluginHandle>(m, "Plugin", R"doc(
+A plugin shared library loaded by mvdc.load_plugin: its path and the node and virtual-force types
+it registers. A graph names its plugins under `plugins:` and loads them itself, as the CLI does;
+loading one here checks it (ABI version, entry points, type names) and lists what it adds.)doc")
+      .def_property_readonly("path", [](const PluginHandle& p) { return p.library->path(); })
+      .def_property_readonly("node_types", [](const PluginHandle& p) { return p.node_types; },
+                             "Names of the node types the plugin registers.")
+      .def_property_readonly("virtual_force_types", [](const PluginHandle& p) { return p.virtual_force_types; },
+                             "Names of the virtual-force types the plugin registers.")
+      .def("__repr__", [](const PluginHandle& p) {
+        return fmt::format("<mvdc.Plugin '{}': {} node types, {} virtual-force types>", p.library->path(),
+                           p.node_types.size(), p.virtual_force_types.size());
+      });
+
+  m.def("_load_plugin", [](const std::string& path) {
+        auto handle = std::make_unique<PluginHandle>();
+        handle->registry = std::make_shared<Registry>(Registry::with_builtins());
+        const Registry builtins = Registry::with_builtins();
+        handle->library = load_plugin(path, *handle->registry);
+        for (const auto& name : handle->registry->node_type_names()) {
+          if (!builtins.find_node_type(name)) handle->node_types.push_back(name);
+        }
+        for (const auto& name : handle->registry->virtual_force_type_names()) {
+          if (!builtins.find_virtual_force_type(name)) handle->virtual_force_types.push_back(name);
+        }
+        return handle;
+      }, py::arg("path"));
+}
+
+}  // namespace mvdc::python

@@ -1,0 +1,10 @@
+// mvdc._core: the compiled half of the Python package mvdc (python/mvdc/ is the other half).
+#include "python/src/bindings.h"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "Compiled core of the mvdc package; use the names re-exported by `mvdc`.";
+  mvdc::python::bind_errors(m);
+  mvdc::python::bind_graph(m);
+  mvdc::python::bind_controller(m);
+  mvdc::python::bind_runner(m);
+}

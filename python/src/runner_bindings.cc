@@ -1,0 +1,139 @@
+// mvdc.run, mvdc.sweep and mvdc.analyze: the runner's closed loop (run_case), its sweeps and the
+// analysis, with the GIL released while they compute. python/mvdc/runs.py wraps their results.
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "python/src/bindings.h"
+#include "python/src/trace_columns.h"
+#include "sim/analysis/analyze.h"
+#include "sim/runner/atomic_file.h"
+#include "sim/runner/plot.h"
+#include "sim/runner/runner.h"
+#include "sim/runner/scenario.h"
+#include "sim/runner/sweep.h"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace mvdc::python {
+
+namespace {
+
+struct CaseRun {
+  sim::RunResult result;
+  TraceColumns trace;
+  std::string summary_json;
+};
+
+// The trace as a (columns, steps) array: row c is column c, contiguous.
+py::array_t<double> trace_array(const TraceColumns& t) {
+  const std::size_t cols = t.columns().size(), rows = t.rows();
+  py::array_t<double> out({static_cast<py::ssize_t>(cols), static_cast<py::ssize_t>(rows)});
+  double* p = out.mutable_data();
+  for (std::size_t c = 0; c < cols; ++c)
+    for (std::size_t r = 0; r < rows; ++r) p[c * rows + r] = t.at(r, c);
+  return out;
+}
+
+// Runs every selected case; with `out`, writes what `mvdc run --out` writes.
+std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<std::string>& cases,
+                               const std::vector<std::string>& sets, const std::string& out, bool plot) {
+  auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});  // every error before any run
+  const bool write = !out.empty();
+  if (write) {
+    const std::string effective = sim::effective_scenario_yaml(scenario, sets);
+    fs::create_directories(out);
+    sim::write_file_atomically((fs::path(out) / "effective.yaml").string(), effective);
+  }
+  std::vector<CaseRun> runs(loaded.size());
+  std::vector<sim::SweepRun> rows;
+  std::vector<std::pair<std::string, std::string>> traces;
+  for (std::size_t i = 0; i < loaded.size(); ++i) {
+    sim::RunOptions ro;
+    if (write) ro.case_dir = (fs::path(out) / loaded[i].name).string();
+    ro.write_plot = plot;
+    ro.trace_sink = &runs[i].trace;
+    runs[i].result = sim::run_case(loaded[i], ro);
+    runs[i].summary_json = sim::metrics_to_json(runs[i].result.metrics, loaded[i].name);
+    if (write) {
+      traces.emplace_back(loaded[i].name, (fs::path(ro.case_dir) / "trace.csv").string());
+      sim::SweepRun row;
+      row.index = static_cast<long>(i);
+      row.case_name = loaded[i].name;
+      row.result = runs[i].result;
+      rows.push_back(std::move(row));
+    }
+  }
+  if (write) {
+    sim::write_file_atomically((fs::path(out) / "summary.csv").string(), sim::sweep_summary_csv({}, rows, true));
+    const auto& first = loaded.front();
+    if (loaded.size() > 1 && plot && first.outputs.plot && first.outputs.trace) {
+      const std::string axis = first.metrics.axis >= 0 ? first.graph->axis_names()[static_cast<std::size_t>(first.metrics.axis)] : "z";
+      std::string error;
+      sim::plot_force_comparison(traces, axis, first.metrics.desired_force, fs::path(scenario).filename().string(),
+                                 (fs::path(out) / "comparison.png").string(), error);
+    }
+  }
+  return runs;
+}
+
+}  // namespace
+
+void bind_runner(py::module_& m) {
+  m.def("_run", [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets,
+                   const std::string& out, bool plot) {
+        std::vector<CaseRun> runs;
+        {
+          py::gil_scoped_release release;
+          runs = run_cases(scenario, cases, sets, out, plot);
+        }
+        py::list results;
+        for (const CaseRun& r : runs) {
+          py::dict d;
+          d["case"] = r.result.case_name;
+          d["columns"] = r.trace.columns();
+          d["data"] = trace_array(r.trace);
+          d["summary_json"] = r.summary_json;
+          d["steps"] = r.result.steps;
+          d["fault_steps"] = r.result.fault_steps;
+          d["plot_note"] = r.result.plot_note;
+          results.append(d);
+        }
+        return results;
+      }, py::arg("scenario"), py::arg("cases"), py::arg("sets"), py::arg("out"), py::arg("plot"));
+
+  m.def("_sweep", [](const std::string& scenario, const std::vector<std::pair<std::string, std::vector<std::string>>>& params,
+                     int jobs, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
+                     const std::string& out, bool traces) {
+        if (jobs < 1) throw py::value_error(fmt::format("sweep: jobs must be at least 1, found {}", jobs));
+        sim::SweepOptions o;
+        for (const auto& [path, values] : params) o.params.push_back(sim::SweepParam{path, values});
+        o.scenario = sim::ScenarioOptions{sets, cases};
+        o.jobs = jobs;
+        o.out_dir = out;
+        o.traces = traces && !out.empty();
+        o.progress = false;
+        std::vector<sim::SweepRun> runs;
+        {
+          py::gil_scoped_release release;
+          runs = sim::run_sweep(scenario, o);
+        }
+        py::list rows;
+        for (const sim::SweepRun& r : runs) rows.append(py::make_tuple(r.index, r.case_name, r.values, r.result.metrics));
+        return rows;
+      }, py::arg("scenario"), py::arg("params"), py::arg("jobs"), py::arg("sets"), py::arg("cases"), py::arg("out"),
+      py::arg("traces"));
+
+  m.def("_analyze", [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets) {
+        py::gil_scoped_release release;
+        auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
+        std::vector<analysis::AnalysisReport> reports;
+        for (const auto& c : loaded) reports.push_back(analysis::analyze_case(c));
+        return analysis::report_json(reports);
+      }, py::arg("scenario"), py::arg("cases"), py::arg("sets"));
+}
+
+}  // namespace mvdc::python
