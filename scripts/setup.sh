@@ -23,6 +23,15 @@ packages=(
   fonts-dejavu-core # a font for the text in gnuplot's PNG plots
   clang             # clang 14: libFuzzer harnesses and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
   libclang-rt-14-dev # clang's libFuzzer, ASan and UBSan runtimes
+  python3-dev       # Python 3.11 headers: the Python module mvdc (python/)
+  pybind11-dev      # pybind11 2.10 headers and CMake package: the Python module's bindings
+  python3-pybind11  # pybind11 for Debian's python3 (its CMake dir as python3 sees it)
+  python3-numpy     # numpy: the module's arrays (Controller, traces)
+  python3-pytest    # pytest: tests/python/
+  python3-matplotlib # matplotlib: the notebook's figure (examples/notebooks/)
+  python3-nbclient  # executes examples/notebooks/damping_sweep.ipynb in the tests
+  python3-nbformat  # reads and writes the notebook
+  python3-ipykernel # the python3 Jupyter kernel nbclient runs the notebook in
 )
 
 missing=()

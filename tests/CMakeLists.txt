@@ -28,4 +28,7 @@ endif()
 if(MVDC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(TARGET mvdc_python)
+  add_subdirectory(python)  # pytest, the notebook and the Python benchmark
+endif()
 add_subdirectory(fuzz)

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# run_install_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX BUILD_TYPE
+# run_install_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX BUILD_TYPE [PYTHON PYTHON_INSTALL_DIR]
 #
 # 1. installs the built project into a fresh temporary prefix;
 # 2. configures and builds tests/install/consumer and examples/plugins against that prefix only;
 # 3. runs the consumer on graphs/mvdfc.yaml and on the example plugin's graph (pointed at the
 #    plugin just built), which checks the plugin's numbers; the installed CLI validates it too.
+# 4. with PYTHON (the Python module is built): imports the installed module from
+#    PREFIX/PYTHON_INSTALL_DIR and runs the plugin graph through it.
 # Everything lives in one unique temporary directory, removed on exit.
 set -euo pipefail
 
-build=$1 src=$2 cmake=$3 cxx=$4 type=$5
+build=$1 src=$2 cmake=$3 cxx=$4 type=$5 python=${6:-} python_dir=${7:-}
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/mvdc-install-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -62,5 +64,26 @@ echo "== consumer run"
 if [[ -x $prefix/bin/mvdc ]]; then
   echo "== installed mvdc validate (plugin graph)"
   "$prefix/bin/mvdc" validate "$graph"
+fi
+if [[ -n $python ]]; then
+  echo "== installed Python module"
+  site=$prefix/$python_dir
+  [[ -f $site/mvdc/__init__.py && -f $site/mvdc/_core.pyi ]] || { echo "FAILED: the mvdc package is not in $site" >&2; exit 1; }
+  # only the prefix: the module and libmvdc.so from there, not from the build tree
+  PYTHONPATH=$site "$python" - "$site" "$graph" "$prefix" <<'PY'
+import sys, numpy as np, mvdc, mvdc._core
+site, graph, prefix = sys.argv[1:]
+assert mvdc._core.__file__.startswith(site), mvdc._core.__file__
+maps = open("/proc/self/maps").read()
+libs = {line.split()[-1] for line in maps.splitlines() if "libmvdc.so" in line}
+assert libs and all(l.startswith(prefix) for l in libs), libs
+g = mvdc.load_graph(graph)
+ctl = mvdc.Controller(g, 2)
+x = np.array([0.5, -0.505])
+ctl.reset(np.zeros(2), np.zeros(2), x, np.zeros(2), np.eye(2))
+ctl.step(np.zeros(2), np.zeros(2), x, np.zeros(2), np.eye(2), np.array([0.0, 1.5]))
+assert ctl.faults == 0 and (ctl.motion("admittance")["x"] == x).all()
+print("installed module:", mvdc._core.__file__, "with", sorted(libs)[0])
+PY
 fi
 echo "install test passed"

@@ -1,0 +1,167 @@
+# mvdc.Controller against closed forms: the impedance law and the mass-spring-damper response of a
+# virtual object under a constant force (exact integrator: equal to the closed form at the samples).
+import math
+
+import numpy as np
+import pytest
+
+import mvdc
+
+IMPEDANCE_GRAPH = """
+axes: [x, z]
+control_period: 0.001
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.5]
+  impedance:
+    type: impedance
+    reference: target
+    stiffness: [1000, 4000]
+    damping: [30, 50]
+"""
+
+M, K, X0 = 2.0, 800.0, 0.25  # kg, N/m, m: wn = 20 rad/s
+
+
+def scalar_graph(zeta):
+    return f"""
+axes: [x]
+control_period: 0.001
+nodes:
+  target:
+    type: target
+    position: [{X0}]
+  vd:
+    type: virtual_dynamics
+    reference: target
+    mass: {M}
+    stiffness: {K}
+    damping_ratio: {zeta}
+    integrator: exact
+    virtual_forces:
+      - type: delayed_external_force
+  impedance:
+    type: impedance
+    reference: vd
+    stiffness: 1000
+"""
+
+
+def msd_closed_form(m, d, k, f, t):
+    """e(t) of m e'' + d e' + k e = f from rest at e = 0 (under-, critically or over-damped)."""
+    wn, zeta, ess = math.sqrt(k / m), d / (2 * math.sqrt(k * m)), f / k
+    if abs(zeta - 1) < 1e-9:
+        return ess - ess * math.exp(-wn * t) * (1 + wn * t)
+    if zeta < 1:
+        wd, s = wn * math.sqrt(1 - zeta * zeta), zeta * wn
+        return ess - ess * math.exp(-s * t) * (math.cos(wd * t) + s / wd * math.sin(wd * t))
+    root = math.sqrt(zeta * zeta - 1)
+    r1, r2 = -wn * (zeta - root), -wn * (zeta + root)
+    a = -ess * r2 / (r2 - r1)
+    b = -ess - a
+    return ess + a * math.exp(r1 * t) + b * math.exp(r2 * t)
+
+
+@pytest.fixture
+def graph_file(tmp_path):
+    def write(text, name="graph.yaml"):
+        path = tmp_path / name
+        path.write_text(text)
+        return mvdc.load_graph(path)
+    return write
+
+
+def test_impedance_torque_is_jacobian_transpose_of_the_spring_damper_force(graph_file):
+    graph = graph_file(IMPEDANCE_GRAPH)
+    ctl = mvdc.Controller(graph, joints=3)
+    rng = np.random.default_rng(7)
+    q, dq = rng.normal(size=3), rng.normal(size=3)
+    J = rng.normal(size=(2, 3))
+    target = np.array([0.5, -0.5])
+    ctl.reset(q, dq, target, np.zeros(2), J)
+    for _ in range(5):
+        x = target + rng.normal(scale=0.01, size=2)
+        dx = rng.normal(scale=0.1, size=2)
+        tau = ctl.step(q, dq, x, dx, J, np.zeros(2))
+        force = -np.array([1000, 4000]) * (x - target) - np.array([30, 50]) * dx
+        np.testing.assert_allclose(ctl.task_force, force, rtol=1e-14, atol=1e-12)
+        np.testing.assert_allclose(tau, J.T @ force, rtol=1e-13, atol=1e-12)
+        np.testing.assert_array_equal(tau, ctl.torque)
+        assert ctl.faults == 0 and ctl.limits == 0
+    assert ctl.steps == 5
+
+
+@pytest.mark.parametrize("zeta", [0.2, 1.0, 3.0])
+def test_virtual_object_follows_the_closed_form_step_response(graph_file, zeta):
+    graph = graph_file(scalar_graph(zeta))
+    ctl = mvdc.Controller(graph, 1)
+    q = dq = dx = np.zeros(1)
+    x, J, force = np.array([X0]), np.ones((1, 1)), np.array([10.0])
+    ctl.reset(q, dq, x, dx, J)
+    d = 2 * zeta * math.sqrt(K * M)
+    worst = 0.0
+    for k in range(1, 1001):
+        ctl.step(q, dq, x, dx, J, force)
+        e = ctl.motion("vd")["x"][0] - X0
+        worst = max(worst, abs(e - msd_closed_form(M, d, K, 10.0, k * 0.001)))
+    assert worst / (10.0 / K) < 1e-11  # relative to the steady state F/K
+    assert ctl.motion(1)["x"][0] == ctl.motion("vd")["x"][0]
+
+
+def test_missed_cycle_advances_twice(graph_file):
+    graph = graph_file(scalar_graph(1.0))
+    a, b = mvdc.Controller(graph, 1), mvdc.Controller(graph, 1)
+    args = (np.zeros(1), np.zeros(1), np.array([X0]), np.zeros(1), np.ones((1, 1)))
+    a.reset(*args)
+    b.reset(*args)
+    a.step(*args, np.array([5.0]), dt=0.002)
+    b.step(*args, np.array([5.0]))
+    b.step(*args, np.array([5.0]))
+    assert a.motion("vd")["x"][0] == b.motion("vd")["x"][0]
+    assert a.steps == b.steps == 2
+
+
+def test_faults_are_reported_not_raised(graph_file):
+    graph = graph_file(scalar_graph(1.0))
+    ctl = mvdc.Controller(graph, 1)
+    args = (np.zeros(1), np.zeros(1), np.array([X0]), np.zeros(1), np.ones((1, 1)))
+    ctl.reset(*args)
+    tau = ctl.step(*args, np.array([math.nan]))
+    assert ctl.faults == mvdc.FAULTS["bad_force_signal"]
+    assert np.isfinite(tau).all()
+    ctl.step(*args, np.array([1.0]), dt=0.0015)
+    assert ctl.faults == mvdc.FAULTS["bad_period"]
+
+
+def test_wrong_shapes_raise_value_error_and_change_nothing(graph_file):
+    graph = graph_file(scalar_graph(1.0))
+    ctl = mvdc.Controller(graph, 1)
+    args = (np.zeros(1), np.zeros(1), np.array([X0]), np.zeros(1), np.ones((1, 1)))
+    ctl.reset(*args)
+    with pytest.raises(ValueError) as info:
+        ctl.step(np.zeros(2), *args[1:], np.array([1.0]))
+    assert str(info.value) == "Controller.step: q has shape (2,), expected (1,) (one per joint, rad)"
+    with pytest.raises(ValueError) as info:
+        ctl.step(*args[:4], np.ones((2, 1)), np.array([1.0]))
+    assert str(info.value) == "Controller.step: J has shape (2, 1), expected (1, 1) (task axes x joints)"
+    with pytest.raises(ValueError) as info:
+        ctl.reset(*args[:2], np.zeros(20), *args[3:])
+    assert str(info.value) == "Controller.reset: x has shape (20,), expected (1,) (one per task axis, m)"
+    with pytest.raises(ValueError) as info:
+        ctl.step(*args, np.array([1.0]), proximity=np.zeros(9))
+    assert str(info.value) == "Controller.step: proximity has shape (9,), expected (n,) with n <= 8"
+    assert ctl.steps == 0
+    with pytest.raises(ValueError) as info:
+        mvdc.Controller(graph, 13)
+    assert str(info.value) == "joint count 13 is outside 1..12"
+    with pytest.raises(KeyError):
+        ctl.motion("nope")
+
+
+def test_lists_are_accepted_like_arrays(graph_file):
+    graph = graph_file(IMPEDANCE_GRAPH)
+    ctl = mvdc.Controller(graph, 2)
+    ctl.reset([0, 0], [0, 0], [0.5, -0.5], [0, 0], [[1, 0], [0, 1]])
+    tau = ctl.step([0, 0], [0, 0], [0.51, -0.5], [0, 0], [[1, 0], [0, 1]], [0, 0])
+    np.testing.assert_allclose(tau, [-10.0, 0.0], atol=1e-12)

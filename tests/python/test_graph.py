@@ -1,0 +1,97 @@
+# mvdc.load_graph, mvdc.validate and mvdc.ConfigError: the same graphs and the same messages as the CLI.
+import pathlib
+
+import numpy as np
+import pytest
+
+import mvdc
+
+BAD_YAML = sorted(p for p in pathlib.Path(__file__).resolve().parents[1].joinpath("bad_yaml").glob("*.yaml")
+                  if not p.with_suffix(".known_bug").exists())
+
+
+def test_graph_listing_equals_mvdc_graph(cli):
+    graph = mvdc.load_graph("graphs/mvdfc.yaml")
+    printed = cli("graph", "graphs/mvdfc.yaml")
+    assert printed.returncode == 0
+    assert str(graph) == printed.stdout
+    dot = cli("graph", "--dot", "graphs/mvdfc.yaml")
+    assert graph.to_dot() == dot.stdout
+
+
+def test_graph_structure():
+    graph = mvdc.load_graph("graphs/mvdfc.yaml")
+    assert graph.axes == ["x", "z"]
+    assert graph.control_period == 0.001
+    assert graph.node_names == ["target", "force_control", "admittance", "impedance"]
+    assert [n["role"] for n in graph.nodes] == ["source", "virtual", "virtual", "command"]
+    assert [n["reference"] for n in graph.nodes] == [None, "target", "force_control", "admittance"]
+    assert graph.observable_names == ["force_control.force_error_integral.integral.x",
+                                      "force_control.force_error_integral.integral.z",
+                                      "force_control.force_error_integral.active.x",
+                                      "force_control.force_error_integral.active.z"]
+    admittance = graph.nodes[2]
+    np.testing.assert_array_equal(admittance["params"]["stiffness"], 500 * np.eye(2))
+    np.testing.assert_array_equal(admittance["params"]["damping_ratio"], [3, 3])
+    assert admittance["virtual_forces"][0]["type"] == "delayed_external_force"
+    assert admittance["virtual_forces"][0]["params"]["dead_time"] == 0.0
+    target = graph.nodes[0]
+    np.testing.assert_array_equal(target["params"]["position"], [0.5, -0.505])
+
+
+def test_set_overrides_before_validation(cli):
+    graph = mvdc.load_graph("graphs/mvdfc.yaml", set={"nodes.admittance.damping_ratio": [2, 4.5],
+                                                      "nodes.admittance.integrator": "exact"})
+    params = graph.nodes[2]["params"]
+    np.testing.assert_array_equal(params["damping_ratio"], [2, 4.5])
+    assert params["integrator"] == "exact"
+    assert "damping_ratio: [2, 4.5]" in str(graph)
+
+
+def test_bad_set_path_is_a_config_error():
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph("graphs/mvdfc.yaml", set={"nodes.admitance.mass": 2})
+    # as for `mvdc run --set`: the "file" is the override, the column the offending part of it
+    assert info.value.file == "--set nodes.admitance.mass=2"
+    assert (info.value.line, info.value.column) == (1, 22)
+    assert str(info.value) == "--set nodes.admitance.mass=2:1:22: error: nodes.admitance.mass: no key 'nodes.admitance' to set"
+
+
+def test_bad_set_value_reports_the_overrides_position():
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph("graphs/mvdfc.yaml", set={"nodes.admittance.mass": -1})
+    assert str(info.value) == "--set nodes.admittance.mass=-1:1:23: error: nodes.admittance.mass: must be positive, found -1"
+    assert (info.value.line, info.value.column) == (1, 23)
+    assert isinstance(info.value, ValueError)
+
+
+@pytest.mark.parametrize("path", BAD_YAML, ids=lambda p: p.stem)
+def test_bad_yaml_corpus_raises_the_expected_text(path):
+    expected = path.with_suffix(".expected").read_text().rstrip("\n")
+    relative = f"tests/bad_yaml/{path.name}"
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph(relative)
+    error = info.value
+    assert str(error) == expected
+    first = expected.splitlines()[0]
+    file, line, column = first.split(": error: ")[0].rsplit(":", 2)
+    assert (error.file, error.line, error.column) == (file, int(line), int(column))
+    assert [d.text for d in error.diagnostics] == expected.splitlines()
+    with pytest.raises(mvdc.ConfigError) as again:
+        mvdc.validate(relative)
+    assert str(again.value) == expected
+
+
+def test_missing_file():
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph("graphs/no_such_graph.yaml")
+    assert info.value.file == "graphs/no_such_graph.yaml"
+    assert "graphs/no_such_graph.yaml" in str(info.value)
+
+
+def test_validate_graph_and_scenario(cli):
+    assert mvdc.validate("graphs/mvdfc.yaml") == {"kind": "graph", "nodes": 4}
+    assert mvdc.validate("graphs/paper/damping_sweep.yaml") == {
+        "kind": "scenario", "cases": ["zeta_1", "zeta_2", "zeta_3", "zeta_4"]}
+    printed = cli("validate", "graphs/paper/damping_sweep.yaml")
+    assert printed.stdout == "graphs/paper/damping_sweep.yaml: ok (scenario, 4 cases)\n"

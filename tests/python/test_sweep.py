@@ -1,0 +1,94 @@
+# mvdc.sweep: the rows of `mvdc sweep`'s summary.csv, computed with the GIL released.
+import csv
+import math
+import threading
+import time
+
+import pytest
+
+import mvdc
+
+SWEEP = "graphs/paper/damping_sweep.yaml"
+PATH = "controller.nodes.admittance.damping_ratio"
+
+
+def test_rows_equal_the_cli_summary(cli, tmp_path):
+    done = cli("sweep", SWEEP, "--param", f"{PATH}=1.5,2.5", "--param", "duration=0.2,0.3", "--case", "zeta_3",
+               "--jobs", "2", "--out", tmp_path)
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "summary.csv", newline="") as f:
+        expected = list(csv.DictReader(f))
+    rows = mvdc.sweep(SWEEP, params={PATH: [1.5, 2.5], "duration": [0.2, 0.3]}, cases="zeta_3", jobs=2)
+    assert len(rows) == len(expected) == 4
+    assert [(r[PATH], r["duration"]) for r in rows] == [(1.5, 0.2), (1.5, 0.3), (2.5, 0.2), (2.5, 0.3)]
+    for row, want in zip(rows, expected):
+        assert list(row) == list(want)
+        assert row["run"] == int(want["run"]) and row["case"] == want["case"]
+        for name, text in want.items():
+            if name in ("run", "case", PATH, "duration"):
+                continue
+            assert (math.isnan(row[name]) and text == "") or row[name] == float(text), name
+
+
+def test_out_writes_the_summary_csv(cli, tmp_path):
+    mvdc.sweep(SWEEP, params={PATH: [2]}, cases=["zeta_1"], set={"duration": 0.1}, out=tmp_path / "py")
+    done = cli("sweep", SWEEP, "--param", f"{PATH}=2", "--case", "zeta_1", "--set", "duration=0.1", "--out", tmp_path / "cli")
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "py" / "summary.csv").read_text() == (tmp_path / "cli" / "summary.csv").read_text()
+
+
+def test_bad_parameter_path_is_a_config_error(cli, tmp_path):
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.sweep(SWEEP, params={"controller.nodes.admitance.mass": [1, 2]}, cases="zeta_1")
+    printed = cli("sweep", SWEEP, "--param", "controller.nodes.admitance.mass=1,2", "--case", "zeta_1", "--out", tmp_path)
+    assert printed.returncode == 2
+    assert str(info.value) + "\n" == printed.stderr
+    with pytest.raises(ValueError) as info:
+        mvdc.sweep(SWEEP, params={PATH: [1]}, jobs=0)
+    assert str(info.value) == "sweep: jobs must be at least 1, found 0"
+
+
+def test_gil_is_released_while_a_sweep_runs():
+    """A sweep in one thread, a pure-Python counter in another: the counter keeps running during
+    the middle half of the sweep (with the GIL held it could not run at all)."""
+    window = {}
+
+    def work():
+        window["start"] = time.perf_counter()
+        window["rows"] = mvdc.sweep(SWEEP, params={PATH: [1 + 0.25 * k for k in range(16)]}, cases="zeta_3", jobs=1)
+        window["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=work)
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    worker.join()
+    assert len(window["rows"]) == 16
+    start, end = window["start"], window["end"]
+    duration = end - start
+    assert duration > 0.1, "the sweep is too short to judge"
+    middle = [t for t in ticks if start + 0.25 * duration < t < end - 0.25 * duration]
+    # about one tick per ms while the GIL is free; none at all while it is held
+    assert len(middle) > 0.1 * (0.5 * duration) / 0.001, (len(middle), duration)
+
+
+def test_two_sweeps_progress_at_once():
+    """Two threads each running a sweep: each one's runs overlap the other's in time."""
+    spans = {}
+
+    def work(name):
+        t0 = time.perf_counter()
+        mvdc.sweep(SWEEP, params={PATH: [1 + 0.5 * k for k in range(8)]}, cases="zeta_2", jobs=1)
+        spans[name] = (t0, time.perf_counter())
+
+    threads = [threading.Thread(target=work, args=(n,)) for n in ("a", "b")]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    (a0, a1), (b0, b1) = spans["a"], spans["b"]
+    overlap = min(a1, b1) - max(a0, b0)
+    # held GIL: one sweep would run only after the other ended, overlap ~0 (< 0)
+    assert overlap > 0.5 * min(a1 - a0, b1 - b0)
