@@ -74,21 +74,25 @@ def test_gil_is_released_while_a_sweep_runs():
     assert len(middle) > 0.1 * (0.5 * duration) / 0.001, (len(middle), duration)
 
 
-def test_two_sweeps_progress_at_once():
-    """Two threads each running a sweep: each one's runs overlap the other's in time."""
-    spans = {}
+def test_two_sweeps_progress_at_once(tmp_path):
+    """Two threads each running a sweep that writes every run's files as it finishes: at some
+    moment both sweeps are part-way through. With the GIL held they could only run one after the
+    other (and this loop could not even look while one runs)."""
+    runs = 8
+    dirs = [tmp_path / "a", tmp_path / "b"]
 
-    def work(name):
-        t0 = time.perf_counter()
-        mvdc.sweep(SWEEP, params={PATH: [1 + 0.5 * k for k in range(8)]}, cases="zeta_2", jobs=1)
-        spans[name] = (t0, time.perf_counter())
+    def work(out):
+        mvdc.sweep(SWEEP, params={PATH: [1 + 0.5 * k for k in range(runs)]}, cases="zeta_2",
+                   set={"outputs": {"plot": False}}, jobs=1, out=out, traces=True)
 
-    threads = [threading.Thread(target=work, args=(n,)) for n in ("a", "b")]
+    threads = [threading.Thread(target=work, args=(d,)) for d in dirs]
     for t in threads:
         t.start()
+    seen = []
+    while any(t.is_alive() for t in threads):
+        seen.append(tuple(len(list(d.glob("runs/*/summary.json"))) for d in dirs))
+        time.sleep(0.001)
     for t in threads:
         t.join()
-    (a0, a1), (b0, b1) = spans["a"], spans["b"]
-    overlap = min(a1, b1) - max(a0, b0)
-    # held GIL: one sweep would run only after the other ended, overlap ~0 (< 0)
-    assert overlap > 0.5 * min(a1 - a0, b1 - b0)
+    assert [len(list(d.glob("runs/*/summary.json"))) for d in dirs] == [runs, runs]
+    assert any(0 < a < runs and 0 < b < runs for a, b in seen), sorted(set(seen))
