@@ -17,9 +17,16 @@ Bad input raises mvdc.ConfigError (a ValueError) with the ``file:line:col: error
 from __future__ import annotations
 
 import os
+import sys
 from typing import Any, Union
 
-from . import _core
+_WRONG_INTERPRETER = ("the mvdc module needs the interpreter it was built for (Debian's /usr/bin/python3 unless "
+                      "CMake was given -DPython3_EXECUTABLE; docs/python.md), with numpy; this is {} (Python {}.{}): {}")
+try:
+    import numpy  # noqa: F401  (the module's arrays)
+    from . import _core
+except ImportError as e:  # another python3 earlier on PATH: no numpy, or another version
+    raise ImportError(_WRONG_INTERPRETER.format(sys.executable, *sys.version_info[:2], e)) from e
 from ._core import FAULTS, LIMITS, Controller, Graph, Plugin
 from .errors import ConfigError, Diagnostic
 from .overrides import SetArg, set_arguments

@@ -95,3 +95,15 @@ def test_validate_graph_and_scenario(cli):
         "kind": "scenario", "cases": ["zeta_1", "zeta_2", "zeta_3", "zeta_4"]}
     printed = cli("validate", "graphs/paper/damping_sweep.yaml")
     assert printed.stdout == "graphs/paper/damping_sweep.yaml: ok (scenario, 4 cases)\n"
+
+
+def test_an_interpreter_without_numpy_gets_told_which_one_to_use():
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-c", "import sys; sys.modules['numpy'] = None; import mvdc"],
+                          capture_output=True, text=True)
+    assert done.returncode == 1
+    last = done.stderr.strip().splitlines()[-1]
+    assert last.startswith("ImportError: the mvdc module needs the interpreter it was built for (Debian's "
+                           "/usr/bin/python3 unless CMake was given -DPython3_EXECUTABLE; docs/python.md), with numpy; "
+                           f"this is {sys.executable} (Python {sys.version_info[0]}.{sys.version_info[1]}): ")
