@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "python/src/bindings.h"
+#include "python/src/interruptible.h"
 #include "python/src/trace_columns.h"
 #include "sim/analysis/analyze.h"
 #include "sim/runner/atomic_file.h"
@@ -39,8 +40,10 @@ py::array_t<double> trace_array(const TraceColumns& t) {
 }
 
 // Runs every selected case; with `out`, writes what `mvdc run --out` writes.
+// Cancelled: the finished cases' files are kept (as by the CLI), no summary.csv.
 std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<std::string>& cases,
-                               const std::vector<std::string>& sets, const std::string& out, bool plot) {
+                               const std::vector<std::string>& sets, const std::string& out, bool plot,
+                               const std::atomic<bool>* cancel) {
   auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});  // every error before any run
   const bool write = !out.empty();
   if (write) {
@@ -56,7 +59,9 @@ std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<st
     if (write) ro.case_dir = (fs::path(out) / loaded[i].name).string();
     ro.write_plot = plot;
     ro.trace_sink = &runs[i].trace;
+    ro.cancel = cancel;
     runs[i].result = sim::run_case(loaded[i], ro);
+    if (!runs[i].result.completed) return runs;
     runs[i].summary_json = sim::metrics_to_json(runs[i].result.metrics, loaded[i].name);
     if (write) {
       traces.emplace_back(loaded[i].name, (fs::path(ro.case_dir) / "trace.csv").string());
@@ -85,11 +90,8 @@ std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<st
 void bind_runner(py::module_& m) {
   m.def("_run", [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets,
                    const std::string& out, bool plot) {
-        std::vector<CaseRun> runs;
-        {
-          py::gil_scoped_release release;
-          runs = run_cases(scenario, cases, sets, out, plot);
-        }
+        const std::vector<CaseRun> runs = run_interruptible(
+            [&](const std::atomic<bool>* cancel) { return run_cases(scenario, cases, sets, out, plot, cancel); });
         py::list results;
         for (const CaseRun& r : runs) {
           py::dict d;
@@ -116,11 +118,11 @@ void bind_runner(py::module_& m) {
         o.out_dir = out;
         o.traces = traces && !out.empty();
         o.progress = false;
-        std::vector<sim::SweepRun> runs;
-        {
-          py::gil_scoped_release release;
-          runs = sim::run_sweep(scenario, o);
-        }
+        // cancelled: the finished runs go to out/summary.partial.csv, as with the CLI
+        const std::vector<sim::SweepRun> runs = run_interruptible([&](const std::atomic<bool>* cancel) {
+          o.cancel = cancel;
+          return sim::run_sweep(scenario, o);
+        });
         py::list rows;
         for (const sim::SweepRun& r : runs) rows.append(py::make_tuple(r.index, r.case_name, r.values, r.result.metrics));
         return rows;

@@ -96,3 +96,42 @@ def test_done_when_command_prints_the_summary(tmp_path):
     summary = eval(done.stdout, {"nan": float("nan")})
     assert set(summary) >= {"peak_force", "settling_time", "steady_state_error"}
     assert abs(summary["steady_state_error"]) < 0.1  # N: settles on the 10 N target
+
+
+def test_ctrl_c_stops_a_long_run_soon_and_keeps_only_finished_cases(tmp_path):
+    """A simulated SIGINT 0.3 s into a run that takes seconds: KeyboardInterrupt within well under
+    a second, no summary.csv (as `mvdc run` on SIGINT: finished cases are kept whole)."""
+    import _thread
+    import threading
+    import time
+
+    out = tmp_path / "out"
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        mvdc.run(SWEEP, set={"duration": 120, "outputs": {"plot": False}}, out=out)
+    elapsed = time.perf_counter() - t0
+    timer.join()
+    assert elapsed < 2.0, elapsed  # the whole run: 4 cases x 120 s simulated, about 12 s here
+    assert not (out / "summary.csv").exists()
+    for case in out.iterdir():
+        if case.is_dir():  # a case directory holds a whole case or nothing
+            assert sorted(p.name for p in case.iterdir()) in ([], ["effective.yaml", "summary.json", "trace.csv"])
+
+
+def test_ctrl_c_stops_a_sweep(tmp_path):
+    import _thread
+    import threading
+    import time
+
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        mvdc.sweep(SWEEP, params={"duration": [300, 301]}, cases="zeta_3", jobs=2, out=tmp_path)
+    timer.join()
+    assert time.perf_counter() - t0 < 2.0
+    assert not (tmp_path / "summary.csv").exists()
+    # no run of 300 s simulated finishes in 0.3 s: the partial table is the header alone
+    assert (tmp_path / "summary.partial.csv").read_text() == "run,case,duration\n"
