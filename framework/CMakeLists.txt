@@ -5,6 +5,7 @@ add_library(mvdc_core SHARED
   config_node.cc
   controller.cc
   diagnostics.cc
+  expression.cc
   graph.cc
   graph_builder.cc
   graph_printer.cc

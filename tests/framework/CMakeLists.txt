@@ -1,6 +1,6 @@
 # Framework: YAML reading, registry, reference doc, graph files and the bad-input corpus, Controller.
 mvdc_add_test(framework_tests
-  SOURCES config_node_test.cc registry_test.cc reference_doc_test.cc graph_files_test.cc controller_test.cc
+  SOURCES config_node_test.cc expression_test.cc registry_test.cc reference_doc_test.cc graph_files_test.cc controller_test.cc
   LIBS mvdc_core)
 
 # Real-time: its own executable, because it replaces the global allocation functions.
