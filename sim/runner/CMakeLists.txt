@@ -1,6 +1,7 @@
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
   atomic_file.cc
+  expectations.cc
   metrics.cc
   overrides.cc
   plot.cc

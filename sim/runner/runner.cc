@@ -108,6 +108,11 @@ class FaultInjector {
 
 }  // namespace
 
+std::vector<std::string> trace_columns(const ScenarioCase& c) {
+  const int joints = c.robot.type == "urdf" && c.robot.urdf.chain ? c.robot.urdf.chain->dof() : 2;
+  return make_layout(*c.graph, c, joints).columns;
+}
+
 RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   namespace fs = std::filesystem;
   const Graph& graph = *c.graph;
@@ -169,6 +174,11 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
 
   RunResult result;
   result.case_name = c.name;
+  if (options.keep_trace) {
+    result.trace.columns = layout.columns;
+    result.trace.values.assign(layout.columns.size(), {});
+    for (auto& column : result.trace.values) column.reserve(static_cast<std::size_t>(steps));
+  }
   std::vector<double> row(layout.columns.size());
   std::size_t next_event = 0;
   FaultInjector injector(c.events);
@@ -198,7 +208,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     series.force.push_back(true_force[m_axis]);
     series.position.push_back(robot.x[m_axis]);
     if (layout.active_column >= 0) series.active.push_back(controller.state().observables[static_cast<std::size_t>(layout.active_column)]);
-    if (trace) {
+    if (trace || options.keep_trace) {
       std::size_t col = 0;
       row[col++] = t;
       for (int a = 0; a < axes; ++a) row[col++] = robot.x[a];
@@ -219,7 +229,9 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
       row[col++] = static_cast<double>(out.faults);
       row[col++] = static_cast<double>(out.limits);
-      trace->row(row);
+      if (trace) trace->row(row);
+      if (options.keep_trace)
+        for (std::size_t i = 0; i < row.size(); ++i) result.trace.values[i].push_back(row[i]);
     }
     sim.advance(out.torque);
     if (tty) {

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "sim/runner/metrics.h"
 #include "sim/runner/scenario.h"
@@ -16,6 +17,13 @@ struct RunOptions {
   bool write_plot = true;      ///< also subject to outputs.plot
   bool progress = false;       ///< a progress line on stderr
   const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
+  bool keep_trace = false;     ///< also keep every trace column in RunResult::trace (for expectations)
+};
+
+/// A run's trace in memory: the trace.csv columns, one vector of samples per column.
+struct TraceData {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> values;  ///< values[column][step]
 };
 
 struct RunResult {
@@ -25,7 +33,11 @@ struct RunResult {
   std::string plot_note;       ///< why no plot was drawn, if none was
   long steps = 0;
   long fault_steps = 0;        ///< control steps that reported a fault
+  TraceData trace;             ///< with RunOptions::keep_trace
 };
+
+/// The trace.csv column names of a case (docs/scenarios.md), known before it runs.
+std::vector<std::string> trace_columns(const ScenarioCase& scenario);
 
 /// Throws std::runtime_error for a scenario that cannot start (e.g. unreachable initial pose) or
 /// an output that cannot be written.

@@ -9,6 +9,7 @@
 #include "framework/graph_builder.h"
 #include "sim/runner/overrides.h"
 #include "sim/runner/robot_spec.h"
+#include "sim/runner/runner.h"
 
 namespace mvdc::sim {
 
@@ -287,6 +288,28 @@ void read_metrics(const ConfigNode& node, const Graph* graph, MetricsSpec& m, Di
   r.finish();
 }
 
+// `expect:` of every case, then `cases.NAME.expect:` of this one
+void read_case_expectations(const std::optional<ConfigNode>& all, const ConfigNode& root, const std::string& case_name,
+                            ScenarioCase& c, Diagnostics& d) {
+  std::optional<ConfigNode> own;
+  if (auto cases = root.find("cases"); cases && !case_name.empty()) {
+    if (auto entry = cases->find(case_name); entry && entry->is_map()) own = entry->find("expect");
+  }
+  if (!all && !own) return;
+  ExpressionNames names;
+  names.values = summary_metric_names();
+  for (const auto& n : analysis_metric_names()) names.values.push_back(n);
+  // with errors in the graph no column is known: check the syntax only
+  const ExpressionNames* known = nullptr;
+  if (c.graph) {
+    names.columns = trace_columns(c);
+    known = &names;
+  }
+  // windows past the duration are `mvdc test`'s error: a shorter `run` or `sweep` still runs
+  if (all) read_expectations(*all, known, 0.0, c.expectations, d);
+  if (own) read_expectations(*own, known, 0.0, c.expectations, d);
+}
+
 // --- one case ------------------------------------------------------------------------------
 
 struct LoadedTrees {
@@ -333,6 +356,7 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name,
     if (auto cases = t.root.find("cases")) {
       if (auto entry = cases->find(case_name); entry && entry->is_map()) {
         for (const auto& [key, value] : entry->entries()) {
+          if (key.text() == "expect") continue;  // the case's expectations, read by read_case
           Override o{key.text(), value.yaml(), key.mark(), t.root.file()};
           apply(o);
         }
@@ -419,6 +443,7 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.take("events")) read_events(*n, c, d);
   if (auto n = r.take("outputs")) read_outputs(*n, c.outputs, d);
   if (auto n = r.take("metrics")) read_metrics(*n, c.graph.get(), c.metrics, d);
+  read_case_expectations(r.take("expect"), t.root, name, c, d);
   r.finish();
   // the force sensor's dead time must be a whole number of control periods
   const double samples = c.force_sensor.dead_time / c.control_period;

@@ -14,6 +14,7 @@
 #include "sim/environment.h"
 #include "sim/force_sensor.h"
 #include "sim/planar_arm.h"
+#include "sim/runner/expectations.h"
 #include "sim/runner/robot_spec.h"
 
 namespace mvdc::sim {
@@ -75,6 +76,7 @@ struct ScenarioCase {
   MetricsSpec metrics;
   std::shared_ptr<const Graph> graph;
   std::string effective_yaml;  ///< the configuration that ran (controller inlined, overrides applied)
+  std::vector<Expectation> expectations;  ///< `expect:` of every case, then this case's own
 };
 
 struct ScenarioOptions {
