@@ -31,8 +31,11 @@ if(MVDC_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
   add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
+  add_subdirectory(sim/expect)    # mvdc test: scenario expectations checked against runs
   add_subdirectory(sim/cli)       # the mvdc command line tool
 endif()
+
+include(cmake/mvdcScenarioTest.cmake)  # mvdc_add_scenario_test(), also exported (install.cmake)
 
 if(MVDC_BUILD_TESTS)
   enable_testing()

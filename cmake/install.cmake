@@ -5,8 +5,8 @@
 #   include/mvdc/{framework,layers,virtual_forces}/*.h
 #                                            mvdc::core's include dir is include/mvdc, so
 #                                            `#include "framework/controller.h"` works as in-tree
-#   lib/cmake/mvdc/mvdc{Config,ConfigVersion,Targets}.cmake
-#   bin/mvdc                                 the command line tool (with MVDC_BUILD_SIM)
+#   lib/cmake/mvdc/mvdc{Config,ConfigVersion,Targets,ScenarioTest}.cmake
+#   bin/mvdc                                 the command line tool (with MVDC_BUILD_SIM), mvdc::mvdc
 # The build tree exports the same targets (build/mvdcTargets.cmake), so a plugin can also be built
 # against an uninstalled build with -Dmvdc_DIR=<build>.
 include(CMakePackageConfigHelpers)
@@ -35,5 +35,8 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mvdcConfig.cmake.in
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mvdcConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+# mvdc_add_scenario_test(), next to the build tree's config too
+configure_file(${PROJECT_SOURCE_DIR}/cmake/mvdcScenarioTest.cmake ${PROJECT_BINARY_DIR}/mvdcScenarioTest.cmake COPYONLY)
 install(FILES ${PROJECT_BINARY_DIR}/mvdcConfig.cmake ${PROJECT_BINARY_DIR}/mvdcConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/mvdcScenarioTest.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)

@@ -40,14 +40,31 @@ events:
   - time: 2.0                    # s, while 10 N is held
     remove: workpiece
 
+# The claims as expectations, checked by `mvdc test` (docs/testing.md); the bounds are those of
+# tests/reproduction/paper_claims_test.cc, the measured values in the comments (docs/reproduction.md).
+expect:
+  - finite == 1
+  - abs(steady_state_error) < 0.1         # 10 N held before the loss: -0.015 N / -8e-6 N
 cases:
   zeta2_1:
     controller.nodes.admittance.damping_ratio: 4       # zeta1
     controller.nodes.force_control.damping_ratio: 1    # zeta2
+    expect:                                            # Fig. 8: moves away from the environment
+      - loss_excursion_away > 4e-3                     # 5.83 mm within 0.5 s
+      - loss_excursion_toward < 1.5e-3                 # a 1.02 mm dip in the first ~20 ms
+      - loss_excursion_away > 4 * loss_excursion_toward
+      - loss_displacement_50ms > 0                     # +0.27 mm
   zeta2_4:
     controller.nodes.admittance.damping_ratio: 4
     controller.nodes.force_control.damping_ratio: 4
+    expect:                                            # Fig. 7: moves toward the environment
+      - loss_excursion_toward > 3e-3                   # 4.09 mm
+      - loss_excursion_away < 1e-4                     # 0
+      - loss_displacement_50ms < -1e-3                 # -1.95 mm
   zeta2_1_no_reset:
     controller.nodes.admittance.damping_ratio: 4
     controller.nodes.force_control.damping_ratio: 1
     controller.nodes.force_control.virtual_forces[0].reset_on_contact_loss: false
+    expect:                                            # without the reset the arm runs away
+      - loss_excursion_toward > 0.1                    # 177 mm
+      - loss_excursion_away == 0

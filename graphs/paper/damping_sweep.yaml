@@ -29,16 +29,42 @@ sensors:
 
 controller: ../mvdfc.yaml
 
+# The claim as expectations, checked by `mvdc test` (docs/testing.md); the bounds are those of
+# tests/reproduction/paper_claims_test.cc, the measured values in the comments (docs/reproduction.md).
+expect:
+  - finite == 1
 cases:
   zeta_1:
     controller.nodes.force_control.damping_ratio: 1
     controller.nodes.admittance.damping_ratio: 1
+    expect:
+      - late_ripple > 10                  # sustained bouncing: 19.7 N p-p over the last 0.5 s
+      - peak_force > 15                   # 19.7 N
+      - delay_margin_s < 0.01             # 10 ms is outside the margin (7.56 ms, docs/analysis.md)
   zeta_2:
     controller.nodes.force_control.damping_ratio: 2
     controller.nodes.admittance.damping_ratio: 2
+    expect:
+      - ripple > 2                        # a decaying oscillation: 3.65 N
+      - overshoot_percent > 8             # 13.3 %
+      - late_ripple < 1e-3                # decayed by the end: 6.3e-5 N
+      - settling_time < 0.7               # 0.494 s
   zeta_3:
     controller.nodes.force_control.damping_ratio: 3
     controller.nodes.admittance.damping_ratio: 3
+    expect:
+      - ripple < 0.75                     # almost no oscillation: 0.257 N
+      - overshoot_percent < 7.5           # 2.5 %
+      - late_ripple < 1e-6                # 2e-11 N
+      - abs(steady_state_error) < 1e-3
+      - settling_time < 0.35              # 0.213 s
+      - max(abs(f_ext.z - 10), t=1..3) < 0.2   # inside the 2 % band from 1 s on
   zeta_4:
     controller.nodes.force_control.damping_ratio: 4
     controller.nodes.admittance.damping_ratio: 4
+    expect:
+      - ripple < 0.75                     # 0.476 N
+      - overshoot_percent < 7.5           # 4.6 %
+      - late_ripple < 1e-6                # 6e-10 N
+      - abs(steady_state_error) < 1e-3
+      - settling_time < 0.35              # 0.261 s: not slower than zeta 3 (0.213 s) by 1.5x

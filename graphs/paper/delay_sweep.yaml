@@ -40,16 +40,33 @@ outputs:
   trace: false                   # a sweep needs summaries only
   plot: false
 
+# The claim as expectations at the file's 10 ms (`mvdc test`, docs/testing.md): stable means finite
+# and late_ripple < 0.1 N (as in tests/reproduction/paper_claims_test.cc, where the sweep found the
+# largest stable delays 5, 10, 15 and 30 ms); the analysed margin of each zeta lies above them.
+expect:
+  - finite == 1
 cases:
   zeta_1:
     controller.nodes.force_control.damping_ratio: 1
     controller.nodes.admittance.damping_ratio: 1
+    expect:
+      - late_ripple >= 0.1                             # unstable at 10 ms: 19.7 N p-p
+      - delay_margin_s > 0.005 and delay_margin_s < 0.01   # 7.56 ms
   zeta_2:
     controller.nodes.force_control.damping_ratio: 2
     controller.nodes.admittance.damping_ratio: 2
+    expect:
+      - late_ripple < 0.1                              # 6e-5 N
+      - delay_margin_s > 0.01                          # 11.87 ms
   zeta_3:
     controller.nodes.force_control.damping_ratio: 3
     controller.nodes.admittance.damping_ratio: 3
+    expect:
+      - late_ripple < 0.1
+      - delay_margin_s > 0.015                         # 22.38 ms
   zeta_4:
     controller.nodes.force_control.damping_ratio: 4
     controller.nodes.admittance.damping_ratio: 4
+    expect:
+      - late_ripple < 0.1
+      - delay_margin_s > 0.03                          # 38.78 ms

@@ -47,10 +47,20 @@ events:
   - time: 2.0                    # s, while 10 N is held
     remove: workpiece
 
+# The claims as expectations, checked by `mvdc test` (docs/testing.md); the bounds are those of
+# tests/panda/panda_claims_test.cc (docs/reproduction.md, "Panda").
+expect:
+  - abs(steady_state_error) < 0.2                      # 10 N held before the loss
 cases:
   zeta2_1:
     controller.nodes.admittance.damping_ratio: 4       # zeta1
     controller.nodes.force_control.damping_ratio: 1    # zeta2
+    expect:                                            # moves away from where the workpiece was
+      - loss_excursion_away > 0.003
+      - loss_excursion_away > 2 * loss_excursion_toward
   zeta2_4:
     controller.nodes.admittance.damping_ratio: 4
     controller.nodes.force_control.damping_ratio: 4
+    expect:                                            # moves toward it, never away
+      - loss_excursion_toward > 0.003
+      - loss_excursion_away < 0.0005

@@ -44,16 +44,33 @@ metrics:
   axis: z
   desired_force: 10
 
+# The claims as expectations, checked by `mvdc test` (docs/testing.md); the bounds are those of
+# tests/panda/panda_claims_test.cc (docs/reproduction.md, "Panda").
+expect:
+  - finite == 1
 cases:
   zeta_1:
     controller.nodes.force_control.damping_ratio: 1
     controller.nodes.admittance.damping_ratio: 1
+    expect:                                  # low damping oscillates
+      - overshoot_percent > 100
+      - late_ripple > 5
   zeta_2:
     controller.nodes.force_control.damping_ratio: 2
     controller.nodes.admittance.damping_ratio: 2
+    expect:
+      - late_ripple > 2
   zeta_3:
     controller.nodes.force_control.damping_ratio: 3
     controller.nodes.admittance.damping_ratio: 3
+    expect:                                  # almost no oscillation, 10 N held
+      - overshoot_percent < 10
+      - late_ripple < 0.2
+      - abs(steady_state_error) < 0.05
   zeta_4:
     controller.nodes.force_control.damping_ratio: 4
     controller.nodes.admittance.damping_ratio: 4
+    expect:
+      - overshoot_percent < 10
+      - late_ripple < 0.2
+      - abs(steady_state_error) < 0.05

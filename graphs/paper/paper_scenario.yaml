@@ -33,3 +33,17 @@ controller: ../mvdfc.yaml        # target -> force_control -> admittance -> impe
 outputs:
   trace: true
   plot: true
+
+
+# What this scenario must show, checked by `mvdc test` (docs/testing.md): zeta = 3 holds 10 N at
+# T = 10 ms with almost no oscillation (tests/reproduction/paper_claims_test.cc) and inside its
+# delay margin (tests/analysis/analyze_test.cc).
+expect:
+  - finite == 1
+  - overshoot_percent < 7.5              # 2.5 %
+  - late_ripple < 1e-6
+  - abs(steady_state_error) < 1e-3
+  - settling_time < 0.35                 # 0.213 s
+  - max(abs(f_ext.z - 10), t=1..3) < 0.2 # inside the 2 % band from 1 s on
+  - configured_dead_time_stable == 1
+  - delay_margin_s > 0.01                # 22.38 ms

@@ -1,6 +1,8 @@
 # The `mvdc` command line tool.
 find_package(CLI11 REQUIRED)
 add_executable(mvdc main.cc)
-target_link_libraries(mvdc PRIVATE mvdc_analysis mvdc_runner mvdc_core CLI11::CLI11)
+target_link_libraries(mvdc PRIVATE mvdc_expect mvdc_analysis mvdc_runner mvdc_core CLI11::CLI11)
 mvdc_set_warnings(mvdc)
-install(TARGETS mvdc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(mvdc::mvdc ALIAS mvdc)
+# exported as mvdc::mvdc, so that mvdc_add_scenario_test() finds the installed tool
+install(TARGETS mvdc EXPORT mvdcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,7 @@
 #include "framework/graph_printer.h"
 #include "framework/reference_doc.h"
 #include "sim/analysis/commands.h"
+#include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
@@ -205,6 +206,14 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
 
+  mvdc::expect::TestCommand test_opts;
+  auto* test_cmd = app.add_subcommand("test", "run scenarios and check their expect: conditions; a PASS/FAIL line each, exit 1 on a failure (docs/testing.md)");
+  test_cmd->add_option("scenarios", test_opts.scenarios, "scenario YAML files")->required()->check(CLI::ExistingFile);
+  test_cmd->add_option("--case", test_opts.cases, "test only this case, in every scenario that has it (repeatable)");
+  test_cmd->add_option("--set", test_opts.sets, "override PATH=VALUE in every scenario (repeatable)");
+  test_cmd->add_option("--junit", test_opts.junit, "also write JUnit XML to this file");
+  test_cmd->add_option("--jobs,-j", test_opts.jobs, "threads")->check(CLI::Range(1, 256));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -223,6 +232,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
+    if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);
   } catch (const mvdc::ConfigError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
