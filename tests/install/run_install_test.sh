@@ -4,7 +4,9 @@
 # 1. installs the built project into a fresh temporary prefix;
 # 2. configures and builds tests/install/consumer and examples/plugins against that prefix only;
 # 3. runs the consumer on graphs/mvdfc.yaml and on the example plugin's graph (pointed at the
-#    plugin just built), which checks the plugin's numbers; the installed CLI validates it too.
+#    plugin just built), which checks the plugin's numbers; the installed CLI validates it too;
+# 4. runs the consumer's ctest: its scenario test (consumer/press.yaml) through the exported
+#    mvdc_add_scenario_test, with the installed mvdc; a broken expectation exits 1.
 # Everything lives in one unique temporary directory, removed on exit.
 set -euo pipefail
 
@@ -62,5 +64,20 @@ echo "== consumer run"
 if [[ -x $prefix/bin/mvdc ]]; then
   echo "== installed mvdc validate (plugin graph)"
   "$prefix/bin/mvdc" validate "$graph"
+
+  # the consumer's ctest runs its scenario test through mvdc_add_scenario_test, with the prefix's mvdc
+  echo "== consumer ctest (mvdc_add_scenario_test)"
+  ctest=$(dirname "$cmake")/ctest
+  grep -qF "$prefix/bin/mvdc" "$tmp/consumer/CTestTestfile.cmake" ||
+    { echo "FAILED: the consumer's scenario test does not run $prefix/bin/mvdc" >&2; exit 1; }
+  run "$tmp/consumer.ctest.log" "$ctest" --test-dir "$tmp/consumer" --output-on-failure --no-tests=error
+  grep -q "consumer_press .*Passed" "$tmp/consumer.ctest.log" ||
+    { echo "FAILED: consumer_press did not pass" >&2; cat "$tmp/consumer.ctest.log" >&2; exit 1; }
+  # and an unmet expectation fails it: exit status 1, naming the measured value
+  status=0
+  "$prefix/bin/mvdc" test "$src/tests/install/consumer/press.yaml" \
+    --set controller.nodes.force_control.damping_ratio=1 >"$tmp/failing.log" 2>&1 || status=$?
+  [[ $status == 1 ]] && grep -q "^FAIL .*settling_time < 0.35: settling_time = 0.553, bound < 0.35$" "$tmp/failing.log" ||
+    { echo "FAILED: a broken expectation exited $status" >&2; cat "$tmp/failing.log" >&2; exit 1; }
 fi
 echo "install test passed"
