@@ -1,6 +1,7 @@
-// mvdc: validate, list, run, sweep and analyze controller graphs and scenarios.
+// mvdc: validate, list, run, sweep, analyze and test controller graphs and scenarios.
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
-// 1 any other failure, 130 interrupted (SIGINT; finished cases are kept whole).
+// 1 any other failure (for `mvdc test`: an unmet expectation), 130 interrupted (SIGINT; finished
+// cases are kept whole).
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
