@@ -32,11 +32,14 @@ if(MVDC_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
   add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
+  add_subdirectory(sim/expect)    # mvdc test: scenario expectations checked against runs
   add_subdirectory(sim/cli)       # the mvdc command line tool
   if(MVDC_PYTHON)
     add_subdirectory(python)      # the Python module mvdc (pybind11)
   endif()
 endif()
+
+include(cmake/mvdcScenarioTest.cmake)  # mvdc_add_scenario_test(), also exported (install.cmake)
 
 if(MVDC_BUILD_TESTS)
   enable_testing()

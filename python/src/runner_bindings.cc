@@ -8,7 +8,7 @@
 
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
-#include "python/src/trace_columns.h"
+#include "sim/runner/trace_sink.h"
 #include "sim/analysis/analyze.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
@@ -25,12 +25,12 @@ namespace {
 
 struct CaseRun {
   sim::RunResult result;
-  TraceColumns trace;
+  sim::TraceColumns trace;
   std::string summary_json;
 };
 
 // The trace as a (columns, steps) array: row c is column c, contiguous.
-py::array_t<double> trace_array(const TraceColumns& t) {
+py::array_t<double> trace_array(const sim::TraceColumns& t) {
   const std::size_t cols = t.columns().size(), rows = t.rows();
   py::array_t<double> out({static_cast<py::ssize_t>(cols), static_cast<py::ssize_t>(rows)});
   double* p = out.mutable_data();

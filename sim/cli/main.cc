@@ -1,6 +1,7 @@
-// mvdc: validate, list, run, sweep and analyze controller graphs and scenarios.
+// mvdc: validate, list, run, sweep, analyze and test controller graphs and scenarios.
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
-// 1 any other failure, 130 interrupted (SIGINT; finished cases are kept whole).
+// 1 any other failure (for `mvdc test`: an unmet expectation), 130 interrupted (SIGINT; finished
+// cases are kept whole).
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "framework/plugin_api.h"
 #include "framework/reference_doc.h"
 #include "sim/analysis/commands.h"
+#include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
@@ -272,6 +274,14 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
 
+  mvdc::expect::TestCommand test_opts;
+  auto* test_cmd = app.add_subcommand("test", "run scenarios and check their expect: conditions; a PASS/FAIL line each, exit 1 on a failure (docs/testing.md)");
+  test_cmd->add_option("scenarios", test_opts.scenarios, "scenario YAML files")->required()->check(CLI::ExistingFile);
+  test_cmd->add_option("--case", test_opts.cases, "test only this case, in every scenario that has it (repeatable)");
+  test_cmd->add_option("--set", test_opts.sets, "override PATH=VALUE in every scenario (repeatable)");
+  test_cmd->add_option("--junit", test_opts.junit, "also write JUnit XML to this file");
+  test_cmd->add_option("--jobs,-j", test_opts.jobs, "threads")->check(CLI::Range(1, 256));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -290,6 +300,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, werror);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
+    if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);
   } catch (const mvdc::ConfigError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

@@ -108,6 +108,11 @@ class FaultInjector {
 
 }  // namespace
 
+std::vector<std::string> trace_columns(const ScenarioCase& c) {
+  const int joints = c.robot.type == "urdf" && c.robot.urdf.chain ? c.robot.urdf.chain->dof() : 2;
+  return make_layout(*c.graph, c, joints).columns;
+}
+
 RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   namespace fs = std::filesystem;
   const Graph& graph = *c.graph;

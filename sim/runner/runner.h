@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "sim/runner/metrics.h"
 #include "sim/runner/scenario.h"
@@ -29,6 +30,9 @@ struct RunResult {
   long steps = 0;
   long fault_steps = 0;        ///< control steps that reported a fault
 };
+
+/// The trace.csv column names of a case (docs/scenarios.md), known before it runs.
+std::vector<std::string> trace_columns(const ScenarioCase& scenario);
 
 /// Throws std::runtime_error for a scenario that cannot start (e.g. unreachable initial pose) or
 /// an output that cannot be written.
