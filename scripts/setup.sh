@@ -23,6 +23,10 @@ packages=(
   fonts-dejavu-core # a font for the text in gnuplot's PNG plots
   clang             # clang 14: libFuzzer harnesses and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
   libclang-rt-14-dev # clang's libFuzzer, ASan and UBSan runtimes
+  slurmctld         # Slurm controller: the single-node cluster of tests/cluster/slurm_test.sh
+  slurmd            # Slurm compute-node daemon for that test
+  slurm-client      # sbatch, squeue, sinfo, scontrol (scripts/slurm/)
+  munge             # Slurm's authentication daemon (munged) and its munge/unmunge check
 )
 
 missing=()

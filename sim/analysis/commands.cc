@@ -8,6 +8,8 @@
 
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/stability_map.h"
+#include "sim/runner/merge.h"
+#include "sim/runner/pass_rate.h"
 
 namespace mvdc::analysis {
 
@@ -36,6 +38,7 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   }
   o.simulate = command.simulate;
   o.jobs = command.jobs;
+  if (!command.shard.empty()) std::tie(o.shard, o.shards) = sim::parse_shard(command.shard);
   o.out_dir = command.out_dir.empty() ? (fs::path("out") / (fs::path(scenario).stem().string() + "_stability_map")).string() : command.out_dir;
   o.cancel = cancel;
   std::string note;
@@ -43,6 +46,11 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   if (cancel && cancel->load()) {
     std::cerr << "mvdc: interrupted; no map written\n";
     return 130;
+  }
+  if (o.shards > 1) {
+    fmt::print("shard {}/{}: {} cells; rows in {} (mvdc merge joins the shards)\n", o.shard, o.shards, cells.size(),
+               (fs::path(o.out_dir) / "stability_map.csv").string());
+    return 0;
   }
   // a compact table: margin per value, and the simulated boundary
   fmt::print("{:<24} {:>14} {:>14} {:>18}\n", o.param.path.size() > 24 ? "value" : o.param.path, "margin [ms]", "contin. [ms]",
@@ -66,6 +74,45 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   if (note.empty()) std::cout << " and " << (fs::path(o.out_dir) / "stability_map.png").string();
   std::cout << '\n';
   if (!note.empty()) std::cerr << "  " << note << '\n';
+  return 0;
+}
+
+int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  const sim::MergedStudy merged = sim::merge_shards(dirs, out_dir);
+  const std::string table = (fs::path(out_dir) / sim::table_file_name(merged.kind)).string();
+  fmt::print("{} shards, {} {}; merged into {}\n", dirs.size(), merged.total, merged.kind == "sweep" ? "runs" : "cells", table);
+  if (merged.kind == "sweep") {
+    if (!merged.pass_rate.empty()) {
+      fmt::print("criterion: {}\n", merged.study.find("criterion")->text());
+      std::cout << sim::pass_rate_text(merged.pass_rate);
+    }
+    return 0;
+  }
+  // a stability map: its PNG from the merged cells, with the axes the study recorded
+  auto require = [](const ConfigNode& node, const char* key) {
+    auto found = node.find(key);
+    if (!found) throw ConfigError({Diagnostic{node.mark(), node.path(), fmt::format("missing required key '{}'", key)}});
+    return *found;
+  };
+  const ConfigNode param = require(merged.study, "param");
+  std::vector<std::string> values;
+  const ConfigNode value_list = require(param, "values");
+  for (std::size_t i = 0; i < value_list.size(); ++i) values.push_back(value_list.at(i).text());
+  std::vector<double> delays;
+  const ConfigNode delay_list = require(merged.study, "delays");
+  for (std::size_t i = 0; i < delay_list.size(); ++i) delays.push_back(std::strtod(delay_list.at(i).text().c_str(), nullptr));
+  std::string note;
+  if (values.empty() || delays.empty() || static_cast<long>(values.size() * delays.size()) != merged.total) {
+    throw ConfigError({Diagnostic{merged.study.mark(), merged.study.path(),
+                                  fmt::format("{} values x {} delays do not make the {} cells of the map", values.size(), delays.size(), merged.total)}});
+  }
+  if (draw_stability_map(require(param, "path").text(), values, delays, parse_stability_map_csv(merged.table),
+                         require(merged.study, "simulate").text() == "true", (fs::path(out_dir) / "stability_map.png").string(), note)) {
+    std::cout << "map in " << (fs::path(out_dir) / "stability_map.png").string() << '\n';
+  } else {
+    std::cerr << "  " << note << '\n';
+  }
   return 0;
 }
 

@@ -17,6 +17,7 @@ struct StabilityMapCommand {
   std::string delay;                ///< FROM:TO:STEP
   bool simulate = false;
   int jobs = 2;
+  std::string shard;                ///< K/N: only the K-th of N slices of the cells (job arrays)
   std::string out_dir;              ///< default out/<scenario>_stability_map
 };
 
@@ -24,5 +25,7 @@ int analyze_command(const std::string& scenario, const std::vector<std::string>&
                     const AnalyzeCommand& command);
 int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
                           const StabilityMapCommand& command, const std::atomic<bool>* cancel);
+/// `mvdc merge DIR... --out DIR`: sim::merge_shards, then for a stability map its PNG.
+int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace mvdc::analysis

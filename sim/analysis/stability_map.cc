@@ -17,6 +17,7 @@
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/robot_spec.h"
+#include "sim/runner/shard_file.h"
 #include "sim/simulation.h"
 
 namespace mvdc::analysis {
@@ -42,8 +43,10 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-bool draw_map(const std::string& param_path, const std::vector<std::string>& values, const std::vector<double>& delays,
-              const std::vector<MapCell>& cells, bool simulated, const std::string& png, std::string& note) {
+}  // namespace
+
+bool draw_stability_map(const std::string& param_path, const std::vector<std::string>& values, const std::vector<double>& delays,
+                        const std::vector<MapCell>& cells, bool simulated, const std::string& png, std::string& note) {
   if (!sim::gnuplot_available()) {
     note = "gnuplot is not installed (apt-get install gnuplot-nox); no PNG";
     return false;
@@ -119,8 +122,6 @@ bool draw_map(const std::string& param_path, const std::vector<std::string>& val
   return true;
 }
 
-}  // namespace
-
 SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const OscillationCriterion& k, const std::atomic<bool>* cancel) {
   const Graph& graph = *c.graph;
   sim::SimulationConfig config;
@@ -192,8 +193,8 @@ std::vector<double> parse_delay_range(const std::string& argument) {
   return out;
 }
 
-std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells) {
-  std::string out = fmt::format("{},dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,simulated_stable,late_p2p_N,earlier_p2p_N\n",
+std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells, bool header) {
+  std::string out = !header ? std::string() : fmt::format("{},dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,simulated_stable,late_p2p_N,earlier_p2p_N\n",
                                 param_path.find(',') != std::string::npos ? "\"" + param_path + "\"" : param_path);
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string(v > 0 ? "inf" : ""); };
   for (const MapCell& c : cells) {
@@ -205,21 +206,96 @@ std::string stability_map_csv(const std::string& param_path, const std::vector<M
   return out;
 }
 
+std::vector<MapCell> parse_stability_map_csv(const std::string& csv) {
+  std::vector<MapCell> cells;
+  std::size_t pos = csv.find('\n');
+  auto number = [](const std::string& f) {
+    if (f.empty()) return std::numeric_limits<double>::quiet_NaN();
+    if (f == "inf") return std::numeric_limits<double>::infinity();
+    return std::strtod(f.c_str(), nullptr);
+  };
+  while (pos != std::string::npos && pos + 1 < csv.size()) {
+    const std::size_t next = csv.find('\n', pos + 1);
+    const std::string line = csv.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
+    pos = next;
+    // the value (quoted when it has commas), then eight plain fields
+    std::vector<std::string> f(1);
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) f.emplace_back();
+      else f.back() += c;
+    }
+    if (f.size() != 9) continue;
+    MapCell c;
+    c.value = f[0];
+    c.dead_time = number(f[1]);
+    c.margin = number(f[2]);
+    c.continuous_margin = number(f[3]);
+    c.predicted_stable = f[4] == "1";
+    c.simulated = f[5] == "1";
+    c.verdict.unstable = c.simulated && f[6] == "0";
+    c.verdict.late_p2p = number(f[7]);
+    c.verdict.earlier_p2p = number(f[8]);
+    cells.push_back(c);
+  }
+  return cells;
+}
+
+namespace {
+
+// what defines the map, for shard.yaml: equal in every shard of one study
+YAML::Node map_study(const std::string& scenario, const StabilityMapOptions& o, const std::string& case_name) {
+  YAML::Node study;
+  study["kind"] = "stability-map";
+  study["scenario"] = scenario;
+  study["scenario_hash"] = sim::content_hash(sim::effective_scenario_yaml(scenario, o.scenario.sets));
+  study["sets"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
+  study["case"] = case_name;
+  study["param"]["path"] = o.param.path;
+  study["param"]["values"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& v : o.param.values) study["param"]["values"].push_back(v);
+  study["delays"] = YAML::Node(YAML::NodeType::Sequence);
+  for (double T : o.delays) study["delays"].push_back(fmt::format("{}", T));
+  study["simulate"] = o.simulate;
+  study["oscillation"]["window"] = fmt::format("{}", o.criterion.window);
+  study["oscillation"]["gap"] = fmt::format("{}", o.criterion.gap);
+  study["oscillation"]["floor"] = fmt::format("{}", o.criterion.floor);
+  study["oscillation"]["ratio"] = fmt::format("{}", o.criterion.ratio);
+  return study;
+}
+
+}  // namespace
+
 std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
   if (o.delays.empty()) throw argument_error("--delay", "", "no dead times");
   std::vector<std::string> cases = o.scenario.cases.empty() ? sim::scenario_case_names(scenario) : o.scenario.cases;
   const std::string case_name = cases.front();
+  const std::size_t nd = o.delays.size();
+  const long total = static_cast<long>(o.param.values.size() * nd);
+  if (o.shards > total) {
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards), fmt::format("the map has {} cells: at most {} shards", total, total));
+  }
+  const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, total);
+  const YAML::Node study = map_study(scenario, o, case_name);
   // the prediction per parameter value (the margin does not depend on the configured dead time)
   std::vector<MapCell> cells;
   std::vector<sim::ScenarioCase> to_run;
-  for (const std::string& value : o.param.values) {
+  for (std::size_t i = 0; i < o.param.values.size(); ++i) {
+    const std::string& value = o.param.values[i];
+    const long first = static_cast<long>(i * nd), last = static_cast<long>((i + 1) * nd);
+    if (last <= slice.begin || first >= slice.end) continue;  // no cell of this value in the slice
     sim::ScenarioOptions so = o.scenario;
     so.cases = {case_name};
     if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
     else so.sets.push_back(o.param.path + "=" + value);
     auto loaded = sim::load_scenario(scenario, so);
     const AnalysisReport r = analyze_case(loaded.front());
-    for (double T : o.delays) {
+    for (std::size_t j = 0; j < nd; ++j) {
+      const long index = first + static_cast<long>(j);
+      if (index < slice.begin || index >= slice.end) continue;
+      const double T = o.delays[j];
       MapCell c;
       c.value = value;
       c.dead_time = T;
@@ -267,8 +343,15 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
   }
   if (!o.out_dir.empty()) {
     fs::create_directories(o.out_dir);
-    write_file_atomically((fs::path(o.out_dir) / "stability_map.csv").string(), stability_map_csv(o.param.path, cells));
-    draw_map(o.param.path, o.param.values, o.delays, cells, o.simulate, (fs::path(o.out_dir) / "stability_map.png").string(), plot_note);
+    sim::remove_shard_file(o.out_dir);
+    const std::string csv = stability_map_csv(o.param.path, cells, o.shard == 1);
+    write_file_atomically((fs::path(o.out_dir) / "stability_map.csv").string(), csv);
+    // drawn from the cells as the CSV has them, so that `mvdc merge` draws the same picture
+    if (o.shards == 1) {
+      draw_stability_map(o.param.path, o.param.values, o.delays, parse_stability_map_csv(csv), o.simulate,
+                         (fs::path(o.out_dir) / "stability_map.png").string(), plot_note);
+    }
+    sim::write_shard_file(o.out_dir, study, slice);
   }
   return cells;
 }

@@ -45,6 +45,7 @@ struct StabilityMapOptions {
   int jobs = 1;
   std::string out_dir;
   OscillationCriterion criterion;
+  int shard = 1, shards = 1;       ///< --shard K/N: only the K-th of N contiguous slices of the cells
   bool progress = true;
   const std::atomic<bool>* cancel = nullptr;
 };
@@ -59,10 +60,19 @@ struct MapCell {
   SimulatedVerdict verdict;
 };
 
-/// Computes the grid, writes the CSV and the PNG (the PNG only when gnuplot is there; `plot_note`
-/// says why not). Throws ConfigError for bad input.
+/// Computes the grid (cells value-major: cell i * delays + j), writes the CSV and the PNG (the PNG
+/// only when gnuplot is there; `plot_note` says why not) and DIR/shard.yaml. With --shard K/N only
+/// that slice of the cells is computed and returned, its CSV rows written (the header in shard 1
+/// only, so the shards concatenate into the whole map) and no PNG drawn: `mvdc merge` draws it.
+/// Throws ConfigError for bad input.
 std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& options, std::string& plot_note);
 
-std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells);
+std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells, bool header = true);
+/// The cells of a stability_map.csv text (with its header), as the PNG is drawn from them.
+std::vector<MapCell> parse_stability_map_csv(const std::string& csv);
+
+/// Draws the map PNG from whole-map cells; false (and `note` says why) without gnuplot or on failure.
+bool draw_stability_map(const std::string& param_path, const std::vector<std::string>& values, const std::vector<double>& delays,
+                        const std::vector<MapCell>& cells, bool simulated, const std::string& png, std::string& note);
 
 }  // namespace mvdc::analysis

@@ -2,6 +2,7 @@
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
 // 1 any other failure, 130 interrupted (SIGINT; finished cases are kept whole).
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -126,8 +127,16 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   return 0;
 }
 
+// --sample N --seed S --dist PATH=NAME(ARGS)... of `mvdc sweep` (docs/cluster.md)
+struct MonteCarloArgs {
+  long samples = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> dists;
+};
+
 int sweep(const std::string& scenario, const std::vector<std::string>& params, const std::vector<std::string>& sets,
-          const std::vector<std::string>& cases, int jobs, const std::string& shard, std::string out_dir, bool traces) {
+          const std::vector<std::string>& cases, int jobs, const std::string& shard, std::string out_dir, bool traces,
+          const MonteCarloArgs& monte_carlo) {
   if (out_dir.empty()) out_dir = (fs::path("out") / (fs::path(scenario).stem().string() + "_sweep")).string();
   mvdc::sim::SweepOptions o;
   for (const auto& p : params) o.params.push_back(mvdc::sim::parse_sweep_param(p));
@@ -136,6 +145,9 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   if (!shard.empty()) std::tie(o.shard, o.shards) = mvdc::sim::parse_shard(shard);
   o.out_dir = out_dir;
   o.traces = traces;
+  o.samples = monte_carlo.samples;
+  o.seed = monte_carlo.seed;
+  for (const auto& d : monte_carlo.dists) o.dists.push_back(mvdc::sim::parse_distribution(d));
   o.cancel = &g_cancel;
   check_writable(out_dir);
   auto runs = mvdc::sim::run_sweep(scenario, o);
@@ -179,13 +191,23 @@ int main(int argc, char** argv) {
 
   auto* sweep_cmd = app.add_subcommand("sweep", "run a parameter grid in parallel: DIR/summary.csv, one row per run");
   sweep_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
-  sweep_cmd->add_option("--param", params, "PATH=v1,v2,... one axis of the grid (repeatable)")->required();
+  sweep_cmd->add_option("--param", params, "PATH=v1,v2,... one axis of the grid (repeatable)");
   sweep_cmd->add_option("--set", sets, "override PATH=VALUE for every run (repeatable)");
   sweep_cmd->add_option("--case", cases, "sweep only this case (repeatable)");
   sweep_cmd->add_option("--jobs,-j", jobs, "threads")->check(CLI::Range(1, 256));
   sweep_cmd->add_option("--shard", shard, "K/N: run the K-th of N equal slices of the grid (cluster job arrays)");
   sweep_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>_sweep)");
   sweep_cmd->add_flag("--traces", traces, "also write every run's trace, summary and plot under DIR/runs/<run>/");
+  MonteCarloArgs monte_carlo;
+  sweep_cmd->add_option("--sample", monte_carlo.samples, "Monte Carlo: N draws of the --dist parameters per grid point")->check(CLI::Range(1L, 100000000L));
+  sweep_cmd->add_option("--seed", monte_carlo.seed, "Monte Carlo: the seed (default 1); draws depend only on it and the sample number");
+  sweep_cmd->add_option("--dist", monte_carlo.dists,
+                        "PATH=uniform(a,b)|loguniform(a,b)|normal(mu,sigma)|lognormal(mu,sigma)|choice(v1,v2,...) (repeatable)");
+
+  std::vector<std::string> merge_dirs;
+  auto* merge_cmd = app.add_subcommand("merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");
+  merge_cmd->add_option("dirs", merge_dirs, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map)")->required();
+  merge_cmd->add_option("--out", out_dir, "output directory")->required();
 
   mvdc::analysis::AnalyzeCommand analyze_opts;
   auto* analyze_cmd = app.add_subcommand("analyze", "linearize the in-contact loop: poles, damping and delay margin per axis (docs/analysis.md)");
@@ -203,6 +225,7 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--case", cases, "the case to map (default: the first)");
   map_cmd->add_option("--set", sets, "override PATH=VALUE for every cell (repeatable)");
   map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
+  map_cmd->add_option("--shard", map_opts.shard, "K/N: compute the K-th of N equal slices of the cells (cluster job arrays; mvdc merge joins them)");
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
 
   try {
@@ -220,7 +243,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot);
-    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces);
+    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, monte_carlo);
+    if (*merge_cmd) return mvdc::analysis::merge_command(merge_dirs, out_dir);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
   } catch (const mvdc::ConfigError& e) {

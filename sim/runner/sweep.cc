@@ -11,13 +11,39 @@
 #include <fmt/format.h>
 
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/shard_file.h"
 
 namespace mvdc::sim {
 
 namespace {
 
 ConfigError argument_error(const std::string& flag, const std::string& argument, const std::string& message) {
-  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(flag + " " + argument), 1, 1}, "", message}});
+  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(argument.empty() ? flag : flag + " " + argument), 1, 1}, "", message}});
+}
+
+// what defines the grid, for shard.yaml: equal in every shard of one study
+YAML::Node sweep_study(const std::string& scenario, const SweepOptions& o, const std::vector<std::string>& cases) {
+  YAML::Node study;
+  study["kind"] = "sweep";
+  study["scenario"] = scenario;
+  study["scenario_hash"] = content_hash(effective_scenario_yaml(scenario, o.scenario.sets));
+  study["sets"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
+  study["cases"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& c : cases) study["cases"].push_back(c);
+  study["params"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& p : o.params) {
+    YAML::Node param;
+    param["path"] = p.path;
+    param["values"] = YAML::Node(YAML::NodeType::Sequence);
+    for (const auto& v : p.values) param["values"].push_back(v);
+    study["params"].push_back(param);
+  }
+  study["sample"] = o.samples;
+  study["seed"] = o.seed;
+  study["dists"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& d : o.dists) study["dists"].push_back(d.text);
+  return study;
 }
 
 }  // namespace
@@ -57,17 +83,23 @@ std::pair<int, int> parse_shard(const std::string& argument) {
   return {k, n};
 }
 
-std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header) {
+std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
+                              const std::vector<Distribution>& dists) {
+  auto field = [](const std::string& v) { return v.find(',') != std::string::npos ? "\"" + v + "\"" : v; };
   std::string out;
   if (header) {
     out += "run,case";
     for (const auto& p : params) out += "," + p.path;
+    if (!dists.empty()) out += ",sample";
+    for (const auto& d : dists) out += "," + d.path;
     if (!runs.empty()) for (const auto& [name, value] : runs.front().result.metrics) out += "," + name;
     out += "\n";
   }
   for (const SweepRun& r : runs) {
     out += fmt::format("{},{}", r.index, r.case_name);
-    for (const auto& v : r.values) out += "," + (v.find(',') != std::string::npos ? "\"" + v + "\"" : v);
+    for (const auto& v : r.values) out += "," + field(v);
+    if (!dists.empty()) out += fmt::format(",{}", r.sample);
+    for (const auto& v : r.draws) out += "," + field(v);
     for (const auto& [name, value] : r.result.metrics) out += std::isfinite(value) ? fmt::format(",{}", value) : std::string(",");
     out += "\n";
   }
@@ -78,11 +110,23 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   namespace fs = std::filesystem;
   // the grid: cases outermost, then the params, first param slowest
   std::vector<std::string> cases = o.scenario.cases.empty() ? scenario_case_names(scenario) : o.scenario.cases;
-  long grid = 1;
+  if (o.samples > 0 && o.dists.empty()) throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
+  if (o.samples <= 0 && !o.dists.empty()) throw argument_error("--dist", o.dists.front().text, "needs --sample N (the number of draws)");
+  if (o.params.empty() && o.samples <= 0) throw argument_error("--param", "", "a sweep needs --param PATH=v1,v2,... or --sample N with --dist");
+  for (const auto& d : o.dists) {
+    for (const auto& p : o.params) {
+      if (p.path == d.path) throw argument_error("--dist", d.text, fmt::format("{} is also a --param", d.path));
+    }
+  }
+  const long samples = std::max(1L, o.samples);
+  long grid = samples;
   for (const auto& p : o.params) grid *= static_cast<long>(p.values.size());
   const long total = grid * static_cast<long>(cases.size());
-  const long begin = total * (o.shard - 1) / o.shards;
-  const long end = total * o.shard / o.shards;
+  if (o.shards > total) {
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards), fmt::format("the study has {} runs: at most {} shards", total, total));
+  }
+  const ShardSlice slice = shard_slice(o.shard, o.shards, total);
+  const long begin = slice.begin, end = slice.end;
 
   // load and validate every run of this shard before running any
   std::vector<SweepRun> runs;
@@ -94,6 +138,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     run.case_name = cases[static_cast<std::size_t>(index / grid)];
     ScenarioOptions so = o.scenario;
     so.cases = {run.case_name};
+    if (o.samples > 0) {
+      run.sample = rest % samples;
+      rest /= samples;
+    }
     std::vector<std::string> values(o.params.size());
     for (std::size_t p = o.params.size(); p-- > 0;) {
       const long count = static_cast<long>(o.params[p].values.size());
@@ -102,11 +150,19 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     }
     for (std::size_t p = 0; p < o.params.size(); ++p) so.sets.push_back(o.params[p].path + "=" + values[p]);
     run.values = values;
+    for (std::size_t d = 0; d < o.dists.size(); ++d) {
+      run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
+      so.sets.push_back(o.dists[d].path + "=" + run.draws.back());
+    }
     auto scenario_case = load_scenario(scenario, so);
     loaded.push_back(std::move(scenario_case.front()));
     runs.push_back(std::move(run));
   }
-  if (!o.out_dir.empty()) fs::create_directories(o.out_dir);
+  const YAML::Node study = sweep_study(scenario, o, cases);
+  if (!o.out_dir.empty()) {
+    fs::create_directories(o.out_dir);
+    remove_shard_file(o.out_dir);
+  }
 
   // run on a pool of threads; each run owns its world and controller
   std::atomic<std::size_t> next{0};
@@ -153,12 +209,13 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     std::vector<SweepRun> finished;
     for (auto& r : runs) if (r.result.completed) finished.push_back(std::move(r));
     if (!o.out_dir.empty()) {
-      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true));
+      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true, o.dists));
     }
     return finished;
   }
   if (!o.out_dir.empty()) {
-    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), sweep_summary_csv(o.params, runs, o.shard == 1));
+    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), sweep_summary_csv(o.params, runs, o.shard == 1, o.dists));
+    write_shard_file(o.out_dir, study, slice);
   }
   return runs;
 }

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "sim/runner/distribution.h"
 #include "sim/runner/runner.h"
 
 namespace mvdc::sim {
@@ -26,6 +28,11 @@ struct SweepOptions {
   int shard = 1, shards = 1;
   std::string out_dir;
   bool traces = false;       ///< also write each run's trace, summary and plot under out_dir/runs/<run>/
+  // Monte Carlo (docs/cluster.md): `samples` draws of `dists` per grid point, the sample index
+  // innermost; sample s draws the same values at every grid point (common random numbers)
+  long samples = 0;                 ///< --sample N (0: no Monte Carlo)
+  std::uint64_t seed = 1;           ///< --seed S
+  std::vector<Distribution> dists;  ///< --dist PATH=NAME(ARGS)
   bool progress = true;
   const std::atomic<bool>* cancel = nullptr;
 };
@@ -34,16 +41,21 @@ struct SweepRun {
   long index = 0;                   ///< global run number over the whole grid
   std::string case_name;
   std::vector<std::string> values;  ///< one per param
+  long sample = -1;                 ///< Monte Carlo sample index (-1: none)
+  std::vector<std::string> draws;   ///< one per dist
   RunResult result;
 };
 
 /// Loads and validates every run of this shard first (all errors before any run), then runs them
 /// on `jobs` threads and writes out_dir/summary.csv atomically. Shard 1 of N writes the header,
-/// the others only rows, so `cat` of the shards in order is the unsharded table. When cancelled,
+/// the others only rows, so `cat` of the shards in order is the unsharded table. Then
+/// out_dir/shard.yaml records the study and the slice (`mvdc merge` checks them). When cancelled,
 /// the finished runs go to out_dir/summary.partial.csv instead, and only they are returned.
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);
 
-/// summary.csv text for runs (with the header when `header`).
-std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header);
+/// summary.csv text for runs (with the header when `header`): run, case, each param, then with
+/// Monte Carlo `sample` and each dist's path, then the metrics.
+std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
+                              const std::vector<Distribution>& dists = {});
 
 }  // namespace mvdc::sim

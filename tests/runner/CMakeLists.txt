@@ -1,3 +1,6 @@
 mvdc_add_test(runner_tests SOURCES scenario_test.cc run_test.cc sweep_test.cc cli_test.cc LIBS mvdc_runner)
 target_compile_definitions(runner_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(runner_tests mvdc)
+
+# Studies beyond one machine: Monte Carlo draws, pass rates, shard metadata and mvdc merge (docs/cluster.md).
+mvdc_add_test(study_tests SOURCES distribution_test.cc merge_test.cc LIBS mvdc_analysis)
