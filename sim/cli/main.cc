@@ -17,6 +17,7 @@
 #include "framework/reference_doc.h"
 #include "sim/analysis/commands.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
@@ -132,6 +133,7 @@ struct MonteCarloArgs {
   long samples = 0;
   std::uint64_t seed = 1;
   std::vector<std::string> dists;
+  std::string criterion;
 };
 
 int sweep(const std::string& scenario, const std::vector<std::string>& params, const std::vector<std::string>& sets,
@@ -148,6 +150,9 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   o.samples = monte_carlo.samples;
   o.seed = monte_carlo.seed;
   for (const auto& d : monte_carlo.dists) o.dists.push_back(mvdc::sim::parse_distribution(d));
+  if (!monte_carlo.criterion.empty()) {
+    o.criterion = mvdc::Expression::parse(monte_carlo.criterion, mvdc::ExpressionSource::command_line("--criterion", monte_carlo.criterion));
+  }
   o.cancel = &g_cancel;
   check_writable(out_dir);
   auto runs = mvdc::sim::run_sweep(scenario, o);
@@ -157,6 +162,10 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
     return kExitInterrupted;
   }
   std::cout << runs.size() << " runs; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';
+  if (o.criterion && o.shards == 1) {
+    std::cout << "criterion: " << o.criterion->text() << '\n'
+              << mvdc::sim::pass_rate_text(mvdc::sim::pass_rate_csv(mvdc::sim::sweep_summary_csv(o.params, runs, true, o.dists, true), o.params.size()));
+  }
   return 0;
 }
 
@@ -203,6 +212,8 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--seed", monte_carlo.seed, "Monte Carlo: the seed (default 1); draws depend only on it and the sample number");
   sweep_cmd->add_option("--dist", monte_carlo.dists,
                         "PATH=uniform(a,b)|loguniform(a,b)|normal(mu,sigma)|lognormal(mu,sigma)|choice(v1,v2,...) (repeatable)");
+  sweep_cmd->add_option("--criterion", monte_carlo.criterion,
+                        "a condition over the metrics, e.g. 'settling_time < 1 and abs(steady_state_error) < 0.1': a pass column and pass rates");
 
   std::vector<std::string> merge_dirs;
   auto* merge_cmd = app.add_subcommand("merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
 
 namespace mvdc::sim {
@@ -43,8 +44,24 @@ YAML::Node sweep_study(const std::string& scenario, const SweepOptions& o, const
   study["seed"] = o.seed;
   study["dists"] = YAML::Node(YAML::NodeType::Sequence);
   for (const auto& d : o.dists) study["dists"].push_back(d.text);
+  study["criterion"] = o.criterion ? o.criterion->text() : std::string();
   return study;
 }
+
+// a run's metrics as the values of a criterion (NaN: no value)
+class MetricsContext : public ExpressionContext {
+ public:
+  explicit MetricsContext(const Metrics& metrics) : metrics_(metrics) {}
+  std::optional<double> value(std::string_view name) const override {
+    for (const auto& [key, v] : metrics_) {
+      if (key == name) return std::isnan(v) ? std::nullopt : std::optional<double>(v);
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const Metrics& metrics_;
+};
 
 }  // namespace
 
@@ -74,6 +91,12 @@ SweepParam parse_sweep_param(const std::string& argument) {
   return p;
 }
 
+std::vector<std::string> criterion_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : compute_metrics({}, {})) names.push_back(name);
+  return names;
+}
+
 std::pair<int, int> parse_shard(const std::string& argument) {
   int k = 0, n = 0;
   char extra = 0;
@@ -84,7 +107,7 @@ std::pair<int, int> parse_shard(const std::string& argument) {
 }
 
 std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
-                              const std::vector<Distribution>& dists) {
+                              const std::vector<Distribution>& dists, bool criterion) {
   auto field = [](const std::string& v) { return v.find(',') != std::string::npos ? "\"" + v + "\"" : v; };
   std::string out;
   if (header) {
@@ -93,6 +116,7 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     if (!dists.empty()) out += ",sample";
     for (const auto& d : dists) out += "," + d.path;
     if (!runs.empty()) for (const auto& [name, value] : runs.front().result.metrics) out += "," + name;
+    if (criterion) out += ",pass";
     out += "\n";
   }
   for (const SweepRun& r : runs) {
@@ -101,6 +125,7 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     if (!dists.empty()) out += fmt::format(",{}", r.sample);
     for (const auto& v : r.draws) out += "," + field(v);
     for (const auto& [name, value] : r.result.metrics) out += std::isfinite(value) ? fmt::format(",{}", value) : std::string(",");
+    if (criterion) out += r.pass == 1 ? ",1" : ",0";
     out += "\n";
   }
   return out;
@@ -117,6 +142,12 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     for (const auto& p : o.params) {
       if (p.path == d.path) throw argument_error("--dist", d.text, fmt::format("{} is also a --param", d.path));
     }
+  }
+  if (o.criterion) {
+    Diagnostics d;
+    o.criterion->check_names(ExpressionNames{criterion_names(), "metric", std::nullopt}, d);
+    o.criterion->check_is_condition(d);
+    d.throw_if_any();
   }
   const long samples = std::max(1L, o.samples);
   long grid = samples;
@@ -178,6 +209,13 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
         if (o.traces && !o.out_dir.empty()) ro.case_dir = (fs::path(o.out_dir) / "runs" / std::to_string(runs[i].index)).string();
         ro.cancel = o.cancel;
         runs[i].result = run_case(loaded[i], ro);
+        if (o.criterion) {
+          try {
+            runs[i].pass = o.criterion->evaluate(MetricsContext(runs[i].result.metrics)) != 0.0 ? 1 : 0;
+          } catch (const ExpressionError&) {
+            runs[i].pass = 0;  // it reads a metric without a value
+          }
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         if (!failure) failure = std::current_exception();
@@ -209,12 +247,16 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     std::vector<SweepRun> finished;
     for (auto& r : runs) if (r.result.completed) finished.push_back(std::move(r));
     if (!o.out_dir.empty()) {
-      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true, o.dists));
+      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true, o.dists, o.criterion.has_value()));
     }
     return finished;
   }
   if (!o.out_dir.empty()) {
-    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), sweep_summary_csv(o.params, runs, o.shard == 1, o.dists));
+    const std::string table = sweep_summary_csv(o.params, runs, o.shard == 1, o.dists, o.criterion.has_value());
+    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), table);
+    if (o.criterion && o.shards == 1) {
+      write_file_atomically((fs::path(o.out_dir) / "pass_rate.csv").string(), pass_rate_csv(table, o.params.size()));
+    }
     write_shard_file(o.out_dir, study, slice);
   }
   return runs;

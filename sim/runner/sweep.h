@@ -3,9 +3,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "framework/expression.h"
 #include "sim/runner/distribution.h"
 #include "sim/runner/runner.h"
 
@@ -33,6 +35,10 @@ struct SweepOptions {
   long samples = 0;                 ///< --sample N (0: no Monte Carlo)
   std::uint64_t seed = 1;           ///< --seed S
   std::vector<Distribution> dists;  ///< --dist PATH=NAME(ARGS)
+  /// --criterion: a condition over the metrics; adds a `pass` column (1/0; a run whose condition
+  /// reads a metric without a value, e.g. a settling_time that never came, fails) and, when the
+  /// table is whole, out_dir/pass_rate.csv
+  std::optional<Expression> criterion;
   bool progress = true;
   const std::atomic<bool>* cancel = nullptr;
 };
@@ -44,6 +50,7 @@ struct SweepRun {
   long sample = -1;                 ///< Monte Carlo sample index (-1: none)
   std::vector<std::string> draws;   ///< one per dist
   RunResult result;
+  int pass = -1;                    ///< the criterion's verdict (1/0; -1: no criterion)
 };
 
 /// Loads and validates every run of this shard first (all errors before any run), then runs them
@@ -54,8 +61,11 @@ struct SweepRun {
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);
 
 /// summary.csv text for runs (with the header when `header`): run, case, each param, then with
-/// Monte Carlo `sample` and each dist's path, then the metrics.
+/// Monte Carlo `sample` and each dist's path, then the metrics, then with a criterion `pass`.
 std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
-                              const std::vector<Distribution>& dists = {});
+                              const std::vector<Distribution>& dists = {}, bool criterion = false);
+
+/// The names a --criterion may read: every metric of summary.csv.
+std::vector<std::string> criterion_names();
 
 }  // namespace mvdc::sim

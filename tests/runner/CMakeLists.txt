@@ -3,4 +3,6 @@ target_compile_definitions(runner_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(runner_tests mvdc)
 
 # Studies beyond one machine: Monte Carlo draws, pass rates, shard metadata and mvdc merge (docs/cluster.md).
-mvdc_add_test(study_tests SOURCES distribution_test.cc merge_test.cc LIBS mvdc_analysis)
+mvdc_add_test(study_tests SOURCES distribution_test.cc merge_test.cc study_cli_test.cc LIBS mvdc_analysis)
+target_compile_definitions(study_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(study_tests mvdc)
