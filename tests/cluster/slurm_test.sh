@@ -2,7 +2,7 @@
 # A real Slurm on this machine: starts munged, slurmctld and slurmd on localhost with a generated
 # slurm.conf under a temporary folder, submits a sweep (Monte Carlo draws included) and a
 # stability map as 4-task job arrays with scripts/slurm/sweep.sbatch and their merge jobs with
-# `sbatch --dependency=afterok`, waits with a timeout, and compares the merged tables (and the
+# `sbatch --dependency=afterok` (the sweep through scripts/slurm/submit.sh), waits with a timeout, and compares the merged tables (and the
 # map's PNG) byte for byte with the same studies run on one machine. Every daemon it started is
 # stopped by the pid in its pid file whatever happens (trap on EXIT).
 #
@@ -112,10 +112,11 @@ map_args=(graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.d
 export MVDC=$mvdc
 start=$SECONDS
 mkdir -p "$tmp/study_sweep" "$tmp/study_map"
-sweep_job=$(sbatch --parsable --array=1-4 --output="$tmp/study_sweep/slurm-%A_%a.out" \
-            scripts/slurm/sweep.sbatch "$tmp/study_sweep" sweep "${sweep_args[@]}")
-sweep_merge=$(sbatch --parsable --dependency="afterok:$sweep_job" --output="$tmp/study_sweep/slurm-%j-merge.out" \
-              scripts/slurm/merge.sbatch "$tmp/study_sweep")
+# the sweep through submit.sh, the map by hand
+submitted=$(bash scripts/slurm/submit.sh 4 "$tmp/study_sweep" sweep "${sweep_args[@]}")
+[[ $submitted =~ ^array\ job\ ([0-9]+)\ \(4\ tasks\),\ merge\ job\ ([0-9]+) ]] || fail "submit.sh printed '$submitted'"
+sweep_job=${BASH_REMATCH[1]}
+sweep_merge=${BASH_REMATCH[2]}
 map_job=$(sbatch --parsable --array=1-4 --output="$tmp/study_map/slurm-%A_%a.out" \
           scripts/slurm/sweep.sbatch "$tmp/study_map" stability-map "${map_args[@]}")
 map_merge=$(sbatch --parsable --dependency="afterok:$map_job" --output="$tmp/study_map/slurm-%j-merge.out" \
