@@ -103,10 +103,6 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   const ConfigNode delay_list = require(merged.study, "delays");
   for (std::size_t i = 0; i < delay_list.size(); ++i) delays.push_back(std::strtod(delay_list.at(i).text().c_str(), nullptr));
   std::string note;
-  if (values.empty() || delays.empty() || static_cast<long>(values.size() * delays.size()) != merged.total) {
-    throw ConfigError({Diagnostic{merged.study.mark(), merged.study.path(),
-                                  fmt::format("{} values x {} delays do not make the {} cells of the map", values.size(), delays.size(), merged.total)}});
-  }
   if (draw_stability_map(require(param, "path").text(), values, delays, parse_stability_map_csv(merged.table),
                          require(merged.study, "simulate").text() == "true", (fs::path(out_dir) / "stability_map.png").string(), note)) {
     std::cout << "map in " << (fs::path(out_dir) / "stability_map.png").string() << '\n';

@@ -228,9 +228,24 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
   }
   d.throw_if_any();
 
-  // each table holds its rows
+  // a stability map's axes, which its PNG is drawn with: param.values x delays make the cells
   MergedStudy merged;
   merged.kind = first.study.find("kind")->text();
+  if (merged.kind == "stability-map") {
+    const auto param = first.study.find("param");
+    const auto values = param && param->is_map() ? param->find("values") : std::nullopt;
+    const auto delays = first.study.find("delays");
+    const auto path = param && param->is_map() ? param->find("path") : std::nullopt;
+    if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() || !first.study.find("simulate")) {
+      d.error(first.study.mark(), "study", "a stability map's study needs param.path, param.values, delays and simulate");
+    } else if (static_cast<long>(values->size() * delays->size()) != total) {
+      d.error(first.study.mark(), "study",
+              fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(), delays->size(), total));
+    }
+    d.throw_if_any();
+  }
+
+  // each table holds its rows
   merged.study = first.study;
   merged.total = total;
   for (Shard* s : order) check_table(*s, merged.kind, d);

@@ -174,6 +174,12 @@ TEST(Merge, DamagedFoldersAreRefusedWithPositions) {
   write(dir / "b/shard.yaml", "study:\n  kind: table\nruns:\n  shard: 2/3\n  begin: 1\n  end: 2\n  total: 3\n");
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
             dir / "b/shard.yaml:2:9: error: study.kind: expected sweep or stability-map, found 'table'");
+  // a stability map whose axes do not make its cells
+  write(dir / "m/shard.yaml", "study:\n  kind: stability-map\n  param:\n    path: p\n    values: [1, 2]\n  delays: [0.01]\n  simulate: true\n" +
+                                  shard_runs_block({1, 1, 0, 3, 3}));
+  write(dir / "m/stability_map.csv", "p,dead_time_s\n1,0.01\n2,0.01\n3,0.01\n");
+  EXPECT_EQ(merge_error({dir / "m"}, dir / "out"),
+            dir / "m/shard.yaml:2:3: error: study: 2 values x 1 dead times do not make the 3 cells of runs.total");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
