@@ -32,6 +32,10 @@ packages=(
   python3-nbclient  # executes examples/notebooks/damping_sweep.ipynb in the tests
   python3-nbformat  # reads and writes the notebook
   python3-ipykernel # the python3 Jupyter kernel nbclient runs the notebook in
+  slurmctld         # Slurm controller: the single-node cluster of tests/cluster/slurm_test.sh
+  slurmd            # Slurm compute-node daemon for that test
+  slurm-client      # sbatch, squeue, sinfo, scontrol (scripts/slurm/)
+  munge             # Slurm's authentication daemon (munged) and its munge/unmunge check
 )
 
 missing=()

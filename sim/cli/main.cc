@@ -4,6 +4,7 @@
 // cases are kept whole).
 #include <algorithm>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "sim/analysis/commands.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
@@ -177,9 +179,17 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   return 0;
 }
 
+// --sample N --seed S --dist PATH=NAME(ARGS)... of `mvdc sweep` (docs/cluster.md)
+struct MonteCarloArgs {
+  long samples = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> dists;
+  std::string criterion;
+};
+
 int sweep(const std::string& scenario, const std::vector<std::string>& params, const std::vector<std::string>& sets,
           const std::vector<std::string>& cases, int jobs, const std::string& shard, std::string out_dir, bool traces,
-          bool werror) {
+          const MonteCarloArgs& monte_carlo, bool werror) {
   if (out_dir.empty()) out_dir = (fs::path("out") / (fs::path(scenario).stem().string() + "_sweep")).string();
   mvdc::sim::SweepOptions o;
   for (const auto& p : params) o.params.push_back(mvdc::sim::parse_sweep_param(p));
@@ -188,6 +198,12 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   if (!shard.empty()) std::tie(o.shard, o.shards) = mvdc::sim::parse_shard(shard);
   o.out_dir = out_dir;
   o.traces = traces;
+  o.samples = monte_carlo.samples;
+  o.seed = monte_carlo.seed;
+  for (const auto& d : monte_carlo.dists) o.dists.push_back(mvdc::sim::parse_distribution(d));
+  if (!monte_carlo.criterion.empty()) {
+    o.criterion = mvdc::Expression::parse(monte_carlo.criterion, mvdc::ExpressionSource::command_line("--criterion", monte_carlo.criterion));
+  }
   o.cancel = &g_cancel;
   // after every run is validated, before the first starts
   o.on_warnings = [werror, out_dir](const std::vector<mvdc::Diagnostic>& warnings) {
@@ -208,6 +224,10 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
     return kExitInterrupted;
   }
   std::cout << count(runs.size()) << "; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';
+  if (o.criterion && o.shards == 1) {
+    std::cout << "criterion: " << o.criterion->text() << '\n'
+              << mvdc::sim::pass_rate_text(mvdc::sim::pass_rate_csv(mvdc::sim::sweep_summary_csv(o.params, runs, true, o.dists, true), o.params.size()));
+  }
   return 0;
 }
 
@@ -247,7 +267,7 @@ int main(int argc, char** argv) {
 
   auto* sweep_cmd = app.add_subcommand("sweep", "run a parameter grid in parallel: DIR/summary.csv, one row per run");
   sweep_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
-  sweep_cmd->add_option("--param", params, "PATH=v1,v2,... one axis of the grid (repeatable)")->required();
+  sweep_cmd->add_option("--param", params, "PATH=v1,v2,... one axis of the grid (repeatable)");
   sweep_cmd->add_option("--set", sets, "override PATH=VALUE for every run (repeatable)");
   sweep_cmd->add_option("--case", cases, "sweep only this case (repeatable)");
   sweep_cmd->add_option("--jobs,-j", jobs, "threads")->check(CLI::Range(1, 256));
@@ -255,6 +275,18 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>_sweep)");
   sweep_cmd->add_flag("--traces", traces, "also write every run's trace, summary and plot under DIR/runs/<run>/");
   sweep_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2, nothing run)");
+  MonteCarloArgs monte_carlo;
+  sweep_cmd->add_option("--sample", monte_carlo.samples, "Monte Carlo: N draws of the --dist parameters per grid point")->check(CLI::Range(1L, 100000000L));
+  sweep_cmd->add_option("--seed", monte_carlo.seed, "Monte Carlo: the seed (default 1); draws depend only on it and the sample number");
+  sweep_cmd->add_option("--dist", monte_carlo.dists,
+                        "PATH=uniform(a,b)|loguniform(a,b)|normal(mu,sigma)|lognormal(mu,sigma)|choice(v1,v2,...) (repeatable)");
+  sweep_cmd->add_option("--criterion", monte_carlo.criterion,
+                        "a condition over the metrics, e.g. 'settling_time < 1 and abs(steady_state_error) < 0.1': a pass column and pass rates");
+
+  std::vector<std::string> merge_dirs;
+  auto* merge_cmd = app.add_subcommand("merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");
+  merge_cmd->add_option("dirs", merge_dirs, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map)")->required();
+  merge_cmd->add_option("--out", out_dir, "output directory")->required();
 
   mvdc::analysis::AnalyzeCommand analyze_opts;
   auto* analyze_cmd = app.add_subcommand("analyze", "linearize the in-contact loop: poles, damping and delay margin per axis (docs/analysis.md)");
@@ -272,6 +304,7 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--case", cases, "the case to map (default: the first)");
   map_cmd->add_option("--set", sets, "override PATH=VALUE for every cell (repeatable)");
   map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
+  map_cmd->add_option("--shard", map_opts.shard, "K/N: compute the K-th of N equal slices of the cells (cluster job arrays; mvdc merge joins them)");
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
 
   mvdc::expect::TestCommand test_opts;
@@ -297,7 +330,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror);
-    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, werror);
+    if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, monte_carlo, werror);
+    if (*merge_cmd) return mvdc::analysis::merge_command(merge_dirs, out_dir);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
     if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);

@@ -2,13 +2,17 @@
 add_library(mvdc_runner STATIC
   atomic_file.cc
   expectations.cc
+  distribution.cc
+  merge.cc
   metrics.cc
   overrides.cc
+  pass_rate.cc
   plot.cc
   robot_spec.cc
   runner.cc
   scenario.cc
   scenario_checks.cc
+  shard_file.cc
   sweep.cc
   trace_writer.cc
 )

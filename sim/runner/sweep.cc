@@ -12,14 +12,57 @@
 #include <fmt/format.h>
 
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/pass_rate.h"
+#include "sim/runner/shard_file.h"
 
 namespace mvdc::sim {
 
 namespace {
 
 ConfigError argument_error(const std::string& flag, const std::string& argument, const std::string& message) {
-  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(flag + " " + argument), 1, 1}, "", message}});
+  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(argument.empty() ? flag : flag + " " + argument), 1, 1}, "", message}});
 }
+
+// what defines the grid, for shard.yaml: equal in every shard of one study
+YAML::Node sweep_study(const std::string& scenario, const SweepOptions& o, const std::vector<std::string>& cases) {
+  YAML::Node study;
+  study["kind"] = "sweep";
+  study["scenario"] = scenario;
+  study["scenario_hash"] = content_hash(effective_scenario_yaml(scenario, o.scenario.sets));
+  study["sets"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
+  study["cases"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& c : cases) study["cases"].push_back(c);
+  study["params"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& p : o.params) {
+    YAML::Node param;
+    param["path"] = p.path;
+    param["values"] = YAML::Node(YAML::NodeType::Sequence);
+    for (const auto& v : p.values) param["values"].push_back(v);
+    study["params"].push_back(param);
+  }
+  study["sample"] = o.samples;
+  study["seed"] = o.seed;
+  study["dists"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const auto& d : o.dists) study["dists"].push_back(d.text);
+  study["criterion"] = o.criterion ? o.criterion->text() : std::string();
+  return study;
+}
+
+// a run's metrics as the values of a criterion (NaN: no value)
+class MetricsContext : public ExpressionContext {
+ public:
+  explicit MetricsContext(const Metrics& metrics) : metrics_(metrics) {}
+  std::optional<double> value(std::string_view name) const override {
+    for (const auto& [key, v] : metrics_) {
+      if (key == name) return std::isnan(v) ? std::nullopt : std::optional<double>(v);
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const Metrics& metrics_;
+};
 
 }  // namespace
 
@@ -57,6 +100,12 @@ std::string SweepParam::shown() const {
   return out;
 }
 
+std::vector<std::string> criterion_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : compute_metrics({}, {})) names.push_back(name);
+  return names;
+}
+
 std::pair<int, int> parse_shard(const std::string& argument) {
   int k = 0, n = 0;
   char extra = 0;
@@ -66,19 +115,27 @@ std::pair<int, int> parse_shard(const std::string& argument) {
   return {k, n};
 }
 
-std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header) {
+std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
+                              const std::vector<Distribution>& dists, bool criterion) {
+  auto field = [](const std::string& v) { return v.find(',') != std::string::npos ? "\"" + v + "\"" : v; };
   std::string out;
   if (header) {
     out += "run,case";
     for (const auto& p : params) out += "," + p.path;
+    if (!dists.empty()) out += ",sample";
+    for (const auto& d : dists) out += "," + d.path;
     if (!runs.empty()) for (const auto& [name, value] : runs.front().result.metrics) out += "," + name;
+    if (criterion) out += ",pass";
     out += "\n";
   }
   for (const SweepRun& r : runs) {
     out += fmt::format("{},{}", r.index, r.case_name);
-    for (const auto& v : r.values) out += "," + (v.find(',') != std::string::npos ? "\"" + v + "\"" : v);
+    for (const auto& v : r.values) out += "," + field(v);
+    if (!dists.empty()) out += fmt::format(",{}", r.sample);
+    for (const auto& v : r.draws) out += "," + field(v);
     // 9 significant digits, as summary.json: what the simulation resolves, without float noise
     for (const auto& [name, value] : r.result.metrics) out += std::isfinite(value) ? fmt::format(",{:.9g}", value) : std::string(",");
+    if (criterion) out += r.pass == 1 ? ",1" : ",0";
     out += "\n";
   }
   return out;
@@ -88,14 +145,30 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   namespace fs = std::filesystem;
   // the grid: cases outermost, then the params, first param slowest
   std::vector<std::string> cases = o.scenario.cases.empty() ? scenario_case_names(scenario) : o.scenario.cases;
+  if (o.samples > 0 && o.dists.empty()) throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
+  if (o.samples <= 0 && !o.dists.empty()) throw argument_error("--dist", o.dists.front().text, "needs --sample N (the number of draws)");
+  if (o.params.empty() && o.samples <= 0) throw argument_error("--param", "", "a sweep needs --param PATH=v1,v2,... or --sample N with --dist");
+  for (const auto& d : o.dists) {
+    for (const auto& p : o.params) {
+      if (p.path == d.path) throw argument_error("--dist", d.text, fmt::format("{} is also a --param", d.path));
+    }
+  }
+  if (o.criterion) {
+    Diagnostics d;
+    o.criterion->check_names(ExpressionNames{criterion_names(), "metric", std::nullopt}, d);
+    o.criterion->check_is_condition(d);
+    d.throw_if_any();
+  }
+  const long samples = std::max(1L, o.samples);
   // the grid's size, refused before anything is loaded when this shard would hold too many runs
-  double grid_size = 1.0;
+  double grid_size = static_cast<double>(samples);
   for (const auto& p : o.params) grid_size *= static_cast<double>(p.values.size());
   const double total_size = grid_size * static_cast<double>(cases.size());
   if (total_size / o.shards > static_cast<double>(kMaxSweepRuns)) {
     std::string flags;
     for (const auto& p : o.params) flags += fmt::format("{}{} values", flags.empty() ? "" : " x ", p.values.size());
-    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--param"), 0, 0}, "",
+    if (o.samples > 0) flags += fmt::format("{}{} samples", flags.empty() ? "" : " x ", o.samples);
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(o.params.empty() ? "--sample" : "--param"), 0, 0}, "",
                                   fmt::format("{} case{} x {} = {:.4g} runs, {:.4g} in this shard; a sweep runs at most {} per shard "
                                               "(every run is loaded and validated before the first starts): split it with --shard K/N",
                                               cases.size(), cases.size() == 1 ? "" : "s", flags, total_size, total_size / o.shards,
@@ -103,8 +176,11 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   }
   const long grid = static_cast<long>(grid_size);
   const long total = grid * static_cast<long>(cases.size());
-  const long begin = total * (o.shard - 1) / o.shards;
-  const long end = total * o.shard / o.shards;
+  if (o.shards > total) {
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards), fmt::format("the study has {} runs: at most {} shards", total, total));
+  }
+  const ShardSlice slice = shard_slice(o.shard, o.shards, total);
+  const long begin = slice.begin, end = slice.end;
 
   // load and validate every run of this shard before running any; every error of every run
   std::vector<SweepRun> runs;
@@ -117,6 +193,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     run.case_name = cases[static_cast<std::size_t>(index / grid)];
     ScenarioOptions so = o.scenario;
     so.cases = {run.case_name};
+    if (o.samples > 0) {
+      run.sample = rest % samples;
+      rest /= samples;
+    }
     std::vector<std::string> values(o.params.size());
     for (std::size_t p = o.params.size(); p-- > 0;) {
       const long count = static_cast<long>(o.params[p].values.size());
@@ -126,6 +206,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     for (std::size_t p = 0; p < o.params.size(); ++p) so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
     so.warnings = &warnings;
     run.values = values;
+    for (std::size_t d = 0; d < o.dists.size(); ++d) {
+      run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
+      so.sets.push_back(o.dists[d].path + "=" + run.draws.back());
+    }
     try {
       auto scenario_case = load_scenario(scenario, so);
       loaded.push_back(std::move(scenario_case.front()));
@@ -139,7 +223,11 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   }
   if (!errors.empty()) throw ConfigError(std::move(errors));
   if (o.on_warnings) o.on_warnings(warnings);
-  if (!o.out_dir.empty()) fs::create_directories(o.out_dir);
+  const YAML::Node study = sweep_study(scenario, o, cases);
+  if (!o.out_dir.empty()) {
+    fs::create_directories(o.out_dir);
+    remove_shard_file(o.out_dir);
+  }
 
   // run on a pool of threads; each run owns its world and controller
   std::atomic<std::size_t> next{0};
@@ -158,6 +246,13 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
           ro.title_note += fmt::format("{}{}={}", p ? ", " : "", o.params[p].path, runs[i].values[p]);
         }
         runs[i].result = run_case(loaded[i], ro);
+        if (o.criterion) {
+          try {
+            runs[i].pass = o.criterion->evaluate(MetricsContext(runs[i].result.metrics)) != 0.0 ? 1 : 0;
+          } catch (const ExpressionError&) {
+            runs[i].pass = 0;  // it reads a metric without a value
+          }
+        }
       } catch (const std::exception& e) {
         // this run failed; the others go on, and the finished ones are kept
         failures[i] = e.what();
@@ -192,7 +287,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     std::vector<SweepRun> finished;
     for (auto& r : runs) if (r.result.completed) finished.push_back(std::move(r));
     if (!o.out_dir.empty()) {
-      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true));
+      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true, o.dists, o.criterion.has_value()));
     }
     if (!failed.empty()) {
       throw SweepFailure(fmt::format("{}\nthe {} finished run{} are in {}", failed, finished.size(), finished.size() == 1 ? "" : "s",
@@ -201,7 +296,12 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     return finished;
   }
   if (!o.out_dir.empty()) {
-    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), sweep_summary_csv(o.params, runs, o.shard == 1));
+    const std::string table = sweep_summary_csv(o.params, runs, o.shard == 1, o.dists, o.criterion.has_value());
+    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), table);
+    if (o.criterion && o.shards == 1) {
+      write_file_atomically((fs::path(o.out_dir) / "pass_rate.csv").string(), pass_rate_csv(table, o.params.size()));
+    }
+    write_shard_file(o.out_dir, study, slice);
   }
   return runs;
 }
