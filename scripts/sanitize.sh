@@ -12,6 +12,9 @@
 #   - the install test (ctest -LE install): it builds an outside consumer and plugin without the
 #     sanitizer flags against this instrumented libmvdc.so, which cannot link; scripts/test.sh
 #     runs it.
+#   - the Slurm test (ctest -LE slurm): it starts a whole cluster to run the mvdc binary in job
+#     arrays; what it checks (shards, merge, byte equality) the study tests cover under the
+#     sanitizer in-process, and scripts/test.sh runs it.
 #   - the Realtime.* tests (framework_realtime_tests, ctest -E): that executable replaces malloc and
 #     every operator new with counting versions, which bypasses the sanitizer's allocator (and its
 #     counts differ under it); scripts/test.sh runs it.
@@ -28,6 +31,6 @@ echo "sanitize: build ($(basename "$cxx"), $sanitize_flags) took $((SECONDS - st
 
 start=$SECONDS
 status=0
-ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE install -E '^Realtime\.' || status=$?
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE 'install|slurm' -E '^Realtime\.' || status=$?
 echo "sanitize: ctest exited with $status after $((SECONDS - start)) s"
 exit "$status"
