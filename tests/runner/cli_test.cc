@@ -135,6 +135,16 @@ TEST(Cli, DelayStepMustBeAMultipleOfTheControlPeriod) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+TEST(Cli, AHugeStabilityMapIsRefusedUpFront) {
+  mvdc::test::TempDir dir;
+  const Result r = run("stability-map graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.damping_ratio=1,2,3,4,5,6,7,8,9,10,11 "
+                       "--delay 0:9.999:0.001 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "--param controller.nodes.admittance.damping_ratio=1,2,3,4,5,6,7,8,9,10,11:1:1: error: 11 values x 10000 dead times = "
+                      "1.1e+05 cells; a map has at most 100000 (each cell is loaded and validated before the first is simulated)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Cli, GraphOnAScenarioSaysSo) {
   const Result r = run("graph graphs/paper/paper_scenario.yaml");
   EXPECT_EQ(r.status, 2);
