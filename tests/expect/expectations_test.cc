@@ -91,8 +91,12 @@ TEST(CheckCase, WindowsAndAnalysisOnARun) {
 TEST(CheckCase, AFailingRunFailsEveryExpectationWithItsMessage) {
   sim::ScenarioOptions options;
   options.cases = {"zeta_4"};
-  options.sets = {"robot.initial_tool_position=[2.5, 0]"};  // out of reach of the 1 m arm
-  const auto cases = sim::load_scenario(source_path(kPress), options);
+  auto cases = sim::load_scenario(source_path(kPress), options);
+  // out of reach of the 1 m arm: validation refuses this in a file, so it is set on the loaded
+  // case to make the run itself fail
+  AxisVector far(2);
+  far << 2.5, 0.0;
+  cases[0].robot.initial_tool_position = far;
   const CaseResult r = check_case(cases[0], nullptr);
   ASSERT_EQ(r.expectations.size(), 3u);
   for (const auto& e : r.expectations) {

@@ -92,9 +92,10 @@ TEST(TestCommand, JUnitXmlHasATestcasePerExpectation) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator{}), 1);
 }
 
-TEST(TestCommand, AFailedRunCountsAsFailedAndTheOthersStillRun) {
+// An arm started out of reach is refused before any run (a failure inside a run counts against
+// that run's expectations only: CheckCase.AFailingRunFailsEveryExpectationWithItsMessage).
+TEST(TestCommand, AnUnreachableStartIsAConfigurationErrorBeforeAnyRun) {
   TempDir dir;
-  // the same scenario, its arm started out of reach, next to the good one
   std::string text = read_text(mvdc::test::source_path(kPress));
   const std::string from = "initial_tool_position: [0.5, -0.45]";
   text.replace(text.find(from), from.size(), "initial_tool_position: [2.5, 0]");
@@ -102,9 +103,10 @@ TEST(TestCommand, AFailedRunCountsAsFailedAndTheOthersStillRun) {
   text.replace(text.find(controller), controller.size(), "controller: " + mvdc::test::source_path("graphs/mvdfc.yaml"));
   std::ofstream(dir / "far.yaml") << text;
   const Result r = mvdc("test " + (dir / "far.yaml") + " " + kPress + " --case zeta_4");
-  EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_EQ(count(r.out, "the run failed: " + (dir / "far.yaml") + ": robot: initial configuration: "), 3) << r.out;
-  EXPECT_EQ(last_line(r.out), "3 passed, 3 failed");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(count(r.out, "PASS "), 0) << r.out;
+  EXPECT_NE(r.out.find("far.yaml:12:26: error: robot.initial_tool_position: (x, z) = (2.5, 0) m is out of reach"), std::string::npos)
+      << r.out;
 }
 
 TEST(TestCommand, BadExpectationsExitTwoBeforeAnyRun) {

@@ -54,7 +54,7 @@ def test_bad_set_path_is_a_config_error():
     # as for `mvdc run --set`: the "file" is the override, the column the offending part of it
     assert info.value.file == "--set nodes.admitance.mass=2"
     assert (info.value.line, info.value.column) == (1, 22)
-    assert str(info.value) == "--set nodes.admitance.mass=2:1:22: error: nodes.admitance.mass: no key 'nodes.admitance' to set"
+    assert str(info.value) == "--set nodes.admitance.mass=2:1:22: error: nodes.admitance.mass: no key 'nodes.admitance' to set (did you mean 'admittance'?)"
 
 
 def test_bad_set_value_reports_the_overrides_position():
