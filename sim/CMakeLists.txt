@@ -17,6 +17,7 @@ add_library(mvdc_sim STATIC
   planar_arm.cc
   environment.cc
   force_sensor.cc
+  point_inside.cc
   proximity_sensor.cc
   simulation.cc
   urdf_arm.cc)

@@ -1,4 +1,4 @@
-// The one place sim/ includes Bullet from. Double precision is mandatory (docs bullet-notes §1):
+// The one place sim/ includes Bullet from. Double precision is mandatory (docs/simulator.md §1):
 // build with pkg-config bullet-float64, which defines BT_USE_DOUBLE_PRECISION and links *-float64.
 #pragma once
 

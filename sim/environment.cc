@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/point_inside.h"
+
 namespace mvdc::sim {
 
 namespace {
@@ -92,7 +94,7 @@ const Environment::Object& Environment::object(ObjectId id) const {
 void Environment::remove(ObjectId id) {
   Object& o = object(id);
   if (!o.inserted) return;
-  // Destroys the pair's manifold immediately (bullet-notes §5).
+  // Destroys the pair's manifold immediately (docs/simulator.md, contact loss).
   world_.bullet().removeCollisionObject(o.body.get());
   o.inserted = false;
 }
@@ -116,6 +118,20 @@ void Environment::set_pose(ObjectId id, const Eigen::Vector3d& position, const E
 const Eigen::Vector3d& Environment::contact_force(ObjectId id) const { return object(id).force; }
 
 double Environment::penetration(ObjectId id) const { return object(id).penetration; }
+
+Eigen::Vector3d Environment::contact_force_now() const {
+  const Eigen::Vector3d p_tool = robot_.tool_point_world();
+  const Eigen::Vector3d v_tool = robot_.tool_jacobian_world() * robot_.joint_velocities();
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  for (const Object& o : objects_) {
+    if (!o.inserted) continue;
+    const std::optional<PointInside> in = point_inside(*o.body, p_tool);
+    if (!in || !(in->depth > 0.0)) continue;  // as in the step: a spring only while the tool point is inside
+    const double v_n = in->normal.dot(v_tool);
+    force += std::max(0.0, o.contact.stiffness * in->depth - o.contact.damping * v_n) * in->normal;
+  }
+  return force;
+}
 
 void Environment::before_physics_step(double h) {
   (void)h;

@@ -1,5 +1,5 @@
 // Static environment objects touched by the robot's tool point, with an own penalty contact model
-// (bullet-notes §3, approach C): frictionless linear spring-damper along the contact normal,
+// (docs/simulator.md §3): frictionless linear spring-damper along the contact normal,
 //   f = max(0, K * depth - D * v_n),
 // depth = how far the TOOL POINT is inside the object's true geometry (m), v_n = tool-point velocity
 // along the outward normal (m/s, > 0 when separating). Bullet's manifold depth of the tip sphere is
@@ -67,6 +67,12 @@ class Environment final : public StepParticipant {
   /// and per object.
   const Eigen::Vector3d& contact_force(ObjectId id) const;
   double penetration(ObjectId id) const;
+
+  /// The force of the environment ON the tool at the robot's CURRENT state (tool point and its
+  /// velocity now), N, world: exactly the force the next physics step applies, since a step's
+  /// penalty comes from the state at its start. Evaluated geometrically (boxes and half-spaces,
+  /// sim/point_inside.h), without a narrow phase, so it changes no Bullet state.
+  Eigen::Vector3d contact_force_now() const;
 
   // StepParticipant
   void before_physics_step(double h) override;

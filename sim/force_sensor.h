@@ -11,12 +11,25 @@
 
 namespace mvdc::sim {
 
+/// Which contact force the sensor samples at control instant t_k (applied by Simulation; the
+/// sensor chain itself only sees the values it is fed). docs/scenarios.md, loop timing.
+enum class ForceSampling {
+  /// The force of the physics step that ended at t_k. A step's penalty comes from the state at
+  /// its start, so this is the contact at t_k - dt/substeps: one physics step older than the robot
+  /// state read at t_k (the default; every published number of docs/reproduction.md uses it).
+  kPreviousStep,
+  /// The force at the state of t_k itself (the force the next physics step applies): the sample a
+  /// real sensor read at t_k gives. The loop's latency is then the dead time alone.
+  kControlInstant,
+};
+
 struct ForceSensorParams {
   double dead_time = 0.0;      ///< T, s: a non-negative multiple of the control period (within 1e-9 s)
   double cutoff_hz = 0.0;      ///< low-pass cutoff f_c, Hz (tau = 1 / (2 pi f_c)); 0 = no filter
   double time_constant = 0.0;  ///< or the low-pass time constant tau, s; 0 = no filter. Set at most one.
   double noise_std = 0.0;      ///< standard deviation of the additive Gaussian noise, N, every axis
   std::uint64_t seed = 0;      ///< noise seed (std::mt19937_64): same seed, same noise
+  ForceSampling sample = ForceSampling::kPreviousStep;  ///< sensors.force.sample
 };
 
 class ForceSensor {

@@ -1,4 +1,4 @@
-// The paper's planar 2-link arm (DESIGN.md §5) as a btMultiBody.
+// The paper's planar 2-link arm (docs/conventions.md, the paper scenario) as a btMultiBody.
 //
 // Frames: x-z plane, base at `base_position`, both joints about +y. q = 0 stretches the arm along
 // +x; a positive q turns the arm from +x toward -z (right-hand rotation about +y), so the tool point

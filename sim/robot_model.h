@@ -70,7 +70,7 @@ class RobotModel : public StepParticipant {
   virtual double tip_radius() const = 0;
 };
 
-/// The controls-friendly btMultiBody settings of bullet-notes §2/§7.
+/// The controls-friendly btMultiBody settings of docs/simulator.md §2.
 inline void configure_for_control(btMultiBody& mb) {
   mb.setLinearDamping(0.0);   // default 0.04 is a drag on every link, not joint damping
   mb.setAngularDamping(0.0);

@@ -29,8 +29,14 @@ Simulation::~Simulation() = default;
 
 void Simulation::set_joint_state(const JointVector& q, const JointVector& dq) {
   robot_->set_joint_state(q, dq);
+  if (config_.force_sensor.sample == ForceSampling::kControlInstant) {
+    force_sensor_->reset(AxisVector::Zero(robot_->task_axes()));
+    sensed_.force = force_sensor_->update(contact_force_now());
+  }
   measure_proximity();
 }
+
+AxisVector Simulation::contact_force_now() const { return robot_->task_force(environment_->contact_force_now()); }
 
 int Simulation::add_proximity_sensor(const Eigen::Vector3d& direction, double max_range) {
   if (proximity_channels() >= kMaxProximityChannels) {
@@ -60,7 +66,8 @@ void Simulation::advance(const JointVector& tau) {
   ++steps_;
   true_force_world_ = environment_->contact_force();
   true_force_ = robot_->task_force(true_force_world_);
-  sensed_.force = force_sensor_->update(true_force_);
+  sensed_.force = force_sensor_->update(config_.force_sensor.sample == ForceSampling::kControlInstant ? contact_force_now()
+                                                                                                      : true_force_);
   ++sensed_.force_sample;  // one new sample per control period
   measure_proximity();
 }

@@ -40,7 +40,9 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// Sets the robot's joint state (rad, rad/s) and refreshes the proximity readings.
+  /// Sets the robot's joint state (rad, rad/s) and refreshes the proximity readings. With
+  /// ForceSampling::kControlInstant it also starts the force sensor's history again: zero force
+  /// before this instant, and this instant's contact force as its first sample.
   void set_joint_state(const JointVector& q, const JointVector& dq);
 
   /// Adds a proximity channel (index = return value = SensorSignals::proximity slot), measured
@@ -48,7 +50,8 @@ class Simulation {
   int add_proximity_sensor(const Eigen::Vector3d& direction, double max_range);
 
   /// One control period: holds tau (N*m, on top of the robot's gravity compensation) for
-  /// `substeps` physics steps, then updates the true force and the sensor outputs.
+  /// `substeps` physics steps, then updates the true force and the sensor outputs (the force
+  /// sensor fed per config.force_sensor.sample).
   void advance(const JointVector& tau);
 
   /// Robot state now (filled by the robot).
@@ -75,6 +78,8 @@ class Simulation {
 
  private:
   void measure_proximity();
+  /// The contact force at the current state on the task axes, N (ForceSampling::kControlInstant).
+  AxisVector contact_force_now() const;
 
   SimulationConfig config_;
   // Declaration order = construction order; destruction runs backwards (world last).

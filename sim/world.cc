@@ -7,7 +7,7 @@
 namespace mvdc::sim {
 
 // solveConstraints() runs right after the narrow phase of each internal step, so the manifold
-// distances are those of the current transforms (bullet-notes §3: a penalty from stale manifolds
+// distances are those of the current transforms (docs/simulator.md §3: a penalty from stale manifolds
 // is one step late and unstable at 1 ms).
 class World::HookWorld : public btMultiBodyDynamicsWorld {
  public:

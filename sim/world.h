@@ -1,6 +1,6 @@
 // The Bullet world: a btMultiBodyDynamicsWorld whose solveConstraints() runs the participants'
 // contact hooks with the current manifolds, stepped with one internal step per stepSimulation call
-// (bullet-notes §2, §3 approach C).
+// (docs/simulator.md §2, §3).
 #pragma once
 
 #include <memory>

@@ -21,7 +21,8 @@ void ProximityForce::do_compute(const ForceContext& context, std::span<double>, 
 VirtualForceType proximity_force_type() {
   VirtualForceType t;
   t.name = "proximity";
-  t.summary = "a damper on the approach speed toward a sensed object, growing as the distance shrinks (preemptive impact reduction)";
+  t.summary = "a damper on the approach speed toward a sensed object, growing as the distance shrinks (preemptive impact reduction); "
+              "the speed is this node's own absolute velocity along the direction (not the tool's, not relative to its reference)";
   t.params = {
       with_default(non_negative(integer_param("channel", "proximity channel index in SensorSignals::proximity")), 0.0),
       required(axis_vector_param("direction", "", "sensing direction u (normalized), from the tool toward the object")),

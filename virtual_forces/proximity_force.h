@@ -1,7 +1,9 @@
 // `proximity`: preemptive impact reduction from a distance signal (after MVDC, Arita et al.,
 // T-RO 2023). A damper on the virtual object's approach speed that grows as the distance shrinks:
 //
-//   v = x' . u                            approach speed of this node along the sensing direction u
+//   v = x' . u                            approach speed of this node along the sensing direction u:
+//                                         x' is the node's own ABSOLUTE velocity (world frame, its
+//                                         axes), not the tool's and not relative to its reference
 //   c(d) = c_max (1 - d / range)^p        for 0 <= d < range, 0 beyond (and for no reading)
 //   F = -c(d) max(v, 0) u                 brakes an approach only; zero at rest and when receding
 //

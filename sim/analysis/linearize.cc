@@ -71,6 +71,7 @@ struct Model {
   MatrixXd Linv;             // J M^-1 J^T
   AxisMatrix Kenv, Denv;     // contact normal stiffness / damping on the task axes
   double sensor_tau = 0.0, sensor_alpha = 1.0;
+  bool sample_at_instant = false;  // sensors.force.sample: control_instant (else previous_step)
 };
 
 AxisMatrix resolve_virtual_damping(const ParamValues& p, const AxisMatrix& M, const AxisMatrix& K) {
@@ -460,10 +461,12 @@ VectorXd step(const Model& m, const Layout& l, const VectorXd& X, const AxisVect
   for (int i = 0; i < m.substeps; ++i) {
     // the contact force of a physics step comes from the penetration at its start
     const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
-    if (y && i == m.substeps - 1) *y = Fenv;
+    if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
     v += h * (m.Linv * (Fcmd + Fenv));  // semi-implicit Euler, as Bullet's multibody step
     x += h * v;
   }
+  // control_instant: the sensor samples the contact force at the end of the period
+  if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
   N.segment(l.x, n) = x;
   N.segment(l.v, n) = v;
   // the sensor: after the physics, y[k - n] through the low-pass
@@ -522,6 +525,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   if (c.force_sensor.cutoff_hz > 0.0) m.sensor_tau = 1.0 / (2.0 * std::numbers::pi * c.force_sensor.cutoff_hz);
   if (c.force_sensor.time_constant > 0.0) m.sensor_tau = c.force_sensor.time_constant;
   m.sensor_alpha = m.sensor_tau > 0.0 ? -std::expm1(-c.control_period / m.sensor_tau) : 1.0;
+  m.sample_at_instant = c.force_sensor.sample == sim::ForceSampling::kControlInstant;
   out.sensor_time_constant = m.sensor_tau;
   if (c.force_sensor.noise_std > 0.0) out.notes.push_back("sensor noise is ignored (it does not move the poles)");
   if (!c.events.empty()) out.notes.push_back("events are ignored: the objects present at t = 0 are the environment");

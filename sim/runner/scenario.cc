@@ -131,6 +131,13 @@ void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
           else c.force_sensor.seed = static_cast<std::uint64_t>(*v);
         }
       }
+      if (auto n = f.take("sample")) {  // which contact force a control instant samples (docs/scenarios.md, loop timing)
+        if (auto s = read_string(*n, d)) {
+          if (*s == "previous_step") c.force_sensor.sample = ForceSampling::kPreviousStep;
+          else if (*s == "control_instant") c.force_sensor.sample = ForceSampling::kControlInstant;
+          else d.error(n->mark(), n->path(), fmt::format("unknown sampling '{}'; valid: previous_step, control_instant", *s));
+        }
+      }
       if (c.force_sensor.cutoff_hz > 0.0 && c.force_sensor.time_constant > 0.0) {
         d.error(force->mark(), force->child_path("time_constant"), "give either cutoff_frequency or time_constant, not both");
       }

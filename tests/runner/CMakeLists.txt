@@ -1,3 +1,5 @@
 mvdc_add_test(runner_tests SOURCES scenario_test.cc run_test.cc sweep_test.cc cli_test.cc LIBS mvdc_runner)
 target_compile_definitions(runner_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(runner_tests mvdc)
+# The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
+mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)

@@ -28,7 +28,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-// --- an independent Craig-DH model of the Panda (panda-parameters.md) -------------------------
+// --- an independent Craig-DH model of the Panda (Franka's DH table) ------------------------
 Eigen::Isometry3d dh_flange(const JointVector& q) {
   const double a[7] = {0, 0, 0, 0.0825, -0.0825, 0, 0.088};
   const double d[7] = {0.333, 0, 0.316, 0, 0.384, 0, 0};
