@@ -1,7 +1,7 @@
 # The 4-layer proximity graph (graphs/mvdfc_proximity.yaml) on the paper scenario: a proximity
 # sensor on the tool looks down at the workpiece, and the top layer brakes the approach within
 # 5 cm of it. In contact the sensor reads 0 (the tool touches the face it looks into), so the
-# braking acts through the impact. docs/scenarios.md shows the impact force of both cases.
+# braking acts through the impact. docs/simulator.md §4 shows the impact force of both cases.
 #   proximity      the 4-layer graph
 #   no_proximity   the same run with the braking off (damping 0): the paper's MVDFC below it
 description: preemptive impact reduction, the paper scenario with a downward proximity sensor

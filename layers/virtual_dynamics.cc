@@ -8,7 +8,7 @@ void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::
   Eigen::Map<Eigen::VectorXd> e(state.data(), axes_), de(state.data() + axes_, axes_);
   const NodeMotion& ref = *context.reference;
   if (start_ == Start::kTool) {
-    // at the tool, at rest (DESIGN.md: every virtual object starts at the end-effector)
+    // at the tool, at rest (docs/conventions.md: every virtual object starts at the tool)
     self.x = context.tool_position;
     self.dx.setZero();
     e = self.x - ref.x;

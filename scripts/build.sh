@@ -3,6 +3,8 @@
 #   MVDC_BUILD_DIR   build tree (default: <repo>/build)
 #   MVDC_BUILD_TYPE  CMake build type (default: RelWithDebInfo)
 #   MVDC_JOBS        parallel jobs (default: 2)
+#   MVDC_TARGETS     build only these CMake targets and what they need, space-separated
+#                    (e.g. "mvdc": the command line tool and its libraries); default: everything
 #   extra arguments are passed to the CMake configure step, e.g. -DMVDC_WERROR=ON
 set -euo pipefail
 
@@ -22,4 +24,6 @@ if [[ -f $cache ]]; then
 fi
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="$type" "$@"
-cmake --build "$build" -j "$jobs"
+targets=()
+for target in ${MVDC_TARGETS:-}; do targets+=(--target "$target"); done
+cmake --build "$build" -j "$jobs" "${targets[@]}"

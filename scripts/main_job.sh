@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, checks every graph and prints the paper's
-# controller; when the paper scenario and `mvdc run` exist, runs the paper simulation with plots.
+# The main job: installs what is missing, builds the mvdc command line tool (only it and its
+# libraries: the tests and benchmarks are scripts/test.sh's), checks every graph and prints the
+# paper's controller, then runs the paper simulation with plots.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -8,7 +9,7 @@ cd "$root"
 build=${MVDC_BUILD_DIR:-$root/build}
 
 bash scripts/setup.sh
-bash scripts/build.sh
+MVDC_TARGETS=mvdc bash scripts/build.sh
 
 mvdc=$build/sim/cli/mvdc
 

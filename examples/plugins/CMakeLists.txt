@@ -3,11 +3,18 @@
 #   cmake -S examples/plugins -B build/examples/plugins -DCMAKE_PREFIX_PATH=/path/to/mvdc/prefix
 #   cmake --build build/examples/plugins
 #
+# (Release unless -DCMAKE_BUILD_TYPE says otherwise.)
 # gives build/examples/plugins/deadband_external_force.so, which
 # examples/plugins/deadband_admittance.yaml loads through `plugins:`. The main build also builds it
 # (tests/plugins), at the same place, when the tests are on.
 cmake_minimum_required(VERSION 3.25)
 project(mvdc_example_plugin LANGUAGES CXX)
+
+# Without a build type CMake passes no optimization flag at all (-O0), and a plugin's force runs
+# in every 1 kHz step: built on its own, default to Release. Inside the main build its type wins.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
+endif()
 
 if(NOT TARGET mvdc::core)
   find_package(mvdc 0.1 REQUIRED)

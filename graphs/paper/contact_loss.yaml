@@ -1,5 +1,5 @@
 # The seed paper's Figs. 7-8 (sec. IV-B): motion after contact loss. The paper scenario
-# (DESIGN.md §5) holds 10 N on the workpiece; at t = 2.0 s the workpiece is removed. The
+# (docs/conventions.md) holds 10 N on the workpiece; at t = 2.0 s the workpiece is removed. The
 # admittance (2nd layer) keeps zeta1 = 4; the force_control (3rd layer) has zeta2 in {1, 4}.
 # The force integral resets on contact loss (sec. IV-A), so afterwards both layers relax freely:
 #   zeta2_1    zeta2 < zeta1: the 3rd layer returns to X0 faster than the admittance's offset

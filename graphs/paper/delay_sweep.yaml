@@ -1,5 +1,5 @@
 # Beyond the paper: how the largest stable force-sensor dead time grows with damping. The paper
-# scenario (DESIGN.md §5) with zeta in {1, 2, 3, 4} in both virtual layers (as in Fig. 3); the dead
+# scenario (docs/conventions.md) with zeta in {1, 2, 3, 4} in both virtual layers (as in Fig. 3); the dead
 # time is the swept parameter:
 #
 #   mvdc sweep graphs/paper/delay_sweep.yaml \

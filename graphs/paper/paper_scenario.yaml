@@ -1,4 +1,4 @@
-# The paper scenario (DESIGN.md §5): the planar 2-link arm presses a stiff workpiece with the
+# The paper scenario (docs/conventions.md): the planar 2-link arm presses a stiff workpiece with the
 # MVDFC graph of graphs/mvdfc.yaml, the force sensor 10 ms late. One case, zeta = 3 in both
 # virtual layers: the controller holds 10 N.
 description: MVDFC on the paper's 2-link arm, dead time 10 ms, zeta = 3

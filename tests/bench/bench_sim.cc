@@ -75,7 +75,7 @@ Eigen::Vector2d pd_torque(const Eigen::Vector2d& x, const Eigen::Vector2d& dx, c
 }
 
 // ------------------------------------------------------------------------------------------------
-// The bare Bullet loop: bullet-notes §7 recipe, no mvdc code at all.
+// The bare Bullet loop: the settings of docs/simulator.md, no mvdc code at all.
 class BareLoop {
  public:
   BareLoop() : dispatcher_(&config_), world_(*this, &dispatcher_, &broadphase_, &solver_, &config_) {

@@ -2,7 +2,8 @@
 # run_install_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX BUILD_TYPE
 #
 # 1. installs the built project into a fresh temporary prefix;
-# 2. configures and builds tests/install/consumer and examples/plugins against that prefix only;
+# 2. configures and builds tests/install/consumer and examples/plugins against that prefix only
+#    (and checks the plugin example defaults to Release without a build type);
 # 3. runs the consumer on graphs/mvdfc.yaml and on the example plugin's graph (pointed at the
 #    plugin just built), which checks the plugin's numbers; the installed CLI validates it too.
 # Everything lives in one unique temporary directory, removed on exit.
@@ -50,6 +51,12 @@ echo "== example plugin: configure + build against the prefix"
 configure "$src/examples/plugins" "$tmp/plugin"
 plugin=$tmp/plugin/deadband_external_force.so
 [[ -f $plugin ]] || { echo "FAILED: $plugin was not built" >&2; exit 1; }
+echo "== example plugin: configured without a build type, it is Release (not -O0)"
+run "$tmp/plugin-default.configure.log" "$cmake" -S "$src/examples/plugins" -B "$tmp/plugin-default" \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+  -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF
+default_type=$(sed -n 's/^CMAKE_BUILD_TYPE:STRING=//p' "$tmp/plugin-default/CMakeCache.txt")
+[[ $default_type == Release ]] || { echo "FAILED: the example plugin's default build type is '$default_type', not Release" >&2; exit 1; }
 
 # the example graph, with its plugin path pointed at the plugin just built
 graph=$tmp/deadband_admittance.yaml

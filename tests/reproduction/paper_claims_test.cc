@@ -1,5 +1,5 @@
 // The seed paper's claims (Kanekiyo et al., sec. III-B Fig. 3 and sec. IV-B Figs. 7-8), each
-// asserted with numbers measured from the scenarios in graphs/paper/ (DESIGN.md §5 setup).
+// asserted with numbers measured from the scenarios in graphs/paper/ (the setup of docs/conventions.md).
 // docs/reproduction.md shows the same numbers with the plots. The measured values quoted in the
 // comments come from RelWithDebInfo on Debian 12 (Bullet 3.24, double precision); the bounds
 // leave the margins stated next to them, so a regression in a layer, a virtual force, the sensor
