@@ -236,5 +236,25 @@ TEST(Controller, ResetPutsEveryVirtualObjectAtTheToolAtRest) {
   EXPECT_TRUE(c.state().output.ok());
 }
 
+// docs/realtime-api.md: a command node has no motion of its own; motion(i) of the impedance is the
+// tool at the last reset, at rest, and step() never updates it; its reference's motion is the
+// last virtual object's.
+TEST(Controller, CommandNodeMotionIsTheToolAtReset) {
+  Controller c(graph_from(kMvdfc), 2);
+  RobotState robot = start_robot();
+  c.reset(robot);
+  robot.x = vec({0.52, -0.47});  // the tool moves; the command node's motion does not
+  warm_up(c, robot);
+  const auto& nodes = c.graph().nodes();
+  ASSERT_EQ(nodes[3].name, "impedance");
+  const NodeMotion& command = c.motion(3);
+  EXPECT_EQ(command.x[0], 0.5);
+  EXPECT_EQ(command.x[1], -0.45);
+  EXPECT_EQ(command.dx.norm() + command.ddx.norm(), 0.0);
+  EXPECT_EQ(nodes[3].reference, 2);
+  EXPECT_GT(c.motion(nodes[3].reference).x.norm(), 0.5);  // the admittance, near the tool
+  EXPECT_GT(c.state().output.task_force.norm(), 0.0);
+}
+
 }  // namespace
 }  // namespace mvdc

@@ -64,8 +64,8 @@ TEST(ProximityInTheLoop, ReadsZeroThroughTheContactAndSoftensTheImpact) {
   EXPECT_LT(metric(braked.metrics, "peak_impact_force"), 1.5);
   EXPECT_NEAR(metric(braked.metrics, "steady_state_error"), 0.0, 0.05);
 
-  const RunResult free = run_case(one_case("graphs/proximity_approach.yaml", "no_proximity"), {});
-  EXPECT_GT(metric(free.metrics, "peak_impact_force"), 9.0);
+  const RunResult unbraked = run_case(one_case("graphs/proximity_approach.yaml", "no_proximity"), {});
+  EXPECT_GT(metric(unbraked.metrics, "peak_impact_force"), 9.0);
 }
 
 // 18.9: sampled at the control instant, the sensor loses the extra physics step of latency: the

@@ -2,6 +2,7 @@
 // loop latency that follows, measured in control steps: the smallest L with
 //   sensed_k = f(state_{k-L}) = max(0, K (-0.5 - z_{k-L}) - D v_{z,k-L})   for every step k.
 // previous_step (the default): L = dead time / dt + 1; control_instant: L = dead time / dt.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
