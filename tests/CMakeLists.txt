@@ -34,3 +34,4 @@ if(TARGET mvdc_python)
   add_subdirectory(python)  # pytest, the notebook and the Python benchmark
 endif()
 add_subdirectory(fuzz)
+add_subdirectory(docs)

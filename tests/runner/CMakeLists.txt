@@ -6,3 +6,6 @@ add_dependencies(runner_tests mvdc)
 mvdc_add_test(study_tests SOURCES distribution_test.cc merge_test.cc study_cli_test.cc LIBS mvdc_analysis)
 target_compile_definitions(study_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(study_tests mvdc)
+
+# The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
+mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
