@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../runner/run_cli.h"
 #include "../runner/test_paths.h"
 
 namespace {
@@ -17,20 +18,9 @@ namespace {
 using mvdc::test::read_text;
 using mvdc::test::TempDir;
 
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr
-};
+using Result = mvdc::test::CliResult;
 
-Result mvdc(const std::string& arguments) {
-  const std::string command = std::string(MVDC_CLI) + " " + arguments + " 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result mvdc(const std::string& arguments) { return mvdc::test::run_cli(arguments); }
 
 const std::string kPress = "tests/expect/scenarios/press.yaml";
 
@@ -48,16 +38,16 @@ int count(const std::string& text, const std::string& what) {
 
 TEST(TestCommand, EveryExpectationHoldsExitsZero) {
   const Result r = mvdc("test " + kPress + " --jobs 2");
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_EQ(count(r.out, "PASS "), 7) << r.out;
-  EXPECT_EQ(count(r.out, "FAIL "), 0) << r.out;
-  EXPECT_EQ(last_line(r.out), "7 passed, 0 failed");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(count(r.output, "PASS "), 7) << r.output;
+  EXPECT_EQ(count(r.output, "FAIL "), 0) << r.output;
+  EXPECT_EQ(last_line(r.output), "7 passed, 0 failed");
   // in file and case order whatever finishes first, with the position of each expectation
-  EXPECT_EQ(r.out.rfind("PASS " + kPress + ":33:5 [zeta_3] finite == 1: finite = 1, bound == 1\n", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("PASS " + kPress + ":38:9 [zeta_3] settling_time < 0.35: settling_time = 0.213, bound < 0.35\n"),
+  EXPECT_EQ(r.output.rfind("PASS " + kPress + ":33:5 [zeta_3] finite == 1: finite = 1, bound == 1\n", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("PASS " + kPress + ":38:9 [zeta_3] settling_time < 0.35: settling_time = 0.213, bound < 0.35\n"),
             std::string::npos)
-      << r.out;
-  EXPECT_LT(r.out.find("[zeta_3]"), r.out.find("[zeta_4]"));
+      << r.output;
+  EXPECT_LT(r.output.find("[zeta_3]"), r.output.find("[zeta_4]"));
 }
 
 TEST(TestCommand, AChangedParameterFailsWithTheMeasuredValue) {
@@ -65,8 +55,8 @@ TEST(TestCommand, AChangedParameterFailsWithTheMeasuredValue) {
   const Result r = mvdc("test " + kPress +
                         " --case zeta_3 --set controller.nodes.force_control.damping_ratio=1"
                         " --set controller.nodes.admittance.damping_ratio=1");
-  EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_EQ(r.out,
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.output,
             "PASS " + kPress + ":33:5 [zeta_3] finite == 1: finite = 1, bound == 1\n"
             "FAIL " + kPress + ":34:5 [zeta_3] peak_force < 15: peak_force = 18.6257, bound < 15\n"
             "FAIL " + kPress + ":38:9 [zeta_3] settling_time < 0.35: 'settling_time' has no value in this run\n"
@@ -78,12 +68,12 @@ TEST(TestCommand, AChangedParameterFailsWithTheMeasuredValue) {
 TEST(TestCommand, JUnitXmlHasATestcasePerExpectation) {
   TempDir dir;
   const Result r = mvdc("test " + kPress + " --set controller.nodes.admittance.damping_ratio=1 --junit " + (dir / "r.xml"));
-  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(r.status, 1) << r.output;
   const std::string xml = read_text(dir / "r.xml");
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"mvdc test\" tests=\"7\" failures=\"", 0), 0u)
       << xml;
   EXPECT_EQ(count(xml, "<testcase "), 7);
-  EXPECT_EQ(count(xml, "<failure "), count(r.out, "FAIL "));
+  EXPECT_EQ(count(xml, "<failure "), count(r.output, "FAIL "));
   EXPECT_EQ(count(xml, "<testsuite "), 1);
   EXPECT_NE(xml.find("<testcase classname=\"press.zeta_3\" name=\"settling_time &lt; 0.35\" file=\"" + kPress + ":38:9\">"),
             std::string::npos)
@@ -103,45 +93,45 @@ TEST(TestCommand, AnUnreachableStartIsAConfigurationErrorBeforeAnyRun) {
   text.replace(text.find(controller), controller.size(), "controller: " + mvdc::test::source_path("graphs/mvdfc.yaml"));
   std::ofstream(dir / "far.yaml") << text;
   const Result r = mvdc("test " + (dir / "far.yaml") + " " + kPress + " --case zeta_4");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_EQ(count(r.out, "PASS "), 0) << r.out;
-  EXPECT_NE(r.out.find("far.yaml:12:26: error: robot.initial_tool_position: (x, z) = (2.5, 0) m is out of reach"), std::string::npos)
-      << r.out;
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(count(r.output, "PASS "), 0) << r.output;
+  EXPECT_NE(r.output.find("far.yaml:12:26: error: robot.initial_tool_position: (x, z) = (2.5, 0) m is out of reach"), std::string::npos)
+      << r.output;
 }
 
 TEST(TestCommand, BadExpectationsExitTwoBeforeAnyRun) {
   TempDir dir;
   const Result r = mvdc("test " + kPress + " --set 'expect=setling_time < 1 or max(f_ext.y, t=0..2) < 1' --junit " +
                         (dir / "r.xml"));
-  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.status, 2) << r.output;
   const std::string set = "--set expect=setling_time < 1 or max(f_ext.y, t=0..2) < 1";
-  EXPECT_EQ(r.out, set + ":1:8: error: expect: unknown metric 'setling_time' (did you mean 'settling_time'?)\n" +
+  EXPECT_EQ(r.output, set + ":1:8: error: expect: unknown metric 'setling_time' (did you mean 'settling_time'?)\n" +
                        set + ":1:32: error: expect: unknown trace column 'f_ext.y' (did you mean 'f_ext.x'?)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "r.xml"));
   // a window past the run's end: an error of `mvdc test` (a shorter `mvdc run` still runs), once
   // however many cases share it
   const Result w = mvdc("test " + kPress + " --set duration=1");
-  EXPECT_EQ(w.status, 2) << w.out;
-  EXPECT_EQ(w.out, kPress + ":39:32: error: cases.zeta_3.expect[1]: window t=1.2..1.5 ends after the run's duration (1 s)\n");
+  EXPECT_EQ(w.status, 2) << w.output;
+  EXPECT_EQ(w.output, kPress + ":39:32: error: cases.zeta_3.expect[1]: window t=1.2..1.5 ends after the run's duration (1 s)\n");
   const Result both = mvdc("test " + kPress + " --set duration=1 --set 'expect=max(f_ext.x, t=0.5..2) < 1'");
-  EXPECT_EQ(both.status, 2) << both.out;
-  EXPECT_EQ(both.out, "--set expect=max(f_ext.x, t=0.5..2) < 1:1:21: error: expect: window t=0.5..2 ends after the run's "
+  EXPECT_EQ(both.status, 2) << both.output;
+  EXPECT_EQ(both.output, "--set expect=max(f_ext.x, t=0.5..2) < 1:1:21: error: expect: window t=0.5..2 ends after the run's "
                       "duration (1 s)\n" +
                           kPress + ":39:32: error: cases.zeta_3.expect[1]: window t=1.2..1.5 ends after the run's duration (1 s)\n");
   // a syntax error
   const Result s = mvdc("test " + kPress + " --set 'expect=settling_time <'");
-  EXPECT_EQ(s.status, 2) << s.out;
-  EXPECT_EQ(s.out, "--set expect=settling_time <:1:23: error: expect: expected a number, a name or '(', found the end "
+  EXPECT_EQ(s.status, 2) << s.output;
+  EXPECT_EQ(s.output, "--set expect=settling_time <:1:23: error: expect: expected a number, a name or '(', found the end "
                    "of the expression\n");
 }
 
 TEST(TestCommand, UnknownCaseAndNothingToTestExitTwo) {
   Result r = mvdc("test " + kPress + " --case zeta_9");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_EQ(r.out, "--case zeta_9: error: no scenario has a case 'zeta_9'; cases: zeta_3, zeta_4\n");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output, "--case zeta_9: error: no scenario has a case 'zeta_9'; cases: zeta_3, zeta_4\n");
   r = mvdc("test graphs/paper/paper_scenario.yaml --set 'expect=[]'");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_EQ(r.out, "--set expect=[]:1:8: error: expect: an empty list; give at least one condition\n");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output, "--set expect=[]:1:8: error: expect: an empty list; give at least one condition\n");
   // the paper scenario without its expect: list
   TempDir dir;
   std::string text = read_text(mvdc::test::source_path("graphs/paper/paper_scenario.yaml"));
@@ -150,11 +140,11 @@ TEST(TestCommand, UnknownCaseAndNothingToTestExitTwo) {
   text.replace(text.find(controller), controller.size(), "controller: " + mvdc::test::source_path("graphs/mvdfc.yaml"));
   std::ofstream(dir / "plain.yaml") << text;
   r = mvdc("test " + (dir / "plain.yaml"));
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_EQ(r.out, (dir / "plain.yaml") +
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output, (dir / "plain.yaml") +
                        ": error: expect: nothing to test: no selected case has an expectation (add an `expect:` list)\n");
   r = mvdc("test no_such_file.yaml");
-  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.status, 2) << r.output;
 }
 
 }  // namespace

@@ -6,26 +6,17 @@
 
 #include <gtest/gtest.h>
 
+#include "run_cli.h"
 #include "test_paths.h"
 
 namespace test = mvdc::test;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = mvdc::test::CliResult;
 
-// `redirect`: the shell redirections (default: stderr with stdout)
 Result run(const std::string& arguments, const std::string& redirect = "2>&1") {
-  const std::string command = std::string(MVDC_CLI) + " " + arguments + " " + redirect;
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return mvdc::test::run_cli(arguments, redirect);
 }
 
 TEST(Cli, ValidateAcceptsEveryShippedGraphAndScenario) {
@@ -122,7 +113,7 @@ TEST(Cli, ParamErrorsAreReportedAsParam) {
   const Result r = run("sweep graphs/paper/paper_scenario.yaml --param sensors.force.dead_tim=0.01,0.02 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "--param sensors.force.dead_tim=0.01,0.02:1:24: error: sensors.force.dead_tim: unknown key 'dead_tim' (did you "
-                      "mean 'dead_time'?); valid keys: cutoff_frequency, dead_time, noise_std, seed, time_constant\n");
+                      "mean 'dead_time'?); valid keys: cutoff_frequency, dead_time, noise_std, sample, seed, time_constant\n");
 }
 
 TEST(Cli, DelayStepMustBeAMultipleOfTheControlPeriod) {

@@ -7,24 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "run_cli.h"
 #include "test_paths.h"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = mvdc::test::CliResult;
 
-Result run(const std::string& arguments) {
-  const std::string command = std::string(MVDC_CLI) + " " + arguments + " 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& arguments) { return mvdc::test::run_cli(arguments); }
 
 const std::string kScenario = "graphs/paper/paper_scenario.yaml";
 
