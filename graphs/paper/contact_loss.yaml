@@ -45,6 +45,7 @@ events:
 expect:
   - finite == 1
   - abs(steady_state_error) < 0.1         # 10 N held before the loss: -0.015 N / -8e-6 N
+  - contact_losses == 1                   # the removal only: no bounce at impact, no touch after
 cases:
   zeta2_1:
     controller.nodes.admittance.damping_ratio: 4       # zeta1

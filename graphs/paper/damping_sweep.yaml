@@ -39,6 +39,7 @@ cases:
     controller.nodes.admittance.damping_ratio: 1
     expect:
       - late_ripple > 10                  # sustained bouncing: 19.7 N p-p over the last 0.5 s
+      - contact_losses > 10               # the bouncing leaves the surface again and again: 27 times
       - peak_force > 15                   # 19.7 N
       - delay_margin_s < 0.01             # 10 ms is outside the margin (7.56 ms, docs/analysis.md)
   zeta_2:
@@ -49,6 +50,7 @@ cases:
       - overshoot_percent > 8             # 13.3 %
       - late_ripple < 1e-3                # decayed by the end: 6.3e-5 N
       - settling_time < 0.7               # 0.494 s
+      - contact_losses == 0               # it oscillates in contact, never off it
   zeta_3:
     controller.nodes.force_control.damping_ratio: 3
     controller.nodes.admittance.damping_ratio: 3
@@ -58,6 +60,7 @@ cases:
       - late_ripple < 1e-6                # 2e-11 N
       - abs(steady_state_error) < 1e-3
       - settling_time < 0.35              # 0.213 s
+      - contact_losses == 0
       - max(abs(f_ext.z - 10), t=1..3) < 0.2   # inside the 2 % band from 1 s on
   zeta_4:
     controller.nodes.force_control.damping_ratio: 4
@@ -68,3 +71,4 @@ cases:
       - late_ripple < 1e-6                # 6e-10 N
       - abs(steady_state_error) < 1e-3
       - settling_time < 0.35              # 0.261 s: not slower than zeta 3 (0.213 s) by 1.5x
+      - contact_losses == 0

@@ -91,6 +91,10 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
     const std::size_t i50 = std::min(n - 1, index_at(in.loss_time + 0.05));
     moved_50ms = sign * (s.position[i50] - z0);
   }
+  // contact lost: the true force along the pressing direction falls from > 0 to 0, anywhere in
+  // the run (a bounce at impact and a scheduled removal count alike)
+  double losses = 0.0;
+  for (std::size_t i = 1; i < n; ++i) if (f(i - 1) > 0.0 && !(f(i) > 0.0)) losses += 1.0;
   return {
       {"desired_force", fd},
       {"peak_force", peak},
@@ -106,6 +110,7 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
       {"loss_excursion_away", away},
       {"loss_displacement_50ms", moved_50ms},
       {"finite", finite ? 1.0 : 0.0},
+      {"contact_losses", losses},
   };
 }
 

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/expectations.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
 
@@ -100,12 +101,6 @@ std::string SweepParam::shown() const {
   return out;
 }
 
-std::vector<std::string> criterion_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, value] : compute_metrics({}, {})) names.push_back(name);
-  return names;
-}
-
 std::pair<int, int> parse_shard(const std::string& argument) {
   int k = 0, n = 0;
   char extra = 0;
@@ -155,7 +150,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   }
   if (o.criterion) {
     Diagnostics d;
-    o.criterion->check_names(ExpressionNames{criterion_names(), "metric", std::nullopt}, d);
+    o.criterion->check_names(ExpressionNames{summary_metric_names(), "metric", std::nullopt}, d);
     o.criterion->check_is_condition(d);
     d.throw_if_any();
   }

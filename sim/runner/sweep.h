@@ -85,7 +85,4 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
 std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
                               const std::vector<Distribution>& dists = {}, bool criterion = false);
 
-/// The names a --criterion may read: every metric of summary.csv.
-std::vector<std::string> criterion_names();
-
 }  // namespace mvdc::sim
