@@ -6,14 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 
 #include <fmt/format.h>
 
-#include "framework/controller.h"
+#include "sim/runner/closed_loop.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/trace_writer.h"
-#include "sim/simulation.h"
 
 namespace mvdc::sim {
 
@@ -23,8 +21,6 @@ namespace {
 struct TraceLayout {
   std::vector<std::string> columns;
   std::vector<int> motion_nodes;            // node indices whose positions are traced
-  int force_values = 0;                     // virtual-force values (per force, per axis)
-  int active_column = -1;                   // index into observables of the metrics integral's on/off
 };
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
@@ -43,20 +39,10 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   }
   for (const GraphNode& n : graph.nodes()) {
     for (const GraphForce& f : n.forces) {
-      for (const auto& a : n.axis_names) {
-        l.columns.push_back(n.name + "." + f.label + "." + a);
-        ++l.force_values;
-      }
+      for (const auto& a : n.axis_names) l.columns.push_back(n.name + "." + f.label + "." + a);
     }
   }
-  for (std::size_t k = 0; k < graph.observable_names().size(); ++k) {
-    l.columns.push_back(graph.observable_names()[k]);
-    const std::string suffix = ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?"));
-    const std::string& name = graph.observable_names()[k];
-    if (l.active_column < 0 && name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      l.active_column = static_cast<int>(k);
-    }
-  }
+  for (const std::string& name : graph.observable_names()) l.columns.push_back(name);
   for (const auto& a : axes) l.columns.push_back("f_cmd." + a);
   for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("tau.{}", j + 1));
   for (std::size_t p = 0; p < c.proximity.size(); ++p) l.columns.push_back(fmt::format("proximity.{}", p));
@@ -66,44 +52,48 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   return l;
 }
 
-// What the controller sees: the sensors' output with the active injected faults applied.
-class FaultInjector {
+// One trace row per control step, to the trace file and/or the sink.
+class TraceRecorder : public StepObserver {
  public:
-  explicit FaultInjector(const std::vector<EventSpec>& events) {
-    for (const EventSpec& e : events) if (e.action == EventSpec::Action::kFault) faults_.push_back({e, false, {}});
-  }
-  void apply(double t, const SensorSignals& real, SensorSignals& seen) {
-    seen = real;
-    for (Active& a : faults_) {
-      const EventSpec& e = a.event;
-      const bool on = t + 1e-9 >= e.time && t + 1e-9 < e.time + e.duration;
-      if (!on) { a.started = false; continue; }
-      if (!a.started) { a.held = real; a.started = true; }  // the last value before the fault
-      const bool force = e.sensor == EventSpec::Sensor::kForce;
-      const int count = force ? static_cast<int>(real.force.size()) : kMaxProximityChannels;
-      for (int k = 0; k < count; ++k) {
-        if (e.channel >= 0 && k != e.channel) continue;
-        double& value = force ? seen.force[k] : seen.proximity[static_cast<std::size_t>(k)];
-        const double held = force ? a.held.force[k] : a.held.proximity[static_cast<std::size_t>(k)];
-        switch (e.fault) {
-          case EventSpec::Fault::kNaN: value = std::numeric_limits<double>::quiet_NaN(); break;
-          case EventSpec::Fault::kFreeze:
-          case EventSpec::Fault::kDropout: value = held; break;
-          case EventSpec::Fault::kSpike: value += e.magnitude; break;
-        }
-      }
-      // a dropout delivers no new samples: the counter stops
-      if (force && e.fault == EventSpec::Fault::kDropout) seen.force_sample = a.held.force_sample;
+  TraceRecorder(const TraceLayout& layout, TraceWriter* trace, TraceSink* sink)
+      : layout_(layout), trace_(trace), sink_(sink), row_(layout.columns.size()) {}
+
+  void on_step(const ClosedLoop& loop) override {
+    const int axes = loop.scenario().graph->axes();
+    const RobotState& robot = loop.robot();
+    const SensorSignals& sensed = loop.sensed();
+    const ControlOutput& out = loop.output();
+    const AxisVector& true_force = loop.true_force();
+    const Controller& controller = loop.controller();
+    std::size_t col = 0;
+    row_[col++] = loop.time();
+    for (int a = 0; a < axes; ++a) row_[col++] = robot.x[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = robot.dx[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = true_force[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = sensed.force[a];
+    for (int i : layout_.motion_nodes) {
+      const NodeMotion& m = controller.motion(i);
+      for (int a = 0; a < m.x.size(); ++a) row_[col++] = m.x[a];
     }
+    for (const AxisVector& v : controller.state().force_value) {
+      for (int a = 0; a < v.size(); ++a) row_[col++] = v[a];
+    }
+    for (double v : controller.state().observables) row_[col++] = v;
+    for (int a = 0; a < axes; ++a) row_[col++] = out.task_force[a];
+    for (int j = 0; j < loop.joints(); ++j) row_[col++] = out.torque[j];
+    for (std::size_t p = 0; p < loop.scenario().proximity.size(); ++p) row_[col++] = sensed.proximity[p];
+    row_[col++] = loop.in_contact() ? 1.0 : 0.0;
+    row_[col++] = static_cast<double>(out.faults);
+    row_[col++] = static_cast<double>(out.limits);
+    if (trace_) trace_->row(row_);
+    if (sink_) sink_->row(row_);
   }
 
  private:
-  struct Active {
-    EventSpec event;
-    bool started;
-    SensorSignals held;
-  };
-  std::vector<Active> faults_;
+  const TraceLayout& layout_;
+  TraceWriter* trace_;
+  TraceSink* sink_;
+  std::vector<double> row_;
 };
 
 }  // namespace
@@ -116,136 +106,45 @@ std::vector<std::string> trace_columns(const ScenarioCase& c) {
 RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   namespace fs = std::filesystem;
   const Graph& graph = *c.graph;
-  const int axes = graph.axes();
-
-  // the world: robot, objects, sensors
-  SimulationConfig config;
-  config.control_dt = c.control_period;
-  config.substeps = c.physics_substeps;
-  config.gravity = c.gravity;
-  config.force_sensor = c.force_sensor;
-  Simulation sim(config, robot_factory(c.robot));
-  const int joints = sim.robot().dof();
-  std::vector<Environment::ObjectId> ids;
-  for (const ObjectSpec& o : c.objects) {
-    const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox
-                                         ? sim.environment().add_box(o.center, o.half_extents, o.contact)
-                                         : sim.environment().add_plane(o.normal, o.offset, o.contact);
-    if (!o.present) sim.environment().remove(id);
-    ids.push_back(id);
-  }
-  for (const ProximitySpec& p : c.proximity) sim.add_proximity_sensor(p.direction, p.range);
-  JointVector q0;
-  try {
-    q0 = initial_joint_positions(sim.robot(), c.robot);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));  // checked at load
-  }
-  sim.set_joint_state(q0, JointVector::Zero(joints));
-
-  RobotState robot;
-  robot.resize(axes, joints);
-  sim.fill_state(robot);
-  Controller controller(c.graph, joints);
-  controller.reset(robot);
+  ClosedLoop loop(c);
 
   // outputs
   const bool write = !options.case_dir.empty();
   if (write) fs::create_directories(options.case_dir);
-  const TraceLayout layout = make_layout(graph, c, joints);
+  const TraceLayout layout = make_layout(graph, c, loop.joints());
   std::unique_ptr<TraceWriter> trace;
   if (write && options.write_trace && c.outputs.trace) {
     trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns);
   }
   TraceSink* const sink = options.trace_sink;
-
-  const long steps = std::lround(c.duration / c.control_period);
+  const long steps = loop.steps();
   if (sink) sink->begin(layout.columns, steps);
-  MetricSeries series;
-  series.t.reserve(static_cast<std::size_t>(steps));
-  series.force.reserve(static_cast<std::size_t>(steps));
-  series.position.reserve(static_cast<std::size_t>(steps));
-  const int m_axis = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
-  double loss_time = -1.0;
-  for (const EventSpec& e : c.events) {
-    if (e.action == EventSpec::Action::kRemove && c.objects[static_cast<std::size_t>(e.object_index)].present) {
-      loss_time = e.time;
-      break;
-    }
-  }
+  TraceRecorder recorder(layout, trace.get(), sink);
+  StepObserver* const observer = trace || sink ? &recorder : nullptr;
 
   RunResult result;
   result.case_name = c.name;
-  std::vector<double> row(layout.columns.size());
-  std::size_t next_event = 0;
-  FaultInjector injector(c.events);
-  SensorSignals seen(axes);
   const auto wall_start = std::chrono::steady_clock::now();
   const bool tty = options.progress && ::isatty(STDERR_FILENO);
   long last_percent = -1;
-  for (long k = 0; k < steps; ++k) {
+  while (!loop.finished()) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return result;
-    const double t = static_cast<double>(k) * c.control_period;
-    // scheduled events at or before this control instant
-    while (next_event < c.events.size() && c.events[next_event].time <= t + 1e-9) {
-      const EventSpec& e = c.events[next_event++];
-      if (e.action == EventSpec::Action::kFault) continue;  // applied by the injector
-      const auto id = ids[static_cast<std::size_t>(e.object_index)];
-      if (e.action == EventSpec::Action::kRemove) sim.environment().remove(id);
-      else sim.environment().insert(id);
-    }
-    sim.fill_state(robot);
-    injector.apply(t, sim.sensed(), seen);
-    const SensorSignals& sensed = seen;
-    const ControlOutput& out = controller.step(robot, sensed, c.control_period);
-    if (!out.ok()) ++result.fault_steps;
-    const AxisVector& true_force = sim.true_force();
-
-    series.t.push_back(t);
-    series.force.push_back(true_force[m_axis]);
-    series.position.push_back(robot.x[m_axis]);
-    if (layout.active_column >= 0) series.active.push_back(controller.state().observables[static_cast<std::size_t>(layout.active_column)]);
-    if (trace || sink) {
-      std::size_t col = 0;
-      row[col++] = t;
-      for (int a = 0; a < axes; ++a) row[col++] = robot.x[a];
-      for (int a = 0; a < axes; ++a) row[col++] = robot.dx[a];
-      for (int a = 0; a < axes; ++a) row[col++] = true_force[a];
-      for (int a = 0; a < axes; ++a) row[col++] = sensed.force[a];
-      for (int i : layout.motion_nodes) {
-        const NodeMotion& m = controller.motion(i);
-        for (int a = 0; a < m.x.size(); ++a) row[col++] = m.x[a];
-      }
-      for (const AxisVector& v : controller.state().force_value) {
-        for (int a = 0; a < v.size(); ++a) row[col++] = v[a];
-      }
-      for (double v : controller.state().observables) row[col++] = v;
-      for (int a = 0; a < axes; ++a) row[col++] = out.task_force[a];
-      for (int j = 0; j < joints; ++j) row[col++] = out.torque[j];
-      for (std::size_t p = 0; p < c.proximity.size(); ++p) row[col++] = sensed.proximity[p];
-      row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
-      row[col++] = static_cast<double>(out.faults);
-      row[col++] = static_cast<double>(out.limits);
-      if (trace) trace->row(row);
-      if (sink) sink->row(row);
-    }
-    sim.advance(out.torque);
+    loop.step(observer);
     if (tty) {
-      const long percent = (k + 1) * 100 / steps;
+      const long percent = loop.steps_done() * 100 / steps;
       if (percent != last_percent) {
-        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent, t + c.control_period, c.duration);
+        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent, loop.time() + c.control_period, c.duration);
         last_percent = percent;
       }
     }
   }
   result.steps = steps;
+  result.fault_steps = loop.fault_steps();
   if (tty) std::fprintf(stderr, "\n");
 
-  MetricsInput in;
-  in.desired_force = c.metrics.desired_force;
-  in.settle_band = c.metrics.settle_band;
-  in.loss_time = loss_time;
-  result.metrics = compute_metrics(series, in);
+  result.metrics = loop.metrics();
+  const int m_axis = loop.metrics_axis();
+  const double loss_time = loop.loss_time();
   result.completed = true;
   if (!write) return result;
 

@@ -1,4 +1,4 @@
-// Runs one scenario case: the controller graph in the loop with the Bullet simulation, writing
+// Runs one scenario case through its ClosedLoop (sim/runner/closed_loop.h), writing
 // DIR/<case>/trace.csv, summary.json, trace.png and effective.yaml (each atomically).
 #pragma once
 

@@ -1,0 +1,147 @@
+#include "sim/runner/closed_loop.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sim/runner/robot_spec.h"
+
+namespace mvdc::sim {
+
+namespace {
+
+SimulationConfig simulation_config(const ScenarioCase& c) {
+  SimulationConfig config;
+  config.control_dt = c.control_period;
+  config.substeps = c.physics_substeps;
+  config.gravity = c.gravity;
+  config.force_sensor = c.force_sensor;
+  return config;
+}
+
+}  // namespace
+
+int active_observable_index(const Graph& graph, const ScenarioCase& c) {
+  const auto& axes = graph.axis_names();
+  const std::string suffix = ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?"));
+  for (std::size_t k = 0; k < graph.observable_names().size(); ++k) {
+    const std::string& name = graph.observable_names()[k];
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+ClosedLoop::ClosedLoop(const ScenarioCase& c)
+    : case_(c), sim_(simulation_config(c), robot_factory(c.robot)), joints_(sim_.robot().dof()), controller_(c.graph, joints_),
+      seen_(c.graph->axes()) {
+  const Graph& graph = *c.graph;
+  const int axes = graph.axes();
+  for (const ObjectSpec& o : c.objects) {
+    const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox ? sim_.environment().add_box(o.center, o.half_extents, o.contact)
+                                                                      : sim_.environment().add_plane(o.normal, o.offset, o.contact);
+    if (!o.present) sim_.environment().remove(id);
+    ids_.push_back(id);
+  }
+  for (const ProximitySpec& p : c.proximity) sim_.add_proximity_sensor(p.direction, p.range);
+  for (const EventSpec& e : c.events) {
+    if (e.action == EventSpec::Action::kFault) faults_.push_back({&e, false, {}});
+  }
+  JointVector q0;
+  try {
+    q0 = initial_joint_positions(sim_.robot(), c.robot);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));  // checked at load
+  }
+  sim_.set_joint_state(q0, JointVector::Zero(joints_));
+  robot_.resize(axes, joints_);
+  sim_.fill_state(robot_);
+  controller_.reset(robot_);
+
+  steps_ = std::lround(c.duration / c.control_period);
+  metrics_axis_ = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
+  active_observable_ = active_observable_index(graph, c);
+  for (const EventSpec& e : c.events) {
+    if (e.action == EventSpec::Action::kRemove && c.objects[static_cast<std::size_t>(e.object_index)].present) {
+      loss_time_ = e.time;
+      break;
+    }
+  }
+  const auto n = static_cast<std::size_t>(steps_);
+  series_.t.reserve(n);
+  series_.force.reserve(n);
+  series_.sensed_force.reserve(n);
+  series_.position.reserve(n);
+  if (active_observable_ >= 0) series_.active.reserve(n);
+}
+
+void ClosedLoop::apply_faults(const SensorSignals& real) {
+  seen_ = real;
+  for (ActiveFault& a : faults_) {
+    const EventSpec& e = *a.event;
+    const bool on = t_ + 1e-9 >= e.time && t_ + 1e-9 < e.time + e.duration;
+    if (!on) { a.started = false; continue; }
+    if (!a.started) { a.held = real; a.started = true; }
+    const bool force = e.sensor == EventSpec::Sensor::kForce;
+    const int count = force ? static_cast<int>(real.force.size()) : kMaxProximityChannels;
+    for (int k = 0; k < count; ++k) {
+      if (e.channel >= 0 && k != e.channel) continue;
+      double& value = force ? seen_.force[k] : seen_.proximity[static_cast<std::size_t>(k)];
+      const double held = force ? a.held.force[k] : a.held.proximity[static_cast<std::size_t>(k)];
+      switch (e.fault) {
+        case EventSpec::Fault::kNaN: value = std::numeric_limits<double>::quiet_NaN(); break;
+        case EventSpec::Fault::kFreeze:
+        case EventSpec::Fault::kDropout: value = held; break;
+        case EventSpec::Fault::kSpike: value += e.magnitude; break;
+      }
+    }
+    // a dropout delivers no new samples: the counter stops
+    if (force && e.fault == EventSpec::Fault::kDropout) seen_.force_sample = a.held.force_sample;
+  }
+}
+
+void ClosedLoop::step(StepObserver* observer) {
+  const ScenarioCase& c = case_;
+  t_ = static_cast<double>(step_) * c.control_period;
+  // scheduled object events at or before this control instant (faults act through apply_faults)
+  while (next_event_ < c.events.size() && c.events[next_event_].time <= t_ + 1e-9) {
+    const EventSpec& e = c.events[next_event_++];
+    if (e.action == EventSpec::Action::kFault) continue;
+    const auto id = ids_[static_cast<std::size_t>(e.object_index)];
+    if (e.action == EventSpec::Action::kRemove) sim_.environment().remove(id);
+    else sim_.environment().insert(id);
+  }
+  sim_.fill_state(robot_);
+  apply_faults(sim_.sensed());
+  out_ = &controller_.step(robot_, seen_, c.control_period);
+  if (!out_->ok()) ++fault_steps_;
+  in_contact_ = sim_.environment().in_contact();
+
+  series_.t.push_back(t_);
+  series_.force.push_back(sim_.true_force()[metrics_axis_]);
+  series_.sensed_force.push_back(seen_.force[metrics_axis_]);
+  series_.position.push_back(robot_.x[metrics_axis_]);
+  if (active_observable_ >= 0) series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
+  if (observer) observer->on_step(*this);
+  sim_.advance(out_->torque);
+  ++step_;
+}
+
+bool ClosedLoop::run(const std::atomic<bool>* cancel, StepObserver* observer) {
+  while (!finished()) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) return false;
+    step(observer);
+  }
+  return true;
+}
+
+Metrics ClosedLoop::metrics() const {
+  MetricsInput in;
+  in.desired_force = case_.metrics.desired_force;
+  in.settle_band = case_.metrics.settle_band;
+  in.loss_time = loss_time_;
+  return compute_metrics(series_, in);
+}
+
+}  // namespace mvdc::sim

@@ -1,0 +1,106 @@
+// The closed loop of one scenario case: the controller graph driving the Bullet simulation, with
+// the case's scheduled events (objects removed and inserted, sensor faults injected), the sensors
+// and the metric series, stepped in one place. Every user of a simulated run goes through it:
+// run_case (`mvdc run`, `sweep`, `mvdc test`, Python) and `stability-map --simulate`. It writes
+// nothing; a StepObserver sees each step (run_case writes the trace rows from one).
+//
+//   ClosedLoop loop(scenario_case);
+//   while (!loop.finished()) loop.step();
+//   const Metrics m = loop.metrics();
+#pragma once
+
+#include <atomic>
+#include <vector>
+
+#include "framework/controller.h"
+#include "sim/runner/metrics.h"
+#include "sim/runner/scenario.h"
+#include "sim/simulation.h"
+
+namespace mvdc::sim {
+
+class ClosedLoop;
+
+/// Sees every control step after the controller ran and before the world advances.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void on_step(const ClosedLoop& loop) = 0;
+};
+
+class ClosedLoop {
+ public:
+  /// Builds the world and resets the controller at the initial pose. Throws std::runtime_error
+  /// for a start that cannot be reached (checked at load, so only for hand-made cases).
+  explicit ClosedLoop(const ScenarioCase& scenario);
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
+  /// One control step at time(): the events due at or before it, sensing (with the active
+  /// faults), the controller, the metric series, `observer`, then the world advances one period.
+  /// No heap allocation (the series are reserved for the whole run).
+  void step(StepObserver* observer = nullptr);
+  /// Steps to the end; false when `cancel` was set first.
+  bool run(const std::atomic<bool>* cancel = nullptr, StepObserver* observer = nullptr);
+
+  bool finished() const { return step_ >= steps_; }
+  long steps() const { return steps_; }          ///< control steps of the whole run
+  long steps_done() const { return step_; }
+  double time() const { return t_; }             ///< s, the control instant of the current (last) step
+  long fault_steps() const { return fault_steps_; }  ///< steps whose output reported a fault
+
+  // what the current step saw and commanded (valid in StepObserver::on_step and after step())
+  const RobotState& robot() const { return robot_; }
+  const SensorSignals& sensed() const { return seen_; }   ///< as the controller saw it: faults applied
+  const ControlOutput& output() const { return *out_; }
+  const AxisVector& true_force() const { return sim_.true_force(); }  ///< N, environment on the tool
+  bool in_contact() const { return in_contact_; }  ///< the tool touches an object
+  const Controller& controller() const { return controller_; }
+  int joints() const { return joints_; }
+
+  const ScenarioCase& scenario() const { return case_; }
+  int metrics_axis() const { return metrics_axis_; }
+  /// The graph observable that is the force integral's on/off on the metrics axis (-1: none).
+  int active_observable() const { return active_observable_; }
+  /// s, the first scheduled removal of an object present at the start (< 0: none).
+  double loss_time() const { return loss_time_; }
+  const MetricSeries& series() const { return series_; }
+  /// The summary metrics of the steps so far (docs/scenarios.md).
+  Metrics metrics() const;
+
+ private:
+  // what the controller sees: the sensors' output with the active injected faults applied
+  void apply_faults(const SensorSignals& real);
+
+  struct ActiveFault {
+    const EventSpec* event;
+    bool started;
+    SensorSignals held;  // the last value before the fault
+  };
+
+  const ScenarioCase& case_;
+  Simulation sim_;
+  int joints_;
+  Controller controller_;
+  std::vector<Environment::ObjectId> ids_;
+  std::vector<ActiveFault> faults_;
+  RobotState robot_;
+  SensorSignals seen_;
+  const ControlOutput* out_ = nullptr;
+  MetricSeries series_;
+  int metrics_axis_ = 0;
+  int active_observable_ = -1;
+  double loss_time_ = -1.0;
+  long steps_ = 0;
+  long step_ = 0;
+  double t_ = 0.0;
+  std::size_t next_event_ = 0;
+  long fault_steps_ = 0;
+  bool in_contact_ = false;
+};
+
+/// The index of the observable NODE.FORCE.active.AXIS of the metrics axis (the first such), -1 if
+/// the graph has none.
+int active_observable_index(const Graph& graph, const ScenarioCase& scenario);
+
+}  // namespace mvdc::sim
