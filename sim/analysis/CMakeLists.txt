@@ -5,6 +5,7 @@ add_library(mvdc_analysis STATIC
   commands.cc
   delay_margin.cc
   linearize.cc
+  oscillation_verdict.cc
   stability_map.cc
 )
 target_link_libraries(mvdc_analysis PUBLIC mvdc_runner mvdc_sim mvdc_core)

@@ -63,13 +63,20 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
     if (o.simulate) {
       boundary = "none in range";
       for (std::size_t j = 0; j < nd; ++j) {
-        if (!cells[i * nd + j].verdict.unstable) continue;
+        if (!cells[i * nd + j].verdict.unstable()) continue;
         boundary = fmt::format("{:.1f}..{:.1f}", j ? cells[i * nd + j - 1].dead_time * 1e3 : 0.0, cells[i * nd + j].dead_time * 1e3);
         break;
       }
     }
     auto ms = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v * 1e3) : std::string("inf"); };
+    std::size_t unjudged = 0;
+    for (std::size_t j = 0; o.simulate && j < nd; ++j) unjudged += cells[i * nd + j].verdict.kind == SimulatedVerdict::Kind::kCannotJudge;
+    if (unjudged) boundary += fmt::format(" ({} cannot judge)", unjudged);
     fmt::print("{:<24} {:>14} {:>14} {:>18}\n", first.value, ms(first.margin), ms(first.continuous_margin), boundary);
+  }
+  if (o.simulate) {
+    fmt::print("simulated verdict: {} (growth of the sensed-force oscillation envelope over the noise floor, in contact "
+               "before the next event; docs/analysis.md)\n", kOscillationCriterionName);
   }
   std::cout << "map in " << (fs::path(o.out_dir) / "stability_map.csv").string();
   if (note.empty()) std::cout << " and " << (fs::path(o.out_dir) / "stability_map.png").string();

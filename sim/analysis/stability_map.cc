@@ -12,13 +12,11 @@
 
 #include <fmt/format.h>
 
-#include "framework/controller.h"
 #include "sim/analysis/analyze.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
-#include "sim/runner/robot_spec.h"
+#include "sim/runner/closed_loop.h"
 #include "sim/runner/shard_file.h"
-#include "sim/simulation.h"
 
 namespace mvdc::analysis {
 
@@ -29,12 +27,6 @@ using sim::write_file_atomically;
 
 ConfigError argument_error(const std::string& flag, const std::string& argument, const std::string& message) {
   return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(flag + " " + argument), 1, 1}, "", message}});
-}
-
-double peak_to_peak(const std::vector<double>& f, std::size_t from, std::size_t to) {
-  double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
-  for (std::size_t i = from; i < to && i < f.size(); ++i) { hi = std::max(hi, f[i]); lo = std::min(lo, f[i]); }
-  return hi >= lo ? hi - lo : 0.0;
 }
 
 std::string quoted(const std::string& s) {
@@ -54,20 +46,25 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
   const std::string base = fmt::format("{}.tmp-{}", png, ::getpid());
   const std::size_t nv = values.size(), nd = delays.size();
   auto cell = [&](std::size_t i, std::size_t j) -> const MapCell& { return cells[i * nd + j]; };
-  std::string grid, pred, sim_stable, sim_unstable, sim_boundary;
+  std::string grid, pred, sim_stable, sim_unstable, sim_unjudged, sim_boundary;
   double top = delays.back() * 1e3;
   for (std::size_t i = 0; i < nv; ++i) {
     for (std::size_t j = 0; j < nd; ++j) {
       const MapCell& c = cell(i, j);
       grid += fmt::format("{} {} {}\n", i, c.dead_time * 1e3, c.predicted_stable ? 1 : 0);
-      if (simulated) (c.verdict.unstable ? sim_unstable : sim_stable) += fmt::format("{} {}\n", i, c.dead_time * 1e3);
+      if (simulated) {
+        std::string& points = c.verdict.kind == SimulatedVerdict::Kind::kStable     ? sim_stable
+                              : c.verdict.kind == SimulatedVerdict::Kind::kUnstable ? sim_unstable
+                                                                                    : sim_unjudged;
+        points += fmt::format("{} {}\n", i, c.dead_time * 1e3);
+      }
     }
     grid += "\n";
     const double m = cell(i, 0).margin;
     pred += std::isfinite(m) ? fmt::format("{} {}\n", i, std::min(m * 1e3, top * 1.05)) : fmt::format("{} {}\n", i, top * 1.05);
     if (simulated) {
       for (std::size_t j = 0; j < nd; ++j) {
-        if (!cell(i, j).verdict.unstable) continue;
+        if (!cell(i, j).verdict.unstable()) continue;
         const double below = j > 0 ? cell(i, j - 1).dead_time : 0.0;
         sim_boundary += fmt::format("{} {}\n", i, 0.5 * (below + cell(i, j).dead_time) * 1e3);
         break;
@@ -88,7 +85,7 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
   script += "set palette defined (0 '#f4c7b8', 1 '#cfe6c9')\nset cbrange [0:1]\nunset colorbox\n\n";
   // the key in its own band under the x label, one entry per line (gnuplot's `below` key can
   // overlap the label)
-  const int entries = simulated ? 4 : 1;
+  const int entries = simulated ? 5 : 1;
   script += fmt::format("set bmargin {}\nset key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3\n", 4 + entries);
   script += fmt::format("plot {} using 1:2:3 with image notitle, ", quoted(base + ".grid"));
   script += fmt::format("{} using 1:2 with linespoints lw 2 pt 7 lc 'black' title 'predicted margin (shaded: predicted stable / unstable)'", quoted(base + ".pred"));
@@ -96,8 +93,11 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
     write_file_atomically(base + ".ss", sim_stable.empty() ? "nan nan\n" : sim_stable);
     write_file_atomically(base + ".su", sim_unstable.empty() ? "nan nan\n" : sim_unstable);
     write_file_atomically(base + ".sb", sim_boundary.empty() ? "nan nan\n" : sim_boundary);
-    script += fmt::format(", {} using 1:2 with points pt 6 ps 1.2 lc 'dark-green' title 'simulated: decays'", quoted(base + ".ss"));
-    script += fmt::format(", {} using 1:2 with points pt 2 ps 1.2 lc 'red' title 'simulated: sustained oscillation'", quoted(base + ".su"));
+    write_file_atomically(base + ".sn", sim_unjudged.empty() ? "nan nan\n" : sim_unjudged);
+    script += fmt::format(", {} using 1:2 with points pt 6 ps 1.2 lc 'dark-green' title 'simulated, envelope growth: decays'", quoted(base + ".ss"));
+    script += fmt::format(", {} using 1:2 with points pt 2 ps 1.2 lc 'red' title 'simulated, envelope growth: grows or persists'",
+                          quoted(base + ".su"));
+    script += fmt::format(", {} using 1:2 with points pt 1 ps 1.2 lc 'gray40' title 'simulated: cannot judge (see the CSV)'", quoted(base + ".sn"));
     script += fmt::format(", {} using 1:2 with linespoints lw 2 dt 2 pt 5 lc 'red' title 'simulated boundary'", quoted(base + ".sb"));
   }
   script += "\n";
@@ -112,7 +112,7 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
     status = ::pclose(pipe);
   }
   std::error_code ec;
-  for (const char* ext : {".grid", ".pred", ".ss", ".su", ".sb", ".gp"}) fs::remove(base + ext, ec);
+  for (const char* ext : {".grid", ".pred", ".ss", ".su", ".sn", ".sb", ".gp"}) fs::remove(base + ext, ec);
   if (status != 0 || !fs::exists(temp_png)) {
     fs::remove(temp_png, ec);
     note = "gnuplot failed: " + output;
@@ -126,62 +126,21 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
   return true;
 }
 
-SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const OscillationCriterion& k, const std::atomic<bool>* cancel) {
-  const Graph& graph = *c.graph;
-  sim::SimulationConfig config;
-  config.control_dt = c.control_period;
-  config.substeps = c.physics_substeps;
-  config.gravity = c.gravity;
-  config.force_sensor = c.force_sensor;
-  sim::Simulation simulation(config, sim::robot_factory(c.robot));
-  std::vector<sim::Environment::ObjectId> ids;
-  for (const sim::ObjectSpec& o : c.objects) {
-    const auto id = o.kind == sim::ObjectSpec::Kind::kBox ? simulation.environment().add_box(o.center, o.half_extents, o.contact)
-                                                          : simulation.environment().add_plane(o.normal, o.offset, o.contact);
-    if (!o.present) simulation.environment().remove(id);
-    ids.push_back(id);
+SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const OscillationCriterion& criterion, const std::atomic<bool>* cancel) {
+  sim::ClosedLoop loop(c);
+  if (!loop.run(cancel)) {
+    SimulatedVerdict v;
+    v.reason = "cancelled";
+    return v;
   }
-  for (const sim::ProximitySpec& p : c.proximity) simulation.add_proximity_sensor(p.direction, p.range);
-  const int joints = simulation.robot().dof();
-  simulation.set_joint_state(sim::initial_joint_positions(simulation.robot(), c.robot), JointVector::Zero(joints));
-  RobotState robot;
-  robot.resize(graph.axes(), joints);
-  simulation.fill_state(robot);
-  Controller controller(c.graph, joints);
-  controller.reset(robot);
-  const int axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
-  const long steps = std::lround(c.duration / c.control_period);
-  std::vector<double> f;
-  f.reserve(static_cast<std::size_t>(steps));
-  std::size_t next_event = 0;
-  SimulatedVerdict v;
-  for (long s = 0; s < steps; ++s) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) return v;
-    const double t = static_cast<double>(s) * c.control_period;
-    while (next_event < c.events.size() && c.events[next_event].time <= t + 1e-9) {
-      const sim::EventSpec& e = c.events[next_event++];
-      const auto id = ids[static_cast<std::size_t>(e.object_index)];
-      if (e.action == sim::EventSpec::Action::kRemove) simulation.environment().remove(id);
-      else simulation.environment().insert(id);
-    }
-    simulation.fill_state(robot);
-    const ControlOutput& out = controller.step(robot, simulation.sensed(), c.control_period);
-    f.push_back(simulation.true_force()[axis]);
-    if (!std::isfinite(f.back())) {
-      v.unstable = true;
-      v.late_p2p = v.earlier_p2p = std::numeric_limits<double>::infinity();
-      return v;
-    }
-    simulation.advance(out.torque);
+  JudgedRun run;
+  run.series = &loop.series();
+  run.desired_force = c.metrics.desired_force;
+  run.dead_time = c.force_sensor.dead_time;
+  for (const sim::EventSpec& e : c.events) {
+    run.events.push_back({e.time, e.action == sim::EventSpec::Action::kFault ? e.time + e.duration : e.time});
   }
-  const auto w = static_cast<std::size_t>(std::lround(k.window / c.control_period));
-  const auto g = static_cast<std::size_t>(std::lround(k.gap / c.control_period));
-  const std::size_t n = f.size();
-  v.late_p2p = peak_to_peak(f, n > w ? n - w : 0, n);
-  v.earlier_p2p = n > w + g ? peak_to_peak(f, n - w - g, n - g) : v.late_p2p;
-  for (std::size_t i = n > w ? n - w : 0; i < n; ++i) v.contact_opened = v.contact_opened || f[i] == 0.0;
-  v.unstable = v.late_p2p > k.floor && (v.late_p2p >= k.ratio * v.earlier_p2p || v.contact_opened);
-  return v;
+  return judge_oscillation(run, criterion);
 }
 
 std::vector<double> parse_delay_range(const std::string& argument) {
@@ -198,14 +157,20 @@ std::vector<double> parse_delay_range(const std::string& argument) {
 }
 
 std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells, bool header) {
-  std::string out = !header ? std::string() : fmt::format("{},dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,simulated_stable,late_p2p_N,earlier_p2p_N\n",
+  std::string out = !header ? std::string() : fmt::format("{},dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,criterion,simulated_verdict,"
+                                            "window_from_s,window_to_s,noise_floor_N,earlier_envelope_N,late_envelope_N\n",
                                 param_path.find(',') != std::string::npos ? "\"" + param_path + "\"" : param_path);
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string(v > 0 ? "inf" : ""); };
   for (const MapCell& c : cells) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", c.value.find(',') != std::string::npos ? "\"" + c.value + "\"" : c.value,
-                       num(c.dead_time), num(c.margin), num(c.continuous_margin), c.predicted_stable ? 1 : 0, c.simulated ? 1 : 0,
-                       c.simulated ? (c.verdict.unstable ? "0" : "1") : "", c.simulated ? num(c.verdict.late_p2p) : "",
-                       c.simulated ? num(c.verdict.earlier_p2p) : "");
+    const SimulatedVerdict& v = c.verdict;
+    out += fmt::format("{},{},{},{},{},{},", c.value.find(',') != std::string::npos ? "\"" + c.value + "\"" : c.value, num(c.dead_time),
+                       num(c.margin), num(c.continuous_margin), c.predicted_stable ? 1 : 0, c.simulated ? 1 : 0);
+    if (c.simulated) {
+      out += fmt::format("{},{},{},{},{},{},{}\n", kOscillationCriterionName, verdict_name(v.kind), num(v.window_from), num(v.window_to),
+                         num(v.noise_floor), num(v.earlier_envelope), num(v.late_envelope));
+    } else {
+      out += ",,,,,,\n";
+    }
   }
   return out;
 }
@@ -222,7 +187,7 @@ std::vector<MapCell> parse_stability_map_csv(const std::string& csv) {
     const std::size_t next = csv.find('\n', pos + 1);
     const std::string line = csv.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
     pos = next;
-    // the value (quoted when it has commas), then eight plain fields
+    // the value (quoted when it has commas), then twelve plain fields
     std::vector<std::string> f(1);
     bool quoted = false;
     for (char c : line) {
@@ -230,7 +195,7 @@ std::vector<MapCell> parse_stability_map_csv(const std::string& csv) {
       else if (c == ',' && !quoted) f.emplace_back();
       else f.back() += c;
     }
-    if (f.size() != 9) continue;
+    if (f.size() != 13) continue;
     MapCell c;
     c.value = f[0];
     c.dead_time = number(f[1]);
@@ -238,9 +203,13 @@ std::vector<MapCell> parse_stability_map_csv(const std::string& csv) {
     c.continuous_margin = number(f[3]);
     c.predicted_stable = f[4] == "1";
     c.simulated = f[5] == "1";
-    c.verdict.unstable = c.simulated && f[6] == "0";
-    c.verdict.late_p2p = number(f[7]);
-    c.verdict.earlier_p2p = number(f[8]);
+    using Kind = SimulatedVerdict::Kind;
+    c.verdict.kind = f[7] == "stable" ? Kind::kStable : f[7] == "unstable" ? Kind::kUnstable : Kind::kCannotJudge;
+    c.verdict.window_from = number(f[8]);
+    c.verdict.window_to = number(f[9]);
+    c.verdict.noise_floor = number(f[10]);
+    c.verdict.earlier_envelope = number(f[11]);
+    c.verdict.late_envelope = number(f[12]);
     cells.push_back(c);
   }
   return cells;
@@ -263,10 +232,12 @@ YAML::Node map_study(const std::string& scenario, const StabilityMapOptions& o, 
   study["delays"] = YAML::Node(YAML::NodeType::Sequence);
   for (double T : o.delays) study["delays"].push_back(fmt::format("{}", T));
   study["simulate"] = o.simulate;
-  study["oscillation"]["window"] = fmt::format("{}", o.criterion.window);
-  study["oscillation"]["gap"] = fmt::format("{}", o.criterion.gap);
-  study["oscillation"]["floor"] = fmt::format("{}", o.criterion.floor);
-  study["oscillation"]["ratio"] = fmt::format("{}", o.criterion.ratio);
+  study["oscillation"]["criterion"] = kOscillationCriterionName;
+  study["oscillation"]["min_window"] = fmt::format("{}", o.criterion.min_window);
+  study["oscillation"]["min_noise_window"] = fmt::format("{}", o.criterion.min_noise_window);
+  study["oscillation"]["noise_factor"] = fmt::format("{}", o.criterion.noise_factor);
+  study["oscillation"]["resolution"] = fmt::format("{}", o.criterion.resolution);
+  study["oscillation"]["growth_ratio"] = fmt::format("{}", o.criterion.growth_ratio);
   return study;
 }
 

@@ -1,5 +1,5 @@
 // `mvdc stability-map`: (parameter value, dead time) -> predicted stable / unstable and margin;
-// optionally every cell simulated and judged by the sustained-oscillation criterion below.
+// optionally every cell simulated and judged by the envelope-growth criterion (oscillation_verdict.h).
 // Writes DIR/stability_map.csv and DIR/stability_map.png (docs/analysis.md).
 #pragma once
 
@@ -7,30 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "sim/analysis/oscillation_verdict.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
 
 namespace mvdc::analysis {
 
-/// Sustained oscillation in a simulated run: the contact force on the metrics axis is non-finite;
-/// or its peak-to-peak over the last `window` s exceeds `floor` N and either is at least `ratio`
-/// times its peak-to-peak over the window `gap` s earlier (an oscillation that does not decay) or
-/// the contact opens (force 0) within that last window (a bouncing limit cycle, whatever its trend).
-struct OscillationCriterion {
-  double window = 0.5;  ///< s
-  double gap = 1.0;     ///< s
-  double floor = 0.05;  ///< N
-  double ratio = 0.9;
-};
-
-struct SimulatedVerdict {
-  bool unstable = false;
-  double late_p2p = 0.0;     ///< N, the last window
-  double earlier_p2p = 0.0;  ///< N, the window `gap` earlier
-  bool contact_opened = false;  ///< the force reached 0 in the last window
-};
-
-/// Runs the case (no files) and judges it.
+/// Runs the case through its closed loop (no files) and judges it (oscillation_verdict.h); the
+/// scheduled events bound the judged window. A cancelled run cannot be judged.
 SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& scenario, const OscillationCriterion& criterion = {},
                                     const std::atomic<bool>* cancel = nullptr);
 

@@ -300,7 +300,7 @@ int main(int argc, char** argv) {
   map_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
   map_cmd->add_option("--param", map_opts.param, "PATH=v1,v2,... the parameter axis (case=a,b,...: the scenario's cases)")->required();
   map_cmd->add_option("--delay", map_opts.delay, "FROM:TO:STEP force-sensor dead times, s")->required();
-  map_cmd->add_flag("--simulate", map_opts.simulate, "also simulate every cell and judge sustained oscillation");
+  map_cmd->add_flag("--simulate", map_opts.simulate, "also simulate every cell and judge it by the envelope-growth criterion (docs/analysis.md)");
   map_cmd->add_option("--case", cases, "the case to map (default: the first)");
   map_cmd->add_option("--set", sets, "override PATH=VALUE for every cell (repeatable)");
   map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
