@@ -13,3 +13,6 @@ add_dependencies(analysis_tests mvdc_test_opaque_plugin mvdc)
 
 # The paper scenario's predicted margins against simulated boundaries (bisection, ~30 runs of 3 s).
 mvdc_add_test(analysis_validation_tests SOURCES validation_test.cc LIBS mvdc_analysis)
+
+# The simulated verdict of stability-map --simulate: known series, the paper scenarios against the prediction.
+mvdc_add_test(stability_verdict_tests SOURCES stability_verdict_test.cc LIBS mvdc_analysis)

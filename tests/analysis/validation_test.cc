@@ -1,7 +1,7 @@
 // The paper scenario (graphs/paper/damping_sweep.yaml, zeta in {1, 2, 3, 4}): the predicted delay
 // margin of the sampled loop against the simulated stability boundary, found by bisection on the
-// force-sensor dead time (whole control periods) with the sustained-oscillation criterion of
-// sim/analysis/stability_map.h. Agreement within 20 % (docs/analysis.md).
+// force-sensor dead time (whole control periods) with the envelope-growth criterion of
+// sim/analysis/oscillation_verdict.h. Agreement within 20 % (docs/analysis.md).
 #include <cmath>
 #include <cstdio>
 
@@ -21,7 +21,7 @@ bool unstable_at(const std::string& c, int samples, double dt) {
   sim::ScenarioOptions o;
   o.cases = {c};
   o.sets = {fmt::format("sensors.force.dead_time={:.9g}", samples * dt)};
-  return simulate_and_judge(sim::load_scenario(kScenario, o).front()).unstable;
+  return simulate_and_judge(sim::load_scenario(kScenario, o).front()).unstable();
 }
 
 TEST(Validation, PaperScenarioPredictedMarginsAgreeWithSimulation) {
