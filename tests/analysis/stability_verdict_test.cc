@@ -177,6 +177,23 @@ TEST(StabilityMapSimulate, NoisyDampingSweepAgreesWithThePrediction) {
   }
 }
 
+// A sensor fault in a simulated cell: the loop injects it (the old copy of the loop skipped
+// faults and indexed the object list with the fault's object index -1) and the window ends where
+// it starts.
+TEST(StabilityMapSimulate, AFaultEndsTheJudgedWindow) {
+  sim::ScenarioOptions o;
+  o.cases = {"zeta_3"};
+  o.sets = {"events=[{time: 2.5, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"};
+  const SimulatedVerdict v = simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
+  EXPECT_EQ(v.kind, Kind::kStable) << v.reason;
+  EXPECT_NEAR(v.window_from, 0.633, 1e-9);  // the first contact
+  EXPECT_NEAR(v.window_to, 2.5, 1e-9);
+  o.sets = {"events=[{time: 1.0, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"};
+  const SimulatedVerdict early = simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
+  EXPECT_EQ(early.kind, Kind::kCannotJudge);
+  EXPECT_EQ(early.reason, "the window in contact without events, 0.633..1.000 s, is shorter than 0.75 s");
+}
+
 TEST(StabilityMapSimulate, TheCsvNamesTheCriterionAndRoundTrips) {
   std::vector<MapCell> cells(2);
   cells[0].value = "a";
