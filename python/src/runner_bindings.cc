@@ -1,5 +1,6 @@
-// mvdc.run, mvdc.sweep and mvdc.analyze: the runner's closed loop (run_case), its sweeps and the
-// analysis, with the GIL released while they compute. python/mvdc/runs.py wraps their results.
+// mvdc.run, mvdc.sweep and mvdc.analyze: run_case (the one closed loop, sim/runner/closed_loop.h,
+// plus its files), its sweeps and the analysis, with the GIL released while they compute.
+// python/mvdc/runs.py wraps their results.
 #include <filesystem>
 
 #include <fmt/format.h>
