@@ -30,8 +30,9 @@ class StepObserver {
 
 class ClosedLoop {
  public:
-  /// Builds the world and resets the controller at the initial pose. Throws std::runtime_error
-  /// for a start that cannot be reached (checked at load, so only for hand-made cases).
+  /// Builds the world and resets the controller at the initial pose; `scenario` must outlive the
+  /// loop. Throws std::runtime_error for a start that cannot be reached (checked at load, so only
+  /// for hand-made cases).
   explicit ClosedLoop(const ScenarioCase& scenario);
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
