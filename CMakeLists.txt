@@ -25,8 +25,8 @@ find_package(yaml-cpp 0.7 REQUIRED)
 find_package(fmt 9 REQUIRED)
 
 add_subdirectory(framework)       # defines mvdc_core (libmvdc.so)
-add_subdirectory(layers)          # adds the built-in node types to mvdc_core
-add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_core
+add_subdirectory(layers)          # defines mvdc_builtins: the built-in node types and their registration
+add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_builtins
 
 if(MVDC_BUILD_SIM)
   add_subdirectory(sim)

@@ -1,7 +1,10 @@
-# install() + exported targets: an outside project does find_package(mvdc) and links mvdc::core.
+# install() + exported targets: an outside project does find_package(mvdc) and links
+# mvdc::builtins (a host that builds graphs of the built-in types; it brings mvdc::core) or only
+# mvdc::core (a plugin, or a host with its own types).
 #
 # Layout under the prefix:
-#   lib/libmvdc.so*                          the core library (framework + built-in types)
+#   lib/libmvdc.so*                          the core library (framework: no type by name)
+#   lib/libmvdc_builtins.so*                 the built-in types and their registration
 #   include/mvdc/{framework,layers,virtual_forces}/*.h
 #                                            mvdc::core's include dir is include/mvdc, so
 #                                            `#include "framework/controller.h"` works as in-tree
@@ -14,7 +17,7 @@ include(CMakePackageConfigHelpers)
 # The public headers use C++20 (std::span): every consumer of mvdc::core compiles as C++20.
 target_compile_features(mvdc_core PUBLIC cxx_std_20)
 
-install(TARGETS mvdc_core EXPORT mvdcTargets
+install(TARGETS mvdc_core mvdc_builtins EXPORT mvdcTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

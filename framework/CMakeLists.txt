@@ -1,7 +1,8 @@
-# mvdc_core (libmvdc.so): the framework plus the built-in layers and virtual forces.
-# Shared, so that plugins and the host share one registry and one copy of every type.
+# mvdc_core (libmvdc.so): the framework, which knows no node or force type by name; the built-in
+# types are mvdc_builtins (layers/CMakeLists.txt), above it. Shared, so that plugins and the host
+# share one copy of every framework symbol. tests/scripts/core_layering_test.sh keeps framework/
+# from including layers/, virtual_forces/ or sim/.
 add_library(mvdc_core SHARED
-  builtins.cc
   config_node.cc
   controller.cc
   diagnostics.cc

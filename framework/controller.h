@@ -1,6 +1,6 @@
 // The hardware-neutral real-time API: one graph, one preallocated state, one step per period.
 //
-//   auto graph = mvdc::load_graph_file("graphs/mvdfc.yaml");   // not real-time
+//   auto graph = mvdc::load_graph_file("graphs/mvdfc.yaml", mvdc::builtin_registry());  // layers/builtins.h; not real-time
 //   mvdc::Controller controller(graph, /*joints=*/7);           // allocates everything
 //   controller.reset(robot);                                    // at the start of a task
 //   // in the 1 kHz torque callback:

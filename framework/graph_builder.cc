@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -127,135 +128,149 @@ std::vector<std::string> cycle_from(const std::vector<NodeDraft>& drafts, int st
   return {};
 }
 
-}  // namespace
-
-std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir,
-                                         Diagnostics& diagnostics) {
-  const std::size_t errors_before = diagnostics.size();
-  MappingReader top(root, diagnostics);
-  if (!top.ok()) return nullptr;
-  top.allow("description");
-
-  // axes and control period
+// The whole graph as read, passed from phase to phase.
+struct GraphDraft {
   std::vector<std::string> axis_names;
-  if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]")) axis_names = read_axes(*axes_node, diagnostics);
-  double control_period = 0.001;
-  if (auto period_node = top.take("control_period")) {
-    if (auto v = read_number(*period_node, diagnostics)) {
-      if (*v <= 0.0) diagnostics.error(period_node->mark(), period_node->path(), fmt::format("must be positive, found {:g}", *v));
-      else control_period = *v;
-    }
-  }
-
+  double control_period = 0.001;  // s
   SafetyLimits safety;
-  if (auto safety_node = top.take("safety")) read_safety_limits(*safety_node, safety, diagnostics);
-
-  // plugins first, so their types are known to the nodes
   // declared before the registry so that, on every return path, the registry (holding plugin
   // code) and every object built from it are destroyed before the plugins are unloaded
   std::vector<std::shared_ptr<PluginLibrary>> plugins;
-  auto registry_owner = std::make_shared<Registry>(Registry::with_builtins());
-  Registry& registry = *registry_owner;
-  if (auto plugins_node = top.take("plugins")) {
-    if (auto paths = read_string_list(*plugins_node, diagnostics)) {
-      for (std::size_t i = 0; i < paths->size(); ++i) {
-        std::filesystem::path p((*paths)[i]);
-        if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-        try {
-          plugins.push_back(load_plugin(p.lexically_normal().string(), registry));
-        } catch (const std::exception& e) {
-          diagnostics.error(plugins_node->at(i).mark(), plugins_node->at(i).path(), e.what());
-        }
-      }
+  std::shared_ptr<Registry> registry;  // the caller's types plus the plugins'
+  std::optional<ConfigNode> nodes_node;
+  std::vector<NodeDraft> nodes;  // file order
+};
+
+void load_plugins(const ConfigNode& list, const std::string& base_dir, GraphDraft& graph, Diagnostics& diagnostics) {
+  auto paths = read_string_list(list, diagnostics);
+  if (!paths) return;
+  for (std::size_t i = 0; i < paths->size(); ++i) {
+    std::filesystem::path p((*paths)[i]);
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+    try {
+      graph.plugins.push_back(load_plugin(p.lexically_normal().string(), *graph.registry));
+    } catch (const std::exception& e) {
+      diagnostics.error(list.at(i).mark(), list.at(i).path(), e.what());
     }
   }
+}
 
-  // nodes as drafts
-  std::vector<NodeDraft> drafts;
-  auto nodes_node = top.require("nodes", "a mapping from node name to node");
+// Phase 1a: the top-level keys (description, axes, control_period, safety, plugins, nodes).
+// Plugins are loaded here, so that their types are known to the nodes. Returns false when the
+// root is not a mapping.
+bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphDraft& graph,
+                     Diagnostics& diagnostics) {
+  MappingReader top(root, diagnostics);
+  if (!top.ok()) return false;
+  top.allow("description");
+  if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]")) graph.axis_names = read_axes(*axes_node, diagnostics);
+  if (auto period_node = top.take("control_period")) {
+    if (auto v = read_number(*period_node, diagnostics)) {
+      if (*v <= 0.0) diagnostics.error(period_node->mark(), period_node->path(), fmt::format("must be positive, found {:g}", *v));
+      else graph.control_period = *v;
+    }
+  }
+  if (auto safety_node = top.take("safety")) read_safety_limits(*safety_node, graph.safety, diagnostics);
+  if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, graph, diagnostics);
+  graph.nodes_node = top.require("nodes", "a mapping from node name to node");
   top.finish();
-  if (nodes_node) {
-    MappingReader nodes_reader(*nodes_node, diagnostics);
-    if (nodes_reader.ok()) {
-      for (const auto& [key, value] : nodes_node->entries()) {
-        nodes_reader.allow(key.text());
-        NodeDraft draft;
-        draft.name = key.text();
-        draft.config = value;
-        if (!valid_name(draft.name)) {
-          diagnostics.error(key.mark(), key.path(), fmt::format("'{}' is not a valid node name (letters, digits, _)", draft.name));
-        }
-        if (std::any_of(drafts.begin(), drafts.end(), [&](const NodeDraft& d) { return d.name == draft.name; })) {
-          continue;  // duplicate key, already reported by the reader
-        }
-        const std::size_t errors_at_start = diagnostics.size();
-        MappingReader reader(value, diagnostics);
-        if (!reader.ok()) continue;
-        auto type_node = reader.require("type", "a node type");
-        if (type_node) {
-          if (auto type_name = read_string(*type_node, diagnostics)) {
-            draft.type = registry.find_node_type(*type_name);
-            if (!draft.type) {
-              diagnostics.error(type_node->mark(), type_node->path(),
-                                fmt::format("unknown node type '{}'{}; valid types: {}", *type_name,
-                                            did_you_mean(*type_name, registry.node_type_names()),
-                                            join_names(registry.node_type_names())));
-            }
-          }
-        }
-        // the node's axes: the graph's, or a subset
-        draft.axes_node = reader.take("axes");
-        if (draft.axes_node && !axis_names.empty()) {
-          draft.axis_names = read_axes(*draft.axes_node, diagnostics);
-          for (std::size_t i = 0; i < draft.axis_names.size(); ++i) {
-            auto it = std::find(axis_names.begin(), axis_names.end(), draft.axis_names[i]);
-            if (it == axis_names.end()) {
-              diagnostics.error(draft.axes_node->at(i).mark(), draft.axes_node->at(i).path(),
-                                fmt::format("axis '{}' is not an axis of the graph ({})", draft.axis_names[i], join_names(axis_names)));
-              draft.axis_names.clear();
-              break;
-            }
-          }
-        } else {
-          draft.axis_names = axis_names;
-        }
-        for (const auto& a : draft.axis_names) {
-          draft.axis_index.push_back(static_cast<int>(std::find(axis_names.begin(), axis_names.end(), a) - axis_names.begin()));
-        }
-        if (!draft.type || draft.axis_names.empty()) {
-          // without a type or axes nothing else can be checked; still flag unknown structure keys
-          reader.allow("reference");
-          reader.allow("virtual_forces");
-          if (draft.type) for (const auto& p : draft.type->params) reader.allow(p.name);
-          if (draft.type) reader.finish();
-          drafts.push_back(std::move(draft));
-          continue;
-        }
-        const int axes = static_cast<int>(draft.axis_names.size());
-        if (draft.type->role == NodeRole::kSource) {
-          if (auto r = reader.take("reference")) {
-            diagnostics.error(r->mark(), r->path(), fmt::format("a node of type '{}' has no reference", draft.type->name));
-          }
-        } else {
-          draft.reference_node = reader.require("reference", "the node or target this node follows");
-          if (draft.reference_node) {
-            if (auto ref = read_string(*draft.reference_node, diagnostics)) draft.reference_name = *ref;
-          }
-        }
-        if (draft.type->role == NodeRole::kVirtual) {
-          if (auto forces = reader.take("virtual_forces")) read_forces(*forces, registry, axes, draft, diagnostics);
-        }
-        const std::size_t errors_before_params = diagnostics.size();
-        draft.params = read_params(draft.type->params, reader, axes, diagnostics);
-        reader.finish();
-        // the node's own parameters are usable when they and its structure read cleanly
-        draft.clean = diagnostics.size() == errors_before_params && errors_before_params == errors_at_start;
-        drafts.push_back(std::move(draft));
+  return true;
+}
+
+// Phase 1b, one node: its type, axes, reference name, virtual forces and parameters; nothing
+// when its value is not a mapping.
+std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& value, const GraphDraft& graph,
+                     Diagnostics& diagnostics) {
+  const Registry& registry = *graph.registry;
+  const std::vector<std::string>& axis_names = graph.axis_names;
+  NodeDraft draft;
+  draft.name = key.text();
+  draft.config = value;
+  const std::size_t errors_at_start = diagnostics.size();
+  MappingReader reader(value, diagnostics);
+  if (!reader.ok()) return std::nullopt;
+  auto type_node = reader.require("type", "a node type");
+  if (type_node) {
+    if (auto type_name = read_string(*type_node, diagnostics)) {
+      draft.type = registry.find_node_type(*type_name);
+      if (!draft.type) {
+        diagnostics.error(type_node->mark(), type_node->path(),
+                          fmt::format("unknown node type '{}'{}; valid types: {}", *type_name,
+                                      did_you_mean(*type_name, registry.node_type_names()),
+                                      join_names(registry.node_type_names())));
       }
     }
   }
+  // the node's axes: the graph's, or a subset
+  draft.axes_node = reader.take("axes");
+  if (draft.axes_node && !axis_names.empty()) {
+    draft.axis_names = read_axes(*draft.axes_node, diagnostics);
+    for (std::size_t i = 0; i < draft.axis_names.size(); ++i) {
+      auto it = std::find(axis_names.begin(), axis_names.end(), draft.axis_names[i]);
+      if (it == axis_names.end()) {
+        diagnostics.error(draft.axes_node->at(i).mark(), draft.axes_node->at(i).path(),
+                          fmt::format("axis '{}' is not an axis of the graph ({})", draft.axis_names[i], join_names(axis_names)));
+        draft.axis_names.clear();
+        break;
+      }
+    }
+  } else {
+    draft.axis_names = axis_names;
+  }
+  for (const auto& a : draft.axis_names) {
+    draft.axis_index.push_back(static_cast<int>(std::find(axis_names.begin(), axis_names.end(), a) - axis_names.begin()));
+  }
+  if (!draft.type || draft.axis_names.empty()) {
+    // without a type or axes nothing else can be checked; still flag unknown structure keys
+    reader.allow("reference");
+    reader.allow("virtual_forces");
+    if (draft.type) for (const auto& p : draft.type->params) reader.allow(p.name);
+    if (draft.type) reader.finish();
+    return draft;
+  }
+  const int axes = static_cast<int>(draft.axis_names.size());
+  if (draft.type->role == NodeRole::kSource) {
+    if (auto r = reader.take("reference")) {
+      diagnostics.error(r->mark(), r->path(), fmt::format("a node of type '{}' has no reference", draft.type->name));
+    }
+  } else {
+    draft.reference_node = reader.require("reference", "the node or target this node follows");
+    if (draft.reference_node) {
+      if (auto ref = read_string(*draft.reference_node, diagnostics)) draft.reference_name = *ref;
+    }
+  }
+  if (draft.type->role == NodeRole::kVirtual) {
+    if (auto forces = reader.take("virtual_forces")) read_forces(*forces, registry, axes, draft, diagnostics);
+  }
+  const std::size_t errors_before_params = diagnostics.size();
+  draft.params = read_params(draft.type->params, reader, axes, diagnostics);
+  reader.finish();
+  // the node's own parameters are usable when they and its structure read cleanly
+  draft.clean = diagnostics.size() == errors_before_params && errors_before_params == errors_at_start;
+  return draft;
+}
 
-  // resolve references
+// Phase 1b: every node under `nodes:`, in file order.
+void parse_nodes(GraphDraft& graph, Diagnostics& diagnostics) {
+  if (!graph.nodes_node) return;
+  MappingReader nodes_reader(*graph.nodes_node, diagnostics);
+  if (!nodes_reader.ok()) return;
+  for (const auto& [key, value] : graph.nodes_node->entries()) {
+    nodes_reader.allow(key.text());
+    if (!valid_name(key.text())) {
+      diagnostics.error(key.mark(), key.path(), fmt::format("'{}' is not a valid node name (letters, digits, _)", key.text()));
+    }
+    if (std::any_of(graph.nodes.begin(), graph.nodes.end(), [&](const NodeDraft& d) { return d.name == key.text(); })) {
+      continue;  // duplicate key, already reported by the reader
+    }
+    if (auto draft = parse_node(key, value, graph, diagnostics)) graph.nodes.push_back(std::move(*draft));
+  }
+}
+
+// Phase 2: each reference name to a node index; then cycles (each reported once, with the whole
+// cycle) and the dimension of each node against its reference.
+void resolve_references(GraphDraft& graph, Diagnostics& diagnostics) {
+  std::vector<NodeDraft>& drafts = graph.nodes;
   std::vector<std::string> names;
   for (const auto& d : drafts) names.push_back(d.name);
   for (auto& d : drafts) {
@@ -276,7 +291,6 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     }
     d.reference = index;
   }
-  // cycles, each reported once with the whole cycle
   std::vector<bool> on_cycle(drafts.size(), false);
   for (std::size_t i = 0; i < drafts.size(); ++i) {
     if (on_cycle[i]) continue;
@@ -288,7 +302,6 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     diagnostics.error(drafts[i].reference_node->mark(), drafts[i].reference_node->path(),
                       fmt::format("reference cycle: {}", text));
   }
-  // dimension of each node against its reference
   for (const auto& d : drafts) {
     if (d.reference < 0 || d.axis_names.empty()) continue;
     const NodeDraft& ref = drafts[static_cast<std::size_t>(d.reference)];
@@ -298,37 +311,44 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
                       fmt::format("dimension mismatch: node '{}' has axes [{}] but its reference '{}' has axes [{}]",
                                   d.name, join_names(d.axis_names), ref.name, join_names(ref.axis_names)));
   }
-  if (nodes_node && nodes_node->is_map()) {
-    const bool has_command = std::any_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) {
-      return d.type && d.type->role == NodeRole::kCommand;
-    });
-    const bool all_typed = std::all_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) { return d.type != nullptr; });
-    if (!drafts.empty() && !has_command && all_typed) {
-      diagnostics.error(nodes_node->mark(), nodes_node->path(),
-                        "the graph has no command node (type impedance) to turn its motion into torque");
-    }
-    if (drafts.empty()) diagnostics.error(nodes_node->mark(), nodes_node->path(), "the graph has no nodes");
-  }
-  if (diagnostics.size() != errors_before) {
-    // still run the type-specific checks of every node and force that read cleanly, so all the
-    // errors of a file come out in one pass; nothing is kept
-    for (NodeDraft& d : drafts) {
-      if (!d.type || d.axis_names.empty()) continue;
-      if (d.clean) {
-        BuildContext ctx{d.params, d.axis_names, control_period, diagnostics, d.config, d.name};
-        auto discarded = d.type->make(ctx);
-      }
-      for (auto& f : d.forces) {
-        if (!f.clean) continue;
-        const std::string full = d.name + "." + f.label;
-        BuildContext fctx{f.params, d.axis_names, control_period, diagnostics, f.config, full};
-        auto discarded = f.type->make(fctx);
-      }
-    }
-    return nullptr;
-  }
+}
 
-  // evaluation order: by depth from the sources, file order within a depth
+// Phase 3, check: the graph as a whole has nodes and a command node.
+void check_graph_shape(const GraphDraft& graph, Diagnostics& diagnostics) {
+  if (!graph.nodes_node || !graph.nodes_node->is_map()) return;
+  const std::vector<NodeDraft>& drafts = graph.nodes;
+  const bool has_command = std::any_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) {
+    return d.type && d.type->role == NodeRole::kCommand;
+  });
+  const bool all_typed = std::all_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) { return d.type != nullptr; });
+  if (!drafts.empty() && !has_command && all_typed) {
+    diagnostics.error(graph.nodes_node->mark(), graph.nodes_node->path(),
+                      "the graph has no command node (type impedance) to turn its motion into torque");
+  }
+  if (drafts.empty()) diagnostics.error(graph.nodes_node->mark(), graph.nodes_node->path(), "the graph has no nodes");
+}
+
+// Phase 3, check (a graph with errors): the type-specific checks of every node and force that
+// read cleanly, so that all the errors of a file come out in one pass; nothing is kept.
+void check_types_only(GraphDraft& graph, Diagnostics& diagnostics) {
+  for (NodeDraft& d : graph.nodes) {
+    if (!d.type || d.axis_names.empty()) continue;
+    if (d.clean) {
+      BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name};
+      auto discarded = d.type->make(ctx);
+    }
+    for (auto& f : d.forces) {
+      if (!f.clean) continue;
+      const std::string full = d.name + "." + f.label;
+      BuildContext fctx{f.params, d.axis_names, graph.control_period, diagnostics, f.config, full};
+      auto discarded = f.type->make(fctx);
+    }
+  }
+}
+
+// Phase 4: the evaluation order, by depth from the sources, file order within a depth (the
+// references resolve and have no cycle). Returns draft indices.
+std::vector<int> evaluation_order(const std::vector<NodeDraft>& drafts) {
   std::vector<int> depth(drafts.size(), 0);
   for (std::size_t i = 0; i < drafts.size(); ++i) {
     for (int at = drafts[i].reference; at >= 0; at = drafts[static_cast<std::size_t>(at)].reference) ++depth[i];
@@ -336,13 +356,17 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   std::vector<int> order(drafts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)]; });
-  std::vector<int> position(drafts.size());
-  for (std::size_t k = 0; k < order.size(); ++k) position[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  return order;
+}
 
-  // construct
+// Phase 5: every node and force built by its type's factory, in evaluation order; references
+// become positions in that order. A factory that fails has reported to `diagnostics`.
+std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& order, Diagnostics& diagnostics) {
+  std::vector<int> position(graph.nodes.size());
+  for (std::size_t k = 0; k < order.size(); ++k) position[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
   std::vector<GraphNode> nodes;
   for (int index : order) {
-    NodeDraft& d = drafts[static_cast<std::size_t>(index)];
+    NodeDraft& d = graph.nodes[static_cast<std::size_t>(index)];
     GraphNode node;
     node.name = d.name;
     node.type = d.type->name;
@@ -351,14 +375,14 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     node.axis_index = d.axis_index;
     node.axis_names = d.axis_names;
     node.mark = d.config.mark();
-    BuildContext ctx{d.params, d.axis_names, control_period, diagnostics, d.config, d.name};
+    BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name};
     node.impl = d.type->make(ctx);
     for (auto& f : d.forces) {
       GraphForce force;
       force.label = f.label;
       force.type = f.type->name;
       const std::string full = d.name + "." + f.label;
-      BuildContext fctx{f.params, d.axis_names, control_period, diagnostics, f.config, full};
+      BuildContext fctx{f.params, d.axis_names, graph.control_period, diagnostics, f.config, full};
       force.impl = f.type->make(fctx);
       force.params = std::move(f.params);
       if (force.impl) node.forces.push_back(std::move(force));
@@ -366,25 +390,45 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     node.params = std::move(d.params);
     if (node.impl) nodes.push_back(std::move(node));
   }
-  if (diagnostics.size() != errors_before) return nullptr;
-  return std::make_shared<const Graph>(std::move(plugins), std::move(registry_owner), axis_names, control_period, std::move(nodes),
-                                       root.file() ? *root.file() : std::string(), std::move(safety));
+  return nodes;
 }
 
-std::shared_ptr<const Graph> load_graph_file(const std::string& path) {
+}  // namespace
+
+std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
+                                         Diagnostics& diagnostics) {
+  const std::size_t errors_before = diagnostics.size();
+  GraphDraft graph;
+  graph.registry = std::make_shared<Registry>(types);
+  if (!parse_top_level(root, base_dir, graph, diagnostics)) return nullptr;
+  parse_nodes(graph, diagnostics);
+  resolve_references(graph, diagnostics);
+  check_graph_shape(graph, diagnostics);
+  if (diagnostics.size() != errors_before) {
+    check_types_only(graph, diagnostics);
+    return nullptr;
+  }
+  std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
+  if (diagnostics.size() != errors_before) return nullptr;
+  return std::make_shared<const Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
+                                       graph.control_period, std::move(nodes), root.file() ? *root.file() : std::string(),
+                                       std::move(graph.safety));
+}
+
+std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types) {
   ConfigNode root = load_yaml_file(path);
   Diagnostics diagnostics;
   const std::string base = std::filesystem::path(path).parent_path().string();
-  auto graph = build_graph(root, base.empty() ? "." : base, diagnostics);
+  auto graph = build_graph(root, base.empty() ? "." : base, types, diagnostics);
   diagnostics.throw_if_any();
   return graph;
 }
 
-std::shared_ptr<const Graph> load_graph_string(const std::string& text, const std::string& name,
+std::shared_ptr<const Graph> load_graph_string(const std::string& text, const Registry& types, const std::string& name,
                                                const std::string& base_dir) {
   ConfigNode root = load_yaml_string(text, name);
   Diagnostics diagnostics;
-  auto graph = build_graph(root, base_dir, diagnostics);
+  auto graph = build_graph(root, base_dir, types, diagnostics);
   diagnostics.throw_if_any();
   return graph;
 }

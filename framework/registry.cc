@@ -12,10 +12,14 @@ void BuildContext::error(std::string_view param, std::string message) const {
   }
 }
 
-Registry Registry::with_builtins() {
-  Registry r;
-  register_builtins(r);
-  return r;
+Registry::Registry(const Registry& other) : origin_(other.origin_) {
+  for (const auto& t : other.node_types_) node_types_.push_back(std::make_unique<NodeType>(*t));
+  for (const auto& t : other.force_types_) force_types_.push_back(std::make_unique<VirtualForceType>(*t));
+}
+
+Registry& Registry::operator=(const Registry& other) {
+  if (this != &other) *this = Registry(other);
+  return *this;
 }
 
 void Registry::add_node_type(NodeType type) {

@@ -1,5 +1,6 @@
-// The registry of node and virtual-force types: built-ins are registered explicitly
-// (register_builtins), plugins add theirs from a shared library (plugin_loader.h).
+// The registry of node and virtual-force types. The core knows no type: the built-ins are added
+// by register_builtins (layers/builtins.h, library mvdc_builtins, above the core), plugins add
+// theirs from a shared library (plugin_loader.h).
 #pragma once
 
 #include <functional>
@@ -57,8 +58,14 @@ class DuplicateTypeError : public std::invalid_argument {
 
 class Registry {
  public:
-  /// A registry with every built-in type.
-  static Registry with_builtins();
+  Registry() = default;
+  /// Copies every type (a graph extends a copy of its caller's registry with its plugins'). A
+  /// plugin's types are only usable while that plugin is loaded.
+  Registry(const Registry& other);
+  Registry& operator=(const Registry& other);
+  Registry(Registry&&) noexcept = default;
+  Registry& operator=(Registry&&) noexcept = default;
+  ~Registry() = default;
 
   void add_node_type(NodeType type);                 ///< throws DuplicateTypeError
   void add_virtual_force_type(VirtualForceType type); ///< throws DuplicateTypeError
@@ -78,8 +85,5 @@ class Registry {
   std::vector<std::unique_ptr<VirtualForceType>> force_types_;
   std::string origin_ = "built-in";
 };
-
-/// Registers every built-in node and virtual-force type (explicit, no static registration).
-void register_builtins(Registry& registry);
 
 }  // namespace mvdc

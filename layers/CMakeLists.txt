@@ -1,1 +1,9 @@
-target_sources(mvdc_core PRIVATE damping.cc impedance.cc target.cc virtual_dynamics.cc)
+# mvdc_builtins (libmvdc_builtins.so, mvdc::builtins): the built-in node types (here), the built-in
+# virtual forces (virtual_forces/CMakeLists.txt adds them) and their registration (builtins.cc),
+# above mvdc_core. Shared, so that a host and the plugins it loads see one copy of each type.
+add_library(mvdc_builtins SHARED builtins.cc damping.cc impedance.cc target.cc virtual_dynamics.cc)
+add_library(mvdc::builtins ALIAS mvdc_builtins)
+set_target_properties(mvdc_builtins PROPERTIES OUTPUT_NAME mvdc_builtins VERSION ${PROJECT_VERSION}
+                                               SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME builtins)
+target_link_libraries(mvdc_builtins PUBLIC mvdc_core)
+mvdc_set_warnings(mvdc_builtins)

@@ -22,6 +22,7 @@ packages=(
   gnuplot-nox       # plots of simulation results (no X11)
   fonts-dejavu-core # a font for the text in gnuplot's PNG plots
   clang             # clang 14: libFuzzer harnesses and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
+  clang-format      # clang-format 14: scripts/format.sh (the tree's .clang-format)
   libclang-rt-14-dev # clang's libFuzzer, ASan and UBSan runtimes
   python3-dev       # Python 3.11 headers: the Python module mvdc (python/)
   pybind11-dev      # pybind11 2.10 headers and CMake package: the Python module's bindings

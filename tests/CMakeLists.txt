@@ -12,6 +12,7 @@ function(mvdc_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(support)  # shared helpers: fixtures, metric(), the counting allocator
 add_subdirectory(framework)
 add_subdirectory(layers)
 add_subdirectory(virtual_forces)

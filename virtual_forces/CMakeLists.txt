@@ -1,1 +1,1 @@
-target_sources(mvdc_core PRIVATE delayed_external_force.cc force_error_integral.cc proximity_force.cc)
+target_sources(mvdc_builtins PRIVATE delayed_external_force.cc force_error_integral.cc proximity_force.cc)

@@ -9,6 +9,7 @@
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
 #include "framework/plugin_loader.h"
+#include "layers/builtins.h"
 #include "python/src/bindings.h"
 #include "python/src/graph_handle.h"
 #include "python/src/numpy_convert.h"
@@ -77,7 +78,7 @@ py::list node_list(const Graph& graph) {
 // A graph file with `--set`-style overrides applied before validation (as `mvdc run --set` does
 // for a scenario); every error, the overrides' included, in one ConfigError.
 std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const std::vector<std::string>& sets) {
-  if (sets.empty()) return load_graph_file(path);
+  if (sets.empty()) return load_graph_file(path, builtin_registry());
   ConfigNode root = load_yaml_file(path);
   auto marks = std::make_shared<MarkOverrides>();
   Diagnostics diagnostics;
@@ -91,7 +92,7 @@ std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const
   diagnostics.throw_if_any();
   root = root.with_overrides(marks);
   const std::string base = std::filesystem::path(path).parent_path().string();
-  auto graph = build_graph(root, base.empty() ? "." : base, diagnostics);
+  auto graph = build_graph(root, base.empty() ? "." : base, builtin_registry(), diagnostics);
   diagnostics.throw_if_any();
   return graph;
 }
@@ -153,7 +154,7 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
           out["kind"] = "scenario";
           out["cases"] = names;
         } else {
-          const auto graph = load_graph_file(path);
+          const auto graph = load_graph_file(path, builtin_registry());
           out["kind"] = "graph";
           out["nodes"] = graph->nodes().size();
         }
@@ -176,8 +177,8 @@ loading one here checks it (ABI version, entry points, type names) and lists wha
 
   m.def("_load_plugin", [](const std::string& path) {
         auto handle = std::make_unique<PluginHandle>();
-        handle->registry = std::make_shared<Registry>(Registry::with_builtins());
-        const Registry builtins = Registry::with_builtins();
+        handle->registry = std::make_shared<Registry>(builtin_registry());
+        const Registry& builtins = builtin_registry();
         handle->library = load_plugin(path, *handle->registry);
         for (const auto& name : handle->registry->node_type_names()) {
           if (!builtins.find_node_type(name)) handle->node_types.push_back(name);

@@ -18,6 +18,7 @@
 #include "framework/graph_printer.h"
 #include "framework/plugin_api.h"
 #include "framework/reference_doc.h"
+#include "layers/builtins.h"
 #include "sim/analysis/commands.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
@@ -66,7 +67,7 @@ int validate(const std::vector<std::string>& files, bool werror) {
         std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case" : " cases")
                   << (warnings.empty() ? ")\n" : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
       } else {
-        auto graph = mvdc::load_graph_file(file);
+        auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry());
         std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
       }
     } catch (const mvdc::ConfigError& e) {
@@ -87,7 +88,7 @@ int print_graph(const std::string& file, bool dot) {
     throw mvdc::ConfigError({mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
                                               "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
   }
-  auto graph = mvdc::load_graph_file(file);
+  auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry());
   std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
   return 0;
 }
@@ -326,7 +327,7 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return validate(validate_files, werror);
     if (*graph_cmd) return print_graph(graph_file, dot);
     if (*reference_cmd) {
-      std::cout << mvdc::yaml_reference_markdown(mvdc::Registry::with_builtins());
+      std::cout << mvdc::yaml_reference_markdown(mvdc::builtin_registry());
       return 0;
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror);

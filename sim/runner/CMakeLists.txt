@@ -16,6 +16,6 @@ add_library(mvdc_runner STATIC
   sweep.cc
   trace_writer.cc
 )
-target_link_libraries(mvdc_runner PUBLIC mvdc_sim mvdc_core)
+target_link_libraries(mvdc_runner PUBLIC mvdc_sim mvdc_builtins)
 target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})
 mvdc_set_warnings(mvdc_runner)

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "framework/graph_builder.h"
+#include "layers/builtins.h"
 #include "sim/runner/overrides.h"
 #include "sim/runner/robot_spec.h"
 #include "sim/runner/runner.h"
@@ -444,10 +445,10 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.require("controller", "a graph file path or an inline graph")) {
     if (n->is_scalar()) {
       if (t.controller_file) {
-        c.graph = build_graph(*t.controller_file, base_dir_of(*t.controller_file->file()), d);
+        c.graph = build_graph(*t.controller_file, base_dir_of(*t.controller_file->file()), builtin_registry(), d);
       }
     } else {
-      c.graph = build_graph(*n, base_dir_of(path), d);
+      c.graph = build_graph(*n, base_dir_of(path), builtin_registry(), d);
     }
   }
   if (c.graph) {

@@ -4,17 +4,17 @@
 # mvdc_bench_check asserts anything (zero allocations per step, bitwise-equal outputs).
 find_package(benchmark REQUIRED)
 
-# the counting allocator must be linked into each executable (it replaces operator new)
-add_executable(mvdc_bench_check bench_check.cc alloc_counter.cc)
-target_link_libraries(mvdc_bench_check PRIVATE mvdc_core)
+# the counting allocator (tests/support) must be linked into each executable (it replaces operator new)
+add_executable(mvdc_bench_check bench_check.cc)
+target_link_libraries(mvdc_bench_check PRIVATE mvdc_builtins mvdc_test_counting_allocator)
 
-add_executable(mvdc_bench_graph bench_graph.cc alloc_counter.cc)
-target_link_libraries(mvdc_bench_graph PRIVATE mvdc_core benchmark::benchmark)
+add_executable(mvdc_bench_graph bench_graph.cc)
+target_link_libraries(mvdc_bench_graph PRIVATE mvdc_builtins mvdc_test_counting_allocator benchmark::benchmark)
 
 set(_mvdc_bench_targets mvdc_bench_check mvdc_bench_graph)
 if(MVDC_BUILD_SIM)
-  add_executable(mvdc_bench_sim bench_sim.cc alloc_counter.cc)
-  target_link_libraries(mvdc_bench_sim PRIVATE mvdc_runner mvdc_sim mvdc_core benchmark::benchmark)
+  add_executable(mvdc_bench_sim bench_sim.cc)
+  target_link_libraries(mvdc_bench_sim PRIVATE mvdc_runner mvdc_sim mvdc_builtins mvdc_test_counting_allocator benchmark::benchmark)
   list(APPEND _mvdc_bench_targets mvdc_bench_sim)
 endif()
 

@@ -32,9 +32,9 @@ int main() {
   using namespace mvdc::bench;
   bool ok = true;
   // the checks can fail: the counter sees the framework's allocations (libmvdc.so) ...
-  const std::uint64_t before = allocations();
+  const std::uint64_t before = mvdc::test::operator_new_calls();
   const auto graph = graph_2d();
-  if (allocations() == before) {
+  if (mvdc::test::operator_new_calls() == before) {
     std::printf("self-test: the counting allocator saw no allocation while a graph was built\n");
     ok = false;
   }

@@ -41,7 +41,7 @@ void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, Han
   Controller controller(graph, J);
   controller.reset(in.front().robot);
   std::size_t k = 0;
-  const std::uint64_t before = allocations();
+  const std::uint64_t before = mvdc::test::operator_new_calls();
   for (auto _ : state) {
     const Sample<N, J>& s = in[k];
     k = (k + 1) & (kSamples - 1);
@@ -50,7 +50,7 @@ void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, Han
     benchmark::ClobberMemory();
   }
   state.counters["allocs_per_step"] =
-      static_cast<double>(allocations() - before) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+      static_cast<double>(mvdc::test::operator_new_calls() - before) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
 }
 
 template <int N, int J, class Hand>

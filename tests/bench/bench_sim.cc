@@ -25,7 +25,7 @@
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
 #include "sim/simulation.h"
-#include "tests/bench/alloc_counter.h"
+#include "tests/support/counting_allocator.h"
 #include "tests/bench/report.h"
 
 namespace {
@@ -228,11 +228,11 @@ void set_counters(benchmark::State& state, std::uint64_t allocations_before) {
   const double steps = static_cast<double>(paper_steps());
   const double iterations = static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
   state.counters["sim_ms"] = steps;  // simulated milliseconds per iteration (1 ms control period)
-  state.counters["allocs_per_step"] = static_cast<double>(allocations() - allocations_before) / iterations / steps;
+  state.counters["allocs_per_step"] = static_cast<double>(mvdc::test::operator_new_calls() - allocations_before) / iterations / steps;
 }
 
 void bare_bullet(benchmark::State& state) {
-  const std::uint64_t before = allocations();
+  const std::uint64_t before = mvdc::test::operator_new_calls();
   double force = 0.0;
   for (auto _ : state) {
     BareLoop loop;
@@ -245,7 +245,7 @@ void bare_bullet(benchmark::State& state) {
 
 void simulation_pd(benchmark::State& state) {
   const sim::ScenarioCase& c = paper_case();
-  const std::uint64_t before = allocations();
+  const std::uint64_t before = mvdc::test::operator_new_calls();
   for (auto _ : state) {
     sim::SimulationConfig config;
     config.control_dt = c.control_period;
@@ -275,7 +275,7 @@ void run_case(benchmark::State& state, bool csv) {
   sim::RunOptions options;
   options.write_plot = false;  // gnuplot is a separate process (about 0.1 s); not part of logging
   if (csv) options.case_dir = scratch("run_case").string();
-  const std::uint64_t before = allocations();
+  const std::uint64_t before = mvdc::test::operator_new_calls();
   for (auto _ : state) {
     const sim::RunResult r = sim::run_case(paper_case(), options);
     benchmark::DoNotOptimize(r.steps);

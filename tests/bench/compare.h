@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "tests/bench/alloc_counter.h"
+#include "tests/support/counting_allocator.h"
 #include "tests/bench/fixtures.h"
 
 namespace mvdc::bench {
@@ -63,9 +63,9 @@ CompareResult compare_with_hand(const std::shared_ptr<const Graph>& graph, Hand&
     double dt = 0.001;
     if (vary_dt && k % 50 == 49) dt = 0.002;
     if (vary_dt && k % 211 == 210) dt = 0.0015;
-    const std::uint64_t before = allocations();
+    const std::uint64_t before = mvdc::test::operator_new_calls();
     const ControlOutput& out = controller.step(s.robot, s.sensors, dt);
-    r.allocations += allocations() - before;
+    r.allocations += mvdc::test::operator_new_calls() - before;
     const auto& h = hand.step(s.hand, dt);
     r.steps = k + 1;
     if (out.faults != h.faults) {

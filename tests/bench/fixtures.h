@@ -15,6 +15,7 @@
 
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
+#include "layers/builtins.h"
 #include "tests/bench/hand_mvdfc.h"
 
 namespace mvdc::bench {
@@ -121,9 +122,9 @@ nodes:
     damping: [[140, 5, 1], [5, 135, 2], [1, 2, 150]]
 )";
 
-inline std::shared_ptr<const Graph> graph_2d() { return load_graph_file(graph_2d_path()); }
-inline std::shared_ptr<const Graph> graph_3d() { return load_graph_string(kGraph3d, "<bench 3-D graph>"); }
-inline std::shared_ptr<const Graph> graph_3d_full() { return load_graph_string(kGraph3dFull, "<bench 3-D full graph>"); }
+inline std::shared_ptr<const Graph> graph_2d() { return load_graph_file(graph_2d_path(), builtin_registry()); }
+inline std::shared_ptr<const Graph> graph_3d() { return load_graph_string(kGraph3d, builtin_registry(), "<bench 3-D graph>"); }
+inline std::shared_ptr<const Graph> graph_3d_full() { return load_graph_string(kGraph3dFull, builtin_registry(), "<bench 3-D full graph>"); }
 
 /// The hand-written twins' parameters: the same numbers as the YAML above.
 inline HandParams<2> hand_params_2d() {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/framework/test_support.h"
+#include "tests/support/controller_fixtures.h"
 
 namespace mvdc {
 namespace {

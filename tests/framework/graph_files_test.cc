@@ -15,6 +15,7 @@
 
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
+#include "layers/builtins.h"
 
 namespace mvdc {
 namespace {
@@ -65,7 +66,7 @@ TEST_F(InSourceDir, EveryGraphFileLoads) {
     SCOPED_TRACE(f);
     std::shared_ptr<const Graph> graph;
     try {
-      graph = load_graph_file(f);
+      graph = load_graph_file(f, builtin_registry());
     } catch (const ConfigError& e) {
       ADD_FAILURE() << e.what();
       continue;
@@ -85,7 +86,7 @@ TEST_F(InSourceDir, EveryGraphFileLoads) {
 }
 
 TEST_F(InSourceDir, MvdfcGraphHasThePaperStructure) {
-  auto graph = load_graph_file("graphs/mvdfc.yaml");
+  auto graph = load_graph_file("graphs/mvdfc.yaml", builtin_registry());
   ASSERT_EQ(graph->nodes().size(), 4u);
   EXPECT_EQ(graph->nodes()[0].name, "target");
   EXPECT_EQ(graph->nodes()[1].name, "force_control");
@@ -129,7 +130,7 @@ TEST_P(BadYaml, ReportsExactlyTheExpectedErrors) {
   }
   std::string actual;
   try {
-    load_graph_file(file);
+    load_graph_file(file, builtin_registry());
     actual = "<loaded without error>";
   } catch (const ConfigError& e) {
     actual = e.what();
@@ -150,7 +151,7 @@ TEST(BadYamlCorpus, IsLargeEnough) { EXPECT_GE(bad_cases().size(), 30u); }
 
 TEST(GraphFile, MissingFileIsAConfigError) {
   try {
-    load_graph_file("no/such/graph.yaml");
+    load_graph_file("no/such/graph.yaml", builtin_registry());
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "no/such/graph.yaml: error: cannot open file");

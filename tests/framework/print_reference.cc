@@ -2,8 +2,9 @@
 #include <iostream>
 
 #include "framework/reference_doc.h"
+#include "layers/builtins.h"
 
 int main() {
-  std::cout << mvdc::yaml_reference_markdown(mvdc::Registry::with_builtins());
+  std::cout << mvdc::yaml_reference_markdown(mvdc::builtin_registry());
   return 0;
 }

@@ -1,8 +1,7 @@
-// Real-time: Controller::step performs no heap allocation. This executable replaces every global
-// operator new / delete (plain, array, nothrow, aligned, sized) and, on glibc, malloc / calloc /
-// realloc / free / aligned allocators (Eigen allocates through malloc, not operator new) with
-// counting versions; counting is switched on only around the step loop. It is its own executable so
-// that the override touches no other test.
+// Real-time: Controller::step performs no heap allocation. This executable links the counting
+// allocator (tests/support/counting_allocator.h: every operator new and, on glibc, the malloc
+// family); the counts are taken around the step loop. It is its own executable so that the
+// override touches no other test.
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -11,79 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/framework/test_support.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_malloc_calls{0};
-
-void count_new() {
-  if (g_counting.load(std::memory_order_relaxed)) g_new_calls.fetch_add(1, std::memory_order_relaxed);
-}
-
-void* checked(void* p) {
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-
-void* aligned(std::size_t size, std::align_val_t al) {
-  const std::size_t a = static_cast<std::size_t>(al);
-  void* p = nullptr;
-  if (posix_memalign(&p, a < sizeof(void*) ? sizeof(void*) : a, size ? size : 1) != 0) return nullptr;
-  return p;
-}
-}  // namespace
-
-// ---- operator new / delete, every replaceable form ----
-void* operator new(std::size_t n) { count_new(); return checked(std::malloc(n ? n : 1)); }
-void* operator new[](std::size_t n) { count_new(); return checked(std::malloc(n ? n : 1)); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { count_new(); return std::malloc(n ? n : 1); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { count_new(); return std::malloc(n ? n : 1); }
-void* operator new(std::size_t n, std::align_val_t a) { count_new(); return checked(aligned(n, a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { count_new(); return checked(aligned(n, a)); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { count_new(); return aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { count_new(); return aligned(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-
-// ---- the C allocator (glibc: the __libc_ entry points are the real implementation) ----
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-
-static void count_malloc() {
-  if (g_counting.load(std::memory_order_relaxed)) g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
-}
-void* malloc(std::size_t n) { count_malloc(); return __libc_malloc(n); }
-void* calloc(std::size_t n, std::size_t m) { count_malloc(); return __libc_calloc(n, m); }
-void* realloc(void* p, std::size_t n) { count_malloc(); return __libc_realloc(p, n); }
-void free(void* p) { __libc_free(p); }
-void* memalign(std::size_t a, std::size_t n) { count_malloc(); return __libc_memalign(a, n); }
-void* aligned_alloc(std::size_t a, std::size_t n) { count_malloc(); return __libc_memalign(a, n); }
-int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  count_malloc();
-  void* p = __libc_memalign(a, n);
-  if (!p) return ENOMEM;
-  *out = p;
-  return 0;
-}
-}
-#endif
+#include "layers/builtins.h"
+#include "tests/support/controller_fixtures.h"
+#include "tests/support/counting_allocator.h"
 
 namespace mvdc {
 namespace {
@@ -212,7 +141,7 @@ std::vector<Input> make_inputs(int axes, int joints) {
 }
 
 struct Counts {
-  long news, mallocs;
+  std::uint64_t news, mallocs;
   std::uint32_t faults_seen;
   bool active_seen;
 };
@@ -224,53 +153,48 @@ Counts run_counting(const std::shared_ptr<const Graph>& graph, int joints, const
   const std::size_t obs = observable ? test::observable_index(*graph, observable) : 0;
   std::uint32_t faults = 0;
   bool active = false;
-  g_new_calls = 0;
-  g_malloc_calls = 0;
-  g_counting = true;
+  const test::AllocationCount count;
   for (const Input& in : inputs) {
     const ControlOutput& out = controller.step(in.robot, in.sensors, in.dt);
     faults |= out.faults;
     if (observable && controller.state().observables[obs] != 0.0) active = true;
   }
-  g_counting = false;
-  return {g_new_calls.load(), g_malloc_calls.load(), faults, active};
+  return {count.news(), count.mallocs(), faults, active};
 }
 
 TEST(Realtime, CountingAllocatorSeesAllocationsOutsideTheLoop) {
-  g_new_calls = 0;
-  g_malloc_calls = 0;
-  g_counting = true;
+  const test::AllocationCount count;
   auto* p = new std::vector<double>(100);
   void* q = std::malloc(64);
-  g_counting = false;
+  const std::uint64_t news = count.news(), mallocs = count.mallocs();
   delete p;
   std::free(q);
-  EXPECT_GE(g_new_calls.load(), 2);
+  EXPECT_GE(news, 2u);
 #if defined(__GLIBC__)
-  EXPECT_GE(g_malloc_calls.load(), 3);
+  EXPECT_GE(mallocs, 3u);
 #endif
 }
 
 TEST(Realtime, MvdfcGraphStepAllocatesNothing) {
-  auto graph = load_graph_file(std::string(MVDC_SOURCE_DIR) + "/graphs/mvdfc.yaml");
+  auto graph = load_graph_file(std::string(MVDC_SOURCE_DIR) + "/graphs/mvdfc.yaml", builtin_registry());
   const Counts c = run_counting(graph, 2, "force_control.force_error_integral.active.z");
-  EXPECT_EQ(c.news, 0);
-  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_EQ(c.news, 0u);
+  EXPECT_EQ(c.mallocs, 0u);
   EXPECT_TRUE(c.active_seen) << "the integral should have switched on";
   EXPECT_EQ(c.faults_seen, kFaultBadPeriod | kFaultBadForceSignal) << "the bad inputs were exercised";
 }
 
 TEST(Realtime, ProximityFullMatrixExactGraphStepAllocatesNothing) {
   const Counts c = run_counting(graph_from(kRich), 3, "force_control.force_error_integral.active.z");
-  EXPECT_EQ(c.news, 0);
-  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_EQ(c.news, 0u);
+  EXPECT_EQ(c.mallocs, 0u);
   EXPECT_TRUE(c.active_seen);
 }
 
 TEST(Realtime, OrientationHoldGraphStepAllocatesNothing) {
   const Counts c = run_counting(graph_from(kOrientation), 4, nullptr);
-  EXPECT_EQ(c.news, 0);
-  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_EQ(c.news, 0u);
+  EXPECT_EQ(c.mallocs, 0u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/reference_doc.h"
+#include "layers/builtins.h"
 
 namespace mvdc {
 namespace {
@@ -17,12 +18,12 @@ TEST(ReferenceDoc, CommittedFileIsCurrent) {
   ASSERT_TRUE(in) << "missing " << path;
   std::ostringstream text;
   text << in.rdbuf();
-  EXPECT_EQ(text.str(), yaml_reference_markdown(Registry::with_builtins()))
+  EXPECT_EQ(text.str(), yaml_reference_markdown(builtin_registry()))
       << "regenerate: mvdc reference > docs/yaml-reference.md";
 }
 
 TEST(ReferenceDoc, ListsEveryTypeAndKey) {
-  const Registry r = Registry::with_builtins();
+  const Registry r = builtin_registry();
   const std::string doc = yaml_reference_markdown(r);
   for (const auto& t : r.node_types()) {
     EXPECT_NE(doc.find("### `" + t->name + "`"), std::string::npos) << t->name;

@@ -6,12 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "framework/registry.h"
+#include "layers/builtins.h"
 
 namespace mvdc {
 namespace {
 
 TEST(Registry, EveryBuiltinIsRegistered) {
-  const Registry r = Registry::with_builtins();
+  const Registry r = builtin_registry();
   EXPECT_EQ(r.node_type_names(), (std::vector<std::string>{"target", "virtual_dynamics", "impedance"}));
   EXPECT_EQ(r.virtual_force_type_names(),
             (std::vector<std::string>{"delayed_external_force", "force_error_integral", "proximity"}));
@@ -37,7 +38,7 @@ TEST(Registry, EveryBuiltinIsRegistered) {
 }
 
 TEST(Registry, DuplicateNodeTypeThrows) {
-  Registry r = Registry::with_builtins();
+  Registry r = builtin_registry();
   NodeType t;
   t.name = "virtual_dynamics";
   try {
@@ -64,7 +65,7 @@ TEST(Registry, DuplicateVirtualForceTypeNamesTheFirstOrigin) {
   }
   EXPECT_EQ(r.find_virtual_force_type("spring")->origin, "plugins/libfirst.so");
   // registering the built-ins into a registry that has them already fails the same way
-  Registry twice = Registry::with_builtins();
+  Registry twice = builtin_registry();
   EXPECT_THROW(register_builtins(twice), DuplicateTypeError);
 }
 

@@ -3,7 +3,7 @@
 # MVDC_FUZZ=ON and clang only: the libFuzzer harnesses (scripts/fuzz.sh configures the whole tree
 # with -fsanitize=fuzzer-no-link,address,undefined so that the libraries are instrumented too).
 add_library(mvdc_fuzz_targets STATIC targets.cc)
-target_link_libraries(mvdc_fuzz_targets PUBLIC mvdc_core)
+target_link_libraries(mvdc_fuzz_targets PUBLIC mvdc_builtins)
 target_include_directories(mvdc_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})
 if(MVDC_BUILD_SIM)
   target_link_libraries(mvdc_fuzz_targets PUBLIC mvdc_runner)

@@ -19,6 +19,7 @@
 #include "framework/graph_printer.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
+#include "layers/builtins.h"
 
 #ifdef MVDC_FUZZ_WITH_SIM
 #include "sim/runner/overrides.h"
@@ -123,7 +124,7 @@ const std::string& fixture_dir() {
 Result check_graph(std::string_view input) {
   if (mentions(input, "plugins")) return {Outcome::kSkipped, "mentions plugins"};
   return guard([&] {
-    auto graph = load_graph_string(std::string(input), "<fuzz>", fixture_dir());
+    auto graph = load_graph_string(std::string(input), builtin_registry(), "<fuzz>", fixture_dir());
     if (!graph) throw std::logic_error("load_graph_string returned null without a ConfigError");
     (void)graph_to_text(*graph);
     (void)graph_to_dot(*graph);

@@ -32,11 +32,11 @@ run() {  # run LOG COMMAND...: quiet unless it fails
 echo "== install into $prefix"
 run "$tmp/install.log" "$cmake" --install "$build" --prefix "$prefix"
 for f in lib/cmake/mvdc/mvdcConfig.cmake lib/cmake/mvdc/mvdcTargets.cmake include/mvdc/framework/controller.h \
-         include/mvdc/framework/plugin_api.h include/mvdc/layers/virtual_dynamics.h \
+         include/mvdc/framework/plugin_api.h include/mvdc/layers/virtual_dynamics.h include/mvdc/layers/builtins.h \
          include/mvdc/virtual_forces/force_error_integral.h; do
   [[ -f $prefix/$f ]] || { echo "FAILED: $f is not installed" >&2; exit 1; }
 done
-ls "$prefix"/lib/libmvdc.so* >/dev/null
+ls "$prefix"/lib/libmvdc.so* "$prefix"/lib/libmvdc_builtins.so* >/dev/null
 
 # Only the temporary prefix may provide mvdc: no package registries, no build tree.
 configure() {  # configure SOURCE BINARY

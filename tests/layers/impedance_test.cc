@@ -6,7 +6,7 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
-#include "tests/framework/test_support.h"
+#include "tests/support/controller_fixtures.h"
 
 namespace mvdc {
 namespace {

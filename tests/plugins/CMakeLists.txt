@@ -20,7 +20,7 @@ foreach(name IN LISTS _mvdc_test_plugins)
   list(APPEND _mvdc_plugin_paths ${_upper}_PATH="$<TARGET_FILE:mvdc_test_${name}>")
 endforeach()
 
-mvdc_add_test(plugin_tests SOURCES plugin_loading_test.cc LIBS mvdc_core)
+mvdc_add_test(plugin_tests SOURCES plugin_loading_test.cc LIBS mvdc_builtins)
 target_compile_definitions(plugin_tests PRIVATE ${_mvdc_plugin_paths}
                            EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>")
 foreach(name IN LISTS _mvdc_test_plugins)

@@ -13,6 +13,7 @@
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/plugin_api.h"
+#include "layers/builtins.h"
 
 namespace {
 
@@ -52,7 +53,7 @@ std::string one_axis_graph(const std::vector<std::string>& plugins, const std::s
 // The message of loading `text` (which must fail), every diagnostic on its own line.
 std::string load_error(const std::string& text, const std::string& base_dir = ".") {
   try {
-    mvdc::load_graph_string(text, "plugins.yaml", base_dir);
+    mvdc::load_graph_string(text, mvdc::builtin_registry(), "plugins.yaml", base_dir);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -62,7 +63,7 @@ std::string load_error(const std::string& text, const std::string& base_dir = ".
 
 std::string builtin_force_types() {
   std::string out;
-  for (const auto& name : mvdc::Registry::with_builtins().virtual_force_type_names()) {
+  for (const auto& name : mvdc::builtin_registry().virtual_force_type_names()) {
     out += (out.empty() ? "" : ", ") + name;
   }
   return out;
@@ -159,7 +160,7 @@ TEST(PluginErrors, RegistrationThrows) {
 
 TEST(PluginErrors, EveryBadPluginIsReportedAtItsOwnLine) {
   try {
-    mvdc::load_graph_string(one_axis_graph({kNoAbi, kGood, kThrowing}, ""), "plugins.yaml");
+    mvdc::load_graph_string(one_axis_graph({kNoAbi, kGood, kThrowing}, ""), mvdc::builtin_registry(), "plugins.yaml");
     FAIL() << "the graph loaded";
   } catch (const ConfigError& e) {
     ASSERT_EQ(e.diagnostics().size(), 2u) << e.what();
@@ -188,16 +189,16 @@ TEST(PluginErrors, AFailedLoadLeavesOtherGraphsAlone) {
   load_error(one_axis_graph({kDuplicate}, ""));
   load_error(one_axis_graph({kThrowing}, ""));
   // each graph has its own registry: the next one sees the built-ins and its own plugins only
-  auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 1}"));
+  auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 1}"), mvdc::builtin_registry());
   EXPECT_NE(graph->registry().find_virtual_force_type("constant_force"), nullptr);
   EXPECT_EQ(graph->registry().find_virtual_force_type("proximity")->origin, "built-in");
-  EXPECT_EQ(mvdc::Registry::with_builtins().find_virtual_force_type("constant_force"), nullptr);
+  EXPECT_EQ(mvdc::builtin_registry().find_virtual_force_type("constant_force"), nullptr);
 }
 
 // ---- a good plugin ------------------------------------------------------------------------------
 
 TEST(GoodPlugin, TypeIsRegisteredWithItsOrigin) {
-  auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"));
+  auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
   const mvdc::VirtualForceType* type = graph->registry().find_virtual_force_type("constant_force");
   ASSERT_NE(type, nullptr);
   EXPECT_EQ(type->origin, "plugin " + kGood);
@@ -213,7 +214,7 @@ TEST(GoodPlugin, ItsParametersAreValidatedLikeABuiltin) {
 
 TEST(GoodPlugin, RelativePathFromTheBaseDirectory) {
   const std::filesystem::path p(kGood);
-  auto graph = mvdc::load_graph_string(one_axis_graph({p.filename().string()}, "{type: constant_force, value: 4}"),
+  auto graph = mvdc::load_graph_string(one_axis_graph({p.filename().string()}, "{type: constant_force, value: 4}"), mvdc::builtin_registry(),
                                        "plugins.yaml", p.parent_path().string());
   EXPECT_NE(graph->registry().find_virtual_force_type("constant_force"), nullptr);
 }
@@ -222,8 +223,8 @@ TEST(GoodPlugin, ChangesTheControllerOutputByTheExpectedAmount) {
   // F = 4 N on a free 2 kg object: e'' = 2 m/s^2. Semi-implicit Euler from rest at the tool (0):
   // after n periods e = 2 dt^2 n(n+1)/2, and the impedance (K = 1000, D = 0) pulls the resting
   // tool toward it with 1000 e.
-  auto with = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"));
-  auto without = mvdc::load_graph_string(one_axis_graph({}, ""));
+  auto with = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
+  auto without = mvdc::load_graph_string(one_axis_graph({}, ""), mvdc::builtin_registry());
   mvdc::AxisVector x(1);
   x << 0.0;
   const mvdc::RobotState robot = robot_at(x);
@@ -249,7 +250,7 @@ TEST(GoodPlugin, ChangesTheControllerOutputByTheExpectedAmount) {
 TEST(GoodPlugin, TheGraphKeepsThePluginLoaded) {
   std::unique_ptr<mvdc::Controller> controller;
   {
-    auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"));
+    auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
     controller = std::make_unique<mvdc::Controller>(graph, 1);
   }  // only the controller holds the graph (and so the plugin) now
   mvdc::AxisVector x(1);
@@ -307,7 +308,7 @@ Trace simulate(const std::shared_ptr<const mvdc::Graph>& graph, double fx, doubl
 const std::string kDeadband = "{type: deadband_external_force, width: [1, 2], gain: [1, 0.5]}";
 
 TEST(ExamplePlugin, InsideTheDeadbandNothingMoves) {
-  auto graph = mvdc::load_graph_string(two_axis_graph({kExample}, kDeadband));
+  auto graph = mvdc::load_graph_string(two_axis_graph({kExample}, kDeadband), mvdc::builtin_registry());
   const Trace r = simulate(graph, -0.9, 2.0, 20);
   EXPECT_EQ(r.force, mvdc::AxisVector::Zero(2));
   for (const auto& f : r.task_force) EXPECT_EQ(f, mvdc::AxisVector::Zero(2));
@@ -317,8 +318,8 @@ TEST(ExamplePlugin, OutsideTheDeadbandItIsTheShiftedForce) {
   // F_ext = (3, -5): deadband output (3 - 1, 0.5 (-5 + 2)) = (2, -1.5); the built-in
   // delayed_external_force passes (3, -5). The layers are linear and start at rest on the target,
   // so the commanded force is that ratio per axis, at every step.
-  auto plugin = mvdc::load_graph_string(two_axis_graph({kExample}, kDeadband));
-  auto builtin = mvdc::load_graph_string(two_axis_graph({}, "{type: delayed_external_force}"));
+  auto plugin = mvdc::load_graph_string(two_axis_graph({kExample}, kDeadband), mvdc::builtin_registry());
+  auto builtin = mvdc::load_graph_string(two_axis_graph({}, "{type: delayed_external_force}"), mvdc::builtin_registry());
   const Trace p = simulate(plugin, 3.0, -5.0, 50);
   const Trace b = simulate(builtin, 3.0, -5.0, 50);
   EXPECT_DOUBLE_EQ(p.force[0], 2.0);
@@ -334,7 +335,7 @@ TEST(ExamplePlugin, OutsideTheDeadbandItIsTheShiftedForce) {
 
 TEST(ExamplePlugin, FilterStateAndObservables) {
   auto graph = mvdc::load_graph_string(
-      two_axis_graph({kExample}, "{type: deadband_external_force, width: 1, time_constant: 0.01}"));
+      two_axis_graph({kExample}, "{type: deadband_external_force, width: 1, time_constant: 0.01}"), mvdc::builtin_registry());
   ASSERT_EQ(graph->observable_names(),
             (std::vector<std::string>{"admittance.deadband_external_force.filtered.x",
                                       "admittance.deadband_external_force.filtered.z"}));
@@ -362,7 +363,7 @@ TEST(ExamplePlugin, LoadsFromAGraphFileWithARelativePath) {
   std::filesystem::copy_file(kExample, dir.path / "plugins" / "deadband_external_force.so");
   const std::string file = (dir.path / "graph.yaml").string();
   std::ofstream(file) << two_axis_graph({"plugins/deadband_external_force.so"}, kDeadband);
-  auto graph = mvdc::load_graph_file(file);
+  auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry());
   EXPECT_EQ(graph->registry().find_virtual_force_type("deadband_external_force")->origin,
             "plugin " + (dir.path / "plugins" / "deadband_external_force.so").string());
   EXPECT_DOUBLE_EQ(simulate(graph, 3.0, -5.0, 1).force[1], -1.5);
@@ -374,7 +375,7 @@ TEST(ExamplePlugin, TheCheckedInExampleGraph) {
   if (std::filesystem::weakly_canonical(binary) != std::filesystem::weakly_canonical(source / "build")) {
     GTEST_SKIP() << "the build tree is not " << (source / "build") << ", the one the example graph names";
   }
-  auto graph = mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string());
+  auto graph = mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string(), mvdc::builtin_registry());
   EXPECT_NE(graph->registry().find_virtual_force_type("deadband_external_force"), nullptr);
 }
 

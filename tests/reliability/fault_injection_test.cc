@@ -4,14 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "sim/runner/runner.h"
+#include "tests/support/metrics.h"
 
 namespace mvdc::sim {
 namespace {
 
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [k, v] : m) if (k == name) return v;
-  return NAN;
-}
+using test::metric;
 
 RunResult run_with_fault(const std::string& fault) {
   // the paper scenario pressing 10 N; a 50 ms fault of the force sensor at t = 1.5 s

@@ -7,6 +7,7 @@
 
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
+#include "layers/builtins.h"
 
 namespace mvdc::test {
 
@@ -47,7 +48,7 @@ struct Loop {
   SensorSignals sensors;
 
   explicit Loop(const std::string& yaml)
-      : graph(load_graph_string(yaml, "<test>")), controller(graph, 2), sensors(2) {
+      : graph(load_graph_string(yaml, builtin_registry(), "<test>")), controller(graph, 2), sensors(2) {
     robot.resize(2, 2);
     robot.x << 0.5, -0.5;
     robot.J << -0.05, -0.5, -0.5, 0.0;  // a well-conditioned planar Jacobian

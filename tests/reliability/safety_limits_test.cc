@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "reliability_fixture.h"
+#include "layers/builtins.h"
 
 namespace mvdc::test {
 namespace {
@@ -62,7 +63,7 @@ TEST(SafetyLimits, IntegralClamp) {
 }
 
 TEST(SafetyLimits, TorqueListMustMatchTheJoints) {
-  auto graph = load_graph_string(graph_yaml("", "safety:\n  max_torque: [87, 87, 87]"), "g.yaml");
+  auto graph = load_graph_string(graph_yaml("", "safety:\n  max_torque: [87, 87, 87]"), builtin_registry(), "g.yaml");
   try {
     Controller controller(graph, 2);
     FAIL() << "no error";
@@ -73,7 +74,7 @@ TEST(SafetyLimits, TorqueListMustMatchTheJoints) {
 
 TEST(SafetyLimits, BadValuesAreConfigErrors) {
   try {
-    load_graph_string(graph_yaml("", "safety: {max_torque: -1, max_offset: 0, max_force_age: 0.5, torque_limit: 3}"), "g.yaml");
+    load_graph_string(graph_yaml("", "safety: {max_torque: -1, max_offset: 0, max_force_age: 0.5, torque_limit: 3}"), builtin_registry(), "g.yaml");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),

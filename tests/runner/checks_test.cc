@@ -7,10 +7,12 @@
 
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
+#include "layers/builtins.h"
 #include "sim/runner/metrics.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
 #include "test_paths.h"
+#include "tests/support/metrics.h"
 
 namespace mvdc::sim {
 namespace {
@@ -193,10 +195,7 @@ TEST(Checks, SummaryCsvPrintsNineSignificantDigits) {
   EXPECT_EQ(sweep_summary_csv({}, {r}, true), "run,case,a,b,c,d,e\n0,c,0.3,10,0.333333333,,2.5e-07\n");
 }
 
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [k, v] : m) if (k == name) return v;
-  return -1.0;
-}
+using test::metric;
 
 TEST(Checks, OvershootAndRippleAreDefinedWhenTheForceConvergesFromBelow) {
   // f(t) = 10 (1 - exp(-t / 0.1)) never reaches 10 N; it enters the 2 % band at t = 0.1 ln 50
@@ -237,7 +236,7 @@ TEST(Checks, DotLabelsForcesByType) {
       "    virtual_forces:\n"
       "      - {type: delayed_external_force, name: sensed}\n"
       "      - {type: force_error_integral, gain: [1], desired_force: [5]}\n"
-      "  impedance: {type: impedance, reference: layer, stiffness: 1000}\n",
+      "  impedance: {type: impedance, reference: layer, stiffness: 1000}\n", builtin_registry(),
       "dot.yaml");
   const std::string dot = graph_to_dot(*graph);
   EXPECT_NE(dot.find("layer\\n(virtual_dynamics)\\n+ sensed (delayed_external_force)\\n+ force_error_integral\""), std::string::npos) << dot;

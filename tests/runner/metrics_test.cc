@@ -4,15 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "sim/runner/metrics.h"
+#include "tests/support/metrics.h"
 
 namespace mvdc::sim {
 namespace {
 
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [k, v] : m) if (k == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return -1.0;
-}
+using test::metric;
 
 // force held at `value` for `steps` control steps of 1 ms, appended to s
 void hold(MetricSeries& s, double value, int steps) {

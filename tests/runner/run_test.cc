@@ -8,17 +8,14 @@
 #include <gtest/gtest.h>
 
 #include "test_paths.h"
+#include "tests/support/metrics.h"
 
 namespace mvdc::sim {
 namespace {
 
 using test::source_path;
 
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [k, v] : m) if (k == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+using test::metric;
 
 ScenarioCase paper_case(std::vector<std::string> sets = {}) {
   return load_scenario(source_path("graphs/paper/paper_scenario.yaml"), {std::move(sets), {}}).front();

@@ -12,17 +12,14 @@
 #include "sim/analysis/analyze.h"
 #include "sim/runner/runner.h"
 #include "test_paths.h"
+#include "tests/support/metrics.h"
 
 namespace mvdc::sim {
 namespace {
 
 using test::source_path;
 
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [k, v] : m) if (k == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+using test::metric;
 
 ScenarioCase one_case(const std::string& file, const std::string& name, std::vector<std::string> sets = {}) {
   return load_scenario(source_path(file), {std::move(sets), {name}}).front();

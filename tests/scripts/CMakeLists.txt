@@ -2,3 +2,9 @@
 add_test(NAME main_job_builds_only_the_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_targets_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND})
 set_tests_properties(main_job_builds_only_the_tool PROPERTIES LABELS scripts TIMEOUT 300)
+
+# The core below everything: framework/ includes nothing of layers/, virtual_forces/, sim/ or
+# python/, and libmvdc.so leaves no mvdc symbol undefined (the built-in types live above it).
+add_test(NAME core_includes_nothing_above_it
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/core_layering_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc_core>)
+set_tests_properties(core_includes_nothing_above_it PROPERTIES LABELS scripts TIMEOUT 60)

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "tests/framework/test_support.h"
+#include "tests/support/controller_fixtures.h"
 
 namespace mvdc {
 namespace {

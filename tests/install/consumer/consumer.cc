@@ -11,6 +11,7 @@
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/registry.h"
+#include "layers/builtins.h"
 
 namespace {
 
@@ -38,7 +39,7 @@ int index_of(const mvdc::Graph& graph, const std::string& name) {
 
 // graphs/mvdfc.yaml: the tool at rest 5 mm above the workpiece, target 5 mm below it, no contact.
 void check_mvdfc(const std::string& file) {
-  auto graph = mvdc::load_graph_file(file);
+  auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry());
   check(graph->axes() == 2 && graph->nodes().size() == 4, file + ": 2 axes, 4 nodes");
   const mvdc::RobotState robot = robot_at(0.5, -0.45);
   const mvdc::SensorSignals sensors(2);
@@ -64,7 +65,7 @@ void check_mvdfc(const std::string& file) {
 
 // The example plugin's graph: an admittance driven by deadband_external_force (width 2 N).
 void check_plugin(const std::string& file) {
-  auto graph = mvdc::load_graph_file(file);
+  auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry());
   const mvdc::VirtualForceType* type = graph->registry().find_virtual_force_type("deadband_external_force");
   check(type != nullptr, "the plugin registered deadband_external_force");
   if (!type) return;

@@ -1,5 +1,6 @@
-// Helpers shared by the framework, layers and virtual_forces tests: a fake robot and sensors, graphs
-// from inline YAML, and lookups of node state, virtual-force values and observables by name.
+// Controller fixtures shared by the tests (framework, layers, virtual_forces, reliability): a fake
+// robot and sensors, graphs of the built-in types from inline YAML, and lookups of node state,
+// virtual-force values and observables by name.
 #pragma once
 
 #include <cstring>
@@ -12,6 +13,7 @@
 
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
+#include "layers/builtins.h"
 
 namespace mvdc::test {
 
@@ -42,7 +44,7 @@ inline SensorSignals sensors_with_force(const AxisVector& force) {
 
 /// A graph from inline YAML; errors throw ConfigError naming "<test>".
 inline std::shared_ptr<const Graph> graph_from(const std::string& yaml) {
-  return load_graph_string(yaml, "<test>");
+  return load_graph_string(yaml, builtin_registry(), "<test>");
 }
 
 inline int node_index(const Graph& graph, std::string_view name) {

@@ -1,6 +1,7 @@
-// Explicit registration of the built-in types (a static linker would drop self-registering
-// objects; tests/framework/registry_test.cc checks every name is here).
-#include "framework/registry.h"
+// Explicit registration of the built-in types: one line per type (tests/framework/registry_test.cc
+// checks every name is here).
+#include "layers/builtins.h"
+
 #include "layers/impedance.h"
 #include "layers/target.h"
 #include "layers/virtual_dynamics.h"
@@ -17,6 +18,15 @@ void register_builtins(Registry& registry) {
   registry.add_virtual_force_type(delayed_external_force_type());
   registry.add_virtual_force_type(force_error_integral_type());
   registry.add_virtual_force_type(proximity_force_type());
+}
+
+const Registry& builtin_registry() {
+  static const Registry builtins = [] {
+    Registry r;
+    register_builtins(r);
+    return r;
+  }();
+  return builtins;
 }
 
 }  // namespace mvdc
