@@ -1,7 +1,10 @@
 # mvdc_builtins (libmvdc_builtins.so, mvdc::builtins): the built-in node types (here), the built-in
 # virtual forces (virtual_forces/CMakeLists.txt adds them) and their registration (builtins.cc),
 # above mvdc_core. Shared, so that a host and the plugins it loads see one copy of each type.
-add_library(mvdc_builtins SHARED builtins.cc damping.cc impedance.cc target.cc virtual_dynamics.cc)
+# Every .cc of the folder is a source (CONFIGURE_DEPENDS: a new file is picked up by the next
+# build), so a new built-in type touches its own two files and one line of builtins.cc.
+file(GLOB _mvdc_layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(mvdc_builtins SHARED ${_mvdc_layer_sources})
 add_library(mvdc::builtins ALIAS mvdc_builtins)
 set_target_properties(mvdc_builtins PROPERTIES OUTPUT_NAME mvdc_builtins VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME builtins)

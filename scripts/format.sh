@@ -21,10 +21,10 @@ if ((check == 0)); then
   echo "format: formatted ${#files[@]} files"
   exit 0
 fi
-differ=()
-for f in "${files[@]}"; do
-  clang-format --style=file "$f" | cmp -s - "$f" || differ+=("$f")
-done
+# one clang-format for all files: --dry-run reports each place that would change as
+# "FILE:LINE:COL: error: code should be clang-formatted"
+mapfile -t differ < <(clang-format --dry-run --Werror --style=file "${files[@]}" 2>&1 |
+  sed -n 's/^\(.*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' | sort -u)
 if ((${#differ[@]} > 0)); then
   printf '%s\n' "${differ[@]}"
   echo "format: ${#differ[@]} of ${#files[@]} files differ from .clang-format (scripts/format.sh fixes them)" >&2

@@ -1,1 +1,3 @@
-target_sources(mvdc_builtins PRIVATE delayed_external_force.cc force_error_integral.cc proximity_force.cc)
+# The built-in virtual forces, part of mvdc_builtins (layers/CMakeLists.txt): every .cc of the folder.
+file(GLOB _mvdc_force_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+target_sources(mvdc_builtins PRIVATE ${_mvdc_force_sources})
