@@ -197,7 +197,7 @@ TEST(StabilityMapCli, PredictionOnlyWritesCsv) {
 TEST(StabilityMapCli, SimulatedTableNamesTheCriterionAndCountsCellsItCannotJudge) {
   test::TempDir dir;
   std::string out, err;
-  // 0.9 s runs: contact at 0.179 s leaves a 0.721 s window, shorter than the 0.75 s judged
+  // 0.9 s runs: contact at 0.178 s leaves a 0.722 s window, shorter than the 0.75 s judged
   ASSERT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
                         " --param case=zeta_1 --delay 0:0.01:0.005 --simulate --set duration=0.9 --out " + (dir / "map"),
                     out, err, dir), 0) << err;
@@ -205,8 +205,8 @@ TEST(StabilityMapCli, SimulatedTableNamesTheCriterionAndCountsCellsItCannotJudge
   EXPECT_NE(out.find("\nsimulated verdict: envelope_growth (growth of the sensed-force oscillation envelope over the noise floor, "
                      "in contact before the next event; docs/analysis.md)\n"), std::string::npos) << out;
   const std::string csv = test::read_text(dir / "map/stability_map.csv");
-  EXPECT_NE(csv.find("\nzeta_1,0.005,0.00756"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",1,envelope_growth,cannot_judge,0.179,0.9,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nzeta_1,0.005,0.00755669497,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",1,envelope_growth,cannot_judge,0.178,0.9,"), std::string::npos) << csv;
 }
 
 }  // namespace
