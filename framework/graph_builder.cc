@@ -4,6 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -17,6 +20,13 @@ bool valid_name(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   return std::all_of(s.begin(), s.end(),
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// What follows "unknown KIND type 'NAME'": "; did you mean ...; valid types: a, b", or that the
+// registry the graph is built with has no type of that kind.
+std::string valid_types(const std::string& name, const std::vector<std::string>& types, std::string_view kind) {
+  if (types.empty()) return fmt::format(" (no {} types are registered)", kind);
+  return fmt::format("{}; valid types: {}", did_you_mean(name, types), join_names(types));
 }
 
 // A node as read from YAML, before ordering and construction.
@@ -84,9 +94,8 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     force.type = registry.find_virtual_force_type(*type_name);
     if (!force.type) {
       diagnostics.error(type_node->mark(), type_node->path(),
-                        fmt::format("unknown virtual force type '{}'{}; valid types: {}", *type_name,
-                                    did_you_mean(*type_name, registry.virtual_force_type_names()),
-                                    join_names(registry.virtual_force_type_names())));
+                        fmt::format("unknown virtual force type '{}'{}", *type_name,
+                                    valid_types(*type_name, registry.virtual_force_type_names(), "virtual force")));
       continue;
     }
     force.label = force.type->name;
@@ -195,9 +204,7 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
       draft.type = registry.find_node_type(*type_name);
       if (!draft.type) {
         diagnostics.error(type_node->mark(), type_node->path(),
-                          fmt::format("unknown node type '{}'{}; valid types: {}", *type_name,
-                                      did_you_mean(*type_name, registry.node_type_names()),
-                                      join_names(registry.node_type_names())));
+                          fmt::format("unknown node type '{}'{}", *type_name, valid_types(*type_name, registry.node_type_names(), "node")));
       }
     }
   }

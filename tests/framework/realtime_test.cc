@@ -17,6 +17,8 @@
 namespace mvdc {
 namespace {
 
+const void* volatile g_sink = nullptr;
+
 using test::fake_robot;
 using test::graph_from;
 using test::vec;
@@ -165,7 +167,10 @@ Counts run_counting(const std::shared_ptr<const Graph>& graph, int joints, const
 TEST(Realtime, CountingAllocatorSeesAllocationsOutsideTheLoop) {
   const test::AllocationCount count;
   auto* p = new std::vector<double>(100);
+  g_sink = p;  // escapes, so that the optimizer keeps each allocation (it may elide unused ones)
+  g_sink = p->data();
   void* q = std::malloc(64);
+  g_sink = q;
   const std::uint64_t news = count.news(), mallocs = count.mallocs();
   delete p;
   std::free(q);

@@ -1,10 +1,12 @@
-// The registry: every built-in type is registered explicitly (framework/builtins.cc), and a name
-// cannot be registered twice.
+// The registry: every built-in type is registered explicitly (layers/builtins.cc), a name cannot
+// be registered twice, and the graph builder builds with the registry it is given (a copy).
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "framework/config_node.h"
+#include "framework/graph_builder.h"
 #include "framework/registry.h"
 #include "layers/builtins.h"
 
@@ -67,6 +69,41 @@ TEST(Registry, DuplicateVirtualForceTypeNamesTheFirstOrigin) {
   // registering the built-ins into a registry that has them already fails the same way
   Registry twice = builtin_registry();
   EXPECT_THROW(register_builtins(twice), DuplicateTypeError);
+}
+
+TEST(Registry, ACopyHoldsEveryTypeAndGrowsApart) {
+  Registry copy = builtin_registry();
+  VirtualForceType t;
+  t.name = "spring";
+  copy.add_virtual_force_type(t);
+  EXPECT_EQ(copy.virtual_force_type_names().size(), 4u);
+  EXPECT_EQ(builtin_registry().virtual_force_type_names().size(), 3u);
+  EXPECT_EQ(builtin_registry().find_virtual_force_type("spring"), nullptr);
+  ASSERT_NE(copy.find_node_type("impedance"), nullptr);
+  EXPECT_NE(copy.find_node_type("impedance"), builtin_registry().find_node_type("impedance")) << "a deep copy";
+  EXPECT_EQ(copy.find_node_type("impedance")->params.size(), builtin_registry().find_node_type("impedance")->params.size());
+}
+
+constexpr const char* kOneImpedance = R"(axes: [z]
+nodes:
+  target: {type: target, position: [0]}
+  impedance: {type: impedance, reference: target, stiffness: 100, damping: 20}
+)";
+
+TEST(Registry, TheBuilderKnowsOnlyTheTypesItIsGiven) {
+  // an empty registry: the core knows no type by name
+  Diagnostics none;
+  EXPECT_EQ(build_graph(load_yaml_string(kOneImpedance, "g.yaml"), ".", Registry(), none), nullptr);
+  ASSERT_EQ(none.size(), 2u);
+  EXPECT_EQ(none.to_string(),
+            "g.yaml:3:18: error: nodes.target.type: unknown node type 'target' (no node types are registered)\n"
+            "g.yaml:4:21: error: nodes.impedance.type: unknown node type 'impedance' (no node types are registered)\n");
+  // the built-ins: it builds, and the graph holds a registry of its own
+  auto graph = load_graph_string(kOneImpedance, builtin_registry(), "g.yaml");
+  ASSERT_NE(graph, nullptr);
+  EXPECT_EQ(graph->nodes().size(), 2u);
+  EXPECT_NE(&graph->registry(), &builtin_registry());
+  EXPECT_EQ(graph->registry().node_type_names(), builtin_registry().node_type_names());
 }
 
 }  // namespace
