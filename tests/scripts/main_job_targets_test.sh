@@ -13,8 +13,11 @@ trap 'rm -rf "$tmp"' EXIT
   { cat "$tmp/configure.log" >&2; exit 1; }
 args=()
 for t in $targets; do args+=(--target "$t"); done
-# a dry run stops at the first link (the libraries it would link are not there): every compile
-# of the targets' sources is listed before that
+# a dry run stops at the first link whose input library is not there: a stand-in for the core
+# (libmvdc.so, linked by the built-in types' shared library) lets it go on to the tool's sources,
+# so every compile of the targets' sources is listed before it stops
+version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$tmp/CMakeCache.txt")
+mkdir -p "$tmp/framework" && touch "$tmp/framework/libmvdc.so.$version"
 "$cmake" --build "$tmp" "${args[@]}" -- -n >"$tmp/plan.log" 2>&1 || true
 compiled=$(grep -oE -- '-c [^ ]+\.cc' "$tmp/plan.log" | sed 's/^-c //' | sed "s#^$src/##" | sort -u)
 count=$(printf '%s\n' "$compiled" | grep -c . || true)
