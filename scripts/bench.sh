@@ -4,8 +4,24 @@
 #   MVDC_BENCH_BUILD_DIR    build tree (default: <repo>/build-release)
 #   MVDC_JOBS               parallel build jobs (default: 2)
 #   MVDC_BENCH_REPETITIONS  repetitions per benchmark, the tables show the median (default: 5)
-#   extra arguments go to both benchmark programs, e.g. --benchmark_filter=graph2d
+#   MVDC_WHOLE_RUNS         repetitions of each whole-process run (default: 5; 0 skips them)
+#   --before DIR            also time the whole-process runs with DIR's mvdc (DIR/sim/cli/mvdc or
+#                           DIR/mvdc, e.g. a build of main), alternating before, after, before, ...
+#   --whole-only            only the whole-process runs (no benchmark programs)
+#   other arguments go to both benchmark programs, e.g. --benchmark_filter=graph2d
 set -euo pipefail
+
+before=""
+whole_only=0
+bench_args=()
+while (($#)); do
+  case $1 in
+    --before) before=$2; shift 2 ;;
+    --whole-only) whole_only=1; shift ;;
+    *) bench_args+=("$1"); shift ;;
+  esac
+done
+set -- "${bench_args[@]+"${bench_args[@]}"}"
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${MVDC_BENCH_BUILD_DIR:-$root/build-release}
@@ -13,7 +29,7 @@ jobs=${MVDC_JOBS:-2}
 reps=${MVDC_BENCH_REPETITIONS:-5}
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMVDC_BUILD_TESTS=ON -DMVDC_BUILD_BENCHMARKS=ON >/dev/null
-targets=(mvdc_bench_check mvdc_bench_graph)
+targets=(mvdc mvdc_bench_check mvdc_bench_graph)
 if grep -q '^MVDC_BUILD_SIM:BOOL=ON' "$build/CMakeCache.txt"; then targets+=(mvdc_bench_sim); fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
@@ -27,6 +43,69 @@ mkdir -p "$logs"
   echo "compiler: $(c++ --version | head -1); CMAKE_BUILD_TYPE=Release"
   echo "load before the runs: $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min)"
 } | tee "$logs/machine.txt"
+
+# Whole processes, as a user runs them: wall seconds, median of the repetitions; with --before
+# the two builds alternate so that a drift of the machine's speed hits both alike.
+whole_runs() {
+  local reps=${MVDC_WHOLE_RUNS:-5} after_bin=$build/sim/cli/mvdc before_bin=""
+  ((reps > 0)) || return 0
+  if [[ -n $before ]]; then
+    for candidate in "$before/sim/cli/mvdc" "$before/mvdc"; do [[ -x $candidate ]] && before_bin=$candidate && break; done
+    [[ -n $before_bin ]] || { echo "bench.sh: no mvdc in $before" >&2; exit 2; }
+  fi
+  local scratch
+  scratch=$(mktemp -d)
+  local scenario=$root/graphs/paper/damping_sweep.yaml paper=$root/graphs/paper/paper_scenario.yaml
+  local sweep_param=controller.nodes.admittance.damping_ratio=2,2.5,3,3.5,4,4.5,5,5.5
+  local names=("run damping_sweep (plots)" "run damping_sweep --no-plot" "sweep 8 runs --jobs 1" "sweep 8 runs --jobs 2")
+  local commands=("run $scenario --out $scratch/o" "run $scenario --no-plot --out $scratch/o"
+                  "sweep $paper --param $sweep_param --jobs 1 --out $scratch/o" "sweep $paper --param $sweep_param --jobs 2 --out $scratch/o")
+  time_one() {  # time_one MVDC ARGS...: wall seconds of one whole process
+    local start end
+    rm -rf "$scratch/o"
+    start=$(date +%s.%N)
+    (cd "$scratch" && "$@" >/dev/null 2>&1) || { echo "bench.sh: failed: $*" >&2; exit 1; }
+    end=$(date +%s.%N)
+    echo "$end - $start" | bc -l
+  }
+  median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+  echo; echo "==> whole processes ($reps repetitions each, wall s, median; load $(cut -d' ' -f1-3 /proc/loadavg))"
+  {
+    echo "## whole processes (wall s, median of $reps; load before: $(cut -d' ' -f1-3 /proc/loadavg))"
+    echo
+    if [[ -n $before_bin ]]; then
+      echo "| what | before | after | after/before |"; echo "|---|---:|---:|---:|"
+    else
+      echo "| what | wall s |"; echo "|---|---:|"
+    fi
+    local i r
+    for i in "${!names[@]}"; do
+      local a=() b=()
+      read -r -a args <<<"${commands[$i]}"
+      time_one "$after_bin" "${args[@]}" >/dev/null  # warm-up
+      for ((r = 0; r < reps; ++r)); do
+        [[ -n $before_bin ]] && b+=("$(time_one "$before_bin" "${args[@]}")")
+        a+=("$(time_one "$after_bin" "${args[@]}")")
+      done
+      local ma mb
+      ma=$(printf '%s\n' "${a[@]}" | median)
+      if [[ -n $before_bin ]]; then
+        mb=$(printf '%s\n' "${b[@]}" | median)
+        printf '| %s | %.3f | %.3f | %.2f |\n' "${names[$i]}" "$mb" "$ma" "$(echo "$ma / $mb" | bc -l)"
+      else
+        printf '| %s | %.3f |\n' "${names[$i]}" "$ma"
+      fi
+    done
+    echo
+    echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+  } | tee "$logs/whole.txt"
+  rm -rf "$scratch"
+}
+
+whole_runs
+if ((whole_only)); then
+  echo; sed -n '/^## /,$p' "$logs/whole.txt"; exit 0
+fi
 
 echo; echo "==> equality and allocations"
 "$bin/mvdc_bench_check" | tee "$logs/check.txt"
@@ -45,7 +124,7 @@ echo "=================================== summary ==============================
 cat "$logs/machine.txt"
 echo
 sed -n '/^bench_check/p' "$logs/check.txt"
-for name in graph sim; do
+for name in whole graph sim; do
   [[ -f $logs/$name.txt ]] && sed -n '/^## /,$p' "$logs/$name.txt"
 done
 echo

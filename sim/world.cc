@@ -24,9 +24,21 @@ class World::HookWorld : public btMultiBodyDynamicsWorld {
   World& owner_;
 };
 
-World::World(const Eigen::Vector3d& gravity)
+namespace {
+
+btDefaultCollisionConstructionInfo collision_construction(int pool_size) {
+  if (pool_size < 1) throw std::invalid_argument("World: collision_pool_size must be >= 1, got " + std::to_string(pool_size));
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = pool_size;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = pool_size;
+  return info;
+}
+
+}  // namespace
+
+World::World(const Eigen::Vector3d& gravity, int collision_pool_size)
     : gravity_(gravity),
-      config_(std::make_unique<btDefaultCollisionConfiguration>()),
+      config_(std::make_unique<btDefaultCollisionConfiguration>(collision_construction(collision_pool_size))),
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<btMultiBodyConstraintSolver>()) {

@@ -31,8 +31,15 @@ class StepParticipant {
 /// destroyed before the World (Simulation declares them in that order).
 class World {
  public:
-  /// gravity: m/s^2, world frame.
-  explicit World(const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
+  /// Contact manifolds and collision algorithms Bullet's pools hold before it allocates them one
+  /// by one (correct either way; only the speed differs). A scenario has a robot of up to ~10
+  /// links and a few objects, so a few dozen overlapping pairs at most. Bullet's default, 4096
+  /// each, is ~5 MB written on every construction: ~11 % of a 3 s paper run.
+  static constexpr int kCollisionPoolSize = 128;
+
+  /// gravity: m/s^2, world frame. collision_pool_size: see kCollisionPoolSize.
+  explicit World(const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81),
+                 int collision_pool_size = kCollisionPoolSize);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

@@ -109,6 +109,30 @@ double metric(const mvdc::sim::Metrics& m, const std::string& name) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// The (t, f_ext.<axis>) pairs of the rows trace.csv keeps (every `every`-th step), for the comparison plot.
+class ForceColumn : public mvdc::sim::TraceSink {
+ public:
+  ForceColumn(std::string column, int every) : column_(std::move(column)), every_(std::max(1, every)) {}
+  void begin(const std::vector<std::string>& columns, long steps) override {
+    index_ = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column_) - columns.begin());
+    if (index_ >= columns.size()) throw std::runtime_error("no trace column " + column_);
+    values_.reserve(2 * static_cast<std::size_t>(steps / every_ + 1));
+  }
+  void row(const std::vector<double>& values) override {
+    if (step_++ % every_ != 0) return;
+    values_.push_back(values[0]);
+    values_.push_back(values[index_]);
+  }
+  std::vector<double> take() { return std::move(values_); }
+
+ private:
+  std::string column_;
+  long every_;
+  long step_ = 0;
+  std::size_t index_ = 0;
+  std::vector<double> values_;
+};
+
 int run(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
         std::string out_dir, bool no_plot, bool werror) {
   if (out_dir.empty()) out_dir = default_out_dir(scenario);
@@ -121,7 +145,12 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   check_writable(out_dir);
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "effective.yaml").string(), effective);
   std::vector<mvdc::sim::SweepRun> rows;
-  std::vector<std::pair<std::string, std::string>> traces;
+  std::vector<mvdc::sim::ComparisonTrace> traces;
+  const bool comparison = loaded.size() > 1 && !no_plot && loaded.front().outputs.plot && loaded.front().outputs.trace;
+  const auto& metrics_spec = loaded.front().metrics;
+  const std::string force_axis = metrics_spec.axis >= 0 ? loaded.front().graph->axis_names()[static_cast<std::size_t>(metrics_spec.axis)] : "z";
+  // each case's plot is drawn while the next case runs (gnuplot is its own process), two at a time
+  mvdc::sim::PlotQueue plots(2);
   std::size_t width = 16;  // the case column fits the longest name
   for (const auto& c : loaded) width = std::max(width, c.name.size());
   fmt::print("{:<{}} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", width, "peak [N]", "settle [s]", "ss err [N]", "ripple [N]", "late p-p");
@@ -132,6 +161,9 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
     ro.progress = true;
     ro.write_plot = !no_plot;
     ro.cancel = &g_cancel;
+    ro.plots = &plots;
+    ForceColumn force(fmt::format("f_ext.{}", force_axis), c.outputs.trace_every);
+    if (comparison) ro.trace_sink = &force;
     mvdc::sim::RunResult result;
     try {
       result = mvdc::sim::run_case(c, ro);
@@ -150,7 +182,7 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
                metric(result.metrics, "settling_time"), metric(result.metrics, "steady_state_error"),
                metric(result.metrics, "ripple"), metric(result.metrics, "late_ripple"));
     std::fflush(stdout);
-    traces.emplace_back(c.name, (fs::path(ro.case_dir) / "trace.csv").string());
+    traces.push_back({c.name, force.take()});
     mvdc::sim::SweepRun row;
     row.index = static_cast<long>(rows.size());
     row.case_name = c.name;
@@ -166,15 +198,15 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
     return 1;
   }
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "summary.csv").string(), mvdc::sim::sweep_summary_csv({}, rows, true));
-  if (loaded.size() > 1 && !no_plot && loaded.front().outputs.plot && loaded.front().outputs.trace) {
-    const auto& m = loaded.front().metrics;
-    const std::string axis = m.axis >= 0 ? loaded.front().graph->axis_names()[static_cast<std::size_t>(m.axis)] : "z";
-    std::string error;
-    if (!mvdc::sim::plot_force_comparison(traces, axis, m.desired_force, fs::path(scenario).filename().string(),
-                                          (fs::path(out_dir) / "comparison.png").string(), error)) {
-      std::cerr << "  comparison plot: " << error << '\n';
-    }
+  if (comparison) {
+    plots.submit("comparison plot", [&] {
+      std::string error;
+      mvdc::sim::plot_force_comparison(traces, force_axis, metrics_spec.desired_force, fs::path(scenario).filename().string(),
+                                       (fs::path(out_dir) / "comparison.png").string(), error);
+      return error;
+    });
   }
+  for (const auto& note : plots.wait()) std::cerr << "  " << note << '\n';
   std::cout << "outputs in " << out_dir << '\n';
   return 0;
 }

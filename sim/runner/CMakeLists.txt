@@ -8,6 +8,7 @@ add_library(mvdc_runner STATIC
   overrides.cc
   pass_rate.cc
   plot.cc
+  plot_queue.cc
   robot_spec.cc
   runner.cc
   scenario.cc

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -21,7 +22,22 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-bool run_gnuplot(const std::string& script_path, const std::string& png, std::string& error) {
+// The drawn columns as native doubles, `width` per row: gnuplot reads them without parsing text.
+void write_binary(const std::string& path, const std::vector<double>& values) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(fmt::format("cannot write {}", path));
+  const std::size_t written = std::fwrite(values.data(), sizeof(double), values.size(), f);
+  const bool closed = std::fclose(f) == 0;
+  if (written != values.size() || !closed) throw std::runtime_error(fmt::format("cannot write {}", path));
+}
+
+// A data source of a plot command: column `column` (1-based) of `width` against column 1.
+std::string binary_source(const std::string& path, std::size_t width, std::size_t column) {
+  return fmt::format("{} binary format='%{}float64' using 1:{}", quoted(path), width, column);
+}
+
+bool run_gnuplot(const std::string& script_path, const std::string& png, std::string& error,
+                 const std::vector<std::string>& data_files = {}) {
   const std::string temp_png = fmt::format("{}.tmp-{}", png, ::getpid());
   const std::string command = fmt::format("gnuplot -e \"out={}\" {} 2>&1", quoted(temp_png), quoted(script_path));
   std::FILE* pipe = ::popen(command.c_str(), "r");
@@ -45,6 +61,7 @@ bool run_gnuplot(const std::string& script_path, const std::string& png, std::st
     return false;
   }
   std::filesystem::remove(script_path, ec);
+  for (const auto& f : data_files) std::filesystem::remove(f, ec);
   return true;
 }
 
@@ -67,30 +84,49 @@ bool gnuplot_available() {
   return false;
 }
 
+std::vector<std::string> plot_data_columns(const PlotRequest& r) {
+  std::vector<std::string> columns{"t", "f_ext." + r.axis, "f_sensed." + r.axis, "ee." + r.axis};
+  columns.insert(columns.end(), r.node_columns.begin(), r.node_columns.end());
+  return columns;
+}
+
 bool plot_trace(const PlotRequest& r, std::string& error) {
   if (!gnuplot_available()) {
     error = "gnuplot is not installed (apt-get install gnuplot-nox); no plot";
     return false;
   }
   const std::string& a = r.axis;
+  const std::size_t width = plot_data_columns(r).size();
+  const std::string data_path = fmt::format("{}.dat.tmp-{}", r.png, ::getpid());
+  const bool binary = !r.data.empty();
+  // curve k of the drawn columns (0: f_ext, 1: f_sensed, 2: ee, 3...: the nodes)
+  auto source = [&](std::size_t k, const std::string& column) {
+    return binary ? binary_source(data_path, width, k + 2) : fmt::format("{} using 't':'{}'", quoted(r.trace_csv), column);
+  };
   std::string script;
   script += "set terminal pngcairo noenhanced size 1100,900 font 'Sans,10'\nset output out\n";
   script += "set datafile separator ','\nset key outside right top\nset grid\n";
   script += fmt::format("set multiplot layout 2,1 title {}\n", quoted(r.title));
   if (r.loss_time >= 0.0) script += fmt::format("set arrow 1 from {0},graph 0 to {0},graph 1 nohead dt 2 lc 'gray'\n", r.loss_time);
   script += fmt::format("set ylabel 'force {} (N)'\nset xlabel 't (s)'\n", a);
-  script += fmt::format("plot {0} using 't':'f_ext.{1}' with lines lw 2 title 'true F_ext.{1}', "
-                        "{0} using 't':'f_sensed.{1}' with lines dt 2 title 'sensed'",
-                        quoted(r.trace_csv), a);
+  script += fmt::format("plot {} with lines lw 2 title 'true F_ext.{}', {} with lines dt 2 title 'sensed'",
+                        source(0, "f_ext." + a), a, source(1, "f_sensed." + a));
   if (r.desired_force != 0.0) script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", r.desired_force);
   script += "\n";
   script += fmt::format("set ylabel 'position {} (m)'\n", a);
-  script += fmt::format("plot {0} using 't':'ee.{1}' with lines lw 2 title 'end-effector'", quoted(r.trace_csv), a);
-  for (const auto& c : r.node_columns) script += fmt::format(", {} using 't':'{}' with lines title '{}'", quoted(r.trace_csv), c, c);
+  script += fmt::format("plot {} with lines lw 2 title 'end-effector'", source(2, "ee." + a));
+  for (std::size_t k = 0; k < r.node_columns.size(); ++k) {
+    script += fmt::format(", {} with lines title '{}'", source(3 + k, r.node_columns[k]), r.node_columns[k]);
+  }
   script += "\nunset multiplot\n";
   const std::string script_path = fmt::format("{}.gp.tmp-{}", r.png, ::getpid());
+  std::vector<std::string> data_files;
+  if (binary) {
+    write_binary(data_path, r.data);
+    data_files.push_back(data_path);
+  }
   write_file_atomically(script_path, script);
-  return run_gnuplot(script_path, r.png, error);
+  return run_gnuplot(script_path, r.png, error, data_files);
 }
 
 bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces,
@@ -112,6 +148,29 @@ bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>
   const std::string script_path = fmt::format("{}.gp.tmp-{}", png, ::getpid());
   write_file_atomically(script_path, script);
   return run_gnuplot(script_path, png, error);
+}
+
+bool plot_force_comparison(const std::vector<ComparisonTrace>& traces, const std::string& axis, double desired_force,
+                           const std::string& title, const std::string& png, std::string& error) {
+  if (!gnuplot_available()) {
+    error = "gnuplot is not installed (apt-get install gnuplot-nox); no plot";
+    return false;
+  }
+  std::string script = "set terminal pngcairo noenhanced size 1100,600 font 'Sans,10'\nset output out\n";
+  script += "set datafile separator ','\nset key outside right top\nset grid\n";
+  script += fmt::format("set title {}\nset xlabel 't (s)'\nset ylabel 'true contact force {} (N)'\nplot ", quoted(title), axis);
+  std::vector<std::string> data_files;
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    data_files.push_back(fmt::format("{}.dat{}.tmp-{}", png, i, ::getpid()));
+    script += fmt::format("{}{} with lines lw 1.5 title {}", i ? ", " : "", binary_source(data_files.back(), 2, 2),
+                          quoted(traces[i].label));
+  }
+  if (desired_force != 0.0) script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", desired_force);
+  script += "\n";
+  for (std::size_t i = 0; i < traces.size(); ++i) write_binary(data_files[i], traces[i].time_force);
+  const std::string script_path = fmt::format("{}.gp.tmp-{}", png, ::getpid());
+  write_file_atomically(script_path, script);
+  return run_gnuplot(script_path, png, error, data_files);
 }
 
 }  // namespace mvdc::sim

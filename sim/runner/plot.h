@@ -1,7 +1,9 @@
-// trace.png: contact force and positions over time, drawn by gnuplot from trace.csv.
+// trace.png: contact force and positions over time, drawn by gnuplot from the trace's numbers
+// (only the columns drawn, as binary doubles) or from trace.csv.
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mvdc::sim {
@@ -14,6 +16,19 @@ struct PlotRequest {
   double desired_force = 0.0;             ///< N, drawn as a line when non-zero
   std::vector<std::string> node_columns;  ///< virtual-object position columns to draw
   double loss_time = -1.0;                ///< s, marked when >= 0
+  /// The drawn columns' values, row-major in the order of plot_data_columns(); empty: gnuplot
+  /// reads them from trace_csv by column name (slower: it parses the whole file once per curve).
+  std::vector<double> data;
+};
+
+/// The trace columns a trace plot draws, in the order of PlotRequest::data:
+/// t, f_ext.<axis>, f_sensed.<axis>, ee.<axis>, then the node columns.
+std::vector<std::string> plot_data_columns(const PlotRequest& request);
+
+/// One curve of a comparison plot: its label and (t, f_ext.<axis>) pairs, row-major.
+struct ComparisonTrace {
+  std::string label;
+  std::vector<double> time_force;
 };
 
 /// True when gnuplot is on PATH.
@@ -25,5 +40,8 @@ bool plot_trace(const PlotRequest& request, std::string& error);
 bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces,
                            const std::string& axis, double desired_force, const std::string& title,
                            const std::string& png, std::string& error);
+/// The same from the numbers (binary data files, no CSV parsing); the same picture.
+bool plot_force_comparison(const std::vector<ComparisonTrace>& traces, const std::string& axis, double desired_force,
+                           const std::string& title, const std::string& png, std::string& error);
 
 }  // namespace mvdc::sim

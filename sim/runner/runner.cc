@@ -153,13 +153,15 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   const bool write = !options.case_dir.empty();
   if (write) fs::create_directories(options.case_dir);
   const TraceLayout layout = make_layout(graph, c, joints);
+  const long steps = std::lround(c.duration / c.control_period);
+  const int trace_every = std::max(1, c.outputs.trace_every);
   std::unique_ptr<TraceWriter> trace;
   if (write && options.write_trace && c.outputs.trace) {
-    trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns);
+    trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns,
+                                          static_cast<std::size_t>(steps / trace_every + 1));
   }
   TraceSink* const sink = options.trace_sink;
 
-  const long steps = std::lround(c.duration / c.control_period);
   if (sink) sink->begin(layout.columns, steps);
   MetricSeries series;
   series.t.reserve(static_cast<std::size_t>(steps));
@@ -174,6 +176,24 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     }
   }
 
+  // the plot is fed only the columns it draws, kept by the trace writer
+  const bool plotting = trace && options.write_plot && c.outputs.plot;
+  PlotRequest plot;
+  if (plotting) {
+    plot.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
+    plot.png = (fs::path(options.case_dir) / "trace.png").string();
+    plot.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
+    if (!options.title_note.empty()) plot.title += " — " + options.title_note;
+    plot.axis = graph.axis_names()[static_cast<std::size_t>(m_axis)];
+    plot.desired_force = c.metrics.desired_force;
+    for (int i : layout.motion_nodes) {
+      const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
+      if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
+    }
+    plot.loss_time = loss_time;
+    trace->keep_columns(plot_data_columns(plot));
+  }
+
   RunResult result;
   result.case_name = c.name;
   std::vector<double> row(layout.columns.size());
@@ -183,6 +203,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const bool tty = options.progress && ::isatty(STDERR_FILENO);
   long last_percent = -1;
+  int until_traced = 0;  // control steps until the next trace.csv row (outputs.trace_every)
   for (long k = 0; k < steps; ++k) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return result;
     const double t = static_cast<double>(k) * c.control_period;
@@ -205,7 +226,9 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     series.force.push_back(true_force[m_axis]);
     series.position.push_back(robot.x[m_axis]);
     if (layout.active_column >= 0) series.active.push_back(controller.state().observables[static_cast<std::size_t>(layout.active_column)]);
-    if (trace || sink) {
+    const bool traced = trace && until_traced == 0;
+    until_traced = until_traced + 1 == trace_every ? 0 : until_traced + 1;
+    if (traced || sink) {
       std::size_t col = 0;
       row[col++] = t;
       for (int a = 0; a < axes; ++a) row[col++] = robot.x[a];
@@ -226,7 +249,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       row[col++] = sim.environment().in_contact() ? 1.0 : 0.0;
       row[col++] = static_cast<double>(out.faults);
       row[col++] = static_cast<double>(out.limits);
-      if (trace) trace->row(row);
+      if (traced) trace->row(row);
       if (sink) sink->row(row);
     }
     sim.advance(out.torque);
@@ -252,20 +275,17 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (trace) trace->finish();
   write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), metrics_to_json(result.metrics, c.name));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
-  if (trace && options.write_plot && c.outputs.plot) {
-    PlotRequest p;
-    p.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
-    p.png = (fs::path(options.case_dir) / "trace.png").string();
-    p.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
-    if (!options.title_note.empty()) p.title += " — " + options.title_note;
-    p.axis = graph.axis_names()[static_cast<std::size_t>(m_axis)];
-    p.desired_force = c.metrics.desired_force;
-    for (int i : layout.motion_nodes) {
-      const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
-      if (n.role == NodeRole::kVirtual) p.node_columns.push_back(n.name + "." + p.axis);
+  if (plotting) {
+    plot.data = trace->take_kept();
+    if (options.plots) {
+      options.plots->submit(c.name, [p = std::move(plot)] {
+        std::string note;
+        plot_trace(p, note);
+        return note;
+      });
+    } else {
+      plot_trace(plot, result.plot_note);
     }
-    p.loss_time = loss_time;
-    if (!plot_trace(p, result.plot_note)) {}
   }
   if (options.progress) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

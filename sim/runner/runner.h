@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/runner/metrics.h"
+#include "sim/runner/plot_queue.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/trace_sink.h"
 
@@ -20,6 +21,9 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
   std::string title_note = {}; ///< added to the plot title (a sweep run's parameter values)
   TraceSink* trace_sink = nullptr;  ///< also receives every trace row, with or without case_dir
+  /// When set, trace.png is drawn there (concurrently, after run_case returns; its note comes from
+  /// PlotQueue::wait()) instead of before run_case returns.
+  PlotQueue* plots = nullptr;
 };
 
 struct RunResult {

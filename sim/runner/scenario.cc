@@ -262,6 +262,12 @@ void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
   if (!r.ok()) return;
   read_into(r, "trace", o.trace, [&](const ConfigNode& n) { return read_bool(n, d); });
   read_into(r, "plot", o.plot, [&](const ConfigNode& n) { return read_bool(n, d); });
+  if (auto n = r.take("trace_every")) {
+    if (auto v = read_integer(*n, d)) {
+      if (*v < 1 || *v > 1000000) d.error(n->mark(), n->path(), fmt::format("must be an integer in [1, 1000000], got {}", *v));
+      else o.trace_every = static_cast<int>(*v);
+    }
+  }
   r.finish();
 }
 

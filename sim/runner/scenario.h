@@ -52,6 +52,7 @@ struct EventSpec {
 struct OutputSpec {
   bool trace = true;
   bool plot = true;
+  int trace_every = 1;  ///< trace.csv keeps every N-th control step (the first is step 0)
 };
 
 /// Which axis and force the metrics judge (default: from the graph's first force_error_integral).

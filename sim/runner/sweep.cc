@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <algorithm>
+#include <atomic>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -177,10 +179,9 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   const ShardSlice slice = shard_slice(o.shard, o.shards, total);
   const long begin = slice.begin, end = slice.end;
 
-  // load and validate every run of this shard before running any; every error of every run
+  // the runs of this shard and their scenario options (cheap, serial)
   std::vector<SweepRun> runs;
-  std::vector<ScenarioCase> loaded;
-  std::vector<Diagnostic> errors, warnings;
+  std::vector<ScenarioOptions> run_options;
   for (long index = begin; index < end; ++index) {
     SweepRun run;
     run.index = index;
@@ -199,22 +200,49 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       rest /= count;
     }
     for (std::size_t p = 0; p < o.params.size(); ++p) so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
-    so.warnings = &warnings;
     run.values = values;
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
       so.sets.push_back(o.dists[d].path + "=" + run.draws.back());
     }
-    try {
-      auto scenario_case = load_scenario(scenario, so);
-      loaded.push_back(std::move(scenario_case.front()));
-    } catch (const ConfigError& e) {
-      for (const Diagnostic& diag : e.diagnostics()) {
-        const std::string text = diag.to_string();
-        if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; })) errors.push_back(diag);
-      }
-    }
     runs.push_back(std::move(run));
+    run_options.push_back(std::move(so));
+  }
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, runs.size()))));
+
+  // load and validate every run of this shard before running any, on the worker threads; every
+  // error of every run, in run order as if loaded one after another
+  struct Loaded {
+    std::unique_ptr<ScenarioCase> scenario_case;
+    std::vector<Diagnostic> errors, warnings;
+  };
+  std::vector<Loaded> loaded(runs.size());
+  {
+    std::atomic<std::size_t> next_load{0};
+    auto loader = [&] {
+      for (std::size_t i = next_load++; i < runs.size(); i = next_load++) {
+        ScenarioOptions& so = run_options[i];
+        so.warnings = &loaded[i].warnings;
+        try {
+          auto scenario_case = load_scenario(scenario, so);
+          loaded[i].scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
+        } catch (const ConfigError& e) {
+          loaded[i].errors = e.diagnostics();
+        }
+      }
+    };
+    std::vector<std::thread> loaders;
+    for (int j = 1; j < jobs; ++j) loaders.emplace_back(loader);
+    loader();
+    for (auto& t : loaders) t.join();
+  }
+  std::vector<Diagnostic> errors, warnings;
+  for (Loaded& l : loaded) {
+    for (const Diagnostic& diag : l.errors) {
+      const std::string text = diag.to_string();
+      if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; })) errors.push_back(diag);
+    }
+    warnings.insert(warnings.end(), l.warnings.begin(), l.warnings.end());
   }
   if (!errors.empty()) throw ConfigError(std::move(errors));
   if (o.on_warnings) o.on_warnings(warnings);
@@ -240,7 +268,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
         for (std::size_t p = 0; p < o.params.size(); ++p) {
           ro.title_note += fmt::format("{}{}={}", p ? ", " : "", o.params[p].path, runs[i].values[p]);
         }
-        runs[i].result = run_case(loaded[i], ro);
+        runs[i].result = run_case(*loaded[i].scenario_case, ro);
         if (o.criterion) {
           try {
             runs[i].pass = o.criterion->evaluate(MetricsContext(runs[i].result.metrics)) != 0.0 ? 1 : 0;
@@ -267,7 +295,6 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     }
   };
   std::vector<std::thread> pool;
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, runs.size()))));
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   std::string failed;

@@ -1,36 +1,73 @@
 #include "sim/runner/trace_writer.h"
 
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace mvdc::sim {
 
-TraceWriter::TraceWriter(const std::string& path, std::vector<std::string> columns)
+namespace {
+
+// Rows buffered as numbers before they are formatted: 8 MB of doubles. A run longer than that
+// (e.g. 36 000 rows of 29 columns) formats a block in the loop once every so many steps.
+constexpr std::size_t kMaxBufferedValues = std::size_t{1} << 20;
+
+}  // namespace
+
+void append_trace_value(std::string& out, double value) {
+  char text[64];
+  // "{}" on a double: the shortest round-trip form (Dragonbox), as before; compiled, into a stack buffer
+  char* const end = fmt::format_to(text, FMT_COMPILE("{}"), value);
+  out.append(text, end);
+}
+
+TraceWriter::TraceWriter(const std::string& path, std::vector<std::string> columns, std::size_t expected_rows)
     : columns_(std::move(columns)), file_(std::make_unique<AtomicFile>(path)) {
-  buffer_.reserve(1 << 20);
+  values_.reserve(std::min(kMaxBufferedValues, expected_rows * columns_.size()));
+  std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i) buffer_ += ',';
-    buffer_ += columns_[i];
+    if (i) header += ',';
+    header += columns_[i];
   }
-  buffer_ += '\n';
+  header += '\n';
+  file_->write(header);
 }
 
 void TraceWriter::row(const std::vector<double>& values) {
-  auto out = std::back_inserter(buffer_);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    // shortest representation that reads back to the same double
-    if (i) buffer_ += ',';
-    fmt::format_to(out, "{}", values[i]);
-  }
-  buffer_ += '\n';
-  if (buffer_.size() > (1u << 20)) {
-    file_->write(buffer_);
-    buffer_.clear();
+  if (values_.size() + values.size() > kMaxBufferedValues && !values_.empty()) flush_rows();
+  values_.insert(values_.end(), values.begin(), values.end());
+}
+
+void TraceWriter::keep_columns(const std::vector<std::string>& names) {
+  kept_columns_.clear();
+  for (const auto& name : names) {
+    const auto it = std::find(columns_.begin(), columns_.end(), name);
+    if (it == columns_.end()) throw std::invalid_argument("TraceWriter: no trace column '" + name + "'");
+    kept_columns_.push_back(static_cast<std::size_t>(it - columns_.begin()));
   }
 }
 
+void TraceWriter::flush_rows() {
+  const std::size_t width = columns_.size();
+  if (!kept_columns_.empty()) {
+    for (std::size_t start = 0; start < values_.size(); start += width) {
+      for (std::size_t c : kept_columns_) kept_.push_back(values_[start + c]);
+    }
+  }
+  std::string text;
+  text.reserve(values_.size() * 12);
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    append_trace_value(text, values_[i]);
+    text += (i + 1) % width == 0 ? '\n' : ',';
+  }
+  file_->write(text);
+  values_.clear();
+}
+
 void TraceWriter::finish() {
-  file_->write(buffer_);
-  buffer_.clear();
+  flush_rows();
   file_->commit();
 }
 
