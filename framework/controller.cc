@@ -49,17 +49,28 @@ bool Controller::check_robot(const RobotState& robot) const {
        !robot.angular_velocity.allFinite())) {
     return false;
   }
-  return robot.q.allFinite() && robot.dq.allFinite() && robot.x.allFinite() && robot.dx.allFinite() &&
-         robot.J.allFinite();
+  // one inlined pass per buffer: |v| <= DBL_MAX is false for NaN and +-inf (Eigen's allFinite()
+  // on run-time sized J is an out-of-line (x - x == x - x).all())
+  auto finite = [](const double* v, Eigen::Index n) {
+    bool ok = true;
+    for (Eigen::Index i = 0; i < n; ++i) ok &= std::abs(v[i]) <= std::numeric_limits<double>::max();
+    return ok;
+  };
+  return finite(robot.q.data(), robot.q.size()) && finite(robot.dq.data(), robot.dq.size()) &&
+         finite(robot.x.data(), robot.x.size()) && finite(robot.dx.data(), robot.dx.size()) &&
+         finite(robot.J.data(), robot.J.size());
 }
 
 void Controller::gather_tool(const RobotState& robot) {
   const auto& nodes = graph_->nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
+    // every node's limits read the tool position; only command nodes read its velocity and Jacobian
+    const bool command = node.role == NodeRole::kCommand;
     for (int a = 0; a < node.axes(); ++a) {
       const int g = node.axis_index[static_cast<std::size_t>(a)];
       state_.tool_position[i][a] = robot.x[g];
+      if (!command) continue;
       state_.tool_velocity[i][a] = robot.dx[g];
       state_.jacobian[i].row(a) = robot.J.row(g);
     }

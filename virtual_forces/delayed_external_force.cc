@@ -21,7 +21,7 @@ void DelayedExternalForce::do_compute(const ForceContext& context, std::span<dou
   const auto write = static_cast<std::size_t>(index);
   for (std::size_t a = 0; a < n; ++a) ring[write * n + a] = context.sensed_force[static_cast<Eigen::Index>(a)];
   // the oldest slot is the sample of `delay_` periods ago
-  const std::size_t read = (write + 1) % slots;
+  const std::size_t read = write + 1 == slots ? 0 : write + 1;  // (write + 1) mod slots, without a division
   for (std::size_t a = 0; a < n; ++a) {
     const double u = ring[read * n + a];
     // without a filter the output is the delayed sample itself, bit for bit

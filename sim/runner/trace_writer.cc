@@ -1,6 +1,7 @@
 #include "sim/runner/trace_writer.h"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 #include <fmt/compile.h>
@@ -14,14 +15,15 @@ namespace {
 // (e.g. 36 000 rows of 29 columns) formats a block in the loop once every so many steps.
 constexpr std::size_t kMaxBufferedValues = std::size_t{1} << 20;
 
-}  // namespace
+// Room for one value: its "{}" text is at most 24 characters (sign, 17 digits, point, "e-308").
+constexpr std::size_t kMaxValueChars = 32;
 
-void append_trace_value(std::string& out, double value) {
-  char text[64];
-  // "{}" on a double: the shortest round-trip form (Dragonbox), as before; compiled, into a stack buffer
-  char* const end = fmt::format_to(text, FMT_COMPILE("{}"), value);
-  out.append(text, end);
+char* write_trace_value(char* out, double value) {
+  // "{}" on a double: the shortest round-trip form (Dragonbox), compiled, straight into the buffer
+  return fmt::format_to(out, FMT_COMPILE("{}"), value);
 }
+
+}  // namespace
 
 TraceWriter::TraceWriter(const std::string& path, std::vector<std::string> columns, std::size_t expected_rows)
     : columns_(std::move(columns)), file_(std::make_unique<AtomicFile>(path)) {
@@ -56,13 +58,14 @@ void TraceWriter::flush_rows() {
       for (std::size_t c : kept_columns_) kept_.push_back(values_[start + c]);
     }
   }
-  std::string text;
-  text.reserve(values_.size() * 12);
+  // one pass into a buffer of the largest possible size (no growth, no per-value append)
+  const std::unique_ptr<char[]> text(new char[values_.size() * (kMaxValueChars + 1)]);
+  char* out = text.get();
   for (std::size_t i = 0; i < values_.size(); ++i) {
-    append_trace_value(text, values_[i]);
-    text += (i + 1) % width == 0 ? '\n' : ',';
+    out = write_trace_value(out, values_[i]);
+    *out++ = (i + 1) % width == 0 ? '\n' : ',';
   }
-  file_->write(text);
+  file_->write(std::string_view(text.get(), static_cast<std::size_t>(out - text.get())));
   values_.clear();
 }
 

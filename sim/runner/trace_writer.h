@@ -36,8 +36,4 @@ class TraceWriter {
   std::vector<double> kept_;
 };
 
-/// The text of one trace value: the shortest decimal that reads back to the same double.
-/// Appends to `out` without a separator. The same bytes as fmt's "{}".
-void append_trace_value(std::string& out, double value);
-
 }  // namespace mvdc::sim

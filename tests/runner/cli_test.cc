@@ -33,6 +33,14 @@ TEST(Cli, BadInputExitsTwoWithPositions) {
   EXPECT_EQ(r.output, "tests/runner/bad_scenarios/negative_duration.yaml:1:11: error: duration: must be positive, found -1\n");
 }
 
+TEST(Cli, TraceEveryMustBePositive) {
+  mvdc::test::TempDir dir;
+  const Result r = run("run graphs/paper/paper_scenario.yaml --set outputs.trace_every=0 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("outputs.trace_every: must be an integer in [1, 1000000], got 0"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Cli, RunWithABadSetWritesNothing) {
   mvdc::test::TempDir dir;
   const Result r = run("run graphs/paper/paper_scenario.yaml --set controller.nodes.impedance.stiffness=-1 --out " + (dir / "out"));

@@ -66,6 +66,26 @@ TEST(Run, WritesTraceSummaryPlotAndEffectiveConfigWhole) {
   }
 }
 
+// outputs.trace_every: N keeps rows 0, N, 2N, ... of the full trace, byte for byte.
+TEST(Run, TraceEveryKeepsEveryNthRowOfTheFullTrace) {
+  test::TempDir full, every;
+  run_case(paper_case({"duration=0.5"}), {full / "c", true, false});
+  run_case(paper_case({"duration=0.5", "outputs.trace_every=7"}), {every / "c", true, false});
+  std::ifstream a(full / "c/trace.csv"), b(every / "c/trace.csv");
+  std::string header_a, header_b, line;
+  std::getline(a, header_a);
+  std::getline(b, header_b);
+  EXPECT_EQ(header_a, header_b);
+  std::vector<std::string> kept;
+  for (long k = 0; std::getline(a, line); ++k) {
+    if (k % 7 == 0) kept.push_back(line);
+  }
+  std::vector<std::string> got;
+  while (std::getline(b, line)) got.push_back(line);
+  EXPECT_EQ(got.size(), 72u);  // steps 0, 7, ..., 497 of 500
+  EXPECT_EQ(got, kept);
+}
+
 TEST(Run, TwoRunsAreBitwiseIdentical) {
   test::TempDir a, b;
   run_case(paper_case({"duration=0.8", "sensors.force.noise_std=0.2", "sensors.force.seed=7"}), {a / "c", true, false});
