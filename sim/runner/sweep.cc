@@ -5,6 +5,7 @@
 #include <cmath>
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <cstdio>
 #include <filesystem>
@@ -215,6 +216,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   struct Loaded {
     std::unique_ptr<ScenarioCase> scenario_case;
     std::vector<Diagnostic> errors, warnings;
+    std::exception_ptr failure;  // anything else, rethrown as a serial load would have thrown it
   };
   std::vector<Loaded> loaded(runs.size());
   {
@@ -228,6 +230,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
           loaded[i].scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
         } catch (const ConfigError& e) {
           loaded[i].errors = e.diagnostics();
+        } catch (...) {
+          loaded[i].failure = std::current_exception();
         }
       }
     };
@@ -238,6 +242,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   }
   std::vector<Diagnostic> errors, warnings;
   for (Loaded& l : loaded) {
+    if (l.failure) std::rethrow_exception(l.failure);
     for (const Diagnostic& diag : l.errors) {
       const std::string text = diag.to_string();
       if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; })) errors.push_back(diag);
