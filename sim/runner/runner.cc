@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -52,13 +53,16 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   return l;
 }
 
-// One trace row per control step, to the trace file and/or the sink.
+// One trace row per control step to the sink, and every `trace_every`-th to the trace file.
 class TraceRecorder : public StepObserver {
  public:
-  TraceRecorder(const TraceLayout& layout, TraceWriter* trace, TraceSink* sink)
-      : layout_(layout), trace_(trace), sink_(sink), row_(layout.columns.size()) {}
+  TraceRecorder(const TraceLayout& layout, TraceWriter* trace, TraceSink* sink, int trace_every)
+      : layout_(layout), trace_(trace), sink_(sink), trace_every_(trace_every), row_(layout.columns.size()) {}
 
   void on_step(const ClosedLoop& loop) override {
+    const bool traced = trace_ && until_traced_ == 0;
+    until_traced_ = until_traced_ + 1 == trace_every_ ? 0 : until_traced_ + 1;
+    if (!traced && !sink_) return;
     const int axes = loop.scenario().graph->axes();
     const RobotState& robot = loop.robot();
     const SensorSignals& sensed = loop.sensed();
@@ -85,7 +89,7 @@ class TraceRecorder : public StepObserver {
     row_[col++] = loop.in_contact() ? 1.0 : 0.0;
     row_[col++] = static_cast<double>(out.faults);
     row_[col++] = static_cast<double>(out.limits);
-    if (trace_) trace_->row(row_);
+    if (traced) trace_->row(row_);
     if (sink_) sink_->row(row_);
   }
 
@@ -93,6 +97,8 @@ class TraceRecorder : public StepObserver {
   const TraceLayout& layout_;
   TraceWriter* trace_;
   TraceSink* sink_;
+  int trace_every_;
+  int until_traced_ = 0;  // control steps until the next trace.csv row (outputs.trace_every)
   std::vector<double> row_;
 };
 
@@ -112,15 +118,35 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   const bool write = !options.case_dir.empty();
   if (write) fs::create_directories(options.case_dir);
   const TraceLayout layout = make_layout(graph, c, loop.joints());
+  const long steps = loop.steps();
+  const int trace_every = std::max(1, c.outputs.trace_every);
   std::unique_ptr<TraceWriter> trace;
   if (write && options.write_trace && c.outputs.trace) {
-    trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns);
+    trace = std::make_unique<TraceWriter>((fs::path(options.case_dir) / "trace.csv").string(), layout.columns,
+                                          static_cast<std::size_t>(steps / trace_every + 1));
   }
   TraceSink* const sink = options.trace_sink;
-  const long steps = loop.steps();
   if (sink) sink->begin(layout.columns, steps);
-  TraceRecorder recorder(layout, trace.get(), sink);
+  TraceRecorder recorder(layout, trace.get(), sink, trace_every);
   StepObserver* const observer = trace || sink ? &recorder : nullptr;
+
+  // the plot is fed only the columns it draws, kept by the trace writer
+  const bool plotting = trace && options.write_plot && c.outputs.plot;
+  PlotRequest plot;
+  if (plotting) {
+    plot.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
+    plot.png = (fs::path(options.case_dir) / "trace.png").string();
+    plot.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
+    if (!options.title_note.empty()) plot.title += " — " + options.title_note;
+    plot.axis = graph.axis_names()[static_cast<std::size_t>(loop.metrics_axis())];
+    plot.desired_force = c.metrics.desired_force;
+    for (int i : layout.motion_nodes) {
+      const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
+      if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
+    }
+    plot.loss_time = loop.loss_time();
+    trace->keep_columns(plot_data_columns(plot));
+  }
 
   RunResult result;
   result.case_name = c.name;
@@ -143,28 +169,23 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (tty) std::fprintf(stderr, "\n");
 
   result.metrics = loop.metrics();
-  const int m_axis = loop.metrics_axis();
-  const double loss_time = loop.loss_time();
   result.completed = true;
   if (!write) return result;
 
   if (trace) trace->finish();
   write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), metrics_to_json(result.metrics, c.name));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
-  if (trace && options.write_plot && c.outputs.plot) {
-    PlotRequest p;
-    p.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
-    p.png = (fs::path(options.case_dir) / "trace.png").string();
-    p.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
-    if (!options.title_note.empty()) p.title += " — " + options.title_note;
-    p.axis = graph.axis_names()[static_cast<std::size_t>(m_axis)];
-    p.desired_force = c.metrics.desired_force;
-    for (int i : layout.motion_nodes) {
-      const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
-      if (n.role == NodeRole::kVirtual) p.node_columns.push_back(n.name + "." + p.axis);
+  if (plotting) {
+    plot.data = trace->take_kept();
+    if (options.plots) {
+      options.plots->submit(c.name, [p = std::move(plot)] {
+        std::string note;
+        plot_trace(p, note);
+        return note;
+      });
+    } else {
+      plot_trace(plot, result.plot_note);
     }
-    p.loss_time = loss_time;
-    if (!plot_trace(p, result.plot_note)) {}
   }
   if (options.progress) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,36 +1,76 @@
 #include "sim/runner/trace_writer.h"
 
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace mvdc::sim {
 
-TraceWriter::TraceWriter(const std::string& path, std::vector<std::string> columns)
+namespace {
+
+// Rows buffered as numbers before they are formatted: 8 MB of doubles. A run longer than that
+// (e.g. 36 000 rows of 29 columns) formats a block in the loop once every so many steps.
+constexpr std::size_t kMaxBufferedValues = std::size_t{1} << 20;
+
+// Room for one value: its "{}" text is at most 24 characters (sign, 17 digits, point, "e-308").
+constexpr std::size_t kMaxValueChars = 32;
+
+char* write_trace_value(char* out, double value) {
+  // "{}" on a double: the shortest round-trip form (Dragonbox), compiled, straight into the buffer
+  return fmt::format_to(out, FMT_COMPILE("{}"), value);
+}
+
+}  // namespace
+
+TraceWriter::TraceWriter(const std::string& path, std::vector<std::string> columns, std::size_t expected_rows)
     : columns_(std::move(columns)), file_(std::make_unique<AtomicFile>(path)) {
-  buffer_.reserve(1 << 20);
+  values_.reserve(std::min(kMaxBufferedValues, expected_rows * columns_.size()));
+  std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i) buffer_ += ',';
-    buffer_ += columns_[i];
+    if (i) header += ',';
+    header += columns_[i];
   }
-  buffer_ += '\n';
+  header += '\n';
+  file_->write(header);
 }
 
 void TraceWriter::row(const std::vector<double>& values) {
-  auto out = std::back_inserter(buffer_);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    // shortest representation that reads back to the same double
-    if (i) buffer_ += ',';
-    fmt::format_to(out, "{}", values[i]);
-  }
-  buffer_ += '\n';
-  if (buffer_.size() > (1u << 20)) {
-    file_->write(buffer_);
-    buffer_.clear();
+  if (values_.size() + values.size() > kMaxBufferedValues && !values_.empty()) flush_rows();
+  values_.insert(values_.end(), values.begin(), values.end());
+}
+
+void TraceWriter::keep_columns(const std::vector<std::string>& names) {
+  kept_columns_.clear();
+  for (const auto& name : names) {
+    const auto it = std::find(columns_.begin(), columns_.end(), name);
+    if (it == columns_.end()) throw std::invalid_argument("TraceWriter: no trace column '" + name + "'");
+    kept_columns_.push_back(static_cast<std::size_t>(it - columns_.begin()));
   }
 }
 
+void TraceWriter::flush_rows() {
+  const std::size_t width = columns_.size();
+  if (!kept_columns_.empty()) {
+    for (std::size_t start = 0; start < values_.size(); start += width) {
+      for (std::size_t c : kept_columns_) kept_.push_back(values_[start + c]);
+    }
+  }
+  // one pass into a buffer of the largest possible size (no growth, no per-value append)
+  const std::unique_ptr<char[]> text(new char[values_.size() * (kMaxValueChars + 1)]);
+  char* out = text.get();
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    out = write_trace_value(out, values_[i]);
+    *out++ = (i + 1) % width == 0 ? '\n' : ',';
+  }
+  file_->write(std::string_view(text.get(), static_cast<std::size_t>(out - text.get())));
+  values_.clear();
+}
+
 void TraceWriter::finish() {
-  file_->write(buffer_);
-  buffer_.clear();
+  flush_rows();
   file_->commit();
 }
 
