@@ -1,5 +1,8 @@
 #include "framework/graph_printer.h"
 
+#include <limits>
+#include <vector>
+
 #include <fmt/format.h>
 
 namespace mvdc {
@@ -14,14 +17,42 @@ void append_params(std::string& out, const ParamValues& params, const char* inde
   }
 }
 
-const char* role_name(NodeRole role) {
-  switch (role) {
-    case NodeRole::kSource: return "source";
-    case NodeRole::kVirtual: return "virtual object";
-    case NodeRole::kCommand: return "command";
+const char* model_kind_name(NodeLinearModel::Kind kind) {
+  switch (kind) {
+    case NodeLinearModel::Kind::kFixedPoint: return "fixed point";
+    case NodeLinearModel::Kind::kMassSpringDamper: return "mass-spring-damper";
+    case NodeLinearModel::Kind::kTaskImpedance: return "task impedance";
   }
   return "";
 }
+
+}  // namespace
+
+std::string node_capabilities(const Node& node) {
+  const auto model = node.linear_model();
+  return model ? fmt::format("linear model ({})", model_kind_name(model->kind)) : std::string("none (opaque to the analysis)");
+}
+
+std::string force_capabilities(const VirtualForce& force, const std::vector<std::string>& axis_names, double control_period) {
+  // probed at rest without contact and without proximity readings
+  const std::vector<double> no_reading(kMaxProximityChannels, std::numeric_limits<double>::infinity());
+  ForceOperatingPoint at{AxisVector::Zero(static_cast<Eigen::Index>(axis_names.size())), no_reading, control_period, nullptr};
+  std::vector<std::string> parts;
+  if (force.linear_model(at)) parts.emplace_back("linear model");
+  if (const auto r = force.regulation()) {
+    std::string axes;
+    for (Eigen::Index a = 0; a < r->desired_force.size(); ++a) {
+      if (r->desired_force[a] != 0.0) axes += fmt::format("{}{} to {:g} N", axes.empty() ? "" : ", ", axis_names[static_cast<std::size_t>(a)], r->desired_force[a]);
+    }
+    parts.push_back("regulates the force" + (axes.empty() ? std::string() : " on " + axes));
+  }
+  if (parts.empty()) return "none (opaque to the analysis)";
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
+namespace {
 
 }  // namespace
 
@@ -33,15 +64,17 @@ std::string graph_to_text(const Graph& graph) {
   const auto& nodes = graph.nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& n = nodes[i];
-    out += fmt::format("{}. {} ({}, {})", i + 1, n.name, n.type, role_name(n.role));
+    out += fmt::format("{}. {} ({}, {})", i + 1, n.name, n.type, node_role_name(n.role));
     if (n.reference >= 0) out += fmt::format(" <- reference {}", nodes[static_cast<std::size_t>(n.reference)].name);
     out += "\n";
     if (n.axis_names != graph.axis_names()) out += fmt::format("     axes: [{}]\n", join_names(n.axis_names));
     append_params(out, n.params, "     ");
     for (const auto& [key, value] : n.impl->derived_values()) out += fmt::format("     {} (resolved): {}\n", key, value);
+    out += fmt::format("     capabilities: {}\n", node_capabilities(*n.impl));
     for (const GraphForce& f : n.forces) {
       out += fmt::format("     virtual force {} ({})\n", f.label, f.type);
       append_params(out, f.params, "       ");
+      out += fmt::format("       capabilities: {}\n", force_capabilities(*f.impl, n.axis_names, graph.control_period()));
     }
   }
   return out;

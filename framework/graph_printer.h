@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "framework/graph.h"
 
@@ -12,5 +13,11 @@ namespace mvdc {
 std::string graph_to_text(const Graph& graph);
 /// Graphviz: an edge from each reference to the node that follows it.
 std::string graph_to_dot(const Graph& graph);
+
+/// The capabilities a built node declares (framework/linear_model.h), one line.
+std::string node_capabilities(const Node& node);
+/// The capabilities a built virtual force declares, one line (its linear model probed at rest,
+/// without contact or proximity readings).
+std::string force_capabilities(const VirtualForce& force, const std::vector<std::string>& axis_names, double control_period);
 
 }  // namespace mvdc

@@ -7,11 +7,13 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "framework/linear_model.h"
 #include "framework/node_motion.h"
 #include "framework/robot_state.h"
 
@@ -22,6 +24,16 @@ enum class NodeRole {
   kVirtual,  ///< a reference and a list of virtual forces (virtual dynamics)
   kCommand,  ///< a reference; produces the command (impedance); cannot be a reference
 };
+
+/// "source", "virtual" or "command": the role as `mvdc graph`, the reference and Python name it.
+inline const char* node_role_name(NodeRole role) {
+  switch (role) {
+    case NodeRole::kSource: return "source";
+    case NodeRole::kVirtual: return "virtual";
+    case NodeRole::kCommand: return "command";
+  }
+  return "";
+}
 
 /// Inputs of a reset: the robot at the start, the tool on the node's axes.
 struct ResetContext {
@@ -71,6 +83,9 @@ class Node {
   virtual unsigned limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const;
   /// Values derived at build time, for `mvdc graph` (e.g. {"damping", "diag(44.7, 44.7)"}).
   virtual std::vector<std::pair<std::string, std::string>> derived_values() const { return {}; }
+  /// Capability: the node's dynamics as a linear model (framework/linear_model.h), for the
+  /// stability analysis. Default: none (the analysis refuses the node by its type).
+  virtual std::optional<NodeLinearModel> linear_model() const { return std::nullopt; }
 };
 
 }  // namespace mvdc

@@ -17,7 +17,7 @@
 namespace mvdc {
 
 /// Bumped whenever a type crossing the plugin boundary changes layout or meaning.
-inline constexpr std::uint32_t kPluginAbiVersion = 1;
+inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: the capability virtuals (linear_model, regulation)
 
 }  // namespace mvdc
 

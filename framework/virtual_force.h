@@ -7,10 +7,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "framework/linear_model.h"
 #include "framework/node_motion.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
@@ -44,6 +46,13 @@ class VirtualForce {
   virtual std::vector<std::string> observable_names() const { return {}; }
   /// Writes the observable values (one per name) from `state`.
   virtual void observe(std::span<const double> state, std::span<double> out) const;
+
+  // Capabilities (framework/linear_model.h); not real-time.
+  /// The force linearised at an operating point, for the stability analysis. Default: none (the
+  /// analysis refuses the force by its type).
+  virtual std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint&) const { return std::nullopt; }
+  /// The force it regulates, for the metrics and the scenario checks. Default: none.
+  virtual std::optional<ForceRegulation> regulation() const { return std::nullopt; }
 
  protected:
   virtual void do_compute(const ForceContext& context, std::span<double> state,

@@ -80,6 +80,20 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
   }
 }
 
+std::optional<NodeLinearModel> Impedance::linear_model() const {
+  NodeLinearModel m;
+  m.kind = NodeLinearModel::Kind::kTaskImpedance;
+  m.damping = gains_.damping;
+  m.stiffness = gains_.stiffness;
+  if (gains_.posture_stiffness > 0.0 || gains_.posture_damping > 0.0) {
+    m.notes.push_back("the impedance's null-space posture term is left out: the task-space model sees no joint posture");
+  }
+  if (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) {
+    m.notes.push_back("the impedance's orientation hold is left out: the tool's rotation is taken as held still");
+  }
+  return m;
+}
+
 NodeType impedance_type() {
   NodeType t;
   t.name = "impedance";

@@ -31,6 +31,7 @@ class Impedance final : public Node {
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
     return {{"damping", format_matrix(gains_.damping) + " N*s/m"}};
   }
+  std::optional<NodeLinearModel> linear_model() const override;
 
  private:
   Gains gains_;

@@ -8,6 +8,13 @@ void Target::reset(const ResetContext&, NodeMotion& self, std::span<double>) con
   self.ddx.setZero();
 }
 
+std::optional<NodeLinearModel> Target::linear_model() const {
+  NodeLinearModel m;
+  m.kind = NodeLinearModel::Kind::kFixedPoint;
+  m.position = position_;
+  return m;
+}
+
 NodeType target_type() {
   NodeType t;
   t.name = "target";

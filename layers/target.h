@@ -9,6 +9,7 @@ class Target final : public Node {
  public:
   explicit Target(AxisVector position) : position_(std::move(position)) {}
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
+  std::optional<NodeLinearModel> linear_model() const override;
 
  private:
   AxisVector position_;  ///< m, node axes

@@ -57,6 +57,16 @@ unsigned VirtualDynamics::limit(const LimitContext& context, NodeMotion& self, s
   return acted;
 }
 
+std::optional<NodeLinearModel> VirtualDynamics::linear_model() const {
+  NodeLinearModel m;
+  m.kind = NodeLinearModel::Kind::kMassSpringDamper;
+  m.mass = mass_;
+  m.damping = damping_;
+  m.stiffness = stiffness_;
+  m.integrator = integrator_.method();
+  return m;
+}
+
 NodeType virtual_dynamics_type() {
   NodeType t;
   t.name = "virtual_dynamics";
@@ -82,8 +92,10 @@ NodeType virtual_dynamics_type() {
         ctx.params.choice("integrator") == "exact" ? Integrator::kExact : Integrator::kSemiImplicitEuler;
     const auto start = ctx.params.choice("initial") == "reference" ? VirtualDynamics::Start::kReference
                                                                    : VirtualDynamics::Start::kTool;
-    return std::make_unique<VirtualDynamics>(MsdIntegrator(method, mass, *damping, stiffness, ctx.control_period),
-                                             start, ctx.axes(), *damping);
+    auto node = std::make_unique<VirtualDynamics>(MsdIntegrator(method, mass, *damping, stiffness, ctx.control_period),
+                                                  start, ctx.axes(), *damping);
+    node->set_linear_model(mass, stiffness);
+    return node;
   };
   return t;
 }

@@ -17,6 +17,11 @@ class VirtualDynamics final : public Node {
   enum class Start { kTool, kReference };
   VirtualDynamics(MsdIntegrator integrator, Start start, int axes, AxisMatrix damping)
       : integrator_(std::move(integrator)), start_(start), axes_(axes), damping_(std::move(damping)) {}
+  /// Declares M and K for linear_model() (the integrator holds them only in its own form).
+  void set_linear_model(AxisMatrix mass, AxisMatrix stiffness) {
+    mass_ = std::move(mass);
+    stiffness_ = std::move(stiffness);
+  }
 
   std::size_t state_size() const override { return 2 * static_cast<std::size_t>(axes_); }
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
@@ -26,12 +31,14 @@ class VirtualDynamics final : public Node {
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
     return {{"damping", format_matrix(damping_) + " N*s/m"}};
   }
+  std::optional<NodeLinearModel> linear_model() const override;
 
  private:
   MsdIntegrator integrator_;
   Start start_;
   int axes_;
   AxisMatrix damping_;  ///< resolved D, N*s/m
+  AxisMatrix mass_, stiffness_;  ///< M (kg), K (N/m)
 };
 
 NodeType virtual_dynamics_type();

@@ -20,7 +20,10 @@ add_library(mvdc_sim STATIC
   point_inside.cc
   proximity_sensor.cc
   simulation.cc
-  urdf_arm.cc)
+  joint_friction.cc
+  urdf_arm.cc
+  urdf_chain.cc
+  urdf_chain_dynamics.cc)
 set_target_properties(mvdc_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(mvdc_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -31,6 +31,31 @@ void DelayedExternalForce::do_compute(const ForceContext& context, std::span<dou
   index = static_cast<double>(read);
 }
 
+// Linear already: the delay, the low-pass y' = (s - y) / tau (tau = 1 / (2 pi f_c)) and the gain.
+std::optional<ForceLinearModel> DelayedExternalForce::linear_model(const ForceOperatingPoint& point) const {
+  const AxisMatrix gain = gain_.asDiagonal();
+  if (alpha_ == 1.0) {
+    ForceLinearModel m = ForceLinearModel::stateless(axes_);
+    m.dead_time_samples = delay_;
+    m.Ds = gain;
+    return m;
+  }
+  ForceLinearModel m = ForceLinearModel::with_states(axes_, axes_);
+  m.dead_time_samples = delay_;
+  const double tau = -point.dt / std::log1p(-alpha_);  // alpha = 1 - exp(-dt / tau)
+  const auto I = Eigen::MatrixXd::Identity(axes_, axes_);
+  m.A = -I / tau;
+  m.Bs = I / tau;
+  m.Ad = (1.0 - alpha_) * I;
+  m.Bsd = alpha_ * I;
+  m.C = gain;
+  for (int a = 0; a < axes_; ++a) {
+    m.state_axis[static_cast<std::size_t>(a)] = a;
+    m.state_names[static_cast<std::size_t>(a)] = "filter";
+  }
+  return m;
+}
+
 VirtualForceType delayed_external_force_type() {
   VirtualForceType t;
   t.name = "delayed_external_force";

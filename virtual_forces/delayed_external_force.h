@@ -20,6 +20,7 @@ class DelayedExternalForce final : public VirtualForce {
 
   std::size_t state_size() const override;
   int delay_samples() const { return delay_; }
+  std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;

@@ -1,6 +1,7 @@
 #include "virtual_forces/force_error_integral.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mvdc {
 
@@ -36,6 +37,49 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
     }
     force[a] = integral;
   }
+}
+
+// One integrator state per axis that is on at the point: I' = k (s - F_d), F = I. An axis is on
+// when its contact measure exceeds enable_above, or stays on (it was on at the previous estimate
+// of the point) while it is at least disable_below. The clamp is not modelled.
+std::optional<ForceLinearModel> ForceErrorIntegral::linear_model(const ForceOperatingPoint& point) const {
+  const int n = static_cast<int>(axis_names_.size());
+  auto was_on = [&](int a) {
+    if (!point.previous) return false;
+    const auto& axes = point.previous->state_axis;
+    return std::find(axes.begin(), axes.end(), a) != axes.end();
+  };
+  std::vector<int> on;
+  std::vector<std::string> notes;
+  for (int a = 0; a < n; ++a) {
+    if (p_.gain[a] == 0.0) continue;
+    const double sign = p_.desired_force[a] < 0.0 ? -1.0 : 1.0;
+    const double contact = sign * point.sensed_force[a];
+    if (contact > p_.enable_above || (was_on(a) && !(p_.reset_on_contact_loss && contact < p_.disable_below))) {
+      on.push_back(a);
+    } else if (!was_on(a)) {
+      notes.push_back("the force integral on " + axis_names_[static_cast<std::size_t>(a)] +
+                      " stays off: the contact force without it never exceeds enable_above");
+    }
+  }
+  ForceLinearModel m = ForceLinearModel::with_states(n, static_cast<int>(on.size()));
+  m.notes = std::move(notes);
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    const int a = on[i];
+    m.Bs(r, a) = p_.gain[a];
+    m.c[r] = -p_.gain[a] * p_.desired_force[a];
+    m.C(a, r) = 1.0;
+    m.Ad(r, r) = 1.0;
+    m.Bsd(r, a) = p_.gain[a] * point.dt;
+    m.cd[r] = -p_.gain[a] * p_.desired_force[a] * point.dt;
+    m.state_axis[i] = a;
+    m.state_names[i] = "integral";
+    if (p_.has_clamp && std::abs(p_.desired_force[a]) > 0.0) {
+      m.notes.push_back("the force integral's clamp on " + axis_names_[static_cast<std::size_t>(a)] + " is not modelled (the analysis treats it as unclamped)");
+    }
+  }
+  return m;
 }
 
 VirtualForceType force_error_integral_type() {

@@ -30,6 +30,8 @@ class ForceErrorIntegral final : public VirtualForce {
   std::size_t state_size() const override { return 2 * axis_names_.size(); }
   std::vector<std::string> observable_names() const override;
   void observe(std::span<const double> state, std::span<double> out) const override;
+  std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
+  std::optional<ForceRegulation> regulation() const override { return ForceRegulation{p_.desired_force, "desired_force"}; }
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;

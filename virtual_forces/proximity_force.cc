@@ -1,6 +1,7 @@
 #include "virtual_forces/proximity_force.h"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -16,6 +17,20 @@ void ProximityForce::do_compute(const ForceContext& context, std::span<double>, 
   const double c = damping_at(context.sensors.proximity[static_cast<std::size_t>(p_.channel)]);
   const double approach = context.self.dx.dot(p_.direction);
   if (c > 0.0 && approach > 0.0) force = -c * approach * p_.direction;
+}
+
+std::optional<ForceLinearModel> ProximityForce::linear_model(const ForceOperatingPoint& point) const {
+  const int n = static_cast<int>(p_.direction.size());
+  ForceLinearModel m = ForceLinearModel::stateless(n);
+  const auto channel = static_cast<std::size_t>(p_.channel);
+  const double d = channel < point.proximity.size() ? point.proximity[channel] : std::numeric_limits<double>::infinity();
+  const double c = damping_at(d);
+  m.Dv = -0.5 * c * p_.direction * p_.direction.transpose();
+  if (c > 0.0) {
+    m.notes.push_back(fmt::format("the proximity brake reads {:.3g} m at the operating point: c = {:.4g} N*s/m, linearised as the "
+                                  "damper c/2 along its direction (it brakes approach only)", d, c));
+  }
+  return m;
 }
 
 VirtualForceType proximity_force_type() {

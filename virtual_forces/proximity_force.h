@@ -27,6 +27,9 @@ class ProximityForce final : public VirtualForce {
   explicit ProximityForce(Params params) : p_(std::move(params)) {}
   /// c(d), N*s/m
   double damping_at(double distance) const;
+  /// Linearised at rest: the one-sided damper F = -c(d) max(v . u, 0) u by its describing function
+  /// for a small oscillation, the damper -c(d)/2 (u . v) u (half of each cycle brakes).
+  std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;

@@ -10,6 +10,10 @@
 // light brushes below `width` no longer move the virtual object; pressing harder still does.
 //
 // State: the filtered force f per axis (N), observable as "filtered.<axis>".
+//
+// Capability (docs/plugins.md, docs/analysis.md): linear_model() linearises it at the operating
+// point, so `mvdc analyze` and `mvdc stability-map` work on graphs that use it. At rest f equals
+// the sensed force there; outside the deadband the slope is the gain, inside it is 0.
 #include <cmath>
 #include <memory>
 #include <span>
@@ -39,6 +43,38 @@ class DeadbandExternalForce final : public mvdc::VirtualForce {
 
   void observe(std::span<const double> state, std::span<double> out) const override {
     for (std::size_t i = 0; i < state.size(); ++i) out[i] = state[i];
+  }
+
+  // Not real-time: called by the analysis. s is the sensed force, v the node's velocity:
+  //   f' = (s - f) / tau     F = slope f + f0   (continuous; one period: f+ = (1 - alpha) f + alpha s)
+  std::optional<mvdc::ForceLinearModel> linear_model(const mvdc::ForceOperatingPoint& point) const override {
+    const int n = static_cast<int>(axis_names_.size());
+    mvdc::AxisVector slope(n), offset(n);
+    for (int a = 0; a < n; ++a) {
+      const double s = point.sensed_force[a];
+      slope[a] = std::abs(s) > width_[a] ? gain_[a] : 0.0;
+      offset[a] = -slope[a] * (s > 0.0 ? width_[a] : -width_[a]);  // F = g (f - w) above, g (f + w) below
+    }
+    if (alpha_ == 1.0) {
+      mvdc::ForceLinearModel m = mvdc::ForceLinearModel::stateless(n);
+      m.Ds = slope.asDiagonal();
+      m.f0 = offset;
+      return m;
+    }
+    mvdc::ForceLinearModel m = mvdc::ForceLinearModel::with_states(n, n);
+    m.f0 = offset;
+    const double tau = -point.dt / std::log1p(-alpha_);
+    const auto I = Eigen::MatrixXd::Identity(n, n);
+    m.A = -I / tau;
+    m.Bs = I / tau;
+    m.Ad = (1.0 - alpha_) * I;
+    m.Bsd = alpha_ * I;
+    m.C = slope.asDiagonal();
+    for (int a = 0; a < n; ++a) {
+      m.state_axis[static_cast<std::size_t>(a)] = a;
+      m.state_names[static_cast<std::size_t>(a)] = "filtered";
+    }
+    return m;
   }
 
  protected:

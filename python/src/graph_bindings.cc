@@ -21,15 +21,6 @@ namespace mvdc::python {
 
 namespace {
 
-const char* role_name(NodeRole role) {
-  switch (role) {
-    case NodeRole::kSource: return "source";
-    case NodeRole::kVirtual: return "virtual";
-    case NodeRole::kCommand: return "command";
-  }
-  return "";
-}
-
 py::object param_value(const ParamValue& v) {
   if (!v.present) return py::none();
   switch (v.decl->kind) {
@@ -55,7 +46,7 @@ py::list node_list(const Graph& graph) {
     py::dict node;
     node["name"] = n.name;
     node["type"] = n.type;
-    node["role"] = role_name(n.role);
+    node["role"] = node_role_name(n.role);
     node["reference"] = n.reference >= 0 ? py::object(py::str(graph.nodes()[static_cast<std::size_t>(n.reference)].name))
                                          : py::object(py::none());
     node["axes"] = n.axis_names;

@@ -4,7 +4,12 @@ add_library(mvdc_analysis STATIC
   analyze.cc
   commands.cc
   delay_margin.cc
+  contact_face.cc
   linearize.cc
+  loop_matrices.cc
+  loop_model.cc
+  robot_at_point.cc
+  static_equilibrium.cc
   stability_map.cc
 )
 target_link_libraries(mvdc_analysis PUBLIC mvdc_runner mvdc_sim mvdc_core)

@@ -95,7 +95,9 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
     out += fmt::format("{} — case {}\n", l.source, l.case_name);
     out += "  operating point: tool (";
     for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{} {:.5f}", a ? ", " : "", l.axis_names[a], l.op.tool_position[static_cast<Eigen::Index>(a)]);
-    out += fmt::format(") m, joints ({:.4f}, {:.4f}) rad, pressing '{}' with (", l.op.joint_positions[0], l.op.joint_positions[1], l.op.object);
+    out += ") m, joints (";
+    for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j) out += fmt::format("{}{:.4f}", j ? ", " : "", l.op.joint_positions[j]);
+    out += fmt::format(") rad, pressing '{}' with (", l.op.object);
     for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a], l.op.contact_force[static_cast<Eigen::Index>(a)]);
     out += fmt::format(") N, penetration {:.3f} mm\n", l.op.penetration * 1e3);
     out += fmt::format("  dead time: {:.1f} ms configured; control period {:.1f} ms; sensor low-pass {}\n", l.dead_time * 1e3,
@@ -139,8 +141,9 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
     for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{}: {}", a ? ", " : "", json_string(l.axis_names[a]), json_number(l.op.tool_position[static_cast<Eigen::Index>(a)]));
     out += "}, \"contact_force\": {";
     for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{}: {}", a ? ", " : "", json_string(l.axis_names[a]), json_number(l.op.contact_force[static_cast<Eigen::Index>(a)]));
-    out += fmt::format("}}, \"joint_positions\": [{}, {}], \"object\": {}, \"penetration_m\": {}}},", json_number(l.op.joint_positions[0]),
-                       json_number(l.op.joint_positions[1]), json_string(l.op.object), json_number(l.op.penetration));
+    out += "}, \"joint_positions\": [";
+    for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j) out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
+    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},", json_string(l.op.object), json_number(l.op.penetration));
     out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled), margin_json(r.continuous));
     out += fmt::format("\n      \"configured_dead_time_stable\": {},\n      \"configured_spectral_radius\": {},",
                        r.configured_stable ? "true" : "false", json_number(r.configured_spectral_radius));

@@ -1,8 +1,9 @@
 // Linearization of a scenario case's in-contact closed loop at its static operating point
-// (docs/analysis.md): robot as its task-space inertia, environment spring, every virtual layer,
-// the force-error integral, the impedance layer, the force sensor's low-pass — with the loop cut
-// at the dead time. Throws mvdc::ConfigError (with the offending key's position) for a case that
-// cannot be linearized: no contact at the operating point, a type the analysis does not know.
+// (docs/analysis.md): the robot as its task-space inertia at the operating pose, the
+// environment's spring, and every node and virtual force through the linear model its type
+// declares (framework/linear_model.h), with the force sensor's low-pass and the loop cut at the
+// dead time. Throws mvdc::ConfigError (with the offending key's position) for a case that cannot
+// be linearized: no contact at the operating point, a type that declares no linear model.
 #pragma once
 
 #include <string>
@@ -11,6 +12,8 @@
 #include <Eigen/Core>
 
 #include "framework/types.h"
+#include "sim/analysis/loop_matrices.h"
+#include "sim/analysis/robot_at_point.h"
 #include "sim/runner/scenario.h"
 
 namespace mvdc::analysis {
@@ -23,15 +26,6 @@ struct OperatingPoint {
   AxisVector normal;            ///< contact normal on the task axes (outward, unit)
   double penetration = 0.0;     ///< m
   Eigen::MatrixXd inverse_task_inertia;  ///< J M^-1 J^T, 1/kg
-};
-
-/// The loop with the dead time cut open: u is the (delayed) force entering the sensor's
-/// low-pass, y the true contact-force deviation; closed by u(t) = y(t - T).
-struct LinearLoop {
-  Eigen::MatrixXd A, B, C;              ///< continuous time
-  Eigen::MatrixXd Phi, Gamma, Cd;       ///< one control period of the sampled loop, u[k] = y[k - n]
-  std::vector<int> state_axis;          ///< continuous states: task axis of each (-1: none)
-  std::vector<std::string> state_names; ///< continuous states
 };
 
 struct LinearizedCase {
@@ -48,8 +42,5 @@ struct LinearizedCase {
 
 /// Linearizes one loaded case.
 LinearizedCase linearize(const sim::ScenarioCase& scenario);
-
-/// The planar arm's joint-space mass matrix (link COM at mid-link, I = m l^2 / 12).
-Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2);
 
 }  // namespace mvdc::analysis

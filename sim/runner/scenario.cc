@@ -265,12 +265,13 @@ void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
   r.finish();
 }
 
-// The force axis and desired force from the graph's first force_error_integral.
+// The force axis and desired force from the graph's first force that regulates one.
 void default_metrics(const Graph& graph, MetricsSpec& m) {
   for (const GraphNode& node : graph.nodes()) {
     for (const GraphForce& force : node.forces) {
-      if (force.type != "force_error_integral") continue;
-      const AxisVector& fd = force.params.vector("desired_force");
+      const auto regulation = force.impl->regulation();
+      if (!regulation) continue;
+      const AxisVector& fd = regulation->desired_force;
       Eigen::Index best = 0;
       fd.cwiseAbs().maxCoeff(&best);
       m.axis = node.axis_index[static_cast<std::size_t>(best)];

@@ -54,7 +54,7 @@ struct OutputSpec {
   bool plot = true;
 };
 
-/// Which axis and force the metrics judge (default: from the graph's first force_error_integral).
+/// Which axis and force the metrics judge (default: from the graph's first force that declares a regulation).
 struct MetricsSpec {
   int axis = -1;                 ///< index among the graph's axes
   double desired_force = 0.0;    ///< N

@@ -205,8 +205,9 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
                                 channel, c.proximity.size()));
         }
       }
-      if (force.type == "force_error_integral" && force.params.has("desired_force") && tool) {
-        const AxisVector& fd = force.params.vector("desired_force");
+      const auto regulation = force.impl->regulation();
+      if (regulation && tool) {
+        const AxisVector& fd = regulation->desired_force;
         for (int a = 0; a < fd.size(); ++a) {
           const std::string& axis_name = node.axis_names[static_cast<std::size_t>(a)];
           const int axis = world_axis(axis_name);
@@ -215,7 +216,7 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
           bool reachable = false;
           for (const ObjectSpec& o : c.objects) reachable = reachable || can_push(o, *tool, axis, sign);
           if (reachable) continue;
-          d.warning(force.params.mark("desired_force"), force.params.path("desired_force"),
+          d.warning(force.params.mark(regulation->parameter), force.params.path(regulation->parameter),
                     fmt::format("{:g} N on {} cannot be reached: no object can push the tool toward {}{} from its start {} m "
                                 "(the force on the tool is along the outward normal of the surface it touches)",
                                 fd[a], axis_name, sign > 0.0 ? "+" : "-", axis_name, vec3(*tool)));

@@ -138,24 +138,93 @@ TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
   }
 }
 
-TEST(Analyze, PluginForceIsRefusedByName) {
-  test::TempDir dir;
+std::string single_admittance_with(const test::TempDir& dir, const std::string& name, const std::string& force_lines, const std::string& plugin) {
   std::string text = kSingleAdmittance;
-  text.replace(text.find("        - type: delayed_external_force"), std::string("        - type: delayed_external_force").size(),
-               "        - type: opaque_force");
-  text.replace(text.find("  control_period: 0.001"), std::string("  control_period: 0.001").size(),
-               std::string("  control_period: 0.001\n  plugins: [\"") + OPAQUE_PLUGIN_PATH + "\"]");
-  const std::string file = write_file(dir, "plugin.yaml", text);
+  const std::string line = "        - type: delayed_external_force";
+  text.replace(text.find(line), line.size(), force_lines);
+  if (!plugin.empty()) {
+    text.replace(text.find("  control_period: 0.001"), std::string("  control_period: 0.001").size(),
+                 std::string("  control_period: 0.001\n  plugins: [\"") + plugin + "\"]");
+  }
+  return write_file(dir, name, text);
+}
+
+TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
+  test::TempDir dir;
+  const std::string file = single_admittance_with(dir, "plugin.yaml", "        - type: opaque_force", OPAQUE_PLUGIN_PATH);
   try {
     analyze_case(load_one(file));
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("'opaque_force'"), std::string::npos) << what;
-    EXPECT_NE(what.find("node 'admittance'"), std::string::npos) << what;
-    EXPECT_NE(what.find("cannot linearize"), std::string::npos) << what;
+    EXPECT_NE(what.find("cannot linearise opaque_force (node admittance): virtual force 'opaque_force' declares no linear model"),
+              std::string::npos) << what;
     EXPECT_NE(what.find("plugin.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("nodes.admittance.virtual_forces.opaque_force"), std::string::npos) << what;
   }
+}
+
+// The example plugin declares its linear model: with a zero deadband and no filter it is the
+// delayed external force, so the margins are the built-in's to the last digit; with a deadband
+// wider than the contact force it passes nothing back, and the loop is delay-independent.
+TEST(Analyze, ExamplePluginIsLinearisedAtTheOperatingPoint) {
+  test::TempDir dir;
+  const AnalysisReport builtin = analyze_case(load_one(write_file(dir, "builtin.yaml", kSingleAdmittance)));
+  const AnalysisReport plugin = analyze_case(load_one(single_admittance_with(
+      dir, "deadband.yaml", "        - type: deadband_external_force\n          width: 0", EXAMPLE_PLUGIN_PATH)));
+  ASSERT_EQ(plugin.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_NEAR(plugin.sampled.margin, builtin.sampled.margin, 1e-12);
+  EXPECT_NEAR(plugin.continuous.margin, builtin.continuous.margin, 1e-12);
+  // without force feedback the impedance (1e6 N/m) holds the target 10 mm into the 5 kN/m spring: about 50 N, inside 1000 N
+  const AnalysisReport wide = analyze_case(load_one(single_admittance_with(
+      dir, "wide.yaml", "        - type: deadband_external_force\n          width: 1000", EXAMPLE_PLUGIN_PATH)));
+  EXPECT_EQ(wide.sampled.kind, DelayMargin::Kind::kDelayIndependent);
+  EXPECT_NEAR(wide.lin.op.contact_force[1], 5000.0 * (0.5 - 0.49) * 1000000.0 / (1000000.0 + 5000.0), 1e-6);
+}
+
+// The proximity brake is linearised at the operating point (reading 0 in contact: c = c_max, as
+// the damper c/2); it sits on the top layer, which no force in the loop drives, so the margin is
+// the 3-layer MVDFC's and only the top layer's own pole moves.
+TEST(Analyze, ProximityGraphIsLinearisedAtTheOperatingPoint) {
+  const AnalysisReport braked = analyze_case(load_one(source_path("graphs/tasks/approach_proximity.yaml"), {}, "braked"));
+  const AnalysisReport paper = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
+  ASSERT_EQ(braked.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_NEAR(braked.sampled.margin, paper.sampled.margin, 1e-9);
+  EXPECT_NEAR(braked.lin.op.contact_force[1], 10.0, 1e-9);
+  bool noted = false;
+  for (const auto& n : braked.lin.notes) noted = noted || n.find("c = 400 N*s/m, linearised as the damper c/2") != std::string::npos;
+  EXPECT_TRUE(noted);
+  // the approach layer's z mode: M = 1, K = 500, D = 2 * 1.5 * sqrt(500) + 200
+  const double d = 2.0 * 1.5 * std::sqrt(500.0) + 200.0;
+  const double slow = (-d + std::sqrt(d * d - 4.0 * 500.0)) / 2.0;
+  bool found = false;
+  for (const auto& p : braked.axes[1].poles) found = found || std::abs(p - std::complex<double>(slow, 0.0)) < 1e-6 * std::abs(slow);
+  EXPECT_TRUE(found) << slow;
+}
+
+// The URDF arm: task-space inertia from the chain's mass matrix at the operating pose, 3-D
+// graph. The margins are the prediction; the simulated boundary of `stability-map --simulate`
+// (docs/analysis.md) is 4..5 ms for zeta = 2 and unstable at 0 ms for zeta = 1.
+TEST(Analyze, PandaDampingScenarioOnTheUrdfArm) {
+  const auto file = source_path("graphs/paper/panda_damping.yaml");
+  const AnalysisReport z1 = analyze_case(load_one(file, {}, "zeta_1"));
+  EXPECT_EQ(z1.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
+  const AnalysisReport z2 = analyze_case(load_one(file, {}, "zeta_2"));
+  ASSERT_EQ(z2.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_GT(z2.sampled.margin, 0.004);
+  EXPECT_LT(z2.sampled.margin, 0.005);
+  EXPECT_EQ(z2.lin.op.joint_positions.size(), 7);
+  EXPECT_NEAR(z2.lin.op.tool_position[2], 0.419, 1e-9);  // 10 N on 10 kN/m: 1 mm into the top face at 0.42 m
+  // the chain's own inverse inertia: symmetric, positive definite, the z axis heaviest at this pose
+  const Eigen::MatrixXd& L = z2.lin.op.inverse_task_inertia;
+  EXPECT_LT((L - L.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(z2.axes[2].task_inertia, z2.axes[0].task_inertia);
+  const AnalysisReport z3 = analyze_case(load_one(file, {}, "zeta_3"));
+  const AnalysisReport z4 = analyze_case(load_one(file, {}, "zeta_4"));
+  EXPECT_GT(z3.sampled.margin, z2.sampled.margin);
+  EXPECT_GT(z4.sampled.margin, z3.sampled.margin);
+  std::printf("[ panda ] predicted margins: zeta 2 %.2f ms, zeta 3 %.2f ms, zeta 4 %.2f ms\n", z2.sampled.margin * 1e3,
+              z3.sampled.margin * 1e3, z4.sampled.margin * 1e3);
 }
 
 int run_cli(const std::string& args, std::string& out, std::string& err, const test::TempDir& dir) {

@@ -1,0 +1,193 @@
+#include "sim/analysis/loop_matrices.h"
+
+#include <fmt/format.h>
+#include <Eigen/LU>
+
+namespace mvdc::analysis {
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+struct Layout {
+  int size = 0;
+  int x = 0, v = 0, sensor = -1;
+  std::vector<int> e, de;                 // per node
+  std::vector<std::vector<int>> force;    // per node, per force: its first state
+};
+
+Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of, std::vector<std::string>* names,
+                   const std::vector<std::string>& axes, const Graph& graph) {
+  Layout l;
+  auto add = [&](int count, const std::string& what) {
+    const int at = l.size;
+    for (int a = 0; a < count; ++a) {
+      if (axis_of) axis_of->push_back(a);
+      if (names) names->push_back(fmt::format("{}.{}", what, axes[static_cast<std::size_t>(a)]));
+    }
+    l.size += count;
+    return at;
+  };
+  l.x = add(m.n, "tool.position");
+  l.v = add(m.n, "tool.velocity");
+  if (discrete || m.sensor_tau > 0.0) l.sensor = add(m.n, "sensor.output");
+  for (const LinearNode& node : m.nodes) {
+    const GraphNode& g = graph.nodes()[static_cast<std::size_t>(node.graph_index)];
+    l.e.push_back(add(m.n, g.name + ".e"));
+    l.de.push_back(add(m.n, g.name + ".de"));
+    std::vector<int> at;
+    for (const ForceSlot& f : node.forces) {
+      at.push_back(l.size);
+      for (int k = 0; k < f.model.states(); ++k) {
+        const int axis = f.model.state_axis[static_cast<std::size_t>(k)];
+        if (axis_of) axis_of->push_back(axis);
+        if (names) {
+          names->push_back(fmt::format("{}.{}.{}{}", g.name, f.force->label, f.model.state_names[static_cast<std::size_t>(k)],
+                                       axis >= 0 ? "." + axes[static_cast<std::size_t>(axis)] : std::to_string(k)));
+        }
+      }
+      l.size += f.model.states();
+    }
+    l.force.push_back(at);
+  }
+  return l;
+}
+
+// Each node's relative and absolute motion (deviations; the target is fixed).
+void chain_motion(const LoopModel& m, const Layout& l, const VectorXd& X, std::vector<AxisVector>& pos, std::vector<AxisVector>& vel) {
+  const int n = m.n;
+  pos.resize(m.nodes.size());
+  vel.resize(m.nodes.size());
+  for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+    const int ref = m.nodes[k].ref;
+    const AxisVector e = X.segment(l.e[k], n), de = X.segment(l.de[k], n);
+    pos[k] = (ref < 0 ? AxisVector(AxisVector::Zero(n)) : pos[static_cast<std::size_t>(ref)]) + e;
+    vel[k] = (ref < 0 ? AxisVector(AxisVector::Zero(n)) : vel[static_cast<std::size_t>(ref)]) + de;
+  }
+}
+
+// dX/dt for state X and loop input u (deviations); y: the contact-force deviation.
+VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& u, AxisVector* y) {
+  const int n = m.n;
+  VectorXd dX = VectorXd::Zero(l.size);
+  const AxisVector x = X.segment(l.x, n), v = X.segment(l.v, n);
+  AxisVector s = u;
+  if (l.sensor >= 0) {
+    s = X.segment(l.sensor, n);
+    dX.segment(l.sensor, n) = (u - s) / m.sensor_tau;
+  }
+  std::vector<AxisVector> pos, vel;
+  chain_motion(m, l, X, pos, vel);
+  for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+    const LinearNode& node = m.nodes[k];
+    VectorXd F = VectorXd::Zero(n);
+    for (std::size_t j = 0; j < node.forces.size(); ++j) {
+      const ForceLinearModel& fm = node.forces[j].model;
+      F += fm.Ds * s + fm.Dv * vel[k];
+      if (fm.states()) {
+        const int at = l.force[k][j];
+        const VectorXd z = X.segment(at, fm.states());
+        dX.segment(at, fm.states()) = fm.A * z + fm.Bs * s + fm.Bv * vel[k];
+        F += fm.C * z;
+      }
+    }
+    const AxisVector e = X.segment(l.e[k], n), de = X.segment(l.de[k], n);
+    dX.segment(l.e[k], n) = de;
+    dX.segment(l.de[k], n) = node.M.inverse() * (AxisVector(F) - node.D * de - node.K * e);
+  }
+  const AxisVector rp = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
+  const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
+  const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);
+  const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
+  dX.segment(l.x, n) = v;
+  dX.segment(l.v, n) = m.Linv * (Fcmd + Fenv - m.Drobot * v);
+  if (y) *y = Fenv;
+  return dX;
+}
+
+// One control period of the sampled loop, as the controller and the simulation run it.
+VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& w, AxisVector* y) {
+  const int n = m.n;
+  VectorXd N = X;
+  const AxisVector s = X.segment(l.sensor, n);
+  std::vector<AxisVector> pos0, vel0;  // at the start of the period: what the forces read
+  chain_motion(m, l, X, pos0, vel0);
+  std::vector<AxisVector> pos(m.nodes.size()), vel(m.nodes.size());
+  for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+    const LinearNode& node = m.nodes[k];
+    VectorXd F = VectorXd::Zero(n);
+    for (std::size_t j = 0; j < node.forces.size(); ++j) {
+      const ForceLinearModel& fm = node.forces[j].model;
+      F += fm.Ds * s + fm.Dv * vel0[k];
+      if (fm.states()) {
+        const int at = l.force[k][j];
+        const VectorXd z = fm.Ad * X.segment(at, fm.states()) + fm.Bsd * s + fm.Bvd * vel0[k];
+        N.segment(at, fm.states()) = z;
+        F += fm.C * z;
+      }
+    }
+    AxisVector e = X.segment(l.e[k], n), de = X.segment(l.de[k], n);
+    MsdIntegrator(node.integrator, node.M, node.D, node.K, m.dt).step(e, de, AxisVector(F));
+    N.segment(l.e[k], n) = e;
+    N.segment(l.de[k], n) = de;
+    const bool root = node.ref < 0;
+    pos[k] = (root ? AxisVector(AxisVector::Zero(n)) : pos[static_cast<std::size_t>(node.ref)]) + e;
+    vel[k] = (root ? AxisVector(AxisVector::Zero(n)) : vel[static_cast<std::size_t>(node.ref)]) + de;
+  }
+  const AxisVector rp = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
+  const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
+  AxisVector x = X.segment(l.x, n), v = X.segment(l.v, n);
+  const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);  // held over the period (ZOH)
+  const double h = m.dt / m.substeps;
+  for (int i = 0; i < m.substeps; ++i) {
+    // the contact force of a physics step comes from the penetration at its start
+    const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
+    if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
+    v += h * (m.Linv * (Fcmd + Fenv - m.Drobot * v));  // semi-implicit Euler, as Bullet's multibody step
+    x += h * v;
+  }
+  // control_instant: the sensor samples the contact force at the end of the period
+  if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
+  N.segment(l.x, n) = x;
+  N.segment(l.v, n) = v;
+  // the sensor: after the physics, y[k - n] through the low-pass
+  N.segment(l.sensor, n) = s + m.sensor_alpha * (w - s);
+  return N;
+}
+
+}  // namespace
+
+LinearLoop loop_matrices(const LoopModel& m, const Graph& graph, const std::vector<std::string>& axes) {
+  LinearLoop loop;
+  const int n = m.n;
+  const AxisVector zero_u = AxisVector::Zero(n);
+  AxisVector y;
+  {
+    const Layout l = make_layout(m, false, &loop.state_axis, &loop.state_names, axes, graph);
+    const int N = l.size;
+    loop.A.resize(N, N);
+    loop.B.resize(N, n);
+    loop.C.resize(n, N);
+    for (int j = 0; j < N; ++j) {
+      loop.A.col(j) = derivative(m, l, VectorXd::Unit(N, j), zero_u, &y);
+      loop.C.col(j) = y;
+    }
+    for (int j = 0; j < n; ++j) loop.B.col(j) = derivative(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
+  }
+  {
+    const Layout l = make_layout(m, true, nullptr, nullptr, axes, graph);
+    const int N = l.size;
+    loop.Phi.resize(N, N);
+    loop.Gamma.resize(N, n);
+    loop.Cd.resize(n, N);
+    for (int j = 0; j < N; ++j) {
+      loop.Phi.col(j) = step(m, l, VectorXd::Unit(N, j), zero_u, &y);
+      loop.Cd.col(j) = y;
+    }
+    for (int j = 0; j < n; ++j) loop.Gamma.col(j) = step(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
+  }
+  return loop;
+}
+
+}  // namespace mvdc::analysis

@@ -1,0 +1,60 @@
+// The controller graph in the analysis' terms, read only through the capabilities its types
+// declare (framework/linear_model.h): nodes as linear mass-spring-dampers, forces as affine
+// state-space models at the operating point, the impedance's gains, and the robot and
+// environment at that point (docs/analysis.md).
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/graph.h"
+#include "framework/linear_model.h"
+
+namespace mvdc::analysis {
+
+struct ForceSlot {
+  const GraphForce* force = nullptr;
+  ForceLinearModel model;  ///< at the current estimate of the operating point
+};
+
+struct LinearNode {
+  int graph_index = -1;
+  int ref = -1;  ///< index into LoopModel::nodes, -1 for the target
+  AxisMatrix M, D, K;
+  Integrator integrator = Integrator::kSemiImplicitEuler;
+  std::vector<ForceSlot> forces;
+};
+
+struct LoopModel {
+  int n = 0;          ///< task axes
+  double dt = 0.0;    ///< control period, s
+  int substeps = 1;   ///< physics steps per period
+  AxisVector X0;      ///< the target at the root of the impedance's chain, m
+  int target_graph_index = -1;
+  std::vector<LinearNode> nodes;  ///< evaluation order
+  int leaf = -1;                  ///< the impedance's reference, index into nodes (-1: the target)
+  AxisMatrix Kdi, Ddi;            ///< impedance gains
+  Eigen::MatrixXd Linv;           ///< J M^-1 J^T at the operating point, 1/kg
+  Eigen::MatrixXd Drobot;         ///< the robot's own task-space damping (joint friction), N*s/m
+  AxisMatrix Kenv, Denv;          ///< contact normal stiffness / damping on the task axes
+  double sensor_tau = 0.0, sensor_alpha = 1.0;
+  bool sample_at_instant = false;  ///< sensors.force.sample: control_instant (else previous_step)
+  std::vector<std::string> notes;  ///< from the node models
+};
+
+/// Reads the graph through its types' linear models; a node or force without one is a
+/// ConfigError "cannot linearise TYPE (node NAME)" at its position. The force models are those at
+/// rest without contact (update_force_models sets them at the operating point).
+LoopModel read_loop_model(const Graph& graph, double dt);
+
+/// Re-evaluates every force's model at the operating point (sensed force, proximity readings),
+/// each with its previous model; returns whether any model changed.
+bool update_force_models(LoopModel& m, const AxisVector& sensed_force, std::span<const double> proximity);
+
+/// The position of a graph force for messages: its first given key, else its node's.
+SourceMark force_mark(const GraphForce& f, const GraphNode& node);
+
+}  // namespace mvdc::analysis

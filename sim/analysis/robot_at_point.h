@@ -1,0 +1,33 @@
+// The robot at the operating point (docs/analysis.md): the joint pose that puts the tool there
+// and the task-space inverse inertia J M^-1 J^T, for the planar arm (closed form) and for URDF
+// arms (the chain's own kinematics and mass matrix at that pose).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/types.h"
+#include "sim/runner/scenario.h"
+
+namespace mvdc::analysis {
+
+struct RobotAtPoint {
+  JointVector q;                          ///< rad (m for prismatic joints)
+  Eigen::MatrixXd inverse_task_inertia;   ///< J M^-1 J^T on the task axes, 1/kg
+  /// The joints' friction linearised at rest as task-space damping (N*s/m): with the joint
+  /// damping B = d tau_f / d dq at 0 and the dynamically consistent inverse Jbar = M^-1 J^T Lambda,
+  /// D = Jbar^T B Jbar. Zero without joint friction.
+  Eigen::MatrixXd task_damping;
+  std::vector<std::string> notes;
+};
+
+/// The robot with its tool at `tool` (task axes `axes`). Throws std::runtime_error when the point
+/// is out of reach and std::invalid_argument for a robot type the analysis does not model.
+RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes);
+
+/// The planar arm's joint-space mass matrix (link COM at mid-link, I = m l^2 / 12).
+Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2);
+
+}  // namespace mvdc::analysis
