@@ -55,7 +55,7 @@ struct OutputSpec {
   int trace_every = 1;  ///< trace.csv keeps every N-th control step (the first is step 0)
 };
 
-/// Which axis and force the metrics judge (default: from the graph's first force_error_integral).
+/// Which axis and force the metrics judge (default: from the graph's first force that declares a regulation).
 struct MetricsSpec {
   int axis = -1;                 ///< index among the graph's axes
   double desired_force = 0.0;    ///< N
