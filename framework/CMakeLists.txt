@@ -1,6 +1,7 @@
 # mvdc_core (libmvdc.so): the framework plus the built-in layers and virtual forces.
 # Shared, so that plugins and the host share one registry and one copy of every type.
 add_library(mvdc_core SHARED
+  atomic_file.cc
   builtins.cc
   config_node.cc
   controller.cc
@@ -8,10 +9,12 @@ add_library(mvdc_core SHARED
   expression.cc
   graph.cc
   graph_builder.cc
+  graph_keys.cc
   graph_printer.cc
   graph_state.cc
   msd_integrator.cc
   node.cc
+  overrides.cc
   param_decl.cc
   plugin_loader.cc
   reference_doc.cc

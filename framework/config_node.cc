@@ -1,10 +1,12 @@
 #include "framework/config_node.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -63,6 +65,31 @@ SourceMark ConfigNode::mark() const {
   }
   if (fallback_.line > 0) return fallback_;
   return SourceMark{file_, 0, 0};
+}
+
+namespace {
+void record_marks(const YAML::Node& original, const YAML::Node& copy, const std::shared_ptr<const std::string>& file,
+                  MarkOverrides& marks) {
+  if (!original.IsDefined()) return;
+  const SourceMark m = to_mark(original.Mark(), file);
+  if (m.line > 0 && !original.IsNull()) marks.entries.emplace_back(copy, m);
+  if (original.IsSequence() && copy.IsSequence()) {
+    for (std::size_t i = 0; i < original.size() && i < copy.size(); ++i) record_marks(original[i], copy[i], file, marks);
+  } else if (original.IsMap() && copy.IsMap()) {
+    auto a = original.begin();
+    auto b = copy.begin();
+    for (; a != original.end() && b != copy.end(); ++a, ++b) {
+      record_marks(a->first, b->first, file, marks);
+      record_marks(a->second, b->second, file, marks);
+    }
+  }
+}
+}  // namespace
+
+YAML::Node clone_keeping_marks(const ConfigNode& original, MarkOverrides& marks) {
+  const YAML::Node copy = YAML::Clone(original.yaml());
+  record_marks(original.yaml(), copy, original.file(), marks);
+  return copy;
 }
 
 ConfigNode ConfigNode::at(std::size_t i) const {
@@ -135,7 +162,10 @@ bool walk_tree(const YAML::Node& node, std::vector<YAML::Node>& path, std::size_
   return ok;
 }
 
+std::atomic<std::size_t> g_parse_count{0};
+
 ConfigNode parse_text(const std::string& text, const std::string& name) {
+  g_parse_count.fetch_add(1, std::memory_order_relaxed);
   auto file = std::make_shared<const std::string>(name);
   YAML::Node root;
   try {
@@ -157,6 +187,8 @@ std::string check_tree_shape(const YAML::Node& root, std::size_t limit) {
   walk_tree(root, path, visits, limit, problem);
   return problem;
 }
+
+std::size_t yaml_parse_count() { return g_parse_count.load(std::memory_order_relaxed); }
 
 ConfigNode load_yaml_file(const std::string& path) {
   // a folder opens as a stream on Linux and reads as nothing: say what it is
@@ -222,7 +254,16 @@ std::optional<ConfigNode> MappingReader::require(std::string_view key, std::stri
   return v;
 }
 
+void MappingReader::declare_keys(std::vector<std::string> names) {
+  declared_ = std::move(names);
+  bound_ = true;
+  for (const std::string& k : known_) allow(k);
+}
+
 void MappingReader::allow(std::string_view key) {
+  if (bound_ && std::find(declared_.begin(), declared_.end(), key) == declared_.end()) {
+    throw std::logic_error(fmt::format("key '{}' of '{}' is read but not declared", key, node_.path()));
+  }
   if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
 }
 
@@ -256,6 +297,24 @@ std::optional<double> read_number(const ConfigNode& node, Diagnostics& diagnosti
   }
   diagnostics.error(node.mark(), node.path(), fmt::format("expected a number, found {}", node.describe()));
   return std::nullopt;
+}
+
+std::optional<double> read_positive(const ConfigNode& node, Diagnostics& diagnostics) {
+  auto v = read_number(node, diagnostics);
+  if (v && !(*v > 0.0)) {
+    diagnostics.error(node.mark(), node.path(), fmt::format("must be positive, found {:g}", *v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> read_non_negative(const ConfigNode& node, Diagnostics& diagnostics) {
+  auto v = read_number(node, diagnostics);
+  if (v && !(*v >= 0.0)) {
+    diagnostics.error(node.mark(), node.path(), fmt::format("must be non-negative, found {:g}", *v));
+    return std::nullopt;
+  }
+  return v;
 }
 
 std::optional<long> read_integer(const ConfigNode& node, Diagnostics& diagnostics) {

@@ -65,10 +65,19 @@ class ConfigNode {
   std::shared_ptr<const MarkOverrides> overrides_;
 };
 
+/// A deep copy of `original`'s tree (to write overrides into without touching the original) that
+/// keeps every value's position: YAML::Clone drops them, so they are recorded in `marks`; use the
+/// copy through `with_overrides` with those marks.
+YAML::Node clone_keeping_marks(const ConfigNode& original, MarkOverrides& marks);
+
 /// Checks that a parsed tree is a finite tree: YAML aliases may make a value contain itself, or
 /// share nodes so often that walking it would take exponential time. Returns "" when fine, else
 /// what is wrong. At most `limit` node visits.
 std::string check_tree_shape(const YAML::Node& root, std::size_t limit = 1000000);
+
+/// How many YAML texts load_yaml_file and load_yaml_string have parsed in this process (tests
+/// count the parses of one scenario load with it).
+std::size_t yaml_parse_count();
 
 /// Parses a YAML file. A missing file, a syntax error or a value that contains itself (aliases)
 /// throws ConfigError with its position.
@@ -93,6 +102,10 @@ class MappingReader {
   void allow(std::string_view key);
   /// Reports every key that was neither taken nor allowed.
   void finish();
+  /// Binds the reader to a declaration (framework/param_decl.h, KeySection): from now on taking
+  /// or allowing a key that is not in `names` is a programming error (std::logic_error), so every
+  /// key a parser accepts is one the YAML reference lists.
+  void declare_keys(std::vector<std::string> names);
 
  private:
   ConfigNode node_;
@@ -100,6 +113,8 @@ class MappingReader {
   bool ok_ = false;
   std::vector<std::pair<ConfigNode, ConfigNode>> entries_;
   std::vector<std::string> known_;
+  std::vector<std::string> declared_;
+  bool bound_ = false;
 };
 
 /// Typed scalar readers; each reports a diagnostic and returns nullopt on a wrong type.
@@ -107,6 +122,10 @@ std::optional<double> read_number(const ConfigNode& node, Diagnostics& diagnosti
 std::optional<long> read_integer(const ConfigNode& node, Diagnostics& diagnostics);
 std::optional<bool> read_bool(const ConfigNode& node, Diagnostics& diagnostics);
 std::optional<std::string> read_string(const ConfigNode& node, Diagnostics& diagnostics);
+/// A number > 0 (reports "must be positive, found X").
+std::optional<double> read_positive(const ConfigNode& node, Diagnostics& diagnostics);
+/// A number >= 0 (reports "must be non-negative, found X").
+std::optional<double> read_non_negative(const ConfigNode& node, Diagnostics& diagnostics);
 std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node,
                                                          Diagnostics& diagnostics);
 

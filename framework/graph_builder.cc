@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "framework/graph_keys.h"
 #include "framework/plugin_loader.h"
 
 namespace mvdc {
@@ -134,12 +135,13 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   const std::size_t errors_before = diagnostics.size();
   MappingReader top(root, diagnostics);
   if (!top.ok()) return nullptr;
+  top.declare_keys(graph_top_level_keys().names());  // framework/graph_keys.cc
   top.allow("description");
 
   // axes and control period
   std::vector<std::string> axis_names;
   if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]")) axis_names = read_axes(*axes_node, diagnostics);
-  double control_period = 0.001;
+  double control_period = std::get<double>(graph_top_level_keys().key("control_period").default_value);
   if (auto period_node = top.take("control_period")) {
     if (auto v = read_number(*period_node, diagnostics)) {
       if (*v <= 0.0) diagnostics.error(period_node->mark(), period_node->path(), fmt::format("must be positive, found {:g}", *v));

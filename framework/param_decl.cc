@@ -1,5 +1,8 @@
 #include "framework/param_decl.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
@@ -82,10 +85,36 @@ void check_matrix_bound(const ParamDecl& decl, const ConfigNode& node, const Axi
   }
 }
 
+// "must be MIN to MAX, found V" for a declared range.
+void check_range(const ParamDecl& decl, const ConfigNode& node, double v, Diagnostics& diagnostics) {
+  if ((decl.min && v < *decl.min) || (decl.max && v > *decl.max)) {
+    diagnostics.error(node.mark(), node.path(),
+                      fmt::format("must be {} to {}, found {}", format_number(decl.min.value_or(-HUGE_VAL)),
+                                  format_number(decl.max.value_or(HUGE_VAL)), format_number(v)));
+  }
+}
+
 bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamValue& out,
                 Diagnostics& diagnostics) {
   const std::size_t before = diagnostics.size();
   switch (decl.kind) {
+    case ParamKind::kCustom: return false;  // never reached: read_params leaves these keys
+    case ParamKind::kText: {
+      auto v = read_string(node, diagnostics);
+      if (!v) return false;
+      out.text = *v;
+      break;
+    }
+    case ParamKind::kFixedList: {
+      if (!node.is_sequence() || static_cast<int>(node.size()) != decl.size) {
+        diagnostics.error(node.mark(), node.path(),
+                          fmt::format("expected a list of {} numbers, found {}", decl.size, node.describe()));
+        return false;
+      }
+      if (!read_number_list(node, decl.size, out.vector, diagnostics)) return false;
+      check_vector_bound(decl, node, out.vector, diagnostics);
+      break;
+    }
     case ParamKind::kNumber: {
       auto v = read_number(node, diagnostics);
       if (!v) return false;
@@ -93,6 +122,8 @@ bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamVa
       if (!check_bound_scalar(*v, decl.bound)) {
         diagnostics.error(node.mark(), node.path(),
                           fmt::format("must be {}, found {}", bound_text(decl.bound), format_number(*v)));
+      } else {
+        check_range(decl, node, *v, diagnostics);
       }
       break;
     }
@@ -102,6 +133,8 @@ bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamVa
       out.integer = *v;
       if (!check_bound_scalar(static_cast<double>(*v), decl.bound)) {
         diagnostics.error(node.mark(), node.path(), fmt::format("must be {}, found {}", bound_text(decl.bound), *v));
+      } else {
+        check_range(decl, node, static_cast<double>(*v), diagnostics);
       }
       break;
     }
@@ -203,6 +236,9 @@ void apply_default(const ParamDecl& decl, int axes, ParamValue& out) {
   } else if (const std::string* s = std::get_if<std::string>(&decl.default_value)) {
     out.text = *s;
   }
+  if (decl.kind == ParamKind::kFixedList && std::holds_alternative<double>(decl.default_value)) {
+    out.vector = AxisVector::Constant(decl.size, std::get<double>(decl.default_value));
+  }
 }
 
 }  // namespace
@@ -227,6 +263,34 @@ ParamDecl choice_param(std::string name, std::vector<std::string> choices, std::
   d.choices = std::move(choices);
   return d;
 }
+ParamDecl text_param(std::string name, std::string description) {
+  return make(std::move(name), ParamKind::kText, "", std::move(description));
+}
+ParamDecl fixed_list_param(std::string name, int size, std::string unit, std::string description) {
+  ParamDecl d = make(std::move(name), ParamKind::kFixedList, std::move(unit), std::move(description));
+  d.size = size;
+  return d;
+}
+ParamDecl custom_param(std::string name, std::string kind_text, std::string unit, std::string description) {
+  ParamDecl d = make(std::move(name), ParamKind::kCustom, std::move(unit), std::move(description));
+  d.kind_text = std::move(kind_text);
+  return d;
+}
+ParamDecl in_range(ParamDecl decl, double min, double max) { decl.min = min; decl.max = max; return decl; }
+ParamDecl with_default_text(ParamDecl decl, std::string text) { decl.default_value = std::move(text); return decl; }
+
+std::vector<std::string> KeySection::names() const {
+  std::vector<std::string> out;
+  out.reserve(keys.size());
+  for (const ParamDecl& k : keys) out.push_back(k.name);
+  return out;
+}
+
+const ParamDecl& KeySection::key(std::string_view name) const {
+  for (const ParamDecl& k : keys) if (k.name == name) return k;
+  throw std::logic_error(fmt::format("key '{}' of '{}' was not declared", name, path));
+}
+
 ParamDecl with_default(ParamDecl decl, double value) { decl.default_value = value; return decl; }
 ParamDecl with_default(ParamDecl decl, bool value) { decl.default_value = value; return decl; }
 ParamDecl with_default(ParamDecl decl, std::string value) { decl.default_value = std::move(value); return decl; }
@@ -263,6 +327,7 @@ ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& read
   std::vector<ParamValue> values;
   values.reserve(decls.size());
   for (const ParamDecl& decl : decls) {
+    if (decl.kind == ParamKind::kCustom) continue;
     ParamValue v;
     v.decl = &decl;
     v.path = reader.node().child_path(decl.name);
@@ -289,6 +354,9 @@ std::string format_value(const ParamValue& value) {
     case ParamKind::kInteger: return fmt::format("{}", value.integer);
     case ParamKind::kBoolean: return value.boolean ? "true" : "false";
     case ParamKind::kChoice: return value.text;
+    case ParamKind::kText: return value.text;
+    case ParamKind::kFixedList: return format_vector(value.vector);
+    case ParamKind::kCustom: return "";
     case ParamKind::kAxisVector: return format_vector(value.vector);
     case ParamKind::kAxisMatrix: return format_matrix(value.matrix);
   }
@@ -327,7 +395,18 @@ std::string format_default(const ParamDecl& decl) {
 }
 
 std::string kind_name(const ParamDecl& decl) {
+  if (!decl.kind_text.empty()) return decl.kind_text;
+  if (decl.min || decl.max) {
+    ParamDecl plain = decl;
+    plain.min.reset();
+    plain.max.reset();
+    return fmt::format("{}, {} to {}", kind_name(plain), format_number(decl.min.value_or(-HUGE_VAL)),
+                       format_number(decl.max.value_or(HUGE_VAL)));
+  }
   switch (decl.kind) {
+    case ParamKind::kText: return "text";
+    case ParamKind::kFixedList: return fmt::format("list of {} numbers", decl.size);
+    case ParamKind::kCustom: return "";
     case ParamKind::kNumber: return "number";
     case ParamKind::kAxisVector: return "per-axis vector";
     case ParamKind::kAxisMatrix: return "axis matrix";

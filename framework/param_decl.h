@@ -20,6 +20,10 @@ enum class ParamKind {
   kInteger,
   kBoolean,
   kChoice,      ///< one of a fixed set of names
+  kText,        ///< free text (a name, a file path)
+  kFixedList,   ///< a list of exactly `size` numbers (e.g. a 3-D point)
+  kCustom,      ///< read by its section's own code (a mapping, a list of mappings, a number or
+                ///< a list...); `kind_text` says what it is; read_params leaves it to that code
 };
 
 enum class Bound {
@@ -39,6 +43,21 @@ struct ParamDecl {
   std::variant<std::monostate, double, bool, std::string> default_value;
   Bound bound = Bound::kAny;
   std::vector<std::string> choices;  ///< kChoice only
+  int size = 0;                      ///< kFixedList: how many numbers
+  std::string kind_text;             ///< the kind as the reference shows it, when not the generic one
+  /// kInteger, kNumber: an inclusive range ("must be MIN to MAX, found V"), checked after `bound`.
+  std::optional<double> min, max;
+};
+
+/// The declared keys of one mapping of an input file (a graph's top level, `safety:`, a
+/// scenario's `sensors.force`, ...), for validation (MappingReader::declare_keys) and the reference.
+struct KeySection {
+  std::string path;         ///< as in messages: "safety", "sensors.force", "events[i]"
+  std::string description;  ///< a paragraph for the reference
+  std::vector<ParamDecl> keys;
+
+  std::vector<std::string> names() const;
+  const ParamDecl& key(std::string_view name) const;  ///< throws std::logic_error when not declared
 };
 
 /// Fluent helpers for declaring parameters.
@@ -48,6 +67,13 @@ ParamDecl axis_matrix_param(std::string name, std::string unit, std::string desc
 ParamDecl integer_param(std::string name, std::string description);
 ParamDecl bool_param(std::string name, std::string description);
 ParamDecl choice_param(std::string name, std::vector<std::string> choices, std::string description);
+ParamDecl text_param(std::string name, std::string description);
+ParamDecl fixed_list_param(std::string name, int size, std::string unit, std::string description);
+/// A key its section's code reads itself; `kind_text` is shown as its kind ("mapping", ...).
+ParamDecl custom_param(std::string name, std::string kind_text, std::string unit, std::string description);
+ParamDecl in_range(ParamDecl decl, double min, double max);
+/// The default as the reference shows it, for a key whose default is not one number (custom keys).
+ParamDecl with_default_text(ParamDecl decl, std::string text);
 ParamDecl with_default(ParamDecl decl, double value);
 ParamDecl with_default(ParamDecl decl, bool value);
 ParamDecl with_default(ParamDecl decl, std::string value);
@@ -65,7 +91,7 @@ struct ParamValue {
   double number = 0.0;
   long integer = 0;
   bool boolean = false;
-  std::string text;      ///< kChoice
+  std::string text;      ///< kChoice, kText
   AxisVector vector;
   AxisMatrix matrix;
 };
@@ -96,6 +122,7 @@ class ParamValues {
 
 /// Reads the declared parameters from `reader` (marking them as known) for a node of `axes`
 /// task axes. Reports wrong types, sizes, bounds and missing required keys to `diagnostics`.
+/// kCustom keys are left in `reader` for the caller.
 ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& reader, int axes,
                         Diagnostics& diagnostics);
 

@@ -2,22 +2,16 @@
 
 #include <fmt/format.h>
 
+#include "framework/graph_keys.h"
+#include "framework/param_decl.h"
+
 namespace mvdc {
 
-namespace {
-void read_positive(MappingReader& r, std::string_view key, double& out, Diagnostics& d) {
-  if (auto n = r.take(key)) {
-    if (auto v = read_number(*n, d)) {
-      if (*v > 0.0) out = *v;
-      else d.error(n->mark(), n->path(), fmt::format("must be positive, found {:g}", *v));
-    }
-  }
-}
-}  // namespace
-
 void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostics& d) {
+  const KeySection& keys = safety_keys();
   MappingReader r(node, d);
   if (!r.ok()) return;
+  r.declare_keys(keys.names());
   if (auto n = r.take("max_torque")) {
     limits.max_torque_mark = n->mark();
     std::vector<ConfigNode> items;
@@ -25,22 +19,17 @@ void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostic
     else items.push_back(*n);
     if (items.empty()) d.error(n->mark(), n->path(), "expected a number or a list with one number per joint");
     for (const ConfigNode& item : items) {
-      if (auto v = read_number(item, d)) {
-        if (*v > 0.0) limits.max_torque.push_back(*v);
-        else d.error(item.mark(), item.path(), fmt::format("must be positive, found {:g}", *v));
-      }
+      if (auto v = read_positive(item, d)) limits.max_torque.push_back(*v);
     }
   }
-  read_positive(r, "max_torque_rate", limits.max_torque_rate, d);
-  read_positive(r, "max_virtual_speed", limits.max_virtual_speed, d);
-  read_positive(r, "max_offset", limits.max_offset, d);
-  read_positive(r, "max_force", limits.max_force, d);
-  if (auto n = r.take("max_force_age")) {
-    if (auto v = read_integer(*n, d)) {
-      if (*v > 0) limits.max_force_age = *v;
-      else d.error(n->mark(), n->path(), fmt::format("must be a positive number of control periods, found {}", *v));
-    }
-  }
+  // an absent limit is none (0)
+  const ParamValues values = read_params(keys.keys, r, 0, d);
+  auto number = [&](const char* key) { return values.has(key) ? values.number(key) : 0.0; };
+  limits.max_torque_rate = number("max_torque_rate");
+  limits.max_virtual_speed = number("max_virtual_speed");
+  limits.max_offset = number("max_offset");
+  limits.max_force = number("max_force");
+  limits.max_force_age = values.has("max_force_age") ? values.integer("max_force_age") : 0;
   r.finish();
 }
 

@@ -16,6 +16,7 @@
 
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
+#include "framework/overrides.h"
 #include "framework/plugin_api.h"
 #include "framework/reference_doc.h"
 #include "sim/analysis/commands.h"
@@ -25,6 +26,7 @@
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
+#include "sim/runner/scenario_keys.h"
 #include "sim/runner/sweep.h"
 
 namespace {
@@ -53,20 +55,33 @@ void report_warnings(const std::vector<mvdc::Diagnostic>& warnings, bool werror)
   for (const auto& w : warnings) std::cerr << w.to_string() << '\n';
 }
 
-int validate(const std::vector<std::string>& files, bool werror) {
+// A graph file with --set PATH=VALUE overrides applied (`safety` may be absent and is created).
+std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets) {
+  if (sets.empty()) return mvdc::load_graph_file(file);
+  mvdc::Diagnostics d;
+  const mvdc::ConfigNode root = mvdc::apply_set_arguments(mvdc::load_yaml_file(file), sets, {"safety"}, d);
+  d.throw_if_any();
+  const std::string base = fs::path(file).parent_path().string();
+  auto graph = mvdc::build_graph(root, base.empty() ? "." : base, d);
+  d.throw_if_any();
+  return graph;
+}
+
+int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets, bool werror) {
   int status = 0;
   for (const auto& file : files) {
     try {
       if (is_scenario(file)) {
         std::vector<mvdc::Diagnostic> warnings;
         mvdc::sim::ScenarioOptions options;
+        options.sets = sets;
         options.warnings = &warnings;
         auto cases = mvdc::sim::load_scenario(file, options);
         report_warnings(warnings, werror);
         std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case" : " cases")
                   << (warnings.empty() ? ")\n" : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
       } else {
-        auto graph = mvdc::load_graph_file(file);
+        auto graph = load_graph_with_sets(file, sets);
         std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
       }
     } catch (const mvdc::ConfigError& e) {
@@ -77,7 +92,7 @@ int validate(const std::vector<std::string>& files, bool werror) {
   return status;
 }
 
-int print_graph(const std::string& file, bool dot) {
+int print_graph(const std::string& file, const std::vector<std::string>& sets, bool dot) {
   if (is_scenario(file)) {
     const mvdc::ConfigNode root = mvdc::load_yaml_file(file);
     const auto controller = root.find("controller");
@@ -87,7 +102,7 @@ int print_graph(const std::string& file, bool dot) {
     throw mvdc::ConfigError({mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
                                               "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
   }
-  auto graph = mvdc::load_graph_file(file);
+  auto graph = load_graph_with_sets(file, sets);
   std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
   return 0;
 }
@@ -115,9 +130,10 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   std::vector<mvdc::Diagnostic> warnings;
   mvdc::sim::ScenarioOptions options{sets, cases};
   options.warnings = &warnings;
+  std::string effective;  // from the same parse as the cases
+  options.effective_yaml = &effective;
   auto loaded = mvdc::sim::load_scenario(scenario, options);  // every error before any run
   report_warnings(warnings, werror);
-  const std::string effective = mvdc::sim::effective_scenario_yaml(scenario, sets);
   check_writable(out_dir);
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "effective.yaml").string(), effective);
   std::vector<mvdc::sim::SweepRun> rows;
@@ -244,14 +260,18 @@ int main(int argc, char** argv) {
   auto* validate_cmd = app.add_subcommand("validate", "check graph and scenario files; every error as FILE:LINE:COL, exit status 2");
   validate_cmd->add_option("files", validate_files, "YAML files")->required();
   validate_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2)");
+  std::vector<std::string> validate_sets;
+  validate_cmd->add_option("--set", validate_sets, "override PATH=VALUE before validation, in every file (repeatable)");
 
   std::string graph_file;
   bool dot = false;
   auto* graph_cmd = app.add_subcommand("graph", "print the resolved graph in evaluation order with every parameter");
   graph_cmd->add_option("file", graph_file, "graph YAML file")->required();
   graph_cmd->add_flag("--dot", dot, "print Graphviz dot instead");
+  std::vector<std::string> graph_sets;
+  graph_cmd->add_option("--set", graph_sets, "override PATH=VALUE before building (repeatable)");
 
-  auto* reference_cmd = app.add_subcommand("reference", "print the YAML reference (Markdown) of every built-in type");
+  auto* reference_cmd = app.add_subcommand("reference", "print the YAML reference (Markdown): graph and scenario keys, every built-in type");
 
   std::string scenario, out_dir, shard;
   std::vector<std::string> sets, cases, params;
@@ -323,10 +343,10 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_sigint);
   try {
-    if (*validate_cmd) return validate(validate_files, werror);
-    if (*graph_cmd) return print_graph(graph_file, dot);
+    if (*validate_cmd) return validate(validate_files, validate_sets, werror);
+    if (*graph_cmd) return print_graph(graph_file, graph_sets, dot);
     if (*reference_cmd) {
-      std::cout << mvdc::yaml_reference_markdown(mvdc::Registry::with_builtins());
+      std::cout << mvdc::yaml_reference_markdown(mvdc::Registry::with_builtins(), {mvdc::sim::scenario_keys::reference_part()});
       return 0;
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror);

@@ -1,17 +1,16 @@
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
-  atomic_file.cc
   expectations.cc
   distribution.cc
   merge.cc
   metrics.cc
-  overrides.cc
   pass_rate.cc
   plot.cc
   robot_spec.cc
   runner.cc
   scenario.cc
   scenario_checks.cc
+  scenario_keys.cc
   shard_file.cc
   sweep.cc
   trace_writer.cc

@@ -1,33 +1,9 @@
-// Outputs appear whole or not at all: write to "PATH.tmp-PID", rename over PATH on commit().
-// A failed or interrupted run leaves no half-written file under the final name.
+// Atomic file writing lives in framework/atomic_file.h; the runner's code names it mvdc::sim::.
 #pragma once
 
-#include <cstdio>
-#include <string>
-#include <string_view>
+#include "framework/atomic_file.h"
 
 namespace mvdc::sim {
-
-class AtomicFile {
- public:
-  /// Opens the temporary file; throws std::runtime_error when the directory is not writable.
-  explicit AtomicFile(std::string path);
-  ~AtomicFile();  ///< removes the temporary file unless committed
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  void write(std::string_view text);
-  /// Flushes, closes and renames onto the final path; throws on an I/O error.
-  void commit();
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_, temp_;
-  std::FILE* file_ = nullptr;
-  bool failed_ = false;
-};
-
-/// Writes a whole file atomically.
-void write_file_atomically(const std::string& path, std::string_view text);
-
+using mvdc::AtomicFile;
+using mvdc::write_file_atomically;
 }  // namespace mvdc::sim

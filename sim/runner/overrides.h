@@ -1,36 +1,26 @@
-// `--set PATH=VALUE` and scenario `cases:`: values written into a parsed YAML tree before
-// validation. PATH is dotted mapping keys, with [i] for a list element (`events[0].time`).
+// The --set machinery lives in framework/overrides.h; here it knows a scenario's optional sections.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "framework/config_node.h"
+#include "framework/overrides.h"
 
 namespace mvdc::sim {
 
-struct Override {
-  std::string path;   ///< "controller.nodes.admittance.damping_ratio"
-  YAML::Node value;   ///< parsed YAML value
-  SourceMark mark;    ///< where it came from (the --set argument, or the case entry in the file)
-  /// When set (cases: values written in a file), every node of the value keeps its own position
-  /// in this file; otherwise all of them point at `mark`.
-  std::shared_ptr<const std::string> value_file;
-  /// Prefix of `path` in messages when it was stripped to address a sub-tree ("controller.").
-  std::string display_prefix;
-};
+using mvdc::Override;
+using mvdc::parse_set_argument;
 
-/// Parses "PATH=VALUE" (VALUE is YAML: `3`, `[0, 10]`, `exact`). The mark's "file" is the
-/// argument itself. Throws ConfigError for a missing '=', an empty path or bad YAML.
-/// `shown_as` names the argument in messages (default "--set ARGUMENT").
-Override parse_set_argument(const std::string& argument, const std::string& shown_as = {});
+/// The sections of a scenario (and of its controller) that may be absent, all their keys
+/// defaulted: a --set or a case may write into them anyway.
+inline const std::vector<std::string>& scenario_optional_sections() {
+  static const std::vector<std::string> sections{"outputs", "metrics", "sensors", "sensors.force", "controller.safety"};
+  return sections;
+}
 
-/// Writes `override` into the tree under `root` (intermediate keys must exist, except the optional
-/// sections with defaults — outputs, metrics, sensors, sensors.force, controller.safety — which
-/// are created; the last key may be new) and records its marks in `marks`. The value node is shared, not copied: apply each
-/// parsed override to one tree only (the loader parses files and arguments afresh per case). Reports a path that does not exist to `diagnostics`.
-void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks,
-                    Diagnostics& diagnostics);
+/// framework's apply_override with the scenario's optional sections.
+inline void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks, Diagnostics& diagnostics) {
+  mvdc::apply_override(std::move(root), override, marks, diagnostics, scenario_optional_sections());
+}
 
 }  // namespace mvdc::sim

@@ -4,18 +4,11 @@
 
 #include <fmt/format.h>
 
+#include "sim/runner/scenario_keys.h"
+
 namespace mvdc::sim {
 
 namespace {
-
-std::optional<double> read_positive(const ConfigNode& node, Diagnostics& d) {
-  auto v = read_number(node, d);
-  if (v && !(*v > 0.0)) {
-    d.error(node.mark(), node.path(), fmt::format("must be positive, found {:g}", *v));
-    return std::nullopt;
-  }
-  return v;
-}
 
 std::optional<AxisVector> read_list(const ConfigNode& node, int n, Diagnostics& d) {
   if (!node.is_sequence() || static_cast<int>(node.size()) != n) {
@@ -140,6 +133,7 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
     if (n->is_map()) {
       // per-joint Gaz et al. parameters: {phi1: [...], phi2: [...], phi3: [...]}
       MappingReader f(*n, d);
+      if (f.ok()) f.declare_keys(scenario_keys::joint_friction().names());
       JointFriction friction;
       bool ok = f.ok();
       for (auto [key, target] : {std::pair<const char*, JointVector*>{"phi1", &friction.phi1},
@@ -196,8 +190,14 @@ void read_robot(const ConfigNode& node, const std::string& base_dir, RobotSpec& 
       }
     }
   }
-  if (robot.type == "planar_2link") read_planar(r, node, robot, d);
-  if (robot.type == "urdf") read_urdf(r, node, base_dir, robot, d);
+  if (robot.type == "planar_2link") {
+    r.declare_keys(scenario_keys::robot_planar().names());
+    read_planar(r, node, robot, d);
+  }
+  if (robot.type == "urdf") {
+    r.declare_keys(scenario_keys::robot_urdf().names());
+    read_urdf(r, node, base_dir, robot, d);
+  }
   r.finish();
 }
 

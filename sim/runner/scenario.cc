@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "sim/runner/robot_spec.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario_checks.h"
+#include "sim/runner/scenario_keys.h"
 
 namespace mvdc::sim {
 
@@ -19,20 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // --- small typed readers on top of framework/config_node.h -------------------------------------
-
-std::optional<double> read_bounded(const ConfigNode& node, Diagnostics& d, double min, bool strict,
-                                   const char* what) {
-  auto v = read_number(node, d);
-  if (!v) return std::nullopt;
-  if (strict ? !(*v > min) : !(*v >= min)) {
-    d.error(node.mark(), node.path(), fmt::format("must be {}, found {:g}", what, *v));
-    return std::nullopt;
-  }
-  return v;
-}
-
-std::optional<double> read_positive(const ConfigNode& n, Diagnostics& d) { return read_bounded(n, d, 0.0, true, "positive"); }
-std::optional<double> read_non_negative(const ConfigNode& n, Diagnostics& d) { return read_bounded(n, d, 0.0, false, "non-negative"); }
 
 template <int N>
 std::optional<Eigen::Matrix<double, N, 1>> read_fixed(const ConfigNode& node, Diagnostics& d) {
@@ -63,6 +51,7 @@ void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o,
   o.name = name;
   MappingReader r(node, d);
   if (!r.ok()) return;
+  r.declare_keys(scenario_keys::object().names());
   std::string type = "box";
   if (auto t = r.require("type", "box or plane")) {
     if (auto s = read_string(*t, d)) {
@@ -101,6 +90,7 @@ void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o,
 void read_environment(const ConfigNode& node, std::vector<ObjectSpec>& objects, Diagnostics& d) {
   MappingReader r(node, d);
   if (!r.ok()) return;
+  r.declare_keys(scenario_keys::environment().names());
   if (auto list = r.require("objects", "a mapping from object name to object")) {
     MappingReader objects_reader(*list, d);
     if (objects_reader.ok()) {
@@ -120,27 +110,23 @@ void read_environment(const ConfigNode& node, std::vector<ObjectSpec>& objects, 
 void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
   MappingReader r(node, d);
   if (!r.ok()) return;
+  r.declare_keys(scenario_keys::sensors().names());
   if (auto force = r.take("force")) {
     MappingReader f(*force, d);
     if (f.ok()) {
-      read_into(f, "dead_time", c.force_sensor.dead_time, [&](const ConfigNode& n) { return read_non_negative(n, d); });
-      read_into(f, "cutoff_frequency", c.force_sensor.cutoff_hz, [&](const ConfigNode& n) { return read_non_negative(n, d); });
-      read_into(f, "time_constant", c.force_sensor.time_constant, [&](const ConfigNode& n) { return read_non_negative(n, d); });
-      read_into(f, "noise_std", c.force_sensor.noise_std, [&](const ConfigNode& n) { return read_non_negative(n, d); });
-      if (auto n = f.take("seed")) {
-        if (auto v = read_integer(*n, d)) {
-          if (*v < 0) d.error(n->mark(), n->path(), "must be non-negative");
-          else c.force_sensor.seed = static_cast<std::uint64_t>(*v);
-        }
+      const KeySection& keys = scenario_keys::force_sensor();
+      f.declare_keys(keys.names());
+      const ParamValues v = read_params(keys.keys, f, 0, d);
+      ForceSensorParams& p = c.force_sensor;
+      if (v.has("dead_time")) p.dead_time = v.number("dead_time");
+      if (v.has("cutoff_frequency")) p.cutoff_hz = v.number("cutoff_frequency");
+      if (v.has("time_constant")) p.time_constant = v.number("time_constant");
+      if (v.has("noise_std")) p.noise_std = v.number("noise_std");
+      if (v.has("seed")) p.seed = static_cast<std::uint64_t>(v.integer("seed"));
+      if (v.has("sample")) {
+        p.sample = v.choice("sample") == "control_instant" ? ForceSampling::kControlInstant : ForceSampling::kPreviousStep;
       }
-      if (auto n = f.take("sample")) {  // which contact force a control instant samples (docs/scenarios.md, loop timing)
-        if (auto s = read_string(*n, d)) {
-          if (*s == "previous_step") c.force_sensor.sample = ForceSampling::kPreviousStep;
-          else if (*s == "control_instant") c.force_sensor.sample = ForceSampling::kControlInstant;
-          else d.error(n->mark(), n->path(), fmt::format("unknown sampling '{}'; valid: previous_step, control_instant", *s));
-        }
-      }
-      if (c.force_sensor.cutoff_hz > 0.0 && c.force_sensor.time_constant > 0.0) {
+      if (p.cutoff_hz > 0.0 && p.time_constant > 0.0) {
         d.error(force->mark(), force->child_path("time_constant"), "give either cutoff_frequency or time_constant, not both");
       }
       f.finish();
@@ -153,6 +139,7 @@ void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
       for (std::size_t i = 0; i < list->size(); ++i) {
         MappingReader p(list->at(i), d);
         if (!p.ok()) continue;
+        p.declare_keys(scenario_keys::proximity_sensor().names());
         ProximitySpec spec;
         if (auto n = p.require("direction", "a world-frame direction from the tool")) {
           if (auto v = read_fixed<3>(*n, d)) {
@@ -224,6 +211,7 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     MappingReader r(list.at(i), d);
     if (!r.ok()) continue;
+    r.declare_keys(scenario_keys::event().names());
     EventSpec e;
     if (auto t = r.require("time", "s")) {
       if (auto v = read_non_negative(*t, d)) e.time = *v;
@@ -260,8 +248,12 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
 void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
   MappingReader r(node, d);
   if (!r.ok()) return;
-  read_into(r, "trace", o.trace, [&](const ConfigNode& n) { return read_bool(n, d); });
-  read_into(r, "plot", o.plot, [&](const ConfigNode& n) { return read_bool(n, d); });
+  const KeySection& keys = scenario_keys::outputs();
+  r.declare_keys(keys.names());
+  const ParamValues v = read_params(keys.keys, r, 0, d);
+  if (v.has("trace")) o.trace = v.boolean("trace");
+  if (v.has("plot")) o.plot = v.boolean("plot");
+  if (v.has("trace_every")) o.trace_every = static_cast<int>(v.integer("trace_every"));
   r.finish();
 }
 
@@ -283,6 +275,8 @@ void default_metrics(const Graph& graph, MetricsSpec& m) {
 void read_metrics(const ConfigNode& node, const Graph* graph, MetricsSpec& m, Diagnostics& d) {
   MappingReader r(node, d);
   if (!r.ok()) return;
+  const KeySection& keys = scenario_keys::metrics();
+  r.declare_keys(keys.names());
   if (auto a = r.take("axis")) {
     if (auto name = read_string(*a, d); name && graph) {
       const auto& axes = graph->axis_names();
@@ -291,8 +285,9 @@ void read_metrics(const ConfigNode& node, const Graph* graph, MetricsSpec& m, Di
       else m.axis = static_cast<int>(it - axes.begin());
     }
   }
-  read_into(r, "desired_force", m.desired_force, [&](const ConfigNode& n) { return read_number(n, d); });
-  read_into(r, "settle_band", m.settle_band, [&](const ConfigNode& n) { return read_positive(n, d); });
+  const ParamValues v = read_params(keys.keys, r, 0, d);
+  if (v.given("desired_force") && v.has("desired_force")) m.desired_force = v.number("desired_force");
+  if (v.has("settle_band")) m.settle_band = v.number("settle_band");
   r.finish();
 }
 
@@ -331,20 +326,55 @@ std::string base_dir_of(const std::string& path) {
   return dir.empty() ? "." : dir;
 }
 
-// Loads the scenario afresh, the controller file it names, and applies the overrides.
-LoadedTrees load_trees(const std::string& path, const std::string& case_name, const std::vector<std::string>& sets,
+// A scenario file and the controller files its cases name, each parsed once per load; every
+// case with overrides works on a copy of the trees (clone_keeping_marks).
+struct ParsedScenario {
+  std::string path;
+  ConfigNode root;
+  struct ControllerFile {
+    std::optional<ConfigNode> tree;
+    std::vector<Diagnostic> errors;  // of loading it
+  };
+  std::map<std::string, ControllerFile> controllers;  // by resolved path
+
+  const ControllerFile& controller(const std::string& file) {
+    auto it = controllers.find(file);
+    if (it != controllers.end()) return it->second;
+    ControllerFile c;
+    try {
+      c.tree = load_yaml_file(file);
+    } catch (const ConfigError& e) {
+      c.errors = e.diagnostics();
+    }
+    return controllers.emplace(file, std::move(c)).first->second;
+  }
+};
+
+ConfigNode copy_of(const ConfigNode& tree, const std::shared_ptr<MarkOverrides>& marks) {
+  return ConfigNode(clone_keeping_marks(tree, *marks), tree.file(), tree.path(), {}, marks);
+}
+
+// The case's trees: the scenario and the controller file it names, with the overrides applied.
+LoadedTrees load_trees(ParsedScenario& parsed, const std::string& case_name, const std::vector<std::string>& sets,
                        const std::vector<std::pair<std::string, std::string>>& params, Diagnostics& d) {
+  const std::string& path = parsed.path;
   LoadedTrees t;
-  t.root = load_yaml_file(path);
+  std::optional<ConfigNode> case_entry;
+  if (!case_name.empty()) {
+    if (auto cases = parsed.root.find("cases")) {
+      if (auto entry = cases->find(case_name); entry && entry->is_map() && entry->size() > 0) case_entry = entry;
+    }
+  }
+  // without overrides the parsed trees are used as they are; with some, a copy takes them
+  const bool copy = case_entry || !sets.empty() || !params.empty();
+  t.root = copy ? copy_of(parsed.root, t.marks) : parsed.root;
   // the case's overrides first, then the command line's
   std::vector<Override> overrides;
-  if (!case_name.empty()) {
-    if (auto cases = t.root.find("cases")) {
-      if (auto entry = cases->find(case_name); entry && entry->is_map()) {
-        for (const auto& [key, value] : entry->entries()) {
-          if (key.text() == "expect") continue;  // the case's expectations, read by read_case
-          overrides.push_back(Override{key.text(), value.yaml(), key.mark(), t.root.file(), {}});
-        }
+  if (case_entry) {
+    if (auto entry = t.root.find("cases")->find(case_name)) {
+      for (const auto& [key, value] : entry->entries()) {
+        if (key.text() == "expect") continue;  // the case's expectations, read by read_case
+        overrides.push_back(Override{key.text(), value.yaml(), key.mark(), t.root.file(), {}});
       }
     }
   }
@@ -364,13 +394,11 @@ LoadedTrees load_trees(const std::string& path, const std::string& case_name, co
   if (auto c = t.root.with_overrides(t.marks).find("controller"); c && c->is_scalar()) {
     fs::path p(c->text());
     if (p.is_relative()) p = fs::path(base_dir_of(path)) / p;
-    try {
-      t.controller_file = load_yaml_file(p.lexically_normal().string());
-    } catch (const ConfigError& e) {
-      for (const auto& diag : e.diagnostics()) {
-        d.error(diag.mark.line > 0 ? diag.mark : c->mark(), diag.path.empty() ? c->path() : diag.path,
-                diag.mark.line > 0 ? diag.message : fmt::format("{}: {}", p.string(), diag.message));
-      }
+    const auto& file = parsed.controller(p.lexically_normal().string());
+    if (file.tree) t.controller_file = copy ? copy_of(*file.tree, t.marks) : *file.tree;
+    for (const auto& diag : file.errors) {
+      d.error(diag.mark.line > 0 ? diag.mark : c->mark(), diag.path.empty() ? c->path() : diag.path,
+              diag.mark.line > 0 ? diag.message : fmt::format("{}: {}", p.string(), diag.message));
     }
   }
   const std::string prefix = "controller.";
@@ -414,6 +442,7 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   const std::size_t errors_at_start = d.size();
   MappingReader r(t.root, d);
   if (!r.ok()) return c;
+  r.declare_keys(scenario_keys::top_level().names());
   r.allow("description");
   r.allow("cases");  // read by the loader
   if (auto n = r.take("name")) {
@@ -429,8 +458,9 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   }
   auto period_node = r.take("control_period");
   if (auto n = r.take("physics_substeps")) {
+    const ParamDecl& decl = scenario_keys::top_level().key("physics_substeps");
     if (auto v = read_integer(*n, d)) {
-      if (*v < 1 || *v > 1000) d.error(n->mark(), n->path(), fmt::format("must be 1 to 1000, found {}", *v));
+      if (*v < *decl.min || *v > *decl.max) d.error(n->mark(), n->path(), fmt::format("must be {:g} to {:g}, found {}", *decl.min, *decl.max, *v));
       else c.physics_substeps = static_cast<int>(*v);
     }
   }
@@ -510,8 +540,9 @@ void dedupe_and_throw(const Diagnostics& d) {
 
 }  // namespace
 
-std::vector<std::string> scenario_case_names(const std::string& path) {
-  ConfigNode root = load_yaml_file(path);
+namespace {
+
+std::vector<std::string> case_names_of(const ConfigNode& root) {
   std::vector<std::string> names;
   Diagnostics d;
   if (auto cases = root.find("cases")) {
@@ -530,9 +561,14 @@ std::vector<std::string> scenario_case_names(const std::string& path) {
   return names;
 }
 
+}  // namespace
+
+std::vector<std::string> scenario_case_names(const std::string& path) { return case_names_of(load_yaml_file(path)); }
+
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
-  std::vector<std::string> names = scenario_case_names(path);
-  const bool has_cases = !(names.size() == 1 && names[0] == "default" && !load_yaml_file(path).find("cases"));
+  ParsedScenario parsed{path, load_yaml_file(path), {}};  // the only parse of the scenario file
+  std::vector<std::string> names = case_names_of(parsed.root);
+  const bool has_cases = static_cast<bool>(parsed.root.find("cases"));
   if (!options.cases.empty()) {
     Diagnostics d;
     for (const auto& wanted : options.cases) {
@@ -547,8 +583,12 @@ std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioO
   Diagnostics d;
   std::vector<ScenarioCase> out;
   for (const auto& name : names) {
-    LoadedTrees trees = load_trees(path, has_cases ? name : std::string(), options.sets, options.params, d);
+    LoadedTrees trees = load_trees(parsed, has_cases ? name : std::string(), options.sets, options.params, d);
     out.push_back(read_case(path, has_cases ? name : std::string(), trees, d));
+  }
+  if (options.effective_yaml) {
+    LoadedTrees trees = load_trees(parsed, std::string(), options.sets, {}, d);
+    *options.effective_yaml = emit_effective(trees, true, std::string());
   }
   dedupe_and_throw(d);
   collect_warnings(d, options.warnings);
@@ -557,7 +597,8 @@ std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioO
 
 std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets) {
   Diagnostics d;
-  LoadedTrees trees = load_trees(path, std::string(), sets, {}, d);
+  ParsedScenario parsed{path, load_yaml_file(path), {}};
+  LoadedTrees trees = load_trees(parsed, std::string(), sets, {}, d);
   dedupe_and_throw(d);
   return emit_effective(trees, true, std::string());
 }

@@ -49,9 +49,11 @@ struct EventSpec {
   int channel = -1;        ///< force: axis index (-1 = all axes); proximity: channel (-1 = all)
 };
 
+/// `outputs:` (declared in scenario_keys.cc, which gives the defaults the reader applies).
 struct OutputSpec {
   bool trace = true;
   bool plot = true;
+  int trace_every = 1;  ///< write every Nth control step's trace row (>= 1)
 };
 
 /// Which axis and force the metrics judge (default: from the graph's first force_error_integral).
@@ -88,10 +90,13 @@ struct ScenarioOptions {
   std::vector<std::pair<std::string, std::string>> params = {};
   /// When set, every warning of the load (docs/reliability.md) is appended here, each once.
   std::vector<Diagnostic>* warnings = nullptr;
+  /// When set, receives effective_scenario_yaml(path, sets) from the same parse of the file.
+  std::string* effective_yaml = nullptr;
 };
 
 /// Loads every selected case and checks everything that can be checked before a run's first step.
-/// Throws ConfigError listing every error (exit status 2 material).
+/// Throws ConfigError listing every error (exit status 2 material). The scenario file is parsed
+/// once (and each controller file it names once); every case with overrides works on a copy.
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options);
 
 /// The scenario with only the --set overrides applied and the controller inlined (cases kept).

@@ -1,4 +1,5 @@
-// Prints docs/yaml-reference.md without the simulator: mvdc_print_reference > docs/yaml-reference.md
+// Prints the graph part of docs/yaml-reference.md without the simulator (`mvdc reference` prints
+// the whole file: this part, then the scenario file's keys that sim/ declares).
 #include <iostream>
 
 #include "framework/reference_doc.h"

@@ -1,5 +1,6 @@
-// docs/yaml-reference.md is generated (`mvdc reference > docs/yaml-reference.md`, or the
-// mvdc_print_reference helper of this directory); it must equal the generator's output.
+// docs/yaml-reference.md is generated (`mvdc reference > docs/yaml-reference.md`); its graph part,
+// which framework/ generates alone (the mvdc_print_reference helper of this directory), must be
+// its beginning. tests/runner/declarations_test.cc checks the whole file, scenario part included.
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -17,8 +18,8 @@ TEST(ReferenceDoc, CommittedFileIsCurrent) {
   ASSERT_TRUE(in) << "missing " << path;
   std::ostringstream text;
   text << in.rdbuf();
-  EXPECT_EQ(text.str(), yaml_reference_markdown(Registry::with_builtins()))
-      << "regenerate: mvdc reference > docs/yaml-reference.md";
+  const std::string graph_part = yaml_reference_markdown(Registry::with_builtins());
+  EXPECT_EQ(text.str().substr(0, graph_part.size()), graph_part) << "regenerate: mvdc reference > docs/yaml-reference.md";
 }
 
 TEST(ReferenceDoc, ListsEveryTypeAndKey) {
@@ -33,6 +34,10 @@ TEST(ReferenceDoc, ListsEveryTypeAndKey) {
     for (const auto& p : t->params) EXPECT_NE(doc.find("| `" + p.name + "` |"), std::string::npos) << p.name;
   }
   EXPECT_NE(doc.find("| `integrator` | one of semi_implicit_euler, exact |"), std::string::npos);
+  // the graph's own keys and safety: are declared like the types' parameters
+  EXPECT_NE(doc.find("| `control_period` | number | s | 0.001 |"), std::string::npos);
+  EXPECT_NE(doc.find("### `safety`"), std::string::npos);
+  EXPECT_NE(doc.find("| `max_torque_rate` | number | N*m/s | none |"), std::string::npos);
 }
 
 }  // namespace

@@ -105,7 +105,7 @@ TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
     load_scenario(file, {{"outputs.plto=false"}, {}});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--set outputs.plto=false:1:14: error: outputs.plto: unknown key 'plto' (did you mean 'plot'?); valid keys: plot, trace");
+    EXPECT_STREQ(e.what(), "--set outputs.plto=false:1:14: error: outputs.plto: unknown key 'plto' (did you mean 'plot'?); valid keys: plot, trace, trace_every");
   }
 }
 

@@ -246,3 +246,32 @@ TEST(Cli, SetIntoAnAbsentOutputsSection) {
 }
 
 }  // namespace
+
+// `mvdc validate` and `mvdc graph` take --set on graph files too (framework/overrides.h).
+TEST(Cli, ValidateAndGraphAcceptSetOnAGraph) {
+  Result r = run("graph graphs/mvdfc.yaml --set nodes.admittance.mass=3 --set safety.max_force=50");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("mass: diag(3, 3) kg"), std::string::npos) << r.output;
+  r = run("validate graphs/mvdfc.yaml --set nodes.admittance.mass=3");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, "graphs/mvdfc.yaml: ok (graph, 4 nodes)\n");
+  // scenarios take them as `mvdc run` does
+  r = run("validate graphs/paper/paper_scenario.yaml --set duration=-1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "--set duration=-1:1:10: error: duration: must be positive, found -1\n");
+}
+
+TEST(Cli, ValidateAndGraphReportABadSetWithItsPosition) {
+  for (const char* command : {"validate", "graph"}) {
+    SCOPED_TRACE(command);
+    Result r = run(std::string(command) + " graphs/mvdfc.yaml --set nodes.admittance.mass=-1");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.output, "--set nodes.admittance.mass=-1:1:23: error: nodes.admittance.mass: must be positive, found -1\n");
+    r = run(std::string(command) + " graphs/mvdfc.yaml --set nodes.admitance.mass=1");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.output, "--set nodes.admitance.mass=1:1:22: error: nodes.admitance.mass: no key 'nodes.admitance' to set (did you mean 'admittance'?)\n");
+    r = run(std::string(command) + " graphs/mvdfc.yaml --set nodes.admittance.mass");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.output, "--set nodes.admittance.mass:1:1: error: expected PATH=VALUE, e.g. sensors.force.dead_time=0.02\n");
+  }
+}

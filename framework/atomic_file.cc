@@ -1,4 +1,4 @@
-#include "sim/runner/atomic_file.h"
+#include "framework/atomic_file.h"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace mvdc::sim {
+namespace mvdc {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   temp_ = fmt::format("{}.tmp-{}", path_, ::getpid());
@@ -48,4 +48,4 @@ void write_file_atomically(const std::string& path, std::string_view text) {
   f.commit();
 }
 
-}  // namespace mvdc::sim
+}  // namespace mvdc

@@ -1,16 +1,13 @@
-#include "sim/runner/overrides.h"
+#include "framework/overrides.h"
 
 #include <algorithm>
 #include <iterator>
 
 #include <fmt/format.h>
 
-namespace mvdc::sim {
+namespace mvdc {
 
 namespace {
-
-// The sections of a scenario (and of its controller) that may be absent, all their keys defaulted.
-constexpr const char* kOptionalSections[] = {"outputs", "metrics", "sensors", "sensors.force", "controller.safety"};
 
 struct Segment {
   std::string key;
@@ -43,29 +40,42 @@ bool split_path(const std::string& path, std::vector<Segment>& out) {
   return !out.empty();
 }
 
-// Records the position of `value` and of everything inside it, each node once (YAML aliases can
-// share a node many times over, or make a list that contains itself).
-void record(const YAML::Node& value, const Override& o, MarkOverrides& marks, std::vector<YAML::Node>& seen) {
+// The positions of `value` and of everything inside it, each node once (YAML aliases can share a
+// node many times over, or make a list that contains itself), appended to `out`. A node of a
+// file's value keeps the position `known` records for it (a copy of the file's tree has none of
+// its own, see clone_keeping_marks), else its own. Computed before the value is
+// written into the tree: afterwards the slot it fills is the same node for yaml-cpp.
+void record(const YAML::Node& value, const Override& o, const MarkOverrides& known, MarkOverrides& out,
+            std::vector<YAML::Node>& seen) {
   for (const YAML::Node& n : seen) {
     if (n.is(value)) return;
   }
   seen.push_back(value);
   SourceMark m = o.mark;
-  if (o.value_file && value.Mark().line >= 0) m = SourceMark{o.value_file, value.Mark().line + 1, value.Mark().column + 1};
-  marks.entries.emplace_back(value, m);
+  if (o.value_file) {
+    if (const SourceMark* k = known.find(value)) m = *k;
+    else if (value.Mark().line >= 0) m = SourceMark{o.value_file, value.Mark().line + 1, value.Mark().column + 1};
+  }
+  out.entries.emplace_back(value, m);
   if (value.IsSequence()) {
-    for (std::size_t i = 0; i < value.size(); ++i) record(value[i], o, marks, seen);
+    for (std::size_t i = 0; i < value.size(); ++i) record(value[i], o, known, out, seen);
   } else if (value.IsMap()) {
     for (auto it = value.begin(); it != value.end(); ++it) {
-      record(it->first, o, marks, seen);
-      record(it->second, o, marks, seen);
+      record(it->first, o, known, out, seen);
+      record(it->second, o, known, out, seen);
     }
   }
 }
 
-void record(const YAML::Node& value, const Override& o, MarkOverrides& marks) {
+MarkOverrides positions_of(const YAML::Node& value, const Override& o, const MarkOverrides& known) {
+  MarkOverrides out;
   std::vector<YAML::Node> seen;
-  record(value, o, marks, seen);
+  record(value, o, known, out, seen);
+  return out;
+}
+
+void append(MarkOverrides& marks, MarkOverrides&& more) {
+  for (auto& e : more.entries) marks.entries.push_back(std::move(e));
 }
 
 }  // namespace
@@ -94,7 +104,8 @@ Override parse_set_argument(const std::string& argument, const std::string& show
   return o;
 }
 
-void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks, Diagnostics& diagnostics) {
+void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks, Diagnostics& diagnostics,
+                    const std::vector<std::string>& creatable_sections) {
   const std::string shown = override.display_prefix + override.path;
   std::vector<Segment> segments;
   if (!split_path(override.path, segments)) {
@@ -115,7 +126,7 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
     const bool exists = static_cast<bool>(const_node[seg.key]);
     if (!exists && !last_key) {
       // an optional section with defaults may be absent from the file: create it
-      const bool optional_section = seg.indices.empty() && std::find(std::begin(kOptionalSections), std::end(kOptionalSections), walked) != std::end(kOptionalSections);
+      const bool optional_section = seg.indices.empty() && std::find(creatable_sections.begin(), creatable_sections.end(), walked) != creatable_sections.end();
       if (!optional_section) {
         std::vector<std::string> keys;
         for (auto it = const_node.begin(); it != const_node.end(); ++it) if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
@@ -131,13 +142,12 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
       }
     }
     if (last_key) {
+      MarkOverrides positions = positions_of(override.value, override, marks);
       node[seg.key] = override.value;
       // record both the value and its key (a new key has no position of its own)
+      append(marks, std::move(positions));
       for (auto it = node.begin(); it != node.end(); ++it) {
-        if (it->first.IsScalar() && it->first.Scalar() == seg.key) {
-          record(it->second, override, marks);
-          marks.entries.emplace_back(it->first, override.mark);
-        }
+        if (it->first.IsScalar() && it->first.Scalar() == seg.key) marks.entries.emplace_back(it->first, override.mark);
       }
       return;
     }
@@ -151,8 +161,9 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
         return;
       }
       if (s + 1 == segments.size() && k + 1 == seg.indices.size()) {
+        MarkOverrides positions = positions_of(override.value, override, marks);
         node[i] = override.value;
-        record(node[i], override, marks);
+        append(marks, std::move(positions));
         return;
       }
       YAML::Node element = node[i];
@@ -161,4 +172,17 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
   }
 }
 
-}  // namespace mvdc::sim
+ConfigNode apply_set_arguments(const ConfigNode& root, const std::vector<std::string>& sets,
+                               const std::vector<std::string>& creatable_sections, Diagnostics& diagnostics) {
+  auto marks = std::make_shared<MarkOverrides>();
+  for (const std::string& s : sets) {
+    try {
+      apply_override(root.yaml(), parse_set_argument(s), *marks, diagnostics, creatable_sections);
+    } catch (const ConfigError& e) {
+      for (const auto& diag : e.diagnostics()) diagnostics.error(diag.mark, diag.path, diag.message);
+    }
+  }
+  return root.with_overrides(marks);
+}
+
+}  // namespace mvdc

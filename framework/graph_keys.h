@@ -1,0 +1,14 @@
+// The declared keys of a graph file's top level and of its `safety:` section (the node and
+// virtual-force keys are declared by their types, framework/registry.h).
+#pragma once
+
+#include "framework/param_decl.h"
+
+namespace mvdc {
+
+/// axes, control_period, plugins, nodes, description, safety
+const KeySection& graph_top_level_keys();
+/// safety: the limits enforced inside every control step (framework/safety_limits.h)
+const KeySection& safety_keys();
+
+}  // namespace mvdc

@@ -1,0 +1,31 @@
+// The declared keys of a scenario file, section by section: the readers (scenario.cc,
+// robot_spec.cc) bind to them (MappingReader::declare_keys) and read through them, and
+// `mvdc reference` prints them after the graph part (framework/reference_doc.h).
+#pragma once
+
+#include <vector>
+
+#include "framework/param_decl.h"
+#include "framework/reference_doc.h"
+
+namespace mvdc::sim::scenario_keys {
+
+const KeySection& top_level();
+const KeySection& robot_planar();  ///< robot: with type planar_2link
+const KeySection& robot_urdf();    ///< robot: with type urdf
+const KeySection& joint_friction();
+const KeySection& environment();
+const KeySection& object();
+const KeySection& sensors();
+const KeySection& force_sensor();
+const KeySection& proximity_sensor();
+const KeySection& event();
+const KeySection& outputs();
+const KeySection& metrics();
+
+/// Every section above, in reference order.
+std::vector<const KeySection*> all();
+/// The scenario part of the reference.
+ReferencePart reference_part();
+
+}  // namespace mvdc::sim::scenario_keys
