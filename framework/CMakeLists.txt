@@ -3,16 +3,19 @@
 # share one copy of every framework symbol. tests/scripts/core_layering_test.sh keeps framework/
 # from including layers/, virtual_forces/ or sim/.
 add_library(mvdc_core SHARED
+  atomic_file.cc
   config_node.cc
   controller.cc
   diagnostics.cc
   expression.cc
   graph.cc
   graph_builder.cc
+  graph_keys.cc
   graph_printer.cc
   graph_state.cc
   msd_integrator.cc
   node.cc
+  overrides.cc
   param_decl.cc
   plugin_loader.cc
   reference_doc.cc

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "framework/graph_keys.h"
 #include "framework/plugin_loader.h"
 
 namespace mvdc {
@@ -140,7 +141,7 @@ std::vector<std::string> cycle_from(const std::vector<NodeDraft>& drafts, int st
 // The whole graph as read, passed from phase to phase.
 struct GraphDraft {
   std::vector<std::string> axis_names;
-  double control_period = 0.001;  // s
+  double control_period = std::get<double>(graph_top_level_keys().key("control_period").default_value);  // s
   SafetyLimits safety;
   // declared before the registry so that, on every return path, the registry (holding plugin
   // code) and every object built from it are destroyed before the plugins are unloaded
@@ -171,6 +172,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphD
                      Diagnostics& diagnostics) {
   MappingReader top(root, diagnostics);
   if (!top.ok()) return false;
+  top.declare_keys(graph_top_level_keys().names());  // framework/graph_keys.cc
   top.allow("description");
   if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]")) graph.axis_names = read_axes(*axes_node, diagnostics);
   if (auto period_node = top.take("control_period")) {
