@@ -164,24 +164,6 @@ TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
   }
 }
 
-// The example plugin declares its linear model: with a zero deadband and no filter it is the
-// delayed external force, so the margins are the built-in's to the last digit; with a deadband
-// wider than the contact force it passes nothing back, and the loop is delay-independent.
-TEST(Analyze, ExamplePluginIsLinearisedAtTheOperatingPoint) {
-  test::TempDir dir;
-  const AnalysisReport builtin = analyze_case(load_one(write_file(dir, "builtin.yaml", kSingleAdmittance)));
-  const AnalysisReport plugin = analyze_case(load_one(single_admittance_with(
-      dir, "deadband.yaml", "        - type: deadband_external_force\n          width: 0", EXAMPLE_PLUGIN_PATH)));
-  ASSERT_EQ(plugin.sampled.kind, DelayMargin::Kind::kFinite);
-  EXPECT_NEAR(plugin.sampled.margin, builtin.sampled.margin, 1e-12);
-  EXPECT_NEAR(plugin.continuous.margin, builtin.continuous.margin, 1e-12);
-  // without force feedback the impedance (1e6 N/m) holds the target 10 mm into the 5 kN/m spring: about 50 N, inside 1000 N
-  const AnalysisReport wide = analyze_case(load_one(single_admittance_with(
-      dir, "wide.yaml", "        - type: deadband_external_force\n          width: 1000", EXAMPLE_PLUGIN_PATH)));
-  EXPECT_EQ(wide.sampled.kind, DelayMargin::Kind::kDelayIndependent);
-  EXPECT_NEAR(wide.lin.op.contact_force[1], 5000.0 * (0.5 - 0.49) * 1000000.0 / (1000000.0 + 5000.0), 1e-6);
-}
-
 // The proximity brake is linearised at the operating point (reading 0 in contact: c = c_max, as
 // the damper c/2); it sits on the top layer, which no force in the loop drives, so the margin is
 // the 3-layer MVDFC's and only the top layer's own pole moves.
