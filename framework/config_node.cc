@@ -44,10 +44,10 @@ const SourceMark* MarkOverrides::find(const YAML::Node& node) const {
   return nullptr;
 }
 
-ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
-                       SourceMark fallback, std::shared_ptr<const MarkOverrides> overrides)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
-      fallback_(std::move(fallback)), overrides_(std::move(overrides)) {}
+ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path, SourceMark fallback,
+                       std::shared_ptr<const MarkOverrides> overrides)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), fallback_(std::move(fallback)),
+      overrides_(std::move(overrides)) {}
 
 ConfigNode ConfigNode::with_overrides(std::shared_ptr<const MarkOverrides> overrides) const {
   return ConfigNode(node_, file_, path_, fallback_, std::move(overrides));
@@ -74,7 +74,8 @@ void record_marks(const YAML::Node& original, const YAML::Node& copy, const std:
   const SourceMark m = to_mark(original.Mark(), file);
   if (m.line > 0 && !original.IsNull()) marks.entries.emplace_back(copy, m);
   if (original.IsSequence() && copy.IsSequence()) {
-    for (std::size_t i = 0; i < original.size() && i < copy.size(); ++i) record_marks(original[i], copy[i], file, marks);
+    for (std::size_t i = 0; i < original.size() && i < copy.size(); ++i)
+      record_marks(original[i], copy[i], file, marks);
   } else if (original.IsMap() && copy.IsMap()) {
     auto a = original.begin();
     auto b = copy.begin();
@@ -199,17 +200,15 @@ ConfigNode load_yaml_file(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "",
-                                  "cannot open file"}});
+    throw ConfigError(
+        {Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "", "cannot open file"}});
   }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parse_text(buffer.str(), path);
 }
 
-ConfigNode load_yaml_string(const std::string& text, const std::string& name) {
-  return parse_text(text, name);
-}
+ConfigNode load_yaml_string(const std::string& text, const std::string& name) { return parse_text(text, name); }
 
 MappingReader::MappingReader(const ConfigNode& node, Diagnostics& diagnostics)
     : node_(node), diagnostics_(diagnostics) {
@@ -229,9 +228,9 @@ MappingReader::MappingReader(const ConfigNode& node, Diagnostics& diagnostics)
     for (std::size_t j = 0; j < i; ++j) {
       if (entries_[i].first.text() == entries_[j].first.text()) {
         const SourceMark first = entries_[j].first.mark();
-        diagnostics_.error(entries_[i].first.mark(), entries_[i].first.path(),
-                           fmt::format("duplicate key '{}' (first defined at line {})",
-                                       entries_[i].first.text(), first.line));
+        diagnostics_.error(
+            entries_[i].first.mark(), entries_[i].first.path(),
+            fmt::format("duplicate key '{}' (first defined at line {})", entries_[i].first.text(), first.line));
         break;
       }
     }
@@ -247,9 +246,9 @@ std::optional<ConfigNode> MappingReader::take(std::string_view key) {
 std::optional<ConfigNode> MappingReader::require(std::string_view key, std::string_view what) {
   auto v = take(key);
   if (!v && ok_) {
-    diagnostics_.error(node_.mark(), node_.child_path(key),
-                       what.empty() ? std::string("missing required key")
-                                    : fmt::format("missing required key ({})", what));
+    diagnostics_.error(
+        node_.mark(), node_.child_path(key),
+        what.empty() ? std::string("missing required key") : fmt::format("missing required key ({})", what));
   }
   return v;
 }
@@ -337,8 +336,7 @@ std::optional<std::string> read_string(const ConfigNode& node, Diagnostics& diag
   return std::nullopt;
 }
 
-std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node,
-                                                         Diagnostics& diagnostics) {
+std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node, Diagnostics& diagnostics) {
   if (!node.is_sequence()) {
     diagnostics.error(node.mark(), node.path(), fmt::format("expected a list of names, found {}", node.describe()));
     return std::nullopt;
@@ -347,7 +345,8 @@ std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node,
   bool ok = true;
   for (std::size_t i = 0; i < node.size(); ++i) {
     auto s = read_string(node.at(i), diagnostics);
-    if (s) out.push_back(*s); else ok = false;
+    if (s) out.push_back(*s);
+    else ok = false;
   }
   if (!ok) return std::nullopt;
   return out;

@@ -27,8 +27,8 @@ struct MarkOverrides {
 class ConfigNode {
  public:
   ConfigNode() = default;
-  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
-             SourceMark fallback = {}, std::shared_ptr<const MarkOverrides> overrides = nullptr);
+  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path, SourceMark fallback = {},
+             std::shared_ptr<const MarkOverrides> overrides = nullptr);
   /// The same value, with marks of overridden values taken from `overrides`.
   ConfigNode with_overrides(std::shared_ptr<const MarkOverrides> overrides) const;
 
@@ -126,8 +126,7 @@ std::optional<std::string> read_string(const ConfigNode& node, Diagnostics& diag
 std::optional<double> read_positive(const ConfigNode& node, Diagnostics& diagnostics);
 /// A number >= 0 (reports "must be non-negative, found X").
 std::optional<double> read_non_negative(const ConfigNode& node, Diagnostics& diagnostics);
-std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node,
-                                                         Diagnostics& diagnostics);
+std::optional<std::vector<std::string>> read_string_list(const ConfigNode& node, Diagnostics& diagnostics);
 
 /// The closest name to `word` among `candidates` (edit distance <= 2), or "".
 std::string closest_name(std::string_view word, const std::vector<std::string>& candidates);

@@ -10,14 +10,14 @@ namespace mvdc {
 /// Fault bits reported by a step (docs/realtime-api.md lists the safe behaviour of each).
 enum Fault : std::uint32_t {
   kFaultNone = 0,
-  kFaultBadPeriod = 1u << 0,        ///< dt not a positive multiple of the control period: virtual objects held
-  kFaultBadRobotState = 1u << 1,    ///< wrong sizes or non-finite robot state: zero torque
-  kFaultBadForceSignal = 1u << 2,   ///< wrong size or non-finite force: virtual objects held
-  kFaultNonFiniteState = 1u << 3,   ///< a node or virtual force produced a non-finite value: held
-  kFaultNonFiniteCommand = 1u << 4, ///< a command node produced a non-finite value: zero torque
-  kFaultStaleForce = 1u << 5,       ///< no new force sample for safety.max_force_age periods: virtual objects held
-  kFaultBadProximity = 1u << 6,     ///< a proximity reading was NaN or negative: treated as no reading / 0
-  kFaultPluginError = 1u << 7,      ///< a node or virtual force threw inside the step: its output zeroed / held
+  kFaultBadPeriod = 1u << 0,         ///< dt not a positive multiple of the control period: virtual objects held
+  kFaultBadRobotState = 1u << 1,     ///< wrong sizes or non-finite robot state: zero torque
+  kFaultBadForceSignal = 1u << 2,    ///< wrong size or non-finite force: virtual objects held
+  kFaultNonFiniteState = 1u << 3,    ///< a node or virtual force produced a non-finite value: held
+  kFaultNonFiniteCommand = 1u << 4,  ///< a command node produced a non-finite value: zero torque
+  kFaultStaleForce = 1u << 5,        ///< no new force sample for safety.max_force_age periods: virtual objects held
+  kFaultBadProximity = 1u << 6,      ///< a proximity reading was NaN or negative: treated as no reading / 0
+  kFaultPluginError = 1u << 7,       ///< a node or virtual force threw inside the step: its output zeroed / held
 };
 
 /// Limit bits: a safety limit acted this step (not a fault; the command was shaped).
@@ -30,8 +30,8 @@ enum Limit : std::uint32_t {
 };
 
 struct ControlOutput {
-  AxisVector task_force;  ///< commanded force at the tool, N, world frame, graph axes
-  JointVector torque;     ///< joint torque to add on top of the robot's gravity compensation, N*m
+  AxisVector task_force;              ///< commanded force at the tool, N, world frame, graph axes
+  JointVector torque;                 ///< joint torque to add on top of the robot's gravity compensation, N*m
   std::uint32_t faults = kFaultNone;  ///< Fault bits of this step
   std::uint32_t limits = kLimitNone;  ///< Limit bits of this step
 

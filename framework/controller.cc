@@ -25,9 +25,10 @@ int checked_joints(const Graph& graph, int joints) {
   }
   const auto& limit = graph.safety().max_torque;
   if (limit.size() > 1 && static_cast<int>(limit.size()) != joints) {
-    throw ConfigError({Diagnostic{graph.safety().max_torque_mark, "safety.max_torque",
-                                  fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)",
-                                              limit.size(), joints)}});
+    throw ConfigError(
+        {Diagnostic{graph.safety().max_torque_mark, "safety.max_torque",
+                    fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)",
+                                limit.size(), joints)}});
   }
   return joints;
 }
@@ -40,13 +41,12 @@ Controller::Controller(std::shared_ptr<const Graph> graph, int joints)
 bool Controller::check_robot(const RobotState& robot) const {
   const int axes = graph_->axes();
   const int joints = state_.joints;
-  if (robot.q.size() != joints || robot.dq.size() != joints || robot.x.size() != axes ||
-      robot.dx.size() != axes || robot.J.rows() != axes || robot.J.cols() != joints) {
+  if (robot.q.size() != joints || robot.dq.size() != joints || robot.x.size() != axes || robot.dx.size() != axes ||
+      robot.J.rows() != axes || robot.J.cols() != joints) {
     return false;
   }
-  if (robot.has_orientation &&
-      (robot.J_angular.cols() != joints || !robot.J_angular.allFinite() || !robot.orientation.coeffs().allFinite() ||
-       !robot.angular_velocity.allFinite())) {
+  if (robot.has_orientation && (robot.J_angular.cols() != joints || !robot.J_angular.allFinite() ||
+                                !robot.orientation.coeffs().allFinite() || !robot.angular_velocity.allFinite())) {
     return false;
   }
   // one inlined pass per buffer: |v| <= DBL_MAX is false for NaN and +-inf (Eigen's allFinite()
@@ -82,15 +82,16 @@ void Controller::reset(const RobotState& robot) {
     throw std::invalid_argument(fmt::format(
         "robot state does not match the controller: expected {} joints and {} task axes with finite values, "
         "found q {}, dq {}, x {}, dx {}, J {}x{}",
-        state_.joints, graph_->axes(), robot.q.size(), robot.dq.size(), robot.x.size(), robot.dx.size(),
-        robot.J.rows(), robot.J.cols()));
+        state_.joints, graph_->axes(), robot.q.size(), robot.dq.size(), robot.x.size(), robot.dx.size(), robot.J.rows(),
+        robot.J.cols()));
   }
   gather_tool(robot);
   const auto& nodes = graph_->nodes();
   std::size_t k = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
-    const NodeMotion* reference = node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
+    const NodeMotion* reference =
+        node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
     ResetContext context{robot, state_.tool_position[i], reference};
     node.impl->reset(context, state_.motion[i], slice(state_.pool, node.state_offset, node.state_size));
     state_.force_sum[i].setZero();
@@ -116,8 +117,10 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
   std::size_t k = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
-    for (int a = 0; a < node.axes(); ++a) state_.sensed_force[i][a] = sensors.force[node.axis_index[static_cast<std::size_t>(a)]];
-    const NodeMotion* reference = node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
+    for (int a = 0; a < node.axes(); ++a)
+      state_.sensed_force[i][a] = sensors.force[node.axis_index[static_cast<std::size_t>(a)]];
+    const NodeMotion* reference =
+        node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
     state_.force_sum[i].setZero();
     for (const GraphForce& force : node.forces) {
       AxisVector& value = state_.force_value[k++];
@@ -140,7 +143,8 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
     if (node.role == NodeRole::kCommand) continue;
-    const NodeMotion* reference = node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
+    const NodeMotion* reference =
+        node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
     const std::span<double> node_state = slice(state_.pool, node.state_offset, node.state_size);
     try {
       node.impl->advance(reference, state_.force_sum[i], dt, state_.motion[i], node_state);
@@ -227,8 +231,9 @@ void Controller::update_observables() {
   for (const GraphNode& node : graph_->nodes()) {
     for (const GraphForce& force : node.forces) {
       if (force.observable_names.empty()) continue;
-      force.impl->observe(std::span<const double>(state_.pool.data() + force.state_offset, force.state_size),
-                          std::span<double>(state_.observables.data() + force.observable_offset, force.observable_names.size()));
+      force.impl->observe(
+          std::span<const double>(state_.pool.data() + force.state_offset, force.state_size),
+          std::span<double>(state_.observables.data() + force.observable_offset, force.observable_names.size()));
     }
   }
 }
@@ -267,8 +272,13 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   sensors.force_sample = raw_sensors.force_sample;
   for (std::size_t p = 0; p < sensors.proximity.size(); ++p) {
     double d = raw_sensors.proximity[p];
-    if (std::isnan(d)) { d = std::numeric_limits<double>::infinity(); out.faults |= kFaultBadProximity; }
-    else if (d < 0.0) { d = 0.0; out.faults |= kFaultBadProximity; }
+    if (std::isnan(d)) {
+      d = std::numeric_limits<double>::infinity();
+      out.faults |= kFaultBadProximity;
+    } else if (d < 0.0) {
+      d = 0.0;
+      out.faults |= kFaultBadProximity;
+    }
     sensors.proximity[p] = d;
   }
   gather_tool(robot);

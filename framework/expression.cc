@@ -16,20 +16,18 @@ struct Expression::Node {
   enum class Function { kAbs, kMin, kMax, kMean, kRms };
 
   Kind kind = Kind::kNumber;
-  double number = 0.0;        // kNumber
-  std::size_t reference = 0;  // kName: index into references_
-  std::string op;             // kArithmetic: + - * /; kCompare: < <= > >= == !=
+  double number = 0.0;                 // kNumber
+  std::size_t reference = 0;           // kName: index into references_
+  std::string op;                      // kArithmetic: + - * /; kCompare: < <= > >= == !=
   Function function = Function::kAbs;  // kCall, kWindowCall
-  std::size_t window = 0;     // kWindowCall: index into windows_
+  std::size_t window = 0;              // kWindowCall: index into windows_
   std::vector<std::unique_ptr<Node>> children;
   std::size_t begin = 0, end = 0;  // text offsets [begin, end)
 
   bool is_condition() const {
     return kind == Kind::kNot || kind == Kind::kCompare || kind == Kind::kAnd || kind == Kind::kOr;
   }
-  bool is_literal() const {
-    return kind == Kind::kNumber || (kind == Kind::kNegate && children[0]->is_literal());
-  }
+  bool is_literal() const { return kind == Kind::kNumber || (kind == Kind::kNegate && children[0]->is_literal()); }
 };
 
 namespace {
@@ -177,20 +175,14 @@ class ExpressionParser {
     tokens_.push_back(end);
   }
 
-  const Token& peek(std::size_t ahead = 0) const {
-    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
-  }
+  const Token& peek(std::size_t ahead = 0) const { return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)]; }
   const Token& next() {
     const Token& t = tokens_[pos_];
     if (pos_ + 1 < tokens_.size()) ++pos_;
     return t;
   }
-  bool at_keyword(std::string_view word) const {
-    return peek().kind == Token::Kind::kName && peek().text == word;
-  }
-  bool at_operator(std::string_view op) const {
-    return peek().kind == Token::Kind::kOperator && peek().text == op;
-  }
+  bool at_keyword(std::string_view word) const { return peek().kind == Token::Kind::kName && peek().text == word; }
+  bool at_operator(std::string_view op) const { return peek().kind == Token::Kind::kOperator && peek().text == op; }
   static bool is_keyword(const std::string& word) { return word == "and" || word == "or" || word == "not"; }
 
   std::string_view source_text(const Node& n) const { return text_.substr(n.begin, n.end - n.begin); }
@@ -202,8 +194,8 @@ class ExpressionParser {
   }
   void require_condition(const Node& n, std::string_view context) const {
     if (!n.is_condition())
-      fail(n.begin, fmt::format("{} needs a condition (a comparison such as 'x < 1'), found the number '{}'",
-                                context, source_text(n)));
+      fail(n.begin, fmt::format("{} needs a condition (a comparison such as 'x < 1'), found the number '{}'", context,
+                                source_text(n)));
   }
 
   std::unique_ptr<Node> make(Node::Kind kind, std::size_t begin, std::size_t end) {
@@ -257,18 +249,17 @@ class ExpressionParser {
 
   std::unique_ptr<Node> parse_comparison() {
     auto lhs = parse_additive();
-    if (peek().kind == Token::Kind::kAssign)
-      fail(peek().begin, "'=' is not a comparison; write '=='");
-    if (!(at_operator("<") || at_operator("<=") || at_operator(">") || at_operator(">=") ||
-          at_operator("==") || at_operator("!=")))
+    if (peek().kind == Token::Kind::kAssign) fail(peek().begin, "'=' is not a comparison; write '=='");
+    if (!(at_operator("<") || at_operator("<=") || at_operator(">") || at_operator(">=") || at_operator("==") ||
+          at_operator("!=")))
       return lhs;
     const Token op = next();
     const std::string context = fmt::format("'{}'", op.text);
     require_number(*lhs, context);
     auto rhs = parse_additive();
     require_number(*rhs, context);
-    if (at_operator("<") || at_operator("<=") || at_operator(">") || at_operator(">=") ||
-        at_operator("==") || at_operator("!="))
+    if (at_operator("<") || at_operator("<=") || at_operator(">") || at_operator(">=") || at_operator("==") ||
+        at_operator("!="))
       fail(peek().begin, "comparisons do not chain; write 'a < x and x < b'");
     auto n = make(Node::Kind::kCompare, lhs->begin, rhs->end);
     n->op = op.text;
@@ -346,8 +337,7 @@ class ExpressionParser {
         out_.references_.push_back({t.text, mark_at(t.begin), false});
         return n;
       }
-      default:
-        fail(t.begin, fmt::format("expected a number, a name or '(', found {}", describe(t)));
+      default: fail(t.begin, fmt::format("expected a number, a name or '(', found {}", describe(t)));
     }
   }
 
@@ -368,17 +358,16 @@ class ExpressionParser {
                                      [&](const FunctionName& f) { return name.text == f.name; });
     if (entry == std::end(kFunctions)) {
       const std::string near = closest_name(name.text, function_names());
-      fail(name.begin, fmt::format("unknown function '{}'{}; functions: {}", name.text,
-                                   near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near),
-                                   join_names(function_names())));
+      fail(name.begin,
+           fmt::format("unknown function '{}'{}; functions: {}", name.text,
+                       near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near), join_names(function_names())));
     }
     const std::size_t first_reference = out_.references_.size();
     const std::size_t first_window = out_.windows_.size();
     std::vector<std::unique_ptr<Node>> args;
     std::optional<ExpressionWindow> window;
     std::size_t window_offset = 0;
-    if (peek().kind == Token::Kind::kClose)
-      fail(peek().begin, fmt::format("{}() needs an argument", name.text));
+    if (peek().kind == Token::Kind::kClose) fail(peek().begin, fmt::format("{}() needs an argument", name.text));
     while (true) {
       if (at_window()) {
         window_offset = peek().begin;
@@ -395,8 +384,8 @@ class ExpressionParser {
         continue;
       }
       if (peek().kind != Token::Kind::kClose)
-        fail(peek().begin, fmt::format("expected ',' or ')' in the arguments of {}(), found {}", name.text,
-                                       describe(peek())));
+        fail(peek().begin,
+             fmt::format("expected ',' or ')' in the arguments of {}(), found {}", name.text, describe(peek())));
       break;
     }
     const std::size_t end = next().end;  // ')'
@@ -408,7 +397,8 @@ class ExpressionParser {
         fail(window_offset, "abs() has no window form; write e.g. max(abs(EXPR), t=A..B)");
       if (args.size() != 1)
         fail(window_offset, fmt::format("a window function reads one expression: {}(EXPR, t=A..B), found {} "
-                                        "expressions before the window", name.text, args.size()));
+                                        "expressions before the window",
+                                        name.text, args.size()));
       if (out_.windows_.size() != first_window) fail(window_offset, "a window cannot contain another window");
       for (std::size_t r = first_reference; r < out_.references_.size(); ++r) out_.references_[r].in_window = true;
       n->kind = Node::Kind::kWindowCall;
@@ -431,8 +421,8 @@ class ExpressionParser {
       fail(peek().begin, fmt::format("expected the window's start time in s after 't=', found {}", describe(peek())));
     w.begin = next().number;
     if (peek().kind != Token::Kind::kDotDot)
-      fail(peek().begin, fmt::format("expected '..' between the window's start and end times, found {}",
-                                     describe(peek())));
+      fail(peek().begin,
+           fmt::format("expected '..' between the window's start and end times, found {}", describe(peek())));
     next();
     if (peek().kind != Token::Kind::kNumber)
       fail(peek().begin, fmt::format("expected the window's end time in s after '..', found {}", describe(peek())));
@@ -524,7 +514,8 @@ void Expression::check_is_condition(Diagnostics& diagnostics) const {
   if (root_ && !root_->is_condition())
     diagnostics.error(source_.start, source_.path,
                       fmt::format("expected a condition (a comparison such as 'settling_time < 1'), found the "
-                                  "number '{}'", text_));
+                                  "number '{}'",
+                                  text_));
 }
 
 namespace {
@@ -534,8 +525,7 @@ class Evaluator {
  public:
   Evaluator(const std::vector<ExpressionReference>& references, const std::vector<ExpressionWindow>& windows,
             const ExpressionContext& context)
-      : references_(references), windows_(windows), context_(context),
-        columns_(references.size()) {}
+      : references_(references), windows_(windows), context_(context), columns_(references.size()) {}
 
   double eval(const Node& n) {
     switch (n.kind) {
@@ -684,11 +674,10 @@ ExpressionOutcome Expression::check(const ExpressionContext& context) const {
     const Node& bound = *c->children[left_measured ? 1 : 0];
     const std::string op = left_measured ? c->op : flipped(c->op);
     if (!outcome.measured.empty()) outcome.measured += "; ";
-    outcome.measured += fmt::format("{} = {}, bound {} ", text_of(measured), format_value(evaluator.eval(measured)), op);
-    if (bound.is_literal())
-      outcome.measured += text_of(bound);
-    else
-      outcome.measured += fmt::format("{} = {}", text_of(bound), format_value(evaluator.eval(bound)));
+    outcome.measured +=
+        fmt::format("{} = {}, bound {} ", text_of(measured), format_value(evaluator.eval(measured)), op);
+    if (bound.is_literal()) outcome.measured += text_of(bound);
+    else outcome.measured += fmt::format("{} = {}", text_of(bound), format_value(evaluator.eval(bound)));
   }
   return outcome;
 }

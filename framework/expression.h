@@ -48,9 +48,9 @@ struct ExpressionWindow {
 
 /// What names exist where an expression is used, for Expression::check_names.
 struct ExpressionNames {
-  std::vector<std::string> values;                 ///< names usable outside windows
-  std::string value_kind = "metric";               ///< the word for them in messages
-  std::optional<std::vector<std::string>> columns; ///< trace columns; nullopt: no windows here
+  std::vector<std::string> values;                  ///< names usable outside windows
+  std::string value_kind = "metric";                ///< the word for them in messages
+  std::optional<std::vector<std::string>> columns;  ///< trace columns; nullopt: no windows here
 };
 
 /// Supplies the values an expression reads.

@@ -31,8 +31,8 @@ struct GraphNode {
   std::string name;
   std::string type;
   NodeRole role = NodeRole::kVirtual;
-  int reference = -1;                ///< index into Graph::nodes(), -1 for sources
-  std::vector<int> axis_index;       ///< for each node axis, its index among the graph's axes
+  int reference = -1;           ///< index into Graph::nodes(), -1 for sources
+  std::vector<int> axis_index;  ///< for each node axis, its index among the graph's axes
   std::vector<std::string> axis_names;
   ParamValues params;
   std::unique_ptr<Node> impl;
@@ -47,21 +47,21 @@ struct GraphNode {
 class Graph {
  public:
   Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_ptr<const Registry> registry,
-        std::vector<std::string> axis_names,
-        double control_period, std::vector<GraphNode> nodes, std::string source, SafetyLimits safety = {});
+        std::vector<std::string> axis_names, double control_period, std::vector<GraphNode> nodes, std::string source,
+        SafetyLimits safety = {});
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
   ~Graph();
 
   int axes() const { return static_cast<int>(axis_names_.size()); }
   const std::vector<std::string>& axis_names() const { return axis_names_; }
-  double control_period() const { return control_period_; }   ///< s
-  const std::vector<GraphNode>& nodes() const { return nodes_; } ///< evaluation order
-  int find(std::string_view name) const;                        ///< -1 when absent
-  std::size_t state_size() const { return state_size_; }        ///< doubles in the pool
+  double control_period() const { return control_period_; }       ///< s
+  const std::vector<GraphNode>& nodes() const { return nodes_; }  ///< evaluation order
+  int find(std::string_view name) const;                          ///< -1 when absent
+  std::size_t state_size() const { return state_size_; }          ///< doubles in the pool
   /// Every virtual force's observable, "node.label.value", in node then force order.
   const std::vector<std::string>& observable_names() const { return observable_names_; }
-  const std::string& source() const { return source_; }         ///< file it was built from
+  const std::string& source() const { return source_; }  ///< file it was built from
   const SafetyLimits& safety() const { return safety_; }
   /// The types the graph was built with (built-ins and its plugins').
   const Registry& registry() const { return *registry_; }

@@ -57,7 +57,8 @@ std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnost
   auto names = read_string_list(node, diagnostics);
   if (!names) return {};
   if (names->empty() || names->size() > static_cast<std::size_t>(kMaxAxes)) {
-    diagnostics.error(node.mark(), node.path(), fmt::format("expected 1 to {} axis names, found {}", kMaxAxes, names->size()));
+    diagnostics.error(node.mark(), node.path(),
+                      fmt::format("expected 1 to {} axis names, found {}", kMaxAxes, names->size()));
     return {};
   }
   for (std::size_t i = 0; i < names->size(); ++i) {
@@ -68,7 +69,8 @@ std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnost
       }
     }
     if (!valid_name((*names)[i])) {
-      diagnostics.error(node.at(i).mark(), node.at(i).path(), fmt::format("'{}' is not a valid axis name", (*names)[i]));
+      diagnostics.error(node.at(i).mark(), node.at(i).path(),
+                        fmt::format("'{}' is not a valid axis name", (*names)[i]));
       return {};
     }
   }
@@ -78,7 +80,8 @@ std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnost
 void read_forces(const ConfigNode& list, const Registry& registry, int axes, NodeDraft& draft,
                  Diagnostics& diagnostics) {
   if (!list.is_sequence()) {
-    diagnostics.error(list.mark(), list.path(), fmt::format("expected a list of virtual forces, found {}", list.describe()));
+    diagnostics.error(list.mark(), list.path(),
+                      fmt::format("expected a list of virtual forces, found {}", list.describe()));
     return;
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -89,7 +92,10 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     force.config = entry;
     const std::size_t errors_at_start = diagnostics.size();
     auto type_node = reader.require("type", "a virtual force type");
-    if (!type_node) { reader.finish(); continue; }
+    if (!type_node) {
+      reader.finish();
+      continue;
+    }
     auto type_name = read_string(*type_node, diagnostics);
     if (!type_name) continue;
     force.type = registry.find_virtual_force_type(*type_name);
@@ -103,7 +109,9 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     if (auto name_node = reader.take("name")) {
       if (auto label = read_string(*name_node, diagnostics)) {
         if (valid_name(*label)) force.label = *label;
-        else diagnostics.error(name_node->mark(), name_node->path(), fmt::format("'{}' is not a valid name (letters, digits, _)", *label));
+        else
+          diagnostics.error(name_node->mark(), name_node->path(),
+                            fmt::format("'{}' is not a valid name (letters, digits, _)", *label));
       }
     }
     for (const auto& other : draft.forces) {
@@ -168,16 +176,17 @@ void load_plugins(const ConfigNode& list, const std::string& base_dir, GraphDraf
 // Phase 1a: the top-level keys (description, axes, control_period, safety, plugins, nodes).
 // Plugins are loaded here, so that their types are known to the nodes. Returns false when the
 // root is not a mapping.
-bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphDraft& graph,
-                     Diagnostics& diagnostics) {
+bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphDraft& graph, Diagnostics& diagnostics) {
   MappingReader top(root, diagnostics);
   if (!top.ok()) return false;
   top.declare_keys(graph_top_level_keys().names());  // framework/graph_keys.cc
   top.allow("description");
-  if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]")) graph.axis_names = read_axes(*axes_node, diagnostics);
+  if (auto axes_node = top.require("axes", "the task axes, e.g. [x, z]"))
+    graph.axis_names = read_axes(*axes_node, diagnostics);
   if (auto period_node = top.take("control_period")) {
     if (auto v = read_number(*period_node, diagnostics)) {
-      if (*v <= 0.0) diagnostics.error(period_node->mark(), period_node->path(), fmt::format("must be positive, found {:g}", *v));
+      if (*v <= 0.0)
+        diagnostics.error(period_node->mark(), period_node->path(), fmt::format("must be positive, found {:g}", *v));
       else graph.control_period = *v;
     }
   }
@@ -191,7 +200,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphD
 // Phase 1b, one node: its type, axes, reference name, virtual forces and parameters; nothing
 // when its value is not a mapping.
 std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& value, const GraphDraft& graph,
-                     Diagnostics& diagnostics) {
+                                    Diagnostics& diagnostics) {
   const Registry& registry = *graph.registry;
   const std::vector<std::string>& axis_names = graph.axis_names;
   NodeDraft draft;
@@ -206,7 +215,8 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
       draft.type = registry.find_node_type(*type_name);
       if (!draft.type) {
         diagnostics.error(type_node->mark(), type_node->path(),
-                          fmt::format("unknown node type '{}'{}", *type_name, valid_types(*type_name, registry.node_type_names(), "node")));
+                          fmt::format("unknown node type '{}'{}", *type_name,
+                                      valid_types(*type_name, registry.node_type_names(), "node")));
       }
     }
   }
@@ -217,8 +227,9 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
     for (std::size_t i = 0; i < draft.axis_names.size(); ++i) {
       auto it = std::find(axis_names.begin(), axis_names.end(), draft.axis_names[i]);
       if (it == axis_names.end()) {
-        diagnostics.error(draft.axes_node->at(i).mark(), draft.axes_node->at(i).path(),
-                          fmt::format("axis '{}' is not an axis of the graph ({})", draft.axis_names[i], join_names(axis_names)));
+        diagnostics.error(
+            draft.axes_node->at(i).mark(), draft.axes_node->at(i).path(),
+            fmt::format("axis '{}' is not an axis of the graph ({})", draft.axis_names[i], join_names(axis_names)));
         draft.axis_names.clear();
         break;
       }
@@ -227,13 +238,15 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
     draft.axis_names = axis_names;
   }
   for (const auto& a : draft.axis_names) {
-    draft.axis_index.push_back(static_cast<int>(std::find(axis_names.begin(), axis_names.end(), a) - axis_names.begin()));
+    draft.axis_index.push_back(
+        static_cast<int>(std::find(axis_names.begin(), axis_names.end(), a) - axis_names.begin()));
   }
   if (!draft.type || draft.axis_names.empty()) {
     // without a type or axes nothing else can be checked; still flag unknown structure keys
     reader.allow("reference");
     reader.allow("virtual_forces");
-    if (draft.type) for (const auto& p : draft.type->params) reader.allow(p.name);
+    if (draft.type)
+      for (const auto& p : draft.type->params) reader.allow(p.name);
     if (draft.type) reader.finish();
     return draft;
   }
@@ -267,7 +280,8 @@ void parse_nodes(GraphDraft& graph, Diagnostics& diagnostics) {
   for (const auto& [key, value] : graph.nodes_node->entries()) {
     nodes_reader.allow(key.text());
     if (!valid_name(key.text())) {
-      diagnostics.error(key.mark(), key.path(), fmt::format("'{}' is not a valid node name (letters, digits, _)", key.text()));
+      diagnostics.error(key.mark(), key.path(),
+                        fmt::format("'{}' is not a valid node name (letters, digits, _)", key.text()));
     }
     if (std::any_of(graph.nodes.begin(), graph.nodes.end(), [&](const NodeDraft& d) { return d.name == key.text(); })) {
       continue;  // duplicate key, already reported by the reader
@@ -287,15 +301,16 @@ void resolve_references(GraphDraft& graph, Diagnostics& diagnostics) {
     auto it = std::find(names.begin(), names.end(), d.reference_name);
     if (it == names.end()) {
       diagnostics.error(d.reference_node->mark(), d.reference_node->path(),
-                        fmt::format("unknown node '{}'{}; nodes: {}", d.reference_name, did_you_mean(d.reference_name, names),
-                                    join_names(names)));
+                        fmt::format("unknown node '{}'{}; nodes: {}", d.reference_name,
+                                    did_you_mean(d.reference_name, names), join_names(names)));
       continue;
     }
     const int index = static_cast<int>(it - names.begin());
     const NodeDraft& ref = drafts[static_cast<std::size_t>(index)];
     if (ref.type && ref.type->role == NodeRole::kCommand) {
-      diagnostics.error(d.reference_node->mark(), d.reference_node->path(),
-                        fmt::format("'{}' is a command node (type {}) and cannot be a reference", ref.name, ref.type->name));
+      diagnostics.error(
+          d.reference_node->mark(), d.reference_node->path(),
+          fmt::format("'{}' is a command node (type {}) and cannot be a reference", ref.name, ref.type->name));
       continue;
     }
     d.reference = index;
@@ -305,7 +320,8 @@ void resolve_references(GraphDraft& graph, Diagnostics& diagnostics) {
     if (on_cycle[i]) continue;
     std::vector<std::string> cycle = cycle_from(drafts, static_cast<int>(i));
     if (cycle.empty()) continue;
-    for (const auto& n : cycle) on_cycle[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin())] = true;
+    for (const auto& n : cycle)
+      on_cycle[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin())] = true;
     std::string text;
     for (std::size_t k = 0; k < cycle.size(); ++k) text += (k ? " -> " : "") + cycle[k];
     diagnostics.error(drafts[i].reference_node->mark(), drafts[i].reference_node->path(),
@@ -326,10 +342,10 @@ void resolve_references(GraphDraft& graph, Diagnostics& diagnostics) {
 void check_graph_shape(const GraphDraft& graph, Diagnostics& diagnostics) {
   if (!graph.nodes_node || !graph.nodes_node->is_map()) return;
   const std::vector<NodeDraft>& drafts = graph.nodes;
-  const bool has_command = std::any_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) {
-    return d.type && d.type->role == NodeRole::kCommand;
-  });
-  const bool all_typed = std::all_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) { return d.type != nullptr; });
+  const bool has_command = std::any_of(drafts.begin(), drafts.end(),
+                                       [](const NodeDraft& d) { return d.type && d.type->role == NodeRole::kCommand; });
+  const bool all_typed =
+      std::all_of(drafts.begin(), drafts.end(), [](const NodeDraft& d) { return d.type != nullptr; });
   if (!drafts.empty() && !has_command && all_typed) {
     diagnostics.error(graph.nodes_node->mark(), graph.nodes_node->path(),
                       "the graph has no command node (type impedance) to turn its motion into torque");
@@ -364,7 +380,9 @@ std::vector<int> evaluation_order(const std::vector<NodeDraft>& drafts) {
   }
   std::vector<int> order(drafts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)];
+  });
   return order;
 }
 
@@ -420,8 +438,8 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
   if (diagnostics.size() != errors_before) return nullptr;
   return std::make_shared<const Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
-                                       graph.control_period, std::move(nodes), root.file() ? *root.file() : std::string(),
-                                       std::move(graph.safety));
+                                       graph.control_period, std::move(nodes),
+                                       root.file() ? *root.file() : std::string(), std::move(graph.safety));
 }
 
 std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types) {

@@ -30,19 +30,24 @@ const char* model_kind_name(NodeLinearModel::Kind kind) {
 
 std::string node_capabilities(const Node& node) {
   const auto model = node.linear_model();
-  return model ? fmt::format("linear model ({})", model_kind_name(model->kind)) : std::string("none (opaque to the analysis)");
+  return model ? fmt::format("linear model ({})", model_kind_name(model->kind))
+               : std::string("none (opaque to the analysis)");
 }
 
-std::string force_capabilities(const VirtualForce& force, const std::vector<std::string>& axis_names, double control_period) {
+std::string force_capabilities(const VirtualForce& force, const std::vector<std::string>& axis_names,
+                               double control_period) {
   // probed at rest without contact and without proximity readings
   const std::vector<double> no_reading(kMaxProximityChannels, std::numeric_limits<double>::infinity());
-  ForceOperatingPoint at{AxisVector::Zero(static_cast<Eigen::Index>(axis_names.size())), no_reading, control_period, nullptr};
+  ForceOperatingPoint at{AxisVector::Zero(static_cast<Eigen::Index>(axis_names.size())), no_reading, control_period,
+                         nullptr};
   std::vector<std::string> parts;
   if (force.linear_model(at)) parts.emplace_back("linear model");
   if (const auto r = force.regulation()) {
     std::string axes;
     for (Eigen::Index a = 0; a < r->desired_force.size(); ++a) {
-      if (r->desired_force[a] != 0.0) axes += fmt::format("{}{} to {:g} N", axes.empty() ? "" : ", ", axis_names[static_cast<std::size_t>(a)], r->desired_force[a]);
+      if (r->desired_force[a] != 0.0)
+        axes += fmt::format("{}{} to {:g} N", axes.empty() ? "" : ", ", axis_names[static_cast<std::size_t>(a)],
+                            r->desired_force[a]);
     }
     parts.push_back("regulates the force" + (axes.empty() ? std::string() : " on " + axes));
   }
@@ -52,9 +57,7 @@ std::string force_capabilities(const VirtualForce& force, const std::vector<std:
   return out;
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 std::string graph_to_text(const Graph& graph) {
   std::string out;
@@ -69,12 +72,14 @@ std::string graph_to_text(const Graph& graph) {
     out += "\n";
     if (n.axis_names != graph.axis_names()) out += fmt::format("     axes: [{}]\n", join_names(n.axis_names));
     append_params(out, n.params, "     ");
-    for (const auto& [key, value] : n.impl->derived_values()) out += fmt::format("     {} (resolved): {}\n", key, value);
+    for (const auto& [key, value] : n.impl->derived_values())
+      out += fmt::format("     {} (resolved): {}\n", key, value);
     out += fmt::format("     capabilities: {}\n", node_capabilities(*n.impl));
     for (const GraphForce& f : n.forces) {
       out += fmt::format("     virtual force {} ({})\n", f.label, f.type);
       append_params(out, f.params, "       ");
-      out += fmt::format("       capabilities: {}\n", force_capabilities(*f.impl, n.axis_names, graph.control_period()));
+      out +=
+          fmt::format("       capabilities: {}\n", force_capabilities(*f.impl, n.axis_names, graph.control_period()));
     }
   }
   return out;
@@ -88,11 +93,13 @@ std::string graph_to_dot(const Graph& graph) {
     for (const GraphForce& f : n.forces) {
       label += f.label == f.type ? fmt::format("\\n+ {}", f.type) : fmt::format("\\n+ {} ({})", f.label, f.type);
     }
-    const char* shape = n.role == NodeRole::kSource ? "ellipse" : (n.role == NodeRole::kCommand ? "doubleoctagon" : "box");
+    const char* shape =
+        n.role == NodeRole::kSource ? "ellipse" : (n.role == NodeRole::kCommand ? "doubleoctagon" : "box");
     out += fmt::format("  \"{}\" [label=\"{}\", shape={}];\n", n.name, label, shape);
   }
   for (const GraphNode& n : graph.nodes()) {
-    if (n.reference >= 0) out += fmt::format("  \"{}\" -> \"{}\";\n", graph.nodes()[static_cast<std::size_t>(n.reference)].name, n.name);
+    if (n.reference >= 0)
+      out += fmt::format("  \"{}\" -> \"{}\";\n", graph.nodes()[static_cast<std::size_t>(n.reference)].name, n.name);
   }
   return out + "}\n";
 }

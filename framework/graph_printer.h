@@ -18,6 +18,7 @@ std::string graph_to_dot(const Graph& graph);
 std::string node_capabilities(const Node& node);
 /// The capabilities a built virtual force declares, one line (its linear model probed at rest,
 /// without contact or proximity readings).
-std::string force_capabilities(const VirtualForce& force, const std::vector<std::string>& axis_names, double control_period);
+std::string force_capabilities(const VirtualForce& force, const std::vector<std::string>& axis_names,
+                               double control_period);
 
 }  // namespace mvdc

@@ -38,7 +38,8 @@ GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count
   held_reference.resize(graph.axes());
   max_torque = JointVector::Constant(joint_count, std::numeric_limits<double>::infinity());
   const auto& limit = graph.safety().max_torque;
-  for (int j = 0; j < joint_count && !limit.empty(); ++j) max_torque[j] = limit.size() == 1 ? limit[0] : limit[static_cast<std::size_t>(j)];
+  for (int j = 0; j < joint_count && !limit.empty(); ++j)
+    max_torque[j] = limit.size() == 1 ? limit[0] : limit[static_cast<std::size_t>(j)];
   last_torque.setZero(joint_count);
 }
 

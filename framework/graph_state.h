@@ -13,27 +13,27 @@ namespace mvdc {
 struct GraphState {
   explicit GraphState(const Graph& graph, int joints);
 
-  std::vector<NodeMotion> motion;         ///< per node, evaluation order
-  std::vector<double> pool;               ///< node and virtual-force state (Graph offsets)
-  std::vector<AxisVector> force_sum;      ///< per node: summed virtual force of the last step, N
-  std::vector<AxisVector> force_value;    ///< per node, per force (flattened in graph order), N
-  std::vector<double> observables;        ///< Graph::observable_names() values after the last step
+  std::vector<NodeMotion> motion;       ///< per node, evaluation order
+  std::vector<double> pool;             ///< node and virtual-force state (Graph offsets)
+  std::vector<AxisVector> force_sum;    ///< per node: summed virtual force of the last step, N
+  std::vector<AxisVector> force_value;  ///< per node, per force (flattened in graph order), N
+  std::vector<double> observables;      ///< Graph::observable_names() values after the last step
 
   // scratch, sized once
   std::vector<AxisVector> sensed_force;   ///< per node: sensors.force on the node's axes
   std::vector<AxisVector> tool_position;  ///< per node: tool position on its axes
   std::vector<AxisVector> tool_velocity;
-  std::vector<TaskJacobian> jacobian;     ///< per node: Jacobian rows of its axes
+  std::vector<TaskJacobian> jacobian;  ///< per node: Jacobian rows of its axes
   AxisVector node_task_force;
   JointVector node_torque;
-  SensorSignals sensors;                  ///< the step's inputs after sanitizing (proximity)
-  NodeMotion held_reference;              ///< a reference at rest, while virtual objects hold
+  SensorSignals sensors;      ///< the step's inputs after sanitizing (proximity)
+  NodeMotion held_reference;  ///< a reference at rest, while virtual objects hold
 
   // safety state
-  JointVector max_torque;                 ///< per joint, N*m (+inf = none)
-  JointVector last_torque;                ///< the previous step's output, for the rate limit
+  JointVector max_torque;   ///< per joint, N*m (+inf = none)
+  JointVector last_torque;  ///< the previous step's output, for the rate limit
   std::uint64_t last_force_sample = 0;
-  long force_age = 0;                     ///< periods since the force sample counter last changed
+  long force_age = 0;  ///< periods since the force sample counter last changed
 
   ControlOutput output;
   std::uint64_t steps = 0;  ///< control periods advanced since reset

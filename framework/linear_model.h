@@ -29,7 +29,7 @@ struct NodeLinearModel {
   AxisVector position;                  ///< kFixedPoint, m
   AxisMatrix mass, damping, stiffness;  ///< kMassSpringDamper: M (kg), D (N*s/m), K (N/m); kTaskImpedance: D, K
   Integrator integrator = Integrator::kSemiImplicitEuler;  ///< kMassSpringDamper: how one control period is stepped
-  std::vector<std::string> notes;       ///< what the model leaves out (e.g. a null-space posture term)
+  std::vector<std::string> notes;  ///< what the model leaves out (e.g. a null-space posture term)
 };
 
 struct ForceLinearModel;

@@ -26,8 +26,8 @@ class MsdIntegrator {
   using InputMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2 * kMaxAxes, kMaxAxes>;
 
   /// Precomputes everything for period `dt` (s). `mass` must be invertible.
-  MsdIntegrator(Integrator method, const AxisMatrix& mass, const AxisMatrix& damping,
-                const AxisMatrix& stiffness, double dt);
+  MsdIntegrator(Integrator method, const AxisMatrix& mass, const AxisMatrix& damping, const AxisMatrix& stiffness,
+                double dt);
 
   /// Advances (e, de) by one period under force f; no allocation.
   void step(AxisVector& e, AxisVector& de, const AxisVector& f) const;

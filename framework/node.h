@@ -45,11 +45,11 @@ struct ResetContext {
 /// Inputs of a command evaluation.
 struct CommandContext {
   const RobotState& robot;
-  const NodeMotion& reference;     ///< the motion to follow, node axes
-  const AxisVector& tool_position; ///< m, node axes
-  const AxisVector& tool_velocity; ///< m/s, node axes
-  const TaskJacobian& jacobian;    ///< rows of the node's axes, node axes x joints
-  double dt;                       ///< control period, s
+  const NodeMotion& reference;      ///< the motion to follow, node axes
+  const AxisVector& tool_position;  ///< m, node axes
+  const AxisVector& tool_velocity;  ///< m/s, node axes
+  const TaskJacobian& jacobian;     ///< rows of the node's axes, node axes x joints
+  double dt;                        ///< control period, s
 };
 
 /// Inputs of the virtual-object limits (graph `safety:`), applied after each advance.
@@ -72,12 +72,12 @@ class Node {
   virtual void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const = 0;
   /// Source and virtual nodes: advance by one period `dt` (s) under the summed virtual `force`
   /// (N, node axes). `reference` has already advanced (null for sources).
-  virtual void advance(const NodeMotion* reference, const AxisVector& force, double dt,
-                       NodeMotion& self, std::span<double> state) const;
+  virtual void advance(const NodeMotion* reference, const AxisVector& force, double dt, NodeMotion& self,
+                       std::span<double> state) const;
   /// Command nodes: task force (N, node axes) and joint torque (N*m, all joints; already sized
   /// and zeroed).
-  virtual void command(const CommandContext& context, std::span<double> state,
-                       AxisVector& task_force, JointVector& torque) const;
+  virtual void command(const CommandContext& context, std::span<double> state, AxisVector& task_force,
+                       JointVector& torque) const;
   /// Virtual objects: clamps the motion to the limits (consistently with the node's own state);
   /// returns the NodeLimit bits that acted. Default: no limits.
   virtual unsigned limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const;

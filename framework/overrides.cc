@@ -84,14 +84,16 @@ Override parse_set_argument(const std::string& argument, const std::string& show
   const auto file = std::make_shared<const std::string>(shown_as.empty() ? "--set " + argument : shown_as);
   const std::size_t eq = argument.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw ConfigError({Diagnostic{SourceMark{file, 1, 1}, "", "expected PATH=VALUE, e.g. sensors.force.dead_time=0.02"}});
+    throw ConfigError(
+        {Diagnostic{SourceMark{file, 1, 1}, "", "expected PATH=VALUE, e.g. sensors.force.dead_time=0.02"}});
   }
   Override o;
   o.path = argument.substr(0, eq);
   o.mark = SourceMark{file, 1, static_cast<int>(eq) + 2};
   std::vector<Segment> segments;
   if (!split_path(o.path, segments)) {
-    throw ConfigError({Diagnostic{SourceMark{file, 1, 1}, o.path, "not a key path (dotted keys, [i] for list elements)"}});
+    throw ConfigError(
+        {Diagnostic{SourceMark{file, 1, 1}, o.path, "not a key path (dotted keys, [i] for list elements)"}});
   }
   try {
     o.value = YAML::Load(argument.substr(eq + 1));
@@ -119,18 +121,23 @@ void apply_override(YAML::Node root, const Override& override, MarkOverrides& ma
     const bool last_key = s + 1 == segments.size() && seg.indices.empty();
     walked += (walked.empty() ? override.display_prefix : ".") + seg.key;
     if (!node.IsMap()) {
-      diagnostics.error(override.mark, shown, fmt::format("'{}' is not a mapping", walked.substr(0, walked.rfind('.'))));
+      diagnostics.error(override.mark, shown,
+                        fmt::format("'{}' is not a mapping", walked.substr(0, walked.rfind('.'))));
       return;
     }
     const YAML::Node& const_node = node;
     const bool exists = static_cast<bool>(const_node[seg.key]);
     if (!exists && !last_key) {
       // an optional section with defaults may be absent from the file: create it
-      const bool optional_section = seg.indices.empty() && std::find(creatable_sections.begin(), creatable_sections.end(), walked) != creatable_sections.end();
+      const bool optional_section =
+          seg.indices.empty() &&
+          std::find(creatable_sections.begin(), creatable_sections.end(), walked) != creatable_sections.end();
       if (!optional_section) {
         std::vector<std::string> keys;
-        for (auto it = const_node.begin(); it != const_node.end(); ++it) if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
-        diagnostics.error(override.mark, shown, fmt::format("no key '{}' to set{}", walked, did_you_mean(seg.key, keys)));
+        for (auto it = const_node.begin(); it != const_node.end(); ++it)
+          if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
+        diagnostics.error(override.mark, shown,
+                          fmt::format("no key '{}' to set{}", walked, did_you_mean(seg.key, keys)));
         return;
       }
       node[seg.key] = YAML::Node(YAML::NodeType::Map);

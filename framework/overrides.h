@@ -11,9 +11,9 @@
 namespace mvdc {
 
 struct Override {
-  std::string path;   ///< "controller.nodes.admittance.damping_ratio"
-  YAML::Node value;   ///< parsed YAML value
-  SourceMark mark;    ///< where it came from (the --set argument, or the case entry in the file)
+  std::string path;  ///< "controller.nodes.admittance.damping_ratio"
+  YAML::Node value;  ///< parsed YAML value
+  SourceMark mark;   ///< where it came from (the --set argument, or the case entry in the file)
   /// When set (cases: values written in a file), every node of the value keeps its own position
   /// in this file; otherwise all of them point at `mark`.
   std::shared_ptr<const std::string> value_file;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 namespace mvdc {
 
@@ -45,13 +45,13 @@ bool read_number_list(const ConfigNode& node, int n, AxisVector& out, Diagnostic
   bool ok = true;
   for (int i = 0; i < n; ++i) {
     auto v = read_number(node.at(static_cast<std::size_t>(i)), diagnostics);
-    if (v) out[i] = *v; else ok = false;
+    if (v) out[i] = *v;
+    else ok = false;
   }
   return ok;
 }
 
-void check_vector_bound(const ParamDecl& decl, const ConfigNode& node, const AxisVector& v,
-                        Diagnostics& diagnostics) {
+void check_vector_bound(const ParamDecl& decl, const ConfigNode& node, const AxisVector& v, Diagnostics& diagnostics) {
   for (int i = 0; i < v.size(); ++i) {
     if (!check_bound_scalar(v[i], decl.bound)) {
       const ConfigNode at = node.is_sequence() ? node.at(static_cast<std::size_t>(i)) : node;
@@ -62,8 +62,8 @@ void check_vector_bound(const ParamDecl& decl, const ConfigNode& node, const Axi
   }
 }
 
-void check_matrix_bound(const ParamDecl& decl, const ConfigNode& node, const AxisMatrix& m,
-                        bool full, Diagnostics& diagnostics) {
+void check_matrix_bound(const ParamDecl& decl, const ConfigNode& node, const AxisMatrix& m, bool full,
+                        Diagnostics& diagnostics) {
   if (decl.bound == Bound::kAny) return;
   if (!full) {
     AxisVector d = m.diagonal();
@@ -94,8 +94,7 @@ void check_range(const ParamDecl& decl, const ConfigNode& node, double v, Diagno
   }
 }
 
-bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamValue& out,
-                Diagnostics& diagnostics) {
+bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamValue& out, Diagnostics& diagnostics) {
   const std::size_t before = diagnostics.size();
   switch (decl.kind) {
     case ParamKind::kCustom: return false;  // never reached: read_params leaves these keys
@@ -158,17 +157,17 @@ bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamVa
     case ParamKind::kAxisVector: {
       if (node.is_sequence()) {
         if (static_cast<int>(node.size()) != axes) {
-          diagnostics.error(node.mark(), node.path(),
-                            fmt::format("expected a number or a list of {} numbers (one per axis), found {}",
-                                        axes, node.describe()));
+          diagnostics.error(
+              node.mark(), node.path(),
+              fmt::format("expected a number or a list of {} numbers (one per axis), found {}", axes, node.describe()));
           return false;
         }
         if (!read_number_list(node, axes, out.vector, diagnostics)) return false;
       } else {
         if (!node.is_scalar() || node.is_null()) {
-          diagnostics.error(node.mark(), node.path(),
-                            fmt::format("expected a number or a list of {} numbers (one per axis), found {}",
-                                        axes, node.describe()));
+          diagnostics.error(
+              node.mark(), node.path(),
+              fmt::format("expected a number or a list of {} numbers (one per axis), found {}", axes, node.describe()));
           return false;
         }
         auto v = read_number(node, diagnostics);
@@ -179,8 +178,8 @@ bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamVa
       break;
     }
     case ParamKind::kAxisMatrix: {
-      const std::string expected = fmt::format(
-          "expected a number, a list of {0} numbers (diagonal) or a {0}x{0} list of lists", axes);
+      const std::string expected =
+          fmt::format("expected a number, a list of {0} numbers (diagonal) or a {0}x{0} list of lists", axes);
       bool full = false;
       if (node.is_sequence() && node.size() > 0 && node.at(0).is_sequence()) {
         full = true;
@@ -276,8 +275,15 @@ ParamDecl custom_param(std::string name, std::string kind_text, std::string unit
   d.kind_text = std::move(kind_text);
   return d;
 }
-ParamDecl in_range(ParamDecl decl, double min, double max) { decl.min = min; decl.max = max; return decl; }
-ParamDecl with_default_text(ParamDecl decl, std::string text) { decl.default_value = std::move(text); return decl; }
+ParamDecl in_range(ParamDecl decl, double min, double max) {
+  decl.min = min;
+  decl.max = max;
+  return decl;
+}
+ParamDecl with_default_text(ParamDecl decl, std::string text) {
+  decl.default_value = std::move(text);
+  return decl;
+}
 
 std::vector<std::string> KeySection::names() const {
   std::vector<std::string> out;
@@ -287,16 +293,35 @@ std::vector<std::string> KeySection::names() const {
 }
 
 const ParamDecl& KeySection::key(std::string_view name) const {
-  for (const ParamDecl& k : keys) if (k.name == name) return k;
+  for (const ParamDecl& k : keys)
+    if (k.name == name) return k;
   throw std::logic_error(fmt::format("key '{}' of '{}' was not declared", name, path));
 }
 
-ParamDecl with_default(ParamDecl decl, double value) { decl.default_value = value; return decl; }
-ParamDecl with_default(ParamDecl decl, bool value) { decl.default_value = value; return decl; }
-ParamDecl with_default(ParamDecl decl, std::string value) { decl.default_value = std::move(value); return decl; }
-ParamDecl required(ParamDecl decl) { decl.required = true; return decl; }
-ParamDecl positive(ParamDecl decl) { decl.bound = Bound::kPositive; return decl; }
-ParamDecl non_negative(ParamDecl decl) { decl.bound = Bound::kNonNegative; return decl; }
+ParamDecl with_default(ParamDecl decl, double value) {
+  decl.default_value = value;
+  return decl;
+}
+ParamDecl with_default(ParamDecl decl, bool value) {
+  decl.default_value = value;
+  return decl;
+}
+ParamDecl with_default(ParamDecl decl, std::string value) {
+  decl.default_value = std::move(value);
+  return decl;
+}
+ParamDecl required(ParamDecl decl) {
+  decl.required = true;
+  return decl;
+}
+ParamDecl positive(ParamDecl decl) {
+  decl.bound = Bound::kPositive;
+  return decl;
+}
+ParamDecl non_negative(ParamDecl decl) {
+  decl.bound = Bound::kNonNegative;
+  return decl;
+}
 
 const ParamValue* ParamValues::find(std::string_view name) const {
   for (const auto& v : values_) {
@@ -311,8 +336,14 @@ const ParamValue& ParamValues::get(std::string_view name) const {
   return *v;
 }
 
-bool ParamValues::has(std::string_view name) const { const ParamValue* v = find(name); return v && v->present; }
-bool ParamValues::given(std::string_view name) const { const ParamValue* v = find(name); return v && v->given; }
+bool ParamValues::has(std::string_view name) const {
+  const ParamValue* v = find(name);
+  return v && v->present;
+}
+bool ParamValues::given(std::string_view name) const {
+  const ParamValue* v = find(name);
+  return v && v->given;
+}
 double ParamValues::number(std::string_view name) const { return get(name).number; }
 long ParamValues::integer(std::string_view name) const { return get(name).integer; }
 bool ParamValues::boolean(std::string_view name) const { return get(name).boolean; }

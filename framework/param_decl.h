@@ -19,11 +19,11 @@ enum class ParamKind {
   kAxisMatrix,  ///< axes x axes: a scalar (times I), a per-axis list (diagonal) or a full matrix
   kInteger,
   kBoolean,
-  kChoice,      ///< one of a fixed set of names
-  kText,        ///< free text (a name, a file path)
-  kFixedList,   ///< a list of exactly `size` numbers (e.g. a 3-D point)
-  kCustom,      ///< read by its section's own code (a mapping, a list of mappings, a number or
-                ///< a list...); `kind_text` says what it is; read_params leaves it to that code
+  kChoice,     ///< one of a fixed set of names
+  kText,       ///< free text (a name, a file path)
+  kFixedList,  ///< a list of exactly `size` numbers (e.g. a 3-D point)
+  kCustom,     ///< read by its section's own code (a mapping, a list of mappings, a number or
+               ///< a list...); `kind_text` says what it is; read_params leaves it to that code
 };
 
 enum class Bound {
@@ -91,7 +91,7 @@ struct ParamValue {
   double number = 0.0;
   long integer = 0;
   bool boolean = false;
-  std::string text;      ///< kChoice, kText
+  std::string text;  ///< kChoice, kText
   AxisVector vector;
   AxisMatrix matrix;
 };
@@ -123,8 +123,7 @@ class ParamValues {
 /// Reads the declared parameters from `reader` (marking them as known) for a node of `axes`
 /// task axes. Reports wrong types, sizes, bounds and missing required keys to `diagnostics`.
 /// kCustom keys are left in `reader` for the caller.
-ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& reader, int axes,
-                        Diagnostics& diagnostics);
+ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& reader, int axes, Diagnostics& diagnostics);
 
 /// Text of a value for listings: "0.5", "[0, 10]", "diag(1, 1)", "[[1, 0], [0, 1]]".
 std::string format_value(const ParamValue& value);

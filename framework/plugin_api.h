@@ -22,9 +22,9 @@ inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: the capability virt
 }  // namespace mvdc
 
 /// Exports `mvdc_plugin_abi_version()`, returning the version the plugin was compiled against.
-#define MVDC_PLUGIN_ABI_EXPORT                                                         \
+#define MVDC_PLUGIN_ABI_EXPORT                                                                \
   extern "C" __attribute__((visibility("default"))) std::uint32_t mvdc_plugin_abi_version() { \
-    return ::mvdc::kPluginAbiVersion;                                                  \
+    return ::mvdc::kPluginAbiVersion;                                                         \
   }
 
 /// Name of the registration entry point: extern "C" void mvdc_register_plugin(mvdc::Registry&).

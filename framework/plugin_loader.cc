@@ -29,14 +29,14 @@ std::shared_ptr<PluginLibrary> load_plugin(const std::string& path, Registry& re
   using RegisterFn = void (*)(Registry&);
   auto version = reinterpret_cast<VersionFn>(dlsym(handle, "mvdc_plugin_abi_version"));
   if (!version) {
-    throw std::runtime_error(fmt::format(
-        "plugin '{}' has no entry point mvdc_plugin_abi_version (use MVDC_PLUGIN_ABI_EXPORT)", path));
+    throw std::runtime_error(
+        fmt::format("plugin '{}' has no entry point mvdc_plugin_abi_version (use MVDC_PLUGIN_ABI_EXPORT)", path));
   }
   const std::uint32_t found = version();
   if (found != kPluginAbiVersion) {
-    throw std::runtime_error(fmt::format(
-        "plugin '{}' was built for plugin ABI version {}, this mvdc has version {}; rebuild the plugin",
-        path, found, kPluginAbiVersion));
+    throw std::runtime_error(
+        fmt::format("plugin '{}' was built for plugin ABI version {}, this mvdc has version {}; rebuild the plugin",
+                    path, found, kPluginAbiVersion));
   }
   auto register_fn = reinterpret_cast<RegisterFn>(dlsym(handle, "mvdc_register_plugin"));
   if (!register_fn) {

@@ -40,12 +40,14 @@ void Registry::add_virtual_force_type(VirtualForceType type) {
 }
 
 const NodeType* Registry::find_node_type(std::string_view name) const {
-  for (const auto& t : node_types_) if (t->name == name) return t.get();
+  for (const auto& t : node_types_)
+    if (t->name == name) return t.get();
   return nullptr;
 }
 
 const VirtualForceType* Registry::find_virtual_force_type(std::string_view name) const {
-  for (const auto& t : force_types_) if (t->name == name) return t.get();
+  for (const auto& t : force_types_)
+    if (t->name == name) return t.get();
   return nullptr;
 }
 

@@ -18,12 +18,12 @@ namespace mvdc {
 
 /// What a factory gets to build one node or virtual force.
 struct BuildContext {
-  const ParamValues& params;                  ///< resolved, validated against the declaration
-  const std::vector<std::string>& axis_names; ///< the node's axes, e.g. {"x", "z"}
-  double control_period;                      ///< s
-  Diagnostics& diagnostics;                   ///< report type-specific errors here
-  const ConfigNode& config;                   ///< the YAML mapping, for marks and paths
-  const std::string& name;                    ///< node name, or "node.force" for a force
+  const ParamValues& params;                   ///< resolved, validated against the declaration
+  const std::vector<std::string>& axis_names;  ///< the node's axes, e.g. {"x", "z"}
+  double control_period;                       ///< s
+  Diagnostics& diagnostics;                    ///< report type-specific errors here
+  const ConfigNode& config;                    ///< the YAML mapping, for marks and paths
+  const std::string& name;                     ///< node name, or "node.force" for a force
 
   int axes() const { return static_cast<int>(axis_names.size()); }
   /// Reports an error at parameter `param` (or at the mapping when it was not given).
@@ -38,7 +38,7 @@ struct NodeType {
   std::string summary;  ///< one line for the reference
   NodeRole role = NodeRole::kVirtual;
   std::vector<ParamDecl> params;
-  NodeFactory make;     ///< returns null after reporting to ctx.diagnostics
+  NodeFactory make;  ///< returns null after reporting to ctx.diagnostics
   std::string origin = "built-in";
 };
 
@@ -67,8 +67,8 @@ class Registry {
   Registry& operator=(Registry&&) noexcept = default;
   ~Registry() = default;
 
-  void add_node_type(NodeType type);                 ///< throws DuplicateTypeError
-  void add_virtual_force_type(VirtualForceType type); ///< throws DuplicateTypeError
+  void add_node_type(NodeType type);                   ///< throws DuplicateTypeError
+  void add_virtual_force_type(VirtualForceType type);  ///< throws DuplicateTypeError
 
   const NodeType* find_node_type(std::string_view name) const;
   const VirtualForceType* find_virtual_force_type(std::string_view name) const;

@@ -15,7 +15,8 @@ void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostic
   if (auto n = r.take("max_torque")) {
     limits.max_torque_mark = n->mark();
     std::vector<ConfigNode> items;
-    if (n->is_sequence()) for (std::size_t i = 0; i < n->size(); ++i) items.push_back(n->at(i));
+    if (n->is_sequence())
+      for (std::size_t i = 0; i < n->size(); ++i) items.push_back(n->at(i));
     else items.push_back(*n);
     if (items.empty()) d.error(n->mark(), n->path(), "expected a number or a list with one number per joint");
     for (const ConfigNode& item : items) {

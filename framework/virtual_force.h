@@ -55,8 +55,7 @@ class VirtualForce {
   virtual std::optional<ForceRegulation> regulation() const { return std::nullopt; }
 
  protected:
-  virtual void do_compute(const ForceContext& context, std::span<double> state,
-                          AxisVector& force) const = 0;
+  virtual void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const = 0;
 };
 
 }  // namespace mvdc

@@ -11,10 +11,10 @@ bool is_diagonal(const AxisMatrix& m) {
 }  // namespace
 
 void add_damping_params(std::vector<ParamDecl>& params) {
-  params.push_back(non_negative(axis_matrix_param(
-      "damping", "N*s/m", "damping D; give either this or damping_ratio")));
+  params.push_back(non_negative(axis_matrix_param("damping", "N*s/m", "damping D; give either this or damping_ratio")));
   params.push_back(non_negative(axis_vector_param(
-      "damping_ratio", "", "damping ratio zeta per axis, D = 2 zeta sqrt(K M) (diagonal K and M); default 1 when no damping is given")));
+      "damping_ratio", "",
+      "damping ratio zeta per axis, D = 2 zeta sqrt(K M) (diagonal K and M); default 1 when no damping is given")));
 }
 
 std::optional<AxisMatrix> resolve_damping(const BuildContext& context, const AxisMatrix& mass,

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
 #include <fmt/format.h>
+#include <Eigen/Cholesky>
 
 #include "layers/damping.h"
 
@@ -52,7 +52,8 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
     Eigen::Quaterniond error = robot.orientation * held.conjugate();
     if (error.w() < 0.0) error.coeffs() = -error.coeffs();
     const Eigen::Vector3d e_o = 2.0 * error.vec();
-    const Eigen::Vector3d moment = -gains_.orientation_stiffness * e_o - gains_.orientation_damping * robot.angular_velocity;
+    const Eigen::Vector3d moment =
+        -gains_.orientation_stiffness * e_o - gains_.orientation_damping * robot.angular_velocity;
     torque.noalias() += robot.J_angular.transpose() * moment;
   }
 
@@ -86,7 +87,8 @@ std::optional<NodeLinearModel> Impedance::linear_model() const {
   m.damping = gains_.damping;
   m.stiffness = gains_.stiffness;
   if (gains_.posture_stiffness > 0.0 || gains_.posture_damping > 0.0) {
-    m.notes.push_back("the impedance's null-space posture term is left out: the task-space model sees no joint posture");
+    m.notes.push_back(
+        "the impedance's null-space posture term is left out: the task-space model sees no joint posture");
   }
   if (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) {
     m.notes.push_back("the impedance's orientation hold is left out: the tool's rotation is taken as held still");
@@ -97,17 +99,27 @@ std::optional<NodeLinearModel> Impedance::linear_model() const {
 NodeType impedance_type() {
   NodeType t;
   t.name = "impedance";
-  t.summary = "the physical layer: F = -D(x' - x_ref') - K(x - x_ref), tau = J^T F (paper eq 2), optional null-space posture and orientation hold";
+  t.summary =
+      "the physical layer: F = -D(x' - x_ref') - K(x - x_ref), tau = J^T F (paper eq 2), optional null-space posture and orientation hold";
   t.role = NodeRole::kCommand;
   t.params = {
       required(non_negative(axis_matrix_param("stiffness", "N/m", "impedance stiffness K_di"))),
   };
   add_damping_params(t.params);
-  t.params.push_back(with_default(positive(axis_matrix_param("mass", "kg", "nominal mass, used only to turn damping_ratio into damping")), 1.0));
-  t.params.push_back(with_default(non_negative(number_param("posture_stiffness", "N*m/rad", "null-space stiffness toward the joint posture at reset (redundant arms)")), 0.0));
-  t.params.push_back(with_default(non_negative(number_param("posture_damping", "N*m*s/rad", "null-space joint damping")), 0.0));
-  t.params.push_back(with_default(non_negative(number_param("orientation_stiffness", "N*m/rad", "holds the tool orientation at reset (spatial arms; 0 = off)")), 0.0));
-  t.params.push_back(with_default(non_negative(number_param("orientation_damping", "N*m*s/rad", "angular damping of the orientation hold")), 0.0));
+  t.params.push_back(with_default(
+      positive(axis_matrix_param("mass", "kg", "nominal mass, used only to turn damping_ratio into damping")), 1.0));
+  t.params.push_back(with_default(
+      non_negative(number_param("posture_stiffness", "N*m/rad",
+                                "null-space stiffness toward the joint posture at reset (redundant arms)")),
+      0.0));
+  t.params.push_back(
+      with_default(non_negative(number_param("posture_damping", "N*m*s/rad", "null-space joint damping")), 0.0));
+  t.params.push_back(
+      with_default(non_negative(number_param("orientation_stiffness", "N*m/rad",
+                                             "holds the tool orientation at reset (spatial arms; 0 = off)")),
+                   0.0));
+  t.params.push_back(with_default(
+      non_negative(number_param("orientation_damping", "N*m*s/rad", "angular damping of the orientation hold")), 0.0));
   t.make = [](const BuildContext& ctx) -> std::unique_ptr<Node> {
     Impedance::Gains gains;
     gains.stiffness = ctx.params.matrix("stiffness");

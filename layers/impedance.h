@@ -16,7 +16,7 @@ namespace mvdc {
 class Impedance final : public Node {
  public:
   struct Gains {
-    AxisMatrix stiffness, damping;  ///< N/m, N*s/m
+    AxisMatrix stiffness, damping;                                  ///< N/m, N*s/m
     double posture_stiffness = 0.0, posture_damping = 0.0;          ///< N*m/rad, N*m*s/rad
     double orientation_stiffness = 0.0, orientation_damping = 0.0;  ///< N*m/rad, N*m*s/rad
   };

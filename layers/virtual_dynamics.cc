@@ -22,8 +22,8 @@ void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::
   self.ddx = ref.ddx;
 }
 
-void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& force, double,
-                              NodeMotion& self, std::span<double> state) const {
+void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& force, double, NodeMotion& self,
+                              std::span<double> state) const {
   Eigen::Map<Eigen::VectorXd> e_map(state.data(), axes_), de_map(state.data() + axes_, axes_);
   AxisVector e = e_map, de = de_map, dde;
   integrator_.step(e, de, force);
@@ -80,9 +80,9 @@ NodeType virtual_dynamics_type() {
   t.params.push_back(with_default(choice_param("integrator", {"semi_implicit_euler", "exact"},
                                                "semi-implicit Euler, or the exact zero-order-hold discretization"),
                                   std::string("semi_implicit_euler")));
-  t.params.push_back(with_default(choice_param("initial", {"tool", "reference"},
-                                               "start at the tool position at rest, or on the reference"),
-                                  std::string("tool")));
+  t.params.push_back(with_default(
+      choice_param("initial", {"tool", "reference"}, "start at the tool position at rest, or on the reference"),
+      std::string("tool")));
   t.make = [](const BuildContext& ctx) -> std::unique_ptr<Node> {
     const AxisMatrix& mass = ctx.params.matrix("mass");
     const AxisMatrix& stiffness = ctx.params.matrix("stiffness");

@@ -37,7 +37,7 @@ class VirtualDynamics final : public Node {
   MsdIntegrator integrator_;
   Start start_;
   int axes_;
-  AxisMatrix damping_;  ///< resolved D, N*s/m
+  AxisMatrix damping_;           ///< resolved D, N*s/m
   AxisMatrix mass_, stiffness_;  ///< M (kg), K (N/m)
 };
 

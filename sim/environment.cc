@@ -87,9 +87,7 @@ Environment::Object& Environment::object(ObjectId id) {
   return objects_[static_cast<std::size_t>(id)];
 }
 
-const Environment::Object& Environment::object(ObjectId id) const {
-  return const_cast<Environment*>(this)->object(id);
-}
+const Environment::Object& Environment::object(ObjectId id) const { return const_cast<Environment*>(this)->object(id); }
 
 void Environment::remove(ObjectId id) {
   Object& o = object(id);

@@ -23,7 +23,8 @@ std::string num(double v) {
 ForceSensor::ForceSensor(const ForceSensorParams& params, double control_dt, int axes)
     : params_(params), dt_(control_dt), axes_(axes), rng_(params.seed), noise_(0.0, 1.0) {
   if (!(control_dt > 0.0) || !std::isfinite(control_dt)) fail("control period must be > 0 s, got " + num(control_dt));
-  if (axes < 1 || axes > kMaxAxes) fail("axes must be in 1.." + std::to_string(kMaxAxes) + ", got " + std::to_string(axes));
+  if (axes < 1 || axes > kMaxAxes)
+    fail("axes must be in 1.." + std::to_string(kMaxAxes) + ", got " + std::to_string(axes));
 
   const double T = params.dead_time;
   if (!std::isfinite(T) || T < 0.0) fail("dead time must be >= 0 s, got " + num(T));
@@ -34,7 +35,8 @@ ForceSensor::ForceSensor(const ForceSensorParams& params, double control_dt, int
   }
   delay_steps_ = static_cast<int>(n);
 
-  if (!std::isfinite(params.cutoff_hz) || params.cutoff_hz < 0.0) fail("cutoff_hz must be >= 0 Hz, got " + num(params.cutoff_hz));
+  if (!std::isfinite(params.cutoff_hz) || params.cutoff_hz < 0.0)
+    fail("cutoff_hz must be >= 0 Hz, got " + num(params.cutoff_hz));
   if (!std::isfinite(params.time_constant) || params.time_constant < 0.0) {
     fail("time_constant must be >= 0 s, got " + num(params.time_constant));
   }
@@ -43,7 +45,8 @@ ForceSensor::ForceSensor(const ForceSensorParams& params, double control_dt, int
   if (params.time_constant > 0.0) tau_ = params.time_constant;
   alpha_ = tau_ > 0.0 ? -std::expm1(-control_dt / tau_) : 1.0;
 
-  if (!std::isfinite(params.noise_std) || params.noise_std < 0.0) fail("noise_std must be >= 0 N, got " + num(params.noise_std));
+  if (!std::isfinite(params.noise_std) || params.noise_std < 0.0)
+    fail("noise_std must be >= 0 N, got " + num(params.noise_std));
 
   ring_.assign(static_cast<std::size_t>(delay_steps_), AxisVector::Zero(axes));
   filtered_.setZero(axes);
@@ -51,7 +54,8 @@ ForceSensor::ForceSensor(const ForceSensorParams& params, double control_dt, int
 }
 
 void ForceSensor::reset(const AxisVector& value) {
-  if (value.size() != axes_) fail("reset value has " + std::to_string(value.size()) + " axes, expected " + std::to_string(axes_));
+  if (value.size() != axes_)
+    fail("reset value has " + std::to_string(value.size()) + " axes, expected " + std::to_string(axes_));
   for (AxisVector& v : ring_) v = value;
   head_ = 0;
   filtered_ = value;

@@ -60,7 +60,7 @@ class ForceSensor {
   int axes_;
   int delay_steps_ = 0;
   double tau_ = 0.0;
-  double alpha_ = 1.0;  // 1 - exp(-dt/tau), 1 without filter
+  double alpha_ = 1.0;            // 1 - exp(-dt/tau), 1 without filter
   std::vector<AxisVector> ring_;  // delay line, delay_steps_ entries
   std::size_t head_ = 0;
   AxisVector filtered_;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace mvdc::sim {
@@ -49,11 +49,10 @@ PlanarArm::PlanarArm(World& world, const PlanarArmParams& params) : world_(world
   // Link frames are COM frames; each rod lies along its local x. Inertia about the COM: m l^2/12
   // about y and z (the x entry is never excited in planar motion).
   const btVector3 axis(0.0, 1.0, 0.0);
-  mb_->setupRevolute(0, m1, btVector3(1e-9, m1 * l1 * l1 / 12.0, m1 * l1 * l1 / 12.0), -1,
-                     btQuaternion::getIdentity(), axis, btVector3(0, 0, 0), btVector3(l1 / 2.0, 0, 0), true);
-  mb_->setupRevolute(1, m2, btVector3(1e-9, m2 * l2 * l2 / 12.0, m2 * l2 * l2 / 12.0), 0,
-                     btQuaternion::getIdentity(), axis, btVector3(l1 / 2.0, 0, 0), btVector3(l2 / 2.0, 0, 0),
-                     true);
+  mb_->setupRevolute(0, m1, btVector3(1e-9, m1 * l1 * l1 / 12.0, m1 * l1 * l1 / 12.0), -1, btQuaternion::getIdentity(),
+                     axis, btVector3(0, 0, 0), btVector3(l1 / 2.0, 0, 0), true);
+  mb_->setupRevolute(1, m2, btVector3(1e-9, m2 * l2 * l2 / 12.0, m2 * l2 * l2 / 12.0), 0, btQuaternion::getIdentity(),
+                     axis, btVector3(l1 / 2.0, 0, 0), btVector3(l2 / 2.0, 0, 0), true);
   mb_->finalizeMultiDof();
   configure_for_control(*mb_);
   world_.bullet().addMultiBody(mb_.get());
@@ -108,8 +107,8 @@ void PlanarArm::set_joint_state(const JointVector& q, const JointVector& dq) {
 
 JointVector PlanarArm::inverse_kinematics(const AxisVector& x) const {
   if (x.size() != 2) {
-    throw std::invalid_argument("the planar arm's inverse kinematics expects (x, z), got " +
-                                std::to_string(x.size()) + " entries");
+    throw std::invalid_argument("the planar arm's inverse kinematics expects (x, z), got " + std::to_string(x.size()) +
+                                " entries");
   }
   const Eigen::Vector2d q = inverse_kinematics(Eigen::Vector2d(x[0], x[1]), Elbow::kDown);
   JointVector out(2);
@@ -123,8 +122,7 @@ void PlanarArm::apply_joint_torques(const JointVector& tau) {
 }
 
 JointVector PlanarArm::gravity_torque() const {
-  const Eigen::Vector2d g = gravity_torque(Eigen::Vector2d(mb_->getJointPos(0), mb_->getJointPos(1)),
-                                           world_.gravity());
+  const Eigen::Vector2d g = gravity_torque(Eigen::Vector2d(mb_->getJointPos(0), mb_->getJointPos(1)), world_.gravity());
   JointVector out(2);
   out << g[0], g[1];
   return out;
@@ -182,8 +180,7 @@ Eigen::Matrix2d PlanarArm::jacobian(const Eigen::Vector2d& q) const {
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
   const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
   Eigen::Matrix2d J;
-  J << -l1 * s1 - l2 * s12, -l2 * s12,
-       -l1 * c1 - l2 * c12, -l2 * c12;
+  J << -l1 * s1 - l2 * s12, -l2 * s12, -l1 * c1 - l2 * c12, -l2 * c12;
   return J;
 }
 
@@ -193,10 +190,8 @@ Eigen::Vector2d PlanarArm::gravity_torque(const Eigen::Vector2d& q, const Eigen:
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
   const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
   Eigen::Matrix2d Jc1, Jc2;  // rows: x, z
-  Jc1 << -a1 * s1, 0.0,
-         -a1 * c1, 0.0;
-  Jc2 << -l1 * s1 - a2 * s12, -a2 * s12,
-         -l1 * c1 - a2 * c12, -a2 * c12;
+  Jc1 << -a1 * s1, 0.0, -a1 * c1, 0.0;
+  Jc2 << -l1 * s1 - a2 * s12, -a2 * s12, -l1 * c1 - a2 * c12, -a2 * c12;
   const Eigen::Vector2d gxz(g.x(), g.z());
   return -(params_.m1 * Jc1.transpose() * gxz + params_.m2 * Jc2.transpose() * gxz);
 }

@@ -22,8 +22,8 @@ struct PlanarArmParams {
   double l2 = 0.5;
   double m1 = 1.0;  ///< link masses, kg; COM at mid-link, inertia m l^2 / 12 about the COM
   double m2 = 1.0;
-  double tip_radius = 0.005;          ///< tip sphere radius, m (> 0)
-  bool gravity_compensation = true;   ///< robot-side G(q) added every physics step
+  double tip_radius = 0.005;                                ///< tip sphere radius, m (> 0)
+  bool gravity_compensation = true;                         ///< robot-side G(q) added every physics step
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  ///< world, m
 };
 

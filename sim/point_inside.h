@@ -12,8 +12,8 @@
 namespace mvdc::sim {
 
 struct PointInside {
-  double depth = 0.0;               ///< m (>= 0): distance below the nearest face
-  Eigen::Vector3d normal;           ///< outward unit normal of that face, world
+  double depth = 0.0;      ///< m (>= 0): distance below the nearest face
+  Eigen::Vector3d normal;  ///< outward unit normal of that face, world
 };
 
 /// p: world, m. Inside or on the surface: the depth under the nearest face (the one Bullet's

@@ -72,7 +72,7 @@ class RobotModel : public StepParticipant {
 
 /// The controls-friendly btMultiBody settings of docs/simulator.md §2.
 inline void configure_for_control(btMultiBody& mb) {
-  mb.setLinearDamping(0.0);   // default 0.04 is a drag on every link, not joint damping
+  mb.setLinearDamping(0.0);  // default 0.04 is a drag on every link, not joint damping
   mb.setAngularDamping(0.0);
   mb.setMaxCoordinateVelocity(1e9);  // default clamps every dof at 100 rad/s
   mb.setCanSleep(false);             // a sleeping body ignores torques

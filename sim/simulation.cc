@@ -23,7 +23,8 @@ Simulation::Simulation(const SimulationConfig& config, const RobotFactory& make_
 }
 
 Simulation::Simulation(const SimulationConfig& config, const PlanarArmParams& arm)
-    : Simulation(config, [&arm](World& w) -> std::unique_ptr<RobotModel> { return std::make_unique<PlanarArm>(w, arm); }) {}
+    : Simulation(config,
+                 [&arm](World& w) -> std::unique_ptr<RobotModel> { return std::make_unique<PlanarArm>(w, arm); }) {}
 
 Simulation::~Simulation() = default;
 
@@ -40,8 +41,7 @@ AxisVector Simulation::contact_force_now() const { return robot_->task_force(env
 
 int Simulation::add_proximity_sensor(const Eigen::Vector3d& direction, double max_range) {
   if (proximity_channels() >= kMaxProximityChannels) {
-    throw std::invalid_argument("Simulation: at most " + std::to_string(kMaxProximityChannels) +
-                                " proximity channels");
+    throw std::invalid_argument("Simulation: at most " + std::to_string(kMaxProximityChannels) + " proximity channels");
   }
   proximity_.emplace_back(*world_, *robot_, direction, max_range);
   const int channel = proximity_channels() - 1;
@@ -66,8 +66,8 @@ void Simulation::advance(const JointVector& tau) {
   ++steps_;
   true_force_world_ = environment_->contact_force();
   true_force_ = robot_->task_force(true_force_world_);
-  sensed_.force = force_sensor_->update(config_.force_sensor.sample == ForceSampling::kControlInstant ? contact_force_now()
-                                                                                                      : true_force_);
+  sensed_.force = force_sensor_->update(
+      config_.force_sensor.sample == ForceSampling::kControlInstant ? contact_force_now() : true_force_);
   ++sensed_.force_sample;  // one new sample per control period
   measure_proximity();
 }

@@ -64,7 +64,7 @@ class Simulation {
   const Eigen::Vector3d& true_force_world() const { return true_force_world_; }
 
   double time() const { return static_cast<double>(steps_) * config_.control_dt; }  ///< s
-  long steps() const { return steps_; }  ///< control periods advanced
+  long steps() const { return steps_; }                                             ///< control periods advanced
   double control_dt() const { return config_.control_dt; }
   const SimulationConfig& config() const { return config_; }
 

@@ -154,8 +154,9 @@ JointVector UrdfArm::joint_velocities() const {
 
 void UrdfArm::set_joint_state(const JointVector& q, const JointVector& dq) {
   if (q.size() != dof() || dq.size() != dof()) {
-    throw std::invalid_argument("UrdfArm: the joint state has " + std::to_string(q.size()) + "/" + std::to_string(dq.size()) +
-                                " entries, the arm has " + std::to_string(dof()) + " joints");
+    throw std::invalid_argument("UrdfArm: the joint state has " + std::to_string(q.size()) + "/" +
+                                std::to_string(dq.size()) + " entries, the arm has " + std::to_string(dof()) +
+                                " joints");
   }
   for (int i = 0; i < dof(); ++i) {
     mb_->setJointPos(i, q[i]);
@@ -201,7 +202,9 @@ Eigen::Isometry3d UrdfArm::tool_link_pose_world(const JointVector& q) const {
   return t;
 }
 
-Eigen::Vector3d UrdfArm::tool_point_world(const JointVector& q) const { return tool_link_pose_world(q) * params_.tool_offset; }
+Eigen::Vector3d UrdfArm::tool_point_world(const JointVector& q) const {
+  return tool_link_pose_world(q) * params_.tool_offset;
+}
 
 Eigen::Vector3d UrdfArm::tool_point_world() const { return tool_point_world(joint_positions()); }
 

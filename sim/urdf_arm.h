@@ -40,14 +40,14 @@ class btMultiBodyJointLimitConstraint;
 namespace mvdc::sim {
 
 struct UrdfArmParams {
-  std::shared_ptr<const UrdfChain> chain;  ///< required
-  Eigen::Vector3d tool_offset = Eigen::Vector3d::Zero();  ///< tool point in the tool-link frame, m
-  double tip_radius = 0.005;                ///< tip sphere radius, m (> 0)
-  std::vector<std::string> task_axes{"x", "y", "z"};  ///< world axes of the task vector, any of x, y, z once each
-  bool gravity_compensation = true;         ///< robot-side G(q) every physics step
-  bool torque_limits = true;                ///< clamp the joint torque to the URDF effort limits
-  bool joint_limits = true;                 ///< Bullet joint-limit constraints from the URDF
-  std::optional<JointFriction> friction;    ///< joint friction model (off when empty)
+  std::shared_ptr<const UrdfChain> chain;                   ///< required
+  Eigen::Vector3d tool_offset = Eigen::Vector3d::Zero();    ///< tool point in the tool-link frame, m
+  double tip_radius = 0.005;                                ///< tip sphere radius, m (> 0)
+  std::vector<std::string> task_axes{"x", "y", "z"};        ///< world axes of the task vector, any of x, y, z once each
+  bool gravity_compensation = true;                         ///< robot-side G(q) every physics step
+  bool torque_limits = true;                                ///< clamp the joint torque to the URDF effort limits
+  bool joint_limits = true;                                 ///< Bullet joint-limit constraints from the URDF
+  std::optional<JointFriction> friction;                    ///< joint friction model (off when empty)
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  ///< base link origin, world, m
 };
 

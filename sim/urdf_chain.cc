@@ -32,7 +32,8 @@ class CaptureHandler final : public console_bridge::OutputHandler {
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return t;
 }
 
@@ -69,7 +70,7 @@ Eigen::Isometry3d joint_motion(const UrdfJoint& j, double q) {
 // Mass properties accumulated about a body frame's origin.
 struct MassSum {
   double m = 0.0;
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();   // sum m c
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();    // sum m c
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the origin
   void add(double mass, const Eigen::Vector3d& c, const Eigen::Matrix3d& I_com) {
     m += mass;
@@ -86,8 +87,10 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
                                                  const std::string& base_link) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(urdf_path, ec)) throw UrdfError(UrdfError::Kind::kFile, "URDF file '" + urdf_path + "' does not exist");
-  if (fs::is_directory(urdf_path, ec)) throw UrdfError(UrdfError::Kind::kFile, "URDF file '" + urdf_path + "' is a directory");
+  if (!fs::exists(urdf_path, ec))
+    throw UrdfError(UrdfError::Kind::kFile, "URDF file '" + urdf_path + "' does not exist");
+  if (fs::is_directory(urdf_path, ec))
+    throw UrdfError(UrdfError::Kind::kFile, "URDF file '" + urdf_path + "' is a directory");
 
   CaptureHandler capture;
   console_bridge::useOutputHandler(&capture);
@@ -100,7 +103,7 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
   console_bridge::restorePreviousOutputHandler();
   if (!model) {
     throw UrdfError(UrdfError::Kind::kFile, "URDF file '" + urdf_path + "' could not be parsed" +
-                    (capture.messages.empty() ? std::string() : ": " + capture.messages));
+                                                (capture.messages.empty() ? std::string() : ": " + capture.messages));
   }
 
   std::shared_ptr<UrdfChain> chain(new UrdfChain());
@@ -111,8 +114,9 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
   for (const auto& l : links) chain->link_names_.push_back(l->name);
   std::sort(chain->link_names_.begin(), chain->link_names_.end());
   auto unknown_link = [&](const char* key, const std::string& name) {
-    return UrdfError(std::string(key) == "base_link" ? UrdfError::Kind::kBaseLink : UrdfError::Kind::kToolLink, std::string(key) + " '" + name + "' is not a link of '" + urdf_path + "'; links: " +
-                     join(chain->link_names_, ", "));
+    return UrdfError(std::string(key) == "base_link" ? UrdfError::Kind::kBaseLink : UrdfError::Kind::kToolLink,
+                     std::string(key) + " '" + name + "' is not a link of '" + urdf_path +
+                         "'; links: " + join(chain->link_names_, ", "));
   };
 
   urdf::LinkConstSharedPtr root = model->getRoot();
@@ -131,9 +135,10 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
     urdf::LinkConstSharedPtr parent = l->getParent();
     if (!parent) {
       std::reverse(up.begin(), up.end());
-      throw UrdfError(UrdfError::Kind::kToolLink, "the chain from base_link '" + base->name + "' does not reach tool_link '" + tool->name + "' in '" +
-                      urdf_path + "': '" + tool->name + "' is not below '" + base->name + "' (its chain from the root is " +
-                      join(up, " -> ") + ")");
+      throw UrdfError(UrdfError::Kind::kToolLink,
+                      "the chain from base_link '" + base->name + "' does not reach tool_link '" + tool->name +
+                          "' in '" + urdf_path + "': '" + tool->name + "' is not below '" + base->name +
+                          "' (its chain from the root is " + join(up, " -> ") + ")");
     }
     path.push_back(l->parent_joint);
     up.push_back(parent->name);
@@ -144,12 +149,15 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
   for (const auto& j : path) {
     on_path.insert(j->name);
     if (!is_moving(j->type) && j->type != urdf::Joint::FIXED) {
-      throw UrdfError(UrdfError::Kind::kJoint, "joint '" + j->name + "' (" + j->parent_link_name + " -> " + j->child_link_name + ") in '" +
-                      urdf_path + "' is of type " + type_name(j->type) +
-                      ", which is not supported (supported: revolute, continuous, prismatic, fixed)");
+      throw UrdfError(UrdfError::Kind::kJoint,
+                      "joint '" + j->name + "' (" + j->parent_link_name + " -> " + j->child_link_name + ") in '" +
+                          urdf_path + "' is of type " + type_name(j->type) +
+                          ", which is not supported (supported: revolute, continuous, prismatic, fixed)");
     }
     if (j->mimic && is_moving(j->type)) {
-      throw UrdfError(UrdfError::Kind::kJoint, "joint '" + j->name + "' in '" + urdf_path + "' is a mimic joint, which is not supported on the chain to the tool link");
+      throw UrdfError(UrdfError::Kind::kJoint,
+                      "joint '" + j->name + "' in '" + urdf_path +
+                          "' is a mimic joint, which is not supported on the chain to the tool link");
     }
   }
 
@@ -165,7 +173,8 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
     uj.continuous = j->type == urdf::Joint::CONTINUOUS;
     uj.origin = acc;
     const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-    if (!(axis.norm() > 1e-12)) throw UrdfError(UrdfError::Kind::kJoint, "joint '" + j->name + "' in '" + urdf_path + "' has a zero axis");
+    if (!(axis.norm() > 1e-12))
+      throw UrdfError(UrdfError::Kind::kJoint, "joint '" + j->name + "' in '" + urdf_path + "' has a zero axis");
     uj.axis = axis.normalized();
     if (j->limits) {
       uj.lower = j->limits->lower;
@@ -174,20 +183,23 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
       uj.velocity = j->limits->velocity;
     }
     if (!uj.continuous && j->limits && !(uj.upper >= uj.lower)) {
-      throw UrdfError(UrdfError::Kind::kJoint, "joint '" + j->name + "' in '" + urdf_path + "' has lower limit " + std::to_string(uj.lower) +
-                      " above its upper limit " + std::to_string(uj.upper));
+      throw UrdfError(UrdfError::Kind::kJoint, "joint '" + j->name + "' in '" + urdf_path + "' has lower limit " +
+                                                   std::to_string(uj.lower) + " above its upper limit " +
+                                                   std::to_string(uj.upper));
     }
     if (uj.continuous || !j->limits) uj.lower = uj.upper = 0.0;
     chain->joints_.push_back(uj);
     acc = Eigen::Isometry3d::Identity();
   }
   if (chain->joints_.empty()) {
-    throw UrdfError(UrdfError::Kind::kToolLink, "the chain from base_link '" + base->name + "' to tool_link '" + tool->name + "' in '" + urdf_path +
-                    "' has no revolute, continuous or prismatic joint");
+    throw UrdfError(UrdfError::Kind::kToolLink, "the chain from base_link '" + base->name + "' to tool_link '" +
+                                                    tool->name + "' in '" + urdf_path +
+                                                    "' has no revolute, continuous or prismatic joint");
   }
   if (chain->dof() > kMaxJoints) {
     throw UrdfError(UrdfError::Kind::kJoint, "the chain to tool_link '" + tool->name + "' in '" + urdf_path + "' has " +
-                    std::to_string(chain->dof()) + " joints; at most " + std::to_string(kMaxJoints) + " are supported");
+                                                 std::to_string(chain->dof()) + " joints; at most " +
+                                                 std::to_string(kMaxJoints) + " are supported");
   }
   chain->tool_in_last_ = acc;
 
@@ -203,7 +215,8 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
           Eigen::Matrix3d I;
           I << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
           if (in->mass < 0.0 || !std::isfinite(in->mass)) {
-            throw UrdfError(UrdfError::Kind::kFile, "link '" + link->name + "' in '" + urdf_path + "' has a negative mass");
+            throw UrdfError(UrdfError::Kind::kFile,
+                            "link '" + link->name + "' in '" + urdf_path + "' has a negative mass");
           }
           MassSum& s = body < 0 ? base_sum : sums[static_cast<std::size_t>(body)];
           s.add(in->mass, f.translation(), f.linear() * I * f.linear().transpose());
@@ -250,7 +263,8 @@ void UrdfChain::joint_frames(const JointVector& q, std::vector<Eigen::Isometry3d
 
 Eigen::Isometry3d UrdfChain::tool_link_pose(const JointVector& q) const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (std::size_t j = 0; j < joints_.size(); ++j) t = t * joints_[j].origin * joint_motion(joints_[j], q[static_cast<Eigen::Index>(j)]);
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    t = t * joints_[j].origin * joint_motion(joints_[j], q[static_cast<Eigen::Index>(j)]);
   return t * tool_in_last_;
 }
 

@@ -33,15 +33,16 @@ struct UrdfJoint {
   std::string child_link;
   bool prismatic = false;
   bool continuous = false;
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< previous joint frame (or base link) -> this joint frame at q = 0
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< unit, in this joint frame
-  double lower = 0.0, upper = 0.0;   ///< position limits (not for continuous joints)
-  double effort = 0.0;               ///< |tau| limit, N*m or N; 0 = none
-  double velocity = 0.0;             ///< from the URDF, informational (not enforced)
+  Eigen::Isometry3d origin =
+      Eigen::Isometry3d::Identity();  ///< previous joint frame (or base link) -> this joint frame at q = 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in this joint frame
+  double lower = 0.0, upper = 0.0;                  ///< position limits (not for continuous joints)
+  double effort = 0.0;                              ///< |tau| limit, N*m or N; 0 = none
+  double velocity = 0.0;                            ///< from the URDF, informational (not enforced)
   // the moving body = the child link and everything rigidly attached to it, in this joint frame
-  double mass = 0.0;                                       ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();           ///< m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       ///< about the COM, kg*m^2
+  double mass = 0.0;                                  ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, kg*m^2
 };
 
 class UrdfChain {
@@ -74,7 +75,8 @@ class UrdfChain {
   Eigen::Isometry3d tool_link_pose(const JointVector& q) const;
   /// 6 x dof geometric Jacobian of the point p (base-link frame) rigidly attached to the last body:
   /// rows 0-2 linear velocity, rows 3-5 angular velocity, both in the base-link frame.
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> jacobian(const JointVector& q, const Eigen::Vector3d& p) const;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> jacobian(const JointVector& q,
+                                                                      const Eigen::Vector3d& p) const;
   /// G(q) = -sum_b m_b J_cb(q)^T g for gravity g (m/s^2, base-link frame): the torque that holds the
   /// arm still.
   JointVector gravity_torque(const JointVector& q, const Eigen::Vector3d& g) const;

@@ -27,7 +27,8 @@ class World::HookWorld : public btMultiBodyDynamicsWorld {
 namespace {
 
 btDefaultCollisionConstructionInfo collision_construction(int pool_size) {
-  if (pool_size < 1) throw std::invalid_argument("World: collision_pool_size must be >= 1, got " + std::to_string(pool_size));
+  if (pool_size < 1)
+    throw std::invalid_argument("World: collision_pool_size must be >= 1, got " + std::to_string(pool_size));
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = pool_size;
   info.m_defaultMaxCollisionAlgorithmPoolSize = pool_size;
@@ -40,10 +41,8 @@ World::World(const Eigen::Vector3d& gravity, int collision_pool_size)
     : gravity_(gravity),
       config_(std::make_unique<btDefaultCollisionConfiguration>(collision_construction(collision_pool_size))),
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
-      broadphase_(std::make_unique<btDbvtBroadphase>()),
-      solver_(std::make_unique<btMultiBodyConstraintSolver>()) {
-  world_ = std::make_unique<HookWorld>(*this, dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                       config_.get());
+      broadphase_(std::make_unique<btDbvtBroadphase>()), solver_(std::make_unique<btMultiBodyConstraintSolver>()) {
+  world_ = std::make_unique<HookWorld>(*this, dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   // Multibodies get the WORLD gravity as link forces, once per stepSimulation call.
   world_->setGravity(to_bt(gravity_));
 }
@@ -65,8 +64,7 @@ void World::remove_participant(StepParticipant* p) {
 
 void World::step(double control_dt, int substeps) {
   if (!(control_dt > 0.0)) {
-    throw std::invalid_argument("World::step: control period must be > 0 s, got " +
-                                std::to_string(control_dt));
+    throw std::invalid_argument("World::step: control period must be > 0 s, got " + std::to_string(control_dt));
   }
   if (substeps < 1) {
     throw std::invalid_argument("World::step: substeps must be >= 1, got " + std::to_string(substeps));

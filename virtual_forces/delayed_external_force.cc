@@ -11,8 +11,7 @@ std::size_t DelayedExternalForce::state_size() const {
   return static_cast<std::size_t>((delay_ + 1) * axes_ + axes_ + 1);
 }
 
-void DelayedExternalForce::do_compute(const ForceContext& context, std::span<double> state,
-                                      AxisVector& force) const {
+void DelayedExternalForce::do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const {
   const std::size_t slots = static_cast<std::size_t>(delay_ + 1);
   const std::size_t n = static_cast<std::size_t>(axes_);
   double* ring = state.data();
@@ -59,10 +58,13 @@ std::optional<ForceLinearModel> DelayedExternalForce::linear_model(const ForceOp
 VirtualForceType delayed_external_force_type() {
   VirtualForceType t;
   t.name = "delayed_external_force";
-  t.summary = "the sensed external force F_ext(t - T), optionally low-pass filtered, times a per-axis gain (paper eq 1)";
+  t.summary =
+      "the sensed external force F_ext(t - T), optionally low-pass filtered, times a per-axis gain (paper eq 1)";
   t.params = {
-      with_default(non_negative(number_param("dead_time", "s", "extra dead time T, a multiple of the control period")), 0.0),
-      with_default(non_negative(number_param("cutoff_frequency", "Hz", "first-order low-pass cutoff; 0 = no filter")), 0.0),
+      with_default(non_negative(number_param("dead_time", "s", "extra dead time T, a multiple of the control period")),
+                   0.0),
+      with_default(non_negative(number_param("cutoff_frequency", "Hz", "first-order low-pass cutoff; 0 = no filter")),
+                   0.0),
       with_default(axis_vector_param("gain", "", "per-axis gain (0 deselects an axis)"), 1.0),
   };
   t.make = [](const BuildContext& ctx) -> std::unique_ptr<VirtualForce> {
@@ -70,8 +72,8 @@ VirtualForceType delayed_external_force_type() {
     const double samples = dead_time / ctx.control_period;
     const double rounded = std::round(samples);
     if (std::abs(samples - rounded) > 1e-9 * std::max(1.0, samples)) {
-      ctx.error("dead_time", fmt::format("{:g} s is not a multiple of the control period {:g} s", dead_time,
-                                         ctx.control_period));
+      ctx.error("dead_time",
+                fmt::format("{:g} s is not a multiple of the control period {:g} s", dead_time, ctx.control_period));
       return nullptr;
     }
     if (rounded > 1e6) {
@@ -80,7 +82,8 @@ VirtualForceType delayed_external_force_type() {
     }
     const double fc = ctx.params.number("cutoff_frequency");
     const double alpha = fc > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * fc * ctx.control_period) : 1.0;
-    return std::make_unique<DelayedExternalForce>(ctx.axes(), static_cast<int>(rounded), alpha, ctx.params.vector("gain"));
+    return std::make_unique<DelayedExternalForce>(ctx.axes(), static_cast<int>(rounded), alpha,
+                                                  ctx.params.vector("gain"));
   };
   return t;
 }

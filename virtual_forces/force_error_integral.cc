@@ -76,7 +76,8 @@ std::optional<ForceLinearModel> ForceErrorIntegral::linear_model(const ForceOper
     m.state_axis[i] = a;
     m.state_names[i] = "integral";
     if (p_.has_clamp && std::abs(p_.desired_force[a]) > 0.0) {
-      m.notes.push_back("the force integral's clamp on " + axis_names_[static_cast<std::size_t>(a)] + " is not modelled (the analysis treats it as unclamped)");
+      m.notes.push_back("the force integral's clamp on " + axis_names_[static_cast<std::size_t>(a)] +
+                        " is not modelled (the analysis treats it as unclamped)");
     }
   }
   return m;
@@ -85,13 +86,19 @@ std::optional<ForceLinearModel> ForceErrorIntegral::linear_model(const ForceOper
 VirtualForceType force_error_integral_type() {
   VirtualForceType t;
   t.name = "force_error_integral";
-  t.summary = "the integrated force error k_i * integral(F_sensed - F_d) dt, switched on at contact and reset on contact loss (paper eq 3, sec IV-A)";
+  t.summary =
+      "the integrated force error k_i * integral(F_sensed - F_d) dt, switched on at contact and reset on contact loss (paper eq 3, sec IV-A)";
   t.params = {
       required(non_negative(axis_vector_param("gain", "1/s", "integral gain k_i per axis"))),
       required(axis_vector_param("desired_force", "N", "desired force F_d (force of the environment on the tool)")),
-      with_default(non_negative(number_param("enable_above", "N", "an axis switches on when its contact force rises above this")), 1.0),
-      with_default(non_negative(number_param("disable_below", "N", "contact loss: below this an active axis resets and switches off")), 0.5),
-      with_default(bool_param("reset_on_contact_loss", "reset and switch off on contact loss (the paper's remedy)"), true),
+      with_default(non_negative(number_param("enable_above", "N",
+                                             "an axis switches on when its contact force rises above this")),
+                   1.0),
+      with_default(non_negative(number_param("disable_below", "N",
+                                             "contact loss: below this an active axis resets and switches off")),
+                   0.5),
+      with_default(bool_param("reset_on_contact_loss", "reset and switch off on contact loss (the paper's remedy)"),
+                   true),
       positive(axis_vector_param("clamp", "N", "optional bound on |integral| per axis (anti wind-up)")),
   };
   t.make = [](const BuildContext& ctx) -> std::unique_ptr<VirtualForce> {

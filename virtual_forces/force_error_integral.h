@@ -16,13 +16,13 @@ namespace mvdc {
 class ForceErrorIntegral final : public VirtualForce {
  public:
   struct Params {
-    AxisVector gain;            ///< k_i, 1/s
-    AxisVector desired_force;   ///< F_d, N
-    double enable_above = 1.0;  ///< N
-    double disable_below = 0.5; ///< N
+    AxisVector gain;             ///< k_i, 1/s
+    AxisVector desired_force;    ///< F_d, N
+    double enable_above = 1.0;   ///< N
+    double disable_below = 0.5;  ///< N
     bool reset_on_contact_loss = true;
     bool has_clamp = false;
-    AxisVector clamp;           ///< N
+    AxisVector clamp;  ///< N
   };
   ForceErrorIntegral(Params params, std::vector<std::string> axis_names)
       : p_(std::move(params)), axis_names_(std::move(axis_names)) {}
@@ -31,7 +31,9 @@ class ForceErrorIntegral final : public VirtualForce {
   std::vector<std::string> observable_names() const override;
   void observe(std::span<const double> state, std::span<double> out) const override;
   std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
-  std::optional<ForceRegulation> regulation() const override { return ForceRegulation{p_.desired_force, "desired_force"}; }
+  std::optional<ForceRegulation> regulation() const override {
+    return ForceRegulation{p_.desired_force, "desired_force"};
+  }
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;

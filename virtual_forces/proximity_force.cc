@@ -23,12 +23,15 @@ std::optional<ForceLinearModel> ProximityForce::linear_model(const ForceOperatin
   const int n = static_cast<int>(p_.direction.size());
   ForceLinearModel m = ForceLinearModel::stateless(n);
   const auto channel = static_cast<std::size_t>(p_.channel);
-  const double d = channel < point.proximity.size() ? point.proximity[channel] : std::numeric_limits<double>::infinity();
+  const double d =
+      channel < point.proximity.size() ? point.proximity[channel] : std::numeric_limits<double>::infinity();
   const double c = damping_at(d);
   m.Dv = -0.5 * c * p_.direction * p_.direction.transpose();
   if (c > 0.0) {
-    m.notes.push_back(fmt::format("the proximity brake reads {:.3g} m at the operating point: c = {:.4g} N*s/m, linearised as the "
-                                  "damper c/2 along its direction (it brakes approach only)", d, c));
+    m.notes.push_back(
+        fmt::format("the proximity brake reads {:.3g} m at the operating point: c = {:.4g} N*s/m, linearised as the "
+                    "damper c/2 along its direction (it brakes approach only)",
+                    d, c));
   }
   return m;
 }
@@ -36,8 +39,9 @@ std::optional<ForceLinearModel> ProximityForce::linear_model(const ForceOperatin
 VirtualForceType proximity_force_type() {
   VirtualForceType t;
   t.name = "proximity";
-  t.summary = "a damper on the approach speed toward a sensed object, growing as the distance shrinks (preemptive impact reduction); "
-              "the speed is this node's own absolute velocity along the direction (not the tool's, not relative to its reference)";
+  t.summary =
+      "a damper on the approach speed toward a sensed object, growing as the distance shrinks (preemptive impact reduction); "
+      "the speed is this node's own absolute velocity along the direction (not the tool's, not relative to its reference)";
   t.params = {
       with_default(non_negative(integer_param("channel", "proximity channel index in SensorSignals::proximity")), 0.0),
       required(axis_vector_param("direction", "", "sensing direction u (normalized), from the tool toward the object")),

@@ -79,8 +79,7 @@ class DeadbandExternalForce final : public mvdc::VirtualForce {
 
  protected:
   // Real-time: no allocation, no lock, no I/O, no exceptions. `force` is sized and zeroed.
-  void do_compute(const mvdc::ForceContext& context, std::span<double> state,
-                  mvdc::AxisVector& force) const override {
+  void do_compute(const mvdc::ForceContext& context, std::span<double> state, mvdc::AxisVector& force) const override {
     for (std::size_t i = 0; i < state.size(); ++i) {
       const auto a = static_cast<Eigen::Index>(i);
       double& filtered = state[i];
@@ -94,7 +93,7 @@ class DeadbandExternalForce final : public mvdc::VirtualForce {
  private:
   mvdc::AxisVector width_;  // N
   mvdc::AxisVector gain_;
-  double alpha_;            // filter coefficient per control period
+  double alpha_;  // filter coefficient per control period
   std::vector<std::string> axis_names_;
 };
 
@@ -102,11 +101,14 @@ mvdc::VirtualForceType deadband_external_force_type() {
   using namespace mvdc;
   VirtualForceType t;
   t.name = "deadband_external_force";
-  t.summary = "the sensed external force through a per-axis deadband (no force while |F| <= width), optionally low-pass filtered first";
+  t.summary =
+      "the sensed external force through a per-axis deadband (no force while |F| <= width), optionally low-pass filtered first";
   t.params = {
       required(non_negative(axis_vector_param("width", "N", "half-width of the deadband per axis"))),
       with_default(axis_vector_param("gain", "", "per-axis gain (0 deselects an axis)"), 1.0),
-      with_default(non_negative(number_param("time_constant", "s", "first-order low-pass time constant before the deadband; 0 = no filter")), 0.0),
+      with_default(non_negative(number_param("time_constant", "s",
+                                             "first-order low-pass time constant before the deadband; 0 = no filter")),
+                   0.0),
   };
   // Not real-time: runs once when the graph is built. Parameters arrive validated (kinds, sizes,
   // bounds); checks that need more than one of them report through ctx.error (file:line:col).
@@ -127,6 +129,4 @@ mvdc::VirtualForceType deadband_external_force_type() {
 
 MVDC_PLUGIN_ABI_EXPORT
 
-MVDC_PLUGIN_REGISTER(mvdc::Registry& registry) {
-  registry.add_virtual_force_type(deadband_external_force_type());
-}
+MVDC_PLUGIN_REGISTER(mvdc::Registry& registry) { registry.add_virtual_force_type(deadband_external_force_type()); }

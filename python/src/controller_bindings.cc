@@ -31,7 +31,8 @@ std::string shape_text(const Array& a) {
 template <typename Vector>
 void copy_vector(const char* call, const char* name, const Array& a, Vector& v, const char* what) {
   if (a.ndim() != 1 || a.shape(0) != v.size()) {
-    throw py::value_error(fmt::format("{}: {} has shape {}, expected ({},) ({})", call, name, shape_text(a), v.size(), what));
+    throw py::value_error(
+        fmt::format("{}: {} has shape {}, expected ({},) ({})", call, name, shape_text(a), v.size(), what));
   }
   const double* p = a.data();
   for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = p[i];
@@ -96,8 +97,8 @@ class PyController {
     copy_vector(call, "x", x, robot_.x, "one per task axis, m");
     copy_vector(call, "dx", dx, robot_.dx, "one per task axis, m/s");
     if (J.ndim() != 2 || J.shape(0) != robot_.J.rows() || J.shape(1) != robot_.J.cols()) {
-      throw py::value_error(fmt::format("{}: J has shape {}, expected ({}, {}) (task axes x joints)", call, shape_text(J),
-                                        robot_.J.rows(), robot_.J.cols()));
+      throw py::value_error(fmt::format("{}: J has shape {}, expected ({}, {}) (task axes x joints)", call,
+                                        shape_text(J), robot_.J.rows(), robot_.J.cols()));
     }
     const double* p = J.data();
     for (Eigen::Index i = 0; i < robot_.J.rows(); ++i)
@@ -168,31 +169,42 @@ per proximity channel (inf = nothing in range); force_sample: a counter that inc
 new force sample (0 = not counted; used by safety.max_force_age).)doc")
       .def_property_readonly("graph", &PyController::graph)
       .def_property_readonly("joints", &PyController::joints)
-      .def_property_readonly("torque", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.torque); },
-                             "Joint torque of the last step, N*m.")
-      .def_property_readonly("task_force", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.task_force); },
-                             "Commanded force at the tool of the last step, N, world frame, graph axes.")
-      .def_property_readonly("faults", [](const PyController& c) { return c.controller().state().output.faults; },
-                             "Fault bits of the last step (mvdc.FAULTS); 0 = none.")
-      .def_property_readonly("limits", [](const PyController& c) { return c.controller().state().output.limits; },
-                             "Safety-limit bits that acted in the last step (mvdc.LIMITS).")
-      .def_property_readonly("steps", [](const PyController& c) { return c.controller().state().steps; },
-                             "Control periods advanced since reset.")
-      .def_property_readonly("observables", [](const PyController& c) {
+      .def_property_readonly(
+          "torque", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.torque); },
+          "Joint torque of the last step, N*m.")
+      .def_property_readonly(
+          "task_force", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.task_force); },
+          "Commanded force at the tool of the last step, N, world frame, graph axes.")
+      .def_property_readonly(
+          "faults", [](const PyController& c) { return c.controller().state().output.faults; },
+          "Fault bits of the last step (mvdc.FAULTS); 0 = none.")
+      .def_property_readonly(
+          "limits", [](const PyController& c) { return c.controller().state().output.limits; },
+          "Safety-limit bits that acted in the last step (mvdc.LIMITS).")
+      .def_property_readonly(
+          "steps", [](const PyController& c) { return c.controller().state().steps; },
+          "Control periods advanced since reset.")
+      .def_property_readonly(
+          "observables",
+          [](const PyController& c) {
             py::dict d;
             const auto& names = c.controller().graph().observable_names();
             const auto& values = c.controller().state().observables;
             for (std::size_t k = 0; k < names.size(); ++k) d[py::str(names[k])] = values[k];
             return d;
-          }, "Every virtual force's observable after the last step, by graph.observable_names.")
-      .def("motion", [](const PyController& c, const py::object& node) {
+          },
+          "Every virtual force's observable after the last step, by graph.observable_names.")
+      .def(
+          "motion",
+          [](const PyController& c, const py::object& node) {
             const NodeMotion& motion = c.controller().motion(c.node_index(node));
             py::dict d;
             d["x"] = vector_to_numpy(motion.x);
             d["dx"] = vector_to_numpy(motion.dx);
             d["ddx"] = vector_to_numpy(motion.ddx);
             return d;
-          }, py::arg("node"),
+          },
+          py::arg("node"),
           "Motion of a node (name or index in graph order) after the last step: dict of x (m), dx (m/s), ddx (m/s^2) "
           "on the node's axes, world frame.")
       .def("__repr__", [](const PyController& c) {

@@ -48,8 +48,9 @@ py::list node_list(const Graph& graph) {
     node["name"] = n.name;
     node["type"] = n.type;
     node["role"] = node_role_name(n.role);
-    node["reference"] = n.reference >= 0 ? py::object(py::str(graph.nodes()[static_cast<std::size_t>(n.reference)].name))
-                                         : py::object(py::none());
+    node["reference"] = n.reference >= 0
+                            ? py::object(py::str(graph.nodes()[static_cast<std::size_t>(n.reference)].name))
+                            : py::object(py::none());
     node["axes"] = n.axis_names;
     node["params"] = params_dict(n.params);
     py::list forces;
@@ -104,25 +105,32 @@ A built, validated, immutable controller graph (load it with mvdc.load_graph).
 
 str(graph) is the listing `mvdc graph FILE` prints: every node in evaluation order with every
 parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
-      .def_property_readonly("axes", [](const GraphHandle& g) { return g.graph->axis_names(); },
-                             "Task axis names in graph order, e.g. ['x', 'z'].")
-      .def_property_readonly("control_period", [](const GraphHandle& g) { return g.graph->control_period(); },
-                             "Control period, s.")
-      .def_property_readonly("nodes", [](const GraphHandle& g) { return node_list(*g.graph); },
-                             "Nodes in evaluation order, each a dict: name, type, role ('source', 'virtual' or "
-                             "'command'), reference (name or None), axes, params (after defaults; vectors and "
-                             "matrices as numpy arrays), virtual_forces (label, type, params).")
-      .def_property_readonly("node_names", [](const GraphHandle& g) {
+      .def_property_readonly(
+          "axes", [](const GraphHandle& g) { return g.graph->axis_names(); },
+          "Task axis names in graph order, e.g. ['x', 'z'].")
+      .def_property_readonly(
+          "control_period", [](const GraphHandle& g) { return g.graph->control_period(); }, "Control period, s.")
+      .def_property_readonly(
+          "nodes", [](const GraphHandle& g) { return node_list(*g.graph); },
+          "Nodes in evaluation order, each a dict: name, type, role ('source', 'virtual' or "
+          "'command'), reference (name or None), axes, params (after defaults; vectors and "
+          "matrices as numpy arrays), virtual_forces (label, type, params).")
+      .def_property_readonly(
+          "node_names",
+          [](const GraphHandle& g) {
             std::vector<std::string> names;
             for (const GraphNode& n : g.graph->nodes()) names.push_back(n.name);
             return names;
-          }, "Node names in evaluation order.")
-      .def_property_readonly("observable_names", [](const GraphHandle& g) { return g.graph->observable_names(); },
-                             "Every virtual force's observable, 'node.label.value', as Controller.observables keys.")
-      .def_property_readonly("source", [](const GraphHandle& g) { return g.graph->source(); },
-                             "The file the graph was built from.")
-      .def("to_dot", [](const GraphHandle& g) { return graph_to_dot(*g.graph); },
-           "Graphviz dot text, as `mvdc graph --dot` prints.")
+          },
+          "Node names in evaluation order.")
+      .def_property_readonly(
+          "observable_names", [](const GraphHandle& g) { return g.graph->observable_names(); },
+          "Every virtual force's observable, 'node.label.value', as Controller.observables keys.")
+      .def_property_readonly(
+          "source", [](const GraphHandle& g) { return g.graph->source(); }, "The file the graph was built from.")
+      .def(
+          "to_dot", [](const GraphHandle& g) { return graph_to_dot(*g.graph); },
+          "Graphviz dot text, as `mvdc graph --dot` prints.")
       .def("__str__", [](const GraphHandle& g) { return graph_to_text(*g.graph); })
       .def("__repr__", [](const GraphHandle& g) {
         std::string axes;
@@ -130,11 +138,16 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
         return fmt::format("<mvdc.Graph '{}': {} nodes, axes [{}]>", g.graph->source(), g.graph->nodes().size(), axes);
       });
 
-  m.def("_load_graph", [](const std::string& path, const std::vector<std::string>& sets) {
+  m.def(
+      "_load_graph",
+      [](const std::string& path, const std::vector<std::string>& sets) {
         return GraphHandle{load_graph_with_sets(path, sets)};
-      }, py::arg("path"), py::arg("sets"));
+      },
+      py::arg("path"), py::arg("sets"));
 
-  m.def("_validate", [](const std::string& path) {
+  m.def(
+      "_validate",
+      [](const std::string& path) {
         // a scenario has a robot or a controller, a graph has nodes (as `mvdc validate` decides)
         const ConfigNode root = load_yaml_file(path);
         py::dict out;
@@ -150,23 +163,28 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
           out["nodes"] = graph->nodes().size();
         }
         return out;
-      }, py::arg("path"));
+      },
+      py::arg("path"));
 
   py::class_<PluginHandle>(m, "Plugin", R"doc(
 A plugin shared library loaded by mvdc.load_plugin: its path and the node and virtual-force types
 it registers. A graph names its plugins under `plugins:` and loads them itself, as the CLI does;
 loading one here checks it (ABI version, entry points, type names) and lists what it adds.)doc")
       .def_property_readonly("path", [](const PluginHandle& p) { return p.library->path(); })
-      .def_property_readonly("node_types", [](const PluginHandle& p) { return p.node_types; },
-                             "Names of the node types the plugin registers.")
-      .def_property_readonly("virtual_force_types", [](const PluginHandle& p) { return p.virtual_force_types; },
-                             "Names of the virtual-force types the plugin registers.")
+      .def_property_readonly(
+          "node_types", [](const PluginHandle& p) { return p.node_types; },
+          "Names of the node types the plugin registers.")
+      .def_property_readonly(
+          "virtual_force_types", [](const PluginHandle& p) { return p.virtual_force_types; },
+          "Names of the virtual-force types the plugin registers.")
       .def("__repr__", [](const PluginHandle& p) {
         return fmt::format("<mvdc.Plugin '{}': {} node types, {} virtual-force types>", p.library->path(),
                            p.node_types.size(), p.virtual_force_types.size());
       });
 
-  m.def("_load_plugin", [](const std::string& path) {
+  m.def(
+      "_load_plugin",
+      [](const std::string& path) {
         auto handle = std::make_unique<PluginHandle>();
         handle->registry = std::make_shared<Registry>(builtin_registry());
         const Registry& builtins = builtin_registry();
@@ -178,7 +196,8 @@ loading one here checks it (ABI version, entry points, type names) and lists wha
           if (!builtins.find_virtual_force_type(name)) handle->virtual_force_types.push_back(name);
         }
         return handle;
-      }, py::arg("path"));
+      },
+      py::arg("path"));
 }
 
 }  // namespace mvdc::python

@@ -17,8 +17,8 @@
 namespace mvdc::python {
 
 template <typename Work>
-auto run_interruptible(Work work) -> decltype(work(static_cast<const std::atomic<bool>*>(nullptr))) {
-  using Result = decltype(work(static_cast<const std::atomic<bool>*>(nullptr)));
+auto run_interruptible(Work work) -> decltype(work(static_cast<const std::atomic<bool> *>(nullptr))) {
+  using Result = decltype(work(static_cast<const std::atomic<bool> *>(nullptr)));
   std::atomic<bool> cancel{false};
   Result result{};
   std::exception_ptr error;

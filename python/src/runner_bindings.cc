@@ -9,13 +9,13 @@
 
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
-#include "sim/runner/trace_sink.h"
 #include "sim/analysis/analyze.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
+#include "sim/runner/trace_sink.h"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
@@ -77,7 +77,8 @@ std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<st
     sim::write_file_atomically((fs::path(out) / "summary.csv").string(), sim::sweep_summary_csv({}, rows, true));
     const auto& first = loaded.front();
     if (loaded.size() > 1 && plot && first.outputs.plot && first.outputs.trace) {
-      const std::string axis = first.metrics.axis >= 0 ? first.graph->axis_names()[static_cast<std::size_t>(first.metrics.axis)] : "z";
+      const std::string axis =
+          first.metrics.axis >= 0 ? first.graph->axis_names()[static_cast<std::size_t>(first.metrics.axis)] : "z";
       std::string error;
       sim::plot_force_comparison(traces, axis, first.metrics.desired_force, fs::path(scenario).filename().string(),
                                  (fs::path(out) / "comparison.png").string(), error);
@@ -89,8 +90,10 @@ std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<st
 }  // namespace
 
 void bind_runner(py::module_& m) {
-  m.def("_run", [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets,
-                   const std::string& out, bool plot) {
+  m.def(
+      "_run",
+      [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets,
+         const std::string& out, bool plot) {
         const std::vector<CaseRun> runs = run_interruptible(
             [&](const std::atomic<bool>* cancel) { return run_cases(scenario, cases, sets, out, plot, cancel); });
         py::list results;
@@ -106,11 +109,14 @@ void bind_runner(py::module_& m) {
           results.append(d);
         }
         return results;
-      }, py::arg("scenario"), py::arg("cases"), py::arg("sets"), py::arg("out"), py::arg("plot"));
+      },
+      py::arg("scenario"), py::arg("cases"), py::arg("sets"), py::arg("out"), py::arg("plot"));
 
-  m.def("_sweep", [](const std::string& scenario, const std::vector<std::pair<std::string, std::vector<std::string>>>& params,
-                     int jobs, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-                     const std::string& out, bool traces) {
+  m.def(
+      "_sweep",
+      [](const std::string& scenario, const std::vector<std::pair<std::string, std::vector<std::string>>>& params,
+         int jobs, const std::vector<std::string>& sets, const std::vector<std::string>& cases, const std::string& out,
+         bool traces) {
         if (jobs < 1) throw py::value_error(fmt::format("sweep: jobs must be at least 1, found {}", jobs));
         sim::SweepOptions o;
         for (const auto& [path, values] : params) o.params.push_back(sim::SweepParam{path, values});
@@ -125,18 +131,23 @@ void bind_runner(py::module_& m) {
           return sim::run_sweep(scenario, o);
         });
         py::list rows;
-        for (const sim::SweepRun& r : runs) rows.append(py::make_tuple(r.index, r.case_name, r.values, r.result.metrics));
+        for (const sim::SweepRun& r : runs)
+          rows.append(py::make_tuple(r.index, r.case_name, r.values, r.result.metrics));
         return rows;
-      }, py::arg("scenario"), py::arg("params"), py::arg("jobs"), py::arg("sets"), py::arg("cases"), py::arg("out"),
+      },
+      py::arg("scenario"), py::arg("params"), py::arg("jobs"), py::arg("sets"), py::arg("cases"), py::arg("out"),
       py::arg("traces"));
 
-  m.def("_analyze", [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets) {
+  m.def(
+      "_analyze",
+      [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets) {
         py::gil_scoped_release release;
         auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
         std::vector<analysis::AnalysisReport> reports;
         for (const auto& c : loaded) reports.push_back(analysis::analyze_case(c));
         return analysis::report_json(reports);
-      }, py::arg("scenario"), py::arg("cases"), py::arg("sets"));
+      },
+      py::arg("scenario"), py::arg("cases"), py::arg("sets"));
 }
 
 }  // namespace mvdc::python

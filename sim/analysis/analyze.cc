@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 namespace mvdc::analysis {
 
@@ -35,7 +35,8 @@ std::string margin_text(const DelayMargin& m) {
 }
 
 std::string margin_json(const DelayMargin& m) {
-  return fmt::format("{{\"kind\": {}, \"delay_margin_s\": {}, \"crossing_frequency_hz\": {}}}", json_string(kind_name(m.kind)),
+  return fmt::format("{{\"kind\": {}, \"delay_margin_s\": {}, \"crossing_frequency_hz\": {}}}",
+                     json_string(kind_name(m.kind)),
                      m.kind == DelayMargin::Kind::kDelayIndependent ? std::string("null") : json_number(m.margin),
                      json_number(m.frequency / (2.0 * M_PI)));
 }
@@ -77,12 +78,14 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario) {
     r.axes[static_cast<std::size_t>(best)].poles.push_back(pole);
   }
   for (AxisReport& ax : r.axes) {
-    std::sort(ax.poles.begin(), ax.poles.end(), [](cd x, cd y) { return x.real() > y.real() || (x.real() == y.real() && x.imag() > y.imag()); });
+    std::sort(ax.poles.begin(), ax.poles.end(),
+              [](cd x, cd y) { return x.real() > y.real() || (x.real() == y.real() && x.imag() > y.imag()); });
     if (ax.poles.empty()) continue;
     ax.dominant = ax.poles.front();
     ax.dominant_damping_ratio = std::abs(ax.dominant) > 0.0 ? -ax.dominant.real() / std::abs(ax.dominant) : 0.0;
     for (const cd& p : ax.poles) {
-      if (std::abs(p.imag()) > 1e-9 * std::abs(p)) ax.least_damping_ratio = std::min(ax.least_damping_ratio, -p.real() / std::abs(p));
+      if (std::abs(p.imag()) > 1e-9 * std::abs(p))
+        ax.least_damping_ratio = std::min(ax.least_damping_ratio, -p.real() / std::abs(p));
     }
   }
   return r;
@@ -94,32 +97,44 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
     const LinearizedCase& l = r.lin;
     out += fmt::format("{} — case {}\n", l.source, l.case_name);
     out += "  operating point: tool (";
-    for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{} {:.5f}", a ? ", " : "", l.axis_names[a], l.op.tool_position[static_cast<Eigen::Index>(a)]);
+    for (std::size_t a = 0; a < l.axis_names.size(); ++a)
+      out +=
+          fmt::format("{}{} {:.5f}", a ? ", " : "", l.axis_names[a], l.op.tool_position[static_cast<Eigen::Index>(a)]);
     out += ") m, joints (";
-    for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j) out += fmt::format("{}{:.4f}", j ? ", " : "", l.op.joint_positions[j]);
+    for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
+      out += fmt::format("{}{:.4f}", j ? ", " : "", l.op.joint_positions[j]);
     out += fmt::format(") rad, pressing '{}' with (", l.op.object);
-    for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a], l.op.contact_force[static_cast<Eigen::Index>(a)]);
+    for (std::size_t a = 0; a < l.axis_names.size(); ++a)
+      out +=
+          fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a], l.op.contact_force[static_cast<Eigen::Index>(a)]);
     out += fmt::format(") N, penetration {:.3f} mm\n", l.op.penetration * 1e3);
-    out += fmt::format("  dead time: {:.1f} ms configured; control period {:.1f} ms; sensor low-pass {}\n", l.dead_time * 1e3,
-                       l.control_period * 1e3, l.sensor_time_constant > 0.0 ? fmt::format("tau = {:.2f} ms", l.sensor_time_constant * 1e3) : "none");
+    out += fmt::format(
+        "  dead time: {:.1f} ms configured; control period {:.1f} ms; sensor low-pass {}\n", l.dead_time * 1e3,
+        l.control_period * 1e3,
+        l.sensor_time_constant > 0.0 ? fmt::format("tau = {:.2f} ms", l.sensor_time_constant * 1e3) : "none");
     for (const AxisReport& ax : r.axes) {
       out += fmt::format("  axis {}: task inertia {:.3f} kg; {}\n", ax.axis, ax.task_inertia,
-                         ax.force_loop ? "force loop (delayed contact force feeds back)" : "no delayed force feeds back: delay-independent");
+                         ax.force_loop ? "force loop (delayed contact force feeds back)"
+                                       : "no delayed force feeds back: delay-independent");
       out += "    poles without delay [1/s]:";
       for (const cd& p : ax.poles) {
         if (p.imag() < -1e-12) continue;  // show each pair once
-        out += std::abs(p.imag()) > 1e-12 ? fmt::format(" {:.4g}±{:.4g}j", p.real(), p.imag()) : fmt::format(" {:.4g}", p.real());
+        out += std::abs(p.imag()) > 1e-12 ? fmt::format(" {:.4g}±{:.4g}j", p.real(), p.imag())
+                                          : fmt::format(" {:.4g}", p.real());
       }
-      out += fmt::format("\n    dominant pole {:.4g}{:+.4g}j, damping ratio {:.3f} (least damped {:.3f})\n", ax.dominant.real(),
-                         std::abs(ax.dominant.imag()), ax.dominant_damping_ratio, ax.least_damping_ratio);
+      out += fmt::format("\n    dominant pole {:.4g}{:+.4g}j, damping ratio {:.3f} (least damped {:.3f})\n",
+                         ax.dominant.real(), std::abs(ax.dominant.imag()), ax.dominant_damping_ratio,
+                         ax.least_damping_ratio);
       if (ax.force_loop) {
-        out += fmt::format("    delay margin: {} (sampled 1 kHz loop); continuous-time model: {}\n", margin_text(r.sampled),
-                           margin_text(r.continuous));
+        out += fmt::format("    delay margin: {} (sampled 1 kHz loop); continuous-time model: {}\n",
+                           margin_text(r.sampled), margin_text(r.continuous));
       }
     }
     const bool finite = r.sampled.kind == DelayMargin::Kind::kFinite;
-    out += fmt::format("  verdict: the configured dead time {:.1f} ms is {} (sampled loop spectral radius {:.5f})\n", l.dead_time * 1e3,
-                       r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)", 100.0 * l.dead_time / r.sampled.margin)
+    out += fmt::format("  verdict: the configured dead time {:.1f} ms is {} (sampled loop spectral radius {:.5f})\n",
+                       l.dead_time * 1e3,
+                       r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)",
+                                                                   100.0 * l.dead_time / r.sampled.margin)
                                                      : std::string("stable"))
                                            : std::string("OUTSIDE the margin: the loop oscillates"),
                        r.configured_spectral_radius);
@@ -134,17 +149,26 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
     const AnalysisReport& r = reports[k];
     const LinearizedCase& l = r.lin;
     out += k ? ",\n    {" : "\n    {";
-    out += fmt::format("\n      \"scenario\": {},\n      \"case\": {},", json_string(l.source), json_string(l.case_name));
-    out += fmt::format("\n      \"control_period_s\": {},\n      \"dead_time_s\": {},\n      \"sensor_time_constant_s\": {},",
-                       json_number(l.control_period), json_number(l.dead_time), json_number(l.sensor_time_constant));
+    out +=
+        fmt::format("\n      \"scenario\": {},\n      \"case\": {},", json_string(l.source), json_string(l.case_name));
+    out += fmt::format(
+        "\n      \"control_period_s\": {},\n      \"dead_time_s\": {},\n      \"sensor_time_constant_s\": {},",
+        json_number(l.control_period), json_number(l.dead_time), json_number(l.sensor_time_constant));
     out += "\n      \"operating_point\": {\"tool_position\": {";
-    for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{}: {}", a ? ", " : "", json_string(l.axis_names[a]), json_number(l.op.tool_position[static_cast<Eigen::Index>(a)]));
+    for (std::size_t a = 0; a < l.axis_names.size(); ++a)
+      out += fmt::format("{}{}: {}", a ? ", " : "", json_string(l.axis_names[a]),
+                         json_number(l.op.tool_position[static_cast<Eigen::Index>(a)]));
     out += "}, \"contact_force\": {";
-    for (std::size_t a = 0; a < l.axis_names.size(); ++a) out += fmt::format("{}{}: {}", a ? ", " : "", json_string(l.axis_names[a]), json_number(l.op.contact_force[static_cast<Eigen::Index>(a)]));
+    for (std::size_t a = 0; a < l.axis_names.size(); ++a)
+      out += fmt::format("{}{}: {}", a ? ", " : "", json_string(l.axis_names[a]),
+                         json_number(l.op.contact_force[static_cast<Eigen::Index>(a)]));
     out += "}, \"joint_positions\": [";
-    for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j) out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
-    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},", json_string(l.op.object), json_number(l.op.penetration));
-    out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled), margin_json(r.continuous));
+    for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
+      out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
+    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},", json_string(l.op.object),
+                       json_number(l.op.penetration));
+    out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled),
+                       margin_json(r.continuous));
     out += fmt::format("\n      \"configured_dead_time_stable\": {},\n      \"configured_spectral_radius\": {},",
                        r.configured_stable ? "true" : "false", json_number(r.configured_spectral_radius));
     out += "\n      \"axes\": [";
@@ -153,16 +177,21 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
       const bool loop = ax.force_loop;
       const bool indep = !loop || r.sampled.kind == DelayMargin::Kind::kDelayIndependent;
       out += a ? ",\n        {" : "\n        {";
-      out += fmt::format("\"axis\": {}, \"force_loop\": {}, \"delay_independent\": {}, \"delay_margin_s\": {}, "
-                         "\"continuous_delay_margin_s\": {}, \"configured_dead_time_inside\": {}, ",
-                         json_string(ax.axis), loop ? "true" : "false", indep ? "true" : "false",
-                         indep ? std::string("null") : json_number(r.sampled.margin),
-                         !loop || r.continuous.kind == DelayMargin::Kind::kDelayIndependent ? std::string("null") : json_number(r.continuous.margin),
-                         !loop || r.configured_stable ? "true" : "false");
-      out += fmt::format("\"task_inertia_kg\": {}, \"dominant_pole\": [{}, {}], \"dominant_damping_ratio\": {}, \"least_damping_ratio\": {}, \"poles\": [",
-                         json_number(ax.task_inertia), json_number(ax.dominant.real()), json_number(std::abs(ax.dominant.imag())),
-                         json_number(ax.dominant_damping_ratio), json_number(ax.least_damping_ratio));
-      for (std::size_t i = 0; i < ax.poles.size(); ++i) out += fmt::format("{}[{}, {}]", i ? ", " : "", json_number(ax.poles[i].real()), json_number(ax.poles[i].imag()));
+      out += fmt::format(
+          "\"axis\": {}, \"force_loop\": {}, \"delay_independent\": {}, \"delay_margin_s\": {}, "
+          "\"continuous_delay_margin_s\": {}, \"configured_dead_time_inside\": {}, ",
+          json_string(ax.axis), loop ? "true" : "false", indep ? "true" : "false",
+          indep ? std::string("null") : json_number(r.sampled.margin),
+          !loop || r.continuous.kind == DelayMargin::Kind::kDelayIndependent ? std::string("null")
+                                                                             : json_number(r.continuous.margin),
+          !loop || r.configured_stable ? "true" : "false");
+      out += fmt::format(
+          "\"task_inertia_kg\": {}, \"dominant_pole\": [{}, {}], \"dominant_damping_ratio\": {}, \"least_damping_ratio\": {}, \"poles\": [",
+          json_number(ax.task_inertia), json_number(ax.dominant.real()), json_number(std::abs(ax.dominant.imag())),
+          json_number(ax.dominant_damping_ratio), json_number(ax.least_damping_ratio));
+      for (std::size_t i = 0; i < ax.poles.size(); ++i)
+        out +=
+            fmt::format("{}[{}, {}]", i ? ", " : "", json_number(ax.poles[i].real()), json_number(ax.poles[i].imag()));
       out += "]}";
     }
     out += "\n      ],\n      \"notes\": [";

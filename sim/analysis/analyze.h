@@ -13,12 +13,12 @@ namespace mvdc::analysis {
 
 struct AxisReport {
   std::string axis;
-  bool force_loop = false;                    ///< the delayed force feeds back on this axis
-  std::vector<std::complex<double>> poles;    ///< continuous closed loop at T = 0, 1/s (by participation)
-  std::complex<double> dominant{0.0, 0.0};    ///< the pole with the largest real part
-  double dominant_damping_ratio = 0.0;        ///< -Re / |p|
-  double least_damping_ratio = 1.0;           ///< over this axis' complex poles
-  double task_inertia = 0.0;                  ///< 1 / (J M^-1 J^T)_aa, kg
+  bool force_loop = false;                  ///< the delayed force feeds back on this axis
+  std::vector<std::complex<double>> poles;  ///< continuous closed loop at T = 0, 1/s (by participation)
+  std::complex<double> dominant{0.0, 0.0};  ///< the pole with the largest real part
+  double dominant_damping_ratio = 0.0;      ///< -Re / |p|
+  double least_damping_ratio = 1.0;         ///< over this axis' complex poles
+  double task_inertia = 0.0;                ///< 1 / (J M^-1 J^T)_aa, kg
 };
 
 struct AnalysisReport {

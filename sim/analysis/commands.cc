@@ -13,11 +13,11 @@
 
 namespace mvdc::analysis {
 
-int analyze_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-                    const AnalyzeCommand& command) {
+int analyze_command(const std::string& scenario, const std::vector<std::string>& sets,
+                    const std::vector<std::string>& cases, const AnalyzeCommand& command) {
   if (command.format != "text" && command.format != "json") {
-    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--format " + command.format), 1, 1}, "",
-                                  "expected text or json"}});
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--format " + command.format), 1, 1},
+                                  "", "expected text or json"}});
   }
   auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
   std::vector<AnalysisReport> reports;
@@ -26,8 +26,9 @@ int analyze_command(const std::string& scenario, const std::vector<std::string>&
   return 0;
 }
 
-int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-                          const StabilityMapCommand& command, const std::atomic<bool>* cancel) {
+int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets,
+                          const std::vector<std::string>& cases, const StabilityMapCommand& command,
+                          const std::atomic<bool>* cancel) {
   namespace fs = std::filesystem;
   StabilityMapOptions o;
   o.param = sim::parse_sweep_param(command.param);
@@ -35,12 +36,15 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   o.delay_argument = command.delay;
   o.scenario = {sets, cases};
   if (cases.size() > 1 || (o.param.path == "case" && !cases.empty())) {
-    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "", "a stability map is drawn for one case"}});
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "",
+                                  "a stability map is drawn for one case"}});
   }
   o.simulate = command.simulate;
   o.jobs = command.jobs;
   if (!command.shard.empty()) std::tie(o.shard, o.shards) = sim::parse_shard(command.shard);
-  o.out_dir = command.out_dir.empty() ? (fs::path("out") / (fs::path(scenario).stem().string() + "_stability_map")).string() : command.out_dir;
+  o.out_dir = command.out_dir.empty()
+                  ? (fs::path("out") / (fs::path(scenario).stem().string() + "_stability_map")).string()
+                  : command.out_dir;
   o.cancel = cancel;
   std::string note;
   auto cells = stability_map(scenario, o, note);
@@ -54,8 +58,8 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
     return 0;
   }
   // a compact table: margin per value, and the simulated boundary
-  fmt::print("{:<24} {:>14} {:>14} {:>18}\n", o.param.path.size() > 24 ? "value" : o.param.path, "margin [ms]", "contin. [ms]",
-             o.simulate ? "sim. boundary [ms]" : "");
+  fmt::print("{:<24} {:>14} {:>14} {:>18}\n", o.param.path.size() > 24 ? "value" : o.param.path, "margin [ms]",
+             "contin. [ms]", o.simulate ? "sim. boundary [ms]" : "");
   const std::size_t nd = o.delays.size();
   for (std::size_t i = 0; i < o.param.values.size(); ++i) {
     const MapCell& first = cells[i * nd];
@@ -64,19 +68,23 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
       boundary = "none in range";
       for (std::size_t j = 0; j < nd; ++j) {
         if (!cells[i * nd + j].verdict.unstable()) continue;
-        boundary = fmt::format("{:.1f}..{:.1f}", j ? cells[i * nd + j - 1].dead_time * 1e3 : 0.0, cells[i * nd + j].dead_time * 1e3);
+        boundary = fmt::format("{:.1f}..{:.1f}", j ? cells[i * nd + j - 1].dead_time * 1e3 : 0.0,
+                               cells[i * nd + j].dead_time * 1e3);
         break;
       }
     }
     auto ms = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v * 1e3) : std::string("inf"); };
     std::size_t unjudged = 0;
-    for (std::size_t j = 0; o.simulate && j < nd; ++j) unjudged += cells[i * nd + j].verdict.kind == SimulatedVerdict::Kind::kCannotJudge;
+    for (std::size_t j = 0; o.simulate && j < nd; ++j)
+      unjudged += cells[i * nd + j].verdict.kind == SimulatedVerdict::Kind::kCannotJudge;
     if (unjudged) boundary += fmt::format(" ({} cannot judge)", unjudged);
     fmt::print("{:<24} {:>14} {:>14} {:>18}\n", first.value, ms(first.margin), ms(first.continuous_margin), boundary);
   }
   if (o.simulate) {
-    fmt::print("simulated verdict: {} (growth of the sensed-force oscillation envelope over the noise floor, in contact "
-               "before the next event; docs/analysis.md)\n", kOscillationCriterionName);
+    fmt::print(
+        "simulated verdict: {} (growth of the sensed-force oscillation envelope over the noise floor, in contact "
+        "before the next event; docs/analysis.md)\n",
+        kOscillationCriterionName);
   }
   std::cout << "map in " << (fs::path(o.out_dir) / "stability_map.csv").string();
   if (note.empty()) std::cout << " and " << (fs::path(o.out_dir) / "stability_map.png").string();
@@ -89,7 +97,8 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   namespace fs = std::filesystem;
   const sim::MergedStudy merged = sim::merge_shards(dirs, out_dir);
   const std::string table = (fs::path(out_dir) / sim::table_file_name(merged.kind)).string();
-  fmt::print("{} shards, {} {}; merged into {}\n", dirs.size(), merged.total, merged.kind == "sweep" ? "runs" : "cells", table);
+  fmt::print("{} shards, {} {}; merged into {}\n", dirs.size(), merged.total, merged.kind == "sweep" ? "runs" : "cells",
+             table);
   if (merged.kind == "sweep") {
     if (!merged.pass_rate.empty()) {
       fmt::print("criterion: {}\n", merged.study.find("criterion")->text());
@@ -100,7 +109,8 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   // a stability map: its PNG from the merged cells, with the axes the study recorded
   auto require = [](const ConfigNode& node, const char* key) {
     auto found = node.find(key);
-    if (!found) throw ConfigError({Diagnostic{node.mark(), node.path(), fmt::format("missing required key '{}'", key)}});
+    if (!found)
+      throw ConfigError({Diagnostic{node.mark(), node.path(), fmt::format("missing required key '{}'", key)}});
     return *found;
   };
   const ConfigNode param = require(merged.study, "param");
@@ -109,10 +119,12 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   for (std::size_t i = 0; i < value_list.size(); ++i) values.push_back(value_list.at(i).text());
   std::vector<double> delays;
   const ConfigNode delay_list = require(merged.study, "delays");
-  for (std::size_t i = 0; i < delay_list.size(); ++i) delays.push_back(std::strtod(delay_list.at(i).text().c_str(), nullptr));
+  for (std::size_t i = 0; i < delay_list.size(); ++i)
+    delays.push_back(std::strtod(delay_list.at(i).text().c_str(), nullptr));
   std::string note;
   if (draw_stability_map(require(param, "path").text(), values, delays, parse_stability_map_csv(merged.table),
-                         require(merged.study, "simulate").text() == "true", (fs::path(out_dir) / "stability_map.png").string(), note)) {
+                         require(merged.study, "simulate").text() == "true",
+                         (fs::path(out_dir) / "stability_map.png").string(), note)) {
     std::cout << "map in " << (fs::path(out_dir) / "stability_map.png").string() << '\n';
   } else {
     std::cerr << "  " << note << '\n';

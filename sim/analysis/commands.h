@@ -9,22 +9,23 @@
 namespace mvdc::analysis {
 
 struct AnalyzeCommand {
-  std::string format = "text";      ///< text | json
+  std::string format = "text";  ///< text | json
 };
 
 struct StabilityMapCommand {
-  std::string param;                ///< PATH=v1,v2,...
-  std::string delay;                ///< FROM:TO:STEP
+  std::string param;  ///< PATH=v1,v2,...
+  std::string delay;  ///< FROM:TO:STEP
   bool simulate = false;
   int jobs = 2;
-  std::string shard;                ///< K/N: only the K-th of N slices of the cells (job arrays)
-  std::string out_dir;              ///< default out/<scenario>_stability_map
+  std::string shard;    ///< K/N: only the K-th of N slices of the cells (job arrays)
+  std::string out_dir;  ///< default out/<scenario>_stability_map
 };
 
-int analyze_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-                    const AnalyzeCommand& command);
-int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-                          const StabilityMapCommand& command, const std::atomic<bool>* cancel);
+int analyze_command(const std::string& scenario, const std::vector<std::string>& sets,
+                    const std::vector<std::string>& cases, const AnalyzeCommand& command);
+int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets,
+                          const std::vector<std::string>& cases, const StabilityMapCommand& command,
+                          const std::atomic<bool>* cancel);
 /// `mvdc merge DIR... --out DIR`: sim::merge_shards, then for a stability map its PNG.
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir);
 

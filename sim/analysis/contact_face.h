@@ -23,8 +23,8 @@ Eigen::Vector3d to_world(const AxisVector& x, const std::vector<std::string>& ax
 struct Face {
   int object = -1;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< world, outward
-  double offset = 0.0;                                 ///< n.p <= offset is inside, m
-  int axis = -1;                                       ///< box: the face's world axis
+  double offset = 0.0;                                ///< n.p <= offset is inside, m
+  int axis = -1;                                      ///< box: the face's world axis
 };
 
 /// The face of the first present object that contains p (world, m), with the least depth (as the

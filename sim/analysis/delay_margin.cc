@@ -57,7 +57,12 @@ std::vector<std::pair<double, cd>> find_unit_crossings(const Evaluate& eval, dou
       for (int it = 0; it < 80; ++it) {
         const double m = std::sqrt(l * r);
         const double gm = std::abs(eval(m)[i]) - 1.0;
-        if ((gm > 0.0) == (gl > 0.0)) { l = m; gl = gm; } else { r = m; }
+        if ((gm > 0.0) == (gl > 0.0)) {
+          l = m;
+          gl = gm;
+        } else {
+          r = m;
+        }
         if (r / l - 1.0 < 1e-13) break;
       }
       const double fc = std::sqrt(l * r);
@@ -78,7 +83,10 @@ void frequency_range(const Eigen::VectorXcd& s_poles, double& lo, double& hi) {
     mn = std::min(mn, m);
     mx = std::max(mx, m);
   }
-  if (!(mx > 0.0)) { mn = 1.0; mx = 1.0; }
+  if (!(mx > 0.0)) {
+    mn = 1.0;
+    mx = 1.0;
+  }
   lo = mn * 1e-4;
   hi = mx * 1e3;
 }
@@ -104,7 +112,10 @@ DelayMargin continuous_delay_margin(const Eigen::MatrixXd& A, const Eigen::Matri
   const Eigen::Index n = A.rows();
   const Eigen::VectorXcd cl = closed_loop_poles(A, B, C);
   double scale = 1.0, worst = -std::numeric_limits<double>::infinity();
-  for (const cd& p : cl) { scale = std::max(scale, std::abs(p)); worst = std::max(worst, p.real()); }
+  for (const cd& p : cl) {
+    scale = std::max(scale, std::abs(p));
+    worst = std::max(worst, p.real());
+  }
   Eigen::VectorXcd all(2 * n);
   all << Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues(), cl;
   double lo = 0.0, hi = 0.0;
@@ -125,7 +136,10 @@ DelayMargin continuous_delay_margin(const Eigen::MatrixXd& A, const Eigen::Matri
     return r;
   }
   for (const Crossing& c : r.crossings) {
-    if (c.delay < r.margin) { r.margin = c.delay; r.frequency = c.frequency; }
+    if (c.delay < r.margin) {
+      r.margin = c.delay;
+      r.frequency = c.frequency;
+    }
   }
   r.kind = std::isfinite(r.margin) ? DelayMargin::Kind::kFinite : DelayMargin::Kind::kDelayIndependent;
   return r;
@@ -163,13 +177,17 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
     return r;
   }
   for (const Crossing& c : r.crossings) {
-    if (c.delay < r.margin) { r.margin = c.delay; r.frequency = c.frequency; }
+    if (c.delay < r.margin) {
+      r.margin = c.delay;
+      r.frequency = c.frequency;
+    }
   }
   r.kind = std::isfinite(r.margin) ? DelayMargin::Kind::kFinite : DelayMargin::Kind::kDelayIndependent;
   return r;
 }
 
-double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C, int n) {
+double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
+                                int n) {
   const Eigen::Index N = Phi.rows(), m = C.rows();
   if (n <= 0) {
     Eigen::VectorXcd z = closed_loop_poles(Phi, Gamma, C);

@@ -31,9 +31,9 @@ struct DelayMargin {
     kUnstableWithoutDelay,  ///< unstable already at T = 0 (margin = 0)
   };
   Kind kind = Kind::kDelayIndependent;
-  double margin = std::numeric_limits<double>::infinity();  ///< s
+  double margin = std::numeric_limits<double>::infinity();      ///< s
   double frequency = std::numeric_limits<double>::quiet_NaN();  ///< rad/s of the destabilizing root
-  std::vector<Crossing> crossings;  ///< every imaginary-axis crossing found, by frequency
+  std::vector<Crossing> crossings;                              ///< every imaginary-axis crossing found, by frequency
 };
 
 std::string kind_name(DelayMargin::Kind kind);
@@ -52,6 +52,7 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
 
 /// Largest |z| of the sampled loop closed through exactly n samples of delay (augmented
 /// shift-register model): < 1 means stable.
-double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C, int n);
+double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
+                                int n);
 
 }  // namespace mvdc::analysis

@@ -23,7 +23,8 @@ SourceMark file_mark(const std::string& file) { return SourceMark{std::make_shar
 
 std::string vec_text(const AxisVector& v, const std::vector<std::string>& names, const char* unit) {
   std::string s = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += fmt::format("{}{} = {:.6g}", i ? ", " : "", names[static_cast<std::size_t>(i)], v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    s += fmt::format("{}{} = {:.6g}", i ? ", " : "", names[static_cast<std::size_t>(i)], v[i]);
   return s + ") " + unit;
 }
 
@@ -41,9 +42,10 @@ int force_dead_time_samples(const LoopModel& m, const Graph& graph) {
       if (samples >= 0 && f.model.dead_time_samples != samples) {
         const GraphNode& g = graph.nodes()[static_cast<std::size_t>(v.graph_index)];
         fail(force_mark(*f.force, g), "nodes." + g.name + ".virtual_forces." + f.force->label,
-             fmt::format("the virtual forces read the sensed force through different dead times ({} and {} control periods): "
-                         "the loop has several delays; the analysis handles one (put the dead time on the sensor instead)",
-                         samples, f.model.dead_time_samples));
+             fmt::format(
+                 "the virtual forces read the sensed force through different dead times ({} and {} control periods): "
+                 "the loop has several delays; the analysis handles one (put the dead time on the sensor instead)",
+                 samples, f.model.dead_time_samples));
       }
       samples = f.model.dead_time_samples;
     }
@@ -64,7 +66,8 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   const int n = graph.axes();
 
   if (c.robot.type != "planar_2link" && c.robot.type != "urdf") {
-    fail(file_mark(c.source), "robot.type", fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
+    fail(file_mark(c.source), "robot.type",
+         fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
   }
   LoopModel m = read_loop_model(graph, c.control_period);
   m.substeps = c.physics_substeps;
@@ -78,7 +81,8 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   if (!c.events.empty()) out.notes.push_back("events are ignored: the objects present at t = 0 are the environment");
 
   std::vector<bool> world_in_task(3, false);
-  for (const auto& a : axes) if (world_component(a) >= 0) world_in_task[static_cast<std::size_t>(world_component(a))] = true;
+  for (const auto& a : axes)
+    if (world_component(a) >= 0) world_in_task[static_cast<std::size_t>(world_component(a))] = true;
 
   // 1. where the controller rests without contact; 2. the object and face it presses there
   const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
@@ -86,15 +90,18 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   const std::string target_path = target.params.path("position");
   auto free_eq = solve_static(m, std::nullopt);
   if (!free_eq) {
-    fail(target.mark, "nodes", "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
+    fail(
+        target.mark, "nodes",
+        "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
   }
   const auto face = face_containing(c.objects, to_world(free_eq->x, axes), world_in_task);
   if (!face) {
     fail(target_mark, target_path,
-         fmt::format("no contact at the operating point: without contact the controller comes to rest at {}, outside every "
-                     "object present at t = 0, so the force loop is open there and has no delay margin to compute "
-                     "(a force-controlled case needs its target inside the surface it presses)",
-                     vec_text(free_eq->x, axes, "m")));
+         fmt::format(
+             "no contact at the operating point: without contact the controller comes to rest at {}, outside every "
+             "object present at t = 0, so the force loop is open there and has no delay margin to compute "
+             "(a force-controlled case needs its target inside the surface it presses)",
+             vec_text(free_eq->x, axes, "m")));
   }
   const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
   const AxisVector nt = normal_on_axes(*face, axes);
@@ -106,20 +113,26 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   std::optional<Equilibrium> eq = solve_static(m, spring);
   constexpr int kMaxRounds = 8;
   for (int round = 0;; ++round) {
-    if (!eq) fail(target.mark, "nodes", "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
+    if (!eq)
+      fail(target.mark, "nodes",
+           "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
     if (!update_force_models(m, eq->force, proximity)) break;
     if (round == kMaxRounds) {
-      fail(target_mark, target_path,
-           fmt::format("no consistent operating point: the virtual forces' linear models keep changing at the equilibrium they "
-                       "produce (contact force {}); a switch that turns itself off there, e.g. a desired force below disable_below?",
-                       vec_text(eq->force, axes, "N")));
+      fail(
+          target_mark, target_path,
+          fmt::format(
+              "no consistent operating point: the virtual forces' linear models keep changing at the equilibrium they "
+              "produce (contact force {}); a switch that turns itself off there, e.g. a desired force below disable_below?",
+              vec_text(eq->force, axes, "N")));
     }
     eq = solve_static(m, spring);
   }
   for (const auto& note : m.notes) add_note(out.notes, note);
   for (const LinearNode& v : m.nodes)
     for (const ForceSlot& f : v.forces)
-      for (const auto& note : f.model.notes) add_note(out.notes, fmt::format("node {}: {}", graph.nodes()[static_cast<std::size_t>(v.graph_index)].name, note));
+      for (const auto& note : f.model.notes)
+        add_note(out.notes,
+                 fmt::format("node {}: {}", graph.nodes()[static_cast<std::size_t>(v.graph_index)].name, note));
 
   // 4. the operating point must really be in contact, on the face
   const Eigen::Vector3d p = to_world(eq->x, axes);
@@ -135,7 +148,8 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
       if (a == face->axis) continue;
       if (std::abs(p[a] - object.center[a]) > object.half_extents[a]) {
         fail(target_mark, target_path,
-             fmt::format("no contact at the operating point: the equilibrium {} lies beyond the edge of '{}'", vec_text(eq->x, axes, "m"), object.name));
+             fmt::format("no contact at the operating point: the equilibrium {} lies beyond the edge of '{}'",
+                         vec_text(eq->x, axes, "m"), object.name));
       }
     }
   }
@@ -169,7 +183,8 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
     for (const LinearNode& v : m.nodes) {
       for (const ForceSlot& f : v.forces) {
         const ForceLinearModel& fm = f.model;
-        sensed = sensed || fm.Ds.col(a).cwiseAbs().sum() > 0.0 || (fm.states() && (fm.C * fm.Bs).col(a).cwiseAbs().sum() > 0.0);
+        sensed = sensed || fm.Ds.col(a).cwiseAbs().sum() > 0.0 ||
+                 (fm.states() && (fm.C * fm.Bs).col(a).cwiseAbs().sum() > 0.0);
       }
     }
     out.force_loop_axis[static_cast<std::size_t>(a)] = sensed && nt[a] != 0.0;

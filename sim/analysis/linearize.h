@@ -19,20 +19,20 @@
 namespace mvdc::analysis {
 
 struct OperatingPoint {
-  AxisVector tool_position;     ///< m, task axes
-  JointVector joint_positions;  ///< rad
-  AxisVector contact_force;     ///< N, environment on the tool, task axes
-  std::string object;           ///< the object touched
-  AxisVector normal;            ///< contact normal on the task axes (outward, unit)
-  double penetration = 0.0;     ///< m
+  AxisVector tool_position;              ///< m, task axes
+  JointVector joint_positions;           ///< rad
+  AxisVector contact_force;              ///< N, environment on the tool, task axes
+  std::string object;                    ///< the object touched
+  AxisVector normal;                     ///< contact normal on the task axes (outward, unit)
+  double penetration = 0.0;              ///< m
   Eigen::MatrixXd inverse_task_inertia;  ///< J M^-1 J^T, 1/kg
 };
 
 struct LinearizedCase {
   std::string source, case_name;
   std::vector<std::string> axis_names;
-  double control_period = 0.0;  ///< s
-  double dead_time = 0.0;       ///< s, the configured loop dead time (sensor + virtual-force dead time)
+  double control_period = 0.0;        ///< s
+  double dead_time = 0.0;             ///< s, the configured loop dead time (sensor + virtual-force dead time)
   double sensor_time_constant = 0.0;  ///< s, 0 = no low-pass
   OperatingPoint op;
   LinearLoop loop;

@@ -13,8 +13,8 @@ using Eigen::VectorXd;
 struct Layout {
   int size = 0;
   int x = 0, v = 0, sensor = -1;
-  std::vector<int> e, de;                 // per node
-  std::vector<std::vector<int>> force;    // per node, per force: its first state
+  std::vector<int> e, de;               // per node
+  std::vector<std::vector<int>> force;  // per node, per force: its first state
 };
 
 Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of, std::vector<std::string>* names,
@@ -43,7 +43,8 @@ Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of,
         const int axis = f.model.state_axis[static_cast<std::size_t>(k)];
         if (axis_of) axis_of->push_back(axis);
         if (names) {
-          names->push_back(fmt::format("{}.{}.{}{}", g.name, f.force->label, f.model.state_names[static_cast<std::size_t>(k)],
+          names->push_back(fmt::format("{}.{}.{}{}", g.name, f.force->label,
+                                       f.model.state_names[static_cast<std::size_t>(k)],
                                        axis >= 0 ? "." + axes[static_cast<std::size_t>(axis)] : std::to_string(k)));
         }
       }
@@ -55,7 +56,8 @@ Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of,
 }
 
 // Each node's relative and absolute motion (deviations; the target is fixed).
-void chain_motion(const LoopModel& m, const Layout& l, const VectorXd& X, std::vector<AxisVector>& pos, std::vector<AxisVector>& vel) {
+void chain_motion(const LoopModel& m, const Layout& l, const VectorXd& X, std::vector<AxisVector>& pos,
+                  std::vector<AxisVector>& vel) {
   const int n = m.n;
   pos.resize(m.nodes.size());
   vel.resize(m.nodes.size());
@@ -173,7 +175,8 @@ LinearLoop loop_matrices(const LoopModel& m, const Graph& graph, const std::vect
       loop.A.col(j) = derivative(m, l, VectorXd::Unit(N, j), zero_u, &y);
       loop.C.col(j) = y;
     }
-    for (int j = 0; j < n; ++j) loop.B.col(j) = derivative(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
+    for (int j = 0; j < n; ++j)
+      loop.B.col(j) = derivative(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
   }
   {
     const Layout l = make_layout(m, true, nullptr, nullptr, axes, graph);
@@ -185,7 +188,8 @@ LinearLoop loop_matrices(const LoopModel& m, const Graph& graph, const std::vect
       loop.Phi.col(j) = step(m, l, VectorXd::Unit(N, j), zero_u, &y);
       loop.Cd.col(j) = y;
     }
-    for (int j = 0; j < n; ++j) loop.Gamma.col(j) = step(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
+    for (int j = 0; j < n; ++j)
+      loop.Gamma.col(j) = step(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
   }
   return loop;
 }

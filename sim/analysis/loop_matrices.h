@@ -15,10 +15,10 @@ namespace mvdc::analysis {
 /// u is the (delayed) force entering the sensor's low-pass, y the true contact-force deviation;
 /// closed by u(t) = y(t - T).
 struct LinearLoop {
-  Eigen::MatrixXd A, B, C;              ///< continuous time
-  Eigen::MatrixXd Phi, Gamma, Cd;       ///< one control period of the sampled loop, u[k] = y[k - n]
-  std::vector<int> state_axis;          ///< continuous states: task axis of each (-1: none)
-  std::vector<std::string> state_names; ///< continuous states
+  Eigen::MatrixXd A, B, C;               ///< continuous time
+  Eigen::MatrixXd Phi, Gamma, Cd;        ///< one control period of the sampled loop, u[k] = y[k - n]
+  std::vector<int> state_axis;           ///< continuous states: task axis of each (-1: none)
+  std::vector<std::string> state_names;  ///< continuous states
 };
 
 /// The loop matrices of the model (node names from the graph, axis names for the state names).

@@ -15,19 +15,22 @@ namespace {
 }
 
 bool same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return a.rows() == b.rows() && a.cols() == b.cols() && (a.size() == 0 || (a - b).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + a.cwiseAbs().maxCoeff()));
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         (a.size() == 0 || (a - b).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + a.cwiseAbs().maxCoeff()));
 }
 
 bool same(const ForceLinearModel& a, const ForceLinearModel& b) {
-  return a.dead_time_samples == b.dead_time_samples && a.state_axis == b.state_axis && same(a.A, b.A) && same(a.Bs, b.Bs) &&
-         same(a.Bv, b.Bv) && same(a.C, b.C) && same(a.Ds, b.Ds) && same(a.Dv, b.Dv) && same(a.Ad, b.Ad) && same(a.Bsd, b.Bsd) &&
-         same(a.Bvd, b.Bvd) && same(a.c, b.c) && same(a.cd, b.cd) && same(a.f0, b.f0);
+  return a.dead_time_samples == b.dead_time_samples && a.state_axis == b.state_axis && same(a.A, b.A) &&
+         same(a.Bs, b.Bs) && same(a.Bv, b.Bv) && same(a.C, b.C) && same(a.Ds, b.Ds) && same(a.Dv, b.Dv) &&
+         same(a.Ad, b.Ad) && same(a.Bsd, b.Bsd) && same(a.Bvd, b.Bvd) && same(a.c, b.c) && same(a.cd, b.cd) &&
+         same(a.f0, b.f0);
 }
 
 std::string cannot_linearise(const std::string& what, const std::string& type, const std::string& node) {
-  return fmt::format("cannot linearise {} (node {}): {} declares no linear model, so the stability analysis cannot see into it "
-                     "(a type declares one through linear_model(), docs/analysis.md)",
-                     type, node, what);
+  return fmt::format(
+      "cannot linearise {} (node {}): {} declares no linear model, so the stability analysis cannot see into it "
+      "(a type declares one through linear_model(), docs/analysis.md)",
+      type, node, what);
 }
 
 }  // namespace
@@ -52,13 +55,17 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
     const auto model = g.impl->linear_model();
     if (!model) fail(g.mark, path + ".type", cannot_linearise("its type", g.type, g.name));
     if (g.axes() != m.n) {
-      fail(g.mark, path + ".axes",
-           fmt::format("node '{}' acts on a subset of the graph's axes; the stability analysis linearizes nodes on all axes only", g.name));
+      fail(
+          g.mark, path + ".axes",
+          fmt::format(
+              "node '{}' acts on a subset of the graph's axes; the stability analysis linearizes nodes on all axes only",
+              g.name));
     }
     for (const auto& note : model->notes) m.notes.push_back(fmt::format("node {}: {}", g.name, note));
     switch (model->kind) {
       case NodeLinearModel::Kind::kFixedPoint:
-        if (!g.forces.empty()) fail(g.mark, path, fmt::format("node '{}' is a fixed point with virtual forces", g.name));
+        if (!g.forces.empty())
+          fail(g.mark, path, fmt::format("node '{}' is a fixed point with virtual forces", g.name));
         model_index[i] = -1;
         continue;
       case NodeLinearModel::Kind::kTaskImpedance:
@@ -79,14 +86,17 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
     for (const GraphForce& f : g.forces) {
       const ForceOperatingPoint at{AxisVector::Zero(m.n), no_reading, dt, nullptr};
       auto fm = f.impl->linear_model(at);
-      if (!fm) fail(force_mark(f, g), path + ".virtual_forces." + f.label, cannot_linearise("virtual force '" + f.label + "'", f.type, g.name));
+      if (!fm)
+        fail(force_mark(f, g), path + ".virtual_forces." + f.label,
+             cannot_linearise("virtual force '" + f.label + "'", f.type, g.name));
       v.forces.push_back(ForceSlot{&f, std::move(*fm)});
     }
     model_index[i] = static_cast<int>(m.nodes.size());
     m.nodes.push_back(std::move(v));
   }
   if (command_nodes == 0) {
-    fail(SourceMark{std::make_shared<const std::string>(graph.source()), 0, 0}, "nodes", "the graph has no impedance node: no loop to analyse");
+    fail(SourceMark{std::make_shared<const std::string>(graph.source()), 0, 0}, "nodes",
+         "the graph has no impedance node: no loop to analyse");
   }
   // the target at the root of the impedance's chain
   int g = m.leaf >= 0 ? m.nodes[static_cast<std::size_t>(m.leaf)].graph_index : -1;
@@ -94,7 +104,8 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
     for (std::size_t i = 0; i < graph.nodes().size(); ++i)
       if (graph.nodes()[i].role == NodeRole::kCommand) g = graph.nodes()[i].reference;
   }
-  while (graph.nodes()[static_cast<std::size_t>(g)].reference >= 0) g = graph.nodes()[static_cast<std::size_t>(g)].reference;
+  while (graph.nodes()[static_cast<std::size_t>(g)].reference >= 0)
+    g = graph.nodes()[static_cast<std::size_t>(g)].reference;
   m.target_graph_index = g;
   m.X0 = graph.nodes()[static_cast<std::size_t>(g)].impl->linear_model()->position;
   return m;

@@ -29,10 +29,10 @@ struct LinearNode {
 };
 
 struct LoopModel {
-  int n = 0;          ///< task axes
-  double dt = 0.0;    ///< control period, s
-  int substeps = 1;   ///< physics steps per period
-  AxisVector X0;      ///< the target at the root of the impedance's chain, m
+  int n = 0;         ///< task axes
+  double dt = 0.0;   ///< control period, s
+  int substeps = 1;  ///< physics steps per period
+  AxisVector X0;     ///< the target at the root of the impedance's chain, m
   int target_graph_index = -1;
   std::vector<LinearNode> nodes;  ///< evaluation order
   int leaf = -1;                  ///< the impedance's reference, index into nodes (-1: the target)

@@ -62,19 +62,23 @@ SimulatedVerdict judge_oscillation(const JudgedRun& run, const OscillationCriter
   const double sign = run.desired_force < 0.0 ? -1.0 : 1.0;
   // the window: from the first contact (and after any event still disturbing it) to the next event
   std::size_t contact = n;
-  for (std::size_t i = 0; i < n && contact == n; ++i) if (sign * s.force[i] > 0.0) contact = i;
+  for (std::size_t i = 0; i < n && contact == n; ++i)
+    if (sign * s.force[i] > 0.0) contact = i;
   if (contact == n) {
     v.reason = "no contact in the run";
     return v;
   }
   double from = s.t[contact];
-  for (const EventInterval& e : run.events) if (e.from <= from && e.to >= from) from = e.to + period;
+  for (const EventInterval& e : run.events)
+    if (e.from <= from && e.to >= from) from = e.to + period;
   double to = end;
-  for (const EventInterval& e : run.events) if (e.from > from) to = std::min(to, e.from);
+  for (const EventInterval& e : run.events)
+    if (e.from > from) to = std::min(to, e.from);
   v.window_from = from;
   v.window_to = to;
   if (to - from < k.min_window) {
-    v.reason = fmt::format("the window in contact without events, {:.3f}..{:.3f} s, is shorter than {:g} s", from, to, k.min_window);
+    v.reason = fmt::format("the window in contact without events, {:.3f}..{:.3f} s, is shorter than {:g} s", from, to,
+                           k.min_window);
     return v;
   }
   // the noise floor: free motion before the contact, after the sensor's dead time, before any event
@@ -82,8 +86,9 @@ SimulatedVerdict judge_oscillation(const JudgedRun& run, const OscillationCriter
   for (const EventInterval& e : run.events) noise_to = std::min(noise_to, e.from);
   const double noise_from = run.dead_time + period;
   if (noise_to - noise_from < k.min_noise_window) {
-    v.reason = fmt::format("{:.3f} s of free motion before contact: at least {:g} s are needed to measure the noise floor",
-                           std::max(0.0, noise_to - noise_from), k.min_noise_window);
+    v.reason =
+        fmt::format("{:.3f} s of free motion before contact: at least {:g} s are needed to measure the noise floor",
+                    std::max(0.0, noise_to - noise_from), k.min_noise_window);
     return v;
   }
   const double noise = spread(s, noise_from, noise_to).variance;
@@ -98,7 +103,8 @@ SimulatedVerdict judge_oscillation(const JudgedRun& run, const OscillationCriter
     if (sign * s.force[i - 1] > 0.0 && !(sign * s.force[i] > 0.0)) ++openings_late;
   }
   if (!touches_late) {
-    v.reason = fmt::format("the tool is out of contact over the last third of the window ({:.3f}..{:.3f} s)", to - third, to);
+    v.reason =
+        fmt::format("the tool is out of contact over the last third of the window ({:.3f}..{:.3f} s)", to - third, to);
     return v;
   }
   auto envelope = [&](double a, double b) { return std::sqrt(std::max(0.0, spread(s, a, b).variance - noise)); };
@@ -109,10 +115,12 @@ SimulatedVerdict judge_oscillation(const JudgedRun& run, const OscillationCriter
   const bool not_decaying = v.late_envelope >= k.growth_ratio * v.earlier_envelope;
   // a limit cycle: the oscillation grew until the (unilateral) contact opens; its amplitude wanders
   const bool bouncing = openings_late > 0;
-  v.kind = above_floor && (not_decaying || bouncing) ? SimulatedVerdict::Kind::kUnstable : SimulatedVerdict::Kind::kStable;
+  v.kind =
+      above_floor && (not_decaying || bouncing) ? SimulatedVerdict::Kind::kUnstable : SimulatedVerdict::Kind::kStable;
   if (v.unstable()) {
-    v.reason = fmt::format("envelope {:.4g} N in the last third, {:.4g} N before (floor {:.4g} N){}", v.late_envelope, v.earlier_envelope,
-                           floor, bouncing ? fmt::format("; the contact opens {} times there", openings_late) : std::string());
+    v.reason = fmt::format("envelope {:.4g} N in the last third, {:.4g} N before (floor {:.4g} N){}", v.late_envelope,
+                           v.earlier_envelope, floor,
+                           bouncing ? fmt::format("; the contact opens {} times there", openings_late) : std::string());
   }
   return v;
 }

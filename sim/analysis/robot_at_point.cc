@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "sim/analysis/contact_face.h"
 #include "sim/planar_arm.h"
@@ -38,7 +38,9 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   const Eigen::Vector3d offset = c.robot.urdf.tool_offset;
   if (!c.robot.initial_joint_positions) throw std::invalid_argument("a urdf robot needs initial_joint_positions");
   JointVector q = *c.robot.initial_joint_positions;
-  auto tool_point = [&](const JointVector& qq) { return Eigen::Vector3d(chain.tool_link_pose(qq) * offset); };  // base-link frame
+  auto tool_point = [&](const JointVector& qq) {
+    return Eigen::Vector3d(chain.tool_link_pose(qq) * offset);
+  };  // base-link frame
   const Eigen::Matrix3d R0 = chain.tool_link_pose(q).linear();
   Eigen::Vector3d goal = tool_point(q);
   const Eigen::Vector3d base = c.robot.urdf.base_position;
@@ -64,7 +66,9 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
     const Eigen::VectorXd dq = J.transpose() * JJt.partialPivLu().solve(Eigen::VectorXd(err));
     q += dq;
   }
-  if (err_norm > 1e-7) throw std::runtime_error(fmt::format("no pose of the arm puts the tool there with the start orientation (residual {:.3g})", err_norm));
+  if (err_norm > 1e-7)
+    throw std::runtime_error(
+        fmt::format("no pose of the arm puts the tool there with the start orientation (residual {:.3g})", err_norm));
   const Eigen::Vector3d p = tool_point(q);
   const auto J6 = chain.jacobian(q, p);
   Eigen::MatrixXd Jt(static_cast<Eigen::Index>(axes.size()), chain.dof());
@@ -78,8 +82,10 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   // 2 N*m*s/rad on the Panda) mapped to the task space overdamps the model (zeta = 3: 71 ms
   // predicted against about 32 ms simulated), because the oscillation's speed is far beyond the
   // steep part of the friction curve.
-  if (c.robot.urdf.friction) r.notes.push_back("joint friction is left out (a Coulomb-like torque, not linear at rest)");
-  r.notes.push_back("the URDF arm's task-space inertia is taken at the operating pose; its null-space motion is left out");
+  if (c.robot.urdf.friction)
+    r.notes.push_back("joint friction is left out (a Coulomb-like torque, not linear at rest)");
+  r.notes.push_back(
+      "the URDF arm's task-space inertia is taken at the operating pose; its null-space motion is left out");
   return r;
 }
 
@@ -98,7 +104,8 @@ Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2) {
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes) {
   if (c.robot.type == "planar_2link") return planar_at(c, tool);
   if (c.robot.type == "urdf") return urdf_at(c, tool, axes);
-  throw std::invalid_argument(fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
+  throw std::invalid_argument(
+      fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
 }
 
 }  // namespace mvdc::analysis

@@ -14,8 +14,8 @@
 namespace mvdc::analysis {
 
 struct RobotAtPoint {
-  JointVector q;                          ///< rad (m for prismatic joints)
-  Eigen::MatrixXd inverse_task_inertia;   ///< J M^-1 J^T on the task axes, 1/kg
+  JointVector q;                         ///< rad (m for prismatic joints)
+  Eigen::MatrixXd inverse_task_inertia;  ///< J M^-1 J^T on the task axes, 1/kg
   /// The robot's own task-space damping, N*s/m (zero for both arms: joint friction is left out).
   Eigen::MatrixXd task_damping;
   std::vector<std::string> notes;

@@ -14,8 +14,8 @@
 
 #include "sim/analysis/analyze.h"
 #include "sim/runner/atomic_file.h"
-#include "sim/runner/plot.h"
 #include "sim/runner/closed_loop.h"
+#include "sim/runner/plot.h"
 #include "sim/runner/shard_file.h"
 
 namespace mvdc::analysis {
@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 using sim::write_file_atomically;
 
 ConfigError argument_error(const std::string& flag, const std::string& argument, const std::string& message) {
-  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(flag + " " + argument), 1, 1}, "", message}});
+  return ConfigError(
+      {Diagnostic{SourceMark{std::make_shared<const std::string>(flag + " " + argument), 1, 1}, "", message}});
 }
 
 std::string quoted(const std::string& s) {
@@ -37,8 +38,9 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-bool draw_stability_map(const std::string& param_path, const std::vector<std::string>& values, const std::vector<double>& delays,
-                        const std::vector<MapCell>& cells, bool simulated, const std::string& png, std::string& note) {
+bool draw_stability_map(const std::string& param_path, const std::vector<std::string>& values,
+                        const std::vector<double>& delays, const std::vector<MapCell>& cells, bool simulated,
+                        const std::string& png, std::string& note) {
   if (!sim::gnuplot_available()) {
     note = "gnuplot is not installed (apt-get install gnuplot-nox); no PNG";
     return false;
@@ -61,7 +63,8 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
     }
     grid += "\n";
     const double m = cell(i, 0).margin;
-    pred += std::isfinite(m) ? fmt::format("{} {}\n", i, std::min(m * 1e3, top * 1.05)) : fmt::format("{} {}\n", i, top * 1.05);
+    pred += std::isfinite(m) ? fmt::format("{} {}\n", i, std::min(m * 1e3, top * 1.05))
+                             : fmt::format("{} {}\n", i, top * 1.05);
     if (simulated) {
       for (std::size_t j = 0; j < nd; ++j) {
         if (!cell(i, j).verdict.unstable()) continue;
@@ -75,10 +78,11 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
   write_file_atomically(base + ".grid", grid);
   write_file_atomically(base + ".pred", pred);
   std::string script = "set terminal pngcairo noenhanced size 760,620 font 'Sans,10'\nset output out\n";
-  script += fmt::format("set title {}\n", quoted(fmt::format("stability map: {} vs force-sensor dead time", param_path)));
+  script +=
+      fmt::format("set title {}\n", quoted(fmt::format("stability map: {} vs force-sensor dead time", param_path)));
   script += fmt::format("set xlabel {}\nset ylabel 'dead time T (ms)'\n", quoted(param_path));
-  script += fmt::format("set xrange [-0.5:{}]\nset yrange [{}:{}]\n", static_cast<double>(nv) - 0.5, delays.front() * 1e3 - half_step,
-                        delays.back() * 1e3 + half_step);
+  script += fmt::format("set xrange [-0.5:{}]\nset yrange [{}:{}]\n", static_cast<double>(nv) - 0.5,
+                        delays.front() * 1e3 - half_step, delays.back() * 1e3 + half_step);
   script += "set xtics (";
   for (std::size_t i = 0; i < nv; ++i) script += fmt::format("{}{} {}", i ? ", " : "", quoted(values[i]), i);
   script += ")\n";
@@ -86,19 +90,28 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
   // the key in its own band under the x label, one entry per line (gnuplot's `below` key can
   // overlap the label)
   const int entries = simulated ? 5 : 1;
-  script += fmt::format("set bmargin {}\nset key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3\n", 4 + entries);
+  script += fmt::format("set bmargin {}\nset key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3\n",
+                        4 + entries);
   script += fmt::format("plot {} using 1:2:3 with image notitle, ", quoted(base + ".grid"));
-  script += fmt::format("{} using 1:2 with linespoints lw 2 pt 7 lc 'black' title 'predicted margin (shaded: predicted stable / unstable)'", quoted(base + ".pred"));
+  script += fmt::format(
+      "{} using 1:2 with linespoints lw 2 pt 7 lc 'black' title 'predicted margin (shaded: predicted stable / unstable)'",
+      quoted(base + ".pred"));
   if (simulated) {
     write_file_atomically(base + ".ss", sim_stable.empty() ? "nan nan\n" : sim_stable);
     write_file_atomically(base + ".su", sim_unstable.empty() ? "nan nan\n" : sim_unstable);
     write_file_atomically(base + ".sb", sim_boundary.empty() ? "nan nan\n" : sim_boundary);
     write_file_atomically(base + ".sn", sim_unjudged.empty() ? "nan nan\n" : sim_unjudged);
-    script += fmt::format(", {} using 1:2 with points pt 6 ps 1.2 lc 'dark-green' title 'simulated, envelope growth: decays'", quoted(base + ".ss"));
-    script += fmt::format(", {} using 1:2 with points pt 2 ps 1.2 lc 'red' title 'simulated, envelope growth: grows or persists'",
-                          quoted(base + ".su"));
-    script += fmt::format(", {} using 1:2 with points pt 1 ps 1.2 lc 'gray40' title 'simulated: cannot judge (see the CSV)'", quoted(base + ".sn"));
-    script += fmt::format(", {} using 1:2 with linespoints lw 2 dt 2 pt 5 lc 'red' title 'simulated boundary'", quoted(base + ".sb"));
+    script +=
+        fmt::format(", {} using 1:2 with points pt 6 ps 1.2 lc 'dark-green' title 'simulated, envelope growth: decays'",
+                    quoted(base + ".ss"));
+    script += fmt::format(
+        ", {} using 1:2 with points pt 2 ps 1.2 lc 'red' title 'simulated, envelope growth: grows or persists'",
+        quoted(base + ".su"));
+    script +=
+        fmt::format(", {} using 1:2 with points pt 1 ps 1.2 lc 'gray40' title 'simulated: cannot judge (see the CSV)'",
+                    quoted(base + ".sn"));
+    script += fmt::format(", {} using 1:2 with linespoints lw 2 dt 2 pt 5 lc 'red' title 'simulated boundary'",
+                          quoted(base + ".sb"));
   }
   script += "\n";
   write_file_atomically(base + ".gp", script);
@@ -126,7 +139,8 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
   return true;
 }
 
-SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const OscillationCriterion& criterion, const std::atomic<bool>* cancel) {
+SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const OscillationCriterion& criterion,
+                                    const std::atomic<bool>* cancel) {
   sim::ClosedLoop loop(c);
   if (!loop.run(cancel)) {
     SimulatedVerdict v;
@@ -146,8 +160,10 @@ SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const Oscillatio
 std::vector<double> parse_delay_range(const std::string& argument) {
   double from = 0.0, to = 0.0, step = 0.0;
   char extra = 0;
-  if (std::sscanf(argument.c_str(), "%lf:%lf:%lf%c", &from, &to, &step, &extra) != 3 || !(step > 0.0) || from < 0.0 || to < from) {
-    throw argument_error("--delay", argument, "expected FROM:TO:STEP in s with 0 <= FROM <= TO and STEP > 0, e.g. 0:0.04:0.002");
+  if (std::sscanf(argument.c_str(), "%lf:%lf:%lf%c", &from, &to, &step, &extra) != 3 || !(step > 0.0) || from < 0.0 ||
+      to < from) {
+    throw argument_error("--delay", argument,
+                         "expected FROM:TO:STEP in s with 0 <= FROM <= TO and STEP > 0, e.g. 0:0.04:0.002");
   }
   std::vector<double> out;
   const long count = std::lround(std::floor((to - from) / step + 1e-9)) + 1;
@@ -157,17 +173,22 @@ std::vector<double> parse_delay_range(const std::string& argument) {
 }
 
 std::string stability_map_csv(const std::string& param_path, const std::vector<MapCell>& cells, bool header) {
-  std::string out = !header ? std::string() : fmt::format("{},dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,criterion,simulated_verdict,"
-                                            "window_from_s,window_to_s,noise_floor_N,earlier_envelope_N,late_envelope_N\n",
-                                param_path.find(',') != std::string::npos ? "\"" + param_path + "\"" : param_path);
+  std::string out =
+      !header
+          ? std::string()
+          : fmt::format(
+                "{},dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,criterion,simulated_verdict,"
+                "window_from_s,window_to_s,noise_floor_N,earlier_envelope_N,late_envelope_N\n",
+                param_path.find(',') != std::string::npos ? "\"" + param_path + "\"" : param_path);
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string(v > 0 ? "inf" : ""); };
   for (const MapCell& c : cells) {
     const SimulatedVerdict& v = c.verdict;
-    out += fmt::format("{},{},{},{},{},{},", c.value.find(',') != std::string::npos ? "\"" + c.value + "\"" : c.value, num(c.dead_time),
-                       num(c.margin), num(c.continuous_margin), c.predicted_stable ? 1 : 0, c.simulated ? 1 : 0);
+    out += fmt::format("{},{},{},{},{},{},", c.value.find(',') != std::string::npos ? "\"" + c.value + "\"" : c.value,
+                       num(c.dead_time), num(c.margin), num(c.continuous_margin), c.predicted_stable ? 1 : 0,
+                       c.simulated ? 1 : 0);
     if (c.simulated) {
-      out += fmt::format("{},{},{},{},{},{},{}\n", kOscillationCriterionName, verdict_name(v.kind), num(v.window_from), num(v.window_to),
-                         num(v.noise_floor), num(v.earlier_envelope), num(v.late_envelope));
+      out += fmt::format("{},{},{},{},{},{},{}\n", kOscillationCriterionName, verdict_name(v.kind), num(v.window_from),
+                         num(v.window_to), num(v.noise_floor), num(v.earlier_envelope), num(v.late_envelope));
     } else {
       out += ",,,,,,\n";
     }
@@ -247,17 +268,19 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
   if (o.delays.empty()) throw argument_error("--delay", "", "no dead times");
   const double cell_count = static_cast<double>(o.param.values.size()) * static_cast<double>(o.delays.size());
   if (cell_count > static_cast<double>(sim::kMaxSweepRuns)) {
-    throw argument_error("--param", o.param.shown().substr(8),
-                         fmt::format("{} values x {} dead times = {:.4g} cells; a map has at most {} (each cell is loaded and "
-                                     "validated before the first is simulated)",
-                                     o.param.values.size(), o.delays.size(), cell_count, sim::kMaxSweepRuns));
+    throw argument_error(
+        "--param", o.param.shown().substr(8),
+        fmt::format("{} values x {} dead times = {:.4g} cells; a map has at most {} (each cell is loaded and "
+                    "validated before the first is simulated)",
+                    o.param.values.size(), o.delays.size(), cell_count, sim::kMaxSweepRuns));
   }
   std::vector<std::string> cases = o.scenario.cases.empty() ? sim::scenario_case_names(scenario) : o.scenario.cases;
   const std::string case_name = cases.front();
   const std::size_t nd = o.delays.size();
   const long total = static_cast<long>(o.param.values.size() * nd);
   if (o.shards > total) {
-    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards), fmt::format("the map has {} cells: at most {} shards", total, total));
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
+                         fmt::format("the map has {} cells: at most {} shards", total, total));
   }
   const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, total);
   const YAML::Node study = map_study(scenario, o, case_name);
@@ -278,9 +301,10 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
     for (double T : o.delays) {
       const double samples = T / period;
       if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
-        throw argument_error("--delay", o.delay_argument,
-                             fmt::format("{:g} s is not a multiple of the control period {:g} s: FROM and STEP must be multiples of it",
-                                         T, period));
+        throw argument_error(
+            "--delay", o.delay_argument,
+            fmt::format("{:g} s is not a multiple of the control period {:g} s: FROM and STEP must be multiples of it",
+                        T, period));
       }
     }
     const AnalysisReport r = analyze_case(loaded.front());
@@ -320,9 +344,10 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
         const std::size_t finished = ++done;
         if (o.progress) {
           std::lock_guard<std::mutex> lock(mutex);
-          if (::isatty(STDERR_FILENO) || finished == to_run.size() || finished % std::max<std::size_t>(1, to_run.size() / 10) == 0)
-            std::fprintf(stderr, "%s  simulated %zu/%zu cells%s", ::isatty(STDERR_FILENO) ? "\r" : "", finished, to_run.size(),
-                         ::isatty(STDERR_FILENO) && finished != to_run.size() ? "" : "\n");
+          if (::isatty(STDERR_FILENO) || finished == to_run.size() ||
+              finished % std::max<std::size_t>(1, to_run.size() / 10) == 0)
+            std::fprintf(stderr, "%s  simulated %zu/%zu cells%s", ::isatty(STDERR_FILENO) ? "\r" : "", finished,
+                         to_run.size(), ::isatty(STDERR_FILENO) && finished != to_run.size() ? "" : "\n");
         }
       }
     };

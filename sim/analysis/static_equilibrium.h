@@ -10,15 +10,15 @@
 namespace mvdc::analysis {
 
 struct Equilibrium {
-  AxisVector x;                            ///< tool, m
-  std::vector<AxisVector> e;               ///< per model node: e = x - x_ref, m
-  AxisVector force;                        ///< environment on the tool, N
+  AxisVector x;                                           ///< tool, m
+  std::vector<AxisVector> e;                              ///< per model node: e = x - x_ref, m
+  AxisVector force;                                       ///< environment on the tool, N
   std::vector<std::vector<Eigen::VectorXd>> force_state;  ///< per node, per force: its state z
 };
 
 /// The contact: force = Ke * normal * (offset - normal . x) (a face pressed), or none.
 struct ContactSpring {
-  AxisVector normal;   ///< on the task axes, outward
+  AxisVector normal;  ///< on the task axes, outward
   double offset = 0.0;
   double stiffness = 0.0;  ///< N/m
 };

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
@@ -80,7 +80,9 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
         auto cases = mvdc::sim::load_scenario(file, options);
         report_warnings(warnings, werror);
         std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case" : " cases")
-                  << (warnings.empty() ? ")\n" : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
+                  << (warnings.empty()
+                          ? ")\n"
+                          : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
       } else {
         auto graph = load_graph_with_sets(file, sets);
         std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
@@ -97,11 +99,13 @@ int print_graph(const std::string& file, const std::vector<std::string>& sets, b
   if (is_scenario(file)) {
     const mvdc::ConfigNode root = mvdc::load_yaml_file(file);
     const auto controller = root.find("controller");
-    const std::string hint = controller && controller->is_scalar()
-                                 ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
-                                 : std::string(" (mvdc validate checks a scenario)");
-    throw mvdc::ConfigError({mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
-                                              "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
+    const std::string hint =
+        controller && controller->is_scalar()
+            ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
+            : std::string(" (mvdc validate checks a scenario)");
+    throw mvdc::ConfigError(
+        {mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
+                          "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
   }
   auto graph = load_graph_with_sets(file, sets);
   std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
@@ -121,7 +125,8 @@ std::string default_out_dir(const std::string& scenario) {
 }
 
 double metric(const mvdc::sim::Metrics& m, const std::string& name) {
-  for (const auto& [k, v] : m) if (k == name) return v;
+  for (const auto& [k, v] : m)
+    if (k == name) return v;
   return std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -165,12 +170,14 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   std::vector<mvdc::sim::ComparisonTrace> traces;
   const bool comparison = loaded.size() > 1 && !no_plot && loaded.front().outputs.plot && loaded.front().outputs.trace;
   const auto& metrics_spec = loaded.front().metrics;
-  const std::string force_axis = metrics_spec.axis >= 0 ? loaded.front().graph->axis_names()[static_cast<std::size_t>(metrics_spec.axis)] : "z";
+  const std::string force_axis =
+      metrics_spec.axis >= 0 ? loaded.front().graph->axis_names()[static_cast<std::size_t>(metrics_spec.axis)] : "z";
   // each case's plot is drawn while the next case runs (gnuplot is its own process), two at a time
   mvdc::sim::PlotQueue plots(2);
   std::size_t width = 16;  // the case column fits the longest name
   for (const auto& c : loaded) width = std::max(width, c.name.size());
-  fmt::print("{:<{}} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", width, "peak [N]", "settle [s]", "ss err [N]", "ripple [N]", "late p-p");
+  fmt::print("{:<{}} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", width, "peak [N]", "settle [s]", "ss err [N]",
+             "ripple [N]", "late p-p");
   std::vector<std::string> failures;
   for (const auto& c : loaded) {
     mvdc::sim::RunOptions ro;
@@ -195,9 +202,10 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
       return kExitInterrupted;
     }
     if (!result.plot_note.empty() && !no_plot) std::cerr << "  " << c.name << ": " << result.plot_note << '\n';
-    fmt::print("{:<{}} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, width, metric(result.metrics, "peak_force"),
-               metric(result.metrics, "settling_time"), metric(result.metrics, "steady_state_error"),
-               metric(result.metrics, "ripple"), metric(result.metrics, "late_ripple"));
+    fmt::print("{:<{}} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, width,
+               metric(result.metrics, "peak_force"), metric(result.metrics, "settling_time"),
+               metric(result.metrics, "steady_state_error"), metric(result.metrics, "ripple"),
+               metric(result.metrics, "late_ripple"));
     std::fflush(stdout);
     traces.push_back({c.name, force.take()});
     mvdc::sim::SweepRun row;
@@ -210,15 +218,17 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
     // the finished cases' table under a name that cannot pass for the whole run's
     const std::string partial = (fs::path(out_dir) / "summary.partial.csv").string();
     mvdc::sim::write_file_atomically(partial, mvdc::sim::sweep_summary_csv({}, rows, true));
-    std::cerr << fmt::format("mvdc: {} of {} cases failed; the {} finished case{} are in {}\n", failures.size(), loaded.size(),
-                             rows.size(), rows.size() == 1 ? "" : "s", partial);
+    std::cerr << fmt::format("mvdc: {} of {} cases failed; the {} finished case{} are in {}\n", failures.size(),
+                             loaded.size(), rows.size(), rows.size() == 1 ? "" : "s", partial);
     return 1;
   }
-  mvdc::sim::write_file_atomically((fs::path(out_dir) / "summary.csv").string(), mvdc::sim::sweep_summary_csv({}, rows, true));
+  mvdc::sim::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
+                                   mvdc::sim::sweep_summary_csv({}, rows, true));
   if (comparison) {
     plots.submit("comparison plot", [&] {
       std::string error;
-      mvdc::sim::plot_force_comparison(traces, force_axis, metrics_spec.desired_force, fs::path(scenario).filename().string(),
+      mvdc::sim::plot_force_comparison(traces, force_axis, metrics_spec.desired_force,
+                                       fs::path(scenario).filename().string(),
                                        (fs::path(out_dir) / "comparison.png").string(), error);
       return error;
     });
@@ -251,7 +261,8 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   o.seed = monte_carlo.seed;
   for (const auto& d : monte_carlo.dists) o.dists.push_back(mvdc::sim::parse_distribution(d));
   if (!monte_carlo.criterion.empty()) {
-    o.criterion = mvdc::Expression::parse(monte_carlo.criterion, mvdc::ExpressionSource::command_line("--criterion", monte_carlo.criterion));
+    o.criterion = mvdc::Expression::parse(monte_carlo.criterion,
+                                          mvdc::ExpressionSource::command_line("--criterion", monte_carlo.criterion));
   }
   o.cancel = &g_cancel;
   // after every run is validated, before the first starts
@@ -275,7 +286,8 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   std::cout << count(runs.size()) << "; summary in " << (fs::path(out_dir) / "summary.csv").string() << '\n';
   if (o.criterion && o.shards == 1) {
     std::cout << "criterion: " << o.criterion->text() << '\n'
-              << mvdc::sim::pass_rate_text(mvdc::sim::pass_rate_csv(mvdc::sim::sweep_summary_csv(o.params, runs, true, o.dists, true), o.params.size()));
+              << mvdc::sim::pass_rate_text(mvdc::sim::pass_rate_csv(
+                     mvdc::sim::sweep_summary_csv(o.params, runs, true, o.dists, true), o.params.size()));
   }
   return 0;
 }
@@ -290,7 +302,8 @@ int main(int argc, char** argv) {
   bool werror = false;
 
   std::vector<std::string> validate_files;
-  auto* validate_cmd = app.add_subcommand("validate", "check graph and scenario files; every error as FILE:LINE:COL, exit status 2");
+  auto* validate_cmd =
+      app.add_subcommand("validate", "check graph and scenario files; every error as FILE:LINE:COL, exit status 2");
   validate_cmd->add_option("files", validate_files, "YAML files")->required();
   validate_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2)");
   std::vector<std::string> validate_sets;
@@ -304,7 +317,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> graph_sets;
   graph_cmd->add_option("--set", graph_sets, "override PATH=VALUE before building (repeatable)");
 
-  auto* reference_cmd = app.add_subcommand("reference", "print the YAML reference (Markdown): graph and scenario keys, every built-in type");
+  auto* reference_cmd = app.add_subcommand(
+      "reference", "print the YAML reference (Markdown): graph and scenario keys, every built-in type");
 
   std::string scenario, out_dir, shard;
   std::vector<std::string> sets, cases, params;
@@ -329,39 +343,53 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--traces", traces, "also write every run's trace, summary and plot under DIR/runs/<run>/");
   sweep_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2, nothing run)");
   MonteCarloArgs monte_carlo;
-  sweep_cmd->add_option("--sample", monte_carlo.samples, "Monte Carlo: N draws of the --dist parameters per grid point")->check(CLI::Range(1L, 100000000L));
-  sweep_cmd->add_option("--seed", monte_carlo.seed, "Monte Carlo: the seed (default 1); draws depend only on it and the sample number");
-  sweep_cmd->add_option("--dist", monte_carlo.dists,
-                        "PATH=uniform(a,b)|loguniform(a,b)|normal(mu,sigma)|lognormal(mu,sigma)|choice(v1,v2,...) (repeatable)");
-  sweep_cmd->add_option("--criterion", monte_carlo.criterion,
-                        "a condition over the metrics, e.g. 'settling_time < 1 and abs(steady_state_error) < 0.1': a pass column and pass rates");
+  sweep_cmd->add_option("--sample", monte_carlo.samples, "Monte Carlo: N draws of the --dist parameters per grid point")
+      ->check(CLI::Range(1L, 100000000L));
+  sweep_cmd->add_option("--seed", monte_carlo.seed,
+                        "Monte Carlo: the seed (default 1); draws depend only on it and the sample number");
+  sweep_cmd->add_option(
+      "--dist", monte_carlo.dists,
+      "PATH=uniform(a,b)|loguniform(a,b)|normal(mu,sigma)|lognormal(mu,sigma)|choice(v1,v2,...) (repeatable)");
+  sweep_cmd->add_option(
+      "--criterion", monte_carlo.criterion,
+      "a condition over the metrics, e.g. 'settling_time < 1 and abs(steady_state_error) < 0.1': a pass column and pass rates");
 
   std::vector<std::string> merge_dirs;
-  auto* merge_cmd = app.add_subcommand("merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");
+  auto* merge_cmd = app.add_subcommand(
+      "merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");
   merge_cmd->add_option("dirs", merge_dirs, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map)")->required();
   merge_cmd->add_option("--out", out_dir, "output directory")->required();
 
   mvdc::analysis::AnalyzeCommand analyze_opts;
-  auto* analyze_cmd = app.add_subcommand("analyze", "linearize the in-contact loop: poles, damping and delay margin per axis (docs/analysis.md)");
+  auto* analyze_cmd = app.add_subcommand(
+      "analyze", "linearize the in-contact loop: poles, damping and delay margin per axis (docs/analysis.md)");
   analyze_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
   analyze_cmd->add_option("--case", cases, "analyse only this case (repeatable)");
   analyze_cmd->add_option("--set", sets, "override PATH=VALUE before validation (repeatable)");
   analyze_cmd->add_option("--format", analyze_opts.format, "text or json")->check(CLI::IsMember({"text", "json"}));
 
   mvdc::analysis::StabilityMapCommand map_opts;
-  auto* map_cmd = app.add_subcommand("stability-map", "grid of (parameter, dead time) -> predicted (and --simulate: simulated) stability; CSV + PNG");
+  auto* map_cmd = app.add_subcommand(
+      "stability-map", "grid of (parameter, dead time) -> predicted (and --simulate: simulated) stability; CSV + PNG");
   map_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
-  map_cmd->add_option("--param", map_opts.param, "PATH=v1,v2,... the parameter axis (case=a,b,...: the scenario's cases)")->required();
+  map_cmd
+      ->add_option("--param", map_opts.param, "PATH=v1,v2,... the parameter axis (case=a,b,...: the scenario's cases)")
+      ->required();
   map_cmd->add_option("--delay", map_opts.delay, "FROM:TO:STEP force-sensor dead times, s")->required();
-  map_cmd->add_flag("--simulate", map_opts.simulate, "also simulate every cell and judge it by the envelope-growth criterion (docs/analysis.md)");
+  map_cmd->add_flag("--simulate", map_opts.simulate,
+                    "also simulate every cell and judge it by the envelope-growth criterion (docs/analysis.md)");
   map_cmd->add_option("--case", cases, "the case to map (default: the first)");
   map_cmd->add_option("--set", sets, "override PATH=VALUE for every cell (repeatable)");
   map_cmd->add_option("--jobs,-j", map_opts.jobs, "threads for --simulate")->check(CLI::Range(1, 256));
-  map_cmd->add_option("--shard", map_opts.shard, "K/N: compute the K-th of N equal slices of the cells (cluster job arrays; mvdc merge joins them)");
+  map_cmd->add_option(
+      "--shard", map_opts.shard,
+      "K/N: compute the K-th of N equal slices of the cells (cluster job arrays; mvdc merge joins them)");
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
 
   mvdc::expect::TestCommand test_opts;
-  auto* test_cmd = app.add_subcommand("test", "run scenarios and check their expect: conditions; a PASS/FAIL line each, exit 1 on a failure (docs/testing.md)");
+  auto* test_cmd = app.add_subcommand(
+      "test",
+      "run scenarios and check their expect: conditions; a PASS/FAIL line each, exit 1 on a failure (docs/testing.md)");
   test_cmd->add_option("scenarios", test_opts.scenarios, "scenario YAML files")->required()->check(CLI::ExistingFile);
   test_cmd->add_option("--case", test_opts.cases, "test only this case, in every scenario that has it (repeatable)");
   test_cmd->add_option("--set", test_opts.sets, "override PATH=VALUE in every scenario (repeatable)");
@@ -379,7 +407,8 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return validate(validate_files, validate_sets, werror);
     if (*graph_cmd) return print_graph(graph_file, graph_sets, dot);
     if (*reference_cmd) {
-      std::cout << mvdc::yaml_reference_markdown(mvdc::builtin_registry(), {mvdc::sim::scenario_keys::reference_part()});
+      std::cout << mvdc::yaml_reference_markdown(mvdc::builtin_registry(),
+                                                 {mvdc::sim::scenario_keys::reference_part()});
       return 0;
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror);

@@ -14,11 +14,11 @@ struct ExpectationResult {
   std::string expression;  ///< the expectation's text
   std::string where;       ///< "FILE:LINE:COL" of the text
   bool pass = false;
-  std::string measured;    ///< "settling_time = 0.62, bound < 1", or why it could not be evaluated
+  std::string measured;  ///< "settling_time = 0.62, bound < 1", or why it could not be evaluated
 };
 
 struct CaseResult {
-  std::string scenario;   ///< the scenario file as given
+  std::string scenario;  ///< the scenario file as given
   std::string case_name;
   std::vector<ExpectationResult> expectations;
   std::string run_error;  ///< why the run failed (then every expectation fails with it)

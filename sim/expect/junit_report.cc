@@ -54,8 +54,8 @@ std::string junit_xml(const std::vector<CaseResult>& results) {
     seconds += s.seconds;
   }
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += fmt::format("<testsuites name=\"mvdc test\" tests=\"{}\" failures=\"{}\" errors=\"0\" time=\"{:.3f}\">\n", tests,
-                     failures, seconds);
+  out += fmt::format("<testsuites name=\"mvdc test\" tests=\"{}\" failures=\"{}\" errors=\"0\" time=\"{:.3f}\">\n",
+                     tests, failures, seconds);
   for (const std::string& scenario : order) {
     const Suite& s = suites[scenario];
     const std::string stem = std::filesystem::path(scenario).stem().string();
@@ -63,9 +63,9 @@ std::string junit_xml(const std::vector<CaseResult>& results) {
                        xml_escape(scenario), s.tests, s.failures, s.seconds);
     for (const CaseResult* c : s.cases) {
       for (const auto& e : c->expectations) {
-        const std::string head = fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\"",
-                                             xml_escape(stem + "." + c->case_name), xml_escape(e.expression),
-                                             xml_escape(e.where));
+        const std::string head =
+            fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\"", xml_escape(stem + "." + c->case_name),
+                        xml_escape(e.expression), xml_escape(e.where));
         if (e.pass) {
           out += head + ">\n      <system-out>" + xml_escape(e.measured) + "</system-out>\n    </testcase>\n";
         } else {

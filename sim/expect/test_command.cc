@@ -53,7 +53,8 @@ std::vector<sim::ScenarioCase> load_all(const TestCommand& command) {
     const auto same = [&](const Diagnostic& other) { return other.to_string() == diag.to_string(); };
     if (std::none_of(errors.begin(), errors.end(), same)) errors.push_back(diag);
   }
-  if (errors.empty() && std::none_of(out.begin(), out.end(), [](const sim::ScenarioCase& c) { return !c.expectations.empty(); }))
+  if (errors.empty() &&
+      std::none_of(out.begin(), out.end(), [](const sim::ScenarioCase& c) { return !c.expectations.empty(); }))
     errors.push_back({SourceMark{std::make_shared<const std::string>(join_names(command.scenarios)), 0, 0}, "expect",
                       "nothing to test: no selected case has an expectation (add an `expect:` list)"});
   if (!errors.empty()) throw ConfigError(std::move(errors));

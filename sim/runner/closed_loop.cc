@@ -25,22 +25,25 @@ SimulationConfig simulation_config(const ScenarioCase& c) {
 
 int active_observable_index(const Graph& graph, const ScenarioCase& c) {
   const auto& axes = graph.axis_names();
-  const std::string suffix = ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?"));
+  const std::string suffix =
+      ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?"));
   for (std::size_t k = 0; k < graph.observable_names().size(); ++k) {
     const std::string& name = graph.observable_names()[k];
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) return static_cast<int>(k);
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return static_cast<int>(k);
   }
   return -1;
 }
 
 ClosedLoop::ClosedLoop(const ScenarioCase& c)
-    : case_(c), sim_(simulation_config(c), robot_factory(c.robot)), joints_(sim_.robot().dof()), controller_(c.graph, joints_),
-      seen_(c.graph->axes()) {
+    : case_(c), sim_(simulation_config(c), robot_factory(c.robot)), joints_(sim_.robot().dof()),
+      controller_(c.graph, joints_), seen_(c.graph->axes()) {
   const Graph& graph = *c.graph;
   const int axes = graph.axes();
   for (const ObjectSpec& o : c.objects) {
-    const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox ? sim_.environment().add_box(o.center, o.half_extents, o.contact)
-                                                                      : sim_.environment().add_plane(o.normal, o.offset, o.contact);
+    const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox
+                                         ? sim_.environment().add_box(o.center, o.half_extents, o.contact)
+                                         : sim_.environment().add_plane(o.normal, o.offset, o.contact);
     if (!o.present) sim_.environment().remove(id);
     ids_.push_back(id);
   }
@@ -52,7 +55,8 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   try {
     q0 = initial_joint_positions(sim_.robot(), c.robot);
   } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));  // checked at load
+    throw std::runtime_error(
+        fmt::format("{}: robot: initial configuration: {}", c.source, e.what()));  // checked at load
   }
   sim_.set_joint_state(q0, JointVector::Zero(joints_));
   robot_.resize(axes, joints_);
@@ -81,8 +85,14 @@ void ClosedLoop::apply_faults(const SensorSignals& real) {
   for (ActiveFault& a : faults_) {
     const EventSpec& e = *a.event;
     const bool on = t_ + 1e-9 >= e.time && t_ + 1e-9 < e.time + e.duration;
-    if (!on) { a.started = false; continue; }
-    if (!a.started) { a.held = real; a.started = true; }
+    if (!on) {
+      a.started = false;
+      continue;
+    }
+    if (!a.started) {
+      a.held = real;
+      a.started = true;
+    }
     const bool force = e.sensor == EventSpec::Sensor::kForce;
     const int count = force ? static_cast<int>(real.force.size()) : kMaxProximityChannels;
     for (int k = 0; k < count; ++k) {
@@ -122,7 +132,8 @@ void ClosedLoop::step(StepObserver* observer) {
   series_.force.push_back(sim_.true_force()[metrics_axis_]);
   series_.sensed_force.push_back(seen_.force[metrics_axis_]);
   series_.position.push_back(robot_.x[metrics_axis_]);
-  if (active_observable_ >= 0) series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
+  if (active_observable_ >= 0)
+    series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
   if (observer) observer->on_step(*this);
   sim_.advance(out_->torque);
   ++step_;

@@ -45,17 +45,17 @@ class ClosedLoop {
   bool run(const std::atomic<bool>* cancel = nullptr, StepObserver* observer = nullptr);
 
   bool finished() const { return step_ >= steps_; }
-  long steps() const { return steps_; }          ///< control steps of the whole run
+  long steps() const { return steps_; }  ///< control steps of the whole run
   long steps_done() const { return step_; }
-  double time() const { return t_; }             ///< s, the control instant of the current (last) step
+  double time() const { return t_; }                 ///< s, the control instant of the current (last) step
   long fault_steps() const { return fault_steps_; }  ///< steps whose output reported a fault
 
   // what the current step saw and commanded (valid in StepObserver::on_step and after step())
   const RobotState& robot() const { return robot_; }
-  const SensorSignals& sensed() const { return seen_; }   ///< as the controller saw it: faults applied
+  const SensorSignals& sensed() const { return seen_; }  ///< as the controller saw it: faults applied
   const ControlOutput& output() const { return *out_; }
   const AxisVector& true_force() const { return sim_.true_force(); }  ///< N, environment on the tool
-  bool in_contact() const { return in_contact_; }  ///< the tool touches an object
+  bool in_contact() const { return in_contact_; }                     ///< the tool touches an object
   const Controller& controller() const { return controller_; }
   int joints() const { return joints_; }
 

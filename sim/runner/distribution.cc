@@ -12,7 +12,8 @@ namespace mvdc::sim {
 namespace {
 
 ConfigError dist_error(const std::string& argument, const std::string& path, const std::string& message) {
-  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--dist " + argument), 1, 1}, path, message}});
+  return ConfigError(
+      {Diagnostic{SourceMark{std::make_shared<const std::string>("--dist " + argument), 1, 1}, path, message}});
 }
 
 std::uint64_t splitmix64(std::uint64_t x) {
@@ -73,25 +74,32 @@ Distribution parse_distribution(const std::string& argument) {
   else if (name == "loguniform") d.kind = Distribution::Kind::kLogUniform;
   else if (name == "normal") d.kind = Distribution::Kind::kNormal;
   else if (name == "lognormal") d.kind = Distribution::Kind::kLogNormal;
-  else throw dist_error(argument, d.path, fmt::format("unknown distribution '{}': expected uniform, loguniform, normal, lognormal or choice", name));
+  else
+    throw dist_error(
+        argument, d.path,
+        fmt::format("unknown distribution '{}': expected uniform, loguniform, normal, lognormal or choice", name));
   const bool range = d.kind == Distribution::Kind::kUniform || d.kind == Distribution::Kind::kLogUniform;
   const std::string usage = fmt::format("{}({})", name, range ? "a,b" : "mu,sigma");
-  if (args.size() != 2) throw dist_error(argument, d.path, fmt::format("{}: expected 2 numbers, found {}", usage, args.size()));
+  if (args.size() != 2)
+    throw dist_error(argument, d.path, fmt::format("{}: expected 2 numbers, found {}", usage, args.size()));
   double v[2] = {0.0, 0.0};
   for (int i = 0; i < 2; ++i) {
     char* end = nullptr;
     v[i] = std::strtod(args[static_cast<std::size_t>(i)].c_str(), &end);
     if (args[static_cast<std::size_t>(i)].empty() || *end != '\0' || !std::isfinite(v[i])) {
-      throw dist_error(argument, d.path, fmt::format("{}: '{}' is not a finite number", usage, args[static_cast<std::size_t>(i)]));
+      throw dist_error(argument, d.path,
+                       fmt::format("{}: '{}' is not a finite number", usage, args[static_cast<std::size_t>(i)]));
     }
   }
   d.a = v[0];
   d.b = v[1];
-  if (range && !(d.a < d.b)) throw dist_error(argument, d.path, fmt::format("{}: needs a < b, found a = {}, b = {}", usage, d.a, d.b));
+  if (range && !(d.a < d.b))
+    throw dist_error(argument, d.path, fmt::format("{}: needs a < b, found a = {}, b = {}", usage, d.a, d.b));
   if (d.kind == Distribution::Kind::kLogUniform && !(d.a > 0.0)) {
     throw dist_error(argument, d.path, fmt::format("{}: needs 0 < a, found a = {}", usage, d.a));
   }
-  if (!range && !(d.b > 0.0)) throw dist_error(argument, d.path, fmt::format("{}: needs sigma > 0, found {}", usage, d.b));
+  if (!range && !(d.b > 0.0))
+    throw dist_error(argument, d.path, fmt::format("{}: needs sigma > 0, found {}", usage, d.b));
   return d;
 }
 
@@ -110,7 +118,8 @@ std::string draw(const Distribution& d, std::uint64_t seed, std::uint64_t sample
   };
   switch (d.kind) {
     case Distribution::Kind::kUniform: return fmt::format("{}", d.a + (d.b - d.a) * u1);
-    case Distribution::Kind::kLogUniform: return fmt::format("{}", std::exp(std::log(d.a) + (std::log(d.b) - std::log(d.a)) * u1));
+    case Distribution::Kind::kLogUniform:
+      return fmt::format("{}", std::exp(std::log(d.a) + (std::log(d.b) - std::log(d.a)) * u1));
     case Distribution::Kind::kNormal: return fmt::format("{}", d.a + d.b * standard_normal());
     case Distribution::Kind::kLogNormal: return fmt::format("{}", std::exp(d.a + d.b * standard_normal()));
     case Distribution::Kind::kChoice: {

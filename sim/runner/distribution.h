@@ -12,10 +12,10 @@ namespace mvdc::sim {
 
 struct Distribution {
   enum class Kind { kUniform, kLogUniform, kNormal, kLogNormal, kChoice } kind = Kind::kUniform;
-  std::string path;                 ///< dotted key path, as for --set
-  std::string text;                 ///< the argument as given, "PATH=uniform(a,b)"
-  double a = 0.0, b = 0.0;          ///< uniform/loguniform: the range; normal/lognormal: mu, sigma
-  std::vector<std::string> choices; ///< choice: the YAML texts, drawn with equal probability
+  std::string path;                  ///< dotted key path, as for --set
+  std::string text;                  ///< the argument as given, "PATH=uniform(a,b)"
+  double a = 0.0, b = 0.0;           ///< uniform/loguniform: the range; normal/lognormal: mu, sigma
+  std::vector<std::string> choices;  ///< choice: the YAML texts, drawn with equal probability
 };
 
 /// Parses "PATH=uniform(a,b)", "PATH=loguniform(a,b)" (0 < a < b; log x uniform),

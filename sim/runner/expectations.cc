@@ -14,8 +14,12 @@ std::vector<std::string> summary_metric_names() {
 }
 
 std::vector<std::string> analysis_metric_names() {
-  return {"delay_margin_s", "continuous_delay_margin_s", "configured_spectral_radius", "configured_dead_time_stable",
-          "dominant_damping_ratio", "least_damping_ratio"};
+  return {"delay_margin_s",
+          "continuous_delay_margin_s",
+          "configured_spectral_radius",
+          "configured_dead_time_stable",
+          "dominant_damping_ratio",
+          "least_damping_ratio"};
 }
 
 namespace {

@@ -20,10 +20,10 @@ namespace fs = std::filesystem;
 
 struct Shard {
   std::string dir;
-  std::string file;       ///< DIR/shard.yaml
-  std::string text;       ///< its text
+  std::string file;  ///< DIR/shard.yaml
+  std::string text;  ///< its text
   ConfigNode study;
-  SourceMark runs_mark;   ///< the `runs:` mapping, for coverage errors
+  SourceMark runs_mark;  ///< the `runs:` mapping, for coverage errors
   ShardSlice slice;
   std::string table_path;
   std::string table;
@@ -57,7 +57,9 @@ std::string read_file(const std::string& path, bool& ok) {
   return buffer.str();
 }
 
-std::string run_range(long first, long last) { return first == last ? fmt::format("run {}", first) : fmt::format("runs {} to {}", first, last); }
+std::string run_range(long first, long last) {
+  return first == last ? fmt::format("run {}", first) : fmt::format("runs {} to {}", first, last);
+}
 
 Shard read_shard(const std::string& dir, Diagnostics& d) {
   Shard s;
@@ -66,7 +68,9 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
   bool ok = false;
   s.text = read_file(s.file, ok);
   if (!ok) {
-    d.error(at(s.file, 1, 1), "", "cannot open file: not a finished shard of mvdc sweep or stability-map (the file is written when its table is complete)");
+    d.error(
+        at(s.file, 1, 1), "",
+        "cannot open file: not a finished shard of mvdc sweep or stability-map (the file is written when its table is complete)");
     return s;
   }
   const ConfigNode root = load_yaml_string(s.text, s.file);
@@ -76,7 +80,8 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
   const auto runs = top.require("runs");
   top.finish();
   if (study) {
-    if (!study->is_map()) d.error(study->mark(), study->path(), fmt::format("expected a mapping, found {}", study->describe()));
+    if (!study->is_map())
+      d.error(study->mark(), study->path(), fmt::format("expected a mapping, found {}", study->describe()));
     else s.study = *study;
     const auto kind = study->is_map() ? study->find("kind") : std::nullopt;
     if (study->is_map() && !kind) d.error(study->mark(), "study", "missing required key 'kind'");
@@ -93,8 +98,8 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
     r.finish();
     if (shard) {
       char extra = 0;
-      if (std::sscanf(shard->text().c_str(), "%d/%d%c", &s.slice.shard, &s.slice.shards, &extra) != 2 || s.slice.shards < 1 ||
-          s.slice.shard < 1 || s.slice.shard > s.slice.shards) {
+      if (std::sscanf(shard->text().c_str(), "%d/%d%c", &s.slice.shard, &s.slice.shards, &extra) != 2 ||
+          s.slice.shards < 1 || s.slice.shard < 1 || s.slice.shard > s.slice.shards) {
         d.error(shard->mark(), shard->path(), fmt::format("expected K/N with 1 <= K <= N, found '{}'", shard->text()));
       }
     }
@@ -107,7 +112,8 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
       s.slice.total = t.value_or(0);
       if (!(0 <= s.slice.begin && s.slice.begin <= s.slice.end && s.slice.end <= s.slice.total)) {
         d.error(runs->mark(), runs->path(),
-                fmt::format("expected 0 <= begin <= end <= total, found {}, {}, {}", s.slice.begin, s.slice.end, s.slice.total));
+                fmt::format("expected 0 <= begin <= end <= total, found {}, {}, {}", s.slice.begin, s.slice.end,
+                            s.slice.total));
       }
     }
   }
@@ -120,7 +126,8 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
   bool ok = false;
   s.table = read_file(s.table_path, ok);
   if (!ok) {
-    d.error(at(s.table_path), "", "cannot open file (shard.yaml is there: the folder was changed after the shard finished)");
+    d.error(at(s.table_path), "",
+            "cannot open file (shard.yaml is there: the folder was changed after the shard finished)");
     return;
   }
   if (!s.table.empty() && s.table.back() != '\n') {
@@ -132,7 +139,8 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
   if (rows != s.slice.end - s.slice.begin) {
     d.error(at(s.table_path), "",
             fmt::format("{} rows, but {} says {} ({} rows)", rows, s.file,
-                        s.slice.end > s.slice.begin ? run_range(s.slice.begin, s.slice.end - 1) : "no runs", s.slice.end - s.slice.begin));
+                        s.slice.end > s.slice.begin ? run_range(s.slice.begin, s.slice.end - 1) : "no runs",
+                        s.slice.end - s.slice.begin));
     return;
   }
   if (kind != "sweep") return;
@@ -145,8 +153,9 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
     if (header && line_number == 1) continue;
     const std::string first = line.substr(0, line.find(','));
     if (first != std::to_string(expected)) {
-      d.error(at(s.table_path, line_number, 1), "", fmt::format("run '{}' where run {} belongs ({} has {})", first, expected, s.file,
-                                                                 run_range(s.slice.begin, s.slice.end - 1)));
+      d.error(at(s.table_path, line_number, 1), "",
+              fmt::format("run '{}' where run {} belongs ({} has {})", first, expected, s.file,
+                          run_range(s.slice.begin, s.slice.end - 1)));
       return;
     }
     ++expected;
@@ -155,7 +164,9 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
 
 }  // namespace
 
-std::string table_file_name(const std::string& kind) { return kind == "stability-map" ? "stability_map.csv" : "summary.csv"; }
+std::string table_file_name(const std::string& kind) {
+  return kind == "stability-map" ? "stability_map.csv" : "summary.csv";
+}
 
 MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir) {
   Diagnostics d;
@@ -183,7 +194,8 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
     flatten(shards[i].study, mine);
     for (std::size_t k = 0; k < std::max(mine.size(), reference.size()); ++k) {
       if (k >= mine.size()) {
-        d.error(shards[i].study.mark(), reference[k].path, fmt::format("missing here, '{}' in {}", reference[k].text, first.file));
+        d.error(shards[i].study.mark(), reference[k].path,
+                fmt::format("missing here, '{}' in {}", reference[k].text, first.file));
         break;
       }
       if (k >= reference.size() || mine[k].path != reference[k].path) {
@@ -191,12 +203,15 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
         break;
       }
       if (mine[k].text != reference[k].text) {
-        d.error(mine[k].mark, mine[k].path, fmt::format("'{}' here, '{}' in {}: the shards are not one study", mine[k].text, reference[k].text, first.file));
+        d.error(mine[k].mark, mine[k].path,
+                fmt::format("'{}' here, '{}' in {}: the shards are not one study", mine[k].text, reference[k].text,
+                            first.file));
         break;
       }
     }
     if (shards[i].slice.total != first.slice.total) {
-      d.error(shards[i].runs_mark, "runs.total", fmt::format("{} here, {} in {}", shards[i].slice.total, first.slice.total, first.file));
+      d.error(shards[i].runs_mark, "runs.total",
+              fmt::format("{} here, {} in {}", shards[i].slice.total, first.slice.total, first.file));
     }
   }
   d.throw_if_any();
@@ -212,10 +227,14 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
   const Shard* previous = nullptr;
   for (const Shard* s : order) {
     if (s->slice.begin > covered) {
-      d.error(s->runs_mark, "runs", fmt::format("no shard has {} (the study has runs 0 to {}, this shard {})", run_range(covered, s->slice.begin - 1),
-                                                total - 1, run_range(s->slice.begin, s->slice.end - 1)));
+      d.error(
+          s->runs_mark, "runs",
+          fmt::format("no shard has {} (the study has runs 0 to {}, this shard {})",
+                      run_range(covered, s->slice.begin - 1), total - 1, run_range(s->slice.begin, s->slice.end - 1)));
     } else if (s->slice.begin < covered && s->slice.end > s->slice.begin) {
-      d.error(s->runs_mark, "runs", fmt::format("{} of this shard also in {}", run_range(s->slice.begin, std::min(covered, s->slice.end) - 1), previous->file));
+      d.error(s->runs_mark, "runs",
+              fmt::format("{} of this shard also in {}", run_range(s->slice.begin, std::min(covered, s->slice.end) - 1),
+                          previous->file));
     }
     if (s->slice.end > covered) {
       covered = s->slice.end;
@@ -223,8 +242,9 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
     }
   }
   if (covered < total) {
-    d.error(order.back()->runs_mark, "runs", fmt::format("no shard has {} (the study has runs 0 to {}, the last shard given ends at {})",
-                                                         run_range(covered, total - 1), total - 1, covered - 1));
+    d.error(order.back()->runs_mark, "runs",
+            fmt::format("no shard has {} (the study has runs 0 to {}, the last shard given ends at {})",
+                        run_range(covered, total - 1), total - 1, covered - 1));
   }
   d.throw_if_any();
 
@@ -236,11 +256,14 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
     const auto values = param && param->is_map() ? param->find("values") : std::nullopt;
     const auto delays = first.study.find("delays");
     const auto path = param && param->is_map() ? param->find("path") : std::nullopt;
-    if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() || !first.study.find("simulate")) {
-      d.error(first.study.mark(), "study", "a stability map's study needs param.path, param.values, delays and simulate");
+    if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() ||
+        !first.study.find("simulate")) {
+      d.error(first.study.mark(), "study",
+              "a stability map's study needs param.path, param.values, delays and simulate");
     } else if (static_cast<long>(values->size() * delays->size()) != total) {
       d.error(first.study.mark(), "study",
-              fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(), delays->size(), total));
+              fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(),
+                          delays->size(), total));
     }
     d.throw_if_any();
   }

@@ -11,11 +11,11 @@
 namespace mvdc::sim {
 
 struct MergedStudy {
-  std::string kind;    ///< "sweep" | "stability-map"
-  ConfigNode study;    ///< the study mapping (of the first shard; all are equal)
-  std::string table;   ///< the merged table's text
+  std::string kind;       ///< "sweep" | "stability-map"
+  ConfigNode study;       ///< the study mapping (of the first shard; all are equal)
+  std::string table;      ///< the merged table's text
   std::string pass_rate;  ///< pass_rate.csv text (a sweep with a --criterion), else empty
-  long total = 0;      ///< runs (sweep) or cells (stability map)
+  long total = 0;         ///< runs (sweep) or cells (stability map)
 };
 
 /// The table file of a study kind: summary.csv (sweep) or stability_map.csv (stability map).

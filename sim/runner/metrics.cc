@@ -48,19 +48,24 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
   // never reaches it: then from the first time it enters the settle band (overshoot 0)
   std::size_t ripple_from = reach;
   if (reach == n && fd != 0.0) {
-    for (std::size_t i = 0; i < end && ripple_from == n; ++i) if (std::abs(s.force[i] - fd) <= band) ripple_from = i;
+    for (std::size_t i = 0; i < end && ripple_from == n; ++i)
+      if (std::abs(s.force[i] - fd) <= band) ripple_from = i;
   }
   double overshoot = kNaN, ripple = kNaN;
   if (ripple_from < end) {
     double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
-    for (std::size_t i = ripple_from; i < end; ++i) { hi = std::max(hi, f(i)); lo = std::min(lo, f(i)); }
+    for (std::size_t i = ripple_from; i < end; ++i) {
+      hi = std::max(hi, f(i));
+      lo = std::min(lo, f(i));
+    }
     overshoot = 100.0 * std::max(0.0, hi - std::abs(fd)) / std::abs(fd);
     ripple = hi - lo;
   }
   double settling = kNaN;
   if (on < end && fd != 0.0) {
     std::size_t last_out = n;
-    for (std::size_t i = on; i < end; ++i) if (std::abs(s.force[i] - fd) > band) last_out = i;
+    for (std::size_t i = on; i < end; ++i)
+      if (std::abs(s.force[i] - fd) > band) last_out = i;
     if (last_out == n) settling = 0.0;
     else if (last_out + 1 < end) settling = s.t[last_out + 1] - s.t[on];
   }
@@ -73,7 +78,10 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
     steady = sum / static_cast<double>(end - from);
     const std::size_t late = index_at(t_end - 0.5 + 1e-9);
     double hi = -std::numeric_limits<double>::infinity(), lo = std::numeric_limits<double>::infinity();
-    for (std::size_t i = late; i < end; ++i) { hi = std::max(hi, s.force[i]); lo = std::min(lo, s.force[i]); }
+    for (std::size_t i = late; i < end; ++i) {
+      hi = std::max(hi, s.force[i]);
+      lo = std::min(lo, s.force[i]);
+    }
     late_ripple = hi - lo;
   }
   // after contact loss: motion along the pressing direction, + = away from the environment
@@ -94,7 +102,8 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
   // contact lost: the true force along the pressing direction falls from > 0 to 0, anywhere in
   // the run (a bounce at impact and a scheduled removal count alike)
   double losses = 0.0;
-  for (std::size_t i = 1; i < n; ++i) if (f(i - 1) > 0.0 && !(f(i) > 0.0)) losses += 1.0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (f(i - 1) > 0.0 && !(f(i) > 0.0)) losses += 1.0;
   return {
       {"desired_force", fd},
       {"peak_force", peak},

@@ -9,9 +9,10 @@ namespace mvdc::sim {
 
 /// The series the metrics are computed from, one entry per control step.
 struct MetricSeries {
-  std::vector<double> t;         ///< s
-  std::vector<double> force;     ///< true contact force on the metrics axis, N
-  std::vector<double> sensed_force;  ///< the force sensor's reading on that axis as the controller saw it (faults applied), N
+  std::vector<double> t;      ///< s
+  std::vector<double> force;  ///< true contact force on the metrics axis, N
+  std::vector<double>
+      sensed_force;  ///< the force sensor's reading on that axis as the controller saw it (faults applied), N
   std::vector<double> position;  ///< tool position on the metrics axis, m
   std::vector<double> active;    ///< the force integral's on/off (empty if there is none)
 };

@@ -38,7 +38,8 @@ std::string pass_rate_csv(const std::string& summary_csv, std::size_t params) {
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split_csv_line(line);
-  if (header.size() < 3 + params || header.back() != "pass") throw std::runtime_error("the summary table has no 'pass' column");
+  if (header.size() < 3 + params || header.back() != "pass")
+    throw std::runtime_error("the summary table has no 'pass' column");
   struct Group {
     std::string key;
     long passed = 0, runs = 0;
@@ -46,7 +47,9 @@ std::string pass_rate_csv(const std::string& summary_csv, std::size_t params) {
   std::vector<Group> groups;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
-    if (f.size() != header.size()) throw std::runtime_error(fmt::format("summary row '{}' has {} columns, the header {}", line, f.size(), header.size()));
+    if (f.size() != header.size())
+      throw std::runtime_error(
+          fmt::format("summary row '{}' has {} columns, the header {}", line, f.size(), header.size()));
     std::string key = f[1];
     for (std::size_t p = 0; p < params; ++p) key += "," + f[2 + p];
     if (groups.empty() || groups.back().key != key) groups.push_back({key});
@@ -58,8 +61,8 @@ std::string pass_rate_csv(const std::string& summary_csv, std::size_t params) {
   out += ",passed,runs,pass_rate,wilson_low,wilson_high\n";
   for (const Group& g : groups) {
     const WilsonInterval w = wilson_interval(g.passed, g.runs);
-    out += fmt::format("{},{},{},{:.4f},{:.4f},{:.4f}\n", g.key, g.passed, g.runs, static_cast<double>(g.passed) / static_cast<double>(g.runs),
-                       w.low, w.high);
+    out += fmt::format("{},{},{},{:.4f},{:.4f},{:.4f}\n", g.key, g.passed, g.runs,
+                       static_cast<double>(g.passed) / static_cast<double>(g.runs), w.low, w.high);
   }
   return out;
 }
@@ -77,7 +80,8 @@ std::string pass_rate_text(const std::string& csv) {
       continue;
     }
     const std::size_t n = f.size();
-    out += fmt::format("{:<32} {:>8} {:>10} {:>20}\n", key, f[n - 5] + "/" + f[n - 4], f[n - 3], "[" + f[n - 2] + ", " + f[n - 1] + "]");
+    out += fmt::format("{:<32} {:>8} {:>10} {:>20}\n", key, f[n - 5] + "/" + f[n - 4], f[n - 3],
+                       "[" + f[n - 2] + ", " + f[n - 1] + "]");
   }
   return out;
 }

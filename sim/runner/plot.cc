@@ -101,13 +101,15 @@ bool plot_trace(const PlotRequest& r, std::string& error) {
   const bool binary = !r.data.empty();
   // curve k of the drawn columns (0: f_ext, 1: f_sensed, 2: ee, 3...: the nodes)
   auto source = [&](std::size_t k, const std::string& column) {
-    return binary ? binary_source(data_path, width, k + 2) : fmt::format("{} using 't':'{}'", quoted(r.trace_csv), column);
+    return binary ? binary_source(data_path, width, k + 2)
+                  : fmt::format("{} using 't':'{}'", quoted(r.trace_csv), column);
   };
   std::string script;
   script += "set terminal pngcairo noenhanced size 1100,900 font 'Sans,10'\nset output out\n";
   script += "set datafile separator ','\nset key outside right top\nset grid\n";
   script += fmt::format("set multiplot layout 2,1 title {}\n", quoted(r.title));
-  if (r.loss_time >= 0.0) script += fmt::format("set arrow 1 from {0},graph 0 to {0},graph 1 nohead dt 2 lc 'gray'\n", r.loss_time);
+  if (r.loss_time >= 0.0)
+    script += fmt::format("set arrow 1 from {0},graph 0 to {0},graph 1 nohead dt 2 lc 'gray'\n", r.loss_time);
   script += fmt::format("set ylabel 'force {} (N)'\nset xlabel 't (s)'\n", a);
   script += fmt::format("plot {} with lines lw 2 title 'true F_ext.{}', {} with lines dt 2 title 'sensed'",
                         source(0, "f_ext." + a), a, source(1, "f_sensed." + a));
@@ -129,19 +131,19 @@ bool plot_trace(const PlotRequest& r, std::string& error) {
   return run_gnuplot(script_path, r.png, error, data_files);
 }
 
-bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces,
-                           const std::string& axis, double desired_force, const std::string& title,
-                           const std::string& png, std::string& error) {
+bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces, const std::string& axis,
+                           double desired_force, const std::string& title, const std::string& png, std::string& error) {
   if (!gnuplot_available()) {
     error = "gnuplot is not installed (apt-get install gnuplot-nox); no plot";
     return false;
   }
   std::string script = "set terminal pngcairo noenhanced size 1100,600 font 'Sans,10'\nset output out\n";
   script += "set datafile separator ','\nset key outside right top\nset grid\n";
-  script += fmt::format("set title {}\nset xlabel 't (s)'\nset ylabel 'true contact force {} (N)'\nplot ", quoted(title), axis);
+  script += fmt::format("set title {}\nset xlabel 't (s)'\nset ylabel 'true contact force {} (N)'\nplot ",
+                        quoted(title), axis);
   for (std::size_t i = 0; i < traces.size(); ++i) {
-    script += fmt::format("{}{} using 't':'f_ext.{}' with lines lw 1.5 title {}", i ? ", " : "", quoted(traces[i].second), axis,
-                          quoted(traces[i].first));
+    script += fmt::format("{}{} using 't':'f_ext.{}' with lines lw 1.5 title {}", i ? ", " : "",
+                          quoted(traces[i].second), axis, quoted(traces[i].first));
   }
   if (desired_force != 0.0) script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", desired_force);
   script += "\n";
@@ -158,7 +160,8 @@ bool plot_force_comparison(const std::vector<ComparisonTrace>& traces, const std
   }
   std::string script = "set terminal pngcairo noenhanced size 1100,600 font 'Sans,10'\nset output out\n";
   script += "set datafile separator ','\nset key outside right top\nset grid\n";
-  script += fmt::format("set title {}\nset xlabel 't (s)'\nset ylabel 'true contact force {} (N)'\nplot ", quoted(title), axis);
+  script += fmt::format("set title {}\nset xlabel 't (s)'\nset ylabel 'true contact force {} (N)'\nplot ",
+                        quoted(title), axis);
   std::vector<std::string> data_files;
   for (std::size_t i = 0; i < traces.size(); ++i) {
     data_files.push_back(fmt::format("{}.dat{}.tmp-{}", png, i, ::getpid()));

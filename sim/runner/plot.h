@@ -9,8 +9,8 @@
 namespace mvdc::sim {
 
 struct PlotRequest {
-  std::string trace_csv;                  ///< input
-  std::string png;                        ///< output (written atomically)
+  std::string trace_csv;  ///< input
+  std::string png;        ///< output (written atomically)
   std::string title;
   std::string axis;                       ///< the force axis, e.g. "z"
   double desired_force = 0.0;             ///< N, drawn as a line when non-zero
@@ -37,9 +37,8 @@ bool gnuplot_available();
 bool plot_trace(const PlotRequest& request, std::string& error);
 
 /// Several traces' force on one plot (e.g. the damping sweep's cases): label -> trace.csv.
-bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces,
-                           const std::string& axis, double desired_force, const std::string& title,
-                           const std::string& png, std::string& error);
+bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces, const std::string& axis,
+                           double desired_force, const std::string& title, const std::string& png, std::string& error);
 /// The same from the numbers (binary data files, no CSV parsing); the same picture.
 bool plot_force_comparison(const std::vector<ComparisonTrace>& traces, const std::string& axis, double desired_force,
                            const std::string& title, const std::string& png, std::string& error);

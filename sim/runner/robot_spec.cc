@@ -27,14 +27,18 @@ std::optional<AxisVector> read_list(const ConfigNode& node, int n, Diagnostics& 
 void read_planar(MappingReader& r, const ConfigNode& node, RobotSpec& robot, Diagnostics& d) {
   if (auto n = r.take("link_lengths")) {
     if (auto v = read_list(*n, 2, d)) {
-      if ((v->array() > 0.0).all()) { robot.arm.l1 = (*v)[0]; robot.arm.l2 = (*v)[1]; }
-      else d.error(n->mark(), n->path(), "link lengths must be positive");
+      if ((v->array() > 0.0).all()) {
+        robot.arm.l1 = (*v)[0];
+        robot.arm.l2 = (*v)[1];
+      } else d.error(n->mark(), n->path(), "link lengths must be positive");
     }
   }
   if (auto n = r.take("link_masses")) {
     if (auto v = read_list(*n, 2, d)) {
-      if ((v->array() > 0.0).all()) { robot.arm.m1 = (*v)[0]; robot.arm.m2 = (*v)[1]; }
-      else d.error(n->mark(), n->path(), "link masses must be positive");
+      if ((v->array() > 0.0).all()) {
+        robot.arm.m1 = (*v)[0];
+        robot.arm.m2 = (*v)[1];
+      } else d.error(n->mark(), n->path(), "link masses must be positive");
     }
   }
   if (auto n = r.take("tip_radius")) {
@@ -45,18 +49,20 @@ void read_planar(MappingReader& r, const ConfigNode& node, RobotSpec& robot, Dia
   }
   auto tool = r.take("initial_tool_position");
   auto joints = r.take("initial_joint_positions");
-  if (tool && joints) d.error(joints->mark(), joints->path(), "give either initial_tool_position or initial_joint_positions, not both");
+  if (tool && joints)
+    d.error(joints->mark(), joints->path(), "give either initial_tool_position or initial_joint_positions, not both");
   if (tool) robot.initial_tool_position = read_list(*tool, 2, d);
   if (joints) {
     if (auto v = read_list(*joints, 2, d)) robot.initial_joint_positions = JointVector(*v);
   }
-  if (!tool && !joints) d.error(node.mark(), node.child_path("initial_tool_position"), "missing required key (or initial_joint_positions)");
+  if (!tool && !joints)
+    d.error(node.mark(), node.child_path("initial_tool_position"), "missing required key (or initial_joint_positions)");
 }
-
 
 std::optional<JointVector> read_joint_list(const ConfigNode& node, int n, Diagnostics& d) {
   if (!node.is_sequence() || static_cast<int>(node.size()) != n) {
-    d.error(node.mark(), node.path(), fmt::format("expected a list of {} numbers (one per joint), found {}", n, node.describe()));
+    d.error(node.mark(), node.path(),
+            fmt::format("expected a list of {} numbers (one per joint), found {}", n, node.describe()));
     return std::nullopt;
   }
   JointVector out(n);
@@ -75,7 +81,8 @@ std::optional<Eigen::Vector3d> read_vec3(const ConfigNode& node, Diagnostics& d)
 }
 
 // `type: urdf` (docs/robots.md).
-void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base_dir, RobotSpec& robot, Diagnostics& d) {
+void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base_dir, RobotSpec& robot,
+               Diagnostics& d) {
   namespace fs = std::filesystem;
   UrdfArmParams& arm = robot.urdf;
   auto file = r.require("urdf", "the URDF file, relative to the scenario's folder");
@@ -92,7 +99,7 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
     try {
       arm.chain = UrdfChain::load(robot.urdf_path, *tool_name, base_name.value_or(std::string()));
     } catch (const UrdfError& e) {
-      const ConfigNode& at = e.kind() == UrdfError::Kind::kToolLink ? *tool
+      const ConfigNode& at = e.kind() == UrdfError::Kind::kToolLink   ? *tool
                              : e.kind() == UrdfError::Kind::kBaseLink ? *base
                                                                       : *file;
       d.error(at.mark(), at.path(), e.what());
@@ -113,10 +120,14 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
       for (std::size_t i = 0; i < axes->size() && ok; ++i) {
         const std::string& a = (*axes)[i];
         if (a != "x" && a != "y" && a != "z") ok = false;
-        for (std::size_t k = 0; k < i; ++k) if ((*axes)[k] == a) ok = false;
+        for (std::size_t k = 0; k < i; ++k)
+          if ((*axes)[k] == a) ok = false;
       }
       if (ok) arm.task_axes = *axes;
-      else d.error(n->mark(), n->path(), fmt::format("expected world axes, each of x, y, z at most once (e.g. [x, z] or [x, y, z]), found [{}]", join_names(*axes)));
+      else
+        d.error(n->mark(), n->path(),
+                fmt::format("expected world axes, each of x, y, z at most once (e.g. [x, z] or [x, y, z]), found [{}]",
+                            join_names(*axes)));
     }
   }
   if (auto n = r.take("gravity_compensation")) {
@@ -137,9 +148,13 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
       JointFriction friction;
       bool ok = f.ok();
       for (auto [key, target] : {std::pair<const char*, JointVector*>{"phi1", &friction.phi1},
-                                 {"phi2", &friction.phi2}, {"phi3", &friction.phi3}}) {
+                                 {"phi2", &friction.phi2},
+                                 {"phi3", &friction.phi3}}) {
         auto list = f.require(key, "one number per joint");
-        if (!list) { ok = false; continue; }
+        if (!list) {
+          ok = false;
+          continue;
+        }
         if (dof < 0) continue;
         if (auto v = read_joint_list(*list, dof, d)) *target = *v;
         else ok = false;
@@ -148,7 +163,11 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
       if (ok && dof > 0) arm.friction = friction;
     } else if (auto v = read_bool(*n, d)) {
       if (*v && dof >= 0 && dof != 7) {
-        d.error(n->mark(), n->path(), fmt::format("joint_friction: true is the Panda's model (Gaz et al.) for 7 joints, the arm has {}; give {{phi1, phi2, phi3}} lists instead", dof));
+        d.error(
+            n->mark(), n->path(),
+            fmt::format(
+                "joint_friction: true is the Panda's model (Gaz et al.) for 7 joints, the arm has {}; give {{phi1, phi2, phi3}} lists instead",
+                dof));
       } else if (*v) {
         arm.friction = JointFriction::panda();
       }
@@ -166,7 +185,8 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
           if (uj.continuous || !(uj.upper > uj.lower)) continue;
           if ((*v)[j] < uj.lower || (*v)[j] > uj.upper) {
             d.error(n->at(static_cast<std::size_t>(j)).mark(), fmt::format("{}[{}]", n->path(), j),
-                    fmt::format("{:g} is outside the limits [{:g}, {:g}] of joint '{}'", (*v)[j], uj.lower, uj.upper, uj.name));
+                    fmt::format("{:g} is outside the limits [{:g}, {:g}] of joint '{}'", (*v)[j], uj.lower, uj.upper,
+                                uj.name));
           }
         }
       }
@@ -185,7 +205,8 @@ void read_robot(const ConfigNode& node, const std::string& base_dir, RobotSpec& 
     if (auto name = read_string(*t, d)) {
       robot.type = *name;
       if (std::find(types.begin(), types.end(), *name) == types.end()) {
-        d.error(t->mark(), t->path(), fmt::format("unknown robot type '{}'; valid types: {}", *name, join_names(types)));
+        d.error(t->mark(), t->path(),
+                fmt::format("unknown robot type '{}'; valid types: {}", *name, join_names(types)));
         for (const auto& [k, v] : node.entries()) r.allow(k.text());  // nothing more to check
       }
     }

@@ -16,9 +16,9 @@ namespace mvdc::sim {
 
 struct RobotSpec {
   std::string type = "planar_2link";
-  PlanarArmParams arm;                            ///< planar_2link
-  UrdfArmParams urdf;                             ///< urdf (urdf.chain is loaded while reading)
-  std::string urdf_path;                          ///< urdf: the file, resolved against the scenario's folder
+  PlanarArmParams arm;                                 ///< planar_2link
+  UrdfArmParams urdf;                                  ///< urdf (urdf.chain is loaded while reading)
+  std::string urdf_path;                               ///< urdf: the file, resolved against the scenario's folder
   std::optional<AxisVector> initial_tool_position;     ///< on the task axes, m (IK)
   std::optional<JointVector> initial_joint_positions;  ///< rad
 };

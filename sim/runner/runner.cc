@@ -2,9 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -21,7 +21,7 @@ namespace {
 // Where each quantity of a row comes from, decided once before the run.
 struct TraceLayout {
   std::vector<std::string> columns;
-  std::vector<int> motion_nodes;            // node indices whose positions are traced
+  std::vector<int> motion_nodes;  // node indices whose positions are traced
 };
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
@@ -159,7 +159,8 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
     if (tty) {
       const long percent = loop.steps_done() * 100 / steps;
       if (percent != last_percent) {
-        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent, loop.time() + c.control_period, c.duration);
+        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent,
+                     loop.time() + c.control_period, c.duration);
         last_percent = percent;
       }
     }
@@ -173,7 +174,8 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (!write) return result;
 
   if (trace) trace->finish();
-  write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), metrics_to_json(result.metrics, c.name));
+  write_file_atomically((fs::path(options.case_dir) / "summary.json").string(),
+                        metrics_to_json(result.metrics, c.name));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
   if (plotting) {
     plot.data = trace->take_kept();

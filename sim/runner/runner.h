@@ -14,13 +14,13 @@
 namespace mvdc::sim {
 
 struct RunOptions {
-  std::string case_dir;        ///< where this case's files go; empty: write nothing
-  bool write_trace = true;     ///< also subject to the scenario's outputs.trace
-  bool write_plot = true;      ///< also subject to outputs.plot
-  bool progress = false;       ///< a progress line on stderr
+  std::string case_dir;                       ///< where this case's files go; empty: write nothing
+  bool write_trace = true;                    ///< also subject to the scenario's outputs.trace
+  bool write_plot = true;                     ///< also subject to outputs.plot
+  bool progress = false;                      ///< a progress line on stderr
   const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
-  std::string title_note = {}; ///< added to the plot title (a sweep run's parameter values)
-  TraceSink* trace_sink = nullptr;  ///< also receives every trace row, with or without case_dir
+  std::string title_note = {};                ///< added to the plot title (a sweep run's parameter values)
+  TraceSink* trace_sink = nullptr;            ///< also receives every trace row, with or without case_dir
   /// When set, trace.png is drawn there (concurrently, after run_case returns; its note comes from
   /// PlotQueue::wait()) instead of before run_case returns.
   PlotQueue* plots = nullptr;
@@ -29,10 +29,10 @@ struct RunOptions {
 struct RunResult {
   std::string case_name;
   Metrics metrics;
-  bool completed = false;      ///< false when cancelled
-  std::string plot_note;       ///< why no plot was drawn, if none was
+  bool completed = false;  ///< false when cancelled
+  std::string plot_note;   ///< why no plot was drawn, if none was
   long steps = 0;
-  long fault_steps = 0;        ///< control steps that reported a fault
+  long fault_steps = 0;  ///< control steps that reported a fault
 };
 
 /// The trace.csv column names of a case (docs/scenarios.md), known before it runs.

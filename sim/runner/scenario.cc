@@ -33,7 +33,8 @@ std::optional<Eigen::Matrix<double, N, 1>> read_fixed(const ConfigNode& node, Di
   bool ok = true;
   for (int i = 0; i < N; ++i) {
     auto v = read_number(node.at(static_cast<std::size_t>(i)), d);
-    if (v) out[i] = *v; else ok = false;
+    if (v) out[i] = *v;
+    else ok = false;
   }
   if (!ok) return std::nullopt;
   return out;
@@ -57,7 +58,8 @@ void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o,
   if (auto t = r.require("type", "box or plane")) {
     if (auto s = read_string(*t, d)) {
       type = *s;
-      if (type != "box" && type != "plane") d.error(t->mark(), t->path(), fmt::format("unknown object type '{}'; valid types: box, plane", type));
+      if (type != "box" && type != "plane")
+        d.error(t->mark(), t->path(), fmt::format("unknown object type '{}'; valid types: box, plane", type));
     }
   }
   if (type == "plane") {
@@ -125,17 +127,20 @@ void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
       if (v.has("noise_std")) p.noise_std = v.number("noise_std");
       if (v.has("seed")) p.seed = static_cast<std::uint64_t>(v.integer("seed"));
       if (v.has("sample")) {
-        p.sample = v.choice("sample") == "control_instant" ? ForceSampling::kControlInstant : ForceSampling::kPreviousStep;
+        p.sample =
+            v.choice("sample") == "control_instant" ? ForceSampling::kControlInstant : ForceSampling::kPreviousStep;
       }
       if (p.cutoff_hz > 0.0 && p.time_constant > 0.0) {
-        d.error(force->mark(), force->child_path("time_constant"), "give either cutoff_frequency or time_constant, not both");
+        d.error(force->mark(), force->child_path("time_constant"),
+                "give either cutoff_frequency or time_constant, not both");
       }
       f.finish();
     }
   }
   if (auto list = r.take("proximity")) {
     if (!list->is_sequence()) {
-      d.error(list->mark(), list->path(), fmt::format("expected a list of proximity sensors, found {}", list->describe()));
+      d.error(list->mark(), list->path(),
+              fmt::format("expected a list of proximity sensors, found {}", list->describe()));
     } else {
       for (std::size_t i = 0; i < list->size(); ++i) {
         MappingReader p(list->at(i), d);
@@ -167,7 +172,8 @@ void read_fault(MappingReader& r, const ConfigNode& kind, EventSpec& e, const Sc
   if (auto name = read_string(kind, d)) {
     const std::vector<std::string> kinds{"nan", "freeze", "dropout", "spike"};
     const auto it = std::find(kinds.begin(), kinds.end(), *name);
-    if (it == kinds.end()) d.error(kind.mark(), kind.path(), fmt::format("unknown fault '{}'; valid faults: {}", *name, join_names(kinds)));
+    if (it == kinds.end())
+      d.error(kind.mark(), kind.path(), fmt::format("unknown fault '{}'; valid faults: {}", *name, join_names(kinds)));
     else e.fault = static_cast<EventSpec::Fault>(it - kinds.begin());
   }
   if (auto n = r.require("sensor", "force or proximity")) {
@@ -183,7 +189,8 @@ void read_fault(MappingReader& r, const ConfigNode& kind, EventSpec& e, const Sc
   if (auto n = r.take("magnitude")) {
     if (auto v = read_number(*n, d)) e.magnitude = *v;
   } else if (e.fault == EventSpec::Fault::kSpike) {
-    d.error(r.node().mark(), r.node().child_path("magnitude"), "missing required key (a spike adds this to the signal)");
+    d.error(r.node().mark(), r.node().child_path("magnitude"),
+            "missing required key (a spike adds this to the signal)");
   }
   if (auto n = r.take("channel")) {
     // a force axis by name, or a proximity channel by index
@@ -191,7 +198,8 @@ void read_fault(MappingReader& r, const ConfigNode& kind, EventSpec& e, const Sc
       if (auto name = read_string(*n, d); name && c.graph) {
         const auto& axes = c.graph->axis_names();
         const auto it = std::find(axes.begin(), axes.end(), *name);
-        if (it == axes.end()) d.error(n->mark(), n->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
+        if (it == axes.end())
+          d.error(n->mark(), n->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
         else e.channel = static_cast<int>(it - axes.begin());
       }
     } else if (auto v = read_integer(*n, d)) {
@@ -222,9 +230,11 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
     auto fault = r.take("fault");
     const int kinds = (remove ? 1 : 0) + (insert ? 1 : 0) + (fault ? 1 : 0);
     if (kinds > 1) {
-      d.error(list.at(i).mark(), list.at(i).path(), "an event either removes or inserts one object, or injects one fault");
+      d.error(list.at(i).mark(), list.at(i).path(),
+              "an event either removes or inserts one object, or injects one fault");
     } else if (kinds == 0) {
-      d.error(list.at(i).mark(), list.at(i).child_path("remove"), "missing required key (remove: OBJECT, insert: OBJECT or fault: KIND)");
+      d.error(list.at(i).mark(), list.at(i).child_path("remove"),
+              "missing required key (remove: OBJECT, insert: OBJECT or fault: KIND)");
     } else if (fault) {
       read_fault(r, *fault, e, c, d);
     } else {
@@ -232,18 +242,21 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
       if (auto name = read_string(which, d)) {
         e.action = remove ? EventSpec::Action::kRemove : EventSpec::Action::kInsert;
         e.object = *name;
-        for (std::size_t k = 0; k < c.objects.size(); ++k) if (c.objects[k].name == *name) e.object_index = static_cast<int>(k);
+        for (std::size_t k = 0; k < c.objects.size(); ++k)
+          if (c.objects[k].name == *name) e.object_index = static_cast<int>(k);
         if (e.object_index < 0) {
           std::vector<std::string> names;
           for (const auto& o : c.objects) names.push_back(o.name);
-          d.error(which.mark(), which.path(), fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
+          d.error(which.mark(), which.path(),
+                  fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
         }
       }
     }
     r.finish();
     c.events.push_back(e);
   }
-  std::stable_sort(c.events.begin(), c.events.end(), [](const EventSpec& a, const EventSpec& b) { return a.time < b.time; });
+  std::stable_sort(c.events.begin(), c.events.end(),
+                   [](const EventSpec& a, const EventSpec& b) { return a.time < b.time; });
 }
 
 void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
@@ -283,7 +296,8 @@ void read_metrics(const ConfigNode& node, const Graph* graph, MetricsSpec& m, Di
     if (auto name = read_string(*a, d); name && graph) {
       const auto& axes = graph->axis_names();
       auto it = std::find(axes.begin(), axes.end(), *name);
-      if (it == axes.end()) d.error(a->mark(), a->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
+      if (it == axes.end())
+        d.error(a->mark(), a->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
       else m.axis = static_cast<int>(it - axes.begin());
     }
   }
@@ -450,8 +464,11 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.take("name")) {
     // the case name of a file without cases: (an effective.yaml written for one case has it)
     if (auto s = read_string(*n, d)) {
-      if (t.root.find("cases")) d.error(n->mark(), n->path(), "a scenario with cases: names each case by its key; remove name:");
-      else if (s->empty() || *s == "." || *s == ".." || s->find('/') != std::string::npos) d.error(n->mark(), n->path(), fmt::format("'{}' is not a case name (it names a folder: no '/', not '.' or '..')", *s));
+      if (t.root.find("cases"))
+        d.error(n->mark(), n->path(), "a scenario with cases: names each case by its key; remove name:");
+      else if (s->empty() || *s == "." || *s == ".." || s->find('/') != std::string::npos)
+        d.error(n->mark(), n->path(),
+                fmt::format("'{}' is not a case name (it names a folder: no '/', not '.' or '..')", *s));
       else if (name.empty()) c.name = *s;
     }
   }
@@ -462,7 +479,8 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.take("physics_substeps")) {
     const ParamDecl& decl = scenario_keys::top_level().key("physics_substeps");
     if (auto v = read_integer(*n, d)) {
-      if (*v < *decl.min || *v > *decl.max) d.error(n->mark(), n->path(), fmt::format("must be {:g} to {:g}, found {}", *decl.min, *decl.max, *v));
+      if (*v < *decl.min || *v > *decl.max)
+        d.error(n->mark(), n->path(), fmt::format("must be {:g} to {:g}, found {}", *decl.min, *decl.max, *v));
       else c.physics_substeps = static_cast<int>(*v);
     }
   }
@@ -512,7 +530,8 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
     auto f = s ? s->find("force") : std::nullopt;
     auto dt = f ? f->find("dead_time") : std::nullopt;
     d.error(dt ? dt->mark() : t.root.mark(), "sensors.force.dead_time",
-            fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time, c.control_period));
+            fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time,
+                        c.control_period));
   }
   if (d.size() == errors_at_start) {
     const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");
@@ -527,7 +546,8 @@ void collect_warnings(const Diagnostics& d, std::vector<Diagnostic>* out) {
   if (!out) return;
   for (const auto& w : d.warnings()) {
     const std::string text = w.to_string();
-    if (std::none_of(out->begin(), out->end(), [&](const Diagnostic& o) { return o.to_string() == text; })) out->push_back(w);
+    if (std::none_of(out->begin(), out->end(), [&](const Diagnostic& o) { return o.to_string() == text; }))
+      out->push_back(w);
   }
 }
 
@@ -552,7 +572,9 @@ std::vector<std::string> case_names_of(const ConfigNode& root) {
     if (r.ok()) {
       for (const auto& [key, value] : cases->entries()) {
         r.allow(key.text());
-        if (!value.is_map()) d.error(value.mark(), value.path(), fmt::format("expected a mapping of PATH: value overrides, found {}", value.describe()));
+        if (!value.is_map())
+          d.error(value.mark(), value.path(),
+                  fmt::format("expected a mapping of PATH: value overrides, found {}", value.describe()));
         if (std::find(names.begin(), names.end(), key.text()) == names.end()) names.push_back(key.text());
       }
       if (names.empty()) d.error(cases->mark(), cases->path(), "no cases");

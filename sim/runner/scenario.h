@@ -58,15 +58,15 @@ struct OutputSpec {
 
 /// Which axis and force the metrics judge (default: from the graph's first force that declares a regulation).
 struct MetricsSpec {
-  int axis = -1;                 ///< index among the graph's axes
-  double desired_force = 0.0;    ///< N
-  double settle_band = 0.02;     ///< fraction of |desired_force|
+  int axis = -1;               ///< index among the graph's axes
+  double desired_force = 0.0;  ///< N
+  double settle_band = 0.02;   ///< fraction of |desired_force|
 };
 
 struct ScenarioCase {
-  std::string name;           ///< case name ("default" without `cases:`)
-  std::string source;         ///< scenario file
-  double duration = 0.0;      ///< s
+  std::string name;       ///< case name ("default" without `cases:`)
+  std::string source;     ///< scenario file
+  double duration = 0.0;  ///< s
   double control_period = 0.001;
   int physics_substeps = 1;
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -78,13 +78,13 @@ struct ScenarioCase {
   OutputSpec outputs;
   MetricsSpec metrics;
   std::shared_ptr<const Graph> graph;
-  std::string effective_yaml;  ///< the configuration that ran (controller inlined, overrides applied)
+  std::string effective_yaml;             ///< the configuration that ran (controller inlined, overrides applied)
   std::vector<Expectation> expectations;  ///< `expect:` of every case, then this case's own
 };
 
 struct ScenarioOptions {
-  std::vector<std::string> sets;            ///< "PATH=VALUE" overrides, applied after the case's
-  std::vector<std::string> cases;           ///< run only these (empty: all)
+  std::vector<std::string> sets;   ///< "PATH=VALUE" overrides, applied after the case's
+  std::vector<std::string> cases;  ///< run only these (empty: all)
   /// A sweep's values: (the argument as shown in messages, e.g. "--param PATH=v1,v2", and the
   /// "PATH=VALUE" of this run), applied after `sets`.
   std::vector<std::pair<std::string, std::string>> params = {};

@@ -54,7 +54,8 @@ int robot_joints(const RobotSpec& robot) {
 std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
   if (robot.type == "planar_2link") {
     Eigen::Vector2d xz;
-    if (robot.initial_tool_position) xz = Eigen::Vector2d((*robot.initial_tool_position)[0], (*robot.initial_tool_position)[1]);
+    if (robot.initial_tool_position)
+      xz = Eigen::Vector2d((*robot.initial_tool_position)[0], (*robot.initial_tool_position)[1]);
     else if (robot.initial_joint_positions) {
       const JointVector& q = *robot.initial_joint_positions;
       xz = PlanarArm::forward_kinematics(robot.arm, Eigen::Vector2d(q[0], q[1]));
@@ -102,7 +103,8 @@ bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& p, const Eigen::Vecto
 bool can_push(const ObjectSpec& o, const Eigen::Vector3d& tool, int axis, double sign) {
   if (o.kind == ObjectSpec::Kind::kPlane) return sign * o.normal[axis] > 0.0;
   if (depth_inside(o, tool) > 0.0) return sign * (tool[axis] - o.center[axis]) > 0.0;  // pushed out (warned on its own)
-  return sign > 0.0 ? tool[axis] >= o.center[axis] + o.half_extents[axis] : tool[axis] <= o.center[axis] - o.half_extents[axis];
+  return sign > 0.0 ? tool[axis] >= o.center[axis] + o.half_extents[axis]
+                    : tool[axis] <= o.center[axis] - o.half_extents[axis];
 }
 
 std::string vec3(const Eigen::Vector3d& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }
@@ -131,28 +133,32 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
   const int joints = robot_joints(c.robot);
   if (joints > kMaxJoints) {
     const Where w = where(root, {"robot", "urdf"}, "robot.urdf");
-    d.error(w.mark, w.path, fmt::format("the chain has {} joints; the controller handles at most {}", joints, kMaxJoints));
+    d.error(w.mark, w.path,
+            fmt::format("the chain has {} joints; the controller handles at most {}", joints, kMaxJoints));
   }
   const auto& max_torque = c.graph->safety().max_torque;
   if (joints > 0 && max_torque.size() > 1 && static_cast<int>(max_torque.size()) != joints) {
     const Where w = where(graph_root, {"safety", "max_torque"}, "safety.max_torque");
     d.error(w.mark, w.path,
-            fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)", max_torque.size(), joints));
+            fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)", max_torque.size(),
+                        joints));
   }
 }
 
 void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
   const std::optional<Eigen::Vector3d> tool = initial_tool_point(c.robot);
-  const Where robot_pose = c.robot.initial_tool_position ? where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position")
-                                                         : where(root, {"robot", "initial_joint_positions"}, "robot.initial_joint_positions");
+  const Where robot_pose = c.robot.initial_tool_position
+                               ? where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position")
+                               : where(root, {"robot", "initial_joint_positions"}, "robot.initial_joint_positions");
   // the tool starts inside an object that is present at t = 0
   if (tool) {
     for (const ObjectSpec& o : c.objects) {
       const double depth = depth_inside(o, *tool);
       if (!o.present || depth <= 0.0) continue;
-      d.warning(robot_pose.mark, robot_pose.path,
-                fmt::format("the tool starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N at t = 0",
-                            depth, o.name, vec3(*tool), o.contact.stiffness * depth));
+      d.warning(
+          robot_pose.mark, robot_pose.path,
+          fmt::format("the tool starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N at t = 0",
+                      depth, o.name, vec3(*tool), o.contact.stiffness * depth));
     }
   }
   // proximity sensors that look away from every object
@@ -167,9 +173,10 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
           list && list->is_sequence() && i < list->size() ? list->at(i).find("direction") : std::nullopt;
       const SourceMark mark = direction ? direction->mark() : root.mark();
       const std::string path = direction ? direction->path() : fmt::format("sensors.proximity[{}].direction", i);
-      d.warning(mark, path,
-                fmt::format("the ray {} from the tool's start {} m meets no object: proximity.{} never reads a distance",
-                            vec3(p.direction), vec3(*tool), i));
+      d.warning(
+          mark, path,
+          fmt::format("the ray {} from the tool's start {} m meets no object: proximity.{} never reads a distance",
+                      vec3(p.direction), vec3(*tool), i));
     }
   }
   // events that never happen (the last control instant is (steps - 1) * period)
@@ -180,8 +187,9 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
       Diagnostics ignored;
       const auto t = time ? read_number(*time, ignored) : std::nullopt;
       if (!t || *t <= last + 1e-9) continue;
-      d.warning(time->mark(), time->path(),
-                fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
+      d.warning(
+          time->mark(), time->path(),
+          fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
     }
   }
   // the graph against the scenario: proximity channels, impedance stiffness, desired forces
@@ -189,20 +197,25 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
     if (node.type == "impedance" && node.params.has("stiffness")) {
       const AxisMatrix& k = node.params.matrix("stiffness");
       std::vector<std::string> zero;
-      for (int a = 0; a < k.rows(); ++a) if (k(a, a) == 0.0) zero.push_back(node.axis_names[static_cast<std::size_t>(a)]);
+      for (int a = 0; a < k.rows(); ++a)
+        if (k(a, a) == 0.0) zero.push_back(node.axis_names[static_cast<std::size_t>(a)]);
       if (!zero.empty()) {
-        d.warning(node.params.mark("stiffness"), node.params.path("stiffness"),
-                  fmt::format("zero on axis {}: the impedance does not pull the tool toward '{}' there", join_names(zero),
-                              node.reference >= 0 ? c.graph->nodes()[static_cast<std::size_t>(node.reference)].name : node.name));
+        d.warning(
+            node.params.mark("stiffness"), node.params.path("stiffness"),
+            fmt::format(
+                "zero on axis {}: the impedance does not pull the tool toward '{}' there", join_names(zero),
+                node.reference >= 0 ? c.graph->nodes()[static_cast<std::size_t>(node.reference)].name : node.name));
       }
     }
     for (const GraphForce& force : node.forces) {
       if (force.type == "proximity" && force.params.has("channel")) {
         const long channel = force.params.integer("channel");
         if (channel >= static_cast<long>(c.proximity.size())) {
-          d.warning(force.params.mark("channel"), force.params.path("channel"),
-                    fmt::format("no proximity sensor fills channel {} ({} configured under sensors.proximity): the force never acts",
-                                channel, c.proximity.size()));
+          d.warning(
+              force.params.mark("channel"), force.params.path("channel"),
+              fmt::format(
+                  "no proximity sensor fills channel {} ({} configured under sensors.proximity): the force never acts",
+                  channel, c.proximity.size()));
         }
       }
       const auto regulation = force.impl->regulation();
@@ -216,10 +229,11 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
           bool reachable = false;
           for (const ObjectSpec& o : c.objects) reachable = reachable || can_push(o, *tool, axis, sign);
           if (reachable) continue;
-          d.warning(force.params.mark(regulation->parameter), force.params.path(regulation->parameter),
-                    fmt::format("{:g} N on {} cannot be reached: no object can push the tool toward {}{} from its start {} m "
-                                "(the force on the tool is along the outward normal of the surface it touches)",
-                                fd[a], axis_name, sign > 0.0 ? "+" : "-", axis_name, vec3(*tool)));
+          d.warning(
+              force.params.mark(regulation->parameter), force.params.path(regulation->parameter),
+              fmt::format("{:g} N on {} cannot be reached: no object can push the tool toward {}{} from its start {} m "
+                          "(the force on the tool is along the outward normal of the surface it touches)",
+                          fd[a], axis_name, sign > 0.0 ? "+" : "-", axis_name, vec3(*tool)));
         }
       }
     }

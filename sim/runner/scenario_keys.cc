@@ -8,20 +8,28 @@ const KeySection& top_level() {
       "The top level of a scenario file (docs/scenarios.md).",
       {
           text_param("description", "free text"),
-          with_default(text_param("name", "the case name of a file without `cases:` (a case's `effective.yaml` writes it)"), std::string("default")),
+          with_default(
+              text_param("name", "the case name of a file without `cases:` (a case's `effective.yaml` writes it)"),
+              std::string("default")),
           required(positive(number_param("duration", "s", "simulated time"))),
-          with_default_text(positive(number_param("control_period", "s", "must equal the controller's `control_period` when given")), "the controller's"),
+          with_default_text(
+              positive(number_param("control_period", "s", "must equal the controller's `control_period` when given")),
+              "the controller's"),
           with_default(in_range(integer_param("physics_substeps", "physics steps per control period"), 1, 1000), 1.0),
           with_default_text(fixed_list_param("gravity", 3, "m/s^2", "gravity, world frame"), "[0, 0, -9.81]"),
           required(custom_param("robot", "mapping", "", "the arm (below)")),
           custom_param("environment", "mapping", "", "the objects (below)"),
           custom_param("sensors", "mapping", "", "force and proximity sensors (below)"),
-          required(custom_param("controller", "path or mapping", "", "a graph file (relative to the scenario) or an inline graph (the graph file keys above)")),
+          required(
+              custom_param("controller", "path or mapping", "",
+                           "a graph file (relative to the scenario) or an inline graph (the graph file keys above)")),
           custom_param("events", "list of mappings", "", "object removals and insertions, sensor faults (below)"),
           custom_param("outputs", "mapping", "", "what a run writes (below)"),
           custom_param("metrics", "mapping", "", "which axis and force the metrics judge (below)"),
-          custom_param("expect", "condition or list", "", "conditions `mvdc test` checks, e.g. `settling_time < 1` (docs/testing.md)"),
-          custom_param("cases", "mapping", "", "case name -> `{PATH: value, ...}` overrides and the case's own `expect:`"),
+          custom_param("expect", "condition or list", "",
+                       "conditions `mvdc test` checks, e.g. `settling_time < 1` (docs/testing.md)"),
+          custom_param("cases", "mapping", "",
+                       "case name -> `{PATH: value, ...}` overrides and the case's own `expect:`"),
       }};
   return s;
 }
@@ -34,7 +42,9 @@ const KeySection& robot_planar() {
       {
           required(choice_param("type", {"planar_2link", "urdf"}, "the arm")),
           with_default_text(custom_param("link_lengths", "list of 2 numbers", "m", "each positive"), "[0.5, 0.5]"),
-          with_default_text(custom_param("link_masses", "list of 2 numbers", "kg", "each positive; centre of mass mid-link"), "[1, 1]"),
+          with_default_text(
+              custom_param("link_masses", "list of 2 numbers", "kg", "each positive; centre of mass mid-link"),
+              "[1, 1]"),
           with_default(positive(number_param("tip_radius", "m", "radius of the tip sphere")), 0.005),
           with_default(bool_param("gravity_compensation", "robot-side G(q) every physics step"), true),
           custom_param("initial_tool_position", "list of 2 numbers", "m", "the tool point [x, z] at t = 0 (IK)"),
@@ -55,13 +65,19 @@ const KeySection& robot_urdf() {
           with_default(fixed_list_param("tool_offset", 3, "m", "tool point in the tool-link frame"), 0.0),
           with_default(fixed_list_param("base_position", 3, "m", "base link origin, world frame"), 0.0),
           with_default(positive(number_param("tip_radius", "m", "radius of the tip sphere")), 0.005),
-          with_default_text(custom_param("task_axes", "list of names", "", "world axes of the task vector, each of x, y, z at most once"), "[x, y, z]"),
+          with_default_text(custom_param("task_axes", "list of names", "",
+                                         "world axes of the task vector, each of x, y, z at most once"),
+                            "[x, y, z]"),
           with_default(bool_param("gravity_compensation", "robot-side G(q) every physics step"), true),
           with_default(bool_param("torque_limits", "clamp joint torques to the URDF effort limits"), true),
           with_default(bool_param("joint_limits", "joint-limit constraints from the URDF"), true),
-          with_default_text(custom_param("joint_friction", "boolean or mapping", "", "`true`: the Panda's model (Gaz et al., 7 joints); or per-joint lists (below)"), "false"),
+          with_default_text(
+              custom_param("joint_friction", "boolean or mapping", "",
+                           "`true`: the Panda's model (Gaz et al., 7 joints); or per-joint lists (below)"),
+              "false"),
           custom_param("initial_tool_position", "-", "", "an error: a urdf robot has no inverse kinematics"),
-          required(custom_param("initial_joint_positions", "list (one per joint)", "rad or m", "joint positions at t = 0, within the URDF limits")),
+          required(custom_param("initial_joint_positions", "list (one per joint)", "rad or m",
+                                "joint positions at t = 0, within the URDF limits")),
       }};
   return s;
 }
@@ -79,8 +95,10 @@ const KeySection& joint_friction() {
 }
 
 const KeySection& environment() {
-  static const KeySection s{"environment", "The world's objects.",
-                            {required(custom_param("objects", "mapping", "", "object name -> object (events name them)"))}};
+  static const KeySection s{
+      "environment",
+      "The world's objects.",
+      {required(custom_param("objects", "mapping", "", "object name -> object (events name them)"))}};
   return s;
 }
 
@@ -92,7 +110,8 @@ const KeySection& object() {
       {
           required(choice_param("type", {"box", "plane"}, "the shape")),
           fixed_list_param("center", 3, "m", "box: centre, world (required for a box)"),
-          custom_param("size", "list of 3 numbers", "m", "box: full extents along x, y, z, each positive (required for a box)"),
+          custom_param("size", "list of 3 numbers", "m",
+                       "box: full extents along x, y, z, each positive (required for a box)"),
           custom_param("normal", "list of 3 numbers", "", "plane: outward normal, not zero (required for a plane)"),
           with_default(number_param("offset", "m", "plane: n.p <= offset is inside"), 0.0),
           required(positive(number_param("stiffness", "N/m", "contact stiffness K"))),
@@ -103,11 +122,14 @@ const KeySection& object() {
 }
 
 const KeySection& sensors() {
-  static const KeySection s{"sensors", "What the controller reads.",
-                            {
-                                custom_param("force", "mapping", "", "the force sensor (below); default: no delay, filter or noise"),
-                                custom_param("proximity", "list of mappings", "", "distance sensors along rays from the tool (below), at most 8"),
-                            }};
+  static const KeySection s{
+      "sensors",
+      "What the controller reads.",
+      {
+          custom_param("force", "mapping", "", "the force sensor (below); default: no delay, filter or noise"),
+          custom_param("proximity", "list of mappings", "",
+                       "distance sensors along rays from the tool (below), at most 8"),
+      }};
   return s;
 }
 
@@ -118,9 +140,13 @@ const KeySection& force_sensor() {
       "`time_constant`) and noisy.",
       {
           with_default(non_negative(number_param("dead_time", "s", "delay, a multiple of the control period")), 0.0),
-          with_default(non_negative(number_param("cutoff_frequency", "Hz", "first-order low-pass cutoff; 0 = no filter")), 0.0),
-          with_default(non_negative(number_param("time_constant", "s", "or the low-pass time constant; 0 = no filter")), 0.0),
-          with_default(non_negative(number_param("noise_std", "N", "standard deviation of additive Gaussian noise, every axis")), 0.0),
+          with_default(
+              non_negative(number_param("cutoff_frequency", "Hz", "first-order low-pass cutoff; 0 = no filter")), 0.0),
+          with_default(non_negative(number_param("time_constant", "s", "or the low-pass time constant; 0 = no filter")),
+                       0.0),
+          with_default(
+              non_negative(number_param("noise_std", "N", "standard deviation of additive Gaussian noise, every axis")),
+              0.0),
           with_default(non_negative(integer_param("seed", "noise seed: same seed, same noise")), 0.0),
           with_default(choice_param("sample", {"previous_step", "control_instant"},
                                     "which contact force a control instant samples (docs/scenarios.md, loop timing)"),
@@ -135,7 +161,8 @@ const KeySection& proximity_sensor() {
       "Entry i fills proximity channel i with the distance from the tool point to the first object along the ray "
       "(+inf beyond range; 0 while pressed into the face the ray looks into).",
       {
-          required(custom_param("direction", "list of 3 numbers", "", "the ray's direction from the tool, world frame, not zero")),
+          required(custom_param("direction", "list of 3 numbers", "",
+                                "the ray's direction from the tool, world frame, not zero")),
           required(positive(number_param("range", "m", "the longest distance measured"))),
       }};
   return s;
@@ -154,7 +181,9 @@ const KeySection& event() {
           custom_param("sensor", "one of force, proximity", "", "fault: the faulty sensor (required)"),
           custom_param("duration", "number", "s", "fault: how long, positive (required)"),
           custom_param("magnitude", "number", "N or m", "spike: added to every selected value (required for a spike)"),
-          with_default_text(custom_param("channel", "axis name or index", "", "fault: one force axis by name or one proximity channel by index"), "all"),
+          with_default_text(custom_param("channel", "axis name or index", "",
+                                         "fault: one force axis by name or one proximity channel by index"),
+                            "all"),
       }};
   return s;
 }
@@ -178,15 +207,16 @@ const KeySection& metrics() {
       "(its largest |F_d|).",
       {
           with_default_text(custom_param("axis", "axis name", "", "the judged axis"), "from the graph"),
-          with_default_text(number_param("desired_force", "N", "the force the metrics judge against"), "from the graph"),
+          with_default_text(number_param("desired_force", "N", "the force the metrics judge against"),
+                            "from the graph"),
           with_default(positive(number_param("settle_band", "", "settling band, a fraction of |desired_force|")), 0.02),
       }};
   return s;
 }
 
 std::vector<const KeySection*> all() {
-  return {&top_level(),    &robot_planar(),  &robot_urdf(),       &joint_friction(), &environment(), &object(),
-          &sensors(),      &force_sensor(),  &proximity_sensor(), &event(),          &outputs(),     &metrics()};
+  return {&top_level(), &robot_planar(), &robot_urdf(),       &joint_friction(), &environment(), &object(),
+          &sensors(),   &force_sensor(), &proximity_sensor(), &event(),          &outputs(),     &metrics()};
 }
 
 ReferencePart reference_part() {

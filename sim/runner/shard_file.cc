@@ -26,8 +26,8 @@ std::string shard_file_text(const YAML::Node& study, const ShardSlice& slice) {
 }
 
 std::string shard_runs_block(const ShardSlice& slice) {
-  return fmt::format("runs:\n  shard: {}/{}\n  begin: {}\n  end: {}\n  total: {}\n", slice.shard, slice.shards, slice.begin, slice.end,
-                     slice.total);
+  return fmt::format("runs:\n  shard: {}/{}\n  begin: {}\n  end: {}\n  total: {}\n", slice.shard, slice.shards,
+                     slice.begin, slice.end, slice.total);
 }
 
 void write_shard_file(const std::string& dir, const YAML::Node& study, const ShardSlice& slice) {

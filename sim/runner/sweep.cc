@@ -2,13 +2,13 @@
 
 #include <unistd.h>
 
-#include <cmath>
 #include <algorithm>
 #include <atomic>
-#include <exception>
-#include <memory>
+#include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -24,7 +24,9 @@ namespace mvdc::sim {
 namespace {
 
 ConfigError argument_error(const std::string& flag, const std::string& argument, const std::string& message) {
-  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(argument.empty() ? flag : flag + " " + argument), 1, 1}, "", message}});
+  return ConfigError({Diagnostic{
+      SourceMark{std::make_shared<const std::string>(argument.empty() ? flag : flag + " " + argument), 1, 1}, "",
+      message}});
 }
 
 // what defines the grid, for shard.yaml: equal in every shard of one study
@@ -73,7 +75,8 @@ class MetricsContext : public ExpressionContext {
 SweepParam parse_sweep_param(const std::string& argument) {
   const std::size_t eq = argument.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == argument.size()) {
-    throw argument_error("--param", argument, "expected PATH=v1,v2,... e.g. controller.nodes.admittance.damping_ratio=1,2,3");
+    throw argument_error("--param", argument,
+                         "expected PATH=v1,v2,... e.g. controller.nodes.admittance.damping_ratio=1,2,3");
   }
   SweepParam p;
   p.given = argument;
@@ -122,7 +125,8 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     for (const auto& p : params) out += "," + p.path;
     if (!dists.empty()) out += ",sample";
     for (const auto& d : dists) out += "," + d.path;
-    if (!runs.empty()) for (const auto& [name, value] : runs.front().result.metrics) out += "," + name;
+    if (!runs.empty())
+      for (const auto& [name, value] : runs.front().result.metrics) out += "," + name;
     if (criterion) out += ",pass";
     out += "\n";
   }
@@ -132,7 +136,8 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     if (!dists.empty()) out += fmt::format(",{}", r.sample);
     for (const auto& v : r.draws) out += "," + field(v);
     // 9 significant digits, as summary.json: what the simulation resolves, without float noise
-    for (const auto& [name, value] : r.result.metrics) out += std::isfinite(value) ? fmt::format(",{:.9g}", value) : std::string(",");
+    for (const auto& [name, value] : r.result.metrics)
+      out += std::isfinite(value) ? fmt::format(",{:.9g}", value) : std::string(",");
     if (criterion) out += r.pass == 1 ? ",1" : ",0";
     out += "\n";
   }
@@ -143,9 +148,12 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   namespace fs = std::filesystem;
   // the grid: cases outermost, then the params, first param slowest
   std::vector<std::string> cases = o.scenario.cases.empty() ? scenario_case_names(scenario) : o.scenario.cases;
-  if (o.samples > 0 && o.dists.empty()) throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
-  if (o.samples <= 0 && !o.dists.empty()) throw argument_error("--dist", o.dists.front().text, "needs --sample N (the number of draws)");
-  if (o.params.empty() && o.samples <= 0) throw argument_error("--param", "", "a sweep needs --param PATH=v1,v2,... or --sample N with --dist");
+  if (o.samples > 0 && o.dists.empty())
+    throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
+  if (o.samples <= 0 && !o.dists.empty())
+    throw argument_error("--dist", o.dists.front().text, "needs --sample N (the number of draws)");
+  if (o.params.empty() && o.samples <= 0)
+    throw argument_error("--param", "", "a sweep needs --param PATH=v1,v2,... or --sample N with --dist");
   for (const auto& d : o.dists) {
     for (const auto& p : o.params) {
       if (p.path == d.path) throw argument_error("--dist", d.text, fmt::format("{} is also a --param", d.path));
@@ -166,16 +174,18 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     std::string flags;
     for (const auto& p : o.params) flags += fmt::format("{}{} values", flags.empty() ? "" : " x ", p.values.size());
     if (o.samples > 0) flags += fmt::format("{}{} samples", flags.empty() ? "" : " x ", o.samples);
-    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(o.params.empty() ? "--sample" : "--param"), 0, 0}, "",
-                                  fmt::format("{} case{} x {} = {:.4g} runs, {:.4g} in this shard; a sweep runs at most {} per shard "
-                                              "(every run is loaded and validated before the first starts): split it with --shard K/N",
-                                              cases.size(), cases.size() == 1 ? "" : "s", flags, total_size, total_size / o.shards,
-                                              kMaxSweepRuns)}});
+    throw ConfigError({Diagnostic{
+        SourceMark{std::make_shared<const std::string>(o.params.empty() ? "--sample" : "--param"), 0, 0}, "",
+        fmt::format("{} case{} x {} = {:.4g} runs, {:.4g} in this shard; a sweep runs at most {} per shard "
+                    "(every run is loaded and validated before the first starts): split it with --shard K/N",
+                    cases.size(), cases.size() == 1 ? "" : "s", flags, total_size, total_size / o.shards,
+                    kMaxSweepRuns)}});
   }
   const long grid = static_cast<long>(grid_size);
   const long total = grid * static_cast<long>(cases.size());
   if (o.shards > total) {
-    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards), fmt::format("the study has {} runs: at most {} shards", total, total));
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
+                         fmt::format("the study has {} runs: at most {} shards", total, total));
   }
   const ShardSlice slice = shard_slice(o.shard, o.shards, total);
   const long begin = slice.begin, end = slice.end;
@@ -200,7 +210,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       values[p] = o.params[p].values[static_cast<std::size_t>(rest % count)];
       rest /= count;
     }
-    for (std::size_t p = 0; p < o.params.size(); ++p) so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
+    for (std::size_t p = 0; p < o.params.size(); ++p)
+      so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
     run.values = values;
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
@@ -245,7 +256,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     if (l.failure) std::rethrow_exception(l.failure);
     for (const Diagnostic& diag : l.errors) {
       const std::string text = diag.to_string();
-      if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; })) errors.push_back(diag);
+      if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; }))
+        errors.push_back(diag);
     }
     warnings.insert(warnings.end(), l.warnings.begin(), l.warnings.end());
   }
@@ -268,7 +280,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       if (o.cancel && o.cancel->load()) return;
       try {
         RunOptions ro;
-        if (o.traces && !o.out_dir.empty()) ro.case_dir = (fs::path(o.out_dir) / "runs" / std::to_string(runs[i].index)).string();
+        if (o.traces && !o.out_dir.empty())
+          ro.case_dir = (fs::path(o.out_dir) / "runs" / std::to_string(runs[i].index)).string();
         ro.cancel = o.cancel;
         for (std::size_t p = 0; p < o.params.size(); ++p) {
           ro.title_note += fmt::format("{}{}={}", p ? ", " : "", o.params[p].path, runs[i].values[p]);
@@ -292,7 +305,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
         const int width = 30;
         const int filled = static_cast<int>(static_cast<double>(finished) / static_cast<double>(runs.size()) * width);
         if (tty || finished == runs.size() || finished % std::max<std::size_t>(1, runs.size() / 10) == 0) {
-          std::fprintf(stderr, "%s[%s%s] %zu/%zu runs%s", tty ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+          std::fprintf(stderr, "%s[%s%s] %zu/%zu runs%s", tty ? "\r" : "",
+                       std::string(static_cast<std::size_t>(filled), '#').c_str(),
                        std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), finished, runs.size(),
                        tty && finished != runs.size() ? "" : "\n");
         }
@@ -304,7 +318,9 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   for (auto& t : pool) t.join();
   std::string failed;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!failures[i].empty()) failed += fmt::format("{}run {} ({}): {}", failed.empty() ? "" : "\n", runs[i].index, runs[i].case_name, failures[i]);
+    if (!failures[i].empty())
+      failed +=
+          fmt::format("{}run {} ({}): {}", failed.empty() ? "" : "\n", runs[i].index, runs[i].case_name, failures[i]);
   }
   bool complete = true;
   for (const auto& r : runs) complete = complete && r.result.completed;
@@ -312,12 +328,15 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
     // interrupted: the finished runs are kept in summary.partial.csv (never summary.csv, so a
     // partial table cannot pass for the whole one); their own files (--traces) are whole
     std::vector<SweepRun> finished;
-    for (auto& r : runs) if (r.result.completed) finished.push_back(std::move(r));
+    for (auto& r : runs)
+      if (r.result.completed) finished.push_back(std::move(r));
     if (!o.out_dir.empty()) {
-      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(), sweep_summary_csv(o.params, finished, true, o.dists, o.criterion.has_value()));
+      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(),
+                            sweep_summary_csv(o.params, finished, true, o.dists, o.criterion.has_value()));
     }
     if (!failed.empty()) {
-      throw SweepFailure(fmt::format("{}\nthe {} finished run{} are in {}", failed, finished.size(), finished.size() == 1 ? "" : "s",
+      throw SweepFailure(fmt::format("{}\nthe {} finished run{} are in {}", failed, finished.size(),
+                                     finished.size() == 1 ? "" : "s",
                                      (fs::path(o.out_dir) / "summary.partial.csv").string()));
     }
     return finished;

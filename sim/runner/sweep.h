@@ -35,7 +35,7 @@ struct SweepOptions {
   int jobs = 1;
   int shard = 1, shards = 1;
   std::string out_dir;
-  bool traces = false;       ///< also write each run's trace, summary and plot under out_dir/runs/<run>/
+  bool traces = false;  ///< also write each run's trace, summary and plot under out_dir/runs/<run>/
   // Monte Carlo (docs/cluster.md): `samples` draws of `dists` per grid point, the sample index
   // innermost; sample s draws the same values at every grid point (common random numbers)
   long samples = 0;                 ///< --sample N (0: no Monte Carlo)
@@ -62,13 +62,13 @@ class SweepFailure : public std::runtime_error {
 };
 
 struct SweepRun {
-  long index = 0;                   ///< global run number over the whole grid
+  long index = 0;  ///< global run number over the whole grid
   std::string case_name;
   std::vector<std::string> values;  ///< one per param
   long sample = -1;                 ///< Monte Carlo sample index (-1: none)
   std::vector<std::string> draws;   ///< one per dist
   RunResult result;
-  int pass = -1;                    ///< the criterion's verdict (1/0; -1: no criterion)
+  int pass = -1;  ///< the criterion's verdict (1/0; -1: no criterion)
 };
 
 /// Loads and validates every run of this shard first (all errors of all runs before any run), then

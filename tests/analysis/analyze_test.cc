@@ -20,7 +20,8 @@ namespace {
 
 using test::source_path;
 
-sim::ScenarioCase load_one(const std::string& file, const std::vector<std::string>& sets = {}, const std::string& c = {}) {
+sim::ScenarioCase load_one(const std::string& file, const std::vector<std::string>& sets = {},
+                           const std::string& c = {}) {
   sim::ScenarioOptions o;
   o.sets = sets;
   if (!c.empty()) o.cases = {c};
@@ -100,7 +101,8 @@ TEST(Analyze, PaperScenarioOperatingPointAndInertia) {
 TEST(Analyze, MarginGrowsWithDamping) {
   double previous = 0.0;
   for (int zeta = 1; zeta <= 4; ++zeta) {
-    const AnalysisReport r = analyze_case(load_one(source_path("graphs/paper/damping_sweep.yaml"), {}, "zeta_" + std::to_string(zeta)));
+    const AnalysisReport r =
+        analyze_case(load_one(source_path("graphs/paper/damping_sweep.yaml"), {}, "zeta_" + std::to_string(zeta)));
     EXPECT_GT(r.sampled.margin, previous) << zeta;
     previous = r.sampled.margin;
   }
@@ -121,13 +123,15 @@ TEST(Analyze, SingleAdmittanceLayerMatchesClosedFormCriticalDelay) {
   const double expected = phase / w;
   ASSERT_EQ(r.continuous.kind, DelayMargin::Kind::kFinite);
   EXPECT_NEAR(r.continuous.margin, expected, 0.01 * expected);
-  std::printf("[ closed form ] single admittance on a 5 kN/m spring: T* %.4f ms, continuous analysis %.4f ms, sampled %.4f ms\n",
-              expected * 1e3, r.continuous.margin * 1e3, r.sampled.margin * 1e3);
+  std::printf(
+      "[ closed form ] single admittance on a 5 kN/m spring: T* %.4f ms, continuous analysis %.4f ms, sampled %.4f ms\n",
+      expected * 1e3, r.continuous.margin * 1e3, r.sampled.margin * 1e3);
 }
 
 TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
   try {
-    analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.45]"}));
+    analyze_case(
+        load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.45]"}));
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -138,7 +142,8 @@ TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
   }
 }
 
-std::string single_admittance_with(const test::TempDir& dir, const std::string& name, const std::string& force_lines, const std::string& plugin) {
+std::string single_admittance_with(const test::TempDir& dir, const std::string& name, const std::string& force_lines,
+                                   const std::string& plugin) {
   std::string text = kSingleAdmittance;
   const std::string line = "        - type: delayed_external_force";
   text.replace(text.find(line), line.size(), force_lines);
@@ -151,14 +156,18 @@ std::string single_admittance_with(const test::TempDir& dir, const std::string& 
 
 TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
   test::TempDir dir;
-  const std::string file = single_admittance_with(dir, "plugin.yaml", "        - type: opaque_force", OPAQUE_PLUGIN_PATH);
+  const std::string file =
+      single_admittance_with(dir, "plugin.yaml", "        - type: opaque_force", OPAQUE_PLUGIN_PATH);
   try {
     analyze_case(load_one(file));
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("cannot linearise opaque_force (node admittance): virtual force 'opaque_force' declares no linear model"),
-              std::string::npos) << what;
+    EXPECT_NE(
+        what.find(
+            "cannot linearise opaque_force (node admittance): virtual force 'opaque_force' declares no linear model"),
+        std::string::npos)
+        << what;
     EXPECT_NE(what.find("plugin.yaml:"), std::string::npos) << what;
     EXPECT_NE(what.find("nodes.admittance.virtual_forces.opaque_force"), std::string::npos) << what;
   }
@@ -168,19 +177,22 @@ TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
 // the damper c/2); it sits on the top layer, which no force in the loop drives, so the margin is
 // the 3-layer MVDFC's and only the top layer's own pole moves.
 TEST(Analyze, ProximityGraphIsLinearisedAtTheOperatingPoint) {
-  const AnalysisReport braked = analyze_case(load_one(source_path("graphs/tasks/approach_proximity.yaml"), {}, "braked"));
+  const AnalysisReport braked =
+      analyze_case(load_one(source_path("graphs/tasks/approach_proximity.yaml"), {}, "braked"));
   const AnalysisReport paper = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
   ASSERT_EQ(braked.sampled.kind, DelayMargin::Kind::kFinite);
   EXPECT_NEAR(braked.sampled.margin, paper.sampled.margin, 1e-9);
   EXPECT_NEAR(braked.lin.op.contact_force[1], 10.0, 1e-9);
   bool noted = false;
-  for (const auto& n : braked.lin.notes) noted = noted || n.find("c = 400 N*s/m, linearised as the damper c/2") != std::string::npos;
+  for (const auto& n : braked.lin.notes)
+    noted = noted || n.find("c = 400 N*s/m, linearised as the damper c/2") != std::string::npos;
   EXPECT_TRUE(noted);
   // the approach layer's z mode: M = 1, K = 500, D = 2 * 1.5 * sqrt(500) + 200
   const double d = 2.0 * 1.5 * std::sqrt(500.0) + 200.0;
   const double slow = (-d + std::sqrt(d * d - 4.0 * 500.0)) / 2.0;
   bool found = false;
-  for (const auto& p : braked.axes[1].poles) found = found || std::abs(p - std::complex<double>(slow, 0.0)) < 1e-6 * std::abs(slow);
+  for (const auto& p : braked.axes[1].poles)
+    found = found || std::abs(p - std::complex<double>(slow, 0.0)) < 1e-6 * std::abs(slow);
   EXPECT_TRUE(found) << slow;
 }
 
@@ -220,14 +232,21 @@ int run_cli(const std::string& args, std::string& out, std::string& err, const t
 TEST(AnalyzeCli, JsonHasTheMarginPerAxisAndBadInputExitsTwo) {
   test::TempDir dir;
   std::string out, err;
-  ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/damping_sweep.yaml") + " --case zeta_1 --format json", out, err, dir), 0) << err;
+  ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/damping_sweep.yaml") + " --case zeta_1 --format json", out,
+                    err, dir),
+            0)
+      << err;
   EXPECT_NE(out.find("\"delay_margin_s\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"axis\": \"z\", \"force_loop\": true"), std::string::npos) << out;
-  EXPECT_NE(out.find("\"axis\": \"x\", \"force_loop\": false, \"delay_independent\": true, \"delay_margin_s\": null"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"axis\": \"x\", \"force_loop\": false, \"delay_independent\": true, \"delay_margin_s\": null"),
+            std::string::npos)
+      << out;
   ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml"), out, err, dir), 0) << err;
   EXPECT_NE(out.find("delay margin:"), std::string::npos) << out;
-  EXPECT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") + " --set 'controller.nodes.target.position=[0.5, -0.45]'",
-                    out, err, dir), 2);
+  EXPECT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") +
+                        " --set 'controller.nodes.target.position=[0.5, -0.45]'",
+                    out, err, dir),
+            2);
   EXPECT_NE(err.find(": error: "), std::string::npos) << err;
   EXPECT_NE(err.find("no contact"), std::string::npos) << err;
 }
@@ -235,26 +254,41 @@ TEST(AnalyzeCli, JsonHasTheMarginPerAxisAndBadInputExitsTwo) {
 TEST(StabilityMapCli, PredictionOnlyWritesCsv) {
   test::TempDir dir;
   std::string out, err;
-  ASSERT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
-                        " --case zeta_1 --param controller.nodes.admittance.damping_ratio=1,3 --delay 0:0.03:0.01 --out " + (dir / "map"),
-                    out, err, dir), 0) << err;
+  ASSERT_EQ(
+      run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
+                  " --case zeta_1 --param controller.nodes.admittance.damping_ratio=1,3 --delay 0:0.03:0.01 --out " +
+                  (dir / "map"),
+              out, err, dir),
+      0)
+      << err;
   const std::string csv = test::read_text(dir / "map/stability_map.csv");
   EXPECT_EQ(csv.rfind("controller.nodes.admittance.damping_ratio,dead_time_s,predicted_margin_s", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4) << csv;
-  EXPECT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") + " --param x=1 --delay 0:-1:1 --out " + (dir / "m2"),
-                    out, err, dir), 2);
+  EXPECT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
+                        " --param x=1 --delay 0:-1:1 --out " + (dir / "m2"),
+                    out, err, dir),
+            2);
 }
 
 TEST(StabilityMapCli, SimulatedTableNamesTheCriterionAndCountsCellsItCannotJudge) {
   test::TempDir dir;
   std::string out, err;
   // 0.9 s runs: contact at 0.178 s leaves a 0.722 s window, shorter than the 0.75 s judged
-  ASSERT_EQ(run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
-                        " --param case=zeta_1 --delay 0:0.01:0.005 --simulate --set duration=0.9 --out " + (dir / "map"),
-                    out, err, dir), 0) << err;
-  EXPECT_NE(out.find("\nzeta_1                             7.56           8.16 none in range (3 cannot judge)\n"), std::string::npos) << out;
-  EXPECT_NE(out.find("\nsimulated verdict: envelope_growth (growth of the sensed-force oscillation envelope over the noise floor, "
-                     "in contact before the next event; docs/analysis.md)\n"), std::string::npos) << out;
+  ASSERT_EQ(
+      run_cli("stability-map " + source_path("graphs/paper/damping_sweep.yaml") +
+                  " --param case=zeta_1 --delay 0:0.01:0.005 --simulate --set duration=0.9 --out " + (dir / "map"),
+              out, err, dir),
+      0)
+      << err;
+  EXPECT_NE(out.find("\nzeta_1                             7.56           8.16 none in range (3 cannot judge)\n"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(
+      out.find(
+          "\nsimulated verdict: envelope_growth (growth of the sensed-force oscillation envelope over the noise floor, "
+          "in contact before the next event; docs/analysis.md)\n"),
+      std::string::npos)
+      << out;
   const std::string csv = test::read_text(dir / "map/stability_map.csv");
   EXPECT_NE(csv.find("\nzeta_1,0.005,0.00755669497,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",1,envelope_growth,cannot_judge,0.178,0.9,"), std::string::npos) << csv;

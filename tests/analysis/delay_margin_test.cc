@@ -26,8 +26,8 @@ TEST(DelayMargin, FirstOrderLoopMatchesClosedForm) {
     ASSERT_EQ(m.kind, DelayMargin::Kind::kFinite) << "a " << a << " k " << k;
     EXPECT_NEAR(m.margin, expected, 0.01 * expected) << "a " << a << " k " << k;
     EXPECT_NEAR(m.frequency, w, 0.01 * w);
-    std::printf("[ closed form ] first order a %g k %g: T* %.6g s, analysis %.6g s (%.2e rel)\n", a, k, expected, m.margin,
-                std::abs(m.margin - expected) / expected);
+    std::printf("[ closed form ] first order a %g k %g: T* %.6g s, analysis %.6g s (%.2e rel)\n", a, k, expected,
+                m.margin, std::abs(m.margin - expected) / expected);
   }
 }
 
@@ -65,13 +65,18 @@ double second_order_critical_delay(double M, double D, double K, double k, doubl
     const std::complex<double> e = -std::complex<double>(K - M * w2, D * w) / k;  // = e^{-jwT}
     double phase = std::fmod(-std::arg(e), 2.0 * std::numbers::pi);
     if (phase < 0.0) phase += 2.0 * std::numbers::pi;
-    if (phase / w < best) { best = phase / w; *omega = w; }
+    if (phase / w < best) {
+      best = phase / w;
+      *omega = w;
+    }
   }
   return best;
 }
 
 TEST(DelayMargin, SecondOrderLoopMatchesClosedForm) {
-  struct Case { double M, zeta, K, k; };
+  struct Case {
+    double M, zeta, K, k;
+  };
   for (const Case& c : {Case{1.0, 1.0, 500.0, 50000.0}, Case{1.0, 3.0, 500.0, 50000.0}, Case{2.0, 0.2, 100.0, 150.0},
                         Case{1.0, 0.5, 500.0, 4975.0}}) {
     const double D = 2.0 * c.zeta * std::sqrt(c.K * c.M);
@@ -85,8 +90,8 @@ TEST(DelayMargin, SecondOrderLoopMatchesClosedForm) {
     ASSERT_EQ(m.kind, DelayMargin::Kind::kFinite);
     EXPECT_NEAR(m.margin, expected, 0.01 * expected) << "zeta " << c.zeta << " k " << c.k;
     EXPECT_NEAR(m.frequency, w, 0.01 * w);
-    std::printf("[ closed form ] second order M %g zeta %g K %g k %g: T* %.6g s, analysis %.6g s (%.2e rel)\n", c.M, c.zeta, c.K,
-                c.k, expected, m.margin, std::abs(m.margin - expected) / expected);
+    std::printf("[ closed form ] second order M %g zeta %g K %g k %g: T* %.6g s, analysis %.6g s (%.2e rel)\n", c.M,
+                c.zeta, c.K, c.k, expected, m.margin, std::abs(m.margin - expected) / expected);
   }
 }
 

@@ -20,7 +20,8 @@ constexpr double kDt = 0.001;
 
 // free motion until `contact` s (sensed: noise only), then pressing 10 N with an oscillation of
 // amplitude a0 * exp(rate t) at 10 Hz; the true force clipped at 0 (a unilateral contact)
-sim::MetricSeries series(double duration, double contact, double a0, double rate, double noise = 0.0, unsigned seed = 1) {
+sim::MetricSeries series(double duration, double contact, double a0, double rate, double noise = 0.0,
+                         unsigned seed = 1) {
   sim::MetricSeries s;
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0.0, noise > 0.0 ? noise : 1.0);
@@ -81,7 +82,8 @@ TEST(OscillationVerdict, ABouncingLimitCycleIsUnstableEvenWhenItsAmplitudeWander
 TEST(OscillationVerdict, EventsBoundTheWindow) {
   // growth until a removal at 2.0 s, then (out of contact) nothing: judged on 0.4..2.0 s only
   auto s = series(3.0, 0.4, 0.1, 1.0);
-  for (std::size_t i = 0; i < s.t.size(); ++i) if (s.t[i] >= 2.0) s.force[i] = s.sensed_force[i] = 0.0;
+  for (std::size_t i = 0; i < s.t.size(); ++i)
+    if (s.t[i] >= 2.0) s.force[i] = s.sensed_force[i] = 0.0;
   const SimulatedVerdict removed = judge(s, {{2.0, 2.0}});
   EXPECT_EQ(removed.kind, Kind::kUnstable) << removed.reason;
   EXPECT_NEAR(removed.window_to, 2.0, 1e-9);
@@ -108,11 +110,13 @@ TEST(OscillationVerdict, CannotJudgeWithoutContactOrNoiseFloor) {
 
 // The first simulated-unstable dead time of a value's row, s (inf: none).
 double first_unstable(const std::vector<MapCell>& cells, const std::string& value) {
-  for (const MapCell& c : cells) if (c.value == value && c.verdict.unstable()) return c.dead_time;
+  for (const MapCell& c : cells)
+    if (c.value == value && c.verdict.unstable()) return c.dead_time;
   return INFINITY;
 }
 
-std::vector<MapCell> simulated_map(const std::string& scenario, const std::string& cases, std::vector<std::string> sets) {
+std::vector<MapCell> simulated_map(const std::string& scenario, const std::string& cases,
+                                   std::vector<std::string> sets) {
   StabilityMapOptions o;
   o.param = sim::parse_sweep_param("case=" + cases);
   o.delay_argument = "0:0.04:0.005";
@@ -137,7 +141,8 @@ void expect_agreement(const std::vector<MapCell>& cells, const std::string& valu
     if (!c.predicted_stable && !std::isfinite(predicted)) predicted = c.dead_time;
   }
   const double simulated = first_unstable(cells, value);
-  EXPECT_LE(std::abs(simulated - predicted), step + 1e-9) << value << ": simulated " << simulated << " s, predicted " << predicted << " s";
+  EXPECT_LE(std::abs(simulated - predicted), step + 1e-9)
+      << value << ": simulated " << simulated << " s, predicted " << predicted << " s";
   EXPECT_NEAR(simulated, expected_first_unstable, 1e-9) << value;  // measured
 }
 
@@ -163,7 +168,8 @@ TEST(StabilityMapSimulate, ContactLossAgreesWithThePrediction) {
 // The damping sweep with --set sensors.force.noise_std=0.05 (the old fixed 0.05 N threshold
 // called every cell oscillating). Predicted 7.56, 11.87, 22.38, 38.78 ms for zeta 1..4.
 TEST(StabilityMapSimulate, NoisyDampingSweepAgreesWithThePrediction) {
-  const auto cells = simulated_map("graphs/paper/damping_sweep.yaml", "zeta_1,zeta_2,zeta_3,zeta_4", {"sensors.force.noise_std=0.05"});
+  const auto cells =
+      simulated_map("graphs/paper/damping_sweep.yaml", "zeta_1,zeta_2,zeta_3,zeta_4", {"sensors.force.noise_std=0.05"});
   ASSERT_EQ(cells.size(), 36u);
   expect_agreement(cells, "zeta_1", 0.010);
   expect_agreement(cells, "zeta_2", 0.015);
@@ -184,12 +190,14 @@ TEST(StabilityMapSimulate, AFaultEndsTheJudgedWindow) {
   sim::ScenarioOptions o;
   o.cases = {"zeta_3"};
   o.sets = {"events=[{time: 2.5, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"};
-  const SimulatedVerdict v = simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
+  const SimulatedVerdict v =
+      simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
   EXPECT_EQ(v.kind, Kind::kStable) << v.reason;
   EXPECT_NEAR(v.window_from, 0.633, 1e-9);  // the first contact
   EXPECT_NEAR(v.window_to, 2.5, 1e-9);
   o.sets = {"events=[{time: 1.0, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"};
-  const SimulatedVerdict early = simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
+  const SimulatedVerdict early =
+      simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
   EXPECT_EQ(early.kind, Kind::kCannotJudge);
   EXPECT_EQ(early.reason, "the window in contact without events, 0.633..1.000 s, is shorter than 0.75 s");
 }
@@ -207,11 +215,12 @@ TEST(StabilityMapSimulate, TheCsvNamesTheCriterionAndRoundTrips) {
   cells[1] = cells[0];
   cells[1].simulated = false;
   const std::string csv = stability_map_csv("p", cells);
-  EXPECT_EQ(csv,
-            "p,dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,criterion,simulated_verdict,window_from_s,"
-            "window_to_s,noise_floor_N,earlier_envelope_N,late_envelope_N\n"
-            "a,0.01,0.02,0,1,1,envelope_growth,cannot_judge,0.5,0.8,0,0,0\n"
-            "a,0.01,0.02,0,1,0,,,,,,,\n");
+  EXPECT_EQ(
+      csv,
+      "p,dead_time_s,predicted_margin_s,continuous_margin_s,predicted_stable,simulated,criterion,simulated_verdict,window_from_s,"
+      "window_to_s,noise_floor_N,earlier_envelope_N,late_envelope_N\n"
+      "a,0.01,0.02,0,1,1,envelope_growth,cannot_judge,0.5,0.8,0,0,0\n"
+      "a,0.01,0.02,0,1,0,,,,,,,\n");
   const auto back = parse_stability_map_csv(csv);
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].verdict.kind, Kind::kCannotJudge);

@@ -46,8 +46,9 @@ TEST(Validation, PaperScenarioPredictedMarginsAgreeWithSimulation) {
     }
     const double simulated = 0.5 * (stable + unstable) * dt;
     const double error = (predicted - simulated) / simulated;
-    std::printf("[ validation ] zeta %d: predicted %.2f ms (continuous %.2f ms), simulated boundary %d..%d ms, error %+.1f%% (%d runs)\n",
-                zeta, predicted * 1e3, r.continuous.margin * 1e3, stable, unstable, 100.0 * error, runs);
+    std::printf(
+        "[ validation ] zeta %d: predicted %.2f ms (continuous %.2f ms), simulated boundary %d..%d ms, error %+.1f%% (%d runs)\n",
+        zeta, predicted * 1e3, r.continuous.margin * 1e3, stable, unstable, 100.0 * error, runs);
     EXPECT_LT(std::abs(error), 0.20) << c;
   }
 }

@@ -18,8 +18,8 @@ bool run(const char* name, const std::shared_ptr<const mvdc::Graph>& graph, cons
     const CompareResult r = compare_with_hand<N, J>(graph, hand, samples, 20000, faults);
     const bool equal = r.mismatch.empty();
     std::printf("%-8s %-22s %6ld steps  outputs %s  %llu allocations in Controller::step\n", name,
-                faults ? "(odd dt, non-finite)" : "(clean inputs)", r.steps,
-                equal ? "bitwise equal" : "DIFFER", static_cast<unsigned long long>(r.allocations));
+                faults ? "(odd dt, non-finite)" : "(clean inputs)", r.steps, equal ? "bitwise equal" : "DIFFER",
+                static_cast<unsigned long long>(r.allocations));
     if (!equal) std::printf("  first difference: %s\n", r.mismatch.c_str());
     ok = ok && equal && r.allocations == 0;
   }

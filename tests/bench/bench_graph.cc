@@ -49,8 +49,8 @@ void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, Han
     benchmark::DoNotOptimize(&out);
     benchmark::ClobberMemory();
   }
-  state.counters["allocs_per_step"] =
-      static_cast<double>(mvdc::test::operator_new_calls() - before) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+  state.counters["allocs_per_step"] = static_cast<double>(mvdc::test::operator_new_calls() - before) /
+                                      static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
 }
 
 template <int N, int J, class Hand>
@@ -80,7 +80,8 @@ struct Pieces2d {
 void piece_virtual_dynamics(benchmark::State& state) {
   Pieces2d p;
   const GraphNode& node = p.node("admittance");
-  NodeMotion reference = p.controller.motion(p.graph->find("force_control")), self = p.controller.motion(p.graph->find("admittance"));
+  NodeMotion reference = p.controller.motion(p.graph->find("force_control")),
+             self = p.controller.motion(p.graph->find("admittance"));
   std::vector<double> pool(node.state_size, 0.0);
   AxisVector force(2);
   force << 0.3, 9.7;
@@ -155,7 +156,8 @@ void register_all() {
   benchmark::RegisterBenchmark("graph2d/hand_written", hand_step<2, 2, Hand2d>, hand_params_2d());
   benchmark::RegisterBenchmark("graph3d/framework", graph_step<3, 7, Hand3d>, graph_3d(), hand_params_3d());
   benchmark::RegisterBenchmark("graph3d/hand_written", hand_step<3, 7, Hand3d>, hand_params_3d());
-  benchmark::RegisterBenchmark("graph3d_full/framework", graph_step<3, 7, Hand3dFull>, graph_3d_full(), hand_params_3d_full());
+  benchmark::RegisterBenchmark("graph3d_full/framework", graph_step<3, 7, Hand3dFull>, graph_3d_full(),
+                               hand_params_3d_full());
   benchmark::RegisterBenchmark("graph3d_full/hand_written", hand_step<3, 7, Hand3dFull>, hand_params_3d_full());
   benchmark::RegisterBenchmark("piece2d/virtual_dynamics_advance", piece_virtual_dynamics);
   benchmark::RegisterBenchmark("piece2d/force_error_integral", piece_force_error_integral);
@@ -165,9 +167,14 @@ void register_all() {
 
 void print_table(const TableReporter& r) {
   std::printf("\n## graph step (CPU ns per 1 kHz control step; median of the repetitions)\n\n");
-  std::printf("| graph | framework ns/step | hand-written ns/step | ratio | allocs/step | targets (ratio <= 1.25, 2-D < 500 ns, 0 allocs) |\n");
+  std::printf(
+      "| graph | framework ns/step | hand-written ns/step | ratio | allocs/step | targets (ratio <= 1.25, 2-D < 500 ns, 0 allocs) |\n");
   std::printf("|---|---:|---:|---:|---:|---|\n");
-  struct Row { const char* key; const char* label; bool is_2d; };
+  struct Row {
+    const char* key;
+    const char* label;
+    bool is_2d;
+  };
   for (const Row& row : {Row{"graph2d", "2-D, 3 layers (graphs/mvdfc.yaml), 2 joints", true},
                          Row{"graph3d", "3-D, 4 layers + proximity, 7 joints", false},
                          Row{"graph3d_full", "3-D, 4 layers, full matrices, dead time + filter (extra)", false}}) {
@@ -182,14 +189,16 @@ void print_table(const TableReporter& r) {
     std::string targets = std::string("ratio ") + verdict(ratio <= 1.25);
     if (row.is_2d) targets += std::string(", < 500 ns ") + verdict(f->cpu_ns < 500.0);
     targets += std::string(", allocs ") + verdict(allocs == 0.0);
-    std::printf("| %s | %.0f | %.0f | %.2f | %g | %s |\n", row.label, f->cpu_ns, h->cpu_ns, ratio, allocs, targets.c_str());
+    std::printf("| %s | %.0f | %.0f | %.2f | %g | %s |\n", row.label, f->cpu_ns, h->cpu_ns, ratio, allocs,
+                targets.c_str());
   }
   std::printf("\n## pieces of one 2-D step (CPU ns, called directly through the node/force interfaces)\n\n");
   std::printf("| piece | ns | times per step |\n|---|---:|---:|\n");
-  for (const auto& [key, label, times] : {std::tuple{"piece2d/force_error_integral", "force_error_integral::compute", 1},
-                                          std::tuple{"piece2d/delayed_external_force", "delayed_external_force::compute", 1},
-                                          std::tuple{"piece2d/virtual_dynamics_advance", "virtual_dynamics::advance", 2},
-                                          std::tuple{"piece2d/impedance_command", "impedance::command", 1}}) {
+  for (const auto& [key, label, times] :
+       {std::tuple{"piece2d/force_error_integral", "force_error_integral::compute", 1},
+        std::tuple{"piece2d/delayed_external_force", "delayed_external_force::compute", 1},
+        std::tuple{"piece2d/virtual_dynamics_advance", "virtual_dynamics::advance", 2},
+        std::tuple{"piece2d/impedance_command", "impedance::command", 1}}) {
     if (const auto* p = r.find(key)) std::printf("| %s | %.1f | %d |\n", label, p->cpu_ns, times);
   }
   for (const std::string& e : r.errors()) std::printf("\nERROR: %s\n", e.c_str());

@@ -25,8 +25,8 @@
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
 #include "sim/simulation.h"
-#include "tests/support/counting_allocator.h"
 #include "tests/bench/report.h"
+#include "tests/support/counting_allocator.h"
 
 namespace {
 
@@ -85,10 +85,10 @@ class BareLoop {
     base.setIdentity();
     arm_->setBaseWorldTransform(base);
     const btVector3 axis(0, 1, 0);
-    arm_->setupRevolute(0, kM1, btVector3(1e-9, kM1 * kL1 * kL1 / 12, kM1 * kL1 * kL1 / 12), -1, btQuaternion::getIdentity(), axis,
-                        btVector3(0, 0, 0), btVector3(kL1 / 2, 0, 0), true);
-    arm_->setupRevolute(1, kM2, btVector3(1e-9, kM2 * kL2 * kL2 / 12, kM2 * kL2 * kL2 / 12), 0, btQuaternion::getIdentity(), axis,
-                        btVector3(kL1 / 2, 0, 0), btVector3(kL2 / 2, 0, 0), true);
+    arm_->setupRevolute(0, kM1, btVector3(1e-9, kM1 * kL1 * kL1 / 12, kM1 * kL1 * kL1 / 12), -1,
+                        btQuaternion::getIdentity(), axis, btVector3(0, 0, 0), btVector3(kL1 / 2, 0, 0), true);
+    arm_->setupRevolute(1, kM2, btVector3(1e-9, kM2 * kL2 * kL2 / 12, kM2 * kL2 * kL2 / 12), 0,
+                        btQuaternion::getIdentity(), axis, btVector3(kL1 / 2, 0, 0), btVector3(kL2 / 2, 0, 0), true);
     arm_->finalizeMultiDof();
     arm_->setLinearDamping(0.0);
     arm_->setAngularDamping(0.0);
@@ -154,7 +154,8 @@ class BareLoop {
  private:
   class HookWorld : public btMultiBodyDynamicsWorld {
    public:
-    HookWorld(BareLoop& owner, btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s, btCollisionConfiguration* c)
+    HookWorld(BareLoop& owner, btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s,
+              btCollisionConfiguration* c)
         : btMultiBodyDynamicsWorld(d, b, s, c), owner_(owner) {}
     void solveConstraints(btContactSolverInfo& info) override {
       owner_.contact();
@@ -228,7 +229,8 @@ void set_counters(benchmark::State& state, std::uint64_t allocations_before) {
   const double steps = static_cast<double>(paper_steps());
   const double iterations = static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
   state.counters["sim_ms"] = steps;  // simulated milliseconds per iteration (1 ms control period)
-  state.counters["allocs_per_step"] = static_cast<double>(mvdc::test::operator_new_calls() - allocations_before) / iterations / steps;
+  state.counters["allocs_per_step"] =
+      static_cast<double>(mvdc::test::operator_new_calls() - allocations_before) / iterations / steps;
 }
 
 void bare_bullet(benchmark::State& state) {
@@ -262,7 +264,8 @@ void simulation_pd(benchmark::State& state) {
     for (long k = 0; k < paper_steps(); ++k) {
       s.fill_state(robot);
       const Eigen::Matrix2d j = robot.J;
-      const Eigen::Vector2d t = pd_torque(Eigen::Vector2d(robot.x[0], robot.x[1]), Eigen::Vector2d(robot.dx[0], robot.dx[1]), j);
+      const Eigen::Vector2d t =
+          pd_torque(Eigen::Vector2d(robot.x[0], robot.x[1]), Eigen::Vector2d(robot.dx[0], robot.dx[1]), j);
       tau << t[0], t[1];
       s.advance(tau);
     }
@@ -288,7 +291,8 @@ constexpr const char* kSweepParam = "controller.nodes.admittance.damping_ratio=2
 double process_cpu_seconds() {
   rusage u{};
   ::getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // the serial part of run_sweep: every run's scenario loaded and validated before any runs
@@ -320,7 +324,8 @@ void sweep(benchmark::State& state, int jobs) {
   }
   state.counters["runs"] = static_cast<double>(runs);
   // CPU seconds of all threads per iteration (the benchmark's CPU column is the main thread only)
-  state.counters["process_cpu_s"] = (process_cpu_seconds() - cpu_before) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+  state.counters["process_cpu_s"] = (process_cpu_seconds() - cpu_before) /
+                                    static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
 }
 
 std::string fmt_percent(double fraction) {
@@ -331,13 +336,17 @@ std::string fmt_percent(double fraction) {
 
 void print_table(const TableReporter& r) {
   std::printf("\n## simulator: paper scenario, 3 s simulated at 1 ms (median of the repetitions)\n\n");
-  std::printf("| loop | CPU µs per simulated ms | vs bare Bullet | real-time factor | wall µs per simulated ms | allocs/step |\n");
+  std::printf(
+      "| loop | CPU µs per simulated ms | vs bare Bullet | real-time factor | wall µs per simulated ms | allocs/step |\n");
   std::printf("|---|---:|---:|---:|---:|---:|\n");
   const auto* bare = r.find("sim/bare_bullet");
   // CPU time of the benchmark thread: on a loaded machine the wall time also counts preemption
   auto per_ms = [](const TableReporter::Result* x) { return x->cpu_ns / x->counters.at("sim_ms") / 1e3; };
   auto wall_per_ms = [](const TableReporter::Result* x) { return x->real_ns / x->counters.at("sim_ms") / 1e3; };
-  struct Row { const char* key; const char* label; };
+  struct Row {
+    const char* key;
+    const char* label;
+  };
   for (const Row& row : {Row{"sim/bare_bullet", "bare Bullet loop (inline PD, no framework, no logging)"},
                          Row{"sim/simulation_pd", "mvdc::sim::Simulation + inline PD (no graph)"},
                          Row{"sim/run_case_no_csv", "run_case, MVDFC graph, no output"},
@@ -352,24 +361,27 @@ void print_table(const TableReporter& r) {
   }
   if (const auto* csv = r.find("sim/run_case_csv"); csv && bare) {
     const double overhead = per_ms(csv) / per_ms(bare) - 1.0;
-    std::printf("\nsimulator overhead with CSV logging: %.0f %% over bare Bullet (target <= 30 %%: %s)\n", overhead * 100.0,
-                verdict(overhead <= 0.30));
+    std::printf("\nsimulator overhead with CSV logging: %.0f %% over bare Bullet (target <= 30 %%: %s)\n",
+                overhead * 100.0, verdict(overhead <= 0.30));
   }
   const auto* one = r.find("sweep/jobs:1");
   const auto* two = r.find("sweep/jobs:2");
   if (one && two) {
     const double runs1 = one->counters.at("runs") / (one->real_ns * 1e-9);
     const double runs2 = two->counters.at("runs") / (two->real_ns * 1e-9);
-    std::printf("\n## mvdc sweep (paper scenario, 8 runs, summary.csv; wall time)\n\n| threads | runs/s |\n|---:|---:|\n| 1 | %.1f |\n| 2 | %.1f |\n",
-                runs1, runs2);
-    std::printf("\nsweep speed-up 1 -> 2 threads: %.2fx measured (target >= 1.8x: %s)\n", runs2 / runs1, verdict(runs2 / runs1 >= 1.8));
+    std::printf(
+        "\n## mvdc sweep (paper scenario, 8 runs, summary.csv; wall time)\n\n| threads | runs/s |\n|---:|---:|\n| 1 | %.1f |\n| 2 | %.1f |\n",
+        runs1, runs2);
+    std::printf("\nsweep speed-up 1 -> 2 threads: %.2fx measured (target >= 1.8x: %s)\n", runs2 / runs1,
+                verdict(runs2 / runs1 >= 1.8));
     // load-independent bound: Amdahl with the measured serial part (loading) and the CPU time of the runs
     if (const auto* prep = r.find("sweep/prepare")) {
       const double serial = prep->cpu_ns * 1e-9;
       const double total = one->counters.at("process_cpu_s");
       const double parallel = std::max(0.0, total - serial);
-      std::printf("on an idle machine (Amdahl from CPU times: serial loading %.1f ms of %.1f ms per sweep): at most %.2fx on 2 threads\n",
-                  serial * 1e3, total * 1e3, total / (serial + parallel / 2.0));
+      std::printf(
+          "on an idle machine (Amdahl from CPU times: serial loading %.1f ms of %.1f ms per sweep): at most %.2fx on 2 threads\n",
+          serial * 1e3, total * 1e3, total / (serial + parallel / 2.0));
     }
   }
   for (const std::string& e : r.errors()) std::printf("\nERROR: %s\n", e.c_str());

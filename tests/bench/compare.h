@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "tests/support/counting_allocator.h"
 #include "tests/bench/fixtures.h"
+#include "tests/support/counting_allocator.h"
 
 namespace mvdc::bench {
 
@@ -36,12 +36,15 @@ CompareResult compare_with_hand(const std::shared_ptr<const Graph>& graph, Hand&
   for (std::size_t k = 0; k < g.observable_names().size(); ++k) {
     for (int a = 0; a < N; ++a) {
       const std::string axis = g.axis_names()[static_cast<std::size_t>(a)];
-      if (g.observable_names()[k] == "force_control.force_error_integral.integral." + axis) integral_at[a] = static_cast<int>(k);
-      if (g.observable_names()[k] == "force_control.force_error_integral.active." + axis) active_at[a] = static_cast<int>(k);
+      if (g.observable_names()[k] == "force_control.force_error_integral.integral." + axis)
+        integral_at[a] = static_cast<int>(k);
+      if (g.observable_names()[k] == "force_control.force_error_integral.active." + axis)
+        active_at[a] = static_cast<int>(k);
     }
   }
   auto fail = [&r](long step, const std::string& what, double framework, double hand_value) {
-    r.mismatch = "step " + std::to_string(step) + ": " + what + ": graph " + hex(framework) + ", hand-written " + hex(hand_value);
+    r.mismatch = "step " + std::to_string(step) + ": " + what + ": graph " + hex(framework) + ", hand-written " +
+                 hex(hand_value);
   };
   auto check = [&](long step, const std::string& what, const auto& framework, const auto& hand_value) {
     for (Eigen::Index i = 0; i < hand_value.size(); ++i) {
@@ -55,7 +58,8 @@ CompareResult compare_with_hand(const std::shared_ptr<const Graph>& graph, Hand&
   auto check_motion = [&](long step, const char* name, int node, const auto& hand_motion) {
     if (node < 0) return true;
     const NodeMotion& m = controller.motion(node);
-    return check(step, std::string(name) + ".x", m.x, hand_motion.x) && check(step, std::string(name) + ".dx", m.dx, hand_motion.dx) &&
+    return check(step, std::string(name) + ".x", m.x, hand_motion.x) &&
+           check(step, std::string(name) + ".dx", m.dx, hand_motion.dx) &&
            check(step, std::string(name) + ".ddx", m.ddx, hand_motion.ddx);
   };
   for (long k = 0; k < steps; ++k) {
@@ -69,11 +73,13 @@ CompareResult compare_with_hand(const std::shared_ptr<const Graph>& graph, Hand&
     const auto& h = hand.step(s.hand, dt);
     r.steps = k + 1;
     if (out.faults != h.faults) {
-      r.mismatch = "step " + std::to_string(k) + ": faults: graph " + std::to_string(out.faults) + ", hand-written " + std::to_string(h.faults);
+      r.mismatch = "step " + std::to_string(k) + ": faults: graph " + std::to_string(out.faults) + ", hand-written " +
+                   std::to_string(h.faults);
       return r;
     }
     if (!check(k, "torque", out.torque, h.torque) || !check(k, "task_force", out.task_force, h.task_force)) return r;
-    if (!check_motion(k, "approach", approach, hand.approach()) || !check_motion(k, "force_control", force_control, hand.force_control()) ||
+    if (!check_motion(k, "approach", approach, hand.approach()) ||
+        !check_motion(k, "force_control", force_control, hand.force_control()) ||
         !check_motion(k, "admittance", admittance, hand.admittance())) {
       return r;
     }

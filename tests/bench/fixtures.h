@@ -123,8 +123,12 @@ nodes:
 )";
 
 inline std::shared_ptr<const Graph> graph_2d() { return load_graph_file(graph_2d_path(), builtin_registry()); }
-inline std::shared_ptr<const Graph> graph_3d() { return load_graph_string(kGraph3d, builtin_registry(), "<bench 3-D graph>"); }
-inline std::shared_ptr<const Graph> graph_3d_full() { return load_graph_string(kGraph3dFull, builtin_registry(), "<bench 3-D full graph>"); }
+inline std::shared_ptr<const Graph> graph_3d() {
+  return load_graph_string(kGraph3d, builtin_registry(), "<bench 3-D graph>");
+}
+inline std::shared_ptr<const Graph> graph_3d_full() {
+  return load_graph_string(kGraph3dFull, builtin_registry(), "<bench 3-D full graph>");
+}
 
 /// The hand-written twins' parameters: the same numbers as the YAML above.
 inline HandParams<2> hand_params_2d() {
@@ -187,7 +191,8 @@ inline HandParams<3> hand_params_3d_full() {
   p.admittance.mass << 0.9, 0.05, 0.0, 0.05, 1.1, 0.1, 0.0, 0.1, 1.0;
   p.admittance.stiffness << 450, 10, 0, 10, 500, 15, 0, 15, 530;
   p.admittance.damping << 120, 4, 0, 4, 135, 3, 0, 3, 128;
-  volatile double cutoff = 150.0, period = 0.001;  // run time, like the factory: exp() folded by the compiler may round differently
+  volatile double cutoff = 150.0,
+                  period = 0.001;  // run time, like the factory: exp() folded by the compiler may round differently
   p.alpha = 1.0 - std::exp(-2.0 * M_PI * cutoff * period);
   p.input_gain << 0.9, 1.0, 1.1;
   p.impedance_stiffness << 5000, 100, 0, 100, 4800, 50, 0, 50, 5200;
@@ -231,8 +236,8 @@ std::vector<Sample<N, J>> make_samples(int count, bool faults = false) {
     for (int a = 0; a < N - 1; ++a) h.force[a] = 0.3 * std::sin(3.1 * t + 2.0 * a);
     h.force[N - 1] = pressed + 0.2 * std::sin(11.0 * t);
     h.proximity.fill(std::numeric_limits<double>::infinity());
-    h.proximity[0] = std::max(0.0, z + 0.5) * 4.0 + 0.001;      // 1 mm .. ~6 cm: in and out of range
-    h.proximity[2] = 0.06 * (0.5 + 0.5 * std::sin(5.0 * t));    // 0 .. 6 cm
+    h.proximity[0] = std::max(0.0, z + 0.5) * 4.0 + 0.001;    // 1 mm .. ~6 cm: in and out of range
+    h.proximity[2] = 0.06 * (0.5 + 0.5 * std::sin(5.0 * t));  // 0 .. 6 cm
     if (faults && k % 97 == 96) {
       if ((k / 97) % 2 == 0) h.force[0] = std::numeric_limits<double>::quiet_NaN();
       else h.dq[0] = std::numeric_limits<double>::infinity();

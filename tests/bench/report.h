@@ -44,7 +44,8 @@ class TableReporter : public benchmark::ConsoleReporter {
   /// By benchmark name, ignoring suffixes such as "/real_time" or "/repeats:5".
   const Result* find(const std::string& name) const {
     for (const auto& [key, result] : results_) {
-      if (key == name || (key.size() > name.size() && key.compare(0, name.size(), name) == 0 && key[name.size()] == '/')) {
+      if (key == name ||
+          (key.size() > name.size() && key.compare(0, name.size(), name) == 0 && key[name.size()] == '/')) {
         return &result;
       }
     }

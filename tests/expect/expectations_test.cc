@@ -27,9 +27,10 @@ std::vector<std::string> texts(const sim::ScenarioCase& c) {
 TEST(Expectations, EveryCaseGetsTheCommonOnesThenItsOwn) {
   const auto cases = sim::load_scenario(source_path(kPress), {});
   ASSERT_EQ(cases.size(), 2u);
-  EXPECT_EQ(texts(cases[0]), (std::vector<std::string>{"expect: finite == 1", "expect: peak_force < 15",
-                                                       "cases.zeta_3.expect: settling_time < 0.35",
-                                                       "cases.zeta_3.expect: max(abs(f_ext.z - 10), t=1.2..1.5) < 0.2"}));
+  EXPECT_EQ(texts(cases[0]),
+            (std::vector<std::string>{"expect: finite == 1", "expect: peak_force < 15",
+                                      "cases.zeta_3.expect: settling_time < 0.35",
+                                      "cases.zeta_3.expect: max(abs(f_ext.z - 10), t=1.2..1.5) < 0.2"}));
   EXPECT_EQ(texts(cases[1]), (std::vector<std::string>{"expect: finite == 1", "expect: peak_force < 15",
                                                        "cases.zeta_4.expect: abs(steady_state_error) < 0.01"}));
   // a case's expect: is not an override: zeta_3 has no overrides and runs the file's graph
@@ -67,8 +68,9 @@ TEST(Expectations, TraceColumnsAreKnownBeforeTheRun) {
 TEST(CheckCase, WindowsAndAnalysisOnARun) {
   sim::ScenarioOptions options;
   options.cases = {"zeta_3"};
-  options.sets = {"expect=[\"mean(t, t=0..1) == 0\", \"max(t, t=0.2..0.5) < 0.4995\", "
-                  "\"min(t, t=0.25..1) < 0.2495\", \"delay_margin_s > 0.0223 and delay_margin_s < 0.0225\"]"};
+  options.sets = {
+      "expect=[\"mean(t, t=0..1) == 0\", \"max(t, t=0.2..0.5) < 0.4995\", "
+      "\"min(t, t=0.25..1) < 0.2495\", \"delay_margin_s > 0.0223 and delay_margin_s < 0.0225\"]"};
   const auto cases = sim::load_scenario(source_path(kPress), options);
   ASSERT_EQ(cases.size(), 1u);
   const CaseResult r = check_case(cases[0], nullptr);

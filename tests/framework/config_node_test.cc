@@ -56,9 +56,11 @@ TEST(MappingReader, DuplicateAndUnknownKeys) {
   r.allow("mass");
   r.finish();
   ASSERT_EQ(d.size(), 2u);
-  EXPECT_EQ(d.list()[0].to_string(), "f.yaml:3:1: error: stiffness: duplicate key 'stiffness' (first defined at line 1)");
-  EXPECT_EQ(d.list()[1].to_string(),
-            "f.yaml:2:1: error: stifness: unknown key 'stifness' (did you mean 'stiffness'?); valid keys: mass, stiffness");
+  EXPECT_EQ(d.list()[0].to_string(),
+            "f.yaml:3:1: error: stiffness: duplicate key 'stiffness' (first defined at line 1)");
+  EXPECT_EQ(
+      d.list()[1].to_string(),
+      "f.yaml:2:1: error: stifness: unknown key 'stifness' (did you mean 'stiffness'?); valid keys: mass, stiffness");
 }
 
 TEST(MappingReader, RequireReportsAtTheMapping) {
@@ -91,7 +93,8 @@ TEST(Readers, Numbers) {
 }
 
 TEST(Readers, IntegersBoolsStrings) {
-  const ConfigNode root = load_yaml_string("i: 7\nj: 7.5\nb: false\nc: maybe\ns: name\nl: [a, b]\nm: {k: v}\n", "f.yaml");
+  const ConfigNode root =
+      load_yaml_string("i: 7\nj: 7.5\nb: false\nc: maybe\ns: name\nl: [a, b]\nm: {k: v}\n", "f.yaml");
   Diagnostics d;
   EXPECT_EQ(read_integer(*root.find("i"), d), 7);
   EXPECT_FALSE(read_integer(*root.find("j"), d));

@@ -68,7 +68,8 @@ Snapshot snapshot(const Controller& c) {
   s.values.insert(s.values.end(), st.observables.begin(), st.observables.end());
   for (const AxisVector& f : st.force_value) s.values.insert(s.values.end(), f.data(), f.data() + f.size());
   s.values.insert(s.values.end(), st.output.torque.data(), st.output.torque.data() + st.output.torque.size());
-  s.values.insert(s.values.end(), st.output.task_force.data(), st.output.task_force.data() + st.output.task_force.size());
+  s.values.insert(s.values.end(), st.output.task_force.data(),
+                  st.output.task_force.data() + st.output.task_force.size());
   s.faults = st.output.faults;
   s.steps = st.steps;
   return s;
@@ -113,7 +114,8 @@ TEST(Controller, NonFiniteForceHoldsTheVirtualObjectsWithFiniteTorque) {
   RobotState robot = start_robot();
   c.reset(robot);
   warm_up(c, robot);
-  for (const AxisVector& bad : {vec({kNaN, 10}), vec({0, std::numeric_limits<double>::infinity()}), vec({1, 2, 3}), vec({1})}) {
+  for (const AxisVector& bad :
+       {vec({kNaN, 10}), vec({0, std::numeric_limits<double>::infinity()}), vec({1, 2, 3}), vec({1})}) {
     const std::vector<double> pool_before = c.state().pool;
     const AxisVector x_before = c.motion(2).x;
     SensorSignals sensors(2);

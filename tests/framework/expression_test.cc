@@ -34,8 +34,11 @@ class TestContext : public ExpressionContext {
     if (name == "g.z") return g_;
     return {};
   }
-  std::map<std::string, double> values{{"settling_time", 0.62}, {"steady_state_error", -0.04},
-                                        {"contact_losses", 0.0}, {"f_ext.z", 10.0}, {"tau.0", 2.0}};
+  std::map<std::string, double> values{{"settling_time", 0.62},
+                                       {"steady_state_error", -0.04},
+                                       {"contact_losses", 0.0},
+                                       {"f_ext.z", 10.0},
+                                       {"tau.0", 2.0}};
 
  private:
   std::vector<double> t_, f_, g_;
@@ -43,9 +46,7 @@ class TestContext : public ExpressionContext {
 
 ExpressionSource plain() { return ExpressionSource::command_line("--criterion", "x"); }
 
-double eval(const std::string& text) {
-  return Expression::parse(text, plain()).evaluate(TestContext());
-}
+double eval(const std::string& text) { return Expression::parse(text, plain()).evaluate(TestContext()); }
 
 // the first diagnostic of a parse error
 std::string parse_error(const std::string& text, const ExpressionSource& source) {

@@ -61,7 +61,8 @@ std::vector<std::string> graph_files() {
 
 TEST_F(InSourceDir, EveryGraphFileLoads) {
   const auto files = graph_files();
-  EXPECT_GE(files.size(), 3u) << "graphs/mvdfc.yaml, graphs/mvdfc_proximity.yaml, graphs/series_admittance_impedance.yaml";
+  EXPECT_GE(files.size(), 3u)
+      << "graphs/mvdfc.yaml, graphs/mvdfc_proximity.yaml, graphs/series_admittance_impedance.yaml";
   for (const auto& f : files) {
     SCOPED_TRACE(f);
     std::shared_ptr<const Graph> graph;
@@ -138,7 +139,8 @@ TEST_P(BadYaml, ReportsExactlyTheExpectedErrors) {
   // NAME.known_bug: NAME.expected holds the correct output; the framework does not produce it yet
   const fs::path known_bug = fs::path("tests/bad_yaml") / (name + ".known_bug");
   if (fs::exists(known_bug)) {
-    if (actual != expected) GTEST_SKIP() << "known framework bug: " << read_text(known_bug) << "actual output:\n" << actual;
+    if (actual != expected)
+      GTEST_SKIP() << "known framework bug: " << read_text(known_bug) << "actual output:\n" << actual;
     FAIL() << "fixed: " << known_bug << " can be deleted";
   }
   EXPECT_EQ(actual, expected);

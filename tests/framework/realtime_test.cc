@@ -135,8 +135,8 @@ std::vector<Input> make_inputs(int axes, int joints) {
     i.sensors.proximity[0] = (k % 500) < 250 ? 0.06 - 0.0002 * (k % 250) : std::numeric_limits<double>::infinity();
     i.sensors.proximity[1] = 0.001 * (k % 40);
     if (k % 113 == 0) i.dt = 0.002;
-    if (k % 997 == 0) i.dt = 0.0015;                         // bad period
-    if (k % 1999 == 0) i.sensors.force[0] = std::nan("");    // bad force
+    if (k % 997 == 0) i.dt = 0.0015;                       // bad period
+    if (k % 1999 == 0) i.sensors.force[0] = std::nan("");  // bad force
     in.push_back(std::move(i));
   }
   return in;

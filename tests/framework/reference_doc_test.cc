@@ -20,7 +20,8 @@ TEST(ReferenceDoc, CommittedFileIsCurrent) {
   std::ostringstream text;
   text << in.rdbuf();
   const std::string graph_part = yaml_reference_markdown(builtin_registry());
-  EXPECT_EQ(text.str().substr(0, graph_part.size()), graph_part) << "regenerate: mvdc reference > docs/yaml-reference.md";
+  EXPECT_EQ(text.str().substr(0, graph_part.size()), graph_part)
+      << "regenerate: mvdc reference > docs/yaml-reference.md";
 }
 
 TEST(ReferenceDoc, ListsEveryTypeAndKey) {

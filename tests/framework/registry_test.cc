@@ -81,7 +81,8 @@ TEST(Registry, ACopyHoldsEveryTypeAndGrowsApart) {
   EXPECT_EQ(builtin_registry().find_virtual_force_type("spring"), nullptr);
   ASSERT_NE(copy.find_node_type("impedance"), nullptr);
   EXPECT_NE(copy.find_node_type("impedance"), builtin_registry().find_node_type("impedance")) << "a deep copy";
-  EXPECT_EQ(copy.find_node_type("impedance")->params.size(), builtin_registry().find_node_type("impedance")->params.size());
+  EXPECT_EQ(copy.find_node_type("impedance")->params.size(),
+            builtin_registry().find_node_type("impedance")->params.size());
 }
 
 constexpr const char* kOneImpedance = R"(axes: [z]

@@ -40,7 +40,8 @@ std::vector<fs::path> inputs(const std::string& target) {
   const fs::path dir = fs::path(MVDC_FUZZ_REGRESSIONS) / target;
   if (!fs::is_directory(dir)) return out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file() && e.path().extension() != "" && e.path().filename() != "README.md") out.push_back(e.path());
+    if (e.is_regular_file() && e.path().extension() != "" && e.path().filename() != "README.md")
+      out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
   return out;

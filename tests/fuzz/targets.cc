@@ -1,7 +1,7 @@
 #include "tests/fuzz/targets.h"
 
-#include <unistd.h>
 #include <cxxabi.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -59,8 +59,8 @@ Result guard(F&& f) {
     }
     return {Outcome::kRejected, e.what()};
   } catch (const YAML::Exception& e) {
-    return {Outcome::kFinding, fmt::format("{} escaped (a yaml-cpp exception, not a ConfigError): {}",
-                                           type_name(typeid(e)), e.what())};
+    return {Outcome::kFinding,
+            fmt::format("{} escaped (a yaml-cpp exception, not a ConfigError): {}", type_name(typeid(e)), e.what())};
   } catch (const std::exception& e) {
     return {Outcome::kFinding, fmt::format("{} escaped (not a ConfigError): {}", type_name(typeid(e)), e.what())};
   } catch (...) {
@@ -171,7 +171,8 @@ Result check_arguments(std::string_view input) {
   Result worst{Outcome::kRejected, {}};
   auto merge = [&](Result r) {
     if (worst.outcome == Outcome::kFinding) return;
-    if (r.outcome == Outcome::kFinding || (r.outcome == Outcome::kAccepted && worst.outcome == Outcome::kRejected)) worst = r;
+    if (r.outcome == Outcome::kFinding || (r.outcome == Outcome::kAccepted && worst.outcome == Outcome::kRejected))
+      worst = r;
   };
   bool applied_cleanly = false;
   merge(guard([&] {

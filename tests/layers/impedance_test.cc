@@ -2,9 +2,9 @@
 // posture and the orientation hold of layers/impedance.h; and `target`, which holds X0.
 #include <cmath>
 
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
-#include <gtest/gtest.h>
 
 #include "tests/support/controller_fixtures.h"
 

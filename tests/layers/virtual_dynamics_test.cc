@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "framework/graph_printer.h"
 #include "tests/support/controller_fixtures.h"
@@ -160,7 +160,9 @@ TEST_P(VirtualDynamicsClosedForm, SemiImplicitEulerIsFirstOrder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Responses, VirtualDynamicsClosedForm, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<Case>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<Case>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 // A chain target -> upper -> lower, each driven by its own gain of the sensed force. The lower node
 // integrates its relative coordinate e = x_lower - x_upper on its own, so e does not depend on how the
@@ -208,7 +210,8 @@ nodes:
   double upper_travel = 0.0;
   for (int s = 0; s < 1500; ++s) {
     const double t = s * 0.001;
-    const SensorSignals sensors = test::sensors_with_force(vec({2.0 * std::sin(7.0 * t), 5.0 + 3.0 * std::cos(3.0 * t)}));
+    const SensorSignals sensors =
+        test::sensors_with_force(vec({2.0 * std::sin(7.0 * t), 5.0 + 3.0 * std::cos(3.0 * t)}));
     still.step(robot, sensors, 0.001);
     moving.step(robot, sensors, 0.001);
     // the relative state is identical whatever the upper node does

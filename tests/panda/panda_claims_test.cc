@@ -3,10 +3,10 @@
 // the MVDFC graph graphs/panda_mvdfc.yaml. docs/reproduction.md ("Panda") shows the numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <map>
 #include <string>
 

@@ -115,14 +115,15 @@ TEST(PluginErrors, NotASharedLibrary) {
 }
 
 TEST(PluginErrors, UndefinedSymbol) {
-  EXPECT_EQ(load_error(one_axis_graph({kUndefined}, "")),
-            "plugins.yaml:3:5: error: plugins[0]: cannot load plugin '" + kUndefined + "': " + kUndefined +
-                ": undefined symbol: mvdc_test_symbol_nobody_defines");
+  EXPECT_EQ(load_error(one_axis_graph({kUndefined}, "")), "plugins.yaml:3:5: error: plugins[0]: cannot load plugin '" +
+                                                              kUndefined + "': " + kUndefined +
+                                                              ": undefined symbol: mvdc_test_symbol_nobody_defines");
 }
 
 TEST(PluginErrors, NoRegistrationEntryPoint) {
-  EXPECT_EQ(load_error(one_axis_graph({kNoRegister}, "")),
-            "plugins.yaml:3:5: error: plugins[0]: plugin '" + kNoRegister + "' has no entry point mvdc_register_plugin");
+  EXPECT_EQ(
+      load_error(one_axis_graph({kNoRegister}, "")),
+      "plugins.yaml:3:5: error: plugins[0]: plugin '" + kNoRegister + "' has no entry point mvdc_register_plugin");
 }
 
 TEST(PluginErrors, NoAbiVersionEntryPoint) {
@@ -136,8 +137,7 @@ TEST(PluginErrors, WrongAbiVersion) {
   // (the plugin's registration would throw: it must not run)
   EXPECT_EQ(load_error(one_axis_graph({kWrongAbi}, "")),
             "plugins.yaml:3:5: error: plugins[0]: plugin '" + kWrongAbi + "' was built for plugin ABI version " +
-                std::to_string(host + 41) + ", this mvdc has version " + std::to_string(host) +
-                "; rebuild the plugin");
+                std::to_string(host + 41) + ", this mvdc has version " + std::to_string(host) + "; rebuild the plugin");
 }
 
 TEST(PluginErrors, TypeNameOfABuiltin) {
@@ -181,7 +181,8 @@ TEST(PluginErrors, PluginsMustBeAListOfPaths) {
 TEST(PluginErrors, WithoutThePluginItsTypeIsUnknown) {
   EXPECT_EQ(load_error(one_axis_graph({}, "{type: constant_force, value: 1}")),
             "plugins.yaml:11:16: error: nodes.object.virtual_forces[0].type: unknown virtual force type "
-            "'constant_force'; valid types: " + builtin_force_types());
+            "'constant_force'; valid types: " +
+                builtin_force_types());
   EXPECT_EQ(builtin_force_types(), "delayed_external_force, force_error_integral, proximity");
 }
 
@@ -189,7 +190,8 @@ TEST(PluginErrors, AFailedLoadLeavesOtherGraphsAlone) {
   load_error(one_axis_graph({kDuplicate}, ""));
   load_error(one_axis_graph({kThrowing}, ""));
   // each graph has its own registry: the next one sees the built-ins and its own plugins only
-  auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 1}"), mvdc::builtin_registry());
+  auto graph =
+      mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 1}"), mvdc::builtin_registry());
   EXPECT_NE(graph->registry().find_virtual_force_type("constant_force"), nullptr);
   EXPECT_EQ(graph->registry().find_virtual_force_type("proximity")->origin, "built-in");
   EXPECT_EQ(mvdc::builtin_registry().find_virtual_force_type("constant_force"), nullptr);
@@ -198,7 +200,8 @@ TEST(PluginErrors, AFailedLoadLeavesOtherGraphsAlone) {
 // ---- a good plugin ------------------------------------------------------------------------------
 
 TEST(GoodPlugin, TypeIsRegisteredWithItsOrigin) {
-  auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
+  auto graph =
+      mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
   const mvdc::VirtualForceType* type = graph->registry().find_virtual_force_type("constant_force");
   ASSERT_NE(type, nullptr);
   EXPECT_EQ(type->origin, "plugin " + kGood);
@@ -214,8 +217,8 @@ TEST(GoodPlugin, ItsParametersAreValidatedLikeABuiltin) {
 
 TEST(GoodPlugin, RelativePathFromTheBaseDirectory) {
   const std::filesystem::path p(kGood);
-  auto graph = mvdc::load_graph_string(one_axis_graph({p.filename().string()}, "{type: constant_force, value: 4}"), mvdc::builtin_registry(),
-                                       "plugins.yaml", p.parent_path().string());
+  auto graph = mvdc::load_graph_string(one_axis_graph({p.filename().string()}, "{type: constant_force, value: 4}"),
+                                       mvdc::builtin_registry(), "plugins.yaml", p.parent_path().string());
   EXPECT_NE(graph->registry().find_virtual_force_type("constant_force"), nullptr);
 }
 
@@ -223,7 +226,8 @@ TEST(GoodPlugin, ChangesTheControllerOutputByTheExpectedAmount) {
   // F = 4 N on a free 2 kg object: e'' = 2 m/s^2. Semi-implicit Euler from rest at the tool (0):
   // after n periods e = 2 dt^2 n(n+1)/2, and the impedance (K = 1000, D = 0) pulls the resting
   // tool toward it with 1000 e.
-  auto with = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
+  auto with =
+      mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
   auto without = mvdc::load_graph_string(one_axis_graph({}, ""), mvdc::builtin_registry());
   mvdc::AxisVector x(1);
   x << 0.0;
@@ -250,7 +254,8 @@ TEST(GoodPlugin, ChangesTheControllerOutputByTheExpectedAmount) {
 TEST(GoodPlugin, TheGraphKeepsThePluginLoaded) {
   std::unique_ptr<mvdc::Controller> controller;
   {
-    auto graph = mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
+    auto graph =
+        mvdc::load_graph_string(one_axis_graph({kGood}, "{type: constant_force, value: 4}"), mvdc::builtin_registry());
     controller = std::make_unique<mvdc::Controller>(graph, 1);
   }  // only the controller holds the graph (and so the plugin) now
   mvdc::AxisVector x(1);
@@ -276,7 +281,9 @@ std::string two_axis_graph(const std::vector<std::string>& plugins, const std::s
       "    stiffness: 500\n"
       "    damping_ratio: 3\n"
       "    virtual_forces:\n"
-      "      - " + force + "\n"
+      "      - " +
+      force +
+      "\n"
       "  impedance: {type: impedance, reference: admittance, stiffness: 5000, damping_ratio: 1}\n";
   return text;
 }
@@ -319,7 +326,8 @@ TEST(ExamplePlugin, OutsideTheDeadbandItIsTheShiftedForce) {
   // delayed_external_force passes (3, -5). The layers are linear and start at rest on the target,
   // so the commanded force is that ratio per axis, at every step.
   auto plugin = mvdc::load_graph_string(two_axis_graph({kExample}, kDeadband), mvdc::builtin_registry());
-  auto builtin = mvdc::load_graph_string(two_axis_graph({}, "{type: delayed_external_force}"), mvdc::builtin_registry());
+  auto builtin =
+      mvdc::load_graph_string(two_axis_graph({}, "{type: delayed_external_force}"), mvdc::builtin_registry());
   const Trace p = simulate(plugin, 3.0, -5.0, 50);
   const Trace b = simulate(builtin, 3.0, -5.0, 50);
   EXPECT_DOUBLE_EQ(p.force[0], 2.0);
@@ -335,10 +343,10 @@ TEST(ExamplePlugin, OutsideTheDeadbandItIsTheShiftedForce) {
 
 TEST(ExamplePlugin, FilterStateAndObservables) {
   auto graph = mvdc::load_graph_string(
-      two_axis_graph({kExample}, "{type: deadband_external_force, width: 1, time_constant: 0.01}"), mvdc::builtin_registry());
-  ASSERT_EQ(graph->observable_names(),
-            (std::vector<std::string>{"admittance.deadband_external_force.filtered.x",
-                                      "admittance.deadband_external_force.filtered.z"}));
+      two_axis_graph({kExample}, "{type: deadband_external_force, width: 1, time_constant: 0.01}"),
+      mvdc::builtin_registry());
+  ASSERT_EQ(graph->observable_names(), (std::vector<std::string>{"admittance.deadband_external_force.filtered.x",
+                                                                 "admittance.deadband_external_force.filtered.z"}));
   const double alpha = 1.0 - std::exp(-0.001 / 0.01);
   const Trace one = simulate(graph, 4.0, 0.0, 1);
   EXPECT_DOUBLE_EQ(one.observables[0], alpha * 4.0);
@@ -375,7 +383,8 @@ TEST(ExamplePlugin, TheCheckedInExampleGraph) {
   if (std::filesystem::weakly_canonical(binary) != std::filesystem::weakly_canonical(source / "build")) {
     GTEST_SKIP() << "the build tree is not " << (source / "build") << ", the one the example graph names";
   }
-  auto graph = mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string(), mvdc::builtin_registry());
+  auto graph =
+      mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string(), mvdc::builtin_registry());
   EXPECT_NE(graph->registry().find_virtual_force_type("deadband_external_force"), nullptr);
 }
 

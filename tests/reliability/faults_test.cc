@@ -21,9 +21,10 @@ const std::string kProximity =
 std::string all_forces_yaml(const std::string& safety = "") {
   std::string y = graph_yaml("", safety);
   const std::string anchor = "  force_control:\n    type: virtual_dynamics\n    reference: target\n";
-  y.replace(y.find(anchor), anchor.size(),
-            "  approach:\n    type: virtual_dynamics\n    reference: target\n    stiffness: 500\n    damping_ratio: 1.5\n" +
-                kProximity + "  force_control:\n    type: virtual_dynamics\n    reference: approach\n");
+  y.replace(
+      y.find(anchor), anchor.size(),
+      "  approach:\n    type: virtual_dynamics\n    reference: target\n    stiffness: 500\n    damping_ratio: 1.5\n" +
+          kProximity + "  force_control:\n    type: virtual_dynamics\n    reference: approach\n");
   return y;
 }
 

@@ -1,8 +1,8 @@
 // Safety limits from YAML: torque saturation, torque rate, virtual-object speed and offset.
 #include <gtest/gtest.h>
 
-#include "reliability_fixture.h"
 #include "layers/builtins.h"
+#include "reliability_fixture.h"
 
 namespace mvdc::test {
 namespace {
@@ -54,7 +54,7 @@ TEST(SafetyLimits, VirtualObjectSpeedAndOffset) {
 
 TEST(SafetyLimits, IntegralClamp) {
   Loop loop(graph_yaml("", "").replace(graph_yaml().find("desired_force: [0, 10]}"), 23,
-                                        "desired_force: [0, 10], clamp: 2}"));
+                                       "desired_force: [0, 10], clamp: 2}"));
   for (int k = 0; k < 3000; ++k) loop.step(1.5);  // on, and 8.5 N short: the integral winds up
   const auto& names = loop.graph->observable_names();
   const auto it = std::find(names.begin(), names.end(), "force_control.force_error_integral.integral.z");
@@ -68,21 +68,25 @@ TEST(SafetyLimits, TorqueListMustMatchTheJoints) {
     Controller controller(graph, 2);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "g.yaml:5:15: error: safety.max_torque: 3 values for a robot with 2 joints (give one per joint, or one for all)");
+    EXPECT_STREQ(
+        e.what(),
+        "g.yaml:5:15: error: safety.max_torque: 3 values for a robot with 2 joints (give one per joint, or one for all)");
   }
 }
 
 TEST(SafetyLimits, BadValuesAreConfigErrors) {
   try {
-    load_graph_string(graph_yaml("", "safety: {max_torque: -1, max_offset: 0, max_force_age: 0.5, torque_limit: 3}"), builtin_registry(), "g.yaml");
+    load_graph_string(graph_yaml("", "safety: {max_torque: -1, max_offset: 0, max_force_age: 0.5, torque_limit: 3}"),
+                      builtin_registry(), "g.yaml");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "g.yaml:4:22: error: safety.max_torque: must be positive, found -1\n"
-              "g.yaml:4:38: error: safety.max_offset: must be positive, found 0\n"
-              "g.yaml:4:56: error: safety.max_force_age: expected an integer, found '0.5'\n"
-              "g.yaml:4:61: error: safety.torque_limit: unknown key 'torque_limit'; valid keys: max_force, max_force_age, "
-              "max_offset, max_torque, max_torque_rate, max_virtual_speed");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "g.yaml:4:22: error: safety.max_torque: must be positive, found -1\n"
+        "g.yaml:4:38: error: safety.max_offset: must be positive, found 0\n"
+        "g.yaml:4:56: error: safety.max_force_age: expected an integer, found '0.5'\n"
+        "g.yaml:4:61: error: safety.torque_limit: unknown key 'torque_limit'; valid keys: max_force, max_force_age, "
+        "max_offset, max_torque, max_torque_rate, max_virtual_speed");
   }
 }
 

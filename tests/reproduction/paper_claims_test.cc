@@ -50,8 +50,13 @@ double get(const CaseMetrics& m, const std::string& name) {
 
 class DampingSweep : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { runs_ = new std::map<std::string, CaseMetrics>(run_scenario("graphs/paper/damping_sweep.yaml")); }
-  static void TearDownTestSuite() { delete runs_; runs_ = nullptr; }
+  static void SetUpTestSuite() {
+    runs_ = new std::map<std::string, CaseMetrics>(run_scenario("graphs/paper/damping_sweep.yaml"));
+  }
+  static void TearDownTestSuite() {
+    delete runs_;
+    runs_ = nullptr;
+  }
   static const CaseMetrics& at(const std::string& name) { return runs_->at(name); }
   static std::map<std::string, CaseMetrics>* runs_;
 };
@@ -62,15 +67,15 @@ TEST_F(DampingSweep, LowDampingOscillates) {
   // contact is lost and regained to the end; never settles (settling_time NaN), peak 19.7 N.
   const CaseMetrics& z1 = at("zeta_1");
   EXPECT_EQ(get(z1, "finite"), 1.0);
-  EXPECT_GT(get(z1, "late_ripple"), 10.0);      // measured 19.7 N: margin 2x
+  EXPECT_GT(get(z1, "late_ripple"), 10.0);  // measured 19.7 N: margin 2x
   EXPECT_TRUE(std::isnan(get(z1, "settling_time")));
-  EXPECT_GT(get(z1, "peak_force"), 15.0);       // measured 19.7 N
+  EXPECT_GT(get(z1, "peak_force"), 15.0);  // measured 19.7 N
   // zeta = 2: a decaying oscillation. Measured ripple 3.65 N (p-p after first reaching 10 N),
   // overshoot 13.3 %, decayed by the end (late_ripple 6e-5 N).
   const CaseMetrics& z2 = at("zeta_2");
-  EXPECT_GT(get(z2, "ripple"), 2.0);            // measured 3.65 N
-  EXPECT_GT(get(z2, "overshoot_percent"), 8.0); // measured 13.3 %
-  EXPECT_LT(get(z2, "late_ripple"), 1e-3);      // measured 6.3e-5 N
+  EXPECT_GT(get(z2, "ripple"), 2.0);             // measured 3.65 N
+  EXPECT_GT(get(z2, "overshoot_percent"), 8.0);  // measured 13.3 %
+  EXPECT_LT(get(z2, "late_ripple"), 1e-3);       // measured 6.3e-5 N
 }
 
 TEST_F(DampingSweep, HighDampingShowsAlmostNoOscillation) {
@@ -100,11 +105,11 @@ TEST_F(DampingSweep, SettlingTimeNearlyIndependentOfDamping) {
   const double s2 = get(at("zeta_2"), "settling_time");
   const double s3 = get(at("zeta_3"), "settling_time");
   const double s4 = get(at("zeta_4"), "settling_time");
-  EXPECT_LT(s2, 0.7);   // measured 0.494 s
-  EXPECT_LT(s3, 0.35);  // measured 0.213 s
-  EXPECT_LT(s4, 0.35);  // measured 0.261 s
-  EXPECT_LT(s4, s2);                 // more damping, not slower: 0.261 < 0.494
-  EXPECT_LT(s4 / s3, 1.5);           // measured 1.23
+  EXPECT_LT(s2, 0.7);       // measured 0.494 s
+  EXPECT_LT(s3, 0.35);      // measured 0.213 s
+  EXPECT_LT(s4, 0.35);      // measured 0.261 s
+  EXPECT_LT(s4, s2);        // more damping, not slower: 0.261 < 0.494
+  EXPECT_LT(s4 / s3, 1.5);  // measured 1.23
   EXPECT_GT(s4 / s3, 1.0 / 1.5);
   // What does grow with damping in our setup: the free-space approach (start 5 cm above the
   // surface), so contact happens later. Measured contact_time 0.413 / 0.633 / 0.851 s. The docs
@@ -117,8 +122,13 @@ TEST_F(DampingSweep, SettlingTimeNearlyIndependentOfDamping) {
 
 class ContactLoss : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { runs_ = new std::map<std::string, CaseMetrics>(run_scenario("graphs/paper/contact_loss.yaml")); }
-  static void TearDownTestSuite() { delete runs_; runs_ = nullptr; }
+  static void SetUpTestSuite() {
+    runs_ = new std::map<std::string, CaseMetrics>(run_scenario("graphs/paper/contact_loss.yaml"));
+  }
+  static void TearDownTestSuite() {
+    delete runs_;
+    runs_ = nullptr;
+  }
   static const CaseMetrics& at(const std::string& name) { return runs_->at(name); }
   static std::map<std::string, CaseMetrics>* runs_;
 };
@@ -140,26 +150,26 @@ TEST_F(ContactLoss, SmallerOuterDampingMovesAwayFromTheEnvironment) {
   // dip in the first ~20 ms (the impedance spring's 2 mm deflection released while the delayed
   // sensor still reads 10 N). Net displacement after 50 ms: +0.27 mm (away).
   const CaseMetrics& m = at("zeta2_1");
-  EXPECT_GT(get(m, "loss_excursion_away"), 4e-3);     // measured 5.83 mm
-  EXPECT_LT(get(m, "loss_excursion_toward"), 1.5e-3); // measured 1.02 mm
+  EXPECT_GT(get(m, "loss_excursion_away"), 4e-3);                                   // measured 5.83 mm
+  EXPECT_LT(get(m, "loss_excursion_toward"), 1.5e-3);                               // measured 1.02 mm
   EXPECT_GT(get(m, "loss_excursion_away"), 4.0 * get(m, "loss_excursion_toward"));  // ratio 5.7
-  EXPECT_GT(get(m, "loss_displacement_50ms"), 0.0);   // measured +0.27 mm
+  EXPECT_GT(get(m, "loss_displacement_50ms"), 0.0);                                 // measured +0.27 mm
 }
 
 TEST_F(ContactLoss, EqualDampingMovesTowardTheEnvironment) {
   // zeta2 = zeta1 = 4 (Fig. 7): the end-effector only moves toward where the environment was:
   // 4.09 mm within 0.5 s (to X0 = 5 mm below the surface), never away (0 mm); -1.95 mm after 50 ms.
   const CaseMetrics& m = at("zeta2_4");
-  EXPECT_GT(get(m, "loss_excursion_toward"), 3e-3);   // measured 4.09 mm
-  EXPECT_LT(get(m, "loss_excursion_away"), 1e-4);     // measured 0
-  EXPECT_LT(get(m, "loss_displacement_50ms"), -1e-3); // measured -1.95 mm
+  EXPECT_GT(get(m, "loss_excursion_toward"), 3e-3);    // measured 4.09 mm
+  EXPECT_LT(get(m, "loss_excursion_away"), 1e-4);      // measured 0
+  EXPECT_LT(get(m, "loss_displacement_50ms"), -1e-3);  // measured -1.95 mm
 }
 
 TEST_F(ContactLoss, WithoutTheResetTheArmRunsAway) {
   // reset_on_contact_loss: false keeps integrating k_i (0 - F_d) = -200 N/s: the arm accelerates
   // into the force direction, 177 mm within 0.5 s (vs 1.0 mm with the reset, same gains).
   const double runaway = get(at("zeta2_1_no_reset"), "loss_excursion_toward");
-  EXPECT_GT(runaway, 0.1);                                            // measured 0.177 m
+  EXPECT_GT(runaway, 0.1);                                                 // measured 0.177 m
   EXPECT_GT(runaway, 50.0 * get(at("zeta2_1"), "loss_excursion_toward"));  // ratio 175
   EXPECT_EQ(get(at("zeta2_1_no_reset"), "loss_excursion_away"), 0.0);
 }

@@ -39,7 +39,8 @@ TEST(Checks, WarningCorpus) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string relative = "tests/runner/warning_scenarios/" + entry.path().filename().string();
-    const std::string expected = trimmed(test::read_text(entry.path().string().substr(0, entry.path().string().size() - 5) + ".expected"));
+    const std::string expected =
+        trimmed(test::read_text(entry.path().string().substr(0, entry.path().string().size() - 5) + ".expected"));
     SCOPED_TRACE(relative);
     std::vector<Diagnostic> warnings;
     ScenarioOptions options;
@@ -56,9 +57,9 @@ TEST(Checks, WarningCorpus) {
 }
 
 TEST(Checks, ShippedScenariosHaveNoWarnings) {
-  for (const char* file : {"graphs/paper/paper_scenario.yaml", "graphs/paper/damping_sweep.yaml", "graphs/paper/contact_loss.yaml",
-                           "graphs/paper/delay_sweep.yaml", "graphs/paper/panda_damping.yaml",
-                           "graphs/paper/panda_contact_loss.yaml"}) {
+  for (const char* file :
+       {"graphs/paper/paper_scenario.yaml", "graphs/paper/damping_sweep.yaml", "graphs/paper/contact_loss.yaml",
+        "graphs/paper/delay_sweep.yaml", "graphs/paper/panda_damping.yaml", "graphs/paper/panda_contact_loss.yaml"}) {
     if (!std::filesystem::exists(source_path(file))) continue;
     std::vector<Diagnostic> warnings;
     ScenarioOptions options;
@@ -71,7 +72,8 @@ TEST(Checks, ShippedScenariosHaveNoWarnings) {
 TEST(Checks, WarningsAreReportedOnceOverCases) {
   // the zero stiffness is in every case of this file: one warning
   test::TempDir dir;
-  std::ofstream(dir / "two.yaml") << test::read_text(source_path("tests/runner/warning_scenarios/zero_impedance_stiffness.yaml"))
+  std::ofstream(dir / "two.yaml") << test::read_text(
+                                         source_path("tests/runner/warning_scenarios/zero_impedance_stiffness.yaml"))
                                   << "cases:\n  a: {}\n  b: {duration: 2}\n";
   std::vector<Diagnostic> warnings;
   ScenarioOptions options;
@@ -107,7 +109,9 @@ TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
     load_scenario(file, {{"outputs.plto=false"}, {}});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--set outputs.plto=false:1:14: error: outputs.plto: unknown key 'plto' (did you mean 'plot'?); valid keys: plot, trace, trace_every");
+    EXPECT_STREQ(
+        e.what(),
+        "--set outputs.plto=false:1:14: error: outputs.plto: unknown key 'plto' (did you mean 'plot'?); valid keys: plot, trace, trace_every");
   }
 }
 
@@ -116,8 +120,9 @@ TEST(Checks, SetMiddleKeySuggestsTheClosestKey) {
     load_scenario(kPaper, {{"controller.nodes.admitance.mass=2"}, {}});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--set controller.nodes.admitance.mass=2:1:33: error: controller.nodes.admitance.mass: no key "
-                           "'controller.nodes.admitance' to set (did you mean 'admittance'?)");
+    EXPECT_STREQ(e.what(),
+                 "--set controller.nodes.admitance.mass=2:1:33: error: controller.nodes.admitance.mass: no key "
+                 "'controller.nodes.admitance' to set (did you mean 'admittance'?)");
   }
 }
 
@@ -146,21 +151,27 @@ TEST(Checks, SweepReportsTheErrorsOfEveryGridPointAsParam) {
     run_sweep(kPaper, sweep_options(dir / "out", {"controller.nodes.admitance.mass=1,2"}));
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--param controller.nodes.admitance.mass=1,2:1:33: error: controller.nodes.admitance.mass: no key "
-                           "'controller.nodes.admitance' to set (did you mean 'admittance'?)");
+    EXPECT_STREQ(e.what(),
+                 "--param controller.nodes.admitance.mass=1,2:1:33: error: controller.nodes.admitance.mass: no key "
+                 "'controller.nodes.admitance' to set (did you mean 'admittance'?)");
   }
 }
 
 TEST(Checks, SweepRefusesAHugeGridBeforeLoadingIt) {
   std::string a = "sensors.force.noise_std=0", b = "sensors.force.seed=0";
-  for (int i = 1; i < 400; ++i) { a += ",0"; b += "," + std::to_string(i); }
+  for (int i = 1; i < 400; ++i) {
+    a += ",0";
+    b += "," + std::to_string(i);
+  }
   test::TempDir dir;
   try {
     run_sweep(kPaper, sweep_options(dir / "out", {a, b}));
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--param: error: 1 case x 400 values x 400 values = 1.6e+05 runs, 1.6e+05 in this shard; a sweep runs at "
-                           "most 100000 per shard (every run is loaded and validated before the first starts): split it with --shard K/N");
+    EXPECT_STREQ(
+        e.what(),
+        "--param: error: 1 case x 400 values x 400 values = 1.6e+05 runs, 1.6e+05 in this shard; a sweep runs at "
+        "most 100000 per shard (every run is loaded and validated before the first starts): split it with --shard K/N");
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
@@ -191,7 +202,8 @@ TEST(Checks, AFailedSweepRunKeepsTheFinishedRuns) {
 TEST(Checks, SummaryCsvPrintsNineSignificantDigits) {
   SweepRun r;
   r.case_name = "c";
-  r.result.metrics = {{"a", 0.1 + 0.2}, {"b", 10.0}, {"c", 1.0 / 3.0}, {"d", std::numeric_limits<double>::quiet_NaN()}, {"e", 2.5e-7}};
+  r.result.metrics = {
+      {"a", 0.1 + 0.2}, {"b", 10.0}, {"c", 1.0 / 3.0}, {"d", std::numeric_limits<double>::quiet_NaN()}, {"e", 2.5e-7}};
   EXPECT_EQ(sweep_summary_csv({}, {r}, true), "run,case,a,b,c,d,e\n0,c,0.3,10,0.333333333,,2.5e-07\n");
 }
 
@@ -236,10 +248,12 @@ TEST(Checks, DotLabelsForcesByType) {
       "    virtual_forces:\n"
       "      - {type: delayed_external_force, name: sensed}\n"
       "      - {type: force_error_integral, gain: [1], desired_force: [5]}\n"
-      "  impedance: {type: impedance, reference: layer, stiffness: 1000}\n", builtin_registry(),
-      "dot.yaml");
+      "  impedance: {type: impedance, reference: layer, stiffness: 1000}\n",
+      builtin_registry(), "dot.yaml");
   const std::string dot = graph_to_dot(*graph);
-  EXPECT_NE(dot.find("layer\\n(virtual_dynamics)\\n+ sensed (delayed_external_force)\\n+ force_error_integral\""), std::string::npos) << dot;
+  EXPECT_NE(dot.find("layer\\n(virtual_dynamics)\\n+ sensed (delayed_external_force)\\n+ force_error_integral\""),
+            std::string::npos)
+      << dot;
 }
 
 }  // namespace

@@ -20,8 +20,9 @@ Result run(const std::string& arguments, const std::string& redirect = "2>&1") {
 }
 
 TEST(Cli, ValidateAcceptsEveryShippedGraphAndScenario) {
-  for (const char* file : {"graphs/mvdfc.yaml", "graphs/series_admittance_impedance.yaml", "graphs/mvdfc_proximity.yaml",
-                           "graphs/paper/paper_scenario.yaml", "graphs/paper/damping_sweep.yaml"}) {
+  for (const char* file :
+       {"graphs/mvdfc.yaml", "graphs/series_admittance_impedance.yaml", "graphs/mvdfc_proximity.yaml",
+        "graphs/paper/paper_scenario.yaml", "graphs/paper/damping_sweep.yaml"}) {
     const Result r = run(std::string("validate ") + file);
     EXPECT_EQ(r.status, 0) << file << ": " << r.output;
   }
@@ -30,20 +31,23 @@ TEST(Cli, ValidateAcceptsEveryShippedGraphAndScenario) {
 TEST(Cli, BadInputExitsTwoWithPositions) {
   const Result r = run("validate tests/runner/bad_scenarios/negative_duration.yaml");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "tests/runner/bad_scenarios/negative_duration.yaml:1:11: error: duration: must be positive, found -1\n");
+  EXPECT_EQ(r.output,
+            "tests/runner/bad_scenarios/negative_duration.yaml:1:11: error: duration: must be positive, found -1\n");
 }
 
 TEST(Cli, TraceEveryMustBePositive) {
   mvdc::test::TempDir dir;
   const Result r = run("run graphs/paper/paper_scenario.yaml --set outputs.trace_every=0 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("outputs.trace_every: must be an integer in [1, 1000000], got 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("outputs.trace_every: must be an integer in [1, 1000000], got 0"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST(Cli, RunWithABadSetWritesNothing) {
   mvdc::test::TempDir dir;
-  const Result r = run("run graphs/paper/paper_scenario.yaml --set controller.nodes.impedance.stiffness=-1 --out " + (dir / "out"));
+  const Result r =
+      run("run graphs/paper/paper_scenario.yaml --set controller.nodes.impedance.stiffness=-1 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("nodes.impedance.stiffness: must be non-negative, found -1"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
@@ -64,7 +68,6 @@ TEST(Cli, UnwritableOutputFailsBeforeAnyRun) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("cannot create output directory '/proc/mvdc-cannot-write'"), std::string::npos) << r.output;
 }
-
 
 // --- one way of reporting every problem (issue 18) ---------------------------------------------
 
@@ -103,7 +106,8 @@ TEST(Cli, SetControllerToAWrongPathGivesOneError) {
   mvdc::test::TempDir dir;
   const Result r = run("run graphs/paper/paper_scenario.yaml --set controller=../nope.yaml --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "--set controller=../nope.yaml:1:12: error: controller: graphs/paper/../nope.yaml: cannot open file\n");
+  EXPECT_EQ(r.output,
+            "--set controller=../nope.yaml:1:12: error: controller: graphs/paper/../nope.yaml: cannot open file\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
@@ -111,44 +115,59 @@ TEST(Cli, UnknownCaseSuggestsTheClosest) {
   mvdc::test::TempDir dir;
   const Result r = run("run graphs/paper/damping_sweep.yaml --case zeta2 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "graphs/paper/damping_sweep.yaml: error: cases: unknown case 'zeta2' (did you mean 'zeta_2'?); cases: zeta_1, "
-                      "zeta_2, zeta_3, zeta_4\n");
+  EXPECT_EQ(
+      r.output,
+      "graphs/paper/damping_sweep.yaml: error: cases: unknown case 'zeta2' (did you mean 'zeta_2'?); cases: zeta_1, "
+      "zeta_2, zeta_3, zeta_4\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST(Cli, ParamErrorsAreReportedAsParam) {
   mvdc::test::TempDir dir;
-  const Result r = run("sweep graphs/paper/paper_scenario.yaml --param sensors.force.dead_tim=0.01,0.02 --out " + (dir / "out"));
+  const Result r =
+      run("sweep graphs/paper/paper_scenario.yaml --param sensors.force.dead_tim=0.01,0.02 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "--param sensors.force.dead_tim=0.01,0.02:1:24: error: sensors.force.dead_tim: unknown key 'dead_tim' (did you "
-                      "mean 'dead_time'?); valid keys: cutoff_frequency, dead_time, noise_std, sample, seed, time_constant\n");
+  EXPECT_EQ(
+      r.output,
+      "--param sensors.force.dead_tim=0.01,0.02:1:24: error: sensors.force.dead_tim: unknown key 'dead_tim' (did you "
+      "mean 'dead_time'?); valid keys: cutoff_frequency, dead_time, noise_std, sample, seed, time_constant\n");
 }
 
 TEST(Cli, DelayStepMustBeAMultipleOfTheControlPeriod) {
   mvdc::test::TempDir dir;
-  const Result r = run("stability-map graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.damping_ratio=2,3 "
-                       "--delay 0:0.01:0.0015 --out " + (dir / "out"));
+  const Result r =
+      run("stability-map graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.damping_ratio=2,3 "
+          "--delay 0:0.01:0.0015 --out " +
+          (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "--delay 0:0.01:0.0015:1:1: error: 0.0015 s is not a multiple of the control period 0.001 s: FROM and STEP must "
-                      "be multiples of it\n");
+  EXPECT_EQ(
+      r.output,
+      "--delay 0:0.01:0.0015:1:1: error: 0.0015 s is not a multiple of the control period 0.001 s: FROM and STEP must "
+      "be multiples of it\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST(Cli, AHugeStabilityMapIsRefusedUpFront) {
   mvdc::test::TempDir dir;
-  const Result r = run("stability-map graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.damping_ratio=1,2,3,4,5,6,7,8,9,10,11 "
-                       "--delay 0:9.999:0.001 --out " + (dir / "out"));
+  const Result r = run(
+      "stability-map graphs/paper/paper_scenario.yaml --param controller.nodes.admittance.damping_ratio=1,2,3,4,5,6,7,8,9,10,11 "
+      "--delay 0:9.999:0.001 --out " +
+      (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "--param controller.nodes.admittance.damping_ratio=1,2,3,4,5,6,7,8,9,10,11:1:1: error: 11 values x 10000 dead times = "
-                      "1.1e+05 cells; a map has at most 100000 (each cell is loaded and validated before the first is simulated)\n");
+  EXPECT_EQ(
+      r.output,
+      "--param controller.nodes.admittance.damping_ratio=1,2,3,4,5,6,7,8,9,10,11:1:1: error: 11 values x 10000 dead times = "
+      "1.1e+05 cells; a map has at most 100000 (each cell is loaded and validated before the first is simulated)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST(Cli, GraphOnAScenarioSaysSo) {
   const Result r = run("graph graphs/paper/paper_scenario.yaml");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "graphs/paper/paper_scenario.yaml: error: a scenario, not a controller graph; mvdc graph prints a graph file: "
-                      "its controller is ../mvdfc.yaml (relative to the scenario's folder)\n");
+  EXPECT_EQ(
+      r.output,
+      "graphs/paper/paper_scenario.yaml: error: a scenario, not a controller graph; mvdc graph prints a graph file: "
+      "its controller is ../mvdfc.yaml (relative to the scenario's folder)\n");
 }
 
 TEST(Cli, VersionPrintsTheVersionAndThePluginAbi) {
@@ -158,7 +177,8 @@ TEST(Cli, VersionPrintsTheVersionAndThePluginAbi) {
 }
 
 TEST(Cli, ValidateRejectsWhatRunWouldReject) {
-  for (const char* name : {"unreachable_tool_position", "safety_torque_size", "huge_duration", "unreachable_in_second_case"}) {
+  for (const char* name :
+       {"unreachable_tool_position", "safety_torque_size", "huge_duration", "unreachable_in_second_case"}) {
     const std::string file = std::string("tests/runner/bad_scenarios/") + name;
     Result r = run("validate " + file + ".yaml");
     EXPECT_EQ(r.status, 2) << name;
@@ -198,12 +218,19 @@ TEST(Cli, AFailedCaseKeepsTheFinishedCases) {
   mvdc::test::TempDir dir;
   // zeta_2's folder cannot be created: a file is in its place
   std::filesystem::create_directories(dir / "out");
-  { std::FILE* f = std::fopen((dir / "out/zeta_2").c_str(), "w"); std::fputs("in the way\n", f); std::fclose(f); }
-  const Result r = run("run graphs/paper/damping_sweep.yaml --case zeta_1 --case zeta_2 --case zeta_3 --set duration=0.05 --no-plot --out " +
-                       (dir / "out"));
+  {
+    std::FILE* f = std::fopen((dir / "out/zeta_2").c_str(), "w");
+    std::fputs("in the way\n", f);
+    std::fclose(f);
+  }
+  const Result r = run(
+      "run graphs/paper/damping_sweep.yaml --case zeta_1 --case zeta_2 --case zeta_3 --set duration=0.05 --no-plot --out " +
+      (dir / "out"));
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("mvdc: error: case zeta_2: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("mvdc: 1 of 3 cases failed; the 2 finished cases are in " + (dir / "out/summary.partial.csv")), std::string::npos)
+  EXPECT_NE(
+      r.output.find("mvdc: 1 of 3 cases failed; the 2 finished cases are in " + (dir / "out/summary.partial.csv")),
+      std::string::npos)
       << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "out/zeta_1/summary.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/zeta_3/summary.json"));
@@ -219,7 +246,8 @@ TEST(Cli, RunTableAlignsLongCaseNames) {
     std::FILE* f = std::fopen((dir / "long.yaml").c_str(), "w");
     const std::string text = test::read_text("graphs/paper/paper_scenario.yaml");
     std::fputs(text.substr(0, text.find("controller:")).c_str(), f);
-    std::fprintf(f, "controller: %s\ncases:\n  a_case_with_a_rather_long_name: {}\n  b: {}\n", (std::string(MVDC_SOURCE_DIR) + "/graphs/mvdfc.yaml").c_str());
+    std::fprintf(f, "controller: %s\ncases:\n  a_case_with_a_rather_long_name: {}\n  b: {}\n",
+                 (std::string(MVDC_SOURCE_DIR) + "/graphs/mvdfc.yaml").c_str());
     std::fclose(f);
   }
   const Result r = run_stdout("run " + (dir / "long.yaml") + " --set duration=0.05 --no-plot --out " + (dir / "out"));
@@ -246,8 +274,10 @@ TEST(Cli, OneRunIsOneRun) {
 
 TEST(Cli, SetIntoAnAbsentOutputsSection) {
   mvdc::test::TempDir dir;
-  const Result r = run("run graphs/paper/contact_loss.yaml --case zeta2_4 --set duration=0.05 --set outputs.plot=false --set outputs.trace=false "
-                       "--out " + (dir / "out"));
+  const Result r = run(
+      "run graphs/paper/contact_loss.yaml --case zeta2_4 --set duration=0.05 --set outputs.plot=false --set outputs.trace=false "
+      "--out " +
+      (dir / "out"));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "out/zeta2_4/summary.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out/zeta2_4/trace.csv"));
@@ -274,12 +304,16 @@ TEST(Cli, ValidateAndGraphReportABadSetWithItsPosition) {
     SCOPED_TRACE(command);
     Result r = run(std::string(command) + " graphs/mvdfc.yaml --set nodes.admittance.mass=-1");
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.output, "--set nodes.admittance.mass=-1:1:23: error: nodes.admittance.mass: must be positive, found -1\n");
+    EXPECT_EQ(r.output,
+              "--set nodes.admittance.mass=-1:1:23: error: nodes.admittance.mass: must be positive, found -1\n");
     r = run(std::string(command) + " graphs/mvdfc.yaml --set nodes.admitance.mass=1");
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.output, "--set nodes.admitance.mass=1:1:22: error: nodes.admitance.mass: no key 'nodes.admitance' to set (did you mean 'admittance'?)\n");
+    EXPECT_EQ(
+        r.output,
+        "--set nodes.admitance.mass=1:1:22: error: nodes.admitance.mass: no key 'nodes.admitance' to set (did you mean 'admittance'?)\n");
     r = run(std::string(command) + " graphs/mvdfc.yaml --set nodes.admittance.mass");
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.output, "--set nodes.admittance.mass:1:1: error: expected PATH=VALUE, e.g. sensors.force.dead_time=0.02\n");
+    EXPECT_EQ(r.output,
+              "--set nodes.admittance.mass:1:1: error: expected PATH=VALUE, e.g. sensors.force.dead_time=0.02\n");
   }
 }

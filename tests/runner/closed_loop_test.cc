@@ -59,9 +59,11 @@ TEST(ClosedLoop, CancelledBeforeTheFirstStep) {
 
 TEST(ClosedLoop, FaultsAndObjectEventsActInTheLoop) {
   // a NaN fault of the force sensor 1.0..1.05 s, then the workpiece removed at 1.5 s
-  const ScenarioCase c = load_case("graphs/paper/contact_loss.yaml",
-                                   {"duration=2.0", "events=[{time: 1.0, fault: nan, sensor: force, duration: 0.05}, {time: 1.5, remove: workpiece}]"},
-                                   "zeta2_4");
+  const ScenarioCase c =
+      load_case("graphs/paper/contact_loss.yaml",
+                {"duration=2.0",
+                 "events=[{time: 1.0, fault: nan, sensor: force, duration: 0.05}, {time: 1.5, remove: workpiece}]"},
+                "zeta2_4");
   ClosedLoop loop(c);
   ASSERT_TRUE(loop.run());
   const MetricSeries& s = loop.series();
@@ -75,8 +77,8 @@ TEST(ClosedLoop, FaultsAndObjectEventsActInTheLoop) {
   EXPECT_EQ(nan_steps, 50);
   EXPECT_EQ(loop.fault_steps(), 50);  // every NaN period reported by the controller
   EXPECT_DOUBLE_EQ(loop.loss_time(), 1.5);
-  EXPECT_GT(s.force[1499], 5.0);   // pressing until the removal
-  EXPECT_EQ(s.force[1600], 0.0);   // nothing to press after it
+  EXPECT_GT(s.force[1499], 5.0);  // pressing until the removal
+  EXPECT_EQ(s.force[1600], 0.0);  // nothing to press after it
   EXPECT_EQ(run_case(c, {}).fault_steps, 50);
 }
 

@@ -51,9 +51,11 @@ TEST(Declarations, ReferenceListsEveryDeclaredKey) {
     const std::string heading = "### `" + (s->path.empty() ? std::string("(top level)") : s->path) + "`";
     const std::size_t at = doc.find(heading + "\n\n" + s->description);
     ASSERT_NE(at, std::string::npos) << heading;
-    for (const ParamDecl& k : s->keys) EXPECT_NE(doc.find("| `" + k.name + "` |", at), std::string::npos) << s->path << "." << k.name;
+    for (const ParamDecl& k : s->keys)
+      EXPECT_NE(doc.find("| `" + k.name + "` |", at), std::string::npos) << s->path << "." << k.name;
   }
-  EXPECT_NE(doc.find("| `trace_every` | integer | - | 1 | write every Nth control step's trace row |"), std::string::npos);
+  EXPECT_NE(doc.find("| `trace_every` | integer | - | 1 | write every Nth control step's trace row |"),
+            std::string::npos);
   EXPECT_NE(doc.find("| `max_force_age` | integer | - | none |"), std::string::npos);
 }
 
@@ -93,7 +95,11 @@ TEST(Declarations, BoundReaderRefusesAnUndeclaredKey) {
 // An unknown key's message lists the valid keys: for these sections exactly the declared ones.
 TEST(Declarations, UnknownKeyListsExactlyTheDeclaredKeys) {
   const std::string file = "tests/runner/bad_scenarios/negative_duration.yaml";
-  struct Probe { const char* set; const KeySection& section; const char* path; };
+  struct Probe {
+    const char* set;
+    const KeySection& section;
+    const char* path;
+  };
   const Probe probes[] = {
       {"outputs.zzz=1", scenario_keys::outputs(), "outputs.zzz"},
       {"sensors.force.zzz=1", scenario_keys::force_sensor(), "sensors.force.zzz"},
@@ -107,7 +113,8 @@ TEST(Declarations, UnknownKeyListsExactlyTheDeclaredKeys) {
     ScenarioOptions o;
     o.sets = {"duration=1", p.set};
     const std::string error = load_error(file, o);
-    EXPECT_NE(error.find(std::string(p.path) + ": unknown key 'zzz'; valid keys: " + sorted_names(p.section)), std::string::npos)
+    EXPECT_NE(error.find(std::string(p.path) + ": unknown key 'zzz'; valid keys: " + sorted_names(p.section)),
+              std::string::npos)
         << error;
   }
   // the graph's top level (a scenario's inline controller reads the same keys)
@@ -145,9 +152,11 @@ TEST(Declarations, TraceEveryIsReadAndDefaultsToOne) {
   o.sets = {"outputs.trace_every=10"};
   EXPECT_EQ(load_scenario(file, o)[0].outputs.trace_every, 10);
   o.sets = {"outputs.trace_every=0"};
-  EXPECT_EQ(load_error(file, o), "--set outputs.trace_every=0:1:21: error: outputs.trace_every: must be positive, found 0");
+  EXPECT_EQ(load_error(file, o),
+            "--set outputs.trace_every=0:1:21: error: outputs.trace_every: must be positive, found 0");
   o.sets = {"outputs.trace_every=2.5"};
-  EXPECT_EQ(load_error(file, o), "--set outputs.trace_every=2.5:1:21: error: outputs.trace_every: expected an integer, found '2.5'");
+  EXPECT_EQ(load_error(file, o),
+            "--set outputs.trace_every=2.5:1:21: error: outputs.trace_every: expected an integer, found '2.5'");
 }
 
 // The scenario file is parsed once per load, and the controller file it names once, however

@@ -45,18 +45,26 @@ double stddev(const std::vector<double>& v) {
 constexpr int kN = 20000;
 
 TEST(Distribution, ParseErrorsAreExact) {
-  EXPECT_EQ(error_of("stiffness"),
-            "--dist stiffness:1:1: error: expected PATH=NAME(ARGS) with NAME uniform, loguniform, normal, lognormal or choice, "
-            "e.g. environment.objects.workpiece.stiffness=loguniform(1e4,1e5)");
-  EXPECT_EQ(error_of("a=gauss(0,1)"),
-            "--dist a=gauss(0,1):1:1: error: a: unknown distribution 'gauss': expected uniform, loguniform, normal, lognormal or choice");
-  EXPECT_EQ(error_of("a=uniform(2,1)"), "--dist a=uniform(2,1):1:1: error: a: uniform(a,b): needs a < b, found a = 2, b = 1");
+  EXPECT_EQ(
+      error_of("stiffness"),
+      "--dist stiffness:1:1: error: expected PATH=NAME(ARGS) with NAME uniform, loguniform, normal, lognormal or choice, "
+      "e.g. environment.objects.workpiece.stiffness=loguniform(1e4,1e5)");
+  EXPECT_EQ(
+      error_of("a=gauss(0,1)"),
+      "--dist a=gauss(0,1):1:1: error: a: unknown distribution 'gauss': expected uniform, loguniform, normal, lognormal or choice");
+  EXPECT_EQ(error_of("a=uniform(2,1)"),
+            "--dist a=uniform(2,1):1:1: error: a: uniform(a,b): needs a < b, found a = 2, b = 1");
   EXPECT_EQ(error_of("a=uniform(1)"), "--dist a=uniform(1):1:1: error: a: uniform(a,b): expected 2 numbers, found 1");
-  EXPECT_EQ(error_of("a=uniform(1,x)"), "--dist a=uniform(1,x):1:1: error: a: uniform(a,b): 'x' is not a finite number");
-  EXPECT_EQ(error_of("a=loguniform(0,10)"), "--dist a=loguniform(0,10):1:1: error: a: loguniform(a,b): needs 0 < a, found a = 0");
-  EXPECT_EQ(error_of("a=normal(0,-1)"), "--dist a=normal(0,-1):1:1: error: a: normal(mu,sigma): needs sigma > 0, found -1");
-  EXPECT_EQ(error_of("a=lognormal(0,inf)"), "--dist a=lognormal(0,inf):1:1: error: a: lognormal(mu,sigma): 'inf' is not a finite number");
-  EXPECT_EQ(error_of("a=choice(1,,2)"), "--dist a=choice(1,,2):1:1: error: a: choice(v1,v2,...): empty value in the list");
+  EXPECT_EQ(error_of("a=uniform(1,x)"),
+            "--dist a=uniform(1,x):1:1: error: a: uniform(a,b): 'x' is not a finite number");
+  EXPECT_EQ(error_of("a=loguniform(0,10)"),
+            "--dist a=loguniform(0,10):1:1: error: a: loguniform(a,b): needs 0 < a, found a = 0");
+  EXPECT_EQ(error_of("a=normal(0,-1)"),
+            "--dist a=normal(0,-1):1:1: error: a: normal(mu,sigma): needs sigma > 0, found -1");
+  EXPECT_EQ(error_of("a=lognormal(0,inf)"),
+            "--dist a=lognormal(0,inf):1:1: error: a: lognormal(mu,sigma): 'inf' is not a finite number");
+  EXPECT_EQ(error_of("a=choice(1,,2)"),
+            "--dist a=choice(1,,2):1:1: error: a: choice(v1,v2,...): empty value in the list");
   const Distribution c = parse_distribution("x.y=choice([0.5, -0.5], [0.4, -0.5])");
   ASSERT_EQ(c.choices.size(), 2u);
   EXPECT_EQ(c.choices[1], "[0.4, -0.5]");

@@ -67,9 +67,14 @@ TEST(Merge, MonteCarloShardsEqualTheSingleRunByteForByte) {
   EXPECT_EQ(read_text(dir / "merged/summary.csv"), read_text(dir / "single/summary.csv"));
   EXPECT_EQ(read_text(dir / "merged/shard.yaml"), read_text(dir / "single/shard.yaml"));
   const std::string head = read_text(dir / "single/summary.csv").substr(0, 120);
-  EXPECT_EQ(head.rfind("run,case,sensors.force.dead_time,sample,environment.objects.workpiece.stiffness,robot.link_masses,desired_force,", 0), 0u)
+  EXPECT_EQ(
+      head.rfind(
+          "run,case,sensors.force.dead_time,sample,environment.objects.workpiece.stiffness,robot.link_masses,desired_force,",
+          0),
+      0u)
       << head;
-  EXPECT_NE(read_text(dir / "s2/shard.yaml").find("runs:\n  shard: 2/4\n  begin: 1\n  end: 3\n  total: 6\n"), std::string::npos);
+  EXPECT_NE(read_text(dir / "s2/shard.yaml").find("runs:\n  shard: 2/4\n  begin: 1\n  end: 3\n  total: 6\n"),
+            std::string::npos);
 }
 
 TEST(Merge, StabilityMapShardsEqualTheSingleMapIncludingThePng) {
@@ -127,8 +132,10 @@ TEST(Merge, HolesOverlapsAndOtherStudiesAreRefusedWithPositions) {
   make_shard(dir / "c", 3, 2, 3);
   EXPECT_EQ(merge_error({dir / "a", dir / "c"}, dir / "out"),
             dir / "c/shard.yaml:8:3: error: runs: no shard has run 1 (the study has runs 0 to 2, this shard run 2)");
-  EXPECT_EQ(merge_error({dir / "a", dir / "b"}, dir / "out"),
-            dir / "b/shard.yaml:8:3: error: runs: no shard has run 2 (the study has runs 0 to 2, the last shard given ends at 1)");
+  EXPECT_EQ(
+      merge_error({dir / "a", dir / "b"}, dir / "out"),
+      dir /
+          "b/shard.yaml:8:3: error: runs: no shard has run 2 (the study has runs 0 to 2, the last shard given ends at 1)");
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "b", dir / "c"}, dir / "out"),
             dir / "b/shard.yaml:8:3: error: runs: run 1 of this shard also in " + dir / "b/shard.yaml");
   std::string other = kStudy;
@@ -138,13 +145,16 @@ TEST(Merge, HolesOverlapsAndOtherStudiesAreRefusedWithPositions) {
             dir / "d/shard.yaml:6:22: error: study.params[0].values[2]: '4' here, '3' in " + dir / "a/shard.yaml" +
                 ": the shards are not one study");
   EXPECT_EQ(merge_error({dir / "a", dir / "nothing"}, dir / "out"),
-            dir / "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc sweep or stability-map "
-                  "(the file is written when its table is complete)");
-  EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "a"), dir / "a:1:1: error: is also the --out folder: merge into a new folder");
+            dir /
+                "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc sweep or stability-map "
+                "(the file is written when its table is complete)");
+  EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "a"),
+            dir / "a:1:1: error: is also the --out folder: merge into a new folder");
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_NO_THROW(merge_shards({dir / "c", dir / "a", dir / "b"}, dir / "out"));
   EXPECT_EQ(read_text(dir / "out/summary.csv"), "run,case,p,m\n0,default,1,0.5\n1,default,2,0.5\n2,default,3,0.5\n");
-  EXPECT_EQ(read_text(dir / "out/shard.yaml"), std::string(kStudy) + "runs:\n  shard: 1/1\n  begin: 0\n  end: 3\n  total: 3\n");
+  EXPECT_EQ(read_text(dir / "out/shard.yaml"),
+            std::string(kStudy) + "runs:\n  shard: 1/1\n  begin: 0\n  end: 3\n  total: 3\n");
 }
 
 TEST(Merge, DamagedFoldersAreRefusedWithPositions) {
@@ -162,12 +172,15 @@ TEST(Merge, DamagedFoldersAreRefusedWithPositions) {
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
             dir / "b/summary.csv:1:1: error: the last line is not terminated: the file is incomplete");
   fs::remove(dir / "b/summary.csv");
-  EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
-            dir / "b/summary.csv:1:1: error: cannot open file (shard.yaml is there: the folder was changed after the shard finished)");
+  EXPECT_EQ(
+      merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
+      dir /
+          "b/summary.csv:1:1: error: cannot open file (shard.yaml is there: the folder was changed after the shard finished)");
   write(dir / "b/shard.yaml", std::string(kStudy) + "runs:\n  shard: 2/3\n  begin: 1\n  end: 2\n  totl: 3\n");
-  EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
-            dir / "b/shard.yaml:8:3: error: runs.total: missing required key\n" + dir / "b/shard.yaml" +
-                ":11:3: error: runs.totl: unknown key 'totl' (did you mean 'total'?); valid keys: begin, end, shard, total");
+  EXPECT_EQ(
+      merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
+      dir / "b/shard.yaml:8:3: error: runs.total: missing required key\n" + dir / "b/shard.yaml" +
+          ":11:3: error: runs.totl: unknown key 'totl' (did you mean 'total'?); valid keys: begin, end, shard, total");
   write(dir / "b/shard.yaml", std::string(kStudy) + "runs:\n  shard: 2/3\n  begin: 2\n  end: 1\n  total: 3\n");
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
             dir / "b/shard.yaml:8:3: error: runs: expected 0 <= begin <= end <= total, found 2, 1, 3");
@@ -175,8 +188,10 @@ TEST(Merge, DamagedFoldersAreRefusedWithPositions) {
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
             dir / "b/shard.yaml:2:9: error: study.kind: expected sweep or stability-map, found 'table'");
   // a stability map whose axes do not make its cells
-  write(dir / "m/shard.yaml", "study:\n  kind: stability-map\n  param:\n    path: p\n    values: [1, 2]\n  delays: [0.01]\n  simulate: true\n" +
-                                  shard_runs_block({1, 1, 0, 3, 3}));
+  write(
+      dir / "m/shard.yaml",
+      "study:\n  kind: stability-map\n  param:\n    path: p\n    values: [1, 2]\n  delays: [0.01]\n  simulate: true\n" +
+          shard_runs_block({1, 1, 0, 3, 3}));
   write(dir / "m/stability_map.csv", "p,dead_time_s\n1,0.01\n2,0.01\n3,0.01\n");
   EXPECT_EQ(merge_error({dir / "m"}, dir / "out"),
             dir / "m/shard.yaml:2:3: error: study: 2 values x 1 dead times do not make the 3 cells of runs.total");

@@ -28,7 +28,7 @@ TEST(Metrics, ContactLossesCountsEveryFallFromContactToNoForce) {
   hold(s, 5.0, 100);  // impact
   hold(s, 0.0, 10);   // a bounce: loss 1
   hold(s, 10.0, 200);
-  hold(s, 0.0, 50);   // the workpiece removed: loss 2
+  hold(s, 0.0, 50);  // the workpiece removed: loss 2
   EXPECT_EQ(metric(compute_metrics(s, in), "contact_losses"), 2.0);
 
   MetricSeries never;

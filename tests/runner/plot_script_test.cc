@@ -53,8 +53,10 @@ std::string line_starting(const std::string& text, const std::string& prefix) {
 TEST(PlotScript, SweepRunPlotsNameTheirParameterValues) {
   TempDir dir;
   const RecordingGnuplot gnuplot(dir);
-  const CliResult r = run_cli("sweep graphs/paper/paper_scenario.yaml --param sensors.force.dead_time=0.005,0.01 "
-                              "--set duration=0.05 --traces --out " + (dir / "out"));
+  const CliResult r = run_cli(
+      "sweep graphs/paper/paper_scenario.yaml --param sensors.force.dead_time=0.005,0.01 "
+      "--set duration=0.05 --traces --out " +
+      (dir / "out"));
   ASSERT_EQ(r.status, 0) << r.output;
   const auto scripts = gnuplot.scripts();
   ASSERT_EQ(scripts.size(), 2u) << r.output;  // one trace plot per run
@@ -68,15 +70,18 @@ TEST(PlotScript, SweepRunPlotsNameTheirParameterValues) {
 TEST(PlotScript, StabilityMapKeySitsInItsOwnBandBelowTheAxisLabel) {
   TempDir dir;
   const RecordingGnuplot gnuplot(dir);
-  const CliResult r = run_cli("stability-map graphs/paper/damping_sweep.yaml --param case=zeta_1,zeta_2 "
-                              "--delay 0:0.01:0.005 --out " + (dir / "map"));
+  const CliResult r = run_cli(
+      "stability-map graphs/paper/damping_sweep.yaml --param case=zeta_1,zeta_2 "
+      "--delay 0:0.01:0.005 --out " +
+      (dir / "map"));
   const auto scripts = gnuplot.scripts();
   ASSERT_EQ(scripts.size(), 1u) << r.output;
   const std::string& s = scripts.front();
   // one predicted-margin entry: a bottom margin of 4 + 1 lines, the key anchored at the bottom
   // edge of the picture (below the x label), never `set key below` or inside the plot
   EXPECT_NE(s.find("\nset bmargin 5\n"), std::string::npos) << s;
-  EXPECT_EQ(line_starting(s, "set key"), "set key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3") << s;
+  EXPECT_EQ(line_starting(s, "set key"), "set key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3")
+      << s;
   EXPECT_LT(s.find("set xlabel"), s.find("set key")) << s;
 }
 

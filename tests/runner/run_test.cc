@@ -47,9 +47,10 @@ TEST(Run, WritesTraceSummaryPlotAndEffectiveConfigWhole) {
   std::ifstream trace(dir / "default/trace.csv");
   std::string header, line;
   std::getline(trace, header);
-  for (const char* column : {"t,", "ee.x,", "ee.z,", "f_ext.x,", "f_ext.z,", "f_sensed.x,", "f_sensed.z,", "force_control.z,",
-                             "admittance.x,", "admittance.z,", "force_control.force_error_integral.integral.z,",
-                             "force_control.force_error_integral.active.z,", "tau.1,", "tau.2,"}) {
+  for (const char* column :
+       {"t,", "ee.x,", "ee.z,", "f_ext.x,", "f_ext.z,", "f_sensed.x,", "f_sensed.z,", "force_control.z,",
+        "admittance.x,", "admittance.z,", "force_control.force_error_integral.integral.z,",
+        "force_control.force_error_integral.active.z,", "tau.1,", "tau.2,"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
   long rows = 0;

@@ -85,20 +85,23 @@ TEST(Scenario, BadSetValuePointsAtTheArgument) {
             "--set controller.nodes.admittance.mass=-1:1:34: error: nodes.admittance.mass: must be positive, found -1");
   EXPECT_EQ(error_of(kPaper, {{"sensors.force.dead_time=abc"}, {}}),
             "--set sensors.force.dead_time=abc:1:25: error: sensors.force.dead_time: expected a number, found 'abc'");
-  EXPECT_EQ(error_of(kPaper, {{"sensor.force.dead_time=0.02"}, {}}),
-            "--set sensor.force.dead_time=0.02:1:24: error: sensor.force.dead_time: no key 'sensor' to set (did you mean 'sensors'?)");
+  EXPECT_EQ(
+      error_of(kPaper, {{"sensor.force.dead_time=0.02"}, {}}),
+      "--set sensor.force.dead_time=0.02:1:24: error: sensor.force.dead_time: no key 'sensor' to set (did you mean 'sensors'?)");
   EXPECT_EQ(error_of(kPaper, {{"duration"}, {}}),
             "--set duration:1:1: error: expected PATH=VALUE, e.g. sensors.force.dead_time=0.02");
   // a typo in the last key is reported as the unknown key it is, at the argument
-  EXPECT_EQ(error_of(kPaper, {{"controller.nodes.admittance.stifness=3"}, {}}),
-            "--set controller.nodes.admittance.stifness=3:1:38: error: nodes.admittance.stifness: unknown key 'stifness' "
-            "(did you mean 'stiffness'?); valid keys: axes, damping, damping_ratio, initial, integrator, mass, reference, "
-            "stiffness, type, virtual_forces");
+  EXPECT_EQ(
+      error_of(kPaper, {{"controller.nodes.admittance.stifness=3"}, {}}),
+      "--set controller.nodes.admittance.stifness=3:1:38: error: nodes.admittance.stifness: unknown key 'stifness' "
+      "(did you mean 'stiffness'?); valid keys: axes, damping, damping_ratio, initial, integrator, mass, reference, "
+      "stiffness, type, virtual_forces");
 }
 
 TEST(Scenario, UnknownCaseListsTheCases) {
-  EXPECT_EQ(error_of(kSweep, {{}, {"zeta_9"}}),
-            kSweep + ": error: cases: unknown case 'zeta_9' (did you mean 'zeta_1'?); cases: zeta_1, zeta_2, zeta_3, zeta_4");
+  EXPECT_EQ(
+      error_of(kSweep, {{}, {"zeta_9"}}),
+      kSweep + ": error: cases: unknown case 'zeta_9' (did you mean 'zeta_1'?); cases: zeta_1, zeta_2, zeta_3, zeta_4");
 }
 
 TEST(Scenario, EffectiveYamlInlinesTheControllerAndReloads) {
@@ -120,7 +123,8 @@ TEST(Scenario, BadScenarioCorpus) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string relative = "tests/runner/bad_scenarios/" + entry.path().filename().string();
-    std::string expected = test::read_text(entry.path().string().substr(0, entry.path().string().size() - 5) + ".expected");
+    std::string expected =
+        test::read_text(entry.path().string().substr(0, entry.path().string().size() - 5) + ".expected");
     while (!expected.empty() && expected.back() == '\n') expected.pop_back();
     SCOPED_TRACE(relative);
     std::string actual;

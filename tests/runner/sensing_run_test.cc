@@ -39,7 +39,8 @@ TEST(ProximityInTheLoop, ReadsZeroThroughTheContactAndSoftensTheImpact) {
   std::vector<std::string> columns;
   for (std::stringstream s(line); std::getline(s, line, ',');) columns.push_back(line);
   const auto column = [&](const std::string& name) {
-    for (std::size_t i = 0; i < columns.size(); ++i) if (columns[i] == name) return i;
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return i;
     ADD_FAILURE() << "no column " << name;
     return std::size_t{0};
   };
@@ -80,7 +81,8 @@ TEST(ForceSampleTiming, ControlInstantRemovesOneStepOfDeadTime) {
   }
   // and the stability analysis models the same choice: its sampled margin grows by one period
   const analysis::AnalysisReport a = analysis::analyze_case(one_case(file, "zeta_2"));
-  const analysis::AnalysisReport b = analysis::analyze_case(one_case(file, "zeta_2", {"sensors.force.sample=control_instant"}));
+  const analysis::AnalysisReport b =
+      analysis::analyze_case(one_case(file, "zeta_2", {"sensors.force.sample=control_instant"}));
   EXPECT_NEAR(b.sampled.margin - a.sampled.margin, 0.001, 1e-5);  // s
 }
 

@@ -27,8 +27,10 @@ TEST(StudyCli, BadMonteCarloArgumentsExitTwoAndWriteNothing) {
       {"--sample 2", "--sample 2:1:1: error: needs at least one --dist PATH=NAME(ARGS)\n"},
       {"--dist 'a=uniform(0,1)'", "--dist a=uniform(0,1):1:1: error: needs --sample N (the number of draws)\n"},
       {"", "--param:1:1: error: a sweep needs --param PATH=v1,v2,... or --sample N with --dist\n"},
-      {"--sample 2 --dist 'duration=uniform(1,0)'", "--dist duration=uniform(1,0):1:1: error: duration: uniform(a,b): needs a < b, found a = 1, b = 0\n"},
-      {"--param duration=1,2 --sample 2 --dist 'duration=uniform(1,2)'", "--dist duration=uniform(1,2):1:1: error: duration is also a --param\n"},
+      {"--sample 2 --dist 'duration=uniform(1,0)'",
+       "--dist duration=uniform(1,0):1:1: error: duration: uniform(a,b): needs a < b, found a = 1, b = 0\n"},
+      {"--param duration=1,2 --sample 2 --dist 'duration=uniform(1,2)'",
+       "--dist duration=uniform(1,2):1:1: error: duration is also a --param\n"},
       {"--param duration=0.1,0.2 --shard 3/3", "--shard 3/3:1:1: error: the study has 2 runs: at most 2 shards\n"},
       {"--param duration=0.1 --criterion 'settling_tme < 1'",
        "--criterion settling_tme < 1:1:1: error: unknown metric 'settling_tme' (did you mean 'settling_time'?)\n"},
@@ -49,20 +51,25 @@ TEST(StudyCli, MergeOfAFolderThatIsNoShardExitsTwo) {
   mvdc::test::TempDir dir;
   const Result r = run("merge " + (dir / "none") + " --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, dir / "none/shard.yaml" +
-                          ":1:1: error: cannot open file: not a finished shard of mvdc sweep or stability-map (the file is written when its table is complete)\n");
+  EXPECT_EQ(
+      r.output,
+      dir / "none/shard.yaml" +
+          ":1:1: error: cannot open file: not a finished shard of mvdc sweep or stability-map (the file is written when its table is complete)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST(StudyCli, ShardedCriterionSweepMergesIntoTheSamePassRates) {
   mvdc::test::TempDir dir;
-  const std::string study = "sweep graphs/paper/damping_sweep.yaml --case zeta_2 --case zeta_4 --sample 3 --seed 5 "
-                            "--dist 'sensors.force.dead_time=choice(0.005,0.02)' --set duration=0.6 "
-                            "--criterion 'finite == 1 and peak_force > 5'";
+  const std::string study =
+      "sweep graphs/paper/damping_sweep.yaml --case zeta_2 --case zeta_4 --sample 3 --seed 5 "
+      "--dist 'sensors.force.dead_time=choice(0.005,0.02)' --set duration=0.6 "
+      "--criterion 'finite == 1 and peak_force > 5'";
   ASSERT_EQ(run(study + " --out " + (dir / "single")).status, 0);
-  for (int k = 1; k <= 3; ++k) ASSERT_EQ(run(study + " --shard " + std::to_string(k) + "/3 --out " + (dir / ("s" + std::to_string(k)))).status, 0);
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_EQ(run(study + " --shard " + std::to_string(k) + "/3 --out " + (dir / ("s" + std::to_string(k)))).status, 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "s1/pass_rate.csv"));  // a part of the table has no pass rate
-  const Result merged = run("merge " + (dir / "s1") + " " + (dir / "s2") + " " + (dir / "s3") + " --out " + (dir / "merged"));
+  const Result merged =
+      run("merge " + (dir / "s1") + " " + (dir / "s2") + " " + (dir / "s3") + " --out " + (dir / "merged"));
   ASSERT_EQ(merged.status, 0) << merged.output;
   EXPECT_NE(merged.output.find("criterion: finite == 1 and peak_force > 5\n"), std::string::npos) << merged.output;
   using mvdc::test::read_text;
@@ -84,14 +91,17 @@ TEST(StudyCli, TheDocumentedMonteCarloExampleOnASmallSample) {
       "sweep graphs/paper/damping_sweep.yaml --case zeta_2 --case zeta_3 --case zeta_4 --sample 20 --seed 1 "
       "--dist 'environment.objects.workpiece.stiffness=loguniform(1e4,1e5)' "
       "--dist 'sensors.force.dead_time=choice(0.005,0.006,0.007,0.008,0.009,0.010,0.011,0.012,0.013,0.014,0.015,0.016,0.017,0.018,0.019,0.020)' "
-      "--criterion 'settling_time < 1 and abs(steady_state_error) < 0.1' --jobs 2 --out " + (dir / "mc"));
+      "--criterion 'settling_time < 1 and abs(steady_state_error) < 0.1' --jobs 2 --out " +
+      (dir / "mc"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(mvdc::test::read_text(dir / "mc/pass_rate.csv"),
             "case,passed,runs,pass_rate,wilson_low,wilson_high\n"
             "zeta_2,10,20,0.5000,0.2993,0.7007\n"
             "zeta_3,19,20,0.9500,0.7639,0.9911\n"
             "zeta_4,20,20,1.0000,0.8389,1.0000\n");
-  EXPECT_NE(r.output.find("zeta_3                              19/20     0.9500     [0.7639, 0.9911]\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("zeta_3                              19/20     0.9500     [0.7639, 0.9911]\n"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

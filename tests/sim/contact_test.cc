@@ -1,7 +1,7 @@
 // Penalty contact: static pressing on the paper's workpiece, removal / re-contact, damping, plane.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 #include <numbers>
 #include <vector>
@@ -72,9 +72,10 @@ TEST_P(StaticPressing, ForceIsKTimesPenetrationAndEqualsTheCommand) {
   const double fz = sim.true_force_world().z();
   const double pen = env.penetration();
   const double pen_geometric = kSurface - sim.robot().tool_point_world().z();
-  std::printf("[ measured ] substeps %d: F_z %.9f N, pen %.9f mm, F/(K pen) %.12f, F/(K pen_geometric) %.9f, "
-              "%.2f us per control period\n",
-              GetParam(), fz, pen * 1e3, fz / (kK * pen), fz / (kK * pen_geometric), us / 1500);
+  std::printf(
+      "[ measured ] substeps %d: F_z %.9f N, pen %.9f mm, F/(K pen) %.12f, F/(K pen_geometric) %.9f, "
+      "%.2f us per control period\n",
+      GetParam(), fz, pen * 1e3, fz / (kK * pen), fz / (kK * pen_geometric), us / 1500);
   EXPECT_NEAR(fz / (kK * pen), 1.0, 1e-6);
   EXPECT_NEAR(fz / (kK * pen_geometric), 1.0, 1e-6);  // the tool point's own depth below the face
   EXPECT_NEAR(fz, F, 1e-6 * F);
@@ -172,8 +173,9 @@ TEST(Contact, RejectsBadParameters) {
   Simulation sim(SimulationConfig{}, PlanarArmParams{});
   EXPECT_THROW(sim.environment().add_box(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.0, 0.1)),
                std::invalid_argument);
-  EXPECT_THROW(sim.environment().add_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1), ContactParams{-1.0, 0}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      sim.environment().add_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1), ContactParams{-1.0, 0}),
+      std::invalid_argument);
   EXPECT_THROW(sim.environment().remove(7), std::out_of_range);
   EXPECT_THROW(sim.advance(JointVector::Zero(3)), std::invalid_argument);
 }
@@ -233,9 +235,10 @@ StepResponse force_step(double D) {
 TEST(ContactDynamics, ForceStepIsTheIdealSpringMassSystem) {
   const StepResponse r = force_step(0.0);
   const double T_ideal = 2 * std::numbers::pi * std::sqrt(r.m_eff / kK);
-  std::printf("[ measured ] force step 10->20 N, D = 0: m_eff %.4f kg, period %.3f ms (ideal %.3f), first peak %.3f N, "
-              "decay over 5 periods %.4f\n",
-              r.m_eff, r.period * 1e3, T_ideal * 1e3, r.first_peak, r.decay);
+  std::printf(
+      "[ measured ] force step 10->20 N, D = 0: m_eff %.4f kg, period %.3f ms (ideal %.3f), first peak %.3f N, "
+      "decay over 5 periods %.4f\n",
+      r.m_eff, r.period * 1e3, T_ideal * 1e3, r.first_peak, r.decay);
   EXPECT_NEAR(r.period, T_ideal, 0.005 * T_ideal);
   EXPECT_NEAR(r.first_peak, 30.0, 0.3);
   EXPECT_NEAR(r.decay, 1.0, 0.03);  // no artificial damping
@@ -271,8 +274,7 @@ TEST(Contact, SlidingToolSeesTheCurrentDepthAndLosesContactPastTheEdge) {
   for (int k = 0; k < 3000 && !left; ++k) {
     const Eigen::Vector3d p = sim.robot().tool_point_world();
     const RobotState s = sim.state();
-    const Eigen::Vector2d tau = s.J.transpose() * Eigen::Vector2d(5.0, -10.0) -
-                                5.0 * Eigen::Vector2d(s.dq[0], s.dq[1]);
+    const Eigen::Vector2d tau = s.J.transpose() * Eigen::Vector2d(5.0, -10.0) - 5.0 * Eigen::Vector2d(s.dq[0], s.dq[1]);
     sim.advance(jv(tau[0], tau[1]));
     const double below_top = kSurface - p.z(), inside_side = 0.7 - p.x();
     const Eigen::Vector3d f = sim.true_force_world();
@@ -296,9 +298,10 @@ TEST(Contact, SlidingToolSeesTheCurrentDepthAndLosesContactPastTheEdge) {
       left = true;
     }
   }
-  std::printf("[ measured ] sliding over the edge: %d steps on the top face, %d on the side face, "
-              "max |pen - nearest-face depth| %.3g m\n",
-              steps_top, steps_side, max_err);
+  std::printf(
+      "[ measured ] sliding over the edge: %d steps on the top face, %d on the side face, "
+      "max |pen - nearest-face depth| %.3g m\n",
+      steps_top, steps_side, max_err);
   EXPECT_TRUE(left);
   EXPECT_GT(steps_top, 50);
   EXPECT_GE(steps_side, 1);

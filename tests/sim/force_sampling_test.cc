@@ -47,8 +47,9 @@ Record press(ForceSampling sample, double dead_time, int steps = 400) {
     r.sensed.push_back(sim.sensed().force[1]);
     r.true_force.push_back(sim.true_force()[1]);
     const double t = k * cfg.control_dt;
-    const Eigen::Vector2d f(300.0 * (0.5 - s.x[0]) - 30.0 * s.dx[0],
-                            300.0 * (-0.501 - s.x[1]) - 30.0 * s.dx[1] - 10.0 - 5.0 * std::sin(2.0 * std::numbers::pi * 7.0 * t));
+    const Eigen::Vector2d f(
+        300.0 * (0.5 - s.x[0]) - 30.0 * s.dx[0],
+        300.0 * (-0.501 - s.x[1]) - 30.0 * s.dx[1] - 10.0 - 5.0 * std::sin(2.0 * std::numbers::pi * 7.0 * t));
     const Eigen::Vector2d tau = s.J.transpose() * f;
     sim.advance(jv(tau[0], tau[1]));
   }
@@ -100,9 +101,7 @@ TEST(ForceSampling, ControlInstantSampleIsTheNextStepsForce) {
 }
 
 // The default is what every published number was measured with.
-TEST(ForceSampling, DefaultIsPreviousStep) {
-  EXPECT_EQ(ForceSensorParams{}.sample, ForceSampling::kPreviousStep);
-}
+TEST(ForceSampling, DefaultIsPreviousStep) { EXPECT_EQ(ForceSensorParams{}.sample, ForceSampling::kPreviousStep); }
 
 }  // namespace
 }  // namespace mvdc::sim

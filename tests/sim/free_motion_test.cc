@@ -95,12 +95,13 @@ const Torque kGentle = [](double) { return Vec2(0.5, 0.2); };
 TEST(FreeMotion, AggressiveSwingMatchesClosedFormModel) {
   const RunResult r1 = compare(kAggressive, Vec2::Zero(), 1e-3, 1, 1.0);
   const RunResult r01 = compare(kAggressive, Vec2::Zero(), 1e-4, 1, 1.0);
-  std::printf("[ measured ] aggressive swing, max |dq| over 1 s: %.4g rad at 1 ms, %.4g rad at 0.1 ms (ratio %.2f); "
-              "%.2f / %.2f us per ms of sim\n",
-              r1.max_err, r01.max_err, r1.max_err / r01.max_err, r1.us_per_ms, r01.us_per_ms);
-  EXPECT_LT(r1.max_err, 2.6e-2);   // docs/simulator.md §2: 2.28e-2
-  EXPECT_GT(r1.max_err, 1.5e-2);   // it is semi-implicit Euler, not something else
-  EXPECT_LT(r01.max_err, 2.6e-3);  // docs/simulator.md §2: 2.29e-3
+  std::printf(
+      "[ measured ] aggressive swing, max |dq| over 1 s: %.4g rad at 1 ms, %.4g rad at 0.1 ms (ratio %.2f); "
+      "%.2f / %.2f us per ms of sim\n",
+      r1.max_err, r01.max_err, r1.max_err / r01.max_err, r1.us_per_ms, r01.us_per_ms);
+  EXPECT_LT(r1.max_err, 2.6e-2);             // docs/simulator.md §2: 2.28e-2
+  EXPECT_GT(r1.max_err, 1.5e-2);             // it is semi-implicit Euler, not something else
+  EXPECT_LT(r01.max_err, 2.6e-3);            // docs/simulator.md §2: 2.29e-3
   EXPECT_GT(r1.max_err / r01.max_err, 8.0);  // first order in dt
   EXPECT_LT(r1.max_err / r01.max_err, 12.0);
 }

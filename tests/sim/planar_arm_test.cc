@@ -109,7 +109,8 @@ TEST(PlanarArm, GravityTorqueIsTheGradientOfThePotential) {
     return 9.81 * (z1 + z2);
   };
   const double h = 1e-6;
-  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, 0.7), Eigen::Vector2d(1.57, -1.67)}) {
+  for (const Eigen::Vector2d& q :
+       {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, 0.7), Eigen::Vector2d(1.57, -1.67)}) {
     const Eigen::Vector2d G = arm.gravity_torque(q, g);
     EXPECT_NEAR(G[0], (V(q + Eigen::Vector2d(h, 0)) - V(q - Eigen::Vector2d(h, 0))) / (2 * h), 1e-8);
     EXPECT_NEAR(G[1], (V(q + Eigen::Vector2d(0, h)) - V(q - Eigen::Vector2d(0, h))) / (2 * h), 1e-8);

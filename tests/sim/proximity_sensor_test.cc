@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "sim/simulation.h"
 
@@ -94,12 +94,14 @@ TEST(ProximitySensor, ApproachContactAndLeavingStayFinite) {
   Simulation sim(SimulationConfig{}, PlanarArmParams{});
   add_workpiece(sim);
   const int down = sim.add_proximity_sensor(Eigen::Vector3d(0, 0, -1), 0.05);
-  struct Pose { double z, reading; };
+  struct Pose {
+    double z, reading;
+  };
   const Pose poses[] = {
-      {-0.46, 0.04}, {-0.49, 0.01}, {-0.4999, 1e-4},  // approach: the gap
-      {-0.5, 0.0},                                     // on the face: touching
-      {-0.5002, 0.0}, {-0.501, 0.0},                   // pressed in 0.2 mm, 1 mm: touching
-      {-0.4998, 2e-4}, {-0.47, 0.03},                  // leaving: the gap again
+      {-0.46, 0.04},   {-0.49, 0.01}, {-0.4999, 1e-4},  // approach: the gap
+      {-0.5, 0.0},                                      // on the face: touching
+      {-0.5002, 0.0},  {-0.501, 0.0},                   // pressed in 0.2 mm, 1 mm: touching
+      {-0.4998, 2e-4}, {-0.47, 0.03},                   // leaving: the gap again
   };
   for (const Pose& p : poses) {
     start_at(sim, 0.5, p.z);
@@ -155,7 +157,7 @@ TEST(ProximitySensor, InsideAPlaneAndATiltedBoxReadsZero) {
   Simulation sim(SimulationConfig{}, PlanarArmParams{});
   const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()));
   const Eigen::Vector3d normal = tilt * Eigen::Vector3d::UnitZ();  // of the top face
-  const Eigen::Vector3d touch(0.5, 0.0, -0.5);                      // 0.2 mm under the top face
+  const Eigen::Vector3d touch(0.5, 0.0, -0.5);                     // 0.2 mm under the top face
   sim.environment().add_box(touch - (0.05 - 0.0002) * normal, Eigen::Vector3d(0.2, 0.1, 0.05), {}, tilt);
   const int into = sim.add_proximity_sensor(-normal, 0.05);
   const int away = sim.add_proximity_sensor(normal, 0.05);

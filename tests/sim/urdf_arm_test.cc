@@ -112,7 +112,8 @@ TEST(UrdfLoad, GenericChainAxesPrismaticFixedAndLockedBranch) {
   EXPECT_NEAR((hinge.axis - Eigen::Vector3d(0, 1, 1).normalized()).norm(), 0.0, 1e-15);
   // carriage + plate + the locked finger
   EXPECT_NEAR(slide.mass, 3.5, 1e-15);
-  EXPECT_NEAR((slide.com - Eigen::Vector3d(0, 0.5 * 0.1 / 3.5, (2 * 0.05 + 1 * 0.1 + 0.5 * 0.1) / 3.5)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((slide.com - Eigen::Vector3d(0, 0.5 * 0.1 / 3.5, (2 * 0.05 + 1 * 0.1 + 0.5 * 0.1) / 3.5)).norm(), 0.0,
+              1e-15);
   EXPECT_NEAR(hinge.mass, 1.5, 1e-15);
   ASSERT_EQ(chain->locked_joints().size(), 1u);
   EXPECT_EQ(chain->locked_joints()[0], "side");
@@ -205,7 +206,8 @@ TEST(UrdfKinematics, JacobianMatchesFiniteDifferences) {
       worst_w = std::max(worst_w, (J.col(j).tail<3>() - dw).norm());
     }
   }
-  std::printf("Panda Jacobian vs central differences (h = 1e-6): linear %.3g m/rad, angular %.3g rad/rad\n", worst_v, worst_w);
+  std::printf("Panda Jacobian vs central differences (h = 1e-6): linear %.3g m/rad, angular %.3g rad/rad\n", worst_v,
+              worst_w);
   EXPECT_LT(worst_v, 1e-8);
   EXPECT_LT(worst_w, 1e-8);
 }
@@ -217,7 +219,9 @@ TEST(UrdfDynamics, GravityTorqueIsThePotentialGradient) {
     std::vector<Eigen::Isometry3d> f;
     chain->joint_frames(q, f);
     double V = 0.0;
-    for (int b = 0; b < 7; ++b) V -= chain->joints()[static_cast<std::size_t>(b)].mass * g.dot(f[static_cast<std::size_t>(b)] * chain->joints()[static_cast<std::size_t>(b)].com);
+    for (int b = 0; b < 7; ++b)
+      V -= chain->joints()[static_cast<std::size_t>(b)].mass *
+           g.dot(f[static_cast<std::size_t>(b)] * chain->joints()[static_cast<std::size_t>(b)].com);
     return V;
   };
   for (int k = 0; k < 5; ++k) {
@@ -248,7 +252,8 @@ TEST(UrdfDynamics, GravityCompensationHoldsThePandaStill) {
       drift_q = std::max(drift_q, (sim.robot().joint_positions() - q0).cwiseAbs().maxCoeff());
       drift_x = std::max(drift_x, (sim.robot().tool_point_world() - x0).norm());
     }
-    std::printf("gravity compensation, config %d, 2 s: max joint drift %.3g rad, tool drift %.3g m\n", k, drift_q, drift_x);
+    std::printf("gravity compensation, config %d, 2 s: max joint drift %.3g rad, tool drift %.3g m\n", k, drift_q,
+                drift_x);
     EXPECT_LT(drift_q, 1e-6);
     EXPECT_LT(drift_x, 1e-6);
   }
@@ -326,7 +331,8 @@ TEST(UrdfState, TaskAxesSelectWorldRowsAndOrientation) {
   EXPECT_NEAR((s.J.row(0) - J3.row(0)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((s.J.row(1) - J3.row(2)).norm(), 0.0, 1e-15);
   EXPECT_TRUE(s.has_orientation);
-  EXPECT_NEAR(rotation_error(s.orientation.toRotationMatrix(), arm.tool_link_pose_world(config(2)).linear()), 0.0, 1e-12);
+  EXPECT_NEAR(rotation_error(s.orientation.toRotationMatrix(), arm.tool_link_pose_world(config(2)).linear()), 0.0,
+              1e-12);
   EXPECT_NEAR((s.angular_velocity - s.J_angular * dq).norm(), 0.0, 1e-15);
   const AxisVector f = arm.task_force(Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(f[0], 1.0);
@@ -359,24 +365,30 @@ TEST(UrdfErrors, MalformedFile) {
 
 TEST(UrdfErrors, UnknownLink) {
   const std::string msg = load_error(kPanda, "panda_link9");
-  EXPECT_NE(msg.find("tool_link 'panda_link9' is not a link of '" + kPanda + "'; links: panda_hand, panda_link0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("tool_link 'panda_link9' is not a link of '" + kPanda + "'; links: panda_hand, panda_link0"),
+            std::string::npos)
+      << msg;
   const std::string base = load_error(kPanda, "panda_hand", "panda_base");
   EXPECT_NE(base.find("base_link 'panda_base' is not a link of"), std::string::npos) << base;
 }
 
 TEST(UrdfErrors, UnsupportedJointType) {
-  const std::string urdf = R"(<robot name="t"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  const std::string urdf =
+      R"(<robot name="t"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
   <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)";
   const std::string msg = load_error(write_temp("floating.urdf", urdf), "b");
   EXPECT_NE(msg.find("joint 'free' (a -> b) in '"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("is of type floating, which is not supported (supported: revolute, continuous, prismatic, fixed)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("is of type floating, which is not supported (supported: revolute, continuous, prismatic, fixed)"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(UrdfErrors, ChainDoesNotReachTheToolLink) {
   const std::string msg = load_error(kPanda, "panda_link3", "panda_link5");
-  EXPECT_EQ(msg, "the chain from base_link 'panda_link5' does not reach tool_link 'panda_link3' in '" + kPanda +
-                     "': 'panda_link3' is not below 'panda_link5' (its chain from the root is panda_link0 -> panda_link1 -> "
-                     "panda_link2 -> panda_link3)");
+  EXPECT_EQ(msg,
+            "the chain from base_link 'panda_link5' does not reach tool_link 'panda_link3' in '" + kPanda +
+                "': 'panda_link3' is not below 'panda_link5' (its chain from the root is panda_link0 -> panda_link1 -> "
+                "panda_link2 -> panda_link3)");
   const std::string none = load_error(kPanda, "panda_tcp", "panda_link8");
   EXPECT_NE(none.find("has no revolute, continuous or prismatic joint"), std::string::npos) << none;
 }

@@ -40,7 +40,9 @@ std::string scenario(const std::string& robot) {
 
 const std::string kPandaRobot =
     "  type: urdf\n"
-    "  urdf: " + kRoot + "/models/panda/panda.urdf\n"
+    "  urdf: " +
+    kRoot +
+    "/models/panda/panda.urdf\n"
     "  tool_link: panda_tcp\n"
     "  initial_joint_positions: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]\n";
 
@@ -74,8 +76,9 @@ TEST(UrdfScenario, RelativePathAndDefaults) {
   fs::create_directories(dir / "arms");
   fs::copy_file(kRoot + "/models/panda/panda.urdf", dir / "arms" / "mine.urdf", fs::copy_options::overwrite_existing);
   const std::string file = (dir / "s.yaml").string();
-  std::ofstream(file) << scenario("  type: urdf\n  urdf: arms/mine.urdf\n  tool_link: panda_hand\n"
-                                  "  initial_joint_positions: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]\n");
+  std::ofstream(file) << scenario(
+      "  type: urdf\n  urdf: arms/mine.urdf\n  tool_link: panda_hand\n"
+      "  initial_joint_positions: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]\n");
   const auto cases = load_scenario(file, {});
   const RobotSpec& r = cases[0].robot;
   EXPECT_EQ(r.urdf_path, (dir / "arms" / "mine.urdf").lexically_normal().string());
@@ -86,27 +89,38 @@ TEST(UrdfScenario, RelativePathAndDefaults) {
 
 TEST(UrdfScenario, ErrorsPointAtTheKey) {
   // missing file: at the urdf: value (line 3, column 9)
-  std::string f = write("missing.yaml", scenario("  type: urdf\n  urdf: nothere.urdf\n  tool_link: a\n  initial_joint_positions: [0]\n"));
+  std::string f = write(
+      "missing.yaml", scenario("  type: urdf\n  urdf: nothere.urdf\n  tool_link: a\n  initial_joint_positions: [0]\n"));
   std::string msg = load_error(f);
-  EXPECT_NE(msg.find(f + ":4:9: error: robot.urdf: URDF file '" + (temp_dir() / "nothere.urdf").string() + "' does not exist"),
-            std::string::npos) << msg;
+  EXPECT_NE(msg.find(f + ":4:9: error: robot.urdf: URDF file '" + (temp_dir() / "nothere.urdf").string() +
+                     "' does not exist"),
+            std::string::npos)
+      << msg;
   // unknown link: at tool_link
-  f = write("link.yaml", scenario("  type: urdf\n  urdf: " + kRoot + "/models/panda/panda.urdf\n  tool_link: gripper\n"
+  f = write("link.yaml", scenario("  type: urdf\n  urdf: " + kRoot +
+                                  "/models/panda/panda.urdf\n  tool_link: gripper\n"
                                   "  initial_joint_positions: [0]\n"));
   msg = load_error(f);
-  EXPECT_NE(msg.find(f + ":5:14: error: robot.tool_link: tool_link 'gripper' is not a link of"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(f + ":5:14: error: robot.tool_link: tool_link 'gripper' is not a link of"), std::string::npos)
+      << msg;
   // wrong joint count, an angle outside the limits, an unknown key, a bad axis list
-  f = write("keys.yaml", scenario("  type: urdf\n  urdf: " + kRoot + "/models/panda/panda.urdf\n  tool_link: panda_tcp\n"
-                                  "  task_axes: [x, q]\n  tool_ofset: [0, 0, 0]\n  initial_joint_positions: [0, 0, 0]\n"));
+  f = write("keys.yaml",
+            scenario("  type: urdf\n  urdf: " + kRoot +
+                     "/models/panda/panda.urdf\n  tool_link: panda_tcp\n"
+                     "  task_axes: [x, q]\n  tool_ofset: [0, 0, 0]\n  initial_joint_positions: [0, 0, 0]\n"));
   msg = load_error(f);
-  EXPECT_NE(msg.find("robot.initial_joint_positions: expected a list of 7 numbers (one per joint)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("robot.initial_joint_positions: expected a list of 7 numbers (one per joint)"), std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("robot.task_axes: expected world axes"), std::string::npos) << msg;
   EXPECT_NE(msg.find("tool_ofset"), std::string::npos) << msg;
-  f = write("limits.yaml", scenario("  type: urdf\n  urdf: " + kRoot + "/models/panda/panda.urdf\n  tool_link: panda_tcp\n"
+  f = write("limits.yaml", scenario("  type: urdf\n  urdf: " + kRoot +
+                                    "/models/panda/panda.urdf\n  tool_link: panda_tcp\n"
                                     "  initial_joint_positions: [0, 0, 0, 0, 0, 0, 0]\n"));
   msg = load_error(f);
-  EXPECT_NE(msg.find("robot.initial_joint_positions[3]: 0 is outside the limits [-3.0718, -0.0698] of joint 'panda_joint4'"),
-            std::string::npos) << msg;
+  EXPECT_NE(
+      msg.find("robot.initial_joint_positions[3]: 0 is outside the limits [-3.0718, -0.0698] of joint 'panda_joint4'"),
+      std::string::npos)
+      << msg;
   // the graph's axes must match task_axes
   f = write("axes.yaml", scenario(kPandaRobot + "  task_axes: [x, z]\n"));
   msg = load_error(f);
@@ -118,7 +132,8 @@ TEST(UrdfScenario, ErrorsPointAtTheKey) {
   <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0.5 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="50" velocity="1"/></joint>
   <link name="c"><inertial><origin xyz="0.25 0 0"/><mass value="1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial></link>
 </robot>)");
-  f = write("friction.yaml", scenario("  type: urdf\n  urdf: " + two + "\n  tool_link: c\n  joint_friction: true\n"
+  f = write("friction.yaml", scenario("  type: urdf\n  urdf: " + two +
+                                      "\n  tool_link: c\n  joint_friction: true\n"
                                       "  initial_joint_positions: [0.5, -1]\n"));
   msg = load_error(f);
   EXPECT_NE(msg.find("joint_friction: true is the Panda's model"), std::string::npos) << msg;
@@ -151,12 +166,14 @@ environment:
 sensors:
   force: {{dead_time: 0.01}}
 controller: {}/graphs/mvdfc.yaml
-)", q1, q2, kRoot));
+)",
+                                                      q1, q2, kRoot));
   const auto cases = load_scenario(f, {});
   const RunResult r = run_case(cases[0], {});
   ASSERT_TRUE(r.completed);
   double steady = NAN;
-  for (const auto& [k, v] : r.metrics) if (k == "steady_state_error") steady = v;
+  for (const auto& [k, v] : r.metrics)
+    if (k == "steady_state_error") steady = v;
   EXPECT_LT(std::abs(steady), 0.2);
   EXPECT_EQ(r.fault_steps, 0);
 }

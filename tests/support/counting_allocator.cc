@@ -32,14 +32,38 @@ std::uint64_t malloc_calls() { return g_malloc_calls.load(std::memory_order_rela
 }  // namespace mvdc::test
 
 // ---- operator new / delete, every replaceable form ----
-void* operator new(std::size_t n) { count_new(); return checked(std::malloc(n ? n : 1)); }
-void* operator new[](std::size_t n) { count_new(); return checked(std::malloc(n ? n : 1)); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { count_new(); return std::malloc(n ? n : 1); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { count_new(); return std::malloc(n ? n : 1); }
-void* operator new(std::size_t n, std::align_val_t a) { count_new(); return checked(aligned(n, a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { count_new(); return checked(aligned(n, a)); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { count_new(); return aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { count_new(); return aligned(n, a); }
+void* operator new(std::size_t n) {
+  count_new();
+  return checked(std::malloc(n ? n : 1));
+}
+void* operator new[](std::size_t n) {
+  count_new();
+  return checked(std::malloc(n ? n : 1));
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  count_new();
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  count_new();
+  return std::malloc(n ? n : 1);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+  count_new();
+  return checked(aligned(n, a));
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  count_new();
+  return checked(aligned(n, a));
+}
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  count_new();
+  return aligned(n, a);
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  count_new();
+  return aligned(n, a);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
@@ -63,12 +87,27 @@ void* __libc_memalign(std::size_t, std::size_t);
 void __libc_free(void*);
 
 static void count_malloc() { g_malloc_calls.fetch_add(1, std::memory_order_relaxed); }
-void* malloc(std::size_t n) { count_malloc(); return __libc_malloc(n); }
-void* calloc(std::size_t n, std::size_t m) { count_malloc(); return __libc_calloc(n, m); }
-void* realloc(void* p, std::size_t n) { count_malloc(); return __libc_realloc(p, n); }
+void* malloc(std::size_t n) {
+  count_malloc();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t m) {
+  count_malloc();
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, std::size_t n) {
+  count_malloc();
+  return __libc_realloc(p, n);
+}
 void free(void* p) { __libc_free(p); }
-void* memalign(std::size_t a, std::size_t n) { count_malloc(); return __libc_memalign(a, n); }
-void* aligned_alloc(std::size_t a, std::size_t n) { count_malloc(); return __libc_memalign(a, n); }
+void* memalign(std::size_t a, std::size_t n) {
+  count_malloc();
+  return __libc_memalign(a, n);
+}
+void* aligned_alloc(std::size_t a, std::size_t n) {
+  count_malloc();
+  return __libc_memalign(a, n);
+}
 int posix_memalign(void** out, std::size_t a, std::size_t n) {
   count_malloc();
   void* p = __libc_memalign(a, n);

@@ -60,8 +60,8 @@ struct ShiftCase {
 class DelayedExternalForceShift : public ::testing::TestWithParam<ShiftCase> {};
 
 struct ShiftResult {
-  int mismatches = 0;        // steps not bitwise equal to the input n steps earlier
-  double worst_abs = 0.0;    // N
+  int mismatches = 0;      // steps not bitwise equal to the input n steps earlier
+  double worst_abs = 0.0;  // N
   double worst_ulps = 0.0;
   double largest_input = 0.0;
 };
@@ -106,7 +106,9 @@ TEST_P(DelayedExternalForceShift, IsABitwiseExactShift) {
 INSTANTIATE_TEST_SUITE_P(DeadTimes, DelayedExternalForceShift,
                          ::testing::Values(ShiftCase{"none", "0", 0}, ShiftCase{"one_period", "0.001", 1},
                                            ShiftCase{"ten_ms", "0.01", 10}),
-                         [](const ::testing::TestParamInfo<ShiftCase>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<ShiftCase>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 // First-order low-pass with step gain alpha = 1 - exp(-2 pi f_c dt): the response to a unit step
 // from step 1 is y_k = 1 - (1 - alpha)^k after k steps (the recursion evaluated in closed form; bound

@@ -147,7 +147,7 @@ TEST(ForceErrorIntegral, ResetOnContactLossFalseKeepsIntegrating) {
 
 TEST(ForceErrorIntegral, ClampBoundsTheIntegral) {
   std::vector<double> fz(100, 15.0);  // +0.1 N per step
-  fz.insert(fz.end(), 100, 0.2);       // would be -0.196 per step without the reset
+  fz.insert(fz.end(), 100, 0.2);      // would be -0.196 per step without the reset
   const Trace t = run(kPaperKeys + "\n        clamp: [1, 0.35]\n        reset_on_contact_loss: false", fz);
   EXPECT_NEAR(t.integral[0], 0.1, 1e-15);
   EXPECT_NEAR(t.integral[2], 0.3, 1e-15);
@@ -193,7 +193,8 @@ TEST(ForceErrorIntegral, ResetClearsTheState) {
 
 TEST(ForceErrorIntegral, DisableBelowAboveEnableAboveIsRejected) {
   try {
-    graph_from(graph_with("        gain: 1\n        desired_force: 10\n        enable_above: 1\n        disable_below: 2"));
+    graph_from(
+        graph_with("        gain: 1\n        desired_force: 10\n        enable_above: 1\n        disable_below: 2"));
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
@@ -201,7 +202,8 @@ TEST(ForceErrorIntegral, DisableBelowAboveEnableAboveIsRejected) {
                  "enable_above (the switch needs hysteresis or none)");
   }
   // equal thresholds are allowed (no hysteresis)
-  EXPECT_NO_THROW(graph_from(graph_with("        gain: 1\n        desired_force: 10\n        enable_above: 1\n        disable_below: 1")));
+  EXPECT_NO_THROW(graph_from(
+      graph_with("        gain: 1\n        desired_force: 10\n        enable_above: 1\n        disable_below: 1")));
 }
 
 }  // namespace

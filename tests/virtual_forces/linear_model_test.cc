@@ -67,7 +67,8 @@ const GraphNode& node(const Graph& g, const std::string& name) {
   throw std::runtime_error("no node " + name);
 }
 
-ForceOperatingPoint at(const AxisVector& force, const std::vector<double>& proximity, const ForceLinearModel* previous = nullptr) {
+ForceOperatingPoint at(const AxisVector& force, const std::vector<double>& proximity,
+                       const ForceLinearModel* previous = nullptr) {
   return ForceOperatingPoint{force, proximity, 0.001, previous};
 }
 
@@ -106,7 +107,7 @@ TEST(LinearModel, ForceErrorIntegralSwitchesOnAtContactAndStaysOnWithHysteresis)
   ASSERT_TRUE(on);
   ASSERT_EQ(on->states(), 1);  // z only (gain 0 on x)
   EXPECT_EQ(on->state_axis[0], 1);
-  EXPECT_DOUBLE_EQ(on->Bs(0, 1), 20.0);          // I' = k_i (s - F_d)
+  EXPECT_DOUBLE_EQ(on->Bs(0, 1), 20.0);  // I' = k_i (s - F_d)
   EXPECT_DOUBLE_EQ(on->c[0], -20.0 * 10.0);
   EXPECT_DOUBLE_EQ(on->Bsd(0, 1), 20.0 * 0.001);  // I += k_i (s - F_d) dt
   EXPECT_DOUBLE_EQ(on->Ad(0, 0), 1.0);
@@ -150,10 +151,15 @@ TEST(LinearModel, ProximityIsHalfItsDampingAtTheReadingAlongItsDirection) {
 TEST(LinearModel, GraphListingPrintsTheCapabilities) {
   auto graph = graph_from(kGraph);
   const std::string text = graph_to_text(*graph);
-  EXPECT_NE(text.find("1. target (target, source)\n     position: [0.5, -0.505] m\n     capabilities: linear model (fixed point)"), std::string::npos) << text;
+  EXPECT_NE(
+      text.find(
+          "1. target (target, source)\n     position: [0.5, -0.505] m\n     capabilities: linear model (fixed point)"),
+      std::string::npos)
+      << text;
   EXPECT_NE(text.find("capabilities: linear model (mass-spring-damper)"), std::string::npos) << text;
   EXPECT_NE(text.find("capabilities: linear model (task impedance)"), std::string::npos) << text;
-  EXPECT_NE(text.find("       capabilities: linear model; regulates the force on z to 10 N\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("       capabilities: linear model; regulates the force on z to 10 N\n"), std::string::npos)
+      << text;
   EXPECT_EQ(std::string(node_role_name(NodeRole::kVirtual)), "virtual");
 }
 

@@ -78,7 +78,8 @@ TEST(Proximity, ValueAtGivenDistanceAndSpeed) {
   EXPECT_NEAR(f(vec({0, -0.5}), 0.0)[1], 400.0 * 0.5, 1e-12);
   EXPECT_NEAR(f(vec({0, -0.5}), -0.01)[1], 400.0 * 0.5, 1e-12);
   // the shape exponent: p = 1 is linear in the distance
-  const Evaluator linear{graph_with("        direction: [0, -1]\n        range: 0.05\n        damping: 400\n        exponent: 1")};
+  const Evaluator linear{
+      graph_with("        direction: [0, -1]\n        range: 0.05\n        damping: 400\n        exponent: 1")};
   EXPECT_NEAR(linear(vec({0, -0.3}), 0.02)[1], 400.0 * 0.6 * 0.3, 1e-12);
   const auto& impl = dynamic_cast<const ProximityForce&>(f.force());
   EXPECT_NEAR(impl.damping_at(0.04), 400.0 * 0.04, 1e-12);  // (1 - 0.8)^2 = 0.04
