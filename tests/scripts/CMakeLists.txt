@@ -8,3 +8,7 @@ set_tests_properties(main_job_builds_only_the_tool PROPERTIES LABELS scripts TIM
 add_test(NAME core_includes_nothing_above_it
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/core_layering_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc_core>)
 set_tests_properties(core_includes_nothing_above_it PROPERTIES LABELS scripts TIMEOUT 60)
+
+# The tree follows .clang-format (scripts/format.sh rewrites what differs).
+add_test(NAME sources_follow_clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+set_tests_properties(sources_follow_clang_format PROPERTIES LABELS scripts TIMEOUT 120)
