@@ -74,7 +74,7 @@ TEST(Declarations, EveryShippedFileReadsOnlyDeclaredKeys) {
         EXPECT_NO_THROW(load_scenario(file, {}));
         ++scenarios;
       } else {
-        EXPECT_NO_THROW(load_graph_file(file));
+        EXPECT_NO_THROW(load_graph_file(file, builtin_registry()));
         ++graphs;
       }
     }
@@ -119,7 +119,7 @@ TEST(Declarations, UnknownKeyListsExactlyTheDeclaredKeys) {
   }
   // the graph's top level (a scenario's inline controller reads the same keys)
   try {
-    load_graph_string("axes: [z]\nzzz: 1\nnodes: {t: {type: target, position: 0}}\n", "g.yaml");
+    load_graph_string("axes: [z]\nzzz: 1\nnodes: {t: {type: target, position: 0}}\n", builtin_registry(), "g.yaml");
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("zzz: unknown key 'zzz'; valid keys: " + sorted_names(graph_top_level_keys())),

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/graph_printer.h"
-#include "tests/framework/test_support.h"
+#include "tests/support/controller_fixtures.h"
 
 namespace mvdc {
 namespace {
