@@ -74,11 +74,20 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   r.q = q;
   r.inverse_task_inertia = Jt * Minv * Jt.transpose();
   r.task_damping = Eigen::MatrixXd::Zero(Jt.rows(), Jt.rows());
-  // Joint friction is left out: its slope at rest (Gaz et al.'s smooth Coulomb term, about
-  // 2 N*m*s/rad on the Panda) mapped to the task space overdamps the model (zeta = 3: 71 ms
-  // predicted against about 32 ms simulated), because the oscillation's speed is far beyond the
-  // steep part of the friction curve.
-  if (c.robot.urdf.friction) r.notes.push_back("joint friction is left out (a Coulomb-like torque, not linear at rest)");
+  if (const auto& f = c.robot.urdf.friction) {
+    // Gaz et al.'s friction tau_f = phi1/(1 + exp(-phi2 (dq + phi3))) - ... is smooth: about an
+    // operating point at rest a small motion sees its slope at dq = 0 as joint damping,
+    // B_j = phi1 phi2 e/(1 + e)^2 with e = exp(-phi2 phi3) (N*m*s/rad).
+    Eigen::VectorXd b(chain.dof());
+    for (int j = 0; j < chain.dof(); ++j) {
+      const double e = std::exp(-f->phi2[j] * f->phi3[j]);
+      b[j] = f->phi1[j] * f->phi2[j] * e / ((1.0 + e) * (1.0 + e));
+    }
+    // dynamically consistent inverse Jbar = M^-1 J^T Lambda: task damping D = Jbar^T B Jbar (N*s/m)
+    const Eigen::MatrixXd Jbar = Minv * Jt.transpose() * r.inverse_task_inertia.inverse();
+    r.task_damping = Jbar.transpose() * b.asDiagonal() * Jbar;
+    r.notes.push_back("joint friction is linearised at rest (its slope at zero speed, small motions only) and mapped to task-space damping");
+  }
   r.notes.push_back("the URDF arm's task-space inertia is taken at the operating pose; its null-space motion is left out");
   return r;
 }

@@ -16,7 +16,9 @@ namespace mvdc::analysis {
 struct RobotAtPoint {
   JointVector q;                          ///< rad (m for prismatic joints)
   Eigen::MatrixXd inverse_task_inertia;   ///< J M^-1 J^T on the task axes, 1/kg
-  /// The robot's own task-space damping, N*s/m (zero for both arms: joint friction is left out).
+  /// The joints' friction linearised at rest as task-space damping (N*s/m): with the joint
+  /// damping B = d tau_f / d dq at 0 and the dynamically consistent inverse Jbar = M^-1 J^T Lambda,
+  /// D = Jbar^T B Jbar. Zero without joint friction (the planar arm has none).
   Eigen::MatrixXd task_damping;
   std::vector<std::string> notes;
 };

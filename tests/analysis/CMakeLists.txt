@@ -16,3 +16,6 @@ mvdc_add_scenario_test(analysis_approach_proximity_scenario ${PROJECT_SOURCE_DIR
 
 # The paper scenario's predicted margins against simulated boundaries (bisection, ~30 runs of 3 s).
 mvdc_add_test(analysis_validation_tests SOURCES validation_test.cc LIBS mvdc_analysis)
+
+# The Panda damping scenario's predicted margins against its simulated boundaries (7 runs of 12 s).
+mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc_analysis)

@@ -193,8 +193,8 @@ TEST(Analyze, PandaDampingScenarioOnTheUrdfArm) {
   EXPECT_EQ(z1.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
   const AnalysisReport z2 = analyze_case(load_one(file, {}, "zeta_2"));
   ASSERT_EQ(z2.sampled.kind, DelayMargin::Kind::kFinite);
-  EXPECT_GT(z2.sampled.margin, 0.004);
-  EXPECT_LT(z2.sampled.margin, 0.005);
+  EXPECT_GT(z2.sampled.margin, 0.005);  // 5.61 ms with the friction at rest (docs/analysis.md), 4.34 ms without
+  EXPECT_LT(z2.sampled.margin, 0.006);
   EXPECT_EQ(z2.lin.op.joint_positions.size(), 7);
   EXPECT_NEAR(z2.lin.op.tool_position[2], 0.419, 1e-9);  // 10 N on 10 kN/m: 1 mm into the top face at 0.42 m
   // the chain's own inverse inertia: symmetric, positive definite, the z axis heaviest at this pose

@@ -1,0 +1,74 @@
+// The Panda damping scenario (graphs/paper/panda_damping.yaml): the predicted delay margin of the
+// sampled loop, joint friction linearised at rest, against the simulated stability boundary at
+// the bracket measured on a 1-2 ms grid (docs/analysis.md, "The Panda damping scenario"): 12 s
+// runs without sensor noise, judged by the sustained-oscillation criterion of
+// sim/analysis/stability_map.h.
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "sim/analysis/analyze.h"
+#include "sim/analysis/stability_map.h"
+#include "sim/runner/scenario.h"
+
+namespace mvdc::analysis {
+namespace {
+
+const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/paper/panda_damping.yaml";
+
+sim::ScenarioCase panda_case(const std::string& c, double dead_time) {
+  sim::ScenarioOptions o;
+  o.cases = {c};
+  o.sets = {fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12"};
+  return sim::load_scenario(kScenario, o).front();
+}
+
+bool unstable_at(const std::string& c, double dead_time) { return simulate_and_judge(panda_case(c, dead_time)).unstable; }
+
+TEST(PandaMargins, ZetaOneIsUnstableWithoutDelayAsSimulated) {
+  const AnalysisReport r = analyze_case(panda_case("zeta_1", 0.005));
+  EXPECT_EQ(r.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
+  EXPECT_TRUE(unstable_at("zeta_1", 0.0));
+}
+
+// (case, largest stable and smallest oscillating dead time of the measured grid, s; the bound
+// on |predicted - mid| / mid). zeta = 2 is the known miss: the task-space model is 25 % optimistic
+// there (the null-space posture and orientation dynamics are left out).
+struct Bracket {
+  const char* name;
+  double stable, unstable, tolerance;
+};
+
+TEST(PandaMargins, PredictedMarginsAgreeWithTheSimulatedBoundary) {
+  for (const Bracket& b : {Bracket{"zeta_2", 0.004, 0.005, 0.30}, Bracket{"zeta_3", 0.067, 0.068, 0.15},
+                           Bracket{"zeta_4", 0.100, 0.102, 0.15}}) {
+    const AnalysisReport r = analyze_case(panda_case(b.name, 0.005));
+    ASSERT_EQ(r.sampled.kind, DelayMargin::Kind::kFinite) << b.name;
+    EXPECT_FALSE(unstable_at(b.name, b.stable)) << b.name << ": oscillates at " << b.stable;
+    EXPECT_TRUE(unstable_at(b.name, b.unstable)) << b.name << ": still stable at " << b.unstable;
+    const double mid = 0.5 * (b.stable + b.unstable);
+    const double error = (r.sampled.margin - mid) / mid;
+    std::printf("[ panda ] %s: predicted %.2f ms (continuous %.2f ms), simulated boundary %.0f..%.0f ms, error %+.1f%%\n", b.name,
+                r.sampled.margin * 1e3, r.continuous.margin * 1e3, b.stable * 1e3, b.unstable * 1e3, 100.0 * error);
+    EXPECT_LT(std::abs(error), b.tolerance) << b.name;
+  }
+}
+
+// Without the friction's slope the model would predict 21 ms for zeta = 3 (the frictionless
+// arm's own boundary, 14..16 ms, is lower still): the friction must be in the model.
+TEST(PandaMargins, JointFrictionIsTaskSpaceDamping) {
+  const AnalysisReport r = analyze_case(panda_case("zeta_3", 0.005));
+  ASSERT_EQ(r.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_GT(r.sampled.margin, 0.060);
+  sim::ScenarioOptions o;
+  o.cases = {"zeta_3"};
+  o.sets = {"robot.joint_friction=false"};
+  const AnalysisReport frictionless = analyze_case(sim::load_scenario(kScenario, o).front());
+  ASSERT_EQ(frictionless.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_NEAR(frictionless.sampled.margin, 0.02106, 5e-5);
+}
+
+}  // namespace
+}  // namespace mvdc::analysis
