@@ -13,7 +13,8 @@
 //
 // Capability (docs/plugins.md, docs/analysis.md): linear_model() linearises it at the operating
 // point, so `mvdc analyze` and `mvdc stability-map` work on graphs that use it. At rest f equals
-// the sensed force there; outside the deadband the slope is the gain, inside it is 0.
+// the sensed force there; outside the deadband (and everywhere for width 0) the slope is the gain,
+// inside it is 0.
 #include <cmath>
 #include <memory>
 #include <span>
@@ -52,7 +53,8 @@ class DeadbandExternalForce final : public mvdc::VirtualForce {
     mvdc::AxisVector slope(n), offset(n);
     for (int a = 0; a < n; ++a) {
       const double s = point.sensed_force[a];
-      slope[a] = std::abs(s) > width_[a] ? gain_[a] : 0.0;
+      // a zero width is no deadband: the slope is the gain even where the force is 0 (no kink there)
+      slope[a] = width_[a] == 0.0 || std::abs(s) > width_[a] ? gain_[a] : 0.0;
       offset[a] = -slope[a] * (s > 0.0 ? width_[a] : -width_[a]);  // F = g (f - w) above, g (f + w) below
     }
     if (alpha_ == 1.0) {

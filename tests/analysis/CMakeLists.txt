@@ -8,8 +8,9 @@ mvdc_set_warnings(mvdc_test_opaque_plugin)
 
 mvdc_add_test(analysis_tests SOURCES delay_margin_test.cc analyze_test.cc LIBS mvdc_analysis)
 target_compile_definitions(analysis_tests PRIVATE OPAQUE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_opaque_plugin>"
+                                                  EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>"
                                                   MVDC_CLI="$<TARGET_FILE:mvdc>")
-add_dependencies(analysis_tests mvdc_test_opaque_plugin mvdc)
+add_dependencies(analysis_tests mvdc_test_opaque_plugin deadband_external_force mvdc)
 
 # The shipped task on the proximity graph: its expect: claims, analysis included.
 mvdc_add_scenario_test(analysis_approach_proximity_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/approach_proximity.yaml)

@@ -164,6 +164,36 @@ TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
   }
 }
 
+// The example plugin declares its linear model: with a zero deadband and no filter it is the
+// delayed external force, so the margins are the built-in's to the last digit; with a deadband
+// wider than the contact force it passes nothing back, and the loop is delay-independent. At the
+// file's K_di = 1e6 N/m the sampled loop is unstable without delay for both (the built-in's own
+// explicit-damping limit, docs/analysis.md), so the sampled margins are compared at 1e5 N/m.
+TEST(Analyze, ExamplePluginIsLinearisedAtTheOperatingPoint) {
+  test::TempDir dir;
+  const std::string zero_width = "        - type: deadband_external_force\n          width: 0";
+  const AnalysisReport builtin_stiff = analyze_case(load_one(write_file(dir, "builtin_stiff.yaml", kSingleAdmittance)));
+  const AnalysisReport plugin_stiff = analyze_case(load_one(single_admittance_with(dir, "deadband_stiff.yaml", zero_width, EXAMPLE_PLUGIN_PATH)));
+  EXPECT_EQ(builtin_stiff.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
+  EXPECT_EQ(plugin_stiff.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
+  ASSERT_EQ(plugin_stiff.continuous.kind, DelayMargin::Kind::kFinite);
+  EXPECT_NEAR(plugin_stiff.continuous.margin, builtin_stiff.continuous.margin, 1e-12);
+
+  const std::vector<std::string> softer = {"controller.nodes.impedance.stiffness=100000"};
+  const AnalysisReport builtin = analyze_case(load_one(write_file(dir, "builtin.yaml", kSingleAdmittance), softer));
+  const AnalysisReport plugin = analyze_case(load_one(single_admittance_with(dir, "deadband.yaml", zero_width, EXAMPLE_PLUGIN_PATH), softer));
+  ASSERT_EQ(builtin.sampled.kind, DelayMargin::Kind::kFinite);
+  ASSERT_EQ(plugin.sampled.kind, DelayMargin::Kind::kFinite);
+  EXPECT_NEAR(plugin.sampled.margin, builtin.sampled.margin, 1e-12);
+  EXPECT_NEAR(plugin.continuous.margin, builtin.continuous.margin, 1e-12);
+  EXPECT_NEAR(plugin.lin.op.contact_force[1], builtin.lin.op.contact_force[1], 1e-9);
+  // without force feedback the impedance (1e5 N/m) holds the target 10 mm into the 5 kN/m spring: about 48 N, inside 1000 N
+  const AnalysisReport wide = analyze_case(load_one(single_admittance_with(
+      dir, "wide.yaml", "        - type: deadband_external_force\n          width: 1000", EXAMPLE_PLUGIN_PATH), softer));
+  EXPECT_EQ(wide.sampled.kind, DelayMargin::Kind::kDelayIndependent);
+  EXPECT_NEAR(wide.lin.op.contact_force[1], 5000.0 * (0.5 - 0.49) * 100000.0 / (100000.0 + 5000.0), 1e-6);
+}
+
 // The proximity brake is linearised at the operating point (reading 0 in contact: c = c_max, as
 // the damper c/2); it sits on the top layer, which no force in the loop drives, so the margin is
 // the 3-layer MVDFC's and only the top layer's own pole moves.
