@@ -8,8 +8,9 @@ mvdc_set_warnings(mvdc_test_opaque_plugin)
 
 mvdc_add_test(analysis_tests SOURCES delay_margin_test.cc analyze_test.cc LIBS mvdc_analysis)
 target_compile_definitions(analysis_tests PRIVATE OPAQUE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_opaque_plugin>"
+                                                  EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>"
                                                   MVDC_CLI="$<TARGET_FILE:mvdc>")
-add_dependencies(analysis_tests mvdc_test_opaque_plugin mvdc)
+add_dependencies(analysis_tests mvdc_test_opaque_plugin deadband_external_force mvdc)
 
 # The shipped task on the proximity graph: its expect: claims, analysis included.
 mvdc_add_scenario_test(analysis_approach_proximity_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/approach_proximity.yaml)
@@ -19,3 +20,6 @@ mvdc_add_test(analysis_validation_tests SOURCES validation_test.cc LIBS mvdc_ana
 
 # The simulated verdict of stability-map --simulate: known series, the paper scenarios against the prediction.
 mvdc_add_test(stability_verdict_tests SOURCES stability_verdict_test.cc LIBS mvdc_analysis)
+
+# The Panda damping scenario's predicted margins against its simulated boundaries (7 runs of 12 s).
+mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc_analysis)
