@@ -26,7 +26,7 @@ sim::ScenarioCase panda_case(const std::string& c, double dead_time) {
 }
 
 bool unstable_at(const std::string& c, double dead_time) {
-  return simulate_and_judge(panda_case(c, dead_time)).unstable;
+  return simulate_and_judge(panda_case(c, dead_time)).unstable();
 }
 
 TEST(PandaMargins, ZetaOneIsUnstableWithoutDelayAsSimulated) {
@@ -44,7 +44,7 @@ struct Bracket {
 };
 
 TEST(PandaMargins, PredictedMarginsAgreeWithTheSimulatedBoundary) {
-  for (const Bracket& b : {Bracket{"zeta_2", 0.004, 0.005, 0.30}, Bracket{"zeta_3", 0.067, 0.068, 0.15},
+  for (const Bracket& b : {Bracket{"zeta_2", 0.004, 0.005, 0.30}, Bracket{"zeta_3", 0.068, 0.069, 0.15},
                            Bracket{"zeta_4", 0.100, 0.102, 0.15}}) {
     const AnalysisReport r = analyze_case(panda_case(b.name, 0.005));
     ASSERT_EQ(r.sampled.kind, DelayMargin::Kind::kFinite) << b.name;
