@@ -39,8 +39,7 @@ TEST(Cli, TraceEveryMustBePositive) {
   mvdc::test::TempDir dir;
   const Result r = run("run graphs/paper/paper_scenario.yaml --set outputs.trace_every=0 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("outputs.trace_every: must be positive, found 0"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("outputs.trace_every: must be positive, found 0"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
