@@ -91,7 +91,8 @@ std::optional<NodeLinearModel> Impedance::linear_model() const {
         "the impedance's null-space posture term is left out: the task-space model sees no joint posture");
   }
   if (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) {
-    m.notes.push_back("the impedance's orientation hold is left out: the model leaves the tool free to rotate (task-space inertia of the translation alone)");
+    m.notes.push_back(
+        "the impedance's orientation hold is left out: the model leaves the tool free to rotate (task-space inertia of the translation alone)");
   }
   return m;
 }
