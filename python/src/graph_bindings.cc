@@ -31,6 +31,9 @@ py::object param_value(const ParamValue& v) {
     case ParamKind::kChoice: return py::str(v.text);
     case ParamKind::kAxisVector: return vector_to_numpy(v.vector);
     case ParamKind::kAxisMatrix: return matrix_to_numpy(v.matrix);
+    case ParamKind::kText: return py::str(v.text);
+    case ParamKind::kFixedList: return vector_to_numpy(v.vector);
+    case ParamKind::kCustom: return py::none();  // read by its section's own code, not kept here
   }
   return py::none();
 }
