@@ -479,7 +479,7 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.take("physics_substeps")) {
     const ParamDecl& decl = scenario_keys::top_level().key("physics_substeps");
     if (auto v = read_integer(*n, d)) {
-      if (*v < *decl.min || *v > *decl.max)
+      if (static_cast<double>(*v) < *decl.min || static_cast<double>(*v) > *decl.max)
         d.error(n->mark(), n->path(), fmt::format("must be {:g} to {:g}, found {}", *decl.min, *decl.max, *v));
       else c.physics_substeps = static_cast<int>(*v);
     }

@@ -30,9 +30,15 @@ TEST(FaultInjection, EachFaultIsReportedAndRecovered) {
     // sample, the counter then stands for 3 periods (max_force_age) -> periods 4..50 are stale; a frozen value or a
     // spike looks like data (not a fault) — the spike shows as a force excursion instead
     const std::string f = fault;
-    if (f == "nan") EXPECT_EQ(r.fault_steps, 50);
-    if (f == "dropout") EXPECT_EQ(r.fault_steps, 47);
-    if (f == "freeze" || f == "spike") EXPECT_EQ(r.fault_steps, 0);
+    if (f == "nan") {
+      EXPECT_EQ(r.fault_steps, 50);
+    }
+    if (f == "dropout") {
+      EXPECT_EQ(r.fault_steps, 47);
+    }
+    if (f == "freeze" || f == "spike") {
+      EXPECT_EQ(r.fault_steps, 0);
+    }
     // back at 10 N before the end
     EXPECT_NEAR(metric(r.metrics, "steady_state_error"), 0.0, 0.1);
   }
