@@ -283,7 +283,8 @@ void parse_nodes(GraphDraft& graph, Diagnostics& diagnostics) {
       diagnostics.error(key.mark(), key.path(),
                         fmt::format("'{}' is not a valid node name (letters, digits, _)", key.text()));
     }
-    if (std::any_of(graph.nodes.begin(), graph.nodes.end(), [&](const NodeDraft& d) { return d.name == key.text(); })) {
+    const std::string name = key.text();  // a structured binding cannot be captured before C++20
+    if (std::any_of(graph.nodes.begin(), graph.nodes.end(), [&](const NodeDraft& d) { return d.name == name; })) {
       continue;  // duplicate key, already reported by the reader
     }
     if (auto draft = parse_node(key, value, graph, diagnostics)) graph.nodes.push_back(std::move(*draft));
