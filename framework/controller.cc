@@ -108,11 +108,82 @@ void Controller::reset(const RobotState& robot) {
   state_.force_age = 0;
   state_.last_force_sample = 0;
   state_.steps = 0;
+  for (GraphState::InputSlot& slot : state_.inputs) slot.pending = false;
   update_observables();
+}
+
+InputId Controller::input_id(std::string_view name) const {
+  const int index = graph_->find_input(name);
+  if (index >= 0) return InputId{index};
+  std::string known;
+  for (const GraphInput& input : graph_->inputs()) known += (known.empty() ? "" : ", ") + input.name;
+  throw std::invalid_argument(
+      fmt::format("the graph has no input '{}' (its inputs: {})", name, known.empty() ? std::string("none") : known));
+}
+
+bool Controller::set_input(InputId id, std::span<const double> values, double ramp_time) {
+  const auto& inputs = graph_->inputs();
+  if (id.index < 0 || static_cast<std::size_t>(id.index) >= inputs.size()) return false;
+  const GraphInput& input = inputs[static_cast<std::size_t>(id.index)];
+  GraphState::InputSlot& slot = state_.inputs[static_cast<std::size_t>(id.index)];
+  if (values.size() != static_cast<std::size_t>(slot.size)) return false;
+  for (double v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  if (!std::isfinite(ramp_time) || ramp_time < 0.0 || (ramp_time > 0.0 && !input.decl.rampable)) return false;
+  double* start = state_.input_values.data() + slot.offset;
+  double* target = start + slot.size;
+  std::copy(values.begin(), values.end(), target);
+  const GraphNode& node = graph_->nodes()[static_cast<std::size_t>(input.node)];
+  const std::span<double> from(start, static_cast<std::size_t>(slot.size));
+  if (input.force < 0) {
+    node.impl->read_input(input.index, slice(state_.pool, node.state_offset, node.state_size), from);
+  } else {
+    const GraphForce& force = node.forces[static_cast<std::size_t>(input.force)];
+    force.impl->read_input(input.index, slice(state_.pool, force.state_offset, force.state_size), from);
+  }
+  slot.ramp_periods = std::max(1L, std::lround(ramp_time / graph_->control_period()));
+  slot.ramp_done = 0;
+  slot.pending = true;
+  return true;
+}
+
+void Controller::apply_inputs() {
+  const auto& inputs = graph_->inputs();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    GraphState::InputSlot& slot = state_.inputs[i];
+    if (!slot.pending) continue;
+    const double* start = state_.input_values.data() + slot.offset;
+    const double* target = start + slot.size;
+    const std::span<double> value(state_.input_scratch.data(), static_cast<std::size_t>(slot.size));
+    ++slot.ramp_done;
+    if (slot.ramp_done >= slot.ramp_periods) {
+      std::copy(target, target + slot.size, value.begin());
+      slot.pending = false;
+    } else {
+      const double s = static_cast<double>(slot.ramp_done) / static_cast<double>(slot.ramp_periods);
+      for (int k = 0; k < slot.size; ++k) value[static_cast<std::size_t>(k)] = start[k] + s * (target[k] - start[k]);
+    }
+    const GraphInput& input = inputs[i];
+    const GraphNode& node = graph_->nodes()[static_cast<std::size_t>(input.node)];
+    try {
+      if (input.force < 0) {
+        node.impl->write_input(input.index, value, state_.motion[static_cast<std::size_t>(input.node)],
+                               slice(state_.pool, node.state_offset, node.state_size));
+      } else {
+        const GraphForce& force = node.forces[static_cast<std::size_t>(input.force)];
+        force.impl->write_input(input.index, value, slice(state_.pool, force.state_offset, force.state_size));
+      }
+    } catch (...) {
+      state_.output.faults |= kFaultPluginError;
+    }
+  }
 }
 
 void Controller::advance_virtual(const RobotState& robot, const SensorSignals& sensors, double dt) {
   const auto& nodes = graph_->nodes();
+  // stage 0: the run-time inputs handed over since the last period (and ramps in progress)
+  apply_inputs();
   // stage 1: every virtual force into its own buffer (each sees the motion at the period start)
   std::size_t k = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <span>
+#include <string_view>
 
 #include "framework/graph.h"
 #include "framework/graph_state.h"
@@ -33,10 +34,25 @@ class Controller {
 
   /// One control step of `dt` seconds (a positive multiple of the graph's control period; a
   /// missed cycle of 2 ms at 1 kHz advances the virtual objects twice with the same inputs).
-  /// Stages: check inputs -> every virtual force into its own buffer -> nodes advance in
-  /// evaluation order -> command nodes -> output. Non-finite values are caught between stages
+  /// Stages: check inputs -> the run-time inputs due (set_input) -> every virtual force into its
+  /// own buffer -> nodes advance in evaluation order -> command nodes -> output. Non-finite values are caught between stages
   /// and reported in ControlOutput::faults.
   const ControlOutput& step(const RobotState& robot, const SensorSignals& sensors, double dt);
+
+  /// The id of the run-time input `name` ("NODE.INPUT" or "NODE.FORCE.INPUT", Graph::inputs()).
+  /// Not real-time: resolve every input once, before the loop. Throws std::invalid_argument
+  /// naming the graph's inputs when there is none of that name.
+  InputId input_id(std::string_view name) const;
+  /// Hands a new value of input `id` over: from the start of the next advanced control period it
+  /// is written to its node or force at once (`ramp_time` = 0), or reached linearly over
+  /// round(ramp_time / period) periods from the value it has then. A new value replaces one still
+  /// pending or ramping (the new ramp starts from wherever the old one got to). Real-time: no
+  /// allocation, lock or I/O; call it from the thread that calls step(), between steps
+  /// (docs/realtime-api.md: a command thread hands values over through an InputChannel).
+  /// Returns false and changes nothing when `id` is not an input of this graph, `values` has not
+  /// the input's size or is not finite, or `ramp_time` is negative, not finite, or not 0 for an
+  /// input that cannot be ramped. reset() returns every input to its YAML value.
+  bool set_input(InputId id, std::span<const double> values, double ramp_time = 0.0);
 
   const Graph& graph() const { return *graph_; }
   const GraphState& state() const { return state_; }
@@ -51,6 +67,7 @@ class Controller {
   void compute_command(const RobotState& robot, double dt, bool held);
   void apply_torque_limits(double dt);
   void update_observables();
+  void apply_inputs();
 
   std::shared_ptr<const Graph> graph_;
   GraphState state_;

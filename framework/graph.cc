@@ -13,7 +13,13 @@ Graph::Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_pt
       safety_(std::move(safety)) {
   // lay out the state pool and the observables once
   std::size_t offset = 0;
-  for (GraphNode& node : nodes_) {
+  for (std::size_t n = 0; n < nodes_.size(); ++n) {
+    GraphNode& node = nodes_[n];
+    const std::vector<InputDecl> node_inputs = node.impl->inputs();
+    for (std::size_t i = 0; i < node_inputs.size(); ++i) {
+      inputs_.push_back(GraphInput{node.name + "." + node_inputs[i].name, static_cast<int>(n), -1, static_cast<int>(i),
+                                   node_inputs[i]});
+    }
     node.state_offset = offset;
     node.state_size = node.impl->state_size();
     offset += node.state_size;
@@ -26,6 +32,12 @@ Graph::Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_pt
       for (const std::string& value : force.impl->observable_names()) {
         force.observable_names.push_back(node.name + "." + force.label + "." + value);
         observable_names_.push_back(force.observable_names.back());
+      }
+      const std::vector<InputDecl> force_inputs = force.impl->inputs();
+      for (std::size_t i = 0; i < force_inputs.size(); ++i) {
+        inputs_.push_back(GraphInput{node.name + "." + force.label + "." + force_inputs[i].name, static_cast<int>(n),
+                                     static_cast<int>(&force - node.forces.data()), static_cast<int>(i),
+                                     force_inputs[i]});
       }
     }
   }
@@ -41,6 +53,13 @@ Graph::~Graph() {
 int Graph::find(std::string_view name) const {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     if (nodes_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Graph::find_input(std::string_view name) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    if (inputs_[i].name == name) return static_cast<int>(i);
   }
   return -1;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/graph_input.h"
 #include "framework/node.h"
 #include "framework/param_decl.h"
 #include "framework/safety_limits.h"
@@ -61,6 +62,10 @@ class Graph {
   std::size_t state_size() const { return state_size_; }          ///< doubles in the pool
   /// Every virtual force's observable, "node.label.value", in node then force order.
   const std::vector<std::string>& observable_names() const { return observable_names_; }
+  /// Every run-time input, in node then force order (framework/graph_input.h).
+  const std::vector<GraphInput>& inputs() const { return inputs_; }
+  /// Index into inputs() of the input named `name`, -1 when absent.
+  int find_input(std::string_view name) const;
   const std::string& source() const { return source_; }  ///< file it was built from
   const SafetyLimits& safety() const { return safety_; }
   /// The types the graph was built with (built-ins and its plugins').
@@ -75,6 +80,7 @@ class Graph {
   std::vector<GraphNode> nodes_;
   std::size_t state_size_ = 0;
   std::vector<std::string> observable_names_;
+  std::vector<GraphInput> inputs_;
   std::string source_;
   SafetyLimits safety_;
 };

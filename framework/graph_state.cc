@@ -1,5 +1,6 @@
 #include "framework/graph_state.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace mvdc {
@@ -41,6 +42,17 @@ GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count
   for (int j = 0; j < joint_count && !limit.empty(); ++j)
     max_torque[j] = limit.size() == 1 ? limit[0] : limit[static_cast<std::size_t>(j)];
   last_torque.setZero(joint_count);
+  std::size_t input_offset = 0, largest = 0;
+  for (const GraphInput& input : graph.inputs()) {
+    InputSlot slot;
+    slot.offset = input_offset;
+    slot.size = input.decl.size;
+    inputs.push_back(slot);
+    input_offset += 2 * static_cast<std::size_t>(input.decl.size);
+    largest = std::max(largest, static_cast<std::size_t>(input.decl.size));
+  }
+  input_values.assign(input_offset, 0.0);
+  input_scratch.assign(largest, 0.0);
 }
 
 }  // namespace mvdc

@@ -35,6 +35,20 @@ struct GraphState {
   std::uint64_t last_force_sample = 0;
   long force_age = 0;  ///< periods since the force sample counter last changed
 
+  // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
+  // here and is written to its owner at the start of the next advanced period, or moved there
+  // linearly over ramp_periods periods
+  struct InputSlot {
+    std::size_t offset = 0;  ///< into input_values: [start][target], each `size` doubles
+    int size = 0;
+    long ramp_periods = 0;  ///< periods of the ramp (1: at once)
+    long ramp_done = 0;     ///< periods of it applied so far
+    bool pending = false;
+  };
+  std::vector<InputSlot> inputs;
+  std::vector<double> input_values;
+  std::vector<double> input_scratch;  ///< one value of the largest input
+
   ControlOutput output;
   std::uint64_t steps = 0;  ///< control periods advanced since reset
   int joints = 0;

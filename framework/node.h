@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "framework/graph_input.h"
 #include "framework/linear_model.h"
 #include "framework/node_motion.h"
 #include "framework/robot_state.h"
@@ -86,6 +87,17 @@ class Node {
   /// Capability: the node's dynamics as a linear model (framework/linear_model.h), for the
   /// stability analysis. Default: none (the analysis refuses the node by its type).
   virtual std::optional<NodeLinearModel> linear_model() const { return std::nullopt; }
+
+  // Capability: run-time inputs (framework/graph_input.h). Default: none.
+  /// The node's inputs, fixed at build time.
+  virtual std::vector<InputDecl> inputs() const { return {}; }
+  /// Writes the current value of input `index` into `out` (its declared size). Real-time: no
+  /// allocation. Default: zeros.
+  virtual void read_input(int index, std::span<const double> state, std::span<double> out) const;
+  /// Makes `values` (finite, the declared size) the value of input `index` from this control
+  /// period on; called at the start of a period, before the virtual forces. Real-time: no
+  /// allocation, lock or I/O. Default: ignores it.
+  virtual void write_input(int index, std::span<const double> values, NodeMotion& self, std::span<double> state) const;
 };
 
 }  // namespace mvdc

@@ -17,7 +17,8 @@
 namespace mvdc {
 
 /// Bumped whenever a type crossing the plugin boundary changes layout or meaning.
-inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: the capability virtuals (linear_model, regulation)
+inline constexpr std::uint32_t kPluginAbiVersion =
+    3;  // 2: linear_model, regulation; 3: run-time inputs, RobotState::task_inertia
 
 }  // namespace mvdc
 

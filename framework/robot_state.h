@@ -22,6 +22,11 @@ struct RobotState {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       ///< rad/s, world frame
   AngularJacobian J_angular;                                        ///< 3 x joints, world frame
 
+  /// Task-space inertia, offered by robots that know their mass matrix (for an impedance's
+  /// acceleration feed-forward): Lambda = (J M^-1 J^T)^-1, kg, axes x axes, graph axes, world frame.
+  bool has_task_inertia = false;
+  AxisMatrix task_inertia;
+
   /// Sizes every member for `axes` task axes and `joints` joints, zero-filled.
   void resize(int axes, int joints) {
     q.setZero(joints);
@@ -30,6 +35,7 @@ struct RobotState {
     dx.setZero(axes);
     J.setZero(axes, joints);
     J_angular.setZero(3, joints);
+    task_inertia.setZero(axes, axes);
   }
 };
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/graph_input.h"
 #include "framework/linear_model.h"
 #include "framework/node_motion.h"
 #include "framework/robot_state.h"
@@ -53,6 +54,17 @@ class VirtualForce {
   virtual std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint&) const { return std::nullopt; }
   /// The force it regulates, for the metrics and the scenario checks. Default: none.
   virtual std::optional<ForceRegulation> regulation() const { return std::nullopt; }
+
+  // Capability: run-time inputs (framework/graph_input.h). Default: none.
+  /// The force's inputs, fixed at build time.
+  virtual std::vector<InputDecl> inputs() const { return {}; }
+  /// Writes the current value of input `index` into `out` (its declared size). Real-time: no
+  /// allocation. Default: zeros.
+  virtual void read_input(int index, std::span<const double> state, std::span<double> out) const;
+  /// Makes `values` (finite, the declared size) the value of input `index` from this control
+  /// period on; called at the start of a period, before compute(). Real-time: no allocation,
+  /// lock or I/O. Default: ignores it.
+  virtual void write_input(int index, std::span<const double> values, std::span<double> state) const;
 
  protected:
   virtual void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const = 0;
