@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "framework/config_node.h"
+
 namespace mvdc {
 
 namespace {
@@ -115,10 +117,10 @@ void Controller::reset(const RobotState& robot) {
 InputId Controller::input_id(std::string_view name) const {
   const int index = graph_->find_input(name);
   if (index >= 0) return InputId{index};
-  std::string known;
-  for (const GraphInput& input : graph_->inputs()) known += (known.empty() ? "" : ", ") + input.name;
-  throw std::invalid_argument(
-      fmt::format("the graph has no input '{}' (its inputs: {})", name, known.empty() ? std::string("none") : known));
+  std::vector<std::string> names;
+  for (const GraphInput& input : graph_->inputs()) names.push_back(input.name);
+  throw std::invalid_argument(fmt::format("the graph has no input '{}'{} (its inputs: {})", name,
+                                          did_you_mean(name, names), names.empty() ? "none" : join_names(names)));
 }
 
 bool Controller::set_input(InputId id, std::span<const double> values, double ramp_time) {
@@ -130,20 +132,15 @@ bool Controller::set_input(InputId id, std::span<const double> values, double ra
   for (double v : values) {
     if (!std::isfinite(v)) return false;
   }
-  if (!std::isfinite(ramp_time) || ramp_time < 0.0 || (ramp_time > 0.0 && !input.decl.rampable)) return false;
-  double* start = state_.input_values.data() + slot.offset;
-  double* target = start + slot.size;
+  // a ramp longer than 2^53 periods has no exact period count (and would overflow lround)
+  const double ramp_periods = ramp_time / graph_->control_period();
+  if (!std::isfinite(ramp_time) || ramp_time < 0.0 || ramp_periods > 9007199254740992.0 ||
+      (ramp_time > 0.0 && !input.decl.rampable))
+    return false;
+  double* target = state_.input_values.data() + slot.offset + slot.size;
   std::copy(values.begin(), values.end(), target);
-  const GraphNode& node = graph_->nodes()[static_cast<std::size_t>(input.node)];
-  const std::span<double> from(start, static_cast<std::size_t>(slot.size));
-  if (input.force < 0) {
-    node.impl->read_input(input.index, slice(state_.pool, node.state_offset, node.state_size), from);
-  } else {
-    const GraphForce& force = node.forces[static_cast<std::size_t>(input.force)];
-    force.impl->read_input(input.index, slice(state_.pool, force.state_offset, force.state_size), from);
-  }
-  slot.ramp_periods = std::max(1L, std::lround(ramp_time / graph_->control_period()));
-  slot.ramp_done = 0;
+  slot.ramp_periods = std::max(1L, std::lround(ramp_periods));
+  slot.ramp_done = 0;  // the ramp's start is read from the owner when it begins (apply_inputs)
   slot.pending = true;
   return true;
 }
@@ -153,28 +150,34 @@ void Controller::apply_inputs() {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     GraphState::InputSlot& slot = state_.inputs[i];
     if (!slot.pending) continue;
-    const double* start = state_.input_values.data() + slot.offset;
-    const double* target = start + slot.size;
-    const std::span<double> value(state_.input_scratch.data(), static_cast<std::size_t>(slot.size));
-    ++slot.ramp_done;
-    if (slot.ramp_done >= slot.ramp_periods) {
-      std::copy(target, target + slot.size, value.begin());
-      slot.pending = false;
-    } else {
-      const double s = static_cast<double>(slot.ramp_done) / static_cast<double>(slot.ramp_periods);
-      for (int k = 0; k < slot.size; ++k) value[static_cast<std::size_t>(k)] = start[k] + s * (target[k] - start[k]);
-    }
     const GraphInput& input = inputs[i];
     const GraphNode& node = graph_->nodes()[static_cast<std::size_t>(input.node)];
+    const GraphForce* force = input.force < 0 ? nullptr : &node.forces[static_cast<std::size_t>(input.force)];
+    const std::span<double> owner_state = force ? slice(state_.pool, force->state_offset, force->state_size)
+                                                : slice(state_.pool, node.state_offset, node.state_size);
+    const auto size = static_cast<std::size_t>(slot.size);
+    const std::span<double> start(state_.input_values.data() + slot.offset, size);
+    const std::span<const double> target(state_.input_values.data() + slot.offset + size, size);
+    const std::span<double> value(state_.input_scratch.data(), size);
     try {
-      if (input.force < 0) {
-        node.impl->write_input(input.index, value, state_.motion[static_cast<std::size_t>(input.node)],
-                               slice(state_.pool, node.state_offset, node.state_size));
-      } else {
-        const GraphForce& force = node.forces[static_cast<std::size_t>(input.force)];
-        force.impl->write_input(input.index, value, slice(state_.pool, force.state_offset, force.state_size));
+      // a ramp starts from the owner's value at its first period (where an earlier ramp got to)
+      if (slot.ramp_done == 0 && slot.ramp_periods > 1) {
+        if (force) force->impl->read_input(input.index, owner_state, start);
+        else node.impl->read_input(input.index, owner_state, start);
       }
+      ++slot.ramp_done;
+      if (slot.ramp_done >= slot.ramp_periods) {
+        std::copy(target.begin(), target.end(), value.begin());
+        slot.pending = false;
+      } else {
+        const double s = static_cast<double>(slot.ramp_done) / static_cast<double>(slot.ramp_periods);
+        for (std::size_t k = 0; k < size; ++k) value[k] = start[k] + s * (target[k] - start[k]);
+      }
+      if (force) force->impl->write_input(input.index, value, owner_state);
+      else node.impl->write_input(input.index, value, state_.motion[static_cast<std::size_t>(input.node)], owner_state);
     } catch (...) {
+      // a plugin that throws: the input is dropped (no exception leaves the step)
+      slot.pending = false;
       state_.output.faults |= kFaultPluginError;
     }
   }

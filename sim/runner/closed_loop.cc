@@ -50,6 +50,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   for (const ProximitySpec& p : c.proximity) sim_.add_proximity_sensor(p.direction, p.range);
   for (const EventSpec& e : c.events) {
     if (e.action == EventSpec::Action::kFault) faults_.push_back({&e, false, {}});
+    for (const InputSetting& setting : e.inputs) event_inputs_.push_back(controller_.input_id(setting.name));
   }
   JointVector q0;
   try {
@@ -114,10 +115,18 @@ void ClosedLoop::apply_faults(const SensorSignals& real) {
 void ClosedLoop::step(StepObserver* observer) {
   const ScenarioCase& c = case_;
   t_ = static_cast<double>(step_) * c.control_period;
-  // scheduled object events at or before this control instant (faults act through apply_faults)
+  // scheduled object and input events at or before this control instant (faults act through apply_faults)
   while (next_event_ < c.events.size() && c.events[next_event_].time <= t_ + 1e-9) {
     const EventSpec& e = c.events[next_event_++];
     if (e.action == EventSpec::Action::kFault) continue;
+    if (e.action == EventSpec::Action::kSet) {
+      // applied by this step's controller at the start of its period (checked at load)
+      for (const InputSetting& setting : e.inputs) {
+        if (!controller_.set_input(event_inputs_[next_event_input_++], setting.values, e.ramp))
+          throw std::invalid_argument(fmt::format("{}: events: input {} rejected its value", c.source, setting.name));
+      }
+      continue;
+    }
     const auto id = ids_[static_cast<std::size_t>(e.object_index)];
     if (e.action == EventSpec::Action::kRemove) sim_.environment().remove(id);
     else sim_.environment().insert(id);

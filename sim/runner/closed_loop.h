@@ -1,5 +1,6 @@
 // The closed loop of one scenario case: the controller graph driving the Bullet simulation, with
-// the case's scheduled events (objects removed and inserted, sensor faults injected), the sensors
+// the case's scheduled events (objects removed and inserted, sensor faults injected, graph inputs
+// set through Controller::set_input), the sensors
 // and the metric series, stepped in one place. Every user of a simulated run goes through it:
 // run_case (`mvdc run`, `sweep`, `mvdc test`, Python) and `stability-map --simulate`. It writes
 // nothing; a StepObserver sees each step (run_case writes the trace rows from one).
@@ -85,6 +86,10 @@ class ClosedLoop {
   Controller controller_;
   std::vector<Environment::ObjectId> ids_;
   std::vector<ActiveFault> faults_;
+  // the inputs of every set: event, resolved before the loop: event_inputs_[k] for the k-th
+  // setting of the events in time order
+  std::vector<InputId> event_inputs_;
+  std::size_t next_event_input_ = 0;
   RobotState robot_;
   SensorSignals seen_;
   const ControlOutput* out_ = nullptr;

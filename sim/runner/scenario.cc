@@ -212,6 +212,62 @@ void read_fault(MappingReader& r, const ConfigNode& kind, EventSpec& e, const Sc
   }
 }
 
+// `set:` of an event: graph input -> a list of its size, or one number for every entry
+void read_set(const ConfigNode& node, EventSpec& e, const ScenarioCase& c, Diagnostics& d) {
+  e.action = EventSpec::Action::kSet;
+  if (!node.is_map()) {
+    d.error(node.mark(), node.path(),
+            fmt::format("expected a mapping of input name -> value, found {}", node.describe()));
+    return;
+  }
+  MappingReader r(node, d);  // reports duplicate input names
+  if (!r.ok()) return;
+  if (node.entries().empty()) {
+    d.error(node.mark(), node.path(), "no inputs to set (give one or more NODE.INPUT: value; `mvdc graph` lists them)");
+    return;
+  }
+  std::vector<std::string> names;
+  if (c.graph) {
+    for (const GraphInput& input : c.graph->inputs()) names.push_back(input.name);
+  }
+  for (const auto& [key, value] : node.entries()) {
+    r.allow(key.text());
+    InputSetting setting;
+    setting.name = key.text();
+    int size = -1;
+    if (c.graph) {
+      setting.input = c.graph->find_input(setting.name);
+      if (setting.input < 0) {
+        d.error(key.mark(), value.path(),
+                names.empty() ? fmt::format("unknown input '{}'; the controller has no run-time inputs", setting.name)
+                : !closest_name(setting.name, names).empty()
+                    ? fmt::format("unknown input '{}'{}", setting.name, did_you_mean(setting.name, names))
+                    : fmt::format("unknown input '{}'; inputs: {}", setting.name, join_names(names)));
+        continue;
+      }
+      size = c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.size;
+    }
+    if (value.is_scalar()) {
+      if (auto v = read_number(value, d); v && size >= 0) setting.values.assign(static_cast<std::size_t>(size), *v);
+    } else if (value.is_sequence()) {
+      if (size >= 0 && static_cast<int>(value.size()) != size) {
+        d.error(value.mark(), value.path(),
+                fmt::format("{} takes {} number{} (or one for every entry), found {}", setting.name, size,
+                            size == 1 ? "" : "s", value.describe()));
+        continue;
+      }
+      for (std::size_t k = 0; k < value.size(); ++k) {
+        if (auto v = read_number(value.at(k), d)) setting.values.push_back(*v);
+      }
+    } else {
+      d.error(value.mark(), value.path(),
+              fmt::format("expected a number or a list of numbers, found {}", value.describe()));
+    }
+    e.inputs.push_back(std::move(setting));
+  }
+  r.finish();
+}
+
 void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
   if (!list.is_sequence()) {
     d.error(list.mark(), list.path(), fmt::format("expected a list of events, found {}", list.describe()));
@@ -228,13 +284,17 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
     auto remove = r.take("remove");
     auto insert = r.take("insert");
     auto fault = r.take("fault");
-    const int kinds = (remove ? 1 : 0) + (insert ? 1 : 0) + (fault ? 1 : 0);
+    auto set = r.take("set");
+    auto ramp = r.take("ramp");
+    const int kinds = (remove ? 1 : 0) + (insert ? 1 : 0) + (fault ? 1 : 0) + (set ? 1 : 0);
     if (kinds > 1) {
       d.error(list.at(i).mark(), list.at(i).path(),
-              "an event either removes or inserts one object, or injects one fault");
+              "an event either removes or inserts one object, injects one fault, or sets inputs");
     } else if (kinds == 0) {
       d.error(list.at(i).mark(), list.at(i).child_path("remove"),
-              "missing required key (remove: OBJECT, insert: OBJECT or fault: KIND)");
+              "missing required key (remove: OBJECT, insert: OBJECT, fault: KIND or set: INPUTS)");
+    } else if (set) {
+      read_set(*set, e, c, d);
     } else if (fault) {
       read_fault(r, *fault, e, c, d);
     } else {
@@ -249,6 +309,20 @@ void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
           for (const auto& o : c.objects) names.push_back(o.name);
           d.error(which.mark(), which.path(),
                   fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
+        }
+      }
+    }
+    if (ramp && !set) {
+      d.error(ramp->mark(), ramp->path(), "only a set: event ramps (its inputs)");
+    } else if (ramp) {
+      if (auto v = read_non_negative(*ramp, d)) {
+        e.ramp = *v;
+        for (const InputSetting& setting : e.inputs) {
+          if (setting.input < 0 || !c.graph || e.ramp == 0.0) continue;
+          if (!c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.rampable)
+            d.error(ramp->mark(), ramp->path(),
+                    fmt::format("{} cannot be ramped (it is applied at once): set it in an event without ramp:",
+                                setting.name));
         }
       }
     }

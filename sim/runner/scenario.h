@@ -36,9 +36,16 @@ struct ProximitySpec {
   double range = 0.3;                                     ///< m
 };
 
+/// One input of a `set:` event: a graph input (Graph::inputs()) and its new value.
+struct InputSetting {
+  std::string name;            ///< "NODE.INPUT" or "NODE.FORCE.INPUT"
+  int input = -1;              ///< index into Graph::inputs()
+  std::vector<double> values;  ///< the input's size (one number in the file is every entry)
+};
+
 struct EventSpec {
   double time = 0.0;  ///< s
-  enum class Action { kRemove, kInsert, kFault } action = Action::kRemove;
+  enum class Action { kRemove, kInsert, kFault, kSet } action = Action::kRemove;
   std::string object;
   int object_index = -1;
   // fault injection (action kFault): what the controller sees from `time` for `duration`
@@ -47,6 +54,9 @@ struct EventSpec {
   double duration = 0.0;   ///< s
   double magnitude = 0.0;  ///< spike: added to every selected value (N, or m for proximity)
   int channel = -1;        ///< force: axis index (-1 = all axes); proximity: channel (-1 = all)
+  // run-time inputs (action kSet): handed to Controller::set_input at the first step at or after `time`
+  std::vector<InputSetting> inputs;
+  double ramp = 0.0;  ///< s, for every input of the event (0: at once)
 };
 
 /// `outputs:` (declared in scenario_keys.cc, which gives the defaults the reader applies).

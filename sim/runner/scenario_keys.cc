@@ -171,8 +171,9 @@ const KeySection& proximity_sensor() {
 const KeySection& event() {
   static const KeySection s{
       "events[i]",
-      "At `time`, one of: remove an object, insert one, or inject a sensor fault for `duration` "
-      "(what the controller reads, never the truth; docs/reliability.md).",
+      "At `time`, one of: remove an object, insert one, inject a sensor fault for `duration` "
+      "(what the controller reads, never the truth; docs/reliability.md), or set run-time inputs of the graph "
+      "(`set:`, at the first control step at or after `time`; docs/tasks.md).",
       {
           required(non_negative(number_param("time", "s", "when"))),
           custom_param("remove", "object name", "", "take this object out of the world"),
@@ -184,6 +185,13 @@ const KeySection& event() {
           with_default_text(custom_param("channel", "axis name or index", "",
                                          "fault: one force axis by name or one proximity channel by index"),
                             "all"),
+          custom_param("set", "mapping of input name -> value", "",
+                       "set these graph inputs (NODE.INPUT or NODE.FORCE.INPUT, `mvdc graph` lists them), each a list "
+                       "of the input's size or one number for every entry, all at the same step"),
+          with_default(non_negative(number_param("ramp", "s",
+                                                 "set: reach the values linearly over this time, for every input of "
+                                                 "the event (each must be rampable); 0 is at once")),
+                       0.0),
       }};
   return s;
 }

@@ -10,3 +10,6 @@ mvdc_add_test(framework_realtime_tests SOURCES realtime_test.cc LIBS mvdc_builti
 add_executable(mvdc_print_reference print_reference.cc)
 target_link_libraries(mvdc_print_reference PRIVATE mvdc_builtins)
 mvdc_set_warnings(mvdc_print_reference)
+
+# Run-time inputs (Controller::set_input) and the command thread's InputChannel.
+mvdc_add_test(framework_input_tests SOURCES inputs_test.cc LIBS mvdc_builtins)

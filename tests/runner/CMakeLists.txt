@@ -9,3 +9,6 @@ add_dependencies(study_tests mvdc)
 
 # The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
 mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
+
+# Scenario set: events handing values to the graph's run-time inputs (issue 12).
+mvdc_add_test(runner_input_events_tests SOURCES input_events_test.cc LIBS mvdc_runner)
