@@ -57,7 +57,16 @@ std::string force_capabilities(const VirtualForce& force, const std::vector<std:
   return out;
 }
 
-namespace {}  // namespace
+std::string input_list(const Graph& graph) {
+  if (graph.inputs().empty()) return "run-time inputs: none\n";
+  std::string out = "run-time inputs (Controller::set_input, scenario set: events):\n";
+  for (const GraphInput& input : graph.inputs()) {
+    const InputDecl& d = input.decl;
+    out += fmt::format("  {}: {} value{}{}, {}; {}\n", input.name, d.size, d.size == 1 ? "" : "s",
+                       d.unit.empty() ? "" : ", " + d.unit, d.rampable ? "rampable" : "at once only", d.description);
+  }
+  return out;
+}
 
 std::string graph_to_text(const Graph& graph) {
   std::string out;
@@ -82,6 +91,7 @@ std::string graph_to_text(const Graph& graph) {
           fmt::format("       capabilities: {}\n", force_capabilities(*f.impl, n.axis_names, graph.control_period()));
     }
   }
+  out += input_list(graph);
   return out;
 }
 

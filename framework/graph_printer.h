@@ -9,11 +9,14 @@
 namespace mvdc {
 
 /// Every node in evaluation order with every parameter after defaults, derived values and
-/// virtual forces.
+/// virtual forces, then the graph's run-time inputs (input_list).
 std::string graph_to_text(const Graph& graph);
 /// Graphviz: an edge from each reference to the node that follows it.
 std::string graph_to_dot(const Graph& graph);
 
+/// The graph's run-time inputs, one line each: full name, size, unit, rampable or at once only,
+/// description ("run-time inputs: none" without any).
+std::string input_list(const Graph& graph);
 /// The capabilities a built node declares (framework/linear_model.h), one line.
 std::string node_capabilities(const Node& node);
 /// The capabilities a built virtual force declares, one line (its linear model probed at rest,

@@ -130,6 +130,23 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
           "observable_names", [](const GraphHandle& g) { return g.graph->observable_names(); },
           "Every virtual force's observable, 'node.label.value', as Controller.observables keys.")
       .def_property_readonly(
+          "inputs",
+          [](const GraphHandle& g) {
+            py::list out;
+            for (const GraphInput& input : g.graph->inputs()) {
+              py::dict d;
+              d["name"] = input.name;
+              d["size"] = input.decl.size;
+              d["unit"] = input.decl.unit;
+              d["rampable"] = input.decl.rampable;
+              d["description"] = input.decl.description;
+              out.append(d);
+            }
+            return out;
+          },
+          "Every run-time input, as `mvdc graph` lists them, each a dict: name ('NODE.INPUT' or "
+          "'NODE.FORCE.INPUT', the names scenario set: events take), size, unit, rampable, description.")
+      .def_property_readonly(
           "source", [](const GraphHandle& g) { return g.graph->source(); }, "The file the graph was built from.")
       .def(
           "to_dot", [](const GraphHandle& g) { return graph_to_dot(*g.graph); },

@@ -107,3 +107,11 @@ def test_an_interpreter_without_numpy_gets_told_which_one_to_use():
     assert last.startswith("ImportError: the mvdc module needs the interpreter it was built for (Debian's "
                            "/usr/bin/python3 unless CMake was given -DPython3_EXECUTABLE; docs/python.md), with numpy; "
                            f"this is {sys.executable} (Python {sys.version_info[0]}.{sys.version_info[1]}): ")
+
+
+def test_graph_inputs_as_mvdc_graph_lists_them():
+    graph = mvdc.load_graph("graphs/mvdfc.yaml")
+    position = [i for i in graph.inputs if i["name"] == "target.position"]
+    assert position == [{"name": "target.position", "size": 2, "unit": "m", "rampable": True,
+                         "description": "the target position X0, node axes"}]
+    assert "  target.position: 2 values, m, rampable; the target position X0, node axes\n" in str(graph)

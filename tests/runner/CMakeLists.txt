@@ -11,4 +11,12 @@ add_dependencies(study_tests mvdc)
 mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
 
 # Scenario set: events handing values to the graph's run-time inputs (issue 12).
+add_library(mvdc_test_goal_source_plugin MODULE goal_source_plugin.cc)
+target_link_libraries(mvdc_test_goal_source_plugin PRIVATE mvdc_core)
+set_target_properties(mvdc_test_goal_source_plugin PROPERTIES PREFIX "" OUTPUT_NAME goal_source_plugin
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+mvdc_set_warnings(mvdc_test_goal_source_plugin)
 mvdc_add_test(runner_input_events_tests SOURCES input_events_test.cc LIBS mvdc_runner)
+target_compile_definitions(runner_input_events_tests PRIVATE
+                           GOAL_SOURCE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_goal_source_plugin>")
+add_dependencies(runner_input_events_tests mvdc_test_goal_source_plugin)

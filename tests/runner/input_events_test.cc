@@ -2,6 +2,8 @@
 // to Controller::set_input at the first control step at or after their time, ramped when asked.
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -83,6 +85,51 @@ TEST(InputEvents, RunsWithEventsAreDeterministic) {
   const std::vector<double> a = torques(), b = torques();
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double)));
+}
+
+// A ramp on an input that is applied at once only (a plugin's `goal`, like a trajectory's) is a
+// located error at the event's ramp:; without ramp: the same event is fine and applies at its step.
+TEST(InputEvents, ARampOnAnInputAppliedAtOnceOnlyIsALocatedError) {
+  test::TempDir dir;
+  const std::string scenario = R"(duration: 0.1
+robot:
+  type: planar_2link
+  initial_tool_position: [0.5, -0.45]
+controller:
+  axes: [x, z]
+  control_period: 0.001
+  plugins: [)" + std::string(GOAL_SOURCE_PLUGIN_PATH) +
+                               R"(]
+  nodes:
+    goal:
+      type: goal_source
+    impedance:
+      type: impedance
+      reference: goal
+      stiffness: 5000
+      damping_ratio: 1
+events:
+  - time: 0.05
+    set:
+      goal.goal: [0.5, -0.46, 1.0]
+)";
+  std::ofstream(dir / "ramped.yaml") << scenario << "    ramp: 0.02\n";
+  std::string message;
+  try {
+    load_scenario(dir / "ramped.yaml", {});
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, dir / "ramped.yaml" +
+                         ":21:11: error: events[0].ramp: goal.goal cannot be ramped (it is applied at once): set it in "
+                         "an event without ramp:");
+  std::ofstream(dir / "at_once.yaml") << scenario;
+  const auto cases = load_scenario(dir / "at_once.yaml", {});
+  ClosedLoop loop(cases[0]);
+  TargetObserver seen(cases[0].graph->find("goal"));
+  ASSERT_TRUE(loop.run(nullptr, &seen));
+  EXPECT_EQ(seen.z[49], -0.45);
+  EXPECT_EQ(seen.z[50], -0.46);
 }
 
 }  // namespace

@@ -1,0 +1,110 @@
+// Real-time: setting run-time inputs (Controller::set_input, at once and ramped) and draining an
+// InputChannel allocate nothing, and neither does step() with inputs pending and ramping. Its own
+// executable, because the counting allocator (tests/support/counting_allocator.h) replaces the
+// global allocation functions; the suite is Realtime, which the sanitizer run leaves out.
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "framework/input_channel.h"
+#include "tests/support/controller_fixtures.h"
+#include "tests/support/counting_allocator.h"
+
+namespace mvdc {
+namespace {
+
+using test::fake_robot;
+using test::graph_from;
+using test::sensors_with_force;
+using test::vec;
+
+const char* kMvdfc = R"(
+axes: [x, z]
+control_period: 0.001
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.505]
+  force_control:
+    type: virtual_dynamics
+    reference: target
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: force_error_integral
+        gain: [0, 20]
+        desired_force: [0, 10]
+  admittance:
+    type: virtual_dynamics
+    reference: force_control
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: delayed_external_force
+        dead_time: 0.01
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000
+    damping_ratio: 1
+)";
+
+TEST(Realtime, SettingAndRampingInputsAllocatesNothing) {
+  Controller controller(graph_from(kMvdfc), 2);
+  RobotState robot = fake_robot(vec({0.5, -0.45}));
+  SensorSignals sensors = sensors_with_force(vec({0, 0}));
+  controller.reset(robot);
+  const InputId id = controller.input_id("target.position");  // not real-time: before the loop
+  for (int k = 0; k < 10; ++k) controller.step(robot, sensors, 0.001);
+  bool all_accepted = true;
+  double torque_sum = 0.0;
+  const test::AllocationCount count;
+  for (int k = 0; k < 2000; ++k) {
+    sensors.force[1] = k > 200 ? 9.5 : 0.0;
+    const double v[] = {0.5 + 1e-5 * (k % 7), -0.505 - 1e-5 * (k % 5)};
+    if (k % 100 == 0) all_accepted &= controller.set_input(id, v, 0.05);  // ramps, often replaced mid-way
+    if (k % 100 == 37) all_accepted &= controller.set_input(id, v);       // at once
+    if (k % 100 == 55) all_accepted &= !controller.set_input(id, v, -1.0);  // refused
+    torque_sum += controller.step(robot, sensors, k % 250 == 0 ? 0.002 : 0.001).torque.sum();
+  }
+  const auto news = count.news(), mallocs = count.mallocs();
+  EXPECT_TRUE(all_accepted);
+  EXPECT_TRUE(std::isfinite(torque_sum));
+  EXPECT_EQ(news, 0u);
+  EXPECT_EQ(mallocs, 0u);
+}
+
+TEST(Realtime, DrainingAnInputChannelAllocatesNothing) {
+  Controller controller(graph_from(kMvdfc), 2);
+  const RobotState robot = fake_robot(vec({0.5, -0.45}));
+  const SensorSignals sensors = sensors_with_force(vec({0, 0}));
+  controller.reset(robot);
+  const InputId id = controller.input_id("target.position");
+  InputChannel channel(16);
+  std::atomic<bool> go{false}, done{false};
+  std::thread producer([&] {  // started before the count: creating a thread allocates
+    while (!go.load(std::memory_order_acquire)) std::this_thread::yield();
+    for (int k = 0; k < 2000; ++k) {
+      const double v[] = {0.5 + 1e-6 * k, -0.505};
+      while (!channel.try_push(id, v, (k % 3) * 0.01)) std::this_thread::yield();
+    }
+    done.store(true, std::memory_order_release);
+  });
+  long accepted = 0;
+  const test::AllocationCount count;
+  go.store(true, std::memory_order_release);
+  while (!done.load(std::memory_order_acquire) || accepted < 2000) {
+    accepted += channel.drain_into(controller);
+    controller.step(robot, sensors, 0.001);
+  }
+  const auto news = count.news(), mallocs = count.mallocs();
+  producer.join();
+  EXPECT_EQ(accepted, 2000);
+  EXPECT_EQ(news, 0u);
+  EXPECT_EQ(mallocs, 0u);
+}
+
+}  // namespace
+}  // namespace mvdc
