@@ -43,7 +43,8 @@ class InputChannel {
 
   /// Room for `capacity` values not yet drained (at least 1).
   explicit InputChannel(std::size_t capacity)
-      : slots_(capacity > 0 ? capacity : throw std::invalid_argument("an InputChannel needs a capacity of at least 1")) {}
+      : slots_(capacity > 0 ? capacity
+                            : throw std::invalid_argument("an InputChannel needs a capacity of at least 1")) {}
   InputChannel(const InputChannel&) = delete;
   InputChannel& operator=(const InputChannel&) = delete;
 
@@ -54,7 +55,7 @@ class InputChannel {
   /// allocates. The value is checked when it is drained (set_input's checks).
   bool try_push(InputId id, std::span<const double> values, double ramp_time = 0.0) {
     if (values.size() > static_cast<std::size_t>(kMaxValues)) return false;
-    const std::uint64_t head = head_.load(std::memory_order_relaxed);  // only this thread writes it
+    const std::uint64_t head = head_.load(std::memory_order_relaxed);                 // only this thread writes it
     if (head - tail_.load(std::memory_order_acquire) >= slots_.size()) return false;  // full
     Record& r = slots_[static_cast<std::size_t>(head % slots_.size())];
     r.id = id;

@@ -12,6 +12,6 @@ target_link_libraries(mvdc_print_reference PRIVATE mvdc_builtins)
 mvdc_set_warnings(mvdc_print_reference)
 
 # Run-time inputs (Controller::set_input) and the command thread's InputChannel.
-mvdc_add_test(framework_input_tests SOURCES inputs_test.cc input_channel_test.cc LIBS mvdc_builtins)
+mvdc_add_test(framework_input_tests SOURCES inputs_test.cc input_channel_test.cc realtime_api_example_test.cc LIBS mvdc_builtins)
 # ... and their allocations: its own executable (the counting allocator), suite Realtime.
 mvdc_add_test(framework_input_realtime_tests SOURCES inputs_realtime_test.cc LIBS mvdc_builtins mvdc_test_counting_allocator)

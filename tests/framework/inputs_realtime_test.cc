@@ -64,8 +64,8 @@ TEST(Realtime, SettingAndRampingInputsAllocatesNothing) {
   for (int k = 0; k < 2000; ++k) {
     sensors.force[1] = k > 200 ? 9.5 : 0.0;
     const double v[] = {0.5 + 1e-5 * (k % 7), -0.505 - 1e-5 * (k % 5)};
-    if (k % 100 == 0) all_accepted &= controller.set_input(id, v, 0.05);  // ramps, often replaced mid-way
-    if (k % 100 == 37) all_accepted &= controller.set_input(id, v);       // at once
+    if (k % 100 == 0) all_accepted &= controller.set_input(id, v, 0.05);    // ramps, often replaced mid-way
+    if (k % 100 == 37) all_accepted &= controller.set_input(id, v);         // at once
     if (k % 100 == 55) all_accepted &= !controller.set_input(id, v, -1.0);  // refused
     torque_sum += controller.step(robot, sensors, k % 250 == 0 ? 0.002 : 0.001).torque.sum();
   }
