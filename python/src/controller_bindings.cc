@@ -105,6 +105,19 @@ class PyController {
       for (Eigen::Index j = 0; j < robot_.J.cols(); ++j) robot_.J(i, j) = p[i * robot_.J.cols() + j];
   }
 
+ public:
+  // Controller::set_input by name (a Python loop is not real-time: the name is resolved every call).
+  bool set_input(const std::string& name, const Array& values, double ramp_time) {
+    const InputId id = controller_.input_id(name);  // std::invalid_argument -> ValueError
+    if (values.ndim() != 1) {
+      throw py::value_error(
+          fmt::format("Controller.set_input: values has shape {}, expected a 1-d array", shape_text(values)));
+    }
+    return controller_.set_input(id, std::span<const double>(values.data(), static_cast<std::size_t>(values.shape(0))),
+                                 ramp_time);
+  }
+
+ private:
   std::shared_ptr<const Graph> graph_;
   Controller controller_;
   RobotState robot_;
@@ -167,6 +180,12 @@ virtual objects, as in C++ (docs/reliability.md).)doc")
 dt: s, a positive multiple of graph.control_period (default: one period); proximity: distances in m
 per proximity channel (inf = nothing in range); force_sample: a counter that increments with every
 new force sample (0 = not counted; used by safety.max_force_age).)doc")
+      .def("set_input", &PyController::set_input, py::arg("name"), py::arg("values"), py::arg("ramp_time") = 0.0,
+           R"doc(Hands a new value to the run-time input `name` (graph.inputs), as Controller::set_input in C++:
+applied from the next step's first period, at once or linearly over round(ramp_time / period)
+periods (docs/realtime-api.md). Returns False and changes nothing for a value of the wrong size,
+a non-finite value, a negative ramp_time, or a ramp on an input applied at once only; raises
+ValueError for a name the graph does not have.)doc")
       .def_property_readonly("graph", &PyController::graph)
       .def_property_readonly("joints", &PyController::joints)
       .def_property_readonly(

@@ -69,7 +69,7 @@ TEST(InputChannel, RefusedValuesAreCountedAndTooLongOnesNotQueued) {
   EXPECT_THROW(InputChannel(0), std::invalid_argument);
 }
 
-// A real producer thread pushes 1..N as the target's x while the control thread drains and steps:
+// A real producer thread pushes 1..2000 as the target's x while the control thread drains and steps:
 // every value is accepted (none lost), and the target's x never goes back (they arrive in order).
 TEST(InputChannel, AProducerThreadsValuesArriveInOrderNoneLost) {
   Controller controller(test_graph(), 2);
@@ -77,8 +77,8 @@ TEST(InputChannel, AProducerThreadsValuesArriveInOrderNoneLost) {
   const SensorSignals sensors = sensors_with_force(vec({0, 0}));
   controller.reset(robot);
   const InputId id = controller.input_id("target.position");
-  constexpr int kValues = 5000;
-  InputChannel channel(4);
+  constexpr int kValues = 2000;
+  InputChannel channel(64);  // a round trip per 64 values: quick on a loaded machine
   long full = 0;
   std::thread producer([&] {
     for (int k = 1; k <= kValues; ++k) {

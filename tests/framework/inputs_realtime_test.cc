@@ -82,7 +82,7 @@ TEST(Realtime, DrainingAnInputChannelAllocatesNothing) {
   const SensorSignals sensors = sensors_with_force(vec({0, 0}));
   controller.reset(robot);
   const InputId id = controller.input_id("target.position");
-  InputChannel channel(16);
+  InputChannel channel(64);
   std::atomic<bool> go{false}, done{false};
   std::thread producer([&] {  // started before the count: creating a thread allocates
     while (!go.load(std::memory_order_acquire)) std::this_thread::yield();

@@ -57,7 +57,7 @@ TEST(RealtimeApiExample, ACommandThreadSetsInputsWhileTheLoopSteps) {
   auto write_torque = [&](const JointVector& tau) { EXPECT_TRUE(tau.allFinite()); };
 
   // --- as in the doc ---
-  const mvdc::InputId goal = controller.input_id("target.position");  // doc: "path.goal"
+  const mvdc::InputId goal = controller.input_id("target.position");   // doc: "path.goal"
   const mvdc::InputId force = controller.input_id("target.position");  // doc: "...desired_force"
   mvdc::InputChannel commands(64);
   std::atomic<bool> running{true};

@@ -165,3 +165,22 @@ def test_lists_are_accepted_like_arrays(graph_file):
     ctl.reset([0, 0], [0, 0], [0.5, -0.5], [0, 0], [[1, 0], [0, 1]])
     tau = ctl.step([0, 0], [0, 0], [0.51, -0.5], [0, 0], [[1, 0], [0, 1]], [0, 0])
     np.testing.assert_allclose(tau, [-10.0, 0.0], atol=1e-12)
+
+
+def test_set_input_moves_the_target_at_once_and_ramped(graph_file):
+    ctl = mvdc.Controller(graph_file(IMPEDANCE_GRAPH), joints=2)
+    x, J = np.array([0.5, -0.5]), np.eye(2)
+    ctl.reset(np.zeros(2), np.zeros(2), x, np.zeros(2), J)
+    assert ctl.set_input("target.position", [0.6, -0.4])
+    ctl.step(np.zeros(2), np.zeros(2), x, np.zeros(2), J, np.zeros(2))
+    np.testing.assert_array_equal(ctl.motion("target")["x"], [0.6, -0.4])
+    np.testing.assert_allclose(ctl.task_force, [100.0, 400.0], rtol=1e-12)  # K (x_ref - x)
+    assert ctl.set_input("target.position", [0.5, -0.5], ramp_time=0.004)  # 4 periods
+    for k in range(1, 5):
+        ctl.step(np.zeros(2), np.zeros(2), x, np.zeros(2), J, np.zeros(2))
+        np.testing.assert_allclose(ctl.motion("target")["x"], [0.6 - 0.025 * k, -0.4 - 0.025 * k], atol=1e-15)
+    assert not ctl.set_input("target.position", [0.5])  # wrong size: refused, nothing changes
+    assert not ctl.set_input("target.position", [0.5, np.nan])
+    assert not ctl.set_input("target.position", [0.5, -0.5], ramp_time=-1)
+    with pytest.raises(ValueError, match=r"the graph has no input 'target.positon' \(did you mean 'target.position'\?\)"):
+        ctl.set_input("target.positon", [0.5, -0.5])
