@@ -48,3 +48,71 @@ void MsdIntegrator::step(AxisVector& e, AxisVector& de, const AxisVector& f) con
 }
 
 }  // namespace mvdc
+
+namespace mvdc {
+
+std::size_t MsdIntegrator::packed_size() const {
+  const auto n = static_cast<std::size_t>(axes());
+  return 3 * n * n + (method_ == Integrator::kExact ? 6 * n * n : 0);
+}
+
+void MsdIntegrator::pack(std::span<double> out) const {
+  double* p = out.data();
+  auto put = [&p](const auto& m) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      for (Eigen::Index r = 0; r < m.rows(); ++r) *p++ = m(r, c);
+  };
+  put(mass_inverse_);
+  put(damping_);
+  put(stiffness_);
+  if (method_ == Integrator::kExact) {
+    put(phi_);
+    put(gamma_);
+  }
+}
+
+void MsdIntegrator::unpack(std::span<const double> in) {
+  const double* p = in.data();
+  auto get = [&p](auto& m) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      for (Eigen::Index r = 0; r < m.rows(); ++r) m(r, c) = *p++;
+  };
+  get(mass_inverse_);
+  get(damping_);
+  get(stiffness_);
+  if (method_ == Integrator::kExact) {
+    get(phi_);
+    get(gamma_);
+  }
+}
+
+void MsdIntegrator::set_diagonal(const AxisVector& mass, const AxisVector& damping, const AxisVector& stiffness) {
+  const int n = axes();
+  mass_inverse_.setZero();
+  damping_.setZero();
+  stiffness_.setZero();
+  for (int i = 0; i < n; ++i) {
+    mass_inverse_(i, i) = 1.0 / mass[i];
+    damping_(i, i) = damping[i];
+    stiffness_(i, i) = stiffness[i];
+  }
+  if (method_ != Integrator::kExact) return;
+  phi_.setZero();
+  gamma_.setZero();
+  for (int i = 0; i < n; ++i) {
+    Eigen::Matrix3d augmented = Eigen::Matrix3d::Zero();
+    augmented(0, 1) = 1.0;
+    augmented(1, 0) = -stiffness[i] / mass[i];
+    augmented(1, 1) = -damping[i] / mass[i];
+    augmented(1, 2) = 1.0 / mass[i];
+    const Eigen::Matrix3d e = (augmented * dt_).exp();
+    phi_(i, i) = e(0, 0);
+    phi_(i, n + i) = e(0, 1);
+    phi_(n + i, i) = e(1, 0);
+    phi_(n + i, n + i) = e(1, 1);
+    gamma_(i, i) = e(0, 2);
+    gamma_(n + i, i) = e(1, 2);
+  }
+}
+
+}  // namespace mvdc

@@ -7,8 +7,13 @@
 // kExact: [e; e'](k+1) = Phi [e; e'](k) + Gamma f(k), with Phi = exp(A dt) and Gamma the
 //   zero-order-hold input matrix, computed once at build time: exact for a piecewise-constant
 //   force at any step size, with no stability limit.
+//
+// Run-time gains (bumpless retuning, docs/tasks.md): a node keeps its integrator's coefficients in
+// its state (pack / unpack, plain doubles) and replaces them with set_diagonal, which needs no
+// allocation; for kExact it recomputes Phi and Gamma per axis (diagonal gains decouple the axes).
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "framework/types.h"
@@ -34,7 +39,21 @@ class MsdIntegrator {
   /// e'' = M^-1 (f - D de - K e)
   void acceleration(const AxisVector& e, const AxisVector& de, const AxisVector& f, AxisVector& dde) const;
 
+  /// Doubles pack() writes: M^-1, D, K (axes x axes each, column-major), then for kExact Phi
+  /// (2 axes x 2 axes) and Gamma (2 axes x axes).
+  std::size_t packed_size() const;
+  /// Writes the coefficients into `out` (packed_size() doubles).
+  void pack(std::span<double> out) const;
+  /// Loads coefficients that pack() wrote from an integrator of the same method, axes and period;
+  /// no allocation.
+  void unpack(std::span<const double> in);
+  /// Replaces the gains with diagonal ones (M_ii > 0, D_ii >= 0, K_ii >= 0; kg, N*s/m, N/m) and
+  /// recomputes the discretization; no allocation. kExact: per axis, Phi and Gamma from the
+  /// exponential of the 3 x 3 augmented matrix [[0, 1, 0], [-k/m, -d/m, 1/m], [0, 0, 0]] dt.
+  void set_diagonal(const AxisVector& mass, const AxisVector& damping, const AxisVector& stiffness);
+
   Integrator method() const { return method_; }
+  int axes() const { return static_cast<int>(mass_inverse_.rows()); }
   double dt() const { return dt_; }
 
  private:

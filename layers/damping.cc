@@ -4,11 +4,14 @@
 
 namespace mvdc {
 
-namespace {
 bool is_diagonal(const AxisMatrix& m) {
   return (m - AxisMatrix(m.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
 }
-}  // namespace
+
+std::optional<AxisVector> damping_ratio_of(const ParamValues& params, int axes) {
+  if (params.given("damping")) return std::nullopt;
+  return params.given("damping_ratio") ? params.vector("damping_ratio") : AxisVector(AxisVector::Ones(axes));
+}
 
 void add_damping_params(std::vector<ParamDecl>& params) {
   params.push_back(non_negative(axis_matrix_param("damping", "N*s/m", "damping D; give either this or damping_ratio")));

@@ -14,5 +14,10 @@ void add_damping_params(std::vector<ParamDecl>& params);
 /// "give either..." errors and returns nullopt on error.
 std::optional<AxisMatrix> resolve_damping(const BuildContext& context, const AxisMatrix& mass,
                                           const AxisMatrix& stiffness);
+/// The damping ratio per axis when the damping follows one (`damping_ratio` given, or neither key:
+/// 1 per axis); nullopt when `damping` is given as a matrix.
+std::optional<AxisVector> damping_ratio_of(const ParamValues& params, int axes);
+/// Every off-diagonal entry exactly 0.
+bool is_diagonal(const AxisMatrix& m);
 
 }  // namespace mvdc

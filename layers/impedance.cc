@@ -6,17 +6,42 @@
 #include <Eigen/Cholesky>
 
 #include "layers/damping.h"
+#include "layers/gain_inputs.h"
 
 namespace mvdc {
 
 namespace {
+constexpr GainInput kInputs[] = {GainInput::kStiffness, GainInput::kDamping, GainInput::kDampingRatio};
+
+void put_matrix(const AxisMatrix& m, double* p) {
+  for (Eigen::Index c = 0; c < m.cols(); ++c)
+    for (Eigen::Index r = 0; r < m.rows(); ++r) *p++ = m(r, c);
+}
+
+void get_matrix(const double* p, int n, AxisMatrix& m) {
+  m.resize(n, n);
+  for (Eigen::Index c = 0; c < n; ++c)
+    for (Eigen::Index r = 0; r < n; ++r) m(r, c) = *p++;
+}
+
 constexpr double kPseudoInverseDamping = 1e-6;  // lambda, m (regularizes J J^T near singularities)
 using HeldJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxAxes + 3, kMaxJoints>;
 using HeldSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxAxes + 3, kMaxAxes + 3>;
 }  // namespace
 
+Impedance::Impedance(Gains gains)
+    : gains_(std::move(gains)), axes_(static_cast<int>(gains_.stiffness.rows())),
+      gain_inputs_(is_diagonal(gains_.stiffness) && is_diagonal(gains_.damping) && is_diagonal(gains_.mass)) {}
+
+std::size_t Impedance::state_size() const { return block_offset() + GainBlock::size(axes_); }
+
 void Impedance::reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const {
   const RobotState& robot = context.robot;
+  if (gains_.acceleration_feedforward &&
+      (!robot.has_task_inertia || robot.task_inertia.rows() != axes_ || robot.task_inertia.cols() != axes_)) {
+    throw std::invalid_argument(
+        "the impedance node has acceleration_feedforward: true, but the robot state offers no task inertia");
+  }
   if (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) {
     if (!robot.has_orientation || robot.J_angular.cols() != robot.q.size()) {
       throw std::invalid_argument("the impedance node holds the orientation, but the robot state has no orientation");
@@ -29,6 +54,10 @@ void Impedance::reset(const ResetContext& context, NodeMotion& self, std::span<d
   state[kMaxJoints + 1] = o.x();
   state[kMaxJoints + 2] = o.y();
   state[kMaxJoints + 3] = o.z();
+  put_matrix(gains_.stiffness, state.data() + matrices_offset());
+  put_matrix(gains_.damping, state.data() + matrices_offset() + axes_ * axes_);
+  GainBlock(state.subspan(block_offset(), GainBlock::size(axes_)), axes_)
+      .reset(gains_.mass, gains_.stiffness, gains_.damping, gains_.damping_ratio);
   self.x = context.tool_position;
   self.dx.setZero();
   self.ddx.setZero();
@@ -38,9 +67,13 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
                         JointVector& torque) const {
   const RobotState& robot = context.robot;
   const NodeMotion& ref = context.reference;
-  // task-space impedance toward the reference
-  task_force.noalias() = -gains_.damping * (context.tool_velocity - ref.dx);
-  task_force.noalias() -= gains_.stiffness * (context.tool_position - ref.x);
+  // task-space impedance toward the reference, with the gains in use (the state's)
+  AxisMatrix stiffness, damping;  // fixed-size storage: no allocation
+  get_matrix(state.data() + matrices_offset(), axes_, stiffness);
+  get_matrix(state.data() + matrices_offset() + axes_ * axes_, axes_, damping);
+  task_force.noalias() = -damping * (context.tool_velocity - ref.dx);
+  task_force.noalias() -= stiffness * (context.tool_position - ref.x);
+  if (gains_.acceleration_feedforward) task_force.noalias() += robot.task_inertia * ref.ddx;
   torque.noalias() = context.jacobian.transpose() * task_force;
 
   // the orientation is held when asked and the robot state carries it (checked at reset)
@@ -97,6 +130,30 @@ std::optional<NodeLinearModel> Impedance::linear_model() const {
   return m;
 }
 
+std::vector<InputDecl> Impedance::inputs() const {
+  if (!gain_inputs_) return {};
+  return gain_input_decls(kInputs, axes_);
+}
+
+void Impedance::read_input(int index, std::span<const double> state, std::span<double> out) const {
+  read_gain(state.subspan(block_offset(), GainBlock::size(axes_)), axes_, kInputs[index], out);
+}
+
+void Impedance::write_input(int index, std::span<const double> values, NodeMotion&, std::span<double> state) const {
+  GainBlock gains(state.subspan(block_offset(), GainBlock::size(axes_)), axes_);
+  if (!gains.write(kInputs[index], values)) return;
+  double* k = state.data() + matrices_offset();
+  double* d = k + axes_ * axes_;
+  for (int i = 0; i < axes_; ++i) {  // diagonal: the off-diagonal entries stay 0
+    k[i * axes_ + i] = gains.stiffness(i);
+    d[i * axes_ + i] = gains.damping(i);
+  }
+}
+
+double Impedance::rejected_writes(std::span<const double> state) const {
+  return rejected_gain_writes(state.subspan(block_offset(), GainBlock::size(axes_)), axes_);
+}
+
 NodeType impedance_type() {
   NodeType t;
   t.name = "impedance";
@@ -121,6 +178,10 @@ NodeType impedance_type() {
                    0.0));
   t.params.push_back(with_default(
       non_negative(number_param("orientation_damping", "N*m*s/rad", "angular damping of the orientation hold")), 0.0));
+  t.params.push_back(
+      with_default(bool_param("acceleration_feedforward",
+                              "adds Lambda x_ref'' with the robot's task-space inertia (the robot must offer it)"),
+                   false));
   t.make = [](const BuildContext& ctx) -> std::unique_ptr<Node> {
     Impedance::Gains gains;
     gains.stiffness = ctx.params.matrix("stiffness");
@@ -131,6 +192,9 @@ NodeType impedance_type() {
     gains.posture_damping = ctx.params.number("posture_damping");
     gains.orientation_stiffness = ctx.params.number("orientation_stiffness");
     gains.orientation_damping = ctx.params.number("orientation_damping");
+    gains.mass = ctx.params.matrix("mass");
+    gains.damping_ratio = damping_ratio_of(ctx.params, ctx.axes());
+    gains.acceleration_feedforward = ctx.params.boolean("acceleration_feedforward");
     return std::make_unique<Impedance>(std::move(gains));
   };
   return t;

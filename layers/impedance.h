@@ -7,7 +7,17 @@
 // N = I - J^+ J with the damped pseudo-inverse J^+ = J^T (J J^T + lambda^2 I)^-1 of the held
 // task (the node's axes, plus rotation when the orientation is held). q0 and the held orientation
 // are the robot's at reset; e_o = 2 vec(q q0^-1) (world frame, small-angle rotation vector).
+//
+// acceleration_feedforward: true adds F += Lambda x_ref'' with the robot's task-space inertia
+// Lambda = (J M^-1 J^T)^-1 (RobotState::task_inertia; reset throws when the robot offers none).
+//
+// K and D live in the node's state (set from the YAML at reset), so they can change at run time:
+// inputs stiffness, damping, damping_ratio, one value per axis, for diagonal K, D and nominal mass
+// only (a node with a full matrix declares none); layers/gain_inputs.h has the semantics. A gain
+// change does not move x_ref, so the task force changes only by (K' - K) e + (D' - D) e'.
 #pragma once
+
+#include <optional>
 
 #include "framework/registry.h"
 
@@ -19,22 +29,40 @@ class Impedance final : public Node {
     AxisMatrix stiffness, damping;                                  ///< N/m, N*s/m
     double posture_stiffness = 0.0, posture_damping = 0.0;          ///< N*m/rad, N*m*s/rad
     double orientation_stiffness = 0.0, orientation_damping = 0.0;  ///< N*m/rad, N*m*s/rad
+    AxisMatrix mass;                                                ///< nominal M (kg), only for damping_ratio
+    std::optional<AxisVector> damping_ratio;                        ///< the YAML ratio when D follows one
+    bool acceleration_feedforward = false;                          ///< F += Lambda x_ref''
   };
-  explicit Impedance(Gains gains) : gains_(std::move(gains)) {}
+  explicit Impedance(Gains gains);
 
-  /// State: q0 (kMaxJoints doubles) and the held orientation (w, x, y, z).
-  std::size_t state_size() const override { return kMaxJoints + 4; }
+  /// State: q0 (kMaxJoints doubles), the held orientation (w, x, y, z), K and D (axes x axes
+  /// each, column-major; the ones in use) and the gain block (layers/gain_inputs.h).
+  std::size_t state_size() const override;
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
   void command(const CommandContext& context, std::span<double> state, AxisVector& task_force,
                JointVector& torque) const override;
+  /// The YAML gains (the state holds the current ones).
   const Gains& gains() const { return gains_; }
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
     return {{"damping", format_matrix(gains_.damping) + " N*s/m"}};
   }
+  /// The YAML gains (the analysis studies the graph as declared, not as retuned).
   std::optional<NodeLinearModel> linear_model() const override;
 
+  std::vector<InputDecl> inputs() const override;
+  void read_input(int index, std::span<const double> state, std::span<double> out) const override;
+  /// A value out of bounds (< 0) keeps the old gains and is counted (rejected_writes).
+  void write_input(int index, std::span<const double> values, NodeMotion& self, std::span<double> state) const override;
+  /// Gain writes rejected since reset (values out of bounds), from the node's state.
+  double rejected_writes(std::span<const double> state) const;
+
  private:
+  std::size_t matrices_offset() const { return kMaxJoints + 4; }
+  std::size_t block_offset() const { return matrices_offset() + 2 * static_cast<std::size_t>(axes_ * axes_); }
+
   Gains gains_;
+  int axes_;
+  bool gain_inputs_;  ///< K, D and the nominal mass diagonal
 };
 
 NodeType impedance_type();

@@ -1,8 +1,32 @@
 #include "layers/virtual_dynamics.h"
 
 #include "layers/damping.h"
+#include "layers/gain_inputs.h"
 
 namespace mvdc {
+
+namespace {
+constexpr GainInput kInputs[] = {GainInput::kMass, GainInput::kStiffness, GainInput::kDamping,
+                                 GainInput::kDampingRatio};
+}  // namespace
+
+VirtualDynamics::VirtualDynamics(MsdIntegrator integrator, Start start, AxisMatrix mass, AxisMatrix damping,
+                                 AxisMatrix stiffness, std::optional<AxisVector> damping_ratio)
+    : integrator_(std::move(integrator)), start_(start), axes_(static_cast<int>(mass.rows())), mass_(std::move(mass)),
+      damping_(std::move(damping)), stiffness_(std::move(stiffness)), damping_ratio_(std::move(damping_ratio)),
+      gain_inputs_(is_diagonal(mass_) && is_diagonal(damping_) && is_diagonal(stiffness_)) {}
+
+std::size_t VirtualDynamics::state_size() const {
+  return 2 * static_cast<std::size_t>(axes_) + GainBlock::size(axes_) + integrator_.packed_size();
+}
+
+std::span<double> VirtualDynamics::gain_block(std::span<double> state) const {
+  return state.subspan(2 * static_cast<std::size_t>(axes_), GainBlock::size(axes_));
+}
+
+std::span<double> VirtualDynamics::coefficients(std::span<double> state) const {
+  return state.subspan(2 * static_cast<std::size_t>(axes_) + GainBlock::size(axes_), integrator_.packed_size());
+}
 
 void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const {
   Eigen::Map<Eigen::VectorXd> e(state.data(), axes_), de(state.data() + axes_, axes_);
@@ -20,14 +44,18 @@ void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::
     de.setZero();
   }
   self.ddx = ref.ddx;
+  GainBlock(gain_block(state), axes_).reset(mass_, stiffness_, damping_, damping_ratio_);
+  integrator_.pack(coefficients(state));
 }
 
 void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& force, double, NodeMotion& self,
                               std::span<double> state) const {
   Eigen::Map<Eigen::VectorXd> e_map(state.data(), axes_), de_map(state.data() + axes_, axes_);
   AxisVector e = e_map, de = de_map, dde;
-  integrator_.step(e, de, force);
-  integrator_.acceleration(e, de, force, dde);
+  MsdIntegrator integrator = integrator_;  // fixed-size storage: no allocation
+  integrator.unpack(coefficients(state));
+  integrator.step(e, de, force);
+  integrator.acceleration(e, de, force, dde);
   e_map = e;
   de_map = de;
   self.x = reference->x + e;
@@ -67,6 +95,35 @@ std::optional<NodeLinearModel> VirtualDynamics::linear_model() const {
   return m;
 }
 
+std::vector<InputDecl> VirtualDynamics::inputs() const {
+  if (!gain_inputs_) return {};
+  return gain_input_decls(kInputs, axes_);
+}
+
+void VirtualDynamics::read_input(int index, std::span<const double> state, std::span<double> out) const {
+  const auto block = state.subspan(2 * static_cast<std::size_t>(axes_), GainBlock::size(axes_));
+  read_gain(block, axes_, kInputs[index], out);
+}
+
+void VirtualDynamics::write_input(int index, std::span<const double> values, NodeMotion&,
+                                  std::span<double> state) const {
+  GainBlock gains(gain_block(state), axes_);
+  if (!gains.write(kInputs[index], values)) return;
+  AxisVector m(axes_), d(axes_), k(axes_);
+  for (int i = 0; i < axes_; ++i) {
+    m[i] = gains.mass(i);
+    d[i] = gains.damping(i);
+    k[i] = gains.stiffness(i);
+  }
+  MsdIntegrator integrator = integrator_;
+  integrator.set_diagonal(m, d, k);
+  integrator.pack(coefficients(state));
+}
+
+double VirtualDynamics::rejected_writes(std::span<const double> state) const {
+  return rejected_gain_writes(state.subspan(2 * static_cast<std::size_t>(axes_), GainBlock::size(axes_)), axes_);
+}
+
 NodeType virtual_dynamics_type() {
   NodeType t;
   t.name = "virtual_dynamics";
@@ -92,10 +149,9 @@ NodeType virtual_dynamics_type() {
         ctx.params.choice("integrator") == "exact" ? Integrator::kExact : Integrator::kSemiImplicitEuler;
     const auto start = ctx.params.choice("initial") == "reference" ? VirtualDynamics::Start::kReference
                                                                    : VirtualDynamics::Start::kTool;
-    auto node = std::make_unique<VirtualDynamics>(MsdIntegrator(method, mass, *damping, stiffness, ctx.control_period),
-                                                  start, ctx.axes(), *damping);
-    node->set_linear_model(mass, stiffness);
-    return node;
+    return std::make_unique<VirtualDynamics>(MsdIntegrator(method, mass, *damping, stiffness, ctx.control_period),
+                                             start, mass, *damping, stiffness,
+                                             damping_ratio_of(ctx.params, ctx.axes()));
   };
   return t;
 }

@@ -1,2 +1,4 @@
 # Built-in node types (layers/): closed-form virtual dynamics, impedance, target.
-mvdc_add_test(layers_tests SOURCES virtual_dynamics_test.cc impedance_test.cc LIBS mvdc_builtins)
+mvdc_add_test(layers_tests SOURCES virtual_dynamics_test.cc impedance_test.cc retune_test.cc LIBS mvdc_builtins)
+# Retuning in real time: its own executable, because the counting allocator replaces the global allocation functions.
+mvdc_add_test(layers_retune_realtime_tests SOURCES retune_realtime_test.cc LIBS mvdc_builtins mvdc_test_counting_allocator)

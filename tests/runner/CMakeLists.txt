@@ -9,3 +9,7 @@ add_dependencies(study_tests mvdc)
 
 # The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
 mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
+
+# graphs/tasks/retune.yaml: the ramped retune against the instant one (issue 12).
+mvdc_add_test(runner_retune_test SOURCES retune_scenario_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(tasks_retune_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/retune.yaml)
