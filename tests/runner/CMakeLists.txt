@@ -13,3 +13,6 @@ mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner m
 # graphs/tasks/retune.yaml: the ramped retune against the instant one (issue 12).
 mvdc_add_test(runner_retune_test SOURCES retune_scenario_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(tasks_retune_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/retune.yaml)
+
+# Scenario set: events handing values to the graph's run-time inputs (issue 12).
+mvdc_add_test(runner_input_events_tests SOURCES input_events_test.cc LIBS mvdc_runner)
