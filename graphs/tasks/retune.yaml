@@ -39,9 +39,11 @@ events:
     ramp: 0                      # s; the case `ramped` sets 0.2
 
 cases:
-  instant: {}
+  instant:
+    expect: max(abs(f_ext.z - 10), t=2..4) < 15   # 13.74 N: the retune at once nearly lifts the tool
   ramped:
     events[0].ramp: 0.2
+    expect: max(abs(f_ext.z - 10), t=2..4) < 3    # 2.50 N
 
 outputs:
   trace: true

@@ -60,7 +60,8 @@ std::shared_ptr<const Graph> test_graph() {
 
 struct Loop {
   explicit Loop(std::shared_ptr<const Graph> graph)
-      : controller(std::move(graph), 2), robot(fake_robot(vec({0.5, -0.45}))), sensors(sensors_with_force(vec({0, 0}))) {
+      : controller(std::move(graph), 2), robot(fake_robot(vec({0.5, -0.45}))),
+        sensors(sensors_with_force(vec({0, 0}))) {
     controller.reset(robot);
   }
   const ControlOutput& step(double dt = 0.001) { return controller.step(robot, sensors, dt); }
@@ -187,19 +188,19 @@ TEST(Inputs, RejectedValuesReturnFalseAndChangeNothing) {
   twin.step();
   const double three[] = {0.1, 0.2, 0.3}, one[] = {0.1}, nan[] = {kNaN, 0.0}, inf[] = {0.0, kInf}, ok[] = {0.7, -0.3};
   const double goal_value[] = {0.1, 0.2, 0.5};
-  EXPECT_FALSE(loop.controller.set_input(position, three));            // wrong size
-  EXPECT_FALSE(loop.controller.set_input(position, one));              // wrong size
-  EXPECT_FALSE(loop.controller.set_input(position, {}));               // wrong size
-  EXPECT_FALSE(loop.controller.set_input(position, nan));              // not finite
-  EXPECT_FALSE(loop.controller.set_input(position, inf));              // not finite
-  EXPECT_FALSE(loop.controller.set_input(position, ok, -0.001));       // negative ramp
-  EXPECT_FALSE(loop.controller.set_input(position, ok, kNaN));         // ramp not finite
-  EXPECT_FALSE(loop.controller.set_input(position, ok, kInf));         // ramp not finite
-  EXPECT_FALSE(loop.controller.set_input(position, ok, 1e300));        // more than 2^53 periods
-  EXPECT_FALSE(loop.controller.set_input(goal, goal_value, 0.1));      // a ramp on a non-rampable input
-  EXPECT_FALSE(loop.controller.set_input(goal, goal_value, 0.0004));   // however short
-  EXPECT_FALSE(loop.controller.set_input(InputId{}, ok));              // no id
-  EXPECT_FALSE(loop.controller.set_input(InputId{2}, ok));             // not an input of this graph
+  EXPECT_FALSE(loop.controller.set_input(position, three));           // wrong size
+  EXPECT_FALSE(loop.controller.set_input(position, one));             // wrong size
+  EXPECT_FALSE(loop.controller.set_input(position, {}));              // wrong size
+  EXPECT_FALSE(loop.controller.set_input(position, nan));             // not finite
+  EXPECT_FALSE(loop.controller.set_input(position, inf));             // not finite
+  EXPECT_FALSE(loop.controller.set_input(position, ok, -0.001));      // negative ramp
+  EXPECT_FALSE(loop.controller.set_input(position, ok, kNaN));        // ramp not finite
+  EXPECT_FALSE(loop.controller.set_input(position, ok, kInf));        // ramp not finite
+  EXPECT_FALSE(loop.controller.set_input(position, ok, 1e300));       // more than 2^53 periods
+  EXPECT_FALSE(loop.controller.set_input(goal, goal_value, 0.1));     // a ramp on a non-rampable input
+  EXPECT_FALSE(loop.controller.set_input(goal, goal_value, 0.0004));  // however short
+  EXPECT_FALSE(loop.controller.set_input(InputId{}, ok));             // no id
+  EXPECT_FALSE(loop.controller.set_input(InputId{2}, ok));            // not an input of this graph
   EXPECT_FALSE(loop.controller.set_input(InputId{-5}, ok));
   for (int k = 0; k < 12; ++k) {
     loop.step();
@@ -228,10 +229,10 @@ TEST(Inputs, ResetReturnsEveryInputToItsYamlValue) {
   EXPECT_EQ(loop.x("target")[0], 0.5);
   EXPECT_EQ(loop.x("target")[1], -0.505);
   double read[2];
-  const GraphNode& target = loop.controller.graph().nodes()[static_cast<std::size_t>(loop.controller.graph().find("target"))];
-  target.impl->read_input(0, std::span<const double>(loop.controller.state().pool.data() + target.state_offset,
-                                                     target.state_size),
-                          read);
+  const GraphNode& target =
+      loop.controller.graph().nodes()[static_cast<std::size_t>(loop.controller.graph().find("target"))];
+  target.impl->read_input(
+      0, std::span<const double>(loop.controller.state().pool.data() + target.state_offset, target.state_size), read);
   EXPECT_EQ(read[0], 0.5);
   EXPECT_EQ(read[1], -0.505);
   for (int k = 0; k < 20; ++k) loop.step();
@@ -290,7 +291,8 @@ TEST(Inputs, TheSameInputScheduleGivesTheSameBits) {
       }
       const ControlOutput& o = loop.step(k == 300 ? 0.002 : 0.001);
       out.insert(out.end(), o.torque.data(), o.torque.data() + o.torque.size());
-      for (const NodeMotion& m : loop.controller.state().motion) out.insert(out.end(), m.x.data(), m.x.data() + m.x.size());
+      for (const NodeMotion& m : loop.controller.state().motion)
+        out.insert(out.end(), m.x.data(), m.x.data() + m.x.size());
       out.insert(out.end(), loop.controller.state().pool.begin(), loop.controller.state().pool.end());
     }
     EXPECT_EQ(loop.x("target")[0], 0.5);

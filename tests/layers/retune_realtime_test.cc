@@ -59,8 +59,8 @@ TEST_P(RetuneRealtime, RetuningAndRampingAllocateNothing) {
   test::PointMassOnFloor arm(vec({0.5, -0.45}), 1.0 / 3.0, -0.5, 50000.0, 0.0, 10);
   c.reset(arm.robot());
   const InputId ids[] = {c.input_id("admittance.stiffness"), c.input_id("admittance.damping_ratio"),
-                         c.input_id("admittance.mass"), c.input_id("admittance.damping"),
-                         c.input_id("impedance.stiffness"), c.input_id("impedance.damping_ratio")};
+                         c.input_id("admittance.mass"),      c.input_id("admittance.damping"),
+                         c.input_id("impedance.stiffness"),  c.input_id("impedance.damping_ratio")};
   const double values[][2] = {{1000, 1000}, {1.5, 1.5}, {2, 2}, {80, 80}, {6000, 6000}, {0.8, 0.8}};
   const double bad[] = {-1, 1};
   const test::AllocationCount count;

@@ -76,16 +76,16 @@ bool set(Controller& c, std::string_view name, std::initializer_list<double> val
 }
 
 // indices of the inputs as declared
-constexpr int kMass = 0, kStiffness = 1, kDamping = 2, kRatio = 3;           // virtual_dynamics
-constexpr int kImpStiffness = 0, kImpDamping = 1, kImpRatio = 2;             // impedance
+constexpr int kMass = 0, kStiffness = 1, kDamping = 2, kRatio = 3;  // virtual_dynamics
+constexpr int kImpStiffness = 0, kImpDamping = 1, kImpRatio = 2;    // impedance
 
 TEST(Retune, DiagonalLayersDeclareTheirGainInputs) {
   auto graph = graph_from(mvdfc());
   std::vector<std::string> names;
   for (const GraphInput& input : graph->inputs()) names.push_back(input.name);
-  for (const char* expected : {"admittance.mass", "admittance.stiffness", "admittance.damping",
-                               "admittance.damping_ratio", "impedance.stiffness", "impedance.damping",
-                               "impedance.damping_ratio"}) {
+  for (const char* expected :
+       {"admittance.mass", "admittance.stiffness", "admittance.damping", "admittance.damping_ratio",
+        "impedance.stiffness", "impedance.damping", "impedance.damping_ratio"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
   EXPECT_EQ(std::find(names.begin(), names.end(), "impedance.mass"), names.end());
@@ -196,7 +196,8 @@ TEST(Retune, RelativeStateCarriesOverAGainChange) {
   const auto after = test::node_state(c, "admittance");
   EXPECT_NEAR(after[3], de_next, 1e-15);
   EXPECT_NEAR(after[1], e_next, 1e-15);
-  const int admittance = test::node_index(*graph, "admittance"), force_control = test::node_index(*graph, "force_control");
+  const int admittance = test::node_index(*graph, "admittance"),
+            force_control = test::node_index(*graph, "force_control");
   EXPECT_EQ(c.motion(admittance).x[1], c.motion(force_control).x[1] + after[1]);
 }
 
@@ -316,9 +317,9 @@ TEST(Retune, ValuesOutOfBoundsAreRefusedAndCounted) {
 // K 500 -> 1000 N/m (delay margin 12.2 ms then), at once or over 0.2 s. Measured: largest torque
 // step after the retune 0.982 N*m at once, 0.0736 N*m ramped (13.3 times less).
 struct PressRun {
-  double largest_torque_step = 0.0;  ///< N*m, max over t > 2 s of |tau_k - tau_k-1| (inf norm)
+  double largest_torque_step = 0.0;                 ///< N*m, max over t > 2 s of |tau_k - tau_k-1| (inf norm)
   double force_at_retune = 0.0, final_force = 0.0;  ///< true contact force z, N
-  double largest_position_step = 0.0;  ///< m, of the admittance node, t > 2 s
+  double largest_position_step = 0.0;               ///< m, of the admittance node, t > 2 s
 };
 
 PressRun press(double ramp) {
@@ -415,7 +416,8 @@ nodes:
     a.reset(robot);
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "the impedance node has acceleration_feedforward: true, but the robot state offers no task inertia");
+    EXPECT_STREQ(e.what(),
+                 "the impedance node has acceleration_feedforward: true, but the robot state offers no task inertia");
   }
 }
 

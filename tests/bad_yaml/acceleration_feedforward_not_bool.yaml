@@ -1,0 +1,10 @@
+axes: [x, z]
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.505]
+  impedance:
+    type: impedance
+    reference: target
+    stiffness: 5000
+    acceleration_feedforward: sometimes
