@@ -21,6 +21,7 @@ add_library(mvdc_core SHARED
   reference_doc.cc
   registry.cc
   safety_limits.cc
+  task_frame.cc
 )
 add_library(mvdc::core ALIAS mvdc_core)
 set_target_properties(mvdc_core PROPERTIES OUTPUT_NAME mvdc VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

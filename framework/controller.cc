@@ -77,6 +77,33 @@ void Controller::gather_tool(const RobotState& robot) {
   }
 }
 
+// With a task frame (Graph::task_frame): the robot's task quantities rotated into it, in the
+// preallocated GraphState::task_robot (no allocation); the joint state and the orientation data are
+// copied unchanged (frame-free or world). Without one: `robot` itself, untouched.
+const RobotState& Controller::in_task_frame(const RobotState& robot) {
+  const TaskFrame& frame = graph_->task_frame();
+  if (!frame.rotated) return robot;
+  const auto st = frame.on_axes.transpose();  // v_task = S^T v_world
+  RobotState& task = state_.task_robot;
+  task = robot;
+  task.x.noalias() = st * robot.x;
+  task.dx.noalias() = st * robot.dx;
+  task.J.noalias() = st * robot.J;
+  const Eigen::Index axes = frame.on_axes.rows();
+  if (robot.has_task_inertia && robot.task_inertia.rows() == axes && robot.task_inertia.cols() == axes)
+    task.task_inertia = st * robot.task_inertia * frame.on_axes;  // S^T Lambda S
+  return task;
+}
+
+// With a task frame: ControlOutput::task_force back to the world (the torque J^T F is the same in
+// either frame).
+void Controller::command_to_world() {
+  const TaskFrame& frame = graph_->task_frame();
+  if (!frame.rotated) return;
+  ControlOutput& out = state_.output;
+  out.task_force = frame.on_axes * out.task_force;  // evaluated into a fixed-capacity temporary
+}
+
 void Controller::reset(const RobotState& robot) {
   if (!check_robot(robot)) {
     throw std::invalid_argument(fmt::format(
@@ -85,14 +112,15 @@ void Controller::reset(const RobotState& robot) {
         state_.joints, graph_->axes(), robot.q.size(), robot.dq.size(), robot.x.size(), robot.dx.size(), robot.J.rows(),
         robot.J.cols()));
   }
-  gather_tool(robot);
+  const RobotState& task_robot = in_task_frame(robot);
+  gather_tool(task_robot);
   const auto& nodes = graph_->nodes();
   std::size_t k = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
     const NodeMotion* reference =
         node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
-    ResetContext context{robot, state_.tool_position[i], reference};
+    ResetContext context{task_robot, state_.tool_position[i], reference};
     node.impl->reset(context, state_.motion[i], slice(state_.pool, node.state_offset, node.state_size));
     state_.force_sum[i].setZero();
     for (const GraphForce& force : node.forces) {
@@ -337,9 +365,13 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
     state_.last_torque.setZero();
     return out;
   }
+  const RobotState& task_robot = in_task_frame(robot);
   // proximity: NaN is no reading, a negative distance is touching
   SensorSignals& sensors = state_.sensors;
   sensors.force = raw_sensors.force;
+  const TaskFrame& frame = graph_->task_frame();
+  if (frame.rotated && sensors.force.size() == frame.on_axes.rows())
+    sensors.force.noalias() = frame.on_axes.transpose() * raw_sensors.force;  // into the task frame
   sensors.force_sample = raw_sensors.force_sample;
   for (std::size_t p = 0; p < sensors.proximity.size(); ++p) {
     double d = raw_sensors.proximity[p];
@@ -352,7 +384,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
     }
     sensors.proximity[p] = d;
   }
-  gather_tool(robot);
+  gather_tool(task_robot);
   // the number of control periods in dt (a missed cycle counts twice)
   const double period = graph_->control_period();
   const double ratio = dt / period;
@@ -363,11 +395,12 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   if (!force_ok && !(out.faults & kFaultStaleForce)) out.faults |= kFaultBadForceSignal;
   if (period_ok && force_ok) {
     const long count = static_cast<long>(periods);
-    for (long s = 0; s < count; ++s) advance_virtual(robot, sensors, period);
+    for (long s = 0; s < count; ++s) advance_virtual(task_robot, sensors, period);
     state_.steps += static_cast<std::uint64_t>(count);
   }
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
-  compute_command(robot, period, !(period_ok && force_ok));
+  compute_command(task_robot, period, !(period_ok && force_ok));
+  command_to_world();
   update_observables();
   return out;
 }

@@ -62,6 +62,8 @@ class Controller {
  private:
   bool check_robot(const RobotState& robot) const;
   void gather_tool(const RobotState& robot);
+  const RobotState& in_task_frame(const RobotState& robot);
+  void command_to_world();
   void advance_virtual(const RobotState& robot, const SensorSignals& sensors, double dt);
   bool check_force(const SensorSignals& sensors);
   void compute_command(const RobotState& robot, double dt, bool held);

@@ -10,6 +10,7 @@
 #include "framework/node.h"
 #include "framework/param_decl.h"
 #include "framework/safety_limits.h"
+#include "framework/task_frame.h"
 #include "framework/virtual_force.h"
 
 namespace mvdc {
@@ -49,7 +50,7 @@ class Graph {
  public:
   Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_ptr<const Registry> registry,
         std::vector<std::string> axis_names, double control_period, std::vector<GraphNode> nodes, std::string source,
-        SafetyLimits safety = {});
+        SafetyLimits safety = {}, TaskFrame task_frame = {});
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
   ~Graph();
@@ -68,6 +69,8 @@ class Graph {
   int find_input(std::string_view name) const;
   const std::string& source() const { return source_; }  ///< file it was built from
   const SafetyLimits& safety() const { return safety_; }
+  /// The rotation of the task axes against the world (framework/task_frame.h); not rotated by default.
+  const TaskFrame& task_frame() const { return task_frame_; }
   /// The types the graph was built with (built-ins and its plugins').
   const Registry& registry() const { return *registry_; }
 
@@ -83,6 +86,7 @@ class Graph {
   std::vector<GraphInput> inputs_;
   std::string source_;
   SafetyLimits safety_;
+  TaskFrame task_frame_;
 };
 
 }  // namespace mvdc

@@ -6,9 +6,11 @@
 
 namespace mvdc {
 
-/// axes, control_period, plugins, nodes, description, safety
+/// axes, control_period, plugins, nodes, description, safety, task_frame
 const KeySection& graph_top_level_keys();
 /// safety: the limits enforced inside every control step (framework/safety_limits.h)
 const KeySection& safety_keys();
+/// task_frame: a fixed rotation of the task axes against the world (framework/task_frame.h)
+const KeySection& task_frame_keys();
 
 }  // namespace mvdc

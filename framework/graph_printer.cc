@@ -63,6 +63,10 @@ std::string graph_to_text(const Graph& graph) {
   std::string out;
   out += fmt::format("graph {}\n", graph.source().empty() ? std::string("<input>") : graph.source());
   out += fmt::format("axes: [{}]\ncontrol_period: {:g} s\n", join_names(graph.axis_names()), graph.control_period());
+  if (const TaskFrame& frame = graph.task_frame(); frame.rotated) {
+    out += fmt::format("task_frame: {}; task axes in world coordinates (columns): {}\n", frame.description,
+                       format_matrix(frame.on_axes));
+  }
   out += "evaluation order:\n";
   const auto& nodes = graph.nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {

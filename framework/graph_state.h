@@ -6,6 +6,7 @@
 
 #include "framework/control_output.h"
 #include "framework/graph.h"
+#include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
 
 namespace mvdc {
@@ -28,6 +29,7 @@ struct GraphState {
   JointVector node_torque;
   SensorSignals sensors;      ///< the step's inputs after sanitizing (proximity)
   NodeMotion held_reference;  ///< a reference at rest, while virtual objects hold
+  RobotState task_robot;      ///< the step's robot state in the graph's task frame (only with one)
 
   // safety state
   JointVector max_torque;   ///< per joint, N*m (+inf = none)

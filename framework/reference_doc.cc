@@ -35,6 +35,7 @@ std::string yaml_reference_markdown(const Registry& registry) {
   out += "## Graph file\n\n";
   out += key_section_markdown(graph_top_level_keys());
   out += key_section_markdown(safety_keys());
+  out += key_section_markdown(task_frame_keys());
   out +=
       "Every node has `type`; every node but a source has `reference` (the name of another node, not a\n"
       "command node); a node may give `axes` (a subset of the graph's axes; it must equal its reference's).\n"

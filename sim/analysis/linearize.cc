@@ -69,6 +69,11 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
     fail(file_mark(c.source), "robot.type",
          fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
   }
+  if (graph.task_frame().rotated) {
+    // the loop model below reads positions, normals and the arm on world axes
+    fail(graph.task_frame().mark, "task_frame",
+         "the stability analysis works on world axes; a graph with a rotated task_frame is not analysed yet");
+  }
   LoopModel m = read_loop_model(graph, c.control_period);
   m.substeps = c.physics_substeps;
   const int sensor_samples = static_cast<int>(std::lround(c.force_sensor.dead_time / c.control_period));

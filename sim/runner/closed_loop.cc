@@ -128,10 +128,12 @@ void ClosedLoop::step(StepObserver* observer) {
   if (!out_->ok()) ++fault_steps_;
   in_contact_ = sim_.environment().in_contact();
 
+  // the metrics' axis is a graph axis: in the graph's task frame, when it has one
+  const TaskFrame& frame = c.graph->task_frame();
   series_.t.push_back(t_);
-  series_.force.push_back(sim_.true_force()[metrics_axis_]);
-  series_.sensed_force.push_back(seen_.force[metrics_axis_]);
-  series_.position.push_back(robot_.x[metrics_axis_]);
+  series_.force.push_back(frame.to_task(sim_.true_force())[metrics_axis_]);
+  series_.sensed_force.push_back(frame.to_task(seen_.force)[metrics_axis_]);
+  series_.position.push_back(frame.to_task(robot_.x)[metrics_axis_]);
   if (active_observable_ >= 0)
     series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
   if (observer) observer->on_step(*this);

@@ -22,6 +22,7 @@ namespace {
 struct TraceLayout {
   std::vector<std::string> columns;
   std::vector<int> motion_nodes;  // node indices whose positions are traced
+  bool world_columns = false;     // ee_world.*, f_ext_world.* (a graph with a task frame)
 };
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
@@ -32,6 +33,12 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   for (const auto& a : axes) l.columns.push_back("ee_velocity." + a);
   for (const auto& a : axes) l.columns.push_back("f_ext." + a);
   for (const auto& a : axes) l.columns.push_back("f_sensed." + a);
+  // with a task frame the columns above are in it (as the controller sees them); these are the world's
+  l.world_columns = graph.task_frame().rotated;
+  if (l.world_columns) {
+    for (const auto& a : axes) l.columns.push_back("ee_world." + a);
+    for (const auto& a : axes) l.columns.push_back("f_ext_world." + a);
+  }
   for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
     const GraphNode& n = graph.nodes()[i];
     if (n.role == NodeRole::kCommand) continue;
@@ -69,12 +76,21 @@ class TraceRecorder : public StepObserver {
     const ControlOutput& out = loop.output();
     const AxisVector& true_force = loop.true_force();
     const Controller& controller = loop.controller();
+    // task quantities in the graph's task frame (copies of the world's without one)
+    const TaskFrame& frame = loop.scenario().graph->task_frame();
+    const AxisVector x = frame.to_task(robot.x), dx = frame.to_task(robot.dx);
+    const AxisVector f_ext = frame.to_task(true_force), f_sensed = frame.to_task(sensed.force);
+    const AxisVector f_cmd = frame.to_task(out.task_force);
     std::size_t col = 0;
     row_[col++] = loop.time();
-    for (int a = 0; a < axes; ++a) row_[col++] = robot.x[a];
-    for (int a = 0; a < axes; ++a) row_[col++] = robot.dx[a];
-    for (int a = 0; a < axes; ++a) row_[col++] = true_force[a];
-    for (int a = 0; a < axes; ++a) row_[col++] = sensed.force[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = x[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = dx[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = f_ext[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = f_sensed[a];
+    if (layout_.world_columns) {
+      for (int a = 0; a < axes; ++a) row_[col++] = robot.x[a];
+      for (int a = 0; a < axes; ++a) row_[col++] = true_force[a];
+    }
     for (int i : layout_.motion_nodes) {
       const NodeMotion& m = controller.motion(i);
       for (int a = 0; a < m.x.size(); ++a) row_[col++] = m.x[a];
@@ -83,7 +99,7 @@ class TraceRecorder : public StepObserver {
       for (int a = 0; a < v.size(); ++a) row_[col++] = v[a];
     }
     for (double v : controller.state().observables) row_[col++] = v;
-    for (int a = 0; a < axes; ++a) row_[col++] = out.task_force[a];
+    for (int a = 0; a < axes; ++a) row_[col++] = f_cmd[a];
     for (int j = 0; j < loop.joints(); ++j) row_[col++] = out.torque[j];
     for (std::size_t p = 0; p < loop.scenario().proximity.size(); ++p) row_[col++] = sensed.proximity[p];
     row_[col++] = loop.in_contact() ? 1.0 : 0.0;

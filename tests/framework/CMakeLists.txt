@@ -3,8 +3,13 @@ mvdc_add_test(framework_tests
   SOURCES config_node_test.cc expression_test.cc registry_test.cc reference_doc_test.cc graph_files_test.cc controller_test.cc
   LIBS mvdc_builtins)
 
+# Task frames: reading, the rotation, the rotated-setup equivalence with a point-mass robot.
+mvdc_add_test(framework_task_frame_tests SOURCES task_frame_test.cc LIBS mvdc_builtins)
+
 # Real-time: its own executable, because the counting allocator replaces the global allocation functions.
 mvdc_add_test(framework_realtime_tests SOURCES realtime_test.cc LIBS mvdc_builtins mvdc_test_counting_allocator)
+mvdc_add_test(framework_task_frame_realtime_tests SOURCES task_frame_realtime_test.cc
+  LIBS mvdc_builtins mvdc_test_counting_allocator)
 
 # Prints the YAML reference without the simulator: mvdc_print_reference > docs/yaml-reference.md
 add_executable(mvdc_print_reference print_reference.cc)

@@ -9,3 +9,7 @@ add_dependencies(study_tests mvdc)
 
 # The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
 mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
+
+# Task frames with Bullet: graphs/tasks/inclined.yaml's claims, its task and world trace columns, the flat-plane twin.
+mvdc_add_test(runner_inclined_test SOURCES inclined_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_inclined_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/inclined.yaml)
