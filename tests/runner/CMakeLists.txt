@@ -24,3 +24,7 @@ mvdc_add_test(runner_input_events_tests SOURCES input_events_test.cc LIBS mvdc_r
 target_compile_definitions(runner_input_events_tests PRIVATE
                            GOAL_SOURCE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_goal_source_plugin>")
 add_dependencies(runner_input_events_tests mvdc_test_goal_source_plugin)
+
+# Task frames with Bullet: graphs/tasks/inclined.yaml's claims, its task and world trace columns, the flat-plane twin.
+mvdc_add_test(runner_inclined_test SOURCES inclined_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_inclined_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/inclined.yaml)
