@@ -358,7 +358,10 @@ ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& read
   std::vector<ParamValue> values;
   values.reserve(decls.size());
   for (const ParamDecl& decl : decls) {
-    if (decl.kind == ParamKind::kCustom) continue;
+    if (decl.kind == ParamKind::kCustom) {
+      reader.allow(decl.name);  // known, read by its section's own code
+      continue;
+    }
     ParamValue v;
     v.decl = &decl;
     v.path = reader.node().child_path(decl.name);

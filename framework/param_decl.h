@@ -122,7 +122,8 @@ class ParamValues {
 
 /// Reads the declared parameters from `reader` (marking them as known) for a node of `axes`
 /// task axes. Reports wrong types, sizes, bounds and missing required keys to `diagnostics`.
-/// kCustom keys are left in `reader` for the caller.
+/// kCustom keys are marked as known and left in `reader` for the caller (e.g. a node type's factory
+/// reads them from BuildContext::config).
 ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& reader, int axes, Diagnostics& diagnostics);
 
 /// Text of a value for listings: "0.5", "[0, 10]", "diag(1, 1)", "[[1, 0], [0, 1]]".

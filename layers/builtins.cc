@@ -4,6 +4,7 @@
 
 #include "layers/impedance.h"
 #include "layers/target.h"
+#include "layers/trajectory.h"
 #include "layers/virtual_dynamics.h"
 #include "virtual_forces/delayed_external_force.h"
 #include "virtual_forces/force_error_integral.h"
@@ -13,6 +14,7 @@ namespace mvdc {
 
 void register_builtins(Registry& registry) {
   registry.add_node_type(target_type());
+  registry.add_node_type(trajectory_type());
   registry.add_node_type(virtual_dynamics_type());
   registry.add_node_type(impedance_type());
   registry.add_virtual_force_type(delayed_external_force_type());

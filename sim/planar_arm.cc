@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/LU>
+
 namespace mvdc::sim {
 
 namespace {
@@ -138,6 +140,10 @@ void PlanarArm::fill_state(RobotState& state) const {
   state.J = J;
   state.dx = J * Eigen::Vector2d(state.dq[0], state.dq[1]);
   state.has_orientation = false;
+  // Lambda = (J M^-1 J^T)^-1, kg (x, z): the arm's inertia as felt at the tool point
+  const Eigen::Matrix2d M = mass_matrix(params_, state.q[1]);
+  state.task_inertia = (J * M.inverse() * J.transpose()).inverse();
+  state.has_task_inertia = state.task_inertia.allFinite();  // not at a singular pose
 }
 
 Eigen::Vector3d PlanarArm::tool_point_world() const {
@@ -164,6 +170,16 @@ void PlanarArm::before_physics_step(double h) {
   JointVector tau = tau_;
   if (params_.gravity_compensation) tau += gravity_torque();
   for (int i = 0; i < 2; ++i) mb_->addJointTorque(i, tau[i]);
+}
+
+Eigen::Matrix2d PlanarArm::mass_matrix(const PlanarArmParams& params, double q2) {
+  const double l1 = params.l1, a1 = params.l1 / 2.0, a2 = params.l2 / 2.0;
+  const double I1 = params.m1 * params.l1 * params.l1 / 12.0, I2 = params.m2 * params.l2 * params.l2 / 12.0;
+  Eigen::Matrix2d M;
+  M(0, 0) = I1 + params.m1 * a1 * a1 + I2 + params.m2 * (l1 * l1 + a2 * a2 + 2.0 * l1 * a2 * std::cos(q2));
+  M(0, 1) = M(1, 0) = I2 + params.m2 * (a2 * a2 + l1 * a2 * std::cos(q2));
+  M(1, 1) = I2 + params.m2 * a2 * a2;
+  return M;
 }
 
 Eigen::Vector2d PlanarArm::forward_kinematics(const Eigen::Vector2d& q) const { return forward_kinematics(params_, q); }

@@ -79,6 +79,8 @@ class PlanarArm final : public RobotModel {
   /// The same closed forms without an arm in a world (scenario validation uses them at load time).
   static Eigen::Vector2d forward_kinematics(const PlanarArmParams& params, const Eigen::Vector2d& q);
   static Eigen::Vector2d inverse_kinematics(const PlanarArmParams& params, const Eigen::Vector2d& x, Elbow elbow);
+  /// Joint-space mass matrix M(q2), kg*m^2 (link COM at mid-link, I = m l^2 / 12 about it).
+  static Eigen::Matrix2d mass_matrix(const PlanarArmParams& params, double q2);
 
  private:
   World& world_;

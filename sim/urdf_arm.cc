@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 namespace mvdc::sim {
 
@@ -233,6 +235,11 @@ void UrdfArm::fill_state(RobotState& state) const {
   state.orientation = Eigen::Quaterniond(pose.linear()).normalized();
   state.J_angular = J6.bottomRows<3>();
   state.angular_velocity = state.J_angular * state.dq;
+  // Lambda = (J M^-1 J^T)^-1 on the task axes, kg (the chain's own mass matrix at q)
+  const Eigen::MatrixXd M = chain().mass_matrix(state.q);
+  const Eigen::MatrixXd Jt = state.J;
+  state.task_inertia = (Jt * M.llt().solve(Jt.transpose())).inverse();
+  state.has_task_inertia = state.task_inertia.allFinite();  // not at a singular pose
 }
 
 AxisVector UrdfArm::task_force(const Eigen::Vector3d& f_world) const {

@@ -101,13 +101,7 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
 }  // namespace
 
 Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2) {
-  const double l1 = arm.l1, a1 = arm.l1 / 2.0, a2 = arm.l2 / 2.0;
-  const double I1 = arm.m1 * arm.l1 * arm.l1 / 12.0, I2 = arm.m2 * arm.l2 * arm.l2 / 12.0;
-  Eigen::Matrix2d M;
-  M(0, 0) = I1 + arm.m1 * a1 * a1 + I2 + arm.m2 * (l1 * l1 + a2 * a2 + 2.0 * l1 * a2 * std::cos(q2));
-  M(0, 1) = M(1, 0) = I2 + arm.m2 * (a2 * a2 + l1 * a2 * std::cos(q2));
-  M(1, 1) = I2 + arm.m2 * a2 * a2;
-  return M;
+  return sim::PlanarArm::mass_matrix(arm, q2);
 }
 
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes) {

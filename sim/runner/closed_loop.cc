@@ -35,6 +35,12 @@ int active_observable_index(const Graph& graph, const ScenarioCase& c) {
   return -1;
 }
 
+int first_source_node(const Graph& graph) {
+  for (std::size_t i = 0; i < graph.nodes().size(); ++i)
+    if (graph.nodes()[i].role == NodeRole::kSource) return static_cast<int>(i);
+  return -1;
+}
+
 ClosedLoop::ClosedLoop(const ScenarioCase& c)
     : case_(c), sim_(simulation_config(c), robot_factory(c.robot)), joints_(sim_.robot().dof()),
       controller_(c.graph, joints_), seen_(c.graph->axes()) {
@@ -66,6 +72,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   steps_ = std::lround(c.duration / c.control_period);
   metrics_axis_ = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
   active_observable_ = active_observable_index(graph, c);
+  tracked_node_ = first_source_node(graph);
   for (const EventSpec& e : c.events) {
     if (e.action == EventSpec::Action::kRemove && c.objects[static_cast<std::size_t>(e.object_index)].present) {
       loss_time_ = e.time;
@@ -78,6 +85,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   series_.sensed_force.reserve(n);
   series_.position.reserve(n);
   if (active_observable_ >= 0) series_.active.reserve(n);
+  if (tracked_node_ >= 0) series_.tracking_error.reserve(n);
 }
 
 void ClosedLoop::apply_faults(const SensorSignals& real) {
@@ -123,6 +131,17 @@ void ClosedLoop::step(StepObserver* observer) {
     else sim_.environment().insert(id);
   }
   sim_.fill_state(robot_);
+  // the tool against the reference at this instant (before the step advances it one period)
+  double tracking = 0.0;
+  if (tracked_node_ >= 0) {
+    const GraphNode& node = c.graph->nodes()[static_cast<std::size_t>(tracked_node_)];
+    const NodeMotion& ref = controller_.motion(tracked_node_);
+    for (int a = 0; a < node.axes(); ++a) {
+      const double d = robot_.x[node.axis_index[static_cast<std::size_t>(a)]] - ref.x[a];
+      tracking += d * d;
+    }
+    tracking = std::sqrt(tracking);
+  }
   apply_faults(sim_.sensed());
   out_ = &controller_.step(robot_, seen_, c.control_period);
   if (!out_->ok()) ++fault_steps_;
@@ -134,6 +153,7 @@ void ClosedLoop::step(StepObserver* observer) {
   series_.position.push_back(robot_.x[metrics_axis_]);
   if (active_observable_ >= 0)
     series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
+  if (tracked_node_ >= 0) series_.tracking_error.push_back(tracking);
   if (observer) observer->on_step(*this);
   sim_.advance(out_->torque);
   ++step_;

@@ -66,6 +66,8 @@ class ClosedLoop {
   /// s, the first scheduled removal of an object present at the start (< 0: none).
   double loss_time() const { return loss_time_; }
   const MetricSeries& series() const { return series_; }
+  /// The node whose position the tracking error is measured from (first_source_node; -1: none).
+  int tracked_node() const { return tracked_node_; }
   /// The summary metrics of the steps so far (docs/scenarios.md).
   Metrics metrics() const;
 
@@ -91,6 +93,7 @@ class ClosedLoop {
   MetricSeries series_;
   int metrics_axis_ = 0;
   int active_observable_ = -1;
+  int tracked_node_ = -1;
   double loss_time_ = -1.0;
   long steps_ = 0;
   long step_ = 0;
@@ -103,5 +106,9 @@ class ClosedLoop {
 /// The index of the observable NODE.FORCE.active.AXIS of the metrics axis (the first such), -1 if
 /// the graph has none.
 int active_observable_index(const Graph& graph, const ScenarioCase& scenario);
+
+/// The graph's first source node (target or trajectory) in evaluation order, -1 if none: the
+/// reference of the tracking-error metrics (docs/scenarios.md).
+int first_source_node(const Graph& graph);
 
 }  // namespace mvdc::sim

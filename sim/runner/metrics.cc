@@ -104,6 +104,17 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
   double losses = 0.0;
   for (std::size_t i = 1; i < n; ++i)
     if (f(i - 1) > 0.0 && !(f(i) > 0.0)) losses += 1.0;
+  // how far the tool is from the reference the graph starts from, over the whole run
+  double tracking_max = kNaN, tracking_rms = kNaN;
+  if (!s.tracking_error.empty()) {
+    double sum2 = 0.0;
+    tracking_max = 0.0;
+    for (double e : s.tracking_error) {
+      tracking_max = std::max(tracking_max, e);
+      sum2 += e * e;
+    }
+    tracking_rms = std::sqrt(sum2 / static_cast<double>(s.tracking_error.size()));
+  }
   return {
       {"desired_force", fd},
       {"peak_force", peak},
@@ -120,6 +131,8 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
       {"loss_displacement_50ms", moved_50ms},
       {"finite", finite ? 1.0 : 0.0},
       {"contact_losses", losses},
+      {"tracking_error_max", tracking_max},
+      {"tracking_error_rms", tracking_rms},
   };
 }
 

@@ -15,6 +15,9 @@ struct MetricSeries {
       sensed_force;  ///< the force sensor's reading on that axis as the controller saw it (faults applied), N
   std::vector<double> position;  ///< tool position on the metrics axis, m
   std::vector<double> active;    ///< the force integral's on/off (empty if there is none)
+  /// distance from the tool to the graph's first source node (its target or trajectory) on that
+  /// node's axes, both at the step's instant, m (empty: not measured)
+  std::vector<double> tracking_error;
 };
 
 struct MetricsInput {

@@ -15,7 +15,7 @@ namespace {
 
 TEST(Registry, EveryBuiltinIsRegistered) {
   const Registry r = builtin_registry();
-  EXPECT_EQ(r.node_type_names(), (std::vector<std::string>{"target", "virtual_dynamics", "impedance"}));
+  EXPECT_EQ(r.node_type_names(), (std::vector<std::string>{"target", "trajectory", "virtual_dynamics", "impedance"}));
   EXPECT_EQ(r.virtual_force_type_names(),
             (std::vector<std::string>{"delayed_external_force", "force_error_integral", "proximity"}));
   ASSERT_NE(r.find_node_type("target"), nullptr);

@@ -9,3 +9,8 @@ add_dependencies(study_tests mvdc)
 
 # The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
 mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
+
+# Moving references in the closed loop: task inertia of the simulated arms, tracking metrics,
+# graphs/tasks/track_in_air.yaml (docs/tasks.md).
+mvdc_add_test(runner_tracking_tests SOURCES tracking_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_track_in_air_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/track_in_air.yaml)

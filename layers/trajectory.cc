@@ -1,0 +1,288 @@
+#include "layers/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace mvdc {
+
+namespace {
+
+// State layout (doubles): the period count n since the reset, the plan (0: the waypoints, 1: a
+// goal), the goal's first period and duration (s), the start position, the goal quintic's
+// coefficients c0..c5 (axes each; x(t) = sum c_k t^k, t from the goal's first period) and the
+// goal position (what read_input returns).
+constexpr std::size_t kPeriods = 0, kPlan = 1, kGoalStart = 2, kGoalDuration = 3, kStart = 4;
+std::size_t coefficient_offset(int axes) { return kStart + static_cast<std::size_t>(axes); }
+std::size_t goal_offset(int axes) { return kStart + 7 * static_cast<std::size_t>(axes); }
+
+// The rest-to-rest min-jerk profile s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 and its derivatives
+// in tau, tau in [0, 1].
+struct Profile {
+  double s, ds, dds;
+};
+Profile min_jerk(double tau) {
+  const double u = 1.0 - tau;
+  return {tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau), 30.0 * tau * tau * u * u,
+          60.0 * tau * u * (1.0 - 2.0 * tau)};
+}
+
+}  // namespace
+
+Trajectory::Trajectory(std::vector<Waypoint> waypoints, AxisVector start, Interpolation interpolation, bool loop,
+                       int axes, double period)
+    : waypoints_(std::move(waypoints)), start_(std::move(start)), interpolation_(interpolation), loop_(loop),
+      axes_(axes), period_(period) {}
+
+std::size_t Trajectory::state_size() const { return goal_offset(axes_) + static_cast<std::size_t>(axes_); }
+
+void Trajectory::path_at(double t, const double* start, NodeMotion& m) const {
+  const double end = waypoints_.back().time;
+  const double* from = start;
+  if (t >= end) {
+    if (!loop_) {
+      m.x = waypoints_.back().position;
+      m.dx.setZero();
+      m.ddx.setZero();
+      return;
+    }
+    // the loop: the waypoints again, the first segment now from the last waypoint
+    t = std::fmod(t - end, end);
+    from = waypoints_.back().position.data();
+  }
+  const auto next = std::upper_bound(waypoints_.begin(), waypoints_.end(), t,
+                                     [](double time, const Waypoint& w) { return time < w.time; });
+  const std::size_t k = static_cast<std::size_t>(next - waypoints_.begin());
+  const double t0 = k == 0 ? 0.0 : waypoints_[k - 1].time;
+  const double* p0 = k == 0 ? from : waypoints_[k - 1].position.data();
+  const AxisVector& p1 = waypoints_[k].position;
+  const double d = waypoints_[k].time - t0;
+  const double tau = (t - t0) / d;
+  for (int a = 0; a < axes_; ++a) {
+    const double h = p1[a] - p0[a];
+    if (interpolation_ == Interpolation::kLinear) {
+      m.x[a] = p0[a] + h * tau;
+      m.dx[a] = h / d;
+      m.ddx[a] = 0.0;
+    } else {
+      const Profile p = min_jerk(tau);
+      m.x[a] = p0[a] + h * p.s;
+      m.dx[a] = h * p.ds / d;
+      m.ddx[a] = h * p.dds / (d * d);
+    }
+  }
+}
+
+void Trajectory::goal_at(double t, std::span<const double> state, NodeMotion& m) const {
+  const double d = state[kGoalDuration];
+  const double* goal = state.data() + goal_offset(axes_);
+  if (t >= d) {
+    for (int a = 0; a < axes_; ++a) m.x[a] = goal[a];
+    m.dx.setZero();
+    m.ddx.setZero();
+    return;
+  }
+  const double* c = state.data() + coefficient_offset(axes_);
+  for (int a = 0; a < axes_; ++a) {
+    const auto k = [&](int i) { return c[static_cast<std::size_t>(i * axes_ + a)]; };
+    m.x[a] = k(0) + t * (k(1) + t * (k(2) + t * (k(3) + t * (k(4) + t * k(5)))));
+    m.dx[a] = k(1) + t * (2.0 * k(2) + t * (3.0 * k(3) + t * (4.0 * k(4) + t * 5.0 * k(5))));
+    m.ddx[a] = 2.0 * k(2) + t * (6.0 * k(3) + t * (12.0 * k(4) + t * 20.0 * k(5)));
+  }
+}
+
+void Trajectory::evaluate(std::span<const double> state, NodeMotion& m) const {
+  const double n = state[kPeriods];
+  if (state[kPlan] == 0.0) path_at(n * period_, state.data() + kStart, m);
+  else goal_at((n - state[kGoalStart]) * period_, state, m);
+}
+
+void Trajectory::reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const {
+  std::fill(state.begin(), state.end(), 0.0);
+  const AxisVector& start = start_.size() > 0 ? start_ : context.tool_position;
+  std::copy(start.data(), start.data() + axes_, state.begin() + static_cast<std::ptrdiff_t>(kStart));
+  const AxisVector& last = waypoints_.back().position;
+  std::copy(last.data(), last.data() + axes_, state.begin() + static_cast<std::ptrdiff_t>(goal_offset(axes_)));
+  evaluate(state, self);
+}
+
+void Trajectory::advance(const NodeMotion*, const AxisVector&, double, NodeMotion& self,
+                         std::span<double> state) const {
+  state[kPeriods] += 1.0;  // an integer count: exact far beyond any run's length
+  evaluate(state, self);
+}
+
+std::vector<InputDecl> Trajectory::inputs() const {
+  return {{"goal", axes_ + 1, "m, s",
+           "[position..., duration]: a min-jerk segment from the current motion to rest at position over duration "
+           "(> 0, else ignored); replaces the path",
+           false}};
+}
+
+void Trajectory::read_input(int, std::span<const double> state, std::span<double> out) const {
+  const double* goal = state.data() + goal_offset(axes_);
+  std::copy(goal, goal + axes_, out.begin());
+  out[static_cast<std::size_t>(axes_)] = state[kGoalDuration];
+}
+
+void Trajectory::write_input(int, std::span<const double> values, NodeMotion& self, std::span<double> state) const {
+  const double d = values[static_cast<std::size_t>(axes_)];
+  if (!(d > 0.0)) return;  // no segment of zero length: the goal is ignored (docs/tasks.md)
+  // the quintic from (x0, v0, a0) at t = 0 to (g, 0, 0) at t = d
+  double* c = state.data() + coefficient_offset(axes_);
+  double* goal = state.data() + goal_offset(axes_);
+  const double d2 = d * d, d3 = d2 * d, d4 = d3 * d, d5 = d4 * d;
+  for (int a = 0; a < axes_; ++a) {
+    const double x0 = self.x[a], v0 = self.dx[a], a0 = self.ddx[a];
+    const double h = values[static_cast<std::size_t>(a)] - x0;
+    const auto at = [&](int i) -> double& { return c[static_cast<std::size_t>(i * axes_ + a)]; };
+    at(0) = x0;
+    at(1) = v0;
+    at(2) = 0.5 * a0;
+    at(3) = (20.0 * h - 12.0 * v0 * d - 3.0 * a0 * d2) / (2.0 * d3);
+    at(4) = (-30.0 * h + 16.0 * v0 * d + 3.0 * a0 * d2) / (2.0 * d4);
+    at(5) = (12.0 * h - 6.0 * v0 * d - a0 * d2) / (2.0 * d5);
+    goal[a] = values[static_cast<std::size_t>(a)];
+  }
+  state[kPlan] = 1.0;
+  state[kGoalStart] = state[kPeriods];
+  state[kGoalDuration] = d;
+}
+
+std::vector<std::pair<std::string, std::string>> Trajectory::derived_values() const {
+  std::string points;
+  for (const Waypoint& w : waypoints_) {
+    if (!points.empty()) points += ", ";
+    points += fmt::format("{} at {:g} s", format_vector(w.position), w.time);
+  }
+  return {{"start", start_.size() > 0 ? format_vector(start_) : std::string("the tool at reset")},
+          {"waypoints", points}};
+}
+
+std::optional<NodeLinearModel> Trajectory::linear_model() const {
+  NodeLinearModel m;
+  m.kind = NodeLinearModel::Kind::kFixedPoint;
+  m.position = waypoints_.back().position;
+  m.notes.push_back("the trajectory is analysed at rest at its last waypoint (the path's motion is not modelled)");
+  return m;
+}
+
+namespace {
+
+// The keys of one waypoint (a mapping under `waypoints:`).
+const std::vector<ParamDecl>& waypoint_keys() {
+  static const std::vector<ParamDecl> keys = {
+      required(axis_vector_param("position", "m", "the waypoint")),
+      positive(number_param("time", "s", "when the path reaches it, after the reset")),
+      positive(number_param("duration", "s", "how long the segment to it takes")),
+  };
+  return keys;
+}
+
+// The waypoints of `ctx` as (position, arrival time), reporting every error; nullopt when any.
+std::optional<std::vector<Trajectory::Waypoint>> read_waypoints(const BuildContext& ctx) {
+  const std::size_t errors = ctx.diagnostics.size();
+  const auto list = ctx.config.find("waypoints");
+  if (!list) {
+    ctx.diagnostics.error(ctx.config.mark(), ctx.config.child_path("waypoints"), "missing required key");
+    return std::nullopt;
+  }
+  if (!list->is_sequence()) {
+    ctx.diagnostics.error(list->mark(), list->path(),
+                          fmt::format("expected a list of waypoints ({{position, time}} or {{position, duration}}), "
+                                      "found {}",
+                                      list->describe()));
+    return std::nullopt;
+  }
+  if (list->size() == 0) {
+    ctx.diagnostics.error(list->mark(), list->path(), "expected at least one waypoint, found an empty list");
+    return std::nullopt;
+  }
+  std::vector<Trajectory::Waypoint> out;
+  enum class Scheme { kUnknown, kTime, kDuration };
+  Scheme scheme = Scheme::kUnknown;
+  std::size_t scheme_from = 0;
+  double previous = 0.0;  // arrival time of the previous waypoint (the start: 0)
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const ConfigNode item = list->at(i);
+    MappingReader reader(item, ctx.diagnostics);
+    if (!reader.ok()) continue;
+    const std::size_t before = ctx.diagnostics.size();
+    const ParamValues v = read_params(waypoint_keys(), reader, ctx.axes(), ctx.diagnostics);
+    reader.finish();
+    if (ctx.diagnostics.size() != before) continue;
+    const bool has_time = v.given("time"), has_duration = v.given("duration");
+    if (has_time && has_duration) {
+      ctx.diagnostics.error(item.mark(), item.path(), "gives both `time` and `duration`: give one");
+      continue;
+    }
+    if (!has_time && !has_duration) {
+      ctx.diagnostics.error(item.mark(), item.path(),
+                            "missing `time` (when the path reaches the waypoint, s) or `duration` (of the segment to "
+                            "it, s)");
+      continue;
+    }
+    const Scheme mine = has_time ? Scheme::kTime : Scheme::kDuration;
+    if (scheme == Scheme::kUnknown) {
+      scheme = mine;
+      scheme_from = i;
+    } else if (mine != scheme) {
+      ctx.diagnostics.error(item.mark(), item.path(),
+                            fmt::format("gives `{}` but waypoint {} gives `{}`: use one scheme for every waypoint",
+                                        has_time ? "time" : "duration", scheme_from,
+                                        has_time ? "duration" : "time"));
+      continue;
+    }
+    double time = 0.0;
+    if (has_time) {
+      time = v.number("time");
+      if (!(time > previous)) {
+        ctx.diagnostics.error(v.mark("time"), v.path("time"),
+                              fmt::format("times must increase: found {:g} after {:g}", time, previous));
+        continue;
+      }
+    } else {
+      time = previous + v.number("duration");
+    }
+    previous = time;
+    out.push_back({v.vector("position"), time});
+  }
+  if (ctx.diagnostics.size() != errors) return std::nullopt;
+  return out;
+}
+
+}  // namespace
+
+NodeType trajectory_type() {
+  NodeType t;
+  t.name = "trajectory";
+  t.summary = "a reference that moves through waypoints in time (linear or min-jerk segments), then holds or loops";
+  t.role = NodeRole::kSource;
+  t.params = {
+      required(custom_param("waypoints", "list of mappings", "",
+                            "each `{position: [...], time: s}` (reached at that time after the reset) or "
+                            "`{position: [...], duration: s}` (the segment to it takes that long); one scheme for "
+                            "the whole list; times increase, durations are positive")),
+      axis_vector_param("start", "m", "where the path starts at the reset (absent: the tool position at reset)"),
+      with_default(choice_param("interpolation", {"linear", "min_jerk"},
+                                "constant-velocity segments, or quintic rest-to-rest segments (continuous velocity "
+                                "and acceleration)"),
+                   std::string("min_jerk")),
+      with_default(bool_param("loop", "after the last waypoint, run the waypoints again from it (else hold there)"),
+                   false),
+  };
+  t.make = [](const BuildContext& ctx) -> std::unique_ptr<Node> {
+    auto waypoints = read_waypoints(ctx);
+    if (!waypoints) return nullptr;
+    const auto interpolation = ctx.params.choice("interpolation") == "linear" ? Trajectory::Interpolation::kLinear
+                                                                               : Trajectory::Interpolation::kMinJerk;
+    AxisVector start;
+    if (ctx.params.has("start")) start = ctx.params.vector("start");
+    return std::make_unique<Trajectory>(std::move(*waypoints), start, interpolation, ctx.params.boolean("loop"),
+                                        ctx.axes(), ctx.control_period);
+  };
+  return t;
+}
+
+}  // namespace mvdc

@@ -1,0 +1,9 @@
+axes: [x, z]
+nodes:
+  target:
+    type: trajectory
+    waypoints: []
+  impedance:
+    type: impedance
+    reference: target
+    stiffness: 5000

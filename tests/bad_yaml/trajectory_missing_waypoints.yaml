@@ -1,0 +1,9 @@
+axes: [x, z]
+nodes:
+  target:
+    type: trajectory
+    interpolation: linear
+  impedance:
+    type: impedance
+    reference: target
+    stiffness: 5000
