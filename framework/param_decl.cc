@@ -359,7 +359,7 @@ ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& read
   values.reserve(decls.size());
   for (const ParamDecl& decl : decls) {
     if (decl.kind == ParamKind::kCustom) {
-      reader.allow(decl.name);  // known, read by its section's own code
+      reader.allow(decl.name);  // a known key, left for its section's own code (a node type's factory)
       continue;
     }
     ParamValue v;

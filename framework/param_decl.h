@@ -122,8 +122,7 @@ class ParamValues {
 
 /// Reads the declared parameters from `reader` (marking them as known) for a node of `axes`
 /// task axes. Reports wrong types, sizes, bounds and missing required keys to `diagnostics`.
-/// kCustom keys are marked as known and left in `reader` for the caller (e.g. a node type's factory
-/// reads them from BuildContext::config).
+/// kCustom keys are left in `reader` for the caller.
 ParamValues read_params(const std::vector<ParamDecl>& decls, MappingReader& reader, int axes, Diagnostics& diagnostics);
 
 /// Text of a value for listings: "0.5", "[0, 10]", "diag(1, 1)", "[[1, 0], [0, 1]]".

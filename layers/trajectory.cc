@@ -230,8 +230,7 @@ std::optional<std::vector<Trajectory::Waypoint>> read_waypoints(const BuildConte
     } else if (mine != scheme) {
       ctx.diagnostics.error(item.mark(), item.path(),
                             fmt::format("gives `{}` but waypoint {} gives `{}`: use one scheme for every waypoint",
-                                        has_time ? "time" : "duration", scheme_from,
-                                        has_time ? "duration" : "time"));
+                                        has_time ? "time" : "duration", scheme_from, has_time ? "duration" : "time"));
       continue;
     }
     double time = 0.0;
@@ -276,7 +275,7 @@ NodeType trajectory_type() {
     auto waypoints = read_waypoints(ctx);
     if (!waypoints) return nullptr;
     const auto interpolation = ctx.params.choice("interpolation") == "linear" ? Trajectory::Interpolation::kLinear
-                                                                               : Trajectory::Interpolation::kMinJerk;
+                                                                              : Trajectory::Interpolation::kMinJerk;
     AxisVector start;
     if (ctx.params.has("start")) start = ctx.params.vector("start");
     return std::make_unique<Trajectory>(std::move(*waypoints), start, interpolation, ctx.params.boolean("loop"),

@@ -270,7 +270,8 @@ TEST(Trajectory, GoalWithoutPositiveDurationIsIgnored) {
 // follows the min-jerk path exactly; one that starts 1 cm off obeys M e'' + D e' + K e = 0 about
 // the moving path, whatever the path does (relative coordinates).
 std::string layered(const char* initial, const char* integrator) {
-  return graph_with("[x, z]", kMidPath, fmt::format(R"(  vd:
+  return graph_with("[x, z]", kMidPath,
+                    fmt::format(R"(  vd:
     type: virtual_dynamics
     reference: target
     mass: 1
@@ -281,7 +282,7 @@ std::string layered(const char* initial, const char* integrator) {
     virtual_forces:
       - type: delayed_external_force
 )",
-                                                    integrator, initial));
+                                integrator, initial));
 }
 
 TEST(Trajectory, VirtualLayerFollowsAMinJerkPathExactlyInFreeSpace) {
