@@ -49,7 +49,7 @@ TEST(Registry, DuplicateNodeTypeThrows) {
   } catch (const DuplicateTypeError& e) {
     EXPECT_STREQ(e.what(), "node type 'virtual_dynamics' is already registered (by built-in)");
   }
-  EXPECT_EQ(r.node_types().size(), 3u);
+  EXPECT_EQ(r.node_types().size(), 4u);
 }
 
 TEST(Registry, DuplicateVirtualForceTypeNamesTheFirstOrigin) {
