@@ -28,3 +28,8 @@ add_dependencies(runner_input_events_tests mvdc_test_goal_source_plugin)
 # Task frames with Bullet: graphs/tasks/inclined.yaml's claims, its task and world trace columns, the flat-plane twin.
 mvdc_add_test(runner_inclined_test SOURCES inclined_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_inclined_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/inclined.yaml)
+
+# Moving references in the closed loop: task inertia of the simulated arms, tracking metrics,
+# graphs/tasks/track_in_air.yaml (docs/tasks.md).
+mvdc_add_test(runner_tracking_tests SOURCES tracking_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_track_in_air_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/track_in_air.yaml)
