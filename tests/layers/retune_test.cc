@@ -117,13 +117,14 @@ nodes:
     stiffness: [[5000, 100], [100, 5000]]
     damping: 100
 )");
-  EXPECT_TRUE(graph->inputs().empty());
+  ASSERT_EQ(graph->inputs().size(), 1u);  // the target's position only
+  EXPECT_EQ(graph->inputs()[0].name, "target.position");
   Controller c(graph, 2);
   try {
     (void)c.input_id("vd.stiffness");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "the graph has no input 'vd.stiffness' (its inputs: none)");
+    EXPECT_STREQ(e.what(), "the graph has no input 'vd.stiffness' (its inputs: target.position)");
   }
 }
 
