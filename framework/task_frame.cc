@@ -72,9 +72,9 @@ TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>
   if (by_axis) {
     if (!values.given("rotation_axis") || !values.given("rotation_angle")) {
       const char* missing = values.given("rotation_axis") ? "rotation_angle" : "rotation_axis";
-      diagnostics.error(node.mark(), node.path(),
-                        fmt::format("missing required key '{}' (rotation_axis and rotation_angle go together)",
-                                    missing));
+      diagnostics.error(
+          node.mark(), node.path(),
+          fmt::format("missing required key '{}' (rotation_axis and rotation_angle go together)", missing));
       return frame;
     }
     const AxisVector& axis = values.vector("rotation_axis");
@@ -93,8 +93,8 @@ TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>
          Eigen::AngleAxisd(rpy[1] * kDegree, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(rpy[0] * kDegree, Eigen::Vector3d::UnitX()))
             .toRotationMatrix();
-    frame.description = fmt::format("rpy [{}, {}, {}] deg", number_text(rpy[0]), number_text(rpy[1]),
-                                    number_text(rpy[2]));
+    frame.description =
+        fmt::format("rpy [{}, {}, {}] deg", number_text(rpy[0]), number_text(rpy[1]), number_text(rpy[2]));
   }
   // the graph's axes as indices into x, y, z, rx, ry, rz
   const auto& known = task_frame_axis_names();
@@ -121,8 +121,8 @@ TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>
         diagnostics.error(node.mark(), node.path(),
                           fmt::format("the rotation ({}) mixes axis '{}', which is not an axis of the graph, into "
                                       "its axes [{}]; {}",
-                                      frame.description, known[static_cast<std::size_t>(world)],
-                                      join_names(axis_names), allowed_rotation(index, axis_names)));
+                                      frame.description, known[static_cast<std::size_t>(world)], join_names(axis_names),
+                                      allowed_rotation(index, axis_names)));
         return frame;
       }
     }

@@ -20,9 +20,9 @@
 namespace mvdc {
 
 struct TaskFrame {
-  bool rotated = false;                                 ///< false: the task axes are the world axes
+  bool rotated = false;                                    ///< false: the task axes are the world axes
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< R, task frame in world
-  AxisMatrix on_axes;  ///< S: R on the graph's axes, graph order (v_world = S v_task); empty when not rotated
+  AxisMatrix on_axes;       ///< S: R on the graph's axes, graph order (v_world = S v_task); empty when not rotated
   std::string description;  ///< as given, for listings: "20 deg about [0, 1, 0]"
   SourceMark mark;
 
@@ -40,7 +40,6 @@ const std::vector<std::string>& task_frame_axis_names();
 /// Reads `task_frame:` (framework/graph_keys.cc, task_frame_keys) for a graph on `axis_names`.
 /// Reports wrong shapes, a zero axis, non-finite values, axis names a frame cannot rotate, and a
 /// rotation that mixes an axis outside the graph's into them; returns a frame without rotation then.
-TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>& axis_names,
-                          Diagnostics& diagnostics);
+TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>& axis_names, Diagnostics& diagnostics);
 
 }  // namespace mvdc

@@ -36,7 +36,8 @@ std::string mvdfc_graph(const std::string& axes, const std::string& target, cons
   yaml += R"(nodes:
   target:
     type: target
-    position: )" + target + R"(
+    position: )" +
+          target + R"(
   force_control:
     type: virtual_dynamics
     reference: target
@@ -45,8 +46,10 @@ std::string mvdfc_graph(const std::string& axes, const std::string& target, cons
     damping_ratio: 3
     virtual_forces:
       - type: force_error_integral
-        gain: )" + gain + R"(
-        desired_force: )" + desired + R"(
+        gain: )" +
+          gain + R"(
+        desired_force: )" +
+          desired + R"(
         enable_above: 1
         disable_below: 0.5
   admittance:
@@ -116,8 +119,7 @@ PointMassRun run_point_mass(const std::shared_ptr<const Graph>& graph, const Eig
     run.torque.push_back(Eigen::VectorXd(out.torque));
     std::vector<Eigen::VectorXd> motions;
     for (std::size_t i = 0; i < graph->nodes().size(); ++i) {
-      if (graph->nodes()[i].role != NodeRole::kCommand)
-        motions.emplace_back(controller.motion(static_cast<int>(i)).x);
+      if (graph->nodes()[i].role != NodeRole::kCommand) motions.emplace_back(controller.motion(static_cast<int>(i)).x);
     }
     run.nodes.push_back(motions);
     run.peak_force = std::max(run.peak_force, f_ext.norm());
@@ -144,7 +146,8 @@ Difference compare(const PointMassRun& world, const PointMassRun& rotated, const
     for (std::size_t i = 0; i < world.nodes[k].size(); ++i)
       d.nodes = std::max(d.nodes, (rotated.nodes[k][i] - world.nodes[k][i]).cwiseAbs().maxCoeff());
     d.force = std::max(
-        d.force, (rotation.transpose() * rotated.task_force_world[k] - world.task_force_world[k]).cwiseAbs().maxCoeff());
+        d.force,
+        (rotation.transpose() * rotated.task_force_world[k] - world.task_force_world[k]).cwiseAbs().maxCoeff());
     d.torque = std::max(d.torque, (rotated.torque[k] - rotation * world.torque[k]).cwiseAbs().maxCoeff());
   }
   return d;
@@ -168,7 +171,7 @@ TEST(TaskFrame, RotatedSetupGivesTheSameTaskFrameMotionIn3D) {
   const Eigen::VectorXd start = Eigen::Vector3d(0.12, 0.18, 0.05);
   const PointMassRun world = run_point_mass(world_graph, Eigen::MatrixXd::Identity(3, 3), start, 3000);
   const PointMassRun rotated = run_point_mass(frame_graph, r, start, 3000);
-  EXPECT_GT(world.peak_force, 10.0);                  // it pressed
+  EXPECT_GT(world.peak_force, 10.0);                 // it pressed
   EXPECT_NEAR(world.final_normal_force, 10.0, 0.1);  // and holds 10 N (9.98 N at 3 s)
   EXPECT_NEAR(rotated.final_normal_force, 10.0, 0.1);
   const Difference d = compare(world, rotated, r);
@@ -185,8 +188,8 @@ TEST(TaskFrame, RotatedSetupGivesTheSameTaskFrameMotionIn3D) {
 TEST(TaskFrame, RotatedSetupGivesTheSameTaskFrameMotionInThePlane) {
   const std::string target = "[0.1, -0.005]", gain = "[0, 20]", desired = "[0, 10]";
   auto world_graph = test::graph_from(mvdfc_graph("[x, z]", target, gain, desired, ""));
-  auto frame_graph = test::graph_from(
-      mvdfc_graph("[x, z]", target, gain, desired, "{rotation_axis: [0, 1, 0], rotation_angle: 20}"));
+  auto frame_graph =
+      test::graph_from(mvdfc_graph("[x, z]", target, gain, desired, "{rotation_axis: [0, 1, 0], rotation_angle: 20}"));
   // about y by 20 deg: task x = (cos, -sin), task z = (sin, cos) in world (x, z)
   const double c = std::cos(20 * kDegree), s = std::sin(20 * kDegree);
   Eigen::MatrixXd r(2, 2);
@@ -263,8 +266,8 @@ TEST(TaskFrame, RobotStateAndSensedForceAreRotatedInAndTheCommandOut) {
 }
 
 TEST(TaskFrame, GraphListingShowsTheFrame) {
-  auto graph = test::graph_from(mvdfc_graph("[x, z]", "[0.1, -0.005]", "[0, 20]", "[0, 10]",
-                                            "{rotation_axis: [0, 1, 0], rotation_angle: 20}"));
+  auto graph = test::graph_from(
+      mvdfc_graph("[x, z]", "[0.1, -0.005]", "[0, 20]", "[0, 10]", "{rotation_axis: [0, 1, 0], rotation_angle: 20}"));
   const std::string text = graph_to_text(*graph);
   EXPECT_NE(text.find("task_frame: 20 deg about [0, 1, 0]; task axes in world coordinates (columns): "
                       "[[0.939693, 0.34202], [-0.34202, 0.939693]]\n"),

@@ -83,10 +83,10 @@ TEST(Inclined, TraceHasTaskFrameColumnsAndTheWorldsBeside) {
   ASSERT_FALSE(fwz.empty());
   double worst_position = 0.0, worst_force = 0.0;
   for (std::size_t k = 0; k < ex.size(); ++k) {
-    worst_position = std::max({worst_position, std::abs(c * ex[k] + s * ez[k] - wx[k]),
-                               std::abs(-s * ex[k] + c * ez[k] - wz[k])});
-    worst_force = std::max({worst_force, std::abs(c * fx[k] + s * fz[k] - fwx[k]),
-                            std::abs(-s * fx[k] + c * fz[k] - fwz[k])});
+    worst_position =
+        std::max({worst_position, std::abs(c * ex[k] + s * ez[k] - wx[k]), std::abs(-s * ex[k] + c * ez[k] - wz[k])});
+    worst_force =
+        std::max({worst_force, std::abs(c * fx[k] + s * fz[k] - fwx[k]), std::abs(-s * fx[k] + c * fz[k] - fwz[k])});
   }
   EXPECT_LT(worst_position, 1e-12);
   EXPECT_LT(worst_force, 1e-9);
