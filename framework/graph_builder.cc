@@ -122,6 +122,9 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
       }
     }
     force.params = read_params(force.type->params, reader, axes, diagnostics);
+    // custom keys: the type's factory reads them from its BuildContext::config
+    for (const ParamDecl& p : force.type->params)
+      if (p.kind == ParamKind::kCustom) reader.allow(p.name);
     reader.finish();
     force.clean = diagnostics.size() == errors_at_start;
     draft.forces.push_back(std::move(force));

@@ -1,13 +1,30 @@
 // `force_error_integral`: the integrated force error of the paper's 3rd layer (eq 3), per axis:
 //
-//   F_i = integral of k_i (F_sensed,i - F_d,i) dt     while the axis is active
+//   F_i = integral of k_i (F_sensed,i - F_d,i(t)) dt     while the axis is active
 //
-// Contact measure c_i = s_i F_sensed,i with s_i = sign(F_d,i) (+1 where F_d,i = 0). An axis
-// switches on when c_i rises above `enable_above`; while on, when c_i falls below
-// `disable_below` (contact loss) its integral resets to 0 and it switches off — the paper's remedy
-// for the acceleration after contact loss (`reset_on_contact_loss: false` keeps integrating).
-// `clamp` bounds |F_i| against wind-up. State per axis: integral (N), active (0/1).
+// Contact measure c_i = s_i F_sensed,i with s_i = sign(F_d,i(t)) of the desired force in force now
+// (+1 where it is 0). An axis switches on when c_i rises above `enable_above`; while on, when c_i
+// falls below `disable_below` (contact loss) its integral resets to 0 and it switches off — the
+// paper's remedy for the acceleration after contact loss (`reset_on_contact_loss: false` keeps
+// integrating). `clamp` bounds |F_i| against wind-up.
+//
+// The desired force F_d(t) follows a profile (docs/tasks.md, "Force profiles"):
+//   constant   `desired_force`;
+//   ramp       `desired_force_ramp: T`: from the sensed force at each switch-on of the axis to
+//              `desired_force`, linearly over round(T / period) periods (bumpless: the force
+//              error starts at 0);
+//   schedule   `desired_force_schedule: [[t, F...], ...]`: piecewise linear in the time since
+//              reset (s), the first row held before its time, the last after; its last row is
+//              `desired_force`.
+// The inputs `desired_force` (replaces the profile from then on) and `gain` (k_i) set both at run
+// time. `desired_force` is the force regulated (regulation(): the metrics, the analysis).
+//
+// State per axis: integral (N), active (0/1), desired (N, the F_d used in the last period), gain
+// (1/s), override value (N), ramp start (N), periods since switch-on; then the override flag and
+// the periods since reset. Observables: integral.AXIS, active.AXIS, desired.AXIS.
 #pragma once
+
+#include <vector>
 
 #include "framework/registry.h"
 
@@ -17,30 +34,44 @@ class ForceErrorIntegral final : public VirtualForce {
  public:
   struct Params {
     AxisVector gain;             ///< k_i, 1/s
-    AxisVector desired_force;    ///< F_d, N
+    AxisVector desired_force;    ///< F_d, N: the constant, the ramp's end, the schedule's last row
     double enable_above = 1.0;   ///< N
     double disable_below = 0.5;  ///< N
     bool reset_on_contact_loss = true;
     bool has_clamp = false;
-    AxisVector clamp;  ///< N
+    AxisVector clamp;                         ///< N
+    double ramp_time = 0.0;                   ///< s; 0: no ramp
+    double period = 0.001;                    ///< control period, s (the profile's clock)
+    std::vector<double> schedule_times;       ///< s, increasing; empty: no schedule
+    std::vector<AxisVector> schedule_forces;  ///< N, one per time
   };
-  ForceErrorIntegral(Params params, std::vector<std::string> axis_names)
-      : p_(std::move(params)), axis_names_(std::move(axis_names)) {}
+  ForceErrorIntegral(Params params, std::vector<std::string> axis_names);
 
-  std::size_t state_size() const override { return 2 * axis_names_.size(); }
+  std::size_t state_size() const override { return 7 * axis_names_.size() + 2; }
+  void reset(std::span<double> state) const override;
   std::vector<std::string> observable_names() const override;
   void observe(std::span<const double> state, std::span<double> out) const override;
   std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
   std::optional<ForceRegulation> regulation() const override {
     return ForceRegulation{p_.desired_force, "desired_force"};
   }
+  std::vector<InputDecl> inputs() const override;
+  void read_input(int index, std::span<const double> state, std::span<double> out) const override;
+  void write_input(int index, std::span<const double> values, std::span<double> state) const override;
+
+  /// The schedule's F_d on axis `a` at time `t` (s since reset); requires a schedule.
+  double scheduled(int a, double t) const;
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;
 
  private:
+  /// F_d on axis `a` for the coming period, from the state.
+  double desired_now(std::size_t a, std::span<const double> state) const;
+
   Params p_;
   std::vector<std::string> axis_names_;
+  long ramp_periods_ = 0;  ///< round(ramp_time / period), at least 1 with a ramp; 0 without
 };
 
 VirtualForceType force_error_integral_type();

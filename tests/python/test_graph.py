@@ -29,7 +29,9 @@ def test_graph_structure():
     assert graph.observable_names == ["force_control.force_error_integral.integral.x",
                                       "force_control.force_error_integral.integral.z",
                                       "force_control.force_error_integral.active.x",
-                                      "force_control.force_error_integral.active.z"]
+                                      "force_control.force_error_integral.active.z",
+                                      "force_control.force_error_integral.desired.x",
+                                      "force_control.force_error_integral.desired.z"]
     admittance = graph.nodes[2]
     np.testing.assert_array_equal(admittance["params"]["stiffness"], 500 * np.eye(2))
     np.testing.assert_array_equal(admittance["params"]["damping_ratio"], [3, 3])

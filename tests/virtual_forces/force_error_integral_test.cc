@@ -83,7 +83,8 @@ TEST(ForceErrorIntegral, ObservableNames) {
   auto graph = graph_from(graph_with(kPaperKeys));
   const std::vector<std::string> expected = {
       "force_control.force_error_integral.integral.x", "force_control.force_error_integral.integral.z",
-      "force_control.force_error_integral.active.x", "force_control.force_error_integral.active.z"};
+      "force_control.force_error_integral.active.x",   "force_control.force_error_integral.active.z",
+      "force_control.force_error_integral.desired.x",  "force_control.force_error_integral.desired.z"};
   EXPECT_EQ(graph->observable_names(), expected);
 }
 
