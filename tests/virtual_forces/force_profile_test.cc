@@ -86,7 +86,8 @@ std::vector<double> read_input(const Controller& c, int index) {
 double integral_of(const Steps& r, int last, double k, double sensed) {
   double sum = 0.0;
   for (int i = 0; i <= last; ++i) {
-    if (r.active[static_cast<std::size_t>(i)] != 0.0) sum += k * (sensed - r.desired[static_cast<std::size_t>(i)]) * kPeriod;
+    if (r.active[static_cast<std::size_t>(i)] != 0.0)
+      sum += k * (sensed - r.desired[static_cast<std::size_t>(i)]) * kPeriod;
   }
   return sum;
 }
@@ -216,7 +217,8 @@ TEST(ForceProfile, GainInput) {
   EXPECT_EQ(r.integral[9], r.integral[2]) << "k = 0 from the ramp's end";
   c.reset(fake_robot(vec({0, 0})));
   EXPECT_EQ(read_input(c, 1), (std::vector<double>{0.0, 20.0}));
-  EXPECT_EQ(c.graph().inputs().size(), 2u);
+  EXPECT_GE(c.graph().find_input("force_control.force_error_integral.desired_force"), 0);
+  EXPECT_GE(c.graph().find_input("force_control.force_error_integral.gain"), 0);
 }
 
 // The switching uses the sign of the desired force in force now: at 0 the sign is +1 (the axis
@@ -252,8 +254,9 @@ TEST(ForceProfile, BadKeysAreLocatedErrors) {
   const std::string base = "        gain: [0, 20]\n        desired_force: [0, 20]\n";
   const std::string at = "<test>:16:";
   const std::string path = "nodes.force_control.virtual_forces[0].desired_force_schedule";
-  EXPECT_EQ(error_of(base + "        desired_force_schedule: []"),
-            at + "33: error: " + path + ": expected a non-empty list of rows [t, F_x, F_z] (s, N), found an empty list");
+  EXPECT_EQ(
+      error_of(base + "        desired_force_schedule: []"),
+      at + "33: error: " + path + ": expected a non-empty list of rows [t, F_x, F_z] (s, N), found an empty list");
   EXPECT_EQ(error_of(base + "        desired_force_schedule: 3"),
             at + "33: error: " + path + ": expected a non-empty list of rows [t, F_x, F_z] (s, N), found '3'");
   EXPECT_EQ(error_of(base + "        desired_force_schedule: [[0, 0, 10], [1, 20]]"),
@@ -271,10 +274,12 @@ TEST(ForceProfile, BadKeysAreLocatedErrors) {
                  "desired_force_schedule are exclusive (a schedule ramps between its rows)");
   EXPECT_EQ(error_of(base + "        desired_force_ramp: 0"),
             at + "29: error: nodes.force_control.virtual_forces[0].desired_force_ramp: must be positive, found 0");
-  EXPECT_EQ(error_of(base + "        desired_force_schedul: [[0, 0, 20]]"),
-            at + "9: error: nodes.force_control.virtual_forces[0].desired_force_schedul: unknown key "
-                 "'desired_force_schedul' (did you mean 'desired_force_schedule'?); valid keys: clamp, desired_force, desired_force_ramp, "
-                 "desired_force_schedule, disable_below, enable_above, gain, name, reset_on_contact_loss, type");
+  EXPECT_EQ(
+      error_of(base + "        desired_force_schedul: [[0, 0, 20]]"),
+      at +
+          "9: error: nodes.force_control.virtual_forces[0].desired_force_schedul: unknown key "
+          "'desired_force_schedul' (did you mean 'desired_force_schedule'?); valid keys: clamp, desired_force, desired_force_ramp, "
+          "desired_force_schedule, disable_below, enable_above, gain, name, reset_on_contact_loss, type");
 }
 
 }  // namespace
