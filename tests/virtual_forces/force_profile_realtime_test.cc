@@ -31,7 +31,8 @@ nodes:
     virtual_forces:
       - type: force_error_integral
         gain: [0, 20]
-)" + profile + R"(
+)" + profile +
+         R"(
   impedance:
     type: impedance
     reference: force_control
