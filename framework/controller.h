@@ -34,9 +34,11 @@ class Controller {
 
   /// One control step of `dt` seconds (a positive multiple of the graph's control period; a
   /// missed cycle of 2 ms at 1 kHz advances the virtual objects twice with the same inputs).
-  /// Stages: check inputs -> the run-time inputs due (set_input) -> every virtual force into its
-  /// own buffer -> nodes advance in evaluation order -> command nodes -> output. Non-finite values are caught between stages
-  /// and reported in ControlOutput::faults.
+  /// Stages: check inputs -> robot state and force into the task frame (a graph with a
+  /// task_frame:) -> the run-time inputs due (set_input) -> every virtual force into its own
+  /// buffer -> nodes advance in evaluation order -> command nodes -> output (task force back to
+  /// the world). Non-finite values are caught between stages and reported in
+  /// ControlOutput::faults.
   const ControlOutput& step(const RobotState& robot, const SensorSignals& sensors, double dt);
 
   /// The id of the run-time input `name` ("NODE.INPUT" or "NODE.FORCE.INPUT", Graph::inputs()).

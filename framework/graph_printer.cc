@@ -91,6 +91,7 @@ std::string graph_to_text(const Graph& graph) {
     for (const GraphForce& f : n.forces) {
       out += fmt::format("     virtual force {} ({})\n", f.label, f.type);
       append_params(out, f.params, "       ");
+      for (const auto& [key, value] : f.impl->derived_values()) out += fmt::format("       {}: {}\n", key, value);
       out +=
           fmt::format("       capabilities: {}\n", force_capabilities(*f.impl, n.axis_names, graph.control_period()));
     }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/graph_input.h"
@@ -54,6 +55,9 @@ class VirtualForce {
   virtual std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint&) const { return std::nullopt; }
   /// The force it regulates, for the metrics and the scenario checks. Default: none.
   virtual std::optional<ForceRegulation> regulation() const { return std::nullopt; }
+  /// Values read at build time that are not declared parameters, for `mvdc graph` (e.g.
+  /// {"desired_force_schedule", "[[0, 0, 10], [2, 0, 20]] s, N"}). Default: none.
+  virtual std::vector<std::pair<std::string, std::string>> derived_values() const { return {}; }
 
   // Capability: run-time inputs (framework/graph_input.h). Default: none.
   /// The force's inputs, fixed at build time.

@@ -99,6 +99,18 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
   state[kBlocks * n + 1] += 1.0;
 }
 
+std::vector<std::pair<std::string, std::string>> ForceErrorIntegral::derived_values() const {
+  if (p_.schedule_times.empty()) return {};
+  std::string rows;
+  for (std::size_t k = 0; k < p_.schedule_times.size(); ++k) {
+    std::string row = fmt::format("{:g}", p_.schedule_times[k]);
+    for (Eigen::Index a = 0; a < p_.schedule_forces[k].size(); ++a)
+      row += fmt::format(", {:g}", p_.schedule_forces[k][a]);
+    rows += (k == 0 ? "[" : ", [") + row + "]";
+  }
+  return {{"desired_force_schedule", "[" + rows + "] s, N"}};
+}
+
 std::vector<InputDecl> ForceErrorIntegral::inputs() const {
   const int n = static_cast<int>(axis_names_.size());
   return {

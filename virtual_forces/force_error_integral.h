@@ -55,6 +55,7 @@ class ForceErrorIntegral final : public VirtualForce {
   std::optional<ForceRegulation> regulation() const override {
     return ForceRegulation{p_.desired_force, "desired_force"};
   }
+  std::vector<std::pair<std::string, std::string>> derived_values() const override;
   std::vector<InputDecl> inputs() const override;
   void read_input(int index, std::span<const double> state, std::span<double> out) const override;
   void write_input(int index, std::span<const double> values, std::span<double> state) const override;

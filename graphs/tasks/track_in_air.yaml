@@ -5,6 +5,8 @@
 # relative coordinates every virtual layer follows it exactly in free space) and the impedance
 # tracks it. The force integral never switches on (no contact force rises above 1 N).
 # `tracking_error_max` is the largest distance from the tool to `target` over the run.
+#   plain        the paper's impedance
+#   feedforward  the impedance adds the acceleration feed-forward Lambda ddx_ref
 description: track a min-jerk path in mid-air with the MVDFC chain (planar arm, paper parameters)
 duration: 2.0                    # s
 physics_substeps: 1
@@ -73,9 +75,10 @@ expect:
   - max(abs(target.z + 0.4), t=1.1..2) < 1e-12
   - max(abs(ee.x - 0.7), t=1.5..2) < 1e-9             # and the tool settles on it (1e-14)
   - max(abs(ee.z + 0.4), t=1.5..2) < 1e-9
-# Part D's acceleration feed-forward (F += Lambda ddx_ref, from RobotState::task_inertia) goes here
-# once the impedance has the key:
-# cases:
-#   plain: {}
-#   feedforward:
-#     controller.nodes.impedance.acceleration_feedforward: true
+cases:
+  plain: {}                                            # the impedance as in the paper
+  feedforward:                                         # + Lambda ddx_ref (RobotState::task_inertia)
+    controller.nodes.impedance.acceleration_feedforward: true
+    expect:
+      - tracking_error_max < 0.00045                   # 0.386 mm (plain: 0.508 mm)
+      - tracking_error_rms < 0.0002                    # 0.173 mm (plain: 0.221 mm)

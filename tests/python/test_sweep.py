@@ -27,7 +27,8 @@ def test_rows_equal_the_cli_summary(cli, tmp_path):
         for name, text in want.items():
             if name in ("run", "case", PATH, "duration"):
                 continue
-            assert (math.isnan(row[name]) and text == "") or row[name] == float(text), name
+            # summary.csv writes 9 significant digits ({:.9g}); the row carries the full double
+            assert (math.isnan(row[name]) and text == "") or row[name] == pytest.approx(float(text), rel=1e-8), name
 
 
 def test_out_writes_the_summary_csv(cli, tmp_path):

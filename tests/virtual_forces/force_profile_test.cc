@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "framework/graph_printer.h"
 #include "tests/support/controller_fixtures.h"
 #include "virtual_forces/force_error_integral.h"
 
@@ -239,6 +240,15 @@ TEST(ForceProfile, ProfileThroughZeroSwitchesTheAxisOffCleanly) {
     EXPECT_EQ(r.active[k], 0.0);
     EXPECT_EQ(r.integral[k], 0.0);
   }
+}
+
+TEST(ForceProfile, GraphPrintsTheSchedule) {
+  const std::string text = graph_to_text(*graph_from(graph_with(kSchedule)));
+  EXPECT_NE(text.find("       desired_force_schedule: [[0.25, 0, 2], [0.5, 0, 10], [1, 0, 20]] s, N\n"),
+            std::string::npos)
+      << text;
+  const std::string plain = graph_to_text(*graph_from(graph_with("        gain: 1\n        desired_force: 10")));
+  EXPECT_EQ(plain.find("desired_force_schedule"), std::string::npos) << plain;
 }
 
 std::string error_of(const std::string& keys) {
