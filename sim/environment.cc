@@ -19,6 +19,13 @@ void check_contact(const ContactParams& c) {
   if (!(c.damping >= 0.0) || !std::isfinite(c.damping)) {
     throw std::invalid_argument("Environment: contact damping must be >= 0 N*s/m, got " + std::to_string(c.damping));
   }
+  if (!(c.friction >= 0.0) || !std::isfinite(c.friction)) {
+    throw std::invalid_argument("Environment: friction must be >= 0, got " + std::to_string(c.friction));
+  }
+  if (!std::isfinite(c.static_friction) || (c.static_friction >= 0.0 && c.static_friction < c.friction)) {
+    throw std::invalid_argument("Environment: static friction must be >= friction (" + std::to_string(c.friction) +
+                                "), got " + std::to_string(c.static_friction));
+  }
 }
 
 btTransform make_pose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {

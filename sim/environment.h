@@ -29,6 +29,9 @@ namespace mvdc::sim {
 struct ContactParams {
   double stiffness = 5.0e4;  ///< K, N/m (> 0)
   double damping = 0.0;      ///< D, N*s/m (>= 0)
+  double friction = 0.0;     ///< Coulomb coefficient while sliding, mu_k (>= 0; 0: frictionless)
+  /// Coulomb coefficient while sticking, mu_s (>= friction); < 0: the same as `friction`.
+  double static_friction = -1.0;
 };
 
 class Environment final : public StepParticipant {
@@ -61,6 +64,8 @@ class Environment final : public StepParticipant {
   /// Of the LAST physics step (computed from the penetration at its start):
   /// total force of the environment ON the tool, N, world frame;
   const Eigen::Vector3d& contact_force() const { return force_; }
+  /// its part tangential to the contact surfaces (Coulomb friction), N, world (0 when frictionless);
+  const Eigen::Vector3d& friction_force() const { return friction_force_; }
   /// deepest tool-point penetration over all objects, m (0 without contact);
   double penetration() const { return penetration_; }
   bool in_contact() const { return in_contact_; }
@@ -95,6 +100,7 @@ class Environment final : public StepParticipant {
   RobotModel& robot_;
   std::vector<Object> objects_;
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d friction_force_ = Eigen::Vector3d::Zero();
   double penetration_ = 0.0;
   bool in_contact_ = false;
   // What this stepSimulation call has already added to the tool link (forces persist across the

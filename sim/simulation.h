@@ -62,6 +62,8 @@ class Simulation {
   /// True contact force of the environment ON the tool during the last physics step: task axes / world.
   const AxisVector& true_force() const { return true_force_; }
   const Eigen::Vector3d& true_force_world() const { return true_force_world_; }
+  /// The tangential (friction) part of true_force_world(), N, world.
+  const Eigen::Vector3d& true_friction_force_world() const { return environment_->friction_force(); }
 
   double time() const { return static_cast<double>(steps_) * config_.control_dt; }  ///< s
   long steps() const { return steps_; }                                             ///< control periods advanced
