@@ -13,44 +13,10 @@ namespace mvdc {
 namespace {
 
 using test::bitwise_equal;
-using test::fake_robot;
 using test::graph_from;
 using test::vec;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-const char* kMvdfc = R"(
-axes: [x, z]
-control_period: 0.001
-nodes:
-  target:
-    type: target
-    position: [0.5, -0.505]
-  force_control:
-    type: virtual_dynamics
-    reference: target
-    stiffness: 500
-    damping_ratio: 3
-    virtual_forces:
-      - type: force_error_integral
-        gain: [0, 20]
-        desired_force: [0, 10]
-  admittance:
-    type: virtual_dynamics
-    reference: force_control
-    stiffness: 500
-    damping_ratio: 3
-    virtual_forces:
-      - type: delayed_external_force
-        dead_time: 0.01
-  impedance:
-    type: impedance
-    reference: admittance
-    stiffness: 5000
-    damping_ratio: 1
-)";
-
-RobotState start_robot() { return fake_robot(vec({0.5, -0.45})); }
 
 // Everything a step leaves behind, to compare two runs bit for bit.
 struct Snapshot {
@@ -85,8 +51,8 @@ void warm_up(Controller& c, const RobotState& robot) {
 }
 
 TEST(Controller, DtNotAMultipleOfThePeriodHoldsTheVirtualObjects) {
-  Controller c(graph_from(kMvdfc), 2);
-  RobotState robot = start_robot();
+  Controller c(graph_from(test::kMvdfcGraph), 2);
+  RobotState robot = test::mvdfc_start_robot();
   c.reset(robot);
   warm_up(c, robot);
   for (double dt : {0.0015, 0.0, -0.001, 0.0004, kNaN, std::numeric_limits<double>::infinity()}) {
@@ -110,8 +76,8 @@ TEST(Controller, DtNotAMultipleOfThePeriodHoldsTheVirtualObjects) {
 }
 
 TEST(Controller, NonFiniteForceHoldsTheVirtualObjectsWithFiniteTorque) {
-  Controller c(graph_from(kMvdfc), 2);
-  RobotState robot = start_robot();
+  Controller c(graph_from(test::kMvdfcGraph), 2);
+  RobotState robot = test::mvdfc_start_robot();
   c.reset(robot);
   warm_up(c, robot);
   for (const AxisVector& bad :
@@ -133,8 +99,8 @@ TEST(Controller, NonFiniteForceHoldsTheVirtualObjectsWithFiniteTorque) {
 }
 
 TEST(Controller, WrongRobotSizesGiveZeroTorque) {
-  Controller c(graph_from(kMvdfc), 2);
-  const RobotState good = start_robot();
+  Controller c(graph_from(test::kMvdfcGraph), 2);
+  const RobotState good = test::mvdfc_start_robot();
   c.reset(good);
   warm_up(c, good);
   const SensorSignals sensors = test::sensors_with_force(vec({0, 5}));
@@ -155,16 +121,16 @@ TEST(Controller, WrongRobotSizesGiveZeroTorque) {
     EXPECT_EQ(c.state().pool, pool_before) << "case " << i;
   }
   EXPECT_THROW(c.reset(bad[0]), std::invalid_argument);
-  EXPECT_THROW(Controller(graph_from(kMvdfc), 0), std::invalid_argument);
-  EXPECT_THROW(Controller(graph_from(kMvdfc), kMaxJoints + 1), std::invalid_argument);
+  EXPECT_THROW(Controller(graph_from(test::kMvdfcGraph), 0), std::invalid_argument);
+  EXPECT_THROW(Controller(graph_from(test::kMvdfcGraph), kMaxJoints + 1), std::invalid_argument);
   EXPECT_THROW(Controller(nullptr, 2), std::invalid_argument);
 }
 
 // A missed cycle: dt = 2 periods advances twice with the same inputs, bitwise equal to two 1-period
 // steps; also 3 periods.
 TEST(Controller, MultiplePeriodsAdvanceThatManyTimes) {
-  Controller once(graph_from(kMvdfc), 2), twice(graph_from(kMvdfc), 2);
-  const RobotState robot = start_robot();
+  Controller once(graph_from(test::kMvdfcGraph), 2), twice(graph_from(test::kMvdfcGraph), 2);
+  const RobotState robot = test::mvdfc_start_robot();
   once.reset(robot);
   twice.reset(robot);
   warm_up(once, robot);
@@ -190,9 +156,9 @@ std::vector<SensorSignals> input_sequence() {
 }
 
 TEST(Controller, TwoControllersOnTheSameInputsAreBitwiseIdentical) {
-  auto graph = graph_from(kMvdfc);
-  Controller a(graph, 2), b(graph_from(kMvdfc), 2);  // same graph object and an independent build
-  RobotState robot = start_robot();
+  auto graph = graph_from(test::kMvdfcGraph);
+  Controller a(graph, 2), b(graph_from(test::kMvdfcGraph), 2);  // same graph object and an independent build
+  RobotState robot = test::mvdfc_start_robot();
   a.reset(robot);
   b.reset(robot);
   const auto in = input_sequence();
@@ -210,11 +176,11 @@ TEST(Controller, TwoControllersOnTheSameInputsAreBitwiseIdentical) {
 }
 
 TEST(Controller, ResetAndRerunReproducesItself) {
-  Controller c(graph_from(kMvdfc), 2);
+  Controller c(graph_from(test::kMvdfcGraph), 2);
   const auto in = input_sequence();
   std::vector<Snapshot> first;
   for (int run = 0; run < 2; ++run) {
-    RobotState robot = start_robot();
+    RobotState robot = test::mvdfc_start_robot();
     c.reset(robot);
     for (std::size_t k = 0; k < in.size(); ++k) {
       robot.x = vec({0.5, -0.45 - 0.00003 * static_cast<double>(k)});
@@ -226,8 +192,8 @@ TEST(Controller, ResetAndRerunReproducesItself) {
 }
 
 TEST(Controller, ResetPutsEveryVirtualObjectAtTheToolAtRest) {
-  Controller c(graph_from(kMvdfc), 2);
-  const RobotState robot = start_robot();
+  Controller c(graph_from(test::kMvdfcGraph), 2);
+  const RobotState robot = test::mvdfc_start_robot();
   c.reset(robot);
   for (int i = 1; i <= 2; ++i) {
     EXPECT_EQ(c.motion(i).x[0], 0.5);
@@ -242,8 +208,8 @@ TEST(Controller, ResetPutsEveryVirtualObjectAtTheToolAtRest) {
 // tool at the last reset, at rest, and step() never updates it; its reference's motion is the
 // last virtual object's.
 TEST(Controller, CommandNodeMotionIsTheToolAtReset) {
-  Controller c(graph_from(kMvdfc), 2);
-  RobotState robot = start_robot();
+  Controller c(graph_from(test::kMvdfcGraph), 2);
+  RobotState robot = test::mvdfc_start_robot();
   c.reset(robot);
   robot.x = vec({0.52, -0.47});  // the tool moves; the command node's motion does not
   warm_up(c, robot);

@@ -15,45 +15,13 @@
 namespace mvdc {
 namespace {
 
-using test::fake_robot;
 using test::graph_from;
 using test::sensors_with_force;
 using test::vec;
 
-const char* kMvdfc = R"(
-axes: [x, z]
-control_period: 0.001
-nodes:
-  target:
-    type: target
-    position: [0.5, -0.505]
-  force_control:
-    type: virtual_dynamics
-    reference: target
-    stiffness: 500
-    damping_ratio: 3
-    virtual_forces:
-      - type: force_error_integral
-        gain: [0, 20]
-        desired_force: [0, 10]
-  admittance:
-    type: virtual_dynamics
-    reference: force_control
-    stiffness: 500
-    damping_ratio: 3
-    virtual_forces:
-      - type: delayed_external_force
-        dead_time: 0.01
-  impedance:
-    type: impedance
-    reference: admittance
-    stiffness: 5000
-    damping_ratio: 1
-)";
-
 TEST(Realtime, SettingAndRampingInputsAllocatesNothing) {
-  Controller controller(graph_from(kMvdfc), 2);
-  RobotState robot = fake_robot(vec({0.5, -0.45}));
+  Controller controller(graph_from(test::kMvdfcGraph), 2);
+  RobotState robot = test::mvdfc_start_robot();
   SensorSignals sensors = sensors_with_force(vec({0, 0}));
   controller.reset(robot);
   const InputId id = controller.input_id("target.position");  // not real-time: before the loop
@@ -77,8 +45,8 @@ TEST(Realtime, SettingAndRampingInputsAllocatesNothing) {
 }
 
 TEST(Realtime, DrainingAnInputChannelAllocatesNothing) {
-  Controller controller(graph_from(kMvdfc), 2);
-  const RobotState robot = fake_robot(vec({0.5, -0.45}));
+  Controller controller(graph_from(test::kMvdfcGraph), 2);
+  const RobotState robot = test::mvdfc_start_robot();
   const SensorSignals sensors = sensors_with_force(vec({0, 0}));
   controller.reset(robot);
   const InputId id = controller.input_id("target.position");

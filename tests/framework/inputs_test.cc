@@ -16,7 +16,6 @@
 namespace mvdc {
 namespace {
 
-using test::fake_robot;
 using test::graph_from;
 using test::sensors_with_force;
 using test::vec;
@@ -24,45 +23,13 @@ using test::vec;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-const char* kMvdfc = R"(
-axes: [x, z]
-control_period: 0.001
-nodes:
-  target:
-    type: target
-    position: [0.5, -0.505]
-  force_control:
-    type: virtual_dynamics
-    reference: target
-    stiffness: 500
-    damping_ratio: 3
-    virtual_forces:
-      - type: force_error_integral
-        gain: [0, 20]
-        desired_force: [0, 10]
-  admittance:
-    type: virtual_dynamics
-    reference: force_control
-    stiffness: 500
-    damping_ratio: 3
-    virtual_forces:
-      - type: delayed_external_force
-        dead_time: 0.01
-  impedance:
-    type: impedance
-    reference: admittance
-    stiffness: 5000
-    damping_ratio: 1
-)";
-
 std::shared_ptr<const Graph> test_graph() {
   return load_graph_string(test::kInputTestGraph, test::input_test_registry(), "<test>");
 }
 
 struct Loop {
   explicit Loop(std::shared_ptr<const Graph> graph)
-      : controller(std::move(graph), 2), robot(fake_robot(vec({0.5, -0.45}))),
-        sensors(sensors_with_force(vec({0, 0}))) {
+      : controller(std::move(graph), 2), robot(test::mvdfc_start_robot()), sensors(sensors_with_force(vec({0, 0}))) {
     controller.reset(robot);
   }
   const ControlOutput& step(double dt = 0.001) { return controller.step(robot, sensors, dt); }
@@ -89,7 +56,7 @@ TEST(Inputs, TheGraphNamesEveryInputOfItsNodes) {
   EXPECT_EQ(graph->find_input("goal.goal"), 1);
   EXPECT_EQ(graph->find_input("target"), -1);
   // the built-in graph: the target's position is there whatever else declares inputs
-  const auto mvdfc = graph_from(kMvdfc);
+  const auto mvdfc = graph_from(test::kMvdfcGraph);
   EXPECT_GE(mvdfc->find_input("target.position"), 0);
 }
 
@@ -284,7 +251,7 @@ TEST(Inputs, AThrowingOwnerIsAPluginErrorAndLosesTheValue) {
 // controllers given the same input schedule produce the same bits.
 TEST(Inputs, TheSameInputScheduleGivesTheSameBits) {
   auto run = [](std::vector<double>& out) {
-    Loop loop(graph_from(kMvdfc));
+    Loop loop(graph_from(test::kMvdfcGraph));
     const InputId id = loop.controller.input_id("target.position");
     for (int k = 0; k < 600; ++k) {
       loop.sensors.force[1] = k > 100 ? 8.0 + 0.01 * k : 0.0;
@@ -319,7 +286,7 @@ TEST(Inputs, TheSameInputScheduleGivesTheSameBits) {
 // The target's step moves the layers below it by the same amount at once (x = x_ref + e), so the
 // impedance's command does not see the target step before the layers' own dynamics react.
 TEST(Inputs, ATargetStepCarriesTheLayersBelowIt) {
-  Loop loop(graph_from(kMvdfc));
+  Loop loop(graph_from(test::kMvdfcGraph));
   for (int k = 0; k < 10; ++k) loop.step();
   const AxisVector before = loop.x("admittance");
   const double v[] = {0.51, -0.505};

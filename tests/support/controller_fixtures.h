@@ -42,6 +42,43 @@ inline SensorSignals sensors_with_force(const AxisVector& force) {
   return s;
 }
 
+/// The paper's three-layer MVDFC graph on axes (x, z) (graphs/mvdfc.yaml without the integral's
+/// switching thresholds): target 5 mm below the surface at z = -0.5 m, force integral k_i = 20 and
+/// F_d = 10 N on z, admittance delaying the measured force by 10 ms, impedance K = 5000 N/m.
+inline constexpr const char* kMvdfcGraph = R"(
+axes: [x, z]
+control_period: 0.001
+nodes:
+  target:
+    type: target
+    position: [0.5, -0.505]
+  force_control:
+    type: virtual_dynamics
+    reference: target
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: force_error_integral
+        gain: [0, 20]
+        desired_force: [0, 10]
+  admittance:
+    type: virtual_dynamics
+    reference: force_control
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: delayed_external_force
+        dead_time: 0.01
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000
+    damping_ratio: 1
+)";
+
+/// The tool where kMvdfcGraph's runs start: (0.5, -0.45) m, 5 cm above the surface, at rest.
+inline RobotState mvdfc_start_robot() { return fake_robot(vec({0.5, -0.45})); }
+
 /// A graph from inline YAML; errors throw ConfigError naming "<test>".
 inline std::shared_ptr<const Graph> graph_from(const std::string& yaml) {
   return load_graph_string(yaml, builtin_registry(), "<test>");
