@@ -21,7 +21,7 @@ std::string num(double v) {
 }  // namespace
 
 ForceSensor::ForceSensor(const ForceSensorParams& params, double control_dt, int axes)
-    : params_(params), dt_(control_dt), axes_(axes), rng_(params.seed), noise_(0.0, 1.0) {
+    : params_(params), axes_(axes), rng_(params.seed), noise_(0.0, 1.0) {
   if (!(control_dt > 0.0) || !std::isfinite(control_dt)) fail("control period must be > 0 s, got " + num(control_dt));
   if (axes < 1 || axes > kMaxAxes)
     fail("axes must be in 1.." + std::to_string(kMaxAxes) + ", got " + std::to_string(axes));

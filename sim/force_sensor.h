@@ -56,7 +56,6 @@ class ForceSensor {
 
  private:
   ForceSensorParams params_;
-  double dt_;
   int axes_;
   int delay_steps_ = 0;
   double tau_ = 0.0;
