@@ -86,7 +86,14 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   series_.sensed_force.reserve(n);
   series_.position.reserve(n);
   if (active_observable_ >= 0) series_.active.reserve(n);
-  if (tracked_node_ >= 0) series_.tracking_error.reserve(n);
+  if (tracked_node_ >= 0) {
+    for (int a : graph.nodes()[static_cast<std::size_t>(tracked_node_)].axis_index)
+      if (a != metrics_axis_) path_axes_ = true;
+    series_.tracking_error.reserve(n);
+    series_.reference_speed.reserve(n);
+    if (path_axes_) series_.path_error.reserve(n);
+  }
+  series_.friction_force.reserve(n);
 }
 
 void ClosedLoop::apply_faults(const SensorSignals& real) {
@@ -140,31 +147,44 @@ void ClosedLoop::step(StepObserver* observer) {
     else sim_.environment().insert(id);
   }
   sim_.fill_state(robot_);
-  // the tool against the reference at this instant (before the step advances it one period)
-  double tracking = 0.0;
+  // the metrics' axis is a graph axis: in the graph's task frame, when it has one
+  const TaskFrame& frame = c.graph->task_frame();
+  const AxisVector x_task = frame.to_task(robot_.x);
+  // the tool against the reference at this instant (before the step advances it one period), in
+  // the task frame the reference is written in: the distance, its part off the metrics axis (the
+  // tangential path error) and the reference's speed
+  double tracking = 0.0, path = 0.0, speed = 0.0;
   if (tracked_node_ >= 0) {
     const GraphNode& node = c.graph->nodes()[static_cast<std::size_t>(tracked_node_)];
     const NodeMotion& ref = controller_.motion(tracked_node_);
     for (int a = 0; a < node.axes(); ++a) {
-      const double d = robot_.x[node.axis_index[static_cast<std::size_t>(a)]] - ref.x[a];
+      const int axis = node.axis_index[static_cast<std::size_t>(a)];
+      const double d = x_task[axis] - ref.x[a];
       tracking += d * d;
+      if (axis != metrics_axis_) path += d * d;
+      speed += ref.dx[a] * ref.dx[a];
     }
     tracking = std::sqrt(tracking);
+    path = std::sqrt(path);
+    speed = std::sqrt(speed);
   }
   apply_faults(sim_.sensed());
   out_ = &controller_.step(robot_, seen_, c.control_period);
   if (!out_->ok()) ++fault_steps_;
   in_contact_ = sim_.environment().in_contact();
 
-  // the metrics' axis is a graph axis: in the graph's task frame, when it has one
-  const TaskFrame& frame = c.graph->task_frame();
   series_.t.push_back(t_);
   series_.force.push_back(frame.to_task(sim_.true_force())[metrics_axis_]);
   series_.sensed_force.push_back(frame.to_task(seen_.force)[metrics_axis_]);
-  series_.position.push_back(frame.to_task(robot_.x)[metrics_axis_]);
+  series_.position.push_back(x_task[metrics_axis_]);
   if (active_observable_ >= 0)
     series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
-  if (tracked_node_ >= 0) series_.tracking_error.push_back(tracking);
+  if (tracked_node_ >= 0) {
+    series_.tracking_error.push_back(tracking);
+    series_.reference_speed.push_back(speed);
+    if (path_axes_) series_.path_error.push_back(path);
+  }
+  series_.friction_force.push_back(sim_.true_friction_force_world().norm());
   if (observer) observer->on_step(*this);
   sim_.advance(out_->torque);
   ++step_;
@@ -178,12 +198,17 @@ bool ClosedLoop::run(const std::atomic<bool>* cancel, StepObserver* observer) {
   return true;
 }
 
-Metrics ClosedLoop::metrics() const {
+MetricsInput ClosedLoop::metrics_input() const {
   MetricsInput in;
   in.desired_force = case_.metrics.desired_force;
   in.settle_band = case_.metrics.settle_band;
   in.loss_time = loss_time_;
-  return compute_metrics(series_, in);
+  in.loss_after = case_.metrics.loss_after;
+  return in;
 }
+
+double ClosedLoop::judged_loss_time() const { return sim::judged_loss_time(series_, metrics_input()); }
+
+Metrics ClosedLoop::metrics() const { return compute_metrics(series_, metrics_input()); }
 
 }  // namespace mvdc::sim

@@ -56,7 +56,9 @@ class ClosedLoop {
   const SensorSignals& sensed() const { return seen_; }  ///< as the controller saw it: faults applied
   const ControlOutput& output() const { return *out_; }
   const AxisVector& true_force() const { return sim_.true_force(); }  ///< N, environment on the tool
-  bool in_contact() const { return in_contact_; }                     ///< the tool touches an object
+  /// N, its tangential (friction) part on the task axes, world frame like true_force() (no allocation)
+  AxisVector true_friction_force() const { return sim_.robot().task_force(sim_.true_friction_force_world()); }
+  bool in_contact() const { return in_contact_; }  ///< the tool touches an object
   const Controller& controller() const { return controller_; }
   int joints() const { return joints_; }
 
@@ -66,13 +68,19 @@ class ClosedLoop {
   int active_observable() const { return active_observable_; }
   /// s, the first scheduled removal of an object present at the start (< 0: none).
   double loss_time() const { return loss_time_; }
+  /// s, the loss the metrics judge from the steps so far: loss_time(), or without one the first
+  /// fall of the force to 0 at or after `metrics.loss_after` (< 0: none; docs/scenarios.md).
+  double judged_loss_time() const;
   const MetricSeries& series() const { return series_; }
   /// The node whose position the tracking error is measured from (first_source_node; -1: none).
   int tracked_node() const { return tracked_node_; }
+  /// Whether the tracked node has an axis besides the metrics axis (the path error's axes).
+  bool has_path_axes() const { return path_axes_; }
   /// The summary metrics of the steps so far (docs/scenarios.md).
   Metrics metrics() const;
 
  private:
+  MetricsInput metrics_input() const;
   // what the controller sees: the sensors' output with the active injected faults applied
   void apply_faults(const SensorSignals& real);
 
@@ -99,6 +107,7 @@ class ClosedLoop {
   int metrics_axis_ = 0;
   int active_observable_ = -1;
   int tracked_node_ = -1;
+  bool path_axes_ = false;
   double loss_time_ = -1.0;
   long steps_ = 0;
   long step_ = 0;

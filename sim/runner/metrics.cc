@@ -12,8 +12,22 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
+double judged_loss_time(const MetricSeries& s, const MetricsInput& in) {
+  if (in.loss_time >= 0.0) return in.loss_time;
+  if (in.loss_after < 0.0) return -1.0;
+  const double sign = in.desired_force < 0.0 ? -1.0 : 1.0;
+  for (std::size_t i = 1; i < s.t.size(); ++i) {
+    if (s.t[i] < in.loss_after - 1e-12) continue;
+    if (sign * s.force[i - 1] > 0.0 && !(sign * s.force[i] > 0.0)) return s.t[i];
+  }
+  return -1.0;
+}
+
+Metrics compute_metrics(const MetricSeries& s, const MetricsInput& input) {
   const std::size_t n = s.t.size();
+  // the scheduled loss, or the one found after metrics.loss_after: the rest treats both alike
+  MetricsInput in = input;
+  in.loss_time = judged_loss_time(s, input);
   const double fd = in.desired_force;
   const double sign = fd < 0.0 ? -1.0 : 1.0;
   const double band = in.settle_band * std::abs(fd);
@@ -115,6 +129,29 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
     }
     tracking_rms = std::sqrt(sum2 / static_cast<double>(s.tracking_error.size()));
   }
+  // while the reference moves (and the tool is in contact): force error, tangential path error, friction
+  double motion_rms = kNaN, motion_max = kNaN, path_rms = kNaN, friction_mean = kNaN;
+  if (s.reference_speed.size() == n) {
+    double force_sum2 = 0.0, force_max = 0.0, path_sum2 = 0.0, friction_sum = 0.0;
+    std::size_t moving = 0, pressing = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(s.reference_speed[i] > kMovingSpeed)) continue;
+      ++moving;
+      if (s.path_error.size() == n) path_sum2 += s.path_error[i] * s.path_error[i];
+      if (!(f(i) > 0.0)) continue;
+      ++pressing;
+      const double e = std::abs(s.force[i] - fd);
+      force_sum2 += e * e;
+      force_max = std::max(force_max, e);
+      if (s.friction_force.size() == n) friction_sum += s.friction_force[i];
+    }
+    if (moving > 0 && s.path_error.size() == n) path_rms = std::sqrt(path_sum2 / static_cast<double>(moving));
+    if (pressing > 0) {
+      motion_rms = std::sqrt(force_sum2 / static_cast<double>(pressing));
+      motion_max = force_max;
+      if (s.friction_force.size() == n) friction_mean = friction_sum / static_cast<double>(pressing);
+    }
+  }
   return {
       {"desired_force", fd},
       {"peak_force", peak},
@@ -133,6 +170,10 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& in) {
       {"contact_losses", losses},
       {"tracking_error_max", tracking_max},
       {"tracking_error_rms", tracking_rms},
+      {"force_rms_error_motion", motion_rms},
+      {"force_max_error_motion", motion_max},
+      {"path_error_rms", path_rms},
+      {"friction_force_mean", friction_mean},
   };
 }
 

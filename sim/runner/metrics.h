@@ -18,13 +18,30 @@ struct MetricSeries {
   /// distance from the tool to the graph's first source node (its target or trajectory) on that
   /// node's axes, both at the step's instant, m (empty: not measured)
   std::vector<double> tracking_error;
+  /// speed of that node at the step's instant, |dx| on its axes, m/s (empty: not measured)
+  std::vector<double> reference_speed;
+  /// tool minus that node on its axes except the metrics axis (the tangential path error), the
+  /// distance, m (empty: not measured, or the node has no other axis)
+  std::vector<double> path_error;
+  /// |true friction force| (the tangential part of the contact force), N (empty: not measured)
+  std::vector<double> friction_force;
 };
+
+/// A step where the reference moves: its speed exceeds this, m/s.
+inline constexpr double kMovingSpeed = 1e-6;
 
 struct MetricsInput {
   double desired_force = 0.0;  ///< N (sign: the project convention, environment on the tool)
   double settle_band = 0.02;   ///< fraction of |desired_force|
   double loss_time = -1.0;     ///< s, first contact-loss event (< 0: none)
+  /// s, without a loss_time: the loss is the first control instant at or after this where f falls
+  /// from > 0 to 0 (< 0: none)
+  double loss_after = -1.0;
 };
+
+/// s, the loss the metrics judge (docs/scenarios.md): `loss_time` when given, else the first fall
+/// of f from > 0 to 0 at or after `loss_after` when that is given; < 0: none.
+double judged_loss_time(const MetricSeries& series, const MetricsInput& input);
 
 /// Metrics as (name, value) in a fixed order; NaN means "does not apply" (null in JSON).
 using Metrics = std::vector<std::pair<std::string, double>>;

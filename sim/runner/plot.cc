@@ -131,6 +131,43 @@ bool plot_trace(const PlotRequest& r, std::string& error) {
   return run_gnuplot(script_path, r.png, error, data_files);
 }
 
+std::vector<std::string> path_data_columns(const PathPlotRequest& r) {
+  return {"ee." + r.horizontal, "ee." + r.vertical, r.reference + "." + r.horizontal, r.reference + "." + r.vertical};
+}
+
+bool plot_path(const PathPlotRequest& r, std::string& error) {
+  if (!gnuplot_available()) {
+    error = "gnuplot is not installed (apt-get install gnuplot-nox); no plot";
+    return false;
+  }
+  const std::vector<std::string> columns = path_data_columns(r);
+  const std::string data_path = fmt::format("{}.dat.tmp-{}", r.png, ::getpid());
+  const bool binary = !r.data.empty();
+  // curve k: columns 2k and 2k + 1 of the drawn ones (0: the tool, 1: the reference)
+  auto source = [&](std::size_t k) {
+    return binary ? fmt::format("{} binary format='%{}float64' using {}:{}", quoted(data_path), columns.size(),
+                                2 * k + 1, 2 * k + 2)
+                  : fmt::format("{} using '{}':'{}'", quoted(r.trace_csv), columns[2 * k], columns[2 * k + 1]);
+  };
+  std::string script;
+  script += "set terminal pngcairo noenhanced size 900,700 font 'Sans,10'\nset output out\n";
+  script += "set datafile separator ','\nset key outside right top\nset grid\n";
+  script += fmt::format("set title {}\n", quoted(r.title + " — path"));
+  script += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";  // no curve on the border
+  if (r.equal_scale) script += "set size ratio -1\n";
+  script += fmt::format("set xlabel '{} (m)'\nset ylabel '{} (m)'\n", r.horizontal, r.vertical);
+  script += fmt::format("plot {} with lines lw 2 dt 2 title {}, {} with lines lw 1.5 title 'tool (ee)'\n", source(1),
+                        quoted("reference (" + r.reference + ")"), source(0));
+  const std::string script_path = fmt::format("{}.gp.tmp-{}", r.png, ::getpid());
+  std::vector<std::string> data_files;
+  if (binary) {
+    write_binary(data_path, r.data);
+    data_files.push_back(data_path);
+  }
+  write_file_atomically(script_path, script);
+  return run_gnuplot(script_path, r.png, error, data_files);
+}
+
 bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces, const std::string& axis,
                            double desired_force, const std::string& title, const std::string& png, std::string& error) {
   if (!gnuplot_available()) {

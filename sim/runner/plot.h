@@ -1,5 +1,6 @@
-// trace.png: contact force and positions over time, drawn by gnuplot from the trace's numbers
-// (only the columns drawn, as binary doubles) or from trace.csv.
+// trace.png: contact force and positions over time; path.png: the tool and its moving reference
+// in the task plane. Drawn by gnuplot from the trace's numbers (only the columns drawn, as binary
+// doubles) or from trace.csv.
 #pragma once
 
 #include <string>
@@ -25,6 +26,23 @@ struct PlotRequest {
 /// t, f_ext.<axis>, f_sensed.<axis>, ee.<axis>, then the node columns.
 std::vector<std::string> plot_data_columns(const PlotRequest& request);
 
+/// path.png: the tool and the reference node in a plane of two task axes.
+struct PathPlotRequest {
+  std::string trace_csv;  ///< input
+  std::string png;        ///< output (written atomically)
+  std::string title;
+  std::string horizontal, vertical;  ///< the plane's axes, e.g. "x", "z"
+  std::string reference;             ///< the reference node, e.g. "target"
+  bool equal_scale = false;          ///< one metre is as long on both axes (a plane off the metrics axis)
+  /// The drawn columns' values, row-major in the order of path_data_columns(); empty: gnuplot
+  /// reads them from trace_csv by column name.
+  std::vector<double> data;
+};
+
+/// The trace columns a path plot draws, in the order of PathPlotRequest::data:
+/// ee.<horizontal>, ee.<vertical>, <reference>.<horizontal>, <reference>.<vertical>.
+std::vector<std::string> path_data_columns(const PathPlotRequest& request);
+
 /// One curve of a comparison plot: its label and (t, f_ext.<axis>) pairs, row-major.
 struct ComparisonTrace {
   std::string label;
@@ -35,6 +53,9 @@ struct ComparisonTrace {
 bool gnuplot_available();
 /// Runs gnuplot; returns false (and says why in `error`) when it is missing or fails.
 bool plot_trace(const PlotRequest& request, std::string& error);
+
+/// Runs gnuplot for path.png; false (and why in `error`) when it is missing or fails.
+bool plot_path(const PathPlotRequest& request, std::string& error);
 
 /// Several traces' force on one plot (e.g. the damping sweep's cases): label -> trace.csv.
 bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>>& traces, const std::string& axis,

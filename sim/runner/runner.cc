@@ -23,6 +23,7 @@ struct TraceLayout {
   std::vector<std::string> columns;
   std::vector<int> motion_nodes;  // node indices whose positions are traced
   bool world_columns = false;     // ee_world.*, f_ext_world.* (a graph with a task frame)
+  bool friction_columns = false;  // f_friction.* (some object has friction)
 };
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
@@ -33,6 +34,11 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   for (const auto& a : axes) l.columns.push_back("ee_velocity." + a);
   for (const auto& a : axes) l.columns.push_back("f_ext." + a);
   for (const auto& a : axes) l.columns.push_back("f_sensed." + a);
+  // only with friction, so that every frictionless trace keeps its columns
+  l.friction_columns = has_friction(c);
+  if (l.friction_columns) {
+    for (const auto& a : axes) l.columns.push_back("f_friction." + a);
+  }
   // with a task frame the columns above are in it (as the controller sees them); these are the world's
   l.world_columns = graph.task_frame().rotated;
   if (l.world_columns) {
@@ -87,6 +93,10 @@ class TraceRecorder : public StepObserver {
     for (int a = 0; a < axes; ++a) row_[col++] = dx[a];
     for (int a = 0; a < axes; ++a) row_[col++] = f_ext[a];
     for (int a = 0; a < axes; ++a) row_[col++] = f_sensed[a];
+    if (layout_.friction_columns) {
+      const AxisVector f_friction = frame.to_task(loop.true_friction_force());
+      for (int a = 0; a < axes; ++a) row_[col++] = f_friction[a];
+    }
     if (layout_.world_columns) {
       for (int a = 0; a < axes; ++a) row_[col++] = robot.x[a];
       for (int a = 0; a < axes; ++a) row_[col++] = true_force[a];
@@ -118,7 +128,48 @@ class TraceRecorder : public StepObserver {
   std::vector<double> row_;
 };
 
+// Row-major values of `width` columns per row: the `count` columns from `first` of each row.
+std::vector<double> column_block(const std::vector<double>& values, std::size_t width, std::size_t first,
+                                 std::size_t count) {
+  std::vector<double> out;
+  if (width == 0) return out;
+  out.reserve(values.size() / width * count);
+  for (std::size_t start = 0; start + width <= values.size(); start += width)
+    out.insert(out.end(), values.begin() + static_cast<std::ptrdiff_t>(start + first),
+               values.begin() + static_cast<std::ptrdiff_t>(start + first + count));
+  return out;
+}
+
 }  // namespace
+
+bool has_friction(const ScenarioCase& c) {
+  for (const ObjectSpec& o : c.objects)
+    if (o.contact.friction > 0.0) return true;
+  return false;
+}
+
+std::optional<PathPlotRequest> path_plot(const ScenarioCase& c) {
+  const Graph& graph = *c.graph;
+  const int source = first_source_node(graph);
+  if (source < 0) return std::nullopt;
+  const GraphNode& node = graph.nodes()[static_cast<std::size_t>(source)];
+  if (node.type != "trajectory") return std::nullopt;
+  const int metrics_axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
+  // the node's translation axes; with three or more, those off the metrics axis
+  std::vector<int> plane;
+  for (int a : node.axis_index) {
+    const std::string& name = graph.axis_names()[static_cast<std::size_t>(a)];
+    if (name == "x" || name == "y" || name == "z") plane.push_back(a);
+  }
+  if (graph.axes() >= 3) plane.erase(std::remove(plane.begin(), plane.end(), metrics_axis), plane.end());
+  if (plane.size() < 2) return std::nullopt;
+  PathPlotRequest r;
+  r.horizontal = graph.axis_names()[static_cast<std::size_t>(plane[0])];
+  r.vertical = graph.axis_names()[static_cast<std::size_t>(plane[1])];
+  r.reference = node.name;
+  r.equal_scale = plane[0] != metrics_axis && plane[1] != metrics_axis;
+  return r;
+}
 
 std::vector<std::string> trace_columns(const ScenarioCase& c) {
   const int joints = c.robot.type == "urdf" && c.robot.urdf.chain ? c.robot.urdf.chain->dof() : 2;
@@ -161,7 +212,21 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
     }
     plot.loss_time = loop.loss_time();
-    trace->keep_columns(plot_data_columns(plot));
+  }
+  // path.png beside it, from the same kept columns (after trace.png's)
+  std::optional<PathPlotRequest> path = plotting ? path_plot(c) : std::nullopt;
+  if (path) {
+    path->trace_csv = plot.trace_csv;
+    path->png = (fs::path(options.case_dir) / "path.png").string();
+    path->title = plot.title;
+  }
+  const std::size_t trace_width = plot_data_columns(plot).size();
+  if (plotting) {
+    std::vector<std::string> kept = plot_data_columns(plot);
+    if (path) {
+      for (const std::string& column : path_data_columns(*path)) kept.push_back(column);
+    }
+    trace->keep_columns(kept);
   }
 
   RunResult result;
@@ -194,15 +259,34 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
                         metrics_to_json(result.metrics, c.name));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
   if (plotting) {
-    plot.data = trace->take_kept();
+    // a loss found after metrics.loss_after is known now
+    plot.loss_time = loop.judged_loss_time();
+    std::vector<double> kept = trace->take_kept();
+    if (path) {
+      const std::size_t path_width = path_data_columns(*path).size();
+      path->data = column_block(kept, trace_width + path_width, trace_width, path_width);
+      plot.data = column_block(kept, trace_width + path_width, 0, trace_width);
+    } else {
+      plot.data = std::move(kept);
+    }
     if (options.plots) {
       options.plots->submit(c.name, [p = std::move(plot)] {
         std::string note;
         plot_trace(p, note);
         return note;
       });
+      // a missing gnuplot is said once, by trace.png's note
+      if (path) {
+        options.plots->submit(c.name + " (path.png)", [p = std::move(*path)] {
+          std::string note;
+          if (!plot_path(p, note) && !gnuplot_available()) note.clear();
+          return note;
+        });
+      }
     } else {
       plot_trace(plot, result.plot_note);
+      std::string note;
+      if (path && !plot_path(*path, note) && result.plot_note.empty()) result.plot_note = "path.png: " + note;
     }
   }
   if (options.progress) {

@@ -1,12 +1,15 @@
 // Runs one scenario case through its ClosedLoop (sim/runner/closed_loop.h), writing
-// DIR/<case>/trace.csv, summary.json, trace.png and effective.yaml (each atomically).
+// DIR/<case>/trace.csv, summary.json, trace.png, path.png (a moving reference) and effective.yaml
+// (each atomically).
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/runner/metrics.h"
+#include "sim/runner/plot.h"
 #include "sim/runner/plot_queue.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/trace_sink.h"
@@ -21,7 +24,7 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;  ///< stop early when set (nothing is written then)
   std::string title_note = {};                ///< added to the plot title (a sweep run's parameter values)
   TraceSink* trace_sink = nullptr;            ///< also receives every trace row, with or without case_dir
-  /// When set, trace.png is drawn there (concurrently, after run_case returns; its note comes from
+  /// When set, trace.png (and path.png) is drawn there (concurrently, after run_case returns; its note comes from
   /// PlotQueue::wait()) instead of before run_case returns.
   PlotQueue* plots = nullptr;
 };
@@ -37,6 +40,14 @@ struct RunResult {
 
 /// The trace.csv column names of a case (docs/scenarios.md), known before it runs.
 std::vector<std::string> trace_columns(const ScenarioCase& scenario);
+
+/// Whether some object of the case has friction (trace.csv then has the f_friction.* columns).
+bool has_friction(const ScenarioCase& scenario);
+
+/// What path.png draws for a case (its plane's axes, the reference node; no file names), or
+/// nothing when it draws none: the graph's first source node is not a `trajectory`, or it has
+/// fewer than two of x, y, z besides the metrics axis for a graph of three or more (docs/scenarios.md).
+std::optional<PathPlotRequest> path_plot(const ScenarioCase& scenario);
 
 /// Throws std::runtime_error for a scenario that cannot start (e.g. unreachable initial pose) or
 /// an output that cannot be written.

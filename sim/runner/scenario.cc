@@ -378,6 +378,7 @@ void read_metrics(const ConfigNode& node, const Graph* graph, MetricsSpec& m, Di
   const ParamValues v = read_params(keys.keys, r, 0, d);
   if (v.given("desired_force") && v.has("desired_force")) m.desired_force = v.number("desired_force");
   if (v.has("settle_band")) m.settle_band = v.number("settle_band");
+  if (v.given("loss_after") && v.has("loss_after")) m.loss_after = v.number("loss_after");
   r.finish();
 }
 

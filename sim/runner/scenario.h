@@ -71,6 +71,8 @@ struct MetricsSpec {
   int axis = -1;               ///< index among the graph's axes
   double desired_force = 0.0;  ///< N
   double settle_band = 0.02;   ///< fraction of |desired_force|
+  /// s: without a scheduled removal, the loss is the first fall of the force to 0 at or after it (< 0: not set)
+  double loss_after = -1.0;
 };
 
 struct ScenarioCase {

@@ -218,6 +218,10 @@ const KeySection& metrics() {
           with_default_text(number_param("desired_force", "N", "the force the metrics judge against"),
                             "from the graph"),
           with_default(positive(number_param("settle_band", "", "settling band, a fraction of |desired_force|")), 0.02),
+          with_default_text(non_negative(number_param("loss_after", "s",
+                                                      "without a scheduled removal: the contact loss the loss metrics "
+                                                      "judge is the first fall of the force to 0 at or after this")),
+                            "not set"),
       }};
   return s;
 }

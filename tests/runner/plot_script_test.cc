@@ -4,12 +4,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "run_cli.h"
+#include "sim/runner/runner.h"
 #include "test_paths.h"
 
 namespace mvdc::test {
@@ -83,6 +85,74 @@ TEST(PlotScript, StabilityMapKeySitsInItsOwnBandBelowTheAxisLabel) {
   EXPECT_EQ(line_starting(s, "set key"), "set key at screen 0.5, 0.01 center bottom vertical Left reverse samplen 3")
       << s;
   EXPECT_LT(s.find("set xlabel"), s.find("set key")) << s;
+}
+
+// A case whose reference is a trajectory gets path.png beside trace.png: the tool against the
+// reference in the task plane, fed only those four columns, equal to trace.csv's.
+TEST(PlotScript, PathPlotDrawsTheToolAndTheTrajectoryInTheTaskPlane) {
+  TempDir dir;
+  const RecordingGnuplot gnuplot(dir);
+  const CliResult r = run_cli("run tests/runner/motion_scenarios/wipe_plane.yaml --out " + (dir / "out"));
+  const auto scripts = gnuplot.scripts();
+  ASSERT_EQ(scripts.size(), 2u) << r.output;  // trace.png and path.png
+  const std::string& s = scripts[0].find(" — path'") != std::string::npos ? scripts[0] : scripts[1];
+  const std::string& trace = &s == &scripts[0] ? scripts[1] : scripts[0];
+  EXPECT_EQ(line_starting(s, "set title"), "set title 'wipe_plane.yaml — default — path'") << s;
+  EXPECT_EQ(line_starting(s, "set xlabel"), "set xlabel 'x (m)'") << s;
+  EXPECT_EQ(line_starting(s, "set ylabel"), "set ylabel 'z (m)'") << s;
+  EXPECT_EQ(s.find("set size ratio"), std::string::npos) << s;  // the plane holds the pressing axis z
+  const std::string plot = line_starting(s, "plot ");
+  const std::string data = (dir / "out/default/path.png.dat.tmp-");
+  EXPECT_EQ(plot.rfind("plot '" + data, 0), 0u) << plot;
+  EXPECT_NE(plot.find("binary format='%4float64' using 3:4 with lines lw 2 dt 2 title 'reference (target)', '" + data),
+            std::string::npos)
+      << plot;
+  EXPECT_NE(plot.find("binary format='%4float64' using 1:2 with lines lw 1.5 title 'tool (ee)'"), std::string::npos)
+      << plot;
+  // trace.png is drawn as before (t, f_ext.z, f_sensed.z, ee.z: no virtual node in this graph)
+  EXPECT_NE(trace.find("binary format='%4float64' using 1:2 with lines lw 2 title 'true F_ext.z'"), std::string::npos)
+      << trace;
+
+  // what gnuplot was fed (left behind by the failing stand-in): ee.x, ee.z, target.x, target.z of every row
+  const std::string data_file = plot.substr(6, plot.find('\'', 6) - 6);
+  std::ifstream in(data_file, std::ios::binary);
+  ASSERT_TRUE(in) << data_file;
+  std::vector<double> fed;
+  double v = 0.0;
+  while (in.read(reinterpret_cast<char*>(&v), sizeof v)) fed.push_back(v);
+  std::ifstream csv(dir / "out/default/trace.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::vector<std::size_t> columns;
+  for (const char* name : {"ee.x", "ee.z", "target.x", "target.z"})
+    columns.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
+  std::vector<double> expected;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    for (std::size_t c : columns) expected.push_back(std::stod(fields.at(c)));
+  }
+  ASSERT_EQ(expected.size(), 900u * 4u);
+  EXPECT_EQ(fed, expected);
+}
+
+TEST(PlotScript, PathPlotPlaneIsTheTwoAxesOrThoseBesidesTheMetricsAxis) {
+  const auto two =
+      sim::path_plot(sim::load_scenario(source_path("tests/runner/motion_scenarios/wipe_plane.yaml"), {})[0]);
+  ASSERT_TRUE(two.has_value());
+  EXPECT_EQ(sim::path_data_columns(*two), (std::vector<std::string>{"ee.x", "ee.z", "target.x", "target.z"}));
+  EXPECT_FALSE(two->equal_scale);
+  const auto three =
+      sim::path_plot(sim::load_scenario(source_path("tests/runner/motion_scenarios/square_xyz.yaml"), {})[0]);
+  ASSERT_TRUE(three.has_value());
+  EXPECT_EQ(sim::path_data_columns(*three), (std::vector<std::string>{"ee.x", "ee.y", "target.x", "target.y"}));
+  EXPECT_TRUE(three->equal_scale);
+  // a fixed target: no path plot
+  EXPECT_FALSE(sim::path_plot(sim::load_scenario(source_path("graphs/paper/paper_scenario.yaml"), {})[0]).has_value());
 }
 
 }  // namespace
