@@ -51,11 +51,13 @@ TEST(MotionMetrics, ImpedanceWipingAPlaneFallsShortBySpringsInSeries) {
   ASSERT_TRUE(loop.has_path_axes());
   const MetricSeries& s = loop.series();
   // the reference moves at 0.1 m/s from t = 0.2 s to 0.7 s: 500 steps
-  const auto moving = std::count_if(s.reference_speed.begin(), s.reference_speed.end(),
-                                    [](double v) { return v > kMovingSpeed; });
+  const auto moving =
+      std::count_if(s.reference_speed.begin(), s.reference_speed.end(), [](double v) { return v > kMovingSpeed; });
   EXPECT_NEAR(static_cast<double>(moving), 500.0, 1.0);
   for (double v : s.reference_speed) {
-    if (v > kMovingSpeed) EXPECT_NEAR(v, 0.1, 1e-9);
+    if (v > kMovingSpeed) {
+      EXPECT_NEAR(v, 0.1, 1e-9);
+    }
   }
   const Metrics m = loop.metrics();
   const double shortfall = 10.0 - 5000.0 * 50000.0 / 55000.0 * 0.002;
@@ -85,7 +87,7 @@ TEST(MotionMetrics, AppearInSummaryJsonAndSummaryCsvAfterTheExistingOnes) {
   ASSERT_EQ(names.end() - tracking, 5);
   EXPECT_EQ(std::vector<std::string>(tracking + 1, names.end()), kMotionMetrics);
   EXPECT_NEAR(std::stod(values[names.size() - 4]), 0.9089, 1e-3);  // force_rms_error_motion, as above
-  EXPECT_EQ(values.back(), "0");                                    // friction_force_mean
+  EXPECT_EQ(values.back(), "0");                                   // friction_force_mean
   const std::string json = test::read_text(dir / "out/default/summary.json");
   for (const auto& name : kMotionMetrics) EXPECT_NE(json.find("\"" + name + "\": "), std::string::npos) << name;
   EXPECT_LT(json.find("\"tracking_error_rms\""), json.find("\"force_rms_error_motion\""));

@@ -1,6 +1,7 @@
-# A three-axis graph with a moving reference (tests/runner/plot_script_test.cc, motion_metrics_test.cc):
-# the Panda-like arm's tool follows a square in the x-y plane, 2 cm a side, pressing along z. Its
-# path plot is the x-y plane (the axes besides the metrics axis z), drawn to equal scale.
+# A three-axis graph with a moving reference (tests/runner/plot_script_test.cc): the Panda-like
+# arm's reference runs around a 2 cm square in the x-y plane in 0.2 s, nothing to touch (too fast
+# to follow: the tool cuts the corners). Its path plot is the x-y plane (the axes besides the
+# metrics axis z), drawn to equal scale.
 description: a square in the x-y plane under a plain impedance, Panda-like arm
 duration: 0.2                    # s
 physics_substeps: 1
