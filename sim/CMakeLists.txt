@@ -16,6 +16,7 @@ add_library(mvdc_sim STATIC
   world.cc
   planar_arm.cc
   environment.cc
+  contact_law.cc
   force_sensor.cc
   point_inside.cc
   proximity_sensor.cc

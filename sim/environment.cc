@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -67,6 +66,34 @@ Environment::ObjectId Environment::add_plane(const Eigen::Vector3d& normal, doub
   return add_object(std::move(plane), pose, contact);
 }
 
+Environment::ObjectId Environment::add_sphere(const Eigen::Vector3d& center, double radius,
+                                              const ContactParams& contact) {
+  if (!(radius > 0.0) || !std::isfinite(radius) || !center.allFinite()) {
+    throw std::invalid_argument("Environment::add_sphere: the radius must be > 0 m, got " + std::to_string(radius));
+  }
+  // a btSphereShape is a point with margin = radius: its surface is exact
+  return add_object(std::make_unique<btSphereShape>(radius), make_pose(center, Eigen::Quaterniond::Identity()),
+                    contact);
+}
+
+Environment::ObjectId Environment::add_cylinder(const Eigen::Vector3d& center, double radius, double length,
+                                                const Eigen::Vector3d& axis, const ContactParams& contact) {
+  if (!(radius > 0.0) || !std::isfinite(radius) || !(length > 0.0) || !std::isfinite(length)) {
+    throw std::invalid_argument("Environment::add_cylinder: radius and length must be > 0 m, got " +
+                                std::to_string(radius) + " and " + std::to_string(length));
+  }
+  if (!(axis.norm() > 0.0) || !axis.allFinite() || !center.allFinite()) {
+    throw std::invalid_argument("Environment::add_cylinder: the axis must be a finite non-zero vector");
+  }
+  const btVector3 half(radius, radius, 0.5 * length);
+  auto cylinder = std::make_unique<btCylinderShapeZ>(half);
+  cylinder->setMargin(0.0);
+  // setMargin re-derives the dimensions as (half - 0.04) + 0.04, which may round: set them exactly
+  cylinder->setImplicitShapeDimensions(half);
+  const Eigen::Quaterniond orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
+  return add_object(std::move(cylinder), make_pose(center, orientation), contact);
+}
+
 Environment::ObjectId Environment::add_object(std::unique_ptr<btCollisionShape> shape, const btTransform& pose,
                                               const ContactParams& contact) {
   check_contact(contact);
@@ -102,6 +129,7 @@ void Environment::remove(ObjectId id) {
   // Destroys the pair's manifold immediately (docs/simulator.md, contact loss).
   world_.bullet().removeCollisionObject(o.body.get());
   o.inserted = false;
+  o.anchor = FrictionAnchor{};
 }
 
 void Environment::insert(ObjectId id) {
@@ -116,13 +144,25 @@ bool Environment::inserted(ObjectId id) const { return object(id).inserted; }
 
 void Environment::set_pose(ObjectId id, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) {
   Object& o = object(id);
-  o.body->setWorldTransform(make_pose(position, orientation));
+  const btTransform old_pose = o.body->getWorldTransform();
+  const btTransform pose = make_pose(position, orientation);
+  if (o.anchor.active) o.anchor.point = to_eigen(pose * old_pose.invXform(to_bt(o.anchor.point)));
+  o.body->setWorldTransform(pose);
   if (o.inserted) world_.bullet().updateSingleAabb(o.body.get());
 }
 
 const Eigen::Vector3d& Environment::contact_force(ObjectId id) const { return object(id).force; }
 
+const Eigen::Vector3d& Environment::friction_force(ObjectId id) const { return object(id).friction; }
+
 double Environment::penetration(ObjectId id) const { return object(id).penetration; }
+
+bool Environment::sliding(ObjectId id) const {
+  const Object& o = object(id);
+  return o.anchor.active && o.anchor.sliding;
+}
+
+const FrictionAnchor& Environment::friction_anchor(ObjectId id) const { return object(id).anchor; }
 
 Eigen::Vector3d Environment::contact_force_now() const {
   const Eigen::Vector3d p_tool = robot_.tool_point_world();
@@ -132,8 +172,8 @@ Eigen::Vector3d Environment::contact_force_now() const {
     if (!o.inserted) continue;
     const std::optional<PointInside> in = point_inside(*o.body, p_tool);
     if (!in || !(in->depth > 0.0)) continue;  // as in the step: a spring only while the tool point is inside
-    const double v_n = in->normal.dot(v_tool);
-    force += std::max(0.0, o.contact.stiffness * in->depth - o.contact.damping * v_n) * in->normal;
+    FrictionAnchor unused;                    // the step advances the anchor; this evaluation does not
+    force += contact_law(o.contact, *in, p_tool, v_tool, o.anchor, unused).total();
   }
   return force;
 }
@@ -148,60 +188,32 @@ void Environment::before_physics_step(double h) {
 void Environment::during_physics_step(double h) {
   (void)h;
   force_.setZero();
+  friction_force_.setZero();
   penetration_ = 0.0;
   in_contact_ = false;
-  for (Object& o : objects_) {
-    o.force.setZero();
-    o.penetration = 0.0;
-  }
 
-  const btCollisionObject* tool = robot_.tool_collider();
-  const double radius = robot_.tip_radius();
   const Eigen::Vector3d p_tool = robot_.tool_point_world();
   const Eigen::Vector3d v_tool = robot_.tool_jacobian_world() * robot_.joint_velocities();
-
-  btDispatcher* dispatcher = world_.bullet().getDispatcher();
-  const int n_manifolds = dispatcher->getNumManifolds();
-  for (int i = 0; i < n_manifolds; ++i) {
-    btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
-    const btCollisionObject* other = nullptr;
-    double sign = 1.0;  // m_normalWorldOnB points from B toward A
-    if (m->getBody0() == tool) {
-      other = m->getBody1();
-    } else if (m->getBody1() == tool) {
-      other = m->getBody0();
-      sign = -1.0;
-    } else {
+  for (Object& o : objects_) {
+    o.force.setZero();
+    o.friction.setZero();
+    o.penetration = 0.0;
+    if (!o.inserted) continue;
+    // The tool point's depth under the nearest surface of the true geometry, in closed form. (The
+    // narrow phase of Bullet's sphere-box pair gives the same for boxes; for cylinders its GJK/EPA
+    // depth is not exact, and its manifolds keep stale points near edges.)
+    const std::optional<PointInside> in = point_inside(*o.body, p_tool);
+    if (!in || !(in->depth > 0.0)) {
+      o.anchor = FrictionAnchor{};  // contact ended: the next contact starts a new anchor
       continue;
     }
-    if (other->getUserPointer() != this) continue;
-    const int id = other->getUserIndex();
-    if (id < 0 || id >= size()) continue;
-
-    // One aggregated spring per pair: the deepest manifold point, once.
-    double depth = -std::numeric_limits<double>::infinity();
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (int k = 0; k < m->getNumContacts(); ++k) {
-      const btManifoldPoint& pt = m->getContactPoint(k);
-      if (-pt.getDistance() > depth) {
-        depth = -pt.getDistance();
-        normal = sign * to_eigen(pt.m_normalWorldOnB);  // outward normal of the object, toward the tool
-      }
-    }
-    // Bullet keeps old points that are still within its breaking threshold (e.g. the top-face point
-    // after the deepest face changed to a side face near an edge) and refreshes them with their old
-    // normal. The solver never uses these pairs (CF_NO_CONTACT_RESPONSE), so drop the points: the
-    // next narrow phase then reports the current geometry only.
-    m->clearManifold();
-    const double pen = depth - radius;  // tool point inside the true geometry
-    if (!(pen > 0.0)) continue;
-    Object& o = objects_[static_cast<std::size_t>(id)];
-    const double v_n = normal.dot(v_tool);
-    const double f = std::max(0.0, o.contact.stiffness * pen - o.contact.damping * v_n);
-    o.force += f * normal;
-    o.penetration = std::max(o.penetration, pen);
-    force_ += f * normal;
-    penetration_ = std::max(penetration_, pen);
+    const ContactForce f = contact_law(o.contact, *in, p_tool, v_tool, o.anchor, o.anchor);
+    o.force = f.total();
+    o.friction = f.friction;
+    o.penetration = in->depth;
+    force_ += o.force;
+    friction_force_ += f.friction;
+    penetration_ = std::max(penetration_, in->depth);
     in_contact_ = true;
   }
 

@@ -1,17 +1,18 @@
 // Static environment objects touched by the robot's tool point, with an own penalty contact model
-// (docs/simulator.md §3): frictionless linear spring-damper along the contact normal,
-//   f = max(0, K * depth - D * v_n),
-// depth = how far the TOOL POINT is inside the object's true geometry (m), v_n = tool-point velocity
-// along the outward normal (m/s, > 0 when separating). Bullet's manifold depth of the tip sphere is
-// r + depth, so the environment subtracts the tip radius: contact starts exactly when the tool point
-// reaches the true surface, and the boxes keep their true geometry for ray casts.
+// (docs/simulator.md §3, sim/contact_law.h): a linear spring-damper along the contact normal,
+//   F_n = max(0, K * depth - D * v_n),
+// plus regularised Coulomb friction (a stick-slip anchor spring capped at mu_s / mu_k F_n) in the
+// tangent plane. depth = how far the TOOL POINT is inside the object's true geometry (m), with the
+// outward normal of the nearest surface, both in closed form (sim/point_inside.h: boxes of any
+// orientation, half-spaces, spheres, cylinders with their end caps); v_n = tool-point velocity
+// along that normal (m/s, > 0 when separating). Contact starts exactly when the tool point reaches
+// the true surface.
 //
-// The force is computed inside World's solveConstraints() hook from the current manifold, one
-// aggregated spring per (tool, object) pair (its deepest point; the hook then clears the pair's
-// manifold, so no stale points survive into the next step), and applied to the tool link as
-// link force + torque. Near an edge the depth and normal are those of the nearest face (point-in-
-// box penalty). Objects carry CF_NO_CONTACT_RESPONSE, so Bullet's solver never acts on them.
-// Only the robot's tool collider makes contact; other robot links pass through.
+// The force is computed inside World's solveConstraints() hook from the state at the start of the
+// physics step, one spring per (tool point, object) pair, and applied to the tool link as link force
+// + torque. Bullet's collision detection plays no part in it: the objects are Bullet collision
+// objects only for the proximity sensor's ray casts, and carry CF_NO_CONTACT_RESPONSE so Bullet's
+// solver never acts on them. Only the tool point makes contact; robot links pass through.
 #pragma once
 
 #include <memory>
@@ -21,18 +22,11 @@
 #include <Eigen/Geometry>
 
 #include "sim/bullet_config.h"
+#include "sim/contact_law.h"
 #include "sim/robot_model.h"
 #include "sim/world.h"
 
 namespace mvdc::sim {
-
-struct ContactParams {
-  double stiffness = 5.0e4;  ///< K, N/m (> 0)
-  double damping = 0.0;      ///< D, N*s/m (>= 0)
-  double friction = 0.0;     ///< Coulomb coefficient while sliding, mu_k (>= 0; 0: frictionless)
-  /// Coulomb coefficient while sticking, mu_s (>= friction); < 0: the same as `friction`.
-  double static_friction = -1.0;
-};
 
 class Environment final : public StepParticipant {
  public:
@@ -50,13 +44,21 @@ class Environment final : public StepParticipant {
                    const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
   /// An infinite half-space {p : n.p <= offset} (n: outward unit normal, world; offset in m).
   ObjectId add_plane(const Eigen::Vector3d& normal, double offset, const ContactParams& contact = {});
+  /// A sphere: centre (m, world), radius (m, > 0).
+  ObjectId add_sphere(const Eigen::Vector3d& center, double radius, const ContactParams& contact = {});
+  /// A finite cylinder: centre (m, world), radius and length (m, > 0), axis (world direction, not
+  /// zero; any length). Its surface is the side and the two flat end caps.
+  ObjectId add_cylinder(const Eigen::Vector3d& center, double radius, double length, const Eigen::Vector3d& axis,
+                        const ContactParams& contact = {});
 
   /// Removes an object from the world at run time (contact loss): its force is exactly 0 from the
-  /// next physics step on. insert() puts it back (re-contact). Both are no-ops when already so.
+  /// next physics step on (and its friction anchor is forgotten). insert() puts it back
+  /// (re-contact). Both are no-ops when already so.
   void remove(ObjectId id);
   void insert(ObjectId id);
   bool inserted(ObjectId id) const;
-  /// Moves a box (m, world). Works inserted or removed.
+  /// Moves a box, sphere or cylinder (m, world; for a cylinder the orientation takes its local z
+  /// axis to the world axis). Works inserted or removed; a friction anchor moves with the object.
   void set_pose(ObjectId id, const Eigen::Vector3d& position,
                 const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
   int size() const { return static_cast<int>(objects_.size()); }
@@ -69,14 +71,19 @@ class Environment final : public StepParticipant {
   /// deepest tool-point penetration over all objects, m (0 without contact);
   double penetration() const { return penetration_; }
   bool in_contact() const { return in_contact_; }
-  /// and per object.
+  /// and per object (total, its friction part, whether the contact slid: false while sticking or
+  /// without contact).
   const Eigen::Vector3d& contact_force(ObjectId id) const;
+  const Eigen::Vector3d& friction_force(ObjectId id) const;
   double penetration(ObjectId id) const;
+  bool sliding(ObjectId id) const;
+  /// The friction state after the last physics step (inactive without contact).
+  const FrictionAnchor& friction_anchor(ObjectId id) const;
 
   /// The force of the environment ON the tool at the robot's CURRENT state (tool point and its
   /// velocity now), N, world: exactly the force the next physics step applies, since a step's
-  /// penalty comes from the state at its start. Evaluated geometrically (boxes and half-spaces,
-  /// sim/point_inside.h), without a narrow phase, so it changes no Bullet state.
+  /// penalty comes from the state at its start: the same contact law on the same geometry from the
+  /// stored friction anchors, which it leaves unchanged.
   Eigen::Vector3d contact_force_now() const;
 
   // StepParticipant
@@ -89,7 +96,9 @@ class Environment final : public StepParticipant {
     std::unique_ptr<btCollisionObject> body;
     ContactParams contact;
     bool inserted = false;
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    FrictionAnchor anchor;                               // friction state between physics steps
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();     // N, world, last step
+    Eigen::Vector3d friction = Eigen::Vector3d::Zero();  // N, world, last step
     double penetration = 0.0;
   };
   ObjectId add_object(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, const ContactParams& c);

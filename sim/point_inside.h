@@ -1,6 +1,8 @@
-// Whether a point lies inside one of the environment's shapes, exactly: a box (with its margin;
-// Environment sets 0, the true faces) or a half-space. Shared by the contact-force evaluation at a
-// control instant (Environment) and the proximity sensor's "touching" case.
+// Whether a point lies inside one of the environment's shapes, exactly, and how deep under which
+// face: a box (with its margin; Environment sets 0, the true faces), a half-space, a sphere, or a
+// finite cylinder (side and end caps). Closed forms on the shape's own parameters, shared by the
+// penalty contact (Environment: depth and normal of every physics step and of contact_force_now),
+// the proximity sensor's "touching" case and the scenario checks (sim/runner).
 #pragma once
 
 #include <optional>
@@ -12,13 +14,27 @@
 namespace mvdc::sim {
 
 struct PointInside {
-  double depth = 0.0;      ///< m (>= 0): distance below the nearest face
-  Eigen::Vector3d normal;  ///< outward unit normal of that face, world
+  double depth = 0.0;                                 ///< m (>= 0): distance below the nearest surface
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< outward unit normal of that surface
 };
 
-/// p: world, m. Inside or on the surface: the depth under the nearest face (the one Bullet's
-/// sphere-box algorithm takes for a centre inside the box) and its outward normal. nullopt when p
-/// lies outside, or for a shape that is neither a btBoxShape nor a btStaticPlaneShape.
+// The closed forms, in the shape's own frame (p and the normal in that frame). Inside or on the
+// surface: the depth under the nearest surface and its outward normal; nullopt outside.
+
+/// Box centred at the origin with half extents `half` (m): the nearest face.
+std::optional<PointInside> inside_box(const Eigen::Vector3d& p, const Eigen::Vector3d& half);
+/// Sphere of `radius` (m) about the origin: depth = radius - |p|, normal = p / |p| (+z at the centre).
+std::optional<PointInside> inside_sphere(const Eigen::Vector3d& p, double radius);
+/// Cylinder about the z axis, |z| <= half_length, x^2 + y^2 <= radius^2 (m): the nearer of the side
+/// (depth radius - rho, normal radial; +x on the axis) and the end cap (depth half_length - |z|,
+/// normal +-z).
+std::optional<PointInside> inside_cylinder(const Eigen::Vector3d& p, double radius, double half_length);
+/// Half-space {p : n.p <= offset} (n: outward unit normal): depth offset - n.p.
+std::optional<PointInside> inside_half_space(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double offset);
+
+/// p: world, m; the normal in world. For a btBoxShape, btStaticPlaneShape, btSphereShape or
+/// btCylinderShape (any up axis) placed by the object's world transform; nullopt outside, or for
+/// any other shape (the robot's compound tip, for instance).
 std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p);
 
 }  // namespace mvdc::sim

@@ -47,9 +47,16 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   const Graph& graph = *c.graph;
   const int axes = graph.axes();
   for (const ObjectSpec& o : c.objects) {
-    const Environment::ObjectId id = o.kind == ObjectSpec::Kind::kBox
-                                         ? sim_.environment().add_box(o.center, o.half_extents, o.contact)
-                                         : sim_.environment().add_plane(o.normal, o.offset, o.contact);
+    Environment& env = sim_.environment();
+    Environment::ObjectId id = -1;
+    switch (o.kind) {
+      case ObjectSpec::Kind::kBox:
+        id = env.add_box(o.center, o.half_extents, o.contact, Eigen::Quaterniond(o.rotation));
+        break;
+      case ObjectSpec::Kind::kPlane: id = env.add_plane(o.normal, o.offset, o.contact); break;
+      case ObjectSpec::Kind::kSphere: id = env.add_sphere(o.center, o.radius, o.contact); break;
+      case ObjectSpec::Kind::kCylinder: id = env.add_cylinder(o.center, o.radius, o.length, o.axis, o.contact); break;
+    }
     if (!o.present) sim_.environment().remove(id);
     ids_.push_back(id);
   }

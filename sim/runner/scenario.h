@@ -22,11 +22,15 @@ namespace mvdc::sim {
 
 struct ObjectSpec {
   std::string name;
-  enum class Kind { kBox, kPlane } kind = Kind::kBox;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();        ///< box centre, m
-  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< box, m
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< plane outward normal
+  enum class Kind { kBox, kPlane, kSphere, kCylinder } kind = Kind::kBox;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();        ///< box, sphere, cylinder centre, m, world
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< box, m, along its own axes
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< box: its axes in the world (columns)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< plane outward normal (unit)
   double offset = 0.0;                                     ///< plane: n.p <= offset is inside, m
+  double radius = 0.0;                                     ///< sphere, cylinder, m
+  double length = 0.0;                                     ///< cylinder, end cap to end cap, m
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< cylinder axis (unit), world
   ContactParams contact;
   bool present = true;  ///< in the world at t = 0
 };

@@ -9,9 +9,16 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
+
+#include "sim/point_inside.h"
+
 namespace mvdc::sim {
 
 namespace {
+
+// A normal component below this pushes nothing (rounding of a rotation about a world axis is ~1e-16).
+constexpr double kFacing = 1e-9;
 
 // The node at `keys` under `root`, if every key exists. (Never assign one ConfigNode to another
 // here: a YAML::Node assignment writes into the tree it refers to.)
@@ -71,40 +78,130 @@ std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
   return std::nullopt;
 }
 
-// How deep the point p lies inside the object, m (<= 0: outside or on the surface).
+// The object's own frame: p_world = center + frame * p_local (a cylinder's axis is its local z,
+// as in Environment::add_cylinder).
+Eigen::Matrix3d object_frame(const ObjectSpec& o) {
+  if (o.kind == ObjectSpec::Kind::kBox) return o.rotation;
+  if (o.kind == ObjectSpec::Kind::kCylinder)
+    return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.axis).toRotationMatrix();
+  return Eigen::Matrix3d::Identity();
+}
+
+// Depth (m) and outward normal (world) of the point p under the object's nearest surface; nullopt outside.
+std::optional<PointInside> inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
+  if (o.kind == ObjectSpec::Kind::kPlane) return inside_half_space(p, o.normal, o.offset);
+  const Eigen::Matrix3d frame = object_frame(o);
+  const Eigen::Vector3d local = frame.transpose() * (p - o.center);
+  std::optional<PointInside> in;
+  switch (o.kind) {
+    case ObjectSpec::Kind::kBox: in = inside_box(local, o.half_extents); break;
+    case ObjectSpec::Kind::kSphere: in = inside_sphere(local, o.radius); break;
+    case ObjectSpec::Kind::kCylinder: in = inside_cylinder(local, o.radius, 0.5 * o.length); break;
+    case ObjectSpec::Kind::kPlane: break;
+  }
+  if (in) in->normal = frame * in->normal;
+  return in;
+}
+
+// How deep the point p lies inside the object, m (0 on the surface, -inf outside).
 double depth_inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
-  if (o.kind == ObjectSpec::Kind::kPlane) return o.offset - o.normal.dot(p);
-  const Eigen::Vector3d gap = o.half_extents - (p - o.center).cwiseAbs();
-  return gap.minCoeff();
+  const std::optional<PointInside> in = inside(o, p);
+  return in ? in->depth : -std::numeric_limits<double>::infinity();
+}
+
+// The parameter interval [t0, t1] where lo <= p + t d <= hi along one coordinate (t0 > t1: none).
+std::pair<double, double> slab(double p, double d, double lo, double hi) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (d == 0.0) return p < lo || p > hi ? std::pair(inf, -inf) : std::pair(-inf, inf);
+  double t0 = (lo - p) / d, t1 = (hi - p) / d;
+  if (t0 > t1) std::swap(t0, t1);
+  return {t0, t1};
+}
+
+// The parameter interval where |q + t e|^2 <= r^2, for 2-vectors q and e (t0 > t1: none).
+std::pair<double, double> disc(const Eigen::Vector2d& q, const Eigen::Vector2d& e, double r) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double a = e.squaredNorm(), b = q.dot(e), c = q.squaredNorm() - r * r;
+  if (a == 0.0) return c <= 0.0 ? std::pair(-inf, inf) : std::pair(inf, -inf);
+  const double disc2 = b * b - a * c;
+  if (disc2 < 0.0) return {inf, -inf};
+  const double root = std::sqrt(disc2);
+  return {(-b - root) / a, (-b + root) / a};
 }
 
 // Whether the ray p + t d (t >= 0, any length) meets the object.
 bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
   if (depth_inside(o, p) >= 0.0) return true;
   if (o.kind == ObjectSpec::Kind::kPlane) return o.normal.dot(d) < 0.0;
+  const Eigen::Matrix3d frame = object_frame(o);
+  const Eigen::Vector3d q = frame.transpose() * (p - o.center), e = frame.transpose() * d;
   double t_near = 0.0, t_far = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    const double lo = o.center[a] - o.half_extents[a], hi = o.center[a] + o.half_extents[a];
-    if (d[a] == 0.0) {
-      if (p[a] < lo || p[a] > hi) return false;
-      continue;
+  auto clip = [&](std::pair<double, double> range) {
+    t_near = std::max(t_near, range.first);
+    t_far = std::min(t_far, range.second);
+  };
+  switch (o.kind) {
+    case ObjectSpec::Kind::kBox:
+      for (int a = 0; a < 3; ++a) clip(slab(q[a], e[a], -o.half_extents[a], o.half_extents[a]));
+      break;
+    case ObjectSpec::Kind::kSphere: {
+      const double a = e.squaredNorm(), b = q.dot(e), c = q.squaredNorm() - o.radius * o.radius;
+      const double disc2 = b * b - a * c;
+      if (disc2 < 0.0) return false;
+      clip({(-b - std::sqrt(disc2)) / a, (-b + std::sqrt(disc2)) / a});
+      break;
     }
-    double t0 = (lo - p[a]) / d[a], t1 = (hi - p[a]) / d[a];
-    if (t0 > t1) std::swap(t0, t1);
-    t_near = std::max(t_near, t0);
-    t_far = std::min(t_far, t1);
+    case ObjectSpec::Kind::kCylinder:
+      clip(slab(q.z(), e.z(), -0.5 * o.length, 0.5 * o.length));
+      clip(disc(q.head<2>(), e.head<2>(), o.radius));
+      break;
+    case ObjectSpec::Kind::kPlane: break;
   }
   return t_near <= t_far;
 }
 
+// Whether some direction n in the arc of unit 2-vectors u with q.u > r (the outward normals of a
+// circle of radius r about the origin that face the point q, |q| > r) has n.e > 0.
+bool arc_faces(const Eigen::Vector2d& q, double r, const Eigen::Vector2d& e) {
+  if (!(e.norm() > kFacing)) return false;
+  const double sin_half = std::sqrt(std::max(0.0, 1.0 - (r * r) / q.squaredNorm()));  // sine of the arc's half angle
+  return q.normalized().dot(e.normalized()) > -sin_half + kFacing;
+}
+
 // Whether the object can push the tool along world axis `axis` with sign `sign` (+1 / -1): the
 // contact force on the tool is along the outward normal of the surface it touches, so a plane
-// pushes along its normal and a box along the normal of a face the tool starts in front of.
+// pushes along its normal, a box along the normal of a face the tool starts in front of, a sphere
+// or a cylinder along a normal of the part of its surface the tool starts in front of.
 bool can_push(const ObjectSpec& o, const Eigen::Vector3d& tool, int axis, double sign) {
-  if (o.kind == ObjectSpec::Kind::kPlane) return sign * o.normal[axis] > 0.0;
-  if (depth_inside(o, tool) > 0.0) return sign * (tool[axis] - o.center[axis]) > 0.0;  // pushed out (warned on its own)
-  return sign > 0.0 ? tool[axis] >= o.center[axis] + o.half_extents[axis]
-                    : tool[axis] <= o.center[axis] - o.half_extents[axis];
+  const Eigen::Vector3d push = sign * Eigen::Vector3d::Unit(axis);  // world
+  if (o.kind == ObjectSpec::Kind::kPlane) return o.normal.dot(push) > kFacing;
+  const Eigen::Matrix3d frame = object_frame(o);
+  const Eigen::Vector3d q = frame.transpose() * (tool - o.center), e = frame.transpose() * push;  // own frame
+  if (const std::optional<PointInside> in = inside(o, tool); in && in->depth > 0.0) {
+    // pushed out (warned on its own)
+    return o.kind == ObjectSpec::Kind::kCylinder ? in->normal.dot(push) > kFacing : q.dot(e) > 0.0;
+  }
+  switch (o.kind) {
+    case ObjectSpec::Kind::kBox:
+      for (int a = 0; a < 3; ++a) {
+        if (q[a] >= o.half_extents[a] && e[a] > kFacing) return true;
+        if (q[a] <= -o.half_extents[a] && e[a] < -kFacing) return true;
+      }
+      return false;
+    case ObjectSpec::Kind::kSphere: {
+      const double m = q.norm();
+      const double sin_half = std::sqrt(std::max(0.0, 1.0 - (o.radius * o.radius) / (m * m)));
+      return m > 0.0 && q.dot(e) / m > -sin_half + kFacing;
+    }
+    case ObjectSpec::Kind::kCylinder: {
+      const double h = 0.5 * o.length;
+      if (q.z() >= h && e.z() > kFacing) return true;
+      if (q.z() <= -h && e.z() < -kFacing) return true;
+      return q.head<2>().norm() >= o.radius && arc_faces(q.head<2>(), o.radius, e.head<2>());
+    }
+    case ObjectSpec::Kind::kPlane: break;
+  }
+  return false;
 }
 
 std::string vec3(const Eigen::Vector3d& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }

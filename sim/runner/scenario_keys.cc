@@ -105,17 +105,37 @@ const KeySection& environment() {
 const KeySection& object() {
   static const KeySection s{
       "environment.objects.NAME",
-      "A box (`center`, `size`) or a half-space (`normal`, `offset`); contact is a frictionless linear spring-damper "
-      "along the normal on the tool point, f = max(0, K depth - D v_n).",
+      "A box (`center`, `size`, `orientation`), a half-space (`normal`, `offset`), a sphere (`center`, `radius`) or "
+      "a cylinder (`center`, `radius`, `length`, `axis`); each type takes only its own shape keys. Contact is a "
+      "linear spring-damper along the outward normal of the nearest surface on the tool point, "
+      "F_n = max(0, K depth - D v_n), with depth and normal in closed form, plus Coulomb friction in the tangent "
+      "plane (a stick-slip anchor spring of stiffness K and damping D, capped at static_friction F_n while "
+      "sticking and at friction F_n while sliding; docs/simulator.md §3).",
       {
-          required(choice_param("type", {"box", "plane"}, "the shape")),
-          fixed_list_param("center", 3, "m", "box: centre, world (required for a box)"),
+          required(choice_param("type", {"box", "plane", "sphere", "cylinder"}, "the shape")),
+          fixed_list_param("center", 3, "m", "box, sphere, cylinder: centre, world (required for these)"),
           custom_param("size", "list of 3 numbers", "m",
-                       "box: full extents along x, y, z, each positive (required for a box)"),
+                       "box: full extents along its own x, y, z, each positive (required for a box)"),
+          with_default_text(
+              custom_param("orientation", "mapping", "",
+                           "box: its axes in the world, as `rotation_axis` (list of 3, not zero) with "
+                           "`rotation_angle` (deg, right-handed), or `rpy` (deg: R = Rz(yaw) Ry(pitch) Rx(roll)), "
+                           "the forms of a graph's task_frame"),
+              "the world axes"),
           custom_param("normal", "list of 3 numbers", "", "plane: outward normal, not zero (required for a plane)"),
           with_default(number_param("offset", "m", "plane: n.p <= offset is inside"), 0.0),
+          custom_param("radius", "number", "m", "sphere, cylinder: positive (required for these)"),
+          custom_param("length", "number", "m", "cylinder: along its axis, end cap to end cap, positive (required)"),
+          custom_param("axis", "list of 3 numbers", "",
+                       "cylinder: world direction of its axis, not zero, any length (required for a cylinder)"),
           required(positive(number_param("stiffness", "N/m", "contact stiffness K"))),
           with_default(non_negative(number_param("damping", "N*s/m", "contact damping D")), 0.0),
+          with_default(
+              non_negative(number_param("friction", "", "Coulomb coefficient while sliding, mu_k (0: frictionless)")),
+              0.0),
+          with_default_text(non_negative(number_param("static_friction", "",
+                                                      "Coulomb coefficient while sticking, mu_s, >= friction")),
+                            "friction"),
           with_default(bool_param("present", "in the world at t = 0 (an `insert` event adds it later)"), true),
       }};
   return s;

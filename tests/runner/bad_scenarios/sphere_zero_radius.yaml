@@ -1,0 +1,15 @@
+duration: 1.0
+robot:
+  type: planar_2link
+  initial_tool_position: [0.5, -0.45]
+environment:
+  objects:
+    workpiece:
+      type: sphere
+      center: [0.5, 0.0, -0.8]
+      radius: 0
+      stiffness: 50000
+sensors:
+  force:
+    dead_time: 0.01
+controller: ../../../graphs/mvdfc.yaml
