@@ -10,6 +10,9 @@ add_dependencies(study_tests mvdc)
 # The sensors in the closed loop: proximity through contact, the force sample's timing (issue 18).
 mvdc_add_test(runner_sensing_test SOURCES sensing_run_test.cc LIBS mvdc_runner mvdc_analysis)
 
+# Environment objects of a scenario: every shape's keys, box orientations, friction defaults (issue 13).
+mvdc_add_test(runner_objects_test SOURCES objects_test.cc LIBS mvdc_runner)
+
 # graphs/tasks/retune.yaml: the ramped retune against the instant one (issue 12).
 mvdc_add_test(runner_retune_test SOURCES retune_scenario_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(tasks_retune_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/retune.yaml)

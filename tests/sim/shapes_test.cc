@@ -1,7 +1,8 @@
 // The environment's shapes (sim/point_inside.h): the normal force is K x depth along the
 // closed-form outward normal on a rotated box face, a sphere, a cylinder's side and its end caps,
 // in the physics step and at the control instant alike; friction stays in the tangent plane of a
-// curved surface; a step made of two boxes loses and regains contact under a sliding tool.
+// curved surface; a step made of two boxes loses and regains contact under a sliding tool; the
+// proximity ray reads the gap to each shape.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -112,8 +113,9 @@ TEST(Shapes, CylinderSideIsKTimesDepthAlongTheRadialNormal) {
 
 TEST(Shapes, CylinderCapIsKTimesDepthAlongTheAxis) {
   const double radius = 0.1, length = 0.2;
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(std::sin(30 * kDeg), 0, std::cos(30 * kDeg)),
-                                      Eigen::Vector3d(0, 0, -2)}) {
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(std::sin(30 * kDeg), 0, std::cos(30 * kDeg)),
+        Eigen::Vector3d(0, 0, -2)}) {
     const Eigen::Vector3d a = axis.normalized();
     for (double depth : {1e-5, 5e-4}) {
       // 3 cm off the axis, depth under the cap that faces up (+a, or -a for the downward axis)
@@ -188,9 +190,8 @@ TEST(Shapes, FrictionOnACurvedSurfaceIsTangentialAndMuKTimesTheNormalForce) {
       EXPECT_GT(fn.normalized().dot(n), 1.0 - 1e-6);
       ++sliding;
     }
-    std::printf(
-        "[ measured ] %s crest: %d sliding steps, max | |f_t| / (mu F_n) - 1 | %.3g, max |f_t . n| %.3g N\n",
-        sphere ? "sphere" : "cylinder", sliding, max_rel, max_normal);
+    std::printf("[ measured ] %s crest: %d sliding steps, max | |f_t| / (mu F_n) - 1 | %.3g, max |f_t . n| %.3g N\n",
+                sphere ? "sphere" : "cylinder", sliding, max_rel, max_normal);
     EXPECT_GT(sliding, 1500);
     EXPECT_LT(max_rel, 1e-6);
     EXPECT_LT(max_normal, 1e-9);
@@ -240,6 +241,40 @@ TEST(Shapes, StepOfTwoBoxesLosesAndRegainsContact) {
   EXPECT_LT(x_lost, 0.502);
   EXPECT_GT(x_regained, 0.5);
   EXPECT_NEAR(fz_on_b, 10.0, 0.5);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
+
+namespace mvdc::sim {
+namespace {
+
+TEST(Shapes, ProximityRayReadsTheGapToEveryShape) {
+  // A ray straight down from 3 mm above each surface, and the near-face case 0.1 mm inside.
+  const double gap = 0.003;
+  for (int shape = 0; shape < 3; ++shape) {
+    Simulation sim(SimulationConfig{}, PlanarArmParams{});
+    Environment& env = sim.environment();
+    const Eigen::Vector3d top(0.5, 0.0, -0.5);  // the surface point under the tool
+    if (shape == 0) env.add_sphere(top - Eigen::Vector3d(0, 0, 0.2), 0.2, stiff());
+    if (shape == 1) env.add_cylinder(top - Eigen::Vector3d(0, 0, 0.3), 0.3, 0.4, Eigen::Vector3d::UnitY(), stiff());
+    if (shape == 2) {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(15.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      env.add_box(top - R * Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d(0.2, 0.1, 0.05), stiff(),
+                  Eigen::Quaterniond(R));
+    }
+    // `top` lies on every surface, so the ray down from `gap` above it reads `gap`
+    const int channel = sim.add_proximity_sensor(-Eigen::Vector3d::UnitZ(), 0.1);
+    place(sim, top + Eigen::Vector3d(0, 0, gap));
+    sim.world().update_aabbs();
+    const double above = sim.proximity_sensor(channel).measure();
+    place(sim, top - Eigen::Vector3d(0, 0, 1e-4));
+    const double inside = sim.proximity_sensor(channel).measure();
+    std::printf("[ measured ] proximity, shape %d: reads the %.3f m gap to %.3g m; %.3g m inside\n", shape, gap,
+                above - gap, inside);
+    EXPECT_NEAR(above, gap, 1e-9) << "shape " << shape;
+    EXPECT_EQ(inside, 0.0) << "shape " << shape;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,123 @@
+// The scenario's environment objects (environment.objects): every shape's keys reach the
+// simulator, a box's `orientation` follows the task frame's convention in both forms, friction
+// defaults, and the closed loop builds the shapes the file describes (the first step's force on a
+// rotated box is K x depth along the rotated face normal).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "sim/runner/closed_loop.h"
+#include "sim/runner/scenario.h"
+
+namespace mvdc::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Writes `text` as a scenario file under the test's temporary directory and loads it.
+std::vector<ScenarioCase> load_text(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mvdc_objects_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / name;
+  std::ofstream(file) << text;
+  return load_scenario(file.string(), ScenarioOptions{});
+}
+
+std::string scenario(const std::string& tool, const std::string& objects) {
+  return fmt::format(
+      "duration: 0.01\n"
+      "robot:\n"
+      "  type: planar_2link\n"
+      "  initial_tool_position: {}\n"
+      "environment:\n"
+      "  objects:\n"
+      "{}"
+      "controller: {}/graphs/mvdfc.yaml\n",
+      tool, objects, MVDC_SOURCE_DIR);
+}
+
+TEST(Objects, EveryShapeAndItsKeysReachTheSpec) {
+  const std::vector<ScenarioCase> cases = load_text("shapes.yaml", scenario("[0.5, -0.45]",
+                                                                            "    by_rpy:\n"
+                                                                            "      type: box\n"
+                                                                            "      center: [0.5, 0.0, -0.55]\n"
+                                                                            "      size: [0.4, 0.2, 0.1]\n"
+                                                                            "      orientation: {rpy: [0, 20, 0]}\n"
+                                                                            "      stiffness: 50000\n"
+                                                                            "      friction: 0.3\n"
+                                                                            "    by_axis:\n"
+                                                                            "      type: box\n"
+                                                                            "      center: [0.5, 0.0, -0.55]\n"
+                                                                            "      size: [0.4, 0.2, 0.1]\n"
+                                                                            "      orientation: {rotation_axis: [0, 2, 0], rotation_angle: 20}\n"
+                                                                            "      stiffness: 50000\n"
+                                                                            "      present: false\n"
+                                                                            "    ball:\n"
+                                                                            "      type: sphere\n"
+                                                                            "      center: [0.9, 0.0, -0.9]\n"
+                                                                            "      radius: 0.1\n"
+                                                                            "      stiffness: 40000\n"
+                                                                            "      friction: 0.2\n"
+                                                                            "      static_friction: 0.25\n"
+                                                                            "    crest:\n"
+                                                                            "      type: cylinder\n"
+                                                                            "      center: [0.5, 0.0, -0.9]\n"
+                                                                            "      radius: 0.3\n"
+                                                                            "      length: 0.4\n"
+                                                                            "      axis: [0, 3, 4]\n"
+                                                                            "      stiffness: 30000\n"
+                                                                            "      damping: 5\n"));
+  ASSERT_EQ(cases.size(), 1u);
+  const std::vector<ObjectSpec>& o = cases.front().objects;
+  ASSERT_EQ(o.size(), 4u);
+  const Eigen::Matrix3d ry = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_EQ(o[0].kind, ObjectSpec::Kind::kBox);
+  EXPECT_LT((o[0].rotation - ry).norm(), 1e-15);
+  EXPECT_LT((o[1].rotation - ry).norm(), 1e-15);
+  EXPECT_EQ(o[0].contact.friction, 0.3);
+  EXPECT_EQ(o[0].contact.static_coefficient(), 0.3);  // static_friction defaults to friction
+  EXPECT_EQ(o[1].contact.friction, 0.0);
+  EXPECT_TRUE(o[1].contact.frictionless());
+  EXPECT_FALSE(o[1].present);
+  EXPECT_EQ(o[2].kind, ObjectSpec::Kind::kSphere);
+  EXPECT_EQ(o[2].radius, 0.1);
+  EXPECT_EQ(o[2].contact.stiffness, 40000.0);
+  EXPECT_EQ(o[2].contact.static_coefficient(), 0.25);
+  EXPECT_EQ(o[3].kind, ObjectSpec::Kind::kCylinder);
+  EXPECT_EQ(o[3].radius, 0.3);
+  EXPECT_EQ(o[3].length, 0.4);
+  EXPECT_LT((o[3].axis - Eigen::Vector3d(0, 0.6, 0.8)).norm(), 1e-15);
+  EXPECT_EQ(o[3].contact.damping, 5.0);
+}
+
+TEST(Objects, ClosedLoopBuildsTheRotatedBoxOfTheFile) {
+  // A box rotated 20 deg about y; the tool starts 0.1 mm under its top face at (0.5, -0.5): the
+  // first physics step's force is K * 1e-4 along the rotated normal R z = (sin 20, 0, cos 20).
+  const double depth = 1e-4, tilt = 20.0 * kDeg, half_z = 0.05;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d center = Eigen::Vector3d(0.5, 0.0, -0.5) - R * Eigen::Vector3d(0.0, 0.0, half_z - depth);
+  const std::vector<ScenarioCase> cases =
+      load_text("rotated.yaml", scenario("[0.5, -0.5]", fmt::format("    slope:\n"
+                                                                    "      type: box\n"
+                                                                    "      center: [{:.17g}, 0.0, {:.17g}]\n"
+                                                                    "      size: [0.4, 0.2, 0.1]\n"
+                                                                    "      orientation: {{rpy: [0, 20, 0]}}\n"
+                                                                    "      stiffness: 50000\n",
+                                                                    center.x(), center.z())));
+  ASSERT_EQ(cases.size(), 1u);
+  ClosedLoop loop(cases.front());
+  loop.step();
+  const AxisVector& f = loop.true_force();  // task axes x, z
+  EXPECT_NEAR(f[0], 5.0 * std::sin(tilt), 1e-9);
+  EXPECT_NEAR(f[1], 5.0 * std::cos(tilt), 1e-9);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
