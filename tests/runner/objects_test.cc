@@ -21,13 +21,24 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Writes `text` as a scenario file under the test's temporary directory and loads it.
-std::vector<ScenarioCase> load_text(const std::string& name, const std::string& text) {
+// Writes `text` as a scenario file under the test's temporary directory and loads it; the load's
+// warnings go to `warnings` when given.
+std::vector<ScenarioCase> load_text(const std::string& name, const std::string& text,
+                                    std::vector<Diagnostic>* warnings = nullptr) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mvdc_objects_test";
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / name;
   std::ofstream(file) << text;
-  return load_scenario(file.string(), ScenarioOptions{});
+  ScenarioOptions options;
+  options.warnings = warnings;
+  return load_scenario(file.string(), options);
+}
+
+// The messages of the warnings, one a line.
+std::string messages(const std::vector<Diagnostic>& warnings) {
+  std::string out;
+  for (const Diagnostic& w : warnings) out += w.message + "\n";
+  return out;
 }
 
 std::string scenario(const std::string& tool, const std::string& objects) {
@@ -44,36 +55,37 @@ std::string scenario(const std::string& tool, const std::string& objects) {
 }
 
 TEST(Objects, EveryShapeAndItsKeysReachTheSpec) {
-  const std::vector<ScenarioCase> cases = load_text("shapes.yaml", scenario("[0.5, -0.45]",
-                                                                            "    by_rpy:\n"
-                                                                            "      type: box\n"
-                                                                            "      center: [0.5, 0.0, -0.55]\n"
-                                                                            "      size: [0.4, 0.2, 0.1]\n"
-                                                                            "      orientation: {rpy: [0, 20, 0]}\n"
-                                                                            "      stiffness: 50000\n"
-                                                                            "      friction: 0.3\n"
-                                                                            "    by_axis:\n"
-                                                                            "      type: box\n"
-                                                                            "      center: [0.5, 0.0, -0.55]\n"
-                                                                            "      size: [0.4, 0.2, 0.1]\n"
-                                                                            "      orientation: {rotation_axis: [0, 2, 0], rotation_angle: 20}\n"
-                                                                            "      stiffness: 50000\n"
-                                                                            "      present: false\n"
-                                                                            "    ball:\n"
-                                                                            "      type: sphere\n"
-                                                                            "      center: [0.9, 0.0, -0.9]\n"
-                                                                            "      radius: 0.1\n"
-                                                                            "      stiffness: 40000\n"
-                                                                            "      friction: 0.2\n"
-                                                                            "      static_friction: 0.25\n"
-                                                                            "    crest:\n"
-                                                                            "      type: cylinder\n"
-                                                                            "      center: [0.5, 0.0, -0.9]\n"
-                                                                            "      radius: 0.3\n"
-                                                                            "      length: 0.4\n"
-                                                                            "      axis: [0, 3, 4]\n"
-                                                                            "      stiffness: 30000\n"
-                                                                            "      damping: 5\n"));
+  const std::vector<ScenarioCase> cases =
+      load_text("shapes.yaml", scenario("[0.5, -0.45]",
+                                        "    by_rpy:\n"
+                                        "      type: box\n"
+                                        "      center: [0.5, 0.0, -0.55]\n"
+                                        "      size: [0.4, 0.2, 0.1]\n"
+                                        "      orientation: {rpy: [0, 20, 0]}\n"
+                                        "      stiffness: 50000\n"
+                                        "      friction: 0.3\n"
+                                        "    by_axis:\n"
+                                        "      type: box\n"
+                                        "      center: [0.5, 0.0, -0.55]\n"
+                                        "      size: [0.4, 0.2, 0.1]\n"
+                                        "      orientation: {rotation_axis: [0, 2, 0], rotation_angle: 20}\n"
+                                        "      stiffness: 50000\n"
+                                        "      present: false\n"
+                                        "    ball:\n"
+                                        "      type: sphere\n"
+                                        "      center: [0.9, 0.0, -0.9]\n"
+                                        "      radius: 0.1\n"
+                                        "      stiffness: 40000\n"
+                                        "      friction: 0.2\n"
+                                        "      static_friction: 0.25\n"
+                                        "    crest:\n"
+                                        "      type: cylinder\n"
+                                        "      center: [0.5, 0.0, -0.9]\n"
+                                        "      radius: 0.3\n"
+                                        "      length: 0.4\n"
+                                        "      axis: [0, 3, 4]\n"
+                                        "      stiffness: 30000\n"
+                                        "      damping: 5\n"));
   ASSERT_EQ(cases.size(), 1u);
   const std::vector<ObjectSpec>& o = cases.front().objects;
   ASSERT_EQ(o.size(), 4u);
@@ -117,6 +129,47 @@ TEST(Objects, ClosedLoopBuildsTheRotatedBoxOfTheFile) {
   const AxisVector& f = loop.true_force();  // task axes x, z
   EXPECT_NEAR(f[0], 5.0 * std::sin(tilt), 1e-9);
   EXPECT_NEAR(f[1], 5.0 * std::cos(tilt), 1e-9);
+}
+
+// The load's checks on the new shapes: a tool that starts inside a cylinder, a desired force no
+// sphere can give, a proximity ray that misses a cylinder.
+TEST(Objects, ChecksKnowEveryShape) {
+  const std::string crest =
+      "    crest: {type: cylinder, center: [0.5, 0.0, -0.8], radius: 0.3, length: 0.4, axis: [0, 1, 0], "
+      "stiffness: 50000}\n";
+  std::vector<Diagnostic> w;
+  load_text("inside.yaml", scenario("[0.5, -0.501]", crest), &w);
+  EXPECT_EQ(messages(w),
+            "the tool starts 0.001 m inside object 'crest' (tool point (0.5, 0, -0.501) m): a contact force of 50 N "
+            "at t = 0\n");
+  w.clear();
+  load_text("on_crest.yaml", scenario("[0.5, -0.499]", crest), &w);
+  EXPECT_EQ(messages(w), "");
+  // a sphere above the tool cannot push it up (+z, the graph's 10 N); one below and aside can
+  w.clear();
+  load_text(
+      "above.yaml",
+      scenario("[0.5, -0.45]", "    ball: {type: sphere, center: [0.5, 0.0, -0.2], radius: 0.1, stiffness: 50000}\n"),
+      &w);
+  EXPECT_EQ(messages(w),
+            "10 N on z cannot be reached: no object can push the tool toward +z from its start (0.5, 0, -0.45) m (the "
+            "force on the tool is along the outward normal of the surface it touches)\n");
+  w.clear();
+  load_text(
+      "aside.yaml",
+      scenario("[0.5, -0.45]", "    ball: {type: sphere, center: [0.8, 0.0, -0.6], radius: 0.1, stiffness: 50000}\n"),
+      &w);
+  EXPECT_EQ(messages(w), "");
+  // a ray along +x from above the crest misses it; straight down it meets it
+  for (const char* direction : {"[1, 0, 0]", "[0, 0, -1]"}) {
+    w.clear();
+    load_text("ray.yaml",
+              scenario("[0.5, -0.45]", crest) +
+                  fmt::format("sensors:\n  proximity:\n    - {{direction: {}, range: 0.2}}\n", direction),
+              &w);
+    const bool meets = std::string(direction) == "[0, 0, -1]";
+    EXPECT_EQ(messages(w).find("meets no object") == std::string::npos, meets) << direction << ": " << messages(w);
+  }
 }
 
 }  // namespace
