@@ -33,3 +33,10 @@ mvdc_add_scenario_test(runner_inclined_scenario ${PROJECT_SOURCE_DIR}/graphs/tas
 # graphs/tasks/track_in_air.yaml (docs/tasks.md).
 mvdc_add_test(runner_tracking_tests SOURCES tracking_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_track_in_air_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/track_in_air.yaml)
+
+# Contact tasks (issue 13, docs/tasks.md "Contact tasks"): graphs/tasks/wiping.yaml's three controllers
+# against each other and closed forms, graphs/tasks/step_down.yaml's contact-loss rule over an edge.
+mvdc_add_test(runner_wiping_test SOURCES wiping_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/wiping.yaml)
+mvdc_add_test(runner_step_down_test SOURCES step_down_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_step_down_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/step_down.yaml)

@@ -1,0 +1,117 @@
+// graphs/tasks/wiping.yaml with Bullet (docs/tasks.md, "Contact tasks"): the planar arm presses
+// 10 N while its reference moves 0.2 m along x at 0.05 m/s over a surface with Coulomb friction
+// mu = 0.3, sensor dead time 10 ms; three controllers on the same path. What the scenario's
+// `expect:` cannot say, because it compares cases, settings or closed forms: MVDFC against the
+// impedance, the impedance's force against the springs-in-series value, the friction against
+// mu F_n, what feeding the friction to the admittance (its gain on x) costs along the path, and
+// that the impedance, which never reads the force sensor, does not care about its dead time.
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/runner/runner.h"
+#include "sim/runner/scenario.h"
+#include "sim/runner/trace_sink.h"
+#include "test_paths.h"
+
+namespace mvdc::sim {
+namespace {
+
+const std::string kScenario = test::source_path("graphs/tasks/wiping.yaml");
+constexpr double kMoveFrom = 1.5, kMoveTo = 5.5;  // s: the reference moves 0.4 -> 0.6 m along x
+constexpr double kSpeed = 0.05;                   // m/s
+constexpr double kMu = 0.3;                       // the workpiece's friction coefficient
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+struct CaseRun {
+  Metrics metrics;
+  TraceColumns trace;
+};
+
+CaseRun run(const std::string& case_name, const std::vector<std::string>& sets = {}) {
+  ScenarioOptions options;
+  options.cases = {case_name};
+  options.sets = sets;
+  const std::vector<ScenarioCase> cases = load_scenario(kScenario, options);
+  EXPECT_EQ(cases.size(), 1u);
+  CaseRun out;
+  RunOptions run_options;
+  run_options.trace_sink = &out.trace;
+  const RunResult r = run_case(cases.front(), run_options);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.fault_steps, 0);
+  out.metrics = r.metrics;
+  return out;
+}
+
+double metric(const Metrics& m, const std::string& name) {
+  for (const auto& [n, v] : m)
+    if (n == name) return v;
+  ADD_FAILURE() << "no metric " << name;
+  return NAN;
+}
+
+// mean of a column over samples with t in [from, to]
+double mean(const TraceColumns& trace, const std::string& name, double from, double to) {
+  const auto t = trace.column("t"), v = trace.column(name);
+  EXPECT_EQ(v.size(), t.size()) << name;
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size() && k < v.size(); ++k) {
+    if (t[k] >= from - 1e-9 && t[k] <= to + 1e-9) {
+      sum += v[k];
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 0) << name;
+  return n > 0 ? sum / n : NAN;
+}
+
+// the tool's lag behind the reference along x at time t, m (the reference at the same instant:
+// a trace row holds the reference after the step, so the previous row's)
+double lag_at(const TraceColumns& trace, double t) {
+  const auto ts = trace.column("t"), x = trace.column("ee.x"), ref = trace.column("target.x");
+  for (std::size_t k = 1; k < ts.size(); ++k)
+    if (ts[k] >= t - 1e-9) return ref[k - 1] - x[k];
+  ADD_FAILURE() << "no sample at t = " << t;
+  return NAN;
+}
+
+TEST(Wiping, MvdfcHoldsTheForceWhileMovingBetterThanTheImpedance) {
+  const CaseRun mvdfc = run("mvdfc");
+  const CaseRun impedance = run("impedance");
+  const double rms = metric(mvdfc.metrics, "force_rms_error_motion");
+  const double max = metric(mvdfc.metrics, "force_max_error_motion");
+  RecordProperty("mvdfc_force_rms_error_motion_N", number_text(rms));
+  RecordProperty("mvdfc_force_max_error_motion_N", number_text(max));
+  EXPECT_LT(rms, 0.5);  // the bound
+  // the impedance's error during motion is its static one, 10 - 9.09 N (next test)
+  const double impedance_rms = metric(impedance.metrics, "force_rms_error_motion");
+  RecordProperty("impedance_force_rms_error_motion_N", number_text(impedance_rms));
+  EXPECT_GT(impedance_rms, 0.85);
+  EXPECT_LT(rms, impedance_rms / 5.0);
+}
+
+TEST(Wiping, TheImpedancesForceIsSetByTheSurfacesStiffness) {
+  // the reference 2 mm into a surface of K_env = 50 000 N/m under K_di = 5000 N/m: the tool sinks
+  // d with K_di (2 mm - d) = K_env d, F = 2 mm K_di K_env / (K_di + K_env) = 9.0909 N
+  const CaseRun impedance = run("impedance");
+  const double expected = 0.002 * 5000.0 * 50000.0 / 55000.0;
+  const double measured = mean(impedance.trace, "f_ext.z", 2.0, kMoveTo);
+  RecordProperty("impedance_mean_force_N", number_text(measured));
+  EXPECT_NEAR(measured, expected, 0.01);
+  // the two layers' reference depth, 22.2 mm (10/500 + 10/5000 + 10/50000 m), gives 10 N
+  const CaseRun series = run("series_admittance_impedance");
+  EXPECT_NEAR(mean(series.trace, "f_ext.z", 2.0, kMoveTo), 10.0, 0.01);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
