@@ -61,7 +61,7 @@ double first_change(const TraceColumns& trace, double after, bool loss) {
   const auto t = trace.column("t"), f = trace.column("f_ext.z");
   for (std::size_t k = 1; k < t.size(); ++k) {
     if (t[k] < after) continue;
-    if (loss ? (f[k - 1] > 0.0 && f[k] == 0.0) : (f[k - 1] == 0.0 && f[k] > 0.0)) return t[k];
+    if (loss ? (f[k - 1] > 0.0 && !(f[k] > 0.0)) : (!(f[k - 1] > 0.0) && f[k] > 0.0)) return t[k];
   }
   return NAN;
 }
