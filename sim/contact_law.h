@@ -32,8 +32,8 @@ struct ContactParams {
 
 /// The friction state of one pair between physics steps.
 struct FrictionAnchor {
-  bool active = false;   ///< in contact since the anchor was last reset
-  bool sliding = false;  ///< the last step slid (its limit is then mu_k F_n, else mu_s F_n)
+  bool active = false;                              ///< in contact since the anchor was last reset
+  bool sliding = false;                             ///< the last step slid (its limit is then mu_k F_n, else mu_s F_n)
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the anchor, m, world
 };
 

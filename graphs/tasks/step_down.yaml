@@ -34,12 +34,14 @@ environment:
       size: [0.2, 0.2, 0.1]
       stiffness: 50000           # N/m
       damping: 0
+      friction: 0.3              # Coulomb, sliding and sticking
     lower:                       # top face at z = -0.505, x in [0.5, 0.7]
       type: box
       center: [0.6, 0.0, -0.5525]
       size: [0.2, 0.2, 0.095]
       stiffness: 50000
       damping: 0
+      friction: 0.3
 
 sensors:
   force:
@@ -94,12 +96,31 @@ outputs:
   trace: true
   plot: true
 
+# Measured (docs/tasks.md, "Contact tasks"): the numbers beside each line; the loss is found at
+# t = 3.512 s (the tool lags the reference by 0.55 mm, 11 ms at 0.05 m/s). The runs are
+# deterministic; the bounds leave room for another compiler's rounding.
+expect:
+  - finite == 1
+  - max(contact, t=1.5..3.5) == 1 and min(contact, t=1.5..3.5) == 1   # pressing the upper face
 cases:
   zeta2_1:
     controller.nodes.force_control.damping_ratio: 1
+    expect:                                   # lifts after the edge
+      - loss_excursion_away > 1.5e-3          # 1.93 mm up (after a 0.4 mm dip)
+      - max(contact, t=3.52..3.95) == 0       # off the surface until t = 4.012 s (0.50 s)
+      - max(abs(f_ext.z - 10), t=5.5..6) < 0.1  # 10 N on the lower face in the end
   zeta2_4:
     controller.nodes.force_control.damping_ratio: 4
+    expect:                                   # follows the surface down
+      - loss_excursion_away < 1e-5            # 0: never up
+      - loss_excursion_toward > 4.5e-3        # 4.77 mm: down onto the lower face
+      - min(contact, t=3.7..6) == 1           # on it again from t = 3.681 s (0.17 s)
+      - max(abs(f_ext.z - 10), t=4.5..6) < 0.05   # and 10 N on it (0.031 N: the stop at 5.5 s)
   series_admittance_impedance:   # for comparison: wiping.yaml's two layers (zeta 3), 10 N on the upper face
+    expect:
+      - loss_excursion_away < 1e-5            # 0
+      - min(contact, t=3.6..6) == 1           # down on the lower face at t = 3.570 s (58 ms) ...
+      - max(abs(f_ext.z - 7.748), t=4.5..6) < 0.05   # ... with 7.748 N = (22.2 - 5) mm / (2.22 mm/N)
     controller.nodes:
       target:
         type: trajectory
@@ -123,6 +144,8 @@ cases:
         stiffness: 5000
         damping_ratio: 1
   impedance:                     # for comparison: wiping.yaml's impedance, 2 mm into the upper face
+    expect:
+      - max(contact, t=3.55..6) == 0          # its reference is 3 mm above the lower face: never again
     controller.nodes:
       target:
         type: trajectory

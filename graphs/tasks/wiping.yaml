@@ -41,6 +41,7 @@ environment:
       size: [0.4, 0.2, 0.1]
       stiffness: 50000           # N/m, the paper's K_z
       damping: 0
+      friction: 0.3              # Coulomb, sliding and sticking: 3 N against the motion at 10 N
 
 sensors:
   force:
@@ -94,9 +95,27 @@ outputs:
   trace: true
   plot: true
 
+# Measured (docs/tasks.md, "Contact tasks"): the numbers beside each line. The runs are
+# deterministic; the bounds leave ~30 % (at least 0.05 N) for another compiler's rounding and
+# catch a change of behaviour.
+expect:
+  - finite == 1
+  - contact_losses == 0                       # the tool never leaves the surface
+  - max(contact, t=1.5..5.5) == 1
 cases:
-  mvdfc: {}
+  mvdfc:
+    expect:
+      - force_rms_error_motion < 0.5          # the issue's bound; measured 0.0094 N
+      - force_rms_error_motion < 0.02
+      - force_max_error_motion < 0.25         # 0.172 N, at the start of the motion
+      - path_error_rms < 0.0007               # 0.549 mm: 3 N of friction on K_di = 5000 N/m
+      - friction_force_mean > 2.9 and friction_force_mean < 3.1   # 2.997 N = 0.3 x 10 N
   series_admittance_impedance:   # two layers, the reference 22.2 mm below the surface
+    expect:
+      - force_rms_error_motion < 0.02         # 0.0085 N
+      - force_max_error_motion < 0.25         # 0.172 N
+      - path_error_rms < 0.0007               # 0.549 mm
+      - friction_force_mean > 2.9 and friction_force_mean < 3.1   # 2.998 N
     controller.nodes:
       target:
         type: trajectory
@@ -120,6 +139,11 @@ cases:
         stiffness: 5000
         damping_ratio: 1
   impedance:                     # the impedance alone, the reference 2 mm into the surface
+    expect:
+      - force_rms_error_motion > 0.85 and force_rms_error_motion < 0.95   # 0.9086 N: 10 - 9.0909 N
+      - force_max_error_motion < 1.3          # 1.081 N
+      - path_error_rms < 0.0007               # 0.495 mm
+      - friction_force_mean > 2.6 and friction_force_mean < 2.85  # 2.725 N = 0.3 x 9.09 N
     controller.nodes:
       target:
         type: trajectory

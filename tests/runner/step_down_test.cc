@@ -83,23 +83,25 @@ double mean(const TraceColumns& trace, const std::string& name, double from, dou
 TEST(StepDown, Zeta2BelowZeta1LiftsTheToolAfterTheEdgeZeta2EqualZeta1FollowsTheSurfaceDown) {
   const CaseRun lifts = run("zeta2_1");
   const CaseRun follows = run("zeta2_4");
-  // both lose the contact at the edge, the instant the reference reaches it
+  // both lose the contact at the edge, 12 ms after the reference reaches it: the friction makes the
+  // tool lag 0.55 mm (11 ms at 0.05 m/s); measured 3.512 s in both
   const double loss_1 = first_change(lifts.trace, 2.0, true), loss_4 = first_change(follows.trace, 2.0, true);
-  EXPECT_NEAR(loss_1, kEdgeTime, 0.005);
-  EXPECT_NEAR(loss_4, kEdgeTime, 0.005);
+  EXPECT_GT(loss_1, kEdgeTime);
+  EXPECT_LT(loss_1, kEdgeTime + 0.02);
+  EXPECT_NEAR(loss_4, loss_1, 0.002);
   // zeta2 < zeta1: up after the edge, above where it lost the contact; zeta2 = zeta1: never up
   const double away_1 = metric(lifts.metrics, "loss_excursion_away");
   const double away_4 = metric(follows.metrics, "loss_excursion_away");
   RecordProperty("zeta2_1_loss_excursion_away_m", number_text(away_1));
   RecordProperty("zeta2_4_loss_excursion_away_m", number_text(away_4));
-  EXPECT_GT(away_1, 1e-3);
+  EXPECT_GT(away_1, 1.5e-3);  // 1.93 mm
   EXPECT_LT(away_4, 1e-5);
   // zeta2 = zeta1 comes down onto the lower face (4.8 mm below the upper one's 0.2 mm press) ...
   const double toward_4 = metric(follows.metrics, "loss_excursion_toward");
   RecordProperty("zeta2_4_loss_excursion_toward_m", number_text(toward_4));
-  EXPECT_GT(toward_4, 4.5e-3);
+  EXPECT_GT(toward_4, 4.5e-3);  // 4.77 mm
   EXPECT_LT(toward_4, 5.0e-3);
-  // ... and touches it again three times sooner than zeta2 < zeta1, whose lift leaves more of the
+  // ... and touches it again three times sooner (measured 0.169 s against 0.500 s) than zeta2 < zeta1, whose lift leaves more of the
   // lower face unwiped (0.05 m/s times the time off the surface)
   const double off_1 = first_change(lifts.trace, loss_1, false) - loss_1;
   const double off_4 = first_change(follows.trace, loss_4, false) - loss_4;
@@ -120,7 +122,7 @@ TEST(StepDown, MvdfcPressesTheLowerFaceWithTenNewtonsTheOthersDoNot) {
   // the impedance: its reference is 3 mm above the lower face; it never touches it again
   const CaseRun impedance = run("impedance");
   EXPECT_EQ(mean(impedance.trace, "f_ext.z", kEdgeTime + 0.1, 6.0), 0.0);
-  EXPECT_TRUE(std::isnan(first_change(impedance.trace, kEdgeTime + 0.01, false)));
+  EXPECT_TRUE(std::isnan(first_change(impedance.trace, kEdgeTime + 0.05, false)));
 }
 
 }  // namespace

@@ -113,5 +113,45 @@ TEST(Wiping, TheImpedancesForceIsSetByTheSurfacesStiffness) {
   EXPECT_NEAR(mean(series.trace, "f_ext.z", 2.0, kMoveTo), 10.0, 0.01);
 }
 
+TEST(Wiping, TheFrictionIsMuTimesTheNormalForceAgainstTheMotion) {
+  const CaseRun mvdfc = run("mvdfc");
+  // sliding at 10 N: 3 N along -x (f_friction.x), measured mean 2.997 N over the motion
+  EXPECT_NEAR(metric(mvdfc.metrics, "friction_force_mean"), kMu * 10.0, 0.01);
+  EXPECT_NEAR(mean(mvdfc.trace, "f_friction.x", 2.0, kMoveTo), -kMu * 10.0, 1e-3);
+  // the impedance presses 9.09 N, so its friction is 0.3 x 9.09 = 2.727 N
+  const CaseRun impedance = run("impedance");
+  EXPECT_NEAR(metric(impedance.metrics, "friction_force_mean"), kMu * 0.002 * 5000.0 * 50000.0 / 55000.0, 0.01);
+}
+
+TEST(Wiping, FeedingTheFrictionToTheAdmittanceCostsTheSeriesCompliance) {
+  // shipped: the admittance on z only, so along x the impedance alone resists the 3 N of friction:
+  // the tool lags 3 N / K_di = 0.6 mm while sliding at constant speed (t = 3..5 s)
+  const CaseRun shipped = run("mvdfc");
+  const double lag = mean(shipped.trace, "ee.x", 3.0, 5.0), ref = mean(shipped.trace, "target.x", 3.0, 5.0);
+  const double friction = kMu * 10.0;
+  // the trace's target is the next instant's (one period ahead: 0.05 mm at 0.05 m/s)
+  const double shipped_lag = (ref - kSpeed * 0.001) - lag;
+  RecordProperty("shipped_lag_m", number_text(shipped_lag));
+  EXPECT_NEAR(shipped_lag, friction / 5000.0, 0.1e-3);
+  EXPECT_NEAR(lag_at(shipped.trace, 4.0), shipped_lag, 0.02e-3);
+  // the paper's admittance on both axes: it gives way too, 3 N (1/K_da + 1/K_di) = 6.6 mm behind
+  const CaseRun both = run("mvdfc", {"controller.nodes.admittance.virtual_forces[0].gain=[1, 1]"});
+  const double both_lag = lag_at(both.trace, 4.0);
+  RecordProperty("admittance_on_x_lag_m", number_text(both_lag));
+  EXPECT_NEAR(both_lag, friction * (1.0 / 500.0 + 1.0 / 5000.0), 0.6e-3);
+  EXPECT_GT(metric(both.metrics, "path_error_rms"), 10.0 * metric(shipped.metrics, "path_error_rms"));
+  // and the force still holds during the motion (measured 0.029 N rms, 0.43 N at most)
+  EXPECT_LT(metric(both.metrics, "force_rms_error_motion"), 0.1);
+  EXPECT_LT(metric(both.metrics, "force_max_error_motion"), 0.6);
+}
+
+TEST(Wiping, TheImpedanceDoesNotReadTheForceSensorSoItsDeadTimeDoesNotMatter) {
+  const CaseRun at_10ms = run("impedance");
+  const CaseRun at_30ms = run("impedance", {"sensors.force.dead_time=0.03"});
+  const auto a = at_10ms.trace.column("f_ext.z"), b = at_30ms.trace.column("f_ext.z");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << k;  // bitwise
+}
+
 }  // namespace
 }  // namespace mvdc::sim

@@ -3,8 +3,8 @@
 // below the static limit, the break-away peak, energy of a free slide, frictionless = unchanged.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>

@@ -112,8 +112,9 @@ TEST(Shapes, CylinderSideIsKTimesDepthAlongTheRadialNormal) {
 
 TEST(Shapes, CylinderCapIsKTimesDepthAlongTheAxis) {
   const double radius = 0.1, length = 0.2;
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(std::sin(30 * kDeg), 0, std::cos(30 * kDeg)),
-                                      Eigen::Vector3d(0, 0, -2)}) {
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(std::sin(30 * kDeg), 0, std::cos(30 * kDeg)),
+        Eigen::Vector3d(0, 0, -2)}) {
     const Eigen::Vector3d a = axis.normalized();
     for (double depth : {1e-5, 5e-4}) {
       // 3 cm off the axis, depth under the cap that faces up (+a, or -a for the downward axis)
@@ -188,9 +189,8 @@ TEST(Shapes, FrictionOnACurvedSurfaceIsTangentialAndMuKTimesTheNormalForce) {
       EXPECT_GT(fn.normalized().dot(n), 1.0 - 1e-6);
       ++sliding;
     }
-    std::printf(
-        "[ measured ] %s crest: %d sliding steps, max | |f_t| / (mu F_n) - 1 | %.3g, max |f_t . n| %.3g N\n",
-        sphere ? "sphere" : "cylinder", sliding, max_rel, max_normal);
+    std::printf("[ measured ] %s crest: %d sliding steps, max | |f_t| / (mu F_n) - 1 | %.3g, max |f_t . n| %.3g N\n",
+                sphere ? "sphere" : "cylinder", sliding, max_rel, max_normal);
     EXPECT_GT(sliding, 1500);
     EXPECT_LT(max_rel, 1e-6);
     EXPECT_LT(max_normal, 1e-9);
