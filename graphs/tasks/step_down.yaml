@@ -106,7 +106,7 @@ cases:
   zeta2_1:
     controller.nodes.force_control.damping_ratio: 1
     expect:                                   # lifts after the edge
-      - loss_excursion_away > 1.5e-3          # 1.93 mm up (after a 0.4 mm dip)
+      - loss_excursion_away > 1.5e-3          # 1.93 mm up (after a 1.0 mm dip)
       - max(contact, t=3.52..3.95) == 0       # off the surface until t = 4.012 s (0.50 s)
       - max(abs(f_ext.z - 10), t=5.5..6) < 0.1  # 10 N on the lower face in the end
   zeta2_4:
