@@ -84,6 +84,23 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   out.sensor_time_constant = m.sensor_tau;
   if (c.force_sensor.noise_std > 0.0) out.notes.push_back("sensor noise is ignored (it does not move the poles)");
   if (!c.events.empty()) out.notes.push_back("events are ignored: the objects present at t = 0 are the environment");
+  // the contact model below is a plane spring on a world-aligned face
+  for (const sim::ObjectSpec& o : c.objects) {
+    if (!o.present) continue;
+    const char* shape = o.kind == sim::ObjectSpec::Kind::kSphere     ? "a sphere"
+                        : o.kind == sim::ObjectSpec::Kind::kCylinder ? "a cylinder"
+                        : o.kind == sim::ObjectSpec::Kind::kBox && o.rotation != Eigen::Matrix3d::Identity()
+                            ? "a rotated box"
+                            : nullptr;
+    if (shape) {
+      fail(file_mark(c.source), "environment.objects." + o.name,
+           fmt::format("the stability analysis models planes and boxes aligned with the world axes; '{}' is {}", o.name,
+                       shape));
+    }
+    if (o.contact.friction > 0.0)
+      add_note(out.notes,
+               fmt::format("friction of '{}' is ignored (the model has no tangential contact force)", o.name));
+  }
 
   std::vector<bool> world_in_task(3, false);
   for (const auto& a : axes)

@@ -6,7 +6,10 @@
 #include <complex>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -139,6 +142,45 @@ TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
     EXPECT_NE(what.find("nodes.target.position"), std::string::npos) << what;
     EXPECT_NE(what.find(": error: "), std::string::npos) << what;
     EXPECT_GT(e.diagnostics().front().mark.line, 0) << what;
+  }
+}
+
+// The contact model is a plane spring on a world-aligned face: a curved or rotated object is
+// refused by name, and friction is named in the notes.
+TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
+  std::ifstream in(source_path("graphs/paper/paper_scenario.yaml"));
+  const std::string paper((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string box = "      size: [0.4, 0.2, 0.1]      # m, full extents";
+  ASSERT_NE(paper.find(box), std::string::npos);
+  test::TempDir dir;
+  const std::pair<std::string, std::string> refused[] = {
+      {box + "\n      orientation: {rpy: [0, 5, 0]}", "a rotated box"},
+      {box + "\n      friction: 0.3", ""},
+  };
+  for (const auto& [lines, shape] : refused) {
+    std::string text = paper;
+    text.replace(text.find(box), box.size(), lines);
+    const std::string controller = "controller: ../mvdfc.yaml";
+    text.replace(text.find(controller), controller.size(), "controller: " + source_path("graphs/mvdfc.yaml"));
+    const std::string file = write_file(dir, "objects.yaml", text);
+    if (shape.empty()) {
+      const AnalysisReport r = analyze_case(load_one(file));
+      bool noted = false;
+      for (const auto& note : r.lin.notes)
+        noted = noted || note == "friction of 'workpiece' is ignored (the model has no tangential contact force)";
+      EXPECT_TRUE(noted);
+      continue;
+    }
+    try {
+      analyze_case(load_one(file));
+      ADD_FAILURE() << "expected a ConfigError for " << shape;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                file +
+                    ": error: environment.objects.workpiece: the stability analysis models planes and boxes "
+                    "aligned with the world axes; 'workpiece' is " +
+                    shape);
+    }
   }
 }
 
