@@ -3,6 +3,7 @@
 // 1 any other failure (for `mvdc test`: an unmet expectation), 130 interrupted (SIGINT; finished
 // cases are kept whole).
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -221,6 +222,21 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
     std::cerr << fmt::format("mvdc: {} of {} cases failed; the {} finished case{} are in {}\n", failures.size(),
                              loaded.size(), rows.size(), rows.size() == 1 ? "" : "s", partial);
     return 1;
+  }
+  // cases whose reference moves (a trajectory): the force while moving and the path (docs/scenarios.md)
+  const auto moving = [](const mvdc::sim::SweepRun& r) {
+    return std::isfinite(metric(r.result.metrics, "path_error_rms"));
+  };
+  if (std::any_of(rows.begin(), rows.end(), moving)) {
+    fmt::print("\nwhile the reference moves:\n{:<{}} {:>12} {:>12} {:>12} {:>10} {:>12}\n", "case", width,
+               "F rms err [N]", "F max err [N]", "path rms [mm]", "losses", "friction [N]");
+    for (const auto& r : rows) {
+      if (!moving(r)) continue;
+      fmt::print("{:<{}} {:>12.4f} {:>12.4f} {:>12.4f} {:>10.0f} {:>12.3f}\n", r.case_name, width,
+                 metric(r.result.metrics, "force_rms_error_motion"), metric(r.result.metrics, "force_max_error_motion"),
+                 1e3 * metric(r.result.metrics, "path_error_rms"), metric(r.result.metrics, "contact_losses"),
+                 metric(r.result.metrics, "friction_force_mean"));
+    }
   }
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
                                    mvdc::sim::sweep_summary_csv({}, rows, true));

@@ -75,6 +75,13 @@ TEST(MotionMetrics, AppearInSummaryJsonAndSummaryCsvAfterTheExistingOnes) {
   test::TempDir dir;
   const test::CliResult r = test::run_cli(std::string("run ") + kWipe + " --no-plot --out " + (dir / "out"));
   ASSERT_EQ(r.status, 0) << r.output;
+  // mvdc run prints them too, in a table of the cases whose reference moves
+  const auto table = r.output.find("while the reference moves:\ncase ");
+  ASSERT_NE(table, std::string::npos) << r.output;
+  const auto row_start = r.output.find("\ndefault ", table);
+  ASSERT_NE(row_start, std::string::npos) << r.output;
+  const std::string printed = r.output.substr(row_start + 1, r.output.find('\n', row_start + 1) - row_start - 1);
+  EXPECT_NE(printed.find(" 0.9089 "), std::string::npos) << printed;  // force_rms_error_motion, N
   std::ifstream csv(dir / "out/summary.csv");
   std::string header, row;
   std::getline(csv, header);
