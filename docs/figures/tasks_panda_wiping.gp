@@ -17,8 +17,8 @@ set ylabel "N"
 set grid
 set key bottom right
 plot trace using 1:(column("f_ext.z")) with lines lw 1.5 lc rgb "#1f77b4" title "f_ext.z (press)", \
-     trace using 1:(sqrt(column("f_ext.x")**2 + column("f_ext.y")**2)) with lines lw 1.5 lc rgb "#d62728" \
-     title "|f_ext.x, f_ext.y| (friction)", \
+     trace using 1:(sqrt(column("f_friction.x")**2 + column("f_friction.y")**2)) with lines lw 1.5 lc rgb "#d62728" \
+     title "|f_friction| (x-y)", \
      10 with lines dt 2 lc rgb "#555555" title "F_d = 10 N"
 set title "path in the x-y plane, t = 2..5 s"
 set xlabel "x - 0.281891 [mm]"

@@ -10,10 +10,19 @@
 # cylinder, z_ref(x) = -0.8 + sqrt(0.09 - (x - 0.5)^2) - 0.005, so along z the force loop sees what
 # it sees on the flat surface and the force integral only has to correct the residue (the normal
 # force's tilt and the friction's z part) instead of chasing a 17 mm drop. The desired force stays
-# 10 N along the world z (a fixed task frame cannot follow the normal: docs/tasks.md, Task frames);
-# with the normal at theta from the vertical and the friction against the motion, the measured
-# f_z = F_n (cos theta + mu sin theta), so the normal force is 10 / 0.843 = 11.9 N on the way up
-# (theta = -19.5 deg) and 10 / 1.043 = 9.6 N on the way down.
+# 10 N along the world z (a fixed task frame cannot follow the normal: docs/tasks.md, Task frames).
+# With the normal at theta from the vertical and the friction against the motion,
+# f_z = F_n (cos theta + mu sin theta): the normal force is 10 / 0.843 = 11.9 N on the way up
+# (theta = -19.5 deg) and 10 / 1.043 = 9.6 N on the way down (measured 11.93 N and 9.57 N).
+# Case straight_reference is the other choice, the flat wiping's straight path (5 mm below the
+# surface at both ends, 22 mm at the crest), which leaves the 17 mm rise and drop to the force
+# integral: it lags the surface's slope and the force error grows toward the ends (0.50 N at
+# x = 0.6, against at most 0.060 N on the arc over the last 0.1 s).
+# The start: during the press the tool rests on the slope at x = 0.4, the friction near its limit
+# (2.87 N of 2.88 N) holding it up-slope; when the path starts up-slope the friction turns over
+# (by 6.4 N along the tangent) and f_z
+# dips to 7.2 N for about 0.1 s (force_max_error_motion); from t = 1.7 s the force stays within
+# 0.13 N of 10 N over the rest of the path.
 # The path is 80 straight segments (linear interpolation, every 2.5 mm of x, 0.05 s each: 0.05 m/s
 # along x): waypoint k (t = 1.5 + 0.05 k s) is at x = 0.4 + 0.0025 k; a chord departs from the arc
 # by at most 3.1 um (vertically; rounding the waypoints to 1 um adds < 1 um).
@@ -173,3 +182,29 @@ metrics:
 outputs:
   trace: true
   plot: true
+
+# Measured (docs/tasks.md), the numbers beside each line. The run is deterministic (no noise); the
+# bounds leave 10-30 % for rounding differences between builds. tests/runner/curved_test.cc checks
+# the geometry: the tool stays 0.17-0.25 mm deep in the cylinder along its normal, the friction is
+# mu F_n along the tangent, and the arc beats the straight path.
+expect:
+  - finite == 1
+  - contact_losses == 0                                # the tool never leaves the cylinder
+  - path_error_rms < 0.001                             # arc 0.730 mm, straight 0.751 mm (x only)
+  - friction_force_mean > 3.0                          # 3.07 N: mu F_n, F_n above 10 N on the way up
+  - friction_force_mean < 3.15
+cases:
+  arc_reference:                 # the path 5 mm below the arc (above)
+    expect:
+      - force_rms_error_motion < 0.18                  # 0.152 N, most of it the 0.1 s of the start
+      - force_max_error_motion < 3.2                   # 2.84 N, at t = 1.506 s (the friction turning over)
+      - max(abs(f_ext.z - 10), t=1.7..5.5) < 0.15     # 0.125 N after the start
+      - max(abs(f_ext.z - 10), t=5.4..5.5) < 0.08     # 0.060 N over the last 0.1 s, where the surface drops fastest
+  straight_reference:            # the flat wiping's straight path, 5 mm below the surface at both ends:
+    controller.nodes.target.waypoints:   # at the crest 22.2 mm below it; the force integral does the rest
+      - {position: [0.4, -0.522157], time: 1.5}
+      - {position: [0.6, -0.522157], time: 5.5}
+    expect:
+      - force_rms_error_motion > 0.28                  # 0.316 N: twice the arc's
+      - force_rms_error_motion < 0.36
+      - max(abs(f_ext.z - 10), t=5.4..5.5) > 0.45     # 0.50 N at the end, the integral lags the drop

@@ -10,6 +10,14 @@
 # interpolation: waypoint k at t = 2 + 0.05 k s is c + r (cos 6k deg, sin 6k deg); the chords run
 # at 2 r sin(3 deg) / 0.05 s = 0.0523 m/s, and the polygon departs from the true circle by at most
 # r (1 - cos 3 deg) = 34.3 um (mid-chord; rounding the waypoints to 1 um adds < 1 um).
+# The workpiece has Coulomb friction mu = 0.3: 3 N against the motion while the tool slides, turning
+# with it around the circle. Two cases, the same path:
+#   z_only    the admittance's delayed_external_force on z only (`gain: [0, 0, 1]`), as
+#             graphs/tasks/wiping.yaml: along x and y the path is position controlled by the
+#             impedance (K_di = 2000 N/m), which lags the friction by about 3 N / K_di = 1.5 mm
+#   all_axes  graphs/panda_mvdfc.yaml as it is, the admittance on x, y and z: it gives way to the
+#             friction by 3 N / K_da = 6 mm more, so the tool draws a smaller circle behind the
+#             reference, and it stays stuck 6 mm short of the end when the path stops
 description: Panda-like arm draws a 5 cm circle on a plane while pressing 10 N (MVDFC, x y z)
 duration: 6.0                    # s: 2 s press, 3 s circle, 1 s hold
 physics_substeps: 1
@@ -35,6 +43,7 @@ environment:
       size: [0.3, 0.3, 0.1]      # m, full extents
       stiffness: 10000           # N/m, as graphs/paper/panda_damping.yaml
       damping: 50                # N*s/m
+      friction: 0.3              # Coulomb, kinetic = static: 3 N against the motion at 10 N
 
 sensors:
   force:                         # the Panda scenarios' force estimate
@@ -133,6 +142,7 @@ controller:
       damping_ratio: 3
       virtual_forces:
         - type: delayed_external_force
+          gain: [0, 0, 1]        # z only: the friction on x, y is not fed to the admittance
     impedance:                   # eq 2 with eq 8: K_di = 2000 N/m
       type: impedance
       reference: admittance
@@ -150,3 +160,26 @@ metrics:
 outputs:
   trace: true
   plot: true
+
+cases:
+  z_only:                        # the admittance on the force-controlled axis only
+    expect:
+      - force_rms_error_motion < 0.035                 # 0.0273 N over the lap (t = 2..5 s, in contact)
+      - force_max_error_motion < 0.15                  # 0.116 N
+      - path_error_rms < 0.0025                        # 2.10 mm behind the reference (tangential, x-y)
+  all_axes:                      # graphs/panda_mvdfc.yaml as it is: the admittance on x, y and z
+    controller.nodes.admittance.virtual_forces[0].gain: [1, 1, 1]
+    expect:
+      - path_error_rms > 0.005                         # 6.79 mm: the admittance gives way to the friction
+      - path_error_rms < 0.008
+      - force_max_error_motion < 0.2                   # 0.120 N: the press is as good as z_only's
+
+# Measured (docs/tasks.md), the numbers beside each line. The run is deterministic (the sensor
+# noise has a seed); the bounds leave 15-30 % for rounding differences between builds and no more,
+# so that a change of the design fails them. tests/panda/panda_wiping_test.cc checks the geometry
+# (the polygon's 34.3 um, the tool's radial deviation, the friction = mu F_n while sliding).
+expect:
+  - finite == 1
+  - contact_losses == 0
+  - abs(friction_force_mean - 3) < 0.02                # 2.993 N = mu 10 N while sliding (mean over the lap)
+  - max(abs(f_ext.z - 10), t=1.5..2) < 0.1            # the press has settled before the lap
