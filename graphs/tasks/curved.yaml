@@ -20,9 +20,8 @@
 # x = 0.6, against at most 0.060 N on the arc over the last 0.1 s).
 # The start: during the press the tool rests on the slope at x = 0.4, the friction near its limit
 # (2.87 N of 2.88 N) holding it up-slope; when the path starts up-slope the friction turns over
-# (by 6.4 N along the tangent) and f_z
-# dips to 7.2 N for about 0.1 s (force_max_error_motion); from t = 1.7 s the force stays within
-# 0.13 N of 10 N over the rest of the path.
+# (by 6.4 N along the tangent) and f_z dips to 7.2 N for about 0.1 s (force_max_error_motion);
+# from t = 1.7 s the force stays within 0.13 N of 10 N over the rest of the path.
 # The path is 80 straight segments (linear interpolation, every 2.5 mm of x, 0.05 s each: 0.05 m/s
 # along x): waypoint k (t = 1.5 + 0.05 k s) is at x = 0.4 + 0.0025 k; a chord departs from the arc
 # by at most 3.1 um (vertically; rounding the waypoints to 1 um adds < 1 um).

@@ -1,3 +1,8 @@
 # The Panda scenarios' claims (graphs/paper/panda_*.yaml, docs/reproduction.md "Panda").
 # Added by tests/CMakeLists.txt when MVDC_BUILD_SIM.
 mvdc_add_test(panda_claims_test SOURCES panda_claims_test.cc LIBS mvdc_runner)
+
+# graphs/tasks/panda_wiping.yaml (issue 13): a 5 cm circle drawn while pressing 10 N, its geometry,
+# and the scenario's expect: lines.
+mvdc_add_test(panda_wiping_test SOURCES panda_wiping_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(panda_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_wiping.yaml)

@@ -33,3 +33,8 @@ mvdc_add_scenario_test(runner_inclined_scenario ${PROJECT_SOURCE_DIR}/graphs/tas
 # graphs/tasks/track_in_air.yaml (docs/tasks.md).
 mvdc_add_test(runner_tracking_tests SOURCES tracking_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_track_in_air_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/track_in_air.yaml)
+
+# graphs/tasks/curved.yaml (issue 13): wiping over a cylinder's crest; the geometry of the contact
+# and the arc reference against the straight one, and the scenario's expect: lines.
+mvdc_add_test(runner_curved_test SOURCES curved_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/curved.yaml)
