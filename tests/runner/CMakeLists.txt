@@ -43,3 +43,8 @@ mvdc_add_test(runner_wiping_test SOURCES wiping_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/wiping.yaml)
 mvdc_add_test(runner_step_down_test SOURCES step_down_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_step_down_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/step_down.yaml)
+
+# graphs/tasks/curved.yaml (issue 13): wiping over a cylinder's crest; the geometry of the contact
+# and the arc reference against the straight one, and the scenario's expect: lines.
+mvdc_add_test(runner_curved_test SOURCES curved_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/curved.yaml)
