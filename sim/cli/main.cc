@@ -228,11 +228,11 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
     return std::isfinite(metric(r.result.metrics, "path_error_rms"));
   };
   if (std::any_of(rows.begin(), rows.end(), moving)) {
-    fmt::print("\nwhile the reference moves:\n{:<{}} {:>12} {:>12} {:>12} {:>10} {:>12}\n", "case", width,
+    fmt::print("\nwhile the reference moves:\n{:<{}} {:>14} {:>14} {:>14} {:>8} {:>13}\n", "case", width,
                "F rms err [N]", "F max err [N]", "path rms [mm]", "losses", "friction [N]");
     for (const auto& r : rows) {
       if (!moving(r)) continue;
-      fmt::print("{:<{}} {:>12.4f} {:>12.4f} {:>12.4f} {:>10.0f} {:>12.3f}\n", r.case_name, width,
+      fmt::print("{:<{}} {:>14.4f} {:>14.4f} {:>14.4f} {:>8.0f} {:>13.3f}\n", r.case_name, width,
                  metric(r.result.metrics, "force_rms_error_motion"), metric(r.result.metrics, "force_max_error_motion"),
                  1e3 * metric(r.result.metrics, "path_error_rms"), metric(r.result.metrics, "contact_losses"),
                  metric(r.result.metrics, "friction_force_mean"));

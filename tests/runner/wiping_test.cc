@@ -21,9 +21,9 @@ namespace mvdc::sim {
 namespace {
 
 const std::string kScenario = test::source_path("graphs/tasks/wiping.yaml");
-constexpr double kMoveFrom = 1.5, kMoveTo = 5.5;  // s: the reference moves 0.4 -> 0.6 m along x
-constexpr double kSpeed = 0.05;                   // m/s
-constexpr double kMu = 0.3;                       // the workpiece's friction coefficient
+constexpr double kMoveTo = 5.5;  // s: the reference moves 0.4 -> 0.6 m along x from t = 1.5 s
+constexpr double kSpeed = 0.05;  // m/s
+constexpr double kMu = 0.3;      // the workpiece's friction coefficient
 
 std::string number_text(double v) {
   std::ostringstream out;
