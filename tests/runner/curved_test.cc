@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,8 @@
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/trace_sink.h"
+#include "tests/support/metrics.h"
+#include "tests/support/scenario_run.h"
 
 namespace mvdc::sim {
 namespace {
@@ -22,40 +23,21 @@ namespace {
 const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/tasks/curved.yaml";
 constexpr double kCx = 0.5, kCz = -0.8, kRadius = 0.3, kMu = 0.3;  // m, m, m, -
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-struct CaseRun {
-  TraceColumns trace;
-  Metrics metrics;
-};
+using test::CaseRun;
+using test::number_text;
 
 const std::map<std::string, CaseRun>& runs() {
   static const std::map<std::string, CaseRun> all = [] {
     std::map<std::string, CaseRun> out;
     for (const ScenarioCase& c : load_scenario(kScenario, ScenarioOptions{})) {
-      CaseRun& run = out[c.name];
-      RunOptions options;
-      options.trace_sink = &run.trace;
-      const RunResult r = run_case(c, options);
-      EXPECT_TRUE(r.completed) << c.name;
-      EXPECT_EQ(r.fault_steps, 0) << c.name;
-      run.metrics = r.metrics;
+      test::run_loaded_case(c, out[c.name]);
     }
     return out;
   }();
   return all;
 }
 
-double metric(const CaseRun& run, const std::string& name) {
-  for (const auto& [k, v] : run.metrics)
-    if (k == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+double metric(const CaseRun& run, const std::string& name) { return test::metric(run.metrics, name); }
 
 // The contact at one trace row, in the cylinder's frame: theta from the vertical (+ toward +x),
 // the depth R - |p - c| (m), F_n along the outward normal and f_t along the tangent (N).

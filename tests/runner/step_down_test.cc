@@ -5,7 +5,6 @@
 // excursions; this test adds what compares cases or reads the trace around the loss: how long the
 // tool is off the surface, and the force each controller presses the lower face with.
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,8 @@
 #include "sim/runner/scenario.h"
 #include "sim/runner/trace_sink.h"
 #include "test_paths.h"
+#include "tests/support/metrics.h"
+#include "tests/support/scenario_run.h"
 
 namespace mvdc::sim {
 namespace {
@@ -22,38 +23,11 @@ namespace {
 const std::string kScenario = test::source_path("graphs/tasks/step_down.yaml");
 constexpr double kEdgeTime = 3.5;  // s: the reference reaches the edge x = 0.5 m
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
+using test::CaseRun;
+using test::metric;
+using test::number_text;
 
-struct CaseRun {
-  Metrics metrics;
-  TraceColumns trace;
-};
-
-CaseRun run(const std::string& case_name) {
-  ScenarioOptions options;
-  options.cases = {case_name};
-  const std::vector<ScenarioCase> cases = load_scenario(kScenario, options);
-  EXPECT_EQ(cases.size(), 1u);
-  CaseRun out;
-  RunOptions run_options;
-  run_options.trace_sink = &out.trace;
-  const RunResult r = run_case(cases.front(), run_options);
-  EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.fault_steps, 0);
-  out.metrics = r.metrics;
-  return out;
-}
-
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [n, v] : m)
-    if (n == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+CaseRun run(const std::string& case_name) { return test::run_scenario_case(kScenario, case_name); }
 
 // the first instant after `after` at which the true normal force falls from > 0 to 0 (loss), or
 // rises from 0 to > 0 (touch); NaN when none

@@ -6,7 +6,6 @@
 // mu F_n, what feeding the friction to the admittance (its gain on x) costs along the path, and
 // that the impedance, which never reads the force sensor, does not care about its dead time.
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,8 @@
 #include "sim/runner/scenario.h"
 #include "sim/runner/trace_sink.h"
 #include "test_paths.h"
+#include "tests/support/metrics.h"
+#include "tests/support/scenario_run.h"
 
 namespace mvdc::sim {
 namespace {
@@ -25,38 +26,12 @@ constexpr double kMoveTo = 5.5;  // s: the reference moves 0.4 -> 0.6 m along x 
 constexpr double kSpeed = 0.05;  // m/s
 constexpr double kMu = 0.3;      // the workpiece's friction coefficient
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-struct CaseRun {
-  Metrics metrics;
-  TraceColumns trace;
-};
+using test::CaseRun;
+using test::metric;
+using test::number_text;
 
 CaseRun run(const std::string& case_name, const std::vector<std::string>& sets = {}) {
-  ScenarioOptions options;
-  options.cases = {case_name};
-  options.sets = sets;
-  const std::vector<ScenarioCase> cases = load_scenario(kScenario, options);
-  EXPECT_EQ(cases.size(), 1u);
-  CaseRun out;
-  RunOptions run_options;
-  run_options.trace_sink = &out.trace;
-  const RunResult r = run_case(cases.front(), run_options);
-  EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.fault_steps, 0);
-  out.metrics = r.metrics;
-  return out;
-}
-
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [n, v] : m)
-    if (n == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
+  return test::run_scenario_case(kScenario, case_name, sets);
 }
 
 // mean of a column over samples with t in [from, to]
