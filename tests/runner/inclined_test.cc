@@ -6,7 +6,6 @@
 // runs differ; the test measures by how much and asserts what holds.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,15 +14,12 @@
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/trace_sink.h"
+#include "tests/support/scenario_run.h"
 
 namespace mvdc::sim {
 namespace {
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
+using test::number_text;
 
 const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/tasks/inclined.yaml";
 const double kTilt = 20.0 * M_PI / 180.0;

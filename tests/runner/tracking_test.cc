@@ -12,16 +12,12 @@
 #include "sim/simulation.h"
 #include "sim/urdf_chain.h"
 #include "test_paths.h"
+#include "tests/support/metrics.h"
 
 namespace mvdc::sim {
 namespace {
 
-double metric(const Metrics& m, const std::string& name) {
-  for (const auto& [n, v] : m)
-    if (n == name) return v;
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+using test::metric;
 
 TEST(TaskInertia, PlanarArmMatchesTheClosedFormAtOnePose) {
   // the paper's arm (l = 0.5 m, m = 1 kg, COM mid-link, I = m l^2 / 12) at q = (0.3, -1.2)
