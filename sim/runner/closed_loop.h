@@ -35,6 +35,8 @@ class ClosedLoop {
   /// loop. Throws std::runtime_error for a start that cannot be reached (checked at load, so only
   /// for hand-made cases).
   explicit ClosedLoop(const ScenarioCase& scenario);
+  /// The loop keeps a reference to its case: a temporary would dangle.
+  explicit ClosedLoop(ScenarioCase&&) = delete;
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 

@@ -45,7 +45,8 @@ const std::vector<std::string> kMotionMetrics{"force_rms_error_motion", "force_m
 // Measured: force_rms_error_motion 0.90894 N, force_max_error_motion 1.0819 N (the start of the
 // motion), path_error_rms 0.144 mm (the velocity jumps of the linear path at 0.2 s and 0.7 s).
 TEST(MotionMetrics, ImpedanceWipingAPlaneFallsShortBySpringsInSeries) {
-  ClosedLoop loop(wipe_case());
+  const ScenarioCase loop_case = wipe_case();  // the loop keeps a reference to it
+  ClosedLoop loop(loop_case);
   ASSERT_TRUE(loop.run());
   ASSERT_EQ(loop.tracked_node(), loop.scenario().graph->find("target"));
   ASSERT_TRUE(loop.has_path_axes());
@@ -108,13 +109,15 @@ TEST(MotionMetrics, AppearInSummaryJsonAndSummaryCsvAfterTheExistingOnes) {
 // = 0.2550 s (measured 0.258 s: the arm's own inertia). With loss_after the loss metrics judge that
 // instant; without, they do not apply.
 TEST(MotionMetrics, LossAfterFindsTheToolLeavingThePlaneWithoutARemoval) {
-  ClosedLoop plain(wipe_case({kLift}));
+  const ScenarioCase plain_case = wipe_case({kLift});  // the loop keeps a reference to it
+  ClosedLoop plain(plain_case);
   ASSERT_TRUE(plain.run());
   EXPECT_LT(plain.judged_loss_time(), 0.0);
   EXPECT_TRUE(std::isnan(metric(plain.metrics(), "loss_excursion_away")));
   EXPECT_EQ(metric(plain.metrics(), "contact_losses"), 1.0);
 
-  ClosedLoop loop(wipe_case({kLift, "metrics.loss_after=0.25"}));
+  const ScenarioCase loop_case = wipe_case({kLift, "metrics.loss_after=0.25"});  // the loop keeps a reference to it
+  ClosedLoop loop(loop_case);
   ASSERT_TRUE(loop.run());
   EXPECT_LT(loop.loss_time(), 0.0);  // nothing scheduled
   const double loss = loop.judged_loss_time();
@@ -135,7 +138,8 @@ TEST(MotionMetrics, LossAfterFindsTheToolLeavingThePlaneWithoutARemoval) {
   // and the judged window ends there: its peak is the impact's
   EXPECT_EQ(metric(m, "peak_force"), metric(plain.metrics(), "peak_force"));
   // a loss_after past the fall finds none
-  ClosedLoop late(wipe_case({kLift, "metrics.loss_after=0.5"}));
+  const ScenarioCase late_case = wipe_case({kLift, "metrics.loss_after=0.5"});  // the loop keeps a reference to it
+  ClosedLoop late(late_case);
   ASSERT_TRUE(late.run());
   EXPECT_LT(late.judged_loss_time(), 0.0);
 }
