@@ -30,12 +30,19 @@ enum Limit : std::uint32_t {
 };
 
 struct ControlOutput {
-  AxisVector task_force;              ///< commanded force at the tool, N, world frame, graph axes
-  JointVector torque;                 ///< joint torque to add on top of the robot's gravity compensation, N*m
+  AxisVector task_force;  ///< commanded force at the tool, N, world frame, graph axes
+  JointVector torque;     ///< joint torque to add on top of the robot's gravity compensation, N*m
+  /// Position interface, for arms that take joint positions rather than torques: a graph whose
+  /// command node is a position command fills these (size = joints; rad or m, rad/s or m/s) and
+  /// they are the command; a torque graph leaves them empty (size 0) and `torque` is the command.
+  JointVector joint_position;
+  JointVector joint_velocity;
   std::uint32_t faults = kFaultNone;  ///< Fault bits of this step
   std::uint32_t limits = kLimitNone;  ///< Limit bits of this step
 
   bool ok() const { return faults == kFaultNone; }
+  /// Whether the command is the joint position and velocity (a position-interface graph).
+  bool position_command() const { return joint_position.size() > 0; }
 };
 
 }  // namespace mvdc

@@ -22,6 +22,12 @@ struct SensorSignals {
   /// Increments with every new force sample (0 = not counted). With safety.max_force_age set, a
   /// counter that stops changing for that many periods makes the force stale.
   std::uint64_t force_sample = 0;
+  /// The raw wrist force/torque sensor reading in the SENSOR frame (which turns with the flange):
+  /// (fx, fy, fz, tx, ty, tz), N and N*m, as the sensor reports it: its bias, the tool's weight and
+  /// the sensor's own sign convention included. Read only by a graph with a `sensor:` section,
+  /// which derives the task force from it and the tool orientation (RobotState::orientation) and
+  /// ignores `force`; a graph without one reads `force` and ignores this.
+  Wrench wrench = Wrench::Zero();
 
   SensorSignals() { proximity.fill(std::numeric_limits<double>::infinity()); }
   explicit SensorSignals(int axes) : SensorSignals() { force.setZero(axes); }

@@ -25,5 +25,7 @@ using JointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMa
 using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxAxes, kMaxJoints>;
 /// Angular Jacobian (3 x joints): omega = J_w dq, world frame.
 using AngularJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
+/// A wrench: force (N) then moment (N*m), each x, y, z of the frame it is given in.
+using Wrench = Eigen::Matrix<double, 6, 1>;
 
 }  // namespace mvdc

@@ -172,7 +172,7 @@ TEST(Cli, GraphOnAScenarioSaysSo) {
 TEST(Cli, VersionPrintsTheVersionAndThePluginAbi) {
   const Result r = run("--version");
   EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.output, "mvdc 0.1.0 (plugin ABI 3)\n");
+  EXPECT_EQ(r.output, "mvdc 0.1.0 (plugin ABI 4)\n");
 }
 
 TEST(Cli, ValidateRejectsWhatRunWouldReject) {
