@@ -26,6 +26,7 @@
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
+#include "sim/runner/replay.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/scenario_keys.h"
@@ -308,6 +309,66 @@ int sweep(const std::string& scenario, const std::vector<std::string>& params, c
   return 0;
 }
 
+// mvdc replay (docs/replay.md): the graph of a graph file, or of a scenario's one (or --case) case.
+std::shared_ptr<const mvdc::Graph> replay_graph(const std::string& file, const std::vector<std::string>& sets,
+                                                const std::vector<std::string>& cases) {
+  if (!is_scenario(file)) {
+    if (!cases.empty()) {
+      throw mvdc::ConfigError({mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
+                                                "a graph file has no cases (--case is for a scenario file)"}});
+    }
+    return load_graph_with_sets(file, sets);
+  }
+  std::vector<mvdc::Diagnostic> warnings;
+  mvdc::sim::ScenarioOptions options{sets, cases};
+  options.warnings = &warnings;
+  const auto loaded = mvdc::sim::load_scenario(file, options);
+  report_warnings(warnings, false);
+  if (loaded.size() > 1) {
+    std::string names;
+    for (const auto& c : loaded) names += (names.empty() ? "" : ", ") + c.name;
+    throw mvdc::ConfigError(
+        {mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
+                          fmt::format("{} cases ({}): choose one with --case", loaded.size(), names)}});
+  }
+  const mvdc::sim::ScenarioCase& c = loaded.front();
+  for (const auto& e : c.events) {
+    if (e.action != mvdc::sim::EventSpec::Action::kSet) continue;
+    std::cerr << fmt::format(
+        "{}: warning: case {}: its set: events (the first at t = {} s) are not in a log: replay does not apply them\n",
+        file, c.name, e.time);
+    break;
+  }
+  return c.graph;
+}
+
+int replay(const std::string& log_file, const std::string& graph_file, const std::vector<std::string>& sets,
+           const std::vector<std::string>& cases, std::string out_dir, const double* tolerance) {
+  const auto graph = replay_graph(graph_file, sets, cases);
+  const mvdc::sim::ReplayLog log = mvdc::sim::ReplayLog::read(log_file, *graph);
+  if (tolerance && !log.has_torque() && !log.has_position()) {
+    throw mvdc::sim::LogError(fmt::format(
+        "{}:1: error: --tolerance needs the recorded commands, tau.<j> or q_cmd.<j>: the log has neither", log_file));
+  }
+  if (out_dir.empty()) out_dir = (fs::path(log_file).parent_path() / "replay").string();
+  check_writable(out_dir);
+  const std::string out_csv = (fs::path(out_dir) / "replay.csv").string();
+  const mvdc::sim::ReplayResult result = mvdc::sim::replay(log, graph, out_csv);
+  std::cout << mvdc::sim::replay_summary(result) << '\n' << "replay.csv in " << out_dir << '\n';
+  if (!tolerance) return 0;
+  if (result.compared.empty()) {
+    std::cerr << fmt::format("mvdc: error: --tolerance: the graph commands joint {}, and the log has no {}.<j>\n",
+                             result.position ? "positions" : "torques", result.position ? "q_cmd" : "tau");
+    return kExitBadInput;
+  }
+  if (result.largest_difference > *tolerance) {
+    std::cerr << fmt::format("replay: the largest difference {:.3g} exceeds --tolerance {}\n",
+                             result.largest_difference, *tolerance);
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -412,6 +473,24 @@ int main(int argc, char** argv) {
   test_cmd->add_option("--junit", test_opts.junit, "also write JUnit XML to this file");
   test_cmd->add_option("--jobs,-j", test_opts.jobs, "threads")->check(CLI::Range(1, 256));
 
+  std::string replay_log, replay_graph_file, replay_out;
+  std::vector<std::string> replay_sets, replay_cases;
+  double tolerance = 0.0;
+  auto* replay_cmd = app.add_subcommand(
+      "replay",
+      "drive a graph from a recorded log (robot states, sensed forces): DIR/replay.csv, compared with the "
+      "log's commands (docs/replay.md)");
+  replay_cmd->add_option("log", replay_log, "the log, CSV (a trace.csv of a run with outputs.robot_state: true)")
+      ->required();
+  replay_cmd->add_option("--graph", replay_graph_file, "the graph file, or a scenario file (its controller)")
+      ->required();
+  replay_cmd->add_option("--case", replay_cases, "the scenario's case whose controller to use (one)");
+  replay_cmd->add_option("--set", replay_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
+  replay_cmd->add_option("--out", replay_out, "output directory (default: replay/ beside the log)");
+  auto* tolerance_opt = replay_cmd->add_option(
+      "--tolerance", tolerance, "exit status 1 when a command differs from the log's by more than this (N*m or rad)");
+  tolerance_opt->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -433,7 +512,14 @@ int main(int argc, char** argv) {
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
     if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);
+    if (*replay_cmd) {
+      return replay(replay_log, replay_graph_file, replay_sets, replay_cases, replay_out,
+                    tolerance_opt->count() ? &tolerance : nullptr);
+    }
   } catch (const mvdc::ConfigError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const mvdc::sim::LogError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -8,6 +8,8 @@ add_library(mvdc_runner STATIC
   pass_rate.cc
   plot.cc
   plot_queue.cc
+  replay.cc
+  replay_log.cc
   robot_spec.cc
   runner.cc
   scenario.cc

@@ -24,7 +24,33 @@ struct TraceLayout {
   std::vector<int> motion_nodes;  // node indices whose positions are traced
   bool world_columns = false;     // ee_world.*, f_ext_world.* (a graph with a task frame)
   bool friction_columns = false;  // f_friction.* (some object has friction)
+  bool robot_state = false;       // q.*, dq.*, J.*.*, ... (outputs.robot_state: what mvdc replay reads)
+  bool orientation = false;       // with robot_state: orientation.*, angular_velocity.*, J_angular.*.*
 };
+
+// The robot state columns (docs/replay.md): everything the controller read that the columns
+// before them do not give exactly, in the world frame: the joints, the task Jacobian, with a
+// rotated task frame the tool velocity and sensed force (ee_world.* is already there), the
+// orientation of an arm that reports it, and the force sample counter.
+void add_robot_state_columns(TraceLayout& l, const std::vector<std::string>& axes, int joints) {
+  for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("q.{}", j + 1));
+  for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("dq.{}", j + 1));
+  for (const auto& a : axes) {
+    for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("J.{}.{}", a, j + 1));
+  }
+  if (l.world_columns) {
+    for (const auto& a : axes) l.columns.push_back("ee_velocity_world." + a);
+    for (const auto& a : axes) l.columns.push_back("f_sensed_world." + a);
+  }
+  if (l.orientation) {
+    for (const char* c : {"w", "x", "y", "z"}) l.columns.push_back(fmt::format("orientation.{}", c));
+    for (const char* c : {"x", "y", "z"}) l.columns.push_back(fmt::format("angular_velocity.{}", c));
+    for (const char* c : {"x", "y", "z"}) {
+      for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("J_angular.{}.{}", c, j + 1));
+    }
+  }
+  l.columns.push_back("force_sample");
+}
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   TraceLayout l;
@@ -63,6 +89,9 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   l.columns.push_back("contact");
   l.columns.push_back("faults");
   l.columns.push_back("limits");
+  l.robot_state = c.outputs.robot_state;
+  l.orientation = c.robot.type == "urdf";  // a URDF arm reports its tool orientation, the planar arm none
+  if (l.robot_state) add_robot_state_columns(l, axes, joints);
   return l;
 }
 
@@ -115,6 +144,26 @@ class TraceRecorder : public StepObserver {
     row_[col++] = loop.in_contact() ? 1.0 : 0.0;
     row_[col++] = static_cast<double>(out.faults);
     row_[col++] = static_cast<double>(out.limits);
+    if (layout_.robot_state) {
+      for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.q[j];
+      for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.dq[j];
+      for (int a = 0; a < axes; ++a) {
+        for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.J(a, j);
+      }
+      if (layout_.world_columns) {
+        for (int a = 0; a < axes; ++a) row_[col++] = robot.dx[a];
+        for (int a = 0; a < axes; ++a) row_[col++] = sensed.force[a];
+      }
+      if (layout_.orientation) {
+        const Eigen::Quaterniond& o = robot.orientation;
+        for (double v : {o.w(), o.x(), o.y(), o.z()}) row_[col++] = v;
+        for (int k = 0; k < 3; ++k) row_[col++] = robot.angular_velocity[k];
+        for (int k = 0; k < 3; ++k) {
+          for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.J_angular(k, j);
+        }
+      }
+      row_[col++] = static_cast<double>(sensed.force_sample);
+    }
     if (traced) trace_->row(row_);
     if (sink_) sink_->row(row_);
   }

@@ -67,7 +67,8 @@ struct EventSpec {
 struct OutputSpec {
   bool trace = true;
   bool plot = true;
-  int trace_every = 1;  ///< trace.csv keeps every N-th control step (the first is step 0)
+  int trace_every = 1;       ///< trace.csv keeps every N-th control step (the first is step 0)
+  bool robot_state = false;  ///< trace.csv also has the robot state columns (q.*, dq.*, J.*, ...; docs/replay.md)
 };
 
 /// Which axis and force the metrics judge (default: from the graph's first force that declares a regulation).

@@ -224,6 +224,10 @@ const KeySection& outputs() {
           with_default(bool_param("trace", "write trace.csv"), true),
           with_default(bool_param("plot", "write trace.png (needs the trace)"), true),
           with_default(positive(integer_param("trace_every", "write every Nth control step's trace row")), 1.0),
+          with_default(bool_param("robot_state",
+                                  "also trace the robot state the controller read (q, dq, J, ...): what "
+                                  "`mvdc replay` needs (docs/replay.md)"),
+                       false),
       }};
   return s;
 }

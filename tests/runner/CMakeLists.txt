@@ -48,3 +48,9 @@ mvdc_add_scenario_test(runner_step_down_scenario ${PROJECT_SOURCE_DIR}/graphs/ta
 # and the arc reference against the straight one, and the scenario's expect: lines.
 mvdc_add_test(runner_curved_test SOURCES curved_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/curved.yaml)
+
+# mvdc replay (issue 14): a simulated run's trace replayed through its own graph reproduces its
+# torques; every bad or truncated log of replay_logs/ is one located error (docs/replay.md).
+mvdc_add_test(runner_replay_tests SOURCES replay_test.cc replay_cli_test.cc LIBS mvdc_runner)
+target_compile_definitions(runner_replay_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(runner_replay_tests mvdc)

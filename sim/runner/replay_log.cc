@@ -1,0 +1,330 @@
+#include "sim/runner/replay_log.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string_view>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+namespace mvdc::sim {
+
+namespace {
+
+constexpr double kTimeTolerance = 1e-9;  // s: how far a row's t may be from t_0 + k * period
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) return out;
+    start = comma + 1;
+  }
+}
+
+// A number as trace.csv prints it (and as a hand-written log may: a leading '+'); inf and nan too.
+bool parse_number(std::string_view field, double& out) {
+  if (field.size() > 1 && field.front() == '+' && field[1] != '-') field.remove_prefix(1);
+  if (field.empty()) return false;
+  const char* end = field.data() + field.size();
+  const auto [p, ec] = std::from_chars(field.data(), end, out);
+  return ec == std::errc() && p == end;
+}
+
+// How a used column's values are checked.
+enum class Kind {
+  kFinite,   // t, the robot state, the recorded commands
+  kData,     // sensed force, wrench, proximity: inf and nan are data (the controller faults on them)
+  kCounter,  // force_sample: a whole number >= 0
+};
+
+class Columns {
+ public:
+  Columns(std::string path, std::vector<std::string> names, std::string needs)
+      : path_(std::move(path)), names_(std::move(names)), needs_(std::move(needs)) {
+    for (std::size_t i = 0; i < names_.size(); ++i) index_.emplace(names_[i], static_cast<int>(i));
+  }
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw LogError(fmt::format("{}:1: error: {}", path_, message));
+  }
+  bool has(const std::string& name) const { return index_.count(name) > 0; }
+  int find(const std::string& name) const {
+    const auto it = index_.find(name);
+    return it == index_.end() ? -1 : it->second;
+  }
+  // the header index of a required column
+  int require(const std::string& name) const {
+    const int i = find(name);
+    if (i < 0) fail(fmt::format("missing column '{}'; replay needs {} (docs/replay.md)", name, needs_));
+    return i;
+  }
+  // how many names are PREFIX<n> with n a whole number >= 0
+  int count_numbered(const std::string& prefix) const {
+    int n = 0;
+    for (const std::string& name : names_) {
+      if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string_view rest = std::string_view(name).substr(prefix.size());
+      if (rest.find_first_not_of("0123456789") == std::string_view::npos) ++n;
+    }
+    return n;
+  }
+
+  // what each used column is: its header index and check, in the order of a row's values
+  struct Used {
+    int header;
+    Kind kind;
+  };
+  std::vector<Used> used;
+  // appends the used columns `names`, returning the first one's value index
+  int use(const std::vector<std::string>& names, Kind kind) {
+    const int first = static_cast<int>(used.size());
+    for (const std::string& name : names) used.push_back({require(name), kind});
+    return first;
+  }
+  const std::string& name(int header) const { return names_[static_cast<std::size_t>(header)]; }
+  std::size_t size() const { return names_.size(); }
+
+ private:
+  std::string path_;
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, int> index_;
+  std::string needs_;
+};
+
+std::vector<std::string> numbered(const std::string& prefix, int count, int first = 1) {
+  std::vector<std::string> out;
+  for (int k = 0; k < count; ++k) out.push_back(fmt::format("{}{}", prefix, first + k));
+  return out;
+}
+
+std::vector<std::string> on_axes(const std::string& prefix, const std::vector<std::string>& axes) {
+  std::vector<std::string> out;
+  for (const std::string& a : axes) out.push_back(prefix + a);
+  return out;
+}
+
+}  // namespace
+
+ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw LogError(path + ": error: is a directory, not a CSV file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LogError(path + ": error: cannot open file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty()) throw LogError(path + ":1: error: empty file: the first line must name the columns");
+
+  // the lines; a final newline ends the last row rather than starting an empty one
+  std::vector<std::string_view> lines;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    lines.push_back(std::string_view(text).substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  const auto header_fields = split_fields(lines.front());
+  if (header_fields.size() == 1 && header_fields.front().empty())
+    throw LogError(path + ":1: error: the first line is empty: it must name the columns");
+  std::vector<std::string> names;
+  std::unordered_map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < header_fields.size(); ++i) {
+    const std::string name(header_fields[i]);
+    if (name.empty()) throw LogError(fmt::format("{}:1: error: column {} has no name", path, i + 1));
+    const auto [it, added] = seen.emplace(name, i);
+    if (!added)
+      throw LogError(fmt::format("{}:1: error: column '{}' is named twice (columns {} and {})", path, name,
+                                 it->second + 1, i + 1));
+    names.push_back(name);
+  }
+
+  // the columns this graph needs: world-frame task quantities (a rotated task frame's *_world)
+  const std::vector<std::string>& axes = graph.axis_names();
+  const bool rotated = graph.task_frame().rotated;
+  const std::string ee = rotated ? "ee_world." : "ee.";
+  const std::string ee_velocity = rotated ? "ee_velocity_world." : "ee_velocity.";
+  const std::string force = rotated ? "f_sensed_world." : "f_sensed.";
+  std::string axis_list;
+  for (const std::string& a : axes) axis_list += (axis_list.empty() ? "" : ", ") + a;
+  const std::string needs = fmt::format(
+      "t, q.<j>, dq.<j>, {}<axis>, {}<axis>, J.<axis>.<j> and {}<axis> or the raw wrench.fx .. wrench.tz "
+      "(axes {})",
+      ee, ee_velocity, force, axis_list);
+  Columns columns(path, names, needs);
+
+  ReplayLog log;
+  log.path_ = path;
+  log.axes_ = static_cast<int>(axes.size());
+  log.t_ = columns.use({"t"}, Kind::kFinite);
+  const int joints = columns.count_numbered("q.");
+  if (joints == 0) {
+    columns.fail(
+        "no robot state columns (q.<j>, dq.<j>, J.<axis>.<j>): a trace.csv has them when its scenario runs with "
+        "`outputs.robot_state: true` (mvdc run --set outputs.robot_state=true); replay needs " +
+        needs);
+  }
+  if (joints > kMaxJoints) columns.fail(fmt::format("{} joints (q.1 .. q.{}): at most {}", joints, joints, kMaxJoints));
+  log.joints_ = joints;
+  // every per-joint family has exactly the q.<j> columns' count
+  const auto joint_family = [&](const std::string& prefix, bool required) {
+    const int n = columns.count_numbered(prefix);
+    if (n == 0 && !required) return false;
+    if (n != joints && n != 0)
+      columns.fail(
+          fmt::format("the joint columns disagree: {} q.<j> columns, but {} {}<j> columns", joints, n, prefix));
+    for (const std::string& name : numbered(prefix, joints)) columns.require(name);
+    return true;
+  };
+  joint_family("q.", true);
+  log.q_ = columns.use(numbered("q.", joints), Kind::kFinite);
+  joint_family("dq.", true);
+  log.dq_ = columns.use(numbered("dq.", joints), Kind::kFinite);
+  log.x_ = columns.use(on_axes(ee, axes), Kind::kFinite);
+  log.dx_ = columns.use(on_axes(ee_velocity, axes), Kind::kFinite);
+  for (const std::string& a : axes) joint_family("J." + a + ".", true);
+  log.J_ = static_cast<int>(columns.used.size());
+  for (const std::string& a : axes) columns.use(numbered("J." + a + ".", joints), Kind::kFinite);
+
+  // the force: the sensed force, or (a graph with sensor:) the raw wrench; both when both are there
+  static const std::vector<std::string> kWrench = {"wrench.fx", "wrench.fy", "wrench.fz",
+                                                   "wrench.tx", "wrench.ty", "wrench.tz"};
+  bool any_wrench = false;
+  for (const std::string& name : kWrench) any_wrench = any_wrench || columns.has(name);
+  if (any_wrench) log.wrench_ = columns.use(kWrench, Kind::kData);
+  bool any_force = false;
+  for (const std::string& a : axes) any_force = any_force || columns.has(force + a);
+  if (any_force || !any_wrench) log.force_ = columns.use(on_axes(force, axes), Kind::kData);
+
+  // the orientation of an arm that reports it: all of its columns or none
+  static const std::vector<std::string> kOrientation = {"orientation.w",     "orientation.x",      "orientation.y",
+                                                        "orientation.z",     "angular_velocity.x", "angular_velocity.y",
+                                                        "angular_velocity.z"};
+  bool any_orientation = false;
+  for (const std::string& name : kOrientation) any_orientation = any_orientation || columns.has(name);
+  for (const char* c : {"x", "y", "z"})
+    any_orientation = any_orientation || columns.count_numbered(fmt::format("J_angular.{}.", c)) > 0;
+  if (any_orientation) {
+    log.orientation_ = columns.use(kOrientation, Kind::kFinite);
+    for (const char* c : {"x", "y", "z"}) {
+      const std::string prefix = fmt::format("J_angular.{}.", c);
+      joint_family(prefix, true);
+      columns.use(numbered(prefix, joints), Kind::kFinite);
+    }
+  }
+
+  // proximity channels 0..7, each optional
+  log.proximity_.assign(kMaxProximityChannels, -1);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const std::string& name = columns.name(static_cast<int>(i));
+    if (name.rfind("proximity.", 0) != 0) continue;
+    const std::string_view channel = std::string_view(name).substr(10);
+    if (channel.empty() || channel.find_first_not_of("0123456789") != std::string_view::npos) continue;
+    const int p = std::atoi(std::string(channel).c_str());
+    if (channel.size() > 1 || p >= kMaxProximityChannels)
+      columns.fail(
+          fmt::format("column '{}': the controller reads proximity channels 0 .. {}", name, kMaxProximityChannels - 1));
+    log.proximity_[static_cast<std::size_t>(p)] = columns.use({name}, Kind::kData);
+  }
+  if (columns.has("force_sample")) log.force_sample_ = columns.use({"force_sample"}, Kind::kCounter);
+  // the recorded commands, to compare with
+  if (joint_family("tau.", false)) log.tau_ = columns.use(numbered("tau.", joints), Kind::kFinite);
+  if (joint_family("q_cmd.", false)) log.q_cmd_ = columns.use(numbered("q_cmd.", joints), Kind::kFinite);
+
+  // the rows
+  log.width_ = columns.used.size();
+  const std::size_t rows = lines.size() - 1;
+  if (rows == 0) throw LogError(fmt::format("{}:2: error: no rows after the header", path));
+  log.values_.resize(rows * log.width_);
+  const double period = graph.control_period();
+  for (std::size_t r = 0; r < rows; ++r) {
+    const int line = static_cast<int>(r) + 2;
+    const std::string_view text_line = lines[r + 1];
+    if (trim(text_line).empty())
+      throw LogError(fmt::format("{}:{}: error: empty line (the header names {} columns)", path, line, columns.size()));
+    const auto fields = split_fields(text_line);
+    if (fields.size() != columns.size()) {
+      throw LogError(fmt::format("{}:{}: error: {} field{}, but the header names {} columns{}", path, line,
+                                 fields.size(), fields.size() == 1 ? "" : "s", columns.size(),
+                                 fields.size() < columns.size() ? " (a truncated row?)" : ""));
+    }
+    double* row = log.values_.data() + r * log.width_;
+    for (std::size_t u = 0; u < log.width_; ++u) {
+      const Columns::Used& used = columns.used[u];
+      const std::string_view field = fields[static_cast<std::size_t>(used.header)];
+      const std::string& name = columns.name(used.header);
+      double v = 0.0;
+      if (!parse_number(field, v))
+        throw LogError(fmt::format("{}:{}: error: column '{}': '{}' is not a number", path, line, name, field));
+      if (used.kind == Kind::kFinite && !std::isfinite(v)) {
+        throw LogError(fmt::format(
+            "{}:{}: error: column '{}': '{}' is not finite (t, the robot state and the recorded commands must be)",
+            path, line, name, field));
+      }
+      if (used.kind == Kind::kCounter && !(v >= 0.0 && v <= 9007199254740992.0 && v == std::floor(v)))
+        throw LogError(
+            fmt::format("{}:{}: error: column '{}': '{}' is not a whole number >= 0", path, line, name, field));
+      row[u] = v;
+    }
+    // evenly spaced at the graph's control period
+    const double t = row[log.t_];
+    if (r > 0) {
+      const double before = log.values_[(r - 1) * log.width_ + static_cast<std::size_t>(log.t_)];
+      const double expected = log.values_[static_cast<std::size_t>(log.t_)] + static_cast<double>(r) * period;
+      if (!(t > before)) {
+        throw LogError(fmt::format("{}:{}: error: t = {} s does not increase (the row before has t = {} s)", path, line,
+                                   t, before));
+      }
+      if (std::abs(t - expected) > kTimeTolerance) {
+        throw LogError(fmt::format(
+            "{}:{}: error: t = {} s, expected {} s: the rows must be one control period ({} s, the graph's) apart",
+            path, line, t, expected, period));
+      }
+    }
+  }
+  log.rows_ = rows;
+  return log;
+}
+
+void ReplayLog::fill(std::size_t row, RobotState& robot, SensorSignals& sensors) const {
+  const double* v = values_.data() + row * width_;
+  for (int j = 0; j < joints_; ++j) {
+    robot.q[j] = v[q_ + j];
+    robot.dq[j] = v[dq_ + j];
+  }
+  for (int a = 0; a < axes_; ++a) {
+    robot.x[a] = v[x_ + a];
+    robot.dx[a] = v[dx_ + a];
+    for (int j = 0; j < joints_; ++j) robot.J(a, j) = v[J_ + a * joints_ + j];
+  }
+  robot.has_orientation = orientation_ >= 0;
+  if (robot.has_orientation) {
+    const double* o = v + orientation_;
+    robot.orientation = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
+    robot.angular_velocity = Eigen::Vector3d(o[4], o[5], o[6]);
+    for (int k = 0; k < 3; ++k) {
+      for (int j = 0; j < joints_; ++j) robot.J_angular(k, j) = o[7 + k * joints_ + j];
+    }
+  }
+  robot.has_task_inertia = false;  // a log carries none (docs/replay.md)
+  for (int a = 0; a < axes_; ++a) sensors.force[a] = force_ >= 0 ? v[force_ + a] : 0.0;
+  for (int k = 0; k < 6; ++k) sensors.wrench[k] = wrench_ >= 0 ? v[wrench_ + k] : 0.0;
+  for (std::size_t p = 0; p < proximity_.size(); ++p)
+    sensors.proximity[p] = proximity_[p] >= 0 ? v[proximity_[p]] : std::numeric_limits<double>::infinity();
+  sensors.force_sample = force_sample_ >= 0 ? static_cast<std::uint64_t>(v[force_sample_]) : 0;
+}
+
+}  // namespace mvdc::sim

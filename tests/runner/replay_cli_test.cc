@@ -1,0 +1,154 @@
+// mvdc replay on the command line: every bad or truncated log of tests/runner/replay_logs/ is one
+// located error (FILE:LINE), exit status 2 and nothing written; a good log replays, prints its
+// comparison and honours --tolerance (docs/replay.md).
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "run_cli.h"
+#include "test_paths.h"
+
+namespace test = mvdc::test;
+
+namespace {
+
+const std::string kLogs = "tests/runner/replay_logs/";
+
+test::CliResult replay(const std::string& log, const std::string& out, const std::string& more = "") {
+  return test::run_cli("replay " + log + " --graph graphs/mvdfc.yaml --out " + out + more);
+}
+
+struct BadLog {
+  const char* file;
+  const char* message;  // after "tests/runner/replay_logs/FILE"
+};
+
+TEST(ReplayCli, EveryBadLogIsOneLocatedErrorAndWritesNothing) {
+  const std::string needs =
+      "replay needs t, q.<j>, dq.<j>, ee.<axis>, ee_velocity.<axis>, J.<axis>.<j> and f_sensed.<axis> or the raw "
+      "wrench.fx .. wrench.tz (axes x, z) (docs/replay.md)";
+  const BadLog cases[] = {
+      {"empty.csv", ":1: error: empty file: the first line must name the columns"},
+      {"header_only.csv", ":2: error: no rows after the header"},
+      {"missing_column.csv", ":1: error: missing column 'ee_velocity.z'; "},
+      {"missing_force.csv", ":1: error: missing column 'f_sensed.x'; "},
+      {"no_robot_state.csv",
+       ":1: error: no robot state columns (q.<j>, dq.<j>, J.<axis>.<j>): a trace.csv has them when its scenario runs "
+       "with `outputs.robot_state: true` (mvdc run --set outputs.robot_state=true); "},
+      {"truncated_row.csv", ":4: error: 9 fields, but the header names 17 columns (a truncated row?)"},
+      {"too_many_fields.csv", ":3: error: 18 fields, but the header names 17 columns"},
+      {"empty_line.csv", ":3: error: empty line (the header names 17 columns)"},
+      {"not_a_number.csv", ":3: error: column 'q.1': 'abc' is not a number"},
+      {"nonfinite_t.csv",
+       ":3: error: column 't': 'nan' is not finite (t, the robot state and the recorded commands must be)"},
+      {"nonfinite_state.csv",
+       ":4: error: column 'q.1': 'inf' is not finite (t, the robot state and the recorded commands must be)"},
+      {"t_not_increasing.csv", ":4: error: t = 0.001 s does not increase (the row before has t = 0.001 s)"},
+      {"t_off_period.csv",
+       ":4: error: t = 0.0025 s, expected 0.002 s: the rows must be one control period (0.001 s, the graph's) apart"},
+      {"joint_count.csv", ":1: error: the joint columns disagree: 2 q.<j> columns, but 3 dq.<j> columns"},
+      {"repeated_name.csv", ":1: error: column 'ee.x' is named twice (columns 6 and 8)"},
+  };
+  for (const BadLog& c : cases) {
+    test::TempDir dir;
+    const test::CliResult r = replay(kLogs + c.file, dir / "out");
+    std::string expected = kLogs + c.file + c.message;
+    if (expected.back() == ' ') expected += needs;
+    EXPECT_EQ(r.status, 2) << c.file << ": " << r.output;
+    EXPECT_EQ(r.output, expected + "\n") << c.file;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.file;
+  }
+}
+
+TEST(ReplayCli, MissingLogAndDirectory) {
+  test::TempDir dir;
+  test::CliResult r = replay("no/such.csv", dir / "out");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "no/such.csv: error: cannot open file\n");
+  r = replay("tests/runner/replay_logs", dir / "out");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "tests/runner/replay_logs: error: is a directory, not a CSV file\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(ReplayCli, AGoodLogReplaysAndIsCompared) {
+  test::TempDir dir;
+  const test::CliResult r = replay(kLogs + "good.csv", dir / "out");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // the hand-written log records zero torque; the graph commands the impedance's J^T F at the log's state
+  EXPECT_NE(r.output.find("replay: 3 steps; largest |tau - tau_log| = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("replay.csv in " + (dir / "out") + "\n"), std::string::npos) << r.output;
+  const std::string csv = test::read_text(dir / "out/replay.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,tau.1,tau.2,target.x,target.z,force_control.x,force_control.z,admittance.x,admittance.z,"
+            "force_control.force_error_integral.x,force_control.force_error_integral.z,"
+            "admittance.delayed_external_force.x,admittance.delayed_external_force.z,"
+            "force_control.force_error_integral.integral.x,force_control.force_error_integral.integral.z,"
+            "force_control.force_error_integral.active.x,force_control.force_error_integral.active.z,f_cmd.x,f_cmd.z,"
+            "faults,limits");
+}
+
+TEST(ReplayCli, ForceFieldsMayBeInfiniteOrNaN) {
+  // they are data: the controller reports a bad force signal (fault bit 4) and holds
+  test::TempDir dir;
+  const test::CliResult r = replay(kLogs + "nan_force.csv", dir / "out");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("replay: 3 steps (2 with faults); "), std::string::npos) << r.output;
+}
+
+TEST(ReplayCli, ToleranceExitsOneWhenExceeded) {
+  test::TempDir dir;
+  test::CliResult r = replay(kLogs + "good.csv", dir / "a", " --tolerance 0");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("exceeds --tolerance 0"), std::string::npos) << r.output;
+  r = replay(kLogs + "good.csv", dir / "b", " --tolerance 1e6");
+  EXPECT_EQ(r.status, 0) << r.output;
+  // without recorded commands there is nothing to compare: bad input
+  r = replay(kLogs + "no_tau.csv", dir / "c", " --tolerance 1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output, kLogs +
+                          "no_tau.csv:1: error: --tolerance needs the recorded commands, tau.<j> or q_cmd.<j>: the "
+                          "log has neither\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
+TEST(ReplayCli, DefaultOutputIsReplayBesideTheLog) {
+  test::TempDir dir;
+  std::filesystem::copy_file(kLogs + "good.csv", dir / "log.csv");
+  const test::CliResult r = test::run_cli("replay " + (dir / "log.csv") + " --graph graphs/mvdfc.yaml");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "replay/replay.csv"));
+}
+
+TEST(ReplayCli, AScenarioWithSeveralCasesNeedsCase) {
+  test::TempDir dir;
+  test::CliResult r =
+      test::run_cli("replay " + kLogs + "good.csv --graph graphs/paper/damping_sweep.yaml --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(
+      r.output,
+      "graphs/paper/damping_sweep.yaml: error: 4 cases (zeta_1, zeta_2, zeta_3, zeta_4): choose one with --case\n");
+  r = test::run_cli("replay " + kLogs + "good.csv --graph graphs/paper/damping_sweep.yaml --case zeta_3 --out " +
+                    (dir / "out"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  r = test::run_cli("replay " + kLogs + "good.csv --graph graphs/mvdfc.yaml --case zeta_3 --out " + (dir / "x"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "graphs/mvdfc.yaml: error: a graph file has no cases (--case is for a scenario file)\n");
+}
+
+TEST(ReplayCli, AnOrientationHoldNeedsTheOrientationColumns) {
+  // graphs/panda_mvdfc.yaml holds the tool's orientation: a log without orientation.* cannot start it
+  test::TempDir dir;
+  const test::CliResult r = test::run_cli(
+      "replay " + kLogs + "panda_no_orientation.csv --graph graphs/panda_mvdfc.yaml --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output,
+            kLogs +
+                "panda_no_orientation.csv:2: error: the controller cannot start at the first row: the "
+                "impedance node holds the orientation, but the robot state has no orientation (docs/replay.md: "
+                "what a log carries)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/replay.csv"));
+}
+
+}  // namespace
