@@ -175,7 +175,7 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
     columns.fail(
         "no robot state columns (q.<j>, dq.<j>, J.<axis>.<j>): a trace.csv has them when its scenario runs with "
         "`outputs.robot_state: true` (mvdc run --set outputs.robot_state=true); replay needs " +
-        needs);
+        needs + " (docs/replay.md)");
   }
   if (joints > kMaxJoints) columns.fail(fmt::format("{} joints (q.1 .. q.{}): at most {}", joints, joints, kMaxJoints));
   log.joints_ = joints;

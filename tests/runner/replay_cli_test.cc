@@ -85,7 +85,8 @@ TEST(ReplayCli, AGoodLogReplaysAndIsCompared) {
             "force_control.force_error_integral.x,force_control.force_error_integral.z,"
             "admittance.delayed_external_force.x,admittance.delayed_external_force.z,"
             "force_control.force_error_integral.integral.x,force_control.force_error_integral.integral.z,"
-            "force_control.force_error_integral.active.x,force_control.force_error_integral.active.z,f_cmd.x,f_cmd.z,"
+            "force_control.force_error_integral.active.x,force_control.force_error_integral.active.z,"
+            "force_control.force_error_integral.desired.x,force_control.force_error_integral.desired.z,f_cmd.x,f_cmd.z,"
             "faults,limits");
 }
 
@@ -135,6 +136,42 @@ TEST(ReplayCli, AScenarioWithSeveralCasesNeedsCase) {
   r = test::run_cli("replay " + kLogs + "good.csv --graph graphs/mvdfc.yaml --case zeta_3 --out " + (dir / "x"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "graphs/mvdfc.yaml: error: a graph file has no cases (--case is for a scenario file)\n");
+}
+
+TEST(ReplayCli, ARunsTraceReplaysThroughItsGraphScenarioOrEffectiveYaml) {
+  // mvdc run with the robot state traced, then mvdc replay of its trace.csv three ways: the
+  // scenario and its case, the case's effective.yaml, the default output folder
+  test::TempDir dir;
+  test::CliResult r = test::run_cli(
+      "run graphs/paper/damping_sweep.yaml --case zeta_2 --no-plot --set duration=0.3 "
+      "--set outputs.robot_state=true --out " +
+      (dir / "run"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string trace = dir / "run/zeta_2/trace.csv";
+  const std::string same = "replay: 300 steps; largest |tau - tau_log| = 0 N*m (joint 1, t = 0.000 s)\n";
+  r = test::run_cli("replay " + trace +
+                    " --graph graphs/paper/damping_sweep.yaml --case zeta_2 --tolerance 1e-9 --out " + (dir / "a"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, same + "replay.csv in " + (dir / "a") + "\n");
+  r = test::run_cli("replay " + trace + " --graph " + (dir / "run/zeta_2/effective.yaml") + " --tolerance 1e-9");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, same + "replay.csv in " + (dir / "run/zeta_2/replay") + "\n");
+  // another case's graph (zeta = 1) does not command the same torques
+  r = test::run_cli("replay " + trace +
+                    " --graph graphs/paper/damping_sweep.yaml --case zeta_1 --tolerance 1e-9 --out " + (dir / "b"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("exceeds --tolerance 1e-09"), std::string::npos) << r.output;
+}
+
+TEST(ReplayCli, AScenarioWithSetEventsWarnsThatTheyAreNotReplayed) {
+  test::TempDir dir;
+  const test::CliResult r = test::run_cli(
+      "replay " + kLogs + "good.csv --graph graphs/tasks/retune.yaml --case ramped --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("graphs/tasks/retune.yaml: warning: case ramped: its set: events (the first at t = 2 s) are "
+                          "not in a log: replay does not apply them\n"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(ReplayCli, AnOrientationHoldNeedsTheOrientationColumns) {

@@ -119,9 +119,23 @@ TEST(Replay, PaperScenarioReproducesItsTorques) {
   EXPECT_EQ(r.replayed.columns[2], "tau.2");
   EXPECT_EQ(r.replayed.columns.back(), "limits");
   EXPECT_EQ(r.replayed.rows[1000][0], 1.0);
-  const int admittance = r.replayed.column("admittance.z");
-  ASSERT_GE(admittance, 0);
-  EXPECT_EQ(r.replayed.rows[0][static_cast<std::size_t>(admittance)], -0.45);  // at the tool at reset
+  const auto value = [](const Csv& csv, std::size_t row, const std::string& name) {
+    const int c = csv.column(name);
+    EXPECT_GE(c, 0) << name;
+    return c < 0 ? std::nan("") : csv.rows[row][static_cast<std::size_t>(c)];
+  };
+  for (std::size_t k = 0; k < r.replayed.rows.size(); k += 100) EXPECT_EQ(value(r.replayed, k, "target.z"), -0.505);
+  // the torque is J^T f_cmd at the log's Jacobian (the impedance has no posture term)
+  for (std::size_t k : {std::size_t{0}, std::size_t{700}, std::size_t{1499}}) {
+    for (int j = 1; j <= 2; ++j) {
+      const std::string n = std::to_string(j);
+      const double jt_f = value(r.trace, k, "J.x." + n) * value(r.replayed, k, "f_cmd.x") +
+                          value(r.trace, k, "J.z." + n) * value(r.replayed, k, "f_cmd.z");
+      EXPECT_NEAR(value(r.replayed, k, "tau." + n), jt_f, 1e-12) << k;
+    }
+  }
+  // holding 10 N: the command pushes the tool down against the workpiece's 10 N
+  EXPECT_NEAR(value(r.replayed, 1499, "f_cmd.z"), -10.0, 0.05);
   EXPECT_NE(r.replayed.column("force_control.force_error_integral.integral.z"), -1);
 }
 
@@ -156,7 +170,7 @@ TEST(Replay, ContactLossAndForceFaultsAreReproduced) {
   long fault_rows = 0;
   for (const auto& row : r.trace.rows) fault_rows += row[static_cast<std::size_t>(faults)] != 0.0;
   EXPECT_EQ(r.result.fault_steps, fault_rows);
-  EXPECT_EQ(fault_rows, 50 + 48);  // every NaN period; the dropout's periods from the third on
+  EXPECT_EQ(fault_rows, 50 + 47);  // every NaN period; the dropout's 50 but the first 3 (max_force_age)
 }
 
 TEST(Replay, RobotStateColumns) {
