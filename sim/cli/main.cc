@@ -351,9 +351,7 @@ int replay(const std::string& log_file, const std::string& graph_file, const std
         "{}:1: error: --tolerance needs the recorded commands, tau.<j> or q_cmd.<j>: the log has neither", log_file));
   }
   if (out_dir.empty()) out_dir = (fs::path(log_file).parent_path() / "replay").string();
-  check_writable(out_dir);
-  const std::string out_csv = (fs::path(out_dir) / "replay.csv").string();
-  const mvdc::sim::ReplayResult result = mvdc::sim::replay(log, graph, out_csv);
+  const mvdc::sim::ReplayResult result = mvdc::sim::replay(log, graph, out_dir);
   std::cout << mvdc::sim::replay_summary(result) << '\n' << "replay.csv in " << out_dir << '\n';
   if (!tolerance) return 0;
   if (result.compared.empty()) {

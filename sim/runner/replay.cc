@@ -1,6 +1,7 @@
 #include "sim/runner/replay.h"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -39,7 +40,7 @@ std::vector<std::string> replay_columns(const Graph& graph, int joints, bool pos
 
 }  // namespace
 
-ReplayResult replay(const ReplayLog& log, std::shared_ptr<const Graph> graph_ptr, const std::string& out_csv) {
+ReplayResult replay(const ReplayLog& log, std::shared_ptr<const Graph> graph_ptr, const std::string& out_dir) {
   const Graph& graph = *graph_ptr;
   const int axes = graph.axes();
   const int joints = log.joints();
@@ -56,6 +57,11 @@ ReplayResult replay(const ReplayLog& log, std::shared_ptr<const Graph> graph_ptr
                     "log carries)",
                     log.path(), log.line(0), e.what()));
   }
+
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create output directory '{}': {}", out_dir, ec.message()));
+  const std::string out_csv = (std::filesystem::path(out_dir) / "replay.csv").string();
 
   ReplayResult result;
   result.time = log.time(0);

@@ -24,12 +24,14 @@ struct ReplayResult {
   double time = 0.0;
 };
 
-/// Replays `log` through `graph` and writes replay.csv at `out_csv` atomically, in the trace format:
+/// Replays `log` through `graph` and writes `out_dir`/replay.csv atomically (creating `out_dir` once
+/// the controller has started, so that a log it cannot start on writes nothing), in the trace format:
 /// t, the commands (tau.<j>, or q_cmd.<j> and dq_cmd.<j>), each target's and virtual object's
 /// position, each virtual force's value and observables, f_cmd.*, faults, limits (docs/replay.md;
 /// the names are trace.csv's). Throws LogError when the controller cannot start at the first row (e.g. a
 /// graph whose impedance needs the task inertia, which a log does not carry).
-ReplayResult replay(const ReplayLog& log, std::shared_ptr<const Graph> graph, const std::string& out_csv);
+/// A directory that cannot be created or written: std::runtime_error.
+ReplayResult replay(const ReplayLog& log, std::shared_ptr<const Graph> graph, const std::string& out_dir);
 
 /// The line `mvdc replay` prints, e.g.
 /// "replay: 3000 steps; largest |tau - tau_log| = 0 N*m (joint 1, t = 0.000 s)".

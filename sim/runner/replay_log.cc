@@ -126,7 +126,8 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   if (fs::is_directory(path, ec)) throw LogError(path + ": error: is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LogError(path + ": error: cannot open file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
   if (text.empty()) throw LogError(path + ":1: error: empty file: the first line must name the columns");
 
   // the lines; a final newline ends the last row rather than starting an empty one

@@ -90,6 +90,15 @@ TEST(ReplayCli, AGoodLogReplaysAndIsCompared) {
             "faults,limits");
 }
 
+TEST(ReplayCli, ByteOrderMarkCrlfSpacesAndPlusSignsReadAlike) {
+  // good_crlf_bom.csv is good.csv with a UTF-8 BOM, CRLF line ends, spaces around row 1's fields, +0.5
+  test::TempDir dir;
+  ASSERT_EQ(replay(kLogs + "good.csv", dir / "a").status, 0);
+  const test::CliResult r = replay(kLogs + "good_crlf_bom.csv", dir / "b");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(test::read_text(dir / "b/replay.csv"), test::read_text(dir / "a/replay.csv"));
+}
+
 TEST(ReplayCli, ForceFieldsMayBeInfiniteOrNaN) {
   // they are data: the controller reports a bad force signal (fault bit 4) and holds
   test::TempDir dir;
@@ -185,7 +194,7 @@ TEST(ReplayCli, AnOrientationHoldNeedsTheOrientationColumns) {
                 "panda_no_orientation.csv:2: error: the controller cannot start at the first row: the "
                 "impedance node holds the orientation, but the robot state has no orientation (docs/replay.md: "
                 "what a log carries)\n");
-  EXPECT_FALSE(std::filesystem::exists(dir / "out/replay.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

@@ -79,9 +79,9 @@ Replayed run_and_replay(const test::TempDir& dir, const std::string& file, const
   run.write_plot = false;
   EXPECT_TRUE(run_case(out.scenario, run).completed);
   const ReplayLog log = ReplayLog::read(dir / "run/trace.csv", *out.scenario.graph);
-  out.result = replay(log, out.scenario.graph, dir / "replay.csv");
+  out.result = replay(log, out.scenario.graph, dir / "replay");
   out.trace = read_csv(dir / "run/trace.csv");
-  out.replayed = read_csv(dir / "replay.csv");
+  out.replayed = read_csv(dir / "replay/replay.csv");
   return out;
 }
 
