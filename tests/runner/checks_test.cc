@@ -111,7 +111,7 @@ TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(
         e.what(),
-        "--set outputs.plto=false:1:14: error: outputs.plto: unknown key 'plto' (did you mean 'plot'?); valid keys: plot, trace, trace_every");
+        "--set outputs.plto=false:1:14: error: outputs.plto: unknown key 'plto' (did you mean 'plot'?); valid keys: plot, robot_state, trace, trace_every");
   }
 }
 
