@@ -18,6 +18,7 @@ add_library(mvdc_sim STATIC
   environment.cc
   contact_law.cc
   force_sensor.cc
+  wrist_sensor.cc
   point_inside.cc
   proximity_sensor.cc
   simulation.cc

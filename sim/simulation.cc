@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/urdf_arm.h"
+
 namespace mvdc::sim {
 
 Simulation::Simulation(const SimulationConfig& config, const RobotFactory& make_robot) : config_(config) {
@@ -17,6 +19,14 @@ Simulation::Simulation(const SimulationConfig& config, const RobotFactory& make_
   if (!robot_) throw std::invalid_argument("Simulation: the robot factory returned no robot");
   environment_ = std::make_unique<Environment>(*world_, *robot_);
   force_sensor_ = std::make_unique<ForceSensor>(config.force_sensor, config.control_dt, robot_->task_axes());
+  if (config.wrist) {
+    wrist_arm_ = dynamic_cast<const UrdfArm*>(robot_.get());
+    if (!wrist_arm_) {
+      throw std::invalid_argument(
+          "Simulation: a wrist force/torque sensor needs a robot with an orientation (a URDF arm)");
+    }
+    wrist_ = std::make_unique<WristSensor>(*config.wrist, config.control_dt, config.gravity);
+  }
   proximity_.reserve(kMaxProximityChannels);
   sensed_ = SensorSignals(robot_->task_axes());
   true_force_.setZero(robot_->task_axes());
@@ -34,7 +44,27 @@ void Simulation::set_joint_state(const JointVector& q, const JointVector& dq) {
     force_sensor_->reset(AxisVector::Zero(robot_->task_axes()));
     sensed_.force = force_sensor_->update(contact_force_now());
   }
+  if (wrist_) {
+    update_wrist_kinematics(environment_->contact_force_now(), true);
+    sensed_.wrench = wrist_->reset(wrist_kinematics_);
+  }
   measure_proximity();
+}
+
+void Simulation::update_wrist_kinematics(const Eigen::Vector3d& f_world, bool first) {
+  Eigen::Isometry3d pose;
+  Eigen::Vector3d v_origin, omega;
+  wrist_arm_->tool_link_motion(pose, v_origin, omega);
+  WristKinematics& k = wrist_kinematics_;
+  k.tool_rotation = pose.linear();
+  k.tool_origin = pose.translation();
+  k.contact_force = f_world;
+  k.contact_point = robot_->tool_point_world();
+  // the CoM's velocity now; its difference over the period is the mean acceleration of the
+  // period, the one Bullet's step integrated (exact for one physics substep); 0 at a new state
+  const Eigen::Vector3d v_com = v_origin + omega.cross(wrist_->tool_center_of_mass_world(k) - k.tool_origin);
+  k.com_acceleration = first ? Eigen::Vector3d::Zero() : Eigen::Vector3d((v_com - com_velocity_) / config_.control_dt);
+  com_velocity_ = v_com;
 }
 
 AxisVector Simulation::contact_force_now() const { return robot_->task_force(environment_->contact_force_now()); }
@@ -69,6 +99,13 @@ void Simulation::advance(const JointVector& tau) {
   sensed_.force = force_sensor_->update(
       config_.force_sensor.sample == ForceSampling::kControlInstant ? contact_force_now() : true_force_);
   ++sensed_.force_sample;  // one new sample per control period
+  if (wrist_) {
+    update_wrist_kinematics(config_.force_sensor.sample == ForceSampling::kControlInstant
+                                ? environment_->contact_force_now()
+                                : true_force_world_,
+                            false);
+    sensed_.wrench = wrist_->update(wrist_kinematics_);
+  }
   measure_proximity();
 }
 

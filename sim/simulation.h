@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,14 +18,21 @@
 #include "sim/proximity_sensor.h"
 #include "sim/robot_model.h"
 #include "sim/world.h"
+#include "sim/wrist_sensor.h"
 
 namespace mvdc::sim {
+
+class UrdfArm;
 
 struct SimulationConfig {
   double control_dt = 1e-3;  ///< control period, s (zero-order hold on the torque)
   int substeps = 1;          ///< physics steps per control period (physics dt = control_dt / substeps)
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  ///< m/s^2, world
   ForceSensorParams force_sensor;
+  /// A wrist force/torque sensor (needs a URDF arm): it fills SensorSignals::wrench; its tool's
+  /// mass is the caller's to put into the arm's model (UrdfChain::with_payload). The contact force
+  /// it feels is the one force_sensor.sample selects.
+  std::optional<WristSensorParams> wrist;
 };
 
 class Simulation {
@@ -32,7 +40,8 @@ class Simulation {
   /// Builds the robot inside the simulation's world.
   using RobotFactory = std::function<std::unique_ptr<RobotModel>(World&)>;
 
-  /// Throws std::invalid_argument on a bad config (control_dt <= 0, substeps < 1, force sensor).
+  /// Throws std::invalid_argument on a bad config (control_dt <= 0, substeps < 1, force sensor,
+  /// wrist sensor, a wrist sensor on a robot that is not a URDF arm).
   Simulation(const SimulationConfig& config, const RobotFactory& make_robot);
   /// Convenience: the planar arm.
   Simulation(const SimulationConfig& config, const PlanarArmParams& arm);
@@ -57,7 +66,8 @@ class Simulation {
   /// Robot state now (filled by the robot).
   void fill_state(RobotState& state) const { robot_->fill_state(state); }
   RobotState state() const;
-  /// What the controller sees: force-sensor output (task axes, N) and proximity distances (m).
+  /// What the controller sees: force-sensor output (task axes, N), proximity distances (m) and,
+  /// with a wrist sensor, its reading (`wrench`, sensor frame, N and N*m).
   const SensorSignals& sensed() const { return sensed_; }
   /// True contact force of the environment ON the tool during the last physics step: task axes / world.
   const AxisVector& true_force() const { return true_force_; }
@@ -76,10 +86,16 @@ class Simulation {
   Environment& environment() { return *environment_; }
   ForceSensor& force_sensor() { return *force_sensor_; }
   const ProximitySensor& proximity_sensor(int channel) const;
+  /// The wrist sensor (nullptr without one) and what it was fed at the last control instant.
+  const WristSensor* wrist_sensor() const { return wrist_.get(); }
+  const WristKinematics& wrist_kinematics() const { return wrist_kinematics_; }
   int proximity_channels() const { return static_cast<int>(proximity_.size()); }
 
  private:
   void measure_proximity();
+  /// The wrist sensor's input now: the tool link's pose, the contact force `f_world` at the tool
+  /// point, and the tool CoM's acceleration over the last period (its velocity difference / dt).
+  void update_wrist_kinematics(const Eigen::Vector3d& f_world, bool first);
   /// The contact force at the current state on the task axes, N (ForceSampling::kControlInstant).
   AxisVector contact_force_now() const;
 
@@ -90,6 +106,10 @@ class Simulation {
   std::unique_ptr<Environment> environment_;
   std::unique_ptr<ForceSensor> force_sensor_;
   std::vector<ProximitySensor> proximity_;
+  std::unique_ptr<WristSensor> wrist_;
+  const UrdfArm* wrist_arm_ = nullptr;
+  WristKinematics wrist_kinematics_;
+  Eigen::Vector3d com_velocity_ = Eigen::Vector3d::Zero();  // of the tool's CoM at the last instant, m/s
   SensorSignals sensed_;
   AxisVector true_force_;
   Eigen::Vector3d true_force_world_ = Eigen::Vector3d::Zero();

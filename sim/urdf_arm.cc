@@ -210,6 +210,18 @@ Eigen::Vector3d UrdfArm::tool_point_world(const JointVector& q) const {
 
 Eigen::Vector3d UrdfArm::tool_point_world() const { return tool_point_world(joint_positions()); }
 
+void UrdfArm::tool_link_motion(Eigen::Isometry3d& pose, Eigen::Vector3d& velocity,
+                               Eigen::Vector3d& angular_velocity) const {
+  const JointVector q = joint_positions();
+  const JointVector dq = joint_velocities();
+  const Eigen::Isometry3d base_pose = chain().tool_link_pose(q);  // base-link frame
+  const auto J = chain().jacobian(q, base_pose.translation());
+  pose = base_pose;
+  pose.translation() += params_.base_position;
+  velocity.noalias() = J.topRows<3>() * dq;
+  angular_velocity.noalias() = J.bottomRows<3>() * dq;
+}
+
 PointJacobian UrdfArm::tool_jacobian_world() const {
   const JointVector q = joint_positions();
   const Eigen::Vector3d p = chain().tool_link_pose(q) * params_.tool_offset;

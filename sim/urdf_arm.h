@@ -101,6 +101,9 @@ class UrdfArm final : public RobotModel {
   Eigen::Isometry3d tool_link_pose_world(const JointVector& q) const;
   /// Tool point in the world at q.
   Eigen::Vector3d tool_point_world(const JointVector& q) const;
+  /// The tool-link frame in the world now, its origin's velocity (m/s) and its angular velocity
+  /// (rad/s), world frame (what a wrist sensor on the tool link moves with).
+  void tool_link_motion(Eigen::Isometry3d& pose, Eigen::Vector3d& velocity, Eigen::Vector3d& angular_velocity) const;
   /// Bullet's world pose of a moving body's principal COM frame (for consistency checks).
   Eigen::Isometry3d bullet_link_pose(int body) const;
   /// The principal COM frame of a body in its joint frame (what Bullet's link frame is).

@@ -1,6 +1,7 @@
 #include "sim/urdf_chain.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -249,6 +250,28 @@ std::shared_ptr<const UrdfChain> UrdfChain::load(const std::string& urdf_path, c
     }
   }
   return chain;
+}
+
+std::shared_ptr<const UrdfChain> UrdfChain::with_payload(double mass, const Eigen::Vector3d& center_of_mass,
+                                                         const Eigen::Matrix3d& inertia) const {
+  if (!std::isfinite(mass) || mass < 0.0)
+    throw std::invalid_argument("UrdfChain: payload mass must be >= 0 kg, got " + std::to_string(mass));
+  if (!center_of_mass.allFinite() || !inertia.allFinite())
+    throw std::invalid_argument("UrdfChain: the payload's centre of mass and inertia must be finite");
+  std::shared_ptr<UrdfChain> out(new UrdfChain(*this));
+  if (mass == 0.0) return out;
+  // the last body's mass properties about its joint frame's origin, plus the payload's
+  UrdfJoint& last = out->joints_.back();
+  const Eigen::Vector3d c = tool_in_last_ * center_of_mass;  // last joint frame
+  MassSum sum;
+  sum.add(last.mass, last.com, last.inertia);
+  sum.add(mass, c, tool_in_last_.linear() * inertia * tool_in_last_.linear().transpose());
+  last.mass = sum.m;
+  last.com = sum.first / sum.m;
+  last.inertia =
+      sum.inertia - sum.m * (last.com.squaredNorm() * Eigen::Matrix3d::Identity() - last.com * last.com.transpose());
+  out->payload_mass_ += mass;
+  return out;
 }
 
 void UrdfChain::joint_frames(const JointVector& q, std::vector<Eigen::Isometry3d>& frames) const {

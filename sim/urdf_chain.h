@@ -68,6 +68,17 @@ class UrdfChain {
   const std::vector<std::string>& link_names() const { return link_names_; }
   /// Mass of the links merged into the fixed base (they do not move), kg.
   double base_mass() const { return base_mass_; }
+  /// Mass added to the last moving body by with_payload(), kg (0 for a chain as loaded).
+  double payload_mass() const { return payload_mass_; }
+
+  /// This chain with a rigid payload (a tool) fixed to the tool link: mass (kg, >= 0), centre of
+  /// mass (m, tool-link frame) and inertia about that centre (kg*m^2, tool-link axes; zero: a
+  /// point mass), merged into the last moving body like a fixed link of the URDF, so that the
+  /// simulated dynamics, gravity_torque() and mass_matrix() all carry it (a Franka with its load
+  /// set). Throws std::invalid_argument for a negative or non-finite mass, a centre or an inertia
+  /// that is not finite.
+  std::shared_ptr<const UrdfChain> with_payload(double mass, const Eigen::Vector3d& center_of_mass,
+                                                const Eigen::Matrix3d& inertia = Eigen::Matrix3d::Zero()) const;
 
   /// Joint frames (index 0..dof-1) in the base-link frame at q.
   void joint_frames(const JointVector& q, std::vector<Eigen::Isometry3d>& frames) const;
@@ -92,5 +103,6 @@ class UrdfChain {
   std::vector<std::string> locked_joints_;
   std::vector<std::string> link_names_;
   double base_mass_ = 0.0;
+  double payload_mass_ = 0.0;
 };
 }  // namespace mvdc::sim

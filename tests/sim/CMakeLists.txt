@@ -15,3 +15,9 @@ endforeach()
 # URDF arms (sim/urdf_arm.h) and the `type: urdf` robot section.
 mvdc_add_test(sim_urdf_arm_test SOURCES urdf_arm_test.cc LIBS mvdc_sim)
 mvdc_add_test(sim_urdf_scenario_test SOURCES urdf_scenario_test.cc LIBS mvdc_runner)
+
+# The simulated wrist force/torque sensor (sim/wrist_sensor.h), its tool as the arm's payload, and
+# its step without allocation (an executable of its own: it links the counting allocator).
+mvdc_add_test(sim_wrist_sensor_test SOURCES wrist_sensor_test.cc LIBS mvdc_sim)
+mvdc_add_test(sim_wrist_sensor_realtime_test SOURCES wrist_sensor_realtime_test.cc
+              LIBS mvdc_sim mvdc_test_counting_allocator)
