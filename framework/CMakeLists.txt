@@ -22,6 +22,7 @@ add_library(mvdc_core SHARED
   registry.cc
   safety_limits.cc
   task_frame.cc
+  wrench_conditioner.cc
 )
 add_library(mvdc::core ALIAS mvdc_core)
 set_target_properties(mvdc_core PROPERTIES OUTPUT_NAME mvdc VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -114,6 +114,11 @@ void Controller::reset(const RobotState& robot) {
         state_.joints, graph_->axes(), robot.q.size(), robot.dq.size(), robot.x.size(), robot.dx.size(), robot.J.rows(),
         robot.J.cols()));
   }
+  if (graph_->has_sensor() && !robot.has_orientation) {
+    throw std::invalid_argument(
+        "the graph's `sensor:` section needs the tool orientation, and the robot state has none "
+        "(set RobotState::has_orientation and RobotState::orientation)");
+  }
   const RobotState& task_robot = in_task_frame(robot);
   gather_tool(task_robot);
   const auto& nodes = graph_->nodes();
@@ -138,6 +143,8 @@ void Controller::reset(const RobotState& robot) {
   state_.force_age = 0;
   state_.last_force_sample = 0;
   state_.steps = 0;
+  state_.world_force.setZero(graph_->axes());
+  if (graph_->has_sensor()) state_.conditioner.reset();
   for (GraphState::InputSlot& slot : state_.inputs) slot.pending = false;
   update_observables();
 }
@@ -360,7 +367,8 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   ControlOutput& out = state_.output;
   out.faults = kFaultNone;
   out.limits = kLimitNone;
-  if (!check_robot(robot)) {
+  const bool sensor = graph_->has_sensor();
+  if (!check_robot(robot) || (sensor && !robot.has_orientation)) {
     // no trustworthy state to act on: no torque (the robot keeps compensating its gravity)
     out.faults |= kFaultBadRobotState;
     out.task_force.setZero();
@@ -368,14 +376,31 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
     state_.last_torque.setZero();
     return out;
   }
+  // the number of control periods in dt (a missed cycle counts twice)
+  const double period = graph_->control_period();
+  const double ratio = dt / period;
+  const double periods = std::round(ratio);
+  const bool period_ok = std::isfinite(ratio) && periods >= 1.0 && std::abs(ratio - periods) <= 1e-6 * periods;
+  if (!period_ok) out.faults |= kFaultBadPeriod;
+  const long count = period_ok ? static_cast<long>(periods) : 0;
+  // the force, world frame, graph axes: the conditioned wrist reading, or the signal as given
+  bool taring = false, bad_wrench = false;
+  if (sensor) {
+    const auto result = state_.conditioner.condition(raw_sensors.wrench, robot.orientation, count, state_.world_force);
+    taring = result == WrenchConditioner::Result::kTaring;
+    bad_wrench = result == WrenchConditioner::Result::kBadInput;
+  } else {
+    state_.world_force = raw_sensors.force;
+  }
   const RobotState& task_robot = in_task_frame(robot);
   // proximity: NaN is no reading, a negative distance is touching
   SensorSignals& sensors = state_.sensors;
-  sensors.force = raw_sensors.force;
+  sensors.force = state_.world_force;
   const TaskFrame& frame = graph_->task_frame();
   if (frame.rotated && sensors.force.size() == frame.on_axes.rows())
-    sensors.force.noalias() = frame.on_axes.transpose() * raw_sensors.force;  // into the task frame
+    sensors.force.noalias() = frame.on_axes.transpose() * state_.world_force;  // into the task frame
   sensors.force_sample = raw_sensors.force_sample;
+  sensors.wrench = raw_sensors.wrench;
   for (std::size_t p = 0; p < sensors.proximity.size(); ++p) {
     double d = raw_sensors.proximity[p];
     if (std::isnan(d)) {
@@ -388,16 +413,10 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
     sensors.proximity[p] = d;
   }
   gather_tool(task_robot);
-  // the number of control periods in dt (a missed cycle counts twice)
-  const double period = graph_->control_period();
-  const double ratio = dt / period;
-  const double periods = std::round(ratio);
-  const bool period_ok = std::isfinite(ratio) && periods >= 1.0 && std::abs(ratio - periods) <= 1e-6 * periods;
-  if (!period_ok) out.faults |= kFaultBadPeriod;
-  const bool force_ok = check_force(sensors);
-  if (!force_ok && !(out.faults & kFaultStaleForce)) out.faults |= kFaultBadForceSignal;
+  // while a tare runs the virtual objects hold (no fault); a non-finite wrist reading is a bad force
+  const bool force_ok = !taring && !bad_wrench && check_force(sensors);
+  if (!force_ok && !taring && !(out.faults & kFaultStaleForce)) out.faults |= kFaultBadForceSignal;
   if (period_ok && force_ok) {
-    const long count = static_cast<long>(periods);
     for (long s = 0; s < count; ++s) advance_virtual(task_robot, sensors, period);
     state_.steps += static_cast<std::uint64_t>(count);
   }

@@ -28,18 +28,34 @@ class Controller {
   Controller(std::shared_ptr<const Graph> graph, int joints);
 
   /// Starts a task: every virtual object at the tool position with zero velocity (unless its
-  /// node says otherwise), every virtual force's state cleared. Not real-time (may throw
-  /// std::invalid_argument for a robot state of the wrong size).
+  /// node says otherwise), every virtual force's state cleared; with `sensor:`, the bias of the
+  /// section, the low-pass at 0 and, with `sensor.tare`, a tare started. Not real-time (may throw
+  /// std::invalid_argument for a robot state of the wrong size, or without orientation for a graph
+  /// with `sensor:`).
   void reset(const RobotState& robot);
 
   /// One control step of `dt` seconds (a positive multiple of the graph's control period; a
   /// missed cycle of 2 ms at 1 kHz advances the virtual objects twice with the same inputs).
-  /// Stages: check inputs -> robot state and force into the task frame (a graph with a
+  /// Stages: check inputs -> the wrist reading conditioned (a graph with `sensor:`) -> robot
+  /// state and force into the task frame (a graph with a
   /// task_frame:) -> the run-time inputs due (set_input) -> every virtual force into its own
   /// buffer -> nodes advance in evaluation order -> command nodes -> output (task force back to
   /// the world). Non-finite values are caught between stages and reported in
   /// ControlOutput::faults.
   const ControlOutput& step(const RobotState& robot, const SensorSignals& sensors, double dt);
+
+  /// Wrist force/torque sensor (`sensor:`, docs/realtime-api.md). Starts a new tare: the next
+  /// `sensor.tare.samples` steps average the compensated reading into the bias while the virtual
+  /// objects hold. Call it in the air, at rest, never in contact. Nothing without `sensor.tare`.
+  /// Real-time: no allocation.
+  void tare() { state_.conditioner.start_tare(); }
+  /// Whether a tare is running (the virtual objects hold meanwhile).
+  bool taring() const { return state_.conditioner.taring(); }
+  /// The force the last step read, N, world frame, graph axes: the conditioned wrist reading with
+  /// `sensor:` (0 while taring, NaN for a non-finite reading), SensorSignals::force without.
+  const AxisVector& force() const { return state_.world_force; }
+  /// The bias in use, sensor frame, N and N*m (zero without `sensor:`).
+  const Wrench& bias() const { return state_.conditioner.bias(); }
 
   /// The id of the run-time input `name` ("NODE.INPUT" or "NODE.FORCE.INPUT", Graph::inputs()).
   /// Not real-time: resolve every input once, before the loop. Throws std::invalid_argument

@@ -7,10 +7,10 @@ namespace mvdc {
 
 Graph::Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_ptr<const Registry> registry,
              std::vector<std::string> axis_names, double control_period, std::vector<GraphNode> nodes,
-             std::string source, SafetyLimits safety, TaskFrame task_frame)
+             std::string source, SafetyLimits safety, TaskFrame task_frame, SensorConditioning sensor)
     : plugins_(std::move(plugins)), registry_(std::move(registry)), axis_names_(std::move(axis_names)),
       control_period_(control_period), nodes_(std::move(nodes)), source_(std::move(source)), safety_(std::move(safety)),
-      task_frame_(std::move(task_frame)) {
+      task_frame_(std::move(task_frame)), sensor_(std::move(sensor)) {
   // lay out the state pool and the observables once
   std::size_t offset = 0;
   for (std::size_t n = 0; n < nodes_.size(); ++n) {

@@ -12,6 +12,7 @@
 #include "framework/safety_limits.h"
 #include "framework/task_frame.h"
 #include "framework/virtual_force.h"
+#include "framework/wrench_conditioner.h"
 
 namespace mvdc {
 
@@ -50,7 +51,7 @@ class Graph {
  public:
   Graph(std::vector<std::shared_ptr<PluginLibrary>> plugins, std::shared_ptr<const Registry> registry,
         std::vector<std::string> axis_names, double control_period, std::vector<GraphNode> nodes, std::string source,
-        SafetyLimits safety = {}, TaskFrame task_frame = {});
+        SafetyLimits safety = {}, TaskFrame task_frame = {}, SensorConditioning sensor = {});
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
   ~Graph();
@@ -71,6 +72,10 @@ class Graph {
   const SafetyLimits& safety() const { return safety_; }
   /// The rotation of the task axes against the world (framework/task_frame.h); not rotated by default.
   const TaskFrame& task_frame() const { return task_frame_; }
+  /// The wrist force/torque conditioning of `sensor:` (framework/wrench_conditioner.h).
+  const SensorConditioning& sensor() const { return sensor_; }
+  /// Whether the graph has `sensor:`: its force comes from SensorSignals::wrench and the tool orientation.
+  bool has_sensor() const { return sensor_.enabled; }
   /// The types the graph was built with (built-ins and its plugins').
   const Registry& registry() const { return *registry_; }
 
@@ -87,6 +92,7 @@ class Graph {
   std::string source_;
   SafetyLimits safety_;
   TaskFrame task_frame_;
+  SensorConditioning sensor_;
 };
 
 }  // namespace mvdc

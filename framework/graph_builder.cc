@@ -154,7 +154,8 @@ struct GraphDraft {
   std::vector<std::string> axis_names;
   double control_period = std::get<double>(graph_top_level_keys().key("control_period").default_value);  // s
   SafetyLimits safety;
-  TaskFrame task_frame;  // not rotated unless `task_frame:` is given
+  TaskFrame task_frame;       // not rotated unless `task_frame:` is given
+  SensorConditioning sensor;  // not enabled unless `sensor:` is given
   // declared before the registry so that, on every return path, the registry (holding plugin
   // code) and every object built from it are destroyed before the plugins are unloaded
   std::vector<std::shared_ptr<PluginLibrary>> plugins;
@@ -177,7 +178,8 @@ void load_plugins(const ConfigNode& list, const std::string& base_dir, GraphDraf
   }
 }
 
-// Phase 1a: the top-level keys (description, axes, control_period, safety, task_frame, plugins, nodes).
+// Phase 1a: the top-level keys (description, axes, control_period, safety, task_frame, sensor, plugins,
+// nodes).
 // Plugins are loaded here, so that their types are known to the nodes. Returns false when the
 // root is not a mapping.
 bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphDraft& graph, Diagnostics& diagnostics) {
@@ -197,6 +199,10 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphD
   if (auto safety_node = top.take("safety")) read_safety_limits(*safety_node, graph.safety, diagnostics);
   if (auto frame_node = top.take("task_frame")) {
     if (!graph.axis_names.empty()) graph.task_frame = read_task_frame(*frame_node, graph.axis_names, diagnostics);
+  }
+  if (auto sensor_node = top.take("sensor")) {
+    if (!graph.axis_names.empty())
+      graph.sensor = read_sensor_conditioning(*sensor_node, graph.axis_names, graph.control_period, diagnostics);
   }
   if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, graph, diagnostics);
   graph.nodes_node = top.require("nodes", "a mapping from node name to node");
@@ -445,9 +451,10 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   }
   std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
   if (diagnostics.size() != errors_before) return nullptr;
-  return std::make_shared<const Graph>(
-      std::move(graph.plugins), std::move(graph.registry), graph.axis_names, graph.control_period, std::move(nodes),
-      root.file() ? *root.file() : std::string(), std::move(graph.safety), std::move(graph.task_frame));
+  return std::make_shared<const Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
+                                       graph.control_period, std::move(nodes),
+                                       root.file() ? *root.file() : std::string(), std::move(graph.safety),
+                                       std::move(graph.task_frame), std::move(graph.sensor));
 }
 
 std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types) {

@@ -18,6 +18,9 @@ const KeySection& graph_top_level_keys() {
           custom_param("safety", "mapping", "", "limits enforced inside every control step (below)"),
           custom_param("task_frame", "mapping", "",
                        "a fixed rotation of the task axes against the world (below); absent: world axes"),
+          custom_param("sensor", "mapping", "",
+                       "wrist force/torque sensor conditioning (below): the graph's force is derived from "
+                       "`SensorSignals::wrench` and the tool orientation; absent: `SensorSignals::force` is used"),
       }};
   return section;
 }
@@ -55,6 +58,110 @@ const KeySection& task_frame_keys() {
                            "the rotation axis in world coordinates (any length but zero), with rotation_angle"),
           number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
           fixed_list_param("rpy", 3, "deg", "roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), about the world axes"),
+      }};
+  return section;
+}
+
+const KeySection& sensor_keys() {
+  static const KeySection section{
+      "sensor",
+      "Wrist force/torque sensor conditioning (docs/realtime-api.md, Wrist force/torque sensors). With it, "
+      "every step derives the graph's force (world frame, graph axes: what `SensorSignals::force` means "
+      "without it) from the raw reading `SensorSignals::wrench` (sensor frame) and the tool orientation "
+      "`RobotState::orientation`, which the robot must report. In order: w = sign * reading - bias - tool "
+      "wrench (its weight m R_ws^T g at its centre of mass, the moment c x f about the sensor origin); the "
+      "moments moved to `tool_point`; `low_pass`; `deadband`; rotated to the world by R_ws = R_wt R_ts; the "
+      "graph's axes taken (x, y, z of the force, rx, ry, rz of the moment). While a tare runs the virtual "
+      "objects hold. Everything downstream (task frame, `safety.max_force`, the virtual forces) is unchanged.",
+      {
+          with_default(choice_param("sign", {"environment_on_tool", "tool_on_environment"},
+                                    "what the reading is: the force of the environment on the tool, or of the "
+                                    "tool on the environment (then the reading is negated first)"),
+                       std::string("environment_on_tool")),
+          custom_param("frame", "mapping", "",
+                       "the sensor frame in the tool frame, R_ts (below); absent: the tool frame"),
+          with_default(fixed_list_param("bias", 6, "N, N*m",
+                                        "a known bias of the sign-corrected reading, sensor frame (fx, fy, fz, tx, "
+                                        "ty, tz); a tare replaces it"),
+                       0.0),
+          custom_param("tare", "mapping", "",
+                       "zeroing: the bias is measured at reset and on Controller::tare() (below); absent: no tare"),
+          custom_param("tool", "mapping", "",
+                       "the tool between the sensor and the contact, whose weight is removed (below); absent: none"),
+          with_default_text(fixed_list_param("gravity", 3, "m/s^2", "the gravity vector, world frame"),
+                            "[0, 0, -9.81]"),
+          with_default(fixed_list_param("tool_point", 3, "m",
+                                        "the point the moments are taken about, sensor frame (default: the sensor "
+                                        "origin)"),
+                       0.0),
+          custom_param("low_pass", "mapping", "",
+                       "a first-order low-pass on the compensated wrench (below); absent: none"),
+          custom_param("deadband", "mapping", "", "a deadband on each component (below); absent: none"),
+      }};
+  return section;
+}
+
+const KeySection& sensor_frame_keys() {
+  static const KeySection section{
+      "sensor.frame",
+      "The sensor frame in the tool frame (the frame of `RobotState::orientation`): a fixed rotation R_ts "
+      "whose columns are the sensor's x, y, z in tool coordinates. Give `rotation_axis` with "
+      "`rotation_angle`, or `rpy`.",
+      {
+          fixed_list_param("rotation_axis", 3, "",
+                           "the rotation axis in tool coordinates (any length but zero), with rotation_angle"),
+          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
+          fixed_list_param("rpy", 3, "deg", "roll, pitch, yaw: R_ts = Rz(yaw) Ry(pitch) Rx(roll), about the tool axes"),
+      }};
+  return section;
+}
+
+const KeySection& sensor_tare_keys() {
+  static const KeySection section{
+      "sensor.tare",
+      "A tare replaces the bias by the mean of `samples` readings (after the sign and the tool "
+      "compensation, sensor frame), one per step, over the first steps after `Controller::reset()` and "
+      "after `Controller::tare()`; meanwhile the virtual objects hold and `Controller::taring()` is true. "
+      "Tare in the air, at rest, never in contact.",
+      {
+          required(positive(integer_param("samples", "readings averaged (one per step)"))),
+      }};
+  return section;
+}
+
+const KeySection& sensor_tool_keys() {
+  static const KeySection section{
+      "sensor.tool",
+      "The tool mounted on the sensor: its weight m g, with g turned into the sensor frame by the tool "
+      "orientation, acts at its centre of mass and is removed from the reading (force and moment).",
+      {
+          required(non_negative(number_param("mass", "kg", "the tool's mass"))),
+          required(fixed_list_param("center_of_mass", 3, "m", "the tool's centre of mass, sensor frame")),
+      }};
+  return section;
+}
+
+const KeySection& sensor_low_pass_keys() {
+  static const KeySection section{
+      "sensor.low_pass",
+      "A first-order low-pass on the compensated wrench, exactly discretised: y += alpha (w - y) per "
+      "control period, alpha = 1 - exp(-period / tau), tau = 1 / (2 pi cutoff_frequency); it starts at 0 "
+      "at reset and after a tare.",
+      {
+          required(positive(number_param("cutoff_frequency", "Hz",
+                                         "the -3 dB frequency, below the Nyquist frequency 1 / (2 control_period)"))),
+      }};
+  return section;
+}
+
+const KeySection& sensor_deadband_keys() {
+  static const KeySection section{
+      "sensor.deadband",
+      "A deadband on each component of the filtered wrench, sensor frame: a component whose magnitude is "
+      "at most the band reads 0, a larger one is moved toward 0 by the band (no step at its edge).",
+      {
+          with_default(non_negative(number_param("force", "N", "the band of fx, fy, fz")), 0.0),
+          with_default(non_negative(number_param("moment", "N*m", "the band of tx, ty, tz")), 0.0),
       }};
   return section;
 }

@@ -6,11 +6,18 @@
 
 namespace mvdc {
 
-/// axes, control_period, plugins, nodes, description, safety, task_frame
+/// axes, control_period, plugins, nodes, description, safety, task_frame, sensor
 const KeySection& graph_top_level_keys();
 /// safety: the limits enforced inside every control step (framework/safety_limits.h)
 const KeySection& safety_keys();
 /// task_frame: a fixed rotation of the task axes against the world (framework/task_frame.h)
 const KeySection& task_frame_keys();
+/// sensor: wrist force/torque sensor conditioning (framework/wrench_conditioner.h), and its mappings
+const KeySection& sensor_keys();
+const KeySection& sensor_frame_keys();
+const KeySection& sensor_tare_keys();
+const KeySection& sensor_tool_keys();
+const KeySection& sensor_low_pass_keys();
+const KeySection& sensor_deadband_keys();
 
 }  // namespace mvdc

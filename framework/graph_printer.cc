@@ -26,6 +26,29 @@ const char* model_kind_name(NodeLinearModel::Kind kind) {
   return "";
 }
 
+// The `sensor:` section, one line per stage in the order the step applies them.
+std::string sensor_text(const SensorConditioning& s) {
+  auto vec3 = [](const Eigen::Vector3d& v) { return fmt::format("[{:g}, {:g}, {:g}]", v[0], v[1], v[2]); };
+  std::string out = "sensor (wrist force/torque conditioning, in this order):\n";
+  out += fmt::format("  sign: {}\n", s.sign_name);
+  out += fmt::format("  frame: {}\n", s.frame_given ? s.frame_description + " (sensor in tool)" : "the tool frame");
+  out += fmt::format("  bias: [{:g}, {:g}, {:g}, {:g}, {:g}, {:g}] N, N*m{}\n", s.bias[0], s.bias[1], s.bias[2],
+                     s.bias[3], s.bias[4], s.bias[5], s.tare_samples > 0 ? " (until the first tare)" : "");
+  out += s.tare_samples > 0 ? fmt::format("  tare: {} samples, at reset and on Controller::tare()\n", s.tare_samples)
+                            : std::string("  tare: none\n");
+  out += s.has_tool ? fmt::format("  tool: mass {:g} kg, center_of_mass {} m; gravity {} m/s^2\n", s.tool_mass,
+                                  vec3(s.tool_center_of_mass), vec3(s.gravity))
+                    : std::string("  tool: none\n");
+  out += fmt::format("  tool_point: {} m\n", vec3(s.tool_point));
+  out += s.has_low_pass ? fmt::format("  low_pass: cutoff_frequency {:g} Hz (alpha {:.6g} per period)\n",
+                                      s.cutoff_frequency, s.alpha)
+                        : std::string("  low_pass: none\n");
+  out += s.has_deadband
+             ? fmt::format("  deadband: force {:g} N, moment {:g} N*m\n", s.deadband_force, s.deadband_moment)
+             : std::string("  deadband: none\n");
+  return out;
+}
+
 }  // namespace
 
 std::string node_capabilities(const Node& node) {
@@ -76,6 +99,7 @@ std::string graph_to_text(const Graph& graph) {
     out += fmt::format("task_frame: {}; task axes in world coordinates (columns): {}\n", frame.description,
                        format_matrix(frame.on_axes));
   }
+  if (graph.has_sensor()) out += sensor_text(graph.sensor());
   out += "evaluation order:\n";
   const auto& nodes = graph.nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {

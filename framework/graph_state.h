@@ -30,6 +30,10 @@ struct GraphState {
   SensorSignals sensors;      ///< the step's inputs after sanitizing (proximity)
   NodeMotion held_reference;  ///< a reference at rest, while virtual objects hold
   RobotState task_robot;      ///< the step's robot state in the graph's task frame (only with one)
+  /// The force the last step read, N, world frame, graph axes: the conditioned wrist reading with
+  /// `sensor:` (0 while taring, NaN for a non-finite reading), SensorSignals::force without.
+  AxisVector world_force;
+  WrenchConditioner conditioner;  ///< `sensor:`: bias, tare and low-pass state (unused without)
 
   // safety state
   JointVector max_torque;   ///< per joint, N*m (+inf = none)

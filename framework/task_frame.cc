@@ -46,56 +46,63 @@ const std::vector<std::string>& task_frame_axis_names() {
   return names;
 }
 
-TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>& axis_names,
-                          Diagnostics& diagnostics) {
-  TaskFrame frame;
-  frame.mark = node.mark();
+std::optional<Rotation> read_rotation(const ConfigNode& node, const KeySection& keys, Diagnostics& diagnostics) {
   MappingReader reader(node, diagnostics);
-  if (!reader.ok()) return frame;
-  const KeySection& keys = task_frame_keys();
+  if (!reader.ok()) return std::nullopt;
   reader.declare_keys(keys.names());
   const std::size_t errors_at_start = diagnostics.size();
   const ParamValues values = read_params(keys.keys, reader, 3, diagnostics);
   reader.finish();
-  if (diagnostics.size() != errors_at_start) return frame;
+  if (diagnostics.size() != errors_at_start) return std::nullopt;
   const bool by_axis = values.given("rotation_axis") || values.given("rotation_angle");
   const bool by_rpy = values.given("rpy");
   if (by_axis && by_rpy) {
     diagnostics.error(node.mark(), node.path(), "give either rotation_axis and rotation_angle, or rpy, not both");
-    return frame;
+    return std::nullopt;
   }
   if (!by_axis && !by_rpy) {
     diagnostics.error(node.mark(), node.path(), "expected rotation_axis and rotation_angle, or rpy");
-    return frame;
+    return std::nullopt;
   }
-  Eigen::Matrix3d r;
+  Rotation rotation;
   if (by_axis) {
     if (!values.given("rotation_axis") || !values.given("rotation_angle")) {
       const char* missing = values.given("rotation_axis") ? "rotation_angle" : "rotation_axis";
       diagnostics.error(
           node.mark(), node.path(),
           fmt::format("missing required key '{}' (rotation_axis and rotation_angle go together)", missing));
-      return frame;
+      return std::nullopt;
     }
     const AxisVector& axis = values.vector("rotation_axis");
     const Eigen::Vector3d u(axis[0], axis[1], axis[2]);
     if (!(u.norm() > 0.0)) {
       diagnostics.error(values.mark("rotation_axis"), values.path("rotation_axis"), "must not be zero");
-      return frame;
+      return std::nullopt;
     }
     const double angle = values.number("rotation_angle");
-    r = Eigen::AngleAxisd(angle * kDegree, u.normalized()).toRotationMatrix();
-    frame.description = fmt::format("{} deg about [{}, {}, {}]", number_text(angle), number_text(u[0]),
-                                    number_text(u[1]), number_text(u[2]));
+    rotation.matrix = Eigen::AngleAxisd(angle * kDegree, u.normalized()).toRotationMatrix();
+    rotation.description = fmt::format("{} deg about [{}, {}, {}]", number_text(angle), number_text(u[0]),
+                                       number_text(u[1]), number_text(u[2]));
   } else {
     const AxisVector& rpy = values.vector("rpy");
-    r = (Eigen::AngleAxisd(rpy[2] * kDegree, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(rpy[1] * kDegree, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(rpy[0] * kDegree, Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
-    frame.description =
+    rotation.matrix = (Eigen::AngleAxisd(rpy[2] * kDegree, Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(rpy[1] * kDegree, Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(rpy[0] * kDegree, Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    rotation.description =
         fmt::format("rpy [{}, {}, {}] deg", number_text(rpy[0]), number_text(rpy[1]), number_text(rpy[2]));
   }
+  return rotation;
+}
+
+TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>& axis_names,
+                          Diagnostics& diagnostics) {
+  TaskFrame frame;
+  frame.mark = node.mark();
+  const std::optional<Rotation> rotation = read_rotation(node, task_frame_keys(), diagnostics);
+  if (!rotation) return frame;
+  const Eigen::Matrix3d& r = rotation->matrix;
+  frame.description = rotation->description;
   // the graph's axes as indices into x, y, z, rx, ry, rz
   const auto& known = task_frame_axis_names();
   std::vector<int> index;

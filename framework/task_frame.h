@@ -9,12 +9,14 @@
 // S = R restricted to the graph's axes (rotational axes rx, ry, rz rotate with the same R).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include "framework/config_node.h"
 #include "framework/diagnostics.h"
+#include "framework/param_decl.h"
 #include "framework/types.h"
 
 namespace mvdc {
@@ -33,6 +35,18 @@ struct TaskFrame {
   /// v_world = S v_task (a copy when not rotated). No allocation.
   AxisVector to_world(const AxisVector& task) const { return rotated ? AxisVector(on_axes * task) : task; }
 };
+
+/// A fixed rotation as written in a file: `rotation_axis` with `rotation_angle` (deg), or `rpy` (deg,
+/// R = Rz(yaw) Ry(pitch) Rx(roll)). Shared by `task_frame:` and a wrist sensor's `sensor.frame`.
+struct Rotation {
+  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();
+  std::string description;  ///< as given, for listings: "20 deg about [0, 1, 0]", "rpy [180, 0, 0] deg"
+};
+
+/// Reads a rotation mapping whose keys `keys` declares (rotation_axis, rotation_angle, rpy; each
+/// section has its own descriptions). Reports unknown keys, wrong shapes, non-finite values, a zero
+/// axis, both forms or neither, an axis without its angle; returns nothing then.
+std::optional<Rotation> read_rotation(const ConfigNode& node, const KeySection& keys, Diagnostics& diagnostics);
 
 /// The axis names a task frame can rotate: x, y, z (translations) and rx, ry, rz (rotations).
 const std::vector<std::string>& task_frame_axis_names();

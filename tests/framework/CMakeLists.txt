@@ -20,3 +20,9 @@ mvdc_set_warnings(mvdc_print_reference)
 mvdc_add_test(framework_input_tests SOURCES inputs_test.cc input_channel_test.cc realtime_api_example_test.cc LIBS mvdc_builtins)
 # ... and their allocations: its own executable (the counting allocator), suite Realtime.
 mvdc_add_test(framework_input_realtime_tests SOURCES inputs_realtime_test.cc LIBS mvdc_builtins mvdc_test_counting_allocator)
+
+# Wrist force/torque conditioning (`sensor:`): closed forms in the Controller; and its allocations
+# (its own executable: the counting allocator).
+mvdc_add_test(framework_wrench_conditioning_tests SOURCES wrench_conditioning_test.cc LIBS mvdc_builtins)
+mvdc_add_test(framework_wrench_conditioning_realtime_tests SOURCES wrench_conditioning_realtime_test.cc
+  LIBS mvdc_builtins mvdc_test_counting_allocator)

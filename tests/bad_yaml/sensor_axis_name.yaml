@@ -1,0 +1,19 @@
+axes: [x, s]
+sensor:
+  bias: [0, 0, 0, 0, 0, 0]
+nodes:
+  target:
+    type: target
+    position: [0.5, 0.1]
+  admittance:
+    type: virtual_dynamics
+    reference: target
+    mass: 1
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: delayed_external_force
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000
