@@ -18,6 +18,7 @@ SimulationConfig simulation_config(const ScenarioCase& c) {
   config.substeps = c.physics_substeps;
   config.gravity = c.gravity;
   config.force_sensor = c.force_sensor;
+  config.wrist = c.wrist;
   return config;
 }
 
@@ -182,7 +183,7 @@ void ClosedLoop::step(StepObserver* observer) {
 
   series_.t.push_back(t_);
   series_.force.push_back(frame.to_task(sim_.true_force())[metrics_axis_]);
-  series_.sensed_force.push_back(frame.to_task(seen_.force)[metrics_axis_]);
+  series_.sensed_force.push_back(frame.to_task(sensed_force())[metrics_axis_]);
   series_.position.push_back(x_task[metrics_axis_]);
   if (active_observable_ >= 0)
     series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);

@@ -56,6 +56,9 @@ class ClosedLoop {
   // what the current step saw and commanded (valid in StepObserver::on_step and after step())
   const RobotState& robot() const { return robot_; }
   const SensorSignals& sensed() const { return seen_; }  ///< as the controller saw it: faults applied
+  /// N, world frame, graph axes: the force the controller used (Controller::force(), derived from
+  /// the wrist reading for a graph with `sensor:`), sensed().force without `sensor:`.
+  const AxisVector& sensed_force() const { return case_.graph->has_sensor() ? controller_.force() : seen_.force; }
   const ControlOutput& output() const { return *out_; }
   const AxisVector& true_force() const { return sim_.true_force(); }  ///< N, environment on the tool
   /// N, its tangential (friction) part on the task axes, world frame like true_force() (no allocation)

@@ -24,6 +24,7 @@ struct TraceLayout {
   std::vector<int> motion_nodes;  // node indices whose positions are traced
   bool world_columns = false;     // ee_world.*, f_ext_world.* (a graph with a task frame)
   bool friction_columns = false;  // f_friction.* (some object has friction)
+  bool wrench_columns = false;    // wrench.* (the scenario has a wrist sensor)
 };
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
@@ -44,6 +45,11 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   if (l.world_columns) {
     for (const auto& a : axes) l.columns.push_back("ee_world." + a);
     for (const auto& a : axes) l.columns.push_back("f_ext_world." + a);
+  }
+  // the wrist sensor's raw reading, sensor frame
+  l.wrench_columns = c.wrist.has_value();
+  if (l.wrench_columns) {
+    for (const char* a : {"fx", "fy", "fz", "tx", "ty", "tz"}) l.columns.push_back(std::string("wrench.") + a);
   }
   for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
     const GraphNode& n = graph.nodes()[i];
@@ -85,7 +91,7 @@ class TraceRecorder : public StepObserver {
     // task quantities in the graph's task frame (copies of the world's without one)
     const TaskFrame& frame = loop.scenario().graph->task_frame();
     const AxisVector x = frame.to_task(robot.x), dx = frame.to_task(robot.dx);
-    const AxisVector f_ext = frame.to_task(true_force), f_sensed = frame.to_task(sensed.force);
+    const AxisVector f_ext = frame.to_task(true_force), f_sensed = frame.to_task(loop.sensed_force());
     const AxisVector f_cmd = frame.to_task(out.task_force);
     std::size_t col = 0;
     row_[col++] = loop.time();
@@ -100,6 +106,9 @@ class TraceRecorder : public StepObserver {
     if (layout_.world_columns) {
       for (int a = 0; a < axes; ++a) row_[col++] = robot.x[a];
       for (int a = 0; a < axes; ++a) row_[col++] = true_force[a];
+    }
+    if (layout_.wrench_columns) {
+      for (int a = 0; a < 6; ++a) row_[col++] = sensed.wrench[a];
     }
     for (int i : layout_.motion_nodes) {
       const NodeMotion& m = controller.motion(i);

@@ -207,6 +207,51 @@ void read_environment(const ConfigNode& node, std::vector<ObjectSpec>& objects, 
   r.finish();
 }
 
+// `sensors.wrist`; adds the tool to the arm's model (robot read before).
+void read_wrist_sensor(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
+  MappingReader r(node, d);
+  if (!r.ok()) return;
+  const KeySection& keys = scenario_keys::wrist_sensor();
+  r.declare_keys(keys.names());
+  WristSensorParams p;
+  if (auto n = r.take("frame")) {
+    if (auto rotation = read_rotation(*n, scenario_keys::wrist_sensor_frame(), d)) p.rotation = rotation->matrix;
+  }
+  const ParamValues v = read_params(keys.keys, r, 0, d);
+  auto vec3 = [&](const char* key) {
+    const AxisVector& x = v.vector(key);
+    return Eigen::Vector3d(x[0], x[1], x[2]);
+  };
+  auto wrench = [&](const char* key) {
+    const AxisVector& x = v.vector(key);
+    Wrench w;
+    for (int i = 0; i < 6; ++i) w[i] = x[i];
+    return w;
+  };
+  if (v.has("position")) p.position = vec3("position");
+  if (v.has("tool_mass")) p.tool_mass = v.number("tool_mass");
+  if (v.has("tool_center_of_mass")) p.tool_center_of_mass = vec3("tool_center_of_mass");
+  if (v.has("bias")) p.bias = wrench("bias");
+  if (v.has("drift")) p.drift = wrench("drift");
+  if (v.has("noise_std")) p.noise_std = v.number("noise_std");
+  if (v.has("moment_noise_std")) p.moment_noise_std = v.number("moment_noise_std");
+  if (v.has("seed")) p.seed = static_cast<std::uint64_t>(v.integer("seed"));
+  if (v.has("dead_time")) p.dead_time = v.number("dead_time");
+  if (v.has("time_constant")) p.time_constant = v.number("time_constant");
+  r.finish();
+  if (c.robot.type != "urdf") {
+    d.error(node.mark(), node.path(),
+            fmt::format("a wrist force/torque sensor needs a robot with an orientation (type: urdf); the robot is {}",
+                        c.robot.type));
+    return;
+  }
+  if (!c.robot.urdf.chain) return;  // the robot's error is reported
+  // the tool on the tool link: its CoM in the tool-link frame
+  const Eigen::Vector3d com = p.position + p.rotation * p.tool_center_of_mass;
+  c.robot.urdf.chain = c.robot.urdf.chain->with_payload(p.tool_mass, com);
+  c.wrist = p;
+}
+
 void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
   MappingReader r(node, d);
   if (!r.ok()) return;
@@ -261,6 +306,7 @@ void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
       }
     }
   }
+  if (auto wrist = r.take("wrist")) read_wrist_sensor(*wrist, c, d);
   r.finish();
 }
 
@@ -606,6 +652,23 @@ LoadedTrees load_trees(ParsedScenario& parsed, const std::string& case_name, con
   return t;
 }
 
+// A wrist sensor and a graph's `sensor:` section come together: the section reads the sensor's
+// wrench, and without the section the graph would read SensorSignals::force, which nothing fills.
+void check_wrist_sensor(const ScenarioCase& c, const LoadedTrees& t, Diagnostics& d) {
+  const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");
+  if (c.wrist && !c.graph->has_sensor()) {
+    const ConfigNode wrist = *t.root.find("sensors")->find("wrist");
+    d.error(wrist.mark(), wrist.path(),
+            "the controller has no `sensor:` section, so nothing reads this sensor (its force would be "
+            "SensorSignals::force, which no sensor fills); add one (docs/realtime-api.md)");
+  }
+  if (!c.wrist && c.graph->has_sensor()) {
+    const auto section = graph_root.find("sensor");
+    d.error(section ? section->mark() : graph_root.mark(), section ? section->path() : graph_root.path(),
+            "the scenario has no wrist force/torque sensor (sensors.wrist) for this section to read");
+  }
+}
+
 // keep_cases false: one case's configuration, which names the case (`name:`) so that running
 // the file again gives the same case name.
 std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::string& case_name) {
@@ -684,6 +747,7 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
                           join_names(c.graph->axis_names())));
     }
   }
+  if (c.graph) check_wrist_sensor(c, t, d);
   if (period_node) {
     if (auto v = read_positive(*period_node, d); v && c.graph && std::abs(*v - c.graph->control_period()) > 1e-12) {
       d.error(period_node->mark(), period_node->path(),
@@ -704,6 +768,15 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
     d.error(dt ? dt->mark() : t.root.mark(), "sensors.force.dead_time",
             fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time,
                         c.control_period));
+  }
+  if (c.wrist) {
+    const double wrist_samples = c.wrist->dead_time / c.control_period;
+    if (std::abs(wrist_samples - std::round(wrist_samples)) > 1e-9 * std::max(1.0, wrist_samples)) {
+      auto dt = t.root.find("sensors")->find("wrist")->find("dead_time");
+      d.error(
+          dt->mark(), dt->path(),
+          fmt::format("{:g} s is not a multiple of the control period {:g} s", c.wrist->dead_time, c.control_period));
+    }
   }
   if (d.size() == errors_at_start) {
     const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");

@@ -17,6 +17,7 @@
 #include "sim/planar_arm.h"
 #include "sim/runner/expectations.h"
 #include "sim/runner/robot_spec.h"
+#include "sim/wrist_sensor.h"
 
 namespace mvdc::sim {
 
@@ -90,6 +91,8 @@ struct ScenarioCase {
   std::vector<ObjectSpec> objects;
   ForceSensorParams force_sensor;
   std::vector<ProximitySpec> proximity;
+  /// sensors.wrist: the wrist force/torque sensor (its tool is already in robot.urdf.chain)
+  std::optional<WristSensorParams> wrist;
   std::vector<EventSpec> events;  ///< sorted by time
   OutputSpec outputs;
   MetricsSpec metrics;

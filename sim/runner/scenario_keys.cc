@@ -149,6 +149,40 @@ const KeySection& sensors() {
           custom_param("force", "mapping", "", "the force sensor (below); default: no delay, filter or noise"),
           custom_param("proximity", "list of mappings", "",
                        "distance sensors along rays from the tool (below), at most 8"),
+          custom_param("wrist", "mapping", "",
+                       "a 6-axis force/torque sensor between the flange and a tool with mass (below); needs a "
+                       "`type: urdf` robot and a controller with a `sensor:` section"),
+      }};
+  return s;
+}
+
+const KeySection& wrist_sensor() {
+  static const KeySection s{
+      "sensors.wrist",
+      "A wrist force/torque sensor on the tool link (sim/wrist_sensor.h): it reads the wrench the tool exerts on "
+      "it, in its own frame, which turns with the flange: F = R_ws^T (F_contact + m g - m a_c), M = r_p x F_contact "
+      "+ c x (m g - m a_c) about its origin (a point-mass tool; a_c from the CoM's velocity difference over the "
+      "control period), delayed, low-pass filtered, plus a bias, a drift growing with time and Gaussian noise. The "
+      "tool's mass and centre of mass are added to the arm's last body, so the robot's gravity compensation "
+      "carries the tool (a Franka with its load set). The controller reads it through its `sensor:` section.",
+      {
+          with_default_text(custom_param("frame", "mapping", "",
+                                         "the sensor frame in the tool-link frame: `rpy` (deg) or `rotation_axis` "
+                                         "with `rotation_angle` (deg), the forms of a graph's task_frame"),
+                            "the tool-link frame"),
+          with_default(fixed_list_param("position", 3, "m", "the sensor origin in the tool-link frame"), 0.0),
+          with_default(non_negative(number_param("tool_mass", "kg", "the tool body beyond the sensor")), 0.0),
+          with_default(fixed_list_param("tool_center_of_mass", 3, "m", "the tool's centre of mass, sensor frame"), 0.0),
+          with_default(
+              fixed_list_param("bias", 6, "N, N*m", "constant offset of (fx, fy, fz, tx, ty, tz), sensor frame"), 0.0),
+          with_default(fixed_list_param("drift", 6, "N/s, N*m/s", "the bias's growth per second of simulated time"),
+                       0.0),
+          with_default(non_negative(number_param("noise_std", "N", "std of Gaussian noise on each force axis")), 0.0),
+          with_default(
+              non_negative(number_param("moment_noise_std", "N*m", "std of Gaussian noise on each moment axis")), 0.0),
+          with_default(non_negative(integer_param("seed", "noise seed: same seed, same noise")), 0.0),
+          with_default(non_negative(number_param("dead_time", "s", "delay, a multiple of the control period")), 0.0),
+          with_default(non_negative(number_param("time_constant", "s", "first-order low-pass; 0 = no filter")), 0.0),
       }};
   return s;
 }
@@ -184,6 +218,21 @@ const KeySection& proximity_sensor() {
           required(custom_param("direction", "list of 3 numbers", "",
                                 "the ray's direction from the tool, world frame, not zero")),
           required(positive(number_param("range", "m", "the longest distance measured"))),
+      }};
+  return s;
+}
+
+const KeySection& wrist_sensor_frame() {
+  static const KeySection s{
+      "sensors.wrist.frame",
+      "The sensor frame in the tool-link frame: a fixed rotation R_ts whose columns are the sensor's x, y, z in "
+      "tool-link coordinates. Give `rotation_axis` with `rotation_angle`, or `rpy`.",
+      {
+          fixed_list_param("rotation_axis", 3, "",
+                           "the rotation axis in tool-link coordinates (any length but zero), with rotation_angle"),
+          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
+          fixed_list_param("rpy", 3, "deg",
+                           "roll, pitch, yaw: R_ts = Rz(yaw) Ry(pitch) Rx(roll), about the tool-link axes"),
       }};
   return s;
 }
@@ -247,8 +296,9 @@ const KeySection& metrics() {
 }
 
 std::vector<const KeySection*> all() {
-  return {&top_level(), &robot_planar(), &robot_urdf(),       &joint_friction(), &environment(), &object(),
-          &sensors(),   &force_sensor(), &proximity_sensor(), &event(),          &outputs(),     &metrics()};
+  return {&top_level(), &robot_planar(), &robot_urdf(),       &joint_friction(), &environment(),        &object(),
+          &sensors(),   &force_sensor(), &proximity_sensor(), &wrist_sensor(),   &wrist_sensor_frame(), &event(),
+          &outputs(),   &metrics()};
 }
 
 ReferencePart reference_part() {

@@ -19,6 +19,8 @@ const KeySection& object();
 const KeySection& sensors();
 const KeySection& force_sensor();
 const KeySection& proximity_sensor();
+const KeySection& wrist_sensor();        ///< sensors.wrist
+const KeySection& wrist_sensor_frame();  ///< sensors.wrist.frame
 const KeySection& event();
 const KeySection& outputs();
 const KeySection& metrics();

@@ -48,3 +48,8 @@ mvdc_add_scenario_test(runner_step_down_scenario ${PROJECT_SOURCE_DIR}/graphs/ta
 # and the arc reference against the straight one, and the scenario's expect: lines.
 mvdc_add_test(runner_curved_test SOURCES curved_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/curved.yaml)
+
+# graphs/paper/panda_wrist_sensor.yaml (issue 14): a wrist F/T sensor with a tool, bias, drift and
+# noise; the conditioned case holds the true force, the raw one is off by the closed form.
+mvdc_add_test(runner_wrist_sensor_test SOURCES wrist_sensor_scenario_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_wrist_sensor_scenario ${PROJECT_SOURCE_DIR}/graphs/paper/panda_wrist_sensor.yaml)
