@@ -70,8 +70,14 @@ TEST(WristSensorScenario, ConditionedHoldsTheTrueContactForceAtTenNewtons) {
   EXPECT_LT(window_max_error(run, "f_ext.z", 10.0), 0.1);  // every sample (measured: 0.036 N)
   EXPECT_NEAR(f_used, 10.0, 0.01);                         // the integral holds what it reads
   // during the tare (the first 0.2 s) the tool is in the air: the reading is the tool's weight and the bias
+  // the tare: 200 steps (0.2 s) in the air, during which the controller's force is 0 (it holds)
   const std::span<const double> t = run.trace.column("t"), contact = run.trace.column("contact");
-  for (std::size_t i = 0; i < t.size() && t[i] < 0.2; ++i) ASSERT_EQ(contact[i], 0.0) << t[i];
+  const std::span<const double> used = run.trace.column("f_sensed.z");
+  for (std::size_t i = 0; i < 200; ++i) {
+    ASSERT_EQ(contact[i], 0.0) << t[i];
+    ASSERT_EQ(used[i], 0.0) << t[i];
+  }
+  EXPECT_NE(used[200], 0.0);
 }
 
 TEST(WristSensorScenario, RawIsOffByTheToolsWeightAndTheBiasWorldZPart) {
@@ -99,6 +105,12 @@ TEST(WristSensorScenario, RawIsOffByTheToolsWeightAndTheBiasWorldZPart) {
   // window mean (0.05 N / sqrt(1000), about 0.002 N) and the tool's tilt from straight down
   EXPECT_NEAR(f_true - 10.0, offset, 0.01);
   EXPECT_NEAR(window_mean(run, "f_sensed.z"), 10.0, 0.01);  // what the controller holds
+  // the raw reading itself, sensor frame: its z is the world's -z, so
+  // wrench.fz = -(F_c,z - m|g|) + b_z + d_z t (measured: within 0.0003 N of the window means)
+  const double reading = window_mean(run, "wrench.fz");
+  const double expected_reading = -(f_true - weight) + w.bias[2] + w.drift[2] * t_mid;
+  std::printf("raw, t = %g..%g s: mean wrench.fz %.5f N, closed form %.5f N\n", kFrom, kTo, reading, expected_reading);
+  EXPECT_NEAR(reading, expected_reading, 0.005);
 }
 
 }  // namespace
