@@ -54,3 +54,7 @@ mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks
 mvdc_add_test(runner_replay_tests SOURCES replay_test.cc replay_cli_test.cc LIBS mvdc_runner)
 target_compile_definitions(runner_replay_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(runner_replay_tests mvdc)
+# graphs/paper/panda_wrist_sensor.yaml (issue 14): a wrist F/T sensor with a tool, bias, drift and
+# noise; the conditioned case holds the true force, the raw one is off by the closed form.
+mvdc_add_test(runner_wrist_sensor_test SOURCES wrist_sensor_scenario_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_wrist_sensor_scenario ${PROJECT_SOURCE_DIR}/graphs/paper/panda_wrist_sensor.yaml)
