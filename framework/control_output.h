@@ -27,6 +27,8 @@ enum Limit : std::uint32_t {
   kLimitTorqueRate = 1u << 1,     ///< a joint torque change was limited by safety.max_torque_rate
   kLimitVirtualSpeed = 1u << 2,   ///< a virtual object's speed was clamped
   kLimitVirtualOffset = 1u << 3,  ///< a virtual object was pulled back to safety.max_offset from the tool
+  kLimitJointPosition = 1u << 4,  ///< a joint position command was clamped at its joint limit (velocity zeroed)
+  kLimitJointSpeed = 1u << 5,     ///< the joint velocity command was scaled down to the joint speed limit
 };
 
 struct ControlOutput {

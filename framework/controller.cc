@@ -38,7 +38,27 @@ int checked_joints(const Graph& graph, int joints) {
 
 Controller::Controller(std::shared_ptr<const Graph> graph, int joints)
     : graph_(graph ? std::move(graph) : throw std::invalid_argument("Controller needs a graph")),
-      state_(*graph_, checked_joints(*graph_, joints)) {}
+      state_(*graph_, checked_joints(*graph_, joints)) {
+  // a graph whose command node commands joint positions: the output carries them (sized here;
+  // a torque graph keeps them empty), and that node is the only command node
+  int commands = 0;
+  const GraphNode* position = nullptr;
+  for (const GraphNode& node : graph_->nodes()) {
+    if (node.role != NodeRole::kCommand) continue;
+    ++commands;
+    if (node.impl->commands_joint_positions()) position = &node;
+  }
+  if (position && commands > 1) {
+    throw ConfigError(
+        {Diagnostic{position->mark, "nodes." + position->name,
+                    fmt::format("commands joint positions: it must be the graph's only command node, the graph has {}",
+                                commands)}});
+  }
+  if (position) {
+    state_.output.joint_position.setZero(joints);
+    state_.output.joint_velocity.setZero(joints);
+  }
+}
 
 bool Controller::check_robot(const RobotState& robot) const {
   const int axes = graph_->axes();
@@ -132,6 +152,10 @@ void Controller::reset(const RobotState& robot) {
   }
   state_.output.task_force.setZero();
   state_.output.torque.setZero();
+  if (state_.output.position_command()) {  // at the robot, at rest
+    state_.output.joint_position = robot.q;
+    state_.output.joint_velocity.setZero();
+  }
   state_.output.faults = kFaultNone;
   state_.output.limits = kLimitNone;
   state_.last_torque.setZero();
@@ -282,11 +306,15 @@ void Controller::compute_command(const RobotState& robot, double dt, bool held) 
       reference = &state_.held_reference;
     }
     CommandContext context{robot, *reference, state_.tool_position[i], state_.tool_velocity[i], state_.jacobian[i], dt};
+    const std::span<double> node_state = slice(state_.pool, node.state_offset, node.state_size);
+    if (out.position_command()) {
+      joint_command(node, context, node_state);
+      continue;
+    }
     state_.node_task_force.setZero(node.axes());
     state_.node_torque.setZero(state_.joints);
     try {
-      node.impl->command(context, slice(state_.pool, node.state_offset, node.state_size), state_.node_task_force,
-                         state_.node_torque);
+      node.impl->command(context, node_state, state_.node_task_force, state_.node_torque);
     } catch (...) {
       out.faults |= kFaultPluginError;
       state_.node_task_force.setZero();
@@ -305,8 +333,34 @@ void Controller::compute_command(const RobotState& robot, double dt, bool held) 
   apply_torque_limits(dt);
 }
 
+// The position command node of a position graph (the only command node): joint position and
+// velocity, fixed-capacity temporaries, so no allocation. A non-finite command or a node that
+// throws holds the last joint position at rest (kFaultNonFiniteCommand, kFaultPluginError).
+void Controller::joint_command(const GraphNode& node, const CommandContext& context, std::span<double> node_state) {
+  ControlOutput& out = state_.output;
+  JointVector position = JointVector::Zero(state_.joints), velocity = JointVector::Zero(state_.joints);
+  unsigned acted = kNodeLimitNone;
+  try {
+    acted = node.impl->joint_command(context, node_state, position, velocity);
+  } catch (...) {
+    out.faults |= kFaultPluginError;
+    out.joint_velocity.setZero();
+    return;
+  }
+  if (!position.allFinite() || !velocity.allFinite()) {
+    out.faults |= kFaultNonFiniteCommand;
+    out.joint_velocity.setZero();
+    return;
+  }
+  if (acted & kNodeLimitJointPosition) out.limits |= kLimitJointPosition;
+  if (acted & kNodeLimitJointSpeed) out.limits |= kLimitJointSpeed;
+  out.joint_position = position;
+  out.joint_velocity = velocity;
+}
+
 void Controller::apply_torque_limits(double dt) {
   ControlOutput& out = state_.output;
+  if (out.position_command()) return;  // the torque stays 0: safety.max_torque* limit a torque command
   const SafetyLimits& safety = graph_->safety();
   // rate first (real arms reject discontinuities), then saturation
   if (safety.max_torque_rate > 0.0) {
@@ -365,6 +419,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
     out.faults |= kFaultBadRobotState;
     out.task_force.setZero();
     out.torque.setZero();
+    out.joint_velocity.setZero();  // a position command holds its last joint position, at rest
     state_.last_torque.setZero();
     return out;
   }

@@ -72,6 +72,7 @@ class Controller {
   void advance_virtual(const RobotState& robot, const SensorSignals& sensors, double dt);
   bool check_force(const SensorSignals& sensors);
   void compute_command(const RobotState& robot, double dt, bool held);
+  void joint_command(const GraphNode& node, const CommandContext& context, std::span<double> node_state);
   void apply_torque_limits(double dt);
   void update_observables();
   void apply_inputs();

@@ -12,6 +12,10 @@ void Node::command(const CommandContext&, std::span<double>, AxisVector& task_fo
   task_force.setZero();
 }
 
+unsigned Node::joint_command(const CommandContext&, std::span<double>, JointVector&, JointVector&) const {
+  return kNodeLimitNone;
+}
+
 unsigned Node::limit(const LimitContext&, NodeMotion&, std::span<double>) const { return kNodeLimitNone; }
 
 void Node::read_input(int, std::span<const double>, std::span<double> out) const {

@@ -1,9 +1,11 @@
 // A node of the graph: a source of motion (target), a virtual object (virtual dynamics) or a
-// command node (impedance) that turns its reference's motion into task force and joint torque.
+// command node that turns its reference's motion into the robot's command: task force and joint
+// torque (impedance), or joint position and velocity for an arm with a position servo
+// (joint_position_command: the capability commands_joint_positions()).
 //
 // A built Node holds parameters only and is immutable; its mutable state lives in the GraphState
-// (`state_size()` doubles). advance() and command() run inside the real-time step: they must not
-// allocate, lock or do I/O.
+// (`state_size()` doubles). advance(), command() and joint_command() run inside the real-time
+// step: they must not allocate, lock or do I/O.
 #pragma once
 
 #include <cstddef>
@@ -61,8 +63,14 @@ struct LimitContext {
   double max_offset;                ///< m from the tool, 0 = none
 };
 
-/// Which limit acted (bits).
-enum NodeLimit : unsigned { kNodeLimitNone = 0, kNodeLimitSpeed = 1, kNodeLimitOffset = 2 };
+/// Which limit acted (bits): a virtual object's (limit()) or a joint command's (joint_command()).
+enum NodeLimit : unsigned {
+  kNodeLimitNone = 0,
+  kNodeLimitSpeed = 1,
+  kNodeLimitOffset = 2,
+  kNodeLimitJointPosition = 4,  ///< a joint position command was clamped at a joint limit
+  kNodeLimitJointSpeed = 8,     ///< the joint velocity command was scaled down to the speed limit
+};
 
 class Node {
  public:
@@ -79,6 +87,15 @@ class Node {
   /// and zeroed).
   virtual void command(const CommandContext& context, std::span<double> state, AxisVector& task_force,
                        JointVector& torque) const;
+  /// Capability: a command node whose command is the joint position and velocity (an arm with a
+  /// position servo) rather than the torque; the controller then calls joint_command() instead of
+  /// command() and fills ControlOutput::joint_position / joint_velocity. Default: false.
+  virtual bool commands_joint_positions() const { return false; }
+  /// Position command nodes: the joint position (rad or m) and velocity (rad/s or m/s) commands,
+  /// sized to the joints and zeroed; returns the NodeLimit bits that acted (kNodeLimitJointPosition,
+  /// kNodeLimitJointSpeed). Default: none (the commands stay zero).
+  virtual unsigned joint_command(const CommandContext& context, std::span<double> state, JointVector& position,
+                                 JointVector& velocity) const;
   /// Virtual objects: clamps the motion to the limits (consistently with the node's own state);
   /// returns the NodeLimit bits that acted. Default: no limits.
   virtual unsigned limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const;

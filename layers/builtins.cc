@@ -3,6 +3,7 @@
 #include "layers/builtins.h"
 
 #include "layers/impedance.h"
+#include "layers/joint_position_command.h"
 #include "layers/target.h"
 #include "layers/trajectory.h"
 #include "layers/virtual_dynamics.h"
@@ -17,6 +18,7 @@ void register_builtins(Registry& registry) {
   registry.add_node_type(trajectory_type());
   registry.add_node_type(virtual_dynamics_type());
   registry.add_node_type(impedance_type());
+  registry.add_node_type(joint_position_command_type());
   registry.add_virtual_force_type(delayed_external_force_type());
   registry.add_virtual_force_type(force_error_integral_type());
   registry.add_virtual_force_type(proximity_force_type());

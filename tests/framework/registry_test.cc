@@ -15,7 +15,8 @@ namespace {
 
 TEST(Registry, EveryBuiltinIsRegistered) {
   const Registry r = builtin_registry();
-  EXPECT_EQ(r.node_type_names(), (std::vector<std::string>{"target", "trajectory", "virtual_dynamics", "impedance"}));
+  EXPECT_EQ(r.node_type_names(), (std::vector<std::string>{"target", "trajectory", "virtual_dynamics", "impedance",
+                                                           "joint_position_command"}));
   EXPECT_EQ(r.virtual_force_type_names(),
             (std::vector<std::string>{"delayed_external_force", "force_error_integral", "proximity"}));
   ASSERT_NE(r.find_node_type("target"), nullptr);
@@ -49,7 +50,7 @@ TEST(Registry, DuplicateNodeTypeThrows) {
   } catch (const DuplicateTypeError& e) {
     EXPECT_STREQ(e.what(), "node type 'virtual_dynamics' is already registered (by built-in)");
   }
-  EXPECT_EQ(r.node_types().size(), 4u);
+  EXPECT_EQ(r.node_types().size(), 5u);
 }
 
 TEST(Registry, DuplicateVirtualForceTypeNamesTheFirstOrigin) {
