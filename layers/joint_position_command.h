@@ -23,12 +23,13 @@
 // what the first-order step leaves (the damping lambda, a limit that acted, the curvature of the
 // kinematics); k dt < 1 keeps that correction monotone.
 //
-// Contact: the servo is much stiffer than the paper's impedance (a 30 Hz servo on the 2-link arm
-// is ~ 3.6e4 N/m at the tool, against K_di = 5000 N/m), so the admittance layer above sees the
-// environment nearly directly and its damping must be tuned for that (graphs/tasks/
-// position_interface.yaml). Adding the impedance's quasi-static deflection x_ref + F/K to the
-// command (admittance on a position servo) is not done: with the force sensor's dead time in that
-// path and K below the environment's stiffness, the loop gain K_env / K > 1 makes it unstable.
+// Contact: the servo is stiffer than the paper's impedance (a 30 Hz servo on the 2-link arm is
+// Lambda_z w^2 = 1.18e4 N/m at the tool, 50 Hz 3.29e4 N/m, against K_di = 5000 N/m), so the
+// admittance layer above sees a stiffer environment and its damping must be tuned for that
+// (graphs/tasks/position_interface.yaml). Adding the impedance's quasi-static deflection
+// x_ref + F/K to the command (admittance on a position servo) is not done: the sensed force, with
+// the sensor's dead time, would then move the command directly, a loop whose gain K_eff / K (K_eff
+// the servo and the environment in series, above K) exceeds 1 with that delay inside it.
 //
 // Joint limits (`joint_lower`, `joint_upper`, one value per joint) and the speed limit
 // (`max_joint_speed`: one value or one per joint) are checked against the robot's joint count at

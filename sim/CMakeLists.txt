@@ -14,6 +14,7 @@ endif()
 
 add_library(mvdc_sim STATIC
   world.cc
+  position_servo.cc
   planar_arm.cc
   environment.cc
   contact_law.cc

@@ -76,6 +76,17 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   robot_.resize(axes, joints_);
   sim_.fill_state(robot_);
   controller_.reset(robot_);
+  // a position graph drives the arm through its servo (both or neither: checked at load)
+  const bool position = controller_.state().output.position_command();
+  if (position != c.robot.position_servo.has_value()) {
+    throw std::runtime_error(fmt::format("{}: robot: {}", c.source,
+                                         position ? "the graph commands joint positions: the arm needs a position_servo"
+                                                  : "a position_servo needs a graph that commands joint positions"));
+  }
+  if (position) {
+    servo_.emplace(*c.robot.position_servo, c.control_period, joints_, mass_matrix_function(c.robot));
+    servo_->reset(q0);
+  }
 
   steps_ = std::lround(c.duration / c.control_period);
   metrics_axis_ = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
@@ -178,6 +189,8 @@ void ClosedLoop::step(StepObserver* observer) {
   apply_faults(sim_.sensed());
   out_ = &controller_.step(robot_, seen_, c.control_period);
   if (!out_->ok()) ++fault_steps_;
+  // a position graph: the servo's torque from the joint commands (through its dead time)
+  if (servo_) servo_->step(out_->joint_position, out_->joint_velocity, robot_.q, robot_.dq);
   in_contact_ = sim_.environment().in_contact();
 
   series_.t.push_back(t_);
@@ -193,7 +206,7 @@ void ClosedLoop::step(StepObserver* observer) {
   }
   series_.friction_force.push_back(sim_.true_friction_force_world().norm());
   if (observer) observer->on_step(*this);
-  sim_.advance(out_->torque);
+  sim_.advance(servo_ ? servo_->torque() : out_->torque);
   ++step_;
 }
 

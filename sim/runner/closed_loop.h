@@ -11,9 +11,11 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <vector>
 
 #include "framework/controller.h"
+#include "sim/position_servo.h"
 #include "sim/runner/metrics.h"
 #include "sim/runner/scenario.h"
 #include "sim/simulation.h"
@@ -63,6 +65,9 @@ class ClosedLoop {
   bool in_contact() const { return in_contact_; }  ///< the tool touches an object
   const Controller& controller() const { return controller_; }
   int joints() const { return joints_; }
+  /// A position graph's arm servo (robot.position_servo; null for a torque graph): it turns the
+  /// controller's joint commands into the torque the world gets, its torque() this step's.
+  const PositionServo* position_servo() const { return servo_ ? &*servo_ : nullptr; }
 
   const ScenarioCase& scenario() const { return case_; }
   int metrics_axis() const { return metrics_axis_; }
@@ -105,6 +110,7 @@ class ClosedLoop {
   RobotState robot_;
   SensorSignals seen_;
   const ControlOutput* out_ = nullptr;
+  std::optional<PositionServo> servo_;
   MetricSeries series_;
   int metrics_axis_ = 0;
   int active_observable_ = -1;

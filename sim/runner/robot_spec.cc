@@ -24,6 +24,25 @@ std::optional<AxisVector> read_list(const ConfigNode& node, int n, Diagnostics& 
   return out;
 }
 
+// `position_servo: {bandwidth, damping_ratio, dead_time}` (sim/position_servo.h).
+void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d) {
+  auto node = robot_reader.take("position_servo");
+  if (!node) return;
+  MappingReader r(*node, d);
+  if (!r.ok()) return;
+  const KeySection& keys = scenario_keys::position_servo();
+  r.declare_keys(keys.names());
+  const std::size_t errors = d.size();
+  const ParamValues values = read_params(keys.keys, r, 0, d);
+  r.finish();
+  if (d.size() != errors) return;
+  PositionServoParams servo;
+  servo.bandwidth = values.number("bandwidth");
+  servo.damping_ratio = values.number("damping_ratio");
+  servo.dead_time = values.number("dead_time");
+  robot.position_servo = servo;
+}
+
 void read_planar(MappingReader& r, const ConfigNode& node, RobotSpec& robot, Diagnostics& d) {
   if (auto n = r.take("link_lengths")) {
     if (auto v = read_list(*n, 2, d)) {
@@ -47,6 +66,7 @@ void read_planar(MappingReader& r, const ConfigNode& node, RobotSpec& robot, Dia
   if (auto n = r.take("gravity_compensation")) {
     if (auto v = read_bool(*n, d)) robot.arm.gravity_compensation = *v;
   }
+  read_position_servo(r, robot, d);
   auto tool = r.take("initial_tool_position");
   auto joints = r.take("initial_joint_positions");
   if (tool && joints)
@@ -139,6 +159,7 @@ void read_urdf(MappingReader& r, const ConfigNode& node, const std::string& base
   if (auto n = r.take("joint_limits")) {
     if (auto v = read_bool(*n, d)) arm.joint_limits = *v;
   }
+  read_position_servo(r, robot, d);
   const int dof = arm.chain ? arm.chain->dof() : -1;
   if (auto n = r.take("joint_friction")) {
     if (n->is_map()) {
@@ -226,6 +247,47 @@ std::vector<std::string> robot_task_axes(const RobotSpec& robot) {
   if (robot.type == "planar_2link") return {"x", "z"};
   if (robot.type == "urdf" && robot.urdf.chain) return robot.urdf.task_axes;
   return {};
+}
+
+void check_position_servo(const RobotSpec& robot, const Graph& graph, const ConfigNode& robot_node, Diagnostics& d) {
+  const GraphNode* command = nullptr;
+  bool position = false;
+  for (const GraphNode& node : graph.nodes()) {
+    if (node.role != NodeRole::kCommand) continue;
+    if (!command || node.impl->commands_joint_positions()) command = &node;
+    position = position || node.impl->commands_joint_positions();
+  }
+  const auto servo = robot_node.find("position_servo");
+  if (position && !robot.position_servo && !servo) {
+    d.error(robot_node.mark(), robot_node.child_path("position_servo"),
+            fmt::format("missing: the controller's command node '{}' commands joint positions, so the arm needs its "
+                        "position servo ({{bandwidth: Hz, damping_ratio, dead_time: s}})",
+                        command->name));
+  }
+  if (!position && servo) {
+    d.error(servo->mark(), servo->path(),
+            fmt::format("the controller commands torque{}: a position servo takes a graph whose command node commands "
+                        "joint positions (joint_position_command)",
+                        command ? fmt::format(" (its command node '{}')", command->name) : std::string()));
+  }
+  if (position && robot.position_servo) {
+    const double dead_time = robot.position_servo->dead_time;
+    const double periods = dead_time / graph.control_period();
+    if (std::abs(periods - std::round(periods)) > 1e-9 * std::max(1.0, periods)) {
+      const auto at = servo ? servo->find("dead_time") : std::nullopt;
+      d.error(at ? at->mark() : robot_node.mark(), robot_node.child_path("position_servo") + ".dead_time",
+              fmt::format("{:g} s is not a multiple of the control period {:g} s", dead_time, graph.control_period()));
+    }
+  }
+}
+
+PositionServo::MassMatrix mass_matrix_function(const RobotSpec& robot) {
+  if (robot.type == "urdf") {
+    const std::shared_ptr<const UrdfChain> chain = robot.urdf.chain;
+    return [chain](const JointVector& q) -> JointMatrix { return chain->mass_matrix(q); };
+  }
+  const PlanarArmParams arm = robot.arm;
+  return [arm](const JointVector& q) -> JointMatrix { return PlanarArm::mass_matrix(arm, q[1]); };
 }
 
 Simulation::RobotFactory robot_factory(const RobotSpec& robot) {

@@ -21,9 +21,10 @@ namespace {
 // Where each quantity of a row comes from, decided once before the run.
 struct TraceLayout {
   std::vector<std::string> columns;
-  std::vector<int> motion_nodes;  // node indices whose positions are traced
-  bool world_columns = false;     // ee_world.*, f_ext_world.* (a graph with a task frame)
-  bool friction_columns = false;  // f_friction.* (some object has friction)
+  std::vector<int> motion_nodes;       // node indices whose positions are traced
+  bool world_columns = false;          // ee_world.*, f_ext_world.* (a graph with a task frame)
+  bool friction_columns = false;       // f_friction.* (some object has friction)
+  bool joint_command_columns = false;  // q_cmd.*, dq_cmd.* (a position graph on a position-servoed arm)
 };
 
 TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
@@ -59,6 +60,12 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   for (const std::string& name : graph.observable_names()) l.columns.push_back(name);
   for (const auto& a : axes) l.columns.push_back("f_cmd." + a);
   for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("tau.{}", j + 1));
+  // a position graph's joint commands (its tau.* stay 0: the servo makes the torque)
+  l.joint_command_columns = c.robot.position_servo.has_value();
+  if (l.joint_command_columns) {
+    for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("q_cmd.{}", j + 1));
+    for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("dq_cmd.{}", j + 1));
+  }
   for (std::size_t p = 0; p < c.proximity.size(); ++p) l.columns.push_back(fmt::format("proximity.{}", p));
   l.columns.push_back("contact");
   l.columns.push_back("faults");
@@ -111,6 +118,10 @@ class TraceRecorder : public StepObserver {
     for (double v : controller.state().observables) row_[col++] = v;
     for (int a = 0; a < axes; ++a) row_[col++] = f_cmd[a];
     for (int j = 0; j < loop.joints(); ++j) row_[col++] = out.torque[j];
+    if (layout_.joint_command_columns) {
+      for (int j = 0; j < loop.joints(); ++j) row_[col++] = out.joint_position[j];
+      for (int j = 0; j < loop.joints(); ++j) row_[col++] = out.joint_velocity[j];
+    }
     for (std::size_t p = 0; p < loop.scenario().proximity.size(); ++p) row_[col++] = sensed.proximity[p];
     row_[col++] = loop.in_contact() ? 1.0 : 0.0;
     row_[col++] = static_cast<double>(out.faults);

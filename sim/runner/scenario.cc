@@ -683,6 +683,8 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
               fmt::format("the robot has task axes [{}], the controller has [{}]", join_names(robot_axes),
                           join_names(c.graph->axis_names())));
     }
+    if (const auto robot = t.root.find("robot"); robot && robot->is_map())
+      check_position_servo(c.robot, *c.graph, *robot, d);
   }
   if (period_node) {
     if (auto v = read_positive(*period_node, d); v && c.graph && std::abs(*v - c.graph->control_period()) > 1e-12) {

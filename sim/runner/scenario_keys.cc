@@ -49,6 +49,9 @@ const KeySection& robot_planar() {
           with_default(bool_param("gravity_compensation", "robot-side G(q) every physics step"), true),
           custom_param("initial_tool_position", "list of 2 numbers", "m", "the tool point [x, z] at t = 0 (IK)"),
           custom_param("initial_joint_positions", "list of 2 numbers", "rad", "[q1, q2] at t = 0"),
+          custom_param("position_servo", "mapping", "",
+                       "the arm takes joint position commands through a servo of its own (below); for a graph whose "
+                       "command node commands joint positions"),
       }};
   return s;
 }
@@ -78,6 +81,9 @@ const KeySection& robot_urdf() {
           custom_param("initial_tool_position", "-", "", "an error: a urdf robot has no inverse kinematics"),
           required(custom_param("initial_joint_positions", "list (one per joint)", "rad or m",
                                 "joint positions at t = 0, within the URDF limits")),
+          custom_param("position_servo", "mapping", "",
+                       "the arm takes joint position commands through a servo of its own (below); for a graph whose "
+                       "command node commands joint positions"),
       }};
   return s;
 }
@@ -90,6 +96,22 @@ const KeySection& joint_friction() {
           required(custom_param("phi1", "list (one per joint)", "N*m", "magnitude")),
           required(custom_param("phi2", "list (one per joint)", "s/rad", "slope")),
           required(custom_param("phi3", "list (one per joint)", "rad/s", "offset")),
+      }};
+  return s;
+}
+
+const KeySection& position_servo() {
+  static const KeySection s{
+      "robot.position_servo",
+      "A position-controlled arm (sim/position_servo.h): the controller's joint position and velocity commands pass "
+      "the servo's own dead time, then tau = M(q) (w^2 (q_d - q) + 2 zeta w (dq_d - dq)), w = 2 pi bandwidth, on "
+      "top of the gravity compensation: each joint closes as a second-order system of that bandwidth and damping.",
+      {
+          required(positive(number_param("bandwidth", "Hz", "natural frequency of the closed joint"))),
+          with_default(non_negative(number_param("damping_ratio", "", "zeta of the closed joint")), 1.0),
+          with_default(
+              non_negative(number_param("dead_time", "s", "the servo's own delay, a multiple of the control period")),
+              0.0),
       }};
   return s;
 }
@@ -247,8 +269,9 @@ const KeySection& metrics() {
 }
 
 std::vector<const KeySection*> all() {
-  return {&top_level(), &robot_planar(), &robot_urdf(),       &joint_friction(), &environment(), &object(),
-          &sensors(),   &force_sensor(), &proximity_sensor(), &event(),          &outputs(),     &metrics()};
+  return {&top_level(),   &robot_planar(), &robot_urdf(), &joint_friction(), &position_servo(),
+          &environment(), &object(),       &sensors(),    &force_sensor(),   &proximity_sensor(),
+          &event(),       &outputs(),      &metrics()};
 }
 
 ReferencePart reference_part() {

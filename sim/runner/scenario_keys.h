@@ -14,6 +14,7 @@ const KeySection& top_level();
 const KeySection& robot_planar();  ///< robot: with type planar_2link
 const KeySection& robot_urdf();    ///< robot: with type urdf
 const KeySection& joint_friction();
+const KeySection& position_servo();  ///< robot.position_servo (either type)
 const KeySection& environment();
 const KeySection& object();
 const KeySection& sensors();

@@ -48,3 +48,7 @@ mvdc_add_scenario_test(runner_step_down_scenario ${PROJECT_SOURCE_DIR}/graphs/ta
 # and the arc reference against the straight one, and the scenario's expect: lines.
 mvdc_add_test(runner_curved_test SOURCES curved_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/curved.yaml)
+
+# graphs/tasks/position_interface.yaml (issue 14): the MVDFC chain on a position-servoed arm.
+mvdc_add_test(runner_position_interface_test SOURCES position_interface_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_position_interface_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/position_interface.yaml)

@@ -5,7 +5,7 @@ endif()
 include(GoogleTest)
 
 foreach(name IN ITEMS planar_arm_test free_motion_test contact_test force_sensor_test proximity_sensor_test
-                    force_sampling_test friction_test shapes_test)
+                    force_sampling_test friction_test shapes_test position_servo_test)
   add_executable(sim_${name} ${name}.cc)
   target_link_libraries(sim_${name} PRIVATE mvdc_sim GTest::gtest_main)
   mvdc_set_warnings(sim_${name})
