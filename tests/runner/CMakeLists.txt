@@ -52,3 +52,5 @@ mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks
 # graphs/tasks/position_interface.yaml (issue 14): the MVDFC chain on a position-servoed arm.
 mvdc_add_test(runner_position_interface_test SOURCES position_interface_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_position_interface_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/position_interface.yaml)
+mvdc_add_scenario_test(runner_panda_position_interface_scenario
+                       ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_position_interface.yaml)

@@ -58,6 +58,19 @@ TEST(PositionInterface, ThePositionServoedArmHolds10NWithin02N) {
   }
 }
 
+TEST(PositionInterface, ThePositionServoedPandaHolds10NWithin02N) {
+  // graphs/tasks/panda_position_interface.yaml: 7 joints, friction, the force estimate's noise
+  const CaseRun run =
+      test::run_scenario_case(test::source_path("graphs/tasks/panda_position_interface.yaml"), "default");
+  const Window w = steady(run.trace, 2.0, 3.0);
+  RecordProperty("panda_worst", test::number_text(w.worst));
+  // measured: 0.069 N worst, 10.002 N mean
+  EXPECT_LT(w.worst, 0.2);
+  EXPECT_NEAR(w.mean, 10.0, 0.02);
+  const auto dq7 = run.trace.column("dq_cmd.7");
+  EXPECT_EQ(dq7.size(), run.trace.column("t").size());
+}
+
 TEST(PositionInterface, TheTraceCarriesTheJointCommandsAndNoTorque) {
   const CaseRun run = test::run_scenario_case(kScenario, "servo_30hz");
   const auto t = run.trace.column("t");
