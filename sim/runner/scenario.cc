@@ -747,6 +747,8 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
               fmt::format("the robot has task axes [{}], the controller has [{}]", join_names(robot_axes),
                           join_names(c.graph->axis_names())));
     }
+    if (const auto robot = t.root.find("robot"); robot && robot->is_map())
+      check_position_servo(c.robot, *c.graph, *robot, d);
   }
   if (c.graph) check_wrist_sensor(c, t, d);
   if (period_node) {

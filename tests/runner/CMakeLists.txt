@@ -58,3 +58,8 @@ add_dependencies(runner_replay_tests mvdc)
 # noise; the conditioned case holds the true force, the raw one is off by the closed form.
 mvdc_add_test(runner_wrist_sensor_test SOURCES wrist_sensor_scenario_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(runner_wrist_sensor_scenario ${PROJECT_SOURCE_DIR}/graphs/paper/panda_wrist_sensor.yaml)
+# graphs/tasks/position_interface.yaml (issue 14): the MVDFC chain on a position-servoed arm.
+mvdc_add_test(runner_position_interface_test SOURCES position_interface_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(runner_position_interface_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/position_interface.yaml)
+mvdc_add_scenario_test(runner_panda_position_interface_scenario
+                       ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_position_interface.yaml)
