@@ -81,9 +81,10 @@ SensorConditioning read_sensor_conditioning(const ConfigNode& node, const std::v
       const double fc = v->number("cutoff_frequency");
       const double nyquist = 1.0 / (2.0 * period);
       if (fc >= nyquist) {
-        diagnostics.error(v->mark("cutoff_frequency"), v->path("cutoff_frequency"),
-                          fmt::format("must be below the Nyquist frequency {:g} Hz (1 / (2 control_period)), found {:g}",
-                                      nyquist, fc));
+        diagnostics.error(
+            v->mark("cutoff_frequency"), v->path("cutoff_frequency"),
+            fmt::format("must be below the Nyquist frequency {:g} Hz (1 / (2 control_period)), found {:g}", nyquist,
+                        fc));
       } else {
         spec.has_low_pass = true;
         spec.cutoff_frequency = fc;

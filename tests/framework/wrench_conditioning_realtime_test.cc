@@ -64,7 +64,8 @@ TEST(Realtime, WrenchConditioningWithAFullSensorSectionAllocatesNothing) {
     RobotState r = test::fake_robot(test::vec({0.3, 0.3, 0.3, 0, 0, 0}), joints);
     for (int a = 0; a < 3; ++a) r.x[a] = 0.3 + 0.01 * std::sin(0.003 * k + a);
     r.has_orientation = true;
-    r.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * std::sin(0.002 * k), Eigen::Vector3d(1, 2, 3).normalized()));
+    r.orientation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * std::sin(0.002 * k), Eigen::Vector3d(1, 2, 3).normalized()));
     robots.push_back(r);
     SensorSignals s(6);
     s.wrench << 0.5 * std::sin(0.01 * k), 0.3, -4.9 - ((k / 500) % 2 ? 0.02 * (k % 500) : 0.0), 0.01,

@@ -34,7 +34,8 @@ std::string sensor_graph(const std::string& axes, const std::string& position, c
 nodes:
   target:
     type: target
-    position: )" + position +
+    position: )" +
+         position +
          R"(
   admittance:
     type: virtual_dynamics
@@ -218,11 +219,13 @@ TEST(WrenchConditioning, ATareMeasuresTheBiasWhileTheVirtualObjectsHold) {
   // the tool 5 cm away from the target: a sensed force or the spring would move the admittance
   const AxisVector x = vec({0.4, 0.1, 0.25});
   auto robot_at = [&](int k) {
-    return oriented_robot(x, Eigen::Quaterniond(Eigen::AngleAxisd(0.3 + 0.01 * k, Eigen::Vector3d(1, -1, 2).normalized())));
+    return oriented_robot(
+        x, Eigen::Quaterniond(Eigen::AngleAxisd(0.3 + 0.01 * k, Eigen::Vector3d(1, -1, 2).normalized())));
   };
   auto sensors_at = [&](int k, const Wrench& bias, const Eigen::Vector3d& contact) {
     SensorSignals s(3);
-    s.wrench = bias + reading(robot_at(k).orientation.toRotationMatrix() * r_ts, 0.5, com, contact, Eigen::Vector3d::Zero());
+    s.wrench =
+        bias + reading(robot_at(k).orientation.toRotationMatrix() * r_ts, 0.5, com, contact, Eigen::Vector3d::Zero());
     return s;
   };
   const Eigen::Vector3d none = Eigen::Vector3d::Zero();
@@ -328,9 +331,8 @@ TEST(WrenchConditioning, TheDeadbandZeroesSmallComponentsAndShrinksLargeOnes) {
 
 TEST(WrenchConditioning, TheForceReachesTheTaskFrameRotatedLikeAnyOther) {
   // the conditioned world force, then the task frame's rotation (20 deg about y) on [x, z]
-  auto graph = graph_from(
-      sensor_graph("[x, z]", "[0.4, 0.3]", "{tool: {mass: 0.5, center_of_mass: [0, 0, 0.05]}}",
-                   "task_frame: {rotation_axis: [0, 1, 0], rotation_angle: 20}\n"));
+  auto graph = graph_from(sensor_graph("[x, z]", "[0.4, 0.3]", "{tool: {mass: 0.5, center_of_mass: [0, 0, 0.05]}}",
+                                       "task_frame: {rotation_axis: [0, 1, 0], rotation_angle: 20}\n"));
   Controller c(graph, 7);
   const Eigen::Quaterniond q = orientations()[0];
   const RobotState robot = oriented_robot(vec({0.4, 0.3}), q);
