@@ -6,6 +6,7 @@ add_library(mvdc_core SHARED
   atomic_file.cc
   config_node.cc
   controller.cc
+  csv_format.cc
   diagnostics.cc
   expression.cc
   graph.cc
@@ -13,11 +14,14 @@ add_library(mvdc_core SHARED
   graph_keys.cc
   graph_printer.cc
   graph_state.cc
+  loop_row.cc
   msd_integrator.cc
   node.cc
   overrides.cc
   param_decl.cc
   plugin_loader.cc
+  recorder.cc
+  recorder_drain.cc
   reference_doc.cc
   registry.cc
   safety_limits.cc
@@ -29,5 +33,6 @@ set_target_properties(mvdc_core PROPERTIES OUTPUT_NAME mvdc VERSION ${PROJECT_VE
 target_include_directories(mvdc_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mvdc>)
-target_link_libraries(mvdc_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)  # RecorderDrain's thread
+target_link_libraries(mvdc_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 mvdc_set_warnings(mvdc_core)

@@ -4,8 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include <fmt/compile.h>
-#include <fmt/format.h>
+#include "framework/csv_format.h"
 
 namespace mvdc::sim {
 
@@ -15,26 +14,12 @@ namespace {
 // (e.g. 36 000 rows of 29 columns) formats a block in the loop once every so many steps.
 constexpr std::size_t kMaxBufferedValues = std::size_t{1} << 20;
 
-// Room for one value: its "{}" text is at most 24 characters (sign, 17 digits, point, "e-308").
-constexpr std::size_t kMaxValueChars = 32;
-
-char* write_trace_value(char* out, double value) {
-  // "{}" on a double: the shortest round-trip form (Dragonbox), compiled, straight into the buffer
-  return fmt::format_to(out, FMT_COMPILE("{}"), value);
-}
-
 }  // namespace
 
 TraceWriter::TraceWriter(const std::string& path, std::vector<std::string> columns, std::size_t expected_rows)
     : columns_(std::move(columns)), file_(std::make_unique<AtomicFile>(path)) {
   values_.reserve(std::min(kMaxBufferedValues, expected_rows * columns_.size()));
-  std::string header;
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i) header += ',';
-    header += columns_[i];
-  }
-  header += '\n';
-  file_->write(header);
+  file_->write(csv_header(columns_));
 }
 
 void TraceWriter::row(const std::vector<double>& values) {
@@ -59,10 +44,10 @@ void TraceWriter::flush_rows() {
     }
   }
   // one pass into a buffer of the largest possible size (no growth, no per-value append)
-  const std::unique_ptr<char[]> text(new char[values_.size() * (kMaxValueChars + 1)]);
+  const std::unique_ptr<char[]> text(new char[values_.size() * (kMaxCsvNumberChars + 1)]);
   char* out = text.get();
   for (std::size_t i = 0; i < values_.size(); ++i) {
-    out = write_trace_value(out, values_[i]);
+    out = write_csv_number(out, values_[i]);
     *out++ = (i + 1) % width == 0 ? '\n' : ',';
   }
   file_->write(std::string_view(text.get(), static_cast<std::size_t>(out - text.get())));

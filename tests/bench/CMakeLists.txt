@@ -11,7 +11,11 @@ target_link_libraries(mvdc_bench_check PRIVATE mvdc_builtins mvdc_test_counting_
 add_executable(mvdc_bench_graph bench_graph.cc)
 target_link_libraries(mvdc_bench_graph PRIVATE mvdc_builtins mvdc_test_counting_allocator benchmark::benchmark)
 
-set(_mvdc_bench_targets mvdc_bench_check mvdc_bench_graph)
+# Recorder::record's time per call with a normal and a stalled drain thread
+add_executable(mvdc_bench_recorder bench_recorder.cc)
+target_link_libraries(mvdc_bench_recorder PRIVATE mvdc_core benchmark::benchmark)
+
+set(_mvdc_bench_targets mvdc_bench_check mvdc_bench_graph mvdc_bench_recorder)
 if(MVDC_BUILD_SIM)
   add_executable(mvdc_bench_sim bench_sim.cc)
   target_link_libraries(mvdc_bench_sim PRIVATE mvdc_runner mvdc_sim mvdc_builtins mvdc_test_counting_allocator benchmark::benchmark)
@@ -31,4 +35,5 @@ if(MVDC_BUILD_SIM)
   add_test(NAME bench_sim_smoke COMMAND mvdc_bench_sim --benchmark_min_time=0.01)
   set_tests_properties(bench_sim_smoke PROPERTIES TIMEOUT 300)
 endif()
-set_tests_properties(bench_graph_smoke PROPERTIES TIMEOUT 300)
+add_test(NAME bench_recorder_smoke COMMAND mvdc_bench_recorder --benchmark_min_time=0.05)
+set_tests_properties(bench_graph_smoke bench_recorder_smoke PROPERTIES TIMEOUT 300)

@@ -20,3 +20,14 @@ mvdc_set_warnings(mvdc_print_reference)
 mvdc_add_test(framework_input_tests SOURCES inputs_test.cc input_channel_test.cc realtime_api_example_test.cc LIBS mvdc_builtins)
 # ... and their allocations: its own executable (the counting allocator), suite Realtime.
 mvdc_add_test(framework_input_realtime_tests SOURCES inputs_realtime_test.cc LIBS mvdc_builtins mvdc_test_counting_allocator)
+
+# The Recorder and its drain thread (framework/recorder.h, recorder_drain.h) and LoopRow: about 7 s
+# (a 6 s no-loss run at 10 kHz, a 1 s slowed drain).
+mvdc_add_test(framework_recorder_tests SOURCES recorder_test.cc loop_row_test.cc LIBS mvdc_core)
+# ... its allocations: its own executable (the counting allocator), suite Realtime.
+mvdc_add_test(framework_recorder_realtime_tests SOURCES recorder_realtime_test.cc
+  LIBS mvdc_builtins mvdc_test_counting_allocator)
+# ... and its CSV against trace.csv's TraceWriter (sim/runner)
+if(MVDC_BUILD_SIM)
+  mvdc_add_test(framework_recorder_trace_tests SOURCES recorder_trace_test.cc LIBS mvdc_runner)
+endif()
