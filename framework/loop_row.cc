@@ -33,15 +33,16 @@ LoopRow::LoopRow(std::vector<std::string> axis_names, int joints, LoopRowOptions
   columns_.push_back("t");
   joint_columns("q");
   joint_columns("dq");
-  axis_columns("ee");
-  axis_columns("ee_velocity");
+  const std::string world = options_.world_names ? "_world" : "";
+  axis_columns("ee" + world);
+  axis_columns("ee_velocity" + world);
   for (const auto& a : axis_names_) joint_columns("J." + a);
   if (options_.orientation) {
     for (const char* c : {"w", "x", "y", "z"}) columns_.push_back(std::string("orientation.") + c);
     for (const char* c : {"x", "y", "z"}) columns_.push_back(std::string("angular_velocity.") + c);
     for (const char* c : {"x", "y", "z"}) joint_columns(std::string("J_angular.") + c);
   }
-  axis_columns("f_sensed");
+  axis_columns("f_sensed" + world);
   columns_.push_back("force_sample");
   if (options_.wrench) {
     for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) columns_.push_back(std::string("wrench.") + c);

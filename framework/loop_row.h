@@ -8,7 +8,8 @@
 //   f_cmd.<axis>, tau.<j>, [q_cmd.<j>, dq_cmd.<j>]                            (options.position_command)
 //   faults, limits
 //
-// j = 1..joints, <axis> the graph's axis names. Every task quantity as it was handed to / returned
+// j = 1..joints, <axis> the graph's axis names (options.world_names: ee_world, ee_velocity_world,
+// f_sensed_world, for a graph with a rotated task_frame). Every task quantity as it was handed to / returned
 // by Controller::step: world frame, graph axes; the wrench raw, sensor frame. fill() writes into
 // storage allocated at construction: no allocation in the loop.
 //
@@ -31,6 +32,10 @@ struct LoopRowOptions {
   bool orientation = false;       ///< the orientation columns (a robot with has_orientation)
   bool wrench = false;            ///< the raw wrist F/T reading (a graph with `sensor:`)
   bool position_command = false;  ///< q_cmd.<j>, dq_cmd.<j> (a position-interface graph)
+  /// ee_world.*, ee_velocity_world.*, f_sensed_world.* instead of ee.*, ee_velocity.*, f_sensed.*:
+  /// the names `mvdc replay` reads for a graph with a rotated task_frame (the values are the same:
+  /// world frame either way).
+  bool world_names = false;
 };
 
 class LoopRow {

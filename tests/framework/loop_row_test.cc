@@ -29,6 +29,9 @@ TEST(LoopRow, ColumnsInTheirOrder) {
             "angular_velocity.x,angular_velocity.y,angular_velocity.z,J_angular.x.1,J_angular.y.1,J_angular.z.1,"
             "f_sensed.z,force_sample,wrench.fx,wrench.fy,wrench.fz,wrench.tx,wrench.ty,wrench.tz,f_cmd.z,tau.1,"
             "q_cmd.1,dq_cmd.1,faults,limits");
+  EXPECT_EQ(
+      joined(LoopRow({"x"}, 1, {.world_names = true}).columns()),
+      "t,q.1,dq.1,ee_world.x,ee_velocity_world.x,J.x.1,f_sensed_world.x,force_sample,f_cmd.x,tau.1,faults,limits");
 }
 
 TEST(LoopRow, OneStepsValuesInTheirColumns) {
@@ -56,14 +59,16 @@ TEST(LoopRow, OneStepsValuesInTheirColumns) {
   out.faults = kFaultStaleForce;
   out.limits = kLimitTorque;
   const auto row = layout.fill(0.25, robot, sensors, out);
-  const std::vector<double> expected{0.25,                                      // t
-                                     0.1,  0.2, -1, -2, 0.5, -0.5, 0.01, 0.02,  // q, dq, ee, ee_velocity
-                                     1,    2,   3,  4,                          // J.x.*, J.z.*
-                                     0,    1,   0,  0,  7,   8,    9,    11,   12,
-                                     13,   14,  15, 16,  // orientation w x y z, angular_velocity, J_angular
-                                     0.5,  10,  42, 1,  2,   3,    4,    5,    6,  // f_sensed, force_sample, wrench
-                                     5,    -5,  10, 20, 0.1, 0.2,  -1,   -2,       // f_cmd, tau, q_cmd, dq_cmd
-                                     32,   1};  // faults (kFaultStaleForce), limits (kLimitTorque)
+  // clang-format off
+  const std::vector<double> expected{
+      0.25,                                         // t
+      0.1, 0.2, -1, -2, 0.5, -0.5, 0.01, 0.02,      // q, dq, ee, ee_velocity
+      1, 2, 3, 4,                                   // J.x.*, J.z.*
+      0, 1, 0, 0, 7, 8, 9, 11, 12, 13, 14, 15, 16,  // orientation w x y z, angular_velocity, J_angular
+      0.5, 10, 42, 1, 2, 3, 4, 5, 6,                // f_sensed, force_sample, wrench
+      5, -5, 10, 20, 0.1, 0.2, -1, -2,              // f_cmd, tau, q_cmd, dq_cmd
+      32, 1};                                       // faults (kFaultStaleForce), limits (kLimitTorque)
+  // clang-format on
   ASSERT_EQ(row.size(), layout.columns().size());
   ASSERT_EQ(row.size(), expected.size());
   for (std::size_t i = 0; i < row.size(); ++i) EXPECT_EQ(row[i], expected[i]) << layout.columns()[i];

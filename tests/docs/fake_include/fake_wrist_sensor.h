@@ -1,0 +1,3 @@
+// FAKE <fake_wrist_sensor.h> for docs/hardware.md: everything is in tests/docs/hardware_fakes.h.
+#pragma once
+#include "tests/docs/hardware_fakes.h"
