@@ -31,3 +31,9 @@ mvdc_add_test(framework_recorder_realtime_tests SOURCES recorder_realtime_test.c
 if(MVDC_BUILD_SIM)
   mvdc_add_test(framework_recorder_trace_tests SOURCES recorder_trace_test.cc LIBS mvdc_runner)
 endif()
+
+# Wrist force/torque conditioning (`sensor:`): closed forms in the Controller; and its allocations
+# (its own executable: the counting allocator).
+mvdc_add_test(framework_wrench_conditioning_tests SOURCES wrench_conditioning_test.cc LIBS mvdc_builtins)
+mvdc_add_test(framework_wrench_conditioning_realtime_tests SOURCES wrench_conditioning_realtime_test.cc
+  LIBS mvdc_builtins mvdc_test_counting_allocator)
