@@ -18,9 +18,10 @@ mvdc_extract_doc_blocks(${_hw_md} ${_hw_dir} _hw_examples _hw_graphs)
 
 # How each example is run: the harness's options, then -- and the example's own arguments. An
 # example of the page without an entry here stops the configure step.
-set(_hw_run_franka_torque_loop --force 10 --tolerance 0.5 --log franka_loop.csv --
+set(_hw_run_franka_torque_loop --force 10 --tolerance 0.05 --log franka_loop.csv --
     172.16.0.2 ${_hw_dir}/wrist_mvdfc.yaml franka_loop.csv)
-set(_hw_run_ros2_control_controller --force 10 --tolerance 0.5 --param graph_file=${_hw_dir}/wrist_mvdfc.yaml)
+set(_hw_run_position_servo_loop --force 10 --tolerance 0.05 -- 192.168.1.10 ${_hw_dir}/position_mvdfc.yaml)
+set(_hw_run_ros2_control_controller --force 10 --tolerance 0.05 --param graph_file=${_hw_dir}/wrist_mvdfc.yaml)
 
 function(mvdc_hardware_example name)
   add_executable(docs_hardware_${name} ${_hw_dir}/${name}.cc hardware_example_main.cc)
@@ -41,7 +42,7 @@ endforeach()
 # the same torque loop on the graph without `sensor:` (the robot's own force estimate)
 if(TARGET docs_hardware_franka_torque_loop)
   add_test(NAME docs_hardware_example_franka_torque_loop_estimate
-           COMMAND docs_hardware_franka_torque_loop --force 10 --tolerance 0.5 -- 172.16.0.2
+           COMMAND docs_hardware_franka_torque_loop --force 10 --tolerance 0.05 -- 172.16.0.2
                    ${_hw_dir}/estimate_mvdfc.yaml franka_estimate_loop.csv
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(docs_hardware_example_franka_torque_loop_estimate PROPERTIES LABELS docs)

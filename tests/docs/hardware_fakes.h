@@ -48,11 +48,11 @@ inline Setup& setup() {
 
 /// What the test reads after the example ran.
 struct Result {
-  int cycles = 0;             ///< control cycles run
-  bool finite = true;         ///< every command finite
-  double max_command = 0.0;   ///< largest |torque| (N*m) or |position step| (rad) commanded
-  double contact_force = 0.0; ///< N, the true force of the floor on the tool (+z) at the last cycle
-  bool stopped_early = false; ///< the example ended the loop before setup().cycles
+  int cycles = 0;              ///< control cycles run
+  bool finite = true;          ///< every command finite
+  double max_command = 0.0;    ///< largest |torque| (N*m) or |position step| (rad) commanded
+  double contact_force = 0.0;  ///< N, the true force of the floor on the tool (+z) at the last cycle
+  bool stopped_early = false;  ///< the example ended the loop before setup().cycles
 };
 inline Result& result() {
   static Result r;
@@ -62,13 +62,13 @@ inline Result& result() {
 /// The simulated arm (see the file comment).
 class World {
  public:
-  static constexpr double kMass = 2.0;              // kg, the tool point
-  static constexpr double kFriction = 5.0;          // N*s/m
-  static constexpr double kSurfaceZ = 0.30;         // m, the floor's top
+  static constexpr double kMass = 2.0;                  // kg, the tool point
+  static constexpr double kFriction = 5.0;              // N*s/m
+  static constexpr double kSurfaceZ = 0.30;             // m, the floor's top
   static constexpr double kSurfaceStiffness = 20000.0;  // N/m
-  static constexpr double kSurfaceDamping = 50.0;   // N*s/m
-  static constexpr double kToolMass = 0.5;          // kg
-  static constexpr double kGravity = 9.81;          // m/s^2, along -z
+  static constexpr double kSurfaceDamping = 50.0;       // N*s/m
+  static constexpr double kToolMass = 0.5;              // kg
+  static constexpr double kGravity = 9.81;              // m/s^2, along -z
 
   explicit World(int joints) : q_(joints, 0.0), dq_(joints, 0.0), q_cmd_(joints, 0.0) {}
 
@@ -118,7 +118,8 @@ class World {
   /// servo of 30 Hz bandwidth (a stiff arm: the floor does not push it back).
   void step_position(const double* q_cmd, double dt) {
     check(q_cmd);
-    for (int i = 0; i < joints(); ++i) result().max_command = std::max(result().max_command, std::abs(q_cmd[i] - q_[i]));
+    for (int i = 0; i < joints(); ++i)
+      result().max_command = std::max(result().max_command, std::abs(q_cmd[i] - q_[i]));
     delayed_.emplace_back(q_cmd, q_cmd + joints());
     if (delayed_.size() > 2) {
       q_cmd_ = delayed_.front();
@@ -226,7 +227,7 @@ class Duration {
 
 struct Torques {
   Torques(const std::array<double, 7>& torques) : tau_J(torques) {}  // NOLINT: implicit, like libfranka's
-  std::array<double, 7> tau_J;  // N*m, on top of the robot's gravity compensation
+  std::array<double, 7> tau_J;                                       // N*m, on top of the robot's gravity compensation
   bool motion_finished = false;
 };
 /// Returned from the callback: this is the last command; control() returns.
