@@ -79,3 +79,14 @@ add_test(NAME docs_block_that_does_not_compile_fails
 set_tests_properties(docs_block_that_does_not_compile_fails PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_hardware/does_not_compile.md:10:[0-9]+: error: [^\n]*stepp"
   LABELS docs TIMEOUT 300)
+
+# The dry run of docs/hardware.md section 6: the franka example's log (a LoopRow per cycle through
+# the Recorder) replayed through its own graph by `mvdc replay` gives back its torques.
+if(TARGET mvdc AND TARGET docs_hardware_franka_torque_loop)
+  set_tests_properties(docs_hardware_example_franka_torque_loop PROPERTIES FIXTURES_SETUP docs_franka_log)
+  add_test(NAME docs_hardware_dry_run_replays_the_franka_log
+           COMMAND mvdc replay franka_loop.csv --graph ${_hw_dir}/wrist_mvdfc.yaml --out replay_dry_run --tolerance 1e-9
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(docs_hardware_dry_run_replays_the_franka_log PROPERTIES FIXTURES_REQUIRED docs_franka_log
+    PASS_REGULAR_EXPRESSION "replay: 3000 steps; largest \\|tau - tau_log\\| = 0 N\\*m" LABELS docs)
+endif()
