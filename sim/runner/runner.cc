@@ -21,12 +21,12 @@ namespace {
 // Where each quantity of a row comes from, decided once before the run.
 struct TraceLayout {
   std::vector<std::string> columns;
-  std::vector<int> motion_nodes;  // node indices whose positions are traced
-  bool world_columns = false;     // ee_world.*, f_ext_world.* (a graph with a task frame)
-  bool friction_columns = false;  // f_friction.* (some object has friction)
-  bool robot_state = false;       // q.*, dq.*, J.*.*, ... (outputs.robot_state: what mvdc replay reads)
-  bool orientation = false;       // with robot_state: orientation.*, angular_velocity.*, J_angular.*.*
-  bool wrench_columns = false;    // wrench.* (the scenario has a wrist sensor)
+  std::vector<int> motion_nodes;       // node indices whose positions are traced
+  bool world_columns = false;          // ee_world.*, f_ext_world.* (a graph with a task frame)
+  bool friction_columns = false;       // f_friction.* (some object has friction)
+  bool robot_state = false;            // q.*, dq.*, J.*.*, ... (outputs.robot_state: what mvdc replay reads)
+  bool orientation = false;            // with robot_state: orientation.*, angular_velocity.*, J_angular.*.*
+  bool wrench_columns = false;         // wrench.* (the scenario has a wrist sensor)
   bool joint_command_columns = false;  // q_cmd.*, dq_cmd.* (a position graph on a position-servoed arm)
 };
 

@@ -322,9 +322,9 @@ const KeySection& metrics() {
 }
 
 std::vector<const KeySection*> all() {
-  return {&top_level(), &robot_planar(), &robot_urdf(), &joint_friction(), &position_servo(), &environment(),
-          &object(), &sensors(), &force_sensor(), &proximity_sensor(), &wrist_sensor(), &wrist_sensor_frame(),
-          &event(), &outputs(), &metrics()};
+  return {&top_level(), &robot_planar(), &robot_urdf(),   &joint_friction(),   &position_servo(), &environment(),
+          &object(),    &sensors(),      &force_sensor(), &proximity_sensor(), &wrist_sensor(),   &wrist_sensor_frame(),
+          &event(),     &outputs(),      &metrics()};
 }
 
 ReferencePart reference_part() {
