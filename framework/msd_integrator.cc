@@ -25,36 +25,31 @@ MsdIntegrator::MsdIntegrator(Integrator method, const AxisMatrix& mass, const Ax
   gamma_ = e.block(0, 2 * n, 2 * n, n);
 }
 
+MsdCoefficients MsdIntegrator::coefficients() const {
+  const bool exact = method_ == Integrator::kExact;
+  return MsdCoefficients{method_,
+                         axes(),
+                         dt_,
+                         mass_inverse_.data(),
+                         damping_.data(),
+                         stiffness_.data(),
+                         exact ? phi_.data() : nullptr,
+                         exact ? gamma_.data() : nullptr};
+}
+
 void MsdIntegrator::acceleration(const AxisVector& e, const AxisVector& de, const AxisVector& f,
                                  AxisVector& dde) const {
-  dde.noalias() = mass_inverse_ * (f - damping_ * de - stiffness_ * e);
+  dde.resize(e.size());
+  msd_acceleration<Eigen::Dynamic>(coefficients(), e.data(), de.data(), f.data(), dde.data());
 }
 
 void MsdIntegrator::step(AxisVector& e, AxisVector& de, const AxisVector& f) const {
-  const auto n = e.size();
-  if (method_ == Integrator::kSemiImplicitEuler) {
-    AxisVector dde;
-    acceleration(e, de, f, dde);
-    de += dt_ * dde;
-    e += dt_ * de;
-    return;
-  }
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxAxes, 1> z(2 * n), next(2 * n);
-  z << e, de;
-  next.noalias() = phi_ * z;
-  next.noalias() += gamma_ * f;
-  e = next.head(n);
-  de = next.tail(n);
+  msd_step<Eigen::Dynamic>(coefficients(), e.data(), de.data(), f.data());
 }
 
 }  // namespace mvdc
 
 namespace mvdc {
-
-std::size_t MsdIntegrator::packed_size() const {
-  const auto n = static_cast<std::size_t>(axes());
-  return 3 * n * n + (method_ == Integrator::kExact ? 6 * n * n : 0);
-}
 
 void MsdIntegrator::pack(std::span<double> out) const {
   double* p = out.data();

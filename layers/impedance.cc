@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <Eigen/Cholesky>
 
+#include "framework/axis_kernels.h"
 #include "layers/damping.h"
 #include "layers/gain_inputs.h"
 
@@ -16,12 +17,6 @@ constexpr GainInput kInputs[] = {GainInput::kStiffness, GainInput::kDamping, Gai
 void put_matrix(const AxisMatrix& m, double* p) {
   for (Eigen::Index c = 0; c < m.cols(); ++c)
     for (Eigen::Index r = 0; r < m.rows(); ++r) *p++ = m(r, c);
-}
-
-void get_matrix(const double* p, int n, AxisMatrix& m) {
-  m.resize(n, n);
-  for (Eigen::Index c = 0; c < n; ++c)
-    for (Eigen::Index r = 0; r < n; ++r) m(r, c) = *p++;
 }
 
 constexpr double kPseudoInverseDamping = 1e-6;  // lambda, m (regularizes J J^T near singularities)
@@ -67,13 +62,29 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
                         JointVector& torque) const {
   const RobotState& robot = context.robot;
   const NodeMotion& ref = context.reference;
-  // task-space impedance toward the reference, with the gains in use (the state's)
-  AxisMatrix stiffness, damping;  // fixed-size storage: no allocation
-  get_matrix(state.data() + matrices_offset(), axes_, stiffness);
-  get_matrix(state.data() + matrices_offset() + axes_ * axes_, axes_, damping);
-  task_force.noalias() = -damping * (context.tool_velocity - ref.dx);
-  task_force.noalias() -= stiffness * (context.tool_position - ref.x);
+  // task-space impedance toward the reference, with the gains in use (the state's), size-specialised:
+  // F_r = sum_c (-D_rc) (x'_c - x_ref'_c), then F_r -= sum_c K_rc (x_c - x_ref_c)
+  const double* stiffness = state.data() + matrices_offset();
+  const double* damping = stiffness + axes_ * axes_;
+  kernels::with_axis_count(axes_, [&](auto axes) {
+    constexpr int N = decltype(axes)::value;
+    const int n = kernels::count<N>(axes_);
+    double velocity_error[kMaxAxes], position_error[kMaxAxes];
+    for (int r = 0; r < n; ++r) {
+      velocity_error[r] = context.tool_velocity[r] - ref.dx[r];
+      position_error[r] = context.tool_position[r] - ref.x[r];
+    }
+    double* f = task_force.data();
+    for (int r = 0; r < n; ++r) {
+      double s = -damping[r] * velocity_error[0];
+      for (int c = 1; c < n; ++c) s += -damping[r + c * n] * velocity_error[c];
+      f[r] = s;
+    }
+    for (int r = 0; r < n; ++r) f[r] -= kernels::row_dot<N>(stiffness, n, r, position_error);
+  });
   if (gains_.acceleration_feedforward) task_force.noalias() += robot.task_inertia * ref.ddx;
+  // Eigen's own product here: for the run-time sized J^T it sums contiguous columns of J in packets,
+  // an order the kernel would have to copy per size
   torque.noalias() = context.jacobian.transpose() * task_force;
 
   // the orientation is held when asked and the robot state carries it (checked at reset)

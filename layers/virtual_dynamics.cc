@@ -50,17 +50,19 @@ void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::
 
 void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& force, double, NodeMotion& self,
                               std::span<double> state) const {
-  Eigen::Map<Eigen::VectorXd> e_map(state.data(), axes_), de_map(state.data() + axes_, axes_);
-  AxisVector e = e_map, de = de_map, dde;
-  MsdIntegrator integrator = integrator_;  // fixed-size storage: no allocation
-  integrator.unpack(coefficients(state));
-  integrator.step(e, de, force);
-  integrator.acceleration(e, de, force, dde);
-  e_map = e;
-  de_map = de;
-  self.x = reference->x + e;
-  self.dx = reference->dx + de;
-  self.ddx = reference->ddx + dde;
+  // in place on the state pool, with the coefficients in use (the state's), size-specialised
+  const MsdCoefficients c = integrator_.packed(coefficients(state));
+  double* e = state.data();
+  double* de = e + axes_;
+  kernels::with_axis_count(axes_, [&](auto axes) {
+    constexpr int N = decltype(axes)::value;
+    double dde[kMaxAxes];
+    msd_step<N>(c, e, de, force.data());
+    msd_acceleration<N>(c, e, de, force.data(), dde);
+    kernels::add<N>(reference->x.data(), e, axes_, self.x.data());
+    kernels::add<N>(reference->dx.data(), de, axes_, self.dx.data());
+    kernels::add<N>(reference->ddx.data(), dde, axes_, self.ddx.data());
+  });
 }
 
 unsigned VirtualDynamics::limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const {

@@ -3,6 +3,9 @@ mvdc_add_test(framework_tests
   SOURCES config_node_test.cc expression_test.cc registry_test.cc reference_doc_test.cc graph_files_test.cc controller_test.cc
   LIBS mvdc_builtins)
 
+# The size-specialised kernels of the step against the Eigen expressions they replace, bit for bit.
+mvdc_add_test(framework_kernel_tests SOURCES axis_kernels_test.cc LIBS mvdc_builtins)
+
 # Task frames: reading, the rotation, the rotated-setup equivalence with a point-mass robot.
 mvdc_add_test(framework_task_frame_tests SOURCES task_frame_test.cc LIBS mvdc_builtins)
 
