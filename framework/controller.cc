@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "framework/axis_kernels.h"
 #include "framework/config_node.h"
 
 namespace mvdc {
@@ -71,22 +72,17 @@ bool Controller::check_robot(const RobotState& robot) const {
                                 !robot.orientation.coeffs().allFinite() || !robot.angular_velocity.allFinite())) {
     return false;
   }
-  // one inlined pass per buffer: |v| <= DBL_MAX is false for NaN and +-inf (Eigen's allFinite()
-  // on run-time sized J is an out-of-line (x - x == x - x).all())
-  auto finite = [](const double* v, Eigen::Index n) {
-    bool ok = true;
-    for (Eigen::Index i = 0; i < n; ++i) ok &= std::abs(v[i]) <= std::numeric_limits<double>::max();
-    return ok;
-  };
-  return finite(robot.q.data(), robot.q.size()) && finite(robot.dq.data(), robot.dq.size()) &&
-         finite(robot.x.data(), robot.x.size()) && finite(robot.dx.data(), robot.dx.size()) &&
-         finite(robot.J.data(), robot.J.size());
+  return kernels::all_finite(robot.q) && kernels::all_finite(robot.dq) && kernels::all_finite_axes(robot.x, robot.dx) &&
+         kernels::all_finite(robot.J);
 }
 
+// A node on the graph's axes reads `robot` itself (tool_position() and friends); the others get
+// copies of their rows.
 void Controller::gather_tool(const RobotState& robot) {
   const auto& nodes = graph_->nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
+    if (state_.on_graph_axes[i]) continue;
     // every node's limits read the tool position; only command nodes read its velocity and Jacobian
     const bool command = node.role == NodeRole::kCommand;
     for (int a = 0; a < node.axes(); ++a) {
@@ -147,7 +143,7 @@ void Controller::reset(const RobotState& robot) {
     const GraphNode& node = nodes[i];
     const NodeMotion* reference =
         node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
-    ResetContext context{task_robot, state_.tool_position[i], reference};
+    ResetContext context{task_robot, tool_position(i, task_robot), reference};
     node.impl->reset(context, state_.motion[i], slice(state_.pool, node.state_offset, node.state_size));
     state_.force_sum[i].setZero();
     for (const GraphForce& force : node.forces) {
@@ -170,6 +166,7 @@ void Controller::reset(const RobotState& robot) {
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
   for (GraphState::InputSlot& slot : state_.inputs) slot.pending = false;
+  state_.inputs_pending = false;
   update_observables();
 }
 
@@ -201,10 +198,13 @@ bool Controller::set_input(InputId id, std::span<const double> values, double ra
   slot.ramp_periods = std::max(1L, std::lround(ramp_periods));
   slot.ramp_done = 0;  // the ramp's start is read from the owner when it begins (apply_inputs)
   slot.pending = true;
+  state_.inputs_pending = true;
   return true;
 }
 
 void Controller::apply_inputs() {
+  if (!state_.inputs_pending) return;
+  state_.inputs_pending = false;
   const auto& inputs = graph_->inputs();
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     GraphState::InputSlot& slot = state_.inputs[i];
@@ -234,6 +234,7 @@ void Controller::apply_inputs() {
       }
       if (force) force->impl->write_input(input.index, value, owner_state);
       else node.impl->write_input(input.index, value, state_.motion[static_cast<std::size_t>(input.node)], owner_state);
+      if (slot.pending) state_.inputs_pending = true;  // a ramp goes on next period
     } catch (...) {
       // a plugin that throws: the input is dropped (no exception leaves the step)
       slot.pending = false;
@@ -250,14 +251,19 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
   std::size_t k = 0;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
-    for (int a = 0; a < node.axes(); ++a)
-      state_.sensed_force[i][a] = sensors.force[node.axis_index[static_cast<std::size_t>(a)]];
+    if (node.forces.empty()) continue;  // its force_sum stays 0 (reset)
+    if (!state_.on_graph_axes[i]) {
+      for (int a = 0; a < node.axes(); ++a)
+        state_.sensed_force[i][a] = sensors.force[node.axis_index[static_cast<std::size_t>(a)]];
+    }
     const NodeMotion* reference =
         node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
-    state_.force_sum[i].setZero();
+    double* sum = state_.force_sum[i].data();
+    const int n = node.axes();
+    bool first = true;
     for (const GraphForce& force : node.forces) {
       AxisVector& value = state_.force_value[k++];
-      ForceContext context{robot, sensors, state_.sensed_force[i], state_.motion[i], reference, dt};
+      ForceContext context{robot, sensors, sensed_force(i, sensors), state_.motion[i], reference, dt};
       try {
         force.impl->compute(context, slice(state_.pool, force.state_offset, force.state_size), value);
       } catch (...) {
@@ -265,11 +271,13 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
         state_.output.faults |= kFaultPluginError;
         value.setZero();
       }
-      if (!value.allFinite()) {
+      if (!kernels::all_finite_axes(value)) {
         state_.output.faults |= kFaultNonFiniteState;
         value.setZero();
       }
-      state_.force_sum[i] += value;
+      // the sum starts from +0 (0 + v, not v: a -0 force sums to +0)
+      for (int a = 0; a < n; ++a) sum[a] = (first ? 0.0 : sum[a]) + value[a];
+      first = false;
     }
   }
   // stage 2: nodes advance in evaluation order (a reference before the nodes that follow it)
@@ -285,10 +293,10 @@ void Controller::advance_virtual(const RobotState& robot, const SensorSignals& s
       state_.output.faults |= kFaultPluginError;
     }
     NodeMotion& m = state_.motion[i];
-    if (!m.x.allFinite() || !m.dx.allFinite() || !m.ddx.allFinite()) state_.output.faults |= kFaultNonFiniteState;
+    if (!kernels::all_finite_axes(m.x, m.dx, m.ddx)) state_.output.faults |= kFaultNonFiniteState;
     const SafetyLimits& safety = graph_->safety();
     if (node.role == NodeRole::kVirtual && safety.limits_virtual_objects()) {
-      LimitContext context{reference, state_.tool_position[i], safety.max_virtual_speed, safety.max_offset};
+      LimitContext context{reference, tool_position(i, robot), safety.max_virtual_speed, safety.max_offset};
       const unsigned acted = node.impl->limit(context, m, node_state);
       if (acted & kNodeLimitSpeed) state_.output.limits |= kLimitVirtualSpeed;
       if (acted & kNodeLimitOffset) state_.output.limits |= kLimitVirtualOffset;
@@ -312,7 +320,7 @@ void Controller::compute_command(const RobotState& robot, double dt, bool held) 
       state_.held_reference.ddx.setZero(reference->x.size());
       reference = &state_.held_reference;
     }
-    CommandContext context{robot, *reference, state_.tool_position[i], state_.tool_velocity[i], state_.jacobian[i], dt};
+    CommandContext context{robot, *reference, tool_position(i, robot), tool_velocity(i, robot), jacobian(i, robot), dt};
     const std::span<double> node_state = slice(state_.pool, node.state_offset, node.state_size);
     if (out.position_command()) {
       joint_command(node, context, node_state);
@@ -332,7 +340,7 @@ void Controller::compute_command(const RobotState& robot, double dt, bool held) 
     }
     out.torque += state_.node_torque;
   }
-  if (!out.torque.allFinite() || !out.task_force.allFinite()) {
+  if (!(kernels::all_finite(out.torque) && kernels::all_finite_axes(out.task_force))) {
     out.faults |= kFaultNonFiniteCommand;
     out.torque.setZero();
     out.task_force.setZero();
@@ -403,7 +411,7 @@ void Controller::update_observables() {
 
 bool Controller::check_force(const SensorSignals& sensors) {
   const SafetyLimits& safety = graph_->safety();
-  if (sensors.force.size() != graph_->axes() || !sensors.force.allFinite()) return false;
+  if (sensors.force.size() != graph_->axes() || !kernels::all_finite_axes(sensors.force)) return false;
   if (safety.max_force > 0.0 && sensors.force.cwiseAbs().maxCoeff() > safety.max_force) return false;
   if (safety.max_force_age > 0) {
     if (sensors.force_sample != state_.last_force_sample || state_.steps == 0) {

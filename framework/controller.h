@@ -83,6 +83,20 @@ class Controller {
  private:
   bool check_robot(const RobotState& robot) const;
   void gather_tool(const RobotState& robot);
+  // node `i`'s view of the tool and the force, node axes: `robot`'s / `sensors`' own for a node on
+  // the graph's axes, the rows gather_tool / advance_virtual copied for the others
+  const AxisVector& tool_position(std::size_t i, const RobotState& robot) const {
+    return state_.on_graph_axes[i] ? robot.x : state_.tool_position[i];
+  }
+  const AxisVector& tool_velocity(std::size_t i, const RobotState& robot) const {
+    return state_.on_graph_axes[i] ? robot.dx : state_.tool_velocity[i];
+  }
+  const TaskJacobian& jacobian(std::size_t i, const RobotState& robot) const {
+    return state_.on_graph_axes[i] ? robot.J : state_.jacobian[i];
+  }
+  const AxisVector& sensed_force(std::size_t i, const SensorSignals& sensors) const {
+    return state_.on_graph_axes[i] ? sensors.force : state_.sensed_force[i];
+  }
   const RobotState& in_task_frame(const RobotState& robot);
   void command_to_world();
   void advance_virtual(const RobotState& robot, const SensorSignals& sensors, double dt);

@@ -15,7 +15,11 @@ GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count
   jacobian.resize(n);
   std::size_t forces = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const int axes = graph.nodes()[i].axes();
+    const GraphNode& node = graph.nodes()[i];
+    const int axes = node.axes();
+    bool in_order = axes == graph.axes();
+    for (int a = 0; a < axes && in_order; ++a) in_order = node.axis_index[static_cast<std::size_t>(a)] == a;
+    on_graph_axes.push_back(in_order ? 1 : 0);
     motion[i].resize(axes);
     force_sum[i].setZero(axes);
     sensed_force[i].setZero(axes);

@@ -21,6 +21,9 @@ struct GraphState {
   std::vector<double> observables;      ///< Graph::observable_names() values after the last step
 
   // scratch, sized once
+  /// per node: its axes are the graph's, in order (the usual case); such a node reads the robot
+  /// state and the force as they are, and the four per-node copies below stay unused
+  std::vector<char> on_graph_axes;
   std::vector<AxisVector> sensed_force;   ///< per node: sensors.force on the node's axes
   std::vector<AxisVector> tool_position;  ///< per node: tool position on its axes
   std::vector<AxisVector> tool_velocity;
@@ -52,6 +55,7 @@ struct GraphState {
     bool pending = false;
   };
   std::vector<InputSlot> inputs;
+  bool inputs_pending = false;  ///< some slot is pending (the step skips the slots otherwise)
   std::vector<double> input_values;
   std::vector<double> input_scratch;  ///< one value of the largest input
 
