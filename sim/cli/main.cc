@@ -9,8 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -24,6 +30,7 @@
 #include "sim/analysis/commands.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/ordered_jobs.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/replay.h"
@@ -157,7 +164,7 @@ class ForceColumn : public mvdc::sim::TraceSink {
 };
 
 int run(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-        std::string out_dir, bool no_plot, bool werror) {
+        std::string out_dir, bool no_plot, bool werror, int jobs) {
   if (out_dir.empty()) out_dir = default_out_dir(scenario);
   std::vector<mvdc::Diagnostic> warnings;
   mvdc::sim::ScenarioOptions options{sets, cases};
@@ -174,47 +181,72 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   const auto& metrics_spec = loaded.front().metrics;
   const std::string force_axis =
       metrics_spec.axis >= 0 ? loaded.front().graph->axis_names()[static_cast<std::size_t>(metrics_spec.axis)] : "z";
-  // each case's plot is drawn while the next case runs (gnuplot is its own process), two at a time
-  mvdc::sim::PlotQueue plots(2);
+  // the cases run on `jobs` threads, each with its own world and controller, and each case's plot
+  // is drawn while other cases run (gnuplot is its own process), `jobs` at a time; the table and
+  // the files are the same for any `jobs`: a case's line is printed once every earlier case's is
+  mvdc::sim::PlotQueue plots(jobs);
   std::size_t width = 16;  // the case column fits the longest name
   for (const auto& c : loaded) width = std::max(width, c.name.size());
   fmt::print("{:<{}} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "case", width, "peak [N]", "settle [s]", "ss err [N]",
              "ripple [N]", "late p-p");
-  std::vector<std::string> failures;
-  for (const auto& c : loaded) {
-    mvdc::sim::RunOptions ro;
-    ro.case_dir = (fs::path(out_dir) / c.name).string();
-    ro.progress = true;
-    ro.write_plot = !no_plot;
-    ro.cancel = &g_cancel;
-    ro.plots = &plots;
-    ForceColumn force(fmt::format("f_ext.{}", force_axis), c.outputs.trace_every);
-    if (comparison) ro.trace_sink = &force;
+  std::fflush(stdout);
+  struct Outcome {
+    std::unique_ptr<ForceColumn> force;
     mvdc::sim::RunResult result;
-    try {
-      result = mvdc::sim::run_case(c, ro);
-    } catch (const std::exception& e) {
-      // this case failed while running; the other cases still run and keep their outputs
-      failures.push_back(fmt::format("case {}: {}", c.name, e.what()));
-      std::cerr << "mvdc: error: " << failures.back() << '\n';
-      continue;
-    }
-    if (!result.completed) {
-      std::cerr << "mvdc: interrupted; finished cases are kept in " << out_dir << '\n';
-      return kExitInterrupted;
-    }
-    if (!result.plot_note.empty() && !no_plot) std::cerr << "  " << c.name << ": " << result.plot_note << '\n';
-    fmt::print("{:<{}} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, width,
-               metric(result.metrics, "peak_force"), metric(result.metrics, "settling_time"),
-               metric(result.metrics, "steady_state_error"), metric(result.metrics, "ripple"),
-               metric(result.metrics, "late_ripple"));
-    std::fflush(stdout);
-    traces.push_back({c.name, force.take()});
-    mvdc::sim::SweepRun row;
-    row.index = static_cast<long>(rows.size());
-    row.case_name = c.name;
-    row.result = std::move(result);
-    rows.push_back(std::move(row));
+    std::string error;  // the case failed while running
+  };
+  std::vector<Outcome> outcomes(loaded.size());
+  std::vector<std::string> failures;
+  bool interrupted = false;
+  mvdc::sim::run_ordered(
+      loaded.size(), jobs,
+      [&](std::size_t i) {
+        const auto& c = loaded[i];
+        Outcome& o = outcomes[i];
+        mvdc::sim::RunOptions ro;
+        ro.case_dir = (fs::path(out_dir) / c.name).string();
+        ro.progress = jobs == 1;  // one progress line at a time
+        ro.write_plot = !no_plot;
+        ro.cancel = &g_cancel;
+        ro.plots = &plots;
+        o.force = std::make_unique<ForceColumn>(fmt::format("f_ext.{}", force_axis), c.outputs.trace_every);
+        if (comparison) ro.trace_sink = o.force.get();
+        try {
+          o.result = mvdc::sim::run_case(c, ro);
+        } catch (const std::exception& e) {
+          o.error = e.what();  // the other cases still run and keep their outputs
+        }
+      },
+      [&](std::size_t i) {
+        const auto& c = loaded[i];
+        Outcome& o = outcomes[i];
+        if (!o.error.empty()) {
+          failures.push_back(fmt::format("case {}: {}", c.name, o.error));
+          std::cerr << "mvdc: error: " << failures.back() << '\n';
+          return;
+        }
+        if (!o.result.completed) {
+          interrupted = true;
+          return;
+        }
+        if (interrupted) return;
+        if (!o.result.plot_note.empty() && !no_plot) std::cerr << "  " << c.name << ": " << o.result.plot_note << '\n';
+        fmt::print("{:<{}} {:>10.3f} {:>10.3f} {:>10.4f} {:>10.3f} {:>10.4f}\n", c.name, width,
+                   metric(o.result.metrics, "peak_force"), metric(o.result.metrics, "settling_time"),
+                   metric(o.result.metrics, "steady_state_error"), metric(o.result.metrics, "ripple"),
+                   metric(o.result.metrics, "late_ripple"));
+        std::fflush(stdout);
+        traces.push_back({c.name, o.force->take()});
+        mvdc::sim::SweepRun row;
+        row.index = static_cast<long>(rows.size());
+        row.case_name = c.name;
+        row.result = std::move(o.result);
+        rows.push_back(std::move(row));
+      },
+      &g_cancel);
+  if (interrupted || rows.size() + failures.size() < loaded.size()) {  // a case never started
+    std::cerr << "mvdc: interrupted; finished cases are kept in " << out_dir << '\n';
+    return kExitInterrupted;
   }
   if (!failures.empty()) {
     // the finished cases' table under a name that cannot pass for the whole run's
@@ -370,6 +402,13 @@ int replay(const std::string& log_file, const std::string& graph_file, const std
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // Every case builds and frees a Bullet world and a few MB of buffers: keep freed memory in the
+  // process for the next case (and the other worker threads) rather than unmapping it and faulting
+  // it in again (about 10 % of a short `mvdc run`, docs/performance.md).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
   CLI::App app{"mvdc: force control with multiple virtual dynamics"};
   app.require_subcommand(1);
   app.set_version_flag("--version", fmt::format("mvdc {} (plugin ABI {})", MVDC_VERSION, mvdc::kPluginAbiVersion),
@@ -399,6 +438,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets, cases, params;
   bool no_plot = false, traces = false;
   int jobs = 1;
+  int run_jobs = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 256U));  // the machine's cores
   auto* run_cmd = app.add_subcommand("run", "simulate a scenario: DIR/<case>/trace.csv, summary.json, trace.png");
   run_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
   run_cmd->add_option("--set", sets, "override PATH=VALUE before validation (repeatable)");
@@ -406,6 +446,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>)");
   run_cmd->add_flag("--no-plot", no_plot, "skip the PNG plots");
   run_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2, nothing run)");
+  run_cmd->add_option("--jobs,-j", run_jobs, "cases (and plots) at a time; the outputs are the same for any value")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
 
   auto* sweep_cmd = app.add_subcommand("sweep", "run a parameter grid in parallel: DIR/summary.csv, one row per run");
   sweep_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
@@ -504,7 +547,7 @@ int main(int argc, char** argv) {
                                                  {mvdc::sim::scenario_keys::reference_part()});
       return 0;
     }
-    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror);
+    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror, run_jobs);
     if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, monte_carlo, werror);
     if (*merge_cmd) return mvdc::analysis::merge_command(merge_dirs, out_dir);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);

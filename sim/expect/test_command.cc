@@ -1,8 +1,6 @@
 #include "sim/expect/test_command.h"
 
 #include <algorithm>
-#include <mutex>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -10,6 +8,7 @@
 #include "sim/expect/case_check.h"
 #include "sim/expect/junit_report.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/ordered_jobs.h"
 #include "sim/runner/scenario.h"
 
 namespace mvdc::expect {
@@ -76,38 +75,19 @@ int run_test_command(const TestCommand& command, const std::atomic<bool>* cancel
 
   // run on a pool; print each case's lines in order as soon as every earlier case has finished
   std::vector<CaseResult> results(jobs.size());
-  std::vector<bool> done(jobs.size(), false);
-  std::size_t next_job = 0, next_print = 0;
   int passed = 0, failed = 0;
-  std::mutex mutex;
-  auto worker = [&] {
-    while (true) {
-      std::size_t k;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (next_job >= jobs.size() || (cancel && cancel->load())) return;
-        k = next_job++;
-      }
-      CaseResult r = check_case(*jobs[k], cancel);
-      std::lock_guard<std::mutex> lock(mutex);
-      results[k] = std::move(r);
-      done[k] = true;
-      while (next_print < jobs.size() && done[next_print]) {
-        const CaseResult& c = results[next_print++];
-        if (c.cancelled) continue;
+  sim::run_ordered(
+      jobs.size(), command.jobs, [&](std::size_t k) { results[k] = check_case(*jobs[k], cancel); },
+      [&](std::size_t k) {
+        const CaseResult& c = results[k];
+        if (c.cancelled) return;
         for (const auto& e : c.expectations) {
           std::fputs(result_line(c, e).c_str(), out);
           ++(e.pass ? passed : failed);
         }
         std::fflush(out);
-      }
-    }
-  };
-  const int threads = std::max(1, std::min<int>(command.jobs, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+      },
+      cancel);
 
   if (cancel && cancel->load()) {
     std::fprintf(out, "interrupted: %d passed, %d failed before the interrupt\n", passed, failed);

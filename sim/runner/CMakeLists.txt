@@ -4,6 +4,7 @@ add_library(mvdc_runner STATIC
   expectations.cc
   distribution.cc
   merge.cc
+  ordered_jobs.cc
   metrics.cc
   pass_rate.cc
   plot.cc

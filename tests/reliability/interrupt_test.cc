@@ -61,7 +61,7 @@ TEST(Interrupt, RunKeepsFinishedCasesWhole) {
   const fs::path out = dir.path / "out";
   // the signal arrives once zeta_1 has finished (its summary exists): zeta_2 is cut short
   const int status = interrupt_when({"run", "graphs/paper/damping_sweep.yaml", "--case", "zeta_1", "--case", "zeta_2",
-                                     "--set", "duration=12", "--no-plot", "--out", out.string()},
+                                     "--set", "duration=12", "--no-plot", "--jobs", "1", "--out", out.string()},
                                     out / "zeta_1" / "summary.json");
   EXPECT_EQ(status, 130);
   EXPECT_TRUE(fs::exists(out / "zeta_1" / "trace.csv"));

@@ -239,6 +239,36 @@ TEST(Cli, AFailedCaseKeepsTheFinishedCases) {
   EXPECT_NE(partial.find("\n1,zeta_3,"), std::string::npos) << partial;
 }
 
+// `mvdc run --jobs N`: the cases run concurrently, and nothing a user reads depends on N
+TEST(Cli, RunGivesTheSameOutputsForAnyJobCount) {
+  mvdc::test::TempDir dir;
+  const std::string common = "run graphs/paper/damping_sweep.yaml --set duration=0.4 --no-plot --out ";
+  const Result serial = run_stdout(common + (dir / "j1") + " --jobs 1");
+  const Result parallel = run_stdout(common + (dir / "j3") + " -j 3");
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  ASSERT_EQ(parallel.status, 0) << parallel.output;
+  const auto table = [](const std::string& out) { return out.substr(0, out.find("outputs in ")); };
+  EXPECT_EQ(table(parallel.output), table(serial.output));
+  EXPECT_NE(table(serial.output).find("\nzeta_1 "), std::string::npos) << serial.output;
+  EXPECT_LT(serial.output.find("\nzeta_1 "), serial.output.find("\nzeta_4 ")) << serial.output;
+  for (const char* f : {"summary.csv", "zeta_1/trace.csv", "zeta_2/trace.csv", "zeta_3/trace.csv", "zeta_4/trace.csv",
+                        "zeta_1/summary.json", "zeta_4/summary.json", "effective.yaml"}) {
+    SCOPED_TRACE(f);
+    const std::string a = test::read_text(dir / (std::string("j1/") + f));
+    const std::string b = test::read_text(dir / (std::string("j3/") + f));
+    EXPECT_FALSE(a.empty());
+    EXPECT_TRUE(a == b);
+  }
+}
+
+TEST(Cli, RunJobsMustBeAtLeastOne) {
+  mvdc::test::TempDir dir;
+  const Result r = run("run graphs/paper/paper_scenario.yaml --jobs 0 --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--jobs: Value 0 not in range 1 to 256"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Cli, RunTableAlignsLongCaseNames) {
   mvdc::test::TempDir dir;
   {
