@@ -57,9 +57,14 @@ whole_runs() {
   scratch=$(mktemp -d)
   local scenario=$root/graphs/paper/damping_sweep.yaml paper=$root/graphs/paper/paper_scenario.yaml
   local sweep_param=controller.nodes.admittance.damping_ratio=2,2.5,3,3.5,4,4.5,5,5.5
-  local names=("run damping_sweep (plots)" "run damping_sweep --no-plot" "sweep 8 runs --jobs 1" "sweep 8 runs --jobs 2")
+  local names=("run damping_sweep (plots)" "run damping_sweep --no-plot" "run damping_sweep --no-plot --jobs 1"
+               "sweep 8 runs --jobs 1" "sweep 8 runs --jobs 2")
   local commands=("run $scenario --out $scratch/o" "run $scenario --no-plot --out $scratch/o"
+                  "run $scenario --no-plot --jobs 1 --out $scratch/o"
                   "sweep $paper --param $sweep_param --jobs 1 --out $scratch/o" "sweep $paper --param $sweep_param --jobs 2 --out $scratch/o")
+  # a `mvdc run` without --jobs (older builds) runs its cases one after another: no before figure
+  local before_run_jobs=0
+  [[ -n $before_bin ]] && "$before_bin" run --help 2>/dev/null | grep -q -- '--jobs' && before_run_jobs=1
   time_one() {  # time_one MVDC ARGS...: wall seconds of one whole process
     local start end
     rm -rf "$scratch/o"
@@ -83,13 +88,18 @@ whole_runs() {
       local a=() b=()
       read -r -a args <<<"${commands[$i]}"
       time_one "$after_bin" "${args[@]}" >/dev/null  # warm-up
+      local with_before=0
+      [[ -n $before_bin ]] && { [[ ${args[0]} != run || " ${args[*]} " != *" --jobs "* ]] || ((before_run_jobs)); } &&
+        with_before=1
       for ((r = 0; r < reps; ++r)); do
-        [[ -n $before_bin ]] && b+=("$(time_one "$before_bin" "${args[@]}")")
+        ((with_before)) && b+=("$(time_one "$before_bin" "${args[@]}")")
         a+=("$(time_one "$after_bin" "${args[@]}")")
       done
       local ma mb
       ma=$(printf '%s\n' "${a[@]}" | median)
-      if [[ -n $before_bin ]]; then
+      if [[ -n $before_bin ]] && ! ((with_before)); then
+        printf '| %s | – | %.3f | – |\n' "${names[$i]}" "$ma"
+      elif [[ -n $before_bin ]]; then
         mb=$(printf '%s\n' "${b[@]}" | median)
         printf '| %s | %.3f | %.3f | %.2f |\n' "${names[$i]}" "$mb" "$ma" "$(echo "$ma / $mb" | bc -l)"
       else

@@ -14,6 +14,10 @@ using namespace mvdc;
 using namespace mvdc::bench;
 
 constexpr int kSamples = 1024;  // a cycle of distinct inputs (power of two)
+// the "hot" variants cycle through the first 16 only: the inputs stay in the L1 cache, as a robot
+// driver's one RobotState does, so what is left is the step's own work (a Sample is ~2 KB: the
+// fixed-capacity RobotState; the twin's compact inputs touch fewer cache lines of the 1024)
+constexpr std::size_t kHotSamples = 16;
 constexpr double kDt = 0.001;
 
 template <int N, int J>
@@ -35,7 +39,7 @@ bool verify(benchmark::State& state, const std::shared_ptr<const Graph>& graph, 
 }
 
 template <int N, int J, class Hand>
-void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, HandParams<N> params) {
+void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, HandParams<N> params, std::size_t cycle) {
   if (!verify<N, J, Hand>(state, graph, params)) return;
   const auto& in = samples<N, J>();
   Controller controller(graph, J);
@@ -44,7 +48,7 @@ void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, Han
   const std::uint64_t before = mvdc::test::operator_new_calls();
   for (auto _ : state) {
     const Sample<N, J>& s = in[k];
-    k = (k + 1) & (kSamples - 1);
+    k = (k + 1) & (cycle - 1);
     const ControlOutput& out = controller.step(s.robot, s.sensors, kDt);
     benchmark::DoNotOptimize(&out);
     benchmark::ClobberMemory();
@@ -54,14 +58,14 @@ void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, Han
 }
 
 template <int N, int J, class Hand>
-void hand_step(benchmark::State& state, HandParams<N> params) {
+void hand_step(benchmark::State& state, HandParams<N> params, std::size_t cycle) {
   const auto& in = samples<N, J>();
   Hand hand(params);
   hand.reset(in.front().hand);
   std::size_t k = 0;
   for (auto _ : state) {
     const Sample<N, J>& s = in[k];
-    k = (k + 1) & (kSamples - 1);
+    k = (k + 1) & (cycle - 1);
     const auto& out = hand.step(s.hand, kDt);
     benchmark::DoNotOptimize(&out);
     benchmark::ClobberMemory();
@@ -152,13 +156,20 @@ void piece_impedance(benchmark::State& state) {
 }
 
 void register_all() {
-  benchmark::RegisterBenchmark("graph2d/framework", graph_step<2, 2, Hand2d>, graph_2d(), hand_params_2d());
-  benchmark::RegisterBenchmark("graph2d/hand_written", hand_step<2, 2, Hand2d>, hand_params_2d());
-  benchmark::RegisterBenchmark("graph3d/framework", graph_step<3, 7, Hand3d>, graph_3d(), hand_params_3d());
-  benchmark::RegisterBenchmark("graph3d/hand_written", hand_step<3, 7, Hand3d>, hand_params_3d());
+  const std::size_t all = kSamples;
+  benchmark::RegisterBenchmark("graph2d/framework", graph_step<2, 2, Hand2d>, graph_2d(), hand_params_2d(), all);
+  benchmark::RegisterBenchmark("graph2d/hand_written", hand_step<2, 2, Hand2d>, hand_params_2d(), all);
+  benchmark::RegisterBenchmark("graph3d/framework", graph_step<3, 7, Hand3d>, graph_3d(), hand_params_3d(), all);
+  benchmark::RegisterBenchmark("graph3d/hand_written", hand_step<3, 7, Hand3d>, hand_params_3d(), all);
   benchmark::RegisterBenchmark("graph3d_full/framework", graph_step<3, 7, Hand3dFull>, graph_3d_full(),
-                               hand_params_3d_full());
-  benchmark::RegisterBenchmark("graph3d_full/hand_written", hand_step<3, 7, Hand3dFull>, hand_params_3d_full());
+                               hand_params_3d_full(), all);
+  benchmark::RegisterBenchmark("graph3d_full/hand_written", hand_step<3, 7, Hand3dFull>, hand_params_3d_full(), all);
+  benchmark::RegisterBenchmark("graph2d_hot/framework", graph_step<2, 2, Hand2d>, graph_2d(), hand_params_2d(),
+                               kHotSamples);
+  benchmark::RegisterBenchmark("graph2d_hot/hand_written", hand_step<2, 2, Hand2d>, hand_params_2d(), kHotSamples);
+  benchmark::RegisterBenchmark("graph3d_hot/framework", graph_step<3, 7, Hand3d>, graph_3d(), hand_params_3d(),
+                               kHotSamples);
+  benchmark::RegisterBenchmark("graph3d_hot/hand_written", hand_step<3, 7, Hand3d>, hand_params_3d(), kHotSamples);
   benchmark::RegisterBenchmark("piece2d/virtual_dynamics_advance", piece_virtual_dynamics);
   benchmark::RegisterBenchmark("piece2d/force_error_integral", piece_force_error_integral);
   benchmark::RegisterBenchmark("piece2d/delayed_external_force", piece_delayed_external_force);
@@ -177,7 +188,9 @@ void print_table(const TableReporter& r) {
   };
   for (const Row& row : {Row{"graph2d", "2-D, 3 layers (graphs/mvdfc.yaml), 2 joints", true},
                          Row{"graph3d", "3-D, 4 layers + proximity, 7 joints", false},
-                         Row{"graph3d_full", "3-D, 4 layers, full matrices, dead time + filter (extra)", false}}) {
+                         Row{"graph3d_full", "3-D, 4 layers, full matrices, dead time + filter (extra)", false},
+                         Row{"graph2d_hot", "2-D, inputs in L1 (16 samples cycled)", true},
+                         Row{"graph3d_hot", "3-D + proximity, inputs in L1 (16 samples cycled)", false}}) {
     const auto* f = r.find(std::string(row.key) + "/framework");
     const auto* h = r.find(std::string(row.key) + "/hand_written");
     if (!f || !h) {

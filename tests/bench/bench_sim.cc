@@ -370,18 +370,15 @@ void print_table(const TableReporter& r) {
     const double runs1 = one->counters.at("runs") / (one->real_ns * 1e-9);
     const double runs2 = two->counters.at("runs") / (two->real_ns * 1e-9);
     std::printf(
-        "\n## mvdc sweep (paper scenario, 8 runs, summary.csv; wall time)\n\n| threads | runs/s |\n|---:|---:|\n| 1 | %.1f |\n| 2 | %.1f |\n",
+        "\n## run_sweep in one process (paper scenario, 8 runs, summary.csv; wall time, no process start)\n\n"
+        "| threads | runs/s |\n|---:|---:|\n| 1 | %.1f |\n| 2 | %.1f |\n",
         runs1, runs2);
     std::printf("\nsweep speed-up 1 -> 2 threads: %.2fx measured (target >= 1.8x: %s)\n", runs2 / runs1,
                 verdict(runs2 / runs1 >= 1.8));
-    // load-independent bound: Amdahl with the measured serial part (loading) and the CPU time of the runs
+    // where the CPU time goes; loading and validating the runs is on the worker threads too
     if (const auto* prep = r.find("sweep/prepare")) {
-      const double serial = prep->cpu_ns * 1e-9;
-      const double total = one->counters.at("process_cpu_s");
-      const double parallel = std::max(0.0, total - serial);
-      std::printf(
-          "on an idle machine (Amdahl from CPU times: serial loading %.1f ms of %.1f ms per sweep): at most %.2fx on 2 threads\n",
-          serial * 1e3, total * 1e3, total / (serial + parallel / 2.0));
+      std::printf("CPU per sweep: %.1f ms, of which loading and validating the 8 runs %.1f ms (on the workers)\n",
+                  one->counters.at("process_cpu_s") * 1e3, prep->cpu_ns * 1e-6);
     }
   }
   for (const std::string& e : r.errors()) std::printf("\nERROR: %s\n", e.c_str());
