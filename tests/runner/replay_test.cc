@@ -187,46 +187,38 @@ TEST(Replay, RobotStateColumns) {
   EXPECT_EQ(planar.size(), plain.size() + 9);
 }
 
-TEST(Replay, ATraceWithoutTheRobotStateSaysHowToGetIt) {
-  test::TempDir dir;
-  const ScenarioCase c =
-      load_scenario(test::source_path("graphs/paper/paper_scenario.yaml"), with_sets({"duration=0.01"})).front();
+// The paper scenario run with `sets` into DIR/run, and what reading its trace.csv as a replay log
+// says (the LogError's message; "no error" when it reads).
+std::string replay_error_of_paper_run(const test::TempDir& dir, const std::vector<std::string>& sets) {
+  const ScenarioCase c = load_scenario(test::source_path("graphs/paper/paper_scenario.yaml"), with_sets(sets)).front();
   RunOptions run;
   run.case_dir = dir / "run";
   run.write_plot = false;
   run_case(c, run);
   try {
     ReplayLog::read(dir / "run/trace.csv", *c.graph);
-    ADD_FAILURE() << "no error";
   } catch (const LogError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (dir / "run/trace.csv") +
-                  ":1: error: no robot state columns (q.<j>, dq.<j>, J.<axis>.<j>): a trace.csv has them when its "
-                  "scenario runs with `outputs.robot_state: true` (mvdc run --set outputs.robot_state=true); replay "
-                  "needs t, q.<j>, dq.<j>, ee.<axis>, ee_velocity.<axis>, J.<axis>.<j> and f_sensed.<axis> or the raw "
-                  "wrench.fx .. wrench.tz (axes x, z) (docs/replay.md)");
+    return e.what();
   }
+  return "no error";
+}
+
+TEST(Replay, ATraceWithoutTheRobotStateSaysHowToGetIt) {
+  test::TempDir dir;
+  EXPECT_EQ(replay_error_of_paper_run(dir, {"duration=0.01"}),
+            (dir / "run/trace.csv") +
+                ":1: error: no robot state columns (q.<j>, dq.<j>, J.<axis>.<j>): a trace.csv has them when its "
+                "scenario runs with `outputs.robot_state: true` (mvdc run --set outputs.robot_state=true); replay "
+                "needs t, q.<j>, dq.<j>, ee.<axis>, ee_velocity.<axis>, J.<axis>.<j> and f_sensed.<axis> or the raw "
+                "wrench.fx .. wrench.tz (axes x, z) (docs/replay.md)");
 }
 
 TEST(Replay, TraceEveryNIsNotAtThePeriod) {
   test::TempDir dir;
-  const ScenarioCase c =
-      load_scenario(test::source_path("graphs/paper/paper_scenario.yaml"),
-                    with_sets({"duration=0.01", "outputs.trace_every=2", "outputs.robot_state=true"}))
-          .front();
-  RunOptions run;
-  run.case_dir = dir / "run";
-  run.write_plot = false;
-  run_case(c, run);
-  try {
-    ReplayLog::read(dir / "run/trace.csv", *c.graph);
-    ADD_FAILURE() << "no error";
-  } catch (const LogError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (dir / "run/trace.csv") +
-                  ":3: error: t = 0.002 s, expected 0.001 s: the rows must be one control period (0.001 s, the "
-                  "graph's) apart");
-  }
+  EXPECT_EQ(replay_error_of_paper_run(dir, {"duration=0.01", "outputs.trace_every=2", "outputs.robot_state=true"}),
+            (dir / "run/trace.csv") +
+                ":3: error: t = 0.002 s, expected 0.001 s: the rows must be one control period (0.001 s, the "
+                "graph's) apart");
 }
 
 }  // namespace
