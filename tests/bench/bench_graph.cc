@@ -14,9 +14,10 @@ using namespace mvdc;
 using namespace mvdc::bench;
 
 constexpr int kSamples = 1024;  // a cycle of distinct inputs (power of two)
-// the "hot" variants cycle through the first 16 only: the inputs stay in the L1 cache, as a robot
-// driver's one RobotState does, so what is left is the step's own work (a Sample is ~2 KB: the
-// fixed-capacity RobotState; the twin's compact inputs touch fewer cache lines of the 1024)
+// the "hot" variants visit 16 of them only, every 64th (the whole oscillation, coarsely): the inputs
+// stay in the L1 cache, as a robot driver's one RobotState does, so what is left is the step's own
+// work (a Sample is ~2 KB, mostly the fixed-capacity RobotState; the twin's compact inputs touch
+// fewer cache lines of the 1024)
 constexpr std::size_t kHotSamples = 16;
 constexpr double kDt = 0.001;
 
@@ -48,7 +49,7 @@ void graph_step(benchmark::State& state, std::shared_ptr<const Graph> graph, Han
   const std::uint64_t before = mvdc::test::operator_new_calls();
   for (auto _ : state) {
     const Sample<N, J>& s = in[k];
-    k = (k + 1) & (cycle - 1);
+    k = (k + kSamples / cycle) & (kSamples - 1);
     const ControlOutput& out = controller.step(s.robot, s.sensors, kDt);
     benchmark::DoNotOptimize(&out);
     benchmark::ClobberMemory();
@@ -65,7 +66,7 @@ void hand_step(benchmark::State& state, HandParams<N> params, std::size_t cycle)
   std::size_t k = 0;
   for (auto _ : state) {
     const Sample<N, J>& s = in[k];
-    k = (k + 1) & (cycle - 1);
+    k = (k + kSamples / cycle) & (kSamples - 1);
     const auto& out = hand.step(s.hand, kDt);
     benchmark::DoNotOptimize(&out);
     benchmark::ClobberMemory();
