@@ -190,8 +190,8 @@ void print_table(const TableReporter& r) {
   for (const Row& row : {Row{"graph2d", "2-D, 3 layers (graphs/mvdfc.yaml), 2 joints", true},
                          Row{"graph3d", "3-D, 4 layers + proximity, 7 joints", false},
                          Row{"graph3d_full", "3-D, 4 layers, full matrices, dead time + filter (extra)", false},
-                         Row{"graph2d_hot", "2-D, inputs in L1 (16 samples cycled)", true},
-                         Row{"graph3d_hot", "3-D + proximity, inputs in L1 (16 samples cycled)", false}}) {
+                         Row{"graph2d_hot", "2-D, inputs in L1 (16 samples, every 64th)", true},
+                         Row{"graph3d_hot", "3-D + proximity, inputs in L1 (16 samples, every 64th)", false}}) {
     const auto* f = r.find(std::string(row.key) + "/framework");
     const auto* h = r.find(std::string(row.key) + "/hand_written");
     if (!f || !h) {
