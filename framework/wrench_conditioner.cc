@@ -57,7 +57,8 @@ SensorConditioning read_sensor_conditioning(const ConfigNode& node, const std::v
     const AxisVector& b = values.vector("bias");
     for (int i = 0; i < 6; ++i) spec.bias[i] = b[i];
   }
-  if (values.given("gravity")) spec.gravity = vector3(values.vector("gravity"));
+  // given and read (a value with an error has none; not given, the default is a text)
+  if (values.given("gravity") && values.has("gravity")) spec.gravity = vector3(values.vector("gravity"));
   if (values.has("tool_point")) spec.tool_point = vector3(values.vector("tool_point"));
   if (auto frame = reader.take("frame")) {
     if (const std::optional<Rotation> r = read_rotation(*frame, sensor_frame_keys(), diagnostics)) {

@@ -78,6 +78,15 @@ TEST_F(FuzzRegressions, HarnessSmoke) {
 #endif
 }
 
+// Finding 4 (fuzz_graph): `sensor: {gravity: [0.50, .inf]}`, a gravity list of 2: the error was
+// reported, but read_sensor_conditioning (framework/wrench_conditioner.cc) still read 3 values of
+// the empty vector (an Eigen assertion in the sanitizer build). Now the value is read only when it
+// has one: the ConfigError alone (its exact message: tests/bad_yaml/sensor_gravity_size.expected).
+TEST_F(FuzzRegressions, SensorGravityOfTheWrongSizeIsAConfigError) {
+  const Result r = check_graph(read(fs::path(MVDC_FUZZ_REGRESSIONS) / "graph/sensor_gravity_short_list.yaml"));
+  EXPECT_EQ(r.outcome, Outcome::kRejected) << r.what;
+}
+
 #ifdef MVDC_FUZZ_WITH_SIM
 
 fs::path regression(const std::string& name) { return fs::path(MVDC_FUZZ_REGRESSIONS) / name; }

@@ -1,0 +1,3 @@
+axes: [x, y, z]
+sensor:
+  gravity: [0.50, .inf]
