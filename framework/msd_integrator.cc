@@ -66,21 +66,6 @@ void MsdIntegrator::pack(std::span<double> out) const {
   }
 }
 
-void MsdIntegrator::unpack(std::span<const double> in) {
-  const double* p = in.data();
-  auto get = [&p](auto& m) {
-    for (Eigen::Index c = 0; c < m.cols(); ++c)
-      for (Eigen::Index r = 0; r < m.rows(); ++r) m(r, c) = *p++;
-  };
-  get(mass_inverse_);
-  get(damping_);
-  get(stiffness_);
-  if (method_ == Integrator::kExact) {
-    get(phi_);
-    get(gamma_);
-  }
-}
-
 void MsdIntegrator::set_diagonal(const AxisVector& mass, const AxisVector& damping, const AxisVector& stiffness) {
   const int n = axes();
   mass_inverse_.setZero();

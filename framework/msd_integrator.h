@@ -9,8 +9,9 @@
 //   force at any step size, with no stability limit.
 //
 // Run-time gains (bumpless retuning, docs/tasks.md): a node keeps its integrator's coefficients in
-// its state (pack / unpack, plain doubles) and replaces them with set_diagonal, which needs no
-// allocation; for kExact it recomputes Phi and Gamma per axis (diagonal gains decouple the axes).
+// its state (pack, plain doubles; packed() reads them in place) and replaces them with
+// set_diagonal, which needs no allocation; for kExact it recomputes Phi and Gamma per axis
+// (diagonal gains decouple the axes).
 //
 // The step itself is a size-specialised kernel (msd_step / msd_acceleration below, framework/
 // axis_kernels.h) that works in place on plain arrays: a node runs it on its state pool with the
@@ -84,9 +85,6 @@ class MsdIntegrator {
   }
   /// Writes the coefficients into `out` (packed_size() doubles).
   void pack(std::span<double> out) const;
-  /// Loads coefficients that pack() wrote from an integrator of the same method, axes and period;
-  /// no allocation.
-  void unpack(std::span<const double> in);
   /// Replaces the gains with diagonal ones (M_ii > 0, D_ii >= 0, K_ii >= 0; kg, N*s/m, N/m) and
   /// recomputes the discretization; no allocation. kExact: per axis, Phi and Gamma from the
   /// exponential of the 3 x 3 augmented matrix [[0, 1, 0], [-k/m, -d/m, 1/m], [0, 0, 0]] dt.
