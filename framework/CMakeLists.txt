@@ -20,6 +20,7 @@ add_library(mvdc_core SHARED
   overrides.cc
   param_decl.cc
   plugin_loader.cc
+  plugin_policy.cc
   recorder.cc
   recorder_drain.cc
   reference_doc.cc
@@ -37,3 +38,6 @@ target_include_directories(mvdc_core PUBLIC
 find_package(Threads REQUIRED)  # RecorderDrain's thread
 target_link_libraries(mvdc_core PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 mvdc_set_warnings(mvdc_core)
+# the installed plugin directory, searched for plugins named in a graph (framework/plugin_policy.h)
+set_source_files_properties(plugin_policy.cc PROPERTIES COMPILE_DEFINITIONS
+                            MVDC_INSTALLED_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/mvdc/plugins")

@@ -12,6 +12,7 @@
 
 #include "framework/graph_keys.h"
 #include "framework/plugin_loader.h"
+#include "framework/plugin_policy.h"
 
 namespace mvdc {
 
@@ -28,6 +29,13 @@ bool valid_name(const std::string& s) {
 std::string valid_types(const std::string& name, const std::vector<std::string>& types, std::string_view kind) {
   if (types.empty()) return fmt::format(" (no {} types are registered)", kind);
   return fmt::format("{}; valid types: {}", did_you_mean(name, types), join_names(types));
+}
+
+// The note for a type that is not known because the graph's plugins were not loaded (--no-plugins).
+std::string not_loaded(std::string_view kind, const std::string& name, const std::vector<std::string>& plugins) {
+  if (plugins.size() == 1)
+    return fmt::format("{} type '{}' is provided by plugin {}, not loaded", kind, name, plugins[0]);
+  return fmt::format("{} type '{}' is provided by one of the plugins {}, not loaded", kind, name, join_names(plugins));
 }
 
 // A node as read from YAML, before ordering and construction.
@@ -77,8 +85,9 @@ std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnost
   return *names;
 }
 
-void read_forces(const ConfigNode& list, const Registry& registry, int axes, NodeDraft& draft,
-                 Diagnostics& diagnostics) {
+// `unloaded`: the graph's plugins when they were not loaded, whose types are noted, not refused.
+void read_forces(const ConfigNode& list, const Registry& registry, const std::vector<std::string>& unloaded, int axes,
+                 NodeDraft& draft, Diagnostics& diagnostics) {
   if (!list.is_sequence()) {
     diagnostics.error(list.mark(), list.path(),
                       fmt::format("expected a list of virtual forces, found {}", list.describe()));
@@ -99,6 +108,10 @@ void read_forces(const ConfigNode& list, const Registry& registry, int axes, Nod
     auto type_name = read_string(*type_node, diagnostics);
     if (!type_name) continue;
     force.type = registry.find_virtual_force_type(*type_name);
+    if (!force.type && !unloaded.empty()) {
+      diagnostics.note(type_node->mark(), type_node->path(), not_loaded("virtual force", *type_name, unloaded));
+      continue;
+    }
     if (!force.type) {
       diagnostics.error(type_node->mark(), type_node->path(),
                         fmt::format("unknown virtual force type '{}'{}", *type_name,
@@ -159,19 +172,25 @@ struct GraphDraft {
   // declared before the registry so that, on every return path, the registry (holding plugin
   // code) and every object built from it are destroyed before the plugins are unloaded
   std::vector<std::shared_ptr<PluginLibrary>> plugins;
-  std::shared_ptr<Registry> registry;  // the caller's types plus the plugins'
+  std::shared_ptr<Registry> registry;         // the caller's types plus the plugins'
+  std::vector<std::string> unloaded_plugins;  // the `plugins:` entries, when the policy loads none
   std::optional<ConfigNode> nodes_node;
   std::vector<NodeDraft> nodes;  // file order
 };
 
-void load_plugins(const ConfigNode& list, const std::string& base_dir, GraphDraft& graph, Diagnostics& diagnostics) {
-  auto paths = read_string_list(list, diagnostics);
-  if (!paths) return;
-  for (std::size_t i = 0; i < paths->size(); ++i) {
-    std::filesystem::path p((*paths)[i]);
-    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+// Each entry resolved by the policy (framework/plugin_policy.h) and loaded; with a policy that
+// loads nothing, only remembered.
+void load_plugins(const ConfigNode& list, const std::string& base_dir, const PluginPolicy& policy, GraphDraft& graph,
+                  Diagnostics& diagnostics) {
+  auto entries = read_string_list(list, diagnostics);
+  if (!entries) return;
+  if (!policy.load) {
+    graph.unloaded_plugins = *entries;
+    return;
+  }
+  for (std::size_t i = 0; i < entries->size(); ++i) {
     try {
-      graph.plugins.push_back(load_plugin(p.lexically_normal().string(), *graph.registry));
+      graph.plugins.push_back(load_plugin(resolve_plugin_file((*entries)[i], base_dir, policy), *graph.registry));
     } catch (const std::exception& e) {
       diagnostics.error(list.at(i).mark(), list.at(i).path(), e.what());
     }
@@ -182,7 +201,8 @@ void load_plugins(const ConfigNode& list, const std::string& base_dir, GraphDraf
 // nodes).
 // Plugins are loaded here, so that their types are known to the nodes. Returns false when the
 // root is not a mapping.
-bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphDraft& graph, Diagnostics& diagnostics) {
+bool parse_top_level(const ConfigNode& root, const std::string& base_dir, const PluginPolicy& policy, GraphDraft& graph,
+                     Diagnostics& diagnostics) {
   MappingReader top(root, diagnostics);
   if (!top.ok()) return false;
   top.declare_keys(graph_top_level_keys().names());  // framework/graph_keys.cc
@@ -204,7 +224,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphD
     if (!graph.axis_names.empty())
       graph.sensor = read_sensor_conditioning(*sensor_node, graph.axis_names, graph.control_period, diagnostics);
   }
-  if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, graph, diagnostics);
+  if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, policy, graph, diagnostics);
   graph.nodes_node = top.require("nodes", "a mapping from node name to node");
   top.finish();
   return true;
@@ -226,7 +246,15 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
   if (type_node) {
     if (auto type_name = read_string(*type_node, diagnostics)) {
       draft.type = registry.find_node_type(*type_name);
-      if (!draft.type) {
+      if (!draft.type && !graph.unloaded_plugins.empty()) {
+        diagnostics.note(type_node->mark(), type_node->path(), not_loaded("node", *type_name, graph.unloaded_plugins));
+        // its reference still resolves; its own keys are the plugin's to check
+        if (auto r = reader.take("reference")) {
+          draft.reference_node = r;
+          if (auto ref = read_string(*r, diagnostics)) draft.reference_name = *ref;
+        }
+        return draft;
+      } else if (!draft.type) {
         diagnostics.error(type_node->mark(), type_node->path(),
                           fmt::format("unknown node type '{}'{}", *type_name,
                                       valid_types(*type_name, registry.node_type_names(), "node")));
@@ -275,7 +303,8 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
     }
   }
   if (draft.type->role == NodeRole::kVirtual) {
-    if (auto forces = reader.take("virtual_forces")) read_forces(*forces, registry, axes, draft, diagnostics);
+    if (auto forces = reader.take("virtual_forces"))
+      read_forces(*forces, registry, graph.unloaded_plugins, axes, draft, diagnostics);
   }
   const std::size_t errors_before_params = diagnostics.size();
   draft.params = read_params(draft.type->params, reader, axes, diagnostics);
@@ -437,15 +466,17 @@ std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& or
 }  // namespace
 
 std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
-                                         Diagnostics& diagnostics) {
+                                         Diagnostics& diagnostics, const PluginPolicy& plugins) {
   const std::size_t errors_before = diagnostics.size();
+  const std::size_t notes_before = diagnostics.notes().size();
   GraphDraft graph;
   graph.registry = std::make_shared<Registry>(types);
-  if (!parse_top_level(root, base_dir, graph, diagnostics)) return nullptr;
+  if (!parse_top_level(root, base_dir, plugins, graph, diagnostics)) return nullptr;
   parse_nodes(graph, diagnostics);
   resolve_references(graph, diagnostics);
   check_graph_shape(graph, diagnostics);
-  if (diagnostics.size() != errors_before) {
+  // a type of a plugin not loaded: nothing can be built, everything else is checked
+  if (diagnostics.size() != errors_before || diagnostics.notes().size() != notes_before) {
     check_types_only(graph, diagnostics);
     return nullptr;
   }
@@ -457,20 +488,21 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
                                        std::move(graph.task_frame), std::move(graph.sensor));
 }
 
-std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types) {
+std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types,
+                                             const PluginPolicy& plugins) {
   ConfigNode root = load_yaml_file(path);
   Diagnostics diagnostics;
   const std::string base = std::filesystem::path(path).parent_path().string();
-  auto graph = build_graph(root, base.empty() ? "." : base, types, diagnostics);
+  auto graph = build_graph(root, base.empty() ? "." : base, types, diagnostics, plugins);
   diagnostics.throw_if_any();
   return graph;
 }
 
 std::shared_ptr<const Graph> load_graph_string(const std::string& text, const Registry& types, const std::string& name,
-                                               const std::string& base_dir) {
+                                               const std::string& base_dir, const PluginPolicy& plugins) {
   ConfigNode root = load_yaml_string(text, name);
   Diagnostics diagnostics;
-  auto graph = build_graph(root, base_dir, types, diagnostics);
+  auto graph = build_graph(root, base_dir, types, diagnostics, plugins);
   diagnostics.throw_if_any();
   return graph;
 }

@@ -6,28 +6,34 @@
 
 #include "framework/config_node.h"
 #include "framework/graph.h"
+#include "framework/plugin_policy.h"
 #include "framework/registry.h"
 
 namespace mvdc {
 
 /// Builds a graph from a YAML mapping (a graph file's root, or the inline `controller:` of a
 /// scenario) with the node and virtual-force types of `types` (usually `builtin_registry()`,
-/// layers/builtins.h) plus those of the graph's own `plugins:`, resolved against `base_dir`.
-/// The graph keeps a copy of `types`. Every error is reported to `diagnostics`; returns null when
-/// there is any.
+/// layers/builtins.h) plus those of the graph's own `plugins:`, found and trusted by `plugins`
+/// (a relative path is taken from `base_dir`, the graph file's directory). The graph keeps a copy
+/// of `types`. Every error is reported to `diagnostics`; returns null when there is any. With a
+/// policy that loads nothing, a type the graph's plugins would provide is a note in
+/// `diagnostics`, everything else is checked, and the result is null without an error.
 ///
 /// In phases, each a function of graph_builder.cc passing one draft on: parse (the top-level
 /// keys, loading the plugins, then every node), resolve references (names, cycles, dimensions),
 /// check (the graph's shape; with any error so far, each cleanly read type's own checks, and
 /// stop), order (depth from the sources), build (the types' factories).
 std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
-                                         Diagnostics& diagnostics);
+                                         Diagnostics& diagnostics,
+                                         const PluginPolicy& plugins = default_plugin_policy());
 
 /// Loads and builds a graph file; throws ConfigError listing every error.
-std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types);
+std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types,
+                                             const PluginPolicy& plugins = default_plugin_policy());
 
 /// Builds from YAML text (tests, embedding); `name` stands for the file name in messages.
 std::shared_ptr<const Graph> load_graph_string(const std::string& text, const Registry& types,
-                                               const std::string& name = "<graph>", const std::string& base_dir = ".");
+                                               const std::string& name = "<graph>", const std::string& base_dir = ".",
+                                               const PluginPolicy& plugins = default_plugin_policy());
 
 }  // namespace mvdc

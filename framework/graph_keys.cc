@@ -12,7 +12,9 @@ const KeySection& graph_top_level_keys() {
           with_default(positive(number_param("control_period", "s",
                                              "the period of `Controller::step`; dead times are multiples of it")),
                        0.001),
-          custom_param("plugins", "list of paths", "", "shared libraries adding types, relative to the file"),
+          custom_param("plugins", "list of names or paths", "",
+                       "shared libraries adding types: a name (`NAME.so` in `MVDC_PLUGIN_PATH` or the installed "
+                       "plugin directory) or a path (relative to the file) in a trusted directory (plugins.md)"),
           required(custom_param("nodes", "mapping", "", "node name -> node (names: letters, digits, `_`)")),
           text_param("description", "free text"),
           custom_param("safety", "mapping", "", "limits enforced inside every control step (below)"),

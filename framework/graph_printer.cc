@@ -95,6 +95,7 @@ std::string graph_to_text(const Graph& graph) {
   std::string out;
   out += fmt::format("graph {}\n", graph.source().empty() ? std::string("<input>") : graph.source());
   out += fmt::format("axes: [{}]\ncontrol_period: {:g} s\n", join_names(graph.axis_names()), graph.control_period());
+  for (const std::string& file : graph.plugin_files()) out += fmt::format("plugin: {}\n", file);
   if (const TaskFrame& frame = graph.task_frame(); frame.rotated) {
     out += fmt::format("task_frame: {}; task axes in world coordinates (columns): {}\n", frame.description,
                        format_matrix(frame.on_axes));

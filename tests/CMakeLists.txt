@@ -1,15 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# mvdc_add_test(name SOURCES ... [LIBS ...]): one GoogleTest executable, discovered by CTest.
+# mvdc_add_test(name SOURCES ... [LIBS ...] [ENVIRONMENT VAR=VALUE ...]): one GoogleTest
+# executable, discovered by CTest; ENVIRONMENT is set for each of its tests.
 function(mvdc_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MVDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MVDC_BINARY_DIR="${PROJECT_BINARY_DIR}")
   mvdc_set_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(ARG_ENVIRONMENT)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(support)  # shared helpers: fixtures, metric(), the counting allocator

@@ -2,12 +2,12 @@
 # example plugin's `deadband_external_force` in place of the built-in `delayed_external_force`.
 #
 # Build the plugin first (scripts/build.sh does, or examples/plugins/CMakeLists.txt on its own),
-# then:  build/sim/cli/mvdc graph examples/plugins/deadband_admittance.yaml
+# then:  MVDC_PLUGIN_PATH=build/examples/plugins build/sim/cli/mvdc graph examples/plugins/deadband_admittance.yaml
 axes: [x, z]
 control_period: 0.001
 
-# relative paths are relative to this file
-plugins: [../../build/examples/plugins/deadband_external_force.so]
+# by name: deadband_external_force.so in MVDC_PLUGIN_PATH or the installed plugin directory
+plugins: [deadband_external_force]
 
 nodes:
   target:

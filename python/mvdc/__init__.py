@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import os
 import sys
-from typing import Any, Union
+from typing import Any, Iterable, Optional, Union
 
 _WRONG_INTERPRETER = ("the mvdc module needs the interpreter it was built for (Debian's /usr/bin/python3 unless "
                       "CMake was given -DPython3_EXECUTABLE; docs/python.md), with numpy; this is {} (Python {}.{}): {}")
@@ -36,11 +36,16 @@ __all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS
            "analyze", "load_graph", "load_plugin", "run", "sweep", "validate"]
 
 
-def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None) -> Graph:
+def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None,
+               trust: Optional[Iterable[Union[str, "os.PathLike[str]"]]] = None,
+               trust_graph_dir: bool = False) -> Graph:
     """Loads, validates and builds a graph file; ``set`` overrides values first, like ``--set``
     (``{"nodes.admittance.damping_ratio": 2}``). Plugins the graph names under ``plugins:`` are
-    loaded as by the CLI. Raises ConfigError listing every error."""
-    return _core._load_graph(os.fspath(path), set_arguments(set))
+    loaded as by the CLI: by name from ``MVDC_PLUGIN_PATH`` and the installed plugin directory,
+    by path only from a trusted directory: ``trust`` (like ``--trust DIR``), ``MVDC_TRUSTED_DIRS``,
+    or with ``trust_graph_dir`` the graph file's own. Raises ConfigError listing every error."""
+    dirs = [os.fspath(d) for d in trust] if trust is not None else []
+    return _core._load_graph(os.fspath(path), set_arguments(set), dirs, trust_graph_dir)
 
 
 def validate(path: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:

@@ -9,6 +9,7 @@
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
 #include "framework/plugin_loader.h"
+#include "framework/plugin_policy.h"
 #include "layers/builtins.h"
 #include "python/src/bindings.h"
 #include "python/src/graph_handle.h"
@@ -72,8 +73,10 @@ py::list node_list(const Graph& graph) {
 
 // A graph file with `--set`-style overrides applied before validation (as `mvdc run --set` does
 // for a scenario); every error, the overrides' included, in one ConfigError.
-std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const std::vector<std::string>& sets) {
-  if (sets.empty()) return load_graph_file(path, builtin_registry());
+// `plugins` decides which plugin libraries the graph may load (framework/plugin_policy.h).
+std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const std::vector<std::string>& sets,
+                                                  const PluginPolicy& plugins) {
+  if (sets.empty()) return load_graph_file(path, builtin_registry(), plugins);
   ConfigNode root = load_yaml_file(path);
   auto marks = std::make_shared<MarkOverrides>();
   Diagnostics diagnostics;
@@ -87,7 +90,7 @@ std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const
   diagnostics.throw_if_any();
   root = root.with_overrides(marks);
   const std::string base = std::filesystem::path(path).parent_path().string();
-  auto graph = build_graph(root, base.empty() ? "." : base, builtin_registry(), diagnostics);
+  auto graph = build_graph(root, base.empty() ? "." : base, builtin_registry(), diagnostics, plugins);
   diagnostics.throw_if_any();
   return graph;
 }
@@ -160,10 +163,14 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
 
   m.def(
       "_load_graph",
-      [](const std::string& path, const std::vector<std::string>& sets) {
-        return GraphHandle{load_graph_with_sets(path, sets)};
+      [](const std::string& path, const std::vector<std::string>& sets, const std::vector<std::string>& trust,
+         bool trust_graph_dir) {
+        PluginPolicy plugins = PluginPolicy::from_environment();
+        plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
+        plugins.trust_graph_dir = trust_graph_dir;
+        return GraphHandle{load_graph_with_sets(path, sets, plugins)};
       },
-      py::arg("path"), py::arg("sets"));
+      py::arg("path"), py::arg("sets"), py::arg("trust"), py::arg("trust_graph_dir"));
 
   m.def(
       "_validate",

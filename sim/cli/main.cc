@@ -25,6 +25,7 @@
 #include "framework/graph_printer.h"
 #include "framework/overrides.h"
 #include "framework/plugin_api.h"
+#include "framework/plugin_policy.h"
 #include "framework/reference_doc.h"
 #include "layers/builtins.h"
 #include "sim/analysis/commands.h"
@@ -65,17 +66,50 @@ void report_warnings(const std::vector<mvdc::Diagnostic>& warnings, bool werror)
   for (const auto& w : warnings) std::cerr << w.to_string() << '\n';
 }
 
+// The plugin flags of every command that reads graphs (docs/plugins.md, "Trust").
+struct PluginFlags {
+  std::vector<std::string> trust;  // --trust DIR
+  bool trust_graph_dir = false;
+  bool no_plugins = false;
+
+  void add_to(CLI::App* command, bool inspection) {
+    command->add_option("--trust", trust, "load plugins given by path from this directory too (repeatable)");
+    command->add_flag("--trust-graph-dir", trust_graph_dir,
+                      "load plugins given by path from the graph file's own directory too");
+    if (inspection) {
+      command->add_flag("--no-plugins", no_plugins,
+                        "load no plugin library; check everything else and note the types of plugins");
+    }
+  }
+  // The environment's policy (MVDC_PLUGIN_PATH, MVDC_TRUSTED_DIRS) with these flags.
+  mvdc::PluginPolicy policy() const {
+    mvdc::PluginPolicy p = mvdc::PluginPolicy::from_environment();
+    p.trusted_dirs.insert(p.trusted_dirs.end(), trust.begin(), trust.end());
+    p.trust_graph_dir = trust_graph_dir;
+    p.load = !no_plugins;
+    return p;
+  }
+};
+
 // A graph file with --set PATH=VALUE overrides applied (`safety` may be absent and is created).
-std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets) {
-  if (sets.empty()) return mvdc::load_graph_file(file, mvdc::builtin_registry());
+// Null, with the notes in `notes`, when a type of a plugin not loaded (--no-plugins) is used.
+std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets,
+                                                        std::vector<mvdc::Diagnostic>* notes = nullptr) {
   mvdc::Diagnostics d;
-  const mvdc::ConfigNode root = mvdc::apply_set_arguments(mvdc::load_yaml_file(file), sets, {"safety"}, d);
-  d.throw_if_any();
+  mvdc::ConfigNode root = mvdc::load_yaml_file(file);
+  if (!sets.empty()) {
+    root = mvdc::apply_set_arguments(root, sets, {"safety"}, d);
+    d.throw_if_any();
+  }
   const std::string base = fs::path(file).parent_path().string();
   auto graph = mvdc::build_graph(root, base.empty() ? "." : base, mvdc::builtin_registry(), d);
   d.throw_if_any();
+  if (notes) *notes = d.notes();
   return graph;
 }
+
+// "1 type" / "2 types" of plugins not loaded.
+std::string types_not_loaded(std::size_t n) { return fmt::format("{} type{}", n, n == 1 ? "" : "s"); }
 
 int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets, bool werror) {
   int status = 0;
@@ -88,13 +122,25 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
         options.warnings = &warnings;
         auto cases = mvdc::sim::load_scenario(file, options);
         report_warnings(warnings, werror);
+        const auto unbuilt = std::count_if(cases.begin(), cases.end(), [](const auto& c) { return !c.graph; });
+        if (unbuilt > 0) {
+          std::cout << file << ": ok without its plugins (scenario, " << cases.size()
+                    << (cases.size() == 1 ? " case" : " cases") << "; the controller of " << unbuilt
+                    << " uses types of plugins not loaded, not checked)\n";
+          continue;
+        }
         std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case" : " cases")
                   << (warnings.empty()
                           ? ")\n"
                           : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
       } else {
-        auto graph = load_graph_with_sets(file, sets);
-        std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
+        std::vector<mvdc::Diagnostic> notes;
+        auto graph = load_graph_with_sets(file, sets, &notes);
+        for (const auto& n : notes) std::cout << n.to_string() << '\n';
+        if (graph) std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
+        else
+          std::cout << file << ": ok without its plugins (graph; " << types_not_loaded(notes.size())
+                    << " of plugins not loaded, not checked)\n";
       }
     } catch (const mvdc::ConfigError& e) {
       std::cerr << e.what() << '\n';
@@ -116,7 +162,13 @@ int print_graph(const std::string& file, const std::vector<std::string>& sets, b
         {mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
                           "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
   }
-  auto graph = load_graph_with_sets(file, sets);
+  std::vector<mvdc::Diagnostic> notes;
+  auto graph = load_graph_with_sets(file, sets, &notes);
+  if (!graph) {
+    for (const auto& n : notes) std::cout << n.to_string() << '\n';
+    std::cout << file << ": not built: " << types_not_loaded(notes.size()) << " of plugins not loaded\n";
+    return 0;
+  }
   std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));
   return 0;
 }
@@ -414,6 +466,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fmt::format("mvdc {} (plugin ABI {})", MVDC_VERSION, mvdc::kPluginAbiVersion),
                        "print the version and the plugin ABI version, and exit");
   bool werror = false;
+  PluginFlags plugin_flags;
 
   std::vector<std::string> validate_files;
   auto* validate_cmd =
@@ -422,6 +475,7 @@ int main(int argc, char** argv) {
   validate_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2)");
   std::vector<std::string> validate_sets;
   validate_cmd->add_option("--set", validate_sets, "override PATH=VALUE before validation, in every file (repeatable)");
+  plugin_flags.add_to(validate_cmd, true);
 
   std::string graph_file;
   bool dot = false;
@@ -430,9 +484,11 @@ int main(int argc, char** argv) {
   graph_cmd->add_flag("--dot", dot, "print Graphviz dot instead");
   std::vector<std::string> graph_sets;
   graph_cmd->add_option("--set", graph_sets, "override PATH=VALUE before building (repeatable)");
+  plugin_flags.add_to(graph_cmd, true);
 
   auto* reference_cmd = app.add_subcommand(
       "reference", "print the YAML reference (Markdown): graph and scenario keys, every built-in type");
+  reference_cmd->add_flag("--no-plugins", plugin_flags.no_plugins, "load no plugin library (it never loads one)");
 
   std::string scenario, out_dir, shard;
   std::vector<std::string> sets, cases, params;
@@ -532,12 +588,17 @@ int main(int argc, char** argv) {
       "--tolerance", tolerance, "exit status 1 when a command differs from the log's by more than this (N*m or rad)");
   tolerance_opt->check(CLI::NonNegativeNumber);
 
+  for (CLI::App* command : {run_cmd, sweep_cmd, analyze_cmd, map_cmd, test_cmd, replay_cmd})
+    plugin_flags.add_to(command, false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  // before any file is read: every graph of this process is built with it
+  mvdc::set_default_plugin_policy(plugin_flags.policy());
   std::signal(SIGINT, on_sigint);
   try {
     if (*validate_cmd) return validate(validate_files, validate_sets, werror);

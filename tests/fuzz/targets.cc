@@ -17,6 +17,7 @@
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
+#include "framework/plugin_policy.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
 #include "layers/builtins.h"
@@ -96,10 +97,19 @@ const YAML::Node& paper_tree() {
 }
 #endif
 
+// Loads no library, whatever an input names (framework/plugin_policy.h).
+PluginPolicy no_plugins() {
+  PluginPolicy policy;
+  policy.load = false;
+  return policy;
+}
+
 }  // namespace
 
 void setup_fixture(const std::string& source_dir) {
   if (!fixture_storage().empty()) return;
+  // every graph of the process, a scenario's too, is built without loading a plugin
+  set_default_plugin_policy(no_plugins());
   const char* env = std::getenv("MVDC_FUZZ_TMPDIR");
   const fs::path base = env && *env ? fs::path(env) : fs::temp_directory_path();
   const fs::path dir = base / fmt::format("mvdc-fuzz-{}", ::getpid());
@@ -124,7 +134,7 @@ const std::string& fixture_dir() {
 Result check_graph(std::string_view input) {
   if (mentions(input, "plugins")) return {Outcome::kSkipped, "mentions plugins"};
   return guard([&] {
-    auto graph = load_graph_string(std::string(input), builtin_registry(), "<fuzz>", fixture_dir());
+    auto graph = load_graph_string(std::string(input), builtin_registry(), "<fuzz>", fixture_dir(), no_plugins());
     if (!graph) throw std::logic_error("load_graph_string returned null without a ConfigError");
     (void)graph_to_text(*graph);
     (void)graph_to_dot(*graph);

@@ -32,7 +32,9 @@ void setup_fixture(const std::string& source_dir);
 const std::string& fixture_dir();
 
 /// `mvdc::load_graph_string(input)`, then, for an accepted graph, its text and dot listings and a
-/// few controller steps. Skips inputs that mention `plugins` (the fuzzer must not dlopen files).
+/// few controller steps. Skips inputs that mention `plugins`; setup_fixture() also makes every
+/// graph of the process load no library (a PluginPolicy with `load = false`), so that no input
+/// can make the harness dlopen a file.
 Result check_graph(std::string_view input);
 
 /// Writes the input to <fixture>/r/graphs/paper/scenario.yaml and calls

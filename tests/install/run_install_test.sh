@@ -4,8 +4,9 @@
 # 1. installs the built project into a fresh temporary prefix;
 # 2. configures and builds tests/install/consumer and examples/plugins against that prefix only
 #    (and checks the plugin example defaults to Release without a build type);
-# 3. runs the consumer on graphs/mvdfc.yaml and on the example plugin's graph (pointed at the
-#    plugin just built), which checks the plugin's numbers; the installed CLI validates it too;
+# 3. runs the consumer on graphs/mvdfc.yaml and on the example plugin's graph (its plugin found by
+#    name in MVDC_PLUGIN_PATH, the plugin just built), which checks the plugin's numbers; the
+#    installed CLI validates it too, and without MVDC_PLUGIN_PATH refuses it (not found);
 # 4. runs the consumer's ctest: its scenario test (consumer/press.yaml) through the exported
 #    mvdc_add_scenario_test, with the installed mvdc; a broken expectation exits 1;
 # 5. with PYTHON (the Python module is built): imports the installed module from
@@ -62,10 +63,10 @@ run "$tmp/plugin-default.configure.log" "$cmake" -S "$src/examples/plugins" -B "
 default_type=$(sed -n 's/^CMAKE_BUILD_TYPE:STRING=//p' "$tmp/plugin-default/CMakeCache.txt")
 [[ $default_type == Release ]] || { echo "FAILED: the example plugin's default build type is '$default_type', not Release" >&2; exit 1; }
 
-# the example graph, with its plugin path pointed at the plugin just built
-graph=$tmp/deadband_admittance.yaml
-sed "s#^plugins: .*#plugins: [$plugin]#" "$src/examples/plugins/deadband_admittance.yaml" >"$graph"
-grep -qF "plugins: [$plugin]" "$graph" || { echo "FAILED: no plugins: line in the example graph" >&2; exit 1; }
+# the example graph names its plugin: found in MVDC_PLUGIN_PATH, the directory just built
+graph=$src/examples/plugins/deadband_admittance.yaml
+grep -qF "plugins: [deadband_external_force]" "$graph" || { echo "FAILED: the example graph does not name its plugin" >&2; exit 1; }
+export MVDC_PLUGIN_PATH=$tmp/plugin
 
 echo "== consumer run"
 "$tmp/consumer/mvdc_consumer" "$src/graphs/mvdfc.yaml" "$graph"
@@ -73,6 +74,11 @@ echo "== consumer run"
 if [[ -x $prefix/bin/mvdc ]]; then
   echo "== installed mvdc validate (plugin graph)"
   "$prefix/bin/mvdc" validate "$graph"
+  # without the search path the name is not found: a located error, exit status 2
+  status=0
+  env -u MVDC_PLUGIN_PATH "$prefix/bin/mvdc" validate "$graph" >"$tmp/unfound.log" 2>&1 || status=$?
+  [[ $status == 2 ]] && grep -qF "plugins[0]: plugin 'deadband_external_force' not found" "$tmp/unfound.log" ||
+    { echo "FAILED: an unfound plugin exited $status" >&2; cat "$tmp/unfound.log" >&2; exit 1; }
 
   # the consumer's ctest runs its scenario test through mvdc_add_scenario_test, with the prefix's mvdc
   echo "== consumer ctest (mvdc_add_scenario_test)"

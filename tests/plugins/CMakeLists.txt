@@ -20,7 +20,10 @@ foreach(name IN LISTS _mvdc_test_plugins)
   list(APPEND _mvdc_plugin_paths ${_upper}_PATH="$<TARGET_FILE:mvdc_test_${name}>")
 endforeach()
 
-mvdc_add_test(plugin_tests SOURCES plugin_loading_test.cc LIBS mvdc_builtins)
+# the build tree is trusted the documented way (docs/plugins.md, "Trust"); plugin_trust_test.cc
+# passes its own policies
+mvdc_add_test(plugin_tests SOURCES plugin_loading_test.cc plugin_trust_test.cc LIBS mvdc_builtins
+              ENVIRONMENT MVDC_TRUSTED_DIRS=${PROJECT_BINARY_DIR})
 target_compile_definitions(plugin_tests PRIVATE ${_mvdc_plugin_paths}
                            EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>")
 foreach(name IN LISTS _mvdc_test_plugins)

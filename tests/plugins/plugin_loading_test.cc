@@ -1,5 +1,7 @@
 // Plugin loading through a graph's `plugins:` list: the exact error of every way a plugin can be
-// wrong, and the numbers a good plugin's virtual force puts into a controller's output.
+// wrong, and the numbers a good plugin's virtual force puts into a controller's output. The test
+// plugins are in the build tree, which ctest trusts (MVDC_TRUSTED_DIRS, tests/plugins/CMakeLists.txt);
+// a copy elsewhere is loaded with a policy that trusts its directory.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/plugin_api.h"
+#include "framework/plugin_policy.h"
 #include "layers/builtins.h"
 
 namespace {
@@ -51,9 +54,10 @@ std::string one_axis_graph(const std::vector<std::string>& plugins, const std::s
 }
 
 // The message of loading `text` (which must fail), every diagnostic on its own line.
-std::string load_error(const std::string& text, const std::string& base_dir = ".") {
+std::string load_error(const std::string& text, const std::string& base_dir = ".",
+                       const mvdc::PluginPolicy& policy = mvdc::default_plugin_policy()) {
   try {
-    mvdc::load_graph_string(text, mvdc::builtin_registry(), "plugins.yaml", base_dir);
+    mvdc::load_graph_string(text, mvdc::builtin_registry(), "plugins.yaml", base_dir, policy);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -91,6 +95,13 @@ struct TempDir {
   }
 };
 
+// The environment's policy, also trusting `dir`.
+mvdc::PluginPolicy trusting(const std::filesystem::path& dir) {
+  mvdc::PluginPolicy policy = mvdc::PluginPolicy::from_environment();
+  policy.trusted_dirs.push_back(dir.string());
+  return policy;
+}
+
 // ---- errors -------------------------------------------------------------------------------------
 
 TEST(PluginErrors, MissingFile) {
@@ -109,7 +120,7 @@ TEST(PluginErrors, NotASharedLibrary) {
   const std::string path = (dir.path / "not_a_plugin.so").string();
   std::ofstream(path) << "this is not an ELF file\n";
   const std::string prefix = "plugins.yaml:3:5: error: plugins[0]: cannot load plugin '" + path + "': " + path + ": ";
-  const std::string message = load_error(one_axis_graph({path}, ""));
+  const std::string message = load_error(one_axis_graph({path}, ""), ".", trusting(dir.path));
   EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
@@ -371,21 +382,24 @@ TEST(ExamplePlugin, LoadsFromAGraphFileWithARelativePath) {
   std::filesystem::copy_file(kExample, dir.path / "plugins" / "deadband_external_force.so");
   const std::string file = (dir.path / "graph.yaml").string();
   std::ofstream(file) << two_axis_graph({"plugins/deadband_external_force.so"}, kDeadband);
-  auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry());
+  mvdc::PluginPolicy policy = mvdc::PluginPolicy::from_environment();
+  policy.trust_graph_dir = true;  // --trust-graph-dir
+  auto graph = mvdc::load_graph_file(file, mvdc::builtin_registry(), policy);
   EXPECT_EQ(graph->registry().find_virtual_force_type("deadband_external_force")->origin,
             "plugin " + (dir.path / "plugins" / "deadband_external_force.so").string());
   EXPECT_DOUBLE_EQ(simulate(graph, 3.0, -5.0, 1).force[1], -1.5);
 }
 
-TEST(ExamplePlugin, TheCheckedInExampleGraph) {
-  // examples/plugins/deadband_admittance.yaml names build/examples/plugins/ (scripts/build.sh's tree)
-  const std::filesystem::path source(MVDC_SOURCE_DIR), binary(MVDC_BINARY_DIR);
-  if (std::filesystem::weakly_canonical(binary) != std::filesystem::weakly_canonical(source / "build")) {
-    GTEST_SKIP() << "the build tree is not " << (source / "build") << ", the one the example graph names";
-  }
-  auto graph =
-      mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string(), mvdc::builtin_registry());
+TEST(ExamplePlugin, TheCheckedInExampleGraphNamesItsPlugin) {
+  // examples/plugins/deadband_admittance.yaml names `deadband_external_force`, found in the search
+  // path (MVDC_PLUGIN_PATH=build/examples/plugins)
+  const std::filesystem::path source(MVDC_SOURCE_DIR);
+  mvdc::PluginPolicy policy;
+  policy.search_path = {std::filesystem::path(kExample).parent_path().string()};
+  auto graph = mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string(),
+                                     mvdc::builtin_registry(), policy);
   EXPECT_NE(graph->registry().find_virtual_force_type("deadband_external_force"), nullptr);
+  EXPECT_EQ(graph->plugin_files(), std::vector<std::string>{std::filesystem::canonical(kExample).string()});
 }
 
 }  // namespace

@@ -23,10 +23,16 @@ target_link_libraries(mvdc_test_goal_source_plugin PRIVATE mvdc_core)
 set_target_properties(mvdc_test_goal_source_plugin PROPERTIES PREFIX "" OUTPUT_NAME goal_source_plugin
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 mvdc_set_warnings(mvdc_test_goal_source_plugin)
-mvdc_add_test(runner_input_events_tests SOURCES input_events_test.cc LIBS mvdc_runner)
+mvdc_add_test(runner_input_events_tests SOURCES input_events_test.cc LIBS mvdc_runner
+              ENVIRONMENT MVDC_TRUSTED_DIRS=${PROJECT_BINARY_DIR})  # its plugin: the build tree's
 target_compile_definitions(runner_input_events_tests PRIVATE
                            GOAL_SOURCE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_goal_source_plugin>")
 add_dependencies(runner_input_events_tests mvdc_test_goal_source_plugin)
+
+mvdc_add_test(cli_plugin_trust_tests SOURCES cli_plugin_trust_test.cc)
+target_compile_definitions(cli_plugin_trust_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>"
+                           EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>")
+add_dependencies(cli_plugin_trust_tests mvdc deadband_external_force)
 
 # Task frames with Bullet: graphs/tasks/inclined.yaml's claims, its task and world trace columns, the flat-plane twin.
 mvdc_add_test(runner_inclined_test SOURCES inclined_test.cc LIBS mvdc_runner)

@@ -1,0 +1,117 @@
+// The mvdc command and plugins: the shipped example graph from an untrusted copy is refused with a
+// located error, --no-plugins checks it without loading anything, and the documented trusted ways
+// (MVDC_PLUGIN_PATH, --trust, MVDC_TRUSTED_DIRS, --trust-graph-dir) load it.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "run_cli.h"
+#include "test_paths.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Result = mvdc::test::CliResult;
+
+const fs::path kPlugin = fs::canonical(EXAMPLE_PLUGIN_PATH);
+const std::string kExample = "examples/plugins/deadband_admittance.yaml";
+
+// Every test starts from an environment that trusts nothing.
+class CliPluginTrust : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    unsetenv("MVDC_PLUGIN_PATH");
+    unsetenv("MVDC_TRUSTED_DIRS");
+  }
+  void TearDown() override { SetUp(); }
+};
+
+Result run(const std::string& arguments) { return mvdc::test::run_cli(arguments); }
+
+// The example graph, its `plugins:` line (line 10; the entry at column 11) replaced by `entry`.
+std::string copy_of_the_example(const mvdc::test::TempDir& dir, const std::string& entry) {
+  std::ifstream in(mvdc::test::source_path(kExample));
+  std::ofstream out(dir / "deadband.yaml");
+  for (std::string line; std::getline(in, line);)
+    out << (line.starts_with("plugins:") ? "plugins: [" + entry + "]" : line) << '\n';
+  return dir / "deadband.yaml";
+}
+
+std::string how_to_trust(const fs::path& dir) {
+  return "; to load it, trust its directory: --trust " + dir.string() + " or MVDC_TRUSTED_DIRS=" + dir.string() +
+         " (the graph's own directory: --trust-graph-dir)";
+}
+
+TEST_F(CliPluginTrust, AnUntrustedCopyIsRefusedWithALocatedError) {
+  mvdc::test::TempDir dir;
+  const std::string copy = copy_of_the_example(dir, kPlugin.string());
+  for (const char* command : {"validate", "graph"}) {
+    const Result r = run(std::string(command) + " " + copy);
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_EQ(r.output, copy + ":10:11: error: plugins[0]: plugin '" + kPlugin.string() +
+                            "' is not in a trusted directory" + how_to_trust(kPlugin.parent_path()) + "\n")
+        << command;
+  }
+}
+
+TEST_F(CliPluginTrust, TheShippedExampleNamesItsPlugin) {
+  const Result unfound = run("validate " + kExample);
+  EXPECT_EQ(unfound.status, 2);
+  EXPECT_NE(unfound.output.find(kExample + ":10:11: error: plugins[0]: plugin 'deadband_external_force' not found: no "
+                                           "deadband_external_force.so in the plugin search path ("),
+            std::string::npos)
+      << unfound.output;
+  setenv("MVDC_PLUGIN_PATH", kPlugin.parent_path().c_str(), 1);
+  const Result r = run("validate " + kExample);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, kExample + ": ok (graph, 3 nodes)\n");
+}
+
+TEST_F(CliPluginTrust, NoPluginsChecksTheRestAndNotesThePluginTypes) {
+  mvdc::test::TempDir dir;
+  const std::string copy = copy_of_the_example(dir, kPlugin.string());
+  const std::string note = copy +
+                           ":24:15: note: nodes.admittance.virtual_forces[0].type: virtual force type "
+                           "'deadband_external_force' is provided by plugin " +
+                           kPlugin.string() + ", not loaded\n";
+  const Result v = run("validate --no-plugins " + copy);
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_EQ(v.output, note + copy + ": ok without its plugins (graph; 1 type of plugins not loaded, not checked)\n");
+  const Result g = run("graph --no-plugins " + copy);
+  EXPECT_EQ(g.status, 0) << g.output;
+  EXPECT_EQ(g.output, note + copy + ": not built: 1 type of plugins not loaded\n");
+  // an error elsewhere is still found
+  const Result bad = run("validate --no-plugins --set nodes.admittance.mass=-1 " + copy);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("nodes.admittance.mass: must be positive, found -1"), std::string::npos) << bad.output;
+  // reference never loads a library: the same text with the flag
+  EXPECT_EQ(run("reference --no-plugins").output, run("reference").output);
+}
+
+TEST_F(CliPluginTrust, TheTrustedWaysLoadIt) {
+  mvdc::test::TempDir dir;
+  const std::string copy = copy_of_the_example(dir, kPlugin.string());
+  const std::string ok = copy + ": ok (graph, 3 nodes)\n";
+  EXPECT_EQ(run("validate --trust " + kPlugin.parent_path().string() + " " + copy).output, ok);
+  setenv("MVDC_TRUSTED_DIRS", ("/nonexistent:" + kPlugin.parent_path().string()).c_str(), 1);
+  EXPECT_EQ(run("validate " + copy).output, ok);
+  unsetenv("MVDC_TRUSTED_DIRS");
+  // the graph's own directory, only with --trust-graph-dir
+  fs::copy_file(kPlugin, dir.path / "deadband_external_force.so");
+  const std::string beside = copy_of_the_example(dir, "deadband_external_force.so");
+  EXPECT_EQ(run("validate " + beside).status, 2);
+  EXPECT_EQ(run("validate --trust-graph-dir " + beside).output, beside + ": ok (graph, 3 nodes)\n");
+}
+
+TEST_F(CliPluginTrust, GraphPrintsTheFileOfEachPlugin) {
+  setenv("MVDC_PLUGIN_PATH", kPlugin.parent_path().c_str(), 1);
+  const Result r = run("graph " + kExample);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.substr(0, r.output.find("evaluation order:")),
+            "graph " + kExample + "\naxes: [x, z]\ncontrol_period: 0.001 s\nplugin: " + kPlugin.string() + "\n");
+}
+
+}  // namespace
