@@ -11,7 +11,7 @@ std::string SourceMark::to_string() const {
 }
 
 std::string Diagnostic::to_string() const {
-  const char* kind = note ? "note" : warning ? "warning" : "error";
+  const char* kind = warning ? "warning" : "error";
   if (path.empty()) return fmt::format("{}: {}: {}", mark.to_string(), kind, message);
   return fmt::format("{}: {}: {}: {}", mark.to_string(), kind, path, message);
 }
@@ -22,10 +22,6 @@ void Diagnostics::error(SourceMark mark, std::string path, std::string message) 
 
 void Diagnostics::warning(SourceMark mark, std::string path, std::string message) {
   warnings_.push_back({std::move(mark), std::move(path), std::move(message), true});
-}
-
-void Diagnostics::note(SourceMark mark, std::string path, std::string message) {
-  notes_.push_back({std::move(mark), std::move(path), std::move(message), false, true});
 }
 
 std::string Diagnostics::to_string() const {

@@ -24,11 +24,8 @@ struct Diagnostic {
   std::string message;  ///< what was expected and what was found
   /// A warning: valid, but almost certainly not what was meant (docs/reliability.md lists them).
   bool warning = false;
-  /// A note: neither wrong nor suspect, something the check could not look at (a type of a plugin
-  /// that was not loaded).
-  bool note = false;
 
-  std::string to_string() const;  ///< "file:line:col: error: path: message" (or "warning:", "note:")
+  std::string to_string() const;  ///< "file:line:col: error: path: message" (or "warning:")
 };
 
 /// Collects all errors of one pass, so a user sees every mistake of a file at once.
@@ -38,9 +35,6 @@ class Diagnostics {
   /// Records a warning; warnings never make throw_if_any() throw.
   void warning(SourceMark mark, std::string path, std::string message);
   const std::vector<Diagnostic>& warnings() const { return warnings_; }
-  /// Records a note; notes never make throw_if_any() throw.
-  void note(SourceMark mark, std::string path, std::string message);
-  const std::vector<Diagnostic>& notes() const { return notes_; }
   bool empty() const { return list_.empty(); }
   std::size_t size() const { return list_.size(); }
   const std::vector<Diagnostic>& list() const { return list_; }
@@ -51,7 +45,6 @@ class Diagnostics {
  private:
   std::vector<Diagnostic> list_;
   std::vector<Diagnostic> warnings_;
-  std::vector<Diagnostic> notes_;
 };
 
 /// Thrown by every loader for bad input; what() holds all diagnostics, one per line.

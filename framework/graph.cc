@@ -50,12 +50,6 @@ Graph::~Graph() {
   registry_.reset();
 }
 
-std::vector<std::string> Graph::plugin_files() const {
-  std::vector<std::string> files;
-  for (const auto& p : plugins_) files.push_back(p->path());
-  return files;
-}
-
 int Graph::find(std::string_view name) const {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     if (nodes_[i].name == name) return static_cast<int>(i);

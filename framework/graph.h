@@ -78,8 +78,6 @@ class Graph {
   bool has_sensor() const { return sensor_.enabled; }
   /// The types the graph was built with (built-ins and its plugins').
   const Registry& registry() const { return *registry_; }
-  /// The file each of its plugins was loaded from, fully resolved, in `plugins:` order.
-  std::vector<std::string> plugin_files() const;
 
  private:
   // plugins first: destroyed last, after every object built from their code

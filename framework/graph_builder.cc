@@ -31,8 +31,9 @@ std::string valid_types(const std::string& name, const std::vector<std::string>&
   return fmt::format("{}; valid types: {}", did_you_mean(name, types), join_names(types));
 }
 
-// The note for a type that is not known because the graph's plugins were not loaded (--no-plugins).
-std::string not_loaded(std::string_view kind, const std::string& name, const std::vector<std::string>& plugins) {
+// The warning for a type that is not known because the graph's plugins were not loaded
+// (--no-plugins): what could not be checked.
+std::string not_loaded_type(std::string_view kind, const std::string& name, const std::vector<std::string>& plugins) {
   if (plugins.size() == 1)
     return fmt::format("{} type '{}' is provided by plugin {}, not loaded", kind, name, plugins[0]);
   return fmt::format("{} type '{}' is provided by one of the plugins {}, not loaded", kind, name, join_names(plugins));
@@ -85,9 +86,10 @@ std::vector<std::string> read_axes(const ConfigNode& node, Diagnostics& diagnost
   return *names;
 }
 
-// `unloaded`: the graph's plugins when they were not loaded, whose types are noted, not refused.
-void read_forces(const ConfigNode& list, const Registry& registry, const std::vector<std::string>& unloaded, int axes,
-                 NodeDraft& draft, Diagnostics& diagnostics) {
+// `unloaded`: the graph's plugins when they were not loaded, whose types are warned about (and
+// counted in `not_loaded`), not refused.
+void read_forces(const ConfigNode& list, const Registry& registry, const std::vector<std::string>& unloaded,
+                 int& not_loaded, int axes, NodeDraft& draft, Diagnostics& diagnostics) {
   if (!list.is_sequence()) {
     diagnostics.error(list.mark(), list.path(),
                       fmt::format("expected a list of virtual forces, found {}", list.describe()));
@@ -109,7 +111,8 @@ void read_forces(const ConfigNode& list, const Registry& registry, const std::ve
     if (!type_name) continue;
     force.type = registry.find_virtual_force_type(*type_name);
     if (!force.type && !unloaded.empty()) {
-      diagnostics.note(type_node->mark(), type_node->path(), not_loaded("virtual force", *type_name, unloaded));
+      diagnostics.warning(type_node->mark(), type_node->path(), not_loaded_type("virtual force", *type_name, unloaded));
+      ++not_loaded;
       continue;
     }
     if (!force.type) {
@@ -174,6 +177,7 @@ struct GraphDraft {
   std::vector<std::shared_ptr<PluginLibrary>> plugins;
   std::shared_ptr<Registry> registry;         // the caller's types plus the plugins'
   std::vector<std::string> unloaded_plugins;  // the `plugins:` entries, when the policy loads none
+  int types_not_loaded = 0;                   // nodes and forces of types those would provide
   std::optional<ConfigNode> nodes_node;
   std::vector<NodeDraft> nodes;  // file order
 };
@@ -232,7 +236,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, const 
 
 // Phase 1b, one node: its type, axes, reference name, virtual forces and parameters; nothing
 // when its value is not a mapping.
-std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& value, const GraphDraft& graph,
+std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& value, GraphDraft& graph,
                                     Diagnostics& diagnostics) {
   const Registry& registry = *graph.registry;
   const std::vector<std::string>& axis_names = graph.axis_names;
@@ -247,7 +251,9 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
     if (auto type_name = read_string(*type_node, diagnostics)) {
       draft.type = registry.find_node_type(*type_name);
       if (!draft.type && !graph.unloaded_plugins.empty()) {
-        diagnostics.note(type_node->mark(), type_node->path(), not_loaded("node", *type_name, graph.unloaded_plugins));
+        diagnostics.warning(type_node->mark(), type_node->path(),
+                            not_loaded_type("node", *type_name, graph.unloaded_plugins));
+        ++graph.types_not_loaded;
         // its reference still resolves; its own keys are the plugin's to check
         if (auto r = reader.take("reference")) {
           draft.reference_node = r;
@@ -304,7 +310,7 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
   }
   if (draft.type->role == NodeRole::kVirtual) {
     if (auto forces = reader.take("virtual_forces"))
-      read_forces(*forces, registry, graph.unloaded_plugins, axes, draft, diagnostics);
+      read_forces(*forces, registry, graph.unloaded_plugins, graph.types_not_loaded, axes, draft, diagnostics);
   }
   const std::size_t errors_before_params = diagnostics.size();
   draft.params = read_params(draft.type->params, reader, axes, diagnostics);
@@ -468,7 +474,6 @@ std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& or
 std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
                                          Diagnostics& diagnostics, const PluginPolicy& plugins) {
   const std::size_t errors_before = diagnostics.size();
-  const std::size_t notes_before = diagnostics.notes().size();
   GraphDraft graph;
   graph.registry = std::make_shared<Registry>(types);
   if (!parse_top_level(root, base_dir, plugins, graph, diagnostics)) return nullptr;
@@ -476,7 +481,7 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   resolve_references(graph, diagnostics);
   check_graph_shape(graph, diagnostics);
   // a type of a plugin not loaded: nothing can be built, everything else is checked
-  if (diagnostics.size() != errors_before || diagnostics.notes().size() != notes_before) {
+  if (diagnostics.size() != errors_before || graph.types_not_loaded > 0) {
     check_types_only(graph, diagnostics);
     return nullptr;
   }

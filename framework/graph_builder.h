@@ -16,8 +16,8 @@ namespace mvdc {
 /// layers/builtins.h) plus those of the graph's own `plugins:`, found and trusted by `plugins`
 /// (a relative path is taken from `base_dir`, the graph file's directory). The graph keeps a copy
 /// of `types`. Every error is reported to `diagnostics`; returns null when there is any. With a
-/// policy that loads nothing, a type the graph's plugins would provide is a note in
-/// `diagnostics`, everything else is checked, and the result is null without an error.
+/// policy that loads nothing, each node or force of a type the graph's plugins would provide is a
+/// warning in `diagnostics`, everything else is checked, and the result is null without an error.
 ///
 /// In phases, each a function of graph_builder.cc passing one draft on: parse (the top-level
 /// keys, loading the plugins, then every node), resolve references (names, cycles, dimensions),

@@ -1,9 +1,13 @@
 #include "framework/graph_printer.h"
 
+#include <algorithm>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "framework/registry.h"
 
 namespace mvdc {
 
@@ -91,11 +95,25 @@ std::string input_list(const Graph& graph) {
   return out;
 }
 
+// a type's origin is "plugin FILE", FILE resolved (framework/plugin_policy.h)
+std::vector<std::string> plugin_files(const Registry& registry) {
+  std::vector<std::string> files;
+  auto add = [&](const std::string& origin) {
+    constexpr std::string_view kPrefix = "plugin ";
+    if (!origin.starts_with(kPrefix)) return;
+    std::string file = origin.substr(kPrefix.size());
+    if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(std::move(file));
+  };
+  for (const auto& t : registry.node_types()) add(t->origin);
+  for (const auto& t : registry.virtual_force_types()) add(t->origin);
+  return files;
+}
+
 std::string graph_to_text(const Graph& graph) {
   std::string out;
   out += fmt::format("graph {}\n", graph.source().empty() ? std::string("<input>") : graph.source());
   out += fmt::format("axes: [{}]\ncontrol_period: {:g} s\n", join_names(graph.axis_names()), graph.control_period());
-  for (const std::string& file : graph.plugin_files()) out += fmt::format("plugin: {}\n", file);
+  for (const std::string& file : plugin_files(graph.registry())) out += fmt::format("plugin: {}\n", file);
   if (const TaskFrame& frame = graph.task_frame(); frame.rotated) {
     out += fmt::format("task_frame: {}; task axes in world coordinates (columns): {}\n", frame.description,
                        format_matrix(frame.on_axes));

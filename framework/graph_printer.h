@@ -11,6 +11,9 @@ namespace mvdc {
 /// Every node in evaluation order with every parameter after defaults, derived values and
 /// virtual forces, then the graph's run-time inputs (input_list).
 std::string graph_to_text(const Graph& graph);
+/// The file of every plugin that added a type to `registry` (a graph's), once each, in the order
+/// of their types; `mvdc graph` prints them as `plugin: FILE` after the control period.
+std::vector<std::string> plugin_files(const Registry& registry);
 /// Graphviz: an edge from each reference to the node that follows it.
 std::string graph_to_dot(const Graph& graph);
 

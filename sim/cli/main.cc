@@ -92,9 +92,10 @@ struct PluginFlags {
 };
 
 // A graph file with --set PATH=VALUE overrides applied (`safety` may be absent and is created).
-// Null, with the notes in `notes`, when a type of a plugin not loaded (--no-plugins) is used.
+// Null when a type of a plugin not loaded (--no-plugins) is used: each such type is a warning in
+// `warnings`.
 std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets,
-                                                        std::vector<mvdc::Diagnostic>* notes = nullptr) {
+                                                        std::vector<mvdc::Diagnostic>* warnings = nullptr) {
   mvdc::Diagnostics d;
   mvdc::ConfigNode root = mvdc::load_yaml_file(file);
   if (!sets.empty()) {
@@ -104,7 +105,7 @@ std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file,
   const std::string base = fs::path(file).parent_path().string();
   auto graph = mvdc::build_graph(root, base.empty() ? "." : base, mvdc::builtin_registry(), d);
   d.throw_if_any();
-  if (notes) *notes = d.notes();
+  if (warnings) *warnings = d.warnings();
   return graph;
 }
 
@@ -134,12 +135,12 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
                           ? ")\n"
                           : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
       } else {
-        std::vector<mvdc::Diagnostic> notes;
-        auto graph = load_graph_with_sets(file, sets, &notes);
-        for (const auto& n : notes) std::cout << n.to_string() << '\n';
+        std::vector<mvdc::Diagnostic> warnings;
+        auto graph = load_graph_with_sets(file, sets, &warnings);
+        report_warnings(warnings, werror);
         if (graph) std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
         else
-          std::cout << file << ": ok without its plugins (graph; " << types_not_loaded(notes.size())
+          std::cout << file << ": ok without its plugins (graph; " << types_not_loaded(warnings.size())
                     << " of plugins not loaded, not checked)\n";
       }
     } catch (const mvdc::ConfigError& e) {
@@ -162,11 +163,11 @@ int print_graph(const std::string& file, const std::vector<std::string>& sets, b
         {mvdc::Diagnostic{mvdc::SourceMark{std::make_shared<const std::string>(file), 0, 0}, "",
                           "a scenario, not a controller graph; mvdc graph prints a graph file" + hint}});
   }
-  std::vector<mvdc::Diagnostic> notes;
-  auto graph = load_graph_with_sets(file, sets, &notes);
+  std::vector<mvdc::Diagnostic> warnings;
+  auto graph = load_graph_with_sets(file, sets, &warnings);
   if (!graph) {
-    for (const auto& n : notes) std::cout << n.to_string() << '\n';
-    std::cout << file << ": not built: " << types_not_loaded(notes.size()) << " of plugins not loaded\n";
+    report_warnings(warnings, false);
+    std::cout << file << ": not built: " << types_not_loaded(warnings.size()) << " of plugins not loaded\n";
     return 0;
   }
   std::cout << (dot ? mvdc::graph_to_dot(*graph) : mvdc::graph_to_text(*graph));

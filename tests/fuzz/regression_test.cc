@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/diagnostics.h"
+#include "framework/plugin_policy.h"
 #include "tests/fuzz/targets.h"
 
 #ifdef MVDC_FUZZ_WITH_SIM
@@ -77,6 +78,10 @@ TEST_F(FuzzRegressions, HarnessSmoke) {
   EXPECT_EQ(check_arguments("=").outcome, Outcome::kRejected);
 #endif
 }
+
+// Whatever an input names, no library is loaded: every graph of a harness's process is built
+// with a policy that loads none (a scenario's too, through the default policy).
+TEST_F(FuzzRegressions, HarnessesLoadNoLibrary) { EXPECT_FALSE(mvdc::default_plugin_policy().load); }
 
 // Finding 4 (fuzz_graph): `sensor: {gravity: [0.50, .inf]}`, a gravity list of 2: the error was
 // reported, but read_sensor_conditioning (framework/wrench_conditioner.cc) still read 3 values of

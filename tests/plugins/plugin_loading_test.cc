@@ -14,6 +14,7 @@
 
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
+#include "framework/graph_printer.h"
 #include "framework/plugin_api.h"
 #include "framework/plugin_policy.h"
 #include "layers/builtins.h"
@@ -399,7 +400,8 @@ TEST(ExamplePlugin, TheCheckedInExampleGraphNamesItsPlugin) {
   auto graph = mvdc::load_graph_file((source / "examples/plugins/deadband_admittance.yaml").string(),
                                      mvdc::builtin_registry(), policy);
   EXPECT_NE(graph->registry().find_virtual_force_type("deadband_external_force"), nullptr);
-  EXPECT_EQ(graph->plugin_files(), std::vector<std::string>{std::filesystem::canonical(kExample).string()});
+  EXPECT_EQ(mvdc::plugin_files(graph->registry()),
+            std::vector<std::string>{std::filesystem::canonical(kExample).string()});
 }
 
 }  // namespace

@@ -136,7 +136,7 @@ TEST(PluginTrust, APathInATrustedDirectoryOrBelowLoads) {
   for (const fs::path& dir : {kGood.parent_path(), kGood.parent_path().parent_path()}) {
     auto graph = mvdc::load_graph_string(graph_naming(kGood.string()), mvdc::builtin_registry(), "g.yaml", ".",
                                          trusting({dir.string()}));
-    EXPECT_EQ(graph->plugin_files(), std::vector<std::string>{kGood.string()});
+    EXPECT_EQ(mvdc::plugin_files(graph->registry()), std::vector<std::string>{kGood.string()});
     EXPECT_EQ(graph->registry().find_virtual_force_type("constant_force")->origin, "plugin " + kGood.string());
   }
 }
@@ -172,7 +172,7 @@ TEST(PluginTrust, TheGraphsOwnDirectoryOnlyWhenAskedFor) {
   PluginPolicy policy;
   policy.trust_graph_dir = true;
   auto graph = mvdc::load_graph_file(file.string(), mvdc::builtin_registry(), policy);
-  EXPECT_EQ(graph->plugin_files(), std::vector<std::string>{(dir.path / "good_plugin.so").string()});
+  EXPECT_EQ(mvdc::plugin_files(graph->registry()), std::vector<std::string>{(dir.path / "good_plugin.so").string()});
 }
 
 TEST(PluginTrust, ALinkOutOfATrustedDirectoryIsRefused) {
@@ -198,7 +198,7 @@ TEST(PluginTrust, ALinkWithinTrustedDirectoriesLoadsItsTarget) {
   fs::create_symlink(kGood, trusted.path / "alias.so");
   auto graph = mvdc::load_graph_string(graph_naming((trusted.path / "alias.so").string()), mvdc::builtin_registry(),
                                        "g.yaml", ".", trusting({trusted.path.string(), kGood.parent_path().string()}));
-  EXPECT_EQ(graph->plugin_files(), std::vector<std::string>{kGood.string()});
+  EXPECT_EQ(mvdc::plugin_files(graph->registry()), std::vector<std::string>{kGood.string()});
 }
 
 TEST(PluginTrust, ANameIsFoundInTheFirstSearchDirectoryThatHasIt) {
@@ -206,7 +206,7 @@ TEST(PluginTrust, ANameIsFoundInTheFirstSearchDirectoryThatHasIt) {
   PluginPolicy policy;
   policy.search_path = {"/nonexistent/plugins", first.path.string(), kGood.parent_path().string()};
   auto graph = mvdc::load_graph_string(graph_naming("good_plugin"), mvdc::builtin_registry(), "g.yaml", ".", policy);
-  EXPECT_EQ(graph->plugin_files(), std::vector<std::string>{kGood.string()});
+  EXPECT_EQ(mvdc::plugin_files(graph->registry()), std::vector<std::string>{kGood.string()});
   // the listing names the file
   EXPECT_EQ(mvdc::graph_to_text(*graph).substr(0, 58 + kGood.string().size()),
             "graph g.yaml\naxes: [z]\ncontrol_period: 0.001 s\nplugin: " + kGood.string() + "\n");
@@ -245,17 +245,18 @@ PluginPolicy no_plugins() {
   return policy;
 }
 
-TEST(NoPlugins, PluginTypesAreNotedAndNothingIsBuilt) {
+TEST(NoPlugins, PluginTypesAreWarnedAboutAndNothingIsBuilt) {
   // the entry names a file that does not exist: not even its existence is looked at
   mvdc::Diagnostics d;
   auto graph = mvdc::build_graph(mvdc::load_yaml_string(graph_naming("/nonexistent/x.so"), "g.yaml"), ".",
                                  mvdc::builtin_registry(), d, no_plugins());
   EXPECT_EQ(graph, nullptr);
   EXPECT_TRUE(d.empty()) << d.to_string();
-  ASSERT_EQ(d.notes().size(), 1U);
-  EXPECT_EQ(d.notes()[0].to_string(),
-            "g.yaml:8:31: note: nodes.object.virtual_forces[0].type: virtual force type 'constant_force' is provided "
-            "by plugin /nonexistent/x.so, not loaded");
+  ASSERT_EQ(d.warnings().size(), 1U);
+  EXPECT_EQ(
+      d.warnings()[0].to_string(),
+      "g.yaml:8:31: warning: nodes.object.virtual_forces[0].type: virtual force type 'constant_force' is provided "
+      "by plugin /nonexistent/x.so, not loaded");
 }
 
 TEST(NoPlugins, EverythingElseIsStillChecked) {
@@ -264,7 +265,7 @@ TEST(NoPlugins, EverythingElseIsStillChecked) {
                                  mvdc::builtin_registry(), d, no_plugins());
   EXPECT_EQ(graph, nullptr);
   EXPECT_EQ(d.to_string(), "g.yaml:10:62: error: nodes.impedance.stiffness: must be non-negative, found -1\n");
-  EXPECT_EQ(d.notes().size(), 1U);
+  EXPECT_EQ(d.warnings().size(), 1U);
 }
 
 TEST(NoPlugins, ANodeTypeOfOneOfSeveralPlugins) {
@@ -278,10 +279,11 @@ TEST(NoPlugins, ANodeTypeOfOneOfSeveralPlugins) {
   auto graph =
       mvdc::build_graph(mvdc::load_yaml_string(text, "g.yaml"), ".", mvdc::builtin_registry(), d, no_plugins());
   EXPECT_EQ(graph, nullptr);
-  ASSERT_EQ(d.notes().size(), 1U);
-  EXPECT_EQ(d.notes()[0].to_string(),
-            "g.yaml:4:18: note: nodes.source.type: node type 'goal_source' is provided by one of the plugins a, b.so, "
-            "not loaded");
+  ASSERT_EQ(d.warnings().size(), 1U);
+  EXPECT_EQ(
+      d.warnings()[0].to_string(),
+      "g.yaml:4:18: warning: nodes.source.type: node type 'goal_source' is provided by one of the plugins a, b.so, "
+      "not loaded");
   // the plugin node's own keys are the plugin's to check; references to it still resolve
   EXPECT_EQ(d.to_string(),
             "g.yaml:5:44: error: nodes.impedance.reference: unknown node 'sourse'; did you mean 'source'?; nodes: "
@@ -297,7 +299,7 @@ TEST(NoPlugins, AGraphUsingNoPluginTypeIsBuilt) {
       "  impedance: {type: impedance, reference: target, stiffness: 1}\n";
   auto graph = mvdc::load_graph_string(text, mvdc::builtin_registry(), "g.yaml", ".", no_plugins());
   ASSERT_NE(graph, nullptr);
-  EXPECT_TRUE(graph->plugin_files().empty());
+  EXPECT_TRUE(mvdc::plugin_files(graph->registry()).empty());
 }
 
 TEST(NoPlugins, WithoutPluginsAnUnknownTypeIsStillAnError) {

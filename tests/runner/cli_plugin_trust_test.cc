@@ -70,11 +70,11 @@ TEST_F(CliPluginTrust, TheShippedExampleNamesItsPlugin) {
   EXPECT_EQ(r.output, kExample + ": ok (graph, 3 nodes)\n");
 }
 
-TEST_F(CliPluginTrust, NoPluginsChecksTheRestAndNotesThePluginTypes) {
+TEST_F(CliPluginTrust, NoPluginsChecksTheRestAndWarnsOfThePluginTypes) {
   mvdc::test::TempDir dir;
   const std::string copy = copy_of_the_example(dir, kPlugin.string());
   const std::string note = copy +
-                           ":24:15: note: nodes.admittance.virtual_forces[0].type: virtual force type "
+                           ":24:15: warning: nodes.admittance.virtual_forces[0].type: virtual force type "
                            "'deadband_external_force' is provided by plugin " +
                            kPlugin.string() + ", not loaded\n";
   const Result v = run("validate --no-plugins " + copy);
