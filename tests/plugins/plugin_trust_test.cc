@@ -38,7 +38,7 @@ struct TempDir {
 };
 
 // One axis, one plugin entry (line 2, column 11), a node whose force is the good plugin's
-// `constant_force` (its type at line 8, column 31).
+// `constant_force` (its type at line 8, column 29).
 std::string graph_naming(const std::string& entry, const std::string& stiffness = "1000") {
   return "axes: [z]\n"
          "plugins: [\"" +
@@ -51,16 +51,19 @@ std::string graph_naming(const std::string& entry, const std::string& stiffness 
          "    reference: target\n"
          "    virtual_forces: [{type: constant_force, value: 4}]\n"
          "    mass: 2\n"
+         "    stiffness: 0\n"
+         "    damping: 0\n"
          "  impedance: {type: impedance, reference: object, stiffness: " +
          stiffness + "}\n";
 }
 
-// The error of loading `text` with `policy` (which must fail).
+// The first error of loading `text` with `policy` (which must fail): the plugin's (a plugin
+// refused also leaves its types unknown, the next errors).
 std::string load_error(const std::string& text, const PluginPolicy& policy, const std::string& base_dir = ".") {
   try {
     mvdc::load_graph_string(text, mvdc::builtin_registry(), "g.yaml", base_dir, policy);
   } catch (const ConfigError& e) {
-    return e.what();
+    return e.diagnostics().front().to_string();
   }
   ADD_FAILURE() << "the graph loaded:\n" << text;
   return {};
@@ -165,9 +168,9 @@ TEST(PluginTrust, TheGraphsOwnDirectoryOnlyWhenAskedFor) {
     mvdc::load_graph_file(file.string(), mvdc::builtin_registry(), PluginPolicy{});
     ADD_FAILURE() << "loaded from an untrusted graph directory";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ":2:11: error: plugins[0]: plugin '" +
-                                         (dir.path / "good_plugin.so").string() + "' is not in a trusted directory" +
-                                         how_to_trust(dir.path));
+    EXPECT_EQ(e.diagnostics().front().to_string(), file.string() + ":2:11: error: plugins[0]: plugin '" +
+                                                       (dir.path / "good_plugin.so").string() +
+                                                       "' is not in a trusted directory" + how_to_trust(dir.path));
   }
   PluginPolicy policy;
   policy.trust_graph_dir = true;
@@ -208,7 +211,8 @@ TEST(PluginTrust, ANameIsFoundInTheFirstSearchDirectoryThatHasIt) {
   auto graph = mvdc::load_graph_string(graph_naming("good_plugin"), mvdc::builtin_registry(), "g.yaml", ".", policy);
   EXPECT_EQ(mvdc::plugin_files(graph->registry()), std::vector<std::string>{kGood.string()});
   // the listing names the file
-  EXPECT_EQ(mvdc::graph_to_text(*graph).substr(0, 58 + kGood.string().size()),
+  const std::string text = mvdc::graph_to_text(*graph);
+  EXPECT_EQ(text.substr(0, text.find("evaluation order:")),
             "graph g.yaml\naxes: [z]\ncontrol_period: 0.001 s\nplugin: " + kGood.string() + "\n");
 }
 
@@ -255,7 +259,7 @@ TEST(NoPlugins, PluginTypesAreWarnedAboutAndNothingIsBuilt) {
   ASSERT_EQ(d.warnings().size(), 1U);
   EXPECT_EQ(
       d.warnings()[0].to_string(),
-      "g.yaml:8:31: warning: nodes.object.virtual_forces[0].type: virtual force type 'constant_force' is provided "
+      "g.yaml:8:29: warning: nodes.object.virtual_forces[0].type: virtual force type 'constant_force' is provided "
       "by plugin /nonexistent/x.so, not loaded");
 }
 
@@ -264,7 +268,7 @@ TEST(NoPlugins, EverythingElseIsStillChecked) {
   auto graph = mvdc::build_graph(mvdc::load_yaml_string(graph_naming("good_plugin", "-1"), "g.yaml"), ".",
                                  mvdc::builtin_registry(), d, no_plugins());
   EXPECT_EQ(graph, nullptr);
-  EXPECT_EQ(d.to_string(), "g.yaml:10:62: error: nodes.impedance.stiffness: must be non-negative, found -1\n");
+  EXPECT_EQ(d.to_string(), "g.yaml:12:62: error: nodes.impedance.stiffness: must be non-negative, found -1\n");
   EXPECT_EQ(d.warnings().size(), 1U);
 }
 
@@ -286,7 +290,7 @@ TEST(NoPlugins, ANodeTypeOfOneOfSeveralPlugins) {
       "not loaded");
   // the plugin node's own keys are the plugin's to check; references to it still resolve
   EXPECT_EQ(d.to_string(),
-            "g.yaml:5:44: error: nodes.impedance.reference: unknown node 'sourse'; did you mean 'source'?; nodes: "
+            "g.yaml:5:43: error: nodes.impedance.reference: unknown node 'sourse' (did you mean 'source'?); nodes: "
             "source, impedance\n");
 }
 

@@ -52,7 +52,10 @@ TEST_F(CliPluginTrust, AnUntrustedCopyIsRefusedWithALocatedError) {
     const Result r = run(std::string(command) + " " + copy);
     EXPECT_EQ(r.status, 2) << command;
     EXPECT_EQ(r.output, copy + ":10:11: error: plugins[0]: plugin '" + kPlugin.string() +
-                            "' is not in a trusted directory" + how_to_trust(kPlugin.parent_path()) + "\n")
+                            "' is not in a trusted directory" + how_to_trust(kPlugin.parent_path()) + "\n" + copy +
+                            ":24:15: error: nodes.admittance.virtual_forces[0].type: unknown virtual force type "
+                            "'deadband_external_force'; valid types: delayed_external_force, force_error_integral, "
+                            "proximity\n")
         << command;
   }
 }
