@@ -51,8 +51,10 @@ def test_a_plugin_path_outside_the_trusted_directories_is_refused(example_plugin
     with pytest.raises(mvdc.ConfigError) as info:
         mvdc.load_graph(path)
     assert (info.value.file, info.value.line, info.value.column) == (str(path), 10, 11)
-    assert str(info.value).endswith(
-        f"plugins[0]: plugin '{example_plugin}' is not in a trusted directory; to load it, trust its directory: "
+    # the first error (the refused plugin's types are then unknown, the next one)
+    assert str(info.value).splitlines()[0] == (
+        f"{path}:10:11: error: plugins[0]: plugin '{example_plugin}' is not in a trusted directory; "
+        "to load it, trust its directory: "
         f"--trust {example_plugin.parent} or MVDC_TRUSTED_DIRS={example_plugin.parent} "
         "(the graph's own directory: --trust-graph-dir)")
 
