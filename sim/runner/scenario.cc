@@ -88,8 +88,14 @@ void read_shape(MappingReader& r, ObjectSpec& o, Diagnostics& d) {
       read_center();
       if (auto n = r.require("size", "full extents along x, y, z in m")) {
         if (auto v = read_fixed<3>(*n, d)) {
-          if ((v->array() > 0.0).all()) o.half_extents = 0.5 * *v;
-          else d.error(n->mark(), n->path(), "every extent must be positive");
+          // the simulator works with half the extents: each must stay a positive, finite number
+          const Eigen::Vector3d half = 0.5 * *v;
+          if (!(v->array() > 0.0).all()) d.error(n->mark(), n->path(), "every extent must be positive");
+          else if (!(half.array() > 0.0).all() || !half.allFinite())
+            d.error(n->mark(), n->path(),
+                    fmt::format("half extents ({:g}, {:g}, {:g}) m: every half extent must be a positive finite number",
+                                half.x(), half.y(), half.z()));
+          else o.half_extents = half;
         }
       }
       if (auto n = r.take("orientation")) {
@@ -110,7 +116,11 @@ void read_shape(MappingReader& r, ObjectSpec& o, Diagnostics& d) {
         if (auto v = read_positive(*n, d)) o.radius = *v;
       }
       if (auto n = r.require("length", "end cap to end cap, in m")) {
-        if (auto v = read_positive(*n, d)) o.length = *v;
+        if (auto v = read_positive(*n, d)) {
+          // the simulator works with half the length
+          if (0.5 * *v > 0.0) o.length = *v;
+          else d.error(n->mark(), n->path(), fmt::format("half of {:g} m is 0 in double precision", *v));
+        }
       }
       if (auto n = r.require("axis", "the world direction of the cylinder's axis")) {
         if (auto v = read_fixed<3>(*n, d)) {

@@ -216,6 +216,21 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
                         "step in memory): shorten the run or lengthen the control period",
                         c.duration, steps, c.control_period, kMaxRunSteps));
   }
+  // the dead times of the simulated sensors and servo: each keeps a sample per period of its delay
+  auto check_delay = [&](double dead_time, std::initializer_list<const char*> keys, const std::string& path) {
+    const double periods = std::round(dead_time / c.control_period);
+    if (!(periods > static_cast<double>(kMaxDelayPeriods))) return;
+    const Where w = where(root, keys, path);
+    d.error(w.mark, w.path,
+            fmt::format("{:g} s is {:.4g} control periods of {:g} s; a dead time is at most {} periods (one sample is "
+                        "kept per period of delay)",
+                        dead_time, periods, c.control_period, kMaxDelayPeriods));
+  };
+  check_delay(c.force_sensor.dead_time, {"sensors", "force", "dead_time"}, "sensors.force.dead_time");
+  if (c.wrist) check_delay(c.wrist->dead_time, {"sensors", "wrist", "dead_time"}, "sensors.wrist.dead_time");
+  if (c.robot.position_servo)
+    check_delay(c.robot.position_servo->dead_time, {"robot", "position_servo", "dead_time"},
+                "robot.position_servo.dead_time");
   // the initial pose, with the robot's own inverse kinematics
   if (c.robot.type == "planar_2link" && c.robot.initial_tool_position) {
     const AxisVector& x = *c.robot.initial_tool_position;
