@@ -434,6 +434,19 @@ std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& or
   return nodes;
 }
 
+// After phase 5: a node that commands joint positions (Node::commands_joint_positions) is the
+// graph's only command node, since the output carries either its joint command or a torque.
+void check_position_command(const std::vector<GraphNode>& nodes, Diagnostics& diagnostics) {
+  const long commands =
+      std::count_if(nodes.begin(), nodes.end(), [](const GraphNode& n) { return n.role == NodeRole::kCommand; });
+  for (const GraphNode& node : nodes) {
+    if (node.role != NodeRole::kCommand || !node.impl->commands_joint_positions() || commands < 2) continue;
+    diagnostics.error(
+        node.mark, "nodes." + node.name,
+        fmt::format("commands joint positions: it must be the graph's only command node, the graph has {}", commands));
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
@@ -450,6 +463,7 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
     return nullptr;
   }
   std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
+  if (diagnostics.size() == errors_before) check_position_command(nodes, diagnostics);
   if (diagnostics.size() != errors_before) return nullptr;
   return std::make_shared<const Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
                                        graph.control_period, std::move(nodes),
