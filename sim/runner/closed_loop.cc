@@ -1,11 +1,13 @@
 #include "sim/runner/closed_loop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "framework/task_frame.h"
 #include "sim/runner/robot_spec.h"
 
 namespace mvdc::sim {
@@ -63,7 +65,15 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   }
   for (const ProximitySpec& p : c.proximity) sim_.add_proximity_sensor(p.direction, p.range);
   for (const EventSpec& e : c.events) {
-    if (e.action == EventSpec::Action::kFault) faults_.push_back({&e, false, {}});
+    if (e.action == EventSpec::Action::kFault) {
+      int component = -1;
+      if (e.channel >= 0 && e.sensor == EventSpec::Sensor::kForce) {
+        const std::vector<std::string>& names = task_frame_axis_names();  // x, y, z, rx, ry, rz: the wrench's order
+        const auto it = std::find(names.begin(), names.end(), graph.axis_names()[static_cast<std::size_t>(e.channel)]);
+        component = it == names.end() ? -1 : static_cast<int>(it - names.begin());
+      }
+      faults_.push_back({&e, false, {}, component});
+    }
     for (const InputSetting& setting : e.inputs) event_inputs_.push_back(controller_.input_id(setting.name));
   }
   JointVector q0;
@@ -129,6 +139,21 @@ void ClosedLoop::apply_faults(const SensorSignals& real) {
       a.started = true;
     }
     const bool force = e.sensor == EventSpec::Sensor::kForce;
+    if (force && case_.graph->has_sensor()) {
+      // the controller derives its force from the wrist reading (and ignores `force`)
+      for (int k = 0; k < 6; ++k) {
+        if (a.wrench_component >= 0 && k != a.wrench_component) continue;
+        double& value = seen_.wrench[k];
+        switch (e.fault) {
+          case EventSpec::Fault::kNaN: value = std::numeric_limits<double>::quiet_NaN(); break;
+          case EventSpec::Fault::kFreeze:
+          case EventSpec::Fault::kDropout: value = a.held.wrench[k]; break;
+          case EventSpec::Fault::kSpike: value += e.magnitude; break;
+        }
+      }
+      if (e.fault == EventSpec::Fault::kDropout) seen_.force_sample = a.held.force_sample;
+      continue;
+    }
     const int count = force ? static_cast<int>(real.force.size()) : kMaxProximityChannels;
     for (int k = 0; k < count; ++k) {
       if (e.channel >= 0 && k != e.channel) continue;

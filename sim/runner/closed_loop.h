@@ -98,6 +98,9 @@ class ClosedLoop {
     const EventSpec* event;
     bool started;
     SensorSignals held;  // the last value before the fault
+    // a force fault on a graph with `sensor:` acts on the wrist reading: its component (0..5:
+    // fx, fy, fz, tx, ty, tz, sensor frame) the fault's channel names, -1 for all six
+    int wrench_component;
   };
 
   const ScenarioCase& case_;

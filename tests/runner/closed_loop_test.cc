@@ -82,5 +82,24 @@ TEST(ClosedLoop, FaultsAndObjectEventsActInTheLoop) {
   EXPECT_EQ(run_case(c, {}).fault_steps, 50);
 }
 
+TEST(ClosedLoop, AForceFaultOnASensorGraphActsOnTheWristReading) {
+  // a graph with `sensor:` reads the wrist reading, not `force`: a NaN fault of the force sensor
+  // 0.3..0.35 s (after the 0.2 s tare) is a NaN reading, reported by the controller every period
+  const ScenarioCase c =
+      load_case("graphs/paper/panda_wrist_sensor.yaml",
+                {"duration=0.5", "events=[{time: 0.3, fault: nan, sensor: force, duration: 0.05}]"}, "conditioned");
+  ClosedLoop loop(c);
+  ASSERT_TRUE(loop.run());
+  const MetricSeries& s = loop.series();
+  long nan_steps = 0;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    const bool in_fault = s.t[i] + 1e-9 >= 0.3 && s.t[i] + 1e-9 < 0.35;
+    EXPECT_EQ(std::isnan(s.sensed_force[i]), in_fault) << s.t[i];
+    nan_steps += std::isnan(s.sensed_force[i]);
+  }
+  EXPECT_EQ(nan_steps, 50);
+  EXPECT_EQ(loop.fault_steps(), 50);
+}
+
 }  // namespace
 }  // namespace mvdc::sim
