@@ -304,6 +304,19 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
           fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
     }
   }
+  // metrics.loss_after beside a scheduled loss: the removal ends the judged window, loss_after is not used
+  if (c.metrics.loss_after >= 0.0) {
+    for (const EventSpec& e : c.events) {
+      if (e.action != EventSpec::Action::kRemove || !c.objects[static_cast<std::size_t>(e.object_index)].present)
+        continue;
+      const Where w = where(root, {"metrics", "loss_after"}, "metrics.loss_after");
+      d.warning(w.mark, w.path,
+                fmt::format("not used: the removal of '{}' at {:g} s is the case's contact loss (a scheduled removal "
+                            "comes first); drop loss_after or the event",
+                            e.object, e.time));
+      break;
+    }
+  }
   // the graph against the scenario: proximity channels, impedance stiffness, desired forces
   for (const GraphNode& node : c.graph->nodes()) {
     if (node.type == "impedance" && node.params.has("stiffness")) {
