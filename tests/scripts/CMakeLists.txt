@@ -2,6 +2,10 @@
 add_test(NAME main_job_builds_only_the_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_targets_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND})
 set_tests_properties(main_job_builds_only_the_tool PROPERTIES LABELS scripts TIMEOUT 300)
+# ... and validates every shipped graph and scenario (graphs/, graphs/paper/, graphs/tasks/).
+add_test(NAME main_job_validates_every_shipped_file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_validates_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc>)
+set_tests_properties(main_job_validates_every_shipped_file PROPERTIES LABELS scripts TIMEOUT 300)
 
 # The core below everything: framework/ includes nothing of layers/, virtual_forces/, sim/ or
 # python/, and libmvdc.so leaves no mvdc symbol undefined (the built-in types live above it).
