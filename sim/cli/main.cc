@@ -34,6 +34,7 @@
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/replay.h"
+#include "sim/runner/run_outputs.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/scenario_keys.h"
@@ -174,6 +175,7 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   auto loaded = mvdc::sim::load_scenario(scenario, options);  // every error before any run
   report_warnings(warnings, werror);
   check_writable(out_dir);
+  mvdc::sim::clear_previous_run(out_dir);  // an earlier run's plots and case folders go (docs/scenarios.md)
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "effective.yaml").string(), effective);
   std::vector<mvdc::sim::SweepRun> rows;
   std::vector<mvdc::sim::ComparisonTrace> traces;

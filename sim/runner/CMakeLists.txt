@@ -12,6 +12,7 @@ add_library(mvdc_runner STATIC
   replay.cc
   replay_log.cc
   robot_spec.cc
+  run_outputs.cc
   runner.cc
   scenario.cc
   scenario_checks.cc

@@ -1,6 +1,7 @@
 // The mvdc command: exit status 2 and file:line:col on bad input, nothing written.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -60,6 +61,37 @@ TEST(Cli, RunWritesEveryOutput) {
                         "out/default/effective.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }
+}
+
+// A rerun into the folder of an earlier run clears what that run wrote: its plots (this run draws
+// none) and the folder of a case it no longer has; a file of the user's own stays.
+TEST(Cli, RerunClearsTheEarlierRunsOutputs) {
+  namespace fs = std::filesystem;
+  mvdc::test::TempDir dir;
+  Result r =
+      run("run graphs/paper/damping_sweep.yaml --case zeta_1 --case zeta_2 --set duration=0.05 --no-plot --out " +
+          (dir / "out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"out/comparison.png", "out/zeta_1/trace.png", "out/zeta_1/path.png", "out/zeta_2/trace.png",
+                        "out/summary.partial.csv", "out/notes.txt", "out/zeta_2/notes.txt"})
+    std::fclose(std::fopen((dir / f).c_str(), "w"));
+  fs::create_directories(dir / "out/old_case");
+  for (const char* f : {"out/old_case/effective.yaml", "out/old_case/summary.json", "out/old_case/trace.csv"})
+    std::fclose(std::fopen((dir / f).c_str(), "w"));
+  fs::create_directories(dir / "out/mine");  // no effective.yaml: not a case folder
+  std::fclose(std::fopen((dir / "out/mine/trace.csv").c_str(), "w"));
+
+  r = run("run graphs/paper/damping_sweep.yaml --case zeta_1 --set duration=0.05 --no-plot --out " + (dir / "out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* gone :
+       {"out/comparison.png", "out/zeta_1/trace.png", "out/zeta_1/path.png", "out/summary.partial.csv", "out/old_case",
+        "out/zeta_2/trace.png", "out/zeta_2/summary.json", "out/zeta_2/trace.csv", "out/zeta_2/effective.yaml"})
+    EXPECT_FALSE(fs::exists(dir / gone)) << gone;
+  for (const char* kept : {"out/notes.txt", "out/zeta_2/notes.txt", "out/mine/trace.csv", "out/summary.csv",
+                           "out/zeta_1/trace.csv", "out/zeta_1/summary.json", "out/zeta_1/effective.yaml"})
+    EXPECT_TRUE(fs::exists(dir / kept)) << kept;
+  const std::string summary = test::read_text(dir / "out/summary.csv");
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 2);  // the header and zeta_1
 }
 
 TEST(Cli, UnwritableOutputFailsBeforeAnyRun) {
