@@ -130,6 +130,7 @@ void Environment::remove(ObjectId id) {
   world_.bullet().removeCollisionObject(o.body.get());
   o.inserted = false;
   o.anchor = FrictionAnchor{};
+  o.face = -1;
 }
 
 void Environment::insert(ObjectId id) {
@@ -170,7 +171,7 @@ Eigen::Vector3d Environment::contact_force_now() const {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   for (const Object& o : objects_) {
     if (!o.inserted) continue;
-    const std::optional<PointInside> in = point_inside(*o.body, p_tool);
+    const std::optional<PointInside> in = point_inside(*o.body, p_tool, o.face);
     if (!in || !(in->depth > 0.0)) continue;  // as in the step: a spring only while the tool point is inside
     FrictionAnchor unused;                    // the step advances the anchor; this evaluation does not
     force += contact_law(o.contact, *in, p_tool, v_tool, o.anchor, unused).total();
@@ -199,14 +200,18 @@ void Environment::during_physics_step(double h) {
     o.friction.setZero();
     o.penetration = 0.0;
     if (!o.inserted) continue;
-    // The tool point's depth under the nearest surface of the true geometry, in closed form. (The
-    // narrow phase of Bullet's sphere-box pair gives the same for boxes; for cylinders its GJK/EPA
-    // depth is not exact, and its manifolds keep stale points near edges.)
-    const std::optional<PointInside> in = point_inside(*o.body, p_tool);
+    // The tool point's depth under the nearest surface of the true geometry, in closed form; on a
+    // box, under the face it entered through for as long as it stays inside (no sideways push
+    // from a side face near an edge). (The narrow phase of Bullet's sphere-box pair gives the
+    // nearest face for boxes; for cylinders its GJK/EPA depth is not exact, and its manifolds keep
+    // stale points near edges.)
+    const std::optional<PointInside> in = point_inside(*o.body, p_tool, o.face);
     if (!in || !(in->depth > 0.0)) {
-      o.anchor = FrictionAnchor{};  // contact ended: the next contact starts a new anchor
+      o.anchor = FrictionAnchor{};  // contact ended: the next contact starts a new anchor and face
+      o.face = -1;
       continue;
     }
+    o.face = in->face;
     const ContactForce f = contact_law(o.contact, *in, p_tool, v_tool, o.anchor, o.anchor);
     o.force = f.total();
     o.friction = f.friction;

@@ -3,7 +3,8 @@
 //   F_n = max(0, K * depth - D * v_n),
 // plus regularised Coulomb friction (a stick-slip anchor spring capped at mu_s / mu_k F_n) in the
 // tangent plane. depth = how far the TOOL POINT is inside the object's true geometry (m), with the
-// outward normal of the nearest surface, both in closed form (sim/point_inside.h: boxes of any
+// outward normal of the nearest surface (on a box: the face nearest when the contact started),
+// both in closed form (sim/point_inside.h: boxes of any
 // orientation, half-spaces, spheres, cylinders with their end caps); v_n = tool-point velocity
 // along that normal (m/s, > 0 when separating). Contact starts exactly when the tool point reaches
 // the true surface.
@@ -100,6 +101,7 @@ class Environment final : public StepParticipant {
     Eigen::Vector3d force = Eigen::Vector3d::Zero();     // N, world, last step
     Eigen::Vector3d friction = Eigen::Vector3d::Zero();  // N, world, last step
     double penetration = 0.0;
+    int face = -1;  // a box's face the tool point is under since it entered (point_inside.h); -1: outside
   };
   ObjectId add_object(std::unique_ptr<btCollisionShape> shape, const btTransform& pose, const ContactParams& c);
   Object& object(ObjectId id);

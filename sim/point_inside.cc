@@ -5,20 +5,28 @@
 
 namespace mvdc::sim {
 
-std::optional<PointInside> inside_box(const Eigen::Vector3d& p, const Eigen::Vector3d& half) {
-  int face = 0;
+std::optional<PointInside> inside_box(const Eigen::Vector3d& p, const Eigen::Vector3d& half, int face) {
+  int axis = 0;
   double least = std::numeric_limits<double>::infinity();  // m, to the nearest face
   for (int i = 0; i < 3; ++i) {
     const double gap = half[i] - std::abs(p[i]);
     if (gap < 0.0) return std::nullopt;
     if (gap < least) {
       least = gap;
-      face = i;
+      axis = i;
     }
   }
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  n[face] = p[face] < 0.0 ? -1.0 : 1.0;
-  return PointInside{least, n};
+  if (face >= 0 && face < 6) {
+    // the given face: depth below its plane (>= the nearest face's, the point being inside)
+    axis = face / 2;
+    const double side = face % 2 == 1 ? 1.0 : -1.0;
+    n[axis] = side;
+    return PointInside{half[axis] - side * p[axis], n, face};
+  }
+  const bool positive = !(p[axis] < 0.0);
+  n[axis] = positive ? 1.0 : -1.0;
+  return PointInside{least, n, 2 * axis + (positive ? 1 : 0)};
 }
 
 std::optional<PointInside> inside_sphere(const Eigen::Vector3d& p, double radius) {
@@ -43,14 +51,14 @@ std::optional<PointInside> inside_half_space(const Eigen::Vector3d& p, const Eig
   return PointInside{depth, n};
 }
 
-std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p) {
+std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p, int box_face) {
   const btTransform& pose = object.getWorldTransform();
   const Eigen::Vector3d local = to_eigen(pose.invXform(to_bt(p)));
   const btCollisionShape* shape = object.getCollisionShape();
   std::optional<PointInside> in;
   switch (shape->getShapeType()) {
     case BOX_SHAPE_PROXYTYPE:
-      in = inside_box(local, to_eigen(static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin()));
+      in = inside_box(local, to_eigen(static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin()), box_face);
       break;
     case STATIC_PLANE_PROXYTYPE: {
       const auto* plane = static_cast<const btStaticPlaneShape*>(shape);

@@ -16,13 +16,17 @@ namespace mvdc::sim {
 struct PointInside {
   double depth = 0.0;                                 ///< m (>= 0): distance below the nearest surface
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< outward unit normal of that surface
+  int face = -1;  ///< a box's face it is under: 2 * axis + (1 on the + side), 0..5; -1 for other shapes
 };
 
 // The closed forms, in the shape's own frame (p and the normal in that frame). Inside or on the
 // surface: the depth under the nearest surface and its outward normal; nullopt outside.
 
-/// Box centred at the origin with half extents `half` (m): the nearest face.
-std::optional<PointInside> inside_box(const Eigen::Vector3d& p, const Eigen::Vector3d& half);
+/// Box centred at the origin with half extents `half` (m): under `face` (PointInside::face) when
+/// it is 0..5, else under the nearest face. The penalty contact keeps the face a point entered
+/// through for as long as it stays inside, so that a tool sliding over an edge is pushed out of
+/// the face it presses until it leaves the box, never sideways by the side face it nears.
+std::optional<PointInside> inside_box(const Eigen::Vector3d& p, const Eigen::Vector3d& half, int face = -1);
 /// Sphere of `radius` (m) about the origin: depth = radius - |p|, normal = p / |p| (+z at the centre).
 std::optional<PointInside> inside_sphere(const Eigen::Vector3d& p, double radius);
 /// Cylinder about the z axis, |z| <= half_length, x^2 + y^2 <= radius^2 (m): the nearer of the side
@@ -34,7 +38,8 @@ std::optional<PointInside> inside_half_space(const Eigen::Vector3d& p, const Eig
 
 /// p: world, m; the normal in world. For a btBoxShape, btStaticPlaneShape, btSphereShape or
 /// btCylinderShape (any up axis) placed by the object's world transform; nullopt outside, or for
-/// any other shape (the robot's compound tip, for instance).
-std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p);
+/// any other shape (the robot's compound tip, for instance). `box_face`: a box's face to stay
+/// under (inside_box), -1 for the nearest.
+std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p, int box_face = -1);
 
 }  // namespace mvdc::sim

@@ -75,6 +75,31 @@ TEST(Shapes, RotatedBoxFaceIsKTimesDepthAlongTheRotatedNormal) {
   }
 }
 
+TEST(Shapes, ABoxKeepsTheFaceThePointEnteredThrough) {
+  // Top face z = -0.5, side face x = 0.5. The point (0.4999, -0.5002) is 0.2 mm under the top and
+  // 0.1 mm inside the side: entering there at once, the nearest face (the side) pushes 5 N along
+  // +x; reached from under the top face (0.499, -0.5001), the top keeps pushing, 10 N along +z.
+  const Eigen::Vector3d center(0.4, 0.0, -0.55), half(0.1, 0.1, 0.05);
+  const Eigen::Vector3d near_edge(0.4999, 0.0, -0.5002);
+  {
+    Simulation sim(SimulationConfig{}, PlanarArmParams{});
+    sim.environment().add_box(center, half, stiff());
+    expect_force(force_at(sim, near_edge), 1e-4, Eigen::Vector3d::UnitX());
+  }
+  Simulation sim(SimulationConfig{}, PlanarArmParams{});
+  const auto box = sim.environment().add_box(center, half, stiff());
+  expect_force(force_at(sim, Eigen::Vector3d(0.499, 0.0, -0.5001)), 1e-4, Eigen::Vector3d::UnitZ());
+  expect_force(force_at(sim, near_edge), 2e-4, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(sim.environment().penetration(box), 2e-4, 1e-12);
+  // out of the box through the side (not the face it pressed): no force, and the face is forgotten
+  EXPECT_EQ(force_at(sim, Eigen::Vector3d(0.5001, 0.0, -0.5002)).norm(), 0.0);
+  expect_force(force_at(sim, near_edge), 1e-4, Eigen::Vector3d::UnitX());
+  // removed and inserted again: a new contact, by the nearest face (the side kept would push 50 N)
+  sim.environment().remove(box);
+  sim.environment().insert(box);
+  expect_force(force_at(sim, Eigen::Vector3d(0.499, 0.0, -0.5001)), 1e-4, Eigen::Vector3d::UnitZ());
+}
+
 TEST(Shapes, SphereIsKTimesDepthAlongTheRadius) {
   const Eigen::Vector3d c(0.5, 0.0, -0.7);
   const double radius = 0.2;
@@ -211,9 +236,11 @@ TEST(Shapes, StepOfTwoBoxesLosesAndRegainsContact) {
   int phase = 0;  // 0: on A, 1: in the air after A, 2: on B
   int air_steps = 0;
   double x_lost = 0.0, x_regained = 0.0, fz_on_b = 0.0;
+  double most_pushed_forward = 0.0;  // N: A's largest force along +x (its friction pulls along -x)
   for (int k = 0; k < 2000; ++k) {
     w.step(k);
     const bool on_a = env.penetration(a) > 0.0, on_b = env.penetration(b) > 0.0;
+    most_pushed_forward = std::max(most_pushed_forward, env.contact_force(a).x());
     const double x = sim.robot().tool_point_world().x();
     if (phase == 0 && !on_a && !on_b && x > 0.49) {
       phase = 1;
@@ -233,8 +260,9 @@ TEST(Shapes, StepOfTwoBoxesLosesAndRegainsContact) {
   }
   std::printf(
       "[ measured ] step down 5 mm: contact lost at x = %.4f m, %d steps in the air, regained at x = %.4f m; "
-      "F_z on the lower box at the end %.4f N\n",
-      x_lost, air_steps, x_regained, fz_on_b);
+      "F_z on the lower box at the end %.4f N; the upper box's largest push along +x %.3g N\n",
+      x_lost, air_steps, x_regained, fz_on_b, most_pushed_forward);
+  EXPECT_EQ(most_pushed_forward, 0.0);  // its side face never pushes the tool on over the edge
   EXPECT_EQ(phase, 2);
   EXPECT_GT(air_steps, 5);
   EXPECT_GT(x_lost, 0.499);
