@@ -9,8 +9,19 @@ namespace mvdc {
 
 namespace {
 
-// State layout, n axes: seven blocks of n, then the override flag and the periods since reset.
-enum Block : std::size_t { kIntegral, kActive, kDesired, kGain, kOverride, kRampStart, kRampElapsed, kBlocks };
+// State layout, n axes: nine blocks of n, then the override flag and the periods since reset.
+enum Block : std::size_t {
+  kIntegral,
+  kActive,
+  kDesired,
+  kGain,
+  kOverride,
+  kRampStart,
+  kRampElapsed,
+  kLost,   // 1 after the axis's first contact loss (its switch-on is debounced from then on)
+  kAbove,  // consecutive periods above enable_above while off
+  kBlocks
+};
 
 enum Input : int { kInputDesiredForce, kInputGain };
 
@@ -19,6 +30,7 @@ enum Input : int { kInputDesiredForce, kInputGain };
 ForceErrorIntegral::ForceErrorIntegral(Params params, std::vector<std::string> axis_names)
     : p_(std::move(params)), axis_names_(std::move(axis_names)) {
   if (p_.ramp_time > 0.0) ramp_periods_ = std::max(1L, std::lround(p_.ramp_time / p_.period));
+  reenable_periods_ = std::lround(p_.reenable_after / p_.period);
 }
 
 std::vector<std::string> ForceErrorIntegral::observable_names() const {
@@ -77,8 +89,13 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
     double desired = desired_now(i, state);
     const double sign = desired < 0.0 ? -1.0 : 1.0;
     const double contact = sign * sensed;
-    if (active == 0.0 && contact > p_.enable_above) {
+    double& above = state[kAbove * n + i];
+    above = active == 0.0 && contact > p_.enable_above ? above + 1.0 : 0.0;
+    // after a contact loss, the contact must hold for reenable_after first (a debounce)
+    const double needed = state[kLost * n + i] != 0.0 ? static_cast<double>(reenable_periods_) + 1.0 : 1.0;
+    if (active == 0.0 && above >= needed) {
       active = 1.0;
+      above = 0.0;
       // a ramp starts at the force sensed now, so the force error starts at 0
       state[kRampStart * n + i] = sensed;
       state[kRampElapsed * n + i] = 0.0;
@@ -87,6 +104,7 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
     if (active != 0.0 && p_.reset_on_contact_loss && contact < p_.disable_below) {
       active = 0.0;
       integral = 0.0;
+      state[kLost * n + i] = 1.0;
     }
     if (active != 0.0) {
       integral += state[kGain * n + i] * (sensed - desired) * context.dt;
@@ -269,6 +287,11 @@ VirtualForceType force_error_integral_type() {
                    0.5),
       with_default(bool_param("reset_on_contact_loss", "reset and switch off on contact loss (the paper's remedy)"),
                    true),
+      with_default(non_negative(number_param("reenable_after", "s",
+                                             "debounce: after a contact loss an axis switches on again only once its "
+                                             "contact force has stayed above enable_above this long (rounded to "
+                                             "control periods; 0: at once)")),
+                   0.0),
       positive(axis_vector_param("clamp", "N", "optional bound on |integral| per axis (anti wind-up)")),
       positive(number_param("desired_force_ramp", "s",
                             "optional: at each switch-on F_d ramps from the sensed force to desired_force over this "
@@ -284,6 +307,7 @@ VirtualForceType force_error_integral_type() {
     p.enable_above = ctx.params.number("enable_above");
     p.disable_below = ctx.params.number("disable_below");
     p.reset_on_contact_loss = ctx.params.boolean("reset_on_contact_loss");
+    p.reenable_after = ctx.params.number("reenable_after");
     p.has_clamp = ctx.params.has("clamp");
     p.clamp = p.has_clamp ? ctx.params.vector("clamp") : AxisVector::Zero(ctx.axes());
     p.ramp_time = ctx.params.has("desired_force_ramp") ? ctx.params.number("desired_force_ramp") : 0.0;

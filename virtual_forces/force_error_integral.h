@@ -6,7 +6,9 @@
 // (+1 where it is 0). An axis switches on when c_i rises above `enable_above`; while on, when c_i
 // falls below `disable_below` (contact loss) its integral resets to 0 and it switches off — the
 // paper's remedy for the acceleration after contact loss (`reset_on_contact_loss: false` keeps
-// integrating). `clamp` bounds |F_i| against wind-up.
+// integrating). After a contact loss, `reenable_after` debounces the next switch-on: c_i must stay
+// above `enable_above` for round(reenable_after / period) + 1 consecutive periods (a brief touch,
+// such as a bounce at an edge, does not re-arm the integral). `clamp` bounds |F_i| against wind-up.
 //
 // The desired force F_d(t) follows a profile (docs/tasks.md, "Force profiles"):
 //   constant   `desired_force`;
@@ -20,8 +22,8 @@
 // time. `desired_force` is the force regulated (regulation(): the metrics, the analysis).
 //
 // State per axis: integral (N), active (0/1), desired (N, the F_d used in the last period), gain
-// (1/s), override value (N), ramp start (N), periods since switch-on; then the override flag and
-// the periods since reset. Observables: integral.AXIS, active.AXIS, desired.AXIS.
+// (1/s), override value (N), ramp start (N), periods since switch-on, lost (0/1: a contact loss
+// happened), periods above enable_above while off; then the override flag and the periods since reset. Observables: integral.AXIS, active.AXIS, desired.AXIS.
 #pragma once
 
 #include <vector>
@@ -38,6 +40,7 @@ class ForceErrorIntegral final : public VirtualForce {
     double enable_above = 1.0;   ///< N
     double disable_below = 0.5;  ///< N
     bool reset_on_contact_loss = true;
+    double reenable_after = 0.0;  ///< s: the debounce of a switch-on after a contact loss
     bool has_clamp = false;
     AxisVector clamp;                         ///< N
     double ramp_time = 0.0;                   ///< s; 0: no ramp
@@ -47,7 +50,7 @@ class ForceErrorIntegral final : public VirtualForce {
   };
   ForceErrorIntegral(Params params, std::vector<std::string> axis_names);
 
-  std::size_t state_size() const override { return 7 * axis_names_.size() + 2; }
+  std::size_t state_size() const override { return 9 * axis_names_.size() + 2; }
   void reset(std::span<double> state) const override;
   std::vector<std::string> observable_names() const override;
   void observe(std::span<const double> state, std::span<double> out) const override;
@@ -72,7 +75,8 @@ class ForceErrorIntegral final : public VirtualForce {
 
   Params p_;
   std::vector<std::string> axis_names_;
-  long ramp_periods_ = 0;  ///< round(ramp_time / period), at least 1 with a ramp; 0 without
+  long ramp_periods_ = 0;      ///< round(ramp_time / period), at least 1 with a ramp; 0 without
+  long reenable_periods_ = 0;  ///< round(reenable_after / period)
 };
 
 VirtualForceType force_error_integral_type();

@@ -133,6 +133,38 @@ TEST(ForceErrorIntegral, ScriptedContactProfile) {
   }
 }
 
+// reenable_after: 0.005 s debounces the switch-on after a contact loss: 5 ms above enable_above
+// and then one more period. The first contact switches on at once; after the loss a 4 ms touch of
+// 15 N (a bounce) does not re-arm the integral, a held contact re-arms it at its 6th period.
+TEST(ForceErrorIntegral, ReenableAfterDebouncesTheSwitchOnAfterAContactLoss) {
+  std::vector<double> fz;
+  for (int k = 0; k < 100; ++k) fz.push_back(15.0);  // steps 0..99: on from step 0
+  for (int k = 0; k < 20; ++k) fz.push_back(0.0);    // 100..119: contact loss at 100
+  for (int k = 0; k < 4; ++k) fz.push_back(15.0);    // 120..123: a 4 ms bounce
+  for (int k = 0; k < 20; ++k) fz.push_back(0.0);    // 124..143
+  for (int k = 0; k < 50; ++k) fz.push_back(15.0);   // 144..193: contact again
+  const Trace t = run(kPaperKeys + "\n        reenable_after: 0.005", fz);
+  const Trace at_once = run(kPaperKeys, fz);
+  EXPECT_EQ(t.active[0], 1.0);  // no debounce before the first loss
+  EXPECT_EQ(t.active[99], 1.0);
+  EXPECT_EQ(t.active[100], 0.0);
+  for (std::size_t k = 120; k < 124; ++k) {
+    EXPECT_EQ(t.active[k], 0.0) << "the bounce does not re-arm it, step " << k;
+    EXPECT_EQ(at_once.active[k], 1.0) << "without reenable_after it does, step " << k;
+  }
+  for (std::size_t k = 144; k < 149; ++k) EXPECT_EQ(t.active[k], 0.0) << "step " << k;
+  double sum = 0.0;
+  for (std::size_t k = 149; k < fz.size(); ++k) {
+    sum += 20.0 * (15.0 - 10.0) * kDt;
+    EXPECT_EQ(t.active[k], 1.0) << "step " << k;
+    EXPECT_EQ(t.integral[k], sum) << "integrating from 0 again, step " << k;
+  }
+  // without the key the switch-ons are those of before: bitwise the same trace as reenable_after: 0
+  const Trace zero = run(kPaperKeys + "\n        reenable_after: 0", fz);
+  EXPECT_EQ(zero.integral, at_once.integral);
+  EXPECT_EQ(zero.active, at_once.active);
+}
+
 TEST(ForceErrorIntegral, ResetOnContactLossFalseKeepsIntegrating) {
   const std::vector<double> fz = scripted_profile();
   const Trace t = run(kPaperKeys + "\n        reset_on_contact_loss: false", fz);

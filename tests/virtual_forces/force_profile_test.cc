@@ -289,7 +289,7 @@ TEST(ForceProfile, BadKeysAreLocatedErrors) {
       at +
           "9: error: nodes.force_control.virtual_forces[0].desired_force_schedul: unknown key "
           "'desired_force_schedul' (did you mean 'desired_force_schedule'?); valid keys: clamp, desired_force, desired_force_ramp, "
-          "desired_force_schedule, disable_below, enable_above, gain, name, reset_on_contact_loss, type");
+          "desired_force_schedule, disable_below, enable_above, gain, name, reenable_after, reset_on_contact_loss, type");
 }
 
 }  // namespace
