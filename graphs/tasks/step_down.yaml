@@ -106,20 +106,20 @@ cases:
   zeta2_1:
     controller.nodes.force_control.damping_ratio: 1
     expect:                                   # lifts after the edge
-      - loss_excursion_away > 1.5e-3          # 1.93 mm up (after a 1.0 mm dip)
-      - max(contact, t=3.52..3.95) == 0       # off the surface until t = 4.012 s (0.50 s)
+      - loss_excursion_away > 1.5e-3          # 1.72 mm up (after a 1.2 mm dip)
+      - max(contact, t=3.52..3.95) == 0       # off the surface until t = 4.016 s (0.50 s)
       - max(abs(f_ext.z - 10), t=5.5..6) < 0.1  # 10 N on the lower face in the end
   zeta2_4:
     controller.nodes.force_control.damping_ratio: 4
     expect:                                   # follows the surface down
       - loss_excursion_away < 1e-5            # 0: never up
-      - loss_excursion_toward > 4.5e-3        # 4.77 mm: down onto the lower face
-      - min(contact, t=3.7..6) == 1           # on it again from t = 3.681 s (0.17 s)
+      - loss_excursion_toward > 4.5e-3        # 4.98 mm: down onto the lower face
+      - min(contact, t=3.7..6) == 1           # on it again from t = 3.684 s (0.17 s)
       - max(abs(f_ext.z - 10), t=4.5..6) < 0.05   # and 10 N on it (0.031 N: the stop at 5.5 s)
   series_admittance_impedance:   # for comparison: wiping.yaml's two layers (zeta 3), 10 N on the upper face
     expect:
       - loss_excursion_away < 1e-5            # 0
-      - min(contact, t=3.6..6) == 1           # down on the lower face at t = 3.570 s (58 ms) ...
+      - min(contact, t=3.6..6) == 1           # down on the lower face at t = 3.573 s (60 ms) ...
       - max(abs(f_ext.z - 7.748), t=4.5..6) < 0.05   # ... with 7.748 N = (22.2 - 5) mm / (2.22 mm/N)
     controller.nodes:
       target:

@@ -4,6 +4,7 @@
 // zeta1 lets it follow the surface down. The scenario's `expect:` asserts each case's loss
 // excursions; this test adds what compares cases or reads the trace around the loss: how long the
 // tool is off the surface, and the force each controller presses the lower face with.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -68,14 +69,14 @@ TEST(StepDown, Zeta2BelowZeta1LiftsTheToolAfterTheEdgeZeta2EqualZeta1FollowsTheS
   const double away_4 = metric(follows.metrics, "loss_excursion_away");
   RecordProperty("zeta2_1_loss_excursion_away_m", number_text(away_1));
   RecordProperty("zeta2_4_loss_excursion_away_m", number_text(away_4));
-  EXPECT_GT(away_1, 1.5e-3);  // 1.93 mm
+  EXPECT_GT(away_1, 1.5e-3);  // 1.72 mm
   EXPECT_LT(away_4, 1e-5);
   // zeta2 = zeta1 comes down onto the lower face (4.8 mm below the upper one's 0.2 mm press) ...
   const double toward_4 = metric(follows.metrics, "loss_excursion_toward");
   RecordProperty("zeta2_4_loss_excursion_toward_m", number_text(toward_4));
-  EXPECT_GT(toward_4, 4.5e-3);  // 4.77 mm
+  EXPECT_GT(toward_4, 4.5e-3);  // 4.98 mm
   EXPECT_LT(toward_4, 5.0e-3);
-  // ... and touches it again three times sooner (measured 0.169 s against 0.500 s) than zeta2 < zeta1, whose lift leaves more of the
+  // ... and touches it again three times sooner (measured 0.172 s against 0.504 s) than zeta2 < zeta1, whose lift leaves more of the
   // lower face unwiped (0.05 m/s times the time off the surface)
   const double off_1 = first_change(lifts.trace, loss_1, false) - loss_1;
   const double off_4 = first_change(follows.trace, loss_4, false) - loss_4;
@@ -84,6 +85,22 @@ TEST(StepDown, Zeta2BelowZeta1LiftsTheToolAfterTheEdgeZeta2EqualZeta1FollowsTheS
   EXPECT_GT(off_1, 0.4);
   EXPECT_LT(off_4, 0.2);
   EXPECT_GT(off_1, 2.5 * off_4);
+}
+
+// The edge is a clean loss: the upper box keeps pushing the tool up out of its top face until the
+// tool point leaves it (the face it entered through), never along +x out of its side face in the
+// last 0.2 mm; its friction pulls along -x. One contact loss per case, the impedance's included.
+TEST(StepDown, TheEdgePushesNoToolSidewaysAndIsOneContactLoss) {
+  for (const char* name : {"zeta2_1", "zeta2_4", "series_admittance_impedance", "impedance"}) {
+    const CaseRun r = run(name);
+    const auto t = r.trace.column("t"), fx = r.trace.column("f_ext.x");
+    double most_forward = -INFINITY;  // N: the largest f_ext.x around the edge
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] > kEdgeTime - 0.1 && t[k] < kEdgeTime + 0.1) most_forward = std::max(most_forward, fx[k]);
+    RecordProperty(std::string(name) + "_largest_f_ext_x_at_the_edge_N", number_text(most_forward));
+    EXPECT_LE(most_forward, 0.0) << name;
+    EXPECT_EQ(metric(r.metrics, "contact_losses"), 1.0) << name;
+  }
 }
 
 TEST(StepDown, MvdfcPressesTheLowerFaceWithTenNewtonsTheOthersDoNot) {
