@@ -168,10 +168,10 @@ TEST(JointPositionCommand, ResetChecksTheListsAgainstTheRobot) {
   }
 }
 
+// refused when the graph is built (mvdc validate), before any Controller
 TEST(JointPositionCommand, APositionCommandMustBeTheOnlyCommandNode) {
-  auto graph = position_graph("  impedance:\n    type: impedance\n    reference: target\n    stiffness: 100\n");
   try {
-    Controller controller(graph, 2);
+    position_graph("  impedance:\n    type: impedance\n    reference: target\n    stiffness: 100\n");
     FAIL() << "expected a throw";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
