@@ -30,7 +30,7 @@ enum Input : int { kInputDesiredForce, kInputGain };
 ForceErrorIntegral::ForceErrorIntegral(Params params, std::vector<std::string> axis_names)
     : p_(std::move(params)), axis_names_(std::move(axis_names)) {
   if (p_.ramp_time > 0.0) ramp_periods_ = std::max(1L, std::lround(p_.ramp_time / p_.period));
-  reenable_periods_ = std::lround(p_.reenable_after / p_.period);
+  reenable_periods_ = std::round(p_.reenable_after / p_.period);
 }
 
 std::vector<std::string> ForceErrorIntegral::observable_names() const {
@@ -92,7 +92,7 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
     double& above = state[kAbove * n + i];
     above = active == 0.0 && contact > p_.enable_above ? above + 1.0 : 0.0;
     // after a contact loss, the contact must hold for reenable_after first (a debounce)
-    const double needed = state[kLost * n + i] != 0.0 ? static_cast<double>(reenable_periods_) + 1.0 : 1.0;
+    const double needed = state[kLost * n + i] != 0.0 ? reenable_periods_ + 1.0 : 1.0;
     if (active == 0.0 && above >= needed) {
       active = 1.0;
       above = 0.0;

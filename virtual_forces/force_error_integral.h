@@ -75,8 +75,8 @@ class ForceErrorIntegral final : public VirtualForce {
 
   Params p_;
   std::vector<std::string> axis_names_;
-  long ramp_periods_ = 0;      ///< round(ramp_time / period), at least 1 with a ramp; 0 without
-  long reenable_periods_ = 0;  ///< round(reenable_after / period)
+  long ramp_periods_ = 0;          ///< round(ramp_time / period), at least 1 with a ramp; 0 without
+  double reenable_periods_ = 0.0;  ///< round(reenable_after / period)
 };
 
 VirtualForceType force_error_integral_type();
