@@ -262,15 +262,16 @@ namespace {
 
 TEST(Contact, SlidingToolSeesTheCurrentDepthAndLosesContactPastTheEdge) {
   // Press with 10 N while a lateral force drags the tool along +x over the edge at x = 0.7. The
-  // penetration the hook uses must be the tool point's depth below the NEAREST face at the start of
-  // each step (no stale manifold points: Bullet keeps the top-face point after the nearest face has
-  // become the side face), and contact must end once the tool point leaves the box.
+  // penetration the hook uses must be the tool point's current depth below the face it entered
+  // through, the top, at the start of each step (no stale manifold points), also in the last
+  // steps where the side face is nearer (the side never pushes the tool on along +x), and contact
+  // must end once the tool point leaves the box.
   Simulation sim(SimulationConfig{}, PlanarArmParams{});
   add_workpiece(sim.environment());
   start_at(sim, 0.65, kSurface + 0.0001);
   double max_err = 0.0;
   bool left = false;
-  int steps_top = 0, steps_side = 0;
+  int steps_top = 0, steps_side = 0;  // steps inside with the top / the side face the nearer
   for (int k = 0; k < 3000 && !left; ++k) {
     const Eigen::Vector3d p = sim.robot().tool_point_world();
     const RobotState s = sim.state();
@@ -280,17 +281,10 @@ TEST(Contact, SlidingToolSeesTheCurrentDepthAndLosesContactPastTheEdge) {
     const Eigen::Vector3d f = sim.true_force_world();
     if (below_top > 0.0 && inside_side > 0.0) {
       ASSERT_TRUE(sim.environment().in_contact()) << "k=" << k;
-      const double depth = std::min(below_top, inside_side);
-      max_err = std::max(max_err, std::abs(sim.environment().penetration() - depth));
-      if (below_top < inside_side) {
-        ++steps_top;
-        EXPECT_NEAR(f.x(), 0.0, 1e-9);
-        EXPECT_NEAR(f.z(), kK * depth, 1e-6);
-      } else {
-        ++steps_side;
-        EXPECT_NEAR(f.x(), kK * depth, 1e-6);
-        EXPECT_NEAR(f.z(), 0.0, 1e-9);
-      }
+      max_err = std::max(max_err, std::abs(sim.environment().penetration() - below_top));
+      ++(below_top < inside_side ? steps_top : steps_side);
+      EXPECT_NEAR(f.x(), 0.0, 1e-9);
+      EXPECT_NEAR(f.z(), kK * below_top, 1e-6);
     }
     if (inside_side < 0.0) {
       EXPECT_FALSE(sim.environment().in_contact()) << "x = " << p.x();
@@ -299,8 +293,8 @@ TEST(Contact, SlidingToolSeesTheCurrentDepthAndLosesContactPastTheEdge) {
     }
   }
   std::printf(
-      "[ measured ] sliding over the edge: %d steps on the top face, %d on the side face, "
-      "max |pen - nearest-face depth| %.3g m\n",
+      "[ measured ] sliding over the edge: %d steps with the top face the nearer, %d with the side face, "
+      "max |pen - depth below the top| %.3g m\n",
       steps_top, steps_side, max_err);
   EXPECT_TRUE(left);
   EXPECT_GT(steps_top, 50);
