@@ -216,6 +216,21 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
                         "step in memory): shorten the run or lengthen the control period",
                         c.duration, steps, c.control_period, kMaxRunSteps));
   }
+  // the dead times of the simulated sensors and servo: each keeps a sample per period of its delay
+  auto check_delay = [&](double dead_time, std::initializer_list<const char*> keys, const std::string& path) {
+    const double periods = std::round(dead_time / c.control_period);
+    if (!(periods > static_cast<double>(kMaxDelayPeriods))) return;
+    const Where w = where(root, keys, path);
+    d.error(w.mark, w.path,
+            fmt::format("{:g} s is {:.4g} control periods of {:g} s; a dead time is at most {} periods (one sample is "
+                        "kept per period of delay)",
+                        dead_time, periods, c.control_period, kMaxDelayPeriods));
+  };
+  check_delay(c.force_sensor.dead_time, {"sensors", "force", "dead_time"}, "sensors.force.dead_time");
+  if (c.wrist) check_delay(c.wrist->dead_time, {"sensors", "wrist", "dead_time"}, "sensors.wrist.dead_time");
+  if (c.robot.position_servo)
+    check_delay(c.robot.position_servo->dead_time, {"robot", "position_servo", "dead_time"},
+                "robot.position_servo.dead_time");
   // the initial pose, with the robot's own inverse kinematics
   if (c.robot.type == "planar_2link" && c.robot.initial_tool_position) {
     const AxisVector& x = *c.robot.initial_tool_position;
@@ -287,6 +302,19 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
       d.warning(
           time->mark(), time->path(),
           fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
+    }
+  }
+  // metrics.loss_after beside a scheduled loss: the removal ends the judged window, loss_after is not used
+  if (c.metrics.loss_after >= 0.0) {
+    for (const EventSpec& e : c.events) {
+      if (e.action != EventSpec::Action::kRemove || !c.objects[static_cast<std::size_t>(e.object_index)].present)
+        continue;
+      const Where w = where(root, {"metrics", "loss_after"}, "metrics.loss_after");
+      d.warning(w.mark, w.path,
+                fmt::format("not used: the removal of '{}' at {:g} s is the case's contact loss (a scheduled removal "
+                            "comes first); drop loss_after or the event",
+                            e.object, e.time));
+      break;
     }
   }
   // the graph against the scenario: proximity channels, impedance stiffness, desired forces
