@@ -33,6 +33,7 @@ add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_bui
 
 if(MVDC_BUILD_SIM)
   add_subdirectory(sim)
+  add_subdirectory(viewer)        # the page of mvdc view, bundled by esbuild
   add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
   add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
   add_subdirectory(sim/expect)    # mvdc test: scenario expectations checked against runs

@@ -37,6 +37,9 @@ packages=(
   slurmd            # Slurm compute-node daemon for that test
   slurm-client      # sbatch, squeue, sinfo, scontrol (scripts/slurm/)
   munge             # Slurm's authentication daemon (munged) and its munge/unmunge check
+  nodejs            # node: npm's runtime for the viewer's packages (viewer/, mvdc view)
+  esbuild           # bundles the viewer's script at build time (viewer/CMakeLists.txt)
+  chromium          # headless Chromium: the viewer's browser test (tests/viewer/)
 )
 
 missing=()
@@ -44,9 +47,26 @@ for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
   [[ $status == installed ]] || missing+=("$p")
 done
+# npm: Debian's package, unless the installed node brings its own (a nodejs that ships npm conflicts with it)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+
+# The viewer's npm packages, exactly as viewer/package-lock.json pins them, into viewer/node_modules;
+# again only when the lock file changed since the last install.
+install_viewer_packages() {
+  local viewer
+  viewer="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/viewer"
+  if cmp -s "$viewer/package-lock.json" "$viewer/node_modules/.mvdc-installed-lock.json"; then
+    echo "setup: viewer packages present"
+    return 0
+  fi
+  echo "setup: installing the viewer's npm packages (npm ci in viewer/)"
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$viewer/package-lock.json" "$viewer/node_modules/.mvdc-installed-lock.json"
+}
 
 if ((${#missing[@]} == 0)); then
   echo "setup: all ${#packages[@]} packages present"
+  install_viewer_packages
   exit 0
 fi
 
@@ -63,4 +83,5 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -q
 "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_viewer_packages
 echo "setup: done"
