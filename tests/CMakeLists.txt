@@ -27,6 +27,7 @@ if(MVDC_BUILD_SIM)
   add_subdirectory(reliability)
   add_subdirectory(expect)
   add_subdirectory(cluster)
+  add_subdirectory(viewer)  # mvdc view in headless Chromium
 endif()
 if(MVDC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -7,3 +7,7 @@ mvdc_set_warnings(mvdc)
 add_executable(mvdc::mvdc ALIAS mvdc)
 # exported as mvdc::mvdc, so that mvdc_add_scenario_test() finds the installed tool
 install(TARGETS mvdc EXPORT mvdcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# mvdc view inlines the viewer bundle: built with the tool when esbuild and the npm packages are there
+if(TARGET mvdc_viewer)
+  add_dependencies(mvdc mvdc_viewer)
+endif()

@@ -19,7 +19,10 @@ add_library(mvdc_runner STATIC
   shard_file.cc
   sweep.cc
   trace_writer.cc
+  view_page.cc
 )
 target_link_libraries(mvdc_runner PUBLIC mvdc_sim mvdc_builtins)
 target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})
 mvdc_set_warnings(mvdc_runner)
+# only this file knows where the build put the viewer bundle (the other files' flags stay as they are)
+set_source_files_properties(view_page.cc PROPERTIES COMPILE_DEFINITIONS "MVDC_VIEWER_DIR=\"${MVDC_VIEWER_DIR}\"")
