@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,6 +31,7 @@
 #include "sim/analysis/commands.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/closed_loop.h"
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
@@ -38,6 +40,7 @@
 #include "sim/runner/scenario.h"
 #include "sim/runner/scenario_keys.h"
 #include "sim/runner/sweep.h"
+#include "sim/runner/view_page.h"
 
 namespace {
 
@@ -139,33 +142,87 @@ double metric(const mvdc::sim::Metrics& m, const std::string& name) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-// The (t, f_ext.<axis>) pairs of the rows trace.csv keeps (every `every`-th step), for the comparison plot.
+// The (t, f_ext.<axis>) pairs of the rows trace.csv keeps (every `every`-th step), for the comparison
+// plot; with a commanded-force column (desired.<axis>), its (t, F_d) pairs too.
 class ForceColumn : public mvdc::sim::TraceSink {
  public:
-  ForceColumn(std::string column, int every) : column_(std::move(column)), every_(std::max(1, every)) {}
+  ForceColumn(std::string column, int every, std::string desired_column)
+      : column_(std::move(column)), desired_column_(std::move(desired_column)), every_(std::max(1, every)) {}
   void begin(const std::vector<std::string>& columns, long steps) override {
     index_ = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column_) - columns.begin());
     if (index_ >= columns.size()) throw std::runtime_error("no trace column " + column_);
     values_.reserve(2 * static_cast<std::size_t>(steps / every_ + 1));
+    if (desired_column_.empty()) return;
+    desired_index_ =
+        static_cast<std::size_t>(std::find(columns.begin(), columns.end(), desired_column_) - columns.begin());
+    if (desired_index_ >= columns.size()) throw std::runtime_error("no trace column " + desired_column_);
+    desired_.reserve(values_.capacity());
   }
   void row(const std::vector<double>& values) override {
     if (step_++ % every_ != 0) return;
     values_.push_back(values[0]);
     values_.push_back(values[index_]);
+    if (desired_column_.empty()) return;
+    desired_.push_back(values[0]);
+    desired_.push_back(values[desired_index_]);
   }
   std::vector<double> take() { return std::move(values_); }
+  std::vector<double> take_desired() { return std::move(desired_); }
 
  private:
-  std::string column_;
+  std::string column_, desired_column_;
   long every_;
   long step_ = 0;
-  std::size_t index_ = 0;
-  std::vector<double> values_;
+  std::size_t index_ = 0, desired_index_ = 0;
+  std::vector<double> values_, desired_;
 };
 
+// The page of mvdc view (docs/viewer.md) of the cases' traces in run_dir, written to out_file
+// (default RUN_DIR/view.html).
+void write_view(const std::vector<mvdc::sim::ScenarioCase>& cases, const std::string& run_dir, const std::string& title,
+                const mvdc::sim::ViewerBundle& bundle, std::string out_file) {
+  if (out_file.empty()) out_file = (fs::path(run_dir) / "view.html").string();
+  mvdc::sim::write_file_atomically(out_file, mvdc::sim::view_page(cases, run_dir, title, bundle));
+  std::cout << "view in " << out_file << '\n';
+}
+
+// mvdc view RUN_DIR: the cases of the run's effective.yaml (or of --scenario FILE).
+int view(const std::string& run_dir, std::string scenario, const std::string& out_file) {
+  if (!fs::is_directory(run_dir)) {
+    std::cerr << fmt::format("{}: error: not a folder (give the output directory of mvdc run)\n", run_dir);
+    return kExitBadInput;
+  }
+  const bool from_run = scenario.empty();
+  if (from_run) scenario = (fs::path(run_dir) / "effective.yaml").string();
+  if (!fs::is_regular_file(scenario)) {
+    std::cerr << fmt::format("{}: error: no effective.yaml (mvdc run writes one): give the scenario with --scenario\n",
+                             run_dir);
+    return kExitBadInput;
+  }
+  const auto bundle = mvdc::sim::read_viewer_bundle(mvdc::sim::viewer_bundle_dir());
+  std::vector<mvdc::Diagnostic> warnings;  // shown when the run was made
+  mvdc::sim::ScenarioOptions options;
+  options.warnings = &warnings;
+  std::vector<mvdc::sim::ScenarioCase> cases;
+  try {
+    cases = mvdc::sim::load_scenario(scenario, options);
+  } catch (const mvdc::ConfigError&) {
+    if (from_run) {
+      std::cerr << "mvdc view: the run's effective.yaml names its files relative to the scenario's folder: give "
+                   "the scenario with --scenario FILE\n";
+    }
+    throw;
+  }
+  write_view(cases, run_dir, fs::path(run_dir).filename().string(), bundle, out_file);
+  return 0;
+}
+
 int run(const std::string& scenario, const std::vector<std::string>& sets, const std::vector<std::string>& cases,
-        std::string out_dir, bool no_plot, bool werror, int jobs) {
+        std::string out_dir, bool no_plot, bool werror, int jobs, bool view_page) {
   if (out_dir.empty()) out_dir = default_out_dir(scenario);
+  // --view: the bundle is read before anything runs, so that a missing one stops the run unstarted
+  std::optional<mvdc::sim::ViewerBundle> bundle;
+  if (view_page) bundle = mvdc::sim::read_viewer_bundle(mvdc::sim::viewer_bundle_dir());
   std::vector<mvdc::Diagnostic> warnings;
   mvdc::sim::ScenarioOptions options{sets, cases};
   options.warnings = &warnings;
@@ -177,6 +234,7 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   mvdc::sim::write_file_atomically((fs::path(out_dir) / "effective.yaml").string(), effective);
   std::vector<mvdc::sim::SweepRun> rows;
   std::vector<mvdc::sim::ComparisonTrace> traces;
+  mvdc::sim::ComparisonTrace commanded;  // the first case's commanded force, when its graph says it
   const bool comparison = loaded.size() > 1 && !no_plot && loaded.front().outputs.plot && loaded.front().outputs.trace;
   const auto& metrics_spec = loaded.front().metrics;
   const std::string force_axis =
@@ -209,7 +267,10 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
         ro.write_plot = !no_plot;
         ro.cancel = &g_cancel;
         ro.plots = &plots;
-        o.force = std::make_unique<ForceColumn>(fmt::format("f_ext.{}", force_axis), c.outputs.trace_every);
+        const int desired = mvdc::sim::desired_observable_index(*c.graph, c);
+        o.force = std::make_unique<ForceColumn>(
+            fmt::format("f_ext.{}", force_axis), c.outputs.trace_every,
+            desired >= 0 ? c.graph->observable_names()[static_cast<std::size_t>(desired)] : std::string());
         if (comparison) ro.trace_sink = o.force.get();
         try {
           o.result = mvdc::sim::run_case(c, ro);
@@ -237,6 +298,10 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
                    metric(o.result.metrics, "late_ripple"));
         std::fflush(stdout);
         traces.push_back({c.name, o.force->take()});
+        if (commanded.label.empty()) {
+          commanded.time_force = o.force->take_desired();
+          if (!commanded.time_force.empty()) commanded.label = c.name;
+        }
         mvdc::sim::SweepRun row;
         row.index = static_cast<long>(rows.size());
         row.case_name = c.name;
@@ -278,12 +343,13 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
       std::string error;
       mvdc::sim::plot_force_comparison(traces, force_axis, metrics_spec.desired_force,
                                        fs::path(scenario).filename().string(),
-                                       (fs::path(out_dir) / "comparison.png").string(), error);
+                                       (fs::path(out_dir) / "comparison.png").string(), error, commanded);
       return error;
     });
   }
   for (const auto& note : plots.wait()) std::cerr << "  " << note << '\n';
   std::cout << "outputs in " << out_dir << '\n';
+  if (bundle) write_view(loaded, out_dir, fs::path(scenario).filename().string(), *bundle, "");
   return 0;
 }
 
@@ -445,10 +511,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--case", cases, "run only this case (repeatable)");
   run_cmd->add_option("--out", out_dir, "output directory (default out/<scenario>)");
   run_cmd->add_flag("--no-plot", no_plot, "skip the PNG plots");
+  bool run_view = false;
+  run_cmd->add_flag("--view", run_view, "also write DIR/view.html, the page of mvdc view");
   run_cmd->add_flag("--werror", werror, "treat warnings as errors (exit status 2, nothing run)");
   run_cmd->add_option("--jobs,-j", run_jobs, "cases (and plots) at a time; the outputs are the same for any value")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+
+  std::string view_dir, view_scenario, view_out;
+  auto* view_cmd = app.add_subcommand(
+      "view", "write one self-contained HTML page of a run: a 3-D replay with linked time plots (docs/viewer.md)");
+  view_cmd->add_option("run_dir", view_dir, "the output directory of mvdc run")->required();
+  view_cmd->add_option("--out", view_out, "the HTML file (default RUN_DIR/view.html)");
+  view_cmd->add_option("--scenario", view_scenario,
+                       "the scenario the run was made from (default RUN_DIR/effective.yaml)");
 
   auto* sweep_cmd = app.add_subcommand("sweep", "run a parameter grid in parallel: DIR/summary.csv, one row per run");
   sweep_cmd->add_option("scenario", scenario, "scenario YAML file")->required();
@@ -547,7 +623,8 @@ int main(int argc, char** argv) {
                                                  {mvdc::sim::scenario_keys::reference_part()});
       return 0;
     }
-    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror, run_jobs);
+    if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror, run_jobs, run_view);
+    if (*view_cmd) return view(view_dir, view_scenario, view_out);
     if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, monte_carlo, werror);
     if (*merge_cmd) return mvdc::analysis::merge_command(merge_dirs, out_dir);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
@@ -561,6 +638,9 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const mvdc::sim::LogError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const mvdc::sim::ViewError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -24,16 +24,27 @@ SimulationConfig simulation_config(const ScenarioCase& c) {
 
 }  // namespace
 
-int active_observable_index(const Graph& graph, const ScenarioCase& c) {
-  const auto& axes = graph.axis_names();
-  const std::string suffix =
-      ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?"));
+namespace {
+// The first observable whose name ends in `suffix`, -1 if none.
+int observable_ending_in(const Graph& graph, const std::string& suffix) {
   for (std::size_t k = 0; k < graph.observable_names().size(); ++k) {
     const std::string& name = graph.observable_names()[k];
     if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       return static_cast<int>(k);
   }
   return -1;
+}
+}  // namespace
+
+int active_observable_index(const Graph& graph, const ScenarioCase& c) {
+  const auto& axes = graph.axis_names();
+  return observable_ending_in(
+      graph, ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?")));
+}
+
+int desired_observable_index(const Graph& graph, const ScenarioCase& c) {
+  const int axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
+  return observable_ending_in(graph, ".desired." + graph.axis_names()[static_cast<std::size_t>(axis)]);
 }
 
 int first_source_node(const Graph& graph) {
@@ -92,6 +103,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   steps_ = std::lround(c.duration / c.control_period);
   metrics_axis_ = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
   active_observable_ = active_observable_index(graph, c);
+  desired_observable_ = desired_observable_index(graph, c);
   tracked_node_ = first_source_node(graph);
   for (const EventSpec& e : c.events) {
     if (e.action == EventSpec::Action::kRemove && c.objects[static_cast<std::size_t>(e.object_index)].present) {
@@ -105,6 +117,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   series_.sensed_force.reserve(n);
   series_.position.reserve(n);
   if (active_observable_ >= 0) series_.active.reserve(n);
+  if (desired_observable_ >= 0) series_.desired_force.reserve(n);
   if (tracked_node_ >= 0) {
     for (int a : graph.nodes()[static_cast<std::size_t>(tracked_node_)].axis_index)
       if (a != metrics_axis_) path_axes_ = true;
@@ -200,6 +213,8 @@ void ClosedLoop::step(StepObserver* observer) {
   series_.position.push_back(x_task[metrics_axis_]);
   if (active_observable_ >= 0)
     series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
+  if (desired_observable_ >= 0)
+    series_.desired_force.push_back(controller_.state().observables[static_cast<std::size_t>(desired_observable_)]);
   if (tracked_node_ >= 0) {
     series_.tracking_error.push_back(tracking);
     series_.reference_speed.push_back(speed);

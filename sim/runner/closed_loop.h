@@ -117,6 +117,7 @@ class ClosedLoop {
   MetricSeries series_;
   int metrics_axis_ = 0;
   int active_observable_ = -1;
+  int desired_observable_ = -1;  // NODE.FORCE.desired.AXIS: the commanded force on the metrics axis
   int tracked_node_ = -1;
   bool path_axes_ = false;
   double loss_time_ = -1.0;
@@ -131,6 +132,10 @@ class ClosedLoop {
 /// The index of the observable NODE.FORCE.active.AXIS of the metrics axis (the first such), -1 if
 /// the graph has none.
 int active_observable_index(const Graph& graph, const ScenarioCase& scenario);
+
+/// The index of the observable NODE.FORCE.desired.AXIS (a force_error_integral's commanded force)
+/// of the metrics axis (given, or the last axis; the first such), -1 if the graph has none.
+int desired_observable_index(const Graph& graph, const ScenarioCase& scenario);
 
 /// The graph's first source node (target or trajectory) in evaluation order, -1 if none: the
 /// reference of the tracking-error metrics (docs/scenarios.md).

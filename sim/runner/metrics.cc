@@ -140,7 +140,8 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& input) {
       if (s.path_error.size() == n) path_sum2 += s.path_error[i] * s.path_error[i];
       if (!(f(i) > 0.0)) continue;
       ++pressing;
-      const double e = std::abs(s.force[i] - fd);
+      // against the force commanded at that step, when the graph says it (a profile, a ramp)
+      const double e = std::abs(s.force[i] - (s.desired_force.size() == n ? s.desired_force[i] : fd));
       force_sum2 += e * e;
       force_max = std::max(force_max, e);
       if (s.friction_force.size() == n) friction_sum += s.friction_force[i];

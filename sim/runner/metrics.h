@@ -25,6 +25,9 @@ struct MetricSeries {
   std::vector<double> path_error;
   /// |true friction force| (the tangential part of the contact force), N (empty: not measured)
   std::vector<double> friction_force;
+  /// the commanded force on the metrics axis at each step (a force_error_integral's desired.<axis>,
+  /// its schedule and set: ramps applied), N; empty: the constant MetricsInput::desired_force
+  std::vector<double> desired_force;
 };
 
 /// A step where the reference moves: its speed exceeds this, m/s.

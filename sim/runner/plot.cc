@@ -87,6 +87,7 @@ bool gnuplot_available() {
 std::vector<std::string> plot_data_columns(const PlotRequest& r) {
   std::vector<std::string> columns{"t", "f_ext." + r.axis, "f_sensed." + r.axis, "ee." + r.axis};
   columns.insert(columns.end(), r.node_columns.begin(), r.node_columns.end());
+  if (!r.desired_column.empty()) columns.push_back(r.desired_column);
   return columns;
 }
 
@@ -110,12 +111,22 @@ bool plot_trace(const PlotRequest& r, std::string& error) {
   script += fmt::format("set multiplot layout 2,1 title {}\n", quoted(r.title));
   if (r.loss_time >= 0.0)
     script += fmt::format("set arrow 1 from {0},graph 0 to {0},graph 1 nohead dt 2 lc 'gray'\n", r.loss_time);
-  script += fmt::format("set ylabel 'force {} (N)'\nset xlabel 't (s)'\n", a);
+  // the events (object removals and insertions, faults, set: retunes and ramps) on both panels
+  for (std::size_t k = 0; k < r.event_times.size(); ++k) {
+    script += fmt::format("set arrow {0} from {1},graph 0 to {1},graph 1 nohead dt 3 lc 'dark-violet'\n", k + 2,
+                          r.event_times[k]);
+  }
+  script += fmt::format("set ylabel 'contact force {}, {} frame (N)'\nset xlabel 't (s)'\n", a, r.frame);
   script += fmt::format("plot {} with lines lw 2 title 'true F_ext.{}', {} with lines dt 2 title 'sensed'",
                         source(0, "f_ext." + a), a, source(1, "f_sensed." + a));
-  if (r.desired_force != 0.0) script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", r.desired_force);
+  if (!r.desired_column.empty()) {
+    script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d (commanded)'",
+                          source(3 + r.node_columns.size(), r.desired_column));
+  } else if (r.desired_force != 0.0) {
+    script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", r.desired_force);
+  }
   script += "\n";
-  script += fmt::format("set ylabel 'position {} (m)'\n", a);
+  script += fmt::format("set ylabel 'position {}, {} frame (m)'\n", a, r.frame);
   script += fmt::format("plot {} with lines lw 2 title 'end-effector'", source(2, "ee." + a));
   for (std::size_t k = 0; k < r.node_columns.size(); ++k) {
     script += fmt::format(", {} with lines title '{}'", source(3 + k, r.node_columns[k]), r.node_columns[k]);
@@ -132,7 +143,8 @@ bool plot_trace(const PlotRequest& r, std::string& error) {
 }
 
 std::vector<std::string> path_data_columns(const PathPlotRequest& r) {
-  return {"ee." + r.horizontal, "ee." + r.vertical, r.reference + "." + r.horizontal, r.reference + "." + r.vertical};
+  return {"ee." + r.horizontal, "ee." + r.vertical, r.reference + "." + r.horizontal, r.reference + "." + r.vertical,
+          "t"};
 }
 
 bool plot_path(const PathPlotRequest& r, std::string& error) {
@@ -152,12 +164,43 @@ bool plot_path(const PathPlotRequest& r, std::string& error) {
   std::string script;
   script += "set terminal pngcairo noenhanced size 900,700 font 'Sans,10'\nset output out\n";
   script += "set datafile separator ','\nset key outside right top\nset grid\n";
+  script += "set multiplot layout 2,1\n";
   script += fmt::format("set title {}\n", quoted(r.title + " — path"));
   script += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";  // no curve on the border
   if (r.equal_scale) script += "set size ratio -1\n";
+  // the environment's outline (drawn outside the autoscaled range too: it does not zoom the path out)
+  for (std::size_t k = 0; k < r.outlines.size(); ++k) {
+    const auto& polygon = r.outlines[k];
+    if (polygon.size() < 3) continue;
+    script += fmt::format("set object {} polygon from {},{}", k + 1, polygon[0].first, polygon[0].second);
+    for (std::size_t i = 1; i <= polygon.size(); ++i) {
+      const auto& p = polygon[i % polygon.size()];
+      script += fmt::format(" to {},{}", p.first, p.second);
+    }
+    script += " fillstyle solid 0.15 noborder fillcolor 'gray' back\n";
+  }
   script += fmt::format("set xlabel '{} (m)'\nset ylabel '{} (m)'\n", r.horizontal, r.vertical);
-  script += fmt::format("plot {} with lines lw 2 dt 2 title {}, {} with lines lw 1.5 title 'tool (ee)'\n", source(1),
+  script += fmt::format("plot {} with lines lw 2 dt 2 title {}, {} with lines lw 1.5 title 'tool (ee)'", source(1),
                         quoted("reference (" + r.reference + ")"), source(0));
+  if (!r.outlines.empty()) script += ", NaN with filledcurves fillcolor 'gray' fs solid 0.15 title 'environment'";
+  script += "\n";
+  // the path error against time, in mm, on the plane's axes off the metrics axis
+  script += "unset object\nunset offsets\nset size noratio\nset title 'path error: tool minus reference'\n";
+  script += "set xlabel 't (s)'\nset ylabel 'path error (mm)'\nplot ";
+  bool first = true;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string& axis = k == 0 ? r.horizontal : r.vertical;
+    if (axis == r.metrics_axis) continue;
+    const std::string difference = binary ? fmt::format("{} binary format='%{}float64' using 5:(1e3*(${}-${}))",
+                                                        quoted(data_path), columns.size(), k + 1, k + 3)
+                                          : fmt::format("{} using 't':(1e3*(column('{}')-column('{}')))",
+                                                        quoted(r.trace_csv), columns[k], columns[k + 2]);
+    script += fmt::format("{}{} with lines lw 1.5 title {}", first ? "" : ", ", difference,
+                          quoted(fmt::format("{}: ee - {}", axis, r.reference)));
+    first = false;
+  }
+  if (first) script += "0 notitle";
+  script += "\nunset multiplot\n";
   const std::string script_path = fmt::format("{}.gp.tmp-{}", r.png, ::getpid());
   std::vector<std::string> data_files;
   if (binary) {
@@ -190,7 +233,8 @@ bool plot_force_comparison(const std::vector<std::pair<std::string, std::string>
 }
 
 bool plot_force_comparison(const std::vector<ComparisonTrace>& traces, const std::string& axis, double desired_force,
-                           const std::string& title, const std::string& png, std::string& error) {
+                           const std::string& title, const std::string& png, std::string& error,
+                           const ComparisonTrace& commanded) {
   if (!gnuplot_available()) {
     error = "gnuplot is not installed (apt-get install gnuplot-nox); no plot";
     return false;
@@ -200,14 +244,22 @@ bool plot_force_comparison(const std::vector<ComparisonTrace>& traces, const std
   script += fmt::format("set title {}\nset xlabel 't (s)'\nset ylabel 'true contact force {} (N)'\nplot ",
                         quoted(title), axis);
   std::vector<std::string> data_files;
+  data_files.reserve(traces.size() + 1);
   for (std::size_t i = 0; i < traces.size(); ++i) {
     data_files.push_back(fmt::format("{}.dat{}.tmp-{}", png, i, ::getpid()));
     script += fmt::format("{}{} with lines lw 1.5 title {}", i ? ", " : "", binary_source(data_files.back(), 2, 2),
                           quoted(traces[i].label));
   }
-  if (desired_force != 0.0) script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", desired_force);
+  if (!commanded.time_force.empty()) {
+    data_files.push_back(fmt::format("{}.dat{}.tmp-{}", png, traces.size(), ::getpid()));
+    script += fmt::format(", {} with lines lc 'black' dt 3 title {}", binary_source(data_files.back(), 2, 2),
+                          quoted(fmt::format("F_d (commanded, {})", commanded.label)));
+  } else if (desired_force != 0.0) {
+    script += fmt::format(", {} with lines lc 'black' dt 3 title 'F_d'", desired_force);
+  }
   script += "\n";
   for (std::size_t i = 0; i < traces.size(); ++i) write_binary(data_files[i], traces[i].time_force);
+  if (!commanded.time_force.empty()) write_binary(data_files.back(), commanded.time_force);
   const std::string script_path = fmt::format("{}.gp.tmp-{}", png, ::getpid());
   write_file_atomically(script_path, script);
   return run_gnuplot(script_path, png, error, data_files);

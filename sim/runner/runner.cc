@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -209,6 +210,28 @@ std::vector<double> column_block(const std::vector<double>& values, std::size_t 
   return out;
 }
 
+// The convex hull of points in a plane, counter-clockwise (Andrew's monotone chain).
+std::vector<std::pair<double, double>> convex_hull(std::vector<std::pair<double, double>> p) {
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  const auto cross = [](const auto& o, const auto& a, const auto& b) {
+    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+  };
+  std::vector<std::pair<double, double>> hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
 }  // namespace
 
 bool has_friction(const ScenarioCase& c) {
@@ -237,6 +260,43 @@ std::optional<PathPlotRequest> path_plot(const ScenarioCase& c) {
   r.vertical = graph.axis_names()[static_cast<std::size_t>(plane[1])];
   r.reference = node.name;
   r.equal_scale = plane[0] != metrics_axis && plane[1] != metrics_axis;
+  r.metrics_axis = graph.axis_names()[static_cast<std::size_t>(metrics_axis)];
+  // the objects' outlines, where the plane's axes are world axes (no rotated task frame)
+  if (!graph.task_frame().rotated) {
+    const auto world = [](const std::string& axis) { return axis == "x" ? 0 : axis == "y" ? 1 : 2; };
+    const int h = world(r.horizontal), v = world(r.vertical);
+    for (const ObjectSpec& o : c.objects) {
+      std::vector<std::pair<double, double>> points;
+      if (o.kind == ObjectSpec::Kind::kBox) {
+        for (int corner = 0; corner < 8; ++corner) {
+          const Eigen::Vector3d local((corner & 1 ? 1 : -1) * o.half_extents.x(),
+                                      (corner & 2 ? 1 : -1) * o.half_extents.y(),
+                                      (corner & 4 ? 1 : -1) * o.half_extents.z());
+          const Eigen::Vector3d p = o.center + o.rotation * local;
+          points.emplace_back(p[h], p[v]);
+        }
+        r.outlines.push_back(convex_hull(std::move(points)));
+      } else if (o.kind == ObjectSpec::Kind::kSphere) {
+        for (int k = 0; k < 48; ++k) {
+          const double a = 2.0 * std::numbers::pi * k / 48.0;
+          points.emplace_back(o.center[h] + o.radius * std::cos(a), o.center[v] + o.radius * std::sin(a));
+        }
+        r.outlines.push_back(std::move(points));
+      } else if (o.kind == ObjectSpec::Kind::kPlane) {
+        // the section n.p = offset through the plane of the path (its other coordinate 0): a strip
+        // 10 m long and 5 m deep on the inside (n.p <= offset)
+        const Eigen::Vector2d n(o.normal[h], o.normal[v]);
+        if (n.norm() < 1e-9) continue;
+        const Eigen::Vector2d u = n.normalized(), along(-u.y(), u.x());
+        const Eigen::Vector2d p0 = u * (o.offset / n.norm());
+        for (const Eigen::Vector2d& q :
+             {Eigen::Vector2d(p0 - 5.0 * along), Eigen::Vector2d(p0 + 5.0 * along),
+              Eigen::Vector2d(p0 + 5.0 * along - 5.0 * u), Eigen::Vector2d(p0 - 5.0 * along - 5.0 * u)})
+          points.emplace_back(q.x(), q.y());
+        r.outlines.push_back(std::move(points));
+      }
+    }
+  }
   return r;
 }
 
@@ -281,6 +341,11 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
       if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
     }
     plot.loss_time = loop.loss_time();
+    // F_d as commanded: a force_error_integral's desired.<axis> column (its schedule and ramps)
+    if (const int desired = desired_observable_index(graph, c); desired >= 0)
+      plot.desired_column = graph.observable_names()[static_cast<std::size_t>(desired)];
+    for (const EventSpec& e : c.events) plot.event_times.push_back(e.time);
+    plot.frame = graph.task_frame().rotated ? "task" : "world";
   }
   // path.png beside it, from the same kept columns (after trace.png's)
   std::optional<PathPlotRequest> path = plotting ? path_plot(c) : std::nullopt;

@@ -186,7 +186,7 @@ ArmPoints arm_points(const ScenarioCase& c, const TraceTable& t, const std::vect
       } else {
         try {
           angle = PlanarArm::inverse_kinematics(arm, Eigen::Vector2d(p.x(), p.z()),
-                                                elbow_up ? PlanarArm::Elbow::kUp : PlanarArm::Elbow::kDown)[0];
+                                                elbow_up ? Elbow::kUp : Elbow::kDown)[0];
         } catch (const std::invalid_argument&) {
           angle = std::atan2(-(p.z() - arm.base_position.z()), p.x() - arm.base_position.x());  // out of reach
         }

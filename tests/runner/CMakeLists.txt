@@ -63,3 +63,14 @@ mvdc_add_test(runner_position_interface_test SOURCES position_interface_test.cc 
 mvdc_add_scenario_test(runner_position_interface_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/position_interface.yaml)
 mvdc_add_scenario_test(runner_panda_position_interface_scenario
                        ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_position_interface.yaml)
+
+# mvdc view's page: the embedded data, the arm's points, the refusals (docs/viewer.md).
+mvdc_add_test(runner_view_page_test SOURCES view_page_test.cc LIBS mvdc_runner)
+target_compile_definitions(runner_view_page_test PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(runner_view_page_test mvdc)
+
+# trace.csv's header stays plain for PlotJuggler and the viewer (docs/viewer.md).
+mvdc_add_test(runner_trace_header_test SOURCES trace_header_test.cc LIBS mvdc_runner)
+
+# The motion metrics against the commanded force: a profile or a set: ramp (issue 34).
+mvdc_add_test(runner_commanded_force_metrics_test SOURCES commanded_force_metrics_test.cc LIBS mvdc_runner)

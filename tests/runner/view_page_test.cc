@@ -50,7 +50,7 @@ TEST(ViewPage, EmbedsTheTraceAsItIsAndThePlanarArmFromItsLinkLengths) {
   write(dir / "mvdfc/trace.csv", csv);
   const std::string page = mvdc::sim::view_page(wiping_case(), dir.path.string(), "wiping.yaml", bare_bundle());
   EXPECT_EQ(page.substr(0, 17), "<css>CSS</css>|{\"");
-  EXPECT_EQ(page.substr(page.size() - 8), "|<js>JS");
+  EXPECT_EQ(page.substr(page.size() - 7), "|<js>JS");
   EXPECT_NE(page.find(R"("csv":"t,ee.x,ee.z\n0,0.4,-0.499\n0.001,0.6,-0.5\n")"), std::string::npos);
   EXPECT_NE(page.find(R"("world_axis":[0,2],"task_to_world":[[1,0],[0,1]],"rotated":false,"tool_prefix":"ee")"),
             std::string::npos);
@@ -72,7 +72,7 @@ TEST(ViewPage, EmbedsTheTraceAsItIsAndThePlanarArmFromItsLinkLengths) {
     EXPECT_EQ(p[6], tools[r][0]);
     EXPECT_EQ(p[8], tools[r][1]);
     // cross product of base->tool and base->elbow in the x-z plane: negative = below the line
-    EXPECT_GT(tools[r][0] * p[5] - tools[r][1] * p[3], 0.0) << r;
+    EXPECT_LT(tools[r][0] * p[5] - tools[r][1] * p[3], 0.0) << r;
   }
 }
 

@@ -26,7 +26,7 @@ TOLERANCE = 1e-9              # m
 
 def chromium(*args):
     command = ["chromium", "--headless", "--no-sandbox", "--disable-dev-shm-usage", "--hide-scrollbars",
-               "--window-size=1280,720", "--virtual-time-budget=20000", *args]
+               "--window-size=960,540", *args]
     return subprocess.run(command, capture_output=True, text=True, timeout=120)
 
 
