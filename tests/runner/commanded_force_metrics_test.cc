@@ -73,7 +73,7 @@ TEST(CommandedForceMetrics, AWipeWithARampedForceIsJudgedAgainstTheRamp) {
   const Metrics against_constant = compute_metrics(constant, in);
   const double rms = metric(judged, "force_rms_error_motion");
   const double rms_constant = metric(against_constant, "force_rms_error_motion");
-  EXPECT_LT(rms, 0.2) << "measured against the ramp";  // 0.131 N
+  EXPECT_LT(rms, 0.2) << "measured against the ramp";                                       // 0.131 N
   EXPECT_GT(rms_constant, 2.0) << "against 15 N the 10 N before the ramp counts as error";  // 2.705 N
   RecordProperty("rms_against_commanded", std::to_string(rms));
   RecordProperty("rms_against_constant", std::to_string(rms_constant));
