@@ -60,7 +60,12 @@ install_viewer_packages() {
     return 0
   fi
   echo "setup: installing the viewer's npm packages (npm ci in viewer/)"
-  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
+  # without them only the viewer's page is missing: the build skips its bundle (and its test), and
+  # mvdc view says that it was not built
+  if ! (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error); then
+    echo "setup: warning: npm ci failed in viewer/: mvdc view will have no page to write" >&2
+    return 0
+  fi
   cp "$viewer/package-lock.json" "$viewer/node_modules/.mvdc-installed-lock.json"
 }
 
