@@ -224,6 +224,12 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
   const TraceTable table = parse_trace(csv);
   if (table.names.empty() || table.names.front() != "t" || table.rows.empty())
     throw ViewError(fmt::format("{}: error: not a trace (its header starts with t, one row per sample)", trace_file));
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    if (table.rows[r].size() != table.names.size()) {
+      throw ViewError(fmt::format("{}:{}: error: {} values, the header has {} columns", trace_file, r + 2,
+                                  table.rows[r].size(), table.names.size()));
+    }
+  }
   const TaskFrame& frame = graph.task_frame();
   const std::string tool_prefix = frame.rotated ? "ee_world" : "ee";
   const auto& axes = graph.axis_names();

@@ -108,6 +108,17 @@ TEST(ViewPage, RefusesATraceWithoutTheToolColumns) {
   }
 }
 
+TEST(ViewPage, RefusesARowOfTheWrongWidth) {
+  mvdc::test::TempDir dir;
+  write(dir / "mvdfc/trace.csv", "t,ee.x,ee.z\n0,0.4,-0.499\n0.001,0.4\n");
+  try {
+    mvdc::sim::view_page(wiping_case(), dir.path.string(), "t", bare_bundle());
+    FAIL() << "no error";
+  } catch (const mvdc::sim::ViewError& e) {
+    EXPECT_EQ(std::string(e.what()), dir / "mvdfc/trace.csv" + ":3: error: 2 values, the header has 3 columns");
+  }
+}
+
 TEST(ViewPage, AMissingBundleSaysWhy) {
   mvdc::test::TempDir dir;
   try {
