@@ -29,6 +29,7 @@ enum Limit : std::uint32_t {
   kLimitVirtualOffset = 1u << 3,  ///< a virtual object was pulled back to safety.max_offset from the tool
   kLimitJointPosition = 1u << 4,  ///< a joint position command was clamped at its joint limit (velocity zeroed)
   kLimitJointSpeed = 1u << 5,     ///< the joint velocity command was scaled down to the joint speed limit
+  kLimitInputRejected = 1u << 6,  ///< Controller::set_input refused a value since the last step (nothing changed)
 };
 
 struct ControlOutput {

@@ -167,6 +167,8 @@ void Controller::reset(const RobotState& robot) {
   if (graph_->has_sensor()) state_.conditioner.reset();
   for (GraphState::InputSlot& slot : state_.inputs) slot.pending = false;
   state_.inputs_pending = false;
+  state_.inputs_rejected = 0;
+  state_.input_rejected_since_step = false;
   update_observables();
 }
 
@@ -184,15 +186,21 @@ bool Controller::set_input(InputId id, std::span<const double> values, double ra
   if (id.index < 0 || static_cast<std::size_t>(id.index) >= inputs.size()) return false;
   const GraphInput& input = inputs[static_cast<std::size_t>(id.index)];
   GraphState::InputSlot& slot = state_.inputs[static_cast<std::size_t>(id.index)];
-  if (values.size() != static_cast<std::size_t>(slot.size)) return false;
+  // a refused value changes nothing; the next step reports it (kLimitInputRejected)
+  auto refuse = [&] {
+    ++state_.inputs_rejected;
+    state_.input_rejected_since_step = true;
+    return false;
+  };
+  if (values.size() != static_cast<std::size_t>(slot.size)) return refuse();
   for (double v : values) {
-    if (!std::isfinite(v)) return false;
+    if (!std::isfinite(v) || !within_bound(v, input.decl.bound)) return refuse();
   }
   // a ramp longer than 2^53 periods has no exact period count (and would overflow lround)
   const double ramp_periods = ramp_time / graph_->control_period();
   if (!std::isfinite(ramp_time) || ramp_time < 0.0 || ramp_periods > 9007199254740992.0 ||
       (ramp_time > 0.0 && !input.decl.rampable))
-    return false;
+    return refuse();
   double* target = state_.input_values.data() + slot.offset + slot.size;
   std::copy(values.begin(), values.end(), target);
   slot.ramp_periods = std::max(1L, std::lround(ramp_periods));
@@ -429,6 +437,10 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   ControlOutput& out = state_.output;
   out.faults = kFaultNone;
   out.limits = kLimitNone;
+  if (state_.input_rejected_since_step) {
+    out.limits |= kLimitInputRejected;
+    state_.input_rejected_since_step = false;
+  }
   const bool sensor = graph_->has_sensor();
   if (!check_robot(robot) || (sensor && !robot.has_orientation)) {
     // no trustworthy state to act on: no torque (the robot keeps compensating its gravity)

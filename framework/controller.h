@@ -68,12 +68,17 @@ class Controller {
   /// allocation, lock or I/O; call it from the thread that calls step(), between steps
   /// (docs/realtime-api.md: a command thread hands values over through an InputChannel).
   /// Returns false and changes nothing when `id` is not an input of this graph, `values` has not
-  /// the input's size or is not finite, or `ramp_time` is negative, not finite, longer than 2^53
-  /// periods, or not 0 for an input that cannot be ramped. reset() returns every input to its YAML
+  /// the input's size, is not finite or is beyond the input's bound (InputDecl::bound: a negative
+  /// stiffness), or `ramp_time` is negative, not finite, longer than 2^53 periods, or not 0 for an
+  /// input that cannot be ramped; a refusal (other than an unknown id) is counted
+  /// (rejected_inputs()) and the next step reports kLimitInputRejected. reset() returns every input to its YAML
   /// value and drops what is pending. While the virtual objects hold (a bad force or period) a
   /// pending value or ramp waits. An owner whose read_input or write_input throws (a plugin's) loses
   /// the value and the step reports kFaultPluginError.
   bool set_input(InputId id, std::span<const double> values, double ramp_time = 0.0);
+
+  /// Values set_input refused since reset (not counting unknown ids).
+  std::uint64_t rejected_inputs() const { return state_.inputs_rejected; }
 
   const Graph& graph() const { return *graph_; }
   const GraphState& state() const { return state_; }

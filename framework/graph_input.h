@@ -11,6 +11,8 @@
 
 #include <string>
 
+#include "framework/param_decl.h"
+
 namespace mvdc {
 
 /// One run-time input of a node or virtual-force type.
@@ -22,6 +24,9 @@ struct InputDecl {
   /// The controller may move it linearly from its current value to a new one over a given time
   /// (gains, forces, positions). false: applied at once only (e.g. a goal with its own duration).
   bool rampable = true;
+  /// What every value must meet: Controller::set_input refuses a value beyond it, and a scenario's
+  /// `set:` event is checked against it at load.
+  Bound bound = Bound::kAny;
 };
 
 /// A graph's input, resolved by Controller::input_id (an index into Graph::inputs()).

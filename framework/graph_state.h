@@ -55,7 +55,9 @@ struct GraphState {
     bool pending = false;
   };
   std::vector<InputSlot> inputs;
-  bool inputs_pending = false;  ///< some slot is pending (the step skips the slots otherwise)
+  bool inputs_pending = false;             ///< some slot is pending (the step skips the slots otherwise)
+  std::uint64_t inputs_rejected = 0;       ///< values set_input refused since reset
+  bool input_rejected_since_step = false;  ///< one was refused since the last step (its kLimitInputRejected)
   std::vector<double> input_values;
   std::vector<double> input_scratch;  ///< one value of the largest input
 

@@ -8,20 +8,7 @@
 
 namespace mvdc {
 
-namespace {
-
-ParamDecl make(std::string name, ParamKind kind, std::string unit, std::string description) {
-  ParamDecl d;
-  d.name = std::move(name);
-  d.kind = kind;
-  d.unit = std::move(unit);
-  d.description = std::move(description);
-  return d;
-}
-
-std::string format_number(double v) { return fmt::format("{:g}", v); }
-
-bool check_bound_scalar(double v, Bound bound) {
+bool within_bound(double v, Bound bound) {
   switch (bound) {
     case Bound::kPositive: return v > 0.0;
     case Bound::kNonNegative: return v >= 0.0;
@@ -39,6 +26,19 @@ const char* bound_text(Bound bound) {
   return "";
 }
 
+namespace {
+
+ParamDecl make(std::string name, ParamKind kind, std::string unit, std::string description) {
+  ParamDecl d;
+  d.name = std::move(name);
+  d.kind = kind;
+  d.unit = std::move(unit);
+  d.description = std::move(description);
+  return d;
+}
+
+std::string format_number(double v) { return fmt::format("{:g}", v); }
+
 // Reads a list of `n` numbers; reports and returns false on a wrong entry.
 bool read_number_list(const ConfigNode& node, int n, AxisVector& out, Diagnostics& diagnostics) {
   out.resize(n);
@@ -53,7 +53,7 @@ bool read_number_list(const ConfigNode& node, int n, AxisVector& out, Diagnostic
 
 void check_vector_bound(const ParamDecl& decl, const ConfigNode& node, const AxisVector& v, Diagnostics& diagnostics) {
   for (int i = 0; i < v.size(); ++i) {
-    if (!check_bound_scalar(v[i], decl.bound)) {
+    if (!within_bound(v[i], decl.bound)) {
       const ConfigNode at = node.is_sequence() ? node.at(static_cast<std::size_t>(i)) : node;
       diagnostics.error(at.mark(), at.path(),
                         fmt::format("must be {}, found {}", bound_text(decl.bound), format_number(v[i])));
@@ -118,7 +118,7 @@ bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamVa
       auto v = read_number(node, diagnostics);
       if (!v) return false;
       out.number = *v;
-      if (!check_bound_scalar(*v, decl.bound)) {
+      if (!within_bound(*v, decl.bound)) {
         diagnostics.error(node.mark(), node.path(),
                           fmt::format("must be {}, found {}", bound_text(decl.bound), format_number(*v)));
       } else {
@@ -130,7 +130,7 @@ bool read_value(const ParamDecl& decl, const ConfigNode& node, int axes, ParamVa
       auto v = read_integer(node, diagnostics);
       if (!v) return false;
       out.integer = *v;
-      if (!check_bound_scalar(static_cast<double>(*v), decl.bound)) {
+      if (!within_bound(static_cast<double>(*v), decl.bound)) {
         diagnostics.error(node.mark(), node.path(), fmt::format("must be {}, found {}", bound_text(decl.bound), *v));
       } else {
         check_range(decl, node, static_cast<double>(*v), diagnostics);

@@ -32,6 +32,11 @@ enum class Bound {
   kNonNegative,  ///< >= 0 (a matrix: symmetric positive semi-definite)
 };
 
+/// Whether the number `v` meets `bound` (kAny: every value).
+bool within_bound(double v, Bound bound);
+/// The bound as messages say it: "positive", "non-negative" ("" for kAny).
+const char* bound_text(Bound bound);
+
 struct ParamDecl {
   std::string name;
   ParamKind kind = ParamKind::kNumber;

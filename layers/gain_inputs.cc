@@ -23,16 +23,20 @@ std::vector<InputDecl> gain_input_decls(std::span<const GainInput> which, int ax
   for (GainInput input : which) {
     switch (input) {
       case GainInput::kMass:
-        decls.push_back({"mass", axes, "kg", "diagonal of M (> 0); damping given as a ratio keeps the ratio"});
+        decls.push_back({"mass", axes, "kg", "diagonal of M (> 0); damping given as a ratio keeps the ratio", true,
+                         Bound::kPositive});
         break;
       case GainInput::kStiffness:
-        decls.push_back({"stiffness", axes, "N/m", "diagonal of K (>= 0); damping given as a ratio keeps the ratio"});
+        decls.push_back({"stiffness", axes, "N/m", "diagonal of K (>= 0); damping given as a ratio keeps the ratio",
+                         true, Bound::kNonNegative});
         break;
       case GainInput::kDamping:
-        decls.push_back({"damping", axes, "N*s/m", "diagonal of D (>= 0), fixed from then on"});
+        decls.push_back(
+            {"damping", axes, "N*s/m", "diagonal of D (>= 0), fixed from then on", true, Bound::kNonNegative});
         break;
       case GainInput::kDampingRatio:
-        decls.push_back({"damping_ratio", axes, "", "zeta per axis (>= 0): D = 2 zeta sqrt(K M) from then on"});
+        decls.push_back({"damping_ratio", axes, "", "zeta per axis (>= 0): D = 2 zeta sqrt(K M) from then on", true,
+                         Bound::kNonNegative});
         break;
     }
   }

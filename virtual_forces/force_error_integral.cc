@@ -115,7 +115,7 @@ std::vector<InputDecl> ForceErrorIntegral::inputs() const {
   const int n = static_cast<int>(axis_names_.size());
   return {
       InputDecl{"desired_force", n, "N", "desired force F_d from now on (replaces the profile)", true},
-      InputDecl{"gain", n, "1/s", "integral gain k_i per axis", true},
+      InputDecl{"gain", n, "1/s", "integral gain k_i per axis (>= 0)", true, Bound::kNonNegative},
   };
 }
 

@@ -13,7 +13,9 @@
 # edge the tool presses the lower face again: with X0 on the lower face it would come to rest
 # touching it with no force and the integral (on above 1 N) would not switch on again.
 # metrics.loss_after picks the contact loss at the edge (the first after 2 s) for
-# loss_excursion_toward / _away (within 0.5 s of the loss, m).
+# loss_excursion_toward / _away (within 0.5 s of the loss, m), and ends the judged window where the
+# force falls out of 10 N +- 2 % at the edge: settling_time, ripple and late_ripple are those of the
+# pressing before it.
 description: wipe over a 5 mm step down at 0.05 m/s pressing 10 N, contact lost at the edge, zeta2 in {1, 4}
 duration: 6.0                    # s
 physics_substeps: 1

@@ -184,8 +184,9 @@ new force sample (0 = not counted; used by safety.max_force_age).)doc")
            R"doc(Hands a new value to the run-time input `name` (graph.inputs), as Controller::set_input in C++:
 applied from the next step's first period, at once or linearly over round(ramp_time / period)
 periods (docs/realtime-api.md). Returns False and changes nothing for a value of the wrong size,
-a non-finite value, a negative ramp_time, or a ramp on an input applied at once only; raises
-ValueError for a name the graph does not have.)doc")
+a non-finite value, one beyond the input's bound (a negative stiffness, a mass <= 0), a negative
+ramp_time, or a ramp on an input applied at once only (the next step's limits then has bit 64,
+kLimitInputRejected); raises ValueError for a name the graph does not have.)doc")
       .def_property_readonly("graph", &PyController::graph)
       .def_property_readonly("joints", &PyController::joints)
       .def_property_readonly(

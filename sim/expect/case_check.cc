@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -24,10 +25,21 @@ class RunContext : public ExpressionContext {
     return it->second;
   }
   std::span<const double> times() const override { return column("t"); }
-  std::span<const double> column(std::string_view name) const override { return trace_.column(name); }
+  std::span<const double> column(std::string_view name) const override {
+    const std::span<const double> values = trace_.column(name);
+    // a frictionless case's trace has no f_friction.*: its friction force is 0 at every step
+    if (values.empty() && sim::is_friction_column(name)) {
+      zeros_.assign(trace_.rows(), 0.0);
+      return zeros_;
+    }
+    return values;
+  }
 
   std::map<std::string, double> values_;
   sim::TraceColumns trace_;
+
+ private:
+  mutable std::vector<double> zeros_;
 };
 
 bool reads_analysis(const sim::Expectation& e) {

@@ -10,7 +10,23 @@ namespace mvdc::sim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// s: a force falls over an edge within a few control periods (5 ms in graphs/tasks/step_down.yaml);
+// one below the settle band for longer before the loss was not pressing at F_d there
+constexpr double kMaxFallTime = 0.05;
+
+// The end (exclusive) of the pressing phase before the loss at step `loss`: the fall of f (along
+// the pressing direction `sign`) is walked back over the steps below `floor` (N) to the last step
+// at or above it; `loss` itself when there is none within kMaxFallTime before the loss.
+std::size_t pressing_end(const MetricSeries& s, double sign, double floor, std::size_t loss) {
+  std::size_t end = loss;
+  while (end > 0 && !(sign * s.force[end - 1] >= floor)) {
+    if (s.t[loss] - s.t[end - 1] > kMaxFallTime + 1e-12) return loss;
+    --end;
+  }
+  return end > 0 ? end : loss;
 }
+}  // namespace
 
 double judged_loss_time(const MetricSeries& s, const MetricsInput& in) {
   if (in.loss_time >= 0.0) return in.loss_time;
@@ -31,16 +47,17 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& input) {
   const double fd = in.desired_force;
   const double sign = fd < 0.0 ? -1.0 : 1.0;
   const double band = in.settle_band * std::abs(fd);
-  // the judged window ends at the first contact loss, or at the end of the run
-  std::size_t end = n;
-  if (in.loss_time >= 0.0) {
-    end = static_cast<std::size_t>(std::lower_bound(s.t.begin(), s.t.end(), in.loss_time - 1e-12) - s.t.begin());
-  }
   auto index_at = [&](double time) {
     return static_cast<std::size_t>(std::lower_bound(s.t.begin(), s.t.end(), time - 1e-12) - s.t.begin());
   };
   // f along the pressing direction
   auto f = [&](std::size_t i) { return sign * s.force[i]; };
+  // the judged window ends at the first contact loss, or at the end of the run; a loss found in
+  // the force (not a scheduled removal) ends a fall (a tool wiping over an edge): then the window
+  // ends where the fall leaves the settle band, so that it judges the pressing phase only
+  const std::size_t loss = in.loss_time >= 0.0 ? index_at(in.loss_time) : n;
+  const bool found = input.loss_time < 0.0 && loss < n && fd != 0.0;
+  const std::size_t end = found ? pressing_end(s, sign, std::abs(fd) - band, loss) : loss;
 
   double peak = 0.0;
   std::size_t first_contact = n, reach = n, on = n;
@@ -100,12 +117,12 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& input) {
   }
   // after contact loss: motion along the pressing direction, + = away from the environment
   double toward = kNaN, away = kNaN, moved_50ms = kNaN;
-  if (in.loss_time >= 0.0 && end < n) {
-    const double z0 = s.position[end];
+  if (in.loss_time >= 0.0 && loss < n) {
+    const double z0 = s.position[loss];
     const std::size_t stop = std::min(n, index_at(in.loss_time + 0.5 + 1e-9));
     toward = 0.0;
     away = 0.0;
-    for (std::size_t i = end; i < stop; ++i) {
+    for (std::size_t i = loss; i < stop; ++i) {
       const double d = sign * (s.position[i] - z0);
       away = std::max(away, d);
       toward = std::max(toward, -d);

@@ -35,7 +35,7 @@ struct MetricsInput {
   double settle_band = 0.02;   ///< fraction of |desired_force|
   double loss_time = -1.0;     ///< s, first contact-loss event (< 0: none)
   /// s, without a loss_time: the loss is the first control instant at or after this where f falls
-  /// from > 0 to 0 (< 0: none)
+  /// from > 0 to 0, and the judged window ends where that fall leaves the settle band (< 0: none)
   double loss_after = -1.0;
 };
 

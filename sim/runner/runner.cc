@@ -245,6 +245,16 @@ std::vector<std::string> trace_columns(const ScenarioCase& c) {
   return make_layout(*c.graph, c, joints).columns;
 }
 
+std::vector<std::string> expectable_trace_columns(const ScenarioCase& c) {
+  std::vector<std::string> columns = trace_columns(c);
+  if (!has_friction(c)) {
+    for (const auto& a : c.graph->axis_names()) columns.push_back("f_friction." + a);
+  }
+  return columns;
+}
+
+bool is_friction_column(std::string_view column) { return column.starts_with("f_friction."); }
+
 RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   namespace fs = std::filesystem;
   const Graph& graph = *c.graph;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/runner/metrics.h"
@@ -43,6 +44,13 @@ std::vector<std::string> trace_columns(const ScenarioCase& scenario);
 
 /// Whether some object of the case has friction (trace.csv then has the f_friction.* columns).
 bool has_friction(const ScenarioCase& scenario);
+
+/// The trace columns the case's `expect:` may read: trace_columns(), and for a frictionless case
+/// also f_friction.* (which trace.csv leaves out; they read 0 there, exactly the friction force),
+/// so that one scenario's conditions hold for every friction a sweep gives its objects.
+std::vector<std::string> expectable_trace_columns(const ScenarioCase& scenario);
+/// Whether `column` is one that expectable_trace_columns() adds to a frictionless case (f_friction.*).
+bool is_friction_column(std::string_view column);
 
 /// What path.png draws for a case (its plane's axes, the reference node; no file names), or
 /// nothing when it draws none: the graph's first source node is not a `trajectory`, or it has

@@ -378,6 +378,7 @@ void read_set(const ConfigNode& node, EventSpec& e, const ScenarioCase& c, Diagn
     InputSetting setting;
     setting.name = key.text();
     int size = -1;
+    Bound bound = Bound::kAny;
     if (c.graph) {
       setting.input = c.graph->find_input(setting.name);
       if (setting.input < 0) {
@@ -389,9 +390,18 @@ void read_set(const ConfigNode& node, EventSpec& e, const ScenarioCase& c, Diagn
         continue;
       }
       size = c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.size;
+      bound = c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.bound;
     }
+    // a value Controller::set_input would refuse is an error here, at the number
+    auto within = [&](const ConfigNode& at, double v) {
+      if (within_bound(v, bound)) return true;
+      d.error(at.mark(), at.path(),
+              fmt::format("must be {}, found {:g} (the bound of input {})", bound_text(bound), v, setting.name));
+      return false;
+    };
     if (value.is_scalar()) {
-      if (auto v = read_number(value, d); v && size >= 0) setting.values.assign(static_cast<std::size_t>(size), *v);
+      if (auto v = read_number(value, d); v && size >= 0 && within(value, *v))
+        setting.values.assign(static_cast<std::size_t>(size), *v);
     } else if (value.is_sequence()) {
       if (size >= 0 && static_cast<int>(value.size()) != size) {
         d.error(value.mark(), value.path(),
@@ -400,7 +410,7 @@ void read_set(const ConfigNode& node, EventSpec& e, const ScenarioCase& c, Diagn
         continue;
       }
       for (std::size_t k = 0; k < value.size(); ++k) {
-        if (auto v = read_number(value.at(k), d)) setting.values.push_back(*v);
+        if (auto v = read_number(value.at(k), d); v && within(value.at(k), *v)) setting.values.push_back(*v);
       }
     } else {
       d.error(value.mark(), value.path(),
@@ -540,7 +550,7 @@ void read_case_expectations(const std::optional<ConfigNode>& all, const ConfigNo
   // with errors in the graph no column is known: check the syntax only
   const ExpressionNames* known = nullptr;
   if (c.graph) {
-    names.columns = trace_columns(c);
+    names.columns = expectable_trace_columns(c);
     known = &names;
   }
   // windows past the duration are `mvdc test`'s error: a shorter `run` or `sweep` still runs

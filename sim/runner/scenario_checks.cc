@@ -5,12 +5,14 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
 
+#include "layers/trajectory.h"
 #include "sim/point_inside.h"
 
 namespace mvdc::sim {
@@ -19,6 +21,10 @@ namespace {
 
 // A normal component below this pushes nothing (rounding of a rotation about a world axis is ~1e-16).
 constexpr double kFacing = 1e-9;
+// Dry friction coefficients beyond this are taken for a slip of units (rubber on concrete is ~1).
+constexpr double kMaxPlausibleFriction = 2.0;
+// rad: a rotated task frame's pressing axis within this of a face normal lines up with that face.
+constexpr double kFaceAlignment = 1.0 * M_PI / 180.0;
 
 // The node at `keys` under `root`, if every key exists. (Never assign one ConfigNode to another
 // here: a YAML::Node assignment writes into the tree it refers to.)
@@ -206,6 +212,37 @@ bool can_push(const ObjectSpec& o, const Eigen::Vector3d& tool, int axis, double
 
 std::string vec3(const Eigen::Vector3d& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }
 
+// Every point of the planar arm's trajectories (node axes, the graph's task frame) within the
+// arm's reach, by its inverse kinematics; each error at the point's position in the file.
+void check_trajectory_reach(const ScenarioCase& c, const ConfigNode& graph_root, Diagnostics& d) {
+  const Graph& graph = *c.graph;
+  for (const GraphNode& node : graph.nodes()) {
+    const auto* trajectory = dynamic_cast<const Trajectory*>(node.impl.get());
+    if (!trajectory || node.axes() != graph.axes()) continue;
+    const std::optional<ConfigNode> yaml = find_path(graph_root, {"nodes", node.name.c_str()});
+    if (!yaml) continue;
+    auto check = [&](const AxisVector& on_node_axes, const SourceMark& mark, const std::string& path) {
+      AxisVector task(graph.axes());
+      for (int a = 0; a < node.axes(); ++a) task[node.axis_index[static_cast<std::size_t>(a)]] = on_node_axes[a];
+      const AxisVector world = graph.task_frame().to_world(task);
+      try {
+        PlanarArm::inverse_kinematics(c.robot.arm, Eigen::Vector2d(world[0], world[1]), Elbow::kDown);
+      } catch (const std::invalid_argument& e) {
+        d.error(mark, path, e.what());
+      }
+    };
+    if (node.params.has("start"))
+      check(node.params.vector("start"), node.params.mark("start"), node.params.path("start"));
+    const std::optional<ConfigNode> list = yaml->find("waypoints");
+    if (!list || !list->is_sequence()) continue;
+    const auto& waypoints = trajectory->waypoints();
+    for (std::size_t k = 0; k < waypoints.size() && k < list->size(); ++k) {
+      const std::optional<ConfigNode> position = list->at(k).find("position");
+      if (position) check(waypoints[k].position, position->mark(), position->path());
+    }
+  }
+}
+
 void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
   // the run's length: every step is kept for the metrics
   const double steps = c.duration / c.control_period;
@@ -226,6 +263,10 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
       d.error(w.mark, w.path, e.what());
     }
   }
+  // a trajectory's start and waypoints, like the initial pose: an arm driven toward a point it
+  // cannot reach runs to full stretch, with an ever larger command
+  if (c.robot.type == "planar_2link" && c.graph->axis_names() == std::vector<std::string>{"x", "z"})
+    check_trajectory_reach(c, graph_root, d);
   // joint counts: the controller's fixed-capacity vectors, and the graph's per-joint limits
   const int joints = robot_joints(c.robot);
   if (joints > kMaxJoints) {
@@ -240,6 +281,38 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
             fmt::format("{} values for a robot with {} joints (give one per joint, or one for all)", max_torque.size(),
                         joints));
   }
+}
+
+// A rotated task frame whose pressing (metrics) axis lines up with no flat face of the scenario's
+// objects: a plane's normal or a box's face normals, within kFaceAlignment. Round objects have a
+// normal in every direction and are not judged.
+void check_task_frame_faces(const ScenarioCase& c, const ConfigNode& graph_root, Diagnostics& d) {
+  const Graph& graph = *c.graph;
+  const TaskFrame& frame = graph.task_frame();
+  const int metrics_axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
+  if (!frame.rotated || metrics_axis < 0 || c.objects.empty()) return;
+  const std::string& axis_name = graph.axis_names()[static_cast<std::size_t>(metrics_axis)];
+  const int axis = world_axis(axis_name);
+  if (axis < 0) return;
+  const Eigen::Vector3d pressing = frame.rotation.col(axis);  // world
+  const double cos_tolerance = std::cos(kFaceAlignment);
+  double best = 0.0;  // the largest |cos| of the angle between the axis and a face normal
+  for (const ObjectSpec& o : c.objects) {
+    switch (o.kind) {
+      case ObjectSpec::Kind::kPlane: best = std::max(best, std::abs(o.normal.dot(pressing))); break;
+      case ObjectSpec::Kind::kBox:
+        for (int k = 0; k < 3; ++k) best = std::max(best, std::abs(o.rotation.col(k).dot(pressing)));
+        break;
+      case ObjectSpec::Kind::kSphere:
+      case ObjectSpec::Kind::kCylinder: return;
+    }
+  }
+  if (best >= cos_tolerance) return;
+  const std::optional<ConfigNode> yaml = find_path(graph_root, {"task_frame"});
+  d.warning(yaml ? yaml->mark() : frame.mark, yaml ? yaml->path() : std::string("task_frame"),
+            fmt::format("task {} {} lines up with no face of the objects (the nearest is {:.3g} deg off): the "
+                        "force is regulated askew to every surface (an angle in radians? rotation_angle is in deg)",
+                        axis_name, vec3(pressing), std::acos(std::min(1.0, best)) * 180.0 / M_PI));
 }
 
 void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
@@ -289,6 +362,34 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
           fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
     }
   }
+  // plausible unit slips: a dead time beyond the run (ms written as s), a friction coefficient
+  // beyond any dry contact (a percentage), a task frame no surface lines up with (radians in a
+  // degree key)
+  const auto dead_time_beyond_run = [&](double dead_time, std::initializer_list<const char*> keys,
+                                        const std::string& path) {
+    if (!(dead_time >= c.duration)) return;
+    const Where w = where(root, keys, path);
+    d.warning(w.mark, w.path,
+              fmt::format("{:g} s is not shorter than the run ({:g} s): the controller never reads a contact force "
+                          "(a dead time in ms?)",
+                          dead_time, c.duration));
+  };
+  dead_time_beyond_run(c.force_sensor.dead_time, {"sensors", "force", "dead_time"}, "sensors.force.dead_time");
+  if (c.wrist) dead_time_beyond_run(c.wrist->dead_time, {"sensors", "wrist", "dead_time"}, "sensors.wrist.dead_time");
+  for (const ObjectSpec& o : c.objects) {
+    for (const char* key : {"friction", "static_friction"}) {
+      const double mu = std::string_view(key) == "friction" ? o.contact.friction : o.contact.static_friction;
+      if (!(mu > kMaxPlausibleFriction)) continue;
+      const Where w = where(root, {"environment", "objects", o.name.c_str(), key},
+                            fmt::format("environment.objects.{}.{}", o.name, key));
+      d.warning(w.mark, w.path,
+                fmt::format("a coefficient of {:g} is beyond any dry contact (rubber on concrete is about 1): the "
+                            "tangential force can reach {:g} times the normal force (a percentage?)",
+                            mu, mu));
+      break;  // once per object
+    }
+  }
+  check_task_frame_faces(c, graph_root, d);
   // the graph against the scenario: proximity channels, impedance stiffness, desired forces
   for (const GraphNode& node : c.graph->nodes()) {
     if (node.type == "impedance" && node.params.has("stiffness")) {

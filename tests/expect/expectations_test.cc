@@ -1,5 +1,6 @@
 // `expect:` in scenario files: read for every case and per case, checked against the metrics,
 // the analysis values and the case's trace columns; and check_case's numbers on real runs.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,31 @@ TEST(CheckCase, AFailingRunFailsEveryExpectationWithItsMessage) {
   }
   EXPECT_EQ(r.run_error.rfind("the run failed: " + source_path(kPress) + ": robot: initial configuration: ", 0), 0u)
       << r.run_error;
+}
+
+// A condition on f_friction.* holds for a frictionless case too (a friction sweep's baseline):
+// its trace.csv has no such column, the condition reads 0 there. Before, the load failed with
+// "unknown trace column 'f_friction.x'".
+TEST(CheckCase, FrictionColumnsReadZeroOnAFrictionlessCase) {
+  sim::ScenarioOptions options;
+  options.cases = {"zeta_3"};
+  options.sets = {"duration=0.3",
+                  "expect=[\"max(abs(f_friction.x), t=0..0.3) == 0\", "
+                  "\"mean(f_friction.z, t=0.1..0.2) < 1e-12\"]"};
+  const auto cases = sim::load_scenario(source_path(kPress), options);
+  ASSERT_EQ(cases.size(), 1u);
+  ASSERT_FALSE(sim::has_friction(cases[0]));
+  const auto columns = sim::trace_columns(cases[0]);
+  EXPECT_EQ(std::find(columns.begin(), columns.end(), "f_friction.x"), columns.end());  // trace.csv unchanged
+  const CaseResult r = check_case(cases[0], nullptr);
+  EXPECT_TRUE(r.run_error.empty()) << r.run_error;
+  ASSERT_EQ(r.expectations.size(), 4u);  // and the case's own two
+  EXPECT_TRUE(r.expectations[0].pass) << r.expectations[0].measured;
+  EXPECT_EQ(r.expectations[0].measured, "max(abs(f_friction.x), t=0..0.3) = 0, bound == 0");
+  EXPECT_TRUE(r.expectations[1].pass) << r.expectations[1].measured;
+  // a column no case can have is still an error at load
+  options.sets = {"expect=[\"max(f_friction.y, t=0..1) == 0\"]"};
+  EXPECT_THROW(sim::load_scenario(source_path(kPress), options), ConfigError);
 }
 
 }  // namespace

@@ -278,38 +278,43 @@ TEST(Retune, RampEndsExactlyOnTheNewGains) {
   EXPECT_EQ(read(c, "admittance", kDamping)[1], 2.0 * 1.5 * std::sqrt(1000.0 * 1.0));
 }
 
-// set_input cannot know a layer's bounds: the node refuses a negative stiffness or damping, or a
-// mass <= 0, keeps its gains and counts the refusal; the step is not faulted.
-TEST(Retune, ValuesOutOfBoundsAreRefusedAndCounted) {
+// set_input knows each gain's bound (InputDecl::bound): it refuses a negative stiffness or
+// damping, or a mass <= 0, with false; nothing changes, the refusal is counted and the next step
+// (only that one) reports kLimitInputRejected; the step is not faulted.
+TEST(Retune, ValuesOutOfBoundsAreRefusedCountedAndReported) {
   auto graph = graph_from(mvdfc());
   Controller c(graph, 2);
   const RobotState robot = fake_robot(vec({0.5, -0.5}));
   c.reset(robot);
   const SensorSignals sensors = test::sensors_with_force(vec({0, 0}));
   const auto& admittance = dynamic_cast<const VirtualDynamics&>(*graph->nodes()[2].impl);
-  const auto& impedance = dynamic_cast<const Impedance&>(*graph->nodes()[3].impl);
   ASSERT_EQ(graph->nodes()[2].name, "admittance");
-  ASSERT_TRUE(set(c, "admittance.stiffness", {1000, -5}));  // finite: set_input accepts it
-  EXPECT_TRUE(c.step(robot, sensors, 0.001).ok());
-  EXPECT_EQ(read(c, "admittance", kStiffness)[0], 500.0);  // whole write refused
-  EXPECT_EQ(admittance.rejected_writes(test::node_state(c, "admittance")), 1.0);
-  ASSERT_TRUE(set(c, "admittance.mass", {0, 1}));
-  ASSERT_TRUE(set(c, "admittance.damping", {-1, 1}));
-  EXPECT_TRUE(c.step(robot, sensors, 0.001).ok());
-  EXPECT_EQ(read(c, "admittance", kMass)[0], 1.0);
-  EXPECT_EQ(read(c, "admittance", kDamping)[0], 2.0 * 3.0 * std::sqrt(500.0));
-  EXPECT_EQ(admittance.rejected_writes(test::node_state(c, "admittance")), 3.0);
-  ASSERT_TRUE(set(c, "impedance.damping_ratio", {-0.5, 1}));
-  c.step(robot, sensors, 0.001);
+  EXPECT_FALSE(set(c, "admittance.stiffness", {1000, -5}));
+  EXPECT_EQ(c.rejected_inputs(), 1u);
+  const ControlOutput& out = c.step(robot, sensors, 0.001);
+  EXPECT_TRUE(out.ok());
+  EXPECT_EQ(out.limits, static_cast<std::uint32_t>(kLimitInputRejected));
+  EXPECT_EQ(read(c, "admittance", kStiffness)[0], 500.0);                                   // whole write refused
+  EXPECT_EQ(c.step(robot, sensors, 0.001).limits, static_cast<std::uint32_t>(kLimitNone));  // once
+  EXPECT_FALSE(set(c, "admittance.mass", {0, 1}));
+  EXPECT_FALSE(set(c, "admittance.damping", {-1, 1}));
+  EXPECT_FALSE(set(c, "impedance.damping_ratio", {-0.5, 1}));
+  EXPECT_FALSE(set(c, "force_control.force_error_integral.gain", {0, -20}));
+  EXPECT_TRUE(set(c, "admittance.mass", {2, 1}));  // in bounds: taken
+  EXPECT_EQ(c.rejected_inputs(), 5u);
+  EXPECT_EQ(c.step(robot, sensors, 0.001).limits, static_cast<std::uint32_t>(kLimitInputRejected));
+  EXPECT_EQ(read(c, "admittance", kMass)[0], 2.0);
+  EXPECT_EQ(read(c, "admittance", kDamping)[0], 2.0 * 3.0 * std::sqrt(500.0 * 2.0));
   EXPECT_EQ(read(c, "impedance", kImpRatio)[0], 1.0);
-  EXPECT_EQ(impedance.rejected_writes(test::node_state(c, "impedance")), 1.0);
-  // a ramp toward a bad value moves while the values are in bounds, then is refused each period
-  ASSERT_TRUE(set(c, "admittance.stiffness", {500, -500}, 0.01));  // 10 periods, crosses 0 after 5
-  for (int k = 0; k < 10; ++k) c.step(robot, sensors, 0.001);
-  EXPECT_EQ(read(c, "admittance", kStiffness)[1], 0.0);  // 500 - 5 * 100: the last accepted
-  EXPECT_EQ(admittance.rejected_writes(test::node_state(c, "admittance")), 3.0 + 5.0);
-  c.reset(robot);
+  // the node never saw a bad value
   EXPECT_EQ(admittance.rejected_writes(test::node_state(c, "admittance")), 0.0);
+  // a ramp toward a bad value is refused as a whole
+  EXPECT_FALSE(set(c, "admittance.stiffness", {500, -500}, 0.01));
+  for (int k = 0; k < 10; ++k) c.step(robot, sensors, 0.001);
+  EXPECT_EQ(read(c, "admittance", kStiffness)[1], 500.0);
+  EXPECT_EQ(c.rejected_inputs(), 6u);
+  c.reset(robot);
+  EXPECT_EQ(c.rejected_inputs(), 0u);
 }
 
 // The paper's press on a synthetic point mass: 1/3 kg per axis (the 2-link arm's task inertia

@@ -184,3 +184,18 @@ def test_set_input_moves_the_target_at_once_and_ramped(graph_file):
     assert not ctl.set_input("target.position", [0.5, -0.5], ramp_time=-1)
     with pytest.raises(ValueError, match=r"the graph has no input 'target.positon' \(did you mean 'target.position'\?\)"):
         ctl.set_input("target.positon", [0.5, -0.5])
+
+
+def test_set_input_refuses_a_gain_out_of_its_bound(graph_file):
+    # a negative stiffness: False (it used to return True and be dropped by the node), nothing
+    # changes, and the next step reports the limit bit kLimitInputRejected (64)
+    ctl = mvdc.Controller(graph_file(IMPEDANCE_GRAPH), joints=2)
+    x, J = np.array([0.45, -0.45]), np.eye(2)
+    ctl.reset(np.zeros(2), np.zeros(2), x, np.zeros(2), J)
+    assert not ctl.set_input("impedance.stiffness", [-500, 4000])
+    ctl.step(np.zeros(2), np.zeros(2), x, np.zeros(2), J, np.zeros(2))
+    assert ctl.limits == 64
+    np.testing.assert_allclose(ctl.task_force, [1000 * 0.05, 4000 * -0.05], rtol=1e-12)  # K unchanged
+    ctl.step(np.zeros(2), np.zeros(2), x, np.zeros(2), J, np.zeros(2))
+    assert ctl.limits == 0
+    assert ctl.set_input("impedance.stiffness", [500, 4000])

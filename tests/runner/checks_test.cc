@@ -53,7 +53,7 @@ TEST(Checks, WarningCorpus) {
     EXPECT_EQ(joined(warnings), expected);
     ++count;
   }
-  EXPECT_EQ(count, 6);
+  EXPECT_EQ(count, 9);
 }
 
 TEST(Checks, ShippedScenariosHaveNoWarnings) {

@@ -201,5 +201,68 @@ TEST(Metrics, LossAfterJudgesTheLossAsAScheduledOne) {
   }
 }
 
+// 3.1 s of 1 ms steps: the integral on at 0.1 s, f rising linearly to 10 N at 0.2 s, then 10 N +-
+// 5 mN (5 Hz) until the tool reaches an edge at 2.5 s, where f falls linearly to 0 in 20 ms; after
+// the loss the tool moves 1 mm/s toward the environment.
+MetricSeries pressed_then_over_an_edge() {
+  MetricSeries s;
+  for (int i = 0; i < 3100; ++i) {
+    const double t = static_cast<double>(i) * 0.001;
+    s.t.push_back(t);
+    double f = 0.0;
+    if (i >= 100 && i < 200) f = 10.0 * (t - 0.1) / 0.1;
+    if (i >= 200 && i < 2500) f = 10.0 + 0.005 * std::sin(2.0 * M_PI * 5.0 * t);
+    if (i >= 2500 && i < 2520) f = 10.0 * (2520 - i) / 20.0;
+    s.force.push_back(f);
+    s.active.push_back(i >= 100 ? 1.0 : 0.0);
+    s.position.push_back(i >= 2520 ? -1e-3 * (t - 2.52) : 0.0);
+  }
+  return s;
+}
+
+// A loss found after loss_after ends the fall over the edge: the window stops where the fall
+// leaves the settle band (t = 2.5 s), so settling and ripple are the pressing phase's (before: settling null, ripple and
+// late ripple 10 N, the fall itself); the excursions still count from the loss.
+TEST(Metrics, LossAfterJudgesThePressingBeforeTheFallOverTheEdge) {
+  const MetricSeries s = pressed_then_over_an_edge();
+  MetricsInput in;
+  in.desired_force = 10.0;
+  in.loss_after = 2.0;
+  ASSERT_DOUBLE_EQ(judged_loss_time(s, in), s.t[2520]);
+  const Metrics m = compute_metrics(s, in);
+  // into the 2 % band (9.8 N) at t = 0.198 s, 98 ms after the integral switched on
+  EXPECT_NEAR(metric(m, "settling_time"), 0.098, 0.0011);
+  // the 5 Hz ripple of 10 mN peak to peak (sampled at 1 ms: within 1e-6 N of it)
+  EXPECT_NEAR(metric(m, "ripple"), 0.01, 1e-6);
+  EXPECT_NEAR(metric(m, "late_ripple"), 0.01, 1e-6);
+  // the last 0.3 s to the edge hold 1.5 periods: the mean of the sine's half period, 5 mN * 2 / (3 pi)
+  EXPECT_NEAR(metric(m, "steady_state_error"), 0.005 * 2.0 / (3.0 * M_PI), 1e-6);
+  EXPECT_NEAR(metric(m, "overshoot_percent"), 0.05, 1e-6);  // 5 mN of 10 N
+  EXPECT_NEAR(metric(m, "peak_force"), 10.005, 1e-6);
+  // from the loss at 2.52 s: 0.5 mm toward the environment in 0.5 s, 50 ms: 0.05 mm
+  EXPECT_NEAR(metric(m, "loss_excursion_toward"), 5e-4, 1e-9);
+  EXPECT_NEAR(metric(m, "loss_excursion_away"), 0.0, 1e-12);
+  EXPECT_NEAR(metric(m, "loss_displacement_50ms"), -5e-5, 1e-9);
+  // a removal scheduled at the same instant judges to the removal, as before
+  MetricsInput scheduled;
+  scheduled.desired_force = 10.0;
+  scheduled.loss_time = s.t[2520];
+  const Metrics removal = compute_metrics(s, scheduled);
+  EXPECT_GT(metric(removal, "late_ripple"), 9.0);
+  EXPECT_EQ(metric(removal, "loss_excursion_toward"), metric(m, "loss_excursion_toward"));
+  // a force below the band for longer than 50 ms before the loss (here pressing 9 N for 2.3 s)
+  // was not pressing at F_d: the window keeps to the loss, as for a removal
+  MetricSeries low = s;
+  for (std::size_t i = 200; i < 2520; ++i) low.force[i] -= 1.0;  // the fall from 9 N, to 0 at 2.518 s
+  const Metrics found_low = compute_metrics(low, in);
+  scheduled.loss_time = judged_loss_time(low, in);
+  ASSERT_DOUBLE_EQ(scheduled.loss_time, low.t[2518]);
+  const Metrics removal_low = compute_metrics(low, scheduled);
+  for (std::size_t k = 0; k < found_low.size(); ++k) {
+    if (std::isnan(found_low[k].second)) EXPECT_TRUE(std::isnan(removal_low[k].second)) << found_low[k].first;
+    else EXPECT_EQ(found_low[k].second, removal_low[k].second) << found_low[k].first;
+  }
+}
+
 }  // namespace
 }  // namespace mvdc::sim

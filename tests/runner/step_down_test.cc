@@ -99,5 +99,24 @@ TEST(StepDown, MvdfcPressesTheLowerFaceWithTenNewtonsTheOthersDoNot) {
   EXPECT_TRUE(std::isnan(first_change(impedance.trace, kEdgeTime + 0.05, false)));
 }
 
+// metrics.loss_after ends the judged window where the force falls out of 10 N +- 2 % at the edge:
+// the metrics judge the pressing on the upper face (before: settling_time null, late_ripple 10 N
+// and ripple the peak force in every MVDFC case, the fall itself). Measured: zeta2_4 settles in
+// 0.249 s, late ripple 7e-8 N, ripple 0.644 N (its overshoot and the start of the wipe); zeta2_1 0.631 s,
+// 3.6e-4 N.
+TEST(StepDown, MetricsJudgeThePressingBeforeTheEdge) {
+  const CaseRun follows = run("zeta2_4");
+  EXPECT_NEAR(metric(follows.metrics, "settling_time"), 0.249, 0.01);
+  EXPECT_LT(metric(follows.metrics, "late_ripple"), 1e-3);
+  EXPECT_LT(metric(follows.metrics, "ripple"), 1.0);
+  EXPECT_LT(std::abs(metric(follows.metrics, "steady_state_error")), 1e-3);
+  const CaseRun lifts = run("zeta2_1");
+  EXPECT_NEAR(metric(lifts.metrics, "settling_time"), 0.631, 0.01);
+  EXPECT_LT(metric(lifts.metrics, "late_ripple"), 1e-2);
+  EXPECT_LT(std::abs(metric(lifts.metrics, "steady_state_error")), 1e-2);
+  // the excursions still count from the loss: zeta2_4 4.77 mm down, never up
+  EXPECT_NEAR(metric(follows.metrics, "loss_excursion_toward"), 4.77e-3, 0.05e-3);
+}
+
 }  // namespace
 }  // namespace mvdc::sim
