@@ -69,7 +69,7 @@ TEST_P(RetuneRealtime, RetuningAndRampingAllocateNothing) {
     if (step == 200) set_ok += c.set_input(ids[0], values[0]) && c.set_input(ids[1], values[1]);
     if (step == 400) set_ok += c.set_input(ids[2], values[2], 0.2) && c.set_input(ids[4], values[4], 0.2);
     if (step == 700) set_ok += c.set_input(ids[3], values[3], 0.1) && c.set_input(ids[5], values[5], 0.3);
-    if (step == 1000) set_ok += c.set_input(ids[0], bad, 0.05);  // refused by the node, counted
+    if (step == 1000) set_ok += !c.set_input(ids[0], bad, 0.05);  // refused by set_input (its bound), counted
     const ControlOutput& out = c.step(arm.robot(), arm.sensors(), 0.001);
     if (!out.ok()) ADD_FAILURE() << "fault at step " << step;
     arm.advance(out.torque, 0.001);
@@ -77,6 +77,7 @@ TEST_P(RetuneRealtime, RetuningAndRampingAllocateNothing) {
   EXPECT_EQ(count.news(), 0u);
   EXPECT_EQ(count.mallocs(), 0u);
   EXPECT_EQ(set_ok, 4);
+  EXPECT_EQ(c.rejected_inputs(), 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, RetuneRealtime, ::testing::Values("semi_implicit_euler", "exact"));
