@@ -378,6 +378,7 @@ int replay(const std::string& log_file, const std::string& graph_file, const std
            const std::vector<std::string>& cases, std::string out_dir, const double* tolerance) {
   const auto graph = replay_graph(graph_file, sets, cases);
   const mvdc::sim::ReplayLog log = mvdc::sim::ReplayLog::read(log_file, *graph);
+  for (const std::string& warning : log.warnings()) std::cerr << warning << '\n';
   if (tolerance && !log.has_torque() && !log.has_position()) {
     throw mvdc::sim::LogError(fmt::format(
         "{}:1: error: --tolerance needs the recorded commands, tau.<j> or q_cmd.<j>: the log has neither", log_file));

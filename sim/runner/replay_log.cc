@@ -18,6 +18,8 @@ namespace mvdc::sim {
 namespace {
 
 constexpr double kTimeTolerance = 1e-9;  // s: how far a row's t may be from t_0 + k * period
+// m: how far a logged ee.* may be from the graph's task frame applied to the logged ee_world.*
+constexpr double kFrameTolerance = 1e-6;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -153,12 +155,17 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
     names.push_back(name);
   }
 
-  // the columns this graph needs: world-frame task quantities (a rotated task frame's *_world)
+  // the columns this graph needs: world-frame task quantities, from the *_world columns for a
+  // graph with a rotated task frame, and for any graph when the log has them (a log recorded with a
+  // rotated task frame has ee.*, ee_velocity.*, f_sensed.* in that frame)
   const std::vector<std::string>& axes = graph.axis_names();
   const bool rotated = graph.task_frame().rotated;
-  const std::string ee = rotated ? "ee_world." : "ee.";
-  const std::string ee_velocity = rotated ? "ee_velocity_world." : "ee_velocity.";
-  const std::string force = rotated ? "f_sensed_world." : "f_sensed.";
+  bool log_has_world = false;
+  for (const std::string& name : names) log_has_world = log_has_world || name.rfind("ee_world.", 0) == 0;
+  const bool world = rotated || log_has_world;
+  const std::string ee = world ? "ee_world." : "ee.";
+  const std::string ee_velocity = world ? "ee_velocity_world." : "ee_velocity.";
+  const std::string force = world ? "f_sensed_world." : "f_sensed.";
   std::string axis_list;
   for (const std::string& a : axes) axis_list += (axis_list.empty() ? "" : ", ") + a;
   const std::string needs = fmt::format(
@@ -244,6 +251,10 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   // the recorded commands, to compare with
   if (joint_family("tau.", false)) log.tau_ = columns.use(numbered("tau.", joints), Kind::kFinite);
   if (joint_family("q_cmd.", false)) log.q_cmd_ = columns.use(numbered("q_cmd.", joints), Kind::kFinite);
+  // the log's task-frame tool position beside its world one: what tells the log's task frame
+  bool task_position = log_has_world;
+  for (const std::string& a : axes) task_position = task_position && columns.has("ee." + a);
+  const int task_x = task_position ? columns.use(on_axes("ee.", axes), Kind::kFinite) : -1;
 
   // the rows
   log.width_ = columns.used.size();
@@ -297,7 +308,36 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
     }
   }
   log.rows_ = rows;
+  if (task_x >= 0) log.check_frame(graph, task_x);
   return log;
+}
+
+void ReplayLog::check_frame(const Graph& graph, int task_x) {
+  const TaskFrame& frame = graph.task_frame();
+  const std::vector<std::string>& axes = graph.axis_names();
+  AxisVector world(axes_);
+  for (std::size_t r = 0; r < rows_; ++r) {
+    for (int a = 0; a < axes_; ++a) world[a] = at(r, x_ + a);
+    const AxisVector expected = frame.to_task(world);  // the graph's ee.*, m
+    for (int a = 0; a < axes_; ++a) {
+      const double logged = at(r, task_x + a);
+      if (std::abs(logged - expected[a]) <= kFrameTolerance) continue;
+      const std::string& axis = axes[static_cast<std::size_t>(a)];
+      if (frame.rotated) {
+        throw LogError(fmt::format(
+            "{}:{}: error: the log was recorded in another task frame than the graph's: its ee.{} = {:.6g} m, "
+            "but the graph's task_frame ({}) puts its ee_world.* at ee.{} = {:.6g} m; replay it through a graph with "
+            "the task frame it was recorded in",
+            path_, line(r), axis, logged, frame.description, axis, expected[a]));
+      }
+      warnings_.push_back(fmt::format(
+          "{}:{}: warning: the log was recorded in a rotated task frame (its ee.{} = {:.6g} m, ee_world.{} = {:.6g} m) "
+          "and the graph has none: replay reads the world frame's ee_world.*, ee_velocity_world.*, "
+          "f_sensed_world.*",
+          path_, line(r), axis, logged, axis, world[a]));
+      return;
+    }
+  }
 }
 
 void ReplayLog::fill(std::size_t row, RobotState& robot, SensorSignals& sensors) const {

@@ -28,7 +28,8 @@ class LogError : public std::runtime_error {
 class ReplayLog {
  public:
   /// Reads `path` for `graph` (its axes, task frame and control period decide the columns needed
-  /// and the rows' spacing). Throws LogError.
+  /// and the rows' spacing) and checks the log's task frame against the graph's when the log has
+  /// both ee.* and ee_world.* (docs/replay.md, "Frames"). Throws LogError.
   static ReplayLog read(const std::string& path, const Graph& graph);
 
   const std::string& path() const { return path_; }
@@ -41,13 +42,21 @@ class ReplayLog {
 
   double time(std::size_t row) const { return at(row, t_); }  ///< s
   /// The robot state and sensors of a row; `robot` sized for the graph's axes and joints(). The
-  /// task quantities are in the world frame (for a rotated task frame from the *_world columns).
+  /// task quantities are in the world frame (from the *_world columns when the graph has a rotated
+  /// task frame or the log has them).
   void fill(std::size_t row, RobotState& robot, SensorSignals& sensors) const;
   double torque(std::size_t row, int joint) const { return at(row, tau_ + joint); }      ///< N*m, recorded
   double position(std::size_t row, int joint) const { return at(row, q_cmd_ + joint); }  ///< rad, recorded
+  /// Located warnings of the read ("LOG:LINE: warning: ..."): a log recorded in a rotated task
+  /// frame read for a graph without one (its world-frame *_world columns are read).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   double at(std::size_t row, int column) const { return values_[row * width_ + static_cast<std::size_t>(column)]; }
+  // The log's task frame against the graph's, from its ee.* (value index `task_x`) beside its
+  // ee_world.*: another rotation than the graph's is a LogError; a rotated log for a graph without a
+  // task frame is a warning (its world columns are what is read).
+  void check_frame(const Graph& graph, int task_x);
 
   std::string path_;
   std::size_t rows_ = 0;
@@ -60,6 +69,7 @@ class ReplayLog {
   int force_sample_ = -1, tau_ = -1, q_cmd_ = -1;
   std::vector<int> proximity_;  // per channel 0..7: the value's index, -1 when not in the log
   std::vector<double> values_;  // row-major, width_ per row
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace mvdc::sim

@@ -80,14 +80,15 @@ TEST(ReplayCli, AGoodLogReplaysAndIsCompared) {
   EXPECT_NE(r.output.find("replay: 3 steps; largest |tau - tau_log| = "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("replay.csv in " + (dir / "out") + "\n"), std::string::npos) << r.output;
   const std::string csv = test::read_text(dir / "out/replay.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "t,tau.1,tau.2,target.x,target.z,force_control.x,force_control.z,admittance.x,admittance.z,"
-            "force_control.force_error_integral.x,force_control.force_error_integral.z,"
-            "admittance.delayed_external_force.x,admittance.delayed_external_force.z,"
-            "force_control.force_error_integral.integral.x,force_control.force_error_integral.integral.z,"
-            "force_control.force_error_integral.active.x,force_control.force_error_integral.active.z,"
-            "force_control.force_error_integral.desired.x,force_control.force_error_integral.desired.z,f_cmd.x,f_cmd.z,"
-            "faults,limits");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "t,tau.1,tau.2,f_sensed.x,f_sensed.z,target.x,target.z,force_control.x,force_control.z,admittance.x,admittance.z,"
+      "force_control.force_error_integral.x,force_control.force_error_integral.z,"
+      "admittance.delayed_external_force.x,admittance.delayed_external_force.z,"
+      "force_control.force_error_integral.integral.x,force_control.force_error_integral.integral.z,"
+      "force_control.force_error_integral.active.x,force_control.force_error_integral.active.z,"
+      "force_control.force_error_integral.desired.x,force_control.force_error_integral.desired.z,f_cmd.x,f_cmd.z,"
+      "faults,limits");
 }
 
 TEST(ReplayCli, ByteOrderMarkCrlfSpacesAndPlusSignsReadAlike) {
@@ -198,3 +199,30 @@ TEST(ReplayCli, AnOrientationHoldNeedsTheOrientationColumns) {
 }
 
 }  // namespace
+
+TEST(ReplayCli, ALogOfARotatedTaskFrameThroughAWorldFrameGraphIsConvertedWithAWarning) {
+  // issue 30, item 2: before, the task-frame ee.* were read as the world's, silently (exit 0)
+  test::TempDir dir;
+  test::CliResult r = test::run_cli(
+      "run graphs/tasks/inclined.yaml --no-plot --set duration=0.05 "
+      "--set outputs.robot_state=true --out " +
+      (dir / "run"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string trace = dir / "run/default/trace.csv";
+  r = replay(trace, dir / "out");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.substr(0, r.output.find('\n') + 1),
+            trace +
+                ":2: warning: the log was recorded in a rotated task frame (its ee.x = 0.640856 m, ee_world.x = "
+                "0.517101 m) and the graph has none: replay reads the world frame's ee_world.*, "
+                "ee_velocity_world.*, f_sensed_world.*\n");
+  // through its own graph at another angle: refused, nothing written
+  r = test::run_cli("replay " + trace +
+                    " --graph graphs/tasks/inclined.yaml --set controller.task_frame.rotation_angle=10 --out " +
+                    (dir / "other"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(trace + ":2: error: the log was recorded in another task frame than the graph's"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "other"));
+}

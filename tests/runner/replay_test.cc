@@ -117,6 +117,9 @@ TEST(Replay, PaperScenarioReproducesItsTorques) {
   EXPECT_EQ(r.replayed.columns.front(), "t");
   EXPECT_EQ(r.replayed.columns[1], "tau.1");
   EXPECT_EQ(r.replayed.columns[2], "tau.2");
+  // the force the controller used (docs/hardware.md's checklist reads it), equal to the trace's
+  EXPECT_EQ(r.replayed.columns[3], "f_sensed.x");
+  EXPECT_EQ(r.replayed.columns[4], "f_sensed.z");
   EXPECT_EQ(r.replayed.columns.back(), "limits");
   EXPECT_EQ(r.replayed.rows[1000][0], 1.0);
   const auto value = [](const Csv& csv, std::size_t row, const std::string& name) {
@@ -154,6 +157,67 @@ TEST(Replay, RotatedTaskFrameReproducesItsTorques) {
   const Replayed r = run_and_replay(dir, "graphs/tasks/inclined.yaml", "", {"duration=1.0"});
   expect_reproduced(r, 1000);
   for (const char* c : {"ee_world.x", "ee_velocity_world.z", "f_sensed_world.z"}) EXPECT_GE(r.trace.column(c), 0) << c;
+}
+
+// The inclined plane (task frame 20 deg about y) run with the robot state into DIR/run: its
+// trace has ee.* in the task frame and ee_world.* beside it.
+ScenarioCase run_inclined(const test::TempDir& dir) {
+  const ScenarioCase c = load_scenario(test::source_path("graphs/tasks/inclined.yaml"),
+                                       with_sets({"duration=0.05", "outputs.robot_state=true"}))
+                             .front();
+  RunOptions run;
+  run.case_dir = dir / "run";
+  run.write_plot = false;
+  EXPECT_TRUE(run_case(c, run).completed);
+  return c;
+}
+
+TEST(Replay, ARotatedLogThroughAWorldFrameGraphReadsItsWorldColumnsAndWarns) {
+  // before: the task-frame ee.* were read as the world's tool position (issue 30, item 2)
+  test::TempDir dir;
+  run_inclined(dir);
+  const ScenarioCase world =
+      load_scenario(test::source_path("graphs/paper/paper_scenario.yaml"), with_sets({})).front();
+  const std::string trace = dir / "run/trace.csv";
+  const ReplayLog log = ReplayLog::read(trace, *world.graph);
+  const Csv csv = read_csv(trace);
+  RobotState robot;
+  robot.resize(2, 2);
+  SensorSignals sensors(2);
+  log.fill(0, robot, sensors);
+  const std::vector<double>& first = csv.rows.front();
+  EXPECT_EQ(robot.x[0], first[static_cast<std::size_t>(csv.column("ee_world.x"))]);
+  EXPECT_EQ(robot.x[1], first[static_cast<std::size_t>(csv.column("ee_world.z"))]);
+  EXPECT_EQ(robot.dx[1], first[static_cast<std::size_t>(csv.column("ee_velocity_world.z"))]);
+  EXPECT_NE(robot.x[0], first[static_cast<std::size_t>(csv.column("ee.x"))]);
+  ASSERT_EQ(log.warnings().size(), 1u);
+  EXPECT_EQ(log.warnings().front(),
+            trace +
+                ":2: warning: the log was recorded in a rotated task frame (its ee.x = 0.640856 m, ee_world.x = "
+                "0.517101 m) and the graph has none: replay reads the world frame's ee_world.*, "
+                "ee_velocity_world.*, f_sensed_world.*");
+}
+
+TEST(Replay, ALogOfAnotherTaskFrameIsRefusedAtItsFirstRow) {
+  test::TempDir dir;
+  run_inclined(dir);
+  const ScenarioCase other = load_scenario(test::source_path("graphs/tasks/inclined.yaml"),
+                                           with_sets({"controller.task_frame.rotation_angle=10"}))
+                                 .front();
+  const std::string trace = dir / "run/trace.csv";
+  std::string error = "no error";
+  try {
+    ReplayLog::read(trace, *other.graph);
+  } catch (const LogError& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error,
+            trace +
+                ":2: error: the log was recorded in another task frame than the graph's: its ee.x = 0.640856 "
+                "m, but the graph's task_frame (10 deg about [0, 1, 0]) puts its ee_world.* at ee.x = 0.58791 m; "
+                "replay it through a graph with the task frame it was recorded in");
+  // the same log through its own graph reads without a warning
+  EXPECT_TRUE(ReplayLog::read(trace, *run_inclined(dir).graph).warnings().empty());
 }
 
 TEST(Replay, ContactLossAndForceFaultsAreReproduced) {
