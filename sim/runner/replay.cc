@@ -22,6 +22,7 @@ std::vector<std::string> replay_columns(const Graph& graph, int joints, bool pos
   } else {
     for (int j = 0; j < joints; ++j) columns.push_back(fmt::format("tau.{}", j + 1));
   }
+  for (const auto& a : graph.axis_names()) columns.push_back("f_sensed." + a);
   for (const GraphNode& n : graph.nodes()) {
     if (n.role == NodeRole::kCommand) continue;
     for (const auto& a : n.axis_names) columns.push_back(n.name + "." + a);
@@ -89,6 +90,8 @@ ReplayResult replay(const ReplayLog& log, std::shared_ptr<const Graph> graph_ptr
     } else {
       for (int j = 0; j < joints; ++j) row[col++] = out.torque[j];
     }
+    const AxisVector f_sensed = frame.to_task(controller.force());  // the force the step used, task frame
+    for (int a = 0; a < axes; ++a) row[col++] = f_sensed[a];
     for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
       if (graph.nodes()[i].role == NodeRole::kCommand) continue;
       const NodeMotion& m = controller.motion(static_cast<int>(i));

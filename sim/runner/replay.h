@@ -26,7 +26,8 @@ struct ReplayResult {
 
 /// Replays `log` through `graph` and writes `out_dir`/replay.csv atomically (creating `out_dir` once
 /// the controller has started, so that a log it cannot start on writes nothing), in the trace format:
-/// t, the commands (tau.<j>, or q_cmd.<j> and dq_cmd.<j>), each target's and virtual object's
+/// t, the commands (tau.<j>, or q_cmd.<j> and dq_cmd.<j>), the force the controller used
+/// (f_sensed.*: Controller::force(), conditioned with `sensor:`), each target's and virtual object's
 /// position, each virtual force's value and observables, f_cmd.*, faults, limits (docs/replay.md;
 /// the names are trace.csv's). Throws LogError when the controller cannot start at the first row (e.g. a
 /// graph whose impedance needs the task inertia, which a log does not carry).
