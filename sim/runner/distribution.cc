@@ -1,5 +1,6 @@
 #include "sim/runner/distribution.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -47,6 +48,23 @@ std::vector<std::string> split_arguments(const std::string& text) {
   return out;
 }
 
+constexpr double kMaxGridIntervals = 1e9;   // uniform step=: at most this many steps from a to b
+constexpr double kMinTruncatedMass = 1e-3;  // min=, max=: the least probability [min, max] may hold
+constexpr int kMaxRedraws = 100000;         // (1 - 1e-3)^1e5 = e^-100: a truncated draw always lands
+
+// P(min <= X <= max) of a normal or lognormal distribution
+double truncated_mass(const Distribution& d) {
+  const bool log = d.kind == Distribution::Kind::kLogNormal;
+  const auto cdf = [&](double x) {
+    if (log) {
+      if (!(x > 0.0)) return 0.0;
+      x = std::log(x);
+    }
+    return 0.5 * std::erfc(-(x - d.a) / (d.b * M_SQRT2));
+  };
+  return (std::isfinite(d.max) ? cdf(d.max) : 1.0) - (std::isfinite(d.min) ? cdf(d.min) : 0.0);
+}
+
 }  // namespace
 
 Distribution parse_distribution(const std::string& argument) {
@@ -80,19 +98,37 @@ Distribution parse_distribution(const std::string& argument) {
         fmt::format("unknown distribution '{}': expected uniform, loguniform, normal, lognormal or choice", name));
   const bool range = d.kind == Distribution::Kind::kUniform || d.kind == Distribution::Kind::kLogUniform;
   const std::string usage = fmt::format("{}({})", name, range ? "a,b" : "mu,sigma");
-  if (args.size() != 2)
-    throw dist_error(argument, d.path, fmt::format("{}: expected 2 numbers, found {}", usage, args.size()));
-  double v[2] = {0.0, 0.0};
-  for (int i = 0; i < 2; ++i) {
+  // the numbers, then NAME=VALUE options
+  std::vector<std::string> numbers, options;
+  for (const auto& a : args) (a.find('=') == std::string::npos ? numbers : options).push_back(a);
+  if (numbers.size() != 2)
+    throw dist_error(argument, d.path, fmt::format("{}: expected 2 numbers, found {}", usage, numbers.size()));
+  const auto number = [&](const std::string& text, const std::string& shown) {
     char* end = nullptr;
-    v[i] = std::strtod(args[static_cast<std::size_t>(i)].c_str(), &end);
-    if (args[static_cast<std::size_t>(i)].empty() || *end != '\0' || !std::isfinite(v[i])) {
+    const double x = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(x))
+      throw dist_error(argument, d.path, fmt::format("{}: '{}' is not a finite number", usage, shown));
+    return x;
+  };
+  d.a = number(numbers[0], numbers[0]);
+  d.b = number(numbers[1], numbers[1]);
+  const char* allowed = d.kind == Distribution::Kind::kUniform      ? "step="
+                        : d.kind == Distribution::Kind::kLogUniform ? nullptr
+                                                                    : "min= or max=";
+  for (const auto& option : options) {
+    const std::size_t eq_at = option.find('=');
+    const std::string key = option.substr(0, eq_at);
+    const bool known = d.kind == Distribution::Kind::kUniform      ? key == "step"
+                       : d.kind == Distribution::Kind::kLogUniform ? false
+                                                                   : key == "min" || key == "max";
+    if (!known) {
       throw dist_error(argument, d.path,
-                       fmt::format("{}: '{}' is not a finite number", usage, args[static_cast<std::size_t>(i)]));
+                       allowed ? fmt::format("{}: unknown option '{}': expected {}", usage, key, allowed)
+                               : fmt::format("{}: takes no options, found '{}'", usage, key));
     }
+    const double x = number(option.substr(eq_at + 1), option);
+    (key == "step" ? d.step : key == "min" ? d.min : d.max) = x;
   }
-  d.a = v[0];
-  d.b = v[1];
   if (range && !(d.a < d.b))
     throw dist_error(argument, d.path, fmt::format("{}: needs a < b, found a = {}, b = {}", usage, d.a, d.b));
   if (d.kind == Distribution::Kind::kLogUniform && !(d.a > 0.0)) {
@@ -100,6 +136,30 @@ Distribution parse_distribution(const std::string& argument) {
   }
   if (!range && !(d.b > 0.0))
     throw dist_error(argument, d.path, fmt::format("{}: needs sigma > 0, found {}", usage, d.b));
+  if (d.kind == Distribution::Kind::kUniform && !options.empty()) {
+    if (!(d.step > 0.0))
+      throw dist_error(argument, d.path, fmt::format("{}: needs step > 0, found step = {}", usage, d.step));
+    const double intervals = (d.b - d.a) / d.step;
+    const double whole = std::round(intervals);
+    if (whole < 1.0 || whole > kMaxGridIntervals || std::abs(intervals - whole) > 1e-9 * std::max(1.0, whole)) {
+      throw dist_error(
+          argument, d.path,
+          fmt::format("{}: b - a = {:g} must be a whole number (1 to {:g}) of step = {}, found {:.9g} steps", usage,
+                      d.b - d.a, kMaxGridIntervals, d.step, intervals));
+    }
+  }
+  if (!range && (std::isfinite(d.min) || std::isfinite(d.max))) {
+    if (!(d.min < d.max))
+      throw dist_error(argument, d.path,
+                       fmt::format("{}: needs min < max, found min = {}, max = {}", usage, d.min, d.max));
+    const double mass = truncated_mass(d);
+    if (!(mass >= kMinTruncatedMass)) {
+      throw dist_error(argument, d.path,
+                       fmt::format("{}: [min, max] holds {:.3g} of the distribution: at least {:g} is needed (a draw "
+                                   "is redrawn until it falls inside)",
+                                   usage, mass, kMinTruncatedMass));
+    }
+  }
   return d;
 }
 
@@ -112,16 +172,34 @@ std::string draw(const Distribution& d, std::uint64_t seed, std::uint64_t sample
   // two independent uniforms per distribution (streams 2i and 2i + 1); the second is used by the
   // normal draws (Box-Muller)
   const double u1 = uniform01(seed, sample, 2 * index);
-  auto standard_normal = [&] {
-    const double u2 = uniform01(seed, sample, 2 * index + 1);
-    return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * M_PI * u2);
+  // attempt k of a truncated draw takes its uniforms from streams k * 2^32 + 2i, + 1 (attempt 0
+  // is the untruncated draw: a truncated distribution draws the same value wherever that is inside)
+  auto standard_normal = [&](std::uint64_t attempt) {
+    const std::uint64_t stream = (attempt << 32) + 2 * index;
+    const double v1 = attempt == 0 ? u1 : uniform01(seed, sample, stream);
+    const double v2 = uniform01(seed, sample, stream + 1);
+    return std::sqrt(-2.0 * std::log(1.0 - v1)) * std::cos(2.0 * M_PI * v2);
+  };
+  auto truncated = [&](auto value_of) {
+    double x = value_of(standard_normal(0));
+    for (int attempt = 1; !(x >= d.min && x <= d.max) && attempt < kMaxRedraws; ++attempt)
+      x = value_of(standard_normal(static_cast<std::uint64_t>(attempt)));
+    return std::clamp(x, d.min, d.max);
   };
   switch (d.kind) {
-    case Distribution::Kind::kUniform: return fmt::format("{}", d.a + (d.b - d.a) * u1);
+    case Distribution::Kind::kUniform: {
+      if (d.step == 0.0) return fmt::format("{}", d.a + (d.b - d.a) * u1);
+      // one of the n + 1 grid values, each as its shortest decimal at 15 digits (0.005 + 7 * 0.001 = 0.012)
+      const double n = std::round((d.b - d.a) / d.step);
+      const double k = std::min(n, std::floor(u1 * (n + 1.0)));
+      const double value = std::strtod(fmt::format("{:.15g}", d.a + k * d.step).c_str(), nullptr);
+      return fmt::format("{}", value);
+    }
     case Distribution::Kind::kLogUniform:
       return fmt::format("{}", std::exp(std::log(d.a) + (std::log(d.b) - std::log(d.a)) * u1));
-    case Distribution::Kind::kNormal: return fmt::format("{}", d.a + d.b * standard_normal());
-    case Distribution::Kind::kLogNormal: return fmt::format("{}", std::exp(d.a + d.b * standard_normal()));
+    case Distribution::Kind::kNormal: return fmt::format("{}", truncated([&](double z) { return d.a + d.b * z; }));
+    case Distribution::Kind::kLogNormal:
+      return fmt::format("{}", truncated([&](double z) { return std::exp(d.a + d.b * z); }));
     case Distribution::Kind::kChoice: {
       const auto n = d.choices.size();
       return d.choices[std::min(n - 1, static_cast<std::size_t>(u1 * static_cast<double>(n)))];

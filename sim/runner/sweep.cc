@@ -210,13 +210,16 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       values[p] = o.params[p].values[static_cast<std::size_t>(rest % count)];
       rest /= count;
     }
+    // the draws first (as --set would apply them), each shown as its --dist and sample in messages
+    for (std::size_t d = 0; d < o.dists.size(); ++d) {
+      run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
+      so.params.emplace_back(
+          fmt::format("--dist {} sample {} ({}={})", o.dists[d].text, run.sample, o.dists[d].path, run.draws.back()),
+          o.dists[d].path + "=" + run.draws.back());
+    }
     for (std::size_t p = 0; p < o.params.size(); ++p)
       so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
     run.values = values;
-    for (std::size_t d = 0; d < o.dists.size(); ++d) {
-      run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
-      so.sets.push_back(o.dists[d].path + "=" + run.draws.back());
-    }
     runs.push_back(std::move(run));
     run_options.push_back(std::move(so));
   }

@@ -1,10 +1,14 @@
 // Monte Carlo draws: the parser's exact errors, each distribution's moments over 20000 samples
-// (5-sigma tolerances), reproducibility by (seed, sample, index), and the Wilson interval.
+// (5-sigma tolerances), truncation and grids, reproducibility by (seed, sample, index), and the
+// Wilson interval.
 #include "sim/runner/distribution.h"
 
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "framework/diagnostics.h"
@@ -118,6 +122,72 @@ TEST(Distribution, DrawsDependOnlyOnSeedSampleAndIndex) {
   }
   const double n = kN, r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
   EXPECT_LT(std::abs(r), 5 / std::sqrt(n));
+}
+
+// issue 30, item 7: truncation (min=, max=) and a grid (step=)
+TEST(Distribution, OptionErrorsAreExact) {
+  EXPECT_EQ(
+      error_of("a=normal(0.3,0.2,mn=0)"),
+      "--dist a=normal(0.3,0.2,mn=0):1:1: error: a: normal(mu,sigma): unknown option 'mn': expected min= or max=");
+  EXPECT_EQ(error_of("a=uniform(0,1,min=0)"),
+            "--dist a=uniform(0,1,min=0):1:1: error: a: uniform(a,b): unknown option 'min': expected step=");
+  EXPECT_EQ(error_of("a=loguniform(1,10,step=1)"),
+            "--dist a=loguniform(1,10,step=1):1:1: error: a: loguniform(a,b): takes no options, found 'step'");
+  EXPECT_EQ(error_of("a=normal(0,1,min=x)"),
+            "--dist a=normal(0,1,min=x):1:1: error: a: normal(mu,sigma): 'min=x' is not a finite number");
+  EXPECT_EQ(
+      error_of("a=normal(0,1,min=1,max=1)"),
+      "--dist a=normal(0,1,min=1,max=1):1:1: error: a: normal(mu,sigma): needs min < max, found min = 1, max = 1");
+  EXPECT_EQ(error_of("a=normal(0,1,min=4)"),
+            "--dist a=normal(0,1,min=4):1:1: error: a: normal(mu,sigma): [min, max] holds 3.17e-05 of the "
+            "distribution: at least 0.001 is needed (a draw is redrawn until it falls inside)");
+  EXPECT_EQ(error_of("a=uniform(0.005,0.03,step=0.0007)"),
+            "--dist a=uniform(0.005,0.03,step=0.0007):1:1: error: a: uniform(a,b): b - a = 0.025 must be a whole "
+            "number (1 to 1e+09) of step = 0.0007, found 35.7142857 steps");
+  EXPECT_EQ(error_of("a=uniform(0,1,step=0)"),
+            "--dist a=uniform(0,1,step=0):1:1: error: a: uniform(a,b): needs step > 0, found step = 0");
+  EXPECT_EQ(error_of("a=normal(0,1,min=-1,max=1)"), "no error");
+}
+
+TEST(Distribution, TruncatedNormalStaysInsideAndKeepsTheDrawsThatWereInside) {
+  const Distribution plain = parse_distribution("p=normal(0.3,0.2)");
+  const Distribution truncated = parse_distribution("p=normal(0.3,0.2,min=0)");
+  std::vector<double> values;
+  int redrawn = 0;
+  for (int s = 0; s < kN; ++s) {
+    const auto sample = static_cast<std::uint64_t>(s);
+    const double x = std::stod(draw(truncated, 42, sample, 0));
+    ASSERT_GE(x, 0.0) << s;
+    const double untruncated = std::stod(draw(plain, 42, sample, 0));
+    if (untruncated >= 0.0) {
+      ASSERT_EQ(x, untruncated) << s;
+    } else {
+      ++redrawn;
+    }
+    values.push_back(x);
+  }
+  // P(z < -1.5) = 0.0668; the truncated mean mu + sigma phi(a) / (1 - Phi(a)), a = -1.5: 0.327759
+  EXPECT_NEAR(redrawn / double(kN), 0.0668072, 5 * std::sqrt(0.0668 * 0.9332 / kN));
+  EXPECT_NEAR(mean(values), 0.3 + 0.2 * 0.1295176 / 0.9331928, 5 * 0.2 / std::sqrt(kN));
+  // both bounds, and lognormal: inside [min, max]
+  const Distribution both = parse_distribution("p=lognormal(0,1,min=0.5,max=2)");
+  for (int s = 0; s < 2000; ++s) {
+    const double x = std::stod(draw(both, 7, static_cast<std::uint64_t>(s), 1));
+    ASSERT_TRUE(x >= 0.5 && x <= 2.0) << x;
+  }
+}
+
+TEST(Distribution, UniformOnAGridDrawsEveryGridValueAsItsShortestDecimal) {
+  const Distribution d = parse_distribution("p=uniform(0.005,0.03,step=0.001)");
+  std::map<std::string, int> count;
+  for (int s = 0; s < kN; ++s) ++count[draw(d, 3, static_cast<std::uint64_t>(s), 0)];
+  std::map<std::string, int> expected;
+  for (int k = 5; k <= 30; ++k) expected[fmt::format("{}", k / 1000.0)] = 0;
+  ASSERT_EQ(count.size(), 26u);
+  for (const auto& [value, n] : count) {
+    EXPECT_EQ(expected.count(value), 1u) << value;  // "0.012", never "0.012000000000000002"
+    EXPECT_NEAR(n / double(kN), 1.0 / 26, 5 * std::sqrt((1.0 / 26) * (25.0 / 26) / kN)) << value;
+  }
 }
 
 TEST(PassRate, WilsonIntervalClosedForms) {

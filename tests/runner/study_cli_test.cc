@@ -47,6 +47,27 @@ TEST(StudyCli, BadMonteCarloArgumentsExitTwoAndWriteNothing) {
   }
 }
 
+// issue 30, item 7: a draw the scenario cannot take is named by its --dist and sample (it used to
+// read "--set sensors.force.dead_time=0.0223...": neither); on the period's grid the study runs
+TEST(StudyCli, ADrawTheScenarioCannotTakeNamesItsDistAndSample) {
+  mvdc::test::TempDir dir;
+  const std::string study = "sweep graphs/paper/damping_sweep.yaml --case zeta_3 --sample 2 --set duration=0.05 ";
+  Result r = run(study + "--dist 'sensors.force.dead_time=uniform(0.005,0.03)' --out " + (dir / "out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output,
+            "--dist sensors.force.dead_time=uniform(0.005,0.03) sample 0 (sensors.force.dead_time=0.02233780347525573)"
+            ":1:25: error: sensors.force.dead_time: 0.0223378 s is not a multiple of the control period 0.001 s\n"
+            "--dist sensors.force.dead_time=uniform(0.005,0.03) sample 1 (sensors.force.dead_time=0.013540782766669795)"
+            ":1:25: error: sensors.force.dead_time: 0.0135408 s is not a multiple of the control period 0.001 s\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // the same draws on the 1 ms grid: 0.005 + floor(u (n + 1)) ms, n = 25
+  r = run(study + "--dist 'sensors.force.dead_time=uniform(0.005,0.03,step=0.001)' --out " + (dir / "grid"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string table = mvdc::test::read_text(dir / "grid/summary.csv");
+  EXPECT_NE(table.find("\n0,zeta_3,0,0.023,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\n1,zeta_3,1,0.013,"), std::string::npos) << table;
+}
+
 TEST(StudyCli, MergeOfAFolderThatIsNoShardExitsTwo) {
   mvdc::test::TempDir dir;
   const Result r = run("merge " + (dir / "none") + " --out " + (dir / "out"));
