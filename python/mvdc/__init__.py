@@ -10,6 +10,8 @@ The same graphs, simulations and analyses as the ``mvdc`` command (docs/python.m
     results["zeta_3"].trace["f_ext.z"], results["zeta_3"].summary
     rows = mvdc.sweep("graphs/paper/damping_sweep.yaml", params={"duration": [1, 2]}, jobs=2)
     mvdc.analyze("graphs/paper/damping_sweep.yaml", case="zeta_3")
+    mvdc.test("graphs/paper/paper_scenario.yaml")  # as `mvdc test`: the expect: conditions
+    mvdc.replay("trace.csv", graph)                # as `mvdc replay`
 
 Bad input raises mvdc.ConfigError (a ValueError) with the ``file:line:col: error: ...`` text.
 """
@@ -18,7 +20,7 @@ from __future__ import annotations
 
 import os
 import sys
-from typing import Any, Union
+from typing import Any, Optional, Union
 
 _WRONG_INTERPRETER = ("the mvdc module needs the interpreter it was built for (Debian's /usr/bin/python3 unless "
                       "CMake was given -DPython3_EXECUTABLE; docs/python.md), with numpy; this is {} (Python {}.{}): {}")
@@ -30,17 +32,19 @@ except ImportError as e:  # another python3 earlier on PATH: no numpy, or anothe
 from ._core import FAULTS, LIMITS, Controller, Graph, Plugin
 from .errors import ConfigError, Diagnostic
 from .overrides import SetArg, set_arguments
-from .runs import RunResult, analyze, run, sweep
+from .runs import RunResult, analyze, replay, run, sweep, test
 
 __all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS", "Plugin", "RunResult",
-           "analyze", "load_graph", "load_plugin", "run", "sweep", "validate"]
+           "analyze", "load_graph", "load_plugin", "replay", "run", "sweep", "test", "validate"]
 
 
-def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None) -> Graph:
+def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None, case: Optional[str] = None) -> Graph:
     """Loads, validates and builds a graph file; ``set`` overrides values first, like ``--set``
     (``{"nodes.admittance.damping_ratio": 2}``). Plugins the graph names under ``plugins:`` are
-    loaded as by the CLI. Raises ConfigError listing every error."""
-    return _core._load_graph(os.fspath(path), set_arguments(set))
+    loaded as by the CLI. With ``case``, ``path`` is a scenario file and the graph is that case's
+    controller, with the case's overrides (``set`` paths are then the scenario's:
+    ``{"controller.nodes.admittance.damping_ratio": 2}``). Raises ConfigError listing every error."""
+    return _core._load_graph(os.fspath(path), set_arguments(set), case or "")
 
 
 def validate(path: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:

@@ -1,4 +1,5 @@
-"""mvdc.run, mvdc.sweep and mvdc.analyze: simulations and analyses of scenario files."""
+"""mvdc.run, mvdc.sweep, mvdc.analyze, mvdc.test and mvdc.replay: simulations, analyses and checks of
+scenario files, and a graph driven by a recorded log."""
 
 from __future__ import annotations
 
@@ -59,29 +60,52 @@ def run(scenario: PathLike, cases: Optional[Union[str, Iterable[str]]] = None, s
     return results
 
 
-def sweep(scenario: PathLike, params: Mapping[str, Sequence[Any]], jobs: int = 1,
+def sweep(scenario: PathLike, params: Optional[Mapping[str, Sequence[Any]]] = None, jobs: int = 1,
           cases: Optional[Union[str, Iterable[str]]] = None, set: SetArg = None,
-          out: Optional[PathLike] = None, traces: bool = False) -> list[dict[str, Any]]:
+          out: Optional[PathLike] = None, traces: bool = False, sample: int = 0, seed: int = 1,
+          dist: Optional[Mapping[str, str]] = None, criterion: Optional[str] = None) -> list[dict[str, Any]]:
     """Runs the grid ``params`` (``{path: [values]}``, first path slowest) over the scenario's cases on
     ``jobs`` threads, like ``mvdc sweep``, and returns one row per run: ``{"run": i, "case": name,
     path: value, ..., metric: value, ...}`` (the summary.csv columns; a metric that does not apply
     is NaN). With ``out``, summary.csv is written there (and, with ``traces``, every run's files
     under ``out/runs/<run>/``). The GIL is released while the runs compute, so other Python
     threads keep running.
+
+    Monte Carlo, as ``mvdc sweep --sample N --seed S --dist PATH=DIST --criterion EXPR``
+    (docs/cluster.md): ``sample`` draws per grid point of ``dist`` (``{path: "normal(0.3,0.2,min=0)"}``);
+    each row gains ``"sample"`` and every dist path with its drawn value, and with ``criterion`` a
+    ``"pass"`` (True/False). With ``out`` and ``criterion``, pass_rate.csv is written too.
     """
+    params = params or {}
     texts = [(path, [yaml_text(v) for v in values]) for path, values in params.items()]
     originals = [dict(zip(t, values)) for (_, t), values in zip(texts, params.values())]
+    dists = [f"{path}={text}" for path, text in (dist or {}).items()]
     raw = _core._sweep(os.fspath(scenario), texts, int(jobs), set_arguments(set), case_list(cases),
-                       os.fspath(out) if out is not None else "", traces)
+                       os.fspath(out) if out is not None else "", traces, int(sample), int(seed), dists,
+                       criterion or "")
     rows = []
-    for index, case, values, metrics in raw:
+    for index, case, values, metrics, sample_index, draws, passed in raw:
         row: dict[str, Any] = {"run": index, "case": case}
         for (path, _), lookup, text in zip(texts, originals, values):
             row[path] = lookup[text]
+        if dists:
+            row["sample"] = sample_index
+            for path, text in zip((dist or {}).keys(), draws):
+                row[path] = _drawn_value(text)
         for name, value in metrics:
             row[name] = value if math.isfinite(value) else math.nan
+        if criterion:
+            row["pass"] = passed == 1
         rows.append(row)
     return rows
+
+
+def _drawn_value(text: str) -> Any:
+    """A drawn value as Python: a float for a number, else the YAML text (a choice of lists)."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
 
 
 def analyze(scenario: PathLike, case: Optional[Union[str, Iterable[str]]] = None, set: SetArg = None) -> dict[str, Any]:
@@ -89,3 +113,27 @@ def analyze(scenario: PathLike, case: Optional[Union[str, Iterable[str]]] = None
     ``mvdc analyze --format json`` prints: ``{"cases": [{"case": ..., "sampled": {...}, "axes": [...]}, ...]}``
     (docs/analysis.md)."""
     return json.loads(_core._analyze(os.fspath(scenario), case_list(case), set_arguments(set)))
+
+
+def test(scenario: PathLike, cases: Optional[Union[str, Iterable[str]]] = None,
+         set: SetArg = None) -> list[dict[str, Any]]:
+    """Checks the scenario's ``expect:`` conditions as ``mvdc test`` does (docs/testing.md): runs every
+    selected case that has expectations and returns one dict per case, ``{"case": name, "passed":
+    bool, "run_error": "" or why the run failed, "expectations": [{"expression": text, "where":
+    "FILE:LINE:COL", "passed": bool, "measured": "settling_time = 0.62, bound < 1"}, ...]}``.
+    Raises ConfigError for bad input (and when no selected case has an expectation) before anything
+    runs. The GIL is released while the cases run."""
+    results = _core._test(os.fspath(scenario), case_list(cases), set_arguments(set))
+    for r in results:
+        r["passed"] = not r["run_error"] and all(e["passed"] for e in r["expectations"])
+    return results
+
+
+def replay(log: PathLike, graph: Any, out: Optional[PathLike] = None) -> dict[str, Any]:
+    """Drives ``graph`` (an mvdc.Graph: ``mvdc.load_graph(file)``, or a scenario case's with
+    ``case=``) from a recorded log as ``mvdc replay`` does (docs/replay.md) and writes replay.csv to
+    ``out`` (default: ``replay/`` beside the log). Returns ``{"steps", "fault_steps", "position",
+    "compared" ("tau", "q_cmd" or ""), "largest_difference", "joint", "time", "summary" (the line
+    mvdc replay prints), "warnings" (located, e.g. a log recorded in another task frame), "csv"}``.
+    A bad log raises ValueError with the CLI's ``LOG:LINE: error: ...`` text, and nothing is written."""
+    return _core._replay(os.fspath(log), graph, os.fspath(out) if out is not None else "")

@@ -11,6 +11,7 @@ namespace mvdc::python {
 void bind_errors(pybind11::module_& m);      // ConfigError translation (errors.cc)
 void bind_graph(pybind11::module_& m);       // Graph, load_graph, validate, load_plugin (graph_bindings.cc)
 void bind_controller(pybind11::module_& m);  // Controller (controller_bindings.cc)
-void bind_runner(pybind11::module_& m);      // run, sweep, analyze (runner_bindings.cc)
+void bind_runner(pybind11::module_& m);      // run, sweep, analyze, replay (runner_bindings.cc)
+void bind_expect(pybind11::module_& m);      // test: scenario expectations (expect_bindings.cc)
 
 }  // namespace mvdc::python

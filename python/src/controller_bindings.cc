@@ -22,6 +22,14 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// The optional tool orientation of reset() and step() (an arm that reports it; a graph that holds
+// the orientation or has sensor: needs it).
+struct Orientation {
+  std::optional<Array> orientation;       // (4,) w, x, y, z
+  std::optional<Array> angular_velocity;  // (3,) rad/s, world frame
+  std::optional<Array> J_angular;         // (3, joints)
+};
+
 std::string shape_text(const Array& a) {
   std::string s = "(";
   for (py::ssize_t i = 0; i < a.ndim(); ++i) s += fmt::format("{}{}", i ? ", " : "", a.shape(i));
@@ -45,16 +53,29 @@ class PyController {
     robot_.resize(graph_->axes(), joints);
   }
 
-  void reset(const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J) {
-    load_robot("Controller.reset", q, dq, x, dx, J);
+  void reset(const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J,
+             const Orientation& orientation) {
+    load_robot("Controller.reset", q, dq, x, dx, J, orientation);
     controller_.reset(robot_);
   }
 
-  Array step(const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J, const Array& force,
-             std::optional<double> dt, const std::optional<Array>& proximity, std::uint64_t force_sample) {
+  Array step(const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J,
+             const std::optional<Array>& force, std::optional<double> dt, const std::optional<Array>& proximity,
+             std::uint64_t force_sample, const std::optional<Array>& wrench, const Orientation& orientation) {
     constexpr const char* call = "Controller.step";
-    load_robot(call, q, dq, x, dx, J);
-    copy_vector(call, "force", force, sensors_.force, "one per task axis, N");
+    if (!force && !wrench)
+      throw py::value_error(fmt::format("{}: needs force (or wrench, for a graph with sensor:)", call));
+    load_robot(call, q, dq, x, dx, J, orientation);
+    if (force) {
+      copy_vector(call, "force", *force, sensors_.force, "one per task axis, N");
+    } else {
+      sensors_.force.setZero();  // a graph with sensor: reads the wrench
+    }
+    if (wrench) {
+      copy_vector(call, "wrench", *wrench, sensors_.wrench, "fx, fy, fz in N, tx, ty, tz in N*m, sensor frame");
+    } else {
+      sensors_.wrench.setZero();
+    }
     sensors_.proximity.fill(std::numeric_limits<double>::infinity());
     if (proximity) {
       const Array& p = *proximity;
@@ -72,6 +93,7 @@ class PyController {
     return torque;
   }
 
+  void tare() { controller_.tare(); }
   const Controller& controller() const { return controller_; }
   const GraphHandle graph() const { return GraphHandle{graph_}; }
   int joints() const { return static_cast<int>(robot_.q.size()); }
@@ -91,7 +113,9 @@ class PyController {
   }
 
  private:
-  void load_robot(const char* call, const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J) {
+  void load_robot(const char* call, const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J,
+                  const Orientation& orientation) {
+    load_orientation(call, orientation);
     copy_vector(call, "q", q, robot_.q, "one per joint, rad");
     copy_vector(call, "dq", dq, robot_.dq, "one per joint, rad/s");
     copy_vector(call, "x", x, robot_.x, "one per task axis, m");
@@ -103,6 +127,35 @@ class PyController {
     const double* p = J.data();
     for (Eigen::Index i = 0; i < robot_.J.rows(); ++i)
       for (Eigen::Index j = 0; j < robot_.J.cols(); ++j) robot_.J(i, j) = p[i * robot_.J.cols() + j];
+  }
+
+  // the tool orientation of an arm that reports it: all three arrays or none (checked before
+  // anything is copied, so that a wrong shape changes nothing)
+  void load_orientation(const char* call, const Orientation& o) {
+    const int given = (o.orientation ? 1 : 0) + (o.angular_velocity ? 1 : 0) + (o.J_angular ? 1 : 0);
+    if (given == 0) {
+      robot_.has_orientation = false;
+      return;
+    }
+    if (given != 3) {
+      throw py::value_error(
+          fmt::format("{}: orientation, angular_velocity and J_angular come together (the tool frame's "
+                      "quaternion w, x, y, z, its angular velocity and the angular Jacobian)",
+                      call));
+    }
+    const Array& J = *o.J_angular;
+    if (J.ndim() != 2 || J.shape(0) != 3 || J.shape(1) != robot_.J_angular.cols()) {
+      throw py::value_error(fmt::format("{}: J_angular has shape {}, expected (3, {}) (x, y, z rows x joints)", call,
+                                        shape_text(J), robot_.J_angular.cols()));
+    }
+    Eigen::Vector4d wxyz;
+    copy_vector(call, "orientation", *o.orientation, wxyz, "a unit quaternion w, x, y, z, tool frame in world");
+    copy_vector(call, "angular_velocity", *o.angular_velocity, robot_.angular_velocity, "rad/s, world frame");
+    robot_.orientation = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+    const double* p = J.data();
+    for (Eigen::Index i = 0; i < 3; ++i)
+      for (Eigen::Index j = 0; j < J.shape(1); ++j) robot_.J_angular(i, j) = p[i * J.shape(1) + j];
+    robot_.has_orientation = true;
   }
 
  public:
@@ -140,6 +193,8 @@ py::dict bit_names(bool faults) {
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
     d["virtual_speed"] = static_cast<unsigned>(kLimitVirtualSpeed);
     d["virtual_offset"] = static_cast<unsigned>(kLimitVirtualOffset);
+    d["joint_position"] = static_cast<unsigned>(kLimitJointPosition);
+    d["joint_speed"] = static_cast<unsigned>(kLimitJointSpeed);
   }
   return d;
 }
@@ -171,15 +226,68 @@ step reports them in `faults` (mvdc.FAULTS names the bits) and commands zero tor
 virtual objects, as in C++ (docs/reliability.md).)doc")
       .def(py::init<const GraphHandle&, int>(), py::arg("graph"), py::arg("joints"),
            "Allocates the state of `graph` for a robot with `joints` joints (1..12).")
-      .def("reset", &PyController::reset, py::arg("q"), py::arg("dq"), py::arg("x"), py::arg("dx"), py::arg("J"),
-           "Starts a task: every virtual object at the tool position x at rest, every virtual force's state cleared.")
-      .def("step", &PyController::step, py::arg("q"), py::arg("dq"), py::arg("x"), py::arg("dx"), py::arg("J"),
-           py::arg("force"), py::arg("dt") = py::none(), py::arg("proximity") = py::none(), py::arg("force_sample") = 0,
-           R"doc(One control step; returns the joint torque (joints,), N*m, to add on top of gravity compensation.
+      .def(
+          "reset",
+          [](PyController& c, const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J,
+             const std::optional<Array>& orientation, const std::optional<Array>& angular_velocity,
+             const std::optional<Array>& J_angular) {
+            c.reset(q, dq, x, dx, J, Orientation{orientation, angular_velocity, J_angular});
+          },
+          py::arg("q"), py::arg("dq"), py::arg("x"), py::arg("dx"), py::arg("J"), py::kw_only(),
+          py::arg("orientation") = py::none(), py::arg("angular_velocity") = py::none(),
+          py::arg("J_angular") = py::none(),
+          R"doc(Starts a task: every virtual object at the tool position x at rest, every virtual force's state cleared.
+
+orientation (4,) w, x, y, z (the tool frame in the world), angular_velocity (3,) rad/s and
+J_angular (3, joints), all three or none: an arm that reports its tool orientation, needed by a
+graph that holds it or has sensor:.)doc")
+      .def(
+          "step",
+          [](PyController& c, const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J,
+             const std::optional<Array>& force, std::optional<double> dt, const std::optional<Array>& proximity,
+             std::uint64_t force_sample, const std::optional<Array>& wrench, const std::optional<Array>& orientation,
+             const std::optional<Array>& angular_velocity, const std::optional<Array>& J_angular) {
+            return c.step(q, dq, x, dx, J, force, dt, proximity, force_sample, wrench,
+                          Orientation{orientation, angular_velocity, J_angular});
+          },
+          py::arg("q"), py::arg("dq"), py::arg("x"), py::arg("dx"), py::arg("J"), py::arg("force") = py::none(),
+          py::arg("dt") = py::none(), py::arg("proximity") = py::none(), py::arg("force_sample") = 0, py::kw_only(),
+          py::arg("wrench") = py::none(), py::arg("orientation") = py::none(), py::arg("angular_velocity") = py::none(),
+          py::arg("J_angular") = py::none(),
+          R"doc(One control step; returns the joint torque (joints,), N*m, to add on top of gravity compensation.
 
 dt: s, a positive multiple of graph.control_period (default: one period); proximity: distances in m
 per proximity channel (inf = nothing in range); force_sample: a counter that increments with every
-new force sample (0 = not counted; used by safety.max_force_age).)doc")
+new force sample (0 = not counted; used by safety.max_force_age). For a graph with sensor: the
+raw wrist reading goes in wrench (6,) (fx, fy, fz N, tx, ty, tz N*m, sensor frame) with the
+orientation, angular_velocity and J_angular of reset(); force may then be left out.)doc")
+      .def("tare", &PyController::tare,
+           "Starts a new tare of a graph with sensor: (Controller::tare in C++): the next sensor.tare.samples steps "
+           "average the compensated reading into the bias while the virtual objects hold. In the air, at rest.")
+      .def_property_readonly(
+          "taring", [](const PyController& c) { return c.controller().taring(); }, "Whether a tare is running.")
+      .def_property_readonly(
+          "force", [](const PyController& c) { return vector_to_numpy(c.controller().force()); },
+          "The force the last step read, N, world frame, graph axes: the conditioned wrist reading with sensor: (0 "
+          "while taring), the given force without.")
+      .def_property_readonly(
+          "bias", [](const PyController& c) { return vector_to_numpy(c.controller().bias()); },
+          "The wrist sensor's bias in use, sensor frame, (6,) N and N*m (zero without sensor:).")
+      .def_property_readonly(
+          "joint_position",
+          [](const PyController& c) -> py::object {
+            const ControlOutput& out = c.controller().state().output;
+            return out.position_command() ? py::object(vector_to_numpy(out.joint_position)) : py::none();
+          },
+          "The joint position command of the last step, rad, for a graph whose command node commands joint "
+          "positions (joint_position_command); None for a torque graph.")
+      .def_property_readonly(
+          "joint_velocity",
+          [](const PyController& c) -> py::object {
+            const ControlOutput& out = c.controller().state().output;
+            return out.position_command() ? py::object(vector_to_numpy(out.joint_velocity)) : py::none();
+          },
+          "The joint velocity command of the last step, rad/s, with joint_position; None for a torque graph.")
       .def("set_input", &PyController::set_input, py::arg("name"), py::arg("values"), py::arg("ramp_time") = 0.0,
            R"doc(Hands a new value to the run-time input `name` (graph.inputs), as Controller::set_input in C++:
 applied from the next step's first period, at once or linearly over round(ramp_time / period)

@@ -1,9 +1,10 @@
 // mvdc::ConfigError -> mvdc.ConfigError (a ValueError defined in python/mvdc/errors.py), carrying
-// every diagnostic with its file, 1-based line and column.
+// every diagnostic with its file, 1-based line and column; a bad replay log (sim::LogError) -> ValueError.
 #include <exception>
 
 #include "framework/diagnostics.h"
 #include "python/src/bindings.h"
+#include "sim/runner/replay_log.h"
 
 namespace py = pybind11;
 
@@ -22,6 +23,8 @@ void bind_errors(py::module_&) {
       }
       py::object error = cls(py::str(e.what()), diagnostics);
       PyErr_SetObject(cls.ptr(), error.ptr());
+    } catch (const sim::LogError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());  // a bad replay log: "LOG:LINE: error: ..."
     }
   });
 }

@@ -160,10 +160,31 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
 
   m.def(
       "_load_graph",
-      [](const std::string& path, const std::vector<std::string>& sets) {
-        return GraphHandle{load_graph_with_sets(path, sets)};
+      [](const std::string& path, const std::vector<std::string>& sets, const std::string& case_name) {
+        const auto error = [&](const std::string& message) {
+          return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "", message}});
+        };
+        // a scenario is one error, as `mvdc graph` says it, rather than every graph key it lacks;
+        // with case=, the case's controller (its overrides and `set` applied)
+        const ConfigNode root = load_yaml_file(path);
+        if (!root.find("controller") && !root.find("robot")) {
+          if (!case_name.empty()) throw error("a graph file has no cases (case= is for a scenario file)");
+          return GraphHandle{load_graph_with_sets(path, sets)};
+        }
+        if (case_name.empty()) {
+          const auto controller = root.find("controller");
+          const std::string hint =
+              controller && controller->is_scalar()
+                  ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
+                  : std::string();
+          throw error(
+              "a scenario, not a controller graph; load_graph loads a graph file, or a scenario case's "
+              "graph with case=NAME" +
+              hint);
+        }
+        return GraphHandle{sim::load_scenario(path, sim::ScenarioOptions{sets, {case_name}}).front().graph};
       },
-      py::arg("path"), py::arg("sets"));
+      py::arg("path"), py::arg("sets"), py::arg("case") = std::string());
 
   m.def(
       "_validate",

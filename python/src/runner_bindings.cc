@@ -1,5 +1,6 @@
-// mvdc.run, mvdc.sweep and mvdc.analyze: run_case (the one closed loop, sim/runner/closed_loop.h,
-// plus its files), its sweeps and the analysis, with the GIL released while they compute.
+// mvdc.run, mvdc.sweep, mvdc.analyze and mvdc.replay: run_case (the one closed loop, sim/runner/closed_loop.h,
+// plus its files), its sweeps, the analysis and the replay of a log (sim/runner/replay.h), with
+// the GIL released while they compute.
 // python/mvdc/runs.py wraps their results.
 #include <filesystem>
 
@@ -7,11 +8,15 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "framework/expression.h"
 #include "python/src/bindings.h"
+#include "python/src/graph_handle.h"
 #include "python/src/interruptible.h"
 #include "sim/analysis/analyze.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/distribution.h"
 #include "sim/runner/plot.h"
+#include "sim/runner/replay.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
@@ -116,7 +121,8 @@ void bind_runner(py::module_& m) {
       "_sweep",
       [](const std::string& scenario, const std::vector<std::pair<std::string, std::vector<std::string>>>& params,
          int jobs, const std::vector<std::string>& sets, const std::vector<std::string>& cases, const std::string& out,
-         bool traces) {
+         bool traces, long samples, std::uint64_t seed, const std::vector<std::string>& dists,
+         const std::string& criterion) {
         if (jobs < 1) throw py::value_error(fmt::format("sweep: jobs must be at least 1, found {}", jobs));
         sim::SweepOptions o;
         for (const auto& [path, values] : params) o.params.push_back(sim::SweepParam{path, values});
@@ -125,6 +131,12 @@ void bind_runner(py::module_& m) {
         o.out_dir = out;
         o.traces = traces && !out.empty();
         o.progress = false;
+        // Monte Carlo, as mvdc sweep --sample --seed --dist --criterion (docs/cluster.md)
+        o.samples = samples;
+        o.seed = seed;
+        for (const auto& d : dists) o.dists.push_back(sim::parse_distribution(d));
+        if (!criterion.empty())
+          o.criterion = Expression::parse(criterion, ExpressionSource::command_line("--criterion", criterion));
         // cancelled: the finished runs go to out/summary.partial.csv, as with the CLI
         const std::vector<sim::SweepRun> runs = run_interruptible([&](const std::atomic<bool>* cancel) {
           o.cancel = cancel;
@@ -132,11 +144,39 @@ void bind_runner(py::module_& m) {
         });
         py::list rows;
         for (const sim::SweepRun& r : runs)
-          rows.append(py::make_tuple(r.index, r.case_name, r.values, r.result.metrics));
+          rows.append(py::make_tuple(r.index, r.case_name, r.values, r.result.metrics, r.sample, r.draws, r.pass));
         return rows;
       },
       py::arg("scenario"), py::arg("params"), py::arg("jobs"), py::arg("sets"), py::arg("cases"), py::arg("out"),
-      py::arg("traces"));
+      py::arg("traces"), py::arg("samples") = 0, py::arg("seed") = 1, py::arg("dists") = std::vector<std::string>{},
+      py::arg("criterion") = std::string());
+
+  m.def(
+      "_replay",
+      [](const std::string& log_path, const GraphHandle& graph, const std::string& out) {
+        const std::string out_dir = out.empty() ? (fs::path(log_path).parent_path() / "replay").string() : out;
+        std::vector<std::string> warnings;
+        sim::ReplayResult r;
+        {
+          py::gil_scoped_release release;
+          const sim::ReplayLog log = sim::ReplayLog::read(log_path, *graph.graph);  // LogError -> ValueError
+          warnings = log.warnings();
+          r = sim::replay(log, graph.graph, out_dir);
+        }
+        py::dict d;
+        d["steps"] = r.steps;
+        d["fault_steps"] = r.fault_steps;
+        d["position"] = r.position;
+        d["compared"] = r.compared;
+        d["largest_difference"] = r.largest_difference;
+        d["joint"] = r.joint;
+        d["time"] = r.time;
+        d["summary"] = sim::replay_summary(r);
+        d["warnings"] = warnings;
+        d["csv"] = (fs::path(out_dir) / "replay.csv").string();
+        return d;
+      },
+      py::arg("log"), py::arg("graph"), py::arg("out"));
 
   m.def(
       "_analyze",

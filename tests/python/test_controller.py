@@ -184,3 +184,105 @@ def test_set_input_moves_the_target_at_once_and_ramped(graph_file):
     assert not ctl.set_input("target.position", [0.5, -0.5], ramp_time=-1)
     with pytest.raises(ValueError, match=r"the graph has no input 'target.positon' \(did you mean 'target.position'\?\)"):
         ctl.set_input("target.positon", [0.5, -0.5])
+
+
+SENSOR_GRAPH = """
+axes: [x, y, z]
+control_period: 0.001
+sensor:
+  tare: {samples: 5}
+nodes:
+  target:
+    type: target
+    position: [0.4, 0.1, 0.3]
+  admittance:
+    type: virtual_dynamics
+    reference: target
+    mass: 1
+    stiffness: 500
+    damping_ratio: 3
+    virtual_forces:
+      - type: delayed_external_force
+  impedance:
+    type: impedance
+    reference: admittance
+    stiffness: 5000
+    damping_ratio: 1
+"""
+
+
+def test_a_wrist_sensor_graph_tares_and_reports_its_force_and_bias(graph_file):
+    """sensor: with a 5-sample tare and nothing else: the bias becomes the mean reading (b), then
+    force() is the reading minus b; tare() starts over (force 0 meanwhile)."""
+    ctl = mvdc.Controller(graph_file(SENSOR_GRAPH), joints=3)
+    q, x, J = np.zeros(3), np.array([0.4, 0.1, 0.25]), np.eye(3)
+    tool = {"orientation": [1.0, 0.0, 0.0, 0.0], "angular_velocity": np.zeros(3), "J_angular": np.zeros((3, 3))}
+    b = np.array([2.0, -1.0, 3.0, 0.1, -0.2, 0.05])
+    ctl.reset(q, q, x, np.zeros(3), J, **tool)
+    assert ctl.taring
+    for _ in range(5):
+        ctl.step(q, q, x, np.zeros(3), J, wrench=b, **tool)
+        assert ctl.faults == 0
+        np.testing.assert_allclose(ctl.force, np.zeros(3), atol=1e-14)
+    assert not ctl.taring
+    np.testing.assert_allclose(ctl.bias, b, atol=1e-15)
+    ctl.step(q, q, x, np.zeros(3), J, wrench=b + [0.0, 0.0, 10.0, 0.0, 0.0, 0.0], **tool)
+    np.testing.assert_allclose(ctl.force, [0.0, 0.0, 10.0], atol=1e-14)
+    ctl.tare()
+    assert ctl.taring
+    ctl.step(q, q, x, np.zeros(3), J, wrench=b, **tool)
+    np.testing.assert_array_equal(ctl.force, np.zeros(3))
+    with pytest.raises(ValueError, match="orientation, angular_velocity and J_angular come together"):
+        ctl.step(q, q, x, np.zeros(3), J, wrench=b, orientation=[1.0, 0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"Controller.step: needs force \(or wrench, for a graph with sensor:\)"):
+        ctl.step(q, q, x, np.zeros(3), J)
+
+
+JOINT_COMMAND_GRAPH = """
+axes: [x, z]
+control_period: 0.001
+nodes:
+  target:
+    type: target
+    position: [0.51, -0.5]
+  command:
+    type: joint_position_command
+    reference: target
+    gain: 200
+    dls_damping: 0.01
+    max_joint_speed: 1
+"""
+
+
+def test_a_joint_position_graph_commands_positions_and_reports_its_limit_bits(graph_file):
+    """J = I, the target 1 cm ahead in x: v = k (x_ref - x) = 2 m/s, dq = v / (1 + lambda^2) scaled
+    down to 1 rad/s (joint_speed), q_cmd = q + dq dt; the torque stays 0."""
+    ctl = mvdc.Controller(graph_file(JOINT_COMMAND_GRAPH), joints=2)
+    x, J = np.array([0.5, -0.5]), np.eye(2)
+    ctl.reset(np.zeros(2), np.zeros(2), x, np.zeros(2), J)
+    ctl.step(np.zeros(2), np.zeros(2), x, np.zeros(2), J, np.zeros(2))
+    np.testing.assert_allclose(ctl.joint_velocity, [1.0, 0.0], atol=1e-15)
+    np.testing.assert_allclose(ctl.joint_position, [0.001, 0.0], atol=1e-18)
+    np.testing.assert_array_equal(ctl.torque, np.zeros(2))
+    assert ctl.limits == mvdc.LIMITS["joint_speed"]
+    assert mvdc.LIMITS["joint_position"] == 16 and mvdc.LIMITS["joint_speed"] == 32
+    torque_graph = mvdc.Controller(graph_file(IMPEDANCE_GRAPH, "impedance.yaml"), joints=2)
+    assert torque_graph.joint_position is None and torque_graph.joint_velocity is None
+
+
+def _stub_names(cls_name):
+    import ast
+    import pathlib
+    tree = ast.parse((pathlib.Path(mvdc.__file__).parent / "_core.pyi").read_text())
+    if cls_name is None:
+        return {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))} | {
+            n.target.id for n in tree.body if isinstance(n, ast.AnnAssign)}
+    cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls_name)
+    return {n.name for n in cls.body if isinstance(n, ast.FunctionDef)}
+
+
+@pytest.mark.parametrize("cls_name", [None, "Graph", "Plugin", "Controller"])
+def test_the_type_stubs_name_everything_the_module_has(cls_name):
+    obj = mvdc._core if cls_name is None else getattr(mvdc._core, cls_name)
+    public = {n for n in dir(obj) if not n.startswith("__")}
+    assert public - _stub_names(cls_name) == set()

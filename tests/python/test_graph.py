@@ -117,3 +117,21 @@ def test_graph_inputs_as_mvdc_graph_lists_them():
     assert position == [{"name": "target.position", "size": 2, "unit": "m", "rampable": True,
                          "description": "the target position X0, node axes"}]
     assert "  target.position: 2 values, m, rampable; the target position X0, node axes\n" in str(graph)
+
+
+def test_load_graph_on_a_scenario_is_one_error_or_its_cases_graph():
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph("graphs/paper/damping_sweep.yaml")
+    assert str(info.value) == ("graphs/paper/damping_sweep.yaml: error: a scenario, not a controller graph; load_graph "
+                               "loads a graph file, or a scenario case's graph with case=NAME: its controller is "
+                               "../mvdfc.yaml (relative to the scenario's folder)")
+    assert len(info.value.diagnostics) == 1
+    # the case's overrides (zeta = 2), then set's (scenario paths)
+    graph = mvdc.load_graph("graphs/paper/damping_sweep.yaml", case="zeta_2")
+    np.testing.assert_array_equal(graph.nodes[2]["params"]["damping_ratio"], [2, 2])
+    graph = mvdc.load_graph("graphs/paper/damping_sweep.yaml", case="zeta_2",
+                            set={"controller.nodes.admittance.damping_ratio": 5})
+    np.testing.assert_array_equal(graph.nodes[2]["params"]["damping_ratio"], [5, 5])
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph("graphs/mvdfc.yaml", case="zeta_2")
+    assert str(info.value) == "graphs/mvdfc.yaml: error: a graph file has no cases (case= is for a scenario file)"
