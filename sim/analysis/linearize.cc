@@ -108,8 +108,10 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
 
   // 1. where the controller rests without contact; 2. the object and face it presses there
   const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
-  const SourceMark target_mark = target.params.mark("position");
-  const std::string target_path = target.params.path("position");
+  // a target's position; a trajectory (analysed at rest at its last waypoint) has none: the node
+  const bool has_position = target.params.has("position");
+  const SourceMark target_mark = has_position ? target.params.mark("position") : target.mark;
+  const std::string target_path = has_position ? target.params.path("position") : "nodes." + target.name;
   auto free_eq = solve_static(m, std::nullopt);
   if (!free_eq) {
     fail(

@@ -145,6 +145,25 @@ TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
   }
 }
 
+// A trajectory source is analysed at rest at its last waypoint (docs/tasks.md); it used to stop
+// the analysis with "parameter 'position' was not declared" (a trajectory has no position key).
+TEST(Analyze, ATrajectoryIsAnalysedAtItsLastWaypoint) {
+  const AnalysisReport r = analyze_case(load_one(source_path("graphs/tasks/wiping.yaml"), {}, "mvdfc"));
+  EXPECT_NEAR(r.lin.op.tool_position[0], 0.6, 1e-12);  // the last waypoint's x
+  EXPECT_NEAR(r.lin.op.contact_force[1], 10.0, 1e-9);
+  EXPECT_EQ(r.lin.op.object, "workpiece");
+  // a last waypoint off every object: the no-contact error, located at the trajectory node
+  try {
+    analyze_case(load_one(source_path("graphs/tasks/track_in_air.yaml")));
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, std::string(e.what()).find(" (x = ")),
+              source_path("graphs/tasks/track_in_air.yaml") +
+                  ":33:7: error: nodes.target: no contact at the operating point: without contact the controller "
+                  "comes to rest at");
+  }
+}
+
 // The contact model is a plane spring on a world-aligned face: a curved or rotated object is
 // refused by name, and friction is named in the notes.
 TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
