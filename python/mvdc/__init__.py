@@ -10,6 +10,8 @@ The same graphs, simulations and analyses as the ``mvdc`` command (docs/python.m
     results["zeta_3"].trace["f_ext.z"], results["zeta_3"].summary
     rows = mvdc.sweep("graphs/paper/damping_sweep.yaml", params={"duration": [1, 2]}, jobs=2)
     mvdc.analyze("graphs/paper/damping_sweep.yaml", case="zeta_3")
+    mvdc.test("graphs/paper/paper_scenario.yaml")  # as `mvdc test`: the expect: conditions
+    mvdc.replay("trace.csv", graph)                # as `mvdc replay`
 
 Bad input raises mvdc.ConfigError (a ValueError) with the ``file:line:col: error: ...`` text.
 """
@@ -30,22 +32,29 @@ except ImportError as e:  # another python3 earlier on PATH: no numpy, or anothe
 from ._core import FAULTS, LIMITS, Controller, Graph, Plugin
 from .errors import ConfigError, Diagnostic
 from .overrides import SetArg, set_arguments
-from .runs import RunResult, analyze, run, sweep
+from .runs import RunResult, analyze, replay, run, sweep, test
 
 __all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS", "Plugin", "RunResult",
-           "analyze", "load_graph", "load_plugin", "run", "sweep", "validate"]
+           "analyze", "load_graph", "load_plugin", "replay", "run", "sweep", "test", "validate"]
 
 
-def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None,
+def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None, case: Optional[str] = None,
                trust: Optional[Iterable[Union[str, "os.PathLike[str]"]]] = None,
                trust_graph_dir: bool = False) -> Graph:
     """Loads, validates and builds a graph file; ``set`` overrides values first, like ``--set``
     (``{"nodes.admittance.damping_ratio": 2}``). Plugins the graph names under ``plugins:`` are
     loaded as by the CLI: by name from ``MVDC_PLUGIN_PATH`` and the installed plugin directory,
     by path only from a trusted directory: ``trust`` (like ``--trust DIR``), ``MVDC_TRUSTED_DIRS``,
-    or with ``trust_graph_dir`` the graph file's own. Raises ConfigError listing every error."""
+    or with ``trust_graph_dir`` the graph file's own. With ``case``, ``path`` is a scenario file and
+    the graph is that case's controller, with the case's overrides (``set`` paths are then the
+    scenario's: ``{"controller.nodes.admittance.damping_ratio": 2}``); its plugins follow
+    ``MVDC_PLUGIN_PATH`` and ``MVDC_TRUSTED_DIRS``, as ``run`` does, so ``trust`` and
+    ``trust_graph_dir`` are refused with ``case``. Raises ConfigError listing every error."""
+    if case and (trust is not None or trust_graph_dir):
+        raise ValueError("trust= and trust_graph_dir= apply to a graph file; a scenario case's plugins follow "
+                         "MVDC_PLUGIN_PATH and MVDC_TRUSTED_DIRS, as run() does")
     dirs = [os.fspath(d) for d in trust] if trust is not None else []
-    return _core._load_graph(os.fspath(path), set_arguments(set), dirs, trust_graph_dir)
+    return _core._load_graph(os.fspath(path), set_arguments(set), case or "", dirs, trust_graph_dir)
 
 
 def validate(path: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:

@@ -163,14 +163,35 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
 
   m.def(
       "_load_graph",
-      [](const std::string& path, const std::vector<std::string>& sets, const std::vector<std::string>& trust,
-         bool trust_graph_dir) {
-        PluginPolicy plugins = PluginPolicy::from_environment();
-        plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
-        plugins.trust_graph_dir = trust_graph_dir;
-        return GraphHandle{load_graph_with_sets(path, sets, plugins)};
+      [](const std::string& path, const std::vector<std::string>& sets, const std::string& case_name,
+         const std::vector<std::string>& trust, bool trust_graph_dir) {
+        const auto error = [&](const std::string& message) {
+          return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "", message}});
+        };
+        // a scenario is one error, as `mvdc graph` says it, rather than every graph key it lacks;
+        // with case=, the case's controller (its overrides and `set` applied)
+        const ConfigNode root = load_yaml_file(path);
+        if (!root.find("controller") && !root.find("robot")) {
+          if (!case_name.empty()) throw error("a graph file has no cases (case= is for a scenario file)");
+          PluginPolicy plugins = PluginPolicy::from_environment();
+          plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
+          plugins.trust_graph_dir = trust_graph_dir;
+          return GraphHandle{load_graph_with_sets(path, sets, plugins)};
+        }
+        if (case_name.empty()) {
+          const auto controller = root.find("controller");
+          const std::string hint =
+              controller && controller->is_scalar()
+                  ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
+                  : std::string();
+          throw error(
+              "a scenario, not a controller graph; load_graph loads a graph file, or a scenario case's "
+              "graph with case=NAME" +
+              hint);
+        }
+        return GraphHandle{sim::load_scenario(path, sim::ScenarioOptions{sets, {case_name}}).front().graph};
       },
-      py::arg("path"), py::arg("sets"), py::arg("trust"), py::arg("trust_graph_dir"));
+      py::arg("path"), py::arg("sets"), py::arg("case"), py::arg("trust"), py::arg("trust_graph_dir"));
 
   m.def(
       "_validate",
