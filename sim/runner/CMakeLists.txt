@@ -1,6 +1,7 @@
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
   closed_loop.cc
+  csv_fields.cc
   expectations.cc
   distribution.cc
   merge.cc

@@ -13,37 +13,13 @@
 
 #include <fmt/format.h>
 
+#include "sim/runner/csv_fields.h"
+
 namespace mvdc::sim {
 
 namespace {
 
 constexpr double kTimeTolerance = 1e-9;  // s: how far a row's t may be from t_0 + k * period
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
-}
-
-// A number as trace.csv prints it (and as a hand-written log may: a leading '+'); inf and nan too.
-bool parse_number(std::string_view field, double& out) {
-  if (field.size() > 1 && field.front() == '+' && field[1] != '-') field.remove_prefix(1);
-  if (field.empty()) return false;
-  const char* end = field.data() + field.size();
-  const auto [p, ec] = std::from_chars(field.data(), end, out);
-  return ec == std::errc() && p == end;
-}
 
 // How a used column's values are checked.
 enum class Kind {
@@ -254,7 +230,7 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   for (std::size_t r = 0; r < rows; ++r) {
     const int line = static_cast<int>(r) + 2;
     const std::string_view text_line = lines[r + 1];
-    if (trim(text_line).empty())
+    if (trim_field(text_line).empty())
       throw LogError(fmt::format("{}:{}: error: empty line (the header names {} columns)", path, line, columns.size()));
     const auto fields = split_fields(text_line);
     if (fields.size() != columns.size()) {
