@@ -26,6 +26,7 @@ add_library(mvdc_core SHARED
   registry.cc
   safety_limits.cc
   task_frame.cc
+  tool_identification.cc
   wrench_conditioner.cc
 )
 add_library(mvdc::core ALIAS mvdc_core)
