@@ -30,6 +30,8 @@
 #include "sim/analysis/commands.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
+#include "sim/runner/check_signs.h"
+#include "sim/runner/identify_tool.h"
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
@@ -399,6 +401,27 @@ int replay(const std::string& log_file, const std::string& graph_file, const std
   return 0;
 }
 
+// mvdc identify-tool (docs/hardware.md): the tool's mass, centre of mass and the sensor bias.
+int identify_tool(const std::string& log_file, const std::string& graph_file, const std::vector<std::string>& sets,
+                  const std::vector<std::string>& cases) {
+  std::shared_ptr<const mvdc::Graph> graph;
+  if (!graph_file.empty()) graph = replay_graph(graph_file, sets, cases);
+  const auto result = mvdc::sim::identify_tool_from_log(log_file, graph.get());
+  std::cout << mvdc::sim::tool_identification_report(log_file, result);
+  return 0;
+}
+
+// mvdc check-signs (docs/hardware.md): does the conditioned force follow a push by hand on each axis?
+// Exit status 1 when a pushed axis is wrong (or none was pushed).
+int check_signs(const std::string& log_file, const std::string& graph_file, const std::vector<std::string>& sets,
+                const std::vector<std::string>& cases) {
+  const auto graph = replay_graph(graph_file, sets, cases);
+  const mvdc::sim::ReplayLog log = mvdc::sim::ReplayLog::read(log_file, *graph);
+  const mvdc::sim::SignCheck check = mvdc::sim::check_signs(log, graph);
+  std::cout << mvdc::sim::sign_check_report(log_file, check);
+  return check.right() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -532,6 +555,31 @@ int main(int argc, char** argv) {
       "--tolerance", tolerance, "exit status 1 when a command differs from the log's by more than this (N*m or rad)");
   tolerance_opt->check(CLI::NonNegativeNumber);
 
+  std::string identify_log, identify_graph;
+  std::vector<std::string> identify_sets, identify_cases;
+  auto* identify_cmd = app.add_subcommand(
+      "identify-tool",
+      "estimate the tool's mass, centre of mass and the sensor bias from wrist readings at >= 3 static "
+      "orientations; prints the sensor: lines to paste (docs/hardware.md)");
+  identify_cmd->add_option("log", identify_log, "the log, CSV: wrench.fx .. wrench.tz, orientation.w .x .y .z")
+      ->required();
+  identify_cmd->add_option("--graph", identify_graph,
+                           "the graph (or scenario) whose sensor: section gives the sign, frame and gravity");
+  identify_cmd->add_option("--case", identify_cases, "the scenario's case whose controller to use (one)");
+  identify_cmd->add_option("--set", identify_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
+
+  std::string signs_log, signs_graph;
+  std::vector<std::string> signs_sets, signs_cases;
+  auto* signs_cmd = app.add_subcommand(
+      "check-signs",
+      "replay a log of pushing the tool by hand through a graph: per axis, does the force it uses follow the push "
+      "(sign, frame)? exit 1 when not (docs/hardware.md)");
+  signs_cmd->add_option("log", signs_log, "the log, CSV, with the columns mvdc replay reads (docs/replay.md)")
+      ->required();
+  signs_cmd->add_option("--graph", signs_graph, "the graph file, or a scenario file (its controller)")->required();
+  signs_cmd->add_option("--case", signs_cases, "the scenario's case whose controller to use (one)");
+  signs_cmd->add_option("--set", signs_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -553,6 +601,8 @@ int main(int argc, char** argv) {
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
     if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);
+    if (*signs_cmd) return check_signs(signs_log, signs_graph, signs_sets, signs_cases);
+    if (*identify_cmd) return identify_tool(identify_log, identify_graph, identify_sets, identify_cases);
     if (*replay_cmd) {
       return replay(replay_log, replay_graph_file, replay_sets, replay_cases, replay_out,
                     tolerance_opt->count() ? &tolerance : nullptr);
@@ -561,6 +611,9 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const mvdc::sim::LogError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const mvdc::IllPosedPoses& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -1,9 +1,11 @@
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
+  check_signs.cc
   closed_loop.cc
   csv_fields.cc
   expectations.cc
   distribution.cc
+  identify_tool.cc
   merge.cc
   ordered_jobs.cc
   metrics.cc
@@ -18,6 +20,7 @@ add_library(mvdc_runner STATIC
   scenario_checks.cc
   scenario_keys.cc
   shard_file.cc
+  static_poses.cc
   sweep.cc
   trace_writer.cc
 )

@@ -54,6 +54,16 @@ mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks
 mvdc_add_test(runner_replay_tests SOURCES replay_test.cc replay_cli_test.cc LIBS mvdc_runner)
 target_compile_definitions(runner_replay_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(runner_replay_tests mvdc)
+# mvdc identify-tool (issue 32): the tool's mass, centre of mass and bias from the simulated wrist
+# sensor at static orientations (docs/hardware.md, "Identifying the tool").
+mvdc_add_test(runner_identify_tool_tests SOURCES identify_tool_test.cc LIBS mvdc_runner)
+target_compile_definitions(runner_identify_tool_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(runner_identify_tool_tests mvdc)
+# mvdc check-signs (issue 32): a push by hand replayed through graphs with the right sign, the
+# wrong one and a turned sensor frame (docs/hardware.md, "Checking signs and frames").
+mvdc_add_test(runner_check_signs_tests SOURCES check_signs_test.cc LIBS mvdc_runner)
+target_compile_definitions(runner_check_signs_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
+add_dependencies(runner_check_signs_tests mvdc)
 # graphs/paper/panda_wrist_sensor.yaml (issue 14): a wrist F/T sensor with a tool, bias, drift and
 # noise; the conditioned case holds the true force, the raw one is off by the closed form.
 mvdc_add_test(runner_wrist_sensor_test SOURCES wrist_sensor_scenario_test.cc LIBS mvdc_runner)
