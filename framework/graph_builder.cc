@@ -182,6 +182,14 @@ void load_plugins(const ConfigNode& list, const std::string& base_dir, GraphDraf
 // nodes).
 // Plugins are loaded here, so that their types are known to the nodes. Returns false when the
 // root is not a mapping.
+// A graph with `sensor:` is meant for a robot: without `safety:` nothing limits its torque, its
+// torque rate or the age of its force (docs/hardware.md, "Safety values").
+void warn_hardware_graph_without_safety(const ConfigNode& sensor_node, Diagnostics& diagnostics) {
+  diagnostics.warning(sensor_node.mark(), sensor_node.path(),
+                      "a graph for hardware (it reads a wrist sensor) without a safety: section: no torque, "
+                      "torque-rate or force-age limit acts; add one (docs/hardware.md, \"Safety values\")");
+}
+
 bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphDraft& graph, Diagnostics& diagnostics) {
   MappingReader top(root, diagnostics);
   if (!top.ok()) return false;
@@ -203,6 +211,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphD
   if (auto sensor_node = top.take("sensor")) {
     if (!graph.axis_names.empty())
       graph.sensor = read_sensor_conditioning(*sensor_node, graph.axis_names, graph.control_period, diagnostics);
+    if (!root.find("safety")) warn_hardware_graph_without_safety(*sensor_node, diagnostics);
   }
   if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, graph, diagnostics);
   graph.nodes_node = top.require("nodes", "a mapping from node name to node");

@@ -67,16 +67,24 @@ void report_warnings(const std::vector<mvdc::Diagnostic>& warnings, bool werror)
   for (const auto& w : warnings) std::cerr << w.to_string() << '\n';
 }
 
-// A graph file with --set PATH=VALUE overrides applied (`safety` may be absent and is created).
-std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets) {
-  if (sets.empty()) return mvdc::load_graph_file(file, mvdc::builtin_registry());
+// A graph file with --set PATH=VALUE overrides applied (`safety` may be absent and is created);
+// its warnings appended to `warnings` when given.
+std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets,
+                                                        std::vector<mvdc::Diagnostic>* warnings = nullptr) {
+  if (sets.empty() && !warnings) return mvdc::load_graph_file(file, mvdc::builtin_registry());
   mvdc::Diagnostics d;
   const mvdc::ConfigNode root = mvdc::apply_set_arguments(mvdc::load_yaml_file(file), sets, {"safety"}, d);
   d.throw_if_any();
   const std::string base = fs::path(file).parent_path().string();
   auto graph = mvdc::build_graph(root, base.empty() ? "." : base, mvdc::builtin_registry(), d);
   d.throw_if_any();
+  if (warnings) *warnings = d.warnings();
   return graph;
+}
+
+std::string warning_count(const std::vector<mvdc::Diagnostic>& warnings) {
+  return warnings.empty() ? std::string()
+                          : fmt::format(", {} warning{}", warnings.size(), warnings.size() == 1 ? "" : "s");
 }
 
 int validate(const std::vector<std::string>& files, const std::vector<std::string>& sets, bool werror) {
@@ -91,12 +99,12 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
         auto cases = mvdc::sim::load_scenario(file, options);
         report_warnings(warnings, werror);
         std::cout << file << ": ok (scenario, " << cases.size() << (cases.size() == 1 ? " case" : " cases")
-                  << (warnings.empty()
-                          ? ")\n"
-                          : fmt::format(", {} warning{})\n", warnings.size(), warnings.size() == 1 ? "" : "s"));
+                  << warning_count(warnings) << ")\n";
       } else {
-        auto graph = load_graph_with_sets(file, sets);
-        std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes)\n";
+        std::vector<mvdc::Diagnostic> warnings;
+        auto graph = load_graph_with_sets(file, sets, &warnings);
+        report_warnings(warnings, werror);
+        std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes" << warning_count(warnings) << ")\n";
       }
     } catch (const mvdc::ConfigError& e) {
       std::cerr << e.what() << '\n';

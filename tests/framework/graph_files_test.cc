@@ -74,16 +74,65 @@ TEST_F(InSourceDir, EveryGraphFileLoads) {
     }
     ASSERT_NE(graph, nullptr);
     EXPECT_EQ(graph->source(), f);
-    // and it runs: a controller over it steps cleanly from rest
-    Controller controller(graph, graph->axes());
+    // and it runs: a controller over it steps cleanly from rest (on as many joints as its
+    // per-joint torque limits name, else one per axis)
+    const auto& max_torque = graph->safety().max_torque;
+    const int joints = max_torque.size() > 1 ? static_cast<int>(max_torque.size()) : graph->axes();
+    Controller controller(graph, joints);
     RobotState robot;
-    robot.resize(graph->axes(), graph->axes());
+    robot.resize(graph->axes(), joints);
     robot.J.setIdentity();
     robot.has_orientation = true;  // for graphs whose impedance holds the orientation
     controller.reset(robot);
     SensorSignals sensors(graph->axes());
     EXPECT_TRUE(controller.step(robot, sensors, graph->control_period()).ok());
   }
+}
+
+// Every Panda graph (graphs/**/panda*.yaml: a graph file, or a scenario's inline controller) has
+// the safe defaults of docs/hardware.md ("Safety values"): the force age, and for a torque command
+// the Panda's torques (the torque rate is for the robot: it would act in the simulated first steps).
+TEST_F(InSourceDir, EveryPandaGraphHasSafeDefaults) {
+  int checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator("graphs")) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || name.rfind("panda", 0) != 0 || entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    YAML::Node graph = YAML::LoadFile(entry.path().string());
+    if (graph["controller"]) {
+      if (graph["controller"].IsScalar()) continue;  // a graph file, checked as itself
+      graph = graph["controller"];
+    }
+    const YAML::Node safety = graph["safety"];
+    ASSERT_TRUE(safety && safety.IsMap()) << "no safety: section";
+    EXPECT_EQ(safety["max_force_age"].as<int>(), 10);
+    const bool position_command = YAML::Dump(graph["nodes"]).find("joint_position_command") != std::string::npos;
+    if (!position_command) {
+      EXPECT_EQ(safety["max_torque"].as<std::vector<double>>(), (std::vector<double>{87, 87, 87, 87, 12, 12, 12}));
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);  // panda_mvdfc.yaml and the inline controllers of panda_wiping, panda_position_interface,
+                          // panda_wrist_sensor
+}
+
+// A graph with sensor: (meant for hardware) without safety: warns, located at its sensor: value.
+TEST(GraphWarnings, ASensorWithoutSafetyWarns) {
+  const std::string body =
+      "axes: [z]\ncontrol_period: 0.001\nsensor: {sign: environment_on_tool}\nnodes:\n"
+      "  target: {type: target, position: [0]}\n  impedance: {type: impedance, reference: target, stiffness: 100, "
+      "damping_ratio: 1}\n";
+  Diagnostics d;
+  build_graph(load_yaml_string(body, "hw.yaml"), ".", builtin_registry(), d);
+  ASSERT_TRUE(d.empty()) << d.to_string();
+  ASSERT_EQ(d.warnings().size(), 1U);
+  EXPECT_EQ(d.warnings()[0].to_string(),
+            "hw.yaml:3:9: warning: sensor: a graph for hardware (it reads a wrist sensor) without a safety: section: "
+            "no torque, torque-rate or force-age limit acts; add one (docs/hardware.md, \"Safety values\")");
+  Diagnostics with_safety;
+  build_graph(load_yaml_string("safety: {max_force_age: 10}\n" + body, "hw.yaml"), ".", builtin_registry(),
+              with_safety);
+  EXPECT_TRUE(with_safety.warnings().empty());
 }
 
 TEST_F(InSourceDir, MvdfcGraphHasThePaperStructure) {

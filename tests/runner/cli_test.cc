@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -210,6 +211,29 @@ TEST(Cli, WarningsGoToStderrAndWerrorMakesThemErrors) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
   r = run("sweep --werror " + file + " --param duration=1,2.5 --out " + (dir / "out"));
   EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, as_error);
+}
+
+// A graph file's warnings too (issue 32: a graph with sensor: but no safety:), on stderr, located.
+TEST(Cli, ValidateWarnsOnAHardwareGraphWithoutSafety) {
+  mvdc::test::TempDir dir;
+  const std::string file = dir / "hw.yaml";
+  std::ofstream(file) << "axes: [z]\ncontrol_period: 0.001\nsensor: {sign: environment_on_tool}\nnodes:\n"
+                         "  t: {type: target, position: [0]}\n"
+                         "  i: {type: impedance, reference: t, stiffness: 100, damping_ratio: 1}\n";
+  const std::string warning = file +
+                              ":3:9: warning: sensor: a graph for hardware (it reads a wrist sensor) without a safety: "
+                              "section: no torque, torque-rate or force-age limit acts; add one (docs/hardware.md, "
+                              "\"Safety values\")\n";
+  Result r = run_stderr("validate " + file);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, warning);
+  r = run_stdout("validate " + file);
+  EXPECT_EQ(r.output, file + ": ok (graph, 2 nodes, 1 warning)\n");
+  r = run("validate --werror " + file);
+  EXPECT_EQ(r.status, 2);
+  std::string as_error = warning;
+  as_error.replace(as_error.find(": warning: "), 11, ": error: ");
   EXPECT_EQ(r.output, as_error);
 }
 
