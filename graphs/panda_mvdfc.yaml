@@ -12,6 +12,12 @@
 # Forces follow the project convention (docs: F_ext is the force of the environment ON the tool).
 axes: [x, y, z]
 control_period: 0.001          # s, the Panda's 1 kHz torque loop (FCI)
+safety:                        # the Panda's limits (docs/hardware.md, "Safety values")
+  max_torque: [87, 87, 87, 87, 12, 12, 12]   # N*m per joint (the Panda's rated torques)
+  max_force_age: 10              # control periods (10 ms) without a new force sample: stale
+  # On the robot add max_torque_rate: 1000 (N*m/s). The simulated runs start from zero torque, and
+  # the rate would limit their first 2 ms (1.12 N*m on joint 4 in the first 1 ms period).
+
 
 nodes:
   target:                      # X0: the tool's start x, y; z 5 mm below the workpiece top (z = 0.42 m)

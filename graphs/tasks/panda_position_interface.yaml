@@ -51,6 +51,8 @@ sensors:
 controller:
   axes: [x, y, z]
   control_period: 0.001
+  safety:                        # docs/hardware.md, "Safety values"; the command is joint positions, so
+    max_force_age: 10            # no torque limit applies (the command node's joint limits and speed do)
   nodes:
     target:
       type: target

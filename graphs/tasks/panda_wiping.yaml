@@ -55,6 +55,10 @@ sensors:
 controller:
   axes: [x, y, z]
   control_period: 0.001          # s
+  safety:                        # the Panda's limits (docs/hardware.md, "Safety values")
+    max_torque: [87, 87, 87, 87, 12, 12, 12]   # N*m per joint (the Panda's rated torques)
+    max_force_age: 10            # control periods (10 ms) without a new force sample: stale
+    # on the robot also max_torque_rate: 1000 N*m/s (left out here: graphs/panda_mvdfc.yaml says why)
   nodes:
     target:                      # X0: hold at the start 2 s, one lap of the 60-gon in 3 s, hold
       type: trajectory
