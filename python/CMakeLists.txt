@@ -23,7 +23,8 @@ pybind11_add_module(mvdc_python MODULE
   src/errors.cc
   src/graph_bindings.cc
   src/controller_bindings.cc
-  src/runner_bindings.cc)
+  src/runner_bindings.cc
+  src/hardware_bindings.cc)
 target_link_libraries(mvdc_python PRIVATE mvdc_analysis mvdc_runner mvdc_builtins)
 target_include_directories(mvdc_python PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(mvdc_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${_mvdc_py_dir})

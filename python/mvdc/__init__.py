@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import os
 import sys
-from typing import Any, Union
+from typing import Any, Optional, Union
 
 _WRONG_INTERPRETER = ("the mvdc module needs the interpreter it was built for (Debian's /usr/bin/python3 unless "
                       "CMake was given -DPython3_EXECUTABLE; docs/python.md), with numpy; this is {} (Python {}.{}): {}")
@@ -33,7 +33,7 @@ from .overrides import SetArg, set_arguments
 from .runs import RunResult, analyze, run, sweep
 
 __all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS", "Plugin", "RunResult",
-           "analyze", "load_graph", "load_plugin", "run", "sweep", "validate"]
+           "analyze", "check_signs", "identify_tool", "load_graph", "load_plugin", "run", "sweep", "validate"]
 
 
 def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None) -> Graph:
@@ -55,3 +55,23 @@ def load_plugin(path: Union[str, "os.PathLike[str]"]) -> Plugin:
     missing entry point, an ABI mismatch or a type name that is already taken. Graphs load the
     plugins they name themselves; this checks one before use."""
     return _core._load_plugin(os.fspath(path))
+
+
+def identify_tool(log: Union[str, "os.PathLike[str]"], graph: Optional[Graph] = None) -> dict[str, Any]:
+    """``mvdc identify-tool LOG [--graph G]`` (docs/hardware.md): the tool's ``mass`` (kg),
+    ``center_of_mass`` (m, sensor frame) and the sensor ``bias`` (N, N*m, sensor frame) from a log of
+    the wrist sensor at >= 3 static orientations, with ``force_residual``, ``moment_residual``,
+    ``force_condition``, ``moment_condition``, the ``poses`` found and the CLI's ``report``. ``graph``
+    gives the reading's sign, the sensor frame and gravity. Raises RuntimeError for a bad log and
+    ValueError for too few or too similar poses, with the CLI's message."""
+    return _core._identify_tool(os.fspath(log), graph)
+
+
+def check_signs(log: Union[str, "os.PathLike[str]"], graph: Graph) -> dict[str, Any]:
+    """``mvdc check-signs LOG --graph G`` (docs/hardware.md): a log of pushing the tool by hand
+    replayed through ``graph``; ``right`` (every pushed axis right), ``rows``, and per axis its
+    ``verdict`` ("right", "wrong_sign", "frame", "no_force", "unclear", "not_pushed"), ``push`` (m),
+    ``largest_force`` (N), ``correlation``, ``follows`` (the axis a frame error takes its force
+    from) and ``follows_correlation``; ``report`` is what the CLI prints. Raises RuntimeError with the
+    located message for a log the graph cannot run on."""
+    return _core._check_signs(os.fspath(log), graph)

@@ -7,4 +7,5 @@ PYBIND11_MODULE(_core, m) {
   mvdc::python::bind_graph(m);
   mvdc::python::bind_controller(m);
   mvdc::python::bind_runner(m);
+  mvdc::python::bind_hardware_tools(m);
 }
