@@ -79,6 +79,8 @@ struct ExpressionOutcome {
   std::string measured;
 };
 
+class CompiledExpression;
+
 class Expression {
  public:
   struct Node;
@@ -111,6 +113,11 @@ class Expression {
   double evaluate(const ExpressionContext& context) const;
   /// Evaluates a condition and describes what each comparison measured. Throws ExpressionError.
   ExpressionOutcome check(const ExpressionContext& context) const;
+  /// The expression as a flat program over numbered values, for evaluation without allocation
+  /// (a phase's `until:` inside Controller::step). `slots`: the names it may read, each one's
+  /// index being its slot. Throws ExpressionError for a trace window, a name not in `slots`, or a
+  /// nesting deeper than CompiledExpression::kMaxDepth. Not real-time.
+  CompiledExpression compile(std::span<const std::string> slots) const;
 
  private:
   std::string text_;
@@ -120,6 +127,51 @@ class Expression {
   std::vector<ExpressionWindow> windows_;
 
   friend class ExpressionParser;
+};
+
+/// An Expression compiled by Expression::compile: a postfix program evaluated on a fixed stack.
+/// evaluate() allocates nothing and gives the value Expression::evaluate gives for the same
+/// values (both sides of `and` / `or` are evaluated, as there).
+class CompiledExpression {
+ public:
+  static constexpr int kMaxDepth = 32;  ///< the most values the program keeps at once
+
+  /// The value (a condition gives 1 or 0); `slots[i]` is the value of the i-th name given to compile().
+  double evaluate(std::span<const double> slots) const;
+
+ private:
+  enum class Op : unsigned char {
+    kNumber,
+    kSlot,
+    kNegate,
+    kNot,
+    kAnd,
+    kOr,
+    kAdd,
+    kSubtract,
+    kMultiply,
+    kDivide,
+    kLess,
+    kLessEqual,
+    kGreater,
+    kGreaterEqual,
+    kEqual,
+    kNotEqual,
+    kAbs,
+    kMin,
+    kMax,
+    kMean,
+    kRms
+  };
+  struct Instruction {
+    Op op = Op::kNumber;
+    int count = 0;        // kSlot: the slot; kMin..kRms: the argument count
+    double number = 0.0;  // kNumber
+  };
+  std::vector<Instruction> program_;
+
+  friend class Expression;
+  friend class ExpressionCompiler;
 };
 
 }  // namespace mvdc
