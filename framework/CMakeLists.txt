@@ -19,6 +19,8 @@ add_library(mvdc_core SHARED
   node.cc
   overrides.cc
   param_decl.cc
+  phase_machine.cc
+  phases.cc
   plugin_loader.cc
   recorder.cc
   recorder_drain.cc

@@ -167,6 +167,8 @@ void Controller::reset(const RobotState& robot) {
   if (graph_->has_sensor()) state_.conditioner.reset();
   for (GraphState::InputSlot& slot : state_.inputs) slot.pending = false;
   state_.inputs_pending = false;
+  state_.phase.transitions = 0;
+  if (!graph_->phases().empty()) enter_phase(0, task_robot);
   update_observables();
 }
 
@@ -486,6 +488,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
   compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
+  if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);
   update_observables();
   return out;
 }

@@ -75,6 +75,13 @@ class Controller {
   /// the value and the step reports kFaultPluginError.
   bool set_input(InputId id, std::span<const double> values, double ramp_time = 0.0);
 
+  /// The current phase of the graph's `phases:` (an index into Graph::phases().phases), -1
+  /// without phases.
+  int phase() const { return state_.phase.current; }
+  /// Phases entered since reset (the first one, entered by reset, not counted): a loop that reads
+  /// it after every step sees each transition.
+  std::uint64_t phase_transitions() const { return state_.phase.transitions; }
+
   const Graph& graph() const { return *graph_; }
   const GraphState& state() const { return state_; }
   /// Motion of node `index` (Graph::nodes() order) after the last step.
@@ -106,6 +113,9 @@ class Controller {
   void apply_torque_limits(double dt);
   void update_observables();
   void apply_inputs();
+  // framework/phase_machine.cc
+  void enter_phase(int index, const RobotState& robot);
+  void update_phases(const RobotState& robot, const SensorSignals& sensors, long periods);
 
   std::shared_ptr<const Graph> graph_;
   GraphState state_;

@@ -9,6 +9,7 @@
 #include "framework/graph_input.h"
 #include "framework/node.h"
 #include "framework/param_decl.h"
+#include "framework/phases.h"
 #include "framework/safety_limits.h"
 #include "framework/task_frame.h"
 #include "framework/virtual_force.h"
@@ -76,6 +77,10 @@ class Graph {
   const SensorConditioning& sensor() const { return sensor_; }
   /// Whether the graph has `sensor:`: its force comes from SensorSignals::wrench and the tool orientation.
   bool has_sensor() const { return sensor_.enabled; }
+  /// The task's `phases:` (framework/phases.h); empty without.
+  const PhasePlan& phases() const { return phases_; }
+  /// Sets the phases, read against this graph once it is built (build_graph, before it is shared).
+  void set_phases(PhasePlan phases) { phases_ = std::move(phases); }
   /// The types the graph was built with (built-ins and its plugins').
   const Registry& registry() const { return *registry_; }
 
@@ -93,6 +98,7 @@ class Graph {
   SafetyLimits safety_;
   TaskFrame task_frame_;
   SensorConditioning sensor_;
+  PhasePlan phases_;
 };
 
 }  // namespace mvdc

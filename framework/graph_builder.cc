@@ -161,6 +161,7 @@ struct GraphDraft {
   std::vector<std::shared_ptr<PluginLibrary>> plugins;
   std::shared_ptr<Registry> registry;  // the caller's types plus the plugins'
   std::optional<ConfigNode> nodes_node;
+  std::optional<ConfigNode> phases_node;
   std::vector<NodeDraft> nodes;  // file order
 };
 
@@ -204,6 +205,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, GraphD
     if (!graph.axis_names.empty())
       graph.sensor = read_sensor_conditioning(*sensor_node, graph.axis_names, graph.control_period, diagnostics);
   }
+  graph.phases_node = top.take("phases");  // read once the graph is built (its inputs and signals)
   if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, graph, diagnostics);
   graph.nodes_node = top.require("nodes", "a mapping from node name to node");
   top.finish();
@@ -451,10 +453,16 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   }
   std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
   if (diagnostics.size() != errors_before) return nullptr;
-  return std::make_shared<const Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
-                                       graph.control_period, std::move(nodes),
-                                       root.file() ? *root.file() : std::string(), std::move(graph.safety),
-                                       std::move(graph.task_frame), std::move(graph.sensor));
+  auto built =
+      std::make_shared<Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
+                              graph.control_period, std::move(nodes), root.file() ? *root.file() : std::string(),
+                              std::move(graph.safety), std::move(graph.task_frame), std::move(graph.sensor));
+  if (graph.phases_node) {
+    PhasePlan phases = read_phases(*graph.phases_node, *built, diagnostics);
+    if (diagnostics.size() != errors_before) return nullptr;
+    built->set_phases(std::move(phases));
+  }
+  return built;
 }
 
 std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types) {

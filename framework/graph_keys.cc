@@ -21,6 +21,9 @@ const KeySection& graph_top_level_keys() {
           custom_param("sensor", "mapping", "",
                        "wrist force/torque sensor conditioning (below): the graph's force is derived from "
                        "`SensorSignals::wrench` and the tool orientation; absent: `SensorSignals::force` is used"),
+          custom_param("phases", "list of mappings", "",
+                       "the task as a sequence of phases ended by conditions (below; docs/tasks.md, Phases); "
+                       "absent: no phases"),
       }};
   return section;
 }
@@ -162,6 +165,34 @@ const KeySection& sensor_deadband_keys() {
       {
           with_default(non_negative(number_param("force", "N", "the band of fx, fy, fz")), 0.0),
           with_default(non_negative(number_param("moment", "N*m", "the band of tx, ty, tz")), 0.0),
+      }};
+  return section;
+}
+
+const KeySection& phase_keys() {
+  static const KeySection section{
+      "phases[i]",
+      "One phase of the task (docs/tasks.md, Phases). The first phase is entered at `Controller::reset()`. On "
+      "entry the phase hands its `set:` values to `Controller::set_input`; then, every control step, its "
+      "`until:` condition is evaluated over the controller's own signals after the step: `phase_time` (s in "
+      "the phase), `moved` (m, the tool's distance from where it was on entry, over x, y, z), `force_norm` "
+      "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), per graph axis A "
+      "`force.A` (the force the controller used, task frame), `x.A` and `dx.A` (the tool, task frame), and "
+      "per virtual node N `N.x.A` and `N.dx.A`. When it has held for `for:` seconds the phase `next:` is "
+      "entered. A fault of the step (any but a bad proximity reading) or the `timeout:` (reported as "
+      "`kFaultPhaseTimeout`) enters `on_fault:`.",
+      {
+          required(
+              custom_param("name", "text", "", "the phase's name (the trace's `phase` column counts phases from 0)")),
+          custom_param(
+              "set", "mapping", "",
+              "run-time input name -> value (one number for every entry, or a list of the input's size), set on entry"),
+          with_default(non_negative(number_param("ramp", "s", "the ramp of every rampable value of `set`")), 0.0),
+          custom_param("until", "condition", "", "the condition that ends the phase; absent: it lasts until a fault"),
+          non_negative(number_param("for", "s", "how long `until` must hold without a break (absent: one step)")),
+          custom_param("next", "text", "", "the phase entered when `until` holds; absent: the next in the list"),
+          custom_param("on_fault", "text", "", "the phase entered on a fault or the timeout; absent: none"),
+          positive(number_param("timeout", "s", "the longest the phase may last; needs `on_fault`")),
       }};
   return section;
 }

@@ -19,5 +19,7 @@ const KeySection& sensor_tare_keys();
 const KeySection& sensor_tool_keys();
 const KeySection& sensor_low_pass_keys();
 const KeySection& sensor_deadband_keys();
+/// One entry of `phases:` (framework/phases.h).
+const KeySection& phase_keys();
 
 }  // namespace mvdc

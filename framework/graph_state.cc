@@ -49,6 +49,8 @@ GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count
   for (int j = 0; j < joint_count && !limit.empty(); ++j)
     max_torque[j] = limit.size() == 1 ? limit[0] : limit[static_cast<std::size_t>(j)];
   last_torque.setZero(joint_count);
+  phase.entry_position.setZero(graph.axes());
+  phase.signals.assign(graph.phases().signal_names.size(), 0.0);
   std::size_t input_offset = 0, largest = 0;
   for (const GraphInput& input : graph.inputs()) {
     InputSlot slot;

@@ -59,6 +59,17 @@ struct GraphState {
   std::vector<double> input_values;
   std::vector<double> input_scratch;  ///< one value of the largest input
 
+  // phases (Graph::phases(); unused without): the current one and its clocks
+  struct PhaseState {
+    int current = -1;               ///< index into Graph::phases().phases, -1 without phases
+    long periods = 0;               ///< control periods since it was entered
+    long held = 0;                  ///< control periods its `until` has held in a row
+    std::uint64_t transitions = 0;  ///< phases entered since reset, the first one not counted
+    AxisVector entry_position;      ///< the tool on entry, task frame, m
+    std::vector<double> signals;    ///< PhasePlan::signal_names() values of the step
+  };
+  PhaseState phase;
+
   ControlOutput output;
   std::uint64_t steps = 0;  ///< control periods advanced since reset
   int joints = 0;

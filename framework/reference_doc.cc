@@ -39,6 +39,7 @@ std::string yaml_reference_markdown(const Registry& registry) {
   for (const KeySection* section : {&sensor_keys(), &sensor_frame_keys(), &sensor_tare_keys(), &sensor_tool_keys(),
                                     &sensor_low_pass_keys(), &sensor_deadband_keys()})
     out += key_section_markdown(*section);
+  out += key_section_markdown(phase_keys());
   out +=
       "Every node has `type`; every node but a source has `reference` (the name of another node, not a\n"
       "command node); a node may give `axes` (a subset of the graph's axes; it must equal its reference's).\n"

@@ -19,6 +19,9 @@ add_executable(mvdc_print_reference print_reference.cc)
 target_link_libraries(mvdc_print_reference PRIVATE mvdc_builtins)
 mvdc_set_warnings(mvdc_print_reference)
 
+# Phases (`phases:`): compiled conditions, entry values, debounce, timeouts, refusals.
+mvdc_add_test(framework_phase_tests SOURCES phases_test.cc LIBS mvdc_builtins)
+
 # Run-time inputs (Controller::set_input) and the command thread's InputChannel.
 mvdc_add_test(framework_input_tests SOURCES inputs_test.cc input_channel_test.cc realtime_api_example_test.cc LIBS mvdc_builtins)
 # ... and their allocations: its own executable (the counting allocator), suite Realtime.

@@ -4,6 +4,7 @@
 // global allocation functions; the suite is Realtime, which the sanitizer run leaves out.
 #include <atomic>
 #include <cmath>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -40,6 +41,44 @@ TEST(Realtime, SettingAndRampingInputsAllocatesNothing) {
   const auto news = count.news(), mallocs = count.mallocs();
   EXPECT_TRUE(all_accepted);
   EXPECT_TRUE(std::isfinite(torque_sum));
+  EXPECT_EQ(news, 0u);
+  EXPECT_EQ(mallocs, 0u);
+}
+
+// phases (framework/phases.h): conditions evaluated, transitions taken and entry values ramped
+// inside step(), round and round through the four phases
+TEST(Realtime, PhasesAndTheirTransitionsAllocateNothing) {
+  Controller controller(graph_from(std::string(test::kMvdfcGraph) + R"(
+phases:
+  - name: approach
+    set: {target.position: [0.5, -0.6]}
+    until: force.z > 2 or proximity < 0.005
+    for: 0.005
+  - name: press
+    set: {force_control.force_error_integral.desired_force: [0, 15], target.position: [0.5, -0.55]}
+    ramp: 0.02
+    until: phase_time >= 0.05 and abs(force.z - 10) < 5 and max(admittance.dx.z, -1) < 10
+    on_fault: stop
+  - name: lift
+    set: {target.position: [0.5, -0.4]}
+    until: moved > 0.02 or phase_time > 0.03
+  - name: stop
+    timeout: 0.02
+    on_fault: approach
+)"),
+                        2);
+  RobotState robot = test::mvdfc_start_robot();
+  SensorSignals sensors = sensors_with_force(vec({0, 0}));
+  controller.reset(robot);
+  for (int k = 0; k < 10; ++k) controller.step(robot, sensors, 0.001);
+  const test::AllocationCount count;
+  for (int k = 0; k < 5000; ++k) {
+    sensors.force[1] = (k / 40) % 3 == 0 ? 0.0 : 9.0 + 1e-3 * (k % 11);
+    robot.x[1] = -0.45 + 1e-4 * (k % 300);
+    controller.step(robot, sensors, k % 250 == 0 ? 0.002 : 0.001);
+  }
+  const auto news = count.news(), mallocs = count.mallocs();
+  EXPECT_GE(controller.phase_transitions(), 40u);  // the loop went round many times
   EXPECT_EQ(news, 0u);
   EXPECT_EQ(mallocs, 0u);
 }
