@@ -28,6 +28,7 @@ struct TraceLayout {
   bool orientation = false;            // with robot_state: orientation.*, angular_velocity.*, J_angular.*.*
   bool wrench_columns = false;         // wrench.* (the scenario has a wrist sensor)
   bool joint_command_columns = false;  // q_cmd.*, dq_cmd.* (a position graph on a position-servoed arm)
+  bool phase_column = false;           // phase (a graph with `phases:`)
 };
 
 // The robot state columns (docs/replay.md): everything the controller read that the columns
@@ -102,6 +103,9 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   l.columns.push_back("contact");
   l.columns.push_back("faults");
   l.columns.push_back("limits");
+  // the current phase's index, only with phases, so that every other trace keeps its columns
+  l.phase_column = !graph.phases().empty();
+  if (l.phase_column) l.columns.push_back("phase");
   l.robot_state = c.outputs.robot_state;
   l.orientation = c.robot.type == "urdf";  // a URDF arm reports its tool orientation, the planar arm none
   if (l.robot_state) add_robot_state_columns(l, axes, joints);
@@ -164,6 +168,7 @@ class TraceRecorder : public StepObserver {
     row_[col++] = loop.in_contact() ? 1.0 : 0.0;
     row_[col++] = static_cast<double>(out.faults);
     row_[col++] = static_cast<double>(out.limits);
+    if (layout_.phase_column) row_[col++] = static_cast<double>(controller.phase());
     if (layout_.robot_state) {
       for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.q[j];
       for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.dq[j];
