@@ -135,6 +135,7 @@ py::dict bit_names(bool faults) {
     d["stale_force"] = static_cast<unsigned>(kFaultStaleForce);
     d["bad_proximity"] = static_cast<unsigned>(kFaultBadProximity);
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
+    d["phase_timeout"] = static_cast<unsigned>(kFaultPhaseTimeout);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
@@ -203,6 +204,20 @@ ValueError for a name the graph does not have.)doc")
       .def_property_readonly(
           "steps", [](const PyController& c) { return c.controller().state().steps; },
           "Control periods advanced since reset.")
+      .def_property_readonly(
+          "phase",
+          [](const PyController& c) -> py::object {
+            const int index = c.controller().phase();
+            if (index < 0) return py::none();
+            return py::str(c.controller().graph().phases().phases[static_cast<std::size_t>(index)].name);
+          },
+          "Name of the current phase of the graph's phases: (None without phases).")
+      .def_property_readonly(
+          "phase_index", [](const PyController& c) { return c.controller().phase(); },
+          "Index of the current phase in the graph's phases: (-1 without phases).")
+      .def_property_readonly(
+          "phase_transitions", [](const PyController& c) { return c.controller().phase_transitions(); },
+          "Phases entered since reset (the first, entered by reset, not counted).")
       .def_property_readonly(
           "observables",
           [](const PyController& c) {

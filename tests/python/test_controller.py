@@ -184,3 +184,33 @@ def test_set_input_moves_the_target_at_once_and_ramped(graph_file):
     assert not ctl.set_input("target.position", [0.5, -0.5], ramp_time=-1)
     with pytest.raises(ValueError, match=r"the graph has no input 'target.positon' \(did you mean 'target.position'\?\)"):
         ctl.set_input("target.positon", [0.5, -0.5])
+
+
+def test_phases_are_visible_from_python(graph_file):
+    graph = graph_file(scalar_graph(1.0) + """
+phases:
+  - name: wait
+    until: force.x > 2
+    for: 0.003
+  - name: push
+    set: {target.position: 0.3}
+    until: moved > 0.01
+  - name: done
+""")
+    ctl = mvdc.Controller(graph, 1)
+    args = (np.zeros(1), np.zeros(1), np.array([X0]), np.zeros(1), np.ones((1, 1)))
+    ctl.reset(*args)
+    assert (ctl.phase, ctl.phase_index, ctl.phase_transitions) == ("wait", 0, 0)
+    for _ in range(2):
+        ctl.step(*args, np.array([3.0]))
+    assert ctl.phase == "wait"  # 2 of the 3 periods the debounce needs
+    ctl.step(*args, np.array([3.0]))
+    assert (ctl.phase, ctl.phase_transitions) == ("push", 1)
+    assert ctl.motion("target")["x"][0] == X0  # the entry value acts from the next period
+    ctl.step(*args, np.array([0.0]))
+    assert ctl.motion("target")["x"][0] == 0.3
+    ctl.step(np.zeros(1), np.zeros(1), np.array([X0 + 0.011]), np.zeros(1), np.ones((1, 1)), np.array([0.0]))
+    assert (ctl.phase, ctl.phase_index, ctl.phase_transitions) == ("done", 2, 2)
+    no_phases = mvdc.Controller(graph_file(scalar_graph(1.0)), 1)
+    assert (no_phases.phase, no_phases.phase_index) == (None, -1)
+    assert mvdc.FAULTS["phase_timeout"] == 256
