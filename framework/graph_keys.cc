@@ -179,8 +179,8 @@ const KeySection& phase_keys() {
       "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), per graph axis A "
       "`force.A` (the force the controller used, task frame), `x.A` and `dx.A` (the tool, task frame), and "
       "per virtual node N `N.x.A` and `N.dx.A`. When it has held for `for:` seconds the phase `next:` is "
-      "entered. A fault of the step (any but a bad proximity reading) or the `timeout:` (reported as "
-      "`kFaultPhaseTimeout`) enters `on_fault:`.",
+      "entered. A fault of the step (any but a bad proximity reading, and a bad robot state, which returns "
+      "zero torque before the phases) or the `timeout:` (reported as `kFaultPhaseTimeout`) enters `on_fault:`.",
       {
           required(
               custom_param("name", "text", "", "the phase's name (the trace's `phase` column counts phases from 0)")),
