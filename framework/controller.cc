@@ -169,6 +169,8 @@ void Controller::reset(const RobotState& robot) {
   state_.inputs_pending = false;
   state_.inputs_rejected = 0;
   state_.input_rejected_since_step = false;
+  state_.phase.transitions = 0;
+  if (!graph_->phases().empty()) enter_phase(0, task_robot);
   update_observables();
 }
 
@@ -498,6 +500,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
   compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
+  if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);
   update_observables();
   return out;
 }

@@ -179,6 +179,7 @@ struct GraphDraft {
   std::vector<std::string> unloaded_plugins;  // the `plugins:` entries, when the policy loads none
   int types_not_loaded = 0;                   // nodes and forces of types those would provide
   std::optional<ConfigNode> nodes_node;
+  std::optional<ConfigNode> phases_node;
   std::vector<NodeDraft> nodes;  // file order
 };
 
@@ -237,6 +238,7 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, const 
       graph.sensor = read_sensor_conditioning(*sensor_node, graph.axis_names, graph.control_period, diagnostics);
     if (!root.find("safety")) warn_hardware_graph_without_safety(*sensor_node, diagnostics);
   }
+  graph.phases_node = top.take("phases");  // read once the graph is built (its inputs and signals)
   if (auto plugins_node = top.take("plugins")) load_plugins(*plugins_node, base_dir, policy, graph, diagnostics);
   graph.nodes_node = top.require("nodes", "a mapping from node name to node");
   top.finish();
@@ -510,10 +512,16 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
   if (diagnostics.size() == errors_before) check_position_command(nodes, diagnostics);
   if (diagnostics.size() != errors_before) return nullptr;
-  return std::make_shared<const Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
-                                       graph.control_period, std::move(nodes),
-                                       root.file() ? *root.file() : std::string(), std::move(graph.safety),
-                                       std::move(graph.task_frame), std::move(graph.sensor));
+  auto built =
+      std::make_shared<Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,
+                              graph.control_period, std::move(nodes), root.file() ? *root.file() : std::string(),
+                              std::move(graph.safety), std::move(graph.task_frame), std::move(graph.sensor));
+  if (graph.phases_node) {
+    PhasePlan phases = read_phases(*graph.phases_node, *built, diagnostics);
+    if (diagnostics.size() != errors_before) return nullptr;
+    built->set_phases(std::move(phases));
+  }
+  return built;
 }
 
 std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types,

@@ -301,3 +301,33 @@ def test_the_type_stubs_name_everything_the_module_has(cls_name):
     obj = mvdc._core if cls_name is None else getattr(mvdc._core, cls_name)
     public = {n for n in dir(obj) if not n.startswith("__")}
     assert public - _stub_names(cls_name) == set()
+
+
+def test_phases_are_visible_from_python(graph_file):
+    graph = graph_file(scalar_graph(1.0) + """
+phases:
+  - name: wait
+    until: force.x > 2
+    for: 0.003
+  - name: push
+    set: {target.position: 0.3}
+    until: moved > 0.01
+  - name: done
+""")
+    ctl = mvdc.Controller(graph, 1)
+    args = (np.zeros(1), np.zeros(1), np.array([X0]), np.zeros(1), np.ones((1, 1)))
+    ctl.reset(*args)
+    assert (ctl.phase, ctl.phase_index, ctl.phase_transitions) == ("wait", 0, 0)
+    for _ in range(2):
+        ctl.step(*args, np.array([3.0]))
+    assert ctl.phase == "wait"  # 2 of the 3 periods the debounce needs
+    ctl.step(*args, np.array([3.0]))
+    assert (ctl.phase, ctl.phase_transitions) == ("push", 1)
+    assert ctl.motion("target")["x"][0] == X0  # the entry value acts from the next period
+    ctl.step(*args, np.array([0.0]))
+    assert ctl.motion("target")["x"][0] == 0.3
+    ctl.step(np.zeros(1), np.zeros(1), np.array([X0 + 0.011]), np.zeros(1), np.ones((1, 1)), np.array([0.0]))
+    assert (ctl.phase, ctl.phase_index, ctl.phase_transitions) == ("done", 2, 2)
+    no_phases = mvdc.Controller(graph_file(scalar_graph(1.0)), 1)
+    assert (no_phases.phase, no_phases.phase_index) == (None, -1)
+    assert mvdc.FAULTS["phase_timeout"] == 256
