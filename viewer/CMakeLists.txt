@@ -5,7 +5,8 @@
 set(MVDC_VIEWER_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "the built viewer bundle")
 find_program(MVDC_ESBUILD esbuild)
 set(_modules ${CMAKE_CURRENT_SOURCE_DIR}/node_modules)
-if(MVDC_ESBUILD AND EXISTS ${_modules}/three/package.json AND EXISTS ${_modules}/uplot/package.json)
+if(MVDC_ESBUILD AND EXISTS ${_modules}/three/package.json AND EXISTS ${_modules}/uplot/package.json
+   AND EXISTS ${_modules}/urdf-loader/package.json)
   set(_sources src/main.js src/viewer.css src/page.html package-lock.json)
   add_custom_command(
     OUTPUT ${MVDC_VIEWER_DIR}/viewer.js ${MVDC_VIEWER_DIR}/viewer.css ${MVDC_VIEWER_DIR}/page.html

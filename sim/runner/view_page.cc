@@ -11,6 +11,7 @@
 
 #include "sim/planar_arm.h"
 #include "sim/runner/closed_loop.h"
+#include "sim/urdf_chain.h"
 
 #ifndef MVDC_VIEWER_DIR
 #define MVDC_VIEWER_DIR ""
@@ -30,14 +31,17 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-// A JSON string literal; "</" is written "<\/" so that no text ends the page's <script> early.
+// A JSON string literal; "</" is written "<\/" and "<!" "\u003c!" so that no text (a URDF's
+// comment) ends the page's <script> early or changes how the browser reads it.
 std::string json_string(const std::string& s) {
   std::string out;
   out.reserve(s.size() + s.size() / 16 + 2);
   out += '"';
   char previous = 0;
-  for (char ch : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     switch (ch) {
+      case '<': out += i + 1 < s.size() && s[i + 1] == '!' ? "\\u003c" : "<"; break;
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
       case '\n': out += "\\n"; break;
@@ -151,17 +155,17 @@ std::string event_json(const EventSpec& e) {
                      json_string(e.object), json_string(label));
 }
 
-// The arm's points (world, m) at every row: base, joints, tool. The planar arm's elbow comes from
-// the traced joint angles, or by inverse kinematics of the traced tool position (the elbow on the
-// side the run started on); a URDF arm's joints need the traced q.* (outputs.robot_state: true).
+// The planar arm's points (world, m) at every row: base, elbow, tool. The elbow comes from the
+// traced joint angles, or by inverse kinematics of the traced tool position (the elbow on the side
+// the run started on). A URDF arm is drawn by the page from its URDF (urdf_json).
 struct ArmPoints {
   int per_row = 0;
   std::vector<double> xyz;
   std::string note;
 };
 
-ArmPoints arm_points(const ScenarioCase& c, const TraceTable& t, const std::vector<int>& tool_columns,
-                     const Eigen::Vector3d& tool_offset) {
+ArmPoints planar_arm_points(const ScenarioCase& c, const TraceTable& t, const std::vector<int>& tool_columns,
+                            const Eigen::Vector3d& tool_offset) {
   ArmPoints a;
   const auto tool = [&](const std::vector<double>& row) {
     Eigen::Vector3d p = tool_offset;
@@ -173,50 +177,75 @@ ArmPoints arm_points(const ScenarioCase& c, const TraceTable& t, const std::vect
     for (int k = 0; k < 3; ++k) a.xyz.push_back(p[k]);
   };
   const int q1 = t.column("q.1");
-  if (c.robot.type == "planar_2link") {
-    const PlanarArmParams& arm = c.robot.arm;
-    const bool elbow_up = c.robot.initial_joint_positions && c.robot.initial_joint_positions->size() == 2 &&
-                          (*c.robot.initial_joint_positions)[1] > 0.0;
-    a.per_row = 3;
-    for (const auto& row : t.rows) {
-      const Eigen::Vector3d p = tool(row);
-      double angle = 0.0;
-      if (q1 >= 0) {
-        angle = row[static_cast<std::size_t>(q1)];
-      } else {
-        try {
-          angle = PlanarArm::inverse_kinematics(arm, Eigen::Vector2d(p.x(), p.z()),
-                                                elbow_up ? Elbow::kUp : Elbow::kDown)[0];
-        } catch (const std::invalid_argument&) {
-          angle = std::atan2(-(p.z() - arm.base_position.z()), p.x() - arm.base_position.x());  // out of reach
-        }
-      }
-      // the plane coordinates (u, w) = (x - bx, -(z - bz)): the elbow at l1 (cos q1, sin q1)
-      const Eigen::Vector3d elbow =
-          arm.base_position + Eigen::Vector3d(arm.l1 * std::cos(angle), 0.0, -arm.l1 * std::sin(angle));
-      push(arm.base_position);
-      push(elbow);
-      push(p);
-    }
-    return a;
-  }
-  const auto& chain = c.robot.urdf.chain;
-  if (!chain || q1 < 0) {
-    a.note = "the arm is not drawn: its joints are not in the trace (outputs.robot_state: true traces q.*)";
-    return a;
-  }
-  const int dof = chain->dof();
-  a.per_row = dof + 2;
-  std::vector<Eigen::Isometry3d> frames;
+  const PlanarArmParams& arm = c.robot.arm;
+  const bool elbow_up = c.robot.initial_joint_positions && c.robot.initial_joint_positions->size() == 2 &&
+                        (*c.robot.initial_joint_positions)[1] > 0.0;
+  a.per_row = 3;
   for (const auto& row : t.rows) {
-    JointVector q(dof);
-    for (int j = 0; j < dof; ++j) q[j] = row[static_cast<std::size_t>(q1 + j)];
-    chain->joint_frames(q, frames);
-    push(c.robot.urdf.base_position);
-    for (const auto& f : frames) push(c.robot.urdf.base_position + f.translation());
-    push(tool(row));
+    const Eigen::Vector3d p = tool(row);
+    double angle = 0.0;
+    if (q1 >= 0) {
+      angle = row[static_cast<std::size_t>(q1)];
+    } else {
+      try {
+        angle =
+            PlanarArm::inverse_kinematics(arm, Eigen::Vector2d(p.x(), p.z()), elbow_up ? Elbow::kUp : Elbow::kDown)[0];
+      } catch (const std::invalid_argument&) {
+        angle = std::atan2(-(p.z() - arm.base_position.z()), p.x() - arm.base_position.x());  // out of reach
+      }
+    }
+    // the plane coordinates (u, w) = (x - bx, -(z - bz)): the elbow at l1 (cos q1, sin q1)
+    const Eigen::Vector3d elbow =
+        arm.base_position + Eigen::Vector3d(arm.l1 * std::cos(angle), 0.0, -arm.l1 * std::sin(angle));
+    push(arm.base_position);
+    push(elbow);
+    push(p);
   }
   return a;
+}
+
+// The rows the page's self-check samples: the first, the middle and the last.
+std::vector<std::size_t> sampled_rows(std::size_t rows) { return {0, rows / 2, rows - 1}; }
+
+// A URDF arm for the page: the URDF's text (the page draws its links' visual or collision
+// primitives), the chain's base and tool links, its joints in the order of q.1.., the base's world
+// position, and, at the self-check's rows, the world position (m) of every link frame of the chain
+// by this side's forward kinematics of the traced q, which the drawing must match. null without
+// the traced q.* (outputs.robot_state: true), with the reason in `note`.
+std::string urdf_json(const ScenarioCase& c, const TraceTable& t, std::string& note) {
+  const auto& chain = c.robot.urdf.chain;
+  const int q1 = t.column("q.1");
+  if (!chain || q1 < 0) {
+    note = "the arm is not drawn: its joints are not in the trace (outputs.robot_state: true traces q.*)";
+    return "null";
+  }
+  const std::string text = read_text(c.robot.urdf_path);
+  if (text.empty()) {
+    note = fmt::format("the arm is not drawn: its URDF {} cannot be read", c.robot.urdf_path);
+    return "null";
+  }
+  const int dof = chain->dof();
+  const Eigen::Vector3d& base = c.robot.urdf.base_position;
+  std::string joints;
+  for (const UrdfJoint& j : chain->joints()) joints += (joints.empty() ? "" : ",") + json_string(j.name);
+  std::string fk;
+  std::vector<Eigen::Isometry3d> frames;
+  for (const std::size_t r : sampled_rows(t.rows.size())) {
+    JointVector q(dof);
+    for (int j = 0; j < dof; ++j) q[j] = t.rows[r][static_cast<std::size_t>(q1 + j)];
+    chain->joint_frames(q, frames);
+    std::string links = fmt::format("{}:{}", json_string(chain->base_link()), json_vector(base));
+    for (int j = 0; j < dof; ++j) {
+      links += fmt::format(",{}:{}", json_string(chain->joints()[static_cast<std::size_t>(j)].child_link),
+                           json_vector(base + frames[static_cast<std::size_t>(j)].translation()));
+    }
+    if (chain->tool_link() != chain->joints().back().child_link)
+      links += fmt::format(",{}:{}", json_string(chain->tool_link()),
+                           json_vector(base + chain->tool_link_pose(q).translation()));
+    fk += fmt::format("{}{{\"row\":{},\"links\":{{{}}}}}", fk.empty() ? "" : ",", r, links);
+  }
+  return fmt::format(R"({{"text":{},"base_link":{},"joints":[{}],"base_position":{},"fk":[{}]}})", json_string(text),
+                     json_string(chain->base_link()), joints, json_vector(base), fk);
 }
 
 std::string case_json(const ScenarioCase& c, const std::string& csv, const std::string& trace_file) {
@@ -257,7 +286,9 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
   const bool planar = c.robot.type == "planar_2link";
   const Eigen::Vector3d tool_offset =
       planar ? Eigen::Vector3d(0.0, c.robot.arm.base_position.y(), 0.0) : Eigen::Vector3d(c.robot.urdf.base_position);
-  const ArmPoints arm = arm_points(c, table, tool_columns, tool_offset);
+  ArmPoints arm;
+  const std::string urdf = planar ? "null" : urdf_json(c, table, arm.note);
+  if (planar) arm = planar_arm_points(c, table, tool_columns, tool_offset);
   std::string arm_data;
   arm_data.reserve(arm.xyz.size() * 10);
   for (std::size_t i = 0; i < arm.xyz.size(); ++i) {
@@ -274,10 +305,10 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
   return fmt::format(
       R"({{"name":{},"axes":[{}],"world_axis":[{}],"task_to_world":[{}],"rotated":{},"tool_prefix":"{}",)"
       R"("tool_offset":{},"tool_radius":{},"nodes":[{}],"objects":[{}],"events":[{}],)"
-      R"("arm":{{"points_per_row":{},"note":{},"data":[{}]}},"csv":{}}})",
+      R"("arm":{{"points_per_row":{},"note":{},"data":[{}]}},"urdf":{},"csv":{}}})",
       json_string(c.name), axis_names, world_axis, task_to_world, frame.rotated ? "true" : "false", tool_prefix,
       json_vector(tool_offset), json_number(planar ? c.robot.arm.tip_radius : 0.005), nodes, objects, events,
-      arm.per_row, json_string(arm.note), arm_data, json_string(csv));
+      arm.per_row, json_string(arm.note), arm_data, urdf, json_string(csv));
 }
 
 // Replaces the one placeholder in the page template.

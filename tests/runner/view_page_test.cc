@@ -76,6 +76,66 @@ TEST(ViewPage, EmbedsTheTraceAsItIsAndThePlanarArmFromItsLinkLengths) {
   }
 }
 
+std::vector<mvdc::sim::ScenarioCase> panda_case() {
+  mvdc::sim::ScenarioOptions options;
+  options.cases = {"z_only"};
+  return mvdc::sim::load_scenario(mvdc::test::source_path("graphs/tasks/panda_wiping.yaml"), options);
+}
+
+// The three numbers after `"key":[` at or after `from` in text.
+std::vector<double> vector_after(const std::string& text, const std::string& key, std::size_t from) {
+  return numbers_after(text.substr(text.find("\"" + key + "\":[", from)), key);
+}
+
+TEST(ViewPage, AUrdfArmComesWithItsUrdfAndTheForwardKinematicsOfTheTracedJoints) {
+  mvdc::test::TempDir dir;
+  // row 0 at q = 0, row 1 with q1 = pi/2 (the whole arm turned a quarter about the world z)
+  write(dir / "z_only/trace.csv",
+        "t,ee.x,ee.y,ee.z,q.1,q.2,q.3,q.4,q.5,q.6,q.7\n0,0.1,0,0.8,0,0,0,0,0,0,0\n"
+        "0.001,0,0.1,0.8,1.5707963267948966,0,0,0,0,0,0\n");
+  const std::string page = mvdc::sim::view_page(panda_case(), dir.path.string(), "panda", bare_bundle());
+  EXPECT_NE(page.find(R"("arm":{"points_per_row":0,"note":"","data":[]},"urdf":{"text":"<?xml version=\"1.0\"?>\n)"),
+            std::string::npos);
+  // the URDF's comments are written so that the browser reads the script as JSON
+  EXPECT_EQ(page.find("<!--"), std::string::npos);
+  EXPECT_NE(page.find(R"(\u003c!--)"), std::string::npos);
+  EXPECT_NE(page.find(R"("base_link":"panda_link0","joints":["panda_joint1","panda_joint2","panda_joint3",)"
+                      R"("panda_joint4","panda_joint5","panda_joint6","panda_joint7"],"base_position":[0,0,0])"),
+            std::string::npos);
+  // the rows of the self-check: 0, 2 / 2 and 2 - 1
+  const std::size_t fk = page.find(R"("fk":[{"row":0,"links":{"panda_link0":[0,0,0],"panda_link1":[0,0,0.333])");
+  ASSERT_NE(fk, std::string::npos);
+  EXPECT_NE(page.find(R"({"row":1,"links")", fk), std::string::npos);
+  // the Panda's modified DH table at q = 0: frame 7 at (a4 + a5 + a7, 0, d1 + d3 + d5) = (0.088, 0,
+  // 1.033) m with z7 down, the flange 0.107 m below it, the TCP 0.1034 m beyond the flange; q1 = pi/2
+  // turns the arm onto y
+  const std::vector<double> frame7 = vector_after(page, "panda_link7", fk);
+  const std::vector<double> tcp0 = vector_after(page, "panda_tcp", fk);
+  const std::size_t row1 = page.find(R"({"row":1,)", fk);
+  const std::vector<double> tcp1 = vector_after(page, "panda_tcp", row1);
+  ASSERT_EQ(frame7.size(), 3u);
+  ASSERT_EQ(tcp0.size(), 3u);
+  ASSERT_EQ(tcp1.size(), 3u);
+  EXPECT_NEAR(frame7[0], 0.088, 1e-12);
+  EXPECT_NEAR(frame7[1], 0.0, 1e-12);
+  EXPECT_NEAR(frame7[2], 0.333 + 0.316 + 0.384, 1e-12);
+  EXPECT_NEAR(tcp0[0], 0.088, 1e-12);
+  EXPECT_NEAR(tcp0[1], 0.0, 1e-12);
+  EXPECT_NEAR(tcp0[2], 0.926 - 0.1034, 1e-12);
+  EXPECT_NEAR(tcp1[0], 0.0, 1e-12);
+  EXPECT_NEAR(tcp1[1], 0.088, 1e-12);
+  EXPECT_NEAR(tcp1[2], 0.926 - 0.1034, 1e-12);
+}
+
+TEST(ViewPage, AUrdfArmWithoutTracedJointsIsNotDrawnAndThePageSaysWhy) {
+  mvdc::test::TempDir dir;
+  write(dir / "z_only/trace.csv", "t,ee.x,ee.y,ee.z\n0,0.1,0,0.8\n");
+  const std::string page = mvdc::sim::view_page(panda_case(), dir.path.string(), "panda", bare_bundle());
+  EXPECT_NE(page.find(R"("arm":{"points_per_row":0,"note":"the arm is not drawn: its joints are not in the trace )"
+                      R"j((outputs.robot_state: true traces q.*)","data":[]},"urdf":null,)j"),
+            std::string::npos);
+}
+
 TEST(ViewPage, NoTextOfTheDataEndsThePageScript) {
   mvdc::test::TempDir dir;
   write(dir / "mvdfc/trace.csv", "t,ee.x,ee.z\n0,0.4,-0.499\n");

@@ -6,11 +6,12 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import uPlot from 'uplot';
+import URDFLoader from 'urdf-loader';
 import 'uplot/dist/uPlot.min.css';
 import './viewer.css';
 
 const CASE_COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#bcbd22'];
-const ARM_COLOR = 0xe07b00;      // the arm's links and joints (unlit: the screenshot test looks for it)
+const ARM_COLOR = 0xe07b00;      // the arm's links and joints (the screenshot test looks for its hue)
 const FORCE_SCALE = 0.005;       // m of arrow per N
 const ARROWS = [                 // trace column prefix, colour, label
   ['f_ext', 0xd62728, 'contact force'],
@@ -92,6 +93,44 @@ function addObject(o, group) {
   return mesh;
 }
 
+// A URDF arm (c.urdf, written by the mvdc command): the robot parsed from the embedded URDF text
+// by urdf-loader, placed so that the chain's base link is at base_position (world, m), and
+// pose(r) setting the chain's joints to q (the trace's q.1.. columns) at row r. Returns
+// {robot, pose, linkPositions(names), skipped (mesh files not drawn)}.
+function loadUrdf(spec, material, q) {
+  const loader = new URDFLoader();
+  loader.parseVisual = true;
+  loader.parseCollision = true;
+  const skipped = [];
+  loader.loadMeshCb = (path, manager, meshMaterial, done) => {  // no files: the page opens offline
+    skipped.push(path);
+    done(null);
+  };
+  const robot = loader.parse(spec.text);
+  for (const link of Object.values(robot.links)) {
+    const parts = link.children.filter((o) => o.isURDFVisual || o.isURDFCollider);
+    const seen = parts.some((o) => o.isURDFVisual && o.children.length > 0);
+    for (const o of parts) o.visible = seen ? o.isURDFVisual : o.isURDFCollider;
+  }
+  robot.traverse((o) => {
+    if (o.isMesh) o.material = material;
+  });
+  for (const j of Object.values(robot.joints)) j.ignoreLimits = true;  // drawn as traced
+  robot.updateMatrixWorld(true);
+  const baseInRobot = robot.links[spec.base_link].matrixWorld.clone().invert();
+  robot.matrixAutoUpdate = false;
+  robot.matrix.makeTranslation(...spec.base_position).multiply(baseInRobot);
+  const pose = (r) => {
+    spec.joints.forEach((name, j) => robot.joints[name].setJointValue(q[j][r]));
+    robot.updateMatrixWorld(true);
+  };
+  const linkPositions = (names) => Object.fromEntries(names.map((n) => {
+    const p = new THREE.Vector3().setFromMatrixPosition(robot.links[n].matrixWorld);
+    return [n, [p.x, p.y, p.z]];
+  }));
+  return { robot, pose, linkPositions, skipped };
+}
+
 // One case: its parsed trace and its drawn things.
 const cases = data.cases.map((c, k) => {
   const trace = parseCsv(c.csv);
@@ -130,8 +169,8 @@ const cases = data.cases.map((c, k) => {
   }
   group.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(path), new THREE.LineBasicMaterial({ color })));
   path.forEach((p) => bounds.expandByPoint(p));
-  // the arm: a polyline of joints per row, drawn as cylinders between spheres
-  const armMaterial = new THREE.MeshBasicMaterial({ color: ARM_COLOR });
+  // the planar arm: base, elbow and tool per row, drawn as cylinders between spheres
+  const armMaterial = new THREE.MeshLambertMaterial({ color: ARM_COLOR, emissive: ARM_COLOR, emissiveIntensity: 0.45 });
   const arm = [];
   const points = c.arm.points_per_row;
   for (let i = 0; i + 1 < points; ++i) {
@@ -150,6 +189,14 @@ const cases = data.cases.map((c, k) => {
     return new THREE.Vector3(c.arm.data[o], c.arm.data[o + 1], c.arm.data[o + 2]);
   };
   if (points > 0) for (let i = 0; i < points; ++i) bounds.expandByPoint(armPoint(0, i));
+  // a URDF arm: its links' visual primitives, or their collision primitives where a link has no
+  // visual one (the Panda's URDF is collision-only), posed by the traced q.*; meshes are not drawn
+  const urdf = c.urdf ? loadUrdf(c.urdf, armMaterial, c.urdf.joints.map((_, j) => column(`q.${j + 1}`))) : null;
+  if (urdf) {
+    group.add(urdf.robot);
+    urdf.pose(0);
+    bounds.expandByObject(urdf.robot);
+  }
   // force arrows at the tool
   const arrows = ARROWS.map(([prefix, arrowColor]) => {
     const cols = vectorColumns(prefix);
@@ -179,6 +226,7 @@ const cases = data.cases.map((c, k) => {
       arm[i].quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), d.normalize());
       joints[i].position.copy(a);
     }
+    if (urdf) urdf.pose(r);
     for (const a of arrows) {
       if (!a) continue;
       toWorld(a.cols, r, scratch);
@@ -206,7 +254,7 @@ const cases = data.cases.map((c, k) => {
     }
     return r;
   }
-  return { spec: c, trace, color: CASE_COLORS[k % CASE_COLORS.length], group, tool, show, column };
+  return { spec: c, trace, color: CASE_COLORS[k % CASE_COLORS.length], group, tool, show, column, urdf };
 });
 
 // camera: looking along +y at the scene (the planar arm's plane is x-z)
@@ -382,6 +430,9 @@ function resize() {
 window.addEventListener('resize', resize);
 document.getElementById('mvdc-title').textContent = data.title;
 const notes = cases.filter((c) => c.spec.arm.note).map((c) => `${c.spec.name}: ${c.spec.arm.note}`);
+for (const c of cases) {
+  if (c.urdf && c.urdf.skipped.length > 0) notes.push(`${c.spec.name}: ${c.urdf.skipped.length} mesh files of the URDF are not drawn`);
+}
 document.getElementById('mvdc-notes').textContent = notes.join('; ');
 resize();
 
@@ -393,7 +444,12 @@ for (const c of cases) {
     const t = c.trace.columns[0][r];
     c.show(t);
     const p = c.tool.position;
-    samples.push({ case: c.spec.name, t, row: r, tool: [p.x, p.y, p.z] });
+    const sample = { case: c.spec.name, t, row: r, tool: [p.x, p.y, p.z] };
+    // a URDF arm: the world position of each link frame of the chain as drawn (the mvdc command's
+    // forward kinematics of the same row is c.urdf.fk)
+    const fk = c.urdf && c.spec.urdf.fk.find((f) => f.row === r);
+    if (fk) sample.links = c.urdf.linkPositions(Object.keys(fk.links));
+    samples.push(sample);
   }
 }
 // the page's address may name the time to open at: view.html#t=3.5
