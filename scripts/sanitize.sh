@@ -18,6 +18,9 @@
 #   - the Realtime.* tests (framework_realtime_tests, ctest -E): that executable replaces malloc and
 #     every operator new with counting versions, which bypasses the sanitizer's allocator (and its
 #     counts differ under it); scripts/test.sh runs it.
+#   - the viewer's browser test (viewer_pages_in_chromium, ctest -E): it exercises headless
+#     Chromium on the pages, not C++; the page writer it drives is covered under the sanitizer by
+#     the ViewPage.* and ViewCommand.* tests, and scripts/test.sh runs it.
 # Plugins are dlopen'ed MODULE libraries: the in-tree test plugins get the same flags because
 # they are built in this tree (CMAKE_CXX_FLAGS).
 set -euo pipefail
@@ -31,6 +34,6 @@ echo "sanitize: build ($(basename "$cxx"), $sanitize_flags) took $((SECONDS - st
 
 start=$SECONDS
 status=0
-ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE 'install|slurm' -E '^Realtime\.' || status=$?
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE 'install|slurm' -E '^Realtime\.|^viewer_pages_in_chromium$' || status=$?
 echo "sanitize: ctest exited with $status after $((SECONDS - start)) s"
 exit "$status"

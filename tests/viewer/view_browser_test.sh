@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
 # mvdc view in a real browser: the pages of three shipped runs (wiping, panda_wiping with its joints
-# traced, the damping sweep) loaded by headless Chromium, each page's self-check held against the
-# run's traces to 1e-9 m and its screenshot checked for the arm (check_view.py).
+# traced, the damping sweep) loaded by one start of headless Chromium, each page's self-check held
+# against the run's traces and forward kinematics to 1e-9 m and its screenshot checked for the arm
+# (check_view.py).
 #   view_browser_test.sh MVDC SOURCE_DIR
+#   view_browser_test.sh --skip   (the viewer bundle was not built: exit status 77, ctest's SKIPPED)
 set -euo pipefail
+if [[ $1 == --skip ]]; then
+  echo "SKIPPED: the viewer bundle was not built (esbuild or viewer/node_modules missing; scripts/setup.sh installs them)"
+  exit 77
+fi
 mvdc=$1
 source_dir=$2
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -13,17 +19,17 @@ command -v chromium >/dev/null || { echo "chromium is missing: scripts/setup.sh 
 cd "$source_dir"
 
 # mvdc view RUN_DIR on the run's effective.yaml; a short run is enough to draw
-"$mvdc" run graphs/tasks/wiping.yaml --out "$work/wiping" --no-plot -j 2 --set duration=2 >/dev/null
+"$mvdc" run graphs/tasks/wiping.yaml --out "$work/wiping" --no-plot -j 2 --set duration=0.5 >/dev/null
 "$mvdc" view "$work/wiping" --out "$work/wiping.html"
-# mvdc run --view, a URDF arm drawn from its traced joints
-"$mvdc" run graphs/tasks/panda_wiping.yaml --out "$work/panda_wiping" --no-plot -j 2 --set duration=1 \
+# mvdc run --view, a URDF arm drawn from its URDF at the traced joints
+"$mvdc" run graphs/tasks/panda_wiping.yaml --out "$work/panda_wiping" --no-plot -j 2 --set duration=0.5 \
   --set outputs.robot_state=true --view >/dev/null
-"$mvdc" run graphs/paper/damping_sweep.yaml --out "$work/damping_sweep" --no-plot -j 2 --set duration=1 >/dev/null
+"$mvdc" run graphs/paper/damping_sweep.yaml --out "$work/damping_sweep" --no-plot -j 2 --set duration=0.5 >/dev/null
 "$mvdc" view "$work/damping_sweep"
 
 status=0
-python3 "$here/check_view.py" "$work/wiping.html" "$work/wiping" "$work/wiping.png" || status=1
-python3 "$here/check_view.py" "$work/panda_wiping/view.html" "$work/panda_wiping" "$work/panda.png" || status=1
-python3 "$here/check_view.py" "$work/damping_sweep/view.html" "$work/damping_sweep" "$work/damping.png" || status=1
-if [[ -n ${MVDC_VIEW_SCREENSHOTS:-} ]]; then cp "$work"/*.png "$MVDC_VIEW_SCREENSHOTS"/; fi
+python3 "$here/check_view.py" "$work" "viewer_wiping=$work/wiping.html=$work/wiping" \
+  "viewer_panda_wiping=$work/panda_wiping/view.html=$work/panda_wiping" \
+  "viewer_damping_sweep=$work/damping_sweep/view.html=$work/damping_sweep" || status=1
+if [[ -n ${MVDC_VIEW_SCREENSHOTS:-} ]]; then cp "$work"/viewer_*.png "$MVDC_VIEW_SCREENSHOTS"/; fi
 exit "$status"
