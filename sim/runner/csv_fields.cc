@@ -1,6 +1,10 @@
 #include "sim/runner/csv_fields.h"
 
 #include <charconv>
+#include <fstream>
+#include <iterator>
+
+#include "sim/runner/replay_log.h"
 
 namespace mvdc::sim {
 
@@ -28,6 +32,21 @@ bool parse_number(std::string_view field, double& out) {
   const char* end = field.data() + field.size();
   const auto [p, ec] = std::from_chars(field.data(), end, out);
   return ec == std::errc() && p == end;
+}
+
+std::vector<std::string_view> read_log_lines(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LogError(path + ": error: cannot open file");
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
+  std::vector<std::string_view> lines;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    lines.push_back(std::string_view(text).substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return lines;
 }
 
 }  // namespace mvdc::sim

@@ -102,20 +102,9 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw LogError(path + ": error: is a directory, not a CSV file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LogError(path + ": error: cannot open file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
-  if (text.empty()) throw LogError(path + ":1: error: empty file: the first line must name the columns");
-
-  // the lines; a final newline ends the last row rather than starting an empty one
-  std::vector<std::string_view> lines;
-  for (std::size_t start = 0; start < text.size();) {
-    const std::size_t end = text.find('\n', start);
-    lines.push_back(std::string_view(text).substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
+  std::string text;
+  const std::vector<std::string_view> lines = read_log_lines(path, text);
+  if (lines.empty()) throw LogError(path + ":1: error: empty file: the first line must name the columns");
   const auto header_fields = split_fields(lines.front());
   if (header_fields.size() == 1 && header_fields.front().empty())
     throw LogError(path + ":1: error: the first line is empty: it must name the columns");

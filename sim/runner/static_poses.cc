@@ -48,17 +48,8 @@ StaticPose make_pose(const std::vector<Row>& rows, std::size_t first, std::size_
 }  // namespace
 
 std::vector<StaticPose> find_static_poses(const std::string& path, const StaticPoseOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LogError(fmt::format("{}: error: cannot read the log", path));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark
-  std::vector<std::string_view> lines;
-  for (std::size_t start = 0; start < text.size();) {
-    const std::size_t end = text.find('\n', start);
-    lines.push_back(std::string_view(text).substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
+  std::string text;
+  const std::vector<std::string_view> lines = read_log_lines(path, text);
   if (lines.empty()) throw LogError(path + ":1: error: empty file: the first line must name the columns");
 
   const auto header = split_fields(lines.front());
