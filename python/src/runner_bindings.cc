@@ -63,7 +63,7 @@ std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<st
     ro.cancel = cancel;
     runs[i].result = sim::run_case(loaded[i], ro);
     if (!runs[i].result.completed) return runs;
-    runs[i].summary_json = sim::metrics_to_json(runs[i].result.metrics, loaded[i].name);
+    runs[i].summary_json = sim::summary_json(runs[i].result);
     if (write) {
       traces.emplace_back(loaded[i].name, (fs::path(ro.case_dir) / "trace.csv").string());
       sim::SweepRun row;

@@ -192,11 +192,11 @@ void ClosedLoop::step(StepObserver* observer) {
     const EventSpec& e = c.events[next_event_++];
     if (e.action == EventSpec::Action::kFault) continue;
     if (e.action == EventSpec::Action::kSet) {
-      // applied by this step's controller at the start of its period (checked at load)
-      for (const InputSetting& setting : e.inputs) {
-        if (!controller_.set_input(event_inputs_[next_event_input_++], setting.values, e.ramp))
-          throw std::invalid_argument(fmt::format("{}: events: input {} rejected its value", c.source, setting.name));
-      }
+      // applied by this step's controller at the start of its period (checked at load); a value
+      // refused anyway (a hand-made case) changes nothing and is counted by the controller, which
+      // reports it in the next step's limits (kLimitInputRejected) and the summary (rejected_inputs)
+      for (const InputSetting& setting : e.inputs)
+        controller_.set_input(event_inputs_[next_event_input_++], setting.values, e.ramp);
       continue;
     }
     const auto id = ids_[static_cast<std::size_t>(e.object_index)];

@@ -315,6 +315,16 @@ std::vector<std::string> expectable_trace_columns(const ScenarioCase& c) {
 
 bool is_friction_column(std::string_view column) { return column.starts_with("f_friction."); }
 
+std::string summary_json(const RunResult& result) {
+  std::string out = metrics_to_json(result.metrics, result.case_name);
+  // the counts of a run that went wrong, after the metrics; a clean run's summary has neither
+  std::string counts;
+  if (result.fault_steps > 0) counts += fmt::format(",\n  \"fault_steps\": {}", result.fault_steps);
+  if (result.rejected_inputs > 0) counts += fmt::format(",\n  \"rejected_inputs\": {}", result.rejected_inputs);
+  if (!counts.empty()) out.insert(out.size() - 3, counts);  // before "\n}\n"
+  return out;
+}
+
 RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   namespace fs = std::filesystem;
   const Graph& graph = *c.graph;
@@ -392,6 +402,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   }
   result.steps = steps;
   result.fault_steps = loop.fault_steps();
+  result.rejected_inputs = static_cast<long>(loop.controller().rejected_inputs());
   if (tty) std::fprintf(stderr, "\n");
 
   result.metrics = loop.metrics();
@@ -399,8 +410,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (!write) return result;
 
   if (trace) trace->finish();
-  write_file_atomically((fs::path(options.case_dir) / "summary.json").string(),
-                        metrics_to_json(result.metrics, c.name));
+  write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), summary_json(result));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
   if (plotting) {
     // a loss found after metrics.loss_after is known now

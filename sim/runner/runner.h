@@ -37,7 +37,14 @@ struct RunResult {
   std::string plot_note;   ///< why no plot was drawn, if none was
   long steps = 0;
   long fault_steps = 0;  ///< control steps that reported a fault
+  /// run-time input writes the controller refused (Controller::rejected_inputs(): a `set:` value
+  /// beyond its bound in a case that bypassed the load checks); each is limit bit 64 in the trace
+  long rejected_inputs = 0;
 };
+
+/// summary.json of a run: its metrics, then `fault_steps` and `rejected_inputs` when not 0
+/// (docs/scenarios.md).
+std::string summary_json(const RunResult& result);
 
 /// The trace.csv column names of a case (docs/scenarios.md), known before it runs.
 std::vector<std::string> trace_columns(const ScenarioCase& scenario);

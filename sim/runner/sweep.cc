@@ -119,6 +119,10 @@ std::pair<int, int> parse_shard(const std::string& argument) {
 std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
                               const std::vector<Distribution>& dists, bool criterion) {
   auto field = [](const std::string& v) { return v.find(',') != std::string::npos ? "\"" + v + "\"" : v; };
+  // the counts of runs that went wrong, as in summary.json: columns only when some row has one
+  const bool faults = std::any_of(runs.begin(), runs.end(), [](const SweepRun& r) { return r.result.fault_steps > 0; });
+  const bool rejected =
+      std::any_of(runs.begin(), runs.end(), [](const SweepRun& r) { return r.result.rejected_inputs > 0; });
   std::string out;
   if (header) {
     out += "run,case";
@@ -127,6 +131,8 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     for (const auto& d : dists) out += "," + d.path;
     if (!runs.empty())
       for (const auto& [name, value] : runs.front().result.metrics) out += "," + name;
+    if (faults) out += ",fault_steps";
+    if (rejected) out += ",rejected_inputs";
     if (criterion) out += ",pass";
     out += "\n";
   }
@@ -138,6 +144,8 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     // 9 significant digits, as summary.json: what the simulation resolves, without float noise
     for (const auto& [name, value] : r.result.metrics)
       out += std::isfinite(value) ? fmt::format(",{:.9g}", value) : std::string(",");
+    if (faults) out += fmt::format(",{}", r.result.fault_steps);
+    if (rejected) out += fmt::format(",{}", r.result.rejected_inputs);
     if (criterion) out += r.pass == 1 ? ",1" : ",0";
     out += "\n";
   }

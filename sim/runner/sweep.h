@@ -81,7 +81,8 @@ struct SweepRun {
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);
 
 /// summary.csv text for runs (with the header when `header`): run, case, each param, then with
-/// Monte Carlo `sample` and each dist's path, then the metrics, then with a criterion `pass`.
+/// Monte Carlo `sample` and each dist's path, then the metrics, then `fault_steps` and `rejected_inputs` when some
+/// run has one (not 0), then with a criterion `pass`.
 std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::vector<SweepRun>& runs, bool header,
                               const std::vector<Distribution>& dists = {}, bool criterion = false);
 

@@ -1,8 +1,10 @@
 // Scenario `set:` events (sim/runner/scenario.cc, closed_loop.cc): read and checked at load, handed
 // to Controller::set_input at the first control step at or after their time, ramped when asked.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/runner.h"
+#include "sim/runner/sweep.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {
@@ -130,6 +133,71 @@ events:
   ASSERT_TRUE(loop.run(nullptr, &seen));
   EXPECT_EQ(seen.z[49], -0.45);
   EXPECT_EQ(seen.z[50], -0.46);
+}
+
+// A set: value refused at run time (a hand-made case that bypassed the load check, which makes
+// `admittance.stiffness: -500` a located error in a file) changes nothing, does not stop the run,
+// sets limit bit 64 in the step it was handed to and is counted in summary.json.
+TEST(InputEvents, ARefusedRunTimeValueIsCountedInTheSummary) {
+  ScenarioOptions o;
+  o.cases = {"instant"};
+  o.sets = {"duration=2.1"};
+  ScenarioCase c = load_scenario(test::source_path("graphs/tasks/retune.yaml"), o).front();
+  int refused = 0;
+  for (EventSpec& e : c.events) {
+    for (InputSetting& setting : e.inputs) {
+      if (setting.name == "admittance.stiffness") {
+        setting.values = {-500.0};
+        ++refused;
+      }
+    }
+  }
+  ASSERT_EQ(refused, 1);
+  test::TempDir dir;
+  RunOptions ro;
+  ro.case_dir = dir / "instant";
+  ro.write_plot = false;
+  const RunResult r = run_case(c, ro);
+  ASSERT_TRUE(r.completed);
+  EXPECT_EQ(r.fault_steps, 0);
+  EXPECT_EQ(r.rejected_inputs, 1);  // the stiffness; the damping ratio of the same event was taken
+  const std::string summary = test::read_text(dir / "instant/summary.json");
+  EXPECT_TRUE(summary.ends_with(",\n  \"rejected_inputs\": 1\n}\n")) << summary;
+  EXPECT_EQ(summary.find("fault_steps"), std::string::npos);
+  // the limits column: 64 in the row of t = 2 s only (the step the event was handed to)
+  auto fields = [](const std::string& row) {
+    std::vector<std::string> out;
+    std::stringstream in(row);
+    for (std::string field; std::getline(in, field, ',');) out.push_back(field);
+    return out;
+  };
+  std::ifstream trace(dir / "instant/trace.csv");
+  std::string line;
+  std::getline(trace, line);
+  const std::vector<std::string> header = fields(line);
+  const auto limits = static_cast<std::size_t>(std::find(header.begin(), header.end(), "limits") - header.begin());
+  ASSERT_LT(limits, header.size());
+  std::vector<long> flagged;
+  for (long row = 0; std::getline(trace, line); ++row) {
+    if (std::stol(fields(line).at(limits)) & 64) flagged.push_back(row);
+  }
+  EXPECT_EQ(flagged, (std::vector<long>{2000}));
+}
+
+// summary.csv has the counts' columns only when some run of the table has one.
+TEST(InputEvents, SummaryTableCountsColumnsOnlyWhenSomeRunHasOne) {
+  std::vector<SweepRun> runs(2);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].index = static_cast<long>(i);
+    runs[i].case_name = i == 0 ? "a" : "b";
+    runs[i].result.metrics = {{"peak_force", 10.5}};
+  }
+  EXPECT_EQ(sweep_summary_csv({}, runs, true), "run,case,peak_force\n0,a,10.5\n1,b,10.5\n");
+  runs[1].result.rejected_inputs = 3;
+  EXPECT_EQ(sweep_summary_csv({}, runs, true), "run,case,peak_force,rejected_inputs\n0,a,10.5,0\n1,b,10.5,3\n");
+  runs[0].result.fault_steps = 7;
+  EXPECT_EQ(sweep_summary_csv({}, runs, true),
+            "run,case,peak_force,fault_steps,rejected_inputs\n0,a,10.5,7,0\n1,b,10.5,0,3\n");
 }
 
 }  // namespace
