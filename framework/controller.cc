@@ -162,6 +162,8 @@ void Controller::reset(const RobotState& robot) {
   state_.last_torque.setZero();
   state_.force_age = 0;
   state_.last_force_sample = 0;
+  state_.undelivered_steps = 0;
+  state_.command_undelivered = false;
   state_.steps = 0;
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
@@ -406,6 +408,28 @@ void Controller::apply_torque_limits(double dt) {
   state_.last_torque = out.torque;
 }
 
+// A torque command the robot does not deliver: the tool at rest while the commanded force (world
+// frame, N) exceeds the sensed environment force it would balance at rest (F_cmd = -F_ext) by more
+// than kUndeliveredForce, for kUndeliveredPeriods steps in a row. Latched until reset(): zero
+// torque, as for a non-finite command (the robot keeps compensating its gravity).
+void Controller::check_delivery(const RobotState& robot) {
+  ControlOutput& out = state_.output;
+  if (out.position_command()) return;
+  if (!state_.command_undelivered) {
+    const bool still = robot.dx.norm() < kUndeliveredStillSpeed;
+    // (a force signal of the wrong size is a fault of its own: nothing to compare)
+    const bool unbalanced = state_.world_force.size() == out.task_force.size() &&
+                            (out.task_force + state_.world_force).cwiseAbs().maxCoeff() > kUndeliveredForce;
+    state_.undelivered_steps = still && unbalanced ? state_.undelivered_steps + 1 : 0;
+    state_.command_undelivered = state_.undelivered_steps >= kUndeliveredPeriods;
+    if (!state_.command_undelivered) return;
+  }
+  out.faults |= kFaultCommandNotDelivered;
+  out.task_force.setZero();
+  out.torque.setZero();
+  state_.last_torque.setZero();
+}
+
 void Controller::update_observables() {
   for (const GraphNode& node : graph_->nodes()) {
     for (const GraphForce& force : node.forces) {
@@ -498,6 +522,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
   compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
+  check_delivery(robot);
   update_observables();
   return out;
 }

@@ -42,7 +42,9 @@ struct GraphState {
   JointVector max_torque;   ///< per joint, N*m (+inf = none)
   JointVector last_torque;  ///< the previous step's output, for the rate limit
   std::uint64_t last_force_sample = 0;
-  long force_age = 0;  ///< periods since the force sample counter last changed
+  long force_age = 0;                ///< periods since the force sample counter last changed
+  long undelivered_steps = 0;        ///< consecutive steps the command went undelivered (kFaultCommandNotDelivered)
+  bool command_undelivered = false;  ///< kFaultCommandNotDelivered latched: zero torque until reset
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
   // here and is written to its owner at the start of the next advanced period, or moved there

@@ -135,6 +135,7 @@ py::dict bit_names(bool faults) {
     d["stale_force"] = static_cast<unsigned>(kFaultStaleForce);
     d["bad_proximity"] = static_cast<unsigned>(kFaultBadProximity);
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
+    d["command_not_delivered"] = static_cast<unsigned>(kFaultCommandNotDelivered);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);

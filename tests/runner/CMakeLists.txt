@@ -17,6 +17,9 @@ mvdc_add_test(runner_objects_test SOURCES objects_test.cc LIBS mvdc_runner)
 mvdc_add_test(runner_retune_test SOURCES retune_scenario_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(tasks_retune_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/retune.yaml)
 
+# A target beyond the planar arm's reach: the command the arm does not deliver faults (issue 30).
+mvdc_add_test(runner_undelivered_command_test SOURCES undelivered_command_run_test.cc LIBS mvdc_runner)
+
 # Scenario set: events handing values to the graph's run-time inputs (issue 12).
 add_library(mvdc_test_goal_source_plugin MODULE goal_source_plugin.cc)
 target_link_libraries(mvdc_test_goal_source_plugin PRIVATE mvdc_core)
