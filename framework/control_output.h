@@ -18,7 +18,7 @@ enum Fault : std::uint32_t {
   kFaultStaleForce = 1u << 5,        ///< no new force sample for safety.max_force_age periods: virtual objects held
   kFaultBadProximity = 1u << 6,      ///< a proximity reading was NaN or negative: treated as no reading / 0
   kFaultPluginError = 1u << 7,       ///< a node or virtual force threw inside the step: its output zeroed / held
-  /// the tool stayed at rest while the commanded task force exceeded the sensed force it balances by more than
+  /// the tool and its reference stayed at rest while the commanded task force exceeded the sensed force it balances by more than
   /// kUndeliveredForce for kUndeliveredPeriods periods (e.g. a reference beyond the arm's reach): zero torque
   /// from then until reset()
   kFaultCommandNotDelivered = 1u << 8,
@@ -26,7 +26,7 @@ enum Fault : std::uint32_t {
 
 /// The criterion of kFaultCommandNotDelivered: |F_cmd + F_sensed| beyond this on some axis, N (world frame)
 inline constexpr double kUndeliveredForce = 1000.0;
-/// ... while the tool is at rest: its speed |dx| below this, m/s
+/// ... while the tool and the command nodes' references are at rest: each speed |dx| below this, m/s
 inline constexpr double kUndeliveredStillSpeed = 1e-3;
 /// ... for this many consecutive control steps
 inline constexpr long kUndeliveredPeriods = 100;

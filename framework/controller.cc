@@ -408,18 +408,23 @@ void Controller::apply_torque_limits(double dt) {
   state_.last_torque = out.torque;
 }
 
-// A torque command the robot does not deliver: the tool at rest while the commanded force (world
-// frame, N) exceeds the sensed environment force it would balance at rest (F_cmd = -F_ext) by more
-// than kUndeliveredForce, for kUndeliveredPeriods steps in a row. Latched until reset(): zero
-// torque, as for a non-finite command (the robot keeps compensating its gravity).
-void Controller::check_delivery(const RobotState& robot) {
+// A torque command the robot does not deliver: the tool and the references at rest while the
+// commanded force (world frame, N) exceeds the sensed environment force it would balance at rest
+// (F_cmd = -F_ext) by more than kUndeliveredForce, for kUndeliveredPeriods steps in a row. Latched until reset(): zero
+// torque, as for a non-finite command (the robot keeps compensating its gravity). A step whose
+// force (or period) is not valid cannot be judged and restarts the count.
+void Controller::check_delivery(const RobotState& robot, bool force_valid) {
   ControlOutput& out = state_.output;
   if (out.position_command()) return;
   if (!state_.command_undelivered) {
-    const bool still = robot.dx.norm() < kUndeliveredStillSpeed;
-    // (a force signal of the wrong size is a fault of its own: nothing to compare)
-    const bool unbalanced = state_.world_force.size() == out.task_force.size() &&
-                            (out.task_force + state_.world_force).cwiseAbs().maxCoeff() > kUndeliveredForce;
+    // a stretched spring at rest: the tool and every command node's reference still
+    bool still = robot.dx.norm() < kUndeliveredStillSpeed;
+    for (const GraphNode& node : graph_->nodes()) {
+      if (node.role == NodeRole::kCommand)
+        still = still && state_.motion[static_cast<std::size_t>(node.reference)].dx.norm() < kUndeliveredStillSpeed;
+    }
+    const bool unbalanced =
+        force_valid && (out.task_force + state_.world_force).cwiseAbs().maxCoeff() > kUndeliveredForce;
     state_.undelivered_steps = still && unbalanced ? state_.undelivered_steps + 1 : 0;
     state_.command_undelivered = state_.undelivered_steps >= kUndeliveredPeriods;
     if (!state_.command_undelivered) return;
@@ -522,7 +527,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
   compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
-  check_delivery(robot);
+  check_delivery(robot, period_ok && force_ok);
   update_observables();
   return out;
 }

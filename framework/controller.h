@@ -109,7 +109,7 @@ class Controller {
   void compute_command(const RobotState& robot, double dt, bool held);
   void joint_command(const GraphNode& node, const CommandContext& context, std::span<double> node_state);
   void apply_torque_limits(double dt);
-  void check_delivery(const RobotState& robot);
+  void check_delivery(const RobotState& robot, bool force_valid);
   void update_observables();
   void apply_inputs();
 

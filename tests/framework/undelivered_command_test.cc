@@ -1,6 +1,8 @@
 // kFaultCommandNotDelivered (framework/controller.cc, check_delivery): a torque command whose task
-// force the robot does not deliver (the tool at rest, the force unbalanced by the sensed one) for
-// kUndeliveredPeriods steps faults and zeroes the command until reset().
+// force the robot does not deliver (the tool and its reference at rest, the force unbalanced by
+// the sensed one) for kUndeliveredPeriods steps faults and zeroes the command until reset().
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/controller_fixtures.h"
@@ -69,6 +71,11 @@ TEST(UndeliveredCommand, AMovingToolOrABalancingForceRestartsTheCount) {
   c.reset(robot);
   const SensorSignals pushing = sensors_with_force(vec({-2500.5, 0.0}));
   for (long k = 0; k < 3 * kUndeliveredPeriods; ++k) ASSERT_EQ(c.step(robot, pushing, 0.001).faults, kFaultNone) << k;
+  // an infinite force is a bad force signal, not a balance to judge: it never counts
+  c.reset(robot);
+  const SensorSignals infinite = sensors_with_force(vec({-std::numeric_limits<double>::infinity(), 0.0}));
+  for (long k = 0; k < 3 * kUndeliveredPeriods; ++k)
+    ASSERT_EQ(c.step(robot, infinite, 0.001).faults, static_cast<std::uint32_t>(kFaultBadForceSignal)) << k;
   // 1000.5 N unbalanced: faults at the count
   c.reset(robot);
   const SensorSignals short_of_it = sensors_with_force(vec({-2499.5, 0.0}));
