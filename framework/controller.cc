@@ -162,6 +162,8 @@ void Controller::reset(const RobotState& robot) {
   state_.last_torque.setZero();
   state_.force_age = 0;
   state_.last_force_sample = 0;
+  state_.undelivered_steps = 0;
+  state_.command_undelivered = false;
   state_.steps = 0;
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
@@ -408,6 +410,33 @@ void Controller::apply_torque_limits(double dt) {
   state_.last_torque = out.torque;
 }
 
+// A torque command the robot does not deliver: the tool and the references at rest while the
+// commanded force (world frame, N) exceeds the sensed environment force it would balance at rest
+// (F_cmd = -F_ext) by more than kUndeliveredForce, for kUndeliveredPeriods steps in a row. Latched until reset(): zero
+// torque, as for a non-finite command (the robot keeps compensating its gravity). A step whose
+// force (or period) is not valid cannot be judged and restarts the count.
+void Controller::check_delivery(const RobotState& robot, bool force_valid) {
+  ControlOutput& out = state_.output;
+  if (out.position_command()) return;
+  if (!state_.command_undelivered) {
+    // a stretched spring at rest: the tool and every command node's reference still
+    bool still = robot.dx.norm() < kUndeliveredStillSpeed;
+    for (const GraphNode& node : graph_->nodes()) {
+      if (node.role == NodeRole::kCommand)
+        still = still && state_.motion[static_cast<std::size_t>(node.reference)].dx.norm() < kUndeliveredStillSpeed;
+    }
+    const bool unbalanced =
+        force_valid && (out.task_force + state_.world_force).cwiseAbs().maxCoeff() > kUndeliveredForce;
+    state_.undelivered_steps = still && unbalanced ? state_.undelivered_steps + 1 : 0;
+    state_.command_undelivered = state_.undelivered_steps >= kUndeliveredPeriods;
+    if (!state_.command_undelivered) return;
+  }
+  out.faults |= kFaultCommandNotDelivered;
+  out.task_force.setZero();
+  out.torque.setZero();
+  state_.last_torque.setZero();
+}
+
 void Controller::update_observables() {
   for (const GraphNode& node : graph_->nodes()) {
     for (const GraphForce& force : node.forces) {
@@ -500,6 +529,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
   compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
+  check_delivery(robot, period_ok && force_ok);
   if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);
   update_observables();
   return out;

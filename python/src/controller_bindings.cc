@@ -189,6 +189,7 @@ py::dict bit_names(bool faults) {
     d["bad_proximity"] = static_cast<unsigned>(kFaultBadProximity);
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
     d["phase_timeout"] = static_cast<unsigned>(kFaultPhaseTimeout);
+    d["command_not_delivered"] = static_cast<unsigned>(kFaultCommandNotDelivered);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
