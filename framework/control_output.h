@@ -18,6 +18,9 @@ enum Fault : std::uint32_t {
   kFaultStaleForce = 1u << 5,        ///< no new force sample for safety.max_force_age periods: virtual objects held
   kFaultBadProximity = 1u << 6,      ///< a proximity reading was NaN or negative: treated as no reading / 0
   kFaultPluginError = 1u << 7,       ///< a node or virtual force threw inside the step: its output zeroed / held
+  /// the force used and the tool velocity kept the same sign at a growing force (force feedback of
+  /// the wrong sign, docs/reliability.md): zero torque, latched until reset()
+  kFaultWrongForceSign = 1u << 10,
 };
 
 /// Limit bits: a safety limit acted this step (not a fault; the command was shaped).

@@ -8,6 +8,7 @@
 #include "framework/graph.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
+#include "framework/wrong_sign_detector.h"
 
 namespace mvdc {
 
@@ -42,7 +43,8 @@ struct GraphState {
   JointVector max_torque;   ///< per joint, N*m (+inf = none)
   JointVector last_torque;  ///< the previous step's output, for the rate limit
   std::uint64_t last_force_sample = 0;
-  long force_age = 0;  ///< periods since the force sample counter last changed
+  long force_age = 0;            ///< periods since the force sample counter last changed
+  WrongSignDetector wrong_sign;  ///< kFaultWrongForceSign: the per-axis count of aligned periods
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
   // here and is written to its owner at the start of the next advanced period, or moved there

@@ -188,6 +188,7 @@ py::dict bit_names(bool faults) {
     d["stale_force"] = static_cast<unsigned>(kFaultStaleForce);
     d["bad_proximity"] = static_cast<unsigned>(kFaultBadProximity);
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
+    d["wrong_force_sign"] = static_cast<unsigned>(kFaultWrongForceSign);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
