@@ -309,6 +309,10 @@ kLimitInputRejected); raises ValueError for a name the graph does not have.)doc"
           "faults", [](const PyController& c) { return c.controller().state().output.faults; },
           "Fault bits of the last step (mvdc.FAULTS); 0 = none.")
       .def_property_readonly(
+          "wrong_force_sign", [](const PyController& c) { return c.controller().wrong_force_sign(); },
+          "Whether force feedback of the wrong sign was detected since reset (FAULTS['wrong_force_sign']: "
+          "zero torque until reset).")
+      .def_property_readonly(
           "limits", [](const PyController& c) { return c.controller().state().output.limits; },
           "Safety-limit bits that acted in the last step (mvdc.LIMITS).")
       .def_property_readonly(
