@@ -32,8 +32,8 @@
 #include "sim/analysis/commands.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
-#include "sim/runner/closed_loop.h"
 #include "sim/runner/check_signs.h"
+#include "sim/runner/closed_loop.h"
 #include "sim/runner/identify_tool.h"
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/pass_rate.h"
@@ -148,8 +148,7 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
         auto graph = load_graph_with_sets(file, sets, &warnings);
         report_warnings(warnings, werror);
         if (graph)
-          std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes" << warning_count(warnings)
-                    << ")\n";
+          std::cout << file << ": ok (graph, " << graph->nodes().size() << " nodes" << warning_count(warnings) << ")\n";
         else
           std::cout << file << ": ok without its plugins (graph; " << types_not_loaded(warnings.size())
                     << " of plugins not loaded, not checked)\n";
