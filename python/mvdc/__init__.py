@@ -77,8 +77,8 @@ def identify_tool(log: Union[str, "os.PathLike[str]"], graph: Optional[Graph] = 
     ``center_of_mass`` (m, sensor frame) and the sensor ``bias`` (N, N*m, sensor frame) from a log of
     the wrist sensor at >= 3 static orientations, with ``force_residual``, ``moment_residual``,
     ``force_condition``, ``moment_condition``, the ``poses`` found and the CLI's ``report``. ``graph``
-    gives the reading's sign, the sensor frame and gravity. Raises RuntimeError for a bad log and
-    ValueError for too few or too similar poses, with the CLI's message."""
+    gives the reading's sign, the sensor frame and gravity. Raises ValueError with the CLI's message
+    for a bad log (as ``replay`` does) and for too few or too similar poses."""
     return _core._identify_tool(os.fspath(log), graph)
 
 
@@ -87,6 +87,6 @@ def check_signs(log: Union[str, "os.PathLike[str]"], graph: Graph) -> dict[str, 
     replayed through ``graph``; ``right`` (every pushed axis right), ``rows``, and per axis its
     ``verdict`` ("right", "wrong_sign", "frame", "no_force", "unclear", "not_pushed"), ``push`` (m),
     ``largest_force`` (N), ``correlation``, ``follows`` (the axis a frame error takes its force
-    from) and ``follows_correlation``; ``report`` is what the CLI prints. Raises RuntimeError with the
-    located message for a log the graph cannot run on."""
+    from) and ``follows_correlation``; ``report`` is what the CLI prints. Raises ValueError with the
+    located message for a bad log or one the graph cannot run on."""
     return _core._check_signs(os.fspath(log), graph)

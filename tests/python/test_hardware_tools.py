@@ -56,7 +56,7 @@ def test_identify_tool_refuses_a_single_pose(tmp_path):
 def test_identify_tool_names_a_missing_column(tmp_path):
     log = tmp_path / "poses.csv"
     log.write_text("t,wrench.fx\n0,1\n")
-    with pytest.raises(RuntimeError, match=r"poses.csv:1: error: missing column 'wrench.fy'"):
+    with pytest.raises(ValueError, match=r"poses.csv:1: error: missing column 'wrench.fy'"):
         mvdc.identify_tool(log)
 
 
