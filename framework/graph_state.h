@@ -46,7 +46,6 @@ struct GraphState {
   long force_age = 0;                ///< periods since the force sample counter last changed
   long undelivered_steps = 0;        ///< consecutive steps the command went undelivered (kFaultCommandNotDelivered)
   bool command_undelivered = false;  ///< kFaultCommandNotDelivered latched: zero torque until reset
-  long force_age = 0;                ///< periods since the force sample counter last changed
   WrongSignDetector wrong_sign;      ///< kFaultWrongForceSign: the per-axis count of aligned periods
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
