@@ -23,9 +23,6 @@ enum Fault : std::uint32_t {
   /// kUndeliveredForce for kUndeliveredPeriods periods (e.g. a reference beyond the arm's reach): zero torque
   /// from then until reset()
   kFaultCommandNotDelivered = 1u << 9,
-  /// the force used and the tool velocity kept the same sign at a growing force (force feedback of
-  /// the wrong sign, docs/reliability.md): zero torque, latched until reset()
-  kFaultWrongForceSign = 1u << 10,
 };
 
 /// The criterion of kFaultCommandNotDelivered: |F_cmd + F_sensed| beyond this on some axis, N (world frame)

@@ -164,7 +164,6 @@ void Controller::reset(const RobotState& robot) {
   state_.last_force_sample = 0;
   state_.undelivered_steps = 0;
   state_.command_undelivered = false;
-  state_.wrong_sign.reset();
   state_.steps = 0;
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
@@ -438,21 +437,6 @@ void Controller::check_delivery(const RobotState& robot, bool force_valid) {
   state_.last_torque.setZero();
 }
 
-// Force feedback of the wrong sign (WrongSignDetector, on the task axes: the force used and the
-// tool velocity in the task frame), judged on every step that advanced the virtual objects. Once
-// tripped, latched until reset(): zero torque (the robot keeps compensating its gravity), a
-// position command holds the joint position of the step that tripped, at rest.
-void Controller::guard_force_sign(const RobotState& robot, const SensorSignals& sensors, bool advanced) {
-  if (advanced) state_.wrong_sign.update(sensors.force, robot.dx);
-  if (!state_.wrong_sign.tripped()) return;
-  ControlOutput& out = state_.output;
-  out.faults |= kFaultWrongForceSign;
-  out.task_force.setZero();
-  out.torque.setZero();
-  out.joint_velocity.setZero();
-  state_.last_torque.setZero();
-}
-
 void Controller::update_observables() {
   for (const GraphNode& node : graph_->nodes()) {
     for (const GraphForce& force : node.forces) {
@@ -543,9 +527,7 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
     state_.steps += static_cast<std::uint64_t>(count);
   }
   // with bad inputs the virtual objects hold and the command nodes follow them at rest
-  // latched wrong force sign: no new command (guard_force_sign zeroes the torque)
-  if (!state_.wrong_sign.tripped()) compute_command(task_robot, period, !(period_ok && force_ok));
-  guard_force_sign(task_robot, sensors, period_ok && force_ok);
+  compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
   check_delivery(robot, period_ok && force_ok);
   if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);

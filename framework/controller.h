@@ -77,10 +77,6 @@ class Controller {
   /// the value and the step reports kFaultPluginError.
   bool set_input(InputId id, std::span<const double> values, double ramp_time = 0.0);
 
-  /// Whether force feedback of the wrong sign was detected since reset (kFaultWrongForceSign: the
-  /// torque stays zero until reset()).
-  bool wrong_force_sign() const { return state_.wrong_sign.tripped(); }
-
   /// Values set_input refused since reset (not counting unknown ids).
   std::uint64_t rejected_inputs() const { return state_.inputs_rejected; }
 
@@ -121,7 +117,6 @@ class Controller {
   void joint_command(const GraphNode& node, const CommandContext& context, std::span<double> node_state);
   void apply_torque_limits(double dt);
   void check_delivery(const RobotState& robot, bool force_valid);
-  void guard_force_sign(const RobotState& robot, const SensorSignals& sensors, bool advanced);
   void update_observables();
   void apply_inputs();
   // framework/phase_machine.cc

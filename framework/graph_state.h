@@ -8,7 +8,6 @@
 #include "framework/graph.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
-#include "framework/wrong_sign_detector.h"
 
 namespace mvdc {
 
@@ -46,7 +45,6 @@ struct GraphState {
   long force_age = 0;                ///< periods since the force sample counter last changed
   long undelivered_steps = 0;        ///< consecutive steps the command went undelivered (kFaultCommandNotDelivered)
   bool command_undelivered = false;  ///< kFaultCommandNotDelivered latched: zero torque until reset
-  WrongSignDetector wrong_sign;      ///< kFaultWrongForceSign: the per-axis count of aligned periods
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
   // here and is written to its owner at the start of the next advanced period, or moved there

@@ -190,7 +190,6 @@ py::dict bit_names(bool faults) {
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
     d["phase_timeout"] = static_cast<unsigned>(kFaultPhaseTimeout);
     d["command_not_delivered"] = static_cast<unsigned>(kFaultCommandNotDelivered);
-    d["wrong_force_sign"] = static_cast<unsigned>(kFaultWrongForceSign);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
@@ -310,10 +309,6 @@ kLimitInputRejected); raises ValueError for a name the graph does not have.)doc"
       .def_property_readonly(
           "faults", [](const PyController& c) { return c.controller().state().output.faults; },
           "Fault bits of the last step (mvdc.FAULTS); 0 = none.")
-      .def_property_readonly(
-          "wrong_force_sign", [](const PyController& c) { return c.controller().wrong_force_sign(); },
-          "Whether force feedback of the wrong sign was detected since reset (FAULTS['wrong_force_sign']: "
-          "zero torque until reset).")
       .def_property_readonly(
           "limits", [](const PyController& c) { return c.controller().state().output.limits; },
           "Safety-limit bits that acted in the last step (mvdc.LIMITS).")

@@ -1,7 +1,7 @@
 # Framework: YAML reading, registry, reference doc, graph files and the bad-input corpus, Controller.
 mvdc_add_test(framework_tests
   SOURCES config_node_test.cc expression_test.cc registry_test.cc reference_doc_test.cc graph_files_test.cc controller_test.cc
-          tool_identification_test.cc wrong_sign_detector_test.cc
+          tool_identification_test.cc
   LIBS mvdc_builtins)
 
 # The size-specialised kernels of the step against the Eigen expressions they replace, bit for bit.

@@ -134,26 +134,6 @@ def test_faults_are_reported_not_raised(graph_file):
     assert ctl.faults == mvdc.FAULTS["bad_period"]
 
 
-def test_wrong_force_sign_faults_with_zero_torque_until_reset(graph_file):
-    graph = graph_file(scalar_graph(1.0))
-    ctl = mvdc.Controller(graph, 1)
-    q, J = np.zeros(1), np.ones((1, 1))
-    ctl.reset(q, np.zeros(1), np.array([X0]), np.zeros(1), J)
-    assert mvdc.FAULTS["wrong_force_sign"] == 1 << 10
-    # the tool moves at +0.1 m/s into a force growing from 21 N: 25 periods (0.025 s) trip it
-    for k in range(25):
-        assert ctl.faults == 0
-        assert not ctl.wrong_force_sign
-        tau = ctl.step(q, np.zeros(1), np.array([X0]), np.array([0.1]), J, np.array([21.0 + k]))
-    assert ctl.faults == mvdc.FAULTS["wrong_force_sign"]
-    assert ctl.wrong_force_sign
-    assert tau[0] == 0.0
-    tau = ctl.step(q, np.zeros(1), np.array([X0]), np.zeros(1), J, np.zeros(1))
-    assert ctl.faults == mvdc.FAULTS["wrong_force_sign"] and tau[0] == 0.0  # latched
-    ctl.reset(q, np.zeros(1), np.array([X0]), np.zeros(1), J)
-    assert not ctl.wrong_force_sign
-
-
 def test_wrong_shapes_raise_value_error_and_change_nothing(graph_file):
     graph = graph_file(scalar_graph(1.0))
     ctl = mvdc.Controller(graph, 1)

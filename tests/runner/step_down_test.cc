@@ -131,8 +131,8 @@ TEST(StepDown, MetricsJudgeThePressingBeforeTheEdge) {
   EXPECT_NEAR(metric(lifts.metrics, "settling_time"), 0.631, 0.01);
   EXPECT_LT(metric(lifts.metrics, "late_ripple"), 1e-2);
   EXPECT_LT(std::abs(metric(lifts.metrics, "steady_state_error")), 1e-2);
-  // the excursions still count from the loss: zeta2_4 4.77 mm down, never up
-  EXPECT_NEAR(metric(follows.metrics, "loss_excursion_toward"), 4.77e-3, 0.05e-3);
+  // the excursions still count from the loss: zeta2_4 4.98 mm down, never up
+  EXPECT_NEAR(metric(follows.metrics, "loss_excursion_toward"), 4.98e-3, 0.05e-3);
 }
 
 }  // namespace
