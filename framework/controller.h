@@ -30,8 +30,8 @@ class Controller {
   /// Starts a task: every virtual object at the tool position with zero velocity (unless its
   /// node says otherwise), every virtual force's state cleared; with `sensor:`, the bias of the
   /// section, the low-pass at 0 and, with `sensor.tare`, a tare started. Not real-time (may throw
-  /// std::invalid_argument for a robot state of the wrong size, or without orientation for a graph
-  /// with `sensor:`).
+  /// std::invalid_argument for a robot state of the wrong size, without orientation for a graph
+  /// with `sensor:`, or with a joint outside a `joint_position_command`'s limits).
   void reset(const RobotState& robot);
 
   /// One control step of `dt` seconds (a positive multiple of the graph's control period; a

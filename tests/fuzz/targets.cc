@@ -144,7 +144,13 @@ Result check_graph(std::string_view input) {
     robot.resize(axes, axes);
     robot.J.setIdentity();
     robot.has_orientation = true;
-    controller.reset(robot);
+    // the harness's robot (q = 0) may be one the graph cannot start from, e.g. outside a
+    // joint_position_command's joint limits: reset's documented refusal of that state, not of the file
+    try {
+      controller.reset(robot);
+    } catch (const std::invalid_argument&) {
+      return;
+    }
     SensorSignals sensors(axes);
     for (int i = 0; i < 20; ++i) {
       sensors.force.setConstant(i % 2 ? 5.0 : -5.0);
