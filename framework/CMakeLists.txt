@@ -14,6 +14,7 @@ add_library(mvdc_core SHARED
   graph_keys.cc
   graph_printer.cc
   graph_state.cc
+  latency_histogram.cc
   loop_row.cc
   msd_integrator.cc
   node.cc
@@ -25,6 +26,7 @@ add_library(mvdc_core SHARED
   plugin_policy.cc
   recorder.cc
   recorder_drain.cc
+  rt_loop.cc
   reference_doc.cc
   registry.cc
   safety_limits.cc

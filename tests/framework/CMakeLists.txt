@@ -47,3 +47,9 @@ endif()
 mvdc_add_test(framework_wrench_conditioning_tests SOURCES wrench_conditioning_test.cc LIBS mvdc_builtins)
 mvdc_add_test(framework_wrench_conditioning_realtime_tests SOURCES wrench_conditioning_realtime_test.cc
   LIBS mvdc_builtins mvdc_test_counting_allocator)
+
+# The real-time loop harness (framework/rt_loop.h) and its latency histogram: about 1 s of loops.
+mvdc_add_test(framework_rt_loop_tests SOURCES latency_histogram_test.cc rt_loop_test.cc LIBS mvdc_core)
+# ... its allocations: its own executable (the counting allocator), suite Realtime.
+mvdc_add_test(framework_rt_loop_realtime_tests SOURCES rt_loop_realtime_test.cc
+  LIBS mvdc_builtins mvdc_test_counting_allocator)
