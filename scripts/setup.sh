@@ -40,6 +40,8 @@ packages=(
   nodejs            # node: npm's runtime for the viewer's packages (viewer/, mvdc view)
   esbuild           # bundles the viewer's script at build time (viewer/CMakeLists.txt)
   chromium          # headless Chromium: the viewer's browser test (tests/viewer/)
+  stress-ng         # mvdc rt-check --load: CPU load on the other cores
+  rt-tests          # cyclictest: mvdc rt-check's wake-up latency baseline
 )
 
 missing=()

@@ -35,6 +35,7 @@
 #include "sim/runner/check_signs.h"
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/identify_tool.h"
+#include "sim/runner/rt_check.h"
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/plot.h"
@@ -720,6 +721,20 @@ int main(int argc, char** argv) {
   signs_cmd->add_option("--case", signs_cases, "the scenario's case whose controller to use (one)");
   signs_cmd->add_option("--set", signs_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
 
+  mvdc::sim::RtCheckOptions rt_opts;
+  auto* rt_cmd = app.add_subcommand(
+      "rt-check",
+      "run a graph's controller against a synthetic plant through the real-time loop (SCHED_FIFO, mlockall, "
+      "pinned): wake-up latency and step time percentiles, missed deadlines, page faults; DIR/rt_check.json "
+      "(docs/realtime-api.md)");
+  rt_cmd->add_option("graph", rt_opts.graph_file, "the graph file")->required();
+  rt_cmd->add_option("--seconds", rt_opts.seconds, "measured seconds, after a 0.5 s warm-up (default 60)");
+  rt_cmd->add_option("--period", rt_opts.period, "s, a whole multiple of the graph's control_period (default it)");
+  rt_cmd->add_flag("--load", rt_opts.load, "stress-ng --cpu N on the other CPUs meanwhile");
+  rt_cmd->add_option("--cyclictest-seconds", rt_opts.cyclictest_seconds,
+                     "the cyclictest baseline's duration when cyclictest is installed; 0: none (default 5)");
+  rt_cmd->add_option("--out", rt_opts.out_dir, "output directory (default out/rt_check)");
+
   for (CLI::App* command : {run_cmd, sweep_cmd, analyze_cmd, map_cmd, test_cmd, replay_cmd})
     plugin_flags.add_to(command, false);
 
@@ -747,6 +762,7 @@ int main(int argc, char** argv) {
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
     if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);
+    if (*rt_cmd) return mvdc::sim::rt_check(rt_opts, std::cout);
     if (*signs_cmd) return check_signs(signs_log, signs_graph, signs_sets, signs_cases);
     if (*identify_cmd) return identify_tool(identify_log, identify_graph, identify_sets, identify_cases);
     if (*replay_cmd) {
@@ -754,6 +770,9 @@ int main(int argc, char** argv) {
                     tolerance_opt->count() ? &tolerance : nullptr);
     }
   } catch (const mvdc::ConfigError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const mvdc::sim::RtCheckError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const mvdc::sim::LogError& e) {

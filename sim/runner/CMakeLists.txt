@@ -15,6 +15,7 @@ add_library(mvdc_runner STATIC
   replay.cc
   replay_log.cc
   robot_spec.cc
+  rt_check.cc
   run_outputs.cc
   runner.cc
   scenario.cc

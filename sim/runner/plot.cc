@@ -84,6 +84,17 @@ bool gnuplot_available() {
   return false;
 }
 
+bool plot_with_gnuplot(const std::string& script, const std::string& png, std::string& error,
+                       const std::vector<std::string>& data_files) {
+  if (!gnuplot_available()) {
+    error = "gnuplot is not installed (apt-get install gnuplot-nox); no plot";
+    return false;
+  }
+  const std::string script_path = fmt::format("{}.gp.tmp-{}", png, ::getpid());
+  write_file_atomically(script_path, script);
+  return run_gnuplot(script_path, png, error, data_files);
+}
+
 std::vector<std::string> plot_data_columns(const PlotRequest& r) {
   std::vector<std::string> columns{"t", "f_ext." + r.axis, "f_sensed." + r.axis, "ee." + r.axis};
   columns.insert(columns.end(), r.node_columns.begin(), r.node_columns.end());

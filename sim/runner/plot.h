@@ -61,6 +61,12 @@ struct ComparisonTrace {
 
 /// True when gnuplot is on PATH.
 bool gnuplot_available();
+/// Runs a gnuplot script that writes its PNG to the variable `out` (`set output out`) into `png`
+/// (atomically); removes `data_files` afterwards. False (and why in `error`) when gnuplot is
+/// missing or fails.
+bool plot_with_gnuplot(const std::string& script, const std::string& png, std::string& error,
+                       const std::vector<std::string>& data_files = {});
+
 /// Runs gnuplot; returns false (and says why in `error`) when it is missing or fails.
 bool plot_trace(const PlotRequest& request, std::string& error);
 

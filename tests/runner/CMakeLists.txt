@@ -97,3 +97,12 @@ mvdc_add_test(runner_trace_header_test SOURCES trace_header_test.cc LIBS mvdc_ru
 
 # The motion metrics against the commanded force: a profile or a set: ramp (issue 34).
 mvdc_add_test(runner_commanded_force_metrics_test SOURCES commanded_force_metrics_test.cc LIBS mvdc_runner)
+
+# mvdc rt-check (sim/runner/rt_check.h): a 2 s run of graphs/mvdfc.yaml, its JSON sane and no page
+# fault after the warm-up, and its bad input. Timing and mlockall: left out of the sanitizer stage.
+find_program(MVDC_PYTHON3 python3)
+if(MVDC_PYTHON3)
+  add_test(NAME rt_check_smoke COMMAND ${MVDC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/rt_check_smoke.py $<TARGET_FILE:mvdc>
+                                       ${PROJECT_SOURCE_DIR})
+  set_tests_properties(rt_check_smoke PROPERTIES TIMEOUT 120)
+endif()
