@@ -20,6 +20,15 @@
 #include <thread>
 #endif
 
+// AddressSanitizer maps terabytes of shadow memory: mlockall would try to make them resident.
+#if defined(__SANITIZE_ADDRESS__)
+#define MVDC_RT_LOOP_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MVDC_RT_LOOP_ASAN 1
+#endif
+#endif
+
 namespace mvdc {
 
 namespace {
@@ -134,6 +143,9 @@ void RtLoop::prepare() {
     }
   }
   if (options_.lock_memory) {
+#if defined(MVDC_RT_LOOP_ASAN)
+    refused("mlockall not attempted under AddressSanitizer (it would lock the sanitizer's shadow memory)");
+#else
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       memory_locked_ = true;
       notes_.push_back("memory locked (mlockall MCL_CURRENT | MCL_FUTURE)");
@@ -143,6 +155,7 @@ void RtLoop::prepare() {
                           "/etc/security/limits.conf) above the process's size",
                           error_name(e)));
     }
+#endif
   }
   if (options_.prefault_heap_kib > 0) {
     prefault_heap(options_.prefault_heap_kib * 1024);

@@ -199,6 +199,9 @@ class PositionArm {
     if (result().cycles >= setup().cycles) return false;
     return true;
   }
+  /// False when the arm has ended the session (a protective stop, a lost connection; the fake:
+  /// after setup().cycles cycles).
+  bool connected() const { return result().cycles < setup().cycles; }
   const std::vector<double>& joint_positions() const { return world().q(); }
   const std::vector<double>& joint_velocities() const { return world().dq(); }
   /// The command for the next cycle, rad.
