@@ -27,7 +27,9 @@ const Edges& edges() {
 
 LatencyHistogram::LatencyHistogram() { edges(); }
 
-double LatencyHistogram::lower_edge(int bin) { return edges().e[static_cast<std::size_t>(std::clamp(bin, 1, kBins + 1))]; }
+double LatencyHistogram::lower_edge(int bin) {
+  return edges().e[static_cast<std::size_t>(std::clamp(bin, 1, kBins + 1))];
+}
 
 int LatencyHistogram::bin_of(std::int64_t ns) {
   if (ns < 1) return 0;

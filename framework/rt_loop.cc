@@ -77,9 +77,11 @@ void prefault_heap(std::int64_t bytes) {
 }  // namespace
 
 RtLoop::RtLoop(RtLoopOptions options) : options_(options) {
-  if (options_.period_ns <= 0) throw std::invalid_argument(fmt::format("RtLoop: period_ns {} must be > 0", options_.period_ns));
+  if (options_.period_ns <= 0)
+    throw std::invalid_argument(fmt::format("RtLoop: period_ns {} must be > 0", options_.period_ns));
   if (options_.priority < 0 || options_.priority > 99) {
-    throw std::invalid_argument(fmt::format("RtLoop: priority {} must be 0 (none) or a SCHED_FIFO priority 1..99", options_.priority));
+    throw std::invalid_argument(
+        fmt::format("RtLoop: priority {} must be 0 (none) or a SCHED_FIFO priority 1..99", options_.priority));
   }
   if (options_.prefault_stack_kib < 0 || options_.prefault_heap_kib < 0 || options_.warmup_cycles < 0) {
     throw std::invalid_argument("RtLoop: prefault sizes and warmup_cycles must be >= 0");
@@ -96,7 +98,8 @@ std::int64_t RtLoop::now_ns() {
   clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
 #else
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 #endif
 }
 
@@ -121,9 +124,9 @@ void RtLoop::prepare() {
         notes_.push_back(fmt::format("pinned to CPU {}", options_.cpu));
       } else {
         const int e = errno;
-        refused(fmt::format("pinning to CPU {} refused ({}): {}", options_.cpu, error_name(e),
-                            e == EINVAL ? "no such CPU in this process's allowed set (nproc, taskset -p)"
-                                        : std::strerror(e)));
+        refused(fmt::format(
+            "pinning to CPU {} refused ({}): {}", options_.cpu, error_name(e),
+            e == EINVAL ? "no such CPU in this process's allowed set (nproc, taskset -p)" : std::strerror(e)));
       }
     }
   }
@@ -135,11 +138,13 @@ void RtLoop::prepare() {
       priority_applied_ = true;
       notes_.push_back(fmt::format("SCHED_FIFO priority {}", options_.priority));
     } else if (e == EPERM) {
-      refused(fmt::format("SCHED_FIFO priority {} not permitted (EPERM): run with CAP_SYS_NICE (e.g. as root, or "
-                          "setcap cap_sys_nice+ep) or an rtprio limit of at least {} (ulimit -r, /etc/security/limits.conf)",
-                          options_.priority, options_.priority));
+      refused(fmt::format(
+          "SCHED_FIFO priority {} not permitted (EPERM): run with CAP_SYS_NICE (e.g. as root, or "
+          "setcap cap_sys_nice+ep) or an rtprio limit of at least {} (ulimit -r, /etc/security/limits.conf)",
+          options_.priority, options_.priority));
     } else {
-      refused(fmt::format("SCHED_FIFO priority {} refused ({}): {}", options_.priority, error_name(e), std::strerror(e)));
+      refused(
+          fmt::format("SCHED_FIFO priority {} refused ({}): {}", options_.priority, error_name(e), std::strerror(e)));
     }
   }
   if (options_.lock_memory) {
@@ -151,9 +156,10 @@ void RtLoop::prepare() {
       notes_.push_back("memory locked (mlockall MCL_CURRENT | MCL_FUTURE)");
     } else {
       const int e = errno;
-      refused(fmt::format("mlockall refused ({}): run with CAP_IPC_LOCK (e.g. as root) or a memlock limit (ulimit -l, "
-                          "/etc/security/limits.conf) above the process's size",
-                          error_name(e)));
+      refused(
+          fmt::format("mlockall refused ({}): run with CAP_IPC_LOCK (e.g. as root) or a memlock limit (ulimit -l, "
+                      "/etc/security/limits.conf) above the process's size",
+                      error_name(e)));
     }
 #endif
   }

@@ -35,10 +35,10 @@ enum class OverrunPolicy {
 };
 
 struct RtLoopOptions {
-  std::int64_t period_ns = 1'000'000;  ///< the loop period, ns (> 0)
-  int priority = 0;                    ///< SCHED_FIFO priority 1..99 of the loop's thread; 0: leave the scheduler
-  int cpu = -1;                        ///< pin the loop's thread to this CPU (sched_setaffinity); -1: no pinning
-  bool lock_memory = false;            ///< mlockall(MCL_CURRENT | MCL_FUTURE): no page of the process is paged out
+  std::int64_t period_ns = 1'000'000;   ///< the loop period, ns (> 0)
+  int priority = 0;                     ///< SCHED_FIFO priority 1..99 of the loop's thread; 0: leave the scheduler
+  int cpu = -1;                         ///< pin the loop's thread to this CPU (sched_setaffinity); -1: no pinning
+  bool lock_memory = false;             ///< mlockall(MCL_CURRENT | MCL_FUTURE): no page of the process is paged out
   std::int64_t prefault_stack_kib = 0;  ///< KiB of stack touched once, so that the loop's stack never faults
   /// KiB of heap allocated, touched and freed once, with glibc told to keep it (no trim, no mmap'ed
   /// chunks): later allocations of the process reuse resident pages
@@ -50,11 +50,11 @@ struct RtLoopOptions {
 
 /// What the callback is given each cycle.
 struct RtCycle {
-  std::int64_t index = 0;             ///< 0, 1, ...: cycles run before this one
-  double dt = 0.0;                    ///< s: the period, or (missed + 1) periods after an overrun under kHold
-  std::int64_t missed = 0;            ///< deadlines missed just before this cycle (0 normally)
-  std::int64_t deadline_ns = 0;       ///< CLOCK_MONOTONIC, ns: the deadline this cycle woke for
-  std::int64_t wakeup_latency_ns = 0; ///< the wake-up minus the deadline, ns
+  std::int64_t index = 0;              ///< 0, 1, ...: cycles run before this one
+  double dt = 0.0;                     ///< s: the period, or (missed + 1) periods after an overrun under kHold
+  std::int64_t missed = 0;             ///< deadlines missed just before this cycle (0 normally)
+  std::int64_t deadline_ns = 0;        ///< CLOCK_MONOTONIC, ns: the deadline this cycle woke for
+  std::int64_t wakeup_latency_ns = 0;  ///< the wake-up minus the deadline, ns
 };
 
 class RtLoop {
@@ -78,13 +78,15 @@ class RtLoop {
   /// overrun check. The first deadline is one period after the call. No allocation in the loop.
   template <typename F>
   std::int64_t run(F&& callback, std::int64_t cycles) {
-    auto trampoline = [](void* f, const RtCycle& c) -> bool { return (*static_cast<std::remove_reference_t<F>*>(f))(c); };
+    auto trampoline = [](void* f, const RtCycle& c) -> bool {
+      return (*static_cast<std::remove_reference_t<F>*>(f))(c);
+    };
     return run_impl(trampoline, &callback, cycles);
   }
 
-  std::int64_t cycles() const { return cycles_; }               ///< cycles run (warm-up included)
-  std::int64_t missed_deadlines() const { return missed_; }     ///< deadlines missed in all
-  std::int64_t overruns() const { return overruns_; }           ///< cycles that missed at least one
+  std::int64_t cycles() const { return cycles_; }            ///< cycles run (warm-up included)
+  std::int64_t missed_deadlines() const { return missed_; }  ///< deadlines missed in all
+  std::int64_t overruns() const { return overruns_; }        ///< cycles that missed at least one
   bool stopped_by_overrun() const { return stopped_by_overrun_; }
   const LatencyHistogram& wakeup_latency() const { return wakeup_; }  ///< ns, after the warm-up
   const LatencyHistogram& step_time() const { return step_; }         ///< ns, after the warm-up

@@ -218,7 +218,8 @@ std::string machine_json(const std::vector<int>& cpus) {
 }
 
 // The log-scale histogram of both: bins with a count, lower edge (us), upper edge (us), counts.
-bool plot_histograms(const RtLoop& loop, double period_us, const std::string& title, const std::string& png, std::string& error) {
+bool plot_histograms(const RtLoop& loop, double period_us, const std::string& title, const std::string& png,
+                     std::string& error) {
   const std::string data_path = fmt::format("{}.dat.tmp-{}", png, ::getpid());
   std::string data;
   const LatencyHistogram& w = loop.wakeup_latency();
@@ -240,8 +241,8 @@ bool plot_histograms(const RtLoop& loop, double period_us, const std::string& ti
       "plot '{}' using (sqrt($1*$2)):($3 > 0 ? $3 : 1/0):($2-$1) with boxes lc rgb '#1f77b4' title "
       "'wake-up latency (max {:.1f} us)', '' using (sqrt($1*$2)):($4 > 0 ? $4 : 1/0):($2-$1) with boxes lc rgb "
       "'#d62728' title 'step time (max {:.1f} us)'\n",
-      title, LatencyHistogram::kBinsPerDecade, period_us, period_us, period_us, data_path, static_cast<double>(w.max()) * 1e-3,
-      static_cast<double>(s.max()) * 1e-3);
+      title, LatencyHistogram::kBinsPerDecade, period_us, period_us, period_us, data_path,
+      static_cast<double>(w.max()) * 1e-3, static_cast<double>(s.max()) * 1e-3);
   const bool ok = plot_with_gnuplot(script, png, error, {data_path});
   std::error_code ec;
   fs::remove(data_path, ec);
@@ -263,9 +264,9 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   }
   const double multiple = period / graph_period;
   if (std::abs(multiple - std::round(multiple)) > 1e-9 * multiple || std::round(multiple) < 1.0) {
-    throw RtCheckError(fmt::format(
-        "mvdc rt-check: error: --period: {} s is not a whole multiple of the graph's control_period {} s", period,
-        graph_period));
+    throw RtCheckError(
+        fmt::format("mvdc rt-check: error: --period: {} s is not a whole multiple of the graph's control_period {} s",
+                    period, graph_period));
   }
   const std::string stress_ng = o.load ? find_on_path("stress-ng") : std::string();
   if (o.load && stress_ng.empty()) {
@@ -314,11 +315,12 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   std::unique_ptr<Child> stress;
   if (o.load) {
     const long timeout = std::lround(o.seconds + o.warmup_seconds + o.cyclictest_seconds + 30.0);
-    stress = std::make_unique<Child>(std::vector<std::string>{stress_ng, "--cpu", std::to_string(load_workers),
-                                                              "--taskset", others, "--timeout",
-                                                              std::to_string(timeout) + "s", "-q"});
+    stress =
+        std::make_unique<Child>(std::vector<std::string>{stress_ng, "--cpu", std::to_string(load_workers), "--taskset",
+                                                         others, "--timeout", std::to_string(timeout) + "s", "-q"});
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    if (!stress->running()) throw std::runtime_error("stress-ng ended at once (try it by hand: stress-ng --cpu 1 -t 2s)");
+    if (!stress->running())
+      throw std::runtime_error("stress-ng ended at once (try it by hand: stress-ng --cpu 1 -t 2s)");
     out << fmt::format("load: stress-ng --cpu {} --taskset {}\n", load_workers, others);
   }
   Cyclictest baseline;
@@ -375,8 +377,8 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   const LatencyHistogram& s = loop.step_time();
   const Usage d{after.minor - before.minor, after.major - before.major, after.voluntary - before.voluntary,
                 after.involuntary - before.involuntary};
-  out << fmt::format("rt-check {}: {} cycles of {} us on CPU {} after {} warm-up cycles{}\n", o.graph_file,
-                     w.count(), period * 1e6, cpu, warmup, o.load ? ", under load" : "");
+  out << fmt::format("rt-check {}: {} cycles of {} us on CPU {} after {} warm-up cycles{}\n", o.graph_file, w.count(),
+                     period * 1e6, cpu, warmup, o.load ? ", under load" : "");
   out << percentiles_line("wake-up latency:", w) << percentiles_line("step time:", s);
   out << fmt::format("missed deadlines: {} ({} overruns)\n", loop.missed_deadlines(), loop.overruns());
   out << fmt::format("page faults after warm-up: minor {}, major {}\n", d.minor, d.major);
@@ -386,10 +388,10 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   if (baseline.ran) {
     const double ratio_max = baseline.max_us > 0 ? static_cast<double>(w.max()) * 1e-3 / baseline.max_us : 0.0;
     const double ratio_avg = baseline.avg_us > 0 ? w.mean() * 1e-3 / baseline.avg_us : 0.0;
-    out << fmt::format("cyclictest ({} s, same CPU and priority): min {} avg {} max {} us; ours / cyclictest: mean "
-                       "{:.2f}x, max {:.2f}x\n",
-                       std::lround(o.cyclictest_seconds), baseline.min_us, baseline.avg_us, baseline.max_us, ratio_avg,
-                       ratio_max);
+    out << fmt::format(
+        "cyclictest ({} s, same CPU and priority): min {} avg {} max {} us; ours / cyclictest: mean "
+        "{:.2f}x, max {:.2f}x\n",
+        std::lround(o.cyclictest_seconds), baseline.min_us, baseline.avg_us, baseline.max_us, ratio_avg, ratio_max);
     cyclictest_json = fmt::format(
         "{{\"command\": {}, \"cycles\": {}, \"min_us\": {}, \"avg_us\": {}, \"max_us\": {}, \"ratio_mean\": {:.3f}, "
         "\"ratio_max\": {:.3f}}}",
@@ -419,7 +421,8 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   out << "wrote " << (fs::path(o.out_dir) / "rt_check.json").string() << '\n';
   std::string error;
   const std::string png = (fs::path(o.out_dir) / "rt_check_latency.png").string();
-  if (plot_histograms(loop, period * 1e6, fmt::format("mvdc rt-check {}: {} cycles{}", o.graph_file, w.count(), o.load ? ", load" : ""),
+  if (plot_histograms(loop, period * 1e6,
+                      fmt::format("mvdc rt-check {}: {} cycles{}", o.graph_file, w.count(), o.load ? ", load" : ""),
                       png, error)) {
     out << "wrote " << png << '\n';
   } else {

@@ -24,9 +24,9 @@ inline constexpr double kStartOffset = 0.02;       ///< m above the wall at the 
 
 struct RtCheckOptions {
   std::string graph_file;
-  double seconds = 60.0;            ///< measured, after the warm-up
-  double period = 0.0;              ///< s; 0: the graph's control period (must be a whole multiple of it)
-  bool load = false;                ///< stress-ng --cpu N on the other CPUs
+  double seconds = 60.0;  ///< measured, after the warm-up
+  double period = 0.0;    ///< s; 0: the graph's control period (must be a whole multiple of it)
+  bool load = false;      ///< stress-ng --cpu N on the other CPUs
   std::string out_dir = "out/rt_check";
   double warmup_seconds = 0.5;      ///< run before the measurement, not recorded
   double cyclictest_seconds = 5.0;  ///< the cyclictest baseline's duration; 0: none

@@ -135,8 +135,9 @@ TEST(RtLoop, ARefusedPinningIsNotedOrThrown) {
     strict.prepare();
     FAIL() << "no throw";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "RtLoop: pinning to CPU 1000 refused (EINVAL): no such CPU in this process's allowed set (nproc, taskset -p)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "RtLoop: pinning to CPU 1000 refused (EINVAL): no such CPU in this process's allowed set (nproc, taskset -p)");
   }
 }
 
