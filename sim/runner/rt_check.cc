@@ -166,6 +166,22 @@ Cyclictest run_cyclictest(const std::string& exe, double seconds, double period,
   return c;
 }
 
+// The time the hypervisor ran something else on `cpu`'s vCPU (steal, /proc/stat), ms; 0 on bare metal.
+double steal_ms(int cpu) {
+  std::ifstream in("/proc/stat");
+  std::string name = "cpu" + std::to_string(cpu), l;
+  while (std::getline(in, l)) {
+    std::istringstream fields(l);
+    std::string first;
+    fields >> first;
+    if (first != name) continue;
+    long long v[8] = {};
+    for (auto& x : v) fields >> x;
+    return static_cast<double>(v[7]) * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK));
+  }
+  return 0.0;
+}
+
 struct Usage {
   long minor = 0, major = 0, voluntary = 0, involuntary = 0;
 };
@@ -344,6 +360,7 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   loop.prepare();
   for (const auto& note : loop.notes()) out << "rt-loop: " << note << '\n';
   Usage before;
+  const double steal_before = steal_ms(cpu);  // warm-up included: a file read has no place in the loop
   std::uint32_t faults = 0;
   AxisVector force = AxisVector::Zero(axes);
   loop.run(
@@ -370,6 +387,7 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
       },
       warmup + measured);
   const Usage after = usage_now();
+  const double steal = steal_ms(cpu) - steal_before;
   if (stress) stress->stop();
 
   // 5. The report.
@@ -383,6 +401,8 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   out << fmt::format("missed deadlines: {} ({} overruns)\n", loop.missed_deadlines(), loop.overruns());
   out << fmt::format("page faults after warm-up: minor {}, major {}\n", d.minor, d.major);
   out << fmt::format("context switches: voluntary {}, involuntary {}\n", d.voluntary, d.involuntary);
+  out << fmt::format("steal time on CPU {} during the run (the hypervisor running others on its vCPU): {:.0f} ms\n",
+                     cpu, steal);
   out << fmt::format("controller: faults 0x{:x}, final wall force {:.3f} N\n", faults, force[wall_axis]);
   std::string cyclictest_json = "null";
   if (baseline.ran) {
@@ -406,13 +426,13 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   const std::string json = fmt::format(
       "{{\n  \"graph\": {},\n  \"wakeup_latency_us\": {},\n  \"step_time_us\": {},\n  \"missed_deadlines\": {},\n"
       "  \"overruns\": {},\n  \"page_faults_after_warmup\": {{\"minor\": {}, \"major\": {}}},\n"
-      "  \"context_switches\": {{\"voluntary\": {}, \"involuntary\": {}}},\n"
+      "  \"context_switches\": {{\"voluntary\": {}, \"involuntary\": {}}},\n  \"steal_time_ms\": {:.0f},\n"
       "  \"controller\": {{\"faults\": {}, \"final_wall_force_n\": {:.6g}}},\n  \"machine\": {},\n"
       "  \"options\": {{\"seconds\": {}, \"period_s\": {}, \"load\": {}, \"load_workers\": {}, \"load_cpus\": {}, "
       "\"cpu\": {}, \"priority\": {}, \"priority_applied\": {}, \"memory_locked\": {}, \"pinned\": {}, "
       "\"warmup_cycles\": {}, \"overrun\": \"skip\", \"notes\": {}}},\n  \"cyclictest\": {}\n}}\n",
       json_string(o.graph_file), percentiles_json(w), percentiles_json(s), loop.missed_deadlines(), loop.overruns(),
-      d.minor, d.major, d.voluntary, d.involuntary, faults, force[wall_axis], machine, o.seconds, period, o.load,
+      d.minor, d.major, d.voluntary, d.involuntary, steal, faults, force[wall_axis], machine, o.seconds, period, o.load,
       o.load ? load_workers : 0, json_string(o.load ? others : ""), cpu, o.priority, loop.priority_applied(),
       loop.memory_locked(), loop.pinned(), warmup, notes, cyclictest_json);
 
