@@ -5,6 +5,7 @@
 add_library(mvdc_core SHARED
   atomic_file.cc
   config_node.cc
+  contact_force_cap.cc
   controller.cc
   csv_format.cc
   diagnostics.cc
@@ -31,6 +32,7 @@ add_library(mvdc_core SHARED
   task_frame.cc
   tool_identification.cc
   wrench_conditioner.cc
+  wrong_sign_detector.cc
 )
 add_library(mvdc::core ALIAS mvdc_core)
 set_target_properties(mvdc_core PROPERTIES OUTPUT_NAME mvdc VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -23,6 +23,11 @@ enum Fault : std::uint32_t {
   /// kUndeliveredForce for kUndeliveredPeriods periods (e.g. a reference beyond the arm's reach): zero torque
   /// from then until reset()
   kFaultCommandNotDelivered = 1u << 9,
+  /// the force the controller uses kept growing while the tool moved along it for safety.wrong_sign_window
+  /// (force feedback of the wrong sign, framework/wrong_sign_detector.h): zero torque from then until reset()
+  kFaultWrongForceSign = 1u << 10,
+  /// the sensed force exceeded safety.max_contact_force: its reaction (hold or retract) from then until reset()
+  kFaultContactForceCap = 1u << 11,
 };
 
 /// The criterion of kFaultCommandNotDelivered: |F_cmd + F_sensed| beyond this on some axis, N (world frame)

@@ -164,6 +164,8 @@ void Controller::reset(const RobotState& robot) {
   state_.last_force_sample = 0;
   state_.undelivered_steps = 0;
   state_.command_undelivered = false;
+  state_.contact_cap.reset();
+  state_.wrong_sign.reset();
   state_.steps = 0;
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
@@ -522,12 +524,17 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   // while a tare runs the virtual objects hold (no fault); a non-finite wrist reading is a bad force
   const bool force_ok = !taring && !bad_wrench && check_force(sensors);
   if (!force_ok && !taring && !(out.faults & kFaultStaleForce)) out.faults |= kFaultBadForceSignal;
-  if (period_ok && force_ok) {
-    for (long s = 0; s < count; ++s) advance_virtual(task_robot, sensors, period);
+  const long judged = period_ok && force_ok ? count : 0;  // periods with a valid force
+  // safety.max_contact_force and a wrong force sign: latched, judged before the virtual objects move
+  const bool capped = cap_contact_force(task_robot, sensors, judged);
+  const bool wrong_sign = guard_force_sign(task_robot, sensors, judged);
+  if (judged > 0) {
+    if (!capped && !wrong_sign)
+      for (long s = 0; s < count; ++s) advance_virtual(task_robot, sensors, period);
     state_.steps += static_cast<std::uint64_t>(count);
   }
-  // with bad inputs the virtual objects hold and the command nodes follow them at rest
-  compute_command(task_robot, period, !(period_ok && force_ok));
+  // with bad inputs (or a tripped cap) the virtual objects hold and the command nodes follow them at rest
+  if (!wrong_sign) compute_command(task_robot, period, judged == 0 || capped);
   command_to_world();
   check_delivery(robot, period_ok && force_ok);
   if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);

@@ -117,6 +117,9 @@ class Controller {
   void joint_command(const GraphNode& node, const CommandContext& context, std::span<double> node_state);
   void apply_torque_limits(double dt);
   void check_delivery(const RobotState& robot, bool force_valid);
+  // framework/contact_force_cap.cc, framework/wrong_sign_detector.cc
+  bool cap_contact_force(const RobotState& robot, const SensorSignals& sensors, long periods);
+  bool guard_force_sign(const RobotState& robot, const SensorSignals& sensors, long periods);
   void update_observables();
   void apply_inputs();
   // framework/phase_machine.cc

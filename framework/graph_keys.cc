@@ -44,6 +44,31 @@ const KeySection& safety_keys() {
           positive(number_param("max_offset", "m", "the most distance of each virtual object from the tool")),
           positive(number_param("max_force", "N", "a sensed force component beyond this is invalid")),
           positive(integer_param("max_force_age", "control periods without a new force sample before it is stale")),
+          custom_param("max_contact_force", "mapping", "",
+                       "a cap on the sensed contact force with its reaction (below); absent: none"),
+          with_default(non_negative(number_param("wrong_sign_window", "s",
+                                                 "how long the force must keep growing while the tool moves along it "
+                                                 "before kFaultWrongForceSign trips (docs/reliability.md); 0: off")),
+                       0.1),
+      }};
+  return section;
+}
+
+const KeySection& contact_force_cap_keys() {
+  static const KeySection section{
+      "safety.max_contact_force",
+      "A cap on the sensed contact force: the force the controller uses (after `sensor:` conditioning, task "
+      "frame). Give `norm` or `limit`. The step whose force first exceeds it reports `kFaultContactForceCap` and "
+      "starts the reaction in that same step, until `Controller::reset()`: the virtual objects freeze and the "
+      "command nodes follow, at rest, the tool's position at the trip (`hold`), or a reference that moves from "
+      "there along the trip step's force on x, y, z (away from the surface) by `distance` at `speed` and then "
+      "holds (`retract`; docs/reliability.md, Contact force cap).",
+      {
+          positive(number_param("norm", "N", "the cap on |F| over the graph's x, y, z")),
+          positive(axis_vector_param("limit", "N, N*m", "the cap on each |F_a|, one per graph axis")),
+          required(choice_param("reaction", {"hold", "retract"}, "what the controller does once the cap trips")),
+          positive(number_param("distance", "m", "retract: how far the reference moves along the force")),
+          positive(number_param("speed", "m/s", "retract: how fast the reference moves")),
       }};
   return section;
 }
@@ -180,7 +205,8 @@ const KeySection& phase_keys() {
       "the phase), `moved` (m, the tool's distance from where it was on entry, over x, y, z), `force_norm` "
       "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), per graph axis A "
       "`force.A` (the force the controller used, task frame), `x.A` and `dx.A` (the tool, task frame), and "
-      "per virtual node N `N.x.A` and `N.dx.A`. When it has held for `for:` seconds the phase `next:` is "
+      "per virtual node N `N.x.A` and `N.dx.A`; with trajectories, per trajectory T `T.done` (1 once it holds at its "
+      "last waypoint or its goal, else 0) and `trajectory_done` (1 when every trajectory is done). When it has held for `for:` seconds the phase `next:` is "
       "entered. A fault of the step (any but a bad proximity reading, and a bad robot state, which returns "
       "zero torque before the phases) or the `timeout:` (reported as `kFaultPhaseTimeout`) enters `on_fault:`.",
       {

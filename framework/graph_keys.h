@@ -10,6 +10,8 @@ namespace mvdc {
 const KeySection& graph_top_level_keys();
 /// safety: the limits enforced inside every control step (framework/safety_limits.h)
 const KeySection& safety_keys();
+/// safety.max_contact_force (framework/contact_force_cap.h)
+const KeySection& contact_force_cap_keys();
 /// task_frame: a fixed rotation of the task axes against the world (framework/task_frame.h)
 const KeySection& task_frame_keys();
 /// sensor: wrist force/torque sensor conditioning (framework/wrench_conditioner.h), and its mappings

@@ -44,6 +44,8 @@ GraphState::GraphState(const Graph& graph, int joint_count) : joints(joint_count
   task_robot.resize(graph.axes(), joint_count);
   world_force.setZero(graph.axes());
   conditioner = WrenchConditioner(graph.sensor());
+  contact_cap = ContactForceCapState(graph.axis_names(), graph.control_period());
+  wrong_sign = WrongSignDetector(graph.axis_names(), graph.control_period(), graph.safety().wrong_sign_window);
   max_torque = JointVector::Constant(joint_count, std::numeric_limits<double>::infinity());
   const auto& limit = graph.safety().max_torque;
   for (int j = 0; j < joint_count && !limit.empty(); ++j)

@@ -5,9 +5,11 @@
 #include <vector>
 
 #include "framework/control_output.h"
+#include "framework/contact_force_cap.h"
 #include "framework/graph.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
+#include "framework/wrong_sign_detector.h"
 
 namespace mvdc {
 
@@ -45,6 +47,8 @@ struct GraphState {
   long force_age = 0;                ///< periods since the force sample counter last changed
   long undelivered_steps = 0;        ///< consecutive steps the command went undelivered (kFaultCommandNotDelivered)
   bool command_undelivered = false;  ///< kFaultCommandNotDelivered latched: zero torque until reset
+  ContactForceCapState contact_cap;  ///< safety.max_contact_force: the trip and its reaction
+  WrongSignDetector wrong_sign;      ///< kFaultWrongForceSign: the current run and the latch
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
   // here and is written to its owner at the start of the next advanced period, or moved there

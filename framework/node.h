@@ -115,6 +115,12 @@ class Node {
   /// period on; called at the start of a period, before the virtual forces. Real-time: no
   /// allocation, lock or I/O. Default: ignores it.
   virtual void write_input(int index, std::span<const double> values, NodeMotion& self, std::span<double> state) const;
+
+  // Capability: a source with an end (a trajectory), read by the phases' `trajectory_done`.
+  /// Whether the node's motion can end. Default: no.
+  virtual bool has_end() const { return false; }
+  /// Whether it has reached its end and holds there (real-time: no allocation). Default: no.
+  virtual bool reached_end(std::span<const double> /*state*/) const { return false; }
 };
 
 }  // namespace mvdc

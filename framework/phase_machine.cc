@@ -79,6 +79,19 @@ void Controller::update_phases(const RobotState& robot, const SensorSignals& sen
       *s++ = m.dx[a];
     }
   }
+  double all_done = 1.0;
+  bool ends = false;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (!nodes[i].impl->has_end()) continue;
+    const double done =
+        nodes[i].impl->reached_end(std::span<const double>(state_.pool.data() + nodes[i].state_offset, nodes[i].state_size))
+            ? 1.0
+            : 0.0;
+    *s++ = done;
+    all_done = done < all_done ? done : all_done;
+    ends = true;
+  }
+  if (ends) *s++ = all_done;
   if (phase.until.evaluate(p.signals) == 0.0) {
     p.held = 0;
     return;

@@ -31,6 +31,14 @@ std::vector<std::string> phase_signal_names(const Graph& graph) {
       names.push_back(node.name + ".dx." + axis);
     }
   }
+  // sources with an end (trajectories): each one's N.done, and trajectory_done, all of them
+  bool ends = false;
+  for (const GraphNode& node : graph.nodes()) {
+    if (!node.impl->has_end()) continue;
+    names.push_back(node.name + ".done");
+    ends = true;
+  }
+  if (ends) names.push_back("trajectory_done");
   return names;
 }
 

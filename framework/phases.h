@@ -50,7 +50,8 @@ struct PhasePlan {
 /// distance from where it was on entry, over x, y, z), `force_norm` (N, over x, y, z),
 /// `proximity` (m, the smallest reading; inf without one), per graph axis A `force.A`, `x.A`,
 /// `dx.A` (the force the controller used and the tool, task frame), and per virtual node N and
-/// axis A `N.x.A`, `N.dx.A`.
+/// axis A `N.x.A`, `N.dx.A`; with trajectories (nodes with an end), per such node N `N.done` (1 at its
+/// end, else 0) and `trajectory_done` (1 when every one of them is done).
 std::vector<std::string> phase_signal_names(const Graph& graph);
 
 /// Reads `phases:` strictly against the built graph (its inputs, axes and nodes): every error of

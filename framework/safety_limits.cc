@@ -7,7 +7,8 @@
 
 namespace mvdc {
 
-void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostics& d) {
+void read_safety_limits(const ConfigNode& node, const std::vector<std::string>& axis_names, SafetyLimits& limits,
+                        Diagnostics& d) {
   const KeySection& keys = safety_keys();
   MappingReader r(node, d);
   if (!r.ok()) return;
@@ -23,6 +24,9 @@ void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostic
       if (auto v = read_positive(item, d)) limits.max_torque.push_back(*v);
     }
   }
+  if (auto n = r.take("max_contact_force")) {
+    if (!axis_names.empty()) read_contact_force_cap(*n, axis_names, limits.max_contact_force, d);
+  }
   // an absent limit is none (0)
   const ParamValues values = read_params(keys.keys, r, 0, d);
   auto number = [&](const char* key) { return values.has(key) ? values.number(key) : 0.0; };
@@ -31,6 +35,7 @@ void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostic
   limits.max_offset = number("max_offset");
   limits.max_force = number("max_force");
   limits.max_force_age = values.has("max_force_age") ? values.integer("max_force_age") : 0;
+  limits.wrong_sign_window = values.number("wrong_sign_window");  // defaulted
   r.finish();
 }
 

@@ -98,6 +98,13 @@ void Trajectory::evaluate(std::span<const double> state, NodeMotion& m) const {
   else goal_at((n - state[kGoalStart]) * period_, state, m);
 }
 
+bool Trajectory::reached_end(std::span<const double> state) const {
+  const double n = state[kPeriods];
+  // the same comparisons as evaluate(): done from the first period that holds the end
+  if (state[kPlan] != 0.0) return (n - state[kGoalStart]) * period_ >= state[kGoalDuration];
+  return !loop_ && n * period_ >= waypoints_.back().time;
+}
+
 void Trajectory::reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const {
   std::fill(state.begin(), state.end(), 0.0);
   const AxisVector& start = start_.size() > 0 ? start_ : context.tool_position;

@@ -43,6 +43,11 @@ class Trajectory final : public Node {
   void read_input(int index, std::span<const double> state, std::span<double> out) const override;
   void write_input(int index, std::span<const double> values, NodeMotion& self, std::span<double> state) const override;
 
+  /// Done (the phases' `trajectory_done`): at the last waypoint without `loop`, or at the end of
+  /// a `goal` segment; a looping path without a goal never ends.
+  bool has_end() const override { return true; }
+  bool reached_end(std::span<const double> state) const override;
+
   const std::vector<Waypoint>& waypoints() const { return waypoints_; }
 
  private:

@@ -85,8 +85,8 @@ TEST(SafetyLimits, BadValuesAreConfigErrors) {
         "g.yaml:4:22: error: safety.max_torque: must be positive, found -1\n"
         "g.yaml:4:38: error: safety.max_offset: must be positive, found 0\n"
         "g.yaml:4:56: error: safety.max_force_age: expected an integer, found '0.5'\n"
-        "g.yaml:4:61: error: safety.torque_limit: unknown key 'torque_limit'; valid keys: max_force, max_force_age, "
-        "max_offset, max_torque, max_torque_rate, max_virtual_speed");
+        "g.yaml:4:61: error: safety.torque_limit: unknown key 'torque_limit'; valid keys: max_contact_force, max_force, "
+        "max_force_age, max_offset, max_torque, max_torque_rate, max_virtual_speed, wrong_sign_window");
   }
 }
 
