@@ -229,7 +229,8 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, const 
       else graph.control_period = *v;
     }
   }
-  if (auto safety_node = top.take("safety")) read_safety_limits(*safety_node, graph.axis_names, graph.safety, diagnostics);
+  if (auto safety_node = top.take("safety"))
+    read_safety_limits(*safety_node, graph.axis_names, graph.safety, diagnostics);
   if (auto frame_node = top.take("task_frame")) {
     if (!graph.axis_names.empty()) graph.task_frame = read_task_frame(*frame_node, graph.axis_names, diagnostics);
   }

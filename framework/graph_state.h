@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "framework/control_output.h"
 #include "framework/contact_force_cap.h"
+#include "framework/control_output.h"
 #include "framework/graph.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"

@@ -83,10 +83,10 @@ void Controller::update_phases(const RobotState& robot, const SensorSignals& sen
   bool ends = false;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!nodes[i].impl->has_end()) continue;
-    const double done =
-        nodes[i].impl->reached_end(std::span<const double>(state_.pool.data() + nodes[i].state_offset, nodes[i].state_size))
-            ? 1.0
-            : 0.0;
+    const double done = nodes[i].impl->reached_end(
+                            std::span<const double>(state_.pool.data() + nodes[i].state_offset, nodes[i].state_size))
+                            ? 1.0
+                            : 0.0;
     *s++ = done;
     all_done = done < all_done ? done : all_done;
     ends = true;

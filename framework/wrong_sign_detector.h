@@ -45,16 +45,16 @@ class WrongSignDetector {
 
  private:
   struct Axis {
-    int index = 0;          ///< graph axis
-    int direction = 0;      ///< the current monotonic motion: +1, -1, 0 (not yet known)
-    double extreme = 0.0;   ///< m, the farthest point of the current motion
-    long extreme_step = 0;  ///< when it was reached
-    double low = 0.0, high = 0.0;   ///< m, while the direction is unknown
+    int index = 0;                 ///< graph axis
+    int direction = 0;             ///< the current monotonic motion: +1, -1, 0 (not yet known)
+    double extreme = 0.0;          ///< m, the farthest point of the current motion
+    long extreme_step = 0;         ///< when it was reached
+    double low = 0.0, high = 0.0;  ///< m, while the direction is unknown
     long low_step = 0, high_step = 0;
     long motion_start = 0;  ///< the step the current motion began (its turning point)
     double peak = 0.0;      ///< N, |F_a| since the last drop or sign change
     int force_sign = 0;
-    long last_drop = 0;     ///< the step of the last drop
+    long last_drop = 0;  ///< the step of the last drop
   };
   void restart();
   void track(Axis& axis, double x, double f);
@@ -62,9 +62,9 @@ class WrongSignDetector {
   std::vector<Axis> axes_;
   long window_ = 0;
   bool tripped_ = false;
-  long step_ = 0;                ///< judged steps since the last restart
-  std::vector<double> position_; ///< ring buffers, window_ entries per axis: m
-  std::vector<double> force_;    ///< N
+  long step_ = 0;                 ///< judged steps since the last restart
+  std::vector<double> position_;  ///< ring buffers, window_ entries per axis: m
+  std::vector<double> force_;     ///< N
 };
 
 }  // namespace mvdc

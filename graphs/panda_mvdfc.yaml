@@ -15,6 +15,7 @@ control_period: 0.001          # s, the Panda's 1 kHz torque loop (FCI)
 safety:                        # the Panda's limits (docs/hardware.md, "Safety values")
   max_torque: [87, 87, 87, 87, 12, 12, 12]   # N*m per joint (the Panda's rated torques)
   max_force_age: 10              # control periods (10 ms) without a new force sample: stale
+  max_contact_force: {norm: 40, reaction: retract, distance: 0.02, speed: 0.05}   # N, m, m/s: 4x the 10 N press
   # On the robot add max_torque_rate: 1000 (N*m/s). The simulated runs start from zero torque, and
   # the rate would limit their first 2 ms (1.12 N*m on joint 4 in the first 1 ms period).
 

@@ -61,6 +61,7 @@ controller:                      # graphs/panda_mvdfc.yaml with a `sensor:` sect
   safety:                        # the Panda's limits (docs/hardware.md, "Safety values")
     max_torque: [87, 87, 87, 87, 12, 12, 12]   # N*m per joint (the Panda's rated torques)
     max_force_age: 10            # control periods (10 ms) without a new force sample: stale
+    max_contact_force: {norm: 40, reaction: retract, distance: 0.02, speed: 0.05}   # N, m, m/s: 4x the 10 N press
     # on the robot also max_torque_rate: 1000 N*m/s (left out here: graphs/panda_mvdfc.yaml says why)
   sensor:                        # the conditioned case's; the raw case replaces it
     sign: environment_on_tool    # the sensor reads the tool's push on it: the environment's force on the tool

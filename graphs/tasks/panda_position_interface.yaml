@@ -53,6 +53,7 @@ controller:
   control_period: 0.001
   safety:                        # docs/hardware.md, "Safety values"; the command is joint positions, so
     max_force_age: 10            # no torque limit applies (the command node's joint limits and speed do)
+    max_contact_force: {norm: 40, reaction: retract, distance: 0.02, speed: 0.05}   # N, m, m/s: 4x the 10 N press
   nodes:
     target:
       type: target

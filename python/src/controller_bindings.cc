@@ -190,6 +190,8 @@ py::dict bit_names(bool faults) {
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
     d["phase_timeout"] = static_cast<unsigned>(kFaultPhaseTimeout);
     d["command_not_delivered"] = static_cast<unsigned>(kFaultCommandNotDelivered);
+    d["wrong_force_sign"] = static_cast<unsigned>(kFaultWrongForceSign);
+    d["contact_force_cap"] = static_cast<unsigned>(kFaultContactForceCap);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);

@@ -161,6 +161,48 @@ TEST(Phases, ATimeoutIsAFaultThatEntersOnFault) {
   EXPECT_EQ(controller.phase_transitions(), 0u);
 }
 
+// Two trajectories in series (a wipe along x, then a slower path on the first one's axes):
+// `trajectory_done` is 1 once both hold at their last waypoint, `NODE.done` each one's.
+const char* const kTrajectoryGraph = R"(
+axes: [x, z]
+control_period: 0.001
+nodes:
+  wipe: {type: trajectory, start: [0.5, -0.45], waypoints: [{position: [0.6, -0.45], time: 0.05}]}
+  slow: {type: trajectory, start: [0.5, -0.45], waypoints: [{position: [0.5, -0.46], time: 0.08}]}
+  impedance: {type: impedance, reference: wipe, stiffness: 5000, damping_ratio: 1}
+phases:
+  - name: wipe
+    until: wipe.done == 1 and trajectory_done == 0
+  - name: wait
+    until: trajectory_done
+  - name: lift
+)";
+
+TEST(Phases, APhaseWaitsForTheTrajectoriesToBeDone) {
+  const auto graph = graph_from(kTrajectoryGraph);
+  const auto& names = graph->phases().signal_names;
+  ASSERT_GE(names.size(), 3u);
+  EXPECT_EQ(std::vector<std::string>(names.end() - 3, names.end()),
+            (std::vector<std::string>{"wipe.done", "slow.done", "trajectory_done"}));
+  Controller controller(graph, 2);
+  RobotState robot = test::mvdfc_start_robot();
+  SensorSignals sensors = sensors_with_force(vec({0, 0}));
+  controller.reset(robot);
+  int wiped = -1, done = -1;
+  for (int k = 1; k <= 200; ++k) {
+    controller.step(robot, sensors, 0.001);
+    if (wiped < 0 && controller.phase() == 1) wiped = k;
+    if (done < 0 && controller.phase() == 2) done = k;
+  }
+  EXPECT_EQ(wiped, 50);  // wipe's last waypoint at 0.05 s: period 50 holds it, slow still moving
+  EXPECT_EQ(done, 80);   // slow's at 0.08 s
+  EXPECT_EQ(controller.phase_transitions(), 2u);
+  // without a trajectory the signal does not exist: a located error naming the closest signal
+  EXPECT_NE(error_of(std::string(test::kMvdfcGraph) + "phases:\n  - {name: a, until: trajectory_done}\n  - {name: b}\n")
+                .find("trajectory_done"),
+            std::string::npos);
+}
+
 TEST(Phases, AGraphWithoutPhasesHasNone) {
   Controller controller(graph_from(test::kMvdfcGraph), 2);
   controller.reset(test::mvdfc_start_robot());

@@ -204,3 +204,57 @@ TEST(Realtime, OrientationHoldGraphStepAllocatesNothing) {
 
 }  // namespace
 }  // namespace mvdc
+
+namespace mvdc {
+namespace {
+
+// The same inputs, the MVDFC graph with a 10 N contact force cap that retracts: the ramp to 14 N
+// trips it (and every step after keeps its reaction), allocation-free and bitwise repeatable.
+TEST(Realtime, ContactForceCapTripAndRetractAllocateNothingAndRepeat) {
+  const auto graph = graph_from(std::string(test::kMvdfcGraph) +
+                                "safety: {max_contact_force: {norm: 10, reaction: retract, distance: 0.01, speed: 0.05}}\n");
+  const auto inputs = make_inputs(graph->axes(), 2);
+  std::vector<double> torques[2];
+  for (auto& torque : torques) {
+    Controller controller(graph, 2);
+    controller.reset(inputs[1].robot);
+    torque.reserve(inputs.size());
+    std::uint32_t faults = 0;
+    const test::AllocationCount count;
+    for (const Input& in : inputs) {
+      const ControlOutput& out = controller.step(in.robot, in.sensors, in.dt);
+      faults |= out.faults;
+      torque.push_back(out.torque[0]);
+    }
+    EXPECT_EQ(count.news(), 0u);
+    EXPECT_EQ(count.mallocs(), 0u);
+    EXPECT_TRUE(faults & kFaultContactForceCap);
+  }
+  EXPECT_EQ(torques[0], torques[1]);
+}
+
+// A force along the tool's motion growing 5 % a period from 20 N: the wrong-sign check's ring
+// buffers are filled and read, it trips, allocation-free.
+TEST(Realtime, WrongForceSignTripAllocatesNothing) {
+  const auto graph = graph_from(test::kMvdfcGraph);
+  Controller controller(graph, 2);
+  RobotState robot = test::mvdfc_start_robot();
+  SensorSignals sensors = test::sensors_with_force(vec({0, 0}));
+  controller.reset(robot);
+  std::uint32_t faults = 0;
+  int trip = -1;
+  const test::AllocationCount count;
+  for (int k = 1; k <= 300; ++k) {
+    robot.x[1] -= 1e-5;  // down at 1 cm/s
+    sensors.force[1] = -20.0 * std::pow(1.05, k / 3);
+    ++sensors.force_sample;
+    faults |= controller.step(robot, sensors, 0.001).faults;
+    if (trip < 0 && (faults & kFaultWrongForceSign)) trip = k;
+  }
+  EXPECT_EQ(count.news(), 0u);
+  EXPECT_EQ(count.mallocs(), 0u);
+  EXPECT_EQ(trip, 101);  // the window of 100 periods after the first judged step
+}
+
+}  // namespace
+}  // namespace mvdc

@@ -331,3 +331,23 @@ phases:
     no_phases = mvdc.Controller(graph_file(scalar_graph(1.0)), 1)
     assert (no_phases.phase, no_phases.phase_index) == (None, -1)
     assert mvdc.FAULTS["phase_timeout"] == 256
+
+
+def test_the_contact_force_cap_and_the_wrong_sign_are_fault_bits(graph_file):
+    assert mvdc.FAULTS["wrong_force_sign"] == 1 << 10
+    assert mvdc.FAULTS["contact_force_cap"] == 1 << 11
+    graph = graph_file(scalar_graph(1.0) + "safety: {max_contact_force: {norm: 5, reaction: hold}}\n")
+    ctl = mvdc.Controller(graph, 1)
+    q, J = np.zeros(1), np.ones((1, 1))
+    ctl.reset(q, np.zeros(1), np.array([X0]), np.zeros(1), J)
+    # 1 N more a step: 5 N is not above the cap, 6 N is, and the cap stays until reset
+    for f in range(1, 6):
+        ctl.step(q, np.zeros(1), np.array([X0]), np.zeros(1), J, np.array([float(f)]))
+        assert ctl.faults == 0
+    ctl.step(q, np.zeros(1), np.array([X0]), np.zeros(1), J, np.array([6.0]))
+    assert ctl.faults == mvdc.FAULTS["contact_force_cap"]
+    ctl.step(q, np.zeros(1), np.array([X0]), np.zeros(1), J, np.array([0.0]))
+    assert ctl.faults == mvdc.FAULTS["contact_force_cap"]
+    ctl.reset(q, np.zeros(1), np.array([X0]), np.zeros(1), J)
+    ctl.step(q, np.zeros(1), np.array([X0]), np.zeros(1), J, np.array([0.0]))
+    assert ctl.faults == 0

@@ -23,13 +23,14 @@ TEST(ContactForceCapSim, RetractBoundsTheForceAndLiftsTheTool) {
   double peak = 0.0, z_trip = run[trip].z;
   for (std::size_t k = 0; k < run.size(); ++k) peak = std::max(peak, run[k].force);
   for (std::size_t k = trip; k < run.size(); ++k) ASSERT_TRUE(run[k].faults & kFaultContactForceCap);
-  std::printf("cap 6 N retract: trip at %.3f s (sensed %.2f N, true %.2f N), peak true force %.2f N, tool z %.5f -> "
-              "%.5f m (+%.2f mm), contact force at the end %.3f N\n",
-              run[trip].t, run[trip].sensed, run[trip].force, peak, z_trip, run.back().z,
-              1e3 * (run.back().z - z_trip), run.back().force);
-  EXPECT_LT(peak, 9.0);                              // bounded below the 10 N the task would press
-  EXPECT_NEAR(run.back().z - z_trip, 0.02, 1e-3);    // 2 cm up, along the force
-  EXPECT_EQ(run.back().force, 0.0);                  // off the surface
+  std::printf(
+      "cap 6 N retract: trip at %.3f s (sensed %.2f N, true %.2f N), peak true force %.2f N, tool z %.5f -> "
+      "%.5f m (+%.2f mm), contact force at the end %.3f N\n",
+      run[trip].t, run[trip].sensed, run[trip].force, peak, z_trip, run.back().z, 1e3 * (run.back().z - z_trip),
+      run.back().force);
+  EXPECT_LT(peak, 9.0);                            // bounded below the 10 N the task would press
+  EXPECT_NEAR(run.back().z - z_trip, 0.02, 1e-3);  // 2 cm up, along the force
+  EXPECT_EQ(run.back().force, 0.0);                // off the surface
   // at 5 cm/s: half way (1 cm) about 0.2 s after the trip, the tool lagging its reference a little
   const std::size_t half = static_cast<std::size_t>(trip) + 200;
   EXPECT_NEAR(run[half].z - z_trip, 0.01, 2e-3);
@@ -44,8 +45,8 @@ TEST(ContactForceCapSim, HoldRelievesTheForceAtTheSurface) {
   std::printf("cap 6 N hold: trip at %.3f s, peak %.2f N, force at the end %.3f N, tool z %.5f m\n", run[trip].t, peak,
               run.back().force, run.back().z);
   EXPECT_LT(peak, 9.0);
-  EXPECT_LT(run.back().force, 1.0);                  // the reference at the tool: no spring pressing
-  EXPECT_NEAR(run.back().z, -0.5, 2e-4);             // still at the surface
+  EXPECT_LT(run.back().force, 1.0);       // the reference at the tool: no spring pressing
+  EXPECT_NEAR(run.back().z, -0.5, 2e-4);  // still at the surface
 }
 
 }  // namespace

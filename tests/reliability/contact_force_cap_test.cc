@@ -27,7 +27,12 @@ int ramp_until_trip(Loop& loop, Force force, int steps) {
 TEST(ContactForceCap, NormTripsInTheStepOfCrossingAndHolds) {
   Loop loop(graph_yaml("", "safety: {max_contact_force: {norm: 40, reaction: hold}}"));
   // |F| = 0.5 k N over (fx, fz) = (0.3, 0.4) k: 40 N at k = 80 (not above), 40.5 N at k = 81
-  const int trip = ramp_until_trip(loop, [](int k) { return std::pair{0.3 * k, 0.4 * k}; }, 200);
+  const int trip = ramp_until_trip(
+      loop,
+      [](int k) {
+        return std::pair{0.3 * k, 0.4 * k};
+      },
+      200);
   EXPECT_EQ(trip, 81);
   // hold: the command follows the tool's position at the trip, at rest; the virtual objects frozen
   const NodeMotion& reference = loop.controller.motion(loop.graph->find("admittance"));
@@ -48,16 +53,33 @@ TEST(ContactForceCap, NormTripsInTheStepOfCrossingAndHolds) {
 TEST(ContactForceCap, PerAxisLimitTripsOnTheAxisThatCrosses) {
   Loop loop(graph_yaml("", "safety: {max_contact_force: {limit: [5, 30], reaction: hold}}"));
   // z at 20 N (below its 30), x rising 0.1 N a step: above 5 N first at k = 51
-  EXPECT_EQ(ramp_until_trip(loop, [](int k) { return std::pair{0.1 * k, 20.0}; }, 200), 51);
+  EXPECT_EQ(ramp_until_trip(
+                loop,
+                [](int k) {
+                  return std::pair{0.1 * k, 20.0};
+                },
+                200),
+            51);
   Loop z(graph_yaml("", "safety: {max_contact_force: {limit: [5, 30], reaction: hold}}"));
   // z rising 0.25 N a step from 0: 30 N at k = 120, above at 121; |x| = 4 N stays below
-  EXPECT_EQ(ramp_until_trip(z, [](int k) { return std::pair{-4.0, 0.25 * k}; }, 400), 121);
+  EXPECT_EQ(ramp_until_trip(
+                z,
+                [](int k) {
+                  return std::pair{-4.0, 0.25 * k};
+                },
+                400),
+            121);
 }
 
 TEST(ContactForceCap, RetractMovesTheReferenceAlongTheForceByTheDistanceAtTheSpeed) {
   Loop loop(graph_yaml("", "safety: {max_contact_force: {norm: 40, reaction: retract, distance: 0.02, speed: 0.05}}"));
   const AxisVector tool = loop.robot.x;
-  const int trip = ramp_until_trip(loop, [](int k) { return std::pair{0.3 * k, 0.4 * k}; }, 200);
+  const int trip = ramp_until_trip(
+      loop,
+      [](int k) {
+        return std::pair{0.3 * k, 0.4 * k};
+      },
+      200);
   ASSERT_EQ(trip, 81);
   // the trip step already moved the reference one period: 0.05 m/s * 1 ms along (0.6, 0.8)
   const NodeMotion& reference = loop.controller.motion(loop.graph->find("admittance"));

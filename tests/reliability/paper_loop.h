@@ -21,12 +21,12 @@
 namespace mvdc::sim {
 
 struct PaperStep {
-  double t = 0.0;           ///< s
-  double force = 0.0;       ///< N, the true contact force |F_z|
-  double sensed = 0.0;      ///< N, the force the controller read, z
-  double z = 0.0;           ///< m, the tool
+  double t = 0.0;       ///< s
+  double force = 0.0;   ///< N, the true contact force |F_z|
+  double sensed = 0.0;  ///< N, the force the controller read, z
+  double z = 0.0;       ///< m, the tool
   std::uint32_t faults = 0;
-  double torque = 0.0;      ///< N*m, largest |tau_j| commanded
+  double torque = 0.0;  ///< N*m, largest |tau_j| commanded
 };
 
 /// graphs/mvdfc.yaml with `extra` (top-level YAML lines, e.g. a `safety:` section) appended.
@@ -71,8 +71,8 @@ inline std::vector<PaperStep> run_paper(std::shared_ptr<const Graph> graph, doub
     seen = sim.sensed();
     seen.force *= sign;
     const ControlOutput& out = controller.step(robot, seen, c.control_period);
-    run.push_back({static_cast<double>(k) * c.control_period, std::abs(sim.true_force()[1]), seen.force[1],
-                   robot.x[1], out.faults, out.torque.cwiseAbs().maxCoeff()});
+    run.push_back({static_cast<double>(k) * c.control_period, std::abs(sim.true_force()[1]), seen.force[1], robot.x[1],
+                   out.faults, out.torque.cwiseAbs().maxCoeff()});
     sim.advance(out.torque);
   }
   return run;
