@@ -64,8 +64,8 @@ const KeySection& contact_force_cap_keys() {
       "there along the trip step's force on x, y, z (away from the surface) by `distance` at `speed` and then "
       "holds (`retract`; docs/reliability.md, Contact force cap).",
       {
-          positive(number_param("norm", "N", "the cap on |F| over the graph's x, y, z")),
-          positive(axis_vector_param("limit", "N, N*m", "the cap on each |F_a|, one per graph axis")),
+          positive(number_param("norm", "N", "the cap on the norm of the force over the graph's x, y, z")),
+          positive(axis_vector_param("limit", "N, N*m", "the cap on the magnitude of each component, one per graph axis")),
           required(choice_param("reaction", {"hold", "retract"}, "what the controller does once the cap trips")),
           positive(number_param("distance", "m", "retract: how far the reference moves along the force")),
           positive(number_param("speed", "m/s", "retract: how fast the reference moves")),

@@ -63,7 +63,10 @@ bool WrongSignDetector::update(const AxisVector& force, const AxisVector& tool, 
     restart();
     return false;
   }
+  // the ring slots of W and W/2 steps ago: the force must grow, and the tool move, in each half
   const auto slot = static_cast<std::size_t>(step_ % window_);
+  const long half = window_ / 2;
+  const auto mid = static_cast<std::size_t>((step_ - half + window_) % window_);
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     Axis& a = axes_[i];
     const double x = tool[a.index], f = force[a.index];
@@ -71,9 +74,13 @@ bool WrongSignDetector::update(const AxisVector& force, const AxisVector& tool, 
     double& old_x = position_[i * static_cast<std::size_t>(window_) + slot];
     double& old_f = force_[i * static_cast<std::size_t>(window_) + slot];
     if (step_ >= window_ && a.direction != 0 && a.force_sign == a.direction) {
+      const std::size_t m_at = i * static_cast<std::size_t>(window_) + mid;
       const double m = std::abs(f), before = std::max(0.0, old_f * a.direction);
-      tripped_ = tripped_ || (m >= kMinForce && m >= kGrowth * before && step_ - a.motion_start >= window_ &&
-                              step_ - a.last_drop >= window_ && (x - old_x) * a.direction >= kTravel);
+      const double middle = std::max(0.0, force_[m_at] * a.direction), growth = std::sqrt(kGrowth);
+      tripped_ = tripped_ ||
+                 (m >= kMinForce && m >= growth * middle && middle >= growth * before &&
+                  step_ - a.motion_start >= window_ && step_ - a.last_drop >= window_ &&
+                  (x - position_[m_at]) * a.direction >= kTravel && (position_[m_at] - old_x) * a.direction >= kTravel);
     }
     old_x = x;  // W steps ago, next time this slot comes round
     old_f = f;

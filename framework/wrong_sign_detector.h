@@ -4,9 +4,10 @@
 // force into the contact and the force grows without bound. Judged per axis x, y, z (the force the
 // controller uses and the tool position, task frame), it trips when all of these hold:
 //   - the tool has moved monotonically in one direction (turning back by less than kTurn) for at
-//     least the window W (safety.wrong_sign_window), and by at least kTravel over the last W;
-//   - the force points the same way, is at least kMinForce and at least kGrowth times its value
-//     W ago, and has not dropped below kDropRatio of its running peak within the last W.
+//     least the window W (safety.wrong_sign_window), and by at least kTravel in each half of it;
+//   - the force points the same way, is at least kMinForce, has grown by sqrt(kGrowth) in each
+//     half of the last W (kGrowth over W: a step of the force that then stays does not count),
+//     and has not dropped below kDropRatio of its running peak within the last W.
 // With the right sign and a dead time D < W the motion condition implies the contact force has
 // been falling for W - D, so it cannot trip (a push that keeps growing while the tool follows it,
 // as in hand guiding above kMinForce, can). Positions, not velocities, measure the motion. O(1) a
@@ -23,11 +24,11 @@ namespace mvdc {
 class WrongSignDetector {
  public:
   static constexpr double kMinForce = 20.0;      ///< N, |F_a| at the trip
-  static constexpr double kGrowth = 2.0;         ///< |F_a| at the trip over |F_a| W earlier
+  static constexpr double kGrowth = 2.0;         ///< |F_a| growth over W (sqrt(2) over each half)
   static constexpr double kDropRatio = 0.9;      ///< |F_a| below this times its peak is a drop
   static constexpr double kDropFloor = 2.0;      ///< N, a peak below this never counts a drop
   static constexpr double kTurn = 5e-5;          ///< m, a turn back by more than this ends a motion
-  static constexpr double kTravel = 1e-4;        ///< m, the least travel over the last W at the trip
+  static constexpr double kTravel = 1e-4;        ///< m, the least travel in each half of the last W
   static constexpr double kDefaultWindow = 0.1;  ///< s, safety.wrong_sign_window's default
 
   WrongSignDetector() = default;
