@@ -174,7 +174,7 @@ phases:
   - name: wipe
     until: wipe.done == 1 and trajectory_done == 0
   - name: wait
-    until: trajectory_done
+    until: trajectory_done == 1
   - name: lift
 )";
 
@@ -198,9 +198,10 @@ TEST(Phases, APhaseWaitsForTheTrajectoriesToBeDone) {
   EXPECT_EQ(done, 80);   // slow's at 0.08 s
   EXPECT_EQ(controller.phase_transitions(), 2u);
   // without a trajectory the signal does not exist: a located error naming the closest signal
-  EXPECT_NE(error_of(std::string(test::kMvdfcGraph) + "phases:\n  - {name: a, until: trajectory_done}\n  - {name: b}\n")
-                .find("trajectory_done"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(test::kMvdfcGraph) + "phases:\n  - {name: a, until: trajectory_done == 1}\n  - {name: b}\n")
+          .find("trajectory_done"),
+      std::string::npos);
 }
 
 TEST(Phases, AGraphWithoutPhasesHasNone) {

@@ -211,8 +211,9 @@ namespace {
 // The same inputs, the MVDFC graph with a 10 N contact force cap that retracts: the ramp to 14 N
 // trips it (and every step after keeps its reaction), allocation-free and bitwise repeatable.
 TEST(Realtime, ContactForceCapTripAndRetractAllocateNothingAndRepeat) {
-  const auto graph = graph_from(std::string(test::kMvdfcGraph) +
-                                "safety: {max_contact_force: {norm: 10, reaction: retract, distance: 0.01, speed: 0.05}}\n");
+  const auto graph =
+      graph_from(std::string(test::kMvdfcGraph) +
+                 "safety: {max_contact_force: {norm: 10, reaction: retract, distance: 0.01, speed: 0.05}}\n");
   const auto inputs = make_inputs(graph->axes(), 2);
   std::vector<double> torques[2];
   for (auto& torque : torques) {
