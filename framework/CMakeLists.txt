@@ -4,6 +4,7 @@
 # from including layers/, virtual_forces/ or sim/.
 add_library(mvdc_core SHARED
   atomic_file.cc
+  compiled_expression.cc
   config_node.cc
   controller.cc
   csv_format.cc

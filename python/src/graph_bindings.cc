@@ -171,7 +171,7 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
         // a scenario is one error, as `mvdc graph` says it, rather than every graph key it lacks;
         // with case=, the case's controller (its overrides and `set` applied)
         const ConfigNode root = load_yaml_file(path);
-        if (!root.find("controller") && !root.find("robot")) {
+        if (!sim::is_scenario_root(root)) {
           if (!case_name.empty()) throw error("a graph file has no cases (case= is for a scenario file)");
           PluginPolicy plugins = PluginPolicy::from_environment();
           plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
@@ -196,10 +196,8 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
   m.def(
       "_validate",
       [](const std::string& path) {
-        // a scenario has a robot or a controller, a graph has nodes (as `mvdc validate` decides)
-        const ConfigNode root = load_yaml_file(path);
         py::dict out;
-        if (root.find("controller") || root.find("robot")) {
+        if (sim::is_scenario_root(load_yaml_file(path))) {
           const auto cases = sim::load_scenario(path, {});
           std::vector<std::string> names;
           for (const auto& c : cases) names.push_back(c.name);

@@ -55,11 +55,7 @@ constexpr int kExitInterrupted = 130;
 std::atomic<bool> g_cancel{false};
 extern "C" void on_sigint(int) { g_cancel.store(true); }
 
-// A scenario has a robot or a controller; a graph has nodes.
-bool is_scenario(const std::string& file) {
-  const mvdc::ConfigNode root = mvdc::load_yaml_file(file);
-  return root.find("controller") || root.find("robot");
-}
+bool is_scenario(const std::string& file) { return mvdc::sim::is_scenario_root(mvdc::load_yaml_file(file)); }
 
 // Prints the warnings on stderr (`FILE:LINE:COL: warning: ...`), or with --werror throws them as
 // errors (exit status 2, nothing run or written).
@@ -94,6 +90,23 @@ struct PluginFlags {
     p.trust_graph_dir = trust_graph_dir;
     p.load = !no_plugins;
     return p;
+  }
+};
+
+// The log and graph options of the commands that drive a graph from a recorded log (replay,
+// identify-tool, check-signs): LOG, --graph (a graph file or a scenario), --case, --set.
+struct LogGraphOptions {
+  std::string log;
+  std::string graph;
+  std::vector<std::string> sets;
+  std::vector<std::string> cases;
+
+  void add_to(CLI::App* command, const std::string& log_help, bool graph_required, const std::string& graph_help) {
+    command->add_option("log", log, log_help)->required();
+    auto* g = command->add_option("--graph", graph, graph_help);
+    if (graph_required) g->required();
+    command->add_option("--case", cases, "the scenario's case whose controller to use (one)");
+    command->add_option("--set", sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
   }
 };
 
@@ -501,9 +514,9 @@ std::shared_ptr<const mvdc::Graph> replay_graph(const std::string& file, const s
   return c.graph;
 }
 
-int replay(const std::string& log_file, const std::string& graph_file, const std::vector<std::string>& sets,
-           const std::vector<std::string>& cases, std::string out_dir, const double* tolerance) {
-  const auto graph = replay_graph(graph_file, sets, cases);
+int replay(const LogGraphOptions& o, std::string out_dir, const double* tolerance) {
+  const std::string& log_file = o.log;
+  const auto graph = replay_graph(o.graph, o.sets, o.cases);
   const mvdc::sim::ReplayLog log = mvdc::sim::ReplayLog::read(log_file, *graph);
   for (const std::string& warning : log.warnings()) std::cerr << warning << '\n';
   if (tolerance && !log.has_torque() && !log.has_position()) {
@@ -528,23 +541,21 @@ int replay(const std::string& log_file, const std::string& graph_file, const std
 }
 
 // mvdc identify-tool (docs/hardware.md): the tool's mass, centre of mass and the sensor bias.
-int identify_tool(const std::string& log_file, const std::string& graph_file, const std::vector<std::string>& sets,
-                  const std::vector<std::string>& cases) {
+int identify_tool(const LogGraphOptions& o) {
   std::shared_ptr<const mvdc::Graph> graph;
-  if (!graph_file.empty()) graph = replay_graph(graph_file, sets, cases);
-  const auto result = mvdc::sim::identify_tool_from_log(log_file, graph.get());
-  std::cout << mvdc::sim::tool_identification_report(log_file, result);
+  if (!o.graph.empty()) graph = replay_graph(o.graph, o.sets, o.cases);
+  const auto result = mvdc::sim::identify_tool_from_log(o.log, graph.get());
+  std::cout << mvdc::sim::tool_identification_report(o.log, result);
   return 0;
 }
 
 // mvdc check-signs (docs/hardware.md): does the conditioned force follow a push by hand on each axis?
 // Exit status 1 when a pushed axis is wrong (or none was pushed).
-int check_signs(const std::string& log_file, const std::string& graph_file, const std::vector<std::string>& sets,
-                const std::vector<std::string>& cases) {
-  const auto graph = replay_graph(graph_file, sets, cases);
-  const mvdc::sim::ReplayLog log = mvdc::sim::ReplayLog::read(log_file, *graph);
+int check_signs(const LogGraphOptions& o) {
+  const auto graph = replay_graph(o.graph, o.sets, o.cases);
+  const mvdc::sim::ReplayLog log = mvdc::sim::ReplayLog::read(o.log, *graph);
   const mvdc::sim::SignCheck check = mvdc::sim::check_signs(log, graph);
-  std::cout << mvdc::sim::sign_check_report(log_file, check);
+  std::cout << mvdc::sim::sign_check_report(o.log, check);
   return check.right() ? 0 : 1;
 }
 
@@ -677,48 +688,35 @@ int main(int argc, char** argv) {
   test_cmd->add_option("--junit", test_opts.junit, "also write JUnit XML to this file");
   test_cmd->add_option("--jobs,-j", test_opts.jobs, "threads")->check(CLI::Range(1, 256));
 
-  std::string replay_log, replay_graph_file, replay_out;
-  std::vector<std::string> replay_sets, replay_cases;
+  LogGraphOptions replay_opts;
+  std::string replay_out;
   double tolerance = 0.0;
   auto* replay_cmd = app.add_subcommand(
       "replay",
       "drive a graph from a recorded log (robot states, sensed forces): DIR/replay.csv, compared with the "
       "log's commands (docs/replay.md)");
-  replay_cmd->add_option("log", replay_log, "the log, CSV (a trace.csv of a run with outputs.robot_state: true)")
-      ->required();
-  replay_cmd->add_option("--graph", replay_graph_file, "the graph file, or a scenario file (its controller)")
-      ->required();
-  replay_cmd->add_option("--case", replay_cases, "the scenario's case whose controller to use (one)");
-  replay_cmd->add_option("--set", replay_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
+  replay_opts.add_to(replay_cmd, "the log, CSV (a trace.csv of a run with outputs.robot_state: true)", true,
+                     "the graph file, or a scenario file (its controller)");
   replay_cmd->add_option("--out", replay_out, "output directory (default: replay/ beside the log)");
   auto* tolerance_opt = replay_cmd->add_option(
       "--tolerance", tolerance, "exit status 1 when a command differs from the log's by more than this (N*m or rad)");
   tolerance_opt->check(CLI::NonNegativeNumber);
 
-  std::string identify_log, identify_graph;
-  std::vector<std::string> identify_sets, identify_cases;
+  LogGraphOptions identify_opts;
   auto* identify_cmd = app.add_subcommand(
       "identify-tool",
       "estimate the tool's mass, centre of mass and the sensor bias from wrist readings at >= 3 static "
       "orientations; prints the sensor: lines to paste (docs/hardware.md)");
-  identify_cmd->add_option("log", identify_log, "the log, CSV: wrench.fx .. wrench.tz, orientation.w .x .y .z")
-      ->required();
-  identify_cmd->add_option("--graph", identify_graph,
-                           "the graph (or scenario) whose sensor: section gives the sign, frame and gravity");
-  identify_cmd->add_option("--case", identify_cases, "the scenario's case whose controller to use (one)");
-  identify_cmd->add_option("--set", identify_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
+  identify_opts.add_to(identify_cmd, "the log, CSV: wrench.fx .. wrench.tz, orientation.w .x .y .z", false,
+                       "the graph (or scenario) whose sensor: section gives the sign, frame and gravity");
 
-  std::string signs_log, signs_graph;
-  std::vector<std::string> signs_sets, signs_cases;
+  LogGraphOptions signs_opts;
   auto* signs_cmd = app.add_subcommand(
       "check-signs",
       "replay a log of pushing the tool by hand through a graph: per axis, does the force it uses follow the push "
       "(sign, frame)? exit 1 when not (docs/hardware.md)");
-  signs_cmd->add_option("log", signs_log, "the log, CSV, with the columns mvdc replay reads (docs/replay.md)")
-      ->required();
-  signs_cmd->add_option("--graph", signs_graph, "the graph file, or a scenario file (its controller)")->required();
-  signs_cmd->add_option("--case", signs_cases, "the scenario's case whose controller to use (one)");
-  signs_cmd->add_option("--set", signs_sets, "override PATH=VALUE in the graph or scenario file (repeatable)");
+  signs_opts.add_to(signs_cmd, "the log, CSV, with the columns mvdc replay reads (docs/replay.md)", true,
+                    "the graph file, or a scenario file (its controller)");
 
   for (CLI::App* command : {run_cmd, sweep_cmd, analyze_cmd, map_cmd, test_cmd, replay_cmd})
     plugin_flags.add_to(command, false);
@@ -747,12 +745,9 @@ int main(int argc, char** argv) {
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
     if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);
-    if (*signs_cmd) return check_signs(signs_log, signs_graph, signs_sets, signs_cases);
-    if (*identify_cmd) return identify_tool(identify_log, identify_graph, identify_sets, identify_cases);
-    if (*replay_cmd) {
-      return replay(replay_log, replay_graph_file, replay_sets, replay_cases, replay_out,
-                    tolerance_opt->count() ? &tolerance : nullptr);
-    }
+    if (*signs_cmd) return check_signs(signs_opts);
+    if (*identify_cmd) return identify_tool(identify_opts);
+    if (*replay_cmd) return replay(replay_opts, replay_out, tolerance_opt->count() ? &tolerance : nullptr);
   } catch (const mvdc::ConfigError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

@@ -857,6 +857,8 @@ std::vector<std::string> case_names_of(const ConfigNode& root) {
 
 std::vector<std::string> scenario_case_names(const std::string& path) { return case_names_of(load_yaml_file(path)); }
 
+bool is_scenario_root(const ConfigNode& root) { return root.find("controller") || root.find("robot"); }
+
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
   ParsedScenario parsed{path, load_yaml_file(path), {}};  // the only parse of the scenario file
   std::vector<std::string> names = case_names_of(parsed.root);

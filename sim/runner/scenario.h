@@ -114,6 +114,10 @@ struct ScenarioOptions {
   std::string* effective_yaml = nullptr;
 };
 
+/// Whether a parsed YAML file is a scenario (it has a `robot:` or a `controller:`) rather than a
+/// controller graph (which has `nodes:`): the one rule of the CLI and the Python module.
+bool is_scenario_root(const ConfigNode& root);
+
 /// Loads every selected case and checks everything that can be checked before a run's first step.
 /// Throws ConfigError listing every error (exit status 2 material). The scenario file is parsed
 /// once (and each controller file it names once); every case with overrides works on a copy.
