@@ -28,6 +28,7 @@ add_library(mvdc_core SHARED
   reference_doc.cc
   registry.cc
   safety_limits.cc
+  singularity_guard.cc
   task_frame.cc
   tool_identification.cc
   wrench_conditioner.cc

@@ -23,6 +23,9 @@ enum Fault : std::uint32_t {
   /// kUndeliveredForce for kUndeliveredPeriods periods (e.g. a reference beyond the arm's reach): zero torque
   /// from then until reset()
   kFaultCommandNotDelivered = 1u << 9,
+  /// the task Jacobian's manipulability sqrt(det(J J^T)) fell below safety.min_manipulability: zero task force and
+  /// torque (ramped at safety.max_torque_rate when set; a position command holds the joints), from then until reset()
+  kFaultSingularPose = 1u << 12,
 };
 
 /// The criterion of kFaultCommandNotDelivered: |F_cmd + F_sensed| beyond this on some axis, N (world frame)

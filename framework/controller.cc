@@ -164,6 +164,7 @@ void Controller::reset(const RobotState& robot) {
   state_.last_force_sample = 0;
   state_.undelivered_steps = 0;
   state_.command_undelivered = false;
+  state_.singularity.reset(robot);
   state_.steps = 0;
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
@@ -530,6 +531,8 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   compute_command(task_robot, period, !(period_ok && force_ok));
   command_to_world();
   check_delivery(robot, period_ok && force_ok);
+  state_.singularity.apply(robot, graph_->safety().min_manipulability, graph_->safety().max_torque_rate, period, out,
+                           state_.last_torque);
   if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);
   update_observables();
   return out;

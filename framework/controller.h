@@ -87,6 +87,10 @@ class Controller {
   /// it after every step sees each transition.
   std::uint64_t phase_transitions() const { return state_.phase.transitions; }
 
+  /// sqrt(det(J J^T)) of the last step's task Jacobian (or reset's), m^n for n translational axes
+  /// (framework/singularity.h); below safety.min_manipulability the step faults (kFaultSingularPose).
+  double manipulability() const { return state_.singularity.manipulability(); }
+
   const Graph& graph() const { return *graph_; }
   const GraphState& state() const { return state_; }
   /// Motion of node `index` (Graph::nodes() order) after the last step.

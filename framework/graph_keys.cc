@@ -44,6 +44,10 @@ const KeySection& safety_keys() {
           positive(number_param("max_offset", "m", "the most distance of each virtual object from the tool")),
           positive(number_param("max_force", "N", "a sensed force component beyond this is invalid")),
           positive(integer_param("max_force_age", "control periods without a new force sample before it is stale")),
+          positive(number_param("min_manipulability", "m^n",
+                                "sqrt(det(J J^T)) of the task Jacobian (n translational axes) below which the pose is "
+                                "singular: kFaultSingularPose, zero task force and torque until reset (Panda on x, y, z: "
+                                "0.005)")),
       }};
   return section;
 }

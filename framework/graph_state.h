@@ -8,6 +8,7 @@
 #include "framework/graph.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
+#include "framework/singularity_guard.h"
 
 namespace mvdc {
 
@@ -45,6 +46,7 @@ struct GraphState {
   long force_age = 0;                ///< periods since the force sample counter last changed
   long undelivered_steps = 0;        ///< consecutive steps the command went undelivered (kFaultCommandNotDelivered)
   bool command_undelivered = false;  ///< kFaultCommandNotDelivered latched: zero torque until reset
+  SingularityGuard singularity;      ///< manipulability and kFaultSingularPose (safety.min_manipulability)
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
   // here and is written to its owner at the start of the next advanced period, or moved there

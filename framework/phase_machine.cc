@@ -64,6 +64,7 @@ void Controller::update_phases(const RobotState& robot, const SensorSignals& sen
   *s++ = std::sqrt(moved);
   *s++ = std::sqrt(force);
   *s++ = proximity;
+  *s++ = state_.singularity.manipulability();
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const auto k = static_cast<Eigen::Index>(a);
     *s++ = sensors.force[k];

@@ -18,7 +18,7 @@ int PhasePlan::find(std::string_view name) const {
 }
 
 std::vector<std::string> phase_signal_names(const Graph& graph) {
-  std::vector<std::string> names{"phase_time", "moved", "force_norm", "proximity"};
+  std::vector<std::string> names{"phase_time", "moved", "force_norm", "proximity", "manipulability"};
   for (const std::string& axis : graph.axis_names()) {
     names.push_back("force." + axis);
     names.push_back("x." + axis);

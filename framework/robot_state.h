@@ -23,7 +23,8 @@ struct RobotState {
   AngularJacobian J_angular;                                        ///< 3 x joints, world frame
 
   /// Task-space inertia, offered by robots that know their mass matrix (for an impedance's
-  /// acceleration feed-forward): Lambda = (J M^-1 J^T)^-1, kg, axes x axes, graph axes, world frame.
+  /// acceleration feed-forward): Lambda = (J M^-1 J^T)^-1, kg, axes x axes, graph axes, world frame
+  /// (the simulated arms damp it near a singular pose: framework/singularity.h, damped_spd_inverse).
   bool has_task_inertia = false;
   AxisMatrix task_inertia;
 

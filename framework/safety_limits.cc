@@ -31,6 +31,7 @@ void read_safety_limits(const ConfigNode& node, SafetyLimits& limits, Diagnostic
   limits.max_offset = number("max_offset");
   limits.max_force = number("max_force");
   limits.max_force_age = values.has("max_force_age") ? values.integer("max_force_age") : 0;
+  limits.min_manipulability = number("min_manipulability");
   r.finish();
 }
 

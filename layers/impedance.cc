@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include "framework/axis_kernels.h"
+#include "framework/singularity.h"
 #include "layers/damping.h"
 #include "layers/gain_inputs.h"
 
@@ -19,7 +20,6 @@ void put_matrix(const AxisMatrix& m, double* p) {
     for (Eigen::Index r = 0; r < m.rows(); ++r) *p++ = m(r, c);
 }
 
-constexpr double kPseudoInverseDamping = 1e-6;  // lambda, m (regularizes J J^T near singularities)
 using HeldJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxAxes + 3, kMaxJoints>;
 using HeldSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxAxes + 3, kMaxAxes + 3>;
 }  // namespace
@@ -115,7 +115,7 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
     // N^T posture = posture - J^T (J J^T + lambda^2 I)^-1 J posture
     HeldSquare jjt(rows, rows);
     jjt.noalias() = j * j.transpose();
-    jjt.diagonal().array() += kPseudoInverseDamping * kPseudoInverseDamping;
+    jjt.diagonal().array() += kNullSpaceDamping * kNullSpaceDamping;  // framework/singularity.h
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxAxes + 3, 1> jp(rows);
     jp.noalias() = j * posture;
     Eigen::LDLT<HeldSquare> ldlt(jjt);

@@ -8,6 +8,8 @@
 
 #include <Eigen/LU>
 
+#include "framework/singularity.h"
+
 namespace mvdc::sim {
 
 namespace {
@@ -140,10 +142,12 @@ void PlanarArm::fill_state(RobotState& state) const {
   state.J = J;
   state.dx = J * Eigen::Vector2d(state.dq[0], state.dq[1]);
   state.has_orientation = false;
-  // Lambda = (J M^-1 J^T)^-1, kg (x, z): the arm's inertia as felt at the tool point
+  // Lambda = (J M^-1 J^T)^-1, kg (x, z): the arm's inertia as felt at the tool point, damped near a
+  // singular pose (framework/singularity.h: an effective mass capped at 1 / kTaskInertiaThreshold)
   const Eigen::Matrix2d M = mass_matrix(params_, state.q[1]);
-  state.task_inertia = (J * M.inverse() * J.transpose()).inverse();
-  state.has_task_inertia = state.task_inertia.allFinite();  // not at a singular pose
+  const Eigen::Matrix2d A = J * M.inverse() * J.transpose();
+  state.task_inertia = damped_spd_inverse(A, kTaskInertiaThreshold);
+  state.has_task_inertia = state.task_inertia.allFinite();
 }
 
 Eigen::Vector3d PlanarArm::tool_point_world() const {

@@ -8,6 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "framework/singularity.h"
+
 namespace mvdc::sim {
 
 namespace {
@@ -247,11 +249,13 @@ void UrdfArm::fill_state(RobotState& state) const {
   state.orientation = Eigen::Quaterniond(pose.linear()).normalized();
   state.J_angular = J6.bottomRows<3>();
   state.angular_velocity = state.J_angular * state.dq;
-  // Lambda = (J M^-1 J^T)^-1 on the task axes, kg (the chain's own mass matrix at q)
+  // Lambda = (J M^-1 J^T)^-1 on the task axes, kg (the chain's own mass matrix at q), damped near a
+  // singular pose (framework/singularity.h: an effective mass capped at 1 / kTaskInertiaThreshold)
   const Eigen::MatrixXd M = chain().mass_matrix(state.q);
   const Eigen::MatrixXd Jt = state.J;
-  state.task_inertia = (Jt * M.llt().solve(Jt.transpose())).inverse();
-  state.has_task_inertia = state.task_inertia.allFinite();  // not at a singular pose
+  const Eigen::MatrixXd A = Jt * M.llt().solve(Jt.transpose());
+  state.task_inertia = damped_spd_inverse(A, kTaskInertiaThreshold);
+  state.has_task_inertia = state.task_inertia.allFinite();
 }
 
 AxisVector UrdfArm::task_force(const Eigen::Vector3d& f_world) const {

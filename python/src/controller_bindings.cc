@@ -190,6 +190,7 @@ py::dict bit_names(bool faults) {
     d["plugin_error"] = static_cast<unsigned>(kFaultPluginError);
     d["phase_timeout"] = static_cast<unsigned>(kFaultPhaseTimeout);
     d["command_not_delivered"] = static_cast<unsigned>(kFaultCommandNotDelivered);
+    d["singular_pose"] = static_cast<unsigned>(kFaultSingularPose);
   } else {
     d["torque"] = static_cast<unsigned>(kLimitTorque);
     d["torque_rate"] = static_cast<unsigned>(kLimitTorqueRate);
@@ -323,6 +324,9 @@ kLimitInputRejected); raises ValueError for a name the graph does not have.)doc"
             return py::str(c.controller().graph().phases().phases[static_cast<std::size_t>(index)].name);
           },
           "Name of the current phase of the graph's phases: (None without phases).")
+      .def_property_readonly(
+          "manipulability", [](const PyController& c) { return c.controller().manipulability(); },
+          "sqrt(det(J J^T)) of the last step's task Jacobian, m^n for n translational axes (safety.min_manipulability).")
       .def_property_readonly(
           "phase_index", [](const PyController& c) { return c.controller().phase(); },
           "Index of the current phase in the graph's phases: (-1 without phases).")

@@ -30,6 +30,7 @@ struct TraceLayout {
   bool wrench_columns = false;         // wrench.* (the scenario has a wrist sensor)
   bool joint_command_columns = false;  // q_cmd.*, dq_cmd.* (a position graph on a position-servoed arm)
   bool phase_column = false;           // phase (a graph with `phases:`)
+  bool manipulability_column = false;  // manipulability (outputs.manipulability)
 };
 
 // The robot state columns (docs/replay.md): everything the controller read that the columns
@@ -107,6 +108,9 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   // the current phase's index, only with phases, so that every other trace keeps its columns
   l.phase_column = !graph.phases().empty();
   if (l.phase_column) l.columns.push_back("phase");
+  // asked for only, so that every other trace keeps its columns
+  l.manipulability_column = c.outputs.manipulability;
+  if (l.manipulability_column) l.columns.push_back("manipulability");
   l.robot_state = c.outputs.robot_state;
   l.orientation = c.robot.type == "urdf";  // a URDF arm reports its tool orientation, the planar arm none
   if (l.robot_state) add_robot_state_columns(l, axes, joints);
@@ -170,6 +174,7 @@ class TraceRecorder : public StepObserver {
     row_[col++] = static_cast<double>(out.faults);
     row_[col++] = static_cast<double>(out.limits);
     if (layout_.phase_column) row_[col++] = static_cast<double>(controller.phase());
+    if (layout_.manipulability_column) row_[col++] = controller.manipulability();
     if (layout_.robot_state) {
       for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.q[j];
       for (int j = 0; j < loop.joints(); ++j) row_[col++] = robot.dq[j];

@@ -506,6 +506,7 @@ void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
   if (v.has("plot")) o.plot = v.boolean("plot");
   if (v.has("trace_every")) o.trace_every = static_cast<int>(v.integer("trace_every"));
   if (v.has("robot_state")) o.robot_state = v.boolean("robot_state");
+  if (v.has("manipulability")) o.manipulability = v.boolean("manipulability");
   r.finish();
 }
 

@@ -70,6 +70,7 @@ struct OutputSpec {
   bool plot = true;
   int trace_every = 1;       ///< trace.csv keeps every N-th control step (the first is step 0)
   bool robot_state = false;  ///< trace.csv also has the robot state columns (q.*, dq.*, J.*, ...; docs/replay.md)
+  bool manipulability = false;  ///< trace.csv also has the column manipulability (Controller::manipulability())
 };
 
 /// Which axis and force the metrics judge (default: from the graph's first force that declares a regulation).

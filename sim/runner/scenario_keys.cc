@@ -299,6 +299,10 @@ const KeySection& outputs() {
                                   "also trace the robot state the controller read (q, dq, J, ...): what "
                                   "`mvdc replay` needs (docs/replay.md)"),
                        false),
+          with_default(bool_param("manipulability",
+                                  "also trace the controller's manipulability sqrt(det(J J^T)) on the task axes (the "
+                                  "observable `safety.min_manipulability` guards; docs/reliability.md)"),
+                       false),
       }};
   return s;
 }

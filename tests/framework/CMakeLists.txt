@@ -10,6 +10,9 @@ mvdc_add_test(framework_kernel_tests SOURCES axis_kernels_test.cc LIBS mvdc_buil
 # A command the robot at rest does not deliver (kFaultCommandNotDelivered): the count, the latch, the reset.
 mvdc_add_test(framework_undelivered_command_tests SOURCES undelivered_command_test.cc LIBS mvdc_builtins)
 
+# Singular poses: the damped task inertia, the manipulability, kFaultSingularPose (safety.min_manipulability).
+mvdc_add_test(framework_singularity_tests SOURCES singularity_test.cc LIBS mvdc_builtins)
+
 # Task frames: reading, the rotation, the rotated-setup equivalence with a point-mass robot.
 mvdc_add_test(framework_task_frame_tests SOURCES task_frame_test.cc LIBS mvdc_builtins)
 

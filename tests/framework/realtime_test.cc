@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -200,6 +201,36 @@ TEST(Realtime, OrientationHoldGraphStepAllocatesNothing) {
   const Counts c = run_counting(graph_from(kOrientation), 4, nullptr);
   EXPECT_EQ(c.news, 0u);
   EXPECT_EQ(c.mallocs, 0u);
+}
+
+TEST(Realtime, SingularPoseGuardAndItsPhaseSignalAllocateNothing) {
+  // the MVDFC graph with safety.min_manipulability and a phase on the manipulability signal; the
+  // Jacobian's second row shrinks until w < 0.2 trips the guard, which then ramps the torque down
+  auto graph = graph_from(std::string(test::kMvdfcGraph) + R"(
+safety: {min_manipulability: 0.2, max_torque_rate: 1000, max_torque: 50}
+phases:
+  - name: work
+    until: manipulability < 0.5
+  - name: near
+)");
+  std::vector<RobotState> robots;
+  for (int k = 0; k < 3000; ++k) {
+    RobotState r = test::mvdfc_start_robot();
+    r.x[1] = -0.45 - 0.05 * std::sin(0.002 * k);
+    r.J(1, 1) = 1.0 - 0.0003 * k;  // w = |J(1, 1)|: 0.5 at k = 1667, 0.2 at k = 2667
+    robots.push_back(r);
+  }
+  const SensorSignals sensors = test::sensors_with_force(vec({0.0, 3.0}));
+  Controller controller(graph, 2);
+  controller.reset(robots.front());
+  std::uint32_t faults = 0;
+  const test::AllocationCount count;
+  for (const RobotState& r : robots) faults |= controller.step(r, sensors, 0.001).faults;
+  EXPECT_EQ(count.news(), 0u);
+  EXPECT_EQ(count.mallocs(), 0u);
+  EXPECT_EQ(faults, static_cast<std::uint32_t>(kFaultSingularPose));
+  EXPECT_EQ(controller.phase(), 1);
+  EXPECT_EQ(controller.state().output.torque.norm(), 0.0);
 }
 
 }  // namespace

@@ -331,3 +331,22 @@ phases:
     no_phases = mvdc.Controller(graph_file(scalar_graph(1.0)), 1)
     assert (no_phases.phase, no_phases.phase_index) == (None, -1)
     assert mvdc.FAULTS["phase_timeout"] == 256
+
+
+def test_a_singular_pose_faults_with_zero_torque_until_reset(graph_file):
+    # one axis, one joint: w = |J|; safety.min_manipulability 0.1 trips when the Jacobian falls to 0.05
+    graph = graph_file(scalar_graph(1.0) + "safety: {min_manipulability: 0.1}\n")
+    ctl = mvdc.Controller(graph, 1)
+    x = np.array([X0 + 0.01])  # 1 cm from the target: a torque of 1000 N/m * 0.01 m * J
+    ctl.reset(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)))
+    assert ctl.manipulability == 1.0
+    tau = ctl.step(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)), np.zeros(1))
+    assert ctl.faults == 0 and tau[0] != 0.0
+    tau = ctl.step(np.zeros(1), np.zeros(1), x, np.zeros(1), np.full((1, 1), -0.05), np.zeros(1))
+    assert ctl.manipulability == pytest.approx(0.05, rel=1e-12)
+    assert (ctl.faults, tau[0]) == (mvdc.FAULTS["singular_pose"], 0.0)
+    tau = ctl.step(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)), np.zeros(1))  # latched
+    assert (ctl.faults, tau[0]) == (4096, 0.0)
+    ctl.reset(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)))
+    assert ctl.step(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)), np.zeros(1))[0] != 0.0
+    assert ctl.faults == 0

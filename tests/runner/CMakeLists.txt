@@ -24,6 +24,9 @@ mvdc_add_scenario_test(tasks_approach_press_wipe_lift_scenario
 # A target beyond the planar arm's reach: the command the arm does not deliver faults (issue 30).
 mvdc_add_test(runner_undelivered_command_test SOURCES undelivered_command_run_test.cc LIBS mvdc_runner)
 
+# A trajectory through the planar arm's stretched-out pose, with and without safety.min_manipulability.
+mvdc_add_test(runner_singular_pose_test SOURCES singular_pose_run_test.cc LIBS mvdc_runner)
+
 # Scenario set: events handing values to the graph's run-time inputs (issue 12).
 add_library(mvdc_test_goal_source_plugin MODULE goal_source_plugin.cc)
 target_link_libraries(mvdc_test_goal_source_plugin PRIVATE mvdc_core)

@@ -1,0 +1,131 @@
+// The planar arm (l1 = l2 = 0.5 m, reach 1 m) on a trajectory through its stretched-out pose: the
+// reference runs along z = -0.45 m from x = 0.5 to 1.1 m, crossing the reach at x = 0.893 m, and
+// back. Without a guard the impedance's spring stretches past the reach and the torque grows to
+// MEASURED; with safety.min_manipulability = 0.02 m^2 (w = l1 l2 |sin q2|: q2 = 4.6 deg, the
+// tool 0.9992 m from the base) the controller faults (kFaultSingularPose, 4096) before the
+// boundary, commands zero torque from then on, and the peak torque stays at MEASURED.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/runner/runner.h"
+#include "test_paths.h"
+
+namespace mvdc::sim {
+namespace {
+
+std::string scenario(const std::string& safety) {
+  return R"(duration: 4.0
+robot:
+  type: planar_2link
+  initial_tool_position: [0.5, -0.45]
+outputs:
+  plot: false
+  manipulability: true
+controller:
+  axes: [x, z]
+  control_period: 0.001
+)" + safety +
+         R"(
+  nodes:
+    target:
+      type: trajectory
+      interpolation: linear
+      waypoints:
+        - {position: [1.1, -0.45], time: 2.0}   # 0.3 m/s, beyond the reach from t = 1.31 s
+        - {position: [0.5, -0.45], time: 4.0}
+    impedance:
+      type: impedance
+      reference: target
+      stiffness: 5000
+      damping_ratio: 1
+)";
+}
+
+std::vector<std::string> fields(const std::string& row) {
+  std::vector<std::string> out;
+  std::stringstream in(row);
+  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
+  return out;
+}
+
+struct Run {
+  double peak_torque = 0.0;    // N*m, max |tau_j| over the run
+  double trip_time = -1.0;     // s, first row with kFaultSingularPose
+  double trip_w = 0.0;         // m^2, the manipulability there
+  double trip_reach = 0.0;     // m, the tool's distance from the base there
+  double min_w = 1.0;          // m^2
+  double torque_after = 0.0;   // N*m, max |tau_j| from the row after the trip on
+  long faulted_rows = 0;
+  long rows = 0;
+};
+
+Run run(const std::string& name, const std::string& safety) {
+  test::TempDir dir;
+  std::ofstream(dir / (name + ".yaml")) << scenario(safety);
+  const auto cases = load_scenario(dir / (name + ".yaml"), {});
+  RunOptions ro;
+  ro.case_dir = dir / name;
+  ro.write_plot = false;
+  const RunResult r = run_case(cases.front(), ro);
+  EXPECT_TRUE(r.completed);
+  std::ifstream trace(dir / name / "trace.csv");
+  std::string line;
+  std::getline(trace, line);
+  const std::vector<std::string> header = fields(line);
+  auto column = [&](const std::string& c) {
+    const auto at = std::find(header.begin(), header.end(), c);
+    EXPECT_NE(at, header.end()) << c;
+    return static_cast<std::size_t>(at - header.begin());
+  };
+  const std::size_t t = column("t"), x = column("ee.x"), z = column("ee.z"), w = column("manipulability"),
+                    faults = column("faults"), tau1 = column("tau.1"), tau2 = column("tau.2");
+  Run out;
+  for (; std::getline(trace, line); ++out.rows) {
+    const std::vector<std::string> f = fields(line);
+    const double tau = std::max(std::abs(std::stod(f.at(tau1))), std::abs(std::stod(f.at(tau2))));
+    out.peak_torque = std::max(out.peak_torque, tau);
+    out.min_w = std::min(out.min_w, std::stod(f.at(w)));
+    const long bits = std::stol(f.at(faults));
+    if (bits & kFaultSingularPose) {
+      ++out.faulted_rows;
+      if (out.trip_time < 0.0) {
+        out.trip_time = std::stod(f.at(t));
+        out.trip_w = std::stod(f.at(w));
+        out.trip_reach = std::hypot(std::stod(f.at(x)), std::stod(f.at(z)));
+        continue;
+      }
+      out.torque_after = std::max(out.torque_after, tau);
+    }
+  }
+  return out;
+}
+
+TEST(SingularPoseRun, WithoutTheGuardTheTorqueGrowsLargeWithItTheArmFaultsBeforeTheReach) {
+  const Run free = run("free", "");
+  const Run guarded = run("guarded", "  safety: {min_manipulability: 0.02}");
+  std::printf("without the guard: peak |tau| %.1f N*m, min w %.5f m^2, faulted rows %ld\n", free.peak_torque,
+              free.min_w, free.faulted_rows);
+  std::printf("with min_manipulability 0.02: tripped at t = %.3f s, w = %.5f m^2, reach %.5f m; peak |tau| %.2f N*m, "
+              "after the trip %.2f N*m, %ld of %ld rows faulted\n",
+              guarded.trip_time, guarded.trip_w, guarded.trip_reach, guarded.peak_torque, guarded.torque_after,
+              guarded.faulted_rows, guarded.rows);
+  EXPECT_EQ(free.faulted_rows, 0);
+  EXPECT_GT(free.peak_torque, 100.0);
+  ASSERT_GT(guarded.trip_time, 0.0);
+  EXPECT_LT(guarded.trip_w, 0.02);
+  EXPECT_GT(guarded.trip_w, 0.015);  // caught within one period of the crossing
+  EXPECT_LT(guarded.trip_reach, 1.0);
+  EXPECT_EQ(guarded.faulted_rows, guarded.rows - static_cast<long>(std::lround(guarded.trip_time / 0.001)));
+  EXPECT_LT(guarded.peak_torque, 20.0);
+  EXPECT_EQ(guarded.torque_after, 0.0);
+}
+
+}  // namespace
+}  // namespace mvdc::sim
