@@ -44,10 +44,11 @@ const KeySection& safety_keys() {
           positive(number_param("max_offset", "m", "the most distance of each virtual object from the tool")),
           positive(number_param("max_force", "N", "a sensed force component beyond this is invalid")),
           positive(integer_param("max_force_age", "control periods without a new force sample before it is stale")),
-          positive(number_param("min_manipulability", "m^n",
-                                "sqrt(det(J J^T)) of the task Jacobian (n translational axes) below which the pose is "
-                                "singular: kFaultSingularPose, zero task force and torque until reset (Panda on x, y, z: "
-                                "0.005)")),
+          positive(
+              number_param("min_manipulability", "m^n",
+                           "sqrt(det(J J^T)) of the task Jacobian (n translational axes) below which the pose is "
+                           "singular: kFaultSingularPose, zero task force and torque until reset (Panda on x, y, z: "
+                           "0.005)")),
       }};
   return section;
 }
@@ -182,7 +183,7 @@ const KeySection& phase_keys() {
       "entry the phase hands its `set:` values to `Controller::set_input`; then, every control step, its "
       "`until:` condition is evaluated over the controller's own signals after the step: `phase_time` (s in "
       "the phase), `moved` (m, the tool's distance from where it was on entry, over x, y, z), `force_norm` "
-      "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), per graph axis A "
+      "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), `manipulability` (m^n, sqrt(det(J J^T)) of the task Jacobian), per graph axis A "
       "`force.A` (the force the controller used, task frame), `x.A` and `dx.A` (the tool, task frame), and "
       "per virtual node N `N.x.A` and `N.dx.A`. When it has held for `for:` seconds the phase `next:` is "
       "entered. A fault of the step (any but a bad proximity reading, and a bad robot state, which returns "

@@ -17,7 +17,8 @@ struct SafetyLimits {
   double max_offset = 0.0;         ///< m, distance of each virtual object from the tool; 0 = none
   double max_force = 0.0;          ///< N, a sensed force component beyond this is invalid; 0 = none
   long max_force_age = 0;          ///< control periods without a new force sample before it is stale; 0 = off
-  double min_manipulability = 0.0;  ///< sqrt(det(J J^T)) on the task axes (m^n) below which the pose is singular; 0 = off
+  double min_manipulability =
+      0.0;  ///< sqrt(det(J J^T)) on the task axes (m^n) below which the pose is singular; 0 = off
 
   bool limits_virtual_objects() const { return max_virtual_speed > 0.0 || max_offset > 0.0; }
 };

@@ -21,8 +21,8 @@ class SingularityGuard {
   /// task frame's rotation), latches when `min_manipulability` > 0 and w < it, and while latched
   /// reports kFaultSingularPose and replaces `out`'s command. `max_torque_rate` (N*m/s, 0 = none)
   /// and `dt` (s) ramp the torque to zero; `last_torque` (the rate limit's memory) follows.
-  void apply(const RobotState& robot, double min_manipulability, double max_torque_rate, double dt,
-             ControlOutput& out, JointVector& last_torque);
+  void apply(const RobotState& robot, double min_manipulability, double max_torque_rate, double dt, ControlOutput& out,
+             JointVector& last_torque);
 
   /// sqrt(det(J J^T)) of the last step (or reset), the axes' units (m^n for n translational axes).
   double manipulability() const { return manipulability_; }

@@ -68,8 +68,8 @@ struct EventSpec {
 struct OutputSpec {
   bool trace = true;
   bool plot = true;
-  int trace_every = 1;       ///< trace.csv keeps every N-th control step (the first is step 0)
-  bool robot_state = false;  ///< trace.csv also has the robot state columns (q.*, dq.*, J.*, ...; docs/replay.md)
+  int trace_every = 1;          ///< trace.csv keeps every N-th control step (the first is step 0)
+  bool robot_state = false;     ///< trace.csv also has the robot state columns (q.*, dq.*, J.*, ...; docs/replay.md)
   bool manipulability = false;  ///< trace.csv also has the column manipulability (Controller::manipulability())
 };
 

@@ -76,7 +76,8 @@ TEST(Manipulability, TheTwoLinkArmsIsL1L2SinQ2) {
 std::string scalar_graph(const std::string& safety) {
   return R"(
 axes: [x]
-)" + safety + R"(
+)" + safety +
+         R"(
 nodes:
   target:
     type: target
