@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "framework/control_output.h"
 #include "sim/runner/runner.h"
 #include "test_paths.h"
 
@@ -58,7 +59,7 @@ std::vector<std::string> fields(const std::string& row) {
   return out;
 }
 
-struct Run {
+struct Measured {
   double peak_torque = 0.0;   // N*m, max |tau_j| over the run
   double trip_time = -1.0;    // s, first row with kFaultSingularPose
   double trip_w = 0.0;        // m^2, the manipulability there
@@ -69,7 +70,7 @@ struct Run {
   long rows = 0;
 };
 
-Run run(const std::string& name, const std::string& safety) {
+Measured run(const std::string& name, const std::string& safety) {
   test::TempDir dir;
   std::ofstream(dir / (name + ".yaml")) << scenario(safety);
   const auto cases = load_scenario(dir / (name + ".yaml"), {});
@@ -78,7 +79,7 @@ Run run(const std::string& name, const std::string& safety) {
   ro.write_plot = false;
   const RunResult r = run_case(cases.front(), ro);
   EXPECT_TRUE(r.completed);
-  std::ifstream trace(dir / name / "trace.csv");
+  std::ifstream trace(dir / (name + "/trace.csv"));
   std::string line;
   std::getline(trace, line);
   const std::vector<std::string> header = fields(line);
@@ -89,7 +90,7 @@ Run run(const std::string& name, const std::string& safety) {
   };
   const std::size_t t = column("t"), x = column("ee.x"), z = column("ee.z"), w = column("manipulability"),
                     faults = column("faults"), tau1 = column("tau.1"), tau2 = column("tau.2");
-  Run out;
+  Measured out;
   for (; std::getline(trace, line); ++out.rows) {
     const std::vector<std::string> f = fields(line);
     const double tau = std::max(std::abs(std::stod(f.at(tau1))), std::abs(std::stod(f.at(tau2))));
@@ -111,8 +112,8 @@ Run run(const std::string& name, const std::string& safety) {
 }
 
 TEST(SingularPoseRun, WithoutTheGuardTheTorqueGrowsLargeWithItTheArmFaultsBeforeTheReach) {
-  const Run free = run("free", "");
-  const Run guarded = run("guarded", "  safety: {min_manipulability: 0.02}");
+  const Measured free = run("free", "");
+  const Measured guarded = run("guarded", "  safety: {min_manipulability: 0.02}");
   std::printf("without the guard: peak |tau| %.1f N*m, min w %.5f m^2, faulted rows %ld\n", free.peak_torque,
               free.min_w, free.faulted_rows);
   std::printf(
