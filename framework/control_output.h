@@ -28,6 +28,9 @@ enum Fault : std::uint32_t {
   kFaultWrongForceSign = 1u << 10,
   /// the sensed force exceeded safety.max_contact_force: its reaction (hold or retract) from then until reset()
   kFaultContactForceCap = 1u << 11,
+  /// the task Jacobian's manipulability sqrt(det(J J^T)) fell below safety.min_manipulability: zero task force and
+  /// torque (ramped at safety.max_torque_rate when set; a position command holds the joints), from then until reset()
+  kFaultSingularPose = 1u << 12,
 };
 
 /// The criterion of kFaultCommandNotDelivered: |F_cmd + F_sensed| beyond this on some axis, N (world frame)

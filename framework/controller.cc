@@ -166,6 +166,7 @@ void Controller::reset(const RobotState& robot) {
   state_.command_undelivered = false;
   state_.contact_cap.reset();
   state_.wrong_sign.reset();
+  state_.singularity.reset(robot);
   state_.steps = 0;
   state_.world_force.setZero(graph_->axes());
   if (graph_->has_sensor()) state_.conditioner.reset();
@@ -537,6 +538,8 @@ const ControlOutput& Controller::step(const RobotState& robot, const SensorSigna
   if (!wrong_sign) compute_command(task_robot, period, judged == 0 || capped);
   command_to_world();
   check_delivery(robot, period_ok && force_ok);
+  state_.singularity.apply(robot, graph_->safety().min_manipulability, graph_->safety().max_torque_rate, period, out,
+                           state_.last_torque);
   if (!graph_->phases().empty()) update_phases(task_robot, sensors, count);
   update_observables();
   return out;

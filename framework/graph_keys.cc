@@ -50,6 +50,11 @@ const KeySection& safety_keys() {
                                                  "how long the force must keep growing while the tool moves along it "
                                                  "before kFaultWrongForceSign trips (docs/reliability.md); 0: off")),
                        0.1),
+          positive(
+              number_param("min_manipulability", "m^n",
+                           "sqrt(det(J J^T)) of the task Jacobian (n translational axes) below which the pose is "
+                           "singular: kFaultSingularPose, zero task force and torque until reset (Panda on x, y, z: "
+                           "0.005)")),
       }};
   return section;
 }
@@ -65,7 +70,8 @@ const KeySection& contact_force_cap_keys() {
       "holds (`retract`; docs/reliability.md, Contact force cap).",
       {
           positive(number_param("norm", "N", "the cap on the norm of the force over the graph's x, y, z")),
-          positive(axis_vector_param("limit", "N, N*m", "the cap on the magnitude of each component, one per graph axis")),
+          positive(
+              axis_vector_param("limit", "N, N*m", "the cap on the magnitude of each component, one per graph axis")),
           required(choice_param("reaction", {"hold", "retract"}, "what the controller does once the cap trips")),
           positive(number_param("distance", "m", "retract: how far the reference moves along the force")),
           positive(number_param("speed", "m/s", "retract: how fast the reference moves")),
@@ -203,7 +209,7 @@ const KeySection& phase_keys() {
       "entry the phase hands its `set:` values to `Controller::set_input`; then, every control step, its "
       "`until:` condition is evaluated over the controller's own signals after the step: `phase_time` (s in "
       "the phase), `moved` (m, the tool's distance from where it was on entry, over x, y, z), `force_norm` "
-      "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), per graph axis A "
+      "(N, the force over x, y, z), `proximity` (m, the smallest reading; inf without one), `manipulability` (m^n, sqrt(det(J J^T)) of the task Jacobian), per graph axis A "
       "`force.A` (the force the controller used, task frame), `x.A` and `dx.A` (the tool, task frame), and "
       "per virtual node N `N.x.A` and `N.dx.A`; with trajectories, per trajectory T `T.done` (1 once it holds at its "
       "last waypoint or its goal, else 0) and `trajectory_done` (1 when every trajectory is done). When it has held for `for:` seconds the phase `next:` is "

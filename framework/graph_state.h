@@ -9,6 +9,7 @@
 #include "framework/graph.h"
 #include "framework/robot_state.h"
 #include "framework/sensor_signals.h"
+#include "framework/singularity_guard.h"
 #include "framework/wrong_sign_detector.h"
 
 namespace mvdc {
@@ -49,6 +50,7 @@ struct GraphState {
   bool command_undelivered = false;  ///< kFaultCommandNotDelivered latched: zero torque until reset
   ContactForceCapState contact_cap;  ///< safety.max_contact_force: the trip and its reaction
   WrongSignDetector wrong_sign;      ///< kFaultWrongForceSign: the current run and the latch
+  SingularityGuard singularity;      ///< manipulability and kFaultSingularPose (safety.min_manipulability)
 
   // run-time inputs (Graph::inputs() order): a value handed over by Controller::set_input waits
   // here and is written to its owner at the start of the next advanced period, or moved there

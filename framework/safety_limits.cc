@@ -36,6 +36,7 @@ void read_safety_limits(const ConfigNode& node, const std::vector<std::string>& 
   limits.max_force = number("max_force");
   limits.max_force_age = values.has("max_force_age") ? values.integer("max_force_age") : 0;
   limits.wrong_sign_window = values.number("wrong_sign_window");  // defaulted
+  limits.min_manipulability = number("min_manipulability");
   r.finish();
 }
 

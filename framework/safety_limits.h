@@ -20,6 +20,8 @@ struct SafetyLimits {
   long max_force_age = 0;             ///< control periods without a new force sample before it is stale; 0 = off
   ContactForceCap max_contact_force;  ///< the cap on the sensed contact force and its reaction; none by default
   double wrong_sign_window = 0.1;     ///< s, kFaultWrongForceSign's window (WrongSignDetector); 0 = off
+  double min_manipulability =
+      0.0;  ///< sqrt(det(J J^T)) on the task axes (m^n) below which the pose is singular; 0 = off
 
   bool limits_virtual_objects() const { return max_virtual_speed > 0.0 || max_offset > 0.0; }
 };

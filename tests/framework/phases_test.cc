@@ -72,9 +72,9 @@ TEST(Phases, ACompiledConditionRefusesWindowsAndUnknownNames) {
 TEST(Phases, TheGraphNamesItsSignals) {
   const auto graph = graph_from(kPhasedGraph);
   const auto& names = graph->phases().signal_names;
-  const std::vector<std::string> first(names.begin(), names.begin() + 10);
-  EXPECT_EQ(first, (std::vector<std::string>{"phase_time", "moved", "force_norm", "proximity", "force.x", "x.x", "dx.x",
-                                             "force.z", "x.z", "dx.z"}));
+  const std::vector<std::string> first(names.begin(), names.begin() + 11);
+  EXPECT_EQ(first, (std::vector<std::string>{"phase_time", "moved", "force_norm", "proximity", "manipulability",
+                                             "force.x", "x.x", "dx.x", "force.z", "x.z", "dx.z"}));
   EXPECT_EQ(names.back(), "admittance.dx.z");
   ASSERT_EQ(graph->phases().phases.size(), 4u);
   EXPECT_EQ(graph->phases().phases[0].for_periods, 10);
