@@ -19,6 +19,7 @@ packages=(
   libcli11-dev      # CLI11: the mvdc command line
   libbullet-dev     # Bullet 3.24 incl. the double-precision build (bullet-float64.pc)
   liburdfdom-dev    # URDF robot models
+  liborocos-kdl-dev # Orocos KDL 1.5: tests only, an independent oracle of the URDF chain's kinematics and dynamics
   gnuplot-nox       # plots of simulation results (no X11)
   fonts-dejavu-core # a font for the text in gnuplot's PNG plots
   clang             # clang 14: libFuzzer harnesses and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
