@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <Eigen/Cholesky>
@@ -59,6 +60,12 @@ UrdfArm::UrdfArm(World& world, UrdfArmParams params) : world_(world), params_(st
   }
   tau_.setZero(n);
   applied_.setZero(n);
+  const int axes = task_axes();
+  ws_.chain = c.workspace();
+  ws_.Jt.setZero(axes, n);
+  ws_.Minv_Jt.setZero(n, axes);
+  ws_.J_Minv_Jt.setZero(axes, axes);
+  ws_.llt = Eigen::LLT<Eigen::MatrixXd>(n);
 
   // principal COM frames of the bodies (Bullet link frames), in their joint frames
   com_frames_.resize(static_cast<std::size_t>(n));
@@ -178,7 +185,9 @@ void UrdfArm::apply_joint_torques(const JointVector& tau) {
   tau_ = tau;
 }
 
-JointVector UrdfArm::gravity_torque() const { return chain().gravity_torque(joint_positions(), world_.gravity()); }
+JointVector UrdfArm::gravity_torque() const {
+  return chain().gravity_torque(joint_positions(), world_.gravity(), ws_.chain);
+}
 
 void UrdfArm::before_physics_step(double h) {
   (void)h;
@@ -217,7 +226,7 @@ void UrdfArm::tool_link_motion(Eigen::Isometry3d& pose, Eigen::Vector3d& velocit
   const JointVector q = joint_positions();
   const JointVector dq = joint_velocities();
   const Eigen::Isometry3d base_pose = chain().tool_link_pose(q);  // base-link frame
-  const auto J = chain().jacobian(q, base_pose.translation());
+  const auto J = chain().jacobian(q, base_pose.translation(), ws_.chain);
   pose = base_pose;
   pose.translation() += params_.base_position;
   velocity.noalias() = J.topRows<3>() * dq;
@@ -227,7 +236,7 @@ void UrdfArm::tool_link_motion(Eigen::Isometry3d& pose, Eigen::Vector3d& velocit
 PointJacobian UrdfArm::tool_jacobian_world() const {
   const JointVector q = joint_positions();
   const Eigen::Vector3d p = chain().tool_link_pose(q) * params_.tool_offset;
-  return chain().jacobian(q, p).topRows<3>();
+  return chain().jacobian(q, p, ws_.chain).topRows<3>();
 }
 
 void UrdfArm::fill_state(RobotState& state) const {
@@ -238,7 +247,7 @@ void UrdfArm::fill_state(RobotState& state) const {
   state.dq = joint_velocities();
   const Eigen::Isometry3d pose = chain().tool_link_pose(state.q);
   const Eigen::Vector3d p = pose * params_.tool_offset;  // base-link frame
-  const auto J6 = chain().jacobian(state.q, p);
+  const auto J6 = chain().jacobian(state.q, p, ws_.chain);
   for (int k = 0; k < axes; ++k) {
     const int a = axis_index_[static_cast<std::size_t>(k)];
     state.x[k] = p[a] + params_.base_position[a];
@@ -250,10 +259,19 @@ void UrdfArm::fill_state(RobotState& state) const {
   state.J_angular = J6.bottomRows<3>();
   state.angular_velocity = state.J_angular * state.dq;
   // Lambda = (J M^-1 J^T)^-1 on the task axes, kg (the chain's own mass matrix at q), damped near a
-  // singular pose (framework/singularity.h: an effective mass capped at 1 / kTaskInertiaThreshold)
-  const Eigen::MatrixXd M = chain().mass_matrix(state.q);
-  const Eigen::MatrixXd Jt = state.J;
-  const Eigen::MatrixXd A = Jt * M.llt().solve(Jt.transpose());
+  // singular pose (framework/singularity.h: an effective mass capped at 1 / kTaskInertiaThreshold).
+  // In the preallocated workspace: the same operations as
+  // damped_spd_inverse(MatrixXd(Jt * M.llt().solve(Jt.transpose()))), without a heap temporary.
+  const Eigen::MatrixXd& M = chain().mass_matrix(state.q, ws_.chain);
+  const Eigen::MatrixXd& Jt = ws_.Jt = state.J;
+  ws_.llt.compute(M);
+  // M^-1 J^T in the type the one expression evaluated it into: the product then sums in its order
+  static_assert(std::is_same_v<decltype(ws_.Minv_Jt), decltype(ws_.llt.solve(Jt.transpose()))::PlainObject>);
+  ws_.Minv_Jt = ws_.llt.solve(Jt.transpose());
+  ws_.J_Minv_Jt.noalias() = Jt * ws_.Minv_Jt;
+  // the damped inverse of a fixed-capacity copy (its eigen-solver and LU allocate nothing; the
+  // same bits as of the MatrixXd: tests/framework/singularity_test.cc)
+  const AxisMatrix A = ws_.J_Minv_Jt;
   state.task_inertia = damped_spd_inverse(A, kTaskInertiaThreshold);
   state.has_task_inertia = state.task_inertia.allFinite();
 }

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -121,6 +122,19 @@ class UrdfArm final : public RobotModel {
   std::unique_ptr<btMultiBodyLinkCollider> tip_;
   JointVector tau_, applied_;
   long saturated_steps_ = 0;
+  // Scratch space of the per-step calls (fill_state, gravity_torque, the tool's motion), sized at
+  // construction so that they allocate nothing: the chain's kinematics and mass matrix, and the
+  // task inertia's J (axes x dof), M^-1 J^T (dof x axes, row-major: the type Eigen evaluates that
+  // solve into, so that the product with it sums in the same order), J M^-1 J^T (axes x axes) and
+  // M's Cholesky factorisation.
+  struct Workspace {
+    UrdfChainWorkspace chain;
+    Eigen::MatrixXd Jt;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Minv_Jt;
+    Eigen::MatrixXd J_Minv_Jt;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+  };
+  mutable Workspace ws_;
 };
 
 }  // namespace mvdc::sim

@@ -293,7 +293,14 @@ Eigen::Isometry3d UrdfChain::tool_link_pose(const JointVector& q) const {
 
 Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> UrdfChain::jacobian(const JointVector& q,
                                                                                const Eigen::Vector3d& p) const {
-  std::vector<Eigen::Isometry3d> frames;
+  UrdfChainWorkspace ws = workspace();
+  return jacobian(q, p, ws);
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> UrdfChain::jacobian(const JointVector& q,
+                                                                               const Eigen::Vector3d& p,
+                                                                               UrdfChainWorkspace& ws) const {
+  std::vector<Eigen::Isometry3d>& frames = ws.frames;
   joint_frames(q, frames);
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> J(6, dof());
   for (int j = 0; j < dof(); ++j) {

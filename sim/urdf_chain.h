@@ -45,6 +45,17 @@ struct UrdfJoint {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, kg*m^2
 };
 
+/// Scratch space of UrdfChain's kinematics and dynamics for one chain, sized once by
+/// UrdfChain::workspace(), so that the calls given it allocate nothing (a real-time step). One per
+/// caller: the calls write into it.
+struct UrdfChainWorkspace {
+  std::vector<Eigen::Isometry3d> frames;           ///< joint frames, dof
+  Eigen::MatrixXd M;                               ///< mass_matrix()'s result, dof x dof, SI
+  Eigen::MatrixXd Jv, Jw;                          ///< one body's COM Jacobian: linear and angular, 3 x dof
+  Eigen::Matrix<double, Eigen::Dynamic, 3> JwT_I;  ///< Jw^T I of one body, dof x 3
+  Eigen::MatrixXd body;                            ///< one body's term of M, dof x dof
+};
+
 class UrdfChain {
  public:
   /// Parses `urdf_path` and extracts the chain base_link -> tool_link (base_link empty: the URDF's
@@ -80,6 +91,9 @@ class UrdfChain {
   std::shared_ptr<const UrdfChain> with_payload(double mass, const Eigen::Vector3d& center_of_mass,
                                                 const Eigen::Matrix3d& inertia = Eigen::Matrix3d::Zero()) const;
 
+  /// Scratch space for the calls below that take one, sized for this chain.
+  UrdfChainWorkspace workspace() const;
+
   /// Joint frames (index 0..dof-1) in the base-link frame at q.
   void joint_frames(const JointVector& q, std::vector<Eigen::Isometry3d>& frames) const;
   /// Tool-link frame in the base-link frame at q.
@@ -88,12 +102,20 @@ class UrdfChain {
   /// rows 0-2 linear velocity, rows 3-5 angular velocity, both in the base-link frame.
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> jacobian(const JointVector& q,
                                                                       const Eigen::Vector3d& p) const;
+  /// The same, in `ws` (from workspace()): no allocation.
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> jacobian(const JointVector& q, const Eigen::Vector3d& p,
+                                                                      UrdfChainWorkspace& ws) const;
   /// G(q) = -sum_b m_b J_cb(q)^T g for gravity g (m/s^2, base-link frame): the torque that holds the
   /// arm still.
   JointVector gravity_torque(const JointVector& q, const Eigen::Vector3d& g) const;
+  /// The same, in `ws` (from workspace()): no allocation.
+  JointVector gravity_torque(const JointVector& q, const Eigen::Vector3d& g, UrdfChainWorkspace& ws) const;
   /// The joint-space mass matrix M(q) = sum_b m_b J_cb^T J_cb + J_wb^T I_b J_wb (dof x dof, SI), of
   /// the moving bodies as the simulator builds them (without Bullet's minimum mass and inertia).
   Eigen::MatrixXd mass_matrix(const JointVector& q) const;
+  /// The same, computed in `ws` (from workspace()) without allocating: returns ws.M. Bitwise equal
+  /// to mass_matrix(q).
+  const Eigen::MatrixXd& mass_matrix(const JointVector& q, UrdfChainWorkspace& ws) const;
 
  private:
   UrdfChain() = default;

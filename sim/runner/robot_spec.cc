@@ -284,7 +284,9 @@ void check_position_servo(const RobotSpec& robot, const Graph& graph, const Conf
 PositionServo::MassMatrix mass_matrix_function(const RobotSpec& robot) {
   if (robot.type == "urdf") {
     const std::shared_ptr<const UrdfChain> chain = robot.urdf.chain;
-    return [chain](const JointVector& q) -> JointMatrix { return chain->mass_matrix(q); };
+    // the servo's own scratch space: a step allocates nothing
+    auto ws = std::make_shared<UrdfChainWorkspace>(chain->workspace());
+    return [chain, ws](const JointVector& q) -> JointMatrix { return chain->mass_matrix(q, *ws); };
   }
   const PlanarArmParams arm = robot.arm;
   return [arm](const JointVector& q) -> JointMatrix { return PlanarArm::mass_matrix(arm, q[1]); };

@@ -11,3 +11,7 @@ mvdc_add_scenario_test(panda_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/
 # conditions at three workpiece heights.
 mvdc_add_scenario_test(tasks_approach_press_wipe_lift_panda_scenario
   ${PROJECT_SOURCE_DIR}/graphs/tasks/approach_press_wipe_lift_panda.yaml)
+
+# The Panda simulation's closed-loop step allocates nothing after warm-up (an executable of its
+# own: it links the counting allocator).
+mvdc_add_test(panda_realtime_test SOURCES panda_realtime_test.cc LIBS mvdc_runner mvdc_test_counting_allocator)
