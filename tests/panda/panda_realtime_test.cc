@@ -3,14 +3,27 @@
 // limits, Bullet's multibody step, the force sensor and the controller, over whole control periods
 // of graphs/tasks/panda_wiping.yaml (pressing and sliding along the circle) and of
 // graphs/tasks/panda_position_interface.yaml (the joint position servo). Its own executable: it
-// links the counting allocator.
+// links the counting allocator. And UrdfArm::fill_state alone: allocation-free, with the task
+// inertia bit for bit the damped inverse of J M^-1 J^T evaluated as one MatrixXd expression, both
+// away from a singular pose and within the damping (a stretched-out 2-link URDF arm).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "framework/singularity.h"
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/scenario.h"
+#include "sim/urdf_arm.h"
+#include "sim/world.h"
 #include "tests/support/counting_allocator.h"
 
 namespace mvdc::sim {
@@ -49,6 +62,69 @@ TEST(PandaRealtime, WipingStepsAllocateNothingAfterWarmUp) {
 // the position interface: the joint position servo's mass matrix each step (1.5 s to 3 s)
 TEST(PandaRealtime, PositionInterfaceStepsAllocateNothingAfterWarmUp) {
   expect_steps_allocate_nothing("graphs/tasks/panda_position_interface.yaml", 1500, 1500);
+}
+
+// fill_state at (q, 0) twice (the first sizes the state): the second call allocates nothing, and its
+// task inertia has the bits of damped_spd_inverse(MatrixXd(J M^-1 J^T)), the expression the arm
+// evaluated before its workspace. Returns A's smallest eigenvalue, 1/kg.
+double expect_fill_state_allocates_nothing(const UrdfArmParams& params, const JointVector& q) {
+  World world;
+  UrdfArm arm(world, params);
+  arm.set_joint_state(q, JointVector::Zero(q.size()));
+  RobotState s;
+  arm.fill_state(s);
+  const test::AllocationCount count;
+  arm.fill_state(s);
+  const std::uint64_t news = count.news(), mallocs = count.mallocs();
+  EXPECT_EQ(news, 0u);
+  EXPECT_EQ(mallocs, 0u);
+  const Eigen::MatrixXd M = arm.chain().mass_matrix(s.q);
+  const Eigen::MatrixXd Jt = s.J;
+  const Eigen::MatrixXd A = Jt * M.llt().solve(Jt.transpose());
+  const Eigen::MatrixXd expected = damped_spd_inverse(A, kTaskInertiaThreshold);
+  EXPECT_EQ(s.task_inertia.rows(), A.rows());
+  EXPECT_EQ(s.task_inertia.cols(), A.cols());
+  EXPECT_EQ(0, std::memcmp(s.task_inertia.data(), expected.data(), sizeof(double) * A.size())) << s.task_inertia << "\n"
+                                                                                               << expected;
+  EXPECT_TRUE(s.has_task_inertia);
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues()[0];
+}
+
+TEST(PandaRealtime, FillStateAllocatesNothingAndKeepsTheTaskInertiasBits) {
+  UrdfArmParams panda;
+  panda.chain = UrdfChain::load(std::string(MVDC_SOURCE_DIR) + "/models/panda/panda.urdf", "panda_hand");
+  panda.tool_offset = Eigen::Vector3d(0, 0, 0.1034);
+  JointVector ready(7);
+  ready << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  EXPECT_GT(expect_fill_state_allocates_nothing(panda, ready), kTaskInertiaThreshold);  // undamped
+
+  // two 1 kg links of 0.5 m in the x-z plane (joints about y), nearly and fully stretched out: the
+  // tool's speed along the arm goes with sin q2, A's eigenvalue along it below the threshold (damped)
+  const std::filesystem::path urdf =
+      std::filesystem::temp_directory_path() / ("mvdc_panda_realtime_" + std::to_string(::getpid()) + ".urdf");
+  std::ofstream(urdf) << R"(<?xml version="1.0"?>
+<robot name="two_link">
+  <link name="base"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="100" velocity="5"/></joint>
+  <link name="l1"><inertial><origin xyz="0 0 0.25"/><mass value="1"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="100" velocity="5"/></joint>
+  <link name="l2"><inertial><origin xyz="0 0 0.25"/><mass value="1"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="tip" type="fixed"><parent link="l2"/><child link="tool"/><origin xyz="0 0 0.5"/></joint>
+  <link name="tool"/>
+</robot>)";
+  UrdfArmParams two_link;
+  two_link.chain = UrdfChain::load(urdf.string(), "tool");
+  std::filesystem::remove(urdf);
+  two_link.task_axes = {"x", "z"};
+  JointVector q(2);
+  q << 0.3, 0.02;  // 1.1 deg short of stretched: s = 6.1e-4 1/kg, within the damping's ramp
+  const double s = expect_fill_state_allocates_nothing(two_link, q);
+  EXPECT_GT(s, 0.5 * kTaskInertiaThreshold);
+  EXPECT_LT(s, kTaskInertiaThreshold);
+  q[1] = 0.0;  // stretched: s = 0 (to rounding), the inverse's 0 along z
+  EXPECT_LT(std::abs(expect_fill_state_allocates_nothing(two_link, q)), 1e-12);
 }
 
 }  // namespace
