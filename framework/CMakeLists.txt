@@ -8,6 +8,7 @@ add_library(mvdc_core SHARED
   controller.cc
   csv_format.cc
   diagnostics.cc
+  execution_plan.cc
   expression.cc
   graph.cc
   graph_builder.cc

@@ -9,6 +9,7 @@
 
 #include "framework/axis_kernels.h"
 #include "framework/config_node.h"
+#include "framework/execution_plan.h"
 
 namespace mvdc {
 
@@ -39,7 +40,7 @@ int checked_joints(const Graph& graph, int joints) {
 
 Controller::Controller(std::shared_ptr<const Graph> graph, int joints)
     : graph_(graph ? std::move(graph) : throw std::invalid_argument("Controller needs a graph")),
-      state_(*graph_, checked_joints(*graph_, joints)) {
+      state_(*graph_, checked_joints(*graph_, joints)), plan_(std::make_shared<const ExecutionPlan>(*graph_, state_)) {
   // a graph whose command node commands joint positions: the output carries them (sized here;
   // a torque graph keeps them empty), and that node is the only command node
   int commands = 0;
@@ -79,6 +80,7 @@ bool Controller::check_robot(const RobotState& robot) const {
 // A node on the graph's axes reads `robot` itself (tool_position() and friends); the others get
 // copies of their rows.
 void Controller::gather_tool(const RobotState& robot) {
+  if (plan_->all_on_graph_axes()) return;
   const auto& nodes = graph_->nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
@@ -256,71 +258,22 @@ void Controller::apply_inputs() {
 }
 
 void Controller::advance_virtual(const RobotState& robot, const SensorSignals& sensors, double dt) {
-  const auto& nodes = graph_->nodes();
   // stage 0: the run-time inputs handed over since the last period (and ramps in progress)
   apply_inputs();
-  // stage 1: every virtual force into its own buffer (each sees the motion at the period start)
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const GraphNode& node = nodes[i];
-    if (node.forces.empty()) continue;  // its force_sum stays 0 (reset)
-    if (!state_.on_graph_axes[i]) {
-      for (int a = 0; a < node.axes(); ++a)
-        state_.sensed_force[i][a] = sensors.force[node.axis_index[static_cast<std::size_t>(a)]];
-    }
-    const NodeMotion* reference =
-        node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
-    double* sum = state_.force_sum[i].data();
-    const int n = node.axes();
-    bool first = true;
-    for (const GraphForce& force : node.forces) {
-      AxisVector& value = state_.force_value[k++];
-      ForceContext context{robot, sensors, sensed_force(i, sensors), state_.motion[i], reference, dt};
-      try {
-        force.impl->compute(context, slice(state_.pool, force.state_offset, force.state_size), value);
-      } catch (...) {
-        // a plugin that throws: its force is zero this period (no exception leaves the step)
-        state_.output.faults |= kFaultPluginError;
-        value.setZero();
-      }
-      if (!kernels::all_finite_axes(value)) {
-        state_.output.faults |= kFaultNonFiniteState;
-        value.setZero();
-      }
-      // the sum starts from +0 (0 + v, not v: a -0 force sums to +0)
-      for (int a = 0; a < n; ++a) sum[a] = (first ? 0.0 : sum[a]) + value[a];
-      first = false;
-    }
-  }
-  // stage 2: nodes advance in evaluation order (a reference before the nodes that follow it)
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const GraphNode& node = nodes[i];
-    if (node.role == NodeRole::kCommand) continue;
-    const NodeMotion* reference =
-        node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
-    const std::span<double> node_state = slice(state_.pool, node.state_offset, node.state_size);
-    try {
-      node.impl->advance(reference, state_.force_sum[i], dt, state_.motion[i], node_state);
-    } catch (...) {
-      state_.output.faults |= kFaultPluginError;
-    }
-    NodeMotion& m = state_.motion[i];
-    if (!kernels::all_finite_axes(m.x, m.dx, m.ddx)) state_.output.faults |= kFaultNonFiniteState;
-    const SafetyLimits& safety = graph_->safety();
-    if (node.role == NodeRole::kVirtual && safety.limits_virtual_objects()) {
-      LimitContext context{reference, tool_position(i, robot), safety.max_virtual_speed, safety.max_offset};
-      const unsigned acted = node.impl->limit(context, m, node_state);
-      if (acted & kNodeLimitSpeed) state_.output.limits |= kLimitVirtualSpeed;
-      if (acted & kNodeLimitOffset) state_.output.limits |= kLimitVirtualOffset;
-    }
-  }
+  // stages 1 and 2: the virtual forces, then the nodes in evaluation order (framework/execution_plan.h)
+  plan_->advance(state_, robot, sensors, dt);
 }
 
 void Controller::compute_command(const RobotState& robot, double dt, bool held) {
-  const auto& nodes = graph_->nodes();
   ControlOutput& out = state_.output;
+  if (!out.position_command()) {
+    plan_->command(state_, robot, dt, held);  // with the finiteness check and the torque limits
+    return;
+  }
+  // a position graph: its one command node, through joint_command (the torque stays 0)
   out.task_force.setZero();
   out.torque.setZero();
+  const auto& nodes = graph_->nodes();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const GraphNode& node = nodes[i];
     if (node.role != NodeRole::kCommand) continue;
@@ -333,31 +286,8 @@ void Controller::compute_command(const RobotState& robot, double dt, bool held) 
       reference = &state_.held_reference;
     }
     CommandContext context{robot, *reference, tool_position(i, robot), tool_velocity(i, robot), jacobian(i, robot), dt};
-    const std::span<double> node_state = slice(state_.pool, node.state_offset, node.state_size);
-    if (out.position_command()) {
-      joint_command(node, context, node_state);
-      continue;
-    }
-    state_.node_task_force.setZero(node.axes());
-    state_.node_torque.setZero(state_.joints);
-    try {
-      node.impl->command(context, node_state, state_.node_task_force, state_.node_torque);
-    } catch (...) {
-      out.faults |= kFaultPluginError;
-      state_.node_task_force.setZero();
-      state_.node_torque.setZero();
-    }
-    for (int a = 0; a < node.axes(); ++a) {
-      out.task_force[node.axis_index[static_cast<std::size_t>(a)]] += state_.node_task_force[a];
-    }
-    out.torque += state_.node_torque;
+    joint_command(node, context, slice(state_.pool, node.state_offset, node.state_size));
   }
-  if (!(kernels::all_finite(out.torque) && kernels::all_finite_axes(out.task_force))) {
-    out.faults |= kFaultNonFiniteCommand;
-    out.torque.setZero();
-    out.task_force.setZero();
-  }
-  apply_torque_limits(dt);
 }
 
 // The position command node of a position graph (the only command node): joint position and
@@ -383,31 +313,6 @@ void Controller::joint_command(const GraphNode& node, const CommandContext& cont
   if (acted & kNodeLimitJointSpeed) out.limits |= kLimitJointSpeed;
   out.joint_position = position;
   out.joint_velocity = velocity;
-}
-
-void Controller::apply_torque_limits(double dt) {
-  ControlOutput& out = state_.output;
-  if (out.position_command()) return;  // the torque stays 0: safety.max_torque* limit a torque command
-  const SafetyLimits& safety = graph_->safety();
-  // rate first (real arms reject discontinuities), then saturation
-  if (safety.max_torque_rate > 0.0) {
-    const double step = safety.max_torque_rate * dt;
-    for (int j = 0; j < state_.joints; ++j) {
-      const double lo = state_.last_torque[j] - step, hi = state_.last_torque[j] + step;
-      if (out.torque[j] < lo || out.torque[j] > hi) {
-        out.torque[j] = std::clamp(out.torque[j], lo, hi);
-        out.limits |= kLimitTorqueRate;
-      }
-    }
-  }
-  for (int j = 0; j < state_.joints; ++j) {
-    const double m = state_.max_torque[j];
-    if (std::abs(out.torque[j]) > m) {
-      out.torque[j] = std::clamp(out.torque[j], -m, m);
-      out.limits |= kLimitTorque;
-    }
-  }
-  state_.last_torque = out.torque;
 }
 
 // A torque command the robot does not deliver: the tool and the references at rest while the
@@ -437,16 +342,9 @@ void Controller::check_delivery(const RobotState& robot, bool force_valid) {
   state_.last_torque.setZero();
 }
 
-void Controller::update_observables() {
-  for (const GraphNode& node : graph_->nodes()) {
-    for (const GraphForce& force : node.forces) {
-      if (force.observable_names.empty()) continue;
-      force.impl->observe(
-          std::span<const double>(state_.pool.data() + force.state_offset, force.state_size),
-          std::span<double>(state_.observables.data() + force.observable_offset, force.observable_names.size()));
-    }
-  }
-}
+// The forces' observables: a built-in force's kernel wrote its own in the pass that computed it; the
+// others (plugins') are read here. All of them before the first advanced period (after reset).
+void Controller::update_observables() { plan_->observe(state_, state_.steps == 0); }
 
 bool Controller::check_force(const SensorSignals& sensors) {
   const SafetyLimits& safety = graph_->safety();

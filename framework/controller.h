@@ -21,6 +21,8 @@
 
 namespace mvdc {
 
+class ExecutionPlan;
+
 class Controller {
  public:
   /// `joints`: the robot's joint count (sizes the torque). Throws std::invalid_argument when out of
@@ -115,7 +117,6 @@ class Controller {
   bool check_force(const SensorSignals& sensors);
   void compute_command(const RobotState& robot, double dt, bool held);
   void joint_command(const GraphNode& node, const CommandContext& context, std::span<double> node_state);
-  void apply_torque_limits(double dt);
   void check_delivery(const RobotState& robot, bool force_valid);
   void update_observables();
   void apply_inputs();
@@ -125,6 +126,9 @@ class Controller {
 
   std::shared_ptr<const Graph> graph_;
   GraphState state_;
+  /// the graph compiled for the step (framework/execution_plan.h); immutable, offsets into state_
+  /// only, so copies of the controller share it
+  std::shared_ptr<const ExecutionPlan> plan_;
 };
 
 }  // namespace mvdc

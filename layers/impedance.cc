@@ -58,16 +58,16 @@ void Impedance::reset(const ResetContext& context, NodeMotion& self, std::span<d
   self.ddx.setZero();
 }
 
-void Impedance::command(const CommandContext& context, std::span<double> state, AxisVector& task_force,
-                        JointVector& torque) const {
+template <int N>
+[[gnu::always_inline]] inline void Impedance::command_n(const CommandContext& context, double* state,
+                                                        AxisVector& task_force, JointVector& torque) const {
   const RobotState& robot = context.robot;
   const NodeMotion& ref = context.reference;
   // task-space impedance toward the reference, with the gains in use (the state's), size-specialised:
   // F_r = sum_c (-D_rc) (x'_c - x_ref'_c), then F_r -= sum_c K_rc (x_c - x_ref_c)
-  const double* stiffness = state.data() + matrices_offset();
+  const double* stiffness = state + matrices_offset();
   const double* damping = stiffness + axes_ * axes_;
-  kernels::with_axis_count(axes_, [&](auto axes) {
-    constexpr int N = decltype(axes)::value;
+  {
     const int n = kernels::count<N>(axes_);
     double velocity_error[kMaxAxes], position_error[kMaxAxes];
     for (int r = 0; r < n; ++r) {
@@ -81,11 +81,32 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
       f[r] = s;
     }
     for (int r = 0; r < n; ++r) f[r] -= kernels::row_dot<N>(stiffness, n, r, position_error);
-  });
+  }
   if (gains_.acceleration_feedforward) task_force.noalias() += robot.task_inertia * ref.ddx;
-  // Eigen's own product here: for the run-time sized J^T it sums contiguous columns of J in packets,
-  // an order the kernel would have to copy per size
-  torque.noalias() = context.jacobian.transpose() * task_force;
+  bool done = false;
+  if constexpr (N != Eigen::Dynamic && N <= 3) {
+    // tau_j = sum_a J_aj F_a over the axes in order: for up to 3 axes Eigen's product below sums
+    // the same way (tests/bench's twin checks 2 and 3 axes bit for bit)
+    const TaskJacobian& jacobian = context.jacobian;
+    if (jacobian.rows() == N) {
+      const double* j = jacobian.data();
+      const double* f = task_force.data();
+      const auto joints = jacobian.cols();
+      torque.resize(joints);
+      for (Eigen::Index c = 0; c < joints; ++c) {
+        const double* column = j + c * N;
+        double s = column[0] * f[0];
+        for (int a = 1; a < N; ++a) s += column[a] * f[a];
+        torque[c] = s;
+      }
+      done = true;
+    }
+  }
+  if (!done) {
+    // Eigen's own product: for 4 or more axes it sums contiguous columns of J in packets, an order a
+    // kernel would have to copy per size
+    torque.noalias() = context.jacobian.transpose() * task_force;
+  }
 
   // the orientation is held when asked and the robot state carries it (checked at reset)
   const bool hold_orientation = (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) &&
@@ -123,6 +144,23 @@ void Impedance::command(const CommandContext& context, std::span<double> state, 
     torque += posture;
     torque.noalias() -= j.transpose() * y;
   }
+}
+
+void Impedance::command(const CommandContext& context, std::span<double> state, AxisVector& task_force,
+                        JointVector& torque) const {
+  kernels::with_axis_count(
+      axes_, [&](auto axes) { command_n<decltype(axes)::value>(context, state.data(), task_force, torque); });
+}
+
+template <int N>
+void Impedance::command_kernel_n(const Node& node, const CommandKernelArgs& args) {
+  const CommandContext context{*args.robot,         *args.reference, *args.tool_position,
+                               *args.tool_velocity, *args.jacobian,  args.dt};
+  static_cast<const Impedance&>(node).command_n<N>(context, args.state, *args.task_force, *args.torque);
+}
+
+CommandKernel Impedance::command_kernel(int axes) const {
+  return kernels::with_axis_count(axes, [](auto n) -> CommandKernel { return &command_kernel_n<decltype(n)::value>; });
 }
 
 std::optional<NodeLinearModel> Impedance::linear_model() const {

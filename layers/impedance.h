@@ -19,11 +19,12 @@
 
 #include <optional>
 
+#include "framework/direct_kernels.h"
 #include "framework/registry.h"
 
 namespace mvdc {
 
-class Impedance final : public Node {
+class Impedance final : public Node, public DirectNode {
  public:
   struct Gains {
     AxisMatrix stiffness, damping;                                  ///< N/m, N*s/m
@@ -41,6 +42,8 @@ class Impedance final : public Node {
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
   void command(const CommandContext& context, std::span<double> state, AxisVector& task_force,
                JointVector& torque) const override;
+  /// command(), size-specialised.
+  CommandKernel command_kernel(int axes) const override;
   /// The YAML gains (the state holds the current ones).
   const Gains& gains() const { return gains_; }
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
@@ -57,6 +60,10 @@ class Impedance final : public Node {
   double rejected_writes(std::span<const double> state) const;
 
  private:
+  template <int N>
+  void command_n(const CommandContext& context, double* state, AxisVector& task_force, JointVector& torque) const;
+  template <int N>
+  static void command_kernel_n(const Node& node, const CommandKernelArgs& args);
   std::size_t matrices_offset() const { return kMaxJoints + 4; }
   std::size_t block_offset() const { return matrices_offset() + 2 * static_cast<std::size_t>(axes_ * axes_); }
 

@@ -48,21 +48,40 @@ void VirtualDynamics::reset(const ResetContext& context, NodeMotion& self, std::
   integrator_.pack(coefficients(state));
 }
 
+// in place on the state pool, with the coefficients in use (the state's), size-specialised
+template <int N>
+[[gnu::always_inline]] inline void VirtualDynamics::advance_n(const NodeMotion& reference, const double* force,
+                                                              NodeMotion& self, double* state) const {
+  const MsdCoefficients c = integrator_.packed(std::span<const double>(
+      state + 2 * static_cast<std::size_t>(axes_) + GainBlock::size(axes_), integrator_.packed_size()));
+  double* e = state;
+  double* de = e + axes_;
+  double dde[kMaxAxes];
+  msd_step<N>(c, e, de, force);
+  msd_acceleration<N>(c, e, de, force, dde);
+  kernels::add<N>(reference.x.data(), e, axes_, self.x.data());
+  kernels::add<N>(reference.dx.data(), de, axes_, self.dx.data());
+  kernels::add<N>(reference.ddx.data(), dde, axes_, self.ddx.data());
+}
+
 void VirtualDynamics::advance(const NodeMotion* reference, const AxisVector& force, double, NodeMotion& self,
                               std::span<double> state) const {
-  // in place on the state pool, with the coefficients in use (the state's), size-specialised
-  const MsdCoefficients c = integrator_.packed(coefficients(state));
-  double* e = state.data();
-  double* de = e + axes_;
-  kernels::with_axis_count(axes_, [&](auto axes) {
-    constexpr int N = decltype(axes)::value;
-    double dde[kMaxAxes];
-    msd_step<N>(c, e, de, force.data());
-    msd_acceleration<N>(c, e, de, force.data(), dde);
-    kernels::add<N>(reference->x.data(), e, axes_, self.x.data());
-    kernels::add<N>(reference->dx.data(), de, axes_, self.dx.data());
-    kernels::add<N>(reference->ddx.data(), dde, axes_, self.ddx.data());
-  });
+  kernels::with_axis_count(
+      axes_, [&](auto axes) { advance_n<decltype(axes)::value>(*reference, force.data(), self, state.data()); });
+}
+
+template <int N>
+unsigned VirtualDynamics::advance_kernel_n(const Node& node, const AdvanceKernelArgs& args) {
+  const auto& self = static_cast<const VirtualDynamics&>(node);
+  self.advance_n<N>(*args.reference, args.force, *args.self, args.state);
+  if (!args.limits) return kNodeLimitNone;
+  const LimitContext context{args.reference, *args.limits->tool_position, args.limits->max_speed,
+                             args.limits->max_offset};
+  return self.limit(context, *args.self, std::span<double>(args.state, self.state_size()));
+}
+
+AdvanceKernel VirtualDynamics::advance_kernel(int axes) const {
+  return kernels::with_axis_count(axes, [](auto n) -> AdvanceKernel { return &advance_kernel_n<decltype(n)::value>; });
 }
 
 unsigned VirtualDynamics::limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const {

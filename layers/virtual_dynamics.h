@@ -14,12 +14,13 @@
 
 #include <optional>
 
+#include "framework/direct_kernels.h"
 #include "framework/msd_integrator.h"
 #include "framework/registry.h"
 
 namespace mvdc {
 
-class VirtualDynamics final : public Node {
+class VirtualDynamics final : public Node, public DirectNode {
  public:
   enum class Start { kTool, kReference };
   /// `damping_ratio`: the YAML ratio when the damping follows one, nullopt for a fixed `damping`.
@@ -31,6 +32,8 @@ class VirtualDynamics final : public Node {
   void advance(const NodeMotion* reference, const AxisVector& force, double dt, NodeMotion& self,
                std::span<double> state) const override;
   unsigned limit(const LimitContext& context, NodeMotion& self, std::span<double> state) const override;
+  /// advance() then, with limits, limit(), size-specialised.
+  AdvanceKernel advance_kernel(int axes) const override;
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
     return {{"damping", format_matrix(damping_) + " N*s/m"}};
   }
@@ -46,6 +49,10 @@ class VirtualDynamics final : public Node {
   double rejected_writes(std::span<const double> state) const;
 
  private:
+  template <int N>
+  void advance_n(const NodeMotion& reference, const double* force, NodeMotion& self, double* state) const;
+  template <int N>
+  static unsigned advance_kernel_n(const Node& node, const AdvanceKernelArgs& args);
   std::span<double> gain_block(std::span<double> state) const;
   std::span<double> coefficients(std::span<double> state) const;
 

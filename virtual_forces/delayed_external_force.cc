@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "framework/axis_kernels.h"
+
 namespace mvdc {
 
 // layout: [ring (delay + 1) x axes][filter axes][write index]
@@ -11,23 +13,38 @@ std::size_t DelayedExternalForce::state_size() const {
   return static_cast<std::size_t>((delay_ + 1) * axes_ + axes_ + 1);
 }
 
-void DelayedExternalForce::do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const {
+template <int N>
+[[gnu::always_inline]] inline void DelayedExternalForce::compute_n(const double* sensed, double* state,
+                                                                   double* force) const {
   const std::size_t slots = static_cast<std::size_t>(delay_ + 1);
-  const std::size_t n = static_cast<std::size_t>(axes_);
-  double* ring = state.data();
+  const auto n = static_cast<std::size_t>(kernels::count<N>(axes_));
+  double* ring = state;
   double* filter = ring + slots * n;
   double& index = filter[n];
   const auto write = static_cast<std::size_t>(index);
-  for (std::size_t a = 0; a < n; ++a) ring[write * n + a] = context.sensed_force[static_cast<Eigen::Index>(a)];
+  for (std::size_t a = 0; a < n; ++a) ring[write * n + a] = sensed[a];
   // the oldest slot is the sample of `delay_` periods ago
   const std::size_t read = write + 1 == slots ? 0 : write + 1;  // (write + 1) mod slots, without a division
   for (std::size_t a = 0; a < n; ++a) {
     const double u = ring[read * n + a];
     // without a filter the output is the delayed sample itself, bit for bit
     filter[a] = alpha_ == 1.0 ? u : filter[a] + alpha_ * (u - filter[a]);
-    force[static_cast<Eigen::Index>(a)] = gain_[static_cast<Eigen::Index>(a)] * filter[a];
+    force[a] = gain_[static_cast<Eigen::Index>(a)] * filter[a];
   }
   index = static_cast<double>(read);
+}
+
+void DelayedExternalForce::do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const {
+  compute_n<Eigen::Dynamic>(context.sensed_force.data(), state.data(), force.data());
+}
+
+template <int N>
+void DelayedExternalForce::kernel_n(const VirtualForce& force, const ForceKernelArgs& args) {
+  static_cast<const DelayedExternalForce&>(force).compute_n<N>(args.sensed_force, args.state, args.force);
+}
+
+ForceKernel DelayedExternalForce::force_kernel(int axes) const {
+  return kernels::with_axis_count(axes, [](auto n) -> ForceKernel { return &kernel_n<decltype(n)::value>; });
 }
 
 // Linear already: the delay, the low-pass y' = (s - y) / tau (tau = 1 / (2 pi f_c)) and the gain.

@@ -9,11 +9,12 @@
 // samples, the filter output, the write index.
 #pragma once
 
+#include "framework/direct_kernels.h"
 #include "framework/registry.h"
 
 namespace mvdc {
 
-class DelayedExternalForce final : public VirtualForce {
+class DelayedExternalForce final : public VirtualForce, public DirectForce {
  public:
   DelayedExternalForce(int axes, int delay_samples, double filter_alpha, AxisVector gain)
       : axes_(axes), delay_(delay_samples), alpha_(filter_alpha), gain_(std::move(gain)) {}
@@ -21,11 +22,16 @@ class DelayedExternalForce final : public VirtualForce {
   std::size_t state_size() const override;
   int delay_samples() const { return delay_; }
   std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
+  ForceKernel force_kernel(int axes) const override;
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;
 
  private:
+  template <int N>
+  void compute_n(const double* sensed, double* state, double* force) const;
+  template <int N>
+  static void kernel_n(const VirtualForce& force, const ForceKernelArgs& args);
   int axes_;
   int delay_;     ///< dead time in control periods
   double alpha_;  ///< low-pass step gain, 1 = no filter

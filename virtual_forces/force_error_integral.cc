@@ -79,13 +79,14 @@ double ForceErrorIntegral::desired_now(std::size_t i, std::span<const double> st
   return p_.desired_force[a];
 }
 
-void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const {
+void ForceErrorIntegral::compute_raw(const double* sensed_force, double dt, std::span<double> state,
+                                     double* force) const {
   const std::size_t n = axis_names_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const auto a = static_cast<Eigen::Index>(i);
     double& integral = state[kIntegral * n + i];
     double& active = state[kActive * n + i];
-    const double sensed = context.sensed_force[a];
+    const double sensed = sensed_force[a];
     double desired = desired_now(i, state);
     const double sign = desired < 0.0 ? -1.0 : 1.0;
     const double contact = sign * sensed;
@@ -107,7 +108,7 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
       state[kLost * n + i] = 1.0;
     }
     if (active != 0.0) {
-      integral += state[kGain * n + i] * (sensed - desired) * context.dt;
+      integral += state[kGain * n + i] * (sensed - desired) * dt;
       if (p_.has_clamp) integral = std::clamp(integral, -p_.clamp[a], p_.clamp[a]);
       state[kRampElapsed * n + i] += 1.0;
     }
@@ -116,6 +117,19 @@ void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<doubl
   }
   state[kBlocks * n + 1] += 1.0;
 }
+
+void ForceErrorIntegral::do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const {
+  compute_raw(context.sensed_force.data(), context.dt, state, force.data());
+}
+
+void ForceErrorIntegral::kernel(const VirtualForce& force, const ForceKernelArgs& args) {
+  const auto& self = static_cast<const ForceErrorIntegral&>(force);
+  const std::span<double> state(args.state, self.state_size());
+  self.compute_raw(args.sensed_force, args.dt, state, args.force);
+  if (args.observables) self.observe(state, std::span<double>(args.observables, 3 * self.axis_names_.size()));
+}
+
+ForceKernel ForceErrorIntegral::force_kernel(int) const { return &kernel; }
 
 std::vector<std::pair<std::string, std::string>> ForceErrorIntegral::derived_values() const {
   if (p_.schedule_times.empty()) return {};

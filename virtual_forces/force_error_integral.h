@@ -28,11 +28,12 @@
 
 #include <vector>
 
+#include "framework/direct_kernels.h"
 #include "framework/registry.h"
 
 namespace mvdc {
 
-class ForceErrorIntegral final : public VirtualForce {
+class ForceErrorIntegral final : public VirtualForce, public DirectForce {
  public:
   struct Params {
     AxisVector gain;             ///< k_i, 1/s
@@ -54,6 +55,8 @@ class ForceErrorIntegral final : public VirtualForce {
   void reset(std::span<double> state) const override;
   std::vector<std::string> observable_names() const override;
   void observe(std::span<const double> state, std::span<double> out) const override;
+  /// compute(), then observe() into ForceKernelArgs::observables when set.
+  ForceKernel force_kernel(int axes) const override;
   std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
   std::optional<ForceRegulation> regulation() const override {
     return ForceRegulation{p_.desired_force, "desired_force"};
@@ -70,6 +73,8 @@ class ForceErrorIntegral final : public VirtualForce {
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;
 
  private:
+  void compute_raw(const double* sensed, double dt, std::span<double> state, double* force) const;
+  static void kernel(const VirtualForce& force, const ForceKernelArgs& args);
   /// F_d on axis `a` for the coming period, from the state.
   double desired_now(std::size_t a, std::span<const double> state) const;
 

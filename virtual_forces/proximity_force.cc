@@ -19,6 +19,18 @@ void ProximityForce::do_compute(const ForceContext& context, std::span<double>, 
   if (c > 0.0 && approach > 0.0) force = -c * approach * p_.direction;
 }
 
+void ProximityForce::kernel(const VirtualForce& force, const ForceKernelArgs& args) {
+  const ProximityForce& self = static_cast<const ProximityForce&>(force);
+  const Params& p = self.p_;
+  const double c = self.damping_at(args.proximity[static_cast<std::size_t>(p.channel)]);
+  const double approach = args.self->dx.dot(p.direction);
+  const bool braking = c > 0.0 && approach > 0.0;
+  const double s = -c * approach;  // as do_compute's (-c * approach) * u
+  for (Eigen::Index a = 0; a < p.direction.size(); ++a) args.force[a] = braking ? s * p.direction[a] : 0.0;
+}
+
+ForceKernel ProximityForce::force_kernel(int) const { return &kernel; }
+
 std::optional<ForceLinearModel> ProximityForce::linear_model(const ForceOperatingPoint& point) const {
   const int n = static_cast<int>(p_.direction.size());
   ForceLinearModel m = ForceLinearModel::stateless(n);

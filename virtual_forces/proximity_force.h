@@ -11,11 +11,12 @@
 // SensorSignals::proximity[channel]. No state.
 #pragma once
 
+#include "framework/direct_kernels.h"
 #include "framework/registry.h"
 
 namespace mvdc {
 
-class ProximityForce final : public VirtualForce {
+class ProximityForce final : public VirtualForce, public DirectForce {
  public:
   struct Params {
     int channel = 0;
@@ -30,11 +31,13 @@ class ProximityForce final : public VirtualForce {
   /// Linearised at rest: the one-sided damper F = -c(d) max(v . u, 0) u by its describing function
   /// for a small oscillation, the damper -c(d)/2 (u . v) u (half of each cycle brakes).
   std::optional<ForceLinearModel> linear_model(const ForceOperatingPoint& point) const override;
+  ForceKernel force_kernel(int axes) const override;
 
  protected:
   void do_compute(const ForceContext& context, std::span<double> state, AxisVector& force) const override;
 
  private:
+  static void kernel(const VirtualForce& force, const ForceKernelArgs& args);
   Params p_;
 };
 

@@ -175,6 +175,28 @@ TEST(Controller, TwoControllersOnTheSameInputsAreBitwiseIdentical) {
   EXPECT_GT(switched_on, 100) << "the integral should switch on in contact";
 }
 
+// The compiled plan (framework/execution_plan.h) holds offsets into the state, not pointers: a
+// copy of a running controller, and a controller moved away, step exactly like the original.
+TEST(Controller, ACopyAndAMovedControllerStepLikeTheOriginal) {
+  RobotState robot = test::mvdfc_start_robot();
+  Controller a(graph_from(test::kMvdfcGraph), 2);
+  a.reset(robot);
+  warm_up(a, robot);
+  Controller b = a;
+  Controller moved_from = a;
+  Controller c = std::move(moved_from);
+  const auto in = input_sequence();
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    robot.x = vec({0.5, -0.45 - 0.00003 * static_cast<double>(k)});
+    a.step(robot, in[k], 0.001);
+    b.step(robot, in[k], 0.001);
+    c.step(robot, in[k], 0.001);
+    ASSERT_TRUE(same_bits(snapshot(a), snapshot(b))) << "copy, step " << k;
+    ASSERT_TRUE(same_bits(snapshot(a), snapshot(c))) << "moved, step " << k;
+  }
+  EXPECT_NE(test::observable(a, "force_control.force_error_integral.integral.z"), 0.0);
+}
+
 TEST(Controller, ResetAndRerunReproducesItself) {
   Controller c(graph_from(test::kMvdfcGraph), 2);
   const auto in = input_sequence();

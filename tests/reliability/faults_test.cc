@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "reliability_fixture.h"
+#include "tests/support/controller_fixtures.h"
 
 namespace mvdc::test {
 namespace {
@@ -97,6 +98,22 @@ TEST(Faults, ThrowingPluginIsContained) {
     EXPECT_TRUE(out.faults & kFaultPluginError);
     EXPECT_TRUE(out.torque.allFinite());
   }
+}
+
+// The plugins' forces share one try block per stage: after one throws, the next still computes.
+TEST(Faults, APluginThatThrowsDoesNotStopTheNextOne) {
+  const std::string plugins = fmt::format("plugins: ['{}']", MVDC_MISBEHAVING_PLUGIN);
+  Loop loop(graph_yaml("      - {type: throwing_force}\n      - {type: nan_force}\n", "", plugins));
+  EXPECT_EQ(loop.step(5.0).faults, kFaultNone);
+  EXPECT_EQ(loop.step(5.0).faults, kFaultNone);
+  for (int k = 0; k < 5; ++k) {
+    const ControlOutput& out = loop.step(5.0);  // the first throws, the second returns NaN
+    EXPECT_EQ(out.faults, kFaultPluginError | kFaultNonFiniteState) << "step " << k;
+    EXPECT_TRUE(out.torque.allFinite());
+    EXPECT_EQ(test::force_value(loop.controller, "admittance", 1).norm(), 0.0);
+    EXPECT_EQ(test::force_value(loop.controller, "admittance", 2).norm(), 0.0);
+  }
+  EXPECT_NE(test::force_value(loop.controller, "admittance", 0).norm(), 0.0) << "the built-in force still runs";
 }
 
 TEST(Faults, NanReturningPluginIsZeroedAndReported) {
