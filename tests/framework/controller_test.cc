@@ -186,15 +186,19 @@ TEST(Controller, ACopyAndAMovedControllerStepLikeTheOriginal) {
   Controller moved_from = a;
   Controller c = std::move(moved_from);
   const auto in = input_sequence();
+  int switched_on = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
-    robot.x = vec({0.5, -0.45 - 0.00003 * static_cast<double>(k)});
+    const double t = static_cast<double>(k);
+    robot.x = vec({0.5 + 0.001 * std::sin(0.02 * t), -0.45 - 0.00003 * t});
+    robot.dx = vec({0.02 * std::cos(0.02 * t), -0.03});
     a.step(robot, in[k], 0.001);
     b.step(robot, in[k], 0.001);
     c.step(robot, in[k], 0.001);
     ASSERT_TRUE(same_bits(snapshot(a), snapshot(b))) << "copy, step " << k;
     ASSERT_TRUE(same_bits(snapshot(a), snapshot(c))) << "moved, step " << k;
+    switched_on += test::observable(a, "force_control.force_error_integral.active.z") != 0.0;
   }
-  EXPECT_NE(test::observable(a, "force_control.force_error_integral.integral.z"), 0.0);
+  EXPECT_GT(switched_on, 100) << "the integral should switch on in contact";
 }
 
 TEST(Controller, ResetAndRerunReproducesItself) {
