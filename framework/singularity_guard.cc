@@ -7,8 +7,22 @@
 
 namespace mvdc {
 
+// the Jacobian for a manipulability computed only when read (an LU: ~20 times the copy)
+void SingularityGuard::keep(const TaskJacobian& J) {
+  jacobian_ = J;  // within its fixed capacity: no allocation
+  measured_ = false;
+}
+
+double SingularityGuard::manipulability() const {
+  if (!measured_) {
+    manipulability_ = mvdc::manipulability(jacobian_);
+    measured_ = true;
+  }
+  return manipulability_;
+}
+
 void SingularityGuard::reset(const RobotState& robot) {
-  manipulability_ = mvdc::manipulability(robot.J);
+  keep(robot.J);
   latched_ = false;
   torque_.setZero(robot.q.size());
   held_q_.setZero(robot.q.size());
@@ -16,9 +30,9 @@ void SingularityGuard::reset(const RobotState& robot) {
 
 void SingularityGuard::apply(const RobotState& robot, double min_manipulability, double max_torque_rate, double dt,
                              ControlOutput& out, JointVector& last_torque) {
-  manipulability_ = mvdc::manipulability(robot.J);
+  keep(robot.J);
   // NaN never trips: only a measured w below the limit
-  if (!latched_ && min_manipulability > 0.0 && manipulability_ < min_manipulability) {
+  if (!latched_ && min_manipulability > 0.0 && manipulability() < min_manipulability) {
     latched_ = true;
     held_q_ = robot.q;
   }
