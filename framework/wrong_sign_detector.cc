@@ -15,6 +15,7 @@ WrongSignDetector::WrongSignDetector(const std::vector<std::string>& axis_names,
   window_ = window > 0.0 ? std::max(1L, std::lround(window / period)) : 0;
   position_.assign(axes_.size() * static_cast<std::size_t>(window_), 0.0);
   force_.assign(position_.size(), 0.0);
+  restart();
 }
 
 void WrongSignDetector::reset() {
@@ -24,6 +25,8 @@ void WrongSignDetector::reset() {
 
 void WrongSignDetector::restart() {
   step_ = 0;
+  slot_ = 0;
+  mid_ = window_ > 0 ? static_cast<std::size_t>((window_ - window_ / 2) % window_) : 0;
   for (Axis& a : axes_) a = Axis{a.index};
 }
 
@@ -64,9 +67,7 @@ bool WrongSignDetector::update(const AxisVector& force, const AxisVector& tool, 
     return false;
   }
   // the ring slots of W and W/2 steps ago: the force must grow, and the tool move, in each half
-  const auto slot = static_cast<std::size_t>(step_ % window_);
-  const long half = window_ / 2;
-  const auto mid = static_cast<std::size_t>((step_ - half + window_) % window_);
+  const std::size_t slot = slot_, mid = mid_;
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     Axis& a = axes_[i];
     const double x = tool[a.index], f = force[a.index];
@@ -86,6 +87,9 @@ bool WrongSignDetector::update(const AxisVector& force, const AxisVector& tool, 
     old_f = f;
   }
   ++step_;
+  const auto window = static_cast<std::size_t>(window_);
+  slot_ = slot + 1 == window ? 0 : slot + 1;  // step_ % W, without a division
+  mid_ = mid + 1 == window ? 0 : mid + 1;     // (step_ - W/2) mod W
   return tripped_;
 }
 

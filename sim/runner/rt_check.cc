@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 
 #include "framework/atomic_file.h"
+#include "framework/cartesian_robot.h"
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/rt_loop.h"
@@ -293,10 +294,7 @@ int rt_check(const RtCheckOptions& o, std::ostream& out) {
   // 2. The controller and the plant (section in rt_check.h), sized before the loop.
   const int axes = graph->axes();
   Controller controller(graph, axes);
-  RobotState robot;
-  robot.resize(axes, axes);
-  robot.J.setIdentity();
-  robot.has_orientation = true;
+  RobotState robot = cartesian_robot(axes);
   SensorSignals sensors(axes);
   controller.reset(robot);
   AxisVector source = AxisVector::Zero(axes);

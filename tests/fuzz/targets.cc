@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "framework/config_node.h"
+#include "framework/cartesian_robot.h"
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
@@ -140,10 +141,7 @@ Result check_graph(std::string_view input) {
     (void)graph_to_dot(*graph);
     const int axes = graph->axes();
     Controller controller(graph, axes);
-    RobotState robot;
-    robot.resize(axes, axes);
-    robot.J.setIdentity();
-    robot.has_orientation = true;
+    RobotState robot = cartesian_robot(axes);
     // the harness's robot (q = 0) may be one the graph cannot start from, e.g. outside a
     // joint_position_command's joint limits: reset's documented refusal of that state, not of the file
     try {

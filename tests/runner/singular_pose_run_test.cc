@@ -10,16 +10,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "framework/control_output.h"
-#include "sim/runner/runner.h"
-#include "test_paths.h"
+#include "tests/runner/trace_csv.h"
 
 namespace mvdc::sim {
 namespace {
@@ -52,13 +49,6 @@ controller:
 )";
 }
 
-std::vector<std::string> fields(const std::string& row) {
-  std::vector<std::string> out;
-  std::stringstream in(row);
-  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
-  return out;
-}
-
 struct Measured {
   double peak_torque = 0.0;   // N*m, max |tau_j| over the run
   double trip_time = -1.0;    // s, first row with kFaultSingularPose
@@ -72,37 +62,25 @@ struct Measured {
 
 Measured run(const std::string& name, const std::string& safety) {
   test::TempDir dir;
-  std::ofstream(dir / (name + ".yaml")) << scenario(safety);
-  const auto cases = load_scenario(dir / (name + ".yaml"), {});
-  RunOptions ro;
-  ro.case_dir = dir / name;
-  ro.write_plot = false;
-  const RunResult r = run_case(cases.front(), ro);
+  const RunResult r = test::run_scenario_text(dir, name, scenario(safety));
   EXPECT_TRUE(r.completed);
-  std::ifstream trace(dir / (name + "/trace.csv"));
-  std::string line;
-  std::getline(trace, line);
-  const std::vector<std::string> header = fields(line);
-  auto column = [&](const std::string& c) {
-    const auto at = std::find(header.begin(), header.end(), c);
-    EXPECT_NE(at, header.end()) << c;
-    return static_cast<std::size_t>(at - header.begin());
-  };
-  const std::size_t t = column("t"), x = column("ee.x"), z = column("ee.z"), w = column("manipulability"),
-                    faults = column("faults"), tau1 = column("tau.1"), tau2 = column("tau.2");
+  const test::TraceCsv trace = test::read_trace_csv(dir / (name + "/trace.csv"));
+  const std::size_t t = trace.column("t"), x = trace.column("ee.x"), z = trace.column("ee.z"),
+                    w = trace.column("manipulability"), faults = trace.column("faults"), tau1 = trace.column("tau.1"),
+                    tau2 = trace.column("tau.2");
   Measured out;
-  for (; std::getline(trace, line); ++out.rows) {
-    const std::vector<std::string> f = fields(line);
-    const double tau = std::max(std::abs(std::stod(f.at(tau1))), std::abs(std::stod(f.at(tau2))));
-    if (std::stod(f.at(t)) >= 0.1) out.peak_torque = std::max(out.peak_torque, tau);
-    out.min_w = std::min(out.min_w, std::stod(f.at(w)));
-    const long bits = std::stol(f.at(faults));
+  for (const std::vector<double>& f : trace.rows) {
+    ++out.rows;
+    const double tau = std::max(std::abs(f.at(tau1)), std::abs(f.at(tau2)));
+    if (f.at(t) >= 0.1) out.peak_torque = std::max(out.peak_torque, tau);
+    out.min_w = std::min(out.min_w, f.at(w));
+    const auto bits = static_cast<long>(f.at(faults));
     if (bits & kFaultSingularPose) {
       ++out.faulted_rows;
       if (out.trip_time < 0.0) {
-        out.trip_time = std::stod(f.at(t));
-        out.trip_w = std::stod(f.at(w));
-        out.trip_reach = std::hypot(std::stod(f.at(x)), std::stod(f.at(z)));
+        out.trip_time = f.at(t);
+        out.trip_w = f.at(w);
+        out.trip_reach = std::hypot(f.at(x), f.at(z));
         continue;
       }
       out.torque_after = std::max(out.torque_after, tau);

@@ -3,17 +3,13 @@
 // controller faults (kFaultCommandNotDelivered, 512 in the trace's faults column) once the tool
 // has rested there for kUndeliveredPeriods steps, commands zero torque from then on, and
 // summary.json counts the faulted steps.
-#include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
-#include "test_paths.h"
+#include "tests/runner/trace_csv.h"
 
 namespace mvdc::sim {
 namespace {
@@ -36,45 +32,25 @@ controller:
       damping_ratio: 1
 )";
 
-std::vector<std::string> fields(const std::string& row) {
-  std::vector<std::string> out;
-  std::stringstream in(row);
-  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
-  return out;
-}
-
 TEST(UndeliveredCommandRun, ATargetBeyondTheReachFaultsAndIsCountedInTheSummary) {
   test::TempDir dir;
-  std::ofstream(dir / "far.yaml") << kScenario;
-  const auto cases = load_scenario(dir / "far.yaml", {});
-  RunOptions ro;
-  ro.case_dir = dir / "far";
-  ro.write_plot = false;
-  const RunResult r = run_case(cases.front(), ro);
+  const RunResult r = test::run_scenario_text(dir, "far", kScenario);
   ASSERT_TRUE(r.completed);
   // the trace: no fault until the latch, then 512 on every row (with zero torque)
-  std::ifstream trace(dir / "far/trace.csv");
-  std::string line;
-  std::getline(trace, line);
-  const std::vector<std::string> header = fields(line);
-  auto column = [&](const std::string& name) {
-    const auto at = std::find(header.begin(), header.end(), name);
-    EXPECT_NE(at, header.end()) << name;
-    return static_cast<std::size_t>(at - header.begin());
-  };
-  const std::size_t faults = column("faults"), tau1 = column("tau.1"), t = column("t");
+  const test::TraceCsv trace = test::read_trace_csv(dir / "far/trace.csv");
+  const std::size_t faults = trace.column("faults"), tau1 = trace.column("tau.1"), t = trace.column("t");
   long first = -1, rows = 0;
   double first_time = 0.0;
-  for (; std::getline(trace, line); ++rows) {
-    const std::vector<std::string> f = fields(line);
-    const long bits = std::stol(f.at(faults));
+  for (; rows < static_cast<long>(trace.rows.size()); ++rows) {
+    const std::vector<double>& f = trace.rows[static_cast<std::size_t>(rows)];
+    const auto bits = static_cast<long>(f.at(faults));
     if (first < 0 && bits != 0) {
       first = rows;
-      first_time = std::stod(f.at(t));
+      first_time = f.at(t);
     }
     if (first >= 0) {
       ASSERT_EQ(bits, 512) << "row " << rows;
-      ASSERT_EQ(std::stod(f.at(tau1)), 0.0) << "row " << rows;
+      ASSERT_EQ(f.at(tau1), 0.0) << "row " << rows;
     }
   }
   std::printf("target beyond the reach: faulted from t = %.3f s, %ld of %ld steps\n", first_time, rows - first, rows);
