@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "framework/graph_keys.h"
+#include "framework/overrides.h"
 #include "framework/plugin_loader.h"
 #include "framework/plugin_policy.h"
 
@@ -447,6 +448,17 @@ std::vector<int> evaluation_order(const std::vector<NodeDraft>& drafts) {
   return order;
 }
 
+// A factory that returned null must have reported why (NodeType::make); one that did not (a
+// plugin's defect) is an error at the entry's `type`, so that no node or force silently drops out.
+void report_silent_factory(const ConfigNode& entry, const char* what, const std::string& type,
+                           std::size_t errors_before, Diagnostics& diagnostics) {
+  if (diagnostics.size() > errors_before) return;
+  const auto type_node = entry.find("type");
+  diagnostics.error(type_node ? type_node->mark() : entry.mark(), type_node ? type_node->path() : entry.path() + ".type",
+                    fmt::format("the {} type '{}' made nothing and reported no error (a defect of its factory)", what,
+                                type));
+}
+
 // Phase 5: every node and force built by its type's factory, in evaluation order; references
 // become positions in that order. A factory that fails has reported to `diagnostics`.
 std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& order, Diagnostics& diagnostics) {
@@ -464,14 +476,18 @@ std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& or
     node.axis_names = d.axis_names;
     node.mark = d.config.mark();
     BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name};
+    std::size_t errors = diagnostics.size();
     node.impl = d.type->make(ctx);
+    if (!node.impl) report_silent_factory(d.config, "node", node.type, errors, diagnostics);
     for (auto& f : d.forces) {
       GraphForce force;
       force.label = f.label;
       force.type = f.type->name;
       const std::string full = d.name + "." + f.label;
       BuildContext fctx{f.params, d.axis_names, graph.control_period, diagnostics, f.config, full};
+      errors = diagnostics.size();
       force.impl = f.type->make(fctx);
+      if (!force.impl) report_silent_factory(f.config, "virtual force", force.type, errors, diagnostics);
       force.params = std::move(f.params);
       if (force.impl) node.forces.push_back(std::move(force));
     }
@@ -527,11 +543,22 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
 
 std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types,
                                              const PluginPolicy& plugins) {
+  return load_graph_file_with_sets(path, {}, types, plugins);
+}
+
+std::shared_ptr<const Graph> load_graph_file_with_sets(const std::string& path, const std::vector<std::string>& sets,
+                                                       const Registry& types, const PluginPolicy& plugins,
+                                                       std::vector<Diagnostic>* warnings) {
   ConfigNode root = load_yaml_file(path);
   Diagnostics diagnostics;
+  if (!sets.empty()) {
+    root = apply_set_arguments(root, sets, {"safety"}, diagnostics);
+    diagnostics.throw_if_any();
+  }
   const std::string base = std::filesystem::path(path).parent_path().string();
   auto graph = build_graph(root, base.empty() ? "." : base, types, diagnostics, plugins);
   diagnostics.throw_if_any();
+  if (warnings) *warnings = diagnostics.warnings();
   return graph;
 }
 

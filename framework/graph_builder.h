@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "framework/config_node.h"
 #include "framework/graph.h"
@@ -30,6 +31,16 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
 /// Loads and builds a graph file; throws ConfigError listing every error.
 std::shared_ptr<const Graph> load_graph_file(const std::string& path, const Registry& types,
                                              const PluginPolicy& plugins = default_plugin_policy());
+
+/// The same with "PATH=VALUE" overrides `sets` applied to the file's tree before it is built
+/// (`mvdc validate|graph --set`, Python's `load_graph(sets=)`): a `safety:` section may be absent
+/// and is created. Every error, the overrides' included, in one ConfigError; the build's warnings
+/// (types of plugins not loaded, plausible slips) into `warnings` when given. Null when a type of
+/// a plugin not loaded is used.
+std::shared_ptr<const Graph> load_graph_file_with_sets(const std::string& path, const std::vector<std::string>& sets,
+                                                       const Registry& types,
+                                                       const PluginPolicy& plugins = default_plugin_policy(),
+                                                       std::vector<Diagnostic>* warnings = nullptr);
 
 /// Builds from YAML text (tests, embedding); `name` stands for the file name in messages.
 std::shared_ptr<const Graph> load_graph_string(const std::string& text, const Registry& types,

@@ -71,30 +71,6 @@ py::list node_list(const Graph& graph) {
   return out;
 }
 
-// A graph file with `--set`-style overrides applied before validation (as `mvdc run --set` does
-// for a scenario); every error, the overrides' included, in one ConfigError.
-// `plugins` decides which plugin libraries the graph may load (framework/plugin_policy.h).
-std::shared_ptr<const Graph> load_graph_with_sets(const std::string& path, const std::vector<std::string>& sets,
-                                                  const PluginPolicy& plugins) {
-  if (sets.empty()) return load_graph_file(path, builtin_registry(), plugins);
-  ConfigNode root = load_yaml_file(path);
-  auto marks = std::make_shared<MarkOverrides>();
-  Diagnostics diagnostics;
-  for (const std::string& s : sets) {
-    try {
-      sim::apply_override(root.yaml(), sim::parse_set_argument(s), *marks, diagnostics);
-    } catch (const ConfigError& e) {
-      for (const auto& d : e.diagnostics()) diagnostics.error(d.mark, d.path, d.message);
-    }
-  }
-  diagnostics.throw_if_any();
-  root = root.with_overrides(marks);
-  const std::string base = std::filesystem::path(path).parent_path().string();
-  auto graph = build_graph(root, base.empty() ? "." : base, builtin_registry(), diagnostics, plugins);
-  diagnostics.throw_if_any();
-  return graph;
-}
-
 // A plugin loaded on its own, to list and check its types (a graph loads its own plugins).
 struct PluginHandle {
   std::shared_ptr<PluginLibrary> library;  // first: destroyed (unloaded) after the registry
@@ -176,7 +152,7 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
           PluginPolicy plugins = PluginPolicy::from_environment();
           plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
           plugins.trust_graph_dir = trust_graph_dir;
-          return GraphHandle{load_graph_with_sets(path, sets, plugins)};
+          return GraphHandle{load_graph_file_with_sets(path, sets, builtin_registry(), plugins)};
         }
         if (case_name.empty()) {
           const auto controller = root.find("controller");

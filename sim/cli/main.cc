@@ -111,22 +111,10 @@ struct LogGraphOptions {
   }
 };
 
-// A graph file with --set PATH=VALUE overrides applied (`safety` may be absent and is created).
-// Null when a type of a plugin not loaded (--no-plugins) is used: each such type is a warning in
-// `warnings`.
+// A graph file with --set PATH=VALUE overrides applied (framework/graph_builder.h).
 std::shared_ptr<const mvdc::Graph> load_graph_with_sets(const std::string& file, const std::vector<std::string>& sets,
                                                         std::vector<mvdc::Diagnostic>* warnings = nullptr) {
-  mvdc::Diagnostics d;
-  mvdc::ConfigNode root = mvdc::load_yaml_file(file);
-  if (!sets.empty()) {
-    root = mvdc::apply_set_arguments(root, sets, {"safety"}, d);
-    d.throw_if_any();
-  }
-  const std::string base = fs::path(file).parent_path().string();
-  auto graph = mvdc::build_graph(root, base.empty() ? "." : base, mvdc::builtin_registry(), d);
-  d.throw_if_any();
-  if (warnings) *warnings = d.warnings();
-  return graph;
+  return mvdc::load_graph_file_with_sets(file, sets, mvdc::builtin_registry(), mvdc::default_plugin_policy(), warnings);
 }
 
 // "1 type" / "2 types" of plugins not loaded.

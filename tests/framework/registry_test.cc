@@ -108,5 +108,40 @@ TEST(Registry, TheBuilderKnowsOnlyTheTypesItIsGiven) {
   EXPECT_EQ(graph->registry().node_type_names(), builtin_registry().node_type_names());
 }
 
+// A factory that returns null without saying why (a plugin's defect) is an error at its entry's
+// `type`: no node or force drops out of the graph unnoticed.
+TEST(Registry, AFactoryThatMakesNothingSilentlyIsAnErrorAtItsType) {
+  Registry r = builtin_registry();
+  NodeType silent;
+  silent.name = "silent";
+  silent.role = NodeRole::kCommand;
+  silent.make = [](const BuildContext&) { return std::unique_ptr<Node>(); };
+  r.add_node_type(silent);
+  VirtualForceType quiet;
+  quiet.name = "quiet";
+  quiet.make = [](const BuildContext&) { return std::unique_ptr<VirtualForce>(); };
+  r.add_virtual_force_type(quiet);
+  constexpr const char* kText = R"(axes: [z]
+nodes:
+  target: {type: target, position: [0]}
+  layer:
+    type: virtual_dynamics
+    reference: target
+    mass: 1
+    stiffness: 100
+    damping_ratio: 1
+    virtual_forces:
+      - {type: quiet}
+  silent: {type: silent, reference: layer}
+)";
+  Diagnostics d;
+  EXPECT_EQ(build_graph(load_yaml_string(kText, "g.yaml"), ".", r, d), nullptr);
+  EXPECT_EQ(d.to_string(),
+            "g.yaml:11:16: error: nodes.layer.virtual_forces[0].type: the virtual force type 'quiet' made nothing and "
+            "reported no error (a defect of its factory)\n"
+            "g.yaml:12:18: error: nodes.silent.type: the node type 'silent' made nothing and reported no error (a defect "
+            "of its factory)\n");
+}
+
 }  // namespace
 }  // namespace mvdc

@@ -50,6 +50,19 @@ def test_set_overrides_before_validation(cli):
     assert "damping_ratio: [2, 4.5]" in str(graph)
 
 
+def test_set_creates_a_safety_section_as_the_cli_does(cli):
+    # graphs/mvdfc.yaml has no `safety:`: the override creates it, as `mvdc graph --set` does (one
+    # loader for both, framework/graph_builder.h), and its value is checked where it lands
+    graph = mvdc.load_graph("graphs/mvdfc.yaml", set={"safety.max_force": 80})
+    assert str(graph) == cli("graph", "--set", "safety.max_force=80", "graphs/mvdfc.yaml").stdout
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.load_graph("graphs/mvdfc.yaml", set={"safety.max_force": -1})
+    printed = cli("validate", "--set", "safety.max_force=-1", "graphs/mvdfc.yaml")
+    assert printed.returncode == 2
+    assert str(info.value) in printed.stderr
+    assert str(info.value).startswith("--set safety.max_force=-1:1:")
+
+
 def test_bad_set_path_is_a_config_error():
     with pytest.raises(mvdc.ConfigError) as info:
         mvdc.load_graph("graphs/mvdfc.yaml", set={"nodes.admitance.mass": 2})
