@@ -454,9 +454,9 @@ void report_silent_factory(const ConfigNode& entry, const char* what, const std:
                            std::size_t errors_before, Diagnostics& diagnostics) {
   if (diagnostics.size() > errors_before) return;
   const auto type_node = entry.find("type");
-  diagnostics.error(type_node ? type_node->mark() : entry.mark(), type_node ? type_node->path() : entry.path() + ".type",
-                    fmt::format("the {} type '{}' made nothing and reported no error (a defect of its factory)", what,
-                                type));
+  diagnostics.error(
+      type_node ? type_node->mark() : entry.mark(), type_node ? type_node->path() : entry.path() + ".type",
+      fmt::format("the {} type '{}' made nothing and reported no error (a defect of its factory)", what, type));
 }
 
 // Phase 5: every node and force built by its type's factory, in evaluation order; references

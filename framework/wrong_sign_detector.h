@@ -63,10 +63,10 @@ class WrongSignDetector {
   std::vector<Axis> axes_;
   long window_ = 0;
   bool tripped_ = false;
-  long step_ = 0;                 ///< judged steps since the last restart
+  long step_ = 0;                   ///< judged steps since the last restart
   std::size_t slot_ = 0, mid_ = 0;  ///< ring slots of W and W/2 steps ago
-  std::vector<double> position_;  ///< ring buffers, window_ entries per axis: m
-  std::vector<double> force_;     ///< N
+  std::vector<double> position_;    ///< ring buffers, window_ entries per axis: m
+  std::vector<double> force_;       ///< N
 };
 
 }  // namespace mvdc

@@ -136,11 +136,12 @@ nodes:
 )";
   Diagnostics d;
   EXPECT_EQ(build_graph(load_yaml_string(kText, "g.yaml"), ".", r, d), nullptr);
-  EXPECT_EQ(d.to_string(),
-            "g.yaml:11:16: error: nodes.layer.virtual_forces[0].type: the virtual force type 'quiet' made nothing and "
-            "reported no error (a defect of its factory)\n"
-            "g.yaml:12:18: error: nodes.silent.type: the node type 'silent' made nothing and reported no error (a defect "
-            "of its factory)\n");
+  EXPECT_EQ(
+      d.to_string(),
+      "g.yaml:11:16: error: nodes.layer.virtual_forces[0].type: the virtual force type 'quiet' made nothing and "
+      "reported no error (a defect of its factory)\n"
+      "g.yaml:12:18: error: nodes.silent.type: the node type 'silent' made nothing and reported no error (a defect "
+      "of its factory)\n");
 }
 
 }  // namespace

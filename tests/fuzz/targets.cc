@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "framework/config_node.h"
 #include "framework/cartesian_robot.h"
+#include "framework/config_node.h"
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
