@@ -1,6 +1,7 @@
 # mvdc_analysis: linearization of a scenario's in-contact loop, delay margins, stability maps
 # (docs/analysis.md).
 add_library(mvdc_analysis STATIC
+  analysis_point.cc
   analyze.cc
   commands.cc
   delay_margin.cc

@@ -43,9 +43,9 @@ std::string margin_json(const DelayMargin& m) {
 
 }  // namespace
 
-AnalysisReport analyze_case(const sim::ScenarioCase& scenario) {
+AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoint& at) {
   AnalysisReport r;
-  r.lin = linearize(scenario);
+  r.lin = linearize(scenario, at);
   const LinearLoop& L = r.lin.loop;
   r.continuous = continuous_delay_margin(L.A, L.B, L.C);
   r.sampled = discrete_delay_margin(L.Phi, L.Gamma, L.Cd, r.lin.control_period);
@@ -103,11 +103,15 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
     out += ") m, joints (";
     for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
       out += fmt::format("{}{:.4f}", j ? ", " : "", l.op.joint_positions[j]);
-    out += fmt::format(") rad, pressing '{}' with (", l.op.object);
-    for (std::size_t a = 0; a < l.axis_names.size(); ++a)
-      out +=
-          fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a], l.op.contact_force[static_cast<Eigen::Index>(a)]);
-    out += fmt::format(") N, penetration {:.3f} mm\n", l.op.penetration * 1e3);
+    if (l.op.object.empty()) {
+      out += ") rad, in free space (no contact)\n";
+    } else {
+      out += fmt::format(") rad, pressing '{}' with (", l.op.object);
+      for (std::size_t a = 0; a < l.axis_names.size(); ++a)
+        out += fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a],
+                           l.op.contact_force[static_cast<Eigen::Index>(a)]);
+      out += fmt::format(") N, penetration {:.3f} mm\n", l.op.penetration * 1e3);
+    }
     out += fmt::format(
         "  dead time: {:.1f} ms configured; control period {:.1f} ms; sensor low-pass {}\n", l.dead_time * 1e3,
         l.control_period * 1e3,
@@ -165,7 +169,8 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
     out += "}, \"joint_positions\": [";
     for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
       out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
-    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},", json_string(l.op.object),
+    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},",
+                       l.op.object.empty() ? std::string("null") : json_string(l.op.object),
                        json_number(l.op.penetration));
     out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled),
                        margin_json(r.continuous));

@@ -30,8 +30,9 @@ struct AnalysisReport {
   bool configured_stable = false;
 };
 
-/// Linearizes and analyses one case (ConfigError for a case that cannot be linearized).
-AnalysisReport analyze_case(const sim::ScenarioCase& scenario);
+/// Linearizes and analyses one case with its source held at `at` (ConfigError for a case that
+/// cannot be linearized).
+AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoint& at = {});
 
 std::string report_text(const std::vector<AnalysisReport>& reports);
 std::string report_json(const std::vector<AnalysisReport>& reports);

@@ -19,9 +19,10 @@ int analyze_command(const std::string& scenario, const std::vector<std::string>&
     throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--format " + command.format), 1, 1},
                                   "", "expected text or json"}});
   }
+  const AnalysisPoint at = parse_analysis_point(command.at);
   auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
   std::vector<AnalysisReport> reports;
-  for (const auto& c : loaded) reports.push_back(analyze_case(c));  // every case, or the first error
+  for (const auto& c : loaded) reports.push_back(analyze_case(c, at));  // every case, or the first error
   std::cout << (command.format == "json" ? report_json(reports) : report_text(reports));
   return 0;
 }
@@ -34,6 +35,7 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   o.param = sim::parse_sweep_param(command.param);
   o.delays = parse_delay_range(command.delay);
   o.delay_argument = command.delay;
+  o.at = parse_analysis_point(command.at);
   o.scenario = {sets, cases};
   if (cases.size() > 1 || (o.param.path == "case" && !cases.empty())) {
     throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "",

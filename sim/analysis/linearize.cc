@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -53,9 +54,68 @@ int force_dead_time_samples(const LoopModel& m, const Graph& graph) {
   return std::max(0, samples);
 }
 
+// The robot at the rest point `x` (the target's key when out of reach).
+RobotAtPoint robot_there(const sim::ScenarioCase& c, const AxisVector& x, const std::vector<std::string>& axes,
+                         const SourceMark& mark, const std::string& path) {
+  try {
+    return robot_at_point(c, x, axes);
+  } catch (const std::exception& e) {
+    fail(mark, path, fmt::format("operating point out of reach: {}", e.what()));
+  }
+}
+
+// No object at the rest point: the free-space loop. No contact force feeds back (the sensor reads
+// none), so every axis is delay-independent; the forces' models are those at zero sensed force.
+LinearizedCase linearize_free_space(const sim::ScenarioCase& c, const AnalysisPoint&, LoopModel m, Equilibrium eq,
+                                    LinearizedCase out) {
+  const Graph& graph = *c.graph;
+  const auto& axes = out.axis_names;
+  const int n = graph.axes();
+  const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
+  const std::vector<double> none(kMaxProximityChannels, std::numeric_limits<double>::infinity());
+  if (update_force_models(m, AxisVector::Zero(n), none)) {
+    auto again = solve_static(m, std::nullopt);
+    if (!again)
+      fail(target.mark, "nodes",
+           "the controller has no unique static equilibrium in free space at the operating point");
+    eq = *again;
+  }
+  add_note(out.notes,
+           fmt::format("no contact at the operating point: the controller comes to rest at {} in free space, outside "
+                       "every object present at t = 0; this is the free-space loop (no contact force feeds back, "
+                       "so no axis has a delay margin)",
+                       vec_text(eq.x, axes, "m")));
+  if (!c.proximity.empty()) add_note(out.notes, "the proximity sensors read nothing (out of range) in free space");
+  for (const auto& note : m.notes) add_note(out.notes, note);
+  for (const LinearNode& v : m.nodes)
+    for (const ForceSlot& f : v.forces)
+      for (const auto& note : f.model.notes)
+        add_note(out.notes,
+                 fmt::format("node {}: {}", graph.nodes()[static_cast<std::size_t>(v.graph_index)].name, note));
+  const int sensor_samples = static_cast<int>(std::lround(c.force_sensor.dead_time / c.control_period));
+  out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
+  const bool has_position = target.params.has("position");
+  const RobotAtPoint robot = robot_there(c, eq.x, axes, has_position ? target.params.mark("position") : target.mark,
+                                         has_position ? target.params.path("position") : "nodes." + target.name);
+  for (const auto& note : robot.notes) add_note(out.notes, note);
+  m.Linv = robot.inverse_task_inertia;
+  m.Drobot = robot.task_damping;
+  m.Kenv = AxisMatrix::Zero(n, n);
+  m.Denv = AxisMatrix::Zero(n, n);
+  out.op.tool_position = eq.x;
+  out.op.joint_positions = robot.q;
+  out.op.contact_force = AxisVector::Zero(n);
+  out.op.normal = AxisVector::Zero(n);
+  out.op.penetration = 0.0;
+  out.op.inverse_task_inertia = m.Linv;
+  out.force_loop_axis.assign(static_cast<std::size_t>(n), false);
+  out.loop = loop_matrices(m, graph, axes);
+  return out;
+}
+
 }  // namespace
 
-LinearizedCase linearize(const sim::ScenarioCase& c) {
+LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   const Graph& graph = *c.graph;
   LinearizedCase out;
   out.source = c.source;
@@ -93,7 +153,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
                             ? "a rotated box"
                             : nullptr;
     if (shape) {
-      fail(file_mark(c.source), "environment.objects." + o.name,
+      fail(o.mark.line > 0 ? o.mark : file_mark(c.source), "environment.objects." + o.name,
            fmt::format("the stability analysis models planes and boxes aligned with the world axes; '{}' is {}", o.name,
                        shape));
     }
@@ -106,8 +166,16 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   for (const auto& a : axes)
     if (world_component(a) >= 0) world_in_task[static_cast<std::size_t>(world_component(a))] = true;
 
-  // 1. where the controller rests without contact; 2. the object and face it presses there
+  // 0. the source held at the chosen point (--at); its own note about where it rests no longer holds
   const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
+  if (auto held = source_at(c, m.target_graph_index, at)) {
+    m.X0 = held->position;
+    const std::string own = "node " + target.name + ": ";
+    std::erase_if(m.notes, [&](const std::string& note) { return note.starts_with(own); });
+    m.notes.insert(m.notes.begin(), held->note);
+  }
+
+  // 1. where the controller rests without contact; 2. the object and face it presses there
   // a target's position; a trajectory (analysed at rest at its last waypoint) has none: the node
   const bool has_position = target.params.has("position");
   const SourceMark target_mark = has_position ? target.params.mark("position") : target.mark;
@@ -119,14 +187,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
         "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
   }
   const auto face = face_containing(c.objects, to_world(free_eq->x, axes), world_in_task);
-  if (!face) {
-    fail(target_mark, target_path,
-         fmt::format(
-             "no contact at the operating point: without contact the controller comes to rest at {}, outside every "
-             "object present at t = 0, so the force loop is open there and has no delay margin to compute "
-             "(a force-controlled case needs its target inside the surface it presses)",
-             vec_text(free_eq->x, axes, "m")));
-  }
+  if (!face) return linearize_free_space(c, at, std::move(m), *free_eq, std::move(out));
   const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
   const AxisVector nt = normal_on_axes(*face, axes);
   const ContactSpring spring{nt, face->offset, object.contact.stiffness};
@@ -180,12 +241,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c) {
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
 
   // 5. the robot at the operating point
-  RobotAtPoint robot;
-  try {
-    robot = robot_at_point(c, eq->x, axes);
-  } catch (const std::exception& e) {
-    fail(target_mark, target_path, fmt::format("operating point out of reach: {}", e.what()));
-  }
+  const RobotAtPoint robot = robot_there(c, eq->x, axes, target_mark, target_path);
   for (const auto& note : robot.notes) add_note(out.notes, note);
   m.Linv = robot.inverse_task_inertia;
   m.Drobot = robot.task_damping;

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "framework/types.h"
+#include "sim/analysis/analysis_point.h"
 #include "sim/analysis/loop_matrices.h"
 #include "sim/analysis/robot_at_point.h"
 #include "sim/runner/scenario.h"
@@ -22,8 +23,8 @@ struct OperatingPoint {
   AxisVector tool_position;              ///< m, task axes
   JointVector joint_positions;           ///< rad
   AxisVector contact_force;              ///< N, environment on the tool, task axes
-  std::string object;                    ///< the object touched
-  AxisVector normal;                     ///< contact normal on the task axes (outward, unit)
+  std::string object;                    ///< the object touched; empty: free space (no contact)
+  AxisVector normal;                     ///< contact normal on the task axes (outward, unit; 0 in free space)
   double penetration = 0.0;              ///< m
   Eigen::MatrixXd inverse_task_inertia;  ///< J M^-1 J^T, 1/kg
 };
@@ -40,7 +41,8 @@ struct LinearizedCase {
   std::vector<std::string> notes;     ///< assumptions taken for this case
 };
 
-/// Linearizes one loaded case.
-LinearizedCase linearize(const sim::ScenarioCase& scenario);
+/// Linearizes one loaded case with its source held at `at`. Without contact there the loop is
+/// linearised in free space (no contact force feeds back; a note says so).
+LinearizedCase linearize(const sim::ScenarioCase& scenario, const AnalysisPoint& at = {});
 
 }  // namespace mvdc::analysis

@@ -307,7 +307,7 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
                         T, period));
       }
     }
-    const AnalysisReport r = analyze_case(loaded.front());
+    const AnalysisReport r = analyze_case(loaded.front(), o.at);
     for (std::size_t j = 0; j < nd; ++j) {
       const long index = first + static_cast<long>(j);
       if (index < slice.begin || index >= slice.end) continue;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/analysis/analysis_point.h"
 #include "sim/analysis/oscillation_verdict.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/sweep.h"
@@ -26,6 +27,7 @@ struct StabilityMapOptions {
   std::vector<double> delays;     ///< s
   std::string delay_argument;     ///< the --delay argument as given, for messages
   sim::ScenarioOptions scenario;  ///< --set and --case (one case)
+  AnalysisPoint at;               ///< --at: where a moving source is held
   bool simulate = false;
   int jobs = 1;
   std::string out_dir;

@@ -660,6 +660,7 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--case", cases, "analyse only this case (repeatable)");
   analyze_cmd->add_option("--set", sets, "override PATH=VALUE before validation (repeatable)");
   analyze_cmd->add_option("--format", analyze_opts.format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  analyze_cmd->add_option("--at", analyze_opts.at, mvdc::analysis::kAtHelp);
 
   mvdc::analysis::StabilityMapCommand map_opts;
   auto* map_cmd = app.add_subcommand(
@@ -678,6 +679,7 @@ int main(int argc, char** argv) {
       "--shard", map_opts.shard,
       "K/N: compute the K-th of N equal slices of the cells (cluster job arrays; mvdc merge joins them)");
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
+  map_cmd->add_option("--at", map_opts.at, mvdc::analysis::kAtHelp);
 
   mvdc::expect::TestCommand test_opts;
   auto* test_cmd = app.add_subcommand(

@@ -134,6 +134,7 @@ void read_shape(MappingReader& r, ObjectSpec& o, Diagnostics& d) {
 
 void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o, Diagnostics& d) {
   o.name = name;
+  o.mark = node.mark();
   MappingReader r(node, d);
   if (!r.ok()) return;
   r.declare_keys(scenario_keys::object().names());

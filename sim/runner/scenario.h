@@ -34,6 +34,7 @@ struct ObjectSpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< cylinder axis (unit), world
   ContactParams contact;
   bool present = true;  ///< in the world at t = 0
+  SourceMark mark;      ///< its entry under environment.objects, for messages
 };
 
 struct ProximitySpec {

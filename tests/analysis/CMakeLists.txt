@@ -24,3 +24,9 @@ mvdc_add_test(stability_verdict_tests SOURCES stability_verdict_test.cc LIBS mvd
 
 # The Panda damping scenario's predicted margins against its simulated boundaries (7 runs of 12 s).
 mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc_analysis)
+
+# `mvdc analyze` on every case of every shipped scenario: each analyses, or refuses with one
+# located error that docs/analysis.md lists.
+add_test(NAME analysis_covers_every_scenario
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis_covers_every_scenario.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc>)
+set_tests_properties(analysis_covers_every_scenario PROPERTIES LABELS analysis TIMEOUT 300)
