@@ -108,11 +108,13 @@ def _drawn_value(text: str) -> Any:
         return text
 
 
-def analyze(scenario: PathLike, case: Optional[Union[str, Iterable[str]]] = None, set: SetArg = None) -> dict[str, Any]:
+def analyze(scenario: PathLike, case: Optional[Union[str, Iterable[str]]] = None, set: SetArg = None,
+            at: str = "last") -> dict[str, Any]:
     """Linearizes the in-contact loop of the scenario's cases (all, or ``case``) and returns the dict
     ``mvdc analyze --format json`` prints: ``{"cases": [{"case": ..., "sampled": {...}, "axes": [...]}, ...]}``
-    (docs/analysis.md)."""
-    return json.loads(_core._analyze(os.fspath(scenario), case_list(case), set_arguments(set)))
+    (docs/analysis.md). ``at`` is ``mvdc analyze --at``: where a moving source is held, ``"last"``
+    (its last waypoint), ``"waypoint:K"`` (from 0) or ``"time:S"`` (s after the reset)."""
+    return json.loads(_core._analyze(os.fspath(scenario), case_list(case), set_arguments(set), at))
 
 
 def test(scenario: PathLike, cases: Optional[Union[str, Iterable[str]]] = None,

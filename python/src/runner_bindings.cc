@@ -180,14 +180,16 @@ void bind_runner(py::module_& m) {
 
   m.def(
       "_analyze",
-      [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets) {
+      [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets,
+         const std::string& at) {
         py::gil_scoped_release release;
+        const analysis::AnalysisPoint point = analysis::parse_analysis_point(at);
         auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
         std::vector<analysis::AnalysisReport> reports;
-        for (const auto& c : loaded) reports.push_back(analysis::analyze_case(c));
+        for (const auto& c : loaded) reports.push_back(analysis::analyze_case(c, point));
         return analysis::report_json(reports);
       },
-      py::arg("scenario"), py::arg("cases"), py::arg("sets"));
+      py::arg("scenario"), py::arg("cases"), py::arg("sets"), py::arg("at") = "last");
 }
 
 }  // namespace mvdc::python

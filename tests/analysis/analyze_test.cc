@@ -9,6 +9,7 @@
 #include <iterator>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -131,18 +132,35 @@ TEST(Analyze, SingleAdmittanceLayerMatchesClosedFormCriticalDelay) {
       expected * 1e3, r.continuous.margin * 1e3, r.sampled.margin * 1e3);
 }
 
-TEST(Analyze, NoContactAtTheOperatingPointIsAClearError) {
-  try {
-    analyze_case(
-        load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.45]"}));
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("no contact at the operating point"), std::string::npos) << what;
-    EXPECT_NE(what.find("nodes.target.position"), std::string::npos) << what;
-    EXPECT_NE(what.find(": error: "), std::string::npos) << what;
-    EXPECT_GT(e.diagnostics().front().mark.line, 0) << what;
+// The free-space result: without contact no force feeds back, so every axis is delay-independent,
+// and the poles are the layers' own, M s^2 + D s + K with M = 1 kg, K = 500 N/m, zeta = 3 (two
+// layers, two axes: each root four times), next to the impedance's on the arm.
+void expect_free_space(const AnalysisReport& r, double x, double z) {
+  EXPECT_TRUE(r.lin.op.object.empty());
+  EXPECT_NEAR(r.lin.op.tool_position[0], x, 1e-12);
+  EXPECT_NEAR(r.lin.op.tool_position[1], z, 1e-12);
+  EXPECT_EQ(r.lin.op.contact_force.norm(), 0.0);
+  EXPECT_EQ(r.sampled.kind, DelayMargin::Kind::kDelayIndependent);
+  EXPECT_EQ(r.continuous.kind, DelayMargin::Kind::kDelayIndependent);
+  EXPECT_TRUE(r.configured_stable);
+  const double w = std::sqrt(500.0), zeta = 3.0;
+  for (const double root : {-w * (zeta - std::sqrt(zeta * zeta - 1.0)), -w * (zeta + std::sqrt(zeta * zeta - 1.0))}) {
+    int found = 0;
+    for (const AxisReport& ax : r.axes) {
+      EXPECT_FALSE(ax.force_loop) << ax.axis;
+      for (const auto& p : ax.poles) found += std::abs(p - std::complex<double>(root, 0.0)) < 1e-6 * std::abs(root);
+    }
+    EXPECT_EQ(found, 4) << root;  // -3.836 and -130.33 1/s
   }
+  bool noted = false;
+  for (const auto& note : r.lin.notes) noted = noted || note.starts_with("no contact at the operating point:");
+  EXPECT_TRUE(noted);
+}
+
+TEST(Analyze, NoContactAtTheOperatingPointIsTheFreeSpaceLoop) {
+  const AnalysisReport r = analyze_case(
+      load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.45]"}));
+  expect_free_space(r, 0.5, -0.45);
 }
 
 // A trajectory source is analysed at rest at its last waypoint (docs/tasks.md); it used to stop
@@ -152,15 +170,86 @@ TEST(Analyze, ATrajectoryIsAnalysedAtItsLastWaypoint) {
   EXPECT_NEAR(r.lin.op.tool_position[0], 0.6, 1e-12);  // the last waypoint's x
   EXPECT_NEAR(r.lin.op.contact_force[1], 10.0, 1e-9);
   EXPECT_EQ(r.lin.op.object, "workpiece");
-  // a last waypoint off every object: the no-contact error, located at the trajectory node
-  try {
-    analyze_case(load_one(source_path("graphs/tasks/track_in_air.yaml")));
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()).substr(0, std::string(e.what()).find(" (x = ")),
-              source_path("graphs/tasks/track_in_air.yaml") +
-                  ":33:7: error: nodes.target: no contact at the operating point: without contact the controller "
-                  "comes to rest at");
+  // a last waypoint off every object: the free-space loop there
+  expect_free_space(analyze_case(load_one(source_path("graphs/tasks/track_in_air.yaml"))), 0.7, -0.4);
+}
+
+// The paper scenario with its fixed target replaced by a linear path from the tool at reset
+// (0.5, -0.45) through a waypoint in mid-air to the fixed target (0.5, -0.505): held at its last
+// waypoint it is the fixed-target case bit for bit; at the mid-air waypoint, or on the first
+// segment, it is the free-space loop there; pressing part-way down the second segment it is the
+// fixed target placed there.
+struct PathScenario {
+  std::string scenario, graph;
+};
+PathScenario write_path_scenario(const test::TempDir& dir) {
+  std::string graph = test::read_text(source_path("graphs/mvdfc.yaml"));
+  const std::string fixed = "    type: target\n    position: [0.5, -0.505]";
+  EXPECT_NE(graph.find(fixed), std::string::npos);
+  graph.replace(graph.find(fixed), fixed.size(),
+                "    type: trajectory\n    interpolation: linear\n    waypoints:\n"
+                "      - {position: [0.5, -0.40], time: 1.0}\n      - {position: [0.5, -0.505], time: 2.0}");
+  PathScenario out;
+  out.graph = write_file(dir, "path_graph.yaml", graph);
+  std::string scenario = test::read_text(source_path("graphs/paper/paper_scenario.yaml"));
+  const std::string controller = "controller: ../mvdfc.yaml";
+  EXPECT_NE(scenario.find(controller), std::string::npos);
+  scenario.replace(scenario.find(controller), controller.size(), "controller: " + out.graph);
+  out.scenario = write_file(dir, "path.yaml", scenario);
+  return out;
+}
+
+TEST(Analyze, AtChoosesWhereTheTrajectoryIsHeld) {
+  test::TempDir dir;
+  const auto [file, graph_file] = write_path_scenario(dir);
+  const AnalysisReport paper = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
+  ASSERT_EQ(paper.sampled.kind, DelayMargin::Kind::kFinite);
+  const sim::ScenarioCase c = load_one(file);
+  for (const char* at : {"last", "waypoint:1", "time:2", "time:7.5"}) {
+    const AnalysisReport r = analyze_case(c, parse_analysis_point(at));
+    EXPECT_EQ(r.sampled.margin, paper.sampled.margin) << at;  // 23.21 ms
+    EXPECT_EQ(r.continuous.margin, paper.continuous.margin) << at;
+    EXPECT_EQ(r.lin.op.tool_position, paper.lin.op.tool_position) << at;
+    EXPECT_EQ(r.configured_spectral_radius, paper.configured_spectral_radius) << at;
+  }
+  expect_free_space(analyze_case(c, parse_analysis_point("waypoint:0")), 0.5, -0.40);
+  expect_free_space(analyze_case(c, parse_analysis_point("time:0.5")), 0.5, -0.425);  // from the tool at reset
+  // t = 1.99 s: z = -0.40 - 0.99 * 0.105 = -0.50395 m, 3.95 mm into the face
+  const AnalysisReport mid = analyze_case(c, parse_analysis_point("time:1.99"));
+  const AnalysisReport placed = analyze_case(
+      load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.50395]"}));
+  ASSERT_EQ(mid.lin.op.object, "workpiece");
+  EXPECT_NEAR(mid.sampled.margin, placed.sampled.margin, 1e-9 * placed.sampled.margin);
+  EXPECT_NEAR(mid.continuous.margin, placed.continuous.margin, 1e-9 * placed.continuous.margin);
+  EXPECT_NEAR(mid.lin.op.contact_force[1], 10.0, 1e-9);
+  bool noted = false;
+  for (const auto& note : mid.lin.notes)
+    noted = noted ||
+            note.find("where it is at t = 1.99 s, (x = 0.5, z = -0.50395) m (--at time:1.99;") != std::string::npos;
+  EXPECT_TRUE(noted);
+  // a waypoint the path does not have, or of a fixed target: located at the node
+  for (const auto& [f, at, expected] :
+       {std::tuple{file, "waypoint:2",
+                   graph_file + ":13:5: error: nodes.target.waypoints: --at waypoint:2: the "
+                                "trajectory 'target' has 2 waypoints (waypoint:0 .. waypoint:1)"},
+        std::tuple{source_path("graphs/paper/paper_scenario.yaml"), "waypoint:0",
+                   source_path("graphs/mvdfc.yaml") +
+                       ":13:5: error: nodes.target.type: --at waypoint:0: the source 'target' is a target, not a "
+                       "trajectory: it has no waypoints (--at last or time:S analyse it where it is)"}}) {
+    try {
+      analyze_case(load_one(f), parse_analysis_point(at));
+      ADD_FAILURE() << "expected a ConfigError for " << at;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
+  for (const char* bad : {"first", "waypoint:-1", "waypoint:1.5", "time:", "time:x", "time:-0.1"}) {
+    try {
+      parse_analysis_point(bad);
+      ADD_FAILURE() << "expected a ConfigError for " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string("--at ") + bad + ":1:1: error: expected ", 0), 0u) << e.what();
+    }
   }
 }
 
@@ -196,7 +285,7 @@ TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
     } catch (const ConfigError& e) {
       EXPECT_EQ(std::string(e.what()),
                 file +
-                    ": error: environment.objects.workpiece: the stability analysis models planes and boxes "
+                    ":19:7: error: environment.objects.workpiece: the stability analysis models planes and boxes "
                     "aligned with the world axes; 'workpiece' is " +
                     shape);
     }
@@ -324,6 +413,13 @@ int run_cli(const std::string& args, std::string& out, std::string& err, const t
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The margin column of the stability map's table, "23.21".
+std::string fmt_margin(const AnalysisReport& r) {
+  char text[32];
+  std::snprintf(text, sizeof text, " %.2f ", r.sampled.margin * 1e3);
+  return text;
+}
+
 TEST(AnalyzeCli, JsonHasTheMarginPerAxisAndBadInputExitsTwo) {
   test::TempDir dir;
   std::string out, err;
@@ -338,12 +434,19 @@ TEST(AnalyzeCli, JsonHasTheMarginPerAxisAndBadInputExitsTwo) {
       << out;
   ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml"), out, err, dir), 0) << err;
   EXPECT_NE(out.find("delay margin:"), std::string::npos) << out;
-  EXPECT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") +
+  ASSERT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") +
                         " --set 'controller.nodes.target.position=[0.5, -0.45]'",
                     out, err, dir),
+            0)
+      << err;
+  EXPECT_NE(out.find(") rad, in free space (no contact)\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("note: no contact at the operating point:"), std::string::npos) << out;
+  EXPECT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") + " --at waypoint:0", out, err, dir),
             2);
-  EXPECT_NE(err.find(": error: "), std::string::npos) << err;
-  EXPECT_NE(err.find("no contact"), std::string::npos) << err;
+  EXPECT_EQ(err.rfind(source_path("graphs/mvdfc.yaml") + ":13:5: error: nodes.target.type: --at waypoint:0:", 0), 0u)
+      << err;
+  EXPECT_EQ(run_cli("analyze " + source_path("graphs/paper/paper_scenario.yaml") + " --at soon", out, err, dir), 2);
+  EXPECT_EQ(err, "--at soon:1:1: error: expected last, waypoint:K (K from 0) or time:S (s after the reset)\n");
 }
 
 TEST(StabilityMapCli, PredictionOnlyWritesCsv) {
@@ -363,6 +466,24 @@ TEST(StabilityMapCli, PredictionOnlyWritesCsv) {
                         " --param x=1 --delay 0:-1:1 --out " + (dir / "m2"),
                     out, err, dir),
             2);
+}
+
+// --at reaches the map: the path scenario of AtChoosesWhereTheTrajectoryIsHeld has the paper's
+// margin at its last waypoint and none (free space) at its mid-air waypoint.
+TEST(StabilityMapCli, AtHoldsTheTrajectoryWhereAnalyzeDoes) {
+  test::TempDir dir;
+  const PathScenario path = write_path_scenario(dir);
+  std::string out, err;
+  const std::string map = "stability-map " + path.scenario +
+                          " --param controller.nodes.admittance.damping_ratio=3 --delay 0:0.03:0.01 --out ";
+  ASSERT_EQ(run_cli(map + (dir / "last"), out, err, dir), 0) << err;
+  EXPECT_NE(out.find(fmt_margin(analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml"))))),
+            std::string::npos)
+      << out;
+  ASSERT_EQ(run_cli(map + (dir / "mid_air") + " --at waypoint:0", out, err, dir), 0) << err;
+  EXPECT_NE(out.find("            inf            inf"), std::string::npos) << out;
+  EXPECT_EQ(run_cli(map + (dir / "bad") + " --at waypoint:9", out, err, dir), 2);
+  EXPECT_NE(err.find("error: nodes.target.waypoints: --at waypoint:9:"), std::string::npos) << err;
 }
 
 TEST(StabilityMapCli, SimulatedTableNamesTheCriterionAndCountsCellsItCannotJudge) {

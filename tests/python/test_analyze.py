@@ -28,3 +28,22 @@ def test_bad_case_is_a_config_error(cli):
     printed = cli("analyze", SWEEP, "--case", "zeta_0")
     assert printed.returncode == 2
     assert str(info.value) + "\n" == printed.stderr
+
+
+STEP_DOWN = "graphs/tasks/step_down.yaml"
+
+
+def test_at_holds_the_trajectory_where_the_cli_does(cli):
+    # waypoint 0 presses the upper face; the last waypoint (the default) is in mid-air past the edge
+    first = mvdc.analyze(STEP_DOWN, case="impedance", at="waypoint:0")
+    printed = cli("analyze", STEP_DOWN, "--case", "impedance", "--at", "waypoint:0", "--format", "json")
+    assert first == json.loads(printed.stdout)
+    point = first["cases"][0]["operating_point"]
+    assert point["object"] == "upper"
+    assert point["tool_position"]["x"] == pytest.approx(0.4, abs=1e-12)
+    last = mvdc.analyze(STEP_DOWN, case="impedance")
+    assert last == mvdc.analyze(STEP_DOWN, case="impedance", at="last")
+    assert last["cases"][0]["operating_point"]["object"] is None  # free space
+    with pytest.raises(mvdc.ConfigError) as info:
+        mvdc.analyze(STEP_DOWN, case="impedance", at="waypoint:2")
+    assert "has 2 waypoints" in str(info.value)
