@@ -9,6 +9,7 @@ add_library(mvdc_analysis STATIC
   linearize.cc
   loop_matrices.cc
   loop_model.cc
+  margin_warnings.cc
   oscillation_verdict.cc
   robot_at_point.cc
   static_equilibrium.cc

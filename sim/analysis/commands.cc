@@ -7,11 +7,26 @@
 #include <fmt/format.h>
 
 #include "sim/analysis/analyze.h"
+#include "sim/analysis/margin_warnings.h"
 #include "sim/analysis/stability_map.h"
 #include "sim/runner/merge.h"
 #include "sim/runner/pass_rate.h"
 
 namespace mvdc::analysis {
+
+namespace {
+
+// As validate and run: the warnings on stderr, or with --werror all of them as errors (exit 2).
+void report_warnings(const std::vector<Diagnostic>& warnings, bool werror) {
+  if (werror && !warnings.empty()) {
+    std::vector<Diagnostic> errors = warnings;
+    for (auto& e : errors) e.warning = false;
+    throw ConfigError(errors);
+  }
+  for (const auto& w : warnings) std::cerr << w.to_string() << '\n';
+}
+
+}  // namespace
 
 int analyze_command(const std::string& scenario, const std::vector<std::string>& sets,
                     const std::vector<std::string>& cases, const AnalyzeCommand& command) {
@@ -20,7 +35,12 @@ int analyze_command(const std::string& scenario, const std::vector<std::string>&
                                   "", "expected text or json"}});
   }
   const AnalysisPoint at = parse_analysis_point(command.at);
-  auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
+  std::vector<Diagnostic> warnings;
+  sim::ScenarioOptions options{sets, cases};
+  options.warnings = &warnings;
+  auto loaded = sim::load_scenario(scenario, options);
+  append_margin_warnings(loaded, sets, warnings);
+  report_warnings(warnings, command.werror);
   std::vector<AnalysisReport> reports;
   for (const auto& c : loaded) reports.push_back(analyze_case(c, at));  // every case, or the first error
   std::cout << (command.format == "json" ? report_json(reports) : report_text(reports));
@@ -40,6 +60,15 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   if (cases.size() > 1 || (o.param.path == "case" && !cases.empty())) {
     throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "",
                                   "a stability map is drawn for one case"}});
+  }
+  {  // the warnings of validate for the mapped case, before any cell
+    std::vector<Diagnostic> warnings;
+    sim::ScenarioOptions options{sets, o.param.path == "case" ? o.param.values : cases};
+    options.warnings = &warnings;
+    auto loaded = sim::load_scenario(scenario, options);
+    if (o.param.path != "case") loaded.resize(1);  // the mapped case: --case, else the first
+    append_margin_warnings(loaded, sets, warnings);
+    report_warnings(warnings, command.werror);
   }
   o.simulate = command.simulate;
   o.jobs = command.jobs;

@@ -11,6 +11,7 @@ namespace mvdc::analysis {
 struct AnalyzeCommand {
   std::string format = "text";  ///< text | json
   std::string at = "last";      ///< --at: last | waypoint:K | time:S (sim/analysis/analysis_point.h)
+  bool werror = false;          ///< the load's and the margin warnings as errors
 };
 
 /// The help text of --at (analyze and stability-map).
@@ -26,6 +27,7 @@ struct StabilityMapCommand {
   std::string shard;        ///< K/N: only the K-th of N slices of the cells (job arrays)
   std::string out_dir;      ///< default out/<scenario>_stability_map
   std::string at = "last";  ///< --at, as for analyze
+  bool werror = false;      ///< as for analyze
 };
 
 int analyze_command(const std::string& scenario, const std::vector<std::string>& sets,

@@ -30,6 +30,7 @@
 #include "framework/reference_doc.h"
 #include "layers/builtins.h"
 #include "sim/analysis/commands.h"
+#include "sim/analysis/margin_warnings.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/check_signs.h"
@@ -147,6 +148,7 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
         options.sets = sets;
         options.warnings = &warnings;
         auto cases = mvdc::sim::load_scenario(file, options);
+        mvdc::analysis::append_margin_warnings(cases, sets, warnings);
         report_warnings(warnings, werror);
         const auto unbuilt = std::count_if(cases.begin(), cases.end(), [](const auto& c) { return !c.graph; });
         if (unbuilt > 0) {
@@ -303,6 +305,7 @@ int run(const std::string& scenario, const std::vector<std::string>& sets, const
   std::string effective;  // from the same parse as the cases
   options.effective_yaml = &effective;
   auto loaded = mvdc::sim::load_scenario(scenario, options);  // every error before any run
+  mvdc::analysis::append_margin_warnings(loaded, sets, warnings);
   report_warnings(warnings, werror);
   check_writable(out_dir);
   mvdc::sim::clear_previous_run(out_dir);  // an earlier run's plots and case folders go (docs/scenarios.md)
@@ -661,6 +664,7 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--set", sets, "override PATH=VALUE before validation (repeatable)");
   analyze_cmd->add_option("--format", analyze_opts.format, "text or json")->check(CLI::IsMember({"text", "json"}));
   analyze_cmd->add_option("--at", analyze_opts.at, mvdc::analysis::kAtHelp);
+  analyze_cmd->add_flag("--werror", analyze_opts.werror, "treat warnings as errors (exit status 2, nothing analysed)");
 
   mvdc::analysis::StabilityMapCommand map_opts;
   auto* map_cmd = app.add_subcommand(
@@ -680,6 +684,7 @@ int main(int argc, char** argv) {
       "K/N: compute the K-th of N equal slices of the cells (cluster job arrays; mvdc merge joins them)");
   map_cmd->add_option("--out", map_opts.out_dir, "output directory (default out/<scenario>_stability_map)");
   map_cmd->add_option("--at", map_opts.at, mvdc::analysis::kAtHelp);
+  map_cmd->add_flag("--werror", map_opts.werror, "treat warnings as errors (exit status 2, no map)");
 
   mvdc::expect::TestCommand test_opts;
   auto* test_cmd = app.add_subcommand(

@@ -96,7 +96,7 @@ def test_validate_graph_and_scenario(cli):
     assert mvdc.validate("graphs/paper/damping_sweep.yaml") == {
         "kind": "scenario", "cases": ["zeta_1", "zeta_2", "zeta_3", "zeta_4"]}
     printed = cli("validate", "graphs/paper/damping_sweep.yaml")
-    assert printed.stdout == "graphs/paper/damping_sweep.yaml: ok (scenario, 4 cases)\n"
+    assert printed.stdout == "graphs/paper/damping_sweep.yaml: ok (scenario, 4 cases, 2 warnings)\n"  # zeta_1, zeta_2: margins
 
 
 def test_an_interpreter_without_numpy_gets_told_which_one_to_use():
