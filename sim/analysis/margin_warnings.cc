@@ -13,18 +13,27 @@ namespace mvdc::analysis {
 
 namespace {
 
-// The margin of a report, nullopt when it has none to compare with (delay-independent).
-std::optional<double> margin_of(const AnalysisReport& r) {
-  if (r.sampled.kind == DelayMargin::Kind::kDelayIndependent) return std::nullopt;
-  return r.sampled.kind == DelayMargin::Kind::kUnstableWithoutDelay ? 0.0 : r.sampled.margin;
-}
+// The loop's dead time and sampled margin only: not the spectral radius at the configured dead time,
+// whose augmented matrix grows with it (a dead time meant in ms but written in s is its own warning).
+struct Margin {
+  LinearizedCase lin;
+  DelayMargin sampled;
+};
 
-std::optional<AnalysisReport> try_analyze(const sim::ScenarioCase& c) {
+std::optional<Margin> try_analyze(const sim::ScenarioCase& c) {
   try {
-    return analyze_case(c);
+    Margin m{linearize(c), {}};
+    m.sampled = discrete_delay_margin(m.lin.loop.Phi, m.lin.loop.Gamma, m.lin.loop.Cd, m.lin.control_period);
+    return m;
   } catch (const ConfigError&) {
     return std::nullopt;  // a refusal is analyze's to report, not validate's
   }
+}
+
+// The margin of a report, nullopt when it has none to compare with (delay-independent).
+std::optional<double> margin_of(const Margin& r) {
+  if (r.sampled.kind == DelayMargin::Kind::kDelayIndependent) return std::nullopt;
+  return r.sampled.kind == DelayMargin::Kind::kUnstableWithoutDelay ? 0.0 : r.sampled.margin;
 }
 
 // Where the case's dead time is given: the case's own override, else sensors.force.dead_time,
@@ -78,6 +87,7 @@ std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::v
   if (!report) return out;
   const ConfigNode root = load_yaml_file(c.source);
   const double T = report->lin.dead_time;
+  if (T >= c.duration) return out;  // never reads a force: the load's own warning says so
   if (const auto m = margin_of(*report)) {
     const std::string text = against(T, *m);
     if (!text.empty()) {
@@ -102,7 +112,7 @@ std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::v
       }
     }
     if (!any) continue;
-    std::optional<AnalysisReport> after;
+    std::optional<Margin> after;
     try {
       const auto loaded = sim::load_scenario(c.source, sim::ScenarioOptions{applied, {c.name}});
       after = try_analyze(loaded.front());
