@@ -66,8 +66,7 @@ RobotAtPoint robot_there(const sim::ScenarioCase& c, const AxisVector& x, const 
 
 // No object at the rest point: the free-space loop. No contact force feeds back (the sensor reads
 // none), so every axis is delay-independent; the forces' models are those at zero sensed force.
-LinearizedCase linearize_free_space(const sim::ScenarioCase& c, const AnalysisPoint&, LoopModel m, Equilibrium eq,
-                                    LinearizedCase out) {
+LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equilibrium eq, LinearizedCase out) {
   const Graph& graph = *c.graph;
   const auto& axes = out.axis_names;
   const int n = graph.axes();
@@ -187,7 +186,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
         "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
   }
   const auto face = face_containing(c.objects, to_world(free_eq->x, axes), world_in_task);
-  if (!face) return linearize_free_space(c, at, std::move(m), *free_eq, std::move(out));
+  if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
   const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
   const AxisVector nt = normal_on_axes(*face, axes);
   const ContactSpring spring{nt, face->offset, object.contact.stiffness};
