@@ -1,6 +1,7 @@
 # mvdc_analysis: linearization of a scenario's in-contact loop, delay margins, stability maps
 # (docs/analysis.md).
 add_library(mvdc_analysis STATIC
+  analysis_point.cc
   analyze.cc
   commands.cc
   delay_margin.cc
@@ -8,6 +9,7 @@ add_library(mvdc_analysis STATIC
   linearize.cc
   loop_matrices.cc
   loop_model.cc
+  margin_warnings.cc
   oscillation_verdict.cc
   robot_at_point.cc
   static_equilibrium.cc
