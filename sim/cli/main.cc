@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -563,6 +564,9 @@ int check_signs(const LogGraphOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `mvdc --version` alone answers before the command line is set up (docs/performance.md)
+  const std::string version = fmt::format("mvdc {} (plugin ABI {})", MVDC_VERSION, mvdc::kPluginAbiVersion);
+  if (argc == 2 && std::string_view(argv[1]) == "--version") return std::puts(version.c_str()) < 0 ? 1 : 0;
 #if defined(__GLIBC__)
   // Every case builds and frees a Bullet world and a few MB of buffers: keep freed memory in the
   // process for the next case (and the other worker threads) rather than unmapping it and faulting
@@ -572,8 +576,7 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"mvdc: force control with multiple virtual dynamics"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", fmt::format("mvdc {} (plugin ABI {})", MVDC_VERSION, mvdc::kPluginAbiVersion),
-                       "print the version and the plugin ABI version, and exit");
+  app.set_version_flag("--version", version, "print the version and the plugin ABI version, and exit");
   bool werror = false;
   PluginFlags plugin_flags;
 

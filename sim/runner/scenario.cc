@@ -582,8 +582,10 @@ std::string base_dir_of(const std::string& path) {
   return dir.empty() ? "." : dir;
 }
 
-// A scenario file and the controller files its cases name, each parsed once per load; every
-// case with overrides works on a copy of the trees (clone_keeping_marks).
+}  // namespace
+
+// A scenario file and the controller files its cases name, each parsed once (ScenarioSource);
+// every case with overrides works on a copy of the trees (clone_keeping_marks).
 struct ParsedScenario {
   std::string path;
   ConfigNode root;
@@ -605,6 +607,8 @@ struct ParsedScenario {
     return controllers.emplace(file, std::move(c)).first->second;
   }
 };
+
+namespace {
 
 ConfigNode copy_of(const ConfigNode& tree, const std::shared_ptr<MarkOverrides>& marks) {
   return ConfigNode(clone_keeping_marks(tree, *marks), tree.file(), tree.path(), {}, marks);
@@ -856,12 +860,24 @@ std::vector<std::string> case_names_of(const ConfigNode& root) {
 
 }  // namespace
 
-std::vector<std::string> scenario_case_names(const std::string& path) { return case_names_of(load_yaml_file(path)); }
+ScenarioSource::ScenarioSource(const std::string& path)
+    : parsed_(std::make_unique<ParsedScenario>(ParsedScenario{path, load_yaml_file(path), {}})) {}
+
+ScenarioSource::~ScenarioSource() = default;
+ScenarioSource::ScenarioSource(ScenarioSource&&) noexcept = default;
+ScenarioSource& ScenarioSource::operator=(ScenarioSource&&) noexcept = default;
+
+const std::string& ScenarioSource::path() const { return parsed_->path; }
+
+std::vector<std::string> ScenarioSource::case_names() const { return case_names_of(parsed_->root); }
+
+std::vector<std::string> scenario_case_names(const std::string& path) { return ScenarioSource(path).case_names(); }
 
 bool is_scenario_root(const ConfigNode& root) { return root.find("controller") || root.find("robot"); }
 
-std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
-  ParsedScenario parsed{path, load_yaml_file(path), {}};  // the only parse of the scenario file
+std::vector<ScenarioCase> ScenarioSource::load(const ScenarioOptions& options) {
+  ParsedScenario& parsed = *parsed_;
+  const std::string& path = parsed.path;
   std::vector<std::string> names = case_names_of(parsed.root);
   const bool has_cases = static_cast<bool>(parsed.root.find("cases"));
   if (!options.cases.empty()) {
@@ -890,12 +906,19 @@ std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioO
   return out;
 }
 
-std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets) {
+std::string ScenarioSource::effective_yaml(const std::vector<std::string>& sets) {
   Diagnostics d;
-  ParsedScenario parsed{path, load_yaml_file(path), {}};
-  LoadedTrees trees = load_trees(parsed, std::string(), sets, {}, d);
+  LoadedTrees trees = load_trees(*parsed_, std::string(), sets, {}, d);
   dedupe_and_throw(d);
   return emit_effective(trees, true, std::string());
+}
+
+std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
+  return ScenarioSource(path).load(options);
+}
+
+std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets) {
+  return ScenarioSource(path).effective_yaml(sets);
 }
 
 }  // namespace mvdc::sim

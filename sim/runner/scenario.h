@@ -119,6 +119,31 @@ struct ScenarioOptions {
 /// controller graph (which has `nodes:`): the one rule of the CLI and the Python module.
 bool is_scenario_root(const ConfigNode& root);
 
+struct ParsedScenario;
+
+/// A scenario file parsed once (and each controller file it names once, when a load first needs
+/// it), to load its cases many times over, e.g. a sweep's runs: every load with overrides works on
+/// a copy of the trees, so each gives what load_scenario() of the file gives. Not thread-safe: one
+/// per thread. Throws ConfigError when the file cannot be read or parsed.
+class ScenarioSource {
+ public:
+  explicit ScenarioSource(const std::string& path);
+  ~ScenarioSource();
+  ScenarioSource(ScenarioSource&&) noexcept;
+  ScenarioSource& operator=(ScenarioSource&&) noexcept;
+
+  const std::string& path() const;
+  /// As scenario_case_names().
+  std::vector<std::string> case_names() const;
+  /// As load_scenario().
+  std::vector<ScenarioCase> load(const ScenarioOptions& options);
+  /// As effective_scenario_yaml().
+  std::string effective_yaml(const std::vector<std::string>& sets);
+
+ private:
+  std::unique_ptr<ParsedScenario> parsed_;
+};
+
 /// Loads every selected case and checks everything that can be checked before a run's first step.
 /// Throws ConfigError listing every error (exit status 2 material). The scenario file is parsed
 /// once (and each controller file it names once); every case with overrides works on a copy.

@@ -30,11 +30,13 @@ ConfigError argument_error(const std::string& flag, const std::string& argument,
 }
 
 // what defines the grid, for shard.yaml: equal in every shard of one study
-YAML::Node sweep_study(const std::string& scenario, const SweepOptions& o, const std::vector<std::string>& cases) {
+// (`effective`: effective_scenario_yaml(scenario, o.scenario.sets))
+YAML::Node sweep_study(const std::string& scenario, const SweepOptions& o, const std::vector<std::string>& cases,
+                       const std::string& effective) {
   YAML::Node study;
   study["kind"] = "sweep";
   study["scenario"] = scenario;
-  study["scenario_hash"] = content_hash(effective_scenario_yaml(scenario, o.scenario.sets));
+  study["scenario_hash"] = content_hash(effective);
   study["sets"] = YAML::Node(YAML::NodeType::Sequence);
   for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
   study["cases"] = YAML::Node(YAML::NodeType::Sequence);
@@ -154,8 +156,11 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
 
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& o) {
   namespace fs = std::filesystem;
-  // the grid: cases outermost, then the params, first param slowest
-  std::vector<std::string> cases = o.scenario.cases.empty() ? scenario_case_names(scenario) : o.scenario.cases;
+  // the grid: cases outermost, then the params, first param slowest; the file parsed here is
+  // the calling thread's for loading its share of the runs
+  std::optional<ScenarioSource> own_source;
+  if (o.scenario.cases.empty()) own_source.emplace(scenario);
+  std::vector<std::string> cases = own_source ? own_source->case_names() : o.scenario.cases;
   if (o.samples > 0 && o.dists.empty())
     throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
   if (o.samples <= 0 && !o.dists.empty())
@@ -233,22 +238,37 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   }
   const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, runs.size()))));
 
-  // load and validate every run of this shard before running any, on the worker threads; every
-  // error of every run, in run order as if loaded one after another
+  // load and validate every run of this shard before running any, on the worker threads, each
+  // parsing the file once; every error of every run, in run order as if loaded one after another.
+  // The last task is the study's effective scenario (shard.yaml's hash).
   struct Loaded {
     std::unique_ptr<ScenarioCase> scenario_case;
     std::vector<Diagnostic> errors, warnings;
     std::exception_ptr failure;  // anything else, rethrown as a serial load would have thrown it
   };
   std::vector<Loaded> loaded(runs.size());
+  std::string effective;
+  std::exception_ptr study_failure;  // thrown where a serial sweep would have computed the study
   {
     std::atomic<std::size_t> next_load{0};
-    auto loader = [&] {
-      for (std::size_t i = next_load++; i < runs.size(); i = next_load++) {
+    auto loader = [&](std::optional<ScenarioSource>& source) {
+      auto parsed = [&]() -> ScenarioSource& {
+        if (!source) source.emplace(scenario);
+        return *source;
+      };
+      for (std::size_t i = next_load++; i <= runs.size(); i = next_load++) {
+        if (i == runs.size()) {
+          try {
+            effective = parsed().effective_yaml(o.scenario.sets);
+          } catch (...) {
+            study_failure = std::current_exception();
+          }
+          continue;
+        }
         ScenarioOptions& so = run_options[i];
         so.warnings = &loaded[i].warnings;
         try {
-          auto scenario_case = load_scenario(scenario, so);
+          auto scenario_case = parsed().load(so);
           loaded[i].scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
         } catch (const ConfigError& e) {
           loaded[i].errors = e.diagnostics();
@@ -258,8 +278,13 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       }
     };
     std::vector<std::thread> loaders;
-    for (int j = 1; j < jobs; ++j) loaders.emplace_back(loader);
-    loader();
+    for (int j = 1; j < jobs; ++j) {
+      loaders.emplace_back([&] {
+        std::optional<ScenarioSource> source;
+        loader(source);
+      });
+    }
+    loader(own_source);
     for (auto& t : loaders) t.join();
   }
   std::vector<Diagnostic> errors, warnings;
@@ -274,7 +299,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
   }
   if (!errors.empty()) throw ConfigError(std::move(errors));
   if (o.on_warnings) o.on_warnings(warnings);
-  const YAML::Node study = sweep_study(scenario, o, cases);
+  if (study_failure) std::rethrow_exception(study_failure);
+  const YAML::Node study = sweep_study(scenario, o, cases, effective);
   if (!o.out_dir.empty()) {
     fs::create_directories(o.out_dir);
     remove_shard_file(o.out_dir);
@@ -324,8 +350,10 @@ std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions&
       }
     }
   };
+  // the calling thread is one of the `jobs` (its heap is warm from the loads)
   std::vector<std::thread> pool;
-  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
   for (auto& t : pool) t.join();
   std::string failed;
   for (std::size_t i = 0; i < runs.size(); ++i) {

@@ -181,6 +181,33 @@ TEST(Declarations, ScenarioIsParsedOncePerLoad) {
   for (const auto& c : cases) EXPECT_DOUBLE_EQ(c.force_sensor.dead_time, 0.01);
 }
 
+// One ScenarioSource loads like load_scenario() every time (each load's overrides work on a copy),
+// parsing the scenario and the controller file once for all its loads.
+TEST(Declarations, AScenarioSourceLoadsLikeAFreshLoadEveryTime) {
+  const std::string file = "graphs/paper/damping_sweep.yaml";
+  const std::size_t before = yaml_parse_count();
+  ScenarioSource source(file);
+  std::vector<std::string> effective;
+  for (const std::string ratio : {"2", "5", "2"}) {
+    ScenarioOptions o;
+    o.sets = {"duration=0.5"};
+    o.cases = {"zeta_3"};
+    o.params = {{"--param", "controller.nodes.admittance.damping_ratio=" + ratio}};
+    const auto cases = source.load(o);
+    ASSERT_EQ(cases.size(), 1u);
+    effective.push_back(cases.front().effective_yaml);
+  }
+  EXPECT_EQ(source.effective_yaml({"duration=0.5"}), effective_scenario_yaml(file, {"duration=0.5"}));
+  EXPECT_EQ(source.case_names(), scenario_case_names(file));
+  const std::size_t parses = yaml_parse_count() - before;
+  EXPECT_EQ(parses, 2u + 2u + 1u);  // the source's 2, effective_scenario_yaml's 2, scenario_case_names' 1
+  EXPECT_EQ(effective[0], effective[2]);
+  EXPECT_NE(effective[0], effective[1]);
+  auto fresh =
+      load_scenario(file, {{"duration=0.5"}, {"zeta_3"}, {{"--param", "controller.nodes.admittance.damping_ratio=5"}}});
+  EXPECT_EQ(effective[1], fresh.front().effective_yaml);
+}
+
 // A case's override keeps its position in the file although it is applied to a copy of the tree.
 TEST(Declarations, ACaseOverrideErrorPointsAtTheCaseEntry) {
   test::TempDir dir;

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "framework/config_node.h"
+#include "sim/runner/scenario.h"
+#include "sim/runner/shard_file.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {
@@ -52,6 +55,31 @@ TEST(Sweep, ShardsConcatenateToTheFullTableAndThreadsChangeNothing) {
   EXPECT_EQ(full, test::read_text(dir / "two/summary.csv"));
   EXPECT_EQ(full, test::read_text(dir / "s1/summary.csv") + test::read_text(dir / "s2/summary.csv") +
                       test::read_text(dir / "s3/summary.csv"));
+}
+
+// Each loading thread parses the scenario and its controller file once, whatever the number of
+// runs (before: 2 per run, plus the case names and the study's hash: 19 for these 8 runs), and the
+// study's hash is still that of effective_scenario_yaml.
+TEST(Sweep, EachThreadParsesTheFilesOnce) {
+  test::TempDir dir;
+  const std::string paper = source_path("graphs/paper/paper_scenario.yaml");
+  for (int jobs : {1, 2}) {
+    SweepOptions o;
+    o.params = {parse_sweep_param("controller.nodes.admittance.damping_ratio=2,2.5,3,3.5,4,4.5,5,5.5")};
+    o.scenario.sets = {"duration=0.05"};
+    o.jobs = jobs;
+    o.out_dir = dir / ("jobs" + std::to_string(jobs));
+    o.progress = false;
+    const std::size_t before = yaml_parse_count();
+    EXPECT_EQ(run_sweep(paper, o).size(), 8u);
+    const std::size_t parses = yaml_parse_count() - before;  // with 2 jobs the other thread may get no run
+    if (jobs == 1) EXPECT_EQ(parses, 2u);
+    else EXPECT_TRUE(parses == 2u || parses == 4u) << parses;
+    const std::string hash = content_hash(effective_scenario_yaml(paper, o.scenario.sets));
+    EXPECT_NE(test::read_text(o.out_dir + "/shard.yaml").find("scenario_hash: " + hash), std::string::npos);
+  }
+  EXPECT_EQ(test::read_text(dir / "jobs1/summary.csv"), test::read_text(dir / "jobs2/summary.csv"));
+  EXPECT_EQ(test::read_text(dir / "jobs1/shard.yaml"), test::read_text(dir / "jobs2/shard.yaml"));
 }
 
 TEST(Sweep, ArgumentErrors) {
