@@ -57,9 +57,9 @@ whole_runs() {
   scratch=$(mktemp -d)
   local scenario=$root/graphs/paper/damping_sweep.yaml paper=$root/graphs/paper/paper_scenario.yaml
   local sweep_param=controller.nodes.admittance.damping_ratio=2,2.5,3,3.5,4,4.5,5,5.5
-  local names=("run damping_sweep (plots)" "run damping_sweep --no-plot" "run damping_sweep --no-plot --jobs 1"
+  local names=("mvdc --version (process start)" "run damping_sweep (plots)" "run damping_sweep --no-plot" "run damping_sweep --no-plot --jobs 1"
                "sweep 8 runs --jobs 1" "sweep 8 runs --jobs 2")
-  local commands=("run $scenario --out $scratch/o" "run $scenario --no-plot --out $scratch/o"
+  local commands=("--version" "run $scenario --out $scratch/o" "run $scenario --no-plot --out $scratch/o"
                   "run $scenario --no-plot --jobs 1 --out $scratch/o"
                   "sweep $paper --param $sweep_param --jobs 1 --out $scratch/o" "sweep $paper --param $sweep_param --jobs 2 --out $scratch/o")
   # a `mvdc run` without --jobs (older builds) runs its cases one after another: no before figure
@@ -83,7 +83,14 @@ whole_runs() {
     else
       echo "| what | wall s |"; echo "|---|---:|"
     fi
-    local i r
+    local i r floor=() after_s=() before_s=()
+    # the floor of every row: this harness's fork and exec of a program that does nothing
+    for ((r = 0; r < reps; ++r)); do floor+=("$(time_one /bin/true)"); done
+    if [[ -n $before_bin ]]; then
+      printf '| /bin/true (the floor) | – | %.3f | – |\n' "$(printf '%s\n' "${floor[@]}" | median)"
+    else
+      printf '| /bin/true (the floor) | %.3f |\n' "$(printf '%s\n' "${floor[@]}" | median)"
+    fi
     for i in "${!names[@]}"; do
       local a=() b=()
       read -r -a args <<<"${commands[$i]}"
@@ -97,15 +104,23 @@ whole_runs() {
       done
       local ma mb
       ma=$(printf '%s\n' "${a[@]}" | median)
+      after_s[$i]=$ma
       if [[ -n $before_bin ]] && ! ((with_before)); then
         printf '| %s | – | %.3f | – |\n' "${names[$i]}" "$ma"
       elif [[ -n $before_bin ]]; then
         mb=$(printf '%s\n' "${b[@]}" | median)
+        before_s[$i]=$mb
         printf '| %s | %.3f | %.3f | %.2f |\n' "${names[$i]}" "$mb" "$ma" "$(echo "$ma / $mb" | bc -l)"
       else
         printf '| %s | %.3f |\n' "${names[$i]}" "$ma"
       fi
     done
+    # the sweep's speed-up, --jobs 1 over --jobs 2 (the last two rows), whole process
+    local one=$((${#names[@]} - 2)) two=$((${#names[@]} - 1))
+    echo
+    printf 'sweep --jobs 2 speed-up, whole process: %.2fx' "$(echo "${after_s[$one]} / ${after_s[$two]}" | bc -l)"
+    [[ -n ${before_s[$two]:-} ]] && printf ' (before: %.2fx)' "$(echo "${before_s[$one]} / ${before_s[$two]}" | bc -l)"
+    echo
     echo
     echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
   } | tee "$logs/whole.txt"
