@@ -33,6 +33,15 @@ void add_note(std::vector<std::string>& notes, const std::string& note) {
   if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
 }
 
+// The loop model's notes and its forces' linear models' notes (each named by its node), once each.
+void add_model_notes(std::vector<std::string>& notes, const LoopModel& m, const Graph& graph) {
+  for (const auto& note : m.notes) add_note(notes, note);
+  for (const LinearNode& v : m.nodes)
+    for (const ForceSlot& f : v.forces)
+      for (const auto& note : f.model.notes)
+        add_note(notes, fmt::format("node {}: {}", graph.nodes()[static_cast<std::size_t>(v.graph_index)].name, note));
+}
+
 // The loop's dead time in control periods beyond the sensor's: the forces that read the sensed
 // force must all read it through the same delay (one delay per loop).
 int force_dead_time_samples(const LoopModel& m, const Graph& graph) {
@@ -85,12 +94,7 @@ LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equ
                        "so no axis has a delay margin)",
                        vec_text(eq.x, axes, "m")));
   if (!c.proximity.empty()) add_note(out.notes, "the proximity sensors read nothing (out of range) in free space");
-  for (const auto& note : m.notes) add_note(out.notes, note);
-  for (const LinearNode& v : m.nodes)
-    for (const ForceSlot& f : v.forces)
-      for (const auto& note : f.model.notes)
-        add_note(out.notes,
-                 fmt::format("node {}: {}", graph.nodes()[static_cast<std::size_t>(v.graph_index)].name, note));
+  add_model_notes(out.notes, m, graph);
   const int sensor_samples = static_cast<int>(std::lround(c.force_sensor.dead_time / c.control_period));
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
   const bool has_position = target.params.has("position");
@@ -211,12 +215,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
     }
     eq = solve_static(m, spring);
   }
-  for (const auto& note : m.notes) add_note(out.notes, note);
-  for (const LinearNode& v : m.nodes)
-    for (const ForceSlot& f : v.forces)
-      for (const auto& note : f.model.notes)
-        add_note(out.notes,
-                 fmt::format("node {}: {}", graph.nodes()[static_cast<std::size_t>(v.graph_index)].name, note));
+  add_model_notes(out.notes, m, graph);
 
   // 4. the operating point must really be in contact, on the face
   const Eigen::Vector3d p = to_world(eq->x, axes);

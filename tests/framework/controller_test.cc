@@ -155,6 +155,13 @@ std::vector<SensorSignals> input_sequence() {
   return in;
 }
 
+// The tool at step k (m, m/s): a slow sideways oscillation while it moves down at 0.03 m/s.
+void move_tool(RobotState& robot, std::size_t k) {
+  const double t = static_cast<double>(k);
+  robot.x = vec({0.5 + 0.001 * std::sin(0.02 * t), -0.45 - 0.00003 * t});
+  robot.dx = vec({0.02 * std::cos(0.02 * t), -0.03});
+}
+
 TEST(Controller, TwoControllersOnTheSameInputsAreBitwiseIdentical) {
   auto graph = graph_from(test::kMvdfcGraph);
   Controller a(graph, 2), b(graph_from(test::kMvdfcGraph), 2);  // same graph object and an independent build
@@ -164,9 +171,7 @@ TEST(Controller, TwoControllersOnTheSameInputsAreBitwiseIdentical) {
   const auto in = input_sequence();
   int switched_on = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
-    const double t = static_cast<double>(k);
-    robot.x = vec({0.5 + 0.001 * std::sin(0.02 * t), -0.45 - 0.00003 * t});
-    robot.dx = vec({0.02 * std::cos(0.02 * t), -0.03});
+    move_tool(robot, k);
     a.step(robot, in[k], k % 97 == 0 ? 0.002 : 0.001);
     b.step(robot, in[k], k % 97 == 0 ? 0.002 : 0.001);
     ASSERT_TRUE(same_bits(snapshot(a), snapshot(b))) << "step " << k;
@@ -188,9 +193,7 @@ TEST(Controller, ACopyAndAMovedControllerStepLikeTheOriginal) {
   const auto in = input_sequence();
   int switched_on = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
-    const double t = static_cast<double>(k);
-    robot.x = vec({0.5 + 0.001 * std::sin(0.02 * t), -0.45 - 0.00003 * t});
-    robot.dx = vec({0.02 * std::cos(0.02 * t), -0.03});
+    move_tool(robot, k);
     a.step(robot, in[k], 0.001);
     b.step(robot, in[k], 0.001);
     c.step(robot, in[k], 0.001);
