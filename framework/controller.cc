@@ -281,13 +281,7 @@ void Controller::compute_command(const RobotState& robot, double dt, bool held) 
     const GraphNode& node = nodes[i];
     if (node.role != NodeRole::kCommand) continue;
     const NodeMotion* reference = &state_.motion[static_cast<std::size_t>(node.reference)];
-    if (held) {
-      // virtual objects hold: follow the reference's position at rest
-      state_.held_reference.x = reference->x;
-      state_.held_reference.dx.setZero(reference->x.size());
-      state_.held_reference.ddx.setZero(reference->x.size());
-      reference = &state_.held_reference;
-    }
+    if (held) reference = &ExecutionPlan::held(state_, *reference);  // virtual objects hold
     CommandContext context{robot, *reference, tool_position(i, robot), tool_velocity(i, robot), jacobian(i, robot), dt};
     joint_command(node, context, slice(state_.pool, node.state_offset, node.state_size));
   }

@@ -192,13 +192,7 @@ void ExecutionPlan::command_n(GraphState& state, const RobotState& robot, double
   bool first = true;
   for (const NodeStep& node : commanding_) {
     const NodeMotion* reference = &state.motion[static_cast<std::size_t>(node.reference)];
-    if (held) {
-      // virtual objects hold: follow the reference's position at rest
-      state.held_reference.x = reference->x;
-      state.held_reference.dx.setZero(reference->x.size());
-      state.held_reference.ddx.setZero(reference->x.size());
-      reference = &state.held_reference;
-    }
+    if (held) reference = &ExecutionPlan::held(state, *reference);
     const std::size_t i = node.index;
     const bool own = node.on_graph_axes;
     const AxisVector& position = own ? robot.x : state.tool_position[i];
@@ -265,6 +259,13 @@ void ExecutionPlan::command_n(GraphState& state, const RobotState& robot, double
     }
   }
   for (int j = 0; j < joints; ++j) state.last_torque[j] = out.torque[j];
+}
+
+const NodeMotion& ExecutionPlan::held(GraphState& state, const NodeMotion& reference) {
+  state.held_reference.x = reference.x;
+  state.held_reference.dx.setZero(reference.x.size());
+  state.held_reference.ddx.setZero(reference.x.size());
+  return state.held_reference;
 }
 
 void ExecutionPlan::observe(GraphState& state, bool all) const {

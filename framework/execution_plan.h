@@ -37,6 +37,9 @@ class ExecutionPlan {
   /// The observables the force kernels did not write (plugins' forces); all of them with `all`.
   void observe(GraphState& state, bool all) const;
 
+  /// While the virtual objects hold: `reference`'s position at rest, in state.held_reference.
+  static const NodeMotion& held(GraphState& state, const NodeMotion& reference);
+
   /// Whether every node reads the graph's axes in order (no per-node copies of the tool state).
   bool all_on_graph_axes() const { return all_on_graph_axes_; }
 
