@@ -29,6 +29,8 @@ struct NodeLinearModel {
   AxisVector position;                  ///< kFixedPoint, m
   AxisMatrix mass, damping, stiffness;  ///< kMassSpringDamper: M (kg), D (N*s/m), K (N/m); kTaskImpedance: D, K
   Integrator integrator = Integrator::kSemiImplicitEuler;  ///< kMassSpringDamper: how one control period is stepped
+  /// kTaskImpedance: its joint-space terms, N*m/rad and N*m*s/rad (layers/impedance.h)
+  double posture_stiffness = 0.0, posture_damping = 0.0, orientation_stiffness = 0.0, orientation_damping = 0.0;
   std::vector<std::string> notes;  ///< what the model leaves out (e.g. a null-space posture term)
 };
 

@@ -168,14 +168,10 @@ std::optional<NodeLinearModel> Impedance::linear_model() const {
   m.kind = NodeLinearModel::Kind::kTaskImpedance;
   m.damping = gains_.damping;
   m.stiffness = gains_.stiffness;
-  if (gains_.posture_stiffness > 0.0 || gains_.posture_damping > 0.0) {
-    m.notes.push_back(
-        "the impedance's null-space posture term is left out: the task-space model sees no joint posture");
-  }
-  if (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) {
-    m.notes.push_back(
-        "the impedance's orientation hold is left out: the model leaves the tool free to rotate (task-space inertia of the translation alone)");
-  }
+  m.posture_stiffness = gains_.posture_stiffness;
+  m.posture_damping = gains_.posture_damping;
+  m.orientation_stiffness = gains_.orientation_stiffness;
+  m.orientation_damping = gains_.orientation_damping;
   return m;
 }
 

@@ -3,6 +3,7 @@
 add_library(mvdc_analysis STATIC
   analysis_point.cc
   analyze.cc
+  arm_model.cc
   commands.cc
   delay_margin.cc
   contact_face.cc

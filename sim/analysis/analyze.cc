@@ -74,6 +74,12 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
       const int axis = L.state_axis[static_cast<std::size_t>(j)];
       if (axis >= 0) part[static_cast<std::size_t>(axis)] += std::abs(V(j, i) * W(i, j));
     }
+    // a joint-space arm: the tool's coordinates dx = J dq (loop_matrices.h)
+    for (Eigen::Index k = 0; k < L.task_rows.rows(); ++k) {
+      const cd p =
+          (L.task_rows.row(k).cast<cd>() * V.col(i)).value() * (W.row(i) * L.task_cols.col(k).cast<cd>()).value();
+      part[static_cast<std::size_t>(L.task_row_axis[static_cast<std::size_t>(k)])] += std::abs(p);
+    }
     const int best = static_cast<int>(std::max_element(part.begin(), part.end()) - part.begin());
     r.axes[static_cast<std::size_t>(best)].poles.push_back(pole);
   }

@@ -64,10 +64,10 @@ int force_dead_time_samples(const LoopModel& m, const Graph& graph) {
 }
 
 // The robot at the rest point `x` (the target's key when out of reach).
-RobotAtPoint robot_there(const sim::ScenarioCase& c, const AxisVector& x, const std::vector<std::string>& axes,
-                         const SourceMark& mark, const std::string& path) {
+RobotAtPoint robot_there(const sim::ScenarioCase& c, const LoopModel& m, const AxisVector& x,
+                         const std::vector<std::string>& axes, const SourceMark& mark, const std::string& path) {
   try {
-    return robot_at_point(c, x, axes);
+    return robot_at_point(c, x, axes, m.joint_gains);
   } catch (const std::exception& e) {
     fail(mark, path, fmt::format("operating point out of reach: {}", e.what()));
   }
@@ -98,11 +98,12 @@ LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equ
   const int sensor_samples = static_cast<int>(std::lround(c.force_sensor.dead_time / c.control_period));
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
   const bool has_position = target.params.has("position");
-  const RobotAtPoint robot = robot_there(c, eq.x, axes, has_position ? target.params.mark("position") : target.mark,
+  const RobotAtPoint robot = robot_there(c, m, eq.x, axes, has_position ? target.params.mark("position") : target.mark,
                                          has_position ? target.params.path("position") : "nodes." + target.name);
   for (const auto& note : robot.notes) add_note(out.notes, note);
   m.Linv = robot.inverse_task_inertia;
   m.Drobot = robot.task_damping;
+  m.arm = robot.arm;
   m.Kenv = AxisMatrix::Zero(n, n);
   m.Denv = AxisMatrix::Zero(n, n);
   out.op.tool_position = eq.x;
@@ -239,10 +240,11 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
 
   // 5. the robot at the operating point
-  const RobotAtPoint robot = robot_there(c, eq->x, axes, target_mark, target_path);
+  const RobotAtPoint robot = robot_there(c, m, eq->x, axes, target_mark, target_path);
   for (const auto& note : robot.notes) add_note(out.notes, note);
   m.Linv = robot.inverse_task_inertia;
   m.Drobot = robot.task_damping;
+  m.arm = robot.arm;
   m.Kenv = object.contact.stiffness * nt * nt.transpose();
   m.Denv = object.contact.damping * nt * nt.transpose();
 

@@ -12,7 +12,8 @@ using Eigen::VectorXd;
 
 struct Layout {
   int size = 0;
-  int x = 0, v = 0, sensor = -1;
+  int x = 0, v = 0, sensor = -1;        // the robot's coordinates: the tool on the task axes, or the joints
+  int robot = 0;                        // robot coordinates per block (task axes, or joints)
   std::vector<int> e, de;               // per node
   std::vector<std::vector<int>> force;  // per node, per force: its first state
 };
@@ -29,8 +30,22 @@ Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of,
     l.size += count;
     return at;
   };
-  l.x = add(m.n, "tool.position");
-  l.v = add(m.n, "tool.velocity");
+  if (m.arm) {  // the joints: on no one task axis
+    l.robot = m.arm->joints();
+    for (const char* what : {"q", "dq"}) {
+      for (const std::string& joint : m.arm->joint_names) {
+        if (axis_of) axis_of->push_back(-1);
+        if (names) names->push_back(fmt::format("{}.{}", what, joint));
+      }
+    }
+    l.x = 0;
+    l.v = l.robot;
+    l.size = 2 * l.robot;
+  } else {
+    l.robot = m.n;
+    l.x = add(m.n, "tool.position");
+    l.v = add(m.n, "tool.velocity");
+  }
   if (discrete || m.sensor_tau > 0.0) l.sensor = add(m.n, "sensor.output");
   for (const LinearNode& node : m.nodes) {
     const GraphNode& g = graph.nodes()[static_cast<std::size_t>(node.graph_index)];
@@ -73,7 +88,9 @@ void chain_motion(const LoopModel& m, const Layout& l, const VectorXd& X, std::v
 VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& u, AxisVector* y) {
   const int n = m.n;
   VectorXd dX = VectorXd::Zero(l.size);
-  const AxisVector x = X.segment(l.x, n), v = X.segment(l.v, n);
+  const VectorXd q = X.segment(l.x, l.robot), dq = X.segment(l.v, l.robot);  // tool or joints
+  const AxisVector x = m.arm ? AxisVector(m.arm->J * q) : AxisVector(q);
+  const AxisVector v = m.arm ? AxisVector(m.arm->J * dq) : AxisVector(dq);
   AxisVector s = u;
   if (l.sensor >= 0) {
     s = X.segment(l.sensor, n);
@@ -102,8 +119,13 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
   const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
   const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);
   const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
-  dX.segment(l.x, n) = v;
-  dX.segment(l.v, n) = m.Linv * (Fcmd + Fenv - m.Drobot * v);
+  dX.segment(l.x, l.robot) = dq;
+  if (m.arm) {
+    dX.segment(l.v, l.robot) =
+        m.arm->acceleration(dq, m.arm->command_torque(q, dq, Fcmd) + m.arm->J.transpose() * VectorXd(Fenv));
+  } else {
+    dX.segment(l.v, n) = m.Linv * (Fcmd + Fenv - m.Drobot * v);
+  }
   if (y) *y = Fenv;
   return dX;
 }
@@ -139,9 +161,28 @@ VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const Axis
   }
   const AxisVector rp = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
   const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
+  const double h = m.dt / m.substeps;
+  if (m.arm) {
+    // the joints: the controller's torque held over the period (ZOH), the friction and the
+    // contact of each physics step from its start, semi-implicit Euler as Bullet's multibody step
+    const ArmModel& arm = *m.arm;
+    VectorXd q = X.segment(l.x, l.robot), dq = X.segment(l.v, l.robot);
+    const AxisVector Fcmd = -m.Ddi * (arm.J * dq - rv) - m.Kdi * (arm.J * q - rp);
+    const VectorXd tau = arm.command_torque(q, dq, Fcmd);
+    for (int i = 0; i < m.substeps; ++i) {
+      const AxisVector Fenv = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
+      if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
+      dq += h * arm.acceleration(dq, tau + arm.J.transpose() * VectorXd(Fenv));
+      q += h * dq;
+    }
+    if (y && m.sample_at_instant) *y = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
+    N.segment(l.x, l.robot) = q;
+    N.segment(l.v, l.robot) = dq;
+    N.segment(l.sensor, n) = s + m.sensor_alpha * (w - s);
+    return N;
+  }
   AxisVector x = X.segment(l.x, n), v = X.segment(l.v, n);
   const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);  // held over the period (ZOH)
-  const double h = m.dt / m.substeps;
   for (int i = 0; i < m.substeps; ++i) {
     // the contact force of a physics step comes from the penetration at its start
     const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
@@ -177,6 +218,19 @@ LinearLoop loop_matrices(const LoopModel& m, const Graph& graph, const std::vect
     }
     for (int j = 0; j < n; ++j)
       loop.B.col(j) = derivative(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
+    if (m.arm) {
+      // the tool's coordinates dx = J dq, dx' = J dq' and their right inverse J^+ = J^T (J J^T)^-1
+      const MatrixXd& J = m.arm->J;
+      const MatrixXd Jplus = J.transpose() * (J * J.transpose()).inverse();
+      loop.task_rows = MatrixXd::Zero(2 * n, N);
+      loop.task_cols = MatrixXd::Zero(N, 2 * n);
+      for (int b = 0; b < 2; ++b) {
+        const int at = b == 0 ? l.x : l.v;
+        loop.task_rows.block(b * n, at, n, l.robot) = J;
+        loop.task_cols.block(at, b * n, l.robot, n) = Jplus;
+        for (int a = 0; a < n; ++a) loop.task_row_axis.push_back(a);
+      }
+    }
   }
   {
     const Layout l = make_layout(m, true, nullptr, nullptr, axes, graph);

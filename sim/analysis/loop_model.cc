@@ -72,6 +72,8 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
         if (++command_nodes > 1) fail(g.mark, path, "the stability analysis supports one impedance node");
         m.Kdi = model->stiffness;
         m.Ddi = model->damping;
+        m.joint_gains = {model->posture_stiffness, model->posture_damping, model->orientation_stiffness,
+                         model->orientation_damping};
         m.leaf = model_index[static_cast<std::size_t>(g.reference)];
         continue;
       case NodeLinearModel::Kind::kMassSpringDamper: break;

@@ -4,6 +4,7 @@
 // environment at that point (docs/analysis.md).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include "framework/graph.h"
 #include "framework/linear_model.h"
+#include "sim/analysis/arm_model.h"
 
 namespace mvdc::analysis {
 
@@ -37,9 +39,12 @@ struct LoopModel {
   std::vector<LinearNode> nodes;  ///< evaluation order
   int leaf = -1;                  ///< the impedance's reference, index into nodes (-1: the target)
   AxisMatrix Kdi, Ddi;            ///< impedance gains
+  JointSpaceGains joint_gains;    ///< the impedance's posture and orientation terms
   Eigen::MatrixXd Linv;           ///< J M^-1 J^T at the operating point, 1/kg
   Eigen::MatrixXd Drobot;         ///< the robot's own task-space damping (joint friction), N*s/m
-  AxisMatrix Kenv, Denv;          ///< contact normal stiffness / damping on the task axes
+  /// URDF arms: the arm in joint space (its states are the joints; Linv, Drobot are not used)
+  std::optional<ArmModel> arm;
+  AxisMatrix Kenv, Denv;  ///< contact normal stiffness / damping on the task axes
   double sensor_tau = 0.0, sensor_alpha = 1.0;
   bool sample_at_instant = false;  ///< sensors.force.sample: control_instant (else previous_step)
   std::vector<std::string> notes;  ///< from the node models

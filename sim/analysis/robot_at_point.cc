@@ -16,7 +16,7 @@ namespace mvdc::analysis {
 
 namespace {
 
-RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool) {
+RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const JointSpaceGains& gains) {
   sim::World world(c.gravity);
   sim::PlanarArm arm(world, c.robot.arm);
   sim::Elbow elbow = sim::Elbow::kDown;
@@ -27,13 +27,77 @@ RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool) {
   r.q = JointVector(q);
   r.inverse_task_inertia = J * planar_mass_matrix(c.robot.arm, q[1]).inverse() * J.transpose();
   r.task_damping = Eigen::MatrixXd::Zero(2, 2);
+  if (gains.holds_posture() || gains.holds_orientation())
+    r.notes.push_back(
+        "the planar arm is modelled in task space: the impedance's posture and orientation terms are left out");
   return r;
 }
 
 // The pose nearest the start (damped least squares from the initial joints) with the tool point
 // at `tool` on the task axes, its other world coordinates and the tool-link orientation as at
 // the start (what the impedance holds).
-RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes) {
+// What the impedance adds in joint space besides J^T F at pose q (layers/impedance.h), N*m: the
+// orientation hold J_w^T (-K_o e_o) and the null-space posture N^T (-K_q (q - q_reset)) at rest.
+Eigen::VectorXd joint_space_torque(const sim::UrdfChain& chain, const Eigen::Vector3d& offset,
+                                   const std::vector<int>& world_axis, const JointVector& q_reset,
+                                   const JointSpaceGains& g, const JointVector& q) {
+  const Eigen::Isometry3d T = chain.tool_link_pose(q);
+  const auto J6 = chain.jacobian(q, Eigen::Vector3d(T * offset));
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(chain.dof());
+  const bool hold = g.holds_orientation();
+  if (hold) {
+    const Eigen::Quaterniond held(chain.tool_link_pose(q_reset).linear());
+    Eigen::Quaterniond error = Eigen::Quaterniond(T.linear()).normalized() * held.normalized().conjugate();
+    if (error.w() < 0.0) error.coeffs() = -error.coeffs();
+    tau += J6.bottomRows<3>().transpose() * (-g.orientation_stiffness * 2.0 * error.vec());
+  }
+  if (g.holds_posture()) {
+    const auto rows = static_cast<Eigen::Index>(world_axis.size()) + (hold ? 3 : 0);
+    Eigen::MatrixXd Jh(rows, chain.dof());
+    for (std::size_t a = 0; a < world_axis.size(); ++a) Jh.row(static_cast<Eigen::Index>(a)) = J6.row(world_axis[a]);
+    if (hold) Jh.bottomRows(3) = J6.bottomRows<3>();
+    tau += null_space_projector(Jh) * (-g.posture_stiffness * (q - q_reset));
+  }
+  return tau;
+}
+
+// The arm in joint space at pose q (sim/analysis/arm_model.h): K_j is the numerical Jacobian of
+// joint_space_torque (central differences), D_j its velocity terms J_w^T D_o J_w + N^T D_q.
+ArmModel urdf_arm_model(const sim::UrdfChain& chain, const Eigen::Vector3d& offset, const std::vector<int>& world_axis,
+                        const JointVector& q_reset, const JointSpaceGains& g, const JointVector& q,
+                        const Eigen::MatrixXd& Jt, const Eigen::MatrixXd& M, const Eigen::VectorXd& friction) {
+  const int n = chain.dof();
+  ArmModel arm;
+  arm.M = M;
+  arm.J = Jt;
+  arm.friction = friction;
+  for (const auto& joint : chain.joints()) arm.joint_names.push_back(joint.name);
+  arm.Kj = Eigen::MatrixXd::Zero(n, n);
+  arm.Dj = Eigen::MatrixXd::Zero(n, n);
+  constexpr double kStep = 1e-6;  // rad
+  for (int j = 0; j < n; ++j) {
+    JointVector qp = q, qm = q;
+    qp[j] += kStep;
+    qm[j] -= kStep;
+    arm.Kj.col(j) = -(joint_space_torque(chain, offset, world_axis, q_reset, g, qp) -
+                      joint_space_torque(chain, offset, world_axis, q_reset, g, qm)) /
+                    (2.0 * kStep);
+  }
+  const Eigen::Isometry3d T = chain.tool_link_pose(q);
+  const auto J6 = chain.jacobian(q, Eigen::Vector3d(T * offset));
+  const bool hold = g.holds_orientation();
+  if (hold) arm.Dj += g.orientation_damping * J6.bottomRows<3>().transpose() * J6.bottomRows<3>();
+  if (g.holds_posture()) {
+    Eigen::MatrixXd Jh(Jt.rows() + (hold ? 3 : 0), n);
+    Jh.topRows(Jt.rows()) = Jt;
+    if (hold) Jh.bottomRows(3) = J6.bottomRows<3>();
+    arm.Dj += g.posture_damping * null_space_projector(Jh);
+  }
+  return arm;
+}
+
+RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
+                     const JointSpaceGains& gains) {
   const sim::UrdfChain& chain = *c.robot.urdf.chain;
   const Eigen::Vector3d offset = c.robot.urdf.tool_offset;
   if (!c.robot.initial_joint_positions) throw std::invalid_argument("a urdf robot needs initial_joint_positions");
@@ -78,11 +142,11 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   r.q = q;
   r.inverse_task_inertia = Jt * Minv * Jt.transpose();
   r.task_damping = Eigen::MatrixXd::Zero(Jt.rows(), Jt.rows());
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(chain.dof());
   if (const auto& f = c.robot.urdf.friction) {
     // Gaz et al.'s friction tau_f = phi1/(1 + exp(-phi2 (dq + phi3))) - ... is smooth: about an
     // operating point at rest a small motion sees its slope at dq = 0 as joint damping,
     // B_j = phi1 phi2 e/(1 + e)^2 with e = exp(-phi2 phi3) (N*m*s/rad).
-    Eigen::VectorXd b(chain.dof());
     for (int j = 0; j < chain.dof(); ++j) {
       const double e = std::exp(-f->phi2[j] * f->phi3[j]);
       b[j] = f->phi1[j] * f->phi2[j] * e / ((1.0 + e) * (1.0 + e));
@@ -91,10 +155,13 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
     const Eigen::MatrixXd Jbar = Minv * Jt.transpose() * r.inverse_task_inertia.inverse();
     r.task_damping = Jbar.transpose() * b.asDiagonal() * Jbar;
     r.notes.push_back(
-        "joint friction is linearised at rest (its slope at zero speed, small motions only) and mapped to task-space damping");
+        "joint friction is linearised at rest (its slope at zero speed, small motions only) as joint damping");
   }
+  r.arm = urdf_arm_model(chain, offset, world_axis, *c.robot.initial_joint_positions, gains, q, Jt,
+                         chain.mass_matrix(q), b);
   r.notes.push_back(
-      "the URDF arm's task-space inertia is taken at the operating pose; its null-space motion is left out");
+      "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, the impedance's posture "
+      "and orientation terms linearised, gravity compensation exact)");
   return r;
 }
 
@@ -104,9 +171,10 @@ Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2) {
   return sim::PlanarArm::mass_matrix(arm, q2);
 }
 
-RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes) {
-  if (c.robot.type == "planar_2link") return planar_at(c, tool);
-  if (c.robot.type == "urdf") return urdf_at(c, tool, axes);
+RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
+                            const JointSpaceGains& gains) {
+  if (c.robot.type == "planar_2link") return planar_at(c, tool, gains);
+  if (c.robot.type == "urdf") return urdf_at(c, tool, axes, gains);
   throw std::invalid_argument(
       fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
 }

@@ -3,12 +3,14 @@
 // arms (the chain's own kinematics and mass matrix at that pose).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "framework/types.h"
+#include "sim/analysis/arm_model.h"
 #include "sim/runner/scenario.h"
 
 namespace mvdc::analysis {
@@ -20,12 +22,16 @@ struct RobotAtPoint {
   /// damping B = d tau_f / d dq at 0 and the dynamically consistent inverse Jbar = M^-1 J^T Lambda,
   /// D = Jbar^T B Jbar. Zero without joint friction (the planar arm has none).
   Eigen::MatrixXd task_damping;
+  /// URDF arms: the arm in joint space (the loop model uses it instead of the two above).
+  std::optional<ArmModel> arm;
   std::vector<std::string> notes;
 };
 
-/// The robot with its tool at `tool` (task axes `axes`). Throws std::runtime_error when the point
+/// The robot with its tool at `tool` (task axes `axes`), a URDF arm with the impedance's
+/// joint-space terms `gains` (the planar arm is modelled in task space, without them). Throws std::runtime_error when the point
 /// is out of reach and std::invalid_argument for a robot type the analysis does not model.
-RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes);
+RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
+                            const JointSpaceGains& gains = {});
 
 /// The planar arm's joint-space mass matrix (link COM at mid-link, I = m l^2 / 12).
 Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2);

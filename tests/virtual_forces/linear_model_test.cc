@@ -93,8 +93,11 @@ TEST(LinearModel, NodesDeclareTheirResolvedDynamics) {
   EXPECT_EQ(impedance->kind, NodeLinearModel::Kind::kTaskImpedance);
   EXPECT_DOUBLE_EQ(impedance->stiffness(1, 1), 5000.0);
   EXPECT_NEAR(impedance->damping(1, 1), 2.0 * std::sqrt(5000.0), 1e-12);
-  ASSERT_EQ(impedance->notes.size(), 1u);  // the posture term is left out, and says so
-  EXPECT_NE(impedance->notes[0].find("posture"), std::string::npos);
+  // the joint-space terms are declared (the joint-space arm model uses them)
+  EXPECT_DOUBLE_EQ(impedance->posture_stiffness, 10.0);
+  EXPECT_DOUBLE_EQ(impedance->posture_damping, 0.0);
+  EXPECT_DOUBLE_EQ(impedance->orientation_stiffness, 0.0);
+  EXPECT_TRUE(impedance->notes.empty());
 }
 
 TEST(LinearModel, ForceErrorIntegralSwitchesOnAtContactAndStaysOnWithHysteresis) {
