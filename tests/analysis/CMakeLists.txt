@@ -22,6 +22,9 @@ mvdc_add_test(analysis_validation_tests SOURCES validation_test.cc LIBS mvdc_ana
 # The simulated verdict of stability-map --simulate: known series, the paper scenarios against the prediction.
 mvdc_add_test(stability_verdict_tests SOURCES stability_verdict_test.cc LIBS mvdc_analysis)
 
+# The joint-space arm model against the task-space one (closed form: a square J, no joint terms).
+mvdc_add_test(analysis_arm_model_tests SOURCES arm_model_test.cc LIBS mvdc_analysis)
+
 # The Panda damping scenario's predicted margins against its simulated boundaries (7 runs of 12 s).
 mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc_analysis)
 
