@@ -380,18 +380,28 @@ TEST(Analyze, ProximityGraphIsLinearisedAtTheOperatingPoint) {
   EXPECT_TRUE(found) << slow;
 }
 
-// The URDF arm: task-space inertia from the chain's mass matrix at the operating pose, 3-D
-// graph. The margins are the prediction; the simulated boundary of `stability-map --simulate`
-// (docs/analysis.md) is 4..5 ms for zeta = 2 and unstable at 0 ms for zeta = 1.
+// The URDF arm in joint space at the operating pose (its mass matrix, the impedance's posture and
+// orientation terms), 3-D graph. The margins are the prediction; the simulated boundary of
+// `stability-map --simulate` (docs/analysis.md) is 4..5 ms for zeta = 2 and unstable at 0 ms for
+// zeta = 1.
 TEST(Analyze, PandaDampingScenarioOnTheUrdfArm) {
   const auto file = source_path("graphs/paper/panda_damping.yaml");
   const AnalysisReport z1 = analyze_case(load_one(file, {}, "zeta_1"));
   EXPECT_EQ(z1.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
   const AnalysisReport z2 = analyze_case(load_one(file, {}, "zeta_2"));
   ASSERT_EQ(z2.sampled.kind, DelayMargin::Kind::kFinite);
-  EXPECT_GT(z2.sampled.margin, 0.005);  // 5.61 ms with the friction at rest (docs/analysis.md), 4.34 ms without
-  EXPECT_LT(z2.sampled.margin, 0.006);
+  EXPECT_GT(z2.sampled.margin, 0.004);  // 4.91 ms with the friction at rest (docs/analysis.md), 2.52 ms without
+  EXPECT_LT(z2.sampled.margin, 0.005);
   EXPECT_EQ(z2.lin.op.joint_positions.size(), 7);
+  // the joints are the arm's states, named by joint; the poles still go to the task axes (the
+  // contact mode, about 59 rad/s lightly damped, on z)
+  EXPECT_EQ(z2.lin.loop.state_names[0], "q.panda_joint1");
+  EXPECT_EQ(z2.lin.loop.state_names[7], "dq.panda_joint1");
+  bool contact_mode_on_z = false;
+  for (const auto& p : z2.axes[2].poles) contact_mode_on_z = contact_mode_on_z || std::abs(p.imag()) > 50.0;
+  EXPECT_TRUE(contact_mode_on_z);
+  EXPECT_FALSE(z2.axes[0].poles.empty());
+  EXPECT_FALSE(z2.axes[1].poles.empty());
   EXPECT_NEAR(z2.lin.op.tool_position[2], 0.419, 1e-9);  // 10 N on 10 kN/m: 1 mm into the top face at 0.42 m
   // the chain's own inverse inertia: symmetric, positive definite, the z axis heaviest at this pose
   const Eigen::MatrixXd& L = z2.lin.op.inverse_task_inertia;
