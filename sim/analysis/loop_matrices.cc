@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 namespace mvdc::analysis {
 
@@ -219,9 +220,10 @@ LinearLoop loop_matrices(const LoopModel& m, const Graph& graph, const std::vect
     for (int j = 0; j < n; ++j)
       loop.B.col(j) = derivative(m, l, VectorXd::Zero(N), AxisVector(AxisVector::Unit(n, j)), nullptr);
     if (m.arm) {
-      // the tool's coordinates dx = J dq, dx' = J dq' and their right inverse J^+ = J^T (J J^T)^-1
+      // the tool's coordinates dx = J dq, dx' = J dq' and their right inverse J^+ (= J^T (J J^T)^-1
+      // away from a singular pose)
       const MatrixXd& J = m.arm->J;
-      const MatrixXd Jplus = J.transpose() * (J * J.transpose()).inverse();
+      const MatrixXd Jplus = J.completeOrthogonalDecomposition().pseudoInverse();
       loop.task_rows = MatrixXd::Zero(2 * n, N);
       loop.task_cols = MatrixXd::Zero(N, 2 * n);
       for (int b = 0; b < 2; ++b) {
