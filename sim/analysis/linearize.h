@@ -1,5 +1,6 @@
 // Linearization of a scenario case's in-contact closed loop at its static operating point
-// (docs/analysis.md): the robot as its task-space inertia at the operating pose, the
+// (docs/analysis.md): the robot at the operating pose (the planar arm as its task-space inertia,
+// a URDF arm in joint space), the
 // environment's spring, and every node and virtual force through the linear model its type
 // declares (framework/linear_model.h), with the force sensor's low-pass and the loop cut at the
 // dead time. Throws mvdc::ConfigError (with the offending key's position) for a case that cannot

@@ -1,6 +1,7 @@
 // The robot at the operating point (docs/analysis.md): the joint pose that puts the tool there
 // and the task-space inverse inertia J M^-1 J^T, for the planar arm (closed form) and for URDF
-// arms (the chain's own kinematics and mass matrix at that pose).
+// arms (the chain's own kinematics and mass matrix at that pose), and a URDF arm in joint space
+// (sim/analysis/arm_model.h).
 #pragma once
 
 #include <optional>
@@ -22,14 +23,16 @@ struct RobotAtPoint {
   /// damping B = d tau_f / d dq at 0 and the dynamically consistent inverse Jbar = M^-1 J^T Lambda,
   /// D = Jbar^T B Jbar. Zero without joint friction (the planar arm has none).
   Eigen::MatrixXd task_damping;
-  /// URDF arms: the arm in joint space (the loop model uses it instead of the two above).
+  /// URDF arms: the arm in joint space; the loop model uses it instead of the task-space terms
+  /// above (the inverse inertia stays the report's task inertia).
   std::optional<ArmModel> arm;
   std::vector<std::string> notes;
 };
 
 /// The robot with its tool at `tool` (task axes `axes`), a URDF arm with the impedance's
-/// joint-space terms `gains` (the planar arm is modelled in task space, without them). Throws std::runtime_error when the point
-/// is out of reach and std::invalid_argument for a robot type the analysis does not model.
+/// joint-space terms `gains` (the planar arm is modelled in task space, without them). Throws
+/// std::runtime_error when the point is out of reach and std::invalid_argument for a robot type the
+/// analysis does not model.
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
                             const JointSpaceGains& gains = {});
 
