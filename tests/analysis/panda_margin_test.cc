@@ -63,6 +63,21 @@ TEST(PandaMargins, PredictedMarginsAgreeWithTheSimulatedBoundary) {
   }
 }
 
+// Below the boundary the loop is linear: at zeta = 2 and 4 ms the simulated envelope decays from
+// the middle to the last third of the window by the factor the sampled model's spectral radius
+// gives over that time (x0.595 per second simulated, x0.594 predicted).
+TEST(PandaMargins, DecayRateBelowTheBoundaryIsTheModels) {
+  const sim::ScenarioCase c = panda_case("zeta_2", 0.004);
+  const AnalysisReport r = analyze_case(c);
+  const SimulatedVerdict v = simulate_and_judge(c);
+  ASSERT_FALSE(v.unstable());
+  const double third = (v.window_to - v.window_from) / 3.0;  // s
+  const double simulated = std::pow(v.late_envelope / v.earlier_envelope, 1.0 / third);
+  const double predicted = std::pow(r.configured_spectral_radius, 1.0 / c.control_period);
+  std::printf("[ panda ] zeta_2 at 4 ms: envelope x%.3f per second simulated, x%.3f predicted\n", simulated, predicted);
+  EXPECT_NEAR(simulated, predicted, 0.03);
+}
+
 // Without the friction's slope the model predicts 16.17 ms for zeta = 3, the frictionless arm's
 // own simulated boundary (14..16 ms; the task-space model said 21.06 ms): the friction must be in
 // the model, and the frictionless arm is predicted too.
