@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <Eigen/Eigenvalues>
@@ -50,8 +51,20 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
   r.continuous = continuous_delay_margin(L.A, L.B, L.C);
   r.sampled = discrete_delay_margin(L.Phi, L.Gamma, L.Cd, r.lin.control_period);
   const int n_samples = static_cast<int>(std::lround(r.lin.dead_time / r.lin.control_period));
-  r.configured_spectral_radius = discrete_spectral_radius(L.Phi, L.Gamma, L.Cd, n_samples);
-  r.configured_stable = r.configured_spectral_radius < 1.0;
+  const Eigen::Index states = shift_register_states(L.Phi, L.Cd, n_samples);
+  if (states <= kMaxDirectCheckStates) {
+    r.configured_spectral_radius = discrete_spectral_radius(L.Phi, L.Gamma, L.Cd, n_samples);
+    r.configured_stable = r.configured_spectral_radius < 1.0;
+  } else {
+    // the margin's verdict: stable before the first crossing (later stability switches are not searched for)
+    r.configured_spectral_radius = std::numeric_limits<double>::quiet_NaN();
+    r.configured_stable = r.sampled.kind == DelayMargin::Kind::kDelayIndependent ||
+                          (r.sampled.kind == DelayMargin::Kind::kFinite && r.lin.dead_time < r.sampled.margin);
+    r.lin.notes.push_back(fmt::format(
+        "the configured dead time is {} control periods: the direct check at it ({} states, more than {}) is "
+        "skipped and the verdict follows from the margin",
+        n_samples, states, kMaxDirectCheckStates));
+  }
 
   // poles of the continuous loop at T = 0, each assigned to the axis of largest participation
   const Eigen::MatrixXd Acl = L.A + L.B * L.C;
@@ -135,13 +148,14 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
       }
     }
     const bool finite = r.sampled.kind == DelayMargin::Kind::kFinite;
-    out += fmt::format("  verdict: the configured dead time {:.1f} ms is {} (sampled loop spectral radius {:.5f})\n",
-                       l.dead_time * 1e3,
+    out += fmt::format("  verdict: the configured dead time {:.1f} ms is {} ({})\n", l.dead_time * 1e3,
                        r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)",
                                                                    100.0 * l.dead_time / r.sampled.margin)
                                                      : std::string("stable"))
                                            : std::string("OUTSIDE the margin: the loop oscillates"),
-                       r.configured_spectral_radius);
+                       std::isnan(r.configured_spectral_radius)
+                           ? std::string("from the margin")
+                           : fmt::format("sampled loop spectral radius {:.5f}", r.configured_spectral_radius));
     for (const auto& note : l.notes) out += "  note: " + note + "\n";
   }
   return out;

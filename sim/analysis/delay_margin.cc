@@ -186,6 +186,10 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
   return r;
 }
 
+Eigen::Index shift_register_states(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& C, int n) {
+  return Phi.rows() + std::max(n, 0) * C.rows();
+}
+
 double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
                                 int n) {
   const Eigen::Index N = Phi.rows(), m = C.rows();
@@ -194,7 +198,7 @@ double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixX
     return z.cwiseAbs().maxCoeff();
   }
   // state [x; d_1 .. d_n], d_j = y[k - j]; u[k] = d_n; d_1' = C x; d_j' = d_{j-1}
-  const Eigen::Index M = N + n * m;
+  const Eigen::Index M = shift_register_states(Phi, C, n);
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(M, M);
   F.topLeftCorner(N, N) = Phi;
   F.block(0, N + (n - 1) * m, N, m) = Gamma;

@@ -55,4 +55,11 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
 double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
                                 int n);
 
+/// The states of discrete_spectral_radius's model, N + n m: its eigenvalue problem costs O(states^3).
+Eigen::Index shift_register_states(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& C, int n);
+
+/// The largest shift-register model the direct check solves (about a second on one core); a dead
+/// time beyond it (a unit slip: seconds for milliseconds) takes its verdict from the margin.
+inline constexpr Eigen::Index kMaxDirectCheckStates = 600;
+
 }  // namespace mvdc::analysis

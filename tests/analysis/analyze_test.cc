@@ -2,6 +2,7 @@
 // admittance layer against its closed form, bad input, and the CLI.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -110,6 +111,29 @@ TEST(Analyze, MarginGrowsWithDamping) {
     EXPECT_GT(r.sampled.margin, previous) << zeta;
     previous = r.sampled.margin;
   }
+}
+
+// A dead time of seconds (milliseconds meant): the direct check's shift-register model would have
+// 2015 states (minutes, gigabytes), so the verdict comes from the margin, which does not depend on it.
+TEST(Analyze, ADeadTimeOfSecondsTakesItsVerdictFromTheMargin) {
+  const std::string file = source_path("graphs/paper/paper_scenario.yaml");
+  const AnalysisReport paper = analyze_case(load_one(file));
+  const AnalysisReport slip = analyze_case(load_one(file, {"sensors.force.dead_time=1"}));
+  EXPECT_TRUE(std::isnan(slip.configured_spectral_radius));
+  EXPECT_FALSE(slip.configured_stable);
+  EXPECT_EQ(slip.sampled.margin, paper.sampled.margin);
+  const std::string note =
+      "the configured dead time is 1000 control periods: the direct check at it (2015 states, more than 600) is "
+      "skipped and the verdict follows from the margin";
+  EXPECT_NE(std::find(slip.lin.notes.begin(), slip.lin.notes.end(), note), slip.lin.notes.end());
+  EXPECT_NE(report_text({slip}).find("is OUTSIDE the margin: the loop oscillates (from the margin)"),
+            std::string::npos);
+  EXPECT_NE(report_json({slip}).find("\"configured_spectral_radius\": null"), std::string::npos);
+  // 250 periods (515 states) are still checked directly, and agree
+  const AnalysisReport direct = analyze_case(load_one(file, {"sensors.force.dead_time=0.25"}));
+  EXPECT_GT(direct.configured_spectral_radius, 1.0);
+  EXPECT_FALSE(direct.configured_stable);
+  EXPECT_TRUE(paper.configured_spectral_radius < 1.0 && paper.configured_stable);
 }
 
 // One admittance layer pressing a spring through the dead time, the robot following it rigidly
