@@ -30,3 +30,14 @@ mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc
 add_test(NAME analysis_covers_every_scenario
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis_covers_every_scenario.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc>)
 set_tests_properties(analysis_covers_every_scenario PROPERTIES LABELS analysis TIMEOUT 300)
+
+# docs/analysis.md's agreement table (predicted margins against the simulated boundaries cached in
+# docs/data/analysis_agreement.json) is the one this build predicts: scripts/analysis_agreement.py
+# --predict-only --check, which fails with the table to commit when a model change moved a number.
+find_program(MVDC_PYTHON3 python3)
+if(MVDC_PYTHON3)
+  add_test(NAME analysis_agreement_table_is_current
+           COMMAND ${MVDC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/analysis_agreement.py --mvdc $<TARGET_FILE:mvdc>
+                   --predict-only --check)
+  set_tests_properties(analysis_agreement_table_is_current PROPERTIES LABELS "analysis;docs" TIMEOUT 300)
+endif()
