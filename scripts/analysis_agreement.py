@@ -17,9 +17,11 @@ predicted sampled and continuous margins, and its simulated boundary from
 DT is the control period (every dead time the simulator allows), D the longest duration the file
 names but at least 12 s (the Panda's slow transients need it; docs/analysis.md), TO 1.25 x the
 predicted margin + 5 periods (a loop unstable without delay: 5 periods; no margin: 100 ms), and
-always past the configured dead time; START_ABOVE's scenarios start 2 cm above the surface. The simulated boundary is the bracket between the last
-stable delay below the first unstable one and that one. A case the analysis refuses gets a row
-with the refusal and no simulation (stability-map refuses it too).
+always past the configured dead time; START_ABOVE's scenarios start 2 cm above the surface. The
+simulated boundary is the bracket between the last stable delay below the first unstable one and
+that one. A case the analysis refuses gets a row with the refusal and no simulation (stability-map
+refuses it too), as does one whose force comes from `sensors.wrist` alone (the map's delay axis and
+verdict are `sensors.force`'s).
 
 The simulation is the expensive part: its cells are cached in docs/data/analysis_agreement.json
 with the command line of each row. A plain run simulates the rows the cache lacks; --resimulate
@@ -78,7 +80,8 @@ def case_names(path):
 
 def file_duration(path):
     """The longest `duration:` the file names (top level or a case's), s, at least MIN_DURATION."""
-    values = [float(m.group(1)) for m in re.finditer(r"^\s*duration:\s*([0-9.eE+-]+)", open(os.path.join(ROOT, path)).read(), re.M)]
+    text = open(os.path.join(ROOT, path)).read()
+    values = [float(m.group(1)) for m in re.finditer(r"^\s*duration:\s*([0-9.eE+-]+)", text, re.M)]
     return max([MIN_DURATION] + values)
 
 
@@ -336,10 +339,14 @@ def save_cache(cache, order):
         "rows": rows,
     }
     os.makedirs(os.path.dirname(os.path.join(ROOT, CACHE)), exist_ok=True)
+    # one line per key of a row, its cells' lists inline: diffs stay per row
+    text = '{\n "about": ' + json.dumps(data["about"]) + ',\n "rows": [\n'
+    text += ",\n".join("  {\n" + ",\n".join(f"   {json.dumps(k)}: {json.dumps(v)}" for k, v in r.items()) + "\n  }"
+                        for r in rows)
+    text += "\n ]\n}\n"
     tmp = os.path.join(ROOT, CACHE + ".tmp")
     with open(tmp, "w") as f:
-        json.dump(data, f, indent=1)
-        f.write("\n")
+        f.write(text)
     os.replace(tmp, os.path.join(ROOT, CACHE))
 
 
