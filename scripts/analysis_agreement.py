@@ -260,6 +260,9 @@ def error_text(p, sim, bracket, first_unstable):
     if bracket is None:
         if first_unstable is not None and first_unstable == sim["dead_time_s"][0]:
             return "disagrees (unstable at 0)"
+        stable = [d for d, v in zip(sim["dead_time_s"], sim["verdict"]) if v == "stable"]
+        if first_unstable is None and stable and stable[-1] > p["sampled"]:
+            return f"disagrees (stable at {ms_grid(stable[-1])} ms)"
         return "—"
     mid = 0.5 * (bracket[0] + bracket[1])
     e = 100 * (p["sampled"] - mid) / mid
@@ -289,6 +292,7 @@ def table(rows, cache, no_delay):
         "|---|---|---|---|---|---|---|---|",
     ]
     missing = []
+    near, far, errors, agree, disagree = [], [], [], 0, []  # the summary under the table
     for path, case, p in rows:
         name = case or "(one case)"
         if "refusal" in p:
@@ -308,11 +312,27 @@ def table(rows, cache, no_delay):
             out.append(f"| {path} | {name} | {ms(p['dead_time'])} | {pred} | {cont} | not simulated | — | — |")
             continue
         text, bracket, first = boundary(sim)
+        label = f"{path}{' ' + case if case else ''}"
+        if bracket is not None and p["sampled_kind"] == "finite":
+            off = max(bracket[0] - p["sampled"], p["sampled"] - bracket[1], 0.0)
+            (near if off <= p["period"] + 1e-12 else far).append(label)
+            errors.append(100 * (p["sampled"] - 0.5 * sum(bracket)) / (0.5 * sum(bracket)))
+        v = verdict_text(p, sim)
+        agree += v.startswith("yes")
+        if v.startswith("**no**"):
+            disagree.append(label)
         if p["sampled_kind"] == "finite" and p["sampled"] > sim["dead_time_s"][-1] and first is None:
             text += " (the prediction is past the simulated grid: --resimulate)"
         out.append(f"| {path} | {name} | {ms(p['dead_time'])} | {pred} | {cont} | {text} "
                    f"| {error_text(p, sim, bracket, first)} | {verdict_text(p, sim)} |")
     out.append("")
+    if errors:
+        out.append(f"Of the {len(near) + len(far)} rows with a predicted margin and a simulated bracket, the prediction "
+                   f"lies within one control period of the bracket on {len(near)}"
+                   + (f" and further on {len(far)} ({', '.join(far)})" if far else "")
+                   + f"; error {min(errors):+.1f} % to {max(errors):+.1f} %. The verdict at the configured dead time "
+                   f"agrees on {agree} rows" + (f" and not on {len(disagree)} ({', '.join(disagree)})" if disagree else "")
+                   + "; the other rows are refused, not simulated or cannot be judged there.")
     if no_delay:
         out.append("Without a delay (dead time 0 and no force loop), margin not applicable: " +
                    ", ".join(f"{p}{' --case ' + c if c else ''}" for p, c in no_delay) + ".")
