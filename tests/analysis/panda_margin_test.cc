@@ -1,7 +1,7 @@
 // The Panda damping scenario (graphs/paper/panda_damping.yaml): the predicted delay margin of the
 // sampled loop, the arm in joint space (the impedance's posture and orientation terms, joint
 // friction linearised at rest), against the simulated stability boundary at
-// the bracket measured on a 1-2 ms grid (docs/analysis.md, "The Panda damping scenario"): 12 s
+// the bracket measured on a 1 ms grid (docs/analysis.md, "The Panda damping scenario"): 12 s
 // runs without sensor noise, judged by the sustained-oscillation criterion of
 // sim/analysis/stability_map.h.
 #include <cmath>
@@ -47,7 +47,7 @@ struct Bracket {
 
 TEST(PandaMargins, PredictedMarginsAgreeWithTheSimulatedBoundary) {
   for (const Bracket& b : {Bracket{"zeta_2", 0.004, 0.005, 0.10}, Bracket{"zeta_3", 0.068, 0.069, 0.03},
-                           Bracket{"zeta_4", 0.100, 0.102, 0.02}}) {
+                           Bracket{"zeta_4", 0.101, 0.102, 0.01}}) {
     const AnalysisReport r = analyze_case(panda_case(b.name, 0.005));
     ASSERT_EQ(r.sampled.kind, DelayMargin::Kind::kFinite) << b.name;
     EXPECT_FALSE(unstable_at(b.name, b.stable)) << b.name << ": oscillates at " << b.stable;
