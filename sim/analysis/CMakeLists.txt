@@ -12,6 +12,7 @@ add_library(mvdc_analysis STATIC
   margin_warnings.cc
   oscillation_verdict.cc
   robot_at_point.cc
+  sensor_chain.cc
   static_equilibrium.cc
   stability_map.cc
 )

@@ -10,6 +10,7 @@
 #include "framework/diagnostics.h"
 #include "sim/analysis/contact_face.h"
 #include "sim/analysis/loop_model.h"
+#include "sim/analysis/sensor_chain.h"
 #include "sim/analysis/static_equilibrium.h"
 
 namespace mvdc::analysis {
@@ -63,14 +64,21 @@ int force_dead_time_samples(const LoopModel& m, const Graph& graph) {
   return std::max(0, samples);
 }
 
-// The robot at the rest point `x` (the target's key when out of reach).
+// The robot at the rest point `x` (task axes): posed in the world, its inertia and damping on the
+// task axes (the target's key when out of reach).
 RobotAtPoint robot_there(const sim::ScenarioCase& c, const AxisVector& x, const std::vector<std::string>& axes,
                          const SourceMark& mark, const std::string& path) {
+  const TaskFrame& frame = c.graph->task_frame();
   try {
-    return robot_at_point(c, x, axes);
+    return in_task_frame(robot_at_point(c, frame.to_world(x), axes), frame);
   } catch (const std::exception& e) {
     fail(mark, path, fmt::format("operating point out of reach: {}", e.what()));
   }
+}
+
+// A task-axis point as a world point: through the task frame, then the axes named x, y, z.
+Eigen::Vector3d world_point(const TaskFrame& frame, const AxisVector& x, const std::vector<std::string>& axes) {
+  return to_world(frame.to_world(x), axes);
 }
 
 // No object at the rest point: the free-space loop. No contact force feeds back (the sensor reads
@@ -95,7 +103,7 @@ LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equ
                        vec_text(eq.x, axes, "m")));
   if (!c.proximity.empty()) add_note(out.notes, "the proximity sensors read nothing (out of range) in free space");
   add_model_notes(out.notes, m, graph);
-  const int sensor_samples = static_cast<int>(std::lround(c.force_sensor.dead_time / c.control_period));
+  const int sensor_samples = sensor_chain(c).dead_time_samples;
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
   const bool has_position = target.params.has("position");
   const RobotAtPoint robot = robot_there(c, eq.x, axes, has_position ? target.params.mark("position") : target.mark,
@@ -132,20 +140,25 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
     fail(file_mark(c.source), "robot.type",
          fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
   }
-  if (graph.task_frame().rotated) {
-    // the loop model below reads positions, normals and the arm on world axes
-    fail(graph.task_frame().mark, "task_frame",
-         "the stability analysis works on world axes; a graph with a rotated task_frame is not analysed yet");
-  }
+  // a rotated task frame: the loop model is on the task axes (positions, the contact normal, the
+  // arm's inertia and damping); the objects and the arm's pose are found in the world
+  const TaskFrame& frame = graph.task_frame();
   LoopModel m = read_loop_model(graph, c.control_period);
   m.substeps = c.physics_substeps;
-  const int sensor_samples = static_cast<int>(std::lround(c.force_sensor.dead_time / c.control_period));
-  if (c.force_sensor.cutoff_hz > 0.0) m.sensor_tau = 1.0 / (2.0 * std::numbers::pi * c.force_sensor.cutoff_hz);
-  if (c.force_sensor.time_constant > 0.0) m.sensor_tau = c.force_sensor.time_constant;
+  // the sensor the controller reads (the force sensor, or the wrist's through `sensor:`) and its conditioning
+  const SensorChain chain = sensor_chain(c);
+  const int sensor_samples = chain.dead_time_samples;
+  m.sensor_tau = chain.sensor_tau;
   m.sensor_alpha = m.sensor_tau > 0.0 ? -std::expm1(-c.control_period / m.sensor_tau) : 1.0;
-  m.sample_at_instant = c.force_sensor.sample == sim::ForceSampling::kControlInstant;
+  m.conditioning_tau = chain.conditioning_tau;
+  m.conditioning_alpha = chain.conditioning_alpha;
+  m.sensor_tool_mass = chain.tool_mass;
+  m.sample_at_instant = c.force_sensor.sample == sim::ForceSampling::kControlInstant;  // the wrist's too
   out.sensor_time_constant = m.sensor_tau;
-  if (c.force_sensor.noise_std > 0.0) out.notes.push_back("sensor noise is ignored (it does not move the poles)");
+  out.notes.insert(out.notes.end(), chain.notes.begin(), chain.notes.end());
+  const bool noise =
+      chain.wrist ? c.wrist->noise_std > 0.0 || c.wrist->moment_noise_std > 0.0 : c.force_sensor.noise_std > 0.0;
+  if (noise) out.notes.push_back("sensor noise is ignored (it does not move the poles)");
   if (!c.events.empty()) out.notes.push_back("events are ignored: the objects present at t = 0 are the environment");
   // the contact model below is a plane spring on a world-aligned face
   for (const sim::ObjectSpec& o : c.objects) {
@@ -189,10 +202,10 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
         target.mark, "nodes",
         "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
   }
-  const auto face = face_containing(c.objects, to_world(free_eq->x, axes), world_in_task);
+  const auto face = face_containing(c.objects, world_point(frame, free_eq->x, axes), world_in_task);
   if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
   const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
-  const AxisVector nt = normal_on_axes(*face, axes);
+  const AxisVector nt = frame.to_task(normal_on_axes(*face, axes));  // task axes
   const ContactSpring spring{nt, face->offset, object.contact.stiffness};
   const std::vector<double> proximity = proximity_in_contact(c.proximity, *face);
 
@@ -218,7 +231,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   add_model_notes(out.notes, m, graph);
 
   // 4. the operating point must really be in contact, on the face
-  const Eigen::Vector3d p = to_world(eq->x, axes);
+  const Eigen::Vector3d p = world_point(frame, eq->x, axes);
   const double depth = face->offset - face->normal.dot(p);
   if (!(depth > 0.0)) {
     fail(target_mark, target_path,
@@ -239,10 +252,11 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
 
   // 5. the robot at the operating point
-  const RobotAtPoint robot = robot_there(c, eq->x, axes, target_mark, target_path);
+  const RobotAtPoint robot = robot_there(c, eq->x, axes, target_mark, target_path);  // on the task axes
   for (const auto& note : robot.notes) add_note(out.notes, note);
   m.Linv = robot.inverse_task_inertia;
   m.Drobot = robot.task_damping;
+  m.sensor_gain = sensor_gain(c, robot, eq->force, out.notes);
   m.Kenv = object.contact.stiffness * nt * nt.transpose();
   m.Denv = object.contact.damping * nt * nt.transpose();
 
@@ -256,16 +270,18 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
 
   // which axes carry the sensed force back: along the contact normal, with a force that reads it
   out.force_loop_axis.assign(static_cast<std::size_t>(n), false);
+  const AxisMatrix gain = m.sensor_gain.size() ? m.sensor_gain : AxisMatrix(AxisMatrix::Identity(n, n));
   for (int a = 0; a < n; ++a) {
     bool sensed = false;
     for (const LinearNode& v : m.nodes) {
       for (const ForceSlot& f : v.forces) {
         const ForceLinearModel& fm = f.model;
-        sensed = sensed || fm.Ds.col(a).cwiseAbs().sum() > 0.0 ||
-                 (fm.states() && (fm.C * fm.Bs).col(a).cwiseAbs().sum() > 0.0);
+        sensed = sensed || (fm.Ds * gain).col(a).cwiseAbs().sum() > 0.0 ||
+                 (fm.states() && (fm.C * fm.Bs * gain).col(a).cwiseAbs().sum() > 0.0);
       }
     }
-    out.force_loop_axis[static_cast<std::size_t>(a)] = sensed && nt[a] != 0.0;
+    // (a normal rotated into the task frame has round-off ~1e-17 on the axes it is orthogonal to)
+    out.force_loop_axis[static_cast<std::size_t>(a)] = sensed && std::abs(nt[a]) > 1e-12;
   }
 
   // 6. the loop matrices

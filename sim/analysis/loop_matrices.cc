@@ -13,6 +13,7 @@ using Eigen::VectorXd;
 struct Layout {
   int size = 0;
   int x = 0, v = 0, sensor = -1;
+  int conditioned = -1;                 // the `sensor:` section's low-pass, after the sensor's
   std::vector<int> e, de;               // per node
   std::vector<std::vector<int>> force;  // per node, per force: its first state
 };
@@ -32,6 +33,7 @@ Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of,
   l.x = add(m.n, "tool.position");
   l.v = add(m.n, "tool.velocity");
   if (discrete || m.sensor_tau > 0.0) l.sensor = add(m.n, "sensor.output");
+  if (m.conditioning_tau > 0.0) l.conditioned = add(m.n, "sensor.conditioned");
   for (const LinearNode& node : m.nodes) {
     const GraphNode& g = graph.nodes()[static_cast<std::size_t>(node.graph_index)];
     l.e.push_back(add(m.n, g.name + ".e"));
@@ -79,6 +81,12 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
     s = X.segment(l.sensor, n);
     dX.segment(l.sensor, n) = (u - s) / m.sensor_tau;
   }
+  if (l.conditioned >= 0) {
+    const AxisVector c = X.segment(l.conditioned, n);
+    dX.segment(l.conditioned, n) = (s - c) / m.conditioning_tau;
+    s = c;
+  }
+  if (m.sensor_gain.size()) s = m.sensor_gain * s;  // the conditioning's sign and deadband slope
   std::vector<AxisVector> pos, vel;
   chain_motion(m, l, X, pos, vel);
   for (std::size_t k = 0; k < m.nodes.size(); ++k) {
@@ -105,6 +113,8 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
   dX.segment(l.x, n) = v;
   dX.segment(l.v, n) = m.Linv * (Fcmd + Fenv - m.Drobot * v);
   if (y) *y = Fenv;
+  // a wrist sensor reads the tool's inertial force too: -m_tool a (translation, task axes)
+  if (y && m.sensor_tool_mass > 0.0) *y -= m.sensor_tool_mass * AxisVector(dX.segment(l.v, n));
   return dX;
 }
 
@@ -112,7 +122,9 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
 VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& w, AxisVector* y) {
   const int n = m.n;
   VectorXd N = X;
-  const AxisVector s = X.segment(l.sensor, n);
+  // what the forces read this period: the sensor's output (after the conditioning's low-pass), its gain
+  AxisVector s = X.segment(l.conditioned >= 0 ? l.conditioned : l.sensor, n);
+  if (m.sensor_gain.size()) s = m.sensor_gain * s;
   std::vector<AxisVector> pos0, vel0;  // at the start of the period: what the forces read
   chain_motion(m, l, X, pos0, vel0);
   std::vector<AxisVector> pos(m.nodes.size()), vel(m.nodes.size());
@@ -151,10 +163,18 @@ VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const Axis
   }
   // control_instant: the sensor samples the contact force at the end of the period
   if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
+  // a wrist sensor reads the tool's inertial force too: -m_tool a, a the mean acceleration of the period
+  if (y && m.sensor_tool_mass > 0.0) *y -= m.sensor_tool_mass * (v - AxisVector(X.segment(l.v, n))) / m.dt;
   N.segment(l.x, n) = x;
   N.segment(l.v, n) = v;
   // the sensor: after the physics, y[k - n] through the low-pass
-  N.segment(l.sensor, n) = s + m.sensor_alpha * (w - s);
+  const AxisVector reading = X.segment(l.sensor, n);
+  N.segment(l.sensor, n) = reading + m.sensor_alpha * (w - reading);
+  // the conditioning's low-pass takes the next reading at the start of the next period, before the forces
+  if (l.conditioned >= 0) {
+    const AxisVector c = X.segment(l.conditioned, n);
+    N.segment(l.conditioned, n) = c + m.conditioning_alpha * (N.segment(l.sensor, n) - c);
+  }
   return N;
 }
 

@@ -34,13 +34,16 @@ struct LoopModel {
   int substeps = 1;  ///< physics steps per period
   AxisVector X0;     ///< the target at the root of the impedance's chain, m
   int target_graph_index = -1;
-  std::vector<LinearNode> nodes;  ///< evaluation order
-  int leaf = -1;                  ///< the impedance's reference, index into nodes (-1: the target)
-  AxisMatrix Kdi, Ddi;            ///< impedance gains
-  Eigen::MatrixXd Linv;           ///< J M^-1 J^T at the operating point, 1/kg
-  Eigen::MatrixXd Drobot;         ///< the robot's own task-space damping (joint friction), N*s/m
-  AxisMatrix Kenv, Denv;          ///< contact normal stiffness / damping on the task axes
-  double sensor_tau = 0.0, sensor_alpha = 1.0;
+  std::vector<LinearNode> nodes;                ///< evaluation order
+  int leaf = -1;                                ///< the impedance's reference, index into nodes (-1: the target)
+  AxisMatrix Kdi, Ddi;                          ///< impedance gains
+  Eigen::MatrixXd Linv;                         ///< J M^-1 J^T at the operating point, 1/kg
+  Eigen::MatrixXd Drobot;                       ///< the robot's own task-space damping (joint friction), N*s/m
+  AxisMatrix Kenv, Denv;                        ///< contact normal stiffness / damping on the task axes
+  double sensor_tau = 0.0, sensor_alpha = 1.0;  ///< the sensor's low-pass (s; per control period)
+  double conditioning_tau = 0.0, conditioning_alpha = 1.0;  ///< the `sensor:` section's low_pass, after it
+  double sensor_tool_mass = 0.0;   ///< kg: a wrist sensor's tool, whose inertial force -m a it reads
+  AxisMatrix sensor_gain;          ///< the conditioning's sign and deadband slope on the task axes; empty: identity
   bool sample_at_instant = false;  ///< sensors.force.sample: control_instant (else previous_step)
   std::vector<std::string> notes;  ///< from the node models
 };

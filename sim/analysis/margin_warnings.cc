@@ -8,6 +8,7 @@
 
 #include "framework/config_node.h"
 #include "sim/analysis/analyze.h"
+#include "sim/analysis/sensor_chain.h"
 
 namespace mvdc::analysis {
 
@@ -36,19 +37,19 @@ std::optional<double> margin_of(const Margin& r) {
   return r.sampled.kind == DelayMargin::Kind::kUnstableWithoutDelay ? 0.0 : r.sampled.margin;
 }
 
-// Where the case's dead time is given: the case's own override, else sensors.force.dead_time,
-// else the file.
-SourceMark dead_time_mark(const ConfigNode& root, const std::string& case_name) {
+// Where the case's dead time is given: the case's own override, else sensors.SENSOR.dead_time
+// (SENSOR: force, or wrist when the controller reads it), else the file.
+SourceMark dead_time_mark(const ConfigNode& root, const std::string& case_name, const std::string& sensor) {
   if (auto cases = root.find("cases")) {
     if (auto mine = cases->find(case_name); mine && mine->is_map()) {
-      if (auto v = mine->find("sensors.force.dead_time")) return v->mark();
+      if (auto v = mine->find("sensors." + sensor + ".dead_time")) return v->mark();
       if (auto s = mine->find("sensors"); s && s->is_map())
-        if (auto f = s->find("force"); f && f->is_map())
+        if (auto f = s->find(sensor); f && f->is_map())
           if (auto v = f->find("dead_time")) return v->mark();
     }
   }
   if (auto s = root.find("sensors"); s && s->is_map())
-    if (auto f = s->find("force"); f && f->is_map())
+    if (auto f = s->find(sensor); f && f->is_map())
       if (auto v = f->find("dead_time")) return v->mark();
   return root.mark();
 }
@@ -91,7 +92,7 @@ std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::v
   if (const auto m = margin_of(*report)) {
     const std::string text = against(T, *m);
     if (!text.empty()) {
-      out.push_back(Diagnostic{dead_time_mark(root, c.name), "sensors.force.dead_time",
+      out.push_back(Diagnostic{dead_time_mark(root, c.name, loop_sensor(c)), loop_dead_time_key(c),
                                fmt::format("case {}: {} (mvdc analyze): the force loop is expected to {}", c.name, text,
                                            T >= *m ? "oscillate" : "ring, with no room for the model's error"),
                                true});

@@ -104,6 +104,14 @@ Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2) {
   return sim::PlanarArm::mass_matrix(arm, q2);
 }
 
+RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame) {
+  if (!frame.rotated) return robot;
+  const Eigen::MatrixXd S = frame.on_axes;
+  robot.inverse_task_inertia = S.transpose() * robot.inverse_task_inertia * S;
+  robot.task_damping = S.transpose() * robot.task_damping * S;
+  return robot;
+}
+
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes) {
   if (c.robot.type == "planar_2link") return planar_at(c, tool);
   if (c.robot.type == "urdf") return urdf_at(c, tool, axes);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "framework/task_frame.h"
 #include "framework/types.h"
 #include "sim/runner/scenario.h"
 
@@ -26,6 +27,10 @@ struct RobotAtPoint {
 /// The robot with its tool at `tool` (task axes `axes`). Throws std::runtime_error when the point
 /// is out of reach and std::invalid_argument for a robot type the analysis does not model.
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes);
+
+/// The robot's inverse inertia and damping on a graph's task axes: S^T (.) S with S the frame on
+/// the axes (framework/task_frame.h: J_task = S^T J); unchanged when the frame is not rotated.
+RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame);
 
 /// The planar arm's joint-space mass matrix (link COM at mid-link, I = m l^2 / 12).
 Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2);

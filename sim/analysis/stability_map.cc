@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "sim/analysis/analyze.h"
+#include "sim/analysis/sensor_chain.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/plot.h"
@@ -150,7 +151,7 @@ SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const Oscillatio
   JudgedRun run;
   run.series = &loop.series();
   run.desired_force = c.metrics.desired_force;
-  run.dead_time = c.force_sensor.dead_time;
+  run.dead_time = loop_sensor_dead_time(c);
   for (const sim::EventSpec& e : c.events) {
     run.events.push_back({e.time, e.action == sim::EventSpec::Action::kFault ? e.time + e.duration : e.time});
   }
@@ -321,7 +322,9 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
       cells.push_back(c);
       if (o.simulate) {
         sim::ScenarioOptions run = so;
-        run.params.emplace_back("--delay " + o.delay_argument, fmt::format("sensors.force.dead_time={:.9g}", T));
+        // the dead time of the sensor the controller reads (the wrist's through a `sensor:` section)
+        run.params.emplace_back("--delay " + o.delay_argument,
+                                fmt::format("{}={:.9g}", loop_dead_time_key(loaded.front()), T));
         to_run.push_back(std::move(sim::load_scenario(scenario, run).front()));  // every error before any run
       }
     }
