@@ -143,6 +143,12 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   // a rotated task frame: the loop model is on the task axes (positions, the contact normal, the
   // arm's inertia and damping); the objects and the arm's pose are found in the world
   const TaskFrame& frame = graph.task_frame();
+  if (frame.rotated) {
+    out.notes.push_back(
+        fmt::format("the model is on the graph's task frame ({}): the operating point, the contact "
+                    "normal and the arm's inertia and damping are on the task axes",
+                    frame.description));
+  }
   LoopModel m = read_loop_model(graph, c.control_period);
   m.substeps = c.physics_substeps;
   // the sensor the controller reads (the force sensor, or the wrist's through `sensor:`) and its conditioning

@@ -10,7 +10,6 @@ cd "$src" || exit 1
 # the refusals the analysis may answer with; each must be named in docs/analysis.md
 refusals=(
   "cannot linearise"
-  "the stability analysis works on world axes"
   "the stability analysis models planes and boxes aligned with the world axes"
 )
 doc=$(tr -s ' \n' '  ' <docs/analysis.md)  # the text with its line breaks as spaces
