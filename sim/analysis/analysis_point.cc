@@ -126,7 +126,7 @@ std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const 
   }
   // time:S: the source itself, reset and advanced by whole control periods (what a run does)
   const long periods = std::lround(at.time / c.control_period);
-  const AxisVector tool = tool_at_reset(c, axes);
+  const AxisVector tool = c.graph->task_frame().to_task(tool_at_reset(c, axes));  // what the node sees: task axes
   RobotState robot;
   robot.x = tool;
   robot.dx = AxisVector::Zero(tool.size());

@@ -158,6 +158,26 @@ TEST(TaskFrameAnalysis, InclinedScenarioMatchesItsSimulatedBoundary) {
   EXPECT_EQ(above.kind, SimulatedVerdict::Kind::kUnstable) << above.reason;
 }
 
+// A trajectory without `start` starts at the tool at the reset, which its node sees on the task
+// axes: --at time:0 holds it there, S^T p0 (p0 the world start, 5 cm above the plane: free space).
+TEST(TaskFrameAnalysis, ATrajectoryStartsAtTheToolOnTheTaskAxes) {
+  test::TempDir dir;
+  std::string text = test::read_text(source_path("graphs/tasks/inclined.yaml"));
+  const std::string fixed = "      type: target\n      position: [0.640856, -0.303836]";
+  ASSERT_NE(text.find(fixed), std::string::npos);
+  text.replace(text.find(fixed), fixed.size(),
+               "      type: trajectory\n      interpolation: linear\n      waypoints:\n"
+               "        - {position: [0.640856, -0.303836], time: 1.0}");
+  const std::string file = dir / "inclined_path.yaml";
+  std::ofstream(file) << text;
+  const sim::ScenarioCase c = load_one(file);
+  const AnalysisReport r = analyze_case(c, parse_analysis_point("time:0"));
+  EXPECT_TRUE(r.lin.op.object.empty());  // in free space
+  const AxisVector start = c.graph->task_frame().to_task(AxisVector(Eigen::Vector2d(0.517101, -0.453015)));
+  EXPECT_LT((r.lin.op.tool_position - start).norm(), 1e-9) << r.lin.op.tool_position.transpose();
+  EXPECT_NEAR(start[1], -0.303836 + 0.05 + 0.005, 1e-5);  // 5 cm above the plane, the target 5 mm inside
+}
+
 const char* kWrist = "graphs/paper/panda_wrist_sensor.yaml";
 
 // The loop's dead time is the wrist's (the controller reads it through `sensor:`; sensors.force is
