@@ -51,9 +51,25 @@ TEST(MarginWarnings, DeadTimeBeyondOrNearTheMarginWarnsAtTheDeadTime) {
                                    "model's error");
   EXPECT_TRUE(warnings_of(file, "zeta_3").empty());  // 10 ms of 22.38 ms
   EXPECT_TRUE(warnings_of(file, "zeta_4").empty());
-  // a case the analysis refuses (a rotated task frame), or in free space, has no margin to warn about
-  EXPECT_TRUE(margin_warnings(sim::load_scenario(source_path("graphs/tasks/inclined.yaml"), {}).front(), {}).empty());
+  // a case the analysis refuses (a cylinder), or in free space, has no margin to warn about
+  EXPECT_TRUE(warnings_of(source_path("graphs/tasks/curved.yaml"), "arc_reference").empty());
   EXPECT_TRUE(warnings_of(source_path("graphs/tasks/track_in_air.yaml"), "plain").empty());
+  // a rotated task frame is analysed: 10 ms of 21.68 ms
+  EXPECT_TRUE(margin_warnings(sim::load_scenario(source_path("graphs/tasks/inclined.yaml"), {}).front(), {}).empty());
+}
+
+// The controller reads the wrist sensor: the loop's dead time is sensors.wrist.dead_time, and the
+// warning is at that key (graphs/paper/panda_wrist_sensor.yaml:55:16).
+TEST(MarginWarnings, AWristSensorsDeadTimeWarnsAtTheWristsKey) {
+  const std::string file = source_path("graphs/paper/panda_wrist_sensor.yaml");
+  EXPECT_TRUE(warnings_of(file, "conditioned").empty());                                    // 5 ms of 70.81 ms
+  EXPECT_TRUE(warnings_of(file, "conditioned", {"sensors.force.dead_time=0.08"}).empty());  // not in the loop
+  const auto w = warnings_of(file, "conditioned", {"sensors.wrist.dead_time=0.075"});
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].to_string(), file +
+                                  ":55:16: warning: sensors.wrist.dead_time: case conditioned: the loop dead time "
+                                  "75.00 ms is beyond the predicted delay margin 70.81 ms (mvdc analyze): the force "
+                                  "loop is expected to oscillate");
 }
 
 int run_cli(const std::string& args, std::string& err, const test::TempDir& dir) {

@@ -2,8 +2,11 @@
 // inclined.yaml against its simulated boundary) and with the wrist sensor's chain (its dead time
 // and low-pass, the tool's inertial force, the conditioning's low_pass and deadband;
 // graphs/paper/panda_wrist_sensor.yaml against its simulated boundary).
+#include <sys/wait.h>
+
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -277,6 +280,23 @@ TEST(WristSensorAnalysis, PredictedMarginAgreesWithTheSimulatedBoundary) {
   EXPECT_EQ(above.kind, SimulatedVerdict::Kind::kUnstable) << above.reason;
   EXPECT_GT(margin, 0.068);
   EXPECT_LT(margin, 0.072);
+}
+
+// stability-map --simulate sets the dead time of the sensor the controller reads: the wrist's here
+// (sensors.force.dead_time would leave both runs at the wrist's 5 ms, both stable).
+TEST(WristSensorAnalysis, StabilityMapSimulatesTheWristsDeadTime) {
+  test::TempDir dir;
+  const std::string cmd = std::string(MVDC_CLI) + " stability-map " + source_path(kWrist) +
+                          " --param case=conditioned --delay 0.068:0.072:0.004 --simulate --set duration=12"
+                          " --set sensors.wrist.noise_std=0 --set sensors.wrist.moment_noise_std=0 --out " +
+                          (dir / "map") + " >" + (dir / "out.txt") + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << test::read_text(dir / "out.txt");
+  const std::string csv = test::read_text(dir / "map/stability_map.csv");
+  EXPECT_NE(csv.find("\nconditioned,0.068,0.07081"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",1,1,envelope_growth,stable,"), std::string::npos)
+      << csv;  // 68 ms: predicted and simulated stable
+  EXPECT_NE(csv.find(",0,1,envelope_growth,unstable,"), std::string::npos) << csv;  // 72 ms: both unstable
 }
 
 }  // namespace
