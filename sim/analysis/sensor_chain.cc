@@ -44,8 +44,8 @@ SensorChain sensor_chain(const sim::ScenarioCase& c) {
           "acceleration; the rotation's part is left out)",
           s.tool_mass));
     s.notes.push_back(
-        "the wrist reading's static parts (bias, drift, the tool's weight) are taken as conditioned away: the operating "
-        "point's contact force is the force the controller regulates");
+        "the wrist reading's bias, drift and the tool's weight are taken as conditioned away: the operating point's "
+        "contact force is the force the controller regulates");
   } else {
     if (c.force_sensor.cutoff_hz > 0.0) s.sensor_tau = 1.0 / (2.0 * std::numbers::pi * c.force_sensor.cutoff_hz);
     if (c.force_sensor.time_constant > 0.0) s.sensor_tau = c.force_sensor.time_constant;
