@@ -13,6 +13,7 @@ predicted sampled and continuous margins, and its simulated boundary from
 
     mvdc stability-map FILE [--case C] --param duration=D --delay 0:TO:DT --simulate \
         --set sensors.force.noise_std=0
+        [--set sensors.wrist.noise_std=0 --set sensors.wrist.moment_noise_std=0]   # with a wrist sensor
 
 DT is the control period (every dead time the simulator allows), D the longest duration the file
 names but at least 12 s (the Panda's slow transients need it; docs/analysis.md), TO 1.25 x the
@@ -20,8 +21,8 @@ predicted margin + 5 periods (a loop unstable without delay: 5 periods; no margi
 always past the configured dead time; START_ABOVE's scenarios start 2 cm above the surface. The
 simulated boundary is the bracket between the last stable delay below the first unstable one and
 that one. A case the analysis refuses gets a row with the refusal and no simulation (stability-map
-refuses it too), as does one whose force comes from `sensors.wrist` alone (the map's delay axis and
-verdict are `sensors.force`'s).
+refuses it too). With a wrist sensor the map's delay axis is its dead time (the sensor the
+controller reads).
 
 The simulation is the expensive part: its cells are cached in docs/data/analysis_agreement.json
 with the command line of each row. A plain run simulates the rows the cache lacks; --resimulate
@@ -127,13 +128,12 @@ def predict(mvdc, path, case):
     }
 
 
-def wrist_sensor_only(path):
-    """A scenario whose force comes from `sensors.wrist` alone: the stability map's delay axis
-    (sensors.force.dead_time) and its verdict (the sensed force of sensors.force) do not reach it."""
+def has_wrist_sensor(path):
+    """A scenario with `sensors.wrist`: its noise is switched off as sensors.force's is."""
     text = open(os.path.join(ROOT, path)).read()
     block = re.search(r"^sensors:\n((?:[ #].*\n|\n)*)", text, re.M)
     keys = re.findall(r"^  ([a-z_]+):", block.group(1), re.M) if block else []
-    return "wrist" in keys and "force" not in keys
+    return "wrist" in keys
 
 
 def has_delay(p):
@@ -162,6 +162,8 @@ def stability_map_command(path, case, p):
     return (["stability-map", path] + (["--case", case] if case else []) +
             ["--param", f"duration={fmt_s(file_duration(path))}", "--delay", f"0:{fmt_s(grid_end(p))}:{fmt_s(dt)}",
              "--simulate", "--set", "sensors.force.noise_std=0"] +
+            (["--set", "sensors.wrist.noise_std=0", "--set", "sensors.wrist.moment_noise_std=0"]
+             if has_wrist_sensor(path) else []) +
             (["--set", START_ABOVE[path]] if path in START_ABOVE else []))
 
 
@@ -303,10 +305,6 @@ def table(rows, cache, no_delay):
         if p["free_space"]:
             pred += ", in free space"
         cont = margin_text(p["continuous_kind"], p["continuous"])
-        if wrist_sensor_only(path):
-            out.append(f"| {path} | {name} | {ms(p['dead_time'])} | {pred} | {cont} | not simulated: its sensor is "
-                       "`sensors.wrist`; the map's delay axis and verdict are `sensors.force`'s | — | — |")
-            continue
         if sim is None:
             missing.append(f"{path}{':' + case if case else ''}")
             out.append(f"| {path} | {name} | {ms(p['dead_time'])} | {pred} | {cont} | not simulated | — | — |")
@@ -403,11 +401,11 @@ def main():
     if not (a.predict_only or a.check):
         for path, case, p in rows:
             again = a.resimulate is not None and (not a.resimulate or selected(a.resimulate, path, case))
-            if "refusal" in p or wrist_sensor_only(path) or ((path, case) in cache and not again):
+            if "refusal" in p or ((path, case) in cache and not again):
                 continue
             print(f"simulating {path}{' --case ' + case if case else ''}", file=sys.stderr)
             cache[(path, case)] = simulate(mvdc, path, case, p, a.jobs)
-        save_cache(cache, [(r[0], r[1]) for r in rows if "refusal" not in r[2] and not wrist_sensor_only(r[0])])
+        save_cache(cache, [(r[0], r[1]) for r in rows if "refusal" not in r[2]])
     block, missing = table(rows, cache, no_delay)
     doc_path = os.path.join(ROOT, DOC)
     old = open(doc_path).read()
