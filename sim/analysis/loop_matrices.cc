@@ -15,6 +15,7 @@ struct Layout {
   int size = 0;
   int x = 0, v = 0, sensor = -1;        // the robot's coordinates: the tool on the task axes, or the joints
   int robot = 0;                        // robot coordinates per block (task axes, or joints)
+  int conditioned = -1;                 // the `sensor:` section's low-pass, after the sensor's
   std::vector<int> e, de;               // per node
   std::vector<std::vector<int>> force;  // per node, per force: its first state
 };
@@ -48,6 +49,7 @@ Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of,
     l.v = add(m.n, "tool.velocity");
   }
   if (discrete || m.sensor_tau > 0.0) l.sensor = add(m.n, "sensor.output");
+  if (m.conditioning_tau > 0.0) l.conditioned = add(m.n, "sensor.conditioned");
   for (const LinearNode& node : m.nodes) {
     const GraphNode& g = graph.nodes()[static_cast<std::size_t>(node.graph_index)];
     l.e.push_back(add(m.n, g.name + ".e"));
@@ -97,6 +99,12 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
     s = X.segment(l.sensor, n);
     dX.segment(l.sensor, n) = (u - s) / m.sensor_tau;
   }
+  if (l.conditioned >= 0) {
+    const AxisVector c = X.segment(l.conditioned, n);
+    dX.segment(l.conditioned, n) = (s - c) / m.conditioning_tau;
+    s = c;
+  }
+  if (m.sensor_gain.size()) s = m.sensor_gain * s;  // the conditioning's sign and deadband slope
   std::vector<AxisVector> pos, vel;
   chain_motion(m, l, X, pos, vel);
   for (std::size_t k = 0; k < m.nodes.size(); ++k) {
@@ -128,6 +136,11 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
     dX.segment(l.v, n) = m.Linv * (Fcmd + Fenv - m.Drobot * v);
   }
   if (y) *y = Fenv;
+  // a wrist sensor reads the tool's inertial force too: -m_tool a (translation, task axes)
+  if (y && m.sensor_tool_mass > 0.0) {
+    const VectorXd accel = dX.segment(l.v, l.robot);
+    *y -= m.sensor_tool_mass * (m.arm ? AxisVector(m.arm->J * accel) : AxisVector(accel));
+  }
   return dX;
 }
 
@@ -135,7 +148,9 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
 VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& w, AxisVector* y) {
   const int n = m.n;
   VectorXd N = X;
-  const AxisVector s = X.segment(l.sensor, n);
+  // what the forces read this period: the sensor's output (after the conditioning's low-pass), its gain
+  AxisVector s = X.segment(l.conditioned >= 0 ? l.conditioned : l.sensor, n);
+  if (m.sensor_gain.size()) s = m.sensor_gain * s;
   std::vector<AxisVector> pos0, vel0;  // at the start of the period: what the forces read
   chain_motion(m, l, X, pos0, vel0);
   std::vector<AxisVector> pos(m.nodes.size()), vel(m.nodes.size());
@@ -163,12 +178,14 @@ VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const Axis
   const AxisVector rp = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
   const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
   const double h = m.dt / m.substeps;
+  AxisVector v_start, v;  // the tool's velocity at the start and the end of the period, task axes
   if (m.arm) {
     // the joints: the controller's torque held over the period (ZOH), the friction and the
     // contact of each physics step from its start, semi-implicit Euler as Bullet's multibody step
     const ArmModel& arm = *m.arm;
     VectorXd q = X.segment(l.x, l.robot), dq = X.segment(l.v, l.robot);
-    const AxisVector Fcmd = -m.Ddi * (arm.J * dq - rv) - m.Kdi * (arm.J * q - rp);
+    v_start = arm.J * dq;
+    const AxisVector Fcmd = -m.Ddi * (v_start - rv) - m.Kdi * (arm.J * q - rp);
     const VectorXd tau = arm.command_torque(q, dq, Fcmd);
     for (int i = 0; i < m.substeps; ++i) {
       const AxisVector Fenv = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
@@ -179,24 +196,34 @@ VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const Axis
     if (y && m.sample_at_instant) *y = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
     N.segment(l.x, l.robot) = q;
     N.segment(l.v, l.robot) = dq;
-    N.segment(l.sensor, n) = s + m.sensor_alpha * (w - s);
-    return N;
+    v = arm.J * dq;
+  } else {
+    AxisVector x = X.segment(l.x, n);
+    v_start = X.segment(l.v, n);
+    v = v_start;
+    const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);  // held over the period (ZOH)
+    for (int i = 0; i < m.substeps; ++i) {
+      // the contact force of a physics step comes from the penetration at its start
+      const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
+      if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
+      v += h * (m.Linv * (Fcmd + Fenv - m.Drobot * v));  // semi-implicit Euler, as Bullet's multibody step
+      x += h * v;
+    }
+    // control_instant: the sensor samples the contact force at the end of the period
+    if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
+    N.segment(l.x, n) = x;
+    N.segment(l.v, n) = v;
   }
-  AxisVector x = X.segment(l.x, n), v = X.segment(l.v, n);
-  const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);  // held over the period (ZOH)
-  for (int i = 0; i < m.substeps; ++i) {
-    // the contact force of a physics step comes from the penetration at its start
-    const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
-    if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
-    v += h * (m.Linv * (Fcmd + Fenv - m.Drobot * v));  // semi-implicit Euler, as Bullet's multibody step
-    x += h * v;
-  }
-  // control_instant: the sensor samples the contact force at the end of the period
-  if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
-  N.segment(l.x, n) = x;
-  N.segment(l.v, n) = v;
+  // a wrist sensor reads the tool's inertial force too: -m_tool a, a the mean acceleration of the period
+  if (y && m.sensor_tool_mass > 0.0) *y -= m.sensor_tool_mass * (v - v_start) / m.dt;
   // the sensor: after the physics, y[k - n] through the low-pass
-  N.segment(l.sensor, n) = s + m.sensor_alpha * (w - s);
+  const AxisVector reading = X.segment(l.sensor, n);
+  N.segment(l.sensor, n) = reading + m.sensor_alpha * (w - reading);
+  // the conditioning's low-pass takes the next reading at the start of the next period, before the forces
+  if (l.conditioned >= 0) {
+    const AxisVector c = X.segment(l.conditioned, n);
+    N.segment(l.conditioned, n) = c + m.conditioning_alpha * (N.segment(l.sensor, n) - c);
+  }
   return N;
 }
 

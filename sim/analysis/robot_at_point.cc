@@ -171,6 +171,17 @@ Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2) {
   return sim::PlanarArm::mass_matrix(arm, q2);
 }
 
+RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame) {
+  if (!frame.rotated) return robot;
+  const Eigen::MatrixXd S = frame.on_axes;
+  robot.inverse_task_inertia = S.transpose() * robot.inverse_task_inertia * S;
+  robot.task_damping = S.transpose() * robot.task_damping * S;
+  // dx_task = S^T J dq; the posture's null space and the orientation hold do not change (the task
+  // rows span the same world directions)
+  if (robot.arm) robot.arm->J = S.transpose() * robot.arm->J;
+  return robot;
+}
+
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
                             const JointSpaceGains& gains) {
   if (c.robot.type == "planar_2link") return planar_at(c, tool, gains);

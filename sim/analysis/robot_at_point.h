@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "framework/task_frame.h"
 #include "framework/types.h"
 #include "sim/analysis/arm_model.h"
 #include "sim/runner/scenario.h"
@@ -35,6 +36,11 @@ struct RobotAtPoint {
 /// analysis does not model.
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
                             const JointSpaceGains& gains = {});
+
+/// The robot's inverse inertia and damping on a graph's task axes, S^T (.) S with S the frame on
+/// the axes (framework/task_frame.h: J_task = S^T J), and a joint-space arm's J; unchanged when the
+/// frame is not rotated.
+RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame);
 
 /// The planar arm's joint-space mass matrix (link COM at mid-link, I = m l^2 / 12).
 Eigen::Matrix2d planar_mass_matrix(const sim::PlanarArmParams& arm, double q2);
