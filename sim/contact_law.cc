@@ -17,8 +17,8 @@ ContactForce contact_law(const ContactParams& c, const PointInside& in, const Ei
     return f;
   }
   // the tangential spring-damper: the normal one (k_t = K, c_t = D)
-  const double k_t = c.stiffness;
-  const double c_t = c.damping;
+  const double k_t = c.tangential_stiffness();
+  const double c_t = c.tangential_damping();
   const Eigen::Vector3d a = anchor.active ? anchor.point : p;
   const Eigen::Vector3d d = p - a;
   const Eigen::Vector3d d_t = d - n.dot(d) * n;

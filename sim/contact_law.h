@@ -28,6 +28,9 @@ struct ContactParams {
   /// mu_s as used: static_friction, or friction when static_friction < 0.
   double static_coefficient() const { return static_friction < 0.0 ? friction : static_friction; }
   bool frictionless() const { return friction == 0.0 && static_coefficient() == 0.0; }
+  /// The sticking anchor spring-damper: k_t = K (N/m), c_t = D (N*s/m), the normal one.
+  double tangential_stiffness() const { return stiffness; }
+  double tangential_damping() const { return damping; }
 };
 
 /// The friction state of one pair between physics steps.

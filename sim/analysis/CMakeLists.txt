@@ -6,6 +6,7 @@ add_library(mvdc_analysis STATIC
   commands.cc
   delay_margin.cc
   contact_face.cc
+  contact_friction.cc
   linearize.cc
   loop_matrices.cc
   loop_model.cc

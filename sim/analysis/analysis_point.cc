@@ -145,4 +145,8 @@ std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const 
   return out;
 }
 
+AxisVector tool_position_at_reset(const sim::ScenarioCase& c, const std::vector<std::string>& axes) {
+  return tool_at_reset(c, axes);
+}
+
 }  // namespace mvdc::analysis

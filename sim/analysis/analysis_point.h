@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "framework/types.h"
 #include "sim/runner/scenario.h"
@@ -38,5 +39,8 @@ struct SourceAt {
 /// `last` (its linear model's position stands). A ConfigError at the node for a waypoint of a
 /// source that is not a trajectory, or one it does not have.
 std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const AnalysisPoint& at);
+
+/// The tool point at the reset on the graph's axes, m (where the approach starts).
+AxisVector tool_position_at_reset(const sim::ScenarioCase& c, const std::vector<std::string>& axes);
 
 }  // namespace mvdc::analysis

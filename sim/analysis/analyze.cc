@@ -50,8 +50,18 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
   r.continuous = continuous_delay_margin(L.A, L.B, L.C);
   r.sampled = discrete_delay_margin(L.Phi, L.Gamma, L.Cd, r.lin.control_period);
   const int n_samples = static_cast<int>(std::lround(r.lin.dead_time / r.lin.control_period));
-  r.configured_spectral_radius = discrete_spectral_radius(L.Phi, L.Gamma, L.Cd, n_samples);
+  const cd root = discrete_dominant_root(L.Phi, L.Gamma, L.Cd, n_samples);
+  r.configured_spectral_radius = std::abs(root);
   r.configured_stable = r.configured_spectral_radius < 1.0;
+  r.configured_frequency_hz = std::abs(std::arg(root)) / (2.0 * M_PI * r.lin.control_period);
+  r.stick_slip = !r.configured_stable && r.lin.op.regime == ContactRegime::kSticking;
+  if (r.stick_slip) {
+    r.lin.notes.push_back(fmt::format(
+        "the sticking contact's loop is unstable at the configured dead time: its {:.1f} Hz mode grows until the "
+        "friction slips at mu_k F_n, a stick-slip limit cycle near {:.1f} Hz bounded by the friction (the linear "
+        "model gives its frequency, not its amplitude)",
+        r.configured_frequency_hz, r.configured_frequency_hz));
+  }
 
   // poles of the continuous loop at T = 0, each assigned to the axis of largest participation
   const Eigen::MatrixXd Acl = L.A + L.B * L.C;
@@ -110,7 +120,12 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
       for (std::size_t a = 0; a < l.axis_names.size(); ++a)
         out += fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a],
                            l.op.contact_force[static_cast<Eigen::Index>(a)]);
-      out += fmt::format(") N, penetration {:.3f} mm\n", l.op.penetration * 1e3);
+      out += fmt::format(") N, penetration {:.3f} mm", l.op.penetration * 1e3);
+      if (l.op.regime != ContactRegime::kFrictionless) {
+        out += fmt::format(", contact {} ({:.3f} N along the surface, mu_s F_n = {:.3f} N)", regime_name(l.op.regime),
+                           l.op.tangential_force, l.op.friction_limit);
+      }
+      out += "\n";
     }
     out += fmt::format(
         "  dead time: {:.1f} ms configured; control period {:.1f} ms; sensor low-pass {}\n", l.dead_time * 1e3,
@@ -140,7 +155,11 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
                        r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)",
                                                                    100.0 * l.dead_time / r.sampled.margin)
                                                      : std::string("stable"))
-                                           : std::string("OUTSIDE the margin: the loop oscillates"),
+                                           : r.stick_slip
+                                                 ? fmt::format("OUTSIDE the margin: the sticking contact oscillates "
+                                                               "into a stick-slip limit cycle near {:.1f} Hz",
+                                                               r.configured_frequency_hz)
+                                                 : std::string("OUTSIDE the margin: the loop oscillates"),
                        r.configured_spectral_radius);
     for (const auto& note : l.notes) out += "  note: " + note + "\n";
   }
@@ -169,13 +188,19 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
     out += "}, \"joint_positions\": [";
     for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
       out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
-    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},",
+    out += fmt::format("], \"object\": {}, \"penetration_m\": {}, \"contact_regime\": {}, \"tangential_force_N\": {}, "
+                       "\"friction_limit_N\": {}}},",
                        l.op.object.empty() ? std::string("null") : json_string(l.op.object),
-                       json_number(l.op.penetration));
+                       json_number(l.op.penetration),
+                       l.op.object.empty() ? std::string("null") : json_string(regime_name(l.op.regime)),
+                       json_number(l.op.tangential_force), json_number(l.op.friction_limit));
     out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled),
                        margin_json(r.continuous));
     out += fmt::format("\n      \"configured_dead_time_stable\": {},\n      \"configured_spectral_radius\": {},",
                        r.configured_stable ? "true" : "false", json_number(r.configured_spectral_radius));
+    out += fmt::format("\n      \"stick_slip_limit_cycle\": {},\n      \"stick_slip_frequency_hz\": {},",
+                       r.stick_slip ? "true" : "false",
+                       r.stick_slip ? json_number(r.configured_frequency_hz) : std::string("null"));
     out += "\n      \"axes\": [";
     for (std::size_t a = 0; a < r.axes.size(); ++a) {
       const AxisReport& ax = r.axes[a];

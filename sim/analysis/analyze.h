@@ -28,6 +28,12 @@ struct AnalysisReport {
   std::vector<AxisReport> axes;
   double configured_spectral_radius = 0.0;  ///< sampled loop at the configured dead time
   bool configured_stable = false;
+  /// The sampled loop's root of largest |z| at the configured dead time; its angle / (2 pi dt) is
+  /// the frequency of the mode that grows when the loop is unstable, Hz.
+  double configured_frequency_hz = 0.0;
+  /// A sticking contact whose loop is unstable at the configured dead time: the oscillation grows
+  /// until the friction slips at mu_k F_n, a stick-slip limit cycle near configured_frequency_hz.
+  bool stick_slip = false;
 };
 
 /// Linearizes and analyses one case with its source held at `at` (ConfigError for a case that

@@ -186,22 +186,33 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
   return r;
 }
 
+std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
+                                            const Eigen::MatrixXd& C, int n) {
+  const Eigen::Index N = Phi.rows(), m = C.rows();
+  Eigen::VectorXcd z;
+  if (n <= 0) {
+    z = closed_loop_poles(Phi, Gamma, C);
+  } else {
+    // state [x; d_1 .. d_n], d_j = y[k - j]; u[k] = d_n; d_1' = C x; d_j' = d_{j-1}
+    const Eigen::Index M = N + n * m;
+    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(M, M);
+    F.topLeftCorner(N, N) = Phi;
+    F.block(0, N + (n - 1) * m, N, m) = Gamma;
+    F.block(N, 0, m, N) = C;
+    for (int j = 1; j < n; ++j) F.block(N + j * m, N + (j - 1) * m, m, m).setIdentity();
+    Eigen::EigenSolver<Eigen::MatrixXd> es(F, false);
+    z = es.eigenvalues();
+  }
+  Eigen::Index best = 0;
+  for (Eigen::Index i = 1; i < z.size(); ++i)
+    if (std::abs(z[i]) > std::abs(z[best]) || (std::abs(z[i]) == std::abs(z[best]) && z[i].imag() > z[best].imag()))
+      best = i;
+  return z[best];
+}
+
 double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
                                 int n) {
-  const Eigen::Index N = Phi.rows(), m = C.rows();
-  if (n <= 0) {
-    Eigen::VectorXcd z = closed_loop_poles(Phi, Gamma, C);
-    return z.cwiseAbs().maxCoeff();
-  }
-  // state [x; d_1 .. d_n], d_j = y[k - j]; u[k] = d_n; d_1' = C x; d_j' = d_{j-1}
-  const Eigen::Index M = N + n * m;
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(M, M);
-  F.topLeftCorner(N, N) = Phi;
-  F.block(0, N + (n - 1) * m, N, m) = Gamma;
-  F.block(N, 0, m, N) = C;
-  for (int j = 1; j < n; ++j) F.block(N + j * m, N + (j - 1) * m, m, m).setIdentity();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(F, false);
-  return es.eigenvalues().cwiseAbs().maxCoeff();
+  return std::abs(discrete_dominant_root(Phi, Gamma, C, n));
 }
 
 }  // namespace mvdc::analysis

@@ -55,4 +55,9 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
 double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
                                 int n);
 
+/// The root of largest |z| of that loop (its angle / (2 pi dt) is the frequency of the mode that
+/// grows when the radius is above 1, Hz).
+std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
+                                            const Eigen::MatrixXd& C, int n);
+
 }  // namespace mvdc::analysis

@@ -9,6 +9,7 @@
 
 #include "framework/diagnostics.h"
 #include "sim/analysis/contact_face.h"
+#include "sim/analysis/contact_friction.h"
 #include "sim/analysis/loop_model.h"
 #include "sim/analysis/static_equilibrium.h"
 
@@ -160,9 +161,6 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
            fmt::format("the stability analysis models planes and boxes aligned with the world axes; '{}' is {}", o.name,
                        shape));
     }
-    if (o.contact.friction > 0.0)
-      add_note(out.notes,
-               fmt::format("friction of '{}' is ignored (the model has no tangential contact force)", o.name));
   }
 
   std::vector<bool> world_in_task(3, false);
@@ -193,27 +191,43 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
   const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
   const AxisVector nt = normal_on_axes(*face, axes);
-  const ContactSpring spring{nt, face->offset, object.contact.stiffness};
   const std::vector<double> proximity = proximity_in_contact(c.proximity, *face);
 
   // 3. in contact: the forces' models at the point they produce, until they stop changing (a
   //    switch that turns on at contact, and stays on at the force it regulates to)
-  std::optional<Equilibrium> eq = solve_static(m, spring);
-  constexpr int kMaxRounds = 8;
-  for (int round = 0;; ++round) {
-    if (!eq)
-      fail(target.mark, "nodes",
-           "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
-    if (!update_force_models(m, eq->force, proximity)) break;
-    if (round == kMaxRounds) {
-      fail(
-          target_mark, target_path,
-          fmt::format(
-              "no consistent operating point: the virtual forces' linear models keep changing at the equilibrium they "
-              "produce (contact force {}); a switch that turns itself off there, e.g. a desired force below disable_below?",
-              vec_text(eq->force, axes, "N")));
-    }
+  std::optional<Equilibrium> eq;
+  auto settle = [&](const ContactSpring& spring) {
     eq = solve_static(m, spring);
+    constexpr int kMaxRounds = 8;
+    for (int round = 0;; ++round) {
+      if (!eq)
+        fail(target.mark, "nodes",
+             "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
+      if (!update_force_models(m, eq->force, proximity)) break;
+      if (round == kMaxRounds) {
+        fail(target_mark, target_path,
+             fmt::format("no consistent operating point: the virtual forces' linear models keep changing at the "
+                         "equilibrium they produce (contact force {}); a switch that turns itself off there, e.g. a "
+                         "desired force below disable_below?",
+                         vec_text(eq->force, axes, "N")));
+      }
+      eq = solve_static(m, spring);
+    }
+  };
+  settle(normal_spring(nt, face->offset, object.contact.stiffness));
+  //    with friction: sticking at the anchor of the first contact, or sliding to where mu_k F_n holds
+  const sim::ContactParams& law = object.contact;
+  const AxisMatrix tangent = tangent_projector(nt, axes);
+  RegimeDecision regime = decide_regime(law, nt, tangent, eq->force);
+  if (!law.frictionless()) {
+    // a fixed target is approached straight from the start; a path's anchor is dragged along it
+    const auto first = has_position ? approach_contact(tool_position_at_reset(c, axes), free_eq->x, nt, face->offset)
+                                    : std::nullopt;
+    const AxisVector anchor = first ? *first : AxisVector(eq->x + (face->offset - nt.dot(eq->x)) * nt);
+    settle(sticking_spring(law, nt, face->offset, tangent, anchor));
+    regime = decide_regime(law, nt, tangent, eq->force);
+    if (regime.regime == ContactRegime::kSliding) settle(sliding_spring(law, nt, face->offset, regime.direction));
+    add_note(out.notes, regime_note(object.name, law, regime, first.has_value()));
   }
   add_model_notes(out.notes, m, graph);
 
@@ -243,8 +257,9 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   for (const auto& note : robot.notes) add_note(out.notes, note);
   m.Linv = robot.inverse_task_inertia;
   m.Drobot = robot.task_damping;
-  m.Kenv = object.contact.stiffness * nt * nt.transpose();
-  m.Denv = object.contact.damping * nt * nt.transpose();
+  const ContactMatrices env = contact_matrices(law, regime.regime, nt, tangent, regime.direction);
+  m.Kenv = env.K;
+  m.Denv = env.D;
 
   out.op.tool_position = eq->x;
   out.op.joint_positions = robot.q;
@@ -252,9 +267,13 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   out.op.object = object.name;
   out.op.normal = nt;
   out.op.penetration = depth;
+  out.op.regime = regime.regime;
+  out.op.tangential_force = regime.tangential_force;
+  out.op.friction_limit = regime.limit;
   out.op.inverse_task_inertia = m.Linv;
 
-  // which axes carry the sensed force back: along the contact normal, with a force that reads it
+  // which axes carry the sensed force back: where the contact is stiff (the normal; sticking:
+  // the surface too), with a force that reads it
   out.force_loop_axis.assign(static_cast<std::size_t>(n), false);
   for (int a = 0; a < n; ++a) {
     bool sensed = false;
@@ -265,7 +284,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
                  (fm.states() && (fm.C * fm.Bs).col(a).cwiseAbs().sum() > 0.0);
       }
     }
-    out.force_loop_axis[static_cast<std::size_t>(a)] = sensed && nt[a] != 0.0;
+    out.force_loop_axis[static_cast<std::size_t>(a)] = sensed && m.Kenv.row(a).cwiseAbs().sum() > 0.0;
   }
 
   // 6. the loop matrices

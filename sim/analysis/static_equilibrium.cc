@@ -7,6 +7,13 @@ namespace mvdc::analysis {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
+AxisVector ContactSpring::force(const AxisVector& x) const {
+  AxisVector f = stiffness * normal * (offset - normal.dot(x));  // F_n n
+  if (slide.size() > 0) f += stiffness * (offset - normal.dot(x)) * slide;
+  if (tangential_stiffness > 0.0) f -= tangential_stiffness * (tangent_projector * (x - anchor));
+  return f;
+}
+
 // Unknowns z = [x, e_1..e_V, every force's state]; residuals: each node's spring against its
 // forces, each force's z' = 0, the impedance against the contact force. Affine in z, so one
 // linear solve with a finite-difference Jacobian (exact).
@@ -22,7 +29,7 @@ std::optional<Equilibrium> solve_static(const LoopModel& m, const std::optional<
   }
   auto contact_force = [&](const AxisVector& x) -> AxisVector {
     if (!contact) return AxisVector::Zero(n);
-    return contact->stiffness * contact->normal * (contact->offset - contact->normal.dot(x));
+    return contact->force(x);
   };
   auto residual = [&](const VectorXd& z) {
     VectorXd r(unknowns);

@@ -54,6 +54,7 @@ void add_analysis(const sim::ScenarioCase& c, std::map<std::string, double>& val
   values["continuous_delay_margin_s"] = r.continuous.margin;
   values["configured_spectral_radius"] = r.configured_spectral_radius;
   values["configured_dead_time_stable"] = r.configured_stable ? 1.0 : 0.0;
+  values["stick_slip_frequency_hz"] = r.stick_slip ? r.configured_frequency_hz : 0.0;
   // damping of the metrics axis (else the first axis the delayed force feeds back on)
   const std::string axis = c.metrics.axis >= 0 ? c.graph->axis_names()[static_cast<std::size_t>(c.metrics.axis)] : "";
   const analysis::AxisReport* chosen = nullptr;

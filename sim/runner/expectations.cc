@@ -19,7 +19,8 @@ std::vector<std::string> analysis_metric_names() {
           "configured_spectral_radius",
           "configured_dead_time_stable",
           "dominant_damping_ratio",
-          "least_damping_ratio"};
+          "least_damping_ratio",
+          "stick_slip_frequency_hz"};
 }
 
 namespace {

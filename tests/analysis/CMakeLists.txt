@@ -6,7 +6,8 @@ set_target_properties(mvdc_test_opaque_plugin PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 mvdc_set_warnings(mvdc_test_opaque_plugin)
 
-mvdc_add_test(analysis_tests SOURCES delay_margin_test.cc analyze_test.cc margin_warnings_test.cc LIBS mvdc_analysis
+mvdc_add_test(analysis_tests SOURCES delay_margin_test.cc analyze_test.cc margin_warnings_test.cc contact_friction_test.cc
+              LIBS mvdc_analysis
               ENVIRONMENT MVDC_TRUSTED_DIRS=${PROJECT_BINARY_DIR})  # its plugins: the build tree's
 target_compile_definitions(analysis_tests PRIVATE OPAQUE_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_opaque_plugin>"
                                                   EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>"

@@ -254,7 +254,7 @@ TEST(Analyze, AtChoosesWhereTheTrajectoryIsHeld) {
 }
 
 // The contact model is a plane spring on a world-aligned face: a curved or rotated object is
-// refused by name, and friction is named in the notes.
+// refused by name, and friction's regime is named in the notes.
 TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
   std::ifstream in(source_path("graphs/paper/paper_scenario.yaml"));
   const std::string paper((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -273,10 +273,13 @@ TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
     const std::string file = write_file(dir, "objects.yaml", text);
     if (shape.empty()) {
       const AnalysisReport r = analyze_case(load_one(file));
-      bool noted = false;
+      bool noted = false;  // a vertical press on a flat face needs no friction: it sticks
       for (const auto& note : r.lin.notes)
-        noted = noted || note == "friction of 'workpiece' is ignored (the model has no tangential contact force)";
+        noted = noted || (note.starts_with("friction of 'workpiece' (mu_s = 0.3, mu_k = 0.3): the equilibrium needs "
+                                           "0.000 N along the surface") &&
+                          note.find("the contact sticks") != std::string::npos);
       EXPECT_TRUE(noted);
+      EXPECT_EQ(r.lin.op.regime, ContactRegime::kSticking);
       continue;
     }
     try {

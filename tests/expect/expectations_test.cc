@@ -45,7 +45,8 @@ TEST(Expectations, NamesAreTheSummaryMetricsAndTheAnalysisValues) {
     EXPECT_NE(std::find(metrics.begin(), metrics.end(), name), metrics.end()) << name;
   EXPECT_EQ(sim::analysis_metric_names(),
             (std::vector<std::string>{"delay_margin_s", "continuous_delay_margin_s", "configured_spectral_radius",
-                                      "configured_dead_time_stable", "dominant_damping_ratio", "least_damping_ratio"}));
+                                      "configured_dead_time_stable", "dominant_damping_ratio", "least_damping_ratio",
+                                      "stick_slip_frequency_hz"}));
 }
 
 TEST(Expectations, TraceColumnsAreKnownBeforeTheRun) {
