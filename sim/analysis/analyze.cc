@@ -155,11 +155,10 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
                        r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)",
                                                                    100.0 * l.dead_time / r.sampled.margin)
                                                      : std::string("stable"))
-                                           : r.stick_slip
-                                                 ? fmt::format("OUTSIDE the margin: the sticking contact oscillates "
-                                                               "into a stick-slip limit cycle near {:.1f} Hz",
-                                                               r.configured_frequency_hz)
-                                                 : std::string("OUTSIDE the margin: the loop oscillates"),
+                       : r.stick_slip      ? fmt::format("OUTSIDE the margin: the sticking contact oscillates "
+                                                              "into a stick-slip limit cycle near {:.1f} Hz",
+                                                         r.configured_frequency_hz)
+                                           : std::string("OUTSIDE the margin: the loop oscillates"),
                        r.configured_spectral_radius);
     for (const auto& note : l.notes) out += "  note: " + note + "\n";
   }
@@ -188,12 +187,12 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
     out += "}, \"joint_positions\": [";
     for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
       out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
-    out += fmt::format("], \"object\": {}, \"penetration_m\": {}, \"contact_regime\": {}, \"tangential_force_N\": {}, "
-                       "\"friction_limit_N\": {}}},",
-                       l.op.object.empty() ? std::string("null") : json_string(l.op.object),
-                       json_number(l.op.penetration),
-                       l.op.object.empty() ? std::string("null") : json_string(regime_name(l.op.regime)),
-                       json_number(l.op.tangential_force), json_number(l.op.friction_limit));
+    out += fmt::format(
+        "], \"object\": {}, \"penetration_m\": {}, \"contact_regime\": {}, \"tangential_force_N\": {}, "
+        "\"friction_limit_N\": {}}},",
+        l.op.object.empty() ? std::string("null") : json_string(l.op.object), json_number(l.op.penetration),
+        l.op.object.empty() ? std::string("null") : json_string(regime_name(l.op.regime)),
+        json_number(l.op.tangential_force), json_number(l.op.friction_limit));
     out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled),
                        margin_json(r.continuous));
     out += fmt::format("\n      \"configured_dead_time_stable\": {},\n      \"configured_spectral_radius\": {},",

@@ -55,11 +55,10 @@ RegimeDecision decide_regime(const sim::ContactParams& c, const AxisVector& norm
   const AxisVector ft = tangent_projector * force;
   d.tangential_force = ft.norm();
   d.limit = c.static_coefficient() * d.normal_force;
-  d.direction = d.tangential_force > 0.0 ? AxisVector(ft / d.tangential_force) : AxisVector(AxisVector::Zero(ft.size()));
-  if (c.frictionless())
-    d.regime = ContactRegime::kFrictionless;
-  else
-    d.regime = d.tangential_force <= d.limit ? ContactRegime::kSticking : ContactRegime::kSliding;
+  d.direction =
+      d.tangential_force > 0.0 ? AxisVector(ft / d.tangential_force) : AxisVector(AxisVector::Zero(ft.size()));
+  if (c.frictionless()) d.regime = ContactRegime::kFrictionless;
+  else d.regime = d.tangential_force <= d.limit ? ContactRegime::kSticking : ContactRegime::kSliding;
   return d;
 }
 
@@ -88,10 +87,10 @@ ContactMatrices contact_matrices(const sim::ContactParams& c, ContactRegime regi
 
 std::string regime_note(const std::string& object, const sim::ContactParams& c, const RegimeDecision& d,
                         bool anchor_from_approach) {
-  const std::string needs =
-      fmt::format("friction of '{}' (mu_s = {:.3g}, mu_k = {:.3g}): the equilibrium needs {:.3f} N along the surface at "
-                  "F_n = {:.3f} N",
-                  object, c.static_coefficient(), c.friction, d.tangential_force, d.normal_force);
+  const std::string needs = fmt::format(
+      "friction of '{}' (mu_s = {:.3g}, mu_k = {:.3g}): the equilibrium needs {:.3f} N along the surface at "
+      "F_n = {:.3f} N",
+      object, c.static_coefficient(), c.friction, d.tangential_force, d.normal_force);
   const std::string anchor = anchor_from_approach
                                  ? "the anchor where the straight approach from the start to the rest point first "
                                    "touches the surface"

@@ -27,10 +27,12 @@ struct OperatingPoint {
   std::string object;                    ///< the object touched; empty: free space (no contact)
   AxisVector normal;                     ///< contact normal on the task axes (outward, unit; 0 in free space)
   double penetration = 0.0;              ///< m
-  ContactRegime regime = ContactRegime::kFrictionless;  ///< the friction regime assumed (contact_friction.h)
-  double tangential_force = 0.0;         ///< N, |f_t| the equilibrium needs along the surface
-  double friction_limit = 0.0;           ///< N, mu_s F_n
   Eigen::MatrixXd inverse_task_inertia;  ///< J M^-1 J^T, 1/kg
+  /// The friction regime assumed (contact_friction.h), with the tangential force the equilibrium
+  /// needs along the surface and mu_s F_n, N.
+  ContactRegime regime = ContactRegime::kFrictionless;
+  double tangential_force = 0.0;
+  double friction_limit = 0.0;
 };
 
 struct LinearizedCase {

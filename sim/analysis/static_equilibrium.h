@@ -23,8 +23,8 @@ struct Equilibrium {
 struct ContactSpring {
   AxisVector normal;  ///< on the task axes, outward
   double offset = 0.0;
-  double stiffness = 0.0;  ///< N/m
-  AxisVector slide;        ///< empty: none
+  double stiffness = 0.0;             ///< N/m
+  AxisVector slide;                   ///< empty: none
   double tangential_stiffness = 0.0;  ///< k_t, N/m; 0: no anchor spring
   AxisMatrix tangent_projector;       ///< P_t on the task axes (with k_t > 0)
   AxisVector anchor;                  ///< m, task axes (with k_t > 0)

@@ -16,6 +16,8 @@ add_dependencies(analysis_tests mvdc_test_opaque_plugin deadband_external_force 
 
 # The shipped task on the proximity graph: its expect: claims, analysis included.
 mvdc_add_scenario_test(analysis_approach_proximity_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/approach_proximity.yaml)
+# The shipped stick-slip task: the sticking loop's predicted limit cycle and the stable case's stillness.
+mvdc_add_scenario_test(analysis_incline_stick_slip_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/incline_stick_slip.yaml)
 
 # The paper scenario's predicted margins against simulated boundaries (bisection, ~30 runs of 3 s).
 mvdc_add_test(analysis_validation_tests SOURCES validation_test.cc LIBS mvdc_analysis)
