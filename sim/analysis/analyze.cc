@@ -150,16 +150,21 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
       }
     }
     const bool finite = r.sampled.kind == DelayMargin::Kind::kFinite;
-    out += fmt::format("  verdict: the configured dead time {:.1f} ms is {} (sampled loop spectral radius {:.5f})\n",
-                       l.dead_time * 1e3,
-                       r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)",
-                                                                   100.0 * l.dead_time / r.sampled.margin)
-                                                     : std::string("stable"))
-                       : r.stick_slip      ? fmt::format("OUTSIDE the margin: the sticking contact oscillates "
-                                                              "into a stick-slip limit cycle near {:.1f} Hz",
-                                                         r.configured_frequency_hz)
-                                           : std::string("OUTSIDE the margin: the loop oscillates"),
-                       r.configured_spectral_radius);
+    out += fmt::format(
+        "  verdict: the configured dead time {:.1f} ms is {} (sampled loop spectral radius {:.5f})\n",
+        l.dead_time * 1e3,
+        r.configured_stable
+            ? (!finite ? std::string("stable")
+               : l.dead_time <= r.sampled.margin
+                   ? fmt::format("inside the margin ({:.0f}% of it)", 100.0 * l.dead_time / r.sampled.margin)
+                   : fmt::format("stable again beyond the margin's first crossing at {:.2f} ms (a "
+                                 "stability switch: unstable over some dead times in between)",
+                                 r.sampled.margin * 1e3))
+        : r.stick_slip ? fmt::format("OUTSIDE the margin: the sticking contact oscillates "
+                                     "into a stick-slip limit cycle near {:.1f} Hz",
+                                     r.configured_frequency_hz)
+                       : std::string("OUTSIDE the margin: the loop oscillates"),
+        r.configured_spectral_radius);
     for (const auto& note : l.notes) out += "  note: " + note + "\n";
   }
   return out;

@@ -164,6 +164,19 @@ TEST(ContactFriction, TheStableCaseSticksStillAsPredicted) {
   EXPECT_FALSE(simulate_and_judge(c).unstable());
 }
 
+TEST(ContactFriction, AStabilitySwitchIsNotCalledInsideTheMargin) {
+  // both layers at zeta = 4: the sticking loop is unstable from 3.03 ms to about 9 ms and stable
+  // again at 10 ms (spectral radius 0.99912; the simulation decays x0.41 per second)
+  const AnalysisReport r = analyze_case(incline(
+      "zeta_3", {"controller.nodes.force_control.damping_ratio=4", "controller.nodes.admittance.damping_ratio=4"}));
+  EXPECT_NEAR(r.sampled.margin, 3.03e-3, 0.01e-3);
+  EXPECT_TRUE(r.configured_stable);
+  EXPECT_NEAR(r.configured_spectral_radius, 0.99912, 1e-5);
+  EXPECT_NE(report_text({r}).find("is stable again beyond the margin's first crossing at 3.03 ms (a stability switch: "
+                                  "unstable over some dead times in between)"),
+            std::string::npos);
+}
+
 TEST(ContactFriction, SlidingSettlesWhereKineticFrictionHolds) {
   // mu = 0.2 < tan 15: the vertical press cannot stick at the first contact; the analysis takes
   // the point where the tool stops sliding, |f_t| = mu_k F_n
