@@ -89,13 +89,13 @@ sim::ScenarioCase incline(const std::string& c, std::vector<std::string> sets = 
   return sim::load_scenario(kScenario, o).front();
 }
 
-// the simulated contact force and friction (world x, z) per control step
+// the simulated contact force (world x and z) and friction magnitude per control step
 struct Recorder : sim::StepObserver {
   std::vector<double> t, fx, fz, friction;
   void on_step(const sim::ClosedLoop& loop) override {
     t.push_back(loop.time());
     fx.push_back(loop.true_force()[0]);
-    fz.push_back(loop.true_force()[1]);
+    fz.push_back(loop.true_force()[loop.true_force().size() - 1]);  // z, the last axis (x, z or x, y, z)
     friction.push_back(loop.true_friction_force().norm());
   }
 };
@@ -175,6 +175,54 @@ TEST(ContactFriction, AStabilitySwitchIsNotCalledInsideTheMargin) {
   EXPECT_NE(report_text({r}).find("is stable again beyond the margin's first crossing at 3.03 ms (a stability switch: "
                                   "unstable over some dead times in between)"),
             std::string::npos);
+}
+
+// The Panda wiping task (graphs/tasks/panda_wiping.yaml, z_only) at rest after its circle: the
+// sticking contact puts the first crossing at 25.50 ms (70.68 ms ignoring friction), unstable to
+// about 37 ms and stable again at 50 ms; 12 s runs show the stick-slip cycle at 35 ms and none at 50 ms.
+TEST(ContactFriction, PandaWipingStickSlipsBetweenTheCrossings) {
+  const std::string file = std::string(MVDC_SOURCE_DIR) + "/graphs/tasks/panda_wiping.yaml";
+  auto panda = [&](double dead_time) {
+    sim::ScenarioOptions o;
+    o.cases = {"z_only"};
+    o.sets = {"sensors.force.dead_time=" + std::to_string(dead_time), "duration=12"};
+    return sim::load_scenario(file, o).front();
+  };
+  const sim::ScenarioCase at35 = panda(0.035), at50 = panda(0.05);
+  const AnalysisReport r35 = analyze_case(at35), r50 = analyze_case(at50);
+  EXPECT_EQ(r35.lin.op.regime, ContactRegime::kSticking);
+  EXPECT_NEAR(r35.sampled.margin, 25.50e-3, 0.01e-3);
+  ASSERT_TRUE(r35.stick_slip);
+  EXPECT_TRUE(r50.configured_stable);
+  auto late = [](const sim::ScenarioCase& c, double& frequency, double& slip) {
+    Recorder rec;
+    sim::ClosedLoop loop(c);
+    loop.run(nullptr, &rec);
+    std::vector<double> z, t;
+    slip = 0.0;
+    for (std::size_t k = 0; k < rec.t.size(); ++k) {
+      if (rec.t[k] < 9.0) continue;
+      z.push_back(rec.fz[k]);
+      t.push_back(rec.t[k]);
+      slip = std::max(slip, rec.friction[k] / (0.3 * rec.fz[k]));
+    }
+    double mean = 0.0;
+    for (double v : z) mean += v / static_cast<double>(z.size());
+    std::vector<double> up;
+    for (std::size_t k = 1; k < z.size(); ++k)
+      if (z[k - 1] < mean && z[k] >= mean) up.push_back(t[k]);
+    frequency = up.size() > 1 ? static_cast<double>(up.size() - 1) / (up.back() - up.front()) : 0.0;
+    return *std::max_element(z.begin(), z.end()) - *std::min_element(z.begin(), z.end());
+  };
+  double f35 = 0.0, slip35 = 0.0, f50 = 0.0, slip50 = 0.0;
+  const double pp35 = late(at35, f35, slip35), pp50 = late(at50, f50, slip50);
+  std::printf("[ panda wiping ] 35 ms: predicted %.2f Hz, simulated %.2f Hz, %.2f N p-p; 50 ms: %.3f N p-p\n",
+              r35.configured_frequency_hz, f35, pp35, pp50);
+  EXPECT_GT(pp35, 5.0);                                             // 8.28 N over 9-12 s
+  EXPECT_NEAR(slip35, 1.0, 1e-6);                                   // it slips at mu F_n
+  EXPECT_NEAR(r35.configured_frequency_hz / f35 - 1.0, 0.0, 0.05);  // 6.1 against 6.07 Hz
+  EXPECT_LT(pp50, 0.5);                                             // 0.03 N: the sensor noise's imprint
+  EXPECT_LT(slip50, 0.99);
 }
 
 TEST(ContactFriction, SlidingSettlesWhereKineticFrictionHolds) {
