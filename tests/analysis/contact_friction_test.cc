@@ -178,8 +178,8 @@ TEST(ContactFriction, AStabilitySwitchIsNotCalledInsideTheMargin) {
 }
 
 // The Panda wiping task (graphs/tasks/panda_wiping.yaml, z_only) at rest after its circle: the
-// sticking contact puts the first crossing at 25.50 ms (70.68 ms ignoring friction), unstable to
-// about 37 ms and stable again at 50 ms; 12 s runs show the stick-slip cycle at 35 ms and none at 50 ms.
+// sticking contact puts the first crossing at 25.50 ms (70.68 ms ignoring friction), unstable at
+// 30-35 ms and stable again from 40 ms; 12 s runs show the stick-slip cycle at 35 ms and none at 50 ms.
 TEST(ContactFriction, PandaWipingStickSlipsBetweenTheCrossings) {
   const std::string file = std::string(MVDC_SOURCE_DIR) + "/graphs/tasks/panda_wiping.yaml";
   auto panda = [&](double dead_time) {
@@ -221,7 +221,7 @@ TEST(ContactFriction, PandaWipingStickSlipsBetweenTheCrossings) {
   EXPECT_GT(pp35, 5.0);                                             // 8.28 N over 9-12 s
   EXPECT_NEAR(slip35, 1.0, 1e-6);                                   // it slips at mu F_n
   EXPECT_NEAR(r35.configured_frequency_hz / f35 - 1.0, 0.0, 0.05);  // 6.1 against 6.07 Hz
-  EXPECT_LT(pp50, 0.5);                                             // 0.03 N: the sensor noise's imprint
+  EXPECT_LT(pp50, 0.5);                                             // 0.24 N: the 0.05 N sensor noise driving the loop
   EXPECT_LT(slip50, 0.99);
 }
 
