@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "framework/types.h"
 #include "sim/runner/scenario.h"
@@ -38,5 +39,9 @@ struct SourceAt {
 /// `last` (its linear model's position stands). A ConfigError at the node for a waypoint of a
 /// source that is not a trajectory, or one it does not have.
 std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const AnalysisPoint& at);
+
+/// The tool point at the reset, m, world coordinates on the graph's axes (where the approach
+/// starts; TaskFrame::to_task turns it onto the task axes).
+AxisVector tool_position_at_reset(const sim::ScenarioCase& c, const std::vector<std::string>& axes);
 
 }  // namespace mvdc::analysis

@@ -53,17 +53,31 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
   const int n_samples = static_cast<int>(std::lround(r.lin.dead_time / r.lin.control_period));
   const Eigen::Index states = shift_register_states(L.Phi, L.Cd, n_samples);
   if (states <= kMaxDirectCheckStates) {
-    r.configured_spectral_radius = discrete_spectral_radius(L.Phi, L.Gamma, L.Cd, n_samples);
+    const cd root = discrete_dominant_root(L.Phi, L.Gamma, L.Cd, n_samples);
+    r.configured_spectral_radius = std::abs(root);
     r.configured_stable = r.configured_spectral_radius < 1.0;
+    r.configured_frequency_hz = std::abs(std::arg(root)) / (2.0 * M_PI * r.lin.control_period);
   } else {
     // the margin's verdict: stable before the first crossing (later stability switches are not searched for)
     r.configured_spectral_radius = std::numeric_limits<double>::quiet_NaN();
+    r.configured_frequency_hz = std::numeric_limits<double>::quiet_NaN();
     r.configured_stable = r.sampled.kind == DelayMargin::Kind::kDelayIndependent ||
                           (r.sampled.kind == DelayMargin::Kind::kFinite && r.lin.dead_time < r.sampled.margin);
     r.lin.notes.push_back(fmt::format(
         "the configured dead time is {} control periods: the direct check at it ({} states, more than {}) is "
         "skipped and the verdict follows from the margin",
         n_samples, states, kMaxDirectCheckStates));
+  }
+  r.stick_slip = !r.configured_stable && r.lin.op.regime == ContactRegime::kSticking;
+  if (r.stick_slip) {
+    r.lin.notes.push_back(
+        std::isnan(r.configured_frequency_hz)
+            ? std::string("the sticking contact's loop is unstable at the configured dead time: its mode grows until "
+                          "the friction slips at mu_k F_n, a stick-slip limit cycle bounded by the friction")
+            : fmt::format("the sticking contact's loop is unstable at the configured dead time: its {:.1f} Hz mode "
+                          "grows until the friction slips at mu_k F_n, a stick-slip limit cycle near {:.1f} Hz "
+                          "bounded by the friction (the linear model gives its frequency, not its amplitude)",
+                          r.configured_frequency_hz, r.configured_frequency_hz));
   }
 
   // poles of the continuous loop at T = 0, each assigned to the axis of largest participation
@@ -129,7 +143,12 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
       for (std::size_t a = 0; a < l.axis_names.size(); ++a)
         out += fmt::format("{}{} {:.3f}", a ? ", " : "", l.axis_names[a],
                            l.op.contact_force[static_cast<Eigen::Index>(a)]);
-      out += fmt::format(") N, penetration {:.3f} mm\n", l.op.penetration * 1e3);
+      out += fmt::format(") N, penetration {:.3f} mm", l.op.penetration * 1e3);
+      if (l.op.regime != ContactRegime::kFrictionless) {
+        out += fmt::format(", contact {} ({:.3f} N along the surface, mu_s F_n = {:.3f} N)", regime_name(l.op.regime),
+                           l.op.tangential_force, l.op.friction_limit);
+      }
+      out += "\n";
     }
     out += fmt::format(
         "  dead time: {:.1f} ms configured; control period {:.1f} ms; sensor low-pass {}\n", l.dead_time * 1e3,
@@ -154,14 +173,22 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
       }
     }
     const bool finite = r.sampled.kind == DelayMargin::Kind::kFinite;
-    out += fmt::format("  verdict: the configured dead time {:.1f} ms is {} ({})\n", l.dead_time * 1e3,
-                       r.configured_stable ? (finite ? fmt::format("inside the margin ({:.0f}% of it)",
-                                                                   100.0 * l.dead_time / r.sampled.margin)
-                                                     : std::string("stable"))
-                                           : std::string("OUTSIDE the margin: the loop oscillates"),
-                       std::isnan(r.configured_spectral_radius)
-                           ? std::string("from the margin")
-                           : fmt::format("sampled loop spectral radius {:.5f}", r.configured_spectral_radius));
+    const std::string near_hz =
+        std::isnan(r.configured_frequency_hz) ? std::string() : fmt::format(" near {:.1f} Hz", r.configured_frequency_hz);
+    out += fmt::format(
+        "  verdict: the configured dead time {:.1f} ms is {} ({})\n", l.dead_time * 1e3,
+        r.configured_stable
+            ? (!finite ? std::string("stable")
+               : l.dead_time <= r.sampled.margin
+                   ? fmt::format("inside the margin ({:.0f}% of it)", 100.0 * l.dead_time / r.sampled.margin)
+                   : fmt::format("stable again beyond the margin's first crossing at {:.2f} ms (a "
+                                 "stability switch: unstable over some dead times in between)",
+                                 r.sampled.margin * 1e3))
+        : r.stick_slip ? "OUTSIDE the margin: the sticking contact oscillates into a stick-slip limit cycle" + near_hz
+                       : std::string("OUTSIDE the margin: the loop oscillates"),
+        std::isnan(r.configured_spectral_radius)
+            ? std::string("from the margin")
+            : fmt::format("sampled loop spectral radius {:.5f}", r.configured_spectral_radius));
     for (const auto& note : l.notes) out += "  note: " + note + "\n";
   }
   return out;
@@ -189,13 +216,19 @@ std::string report_json(const std::vector<AnalysisReport>& reports) {
     out += "}, \"joint_positions\": [";
     for (Eigen::Index j = 0; j < l.op.joint_positions.size(); ++j)
       out += (j ? ", " : "") + json_number(l.op.joint_positions[j]);
-    out += fmt::format("], \"object\": {}, \"penetration_m\": {}}},",
-                       l.op.object.empty() ? std::string("null") : json_string(l.op.object),
-                       json_number(l.op.penetration));
+    out += fmt::format(
+        "], \"object\": {}, \"penetration_m\": {}, \"contact_regime\": {}, \"tangential_force_N\": {}, "
+        "\"friction_limit_N\": {}}},",
+        l.op.object.empty() ? std::string("null") : json_string(l.op.object), json_number(l.op.penetration),
+        l.op.object.empty() ? std::string("null") : json_string(regime_name(l.op.regime)),
+        json_number(l.op.tangential_force), json_number(l.op.friction_limit));
     out += fmt::format("\n      \"sampled\": {},\n      \"continuous\": {},", margin_json(r.sampled),
                        margin_json(r.continuous));
     out += fmt::format("\n      \"configured_dead_time_stable\": {},\n      \"configured_spectral_radius\": {},",
                        r.configured_stable ? "true" : "false", json_number(r.configured_spectral_radius));
+    out += fmt::format("\n      \"stick_slip_limit_cycle\": {},\n      \"stick_slip_frequency_hz\": {},",
+                       r.stick_slip ? "true" : "false",
+                       r.stick_slip ? json_number(r.configured_frequency_hz) : std::string("null"));
     out += "\n      \"axes\": [";
     for (std::size_t a = 0; a < r.axes.size(); ++a) {
       const AxisReport& ax = r.axes[a];

@@ -62,4 +62,9 @@ Eigen::Index shift_register_states(const Eigen::MatrixXd& Phi, const Eigen::Matr
 /// time beyond it (a unit slip: seconds for milliseconds) takes its verdict from the margin.
 inline constexpr Eigen::Index kMaxDirectCheckStates = 600;
 
+/// The root of largest |z| of that loop (its angle / (2 pi dt) is the frequency of the mode that
+/// grows when the radius is above 1, Hz).
+std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
+                                            const Eigen::MatrixXd& C, int n);
+
 }  // namespace mvdc::analysis

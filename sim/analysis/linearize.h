@@ -14,6 +14,7 @@
 
 #include "framework/types.h"
 #include "sim/analysis/analysis_point.h"
+#include "sim/analysis/contact_friction.h"
 #include "sim/analysis/loop_matrices.h"
 #include "sim/analysis/robot_at_point.h"
 #include "sim/runner/scenario.h"
@@ -28,6 +29,11 @@ struct OperatingPoint {
   AxisVector normal;                     ///< contact normal on the task axes (outward, unit; 0 in free space)
   double penetration = 0.0;              ///< m
   Eigen::MatrixXd inverse_task_inertia;  ///< J M^-1 J^T, 1/kg
+  /// The friction regime assumed (contact_friction.h), with the tangential force the equilibrium
+  /// needs along the surface and mu_s F_n, N.
+  ContactRegime regime = ContactRegime::kFrictionless;
+  double tangential_force = 0.0;
+  double friction_limit = 0.0;
 };
 
 struct LinearizedCase {

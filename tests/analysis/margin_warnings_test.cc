@@ -68,7 +68,7 @@ TEST(MarginWarnings, AWristSensorsDeadTimeWarnsAtTheWristsKey) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].to_string(), file +
                                   ":55:16: warning: sensors.wrist.dead_time: case conditioned: the loop dead time "
-                                  "75.00 ms is beyond the predicted delay margin 70.81 ms (mvdc analyze): the force "
+                                  "75.00 ms is beyond the predicted delay margin 69.58 ms (mvdc analyze): the force "
                                   "loop is expected to oscillate");
 }
 

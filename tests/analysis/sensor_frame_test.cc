@@ -195,14 +195,14 @@ TEST(WristSensorAnalysis, TheLoopDeadTimeIsTheWristsAndTheMarginIsTheLoops) {
   EXPECT_TRUE(has_note(r5.lin, "the wrist reads the tool's inertial force -m a with the contact force (m = 0.5 kg"));
   ASSERT_EQ(r5.sampled.kind, DelayMargin::Kind::kFinite);
   const double margin = r5.sampled.margin;
-  EXPECT_GT(margin, 0.070);  // 70.81 ms
-  EXPECT_LT(margin, 0.071);
+  EXPECT_GT(margin, 0.069);  // 69.58 ms (the arm in joint space)
+  EXPECT_LT(margin, 0.070);
   const AnalysisReport r15 = analyze_case(load_one(file, {"sensors.wrist.dead_time=0.015"}, "conditioned"));
   EXPECT_DOUBLE_EQ(r15.lin.dead_time, 0.015);
   EXPECT_NEAR(r15.sampled.margin, margin, 1e-12);
   EXPECT_NEAR((margin - r5.lin.dead_time) - (r15.sampled.margin - r15.lin.dead_time), 0.010, 1e-12);
-  EXPECT_TRUE(analyze_case(load_one(file, {"sensors.wrist.dead_time=0.070"}, "conditioned")).configured_stable);
-  EXPECT_FALSE(analyze_case(load_one(file, {"sensors.wrist.dead_time=0.071"}, "conditioned")).configured_stable);
+  EXPECT_TRUE(analyze_case(load_one(file, {"sensors.wrist.dead_time=0.069"}, "conditioned")).configured_stable);
+  EXPECT_FALSE(analyze_case(load_one(file, {"sensors.wrist.dead_time=0.070"}, "conditioned")).configured_stable);
   // the force sensor's dead time is not in this loop
   const AnalysisReport other = analyze_case(load_one(file, {"sensors.force.dead_time=0.05"}, "conditioned"));
   EXPECT_DOUBLE_EQ(other.lin.dead_time, 0.005);
@@ -293,7 +293,7 @@ TEST(WristSensorAnalysis, StabilityMapSimulatesTheWristsDeadTime) {
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << test::read_text(dir / "out.txt");
   const std::string csv = test::read_text(dir / "map/stability_map.csv");
-  EXPECT_NE(csv.find("\nconditioned,0.068,0.07081"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nconditioned,0.068,0.06958"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",1,1,envelope_growth,stable,"), std::string::npos)
       << csv;  // 68 ms: predicted and simulated stable
   EXPECT_NE(csv.find(",0,1,envelope_growth,unstable,"), std::string::npos) << csv;  // 72 ms: both unstable
