@@ -62,7 +62,7 @@ TEST(MarginWarnings, DeadTimeBeyondOrNearTheMarginWarnsAtTheDeadTime) {
 // warning is at that key (graphs/paper/panda_wrist_sensor.yaml:55:16).
 TEST(MarginWarnings, AWristSensorsDeadTimeWarnsAtTheWristsKey) {
   const std::string file = source_path("graphs/paper/panda_wrist_sensor.yaml");
-  EXPECT_TRUE(warnings_of(file, "conditioned").empty());                                    // 5 ms of 70.81 ms
+  EXPECT_TRUE(warnings_of(file, "conditioned").empty());                                    // 5 ms of 69.58 ms
   EXPECT_TRUE(warnings_of(file, "conditioned", {"sensors.force.dead_time=0.08"}).empty());  // not in the loop
   const auto w = warnings_of(file, "conditioned", {"sensors.wrist.dead_time=0.075"});
   ASSERT_EQ(w.size(), 1u);

@@ -242,7 +242,7 @@ TEST(WristSensorAnalysis, TwoLowPassStagesAreTwoFirstOrderFactors) {
     const cd d = sampled_h(none.lin.loop, z, 2) * a1 * a2 * z * z / ((z - 1.0 + a1) * (z - 1.0 + a2));
     EXPECT_LT(std::abs(sampled_h(both.lin.loop, z, 2) - d), 1e-9 * std::abs(d)) << w;
   }
-  // the filter costs margin: 70.81 -> 66.15 ms
+  // the filter costs margin: 69.58 -> 65.17 ms
   EXPECT_LT(both.sampled.margin, analyze_case(load_one(file, {}, "conditioned")).sampled.margin - 0.004);
 }
 
@@ -264,7 +264,7 @@ TEST(WristSensorAnalysis, TheDeadbandIsItsSlopeAtTheOperatingForce) {
 
 // The prediction against the simulation (12 s runs, noise off): on a 2 ms grid the loop decays at
 // 68 ms and oscillates at 70 and 72 ms (by hand: 69 ms still decays, 70 ms grows), the margin is
-// 70.81 ms. Without the tool's inertial force in the model it was 21.77 ms.
+// 69.58 ms (the arm in joint space). Without the tool's inertial force the task-space model said 21.77 ms.
 TEST(WristSensorAnalysis, PredictedMarginAgreesWithTheSimulatedBoundary) {
   const std::string file = source_path(kWrist);
   const std::vector<std::string> quiet = {"duration=12", "sensors.wrist.noise_std=0",
