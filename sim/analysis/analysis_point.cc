@@ -10,6 +10,7 @@
 #include "framework/diagnostics.h"
 #include "layers/trajectory.h"
 #include "sim/analysis/contact_face.h"
+#include "sim/analysis/loop_model.h"
 #include "sim/planar_arm.h"
 #include "sim/urdf_arm.h"
 
@@ -103,14 +104,14 @@ std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const 
   SourceAt out;
   if (at.kind == AnalysisPoint::Kind::kWaypoint) {
     if (!trajectory) {
-      throw ConfigError({Diagnostic{g.mark, "nodes." + g.name + ".type",
+      throw ConfigError({Diagnostic{g.mark, node_path(g) + ".type",
                                     fmt::format("--at {}: the source '{}' is a {}, not a trajectory: it has no "
                                                 "waypoints (--at last or time:S analyse it where it is)",
                                                 analysis_point_text(at), g.name, g.type)}});
     }
     const auto& points = trajectory->waypoints();
     if (static_cast<std::size_t>(at.waypoint) >= points.size()) {
-      throw ConfigError({Diagnostic{g.mark, "nodes." + g.name + ".waypoints",
+      throw ConfigError({Diagnostic{g.mark, node_path(g) + ".waypoints",
                                     fmt::format("--at {}: the trajectory '{}' has {} waypoint{} (waypoint:0 .. "
                                                 "waypoint:{})",
                                                 analysis_point_text(at), g.name, points.size(),

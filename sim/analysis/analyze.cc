@@ -173,8 +173,9 @@ std::string report_text(const std::vector<AnalysisReport>& reports) {
       }
     }
     const bool finite = r.sampled.kind == DelayMargin::Kind::kFinite;
-    const std::string near_hz =
-        std::isnan(r.configured_frequency_hz) ? std::string() : fmt::format(" near {:.1f} Hz", r.configured_frequency_hz);
+    const std::string near_hz = std::isnan(r.configured_frequency_hz)
+                                    ? std::string()
+                                    : fmt::format(" near {:.1f} Hz", r.configured_frequency_hz);
     out += fmt::format(
         "  verdict: the configured dead time {:.1f} ms is {} ({})\n", l.dead_time * 1e3,
         r.configured_stable

@@ -26,7 +26,8 @@ struct AnalysisReport {
   DelayMargin sampled;     ///< the 1-period sampled loop as implemented (the verdict)
   DelayMargin continuous;  ///< the ideal continuous-time loop (quasi-polynomial)
   std::vector<AxisReport> axes;
-  double configured_spectral_radius = 0.0;  ///< sampled loop at the configured dead time; NaN: not computed (kMaxDirectCheckStates)
+  double configured_spectral_radius =
+      0.0;  ///< sampled loop at the configured dead time; NaN: not computed (kMaxDirectCheckStates)
   bool configured_stable = false;
   /// The sampled loop's root of largest |z| at the configured dead time; its angle / (2 pi dt) is
   /// the frequency of the mode that grows when the loop is unstable, Hz.

@@ -53,7 +53,7 @@ int force_dead_time_samples(const LoopModel& m, const Graph& graph) {
       if (!f.model.reads_force()) continue;
       if (samples >= 0 && f.model.dead_time_samples != samples) {
         const GraphNode& g = graph.nodes()[static_cast<std::size_t>(v.graph_index)];
-        fail(force_mark(*f.force, g), "nodes." + g.name + ".virtual_forces." + f.force->label,
+        fail(force_mark(*f.force, g), force_path(*f.force, g),
              fmt::format(
                  "the virtual forces read the sensed force through different dead times ({} and {} control periods): "
                  "the loop has several delays; the analysis handles one (put the dead time on the sensor instead)",
@@ -93,7 +93,7 @@ LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equ
   if (update_force_models(m, AxisVector::Zero(n), none)) {
     auto again = solve_static(m, std::nullopt);
     if (!again)
-      fail(target.mark, "nodes",
+      fail(target.mark, nodes_path(graph),
            "the controller has no unique static equilibrium in free space at the operating point");
     eq = *again;
   }
@@ -108,7 +108,7 @@ LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equ
   out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
   const bool has_position = target.params.has("position");
   const RobotAtPoint robot = robot_there(c, m, eq.x, axes, has_position ? target.params.mark("position") : target.mark,
-                                         has_position ? target.params.path("position") : "nodes." + target.name);
+                                         has_position ? target.params.path("position") : node_path(target));
   for (const auto& note : robot.notes) add_note(out.notes, note);
   m.Linv = robot.inverse_task_inertia;
   m.Drobot = robot.task_damping;
@@ -200,11 +200,11 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   // a target's position; a trajectory (analysed at rest at its last waypoint) has none: the node
   const bool has_position = target.params.has("position");
   const SourceMark target_mark = has_position ? target.params.mark("position") : target.mark;
-  const std::string target_path = has_position ? target.params.path("position") : "nodes." + target.name;
+  const std::string target_path = has_position ? target.params.path("position") : node_path(target);
   auto free_eq = solve_static(m, std::nullopt);
   if (!free_eq) {
     fail(
-        target.mark, "nodes",
+        target.mark, nodes_path(graph),
         "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
   }
   const auto face = face_containing(c.objects, world_point(frame, free_eq->x, axes), world_in_task);
@@ -221,7 +221,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
     constexpr int kMaxRounds = 8;
     for (int round = 0;; ++round) {
       if (!eq)
-        fail(target.mark, "nodes",
+        fail(target.mark, nodes_path(graph),
              "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
       if (!update_force_models(m, eq->force, proximity)) break;
       if (round == kMaxRounds) {

@@ -1,6 +1,7 @@
 #include "sim/analysis/loop_model.h"
 
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -42,6 +43,43 @@ SourceMark force_mark(const GraphForce& f, const GraphNode& node) {
   return node.mark;
 }
 
+namespace {
+
+// The key path of the mapping that holds `values` (each value's path is the mapping's + ".NAME").
+std::optional<std::string> owner_path(const ParamValues& values) {
+  for (const ParamValue& v : values.all()) {
+    if (!v.decl) continue;
+    const std::string suffix = "." + v.decl->name;
+    if (v.path.size() > suffix.size() && v.path.ends_with(suffix))
+      return v.path.substr(0, v.path.size() - suffix.size());
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string node_path(const GraphNode& node) {
+  if (auto path = owner_path(node.params)) return *path;
+  for (std::size_t i = 0; i < node.forces.size(); ++i) {
+    const std::string own = fmt::format(".virtual_forces[{}]", i);
+    if (auto path = owner_path(node.forces[i].params); path && path->ends_with(own))
+      return path->substr(0, path->size() - own.size());
+  }
+  return "nodes." + node.name;
+}
+
+std::string force_path(const GraphForce& f, const GraphNode& node) {
+  return fmt::format("{}.virtual_forces[{}]", node_path(node), &f - node.forces.data());
+}
+
+std::string nodes_path(const Graph& graph) {
+  for (const GraphNode& node : graph.nodes()) {
+    const std::string path = node_path(node), own = "." + node.name;
+    if (path.ends_with(own)) return path.substr(0, path.size() - own.size());
+  }
+  return "nodes";
+}
+
 LoopModel read_loop_model(const Graph& graph, double dt) {
   LoopModel m;
   m.n = graph.axes();
@@ -51,7 +89,7 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
   const std::vector<double> no_reading(kMaxProximityChannels, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
     const GraphNode& g = graph.nodes()[i];
-    const std::string path = "nodes." + g.name;
+    const std::string path = node_path(g);
     const auto model = g.impl->linear_model();
     if (!model) fail(g.mark, path + ".type", cannot_linearise("its type", g.type, g.name));
     if (g.axes() != m.n) {
@@ -89,15 +127,14 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
       const ForceOperatingPoint at{AxisVector::Zero(m.n), no_reading, dt, nullptr};
       auto fm = f.impl->linear_model(at);
       if (!fm)
-        fail(force_mark(f, g), path + ".virtual_forces." + f.label,
-             cannot_linearise("virtual force '" + f.label + "'", f.type, g.name));
+        fail(force_mark(f, g), force_path(f, g), cannot_linearise("virtual force '" + f.label + "'", f.type, g.name));
       v.forces.push_back(ForceSlot{&f, std::move(*fm)});
     }
     model_index[i] = static_cast<int>(m.nodes.size());
     m.nodes.push_back(std::move(v));
   }
   if (command_nodes == 0) {
-    fail(SourceMark{std::make_shared<const std::string>(graph.source()), 0, 0}, "nodes",
+    fail(SourceMark{std::make_shared<const std::string>(graph.source()), 0, 0}, nodes_path(graph),
          "the graph has no impedance node: no loop to analyse");
   }
   // the target at the root of the impedance's chain

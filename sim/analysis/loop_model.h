@@ -44,11 +44,11 @@ struct LoopModel {
   Eigen::MatrixXd Drobot;         ///< the robot's own task-space damping (joint friction), N*s/m
   /// URDF arms: the arm in joint space (its states are the joints; Linv, Drobot are not used)
   std::optional<ArmModel> arm;
-  AxisMatrix Kenv, Denv;                        ///< contact normal stiffness / damping on the task axes
-  double sensor_tau = 0.0, sensor_alpha = 1.0;  ///< the sensor's low-pass (s; per control period)
+  AxisMatrix Kenv, Denv;                                    ///< contact normal stiffness / damping on the task axes
+  double sensor_tau = 0.0, sensor_alpha = 1.0;              ///< the sensor's low-pass (s; per control period)
   double conditioning_tau = 0.0, conditioning_alpha = 1.0;  ///< the `sensor:` section's low_pass, after it
-  double sensor_tool_mass = 0.0;  ///< kg: a wrist sensor's tool, whose inertial force -m a it reads
-  AxisMatrix sensor_gain;         ///< the conditioning's sign and deadband slope on the task axes; empty: identity
+  double sensor_tool_mass = 0.0;   ///< kg: a wrist sensor's tool, whose inertial force -m a it reads
+  AxisMatrix sensor_gain;          ///< the conditioning's sign and deadband slope on the task axes; empty: identity
   bool sample_at_instant = false;  ///< sensors.force.sample: control_instant (else previous_step)
   std::vector<std::string> notes;  ///< from the node models
 };
@@ -64,5 +64,13 @@ bool update_force_models(LoopModel& m, const AxisVector& sensed_force, std::span
 
 /// The position of a graph force for messages: its first given key, else its node's.
 SourceMark force_mark(const GraphForce& f, const GraphNode& node);
+
+/// The key path of a graph node as its file spells it, for messages: "controller.nodes.NAME" in a
+/// scenario's own `controller:`, "nodes.NAME" in a graph file (from its parameters' key paths).
+std::string node_path(const GraphNode& node);
+/// The key path of one of the node's virtual forces: node_path + ".virtual_forces[i]".
+std::string force_path(const GraphForce& f, const GraphNode& node);
+/// The key path of the graph's `nodes` mapping ("controller.nodes" or "nodes").
+std::string nodes_path(const Graph& graph);
 
 }  // namespace mvdc::analysis

@@ -186,7 +186,10 @@ const KeySection& wrist_sensor() {
       "+ c x (m g - m a_c) about its origin (a point-mass tool; a_c from the CoM's velocity difference over the "
       "control period), delayed, low-pass filtered, plus a bias, a drift growing with time and Gaussian noise. The "
       "tool's mass and centre of mass are added to the arm's last body, so the robot's gravity compensation "
-      "carries the tool (a Franka with its load set). The controller reads it through its `sensor:` section.",
+      "carries the tool (a Franka with its load set). The controller reads it through its `sensor:` section. "
+      "The stability analysis puts its dead time (the loop's: what `stability-map --delay` sets and the margin "
+      "warnings point at), its low-pass and the tool's inertial force in the loop (docs/analysis.md, \"Frames and "
+      "sensors\").",
       {
           with_default_text(custom_param("frame", "mapping", "",
                                          "the sensor frame in the tool-link frame: `rpy` (deg) or `rotation_axis` "

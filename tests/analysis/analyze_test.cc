@@ -259,7 +259,12 @@ TEST(Analyze, AtChoosesWhereTheTrajectoryIsHeld) {
         std::tuple{source_path("graphs/paper/paper_scenario.yaml"), "waypoint:0",
                    source_path("graphs/mvdfc.yaml") +
                        ":13:5: error: nodes.target.type: --at waypoint:0: the source 'target' is a target, not a "
-                       "trajectory: it has no waypoints (--at last or time:S analyse it where it is)"}}) {
+                       "trajectory: it has no waypoints (--at last or time:S analyse it where it is)"},
+        // a scenario's own controller: the key path as that file spells it
+        std::tuple{source_path("graphs/tasks/inclined.yaml"), "waypoint:0",
+                   source_path("graphs/tasks/inclined.yaml") +
+                       ":47:7: error: controller.nodes.target.type: --at waypoint:0: the source 'target' is a target, "
+                       "not a trajectory: it has no waypoints (--at last or time:S analyse it where it is)"}}) {
     try {
       analyze_case(load_one(f), parse_analysis_point(at));
       ADD_FAILURE() << "expected a ConfigError for " << at;
@@ -346,7 +351,8 @@ TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
         std::string::npos)
         << what;
     EXPECT_NE(what.find("plugin.yaml:"), std::string::npos) << what;
-    EXPECT_NE(what.find("nodes.admittance.virtual_forces.opaque_force"), std::string::npos) << what;
+    EXPECT_NE(what.find("error: controller.nodes.admittance.virtual_forces[0]: cannot linearise"), std::string::npos)
+        << what;
   }
 }
 
