@@ -85,7 +85,7 @@ outputs:
   trace: true
   plot: true
 
-# The issue's claims: the analysis predicts the limit cycle of zeta_3 and the stillness of zeta_6
+# What the analysis predicts and the run shows: the limit cycle of zeta_3 and the stillness of zeta_6
 # (tests/analysis/contact_friction_test.cc measures them against the simulation).
 expect:
   - finite == 1

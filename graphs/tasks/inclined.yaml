@@ -76,7 +76,7 @@ outputs:
   trace: true
   plot: true
 
-# The issue's claims (tests/tasks/inclined_test.cc measures them and the world components too):
+# What it must show (tests/tasks/inclined_test.cc measures them and the world components too):
 # the tool's drift along the plane (task x from the contact point) at most 1 mm over the whole run,
 # the normal force within 0.1 N of 10 N at the end.
 expect:

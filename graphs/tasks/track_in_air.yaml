@@ -68,7 +68,7 @@ outputs:
 expect:
   - finite == 1
   - contact_losses == 0                                # no contact at all (peak_force 0)
-  - tracking_error_max < 0.002                         # the issue's bound; measured 0.508 mm at t = 0.70 s
+  - tracking_error_max < 0.002                         # the required bound; measured 0.508 mm at t = 0.70 s
   - tracking_error_max < 0.0006
   - tracking_error_rms < 0.0003                        # 0.221 mm
   - max(abs(target.x - 0.7), t=1.1..2) < 1e-12        # the path holds its end exactly

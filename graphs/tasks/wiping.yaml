@@ -105,7 +105,7 @@ expect:
 cases:
   mvdfc:
     expect:
-      - force_rms_error_motion < 0.5          # the issue's bound; measured 0.0094 N
+      - force_rms_error_motion < 0.5          # the required bound; measured 0.0094 N
       - force_rms_error_motion < 0.02
       - force_max_error_motion < 0.25         # 0.172 N, at the start of the motion
       - path_error_rms < 0.0007               # 0.549 mm: 3 N of friction on K_di = 5000 N/m
