@@ -18,20 +18,13 @@
 #include "framework/diagnostics.h"
 #include "sim/analysis/analyze.h"
 #include "sim/runner/scenario.h"
+#include "tests/runner/load_case.h"
 #include "tests/runner/test_paths.h"
 
 namespace mvdc::analysis {
 namespace {
 
 using test::source_path;
-
-sim::ScenarioCase load_one(const std::string& file, const std::vector<std::string>& sets = {},
-                           const std::string& c = {}) {
-  sim::ScenarioOptions o;
-  o.sets = sets;
-  if (!c.empty()) o.cases = {c};
-  return sim::load_scenario(file, o).front();
-}
 
 std::string write_file(const test::TempDir& dir, const std::string& name, const std::string& text) {
   const std::string path = dir / name;
@@ -82,7 +75,7 @@ controller:
 )";
 
 TEST(Analyze, PaperScenarioOperatingPointAndInertia) {
-  const AnalysisReport r = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
+  const AnalysisReport r = analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml")));
   const auto& op = r.lin.op;
   EXPECT_NEAR(op.contact_force[1], 10.0, 1e-9);  // the integral holds F_d
   EXPECT_NEAR(op.contact_force[0], 0.0, 1e-12);
@@ -106,8 +99,8 @@ TEST(Analyze, PaperScenarioOperatingPointAndInertia) {
 TEST(Analyze, MarginGrowsWithDamping) {
   double previous = 0.0;
   for (int zeta = 1; zeta <= 4; ++zeta) {
-    const AnalysisReport r =
-        analyze_case(load_one(source_path("graphs/paper/damping_sweep.yaml"), {}, "zeta_" + std::to_string(zeta)));
+    const AnalysisReport r = analyze_case(
+        test::load_case(source_path("graphs/paper/damping_sweep.yaml"), {}, "zeta_" + std::to_string(zeta)));
     EXPECT_GT(r.sampled.margin, previous) << zeta;
     previous = r.sampled.margin;
   }
@@ -117,8 +110,8 @@ TEST(Analyze, MarginGrowsWithDamping) {
 // 2015 states (minutes, gigabytes), so the verdict comes from the margin, which does not depend on it.
 TEST(Analyze, ADeadTimeOfSecondsTakesItsVerdictFromTheMargin) {
   const std::string file = source_path("graphs/paper/paper_scenario.yaml");
-  const AnalysisReport paper = analyze_case(load_one(file));
-  const AnalysisReport slip = analyze_case(load_one(file, {"sensors.force.dead_time=1"}));
+  const AnalysisReport paper = analyze_case(test::load_case(file));
+  const AnalysisReport slip = analyze_case(test::load_case(file, {"sensors.force.dead_time=1"}));
   EXPECT_TRUE(std::isnan(slip.configured_spectral_radius));
   EXPECT_FALSE(slip.configured_stable);
   EXPECT_EQ(slip.sampled.margin, paper.sampled.margin);
@@ -130,7 +123,7 @@ TEST(Analyze, ADeadTimeOfSecondsTakesItsVerdictFromTheMargin) {
             std::string::npos);
   EXPECT_NE(report_json({slip}).find("\"configured_spectral_radius\": null"), std::string::npos);
   // 250 periods (515 states) are still checked directly, and agree
-  const AnalysisReport direct = analyze_case(load_one(file, {"sensors.force.dead_time=0.25"}));
+  const AnalysisReport direct = analyze_case(test::load_case(file, {"sensors.force.dead_time=0.25"}));
   EXPECT_GT(direct.configured_spectral_radius, 1.0);
   EXPECT_FALSE(direct.configured_stable);
   EXPECT_TRUE(paper.configured_spectral_radius < 1.0 && paper.configured_stable);
@@ -140,7 +133,7 @@ TEST(Analyze, ADeadTimeOfSecondsTakesItsVerdictFromTheMargin) {
 // (K_di = 1e6 N/m): M s^2 + D s + K + k e^{-sT} = 0 with k = K_di K_e / (K_di + K_e).
 TEST(Analyze, SingleAdmittanceLayerMatchesClosedFormCriticalDelay) {
   test::TempDir dir;
-  const AnalysisReport r = analyze_case(load_one(write_file(dir, "single.yaml", kSingleAdmittance)));
+  const AnalysisReport r = analyze_case(test::load_case(write_file(dir, "single.yaml", kSingleAdmittance)));
   const double M = 1.0, K = 500.0, D = 2.0 * 0.5 * std::sqrt(K * M), Ke = 5000.0, Kdi = 1e6;
   const double k = Kdi * Ke / (Kdi + Ke);
   const double b = D * D - 2.0 * M * K, c = K * K - k * k;
@@ -182,20 +175,20 @@ void expect_free_space(const AnalysisReport& r, double x, double z) {
 }
 
 TEST(Analyze, NoContactAtTheOperatingPointIsTheFreeSpaceLoop) {
-  const AnalysisReport r = analyze_case(
-      load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.45]"}));
+  const AnalysisReport r = analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml"),
+                                                        {"controller.nodes.target.position=[0.5, -0.45]"}));
   expect_free_space(r, 0.5, -0.45);
 }
 
 // A trajectory source is analysed at rest at its last waypoint (docs/tasks.md); it used to stop
 // the analysis with "parameter 'position' was not declared" (a trajectory has no position key).
 TEST(Analyze, ATrajectoryIsAnalysedAtItsLastWaypoint) {
-  const AnalysisReport r = analyze_case(load_one(source_path("graphs/tasks/wiping.yaml"), {}, "mvdfc"));
+  const AnalysisReport r = analyze_case(test::load_case(source_path("graphs/tasks/wiping.yaml"), {}, "mvdfc"));
   EXPECT_NEAR(r.lin.op.tool_position[0], 0.6, 1e-12);  // the last waypoint's x
   EXPECT_NEAR(r.lin.op.contact_force[1], 10.0, 1e-9);
   EXPECT_EQ(r.lin.op.object, "workpiece");
   // a last waypoint off every object: the free-space loop there
-  expect_free_space(analyze_case(load_one(source_path("graphs/tasks/track_in_air.yaml"))), 0.7, -0.4);
+  expect_free_space(analyze_case(test::load_case(source_path("graphs/tasks/track_in_air.yaml"))), 0.7, -0.4);
 }
 
 // The paper scenario with its fixed target replaced by a linear path from the tool at reset
@@ -226,9 +219,9 @@ PathScenario write_path_scenario(const test::TempDir& dir) {
 TEST(Analyze, AtChoosesWhereTheTrajectoryIsHeld) {
   test::TempDir dir;
   const auto [file, graph_file] = write_path_scenario(dir);
-  const AnalysisReport paper = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
+  const AnalysisReport paper = analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml")));
   ASSERT_EQ(paper.sampled.kind, DelayMargin::Kind::kFinite);
-  const sim::ScenarioCase c = load_one(file);
+  const sim::ScenarioCase c = test::load_case(file);
   for (const char* at : {"last", "waypoint:1", "time:2", "time:7.5"}) {
     const AnalysisReport r = analyze_case(c, parse_analysis_point(at));
     EXPECT_EQ(r.sampled.margin, paper.sampled.margin) << at;  // 23.21 ms
@@ -240,8 +233,8 @@ TEST(Analyze, AtChoosesWhereTheTrajectoryIsHeld) {
   expect_free_space(analyze_case(c, parse_analysis_point("time:0.5")), 0.5, -0.425);  // from the tool at reset
   // t = 1.99 s: z = -0.40 - 0.99 * 0.105 = -0.50395 m, 3.95 mm into the face
   const AnalysisReport mid = analyze_case(c, parse_analysis_point("time:1.99"));
-  const AnalysisReport placed = analyze_case(
-      load_one(source_path("graphs/paper/paper_scenario.yaml"), {"controller.nodes.target.position=[0.5, -0.50395]"}));
+  const AnalysisReport placed = analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml"),
+                                                             {"controller.nodes.target.position=[0.5, -0.50395]"}));
   ASSERT_EQ(mid.lin.op.object, "workpiece");
   EXPECT_NEAR(mid.sampled.margin, placed.sampled.margin, 1e-9 * placed.sampled.margin);
   EXPECT_NEAR(mid.continuous.margin, placed.continuous.margin, 1e-9 * placed.continuous.margin);
@@ -266,7 +259,7 @@ TEST(Analyze, AtChoosesWhereTheTrajectoryIsHeld) {
                        ":47:7: error: controller.nodes.target.type: --at waypoint:0: the source 'target' is a target, "
                        "not a trajectory: it has no waypoints (--at last or time:S analyse it where it is)"}}) {
     try {
-      analyze_case(load_one(f), parse_analysis_point(at));
+      analyze_case(test::load_case(f), parse_analysis_point(at));
       ADD_FAILURE() << "expected a ConfigError for " << at;
     } catch (const ConfigError& e) {
       EXPECT_EQ(std::string(e.what()), expected);
@@ -301,7 +294,7 @@ TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
     text.replace(text.find(controller), controller.size(), "controller: " + source_path("graphs/mvdfc.yaml"));
     const std::string file = write_file(dir, "objects.yaml", text);
     if (shape.empty()) {
-      const AnalysisReport r = analyze_case(load_one(file));
+      const AnalysisReport r = analyze_case(test::load_case(file));
       bool noted = false;  // a vertical press on a flat face needs no friction: it sticks
       for (const auto& note : r.lin.notes)
         noted = noted || (note.starts_with("friction of 'workpiece' (mu_s = 0.3, mu_k = 0.3): the equilibrium needs "
@@ -312,7 +305,7 @@ TEST(Analyze, ObjectsTheModelDoesNotCoverAreRefusedAndFrictionIsNoted) {
       continue;
     }
     try {
-      analyze_case(load_one(file));
+      analyze_case(test::load_case(file));
       ADD_FAILURE() << "expected a ConfigError for " << shape;
     } catch (const ConfigError& e) {
       EXPECT_EQ(std::string(e.what()),
@@ -341,7 +334,7 @@ TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
   const std::string file =
       single_admittance_with(dir, "plugin.yaml", "        - type: opaque_force", OPAQUE_PLUGIN_PATH);
   try {
-    analyze_case(load_one(file));
+    analyze_case(test::load_case(file));
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -364,25 +357,27 @@ TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
 TEST(Analyze, ExamplePluginIsLinearisedAtTheOperatingPoint) {
   test::TempDir dir;
   const std::string zero_width = "        - type: deadband_external_force\n          width: 0";
-  const AnalysisReport builtin_stiff = analyze_case(load_one(write_file(dir, "builtin_stiff.yaml", kSingleAdmittance)));
-  const AnalysisReport plugin_stiff =
-      analyze_case(load_one(single_admittance_with(dir, "deadband_stiff.yaml", zero_width, EXAMPLE_PLUGIN_PATH)));
+  const AnalysisReport builtin_stiff =
+      analyze_case(test::load_case(write_file(dir, "builtin_stiff.yaml", kSingleAdmittance)));
+  const AnalysisReport plugin_stiff = analyze_case(
+      test::load_case(single_admittance_with(dir, "deadband_stiff.yaml", zero_width, EXAMPLE_PLUGIN_PATH)));
   EXPECT_EQ(builtin_stiff.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
   EXPECT_EQ(plugin_stiff.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
   ASSERT_EQ(plugin_stiff.continuous.kind, DelayMargin::Kind::kFinite);
   EXPECT_NEAR(plugin_stiff.continuous.margin, builtin_stiff.continuous.margin, 1e-12);
 
   const std::vector<std::string> softer = {"controller.nodes.impedance.stiffness=100000"};
-  const AnalysisReport builtin = analyze_case(load_one(write_file(dir, "builtin.yaml", kSingleAdmittance), softer));
-  const AnalysisReport plugin =
-      analyze_case(load_one(single_admittance_with(dir, "deadband.yaml", zero_width, EXAMPLE_PLUGIN_PATH), softer));
+  const AnalysisReport builtin =
+      analyze_case(test::load_case(write_file(dir, "builtin.yaml", kSingleAdmittance), softer));
+  const AnalysisReport plugin = analyze_case(
+      test::load_case(single_admittance_with(dir, "deadband.yaml", zero_width, EXAMPLE_PLUGIN_PATH), softer));
   ASSERT_EQ(builtin.sampled.kind, DelayMargin::Kind::kFinite);
   ASSERT_EQ(plugin.sampled.kind, DelayMargin::Kind::kFinite);
   EXPECT_NEAR(plugin.sampled.margin, builtin.sampled.margin, 1e-12);
   EXPECT_NEAR(plugin.continuous.margin, builtin.continuous.margin, 1e-12);
   EXPECT_NEAR(plugin.lin.op.contact_force[1], builtin.lin.op.contact_force[1], 1e-9);
   // without force feedback the impedance (1e5 N/m) holds the target 10 mm into the 5 kN/m spring: about 48 N, inside 1000 N
-  const AnalysisReport wide = analyze_case(load_one(
+  const AnalysisReport wide = analyze_case(test::load_case(
       single_admittance_with(dir, "wide.yaml", "        - type: deadband_external_force\n          width: 1000",
                              EXAMPLE_PLUGIN_PATH),
       softer));
@@ -395,8 +390,8 @@ TEST(Analyze, ExamplePluginIsLinearisedAtTheOperatingPoint) {
 // the 3-layer MVDFC's and only the top layer's own pole moves.
 TEST(Analyze, ProximityGraphIsLinearisedAtTheOperatingPoint) {
   const AnalysisReport braked =
-      analyze_case(load_one(source_path("graphs/tasks/approach_proximity.yaml"), {}, "braked"));
-  const AnalysisReport paper = analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml")));
+      analyze_case(test::load_case(source_path("graphs/tasks/approach_proximity.yaml"), {}, "braked"));
+  const AnalysisReport paper = analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml")));
   ASSERT_EQ(braked.sampled.kind, DelayMargin::Kind::kFinite);
   EXPECT_NEAR(braked.sampled.margin, paper.sampled.margin, 1e-9);
   EXPECT_NEAR(braked.lin.op.contact_force[1], 10.0, 1e-9);
@@ -419,9 +414,9 @@ TEST(Analyze, ProximityGraphIsLinearisedAtTheOperatingPoint) {
 // zeta = 1.
 TEST(Analyze, PandaDampingScenarioOnTheUrdfArm) {
   const auto file = source_path("graphs/paper/panda_damping.yaml");
-  const AnalysisReport z1 = analyze_case(load_one(file, {}, "zeta_1"));
+  const AnalysisReport z1 = analyze_case(test::load_case(file, {}, "zeta_1"));
   EXPECT_EQ(z1.sampled.kind, DelayMargin::Kind::kUnstableWithoutDelay);
-  const AnalysisReport z2 = analyze_case(load_one(file, {}, "zeta_2"));
+  const AnalysisReport z2 = analyze_case(test::load_case(file, {}, "zeta_2"));
   ASSERT_EQ(z2.sampled.kind, DelayMargin::Kind::kFinite);
   EXPECT_GT(z2.sampled.margin, 0.004);  // 4.91 ms with the friction at rest (docs/analysis.md), 2.52 ms without
   EXPECT_LT(z2.sampled.margin, 0.005);
@@ -440,8 +435,8 @@ TEST(Analyze, PandaDampingScenarioOnTheUrdfArm) {
   const Eigen::MatrixXd& L = z2.lin.op.inverse_task_inertia;
   EXPECT_LT((L - L.transpose()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_GT(z2.axes[2].task_inertia, z2.axes[0].task_inertia);
-  const AnalysisReport z3 = analyze_case(load_one(file, {}, "zeta_3"));
-  const AnalysisReport z4 = analyze_case(load_one(file, {}, "zeta_4"));
+  const AnalysisReport z3 = analyze_case(test::load_case(file, {}, "zeta_3"));
+  const AnalysisReport z4 = analyze_case(test::load_case(file, {}, "zeta_4"));
   EXPECT_GT(z3.sampled.margin, z2.sampled.margin);
   EXPECT_GT(z4.sampled.margin, z3.sampled.margin);
   std::printf("[ panda ] predicted margins: zeta 2 %.2f ms, zeta 3 %.2f ms, zeta 4 %.2f ms\n", z2.sampled.margin * 1e3,
@@ -520,7 +515,7 @@ TEST(StabilityMapCli, AtHoldsTheTrajectoryWhereAnalyzeDoes) {
   const std::string map = "stability-map " + path.scenario +
                           " --param controller.nodes.admittance.damping_ratio=3 --delay 0:0.03:0.01 --out ";
   ASSERT_EQ(run_cli(map + (dir / "last"), out, err, dir), 0) << err;
-  EXPECT_NE(out.find(fmt_margin(analyze_case(load_one(source_path("graphs/paper/paper_scenario.yaml"))))),
+  EXPECT_NE(out.find(fmt_margin(analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml"))))),
             std::string::npos)
       << out;
   ASSERT_EQ(run_cli(map + (dir / "mid_air") + " --at waypoint:0", out, err, dir), 0) << err;

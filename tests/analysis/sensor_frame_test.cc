@@ -18,6 +18,7 @@
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/stability_map.h"
 #include "sim/runner/scenario.h"
+#include "tests/runner/load_case.h"
 #include "tests/runner/test_paths.h"
 
 namespace mvdc::analysis {
@@ -25,14 +26,6 @@ namespace {
 
 using test::source_path;
 using cd = std::complex<double>;
-
-sim::ScenarioCase load_one(const std::string& file, const std::vector<std::string>& sets = {},
-                           const std::string& c = {}) {
-  sim::ScenarioOptions o;
-  o.sets = sets;
-  if (!c.empty()) o.cases = {c};
-  return sim::load_scenario(file, o).front();
-}
 
 bool has_note(const LinearizedCase& l, const std::string& text) {
   for (const auto& n : l.notes)
@@ -94,14 +87,14 @@ TEST(TaskFrameAnalysis, TheModelOnARotatedFrameIsTheWorldModelRotated) {
   // the target 5 mm inside the plane along its normal, on the task frame
   std::ofstream(rotated) << isotropic_scenario("  task_frame: {rotation_axis: [0, 1, 0], rotation_angle: 20}\n",
                                                0.640856, -0.303836);
-  const sim::ScenarioCase rc = load_one(rotated);
+  const sim::ScenarioCase rc = test::load_case(rotated);
   const TaskFrame& frame = rc.graph->task_frame();
   ASSERT_TRUE(frame.rotated);
   const Eigen::MatrixXd S = frame.on_axes;
   const AxisVector x0 = frame.to_world(AxisVector(Eigen::Vector2d(0.640856, -0.303836)));
   std::ofstream(world) << isotropic_scenario("", x0[0], x0[1]);
   const AnalysisReport r = analyze_case(rc);
-  const AnalysisReport w = analyze_case(load_one(world));
+  const AnalysisReport w = analyze_case(test::load_case(world));
 
   // the operating point: the same place and force, on the task axes
   EXPECT_EQ(r.lin.op.object, "incline");
@@ -146,7 +139,7 @@ TEST(TaskFrameAnalysis, TheModelOnARotatedFrameIsTheWorldModelRotated) {
 // boundary, 21..22 ms (the first oscillating delay on a 1 ms grid is the one above the margin).
 TEST(TaskFrameAnalysis, InclinedScenarioMatchesItsSimulatedBoundary) {
   const std::string file = source_path("graphs/tasks/inclined.yaml");
-  const AnalysisReport r = analyze_case(load_one(file));
+  const AnalysisReport r = analyze_case(test::load_case(file));
   EXPECT_NEAR(r.lin.op.tool_position[0], 0.640856, 1e-9);  // the target's task x: held along the plane
   EXPECT_NEAR(r.lin.op.contact_force[1], 10.0, 1e-9);      // the integral holds F_d along the normal
   EXPECT_NEAR(r.lin.op.contact_force[0], 0.0, 1e-9);
@@ -155,8 +148,8 @@ TEST(TaskFrameAnalysis, InclinedScenarioMatchesItsSimulatedBoundary) {
   EXPECT_GT(r.sampled.margin, 0.021);  // 21.68 ms
   EXPECT_LT(r.sampled.margin, 0.022);
   EXPECT_TRUE(r.configured_stable);  // 10 ms, as the scenario claims
-  const SimulatedVerdict below = simulate_and_judge(load_one(file, {"sensors.force.dead_time=0.021"}));
-  const SimulatedVerdict above = simulate_and_judge(load_one(file, {"sensors.force.dead_time=0.022"}));
+  const SimulatedVerdict below = simulate_and_judge(test::load_case(file, {"sensors.force.dead_time=0.021"}));
+  const SimulatedVerdict above = simulate_and_judge(test::load_case(file, {"sensors.force.dead_time=0.022"}));
   EXPECT_EQ(below.kind, SimulatedVerdict::Kind::kStable) << below.reason;
   EXPECT_EQ(above.kind, SimulatedVerdict::Kind::kUnstable) << above.reason;
 }
@@ -173,7 +166,7 @@ TEST(TaskFrameAnalysis, ATrajectoryStartsAtTheToolOnTheTaskAxes) {
                "        - {position: [0.640856, -0.303836], time: 1.0}");
   const std::string file = dir / "inclined_path.yaml";
   std::ofstream(file) << text;
-  const sim::ScenarioCase c = load_one(file);
+  const sim::ScenarioCase c = test::load_case(file);
   const AnalysisReport r = analyze_case(c, parse_analysis_point("time:0"));
   EXPECT_TRUE(r.lin.op.object.empty());  // in free space
   const AxisVector start = c.graph->task_frame().to_task(AxisVector(Eigen::Vector2d(0.517101, -0.453015)));
@@ -188,7 +181,7 @@ const char* kWrist = "graphs/paper/panda_wrist_sensor.yaml";
 // exactly the added dead time, and the configured check turns at the margin.
 TEST(WristSensorAnalysis, TheLoopDeadTimeIsTheWristsAndTheMarginIsTheLoops) {
   const std::string file = source_path(kWrist);
-  const AnalysisReport r5 = analyze_case(load_one(file, {}, "conditioned"));
+  const AnalysisReport r5 = analyze_case(test::load_case(file, {}, "conditioned"));
   EXPECT_DOUBLE_EQ(r5.lin.dead_time, 0.005);
   EXPECT_DOUBLE_EQ(r5.lin.sensor_time_constant, 0.005);
   EXPECT_TRUE(has_note(r5.lin, "the controller reads the wrist sensor (sensors.wrist)"));
@@ -197,14 +190,14 @@ TEST(WristSensorAnalysis, TheLoopDeadTimeIsTheWristsAndTheMarginIsTheLoops) {
   const double margin = r5.sampled.margin;
   EXPECT_GT(margin, 0.069);  // 69.58 ms (the arm in joint space)
   EXPECT_LT(margin, 0.070);
-  const AnalysisReport r15 = analyze_case(load_one(file, {"sensors.wrist.dead_time=0.015"}, "conditioned"));
+  const AnalysisReport r15 = analyze_case(test::load_case(file, {"sensors.wrist.dead_time=0.015"}, "conditioned"));
   EXPECT_DOUBLE_EQ(r15.lin.dead_time, 0.015);
   EXPECT_NEAR(r15.sampled.margin, margin, 1e-12);
   EXPECT_NEAR((margin - r5.lin.dead_time) - (r15.sampled.margin - r15.lin.dead_time), 0.010, 1e-12);
-  EXPECT_TRUE(analyze_case(load_one(file, {"sensors.wrist.dead_time=0.069"}, "conditioned")).configured_stable);
-  EXPECT_FALSE(analyze_case(load_one(file, {"sensors.wrist.dead_time=0.070"}, "conditioned")).configured_stable);
+  EXPECT_TRUE(analyze_case(test::load_case(file, {"sensors.wrist.dead_time=0.069"}, "conditioned")).configured_stable);
+  EXPECT_FALSE(analyze_case(test::load_case(file, {"sensors.wrist.dead_time=0.070"}, "conditioned")).configured_stable);
   // the force sensor's dead time is not in this loop
-  const AnalysisReport other = analyze_case(load_one(file, {"sensors.force.dead_time=0.05"}, "conditioned"));
+  const AnalysisReport other = analyze_case(test::load_case(file, {"sensors.force.dead_time=0.05"}, "conditioned"));
   EXPECT_DOUBLE_EQ(other.lin.dead_time, 0.005);
   EXPECT_NEAR(other.sampled.margin, margin, 1e-12);
 }
@@ -230,8 +223,8 @@ cd sampled_h(const LinearLoop& l, cd z, int axis) {
 TEST(WristSensorAnalysis, TwoLowPassStagesAreTwoFirstOrderFactors) {
   const std::string file = source_path(kWrist);
   const AnalysisReport both =
-      analyze_case(load_one(file, {"controller.sensor.low_pass={cutoff_frequency: 20}"}, "conditioned"));
-  const AnalysisReport none = analyze_case(load_one(file, {"sensors.wrist.time_constant=0"}, "conditioned"));
+      analyze_case(test::load_case(file, {"controller.sensor.low_pass={cutoff_frequency: 20}"}, "conditioned"));
+  const AnalysisReport none = analyze_case(test::load_case(file, {"sensors.wrist.time_constant=0"}, "conditioned"));
   EXPECT_TRUE(has_note(both.lin, "the conditioning's low_pass (20 Hz, tau = 7.958 ms) is a second first-order stage"));
   const double tau1 = 0.005, tau2 = 1.0 / (2.0 * M_PI * 20.0), dt = 0.001;
   const double a1 = -std::expm1(-dt / tau1), a2 = -std::expm1(-dt / tau2);
@@ -243,7 +236,7 @@ TEST(WristSensorAnalysis, TwoLowPassStagesAreTwoFirstOrderFactors) {
     EXPECT_LT(std::abs(sampled_h(both.lin.loop, z, 2) - d), 1e-9 * std::abs(d)) << w;
   }
   // the filter costs margin: 69.58 -> 65.17 ms
-  EXPECT_LT(both.sampled.margin, analyze_case(load_one(file, {}, "conditioned")).sampled.margin - 0.004);
+  EXPECT_LT(both.sampled.margin, analyze_case(test::load_case(file, {}, "conditioned")).sampled.margin - 0.004);
 }
 
 // The deadband at the operating force: the sensor's z (the tool axis, world -z) is beyond the band
@@ -251,10 +244,10 @@ TEST(WristSensorAnalysis, TwoLowPassStagesAreTwoFirstOrderFactors) {
 TEST(WristSensorAnalysis, TheDeadbandIsItsSlopeAtTheOperatingForce) {
   const std::string file = source_path(kWrist);
   const AnalysisReport r =
-      analyze_case(load_one(file, {"controller.sensor.deadband={force: 0.5, moment: 0.01}"}, "conditioned"));
+      analyze_case(test::load_case(file, {"controller.sensor.deadband={force: 0.5, moment: 0.01}"}, "conditioned"));
   EXPECT_TRUE(has_note(r.lin, "slope 1 outside the band (sensor frame fz), 0 inside (fx, fy)")) << r.lin.notes.back();
   // what the virtual forces read from the sensor state: G = diag(0, 0, 1) on x, y, z
-  const AnalysisReport plain = analyze_case(load_one(file, {}, "conditioned"));
+  const AnalysisReport plain = analyze_case(test::load_case(file, {}, "conditioned"));
   for (int axis = 0; axis < 2; ++axis) EXPECT_LT(std::abs(continuous_h(r.lin.loop, 10.0, axis)), 1e-12) << axis;
   EXPECT_LT(std::abs(continuous_h(r.lin.loop, 10.0, 2) - continuous_h(plain.lin.loop, 10.0, 2)),
             1e-3 * std::abs(continuous_h(plain.lin.loop, 10.0, 2)));
@@ -272,9 +265,9 @@ TEST(WristSensorAnalysis, PredictedMarginAgreesWithTheSimulatedBoundary) {
   auto at = [&](double T) {
     std::vector<std::string> sets = quiet;
     sets.push_back(fmt::format("sensors.wrist.dead_time={}", T));
-    return simulate_and_judge(load_one(file, sets, "conditioned"));
+    return simulate_and_judge(test::load_case(file, sets, "conditioned"));
   };
-  const double margin = analyze_case(load_one(file, quiet, "conditioned")).sampled.margin;
+  const double margin = analyze_case(test::load_case(file, quiet, "conditioned")).sampled.margin;
   const SimulatedVerdict below = at(0.068), above = at(0.072);
   EXPECT_EQ(below.kind, SimulatedVerdict::Kind::kStable) << below.reason;
   EXPECT_EQ(above.kind, SimulatedVerdict::Kind::kUnstable) << above.reason;
