@@ -26,6 +26,7 @@ const char* model_kind_name(NodeLinearModel::Kind kind) {
     case NodeLinearModel::Kind::kFixedPoint: return "fixed point";
     case NodeLinearModel::Kind::kMassSpringDamper: return "mass-spring-damper";
     case NodeLinearModel::Kind::kTaskImpedance: return "task impedance";
+    case NodeLinearModel::Kind::kJointPositionCommand: return "joint position command";
   }
   return "";
 }

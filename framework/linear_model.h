@@ -24,6 +24,10 @@ struct NodeLinearModel {
     kFixedPoint,        ///< a source at `position` (m), at rest
     kMassSpringDamper,  ///< M e'' + D e' + K e = sum of the node's virtual forces, e = x - x_ref
     kTaskImpedance,     ///< the command on the tool: F = -D (x' - x_ref') - K (x - x_ref)
+    /// joint positions for the arm's servo by damped-least-squares differential IK on an
+    /// integrated command q_c: dq = J^T (J J^T + lambda^2 I)^-1 (x_ref' + k (x_ref - x_c)),
+    /// x_c = x + J (q_c - q), q_c += dq dt (layers/joint_position_command.h)
+    kJointPositionCommand,
   };
   Kind kind = Kind::kFixedPoint;
   AxisVector position;                  ///< kFixedPoint, m
@@ -31,6 +35,9 @@ struct NodeLinearModel {
   Integrator integrator = Integrator::kSemiImplicitEuler;  ///< kMassSpringDamper: how one control period is stepped
   /// kTaskImpedance: its joint-space terms, N*m/rad and N*m*s/rad (layers/impedance.h)
   double posture_stiffness = 0.0, posture_damping = 0.0, orientation_stiffness = 0.0, orientation_damping = 0.0;
+  /// kJointPositionCommand: k (1/s, node axes) and lambda (m)
+  AxisVector command_gain;
+  double dls_damping = 0.0;
   std::vector<std::string> notes;  ///< what the model leaves out (e.g. a null-space posture term)
 };
 

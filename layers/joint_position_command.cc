@@ -120,6 +120,16 @@ unsigned JointPositionCommand::joint_command(const CommandContext& context, std:
   return acted;
 }
 
+std::optional<NodeLinearModel> JointPositionCommand::linear_model() const {
+  NodeLinearModel m;
+  m.kind = NodeLinearModel::Kind::kJointPositionCommand;
+  m.command_gain = params_.gain;
+  m.dls_damping = params_.dls_damping;
+  if (params_.lower.size() > 0 || params_.max_speed.size() > 0)
+    m.notes.push_back("its joint position and speed limits are clamps, outside the linear model (assumed not acting)");
+  return m;
+}
+
 NodeType joint_position_command_type() {
   NodeType t;
   t.name = "joint_position_command";

@@ -62,6 +62,9 @@ class JointPositionCommand final : public Node {
   /// joint count, std::invalid_argument when q is outside the limits.
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
   bool commands_joint_positions() const override { return true; }
+  /// Its gain k and damping lambda (framework/linear_model.h, kJointPositionCommand); the limits
+  /// are clamps, outside the linear model (noted).
+  std::optional<NodeLinearModel> linear_model() const override;
   unsigned joint_command(const CommandContext& context, std::span<double> state, JointVector& position,
                          JointVector& velocity) const override;
 

@@ -15,6 +15,7 @@ add_library(mvdc_analysis STATIC
   oscillation_verdict.cc
   robot_at_point.cc
   sensor_chain.cc
+  servo_model.cc
   static_equilibrium.cc
   stability_map.cc
 )

@@ -71,10 +71,39 @@ RobotAtPoint robot_there(const sim::ScenarioCase& c, const LoopModel& m, const A
                          const std::vector<std::string>& axes, const SourceMark& mark, const std::string& path) {
   const TaskFrame& frame = c.graph->task_frame();
   try {
-    return in_task_frame(robot_at_point(c, frame.to_world(x), axes, m.joint_gains), frame);
+    return in_task_frame(robot_at_point(c, frame.to_world(x), axes, m.joint_gains, m.servo.has_value()), frame);
   } catch (const std::exception& e) {
     fail(mark, path, fmt::format("operating point out of reach: {}", e.what()));
   }
+}
+
+// The rest position of the command's reference (the impedance's or the joint position command's), m.
+AxisVector reference_at(const LoopModel& m, const Equilibrium& eq) {
+  AxisVector x = m.X0;
+  for (int v = m.leaf; v >= 0; v = m.nodes[static_cast<std::size_t>(v)].ref) x += eq.e[static_cast<std::size_t>(v)];
+  return x;
+}
+
+// A joint_position_command: the arm's servo from the scenario (robot.position_servo), noted.
+void add_servo(const sim::ScenarioCase& c, LoopModel& m, std::vector<std::string>& notes) {
+  if (!m.servo) return;
+  if (!c.robot.position_servo) {
+    fail(file_mark(c.source), "robot.position_servo",
+         fmt::format("the graph's command node '{}' commands joint positions: the arm needs a position_servo",
+                     m.servo->node));
+  }
+  const sim::PositionServoParams& p = *c.robot.position_servo;
+  ServoCommand& s = *m.servo;
+  s.omega = 2.0 * std::numbers::pi * p.bandwidth;
+  s.zeta = p.damping_ratio;
+  s.delay_samples = static_cast<int>(std::lround(p.dead_time / c.control_period));
+  s.dead_time = s.delay_samples * c.control_period;
+  notes.push_back(fmt::format(
+      "the position servo (bandwidth {:g} Hz, damping ratio {:g}) acts on the joints: tau = M (w^2 (q_d - q) + "
+      "2 zeta w (dq_d - dq)) from the command of {} control period{} before, held over the period; its dead time "
+      "({:g} ms) is fixed, not the loop's swept one: exact in the sampled loop (a shift register of the commands), a "
+      "second-order Padé approximant in the continuous one",
+      p.bandwidth, p.damping_ratio, s.delay_samples, s.delay_samples == 1 ? "" : "s", s.dead_time * 1e3));
 }
 
 // A task-axis point as a world point: through the task frame, then the axes named x, y, z.
@@ -153,6 +182,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   }
   LoopModel m = read_loop_model(graph, c.control_period);
   m.substeps = c.physics_substeps;
+  add_servo(c, m, out.notes);
   // the sensor the controller reads (the force sensor, or the wrist's through `sensor:`) and its conditioning
   const SensorChain chain = sensor_chain(c);
   const int sensor_samples = chain.dead_time_samples;
@@ -234,7 +264,19 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
       eq = solve_static(m, spring);
     }
   };
-  settle(normal_spring(nt, face->offset, object.contact.stiffness));
+  //    a position servo: its stiffness at the tool from the arm's pose there, until the pose stops moving
+  if (m.servo) {
+    AxisVector x = free_eq->x;
+    for (int round = 0; round < 4; ++round) {
+      m.servo->task_stiffness =
+          servo_task_stiffness(m.servo->omega, *robot_there(c, m, x, axes, target_mark, target_path).arm);
+      settle(normal_spring(nt, face->offset, object.contact.stiffness));
+      if ((eq->x - x).cwiseAbs().maxCoeff() < 1e-12) break;
+      x = eq->x;
+    }
+  } else {
+    settle(normal_spring(nt, face->offset, object.contact.stiffness));
+  }
   //    with friction: sticking at the anchor of the first contact, or sliding to where mu_k F_n holds
   const sim::ContactParams& law = object.contact;
   const AxisMatrix tangent = tangent_projector(nt, axes);
@@ -294,6 +336,28 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   out.op.tangential_force = regime.tangential_force;
   out.op.friction_limit = regime.limit;
   out.op.inverse_task_inertia = m.Linv;
+  if (m.servo) {
+    // the servo's terms the model freezes: M(q)'s and J's change with q, of relative size
+    // |q_c - q| = |(w^2 M)^-1 J^T F| per radian
+    const ArmModel& arm = *m.arm;
+    const double lag =
+        (arm.M.inverse() * arm.J.transpose() * eq->force).cwiseAbs().maxCoeff() / (m.servo->omega * m.servo->omega);
+    add_note(out.notes,
+             fmt::format("the servo's and the command's M(q) and J are frozen at the operating pose: their change "
+                         "over q_c - q (at most {:.3g} rad here), the contact force's geometric torque and the "
+                         "Coriolis terms (zero at rest) are left out",
+                         lag));
+    out.op.command_position = reference_at(m, *eq);
+    out.op.servo_stiffness = m.servo->task_stiffness;
+    add_note(
+        out.notes,
+        fmt::format(
+            "the command q_c rests where its reference is, x_c = {}; the servo's stiffness at the tool, "
+            "K_s = w^2 (J M^-1 J^T)^-1 ({:.6g} N/m along the normal, 1 / n^T K_s^-1 n), holds the contact force with the tool {:.4g} mm "
+            "above x_c",
+            vec_text(out.op.command_position, axes, "m"), 1.0 / nt.dot(m.servo->task_stiffness.inverse() * nt),
+            1e3 * nt.dot(eq->x - out.op.command_position)));
+  }
 
   // which axes carry the sensed force back: where the contact is stiff (the normal; sticking:
   // the surface too), with a force that reads it

@@ -34,6 +34,11 @@ struct OperatingPoint {
   ContactRegime regime = ContactRegime::kFrictionless;
   double tangential_force = 0.0;
   double friction_limit = 0.0;
+  /// A joint_position_command: where its command q_c puts the tool (x_c, m, task axes: the
+  /// reference's rest position) and the servo's stiffness there, K_s = w^2 (J M^-1 J^T)^-1 (N/m);
+  /// empty for an impedance.
+  AxisVector command_position;
+  AxisMatrix servo_stiffness;
 };
 
 struct LinearizedCase {

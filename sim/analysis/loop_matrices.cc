@@ -16,6 +16,10 @@ struct Layout {
   int x = 0, v = 0, sensor = -1;        // the robot's coordinates: the tool on the task axes, or the joints
   int robot = 0;                        // robot coordinates per block (task axes, or joints)
   int conditioned = -1;                 // the `sensor:` section's low-pass, after the sensor's
+  int command = -1;                     // a joint position command's c = J δq_c (servo_model.h)
+  int pade = -1;                        // continuous: the servo's dead time as a Padé (p1, then p2)
+  std::vector<int> delayed;             // sampled: the servo's dead time, the commands (c, G v) of
+                                        // 1..d periods before
   std::vector<int> e, de;               // per node
   std::vector<std::vector<int>> force;  // per node, per force: its first state
 };
@@ -50,6 +54,19 @@ Layout make_layout(const LoopModel& m, bool discrete, std::vector<int>* axis_of,
   }
   if (discrete || m.sensor_tau > 0.0) l.sensor = add(m.n, "sensor.output");
   if (m.conditioning_tau > 0.0) l.conditioned = add(m.n, "sensor.conditioned");
+  if (m.servo) {
+    l.command = add(m.n, m.servo->node + ".x_c");
+    if (!discrete && m.servo->delay_samples > 0) {
+      l.pade = add(m.n, "servo.pade1");
+      add(m.n, "servo.pade2");
+    }
+    if (discrete) {
+      for (int k = 0; k < m.servo->delay_samples; ++k) {
+        l.delayed.push_back(add(m.n, fmt::format("servo.delayed{}.x_c", k + 1)));
+        add(m.n, fmt::format("servo.delayed{}.rate", k + 1));
+      }
+    }
+  }
   for (const LinearNode& node : m.nodes) {
     const GraphNode& g = graph.nodes()[static_cast<std::size_t>(node.graph_index)];
     l.e.push_back(add(m.n, g.name + ".e"));
@@ -126,13 +143,32 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
   }
   const AxisVector rp = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
   const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
-  const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);
   const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
   dX.segment(l.x, l.robot) = dq;
-  if (m.arm) {
+  if (m.servo) {
+    // the command's c' and the servo after its dead time (a Padé approximant here)
+    const ServoCommand& servo = *m.servo;
+    const AxisVector c = X.segment(l.command, n);
+    const AxisVector rate = servo.command_rate(*m.arm, c, rp, rv);
+    dX.segment(l.command, n) = rate;
+    AxisVector c_due = c, rate_due = rate;
+    if (l.pade >= 0) {
+      const PadeDelay pade(servo.dead_time);
+      const AxisVector p1 = X.segment(l.pade, n), p2 = X.segment(l.pade + n, n);
+      const AxisVector dp2 = (c - p1 - pade.a * p2) / pade.b;
+      dX.segment(l.pade, n) = p2;
+      dX.segment(l.pade + n, n) = dp2;
+      c_due = c - 2.0 * pade.a * p2;
+      rate_due = rate - 2.0 * pade.a * dp2;
+    }
+    dX.segment(l.v, l.robot) =
+        m.arm->acceleration(dq, servo.torque(*m.arm, c_due, rate_due, q, dq) + m.arm->J.transpose() * VectorXd(Fenv));
+  } else if (m.arm) {
+    const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);
     dX.segment(l.v, l.robot) =
         m.arm->acceleration(dq, m.arm->command_torque(q, dq, Fcmd) + m.arm->J.transpose() * VectorXd(Fenv));
   } else {
+    const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);
     dX.segment(l.v, n) = m.Linv * (Fcmd + Fenv - m.Drobot * v);
   }
   if (y) *y = Fenv;
@@ -185,8 +221,31 @@ VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const Axis
     const ArmModel& arm = *m.arm;
     VectorXd q = X.segment(l.x, l.robot), dq = X.segment(l.v, l.robot);
     v_start = arm.J * dq;
-    const AxisVector Fcmd = -m.Ddi * (v_start - rv) - m.Kdi * (arm.J * q - rp);
-    const VectorXd tau = arm.command_torque(q, dq, Fcmd);
+    VectorXd tau;
+    if (m.servo) {
+      // the command: c += dt G v; the servo acts on the command of d periods before (this one
+      // with d = 0) at the joints' state of the period's start, its torque held
+      const ServoCommand& servo = *m.servo;
+      const AxisVector c = X.segment(l.command, n);
+      const AxisVector rate = servo.command_rate(arm, c, rp, rv);
+      const AxisVector c_new = c + m.dt * rate;
+      N.segment(l.command, n) = c_new;
+      const int d = static_cast<int>(l.delayed.size());
+      AxisVector c_due = c_new, rate_due = rate;
+      if (d > 0) {
+        c_due = X.segment(l.delayed[static_cast<std::size_t>(d - 1)], n);
+        rate_due = X.segment(l.delayed[static_cast<std::size_t>(d - 1)] + n, n);
+        for (int k = d - 1; k > 0; --k)
+          N.segment(l.delayed[static_cast<std::size_t>(k)], 2 * n) =
+              X.segment(l.delayed[static_cast<std::size_t>(k - 1)], 2 * n);
+        N.segment(l.delayed[0], n) = c_new;
+        N.segment(l.delayed[0] + n, n) = rate;
+      }
+      tau = servo.torque(arm, c_due, rate_due, q, dq);
+    } else {
+      const AxisVector Fcmd = -m.Ddi * (v_start - rv) - m.Kdi * (arm.J * q - rp);
+      tau = arm.command_torque(q, dq, Fcmd);
+    }
     for (int i = 0; i < m.substeps; ++i) {
       const AxisVector Fenv = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
       if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;

@@ -76,6 +76,17 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
                          model->orientation_damping};
         m.leaf = model_index[static_cast<std::size_t>(g.reference)];
         continue;
+      case NodeLinearModel::Kind::kJointPositionCommand: {
+        if (++command_nodes > 1) fail(g.mark, path, "the stability analysis supports one impedance node");
+        ServoCommand servo;
+        servo.node = g.name;
+        servo.gain = model->command_gain;
+        servo.dls_damping = model->dls_damping;
+        servo.task_stiffness = AxisMatrix::Identity(m.n, m.n);  // until the arm's pose is known
+        m.servo = servo;
+        m.leaf = model_index[static_cast<std::size_t>(g.reference)];
+        continue;
+      }
       case NodeLinearModel::Kind::kMassSpringDamper: break;
     }
     LinearNode v;
@@ -98,7 +109,7 @@ LoopModel read_loop_model(const Graph& graph, double dt) {
   }
   if (command_nodes == 0) {
     fail(SourceMark{std::make_shared<const std::string>(graph.source()), 0, 0}, "nodes",
-         "the graph has no impedance node: no loop to analyse");
+         "the graph has no impedance node (nor a joint_position_command): no loop to analyse");
   }
   // the target at the root of the impedance's chain
   int g = m.leaf >= 0 ? m.nodes[static_cast<std::size_t>(m.leaf)].graph_index : -1;

@@ -14,6 +14,7 @@
 #include "framework/graph.h"
 #include "framework/linear_model.h"
 #include "sim/analysis/arm_model.h"
+#include "sim/analysis/servo_model.h"
 
 namespace mvdc::analysis {
 
@@ -51,6 +52,12 @@ struct LoopModel {
   AxisMatrix sensor_gain;         ///< the conditioning's sign and deadband slope on the task axes; empty: identity
   bool sample_at_instant = false;  ///< sensors.force.sample: control_instant (else previous_step)
   std::vector<std::string> notes;  ///< from the node models
+
+  /// A joint_position_command node instead of the impedance: the command and the arm's position
+  /// servo (the arm is then in joint space, `arm`).
+  std::optional<ServoCommand> servo;
+  /// The command's stiffness at the tool in the statics: the impedance's K_di, or the servo's K_s.
+  const AxisMatrix& command_stiffness() const { return servo ? servo->task_stiffness : Kdi; }
 };
 
 /// Reads the graph through its types' linear models; a node or force without one is a

@@ -16,7 +16,8 @@ namespace mvdc::analysis {
 
 namespace {
 
-RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const JointSpaceGains& gains) {
+RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const JointSpaceGains& gains,
+                       bool joint_space) {
   sim::World world(c.gravity);
   sim::PlanarArm arm(world, c.robot.arm);
   sim::Elbow elbow = sim::Elbow::kDown;
@@ -30,6 +31,18 @@ RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const
   if (gains.holds_posture() || gains.holds_orientation())
     r.notes.push_back(
         "the planar arm is modelled in task space: the impedance's posture and orientation terms are left out");
+  if (joint_space) {  // its position servo acts on the joints
+    ArmModel a;
+    a.M = planar_mass_matrix(c.robot.arm, q[1]);
+    a.J = J;
+    a.Kj = a.Dj = Eigen::MatrixXd::Zero(2, 2);
+    a.friction = Eigen::VectorXd::Zero(2);
+    a.joint_names = {"joint1", "joint2"};
+    r.arm = std::move(a);
+    r.notes.push_back(
+        "the planar arm is modelled in joint space for its position servo (its closed-form M(q) and J at the "
+        "operating pose, gravity compensation exact)");
+  }
   return r;
 }
 
@@ -97,7 +110,7 @@ ArmModel urdf_arm_model(const sim::UrdfChain& chain, const Eigen::Vector3d& offs
 }
 
 RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
-                     const JointSpaceGains& gains) {
+                     const JointSpaceGains& gains, bool position_servo) {
   const sim::UrdfChain& chain = *c.robot.urdf.chain;
   const Eigen::Vector3d offset = c.robot.urdf.tool_offset;
   if (!c.robot.initial_joint_positions) throw std::invalid_argument("a urdf robot needs initial_joint_positions");
@@ -159,9 +172,11 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   }
   r.arm = urdf_arm_model(chain, offset, world_axis, *c.robot.initial_joint_positions, gains, q, Jt,
                          chain.mass_matrix(q), b);
-  r.notes.push_back(
-      "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, the impedance's posture "
-      "and orientation terms linearised, gravity compensation exact)");
+  r.notes.push_back(position_servo
+                        ? "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, found "
+                          "with the start orientation held; gravity compensation exact)"
+                        : "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, the "
+                          "impedance's posture and orientation terms linearised, gravity compensation exact)");
   return r;
 }
 
@@ -183,9 +198,9 @@ RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame) {
 }
 
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
-                            const JointSpaceGains& gains) {
-  if (c.robot.type == "planar_2link") return planar_at(c, tool, gains);
-  if (c.robot.type == "urdf") return urdf_at(c, tool, axes, gains);
+                            const JointSpaceGains& gains, bool position_servo) {
+  if (c.robot.type == "planar_2link") return planar_at(c, tool, gains, position_servo);
+  if (c.robot.type == "urdf") return urdf_at(c, tool, axes, gains, position_servo);
   throw std::invalid_argument(
       fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
 }

@@ -31,11 +31,13 @@ struct RobotAtPoint {
 };
 
 /// The robot with its tool at `tool` (task axes `axes`), a URDF arm with the impedance's
-/// joint-space terms `gains` (the planar arm is modelled in task space, without them). Throws
+/// joint-space terms `gains` (the planar arm is modelled in task space, without them). With
+/// `position_servo` the arm is driven by its joint position servo: both robots are then in joint
+/// space (`arm`; the planar arm from its closed-form M(q) and J), without impedance terms. Throws
 /// std::runtime_error when the point is out of reach and std::invalid_argument for a robot type the
 /// analysis does not model.
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
-                            const JointSpaceGains& gains = {});
+                            const JointSpaceGains& gains = {}, bool position_servo = false);
 
 /// The robot's inverse inertia and damping on a graph's task axes, S^T (.) S with S the frame on
 /// the axes (framework/task_frame.h: J_task = S^T J), and a joint-space arm's J; unchanged when the

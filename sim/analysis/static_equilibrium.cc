@@ -56,7 +56,7 @@ std::optional<Equilibrium> solve_static(const LoopModel& m, const std::optional<
       pos[v] = (node.ref >= 0 ? pos[static_cast<std::size_t>(node.ref)] : m.X0) + e;
     }
     const AxisVector ref = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : m.X0;
-    r.segment(row, n) = -m.Kdi * (x - ref) + F;
+    r.segment(row, n) = -m.command_stiffness() * (x - ref) + F;
     return r;
   };
   const VectorXd r0 = residual(VectorXd::Zero(unknowns));

@@ -32,6 +32,10 @@ mvdc_add_test(analysis_arm_model_tests SOURCES arm_model_test.cc LIBS mvdc_analy
 # The Panda damping scenario's predicted margins against its simulated boundaries (7 runs of 12 s).
 mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc_analysis)
 
+# The position interface: the joint position command and the arm's servo in joint space, statics
+# and free-space poles in closed form, margins against the simulated boundaries (9 runs of 3 s).
+mvdc_add_test(analysis_position_servo_tests SOURCES position_servo_test.cc LIBS mvdc_analysis)
+
 # `mvdc analyze` on every case of every shipped scenario: each analyses, or refuses with one
 # located error that docs/analysis.md lists.
 add_test(NAME analysis_covers_every_scenario

@@ -7,9 +7,10 @@
 set -uo pipefail
 src=$1 mvdc=$2
 cd "$src" || exit 1
-# the refusals the analysis may answer with; each must be named in docs/analysis.md
+# the refusals a shipped scenario may answer with; each must be named in docs/analysis.md. Only the
+# cylinder of graphs/tasks/curved.yaml is refused: every shipped node type declares a linear model
+# (the joint position interface's too), so "cannot linearise" is not among them.
 refusals=(
-  "cannot linearise"
   "the stability analysis models planes and boxes aligned with the world axes"
 )
 doc=$(tr -s ' \n' '  ' <docs/analysis.md)  # the text with its line breaks as spaces
