@@ -169,6 +169,23 @@ TEST(PositionServoAnalysis, PredictedMarginsAgreeWithTheSimulatedBoundary) {
   }
 }
 
+// Just below the boundary the loop is linear: at 13 ms on the 30 Hz servo the simulated envelope
+// decays from the middle to the last third of the window by the factor the sampled model's spectral
+// radius gives over that time (x0.642 per second simulated, x0.644 predicted: the servo's dead time,
+// ZOH torque and the command's step as the code runs them).
+TEST(PositionServoAnalysis, DecayRateBelowTheBoundaryIsTheModels) {
+  const sim::ScenarioCase c = with_dead_time("servo_30hz", 0.013);
+  const AnalysisReport r = analyze_case(c);
+  const SimulatedVerdict v = simulate_and_judge(c);
+  ASSERT_FALSE(v.unstable());
+  const double third = (v.window_to - v.window_from) / 3.0;  // s
+  const double simulated = std::pow(v.late_envelope / v.earlier_envelope, 1.0 / third);
+  const double predicted = std::pow(r.configured_spectral_radius, 1.0 / c.control_period);
+  std::printf("[ servo ] servo_30hz at 13 ms: envelope x%.3f per second simulated, x%.3f predicted\n", simulated,
+              predicted);
+  EXPECT_NEAR(simulated, predicted, 0.01);
+}
+
 // The Panda through its servo: the same statics in joint space (a redundant J: K_s =
 // w^2 (J M^-1 J^T)^-1 on x, y, z), 10 N held with the tool 1 mm into the 10 kN/m workpiece.
 TEST(PositionServoAnalysis, PandaStaticsInJointSpace) {
