@@ -1,6 +1,7 @@
 #include "sim/analysis/servo_model.h"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 namespace mvdc::analysis {
 
@@ -18,8 +19,9 @@ AxisVector ServoCommand::command_rate(const ArmModel& arm, const AxisVector& c, 
 
 Eigen::VectorXd ServoCommand::torque(const ArmModel& arm, const AxisVector& c_due, const AxisVector& rate_due,
                                      const Eigen::VectorXd& q, const Eigen::VectorXd& dq) const {
-  // J^+ = J^T (J J^T)^-1: the joint command in the row space of J that puts the tool at c
-  const Eigen::MatrixXd right = arm.J.transpose() * (arm.J * arm.J.transpose()).inverse();
+  // J^+ (= J^T (J J^T)^-1 away from a singular pose): the joint command in the row space of J
+  // that puts the tool at c
+  const Eigen::MatrixXd right = arm.J.completeOrthogonalDecomposition().pseudoInverse();
   const Eigen::VectorXd qd = right * c_due, dqd = right * rate_due;
   return arm.M * (omega * omega * (qd - q) + 2.0 * zeta * omega * (dqd - dq));
 }

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include "framework/graph_printer.h"
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/stability_map.h"
 #include "sim/runner/scenario.h"
@@ -65,6 +66,7 @@ TEST(PositionServoAnalysis, TheCommandDeclaresItsGainAndDamping) {
   EXPECT_EQ(model->command_gain, AxisVector::Constant(2, 200.0));
   EXPECT_DOUBLE_EQ(model->dls_damping, 0.01);
   ASSERT_EQ(model->notes.size(), 1u);  // the limits are clamps
+  EXPECT_EQ(node_capabilities(*command->impl), "linear model (joint position command)");
 }
 
 // The command rests where the admittance is (x_c = x_ref) and the servo's stiffness at the tool,
