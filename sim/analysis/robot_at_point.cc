@@ -128,7 +128,37 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   }
   constexpr double kLambda = 1e-3;
   double err_norm = 0.0;
-  for (int it = 0; it < 200; ++it) {
+  if (position_servo) {
+    // the joint position command's differential IK (layers/joint_position_command.h) holds the
+    // task axes only: the pose its minimal-norm joint motion reaches along the straight path from
+    // the start, in small steps each solved on the task rows
+    const Eigen::Vector3d start = tool_point(q);
+    constexpr int kSteps = 100;
+    for (int step = 1; step <= kSteps; ++step) {
+      const Eigen::Vector3d g = start + (goal - start) * (static_cast<double>(step) / kSteps);
+      for (int it = 0; it < 50; ++it) {
+        const Eigen::Vector3d p = tool_point(q);
+        const auto J6 = chain.jacobian(q, p);
+        Eigen::MatrixXd Jt(static_cast<Eigen::Index>(axes.size()), chain.dof());
+        Eigen::VectorXd err(static_cast<Eigen::Index>(axes.size()));
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+          const auto i = static_cast<Eigen::Index>(a);
+          Jt.row(i) = world_axis[a] >= 0 ? Eigen::VectorXd(J6.row(world_axis[a]).transpose())
+                                         : Eigen::VectorXd::Zero(chain.dof());
+          err[i] = world_axis[a] >= 0 ? g[world_axis[a]] - p[world_axis[a]] : 0.0;
+        }
+        err_norm = err.norm();
+        if (err_norm < 1e-13) break;
+        Eigen::MatrixXd JJt = Jt * Jt.transpose();
+        JJt.diagonal().array() += kLambda * kLambda;
+        q += Jt.transpose() * JJt.partialPivLu().solve(err);
+      }
+    }
+    if (err_norm > 1e-7)
+      throw std::runtime_error(fmt::format(
+          "the joint position command's differential IK does not reach the point (residual {:.3g})", err_norm));
+  }
+  for (int it = 0; it < 200 && !position_servo; ++it) {
     const Eigen::Isometry3d T = chain.tool_link_pose(q);
     const Eigen::Vector3d p = T * offset;
     Eigen::Matrix<double, 6, 1> err;
@@ -143,7 +173,7 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
     const Eigen::VectorXd dq = J.transpose() * JJt.partialPivLu().solve(Eigen::VectorXd(err));
     q += dq;
   }
-  if (err_norm > 1e-7)
+  if (!position_servo && err_norm > 1e-7)
     throw std::runtime_error(
         fmt::format("no pose of the arm puts the tool there with the start orientation (residual {:.3g})", err_norm));
   const Eigen::Vector3d p = tool_point(q);
@@ -173,8 +203,9 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   r.arm = urdf_arm_model(chain, offset, world_axis, *c.robot.initial_joint_positions, gains, q, Jt,
                          chain.mass_matrix(q), b);
   r.notes.push_back(position_servo
-                        ? "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, found "
-                          "with the start orientation held; gravity compensation exact)"
+                        ? "the URDF arm is modelled in joint space at the operating pose (its mass matrix there; the "
+                          "pose the command's minimal-norm differential IK reaches along the straight path from the "
+                          "start, the orientation free; gravity compensation exact)"
                         : "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, the "
                           "impedance's posture and orientation terms linearised, gravity compensation exact)");
   return r;

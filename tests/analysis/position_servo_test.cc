@@ -18,6 +18,7 @@
 #include "framework/graph_printer.h"
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/stability_map.h"
+#include "sim/runner/closed_loop.h"
 #include "sim/runner/scenario.h"
 
 namespace mvdc::analysis {
@@ -199,10 +200,20 @@ TEST(PositionServoAnalysis, PandaStaticsInJointSpace) {
   const AxisVector deflection = op.servo_stiffness.inverse() * op.contact_force;
   EXPECT_NEAR((op.tool_position - op.command_position - deflection).cwiseAbs().maxCoeff(), 0.0, 1e-12);
   EXPECT_NEAR(deflection[2], 10.0 * op.inverse_task_inertia(2, 2) / (w * w), 1e-12);
+  // the pose is the one the command's differential IK takes the arm to: the simulated one after
+  // the 3 s run (the start-orientation pose of an impedance is 0.1 rad away)
+  const sim::ScenarioCase c = load(kPanda, "");
+  sim::ClosedLoop loop(c);
+  loop.run();
+  const JointVector& q = loop.robot().q;
+  ASSERT_EQ(q.size(), op.joint_positions.size());
+  const double off = (q - op.joint_positions).cwiseAbs().maxCoeff();
+  std::printf("[ servo ] panda: the analysed pose is %.2e rad from the simulated one\n", off);
+  EXPECT_LT(off, 2e-4);
 }
 
 // Its margin (the sensor's 5 ms low-pass, Gaz et al.'s friction as joint damping) against 12 s
-// runs on the 1 ms grid (docs/analysis.md's agreement table): 10.84 ms predicted, 10..11 ms simulated.
+// runs on the 1 ms grid (docs/analysis.md's agreement table): 10.63 ms predicted, 10..11 ms simulated.
 TEST(PositionServoAnalysis, PandaMarginAgreesWithTheSimulatedBoundary) {
   auto at = [](double dead_time) {
     return load(kPanda, "", {fmt::format("sensors.force.dead_time={:.9g}", dead_time), "duration=12"});
