@@ -104,7 +104,7 @@ TEST(PositionServoAnalysis, TheServosStiffnessHoldsTheContactForce) {
 // poles are each part's own: the servo's -zeta w +- j w sqrt(1 - zeta^2) (one pair per joint), the
 // command's -k s_i^2 / (s_i^2 + lambda^2) (s_i^2 the eigenvalues of J J^T), the Padé approximant
 // of the servo's 3 ms, roots of 1 + a s + b s^2 (a = T/2, b = T^2/12; per axis); the sampled
-// loop's command is 1 - dt k s_i^2 / (s_i^2 + lambda^2).
+// loop's command is 1 - dt k s_i^2 / (s_i^2 + lambda^2) and its servo the simulator's step.
 TEST(PositionServoAnalysis, FreeSpacePolesAreTheServosTheCommandsAndThePades) {
   const sim::ScenarioCase c = load(kPlanar, "servo_30hz", {"controller.nodes.target.position=[0.5, -0.45]"});
   const LinearizedCase l = linearize(c);
@@ -132,6 +132,13 @@ TEST(PositionServoAnalysis, FreeSpacePolesAreTheServosTheCommandsAndThePades) {
                {1.0 - c.control_period * k * s2[0] / (s2[0] + lambda * lambda),
                 1.0 - c.control_period * k * s2[1] / (s2[1] + lambda * lambda)},
                "sampled");
+  // the servo as the simulator steps it (torque held, semi-implicit Euler, M cancelling): per joint
+  // dq+ = dq + dt (-w^2 q - 2 zeta w dq), q+ = q + dt dq+
+  const double h = c.control_period;
+  Eigen::Matrix2d servo_step;
+  servo_step << 1.0 - h * h * w * w, h * (1.0 - 2.0 * zeta * w * h), -h * w * w, 1.0 - 2.0 * zeta * w * h;
+  const Eigen::Vector2cd servo_z = Eigen::EigenSolver<Eigen::Matrix2d>(servo_step).eigenvalues();
+  expect_roots(z, {servo_z[0], servo_z[1]}, "sampled servo");
   // without a servo dead time there is no Padé
   const LinearizedCase none = linearize(load(
       kPlanar, "servo_30hz", {"controller.nodes.target.position=[0.5, -0.45]", "robot.position_servo.dead_time=0"}));
