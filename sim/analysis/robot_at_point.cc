@@ -16,7 +16,8 @@ namespace mvdc::analysis {
 
 namespace {
 
-RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const JointSpaceGains& gains) {
+RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const JointSpaceGains& gains,
+                       bool joint_space) {
   sim::World world(c.gravity);
   sim::PlanarArm arm(world, c.robot.arm);
   sim::Elbow elbow = sim::Elbow::kDown;
@@ -30,6 +31,18 @@ RobotAtPoint planar_at(const sim::ScenarioCase& c, const AxisVector& tool, const
   if (gains.holds_posture() || gains.holds_orientation())
     r.notes.push_back(
         "the planar arm is modelled in task space: the impedance's posture and orientation terms are left out");
+  if (joint_space) {  // its position servo acts on the joints
+    ArmModel a;
+    a.M = planar_mass_matrix(c.robot.arm, q[1]);
+    a.J = J;
+    a.Kj = a.Dj = Eigen::MatrixXd::Zero(2, 2);
+    a.friction = Eigen::VectorXd::Zero(2);
+    a.joint_names = {"joint1", "joint2"};
+    r.arm = std::move(a);
+    r.notes.push_back(
+        "the planar arm is modelled in joint space for its position servo (its closed-form M(q) and J at the "
+        "operating pose, gravity compensation exact)");
+  }
   return r;
 }
 
@@ -97,7 +110,7 @@ ArmModel urdf_arm_model(const sim::UrdfChain& chain, const Eigen::Vector3d& offs
 }
 
 RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
-                     const JointSpaceGains& gains) {
+                     const JointSpaceGains& gains, bool position_servo) {
   const sim::UrdfChain& chain = *c.robot.urdf.chain;
   const Eigen::Vector3d offset = c.robot.urdf.tool_offset;
   if (!c.robot.initial_joint_positions) throw std::invalid_argument("a urdf robot needs initial_joint_positions");
@@ -115,7 +128,37 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   }
   constexpr double kLambda = 1e-3;
   double err_norm = 0.0;
-  for (int it = 0; it < 200; ++it) {
+  if (position_servo) {
+    // the joint position command's differential IK (layers/joint_position_command.h) holds the
+    // task axes only: the pose its minimal-norm joint motion reaches along the straight path from
+    // the start, in small steps each solved on the task rows
+    const Eigen::Vector3d start = tool_point(q);
+    constexpr int kSteps = 100;
+    for (int step = 1; step <= kSteps; ++step) {
+      const Eigen::Vector3d g = start + (goal - start) * (static_cast<double>(step) / kSteps);
+      for (int it = 0; it < 50; ++it) {
+        const Eigen::Vector3d p = tool_point(q);
+        const auto J6 = chain.jacobian(q, p);
+        Eigen::MatrixXd Jt(static_cast<Eigen::Index>(axes.size()), chain.dof());
+        Eigen::VectorXd err(static_cast<Eigen::Index>(axes.size()));
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+          const auto i = static_cast<Eigen::Index>(a);
+          Jt.row(i) = world_axis[a] >= 0 ? Eigen::VectorXd(J6.row(world_axis[a]).transpose())
+                                         : Eigen::VectorXd::Zero(chain.dof());
+          err[i] = world_axis[a] >= 0 ? g[world_axis[a]] - p[world_axis[a]] : 0.0;
+        }
+        err_norm = err.norm();
+        if (err_norm < 1e-13) break;
+        Eigen::MatrixXd JJt = Jt * Jt.transpose();
+        JJt.diagonal().array() += kLambda * kLambda;
+        q += Jt.transpose() * JJt.partialPivLu().solve(err);
+      }
+    }
+    if (err_norm > 1e-7)
+      throw std::runtime_error(fmt::format(
+          "the joint position command's differential IK does not reach the point (residual {:.3g})", err_norm));
+  }
+  for (int it = 0; it < 200 && !position_servo; ++it) {
     const Eigen::Isometry3d T = chain.tool_link_pose(q);
     const Eigen::Vector3d p = T * offset;
     Eigen::Matrix<double, 6, 1> err;
@@ -130,7 +173,7 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
     const Eigen::VectorXd dq = J.transpose() * JJt.partialPivLu().solve(Eigen::VectorXd(err));
     q += dq;
   }
-  if (err_norm > 1e-7)
+  if (!position_servo && err_norm > 1e-7)
     throw std::runtime_error(
         fmt::format("no pose of the arm puts the tool there with the start orientation (residual {:.3g})", err_norm));
   const Eigen::Vector3d p = tool_point(q);
@@ -159,9 +202,12 @@ RobotAtPoint urdf_at(const sim::ScenarioCase& c, const AxisVector& tool, const s
   }
   r.arm = urdf_arm_model(chain, offset, world_axis, *c.robot.initial_joint_positions, gains, q, Jt,
                          chain.mass_matrix(q), b);
-  r.notes.push_back(
-      "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, the impedance's posture "
-      "and orientation terms linearised, gravity compensation exact)");
+  r.notes.push_back(position_servo
+                        ? "the URDF arm is modelled in joint space at the operating pose (its mass matrix there; the "
+                          "pose the command's minimal-norm differential IK reaches along the straight path from the "
+                          "start, the orientation free; gravity compensation exact)"
+                        : "the URDF arm is modelled in joint space at the operating pose (its mass matrix there, the "
+                          "impedance's posture and orientation terms linearised, gravity compensation exact)");
   return r;
 }
 
@@ -183,9 +229,9 @@ RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame) {
 }
 
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
-                            const JointSpaceGains& gains) {
-  if (c.robot.type == "planar_2link") return planar_at(c, tool, gains);
-  if (c.robot.type == "urdf") return urdf_at(c, tool, axes, gains);
+                            const JointSpaceGains& gains, bool position_servo) {
+  if (c.robot.type == "planar_2link") return planar_at(c, tool, gains, position_servo);
+  if (c.robot.type == "urdf") return urdf_at(c, tool, axes, gains, position_servo);
   throw std::invalid_argument(
       fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
 }
