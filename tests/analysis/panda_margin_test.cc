@@ -13,6 +13,7 @@
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/stability_map.h"
 #include "sim/runner/scenario.h"
+#include "tests/analysis/decay_rate.h"
 
 namespace mvdc::analysis {
 namespace {
@@ -68,12 +69,9 @@ TEST(PandaMargins, PredictedMarginsAgreeWithTheSimulatedBoundary) {
 // gives over that time (x0.595 per second simulated, x0.594 predicted).
 TEST(PandaMargins, DecayRateBelowTheBoundaryIsTheModels) {
   const sim::ScenarioCase c = panda_case("zeta_2", 0.004);
-  const AnalysisReport r = analyze_case(c);
-  const SimulatedVerdict v = simulate_and_judge(c);
+  SimulatedVerdict v;
+  const auto [simulated, predicted] = decay_rates(c, v);
   ASSERT_FALSE(v.unstable());
-  const double third = (v.window_to - v.window_from) / 3.0;  // s
-  const double simulated = std::pow(v.late_envelope / v.earlier_envelope, 1.0 / third);
-  const double predicted = std::pow(r.configured_spectral_radius, 1.0 / c.control_period);
   std::printf("[ panda ] zeta_2 at 4 ms: envelope x%.3f per second simulated, x%.3f predicted\n", simulated, predicted);
   EXPECT_NEAR(simulated, predicted, 0.03);
 }

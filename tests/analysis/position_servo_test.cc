@@ -20,6 +20,7 @@
 #include "sim/analysis/stability_map.h"
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/scenario.h"
+#include "tests/analysis/decay_rate.h"
 
 namespace mvdc::analysis {
 namespace {
@@ -185,12 +186,9 @@ TEST(PositionServoAnalysis, PredictedMarginsAgreeWithTheSimulatedBoundary) {
 // ZOH torque and the command's step as the code runs them).
 TEST(PositionServoAnalysis, DecayRateBelowTheBoundaryIsTheModels) {
   const sim::ScenarioCase c = with_dead_time("servo_30hz", 0.013);
-  const AnalysisReport r = analyze_case(c);
-  const SimulatedVerdict v = simulate_and_judge(c);
+  SimulatedVerdict v;
+  const auto [simulated, predicted] = decay_rates(c, v);
   ASSERT_FALSE(v.unstable());
-  const double third = (v.window_to - v.window_from) / 3.0;  // s
-  const double simulated = std::pow(v.late_envelope / v.earlier_envelope, 1.0 / third);
-  const double predicted = std::pow(r.configured_spectral_radius, 1.0 / c.control_period);
   std::printf("[ servo ] servo_30hz at 13 ms: envelope x%.3f per second simulated, x%.3f predicted\n", simulated,
               predicted);
   EXPECT_NEAR(simulated, predicted, 0.01);
