@@ -32,7 +32,7 @@ std::optional<double> whole_number(const std::string& s) {
   return v;
 }
 
-// The tool point at the reset on the graph's axes (a trajectory without `start` starts there).
+// The tool point at the reset, world coordinates on the graph's axes.
 AxisVector tool_at_reset(const sim::ScenarioCase& c, const std::vector<std::string>& axes) {
   const auto n = static_cast<Eigen::Index>(axes.size());
   if (c.robot.initial_tool_position && c.robot.initial_tool_position->size() == n)
@@ -127,7 +127,7 @@ std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const 
   }
   // time:S: the source itself, reset and advanced by whole control periods (what a run does)
   const long periods = std::lround(at.time / c.control_period);
-  const AxisVector tool = c.graph->task_frame().to_task(tool_at_reset(c, axes));  // what the node sees: task axes
+  const AxisVector tool = tool_position_at_reset(c, axes);  // what the node sees: task axes
   RobotState robot;
   robot.x = tool;
   robot.dx = AxisVector::Zero(tool.size());
@@ -147,7 +147,7 @@ std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const 
 }
 
 AxisVector tool_position_at_reset(const sim::ScenarioCase& c, const std::vector<std::string>& axes) {
-  return tool_at_reset(c, axes);
+  return c.graph->task_frame().to_task(tool_at_reset(c, axes));
 }
 
 }  // namespace mvdc::analysis

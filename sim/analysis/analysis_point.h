@@ -40,8 +40,8 @@ struct SourceAt {
 /// source that is not a trajectory, or one it does not have.
 std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const AnalysisPoint& at);
 
-/// The tool point at the reset, m, world coordinates on the graph's axes (where the approach
-/// starts; TaskFrame::to_task turns it onto the task axes).
+/// The tool point at the reset on the graph's task axes (in its task frame), m: where the
+/// approach starts.
 AxisVector tool_position_at_reset(const sim::ScenarioCase& c, const std::vector<std::string>& axes);
 
 }  // namespace mvdc::analysis

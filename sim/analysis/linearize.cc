@@ -284,8 +284,7 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   if (!law.frictionless()) {
     // a fixed target is approached straight from the start; a path's anchor is dragged along it
     const auto first =
-        has_position ? approach_contact(frame.to_task(tool_position_at_reset(c, axes)), free_eq->x, nt, face->offset)
-                     : std::nullopt;
+        has_position ? approach_contact(tool_position_at_reset(c, axes), free_eq->x, nt, face->offset) : std::nullopt;
     const AxisVector anchor = first ? *first : AxisVector(eq->x + (face->offset - nt.dot(eq->x)) * nt);
     settle(sticking_spring(law, nt, face->offset, tangent, anchor));
     regime = decide_regime(law, nt, tangent, eq->force);
