@@ -55,8 +55,11 @@ struct DesignParameter {
 /// An uncertain condition: drawn for every Monte Carlo sample, at its nominal (the scenario's own
 /// value) for screening and the nominal run.
 struct DesignCondition {
-  std::string name;               ///< the key under `conditions:`; expressions read the drawn value by it
-  sim::Distribution distribution; ///< path and law (parse_distribution of "PATH=DIST")
+  std::string name;                ///< the key under `conditions:`; expressions read the drawn value by it
+  sim::Distribution distribution;  ///< path and law (parse_distribution of "PATH=DIST")
+  /// The value at screening and in the nominal run, YAML text: `nominal:` if given, else the
+  /// scenario's own value at the path (an error when the scenario leaves the key out).
+  std::string nominal;
   SourceMark mark;
 };
 
