@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/runner/merge.h"
+
 namespace mvdc::analysis {
 
 struct AnalyzeCommand {
@@ -37,5 +39,7 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
                           const std::atomic<bool>* cancel);
 /// `mvdc merge DIR... --out DIR`: sim::merge_shards, then for a stability map its PNG.
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir);
+/// What merge_command prints and draws after sim::merge_shards of a sweep or stability map.
+int report_merged(const sim::MergedStudy& merged, std::size_t shards, const std::string& out_dir);
 
 }  // namespace mvdc::analysis

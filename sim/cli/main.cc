@@ -32,6 +32,7 @@
 #include "layers/builtins.h"
 #include "sim/analysis/commands.h"
 #include "sim/analysis/margin_warnings.h"
+#include "sim/design/design_command.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/check_signs.h"
@@ -646,6 +647,17 @@ int main(int argc, char** argv) {
       "merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");
   merge_cmd->add_option("dirs", merge_dirs, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map)")->required();
   merge_cmd->add_option("--out", out_dir, "output directory")->required();
+  merge_cmd->add_option("--jobs,-j", jobs, "threads (a design's comparison runs)")->check(CLI::Range(1, 256));
+
+  mvdc::design::DesignCommand design_opts;
+  auto* design_cmd = app.add_subcommand(
+      "design", "choose parameters that meet requirements with a probability: screen, simulate, certify (docs/design.md)");
+  design_cmd->add_option("spec", design_opts.spec, "design spec YAML file")->required()->check(CLI::ExistingFile);
+  design_cmd->add_option("--out", design_opts.out_dir, "output directory (default out/<spec>_design)");
+  design_cmd->add_option("--jobs,-j", design_opts.jobs, "threads")->check(CLI::Range(1, 256));
+  design_cmd->add_option("--shard", design_opts.shard, "K/N: the K-th of N equal slices of the grid (mvdc merge finishes)");
+  design_cmd->add_option("--seed", design_opts.seed, "the Monte Carlo seed (default 1)");
+  design_cmd->add_flag("--werror", design_opts.werror, "treat warnings as errors (exit status 2, nothing run)");
 
   mvdc::analysis::AnalyzeCommand analyze_opts;
   auto* analyze_cmd = app.add_subcommand(
@@ -731,7 +743,7 @@ int main(int argc, char** argv) {
                      "the cyclictest baseline's duration when cyclictest is installed; 0: none (default 5)");
   rt_cmd->add_option("--out", rt_opts.out_dir, "output directory (default out/rt_check)");
 
-  for (CLI::App* command : {run_cmd, sweep_cmd, analyze_cmd, map_cmd, test_cmd, replay_cmd})
+  for (CLI::App* command : {run_cmd, sweep_cmd, analyze_cmd, map_cmd, test_cmd, replay_cmd, design_cmd})
     plugin_flags.add_to(command, false);
 
   try {
@@ -754,7 +766,8 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror, run_jobs, run_view);
     if (*view_cmd) return view(view_dir, view_scenario, view_out);
     if (*sweep_cmd) return sweep(scenario, params, sets, cases, jobs, shard, out_dir, traces, monte_carlo, werror);
-    if (*merge_cmd) return mvdc::analysis::merge_command(merge_dirs, out_dir);
+    if (*merge_cmd) return mvdc::design::run_merge_command(merge_dirs, out_dir, jobs);
+    if (*design_cmd) return mvdc::design::run_design_command(design_opts, &g_cancel);
     if (*analyze_cmd) return mvdc::analysis::analyze_command(scenario, sets, cases, analyze_opts);
     if (*map_cmd) return mvdc::analysis::stability_map_command(scenario, sets, cases, map_opts, &g_cancel);
     if (*test_cmd) return mvdc::expect::run_test_command(test_opts, &g_cancel);

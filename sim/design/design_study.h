@@ -77,8 +77,9 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& options);
 
 /// `mvdc merge` of design shards: `candidates_csv` is the merged table; finishes the design into
 /// out_dir as run_design does unsharded (spec re-read from the study's `spec:` path, checked
-/// against its hash).
+/// against its hash `spec_hash` when given: ConfigError when the file changed).
 DesignResult finish_merged_design(const std::string& candidates_csv, const std::string& spec_path,
-                                  std::uint64_t seed, const std::string& out_dir, int jobs);
+                                  std::uint64_t seed, const std::string& out_dir, int jobs,
+                                  const std::string& spec_hash = {});
 
 }  // namespace mvdc::design

@@ -70,7 +70,7 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
   if (!ok) {
     d.error(
         at(s.file, 1, 1), "",
-        "cannot open file: not a finished shard of mvdc sweep or stability-map (the file is written when its table is complete)");
+        "cannot open file: not a finished shard of mvdc sweep, stability-map or design (the file is written when its table is complete)");
     return s;
   }
   const ConfigNode root = load_yaml_string(s.text, s.file);
@@ -85,8 +85,9 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
     else s.study = *study;
     const auto kind = study->is_map() ? study->find("kind") : std::nullopt;
     if (study->is_map() && !kind) d.error(study->mark(), "study", "missing required key 'kind'");
-    if (kind && kind->text() != "sweep" && kind->text() != "stability-map") {
-      d.error(kind->mark(), kind->path(), fmt::format("expected sweep or stability-map, found '{}'", kind->text()));
+    if (kind && kind->text() != "sweep" && kind->text() != "stability-map" && kind->text() != "design") {
+      d.error(kind->mark(), kind->path(),
+              fmt::format("expected sweep, stability-map or design, found '{}'", kind->text()));
     }
   }
   if (runs) {
@@ -120,7 +121,7 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
   return s;
 }
 
-// the table holds exactly the slice's rows (plus the header in shard 1); a sweep's rows are numbered
+// the table holds exactly the slice's rows (plus the header in shard 1); a sweep's and a design's rows are numbered
 void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
   s.table_path = (fs::path(s.dir) / table_file_name(kind)).string();
   bool ok = false;
@@ -143,7 +144,7 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
                         s.slice.end - s.slice.begin));
     return;
   }
-  if (kind != "sweep") return;
+  if (kind != "sweep" && kind != "design") return;
   std::istringstream in(s.table);
   std::string line;
   int line_number = 0;
@@ -165,7 +166,7 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
 }  // namespace
 
 std::string table_file_name(const std::string& kind) {
-  return kind == "stability-map" ? "stability_map.csv" : "summary.csv";
+  return kind == "stability-map" ? "stability_map.csv" : kind == "design" ? "candidates.csv" : "summary.csv";
 }
 
 MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir) {

@@ -1,6 +1,6 @@
-// `mvdc merge DIR... --out DIR`: the shards of one study (folders written by `mvdc sweep --shard`
-// or `mvdc stability-map --shard`, e.g. the tasks of a job array) checked against each other and
-// joined into the table one machine would have written, byte for byte.
+// `mvdc merge DIR... --out DIR`: the shards of one study (folders written by `mvdc sweep --shard`,
+// `mvdc stability-map --shard` or `mvdc design --shard`, e.g. the tasks of a job array) checked
+// against each other and joined into the table one machine would have written, byte for byte.
 #pragma once
 
 #include <string>
@@ -11,14 +11,15 @@
 namespace mvdc::sim {
 
 struct MergedStudy {
-  std::string kind;       ///< "sweep" | "stability-map"
+  std::string kind;       ///< "sweep" | "stability-map" | "design"
   ConfigNode study;       ///< the study mapping (of the first shard; all are equal)
   std::string table;      ///< the merged table's text
   std::string pass_rate;  ///< pass_rate.csv text (a sweep with a --criterion), else empty
   long total = 0;         ///< runs (sweep) or cells (stability map)
 };
 
-/// The table file of a study kind: summary.csv (sweep) or stability_map.csv (stability map).
+/// The table file of a study kind: summary.csv (sweep), stability_map.csv (stability map) or
+/// candidates.csv (design).
 std::string table_file_name(const std::string& kind);
 
 /// Reads every DIR/shard.yaml and DIR/<table>, checks that they are one study (every study key

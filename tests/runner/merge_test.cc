@@ -146,7 +146,7 @@ TEST(Merge, HolesOverlapsAndOtherStudiesAreRefusedWithPositions) {
                 ": the shards are not one study");
   EXPECT_EQ(merge_error({dir / "a", dir / "nothing"}, dir / "out"),
             dir /
-                "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc sweep or stability-map "
+                "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc sweep, stability-map or design "
                 "(the file is written when its table is complete)");
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "a"),
             dir / "a:1:1: error: is also the --out folder: merge into a new folder");
@@ -186,7 +186,7 @@ TEST(Merge, DamagedFoldersAreRefusedWithPositions) {
             dir / "b/shard.yaml:8:3: error: runs: expected 0 <= begin <= end <= total, found 2, 1, 3");
   write(dir / "b/shard.yaml", "study:\n  kind: table\nruns:\n  shard: 2/3\n  begin: 1\n  end: 2\n  total: 3\n");
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out"),
-            dir / "b/shard.yaml:2:9: error: study.kind: expected sweep or stability-map, found 'table'");
+            dir / "b/shard.yaml:2:9: error: study.kind: expected sweep, stability-map or design, found 'table'");
   // a stability map whose axes do not make its cells
   write(
       dir / "m/shard.yaml",

@@ -75,7 +75,7 @@ TEST(StudyCli, MergeOfAFolderThatIsNoShardExitsTwo) {
   EXPECT_EQ(
       r.output,
       dir / "none/shard.yaml" +
-          ":1:1: error: cannot open file: not a finished shard of mvdc sweep or stability-map (the file is written when its table is complete)\n");
+          ":1:1: error: cannot open file: not a finished shard of mvdc sweep, stability-map or design (the file is written when its table is complete)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 

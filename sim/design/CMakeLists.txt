@@ -1,0 +1,16 @@
+# mvdc_design: `mvdc design` — a design spec read strictly, its grid screened by the analysis,
+# simulated at nominal and certified by Monte Carlo (docs/design.md).
+add_library(mvdc_design STATIC
+  design_grid.cc
+  design_evaluator.cc
+  design_table.cc
+  design_outputs.cc
+  design_progress.cc
+  design_study.cc
+  design_command.cc
+)
+target_link_libraries(mvdc_design PUBLIC mvdc_expect mvdc_analysis mvdc_runner mvdc_core)
+target_include_directories(mvdc_design PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(mvdc_design PRIVATE Threads::Threads)
+mvdc_set_warnings(mvdc_design)

@@ -1,0 +1,80 @@
+// One design's evaluations (docs/design.md): a grid point through its stages (screen, nominal,
+// certify) and one Monte Carlo sample of a point, each on a case loaded with the point's values
+// and the conditions through ScenarioOptions.params, judged by the code `mvdc test` uses.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/design/design_grid.h"
+#include "sim/design/design_spec.h"
+#include "sim/design/design_study.h"
+#include "sim/expect/case_check.h"
+#include "sim/runner/scenario.h"
+
+namespace mvdc::design {
+
+/// What every evaluation of one design shares (read-only while the workers run).
+struct StudyPlan {
+  const DesignSpec* spec = nullptr;
+  std::uint64_t seed = 1;
+  DesignGrid grid;
+  std::vector<bool> screened;      ///< per requirement: judged at the screen (reads no metric, no window)
+  bool sample_analysis = false;    ///< a sample runs the analysis (a requirement reads an analysis value)
+  bool objective_analysis = false; ///< the objective reads an analysis value
+  bool keep_trace = false;         ///< runs keep their trace (a requirement or the objective has a window)
+};
+
+StudyPlan make_plan(const DesignSpec& spec, std::uint64_t seed);
+
+/// Parsed scenarios for the workers: each takes one (parsing the file when none is free) and gives it back.
+class SourcePool {
+ public:
+  explicit SourcePool(std::string path) : path_(std::move(path)) {}
+  sim::ScenarioSource take();
+  void give_back(sim::ScenarioSource source);
+
+ private:
+  std::string path_;
+  std::mutex mutex_;
+  std::vector<sim::ScenarioSource> free_;
+};
+
+/// Simulations and analyses made, for the progress line.
+struct StudyCounters {
+  std::atomic<long> runs{0}, analyses{0};
+};
+
+/// The conditions' nominal values, in condition order (YAML texts).
+std::vector<std::string> nominal_conditions(const DesignSpec& spec);
+/// The conditions of Monte Carlo sample `sample`: condition i is sim::draw(dist_i, seed, sample, i).
+std::vector<std::string> sample_conditions(const DesignSpec& spec, std::uint64_t seed, long sample);
+
+/// The value an expression reads for a parameter or condition's YAML text: the number (true 1,
+/// false 0), NaN when it is none.
+double named_value(const std::string& text);
+
+/// Evaluates point `point` with `values` (one per parameter) through the stages: the screen and
+/// the nominal run, then certification when `certify`. Throws ConfigError when a case cannot be
+/// loaded with these values (the message names the parameter or condition and sample). False
+/// when cancelled.
+bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const std::vector<std::string>& values,
+                    bool certify, const std::atomic<bool>* cancel, StudyCounters& counters, Candidate& out);
+
+/// One Monte Carlo sample of a point: every requirement's verdict and the objective (NaN: none).
+struct SampleOutcome {
+  std::vector<bool> pass;
+  double objective = 0.0;
+};
+
+/// Evaluates sample `sample` of the point with `values`. Throws ConfigError as evaluate_point.
+/// nullopt when cancelled.
+std::optional<SampleOutcome> evaluate_sample(const StudyPlan& plan, sim::ScenarioSource& source,
+                                             const std::vector<std::string>& values, long sample, bool objective,
+                                             const std::atomic<bool>* cancel, StudyCounters& counters);
+
+}  // namespace mvdc::design

@@ -1,0 +1,299 @@
+#include "sim/design/design_study.h"
+
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "framework/diagnostics.h"
+#include "sim/design/design_evaluator.h"
+#include "sim/design/design_outputs.h"
+#include "sim/design/design_progress.h"
+#include "sim/design/design_table.h"
+#include "sim/runner/atomic_file.h"
+#include "sim/runner/ordered_jobs.h"
+#include "sim/runner/shard_file.h"
+
+namespace mvdc::design {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+ConfigError option_error(const std::string& option, const std::string& message) {
+  return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(option), 1, 1}, "", message}});
+}
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// the files of a finished design: removed when a run into the folder starts
+constexpr const char* kFinishedFiles[] = {"design.yaml", "report.md", "pareto.png", "candidates.partial.csv"};
+
+// runs work(i) on `jobs` threads, finish(i) in order; the lowest-numbered exception of a job is
+// rethrown after the others stop; false when `cancel` was set
+bool run_jobs(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
+              const std::function<void(std::size_t)>& finish, const std::atomic<bool>* cancel) {
+  std::atomic<bool> stop{false};
+  std::vector<std::exception_ptr> failures(count);
+  std::vector<char> ran(count, 0);
+  sim::run_ordered(
+      count, jobs,
+      [&](std::size_t i) {
+        if (cancel && cancel->load()) {
+          stop = true;
+          return;
+        }
+        try {
+          work(i);
+          ran[i] = 1;
+        } catch (...) {
+          failures[i] = std::current_exception();
+          stop = true;
+        }
+      },
+      [&](std::size_t i) {
+        if (ran[i]) finish(i);
+      },
+      &stop);
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
+  return !(cancel && cancel->load());
+}
+
+// the deterministic counts of a grid's evaluations (what evaluate_point made for each row)
+void count_rows(const StudyPlan& plan, const std::vector<Candidate>& rows, long& runs, long& analyses) {
+  for (const Candidate& c : rows) {
+    analyses += 1 + (plan.sample_analysis ? c.samples : 0);
+    runs += (c.stage == Stage::kScreenedOut ? 0 : 1) + c.samples;
+  }
+}
+
+// chooses, compares and writes design.yaml, report.md and pareto.png from the whole table
+DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vector<Candidate>& rows,
+                    const std::string& out_dir, int jobs, const std::atomic<bool>* cancel, bool progress_line) {
+  DesignResult result;
+  const double cpu_start = cpu_seconds();
+  const StudyPlan plan = make_plan(spec, seed);
+  FinishedDesign d;
+  d.spec = &spec;
+  d.seed = seed;
+  d.candidates = &rows;
+  count_rows(plan, rows, d.runs, d.analyses);
+  for (const Candidate& c : rows) {
+    if (c.stage != Stage::kCertified) continue;
+    const bool better = d.chosen < 0 || (spec.objective.minimize
+                                             ? c.objective < rows[static_cast<std::size_t>(d.chosen)].objective
+                                             : c.objective > rows[static_cast<std::size_t>(d.chosen)].objective);
+    if (better) d.chosen = c.point;
+  }
+  SourcePool pool(spec.scenario);
+  StudyCounters counters;
+  if (!spec.baseline.empty()) {
+    Candidate baseline;
+    if (!evaluate_point(plan, pool, -1, spec.baseline, false, cancel, counters, baseline)) return result;
+    d.baseline = baseline;
+  }
+  const Candidate* chosen = d.chosen >= 0 ? &rows[static_cast<std::size_t>(d.chosen)] : nullptr;
+  if (chosen && d.baseline && spec.compare_samples > 0) {
+    const auto n = static_cast<std::size_t>(spec.compare_samples);
+    std::vector<SampleOutcome> outcomes(2 * n);
+    DesignProgress progress(progress_line);
+    progress.begin("comparison samples", static_cast<long>(2 * n));
+    const bool whole = run_jobs(
+        2 * n, jobs,
+        [&](std::size_t i) {
+          sim::ScenarioSource source = pool.take();
+          std::optional<SampleOutcome> o;
+          try {
+            o = evaluate_sample(plan, source, i < n ? chosen->values : spec.baseline, static_cast<long>(i % n), true,
+                                cancel, counters);
+          } catch (...) {
+            pool.give_back(std::move(source));
+            throw;
+          }
+          pool.give_back(std::move(source));
+          if (!o) throw std::runtime_error("interrupted");
+          outcomes[i] = *o;
+        },
+        [&](std::size_t) { progress.item(); }, cancel);
+    progress.end();
+    if (!whole) return result;
+    Comparison m;
+    m.samples = spec.compare_samples;
+    m.chosen_passed.assign(spec.requirements.size(), 0);
+    m.baseline_passed.assign(spec.requirements.size(), 0);
+    double chosen_sum = 0.0, baseline_sum = 0.0;
+    for (std::size_t s = 0; s < n; ++s) {
+      const SampleOutcome& mine = outcomes[s];
+      const SampleOutcome& theirs = outcomes[n + s];
+      bool all = true;
+      for (std::size_t r = 0; r < spec.requirements.size(); ++r) {
+        m.chosen_passed[r] += mine.pass[r] ? 1 : 0;
+        m.baseline_passed[r] += theirs.pass[r] ? 1 : 0;
+        all = all && theirs.pass[r];
+      }
+      if (!all) continue;
+      ++m.baseline_ok;
+      if (std::isnan(mine.objective) || std::isnan(theirs.objective)) continue;
+      ++m.both_measured;
+      chosen_sum += mine.objective;
+      baseline_sum += theirs.objective;
+    }
+    if (m.both_measured > 0) {
+      m.chosen_mean = chosen_sum / static_cast<double>(m.both_measured);
+      m.baseline_mean = baseline_sum / static_cast<double>(m.both_measured);
+    }
+    d.comparison = m;
+  }
+  d.runs += counters.runs;
+  d.analyses += counters.analyses;
+
+  result.finished = true;
+  result.chosen = d.chosen;
+  if (chosen) {
+    sim::ScenarioSource source = pool.take();
+    sim::ScenarioOptions options;
+    options.sets = spec.sets;
+    if (!spec.case_name.empty()) options.cases = {spec.case_name};
+    const std::vector<std::string> nominal = nominal_conditions(spec);
+    for (std::size_t p = 0; p < spec.parameters.size(); ++p)
+      for (const auto& path : spec.parameters[p].paths)
+        options.params.emplace_back(spec.file, path + "=" + chosen->values[p]);
+    for (std::size_t i = 0; i < spec.conditions.size(); ++i)
+      options.params.emplace_back(spec.file, spec.conditions[i].distribution.path + "=" + nominal[i]);
+    result.design_yaml = design_yaml(d, source.load(options).front().effective_yaml);
+  }
+  result.report = design_report(d);
+  result.runs = d.runs;
+  result.analyses = d.analyses;
+  if (!out_dir.empty()) {
+    if (chosen) write_file_atomically((fs::path(out_dir) / "design.yaml").string(), result.design_yaml);
+    write_file_atomically((fs::path(out_dir) / "report.md").string(), result.report);
+    std::string note;
+    if (!draw_pareto(d, (fs::path(out_dir) / "pareto.png").string(), note) && progress_line)
+      std::fprintf(stderr, "  %s\n", note.c_str());
+  }
+  result.core_seconds = cpu_seconds() - cpu_start;
+  return result;
+}
+
+}  // namespace
+
+const char* stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::kScreenedOut: return "screened_out";
+    case Stage::kNominalFailed: return "nominal_failed";
+    case Stage::kRejected: return "rejected";
+    case Stage::kUndecided: return "undecided";
+    case Stage::kCertified: return "certified";
+  }
+  return "?";
+}
+
+DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
+  const double cpu_start = cpu_seconds();
+  if (o.jobs < 1) throw option_error(fmt::format("--jobs {}", o.jobs), "expected at least 1");
+  const StudyPlan plan = make_plan(spec, o.seed);
+  if (plan.grid.size == 0) throw option_error(spec.file, "the design has no point (no parameter)");
+  if (o.shards < 1 || o.shard < 1 || o.shard > o.shards)
+    throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards), "expected K/N with 1 <= K <= N, e.g. 2/4");
+  if (o.shards > plan.grid.size)
+    throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards),
+                       fmt::format("the design has {} points: at most {} shards", plan.grid.size, plan.grid.size));
+  const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, plan.grid.size);
+  if (!o.out_dir.empty()) {
+    fs::create_directories(o.out_dir);
+    sim::remove_shard_file(o.out_dir);
+    std::error_code ec;
+    for (const char* f : kFinishedFiles) fs::remove(fs::path(o.out_dir) / f, ec);
+  }
+
+  // every point of the slice through its stages, on `jobs` threads
+  const auto count = static_cast<std::size_t>(slice.end - slice.begin);
+  std::vector<Candidate> rows(count);
+  SourcePool pool(spec.scenario);
+  StudyCounters counters;
+  DesignProgress progress(o.progress);
+  progress.begin("points", static_cast<long>(count));
+  std::vector<char> done(count, 0);
+  run_jobs(
+      count, o.jobs,
+      [&](std::size_t i) {
+        const long point = slice.begin + static_cast<long>(i);
+        done[i] = evaluate_point(plan, pool, point, plan.grid.at(point), true, o.cancel, counters, rows[i]) ? 1 : 0;
+      },
+      [&](std::size_t i) {
+        if (done[i]) progress.point(rows[i]);
+      },
+      o.cancel);
+  progress.end();
+
+  DesignResult result;
+  if (o.cancel && o.cancel->load()) {
+    // the finished points before the first unfinished one, kept apart from candidates.csv
+    std::vector<Candidate> finished;
+    for (std::size_t i = 0; i < count && done[i]; ++i) finished.push_back(rows[i]);
+    if (!o.out_dir.empty())
+      write_file_atomically((fs::path(o.out_dir) / "candidates.partial.csv").string(),
+                            candidates_csv(spec, finished, true));
+    result.candidates = std::move(finished);
+    result.runs = counters.runs;
+    result.analyses = counters.analyses;
+    result.core_seconds = cpu_seconds() - cpu_start;
+    return result;
+  }
+  const std::string table = candidates_csv(spec, rows, o.shard == 1);
+  if (!o.out_dir.empty()) write_file_atomically((fs::path(o.out_dir) / "candidates.csv").string(), table);
+  if (o.shards == 1) {
+    // finished from the table as a merge finishes it: the same bytes
+    const std::vector<Candidate> whole = parse_candidates_csv(spec, table, "candidates.csv");
+    result = finish(spec, o.seed, whole, o.out_dir, o.jobs, o.cancel, o.progress);
+    if (o.cancel && o.cancel->load()) {
+      result.finished = false;
+      result.candidates = std::move(rows);
+      result.core_seconds = cpu_seconds() - cpu_start;
+      return result;
+    }
+  } else {
+    result.runs = counters.runs;
+    result.analyses = counters.analyses;
+  }
+  result.candidates = std::move(rows);
+  if (!o.out_dir.empty()) {
+    YAML::Node study;
+    study["kind"] = "design";
+    study["spec"] = spec.file;
+    study["spec_hash"] = sim::content_hash(spec.text);
+    study["seed"] = o.seed;
+    sim::write_shard_file(o.out_dir, study, slice);
+  }
+  result.core_seconds = cpu_seconds() - cpu_start;
+  return result;
+}
+
+DesignResult finish_merged_design(const std::string& candidates_csv_text, const std::string& spec_path,
+                                  std::uint64_t seed, const std::string& out_dir, int jobs,
+                                  const std::string& spec_hash) {
+  const DesignSpec spec = load_design_spec(spec_path);
+  if (!spec_hash.empty() && sim::content_hash(spec.text) != spec_hash) {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(spec_path), 0, 0}, "",
+                                  fmt::format("the spec changed since the shards ran (its hash is {}, the shards' {}): "
+                                              "run the design again",
+                                              sim::content_hash(spec.text), spec_hash)}});
+  }
+  const std::vector<Candidate> rows =
+      parse_candidates_csv(spec, candidates_csv_text, (fs::path(out_dir) / "candidates.csv").string());
+  if (static_cast<long>(rows.size()) != design_grid(spec).size) {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(spec_path), 0, 0}, "",
+                                  fmt::format("the shards hold {} points, the spec's grid has {}", rows.size(),
+                                              design_grid(spec).size)}});
+  }
+  DesignResult result = finish(spec, seed, rows, out_dir, jobs, nullptr, true);
+  result.candidates = rows;
+  return result;
+}
+
+}  // namespace mvdc::design
