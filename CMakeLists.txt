@@ -37,6 +37,7 @@ if(MVDC_BUILD_SIM)
   add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
   add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
   add_subdirectory(sim/expect)    # mvdc test: scenario expectations checked against runs
+  add_subdirectory(sim/design)    # mvdc design: parameter design from requirements
   add_subdirectory(sim/cli)       # the mvdc command line tool
   if(MVDC_PYTHON)
     add_subdirectory(python)      # the Python module mvdc (pybind11)

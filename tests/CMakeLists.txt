@@ -32,6 +32,7 @@ if(MVDC_BUILD_SIM)
   add_subdirectory(reproduction)
   add_subdirectory(reliability)
   add_subdirectory(expect)
+  add_subdirectory(design)
   add_subdirectory(cluster)
   add_subdirectory(viewer)  # mvdc view in headless Chromium
 endif()

@@ -1,0 +1,214 @@
+// A design spec checked against its scenario (sim/design/design_spec.h): the case, the `set:`,
+// every parameter and condition path, the nominals, the expressions' names and windows.
+#include <algorithm>
+#include <cstdlib>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "sim/design/design_spec_parts.h"
+#include "sim/runner/runner.h"
+#include "sim/runner/scenario.h"
+
+namespace mvdc::design::detail {
+
+namespace {
+
+// One "PATH=VALUE" the spec writes into the scenario, and where the spec says it: the loader's
+// errors about it (located at a --set-like argument named `tag`) are moved there.
+struct Assignment {
+  std::string text;    ///< "PATH=VALUE"
+  Located at;          ///< the spec's value that asks for it
+  bool shown = false;  ///< messages start with "PATH = VALUE: "
+};
+
+// Loads the case with the assignments applied in order; nullopt (errors in `d`) when it fails.
+std::optional<sim::ScenarioCase> load_case(sim::ScenarioSource& source, const std::string& case_name,
+                                           const std::vector<Assignment>& assignments, Diagnostics& d) {
+  sim::ScenarioOptions options;
+  options.cases = {case_name};
+  std::vector<std::string> tags;
+  for (std::size_t i = 0; i < assignments.size(); ++i) {
+    tags.push_back(fmt::format("design spec value {} ({})", i, assignments[i].at.path));
+    options.params.emplace_back(tags.back(), assignments[i].text);
+  }
+  try {
+    std::vector<sim::ScenarioCase> cases = source.load(options);
+    return std::move(cases.front());
+  } catch (const ConfigError& e) {
+    for (const Diagnostic& diag : e.diagnostics()) {
+      const auto tag = diag.mark.file ? std::find(tags.begin(), tags.end(), *diag.mark.file) : tags.end();
+      if (tag == tags.end()) {
+        d.error(diag.mark, diag.path, diag.message);
+        continue;
+      }
+      const Assignment& a = assignments[static_cast<std::size_t>(tag - tags.begin())];
+      const std::size_t eq = a.text.find('=');
+      d.error(a.at.mark, a.at.path,
+              a.shown ? fmt::format("{} = {}: {}", a.text.substr(0, eq), a.text.substr(eq + 1), diag.message)
+                      : diag.message);
+    }
+  }
+  return std::nullopt;
+}
+
+// The value at a dotted key path ("sensors.force.dead_time", "events[0].time") of a tree.
+std::optional<YAML::Node> value_at(const YAML::Node& root, const std::string& path) {
+  YAML::Node node = root;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::size_t bracket = part.find('[');
+    const std::string key = part.substr(0, bracket);
+    const YAML::Node& here = node;
+    if (!here.IsMap() || !here[key]) return std::nullopt;
+    YAML::Node child = here[key];
+    node.reset(child);
+    for (std::size_t at = bracket; at != std::string::npos && at < part.size();) {
+      const std::size_t close = part.find(']', at);
+      if (close == std::string::npos) return std::nullopt;
+      const std::size_t i = std::strtoul(part.substr(at + 1, close - at - 1).c_str(), nullptr, 10);
+      const YAML::Node& list = node;
+      if (!list.IsSequence() || i >= list.size()) return std::nullopt;
+      YAML::Node element = list[i];
+      node.reset(element);
+      at = close + 1 < part.size() ? close + 1 : std::string::npos;
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return node;
+}
+
+std::optional<double> number_of(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  const std::string& s = node.Scalar();
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') return std::nullopt;
+  return x;
+}
+
+// The case designed for: `case:`, or the scenario's only one.
+std::optional<std::string> choose_case(const DesignSpec& spec, const SpecMarks& marks,
+                                       const std::vector<std::string>& names, Diagnostics& d) {
+  if (marks.case_value) {
+    if (std::find(names.begin(), names.end(), spec.case_name) != names.end()) return spec.case_name;
+    d.error(marks.case_value->mark, marks.case_value->path,
+            fmt::format("unknown case '{}'{}; cases: {}", spec.case_name, did_you_mean(spec.case_name, names),
+                        join_names(names)));
+    return std::nullopt;
+  }
+  if (names.size() == 1) return names.front();
+  d.error(marks.root.mark, "case",
+          fmt::format("the scenario has {} cases: give `case:`, one of {}", names.size(), join_names(names)));
+  return std::nullopt;
+}
+
+void check_expression(const Expression& e, const ExpressionNames& names, const std::optional<sim::ScenarioCase>& base,
+                      Diagnostics& d) {
+  if (base) {
+    e.check_names(names, d);
+    e.check_windows(base->duration, d);
+    return;
+  }
+  // without the scenario no trace column is known: check the names outside windows only
+  Diagnostics names_only;
+  e.check_names(names, names_only);
+  for (const auto& diag : names_only.list()) {
+    if (diag.message.rfind("trace windows are not available", 0) != 0) d.error(diag.mark, diag.path, diag.message);
+  }
+}
+
+}  // namespace
+
+void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostics& d) {
+  std::optional<sim::ScenarioCase> base;
+  std::optional<sim::ScenarioSource> source;
+  if (!spec.scenario.empty()) {
+    try {
+      source.emplace(spec.scenario);
+      const std::vector<std::string> names = source->case_names();
+      if (auto name = choose_case(spec, marks, names, d)) spec.case_name = *name;
+      else source.reset();
+    } catch (const ConfigError& e) {
+      for (const auto& diag : e.diagnostics()) {
+        if (diag.mark.line > 0) d.error(diag.mark, diag.path, diag.message);
+        else d.error(marks.scenario.mark, marks.scenario.path, fmt::format("{}: {}", spec.scenario, diag.message));
+      }
+      source.reset();
+    }
+  }
+  std::vector<Assignment> sets;
+  for (std::size_t i = 0; i < spec.sets.size(); ++i) sets.push_back(Assignment{spec.sets[i], marks.sets[i], false});
+  if (source) base = load_case(*source, spec.case_name, sets, d);
+
+  // the scenario's own values: the conditions' nominals, the ranges that leave them outside
+  std::optional<YAML::Node> effective;
+  if (base) effective = YAML::Load(base->effective_yaml);
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    DesignCondition& c = spec.conditions[i];
+    const SpecMarks::Condition& m = marks.conditions[i];
+    if (!m.ok || m.has_nominal || !effective) continue;
+    if (auto own = value_at(*effective, c.distribution.path)) {
+      c.nominal = yaml_text(*own);
+    } else {
+      d.error(m.path.mark, m.path.path,
+              fmt::format("the scenario leaves {} out (its default applies): give the condition a `nominal:`",
+                          c.distribution.path));
+    }
+  }
+  for (std::size_t i = 0; i < spec.parameters.size() && effective; ++i) {
+    const DesignParameter& p = spec.parameters[i];
+    const SpecMarks::Parameter& m = marks.parameters[i];
+    if (!m.ok || p.scale == DesignParameter::Scale::kChoice) continue;
+    for (const std::string& path : p.paths) {
+      const auto own = value_at(*effective, path);
+      const auto x = own ? number_of(*own) : std::nullopt;
+      if (x && (*x < p.low || *x > p.high))
+        d.warning(m.grid.mark, m.grid.path,
+                  fmt::format("the scenario's own {} = {} is outside the range [{}, {}]", path, own->Scalar(),
+                              number_text(p.low), number_text(p.high)));
+    }
+  }
+
+  // every path takes the grid's first and last values (and the baseline's), the conditions their nominals
+  if (source) {
+    std::vector<Assignment> conditions;
+    for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+      const DesignCondition& c = spec.conditions[i];
+      if (marks.conditions[i].ok && !c.nominal.empty())
+        conditions.push_back(Assignment{c.distribution.path + "=" + c.nominal, marks.conditions[i].path, true});
+    }
+    auto load_with = [&](const std::vector<std::string>& values, const std::vector<Located>* at) {
+      std::vector<Assignment> all = sets;
+      for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+        const SpecMarks::Parameter& m = marks.parameters[i];
+        if (!m.ok) continue;
+        for (std::size_t k = 0; k < spec.parameters[i].paths.size(); ++k)
+          all.push_back(Assignment{spec.parameters[i].paths[k] + "=" + values[i], at ? (*at)[i] : m.paths[k], true});
+      }
+      all.insert(all.end(), conditions.begin(), conditions.end());
+      load_case(*source, spec.case_name, all, d);
+    };
+    std::vector<std::string> first(spec.parameters.size()), last(spec.parameters.size());
+    for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+      if (!marks.parameters[i].ok) continue;
+      const std::vector<std::string> values = spec.parameters[i].values();
+      first[i] = values.front();
+      last[i] = values.back();
+    }
+    load_with(first, nullptr);
+    load_with(last, nullptr);
+    if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline);
+  }
+
+  // the expressions' names and windows
+  ExpressionNames names = design_expression_names(spec);
+  if (base) names.columns = sim::expectable_trace_columns(*base);
+  for (const DesignRequirement& r : spec.requirements) check_expression(r.condition, names, base, d);
+  if (!spec.objective.expression.text().empty()) check_expression(spec.objective.expression, names, base, d);
+}
+
+}  // namespace mvdc::design::detail
