@@ -1,6 +1,10 @@
-# mvdc_design: `mvdc design` — a design spec read strictly, its grid screened by the analysis,
-# simulated at nominal and certified by Monte Carlo (docs/design.md).
+# mvdc_design: `mvdc design` — a design spec (parameters, conditions, requirements, objective)
+# read strictly and checked against its scenario; its grid screened by the analysis, simulated
+# at the nominal conditions and certified by Monte Carlo (docs/design.md).
 add_library(mvdc_design STATIC
+  design_keys.cc
+  design_spec.cc
+  design_spec_scenario.cc
   design_grid.cc
   design_evaluator.cc
   design_table.cc
