@@ -27,9 +27,9 @@ void print_summary(const DesignSpec& spec, const DesignResult& r, const std::str
   for (const Candidate& c : r.candidates) ++stages[static_cast<int>(c.stage)];
   std::fprintf(out, "%s\n",
                fmt::format("{} points: {} screened out, {} nominal failed, {} rejected, {} undecided, {} certified; "
-                           "{} simulations, {} analyses",
+                           "{} simulation{}, {} analys{}",
                            r.candidates.size(), stages[0], stages[1], stages[2], stages[3], stages[4], r.runs,
-                           r.analyses)
+                           r.runs == 1 ? "" : "s", r.analyses, r.analyses == 1 ? "is" : "es")
                    .c_str());
   if (!whole) {
     std::fprintf(out, "shard written to %s (mvdc merge joins the shards and finishes the design)\n", out_dir.c_str());
@@ -43,11 +43,11 @@ void print_summary(const DesignSpec& spec, const DesignResult& r, const std::str
   std::string values;
   for (std::size_t p = 0; p < spec.parameters.size(); ++p)
     values += fmt::format("{}{} = {}", p ? ", " : "", spec.parameters[p].name, c.values[p]);
-  std::fprintf(out, "%s\n",
-               fmt::format("chosen: point {} ({}), {} = {:.6g}; {} in {}", c.point, values,
-                           spec.objective.expression.text(), c.objective, "design.yaml, candidates.csv, report.md",
-                           out_dir)
-                   .c_str());
+  std::fprintf(
+      out, "%s\n",
+      fmt::format("chosen: point {} ({}), {} = {:.6g}; {} in {}", c.point, values, spec.objective.expression.text(),
+                  c.objective, "design.yaml, candidates.csv, report.md", out_dir)
+          .c_str());
 }
 
 int status_of(const DesignResult& r) { return r.finished && r.chosen < 0 ? 1 : 0; }

@@ -35,9 +35,9 @@ sim::ScenarioCase load_situation(sim::ScenarioSource& source, const DesignSpec& 
   }
   for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
     const std::string& path = spec.conditions[i].distribution.path;
-    options.params.emplace_back(fmt::format("{} conditions.{} {} ({}={})", spec.file, spec.conditions[i].name, label,
-                                            path, conditions[i]),
-                                path + "=" + conditions[i]);
+    options.params.emplace_back(
+        fmt::format("{} conditions.{} {} ({}={})", spec.file, spec.conditions[i].name, label, path, conditions[i]),
+        path + "=" + conditions[i]);
   }
   std::vector<sim::ScenarioCase> cases = source.load(options);
   return std::move(cases.front());
@@ -47,8 +47,7 @@ sim::ScenarioCase load_situation(sim::ScenarioSource& source, const DesignSpec& 
 void set_names(const DesignSpec& spec, const std::vector<std::string>& values,
                const std::vector<std::string>& conditions, expect::RunValues& out) {
   for (std::size_t p = 0; p < spec.parameters.size(); ++p) out.set(spec.parameters[p].name, named_value(values[p]));
-  for (std::size_t i = 0; i < spec.conditions.size(); ++i)
-    out.set(spec.conditions[i].name, named_value(conditions[i]));
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) out.set(spec.conditions[i].name, named_value(conditions[i]));
 }
 
 double objective_of(const DesignSpec& spec, const expect::CaseEvaluation& e, std::string* why) {
@@ -230,8 +229,9 @@ bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const s
   for (std::size_t r = 0; r < requirements; ++r) {
     const sim::WilsonInterval w = sim::wilson_interval(out.passed[r], out.samples);
     if (w.low < spec.requirements[r].probability) {
-      out.note = fmt::format("requirement {}: after {} samples its Wilson 95 % interval [{:.4g}, {:.4g}] still contains {}", r + 1,
-                             out.samples, w.low, w.high, spec.requirements[r].probability);
+      out.note =
+          fmt::format("requirement {}: after {} samples its Wilson 95 % interval [{:.4g}, {:.4g}] still contains {}",
+                      r + 1, out.samples, w.low, w.high, spec.requirements[r].probability);
       break;
     }
   }

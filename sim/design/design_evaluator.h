@@ -23,10 +23,10 @@ struct StudyPlan {
   const DesignSpec* spec = nullptr;
   std::uint64_t seed = 1;
   DesignGrid grid;
-  std::vector<bool> screened;      ///< per requirement: judged at the screen (reads no metric, no window)
-  bool sample_analysis = false;    ///< a sample runs the analysis (a requirement reads an analysis value)
-  bool objective_analysis = false; ///< the objective reads an analysis value
-  bool keep_trace = false;         ///< runs keep their trace (a requirement or the objective has a window)
+  std::vector<bool> screened;       ///< per requirement: judged at the screen (reads no metric, no window)
+  bool sample_analysis = false;     ///< a sample runs the analysis (a requirement reads an analysis value)
+  bool objective_analysis = false;  ///< the objective reads an analysis value
+  bool keep_trace = false;          ///< runs keep their trace (a requirement or the objective has a window)
 };
 
 StudyPlan make_plan(const DesignSpec& spec, std::uint64_t seed);

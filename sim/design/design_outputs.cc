@@ -132,7 +132,8 @@ std::string design_yaml(const FinishedDesign& d, const std::string& effective_ya
   YAML::Node root = YAML::Load(effective_yaml);
   YAML::Node expect(YAML::NodeType::Sequence);
   const std::vector<std::string> nominal = nominal_conditions(spec);
-  for (const DesignRequirement& r : spec.requirements) expect.push_back(condition_at(r.condition, spec, c.values, nominal));
+  for (const DesignRequirement& r : spec.requirements)
+    expect.push_back(condition_at(r.condition, spec, c.values, nominal));
   root["expect"] = expect;
   YAML::Emitter e;
   e << root;
@@ -174,9 +175,10 @@ std::string design_report(const FinishedDesign& d) {
   out += "\n## Stages\n\n| stage | points |\n|---|---|\n";
   for (Stage s : {Stage::kScreenedOut, Stage::kNominalFailed, Stage::kRejected, Stage::kUndecided, Stage::kCertified})
     out += fmt::format("| {} | {} |\n", stage_name(s), stages[static_cast<int>(s)]);
-  out += fmt::format("\n{} simulations and {} analyses ({} Monte Carlo samples of the grid; certification in batches of "
-                     "{}, at most {} per point).\n",
-                     d.runs, d.analyses, samples, spec.batch, spec.max_samples);
+  out += fmt::format(
+      "\n{} simulations and {} analyses ({} Monte Carlo samples of the grid; certification in batches of "
+      "{}, at most {} per point).\n",
+      d.runs, d.analyses, samples, spec.batch, spec.max_samples);
 
   if (d.chosen < 0) {
     out += "\n## Result\n\n**No point meets the requirements.**";
@@ -198,9 +200,10 @@ std::string design_report(const FinishedDesign& d) {
     for (std::size_t r = 0; r < spec.requirements.size(); ++r)
       out += fmt::format("| {} | `{}` | {} |\n", r + 1, spec.requirements[r].condition.text(), ended[r]);
     if (other > 0)
-      out += fmt::format("\n{} point{} ended without a failed requirement (undecided, or no objective: see the note "
-                         "in candidates.csv).\n",
-                         other, other == 1 ? "" : "s");
+      out += fmt::format(
+          "\n{} point{} ended without a failed requirement (undecided, or no objective: see the note "
+          "in candidates.csv).\n",
+          other, other == 1 ? "" : "s");
   } else {
     const Candidate& c = rows[static_cast<std::size_t>(d.chosen)];
     out += fmt::format("\n## Design\n\nPoint {}: {}; objective `{}` = {:.9g} at the nominal conditions{}.\n", c.point,
@@ -222,13 +225,14 @@ std::string design_report(const FinishedDesign& d) {
   }
 
   if (d.baseline) {
-    out += fmt::format("\n## Baseline\n\n{}: at the nominal conditions {}, objective {}.\n",
-                       values_text(spec, d.baseline->values),
-                       d.baseline->failed_requirement >= 0
-                           ? fmt::format("fails requirement {} ({})", d.baseline->failed_requirement + 1,
-                                         d.baseline->note)
+    const Candidate& b = *d.baseline;
+    out += fmt::format("\n## Baseline\n\n{}: at the nominal conditions {}{}.\n", values_text(spec, b.values),
+                       b.failed_requirement >= 0
+                           ? fmt::format("fails requirement {} ({})", b.failed_requirement + 1, b.note)
                            : std::string("meets every requirement"),
-                       num(d.baseline->objective));
+                       std::isfinite(b.objective)       ? fmt::format(", objective {}", num(b.objective))
+                       : b.stage == Stage::kScreenedOut ? std::string(" (not simulated)")
+                                                        : std::string(", no objective"));
   }
   if (d.comparison) {
     const Comparison& m = *d.comparison;
@@ -239,9 +243,10 @@ std::string design_report(const FinishedDesign& d) {
                          m.baseline_passed[r]);
     out += fmt::format("\nThe baseline meets every requirement on {} of the {} samples", m.baseline_ok, m.samples);
     if (m.both_measured > 0)
-      out += fmt::format("; over the {} of them where both have an objective, the mean `{}` is {} for the design and "
-                         "{} for the baseline.\n",
-                         m.both_measured, spec.objective.expression.text(), num(m.chosen_mean), num(m.baseline_mean));
+      out += fmt::format(
+          "; over the {} of them where both have an objective, the mean `{}` is {} for the design and "
+          "{} for the baseline.\n",
+          m.both_measured, spec.objective.expression.text(), num(m.chosen_mean), num(m.baseline_mean));
     else out += ".\n";
   }
 
@@ -253,8 +258,8 @@ std::string design_report(const FinishedDesign& d) {
     return spec.objective.minimize ? a->objective < b->objective : a->objective > b->objective;
   });
   if (!certified.empty()) {
-    out += fmt::format("\n## Certified points ({} best of {})\n\n| point |", std::min<std::size_t>(10, certified.size()),
-                       certified.size());
+    out += fmt::format("\n## Certified points ({} best of {})\n\n| point |",
+                       std::min<std::size_t>(10, certified.size()), certified.size());
     for (const auto& p : spec.parameters) out += fmt::format(" {} |", p.name);
     out += " objective | samples | lowest Wilson low |\n|---|";
     for (std::size_t p = 0; p < spec.parameters.size(); ++p) out += "---|";
@@ -313,7 +318,8 @@ bool draw_pareto(const FinishedDesign& d, const std::string& png, std::string& n
     const std::string file = fmt::format("{}.m{}", base, k);
     write_file_atomically(file, line);
     files.push_back(file);
-    plot += fmt::format(", '{}' using 1:2 with points pt {} ps 3 lw 2 lc '{}' title '{}'", file, type, colour, gp(title));
+    plot +=
+        fmt::format(", '{}' using 1:2 with points pt {} ps 3 lw 2 lc '{}' title '{}'", file, type, colour, gp(title));
   };
   if (d.chosen >= 0) {
     const Candidate& c = (*d.candidates)[static_cast<std::size_t>(d.chosen)];
@@ -321,10 +327,12 @@ bool draw_pareto(const FinishedDesign& d, const std::string& png, std::string& n
   }
   if (d.baseline) mark(*d.baseline, "baseline: " + values_text(spec, d.baseline->values), 12, "blue", 1);
   std::string script = "set terminal pngcairo noenhanced size 900,640 font 'Sans,10'\nset output out\nset grid\n";
-  script += fmt::format("set title '{}: nominal delay margin against the objective'\n", gp(fs::path(spec.file).filename().string()));
+  script += fmt::format("set title '{}: nominal delay margin against the objective'\n",
+                        gp(fs::path(spec.file).filename().string()));
   script += fmt::format("set xlabel 'nominal delay margin (ms)'\nset ylabel '{} {}'\n",
                         spec.objective.minimize ? "minimize" : "maximize", gp(spec.objective.expression.text()));
-  script += "set key outside right top\nplot " + plot + "\n";
+  script += "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset key top right box opaque\n";
+  script += "plot " + plot + "\n";
   const bool ok = sim::plot_with_gnuplot(script, png, note, files);
   std::error_code ec;
   for (const auto& f : files) fs::remove(f, ec);

@@ -17,9 +17,9 @@ namespace mvdc::design {
 struct Comparison {
   long samples = 0;
   std::vector<long> chosen_passed, baseline_passed;  ///< per requirement
-  long baseline_ok = 0;    ///< samples where the baseline meets every requirement
-  long both_measured = 0;  ///< of those, where both objectives have a value
-  double chosen_mean = 0.0, baseline_mean = 0.0;  ///< mean objective over those
+  long baseline_ok = 0;                              ///< samples where the baseline meets every requirement
+  long both_measured = 0;                            ///< of those, where both objectives have a value
+  double chosen_mean = 0.0, baseline_mean = 0.0;     ///< mean objective over those
 };
 
 struct FinishedDesign {
@@ -27,9 +27,9 @@ struct FinishedDesign {
   std::uint64_t seed = 1;
   const std::vector<Candidate>* candidates = nullptr;  ///< the whole grid, in point order
   long chosen = -1;
-  std::optional<Candidate> baseline;       ///< the baseline at the nominal conditions (not certified)
-  std::optional<Comparison> comparison;    ///< with a chosen point and a baseline
-  long runs = 0, analyses = 0;             ///< deterministic counts, the comparison included
+  std::optional<Candidate> baseline;     ///< the baseline at the nominal conditions (not certified)
+  std::optional<Comparison> comparison;  ///< with a chosen point and a baseline
+  long runs = 0, analyses = 0;           ///< deterministic counts, the comparison included
 };
 
 /// `condition` with every name of a parameter or condition (outside windows) replaced by its value.

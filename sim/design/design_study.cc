@@ -84,9 +84,9 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   count_rows(plan, rows, d.runs, d.analyses);
   for (const Candidate& c : rows) {
     if (c.stage != Stage::kCertified) continue;
-    const bool better = d.chosen < 0 || (spec.objective.minimize
-                                             ? c.objective < rows[static_cast<std::size_t>(d.chosen)].objective
-                                             : c.objective > rows[static_cast<std::size_t>(d.chosen)].objective);
+    const bool better =
+        d.chosen < 0 || (spec.objective.minimize ? c.objective < rows[static_cast<std::size_t>(d.chosen)].objective
+                                                 : c.objective > rows[static_cast<std::size_t>(d.chosen)].objective);
     if (better) d.chosen = c.point;
   }
   SourcePool pool(spec.scenario);
@@ -287,9 +287,9 @@ DesignResult finish_merged_design(const std::string& candidates_csv_text, const 
   const std::vector<Candidate> rows =
       parse_candidates_csv(spec, candidates_csv_text, (fs::path(out_dir) / "candidates.csv").string());
   if (static_cast<long>(rows.size()) != design_grid(spec).size) {
-    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(spec_path), 0, 0}, "",
-                                  fmt::format("the shards hold {} points, the spec's grid has {}", rows.size(),
-                                              design_grid(spec).size)}});
+    throw ConfigError({Diagnostic{
+        SourceMark{std::make_shared<const std::string>(spec_path), 0, 0}, "",
+        fmt::format("the shards hold {} points, the spec's grid has {}", rows.size(), design_grid(spec).size)}});
   }
   DesignResult result = finish(spec, seed, rows, out_dir, jobs, nullptr, true);
   result.candidates = rows;

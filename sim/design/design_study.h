@@ -41,14 +41,14 @@ struct Candidate {
   long point = 0;                   ///< index in the grid (the last parameter varies fastest)
   std::vector<std::string> values;  ///< one per parameter, YAML text
   Stage stage = Stage::kScreenedOut;
-  std::vector<double> analysis;     ///< analysis_metric_names() at nominal (NaN: none)
-  std::vector<double> metrics;      ///< summary_metric_names() of the nominal run (NaN: none or not run)
-  double objective = 0.0;           ///< at the nominal run (NaN: not run)
-  std::vector<int> nominal_pass;    ///< per requirement: 1, 0, or -1 not judged at this stage
-  long samples = 0;                 ///< Monte Carlo samples run
-  std::vector<long> passed;         ///< per requirement, of `samples`
-  int failed_requirement = -1;      ///< the requirement that ended the point (-1: none)
-  std::string note;                 ///< why a stage failed when no requirement did (the analysis failed, ...)
+  std::vector<double> analysis;   ///< analysis_metric_names() at nominal (NaN: none)
+  std::vector<double> metrics;    ///< summary_metric_names() of the nominal run (NaN: none or not run)
+  double objective = 0.0;         ///< at the nominal run (NaN: not run)
+  std::vector<int> nominal_pass;  ///< per requirement: 1, 0, or -1 not judged at this stage
+  long samples = 0;               ///< Monte Carlo samples run
+  std::vector<long> passed;       ///< per requirement, of `samples`
+  int failed_requirement = -1;    ///< the requirement that ended the point (-1: none)
+  std::string note;               ///< why a stage failed when no requirement did (the analysis failed, ...)
 };
 
 struct DesignOptions {
@@ -78,8 +78,7 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& options);
 /// `mvdc merge` of design shards: `candidates_csv` is the merged table; finishes the design into
 /// out_dir as run_design does unsharded (spec re-read from the study's `spec:` path, checked
 /// against its hash `spec_hash` when given: ConfigError when the file changed).
-DesignResult finish_merged_design(const std::string& candidates_csv, const std::string& spec_path,
-                                  std::uint64_t seed, const std::string& out_dir, int jobs,
-                                  const std::string& spec_hash = {});
+DesignResult finish_merged_design(const std::string& candidates_csv, const std::string& spec_path, std::uint64_t seed,
+                                  const std::string& out_dir, int jobs, const std::string& spec_hash = {});
 
 }  // namespace mvdc::design

@@ -136,7 +136,8 @@ std::vector<Candidate> parse_candidates_csv(const DesignSpec& spec, const std::s
     for (std::size_t p = 0; p < params; ++p) c.values.push_back(f[i++]);
     const std::string& stage = f[i++];
     bool known = false;
-    for (Stage s : {Stage::kScreenedOut, Stage::kNominalFailed, Stage::kRejected, Stage::kUndecided, Stage::kCertified}) {
+    for (Stage s :
+         {Stage::kScreenedOut, Stage::kNominalFailed, Stage::kRejected, Stage::kUndecided, Stage::kCertified}) {
       if (stage == stage_name(s)) {
         c.stage = s;
         known = true;

@@ -66,8 +66,7 @@ void analyse_for_conditions(const sim::ScenarioCase& c, CaseEvaluation& out) {
     values.set("configured_dead_time_stable", r.configured_stable ? 1.0 : 0.0);
     values.set("stick_slip_frequency_hz", r.stick_slip ? r.configured_frequency_hz : 0.0);
     // damping of the metrics axis (else the first axis the delayed force feeds back on)
-    const std::string axis =
-        c.metrics.axis >= 0 ? c.graph->axis_names()[static_cast<std::size_t>(c.metrics.axis)] : "";
+    const std::string axis = c.metrics.axis >= 0 ? c.graph->axis_names()[static_cast<std::size_t>(c.metrics.axis)] : "";
     const analysis::AxisReport* chosen = nullptr;
     for (const auto& a : r.axes) {
       if (a.axis == axis || (axis.empty() && a.force_loop && !chosen)) chosen = &a;
