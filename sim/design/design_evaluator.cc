@@ -136,6 +136,27 @@ double named_value(const std::string& text) {
   return !text.empty() && end == text.c_str() + text.size() ? v : std::nan("");
 }
 
+void check_loads(const StudyPlan& plan, SourcePool& pool, const std::vector<std::string>& values, long samples) {
+  const DesignSpec& spec = *plan.spec;
+  PooledSource source(pool);
+  std::vector<Diagnostic> errors;
+  auto load = [&](const std::vector<std::string>& conditions, const std::string& label) {
+    try {
+      load_situation(source.get(), spec, values, conditions, label);
+    } catch (const ConfigError& e) {
+      for (const Diagnostic& d : e.diagnostics()) {
+        const std::string text = d.to_string();
+        if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; }))
+          errors.push_back(d);
+      }
+    }
+  };
+  load(nominal_conditions(spec), "nominal");
+  for (long s = 0; s < samples && !spec.conditions.empty(); ++s)
+    load(sample_conditions(spec, plan.seed, s), fmt::format("sample {}", s));
+  if (!errors.empty()) throw ConfigError(std::move(errors));
+}
+
 bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const std::vector<std::string>& values,
                     bool certify, const std::atomic<bool>* cancel, StudyCounters& counters, Candidate& out) {
   const DesignSpec& spec = *plan.spec;

@@ -58,6 +58,11 @@ std::vector<std::string> sample_conditions(const DesignSpec& spec, std::uint64_t
 /// false 0), NaN when it is none.
 double named_value(const std::string& text);
 
+/// Loads the case with `values` at the nominal conditions and at those of samples 0..samples-1,
+/// and throws one ConfigError with every distinct error: the bad input a design can meet before
+/// anything runs (a draw the scenario cannot take, e.g. a dead time off the control period's grid).
+void check_loads(const StudyPlan& plan, SourcePool& pool, const std::vector<std::string>& values, long samples);
+
 /// Evaluates point `point` with `values` (one per parameter) through the stages: the screen and
 /// the nominal run, then certification when `certify`. Throws ConfigError when a case cannot be
 /// loaded with these values (the message names the parameter or condition and sample). False

@@ -1,5 +1,6 @@
 #include "sim/design/design_study.h"
 
+#include <algorithm>
 #include <ctime>
 #include <exception>
 #include <filesystem>
@@ -204,6 +205,10 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards),
                        fmt::format("the design has {} points: at most {} shards", plan.grid.size, plan.grid.size));
   const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, plan.grid.size);
+  SourcePool pool(spec.scenario);
+  // the bad input a design meets most often, before anything is written: the slice's first point
+  // at the nominal conditions and the first batch's draws
+  check_loads(plan, pool, plan.grid.at(slice.begin), std::min(spec.batch, spec.max_samples));
   if (!o.out_dir.empty()) {
     fs::create_directories(o.out_dir);
     sim::remove_shard_file(o.out_dir);
@@ -214,7 +219,6 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
   // every point of the slice through its stages, on `jobs` threads
   const auto count = static_cast<std::size_t>(slice.end - slice.begin);
   std::vector<Candidate> rows(count);
-  SourcePool pool(spec.scenario);
   StudyCounters counters;
   DesignProgress progress(o.progress);
   progress.begin("points", static_cast<long>(count));

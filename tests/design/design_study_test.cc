@@ -132,6 +132,23 @@ TEST(DesignStages, AFailureInTheFirstBatchRejectsThePointWithThatRequirement) {
   EXPECT_EQ(r.chosen, -1);
 }
 
+TEST(DesignStages, ADrawTheScenarioCannotTakeIsBadInputBeforeAnythingRuns) {
+  // a continuous dead time is off the 1 ms control period's grid
+  DesignSpec spec = zeta_spec({"3"}, {"late_ripple < 0.1"});
+  spec.conditions[0].distribution = sim::parse_distribution("sensors.force.dead_time=uniform(0.005,0.03)");
+  test::TempDir dir;
+  try {
+    design_of(spec, 1, dir / "out");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 16u);  // the first batch's draws, each once
+    EXPECT_EQ(e.diagnostics()[0].to_string(),
+              "zeta-spec conditions.dead_time sample 0 (sensors.force.dead_time=0.02233780347525573):1:25: error: "
+              "sensors.force.dead_time: 0.0223378 s is not a multiple of the control period 0.001 s");
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(DesignStages, ConditionsAtNominalReplaceExactlyTheParameterAndConditionNames) {
   const DesignSpec spec = zeta_spec({"3"}, {});
   const std::string text = "delay_margin_s > 1.2 * dead_time and zeta < 20 and max(abs(f_ext.z), t=1..2) < zeta";
