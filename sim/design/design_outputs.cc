@@ -116,6 +116,7 @@ std::string condition_at(const Expression& condition, const DesignSpec& spec, co
 }
 
 std::string design_yaml(const FinishedDesign& d, const std::string& effective_yaml) {
+  namespace fs = std::filesystem;
   const DesignSpec& spec = *d.spec;
   const Candidate& c = (*d.candidates)[static_cast<std::size_t>(d.chosen)];
   std::string header = fmt::format("# mvdc design {} (seed {}): point {} of {}, {}\n", spec.file, d.seed, c.point,
@@ -130,6 +131,12 @@ std::string design_yaml(const FinishedDesign& d, const std::string& effective_ya
                           spec.requirements[r].probability);
   }
   YAML::Node root = YAML::Load(effective_yaml);
+  // a robot file named relative to the scenario: made absolute, so that the file runs from its folder
+  if (YAML::Node robot = root["robot"]; robot.IsMap() && robot["urdf"] && robot["urdf"].IsScalar()) {
+    const fs::path urdf(robot["urdf"].Scalar());
+    if (urdf.is_relative())
+      robot["urdf"] = (fs::absolute(fs::path(spec.scenario).parent_path()) / urdf).lexically_normal().string();
+  }
   YAML::Node expect(YAML::NodeType::Sequence);
   const std::vector<std::string> nominal = nominal_conditions(spec);
   for (const DesignRequirement& r : spec.requirements)
