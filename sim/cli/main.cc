@@ -651,11 +651,13 @@ int main(int argc, char** argv) {
 
   mvdc::design::DesignCommand design_opts;
   auto* design_cmd = app.add_subcommand(
-      "design", "choose parameters that meet requirements with a probability: screen, simulate, certify (docs/design.md)");
+      "design",
+      "choose parameters that meet requirements with a probability: screen, simulate, certify (docs/design.md)");
   design_cmd->add_option("spec", design_opts.spec, "design spec YAML file")->required()->check(CLI::ExistingFile);
   design_cmd->add_option("--out", design_opts.out_dir, "output directory (default out/<spec>_design)");
   design_cmd->add_option("--jobs,-j", design_opts.jobs, "threads")->check(CLI::Range(1, 256));
-  design_cmd->add_option("--shard", design_opts.shard, "K/N: the K-th of N equal slices of the grid (mvdc merge finishes)");
+  design_cmd->add_option("--shard", design_opts.shard,
+                         "K/N: the K-th of N equal slices of the grid (mvdc merge finishes)");
   design_cmd->add_option("--seed", design_opts.seed, "the Monte Carlo seed (default 1)");
   design_cmd->add_flag("--werror", design_opts.werror, "treat warnings as errors (exit status 2, nothing run)");
 

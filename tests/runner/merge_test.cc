@@ -144,10 +144,11 @@ TEST(Merge, HolesOverlapsAndOtherStudiesAreRefusedWithPositions) {
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "d"}, dir / "out"),
             dir / "d/shard.yaml:6:22: error: study.params[0].values[2]: '4' here, '3' in " + dir / "a/shard.yaml" +
                 ": the shards are not one study");
-  EXPECT_EQ(merge_error({dir / "a", dir / "nothing"}, dir / "out"),
-            dir /
-                "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc sweep, stability-map or design "
-                "(the file is written when its table is complete)");
+  EXPECT_EQ(
+      merge_error({dir / "a", dir / "nothing"}, dir / "out"),
+      dir /
+          "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc sweep, stability-map or design "
+          "(the file is written when its table is complete)");
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "a"),
             dir / "a:1:1: error: is also the --out folder: merge into a new folder");
   EXPECT_FALSE(fs::exists(dir / "out"));
