@@ -74,8 +74,12 @@ int run_design_command(const DesignCommand& command, const std::atomic<bool>* ca
   const DesignResult result = run_design(spec, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (cancel && cancel->load()) {
-    std::fprintf(out, "interrupted: the %zu points finished are in %s\n", result.candidates.size(),
-                 (fs::path(options.out_dir) / "candidates.partial.csv").c_str());
+    if (options.shards == 1 && fs::exists(fs::path(options.out_dir) / "candidates.csv"))
+      std::fprintf(out, "interrupted while finishing: %s is whole; `mvdc merge %s --out DIR` finishes the design\n",
+                   (fs::path(options.out_dir) / "candidates.csv").c_str(), options.out_dir.c_str());
+    else
+      std::fprintf(out, "interrupted: the %zu points finished are in %s\n", result.candidates.size(),
+                   (fs::path(options.out_dir) / "candidates.partial.csv").c_str());
     return 130;
   }
   print_summary(spec, result, options.out_dir, options.shards == 1, out);

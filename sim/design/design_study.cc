@@ -116,8 +116,7 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
             throw;
           }
           pool.give_back(std::move(source));
-          if (!o) throw std::runtime_error("interrupted");
-          outcomes[i] = *o;
+          if (o) outcomes[i] = *o;  // else interrupted: run_jobs says so
         },
         [&](std::size_t) { progress.item(); }, cancel);
     progress.end();
@@ -249,24 +248,10 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     result.core_seconds = cpu_seconds() - cpu_start;
     return result;
   }
+  // the table, then shard.yaml (the table is whole: a merge of this one folder can finish it)
   const std::string table = candidates_csv(spec, rows, o.shard == 1);
-  if (!o.out_dir.empty()) write_file_atomically((fs::path(o.out_dir) / "candidates.csv").string(), table);
-  if (o.shards == 1) {
-    // finished from the table as a merge finishes it: the same bytes
-    const std::vector<Candidate> whole = parse_candidates_csv(spec, table, "candidates.csv");
-    result = finish(spec, o.seed, whole, o.out_dir, o.jobs, o.cancel, o.progress);
-    if (o.cancel && o.cancel->load()) {
-      result.finished = false;
-      result.candidates = std::move(rows);
-      result.core_seconds = cpu_seconds() - cpu_start;
-      return result;
-    }
-  } else {
-    result.runs = counters.runs;
-    result.analyses = counters.analyses;
-  }
-  result.candidates = std::move(rows);
   if (!o.out_dir.empty()) {
+    write_file_atomically((fs::path(o.out_dir) / "candidates.csv").string(), table);
     YAML::Node study;
     study["kind"] = "design";
     study["spec"] = spec.file;
@@ -274,6 +259,15 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     study["seed"] = o.seed;
     sim::write_shard_file(o.out_dir, study, slice);
   }
+  if (o.shards == 1) {
+    // finished from the table as a merge finishes it: the same bytes
+    result = finish(spec, o.seed, parse_candidates_csv(spec, table, "candidates.csv"), o.out_dir, o.jobs, o.cancel,
+                    o.progress);
+  } else {
+    result.runs = counters.runs;
+    result.analyses = counters.analyses;
+  }
+  result.candidates = std::move(rows);
   result.core_seconds = cpu_seconds() - cpu_start;
   return result;
 }
