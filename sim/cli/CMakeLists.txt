@@ -1,7 +1,7 @@
 # The `mvdc` command line tool.
 find_package(CLI11 REQUIRED)
 add_executable(mvdc main.cc)
-target_link_libraries(mvdc PRIVATE mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins CLI11::CLI11)
+target_link_libraries(mvdc PRIVATE mvdc_design mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins CLI11::CLI11)
 target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}")
 mvdc_set_warnings(mvdc)
 add_executable(mvdc::mvdc ALIAS mvdc)

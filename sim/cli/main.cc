@@ -32,6 +32,7 @@
 #include "layers/builtins.h"
 #include "sim/analysis/commands.h"
 #include "sim/analysis/margin_warnings.h"
+#include "sim/design/design_keys.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/check_signs.h"
@@ -747,8 +748,9 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return validate(validate_files, validate_sets, werror);
     if (*graph_cmd) return print_graph(graph_file, graph_sets, dot);
     if (*reference_cmd) {
-      std::cout << mvdc::yaml_reference_markdown(mvdc::builtin_registry(),
-                                                 {mvdc::sim::scenario_keys::reference_part()});
+      std::cout << mvdc::yaml_reference_markdown(
+          mvdc::builtin_registry(),
+          {mvdc::sim::scenario_keys::reference_part(), mvdc::design::design_keys::reference_part()});
       return 0;
     }
     if (*run_cmd) return run(scenario, sets, cases, out_dir, no_plot, werror, run_jobs, run_view);

@@ -12,7 +12,8 @@ const KeySection& top_level() {
           with_default_text(text_param("case", "the case designed for; required when the scenario has several"),
                             "the only case"),
           custom_param("set", "mapping", "",
-                       "PATH: value overrides of the scenario, applied as `--set PATH=VALUE` before everything else"),
+                       "PATH: value overrides of the scenario, applied as `--set PATH=VALUE` (after the case's own, "
+                       "before the parameters and conditions)"),
           required(custom_param("parameters", "mapping", "",
                                 "name -> free parameter (below); the grid is their product, the last one varying "
                                 "fastest, at most 100000 points")),

@@ -254,6 +254,7 @@ void read_conditions(const ConfigNode& node, DesignSpec& spec, SpecMarks& marks,
       if (v.has("path")) m.path = Located{v.mark("path"), v.path("path")};
       if (auto nominal = cr.take("nominal")) {
         c.nominal = detail::yaml_text(nominal->yaml());
+        m.nominal = located(*nominal);
         m.has_nominal = true;
       }
       if (v.has("dist") && v.choice("dist").find('(') != std::string::npos &&

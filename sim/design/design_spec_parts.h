@@ -32,6 +32,7 @@ struct SpecMarks {
   std::vector<Parameter> parameters;  ///< per spec.parameters entry
   struct Condition {
     Located path;
+    Located nominal;           ///< the `nominal:` value, when given
     bool ok = false;           ///< its distribution parsed
     bool has_nominal = false;  ///< `nominal:` given
   };

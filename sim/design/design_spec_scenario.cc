@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -24,7 +25,8 @@ struct Assignment {
 
 // Loads the case with the assignments applied in order; nullopt (errors in `d`) when it fails.
 std::optional<sim::ScenarioCase> load_case(sim::ScenarioSource& source, const std::string& case_name,
-                                           const std::vector<Assignment>& assignments, Diagnostics& d) {
+                                           const std::vector<Assignment>& assignments, Diagnostics& d,
+                                           std::set<std::string>* seen = nullptr) {
   sim::ScenarioOptions options;
   options.cases = {case_name};
   std::vector<std::string> tags;
@@ -43,6 +45,8 @@ std::optional<sim::ScenarioCase> load_case(sim::ScenarioSource& source, const st
         continue;
       }
       const Assignment& a = assignments[static_cast<std::size_t>(tag - tags.begin())];
+      // the same refusal at another value (a path that does not exist) is said once
+      if (seen && !seen->insert(a.at.path + '\n' + diag.message).second) continue;
       const std::size_t eq = a.text.find('=');
       d.error(a.at.mark, a.at.path,
               a.shown ? fmt::format("{} = {}: {}", a.text.substr(0, eq), a.text.substr(eq + 1), diag.message)
@@ -142,7 +146,14 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
   }
   std::vector<Assignment> sets;
   for (std::size_t i = 0; i < spec.sets.size(); ++i) sets.push_back(Assignment{spec.sets[i], marks.sets[i], false});
-  if (source) base = load_case(*source, spec.case_name, sets, d);
+  if (source) {
+    base = load_case(*source, spec.case_name, sets, d);
+    // a refused `set:` is reported; the checks below then go by the scenario without it
+    if (!base && !sets.empty()) {
+      Diagnostics ignored;
+      base = load_case(*source, spec.case_name, {}, ignored);
+    }
+  }
 
   // the scenario's own values: the conditions' nominals, the ranges that leave them outside
   std::optional<YAML::Node> effective;
@@ -179,8 +190,11 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
     for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
       const DesignCondition& c = spec.conditions[i];
       if (marks.conditions[i].ok && !c.nominal.empty())
-        conditions.push_back(Assignment{c.distribution.path + "=" + c.nominal, marks.conditions[i].path, true});
+        conditions.push_back(
+            Assignment{c.distribution.path + "=" + c.nominal,
+                       marks.conditions[i].has_nominal ? marks.conditions[i].nominal : marks.conditions[i].path, true});
     }
+    std::set<std::string> seen;
     auto load_with = [&](const std::vector<std::string>& values, const std::vector<Located>* at) {
       std::vector<Assignment> all = sets;
       for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
@@ -190,7 +204,7 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
           all.push_back(Assignment{spec.parameters[i].paths[k] + "=" + values[i], at ? (*at)[i] : m.paths[k], true});
       }
       all.insert(all.end(), conditions.begin(), conditions.end());
-      load_case(*source, spec.case_name, all, d);
+      load_case(*source, spec.case_name, all, d, &seen);
     };
     std::vector<std::string> first(spec.parameters.size()), last(spec.parameters.size());
     for (std::size_t i = 0; i < spec.parameters.size(); ++i) {

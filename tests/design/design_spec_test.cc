@@ -1,5 +1,7 @@
 // The design spec reader (sim/design/design_spec.h): a good spec read back, the grid values in
 // closed form, and every bad input reported at once, located in the spec.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -7,6 +9,7 @@
 
 #include "../runner/test_paths.h"
 #include "sim/design/design_spec.h"
+#include "sim/runner/expectations.h"
 
 namespace mvdc::design {
 namespace {
@@ -14,6 +17,55 @@ namespace {
 using test::source_path;
 
 const std::string kFixture = "tests/design/data/delay_zeta.yaml";
+
+// A spec written to a fresh folder, "@PAPER@" standing for the shipped graphs/paper folder.
+struct TempSpec {
+  test::TempDir dir;
+  std::string path = dir / "spec.yaml";
+  explicit TempSpec(std::string text) {
+    for (std::size_t at; (at = text.find("@PAPER@")) != std::string::npos;)
+      text.replace(at, 7, source_path("graphs/paper"));
+    std::ofstream(path) << text;
+  }
+};
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size())
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+// Every error of loading `text`, the spec's file named "spec.yaml" (or "no error").
+std::string errors_of(const std::string& text) {
+  TempSpec spec(text);
+  try {
+    load_design_spec(spec.path);
+  } catch (const ConfigError& e) {
+    return replace_all(e.what(), spec.path, "spec.yaml");
+  }
+  return "no error";
+}
+
+// The warnings of loading `text`, one per line.
+std::string warnings_of(const std::string& text) {
+  TempSpec spec(text);
+  std::vector<Diagnostic> warnings;
+  load_design_spec(spec.path, &warnings);
+  std::string out;
+  for (const auto& w : warnings) out += replace_all(w.to_string(), spec.path, "spec.yaml") + "\n";
+  return out;
+}
+
+DesignParameter range_parameter(DesignParameter::Scale scale, double low, double high, int levels) {
+  DesignParameter p;
+  p.scale = scale;
+  p.low = low;
+  p.high = high;
+  p.levels = levels;
+  return p;
+}
+
+using Values = std::vector<std::string>;
 
 TEST(DesignSpec, ReadsTheSampleSpecFieldByField) {
   std::vector<Diagnostic> warnings;
@@ -54,6 +106,373 @@ TEST(DesignSpec, ReadsTheSampleSpecFieldByField) {
   EXPECT_EQ(s.compare_samples, 50);
   EXPECT_EQ(s.baseline, (std::vector<std::string>{"3"}));
   EXPECT_EQ(s.text, test::read_text(source_path(kFixture)));
+}
+
+// --- the grid values --------------------------------------------------------------------------
+
+TEST(DesignSpecValues, LinearIsEqualStepsWithExactEnds) {
+  using S = DesignParameter::Scale;
+  EXPECT_EQ(range_parameter(S::kLinear, 1, 10, 7).values(), (Values{"1", "2.5", "4", "5.5", "7", "8.5", "10"}));
+  // 0.1 + 2 * 0.1 is 0.30000000000000004 in doubles: the grid value is 0.3
+  EXPECT_EQ(range_parameter(S::kLinear, 0.1, 0.5, 5).values(), (Values{"0.1", "0.2", "0.3", "0.4", "0.5"}));
+  EXPECT_EQ(range_parameter(S::kLinear, -1, 1, 2).values(), (Values{"-1", "1"}));
+  EXPECT_EQ(range_parameter(S::kLinear, 0, 1, 3).values(), (Values{"0", "0.5", "1"}));
+}
+
+TEST(DesignSpecValues, LogIsGeometricWithExactEnds) {
+  using S = DesignParameter::Scale;
+  EXPECT_EQ(range_parameter(S::kLog, 1, 100, 3).values(), (Values{"1", "10", "100"}));
+  EXPECT_EQ(range_parameter(S::kLog, 0.5, 8, 5).values(), (Values{"0.5", "1", "2", "4", "8"}));
+  EXPECT_EQ(range_parameter(S::kLog, 1e-3, 1, 4).values(), (Values{"0.001", "0.01", "0.1", "1"}));
+  // 1e4 * sqrt(10), to 15 significant digits
+  EXPECT_EQ(range_parameter(S::kLog, 1e4, 1e5, 3).values(), (Values{"10000", "31622.7766016838", "100000"}));
+  // the sample spec's zeta: 10^(k/6), each ratio 1.4678 to 1e-14
+  const Values zeta = range_parameter(S::kLog, 1, 10, 7).values();
+  ASSERT_EQ(zeta.size(), 7u);
+  EXPECT_EQ(zeta.front(), "1");
+  EXPECT_EQ(zeta.back(), "10");
+  for (std::size_t k = 0; k < zeta.size(); ++k)
+    EXPECT_NEAR(std::stod(zeta[k]), std::pow(10.0, k / 6.0), 1e-14 * std::pow(10.0, k / 6.0)) << k;
+}
+
+TEST(DesignSpecValues, IntegerIsTheRoundedLinearGridWithoutRepeats) {
+  using S = DesignParameter::Scale;
+  EXPECT_EQ(range_parameter(S::kInteger, 1, 4, 4).values(), (Values{"1", "2", "3", "4"}));
+  // 1, 1.5, 2, ..., 4 rounded half away from zero: 1, 2, 2, 3, 3, 4, 4 -> no repeats
+  EXPECT_EQ(range_parameter(S::kInteger, 1, 4, 7).values(), (Values{"1", "2", "3", "4"}));
+  // 0, 2.5, 5, 7.5, 10 -> 0, 3, 5, 8, 10
+  EXPECT_EQ(range_parameter(S::kInteger, 0, 10, 5).values(), (Values{"0", "3", "5", "8", "10"}));
+  // -1, -0.5 (rounds to -1: a repeat), 0 (never "-0"), 0.5 -> 1, 1
+  EXPECT_EQ(range_parameter(S::kInteger, -1, 1, 5).values(), (Values{"-1", "0", "1"}));
+}
+
+TEST(DesignSpecValues, ChoicesAreTheirYamlTexts) {
+  DesignParameter p;
+  p.scale = DesignParameter::Scale::kChoice;
+  p.choices = {"previous_step", "[1, 2]"};
+  EXPECT_EQ(p.values(), p.choices);
+}
+
+// Read from a file: an integer scale without levels has every integer of its range; choices keep
+// their YAML text (quotes, flow lists); numbers their text as written.
+TEST(DesignSpec, ReadsEveryScaleAndTheOnlyCase) {
+  TempSpec spec(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  zeta: {paths: [controller.nodes.admittance.damping_ratio], range: [1, 4], levels: 4}
+  k: {path: environment.objects.workpiece.stiffness, range: [1e4, 1e5], scale: log, levels: 3}
+  every: {path: outputs.trace_every, range: [1, 10], scale: integer}
+  sample: {path: sensors.force.sample, choices: [previous_step, "control_instant"]}
+  gravity: {path: gravity, choices: [[0, 0, -9.81], [0, 0, -1.62]]}
+conditions:
+  dead_time:
+    path: sensors.force.dead_time
+    dist: uniform(0.005, 0.03)
+    nominal: 0.020
+  stiffness: {path: environment.objects.workpiece.damping, dist: 'choice(0, 10)'}
+requirements:
+  - condition: settling_time < 1 and zeta > 1
+    probability: 0.9
+objective: {maximize: delay_margin_s}
+)");
+  const DesignSpec s = load_design_spec(spec.path);
+  EXPECT_EQ(s.case_name, "default");
+  EXPECT_EQ(s.scenario, source_path("graphs/paper/paper_scenario.yaml"));
+  ASSERT_EQ(s.parameters.size(), 5u);
+  EXPECT_EQ(s.parameters[0].values(), (Values{"1", "2", "3", "4"}));
+  EXPECT_EQ(s.parameters[1].values(), (Values{"10000", "31622.7766016838", "100000"}));
+  EXPECT_EQ(s.parameters[2].scale, DesignParameter::Scale::kInteger);
+  EXPECT_EQ(s.parameters[2].levels, 10);
+  EXPECT_EQ(s.parameters[2].values(), (Values{"1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}));
+  EXPECT_EQ(s.parameters[3].scale, DesignParameter::Scale::kChoice);
+  EXPECT_EQ(s.parameters[3].values(), (Values{"previous_step", "\"control_instant\""}));
+  EXPECT_EQ(s.parameters[4].values(), (Values{"[0, 0, -9.81]", "[0, 0, -1.62]"}));
+  ASSERT_EQ(s.conditions.size(), 2u);
+  EXPECT_EQ(s.conditions[0].nominal, "0.020");  // as written
+  EXPECT_EQ(s.conditions[1].distribution.kind, sim::Distribution::Kind::kChoice);
+  EXPECT_EQ(s.conditions[1].nominal, "0");  // the scenario's workpiece damping
+  EXPECT_FALSE(s.objective.minimize);
+  EXPECT_EQ(s.objective.expression.text(), "delay_margin_s");
+  EXPECT_EQ(s.max_samples, 400);  // the defaults
+  EXPECT_EQ(s.batch, 16);
+  EXPECT_EQ(s.compare_samples, 100);
+  EXPECT_TRUE(s.baseline.empty());
+  EXPECT_TRUE(s.sets.empty());
+}
+
+TEST(DesignSpec, DesignExpressionNamesAreMetricsAnalysisParametersConditions) {
+  const DesignSpec s = load_design_spec(source_path(kFixture));
+  const ExpressionNames names = design_expression_names(s);
+  std::vector<std::string> expected = sim::summary_metric_names();
+  for (const auto& n : sim::analysis_metric_names()) expected.push_back(n);
+  expected.push_back("zeta");
+  expected.push_back("dead_time");
+  EXPECT_EQ(names.values, expected);
+  EXPECT_FALSE(names.columns.has_value());
+}
+
+// --- bad input: every error at once, located in the spec ------------------------------------------
+
+TEST(DesignSpecErrors, AnEmptySpecMissesEveryRequiredKey) {
+  EXPECT_EQ(errors_of(""),
+            "spec.yaml:1:1: error: scenario: missing required key\n"
+            "spec.yaml:1:1: error: parameters: missing required key\n"
+            "spec.yaml:1:1: error: requirements: missing required key\n"
+            "spec.yaml:1:1: error: objective: missing required key");
+}
+
+TEST(DesignSpecErrors, UnknownKeysWrongTypesAndBadGrids) {
+  EXPECT_EQ(
+      errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+requirments: []
+parameters:
+  zeta:
+    path: controller.nodes.admittance.damping_ratio
+    paths: [controller.nodes.force_control.damping_ratio]
+    range: [10, 1]
+    scale: quadratic
+    levels: many
+    step: 1
+  k:
+    path: controller.nodes.admittance.damping_ratio
+    range: [0, 10]
+    scale: log
+    levels: 1
+  n: {path: controller.nodes.force_control.damping_ratio, range: [0.5, 3], scale: integer}
+  c: {path: sensors.force.sample, choices: []}
+  d: {range: [1, 2], choices: [1]}
+  e: {path: sensors.force.sample, range: 1, levels: 2}
+  f: {path: sensors.force.sample, choices: [a, b, a], scale: log}
+  g: {path: sensors.force.sample, range: [1, 2]}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)"),
+      "spec.yaml:9:12: error: parameters.zeta.scale: unknown value 'quadratic'; valid values: linear, log, integer\n"
+      "spec.yaml:10:13: error: parameters.zeta.levels: expected an integer, found 'many'\n"
+      "spec.yaml:7:12: error: parameters.zeta.paths: give `path` or `paths`, not both\n"
+      "spec.yaml:8:12: error: parameters.zeta.range: needs low < high, found [10, 1]\n"
+      "spec.yaml:11:5: error: parameters.zeta.step: unknown key 'step'; valid keys: "
+      "choices, levels, path, paths, range, scale\n"
+      "spec.yaml:14:12: error: parameters.k.range: a log scale needs low > 0, found 0\n"
+      "spec.yaml:16:13: error: parameters.k.levels: at least 2 grid values (the ends), found 1\n"
+      "spec.yaml:17:66: error: parameters.n.range: an integer scale needs integer ends, found [0.5, 3]\n"
+      "spec.yaml:18:44: error: parameters.c.choices: expected a list of at least one value, found a list of 0\n"
+      "spec.yaml:19:6: error: parameters.d: missing `path` or `paths` (the scenario key paths the parameter's "
+      "value is written into)\n"
+      "spec.yaml:19:31: error: parameters.d.choices: give `range` or `choices`, not both\n"
+      "spec.yaml:20:42: error: parameters.e.range: expected a list of 2 numbers [low, high], found '1'\n"
+      "spec.yaml:21:51: error: parameters.f.choices[2]: 'a' is already a choice\n"
+      "spec.yaml:21:62: error: parameters.f.scale: a choice list takes no `scale`: its values are the choices\n"
+      "spec.yaml:22:6: error: parameters.g.levels: missing required key (the number of grid values, ends "
+      "included)\n"
+      "spec.yaml:3:1: error: requirments: unknown key 'requirments' (did you mean 'requirements'?); valid keys: "
+      "baseline, case, certify, compare, conditions, description, objective, parameters, requirements, "
+      "scenario, set");
+}
+
+TEST(DesignSpecErrors, NamesConditionsRequirementsAndTheObjective) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  settling_time: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
+  k: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], levels: 4}
+  2x: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], levels: 4}
+conditions:
+  delay_margin_s: {path: sensors.force.dead_time, dist: 'uniform(0.03, 0.005)'}
+  k: {path: sensors.force.dead_time, dist: 'triangle(0, 1)'}
+  dt: {path: sensors.force.dead_time, dist: uniform(0.005, 0.03)}
+  noise: {path: sensors.force.noise_std, dist: 'uniform(0, 0.1)'}
+requirements:
+  - {condition: settling_time, probability: 1.5}
+  - {condition: setling_time < 1 and zta > 1, probability: 0}
+  - {condition: 'max(abs(f_ext.q - 10), t=2..4) < 0.2', probability: 0.9}
+  - [1]
+  - {probability: 0.9}
+objective: {minimize: settling_time, maximize: overshoot_percent}
+)"),
+            "spec.yaml:4:3: error: parameters.settling_time: 'settling_time' is a metric's name: name the parameter "
+            "otherwise\n"
+            "spec.yaml:6:3: error: parameters.2x: '2x' is not a name expressions can read: letters, digits and _, not "
+            "starting with a digit\n"
+            "spec.yaml:8:3: error: conditions.delay_margin_s: 'delay_margin_s' is an analysis value's name: name the "
+            "condition otherwise\n"
+            "spec.yaml:8:57: error: conditions.delay_margin_s.dist: uniform(a,b): needs a < b, found a = 0.03, b = "
+            "0.005\n"
+            "spec.yaml:9:3: error: conditions.k: 'k' is also a parameter's name: name the condition otherwise\n"
+            "spec.yaml:9:44: error: conditions.k.dist: unknown distribution 'triangle': expected uniform, loguniform, "
+            "normal, lognormal or choice\n"
+            "spec.yaml:10:45: error: conditions.dt.dist: 'uniform(0.005' ends at a comma: inside {...} quote the "
+            "distribution, e.g. dist: 'uniform(0.005, 0.03)'\n"
+            "spec.yaml:10:60: error: conditions.dt.0.03): unknown key '0.03)'; valid keys: dist, nominal, path\n"
+            "spec.yaml:13:45: error: requirements[0].probability: must be between 0 and 1 (both excluded), found 1.5\n"
+            "spec.yaml:13:17: error: requirements[0].condition: expected a condition (a comparison such as "
+            "'settling_time < 1'), found the number 'settling_time'\n"
+            "spec.yaml:14:60: error: requirements[1].probability: must be between 0 and 1 (both excluded), found 0\n"
+            "spec.yaml:16:5: error: requirements[3]: expected a mapping, found a list of 1\n"
+            "spec.yaml:17:5: error: requirements[4].condition: missing required key\n"
+            "spec.yaml:18:48: error: objective.maximize: give `minimize` or `maximize`, not both\n"
+            "spec.yaml:11:17: error: conditions.noise.path: the scenario leaves sensors.force.noise_std out (its "
+            "default applies): give the condition a `nominal:`\n"
+            "spec.yaml:14:17: error: requirements[1].condition: unknown name 'setling_time' (did you mean "
+            "'settling_time'?)\n"
+            "spec.yaml:14:38: error: requirements[1].condition: unknown name 'zta' (did you mean 'dt'?)\n"
+            "spec.yaml:15:26: error: requirements[2].condition: unknown trace column 'f_ext.q' (did you mean "
+            "'f_ext.x'?)\n"
+            "spec.yaml:15:41: error: requirements[2].condition: window t=2..4 ends after the run's duration (3 s)");
+}
+
+TEST(DesignSpecErrors, AnObjectiveNeedsMinimizeOrMaximize) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimise: settling_time}
+)"),
+            "spec.yaml:6:13: error: objective.minimise: unknown key 'minimise' (did you mean 'minimize'?); valid "
+            "keys: maximize, minimize\n"
+            "spec.yaml:6:12: error: objective: give `minimize` or `maximize` (an expression such as "
+            "'settling_time')");
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {}
+certify: {max_samples: 10, batch: 16}
+compare: {samples: 0}
+)"),
+            "spec.yaml:6:12: error: objective: give `minimize` or `maximize` (an expression such as "
+            "'settling_time')\n"
+            "spec.yaml:7:35: error: certify.batch: a batch of 16 is more than max_samples = 10\n"
+            "spec.yaml:8:20: error: compare.samples: must be positive, found 0");
+}
+
+TEST(DesignSpecErrors, TheCaseMustBeNamedAndExist) {
+  const std::string rest = R"(
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)";
+  EXPECT_EQ(errors_of("scenario: @PAPER@/delay_sweep.yaml" + rest),
+            "spec.yaml:1:1: error: case: the scenario has 4 cases: give `case:`, one of zeta_1, zeta_2, zeta_3, "
+            "zeta_4");
+  EXPECT_EQ(errors_of("scenario: @PAPER@/delay_sweep.yaml\ncase: zeta3" + rest),
+            "spec.yaml:2:7: error: case: unknown case 'zeta3' (did you mean 'zeta_3'?); cases: zeta_1, zeta_2, "
+            "zeta_3, zeta_4");
+  EXPECT_EQ(errors_of("scenario: @PAPER@/no_such.yaml" + rest),
+            "spec.yaml:1:11: error: scenario: " + source_path("graphs/paper/no_such.yaml") + ": cannot open file");
+}
+
+// The scenario refuses a path or a value: said at the spec's path (or `nominal:`, or `set:` key),
+// with the value that was tried; a path that is not there is said once, not at every value.
+TEST(DesignSpecErrors, PathsTheScenarioRefusesAreLocatedInTheSpec) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+set: {outputs.trac: false, metrics.settle_band: -1}
+parameters:
+  zeta:
+    paths: [controller.nodes.admitance.damping_ratio, controller.nodes.force_control.damping_ratio]
+    range: [-1, 10]
+    levels: 3
+  mode: {path: sensors.force.sample, choices: [previous_step, control_instant, exact]}
+conditions:
+  lag: {path: sensors.force.time_constant, dist: 'uniform(0, 0.1)', nominal: -1}
+requirements:
+  - {condition: settling_time < 1, probability: 0.95}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:3:7: error: set.outputs.trac: unknown key 'trac' (did you mean 'trace'?); valid keys: "
+            "manipulability, plot, robot_state, trace, trace_every\n"
+            "spec.yaml:3:28: error: set.metrics.settle_band: must be positive, found -1\n"
+            "spec.yaml:6:13: error: parameters.zeta.paths[0]: controller.nodes.admitance.damping_ratio = -1: no key "
+            "'controller.nodes.admitance' to set (did you mean 'admittance'?)\n"
+            "spec.yaml:11:78: error: conditions.lag.nominal: sensors.force.time_constant = -1: must be non-negative, "
+            "found -1\n"
+            "spec.yaml:6:55: error: parameters.zeta.paths[1]: controller.nodes.force_control.damping_ratio = -1: must "
+            "be non-negative, found -1\n"
+            "spec.yaml:9:16: error: parameters.mode.path: sensors.force.sample = exact: unknown value 'exact'; valid "
+            "values: previous_step, control_instant");
+}
+
+TEST(DesignSpecErrors, TheBaselineGivesEveryParameterOnce) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 10], scale: log, levels: 3}
+  fc: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], scale: integer}
+  mode: {path: sensors.force.sample, choices: [previous_step, control_instant]}
+requirements:
+  - {condition: settling_time < 1, probability: 0.95}
+objective: {minimize: settling_time}
+baseline: {zeta: 3, fc: 2.5, mode: exact, extra: 1}
+)"),
+            "spec.yaml:10:25: error: baseline.fc: expected an integer, found '2.5'\n"
+            "spec.yaml:10:36: error: baseline.mode: 'exact' is not one of the choices previous_step, control_instant\n"
+            "spec.yaml:10:43: error: baseline.extra: unknown key 'extra'; valid keys: fc, mode, zeta");
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 10], scale: log, levels: 3}
+  fc: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], scale: integer}
+requirements:
+  - {condition: settling_time < 1, probability: 0.95}
+objective: {minimize: settling_time}
+baseline: {zeta: 3}
+)"),
+            "spec.yaml:9:11: error: baseline.fc: missing required key (every parameter needs a baseline value)");
+  // a complete baseline is loaded too: its values are said at the baseline
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 10], scale: log, levels: 3}
+  fc: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], scale: integer}
+requirements:
+  - {condition: settling_time < 1, probability: 0.95}
+objective: {minimize: settling_time}
+baseline: {zeta: -3, fc: 2}
+)"),
+            "spec.yaml:9:18: error: baseline.zeta: controller.nodes.admittance.damping_ratio = -3: must be "
+            "non-negative, found -3");
+}
+
+TEST(DesignSpecErrors, AGridOfMoreThan100000Points) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  a: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 400}
+  b: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], levels: 300}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:3:3: error: parameters: the grid has 120000 points (a 400 x b 300): at most 100000");
+}
+
+// --- warnings ---------------------------------------------------------------------------------
+
+TEST(DesignSpecWarnings, ALowProbabilityAndARangeWithoutTheScenariosValue) {
+  EXPECT_EQ(warnings_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  zeta:
+    paths: [controller.nodes.admittance.damping_ratio, controller.nodes.force_control.damping_ratio]
+    range: [4, 10]
+    levels: 4
+  k: {path: environment.objects.workpiece.stiffness, range: [1e4, 1e5], scale: log, levels: 3}
+requirements:
+  - {condition: settling_time < 1, probability: 0.4}
+  - {condition: delay_margin_s > 0.01, probability: 0.5}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:10:49: warning: requirements[0].probability: 0.4 is below 0.5: the requirement may fail more "
+            "often than it holds\n"
+            "spec.yaml:6:12: warning: parameters.zeta.range: the scenario's own "
+            "controller.nodes.admittance.damping_ratio = 3 is outside the range [4, 10]\n"
+            "spec.yaml:6:12: warning: parameters.zeta.range: the scenario's own "
+            "controller.nodes.force_control.damping_ratio = 3 is outside the range [4, 10]\n");
 }
 
 }  // namespace

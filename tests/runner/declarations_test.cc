@@ -1,5 +1,5 @@
-// Declare once: every key a scenario or graph file may hold is declared (framework/graph_keys.cc,
-// sim/runner/scenario_keys.cc), the readers accept exactly those, the reference lists them; the
+// Declare once: every key a scenario, graph or design-spec file may hold is declared
+// (framework/graph_keys.cc, sim/runner/scenario_keys.cc, sim/design/design_keys.cc), the readers accept exactly those, the reference lists them; the
 // scenario file is parsed once per load.
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "framework/graph_keys.h"
 #include "framework/reference_doc.h"
 #include "layers/builtins.h"
+#include "sim/design/design_keys.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/scenario_keys.h"
 #include "test_paths.h"
@@ -36,17 +37,23 @@ std::string load_error(const std::string& path, const ScenarioOptions& options =
   return "no error";
 }
 
+// The parts `mvdc reference` prints after the graph part.
+std::vector<ReferencePart> file_parts() {
+  return {scenario_keys::reference_part(), design::design_keys::reference_part()};
+}
+
 TEST(Declarations, CommittedReferenceIsMvdcReference) {
   const std::string committed = test::read_text(source_path("docs/yaml-reference.md"));
-  EXPECT_EQ(committed, yaml_reference_markdown(builtin_registry(), {scenario_keys::reference_part()}))
+  EXPECT_EQ(committed, yaml_reference_markdown(builtin_registry(), file_parts()))
       << "regenerate: mvdc reference > docs/yaml-reference.md";
 }
 
 TEST(Declarations, ReferenceListsEveryDeclaredKey) {
-  const std::string doc = yaml_reference_markdown(builtin_registry(), {scenario_keys::reference_part()});
+  const std::string doc = yaml_reference_markdown(builtin_registry(), file_parts());
   std::vector<const KeySection*> sections = scenario_keys::all();
   sections.push_back(&graph_top_level_keys());
   sections.push_back(&safety_keys());
+  for (const KeySection* s : design::design_keys::all()) sections.push_back(s);
   for (const KeySection* s : sections) {
     const std::string heading = "### `" + (s->path.empty() ? std::string("(top level)") : s->path) + "`";
     const std::size_t at = doc.find(heading + "\n\n" + s->description);
