@@ -252,6 +252,7 @@ void read_conditions(const ConfigNode& node, DesignSpec& spec, SpecMarks& marks,
     const ParamValues v = read_params(design_keys::condition().keys, cr, 0, d);
     if (cr.ok()) {
       if (v.has("path")) m.path = Located{v.mark("path"), v.path("path")};
+      if (v.has("dist")) m.dist = Located{v.mark("dist"), v.path("dist")};
       if (auto nominal = cr.take("nominal")) {
         c.nominal = detail::yaml_text(nominal->yaml());
         m.nominal = located(*nominal);

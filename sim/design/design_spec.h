@@ -13,7 +13,9 @@
 //       scale: log                          # linear | log | integer
 //       levels: 19                          # grid values over the range, ends included
 //   conditions:                             # drawn per Monte Carlo sample (the --dist language)
-//     dead_time: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03)'}  # quoted: a comma ends a {...} value
+//     dead_time: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03, step=0.001)'}
+//                                     # quoted: a comma ends a {...} value; a dead time is a whole
+//                                     # number of control periods, hence the grid of step=
 //   requirements:                           # expect: conditions, each with its pass probability
 //     - {condition: delay_margin_s > 1.2 * dead_time, probability: 0.95}
 //     - {condition: settling_time < 1, probability: 0.95}

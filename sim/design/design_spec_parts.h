@@ -33,6 +33,7 @@ struct SpecMarks {
   struct Condition {
     Located path;
     Located nominal;           ///< the `nominal:` value, when given
+    Located dist;              ///< the `dist:` value
     bool ok = false;           ///< its distribution parsed
     bool has_nominal = false;  ///< `nominal:` given
   };

@@ -1,6 +1,7 @@
 // A design spec checked against its scenario (sim/design/design_spec.h): the case, the `set:`,
 // every parameter and condition path, the nominals, the expressions' names and windows.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <set>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "sim/design/design_spec_parts.h"
+#include "sim/runner/distribution.h"
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario.h"
 
@@ -18,9 +20,11 @@ namespace {
 // One "PATH=VALUE" the spec writes into the scenario, and where the spec says it: the loader's
 // errors about it (located at a --set-like argument named `tag`) are moved there.
 struct Assignment {
-  std::string text;    ///< "PATH=VALUE"
-  Located at;          ///< the spec's value that asks for it
-  bool shown = false;  ///< messages start with "PATH = VALUE: "
+  std::string text;       ///< "PATH=VALUE"
+  Located at;             ///< the spec's value that asks for it
+  bool shown = false;     ///< messages start with "PATH = VALUE NOTE: "
+  std::string note = {};  ///< after the value: which value of the spec it is
+  std::string hint = {};  ///< after the message: what may help
 };
 
 // Loads the case with the assignments applied in order; nullopt (errors in `d`) when it fails.
@@ -48,10 +52,38 @@ std::optional<sim::ScenarioCase> load_case(sim::ScenarioSource& source, const st
       // the same refusal at another value (a path that does not exist) is said once
       if (seen && !seen->insert(a.at.path + '\n' + diag.message).second) continue;
       const std::size_t eq = a.text.find('=');
-      d.error(a.at.mark, a.at.path,
-              a.shown ? fmt::format("{} = {}: {}", a.text.substr(0, eq), a.text.substr(eq + 1), diag.message)
-                      : diag.message);
+      d.error(
+          a.at.mark, a.at.path,
+          a.shown
+              ? fmt::format("{} = {}{}: {}", a.text.substr(0, eq), a.text.substr(eq + 1), a.note, diag.message) + a.hint
+              : diag.message);
     }
+  }
+  return std::nullopt;
+}
+
+enum class Draw { kLow, kHigh, kSample };
+
+const char* draw_note(Draw which) {
+  return which == Draw::kLow ? " (the distribution's low end)" : which == Draw::kHigh ? " (its high end)" : " (a draw)";
+}
+
+// A value the law gives: an end of its range (none for an untruncated normal), or the draw of
+// sample 0 (seed 1).
+std::optional<std::string> draw_of(const sim::Distribution& law, Draw which, std::size_t index) {
+  using Kind = sim::Distribution::Kind;
+  if (which == Draw::kSample) return sim::draw(law, 1, 0, index);
+  const bool low = which == Draw::kLow;
+  switch (law.kind) {
+    case Kind::kUniform:
+    case Kind::kLogUniform: return number_text(low ? law.a : law.b);
+    case Kind::kNormal:
+    case Kind::kLogNormal: {
+      const double end = low ? law.min : law.max;
+      if (!std::isfinite(end)) return std::nullopt;
+      return number_text(end);
+    }
+    case Kind::kChoice: return low ? law.choices.front() : law.choices.back();
   }
   return std::nullopt;
 }
@@ -195,7 +227,8 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
                        marks.conditions[i].has_nominal ? marks.conditions[i].nominal : marks.conditions[i].path, true});
     }
     std::set<std::string> seen;
-    auto load_with = [&](const std::vector<std::string>& values, const std::vector<Located>* at) {
+    auto load_with = [&](const std::vector<std::string>& values, const std::vector<Located>* at,
+                         const std::vector<Assignment>& conditions) {
       std::vector<Assignment> all = sets;
       for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
         const SpecMarks::Parameter& m = marks.parameters[i];
@@ -213,9 +246,29 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
       first[i] = values.front();
       last[i] = values.back();
     }
-    load_with(first, nullptr);
-    load_with(last, nullptr);
-    if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline);
+    load_with(first, nullptr, conditions);
+    load_with(last, nullptr, conditions);
+    if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline, conditions);
+    // every condition's law must give values the scenario takes: its ends and a draw
+    for (const Draw which : {Draw::kLow, Draw::kHigh, Draw::kSample}) {
+      std::vector<Assignment> draws;
+      for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+        if (!marks.conditions[i].ok) continue;
+        const sim::Distribution& law = spec.conditions[i].distribution;
+        // a continuous uniform law may give what only a grid of values would fit (a dead time)
+        const std::string hint =
+            which == Draw::kSample && law.kind == sim::Distribution::Kind::kUniform && law.step == 0.0
+                ? "; uniform(a, b, step=s) draws only a + k s"
+                : "";
+        if (auto value = draw_of(law, which, i))
+          draws.push_back(Assignment{law.path + "=" + *value, marks.conditions[i].dist, true,
+                                     law.kind == sim::Distribution::Kind::kChoice && which != Draw::kSample
+                                         ? " (one of its choices)"
+                                         : draw_note(which),
+                                     hint});
+      }
+      if (!draws.empty()) load_with(first, nullptr, draws);
+    }
   }
 
   // the expressions' names and windows

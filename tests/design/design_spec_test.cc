@@ -166,7 +166,7 @@ parameters:
 conditions:
   dead_time:
     path: sensors.force.dead_time
-    dist: uniform(0.005, 0.03)
+    dist: uniform(0.005, 0.03, step=0.001)
     nominal: 0.020
   stiffness: {path: environment.objects.workpiece.damping, dist: 'choice(0, 10)'}
 requirements:
@@ -449,6 +449,29 @@ requirements:
 objective: {minimize: settling_time}
 )"),
             "spec.yaml:3:3: error: parameters: the grid has 120000 points (a 400 x b 300): at most 100000");
+}
+
+// Every condition's law is tried on the scenario: its ends and one draw, said at the `dist:`.
+TEST(DesignSpecErrors, DrawsTheScenarioRefusesAreLocatedAtTheDistribution) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 10], scale: log, levels: 3}
+conditions:
+  dead_time: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03)'}
+  noise: {path: sensors.force.noise_std, dist: 'normal(0.05, 0.1, min=-0.1, max=0.2)', nominal: 0}
+  sample: {path: sensors.force.sample, dist: 'choice(previous_step, exact)', nominal: previous_step}
+requirements:
+  - {condition: settling_time < 1, probability: 0.95}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:7:48: error: conditions.noise.dist: sensors.force.noise_std = -0.1 (the distribution's low "
+            "end): must be non-negative, found -0.1\n"
+            "spec.yaml:8:46: error: conditions.sample.dist: sensors.force.sample = exact (one of its choices): unknown "
+            "value 'exact'; valid values: previous_step, control_instant\n"
+            "spec.yaml:6:52: error: conditions.dead_time.dist: sensors.force.dead_time = 0.02233780347525573 (a "
+            "draw): 0.0223378 s is not a multiple of the control period 0.001 s; uniform(a, b, step=s) draws only a "
+            "+ k s");
 }
 
 // --- warnings ---------------------------------------------------------------------------------

@@ -9,7 +9,7 @@ parameters:
     scale: log
     levels: 7
 conditions:
-  dead_time: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03)'}
+  dead_time: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03, step=0.001)'}
 requirements:
   - {condition: delay_margin_s > 1.2 * dead_time, probability: 0.95}
   - {condition: settling_time < 1, probability: 0.95, name: settles}
