@@ -2,6 +2,7 @@
 # read strictly and checked against its scenario (docs/design.md).
 add_library(mvdc_design STATIC
   design_keys.cc
+  design_parameters.cc
   design_spec.cc
   design_spec_scenario.cc
 )

@@ -48,6 +48,15 @@ std::string number_text(double v);
 /// The YAML text of a value: a plain scalar as written, anything else as flow YAML.
 std::string yaml_text(const YAML::Node& value);
 
+Located located(const ConfigNode& node);
+
+/// Reports a name a parameter or a condition (`what`) must not take: one expressions cannot
+/// read, a metric's, an analysis value's, or one of `taken`.
+void check_own_name(const ConfigNode& key, const char* what, const std::vector<std::string>& taken, Diagnostics& d);
+
+/// Reads `parameters:` (and checks the grid's size).
+void read_parameters(const ConfigNode& node, DesignSpec& spec, SpecMarks& marks, Diagnostics& d);
+
 /// Reads every key of the spec (no file but the spec is read); errors to `d`.
 void read_spec_keys(const ConfigNode& root, DesignSpec& spec, SpecMarks& marks, Diagnostics& d);
 

@@ -218,11 +218,11 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
 
   // every path takes the grid's first and last values (and the baseline's), the conditions their nominals
   if (source) {
-    std::vector<Assignment> conditions;
+    std::vector<Assignment> nominals;
     for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
       const DesignCondition& c = spec.conditions[i];
       if (marks.conditions[i].ok && !c.nominal.empty())
-        conditions.push_back(
+        nominals.push_back(
             Assignment{c.distribution.path + "=" + c.nominal,
                        marks.conditions[i].has_nominal ? marks.conditions[i].nominal : marks.conditions[i].path, true});
     }
@@ -246,9 +246,9 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
       first[i] = values.front();
       last[i] = values.back();
     }
-    load_with(first, nullptr, conditions);
-    load_with(last, nullptr, conditions);
-    if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline, conditions);
+    load_with(first, nullptr, nominals);
+    load_with(last, nullptr, nominals);
+    if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline, nominals);
     // every condition's law must give values the scenario takes: its ends and a draw
     for (const Draw which : {Draw::kLow, Draw::kHigh, Draw::kSample}) {
       std::vector<Assignment> draws;

@@ -132,7 +132,9 @@ TEST(DesignSpecValues, LogIsGeometricWithExactEnds) {
   EXPECT_EQ(zeta.front(), "1");
   EXPECT_EQ(zeta.back(), "10");
   for (std::size_t k = 0; k < zeta.size(); ++k)
-    EXPECT_NEAR(std::stod(zeta[k]), std::pow(10.0, k / 6.0), 1e-14 * std::pow(10.0, k / 6.0)) << k;
+    EXPECT_NEAR(std::stod(zeta[k]), std::pow(10.0, static_cast<double>(k) / 6.0),
+                1e-14 * std::pow(10.0, static_cast<double>(k) / 6.0))
+        << k;
 }
 
 TEST(DesignSpecValues, IntegerIsTheRoundedLinearGridWithoutRepeats) {
@@ -241,9 +243,9 @@ parameters:
   n: {path: controller.nodes.force_control.damping_ratio, range: [0.5, 3], scale: integer}
   c: {path: sensors.force.sample, choices: []}
   d: {range: [1, 2], choices: [1]}
-  e: {path: sensors.force.sample, range: 1, levels: 2}
-  f: {path: sensors.force.sample, choices: [a, b, a], scale: log}
-  g: {path: sensors.force.sample, range: [1, 2]}
+  e: {path: sensors.force.seed, range: 1, levels: 2}
+  f: {path: sensors.force.cutoff_frequency, choices: [a, b, a], scale: log}
+  g: {path: sensors.force.noise_std, range: [1, 2]}
 requirements:
   - {condition: settling_time < 1, probability: 0.9}
 objective: {minimize: settling_time}
@@ -261,9 +263,9 @@ objective: {minimize: settling_time}
       "spec.yaml:19:6: error: parameters.d: missing `path` or `paths` (the scenario key paths the parameter's "
       "value is written into)\n"
       "spec.yaml:19:31: error: parameters.d.choices: give `range` or `choices`, not both\n"
-      "spec.yaml:20:42: error: parameters.e.range: expected a list of 2 numbers [low, high], found '1'\n"
-      "spec.yaml:21:51: error: parameters.f.choices[2]: 'a' is already a choice\n"
-      "spec.yaml:21:62: error: parameters.f.scale: a choice list takes no `scale`: its values are the choices\n"
+      "spec.yaml:20:40: error: parameters.e.range: expected a list of 2 numbers [low, high], found '1'\n"
+      "spec.yaml:21:61: error: parameters.f.choices[2]: 'a' is already a choice\n"
+      "spec.yaml:21:72: error: parameters.f.scale: a choice list takes no `scale`: its values are the choices\n"
       "spec.yaml:22:6: error: parameters.g.levels: missing required key (the number of grid values, ends "
       "included)\n"
       "spec.yaml:3:1: error: requirments: unknown key 'requirments' (did you mean 'requirements'?); valid keys: "
@@ -277,7 +279,7 @@ case: zeta_3
 parameters:
   settling_time: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
   k: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], levels: 4}
-  2x: {path: controller.nodes.force_control.damping_ratio, range: [1, 4], levels: 4}
+  2x: {path: controller.nodes.admittance.mass, range: [1, 4], levels: 4}
 conditions:
   delay_margin_s: {path: sensors.force.dead_time, dist: 'uniform(0.03, 0.005)'}
   k: {path: sensors.force.dead_time, dist: 'triangle(0, 1)'}
@@ -472,6 +474,27 @@ objective: {minimize: settling_time}
             "spec.yaml:6:52: error: conditions.dead_time.dist: sensors.force.dead_time = 0.02233780347525573 (a "
             "draw): 0.0223378 s is not a multiple of the control period 0.001 s; uniform(a, b, step=s) draws only a "
             "+ k s");
+}
+
+TEST(DesignSpecErrors, APathIsWrittenByOneParameterOrCondition) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
+case: zeta_3
+parameters:
+  zeta: {paths: [controller.nodes.admittance.damping_ratio, controller.nodes.admittance.damping_ratio], range: [1, 4], levels: 4}
+  fc: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
+conditions:
+  dead_time: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03, step=0.001)'}
+  delay: {path: sensors.force.dead_time, dist: 'uniform(0.005, 0.03, step=0.001)'}
+requirements:
+  - {condition: settling_time < 1, probability: 0.95}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:4:61: error: parameters.zeta.paths[1]: controller.nodes.admittance.damping_ratio is also "
+            "written by parameters.zeta: give each path to one of them\n"
+            "spec.yaml:5:14: error: parameters.fc.path: controller.nodes.admittance.damping_ratio is also written by "
+            "parameters.zeta: give each path to one of them\n"
+            "spec.yaml:8:17: error: conditions.delay.path: sensors.force.dead_time is also written by "
+            "conditions.dead_time: give each path to one of them");
 }
 
 // --- warnings ---------------------------------------------------------------------------------
