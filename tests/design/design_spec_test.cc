@@ -201,6 +201,32 @@ objective: {maximize: delay_margin_s}
   EXPECT_TRUE(s.sets.empty());
 }
 
+TEST(DesignSpec, TheScenarioIsRelativeToTheSpecsFolder) {
+  // the tests run in the source folder: a relative spec path gives a relative scenario path
+  const DesignSpec s = load_design_spec(kFixture);
+  EXPECT_EQ(s.file, kFixture);
+  EXPECT_EQ(s.scenario, "graphs/paper/delay_sweep.yaml");
+}
+
+// `set:` keeps each value's YAML text (a flow list, a quoted string) and the file's order.
+TEST(DesignSpec, SetKeepsTheYamlTextOfEachValue) {
+  TempSpec spec(R"(scenario: @PAPER@/paper_scenario.yaml
+set:
+  gravity: [0, 0, -9.81]
+  sensors.force.sample: "control_instant"
+  outputs: {trace: false, plot: false}
+  duration: 2.50
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, choices: [2, 3]}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)");
+  EXPECT_EQ(load_design_spec(spec.path).sets,
+            (Values{"gravity=[0, 0, -9.81]", "sensors.force.sample=\"control_instant\"",
+                    "outputs={trace: false, plot: false}", "duration=2.50"}));
+}
+
 TEST(DesignSpec, DesignExpressionNamesAreMetricsAnalysisParametersConditions) {
   const DesignSpec s = load_design_spec(source_path(kFixture));
   const ExpressionNames names = design_expression_names(s);
@@ -495,6 +521,36 @@ objective: {minimize: settling_time}
             "parameters.zeta: give each path to one of them\n"
             "spec.yaml:8:17: error: conditions.delay.path: sensors.force.dead_time is also written by "
             "conditions.dead_time: give each path to one of them");
+}
+
+TEST(DesignSpecErrors, TheSpecFileItself) {
+  EXPECT_EQ(errors_of("scenario: [a\n"), "spec.yaml:2:1: error: YAML syntax: end of sequence flow not found");
+  try {
+    load_design_spec("no/such/spec.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "no/such/spec.yaml: error: cannot open file");
+  }
+}
+
+// The scenario's own errors are said in the scenario, with the spec's.
+TEST(DesignSpecErrors, ABadScenarioIsReportedInTheScenario) {
+  test::TempDir dir;
+  std::string scenario = test::read_text(source_path("graphs/paper/paper_scenario.yaml"));
+  scenario = replace_all(scenario, "controller: ../mvdfc.yaml", "controller: " + source_path("graphs/mvdfc.yaml"));
+  scenario = replace_all(scenario, "duration: 3.0", "duration: -3.0");
+  std::ofstream(dir / "scenario.yaml") << scenario;
+  const std::string errors = errors_of(R"(scenario: )" + (dir / "scenario.yaml") + R"(
+parameters:
+  zeta: {path: controller.nodes.admittance.damping_ratio, range: [1, 4], levels: 4}
+requirements:
+  - {condition: setling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)");
+  EXPECT_EQ(errors, (dir / "scenario.yaml") +
+                        ":5:11: error: duration: must be positive, found -3\n"
+                        "spec.yaml:5:17: error: requirements[0].condition: unknown name 'setling_time' (did you mean "
+                        "'settling_time'?)");
 }
 
 // --- warnings ---------------------------------------------------------------------------------
