@@ -3,6 +3,7 @@
 # at the nominal conditions and certified by Monte Carlo (docs/design.md).
 add_library(mvdc_design STATIC
   design_keys.cc
+  design_parameters.cc
   design_spec.cc
   design_spec_scenario.cc
   design_grid.cc
