@@ -124,6 +124,10 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   return 0;
 }
 
+int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  return report_merged(sim::merge_shards(dirs, out_dir), dirs.size(), out_dir);
+}
+
 int report_merged(const sim::MergedStudy& merged, std::size_t shards, const std::string& out_dir) {
   namespace fs = std::filesystem;
   const std::string table = (fs::path(out_dir) / sim::table_file_name(merged.kind)).string();
