@@ -37,6 +37,14 @@ void DesignProgress::end() {
   open_ = false;
 }
 
+void DesignProgress::note(const std::string& text) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!enabled_) return;
+  if (open_) std::fputc('\n', stderr);
+  open_ = false;
+  std::fprintf(stderr, "  %s\n", text.c_str());
+}
+
 void DesignProgress::draw(bool force) {
   if (!enabled_ || total_ <= 0) return;
   const bool tty = ::isatty(STDERR_FILENO);

@@ -1,5 +1,5 @@
-// The one progress line of `mvdc design` on stderr: points done by stage, then the comparison's
-// samples; redrawn in place on a terminal, every tenth otherwise.
+// The one progress reporter of `mvdc design` on stderr: points done by stage, then the
+// comparison's samples, redrawn in place on a terminal (every tenth otherwise), and its notes.
 #pragma once
 
 #include <mutex>
@@ -20,6 +20,8 @@ class DesignProgress {
   void item();
   /// Ends the line.
   void end();
+  /// A line of its own (e.g. why there is no plot).
+  void note(const std::string& text);
 
  private:
   void draw(bool force);

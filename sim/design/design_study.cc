@@ -74,7 +74,7 @@ void count_rows(const StudyPlan& plan, const std::vector<Candidate>& rows, long&
 
 // chooses, compares and writes design.yaml, report.md and pareto.png from the whole table
 DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vector<Candidate>& rows,
-                    const std::string& out_dir, int jobs, const std::atomic<bool>* cancel, bool progress_line) {
+                    const std::string& out_dir, int jobs, const std::atomic<bool>* cancel, DesignProgress& progress) {
   DesignResult result;
   const double cpu_start = cpu_seconds();
   const StudyPlan plan = make_plan(spec, seed);
@@ -101,7 +101,6 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   if (chosen && d.baseline && spec.compare_samples > 0) {
     const auto n = static_cast<std::size_t>(spec.compare_samples);
     std::vector<SampleOutcome> outcomes(2 * n);
-    DesignProgress progress(progress_line);
     progress.begin("comparison samples", static_cast<long>(2 * n));
     const bool whole = run_jobs(
         2 * n, jobs,
@@ -173,8 +172,7 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
     if (chosen) write_file_atomically((fs::path(out_dir) / "design.yaml").string(), result.design_yaml);
     write_file_atomically((fs::path(out_dir) / "report.md").string(), result.report);
     std::string note;
-    if (!draw_pareto(d, (fs::path(out_dir) / "pareto.png").string(), note) && progress_line)
-      std::fprintf(stderr, "  %s\n", note.c_str());
+    if (!draw_pareto(d, (fs::path(out_dir) / "pareto.png").string(), note)) progress.note(note);
   }
   result.core_seconds = cpu_seconds() - cpu_start;
   return result;
@@ -262,7 +260,7 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
   if (o.shards == 1) {
     // finished from the table as a merge finishes it: the same bytes
     result = finish(spec, o.seed, parse_candidates_csv(spec, table, "candidates.csv"), o.out_dir, o.jobs, o.cancel,
-                    o.progress);
+                    progress);
   } else {
     result.runs = counters.runs;
     result.analyses = counters.analyses;
@@ -289,7 +287,8 @@ DesignResult finish_merged_design(const std::string& candidates_csv_text, const 
         SourceMark{std::make_shared<const std::string>(spec_path), 0, 0}, "",
         fmt::format("the shards hold {} points, the spec's grid has {}", rows.size(), design_grid(spec).size)}});
   }
-  DesignResult result = finish(spec, seed, rows, out_dir, jobs, nullptr, true);
+  DesignProgress progress(true);
+  DesignResult result = finish(spec, seed, rows, out_dir, jobs, nullptr, progress);
   result.candidates = rows;
   return result;
 }
