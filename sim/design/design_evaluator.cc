@@ -157,8 +157,9 @@ void check_loads(const StudyPlan& plan, SourcePool& pool, const std::vector<std:
   if (!errors.empty()) throw ConfigError(std::move(errors));
 }
 
-bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const std::vector<std::string>& values,
-                    bool certify, const std::atomic<bool>* cancel, StudyCounters& counters, Candidate& out) {
+bool evaluate_nominal(const StudyPlan& plan, SourcePool& pool, long point, const std::vector<std::string>& values,
+                      const std::atomic<bool>* cancel, StudyCounters& counters, Candidate& out, bool& to_certify) {
+  to_certify = false;
   const DesignSpec& spec = *plan.spec;
   const std::size_t requirements = spec.requirements.size();
   out = Candidate{};
@@ -216,36 +217,34 @@ bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const s
     return true;
   }
   out.note = evaluation.analysis_error;
-  if (!certify) return true;
+  out.stage = Stage::kUndecided;  // certification decides
+  to_certify = true;
+  return true;
+}
 
-  // 3. certify: batches of samples until every Wilson bound decides
-  for (long n = 0; n < spec.max_samples;) {
-    const long end = std::min(spec.max_samples, n + std::max(1L, spec.batch));
-    for (long s = n; s < end; ++s) {
-      const auto sample = evaluate_sample(plan, source.get(), values, s, false, cancel, counters);
-      if (!sample) return false;
-      for (std::size_t r = 0; r < requirements; ++r) out.passed[r] += sample->pass[r] ? 1 : 0;
-    }
-    n = end;
-    out.samples = n;
-    bool certified = true;
-    int failed = -1;
-    for (std::size_t r = 0; r < requirements; ++r) {
-      const sim::WilsonInterval w = sim::wilson_interval(out.passed[r], n);
-      const double p = spec.requirements[r].probability;
-      if (w.low < p) certified = false;
-      if (w.high < p && failed < 0) failed = static_cast<int>(r);
-    }
-    if (certified) {
-      out.stage = Stage::kCertified;
-      return true;
-    }
-    if (failed >= 0) {
-      out.stage = Stage::kRejected;
-      out.failed_requirement = failed;
-      return true;
-    }
+bool add_batch(const DesignSpec& spec, const std::vector<SampleOutcome>& batch, Candidate& out) {
+  const std::size_t requirements = spec.requirements.size();
+  for (const SampleOutcome& sample : batch)
+    for (std::size_t r = 0; r < requirements; ++r) out.passed[r] += sample.pass[r] ? 1 : 0;
+  out.samples += static_cast<long>(batch.size());
+  bool certified = true;
+  int failed = -1;
+  for (std::size_t r = 0; r < requirements; ++r) {
+    const sim::WilsonInterval w = sim::wilson_interval(out.passed[r], out.samples);
+    const double p = spec.requirements[r].probability;
+    if (w.low < p) certified = false;
+    if (w.high < p && failed < 0) failed = static_cast<int>(r);
   }
+  if (certified) {
+    out.stage = Stage::kCertified;
+    return true;
+  }
+  if (failed >= 0) {
+    out.stage = Stage::kRejected;
+    out.failed_requirement = failed;
+    return true;
+  }
+  if (out.samples < spec.max_samples) return false;
   out.stage = Stage::kUndecided;
   for (std::size_t r = 0; r < requirements; ++r) {
     const sim::WilsonInterval w = sim::wilson_interval(out.passed[r], out.samples);
@@ -257,6 +256,10 @@ bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const s
     }
   }
   return true;
+}
+
+long next_batch(const DesignSpec& spec, const Candidate& c) {
+  return std::min(std::max(1L, spec.batch), spec.max_samples - c.samples);
 }
 
 std::optional<SampleOutcome> evaluate_sample(const StudyPlan& plan, sim::ScenarioSource& source,

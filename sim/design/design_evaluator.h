@@ -63,12 +63,12 @@ double named_value(const std::string& text);
 /// anything runs (a draw the scenario cannot take, e.g. a dead time off the control period's grid).
 void check_loads(const StudyPlan& plan, SourcePool& pool, const std::vector<std::string>& values, long samples);
 
-/// Evaluates point `point` with `values` (one per parameter) through the stages: the screen and
-/// the nominal run, then certification when `certify`. Throws ConfigError when a case cannot be
-/// loaded with these values (the message names the parameter or condition and sample). False
-/// when cancelled.
-bool evaluate_point(const StudyPlan& plan, SourcePool& pool, long point, const std::vector<std::string>& values,
-                    bool certify, const std::atomic<bool>* cancel, StudyCounters& counters, Candidate& out);
+/// Stages 1 and 2 of point `point` with `values` (one per parameter): the screen and the nominal
+/// run. `to_certify` is set when the point passed both (its stage is then kUndecided, with no
+/// sample yet: certification decides). Throws ConfigError when the case cannot be loaded with
+/// these values. False when cancelled.
+bool evaluate_nominal(const StudyPlan& plan, SourcePool& pool, long point, const std::vector<std::string>& values,
+                      const std::atomic<bool>* cancel, StudyCounters& counters, Candidate& out, bool& to_certify);
 
 /// One Monte Carlo sample of a point: every requirement's verdict and the objective (NaN: none).
 struct SampleOutcome {
@@ -76,10 +76,19 @@ struct SampleOutcome {
   double objective = 0.0;
 };
 
-/// Evaluates sample `sample` of the point with `values`. Throws ConfigError as evaluate_point.
+/// Evaluates sample `sample` of the point with `values`. Throws ConfigError as evaluate_nominal.
 /// nullopt when cancelled.
 std::optional<SampleOutcome> evaluate_sample(const StudyPlan& plan, sim::ScenarioSource& source,
                                              const std::vector<std::string>& values, long sample, bool objective,
                                              const std::atomic<bool>* cancel, StudyCounters& counters);
+
+/// The number of samples of a point's next batch: `batch`, fewer when max_samples comes first.
+long next_batch(const DesignSpec& spec, const Candidate& candidate);
+
+/// Adds a batch (one outcome per sample, in sample order) to the point's pass counts and decides
+/// it: certified when every requirement's Wilson 95 % lower bound reaches its probability,
+/// rejected when some upper bound is below it (failed_requirement: the first), undecided at
+/// max_samples. False while undecided before max_samples (another batch is due).
+bool add_batch(const DesignSpec& spec, const std::vector<SampleOutcome>& batch, Candidate& candidate);
 
 }  // namespace mvdc::design

@@ -14,6 +14,7 @@ void DesignProgress::begin(const std::string& what, long total) {
   what_ = what;
   total_ = total;
   done_ = 0;
+  samples_ = 0;
   points_ = what == "points";
   for (long& s : stages_) s = 0;
 }
@@ -29,6 +30,12 @@ void DesignProgress::item() {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_;
   draw(false);
+}
+
+void DesignProgress::sample() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++samples_;
+  if (enabled_ && ::isatty(STDERR_FILENO)) draw(false);
 }
 
 void DesignProgress::end() {
@@ -55,8 +62,8 @@ void DesignProgress::draw(bool force) {
   std::string line = fmt::format("[{}{}] {}/{} {}", std::string(static_cast<std::size_t>(filled), '#'),
                                  std::string(static_cast<std::size_t>(width - filled), ' '), done_, total_, what_);
   if (points_) {
-    line += fmt::format(": {} screened out, {} nominal failed, {} rejected, {} undecided, {} certified", stages_[0],
-                        stages_[1], stages_[2], stages_[3], stages_[4]);
+    line += fmt::format(": {} screened out, {} nominal failed, {} rejected, {} undecided, {} certified; {} samples",
+                        stages_[0], stages_[1], stages_[2], stages_[3], stages_[4], samples_);
   }
   if (tty) {
     std::fprintf(stderr, "\r%s\033[K", line.c_str());

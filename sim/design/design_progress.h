@@ -18,6 +18,8 @@ class DesignProgress {
   void point(const Candidate& candidate);
   /// An item of a phase that is not points finished.
   void item();
+  /// A Monte Carlo sample of the points phase finished (shown on a terminal).
+  void sample();
   /// Ends the line.
   void end();
   /// A line of its own (e.g. why there is no plot).
@@ -28,7 +30,7 @@ class DesignProgress {
   bool enabled_;
   std::mutex mutex_;
   std::string what_;
-  long total_ = 0, done_ = 0;
+  long total_ = 0, done_ = 0, samples_ = 0;
   long stages_[5] = {0, 0, 0, 0, 0};
   bool points_ = false, open_ = false;
 };

@@ -64,7 +64,7 @@ bool run_jobs(std::size_t count, int jobs, const std::function<void(std::size_t)
   return !(cancel && cancel->load());
 }
 
-// the deterministic counts of a grid's evaluations (what evaluate_point made for each row)
+// the deterministic counts of a grid's evaluations (what evaluate_nominal and the batches made for each row)
 void count_rows(const StudyPlan& plan, const std::vector<Candidate>& rows, long& runs, long& analyses) {
   for (const Candidate& c : rows) {
     analyses += 1 + (plan.sample_analysis ? c.samples : 0);
@@ -94,7 +94,8 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   StudyCounters counters;
   if (!spec.baseline.empty()) {
     Candidate baseline;
-    if (!evaluate_point(plan, pool, -1, spec.baseline, false, cancel, counters, baseline)) return result;
+    bool certify = false;
+    if (!evaluate_nominal(plan, pool, -1, spec.baseline, cancel, counters, baseline, certify)) return result;
     d.baseline = baseline;
   }
   const Candidate* chosen = d.chosen >= 0 ? &rows[static_cast<std::size_t>(d.chosen)] : nullptr;
@@ -213,23 +214,69 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     for (const char* f : kFinishedFiles) fs::remove(fs::path(o.out_dir) / f, ec);
   }
 
-  // every point of the slice through its stages, on `jobs` threads
+  // every point of the slice through the screen and the nominal run, on `jobs` threads
   const auto count = static_cast<std::size_t>(slice.end - slice.begin);
   std::vector<Candidate> rows(count);
   StudyCounters counters;
   DesignProgress progress(o.progress);
   progress.begin("points", static_cast<long>(count));
-  std::vector<char> done(count, 0);
+  std::vector<char> done(count, 0), to_certify(count, 0);
   run_jobs(
       count, o.jobs,
       [&](std::size_t i) {
         const long point = slice.begin + static_cast<long>(i);
-        done[i] = evaluate_point(plan, pool, point, plan.grid.at(point), true, o.cancel, counters, rows[i]) ? 1 : 0;
+        bool certify = false;
+        if (!evaluate_nominal(plan, pool, point, plan.grid.at(point), o.cancel, counters, rows[i], certify)) return;
+        (certify ? to_certify : done)[i] = 1;
       },
       [&](std::size_t i) {
         if (done[i]) progress.point(rows[i]);
       },
       o.cancel);
+  // then the survivors' batches, round by round: every sample of a round on `jobs` threads (each
+  // point's verdicts depend only on its samples, whichever thread ran them)
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < count; ++i)
+    if (to_certify[i]) open.push_back(i);
+  while (!open.empty() && !(o.cancel && o.cancel->load())) {
+    std::vector<std::pair<std::size_t, long>> tasks;  // (row, sample)
+    for (std::size_t i : open)
+      for (long k = 0; k < next_batch(spec, rows[i]); ++k) tasks.emplace_back(i, rows[i].samples + k);
+    std::vector<SampleOutcome> outcomes(tasks.size());
+    const bool whole = run_jobs(
+        tasks.size(), o.jobs,
+        [&](std::size_t t) {
+          sim::ScenarioSource source = pool.take();
+          std::optional<SampleOutcome> outcome;
+          try {
+            outcome =
+                evaluate_sample(plan, source, rows[tasks[t].first].values, tasks[t].second, false, o.cancel, counters);
+          } catch (...) {
+            pool.give_back(std::move(source));
+            throw;
+          }
+          pool.give_back(std::move(source));
+          if (outcome) outcomes[t] = std::move(*outcome);
+        },
+        [&](std::size_t) { progress.sample(); }, o.cancel);
+    if (!whole) break;
+    std::vector<std::size_t> still_open;
+    std::size_t t = 0;
+    for (std::size_t i : open) {
+      const long n = next_batch(spec, rows[i]);
+      const std::vector<SampleOutcome> batch(
+          outcomes.begin() + static_cast<std::ptrdiff_t>(t),
+          outcomes.begin() + static_cast<std::ptrdiff_t>(t + static_cast<std::size_t>(n)));
+      t += static_cast<std::size_t>(n);
+      if (add_batch(spec, batch, rows[i])) {
+        done[i] = 1;
+        progress.point(rows[i]);
+      } else {
+        still_open.push_back(i);
+      }
+    }
+    open = std::move(still_open);
+  }
   progress.end();
 
   DesignResult result;
