@@ -19,30 +19,6 @@ bool reads_metric(const Expression& e) {
   return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return e.reads_value(n); });
 }
 
-// the case at these parameter values and conditions (`label`: "nominal" or "sample S")
-sim::ScenarioCase load_situation(sim::ScenarioSource& source, const DesignSpec& spec,
-                                 const std::vector<std::string>& values, const std::vector<std::string>& conditions,
-                                 const std::string& label) {
-  sim::ScenarioOptions options;
-  options.sets = spec.sets;
-  if (!spec.case_name.empty()) options.cases = {spec.case_name};
-  for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
-    for (const std::string& path : spec.parameters[p].paths) {
-      options.params.emplace_back(
-          fmt::format("{} parameters.{} = {} ({}={})", spec.file, spec.parameters[p].name, values[p], path, values[p]),
-          path + "=" + values[p]);
-    }
-  }
-  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
-    const std::string& path = spec.conditions[i].distribution.path;
-    options.params.emplace_back(
-        fmt::format("{} conditions.{} {} ({}={})", spec.file, spec.conditions[i].name, label, path, conditions[i]),
-        path + "=" + conditions[i]);
-  }
-  std::vector<sim::ScenarioCase> cases = source.load(options);
-  return std::move(cases.front());
-}
-
 // the parameters' and conditions' own names as values
 void set_names(const DesignSpec& spec, const std::vector<std::string>& values,
                const std::vector<std::string>& conditions, expect::RunValues& out) {
@@ -69,19 +45,30 @@ double objective_of(const DesignSpec& spec, const expect::CaseEvaluation& e, std
   }
 }
 
-// sources taken from a pool and given back however the scope ends
-class PooledSource {
- public:
-  explicit PooledSource(SourcePool& pool) : pool_(pool), source_(pool.take()) {}
-  ~PooledSource() { pool_.give_back(std::move(source_)); }
-  sim::ScenarioSource& get() { return source_; }
-
- private:
-  SourcePool& pool_;
-  sim::ScenarioSource source_;
-};
-
 }  // namespace
+
+sim::ScenarioCase load_point(sim::ScenarioSource& source, const DesignSpec& spec,
+                             const std::vector<std::string>& values, const std::vector<std::string>& conditions,
+                             const std::string& label) {
+  sim::ScenarioOptions options;
+  options.sets = spec.sets;
+  if (!spec.case_name.empty()) options.cases = {spec.case_name};
+  for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
+    for (const std::string& path : spec.parameters[p].paths) {
+      options.params.emplace_back(
+          fmt::format("{} parameters.{} = {} ({}={})", spec.file, spec.parameters[p].name, values[p], path, values[p]),
+          path + "=" + values[p]);
+    }
+  }
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    const std::string& path = spec.conditions[i].distribution.path;
+    options.params.emplace_back(
+        fmt::format("{} conditions.{} {} ({}={})", spec.file, spec.conditions[i].name, label, path, conditions[i]),
+        path + "=" + conditions[i]);
+  }
+  std::vector<sim::ScenarioCase> cases = source.load(options);
+  return std::move(cases.front());
+}
 
 StudyPlan make_plan(const DesignSpec& spec, std::uint64_t seed) {
   StudyPlan plan;
@@ -142,7 +129,7 @@ void check_loads(const StudyPlan& plan, SourcePool& pool, const std::vector<std:
   std::vector<Diagnostic> errors;
   auto load = [&](const std::vector<std::string>& conditions, const std::string& label) {
     try {
-      load_situation(source.get(), spec, values, conditions, label);
+      load_point(source.get(), spec, values, conditions, label);
     } catch (const ConfigError& e) {
       for (const Diagnostic& d : e.diagnostics()) {
         const std::string text = d.to_string();
@@ -173,7 +160,7 @@ bool evaluate_nominal(const StudyPlan& plan, SourcePool& pool, long point, const
 
   PooledSource source(pool);
   const std::vector<std::string> nominal = nominal_conditions(spec);
-  const sim::ScenarioCase c = load_situation(source.get(), spec, values, nominal, "nominal");
+  const sim::ScenarioCase c = load_point(source.get(), spec, values, nominal, "nominal");
   expect::CaseEvaluation evaluation;
   set_names(spec, values, nominal, evaluation.values);
 
@@ -267,7 +254,7 @@ std::optional<SampleOutcome> evaluate_sample(const StudyPlan& plan, sim::Scenari
                                              const std::atomic<bool>* cancel, StudyCounters& counters) {
   const DesignSpec& spec = *plan.spec;
   const std::vector<std::string> conditions = sample_conditions(spec, plan.seed, sample);
-  const sim::ScenarioCase c = load_situation(source, spec, values, conditions, fmt::format("sample {}", sample));
+  const sim::ScenarioCase c = load_point(source, spec, values, conditions, fmt::format("sample {}", sample));
   expect::CaseEvaluation evaluation;
   set_names(spec, values, conditions, evaluation.values);
   if (plan.sample_analysis || (objective && plan.objective_analysis)) {

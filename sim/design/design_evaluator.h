@@ -44,6 +44,20 @@ class SourcePool {
   std::vector<sim::ScenarioSource> free_;
 };
 
+/// A source taken from a pool for a scope, given back however the scope ends.
+class PooledSource {
+ public:
+  explicit PooledSource(SourcePool& pool) : pool_(pool), source_(pool.take()) {}
+  ~PooledSource() { pool_.give_back(std::move(source_)); }
+  PooledSource(const PooledSource&) = delete;
+  PooledSource& operator=(const PooledSource&) = delete;
+  sim::ScenarioSource& get() { return source_; }
+
+ private:
+  SourcePool& pool_;
+  sim::ScenarioSource source_;
+};
+
 /// Simulations and analyses made, for the progress line.
 struct StudyCounters {
   std::atomic<long> runs{0}, analyses{0};
@@ -53,6 +67,13 @@ struct StudyCounters {
 std::vector<std::string> nominal_conditions(const DesignSpec& spec);
 /// The conditions of Monte Carlo sample `sample`: condition i is sim::draw(dist_i, seed, sample, i).
 std::vector<std::string> sample_conditions(const DesignSpec& spec, std::uint64_t seed, long sample);
+
+/// The designed case with `values` (one per parameter) and `conditions` (one per condition)
+/// applied after the spec's `set:` (`label`, e.g. "nominal" or "sample 7", names the conditions
+/// in messages). Throws ConfigError when the scenario refuses them.
+sim::ScenarioCase load_point(sim::ScenarioSource& source, const DesignSpec& spec,
+                             const std::vector<std::string>& values, const std::vector<std::string>& conditions,
+                             const std::string& label);
 
 /// The value an expression reads for a parameter or condition's YAML text: the number (true 1,
 /// false 0), NaN when it is none.

@@ -106,16 +106,9 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
     const bool whole = run_jobs(
         2 * n, jobs,
         [&](std::size_t i) {
-          sim::ScenarioSource source = pool.take();
-          std::optional<SampleOutcome> o;
-          try {
-            o = evaluate_sample(plan, source, i < n ? chosen->values : spec.baseline, static_cast<long>(i % n), true,
-                                cancel, counters);
-          } catch (...) {
-            pool.give_back(std::move(source));
-            throw;
-          }
-          pool.give_back(std::move(source));
+          PooledSource source(pool);
+          const auto o = evaluate_sample(plan, source.get(), i < n ? chosen->values : spec.baseline,
+                                         static_cast<long>(i % n), true, cancel, counters);
           if (o) outcomes[i] = *o;  // else interrupted: run_jobs says so
         },
         [&](std::size_t) { progress.item(); }, cancel);
@@ -154,17 +147,9 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   result.finished = true;
   result.chosen = d.chosen;
   if (chosen) {
-    sim::ScenarioSource source = pool.take();
-    sim::ScenarioOptions options;
-    options.sets = spec.sets;
-    if (!spec.case_name.empty()) options.cases = {spec.case_name};
-    const std::vector<std::string> nominal = nominal_conditions(spec);
-    for (std::size_t p = 0; p < spec.parameters.size(); ++p)
-      for (const auto& path : spec.parameters[p].paths)
-        options.params.emplace_back(spec.file, path + "=" + chosen->values[p]);
-    for (std::size_t i = 0; i < spec.conditions.size(); ++i)
-      options.params.emplace_back(spec.file, spec.conditions[i].distribution.path + "=" + nominal[i]);
-    result.design_yaml = design_yaml(d, source.load(options).front().effective_yaml);
+    PooledSource source(pool);
+    result.design_yaml = design_yaml(
+        d, load_point(source.get(), spec, chosen->values, nominal_conditions(spec), "nominal").effective_yaml);
   }
   result.report = design_report(d);
   result.runs = d.runs;
@@ -246,17 +231,10 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     const bool whole = run_jobs(
         tasks.size(), o.jobs,
         [&](std::size_t t) {
-          sim::ScenarioSource source = pool.take();
-          std::optional<SampleOutcome> outcome;
-          try {
-            outcome =
-                evaluate_sample(plan, source, rows[tasks[t].first].values, tasks[t].second, false, o.cancel, counters);
-          } catch (...) {
-            pool.give_back(std::move(source));
-            throw;
-          }
-          pool.give_back(std::move(source));
-          if (outcome) outcomes[t] = std::move(*outcome);
+          PooledSource source(pool);
+          auto outcome = evaluate_sample(plan, source.get(), rows[tasks[t].first].values, tasks[t].second, false,
+                                         o.cancel, counters);
+          if (outcome) outcomes[t] = std::move(*outcome);  // else interrupted: run_jobs says so
         },
         [&](std::size_t) { progress.sample(); }, o.cancel);
     if (!whole) break;
