@@ -1,5 +1,6 @@
 #include "sim/design/design_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -36,7 +37,17 @@ void print_summary(const DesignSpec& spec, const DesignResult& r, const std::str
     return;
   }
   if (r.chosen < 0) {
-    std::fprintf(out, "no point meets the requirements: see %s\n", (fs::path(out_dir) / "report.md").c_str());
+    std::vector<long> ended(spec.requirements.size(), 0);
+    for (const Candidate& c : r.candidates)
+      if (c.failed_requirement >= 0) ++ended[static_cast<std::size_t>(c.failed_requirement)];
+    const auto most = std::max_element(ended.begin(), ended.end());
+    std::string which;
+    if (most != ended.end() && *most > 0)
+      which = fmt::format("; requirement {} ({}) ended {} of the {} points", most - ended.begin() + 1,
+                          spec.requirements[static_cast<std::size_t>(most - ended.begin())].name, *most,
+                          r.candidates.size());
+    std::fprintf(out, "no point meets the requirements%s: see %s\n", which.c_str(),
+                 (fs::path(out_dir) / "report.md").c_str());
     return;
   }
   const Candidate& c = r.candidates[static_cast<std::size_t>(r.chosen)];

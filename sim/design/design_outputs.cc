@@ -35,6 +35,12 @@ std::string conditions_text(const DesignSpec& spec) {
   return out;
 }
 
+// a requirement in the report: `CONDITION`, or NAME (`CONDITION`) when it has a name of its own
+std::string requirement_label(const DesignRequirement& r) {
+  const std::string& text = r.condition.text();
+  return r.name.empty() || r.name == text ? fmt::format("`{}`", text) : fmt::format("{} (`{}`)", r.name, text);
+}
+
 // a gnuplot single-quoted string's text
 std::string gp(std::string text) {
   for (std::size_t k = text.find('\''); k != std::string::npos; k = text.find('\'', k + 2)) text.insert(k, "'");
@@ -60,7 +66,7 @@ std::string rates_table(const DesignSpec& spec, const Candidate& c) {
   std::string out = "| # | requirement | passed | rate | Wilson 95 % | required |\n|---|---|---|---|---|---|\n";
   for (std::size_t r = 0; r < spec.requirements.size(); ++r) {
     const sim::WilsonInterval w = sim::wilson_interval(c.passed[r], c.samples);
-    out += fmt::format("| {} | `{}` | {} of {} | {} | [{}, {}] | {} |\n", r + 1, spec.requirements[r].condition.text(),
+    out += fmt::format("| {} | {} | {} of {} | {} | [{}, {}] | {} |\n", r + 1, requirement_label(spec.requirements[r]),
                        c.passed[r], c.samples,
                        num(c.samples ? static_cast<double>(c.passed[r]) / static_cast<double>(c.samples) : NAN),
                        num(w.low), num(w.high), spec.requirements[r].probability);
@@ -167,7 +173,7 @@ std::string design_report(const FinishedDesign& d) {
   }
   out += "\n| # | requirement | probability |\n|---|---|---|\n";
   for (std::size_t r = 0; r < spec.requirements.size(); ++r)
-    out += fmt::format("| {} | `{}` | {} |\n", r + 1, spec.requirements[r].condition.text(),
+    out += fmt::format("| {} | {} | {} |\n", r + 1, requirement_label(spec.requirements[r]),
                        spec.requirements[r].probability);
   out += fmt::format("\nObjective: {} `{}`.\n", spec.objective.minimize ? "minimize" : "maximize",
                      spec.objective.expression.text());
@@ -198,14 +204,14 @@ std::string design_report(const FinishedDesign& d) {
     const auto most = std::max_element(ended.begin(), ended.end());
     if (most != ended.end() && *most > 0) {
       const auto r = static_cast<std::size_t>(most - ended.begin());
-      out += fmt::format(" The requirement that ended the most points: {} `{}` ({} of {} points).\n", r + 1,
-                         spec.requirements[r].condition.text(), *most, rows.size());
+      out += fmt::format(" The requirement that ended the most points: {} {} ({} of {} points).\n", r + 1,
+                         requirement_label(spec.requirements[r]), *most, rows.size());
     } else {
       out += "\n";
     }
     out += "\n| # | requirement | points it ended |\n|---|---|---|\n";
     for (std::size_t r = 0; r < spec.requirements.size(); ++r)
-      out += fmt::format("| {} | `{}` | {} |\n", r + 1, spec.requirements[r].condition.text(), ended[r]);
+      out += fmt::format("| {} | {} | {} |\n", r + 1, requirement_label(spec.requirements[r]), ended[r]);
     if (other > 0)
       out += fmt::format(
           "\n{} point{} ended without a failed requirement (undecided, or no objective: see the note "
@@ -246,7 +252,7 @@ std::string design_report(const FinishedDesign& d) {
     out += fmt::format("\nThe design and the baseline on the same {} samples (0 to {}):\n\n", m.samples, m.samples - 1);
     out += "| # | requirement | design passed | baseline passed |\n|---|---|---|---|\n";
     for (std::size_t r = 0; r < spec.requirements.size(); ++r)
-      out += fmt::format("| {} | `{}` | {} | {} |\n", r + 1, spec.requirements[r].condition.text(), m.chosen_passed[r],
+      out += fmt::format("| {} | {} | {} | {} |\n", r + 1, requirement_label(spec.requirements[r]), m.chosen_passed[r],
                          m.baseline_passed[r]);
     out += fmt::format("\nThe baseline meets every requirement on {} of the {} samples", m.baseline_ok, m.samples);
     if (m.both_measured > 0)
