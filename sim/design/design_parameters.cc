@@ -146,10 +146,11 @@ void read_parameter(const ConfigNode& key, const ConfigNode& value, DesignSpec& 
   marks.parameters.push_back(std::move(m));
 }
 
-// the grid's size without making it (a parameter's levels may be huge)
+// the grid's size without making it (a parameter's levels may be huge): a rounded grid with
+// steps of at most 1 hits every integer of the range, one with longer steps never repeats
 double grid_points(const DesignParameter& p) {
   if (p.scale == DesignParameter::Scale::kChoice) return static_cast<double>(p.choices.size());
-  if (p.scale == DesignParameter::Scale::kInteger && p.levels <= 1000000) return static_cast<double>(p.values().size());
+  if (p.scale == DesignParameter::Scale::kInteger) return std::min<double>(p.levels, p.high - p.low + 1.0);
   return p.levels;
 }
 
@@ -178,11 +179,16 @@ void read_parameters(const ConfigNode& node, DesignSpec& spec, SpecMarks& marks,
     if (!marks.parameters[i].ok) continue;
     const double n = grid_points(spec.parameters[i]);
     points *= n;
-    factors += fmt::format("{}{} {}", factors.empty() ? "" : " x ", spec.parameters[i].name, n);
+    factors += fmt::format("{}{} {:.0f}", factors.empty() ? "" : " x ", spec.parameters[i].name, n);
   }
   if (points > kMaxGridPoints)
     d.error(node.mark(), node.path(),
             fmt::format("the grid has {:.0f} points ({}): at most {:.0f}", points, factors, kMaxGridPoints));
+}
+
+std::pair<std::string, std::string> grid_ends(const DesignParameter& p) {
+  if (p.scale == DesignParameter::Scale::kChoice) return {p.choices.front(), p.choices.back()};
+  return {number_text(p.low), number_text(p.high)};  // values() ends exactly there
 }
 
 }  // namespace detail

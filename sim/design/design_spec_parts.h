@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/config_node.h"
@@ -56,6 +57,9 @@ void check_own_name(const ConfigNode& key, const char* what, const std::vector<s
 
 /// Reads `parameters:` (and checks the grid's size).
 void read_parameters(const ConfigNode& node, DesignSpec& spec, SpecMarks& marks, Diagnostics& d);
+
+/// The first and the last of p.values(), without making the grid.
+std::pair<std::string, std::string> grid_ends(const DesignParameter& p);
 
 /// Reads every key of the spec (no file but the spec is read); errors to `d`.
 void read_spec_keys(const ConfigNode& root, DesignSpec& spec, SpecMarks& marks, Diagnostics& d);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -164,10 +165,15 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
   std::optional<sim::ScenarioSource> source;
   if (!spec.scenario.empty()) {
     try {
-      source.emplace(spec.scenario);
-      const std::vector<std::string> names = source->case_names();
-      if (auto name = choose_case(spec, marks, names, d)) spec.case_name = *name;
-      else source.reset();
+      if (!sim::is_scenario_root(load_yaml_file(spec.scenario))) {
+        d.error(marks.scenario.mark, marks.scenario.path,
+                fmt::format("{} is not a scenario (it has neither robot: nor controller:)", spec.scenario));
+      } else {
+        source.emplace(spec.scenario);
+        const std::vector<std::string> names = source->case_names();
+        if (auto name = choose_case(spec, marks, names, d)) spec.case_name = *name;
+        else source.reset();
+      }
     } catch (const ConfigError& e) {
       for (const auto& diag : e.diagnostics()) {
         if (diag.mark.line > 0) d.error(diag.mark, diag.path, diag.message);
@@ -242,9 +248,7 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
     std::vector<std::string> first(spec.parameters.size()), last(spec.parameters.size());
     for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
       if (!marks.parameters[i].ok) continue;
-      const std::vector<std::string> values = spec.parameters[i].values();
-      first[i] = values.front();
-      last[i] = values.back();
+      std::tie(first[i], last[i]) = grid_ends(spec.parameters[i]);
     }
     load_with(first, nullptr, nominals);
     load_with(last, nullptr, nominals);

@@ -391,6 +391,9 @@ objective: {minimize: settling_time}
   EXPECT_EQ(errors_of("scenario: @PAPER@/delay_sweep.yaml\ncase: zeta3" + rest),
             "spec.yaml:2:7: error: case: unknown case 'zeta3' (did you mean 'zeta_3'?); cases: zeta_1, zeta_2, "
             "zeta_3, zeta_4");
+  EXPECT_EQ(errors_of("scenario: @PAPER@/../mvdfc.yaml" + rest),
+            "spec.yaml:1:11: error: scenario: " + source_path("graphs/mvdfc.yaml") +
+                " is not a scenario (it has neither robot: nor controller:)");
   EXPECT_EQ(errors_of("scenario: @PAPER@/no_such.yaml" + rest),
             "spec.yaml:1:11: error: scenario: " + source_path("graphs/paper/no_such.yaml") + ": cannot open file");
 }
@@ -477,6 +480,15 @@ requirements:
 objective: {minimize: settling_time}
 )"),
             "spec.yaml:3:3: error: parameters: the grid has 120000 points (a 400 x b 300): at most 100000");
+  // an integer scale without levels has every integer of its range
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  every: {path: outputs.trace_every, range: [1, 1e9], scale: integer}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:3:3: error: parameters: the grid has 1000000000 points (every 1000000000): at most 100000");
 }
 
 // Every condition's law is tried on the scenario: its ends and one draw, said at the `dist:`.
