@@ -5,7 +5,7 @@ namespace mvdc::design::design_keys {
 const KeySection& top_level() {
   static const KeySection s{
       "",
-      "The top level of a design spec (`mvdc design`, docs/design.md).",
+      "The top level of a design spec (`mvdc design`).",
       {
           text_param("description", "free text"),
           required(text_param("scenario", "the scenario file to design for, relative to the spec's folder")),
@@ -123,7 +123,7 @@ std::vector<const KeySection*> all() {
 
 ReferencePart reference_part() {
   return ReferencePart{"Design spec",
-                       "A design spec (`mvdc design`, docs/design.md) names the scenario, the free parameters and "
+                       "A design spec (`mvdc design`) names the scenario, the free parameters and "
                        "their grid, the uncertain conditions, the requirements with their probabilities and the "
                        "objective. Unknown and duplicate keys are errors, and every error is reported at once.",
                        all()};
