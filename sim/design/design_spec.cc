@@ -71,7 +71,7 @@ void read_conditions(const ConfigNode& node, DesignSpec& spec, SpecMarks& marks,
           v.choice("dist").find(')') == std::string::npos) {
         d.error(v.mark("dist"), v.path("dist"),
                 fmt::format("'{}' ends at a comma: inside {{...}} quote the distribution, e.g. "
-                            "dist: 'uniform(0.005, 0.03)'",
+                            "dist: 'loguniform(1e4, 1e5)'",
                             v.choice("dist")));
       } else if (v.has("path") && v.has("dist")) {
         try {

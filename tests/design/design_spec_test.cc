@@ -331,7 +331,7 @@ objective: {minimize: settling_time, maximize: overshoot_percent}
             "spec.yaml:9:44: error: conditions.k.dist: unknown distribution 'triangle': expected uniform, loguniform, "
             "normal, lognormal or choice\n"
             "spec.yaml:10:45: error: conditions.dt.dist: 'uniform(0.005' ends at a comma: inside {...} quote the "
-            "distribution, e.g. dist: 'uniform(0.005, 0.03)'\n"
+            "distribution, e.g. dist: 'loguniform(1e4, 1e5)'\n"
             "spec.yaml:10:60: error: conditions.dt.0.03): unknown key '0.03)'; valid keys: dist, nominal, path\n"
             "spec.yaml:13:45: error: requirements[0].probability: must be between 0 and 1 (both excluded), found 1.5\n"
             "spec.yaml:13:17: error: requirements[0].condition: expected a condition (a comparison such as "
