@@ -565,6 +565,62 @@ objective: {minimize: settling_time}
                         "'settling_time'?)");
 }
 
+// Every section of the wrong shape: an error each, nothing read from it.
+TEST(DesignSpecErrors, SectionsOfTheWrongShape) {
+  EXPECT_EQ(errors_of(R"(scenario: [a, b]
+case: {a: 1}
+set: [1]
+parameters: [1, 2]
+conditions: []
+requirements: {a: 1}
+objective: 3
+certify: 5
+compare: [1]
+baseline: 3
+description: 1
+)"),
+            "spec.yaml:1:11: error: scenario: expected a name, found a list of 2\n"
+            "spec.yaml:2:7: error: case: expected a name, found a mapping\n"
+            "spec.yaml:3:6: error: set: expected a mapping, found a list of 1\n"
+            "spec.yaml:4:13: error: parameters: expected a mapping, found a list of 2\n"
+            "spec.yaml:5:13: error: conditions: expected a mapping, found a list of 0\n"
+            "spec.yaml:6:15: error: requirements: expected a list of {condition: ..., probability: ...}, found a "
+            "mapping\n"
+            "spec.yaml:7:12: error: objective: expected a mapping, found '3'\n"
+            "spec.yaml:8:10: error: certify: expected a mapping, found '5'\n"
+            "spec.yaml:9:10: error: compare: expected a mapping, found a list of 1\n"
+            "spec.yaml:10:11: error: baseline: expected a mapping, found '3'");
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  zeta: 3
+  k: {}
+conditions:
+  dead_time: 0.01
+  noise: {}
+requirements:
+  - {condition: [1], probability: [1]}
+  - {condition: '', probability: 0.9}
+  - {condition: settling_time <, probability: 0.9}
+objective: {minimize: {a: 1}}
+)"),
+            "spec.yaml:3:9: error: parameters.zeta: expected a mapping, found '3'\n"
+            "spec.yaml:4:6: error: parameters.k: missing `path` or `paths` (the scenario key paths the parameter's "
+            "value is written into)\n"
+            "spec.yaml:4:6: error: parameters.k: missing `range` or `choices` (the parameter's values)\n"
+            "spec.yaml:6:14: error: conditions.dead_time: expected a mapping, found '0.01'\n"
+            "spec.yaml:7:10: error: conditions.noise.path: missing required key\n"
+            "spec.yaml:7:10: error: conditions.noise.dist: missing required key\n"
+            "spec.yaml:9:35: error: requirements[0].probability: expected a number, found a list of 1\n"
+            "spec.yaml:9:17: error: requirements[0].condition: expected a condition such as 'settling_time < 1', "
+            "found a list of 1\n"
+            "spec.yaml:10:17: error: requirements[1].condition: expected a condition such as 'settling_time < 1', "
+            "found ''\n"
+            "spec.yaml:11:32: error: requirements[2].condition: expected a number, a name or '(', found the end of "
+            "the expression\n"
+            "spec.yaml:12:23: error: objective.minimize: expected an expression such as 'settling_time', found a "
+            "mapping");
+}
+
 // --- warnings ---------------------------------------------------------------------------------
 
 TEST(DesignSpecWarnings, ALowProbabilityAndARangeWithoutTheScenariosValue) {
