@@ -1,6 +1,6 @@
 // Declare once: every key a scenario, graph or design-spec file may hold is declared
-// (framework/graph_keys.cc, sim/runner/scenario_keys.cc, sim/design/design_keys.cc), the readers accept exactly those, the reference lists them; the
-// scenario file is parsed once per load.
+// (framework/graph_keys.cc, sim/runner/scenario_keys.cc, sim/design/design_keys.cc), the readers
+// accept exactly those, the reference lists them; the scenario file is parsed once per load.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
