@@ -429,6 +429,18 @@ objective: {minimize: settling_time}
             "values: previous_step, control_instant");
 }
 
+// The grid's last value is tried on the scenario too, not only its first.
+TEST(DesignSpecErrors, AValueRefusedOnlyAtTheGridsEnd) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  substeps: {path: physics_substeps, range: [1, 2000], scale: integer}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:3:20: error: parameters.substeps.path: physics_substeps = 2000: must be 1 to 1000, found 2000");
+}
+
 TEST(DesignSpecErrors, TheBaselineGivesEveryParameterOnce) {
   EXPECT_EQ(errors_of(R"(scenario: @PAPER@/delay_sweep.yaml
 case: zeta_3
