@@ -331,7 +331,7 @@ objective: {minimize: settling_time, maximize: overshoot_percent}
             "spec.yaml:9:44: error: conditions.k.dist: unknown distribution 'triangle': expected uniform, loguniform, "
             "normal, lognormal or choice\n"
             "spec.yaml:10:45: error: conditions.dt.dist: 'uniform(0.005' ends at a comma: inside {...} quote the "
-            "distribution, e.g. dist: 'uniform(0.005, 0.03)'\n"
+            "distribution, e.g. dist: 'loguniform(1e4, 1e5)'\n"
             "spec.yaml:10:60: error: conditions.dt.0.03): unknown key '0.03)'; valid keys: dist, nominal, path\n"
             "spec.yaml:13:45: error: requirements[0].probability: must be between 0 and 1 (both excluded), found 1.5\n"
             "spec.yaml:13:17: error: requirements[0].condition: expected a condition (a comparison such as "
@@ -391,6 +391,9 @@ objective: {minimize: settling_time}
   EXPECT_EQ(errors_of("scenario: @PAPER@/delay_sweep.yaml\ncase: zeta3" + rest),
             "spec.yaml:2:7: error: case: unknown case 'zeta3' (did you mean 'zeta_3'?); cases: zeta_1, zeta_2, "
             "zeta_3, zeta_4");
+  EXPECT_EQ(errors_of("scenario: @PAPER@/../mvdfc.yaml" + rest),
+            "spec.yaml:1:11: error: scenario: " + source_path("graphs/mvdfc.yaml") +
+                " is not a scenario (it has neither robot: nor controller:)");
   EXPECT_EQ(errors_of("scenario: @PAPER@/no_such.yaml" + rest),
             "spec.yaml:1:11: error: scenario: " + source_path("graphs/paper/no_such.yaml") + ": cannot open file");
 }
@@ -424,6 +427,18 @@ objective: {minimize: settling_time}
             "be non-negative, found -1\n"
             "spec.yaml:9:16: error: parameters.mode.path: sensors.force.sample = exact: unknown value 'exact'; valid "
             "values: previous_step, control_instant");
+}
+
+// The grid's last value is tried on the scenario too, not only its first.
+TEST(DesignSpecErrors, AValueRefusedOnlyAtTheGridsEnd) {
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  substeps: {path: physics_substeps, range: [1, 2000], scale: integer}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:3:20: error: parameters.substeps.path: physics_substeps = 2000: must be 1 to 1000, found 2000");
 }
 
 TEST(DesignSpecErrors, TheBaselineGivesEveryParameterOnce) {
@@ -477,6 +492,15 @@ requirements:
 objective: {minimize: settling_time}
 )"),
             "spec.yaml:3:3: error: parameters: the grid has 120000 points (a 400 x b 300): at most 100000");
+  // an integer scale without levels has every integer of its range
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  every: {path: outputs.trace_every, range: [1, 1e9], scale: integer}
+requirements:
+  - {condition: settling_time < 1, probability: 0.9}
+objective: {minimize: settling_time}
+)"),
+            "spec.yaml:3:3: error: parameters: the grid has 1000000000 points (every 1000000000): at most 100000");
 }
 
 // Every condition's law is tried on the scenario: its ends and one draw, said at the `dist:`.
@@ -551,6 +575,62 @@ objective: {minimize: settling_time}
                         ":5:11: error: duration: must be positive, found -3\n"
                         "spec.yaml:5:17: error: requirements[0].condition: unknown name 'setling_time' (did you mean "
                         "'settling_time'?)");
+}
+
+// Every section of the wrong shape: an error each, nothing read from it.
+TEST(DesignSpecErrors, SectionsOfTheWrongShape) {
+  EXPECT_EQ(errors_of(R"(scenario: [a, b]
+case: {a: 1}
+set: [1]
+parameters: [1, 2]
+conditions: []
+requirements: {a: 1}
+objective: 3
+certify: 5
+compare: [1]
+baseline: 3
+description: 1
+)"),
+            "spec.yaml:1:11: error: scenario: expected a name, found a list of 2\n"
+            "spec.yaml:2:7: error: case: expected a name, found a mapping\n"
+            "spec.yaml:3:6: error: set: expected a mapping, found a list of 1\n"
+            "spec.yaml:4:13: error: parameters: expected a mapping, found a list of 2\n"
+            "spec.yaml:5:13: error: conditions: expected a mapping, found a list of 0\n"
+            "spec.yaml:6:15: error: requirements: expected a list of {condition: ..., probability: ...}, found a "
+            "mapping\n"
+            "spec.yaml:7:12: error: objective: expected a mapping, found '3'\n"
+            "spec.yaml:8:10: error: certify: expected a mapping, found '5'\n"
+            "spec.yaml:9:10: error: compare: expected a mapping, found a list of 1\n"
+            "spec.yaml:10:11: error: baseline: expected a mapping, found '3'");
+  EXPECT_EQ(errors_of(R"(scenario: @PAPER@/paper_scenario.yaml
+parameters:
+  zeta: 3
+  k: {}
+conditions:
+  dead_time: 0.01
+  noise: {}
+requirements:
+  - {condition: [1], probability: [1]}
+  - {condition: '', probability: 0.9}
+  - {condition: settling_time <, probability: 0.9}
+objective: {minimize: {a: 1}}
+)"),
+            "spec.yaml:3:9: error: parameters.zeta: expected a mapping, found '3'\n"
+            "spec.yaml:4:6: error: parameters.k: missing `path` or `paths` (the scenario key paths the parameter's "
+            "value is written into)\n"
+            "spec.yaml:4:6: error: parameters.k: missing `range` or `choices` (the parameter's values)\n"
+            "spec.yaml:6:14: error: conditions.dead_time: expected a mapping, found '0.01'\n"
+            "spec.yaml:7:10: error: conditions.noise.path: missing required key\n"
+            "spec.yaml:7:10: error: conditions.noise.dist: missing required key\n"
+            "spec.yaml:9:35: error: requirements[0].probability: expected a number, found a list of 1\n"
+            "spec.yaml:9:17: error: requirements[0].condition: expected a condition such as 'settling_time < 1', "
+            "found a list of 1\n"
+            "spec.yaml:10:17: error: requirements[1].condition: expected a condition such as 'settling_time < 1', "
+            "found ''\n"
+            "spec.yaml:11:32: error: requirements[2].condition: expected a number, a name or '(', found the end of "
+            "the expression\n"
+            "spec.yaml:12:23: error: objective.minimize: expected an expression such as 'settling_time', found a "
+            "mapping");
 }
 
 // --- warnings ---------------------------------------------------------------------------------
