@@ -259,9 +259,10 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
 
   DesignResult result;
   if (o.cancel && o.cancel->load()) {
-    // the finished points before the first unfinished one, kept apart from candidates.csv
+    // the finished points (their rows whole), kept apart from candidates.csv
     std::vector<Candidate> finished;
-    for (std::size_t i = 0; i < count && done[i]; ++i) finished.push_back(rows[i]);
+    for (std::size_t i = 0; i < count; ++i)
+      if (done[i]) finished.push_back(rows[i]);
     if (!o.out_dir.empty())
       write_file_atomically((fs::path(o.out_dir) / "candidates.partial.csv").string(),
                             candidates_csv(spec, finished, true));

@@ -72,7 +72,8 @@ struct DesignResult {
 };
 
 /// Runs the design (or one shard of it). Throws ConfigError for a bad spec or option (before
-/// anything is written), std::runtime_error when an output cannot be written.
+/// anything is written), std::runtime_error when an output cannot be written. When `cancel` is
+/// set the points finished so far go to DIR/candidates.partial.csv (and to `candidates`) instead.
 DesignResult run_design(const DesignSpec& spec, const DesignOptions& options);
 
 /// `mvdc merge` of design shards: `candidates_csv` is the merged table; finishes the design into
