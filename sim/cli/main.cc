@@ -645,8 +645,10 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> merge_dirs;
   auto* merge_cmd = app.add_subcommand(
-      "merge", "join the shard folders of one sweep or stability map: the whole table (and map PNG)");
-  merge_cmd->add_option("dirs", merge_dirs, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map)")->required();
+      "merge",
+      "join the shard folders of one sweep, stability map or design: the whole table (map PNG, finished design)");
+  merge_cmd->add_option("dirs", merge_dirs, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map / design)")
+      ->required();
   merge_cmd->add_option("--out", out_dir, "output directory")->required();
   merge_cmd->add_option("--jobs,-j", jobs, "threads (a design's comparison runs)")->check(CLI::Range(1, 256));
 
