@@ -25,14 +25,15 @@ pybind11_add_module(mvdc_python MODULE
   src/controller_bindings.cc
   src/runner_bindings.cc
   src/expect_bindings.cc
-  src/hardware_bindings.cc)
-target_link_libraries(mvdc_python PRIVATE mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins)
+  src/hardware_bindings.cc
+  src/design_bindings.cc)
+target_link_libraries(mvdc_python PRIVATE mvdc_design mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins)
 target_include_directories(mvdc_python PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(mvdc_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${_mvdc_py_dir})
 mvdc_set_warnings(mvdc_python)
 
 # the pure-Python half and the type stubs, next to the extension (copied again when they change)
-set(_mvdc_py_files __init__.py errors.py overrides.py runs.py _core.pyi py.typed)
+set(_mvdc_py_files __init__.py errors.py overrides.py runs.py design.py _core.pyi py.typed)
 foreach(f IN LISTS _mvdc_py_files)
   configure_file(mvdc/${f} ${_mvdc_py_dir}/${f} COPYONLY)
 endforeach()

@@ -12,6 +12,7 @@ The same graphs, simulations and analyses as the ``mvdc`` command (docs/python.m
     mvdc.analyze("graphs/paper/damping_sweep.yaml", case="zeta_3")
     mvdc.test("graphs/paper/paper_scenario.yaml")  # as `mvdc test`: the expect: conditions
     mvdc.replay("trace.csv", graph)                # as `mvdc replay`
+    mvdc.design("graphs/design/paper_delay.yaml", jobs=2)["chosen"]  # as `mvdc design`
 
 Bad input raises mvdc.ConfigError (a ValueError) with the ``file:line:col: error: ...`` text.
 """
@@ -32,10 +33,11 @@ except ImportError as e:  # another python3 earlier on PATH: no numpy, or anothe
 from ._core import FAULTS, LIMITS, Controller, Graph, Plugin
 from .errors import ConfigError, Diagnostic
 from .overrides import SetArg, set_arguments
+from .design import design
 from .runs import RunResult, analyze, replay, run, sweep, test
 
 __all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS", "Plugin", "RunResult",
-           "analyze", "check_signs", "identify_tool", "load_graph", "load_plugin", "replay", "run", "sweep", "test",
+           "analyze", "check_signs", "design", "identify_tool", "load_graph", "load_plugin", "replay", "run", "sweep", "test",
            "validate"]
 
 

@@ -14,5 +14,6 @@ void bind_controller(pybind11::module_& m);      // Controller (controller_bindi
 void bind_runner(pybind11::module_& m);          // run, sweep, analyze, replay (runner_bindings.cc)
 void bind_expect(pybind11::module_& m);          // test: scenario expectations (expect_bindings.cc)
 void bind_hardware_tools(pybind11::module_& m);  // identify_tool, check_signs (hardware_bindings.cc)
+void bind_design(pybind11::module_& m);          // design: mvdc design (design_bindings.cc)
 
 }  // namespace mvdc::python

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_core, m) {
   mvdc::python::bind_runner(m);
   mvdc::python::bind_expect(m);
   mvdc::python::bind_hardware_tools(m);
+  mvdc::python::bind_design(m);
 }

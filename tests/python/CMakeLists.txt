@@ -8,7 +8,7 @@ set(_mvdc_py_env
   MVDC_EXAMPLE_PLUGIN=$<TARGET_FILE:deadband_external_force>
   MVDC_TEST_PLUGIN_DIR=${PROJECT_BINARY_DIR}/tests/plugins/test_plugins)
 set(_mvdc_py_tests test_graph test_controller test_run test_sweep test_study test_analyze test_plugin
-                    test_hardware_tools)
+                    test_hardware_tools test_design)
 foreach(name IN LISTS _mvdc_py_tests)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py
