@@ -2,14 +2,14 @@
 # Submits a study as a Slurm job array of N tasks and its merge job, which starts when every task
 # has succeeded. Prints the two job ids; the whole table ends up in STUDY_DIR/merged/.
 #
-#   scripts/slurm/submit.sh N STUDY_DIR sweep|stability-map SCENARIO ARGS...
+#   scripts/slurm/submit.sh N STUDY_DIR sweep|stability-map|design SCENARIO|SPEC ARGS...
 #
 # Extra sbatch options (partition, time, CPUs per task) go in SBATCH_* environment variables or
 # $MVDC_SBATCH_OPTIONS, e.g. MVDC_SBATCH_OPTIONS="--partition=short --cpus-per-task=4 --time=1:00:00".
 set -euo pipefail
 
 if (($# < 4)); then
-  echo "usage: submit.sh N STUDY_DIR sweep|stability-map SCENARIO ARGS..." >&2
+  echo "usage: submit.sh N STUDY_DIR sweep|stability-map|design SCENARIO|SPEC ARGS..." >  echo "usage: submit.sh N STUDY_DIR sweep|stability-map SCENARIO ARGS..." >&22
   exit 2
 fi
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)

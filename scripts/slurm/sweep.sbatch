@@ -1,19 +1,21 @@
 #!/usr/bin/env bash
-# One task of a study run as a Slurm job array: task K of N runs `mvdc sweep ... --shard K/N` or
-# `mvdc stability-map ... --shard K/N` into STUDY_DIR/shard-K (docs/cluster.md). After the array,
-# merge.sbatch joins the shards (submit both with submit.sh, or by hand with --dependency).
+# One task of a study run as a Slurm job array: task K of N runs `mvdc sweep ... --shard K/N`,
+# `mvdc stability-map ... --shard K/N` or `mvdc design SPEC ... --shard K/N` into STUDY_DIR/shard-K
+# (docs/cluster.md, docs/design.md). After the array, merge.sbatch joins the shards (submit both
+# with submit.sh, or by hand with --dependency).
 #
-#   sbatch --array=1-N [--cpus-per-task=C] scripts/slurm/sweep.sbatch STUDY_DIR sweep|stability-map SCENARIO ARGS...
+#   sbatch --array=1-N [--cpus-per-task=C] scripts/slurm/sweep.sbatch STUDY_DIR sweep|stability-map|design SCENARIO|SPEC ARGS...
 #
-# ARGS are the subcommand's own (--param, --set, --case, --sample/--seed/--dist, --delay, --simulate);
+# ARGS are the subcommand's own (--param, --set, --case, --sample/--seed/--dist, --delay, --simulate;
+# for design --seed);
 # --shard, --out and --jobs are set here (--jobs from the task's CPUs). The array must be
 # contiguous with step 1 (any first index). The mvdc binary is $MVDC (default: mvdc on PATH).
 #SBATCH --job-name=mvdc-study
 #SBATCH --cpus-per-task=1
 set -euo pipefail
 
-if (($# < 3)) || [[ $2 != sweep && $2 != stability-map ]]; then
-  echo "usage: sbatch --array=1-N sweep.sbatch STUDY_DIR sweep|stability-map SCENARIO ARGS..." >&2
+if (($# < 3)) || [[ $2 != sweep && $2 != stability-map && $2 != design ]]; then
+  echo "usage: sbatch --array=1-N sweep.sbatch STUDY_DIR sweep|stability-map|design SCENARIO|SPEC ARGS..." >&2
   exit 2
 fi
 : "${SLURM_ARRAY_TASK_ID:?not an array task: submit with sbatch --array=1-N}"
