@@ -9,7 +9,7 @@
 set -euo pipefail
 
 if (($# < 4)); then
-  echo "usage: submit.sh N STUDY_DIR sweep|stability-map|design SCENARIO|SPEC ARGS..." >  echo "usage: submit.sh N STUDY_DIR sweep|stability-map SCENARIO ARGS..." >&22
+  echo "usage: submit.sh N STUDY_DIR sweep|stability-map|design SCENARIO|SPEC ARGS..." >&2
   exit 2
 fi
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
