@@ -6,7 +6,7 @@
 # paper estimates about 10 ms of lag on the real arm), each with probability 0.95; among those,
 # the point settling fastest at the scenario's own 5 ms.
 #
-# Free: zeta of both virtual layers (tied, as in Fig. 5) and k_i, 10 x 4 = 40 points; the
+# Free: zeta of both virtual layers (tied, as in Fig. 5) and k_i, 10 x 6 = 60 points; the
 # baseline is the paper's zeta = 3, k_i = 10. The analysed margin (69 ms at zeta = 3) says
 # little here: the simulated arm oscillates from about 20 ms on at zeta = 3 (the friction and
 # torque limits are not in the linear model), so the requirements are judged on the runs only.
@@ -26,8 +26,8 @@ parameters:
     levels: 10                   # 2.5, 3, ..., 7
   k_i:                           # 1/s, on z (the task axes are x, y, z)
     path: controller.nodes.force_control.virtual_forces[0].gain[2]
-    range: [5, 20]
-    levels: 4                    # 5, 10, 15, 20
+    range: [5, 30]
+    levels: 6                    # 5, 10, ..., 30
 
 conditions:
   dead_time:                     # s, on the control period's 1 ms grid; nominal: the scenario's 5 ms

@@ -5,7 +5,7 @@
 # 0.5 s of the loss, docs/scenarios.md), for dead times 5-30 ms and K_env 1e4-1e5 N/m.
 #
 # Free and independent: zeta1 (the admittance, 2nd layer) and zeta2 (force_control, 3rd layer)
-# on the same grid of 10 values from 1 to 8, and k_i. Nothing in the spec says which layer gets
+# on the same 10 values from 1 to 8, and k_i (10 x 10 x 5 = 500 points). Nothing in the spec says which layer gets
 # more damping: the paper's rule zeta2 < zeta1 (the 3rd layer returns to X0 faster than the
 # admittance's offset decays, so the tool moves away) is what the design has to find.
 #
@@ -23,14 +23,10 @@ case: zeta2_1
 parameters:
   zeta1:                         # the admittance (eq 1)
     path: controller.nodes.admittance.damping_ratio
-    range: [1, 8]
-    scale: log
-    levels: 10                   # 1, 1.26, 1.59, 2, 2.52, 3.17, 4, 5.04, 6.35, 8
+    choices: [1, 1.5, 2, 2.5, 3, 3.5, 4, 5, 6, 8]
   zeta2:                         # force_control (eq 3), the same values
     path: controller.nodes.force_control.damping_ratio
-    range: [1, 8]
-    scale: log
-    levels: 10
+    choices: [1, 1.5, 2, 2.5, 3, 3.5, 4, 5, 6, 8]
   k_i:                           # 1/s, the force integral's gain on z
     path: controller.nodes.force_control.virtual_forces[0].gain[1]
     range: [10, 20]
