@@ -124,12 +124,14 @@ def test_ctrl_c_stops_a_design(spec, tmp_path):
     import time
 
     slow = tmp_path / "slow.yaml"
-    slow.write_text(SPEC.replace("case: zeta_3", "case: zeta_3\nset: {duration: 300}"))
+    slow.write_text(SPEC.replace("case: zeta_3", "case: zeta_3\nset: {duration: 3000}"))
     timer = threading.Timer(0.3, _thread.interrupt_main)
     t0 = time.perf_counter()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         mvdc.design(slow, out=tmp_path / "out", jobs=2)
     timer.join()
-    assert time.perf_counter() - t0 < 2.0
+    assert time.perf_counter() - t0 < 2.0  # a nominal run of 3000 s simulated takes about 12 s
     assert not (tmp_path / "out" / "report.md").exists()
+    # the one point finished before the interrupt (zeta = 1 is screened out by the analysis alone)
+    assert (tmp_path / "out" / "candidates.partial.csv").exists()
