@@ -17,7 +17,7 @@
 #   mvdc design graphs/design/wiping.yaml --out out/design_wiping --jobs 2
 #
 # Result (seed 1, docs/design.md "Shipped designs"): RESULT
-description: wiping with mu 0.1-0.5 and dead times 5-20 ms: force error while moving, path error
+description: wiping with mu 0.1-0.5 and dead times 5-20 ms, force error while moving and path error
 scenario: ../tasks/wiping.yaml
 case: mvdfc
 set: {outputs.trace: false, outputs.plot: false}
