@@ -25,8 +25,8 @@ py::tuple candidate_tuple(const design::Candidate& c) {
     const sim::WilsonInterval w = c.samples > 0 ? sim::wilson_interval(k, c.samples) : sim::WilsonInterval{};
     passed.append(py::make_tuple(k, w.low, w.high));
   }
-  return py::make_tuple(c.point, c.values, std::string(design::stage_name(c.stage)), c.analysis, c.metrics,
-                        c.objective, c.nominal_pass, c.samples, passed, c.failed_requirement, c.note);
+  return py::make_tuple(c.point, c.values, std::string(design::stage_name(c.stage)), c.analysis, c.metrics, c.objective,
+                        c.nominal_pass, c.samples, passed, c.failed_requirement, c.note);
 }
 
 }  // namespace
@@ -34,8 +34,7 @@ py::tuple candidate_tuple(const design::Candidate& c) {
 void bind_design(py::module_& m) {
   m.def(
       "_design",
-      [](const std::string& spec_path, const std::string& out, int jobs, std::uint64_t seed,
-         const std::string& shard) {
+      [](const std::string& spec_path, const std::string& out, int jobs, std::uint64_t seed, const std::string& shard) {
         if (jobs < 1) throw py::value_error(fmt::format("design: jobs must be at least 1, found {}", jobs));
         // "K/N" as --shard (ConfigError for a bad one); empty: the whole grid
         const std::pair<int, int> slice = shard.empty() ? std::pair<int, int>{1, 1} : sim::parse_shard(shard);
