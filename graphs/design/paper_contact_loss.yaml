@@ -15,7 +15,12 @@
 #
 #   mvdc design graphs/design/paper_contact_loss.yaml --out out/design_paper_contact_loss --jobs 2
 #
-# Result (seed 1, docs/design.md "Shipped designs"): RESULT
+# Result (seed 1, docs/design.md "Shipped designs"): zeta1 = 6, zeta2 = 2.5, k_i = 17.5, settling in
+# 0.648 s at nominal, retreating 1.76 mm, margin 36.0 ms. All 13 certified points have zeta2 < zeta1
+# (zeta1 / zeta2 from 2.3 to 3); none of the 275 points with zeta2 >= zeta1 got past the nominal
+# run. The paper's zeta1 = 4, zeta2 = 1 (margin 19.6 ms) meets every requirement on 38 of 100
+# common samples (the design on 99). Cost: 4068 simulations and 4157 analyses, about 95
+# core-seconds (under 2 minutes with --jobs 2).
 description: the paper's contact loss, 10 N within 1 s and a >= 1 mm retreat, dead times 5-30 ms
 scenario: ../paper/contact_loss.yaml
 case: zeta2_1
