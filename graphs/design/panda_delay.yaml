@@ -14,7 +14,10 @@
 #
 #   mvdc design graphs/design/panda_delay.yaml --out out/design_panda_delay --jobs 2
 #
-# Result (seed 1, docs/design.md "Shipped designs"): RESULT
+# Result (seed 1, docs/design.md "Shipped designs"): zeta = 4.5, k_i = 25, settling in 0.382 s at
+# nominal (the paper's zeta = 3, k_i = 10: 0.587 s), all 80 samples passed; zeta = 3 is rejected
+# after 16 samples and meets every requirement on 30 of 100 common samples. Cost: 3445
+# simulations, about 140 core-seconds (84 s of wall time with --jobs 2).
 description: the Panda, 10 N within 1 s for force dead times 5-30 ms
 scenario: ../paper/panda_damping.yaml
 case: zeta_3
