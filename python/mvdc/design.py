@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from typing import Any, Optional, Sequence, Union
 
 from . import _core
@@ -34,7 +33,7 @@ def design(spec: PathLike, out: Optional[PathLike] = None, jobs: int = 1, seed: 
     - ``"finished"`` (False for a shard), ``"runs"``, ``"analyses"``, ``"core_seconds"``,
       ``"warnings"`` (the spec's located warnings).
 
-    Without ``out`` the files go to a temporary directory that is removed afterwards. ``shard``
+    Without ``out`` nothing is written (the texts are in the result). ``shard``
     (``"K/N"`` or ``(K, N)``) runs one slice of the grid into ``out`` (required then) for
     ``mvdc merge``. Raises ConfigError for a bad spec before anything runs; Ctrl-C stops the
     design (KeyboardInterrupt). The GIL is released while it computes.
@@ -44,11 +43,8 @@ def design(spec: PathLike, out: Optional[PathLike] = None, jobs: int = 1, seed: 
         shard = f"{int(k)}/{int(n)}"
     if shard and out is None:
         raise ValueError("design: a shard writes its rows for `mvdc merge`: give out=")
-    if out is not None:
-        raw = _core._design(os.fspath(spec), os.fspath(out), int(jobs), int(seed), shard or "")
-    else:
-        with tempfile.TemporaryDirectory(prefix="mvdc_design_") as tmp:
-            raw = _core._design(os.fspath(spec), tmp, int(jobs), int(seed), shard or "")
+    raw = _core._design(os.fspath(spec), os.fspath(out) if out is not None else "", int(jobs), int(seed),
+                        shard or "")
     return _result(raw)
 
 

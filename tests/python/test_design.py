@@ -83,9 +83,12 @@ def test_a_small_design_chooses_the_damped_point_and_equals_the_cli(spec, cli, t
                 assert value == text, name
 
 
-def test_without_out_nothing_is_kept_and_the_result_is_the_same(spec, tmp_path):
+def test_without_out_nothing_is_written_and_the_result_is_the_same(spec, tmp_path, monkeypatch):
     kept = mvdc.design(spec, out=tmp_path / "kept")
+    monkeypatch.chdir(tmp_path / "kept")  # not the default out/<spec>_design of the command either
     result = mvdc.design(spec)
+    assert sorted(p.name for p in (tmp_path / "kept").iterdir()) == sorted(
+        ["candidates.csv", "design.yaml", "pareto.png", "report.md", "shard.yaml"])
     assert result["report"] == kept["report"] and result["design_yaml"] == kept["design_yaml"]
     assert len(result["candidates"]) == len(kept["candidates"]) == 3
     for a, b in zip(result["candidates"], kept["candidates"]):
