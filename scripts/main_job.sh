@@ -13,8 +13,8 @@ MVDC_TARGETS=mvdc bash scripts/build.sh
 
 mvdc=$build/sim/cli/mvdc
 
-echo "==> mvdc validate graphs/*.yaml graphs/paper/*.yaml graphs/tasks/*.yaml"
-"$mvdc" validate graphs/*.yaml graphs/paper/*.yaml graphs/tasks/*.yaml
+echo "==> mvdc validate graphs/*.yaml graphs/paper/*.yaml graphs/tasks/*.yaml graphs/design/*.yaml"
+"$mvdc" validate graphs/*.yaml graphs/paper/*.yaml graphs/tasks/*.yaml graphs/design/*.yaml
 
 echo "==> mvdc graph graphs/mvdfc.yaml"
 "$mvdc" graph graphs/mvdfc.yaml

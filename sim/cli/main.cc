@@ -34,6 +34,7 @@
 #include "sim/analysis/margin_warnings.h"
 #include "sim/design/design_command.h"
 #include "sim/design/design_keys.h"
+#include "sim/design/design_spec.h"
 #include "sim/expect/test_command.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/check_signs.h"
@@ -61,6 +62,12 @@ std::atomic<bool> g_cancel{false};
 extern "C" void on_sigint(int) { g_cancel.store(true); }
 
 bool is_scenario(const std::string& file) { return mvdc::sim::is_scenario_root(mvdc::load_yaml_file(file)); }
+
+// A design spec (docs/design.md) has `requirements:`, which no graph or scenario has.
+bool is_design_spec(const std::string& file) {
+  const mvdc::ConfigNode root = mvdc::load_yaml_file(file);
+  return root.is_map() && root.find("requirements") && !mvdc::sim::is_scenario_root(root);
+}
 
 // Prints the warnings on stderr (`FILE:LINE:COL: warning: ...`), or with --werror throws them as
 // errors (exit status 2, nothing run or written).
@@ -133,7 +140,15 @@ int validate(const std::vector<std::string>& files, const std::vector<std::strin
   int status = 0;
   for (const auto& file : files) {
     try {
-      if (is_scenario(file)) {
+      if (is_design_spec(file)) {  // its scenario is read with the spec's own set:, not --set
+        std::vector<mvdc::Diagnostic> warnings;
+        const mvdc::design::DesignSpec spec = mvdc::design::load_design_spec(file, &warnings);
+        report_warnings(warnings, werror);
+        std::size_t points = 1;
+        for (const auto& p : spec.parameters) points *= p.values().size();
+        std::cout << file << ": ok (design spec, " << points << (points == 1 ? " point" : " points")
+                  << warning_count(warnings) << ")\n";
+      } else if (is_scenario(file)) {
         std::vector<mvdc::Diagnostic> warnings;
         mvdc::sim::ScenarioOptions options;
         options.sets = sets;

@@ -37,10 +37,11 @@ std::string read_text(const fs::path& p) {
 }
 
 // A scenario (simulator input) has a top-level `controller:` or `robot:`; a graph file has neither.
+// a scenario, or a design spec (graphs/design/: `requirements:`, docs/design.md): not a graph
 bool is_scenario(const fs::path& p) {
   try {
     const YAML::Node root = YAML::LoadFile(p.string());
-    return root.IsMap() && (root["controller"] || root["robot"]);
+    return root.IsMap() && (root["controller"] || root["robot"] || root["requirements"]);
   } catch (const YAML::Exception&) {
     return false;  // a broken file is a graph that must fail the test below
   }
