@@ -100,6 +100,7 @@ TEST_F(InSourceDir, EveryPandaGraphHasSafeDefaults) {
     if (!entry.is_regular_file() || name.rfind("panda", 0) != 0 || entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     YAML::Node graph = YAML::LoadFile(entry.path().string());
+    if (graph["requirements"]) continue;  // a design spec (graphs/design/): its scenario is checked
     if (graph["controller"]) {
       if (graph["controller"].IsScalar()) continue;  // a graph file, checked as itself
       graph = graph["controller"];
