@@ -64,7 +64,7 @@ bool run_jobs(std::size_t count, int jobs, const std::function<void(std::size_t)
   return !(cancel && cancel->load());
 }
 
-// the deterministic counts of a grid's evaluations (what evaluate_point made for each row)
+// the deterministic counts of a grid's evaluations (what evaluate_nominal and the batches made for each row)
 void count_rows(const StudyPlan& plan, const std::vector<Candidate>& rows, long& runs, long& analyses) {
   for (const Candidate& c : rows) {
     analyses += 1 + (plan.sample_analysis ? c.samples : 0);
@@ -74,7 +74,7 @@ void count_rows(const StudyPlan& plan, const std::vector<Candidate>& rows, long&
 
 // chooses, compares and writes design.yaml, report.md and pareto.png from the whole table
 DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vector<Candidate>& rows,
-                    const std::string& out_dir, int jobs, const std::atomic<bool>* cancel, bool progress_line) {
+                    const std::string& out_dir, int jobs, const std::atomic<bool>* cancel, DesignProgress& progress) {
   DesignResult result;
   const double cpu_start = cpu_seconds();
   const StudyPlan plan = make_plan(spec, seed);
@@ -94,28 +94,21 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   StudyCounters counters;
   if (!spec.baseline.empty()) {
     Candidate baseline;
-    if (!evaluate_point(plan, pool, -1, spec.baseline, false, cancel, counters, baseline)) return result;
+    bool certify = false;
+    if (!evaluate_nominal(plan, pool, -1, spec.baseline, cancel, counters, baseline, certify)) return result;
     d.baseline = baseline;
   }
   const Candidate* chosen = d.chosen >= 0 ? &rows[static_cast<std::size_t>(d.chosen)] : nullptr;
   if (chosen && d.baseline && spec.compare_samples > 0) {
     const auto n = static_cast<std::size_t>(spec.compare_samples);
     std::vector<SampleOutcome> outcomes(2 * n);
-    DesignProgress progress(progress_line);
     progress.begin("comparison samples", static_cast<long>(2 * n));
     const bool whole = run_jobs(
         2 * n, jobs,
         [&](std::size_t i) {
-          sim::ScenarioSource source = pool.take();
-          std::optional<SampleOutcome> o;
-          try {
-            o = evaluate_sample(plan, source, i < n ? chosen->values : spec.baseline, static_cast<long>(i % n), true,
-                                cancel, counters);
-          } catch (...) {
-            pool.give_back(std::move(source));
-            throw;
-          }
-          pool.give_back(std::move(source));
+          PooledSource source(pool);
+          const auto o = evaluate_sample(plan, source.get(), i < n ? chosen->values : spec.baseline,
+                                         static_cast<long>(i % n), true, cancel, counters);
           if (o) outcomes[i] = *o;  // else interrupted: run_jobs says so
         },
         [&](std::size_t) { progress.item(); }, cancel);
@@ -154,17 +147,9 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   result.finished = true;
   result.chosen = d.chosen;
   if (chosen) {
-    sim::ScenarioSource source = pool.take();
-    sim::ScenarioOptions options;
-    options.sets = spec.sets;
-    if (!spec.case_name.empty()) options.cases = {spec.case_name};
-    const std::vector<std::string> nominal = nominal_conditions(spec);
-    for (std::size_t p = 0; p < spec.parameters.size(); ++p)
-      for (const auto& path : spec.parameters[p].paths)
-        options.params.emplace_back(spec.file, path + "=" + chosen->values[p]);
-    for (std::size_t i = 0; i < spec.conditions.size(); ++i)
-      options.params.emplace_back(spec.file, spec.conditions[i].distribution.path + "=" + nominal[i]);
-    result.design_yaml = design_yaml(d, source.load(options).front().effective_yaml);
+    PooledSource source(pool);
+    result.design_yaml = design_yaml(
+        d, load_point(source.get(), spec, chosen->values, nominal_conditions(spec), "nominal").effective_yaml);
   }
   result.report = design_report(d);
   result.runs = d.runs;
@@ -173,8 +158,7 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
     if (chosen) write_file_atomically((fs::path(out_dir) / "design.yaml").string(), result.design_yaml);
     write_file_atomically((fs::path(out_dir) / "report.md").string(), result.report);
     std::string note;
-    if (!draw_pareto(d, (fs::path(out_dir) / "pareto.png").string(), note) && progress_line)
-      std::fprintf(stderr, "  %s\n", note.c_str());
+    if (!draw_pareto(d, (fs::path(out_dir) / "pareto.png").string(), note)) progress.note(note);
   }
   result.core_seconds = cpu_seconds() - cpu_start;
   return result;
@@ -215,30 +199,70 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     for (const char* f : kFinishedFiles) fs::remove(fs::path(o.out_dir) / f, ec);
   }
 
-  // every point of the slice through its stages, on `jobs` threads
+  // every point of the slice through the screen and the nominal run, on `jobs` threads
   const auto count = static_cast<std::size_t>(slice.end - slice.begin);
   std::vector<Candidate> rows(count);
   StudyCounters counters;
   DesignProgress progress(o.progress);
   progress.begin("points", static_cast<long>(count));
-  std::vector<char> done(count, 0);
+  std::vector<char> done(count, 0), to_certify(count, 0);
   run_jobs(
       count, o.jobs,
       [&](std::size_t i) {
         const long point = slice.begin + static_cast<long>(i);
-        done[i] = evaluate_point(plan, pool, point, plan.grid.at(point), true, o.cancel, counters, rows[i]) ? 1 : 0;
+        bool certify = false;
+        if (!evaluate_nominal(plan, pool, point, plan.grid.at(point), o.cancel, counters, rows[i], certify)) return;
+        (certify ? to_certify : done)[i] = 1;
       },
       [&](std::size_t i) {
         if (done[i]) progress.point(rows[i]);
       },
       o.cancel);
+  // then the survivors' batches, round by round: every sample of a round on `jobs` threads (each
+  // point's verdicts depend only on its samples, whichever thread ran them)
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < count; ++i)
+    if (to_certify[i]) open.push_back(i);
+  while (!open.empty() && !(o.cancel && o.cancel->load())) {
+    std::vector<std::pair<std::size_t, long>> tasks;  // (row, sample)
+    for (std::size_t i : open)
+      for (long k = 0; k < next_batch(spec, rows[i]); ++k) tasks.emplace_back(i, rows[i].samples + k);
+    std::vector<SampleOutcome> outcomes(tasks.size());
+    const bool whole = run_jobs(
+        tasks.size(), o.jobs,
+        [&](std::size_t t) {
+          PooledSource source(pool);
+          auto outcome = evaluate_sample(plan, source.get(), rows[tasks[t].first].values, tasks[t].second, false,
+                                         o.cancel, counters);
+          if (outcome) outcomes[t] = std::move(*outcome);  // else interrupted: run_jobs says so
+        },
+        [&](std::size_t) { progress.sample(); }, o.cancel);
+    if (!whole) break;
+    std::vector<std::size_t> still_open;
+    std::size_t t = 0;
+    for (std::size_t i : open) {
+      const long n = next_batch(spec, rows[i]);
+      const std::vector<SampleOutcome> batch(
+          outcomes.begin() + static_cast<std::ptrdiff_t>(t),
+          outcomes.begin() + static_cast<std::ptrdiff_t>(t + static_cast<std::size_t>(n)));
+      t += static_cast<std::size_t>(n);
+      if (add_batch(spec, batch, rows[i])) {
+        done[i] = 1;
+        progress.point(rows[i]);
+      } else {
+        still_open.push_back(i);
+      }
+    }
+    open = std::move(still_open);
+  }
   progress.end();
 
   DesignResult result;
   if (o.cancel && o.cancel->load()) {
-    // the finished points before the first unfinished one, kept apart from candidates.csv
+    // the finished points (their rows whole), kept apart from candidates.csv
     std::vector<Candidate> finished;
-    for (std::size_t i = 0; i < count && done[i]; ++i) finished.push_back(rows[i]);
+    for (std::size_t i = 0; i < count; ++i)
+      if (done[i]) finished.push_back(rows[i]);
     if (!o.out_dir.empty())
       write_file_atomically((fs::path(o.out_dir) / "candidates.partial.csv").string(),
                             candidates_csv(spec, finished, true));
@@ -262,7 +286,7 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
   if (o.shards == 1) {
     // finished from the table as a merge finishes it: the same bytes
     result = finish(spec, o.seed, parse_candidates_csv(spec, table, "candidates.csv"), o.out_dir, o.jobs, o.cancel,
-                    o.progress);
+                    progress);
   } else {
     result.runs = counters.runs;
     result.analyses = counters.analyses;
@@ -289,7 +313,8 @@ DesignResult finish_merged_design(const std::string& candidates_csv_text, const 
         SourceMark{std::make_shared<const std::string>(spec_path), 0, 0}, "",
         fmt::format("the shards hold {} points, the spec's grid has {}", rows.size(), design_grid(spec).size)}});
   }
-  DesignResult result = finish(spec, seed, rows, out_dir, jobs, nullptr, true);
+  DesignProgress progress(true);
+  DesignResult result = finish(spec, seed, rows, out_dir, jobs, nullptr, progress);
   result.candidates = rows;
   return result;
 }
