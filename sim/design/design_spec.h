@@ -77,16 +77,16 @@ struct DesignObjective {
 };
 
 struct DesignSpec {
-  std::string file;             ///< the spec file as given
-  std::string scenario;         ///< the scenario's path, resolved against the spec's folder
-  std::string case_name;        ///< the case designed for (the scenario's only case when not given)
+  std::string file;               ///< the spec file as given
+  std::string scenario;           ///< the scenario's path, resolved against the spec's folder
+  std::string case_name;          ///< the case designed for (the scenario's only case when not given)
   std::vector<std::string> sets;  ///< `set:` as "PATH=VALUE", in file order
   std::vector<DesignParameter> parameters;
   std::vector<DesignCondition> conditions;
   std::vector<DesignRequirement> requirements;
   DesignObjective objective;
-  long max_samples = 400;   ///< certification stops here at the latest (undecided)
-  long batch = 16;          ///< samples between two stopping checks
+  long max_samples = 400;      ///< certification stops here at the latest (undecided)
+  long batch = 16;             ///< samples between two stopping checks
   long compare_samples = 100;  ///< samples on which the design and the baseline are compared
   /// `baseline:` the value (YAML text) of every parameter, in parameter order; empty: none
   std::vector<std::string> baseline;
