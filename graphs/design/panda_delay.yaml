@@ -7,9 +7,10 @@
 # the point settling fastest at the scenario's own 5 ms.
 #
 # Free: zeta of both virtual layers (tied, as in Fig. 5) and k_i, 10 x 6 = 60 points; the
-# baseline is the paper's zeta = 3, k_i = 10. The analysed margin (69 ms at zeta = 3) says
-# little here: the simulated arm oscillates from about 20 ms on at zeta = 3 (the friction and
-# torque limits are not in the linear model), so the requirements are judged on the runs only.
+# baseline is the paper's zeta = 3, k_i = 10. What fails here is damping, not stability: zeta = 3
+# is inside its analysed margin (69 ms) at every dead time drawn, but from about 15 ms on its
+# oscillation decays too slowly (at 25 ms by 0.65 per second, the analysis says 0.67) to settle
+# within 1 s, so the requirements are judged on the runs.
 # A Panda run costs about 40 ms of CPU (3 s simulated), three times the planar arm's.
 #
 #   mvdc design graphs/design/panda_delay.yaml --out out/design_panda_delay --jobs 2
