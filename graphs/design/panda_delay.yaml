@@ -18,7 +18,7 @@
 # Result (seed 1, docs/design.md "Shipped designs"): zeta = 4.5, k_i = 25, settling in 0.382 s at
 # nominal (the paper's zeta = 3, k_i = 10: 0.587 s), all 80 samples passed; zeta = 3 is rejected
 # after 16 samples and meets every requirement on 30 of 100 common samples. Cost: 3445
-# simulations, about 140 core-seconds (84 s of wall time with --jobs 2).
+# simulations, about 142 core-seconds (72 s of wall time with --jobs 2, idle 2-core machine).
 description: the Panda, 10 N within 1 s for force dead times 5-30 ms
 scenario: ../paper/panda_damping.yaml
 case: zeta_3

@@ -21,8 +21,8 @@
 # nominal (zeta = 3, k_i = 20: 0.213 s), margin 34.1 ms; certified on 144 samples (the weakest
 # requirement, settling, 142 passed: Wilson lower bound 0.9508). zeta = 3, k_i = 20 is rejected
 # after 16 samples and meets every requirement on 68 of 100 common samples (the design on 98).
-# Cost: 8699 simulations and 8702 analyses, about 206 core-seconds; 209 to 302 s of wall time
-# with --jobs 2 on a 2-core machine shared with other work.
+# Cost: 8699 simulations and 8702 analyses, about 203 core-seconds; 104 s of wall time with
+# --jobs 2 on an idle 2-core machine.
 description: the paper's arm, 10 N within 1 s for dead times 5-30 ms and K_env 1e4-1e5 N/m
 scenario: ../paper/delay_sweep.yaml
 case: zeta_3

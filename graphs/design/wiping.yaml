@@ -22,7 +22,7 @@
 # force error 0.011 N rms at nominal, all 80 samples passed. The shipped K_di = 5000, zeta = 3
 # misses the path bound at nominal (0.549 mm) and meets every requirement on 42 of 100 common
 # samples. The least certified zeta grows by about one per factor sqrt(2) of K_di (5, 6, 7, 8, 10
-# for 10000 .. 40000 N/m). Cost: 3084 simulations, about 93 core-seconds (81 s with --jobs 2).
+# for 10000 .. 40000 N/m). Cost: 3084 simulations, about 90 core-seconds (46 s with --jobs 2).
 description: wiping with mu 0.1-0.5 and dead times 5-20 ms, force error while moving and path error
 scenario: ../tasks/wiping.yaml
 case: mvdfc
