@@ -65,11 +65,7 @@ def _number(value: float) -> float:
 def _result(raw: dict[str, Any]) -> dict[str, Any]:
     parameters, requirements = list(raw["parameters"]), list(raw["requirements"])
     count = range(1, len(requirements) + 1)
-    columns = ["point", *parameters, "stage", *raw["analysis_names"], *raw["metric_names"], "objective"]
-    columns += [f"nominal.{k}" for k in count] + ["samples"]
-    for k in count:
-        columns += [f"passed.{k}", f"rate.{k}", f"wilson_low.{k}", f"wilson_high.{k}"]
-    columns += ["failed_requirement", "note"]
+    columns = list(raw["columns"])  # candidates.csv's, from the table writer
     rows = []
     for (point, values, stage, analysis, metrics, objective, nominal, samples, passed, failed,
          note) in raw["candidates"]:

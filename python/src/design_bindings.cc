@@ -7,6 +7,7 @@
 #include "python/src/interruptible.h"
 #include "sim/design/design_spec.h"
 #include "sim/design/design_study.h"
+#include "sim/design/design_table.h"
 #include "sim/runner/expectations.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/sweep.h"
@@ -68,6 +69,7 @@ void bind_design(py::module_& m) {
         d["parameters"] = parameters;
         d["requirements"] = requirements;
         d["probabilities"] = probabilities;
+        d["columns"] = design::candidates_columns(spec);
         d["analysis_names"] = sim::analysis_metric_names();
         d["metric_names"] = sim::summary_metric_names();
         d["candidates"] = candidates;

@@ -53,18 +53,28 @@ std::vector<std::string> split_csv(const std::string& line) {
 
 }  // namespace
 
-std::string candidates_header(const DesignSpec& spec) {
-  std::string out = "point";
-  for (const auto& p : spec.parameters) out += "," + field(p.name);
-  out += ",stage";
-  for (const auto& n : sim::analysis_metric_names()) out += "," + n;
-  for (const auto& n : sim::summary_metric_names()) out += "," + n;
-  out += ",objective";
+std::vector<std::string> candidates_columns(const DesignSpec& spec) {
+  std::vector<std::string> out{"point"};
+  for (const auto& p : spec.parameters) out.push_back(p.name);
+  out.emplace_back("stage");
+  for (const auto& n : sim::analysis_metric_names()) out.push_back(n);
+  for (const auto& n : sim::summary_metric_names()) out.push_back(n);
+  out.emplace_back("objective");
   const std::size_t k = spec.requirements.size();
-  for (std::size_t r = 1; r <= k; ++r) out += fmt::format(",nominal.{}", r);
-  out += ",samples";
-  for (std::size_t r = 1; r <= k; ++r) out += fmt::format(",passed.{0},rate.{0},wilson_low.{0},wilson_high.{0}", r);
-  return out + ",failed_requirement,note\n";
+  for (std::size_t r = 1; r <= k; ++r) out.push_back(fmt::format("nominal.{}", r));
+  out.emplace_back("samples");
+  for (std::size_t r = 1; r <= k; ++r)
+    for (const char* column : {"passed", "rate", "wilson_low", "wilson_high"})
+      out.push_back(fmt::format("{}.{}", column, r));
+  out.emplace_back("failed_requirement");
+  out.emplace_back("note");
+  return out;
+}
+
+std::string candidates_header(const DesignSpec& spec) {
+  std::string out;
+  for (const std::string& column : candidates_columns(spec)) out += (out.empty() ? "" : ",") + field(column);
+  return out + "\n";
 }
 
 std::string candidates_csv(const DesignSpec& spec, const std::vector<Candidate>& candidates, bool header) {

@@ -14,6 +14,8 @@
 
 namespace mvdc::design {
 
+/// The column names, in order (a parameter by its name, unquoted).
+std::vector<std::string> candidates_columns(const DesignSpec& spec);
 /// The header line (with its newline).
 std::string candidates_header(const DesignSpec& spec);
 /// The rows of `candidates` (and the header first when `header`).
