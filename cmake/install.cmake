@@ -9,7 +9,8 @@
 #                                            mvdc::core's include dir is include/mvdc, so
 #                                            `#include "framework/controller.h"` works as in-tree
 #   lib/cmake/mvdc/mvdc{Config,ConfigVersion,Targets,ScenarioTest}.cmake
-#   bin/mvdc                                 the command line tool (with MVDC_BUILD_SIM), mvdc::mvdc
+#   bin/mvdc                                 the command line tool (with MVDC_BUILD_SIM), mvdc::mvdc;
+#                                            libmvdc and libmvdc_builtins are linked into it
 # The build tree exports the same targets (build/mvdcTargets.cmake), so a plugin can also be built
 # against an uninstalled build with -Dmvdc_DIR=<build>.
 include(CMakePackageConfigHelpers)
@@ -25,11 +26,7 @@ foreach(dir framework layers virtual_forces)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mvdc/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
-# An installed tool finds the installed libmvdc.so in any prefix (not only in the linker's paths).
-if(TARGET mvdc)
-  file(RELATIVE_PATH _mvdc_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
-  set_target_properties(mvdc PROPERTIES INSTALL_RPATH "$ORIGIN/${_mvdc_bin_to_lib}")
-endif()
+# The installed tool needs no RUNPATH: mvdc's own libraries are linked into it (sim/cli/CMakeLists.txt).
 
 install(EXPORT mvdcTargets NAMESPACE mvdc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)
 export(EXPORT mvdcTargets NAMESPACE mvdc:: FILE ${PROJECT_BINARY_DIR}/mvdcTargets.cmake)

@@ -4,9 +4,13 @@
 # Every .cc of the folder is a source (CONFIGURE_DEPENDS: a new file is picked up by the next
 # build), so a new built-in type touches its own two files and one line of builtins.cc.
 file(GLOB _mvdc_layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(mvdc_builtins SHARED ${_mvdc_layer_sources})
+# Compiled once, into mvdc_builtins_objects (virtual_forces/ adds its sources there): the shared
+# library and the mvdc tool's executable are linked from the same objects.
+add_library(mvdc_builtins_objects OBJECT ${_mvdc_layer_sources})
+target_link_libraries(mvdc_builtins_objects PUBLIC mvdc_core_objects)
+mvdc_set_warnings(mvdc_builtins_objects)
+add_library(mvdc_builtins SHARED $<TARGET_OBJECTS:mvdc_builtins_objects>)
 add_library(mvdc::builtins ALIAS mvdc_builtins)
 set_target_properties(mvdc_builtins PROPERTIES OUTPUT_NAME mvdc_builtins VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME builtins)
 target_link_libraries(mvdc_builtins PUBLIC mvdc_core)
-mvdc_set_warnings(mvdc_builtins)

@@ -1,7 +1,17 @@
 # The `mvdc` command line tool.
 find_package(CLI11 REQUIRED)
 add_executable(mvdc main.cc)
-target_link_libraries(mvdc PRIVATE mvdc_design mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins CLI11::CLI11)
+# mvdc's own libraries are linked in: the objects of libmvdc and libmvdc_builtins (compiled once,
+# for the shared libraries too) come first on the link line, so they define every mvdc symbol and
+# the two shared libraries are not needed (--as-needed drops them) and not searched for at start.
+# The tool exports its symbols and answers to libmvdc's soname, so that a plugin, linked against
+# libmvdc.so.0, binds to the tool's copy and the loader maps no second one (docs/plugins.md).
+# Nothing of the build tree is loaded at run time: no RUNPATH (CMake's would end in an empty entry,
+# the current directory, room it keeps to rewrite the path at install).
+target_link_libraries(mvdc PRIVATE mvdc_core_objects mvdc_builtins_objects mvdc_design mvdc_expect mvdc_analysis
+                                   mvdc_runner mvdc_builtins CLI11::CLI11)
+target_link_options(mvdc PRIVATE LINKER:--as-needed LINKER:-soname,$<TARGET_SONAME_FILE_NAME:mvdc_core>)
+set_target_properties(mvdc PROPERTIES ENABLE_EXPORTS ON SKIP_BUILD_RPATH ON INSTALL_RPATH "")
 target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}")
 mvdc_set_warnings(mvdc)
 add_executable(mvdc::mvdc ALIAS mvdc)
