@@ -17,6 +17,10 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   void write(std::string_view text);
+  /// Flushes and fsyncs what was written so far, ahead of commit() (which then does not fsync
+  /// again unless more was written): for a file whose text is known long before it may appear.
+  /// An error is reported by commit().
+  void sync();
   /// Flushes, closes and renames onto the final path; throws on an I/O error.
   void commit();
   const std::string& path() const { return path_; }
@@ -25,6 +29,7 @@ class AtomicFile {
   std::string path_, temp_;
   std::FILE* file_ = nullptr;
   bool failed_ = false;
+  bool synced_ = false;  ///< fsynced, nothing written since
 };
 
 /// Writes a whole file atomically.

@@ -72,6 +72,312 @@ class MetricsContext : public ExpressionContext {
   const Metrics& metrics_;
 };
 
+// the flags that must go together, checked before anything is loaded
+void check_sweep_options(const SweepOptions& o) {
+  if (o.samples > 0 && o.dists.empty())
+    throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
+  if (o.samples <= 0 && !o.dists.empty())
+    throw argument_error("--dist", o.dists.front().text, "needs --sample N (the number of draws)");
+  if (o.params.empty() && o.samples <= 0)
+    throw argument_error("--param", "", "a sweep needs --param PATH=v1,v2,... or --sample N with --dist");
+  for (const auto& d : o.dists) {
+    for (const auto& p : o.params) {
+      if (p.path == d.path) throw argument_error("--dist", d.text, fmt::format("{} is also a --param", d.path));
+    }
+  }
+  if (o.criterion) {
+    Diagnostics d;
+    o.criterion->check_names(ExpressionNames{summary_metric_names(), "metric", std::nullopt}, d);
+    o.criterion->check_is_condition(d);
+    d.throw_if_any();
+  }
+}
+
+struct SweepGrid {
+  long samples = 1;  ///< draws per grid point (1 without Monte Carlo)
+  long grid = 0;     ///< runs per case: samples x every param's value count
+  ShardSlice slice;  ///< this shard's runs of the whole study
+};
+
+// the grid's size, refused before anything is loaded when this shard would hold too many runs
+SweepGrid sweep_grid(const SweepOptions& o, std::size_t case_count) {
+  const long samples = std::max(1L, o.samples);
+  double grid_size = static_cast<double>(samples);
+  for (const auto& p : o.params) grid_size *= static_cast<double>(p.values.size());
+  const double total_size = grid_size * static_cast<double>(case_count);
+  if (total_size / o.shards > static_cast<double>(kMaxSweepRuns)) {
+    std::string flags;
+    for (const auto& p : o.params) flags += fmt::format("{}{} values", flags.empty() ? "" : " x ", p.values.size());
+    if (o.samples > 0) flags += fmt::format("{}{} samples", flags.empty() ? "" : " x ", o.samples);
+    throw ConfigError({Diagnostic{
+        SourceMark{std::make_shared<const std::string>(o.params.empty() ? "--sample" : "--param"), 0, 0}, "",
+        fmt::format("{} case{} x {} = {:.4g} runs, {:.4g} in this shard; a sweep runs at most {} per shard "
+                    "(every run is loaded and validated before the first starts): split it with --shard K/N",
+                    case_count, case_count == 1 ? "" : "s", flags, total_size, total_size / o.shards, kMaxSweepRuns)}});
+  }
+  const long grid = static_cast<long>(grid_size);
+  const long total = grid * static_cast<long>(case_count);
+  if (o.shards > total) {
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
+                         fmt::format("the study has {} runs: at most {} shards", total, total));
+  }
+  return SweepGrid{samples, grid, shard_slice(o.shard, o.shards, total)};
+}
+
+// the runs of this shard and their scenario options (cheap, serial)
+struct SweepPlan {
+  std::vector<SweepRun> runs;
+  std::vector<ScenarioOptions> options;  ///< one per run: --set, its case, its draws and values
+};
+
+SweepPlan plan_runs(const SweepOptions& o, const std::vector<std::string>& cases, const SweepGrid& g) {
+  SweepPlan plan;
+  for (long index = g.slice.begin; index < g.slice.end; ++index) {
+    SweepRun run;
+    run.index = index;
+    long rest = index % g.grid;
+    run.case_name = cases[static_cast<std::size_t>(index / g.grid)];
+    ScenarioOptions so = o.scenario;
+    so.cases = {run.case_name};
+    if (o.samples > 0) {
+      run.sample = rest % g.samples;
+      rest /= g.samples;
+    }
+    std::vector<std::string> values(o.params.size());
+    for (std::size_t p = o.params.size(); p-- > 0;) {
+      const long count = static_cast<long>(o.params[p].values.size());
+      values[p] = o.params[p].values[static_cast<std::size_t>(rest % count)];
+      rest /= count;
+    }
+    // the draws first (as --set would apply them), each shown as its --dist and sample in messages
+    for (std::size_t d = 0; d < o.dists.size(); ++d) {
+      run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
+      so.params.emplace_back(
+          fmt::format("--dist {} sample {} ({}={})", o.dists[d].text, run.sample, o.dists[d].path, run.draws.back()),
+          o.dists[d].path + "=" + run.draws.back());
+    }
+    for (std::size_t p = 0; p < o.params.size(); ++p)
+      so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
+    run.values = values;
+    plan.runs.push_back(std::move(run));
+    plan.options.push_back(std::move(so));
+  }
+  return plan;
+}
+
+struct LoadedRun {
+  std::unique_ptr<ScenarioCase> scenario_case;  ///< freed by the worker that ran it
+  std::vector<Diagnostic> errors, warnings;
+  std::exception_ptr failure;  ///< anything else, rethrown as a serial load would have thrown it
+};
+
+struct LoadedRuns {
+  std::vector<LoadedRun> cases;      ///< one per run
+  std::string effective;             ///< the study's effective scenario (shard.yaml's hash)
+  std::exception_ptr study_failure;  ///< thrown where a serial sweep would have computed the study
+};
+
+// Loads and validates every run of this shard before running any, on `jobs` threads (the calling
+// one with `own_source`), each parsing the file once; the last task is the study's effective
+// scenario.
+LoadedRuns load_runs(const std::string& scenario, const SweepOptions& o, std::vector<ScenarioOptions>& run_options,
+                     std::optional<ScenarioSource>& own_source, int jobs) {
+  LoadedRuns out;
+  out.cases.resize(run_options.size());
+  std::atomic<std::size_t> next_load{0};
+  auto loader = [&](std::optional<ScenarioSource>& source) {
+    auto parsed = [&]() -> ScenarioSource& {
+      if (!source) source.emplace(scenario);
+      return *source;
+    };
+    for (std::size_t i = next_load++; i <= run_options.size(); i = next_load++) {
+      if (i == run_options.size()) {
+        try {
+          out.effective = parsed().effective_yaml(o.scenario.sets);
+        } catch (...) {
+          out.study_failure = std::current_exception();
+        }
+        continue;
+      }
+      LoadedRun& l = out.cases[i];
+      ScenarioOptions& so = run_options[i];
+      so.warnings = &l.warnings;
+      try {
+        auto scenario_case = parsed().load(so);
+        l.scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
+      } catch (const ConfigError& e) {
+        l.errors = e.diagnostics();
+      } catch (...) {
+        l.failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> loaders;
+  for (int j = 1; j < jobs; ++j) {
+    loaders.emplace_back([&] {
+      std::optional<ScenarioSource> source;
+      loader(source);
+    });
+  }
+  loader(own_source);
+  for (auto& t : loaders) t.join();
+  return out;
+}
+
+// every error of every run, in run order as if loaded one after another (each once), then the
+// warnings to on_warnings
+void report_loads(const LoadedRuns& loaded, const SweepOptions& o) {
+  std::vector<Diagnostic> errors, warnings;
+  for (const LoadedRun& l : loaded.cases) {
+    if (l.failure) std::rethrow_exception(l.failure);
+    for (const Diagnostic& diag : l.errors) {
+      const std::string text = diag.to_string();
+      if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; }))
+        errors.push_back(diag);
+    }
+    warnings.insert(warnings.end(), l.warnings.begin(), l.warnings.end());
+  }
+  if (!errors.empty()) throw ConfigError(std::move(errors));
+  if (o.on_warnings) o.on_warnings(warnings);
+  if (loaded.study_failure) std::rethrow_exception(loaded.study_failure);
+}
+
+// the progress bar on stderr after `finished` of `total` runs: redrawn in place on a terminal,
+// otherwise a line every tenth of the runs and at the end
+void print_progress(std::size_t finished, std::size_t total, bool tty) {
+  const int width = 30;
+  const int filled = static_cast<int>(static_cast<double>(finished) / static_cast<double>(total) * width);
+  if (tty || finished == total || finished % std::max<std::size_t>(1, total / 10) == 0) {
+    std::fprintf(stderr, "%s[%s%s] %zu/%zu runs%s", tty ? "\r" : "",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), finished, total,
+                 tty && finished != total ? "" : "\n");
+  }
+}
+
+// one run on the calling worker: its result and the criterion's verdict in `run`
+void run_one(SweepRun& run, const ScenarioCase& scenario_case, const SweepOptions& o) {
+  RunOptions ro;
+  if (o.traces && !o.out_dir.empty())
+    ro.case_dir = (std::filesystem::path(o.out_dir) / "runs" / std::to_string(run.index)).string();
+  ro.cancel = o.cancel;
+  for (std::size_t p = 0; p < o.params.size(); ++p) {
+    ro.title_note += fmt::format("{}{}={}", p ? ", " : "", o.params[p].path, run.values[p]);
+  }
+  run.result = run_case(scenario_case, ro);
+  if (o.criterion) {
+    try {
+      run.pass = o.criterion->evaluate(MetricsContext(run.result.metrics)) != 0.0 ? 1 : 0;
+    } catch (const ExpressionError&) {
+      run.pass = 0;  // it reads a metric without a value
+    }
+  }
+}
+
+// A file whose text is known before the runs (shard.yaml): written at once and fsynced on a thread
+// of its own while the runs run, so that after the last run it is only renamed (the whole process
+// waited for one more fsync there, 0.6 ms on an idle disk, tens of ms while another process
+// writes). Until commit() it is a temporary file, removed if the sweep does not get there.
+class SyncedEarly {
+ public:
+  SyncedEarly(const std::string& path, const std::string& text) : file_(path) {
+    file_.write(text);
+    sync_ = std::thread([this] { file_.sync(); });
+  }
+  ~SyncedEarly() {
+    if (sync_.joinable()) sync_.join();
+  }
+  SyncedEarly(const SyncedEarly&) = delete;
+  SyncedEarly& operator=(const SyncedEarly&) = delete;
+  void commit() {
+    sync_.join();
+    file_.commit();
+  }
+
+ private:
+  AtomicFile file_;
+  std::thread sync_;
+};
+
+// Runs every loaded run on a pool of `jobs` threads (each run owns its world and controller; the
+// calling thread is one of them, its heap warm from the loads); returns each run's failure
+// message (empty: none). What the runs leave is freed on the threads, not after them: each case
+// when it has run, the calling thread's parsed file while the others start.
+std::vector<std::string> execute_runs(std::vector<SweepRun>& runs, std::vector<LoadedRun>& loaded,
+                                      std::optional<ScenarioSource>& own_source, const SweepOptions& o, int jobs) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  std::vector<std::string> failures(runs.size());
+  const bool tty = ::isatty(STDERR_FILENO);
+  auto worker = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      if (o.cancel && o.cancel->load()) return;
+      try {
+        run_one(runs[i], *loaded[i].scenario_case, o);
+      } catch (const std::exception& e) {
+        // this run failed; the others go on, and the finished ones are kept
+        failures[i] = e.what();
+        runs[i].result.completed = false;
+      }
+      loaded[i].scenario_case.reset();
+      const std::size_t finished = ++done;
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        print_progress(finished, runs.size(), tty);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  own_source.reset();
+  worker();
+  for (auto& t : pool) t.join();
+  return failures;
+}
+
+// The outputs of the finished runs: summary.csv, pass_rate.csv and shard.yaml (last) when every
+// run completed; otherwise summary.partial.csv (shard.yaml is not written), and SweepFailure when
+// some run failed.
+std::vector<SweepRun> finish_sweep(std::vector<SweepRun> runs, const std::vector<std::string>& failures,
+                                   SyncedEarly* shard_file, const SweepOptions& o) {
+  namespace fs = std::filesystem;
+  std::string failed;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!failures[i].empty())
+      failed +=
+          fmt::format("{}run {} ({}): {}", failed.empty() ? "" : "\n", runs[i].index, runs[i].case_name, failures[i]);
+  }
+  bool complete = true;
+  for (const auto& r : runs) complete = complete && r.result.completed;
+  if (!complete) {
+    // interrupted: the finished runs are kept in summary.partial.csv (never summary.csv, so a
+    // partial table cannot pass for the whole one); their own files (--traces) are whole
+    std::vector<SweepRun> finished;
+    for (auto& r : runs)
+      if (r.result.completed) finished.push_back(std::move(r));
+    if (!o.out_dir.empty()) {
+      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(),
+                            sweep_summary_csv(o.params, finished, true, o.dists, o.criterion.has_value()));
+    }
+    if (!failed.empty()) {
+      throw SweepFailure(fmt::format("{}\nthe {} finished run{} are in {}", failed, finished.size(),
+                                     finished.size() == 1 ? "" : "s",
+                                     (fs::path(o.out_dir) / "summary.partial.csv").string()));
+    }
+    return finished;
+  }
+  if (!o.out_dir.empty()) {
+    const std::string table = sweep_summary_csv(o.params, runs, o.shard == 1, o.dists, o.criterion.has_value());
+    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), table);
+    if (o.criterion && o.shards == 1) {
+      write_file_atomically((fs::path(o.out_dir) / "pass_rate.csv").string(), pass_rate_csv(table, o.params.size()));
+    }
+    shard_file->commit();
+  }
+  return runs;
+}
+
 }  // namespace
 
 SweepParam parse_sweep_param(const std::string& argument) {
@@ -155,240 +461,26 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
 }
 
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& o) {
-  namespace fs = std::filesystem;
   // the grid: cases outermost, then the params, first param slowest; the file parsed here is
   // the calling thread's for loading its share of the runs
   std::optional<ScenarioSource> own_source;
   if (o.scenario.cases.empty()) own_source.emplace(scenario);
-  std::vector<std::string> cases = own_source ? own_source->case_names() : o.scenario.cases;
-  if (o.samples > 0 && o.dists.empty())
-    throw argument_error("--sample", std::to_string(o.samples), "needs at least one --dist PATH=NAME(ARGS)");
-  if (o.samples <= 0 && !o.dists.empty())
-    throw argument_error("--dist", o.dists.front().text, "needs --sample N (the number of draws)");
-  if (o.params.empty() && o.samples <= 0)
-    throw argument_error("--param", "", "a sweep needs --param PATH=v1,v2,... or --sample N with --dist");
-  for (const auto& d : o.dists) {
-    for (const auto& p : o.params) {
-      if (p.path == d.path) throw argument_error("--dist", d.text, fmt::format("{} is also a --param", d.path));
-    }
-  }
-  if (o.criterion) {
-    Diagnostics d;
-    o.criterion->check_names(ExpressionNames{summary_metric_names(), "metric", std::nullopt}, d);
-    o.criterion->check_is_condition(d);
-    d.throw_if_any();
-  }
-  const long samples = std::max(1L, o.samples);
-  // the grid's size, refused before anything is loaded when this shard would hold too many runs
-  double grid_size = static_cast<double>(samples);
-  for (const auto& p : o.params) grid_size *= static_cast<double>(p.values.size());
-  const double total_size = grid_size * static_cast<double>(cases.size());
-  if (total_size / o.shards > static_cast<double>(kMaxSweepRuns)) {
-    std::string flags;
-    for (const auto& p : o.params) flags += fmt::format("{}{} values", flags.empty() ? "" : " x ", p.values.size());
-    if (o.samples > 0) flags += fmt::format("{}{} samples", flags.empty() ? "" : " x ", o.samples);
-    throw ConfigError({Diagnostic{
-        SourceMark{std::make_shared<const std::string>(o.params.empty() ? "--sample" : "--param"), 0, 0}, "",
-        fmt::format("{} case{} x {} = {:.4g} runs, {:.4g} in this shard; a sweep runs at most {} per shard "
-                    "(every run is loaded and validated before the first starts): split it with --shard K/N",
-                    cases.size(), cases.size() == 1 ? "" : "s", flags, total_size, total_size / o.shards,
-                    kMaxSweepRuns)}});
-  }
-  const long grid = static_cast<long>(grid_size);
-  const long total = grid * static_cast<long>(cases.size());
-  if (o.shards > total) {
-    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
-                         fmt::format("the study has {} runs: at most {} shards", total, total));
-  }
-  const ShardSlice slice = shard_slice(o.shard, o.shards, total);
-  const long begin = slice.begin, end = slice.end;
-
-  // the runs of this shard and their scenario options (cheap, serial)
-  std::vector<SweepRun> runs;
-  std::vector<ScenarioOptions> run_options;
-  for (long index = begin; index < end; ++index) {
-    SweepRun run;
-    run.index = index;
-    long rest = index % grid;
-    run.case_name = cases[static_cast<std::size_t>(index / grid)];
-    ScenarioOptions so = o.scenario;
-    so.cases = {run.case_name};
-    if (o.samples > 0) {
-      run.sample = rest % samples;
-      rest /= samples;
-    }
-    std::vector<std::string> values(o.params.size());
-    for (std::size_t p = o.params.size(); p-- > 0;) {
-      const long count = static_cast<long>(o.params[p].values.size());
-      values[p] = o.params[p].values[static_cast<std::size_t>(rest % count)];
-      rest /= count;
-    }
-    // the draws first (as --set would apply them), each shown as its --dist and sample in messages
-    for (std::size_t d = 0; d < o.dists.size(); ++d) {
-      run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
-      so.params.emplace_back(
-          fmt::format("--dist {} sample {} ({}={})", o.dists[d].text, run.sample, o.dists[d].path, run.draws.back()),
-          o.dists[d].path + "=" + run.draws.back());
-    }
-    for (std::size_t p = 0; p < o.params.size(); ++p)
-      so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
-    run.values = values;
-    runs.push_back(std::move(run));
-    run_options.push_back(std::move(so));
-  }
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, runs.size()))));
-
-  // load and validate every run of this shard before running any, on the worker threads, each
-  // parsing the file once; every error of every run, in run order as if loaded one after another.
-  // The last task is the study's effective scenario (shard.yaml's hash).
-  struct Loaded {
-    std::unique_ptr<ScenarioCase> scenario_case;
-    std::vector<Diagnostic> errors, warnings;
-    std::exception_ptr failure;  // anything else, rethrown as a serial load would have thrown it
-  };
-  std::vector<Loaded> loaded(runs.size());
-  std::string effective;
-  std::exception_ptr study_failure;  // thrown where a serial sweep would have computed the study
-  {
-    std::atomic<std::size_t> next_load{0};
-    auto loader = [&](std::optional<ScenarioSource>& source) {
-      auto parsed = [&]() -> ScenarioSource& {
-        if (!source) source.emplace(scenario);
-        return *source;
-      };
-      for (std::size_t i = next_load++; i <= runs.size(); i = next_load++) {
-        if (i == runs.size()) {
-          try {
-            effective = parsed().effective_yaml(o.scenario.sets);
-          } catch (...) {
-            study_failure = std::current_exception();
-          }
-          continue;
-        }
-        ScenarioOptions& so = run_options[i];
-        so.warnings = &loaded[i].warnings;
-        try {
-          auto scenario_case = parsed().load(so);
-          loaded[i].scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
-        } catch (const ConfigError& e) {
-          loaded[i].errors = e.diagnostics();
-        } catch (...) {
-          loaded[i].failure = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> loaders;
-    for (int j = 1; j < jobs; ++j) {
-      loaders.emplace_back([&] {
-        std::optional<ScenarioSource> source;
-        loader(source);
-      });
-    }
-    loader(own_source);
-    for (auto& t : loaders) t.join();
-  }
-  std::vector<Diagnostic> errors, warnings;
-  for (Loaded& l : loaded) {
-    if (l.failure) std::rethrow_exception(l.failure);
-    for (const Diagnostic& diag : l.errors) {
-      const std::string text = diag.to_string();
-      if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; }))
-        errors.push_back(diag);
-    }
-    warnings.insert(warnings.end(), l.warnings.begin(), l.warnings.end());
-  }
-  if (!errors.empty()) throw ConfigError(std::move(errors));
-  if (o.on_warnings) o.on_warnings(warnings);
-  if (study_failure) std::rethrow_exception(study_failure);
-  const YAML::Node study = sweep_study(scenario, o, cases, effective);
+  const std::vector<std::string> cases = own_source ? own_source->case_names() : o.scenario.cases;
+  check_sweep_options(o);
+  const SweepGrid grid = sweep_grid(o, cases.size());
+  SweepPlan plan = plan_runs(o, cases, grid);
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(1, plan.runs.size()))));
+  LoadedRuns loaded = load_runs(scenario, o, plan.options, own_source, jobs);
+  report_loads(loaded, o);
+  std::optional<SyncedEarly> shard_file;
   if (!o.out_dir.empty()) {
-    fs::create_directories(o.out_dir);
+    std::filesystem::create_directories(o.out_dir);
     remove_shard_file(o.out_dir);
+    shard_file.emplace((std::filesystem::path(o.out_dir) / kShardFileName).string(),
+                       shard_file_text(sweep_study(scenario, o, cases, loaded.effective), grid.slice));
   }
-
-  // run on a pool of threads; each run owns its world and controller
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::mutex progress_mutex;
-  std::vector<std::string> failures(runs.size());
-  const bool tty = ::isatty(STDERR_FILENO);
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      if (o.cancel && o.cancel->load()) return;
-      try {
-        RunOptions ro;
-        if (o.traces && !o.out_dir.empty())
-          ro.case_dir = (fs::path(o.out_dir) / "runs" / std::to_string(runs[i].index)).string();
-        ro.cancel = o.cancel;
-        for (std::size_t p = 0; p < o.params.size(); ++p) {
-          ro.title_note += fmt::format("{}{}={}", p ? ", " : "", o.params[p].path, runs[i].values[p]);
-        }
-        runs[i].result = run_case(*loaded[i].scenario_case, ro);
-        if (o.criterion) {
-          try {
-            runs[i].pass = o.criterion->evaluate(MetricsContext(runs[i].result.metrics)) != 0.0 ? 1 : 0;
-          } catch (const ExpressionError&) {
-            runs[i].pass = 0;  // it reads a metric without a value
-          }
-        }
-      } catch (const std::exception& e) {
-        // this run failed; the others go on, and the finished ones are kept
-        failures[i] = e.what();
-        runs[i].result.completed = false;
-      }
-      const std::size_t finished = ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        const int width = 30;
-        const int filled = static_cast<int>(static_cast<double>(finished) / static_cast<double>(runs.size()) * width);
-        if (tty || finished == runs.size() || finished % std::max<std::size_t>(1, runs.size() / 10) == 0) {
-          std::fprintf(stderr, "%s[%s%s] %zu/%zu runs%s", tty ? "\r" : "",
-                       std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                       std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), finished, runs.size(),
-                       tty && finished != runs.size() ? "" : "\n");
-        }
-      }
-    }
-  };
-  // the calling thread is one of the `jobs` (its heap is warm from the loads)
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  std::string failed;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!failures[i].empty())
-      failed +=
-          fmt::format("{}run {} ({}): {}", failed.empty() ? "" : "\n", runs[i].index, runs[i].case_name, failures[i]);
-  }
-  bool complete = true;
-  for (const auto& r : runs) complete = complete && r.result.completed;
-  if (!complete) {
-    // interrupted: the finished runs are kept in summary.partial.csv (never summary.csv, so a
-    // partial table cannot pass for the whole one); their own files (--traces) are whole
-    std::vector<SweepRun> finished;
-    for (auto& r : runs)
-      if (r.result.completed) finished.push_back(std::move(r));
-    if (!o.out_dir.empty()) {
-      write_file_atomically((fs::path(o.out_dir) / "summary.partial.csv").string(),
-                            sweep_summary_csv(o.params, finished, true, o.dists, o.criterion.has_value()));
-    }
-    if (!failed.empty()) {
-      throw SweepFailure(fmt::format("{}\nthe {} finished run{} are in {}", failed, finished.size(),
-                                     finished.size() == 1 ? "" : "s",
-                                     (fs::path(o.out_dir) / "summary.partial.csv").string()));
-    }
-    return finished;
-  }
-  if (!o.out_dir.empty()) {
-    const std::string table = sweep_summary_csv(o.params, runs, o.shard == 1, o.dists, o.criterion.has_value());
-    write_file_atomically((fs::path(o.out_dir) / "summary.csv").string(), table);
-    if (o.criterion && o.shards == 1) {
-      write_file_atomically((fs::path(o.out_dir) / "pass_rate.csv").string(), pass_rate_csv(table, o.params.size()));
-    }
-    write_shard_file(o.out_dir, study, slice);
-  }
-  return runs;
+  const std::vector<std::string> failures = execute_runs(plan.runs, loaded.cases, own_source, o, jobs);
+  return finish_sweep(std::move(plan.runs), failures, shard_file ? &*shard_file : nullptr, o);
 }
 
 }  // namespace mvdc::sim

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <filesystem>
+
+#include "framework/atomic_file.h"
 #include "framework/config_node.h"
 #include "sim/runner/scenario.h"
 #include "sim/runner/shard_file.h"
@@ -80,6 +84,43 @@ TEST(Sweep, EachThreadParsesTheFilesOnce) {
   }
   EXPECT_EQ(test::read_text(dir / "jobs1/summary.csv"), test::read_text(dir / "jobs2/summary.csv"));
   EXPECT_EQ(test::read_text(dir / "jobs1/shard.yaml"), test::read_text(dir / "jobs2/shard.yaml"));
+}
+
+// shard.yaml is written and fsynced while the runs run, but appears only after summary.csv of a
+// whole sweep; a sweep that does not finish leaves neither it nor its temporary file.
+TEST(Sweep, TheShardFileAppearsOnlyForAWholeSweepAndLeavesNoTemporaryFile) {
+  test::TempDir dir;
+  auto temporaries = [](const std::filesystem::path& out) {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(out))
+      n += e.path().string().find(".tmp-") != std::string::npos;
+    return n;
+  };
+  SweepOptions o = options(dir / "cancelled", 2);
+  const std::atomic<bool> cancel{true};
+  o.cancel = &cancel;
+  EXPECT_TRUE(run_sweep(kSweep, o).empty());
+  EXPECT_TRUE(std::filesystem::exists(dir / "cancelled/summary.partial.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "cancelled/shard.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "cancelled/summary.csv"));
+  EXPECT_EQ(temporaries(dir / "cancelled"), 0);
+
+  EXPECT_EQ(run_sweep(kSweep, options(dir / "whole", 2)).size(), 6u);
+  EXPECT_NE(test::read_text(dir / "whole/shard.yaml").find("kind: sweep"), std::string::npos);
+  EXPECT_EQ(temporaries(dir / "whole"), 0);
+}
+
+// AtomicFile::sync() ahead of commit(): what is written after it is still written and synced.
+TEST(Sweep, AnAtomicFileSyncedEarlyKeepsWhatIsWrittenAfter) {
+  test::TempDir dir;
+  const std::string path = dir / "early.txt";
+  AtomicFile f(path);
+  f.write("written, ");
+  f.sync();
+  EXPECT_FALSE(std::filesystem::exists(path));
+  f.write("then more");
+  f.commit();
+  EXPECT_EQ(test::read_text(path), "written, then more");
 }
 
 TEST(Sweep, ArgumentErrors) {
