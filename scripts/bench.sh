@@ -122,6 +122,20 @@ whole_runs() {
     [[ -n ${before_s[$two]:-} ]] && printf ' (before: %.2fx)' "$(echo "${before_s[$one]} / ${before_s[$two]}" | bc -l)"
     echo
     echo
+    # what the process start costs, counted (independent of the machine's load): shared
+    # libraries loaded, openat calls (failed ones: library paths searched in vain), page faults
+    start_counts() {  # start_counts MVDC
+      local libs opens="" faults
+      libs=$(ldd "$1" | grep -c '=>')
+      if command -v strace >/dev/null; then
+        opens=$(strace -f -c -e trace=openat "$1" --version 2>&1 >/dev/null | awk '$NF == "openat" {print $4 " openat (" (($5 ~ /^[0-9]+$/) ? $5 : 0) " failed)"}')
+      fi
+      faults=$(/usr/bin/time -f '%R' "$1" --version 2>&1 >/dev/null | tail -1)
+      echo "$libs shared libraries, ${opens:-? openat}, $faults page faults"
+    }
+    [[ -n $before_bin ]] && echo "mvdc --version before: $(start_counts "$before_bin")"
+    echo "mvdc --version: $(start_counts "$after_bin")"
+    echo
     echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
   } | tee "$logs/whole.txt"
   rm -rf "$scratch"
