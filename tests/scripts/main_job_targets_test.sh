@@ -13,13 +13,20 @@ trap 'rm -rf "$tmp"' EXIT
   { cat "$tmp/configure.log" >&2; exit 1; }
 args=()
 for t in $targets; do args+=(--target "$t"); done
-# a dry run stops at the first link whose input library is not there: a stand-in for the core
-# (libmvdc.so, linked by the built-in types' shared library) lets it go on to the tool's sources,
-# so every compile of the targets' sources is listed before it stops
-version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$tmp/CMakeCache.txt")
-mkdir -p "$tmp/framework" && touch "$tmp/framework/libmvdc.so.$version"
-"$cmake" --build "$tmp" "${args[@]}" -- -n >"$tmp/plan.log" 2>&1 || true
-compiled=$(grep -oE -- '-c [^ ]+\.cc' "$tmp/plan.log" | sed 's/^-c //' | sed "s#^$src/##" | sort -u)
+# a dry run stops at the first link whose input is not there (a library, or the objects of an
+# object library compiled in another directory, e.g. libmvdc.so's): each such input gets an empty
+# stand-in and the dry run starts again, until it gets through to the tool; every compile any of
+# the runs lists is one the targets' build would do
+plans=()
+for ((attempt = 0; attempt < 100; ++attempt)); do
+  plan=$tmp/plan.$attempt.log
+  plans+=("$plan")
+  "$cmake" --build "$tmp" "${args[@]}" -- -n >"$plan" 2>&1 || true
+  missing=$(sed -n "s/.*No rule to make target '\([^']*\)', needed by.*/\1/p" "$plan" | sort -u)
+  [[ -n $missing ]] || break
+  while read -r file; do mkdir -p "$(dirname "$tmp/$file")" && touch "$tmp/$file"; done <<<"$missing"
+done
+compiled=$(cat "${plans[@]}" | grep -oE -- '-c [^ ]+\.cc' | sed 's/^-c //' | sed "s#^$src/##" | sort -u)
 count=$(printf '%s\n' "$compiled" | grep -c . || true)
 echo "main job targets: $targets; $count translation units"
 printf '%s\n' "$compiled" | grep -qx 'sim/cli/main.cc' || { echo "FAILED: the main job does not build sim/cli/main.cc" >&2; exit 1; }
