@@ -12,12 +12,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(MVDC_BUILD_SIM "Build the Bullet simulator and the mvdc command line tool" ON)
+# OFF: no Bullet, no urdfdom; framework/, layers/, virtual_forces/ and the mvdc tool's graph
+# commands (validate, graph, reference, replay, identify-tool, check-signs, rt-check) only.
+option(MVDC_SIMULATOR "Build the Bullet simulator and what needs it (mvdc run, sweep, analyze, design, test, ...)" ON)
 option(MVDC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MVDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MVDC_WERROR "Treat compiler warnings as errors" OFF)
 option(MVDC_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
-option(MVDC_PYTHON "Build the Python module mvdc when pybind11 is found (needs MVDC_BUILD_SIM)" ON)
+option(MVDC_PYTHON "Build the Python module mvdc when pybind11 is found (needs MVDC_SIMULATOR)" ON)
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
@@ -31,17 +33,19 @@ add_subdirectory(framework)       # defines mvdc_core (libmvdc.so)
 add_subdirectory(layers)          # defines mvdc_builtins: the built-in node types and their registration
 add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_builtins
 
-if(MVDC_BUILD_SIM)
+if(MVDC_SIMULATOR)
   add_subdirectory(sim)
   add_subdirectory(viewer)        # the page of mvdc view, bundled by esbuild
-  add_subdirectory(sim/runner)    # scenarios, the closed loop, traces, metrics, sweeps
+endif()
+add_subdirectory(sim/runner)      # scenarios, the closed loop, traces, metrics, sweeps (OFF: logs, replay)
+if(MVDC_SIMULATOR)
   add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
   add_subdirectory(sim/expect)    # mvdc test: scenario expectations checked against runs
-  add_subdirectory(sim/design)    # mvdc design: parameter design from requirements
-  add_subdirectory(sim/cli)       # the mvdc command line tool
-  if(MVDC_PYTHON)
-    add_subdirectory(python)      # the Python module mvdc (pybind11)
-  endif()
+endif()
+add_subdirectory(sim/design)      # mvdc design: parameter design from requirements (OFF: its keys only)
+add_subdirectory(sim/cli)         # the mvdc command line tool
+if(MVDC_SIMULATOR AND MVDC_PYTHON)
+  add_subdirectory(python)        # the Python module mvdc (pybind11)
 endif()
 
 include(cmake/mvdcScenarioTest.cmake)  # mvdc_add_scenario_test(), also exported (install.cmake)

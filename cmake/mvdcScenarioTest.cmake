@@ -11,7 +11,7 @@ function(mvdc_add_scenario_test name scenario)
   endif()
   if(NOT TARGET mvdc::mvdc)
     message(FATAL_ERROR "mvdc_add_scenario_test(${name}): this mvdc has no command line tool "
-                        "(it was built with MVDC_BUILD_SIM=OFF)")
+                        "(it was built with MVDC_SIMULATOR=OFF)")
   endif()
   get_filename_component(path "${scenario}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
   if(NOT EXISTS "${path}")

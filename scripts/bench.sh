@@ -30,7 +30,7 @@ reps=${MVDC_BENCH_REPETITIONS:-5}
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMVDC_BUILD_TESTS=ON -DMVDC_BUILD_BENCHMARKS=ON >/dev/null
 targets=(mvdc mvdc_bench_check mvdc_bench_graph)
-if grep -q '^MVDC_BUILD_SIM:BOOL=ON' "$build/CMakeCache.txt"; then targets+=(mvdc_bench_sim); fi
+if grep -q '^MVDC_SIMULATOR:BOOL=ON' "$build/CMakeCache.txt"; then targets+=(mvdc_bench_sim); fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 
 bin=$build/tests/bench

@@ -54,7 +54,7 @@ found=()
 for target in "${targets[@]}"; do
   bin=$build/tests/fuzz/mvdc_fuzz_$target
   if [[ ! -x $bin ]]; then
-    echo "fuzz: error: $bin was not built (MVDC_BUILD_SIM=OFF?)" >&2
+    echo "fuzz: error: $bin was not built (MVDC_SIMULATOR=OFF?)" >&2
     status=1
     continue
   fi

@@ -1,8 +1,18 @@
-# The `mvdc` command line tool.
+# The `mvdc` command line tool: main.cc dispatches to one file per group of subcommands. Without
+# the simulator (MVDC_SIMULATOR=OFF) it has the commands that need no Bullet world only.
 find_package(CLI11 REQUIRED)
-add_executable(mvdc main.cc)
+set(_mvdc_cli_sources main.cc cli_common.cc graph_commands.cc log_commands.cc)
+if(MVDC_SIMULATOR)
+  list(APPEND _mvdc_cli_sources run_command.cc study_commands.cc)
+endif()
+add_executable(mvdc ${_mvdc_cli_sources})
+if(MVDC_SIMULATOR)
 target_link_libraries(mvdc PRIVATE mvdc_design mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins CLI11::CLI11)
-target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}")
+else()
+  target_link_libraries(mvdc PRIVATE mvdc_design_keys mvdc_runner_base mvdc_builtins CLI11::CLI11)
+endif()
+target_include_directories(mvdc PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}" MVDC_WITH_SIMULATOR=$<BOOL:${MVDC_SIMULATOR}>)
 mvdc_set_warnings(mvdc)
 add_executable(mvdc::mvdc ALIAS mvdc)
 # exported as mvdc::mvdc, so that mvdc_add_scenario_test() finds the installed tool

@@ -1,33 +1,49 @@
+# mvdc_runner_base: what the tools need without the simulator (MVDC_SIMULATOR=OFF): logs and their
+# replay, the hardware checks from logs, trace files, rt-check, the scenario keys' reference and
+# whether a file is a scenario. No Bullet.
+add_library(mvdc_runner_base STATIC
+  check_signs.cc
+  csv_fields.cc
+  identify_tool.cc
+  plot.cc
+  replay.cc
+  replay_log.cc
+  rt_check.cc
+  scenario_keys.cc
+  scenario_root.cc
+  static_poses.cc
+  trace_writer.cc
+)
+target_link_libraries(mvdc_runner_base PUBLIC mvdc_builtins)
+target_include_directories(mvdc_runner_base PUBLIC ${PROJECT_SOURCE_DIR})
+mvdc_set_warnings(mvdc_runner_base)
+if(NOT MVDC_SIMULATOR)
+  return()
+endif()
+
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
-  check_signs.cc
   closed_loop.cc
-  csv_fields.cc
   expectations.cc
   distribution.cc
-  identify_tool.cc
   merge.cc
   ordered_jobs.cc
   metrics.cc
   pass_rate.cc
-  plot.cc
   plot_queue.cc
-  replay.cc
-  replay_log.cc
   robot_spec.cc
-  rt_check.cc
   run_outputs.cc
   runner.cc
   scenario.cc
   scenario_checks.cc
-  scenario_keys.cc
+  scenario_events.cc
+  scenario_objects.cc
+  scenario_sensors.cc
   shard_file.cc
-  static_poses.cc
   sweep.cc
-  trace_writer.cc
   view_page.cc
 )
-target_link_libraries(mvdc_runner PUBLIC mvdc_sim mvdc_builtins)
+target_link_libraries(mvdc_runner PUBLIC mvdc_runner_base mvdc_sim mvdc_builtins)
 target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})
 mvdc_set_warnings(mvdc_runner)
 # only this file knows where the build put the viewer bundle (the other files' flags stay as they are)

@@ -17,6 +17,7 @@
 #include "sim/planar_arm.h"
 #include "sim/runner/expectations.h"
 #include "sim/runner/robot_spec.h"
+#include "sim/runner/scenario_root.h"
 #include "sim/wrist_sensor.h"
 
 namespace mvdc::sim {
@@ -115,10 +116,6 @@ struct ScenarioOptions {
   /// When set, receives effective_scenario_yaml(path, sets) from the same parse of the file.
   std::string* effective_yaml = nullptr;
 };
-
-/// Whether a parsed YAML file is a scenario (it has a `robot:` or a `controller:`) rather than a
-/// controller graph (which has `nodes:`): the one rule of the CLI and the Python module.
-bool is_scenario_root(const ConfigNode& root);
 
 struct ParsedScenario;
 

@@ -1,5 +1,5 @@
 # The Panda scenarios' claims (graphs/paper/panda_*.yaml, docs/reproduction.md "Panda").
-# Added by tests/CMakeLists.txt when MVDC_BUILD_SIM.
+# Added by tests/CMakeLists.txt when MVDC_SIMULATOR.
 mvdc_add_test(panda_claims_test SOURCES panda_claims_test.cc LIBS mvdc_runner)
 
 # graphs/tasks/panda_wiping.yaml (issue 13): a 5 cm circle drawn while pressing 10 N, its geometry,

@@ -3,9 +3,11 @@ add_test(NAME main_job_builds_only_the_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_targets_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND})
 set_tests_properties(main_job_builds_only_the_tool PROPERTIES LABELS scripts TIMEOUT 300)
 # ... and validates every shipped graph and scenario (graphs/, graphs/paper/, graphs/tasks/).
-add_test(NAME main_job_validates_every_shipped_file
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_validates_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc>)
-set_tests_properties(main_job_validates_every_shipped_file PROPERTIES LABELS scripts TIMEOUT 300)
+if(MVDC_SIMULATOR)
+  add_test(NAME main_job_validates_every_shipped_file
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/main_job_validates_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc>)
+  set_tests_properties(main_job_validates_every_shipped_file PROPERTIES LABELS scripts TIMEOUT 300)
+endif()
 
 # The core below everything: framework/ includes nothing of layers/, virtual_forces/, sim/ or
 # python/, and libmvdc.so leaves no mvdc symbol undefined (the built-in types live above it).
@@ -16,3 +18,10 @@ set_tests_properties(core_includes_nothing_above_it PROPERTIES LABELS scripts TI
 # The tree follows .clang-format (scripts/format.sh rewrites what differs).
 add_test(NAME sources_follow_clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 set_tests_properties(sources_follow_clang_format PROPERTIES LABELS scripts TIMEOUT 120)
+
+# Without the simulator (MVDC_SIMULATOR=OFF): the tool's commands, refusals and replay.
+if(NOT MVDC_SIMULATOR)
+  add_test(NAME simulator_off_tool
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulator_off_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc>)
+  set_tests_properties(simulator_off_tool PROPERTIES LABELS scripts TIMEOUT 60)
+endif()

@@ -1,4 +1,4 @@
-# Tests of the Bullet simulator (mvdc_sim). Added by tests/CMakeLists.txt when MVDC_BUILD_SIM.
+# Tests of the Bullet simulator (mvdc_sim). Added by tests/CMakeLists.txt when MVDC_SIMULATOR.
 if(NOT TARGET GTest::gtest_main)
   find_package(GTest REQUIRED)
 endif()

@@ -7,6 +7,6 @@ mvdc_add_test(virtual_forces_profile_realtime_tests
   SOURCES force_profile_realtime_test.cc
   LIBS mvdc_builtins mvdc_test_counting_allocator)
 # The force-profile task (graphs/tasks/force_profile.yaml): its expect: claims, 10 N -> 20 N -> 10 N.
-if(MVDC_BUILD_SIM)
+if(MVDC_SIMULATOR)
   mvdc_add_scenario_test(virtual_forces_force_profile_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/force_profile.yaml)
 endif()
