@@ -9,7 +9,7 @@
 #                                            mvdc::core's include dir is include/mvdc, so
 #                                            `#include "framework/controller.h"` works as in-tree
 #   lib/cmake/mvdc/mvdc{Config,ConfigVersion,Targets,ScenarioTest}.cmake
-#   bin/mvdc                                 the command line tool (with MVDC_SIMULATOR), mvdc::mvdc
+#   bin/mvdc                                 the command line tool, mvdc::mvdc (MVDC_SIMULATOR=OFF: its graph commands only)
 # The build tree exports the same targets (build/mvdcTargets.cmake), so a plugin can also be built
 # against an uninstalled build with -Dmvdc_DIR=<build>.
 include(CMakePackageConfigHelpers)

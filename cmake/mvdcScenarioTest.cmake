@@ -10,8 +10,11 @@ function(mvdc_add_scenario_test name scenario)
                         "usage: mvdc_add_scenario_test(NAME SCENARIO [CASES CASE...])")
   endif()
   if(NOT TARGET mvdc::mvdc)
-    message(FATAL_ERROR "mvdc_add_scenario_test(${name}): this mvdc has no command line tool "
-                        "(it was built with MVDC_SIMULATOR=OFF)")
+    message(FATAL_ERROR "mvdc_add_scenario_test(${name}): this mvdc has no command line tool")
+  endif()
+  if(DEFINED MVDC_SIMULATOR AND NOT MVDC_SIMULATOR)  # in the mvdc build itself
+    message(FATAL_ERROR "mvdc_add_scenario_test(${name}): mvdc test needs the simulator "
+                        "(this mvdc is built with MVDC_SIMULATOR=OFF)")
   endif()
   get_filename_component(path "${scenario}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
   if(NOT EXISTS "${path}")

@@ -415,20 +415,34 @@ void check_graph_shape(const GraphDraft& graph, Diagnostics& diagnostics) {
   if (drafts.empty()) diagnostics.error(graph.nodes_node->mark(), graph.nodes_node->path(), "the graph has no nodes");
 }
 
+// A factory that returned null must have reported why (NodeType::make); one that did not (a
+// plugin's defect) is an error at the entry's `type`, so that no node or force silently drops out.
+void report_silent_factory(const ConfigNode& entry, const char* what, const std::string& type,
+                           std::size_t errors_before, Diagnostics& diagnostics) {
+  if (diagnostics.size() > errors_before) return;
+  const auto type_node = entry.find("type");
+  diagnostics.error(
+      type_node ? type_node->mark() : entry.mark(), type_node ? type_node->path() : entry.path() + ".type",
+      fmt::format("the {} type '{}' made nothing and reported no error (a defect of its factory)", what, type));
+}
+
 // Phase 3, check (a graph with errors): the type-specific checks of every node and force that
-// read cleanly, so that all the errors of a file come out in one pass; nothing is kept.
+// read cleanly, so that all the errors of a file come out in one pass; nothing is kept, but a
+// factory that makes nothing without saying why is reported here too.
 void check_types_only(GraphDraft& graph, Diagnostics& diagnostics) {
   for (NodeDraft& d : graph.nodes) {
     if (!d.type || d.axis_names.empty()) continue;
     if (d.clean) {
       BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name};
-      auto discarded = d.type->make(ctx);
+      const std::size_t errors = diagnostics.size();
+      if (!d.type->make(ctx)) report_silent_factory(d.config, "node", d.type->name, errors, diagnostics);
     }
     for (auto& f : d.forces) {
       if (!f.clean) continue;
       const std::string full = d.name + "." + f.label;
       BuildContext fctx{f.params, d.axis_names, graph.control_period, diagnostics, f.config, full};
-      auto discarded = f.type->make(fctx);
+      const std::size_t errors = diagnostics.size();
+      if (!f.type->make(fctx)) report_silent_factory(f.config, "virtual force", f.type->name, errors, diagnostics);
     }
   }
 }
@@ -446,17 +460,6 @@ std::vector<int> evaluation_order(const std::vector<NodeDraft>& drafts) {
     return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)];
   });
   return order;
-}
-
-// A factory that returned null must have reported why (NodeType::make); one that did not (a
-// plugin's defect) is an error at the entry's `type`, so that no node or force silently drops out.
-void report_silent_factory(const ConfigNode& entry, const char* what, const std::string& type,
-                           std::size_t errors_before, Diagnostics& diagnostics) {
-  if (diagnostics.size() > errors_before) return;
-  const auto type_node = entry.find("type");
-  diagnostics.error(
-      type_node ? type_node->mark() : entry.mark(), type_node ? type_node->path() : entry.path() + ".type",
-      fmt::format("the {} type '{}' made nothing and reported no error (a defect of its factory)", what, type));
 }
 
 // Phase 5: every node and force built by its type's factory, in evaluation order; references

@@ -15,487 +15,19 @@
 #include "sim/runner/runner.h"
 #include "sim/runner/scenario_checks.h"
 #include "sim/runner/scenario_keys.h"
+#include "sim/runner/scenario_sections.h"
 
 namespace mvdc::sim {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// --- small typed readers on top of framework/config_node.h -------------------------------------
-
-template <int N>
-std::optional<Eigen::Matrix<double, N, 1>> read_fixed(const ConfigNode& node, Diagnostics& d) {
-  if (!node.is_sequence() || static_cast<int>(node.size()) != N) {
-    d.error(node.mark(), node.path(), fmt::format("expected a list of {} numbers, found {}", N, node.describe()));
-    return std::nullopt;
-  }
-  Eigen::Matrix<double, N, 1> out;
-  bool ok = true;
-  for (int i = 0; i < N; ++i) {
-    auto v = read_number(node.at(static_cast<std::size_t>(i)), d);
-    if (v) out[i] = *v;
-    else ok = false;
-  }
-  if (!ok) return std::nullopt;
-  return out;
-}
-
-template <typename T, typename Read>
-void read_into(MappingReader& r, std::string_view key, T& target, Read read) {
-  if (auto node = r.take(key)) {
-    if (auto v = read(*node)) target = *v;
-  }
-}
+using scenario_sections::read_environment;
+using scenario_sections::read_events;
+using scenario_sections::read_fixed;
+using scenario_sections::read_sensors;
 
 // --- sections ------------------------------------------------------------------------------
-
-// The shape keys of each object type, and which types a shape key belongs to.
-struct ObjectType {
-  const char* name;
-  ObjectSpec::Kind kind;
-  std::vector<std::string> keys;
-};
-
-const std::vector<ObjectType>& object_types() {
-  static const std::vector<ObjectType> types{
-      {"box", ObjectSpec::Kind::kBox, {"center", "size", "orientation"}},
-      {"plane", ObjectSpec::Kind::kPlane, {"normal", "offset"}},
-      {"sphere", ObjectSpec::Kind::kSphere, {"center", "radius"}},
-      {"cylinder", ObjectSpec::Kind::kCylinder, {"center", "radius", "length", "axis"}},
-  };
-  return types;
-}
-
-// The shape keys of an object of known type o.kind.
-void read_shape(MappingReader& r, ObjectSpec& o, Diagnostics& d) {
-  auto read_center = [&]() {
-    if (auto n = r.require("center")) {
-      if (auto v = read_fixed<3>(*n, d)) o.center = *v;
-    }
-  };
-  switch (o.kind) {
-    case ObjectSpec::Kind::kPlane:
-      if (auto n = r.require("normal")) {
-        if (auto v = read_fixed<3>(*n, d)) {
-          if (v->norm() > 0.0) o.normal = v->normalized();
-          else d.error(n->mark(), n->path(), "must not be zero");
-        }
-      }
-      read_into(r, "offset", o.offset, [&](const ConfigNode& n) { return read_number(n, d); });
-      break;
-    case ObjectSpec::Kind::kBox:
-      read_center();
-      if (auto n = r.require("size", "full extents along x, y, z in m")) {
-        if (auto v = read_fixed<3>(*n, d)) {
-          // the simulator works with half the extents: each must stay a positive, finite number
-          const Eigen::Vector3d half = 0.5 * *v;
-          if (!(v->array() > 0.0).all()) d.error(n->mark(), n->path(), "every extent must be positive");
-          else if (!(half.array() > 0.0).all() || !half.allFinite())
-            d.error(n->mark(), n->path(),
-                    fmt::format("half extents ({:g}, {:g}, {:g}) m: every half extent must be a positive finite number",
-                                half.x(), half.y(), half.z()));
-          else o.half_extents = half;
-        }
-      }
-      if (auto n = r.take("orientation")) {
-        // the forms and convention of a graph's task_frame (framework/task_frame.h); on every axis,
-        // so that no rotation is refused for mixing axes
-        o.rotation = read_task_frame(*n, task_frame_axis_names(), d).rotation;
-      }
-      break;
-    case ObjectSpec::Kind::kSphere:
-      read_center();
-      if (auto n = r.require("radius", "in m")) {
-        if (auto v = read_positive(*n, d)) o.radius = *v;
-      }
-      break;
-    case ObjectSpec::Kind::kCylinder:
-      read_center();
-      if (auto n = r.require("radius", "in m")) {
-        if (auto v = read_positive(*n, d)) o.radius = *v;
-      }
-      if (auto n = r.require("length", "end cap to end cap, in m")) {
-        if (auto v = read_positive(*n, d)) {
-          // the simulator works with half the length
-          if (0.5 * *v > 0.0) o.length = *v;
-          else d.error(n->mark(), n->path(), fmt::format("half of {:g} m is 0 in double precision", *v));
-        }
-      }
-      if (auto n = r.require("axis", "the world direction of the cylinder's axis")) {
-        if (auto v = read_fixed<3>(*n, d)) {
-          if (v->norm() > 0.0) o.axis = v->normalized();
-          else d.error(n->mark(), n->path(), "must not be zero");
-        }
-      }
-      break;
-  }
-}
-
-void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o, Diagnostics& d) {
-  o.name = name;
-  o.mark = node.mark();
-  MappingReader r(node, d);
-  if (!r.ok()) return;
-  r.declare_keys(scenario_keys::object().names());
-  const std::vector<ObjectType>& types = object_types();
-  std::vector<std::string> type_names;
-  for (const ObjectType& t : types) type_names.push_back(t.name);
-  const ObjectType* type = &types.front();
-  bool type_known = false;
-  if (auto t = r.require("type", join_names(type_names))) {
-    if (auto s = read_string(*t, d)) {
-      const auto it = std::find_if(types.begin(), types.end(), [&](const ObjectType& x) { return *s == x.name; });
-      if (it != types.end()) {
-        type = &*it;
-        type_known = true;
-      } else {
-        d.error(t->mark(), t->path(),
-                fmt::format("unknown object type '{}'{}; valid types: {}", *s, did_you_mean(*s, type_names),
-                            join_names(type_names)));
-      }
-    }
-  }
-  o.kind = type->kind;
-  if (!type_known) {
-    // reported above: the shape keys cannot be judged without a type
-    for (const ObjectType& t : types)
-      for (const std::string& k : t.keys) r.allow(k);
-  } else {
-    // a shape key of another type: say whose it is
-    for (const auto& entry : node.entries()) {
-      const ConfigNode& key = entry.first;
-      const std::string k = key.text();
-      if (std::find(type->keys.begin(), type->keys.end(), k) != type->keys.end()) continue;
-      std::vector<std::string> owners;
-      for (const ObjectType& t : types)
-        if (std::find(t.keys.begin(), t.keys.end(), k) != t.keys.end()) owners.push_back(t.name);
-      if (owners.empty()) continue;  // a common key, or an unknown one (finish() reports it)
-      r.allow(k);
-      d.error(key.mark(), key.path(),
-              fmt::format("'{}' is a key of {} objects, not of a {}; a {} takes {}", k, join_names(owners), type->name,
-                          type->name, join_names(type->keys)));
-    }
-  }
-  if (type_known) read_shape(r, o, d);
-  if (auto n = r.require("stiffness", "contact stiffness in N/m")) {
-    if (auto v = read_positive(*n, d)) o.contact.stiffness = *v;
-  }
-  read_into(r, "damping", o.contact.damping, [&](const ConfigNode& n) { return read_non_negative(n, d); });
-  read_into(r, "friction", o.contact.friction, [&](const ConfigNode& n) { return read_non_negative(n, d); });
-  if (auto n = r.take("static_friction")) {
-    if (auto v = read_non_negative(*n, d)) {
-      if (*v < o.contact.friction) {
-        d.error(n->mark(), n->path(),
-                fmt::format("must be >= friction ({:g}): sticking holds at least the sliding force, found {:g}",
-                            o.contact.friction, *v));
-      } else {
-        o.contact.static_friction = *v;
-      }
-    }
-  }
-  read_into(r, "present", o.present, [&](const ConfigNode& n) { return read_bool(n, d); });
-  r.finish();
-}
-
-void read_environment(const ConfigNode& node, std::vector<ObjectSpec>& objects, Diagnostics& d) {
-  MappingReader r(node, d);
-  if (!r.ok()) return;
-  r.declare_keys(scenario_keys::environment().names());
-  if (auto list = r.require("objects", "a mapping from object name to object")) {
-    MappingReader objects_reader(*list, d);
-    if (objects_reader.ok()) {
-      for (const auto& [key, value] : list->entries()) {
-        const std::string name = key.text();
-        objects_reader.allow(name);
-        if (std::any_of(objects.begin(), objects.end(), [&](const ObjectSpec& o) { return o.name == name; })) continue;
-        ObjectSpec o;
-        read_object(name, value, o, d);
-        objects.push_back(o);
-      }
-    }
-  }
-  r.finish();
-}
-
-// `sensors.wrist`; adds the tool to the arm's model (robot read before).
-void read_wrist_sensor(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
-  MappingReader r(node, d);
-  if (!r.ok()) return;
-  const KeySection& keys = scenario_keys::wrist_sensor();
-  r.declare_keys(keys.names());
-  WristSensorParams p;
-  if (auto n = r.take("frame")) {
-    if (auto rotation = read_rotation(*n, scenario_keys::wrist_sensor_frame(), d)) p.rotation = rotation->matrix;
-  }
-  const ParamValues v = read_params(keys.keys, r, 0, d);
-  auto vec3 = [&](const char* key) {
-    const AxisVector& x = v.vector(key);
-    return Eigen::Vector3d(x[0], x[1], x[2]);
-  };
-  auto wrench = [&](const char* key) {
-    const AxisVector& x = v.vector(key);
-    Wrench w;
-    for (int i = 0; i < 6; ++i) w[i] = x[i];
-    return w;
-  };
-  if (v.has("position")) p.position = vec3("position");
-  if (v.has("tool_mass")) p.tool_mass = v.number("tool_mass");
-  if (v.has("tool_center_of_mass")) p.tool_center_of_mass = vec3("tool_center_of_mass");
-  if (v.has("bias")) p.bias = wrench("bias");
-  if (v.has("drift")) p.drift = wrench("drift");
-  if (v.has("noise_std")) p.noise_std = v.number("noise_std");
-  if (v.has("moment_noise_std")) p.moment_noise_std = v.number("moment_noise_std");
-  if (v.has("seed")) p.seed = static_cast<std::uint64_t>(v.integer("seed"));
-  if (v.has("dead_time")) p.dead_time = v.number("dead_time");
-  if (v.has("time_constant")) p.time_constant = v.number("time_constant");
-  r.finish();
-  if (c.robot.type != "urdf") {
-    d.error(node.mark(), node.path(),
-            fmt::format("a wrist force/torque sensor needs a robot with an orientation (type: urdf); the robot is {}",
-                        c.robot.type));
-    return;
-  }
-  if (!c.robot.urdf.chain) return;  // the robot's error is reported
-  // the tool on the tool link: its CoM in the tool-link frame
-  const Eigen::Vector3d com = p.position + p.rotation * p.tool_center_of_mass;
-  c.robot.urdf.chain = c.robot.urdf.chain->with_payload(p.tool_mass, com);
-  c.wrist = p;
-}
-
-void read_sensors(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) {
-  MappingReader r(node, d);
-  if (!r.ok()) return;
-  r.declare_keys(scenario_keys::sensors().names());
-  if (auto force = r.take("force")) {
-    MappingReader f(*force, d);
-    if (f.ok()) {
-      const KeySection& keys = scenario_keys::force_sensor();
-      f.declare_keys(keys.names());
-      const ParamValues v = read_params(keys.keys, f, 0, d);
-      ForceSensorParams& p = c.force_sensor;
-      if (v.has("dead_time")) p.dead_time = v.number("dead_time");
-      if (v.has("cutoff_frequency")) p.cutoff_hz = v.number("cutoff_frequency");
-      if (v.has("time_constant")) p.time_constant = v.number("time_constant");
-      if (v.has("noise_std")) p.noise_std = v.number("noise_std");
-      if (v.has("seed")) p.seed = static_cast<std::uint64_t>(v.integer("seed"));
-      if (v.has("sample")) {
-        p.sample =
-            v.choice("sample") == "control_instant" ? ForceSampling::kControlInstant : ForceSampling::kPreviousStep;
-      }
-      if (p.cutoff_hz > 0.0 && p.time_constant > 0.0) {
-        d.error(force->mark(), force->child_path("time_constant"),
-                "give either cutoff_frequency or time_constant, not both");
-      }
-      f.finish();
-    }
-  }
-  if (auto list = r.take("proximity")) {
-    if (!list->is_sequence()) {
-      d.error(list->mark(), list->path(),
-              fmt::format("expected a list of proximity sensors, found {}", list->describe()));
-    } else {
-      for (std::size_t i = 0; i < list->size(); ++i) {
-        MappingReader p(list->at(i), d);
-        if (!p.ok()) continue;
-        p.declare_keys(scenario_keys::proximity_sensor().names());
-        ProximitySpec spec;
-        if (auto n = p.require("direction", "a world-frame direction from the tool")) {
-          if (auto v = read_fixed<3>(*n, d)) {
-            if (v->norm() > 0.0) spec.direction = v->normalized();
-            else d.error(n->mark(), n->path(), "must not be zero");
-          }
-        }
-        if (auto n = p.require("range", "m")) {
-          if (auto v = read_positive(*n, d)) spec.range = *v;
-        }
-        p.finish();
-        c.proximity.push_back(spec);
-      }
-      if (c.proximity.size() > static_cast<std::size_t>(kMaxProximityChannels)) {
-        d.error(list->mark(), list->path(), fmt::format("at most {} proximity sensors", kMaxProximityChannels));
-      }
-    }
-  }
-  if (auto wrist = r.take("wrist")) read_wrist_sensor(*wrist, c, d);
-  r.finish();
-}
-
-void read_fault(MappingReader& r, const ConfigNode& kind, EventSpec& e, const ScenarioCase& c, Diagnostics& d) {
-  e.action = EventSpec::Action::kFault;
-  if (auto name = read_string(kind, d)) {
-    const std::vector<std::string> kinds{"nan", "freeze", "dropout", "spike"};
-    const auto it = std::find(kinds.begin(), kinds.end(), *name);
-    if (it == kinds.end())
-      d.error(kind.mark(), kind.path(), fmt::format("unknown fault '{}'; valid faults: {}", *name, join_names(kinds)));
-    else e.fault = static_cast<EventSpec::Fault>(it - kinds.begin());
-  }
-  if (auto n = r.require("sensor", "force or proximity")) {
-    if (auto name = read_string(*n, d)) {
-      if (*name == "force") e.sensor = EventSpec::Sensor::kForce;
-      else if (*name == "proximity") e.sensor = EventSpec::Sensor::kProximity;
-      else d.error(n->mark(), n->path(), fmt::format("unknown sensor '{}'; valid sensors: force, proximity", *name));
-    }
-  }
-  if (auto n = r.require("duration", "s")) {
-    if (auto v = read_positive(*n, d)) e.duration = *v;
-  }
-  if (auto n = r.take("magnitude")) {
-    if (auto v = read_number(*n, d)) e.magnitude = *v;
-  } else if (e.fault == EventSpec::Fault::kSpike) {
-    d.error(r.node().mark(), r.node().child_path("magnitude"),
-            "missing required key (a spike adds this to the signal)");
-  }
-  if (auto n = r.take("channel")) {
-    // a force axis by name, or a proximity channel by index
-    if (e.sensor == EventSpec::Sensor::kForce) {
-      if (auto name = read_string(*n, d); name && c.graph) {
-        const auto& axes = c.graph->axis_names();
-        const auto it = std::find(axes.begin(), axes.end(), *name);
-        if (it == axes.end())
-          d.error(n->mark(), n->path(), fmt::format("unknown axis '{}'; axes: {}", *name, join_names(axes)));
-        else e.channel = static_cast<int>(it - axes.begin());
-      }
-    } else if (auto v = read_integer(*n, d)) {
-      if (*v < 0 || *v >= static_cast<long>(c.proximity.size())) {
-        d.error(n->mark(), n->path(), fmt::format("no proximity channel {} ({} configured)", *v, c.proximity.size()));
-      } else {
-        e.channel = static_cast<int>(*v);
-      }
-    }
-  }
-}
-
-// `set:` of an event: graph input -> a list of its size, or one number for every entry
-void read_set(const ConfigNode& node, EventSpec& e, const ScenarioCase& c, Diagnostics& d) {
-  e.action = EventSpec::Action::kSet;
-  if (!node.is_map()) {
-    d.error(node.mark(), node.path(),
-            fmt::format("expected a mapping of input name -> value, found {}", node.describe()));
-    return;
-  }
-  MappingReader r(node, d);  // reports duplicate input names
-  if (!r.ok()) return;
-  if (node.entries().empty()) {
-    d.error(node.mark(), node.path(), "no inputs to set (give one or more NODE.INPUT: value; `mvdc graph` lists them)");
-    return;
-  }
-  std::vector<std::string> names;
-  if (c.graph) {
-    for (const GraphInput& input : c.graph->inputs()) names.push_back(input.name);
-  }
-  for (const auto& [key, value] : node.entries()) {
-    r.allow(key.text());
-    InputSetting setting;
-    setting.name = key.text();
-    int size = -1;
-    Bound bound = Bound::kAny;
-    if (c.graph) {
-      setting.input = c.graph->find_input(setting.name);
-      if (setting.input < 0) {
-        d.error(key.mark(), value.path(),
-                names.empty() ? fmt::format("unknown input '{}'; the controller has no run-time inputs", setting.name)
-                : !closest_name(setting.name, names).empty()
-                    ? fmt::format("unknown input '{}'{}", setting.name, did_you_mean(setting.name, names))
-                    : fmt::format("unknown input '{}'; inputs: {}", setting.name, join_names(names)));
-        continue;
-      }
-      size = c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.size;
-      bound = c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.bound;
-    }
-    // a value Controller::set_input would refuse is an error here, at the number
-    auto within = [&](const ConfigNode& at, double v) {
-      if (within_bound(v, bound)) return true;
-      d.error(at.mark(), at.path(),
-              fmt::format("must be {}, found {:g} (the bound of input {})", bound_text(bound), v, setting.name));
-      return false;
-    };
-    if (value.is_scalar()) {
-      if (auto v = read_number(value, d); v && size >= 0 && within(value, *v))
-        setting.values.assign(static_cast<std::size_t>(size), *v);
-    } else if (value.is_sequence()) {
-      if (size >= 0 && static_cast<int>(value.size()) != size) {
-        d.error(value.mark(), value.path(),
-                fmt::format("{} takes {} number{} (or one for every entry), found {}", setting.name, size,
-                            size == 1 ? "" : "s", value.describe()));
-        continue;
-      }
-      for (std::size_t k = 0; k < value.size(); ++k) {
-        if (auto v = read_number(value.at(k), d); v && within(value.at(k), *v)) setting.values.push_back(*v);
-      }
-    } else {
-      d.error(value.mark(), value.path(),
-              fmt::format("expected a number or a list of numbers, found {}", value.describe()));
-    }
-    e.inputs.push_back(std::move(setting));
-  }
-  r.finish();
-}
-
-void read_events(const ConfigNode& list, ScenarioCase& c, Diagnostics& d) {
-  if (!list.is_sequence()) {
-    d.error(list.mark(), list.path(), fmt::format("expected a list of events, found {}", list.describe()));
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    MappingReader r(list.at(i), d);
-    if (!r.ok()) continue;
-    r.declare_keys(scenario_keys::event().names());
-    EventSpec e;
-    if (auto t = r.require("time", "s")) {
-      if (auto v = read_non_negative(*t, d)) e.time = *v;
-    }
-    auto remove = r.take("remove");
-    auto insert = r.take("insert");
-    auto fault = r.take("fault");
-    auto set = r.take("set");
-    auto ramp = r.take("ramp");
-    const int kinds = (remove ? 1 : 0) + (insert ? 1 : 0) + (fault ? 1 : 0) + (set ? 1 : 0);
-    if (kinds > 1) {
-      d.error(list.at(i).mark(), list.at(i).path(),
-              "an event either removes or inserts one object, injects one fault, or sets inputs");
-    } else if (kinds == 0) {
-      d.error(list.at(i).mark(), list.at(i).child_path("remove"),
-              "missing required key (remove: OBJECT, insert: OBJECT, fault: KIND or set: INPUTS)");
-    } else if (set) {
-      read_set(*set, e, c, d);
-    } else if (fault) {
-      read_fault(r, *fault, e, c, d);
-    } else {
-      const ConfigNode& which = remove ? *remove : *insert;
-      if (auto name = read_string(which, d)) {
-        e.action = remove ? EventSpec::Action::kRemove : EventSpec::Action::kInsert;
-        e.object = *name;
-        for (std::size_t k = 0; k < c.objects.size(); ++k)
-          if (c.objects[k].name == *name) e.object_index = static_cast<int>(k);
-        if (e.object_index < 0) {
-          std::vector<std::string> names;
-          for (const auto& o : c.objects) names.push_back(o.name);
-          d.error(which.mark(), which.path(),
-                  fmt::format("unknown object '{}'; objects: {}", *name, join_names(names)));
-        }
-      }
-    }
-    if (ramp && !set) {
-      d.error(ramp->mark(), ramp->path(), "only a set: event ramps (its inputs)");
-    } else if (ramp) {
-      if (auto v = read_non_negative(*ramp, d)) {
-        e.ramp = *v;
-        for (const InputSetting& setting : e.inputs) {
-          if (setting.input < 0 || !c.graph || e.ramp == 0.0) continue;
-          if (!c.graph->inputs()[static_cast<std::size_t>(setting.input)].decl.rampable)
-            d.error(ramp->mark(), ramp->path(),
-                    fmt::format("{} cannot be ramped (it is applied at once): set it in an event without ramp:",
-                                setting.name));
-        }
-      }
-    }
-    r.finish();
-    c.events.push_back(e);
-  }
-  std::stable_sort(c.events.begin(), c.events.end(),
-                   [](const EventSpec& a, const EventSpec& b) { return a.time < b.time; });
-}
 
 void read_outputs(const ConfigNode& node, OutputSpec& o, Diagnostics& d) {
   MappingReader r(node, d);
@@ -713,6 +245,28 @@ std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::str
   return std::string(e.c_str()) + "\n";
 }
 
+// The sensors' dead times must be whole numbers of control periods.
+void check_dead_times(const ScenarioCase& c, const LoadedTrees& t, Diagnostics& d) {
+  const double samples = c.force_sensor.dead_time / c.control_period;
+  if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
+    auto s = t.root.find("sensors");
+    auto f = s ? s->find("force") : std::nullopt;
+    auto dt = f ? f->find("dead_time") : std::nullopt;
+    d.error(dt ? dt->mark() : t.root.mark(), "sensors.force.dead_time",
+            fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time,
+                        c.control_period));
+  }
+  if (c.wrist) {
+    const double wrist_samples = c.wrist->dead_time / c.control_period;
+    if (std::abs(wrist_samples - std::round(wrist_samples)) > 1e-9 * std::max(1.0, wrist_samples)) {
+      auto dt = t.root.find("sensors")->find("wrist")->find("dead_time");
+      d.error(
+          dt->mark(), dt->path(),
+          fmt::format("{:g} s is not a multiple of the control period {:g} s", c.wrist->dead_time, c.control_period));
+    }
+  }
+}
+
 ScenarioCase read_case(const std::string& path, const std::string& name, const LoadedTrees& t, Diagnostics& d) {
   ScenarioCase c;
   c.name = name.empty() ? "default" : name;
@@ -788,25 +342,7 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
   if (auto n = r.take("metrics")) read_metrics(*n, c.graph.get(), c.metrics, d);
   read_case_expectations(r.take("expect"), t.root, name, c, d);
   r.finish();
-  // the force sensor's dead time must be a whole number of control periods
-  const double samples = c.force_sensor.dead_time / c.control_period;
-  if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
-    auto s = t.root.find("sensors");
-    auto f = s ? s->find("force") : std::nullopt;
-    auto dt = f ? f->find("dead_time") : std::nullopt;
-    d.error(dt ? dt->mark() : t.root.mark(), "sensors.force.dead_time",
-            fmt::format("{:g} s is not a multiple of the control period {:g} s", c.force_sensor.dead_time,
-                        c.control_period));
-  }
-  if (c.wrist) {
-    const double wrist_samples = c.wrist->dead_time / c.control_period;
-    if (std::abs(wrist_samples - std::round(wrist_samples)) > 1e-9 * std::max(1.0, wrist_samples)) {
-      auto dt = t.root.find("sensors")->find("wrist")->find("dead_time");
-      d.error(
-          dt->mark(), dt->path(),
-          fmt::format("{:g} s is not a multiple of the control period {:g} s", c.wrist->dead_time, c.control_period));
-    }
-  }
+  check_dead_times(c, t, d);
   if (d.size() == errors_at_start) {
     const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");
     check_scenario_case(c, t.root, graph_root, d);
@@ -873,8 +409,6 @@ const std::string& ScenarioSource::path() const { return parsed_->path; }
 std::vector<std::string> ScenarioSource::case_names() const { return case_names_of(parsed_->root); }
 
 std::vector<std::string> scenario_case_names(const std::string& path) { return ScenarioSource(path).case_names(); }
-
-bool is_scenario_root(const ConfigNode& root) { return root.find("controller") || root.find("robot"); }
 
 std::vector<ScenarioCase> ScenarioSource::load(const ScenarioOptions& options) {
   ParsedScenario& parsed = *parsed_;
