@@ -144,5 +144,29 @@ nodes:
       "of its factory)\n");
 }
 
+// ... also in a graph that has other errors (its types are only checked, nothing is built): the
+// silent factory is reported with them, at its entry's `type`.
+TEST(Registry, AFactoryThatMakesNothingSilentlyIsReportedBesideOtherErrors) {
+  Registry r = builtin_registry();
+  NodeType silent;
+  silent.name = "silent";
+  silent.role = NodeRole::kCommand;
+  silent.make = [](const BuildContext&) { return std::unique_ptr<Node>(); };
+  r.add_node_type(silent);
+  constexpr const char* kText = R"(axes: [z]
+nodes:
+  target: {type: target, position: [0], colour: red}
+  silent: {type: silent, reference: target}
+)";
+  Diagnostics d;
+  EXPECT_EQ(build_graph(load_yaml_string(kText, "g.yaml"), ".", r, d), nullptr);
+  EXPECT_EQ(
+      d.to_string(),
+      "g.yaml:3:41: error: nodes.target.colour: unknown key 'colour'; valid keys: axes, position, reference, "
+      "type\n"
+      "g.yaml:4:18: error: nodes.silent.type: the node type 'silent' made nothing and reported no error (a defect "
+      "of its factory)\n");
+}
+
 }  // namespace
 }  // namespace mvdc
