@@ -5,7 +5,8 @@
 #   MVDC_JOBS        parallel jobs (default: 2)
 #   MVDC_TARGETS     build only these CMake targets and what they need, space-separated
 #                    (e.g. "mvdc": the command line tool and its libraries); default: everything
-#   extra arguments are passed to the CMake configure step, e.g. -DMVDC_WERROR=ON
+#   extra arguments are passed to the CMake configure step, e.g. -DMVDC_WERROR=ON, or
+#                    -DMVDC_SIMULATOR=OFF (no Bullet: docs/architecture.md, "Build options")
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
