@@ -6,7 +6,7 @@
 add_subdirectory(${PROJECT_SOURCE_DIR}/examples/plugins ${PROJECT_BINARY_DIR}/examples/plugins)
 
 set(_mvdc_test_plugins good_plugin no_register_plugin no_abi_plugin wrong_abi_plugin
-    duplicate_builtin_plugin throwing_plugin undefined_symbol_plugin)
+    duplicate_builtin_plugin throwing_plugin undefined_symbol_plugin null_factory_plugin)
 set(_mvdc_plugin_paths)
 foreach(name IN LISTS _mvdc_test_plugins)
   add_library(mvdc_test_${name} MODULE test_plugins/${name}.cc)

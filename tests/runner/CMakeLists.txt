@@ -41,8 +41,9 @@ add_dependencies(runner_input_events_tests mvdc_test_goal_source_plugin)
 
 mvdc_add_test(cli_plugin_trust_tests SOURCES cli_plugin_trust_test.cc)
 target_compile_definitions(cli_plugin_trust_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>"
-                           EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>")
-add_dependencies(cli_plugin_trust_tests mvdc deadband_external_force)
+                           EXAMPLE_PLUGIN_PATH="$<TARGET_FILE:deadband_external_force>"
+                           NULL_FACTORY_PLUGIN_PATH="$<TARGET_FILE:mvdc_test_null_factory_plugin>")
+add_dependencies(cli_plugin_trust_tests mvdc deadband_external_force mvdc_test_null_factory_plugin)
 
 # Task frames with Bullet: graphs/tasks/inclined.yaml's claims, its task and world trace columns, the flat-plane twin.
 mvdc_add_test(runner_inclined_test SOURCES inclined_test.cc LIBS mvdc_runner)

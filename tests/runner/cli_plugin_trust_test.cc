@@ -60,6 +60,28 @@ TEST_F(CliPluginTrust, AnUntrustedCopyIsRefusedWithALocatedError) {
   }
 }
 
+// A trusted plugin whose factory makes nothing and says nothing: a located error at the force's
+// `type`, exit status 2, for the commands that build the graph (no force silently left out).
+TEST_F(CliPluginTrust, AFactoryThatMakesNothingIsALocatedError) {
+  mvdc::test::TempDir dir;
+  const fs::path plugin = fs::canonical(NULL_FACTORY_PLUGIN_PATH);
+  const std::string graph = dir / "g.yaml";
+  std::ofstream(graph) << "axes: [z]\nplugins: [" << plugin.string() << "]\nnodes:\n"
+                       << "  target: {type: target, position: [0]}\n"
+                       << "  layer:\n    type: virtual_dynamics\n    reference: target\n    mass: 1\n"
+                       << "    stiffness: 100\n    damping_ratio: 1\n    virtual_forces:\n"
+                       << "      - {type: null_force}\n"
+                       << "  impedance: {type: impedance, reference: layer, stiffness: 100, damping: 20}\n";
+  for (const char* command : {"validate", "graph"}) {
+    const Result r = run(std::string(command) + " --trust " + plugin.parent_path().string() + " " + graph);
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_EQ(r.output, graph +
+                            ":12:16: error: nodes.layer.virtual_forces[0].type: the virtual force type 'null_force' "
+                            "made nothing and reported no error (a defect of its factory)\n")
+        << command;
+  }
+}
+
 TEST_F(CliPluginTrust, TheShippedExampleNamesItsPlugin) {
   const Result unfound = run("validate " + kExample);
   EXPECT_EQ(unfound.status, 2);
