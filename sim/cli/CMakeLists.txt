@@ -1,6 +1,11 @@
-# The `mvdc` command line tool.
+# The `mvdc` command line tool: main.cc dispatches to one file per group of subcommands. Without
+# the simulator (MVDC_SIMULATOR=OFF) it has the commands that need no Bullet world only.
 find_package(CLI11 REQUIRED)
-add_executable(mvdc main.cc)
+set(_mvdc_cli_sources main.cc cli_common.cc graph_commands.cc log_commands.cc)
+if(MVDC_SIMULATOR)
+  list(APPEND _mvdc_cli_sources run_command.cc study_commands.cc)
+endif()
+add_executable(mvdc ${_mvdc_cli_sources})
 # mvdc's own libraries are linked in: the objects of libmvdc and libmvdc_builtins (compiled once,
 # for the shared libraries too) come first on the link line, so they define every mvdc symbol and
 # the two shared libraries are not needed (--as-needed drops them) and not searched for at start.
@@ -8,11 +13,17 @@ add_executable(mvdc main.cc)
 # libmvdc.so.0, binds to the tool's copy and the loader maps no second one (docs/plugins.md).
 # Nothing of the build tree is loaded at run time: no RUNPATH (CMake's would end in an empty entry,
 # the current directory, room it keeps to rewrite the path at install).
-target_link_libraries(mvdc PRIVATE mvdc_core_objects mvdc_builtins_objects mvdc_design mvdc_expect mvdc_analysis
-                                   mvdc_runner mvdc_builtins CLI11::CLI11)
+if(MVDC_SIMULATOR)
+  target_link_libraries(mvdc PRIVATE mvdc_core_objects mvdc_builtins_objects mvdc_design mvdc_expect mvdc_analysis
+                                     mvdc_runner mvdc_builtins CLI11::CLI11)
+else()
+  target_link_libraries(mvdc PRIVATE mvdc_core_objects mvdc_builtins_objects mvdc_design_keys mvdc_runner_base
+                                     mvdc_builtins CLI11::CLI11)
+endif()
 target_link_options(mvdc PRIVATE LINKER:--as-needed LINKER:-soname,$<TARGET_SONAME_FILE_NAME:mvdc_core>)
 set_target_properties(mvdc PROPERTIES ENABLE_EXPORTS ON SKIP_BUILD_RPATH ON INSTALL_RPATH "")
-target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}")
+target_include_directories(mvdc PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mvdc PRIVATE MVDC_VERSION="${PROJECT_VERSION}" MVDC_WITH_SIMULATOR=$<BOOL:${MVDC_SIMULATOR}>)
 mvdc_set_warnings(mvdc)
 add_executable(mvdc::mvdc ALIAS mvdc)
 # exported as mvdc::mvdc, so that mvdc_add_scenario_test() finds the installed tool
