@@ -31,33 +31,106 @@ void refresh_colliders(btMultiBody& mb) {
   mb.updateCollisionObjectWorldTransforms(world_to_local, local_origin);
 }
 
+// The parameters checked (a chain, a tip radius > 0, friction of the chain's size); the world axis
+// (0, 1, 2) of each task axis.
+std::vector<int> checked_task_axes(const UrdfArmParams& params) {
+  if (!params.chain) throw std::invalid_argument("UrdfArm: no URDF chain");
+  if (!(params.tip_radius > 0.0) || !std::isfinite(params.tip_radius)) {
+    throw std::invalid_argument("UrdfArm: tip_radius must be > 0, got " + std::to_string(params.tip_radius));
+  }
+  if (params.task_axes.empty() || params.task_axes.size() > 3) {
+    throw std::invalid_argument("UrdfArm: task_axes must name 1 to 3 of x, y, z");
+  }
+  std::vector<int> axis_index;
+  for (const std::string& a : params.task_axes) {
+    const int k = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+    if (k < 0) throw std::invalid_argument("UrdfArm: unknown task axis '" + a + "' (valid: x, y, z)");
+    if (std::find(axis_index.begin(), axis_index.end(), k) != axis_index.end()) {
+      throw std::invalid_argument("UrdfArm: task axis '" + a + "' is given twice");
+    }
+    axis_index.push_back(k);
+  }
+  const int n = params.chain->dof();
+  if (params.friction) {
+    check_finite_params(params.friction->phi1, n, "phi1");
+    check_finite_params(params.friction->phi2, n, "phi2");
+    check_finite_params(params.friction->phi3, n, "phi3");
+  }
+  return axis_index;
+}
+
+// The principal COM frames of the bodies (Bullet link frames) in their joint frames, and their
+// principal moments (kg*m^2, at least kMinInertia).
+struct PrincipalFrames {
+  std::vector<Eigen::Isometry3d> com;
+  std::vector<Eigen::Vector3d> moments;
+};
+PrincipalFrames principal_frames(const UrdfChain& c) {
+  const int n = c.dof();
+  PrincipalFrames out;
+  out.com.resize(static_cast<std::size_t>(n));
+  out.moments.resize(static_cast<std::size_t>(n));
+  for (int b = 0; b < n; ++b) {
+    const UrdfJoint& j = c.joints()[static_cast<std::size_t>(b)];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (j.inertia + j.inertia.transpose()));
+    Eigen::Matrix3d R = eig.eigenvectors();
+    if (R.determinant() < 0.0) R.col(2) = -R.col(2);
+    Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+    f.linear() = R;
+    f.translation() = j.com;
+    out.com[static_cast<std::size_t>(b)] = f;
+    out.moments[static_cast<std::size_t>(b)] = eig.eigenvalues().cwiseMax(kMinInertia);
+  }
+  return out;
+}
+
+// The chain as a fixed-base Bullet multibody at `base_position` (world, m), its links at their
+// principal COM frames, configured for torque control.
+std::unique_ptr<btMultiBody> make_multibody(const UrdfChain& c, const Eigen::Vector3d& base_position,
+                                            const PrincipalFrames& frames) {
+  const int n = c.dof();
+  auto mb = std::make_unique<btMultiBody>(n, 1.0, btVector3(0.1, 0.1, 0.1), /*fixedBase=*/true, /*canSleep=*/false);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = base_position;
+  btTransform bt_base;
+  bt_base.setIdentity();
+  bt_base.setOrigin(to_bt(base_position));
+  mb->setBaseWorldTransform(bt_base);
+
+  std::vector<Eigen::Isometry3d> frames0;
+  c.joint_frames(JointVector::Zero(n), frames0);
+  Eigen::Isometry3d parent = base;
+  for (int b = 0; b < n; ++b) {
+    const UrdfJoint& j = c.joints()[static_cast<std::size_t>(b)];
+    const Eigen::Isometry3d J = base * frames0[static_cast<std::size_t>(b)];
+    const Eigen::Isometry3d C = J * frames.com[static_cast<std::size_t>(b)];
+    const Eigen::Quaterniond rot(C.linear().transpose() * parent.linear());  // parent -> this
+    const btQuaternion bt_rot(rot.x(), rot.y(), rot.z(), rot.w());
+    const Eigen::Vector3d e = parent.linear().transpose() * (J.translation() - parent.translation());
+    const Eigen::Vector3d d = C.linear().transpose() * (C.translation() - J.translation());
+    const Eigen::Vector3d axis = frames.com[static_cast<std::size_t>(b)].linear().transpose() * j.axis;
+    const Eigen::Vector3d& I = frames.moments[static_cast<std::size_t>(b)];
+    const btVector3 inertia(I[0], I[1], I[2]);
+    if (j.prismatic) {
+      mb->setupPrismatic(b, j.mass, inertia, b - 1, bt_rot, to_bt(axis), to_bt(e), to_bt(d), true);
+    } else {
+      mb->setupRevolute(b, j.mass, inertia, b - 1, bt_rot, to_bt(axis), to_bt(e), to_bt(d), true);
+    }
+    parent = C;
+  }
+  mb->finalizeMultiDof();
+  configure_for_control(*mb);
+  return mb;
+}
+
 }  // namespace
 
 // --- UrdfArm ----------------------------------------------------------------------------------
 
-UrdfArm::UrdfArm(World& world, UrdfArmParams params) : world_(world), params_(std::move(params)) {
-  if (!params_.chain) throw std::invalid_argument("UrdfArm: no URDF chain");
-  if (!(params_.tip_radius > 0.0) || !std::isfinite(params_.tip_radius)) {
-    throw std::invalid_argument("UrdfArm: tip_radius must be > 0, got " + std::to_string(params_.tip_radius));
-  }
-  if (params_.task_axes.empty() || params_.task_axes.size() > 3) {
-    throw std::invalid_argument("UrdfArm: task_axes must name 1 to 3 of x, y, z");
-  }
-  for (const std::string& a : params_.task_axes) {
-    const int k = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
-    if (k < 0) throw std::invalid_argument("UrdfArm: unknown task axis '" + a + "' (valid: x, y, z)");
-    if (std::find(axis_index_.begin(), axis_index_.end(), k) != axis_index_.end()) {
-      throw std::invalid_argument("UrdfArm: task axis '" + a + "' is given twice");
-    }
-    axis_index_.push_back(k);
-  }
+UrdfArm::UrdfArm(World& world, UrdfArmParams params)
+    : world_(world), params_(std::move(params)), axis_index_(checked_task_axes(params_)) {
   const UrdfChain& c = *params_.chain;
   const int n = c.dof();
-  if (params_.friction) {
-    check_finite_params(params_.friction->phi1, n, "phi1");
-    check_finite_params(params_.friction->phi2, n, "phi2");
-    check_finite_params(params_.friction->phi3, n, "phi3");
-  }
   tau_.setZero(n);
   applied_.setZero(n);
   const int axes = task_axes();
@@ -67,63 +140,28 @@ UrdfArm::UrdfArm(World& world, UrdfArmParams params) : world_(world), params_(st
   ws_.J_Minv_Jt.setZero(axes, axes);
   ws_.llt = Eigen::LLT<Eigen::MatrixXd>(n);
 
-  // principal COM frames of the bodies (Bullet link frames), in their joint frames
-  com_frames_.resize(static_cast<std::size_t>(n));
-  std::vector<Eigen::Vector3d> principal(static_cast<std::size_t>(n));
-  for (int b = 0; b < n; ++b) {
-    const UrdfJoint& j = c.joints()[static_cast<std::size_t>(b)];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (j.inertia + j.inertia.transpose()));
-    Eigen::Matrix3d R = eig.eigenvectors();
-    if (R.determinant() < 0.0) R.col(2) = -R.col(2);
-    Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-    f.linear() = R;
-    f.translation() = j.com;
-    com_frames_[static_cast<std::size_t>(b)] = f;
-    principal[static_cast<std::size_t>(b)] = eig.eigenvalues().cwiseMax(kMinInertia);
-  }
-
-  mb_ = std::make_unique<btMultiBody>(n, 1.0, btVector3(0.1, 0.1, 0.1), /*fixedBase=*/true, /*canSleep=*/false);
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() = params_.base_position;
-  btTransform bt_base;
-  bt_base.setIdentity();
-  bt_base.setOrigin(to_bt(params_.base_position));
-  mb_->setBaseWorldTransform(bt_base);
-
-  std::vector<Eigen::Isometry3d> frames0;
-  c.joint_frames(JointVector::Zero(n), frames0);
-  Eigen::Isometry3d parent = base;
-  for (int b = 0; b < n; ++b) {
-    const UrdfJoint& j = c.joints()[static_cast<std::size_t>(b)];
-    const Eigen::Isometry3d J = base * frames0[static_cast<std::size_t>(b)];
-    const Eigen::Isometry3d C = J * com_frames_[static_cast<std::size_t>(b)];
-    const Eigen::Quaterniond rot(C.linear().transpose() * parent.linear());  // parent -> this
-    const btQuaternion bt_rot(rot.x(), rot.y(), rot.z(), rot.w());
-    const Eigen::Vector3d e = parent.linear().transpose() * (J.translation() - parent.translation());
-    const Eigen::Vector3d d = C.linear().transpose() * (C.translation() - J.translation());
-    const Eigen::Vector3d axis = com_frames_[static_cast<std::size_t>(b)].linear().transpose() * j.axis;
-    const Eigen::Vector3d& I = principal[static_cast<std::size_t>(b)];
-    const btVector3 inertia(I[0], I[1], I[2]);
-    if (j.prismatic) {
-      mb_->setupPrismatic(b, j.mass, inertia, b - 1, bt_rot, to_bt(axis), to_bt(e), to_bt(d), true);
-    } else {
-      mb_->setupRevolute(b, j.mass, inertia, b - 1, bt_rot, to_bt(axis), to_bt(e), to_bt(d), true);
-    }
-    parent = C;
-  }
-  mb_->finalizeMultiDof();
-  configure_for_control(*mb_);
+  PrincipalFrames frames = principal_frames(c);
+  mb_ = make_multibody(c, params_.base_position, frames);
+  com_frames_ = std::move(frames.com);
   world_.bullet().addMultiBody(mb_.get());
+  if (params_.joint_limits) add_joint_limits();
+  add_tip();
+  world_.add_participant(this);
+}
 
-  if (params_.joint_limits) {
-    for (int b = 0; b < n; ++b) {
-      const UrdfJoint& j = c.joints()[static_cast<std::size_t>(b)];
-      if (j.continuous || !(j.upper > j.lower)) continue;
-      limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb_.get(), b, j.lower, j.upper));
-      world_.bullet().addMultiBodyConstraint(limits_.back().get());
-    }
+void UrdfArm::add_joint_limits() {
+  const UrdfChain& c = *params_.chain;
+  for (int b = 0; b < c.dof(); ++b) {
+    const UrdfJoint& j = c.joints()[static_cast<std::size_t>(b)];
+    if (j.continuous || !(j.upper > j.lower)) continue;
+    limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb_.get(), b, j.lower, j.upper));
+    world_.bullet().addMultiBodyConstraint(limits_.back().get());
   }
+}
 
+void UrdfArm::add_tip() {
+  const UrdfChain& c = *params_.chain;
+  const int n = c.dof();
   // tip sphere centred on the tool point, a compound child of the last body
   const Eigen::Vector3d tool_in_last = c.tool_link_in_last() * params_.tool_offset;
   const Eigen::Vector3d tool_local = com_frames_.back().inverse() * tool_in_last;
@@ -139,8 +177,6 @@ UrdfArm::UrdfArm(World& world, UrdfArmParams params) : world_(world), params_(st
   mb_->getLink(n - 1).m_collider = tip_.get();
   refresh_colliders(*mb_);
   world_.bullet().addCollisionObject(tip_.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-
-  world_.add_participant(this);
 }
 
 UrdfArm::~UrdfArm() {

@@ -111,6 +111,10 @@ class UrdfArm final : public RobotModel {
   const Eigen::Isometry3d& body_com_frame(int body) const { return com_frames_[static_cast<std::size_t>(body)]; }
 
  private:
+  // Construction: the joint limits' constraints; the tip sphere, the last body's collider.
+  void add_joint_limits();
+  void add_tip();
+
   World& world_;
   UrdfArmParams params_;
   std::vector<int> axis_index_;  // world axis (0, 1, 2) of each task axis

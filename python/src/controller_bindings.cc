@@ -205,33 +205,10 @@ py::dict bit_names(bool faults) {
   return d;
 }
 
-}  // namespace
-
-void bind_controller(py::module_& m) {
-  m.attr("FAULTS") = bit_names(true);
-  m.attr("LIMITS") = bit_names(false);
-
-  py::class_<PyController>(m, "Controller", R"doc(
-Controller(graph, joints): one running instance of a graph for a robot with `joints` joints.
-
-The same real-time Controller the simulator and a 1 kHz torque loop use: all state is allocated
-here, step() allocates nothing in C++ and returns the joint torque as a new numpy array.
-
-Arrays (float64, or anything numpy converts): q, dq (joints,) in rad and rad/s; x, dx (axes,) the
-tool position (m) and velocity (m/s) on the graph's task axes, world frame; J (axes, joints) the
-task Jacobian (dx = J dq); force (axes,) the force the environment exerts ON the tool, N (pressing
-down on a floor reads f_z > 0).
-
-    ctl = mvdc.Controller(mvdc.load_graph("graphs/mvdfc.yaml"), joints=2)
-    ctl.reset(q, dq, x, dx, J)
-    tau = ctl.step(q, dq, x, dx, J, force)      # every control period
-    ctl.faults, ctl.task_force, ctl.motion("admittance")["x"]
-
-A wrong array shape raises ValueError and changes nothing. Non-finite values do not raise: the
-step reports them in `faults` (mvdc.FAULTS names the bits) and commands zero torque or holds the
-virtual objects, as in C++ (docs/reliability.md).)doc")
-      .def(py::init<const GraphHandle&, int>(), py::arg("graph"), py::arg("joints"),
-           "Allocates the state of `graph` for a robot with `joints` joints (1..12).")
+// Construction, reset, step and tare.
+void def_reset_and_step(py::class_<PyController>& cls) {
+  cls.def(py::init<const GraphHandle&, int>(), py::arg("graph"), py::arg("joints"),
+          "Allocates the state of `graph` for a robot with `joints` joints (1..12).")
       .def(
           "reset",
           [](PyController& c, const Array& q, const Array& dq, const Array& x, const Array& dx, const Array& J,
@@ -269,9 +246,13 @@ raw wrist reading goes in wrench (6,) (fx, fy, fz N, tx, ty, tz N*m, sensor fram
 orientation, angular_velocity and J_angular of reset(); force may then be left out.)doc")
       .def("tare", &PyController::tare,
            "Starts a new tare of a graph with sensor: (Controller::tare in C++): the next sensor.tare.samples steps "
-           "average the compensated reading into the bias while the virtual objects hold. In the air, at rest.")
-      .def_property_readonly(
-          "taring", [](const PyController& c) { return c.controller().taring(); }, "Whether a tare is running.")
+           "average the compensated reading into the bias while the virtual objects hold. In the air, at rest.");
+}
+
+// What the last step read and commanded besides the torque: taring, force, bias, position command.
+void def_sensing(py::class_<PyController>& cls) {
+  cls.def_property_readonly(
+         "taring", [](const PyController& c) { return c.controller().taring(); }, "Whether a tare is running.")
       .def_property_readonly(
           "force", [](const PyController& c) { return vector_to_numpy(c.controller().force()); },
           "The force the last step read, N, world frame, graph axes: the conditioned wrist reading with sensor: (0 "
@@ -293,15 +274,23 @@ orientation, angular_velocity and J_angular of reset(); force may then be left o
             const ControlOutput& out = c.controller().state().output;
             return out.position_command() ? py::object(vector_to_numpy(out.joint_velocity)) : py::none();
           },
-          "The joint velocity command of the last step, rad/s, with joint_position; None for a torque graph.")
-      .def("set_input", &PyController::set_input, py::arg("name"), py::arg("values"), py::arg("ramp_time") = 0.0,
-           R"doc(Hands a new value to the run-time input `name` (graph.inputs), as Controller::set_input in C++:
+          "The joint velocity command of the last step, rad/s, with joint_position; None for a torque graph.");
+}
+
+// The run-time inputs.
+void def_set_input(py::class_<PyController>& cls) {
+  cls.def("set_input", &PyController::set_input, py::arg("name"), py::arg("values"), py::arg("ramp_time") = 0.0,
+          R"doc(Hands a new value to the run-time input `name` (graph.inputs), as Controller::set_input in C++:
 applied from the next step's first period, at once or linearly over round(ramp_time / period)
 periods (docs/realtime-api.md). Returns False and changes nothing for a value of the wrong size,
 a non-finite value, one beyond the input's bound (a negative stiffness, a mass <= 0), a negative
 ramp_time, or a ramp on an input applied at once only (the next step's limits then has bit 64,
-kLimitInputRejected); raises ValueError for a name the graph does not have.)doc")
-      .def_property_readonly("graph", &PyController::graph)
+kLimitInputRejected); raises ValueError for a name the graph does not have.)doc");
+}
+
+// The graph, the joints and the last step's command and bits.
+void def_last_step(py::class_<PyController>& cls) {
+  cls.def_property_readonly("graph", &PyController::graph)
       .def_property_readonly("joints", &PyController::joints)
       .def_property_readonly(
           "torque", [](const PyController& c) { return vector_to_numpy(c.controller().state().output.torque); },
@@ -317,15 +306,19 @@ kLimitInputRejected); raises ValueError for a name the graph does not have.)doc"
           "Safety-limit bits that acted in the last step (mvdc.LIMITS).")
       .def_property_readonly(
           "steps", [](const PyController& c) { return c.controller().state().steps; },
-          "Control periods advanced since reset.")
-      .def_property_readonly(
-          "phase",
-          [](const PyController& c) -> py::object {
-            const int index = c.controller().phase();
-            if (index < 0) return py::none();
-            return py::str(c.controller().graph().phases().phases[static_cast<std::size_t>(index)].name);
-          },
-          "Name of the current phase of the graph's phases: (None without phases).")
+          "Control periods advanced since reset.");
+}
+
+// The phases, the manipulability, the observables and a node's motion.
+void def_phases_and_motion(py::class_<PyController>& cls) {
+  cls.def_property_readonly(
+         "phase",
+         [](const PyController& c) -> py::object {
+           const int index = c.controller().phase();
+           if (index < 0) return py::none();
+           return py::str(c.controller().graph().phases().phases[static_cast<std::size_t>(index)].name);
+         },
+         "Name of the current phase of the graph's phases: (None without phases).")
       .def_property_readonly(
           "manipulability", [](const PyController& c) { return c.controller().manipulability(); },
           "sqrt(det(J J^T)) of the last step's task Jacobian, m^n for n translational axes (safety.min_manipulability).")
@@ -362,6 +355,38 @@ kLimitInputRejected); raises ValueError for a name the graph does not have.)doc"
         return fmt::format("<mvdc.Controller '{}': {} joints, {} steps>", c.controller().graph().source(), c.joints(),
                            c.controller().state().steps);
       });
+}
+
+}  // namespace
+
+void bind_controller(py::module_& m) {
+  m.attr("FAULTS") = bit_names(true);
+  m.attr("LIMITS") = bit_names(false);
+
+  py::class_<PyController> cls(m, "Controller", R"doc(
+Controller(graph, joints): one running instance of a graph for a robot with `joints` joints.
+
+The same real-time Controller the simulator and a 1 kHz torque loop use: all state is allocated
+here, step() allocates nothing in C++ and returns the joint torque as a new numpy array.
+
+Arrays (float64, or anything numpy converts): q, dq (joints,) in rad and rad/s; x, dx (axes,) the
+tool position (m) and velocity (m/s) on the graph's task axes, world frame; J (axes, joints) the
+task Jacobian (dx = J dq); force (axes,) the force the environment exerts ON the tool, N (pressing
+down on a floor reads f_z > 0).
+
+    ctl = mvdc.Controller(mvdc.load_graph("graphs/mvdfc.yaml"), joints=2)
+    ctl.reset(q, dq, x, dx, J)
+    tau = ctl.step(q, dq, x, dx, J, force)      # every control period
+    ctl.faults, ctl.task_force, ctl.motion("admittance")["x"]
+
+A wrong array shape raises ValueError and changes nothing. Non-finite values do not raise: the
+step reports them in `faults` (mvdc.FAULTS names the bits) and commands zero torque or holds the
+virtual objects, as in C++ (docs/reliability.md).)doc");
+  def_reset_and_step(cls);
+  def_sensing(cls);
+  def_set_input(cls);
+  def_last_step(cls);
+  def_phases_and_motion(cls);
 }
 
 }  // namespace mvdc::python

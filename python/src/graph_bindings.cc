@@ -79,9 +79,71 @@ struct PluginHandle {
   std::vector<std::string> virtual_force_types;
 };
 
-}  // namespace
+// mvdc.load_graph: a graph file, or a scenario case's graph (case=NAME).
+GraphHandle load_graph_handle(const std::string& path, const std::vector<std::string>& sets,
+                              const std::string& case_name, const std::vector<std::string>& trust,
+                              bool trust_graph_dir) {
+  const auto error = [&](const std::string& message) {
+    return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "", message}});
+  };
+  // a scenario is one error, as `mvdc graph` says it, rather than every graph key it lacks;
+  // with case=, the case's controller (its overrides and `set` applied)
+  const ConfigNode root = load_yaml_file(path);
+  if (!sim::is_scenario_root(root)) {
+    if (!case_name.empty()) throw error("a graph file has no cases (case= is for a scenario file)");
+    PluginPolicy plugins = PluginPolicy::from_environment();
+    plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
+    plugins.trust_graph_dir = trust_graph_dir;
+    return GraphHandle{load_graph_file_with_sets(path, sets, builtin_registry(), plugins)};
+  }
+  if (case_name.empty()) {
+    const auto controller = root.find("controller");
+    const std::string hint =
+        controller && controller->is_scalar()
+            ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
+            : std::string();
+    throw error(
+        "a scenario, not a controller graph; load_graph loads a graph file, or a scenario case's "
+        "graph with case=NAME" +
+        hint);
+  }
+  return GraphHandle{sim::load_scenario(path, sim::ScenarioOptions{sets, {case_name}}).front().graph};
+}
 
-void bind_graph(py::module_& m) {
+// mvdc.validate: what a graph or scenario file holds, once it loads.
+py::dict validate_file(const std::string& path) {
+  py::dict out;
+  if (sim::is_scenario_root(load_yaml_file(path))) {
+    const auto cases = sim::load_scenario(path, {});
+    std::vector<std::string> names;
+    for (const auto& c : cases) names.push_back(c.name);
+    out["kind"] = "scenario";
+    out["cases"] = names;
+  } else {
+    const auto graph = load_graph_file(path, builtin_registry());
+    out["kind"] = "graph";
+    out["nodes"] = graph->nodes().size();
+  }
+  return out;
+}
+
+// mvdc.load_plugin: a plugin loaded on its own, with the types it adds to the built-ins.
+std::unique_ptr<PluginHandle> load_plugin_handle(const std::string& path) {
+  auto handle = std::make_unique<PluginHandle>();
+  handle->registry = std::make_shared<Registry>(builtin_registry());
+  const Registry& builtins = builtin_registry();
+  handle->library = load_plugin(path, *handle->registry);
+  for (const auto& name : handle->registry->node_type_names()) {
+    if (!builtins.find_node_type(name)) handle->node_types.push_back(name);
+  }
+  for (const auto& name : handle->registry->virtual_force_type_names()) {
+    if (!builtins.find_virtual_force_type(name)) handle->virtual_force_types.push_back(name);
+  }
+  return handle;
+}
+
+// The Graph class.
+void bind_graph_class(py::module_& m) {
   py::class_<GraphHandle>(m, "Graph", R"doc(
 A built, validated, immutable controller graph (load it with mvdc.load_graph).
 
@@ -136,58 +198,10 @@ parameter after defaults. Pass it to mvdc.Controller to run it.)doc")
         for (const auto& a : g.graph->axis_names()) axes += (axes.empty() ? "" : ", ") + a;
         return fmt::format("<mvdc.Graph '{}': {} nodes, axes [{}]>", g.graph->source(), g.graph->nodes().size(), axes);
       });
+}
 
-  m.def(
-      "_load_graph",
-      [](const std::string& path, const std::vector<std::string>& sets, const std::string& case_name,
-         const std::vector<std::string>& trust, bool trust_graph_dir) {
-        const auto error = [&](const std::string& message) {
-          return ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "", message}});
-        };
-        // a scenario is one error, as `mvdc graph` says it, rather than every graph key it lacks;
-        // with case=, the case's controller (its overrides and `set` applied)
-        const ConfigNode root = load_yaml_file(path);
-        if (!sim::is_scenario_root(root)) {
-          if (!case_name.empty()) throw error("a graph file has no cases (case= is for a scenario file)");
-          PluginPolicy plugins = PluginPolicy::from_environment();
-          plugins.trusted_dirs.insert(plugins.trusted_dirs.end(), trust.begin(), trust.end());
-          plugins.trust_graph_dir = trust_graph_dir;
-          return GraphHandle{load_graph_file_with_sets(path, sets, builtin_registry(), plugins)};
-        }
-        if (case_name.empty()) {
-          const auto controller = root.find("controller");
-          const std::string hint =
-              controller && controller->is_scalar()
-                  ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
-                  : std::string();
-          throw error(
-              "a scenario, not a controller graph; load_graph loads a graph file, or a scenario case's "
-              "graph with case=NAME" +
-              hint);
-        }
-        return GraphHandle{sim::load_scenario(path, sim::ScenarioOptions{sets, {case_name}}).front().graph};
-      },
-      py::arg("path"), py::arg("sets"), py::arg("case"), py::arg("trust"), py::arg("trust_graph_dir"));
-
-  m.def(
-      "_validate",
-      [](const std::string& path) {
-        py::dict out;
-        if (sim::is_scenario_root(load_yaml_file(path))) {
-          const auto cases = sim::load_scenario(path, {});
-          std::vector<std::string> names;
-          for (const auto& c : cases) names.push_back(c.name);
-          out["kind"] = "scenario";
-          out["cases"] = names;
-        } else {
-          const auto graph = load_graph_file(path, builtin_registry());
-          out["kind"] = "graph";
-          out["nodes"] = graph->nodes().size();
-        }
-        return out;
-      },
-      py::arg("path"));
-
+// The Plugin class.
+void bind_plugin_class(py::module_& m) {
   py::class_<PluginHandle>(m, "Plugin", R"doc(
 A plugin shared library loaded by mvdc.load_plugin: its path and the node and virtual-force types
 it registers. A graph names its plugins under `plugins:` and loads them itself, as the CLI does;
@@ -203,23 +217,17 @@ loading one here checks it (ABI version, entry points, type names) and lists wha
         return fmt::format("<mvdc.Plugin '{}': {} node types, {} virtual-force types>", p.library->path(),
                            p.node_types.size(), p.virtual_force_types.size());
       });
+}
 
-  m.def(
-      "_load_plugin",
-      [](const std::string& path) {
-        auto handle = std::make_unique<PluginHandle>();
-        handle->registry = std::make_shared<Registry>(builtin_registry());
-        const Registry& builtins = builtin_registry();
-        handle->library = load_plugin(path, *handle->registry);
-        for (const auto& name : handle->registry->node_type_names()) {
-          if (!builtins.find_node_type(name)) handle->node_types.push_back(name);
-        }
-        for (const auto& name : handle->registry->virtual_force_type_names()) {
-          if (!builtins.find_virtual_force_type(name)) handle->virtual_force_types.push_back(name);
-        }
-        return handle;
-      },
-      py::arg("path"));
+}  // namespace
+
+void bind_graph(py::module_& m) {
+  bind_graph_class(m);
+  m.def("_load_graph", &load_graph_handle, py::arg("path"), py::arg("sets"), py::arg("case"), py::arg("trust"),
+        py::arg("trust_graph_dir"));
+  m.def("_validate", &validate_file, py::arg("path"));
+  bind_plugin_class(m);
+  m.def("_load_plugin", &load_plugin_handle, py::arg("path"));
 }
 
 }  // namespace mvdc::python

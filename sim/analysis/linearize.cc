@@ -155,18 +155,14 @@ LinearizedCase linearize_free_space(const sim::ScenarioCase& c, LoopModel m, Equ
   return out;
 }
 
-}  // namespace
-
-LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
+// The case's header, checked: a modelled robot type; a rotated task frame noted.
+LinearizedCase case_header(const sim::ScenarioCase& c) {
   const Graph& graph = *c.graph;
   LinearizedCase out;
   out.source = c.source;
   out.case_name = c.name;
   out.axis_names = graph.axis_names();
   out.control_period = c.control_period;
-  const auto& axes = out.axis_names;
-  const int n = graph.axes();
-
   if (c.robot.type != "planar_2link" && c.robot.type != "urdf") {
     fail(file_mark(c.source), "robot.type",
          fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
@@ -180,12 +176,13 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
                     "normal and the arm's inertia and damping are on the task axes",
                     frame.description));
   }
-  LoopModel m = read_loop_model(graph, c.control_period);
-  m.substeps = c.physics_substeps;
-  add_servo(c, m, out.notes);
-  // the sensor the controller reads (the force sensor, or the wrist's through `sensor:`) and its conditioning
+  return out;
+}
+
+// The sensor the controller reads (the force sensor, or the wrist's through `sensor:`) and its
+// conditioning into the model, noted; returns the sensor's dead time in control periods.
+int add_sensor(const sim::ScenarioCase& c, LoopModel& m, LinearizedCase& out) {
   const SensorChain chain = sensor_chain(c);
-  const int sensor_samples = chain.dead_time_samples;
   m.sensor_tau = chain.sensor_tau;
   m.sensor_alpha = m.sensor_tau > 0.0 ? -std::expm1(-c.control_period / m.sensor_tau) : 1.0;
   m.conditioning_tau = chain.conditioning_tau;
@@ -198,7 +195,11 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
       chain.wrist ? c.wrist->noise_std > 0.0 || c.wrist->moment_noise_std > 0.0 : c.force_sensor.noise_std > 0.0;
   if (noise) out.notes.push_back("sensor noise is ignored (it does not move the poles)");
   if (!c.events.empty()) out.notes.push_back("events are ignored: the objects present at t = 0 are the environment");
-  // the contact model below is a plane spring on a world-aligned face
+  return chain.dead_time_samples;
+}
+
+// The contact model is a plane spring on a world-aligned face: no sphere, cylinder or rotated box.
+void check_objects_modelled(const sim::ScenarioCase& c) {
   for (const sim::ObjectSpec& o : c.objects) {
     if (!o.present) continue;
     const char* shape = o.kind == sim::ObjectSpec::Kind::kSphere     ? "a sphere"
@@ -212,155 +213,157 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
                        shape));
     }
   }
+}
 
+// Which world axes (x, y, z) are task axes.
+std::vector<bool> world_axes_in_task(const std::vector<std::string>& axes) {
   std::vector<bool> world_in_task(3, false);
   for (const auto& a : axes)
     if (world_component(a) >= 0) world_in_task[static_cast<std::size_t>(world_component(a))] = true;
+  return world_in_task;
+}
 
-  // 0. the source held at the chosen point (--at); its own note about where it rests no longer holds
-  const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
+// The source held at the chosen point (--at); its own note about where it rests no longer holds.
+void hold_source(const sim::ScenarioCase& c, LoopModel& m, const AnalysisPoint& at) {
+  const GraphNode& target = c.graph->nodes()[static_cast<std::size_t>(m.target_graph_index)];
   if (auto held = source_at(c, m.target_graph_index, at)) {
     m.X0 = held->position;
     const std::string own = "node " + target.name + ": ";
     std::erase_if(m.notes, [&](const std::string& note) { return note.starts_with(own); });
     m.notes.insert(m.notes.begin(), held->note);
   }
+}
 
-  // 1. where the controller rests without contact; 2. the object and face it presses there
-  // a target's position; a trajectory (analysed at rest at its last waypoint) has none: the node
-  const bool has_position = target.params.has("position");
-  const SourceMark target_mark = has_position ? target.params.mark("position") : target.mark;
-  const std::string target_path = has_position ? target.params.path("position") : node_path(target);
-  auto free_eq = solve_static(m, std::nullopt);
-  if (!free_eq) {
-    fail(
-        target.mark, nodes_path(graph),
-        "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
-  }
-  const auto face = face_containing(c.objects, world_point(frame, free_eq->x, axes), world_in_task);
-  if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
-  const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
-  const AxisVector nt = frame.to_task(normal_on_axes(*face, axes));  // task axes
-  const std::vector<double> proximity = proximity_in_contact(c.proximity, *face);
+// The contact's fixed data while the equilibrium is found: the face, its object, the normal on the
+// task axes, the proximity readings there, and where errors about the target are located.
+struct ContactSetup {
+  const Face& face;
+  const sim::ObjectSpec& object;
+  AxisVector nt;  // the face's normal on the task axes
+  std::vector<double> proximity;
+  SourceMark target_mark;
+  std::string target_path;
+};
 
-  // 3. in contact: the forces' models at the point they produce, until they stop changing (a
-  //    switch that turns on at contact, and stays on at the force it regulates to)
-  std::optional<Equilibrium> eq;
-  auto settle = [&](const ContactSpring& spring) {
+// In contact: the forces' models at the point they produce, until they stop changing (a switch
+// that turns on at contact, and stays on at the force it regulates to).
+Equilibrium settle(const sim::ScenarioCase& c, LoopModel& m, const ContactSetup& s, const ContactSpring& spring) {
+  const Graph& graph = *c.graph;
+  const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
+  std::optional<Equilibrium> eq = solve_static(m, spring);
+  constexpr int kMaxRounds = 8;
+  for (int round = 0;; ++round) {
+    if (!eq)
+      fail(target.mark, nodes_path(graph),
+           "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
+    if (!update_force_models(m, eq->force, s.proximity)) break;
+    if (round == kMaxRounds) {
+      fail(s.target_mark, s.target_path,
+           fmt::format("no consistent operating point: the virtual forces' linear models keep changing at the "
+                       "equilibrium they produce (contact force {}); a switch that turns itself off there, e.g. a "
+                       "desired force below disable_below?",
+                       vec_text(eq->force, graph.axis_names(), "N")));
+    }
     eq = solve_static(m, spring);
-    constexpr int kMaxRounds = 8;
-    for (int round = 0;; ++round) {
-      if (!eq)
-        fail(target.mark, nodes_path(graph),
-             "the controller has no unique static equilibrium in contact (two force integrals on one axis?)");
-      if (!update_force_models(m, eq->force, proximity)) break;
-      if (round == kMaxRounds) {
-        fail(target_mark, target_path,
-             fmt::format("no consistent operating point: the virtual forces' linear models keep changing at the "
-                         "equilibrium they produce (contact force {}); a switch that turns itself off there, e.g. a "
-                         "desired force below disable_below?",
-                         vec_text(eq->force, axes, "N")));
-      }
-      eq = solve_static(m, spring);
-    }
-  };
-  //    a position servo: its stiffness at the tool from the arm's pose there, until the pose stops moving
-  if (m.servo) {
-    AxisVector x = free_eq->x;
-    for (int round = 0; round < 4; ++round) {
-      m.servo->task_stiffness =
-          servo_task_stiffness(m.servo->omega, *robot_there(c, m, x, axes, target_mark, target_path).arm);
-      settle(normal_spring(nt, face->offset, object.contact.stiffness));
-      if ((eq->x - x).cwiseAbs().maxCoeff() < 1e-12) break;
-      x = eq->x;
-    }
-  } else {
-    settle(normal_spring(nt, face->offset, object.contact.stiffness));
   }
-  //    with friction: sticking at the anchor of the first contact, or sliding to where mu_k F_n holds
-  const sim::ContactParams& law = object.contact;
-  const AxisMatrix tangent = tangent_projector(nt, axes);
-  RegimeDecision regime = decide_regime(law, nt, tangent, eq->force);
-  if (!law.frictionless()) {
-    // a fixed target is approached straight from the start; a path's anchor is dragged along it
-    const auto first =
-        has_position ? approach_contact(tool_position_at_reset(c, axes), free_eq->x, nt, face->offset) : std::nullopt;
-    const AxisVector anchor = first ? *first : AxisVector(eq->x + (face->offset - nt.dot(eq->x)) * nt);
-    settle(sticking_spring(law, nt, face->offset, tangent, anchor));
-    regime = decide_regime(law, nt, tangent, eq->force);
-    if (regime.regime == ContactRegime::kSliding) settle(sliding_spring(law, nt, face->offset, regime.direction));
-    add_note(out.notes, regime_note(object.name, law, regime, first.has_value()));
-  }
-  add_model_notes(out.notes, m, graph);
+  return *eq;
+}
 
-  // 4. the operating point must really be in contact, on the face
-  const Eigen::Vector3d p = world_point(frame, eq->x, axes);
-  const double depth = face->offset - face->normal.dot(p);
+// The normal contact's equilibrium; with a position servo, its stiffness at the tool from the
+// arm's pose there, until the pose stops moving.
+Equilibrium settle_normal(const sim::ScenarioCase& c, LoopModel& m, const ContactSetup& s, const AxisVector& free_x) {
+  const auto& axes = c.graph->axis_names();
+  const ContactSpring spring = normal_spring(s.nt, s.face.offset, s.object.contact.stiffness);
+  if (!m.servo) return settle(c, m, s, spring);
+  std::optional<Equilibrium> eq;
+  AxisVector x = free_x;
+  for (int round = 0; round < 4; ++round) {
+    m.servo->task_stiffness =
+        servo_task_stiffness(m.servo->omega, *robot_there(c, m, x, axes, s.target_mark, s.target_path).arm);
+    eq = settle(c, m, s, spring);
+    if ((eq->x - x).cwiseAbs().maxCoeff() < 1e-12) break;
+    x = eq->x;
+  }
+  return *eq;
+}
+
+// With friction: sticking at the anchor of the first contact, or sliding to where mu_k F_n holds;
+// `eq` becomes that regime's equilibrium. Returns the regime, noted.
+RegimeDecision settle_friction(const sim::ScenarioCase& c, LoopModel& m, const ContactSetup& s,
+                               const AxisVector& free_x, const AxisMatrix& tangent, bool has_position, Equilibrium& eq,
+                               std::vector<std::string>& notes) {
+  const auto& axes = c.graph->axis_names();
+  const sim::ContactParams& law = s.object.contact;
+  RegimeDecision regime = decide_regime(law, s.nt, tangent, eq.force);
+  if (law.frictionless()) return regime;
+  // a fixed target is approached straight from the start; a path's anchor is dragged along it
+  const auto first =
+      has_position ? approach_contact(tool_position_at_reset(c, axes), free_x, s.nt, s.face.offset) : std::nullopt;
+  const AxisVector anchor = first ? *first : AxisVector(eq.x + (s.face.offset - s.nt.dot(eq.x)) * s.nt);
+  eq = settle(c, m, s, sticking_spring(law, s.nt, s.face.offset, tangent, anchor));
+  regime = decide_regime(law, s.nt, tangent, eq.force);
+  if (regime.regime == ContactRegime::kSliding)
+    eq = settle(c, m, s, sliding_spring(law, s.nt, s.face.offset, regime.direction));
+  add_note(notes, regime_note(s.object.name, law, regime, first.has_value()));
+  return regime;
+}
+
+// The operating point must really be in contact, on the face (within a box's edges); returns the
+// penetration depth, m.
+double check_on_face(const sim::ScenarioCase& c, const ContactSetup& s, const Equilibrium& eq) {
+  const auto& axes = c.graph->axis_names();
+  const sim::ObjectSpec& object = s.object;
+  const Eigen::Vector3d p = world_point(c.graph->task_frame(), eq.x, axes);
+  const double depth = s.face.offset - s.face.normal.dot(p);
   if (!(depth > 0.0)) {
-    fail(target_mark, target_path,
+    fail(s.target_mark, s.target_path,
          fmt::format("no contact at the operating point: the equilibrium with the force integral on is at {} with "
                      "contact force {}, off the surface of '{}' (a desired force that pulls?)",
-                     vec_text(eq->x, axes, "m"), vec_text(eq->force, axes, "N"), object.name));
+                     vec_text(eq.x, axes, "m"), vec_text(eq.force, axes, "N"), object.name));
   }
   if (object.kind == sim::ObjectSpec::Kind::kBox) {
     for (int a = 0; a < 3; ++a) {
-      if (a == face->axis) continue;
+      if (a == s.face.axis) continue;
       if (std::abs(p[a] - object.center[a]) > object.half_extents[a]) {
-        fail(target_mark, target_path,
+        fail(s.target_mark, s.target_path,
              fmt::format("no contact at the operating point: the equilibrium {} lies beyond the edge of '{}'",
-                         vec_text(eq->x, axes, "m"), object.name));
+                         vec_text(eq.x, axes, "m"), object.name));
       }
     }
   }
-  out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
+  return depth;
+}
 
-  // 5. the robot at the operating point
-  const RobotAtPoint robot = robot_there(c, m, eq->x, axes, target_mark, target_path);  // on the task axes
-  for (const auto& note : robot.notes) add_note(out.notes, note);
-  m.Linv = robot.inverse_task_inertia;
-  m.Drobot = robot.task_damping;
-  m.arm = robot.arm;
-  m.sensor_gain = sensor_gain(c, robot, eq->force, out.notes);
-  const ContactMatrices env = contact_matrices(law, regime.regime, nt, tangent, regime.direction);
-  m.Kenv = env.K;
-  m.Denv = env.D;
+// A position servo at the operating point: the terms the model freezes, and where the command
+// rests, noted.
+void add_servo_operating_point(const LoopModel& m, const Equilibrium& eq, const AxisVector& nt,
+                               const std::vector<std::string>& axes, LinearizedCase& out) {
+  // the servo's terms the model freezes: M(q)'s and J's change with q, of relative size
+  // |q_c - q| = |(w^2 M)^-1 J^T F| per radian
+  const ArmModel& arm = *m.arm;
+  const double lag =
+      (arm.M.inverse() * arm.J.transpose() * eq.force).cwiseAbs().maxCoeff() / (m.servo->omega * m.servo->omega);
+  add_note(out.notes,
+           fmt::format("the servo's and the command's M(q) and J are frozen at the operating pose: their change "
+                       "over q_c - q (at most {:.3g} rad here), the contact force's geometric torque and the "
+                       "Coriolis terms (zero at rest) are left out",
+                       lag));
+  out.op.command_position = reference_at(m, eq);
+  out.op.servo_stiffness = m.servo->task_stiffness;
+  add_note(
+      out.notes,
+      fmt::format(
+          "the command q_c rests where its reference is, x_c = {}; the servo's stiffness at the tool, "
+          "K_s = w^2 (J M^-1 J^T)^-1 ({:.6g} N/m along the normal, 1 / n^T K_s^-1 n), holds the contact force with the tool {:.4g} mm "
+          "above x_c",
+          vec_text(out.op.command_position, axes, "m"), 1.0 / nt.dot(m.servo->task_stiffness.inverse() * nt),
+          1e3 * nt.dot(eq.x - out.op.command_position)));
+}
 
-  out.op.tool_position = eq->x;
-  out.op.joint_positions = robot.q;
-  out.op.contact_force = eq->force;
-  out.op.object = object.name;
-  out.op.normal = nt;
-  out.op.penetration = depth;
-  out.op.regime = regime.regime;
-  out.op.tangential_force = regime.tangential_force;
-  out.op.friction_limit = regime.limit;
-  out.op.inverse_task_inertia = m.Linv;
-  if (m.servo) {
-    // the servo's terms the model freezes: M(q)'s and J's change with q, of relative size
-    // |q_c - q| = |(w^2 M)^-1 J^T F| per radian
-    const ArmModel& arm = *m.arm;
-    const double lag =
-        (arm.M.inverse() * arm.J.transpose() * eq->force).cwiseAbs().maxCoeff() / (m.servo->omega * m.servo->omega);
-    add_note(out.notes,
-             fmt::format("the servo's and the command's M(q) and J are frozen at the operating pose: their change "
-                         "over q_c - q (at most {:.3g} rad here), the contact force's geometric torque and the "
-                         "Coriolis terms (zero at rest) are left out",
-                         lag));
-    out.op.command_position = reference_at(m, *eq);
-    out.op.servo_stiffness = m.servo->task_stiffness;
-    add_note(
-        out.notes,
-        fmt::format(
-            "the command q_c rests where its reference is, x_c = {}; the servo's stiffness at the tool, "
-            "K_s = w^2 (J M^-1 J^T)^-1 ({:.6g} N/m along the normal, 1 / n^T K_s^-1 n), holds the contact force with the tool {:.4g} mm "
-            "above x_c",
-            vec_text(out.op.command_position, axes, "m"), 1.0 / nt.dot(m.servo->task_stiffness.inverse() * nt),
-            1e3 * nt.dot(eq->x - out.op.command_position)));
-  }
-
-  // which axes carry the sensed force back: where the contact is stiff (the normal; sticking:
-  // the surface too), with a force that reads it
-  out.force_loop_axis.assign(static_cast<std::size_t>(n), false);
+// Which axes carry the sensed force back: where the contact is stiff (the normal; sticking: the
+// surface too), with a force that reads it.
+std::vector<bool> force_loop_axes(const LoopModel& m, int n) {
+  std::vector<bool> loop_axis(static_cast<std::size_t>(n), false);
   const AxisMatrix gain = m.sensor_gain.size() ? m.sensor_gain : AxisMatrix(AxisMatrix::Identity(n, n));
   for (int a = 0; a < n; ++a) {
     bool sensed = false;
@@ -372,9 +375,84 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
       }
     }
     // (a normal rotated into the task frame has round-off ~1e-17 on the axes it is orthogonal to)
-    out.force_loop_axis[static_cast<std::size_t>(a)] =
+    loop_axis[static_cast<std::size_t>(a)] =
         sensed && m.Kenv.row(a).cwiseAbs().maxCoeff() > 1e-12 * m.Kenv.cwiseAbs().maxCoeff();
   }
+  return loop_axis;
+}
+
+}  // namespace
+
+LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
+  const Graph& graph = *c.graph;
+  LinearizedCase out = case_header(c);
+  const auto& axes = out.axis_names;
+  const int n = graph.axes();
+  LoopModel m = read_loop_model(graph, c.control_period);
+  m.substeps = c.physics_substeps;
+  add_servo(c, m, out.notes);
+  const int sensor_samples = add_sensor(c, m, out);
+  check_objects_modelled(c);
+  const std::vector<bool> world_in_task = world_axes_in_task(axes);
+  // 0. the source held at the chosen point (--at)
+  hold_source(c, m, at);
+
+  // 1. where the controller rests without contact; 2. the object and face it presses there
+  // a target's position; a trajectory (analysed at rest at its last waypoint) has none: the node
+  const GraphNode& target = graph.nodes()[static_cast<std::size_t>(m.target_graph_index)];
+  const bool has_position = target.params.has("position");
+  auto free_eq = solve_static(m, std::nullopt);
+  if (!free_eq) {
+    fail(
+        target.mark, nodes_path(graph),
+        "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
+  }
+  const TaskFrame& frame = graph.task_frame();
+  const auto face = face_containing(c.objects, world_point(frame, free_eq->x, axes), world_in_task);
+  if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
+  const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
+  const ContactSetup s{*face,
+                       object,
+                       frame.to_task(normal_on_axes(*face, axes)),
+                       proximity_in_contact(c.proximity, *face),
+                       has_position ? target.params.mark("position") : target.mark,
+                       has_position ? target.params.path("position") : node_path(target)};
+  const AxisVector& nt = s.nt;
+
+  // 3. in contact: the equilibrium on the normal spring, then with friction
+  Equilibrium eq = settle_normal(c, m, s, free_eq->x);
+  const sim::ContactParams& law = object.contact;
+  const AxisMatrix tangent = tangent_projector(nt, axes);
+  const RegimeDecision regime = settle_friction(c, m, s, free_eq->x, tangent, has_position, eq, out.notes);
+  add_model_notes(out.notes, m, graph);
+
+  // 4. the operating point must really be in contact, on the face
+  const double depth = check_on_face(c, s, eq);
+  out.dead_time = c.control_period * (sensor_samples + force_dead_time_samples(m, graph));
+
+  // 5. the robot at the operating point
+  const RobotAtPoint robot = robot_there(c, m, eq.x, axes, s.target_mark, s.target_path);  // on the task axes
+  for (const auto& note : robot.notes) add_note(out.notes, note);
+  m.Linv = robot.inverse_task_inertia;
+  m.Drobot = robot.task_damping;
+  m.arm = robot.arm;
+  m.sensor_gain = sensor_gain(c, robot, eq.force, out.notes);
+  const ContactMatrices env = contact_matrices(law, regime.regime, nt, tangent, regime.direction);
+  m.Kenv = env.K;
+  m.Denv = env.D;
+
+  out.op.tool_position = eq.x;
+  out.op.joint_positions = robot.q;
+  out.op.contact_force = eq.force;
+  out.op.object = object.name;
+  out.op.normal = nt;
+  out.op.penetration = depth;
+  out.op.regime = regime.regime;
+  out.op.tangential_force = regime.tangential_force;
+  out.op.friction_limit = regime.limit;
+  out.op.inverse_task_inertia = m.Linv;
+  if (m.servo) add_servo_operating_point(m, eq, nt, axes, out);
+  out.force_loop_axis = force_loop_axes(m, n);
 
   // 6. the loop matrices
   out.loop = loop_matrices(m, graph, axes);

@@ -180,13 +180,15 @@ VectorXd derivative(const LoopModel& m, const Layout& l, const VectorXd& X, cons
   return dX;
 }
 
-// One control period of the sampled loop, as the controller and the simulation run it.
-VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& w, AxisVector* y) {
+// The reference the command follows at the end of a period: the leaf node's position and velocity.
+struct Reference {
+  AxisVector position, velocity;
+};
+
+// The virtual nodes over one period: each node's forces from the sensor reading `s` and the
+// motion at the period's start, their states and the node's integrator into N.
+Reference step_nodes(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& s, VectorXd& N) {
   const int n = m.n;
-  VectorXd N = X;
-  // what the forces read this period: the sensor's output (after the conditioning's low-pass), its gain
-  AxisVector s = X.segment(l.conditioned >= 0 ? l.conditioned : l.sensor, n);
-  if (m.sensor_gain.size()) s = m.sensor_gain * s;
   std::vector<AxisVector> pos0, vel0;  // at the start of the period: what the forces read
   chain_motion(m, l, X, pos0, vel0);
   std::vector<AxisVector> pos(m.nodes.size()), vel(m.nodes.size());
@@ -213,66 +215,95 @@ VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const Axis
   }
   const AxisVector rp = m.leaf >= 0 ? pos[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
   const AxisVector rv = m.leaf >= 0 ? vel[static_cast<std::size_t>(m.leaf)] : AxisVector(AxisVector::Zero(n));
-  const double h = m.dt / m.substeps;
-  AxisVector v_start, v;  // the tool's velocity at the start and the end of the period, task axes
-  if (m.arm) {
-    // the joints: the controller's torque held over the period (ZOH), the friction and the
-    // contact of each physics step from its start, semi-implicit Euler as Bullet's multibody step
-    const ArmModel& arm = *m.arm;
-    VectorXd q = X.segment(l.x, l.robot), dq = X.segment(l.v, l.robot);
-    v_start = arm.J * dq;
-    VectorXd tau;
-    if (m.servo) {
-      // the command: c += dt G v; the servo acts on the command of d periods before (this one
-      // with d = 0) at the joints' state of the period's start, its torque held
-      const ServoCommand& servo = *m.servo;
-      const AxisVector c = X.segment(l.command, n);
-      const AxisVector rate = servo.command_rate(arm, c, rp, rv);
-      const AxisVector c_new = c + m.dt * rate;
-      N.segment(l.command, n) = c_new;
-      const int d = static_cast<int>(l.delayed.size());
-      AxisVector c_due = c_new, rate_due = rate;
-      if (d > 0) {
-        c_due = X.segment(l.delayed[static_cast<std::size_t>(d - 1)], n);
-        rate_due = X.segment(l.delayed[static_cast<std::size_t>(d - 1)] + n, n);
-        for (int k = d - 1; k > 0; --k)
-          N.segment(l.delayed[static_cast<std::size_t>(k)], 2 * n) =
-              X.segment(l.delayed[static_cast<std::size_t>(k - 1)], 2 * n);
-        N.segment(l.delayed[0], n) = c_new;
-        N.segment(l.delayed[0] + n, n) = rate;
-      }
-      tau = servo.torque(arm, c_due, rate_due, q, dq);
-    } else {
-      const AxisVector Fcmd = -m.Ddi * (v_start - rv) - m.Kdi * (arm.J * q - rp);
-      tau = arm.command_torque(q, dq, Fcmd);
-    }
-    for (int i = 0; i < m.substeps; ++i) {
-      const AxisVector Fenv = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
-      if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
-      dq += h * arm.acceleration(dq, tau + arm.J.transpose() * VectorXd(Fenv));
-      q += h * dq;
-    }
-    if (y && m.sample_at_instant) *y = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
-    N.segment(l.x, l.robot) = q;
-    N.segment(l.v, l.robot) = dq;
-    v = arm.J * dq;
-  } else {
-    AxisVector x = X.segment(l.x, n);
-    v_start = X.segment(l.v, n);
-    v = v_start;
-    const AxisVector Fcmd = -m.Ddi * (v - rv) - m.Kdi * (x - rp);  // held over the period (ZOH)
-    for (int i = 0; i < m.substeps; ++i) {
-      // the contact force of a physics step comes from the penetration at its start
-      const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
-      if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
-      v += h * (m.Linv * (Fcmd + Fenv - m.Drobot * v));  // semi-implicit Euler, as Bullet's multibody step
-      x += h * v;
-    }
-    // control_instant: the sensor samples the contact force at the end of the period
-    if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
-    N.segment(l.x, n) = x;
-    N.segment(l.v, n) = v;
+  return {rp, rv};
+}
+
+// The servo's joint torque of the period: the command c += dt G v; the servo acts on the command
+// of d periods before (this one with d = 0) at the joints' state of the period's start.
+VectorXd servo_torque(const LoopModel& m, const Layout& l, const VectorXd& X, const Reference& r, const VectorXd& q,
+                      const VectorXd& dq, VectorXd& N) {
+  const int n = m.n;
+  const ArmModel& arm = *m.arm;
+  const ServoCommand& servo = *m.servo;
+  const AxisVector c = X.segment(l.command, n);
+  const AxisVector rate = servo.command_rate(arm, c, r.position, r.velocity);
+  const AxisVector c_new = c + m.dt * rate;
+  N.segment(l.command, n) = c_new;
+  const int d = static_cast<int>(l.delayed.size());
+  AxisVector c_due = c_new, rate_due = rate;
+  if (d > 0) {
+    c_due = X.segment(l.delayed[static_cast<std::size_t>(d - 1)], n);
+    rate_due = X.segment(l.delayed[static_cast<std::size_t>(d - 1)] + n, n);
+    for (int k = d - 1; k > 0; --k)
+      N.segment(l.delayed[static_cast<std::size_t>(k)], 2 * n) =
+          X.segment(l.delayed[static_cast<std::size_t>(k - 1)], 2 * n);
+    N.segment(l.delayed[0], n) = c_new;
+    N.segment(l.delayed[0] + n, n) = rate;
   }
+  return servo.torque(arm, c_due, rate_due, q, dq);
+}
+
+// The arm over one period: the controller's torque held over the period (ZOH), the friction and
+// the contact of each physics step from its start, semi-implicit Euler as Bullet's multibody step.
+// The tool's velocity at the period's start and end (task axes) into v_start, v.
+void step_arm(const LoopModel& m, const Layout& l, const VectorXd& X, const Reference& r, VectorXd& N, AxisVector* y,
+              AxisVector& v_start, AxisVector& v) {
+  const double h = m.dt / m.substeps;
+  const ArmModel& arm = *m.arm;
+  VectorXd q = X.segment(l.x, l.robot), dq = X.segment(l.v, l.robot);
+  v_start = arm.J * dq;
+  VectorXd tau;
+  if (m.servo) {
+    tau = servo_torque(m, l, X, r, q, dq, N);
+  } else {
+    const AxisVector Fcmd = -m.Ddi * (v_start - r.velocity) - m.Kdi * (arm.J * q - r.position);
+    tau = arm.command_torque(q, dq, Fcmd);
+  }
+  for (int i = 0; i < m.substeps; ++i) {
+    const AxisVector Fenv = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
+    if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
+    dq += h * arm.acceleration(dq, tau + arm.J.transpose() * VectorXd(Fenv));
+    q += h * dq;
+  }
+  if (y && m.sample_at_instant) *y = -m.Kenv * (arm.J * q) - m.Denv * (arm.J * dq);
+  N.segment(l.x, l.robot) = q;
+  N.segment(l.v, l.robot) = dq;
+  v = arm.J * dq;
+}
+
+// The task-space point mass over one period, as step_arm.
+void step_point_mass(const LoopModel& m, const Layout& l, const VectorXd& X, const Reference& r, VectorXd& N,
+                     AxisVector* y, AxisVector& v_start, AxisVector& v) {
+  const int n = m.n;
+  const double h = m.dt / m.substeps;
+  AxisVector x = X.segment(l.x, n);
+  v_start = X.segment(l.v, n);
+  v = v_start;
+  const AxisVector Fcmd = -m.Ddi * (v - r.velocity) - m.Kdi * (x - r.position);  // held over the period (ZOH)
+  for (int i = 0; i < m.substeps; ++i) {
+    // the contact force of a physics step comes from the penetration at its start
+    const AxisVector Fenv = -m.Kenv * x - m.Denv * v;
+    if (y && !m.sample_at_instant && i == m.substeps - 1) *y = Fenv;
+    v += h * (m.Linv * (Fcmd + Fenv - m.Drobot * v));  // semi-implicit Euler, as Bullet's multibody step
+    x += h * v;
+  }
+  // control_instant: the sensor samples the contact force at the end of the period
+  if (y && m.sample_at_instant) *y = -m.Kenv * x - m.Denv * v;
+  N.segment(l.x, n) = x;
+  N.segment(l.v, n) = v;
+}
+
+// One control period of the sampled loop, as the controller and the simulation run it.
+VectorXd step(const LoopModel& m, const Layout& l, const VectorXd& X, const AxisVector& w, AxisVector* y) {
+  const int n = m.n;
+  VectorXd N = X;
+  // what the forces read this period: the sensor's output (after the conditioning's low-pass), its gain
+  AxisVector s = X.segment(l.conditioned >= 0 ? l.conditioned : l.sensor, n);
+  if (m.sensor_gain.size()) s = m.sensor_gain * s;
+  const Reference r = step_nodes(m, l, X, s, N);
+  AxisVector v_start, v;  // the tool's velocity at the start and the end of the period, task axes
+  if (m.arm) step_arm(m, l, X, r, N, y, v_start, v);
+  else step_point_mass(m, l, X, r, N, y, v_start, v);
   // a wrist sensor reads the tool's inertial force too: -m_tool a, a the mean acceleration of the period
   if (y && m.sensor_tool_mass > 0.0) *y -= m.sensor_tool_mass * (v - v_start) / m.dt;
   // the sensor: after the physics, y[k - n] through the low-pass

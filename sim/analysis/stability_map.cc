@@ -7,8 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -16,6 +14,7 @@
 #include "sim/analysis/sensor_chain.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/closed_loop.h"
+#include "sim/runner/ordered_jobs.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/shard_file.h"
 
@@ -263,9 +262,8 @@ YAML::Node map_study(const std::string& scenario, const StabilityMapOptions& o, 
   return study;
 }
 
-}  // namespace
-
-std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
+// A map has at most sim::kMaxSweepRuns cells: each is loaded and validated before the first runs.
+void check_map_size(const StabilityMapOptions& o) {
   if (o.delays.empty()) throw argument_error("--delay", "", "no dead times");
   const double cell_count = static_cast<double>(o.param.values.size()) * static_cast<double>(o.delays.size());
   if (cell_count > static_cast<double>(sim::kMaxSweepRuns)) {
@@ -275,19 +273,29 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
                     "validated before the first is simulated)",
                     o.param.values.size(), o.delays.size(), cell_count, sim::kMaxSweepRuns));
   }
-  std::vector<std::string> cases = o.scenario.cases.empty() ? sim::scenario_case_names(scenario) : o.scenario.cases;
-  const std::string case_name = cases.front();
-  const std::size_t nd = o.delays.size();
-  const long total = static_cast<long>(o.param.values.size() * nd);
-  if (o.shards > total) {
-    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
-                         fmt::format("the map has {} cells: at most {} shards", total, total));
+}
+
+// Every dead time a whole number of the case's control periods (the sensor delays by samples).
+void check_delays_in_periods(const StabilityMapOptions& o, double period) {
+  for (double T : o.delays) {
+    const double samples = T / period;
+    if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
+      throw argument_error(
+          "--delay", o.delay_argument,
+          fmt::format("{:g} s is not a multiple of the control period {:g} s: FROM and STEP must be multiples of it", T,
+                      period));
+    }
   }
-  const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, total);
-  const YAML::Node study = map_study(scenario, o, case_name);
-  // the prediction per parameter value (the margin does not depend on the configured dead time)
+}
+
+// The slice's cells, predicted: per parameter value, one analysis (the margin does not depend on
+// the configured dead time); with --simulate, each cell's case loaded (every error before any run)
+// into `to_run`, one per cell.
+std::vector<MapCell> predict_cells(const std::string& scenario, const StabilityMapOptions& o,
+                                   const std::string& case_name, const sim::ShardSlice& slice,
+                                   std::vector<sim::ScenarioCase>& to_run) {
+  const std::size_t nd = o.delays.size();
   std::vector<MapCell> cells;
-  std::vector<sim::ScenarioCase> to_run;
   for (std::size_t i = 0; i < o.param.values.size(); ++i) {
     const std::string& value = o.param.values[i];
     const long first = static_cast<long>(i * nd), last = static_cast<long>((i + 1) * nd);
@@ -297,17 +305,7 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
     if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
     else so.params.emplace_back(o.param.shown(), o.param.path + "=" + value);
     auto loaded = sim::load_scenario(scenario, so);
-    // every dead time a whole number of the case's control periods (the sensor delays by samples)
-    const double period = loaded.front().control_period;
-    for (double T : o.delays) {
-      const double samples = T / period;
-      if (std::abs(samples - std::round(samples)) > 1e-9 * std::max(1.0, samples)) {
-        throw argument_error(
-            "--delay", o.delay_argument,
-            fmt::format("{:g} s is not a multiple of the control period {:g} s: FROM and STEP must be multiples of it",
-                        T, period));
-      }
-    }
+    check_delays_in_periods(o, loaded.front().control_period);
     const AnalysisReport r = analyze_case(loaded.front(), o.at);
     for (std::size_t j = 0; j < nd; ++j) {
       const long index = first + static_cast<long>(j);
@@ -329,50 +327,64 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
       }
     }
   }
-  if (o.simulate) {
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex mutex;
-    std::exception_ptr failure;
-    auto worker = [&] {
-      for (std::size_t i = next++; i < to_run.size(); i = next++) {
-        if (o.cancel && o.cancel->load()) return;
-        try {
-          cells[i].verdict = simulate_and_judge(to_run[i], o.criterion, o.cancel);
-          cells[i].simulated = !(o.cancel && o.cancel->load());
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          return;
-        }
+  return cells;
+}
+
+// Every cell simulated and judged (cells[i] from to_run[i]) on --jobs threads, the progress on
+// stderr in cell order; each cell's verdict depends on its case only, whichever thread ran it.
+// False when cancelled.
+bool simulate_cells(const std::vector<sim::ScenarioCase>& to_run, const StabilityMapOptions& o,
+                    std::vector<MapCell>& cells) {
+  std::size_t done = 0;
+  const bool tty = ::isatty(STDERR_FILENO);
+  return sim::run_ordered_jobs(
+      to_run.size(), o.jobs,
+      [&](std::size_t i) {
+        cells[i].verdict = simulate_and_judge(to_run[i], o.criterion, o.cancel);
+        cells[i].simulated = !(o.cancel && o.cancel->load());
+      },
+      [&](std::size_t) {
         const std::size_t finished = ++done;
-        if (o.progress) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (::isatty(STDERR_FILENO) || finished == to_run.size() ||
-              finished % std::max<std::size_t>(1, to_run.size() / 10) == 0)
-            std::fprintf(stderr, "%s  simulated %zu/%zu cells%s", ::isatty(STDERR_FILENO) ? "\r" : "", finished,
-                         to_run.size(), ::isatty(STDERR_FILENO) && finished != to_run.size() ? "" : "\n");
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(to_run.size())));
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-    if (o.cancel && o.cancel->load()) return {};
+        if (o.progress &&
+            (tty || finished == to_run.size() || finished % std::max<std::size_t>(1, to_run.size() / 10) == 0))
+          std::fprintf(stderr, "%s  simulated %zu/%zu cells%s", tty ? "\r" : "", finished, to_run.size(),
+                       tty && finished != to_run.size() ? "" : "\n");
+      },
+      o.cancel);
+}
+
+// stability_map.csv (with its header in the first shard), the PNG of an unsharded map and shard.yaml.
+void write_map(const StabilityMapOptions& o, const std::vector<MapCell>& cells, const YAML::Node& study,
+               const sim::ShardSlice& slice, std::string& plot_note) {
+  fs::create_directories(o.out_dir);
+  sim::remove_shard_file(o.out_dir);
+  const std::string csv = stability_map_csv(o.param.path, cells, o.shard == 1);
+  write_file_atomically((fs::path(o.out_dir) / "stability_map.csv").string(), csv);
+  // drawn from the cells as the CSV has them, so that `mvdc merge` draws the same picture
+  if (o.shards == 1) {
+    draw_stability_map(o.param.path, o.param.values, o.delays, parse_stability_map_csv(csv), o.simulate,
+                       (fs::path(o.out_dir) / "stability_map.png").string(), plot_note);
   }
-  if (!o.out_dir.empty()) {
-    fs::create_directories(o.out_dir);
-    sim::remove_shard_file(o.out_dir);
-    const std::string csv = stability_map_csv(o.param.path, cells, o.shard == 1);
-    write_file_atomically((fs::path(o.out_dir) / "stability_map.csv").string(), csv);
-    // drawn from the cells as the CSV has them, so that `mvdc merge` draws the same picture
-    if (o.shards == 1) {
-      draw_stability_map(o.param.path, o.param.values, o.delays, parse_stability_map_csv(csv), o.simulate,
-                         (fs::path(o.out_dir) / "stability_map.png").string(), plot_note);
-    }
-    sim::write_shard_file(o.out_dir, study, slice);
+  sim::write_shard_file(o.out_dir, study, slice);
+}
+
+}  // namespace
+
+std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
+  check_map_size(o);
+  std::vector<std::string> cases = o.scenario.cases.empty() ? sim::scenario_case_names(scenario) : o.scenario.cases;
+  const std::string case_name = cases.front();
+  const long total = static_cast<long>(o.param.values.size() * o.delays.size());
+  if (o.shards > total) {
+    throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
+                         fmt::format("the map has {} cells: at most {} shards", total, total));
   }
+  const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, total);
+  const YAML::Node study = map_study(scenario, o, case_name);
+  std::vector<sim::ScenarioCase> to_run;
+  std::vector<MapCell> cells = predict_cells(scenario, o, case_name, slice, to_run);
+  if (o.simulate && !simulate_cells(to_run, o, cells)) return {};
+  if (!o.out_dir.empty()) write_map(o, cells, study, slice, plot_note);
   return cells;
 }
 

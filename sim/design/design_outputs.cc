@@ -153,10 +153,14 @@ std::string design_yaml(const FinishedDesign& d, const std::string& effective_ya
   return header + e.c_str() + "\n";
 }
 
-std::string design_report(const FinishedDesign& d) {
+namespace {
+
+// The title, the grid, the conditions, the requirements and the objective.
+std::string report_header(const FinishedDesign& d) {
   const DesignSpec& spec = *d.spec;
   const std::vector<Candidate>& rows = *d.candidates;
-  std::string out = fmt::format("# mvdc design {}\n\n", spec.file);
+  std::string out;
+  out = fmt::format("# mvdc design {}\n\n", spec.file);
   out += fmt::format("Scenario `{}`{}, seed {}: {} points (", spec.scenario,
                      spec.case_name.empty() ? std::string() : fmt::format(", case `{}`", spec.case_name), d.seed,
                      rows.size());
@@ -177,8 +181,14 @@ std::string design_report(const FinishedDesign& d) {
                        spec.requirements[r].probability);
   out += fmt::format("\nObjective: {} `{}`.\n", spec.objective.minimize ? "minimize" : "maximize",
                      spec.objective.expression.text());
+  return out;
+}
 
-  // the stages
+// How many points ended at each stage, and what the design cost.
+std::string report_stages(const FinishedDesign& d) {
+  const DesignSpec& spec = *d.spec;
+  const std::vector<Candidate>& rows = *d.candidates;
+  std::string out;
   long stages[5] = {0, 0, 0, 0, 0};
   long samples = 0;
   for (const Candidate& c : rows) {
@@ -192,51 +202,69 @@ std::string design_report(const FinishedDesign& d) {
       "\n{} simulations and {} analyses ({} Monte Carlo samples of the grid; certification in batches of "
       "{}, at most {} per point).\n",
       d.runs, d.analyses, samples, spec.batch, spec.max_samples);
+  return out;
+}
 
-  if (d.chosen < 0) {
-    out += "\n## Result\n\n**No point meets the requirements.**";
-    std::vector<long> ended(spec.requirements.size(), 0);
-    long other = 0;
-    for (const Candidate& c : rows) {
-      if (c.failed_requirement >= 0) ++ended[static_cast<std::size_t>(c.failed_requirement)];
-      else ++other;
-    }
-    const auto most = std::max_element(ended.begin(), ended.end());
-    if (most != ended.end() && *most > 0) {
-      const auto r = static_cast<std::size_t>(most - ended.begin());
-      out += fmt::format(" The requirement that ended the most points: {} {} ({} of {} points).\n", r + 1,
-                         requirement_label(spec.requirements[r]), *most, rows.size());
-    } else {
-      out += "\n";
-    }
-    out += "\n| # | requirement | points it ended |\n|---|---|---|\n";
-    for (std::size_t r = 0; r < spec.requirements.size(); ++r)
-      out += fmt::format("| {} | {} | {} |\n", r + 1, requirement_label(spec.requirements[r]), ended[r]);
-    if (other > 0)
-      out += fmt::format(
-          "\n{} point{} ended without a failed requirement (undecided, or no objective: see the note "
-          "in candidates.csv).\n",
-          other, other == 1 ? "" : "s");
-  } else {
-    const Candidate& c = rows[static_cast<std::size_t>(d.chosen)];
-    out += fmt::format("\n## Design\n\nPoint {}: {}; objective `{}` = {:.9g} at the nominal conditions{}.\n", c.point,
-                       values_text(spec, c.values), spec.objective.expression.text(), c.objective,
-                       spec.conditions.empty() ? "" : " (" + conditions_text(spec) + ")");
-    out += "\n| nominal value | design |" + std::string(d.baseline ? " baseline |" : "") + "\n|---|---|" +
-           (d.baseline ? "---|" : "") + "\n";
-    const auto analysis_names = sim::analysis_metric_names();
-    const auto metric_names = sim::summary_metric_names();
-    auto nominal_row = [&](const std::string& name, double mine, double theirs) {
-      if (!std::isfinite(mine) && !(d.baseline && std::isfinite(theirs))) return;
-      out += fmt::format("| {} | {} |{}\n", name, num(mine), d.baseline ? fmt::format(" {} |", num(theirs)) : "");
-    };
-    for (std::size_t k = 0; k < analysis_names.size(); ++k)
-      nominal_row(analysis_names[k], c.analysis[k], d.baseline ? d.baseline->analysis[k] : NAN);
-    for (std::size_t k = 0; k < metric_names.size(); ++k)
-      nominal_row(metric_names[k], c.metrics[k], d.baseline ? d.baseline->metrics[k] : NAN);
-    out += fmt::format("\nPass rates over {} samples:\n\n", c.samples) + rates_table(spec, c);
+// No design: the requirement that ended the most points, and each one's count.
+std::string report_no_design(const FinishedDesign& d) {
+  const DesignSpec& spec = *d.spec;
+  const std::vector<Candidate>& rows = *d.candidates;
+  std::string out;
+  out += "\n## Result\n\n**No point meets the requirements.**";
+  std::vector<long> ended(spec.requirements.size(), 0);
+  long other = 0;
+  for (const Candidate& c : rows) {
+    if (c.failed_requirement >= 0) ++ended[static_cast<std::size_t>(c.failed_requirement)];
+    else ++other;
   }
+  const auto most = std::max_element(ended.begin(), ended.end());
+  if (most != ended.end() && *most > 0) {
+    const auto r = static_cast<std::size_t>(most - ended.begin());
+    out += fmt::format(" The requirement that ended the most points: {} {} ({} of {} points).\n", r + 1,
+                       requirement_label(spec.requirements[r]), *most, rows.size());
+  } else {
+    out += "\n";
+  }
+  out += "\n| # | requirement | points it ended |\n|---|---|---|\n";
+  for (std::size_t r = 0; r < spec.requirements.size(); ++r)
+    out += fmt::format("| {} | {} | {} |\n", r + 1, requirement_label(spec.requirements[r]), ended[r]);
+  if (other > 0)
+    out += fmt::format(
+        "\n{} point{} ended without a failed requirement (undecided, or no objective: see the note "
+        "in candidates.csv).\n",
+        other, other == 1 ? "" : "s");
+  return out;
+}
 
+// The design: its point, its nominal values beside the baseline's, its pass rates.
+std::string report_design(const FinishedDesign& d) {
+  const DesignSpec& spec = *d.spec;
+  const std::vector<Candidate>& rows = *d.candidates;
+  std::string out;
+  const Candidate& c = rows[static_cast<std::size_t>(d.chosen)];
+  out += fmt::format("\n## Design\n\nPoint {}: {}; objective `{}` = {:.9g} at the nominal conditions{}.\n", c.point,
+                     values_text(spec, c.values), spec.objective.expression.text(), c.objective,
+                     spec.conditions.empty() ? "" : " (" + conditions_text(spec) + ")");
+  out += "\n| nominal value | design |" + std::string(d.baseline ? " baseline |" : "") + "\n|---|---|" +
+         (d.baseline ? "---|" : "") + "\n";
+  const auto analysis_names = sim::analysis_metric_names();
+  const auto metric_names = sim::summary_metric_names();
+  auto nominal_row = [&](const std::string& name, double mine, double theirs) {
+    if (!std::isfinite(mine) && !(d.baseline && std::isfinite(theirs))) return;
+    out += fmt::format("| {} | {} |{}\n", name, num(mine), d.baseline ? fmt::format(" {} |", num(theirs)) : "");
+  };
+  for (std::size_t k = 0; k < analysis_names.size(); ++k)
+    nominal_row(analysis_names[k], c.analysis[k], d.baseline ? d.baseline->analysis[k] : NAN);
+  for (std::size_t k = 0; k < metric_names.size(); ++k)
+    nominal_row(metric_names[k], c.metrics[k], d.baseline ? d.baseline->metrics[k] : NAN);
+  out += fmt::format("\nPass rates over {} samples:\n\n", c.samples) + rates_table(spec, c);
+  return out;
+}
+
+// The baseline at the nominal conditions, and beside the design on the same samples.
+std::string report_baseline(const FinishedDesign& d) {
+  const DesignSpec& spec = *d.spec;
+  std::string out;
   if (d.baseline) {
     const Candidate& b = *d.baseline;
     out += fmt::format("\n## Baseline\n\n{}: at the nominal conditions {}{}.\n", values_text(spec, b.values),
@@ -262,8 +290,14 @@ std::string design_report(const FinishedDesign& d) {
           m.both_measured, spec.objective.expression.text(), num(m.chosen_mean), num(m.baseline_mean));
     else out += ".\n";
   }
+  return out;
+}
 
-  // the best certified points
+// The best certified points.
+std::string report_certified(const FinishedDesign& d) {
+  const DesignSpec& spec = *d.spec;
+  const std::vector<Candidate>& rows = *d.candidates;
+  std::string out;
   std::vector<const Candidate*> certified;
   for (const Candidate& c : rows)
     if (c.stage == Stage::kCertified) certified.push_back(&c);
@@ -285,6 +319,14 @@ std::string design_report(const FinishedDesign& d) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::string design_report(const FinishedDesign& d) {
+  std::string out = report_header(d) + report_stages(d);
+  out += d.chosen < 0 ? report_no_design(d) : report_design(d);
+  return out + report_baseline(d) + report_certified(d);
 }
 
 bool draw_pareto(const FinishedDesign& d, const std::string& png, std::string& note) {

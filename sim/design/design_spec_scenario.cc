@@ -158,30 +158,129 @@ void check_expression(const Expression& e, const ExpressionNames& names, const s
   }
 }
 
+// The scenario designed for, and its case (`case:`, or its only one); none (reported) when it
+// does not load or is no scenario.
+void open_scenario(DesignSpec& spec, const SpecMarks& marks, std::optional<sim::ScenarioSource>& source,
+                   Diagnostics& d) {
+  try {
+    if (!sim::is_scenario_root(load_yaml_file(spec.scenario))) {
+      d.error(marks.scenario.mark, marks.scenario.path,
+              fmt::format("{} is not a scenario (it has neither robot: nor controller:)", spec.scenario));
+    } else {
+      source.emplace(spec.scenario);
+      const std::vector<std::string> names = source->case_names();
+      if (auto name = choose_case(spec, marks, names, d)) spec.case_name = *name;
+      else source.reset();
+    }
+  } catch (const ConfigError& e) {
+    for (const auto& diag : e.diagnostics()) {
+      if (diag.mark.line > 0) d.error(diag.mark, diag.path, diag.message);
+      else d.error(marks.scenario.mark, marks.scenario.path, fmt::format("{}: {}", spec.scenario, diag.message));
+    }
+    source.reset();
+  }
+}
+
+// The scenario's own values: the conditions' nominals, the ranges that leave them outside.
+void check_own_values(DesignSpec& spec, const SpecMarks& marks, const YAML::Node& effective, Diagnostics& d) {
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    DesignCondition& c = spec.conditions[i];
+    const SpecMarks::Condition& m = marks.conditions[i];
+    if (!m.ok || m.has_nominal) continue;
+    if (auto own = value_at(effective, c.distribution.path)) {
+      c.nominal = yaml_text(*own);
+    } else {
+      d.error(m.path.mark, m.path.path,
+              fmt::format("the scenario leaves {} out (its default applies): give the condition a `nominal:`",
+                          c.distribution.path));
+    }
+  }
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const DesignParameter& p = spec.parameters[i];
+    const SpecMarks::Parameter& m = marks.parameters[i];
+    if (!m.ok || p.scale == DesignParameter::Scale::kChoice) continue;
+    for (const std::string& path : p.paths) {
+      const auto own = value_at(effective, path);
+      const auto x = own ? number_of(*own) : std::nullopt;
+      if (x && (*x < p.low || *x > p.high))
+        d.warning(m.grid.mark, m.grid.path,
+                  fmt::format("the scenario's own {} = {} is outside the range [{}, {}]", path, own->Scalar(),
+                              number_text(p.low), number_text(p.high)));
+    }
+  }
+}
+
+// The conditions at their nominals, as assignments.
+std::vector<Assignment> nominal_assignments(const DesignSpec& spec, const SpecMarks& marks) {
+  std::vector<Assignment> nominals;
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    const DesignCondition& c = spec.conditions[i];
+    if (marks.conditions[i].ok && !c.nominal.empty())
+      nominals.push_back(
+          Assignment{c.distribution.path + "=" + c.nominal,
+                     marks.conditions[i].has_nominal ? marks.conditions[i].nominal : marks.conditions[i].path, true});
+  }
+  return nominals;
+}
+
+// Every condition's law drawn one way (its low end, its high end, a sample), as assignments.
+std::vector<Assignment> condition_draws(const DesignSpec& spec, const SpecMarks& marks, Draw which) {
+  std::vector<Assignment> draws;
+  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
+    if (!marks.conditions[i].ok) continue;
+    const sim::Distribution& law = spec.conditions[i].distribution;
+    // a continuous uniform law may give what only a grid of values would fit (a dead time)
+    const std::string hint = which == Draw::kSample && law.kind == sim::Distribution::Kind::kUniform && law.step == 0.0
+                                 ? "; uniform(a, b, step=s) draws only a + k s"
+                                 : "";
+    if (auto value = draw_of(law, which, i))
+      draws.push_back(Assignment{law.path + "=" + *value, marks.conditions[i].dist, true,
+                                 law.kind == sim::Distribution::Kind::kChoice && which != Draw::kSample
+                                     ? " (one of its choices)"
+                                     : draw_note(which),
+                                 hint});
+  }
+  return draws;
+}
+
+// Every path takes the grid's first and last values (and the baseline's), the conditions their
+// nominals; every condition's law gives values the scenario takes: its ends and a draw.
+void check_values_load(const DesignSpec& spec, const SpecMarks& marks, sim::ScenarioSource& source,
+                       const std::vector<Assignment>& sets, Diagnostics& d) {
+  const std::vector<Assignment> nominals = nominal_assignments(spec, marks);
+  std::set<std::string> seen;
+  auto load_with = [&](const std::vector<std::string>& values, const std::vector<Located>* at,
+                       const std::vector<Assignment>& conditions) {
+    std::vector<Assignment> all = sets;
+    for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+      const SpecMarks::Parameter& m = marks.parameters[i];
+      if (!m.ok) continue;
+      for (std::size_t k = 0; k < spec.parameters[i].paths.size(); ++k)
+        all.push_back(Assignment{spec.parameters[i].paths[k] + "=" + values[i], at ? (*at)[i] : m.paths[k], true});
+    }
+    all.insert(all.end(), conditions.begin(), conditions.end());
+    load_case(source, spec.case_name, all, d, &seen);
+  };
+  std::vector<std::string> first(spec.parameters.size()), last(spec.parameters.size());
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    if (!marks.parameters[i].ok) continue;
+    std::tie(first[i], last[i]) = grid_ends(spec.parameters[i]);
+  }
+  load_with(first, nullptr, nominals);
+  load_with(last, nullptr, nominals);
+  if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline, nominals);
+  for (const Draw which : {Draw::kLow, Draw::kHigh, Draw::kSample}) {
+    const std::vector<Assignment> draws = condition_draws(spec, marks, which);
+    if (!draws.empty()) load_with(first, nullptr, draws);
+  }
+}
+
 }  // namespace
 
 void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostics& d) {
   std::optional<sim::ScenarioCase> base;
   std::optional<sim::ScenarioSource> source;
-  if (!spec.scenario.empty()) {
-    try {
-      if (!sim::is_scenario_root(load_yaml_file(spec.scenario))) {
-        d.error(marks.scenario.mark, marks.scenario.path,
-                fmt::format("{} is not a scenario (it has neither robot: nor controller:)", spec.scenario));
-      } else {
-        source.emplace(spec.scenario);
-        const std::vector<std::string> names = source->case_names();
-        if (auto name = choose_case(spec, marks, names, d)) spec.case_name = *name;
-        else source.reset();
-      }
-    } catch (const ConfigError& e) {
-      for (const auto& diag : e.diagnostics()) {
-        if (diag.mark.line > 0) d.error(diag.mark, diag.path, diag.message);
-        else d.error(marks.scenario.mark, marks.scenario.path, fmt::format("{}: {}", spec.scenario, diag.message));
-      }
-      source.reset();
-    }
-  }
+  if (!spec.scenario.empty()) open_scenario(spec, marks, source, d);
   std::vector<Assignment> sets;
   for (std::size_t i = 0; i < spec.sets.size(); ++i) sets.push_back(Assignment{spec.sets[i], marks.sets[i], false});
   if (source) {
@@ -192,88 +291,8 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
       base = load_case(*source, spec.case_name, {}, ignored);
     }
   }
-
-  // the scenario's own values: the conditions' nominals, the ranges that leave them outside
-  std::optional<YAML::Node> effective;
-  if (base) effective = YAML::Load(base->effective_yaml);
-  for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
-    DesignCondition& c = spec.conditions[i];
-    const SpecMarks::Condition& m = marks.conditions[i];
-    if (!m.ok || m.has_nominal || !effective) continue;
-    if (auto own = value_at(*effective, c.distribution.path)) {
-      c.nominal = yaml_text(*own);
-    } else {
-      d.error(m.path.mark, m.path.path,
-              fmt::format("the scenario leaves {} out (its default applies): give the condition a `nominal:`",
-                          c.distribution.path));
-    }
-  }
-  for (std::size_t i = 0; i < spec.parameters.size() && effective; ++i) {
-    const DesignParameter& p = spec.parameters[i];
-    const SpecMarks::Parameter& m = marks.parameters[i];
-    if (!m.ok || p.scale == DesignParameter::Scale::kChoice) continue;
-    for (const std::string& path : p.paths) {
-      const auto own = value_at(*effective, path);
-      const auto x = own ? number_of(*own) : std::nullopt;
-      if (x && (*x < p.low || *x > p.high))
-        d.warning(m.grid.mark, m.grid.path,
-                  fmt::format("the scenario's own {} = {} is outside the range [{}, {}]", path, own->Scalar(),
-                              number_text(p.low), number_text(p.high)));
-    }
-  }
-
-  // every path takes the grid's first and last values (and the baseline's), the conditions their nominals
-  if (source) {
-    std::vector<Assignment> nominals;
-    for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
-      const DesignCondition& c = spec.conditions[i];
-      if (marks.conditions[i].ok && !c.nominal.empty())
-        nominals.push_back(
-            Assignment{c.distribution.path + "=" + c.nominal,
-                       marks.conditions[i].has_nominal ? marks.conditions[i].nominal : marks.conditions[i].path, true});
-    }
-    std::set<std::string> seen;
-    auto load_with = [&](const std::vector<std::string>& values, const std::vector<Located>* at,
-                         const std::vector<Assignment>& conditions) {
-      std::vector<Assignment> all = sets;
-      for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-        const SpecMarks::Parameter& m = marks.parameters[i];
-        if (!m.ok) continue;
-        for (std::size_t k = 0; k < spec.parameters[i].paths.size(); ++k)
-          all.push_back(Assignment{spec.parameters[i].paths[k] + "=" + values[i], at ? (*at)[i] : m.paths[k], true});
-      }
-      all.insert(all.end(), conditions.begin(), conditions.end());
-      load_case(*source, spec.case_name, all, d, &seen);
-    };
-    std::vector<std::string> first(spec.parameters.size()), last(spec.parameters.size());
-    for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-      if (!marks.parameters[i].ok) continue;
-      std::tie(first[i], last[i]) = grid_ends(spec.parameters[i]);
-    }
-    load_with(first, nullptr, nominals);
-    load_with(last, nullptr, nominals);
-    if (marks.baseline_ok) load_with(spec.baseline, &marks.baseline, nominals);
-    // every condition's law must give values the scenario takes: its ends and a draw
-    for (const Draw which : {Draw::kLow, Draw::kHigh, Draw::kSample}) {
-      std::vector<Assignment> draws;
-      for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
-        if (!marks.conditions[i].ok) continue;
-        const sim::Distribution& law = spec.conditions[i].distribution;
-        // a continuous uniform law may give what only a grid of values would fit (a dead time)
-        const std::string hint =
-            which == Draw::kSample && law.kind == sim::Distribution::Kind::kUniform && law.step == 0.0
-                ? "; uniform(a, b, step=s) draws only a + k s"
-                : "";
-        if (auto value = draw_of(law, which, i))
-          draws.push_back(Assignment{law.path + "=" + *value, marks.conditions[i].dist, true,
-                                     law.kind == sim::Distribution::Kind::kChoice && which != Draw::kSample
-                                         ? " (one of its choices)"
-                                         : draw_note(which),
-                                     hint});
-      }
-      if (!draws.empty()) load_with(first, nullptr, draws);
-    }
-  }
+  if (base) check_own_values(spec, marks, YAML::Load(base->effective_yaml), d);
+  if (source) check_values_load(spec, marks, *source, sets, d);
 
   // the expressions' names and windows
   ExpressionNames names = design_expression_names(spec);

@@ -33,37 +33,6 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 // the files of a finished design: removed when a run into the folder starts
 constexpr const char* kFinishedFiles[] = {"design.yaml", "report.md", "pareto.png", "candidates.partial.csv"};
 
-// runs work(i) on `jobs` threads, finish(i) in order; the lowest-numbered exception of a job is
-// rethrown after the others stop; false when `cancel` was set
-bool run_jobs(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
-              const std::function<void(std::size_t)>& finish, const std::atomic<bool>* cancel) {
-  std::atomic<bool> stop{false};
-  std::vector<std::exception_ptr> failures(count);
-  std::vector<char> ran(count, 0);
-  sim::run_ordered(
-      count, jobs,
-      [&](std::size_t i) {
-        if (cancel && cancel->load()) {
-          stop = true;
-          return;
-        }
-        try {
-          work(i);
-          ran[i] = 1;
-        } catch (...) {
-          failures[i] = std::current_exception();
-          stop = true;
-        }
-      },
-      [&](std::size_t i) {
-        if (ran[i]) finish(i);
-      },
-      &stop);
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
-  return !(cancel && cancel->load());
-}
-
 // the deterministic counts of a grid's evaluations (what evaluate_nominal and the batches made for each row)
 void count_rows(const StudyPlan& plan, const std::vector<Candidate>& rows, long& runs, long& analyses) {
   for (const Candidate& c : rows) {
@@ -103,13 +72,13 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
     const auto n = static_cast<std::size_t>(spec.compare_samples);
     std::vector<SampleOutcome> outcomes(2 * n);
     progress.begin("comparison samples", static_cast<long>(2 * n));
-    const bool whole = run_jobs(
+    const bool whole = sim::run_ordered_jobs(
         2 * n, jobs,
         [&](std::size_t i) {
           PooledSource source(pool);
           const auto o = evaluate_sample(plan, source.get(), i < n ? chosen->values : spec.baseline,
                                          static_cast<long>(i % n), true, cancel, counters);
-          if (o) outcomes[i] = *o;  // else interrupted: run_jobs says so
+          if (o) outcomes[i] = *o;  // else interrupted: run_ordered_jobs says so
         },
         [&](std::size_t) { progress.item(); }, cancel);
     progress.end();
@@ -164,6 +133,111 @@ DesignResult finish(const DesignSpec& spec, std::uint64_t seed, const std::vecto
   return result;
 }
 
+// The options against the plan: --jobs, --shard K/N; the slice of the grid this shard evaluates.
+sim::ShardSlice checked_slice(const DesignSpec& spec, const DesignOptions& o, const StudyPlan& plan) {
+  if (plan.grid.size == 0) throw option_error(spec.file, "the design has no point (no parameter)");
+  if (o.shards < 1 || o.shard < 1 || o.shard > o.shards)
+    throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards), "expected K/N with 1 <= K <= N, e.g. 2/4");
+  if (o.shards > plan.grid.size)
+    throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards),
+                       fmt::format("the design has {} points: at most {} shards", plan.grid.size, plan.grid.size));
+  return sim::shard_slice(o.shard, o.shards, plan.grid.size);
+}
+
+// The slice's rows as the design goes: which are finished, which still to certify.
+struct SliceRows {
+  explicit SliceRows(std::size_t count) : rows(count), done(count, 0), to_certify(count, 0) {}
+  std::vector<Candidate> rows;
+  std::vector<char> done, to_certify;
+};
+
+// Every point of the slice through the screen and the nominal run, on `jobs` threads.
+void evaluate_points(const StudyPlan& plan, SourcePool& pool, const sim::ShardSlice& slice, const DesignOptions& o,
+                     StudyCounters& counters, DesignProgress& progress, SliceRows& s) {
+  sim::run_ordered_jobs(
+      s.rows.size(), o.jobs,
+      [&](std::size_t i) {
+        const long point = slice.begin + static_cast<long>(i);
+        bool certify = false;
+        if (!evaluate_nominal(plan, pool, point, plan.grid.at(point), o.cancel, counters, s.rows[i], certify)) return;
+        (certify ? s.to_certify : s.done)[i] = 1;
+      },
+      [&](std::size_t i) {
+        if (s.done[i]) progress.point(s.rows[i]);
+      },
+      o.cancel);
+}
+
+// The survivors' batches, round by round: every sample of a round on `jobs` threads (each point's
+// verdicts depend only on its samples, whichever thread ran them).
+void certify_points(const DesignSpec& spec, const StudyPlan& plan, SourcePool& pool, const DesignOptions& o,
+                    StudyCounters& counters, DesignProgress& progress, SliceRows& s) {
+  std::vector<Candidate>& rows = s.rows;
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (s.to_certify[i]) open.push_back(i);
+  while (!open.empty() && !(o.cancel && o.cancel->load())) {
+    std::vector<std::pair<std::size_t, long>> tasks;  // (row, sample)
+    for (std::size_t i : open)
+      for (long k = 0; k < next_batch(spec, rows[i]); ++k) tasks.emplace_back(i, rows[i].samples + k);
+    std::vector<SampleOutcome> outcomes(tasks.size());
+    const bool whole = sim::run_ordered_jobs(
+        tasks.size(), o.jobs,
+        [&](std::size_t t) {
+          PooledSource source(pool);
+          auto outcome = evaluate_sample(plan, source.get(), rows[tasks[t].first].values, tasks[t].second, false,
+                                         o.cancel, counters);
+          if (outcome) outcomes[t] = std::move(*outcome);  // else interrupted: run_ordered_jobs says so
+        },
+        [&](std::size_t) { progress.sample(); }, o.cancel);
+    if (!whole) break;
+    std::vector<std::size_t> still_open;
+    std::size_t t = 0;
+    for (std::size_t i : open) {
+      const long n = next_batch(spec, rows[i]);
+      const std::vector<SampleOutcome> batch(
+          outcomes.begin() + static_cast<std::ptrdiff_t>(t),
+          outcomes.begin() + static_cast<std::ptrdiff_t>(t + static_cast<std::size_t>(n)));
+      t += static_cast<std::size_t>(n);
+      if (add_batch(spec, batch, rows[i])) {
+        s.done[i] = 1;
+        progress.point(rows[i]);
+      } else {
+        still_open.push_back(i);
+      }
+    }
+    open = std::move(still_open);
+  }
+}
+
+// An interrupted design: the finished points (their rows whole), kept apart from candidates.csv.
+DesignResult interrupted(const DesignSpec& spec, const DesignOptions& o, const SliceRows& s,
+                         const StudyCounters& counters) {
+  DesignResult result;
+  std::vector<Candidate> finished;
+  for (std::size_t i = 0; i < s.rows.size(); ++i)
+    if (s.done[i]) finished.push_back(s.rows[i]);
+  if (!o.out_dir.empty())
+    write_file_atomically((fs::path(o.out_dir) / "candidates.partial.csv").string(),
+                          candidates_csv(spec, finished, true));
+  result.candidates = std::move(finished);
+  result.runs = counters.runs;
+  result.analyses = counters.analyses;
+  return result;
+}
+
+// candidates.csv, then shard.yaml (the table is whole: a merge of this one folder can finish it).
+void write_table(const DesignSpec& spec, const DesignOptions& o, const sim::ShardSlice& slice,
+                 const std::string& table) {
+  write_file_atomically((fs::path(o.out_dir) / "candidates.csv").string(), table);
+  YAML::Node study;
+  study["kind"] = "design";
+  study["spec"] = spec.file;
+  study["spec_hash"] = sim::content_hash(spec.text);
+  study["seed"] = o.seed;
+  sim::write_shard_file(o.out_dir, study, slice);
+}
+
 }  // namespace
 
 const char* stage_name(Stage stage) {
@@ -181,13 +255,7 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
   const double cpu_start = cpu_seconds();
   if (o.jobs < 1) throw option_error(fmt::format("--jobs {}", o.jobs), "expected at least 1");
   const StudyPlan plan = make_plan(spec, o.seed);
-  if (plan.grid.size == 0) throw option_error(spec.file, "the design has no point (no parameter)");
-  if (o.shards < 1 || o.shard < 1 || o.shard > o.shards)
-    throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards), "expected K/N with 1 <= K <= N, e.g. 2/4");
-  if (o.shards > plan.grid.size)
-    throw option_error(fmt::format("--shard {}/{}", o.shard, o.shards),
-                       fmt::format("the design has {} points: at most {} shards", plan.grid.size, plan.grid.size));
-  const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, plan.grid.size);
+  const sim::ShardSlice slice = checked_slice(spec, o, plan);
   SourcePool pool(spec.scenario);
   // the bad input a design meets most often, before anything is written: the slice's first point
   // at the nominal conditions and the first batch's draws
@@ -199,90 +267,23 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     for (const char* f : kFinishedFiles) fs::remove(fs::path(o.out_dir) / f, ec);
   }
 
-  // every point of the slice through the screen and the nominal run, on `jobs` threads
   const auto count = static_cast<std::size_t>(slice.end - slice.begin);
-  std::vector<Candidate> rows(count);
+  SliceRows s(count);
   StudyCounters counters;
   DesignProgress progress(o.progress);
   progress.begin("points", static_cast<long>(count));
-  std::vector<char> done(count, 0), to_certify(count, 0);
-  run_jobs(
-      count, o.jobs,
-      [&](std::size_t i) {
-        const long point = slice.begin + static_cast<long>(i);
-        bool certify = false;
-        if (!evaluate_nominal(plan, pool, point, plan.grid.at(point), o.cancel, counters, rows[i], certify)) return;
-        (certify ? to_certify : done)[i] = 1;
-      },
-      [&](std::size_t i) {
-        if (done[i]) progress.point(rows[i]);
-      },
-      o.cancel);
-  // then the survivors' batches, round by round: every sample of a round on `jobs` threads (each
-  // point's verdicts depend only on its samples, whichever thread ran them)
-  std::vector<std::size_t> open;
-  for (std::size_t i = 0; i < count; ++i)
-    if (to_certify[i]) open.push_back(i);
-  while (!open.empty() && !(o.cancel && o.cancel->load())) {
-    std::vector<std::pair<std::size_t, long>> tasks;  // (row, sample)
-    for (std::size_t i : open)
-      for (long k = 0; k < next_batch(spec, rows[i]); ++k) tasks.emplace_back(i, rows[i].samples + k);
-    std::vector<SampleOutcome> outcomes(tasks.size());
-    const bool whole = run_jobs(
-        tasks.size(), o.jobs,
-        [&](std::size_t t) {
-          PooledSource source(pool);
-          auto outcome = evaluate_sample(plan, source.get(), rows[tasks[t].first].values, tasks[t].second, false,
-                                         o.cancel, counters);
-          if (outcome) outcomes[t] = std::move(*outcome);  // else interrupted: run_jobs says so
-        },
-        [&](std::size_t) { progress.sample(); }, o.cancel);
-    if (!whole) break;
-    std::vector<std::size_t> still_open;
-    std::size_t t = 0;
-    for (std::size_t i : open) {
-      const long n = next_batch(spec, rows[i]);
-      const std::vector<SampleOutcome> batch(
-          outcomes.begin() + static_cast<std::ptrdiff_t>(t),
-          outcomes.begin() + static_cast<std::ptrdiff_t>(t + static_cast<std::size_t>(n)));
-      t += static_cast<std::size_t>(n);
-      if (add_batch(spec, batch, rows[i])) {
-        done[i] = 1;
-        progress.point(rows[i]);
-      } else {
-        still_open.push_back(i);
-      }
-    }
-    open = std::move(still_open);
-  }
+  evaluate_points(plan, pool, slice, o, counters, progress, s);
+  certify_points(spec, plan, pool, o, counters, progress, s);
   progress.end();
 
   DesignResult result;
   if (o.cancel && o.cancel->load()) {
-    // the finished points (their rows whole), kept apart from candidates.csv
-    std::vector<Candidate> finished;
-    for (std::size_t i = 0; i < count; ++i)
-      if (done[i]) finished.push_back(rows[i]);
-    if (!o.out_dir.empty())
-      write_file_atomically((fs::path(o.out_dir) / "candidates.partial.csv").string(),
-                            candidates_csv(spec, finished, true));
-    result.candidates = std::move(finished);
-    result.runs = counters.runs;
-    result.analyses = counters.analyses;
+    result = interrupted(spec, o, s, counters);
     result.core_seconds = cpu_seconds() - cpu_start;
     return result;
   }
-  // the table, then shard.yaml (the table is whole: a merge of this one folder can finish it)
-  const std::string table = candidates_csv(spec, rows, o.shard == 1);
-  if (!o.out_dir.empty()) {
-    write_file_atomically((fs::path(o.out_dir) / "candidates.csv").string(), table);
-    YAML::Node study;
-    study["kind"] = "design";
-    study["spec"] = spec.file;
-    study["spec_hash"] = sim::content_hash(spec.text);
-    study["seed"] = o.seed;
-    sim::write_shard_file(o.out_dir, study, slice);
-  }
+  const std::string table = candidates_csv(spec, s.rows, o.shard == 1);
+  if (!o.out_dir.empty()) write_table(spec, o, slice, table);
   if (o.shards == 1) {
     // finished from the table as a merge finishes it: the same bytes
     result = finish(spec, o.seed, parse_candidates_csv(spec, table, "candidates.csv"), o.out_dir, o.jobs, o.cancel,
@@ -291,7 +292,7 @@ DesignResult run_design(const DesignSpec& spec, const DesignOptions& o) {
     result.runs = counters.runs;
     result.analyses = counters.analyses;
   }
-  result.candidates = std::move(rows);
+  result.candidates = std::move(s.rows);
   result.core_seconds = cpu_seconds() - cpu_start;
   return result;
 }

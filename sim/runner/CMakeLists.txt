@@ -16,6 +16,7 @@ add_library(mvdc_runner STATIC
   replay_log.cc
   robot_spec.cc
   rt_check.cc
+  rt_host.cc
   run_outputs.cc
   runner.cc
   scenario.cc

@@ -163,19 +163,8 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
   }
 }
 
-}  // namespace
-
-std::string table_file_name(const std::string& kind) {
-  return kind == "stability-map" ? "stability_map.csv" : kind == "design" ? "candidates.csv" : "summary.csv";
-}
-
-MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  Diagnostics d;
-  if (dirs.empty()) {
-    d.error(at("mvdc merge"), "", "no shard folders given");
-    d.throw_if_any();
-  }
-  // every folder's shard.yaml, strictly
+// Every folder's shard.yaml, strictly; none may be the --out folder.
+std::vector<Shard> read_shards(const std::vector<std::string>& dirs, const std::string& out_dir, Diagnostics& d) {
   std::vector<Shard> shards;
   for (const auto& dir : dirs) {
     std::error_code ec;
@@ -184,9 +173,11 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
     }
     shards.push_back(read_shard(dir, d));
   }
-  d.throw_if_any();
+  return shards;
+}
 
-  // one study: every key of every shard's study equal to the first's
+// One study: every key of every shard's study equal to the first's, and the same total.
+void check_one_study(const std::vector<Shard>& shards, Diagnostics& d) {
   const Shard& first = shards.front();
   std::vector<Scalar> reference;
   flatten(first.study, reference);
@@ -215,15 +206,16 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
               fmt::format("{} here, {} in {}", shards[i].slice.total, first.slice.total, first.file));
     }
   }
-  d.throw_if_any();
+}
 
-  // the ranges tile [0, total): no hole, no overlap
+// The shards in run order; their ranges must tile [0, total): no hole, no overlap.
+std::vector<Shard*> tiled_order(std::vector<Shard>& shards, Diagnostics& d) {
   std::vector<Shard*> order;
   for (auto& s : shards) order.push_back(&s);
   std::stable_sort(order.begin(), order.end(), [](const Shard* a, const Shard* b) {
     return a->slice.begin != b->slice.begin ? a->slice.begin < b->slice.begin : a->slice.end < b->slice.end;
   });
-  const long total = first.slice.total;
+  const long total = shards.front().slice.total;
   long covered = 0;
   const Shard* previous = nullptr;
   for (const Shard* s : order) {
@@ -247,25 +239,63 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
             fmt::format("no shard has {} (the study has runs 0 to {}, the last shard given ends at {})",
                         run_range(covered, total - 1), total - 1, covered - 1));
   }
-  d.throw_if_any();
+  return order;
+}
 
-  // a stability map's axes, which its PNG is drawn with: param.values x delays make the cells
+// A stability map's axes, which its PNG is drawn with: param.values x delays make the cells.
+void check_map_axes(const Shard& first, long total, Diagnostics& d) {
+  const auto param = first.study.find("param");
+  const auto values = param && param->is_map() ? param->find("values") : std::nullopt;
+  const auto delays = first.study.find("delays");
+  const auto path = param && param->is_map() ? param->find("path") : std::nullopt;
+  if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() ||
+      !first.study.find("simulate")) {
+    d.error(first.study.mark(), "study", "a stability map's study needs param.path, param.values, delays and simulate");
+  } else if (static_cast<long>(values->size() * delays->size()) != total) {
+    d.error(first.study.mark(), "study",
+            fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(),
+                        delays->size(), total));
+  }
+}
+
+// The merged table, its pass rates and the study (as the first shard wrote it, so that the file
+// equals the unsharded run's, with the whole range) into `out_dir`.
+void write_merged(const MergedStudy& merged, const Shard& first, const std::string& out_dir) {
+  fs::create_directories(out_dir);
+  write_file_atomically((fs::path(out_dir) / table_file_name(merged.kind)).string(), merged.table);
+  if (!merged.pass_rate.empty())
+    write_file_atomically((fs::path(out_dir) / "pass_rate.csv").string(), merged.pass_rate);
+  const std::size_t runs_at = first.text.rfind("\nruns:\n");
+  const ShardSlice whole = shard_slice(1, 1, merged.total);
+  write_file_atomically((fs::path(out_dir) / kShardFileName).string(),
+                        runs_at == std::string::npos ? shard_file_text(first.study.yaml(), whole)
+                                                     : first.text.substr(0, runs_at + 1) + shard_runs_block(whole));
+}
+
+}  // namespace
+
+std::string table_file_name(const std::string& kind) {
+  return kind == "stability-map" ? "stability_map.csv" : kind == "design" ? "candidates.csv" : "summary.csv";
+}
+
+MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  Diagnostics d;
+  if (dirs.empty()) {
+    d.error(at("mvdc merge"), "", "no shard folders given");
+    d.throw_if_any();
+  }
+  std::vector<Shard> shards = read_shards(dirs, out_dir, d);
+  d.throw_if_any();
+  check_one_study(shards, d);
+  d.throw_if_any();
+  const std::vector<Shard*> order = tiled_order(shards, d);
+  d.throw_if_any();
+  const Shard& first = shards.front();
+  const long total = first.slice.total;
   MergedStudy merged;
   merged.kind = first.study.find("kind")->text();
   if (merged.kind == "stability-map") {
-    const auto param = first.study.find("param");
-    const auto values = param && param->is_map() ? param->find("values") : std::nullopt;
-    const auto delays = first.study.find("delays");
-    const auto path = param && param->is_map() ? param->find("path") : std::nullopt;
-    if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() ||
-        !first.study.find("simulate")) {
-      d.error(first.study.mark(), "study",
-              "a stability map's study needs param.path, param.values, delays and simulate");
-    } else if (static_cast<long>(values->size() * delays->size()) != total) {
-      d.error(first.study.mark(), "study",
-              fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(),
-                          delays->size(), total));
-    }
+    check_map_axes(first, total, d);
     d.throw_if_any();
   }
 
@@ -277,23 +307,14 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
   for (const Shard* s : order) merged.table += s->table;
 
   // a sweep with a criterion: its pass rates
-  std::string& pass_rate = merged.pass_rate;
   const auto criterion = merged.study.find("criterion");
   if (merged.kind == "sweep" && criterion && !criterion->text().empty()) {
     const auto params = merged.study.find("params");
-    pass_rate = pass_rate_csv(merged.table, params ? params->size() : 0);
+    merged.pass_rate = pass_rate_csv(merged.table, params ? params->size() : 0);
   }
 
   // all checked: write
-  fs::create_directories(out_dir);
-  write_file_atomically((fs::path(out_dir) / table_file_name(merged.kind)).string(), merged.table);
-  if (!pass_rate.empty()) write_file_atomically((fs::path(out_dir) / "pass_rate.csv").string(), pass_rate);
-  // the study as the first shard wrote it (so the file equals the unsharded run's), the whole range
-  const std::size_t runs_at = first.text.rfind("\nruns:\n");
-  const ShardSlice whole = shard_slice(1, 1, total);
-  write_file_atomically((fs::path(out_dir) / kShardFileName).string(),
-                        runs_at == std::string::npos ? shard_file_text(first.study.yaml(), whole)
-                                                     : first.text.substr(0, runs_at + 1) + shard_runs_block(whole));
+  write_merged(merged, first, out_dir);
   return merged;
 }
 

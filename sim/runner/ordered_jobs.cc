@@ -1,6 +1,7 @@
 #include "sim/runner/ordered_jobs.h"
 
 #include <algorithm>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -31,6 +32,35 @@ void run_ordered(std::size_t count, int jobs, const std::function<void(std::size
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+}
+
+bool run_ordered_jobs(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
+                      const std::function<void(std::size_t)>& finish, const std::atomic<bool>* cancel) {
+  std::atomic<bool> stop{false};
+  std::vector<std::exception_ptr> failures(count);
+  std::vector<char> ran(count, 0);
+  run_ordered(
+      count, jobs,
+      [&](std::size_t i) {
+        if (cancel && cancel->load()) {
+          stop = true;
+          return;
+        }
+        try {
+          work(i);
+          ran[i] = 1;
+        } catch (...) {
+          failures[i] = std::current_exception();
+          stop = true;
+        }
+      },
+      [&](std::size_t i) {
+        if (ran[i]) finish(i);
+      },
+      &stop);
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
+  return !(cancel && cancel->load());
 }
 
 }  // namespace mvdc::sim

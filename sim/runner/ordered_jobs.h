@@ -17,4 +17,11 @@ namespace mvdc::sim {
 void run_ordered(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
                  const std::function<void(std::size_t)>& finish, const std::atomic<bool>* cancel = nullptr);
 
+/// run_ordered for jobs that may throw (`mvdc design`, `mvdc stability-map`): once a job throws or
+/// `cancel` is set no new job starts; finish(i) runs in order for every job that completed (up to
+/// the first that never started); the lowest-numbered job's exception is rethrown once the running
+/// jobs end. Returns false when `cancel` was set. finish must not throw.
+bool run_ordered_jobs(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
+                      const std::function<void(std::size_t)>& finish, const std::atomic<bool>* cancel = nullptr);
+
 }  // namespace mvdc::sim

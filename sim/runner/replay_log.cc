@@ -96,14 +96,8 @@ std::vector<std::string> on_axes(const std::string& prefix, const std::vector<st
   return out;
 }
 
-}  // namespace
-
-ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw LogError(path + ": error: is a directory, not a CSV file");
-  std::string text;
-  const std::vector<std::string_view> lines = read_log_lines(path, text);
+// The header's column names: each named, none twice.
+std::vector<std::string> header_names(const std::string& path, const std::vector<std::string_view>& lines) {
   if (lines.empty()) throw LogError(path + ":1: error: empty file: the first line must name the columns");
   const auto header_fields = split_fields(lines.front());
   if (header_fields.size() == 1 && header_fields.front().empty())
@@ -119,30 +113,36 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
                                  it->second + 1, i + 1));
     names.push_back(name);
   }
+  return names;
+}
 
-  // the columns this graph needs: world-frame task quantities, from the *_world columns for a
-  // graph with a rotated task frame, and for any graph when the log has them (a log recorded with a
-  // rotated task frame has ee.*, ee_velocity.*, f_sensed.* in that frame)
-  const std::vector<std::string>& axes = graph.axis_names();
-  const bool rotated = graph.task_frame().rotated;
+// Which columns hold the task quantities: world-frame ones, from the *_world columns for a graph
+// with a rotated task frame, and for any graph when the log has them (a log recorded with a
+// rotated task frame has ee.*, ee_velocity.*, f_sensed.* in that frame).
+struct TaskColumns {
   bool log_has_world = false;
-  for (const std::string& name : names) log_has_world = log_has_world || name.rfind("ee_world.", 0) == 0;
-  const bool world = rotated || log_has_world;
-  const std::string ee = world ? "ee_world." : "ee.";
-  const std::string ee_velocity = world ? "ee_velocity_world." : "ee_velocity.";
-  const std::string force = world ? "f_sensed_world." : "f_sensed.";
+  std::string ee, ee_velocity, force;  // prefixes
+  std::string needs;                   // what replay needs, for the errors
+};
+TaskColumns task_columns(const Graph& graph, const std::vector<std::string>& names) {
+  TaskColumns c;
+  const bool rotated = graph.task_frame().rotated;
+  for (const std::string& name : names) c.log_has_world = c.log_has_world || name.rfind("ee_world.", 0) == 0;
+  const bool world = rotated || c.log_has_world;
+  c.ee = world ? "ee_world." : "ee.";
+  c.ee_velocity = world ? "ee_velocity_world." : "ee_velocity.";
+  c.force = world ? "f_sensed_world." : "f_sensed.";
   std::string axis_list;
-  for (const std::string& a : axes) axis_list += (axis_list.empty() ? "" : ", ") + a;
-  const std::string needs = fmt::format(
+  for (const std::string& a : graph.axis_names()) axis_list += (axis_list.empty() ? "" : ", ") + a;
+  c.needs = fmt::format(
       "t, q.<j>, dq.<j>, {}<axis>, {}<axis>, J.<axis>.<j> and {}<axis> or the raw wrench.fx .. wrench.tz "
       "(axes {})",
-      ee, ee_velocity, force, axis_list);
-  Columns columns(path, names, needs);
+      c.ee, c.ee_velocity, c.force, axis_list);
+  return c;
+}
 
-  ReplayLog log;
-  log.path_ = path;
-  log.axes_ = static_cast<int>(axes.size());
-  log.t_ = columns.use({"t"}, Kind::kFinite);
+// The number of joints: the q.<j> columns, at least one and at most kMaxJoints.
+int joint_count(const Columns& columns, const std::string& needs) {
   const int joints = columns.count_numbered("q.");
   if (joints == 0) {
     columns.fail(
@@ -151,24 +151,128 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
         needs + " (docs/replay.md)");
   }
   if (joints > kMaxJoints) columns.fail(fmt::format("{} joints (q.1 .. q.{}): at most {}", joints, joints, kMaxJoints));
-  log.joints_ = joints;
-  // every per-joint family has exactly the q.<j> columns' count
-  const auto joint_family = [&](const std::string& prefix, bool required) {
-    const int n = columns.count_numbered(prefix);
-    if (n == 0 && !required) return false;
-    if (n != joints && n != 0)
+  return joints;
+}
+
+// A per-joint family PREFIX<j> has exactly the q.<j> columns' count; false when an optional one
+// is absent.
+bool joint_family(const Columns& columns, const std::string& prefix, int joints, bool required) {
+  const int n = columns.count_numbered(prefix);
+  if (n == 0 && !required) return false;
+  if (n != joints && n != 0)
+    columns.fail(fmt::format("the joint columns disagree: {} q.<j> columns, but {} {}<j> columns", joints, n, prefix));
+  for (const std::string& name : numbered(prefix, joints)) columns.require(name);
+  return true;
+}
+
+// The orientation of an arm that reports it: all of its columns or none; the first value's index, or -1.
+int use_orientation(Columns& columns, int joints) {
+  static const std::vector<std::string> kOrientation = {"orientation.w",     "orientation.x",      "orientation.y",
+                                                        "orientation.z",     "angular_velocity.x", "angular_velocity.y",
+                                                        "angular_velocity.z"};
+  bool any_orientation = false;
+  for (const std::string& name : kOrientation) any_orientation = any_orientation || columns.has(name);
+  for (const char* c : {"x", "y", "z"})
+    any_orientation = any_orientation || columns.count_numbered(fmt::format("J_angular.{}.", c)) > 0;
+  if (!any_orientation) return -1;
+  const int orientation = columns.use(kOrientation, Kind::kFinite);
+  for (const char* c : {"x", "y", "z"}) {
+    const std::string prefix = fmt::format("J_angular.{}.", c);
+    joint_family(columns, prefix, joints, true);
+    columns.use(numbered(prefix, joints), Kind::kFinite);
+  }
+  return orientation;
+}
+
+// Proximity channels 0..7, each optional: per channel its value's index, or -1.
+std::vector<int> use_proximity(Columns& columns) {
+  std::vector<int> proximity(kMaxProximityChannels, -1);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const std::string& name = columns.name(static_cast<int>(i));
+    if (name.rfind("proximity.", 0) != 0) continue;
+    const std::string_view channel = std::string_view(name).substr(10);
+    if (channel.empty() || channel.find_first_not_of("0123456789") != std::string_view::npos) continue;
+    const int p = std::atoi(std::string(channel).c_str());
+    if (channel.size() > 1 || p >= kMaxProximityChannels)
       columns.fail(
-          fmt::format("the joint columns disagree: {} q.<j> columns, but {} {}<j> columns", joints, n, prefix));
-    for (const std::string& name : numbered(prefix, joints)) columns.require(name);
-    return true;
-  };
-  joint_family("q.", true);
+          fmt::format("column '{}': the controller reads proximity channels 0 .. {}", name, kMaxProximityChannels - 1));
+    proximity[static_cast<std::size_t>(p)] = columns.use({name}, Kind::kData);
+  }
+  return proximity;
+}
+
+// One row's used values into `row`, each checked as its column's kind.
+void parse_row(const std::string& path, int line, std::string_view text_line, const Columns& columns, double* row) {
+  if (trim_field(text_line).empty())
+    throw LogError(fmt::format("{}:{}: error: empty line (the header names {} columns)", path, line, columns.size()));
+  const auto fields = split_fields(text_line);
+  if (fields.size() != columns.size()) {
+    throw LogError(fmt::format("{}:{}: error: {} field{}, but the header names {} columns{}", path, line, fields.size(),
+                               fields.size() == 1 ? "" : "s", columns.size(),
+                               fields.size() < columns.size() ? " (a truncated row?)" : ""));
+  }
+  for (std::size_t u = 0; u < columns.used.size(); ++u) {
+    const Columns::Used& used = columns.used[u];
+    const std::string_view field = fields[static_cast<std::size_t>(used.header)];
+    const std::string& name = columns.name(used.header);
+    double v = 0.0;
+    if (!parse_number(field, v))
+      throw LogError(fmt::format("{}:{}: error: column '{}': '{}' is not a number", path, line, name, field));
+    if (used.kind == Kind::kFinite && !std::isfinite(v)) {
+      throw LogError(fmt::format(
+          "{}:{}: error: column '{}': '{}' is not finite (t, the robot state and the recorded commands must be)", path,
+          line, name, field));
+    }
+    if (used.kind == Kind::kCounter && !(v >= 0.0 && v <= 9007199254740992.0 && v == std::floor(v)))
+      throw LogError(
+          fmt::format("{}:{}: error: column '{}': '{}' is not a whole number >= 0", path, line, name, field));
+    row[u] = v;
+  }
+}
+
+// Row r's t (s) against the rows before: increasing, evenly spaced at the graph's control period.
+void check_time(const std::string& path, int line, std::size_t r, double t, double before, double first,
+                double period) {
+  const double expected = first + static_cast<double>(r) * period;
+  if (!(t > before)) {
+    throw LogError(
+        fmt::format("{}:{}: error: t = {} s does not increase (the row before has t = {} s)", path, line, t, before));
+  }
+  if (std::abs(t - expected) > kTimeTolerance) {
+    throw LogError(fmt::format(
+        "{}:{}: error: t = {} s, expected {} s: the rows must be one control period ({} s, the graph's) apart", path,
+        line, t, expected, period));
+  }
+}
+
+}  // namespace
+
+ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw LogError(path + ": error: is a directory, not a CSV file");
+  std::string text;
+  const std::vector<std::string_view> lines = read_log_lines(path, text);
+  const std::vector<std::string> names = header_names(path, lines);
+
+  // the columns this graph needs
+  const std::vector<std::string>& axes = graph.axis_names();
+  const TaskColumns task = task_columns(graph, names);
+  Columns columns(path, names, task.needs);
+
+  ReplayLog log;
+  log.path_ = path;
+  log.axes_ = static_cast<int>(axes.size());
+  log.t_ = columns.use({"t"}, Kind::kFinite);
+  const int joints = joint_count(columns, task.needs);
+  log.joints_ = joints;
+  joint_family(columns, "q.", joints, true);
   log.q_ = columns.use(numbered("q.", joints), Kind::kFinite);
-  joint_family("dq.", true);
+  joint_family(columns, "dq.", joints, true);
   log.dq_ = columns.use(numbered("dq.", joints), Kind::kFinite);
-  log.x_ = columns.use(on_axes(ee, axes), Kind::kFinite);
-  log.dx_ = columns.use(on_axes(ee_velocity, axes), Kind::kFinite);
-  for (const std::string& a : axes) joint_family("J." + a + ".", true);
+  log.x_ = columns.use(on_axes(task.ee, axes), Kind::kFinite);
+  log.dx_ = columns.use(on_axes(task.ee_velocity, axes), Kind::kFinite);
+  for (const std::string& a : axes) joint_family(columns, "J." + a + ".", joints, true);
   log.J_ = static_cast<int>(columns.used.size());
   for (const std::string& a : axes) columns.use(numbered("J." + a + ".", joints), Kind::kFinite);
 
@@ -179,45 +283,18 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   for (const std::string& name : kWrench) any_wrench = any_wrench || columns.has(name);
   if (any_wrench) log.wrench_ = columns.use(kWrench, Kind::kData);
   bool any_force = false;
-  for (const std::string& a : axes) any_force = any_force || columns.has(force + a);
-  if (any_force || !any_wrench) log.force_ = columns.use(on_axes(force, axes), Kind::kData);
+  for (const std::string& a : axes) any_force = any_force || columns.has(task.force + a);
+  if (any_force || !any_wrench) log.force_ = columns.use(on_axes(task.force, axes), Kind::kData);
 
-  // the orientation of an arm that reports it: all of its columns or none
-  static const std::vector<std::string> kOrientation = {"orientation.w",     "orientation.x",      "orientation.y",
-                                                        "orientation.z",     "angular_velocity.x", "angular_velocity.y",
-                                                        "angular_velocity.z"};
-  bool any_orientation = false;
-  for (const std::string& name : kOrientation) any_orientation = any_orientation || columns.has(name);
-  for (const char* c : {"x", "y", "z"})
-    any_orientation = any_orientation || columns.count_numbered(fmt::format("J_angular.{}.", c)) > 0;
-  if (any_orientation) {
-    log.orientation_ = columns.use(kOrientation, Kind::kFinite);
-    for (const char* c : {"x", "y", "z"}) {
-      const std::string prefix = fmt::format("J_angular.{}.", c);
-      joint_family(prefix, true);
-      columns.use(numbered(prefix, joints), Kind::kFinite);
-    }
-  }
-
-  // proximity channels 0..7, each optional
-  log.proximity_.assign(kMaxProximityChannels, -1);
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    const std::string& name = columns.name(static_cast<int>(i));
-    if (name.rfind("proximity.", 0) != 0) continue;
-    const std::string_view channel = std::string_view(name).substr(10);
-    if (channel.empty() || channel.find_first_not_of("0123456789") != std::string_view::npos) continue;
-    const int p = std::atoi(std::string(channel).c_str());
-    if (channel.size() > 1 || p >= kMaxProximityChannels)
-      columns.fail(
-          fmt::format("column '{}': the controller reads proximity channels 0 .. {}", name, kMaxProximityChannels - 1));
-    log.proximity_[static_cast<std::size_t>(p)] = columns.use({name}, Kind::kData);
-  }
+  log.orientation_ = use_orientation(columns, joints);
+  log.proximity_ = use_proximity(columns);
   if (columns.has("force_sample")) log.force_sample_ = columns.use({"force_sample"}, Kind::kCounter);
   // the recorded commands, to compare with
-  if (joint_family("tau.", false)) log.tau_ = columns.use(numbered("tau.", joints), Kind::kFinite);
-  if (joint_family("q_cmd.", false)) log.q_cmd_ = columns.use(numbered("q_cmd.", joints), Kind::kFinite);
+  if (joint_family(columns, "tau.", joints, false)) log.tau_ = columns.use(numbered("tau.", joints), Kind::kFinite);
+  if (joint_family(columns, "q_cmd.", joints, false))
+    log.q_cmd_ = columns.use(numbered("q_cmd.", joints), Kind::kFinite);
   // the log's task-frame tool position beside its world one: what tells the log's task frame
-  bool task_position = log_has_world;
+  bool task_position = task.log_has_world;
   for (const std::string& a : axes) task_position = task_position && columns.has("ee." + a);
   const int task_x = task_position ? columns.use(on_axes("ee.", axes), Kind::kFinite) : -1;
 
@@ -226,51 +303,13 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   const std::size_t rows = lines.size() - 1;
   if (rows == 0) throw LogError(fmt::format("{}:2: error: no rows after the header", path));
   log.values_.resize(rows * log.width_);
+  const std::size_t t = static_cast<std::size_t>(log.t_);
   const double period = graph.control_period();
   for (std::size_t r = 0; r < rows; ++r) {
     const int line = static_cast<int>(r) + 2;
-    const std::string_view text_line = lines[r + 1];
-    if (trim_field(text_line).empty())
-      throw LogError(fmt::format("{}:{}: error: empty line (the header names {} columns)", path, line, columns.size()));
-    const auto fields = split_fields(text_line);
-    if (fields.size() != columns.size()) {
-      throw LogError(fmt::format("{}:{}: error: {} field{}, but the header names {} columns{}", path, line,
-                                 fields.size(), fields.size() == 1 ? "" : "s", columns.size(),
-                                 fields.size() < columns.size() ? " (a truncated row?)" : ""));
-    }
     double* row = log.values_.data() + r * log.width_;
-    for (std::size_t u = 0; u < log.width_; ++u) {
-      const Columns::Used& used = columns.used[u];
-      const std::string_view field = fields[static_cast<std::size_t>(used.header)];
-      const std::string& name = columns.name(used.header);
-      double v = 0.0;
-      if (!parse_number(field, v))
-        throw LogError(fmt::format("{}:{}: error: column '{}': '{}' is not a number", path, line, name, field));
-      if (used.kind == Kind::kFinite && !std::isfinite(v)) {
-        throw LogError(fmt::format(
-            "{}:{}: error: column '{}': '{}' is not finite (t, the robot state and the recorded commands must be)",
-            path, line, name, field));
-      }
-      if (used.kind == Kind::kCounter && !(v >= 0.0 && v <= 9007199254740992.0 && v == std::floor(v)))
-        throw LogError(
-            fmt::format("{}:{}: error: column '{}': '{}' is not a whole number >= 0", path, line, name, field));
-      row[u] = v;
-    }
-    // evenly spaced at the graph's control period
-    const double t = row[log.t_];
-    if (r > 0) {
-      const double before = log.values_[(r - 1) * log.width_ + static_cast<std::size_t>(log.t_)];
-      const double expected = log.values_[static_cast<std::size_t>(log.t_)] + static_cast<double>(r) * period;
-      if (!(t > before)) {
-        throw LogError(fmt::format("{}:{}: error: t = {} s does not increase (the row before has t = {} s)", path, line,
-                                   t, before));
-      }
-      if (std::abs(t - expected) > kTimeTolerance) {
-        throw LogError(fmt::format(
-            "{}:{}: error: t = {} s, expected {} s: the rows must be one control period ({} s, the graph's) apart",
-            path, line, t, expected, period));
-      }
-    }
+    parse_row(path, line, lines[r + 1], columns, row);
+    if (r > 0) check_time(path, line, r, row[t], log.values_[(r - 1) * log.width_ + t], log.values_[t], period);
   }
   log.rows_ = rows;
   if (task_x >= 0) log.check_frame(graph, task_x);

@@ -335,8 +335,91 @@ std::string summary_json(const RunResult& result) {
   return out;
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// trace.png's request: what it draws of the run, and where; its data comes after the run.
+PlotRequest trace_plot_request(const ScenarioCase& c, const RunOptions& options, const ClosedLoop& loop,
+                               const TraceLayout& layout) {
+  const Graph& graph = *c.graph;
+  PlotRequest plot;
+  plot.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
+  plot.png = (fs::path(options.case_dir) / "trace.png").string();
+  plot.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
+  if (!options.title_note.empty()) plot.title += " — " + options.title_note;
+  plot.axis = graph.axis_names()[static_cast<std::size_t>(loop.metrics_axis())];
+  plot.desired_force = c.metrics.desired_force;
+  for (int i : layout.motion_nodes) {
+    const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
+    if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
+  }
+  plot.loss_time = loop.loss_time();
+  // F_d as commanded: a force_error_integral's desired.<axis> column (its schedule and ramps)
+  if (const int desired = desired_observable_index(graph, c); desired >= 0)
+    plot.desired_column = graph.observable_names()[static_cast<std::size_t>(desired)];
+  for (const EventSpec& e : c.events) plot.event_times.push_back(e.time);
+  plot.frame = graph.task_frame().rotated ? "task" : "world";
+  return plot;
+}
+
+// Steps the loop to its end, the progress on a terminal's stderr; false when cancelled.
+bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& options, StepObserver* observer, long steps,
+                bool tty) {
+  long last_percent = -1;
+  while (!loop.finished()) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return false;
+    loop.step(observer);
+    if (tty) {
+      const long percent = loop.steps_done() * 100 / steps;
+      if (percent != last_percent) {
+        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent,
+                     loop.time() + c.control_period, c.duration);
+        last_percent = percent;
+      }
+    }
+  }
+  return true;
+}
+
+// trace.png and path.png from the trace's kept columns (the first `trace_width` are trace.png's):
+// queued on options.plots, or drawn now (their note in result.plot_note).
+void draw_plots(PlotRequest plot, std::optional<PathPlotRequest> path, TraceWriter& trace, std::size_t trace_width,
+                const ClosedLoop& loop, const ScenarioCase& c, const RunOptions& options, RunResult& result) {
+  // a loss found after metrics.loss_after is known now
+  plot.loss_time = loop.judged_loss_time();
+  std::vector<double> kept = trace.take_kept();
+  if (path) {
+    const std::size_t path_width = path_data_columns(*path).size();
+    path->data = column_block(kept, trace_width + path_width, trace_width, path_width);
+    plot.data = column_block(kept, trace_width + path_width, 0, trace_width);
+  } else {
+    plot.data = std::move(kept);
+  }
+  if (options.plots) {
+    options.plots->submit(c.name, [p = std::move(plot)] {
+      std::string note;
+      plot_trace(p, note);
+      return note;
+    });
+    // a missing gnuplot is said once, by trace.png's note
+    if (path) {
+      options.plots->submit(c.name + " (path.png)", [p = std::move(*path)] {
+        std::string note;
+        if (!plot_path(p, note) && !gnuplot_available()) note.clear();
+        return note;
+      });
+    }
+  } else {
+    plot_trace(plot, result.plot_note);
+    std::string note;
+    if (path && !plot_path(*path, note) && result.plot_note.empty()) result.plot_note = "path.png: " + note;
+  }
+}
+
+}  // namespace
+
 RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
-  namespace fs = std::filesystem;
   const Graph& graph = *c.graph;
   ClosedLoop loop(c);
 
@@ -359,24 +442,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   // the plot is fed only the columns it draws, kept by the trace writer
   const bool plotting = trace && options.write_plot && c.outputs.plot;
   PlotRequest plot;
-  if (plotting) {
-    plot.trace_csv = (fs::path(options.case_dir) / "trace.csv").string();
-    plot.png = (fs::path(options.case_dir) / "trace.png").string();
-    plot.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
-    if (!options.title_note.empty()) plot.title += " — " + options.title_note;
-    plot.axis = graph.axis_names()[static_cast<std::size_t>(loop.metrics_axis())];
-    plot.desired_force = c.metrics.desired_force;
-    for (int i : layout.motion_nodes) {
-      const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
-      if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
-    }
-    plot.loss_time = loop.loss_time();
-    // F_d as commanded: a force_error_integral's desired.<axis> column (its schedule and ramps)
-    if (const int desired = desired_observable_index(graph, c); desired >= 0)
-      plot.desired_column = graph.observable_names()[static_cast<std::size_t>(desired)];
-    for (const EventSpec& e : c.events) plot.event_times.push_back(e.time);
-    plot.frame = graph.task_frame().rotated ? "task" : "world";
-  }
+  if (plotting) plot = trace_plot_request(c, options, loop, layout);
   // path.png beside it, from the same kept columns (after trace.png's)
   std::optional<PathPlotRequest> path = plotting ? path_plot(c) : std::nullopt;
   if (path) {
@@ -397,19 +463,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   result.case_name = c.name;
   const auto wall_start = std::chrono::steady_clock::now();
   const bool tty = options.progress && ::isatty(STDERR_FILENO);
-  long last_percent = -1;
-  while (!loop.finished()) {
-    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return result;
-    loop.step(observer);
-    if (tty) {
-      const long percent = loop.steps_done() * 100 / steps;
-      if (percent != last_percent) {
-        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent,
-                     loop.time() + c.control_period, c.duration);
-        last_percent = percent;
-      }
-    }
-  }
+  if (!run_to_end(loop, c, options, observer, steps, tty)) return result;
   result.steps = steps;
   result.fault_steps = loop.fault_steps();
   result.rejected_inputs = static_cast<long>(loop.controller().rejected_inputs());
@@ -422,37 +476,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (trace) trace->finish();
   write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), summary_json(result));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
-  if (plotting) {
-    // a loss found after metrics.loss_after is known now
-    plot.loss_time = loop.judged_loss_time();
-    std::vector<double> kept = trace->take_kept();
-    if (path) {
-      const std::size_t path_width = path_data_columns(*path).size();
-      path->data = column_block(kept, trace_width + path_width, trace_width, path_width);
-      plot.data = column_block(kept, trace_width + path_width, 0, trace_width);
-    } else {
-      plot.data = std::move(kept);
-    }
-    if (options.plots) {
-      options.plots->submit(c.name, [p = std::move(plot)] {
-        std::string note;
-        plot_trace(p, note);
-        return note;
-      });
-      // a missing gnuplot is said once, by trace.png's note
-      if (path) {
-        options.plots->submit(c.name + " (path.png)", [p = std::move(*path)] {
-          std::string note;
-          if (!plot_path(p, note) && !gnuplot_available()) note.clear();
-          return note;
-        });
-      }
-    } else {
-      plot_trace(plot, result.plot_note);
-      std::string note;
-      if (path && !plot_path(*path, note) && result.plot_note.empty()) result.plot_note = "path.png: " + note;
-    }
-  }
+  if (plotting) draw_plots(std::move(plot), std::move(path), *trace, trace_width, loop, c, options, result);
   if (options.progress) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     std::fprintf(stderr, "  %s: %.2f s simulated in %.2f s\n", c.name.c_str(), c.duration, wall);

@@ -330,69 +330,73 @@ void check_task_frame_faces(const ScenarioCase& c, const ConfigNode& graph_root,
                         axis_name, vec3(pressing), std::acos(std::min(1.0, best)) * 180.0 / M_PI));
 }
 
-void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
-  const std::optional<Eigen::Vector3d> tool = initial_tool_point(c.robot);
+// The tool starts inside an object that is present at t = 0.
+void check_tool_inside(const ScenarioCase& c, const ConfigNode& root, const Eigen::Vector3d& tool, Diagnostics& d) {
   const Where robot_pose = c.robot.initial_tool_position
                                ? where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position")
                                : where(root, {"robot", "initial_joint_positions"}, "robot.initial_joint_positions");
-  // the tool starts inside an object that is present at t = 0
-  if (tool) {
-    for (const ObjectSpec& o : c.objects) {
-      const double depth = depth_inside(o, *tool);
-      if (!o.present || depth <= 0.0) continue;
-      d.warning(
-          robot_pose.mark, robot_pose.path,
-          fmt::format("the tool starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N at t = 0",
-                      depth, o.name, vec3(*tool), o.contact.stiffness * depth));
-    }
+  for (const ObjectSpec& o : c.objects) {
+    const double depth = depth_inside(o, tool);
+    if (!o.present || depth <= 0.0) continue;
+    d.warning(
+        robot_pose.mark, robot_pose.path,
+        fmt::format("the tool starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N at t = 0",
+                    depth, o.name, vec3(tool), o.contact.stiffness * depth));
   }
-  // proximity sensors that look away from every object
-  if (tool) {
-    const auto list = find_path(root, {"sensors", "proximity"});
-    for (std::size_t i = 0; i < c.proximity.size(); ++i) {
-      const ProximitySpec& p = c.proximity[i];
-      bool meets = false;
-      for (const ObjectSpec& o : c.objects) meets = meets || ray_meets(o, *tool, p.direction);
-      if (meets) continue;
-      const std::optional<ConfigNode> direction =
-          list && list->is_sequence() && i < list->size() ? list->at(i).find("direction") : std::nullopt;
-      const SourceMark mark = direction ? direction->mark() : root.mark();
-      const std::string path = direction ? direction->path() : fmt::format("sensors.proximity[{}].direction", i);
-      d.warning(
-          mark, path,
-          fmt::format("the ray {} from the tool's start {} m meets no object: proximity.{} never reads a distance",
-                      vec3(p.direction), vec3(*tool), i));
-    }
+}
+
+// Proximity sensors that look away from every object.
+void check_proximity_rays(const ScenarioCase& c, const ConfigNode& root, const Eigen::Vector3d& tool, Diagnostics& d) {
+  const auto list = find_path(root, {"sensors", "proximity"});
+  for (std::size_t i = 0; i < c.proximity.size(); ++i) {
+    const ProximitySpec& p = c.proximity[i];
+    bool meets = false;
+    for (const ObjectSpec& o : c.objects) meets = meets || ray_meets(o, tool, p.direction);
+    if (meets) continue;
+    const std::optional<ConfigNode> direction =
+        list && list->is_sequence() && i < list->size() ? list->at(i).find("direction") : std::nullopt;
+    const SourceMark mark = direction ? direction->mark() : root.mark();
+    const std::string path = direction ? direction->path() : fmt::format("sensors.proximity[{}].direction", i);
+    d.warning(mark, path,
+              fmt::format("the ray {} from the tool's start {} m meets no object: proximity.{} never reads a distance",
+                          vec3(p.direction), vec3(tool), i));
   }
-  // events that never happen (the last control instant is (steps - 1) * period)
-  if (const auto events = find_path(root, {"events"}); events && events->is_sequence()) {
-    const double last = (std::round(c.duration / c.control_period) - 1.0) * c.control_period;
-    for (std::size_t i = 0; i < events->size(); ++i) {
-      const auto time = events->at(i).find("time");
-      Diagnostics ignored;
-      const auto t = time ? read_number(*time, ignored) : std::nullopt;
-      if (!t || *t <= last + 1e-9) continue;
-      d.warning(
-          time->mark(), time->path(),
-          fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
-    }
+}
+
+// Events that never happen (the last control instant is (steps - 1) * period).
+void check_late_events(const ScenarioCase& c, const ConfigNode& root, Diagnostics& d) {
+  const auto events = find_path(root, {"events"});
+  if (!events || !events->is_sequence()) return;
+  const double last = (std::round(c.duration / c.control_period) - 1.0) * c.control_period;
+  for (std::size_t i = 0; i < events->size(); ++i) {
+    const auto time = events->at(i).find("time");
+    Diagnostics ignored;
+    const auto t = time ? read_number(*time, ignored) : std::nullopt;
+    if (!t || *t <= last + 1e-9) continue;
+    d.warning(
+        time->mark(), time->path(),
+        fmt::format("{:g} s is after the end of the run (duration {:g} s): the event never happens", *t, c.duration));
   }
-  // metrics.loss_after beside a scheduled loss: the removal ends the judged window, loss_after is not used
-  if (c.metrics.loss_after >= 0.0) {
-    for (const EventSpec& e : c.events) {
-      if (e.action != EventSpec::Action::kRemove || !c.objects[static_cast<std::size_t>(e.object_index)].present)
-        continue;
-      const Where w = where(root, {"metrics", "loss_after"}, "metrics.loss_after");
-      d.warning(w.mark, w.path,
-                fmt::format("not used: the removal of '{}' at {:g} s is the case's contact loss (a scheduled removal "
-                            "comes first); drop loss_after or the event",
-                            e.object, e.time));
-      break;
-    }
+}
+
+// metrics.loss_after beside a scheduled loss: the removal ends the judged window, loss_after is not used.
+void check_loss_after_unused(const ScenarioCase& c, const ConfigNode& root, Diagnostics& d) {
+  if (!(c.metrics.loss_after >= 0.0)) return;
+  for (const EventSpec& e : c.events) {
+    if (e.action != EventSpec::Action::kRemove || !c.objects[static_cast<std::size_t>(e.object_index)].present)
+      continue;
+    const Where w = where(root, {"metrics", "loss_after"}, "metrics.loss_after");
+    d.warning(w.mark, w.path,
+              fmt::format("not used: the removal of '{}' at {:g} s is the case's contact loss (a scheduled removal "
+                          "comes first); drop loss_after or the event",
+                          e.object, e.time));
+    break;
   }
-  // plausible unit slips: a dead time beyond the run (ms written as s), a friction coefficient
-  // beyond any dry contact (a percentage), a task frame no surface lines up with (radians in a
-  // degree key)
+}
+
+// Plausible unit slips: a dead time beyond the run (ms written as s), a friction coefficient beyond
+// any dry contact (a percentage).
+void check_unit_slips(const ScenarioCase& c, const ConfigNode& root, Diagnostics& d) {
   const auto dead_time_beyond_run = [&](double dead_time, std::initializer_list<const char*> keys,
                                         const std::string& path) {
     if (!(dead_time >= c.duration)) return;
@@ -417,54 +421,70 @@ void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigN
       break;  // once per object
     }
   }
+}
+
+// An impedance with zero stiffness on an axis does not pull the tool toward its reference there.
+void check_zero_stiffness(const ScenarioCase& c, const GraphNode& node, Diagnostics& d) {
+  if (node.type != "impedance" || !node.params.has("stiffness")) return;
+  const AxisMatrix& k = node.params.matrix("stiffness");
+  std::vector<std::string> zero;
+  for (int a = 0; a < k.rows(); ++a)
+    if (k(a, a) == 0.0) zero.push_back(node.axis_names[static_cast<std::size_t>(a)]);
+  if (zero.empty()) return;
+  d.warning(
+      node.params.mark("stiffness"), node.params.path("stiffness"),
+      fmt::format("zero on axis {}: the impedance does not pull the tool toward '{}' there", join_names(zero),
+                  node.reference >= 0 ? c.graph->nodes()[static_cast<std::size_t>(node.reference)].name : node.name));
+}
+
+// A proximity force on a channel no sensor fills never acts.
+void check_proximity_channel(const ScenarioCase& c, const GraphForce& force, Diagnostics& d) {
+  if (force.type != "proximity" || !force.params.has("channel")) return;
+  const long channel = force.params.integer("channel");
+  if (channel < static_cast<long>(c.proximity.size())) return;
+  d.warning(force.params.mark("channel"), force.params.path("channel"),
+            fmt::format("no proximity sensor fills channel {} ({} configured under sensors.proximity): the force "
+                        "never acts",
+                        channel, c.proximity.size()));
+}
+
+// A desired force on a world axis that no object can push back from the tool's start.
+void check_force_reachable(const ScenarioCase& c, const GraphNode& node, const GraphForce& force,
+                           const Eigen::Vector3d& tool, Diagnostics& d) {
+  const auto regulation = force.impl->regulation();
+  if (!regulation) return;
+  const AxisVector& fd = regulation->desired_force;
+  for (int a = 0; a < fd.size(); ++a) {
+    const std::string& axis_name = node.axis_names[static_cast<std::size_t>(a)];
+    const int axis = world_axis(axis_name);
+    if (fd[a] == 0.0 || axis < 0) continue;
+    const double sign = fd[a] > 0.0 ? 1.0 : -1.0;
+    bool reachable = false;
+    for (const ObjectSpec& o : c.objects) reachable = reachable || can_push(o, tool, axis, sign);
+    if (reachable) continue;
+    d.warning(force.params.mark(regulation->parameter), force.params.path(regulation->parameter),
+              fmt::format("{:g} N on {} cannot be reached: no object can push the tool toward {}{} from its start {} m "
+                          "(the force on the tool is along the outward normal of the surface it touches)",
+                          fd[a], axis_name, sign > 0.0 ? "+" : "-", axis_name, vec3(tool)));
+  }
+}
+
+void check_warnings(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
+  const std::optional<Eigen::Vector3d> tool = initial_tool_point(c.robot);
+  if (tool) check_tool_inside(c, root, *tool, d);
+  if (tool) check_proximity_rays(c, root, *tool, d);
+  check_late_events(c, root, d);
+  check_loss_after_unused(c, root, d);
+  check_unit_slips(c, root, d);
   check_task_frame_faces(c, graph_root, d);
   // the graph against the scenario: proximity channels, impedance stiffness, desired forces
   for (const GraphNode& node : c.graph->nodes()) {
-    if (node.type == "impedance" && node.params.has("stiffness")) {
-      const AxisMatrix& k = node.params.matrix("stiffness");
-      std::vector<std::string> zero;
-      for (int a = 0; a < k.rows(); ++a)
-        if (k(a, a) == 0.0) zero.push_back(node.axis_names[static_cast<std::size_t>(a)]);
-      if (!zero.empty()) {
-        d.warning(
-            node.params.mark("stiffness"), node.params.path("stiffness"),
-            fmt::format(
-                "zero on axis {}: the impedance does not pull the tool toward '{}' there", join_names(zero),
-                node.reference >= 0 ? c.graph->nodes()[static_cast<std::size_t>(node.reference)].name : node.name));
-      }
-    }
+    check_zero_stiffness(c, node, d);
     for (const GraphForce& force : node.forces) {
-      if (force.type == "proximity" && force.params.has("channel")) {
-        const long channel = force.params.integer("channel");
-        if (channel >= static_cast<long>(c.proximity.size())) {
-          d.warning(
-              force.params.mark("channel"), force.params.path("channel"),
-              fmt::format(
-                  "no proximity sensor fills channel {} ({} configured under sensors.proximity): the force never acts",
-                  channel, c.proximity.size()));
-        }
-      }
-      const auto regulation = force.impl->regulation();
-      if (regulation && tool) {
-        const AxisVector& fd = regulation->desired_force;
-        for (int a = 0; a < fd.size(); ++a) {
-          const std::string& axis_name = node.axis_names[static_cast<std::size_t>(a)];
-          const int axis = world_axis(axis_name);
-          if (fd[a] == 0.0 || axis < 0) continue;
-          const double sign = fd[a] > 0.0 ? 1.0 : -1.0;
-          bool reachable = false;
-          for (const ObjectSpec& o : c.objects) reachable = reachable || can_push(o, *tool, axis, sign);
-          if (reachable) continue;
-          d.warning(
-              force.params.mark(regulation->parameter), force.params.path(regulation->parameter),
-              fmt::format("{:g} N on {} cannot be reached: no object can push the tool toward {}{} from its start {} m "
-                          "(the force on the tool is along the outward normal of the surface it touches)",
-                          fd[a], axis_name, sign > 0.0 ? "+" : "-", axis_name, vec3(*tool)));
-        }
-      }
+      check_proximity_channel(c, force, d);
+      if (tool) check_force_reachable(c, node, force, *tool, d);
     }
   }
-  (void)graph_root;
 }
 
 }  // namespace
