@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "run_cli.h"
@@ -327,6 +328,38 @@ TEST(Cli, RunJobsMustBeAtLeastOne) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--jobs: Value 0 not in range 1 to 256"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+// `mvdc stability-map --simulate --jobs N`: the cells run on sim::run_ordered_jobs, each cell's
+// verdict in its own row whatever thread ran it, the progress counted in cell order
+TEST(Cli, StabilityMapGivesTheSameCellsForAnyJobCount) {
+  mvdc::test::TempDir dir;
+  const std::string common =
+      "stability-map graphs/paper/contact_loss.yaml --param case=zeta2_1,zeta2_4 --delay 0:0.04:0.01 --simulate --out ";
+  const Result serial = run(common + (dir / "j1") + " --jobs 1");
+  const Result parallel = run(common + (dir / "j3") + " --jobs 3");
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  ASSERT_EQ(parallel.status, 0) << parallel.output;
+  const std::string csv = test::read_text(dir / "j1/stability_map.csv");
+  EXPECT_TRUE(csv == test::read_text(dir / "j3/stability_map.csv"));
+  // the simulated boundaries: zeta2_1 between 10 and 20 ms, zeta2_4 between 30 and 40 ms
+  std::vector<std::string> verdicts;
+  for (std::size_t at = csv.find('\n'); at != std::string::npos && at + 1 < csv.size(); at = csv.find('\n', at + 1)) {
+    const std::string row = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
+    EXPECT_NE(row.find(",1,envelope_growth,"), std::string::npos) << row;
+    const std::size_t v = row.find(",envelope_growth,") + 17;
+    verdicts.push_back(row.substr(0, row.find(',')) + " " + row.substr(v, row.find(',', v) - v));
+  }
+  const std::vector<std::string> expected = {
+      "zeta2_1 stable", "zeta2_1 stable", "zeta2_1 unstable", "zeta2_1 unstable", "zeta2_1 unstable",
+      "zeta2_4 stable", "zeta2_4 stable", "zeta2_4 stable",   "zeta2_4 stable",   "zeta2_4 unstable"};
+  EXPECT_EQ(verdicts, expected) << csv;
+  for (int k = 1; k <= 10; ++k) {
+    SCOPED_TRACE(k);
+    const std::string line = fmt::format("simulated {}/10 cells", k);
+    EXPECT_NE(parallel.output.find(line), std::string::npos) << parallel.output;
+    if (k > 1) EXPECT_LT(parallel.output.find(fmt::format("simulated {}/10 cells", k - 1)), parallel.output.find(line));
+  }
 }
 
 TEST(Cli, RunTableAlignsLongCaseNames) {
