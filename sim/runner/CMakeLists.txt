@@ -9,6 +9,7 @@ add_library(mvdc_runner_base STATIC
   replay.cc
   replay_log.cc
   rt_check.cc
+  rt_host.cc
   scenario_keys.cc
   scenario_root.cc
   static_poses.cc
