@@ -14,8 +14,11 @@ add_library(mvdc_core_objects OBJECT
   diagnostics.cc
   execution_plan.cc
   expression.cc
+  expression_evaluate.cc
+  expression_parse.cc
   graph.cc
   graph_builder.cc
+  graph_builder_parse.cc
   graph_keys.cc
   graph_printer.cc
   graph_state.cc

@@ -1,10 +1,13 @@
-// The parsed tree of an Expression, shared by the parser and evaluator (expression.cc) and the
-// compiler (compiled_expression.cc). Private to those files.
+// The parsed tree of an Expression, shared by the parser (expression_parse.cc), the checks
+// (expression.cc), the evaluator (expression_evaluate.cc) and the compiler
+// (compiled_expression.cc). Private to those files.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "framework/expression.h"
 
@@ -29,5 +32,8 @@ struct Expression::Node {
   }
   bool is_literal() const { return kind == Kind::kNumber || (kind == Kind::kNegate && children[0]->is_literal()); }
 };
+
+// a number in the expression's messages: 6 significant digits
+inline std::string format_expression_value(double v) { return fmt::format("{:.6g}", v); }
 
 }  // namespace mvdc

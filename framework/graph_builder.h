@@ -20,8 +20,9 @@ namespace mvdc {
 /// policy that loads nothing, each node or force of a type the graph's plugins would provide is a
 /// warning in `diagnostics`, everything else is checked, and the result is null without an error.
 ///
-/// In phases, each a function of graph_builder.cc passing one draft on: parse (the top-level
-/// keys, loading the plugins, then every node), resolve references (names, cycles, dimensions),
+/// In phases, each a function passing one draft (graph_builder_draft.h) on: parse
+/// (graph_builder_parse.cc: the top-level keys, loading the plugins, then every node); in
+/// graph_builder.cc, resolve references (names, cycles, dimensions),
 /// check (the graph's shape; with any error so far, each cleanly read type's own checks, and
 /// stop), order (depth from the sources), build (the types' factories).
 std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
