@@ -19,7 +19,7 @@ option(MVDC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MVDC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MVDC_WERROR "Treat compiler warnings as errors" OFF)
 option(MVDC_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
-option(MVDC_PYTHON "Build the Python module mvdc when pybind11 is found (needs MVDC_SIMULATOR)" ON)
+option(MVDC_PYTHON "Build the Python module mvdc when pybind11 is found (without MVDC_SIMULATOR: its graph and controller part)" ON)
 
 include(GNUInstallDirs)
 include(cmake/warnings.cmake)
@@ -44,7 +44,7 @@ if(MVDC_SIMULATOR)
 endif()
 add_subdirectory(sim/design)      # mvdc design: parameter design from requirements (OFF: its keys only)
 add_subdirectory(sim/cli)         # the mvdc command line tool
-if(MVDC_SIMULATOR AND MVDC_PYTHON)
+if(MVDC_PYTHON)
   add_subdirectory(python)        # the Python module mvdc (pybind11)
 endif()
 

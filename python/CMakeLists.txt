@@ -18,16 +18,21 @@ endif()
 message(STATUS "mvdc: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
 
 set(_mvdc_py_dir ${PROJECT_BINARY_DIR}/python/mvdc)
+# Without the simulator (MVDC_SIMULATOR=OFF) the module has its errors, graph, controller and
+# hardware-tool parts only: no run, sweep, analyze, test, replay or design.
 pybind11_add_module(mvdc_python MODULE
   src/module.cc
   src/errors.cc
   src/graph_bindings.cc
   src/controller_bindings.cc
-  src/runner_bindings.cc
-  src/expect_bindings.cc
-  src/hardware_bindings.cc
-  src/design_bindings.cc)
-target_link_libraries(mvdc_python PRIVATE mvdc_design mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins)
+  src/hardware_bindings.cc)
+if(MVDC_SIMULATOR)
+  target_sources(mvdc_python PRIVATE src/runner_bindings.cc src/expect_bindings.cc src/design_bindings.cc)
+  target_link_libraries(mvdc_python PRIVATE mvdc_design mvdc_expect mvdc_analysis mvdc_runner mvdc_builtins)
+else()
+  target_link_libraries(mvdc_python PRIVATE mvdc_runner_base mvdc_builtins)
+endif()
+target_compile_definitions(mvdc_python PRIVATE MVDC_WITH_SIMULATOR=$<BOOL:${MVDC_SIMULATOR}>)
 target_include_directories(mvdc_python PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(mvdc_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${_mvdc_py_dir})
 mvdc_set_warnings(mvdc_python)

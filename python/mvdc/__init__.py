@@ -33,12 +33,34 @@ except ImportError as e:  # another python3 earlier on PATH: no numpy, or anothe
 from ._core import FAULTS, LIMITS, Controller, Graph, Plugin
 from .errors import ConfigError, Diagnostic
 from .overrides import SetArg, set_arguments
-from .design import design
-from .runs import RunResult, analyze, replay, run, sweep, test
+
+#: Whether this mvdc has the simulator: False for a build with MVDC_SIMULATOR=OFF, whose module has the
+#: graph, controller and hardware-tool parts only, and whose run, sweep, analyze, test, replay and
+#: design raise RuntimeError saying so.
+SIMULATOR: bool = _core._simulator
+if SIMULATOR:
+    from .design import design
+    from .runs import RunResult, analyze, replay, run, sweep, test
+else:
+    def _without_simulator(name: str) -> Any:
+        def refuse(*args: Any, **kwargs: Any) -> Any:
+            raise RuntimeError(f"mvdc.{name} needs the simulator: this mvdc was built without it (MVDC_SIMULATOR=OFF); "
+                               "it has load_graph, validate, load_plugin, Controller, identify_tool and check_signs")
+        refuse.__name__ = refuse.__qualname__ = name
+        return refuse
+
+    analyze = _without_simulator("analyze")
+    design = _without_simulator("design")
+    replay = _without_simulator("replay")
+    run = _without_simulator("run")
+    sweep = _without_simulator("sweep")
+    test = _without_simulator("test")
 
 __all__ = ["ConfigError", "Controller", "Diagnostic", "FAULTS", "Graph", "LIMITS", "Plugin", "RunResult",
-           "analyze", "check_signs", "design", "identify_tool", "load_graph", "load_plugin", "replay", "run", "sweep", "test",
+           "SIMULATOR", "analyze", "check_signs", "design", "identify_tool", "load_graph", "load_plugin", "replay", "run", "sweep", "test",
            "validate"]
+if not SIMULATOR:
+    __all__.remove("RunResult")
 
 
 def load_graph(path: Union[str, "os.PathLike[str]"], set: SetArg = None, case: Optional[str] = None,

@@ -9,6 +9,7 @@ ArrayLike = npt.ArrayLike
 
 FAULTS: dict[str, int]  #: fault bit names -> bits (Controller.faults)
 LIMITS: dict[str, int]  #: safety-limit bit names -> bits (Controller.limits)
+_simulator: bool  #: False when built with MVDC_SIMULATOR=OFF (no _run, _sweep, _analyze, _test, _replay, _design)
 
 class Graph:
     """A built, validated, immutable controller graph; str() is the `mvdc graph` listing."""

@@ -15,7 +15,11 @@
 #include "python/src/graph_handle.h"
 #include "python/src/numpy_convert.h"
 #include "sim/runner/overrides.h"
+#include "sim/runner/scenario_root.h"
+
+#if MVDC_WITH_SIMULATOR
 #include "sim/runner/scenario.h"
+#endif
 
 namespace py = pybind11;
 
@@ -79,6 +83,15 @@ struct PluginHandle {
   std::vector<std::string> virtual_force_types;
 };
 
+#if !MVDC_WITH_SIMULATOR
+// A scenario refused by a module built without the simulator, in the words of the OFF CLI.
+[[noreturn]] void refuse_scenario(const std::string& path) {
+  throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(path), 0, 0}, "",
+                                "a scenario: this mvdc was built without the simulator (MVDC_SIMULATOR=OFF); it "
+                                "reads graph files only"}});
+}
+#endif
+
 // mvdc.load_graph: a graph file, or a scenario case's graph (case=NAME).
 GraphHandle load_graph_handle(const std::string& path, const std::vector<std::string>& sets,
                               const std::string& case_name, const std::vector<std::string>& trust,
@@ -96,6 +109,7 @@ GraphHandle load_graph_handle(const std::string& path, const std::vector<std::st
     plugins.trust_graph_dir = trust_graph_dir;
     return GraphHandle{load_graph_file_with_sets(path, sets, builtin_registry(), plugins)};
   }
+#if MVDC_WITH_SIMULATOR
   if (case_name.empty()) {
     const auto controller = root.find("controller");
     const std::string hint =
@@ -108,17 +122,24 @@ GraphHandle load_graph_handle(const std::string& path, const std::vector<std::st
         hint);
   }
   return GraphHandle{sim::load_scenario(path, sim::ScenarioOptions{sets, {case_name}}).front().graph};
+#else
+  refuse_scenario(path);  // with or without case=
+#endif
 }
 
 // mvdc.validate: what a graph or scenario file holds, once it loads.
 py::dict validate_file(const std::string& path) {
   py::dict out;
   if (sim::is_scenario_root(load_yaml_file(path))) {
+#if MVDC_WITH_SIMULATOR
     const auto cases = sim::load_scenario(path, {});
     std::vector<std::string> names;
     for (const auto& c : cases) names.push_back(c.name);
     out["kind"] = "scenario";
     out["cases"] = names;
+#else
+    refuse_scenario(path);
+#endif
   } else {
     const auto graph = load_graph_file(path, builtin_registry());
     out["kind"] = "graph";

@@ -7,14 +7,22 @@ set(_mvdc_py_env
   MVDC_CLI=$<TARGET_FILE:mvdc>
   MVDC_EXAMPLE_PLUGIN=$<TARGET_FILE:deadband_external_force>
   MVDC_TEST_PLUGIN_DIR=${PROJECT_BINARY_DIR}/tests/plugins/test_plugins)
-set(_mvdc_py_tests test_graph test_controller test_run test_sweep test_study test_analyze test_plugin
-                    test_hardware_tools test_design)
+# Without the simulator (MVDC_SIMULATOR=OFF) the module has its graph, controller and hardware-tool
+# parts only: those files run, and a scenario is refused as by the CLI (test_graph).
+set(_mvdc_py_tests test_graph test_controller test_hardware_tools)
+if(MVDC_SIMULATOR)
+  list(APPEND _mvdc_py_tests test_run test_sweep test_study test_analyze test_plugin test_design)
+endif()
 foreach(name IN LISTS _mvdc_py_tests)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${_mvdc_py_env}" TIMEOUT 300 LABELS python)
 endforeach()
+
+if(NOT MVDC_SIMULATOR)
+  return()
+endif()
 
 # examples/notebooks/damping_sweep.ipynb executed with nbclient; figure and executed notebook in
 # <build>/tests/python/notebook/

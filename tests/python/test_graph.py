@@ -8,6 +8,8 @@ import mvdc
 
 BAD_YAML = sorted(p for p in pathlib.Path(__file__).resolve().parents[1].joinpath("bad_yaml").glob("*.yaml")
                   if not p.with_suffix(".known_bug").exists())
+# tests that read a scenario; a build without the simulator refuses one (test_a_scenario_without_the_simulator)
+needs_simulator = pytest.mark.skipif(not mvdc.SIMULATOR, reason="built with MVDC_SIMULATOR=OFF")
 
 
 def test_graph_listing_equals_mvdc_graph(cli):
@@ -104,6 +106,7 @@ def test_missing_file():
     assert "graphs/no_such_graph.yaml" in str(info.value)
 
 
+@needs_simulator
 def test_validate_graph_and_scenario(cli):
     assert mvdc.validate("graphs/mvdfc.yaml") == {"kind": "graph", "nodes": 4}
     assert mvdc.validate("graphs/paper/damping_sweep.yaml") == {
@@ -132,6 +135,7 @@ def test_graph_inputs_as_mvdc_graph_lists_them():
     assert "  target.position: 2 values, m, rampable; the target position X0, node axes\n" in str(graph)
 
 
+@needs_simulator
 def test_load_graph_on_a_scenario_is_one_error_or_its_cases_graph():
     with pytest.raises(mvdc.ConfigError) as info:
         mvdc.load_graph("graphs/paper/damping_sweep.yaml")
@@ -152,3 +156,23 @@ def test_load_graph_on_a_scenario_is_one_error_or_its_cases_graph():
     with pytest.raises(ValueError, match=r"^trust= and trust_graph_dir= apply to a graph file; a scenario case's "
                                          r"plugins follow MVDC_PLUGIN_PATH and MVDC_TRUSTED_DIRS, as run\(\) does$"):
         mvdc.load_graph("graphs/paper/damping_sweep.yaml", case="zeta_2", trust=["graphs"])
+
+
+@pytest.mark.skipif(mvdc.SIMULATOR, reason="the build has the simulator")
+def test_a_scenario_without_the_simulator_is_the_clis_one_line(cli):
+    scenario = "graphs/paper/damping_sweep.yaml"
+    off = ("graphs/paper/damping_sweep.yaml: error: a scenario: this mvdc was built without the simulator "
+           "(MVDC_SIMULATOR=OFF); it reads graph files only")
+    printed = cli("validate", scenario)
+    assert (printed.returncode, printed.stderr) == (2, off + "\n")
+    for call in (lambda: mvdc.validate(scenario), lambda: mvdc.load_graph(scenario),
+                 lambda: mvdc.load_graph(scenario, case="zeta_2")):
+        with pytest.raises(mvdc.ConfigError) as info:
+            call()
+        assert str(info.value) == off
+    assert mvdc.validate("graphs/mvdfc.yaml") == {"kind": "graph", "nodes": 4}
+    for name in ("run", "sweep", "analyze", "test", "replay", "design"):
+        with pytest.raises(RuntimeError, match=rf"^mvdc\.{name} needs the simulator: this mvdc was built without "
+                                               r"it \(MVDC_SIMULATOR=OFF\); it has load_graph, "):
+            getattr(mvdc, name)("graphs/paper/damping_sweep.yaml")
+    assert not hasattr(mvdc._core, "_run") and "RunResult" not in mvdc.__all__
