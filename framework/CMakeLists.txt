@@ -20,6 +20,7 @@ add_library(mvdc_core_objects OBJECT
   graph_printer.cc
   graph_state.cc
   latency_histogram.cc
+  log_schema.cc
   loop_row.cc
   msd_integrator.cc
   node.cc

@@ -3,6 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "framework/log_schema.h"
 #include "framework/types.h"
 
 namespace mvdc {
@@ -24,37 +25,31 @@ LoopRow::LoopRow(std::vector<std::string> axis_names, int joints, LoopRowOptions
   if (axis_names_.empty()) throw std::invalid_argument("a LoopRow needs at least one axis");
   if (joints < 1 || joints > kMaxJoints)
     throw std::invalid_argument("a LoopRow needs 1 to " + std::to_string(kMaxJoints) + " joints");
-  auto joint_columns = [&](const std::string& prefix) {
-    for (int j = 1; j <= joints_; ++j) columns_.push_back(prefix + "." + std::to_string(j));
-  };
-  auto axis_columns = [&](const std::string& prefix) {
-    for (const auto& a : axis_names_) columns_.push_back(prefix + "." + a);
-  };
-  columns_.push_back("t");
-  joint_columns("q");
-  joint_columns("dq");
-  const std::string world = options_.world_names ? "_world" : "";
-  axis_columns("ee" + world);
-  axis_columns("ee_velocity" + world);
-  for (const auto& a : axis_names_) joint_columns("J." + a);
+  namespace ls = log_schema;
+  const ls::Shape shape{.axes = &axis_names_, .joints = joints_};
+  const auto add = [&](const ls::Family& f) { ls::append(columns_, f, shape); };
+  add(ls::kT);
+  add(ls::kQ);
+  add(ls::kDq);
+  add(options_.world_names ? ls::kEeWorld : ls::kEe);
+  add(options_.world_names ? ls::kEeVelocityWorld : ls::kEeVelocity);
+  add(ls::kJ);
   if (options_.orientation) {
-    for (const char* c : {"w", "x", "y", "z"}) columns_.push_back(std::string("orientation.") + c);
-    for (const char* c : {"x", "y", "z"}) columns_.push_back(std::string("angular_velocity.") + c);
-    for (const char* c : {"x", "y", "z"}) joint_columns(std::string("J_angular.") + c);
+    add(ls::kOrientation);
+    add(ls::kAngularVelocity);
+    add(ls::kJAngular);
   }
-  axis_columns("f_sensed" + world);
-  columns_.push_back("force_sample");
-  if (options_.wrench) {
-    for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"}) columns_.push_back(std::string("wrench.") + c);
-  }
-  axis_columns("f_cmd");
-  joint_columns("tau");
+  add(options_.world_names ? ls::kFSensedWorld : ls::kFSensed);
+  add(ls::kForceSample);
+  if (options_.wrench) add(ls::kWrench);
+  add(ls::kFCmd);
+  add(ls::kTau);
   if (options_.position_command) {
-    joint_columns("q_cmd");
-    joint_columns("dq_cmd");
+    add(ls::kQCmd);
+    add(ls::kDqCmd);
   }
-  columns_.push_back("faults");
-  columns_.push_back("limits");
+  add(ls::kFaults);
+  add(ls::kLimits);
   values_.assign(columns_.size(), 0.0);
 }
 

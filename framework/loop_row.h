@@ -1,6 +1,6 @@
 // LoopRow: one Recorder row (framework/recorder.h) of what a control step read and returned, with
-// fixed columns named like the trace's, so that a log of a real loop can be replayed by
-// `mvdc replay` (docs/replay.md lists the columns it reads):
+// fixed columns named like the trace's (both from framework/log_schema.h), so that a log of a real
+// loop can be replayed by `mvdc replay` (docs/replay.md lists the columns it reads):
 //
 //   t, q.<j>, dq.<j>, ee.<axis>, ee_velocity.<axis>, J.<axis>.<j>,
 //   [orientation.w .x .y .z, angular_velocity.x .y .z, J_angular.<x|y|z>.<j>]   (options.orientation)

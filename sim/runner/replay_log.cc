@@ -13,11 +13,14 @@
 
 #include <fmt/format.h>
 
+#include "framework/log_schema.h"
 #include "sim/runner/csv_fields.h"
 
 namespace mvdc::sim {
 
 namespace {
+
+namespace ls = log_schema;
 
 constexpr double kTimeTolerance = 1e-9;  // s: how far a row's t may be from t_0 + k * period
 // m: how far a logged ee.* may be from the graph's task frame applied to the logged ee_world.*
@@ -127,11 +130,12 @@ struct TaskColumns {
 TaskColumns task_columns(const Graph& graph, const std::vector<std::string>& names) {
   TaskColumns c;
   const bool rotated = graph.task_frame().rotated;
-  for (const std::string& name : names) c.log_has_world = c.log_has_world || name.rfind("ee_world.", 0) == 0;
+  for (const std::string& name : names)
+    c.log_has_world = c.log_has_world || name.rfind(ls::prefix(ls::kEeWorld), 0) == 0;
   const bool world = rotated || c.log_has_world;
-  c.ee = world ? "ee_world." : "ee.";
-  c.ee_velocity = world ? "ee_velocity_world." : "ee_velocity.";
-  c.force = world ? "f_sensed_world." : "f_sensed.";
+  c.ee = ls::prefix(world ? ls::kEeWorld : ls::kEe);
+  c.ee_velocity = ls::prefix(world ? ls::kEeVelocityWorld : ls::kEeVelocity);
+  c.force = ls::prefix(world ? ls::kFSensedWorld : ls::kFSensed);
   std::string axis_list;
   for (const std::string& a : graph.axis_names()) axis_list += (axis_list.empty() ? "" : ", ") + a;
   c.needs = fmt::format(
@@ -143,7 +147,7 @@ TaskColumns task_columns(const Graph& graph, const std::vector<std::string>& nam
 
 // The number of joints: the q.<j> columns, at least one and at most kMaxJoints.
 int joint_count(const Columns& columns, const std::string& needs) {
-  const int joints = columns.count_numbered("q.");
+  const int joints = columns.count_numbered(ls::prefix(ls::kQ));
   if (joints == 0) {
     columns.fail(
         "no robot state columns (q.<j>, dq.<j>, J.<axis>.<j>): a trace.csv has them when its scenario runs with "
@@ -167,17 +171,16 @@ bool joint_family(const Columns& columns, const std::string& prefix, int joints,
 
 // The orientation of an arm that reports it: all of its columns or none; the first value's index, or -1.
 int use_orientation(Columns& columns, int joints) {
-  static const std::vector<std::string> kOrientation = {"orientation.w",     "orientation.x",      "orientation.y",
-                                                        "orientation.z",     "angular_velocity.x", "angular_velocity.y",
-                                                        "angular_velocity.z"};
+  std::vector<std::string> orientation_names = ls::names(ls::kOrientation, {});
+  ls::append(orientation_names, ls::kAngularVelocity, {});
   bool any_orientation = false;
-  for (const std::string& name : kOrientation) any_orientation = any_orientation || columns.has(name);
-  for (const char* c : {"x", "y", "z"})
-    any_orientation = any_orientation || columns.count_numbered(fmt::format("J_angular.{}.", c)) > 0;
+  for (const std::string& name : orientation_names) any_orientation = any_orientation || columns.has(name);
+  for (std::size_t c = 0; c < ls::kJAngular.components.size(); ++c)
+    any_orientation = any_orientation || columns.count_numbered(ls::component(ls::kJAngular, c)) > 0;
   if (!any_orientation) return -1;
-  const int orientation = columns.use(kOrientation, Kind::kFinite);
-  for (const char* c : {"x", "y", "z"}) {
-    const std::string prefix = fmt::format("J_angular.{}.", c);
+  const int orientation = columns.use(orientation_names, Kind::kFinite);
+  for (std::size_t c = 0; c < ls::kJAngular.components.size(); ++c) {
+    const std::string prefix = ls::component(ls::kJAngular, c);
     joint_family(columns, prefix, joints, true);
     columns.use(numbered(prefix, joints), Kind::kFinite);
   }
@@ -189,8 +192,9 @@ std::vector<int> use_proximity(Columns& columns) {
   std::vector<int> proximity(kMaxProximityChannels, -1);
   for (std::size_t i = 0; i < columns.size(); ++i) {
     const std::string& name = columns.name(static_cast<int>(i));
-    if (name.rfind("proximity.", 0) != 0) continue;
-    const std::string_view channel = std::string_view(name).substr(10);
+    const std::string prefix = ls::prefix(ls::kProximity);
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string_view channel = std::string_view(name).substr(prefix.size());
     if (channel.empty() || channel.find_first_not_of("0123456789") != std::string_view::npos) continue;
     const int p = std::atoi(std::string(channel).c_str());
     if (channel.size() > 1 || p >= kMaxProximityChannels)
@@ -263,40 +267,41 @@ ReplayLog ReplayLog::read(const std::string& path, const Graph& graph) {
   ReplayLog log;
   log.path_ = path;
   log.axes_ = static_cast<int>(axes.size());
-  log.t_ = columns.use({"t"}, Kind::kFinite);
+  log.t_ = columns.use(ls::names(ls::kT, {}), Kind::kFinite);
   const int joints = joint_count(columns, task.needs);
   log.joints_ = joints;
-  joint_family(columns, "q.", joints, true);
-  log.q_ = columns.use(numbered("q.", joints), Kind::kFinite);
-  joint_family(columns, "dq.", joints, true);
-  log.dq_ = columns.use(numbered("dq.", joints), Kind::kFinite);
+  joint_family(columns, ls::prefix(ls::kQ), joints, true);
+  log.q_ = columns.use(numbered(ls::prefix(ls::kQ), joints), Kind::kFinite);
+  joint_family(columns, ls::prefix(ls::kDq), joints, true);
+  log.dq_ = columns.use(numbered(ls::prefix(ls::kDq), joints), Kind::kFinite);
   log.x_ = columns.use(on_axes(task.ee, axes), Kind::kFinite);
   log.dx_ = columns.use(on_axes(task.ee_velocity, axes), Kind::kFinite);
-  for (const std::string& a : axes) joint_family(columns, "J." + a + ".", joints, true);
+  for (const std::string& a : axes) joint_family(columns, ls::prefix(ls::kJ) + a + ".", joints, true);
   log.J_ = static_cast<int>(columns.used.size());
-  for (const std::string& a : axes) columns.use(numbered("J." + a + ".", joints), Kind::kFinite);
+  for (const std::string& a : axes) columns.use(numbered(ls::prefix(ls::kJ) + a + ".", joints), Kind::kFinite);
 
   // the force: the sensed force, or (a graph with sensor:) the raw wrench; both when both are there
-  static const std::vector<std::string> kWrench = {"wrench.fx", "wrench.fy", "wrench.fz",
-                                                   "wrench.tx", "wrench.ty", "wrench.tz"};
+  const std::vector<std::string> wrench = ls::names(ls::kWrench, {});
   bool any_wrench = false;
-  for (const std::string& name : kWrench) any_wrench = any_wrench || columns.has(name);
-  if (any_wrench) log.wrench_ = columns.use(kWrench, Kind::kData);
+  for (const std::string& name : wrench) any_wrench = any_wrench || columns.has(name);
+  if (any_wrench) log.wrench_ = columns.use(wrench, Kind::kData);
   bool any_force = false;
   for (const std::string& a : axes) any_force = any_force || columns.has(task.force + a);
   if (any_force || !any_wrench) log.force_ = columns.use(on_axes(task.force, axes), Kind::kData);
 
   log.orientation_ = use_orientation(columns, joints);
   log.proximity_ = use_proximity(columns);
-  if (columns.has("force_sample")) log.force_sample_ = columns.use({"force_sample"}, Kind::kCounter);
+  const std::vector<std::string> force_sample = ls::names(ls::kForceSample, {});
+  if (columns.has(force_sample[0])) log.force_sample_ = columns.use(force_sample, Kind::kCounter);
   // the recorded commands, to compare with
-  if (joint_family(columns, "tau.", joints, false)) log.tau_ = columns.use(numbered("tau.", joints), Kind::kFinite);
-  if (joint_family(columns, "q_cmd.", joints, false))
-    log.q_cmd_ = columns.use(numbered("q_cmd.", joints), Kind::kFinite);
+  const std::string tau = ls::prefix(ls::kTau), q_cmd = ls::prefix(ls::kQCmd);
+  if (joint_family(columns, tau, joints, false)) log.tau_ = columns.use(numbered(tau, joints), Kind::kFinite);
+  if (joint_family(columns, q_cmd, joints, false)) log.q_cmd_ = columns.use(numbered(q_cmd, joints), Kind::kFinite);
   // the log's task-frame tool position beside its world one: what tells the log's task frame
   bool task_position = task.log_has_world;
-  for (const std::string& a : axes) task_position = task_position && columns.has("ee." + a);
-  const int task_x = task_position ? columns.use(on_axes("ee.", axes), Kind::kFinite) : -1;
+  const std::string ee = ls::prefix(ls::kEe);
+  for (const std::string& a : axes) task_position = task_position && columns.has(ee + a);
+  const int task_x = task_position ? columns.use(on_axes(ee, axes), Kind::kFinite) : -1;
 
   // the rows
   log.width_ = columns.used.size();

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "framework/log_schema.h"
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/trace_writer.h"
@@ -37,50 +38,21 @@ struct TraceLayout {
 // before them do not give exactly, in the world frame: the joints, the task Jacobian, with a
 // rotated task frame the tool velocity and sensed force (ee_world.* is already there), the
 // orientation of an arm that reports it, and the force sample counter.
-void add_robot_state_columns(TraceLayout& l, const std::vector<std::string>& axes, int joints) {
-  for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("q.{}", j + 1));
-  for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("dq.{}", j + 1));
-  for (const auto& a : axes) {
-    for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("J.{}.{}", a, j + 1));
-  }
+void add_robot_state_columns(TraceLayout& l, const log_schema::Shape& shape) {
+  namespace ls = log_schema;
+  for (const ls::Family* f : {&ls::kQ, &ls::kDq, &ls::kJ}) ls::append(l.columns, *f, shape);
   if (l.world_columns) {
-    for (const auto& a : axes) l.columns.push_back("ee_velocity_world." + a);
-    for (const auto& a : axes) l.columns.push_back("f_sensed_world." + a);
+    for (const ls::Family* f : {&ls::kEeVelocityWorld, &ls::kFSensedWorld}) ls::append(l.columns, *f, shape);
   }
   if (l.orientation) {
-    for (const char* c : {"w", "x", "y", "z"}) l.columns.push_back(fmt::format("orientation.{}", c));
-    for (const char* c : {"x", "y", "z"}) l.columns.push_back(fmt::format("angular_velocity.{}", c));
-    for (const char* c : {"x", "y", "z"}) {
-      for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("J_angular.{}.{}", c, j + 1));
-    }
+    for (const ls::Family* f : {&ls::kOrientation, &ls::kAngularVelocity, &ls::kJAngular})
+      ls::append(l.columns, *f, shape);
   }
-  l.columns.push_back("force_sample");
+  ls::append(l.columns, ls::kForceSample, shape);
 }
 
-TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
-  TraceLayout l;
-  const auto& axes = graph.axis_names();
-  l.columns.push_back("t");
-  for (const auto& a : axes) l.columns.push_back("ee." + a);
-  for (const auto& a : axes) l.columns.push_back("ee_velocity." + a);
-  for (const auto& a : axes) l.columns.push_back("f_ext." + a);
-  for (const auto& a : axes) l.columns.push_back("f_sensed." + a);
-  // only with friction, so that every frictionless trace keeps its columns
-  l.friction_columns = has_friction(c);
-  if (l.friction_columns) {
-    for (const auto& a : axes) l.columns.push_back("f_friction." + a);
-  }
-  // with a task frame the columns above are in it (as the controller sees them); these are the world's
-  l.world_columns = graph.task_frame().rotated;
-  if (l.world_columns) {
-    for (const auto& a : axes) l.columns.push_back("ee_world." + a);
-    for (const auto& a : axes) l.columns.push_back("f_ext_world." + a);
-  }
-  // the wrist sensor's raw reading, sensor frame
-  l.wrench_columns = c.wrist.has_value();
-  if (l.wrench_columns) {
-    for (const char* a : {"fx", "fy", "fz", "tx", "ty", "tz"}) l.columns.push_back(std::string("wrench.") + a);
-  }
+// The graph's own columns: each target's and virtual object's position, each force's value, the observables.
+void add_graph_columns(TraceLayout& l, const Graph& graph) {
   for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
     const GraphNode& n = graph.nodes()[i];
     if (n.role == NodeRole::kCommand) continue;
@@ -93,27 +65,46 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
     }
   }
   for (const std::string& name : graph.observable_names()) l.columns.push_back(name);
-  for (const auto& a : axes) l.columns.push_back("f_cmd." + a);
-  for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("tau.{}", j + 1));
+}
+
+TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
+  namespace ls = log_schema;
+  TraceLayout l;
+  const ls::Shape shape{
+      .axes = &graph.axis_names(), .joints = joints, .channels = static_cast<int>(c.proximity.size())};
+  const auto add = [&](const ls::Family& f) { ls::append(l.columns, f, shape); };
+  for (const ls::Family* f : {&ls::kT, &ls::kEe, &ls::kEeVelocity, &ls::kFExt, &ls::kFSensed}) add(*f);
+  // only with friction, so that every frictionless trace keeps its columns
+  l.friction_columns = has_friction(c);
+  if (l.friction_columns) add(ls::kFFriction);
+  // with a task frame the columns above are in it (as the controller sees them); these are the world's
+  l.world_columns = graph.task_frame().rotated;
+  if (l.world_columns) {
+    add(ls::kEeWorld);
+    add(ls::kFExtWorld);
+  }
+  // the wrist sensor's raw reading, sensor frame
+  l.wrench_columns = c.wrist.has_value();
+  if (l.wrench_columns) add(ls::kWrench);
+  add_graph_columns(l, graph);
+  add(ls::kFCmd);
+  add(ls::kTau);
   // a position graph's joint commands (its tau.* stay 0: the servo makes the torque)
   l.joint_command_columns = c.robot.position_servo.has_value();
   if (l.joint_command_columns) {
-    for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("q_cmd.{}", j + 1));
-    for (int j = 0; j < joints; ++j) l.columns.push_back(fmt::format("dq_cmd.{}", j + 1));
+    add(ls::kQCmd);
+    add(ls::kDqCmd);
   }
-  for (std::size_t p = 0; p < c.proximity.size(); ++p) l.columns.push_back(fmt::format("proximity.{}", p));
-  l.columns.push_back("contact");
-  l.columns.push_back("faults");
-  l.columns.push_back("limits");
+  for (const ls::Family* f : {&ls::kProximity, &ls::kContact, &ls::kFaults, &ls::kLimits}) add(*f);
   // the current phase's index, only with phases, so that every other trace keeps its columns
   l.phase_column = !graph.phases().empty();
-  if (l.phase_column) l.columns.push_back("phase");
+  if (l.phase_column) add(ls::kPhase);
   // asked for only, so that every other trace keeps its columns
   l.manipulability_column = c.outputs.manipulability;
-  if (l.manipulability_column) l.columns.push_back("manipulability");
+  if (l.manipulability_column) add(ls::kManipulability);
   l.robot_state = c.outputs.robot_state;
   l.orientation = c.robot.type == "urdf";  // a URDF arm reports its tool orientation, the planar arm none
-  if (l.robot_state) add_robot_state_columns(l, axes, joints);
+  if (l.robot_state) add_robot_state_columns(l, shape);
   return l;
 }
 
@@ -318,12 +309,14 @@ std::vector<std::string> trace_columns(const ScenarioCase& c) {
 std::vector<std::string> expectable_trace_columns(const ScenarioCase& c) {
   std::vector<std::string> columns = trace_columns(c);
   if (!has_friction(c)) {
-    for (const auto& a : c.graph->axis_names()) columns.push_back("f_friction." + a);
+    log_schema::append(columns, log_schema::kFFriction, {.axes = &c.graph->axis_names()});
   }
   return columns;
 }
 
-bool is_friction_column(std::string_view column) { return column.starts_with("f_friction."); }
+bool is_friction_column(std::string_view column) {
+  return column.starts_with(log_schema::prefix(log_schema::kFFriction));
+}
 
 std::string summary_json(const RunResult& result) {
   std::string out = metrics_to_json(result.metrics, result.case_name);

@@ -21,6 +21,13 @@ mvdc_add_test(framework_realtime_tests SOURCES realtime_test.cc LIBS mvdc_builti
 mvdc_add_test(framework_task_frame_realtime_tests SOURCES task_frame_realtime_test.cc
   LIBS mvdc_builtins mvdc_test_counting_allocator)
 
+# The declared log columns (framework/log_schema.h) and docs/scenarios.md's tables generated from them.
+mvdc_add_test(framework_log_schema_tests SOURCES log_schema_test.cc LIBS mvdc_core)
+# Regenerates those tables: mvdc_print_log_columns docs/scenarios.md > new && mv new docs/scenarios.md
+add_executable(mvdc_print_log_columns print_log_columns.cc)
+target_link_libraries(mvdc_print_log_columns PRIVATE mvdc_core)
+mvdc_set_warnings(mvdc_print_log_columns)
+
 # Prints the YAML reference without the simulator: mvdc_print_reference > docs/yaml-reference.md
 add_executable(mvdc_print_reference print_reference.cc)
 target_link_libraries(mvdc_print_reference PRIVATE mvdc_builtins)
