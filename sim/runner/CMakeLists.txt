@@ -29,6 +29,7 @@ add_library(mvdc_runner STATIC
   distribution.cc
   merge.cc
   ordered_jobs.cc
+  metric_schema.cc
   metrics.cc
   pass_rate.cc
   plot_queue.cc

@@ -2,25 +2,21 @@
 
 #include <fmt/format.h>
 
+#include "sim/runner/metric_schema.h"
 #include "sim/runner/metrics.h"
 
 namespace mvdc::sim {
 
 std::vector<std::string> summary_metric_names() {
-  // the names compute_metrics gives (an empty run yields every name, with no value)
   std::vector<std::string> out;
-  for (const auto& [name, value] : compute_metrics(MetricSeries{}, MetricsInput{})) out.push_back(name);
+  for (const metric_schema::Metric& m : metric_schema::summary_metrics()) out.emplace_back(m.name);
   return out;
 }
 
 std::vector<std::string> analysis_metric_names() {
-  return {"delay_margin_s",
-          "continuous_delay_margin_s",
-          "configured_spectral_radius",
-          "configured_dead_time_stable",
-          "dominant_damping_ratio",
-          "least_damping_ratio",
-          "stick_slip_frequency_hz"};
+  std::vector<std::string> out;
+  for (const metric_schema::Metric& m : metric_schema::analysis_metrics()) out.emplace_back(m.name);
+  return out;
 }
 
 namespace {

@@ -1,10 +1,13 @@
 #include "sim/runner/metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
+
+#include "sim/runner/metric_schema.h"
 
 namespace mvdc::sim {
 
@@ -234,29 +237,34 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& input) {
   const LossExcursion loss = loss_excursion(j);
   const auto [tracking_max, tracking_rms] = tracking_error(s);
   const MotionMetrics motion = motion_metrics(j);
-  return {
-      {"desired_force", j.fd},
-      {"peak_force", first.peak},
-      {"overshoot_percent", overshoot},
-      {"settling_time", settling_time(j, first.on)},
-      {"steady_state_error", steady},
-      {"ripple", ripple},
-      {"late_ripple", late_ripple},
-      {"peak_impact_force", impact_force(j, first.first_contact)},
-      {"contact_time", first.first_contact < n ? s.t[first.first_contact] : kNaN},
-      {"integral_on_time", first.on < n ? s.t[first.on] : kNaN},
-      {"loss_excursion_toward", loss.toward},
-      {"loss_excursion_away", loss.away},
-      {"loss_displacement_50ms", loss.moved_50ms},
-      {"finite", first.finite ? 1.0 : 0.0},
-      {"contact_losses", contact_losses(j)},
-      {"tracking_error_max", tracking_max},
-      {"tracking_error_rms", tracking_rms},
-      {"force_rms_error_motion", motion.force_rms},
-      {"force_max_error_motion", motion.force_max},
-      {"path_error_rms", motion.path_rms},
-      {"friction_force_mean", motion.friction_mean},
-  };
+  namespace ms = metric_schema;
+  std::array<double, ms::kSummaryCount> v;
+  v.fill(kNaN);
+  v[ms::kDesiredForce] = j.fd;
+  v[ms::kPeakForce] = first.peak;
+  v[ms::kOvershootPercent] = overshoot;
+  v[ms::kSettlingTime] = settling_time(j, first.on);
+  v[ms::kSteadyStateError] = steady;
+  v[ms::kRipple] = ripple;
+  v[ms::kLateRipple] = late_ripple;
+  v[ms::kPeakImpactForce] = impact_force(j, first.first_contact);
+  v[ms::kContactTime] = first.first_contact < n ? s.t[first.first_contact] : kNaN;
+  v[ms::kIntegralOnTime] = first.on < n ? s.t[first.on] : kNaN;
+  v[ms::kLossExcursionToward] = loss.toward;
+  v[ms::kLossExcursionAway] = loss.away;
+  v[ms::kLossDisplacement50ms] = loss.moved_50ms;
+  v[ms::kFinite] = first.finite ? 1.0 : 0.0;
+  v[ms::kContactLosses] = contact_losses(j);
+  v[ms::kTrackingErrorMax] = tracking_max;
+  v[ms::kTrackingErrorRms] = tracking_rms;
+  v[ms::kForceRmsErrorMotion] = motion.force_rms;
+  v[ms::kForceMaxErrorMotion] = motion.force_max;
+  v[ms::kPathErrorRms] = motion.path_rms;
+  v[ms::kFrictionForceMean] = motion.friction_mean;
+  Metrics out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(std::string(ms::summary_metrics()[i].name), v[i]);
+  return out;
 }
 
 std::string metrics_to_json(const Metrics& metrics, const std::string& case_name) {

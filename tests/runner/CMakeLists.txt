@@ -68,6 +68,13 @@ mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks
 
 # mvdc replay (issue 14): a simulated run's trace replayed through its own graph reproduces its
 # torques; every bad or truncated log of replay_logs/ is one located error (docs/replay.md).
+# The declared metrics (sim/runner/metric_schema.h) and docs/scenarios.md's metrics table generated from them.
+mvdc_add_test(runner_metric_schema_tests SOURCES metric_schema_test.cc LIBS mvdc_runner)
+# Regenerates that table: mvdc_print_metrics_table docs/scenarios.md > new && mv new docs/scenarios.md
+add_executable(mvdc_print_metrics_table print_metrics_table.cc)
+target_link_libraries(mvdc_print_metrics_table PRIVATE mvdc_runner)
+target_compile_definitions(mvdc_print_metrics_table PRIVATE MVDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mvdc_set_warnings(mvdc_print_metrics_table)
 mvdc_add_test(runner_replay_tests SOURCES replay_test.cc replay_cli_test.cc LIBS mvdc_runner)
 target_compile_definitions(runner_replay_tests PRIVATE MVDC_CLI="$<TARGET_FILE:mvdc>")
 add_dependencies(runner_replay_tests mvdc)
