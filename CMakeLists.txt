@@ -32,6 +32,7 @@ find_package(fmt 9 REQUIRED)
 add_subdirectory(framework)       # defines mvdc_core (libmvdc.so)
 add_subdirectory(layers)          # defines mvdc_builtins: the built-in node types and their registration
 add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_builtins
+add_subdirectory(studies)         # the study engine: one executor, one progress reporter
 
 if(MVDC_SIMULATOR)
   add_subdirectory(sim)

@@ -1,17 +1,18 @@
-// The one progress reporter of `mvdc design` on stderr: points done by stage, then the
-// comparison's samples, redrawn in place on a terminal (every tenth otherwise), and its notes.
+// `mvdc design`'s lines on the study engine's progress reporter (studies/progress.h): points done
+// by stage, then the comparison's samples, and its notes.
 #pragma once
 
-#include <mutex>
+#include <atomic>
 #include <string>
 
 #include "sim/design/design_study.h"
+#include "studies/progress.h"
 
 namespace mvdc::design {
 
 class DesignProgress {
  public:
-  explicit DesignProgress(bool enabled) : enabled_(enabled) {}
+  explicit DesignProgress(bool enabled) : progress_(enabled) {}
   /// A new phase of `total` items ("points", "comparison samples").
   void begin(const std::string& what, long total);
   /// A point finished (counted by its stage).
@@ -26,13 +27,10 @@ class DesignProgress {
   void note(const std::string& text);
 
  private:
-  void draw(bool force);
-  bool enabled_;
-  std::mutex mutex_;
-  std::string what_;
-  long total_ = 0, done_ = 0, samples_ = 0;
-  long stages_[5] = {0, 0, 0, 0, 0};
-  bool points_ = false, open_ = false;
+  studies::Progress progress_;
+  // read by the line while the reporter holds its lock
+  std::atomic<long> samples_{0};
+  std::atomic<long> stages_[5] = {0, 0, 0, 0, 0};
 };
 
 }  // namespace mvdc::design

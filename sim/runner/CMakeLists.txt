@@ -44,7 +44,7 @@ add_library(mvdc_runner STATIC
   sweep.cc
   view_page.cc
 )
-target_link_libraries(mvdc_runner PUBLIC mvdc_runner_base mvdc_sim mvdc_builtins)
+target_link_libraries(mvdc_runner PUBLIC mvdc_runner_base mvdc_sim mvdc_builtins mvdc_studies)
 target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})
 mvdc_set_warnings(mvdc_runner)
 # only this file knows where the build put the viewer bundle (the other files' flags stay as they are)

@@ -1,6 +1,7 @@
 // Independent jobs on a small pool of threads, finished in job order (`mvdc run`, `mvdc test`):
 // whatever a job prints or collects goes in its `finish`, which runs for job i after it has run
 // for every earlier job, one job at a time, so the output does not depend on the thread count.
+// Both are the study engine's executor (studies/executor.h) for jobs that need no worker index.
 #pragma once
 
 #include <atomic>

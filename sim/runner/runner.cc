@@ -14,6 +14,7 @@
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/trace_writer.h"
+#include "studies/progress.h"
 
 namespace mvdc::sim {
 
@@ -363,20 +364,25 @@ PlotRequest trace_plot_request(const ScenarioCase& c, const RunOptions& options,
   return plot;
 }
 
-// Steps the loop to its end, the progress on a terminal's stderr; false when cancelled.
+// Steps the loop to its end, its percentage on a terminal's stderr; false when cancelled.
 bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& options, StepObserver* observer, long steps,
-                bool tty) {
-  long last_percent = -1;
+                studies::Progress& progress) {
+  const bool tty = options.progress && progress.tty();
+  progress.begin(
+      100,
+      [&](long percent, long) {
+        return fmt::format("  {}: {:3d}% ({:.2f} / {:.2f} s simulated)", c.name, percent,
+                           loop.time() + c.control_period, c.duration);
+      },
+      true);
+  long last_percent = 0;
   while (!loop.finished()) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return false;
     loop.step(observer);
     if (tty) {
       const long percent = loop.steps_done() * 100 / steps;
-      if (percent != last_percent) {
-        std::fprintf(stderr, "\r  %s: %3ld%% (%.2f / %.2f s simulated)", c.name.c_str(), percent,
-                     loop.time() + c.control_period, c.duration);
-        last_percent = percent;
-      }
+      if (percent != last_percent) progress.set(percent);
+      last_percent = percent;
     }
   }
   return true;
@@ -462,12 +468,12 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   RunResult result;
   result.case_name = c.name;
   const auto wall_start = std::chrono::steady_clock::now();
-  const bool tty = options.progress && ::isatty(STDERR_FILENO);
-  if (!run_to_end(loop, c, options, observer, steps, tty)) return result;
+  studies::Progress progress(options.progress);
+  if (!run_to_end(loop, c, options, observer, steps, progress)) return result;
   result.steps = steps;
   result.fault_steps = loop.fault_steps();
   result.rejected_inputs = static_cast<long>(loop.controller().rejected_inputs());
-  if (tty) std::fprintf(stderr, "\n");
+  progress.end();
 
   result.metrics = loop.metrics();
   result.completed = true;
@@ -479,7 +485,7 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   if (plotting) draw_plots(std::move(plot), std::move(path), *trace, trace_width, loop, c, options, result);
   if (options.progress) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    std::fprintf(stderr, "  %s: %.2f s simulated in %.2f s\n", c.name.c_str(), c.duration, wall);
+    progress.note(fmt::format("{}: {:.2f} s simulated in {:.2f} s", c.name, c.duration, wall));
   }
   return result;
 }

@@ -1,7 +1,5 @@
 #include "sim/runner/sweep.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -9,7 +7,6 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <thread>
 
 #include <fmt/format.h>
@@ -18,6 +15,8 @@
 #include "sim/runner/expectations.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
+#include "studies/executor.h"
+#include "studies/progress.h"
 
 namespace mvdc::sim {
 
@@ -178,49 +177,50 @@ struct LoadedRuns {
 };
 
 // Loads and validates every run of this shard before running any, on `jobs` threads (the calling
-// one with `own_source`), each parsing the file once; the last task is the study's effective
-// scenario.
+// one with `own_source`), each parsing the file once and freeing it when it has no more to load;
+// the last job is the study's effective scenario.
 LoadedRuns load_runs(const std::string& scenario, const SweepOptions& o, std::vector<ScenarioOptions>& run_options,
                      std::optional<ScenarioSource>& own_source, int jobs) {
   LoadedRuns out;
   out.cases.resize(run_options.size());
-  std::atomic<std::size_t> next_load{0};
-  auto loader = [&](std::optional<ScenarioSource>& source) {
-    auto parsed = [&]() -> ScenarioSource& {
-      if (!source) source.emplace(scenario);
-      return *source;
-    };
-    for (std::size_t i = next_load++; i <= run_options.size(); i = next_load++) {
-      if (i == run_options.size()) {
-        try {
-          out.effective = parsed().effective_yaml(o.scenario.sets);
-        } catch (...) {
-          out.study_failure = std::current_exception();
-        }
-        continue;
-      }
-      LoadedRun& l = out.cases[i];
-      ScenarioOptions& so = run_options[i];
-      so.warnings = &l.warnings;
-      try {
-        auto scenario_case = parsed().load(so);
-        l.scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
-      } catch (const ConfigError& e) {
-        l.errors = e.diagnostics();
-      } catch (...) {
-        l.failure = std::current_exception();
-      }
-    }
+  const std::size_t count = run_options.size() + 1;
+  std::vector<std::optional<ScenarioSource>> sources(static_cast<std::size_t>(studies::worker_count(count, jobs)));
+  auto source_of = [&](int worker) -> std::optional<ScenarioSource>& {
+    return worker == 0 ? own_source : sources[static_cast<std::size_t>(worker)];
   };
-  std::vector<std::thread> loaders;
-  for (int j = 1; j < jobs; ++j) {
-    loaders.emplace_back([&] {
-      std::optional<ScenarioSource> source;
-      loader(source);
-    });
-  }
-  loader(own_source);
-  for (auto& t : loaders) t.join();
+  auto parsed = [&](int worker) -> ScenarioSource& {
+    std::optional<ScenarioSource>& source = source_of(worker);
+    if (!source) source.emplace(scenario);
+    return *source;
+  };
+  studies::WorkerHooks hooks;
+  hooks.on_end = [&](int worker) {
+    if (worker != 0) sources[static_cast<std::size_t>(worker)].reset();  // freed on its own thread
+  };
+  studies::execute(
+      count, jobs,
+      [&](std::size_t i, int worker) {
+        if (i == run_options.size()) {
+          try {
+            out.effective = parsed(worker).effective_yaml(o.scenario.sets);
+          } catch (...) {
+            out.study_failure = std::current_exception();
+          }
+          return;
+        }
+        LoadedRun& l = out.cases[i];
+        ScenarioOptions& so = run_options[i];
+        so.warnings = &l.warnings;
+        try {
+          auto scenario_case = parsed(worker).load(so);
+          l.scenario_case = std::make_unique<ScenarioCase>(std::move(scenario_case.front()));
+        } catch (const ConfigError& e) {
+          l.errors = e.diagnostics();
+        } catch (...) {
+          l.failure = std::current_exception();
+        }
+      },
+      [](std::size_t) {}, nullptr, hooks);
   return out;
 }
 
@@ -240,19 +240,6 @@ void report_loads(const LoadedRuns& loaded, const SweepOptions& o) {
   if (!errors.empty()) throw ConfigError(std::move(errors));
   if (o.on_warnings) o.on_warnings(warnings);
   if (loaded.study_failure) std::rethrow_exception(loaded.study_failure);
-}
-
-// the progress bar on stderr after `finished` of `total` runs: redrawn in place on a terminal,
-// otherwise a line every tenth of the runs and at the end
-void print_progress(std::size_t finished, std::size_t total, bool tty) {
-  const int width = 30;
-  const int filled = static_cast<int>(static_cast<double>(finished) / static_cast<double>(total) * width);
-  if (tty || finished == total || finished % std::max<std::size_t>(1, total / 10) == 0) {
-    std::fprintf(stderr, "%s[%s%s] %zu/%zu runs%s", tty ? "\r" : "",
-                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), finished, total,
-                 tty && finished != total ? "" : "\n");
-  }
 }
 
 // one run on the calling worker: its result and the criterion's verdict in `run`
@@ -299,40 +286,33 @@ class SyncedEarly {
   std::thread sync_;
 };
 
-// Runs every loaded run on a pool of `jobs` threads (each run owns its world and controller; the
-// calling thread is one of them, its heap warm from the loads); returns each run's failure
-// message (empty: none). What the runs leave is freed on the threads, not after them: each case
-// when it has run, the calling thread's parsed file while the others start.
+// Runs every loaded run on `jobs` threads (each run owns its world and controller; the calling
+// thread is one of them, its heap warm from the loads); returns each run's failure message
+// (empty: none). What the runs leave is freed on the threads, not after them: each case when it
+// has run, the calling thread's parsed file while the others start.
 std::vector<std::string> execute_runs(std::vector<SweepRun>& runs, std::vector<LoadedRun>& loaded,
                                       std::optional<ScenarioSource>& own_source, const SweepOptions& o, int jobs) {
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::mutex progress_mutex;
   std::vector<std::string> failures(runs.size());
-  const bool tty = ::isatty(STDERR_FILENO);
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      if (o.cancel && o.cancel->load()) return;
-      try {
-        run_one(runs[i], *loaded[i].scenario_case, o);
-      } catch (const std::exception& e) {
-        // this run failed; the others go on, and the finished ones are kept
-        failures[i] = e.what();
-        runs[i].result.completed = false;
-      }
-      loaded[i].scenario_case.reset();
-      const std::size_t finished = ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        print_progress(finished, runs.size(), tty);
-      }
-    }
+  studies::Progress progress(o.progress);
+  progress.begin(static_cast<long>(runs.size()),
+                 [](long done, long total) { return studies::progress_bar(done, total) + " runs"; });
+  studies::WorkerHooks hooks;
+  hooks.on_start = [&](int worker) {
+    if (worker == 0) own_source.reset();
   };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  own_source.reset();
-  worker();
-  for (auto& t : pool) t.join();
+  studies::execute(
+      runs.size(), jobs,
+      [&](std::size_t i, int) {
+        try {
+          run_one(runs[i], *loaded[i].scenario_case, o);
+        } catch (const std::exception& e) {
+          // this run failed; the others go on, and the finished ones are kept
+          failures[i] = e.what();
+          runs[i].result.completed = false;
+        }
+        loaded[i].scenario_case.reset();
+      },
+      [&](std::size_t) { progress.step(); }, o.cancel, hooks);
   return failures;
 }
 
