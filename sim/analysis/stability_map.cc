@@ -1,12 +1,11 @@
 #include "sim/analysis/stability_map.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -17,6 +16,7 @@
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/shard_file.h"
+#include "studies/progress.h"
 
 namespace mvdc::analysis {
 
@@ -239,11 +239,11 @@ std::vector<MapCell> parse_stability_map_csv(const std::string& csv) {
 namespace {
 
 // what defines the map, for shard.yaml: equal in every shard of one study
-YAML::Node map_study(const std::string& scenario, const StabilityMapOptions& o, const std::string& case_name) {
+YAML::Node map_study(sim::ScenarioSource& source, const StabilityMapOptions& o, const std::string& case_name) {
   YAML::Node study;
   study["kind"] = "stability-map";
-  study["scenario"] = scenario;
-  study["scenario_hash"] = sim::content_hash(sim::effective_scenario_yaml(scenario, o.scenario.sets));
+  study["scenario"] = source.path();
+  study["scenario_hash"] = sim::content_hash(source.effective_yaml(o.scenario.sets));
   study["sets"] = YAML::Node(YAML::NodeType::Sequence);
   for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
   study["case"] = case_name;
@@ -290,8 +290,8 @@ void check_delays_in_periods(const StabilityMapOptions& o, double period) {
 
 // The slice's cells, predicted: per parameter value, one analysis (the margin does not depend on
 // the configured dead time); with --simulate, each cell's case loaded (every error before any run)
-// into `to_run`, one per cell.
-std::vector<MapCell> predict_cells(const std::string& scenario, const StabilityMapOptions& o,
+// into `to_run`, one per cell; every load from the one parse of the file in `source`.
+std::vector<MapCell> predict_cells(sim::ScenarioSource& source, const StabilityMapOptions& o,
                                    const std::string& case_name, const sim::ShardSlice& slice,
                                    std::vector<sim::ScenarioCase>& to_run) {
   const std::size_t nd = o.delays.size();
@@ -304,7 +304,7 @@ std::vector<MapCell> predict_cells(const std::string& scenario, const StabilityM
     so.cases = {case_name};
     if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
     else so.params.emplace_back(o.param.shown(), o.param.path + "=" + value);
-    auto loaded = sim::load_scenario(scenario, so);
+    auto loaded = source.load(so);
     check_delays_in_periods(o, loaded.front().control_period);
     const AnalysisReport r = analyze_case(loaded.front(), o.at);
     for (std::size_t j = 0; j < nd; ++j) {
@@ -323,7 +323,7 @@ std::vector<MapCell> predict_cells(const std::string& scenario, const StabilityM
         // the dead time of the sensor the controller reads (the wrist's through a `sensor:` section)
         run.params.emplace_back("--delay " + o.delay_argument,
                                 fmt::format("{}={:.9g}", loop_dead_time_key(loaded.front()), T));
-        to_run.push_back(std::move(sim::load_scenario(scenario, run).front()));  // every error before any run
+        to_run.push_back(std::move(source.load(run).front()));  // every error before any run
       }
     }
   }
@@ -335,22 +335,16 @@ std::vector<MapCell> predict_cells(const std::string& scenario, const StabilityM
 // False when cancelled.
 bool simulate_cells(const std::vector<sim::ScenarioCase>& to_run, const StabilityMapOptions& o,
                     std::vector<MapCell>& cells) {
-  std::size_t done = 0;
-  const bool tty = ::isatty(STDERR_FILENO);
+  studies::Progress progress(o.progress);
+  progress.begin(static_cast<long>(to_run.size()),
+                 [](long done, long total) { return fmt::format("  simulated {}/{} cells", done, total); });
   return sim::run_ordered_jobs(
       to_run.size(), o.jobs,
       [&](std::size_t i) {
         cells[i].verdict = simulate_and_judge(to_run[i], o.criterion, o.cancel);
         cells[i].simulated = !(o.cancel && o.cancel->load());
       },
-      [&](std::size_t) {
-        const std::size_t finished = ++done;
-        if (o.progress &&
-            (tty || finished == to_run.size() || finished % std::max<std::size_t>(1, to_run.size() / 10) == 0))
-          std::fprintf(stderr, "%s  simulated %zu/%zu cells%s", tty ? "\r" : "", finished, to_run.size(),
-                       tty && finished != to_run.size() ? "" : "\n");
-      },
-      o.cancel);
+      [&](std::size_t) { progress.step(); }, o.cancel);
 }
 
 // stability_map.csv (with its header in the first shard), the PNG of an unsharded map and shard.yaml.
@@ -372,7 +366,11 @@ void write_map(const StabilityMapOptions& o, const std::vector<MapCell>& cells, 
 
 std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
   check_map_size(o);
-  std::vector<std::string> cases = o.scenario.cases.empty() ? sim::scenario_case_names(scenario) : o.scenario.cases;
+  // the file parsed once for the whole map (its cases, its hash and every cell's load), as early
+  // as the map needed it before
+  std::optional<sim::ScenarioSource> source;
+  if (o.scenario.cases.empty()) source.emplace(scenario);
+  std::vector<std::string> cases = source ? source->case_names() : o.scenario.cases;
   const std::string case_name = cases.front();
   const long total = static_cast<long>(o.param.values.size() * o.delays.size());
   if (o.shards > total) {
@@ -380,9 +378,10 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
                          fmt::format("the map has {} cells: at most {} shards", total, total));
   }
   const sim::ShardSlice slice = sim::shard_slice(o.shard, o.shards, total);
-  const YAML::Node study = map_study(scenario, o, case_name);
+  if (!source) source.emplace(scenario);
+  const YAML::Node study = map_study(*source, o, case_name);
   std::vector<sim::ScenarioCase> to_run;
-  std::vector<MapCell> cells = predict_cells(scenario, o, case_name, slice, to_run);
+  std::vector<MapCell> cells = predict_cells(*source, o, case_name, slice, to_run);
   if (o.simulate && !simulate_cells(to_run, o, cells)) return {};
   if (!o.out_dir.empty()) write_map(o, cells, study, slice, plot_note);
   return cells;
