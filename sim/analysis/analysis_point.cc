@@ -12,6 +12,7 @@
 #include "sim/analysis/contact_face.h"
 #include "sim/analysis/loop_model.h"
 #include "sim/planar_arm.h"
+#include "sim/runner/robots/robot_type.h"
 #include "sim/urdf_arm.h"
 
 namespace mvdc::analysis {
@@ -38,14 +39,8 @@ AxisVector tool_at_reset(const sim::ScenarioCase& c, const std::vector<std::stri
   if (c.robot.initial_tool_position && c.robot.initial_tool_position->size() == n)
     return *c.robot.initial_tool_position;
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  if (c.robot.type == "planar_2link" && c.robot.initial_joint_positions) {
-    const Eigen::Vector2d xz =
-        sim::PlanarArm::forward_kinematics(c.robot.arm, Eigen::Vector2d(*c.robot.initial_joint_positions));
-    p = Eigen::Vector3d(xz[0], 0.0, xz[1]);
-  } else if (c.robot.type == "urdf" && c.robot.urdf.chain && c.robot.initial_joint_positions) {
-    p = c.robot.urdf.chain->tool_link_pose(*c.robot.initial_joint_positions) * c.robot.urdf.tool_offset +
-        c.robot.urdf.base_position;
-  }
+  if (const sim::RobotType* type = sim::find_robot_type(c.robot.type); type && c.robot.initial_joint_positions)
+    p = type->initial_tool_point(c.robot).value_or(Eigen::Vector3d::Zero());
   AxisVector x = AxisVector::Zero(n);
   for (Eigen::Index a = 0; a < n; ++a) {
     const int w = world_component(axes[static_cast<std::size_t>(a)]);

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "sim/runner/shapes/shape_type.h"
+
 namespace mvdc::analysis {
 
 int world_component(const std::string& axis) {
@@ -25,28 +27,8 @@ std::optional<Face> face_containing(const std::vector<sim::ObjectSpec>& objects,
   for (std::size_t k = 0; k < objects.size(); ++k) {
     const sim::ObjectSpec& o = objects[k];
     if (!o.present) continue;
-    if (o.kind == sim::ObjectSpec::Kind::kPlane) {
-      if (o.normal.dot(p) < o.offset) return Face{static_cast<int>(k), o.normal, o.offset, -1};
-      continue;
-    }
-    const Eigen::Vector3d d = (p - o.center).cwiseAbs();
-    if (!((d.array() < o.half_extents.array()).all())) continue;
-    Face best;
-    double best_depth = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a) {
-      if (!world_in_task[static_cast<std::size_t>(a)]) continue;
-      for (double s : {1.0, -1.0}) {
-        Eigen::Vector3d n = Eigen::Vector3d::Zero();
-        n[a] = s;
-        const double offset = s * o.center[a] + o.half_extents[a];
-        const double depth = offset - n.dot(p);
-        if (depth < best_depth) {
-          best_depth = depth;
-          best = Face{static_cast<int>(k), n, offset, a};
-        }
-      }
-    }
-    if (best.object >= 0) return best;
+    if (const auto face = sim::shape_type(o.kind).aligned_face(o, p, world_in_task))
+      return Face{static_cast<int>(k), face->normal, face->offset, face->axis};
   }
   return std::nullopt;
 }

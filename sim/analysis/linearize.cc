@@ -163,7 +163,7 @@ LinearizedCase case_header(const sim::ScenarioCase& c) {
   out.case_name = c.name;
   out.axis_names = graph.axis_names();
   out.control_period = c.control_period;
-  if (c.robot.type != "planar_2link" && c.robot.type != "urdf") {
+  if (!robot_modelled(c)) {
     fail(file_mark(c.source), "robot.type",
          fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
   }

@@ -9,6 +9,7 @@
 
 #include "sim/analysis/contact_face.h"
 #include "sim/planar_arm.h"
+#include "sim/runner/robots/robot_type.h"
 #include "sim/urdf_arm.h"
 #include "sim/world.h"
 
@@ -228,10 +229,36 @@ RobotAtPoint in_task_frame(RobotAtPoint robot, const TaskFrame& frame) {
   return robot;
 }
 
+namespace {
+
+using ModelAt = RobotAtPoint (*)(const sim::ScenarioCase& c, const AxisVector& tool,
+                                 const std::vector<std::string>& axes, const JointSpaceGains& gains,
+                                 bool position_servo);
+struct RobotModelEntry {
+  const char* type;  ///< a robot type's name (sim/runner/robots/)
+  ModelAt at;
+};
+
+// The analysis's model of each robot type, one line per type.
+const RobotModelEntry* model_of(const sim::ScenarioCase& c) {
+  static const RobotModelEntry models[] = {
+      {"planar_2link", [](const sim::ScenarioCase& s, const AxisVector& tool, const std::vector<std::string>&,
+                          const JointSpaceGains& gains, bool servo) { return planar_at(s, tool, gains, servo); }},
+      {"urdf", urdf_at},
+  };
+  const sim::RobotType* type = sim::find_robot_type(c.robot.type);
+  for (const RobotModelEntry& m : models)
+    if (type && type == sim::find_robot_type(m.type)) return &m;
+  return nullptr;
+}
+
+}  // namespace
+
+bool robot_modelled(const sim::ScenarioCase& c) { return model_of(c) != nullptr; }
+
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
                             const JointSpaceGains& gains, bool position_servo) {
-  if (c.robot.type == "planar_2link") return planar_at(c, tool, gains, position_servo);
-  if (c.robot.type == "urdf") return urdf_at(c, tool, axes, gains, position_servo);
+  if (const RobotModelEntry* m = model_of(c)) return m->at(c, tool, axes, gains, position_servo);
   throw std::invalid_argument(
       fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
 }

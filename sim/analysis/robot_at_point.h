@@ -38,6 +38,8 @@ struct RobotAtPoint {
 /// analysis does not model.
 RobotAtPoint robot_at_point(const sim::ScenarioCase& c, const AxisVector& tool, const std::vector<std::string>& axes,
                             const JointSpaceGains& gains = {}, bool position_servo = false);
+/// Whether the analysis models the case's robot type (robot_at_point takes it).
+bool robot_modelled(const sim::ScenarioCase& c);
 
 /// The robot's inverse inertia and damping on a graph's task axes, S^T (.) S with S the frame on
 /// the axes (framework/task_frame.h: J_task = S^T J), and a joint-space arm's J; unchanged when the

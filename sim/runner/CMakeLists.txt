@@ -33,6 +33,9 @@ add_library(mvdc_runner STATIC
   pass_rate.cc
   plot_queue.cc
   robot_spec.cc
+  robots/planar_2link.cc
+  robots/robot_types.cc
+  robots/urdf.cc
   run_outputs.cc
   runner.cc
   scenario.cc
@@ -40,6 +43,11 @@ add_library(mvdc_runner STATIC
   scenario_events.cc
   scenario_objects.cc
   scenario_sensors.cc
+  shapes/box.cc
+  shapes/cylinder.cc
+  shapes/plane.cc
+  shapes/shape_types.cc
+  shapes/sphere.cc
   shard_file.cc
   sweep.cc
   view_page.cc

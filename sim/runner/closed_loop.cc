@@ -9,6 +9,7 @@
 
 #include "framework/task_frame.h"
 #include "sim/runner/robot_spec.h"
+#include "sim/runner/shapes/shape_type.h"
 
 namespace mvdc::sim {
 
@@ -62,15 +63,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   const int axes = graph.axes();
   for (const ObjectSpec& o : c.objects) {
     Environment& env = sim_.environment();
-    Environment::ObjectId id = -1;
-    switch (o.kind) {
-      case ObjectSpec::Kind::kBox:
-        id = env.add_box(o.center, o.half_extents, o.contact, Eigen::Quaterniond(o.rotation));
-        break;
-      case ObjectSpec::Kind::kPlane: id = env.add_plane(o.normal, o.offset, o.contact); break;
-      case ObjectSpec::Kind::kSphere: id = env.add_sphere(o.center, o.radius, o.contact); break;
-      case ObjectSpec::Kind::kCylinder: id = env.add_cylinder(o.center, o.radius, o.length, o.axis, o.contact); break;
-    }
+    const Environment::ObjectId id = shape_type(o.kind).add(env, o);
     if (!o.present) sim_.environment().remove(id);
     ids_.push_back(id);
   }

@@ -13,6 +13,7 @@
 
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/plot.h"
+#include "sim/runner/robots/robot_type.h"
 #include "sim/runner/trace_writer.h"
 
 namespace mvdc::sim {
@@ -112,7 +113,7 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   l.manipulability_column = c.outputs.manipulability;
   if (l.manipulability_column) l.columns.push_back("manipulability");
   l.robot_state = c.outputs.robot_state;
-  l.orientation = c.robot.type == "urdf";  // a URDF arm reports its tool orientation, the planar arm none
+  l.orientation = robot_type(c.robot).orientation;  // a URDF arm reports its tool orientation, the planar arm none
   if (l.robot_state) add_robot_state_columns(l, axes, joints);
   return l;
 }
@@ -311,7 +312,7 @@ std::optional<PathPlotRequest> path_plot(const ScenarioCase& c) {
 }
 
 std::vector<std::string> trace_columns(const ScenarioCase& c) {
-  const int joints = c.robot.type == "urdf" && c.robot.urdf.chain ? c.robot.urdf.chain->dof() : 2;
+  const int joints = robot_type(c.robot).joints(c.robot);
   return make_layout(*c.graph, c, joints).columns;
 }
 

@@ -12,42 +12,19 @@
 
 #include <Eigen/Geometry>
 
-#include "layers/trajectory.h"
 #include "sim/point_inside.h"
+#include "sim/runner/config_path.h"
+#include "sim/runner/robots/robot_type.h"
+#include "sim/runner/shapes/shape_type.h"
 
 namespace mvdc::sim {
 
 namespace {
 
-// A normal component below this pushes nothing (rounding of a rotation about a world axis is ~1e-16).
-constexpr double kFacing = 1e-9;
 // Dry friction coefficients beyond this are taken for a slip of units (rubber on concrete is ~1).
 constexpr double kMaxPlausibleFriction = 2.0;
 // rad: a rotated task frame's pressing axis within this of a face normal lines up with that face.
 constexpr double kFaceAlignment = 1.0 * M_PI / 180.0;
-
-// The node at `keys` under `root`, if every key exists. (Never assign one ConfigNode to another
-// here: a YAML::Node assignment writes into the tree it refers to.)
-std::optional<ConfigNode> find_path(const ConfigNode& root, const char* const* key, const char* const* end) {
-  if (key == end) return root;
-  if (!root.is_map()) return std::nullopt;
-  const std::optional<ConfigNode> child = root.find(*key);
-  if (!child) return std::nullopt;
-  return find_path(*child, key + 1, end);
-}
-std::optional<ConfigNode> find_path(const ConfigNode& root, std::initializer_list<const char*> keys) {
-  return find_path(root, keys.begin(), keys.end());
-}
-
-// A located report: the node at `keys` if it exists, else `fallback`.
-struct Where {
-  SourceMark mark;
-  std::string path;
-};
-Where where(const ConfigNode& root, std::initializer_list<const char*> keys, const std::string& fallback_path) {
-  if (auto n = find_path(root, keys)) return {n->mark(), n->path()};
-  return {root.mark(), fallback_path};
-}
 
 // World axis index of a task axis name (x, y, z), or -1 for any other axis.
 int world_axis(const std::string& name) {
@@ -58,190 +35,46 @@ int world_axis(const std::string& name) {
 }
 
 int robot_joints(const RobotSpec& robot) {
-  if (robot.type == "planar_2link") return 2;
-  if (robot.type == "urdf" && robot.urdf.chain) return robot.urdf.chain->dof();
-  return -1;
+  const RobotType* type = find_robot_type(robot.type);
+  return type ? type->joints(robot) : -1;
 }
 
 // The tool point at t = 0 in the world frame, m (nullopt when it cannot be computed).
 std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
-  if (robot.type == "planar_2link") {
-    Eigen::Vector2d xz;
-    if (robot.initial_tool_position)
-      xz = Eigen::Vector2d((*robot.initial_tool_position)[0], (*robot.initial_tool_position)[1]);
-    else if (robot.initial_joint_positions) {
-      const JointVector& q = *robot.initial_joint_positions;
-      xz = PlanarArm::forward_kinematics(robot.arm, Eigen::Vector2d(q[0], q[1]));
-    } else {
-      return std::nullopt;
-    }
-    return Eigen::Vector3d(xz[0], robot.arm.base_position.y(), xz[1]);
-  }
-  if (robot.type == "urdf" && robot.urdf.chain && robot.initial_joint_positions) {
-    return Eigen::Vector3d(robot.urdf.chain->tool_link_pose(*robot.initial_joint_positions) * robot.urdf.tool_offset +
-                           robot.urdf.base_position);
-  }
-  return std::nullopt;
-}
-
-// The object's own frame: p_world = center + frame * p_local (a cylinder's axis is its local z,
-// as in Environment::add_cylinder).
-Eigen::Matrix3d object_frame(const ObjectSpec& o) {
-  if (o.kind == ObjectSpec::Kind::kBox) return o.rotation;
-  if (o.kind == ObjectSpec::Kind::kCylinder)
-    return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.axis).toRotationMatrix();
-  return Eigen::Matrix3d::Identity();
-}
-
-// Depth (m) and outward normal (world) of the point p under the object's nearest surface; nullopt outside.
-std::optional<PointInside> inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
-  if (o.kind == ObjectSpec::Kind::kPlane) return inside_half_space(p, o.normal, o.offset);
-  const Eigen::Matrix3d frame = object_frame(o);
-  const Eigen::Vector3d local = frame.transpose() * (p - o.center);
-  std::optional<PointInside> in;
-  switch (o.kind) {
-    case ObjectSpec::Kind::kBox: in = inside_box(local, o.half_extents); break;
-    case ObjectSpec::Kind::kSphere: in = inside_sphere(local, o.radius); break;
-    case ObjectSpec::Kind::kCylinder: in = inside_cylinder(local, o.radius, 0.5 * o.length); break;
-    case ObjectSpec::Kind::kPlane: break;
-  }
-  if (in) in->normal = frame * in->normal;
-  return in;
+  const RobotType* type = find_robot_type(robot.type);
+  return type ? type->initial_tool_point(robot) : std::nullopt;
 }
 
 // How deep the point p lies inside the object, m (0 on the surface, -inf outside).
 double depth_inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
-  const std::optional<PointInside> in = inside(o, p);
+  const std::optional<PointInside> in = object_inside(o, p);
   return in ? in->depth : -std::numeric_limits<double>::infinity();
-}
-
-// The parameter interval [t0, t1] where lo <= p + t d <= hi along one coordinate (t0 > t1: none).
-std::pair<double, double> slab(double p, double d, double lo, double hi) {
-  const double inf = std::numeric_limits<double>::infinity();
-  if (d == 0.0) return p < lo || p > hi ? std::pair(inf, -inf) : std::pair(-inf, inf);
-  double t0 = (lo - p) / d, t1 = (hi - p) / d;
-  if (t0 > t1) std::swap(t0, t1);
-  return {t0, t1};
-}
-
-// The parameter interval where |q + t e|^2 <= r^2, for 2-vectors q and e (t0 > t1: none).
-std::pair<double, double> disc(const Eigen::Vector2d& q, const Eigen::Vector2d& e, double r) {
-  const double inf = std::numeric_limits<double>::infinity();
-  const double a = e.squaredNorm(), b = q.dot(e), c = q.squaredNorm() - r * r;
-  if (a == 0.0) return c <= 0.0 ? std::pair(-inf, inf) : std::pair(inf, -inf);
-  const double disc2 = b * b - a * c;
-  if (disc2 < 0.0) return {inf, -inf};
-  const double root = std::sqrt(disc2);
-  return {(-b - root) / a, (-b + root) / a};
 }
 
 // Whether the ray p + t d (t >= 0, any length) meets the object.
 bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
   if (depth_inside(o, p) >= 0.0) return true;
-  if (o.kind == ObjectSpec::Kind::kPlane) return o.normal.dot(d) < 0.0;
-  const Eigen::Matrix3d frame = object_frame(o);
-  const Eigen::Vector3d q = frame.transpose() * (p - o.center), e = frame.transpose() * d;
-  double t_near = 0.0, t_far = std::numeric_limits<double>::infinity();
-  auto clip = [&](std::pair<double, double> range) {
-    t_near = std::max(t_near, range.first);
-    t_far = std::min(t_far, range.second);
-  };
-  switch (o.kind) {
-    case ObjectSpec::Kind::kBox:
-      for (int a = 0; a < 3; ++a) clip(slab(q[a], e[a], -o.half_extents[a], o.half_extents[a]));
-      break;
-    case ObjectSpec::Kind::kSphere: {
-      const double a = e.squaredNorm(), b = q.dot(e), c = q.squaredNorm() - o.radius * o.radius;
-      const double disc2 = b * b - a * c;
-      if (disc2 < 0.0) return false;
-      clip({(-b - std::sqrt(disc2)) / a, (-b + std::sqrt(disc2)) / a});
-      break;
-    }
-    case ObjectSpec::Kind::kCylinder:
-      clip(slab(q.z(), e.z(), -0.5 * o.length, 0.5 * o.length));
-      clip(disc(q.head<2>(), e.head<2>(), o.radius));
-      break;
-    case ObjectSpec::Kind::kPlane: break;
-  }
-  return t_near <= t_far;
-}
-
-// Whether some direction n in the arc of unit 2-vectors u with q.u > r (the outward normals of a
-// circle of radius r about the origin that face the point q, |q| > r) has n.e > 0.
-bool arc_faces(const Eigen::Vector2d& q, double r, const Eigen::Vector2d& e) {
-  if (!(e.norm() > kFacing)) return false;
-  const double sin_half = std::sqrt(std::max(0.0, 1.0 - (r * r) / q.squaredNorm()));  // sine of the arc's half angle
-  return q.normalized().dot(e.normalized()) > -sin_half + kFacing;
+  const ShapeType& type = shape_type(o.kind);
+  if (!type.placed) return type.ray_meets(o, p, d);
+  const Eigen::Matrix3d frame = type.frame(o);
+  return type.ray_meets(o, frame.transpose() * (p - o.center), frame.transpose() * d);
 }
 
 // Whether the object can push the tool along world axis `axis` with sign `sign` (+1 / -1): the
-// contact force on the tool is along the outward normal of the surface it touches, so a plane
-// pushes along its normal, a box along the normal of a face the tool starts in front of, a sphere
-// or a cylinder along a normal of the part of its surface the tool starts in front of.
+// contact force on the tool is along the outward normal of the surface it touches (each shape's
+// can_push says which).
 bool can_push(const ObjectSpec& o, const Eigen::Vector3d& tool, int axis, double sign) {
-  const Eigen::Vector3d push = sign * Eigen::Vector3d::Unit(axis);  // world
-  if (o.kind == ObjectSpec::Kind::kPlane) return o.normal.dot(push) > kFacing;
-  const Eigen::Matrix3d frame = object_frame(o);
-  const Eigen::Vector3d q = frame.transpose() * (tool - o.center), e = frame.transpose() * push;  // own frame
-  if (const std::optional<PointInside> in = inside(o, tool); in && in->depth > 0.0) {
-    // pushed out (warned on its own)
-    return o.kind == ObjectSpec::Kind::kCylinder ? in->normal.dot(push) > kFacing : q.dot(e) > 0.0;
+  const ShapeType& type = shape_type(o.kind);
+  PushQuery query{tool, sign * Eigen::Vector3d::Unit(axis), sign * Eigen::Vector3d::Unit(axis), object_inside(o, tool)};
+  if (type.placed) {
+    const Eigen::Matrix3d frame = type.frame(o);
+    query.q = frame.transpose() * (tool - o.center);
+    query.e = frame.transpose() * query.push;
   }
-  switch (o.kind) {
-    case ObjectSpec::Kind::kBox:
-      for (int a = 0; a < 3; ++a) {
-        if (q[a] >= o.half_extents[a] && e[a] > kFacing) return true;
-        if (q[a] <= -o.half_extents[a] && e[a] < -kFacing) return true;
-      }
-      return false;
-    case ObjectSpec::Kind::kSphere: {
-      const double m = q.norm();
-      const double sin_half = std::sqrt(std::max(0.0, 1.0 - (o.radius * o.radius) / (m * m)));
-      return m > 0.0 && q.dot(e) / m > -sin_half + kFacing;
-    }
-    case ObjectSpec::Kind::kCylinder: {
-      const double h = 0.5 * o.length;
-      if (q.z() >= h && e.z() > kFacing) return true;
-      if (q.z() <= -h && e.z() < -kFacing) return true;
-      return q.head<2>().norm() >= o.radius && arc_faces(q.head<2>(), o.radius, e.head<2>());
-    }
-    case ObjectSpec::Kind::kPlane: break;
-  }
-  return false;
+  return type.can_push(o, query);
 }
 
 std::string vec3(const Eigen::Vector3d& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }
-
-// Every point of the planar arm's trajectories (node axes, the graph's task frame) within the
-// arm's reach, by its inverse kinematics; each error at the point's position in the file.
-void check_trajectory_reach(const ScenarioCase& c, const ConfigNode& graph_root, Diagnostics& d) {
-  const Graph& graph = *c.graph;
-  for (const GraphNode& node : graph.nodes()) {
-    const auto* trajectory = dynamic_cast<const Trajectory*>(node.impl.get());
-    if (!trajectory || node.axes() != graph.axes()) continue;
-    const std::optional<ConfigNode> yaml = find_path(graph_root, {"nodes", node.name.c_str()});
-    if (!yaml) continue;
-    auto check = [&](const AxisVector& on_node_axes, const SourceMark& mark, const std::string& path) {
-      AxisVector task(graph.axes());
-      for (int a = 0; a < node.axes(); ++a) task[node.axis_index[static_cast<std::size_t>(a)]] = on_node_axes[a];
-      const AxisVector world = graph.task_frame().to_world(task);
-      try {
-        PlanarArm::inverse_kinematics(c.robot.arm, Eigen::Vector2d(world[0], world[1]), Elbow::kDown);
-      } catch (const std::invalid_argument& e) {
-        d.error(mark, path, e.what());
-      }
-    };
-    if (node.params.has("start"))
-      check(node.params.vector("start"), node.params.mark("start"), node.params.path("start"));
-    const std::optional<ConfigNode> list = yaml->find("waypoints");
-    if (!list || !list->is_sequence()) continue;
-    const auto& waypoints = trajectory->waypoints();
-    for (std::size_t k = 0; k < waypoints.size() && k < list->size(); ++k) {
-      const std::optional<ConfigNode> position = list->at(k).find("position");
-      if (position) check(waypoints[k].position, position->mark(), position->path());
-    }
-  }
-}
 
 void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
   // the run's length: every step is kept for the metrics
@@ -268,20 +101,8 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
   if (c.robot.position_servo)
     check_delay(c.robot.position_servo->dead_time, {"robot", "position_servo", "dead_time"},
                 "robot.position_servo.dead_time");
-  // the initial pose, with the robot's own inverse kinematics
-  if (c.robot.type == "planar_2link" && c.robot.initial_tool_position) {
-    const AxisVector& x = *c.robot.initial_tool_position;
-    try {
-      PlanarArm::inverse_kinematics(c.robot.arm, Eigen::Vector2d(x[0], x[1]), Elbow::kDown);
-    } catch (const std::invalid_argument& e) {
-      const Where w = where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position");
-      d.error(w.mark, w.path, e.what());
-    }
-  }
-  // a trajectory's start and waypoints, like the initial pose: an arm driven toward a point it
-  // cannot reach runs to full stretch, with an ever larger command
-  if (c.robot.type == "planar_2link" && c.graph->axis_names() == std::vector<std::string>{"x", "z"})
-    check_trajectory_reach(c, graph_root, d);
+  // the robot type's own checks (the initial pose, the reach of trajectories)
+  if (const RobotType* type = find_robot_type(c.robot.type)) type->check(c, root, graph_root, d);
   // joint counts: the controller's fixed-capacity vectors, and the graph's per-joint limits
   const int joints = robot_joints(c.robot);
   if (joints > kMaxJoints) {
@@ -313,14 +134,9 @@ void check_task_frame_faces(const ScenarioCase& c, const ConfigNode& graph_root,
   const double cos_tolerance = std::cos(kFaceAlignment);
   double best = 0.0;  // the largest |cos| of the angle between the axis and a face normal
   for (const ObjectSpec& o : c.objects) {
-    switch (o.kind) {
-      case ObjectSpec::Kind::kPlane: best = std::max(best, std::abs(o.normal.dot(pressing))); break;
-      case ObjectSpec::Kind::kBox:
-        for (int k = 0; k < 3; ++k) best = std::max(best, std::abs(o.rotation.col(k).dot(pressing)));
-        break;
-      case ObjectSpec::Kind::kSphere:
-      case ObjectSpec::Kind::kCylinder: return;
-    }
+    const std::optional<double> alignment = shape_type(o.kind).face_alignment(o, pressing);
+    if (!alignment) return;
+    best = std::max(best, *alignment);
   }
   if (best >= cos_tolerance) return;
   const std::optional<ConfigNode> yaml = find_path(graph_root, {"task_frame"});

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/runner/robots/robot_type.h"
 #include "sim/runner/scenario_keys.h"
 #include "sim/runner/scenario_sections.h"
 
@@ -42,7 +43,7 @@ void read_wrist_sensor(const ConfigNode& node, ScenarioCase& c, Diagnostics& d) 
   if (v.has("dead_time")) p.dead_time = v.number("dead_time");
   if (v.has("time_constant")) p.time_constant = v.number("time_constant");
   r.finish();
-  if (c.robot.type != "urdf") {
+  if (const RobotType* type = find_robot_type(c.robot.type); !type || !type->orientation) {
     d.error(node.mark(), node.path(),
             fmt::format("a wrist force/torque sensor needs a robot with an orientation (type: urdf); the robot is {}",
                         c.robot.type));

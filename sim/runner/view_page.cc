@@ -11,6 +11,8 @@
 
 #include "sim/planar_arm.h"
 #include "sim/runner/closed_loop.h"
+#include "sim/runner/robots/robot_type.h"
+#include "sim/runner/shapes/shape_type.h"
 #include "sim/urdf_chain.h"
 
 #ifndef MVDC_VIEWER_DIR
@@ -108,24 +110,15 @@ int world_index(const std::string& axis) {
   return -1;
 }
 
-const char* object_type(ObjectSpec::Kind kind) {
-  switch (kind) {
-    case ObjectSpec::Kind::kBox: return "box";
-    case ObjectSpec::Kind::kPlane: return "plane";
-    case ObjectSpec::Kind::kSphere: return "sphere";
-    case ObjectSpec::Kind::kCylinder: return "cylinder";
-  }
-  return "box";
-}
-
 std::string object_json(const ObjectSpec& o) {
   const Eigen::Matrix3d& r = o.rotation;
   return fmt::format(
       R"({{"name":{},"type":"{}","center":{},"half_extents":{},"rotation":[[{},{},{}],[{},{},{}],[{},{},{}]],)"
       R"("normal":{},"offset":{},"radius":{},"length":{},"axis":{},"present":{}}})",
-      json_string(o.name), object_type(o.kind), json_vector(o.center), json_vector(o.half_extents), r(0, 0), r(0, 1),
-      r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2), json_vector(o.normal), json_number(o.offset),
-      json_number(o.radius), json_number(o.length), json_vector(o.axis), o.present ? "true" : "false");
+      json_string(o.name), shape_type(o.kind).name, json_vector(o.center), json_vector(o.half_extents), r(0, 0),
+      r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2), json_vector(o.normal),
+      json_number(o.offset), json_number(o.radius), json_number(o.length), json_vector(o.axis),
+      o.present ? "true" : "false");
 }
 
 std::string event_json(const EventSpec& e) {
@@ -283,7 +276,7 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
     task_to_world += "]";
   }
   // off the task axes the tool stays in the plane of its base
-  const bool planar = c.robot.type == "planar_2link";
+  const bool planar = robot_type(c.robot).planar;
   const Eigen::Vector3d tool_offset =
       planar ? Eigen::Vector3d(0.0, c.robot.arm.base_position.y(), 0.0) : Eigen::Vector3d(c.robot.urdf.base_position);
   ArmPoints arm;
