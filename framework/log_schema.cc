@@ -205,11 +205,8 @@ std::string columns_markdown(Table table) {
   return out;
 }
 
-namespace {
-
-constexpr std::string_view kEnd = "<!-- end generated -->\n";
-
-std::string replace_between(std::string page, std::string_view begin, const std::string& table) {
+std::string with_generated_block(std::string page, std::string_view begin, const std::string& table) {
+  constexpr std::string_view kEnd = "<!-- end generated -->\n";
   const std::size_t b = page.find(begin);
   if (b == std::string::npos) throw std::invalid_argument("no line " + std::string(begin));
   const std::size_t from = b + begin.size();
@@ -219,13 +216,11 @@ std::string replace_between(std::string page, std::string_view begin, const std:
   return page.replace(from, e - from, table);
 }
 
-}  // namespace
-
 std::string with_generated_tables(std::string_view page) {
   std::string out =
-      replace_between(std::string(page), "<!-- generated: trace columns -->\n", columns_markdown(Table::kTrace));
-  return replace_between(std::move(out), "<!-- generated: robot state columns -->\n",
-                         columns_markdown(Table::kRobotState));
+      with_generated_block(std::string(page), "<!-- generated: trace columns -->\n", columns_markdown(Table::kTrace));
+  return with_generated_block(std::move(out), "<!-- generated: robot state columns -->\n",
+                              columns_markdown(Table::kRobotState));
 }
 
 }  // namespace mvdc::log_schema

@@ -63,6 +63,10 @@ void append(std::vector<std::string>& out, const Family& f, const Shape& shape);
 /// The family's column names for `shape`.
 std::vector<std::string> names(const Family& f, const Shape& shape);
 
+/// `page` with the lines between the line `begin` (with its newline) and the next
+/// `<!-- end generated -->` line replaced by `table`: how a generated table sits in a doc page.
+/// Throws std::invalid_argument when a marker is missing.
+std::string with_generated_block(std::string page, std::string_view begin, const std::string& table);
 /// One table of docs/scenarios.md: | column | unit | present | meaning |.
 std::string columns_markdown(Table table);
 /// `page` (docs/scenarios.md) with the lines between each `<!-- generated: trace columns -->` /

@@ -3,6 +3,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "framework/log_schema.h"
+
 namespace mvdc::sim::metric_schema {
 
 namespace {
@@ -91,15 +93,8 @@ std::string metrics_markdown() {
 }
 
 std::string with_generated_metrics_table(std::string_view page) {
-  constexpr std::string_view kBegin = "<!-- generated: summary metrics -->\n", kEnd = "<!-- end generated -->\n";
-  std::string out(page);
-  const std::size_t b = out.find(kBegin);
-  if (b == std::string::npos) throw std::invalid_argument("no line " + std::string(kBegin));
-  const std::size_t from = b + kBegin.size();
-  const std::size_t e = out.find(kEnd, from);
-  if (e == std::string::npos)
-    throw std::invalid_argument("no line " + std::string(kEnd) + " after " + std::string(kBegin));
-  return out.replace(from, e - from, metrics_markdown());
+  return log_schema::with_generated_block(std::string(page), "<!-- generated: summary metrics -->\n",
+                                          metrics_markdown());
 }
 
 }  // namespace mvdc::sim::metric_schema
