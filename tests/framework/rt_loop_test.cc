@@ -107,8 +107,10 @@ TEST(RtLoop, StopEndsTheLoopAtTheFirstOverrun) {
         return true;
       },
       100);
-  EXPECT_EQ(ran, 4);
-  EXPECT_EQ(calls, 4);
+  // the overrun of cycle 3 stops it after 4 cycles; on a loaded machine an earlier cycle, woken
+  // more than a period late, can be the first overrun: then it stops there, and never runs on
+  EXPECT_LE(ran, 4);
+  EXPECT_EQ(calls, ran);
   EXPECT_TRUE(loop.stopped_by_overrun());
   EXPECT_GE(loop.missed_deadlines(), 1);
   EXPECT_EQ(loop.overruns(), 1);
