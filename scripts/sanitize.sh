@@ -21,6 +21,9 @@
 #   - the viewer's browser test (viewer_pages_in_chromium, ctest -E): it exercises headless
 #     Chromium on the pages, not C++; the page writer it drives is covered under the sanitizer by
 #     the ViewPage.* and ViewCommand.* tests, and scripts/test.sh runs it.
+#   - cli_carries_its_libraries (ctest -E): it checks that the tool exports every symbol libmvdc
+#     exports; the coverage instrumentation adds section symbols (__start___sancov_*) to each
+#     shared object that no executable can re-export. scripts/test.sh runs it.
 #   - the rt-check smoke (rt_check_smoke, ctest -E): it locks the whole process in memory
 #     (mlockall), which under ASan would mean its terabytes of shadow mappings, and counts page
 #     faults and wake-up latencies that the instrumentation changes; RtLoop's own tests
@@ -38,6 +41,6 @@ echo "sanitize: build ($(basename "$cxx"), $sanitize_flags) took $((SECONDS - st
 
 start=$SECONDS
 status=0
-ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE 'install|slurm' -E '^Realtime\.|^viewer_pages_in_chromium$|^rt_check_smoke$' || status=$?
+ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -LE 'install|slurm' -E '^Realtime\.|^viewer_pages_in_chromium$|^rt_check_smoke$|^cli_carries_its_libraries$' || status=$?
 echo "sanitize: ctest exited with $status after $((SECONDS - start)) s"
 exit "$status"

@@ -76,8 +76,8 @@ void read_robot(const ConfigNode& node, const std::string& base_dir, RobotSpec& 
   const RobotType* type = find_robot_type(robot.type);  // the default type, unless one is named
   if (auto t = r.require("type", join_names(types))) {
     if (auto name = read_string(*t, d)) {
-      robot.type = *name;
       type = find_robot_type(*name);
+      if (type) robot.type = *name;  // an unknown name leaves the default: every later check knows it
       if (!type) {
         d.error(t->mark(), t->path(),
                 fmt::format("unknown robot type '{}'; valid types: {}", *name, join_names(types)));
