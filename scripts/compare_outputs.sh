@@ -18,32 +18,6 @@ mkdir -p "$work"
 cd "$root"
 
 identical=0 different=0 failed=0
-while IFS= read -r file; do
-  grep -qE '^(robot|controller):' "$file" || continue
-  name=${file#graphs/}
-  name=${name%.yaml}
-  name=${name//\//_}
-  status=ok
-  for side in old new; do
-    bin=$old
-    [[ $side == new ]] && bin=$new
-    rm -rf "$work/$side/$name"
-    if ! "$bin" run "$file" --no-plot --jobs 2 --out "$work/$side/$name" >"$work/$side.$name.log" 2>&1; then
-      status=failed
-    fi
-  done
-  if [[ $status == failed ]]; then
-    echo "failed     $file (logs: $work/old.$name.log, $work/new.$name.log)"
-    failed=$((failed + 1))
-  elif diff -r "$work/old/$name" "$work/new/$name" >"$work/$name.diff" 2>&1; then
-    echo "identical  $file"
-    identical=$((identical + 1))
-  else
-    echo "DIFFERENT  $file (diff -r $work/old/$name $work/new/$name)"
-    different=$((different + 1))
-  fi
-done < <(find graphs -name '*.yaml' | sort)
-
 # compare NAME COMMAND...: runs `mvdc COMMAND...` with both binaries (in the arguments OUT is the
 # side's output folder for NAME and SIDE the side's work folder; stdout is kept as NAME/stdout.txt)
 # and compares the folders
@@ -72,6 +46,13 @@ compare() {
     different=$((different + 1))
   fi
 }
+while IFS= read -r file; do
+  grep -qE '^(robot|controller):' "$file" || continue
+  name=${file#graphs/}
+  name=${name%.yaml}
+  compare "${name//\//_}" run "$file" --no-plot --jobs 2 --out OUT/o
+done < <(find graphs -name '*.yaml' | sort)
+
 paper=graphs/paper/paper_scenario.yaml zeta=controller.nodes.admittance.damping_ratio
 compare sweep_grid sweep $paper --param $zeta=2,3,4,5 --param "controller.nodes.force_control.virtual_forces[0].gain[1]=10,20" --traces \
   --jobs 2 --out OUT/o
