@@ -32,19 +32,20 @@ find_package(fmt 9 REQUIRED)
 add_subdirectory(framework)       # defines mvdc_core (libmvdc.so)
 add_subdirectory(layers)          # defines mvdc_builtins: the built-in node types and their registration
 add_subdirectory(virtual_forces)  # adds the built-in virtual forces to mvdc_builtins
-add_subdirectory(studies)         # the study engine: one executor, one progress reporter
-
 if(MVDC_SIMULATOR)
-  add_subdirectory(sim)
+  add_subdirectory(sim)           # the plant: world, robots, environment, sensors (Bullet)
   add_subdirectory(viewer)        # the page of mvdc view, bundled by esbuild
 endif()
-add_subdirectory(sim/runner)      # scenarios, the closed loop, traces, metrics, sweeps (OFF: logs, replay)
+# The outer wing, one folder per job; runner/ defines its two libraries, the others add to them.
+add_subdirectory(runner)          # one run: the closed loop, traces, metrics, plots (OFF: traces, plots)
+add_subdirectory(scenario)        # the scenario model: keys, cases, robot types, shapes, checks (OFF: keys)
+add_subdirectory(studies)         # the study engine (executor, progress), sweeps, shards, merge
 if(MVDC_SIMULATOR)
-  add_subdirectory(sim/analysis)  # linearized loop, delay margins, stability maps
-  add_subdirectory(sim/expect)    # mvdc test: scenario expectations checked against runs
+  add_subdirectory(analysis)      # linearized loop, delay margins, stability maps
+  add_subdirectory(expect)        # mvdc test: scenario expectations checked against runs
 endif()
-add_subdirectory(sim/design)      # mvdc design: parameter design from requirements (OFF: its keys only)
-add_subdirectory(sim/cli)         # the mvdc command line tool
+add_subdirectory(design)          # mvdc design: parameter design from requirements (OFF: its keys only)
+add_subdirectory(tools)           # logs, replay, hardware checks, rt-check; the mvdc command line tool (tools/cli)
 if(MVDC_PYTHON)
   add_subdirectory(python)        # the Python module mvdc (pybind11)
 endif()

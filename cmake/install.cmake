@@ -26,7 +26,7 @@ foreach(dir framework layers virtual_forces)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mvdc/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
-# The installed tool needs no RUNPATH: mvdc's own libraries are linked into it (sim/cli/CMakeLists.txt).
+# The installed tool needs no RUNPATH: mvdc's own libraries are linked into it (tools/cli/CMakeLists.txt).
 
 install(EXPORT mvdcTargets NAMESPACE mvdc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)
 export(EXPORT mvdcTargets NAMESPACE mvdc:: FILE ${PROJECT_BINARY_DIR}/mvdcTargets.cmake)

@@ -3,7 +3,7 @@
 # share one copy of every framework symbol. tests/scripts/core_layering_test.sh keeps framework/
 # from including layers/, virtual_forces/ or sim/.
 # The sources compile once, into mvdc_core_objects: libmvdc.so is made of these objects, and the
-# mvdc tool links the same objects into its executable (sim/cli/CMakeLists.txt, docs/performance.md).
+# mvdc tool links the same objects into its executable (tools/cli/CMakeLists.txt, docs/performance.md).
 add_library(mvdc_core_objects OBJECT
   atomic_file.cc
   compiled_expression.cc

@@ -1,6 +1,6 @@
 // The one declaration of the trace / robot-state log columns (trace.csv, a Recorder's LoopRow, the
 // log `mvdc replay` reads): each family of columns once, with its name, index, unit, when it is
-// present and what it holds. The trace writer (sim/runner), LoopRow and the replay reader build
+// present and what it holds. The trace writer (runner/), LoopRow and the replay reader build
 // and look up their column names from these; docs/scenarios.md's column tables are generated from
 // them (columns_markdown, a test keeps the page equal). Each writer chooses its own order.
 #pragma once

@@ -1,6 +1,6 @@
 // The YAML reference (docs/yaml-reference.md), generated from the declarations: the graph file's
 // keys (framework/graph_keys.h) and every registered type's parameters, then the sections a
-// higher layer declares (the simulator's scenario file, sim/runner/scenario_keys.h), so that the
+// higher layer declares (the simulator's scenario file, scenario/scenario_keys.h), so that the
 // framework never depends on them. `mvdc reference` prints the whole; a test keeps the committed
 // file equal to it, and a framework test checks that the graph part is its beginning.
 #pragma once

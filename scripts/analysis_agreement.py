@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The agreement table of docs/analysis.md: predicted delay margins against simulated boundaries.
 
-    /usr/bin/python3 scripts/analysis_agreement.py [--mvdc build/sim/cli/mvdc] [--jobs 2]
+    /usr/bin/python3 scripts/analysis_agreement.py [--mvdc build/tools/cli/mvdc] [--jobs 2]
     /usr/bin/python3 scripts/analysis_agreement.py --predict-only           # after a model change
     /usr/bin/python3 scripts/analysis_agreement.py --predict-only --check   # the ctest: is the doc true?
     /usr/bin/python3 scripts/analysis_agreement.py --resimulate graphs/tasks/wiping.yaml:mvdfc
@@ -207,7 +207,7 @@ def margin_text(kind, value):
 
 
 def unjudged_reason(sim, i, period):
-    """Why cell i cannot be judged, from its window (sim/analysis/oscillation_verdict.cc's order)."""
+    """Why cell i cannot be judged, from its window (analysis/oscillation_verdict.cc's order)."""
     a, b = sim["window_from_s"][i], sim["window_to_s"][i]
     if a == 0 and b == 0:
         return "no contact in the run"
@@ -386,7 +386,7 @@ def selected(spec, path, case):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--mvdc", default=os.path.join(ROOT, "build/sim/cli/mvdc"))
+    ap.add_argument("--mvdc", default=os.path.join(ROOT, "build/tools/cli/mvdc"))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--predict-only", action="store_true", help="never simulate; the cached boundaries")
     ap.add_argument("--check", action="store_true", help="write nothing; exit 1 if the doc's table is not the one predicted")

@@ -5,7 +5,7 @@
 #   MVDC_JOBS               parallel build jobs (default: 2)
 #   MVDC_BENCH_REPETITIONS  repetitions per benchmark, the tables show the median (default: 5)
 #   MVDC_WHOLE_RUNS         repetitions of each whole-process run (default: 5; 0 skips them)
-#   --before DIR            also time the whole-process runs with DIR's mvdc (DIR/sim/cli/mvdc or
+#   --before DIR            also time the whole-process runs with DIR's mvdc (DIR/tools/cli/mvdc, DIR/sim/cli/mvdc or
 #                           DIR/mvdc, e.g. a build of main), alternating before, after, before, ...
 #   --whole-only            only the whole-process runs (no benchmark programs)
 #   other arguments go to both benchmark programs, e.g. --benchmark_filter=graph2d
@@ -47,10 +47,10 @@ mkdir -p "$logs"
 # Whole processes, as a user runs them: wall seconds, median of the repetitions; with --before
 # the two builds alternate so that a drift of the machine's speed hits both alike.
 whole_runs() {
-  local reps=${MVDC_WHOLE_RUNS:-5} after_bin=$build/sim/cli/mvdc before_bin=""
+  local reps=${MVDC_WHOLE_RUNS:-5} after_bin=$build/tools/cli/mvdc before_bin=""
   ((reps > 0)) || return 0
   if [[ -n $before ]]; then
-    for candidate in "$before/sim/cli/mvdc" "$before/mvdc"; do [[ -x $candidate ]] && before_bin=$candidate && break; done
+    for candidate in "$before/tools/cli/mvdc" "$before/sim/cli/mvdc" "$before/mvdc"; do [[ -x $candidate ]] && before_bin=$candidate && break; done
     [[ -n $before_bin ]] || { echo "bench.sh: no mvdc in $before" >&2; exit 2; }
   fi
   local scratch

@@ -11,7 +11,7 @@ build=${MVDC_BUILD_DIR:-$root/build}
 bash scripts/setup.sh
 MVDC_TARGETS=mvdc bash scripts/build.sh
 
-mvdc=$build/sim/cli/mvdc
+mvdc=$build/tools/cli/mvdc
 
 echo "==> mvdc validate graphs/*.yaml graphs/paper/*.yaml graphs/tasks/*.yaml graphs/design/*.yaml"
 "$mvdc" validate graphs/*.yaml graphs/paper/*.yaml graphs/tasks/*.yaml graphs/design/*.yaml

@@ -2,7 +2,7 @@
 // face: a box (with its margin; Environment sets 0, the true faces), a half-space, a sphere, or a
 // finite cylinder (side and end caps). Closed forms on the shape's own parameters, shared by the
 // penalty contact (Environment: depth and normal of every physics step and of contact_force_now),
-// the proximity sensor's "touching" case and the scenario checks (sim/runner).
+// the proximity sensor's "touching" case and the scenario checks (runner/).
 #pragma once
 
 #include <optional>

@@ -8,3 +8,16 @@ target_include_directories(mvdc_studies PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(mvdc_studies PUBLIC Threads::Threads PRIVATE fmt::fmt)
 mvdc_set_warnings(mvdc_studies)
+
+# The studies that run scenarios (they need the simulator, so they are mvdc_runner's): the sweep
+# and its Monte Carlo draws and pass rates, shard metadata and mvdc merge, ordered jobs.
+if(MVDC_SIMULATOR)
+  target_sources(mvdc_runner PRIVATE
+    distribution.cc
+    merge.cc
+    ordered_jobs.cc
+    pass_rate.cc
+    shard_file.cc
+    sweep.cc
+  )
+endif()

@@ -2,7 +2,7 @@
 # example plugin's `deadband_external_force` in place of the built-in `delayed_external_force`.
 #
 # Build the plugin first (scripts/build.sh does, or examples/plugins/CMakeLists.txt on its own),
-# then:  MVDC_PLUGIN_PATH=build/examples/plugins build/sim/cli/mvdc graph examples/plugins/deadband_admittance.yaml
+# then:  MVDC_PLUGIN_PATH=build/examples/plugins build/tools/cli/mvdc graph examples/plugins/deadband_admittance.yaml
 axes: [x, z]
 control_period: 0.001
 

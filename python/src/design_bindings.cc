@@ -1,16 +1,16 @@
-// mvdc.design: `mvdc design SPEC` (sim/design/design_study.h) with the GIL released and Ctrl-C
+// mvdc.design: `mvdc design SPEC` (design/design_study.h) with the GIL released and Ctrl-C
 // stopping it. python/mvdc/design.py shapes the rows into candidates.csv's columns.
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
-#include "sim/design/design_spec.h"
-#include "sim/design/design_study.h"
-#include "sim/design/design_table.h"
-#include "sim/runner/expectations.h"
-#include "sim/runner/pass_rate.h"
-#include "sim/runner/sweep.h"
+#include "design/design_spec.h"
+#include "design/design_study.h"
+#include "design/design_table.h"
+#include "scenario/expectations.h"
+#include "studies/pass_rate.h"
+#include "studies/sweep.h"
 
 namespace py = pybind11;
 

@@ -4,7 +4,7 @@
 
 #include "framework/diagnostics.h"
 #include "python/src/bindings.h"
-#include "sim/runner/replay_log.h"
+#include "tools/replay_log.h"
 
 namespace py = pybind11;
 

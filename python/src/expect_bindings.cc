@@ -1,5 +1,5 @@
 // mvdc.test: a scenario's `expect:` conditions checked against its runs, as `mvdc test` checks them
-// (sim/expect/case_check.h), with the GIL released while the cases run.
+// (expect/case_check.h), with the GIL released while the cases run.
 #include <algorithm>
 #include <memory>
 
@@ -8,8 +8,8 @@
 #include "framework/diagnostics.h"
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
-#include "sim/expect/case_check.h"
-#include "sim/runner/scenario.h"
+#include "expect/case_check.h"
+#include "scenario/scenario.h"
 
 namespace py = pybind11;
 

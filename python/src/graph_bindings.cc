@@ -14,11 +14,11 @@
 #include "python/src/bindings.h"
 #include "python/src/graph_handle.h"
 #include "python/src/numpy_convert.h"
-#include "sim/runner/overrides.h"
-#include "sim/runner/scenario_root.h"
+#include "scenario/overrides.h"
+#include "scenario/scenario_root.h"
 
 #if MVDC_WITH_SIMULATOR
-#include "sim/runner/scenario.h"
+#include "scenario/scenario.h"
 #endif
 
 namespace py = pybind11;

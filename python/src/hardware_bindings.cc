@@ -1,12 +1,12 @@
 // mvdc.identify_tool and mvdc.check_signs: `mvdc identify-tool` and `mvdc check-signs` on a log
-// (sim/runner/identify_tool.h, sim/runner/check_signs.h), their results as dicts.
+// (tools/identify_tool.h, tools/check_signs.h), their results as dicts.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "python/src/bindings.h"
 #include "python/src/graph_handle.h"
-#include "sim/runner/check_signs.h"
-#include "sim/runner/identify_tool.h"
+#include "tools/check_signs.h"
+#include "tools/identify_tool.h"
 
 namespace py = pybind11;
 

@@ -1,5 +1,5 @@
-// mvdc.run, mvdc.sweep, mvdc.analyze and mvdc.replay: run_case (the one closed loop, sim/runner/closed_loop.h,
-// plus its files), its sweeps, the analysis and the replay of a log (sim/runner/replay.h), with
+// mvdc.run, mvdc.sweep, mvdc.analyze and mvdc.replay: run_case (the one closed loop, runner/closed_loop.h,
+// plus its files), its sweeps, the analysis and the replay of a log (tools/replay.h), with
 // the GIL released while they compute.
 // python/mvdc/runs.py wraps their results.
 #include <filesystem>
@@ -12,15 +12,15 @@
 #include "python/src/bindings.h"
 #include "python/src/graph_handle.h"
 #include "python/src/interruptible.h"
-#include "sim/analysis/analyze.h"
-#include "sim/runner/atomic_file.h"
-#include "sim/runner/distribution.h"
-#include "sim/runner/plot.h"
-#include "sim/runner/replay.h"
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/sweep.h"
-#include "sim/runner/trace_sink.h"
+#include "analysis/analyze.h"
+#include "runner/atomic_file.h"
+#include "studies/distribution.h"
+#include "runner/plot.h"
+#include "tools/replay.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+#include "studies/sweep.h"
+#include "runner/trace_sink.h"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;

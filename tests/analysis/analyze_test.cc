@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 
 #include "framework/diagnostics.h"
-#include "sim/analysis/analyze.h"
-#include "sim/runner/scenario.h"
+#include "analysis/analyze.h"
+#include "scenario/scenario.h"
 #include "tests/runner/load_case.h"
 #include "tests/runner/test_paths.h"
 

@@ -1,4 +1,4 @@
-// The joint-space arm model (sim/analysis/arm_model.h) against the task-space one it replaces for
+// The joint-space arm model (analysis/arm_model.h) against the task-space one it replaces for
 // URDF arms: with a square Jacobian and no posture or orientation term the two are the same
 // linear system in coordinates x = J q (closed form), so their poles and margins agree to rounding.
 #include <cmath>
@@ -8,14 +8,14 @@
 #include <Eigen/LU>
 
 #include "framework/node.h"
-#include "sim/analysis/arm_model.h"
-#include "sim/analysis/delay_margin.h"
-#include "sim/analysis/linearize.h"
-#include "sim/analysis/loop_matrices.h"
-#include "sim/analysis/loop_model.h"
-#include "sim/analysis/robot_at_point.h"
+#include "analysis/arm_model.h"
+#include "analysis/delay_margin.h"
+#include "analysis/linearize.h"
+#include "analysis/loop_matrices.h"
+#include "analysis/loop_model.h"
+#include "analysis/robot_at_point.h"
 #include "sim/planar_arm.h"
-#include "sim/runner/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/urdf_chain.h"
 #include "sim/world.h"
 

@@ -1,4 +1,4 @@
-// Friction in the stability analysis (sim/analysis/contact_friction.h, docs/analysis.md
+// Friction in the stability analysis (analysis/contact_friction.h, docs/analysis.md
 // "Friction"): the sticking and sliding contact matrices in closed form, the regime decision, and
 // the shipped stick-slip scenario (graphs/tasks/incline_stick_slip.yaml) predicted against its
 // simulation: the limit cycle's frequency, the verdicts, the frictionless model's miss.
@@ -7,11 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/analysis/analyze.h"
-#include "sim/analysis/contact_friction.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/scenario.h"
+#include "analysis/analyze.h"
+#include "analysis/contact_friction.h"
+#include "analysis/stability_map.h"
+#include "runner/closed_loop.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::analysis {
 namespace {

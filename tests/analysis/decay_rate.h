@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "sim/analysis/analyze.h"
-#include "sim/analysis/stability_map.h"
+#include "analysis/analyze.h"
+#include "analysis/stability_map.h"
 
 namespace mvdc::analysis {
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/analysis/delay_margin.h"
+#include "analysis/delay_margin.h"
 
 namespace mvdc::analysis {
 namespace {

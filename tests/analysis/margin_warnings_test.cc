@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/analysis/margin_warnings.h"
+#include "analysis/margin_warnings.h"
 #include "tests/runner/test_paths.h"
 
 namespace mvdc::analysis {

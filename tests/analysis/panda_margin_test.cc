@@ -3,16 +3,16 @@
 // friction linearised at rest), against the simulated stability boundary at
 // the bracket measured on a 1 ms grid (docs/analysis.md, "The Panda damping scenario"): 12 s
 // runs without sensor noise, judged by the sustained-oscillation criterion of
-// sim/analysis/stability_map.h.
+// analysis/stability_map.h.
 #include <cmath>
 #include <cstdio>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "sim/analysis/analyze.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/scenario.h"
+#include "analysis/analyze.h"
+#include "analysis/stability_map.h"
+#include "scenario/scenario.h"
 #include "tests/analysis/decay_rate.h"
 
 namespace mvdc::analysis {

@@ -4,7 +4,7 @@
 // workpiece, the command 0.844 mm (30 Hz) / 0.304 mm (50 Hz) below it), the free-space poles of
 // the servo, the command and the Padé approximant in closed form, and the predicted margins
 // against the simulated boundaries (3 s runs without sensor noise, the verdict of
-// sim/analysis/stability_map.h).
+// analysis/stability_map.h).
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -16,10 +16,10 @@
 #include <Eigen/Eigenvalues>
 
 #include "framework/graph_printer.h"
-#include "sim/analysis/analyze.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/scenario.h"
+#include "analysis/analyze.h"
+#include "analysis/stability_map.h"
+#include "runner/closed_loop.h"
+#include "scenario/scenario.h"
 #include "tests/analysis/decay_rate.h"
 
 namespace mvdc::analysis {

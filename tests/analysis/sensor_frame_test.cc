@@ -15,9 +15,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/LU>
 
-#include "sim/analysis/analyze.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/scenario.h"
+#include "analysis/analyze.h"
+#include "analysis/stability_map.h"
+#include "scenario/scenario.h"
 #include "tests/runner/load_case.h"
 #include "tests/runner/test_paths.h"
 

@@ -1,4 +1,4 @@
-// The simulated stability verdict (sim/analysis/oscillation_verdict.h) on series with a known
+// The simulated stability verdict (analysis/oscillation_verdict.h) on series with a known
 // answer, and `stability-map --simulate` on the paper scenarios against the prediction: the issue's
 // two commands (contact loss with its removal event; the damping sweep with 0.05 N sensor noise).
 #include <cmath>
@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/analysis/oscillation_verdict.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/sweep.h"
+#include "analysis/oscillation_verdict.h"
+#include "analysis/stability_map.h"
+#include "scenario/scenario.h"
+#include "studies/sweep.h"
 #include "tests/runner/test_paths.h"
 
 namespace mvdc::analysis {

@@ -1,16 +1,16 @@
 // The paper scenario (graphs/paper/damping_sweep.yaml, zeta in {1, 2, 3, 4}): the predicted delay
 // margin of the sampled loop against the simulated stability boundary, found by bisection on the
 // force-sensor dead time (whole control periods) with the envelope-growth criterion of
-// sim/analysis/oscillation_verdict.h. Agreement within 20 % (docs/analysis.md).
+// analysis/oscillation_verdict.h. Agreement within 20 % (docs/analysis.md).
 #include <cmath>
 #include <cstdio>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "sim/analysis/analyze.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/scenario.h"
+#include "analysis/analyze.h"
+#include "analysis/stability_map.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::analysis {
 namespace {

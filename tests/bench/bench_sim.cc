@@ -21,9 +21,9 @@
 #include <memory>
 
 #include "sim/bullet_config.h"
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/sweep.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+#include "studies/sweep.h"
 #include "sim/simulation.h"
 #include "tests/bench/report.h"
 #include "tests/support/counting_allocator.h"

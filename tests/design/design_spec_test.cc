@@ -1,4 +1,4 @@
-// The design spec reader (sim/design/design_spec.h): a good spec read back, the grid values in
+// The design spec reader (design/design_spec.h): a good spec read back, the grid values in
 // closed form, and every bad input reported at once, located in the spec.
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "../runner/test_paths.h"
-#include "sim/design/design_spec.h"
-#include "sim/runner/expectations.h"
+#include "design/design_spec.h"
+#include "scenario/expectations.h"
 
 namespace mvdc::design {
 namespace {

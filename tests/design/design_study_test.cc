@@ -1,4 +1,4 @@
-// The study engine of `mvdc design` (sim/design/design_study.h) on the paper's 2-link arm
+// The study engine of `mvdc design` (design/design_study.h) on the paper's 2-link arm
 // (graphs/paper/delay_sweep.yaml, case zeta_3): the stages with numbers (a screened-out margin,
 // certification after exactly 80 samples, a rejection in the first batch), determinism over seeds
 // and jobs, shards + merge byte for byte, the "no feasible point" report, and design.yaml passing
@@ -13,13 +13,13 @@
 
 #include "../runner/run_cli.h"
 #include "../runner/test_paths.h"
-#include "sim/design/design_evaluator.h"
-#include "sim/design/design_outputs.h"
-#include "sim/design/design_spec.h"
-#include "sim/design/design_study.h"
-#include "sim/runner/distribution.h"
-#include "sim/runner/expectations.h"
-#include "sim/runner/pass_rate.h"
+#include "design/design_evaluator.h"
+#include "design/design_outputs.h"
+#include "design/design_spec.h"
+#include "design/design_study.h"
+#include "studies/distribution.h"
+#include "scenario/expectations.h"
+#include "studies/pass_rate.h"
 
 namespace mvdc::design {
 namespace {

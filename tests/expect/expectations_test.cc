@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "../runner/test_paths.h"
-#include "sim/expect/case_check.h"
-#include "sim/runner/expectations.h"
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
+#include "expect/case_check.h"
+#include "scenario/expectations.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::expect {
 namespace {

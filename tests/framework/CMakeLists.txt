@@ -47,7 +47,7 @@ mvdc_add_test(framework_recorder_tests SOURCES recorder_test.cc loop_row_test.cc
 # ... its allocations: its own executable (the counting allocator), suite Realtime.
 mvdc_add_test(framework_recorder_realtime_tests SOURCES recorder_realtime_test.cc
   LIBS mvdc_builtins mvdc_test_counting_allocator)
-# ... and its CSV against trace.csv's TraceWriter (sim/runner)
+# ... and its CSV against trace.csv's TraceWriter (runner/)
 if(MVDC_SIMULATOR)
   mvdc_add_test(framework_recorder_trace_tests SOURCES recorder_trace_test.cc LIBS mvdc_runner)
 endif()

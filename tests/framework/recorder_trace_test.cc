@@ -1,4 +1,4 @@
-// The Recorder's CSV is byte for byte trace.csv's (sim/runner/trace_writer.h) for the same columns
+// The Recorder's CSV is byte for byte trace.csv's (runner/trace_writer.h) for the same columns
 // and rows: both format through framework/csv_format.h.
 #include <unistd.h>
 
@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/recorder.h"
-#include "sim/runner/trace_writer.h"
+#include "runner/trace_writer.h"
 
 namespace mvdc {
 namespace {

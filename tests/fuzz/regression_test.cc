@@ -18,8 +18,8 @@
 #include "tests/fuzz/targets.h"
 
 #ifdef MVDC_FUZZ_WITH_SIM
-#include "sim/runner/overrides.h"
-#include "sim/runner/scenario.h"
+#include "scenario/overrides.h"
+#include "scenario/scenario.h"
 #endif
 
 namespace mvdc::fuzz {
@@ -109,7 +109,7 @@ void expect_config_error_at(const std::function<void()>& load, int line) {
 }
 
 // Finding 1 (fuzz_arguments; fixed in 8929d47): a list index too large for unsigned long in a
-// --set path made std::stoul in split_path (sim/runner/overrides.cc) throw std::out_of_range past
+// --set path made std::stoul in split_path (then sim/runner/overrides.cc, now framework/overrides.cc) throw std::out_of_range past
 // every `catch (const ConfigError&)`: `mvdc run --set 'events[99999999999999999999].time=1'`
 // terminated instead of exiting with status 2.
 TEST_F(FuzzRegressions, SetListIndexTooLargeIsAConfigError) {
@@ -127,7 +127,7 @@ TEST_F(FuzzRegressions, CaseListIndexTooLargeIsAConfigError) {
 }
 
 // Finding 2 (fuzz_arguments; fixed in 8929d47): a --set value that contains itself through an
-// alias (`description=&a [*a]`) made record() in sim/runner/overrides.cc recurse until the stack
+// alias (`description=&a [*a]`) made record() in sim/runner/overrides.cc (now framework/overrides.cc) recurse until the stack
 // overflowed (SIGSEGV). Now a ConfigError at the argument.
 TEST_F(FuzzRegressions, SetValueThatContainsItselfIsAConfigError) {
   const std::string argument = read(regression("arguments/set_value_contains_itself"));

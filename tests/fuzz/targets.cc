@@ -24,9 +24,9 @@
 #include "layers/builtins.h"
 
 #ifdef MVDC_FUZZ_WITH_SIM
-#include "sim/runner/overrides.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/sweep.h"
+#include "scenario/overrides.h"
+#include "scenario/scenario.h"
+#include "studies/sweep.h"
 #endif
 
 namespace mvdc::fuzz {

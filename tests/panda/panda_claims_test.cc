@@ -10,8 +10,8 @@
 #include <map>
 #include <string>
 
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::sim {
 namespace {

@@ -20,8 +20,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "framework/singularity.h"
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/scenario.h"
+#include "runner/closed_loop.h"
+#include "scenario/scenario.h"
 #include "sim/urdf_arm.h"
 #include "sim/world.h"
 #include "tests/support/counting_allocator.h"

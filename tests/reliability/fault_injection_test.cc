@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
+#include "runner/runner.h"
 #include "tests/support/metrics.h"
 
 namespace mvdc::sim {

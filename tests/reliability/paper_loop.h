@@ -13,9 +13,9 @@
 #include "framework/controller.h"
 #include "framework/graph_builder.h"
 #include "layers/builtins.h"
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/robot_spec.h"
-#include "sim/runner/runner.h"
+#include "runner/closed_loop.h"
+#include "scenario/robot_spec.h"
+#include "runner/runner.h"
 #include "sim/simulation.h"
 
 namespace mvdc::sim {

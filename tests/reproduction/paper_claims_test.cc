@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::sim {
 namespace {

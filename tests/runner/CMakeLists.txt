@@ -68,7 +68,7 @@ mvdc_add_scenario_test(runner_curved_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks
 
 # mvdc replay (issue 14): a simulated run's trace replayed through its own graph reproduces its
 # torques; every bad or truncated log of replay_logs/ is one located error (docs/replay.md).
-# The declared metrics (sim/runner/metric_schema.h) and docs/scenarios.md's metrics table generated from them.
+# The declared metrics (runner/metric_schema.h) and docs/scenarios.md's metrics table generated from them.
 mvdc_add_test(runner_metric_schema_tests SOURCES metric_schema_test.cc LIBS mvdc_runner)
 # Regenerates that table: mvdc_print_metrics_table docs/scenarios.md > new && mv new docs/scenarios.md
 add_executable(mvdc_print_metrics_table print_metrics_table.cc)
@@ -109,7 +109,7 @@ mvdc_add_test(runner_trace_header_test SOURCES trace_header_test.cc LIBS mvdc_ru
 # The motion metrics against the commanded force: a profile or a set: ramp (issue 34).
 mvdc_add_test(runner_commanded_force_metrics_test SOURCES commanded_force_metrics_test.cc LIBS mvdc_runner)
 
-# mvdc rt-check (sim/runner/rt_check.h): a 2 s run of graphs/mvdfc.yaml, its JSON sane and no page
+# mvdc rt-check (tools/rt_check.h): a 2 s run of graphs/mvdfc.yaml, its JSON sane and no page
 # fault after the warm-up, and its bad input. Timing and mlockall: left out of the sanitizer stage.
 find_program(MVDC_PYTHON3 python3)
 if(MVDC_PYTHON3)

@@ -1,8 +1,8 @@
-// mvdc check-signs (sim/runner/check_signs.h): a log of pushing the tool by hand along x, then y,
+// mvdc check-signs (tools/check_signs.h): a log of pushing the tool by hand along x, then y,
 // then z (1 cm each, the hand's force 300 N/m times the displacement, read by a wrist sensor
 // aligned with the tool frame) replayed through a graph whose sensor: section is right, has the
 // wrong sign, or the wrong frame (turned 90 deg about z).
-#include "sim/runner/check_signs.h"
+#include "tools/check_signs.h"
 
 #include <cmath>
 #include <fstream>

@@ -8,9 +8,9 @@
 #include "framework/graph_builder.h"
 #include "framework/graph_printer.h"
 #include "layers/builtins.h"
-#include "sim/runner/metrics.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/sweep.h"
+#include "runner/metrics.h"
+#include "scenario/scenario.h"
+#include "studies/sweep.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
 

@@ -1,12 +1,12 @@
-// The one closed loop (sim/runner/closed_loop.h): run_case is the loop plus files, events and
+// The one closed loop (runner/closed_loop.h): run_case is the loop plus files, events and
 // faults act in it, an observer sees every step.
-#include "sim/runner/closed_loop.h"
+#include "runner/closed_loop.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
+#include "runner/runner.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/metrics.h"
+#include "runner/closed_loop.h"
+#include "runner/metrics.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
 

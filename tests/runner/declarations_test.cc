@@ -1,5 +1,5 @@
 // Declare once: every key a scenario, graph or design-spec file may hold is declared
-// (framework/graph_keys.cc, sim/runner/scenario_keys.cc, sim/design/design_keys.cc), the readers
+// (framework/graph_keys.cc, scenario/scenario_keys.cc, design/design_keys.cc), the readers
 // accept exactly those, the reference lists them; the scenario file is parsed once per load.
 #include <algorithm>
 #include <filesystem>
@@ -11,9 +11,9 @@
 #include "framework/graph_keys.h"
 #include "framework/reference_doc.h"
 #include "layers/builtins.h"
-#include "sim/design/design_keys.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/scenario_keys.h"
+#include "design/design_keys.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_keys.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

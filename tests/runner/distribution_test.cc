@@ -1,7 +1,7 @@
 // Monte Carlo draws: the parser's exact errors, each distribution's moments over 20000 samples
 // (5-sigma tolerances), truncation and grids, reproducibility by (seed, sample, index), and the
 // Wilson interval.
-#include "sim/runner/distribution.h"
+#include "studies/distribution.h"
 
 #include <cmath>
 #include <map>
@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/diagnostics.h"
-#include "sim/runner/pass_rate.h"
+#include "studies/pass_rate.h"
 
 namespace mvdc::sim {
 namespace {

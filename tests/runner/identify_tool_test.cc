@@ -1,8 +1,8 @@
-// mvdc identify-tool (sim/runner/identify_tool.h, static_poses.h) on the simulated wrist sensor
+// mvdc identify-tool (tools/identify_tool.h, static_poses.h) on the simulated wrist sensor
 // (sim/wrist_sensor.h) with graphs/paper/panda_wrist_sensor.yaml's sensor: a 0.5 kg tool with its
 // centre of mass 4 cm along the sensor axis, its bias and its noise, the sensor turned 45 deg in
 // the tool frame; held at static orientations with moves between them.
-#include "sim/runner/identify_tool.h"
+#include "tools/identify_tool.h"
 
 #include <cmath>
 #include <cstdio>
@@ -18,7 +18,7 @@
 #include "framework/graph_builder.h"
 #include "layers/builtins.h"
 #include "run_cli.h"
-#include "sim/runner/replay_log.h"
+#include "tools/replay_log.h"
 #include "sim/wrist_sensor.h"
 #include "test_paths.h"
 

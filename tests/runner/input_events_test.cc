@@ -1,4 +1,4 @@
-// Scenario `set:` events (sim/runner/scenario.cc, closed_loop.cc): read and checked at load, handed
+// Scenario `set:` events (scenario/scenario.cc, closed_loop.cc): read and checked at load, handed
 // to Controller::set_input at the first control step at or after their time, ramped when asked.
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/runner.h"
-#include "sim/runner/sweep.h"
+#include "runner/closed_loop.h"
+#include "runner/runner.h"
+#include "studies/sweep.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/runner/scenario.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::test {
 

@@ -1,7 +1,7 @@
 // mvdc merge: shards of a Monte Carlo sweep and of a simulated stability map join into the
 // single-machine outputs byte for byte; holes, overlaps, other studies and damaged folders are
 // refused with their positions, and nothing is written then.
-#include "sim/runner/merge.h"
+#include "studies/merge.h"
 
 #include <filesystem>
 #include <fstream>
@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "sim/analysis/commands.h"
-#include "sim/analysis/stability_map.h"
-#include "sim/runner/plot.h"
-#include "sim/runner/shard_file.h"
-#include "sim/runner/sweep.h"
+#include "analysis/commands.h"
+#include "analysis/stability_map.h"
+#include "runner/plot.h"
+#include "studies/shard_file.h"
+#include "studies/sweep.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

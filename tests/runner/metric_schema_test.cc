@@ -1,14 +1,14 @@
-// The declared metrics (sim/runner/metric_schema.h): compute_metrics gives exactly them, in their
+// The declared metrics (runner/metric_schema.h): compute_metrics gives exactly them, in their
 // order; the expect: names come from them; docs/scenarios.md's metrics table is generated from them.
-#include "sim/runner/metric_schema.h"
+#include "runner/metric_schema.h"
 
 #include <set>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/expectations.h"
-#include "sim/runner/metrics.h"
+#include "scenario/expectations.h"
+#include "runner/metrics.h"
 #include "test_paths.h"
 
 namespace mvdc::sim::metric_schema {

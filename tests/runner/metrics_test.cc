@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/metrics.h"
+#include "runner/metrics.h"
 #include "tests/support/metrics.h"
 
 namespace mvdc::sim {

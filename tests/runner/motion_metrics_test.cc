@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "run_cli.h"
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/runner.h"
+#include "runner/closed_loop.h"
+#include "runner/runner.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
 

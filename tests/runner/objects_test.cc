@@ -13,8 +13,8 @@
 
 #include <Eigen/Geometry>
 
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/scenario.h"
+#include "runner/closed_loop.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::sim {
 namespace {

@@ -1,6 +1,6 @@
-// sim::run_ordered_jobs (sim/runner/ordered_jobs.h): jobs that may throw, finished in job order,
+// sim::run_ordered_jobs (studies/ordered_jobs.h): jobs that may throw, finished in job order,
 // as `mvdc design` and `mvdc stability-map --simulate` run them.
-#include "sim/runner/ordered_jobs.h"
+#include "studies/ordered_jobs.h"
 
 #include <atomic>
 #include <chrono>

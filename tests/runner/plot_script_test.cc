@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "run_cli.h"
-#include "sim/runner/runner.h"
+#include "runner/runner.h"
 #include "test_paths.h"
 
 namespace mvdc::test {

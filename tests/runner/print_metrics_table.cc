@@ -1,8 +1,8 @@
-// Prints docs/scenarios.md (argv[1]) with its metrics table regenerated from sim/runner/metric_schema.cc:
+// Prints docs/scenarios.md (argv[1]) with its metrics table regenerated from runner/metric_schema.cc:
 //   mvdc_print_metrics_table docs/scenarios.md > new && mv new docs/scenarios.md
 #include <iostream>
 
-#include "sim/runner/metric_schema.h"
+#include "runner/metric_schema.h"
 #include "test_paths.h"
 
 int main(int argc, char** argv) {

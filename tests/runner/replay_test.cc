@@ -12,10 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/replay.h"
-#include "sim/runner/replay_log.h"
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
+#include "tools/replay.h"
+#include "tools/replay_log.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 #include "test_paths.h"
 #include "tests/support/scenario_run.h"
 

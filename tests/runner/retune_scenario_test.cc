@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/closed_loop.h"
+#include "runner/closed_loop.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

@@ -1,5 +1,5 @@
 // The closed loop on the paper scenario, and what a run writes.
-#include "sim/runner/runner.h"
+#include "runner/runner.h"
 
 #include <cmath>
 #include <filesystem>

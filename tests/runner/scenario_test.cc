@@ -1,12 +1,12 @@
 // Scenario loading: cases, --set overrides (also into a controller file), strict errors.
-#include "sim/runner/scenario.h"
+#include "scenario/scenario.h"
 
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/sweep.h"
+#include "studies/sweep.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

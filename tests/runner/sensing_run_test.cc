@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/analysis/analyze.h"
-#include "sim/runner/runner.h"
+#include "analysis/analyze.h"
+#include "runner/runner.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
 

@@ -1,5 +1,5 @@
 // mvdc sweep: the grid equals individual runs; shards concatenate; threads change nothing.
-#include "sim/runner/sweep.h"
+#include "studies/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 
 #include "framework/atomic_file.h"
 #include "framework/config_node.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/shard_file.h"
+#include "scenario/scenario.h"
+#include "studies/shard_file.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
+#include "runner/runner.h"
 #include "tests/runner/test_paths.h"
 
 namespace mvdc::test {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 #include "test_paths.h"
 
 namespace {

@@ -1,5 +1,5 @@
 // RunOptions::trace_sink: the rows of trace.csv in memory, with or without files.
-#include "sim/runner/trace_sink.h"
+#include "runner/trace_sink.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/runner/runner.h"
+#include "runner/runner.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {

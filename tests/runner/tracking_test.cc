@@ -7,8 +7,8 @@
 #include <Eigen/LU>
 
 #include "sim/planar_arm.h"
-#include "sim/runner/closed_loop.h"
-#include "sim/runner/runner.h"
+#include "runner/closed_loop.h"
+#include "runner/runner.h"
 #include "sim/simulation.h"
 #include "sim/urdf_chain.h"
 #include "test_paths.h"

@@ -1,6 +1,6 @@
-// mvdc view's page (sim/runner/view_page.h): the embedded data, the planar arm's points, the
+// mvdc view's page (runner/view_page.h): the embedded data, the planar arm's points, the
 // refusals of a run folder without traces and of a missing bundle, and the command's exit statuses.
-#include "sim/runner/view_page.h"
+#include "runner/view_page.h"
 
 #include <cmath>
 #include <filesystem>

@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/trace_sink.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+#include "runner/trace_sink.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
 #include "tests/support/scenario_run.h"

@@ -29,7 +29,7 @@ done
 compiled=$(cat "${plans[@]}" | grep -oE -- '-c [^ ]+\.cc' | sed 's/^-c //' | sed "s#^$src/##" | sort -u)
 count=$(printf '%s\n' "$compiled" | grep -c . || true)
 echo "main job targets: $targets; $count translation units"
-printf '%s\n' "$compiled" | grep -qx 'sim/cli/main.cc' || { echo "FAILED: the main job does not build sim/cli/main.cc" >&2; exit 1; }
+printf '%s\n' "$compiled" | grep -qx 'tools/cli/main.cc' || { echo "FAILED: the main job does not build tools/cli/main.cc" >&2; exit 1; }
 extra=$(printf '%s\n' "$compiled" | grep -E '^(tests|examples)/' || true)
 [[ -z $extra ]] || { printf 'FAILED: the main job would compile test code:\n%s\n' "$extra" >&2; exit 1; }
 echo "main job builds only the mvdc tool and its libraries"

@@ -1,4 +1,4 @@
-// The scenario's `robot: type: urdf` section (sim/runner/robot_spec.h): keys, file:line:col errors,
+// The scenario's `robot: type: urdf` section (scenario/robot_spec.h): keys, file:line:col errors,
 // and a user-written URDF running the MVDFC graph end to end.
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 
 #include "framework/diagnostics.h"
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::sim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/metrics.h"
+#include "runner/metrics.h"
 
 namespace mvdc::test {
 

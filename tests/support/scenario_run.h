@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/runner/runner.h"
-#include "sim/runner/scenario.h"
-#include "sim/runner/trace_sink.h"
+#include "runner/runner.h"
+#include "scenario/scenario.h"
+#include "runner/trace_sink.h"
 
 namespace mvdc::test {
 

@@ -1,0 +1,115 @@
+// A finite cylinder: `center`, `radius`, `length` (end cap to end cap), `axis` (world); its own
+// frame takes local z to the axis, as Environment::add_cylinder does.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+
+#include "scenario/scenario_sections.h"
+#include "scenario/shapes/shape_type.h"
+
+namespace mvdc::sim {
+
+namespace {
+
+using scenario_sections::read_fixed;
+
+void read(MappingReader& r, ObjectSpec& o, Diagnostics& d) {
+  if (auto n = r.require("center")) {
+    if (auto v = read_fixed<3>(*n, d)) o.center = *v;
+  }
+  if (auto n = r.require("radius", "in m")) {
+    if (auto v = read_positive(*n, d)) o.radius = *v;
+  }
+  if (auto n = r.require("length", "end cap to end cap, in m")) {
+    if (auto v = read_positive(*n, d)) {
+      // the simulator works with half the length
+      if (0.5 * *v > 0.0) o.length = *v;
+      else d.error(n->mark(), n->path(), fmt::format("half of {:g} m is 0 in double precision", *v));
+    }
+  }
+  if (auto n = r.require("axis", "the world direction of the cylinder's axis")) {
+    if (auto v = read_fixed<3>(*n, d)) {
+      if (v->norm() > 0.0) o.axis = v->normalized();
+      else d.error(n->mark(), n->path(), "must not be zero");
+    }
+  }
+}
+
+Eigen::Matrix3d frame(const ObjectSpec& o) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.axis).toRotationMatrix();
+}
+
+std::optional<PointInside> inside(const ObjectSpec& o, const Eigen::Vector3d& local) {
+  return inside_cylinder(local, o.radius, 0.5 * o.length);
+}
+
+// The parameter interval where |q + t e|^2 <= r^2, for 2-vectors q and e (t0 > t1: none).
+std::pair<double, double> disc(const Eigen::Vector2d& q, const Eigen::Vector2d& e, double r) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double a = e.squaredNorm(), b = q.dot(e), c = q.squaredNorm() - r * r;
+  if (a == 0.0) return c <= 0.0 ? std::pair(-inf, inf) : std::pair(inf, -inf);
+  const double disc2 = b * b - a * c;
+  if (disc2 < 0.0) return {inf, -inf};
+  const double root = std::sqrt(disc2);
+  return {(-b - root) / a, (-b + root) / a};
+}
+
+bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& q, const Eigen::Vector3d& e) {
+  double t_near = 0.0, t_far = std::numeric_limits<double>::infinity();
+  for (const auto& [t0, t1] :
+       {slab(q.z(), e.z(), -0.5 * o.length, 0.5 * o.length), disc(q.head<2>(), e.head<2>(), o.radius)}) {
+    t_near = std::max(t_near, t0);
+    t_far = std::min(t_far, t1);
+  }
+  return t_near <= t_far;
+}
+
+// Whether some direction n in the arc of unit 2-vectors u with q.u > r (the outward normals of a
+// circle of radius r about the origin that face the point q, |q| > r) has n.e > 0.
+bool arc_faces(const Eigen::Vector2d& q, double r, const Eigen::Vector2d& e) {
+  if (!(e.norm() > kShapeFacing)) return false;
+  const double sin_half = std::sqrt(std::max(0.0, 1.0 - (r * r) / q.squaredNorm()));  // sine of the arc's half angle
+  return q.normalized().dot(e.normalized()) > -sin_half + kShapeFacing;
+}
+
+// along a normal of the part of its surface (caps, side) the tool starts in front of
+bool can_push(const ObjectSpec& o, const PushQuery& s) {
+  if (s.in && s.in->depth > 0.0) return s.in->normal.dot(s.push) > kShapeFacing;
+  const double h = 0.5 * o.length;
+  if (s.q.z() >= h && s.e.z() > kShapeFacing) return true;
+  if (s.q.z() <= -h && s.e.z() < -kShapeFacing) return true;
+  return s.q.head<2>().norm() >= o.radius && arc_faces(s.q.head<2>(), o.radius, s.e.head<2>());
+}
+
+std::optional<double> face_alignment(const ObjectSpec&, const Eigen::Vector3d&) { return std::nullopt; }
+
+std::optional<AlignedFace> aligned_face(const ObjectSpec&, const Eigen::Vector3d&, const std::vector<bool>&) {
+  return std::nullopt;
+}
+
+Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
+  return env.add_cylinder(o.center, o.radius, o.length, o.axis, o.contact);
+}
+
+}  // namespace
+
+const ShapeType& cylinder_shape() {
+  static const ShapeType type{"cylinder",
+                              ObjectSpec::Kind::kCylinder,
+                              {"center", "radius", "length", "axis"},
+                              true,
+                              read,
+                              frame,
+                              inside,
+                              ray_meets,
+                              can_push,
+                              face_alignment,
+                              aligned_face,
+                              add};
+  return type;
+}
+
+}  // namespace mvdc::sim

@@ -1,0 +1,81 @@
+// One shape of a scenario's environment objects (box, plane, sphere, cylinder): everything the
+// runner knows of it in one table, one file per shape (scenario/shapes/<shape>.cc), registered
+// in shape_types.cc. The geometry itself is sim/point_inside.h's, shared with the simulator.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/config_node.h"
+#include "framework/diagnostics.h"
+#include "sim/environment.h"
+#include "sim/point_inside.h"
+#include "scenario/scenario.h"
+
+namespace mvdc::sim {
+
+/// A normal component below this pushes nothing (rounding of a rotation about a world axis is ~1e-16).
+constexpr double kShapeFacing = 1e-9;
+
+/// Whether the tool could be pushed along `push` (world, unit): the tool point q and the push e in
+/// the shape's own frame, and the tool's depth and outward normal (world) when it starts inside.
+struct PushQuery {
+  Eigen::Vector3d q;
+  Eigen::Vector3d e;
+  Eigen::Vector3d push;
+  std::optional<PointInside> in;
+};
+
+/// A flat face offered to the linear analysis: world-aligned, n.p <= offset inside.
+struct AlignedFace {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< world, outward
+  double offset = 0.0;                                ///< m
+  int axis = -1;                                      ///< the face's world axis (-1: a plane)
+};
+
+struct ShapeType {
+  const char* name;  ///< its `type:` under environment.objects
+  ObjectSpec::Kind kind;
+  std::vector<std::string> keys;  ///< its own shape keys (the common ones: scenario_keys::object())
+  /// Whether it has a pose (center, frame); false: its keys are world coordinates (a plane), and
+  /// its own frame is the world's.
+  bool placed;
+  /// Reads its shape keys from the object's mapping into o, every error to d.
+  void (*read)(MappingReader& r, ObjectSpec& o, Diagnostics& d);
+  /// Its own frame: p_world = center + frame * p_local.
+  Eigen::Matrix3d (*frame)(const ObjectSpec& o);
+  /// Depth (m) and outward normal (own frame) of the point `local` (own frame); nullopt outside.
+  std::optional<PointInside> (*inside)(const ObjectSpec& o, const Eigen::Vector3d& local);
+  /// Whether the ray q + t e (own frame, t >= 0, any length) from a point q outside meets it.
+  bool (*ray_meets)(const ObjectSpec& o, const Eigen::Vector3d& q, const Eigen::Vector3d& e);
+  /// Whether its contact force can push the tool along PushQuery::push (the outward normal of a
+  /// part of its surface the tool starts in front of, or the way out when inside).
+  bool (*can_push)(const ObjectSpec& o, const PushQuery& query);
+  /// The largest |cos| between a unit direction (world) and a flat face normal; nullopt for a
+  /// round shape (a normal in every direction).
+  std::optional<double> (*face_alignment)(const ObjectSpec& o, const Eigen::Vector3d& direction);
+  /// The face the point p (world, m) presses, of the faces whose normal lies along a world axis
+  /// with world_in_task[axis], least depth first; nullopt outside or for a shape the linear
+  /// analysis does not model this way.
+  std::optional<AlignedFace> (*aligned_face)(const ObjectSpec& o, const Eigen::Vector3d& p,
+                                             const std::vector<bool>& world_in_task);
+  /// Puts it into the simulated environment.
+  Environment::ObjectId (*add)(Environment& env, const ObjectSpec& o);
+};
+
+/// Every shape, in the order the messages list them.
+const std::vector<const ShapeType*>& shape_types();
+/// The shape of a kind.
+const ShapeType& shape_type(ObjectSpec::Kind kind);
+
+/// Depth (m) and outward normal (world) of the world point p under the object's nearest surface; nullopt outside.
+std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vector3d& p);
+
+/// The parameter interval [t0, t1] where lo <= p + t d <= hi along one coordinate (t0 > t1: none).
+std::pair<double, double> slab(double p, double d, double lo, double hi);
+
+}  // namespace mvdc::sim
