@@ -7,12 +7,12 @@
 
 #include <fmt/format.h>
 
-#include "framework/diagnostics.h"
-#include "layers/trajectory.h"
 #include "analysis/contact_face.h"
 #include "analysis/loop_model.h"
-#include "sim/planar_arm.h"
+#include "framework/diagnostics.h"
+#include "layers/trajectory.h"
 #include "scenario/robots/robot_type.h"
+#include "sim/planar_arm.h"
 #include "sim/urdf_arm.h"
 
 namespace mvdc::analysis {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/types.h"
 #include "analysis/static_equilibrium.h"
+#include "framework/types.h"
 #include "sim/contact_law.h"
 
 namespace mvdc::analysis {

@@ -7,12 +7,12 @@
 
 #include <fmt/format.h>
 
-#include "framework/diagnostics.h"
 #include "analysis/contact_face.h"
 #include "analysis/contact_friction.h"
 #include "analysis/loop_model.h"
 #include "analysis/sensor_chain.h"
 #include "analysis/static_equilibrium.h"
+#include "framework/diagnostics.h"
 
 namespace mvdc::analysis {
 

@@ -12,11 +12,11 @@
 
 #include <Eigen/Core>
 
-#include "framework/types.h"
 #include "analysis/analysis_point.h"
 #include "analysis/contact_friction.h"
 #include "analysis/loop_matrices.h"
 #include "analysis/robot_at_point.h"
+#include "framework/types.h"
 #include "scenario/scenario.h"
 
 namespace mvdc::analysis {

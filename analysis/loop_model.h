@@ -11,10 +11,10 @@
 
 #include <Eigen/Core>
 
-#include "framework/graph.h"
-#include "framework/linear_model.h"
 #include "analysis/arm_model.h"
 #include "analysis/servo_model.h"
+#include "framework/graph.h"
+#include "framework/linear_model.h"
 
 namespace mvdc::analysis {
 

@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "framework/config_node.h"
 #include "analysis/analyze.h"
 #include "analysis/sensor_chain.h"
+#include "framework/config_node.h"
 
 namespace mvdc::analysis {
 

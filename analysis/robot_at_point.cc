@@ -8,8 +8,8 @@
 #include <Eigen/LU>
 
 #include "analysis/contact_face.h"
-#include "sim/planar_arm.h"
 #include "scenario/robots/robot_type.h"
+#include "sim/planar_arm.h"
 #include "sim/urdf_arm.h"
 #include "sim/world.h"
 

@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
+#include "analysis/arm_model.h"
 #include "framework/task_frame.h"
 #include "framework/types.h"
-#include "analysis/arm_model.h"
 #include "scenario/scenario.h"
 
 namespace mvdc::analysis {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/types.h"
 #include "analysis/robot_at_point.h"
+#include "framework/types.h"
 #include "scenario/scenario.h"
 
 namespace mvdc::analysis {

@@ -17,8 +17,8 @@
 
 #include <Eigen/Core>
 
-#include "framework/types.h"
 #include "analysis/arm_model.h"
+#include "framework/types.h"
 
 namespace mvdc::analysis {
 

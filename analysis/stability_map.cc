@@ -13,10 +13,10 @@
 #include "analysis/sensor_chain.h"
 #include "runner/atomic_file.h"
 #include "runner/closed_loop.h"
-#include "studies/ordered_jobs.h"
 #include "runner/plot.h"
-#include "studies/shard_file.h"
+#include "studies/ordered_jobs.h"
 #include "studies/progress.h"
+#include "studies/shard_file.h"
 
 namespace mvdc::analysis {
 

@@ -8,10 +8,10 @@
 
 #include <fmt/format.h>
 
-#include "framework/diagnostics.h"
 #include "analysis/commands.h"
 #include "design/design_spec.h"
 #include "design/design_study.h"
+#include "framework/diagnostics.h"
 #include "studies/merge.h"
 #include "studies/sweep.h"
 

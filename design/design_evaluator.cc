@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "studies/distribution.h"
 #include "scenario/expectations.h"
+#include "studies/distribution.h"
 #include "studies/pass_rate.h"
 
 namespace mvdc::design {

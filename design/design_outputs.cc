@@ -12,9 +12,9 @@
 
 #include "design/design_evaluator.h"
 #include "runner/atomic_file.h"
+#include "runner/plot.h"
 #include "scenario/expectations.h"
 #include "studies/pass_rate.h"
-#include "runner/plot.h"
 
 namespace mvdc::design {
 

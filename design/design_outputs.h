@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/expression.h"
 #include "design/design_spec.h"
 #include "design/design_study.h"
+#include "framework/expression.h"
 
 namespace mvdc::design {
 

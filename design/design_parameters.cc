@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "framework/param_decl.h"
 #include "design/design_keys.h"
 #include "design/design_spec_parts.h"
+#include "framework/param_decl.h"
 
 namespace mvdc::design {
 

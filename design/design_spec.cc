@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "framework/csv_format.h"
-#include "framework/param_decl.h"
 #include "design/design_keys.h"
 #include "design/design_spec_parts.h"
+#include "framework/csv_format.h"
+#include "framework/param_decl.h"
 #include "scenario/expectations.h"
 
 namespace mvdc::design {

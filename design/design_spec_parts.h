@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "framework/config_node.h"
 #include "design/design_spec.h"
+#include "framework/config_node.h"
 
 namespace mvdc::design::detail {
 

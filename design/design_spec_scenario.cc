@@ -10,9 +10,9 @@
 #include <fmt/format.h>
 
 #include "design/design_spec_parts.h"
-#include "studies/distribution.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
+#include "studies/distribution.h"
 
 namespace mvdc::design::detail {
 

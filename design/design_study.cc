@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "framework/diagnostics.h"
 #include "design/design_evaluator.h"
 #include "design/design_outputs.h"
 #include "design/design_progress.h"
 #include "design/design_table.h"
+#include "framework/diagnostics.h"
 #include "runner/atomic_file.h"
 #include "studies/ordered_jobs.h"
 #include "studies/shard_file.h"

@@ -12,8 +12,8 @@
 
 #include "framework/expression.h"
 #include "runner/runner.h"
-#include "scenario/scenario.h"
 #include "runner/trace_sink.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::expect {
 

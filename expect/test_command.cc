@@ -4,12 +4,12 @@
 
 #include <fmt/format.h>
 
-#include "framework/diagnostics.h"
 #include "expect/case_check.h"
 #include "expect/junit_report.h"
+#include "framework/diagnostics.h"
 #include "runner/atomic_file.h"
-#include "studies/ordered_jobs.h"
 #include "scenario/scenario.h"
+#include "studies/ordered_jobs.h"
 
 namespace mvdc::expect {
 

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "framework/controller.h"
-#include "sim/position_servo.h"
 #include "runner/metrics.h"
 #include "scenario/scenario.h"
+#include "sim/position_servo.h"
 #include "sim/simulation.h"
 
 namespace mvdc::sim {

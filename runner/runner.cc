@@ -14,8 +14,8 @@
 #include "framework/log_schema.h"
 #include "runner/closed_loop.h"
 #include "runner/plot.h"
-#include "scenario/robots/robot_type.h"
 #include "runner/trace_writer.h"
+#include "scenario/robots/robot_type.h"
 #include "studies/progress.h"
 
 namespace mvdc::sim {

@@ -12,8 +12,8 @@
 #include "runner/metrics.h"
 #include "runner/plot.h"
 #include "runner/plot_queue.h"
-#include "scenario/scenario.h"
 #include "runner/trace_sink.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::sim {
 

@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "sim/planar_arm.h"
 #include "runner/closed_loop.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/shapes/shape_type.h"
+#include "sim/planar_arm.h"
 #include "sim/urdf_chain.h"
 
 #ifndef MVDC_VIEWER_DIR

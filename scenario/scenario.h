@@ -12,12 +12,12 @@
 #include <Eigen/Core>
 
 #include "framework/graph.h"
-#include "sim/environment.h"
-#include "sim/force_sensor.h"
-#include "sim/planar_arm.h"
 #include "scenario/expectations.h"
 #include "scenario/robot_spec.h"
 #include "scenario/scenario_root.h"
+#include "sim/environment.h"
+#include "sim/force_sensor.h"
+#include "sim/planar_arm.h"
 #include "sim/wrist_sensor.h"
 
 namespace mvdc::sim {

@@ -12,10 +12,10 @@
 
 #include <Eigen/Geometry>
 
-#include "sim/point_inside.h"
 #include "scenario/config_path.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/shapes/shape_type.h"
+#include "sim/point_inside.h"
 
 namespace mvdc::sim {
 

@@ -13,10 +13,10 @@
 
 #include "runner/atomic_file.h"
 #include "scenario/expectations.h"
-#include "studies/pass_rate.h"
-#include "studies/shard_file.h"
 #include "studies/executor.h"
+#include "studies/pass_rate.h"
 #include "studies/progress.h"
+#include "studies/shard_file.h"
 
 namespace mvdc::sim {
 

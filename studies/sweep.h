@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "framework/expression.h"
-#include "studies/distribution.h"
 #include "runner/runner.h"
+#include "studies/distribution.h"
 
 namespace mvdc::sim {
 

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
-#include "python/src/bindings.h"
-#include "python/src/interruptible.h"
 #include "design/design_spec.h"
 #include "design/design_study.h"
 #include "design/design_table.h"
+#include "python/src/bindings.h"
+#include "python/src/interruptible.h"
 #include "scenario/expectations.h"
 #include "studies/pass_rate.h"
 #include "studies/sweep.h"

@@ -5,10 +5,10 @@
 
 #include <pybind11/stl.h>
 
+#include "expect/case_check.h"
 #include "framework/diagnostics.h"
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
-#include "expect/case_check.h"
 #include "scenario/scenario.h"
 
 namespace py = pybind11;

@@ -8,19 +8,19 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "analysis/analyze.h"
 #include "framework/expression.h"
 #include "python/src/bindings.h"
 #include "python/src/graph_handle.h"
 #include "python/src/interruptible.h"
-#include "analysis/analyze.h"
 #include "runner/atomic_file.h"
-#include "studies/distribution.h"
 #include "runner/plot.h"
-#include "tools/replay.h"
 #include "runner/runner.h"
-#include "scenario/scenario.h"
-#include "studies/sweep.h"
 #include "runner/trace_sink.h"
+#include "scenario/scenario.h"
+#include "studies/distribution.h"
+#include "studies/sweep.h"
+#include "tools/replay.h"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;

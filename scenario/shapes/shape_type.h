@@ -12,9 +12,9 @@
 
 #include "framework/config_node.h"
 #include "framework/diagnostics.h"
+#include "scenario/scenario.h"
 #include "sim/environment.h"
 #include "sim/point_inside.h"
-#include "scenario/scenario.h"
 
 namespace mvdc::sim {
 

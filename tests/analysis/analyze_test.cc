@@ -15,8 +15,8 @@
 
 #include <gtest/gtest.h>
 
-#include "framework/diagnostics.h"
 #include "analysis/analyze.h"
+#include "framework/diagnostics.h"
 #include "scenario/scenario.h"
 #include "tests/runner/load_case.h"
 #include "tests/runner/test_paths.h"

@@ -7,15 +7,15 @@
 #include <gtest/gtest.h>
 #include <Eigen/LU>
 
-#include "framework/node.h"
 #include "analysis/arm_model.h"
 #include "analysis/delay_margin.h"
 #include "analysis/linearize.h"
 #include "analysis/loop_matrices.h"
 #include "analysis/loop_model.h"
 #include "analysis/robot_at_point.h"
-#include "sim/planar_arm.h"
+#include "framework/node.h"
 #include "scenario/scenario.h"
+#include "sim/planar_arm.h"
 #include "sim/urdf_chain.h"
 #include "sim/world.h"
 

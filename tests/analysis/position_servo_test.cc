@@ -15,9 +15,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "framework/graph_printer.h"
 #include "analysis/analyze.h"
 #include "analysis/stability_map.h"
+#include "framework/graph_printer.h"
 #include "runner/closed_loop.h"
 #include "scenario/scenario.h"
 #include "tests/analysis/decay_rate.h"

@@ -20,11 +20,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "sim/bullet_config.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
-#include "studies/sweep.h"
+#include "sim/bullet_config.h"
 #include "sim/simulation.h"
+#include "studies/sweep.h"
 #include "tests/bench/report.h"
 #include "tests/support/counting_allocator.h"
 

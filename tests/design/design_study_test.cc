@@ -17,8 +17,8 @@
 #include "design/design_outputs.h"
 #include "design/design_spec.h"
 #include "design/design_study.h"
-#include "studies/distribution.h"
 #include "scenario/expectations.h"
+#include "studies/distribution.h"
 #include "studies/pass_rate.h"
 
 namespace mvdc::design {

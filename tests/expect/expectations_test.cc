@@ -8,8 +8,8 @@
 
 #include "../runner/test_paths.h"
 #include "expect/case_check.h"
-#include "scenario/expectations.h"
 #include "runner/runner.h"
+#include "scenario/expectations.h"
 #include "scenario/scenario.h"
 
 namespace mvdc::expect {

@@ -14,8 +14,8 @@
 #include "framework/graph_builder.h"
 #include "layers/builtins.h"
 #include "runner/closed_loop.h"
-#include "scenario/robot_spec.h"
 #include "runner/runner.h"
+#include "scenario/robot_spec.h"
 #include "sim/simulation.h"
 
 namespace mvdc::sim {

@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "runner/runner.h"
-#include "scenario/scenario.h"
 #include "runner/trace_sink.h"
+#include "scenario/scenario.h"
 #include "tests/support/metrics.h"
 #include "tests/support/scenario_run.h"
 

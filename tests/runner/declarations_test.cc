@@ -7,11 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include "design/design_keys.h"
 #include "framework/graph_builder.h"
 #include "framework/graph_keys.h"
 #include "framework/reference_doc.h"
 #include "layers/builtins.h"
-#include "design/design_keys.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_keys.h"
 #include "test_paths.h"

@@ -18,9 +18,9 @@
 #include "framework/graph_builder.h"
 #include "layers/builtins.h"
 #include "run_cli.h"
-#include "tools/replay_log.h"
 #include "sim/wrist_sensor.h"
 #include "test_paths.h"
+#include "tools/replay_log.h"
 
 namespace test = mvdc::test;
 

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scenario/expectations.h"
 #include "runner/metrics.h"
+#include "scenario/expectations.h"
 #include "test_paths.h"
 
 namespace mvdc::sim::metric_schema {

@@ -12,12 +12,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tools/replay.h"
-#include "tools/replay_log.h"
 #include "runner/runner.h"
 #include "scenario/scenario.h"
 #include "test_paths.h"
 #include "tests/support/scenario_run.h"
+#include "tools/replay.h"
+#include "tools/replay_log.h"
 
 namespace mvdc::sim {
 namespace {

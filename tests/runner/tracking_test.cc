@@ -6,9 +6,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
-#include "sim/planar_arm.h"
 #include "runner/closed_loop.h"
 #include "runner/runner.h"
+#include "sim/planar_arm.h"
 #include "sim/simulation.h"
 #include "sim/urdf_chain.h"
 #include "test_paths.h"

@@ -9,8 +9,8 @@ if(MVDC_SIMULATOR)
   set_tests_properties(main_job_validates_every_shipped_file PROPERTIES LABELS scripts TIMEOUT 300)
 endif()
 
-# The core below everything: framework/ includes nothing of layers/, virtual_forces/, sim/ or
-# python/, and libmvdc.so leaves no mvdc symbol undefined (the built-in types live above it).
+# The core below everything: framework/ includes nothing of layers/, virtual_forces/, sim/, the outer wing or
+# python/, sim/ (the plant) nothing of the outer wing, and libmvdc.so leaves no mvdc symbol undefined.
 add_test(NAME core_includes_nothing_above_it
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/core_layering_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc_core>)
 set_tests_properties(core_includes_nothing_above_it PROPERTIES LABELS scripts TIMEOUT 60)

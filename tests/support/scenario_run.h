@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "runner/runner.h"
-#include "scenario/scenario.h"
 #include "runner/trace_sink.h"
+#include "scenario/scenario.h"
 
 namespace mvdc::test {
 

@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "design/design_keys.h"
 #include "framework/graph_printer.h"
 #include "framework/reference_doc.h"
 #include "layers/builtins.h"
-#include "design/design_keys.h"
 #include "scenario/scenario_keys.h"
 
 #if MVDC_WITH_SIMULATOR

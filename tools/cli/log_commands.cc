@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "tools/cli/graph_commands.h"
 #include "tools/check_signs.h"
+#include "tools/cli/graph_commands.h"
 #include "tools/identify_tool.h"
 #include "tools/replay.h"
 #include "tools/rt_check.h"

@@ -27,9 +27,9 @@
 #include "tools/rt_check.h"
 
 #if MVDC_WITH_SIMULATOR
+#include "runner/view_page.h"
 #include "tools/cli/run_command.h"
 #include "tools/cli/study_commands.h"
-#include "runner/view_page.h"
 #endif
 
 namespace {

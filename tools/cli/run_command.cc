@@ -14,14 +14,14 @@
 #include "analysis/margin_warnings.h"
 #include "runner/atomic_file.h"
 #include "runner/closed_loop.h"
-#include "studies/ordered_jobs.h"
 #include "runner/plot.h"
 #include "runner/plot_queue.h"
 #include "runner/run_outputs.h"
 #include "runner/runner.h"
-#include "scenario/scenario.h"
-#include "studies/sweep.h"
 #include "runner/view_page.h"
+#include "scenario/scenario.h"
+#include "studies/ordered_jobs.h"
+#include "studies/sweep.h"
 
 namespace mvdc::cli {
 
