@@ -1,7 +1,9 @@
-# mvdc_studies: the study engine (the executor that runs a study's jobs, the progress reporter);
-# no Bullet, no simulator: the front ends (run, sweep, stability-map, test, design, Python) link it.
+# mvdc_studies: the study engine (the grid of a study's points, the executor that runs its jobs,
+# the progress reporter); no Bullet, no simulator: the front ends (run, sweep, stability-map, test,
+# design, Python) link it.
 add_library(mvdc_studies STATIC
   executor.cc
+  grid.cc
   progress.cc
 )
 target_include_directories(mvdc_studies PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/shard_file.h"
+#include "studies/grid.h"
 #include "studies/progress.h"
 
 namespace mvdc::analysis {
@@ -262,16 +263,19 @@ YAML::Node map_study(sim::ScenarioSource& source, const StabilityMapOptions& o, 
   return study;
 }
 
-// A map has at most sim::kMaxSweepRuns cells: each is loaded and validated before the first runs.
-void check_map_size(const StabilityMapOptions& o) {
+// The map's cells: parameter values x dead times, the dead time fastest; at most
+// sim::kMaxSweepRuns of them (each is loaded and validated before the first runs).
+studies::Grid map_grid(const StabilityMapOptions& o) {
   if (o.delays.empty()) throw argument_error("--delay", "", "no dead times");
-  const double cell_count = static_cast<double>(o.param.values.size()) * static_cast<double>(o.delays.size());
-  if (cell_count > static_cast<double>(sim::kMaxSweepRuns)) {
+  try {
+    return studies::Grid({static_cast<long>(o.param.values.size()), static_cast<long>(o.delays.size())},
+                         sim::kMaxSweepRuns);
+  } catch (const studies::GridTooLarge& e) {
     throw argument_error(
         "--param", o.param.shown().substr(8),
         fmt::format("{} values x {} dead times = {:.4g} cells; a map has at most {} (each cell is loaded and "
                     "validated before the first is simulated)",
-                    o.param.values.size(), o.delays.size(), cell_count, sim::kMaxSweepRuns));
+                    o.param.values.size(), o.delays.size(), e.points(), sim::kMaxSweepRuns));
   }
 }
 
@@ -292,25 +296,28 @@ void check_delays_in_periods(const StabilityMapOptions& o, double period) {
 // the configured dead time); with --simulate, each cell's case loaded (every error before any run)
 // into `to_run`, one per cell; every load from the one parse of the file in `source`.
 std::vector<MapCell> predict_cells(sim::ScenarioSource& source, const StabilityMapOptions& o,
-                                   const std::string& case_name, const sim::ShardSlice& slice,
-                                   std::vector<sim::ScenarioCase>& to_run) {
-  const std::size_t nd = o.delays.size();
+                                   const std::string& case_name, const studies::Grid& grid,
+                                   const sim::ShardSlice& slice, std::vector<sim::ScenarioCase>& to_run) {
   std::vector<MapCell> cells;
-  for (std::size_t i = 0; i < o.param.values.size(); ++i) {
-    const std::string& value = o.param.values[i];
-    const long first = static_cast<long>(i * nd), last = static_cast<long>((i + 1) * nd);
-    if (last <= slice.begin || first >= slice.end) continue;  // no cell of this value in the slice
-    sim::ScenarioOptions so = o.scenario;
-    so.cases = {case_name};
-    if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
-    else so.params.emplace_back(o.param.shown(), o.param.path + "=" + value);
-    auto loaded = source.load(so);
-    check_delays_in_periods(o, loaded.front().control_period);
-    const AnalysisReport r = analyze_case(loaded.front(), o.at);
-    for (std::size_t j = 0; j < nd; ++j) {
-      const long index = first + static_cast<long>(j);
-      if (index < slice.begin || index >= slice.end) continue;
-      const double T = o.delays[j];
+  long analysed = -1;  // the value whose case `so`, `loaded` and `r` are
+  sim::ScenarioOptions so;
+  std::vector<sim::ScenarioCase> loaded;
+  AnalysisReport r;
+  for (long index = slice.begin; index < slice.end; ++index) {
+    const std::vector<long> at = grid.at(index);  // value, dead time
+    const std::string& value = o.param.values[static_cast<std::size_t>(at[0])];
+    if (at[0] != analysed) {  // the first cell of this value in the slice
+      analysed = at[0];
+      so = o.scenario;
+      so.cases = {case_name};
+      if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
+      else so.params.emplace_back(o.param.shown(), o.param.path + "=" + value);
+      loaded = source.load(so);
+      check_delays_in_periods(o, loaded.front().control_period);
+      r = analyze_case(loaded.front(), o.at);
+    }
+    {  // the cell: predicted, and with --simulate its case loaded
+      const double T = o.delays[static_cast<std::size_t>(at[1])];
       MapCell c;
       c.value = value;
       c.dead_time = T;
@@ -365,14 +372,14 @@ void write_map(const StabilityMapOptions& o, const std::vector<MapCell>& cells, 
 }  // namespace
 
 std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
-  check_map_size(o);
+  const studies::Grid grid = map_grid(o);
   // the file parsed once for the whole map (its cases, its hash and every cell's load), as early
   // as the map needed it before
   std::optional<sim::ScenarioSource> source;
   if (o.scenario.cases.empty()) source.emplace(scenario);
   std::vector<std::string> cases = source ? source->case_names() : o.scenario.cases;
   const std::string case_name = cases.front();
-  const long total = static_cast<long>(o.param.values.size() * o.delays.size());
+  const long total = grid.size();
   if (o.shards > total) {
     throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
                          fmt::format("the map has {} cells: at most {} shards", total, total));
@@ -381,7 +388,7 @@ std::vector<MapCell> stability_map(const std::string& scenario, const StabilityM
   if (!source) source.emplace(scenario);
   const YAML::Node study = map_study(*source, o, case_name);
   std::vector<sim::ScenarioCase> to_run;
-  std::vector<MapCell> cells = predict_cells(*source, o, case_name, slice, to_run);
+  std::vector<MapCell> cells = predict_cells(*source, o, case_name, grid, slice, to_run);
   if (o.simulate && !simulate_cells(to_run, o, cells)) return {};
   if (!o.out_dir.empty()) write_map(o, cells, study, slice, plot_note);
   return cells;

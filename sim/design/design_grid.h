@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/design/design_spec.h"
+#include "studies/grid.h"
 
 namespace mvdc::design {
 
@@ -14,7 +15,8 @@ inline constexpr long kMaxDesignPoints = 100'000;
 
 struct DesignGrid {
   std::vector<std::vector<std::string>> axes;  ///< per parameter, its values() (YAML texts)
-  long size = 0;                               ///< points
+  studies::Grid points;                        ///< the points: one axis per parameter
+  long size = 0;                               ///< points (0: no parameter)
 
   /// The values (one per parameter) of point `point`, 0 <= point < size.
   std::vector<std::string> at(long point) const;

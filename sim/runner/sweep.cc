@@ -16,6 +16,7 @@
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
 #include "studies/executor.h"
+#include "studies/grid.h"
 #include "studies/progress.h"
 
 namespace mvdc::sim {
@@ -93,18 +94,20 @@ void check_sweep_options(const SweepOptions& o) {
 }
 
 struct SweepGrid {
-  long samples = 1;  ///< draws per grid point (1 without Monte Carlo)
-  long grid = 0;     ///< runs per case: samples x every param's value count
-  ShardSlice slice;  ///< this shard's runs of the whole study
+  studies::Grid points;  ///< cases x every param's values x samples (1 without Monte Carlo), in run order
+  ShardSlice slice;      ///< this shard's runs of the whole study
 };
 
-// the grid's size, refused before anything is loaded when this shard would hold too many runs
+// the grid, refused before anything is loaded when this shard would hold too many runs
 SweepGrid sweep_grid(const SweepOptions& o, std::size_t case_count) {
-  const long samples = std::max(1L, o.samples);
-  double grid_size = static_cast<double>(samples);
-  for (const auto& p : o.params) grid_size *= static_cast<double>(p.values.size());
-  const double total_size = grid_size * static_cast<double>(case_count);
-  if (total_size / o.shards > static_cast<double>(kMaxSweepRuns)) {
+  std::vector<long> sizes = {static_cast<long>(case_count)};
+  for (const auto& p : o.params) sizes.push_back(static_cast<long>(p.values.size()));
+  sizes.push_back(std::max(1L, o.samples));
+  SweepGrid g;
+  try {
+    g.points = studies::Grid(sizes, kMaxSweepRuns, o.shards);
+  } catch (const studies::GridTooLarge& e) {
+    const double total_size = e.points();
     std::string flags;
     for (const auto& p : o.params) flags += fmt::format("{}{} values", flags.empty() ? "" : " x ", p.values.size());
     if (o.samples > 0) flags += fmt::format("{}{} samples", flags.empty() ? "" : " x ", o.samples);
@@ -114,13 +117,13 @@ SweepGrid sweep_grid(const SweepOptions& o, std::size_t case_count) {
                     "(every run is loaded and validated before the first starts): split it with --shard K/N",
                     case_count, case_count == 1 ? "" : "s", flags, total_size, total_size / o.shards, kMaxSweepRuns)}});
   }
-  const long grid = static_cast<long>(grid_size);
-  const long total = grid * static_cast<long>(case_count);
+  const long total = g.points.size();
   if (o.shards > total) {
     throw argument_error("--shard", fmt::format("{}/{}", o.shard, o.shards),
                          fmt::format("the study has {} runs: at most {} shards", total, total));
   }
-  return SweepGrid{samples, grid, shard_slice(o.shard, o.shards, total)};
+  g.slice = shard_slice(o.shard, o.shards, total);
+  return g;
 }
 
 // the runs of this shard and their scenario options (cheap, serial)
@@ -134,20 +137,13 @@ SweepPlan plan_runs(const SweepOptions& o, const std::vector<std::string>& cases
   for (long index = g.slice.begin; index < g.slice.end; ++index) {
     SweepRun run;
     run.index = index;
-    long rest = index % g.grid;
-    run.case_name = cases[static_cast<std::size_t>(index / g.grid)];
+    const std::vector<long> at = g.points.at(index);  // case, each param's value, sample
+    run.case_name = cases[static_cast<std::size_t>(at.front())];
     ScenarioOptions so = o.scenario;
     so.cases = {run.case_name};
-    if (o.samples > 0) {
-      run.sample = rest % g.samples;
-      rest /= g.samples;
-    }
+    if (o.samples > 0) run.sample = at.back();
     std::vector<std::string> values(o.params.size());
-    for (std::size_t p = o.params.size(); p-- > 0;) {
-      const long count = static_cast<long>(o.params[p].values.size());
-      values[p] = o.params[p].values[static_cast<std::size_t>(rest % count)];
-      rest /= count;
-    }
+    for (std::size_t p = 0; p < o.params.size(); ++p) values[p] = o.params[p].values[static_cast<std::size_t>(at[p + 1])];
     // the draws first (as --set would apply them), each shown as its --dist and sample in messages
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
