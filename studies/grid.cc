@@ -1,5 +1,7 @@
 #include "studies/grid.h"
 
+#include <limits>
+
 #include <fmt/format.h>
 
 namespace mvdc::studies {
@@ -12,7 +14,9 @@ double Grid::points(const std::vector<long>& sizes) {
 
 Grid::Grid(std::vector<long> sizes, long max_points, long parts) : sizes_(std::move(sizes)) {
   const double total = points(sizes_);
-  if (total / static_cast<double>(parts) > static_cast<double>(max_points)) {
+  // (a long holds less than 2^63, the double of LONG_MAX)
+  if (total / static_cast<double>(parts) > static_cast<double>(max_points) ||
+      !(total < static_cast<double>(std::numeric_limits<long>::max()))) {
     std::string shape;
     for (long s : sizes_) shape += fmt::format("{}{}", shape.empty() ? "" : " x ", s);
     throw GridTooLarge(parts > 1 ? fmt::format("{} = {:.4g} points, {:.4g} in each of {} parts; at most {} per part",

@@ -9,8 +9,6 @@
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/margin_warnings.h"
 #include "sim/analysis/stability_map.h"
-#include "sim/runner/merge.h"
-#include "sim/runner/pass_rate.h"
 
 namespace mvdc::analysis {
 
@@ -121,48 +119,6 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   if (note.empty()) std::cout << " and " << (fs::path(o.out_dir) / "stability_map.png").string();
   std::cout << '\n';
   if (!note.empty()) std::cerr << "  " << note << '\n';
-  return 0;
-}
-
-int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  return report_merged(sim::merge_shards(dirs, out_dir), dirs.size(), out_dir);
-}
-
-int report_merged(const sim::MergedStudy& merged, std::size_t shards, const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  const std::string table = (fs::path(out_dir) / sim::table_file_name(merged.kind)).string();
-  fmt::print("{} shards, {} {}; merged into {}\n", shards, merged.total, merged.kind == "sweep" ? "runs" : "cells",
-             table);
-  if (merged.kind == "sweep") {
-    if (!merged.pass_rate.empty()) {
-      fmt::print("criterion: {}\n", merged.study.find("criterion")->text());
-      std::cout << sim::pass_rate_text(merged.pass_rate);
-    }
-    return 0;
-  }
-  // a stability map: its PNG from the merged cells, with the axes the study recorded
-  auto require = [](const ConfigNode& node, const char* key) {
-    auto found = node.find(key);
-    if (!found)
-      throw ConfigError({Diagnostic{node.mark(), node.path(), fmt::format("missing required key '{}'", key)}});
-    return *found;
-  };
-  const ConfigNode param = require(merged.study, "param");
-  std::vector<std::string> values;
-  const ConfigNode value_list = require(param, "values");
-  for (std::size_t i = 0; i < value_list.size(); ++i) values.push_back(value_list.at(i).text());
-  std::vector<double> delays;
-  const ConfigNode delay_list = require(merged.study, "delays");
-  for (std::size_t i = 0; i < delay_list.size(); ++i)
-    delays.push_back(std::strtod(delay_list.at(i).text().c_str(), nullptr));
-  std::string note;
-  if (draw_stability_map(require(param, "path").text(), values, delays, parse_stability_map_csv(merged.table),
-                         require(merged.study, "simulate").text() == "true",
-                         (fs::path(out_dir) / "stability_map.png").string(), note)) {
-    std::cout << "map in " << (fs::path(out_dir) / "stability_map.png").string() << '\n';
-  } else {
-    std::cerr << "  " << note << '\n';
-  }
   return 0;
 }
 

@@ -6,8 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "sim/runner/merge.h"
-
 namespace mvdc::analysis {
 
 struct AnalyzeCommand {
@@ -37,10 +35,5 @@ int analyze_command(const std::string& scenario, const std::vector<std::string>&
 int stability_map_command(const std::string& scenario, const std::vector<std::string>& sets,
                           const std::vector<std::string>& cases, const StabilityMapCommand& command,
                           const std::atomic<bool>* cancel);
-/// `mvdc merge DIR... --out DIR` of sweep or stability-map shards: sim::merge_shards, then report_merged.
-int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir);
-/// `mvdc merge DIR... --out DIR` of a sweep or stability map after sim::merge_shards: the table
-/// (and pass rates) printed, a stability map's PNG drawn from the merged cells.
-int report_merged(const sim::MergedStudy& merged, std::size_t shards, const std::string& out_dir);
 
 }  // namespace mvdc::analysis

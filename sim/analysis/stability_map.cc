@@ -13,6 +13,7 @@
 #include "sim/analysis/sensor_chain.h"
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/closed_loop.h"
+#include "sim/runner/merge.h"
 #include "sim/runner/ordered_jobs.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/shard_file.h"
@@ -370,6 +371,58 @@ void write_map(const StabilityMapOptions& o, const std::vector<MapCell>& cells, 
 }
 
 }  // namespace
+
+namespace {
+
+// A stability map's axes, which its PNG is drawn with: param.values x delays make the cells.
+void check_map_axes(const ConfigNode& study, long total, Diagnostics& d) {
+  const auto param = study.find("param");
+  const auto values = param && param->is_map() ? param->find("values") : std::nullopt;
+  const auto delays = study.find("delays");
+  const auto path = param && param->is_map() ? param->find("path") : std::nullopt;
+  if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() || !study.find("simulate")) {
+    d.error(study.mark(), "study", "a stability map's study needs param.path, param.values, delays and simulate");
+  } else if (static_cast<long>(values->size() * delays->size()) != total) {
+    d.error(study.mark(), "study",
+            fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(),
+                        delays->size(), total));
+  }
+}
+
+// After a merge: the PNG from the merged cells, with the axes the study recorded.
+int draw_merged_map(const sim::MergedStudy& merged, const sim::MergeContext& context) {
+  const ConfigNode param = *merged.study.find("param");  // check_map_axes found them all
+  std::vector<std::string> values;
+  const ConfigNode value_list = *param.find("values");
+  for (std::size_t i = 0; i < value_list.size(); ++i) values.push_back(value_list.at(i).text());
+  std::vector<double> delays;
+  const ConfigNode delay_list = *merged.study.find("delays");
+  for (std::size_t i = 0; i < delay_list.size(); ++i)
+    delays.push_back(std::strtod(delay_list.at(i).text().c_str(), nullptr));
+  const std::string png = (fs::path(context.out_dir) / "stability_map.png").string();
+  std::string note;
+  if (draw_stability_map(param.find("path")->text(), values, delays, parse_stability_map_csv(merged.table),
+                         merged.study.find("simulate")->text() == "true", png, note)) {
+    std::fprintf(context.out, "map in %s\n", png.c_str());
+  } else {
+    std::fprintf(stderr, "  %s\n", note.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+const sim::StudyKind& stability_map_study_kind() {
+  static const sim::StudyKind kind{
+      .name = "stability-map",
+      .table = "stability_map.csv",
+      .items = "cells",
+      .numbered_rows = false,
+      .check_study = check_map_axes,
+      .finish = draw_merged_map,
+  };
+  return kind;
+}
 
 std::vector<MapCell> stability_map(const std::string& scenario, const StabilityMapOptions& o, std::string& plot_note) {
   const studies::Grid grid = map_grid(o);

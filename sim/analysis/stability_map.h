@@ -64,4 +64,9 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
                         const std::vector<double>& delays, const std::vector<MapCell>& cells, bool simulated,
                         const std::string& png, std::string& note);
 
+/// The stability map as a study kind (`mvdc merge`): stability_map.csv, one row per cell; the
+/// study's axes (param.values x delays) must make its cells, and the PNG is drawn from the merged
+/// cells.
+const sim::StudyKind& stability_map_study_kind();
+
 }  // namespace mvdc::analysis

@@ -21,6 +21,7 @@ add_library(mvdc_design STATIC
   design_progress.cc
   design_study.cc
   design_command.cc
+  study_kinds.cc
 )
 target_link_libraries(mvdc_design PUBLIC mvdc_design_keys mvdc_expect mvdc_analysis mvdc_runner mvdc_core)
 target_include_directories(mvdc_design PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,9 +9,9 @@
 #include <fmt/format.h>
 
 #include "framework/diagnostics.h"
-#include "sim/analysis/commands.h"
 #include "sim/design/design_spec.h"
 #include "sim/design/design_study.h"
+#include "sim/design/study_kinds.h"
 #include "sim/runner/merge.h"
 #include "sim/runner/sweep.h"
 
@@ -99,27 +99,51 @@ int run_design_command(const DesignCommand& command, const std::atomic<bool>* ca
   return status_of(result);
 }
 
-int run_merge_command(const std::vector<std::string>& dirs, const std::string& out_dir, int jobs, std::FILE* out) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const sim::MergedStudy merged = sim::merge_shards(dirs, out_dir);
-  if (merged.kind != "design") return analysis::report_merged(merged, dirs.size(), out_dir);
-  auto text = [&](const char* key) {
-    const auto node = merged.study.find(key);
-    if (!node)
-      throw ConfigError({Diagnostic{merged.study.mark(), "study", fmt::format("missing required key '{}'", key)}});
-    return node->text();
-  };
+namespace {
+
+// a design's study names its spec: the merged candidates are finished from it
+void check_design_study(const ConfigNode& study, long, Diagnostics& d) {
+  for (const char* key : {"spec", "seed", "spec_hash"}) {
+    if (!study.find(key)) d.error(study.mark(), "study", fmt::format("missing required key '{}'", key));
+  }
+}
+
+// after a merge: the candidates finished (the stages after the nominal runs) and summarised
+int finish_merge(const sim::MergedStudy& merged, const sim::MergeContext& context) {
+  auto text = [&](const char* key) { return merged.study.find(key)->text(); };  // check_design_study found them
   const std::string spec_path = text("spec");
   const std::uint64_t seed = std::stoull(text("seed"));
-  std::fprintf(out, "%zu shards, %ld points; merged into %s\n", dirs.size(), merged.total,
-               (fs::path(out_dir) / "candidates.csv").c_str());
-  const DesignResult result = finish_merged_design(merged.table, spec_path, seed, out_dir, jobs, text("spec_hash"));
+  const DesignResult result =
+      finish_merged_design(merged.table, spec_path, seed, context.out_dir, context.jobs, text("spec_hash"));
   const DesignSpec spec = load_design_spec(spec_path);
-  print_summary(spec, result, out_dir, true, out);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  std::fprintf(out, "wall time %.1f s, %.1f core-seconds (%d job%s)\n", wall, result.core_seconds, jobs,
-               jobs == 1 ? "" : "s");
+  print_summary(spec, result, context.out_dir, true, context.out);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count();
+  std::fprintf(context.out, "wall time %.1f s, %.1f core-seconds (%d job%s)\n", wall, result.core_seconds,
+               context.jobs, context.jobs == 1 ? "" : "s");
   return status_of(result);
+}
+
+}  // namespace
+
+const sim::StudyKind& design_study_kind() {
+  static const sim::StudyKind kind{
+      .name = "design",
+      .table = "candidates.csv",
+      .items = "points",
+      .numbered_rows = true,
+      .check_study = check_design_study,
+      .finish = finish_merge,
+  };
+  return kind;
+}
+
+int run_merge_command(const std::vector<std::string>& dirs, const std::string& out_dir, int jobs, std::FILE* out) {
+  const sim::MergeContext context{dirs.size(), out_dir, jobs, out, std::chrono::steady_clock::now()};
+  const sim::MergedStudy merged = sim::merge_shards(dirs, out_dir, study_kinds());
+  const sim::StudyKind& kind = *merged.study_kind;
+  std::fprintf(out, "%zu shards, %ld %s; merged into %s\n", dirs.size(), merged.total, kind.items.c_str(),
+               (fs::path(out_dir) / kind.table).c_str());
+  return kind.finish ? kind.finish(merged, context) : 0;
 }
 
 }  // namespace mvdc::design

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/runner/study_kind.h"
+
 namespace mvdc::design {
 
 struct DesignCommand {
@@ -24,10 +26,15 @@ struct DesignCommand {
 /// on stderr; the summary (stages, the chosen point, wall time and core-seconds) on `out`.
 int run_design_command(const DesignCommand& command, const std::atomic<bool>* cancel, std::FILE* out = stdout);
 
-/// `mvdc merge DIR... --out DIR`: sim::merge_shards; shards of a design are then finished
-/// (finish_merged_design, exit status as run_design_command), a sweep or stability map reported
-/// as analysis::merge_command does.
+/// `mvdc merge DIR... --out DIR`: sim::merge_shards of the study kinds (study_kinds()), the line
+/// "N shards, T runs; merged into TABLE", then the kind's finish (a sweep's pass rates, a map's
+/// PNG, a design finished as run_design_command finishes it, with its exit status). Bad input
+/// throws ConfigError before anything is written.
 int run_merge_command(const std::vector<std::string>& dirs, const std::string& out_dir, int jobs,
                       std::FILE* out = stdout);
+
+/// The design as a study kind (`mvdc merge`): candidates.csv, one numbered row per point; the
+/// study names its spec, seed and spec_hash, from which the merged candidates are finished.
+const sim::StudyKind& design_study_kind();
 
 }  // namespace mvdc::design

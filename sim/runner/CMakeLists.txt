@@ -50,6 +50,7 @@ add_library(mvdc_runner STATIC
   shapes/shape_types.cc
   shapes/sphere.cc
   shard_file.cc
+  study_kind.cc
   sweep.cc
   view_page.cc
 )

@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "sim/runner/atomic_file.h"
-#include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
 
 namespace mvdc::sim {
@@ -61,7 +60,7 @@ std::string run_range(long first, long last) {
   return first == last ? fmt::format("run {}", first) : fmt::format("runs {} to {}", first, last);
 }
 
-Shard read_shard(const std::string& dir, Diagnostics& d) {
+Shard read_shard(const std::string& dir, const StudyKinds& kinds, Diagnostics& d) {
   Shard s;
   s.dir = dir;
   s.file = (fs::path(dir) / kShardFileName).string();
@@ -70,7 +69,8 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
   if (!ok) {
     d.error(
         at(s.file, 1, 1), "",
-        "cannot open file: not a finished shard of mvdc sweep, stability-map or design (the file is written when its table is complete)");
+        fmt::format("cannot open file: not a finished shard of mvdc {} (the file is written when its table is complete)",
+                    study_kind_choices(kinds)));
     return s;
   }
   const ConfigNode root = load_yaml_string(s.text, s.file);
@@ -85,9 +85,9 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
     else s.study = *study;
     const auto kind = study->is_map() ? study->find("kind") : std::nullopt;
     if (study->is_map() && !kind) d.error(study->mark(), "study", "missing required key 'kind'");
-    if (kind && kind->text() != "sweep" && kind->text() != "stability-map" && kind->text() != "design") {
+    if (kind && !find_study_kind(kinds, kind->text())) {
       d.error(kind->mark(), kind->path(),
-              fmt::format("expected sweep, stability-map or design, found '{}'", kind->text()));
+              fmt::format("expected {}, found '{}'", study_kind_choices(kinds), kind->text()));
     }
   }
   if (runs) {
@@ -121,9 +121,9 @@ Shard read_shard(const std::string& dir, Diagnostics& d) {
   return s;
 }
 
-// the table holds exactly the slice's rows (plus the header in shard 1); a sweep's and a design's rows are numbered
-void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
-  s.table_path = (fs::path(s.dir) / table_file_name(kind)).string();
+// the table holds exactly the slice's rows (plus the header in shard 1), numbered if the kind's are
+void check_table(Shard& s, const StudyKind& kind, Diagnostics& d) {
+  s.table_path = (fs::path(s.dir) / kind.table).string();
   bool ok = false;
   s.table = read_file(s.table_path, ok);
   if (!ok) {
@@ -144,7 +144,7 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
                         s.slice.end - s.slice.begin));
     return;
   }
-  if (kind != "sweep" && kind != "design") return;
+  if (!kind.numbered_rows) return;
   std::istringstream in(s.table);
   std::string line;
   int line_number = 0;
@@ -164,14 +164,15 @@ void check_table(Shard& s, const std::string& kind, Diagnostics& d) {
 }
 
 // Every folder's shard.yaml, strictly; none may be the --out folder.
-std::vector<Shard> read_shards(const std::vector<std::string>& dirs, const std::string& out_dir, Diagnostics& d) {
+std::vector<Shard> read_shards(const std::vector<std::string>& dirs, const std::string& out_dir,
+                               const StudyKinds& kinds, Diagnostics& d) {
   std::vector<Shard> shards;
   for (const auto& dir : dirs) {
     std::error_code ec;
     if (!out_dir.empty() && fs::exists(dir, ec) && fs::exists(out_dir, ec) && fs::equivalent(dir, out_dir, ec)) {
       d.error(at(dir), "", "is also the --out folder: merge into a new folder");
     }
-    shards.push_back(read_shard(dir, d));
+    shards.push_back(read_shard(dir, kinds, d));
   }
   return shards;
 }
@@ -242,29 +243,12 @@ std::vector<Shard*> tiled_order(std::vector<Shard>& shards, Diagnostics& d) {
   return order;
 }
 
-// A stability map's axes, which its PNG is drawn with: param.values x delays make the cells.
-void check_map_axes(const Shard& first, long total, Diagnostics& d) {
-  const auto param = first.study.find("param");
-  const auto values = param && param->is_map() ? param->find("values") : std::nullopt;
-  const auto delays = first.study.find("delays");
-  const auto path = param && param->is_map() ? param->find("path") : std::nullopt;
-  if (!path || !values || !values->is_sequence() || !delays || !delays->is_sequence() ||
-      !first.study.find("simulate")) {
-    d.error(first.study.mark(), "study", "a stability map's study needs param.path, param.values, delays and simulate");
-  } else if (static_cast<long>(values->size() * delays->size()) != total) {
-    d.error(first.study.mark(), "study",
-            fmt::format("{} values x {} dead times do not make the {} cells of runs.total", values->size(),
-                        delays->size(), total));
-  }
-}
-
-// The merged table, its pass rates and the study (as the first shard wrote it, so that the file
-// equals the unsharded run's, with the whole range) into `out_dir`.
+// The merged table, the files reduced from it and the study (as the first shard wrote it, so that
+// the file equals the unsharded run's, with the whole range) into `out_dir`.
 void write_merged(const MergedStudy& merged, const Shard& first, const std::string& out_dir) {
   fs::create_directories(out_dir);
-  write_file_atomically((fs::path(out_dir) / table_file_name(merged.kind)).string(), merged.table);
-  if (!merged.pass_rate.empty())
-    write_file_atomically((fs::path(out_dir) / "pass_rate.csv").string(), merged.pass_rate);
+  write_file_atomically((fs::path(out_dir) / merged.study_kind->table).string(), merged.table);
+  for (const ReducedFile& f : merged.reduced) write_file_atomically((fs::path(out_dir) / f.name).string(), f.text);
   const std::size_t runs_at = first.text.rfind("\nruns:\n");
   const ShardSlice whole = shard_slice(1, 1, merged.total);
   write_file_atomically((fs::path(out_dir) / kShardFileName).string(),
@@ -274,17 +258,13 @@ void write_merged(const MergedStudy& merged, const Shard& first, const std::stri
 
 }  // namespace
 
-std::string table_file_name(const std::string& kind) {
-  return kind == "stability-map" ? "stability_map.csv" : kind == "design" ? "candidates.csv" : "summary.csv";
-}
-
-MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir) {
+MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string& out_dir, const StudyKinds& kinds) {
   Diagnostics d;
   if (dirs.empty()) {
     d.error(at("mvdc merge"), "", "no shard folders given");
     d.throw_if_any();
   }
-  std::vector<Shard> shards = read_shards(dirs, out_dir, d);
+  std::vector<Shard> shards = read_shards(dirs, out_dir, kinds, d);
   d.throw_if_any();
   check_one_study(shards, d);
   d.throw_if_any();
@@ -294,24 +274,22 @@ MergedStudy merge_shards(const std::vector<std::string>& dirs, const std::string
   const long total = first.slice.total;
   MergedStudy merged;
   merged.kind = first.study.find("kind")->text();
-  if (merged.kind == "stability-map") {
-    check_map_axes(first, total, d);
+  merged.study_kind = find_study_kind(kinds, merged.kind);
+  const StudyKind& kind = *merged.study_kind;
+  if (kind.check_study) {
+    kind.check_study(first.study, total, d);
     d.throw_if_any();
   }
 
   // each table holds its rows
   merged.study = first.study;
   merged.total = total;
-  for (Shard* s : order) check_table(*s, merged.kind, d);
+  for (Shard* s : order) check_table(*s, kind, d);
   d.throw_if_any();
   for (const Shard* s : order) merged.table += s->table;
 
-  // a sweep with a criterion: its pass rates
-  const auto criterion = merged.study.find("criterion");
-  if (merged.kind == "sweep" && criterion && !criterion->text().empty()) {
-    const auto params = merged.study.find("params");
-    merged.pass_rate = pass_rate_csv(merged.table, params ? params->size() : 0);
-  }
+  // the files the kind reduces from the whole table
+  if (kind.reduce) merged.reduced = kind.reduce(merged.study, merged.table);
 
   // all checked: write
   write_merged(merged, first, out_dir);

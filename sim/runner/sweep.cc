@@ -13,6 +13,7 @@
 
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/expectations.h"
+#include "sim/runner/merge.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
 #include "studies/executor.h"
@@ -434,6 +435,33 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
     out += "\n";
   }
   return out;
+}
+
+const StudyKind& sweep_study_kind() {
+  static const StudyKind kind{
+      .name = "sweep",
+      .table = "summary.csv",
+      .items = "runs",
+      .numbered_rows = true,
+      .reduce = [](const ConfigNode& study, const std::string& table) {
+        // a sweep with a criterion: its pass rates
+        std::vector<ReducedFile> files;
+        const auto criterion = study.find("criterion");
+        if (criterion && !criterion->text().empty()) {
+          const auto params = study.find("params");
+          files.push_back({"pass_rate.csv", pass_rate_csv(table, params ? params->size() : 0)});
+        }
+        return files;
+      },
+      .finish = [](const MergedStudy& merged, const MergeContext& context) {
+        if (!merged.reduced.empty()) {
+          std::fprintf(context.out, "criterion: %s\n", merged.study.find("criterion")->text().c_str());
+          std::fputs(pass_rate_text(merged.reduced.front().text).c_str(), context.out);
+        }
+        return 0;
+      },
+  };
+  return kind;
 }
 
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& o) {

@@ -12,6 +12,7 @@
 #include "framework/expression.h"
 #include "sim/runner/distribution.h"
 #include "sim/runner/runner.h"
+#include "sim/runner/study_kind.h"
 
 namespace mvdc::sim {
 
@@ -79,6 +80,10 @@ struct SweepRun {
 /// checks them). When cancelled,
 /// the finished runs go to out_dir/summary.partial.csv instead, and only they are returned.
 std::vector<SweepRun> run_sweep(const std::string& scenario, const SweepOptions& options);
+
+/// The sweep as a study kind (`mvdc merge`): summary.csv, one numbered row per run; with a
+/// --criterion pass_rate.csv reduced from the merged table and printed.
+const StudyKind& sweep_study_kind();
 
 /// summary.csv text for runs (with the header when `header`): run, case, each param, then with
 /// Monte Carlo `sample` and each dist's path, then the metrics, then `fault_steps` and `rejected_inputs` when some

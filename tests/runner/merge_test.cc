@@ -1,6 +1,6 @@
 // mvdc merge: shards of a Monte Carlo sweep and of a simulated stability map join into the
 // single-machine outputs byte for byte; holes, overlaps, other studies and damaged folders are
-// refused with their positions, and nothing is written then.
+// refused with their positions, and nothing is written then; the kinds are the table merge is given.
 #include "sim/runner/merge.h"
 
 #include <filesystem>
@@ -9,8 +9,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "sim/analysis/commands.h"
 #include "sim/analysis/stability_map.h"
+#include "sim/design/design_command.h"
+#include "sim/design/study_kinds.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/shard_file.h"
 #include "sim/runner/sweep.h"
@@ -27,9 +28,10 @@ void write(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string merge_error(const std::vector<std::string>& dirs, const std::string& out) {
+std::string merge_error(const std::vector<std::string>& dirs, const std::string& out,
+                        const StudyKinds& kinds = design::study_kinds()) {
   try {
-    merge_shards(dirs, out);
+    merge_shards(dirs, out, kinds);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -61,7 +63,7 @@ TEST(Merge, MonteCarloShardsEqualTheSingleRunByteForByte) {
   EXPECT_EQ(single[1].draws, single[4].draws);
   EXPECT_NE(single[0].draws[0], single[1].draws[0]);
   for (int k = 1; k <= 4; ++k) run_sweep(scenario, monte_carlo(dir / ("s" + std::to_string(k)), k, 4));
-  const MergedStudy merged = merge_shards({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged");
+  const MergedStudy merged = merge_shards({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged", design::study_kinds());
   EXPECT_EQ(merged.kind, "sweep");
   EXPECT_EQ(merged.total, 6);
   EXPECT_EQ(read_text(dir / "merged/summary.csv"), read_text(dir / "single/summary.csv"));
@@ -98,7 +100,7 @@ TEST(Merge, StabilityMapShardsEqualTheSingleMapIncludingThePng) {
   EXPECT_EQ(analysis::stability_map(scenario, options(dir / "s2", 2, 3), note).size(), 1u);
   EXPECT_EQ(analysis::stability_map(scenario, options(dir / "s3", 3, 3), note).size(), 2u);
   EXPECT_FALSE(fs::exists(dir / "s1/stability_map.png"));
-  EXPECT_EQ(analysis::merge_command({dir / "s1", dir / "s2", dir / "s3"}, dir / "merged"), 0);
+  EXPECT_EQ(design::run_merge_command({dir / "s1", dir / "s2", dir / "s3"}, dir / "merged", 1), 0);
   EXPECT_EQ(read_text(dir / "merged/stability_map.csv"), read_text(dir / "single/stability_map.csv"));
   const std::string map = read_text(dir / "merged/stability_map.csv");
   EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 5);  // header + 2 values x 2 dead times
@@ -152,7 +154,7 @@ TEST(Merge, HolesOverlapsAndOtherStudiesAreRefusedWithPositions) {
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "a"),
             dir / "a:1:1: error: is also the --out folder: merge into a new folder");
   EXPECT_FALSE(fs::exists(dir / "out"));
-  EXPECT_NO_THROW(merge_shards({dir / "c", dir / "a", dir / "b"}, dir / "out"));
+  EXPECT_NO_THROW(merge_shards({dir / "c", dir / "a", dir / "b"}, dir / "out", design::study_kinds()));
   EXPECT_EQ(read_text(dir / "out/summary.csv"), "run,case,p,m\n0,default,1,0.5\n1,default,2,0.5\n2,default,3,0.5\n");
   EXPECT_EQ(read_text(dir / "out/shard.yaml"),
             std::string(kStudy) + "runs:\n  shard: 1/1\n  begin: 0\n  end: 3\n  total: 3\n");
@@ -196,6 +198,50 @@ TEST(Merge, DamagedFoldersAreRefusedWithPositions) {
   write(dir / "m/stability_map.csv", "p,dead_time_s\n1,0.01\n2,0.01\n3,0.01\n");
   EXPECT_EQ(merge_error({dir / "m"}, dir / "out"),
             dir / "m/shard.yaml:2:3: error: study: 2 values x 1 dead times do not make the 3 cells of runs.total");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Merge, TheKindsAreTheTableMergeIsGiven) {
+  // the one table: its order is the messages'
+  std::vector<std::string> names, tables;
+  for (const StudyKind* kind : design::study_kinds()) {
+    names.push_back(kind->name);
+    tables.push_back(kind->table + (kind->numbered_rows ? " (numbered)" : ""));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"sweep", "stability-map", "design"}));
+  EXPECT_EQ(tables,
+            (std::vector<std::string>{"summary.csv (numbered)", "stability_map.csv", "candidates.csv (numbered)"}));
+  EXPECT_EQ(find_study_kind(design::study_kinds(), "design"), &design::design_study_kind());
+  EXPECT_EQ(find_study_kind(design::study_kinds(), "table"), nullptr);
+
+  // a kind the table does not have is refused with the table's own names
+  test::TempDir dir;
+  make_shard(dir / "a", 1, 0, 1);
+  make_shard(dir / "b", 2, 1, 2);
+  make_shard(dir / "c", 3, 2, 3);
+  const StudyKinds maps = {&analysis::stability_map_study_kind()};
+  EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out", maps),
+            dir / "a/shard.yaml:2:9: error: study.kind: expected stability-map, found 'sweep'\n" + dir / "b/shard.yaml" +
+                ":2:9: error: study.kind: expected stability-map, found 'sweep'\n" + dir / "c/shard.yaml" +
+                ":2:9: error: study.kind: expected stability-map, found 'sweep'");
+  const StudyKinds two = {&analysis::stability_map_study_kind(), &design::design_study_kind()};
+  EXPECT_EQ(merge_error({dir / "nothing"}, dir / "out", two),
+            dir / "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc stability-map or "
+                  "design (the file is written when its table is complete)");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // the same shards with the sweep in the table
+  const StudyKinds sweeps = {&sweep_study_kind()};
+  EXPECT_NO_THROW(merge_shards({dir / "a", dir / "b", dir / "c"}, dir / "out", sweeps));
+  EXPECT_EQ(read_text(dir / "out/summary.csv"), "run,case,p,m\n0,default,1,0.5\n1,default,2,0.5\n2,default,3,0.5\n");
+}
+
+TEST(Merge, ADesignStudyWithoutItsSpecIsRefusedBeforeAnythingIsWritten) {
+  test::TempDir dir;
+  write(dir / "d/shard.yaml", "study:\n  kind: design\n  seed: 1\n" + shard_runs_block({1, 1, 0, 1, 1}));
+  write(dir / "d/candidates.csv", "point,x\n0,1\n");
+  EXPECT_EQ(merge_error({dir / "d"}, dir / "out"),
+            dir / "d/shard.yaml:2:3: error: study: missing required key 'spec'\n" + dir / "d/shard.yaml" +
+                ":2:3: error: study: missing required key 'spec_hash'");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
