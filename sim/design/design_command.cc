@@ -118,8 +118,8 @@ int finish_merge(const sim::MergedStudy& merged, const sim::MergeContext& contex
   const DesignSpec spec = load_design_spec(spec_path);
   print_summary(spec, result, context.out_dir, true, context.out);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - context.started).count();
-  std::fprintf(context.out, "wall time %.1f s, %.1f core-seconds (%d job%s)\n", wall, result.core_seconds,
-               context.jobs, context.jobs == 1 ? "" : "s");
+  std::fprintf(context.out, "wall time %.1f s, %.1f core-seconds (%d job%s)\n", wall, result.core_seconds, context.jobs,
+               context.jobs == 1 ? "" : "s");
   return status_of(result);
 }
 

@@ -67,10 +67,10 @@ Shard read_shard(const std::string& dir, const StudyKinds& kinds, Diagnostics& d
   bool ok = false;
   s.text = read_file(s.file, ok);
   if (!ok) {
-    d.error(
-        at(s.file, 1, 1), "",
-        fmt::format("cannot open file: not a finished shard of mvdc {} (the file is written when its table is complete)",
-                    study_kind_choices(kinds)));
+    d.error(at(s.file, 1, 1), "",
+            fmt::format(
+                "cannot open file: not a finished shard of mvdc {} (the file is written when its table is complete)",
+                study_kind_choices(kinds)));
     return s;
   }
   const ConfigNode root = load_yaml_string(s.text, s.file);

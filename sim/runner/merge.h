@@ -12,12 +12,12 @@
 namespace mvdc::sim {
 
 struct MergedStudy {
-  std::string kind;                     ///< study.kind, e.g. "sweep"
+  std::string kind;                       ///< study.kind, e.g. "sweep"
   const StudyKind* study_kind = nullptr;  ///< its entry in the table merge was given
-  ConfigNode study;                     ///< the study mapping (of the first shard; all are equal)
-  std::string table;                    ///< the merged table's text
-  std::vector<ReducedFile> reduced;     ///< the kind's files reduced from the table (a sweep's pass_rate.csv)
-  long total = 0;                       ///< the rows of the table: runs, cells or points
+  ConfigNode study;                       ///< the study mapping (of the first shard; all are equal)
+  std::string table;                      ///< the merged table's text
+  std::vector<ReducedFile> reduced;       ///< the kind's files reduced from the table (a sweep's pass_rate.csv)
+  long total = 0;                         ///< the rows of the table: runs, cells or points
 };
 
 /// Reads every DIR/shard.yaml and DIR/<table of its kind>, checks that the kind is one of `kinds`,

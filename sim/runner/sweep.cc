@@ -144,7 +144,8 @@ SweepPlan plan_runs(const SweepOptions& o, const std::vector<std::string>& cases
     so.cases = {run.case_name};
     if (o.samples > 0) run.sample = at.back();
     std::vector<std::string> values(o.params.size());
-    for (std::size_t p = 0; p < o.params.size(); ++p) values[p] = o.params[p].values[static_cast<std::size_t>(at[p + 1])];
+    for (std::size_t p = 0; p < o.params.size(); ++p)
+      values[p] = o.params[p].values[static_cast<std::size_t>(at[p + 1])];
     // the draws first (as --set would apply them), each shown as its --dist and sample in messages
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
@@ -437,29 +438,38 @@ std::string sweep_summary_csv(const std::vector<SweepParam>& params, const std::
   return out;
 }
 
+namespace {
+
+// a merged sweep with a criterion: its pass rates
+std::vector<ReducedFile> reduce_sweep(const ConfigNode& study, const std::string& table) {
+  std::vector<ReducedFile> files;
+  const auto criterion = study.find("criterion");
+  if (criterion && !criterion->text().empty()) {
+    const auto params = study.find("params");
+    files.push_back({"pass_rate.csv", pass_rate_csv(table, params ? params->size() : 0)});
+  }
+  return files;
+}
+
+// after a merge: the criterion and its pass rates printed
+int report_merged_sweep(const MergedStudy& merged, const MergeContext& context) {
+  if (!merged.reduced.empty()) {
+    std::fprintf(context.out, "criterion: %s\n", merged.study.find("criterion")->text().c_str());
+    std::fputs(pass_rate_text(merged.reduced.front().text).c_str(), context.out);
+  }
+  return 0;
+}
+
+}  // namespace
+
 const StudyKind& sweep_study_kind() {
   static const StudyKind kind{
       .name = "sweep",
       .table = "summary.csv",
       .items = "runs",
       .numbered_rows = true,
-      .reduce = [](const ConfigNode& study, const std::string& table) {
-        // a sweep with a criterion: its pass rates
-        std::vector<ReducedFile> files;
-        const auto criterion = study.find("criterion");
-        if (criterion && !criterion->text().empty()) {
-          const auto params = study.find("params");
-          files.push_back({"pass_rate.csv", pass_rate_csv(table, params ? params->size() : 0)});
-        }
-        return files;
-      },
-      .finish = [](const MergedStudy& merged, const MergeContext& context) {
-        if (!merged.reduced.empty()) {
-          std::fprintf(context.out, "criterion: %s\n", merged.study.find("criterion")->text().c_str());
-          std::fputs(pass_rate_text(merged.reduced.front().text).c_str(), context.out);
-        }
-        return 0;
-      },
+      .reduce = reduce_sweep,
+      .finish = report_merged_sweep,
   };
   return kind;
 }

@@ -63,7 +63,8 @@ TEST(Merge, MonteCarloShardsEqualTheSingleRunByteForByte) {
   EXPECT_EQ(single[1].draws, single[4].draws);
   EXPECT_NE(single[0].draws[0], single[1].draws[0]);
   for (int k = 1; k <= 4; ++k) run_sweep(scenario, monte_carlo(dir / ("s" + std::to_string(k)), k, 4));
-  const MergedStudy merged = merge_shards({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged", design::study_kinds());
+  const MergedStudy merged =
+      merge_shards({dir / "s3", dir / "s1", dir / "s4", dir / "s2"}, dir / "merged", design::study_kinds());
   EXPECT_EQ(merged.kind, "sweep");
   EXPECT_EQ(merged.total, 6);
   EXPECT_EQ(read_text(dir / "merged/summary.csv"), read_text(dir / "single/summary.csv"));
@@ -221,13 +222,14 @@ TEST(Merge, TheKindsAreTheTableMergeIsGiven) {
   make_shard(dir / "c", 3, 2, 3);
   const StudyKinds maps = {&analysis::stability_map_study_kind()};
   EXPECT_EQ(merge_error({dir / "a", dir / "b", dir / "c"}, dir / "out", maps),
-            dir / "a/shard.yaml:2:9: error: study.kind: expected stability-map, found 'sweep'\n" + dir / "b/shard.yaml" +
-                ":2:9: error: study.kind: expected stability-map, found 'sweep'\n" + dir / "c/shard.yaml" +
-                ":2:9: error: study.kind: expected stability-map, found 'sweep'");
+            dir / "a/shard.yaml:2:9: error: study.kind: expected stability-map, found 'sweep'\n" +
+                dir / "b/shard.yaml" + ":2:9: error: study.kind: expected stability-map, found 'sweep'\n" +
+                dir / "c/shard.yaml" + ":2:9: error: study.kind: expected stability-map, found 'sweep'");
   const StudyKinds two = {&analysis::stability_map_study_kind(), &design::design_study_kind()};
   EXPECT_EQ(merge_error({dir / "nothing"}, dir / "out", two),
-            dir / "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc stability-map or "
-                  "design (the file is written when its table is complete)");
+            dir /
+                "nothing/shard.yaml:1:1: error: cannot open file: not a finished shard of mvdc stability-map or "
+                "design (the file is written when its table is complete)");
   EXPECT_FALSE(fs::exists(dir / "out"));
   // the same shards with the sweep in the table
   const StudyKinds sweeps = {&sweep_study_kind()};
