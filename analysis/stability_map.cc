@@ -13,6 +13,7 @@
 #include "analysis/sensor_chain.h"
 #include "runner/atomic_file.h"
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "studies/ordered_jobs.h"
 #include "runner/plot.h"
 #include "studies/shard_file.h"
@@ -142,13 +143,15 @@ bool draw_stability_map(const std::string& param_path, const std::vector<std::st
 SimulatedVerdict simulate_and_judge(const sim::ScenarioCase& c, const OscillationCriterion& criterion,
                                     const std::atomic<bool>* cancel) {
   sim::ClosedLoop loop(c);
+  sim::MetricRecorder metrics(loop);
+  loop.add_observer(metrics);
   if (!loop.run(cancel)) {
     SimulatedVerdict v;
     v.reason = "cancelled";
     return v;
   }
   JudgedRun run;
-  run.series = &loop.series();
+  run.series = &metrics.series();
   run.desired_force = c.metrics.desired_force;
   run.dead_time = loop_sensor_dead_time(c);
   for (const sim::EventSpec& e : c.events) {

@@ -21,6 +21,7 @@ endif()
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
   closed_loop.cc
+  metric_recorder.cc
   metric_schema.cc
   metrics.cc
   plot_queue.cc

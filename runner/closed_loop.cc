@@ -27,29 +27,6 @@ SimulationConfig simulation_config(const ScenarioCase& c) {
 
 }  // namespace
 
-namespace {
-// The first observable whose name ends in `suffix`, -1 if none.
-int observable_ending_in(const Graph& graph, const std::string& suffix) {
-  for (std::size_t k = 0; k < graph.observable_names().size(); ++k) {
-    const std::string& name = graph.observable_names()[k];
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      return static_cast<int>(k);
-  }
-  return -1;
-}
-}  // namespace
-
-int active_observable_index(const Graph& graph, const ScenarioCase& c) {
-  const auto& axes = graph.axis_names();
-  return observable_ending_in(
-      graph, ".active." + (c.metrics.axis >= 0 ? axes[static_cast<std::size_t>(c.metrics.axis)] : std::string("?")));
-}
-
-int desired_observable_index(const Graph& graph, const ScenarioCase& c) {
-  const int axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
-  return observable_ending_in(graph, ".desired." + graph.axis_names()[static_cast<std::size_t>(axis)]);
-}
-
 int first_source_node(const Graph& graph) {
   for (std::size_t i = 0; i < graph.nodes().size(); ++i)
     if (graph.nodes()[i].role == NodeRole::kSource) return static_cast<int>(i);
@@ -104,31 +81,17 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   }
 
   steps_ = std::lround(c.duration / c.control_period);
-  metrics_axis_ = c.metrics.axis >= 0 ? c.metrics.axis : axes - 1;
-  active_observable_ = active_observable_index(graph, c);
-  desired_observable_ = desired_observable_index(graph, c);
+  x_task_.setZero(axes);
   tracked_node_ = first_source_node(graph);
-  for (const EventSpec& e : c.events) {
-    if (e.action == EventSpec::Action::kRemove && c.objects[static_cast<std::size_t>(e.object_index)].present) {
-      loss_time_ = e.time;
-      break;
-    }
-  }
-  const auto n = static_cast<std::size_t>(steps_);
-  series_.t.reserve(n);
-  series_.force.reserve(n);
-  series_.sensed_force.reserve(n);
-  series_.position.reserve(n);
-  if (active_observable_ >= 0) series_.active.reserve(n);
-  if (desired_observable_ >= 0) series_.desired_force.reserve(n);
-  if (tracked_node_ >= 0) {
-    for (int a : graph.nodes()[static_cast<std::size_t>(tracked_node_)].axis_index)
-      if (a != metrics_axis_) path_axes_ = true;
-    series_.tracking_error.reserve(n);
-    series_.reference_speed.reserve(n);
-    if (path_axes_) series_.path_error.reserve(n);
-  }
-  series_.friction_force.reserve(n);
+  const int tracked_axes = tracked_node_ >= 0 ? graph.nodes()[static_cast<std::size_t>(tracked_node_)].axes() : 0;
+  reference_offset_.setZero(tracked_axes);
+  reference_velocity_.setZero(tracked_axes);
+}
+
+void ClosedLoop::add_observer(StepObserver& observer) {
+  if (observer_count_ == kMaxObservers)
+    throw std::logic_error(fmt::format("ClosedLoop: more than {} step observers", kMaxObservers));
+  observers_[static_cast<std::size_t>(observer_count_++)] = &observer;
 }
 
 void ClosedLoop::apply_faults(const SensorSignals& real) {
@@ -177,7 +140,7 @@ void ClosedLoop::apply_faults(const SensorSignals& real) {
   }
 }
 
-void ClosedLoop::step(StepObserver* observer) {
+void ClosedLoop::step() {
   const ScenarioCase& c = case_;
   t_ = static_cast<double>(step_) * c.control_period;
   // scheduled object and input events at or before this control instant (faults act through apply_faults)
@@ -197,26 +160,17 @@ void ClosedLoop::step(StepObserver* observer) {
     else sim_.environment().insert(id);
   }
   sim_.fill_state(robot_);
-  // the metrics' axis is a graph axis: in the graph's task frame, when it has one
-  const TaskFrame& frame = c.graph->task_frame();
-  const AxisVector x_task = frame.to_task(robot_.x);
-  // the tool against the reference at this instant (before the step advances it one period), in
-  // the task frame the reference is written in: the distance, its part off the metrics axis (the
-  // tangential path error) and the reference's speed
-  double tracking = 0.0, path = 0.0, speed = 0.0;
+  // the tool in the graph's task frame, when it has one (the axes its references are written in)
+  x_task_ = c.graph->task_frame().to_task(robot_.x);
+  // the tool against its reference at this instant (before the step advances it one period), in
+  // the task frame the reference is written in
   if (tracked_node_ >= 0) {
     const GraphNode& node = c.graph->nodes()[static_cast<std::size_t>(tracked_node_)];
     const NodeMotion& ref = controller_.motion(tracked_node_);
     for (int a = 0; a < node.axes(); ++a) {
-      const int axis = node.axis_index[static_cast<std::size_t>(a)];
-      const double d = x_task[axis] - ref.x[a];
-      tracking += d * d;
-      if (axis != metrics_axis_) path += d * d;
-      speed += ref.dx[a] * ref.dx[a];
+      reference_offset_[a] = x_task_[node.axis_index[static_cast<std::size_t>(a)]] - ref.x[a];
+      reference_velocity_[a] = ref.dx[a];
     }
-    tracking = std::sqrt(tracking);
-    path = std::sqrt(path);
-    speed = std::sqrt(speed);
   }
   apply_faults(sim_.sensed());
   out_ = &controller_.step(robot_, seen_, c.control_period);
@@ -225,44 +179,17 @@ void ClosedLoop::step(StepObserver* observer) {
   if (servo_) servo_->step(out_->joint_position, out_->joint_velocity, robot_.q, robot_.dq);
   in_contact_ = sim_.environment().in_contact();
 
-  series_.t.push_back(t_);
-  series_.force.push_back(frame.to_task(sim_.true_force())[metrics_axis_]);
-  series_.sensed_force.push_back(frame.to_task(sensed_force())[metrics_axis_]);
-  series_.position.push_back(x_task[metrics_axis_]);
-  if (active_observable_ >= 0)
-    series_.active.push_back(controller_.state().observables[static_cast<std::size_t>(active_observable_)]);
-  if (desired_observable_ >= 0)
-    series_.desired_force.push_back(controller_.state().observables[static_cast<std::size_t>(desired_observable_)]);
-  if (tracked_node_ >= 0) {
-    series_.tracking_error.push_back(tracking);
-    series_.reference_speed.push_back(speed);
-    if (path_axes_) series_.path_error.push_back(path);
-  }
-  series_.friction_force.push_back(sim_.true_friction_force_world().norm());
-  if (observer) observer->on_step(*this);
+  for (int k = 0; k < observer_count_; ++k) observers_[static_cast<std::size_t>(k)]->on_step(*this);
   sim_.advance(servo_ ? servo_->torque() : out_->torque);
   ++step_;
 }
 
-bool ClosedLoop::run(const std::atomic<bool>* cancel, StepObserver* observer) {
+bool ClosedLoop::run(const std::atomic<bool>* cancel) {
   while (!finished()) {
     if (cancel && cancel->load(std::memory_order_relaxed)) return false;
-    step(observer);
+    step();
   }
   return true;
 }
-
-MetricsInput ClosedLoop::metrics_input() const {
-  MetricsInput in;
-  in.desired_force = case_.metrics.desired_force;
-  in.settle_band = case_.metrics.settle_band;
-  in.loss_time = loss_time_;
-  in.loss_after = case_.metrics.loss_after;
-  return in;
-}
-
-double ClosedLoop::judged_loss_time() const { return sim::judged_loss_time(series_, metrics_input()); }
-
-Metrics ClosedLoop::metrics() const { return compute_metrics(series_, metrics_input()); }
 
 }  // namespace mvdc::sim

@@ -1,23 +1,27 @@
 // The closed loop of one scenario case: the controller graph driving the Bullet simulation, with
 // the case's scheduled events (objects removed and inserted, sensor faults injected, graph inputs
-// set through Controller::set_input), the sensors
-// and the metric series, stepped in one place. Every user of a simulated run goes through it:
-// run_case (`mvdc run`, `sweep`, `mvdc test`, Python) and `stability-map --simulate`. It writes
-// nothing; a StepObserver sees each step (run_case writes the trace rows from one).
+// set through Controller::set_input) and the sensors, stepped in one place. Every user of a
+// simulated run goes through it: run_case (`mvdc run`, `sweep`, `mvdc test`, Python) and
+// `stability-map --simulate`. It writes nothing and knows no metric; its observers see each step
+// (run_case writes the trace rows from one, the metrics are another: runner/metric_recorder.h).
 //
 //   ClosedLoop loop(scenario_case);
+//   MetricRecorder recorder(loop);
+//   loop.add_observer(recorder);
 //   while (!loop.finished()) loop.step();
-//   const Metrics m = loop.metrics();
+//   const Metrics m = recorder.metrics();
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <optional>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "framework/controller.h"
-#include "sim/position_servo.h"
-#include "runner/metrics.h"
 #include "scenario/scenario.h"
+#include "sim/position_servo.h"
 #include "sim/simulation.h"
 
 namespace mvdc::sim {
@@ -42,12 +46,18 @@ class ClosedLoop {
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 
+  /// The most observers one loop calls (the trace, the metrics and a caller's own).
+  static constexpr int kMaxObservers = 4;
+  /// Adds `observer` to the ones every step() calls, in the order they were added; it must outlive
+  /// the loop's stepping. Throws std::logic_error beyond kMaxObservers. No allocation.
+  void add_observer(StepObserver& observer);
+
   /// One control step at time(): the events due at or before it, sensing (with the active
-  /// faults), the controller, the metric series, `observer`, then the world advances one period.
-  /// No heap allocation (the series are reserved for the whole run).
-  void step(StepObserver* observer = nullptr);
+  /// faults), the controller, the observers, then the world advances one period. The loop's own
+  /// bookkeeping allocates nothing.
+  void step();
   /// Steps to the end; false when `cancel` was set first.
-  bool run(const std::atomic<bool>* cancel = nullptr, StepObserver* observer = nullptr);
+  bool run(const std::atomic<bool>* cancel = nullptr);
 
   bool finished() const { return step_ >= steps_; }
   long steps() const { return steps_; }  ///< control steps of the whole run
@@ -65,6 +75,10 @@ class ClosedLoop {
   const AxisVector& true_force() const { return sim_.true_force(); }  ///< N, environment on the tool
   /// N, its tangential (friction) part on the task axes, world frame like true_force() (no allocation)
   AxisVector true_friction_force() const { return sim_.robot().task_force(sim_.true_friction_force_world()); }
+  /// N, that friction force as the 3-D world vector (0 without friction)
+  const Eigen::Vector3d& true_friction_force_world() const { return sim_.true_friction_force_world(); }
+  /// m, the tool position robot().x in the graph's task frame (a copy of it without one)
+  const AxisVector& tool_position() const { return x_task_; }
   bool in_contact() const { return in_contact_; }  ///< the tool touches an object
   const Controller& controller() const { return controller_; }
   int joints() const { return joints_; }
@@ -73,24 +87,15 @@ class ClosedLoop {
   const PositionServo* position_servo() const { return servo_ ? &*servo_ : nullptr; }
 
   const ScenarioCase& scenario() const { return case_; }
-  int metrics_axis() const { return metrics_axis_; }
-  /// The graph observable that is the force integral's on/off on the metrics axis (-1: none).
-  int active_observable() const { return active_observable_; }
-  /// s, the first scheduled removal of an object present at the start (< 0: none).
-  double loss_time() const { return loss_time_; }
-  /// s, the loss the metrics judge from the steps so far: loss_time(), or without one the first
-  /// fall of the force to 0 at or after `metrics.loss_after` (< 0: none; docs/scenarios.md).
-  double judged_loss_time() const;
-  const MetricSeries& series() const { return series_; }
-  /// The node whose position the tracking error is measured from (first_source_node; -1: none).
+  /// The node the tool is measured against, its reference (first_source_node; -1: none).
   int tracked_node() const { return tracked_node_; }
-  /// Whether the tracked node has an axis besides the metrics axis (the path error's axes).
-  bool has_path_axes() const { return path_axes_; }
-  /// The summary metrics of the steps so far (docs/scenarios.md).
-  Metrics metrics() const;
+  /// m, tool_position() minus the tracked node's position on that node's axes (entry a for its
+  /// a-th axis), both at time(), before the controller advanced the node one period; empty: none.
+  const AxisVector& reference_offset() const { return reference_offset_; }
+  /// m/s, the tracked node's velocity on its axes at time() (same instant and order); empty: none.
+  const AxisVector& reference_velocity() const { return reference_velocity_; }
 
  private:
-  MetricsInput metrics_input() const;
   // what the controller sees: the sensors' output with the active injected faults applied
   void apply_faults(const SensorSignals& real);
 
@@ -117,13 +122,12 @@ class ClosedLoop {
   SensorSignals seen_;
   const ControlOutput* out_ = nullptr;
   std::optional<PositionServo> servo_;
-  MetricSeries series_;
-  int metrics_axis_ = 0;
-  int active_observable_ = -1;
-  int desired_observable_ = -1;  // NODE.FORCE.desired.AXIS: the commanded force on the metrics axis
+  std::array<StepObserver*, kMaxObservers> observers_{};
+  int observer_count_ = 0;
+  AxisVector x_task_;
   int tracked_node_ = -1;
-  bool path_axes_ = false;
-  double loss_time_ = -1.0;
+  AxisVector reference_offset_;
+  AxisVector reference_velocity_;
   long steps_ = 0;
   long step_ = 0;
   double t_ = 0.0;

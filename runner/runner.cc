@@ -13,6 +13,7 @@
 
 #include "framework/log_schema.h"
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "runner/plot.h"
 #include "scenario/robots/robot_type.h"
 #include "runner/trace_writer.h"
@@ -335,7 +336,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // trace.png's request: what it draws of the run, and where; its data comes after the run.
-PlotRequest trace_plot_request(const ScenarioCase& c, const RunOptions& options, const ClosedLoop& loop,
+PlotRequest trace_plot_request(const ScenarioCase& c, const RunOptions& options, const MetricRecorder& metrics,
                                const TraceLayout& layout) {
   const Graph& graph = *c.graph;
   PlotRequest plot;
@@ -343,13 +344,13 @@ PlotRequest trace_plot_request(const ScenarioCase& c, const RunOptions& options,
   plot.png = (fs::path(options.case_dir) / "trace.png").string();
   plot.title = fmt::format("{} — {}", fs::path(c.source).filename().string(), c.name);
   if (!options.title_note.empty()) plot.title += " — " + options.title_note;
-  plot.axis = graph.axis_names()[static_cast<std::size_t>(loop.metrics_axis())];
+  plot.axis = graph.axis_names()[static_cast<std::size_t>(metrics.axis())];
   plot.desired_force = c.metrics.desired_force;
   for (int i : layout.motion_nodes) {
     const GraphNode& n = graph.nodes()[static_cast<std::size_t>(i)];
     if (n.role == NodeRole::kVirtual) plot.node_columns.push_back(n.name + "." + plot.axis);
   }
-  plot.loss_time = loop.loss_time();
+  plot.loss_time = metrics.loss_time();
   // F_d as commanded: a force_error_integral's desired.<axis> column (its schedule and ramps)
   if (const int desired = desired_observable_index(graph, c); desired >= 0)
     plot.desired_column = graph.observable_names()[static_cast<std::size_t>(desired)];
@@ -359,7 +360,7 @@ PlotRequest trace_plot_request(const ScenarioCase& c, const RunOptions& options,
 }
 
 // Steps the loop to its end, its percentage on a terminal's stderr; false when cancelled.
-bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& options, StepObserver* observer, long steps,
+bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& options, long steps,
                 studies::Progress& progress) {
   const bool tty = options.progress && progress.tty();
   progress.begin(
@@ -372,7 +373,7 @@ bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& optio
   long last_percent = 0;
   while (!loop.finished()) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return false;
-    loop.step(observer);
+    loop.step();
     if (tty) {
       const long percent = loop.steps_done() * 100 / steps;
       if (percent != last_percent) progress.set(percent);
@@ -385,9 +386,10 @@ bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& optio
 // trace.png and path.png from the trace's kept columns (the first `trace_width` are trace.png's):
 // queued on options.plots, or drawn now (their note in result.plot_note).
 void draw_plots(PlotRequest plot, std::optional<PathPlotRequest> path, TraceWriter& trace, std::size_t trace_width,
-                const ClosedLoop& loop, const ScenarioCase& c, const RunOptions& options, RunResult& result) {
+                const MetricRecorder& metrics, const ScenarioCase& c, const RunOptions& options,
+                RunResult& result) {
   // a loss found after metrics.loss_after is known now
-  plot.loss_time = loop.judged_loss_time();
+  plot.loss_time = metrics.judged_loss_time();
   std::vector<double> kept = trace.take_kept();
   if (path) {
     const std::size_t path_width = path_data_columns(*path).size();
@@ -436,13 +438,16 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   }
   TraceSink* const sink = options.trace_sink;
   if (sink) sink->begin(layout.columns, steps);
+  // the loop's observers: the metrics, and the trace rows when something takes them
+  MetricRecorder metrics(loop);
+  loop.add_observer(metrics);
   TraceRecorder recorder(layout, trace.get(), sink, trace_every);
-  StepObserver* const observer = trace || sink ? &recorder : nullptr;
+  if (trace || sink) loop.add_observer(recorder);
 
   // the plot is fed only the columns it draws, kept by the trace writer
   const bool plotting = trace && options.write_plot && c.outputs.plot;
   PlotRequest plot;
-  if (plotting) plot = trace_plot_request(c, options, loop, layout);
+  if (plotting) plot = trace_plot_request(c, options, metrics, layout);
   // path.png beside it, from the same kept columns (after trace.png's)
   std::optional<PathPlotRequest> path = plotting ? path_plot(c) : std::nullopt;
   if (path) {
@@ -463,20 +468,20 @@ RunResult run_case(const ScenarioCase& c, const RunOptions& options) {
   result.case_name = c.name;
   const auto wall_start = std::chrono::steady_clock::now();
   studies::Progress progress(options.progress);
-  if (!run_to_end(loop, c, options, observer, steps, progress)) return result;
+  if (!run_to_end(loop, c, options, steps, progress)) return result;
   result.steps = steps;
   result.fault_steps = loop.fault_steps();
   result.rejected_inputs = static_cast<long>(loop.controller().rejected_inputs());
   progress.end();
 
-  result.metrics = loop.metrics();
+  result.metrics = metrics.metrics();
   result.completed = true;
   if (!write) return result;
 
   if (trace) trace->finish();
   write_file_atomically((fs::path(options.case_dir) / "summary.json").string(), summary_json(result));
   write_file_atomically((fs::path(options.case_dir) / "effective.yaml").string(), c.effective_yaml);
-  if (plotting) draw_plots(std::move(plot), std::move(path), *trace, trace_width, loop, c, options, result);
+  if (plotting) draw_plots(std::move(plot), std::move(path), *trace, trace_width, metrics, c, options, result);
   if (options.progress) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     progress.note(fmt::format("{}: {:.2f} s simulated in {:.2f} s", c.name, c.duration, wall));

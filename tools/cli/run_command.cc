@@ -13,7 +13,7 @@
 
 #include "analysis/margin_warnings.h"
 #include "runner/atomic_file.h"
-#include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "studies/ordered_jobs.h"
 #include "runner/plot.h"
 #include "runner/plot_queue.h"
