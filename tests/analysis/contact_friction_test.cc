@@ -115,7 +115,8 @@ TEST(ContactFriction, PredictsTheStickSlipLimitCycleOfTheIncline) {
   // its amplitude, and the friction at mu F_n in each cycle (it slips)
   Recorder rec;
   sim::ClosedLoop loop(c);
-  loop.run(nullptr, &rec);
+  loop.add_observer(rec);
+  loop.run();
   std::vector<double> x, times;
   double slip = 0.0;
   for (std::size_t k = 0; k < rec.t.size(); ++k) {
@@ -157,7 +158,8 @@ TEST(ContactFriction, TheStableCaseSticksStillAsPredicted) {
   EXPECT_NEAR(r.sampled.margin, 55.58e-3, 0.01e-3);
   Recorder rec;
   sim::ClosedLoop loop(c);
-  loop.run(nullptr, &rec);
+  loop.add_observer(rec);
+  loop.run();
   // it holds the predicted 10 sin 15 N along the surface, still
   const double ft = std::cos(kTilt) * rec.fx.back() - std::sin(kTilt) * rec.fz.back();
   EXPECT_NEAR(std::abs(ft), 10.0 * std::sin(kTilt), 1e-3);
@@ -197,7 +199,8 @@ TEST(ContactFriction, PandaWipingStickSlipsBetweenTheCrossings) {
   auto late = [](const sim::ScenarioCase& c, double& frequency, double& slip) {
     Recorder rec;
     sim::ClosedLoop loop(c);
-    loop.run(nullptr, &rec);
+    loop.add_observer(rec);
+    loop.run();
     std::vector<double> z, t;
     slip = 0.0;
     for (std::size_t k = 0; k < rec.t.size(); ++k) {

@@ -1,8 +1,9 @@
 // The Panda simulation's step allocates nothing: the URDF arm's state (forward kinematics, the
 // Jacobians, the mass matrix and the task inertia), its gravity compensation, friction and torque
-// limits, Bullet's multibody step, the force sensor and the controller, over whole control periods
-// of graphs/tasks/panda_wiping.yaml (pressing and sliding along the circle) and of
-// graphs/tasks/panda_position_interface.yaml (the joint position servo). Its own executable: it
+// limits, Bullet's multibody step, the force sensor, the controller and the metrics' recorder (an
+// observer of the loop), over whole control periods of graphs/tasks/panda_wiping.yaml (pressing
+// and sliding along the circle) and of graphs/tasks/panda_position_interface.yaml (the joint
+// position servo). Its own executable: it
 // links the counting allocator. And UrdfArm::fill_state alone: allocation-free, with the task
 // inertia bit for bit the damped inverse of J M^-1 J^T evaluated as one MatrixXd expression, both
 // away from a singular pose and within the damping (a stretched-out 2-link URDF arm).
@@ -21,6 +22,7 @@
 
 #include "framework/singularity.h"
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "scenario/scenario.h"
 #include "sim/urdf_arm.h"
 #include "sim/world.h"
@@ -37,6 +39,8 @@ void expect_steps_allocate_nothing(const std::string& scenario, int warm_up, int
   ASSERT_FALSE(cases.empty());
   for (const ScenarioCase& c : cases) {
     ClosedLoop loop(c);
+    MetricRecorder metrics(loop);  // its series reserved here, for the whole run
+    loop.add_observer(metrics);
     // warm-up: the contact pools, the broadphase and the trajectory fill in the first steps
     for (int i = 0; i < warm_up; ++i) loop.step();
     ASSERT_GE(loop.steps() - loop.steps_done(), counted) << c.name;
@@ -51,6 +55,8 @@ void expect_steps_allocate_nothing(const std::string& scenario, int warm_up, int
     EXPECT_EQ(loop.fault_steps(), 0) << c.name;
     EXPECT_TRUE(loop.in_contact()) << c.name;
     EXPECT_NEAR(z / counted, 0.42, 0.005) << c.name;  // m: the tool point at the face (pressed in)
+    EXPECT_EQ(metrics.series().t.size(), static_cast<std::size_t>(warm_up + counted)) << c.name;
+    EXPECT_EQ(metrics.series().position.back(), loop.tool_position()[metrics.axis()]) << c.name;
   }
 }
 

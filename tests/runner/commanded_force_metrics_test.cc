@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "runner/metrics.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
@@ -57,15 +58,17 @@ TEST(CommandedForceMetrics, AWipeWithARampedForceIsJudgedAgainstTheRamp) {
   const auto cases = load_scenario(test::source_path("tests/runner/motion_scenarios/wipe_force_ramp.yaml"), {});
   ASSERT_EQ(cases.size(), 1u);
   ClosedLoop loop(cases.front());
+  MetricRecorder metrics(loop);
+  loop.add_observer(metrics);
   ASSERT_TRUE(loop.run());
-  const MetricSeries& s = loop.series();
+  const MetricSeries& s = metrics.series();
   ASSERT_EQ(s.desired_force.size(), s.t.size());
   // the commanded force: 10 N before t = 2 s, 15 N from t = 3 s; the step at t = 2.5 s commands the
   // ramp's value at the end of its period, 501 of its 1000 ms: 10 + 5 x 0.501 N
   EXPECT_EQ(s.desired_force[1000], 10.0);
   EXPECT_NEAR(s.desired_force[2500], 12.505, 1e-9);
   EXPECT_EQ(s.desired_force[3500], 15.0);
-  const Metrics judged = loop.metrics();
+  const Metrics judged = metrics.metrics();
   MetricSeries constant = s;
   constant.desired_force.clear();
   MetricsInput in;

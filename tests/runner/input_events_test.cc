@@ -53,7 +53,8 @@ TEST(InputEvents, ApplyAtTheFirstStepAtOrAfterTheirTimeAndRamp) {
   const ScenarioCase& c = cases[0];
   ClosedLoop loop(c);
   TargetObserver seen(c.graph->find("target"));
-  ASSERT_TRUE(loop.run(nullptr, &seen));
+  loop.add_observer(seen);
+  ASSERT_TRUE(loop.run());
   ASSERT_EQ(seen.x.size(), 1500u);
   // the YAML value up to the step at 0.500 s; the step at 0.501 s (the first at or after 0.5005 s) has the new one
   EXPECT_EQ(seen.x[500], 0.5);
@@ -130,7 +131,8 @@ events:
   const auto cases = load_scenario(dir / "at_once.yaml", {});
   ClosedLoop loop(cases[0]);
   TargetObserver seen(cases[0].graph->find("goal"));
-  ASSERT_TRUE(loop.run(nullptr, &seen));
+  loop.add_observer(seen);
+  ASSERT_TRUE(loop.run());
   EXPECT_EQ(seen.z[49], -0.45);
   EXPECT_EQ(seen.z[50], -0.46);
 }

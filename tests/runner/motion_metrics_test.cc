@@ -11,6 +11,7 @@
 
 #include "run_cli.h"
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "runner/runner.h"
 #include "test_paths.h"
 #include "tests/support/metrics.h"
@@ -47,10 +48,12 @@ const std::vector<std::string> kMotionMetrics{"force_rms_error_motion", "force_m
 TEST(MotionMetrics, ImpedanceWipingAPlaneFallsShortBySpringsInSeries) {
   const ScenarioCase loop_case = wipe_case();  // the loop keeps a reference to it
   ClosedLoop loop(loop_case);
+  MetricRecorder metrics(loop);
+  loop.add_observer(metrics);
   ASSERT_TRUE(loop.run());
   ASSERT_EQ(loop.tracked_node(), loop.scenario().graph->find("target"));
-  ASSERT_TRUE(loop.has_path_axes());
-  const MetricSeries& s = loop.series();
+  ASSERT_TRUE(metrics.has_path_axes());
+  const MetricSeries& s = metrics.series();
   // the reference moves at 0.1 m/s from t = 0.2 s to 0.7 s: 500 steps
   const auto moving =
       std::count_if(s.reference_speed.begin(), s.reference_speed.end(), [](double v) { return v > kMovingSpeed; });
@@ -60,7 +63,7 @@ TEST(MotionMetrics, ImpedanceWipingAPlaneFallsShortBySpringsInSeries) {
       EXPECT_NEAR(v, 0.1, 1e-9);
     }
   }
-  const Metrics m = loop.metrics();
+  const Metrics m = metrics.metrics();
   const double shortfall = 10.0 - 5000.0 * 50000.0 / 55000.0 * 0.002;
   EXPECT_NEAR(metric(m, "force_rms_error_motion"), shortfall, 5e-4);
   EXPECT_GT(metric(m, "force_max_error_motion"), shortfall);
@@ -110,26 +113,30 @@ TEST(MotionMetrics, AppearInSummaryJsonAndSummaryCsvAfterTheExistingOnes) {
 // instant; without, they do not apply.
 TEST(MotionMetrics, LossAfterFindsTheToolLeavingThePlaneWithoutARemoval) {
   const ScenarioCase plain_case = wipe_case({kLift});  // the loop keeps a reference to it
-  ClosedLoop plain(plain_case);
-  ASSERT_TRUE(plain.run());
+  ClosedLoop plain_loop(plain_case);
+  MetricRecorder plain(plain_loop);
+  plain_loop.add_observer(plain);
+  ASSERT_TRUE(plain_loop.run());
   EXPECT_LT(plain.judged_loss_time(), 0.0);
   EXPECT_TRUE(std::isnan(metric(plain.metrics(), "loss_excursion_away")));
   EXPECT_EQ(metric(plain.metrics(), "contact_losses"), 1.0);
 
   const ScenarioCase loop_case = wipe_case({kLift, "metrics.loss_after=0.25"});  // the loop keeps a reference to it
   ClosedLoop loop(loop_case);
+  MetricRecorder metrics(loop);
+  loop.add_observer(metrics);
   ASSERT_TRUE(loop.run());
-  EXPECT_LT(loop.loss_time(), 0.0);  // nothing scheduled
-  const double loss = loop.judged_loss_time();
+  EXPECT_LT(metrics.loss_time(), 0.0);  // nothing scheduled
+  const double loss = metrics.judged_loss_time();
   const double damping = 2.0 * std::sqrt(5000.0), v = 0.012 / 0.5;
   EXPECT_NEAR(loss, 0.2 + (0.002 - damping * v / 5000.0) / v, 0.004);
   // it is the first step without force, the one before it pressed
-  const MetricSeries& s = loop.series();
+  const MetricSeries& s = metrics.series();
   const auto i = static_cast<std::size_t>(std::lround(loss / 0.001));
   EXPECT_EQ(s.t[i], loss);
   EXPECT_EQ(s.force[i], 0.0);
   EXPECT_GT(s.force[i - 1], 0.0);
-  const Metrics m = loop.metrics();
+  const Metrics m = metrics.metrics();
   // the tool follows the reference up: in 50 ms at most its 1.2 mm, within 0.5 s its 10 mm
   EXPECT_GT(metric(m, "loss_displacement_50ms"), 0.0);
   EXPECT_LT(metric(m, "loss_displacement_50ms"), 0.024 * 0.05);
@@ -139,8 +146,10 @@ TEST(MotionMetrics, LossAfterFindsTheToolLeavingThePlaneWithoutARemoval) {
   EXPECT_EQ(metric(m, "peak_force"), metric(plain.metrics(), "peak_force"));
   // a loss_after past the fall finds none
   const ScenarioCase late_case = wipe_case({kLift, "metrics.loss_after=0.5"});  // the loop keeps a reference to it
-  ClosedLoop late(late_case);
-  ASSERT_TRUE(late.run());
+  ClosedLoop late_loop(late_case);
+  MetricRecorder late(late_loop);
+  late_loop.add_observer(late);
+  ASSERT_TRUE(late_loop.run());
   EXPECT_LT(late.judged_loss_time(), 0.0);
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "test_paths.h"
 
 namespace mvdc::sim {
@@ -34,10 +35,13 @@ double largest_torque_step(const char* name, double* final_force, double* quiet)
   o.cases = {name};
   const ScenarioCase c = load_scenario(test::source_path("graphs/tasks/retune.yaml"), o).front();
   ClosedLoop loop(c);
+  MetricRecorder metrics(loop);
   TorqueSteps seen;
-  EXPECT_TRUE(loop.run(nullptr, &seen));
+  loop.add_observer(metrics);
+  loop.add_observer(seen);
+  EXPECT_TRUE(loop.run());
   EXPECT_EQ(loop.fault_steps(), 0);
-  *final_force = loop.series().force.back();
+  *final_force = metrics.series().force.back();
   *quiet = seen.quiet;
   return seen.largest;
 }

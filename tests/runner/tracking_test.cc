@@ -6,9 +6,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
-#include "sim/planar_arm.h"
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "runner/runner.h"
+#include "sim/planar_arm.h"
 #include "sim/simulation.h"
 #include "sim/urdf_chain.h"
 #include "test_paths.h"
@@ -98,12 +99,14 @@ TEST(TrackingMetrics, LargestAndRootMeanSquareDistance) {
 TEST(TrackInAir, TheToolFollowsTheMinJerkPathWithinTwoMillimetres) {
   const ScenarioCase c = load_scenario(test::source_path("graphs/tasks/track_in_air.yaml"), {}).front();
   ClosedLoop loop(c);
+  MetricRecorder metrics(loop);
+  loop.add_observer(metrics);
   ASSERT_TRUE(loop.run());
   ASSERT_EQ(loop.tracked_node(), c.graph->find("target"));
-  const auto& e = loop.series().tracking_error;
+  const auto& e = metrics.series().tracking_error;
   ASSERT_EQ(e.size(), 2000u);
   EXPECT_LT(e[0], 1e-12);  // the path starts at the tool
-  const Metrics m = loop.metrics();
+  const Metrics m = metrics.metrics();
   const double max = metric(m, "tracking_error_max");
   EXPECT_LT(max, 0.002);
   EXPECT_GT(max, 1e-4);  // the impedance tracks with a small lag, not exactly
@@ -111,7 +114,7 @@ TEST(TrackInAir, TheToolFollowsTheMinJerkPathWithinTwoMillimetres) {
   std::size_t worst = 0;
   for (std::size_t i = 0; i < e.size(); ++i)
     if (e[i] > e[worst]) worst = i;
-  EXPECT_LT(loop.series().t[worst], 1.0);
+  EXPECT_LT(metrics.series().t[worst], 1.0);
   EXPECT_LT(e.back(), 1e-5);
   EXPECT_NEAR(loop.robot().x[0], 0.7, 1e-5);
   EXPECT_NEAR(loop.robot().x[1], -0.4, 1e-5);
