@@ -386,8 +386,7 @@ bool run_to_end(ClosedLoop& loop, const ScenarioCase& c, const RunOptions& optio
 // trace.png and path.png from the trace's kept columns (the first `trace_width` are trace.png's):
 // queued on options.plots, or drawn now (their note in result.plot_note).
 void draw_plots(PlotRequest plot, std::optional<PathPlotRequest> path, TraceWriter& trace, std::size_t trace_width,
-                const MetricRecorder& metrics, const ScenarioCase& c, const RunOptions& options,
-                RunResult& result) {
+                const MetricRecorder& metrics, const ScenarioCase& c, const RunOptions& options, RunResult& result) {
   // a loss found after metrics.loss_after is known now
   plot.loss_time = metrics.judged_loss_time();
   std::vector<double> kept = trace.take_kept();
