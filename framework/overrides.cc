@@ -80,30 +80,67 @@ void append(MarkOverrides& marks, MarkOverrides&& more) {
 
 }  // namespace
 
-Override parse_set_argument(const std::string& argument, const std::string& shown_as) {
-  const auto file = std::make_shared<const std::string>(shown_as.empty() ? "--set " + argument : shown_as);
-  const std::size_t eq = argument.find('=');
-  if (eq == std::string::npos || eq == 0) {
+Override make_override(const std::string& path, YAML::Node value, const std::string& shown_as) {
+  const auto file = std::make_shared<const std::string>(shown_as);
+  std::vector<Segment> segments;
+  if (!split_path(path, segments)) {
     throw ConfigError(
-        {Diagnostic{SourceMark{file, 1, 1}, "", "expected PATH=VALUE, e.g. sensors.force.dead_time=0.02"}});
+        {Diagnostic{SourceMark{file, 1, 1}, path, "not a key path (dotted keys, [i] for list elements)"}});
   }
   Override o;
-  o.path = argument.substr(0, eq);
-  o.mark = SourceMark{file, 1, static_cast<int>(eq) + 2};
-  std::vector<Segment> segments;
-  if (!split_path(o.path, segments)) {
-    throw ConfigError(
-        {Diagnostic{SourceMark{file, 1, 1}, o.path, "not a key path (dotted keys, [i] for list elements)"}});
-  }
+  o.path = path;
+  o.value = std::move(value);
+  o.mark = SourceMark{file, 1, static_cast<int>(path.size()) + 2};
+  return o;
+}
+
+Override parse_override(const std::string& path, const std::string& value, const std::string& shown_as) {
+  // a bad path is reported before bad YAML in the value
+  YAML::Node node;
+  std::string yaml_error;
   try {
-    o.value = YAML::Load(argument.substr(eq + 1));
+    node = YAML::Load(value);
   } catch (const YAML::Exception& e) {
-    throw ConfigError({Diagnostic{o.mark, o.path, fmt::format("YAML syntax in the value: {}", e.msg)}});
+    yaml_error = e.msg;
   }
+  Override o = make_override(path, node, shown_as);
+  if (!yaml_error.empty())
+    throw ConfigError({Diagnostic{o.mark, o.path, fmt::format("YAML syntax in the value: {}", yaml_error)}});
   if (const std::string problem = check_tree_shape(o.value, 100000); !problem.empty()) {
     throw ConfigError({Diagnostic{o.mark, o.path, problem}});
   }
   return o;
+}
+
+Override parse_set_argument(const std::string& argument, const std::string& shown_as) {
+  const std::string shown = shown_as.empty() ? "--set " + argument : shown_as;
+  const std::size_t eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>(shown), 1, 1}, "",
+                                  "expected PATH=VALUE, e.g. sensors.force.dead_time=0.02"}});
+  }
+  Override o = parse_override(argument.substr(0, eq), argument.substr(eq + 1), shown);
+  o.argument = argument;
+  return o;
+}
+
+std::vector<Override> parse_set_arguments(const std::vector<std::string>& arguments) {
+  std::vector<Override> out;
+  std::vector<Diagnostic> errors;
+  for (const std::string& a : arguments) {
+    try {
+      out.push_back(parse_set_argument(a));
+    } catch (const ConfigError& e) {
+      // each message once, as a load reports its errors
+      for (const Diagnostic& diag : e.diagnostics()) {
+        const std::string text = diag.to_string();
+        if (std::none_of(errors.begin(), errors.end(), [&](const Diagnostic& x) { return x.to_string() == text; }))
+          errors.push_back(diag);
+      }
+    }
+  }
+  if (!errors.empty()) throw ConfigError(std::move(errors));
+  return out;
 }
 
 void apply_override(YAML::Node root, const Override& override, MarkOverrides& marks, Diagnostics& diagnostics,

@@ -50,10 +50,11 @@ py::array_t<double> trace_array(const sim::TraceColumns& t) {
 std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<std::string>& cases,
                                const std::vector<std::string>& sets, const std::string& out, bool plot,
                                const std::atomic<bool>* cancel) {
-  auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});  // every error before any run
+  const sim::ScenarioOptions options{parse_set_arguments(sets), cases};
+  auto loaded = sim::load_scenario(scenario, options);  // every error before any run
   const bool write = !out.empty();
   if (write) {
-    const std::string effective = sim::effective_scenario_yaml(scenario, sets);
+    const std::string effective = sim::effective_scenario_yaml(scenario, options.sets);
     fs::create_directories(out);
     sim::write_file_atomically((fs::path(out) / "effective.yaml").string(), effective);
   }
@@ -126,7 +127,7 @@ void bind_runner(py::module_& m) {
         if (jobs < 1) throw py::value_error(fmt::format("sweep: jobs must be at least 1, found {}", jobs));
         sim::SweepOptions o;
         for (const auto& [path, values] : params) o.params.push_back(sim::SweepParam{path, values});
-        o.scenario = sim::ScenarioOptions{sets, cases};
+        o.scenario = sim::ScenarioOptions{parse_set_arguments(sets), cases};
         o.jobs = jobs;
         o.out_dir = out;
         o.traces = traces && !out.empty();
@@ -184,7 +185,7 @@ void bind_runner(py::module_& m) {
          const std::string& at) {
         py::gil_scoped_release release;
         const analysis::AnalysisPoint point = analysis::parse_analysis_point(at);
-        auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{sets, cases});
+        auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{parse_set_arguments(sets), cases});
         std::vector<analysis::AnalysisReport> reports;
         for (const auto& c : loaded) reports.push_back(analysis::analyze_case(c, point));
         return analysis::report_json(reports);

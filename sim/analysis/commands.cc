@@ -36,10 +36,10 @@ int analyze_command(const std::string& scenario, const std::vector<std::string>&
   }
   const AnalysisPoint at = parse_analysis_point(command.at);
   std::vector<Diagnostic> warnings;
-  sim::ScenarioOptions options{sets, cases};
+  sim::ScenarioOptions options{parse_set_arguments(sets), cases};
   options.warnings = &warnings;
   auto loaded = sim::load_scenario(scenario, options);
-  append_margin_warnings(loaded, sets, warnings);
+  append_margin_warnings(loaded, options.sets, warnings);
   report_warnings(warnings, command.werror);
   std::vector<AnalysisReport> reports;
   for (const auto& c : loaded) reports.push_back(analyze_case(c, at));  // every case, or the first error
@@ -56,18 +56,18 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   o.delays = parse_delay_range(command.delay);
   o.delay_argument = command.delay;
   o.at = parse_analysis_point(command.at);
-  o.scenario = {sets, cases};
+  o.scenario = {parse_set_arguments(sets), cases};
   if (cases.size() > 1 || (o.param.path == "case" && !cases.empty())) {
     throw ConfigError({Diagnostic{SourceMark{std::make_shared<const std::string>("--case"), 1, 1}, "",
                                   "a stability map is drawn for one case"}});
   }
   {  // the warnings of validate for the mapped case, before any cell
     std::vector<Diagnostic> warnings;
-    sim::ScenarioOptions options{sets, o.param.path == "case" ? o.param.values : cases};
+    sim::ScenarioOptions options{o.scenario.sets, o.param.path == "case" ? o.param.values : cases};
     options.warnings = &warnings;
     auto loaded = sim::load_scenario(scenario, options);
     if (o.param.path != "case") loaded.resize(1);  // the mapped case: --case, else the first
-    append_margin_warnings(loaded, sets, warnings);
+    append_margin_warnings(loaded, o.scenario.sets, warnings);
     report_warnings(warnings, command.werror);
   }
   o.simulate = command.simulate;

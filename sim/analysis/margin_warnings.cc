@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "framework/config_node.h"
+#include "framework/overrides.h"
 #include "sim/analysis/analyze.h"
 #include "sim/analysis/sensor_chain.h"
 
@@ -67,21 +68,26 @@ std::string against(double T, double m) {
 }
 
 // A `set:` input "NODE.KEY" as the override of the node's parameter KEY, when it is one.
-std::optional<std::string> parameter_override(const Graph& graph, const sim::InputSetting& s) {
+std::optional<Override> parameter_override(const Graph& graph, const sim::InputSetting& s) {
   const auto dot = s.name.find('.');
   if (dot == std::string::npos || s.name.find('.', dot + 1) != std::string::npos) return std::nullopt;
   const std::string node = s.name.substr(0, dot), key = s.name.substr(dot + 1);
   const auto it =
       std::find_if(graph.nodes().begin(), graph.nodes().end(), [&](const GraphNode& g) { return g.name == node; });
   if (it == graph.nodes().end() || !it->params.has(key)) return std::nullopt;
-  std::string list;
-  for (std::size_t i = 0; i < s.values.size(); ++i) list += fmt::format("{}{:.17g}", i ? ", " : "", s.values[i]);
-  return fmt::format("controller.nodes.{}.{}=[{}]", node, key, list);
+  // each number as the 17 digits that give it back exactly
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const double v : s.values) list.push_back(YAML::Node(fmt::format("{:.17g}", v)));
+  try {
+    return make_override(fmt::format("controller.nodes.{}.{}", node, key), list, "the retune of " + s.name);
+  } catch (const ConfigError&) {
+    return std::nullopt;  // a name that makes no key path: not a parameter's override
+  }
 }
 
 }  // namespace
 
-std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::vector<std::string>& sets) {
+std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::vector<Override>& sets) {
   std::vector<Diagnostic> out;
   if (!c.graph) return out;
   const auto report = try_analyze(c);
@@ -99,7 +105,7 @@ std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::v
     }
   }
   // each scheduled retune, with every earlier one applied
-  std::vector<std::string> applied = sets;
+  std::vector<Override> applied = sets;
   double before = margin_of(*report).value_or(INFINITY);
   const auto events = root.find("events");
   for (std::size_t k = 0; k < c.events.size(); ++k) {
@@ -152,7 +158,7 @@ std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::v
   return out;
 }
 
-void append_margin_warnings(const std::vector<sim::ScenarioCase>& cases, const std::vector<std::string>& sets,
+void append_margin_warnings(const std::vector<sim::ScenarioCase>& cases, const std::vector<Override>& sets,
                             std::vector<Diagnostic>& warnings) {
   for (const sim::ScenarioCase& c : cases) {
     for (Diagnostic& d : margin_warnings(c, sets)) {

@@ -19,10 +19,10 @@ inline constexpr double kMarginHeadroom = 0.8;
 /// The warnings of one loaded case; `sets` are the --set overrides it was loaded with (a `set:`
 /// event is analysed by loading the case again with its values on top). A case the analysis
 /// refuses, or one whose controller was not built, has none.
-std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::vector<std::string>& sets);
+std::vector<Diagnostic> margin_warnings(const sim::ScenarioCase& c, const std::vector<Override>& sets);
 
 /// margin_warnings of every case, appended to `warnings` (each once).
-void append_margin_warnings(const std::vector<sim::ScenarioCase>& cases, const std::vector<std::string>& sets,
+void append_margin_warnings(const std::vector<sim::ScenarioCase>& cases, const std::vector<Override>& sets,
                             std::vector<Diagnostic>& warnings);
 
 }  // namespace mvdc::analysis

@@ -245,7 +245,7 @@ YAML::Node map_study(sim::ScenarioSource& source, const StabilityMapOptions& o, 
   study["scenario"] = source.path();
   study["scenario_hash"] = sim::content_hash(source.effective_yaml(o.scenario.sets));
   study["sets"] = YAML::Node(YAML::NodeType::Sequence);
-  for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
+  for (const auto& s : o.scenario.sets) study["sets"].push_back(s.argument);
   study["case"] = case_name;
   study["param"]["path"] = o.param.path;
   study["param"]["values"] = YAML::Node(YAML::NodeType::Sequence);
@@ -303,7 +303,7 @@ std::vector<MapCell> predict_cells(sim::ScenarioSource& source, const StabilityM
     sim::ScenarioOptions so = o.scenario;
     so.cases = {case_name};
     if (o.param.path == "case") so.cases = {value};  // --param case=a,b: the scenario's own cases
-    else so.params.emplace_back(o.param.shown(), o.param.path + "=" + value);
+    else so.params.push_back(parse_override(o.param.path, value, o.param.shown()));  // once per value
     auto loaded = source.load(so);
     check_delays_in_periods(o, loaded.front().control_period);
     const AnalysisReport r = analyze_case(loaded.front(), o.at);
@@ -321,8 +321,9 @@ std::vector<MapCell> predict_cells(sim::ScenarioSource& source, const StabilityM
       if (o.simulate) {
         sim::ScenarioOptions run = so;
         // the dead time of the sensor the controller reads (the wrist's through a `sensor:` section)
-        run.params.emplace_back("--delay " + o.delay_argument,
-                                fmt::format("{}={:.9g}", loop_dead_time_key(loaded.front()), T));
+        // {:.9g} text, as the "KEY=T" argument this was: the run's dead time and effective.yaml stay what they were
+        run.params.push_back(make_override(loop_dead_time_key(loaded.front()), YAML::Node(fmt::format("{:.9g}", T)),
+                                           "--delay " + o.delay_argument));
         to_run.push_back(std::move(source.load(run).front()));  // every error before any run
       }
     }

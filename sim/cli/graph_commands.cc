@@ -40,10 +40,10 @@ void validate_design_spec(const std::string& file, bool werror) {
 void validate_scenario(const std::string& file, const std::vector<std::string>& sets, bool werror) {
   std::vector<Diagnostic> warnings;
   sim::ScenarioOptions options;
-  options.sets = sets;
+  options.sets = parse_set_arguments(sets);
   options.warnings = &warnings;
   auto cases = sim::load_scenario(file, options);
-  analysis::append_margin_warnings(cases, sets, warnings);
+  analysis::append_margin_warnings(cases, options.sets, warnings);
   report_warnings(warnings, werror);
   const auto unbuilt = std::count_if(cases.begin(), cases.end(), [](const auto& c) { return !c.graph; });
   if (unbuilt > 0) {

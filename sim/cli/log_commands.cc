@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 std::shared_ptr<const Graph> scenario_graph(const std::string& file, const std::vector<std::string>& sets,
                                             const std::vector<std::string>& cases) {
   std::vector<Diagnostic> warnings;
-  sim::ScenarioOptions options{sets, cases};
+  sim::ScenarioOptions options{parse_set_arguments(sets), cases};
   options.warnings = &warnings;
   const auto loaded = sim::load_scenario(file, options);
   report_warnings(warnings, false);

@@ -153,12 +153,12 @@ class Run : public Command {
     // --view: the bundle is read before anything runs, so that a missing one stops the run unstarted
     if (view_page_) bundle_ = sim::read_viewer_bundle(sim::viewer_bundle_dir());
     std::vector<Diagnostic> warnings;
-    sim::ScenarioOptions options{sets_, cases_};
+    sim::ScenarioOptions options{parse_set_arguments(sets_), cases_};
     options.warnings = &warnings;
     std::string effective;  // from the same parse as the cases
     options.effective_yaml = &effective;
     loaded_ = sim::load_scenario(scenario_, options);  // every error before any run
-    analysis::append_margin_warnings(loaded_, sets_, warnings);
+    analysis::append_margin_warnings(loaded_, options.sets, warnings);
     report_warnings(warnings, werror_);
     check_writable(out_dir_);
     sim::clear_previous_run(out_dir_);  // an earlier run's plots and case folders go (docs/scenarios.md)

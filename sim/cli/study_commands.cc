@@ -83,7 +83,7 @@ class Sweep : public Command {
   sim::SweepOptions options() const {
     sim::SweepOptions o;
     for (const auto& p : params_) o.params.push_back(sim::parse_sweep_param(p));
-    o.scenario = {sets_, cases_};
+    o.scenario.cases = cases_;
     o.jobs = jobs_;
     if (!shard_.empty()) std::tie(o.shard, o.shards) = sim::parse_shard(shard_);
     o.out_dir = out_dir_;
@@ -95,6 +95,7 @@ class Sweep : public Command {
       o.criterion = Expression::parse(monte_carlo_.criterion,
                                       ExpressionSource::command_line("--criterion", monte_carlo_.criterion));
     }
+    o.scenario.sets = parse_set_arguments(sets_);
     o.cancel = &g_cancel;
     // after every run is validated, before the first starts
     o.on_warnings = [werror = werror_, out_dir = out_dir_](const std::vector<Diagnostic>& warnings) {

@@ -53,21 +53,32 @@ sim::ScenarioCase load_point(sim::ScenarioSource& source, const DesignSpec& spec
   sim::ScenarioOptions options;
   options.sets = spec.sets;
   if (!spec.case_name.empty()) options.cases = {spec.case_name};
-  for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
-    for (const std::string& path : spec.parameters[p].paths) {
-      options.params.emplace_back(
-          fmt::format("{} parameters.{} = {} ({}={})", spec.file, spec.parameters[p].name, values[p], path, values[p]),
-          path + "=" + values[p]);
+  // a value that does not parse is reported with the load's errors, as the load finds them without it
+  std::vector<Diagnostic> errors;
+  auto add = [&](const std::string& path, const std::string& value, const std::string& shown_as) {
+    try {
+      options.params.push_back(parse_override(path, value, shown_as));
+    } catch (const ConfigError& e) {
+      errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
+  };
+  for (std::size_t p = 0; p < spec.parameters.size(); ++p) {
+    for (const std::string& path : spec.parameters[p].paths)
+      add(path, values[p],
+          fmt::format("{} parameters.{} = {} ({}={})", spec.file, spec.parameters[p].name, values[p], path, values[p]));
   }
   for (std::size_t i = 0; i < spec.conditions.size(); ++i) {
     const std::string& path = spec.conditions[i].distribution.path;
-    options.params.emplace_back(
-        fmt::format("{} conditions.{} {} ({}={})", spec.file, spec.conditions[i].name, label, path, conditions[i]),
-        path + "=" + conditions[i]);
+    add(path, conditions[i],
+        fmt::format("{} conditions.{} {} ({}={})", spec.file, spec.conditions[i].name, label, path, conditions[i]));
   }
-  std::vector<sim::ScenarioCase> cases = source.load(options);
-  return std::move(cases.front());
+  try {
+    std::vector<sim::ScenarioCase> cases = source.load(options);
+    if (errors.empty()) return std::move(cases.front());
+  } catch (const ConfigError& e) {
+    errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
+  }
+  throw ConfigError(std::move(errors));
 }
 
 StudyPlan make_plan(const DesignSpec& spec, std::uint64_t seed) {

@@ -265,8 +265,15 @@ void read_spec_keys(const ConfigNode& root, DesignSpec& spec, SpecMarks& marks, 
     if (sr.ok()) {
       for (const auto& [key, value] : set->entries()) {
         sr.allow(key.text());
-        spec.sets.push_back(key.text() + "=" + yaml_text(value.yaml()));
-        marks.sets.push_back(Located{key.mark(), key.path()});
+        // the value as the spec parsed it; the --set text of it only names it in messages
+        const std::string argument = key.text() + "=" + yaml_text(value.yaml());
+        try {
+          spec.sets.push_back(make_override(key.text(), value.yaml(), "--set " + argument));
+          spec.sets.back().argument = argument;
+          marks.sets.push_back(Located{key.mark(), key.path()});
+        } catch (const ConfigError& e) {
+          for (const Diagnostic& diag : e.diagnostics()) d.error(key.mark(), key.path(), diag.message);
+        }
       }
     }
   }

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "framework/expression.h"
+#include "framework/overrides.h"
 #include "sim/runner/distribution.h"
 
 namespace mvdc::design {
@@ -80,7 +81,9 @@ struct DesignSpec {
   std::string file;               ///< the spec file as given
   std::string scenario;           ///< the scenario's path, resolved against the spec's folder
   std::string case_name;          ///< the case designed for (the scenario's only case when not given)
-  std::vector<std::string> sets;  ///< `set:` as "PATH=VALUE", in file order
+  /// `set:` in file order: each the spec's own value, named in messages as the --set of it would be
+  /// (its `argument`, "PATH=VALUE", is for display only)
+  std::vector<Override> sets;
   std::vector<DesignParameter> parameters;
   std::vector<DesignCondition> conditions;
   std::vector<DesignRequirement> requirements;

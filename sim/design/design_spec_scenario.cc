@@ -18,14 +18,16 @@ namespace mvdc::design::detail {
 
 namespace {
 
-// One "PATH=VALUE" the spec writes into the scenario, and where the spec says it: the loader's
-// errors about it (located at a --set-like argument named `tag`) are moved there.
+// One value the spec writes into the scenario at a path, and where the spec says it: the errors
+// about it (located at a --set-like argument named `tag`) are moved there.
 struct Assignment {
-  std::string text;       ///< "PATH=VALUE"
+  std::string path;
+  std::string value;      ///< YAML text (unused for a `set:` entry)
   Located at;             ///< the spec's value that asks for it
   bool shown = false;     ///< messages start with "PATH = VALUE NOTE: "
   std::string note = {};  ///< after the value: which value of the spec it is
   std::string hint = {};  ///< after the message: what may help
+  const Override* set = nullptr;  ///< a `set:` entry: the override the spec read (its value as parsed)
 };
 
 // Loads the case with the assignments applied in order; nullopt (errors in `d`) when it fails.
@@ -35,30 +37,38 @@ std::optional<sim::ScenarioCase> load_case(sim::ScenarioSource& source, const st
   sim::ScenarioOptions options;
   options.cases = {case_name};
   std::vector<std::string> tags;
+  std::vector<Diagnostic> errors;  // the values' own, then the load's (the others still load)
   for (std::size_t i = 0; i < assignments.size(); ++i) {
-    tags.push_back(fmt::format("design spec value {} ({})", i, assignments[i].at.path));
-    options.params.emplace_back(tags.back(), assignments[i].text);
+    const Assignment& a = assignments[i];
+    tags.push_back(fmt::format("design spec value {} ({})", i, a.at.path));
+    try {
+      if (a.set) {
+        options.params.push_back(*a.set);
+        options.params.back().mark.file = std::make_shared<const std::string>(tags.back());
+      } else {
+        options.params.push_back(parse_override(a.path, a.value, tags.back()));
+      }
+    } catch (const ConfigError& e) {
+      errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
   }
   try {
     std::vector<sim::ScenarioCase> cases = source.load(options);
-    return std::move(cases.front());
+    if (errors.empty()) return std::move(cases.front());
   } catch (const ConfigError& e) {
-    for (const Diagnostic& diag : e.diagnostics()) {
-      const auto tag = diag.mark.file ? std::find(tags.begin(), tags.end(), *diag.mark.file) : tags.end();
-      if (tag == tags.end()) {
-        d.error(diag.mark, diag.path, diag.message);
-        continue;
-      }
-      const Assignment& a = assignments[static_cast<std::size_t>(tag - tags.begin())];
-      // the same refusal at another value (a path that does not exist) is said once
-      if (seen && !seen->insert(a.at.path + '\n' + diag.message).second) continue;
-      const std::size_t eq = a.text.find('=');
-      d.error(
-          a.at.mark, a.at.path,
-          a.shown
-              ? fmt::format("{} = {}{}: {}", a.text.substr(0, eq), a.text.substr(eq + 1), a.note, diag.message) + a.hint
-              : diag.message);
+    errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
+  }
+  for (const Diagnostic& diag : errors) {
+    const auto tag = diag.mark.file ? std::find(tags.begin(), tags.end(), *diag.mark.file) : tags.end();
+    if (tag == tags.end()) {
+      d.error(diag.mark, diag.path, diag.message);
+      continue;
     }
+    const Assignment& a = assignments[static_cast<std::size_t>(tag - tags.begin())];
+    // the same refusal at another value (a path that does not exist) is said once
+    if (seen && !seen->insert(a.at.path + '\n' + diag.message).second) continue;
+    d.error(a.at.mark, a.at.path,
+            a.shown ? fmt::format("{} = {}{}: {}", a.path, a.value, a.note, diag.message) + a.hint : diag.message);
   }
   return std::nullopt;
 }
@@ -217,7 +227,7 @@ std::vector<Assignment> nominal_assignments(const DesignSpec& spec, const SpecMa
     const DesignCondition& c = spec.conditions[i];
     if (marks.conditions[i].ok && !c.nominal.empty())
       nominals.push_back(
-          Assignment{c.distribution.path + "=" + c.nominal,
+          Assignment{c.distribution.path, c.nominal,
                      marks.conditions[i].has_nominal ? marks.conditions[i].nominal : marks.conditions[i].path, true});
   }
   return nominals;
@@ -234,7 +244,7 @@ std::vector<Assignment> condition_draws(const DesignSpec& spec, const SpecMarks&
                                  ? "; uniform(a, b, step=s) draws only a + k s"
                                  : "";
     if (auto value = draw_of(law, which, i))
-      draws.push_back(Assignment{law.path + "=" + *value, marks.conditions[i].dist, true,
+      draws.push_back(Assignment{law.path, *value, marks.conditions[i].dist, true,
                                  law.kind == sim::Distribution::Kind::kChoice && which != Draw::kSample
                                      ? " (one of its choices)"
                                      : draw_note(which),
@@ -256,7 +266,7 @@ void check_values_load(const DesignSpec& spec, const SpecMarks& marks, sim::Scen
       const SpecMarks::Parameter& m = marks.parameters[i];
       if (!m.ok) continue;
       for (std::size_t k = 0; k < spec.parameters[i].paths.size(); ++k)
-        all.push_back(Assignment{spec.parameters[i].paths[k] + "=" + values[i], at ? (*at)[i] : m.paths[k], true});
+        all.push_back(Assignment{spec.parameters[i].paths[k], values[i], at ? (*at)[i] : m.paths[k], true});
     }
     all.insert(all.end(), conditions.begin(), conditions.end());
     load_case(source, spec.case_name, all, d, &seen);
@@ -282,7 +292,8 @@ void check_against_scenario(DesignSpec& spec, const SpecMarks& marks, Diagnostic
   std::optional<sim::ScenarioSource> source;
   if (!spec.scenario.empty()) open_scenario(spec, marks, source, d);
   std::vector<Assignment> sets;
-  for (std::size_t i = 0; i < spec.sets.size(); ++i) sets.push_back(Assignment{spec.sets[i], marks.sets[i], false});
+  for (std::size_t i = 0; i < spec.sets.size(); ++i)
+    sets.push_back(Assignment{spec.sets[i].path, {}, marks.sets[i], false, {}, {}, &spec.sets[i]});
   if (source) {
     base = load_case(*source, spec.case_name, sets, d);
     // a refused `set:` is reported; the checks below then go by the scenario without it

@@ -21,10 +21,11 @@ std::vector<sim::ScenarioCase> load_all(const TestCommand& command) {
   std::vector<sim::ScenarioCase> out;
   std::vector<std::string> found_cases;
   std::vector<std::string> all_cases;
+  const std::vector<Override> sets = parse_set_arguments(command.sets);
   for (const std::string& file : command.scenarios) {
     try {
       sim::ScenarioOptions options;
-      options.sets = command.sets;
+      options.sets = sets;
       const std::vector<std::string> names = sim::scenario_case_names(file);
       for (const auto& n : names)
         if (std::find(all_cases.begin(), all_cases.end(), n) == all_cases.end()) all_cases.push_back(n);

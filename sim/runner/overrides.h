@@ -8,8 +8,11 @@
 
 namespace mvdc::sim {
 
+using mvdc::make_override;
 using mvdc::Override;
+using mvdc::parse_override;
 using mvdc::parse_set_argument;
+using mvdc::parse_set_arguments;
 
 /// The sections of a scenario (and of its controller) that may be absent, all their keys
 /// defaulted: a --set or a case may write into them anyway.

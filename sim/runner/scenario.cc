@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include <fmt/format.h>
@@ -148,8 +149,8 @@ ConfigNode copy_of(const ConfigNode& tree, const std::shared_ptr<MarkOverrides>&
 }
 
 // The case's trees: the scenario and the controller file it names, with the overrides applied.
-LoadedTrees load_trees(ParsedScenario& parsed, const std::string& case_name, const std::vector<std::string>& sets,
-                       const std::vector<std::pair<std::string, std::string>>& params, Diagnostics& d) {
+LoadedTrees load_trees(ParsedScenario& parsed, const std::string& case_name, const std::vector<Override>& sets,
+                       const std::vector<Override>& params, Diagnostics& d) {
   const std::string& path = parsed.path;
   LoadedTrees t;
   std::optional<ConfigNode> case_entry;
@@ -167,19 +168,23 @@ LoadedTrees load_trees(ParsedScenario& parsed, const std::string& case_name, con
     if (auto entry = t.root.find("cases")->find(case_name)) {
       for (const auto& [key, value] : entry->entries()) {
         if (key.text() == "expect") continue;  // the case's expectations, read by read_case
-        overrides.push_back(Override{key.text(), value.yaml(), key.mark(), t.root.file(), {}});
+        overrides.push_back(Override{key.text(), value.yaml(), key.mark(), t.root.file(), {}, {}});
       }
     }
   }
-  auto parse = [&](const std::string& assignment, const std::string& shown_as) {
-    try {
-      overrides.push_back(parse_set_argument(assignment, shown_as));
-    } catch (const ConfigError& e) {
-      for (const auto& diag : e.diagnostics()) d.error(diag.mark, diag.path, diag.message);
+  // the options' values are written into this load's trees, so each load takes a copy of them
+  // (apply_override shares the node it writes); yaml-cpp does not promise that reading one node
+  // on several threads at once is safe, and options may be shared, so the copies are taken one at a time
+  {
+    static std::mutex copying;
+    std::lock_guard<std::mutex> lock(copying);
+    for (const auto* list : {&sets, &params}) {
+      for (const Override& o : *list) {
+        overrides.push_back(o);
+        overrides.back().value.reset(YAML::Clone(o.value));  // rebinds (operator= would write into o.value)
+      }
     }
-  };
-  for (const std::string& s : sets) parse(s, std::string());
-  for (const auto& [given, assignment] : params) parse(assignment, given);
+  }
   // `controller:` itself first: it names the file that `controller.` paths reach into
   for (const Override& o : overrides) {
     if (o.path == "controller") apply_override(t.root.yaml(), o, *t.marks, d);
@@ -441,7 +446,7 @@ std::vector<ScenarioCase> ScenarioSource::load(const ScenarioOptions& options) {
   return out;
 }
 
-std::string ScenarioSource::effective_yaml(const std::vector<std::string>& sets) {
+std::string ScenarioSource::effective_yaml(const std::vector<Override>& sets) {
   Diagnostics d;
   LoadedTrees trees = load_trees(*parsed_, std::string(), sets, {}, d);
   dedupe_and_throw(d);
@@ -452,7 +457,7 @@ std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioO
   return ScenarioSource(path).load(options);
 }
 
-std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets) {
+std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets) {
   return ScenarioSource(path).effective_yaml(sets);
 }
 

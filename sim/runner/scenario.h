@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "framework/graph.h"
+#include "framework/overrides.h"
 #include "sim/environment.h"
 #include "sim/force_sensor.h"
 #include "sim/planar_arm.h"
@@ -106,16 +107,20 @@ struct ScenarioCase {
 };
 
 struct ScenarioOptions {
-  std::vector<std::string> sets;   ///< "PATH=VALUE" overrides, applied after the case's
+  /// --set overrides (parse_set_arguments: parsed by the front end, once), applied after the case's
+  std::vector<Override> sets;
   std::vector<std::string> cases;  ///< run only these (empty: all)
-  /// A sweep's values: (the argument as shown in messages, e.g. "--param PATH=v1,v2", and the
-  /// "PATH=VALUE" of this run), applied after `sets`.
-  std::vector<std::pair<std::string, std::string>> params = {};
+  /// A study's values for this run (a sweep's --param values and draws, a map cell's dead time),
+  /// each named in messages by its mark ("--param PATH=v1,v2"), applied after `sets`.
+  std::vector<Override> params = {};
   /// When set, every warning of the load (docs/reliability.md) is appended here, each once.
   std::vector<Diagnostic>* warnings = nullptr;
   /// When set, receives effective_scenario_yaml(path, sets) from the same parse of the file.
   std::string* effective_yaml = nullptr;
 };
+// Every load writes a copy of each override's value into its own copy of the trees, so options
+// (and their values) may be shared by loads on other threads. An override with a value_file is
+// not for options (its value's positions would be lost in the copy): cases: only.
 
 struct ParsedScenario;
 
@@ -136,7 +141,7 @@ class ScenarioSource {
   /// As load_scenario().
   std::vector<ScenarioCase> load(const ScenarioOptions& options);
   /// As effective_scenario_yaml().
-  std::string effective_yaml(const std::vector<std::string>& sets);
+  std::string effective_yaml(const std::vector<Override>& sets);
 
  private:
   std::unique_ptr<ParsedScenario> parsed_;
@@ -148,7 +153,7 @@ class ScenarioSource {
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options);
 
 /// The scenario with only the --set overrides applied and the controller inlined (cases kept).
-std::string effective_scenario_yaml(const std::string& path, const std::vector<std::string>& sets);
+std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets);
 
 /// The case names of a scenario file, in file order ({"default"} without `cases:`).
 std::vector<std::string> scenario_case_names(const std::string& path);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -13,6 +14,7 @@
 
 #include "sim/runner/atomic_file.h"
 #include "sim/runner/expectations.h"
+#include "sim/runner/overrides.h"
 #include "sim/runner/pass_rate.h"
 #include "sim/runner/shard_file.h"
 #include "studies/executor.h"
@@ -37,7 +39,7 @@ YAML::Node sweep_study(const std::string& scenario, const SweepOptions& o, const
   study["scenario"] = scenario;
   study["scenario_hash"] = content_hash(effective);
   study["sets"] = YAML::Node(YAML::NodeType::Sequence);
-  for (const auto& s : o.scenario.sets) study["sets"].push_back(s);
+  for (const auto& s : o.scenario.sets) study["sets"].push_back(s.argument);
   study["cases"] = YAML::Node(YAML::NodeType::Sequence);
   for (const auto& c : cases) study["cases"].push_back(c);
   study["params"] = YAML::Node(YAML::NodeType::Sequence);
@@ -123,6 +125,67 @@ SweepGrid sweep_grid(const SweepOptions& o, std::size_t case_count) {
   return SweepGrid{samples, grid, shard_slice(o.shard, o.shards, total)};
 }
 
+// The study's values as overrides, each --param value and --dist choice parsed once (when a run of
+// this shard first takes it) and a drawn number written as the scalar it is; a bad one is reported
+// as a run's load reported it, every message once in run order (throw_if_any).
+class StudyValues {
+ public:
+  explicit StudyValues(const SweepOptions& o) : o_(o), params_(o.params.size()), choices_(o.dists.size()) {}
+
+  // --param number p at `value` (one of its values)
+  void add_param(std::size_t p, const std::string& value, std::vector<Override>& out) {
+    auto it = params_[p].find(value);
+    if (it == params_[p].end()) {
+      std::optional<Override> parsed = attempt([&] { return parse_override(o_.params[p].path, value, o_.params[p].shown()); });
+      if (!parsed) return;
+      it = params_[p].emplace(value, std::move(*parsed)).first;
+    }
+    out.push_back(it->second);
+  }
+
+  // --dist number d's draw `value` for `sample`, named by its --dist and sample in messages
+  void add_draw(std::size_t d, long sample, const std::string& value, std::vector<Override>& out) {
+    const Distribution& dist = o_.dists[d];
+    const std::string shown = fmt::format("--dist {} sample {} ({}={})", dist.text, sample, dist.path, value);
+    if (dist.kind != Distribution::Kind::kChoice) {
+      // a number drawn: its shortest exact decimal as a scalar, as the YAML of that text would be
+      if (auto o = attempt([&] { return make_override(dist.path, YAML::Node(value), shown); })) out.push_back(*o);
+      return;
+    }
+    auto it = choices_[d].find(value);
+    if (it == choices_[d].end()) {
+      std::optional<Override> parsed = attempt([&] { return parse_override(dist.path, value, shown); });
+      if (!parsed) return;
+      it = choices_[d].emplace(value, std::move(*parsed)).first;
+    }
+    out.push_back(it->second);
+    out.back().mark.file = std::make_shared<const std::string>(shown);  // this run's sample
+  }
+
+  void throw_if_any() const {
+    if (!errors_.empty()) throw ConfigError(errors_);
+  }
+
+ private:
+  template <typename Build>
+  std::optional<Override> attempt(Build build) {
+    try {
+      return build();
+    } catch (const ConfigError& e) {
+      for (const Diagnostic& diag : e.diagnostics()) {
+        const std::string text = diag.to_string();
+        if (std::none_of(errors_.begin(), errors_.end(), [&](const Diagnostic& x) { return x.to_string() == text; }))
+          errors_.push_back(diag);
+      }
+      return std::nullopt;
+    }
+  }
+
+  const SweepOptions& o_;
+  std::vector<std::map<std::string, Override>> params_, choices_;  // parsed, by value text
+  std::vector<Diagnostic> errors_;
+};
+
 // the runs of this shard and their scenario options (cheap, serial)
 struct SweepPlan {
   std::vector<SweepRun> runs;
@@ -131,6 +194,7 @@ struct SweepPlan {
 
 SweepPlan plan_runs(const SweepOptions& o, const std::vector<std::string>& cases, const SweepGrid& g) {
   SweepPlan plan;
+  StudyValues parsed(o);
   for (long index = g.slice.begin; index < g.slice.end; ++index) {
     SweepRun run;
     run.index = index;
@@ -151,16 +215,14 @@ SweepPlan plan_runs(const SweepOptions& o, const std::vector<std::string>& cases
     // the draws first (as --set would apply them), each shown as its --dist and sample in messages
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       run.draws.push_back(draw(o.dists[d], o.seed, static_cast<std::uint64_t>(run.sample), d));
-      so.params.emplace_back(
-          fmt::format("--dist {} sample {} ({}={})", o.dists[d].text, run.sample, o.dists[d].path, run.draws.back()),
-          o.dists[d].path + "=" + run.draws.back());
+      parsed.add_draw(d, run.sample, run.draws.back(), so.params);
     }
-    for (std::size_t p = 0; p < o.params.size(); ++p)
-      so.params.emplace_back(o.params[p].shown(), o.params[p].path + "=" + values[p]);
+    for (std::size_t p = 0; p < o.params.size(); ++p) parsed.add_param(p, values[p], so.params);
     run.values = values;
     plan.runs.push_back(std::move(run));
     plan.options.push_back(std::move(so));
   }
+  parsed.throw_if_any();
   return plan;
 }
 

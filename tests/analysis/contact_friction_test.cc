@@ -85,7 +85,7 @@ TEST(ContactFriction, RegimeIsStickingWithinTheStaticCone) {
 sim::ScenarioCase incline(const std::string& c, std::vector<std::string> sets = {}) {
   sim::ScenarioOptions o;
   o.cases = {c};
-  o.sets = std::move(sets);
+  o.sets = parse_set_arguments(sets);
   return sim::load_scenario(kScenario, o).front();
 }
 
@@ -185,7 +185,7 @@ TEST(ContactFriction, PandaWipingStickSlipsBetweenTheCrossings) {
   auto panda = [&](double dead_time) {
     sim::ScenarioOptions o;
     o.cases = {"z_only"};
-    o.sets = {"sensors.force.dead_time=" + std::to_string(dead_time), "duration=12"};
+    o.sets = parse_set_arguments({"sensors.force.dead_time=" + std::to_string(dead_time), "duration=12"});
     return sim::load_scenario(file, o).front();
   };
   const sim::ScenarioCase at35 = panda(0.035), at50 = panda(0.05);

@@ -18,7 +18,8 @@ using test::source_path;
 
 std::vector<Diagnostic> warnings_of(const std::string& file, const std::string& c,
                                     const std::vector<std::string>& sets = {}) {
-  return margin_warnings(sim::load_scenario(file, sim::ScenarioOptions{sets, {c}}).front(), sets);
+  const sim::ScenarioOptions o{parse_set_arguments(sets), {c}};
+  return margin_warnings(sim::load_scenario(file, o).front(), o.sets);
 }
 
 TEST(MarginWarnings, RetuneThatBringsTheMarginNearTheDeadTimeWarnsAtItsEvent) {

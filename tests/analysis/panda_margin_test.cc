@@ -23,7 +23,7 @@ const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/paper/pand
 sim::ScenarioCase panda_case(const std::string& c, double dead_time) {
   sim::ScenarioOptions o;
   o.cases = {c};
-  o.sets = {fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12"};
+  o.sets = parse_set_arguments({fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12"});
   return sim::load_scenario(kScenario, o).front();
 }
 
@@ -85,7 +85,7 @@ TEST(PandaMargins, JointFrictionIsJointDamping) {
   EXPECT_GT(r.sampled.margin, 0.060);
   sim::ScenarioOptions o;
   o.cases = {"zeta_3"};
-  o.sets = {"robot.joint_friction=false"};
+  o.sets = parse_set_arguments({"robot.joint_friction=false"});
   const AnalysisReport frictionless = analyze_case(sim::load_scenario(kScenario, o).front());
   ASSERT_EQ(frictionless.sampled.kind, DelayMargin::Kind::kFinite);
   EXPECT_NEAR(frictionless.sampled.margin, 0.016169, 5e-6);
@@ -98,8 +98,8 @@ TEST(PandaMargins, FrictionlessArmInsideItsSimulatedBrackets) {
     auto frictionless = [&](double dead_time) {
       sim::ScenarioOptions o;
       o.cases = {b.name};
-      o.sets = {fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12",
-                "robot.joint_friction=false"};
+      o.sets = parse_set_arguments({fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12",
+                "robot.joint_friction=false"});
       return sim::load_scenario(kScenario, o).front();
     };
     const AnalysisReport r = analyze_case(frictionless(0.005));

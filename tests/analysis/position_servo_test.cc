@@ -38,7 +38,7 @@ sim::ScenarioCase load(const std::string& file, const std::string& c, std::vecto
   sim::ScenarioOptions o;
   if (!c.empty()) o.cases = {c};
   sets.push_back("sensors.force.noise_std=0");
-  o.sets = sets;
+  o.sets = parse_set_arguments(sets);
   return sim::load_scenario(file, o).front();
 }
 

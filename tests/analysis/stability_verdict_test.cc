@@ -121,7 +121,7 @@ std::vector<MapCell> simulated_map(const std::string& scenario, const std::strin
   o.param = sim::parse_sweep_param("case=" + cases);
   o.delay_argument = "0:0.04:0.005";
   o.delays = parse_delay_range(o.delay_argument);
-  o.scenario.sets = std::move(sets);
+  o.scenario.sets = parse_set_arguments(sets);
   o.simulate = true;
   o.jobs = 2;
   o.progress = false;
@@ -189,13 +189,13 @@ TEST(StabilityMapSimulate, NoisyDampingSweepAgreesWithThePrediction) {
 TEST(StabilityMapSimulate, AFaultEndsTheJudgedWindow) {
   sim::ScenarioOptions o;
   o.cases = {"zeta_3"};
-  o.sets = {"events=[{time: 2.5, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"};
+  o.sets = parse_set_arguments({"events=[{time: 2.5, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"});
   const SimulatedVerdict v =
       simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
   EXPECT_EQ(v.kind, Kind::kStable) << v.reason;
   EXPECT_NEAR(v.window_from, 0.633, 1e-9);  // the first contact
   EXPECT_NEAR(v.window_to, 2.5, 1e-9);
-  o.sets = {"events=[{time: 1.0, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"};
+  o.sets = parse_set_arguments({"events=[{time: 1.0, fault: spike, sensor: force, duration: 0.05, magnitude: 30}]"});
   const SimulatedVerdict early =
       simulate_and_judge(sim::load_scenario(test::source_path("graphs/paper/damping_sweep.yaml"), o).front());
   EXPECT_EQ(early.kind, Kind::kCannotJudge);

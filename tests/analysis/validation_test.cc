@@ -20,7 +20,7 @@ const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/paper/damp
 bool unstable_at(const std::string& c, int samples, double dt) {
   sim::ScenarioOptions o;
   o.cases = {c};
-  o.sets = {fmt::format("sensors.force.dead_time={:.9g}", samples * dt)};
+  o.sets = parse_set_arguments({fmt::format("sensors.force.dead_time={:.9g}", samples * dt)});
   return simulate_and_judge(sim::load_scenario(kScenario, o).front()).unstable();
 }
 

@@ -302,7 +302,7 @@ void sweep_prepare(benchmark::State& state) {
     for (const std::string& value : param.values) {
       sim::ScenarioOptions so;
       so.cases = {"default"};
-      so.sets = {param.path + "=" + value};
+      so.params = {mvdc::parse_override(param.path, value, param.shown())};
       auto loaded = sim::load_scenario(paper_scenario(), so);
       benchmark::DoNotOptimize(loaded.data());
     }

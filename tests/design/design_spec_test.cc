@@ -67,6 +67,13 @@ DesignParameter range_parameter(DesignParameter::Scale scale, double low, double
 
 using Values = std::vector<std::string>;
 
+// `set:` as the --set arguments it is shown as in messages
+Values arguments_of(const std::vector<Override>& sets) {
+  Values out;
+  for (const Override& o : sets) out.push_back(o.argument);
+  return out;
+}
+
 TEST(DesignSpec, ReadsTheSampleSpecFieldByField) {
   std::vector<Diagnostic> warnings;
   const DesignSpec s = load_design_spec(source_path(kFixture), &warnings);
@@ -74,7 +81,7 @@ TEST(DesignSpec, ReadsTheSampleSpecFieldByField) {
   EXPECT_EQ(s.file, source_path(kFixture));
   EXPECT_EQ(s.scenario, source_path("graphs/paper/delay_sweep.yaml"));
   EXPECT_EQ(s.case_name, "zeta_3");
-  EXPECT_EQ(s.sets, (std::vector<std::string>{"outputs.trace=false", "metrics.settle_band=0.02"}));
+  EXPECT_EQ(arguments_of(s.sets), (Values{"outputs.trace=false", "metrics.settle_band=0.02"}));
   ASSERT_EQ(s.parameters.size(), 1u);
   const DesignParameter& z = s.parameters[0];
   EXPECT_EQ(z.name, "zeta");
@@ -208,7 +215,8 @@ TEST(DesignSpec, TheScenarioIsRelativeToTheSpecsFolder) {
   EXPECT_EQ(s.scenario, "graphs/paper/delay_sweep.yaml");
 }
 
-// `set:` keeps each value's YAML text (a flow list, a quoted string) and the file's order.
+// `set:` keeps each value as the spec parsed it (a flow list, a quoted string), shown by its YAML
+// text, in the file's order.
 TEST(DesignSpec, SetKeepsTheYamlTextOfEachValue) {
   TempSpec spec(R"(scenario: @PAPER@/paper_scenario.yaml
 set:
@@ -222,9 +230,20 @@ requirements:
   - {condition: settling_time < 1, probability: 0.9}
 objective: {minimize: settling_time}
 )");
-  EXPECT_EQ(load_design_spec(spec.path).sets,
-            (Values{"gravity=[0, 0, -9.81]", "sensors.force.sample=\"control_instant\"",
-                    "outputs={trace: false, plot: false}", "duration=2.50"}));
+  const std::vector<Override> sets = load_design_spec(spec.path).sets;
+  EXPECT_EQ(arguments_of(sets), (Values{"gravity=[0, 0, -9.81]", "sensors.force.sample=\"control_instant\"",
+                                        "outputs={trace: false, plot: false}", "duration=2.50"}));
+  ASSERT_EQ(sets.size(), 4u);
+  EXPECT_EQ(sets[0].path, "gravity");
+  ASSERT_TRUE(sets[0].value.IsSequence());
+  EXPECT_EQ(sets[0].value[2].as<double>(), -9.81);
+  EXPECT_EQ(sets[1].value.Tag(), "!");  // quoted: a string, as the scenario reads it
+  EXPECT_EQ(sets[1].value.Scalar(), "control_instant");
+  EXPECT_EQ(sets[2].value["plot"].Scalar(), "false");
+  EXPECT_EQ(sets[3].value.Scalar(), "2.50");  // the text as written
+  // named in messages as the --set of it: the value starts after "PATH="
+  EXPECT_EQ(*sets[3].mark.file, "--set duration=2.50");
+  EXPECT_EQ(sets[3].mark.column, 10);
 }
 
 TEST(DesignSpec, DesignExpressionNamesAreMetricsAnalysisParametersConditions) {

@@ -202,14 +202,14 @@ Result check_arguments(std::string_view input) {
   if (applied_cleanly && worst.outcome != Outcome::kFinding) {
     merge(guard([&] {
       sim::ScenarioOptions options;
-      options.sets.push_back(argument);
+      options.sets.push_back(sim::parse_set_argument(argument));
       (void)sim::load_scenario(paper_scenario_path().string(), options);
     }));
   }
   merge(guard([&] {
     sim::SweepParam p = sim::parse_sweep_param(argument);
     if (p.values.empty()) throw std::logic_error("parse_sweep_param returned no values");
-    for (const auto& v : p.values) (void)sim::parse_set_argument(p.path + "=" + v);
+    for (const auto& v : p.values) (void)sim::parse_override(p.path, v, p.shown());
   }));
   merge(guard([&] {
     auto [k, n] = sim::parse_shard(argument);

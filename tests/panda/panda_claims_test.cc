@@ -27,7 +27,7 @@ std::map<std::string, MetricMap> run_all(const std::string& file) {
     std::string all = sets;
     for (std::size_t from = 0; from < all.size();) {
       const std::size_t to = std::min(all.find(';', from), all.size());
-      if (to > from) so.sets.push_back(all.substr(from, to - from));
+      if (to > from) so.sets.push_back(parse_set_argument(all.substr(from, to - from)));
       from = to + 1;
     }
   }

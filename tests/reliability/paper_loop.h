@@ -43,7 +43,7 @@ inline std::shared_ptr<const Graph> paper_graph(const std::string& extra) {
 inline std::vector<PaperStep> run_paper(std::shared_ptr<const Graph> graph, double sign, double duration,
                                         double dead_time = -1.0) {
   ScenarioOptions options;
-  options.sets = {"duration=" + std::to_string(duration)};
+  options.sets = mvdc::parse_set_arguments({"duration=" + std::to_string(duration)});
   const ScenarioCase c =
       load_scenario(std::string(MVDC_SOURCE_DIR) + "/graphs/paper/paper_scenario.yaml", options).front();
   if (!graph) graph = c.graph;

@@ -24,7 +24,7 @@ std::string source_path(const std::string& relative) { return std::string(MVDC_S
 // Runs every case of a scenario (writing nothing) and returns metrics by case name.
 std::map<std::string, CaseMetrics> run_scenario(const std::string& relative, std::vector<std::string> sets = {}) {
   ScenarioOptions options;
-  options.sets = std::move(sets);
+  options.sets = parse_set_arguments(sets);
   std::map<std::string, CaseMetrics> out;
   for (const ScenarioCase& c : load_scenario(source_path(relative), options)) {
     const RunResult r = run_case(c, RunOptions{});

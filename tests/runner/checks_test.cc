@@ -99,14 +99,14 @@ TEST(Checks, CaseNameSurvivesItsEffectiveYaml) {
 TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
   const std::string file = source_path("graphs/paper/contact_loss.yaml");
   ASSERT_EQ(test::read_text(file).find("outputs:"), std::string::npos);
-  auto cases = load_scenario(file, {{"outputs.plot=false", "metrics.settle_band=0.05"}, {}});
+  auto cases = load_scenario(file, {parse_set_arguments({"outputs.plot=false", "metrics.settle_band=0.05"}), {}});
   ASSERT_FALSE(cases.empty());
   EXPECT_FALSE(cases[0].outputs.plot);
   EXPECT_TRUE(cases[0].outputs.trace);
   EXPECT_DOUBLE_EQ(cases[0].metrics.settle_band, 0.05);
   // a created section is still read strictly, positioned at the --set argument
   try {
-    load_scenario(file, {{"outputs.plto=false"}, {}});
+    load_scenario(file, {parse_set_arguments({"outputs.plto=false"}), {}});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(
@@ -117,7 +117,7 @@ TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
 
 TEST(Checks, SetMiddleKeySuggestsTheClosestKey) {
   try {
-    load_scenario(kPaper, {{"controller.nodes.admitance.mass=2"}, {}});
+    load_scenario(kPaper, {parse_set_arguments({"controller.nodes.admitance.mass=2"}), {}});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
@@ -129,7 +129,7 @@ TEST(Checks, SetMiddleKeySuggestsTheClosestKey) {
 SweepOptions sweep_options(const std::string& out, std::vector<std::string> params) {
   SweepOptions o;
   for (const auto& p : params) o.params.push_back(parse_sweep_param(p));
-  o.scenario.sets = {"duration=0.05", "outputs.plot=false"};
+  o.scenario.sets = parse_set_arguments({"duration=0.05", "outputs.plot=false"});
   o.out_dir = out;
   o.progress = false;
   return o;

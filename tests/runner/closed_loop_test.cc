@@ -14,7 +14,7 @@ namespace {
 
 ScenarioCase load_case(const std::string& file, std::vector<std::string> sets, const std::string& name = {}) {
   ScenarioOptions o;
-  o.sets = std::move(sets);
+  o.sets = parse_set_arguments(sets);
   if (!name.empty()) o.cases = {name};
   return load_scenario(test::source_path(file), o).front();
 }

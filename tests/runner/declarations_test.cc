@@ -118,7 +118,7 @@ TEST(Declarations, UnknownKeyListsExactlyTheDeclaredKeys) {
   for (const Probe& p : probes) {
     SCOPED_TRACE(p.set);
     ScenarioOptions o;
-    o.sets = {"duration=1", p.set};
+    o.sets = parse_set_arguments({"duration=1", p.set});
     const std::string error = load_error(file, o);
     EXPECT_NE(error.find(std::string(p.path) + ": unknown key 'zzz'; valid keys: " + sorted_names(p.section)),
               std::string::npos)
@@ -156,12 +156,12 @@ TEST(Declarations, TraceEveryIsReadAndDefaultsToOne) {
   const std::string file = "graphs/paper/paper_scenario.yaml";
   EXPECT_EQ(load_scenario(file, {})[0].outputs.trace_every, 1);
   ScenarioOptions o;
-  o.sets = {"outputs.trace_every=10"};
+  o.sets = parse_set_arguments({"outputs.trace_every=10"});
   EXPECT_EQ(load_scenario(file, o)[0].outputs.trace_every, 10);
-  o.sets = {"outputs.trace_every=0"};
+  o.sets = parse_set_arguments({"outputs.trace_every=0"});
   EXPECT_EQ(load_error(file, o),
             "--set outputs.trace_every=0:1:21: error: outputs.trace_every: must be positive, found 0");
-  o.sets = {"outputs.trace_every=2.5"};
+  o.sets = parse_set_arguments({"outputs.trace_every=2.5"});
   EXPECT_EQ(load_error(file, o),
             "--set outputs.trace_every=2.5:1:21: error: outputs.trace_every: expected an integer, found '2.5'");
 }
@@ -172,7 +172,7 @@ TEST(Declarations, ScenarioIsParsedOncePerLoad) {
   const std::string file = "graphs/paper/damping_sweep.yaml";  // 4 cases, controller: ../mvdfc.yaml
   std::string effective;
   ScenarioOptions o;
-  o.sets = {"sensors.force.dead_time=0.01"};
+  o.sets = parse_set_arguments({"sensors.force.dead_time=0.01"});
   o.effective_yaml = &effective;
   const std::size_t before = yaml_parse_count();
   const auto cases = load_scenario(file, o);
@@ -197,21 +197,22 @@ TEST(Declarations, AScenarioSourceLoadsLikeAFreshLoadEveryTime) {
   std::vector<std::string> effective;
   for (const std::string ratio : {"2", "5", "2"}) {
     ScenarioOptions o;
-    o.sets = {"duration=0.5"};
+    o.sets = parse_set_arguments({"duration=0.5"});
     o.cases = {"zeta_3"};
-    o.params = {{"--param", "controller.nodes.admittance.damping_ratio=" + ratio}};
+    o.params = {parse_override("controller.nodes.admittance.damping_ratio", ratio, "--param")};
     const auto cases = source.load(o);
     ASSERT_EQ(cases.size(), 1u);
     effective.push_back(cases.front().effective_yaml);
   }
-  EXPECT_EQ(source.effective_yaml({"duration=0.5"}), effective_scenario_yaml(file, {"duration=0.5"}));
+  const std::vector<Override> duration = parse_set_arguments({"duration=0.5"});
+  EXPECT_EQ(source.effective_yaml(duration), effective_scenario_yaml(file, duration));
   EXPECT_EQ(source.case_names(), scenario_case_names(file));
   const std::size_t parses = yaml_parse_count() - before;
   EXPECT_EQ(parses, 2u + 2u + 1u);  // the source's 2, effective_scenario_yaml's 2, scenario_case_names' 1
   EXPECT_EQ(effective[0], effective[2]);
   EXPECT_NE(effective[0], effective[1]);
   auto fresh =
-      load_scenario(file, {{"duration=0.5"}, {"zeta_3"}, {{"--param", "controller.nodes.admittance.damping_ratio=5"}}});
+      load_scenario(file, {duration, {"zeta_3"}, {parse_override("controller.nodes.admittance.damping_ratio", "5", "--param")}});
   EXPECT_EQ(effective[1], fresh.front().effective_yaml);
 }
 

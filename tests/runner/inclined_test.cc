@@ -27,7 +27,7 @@ const double kContactX = 0.640856;  // task x of the contact point (the target's
 
 TraceColumns run(const std::vector<std::string>& sets = {}) {
   ScenarioOptions options;
-  options.sets = sets;
+  options.sets = parse_set_arguments(sets);
   const std::vector<ScenarioCase> cases = load_scenario(kScenario, options);
   EXPECT_EQ(cases.size(), 1u);
   TraceColumns trace;

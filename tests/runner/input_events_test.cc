@@ -141,7 +141,7 @@ events:
 TEST(InputEvents, ARefusedRunTimeValueIsCountedInTheSummary) {
   ScenarioOptions o;
   o.cases = {"instant"};
-  o.sets = {"duration=2.1"};
+  o.sets = parse_set_arguments({"duration=2.1"});
   ScenarioCase c = load_scenario(test::source_path("graphs/tasks/retune.yaml"), o).front();
   int refused = 0;
   for (EventSpec& e : c.events) {

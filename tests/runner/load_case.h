@@ -12,7 +12,7 @@ namespace mvdc::test {
 inline sim::ScenarioCase load_case(const std::string& file, const std::vector<std::string>& sets = {},
                                    const std::string& name = {}) {
   sim::ScenarioOptions o;
-  o.sets = sets;
+  o.sets = mvdc::parse_set_arguments(sets);
   if (!name.empty()) o.cases = {name};
   return sim::load_scenario(file, o).front();
 }

@@ -39,7 +39,7 @@ std::string merge_error(const std::vector<std::string>& dirs, const std::string&
 SweepOptions monte_carlo(const std::string& out, int shard, int shards) {
   SweepOptions o;
   o.params = {parse_sweep_param("sensors.force.dead_time=0.005,0.01")};
-  o.scenario.sets = {"duration=0.3"};
+  o.scenario.sets = parse_set_arguments({"duration=0.3"});
   o.scenario.cases = {"zeta_3"};
   o.samples = 3;
   o.seed = 11;
@@ -84,7 +84,7 @@ TEST(Merge, StabilityMapShardsEqualTheSingleMapIncludingThePng) {
     analysis::StabilityMapOptions o;
     o.param = parse_sweep_param("controller.nodes.admittance.damping_ratio=2,4");
     o.delays = analysis::parse_delay_range("0.01:0.02:0.01");
-    o.scenario.sets = {"duration=0.3"};
+    o.scenario.sets = parse_set_arguments({"duration=0.3"});
     o.simulate = true;
     o.shard = shard;
     o.shards = shards;

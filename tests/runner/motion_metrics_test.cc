@@ -26,7 +26,7 @@ const char* const kWipe = "tests/runner/motion_scenarios/wipe_plane.yaml";
 const char* const kLift = "controller.nodes.target.waypoints[1].position=[0.5, -0.49]";
 
 ScenarioCase wipe_case(std::vector<std::string> sets = {}) {
-  return load_scenario(source_path(kWipe), {std::move(sets), {}}).front();
+  return load_scenario(source_path(kWipe), {parse_set_arguments(sets), {}}).front();
 }
 
 std::vector<std::string> split(const std::string& line) {

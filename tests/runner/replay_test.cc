@@ -53,7 +53,7 @@ Csv read_csv(const std::string& path) {
 
 ScenarioOptions with_sets(std::vector<std::string> sets) {
   ScenarioOptions options;
-  options.sets = std::move(sets);
+  options.sets = parse_set_arguments(sets);
   return options;
 }
 
@@ -70,7 +70,7 @@ Replayed run_and_replay(const test::TempDir& dir, const std::string& file, const
                         std::vector<std::string> sets) {
   sets.push_back("outputs.robot_state=true");
   ScenarioOptions options;
-  options.sets = sets;
+  options.sets = parse_set_arguments(sets);
   if (!name.empty()) options.cases = {name};
   Replayed out;
   out.scenario = load_scenario(test::source_path(file), options).front();

@@ -18,7 +18,7 @@ using test::source_path;
 using test::metric;
 
 ScenarioCase paper_case(std::vector<std::string> sets = {}) {
-  return load_scenario(source_path("graphs/paper/paper_scenario.yaml"), {std::move(sets), {}}).front();
+  return load_scenario(source_path("graphs/paper/paper_scenario.yaml"), {parse_set_arguments(sets), {}}).front();
 }
 
 // Issue 3: the MVDFC graph on the paper scenario with zeta = 3 holds 10 N +- 0.1 N. Measured:

@@ -22,7 +22,7 @@ using test::source_path;
 using test::metric;
 
 ScenarioCase one_case(const std::string& file, const std::string& name, std::vector<std::string> sets = {}) {
-  return load_scenario(source_path(file), {std::move(sets), {name}}).front();
+  return load_scenario(source_path(file), {parse_set_arguments(sets), {name}}).front();
 }
 
 // 18.1: graphs/proximity_approach.yaml. Before the fix the reading was +inf for the whole contact,

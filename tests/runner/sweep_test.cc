@@ -22,7 +22,7 @@ const std::string kSweep = source_path("graphs/paper/damping_sweep.yaml");
 SweepOptions options(const std::string& out, int jobs, int shard = 1, int shards = 1) {
   SweepOptions o;
   o.params = {parse_sweep_param("controller.nodes.admittance.damping_ratio=2,3,4")};
-  o.scenario.sets = {"duration=0.8"};
+  o.scenario.sets = parse_set_arguments({"duration=0.8"});
   o.scenario.cases = {"zeta_2", "zeta_3"};
   o.jobs = jobs;
   o.shard = shard;
@@ -38,7 +38,7 @@ TEST(Sweep, RowsEqualIndividualRuns) {
   ASSERT_EQ(runs.size(), 6u);  // 2 cases x 3 values, cases outermost
   EXPECT_EQ(runs[4].case_name, "zeta_3");
   EXPECT_EQ(runs[4].values[0], "3");
-  auto single = load_scenario(kSweep, {{"duration=0.8", "controller.nodes.admittance.damping_ratio=3"}, {"zeta_3"}});
+  auto single = load_scenario(kSweep, {parse_set_arguments({"duration=0.8", "controller.nodes.admittance.damping_ratio=3"}), {"zeta_3"}});
   const RunResult alone = run_case(single.front(), {});
   ASSERT_EQ(alone.metrics.size(), runs[4].result.metrics.size());
   for (std::size_t i = 0; i < alone.metrics.size(); ++i) {
@@ -70,7 +70,7 @@ TEST(Sweep, EachThreadParsesTheFilesOnce) {
   for (int jobs : {1, 2}) {
     SweepOptions o;
     o.params = {parse_sweep_param("controller.nodes.admittance.damping_ratio=2,2.5,3,3.5,4,4.5,5,5.5")};
-    o.scenario.sets = {"duration=0.05"};
+    o.scenario.sets = parse_set_arguments({"duration=0.05"});
     o.jobs = jobs;
     o.out_dir = dir / ("jobs" + std::to_string(jobs));
     o.progress = false;

@@ -34,7 +34,7 @@ inline CaseRun run_scenario_case(const std::string& file, const std::string& cas
                                  const std::vector<std::string>& sets = {}) {
   sim::ScenarioOptions options;
   options.cases = {case_name};
-  options.sets = sets;
+  options.sets = mvdc::parse_set_arguments(sets);
   const std::vector<sim::ScenarioCase> cases = sim::load_scenario(file, options);
   EXPECT_EQ(cases.size(), 1u);
   CaseRun out;
