@@ -19,7 +19,8 @@ void bind_expect(py::module_& m) {
   m.def(
       "_test",
       [](const std::string& scenario, const std::vector<std::string>& cases, const std::vector<std::string>& sets) {
-        auto loaded = sim::load_scenario(scenario, sim::ScenarioOptions{parse_set_arguments(sets), cases});  // every error before any run
+        auto loaded = sim::load_scenario(
+            scenario, sim::ScenarioOptions{parse_set_arguments(sets), cases});  // every error before any run
         Diagnostics windows;  // a window must lie inside the run it reads
         for (const auto& c : loaded)
           for (const auto& e : c.expectations) e.expression.check_windows(c.duration, windows);

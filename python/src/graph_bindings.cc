@@ -121,7 +121,8 @@ GraphHandle load_graph_handle(const std::string& path, const std::vector<std::st
         "graph with case=NAME" +
         hint);
   }
-  return GraphHandle{sim::load_scenario(path, sim::ScenarioOptions{parse_set_arguments(sets), {case_name}}).front().graph};
+  return GraphHandle{
+      sim::load_scenario(path, sim::ScenarioOptions{parse_set_arguments(sets), {case_name}}).front().graph};
 #else
   refuse_scenario(path);  // with or without case=
 #endif

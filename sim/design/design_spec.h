@@ -78,9 +78,9 @@ struct DesignObjective {
 };
 
 struct DesignSpec {
-  std::string file;               ///< the spec file as given
-  std::string scenario;           ///< the scenario's path, resolved against the spec's folder
-  std::string case_name;          ///< the case designed for (the scenario's only case when not given)
+  std::string file;       ///< the spec file as given
+  std::string scenario;   ///< the scenario's path, resolved against the spec's folder
+  std::string case_name;  ///< the case designed for (the scenario's only case when not given)
   /// `set:` in file order: each the spec's own value, named in messages as the --set of it would be
   /// (its `argument`, "PATH=VALUE", is for display only)
   std::vector<Override> sets;

@@ -22,11 +22,11 @@ namespace {
 // about it (located at a --set-like argument named `tag`) are moved there.
 struct Assignment {
   std::string path;
-  std::string value;      ///< YAML text (unused for a `set:` entry)
-  Located at;             ///< the spec's value that asks for it
-  bool shown = false;     ///< messages start with "PATH = VALUE NOTE: "
-  std::string note = {};  ///< after the value: which value of the spec it is
-  std::string hint = {};  ///< after the message: what may help
+  std::string value;              ///< YAML text (unused for a `set:` entry)
+  Located at;                     ///< the spec's value that asks for it
+  bool shown = false;             ///< messages start with "PATH = VALUE NOTE: "
+  std::string note = {};          ///< after the value: which value of the spec it is
+  std::string hint = {};          ///< after the message: what may help
   const Override* set = nullptr;  ///< a `set:` entry: the override the spec read (its value as parsed)
 };
 

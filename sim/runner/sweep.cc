@@ -136,7 +136,8 @@ class StudyValues {
   void add_param(std::size_t p, const std::string& value, std::vector<Override>& out) {
     auto it = params_[p].find(value);
     if (it == params_[p].end()) {
-      std::optional<Override> parsed = attempt([&] { return parse_override(o_.params[p].path, value, o_.params[p].shown()); });
+      std::optional<Override> parsed =
+          attempt([&] { return parse_override(o_.params[p].path, value, o_.params[p].shown()); });
       if (!parsed) return;
       it = params_[p].emplace(value, std::move(*parsed)).first;
     }

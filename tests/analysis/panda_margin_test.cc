@@ -23,7 +23,8 @@ const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/paper/pand
 sim::ScenarioCase panda_case(const std::string& c, double dead_time) {
   sim::ScenarioOptions o;
   o.cases = {c};
-  o.sets = parse_set_arguments({fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12"});
+  o.sets = parse_set_arguments(
+      {fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12"});
   return sim::load_scenario(kScenario, o).front();
 }
 
@@ -98,8 +99,8 @@ TEST(PandaMargins, FrictionlessArmInsideItsSimulatedBrackets) {
     auto frictionless = [&](double dead_time) {
       sim::ScenarioOptions o;
       o.cases = {b.name};
-      o.sets = parse_set_arguments({fmt::format("sensors.force.dead_time={:.9g}", dead_time), "sensors.force.noise_std=0", "duration=12",
-                "robot.joint_friction=false"});
+      o.sets = parse_set_arguments({fmt::format("sensors.force.dead_time={:.9g}", dead_time),
+                                    "sensors.force.noise_std=0", "duration=12", "robot.joint_friction=false"});
       return sim::load_scenario(kScenario, o).front();
     };
     const AnalysisReport r = analyze_case(frictionless(0.005));

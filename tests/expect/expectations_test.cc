@@ -70,9 +70,9 @@ TEST(Expectations, TraceColumnsAreKnownBeforeTheRun) {
 TEST(CheckCase, WindowsAndAnalysisOnARun) {
   sim::ScenarioOptions options;
   options.cases = {"zeta_3"};
-  options.sets = parse_set_arguments({
-      "expect=[\"mean(t, t=0..1) == 0\", \"max(t, t=0.2..0.5) < 0.4995\", "
-      "\"min(t, t=0.25..1) < 0.2495\", \"delay_margin_s > 0.0223 and delay_margin_s < 0.0225\"]"});
+  options.sets =
+      parse_set_arguments({"expect=[\"mean(t, t=0..1) == 0\", \"max(t, t=0.2..0.5) < 0.4995\", "
+                           "\"min(t, t=0.25..1) < 0.2495\", \"delay_margin_s > 0.0223 and delay_margin_s < 0.0225\"]"});
   const auto cases = sim::load_scenario(source_path(kPress), options);
   ASSERT_EQ(cases.size(), 1u);
   const CaseResult r = check_case(cases[0], nullptr);
@@ -118,8 +118,8 @@ TEST(CheckCase, FrictionColumnsReadZeroOnAFrictionlessCase) {
   sim::ScenarioOptions options;
   options.cases = {"zeta_3"};
   options.sets = parse_set_arguments({"duration=0.3",
-                  "expect=[\"max(abs(f_friction.x), t=0..0.3) == 0\", "
-                  "\"mean(f_friction.z, t=0.1..0.2) < 1e-12\"]"});
+                                      "expect=[\"max(abs(f_friction.x), t=0..0.3) == 0\", "
+                                      "\"mean(f_friction.z, t=0.1..0.2) < 1e-12\"]"});
   const auto cases = sim::load_scenario(source_path(kPress), options);
   ASSERT_EQ(cases.size(), 1u);
   ASSERT_FALSE(sim::has_friction(cases[0]));

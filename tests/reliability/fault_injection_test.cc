@@ -14,8 +14,9 @@ using test::metric;
 RunResult run_with_fault(const std::string& fault) {
   // the paper scenario pressing 10 N; a 50 ms fault of the force sensor at t = 1.5 s
   ScenarioOptions o;
-  o.sets = parse_set_arguments({"duration=2.5", "events=[{time: 1.5, fault: " + fault + ", sensor: force, duration: 0.05, magnitude: 30}]",
-            "controller.safety={max_force_age: 3}"});
+  o.sets = parse_set_arguments(
+      {"duration=2.5", "events=[{time: 1.5, fault: " + fault + ", sensor: force, duration: 0.05, magnitude: 30}]",
+       "controller.safety={max_force_age: 3}"});
   auto cases = load_scenario(std::string(MVDC_SOURCE_DIR) + "/graphs/paper/paper_scenario.yaml", o);
   return run_case(cases.front(), {});
 }

@@ -211,8 +211,8 @@ TEST(Declarations, AScenarioSourceLoadsLikeAFreshLoadEveryTime) {
   EXPECT_EQ(parses, 2u + 2u + 1u);  // the source's 2, effective_scenario_yaml's 2, scenario_case_names' 1
   EXPECT_EQ(effective[0], effective[2]);
   EXPECT_NE(effective[0], effective[1]);
-  auto fresh =
-      load_scenario(file, {duration, {"zeta_3"}, {parse_override("controller.nodes.admittance.damping_ratio", "5", "--param")}});
+  auto fresh = load_scenario(
+      file, {duration, {"zeta_3"}, {parse_override("controller.nodes.admittance.damping_ratio", "5", "--param")}});
   EXPECT_EQ(effective[1], fresh.front().effective_yaml);
 }
 

@@ -75,7 +75,7 @@ TEST(Scenario, CasesOverrideTheControllerFile) {
 TEST(Scenario, SetOverridesAfterTheCase) {
   ScenarioOptions o;
   o.sets = parse_set_arguments({"sensors.force.dead_time=0.02", "controller.nodes.admittance.damping_ratio=3",
-            "controller.nodes.force_control.damping_ratio=[2, 5]"});
+                                "controller.nodes.force_control.damping_ratio=[2, 5]"});
   o.cases = {"zeta_1"};
   auto cases = load_scenario(kSweep, o);
   ASSERT_EQ(cases.size(), 1u);

@@ -38,7 +38,8 @@ TEST(Sweep, RowsEqualIndividualRuns) {
   ASSERT_EQ(runs.size(), 6u);  // 2 cases x 3 values, cases outermost
   EXPECT_EQ(runs[4].case_name, "zeta_3");
   EXPECT_EQ(runs[4].values[0], "3");
-  auto single = load_scenario(kSweep, {parse_set_arguments({"duration=0.8", "controller.nodes.admittance.damping_ratio=3"}), {"zeta_3"}});
+  auto single = load_scenario(
+      kSweep, {parse_set_arguments({"duration=0.8", "controller.nodes.admittance.damping_ratio=3"}), {"zeta_3"}});
   const RunResult alone = run_case(single.front(), {});
   ASSERT_EQ(alone.metrics.size(), runs[4].result.metrics.size());
   for (std::size_t i = 0; i < alone.metrics.size(); ++i) {

@@ -25,7 +25,9 @@ struct Collect : TraceSink {
 };
 
 ScenarioCase short_case() {
-  return load_scenario(test::source_path("graphs/paper/paper_scenario.yaml"), {parse_set_arguments({"duration=0.3"}), {}}).front();
+  return load_scenario(test::source_path("graphs/paper/paper_scenario.yaml"),
+                       {parse_set_arguments({"duration=0.3"}), {}})
+      .front();
 }
 
 // The sink sees exactly what trace.csv holds: the same header and, printed the way the writer
