@@ -38,6 +38,12 @@ inline const char* node_role_name(NodeRole role) {
   return "";
 }
 
+/// A point a source's path passes through (a trajectory's waypoint).
+struct PathWaypoint {
+  AxisVector position;  ///< m, node axes
+  double time = 0.0;    ///< s after the reset when the path reaches it (> the previous one's)
+};
+
 /// Inputs of a reset: the robot at the start, the tool on the node's axes.
 struct ResetContext {
   const RobotState& robot;
@@ -121,6 +127,10 @@ class Node {
   virtual bool has_end() const { return false; }
   /// Whether it has reached its end and holds there (real-time: no allocation). Default: no.
   virtual bool reached_end(std::span<const double> /*state*/) const { return false; }
+
+  /// Capability: a source whose path runs through fixed points (a trajectory), for the scenario
+  /// checks and the stability analysis. Its waypoints in order; default: nullptr (no such path).
+  virtual const std::vector<PathWaypoint>* waypoints() const { return nullptr; }
 };
 
 }  // namespace mvdc

@@ -18,8 +18,8 @@ namespace mvdc {
 
 /// Bumped whenever a type crossing the plugin boundary changes layout or meaning.
 inline constexpr std::uint32_t kPluginAbiVersion =
-    4;  // 2: linear_model, regulation; 3: run-time inputs, RobotState::task_inertia;
-        // 4: SensorSignals::wrench, joint position commands (ControlOutput, Node)
+    5;  // 2: linear_model, regulation; 3: run-time inputs, RobotState::task_inertia;
+        // 4: SensorSignals::wrench, joint position commands (ControlOutput, Node); 5: Node::waypoints
 
 }  // namespace mvdc
 

@@ -23,10 +23,7 @@ namespace mvdc {
 class Trajectory final : public Node {
  public:
   enum class Interpolation { kLinear, kMinJerk };
-  struct Waypoint {
-    AxisVector position;  ///< m, node axes
-    double time = 0.0;    ///< s after the reset when the path reaches it (> the previous one's)
-  };
+  using Waypoint = PathWaypoint;
 
   /// `start`: empty for "the tool at reset". `period`: the control period, s.
   Trajectory(std::vector<Waypoint> waypoints, AxisVector start, Interpolation interpolation, bool loop, int axes,
@@ -48,7 +45,7 @@ class Trajectory final : public Node {
   bool has_end() const override { return true; }
   bool reached_end(std::span<const double> state) const override;
 
-  const std::vector<Waypoint>& waypoints() const { return waypoints_; }
+  const std::vector<Waypoint>* waypoints() const override { return &waypoints_; }
 
  private:
   /// The waypoint path at `t` s after the reset, from `start` (node axes).

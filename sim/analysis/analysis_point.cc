@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "framework/diagnostics.h"
-#include "layers/trajectory.h"
 #include "sim/analysis/contact_face.h"
 #include "sim/analysis/loop_model.h"
 #include "sim/planar_arm.h"
@@ -95,24 +94,23 @@ std::optional<SourceAt> source_at(const sim::ScenarioCase& c, int source, const 
   const Graph& graph = *c.graph;
   const GraphNode& g = graph.nodes()[static_cast<std::size_t>(source)];
   const std::vector<std::string>& axes = graph.axis_names();
-  const auto* trajectory = dynamic_cast<const Trajectory*>(g.impl.get());
+  const std::vector<PathWaypoint>* points = g.impl->waypoints();
   SourceAt out;
   if (at.kind == AnalysisPoint::Kind::kWaypoint) {
-    if (!trajectory) {
+    if (!points) {
       throw ConfigError({Diagnostic{g.mark, node_path(g) + ".type",
                                     fmt::format("--at {}: the source '{}' is a {}, not a trajectory: it has no "
                                                 "waypoints (--at last or time:S analyse it where it is)",
                                                 analysis_point_text(at), g.name, g.type)}});
     }
-    const auto& points = trajectory->waypoints();
-    if (static_cast<std::size_t>(at.waypoint) >= points.size()) {
+    if (static_cast<std::size_t>(at.waypoint) >= points->size()) {
       throw ConfigError({Diagnostic{g.mark, node_path(g) + ".waypoints",
                                     fmt::format("--at {}: the trajectory '{}' has {} waypoint{} (waypoint:0 .. "
                                                 "waypoint:{})",
-                                                analysis_point_text(at), g.name, points.size(),
-                                                points.size() == 1 ? "" : "s", points.size() - 1)}});
+                                                analysis_point_text(at), g.name, points->size(),
+                                                points->size() == 1 ? "" : "s", points->size() - 1)}});
     }
-    const Trajectory::Waypoint& w = points[static_cast<std::size_t>(at.waypoint)];
+    const PathWaypoint& w = (*points)[static_cast<std::size_t>(at.waypoint)];
     out.position = w.position;
     out.note = fmt::format(
         "node {}: the trajectory is analysed at rest at waypoints[{}] {} m (reached at t = {:g} s; --at {}): the "

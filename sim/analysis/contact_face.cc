@@ -27,7 +27,7 @@ std::optional<Face> face_containing(const std::vector<sim::ObjectSpec>& objects,
   for (std::size_t k = 0; k < objects.size(); ++k) {
     const sim::ObjectSpec& o = objects[k];
     if (!o.present) continue;
-    if (const auto face = sim::shape_type(o.kind).aligned_face(o, p, world_in_task))
+    if (const auto face = sim::shape_type(o).aligned_face(o, p, world_in_task))
       return Face{static_cast<int>(k), face->normal, face->offset, face->axis};
   }
   return std::nullopt;

@@ -13,6 +13,7 @@
 #include "sim/analysis/loop_model.h"
 #include "sim/analysis/sensor_chain.h"
 #include "sim/analysis/static_equilibrium.h"
+#include "sim/runner/shapes/shape_type.h"
 
 namespace mvdc::analysis {
 
@@ -198,16 +199,11 @@ int add_sensor(const sim::ScenarioCase& c, LoopModel& m, LinearizedCase& out) {
   return chain.dead_time_samples;
 }
 
-// The contact model is a plane spring on a world-aligned face: no sphere, cylinder or rotated box.
+// The contact model is a plane spring on a world-aligned face: each shape says when it has none (ShapeType::unmodelled).
 void check_objects_modelled(const sim::ScenarioCase& c) {
   for (const sim::ObjectSpec& o : c.objects) {
     if (!o.present) continue;
-    const char* shape = o.kind == sim::ObjectSpec::Kind::kSphere     ? "a sphere"
-                        : o.kind == sim::ObjectSpec::Kind::kCylinder ? "a cylinder"
-                        : o.kind == sim::ObjectSpec::Kind::kBox && o.rotation != Eigen::Matrix3d::Identity()
-                            ? "a rotated box"
-                            : nullptr;
-    if (shape) {
+    if (const char* shape = sim::shape_type(o).unmodelled(o)) {
       fail(o.mark.line > 0 ? o.mark : file_mark(c.source), "environment.objects." + o.name,
            fmt::format("the stability analysis models planes and boxes aligned with the world axes; '{}' is {}", o.name,
                        shape));
@@ -308,7 +304,7 @@ RegimeDecision settle_friction(const sim::ScenarioCase& c, LoopModel& m, const C
   return regime;
 }
 
-// The operating point must really be in contact, on the face (within a box's edges); returns the
+// The operating point must really be in contact, on the face (within its edges); returns the
 // penetration depth, m.
 double check_on_face(const sim::ScenarioCase& c, const ContactSetup& s, const Equilibrium& eq) {
   const auto& axes = c.graph->axis_names();
@@ -321,15 +317,10 @@ double check_on_face(const sim::ScenarioCase& c, const ContactSetup& s, const Eq
                      "contact force {}, off the surface of '{}' (a desired force that pulls?)",
                      vec_text(eq.x, axes, "m"), vec_text(eq.force, axes, "N"), object.name));
   }
-  if (object.kind == sim::ObjectSpec::Kind::kBox) {
-    for (int a = 0; a < 3; ++a) {
-      if (a == s.face.axis) continue;
-      if (std::abs(p[a] - object.center[a]) > object.half_extents[a]) {
-        fail(s.target_mark, s.target_path,
-             fmt::format("no contact at the operating point: the equilibrium {} lies beyond the edge of '{}'",
-                         vec_text(eq.x, axes, "m"), object.name));
-      }
-    }
+  if (!sim::shape_type(object).within_face(object, s.face.axis, p)) {
+    fail(s.target_mark, s.target_path,
+         fmt::format("no contact at the operating point: the equilibrium {} lies beyond the edge of '{}'",
+                     vec_text(eq.x, axes, "m"), object.name));
   }
   return depth;
 }

@@ -22,6 +22,10 @@ if(NOT MVDC_SIMULATOR)
   return()
 endif()
 
+# every robot type and shape of its folder (each one file, registered in robots/robot_list.h and
+# shapes/shape_geometry.h)
+file(GLOB _mvdc_robot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.cc)
+file(GLOB _mvdc_shape_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*.cc)
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
   closed_loop.cc
@@ -34,9 +38,6 @@ add_library(mvdc_runner STATIC
   pass_rate.cc
   plot_queue.cc
   robot_spec.cc
-  robots/planar_2link.cc
-  robots/robot_types.cc
-  robots/urdf.cc
   run_outputs.cc
   runner.cc
   scenario.cc
@@ -44,14 +45,11 @@ add_library(mvdc_runner STATIC
   scenario_events.cc
   scenario_objects.cc
   scenario_sensors.cc
-  shapes/box.cc
-  shapes/cylinder.cc
-  shapes/plane.cc
-  shapes/shape_types.cc
-  shapes/sphere.cc
   shard_file.cc
   sweep.cc
   view_page.cc
+  ${_mvdc_robot_sources}
+  ${_mvdc_shape_sources}
 )
 target_link_libraries(mvdc_runner PUBLIC mvdc_runner_base mvdc_sim mvdc_builtins mvdc_studies)
 target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -63,7 +63,7 @@ ClosedLoop::ClosedLoop(const ScenarioCase& c)
   const int axes = graph.axes();
   for (const ObjectSpec& o : c.objects) {
     Environment& env = sim_.environment();
-    const Environment::ObjectId id = shape_type(o.kind).add(env, o);
+    const Environment::ObjectId id = shape_type(o).add(env, o);
     if (!o.present) sim_.environment().remove(id);
     ids_.push_back(id);
   }

@@ -86,7 +86,7 @@ void read_robot(const ConfigNode& node, const std::string& base_dir, RobotSpec& 
     }
   }
   if (type) {
-    r.declare_keys(type->keys().names());
+    r.declare_keys(type->keys.names());
     type->read(r, node, base_dir, robot, d);
   }
   r.finish();

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -15,6 +14,7 @@
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/plot.h"
 #include "sim/runner/robots/robot_type.h"
+#include "sim/runner/shapes/shape_type.h"
 #include "sim/runner/trace_writer.h"
 #include "studies/progress.h"
 
@@ -213,28 +213,6 @@ std::vector<double> column_block(const std::vector<double>& values, std::size_t 
   return out;
 }
 
-// The convex hull of points in a plane, counter-clockwise (Andrew's monotone chain).
-std::vector<std::pair<double, double>> convex_hull(std::vector<std::pair<double, double>> p) {
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  const auto cross = [](const auto& o, const auto& a, const auto& b) {
-    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
-  };
-  std::vector<std::pair<double, double>> hull(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-    hull[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-    hull[k++] = p[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
-
 }  // namespace
 
 bool has_friction(const ScenarioCase& c) {
@@ -269,35 +247,8 @@ std::optional<PathPlotRequest> path_plot(const ScenarioCase& c) {
     const auto world = [](const std::string& axis) { return axis == "x" ? 0 : axis == "y" ? 1 : 2; };
     const int h = world(r.horizontal), v = world(r.vertical);
     for (const ObjectSpec& o : c.objects) {
-      std::vector<std::pair<double, double>> points;
-      if (o.kind == ObjectSpec::Kind::kBox) {
-        for (int corner = 0; corner < 8; ++corner) {
-          const Eigen::Vector3d local((corner & 1 ? 1 : -1) * o.half_extents.x(),
-                                      (corner & 2 ? 1 : -1) * o.half_extents.y(),
-                                      (corner & 4 ? 1 : -1) * o.half_extents.z());
-          const Eigen::Vector3d p = o.center + o.rotation * local;
-          points.emplace_back(p[h], p[v]);
-        }
-        r.outlines.push_back(convex_hull(std::move(points)));
-      } else if (o.kind == ObjectSpec::Kind::kSphere) {
-        for (int k = 0; k < 48; ++k) {
-          const double a = 2.0 * std::numbers::pi * k / 48.0;
-          points.emplace_back(o.center[h] + o.radius * std::cos(a), o.center[v] + o.radius * std::sin(a));
-        }
-        r.outlines.push_back(std::move(points));
-      } else if (o.kind == ObjectSpec::Kind::kPlane) {
-        // the section n.p = offset through the plane of the path (its other coordinate 0): a strip
-        // 10 m long and 5 m deep on the inside (n.p <= offset)
-        const Eigen::Vector2d n(o.normal[h], o.normal[v]);
-        if (n.norm() < 1e-9) continue;
-        const Eigen::Vector2d u = n.normalized(), along(-u.y(), u.x());
-        const Eigen::Vector2d p0 = u * (o.offset / n.norm());
-        for (const Eigen::Vector2d& q :
-             {Eigen::Vector2d(p0 - 5.0 * along), Eigen::Vector2d(p0 + 5.0 * along),
-              Eigen::Vector2d(p0 + 5.0 * along - 5.0 * u), Eigen::Vector2d(p0 - 5.0 * along - 5.0 * u)})
-          points.emplace_back(q.x(), q.y());
-        r.outlines.push_back(std::move(points));
-      }
+      Outline outline = shape_type(o).outline(o, h, v);
+      if (!outline.empty()) r.outlines.push_back(std::move(outline));
     }
   }
   return r;

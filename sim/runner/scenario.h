@@ -18,21 +18,14 @@
 #include "sim/runner/expectations.h"
 #include "sim/runner/robot_spec.h"
 #include "sim/runner/scenario_root.h"
+#include "sim/runner/shapes/shape_geometry.h"
 #include "sim/wrist_sensor.h"
 
 namespace mvdc::sim {
 
 struct ObjectSpec {
   std::string name;
-  enum class Kind { kBox, kPlane, kSphere, kCylinder } kind = Kind::kBox;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();        ///< box, sphere, cylinder centre, m, world
-  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  ///< box, m, along its own axes
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< box: its axes in the world (columns)
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< plane outward normal (unit)
-  double offset = 0.0;                                     ///< plane: n.p <= offset is inside, m
-  double radius = 0.0;                                     ///< sphere, cylinder, m
-  double length = 0.0;                                     ///< cylinder, end cap to end cap, m
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< cylinder axis (unit), world
+  ShapeGeometry geometry;  ///< its shape and where it is (sim/runner/shapes/)
   ContactParams contact;
   bool present = true;  ///< in the world at t = 0
   SourceMark mark;      ///< its entry under environment.objects, for messages

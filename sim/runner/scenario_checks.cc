@@ -54,21 +54,21 @@ double depth_inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
 // Whether the ray p + t d (t >= 0, any length) meets the object.
 bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
   if (depth_inside(o, p) >= 0.0) return true;
-  const ShapeType& type = shape_type(o.kind);
+  const ShapeType& type = shape_type(o);
   if (!type.placed) return type.ray_meets(o, p, d);
   const Eigen::Matrix3d frame = type.frame(o);
-  return type.ray_meets(o, frame.transpose() * (p - o.center), frame.transpose() * d);
+  return type.ray_meets(o, frame.transpose() * (p - type.origin(o)), frame.transpose() * d);
 }
 
 // Whether the object can push the tool along world axis `axis` with sign `sign` (+1 / -1): the
 // contact force on the tool is along the outward normal of the surface it touches (each shape's
 // can_push says which).
 bool can_push(const ObjectSpec& o, const Eigen::Vector3d& tool, int axis, double sign) {
-  const ShapeType& type = shape_type(o.kind);
+  const ShapeType& type = shape_type(o);
   PushQuery query{tool, sign * Eigen::Vector3d::Unit(axis), sign * Eigen::Vector3d::Unit(axis), object_inside(o, tool)};
   if (type.placed) {
     const Eigen::Matrix3d frame = type.frame(o);
-    query.q = frame.transpose() * (tool - o.center);
+    query.q = frame.transpose() * (tool - type.origin(o));
     query.e = frame.transpose() * query.push;
   }
   return type.can_push(o, query);
@@ -134,7 +134,7 @@ void check_task_frame_faces(const ScenarioCase& c, const ConfigNode& graph_root,
   const double cos_tolerance = std::cos(kFaceAlignment);
   double best = 0.0;  // the largest |cos| of the angle between the axis and a face normal
   for (const ObjectSpec& o : c.objects) {
-    const std::optional<double> alignment = shape_type(o.kind).face_alignment(o, pressing);
+    const std::optional<double> alignment = shape_type(o).face_alignment(o, pressing);
     if (!alignment) return;
     best = std::max(best, *alignment);
   }

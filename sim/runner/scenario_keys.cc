@@ -1,6 +1,35 @@
 #include "sim/runner/scenario_keys.h"
 
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+#include <string>
+
+#include "sim/runner/robots/robot_list.h"
+#include "sim/runner/shapes/shape_geometry.h"
+
 namespace mvdc::sim::scenario_keys {
+
+namespace {
+
+// Every robot type's `robot:` section, in RobotTypeList's order: `type` (a choice of every type), then its keys.
+const std::vector<KeySection>& robot_sections() {
+  static const std::vector<KeySection> all = [] {
+    std::vector<std::string> types;
+    for (const RobotKeys* k : robot_keys()) types.push_back(k->name);
+    std::vector<KeySection> out;
+    for (const RobotKeys* k : robot_keys()) {
+      KeySection s{std::string("robot (type: ") + k->name + ")", k->description,
+                   {required(choice_param("type", types, "the arm"))}};
+      s.keys.insert(s.keys.end(), k->keys.begin(), k->keys.end());
+      out.push_back(std::move(s));
+    }
+    return out;
+  }();
+  return all;
+}
+
+}  // namespace
 
 const KeySection& top_level() {
   static const KeySection s{
@@ -34,58 +63,10 @@ const KeySection& top_level() {
   return s;
 }
 
-const KeySection& robot_planar() {
-  static const KeySection s{
-      "robot (type: planar_2link)",
-      "The paper's two-link arm in the x-z plane; task axes `[x, z]`; give `initial_tool_position` "
-      "(IK, elbow of the paper's start) or `initial_joint_positions`.",
-      {
-          required(choice_param("type", {"planar_2link", "urdf"}, "the arm")),
-          with_default_text(custom_param("link_lengths", "list of 2 numbers", "m", "each positive"), "[0.5, 0.5]"),
-          with_default_text(
-              custom_param("link_masses", "list of 2 numbers", "kg", "each positive; centre of mass mid-link"),
-              "[1, 1]"),
-          with_default(positive(number_param("tip_radius", "m", "radius of the tip sphere")), 0.005),
-          with_default(bool_param("gravity_compensation", "robot-side G(q) every physics step"), true),
-          custom_param("initial_tool_position", "list of 2 numbers", "m", "the tool point [x, z] at t = 0 (IK)"),
-          custom_param("initial_joint_positions", "list of 2 numbers", "rad", "[q1, q2] at t = 0"),
-          custom_param("position_servo", "mapping", "",
-                       "the arm takes joint position commands through a servo of its own (below); for a graph whose "
-                       "command node commands joint positions"),
-      }};
-  return s;
-}
-
-const KeySection& robot_urdf() {
-  static const KeySection s{
-      "robot (type: urdf)",
-      "A serial arm from a URDF file (docs/robots.md).",
-      {
-          required(choice_param("type", {"planar_2link", "urdf"}, "the arm")),
-          required(text_param("urdf", "the URDF file, relative to the scenario's folder")),
-          required(text_param("tool_link", "the link that carries the tool point")),
-          with_default_text(text_param("base_link", "the chain's first link"), "the URDF root"),
-          with_default(fixed_list_param("tool_offset", 3, "m", "tool point in the tool-link frame"), 0.0),
-          with_default(fixed_list_param("base_position", 3, "m", "base link origin, world frame"), 0.0),
-          with_default(positive(number_param("tip_radius", "m", "radius of the tip sphere")), 0.005),
-          with_default_text(custom_param("task_axes", "list of names", "",
-                                         "world axes of the task vector, each of x, y, z at most once"),
-                            "[x, y, z]"),
-          with_default(bool_param("gravity_compensation", "robot-side G(q) every physics step"), true),
-          with_default(bool_param("torque_limits", "clamp joint torques to the URDF effort limits"), true),
-          with_default(bool_param("joint_limits", "joint-limit constraints from the URDF"), true),
-          with_default_text(
-              custom_param("joint_friction", "boolean or mapping", "",
-                           "`true`: the Panda's model (Gaz et al., 7 joints); or per-joint lists (below)"),
-              "false"),
-          custom_param("initial_tool_position", "-", "", "an error: a urdf robot has no inverse kinematics"),
-          required(custom_param("initial_joint_positions", "list (one per joint)", "rad or m",
-                                "joint positions at t = 0, within the URDF limits")),
-          custom_param("position_servo", "mapping", "",
-                       "the arm takes joint position commands through a servo of its own (below); for a graph whose "
-                       "command node commands joint positions"),
-      }};
-  return s;
+const KeySection& robot(std::string_view type) {
+  for (std::size_t i = 0; i < robot_keys().size(); ++i)
+    if (robot_keys()[i]->name == type) return robot_sections()[i];
+  throw std::logic_error("scenario_keys::robot: no robot type '" + std::string(type) + "'");
 }
 
 const KeySection& joint_friction() {
@@ -124,42 +105,57 @@ const KeySection& environment() {
   return s;
 }
 
+// The shape keys (each once, first where a shape takes it, its description after every shape
+// that takes it), from the shapes' own declarations (sim/runner/shapes/<shape>.h).
 const KeySection& object() {
-  static const KeySection s{
-      "environment.objects.NAME",
-      "A box (`center`, `size`, `orientation`), a half-space (`normal`, `offset`), a sphere (`center`, `radius`) or "
-      "a cylinder (`center`, `radius`, `length`, `axis`); each type takes only its own shape keys. Contact is a "
-      "linear spring-damper along the outward normal of the nearest surface on the tool point, "
-      "F_n = max(0, K depth - D v_n), with depth and normal in closed form, plus Coulomb friction in the tangent "
-      "plane (a stick-slip anchor spring of stiffness K and damping D, capped at static_friction F_n while "
-      "sticking and at friction F_n while sliding; docs/simulator.md §3).",
-      {
-          required(choice_param("type", {"box", "plane", "sphere", "cylinder"}, "the shape")),
-          fixed_list_param("center", 3, "m", "box, sphere, cylinder: centre, world (required for these)"),
-          custom_param("size", "list of 3 numbers", "m",
-                       "box: full extents along its own x, y, z, each positive (required for a box)"),
-          with_default_text(
-              custom_param("orientation", "mapping", "",
-                           "box: its axes in the world, as `rotation_axis` (list of 3, not zero) with "
-                           "`rotation_angle` (deg, right-handed), or `rpy` (deg: R = Rz(yaw) Ry(pitch) Rx(roll)), "
-                           "the forms of a graph's task_frame"),
-              "the world axes"),
-          custom_param("normal", "list of 3 numbers", "", "plane: outward normal, not zero (required for a plane)"),
-          with_default(number_param("offset", "m", "plane: n.p <= offset is inside"), 0.0),
-          custom_param("radius", "number", "m", "sphere, cylinder: positive (required for these)"),
-          custom_param("length", "number", "m", "cylinder: along its axis, end cap to end cap, positive (required)"),
-          custom_param("axis", "list of 3 numbers", "",
-                       "cylinder: world direction of its axis, not zero, any length (required for a cylinder)"),
-          required(positive(number_param("stiffness", "N/m", "contact stiffness K"))),
-          with_default(non_negative(number_param("damping", "N*s/m", "contact damping D")), 0.0),
-          with_default(
-              non_negative(number_param("friction", "", "Coulomb coefficient while sliding, mu_k (0: frictionless)")),
-              0.0),
-          with_default_text(non_negative(number_param("static_friction", "",
-                                                      "Coulomb coefficient while sticking, mu_s, >= friction")),
-                            "friction"),
-          with_default(bool_param("present", "in the world at t = 0 (an `insert` event adds it later)"), true),
-      }};
+  static const KeySection s = [] {
+    const std::vector<const ShapeKeys*>& shapes = shape_keys();
+    std::vector<std::string> types;
+    std::string which;  // "A box (`center`, ...), ... or a cylinder (...)"
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      types.push_back(shapes[i]->name);
+      which += i == 0 ? "" : i + 1 == shapes.size() ? " or " : ", ";
+      which += shapes[i]->noun;
+      std::string keys;
+      for (const ParamDecl& k : shapes[i]->keys) keys += (keys.empty() ? "`" : ", `") + k.name + "`";
+      which += " (" + keys + ")";
+    }
+    which[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(which[0])));
+    KeySection out{
+        "environment.objects.NAME",
+        which +
+            "; each type takes only its own shape keys. Contact is a linear spring-damper along the outward normal of "
+            "the nearest surface on the tool point, F_n = max(0, K depth - D v_n), with depth and normal in closed "
+            "form, plus Coulomb friction in the tangent plane (a stick-slip anchor spring of stiffness K and damping "
+            "D, capped at static_friction F_n while sticking and at friction F_n while sliding; docs/simulator.md "
+            "§3).",
+        {required(choice_param("type", types, "the shape"))}};
+    for (const ShapeKeys* shape : shapes) {
+      for (const ParamDecl& k : shape->keys) {
+        const auto same = [&](const ParamDecl& p) { return p.name == k.name; };
+        if (std::any_of(out.keys.begin(), out.keys.end(), same)) continue;
+        std::string owners;
+        for (const ShapeKeys* t : shapes)
+          if (std::any_of(t->keys.begin(), t->keys.end(), same)) owners += (owners.empty() ? "" : ", ") + std::string(t->name);
+        ParamDecl decl = k;
+        decl.description = owners + ": " + k.description;
+        out.keys.push_back(std::move(decl));
+      }
+    }
+    for (ParamDecl& k : std::vector<ParamDecl>{
+             required(positive(number_param("stiffness", "N/m", "contact stiffness K"))),
+             with_default(non_negative(number_param("damping", "N*s/m", "contact damping D")), 0.0),
+             with_default(non_negative(number_param("friction", "",
+                                                    "Coulomb coefficient while sliding, mu_k (0: frictionless)")),
+                          0.0),
+             with_default_text(non_negative(number_param("static_friction", "",
+                                                         "Coulomb coefficient while sticking, mu_s, >= friction")),
+                               "friction"),
+             with_default(bool_param("present", "in the world at t = 0 (an `insert` event adds it later)"), true),
+         })
+      out.keys.push_back(std::move(k));
+    return out;
+  }();
   return s;
 }
 
@@ -329,9 +325,13 @@ const KeySection& metrics() {
 }
 
 std::vector<const KeySection*> all() {
-  return {&top_level(), &robot_planar(), &robot_urdf(),   &joint_friction(),   &position_servo(), &environment(),
-          &object(),    &sensors(),      &force_sensor(), &proximity_sensor(), &wrist_sensor(),   &wrist_sensor_frame(),
-          &event(),     &outputs(),      &metrics()};
+  std::vector<const KeySection*> out{&top_level()};
+  for (const KeySection& s : robot_sections()) out.push_back(&s);
+  for (const KeySection* s : {&joint_friction(), &position_servo(), &environment(), &object(), &sensors(),
+                              &force_sensor(), &proximity_sensor(), &wrist_sensor(), &wrist_sensor_frame(), &event(),
+                              &outputs(), &metrics()})
+    out.push_back(s);
+  return out;
 }
 
 ReferencePart reference_part() {

@@ -3,6 +3,7 @@
 // `mvdc reference` prints them after the graph part (framework/reference_doc.h).
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include "framework/param_decl.h"
@@ -11,8 +12,8 @@
 namespace mvdc::sim::scenario_keys {
 
 const KeySection& top_level();
-const KeySection& robot_planar();  ///< robot: with type planar_2link
-const KeySection& robot_urdf();    ///< robot: with type urdf
+/// robot: with `type` the robot type `type` (sim/runner/robots/<type>.h); std::logic_error for none.
+const KeySection& robot(std::string_view type);
 const KeySection& joint_friction();
 const KeySection& position_servo();  ///< robot.position_servo (either type)
 const KeySection& environment();

@@ -36,7 +36,6 @@ void read_object(const std::string& name, const ConfigNode& node, ObjectSpec& o,
       }
     }
   }
-  o.kind = type->kind;
   if (!type_known) {
     // reported above: the shape keys cannot be judged without a type
     for (const ShapeType* t : types)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -110,15 +111,36 @@ int world_index(const std::string& axis) {
   return -1;
 }
 
+// A geometry field of the object's shape (`get` of its geometry), `fallback` for a shape without
+// it: every object's entry carries every shape's fields, and the viewer reads its shape's.
+template <class T, class Get>
+T shape_field(const ObjectSpec& o, const T& fallback, Get get) {
+  return std::visit(
+      [&](const auto& g) -> T {
+        if constexpr (requires { get(g); }) return get(g);
+        else return fallback;
+      },
+      o.geometry);
+}
+
 std::string object_json(const ObjectSpec& o) {
-  const Eigen::Matrix3d& r = o.rotation;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), unit_z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d center = shape_field(o, zero, [](const auto& g) -> decltype((g.center)) { return g.center; });
+  const Eigen::Vector3d half_extents =
+      shape_field(o, zero, [](const auto& g) -> decltype((g.half_extents)) { return g.half_extents; });
+  const Eigen::Matrix3d r = shape_field(o, Eigen::Matrix3d(Eigen::Matrix3d::Identity()),
+                                        [](const auto& g) -> decltype((g.rotation)) { return g.rotation; });
+  const Eigen::Vector3d normal = shape_field(o, unit_z, [](const auto& g) -> decltype((g.normal)) { return g.normal; });
+  const double offset = shape_field(o, 0.0, [](const auto& g) -> decltype((g.offset)) { return g.offset; });
+  const double radius = shape_field(o, 0.0, [](const auto& g) -> decltype((g.radius)) { return g.radius; });
+  const double length = shape_field(o, 0.0, [](const auto& g) -> decltype((g.length)) { return g.length; });
+  const Eigen::Vector3d axis = shape_field(o, unit_z, [](const auto& g) -> decltype((g.axis)) { return g.axis; });
   return fmt::format(
       R"({{"name":{},"type":"{}","center":{},"half_extents":{},"rotation":[[{},{},{}],[{},{},{}],[{},{},{}]],)"
       R"("normal":{},"offset":{},"radius":{},"length":{},"axis":{},"present":{}}})",
-      json_string(o.name), shape_type(o.kind).name, json_vector(o.center), json_vector(o.half_extents), r(0, 0),
-      r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2), json_vector(o.normal),
-      json_number(o.offset), json_number(o.radius), json_number(o.length), json_vector(o.axis),
-      o.present ? "true" : "false");
+      json_string(o.name), shape_type(o).name, json_vector(center), json_vector(half_extents), r(0, 0), r(0, 1),
+      r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2), json_vector(normal), json_number(offset),
+      json_number(radius), json_number(length), json_vector(axis), o.present ? "true" : "false");
 }
 
 std::string event_json(const EventSpec& e) {

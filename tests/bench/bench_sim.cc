@@ -255,7 +255,10 @@ void simulation_pd(benchmark::State& state) {
     config.gravity = c.gravity;
     config.force_sensor = c.force_sensor;
     sim::Simulation s(config, c.robot.arm);
-    for (const sim::ObjectSpec& o : c.objects) s.environment().add_box(o.center, o.half_extents, o.contact);
+    for (const sim::ObjectSpec& o : c.objects) {
+      const sim::BoxGeometry& box = std::get<sim::BoxGeometry>(o.geometry);
+      s.environment().add_box(box.center, box.half_extents, o.contact);
+    }
     AxisVector x0(2);
     x0 << kStart[0], kStart[1];
     s.set_joint_state(s.robot().inverse_kinematics(x0), JointVector::Zero(2));

@@ -54,8 +54,10 @@ inline std::vector<PaperStep> run_paper(std::shared_ptr<const Graph> graph, doub
   config.force_sensor = c.force_sensor;
   if (dead_time >= 0.0) config.force_sensor.dead_time = dead_time;
   Simulation sim(config, robot_factory(c.robot));
-  for (const ObjectSpec& o : c.objects)
-    sim.environment().add_box(o.center, o.half_extents, o.contact, Eigen::Quaterniond(o.rotation));
+  for (const ObjectSpec& o : c.objects) {
+    const BoxGeometry& box = std::get<BoxGeometry>(o.geometry);
+    sim.environment().add_box(box.center, box.half_extents, o.contact, Eigen::Quaterniond(box.rotation));
+  }
   const int joints = sim.robot().dof();
   sim.set_joint_state(initial_joint_positions(sim.robot(), c.robot), JointVector::Zero(joints));
   Controller controller(graph, joints);

@@ -206,7 +206,7 @@ TEST(Cli, GraphOnAScenarioSaysSo) {
 TEST(Cli, VersionPrintsTheVersionAndThePluginAbi) {
   const Result r = run("--version");
   EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.output, "mvdc 0.1.0 (plugin ABI 4)\n");
+  EXPECT_EQ(r.output, "mvdc 0.1.0 (plugin ABI 5)\n");
   // `--version` alone answers before the command line is set up; with more arguments CLI11 answers
   const Result parsed = run("--version validate graphs/mvdfc.yaml");
   EXPECT_EQ(parsed.status, 0);

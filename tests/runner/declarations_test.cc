@@ -147,8 +147,8 @@ TEST(Declarations, DeclaredDefaultsAreTheStructDefaults) {
   EXPECT_EQ(number(scenario_keys::outputs(), "trace_every"), o.trace_every);
   EXPECT_EQ(number(scenario_keys::metrics(), "settle_band"), MetricsSpec{}.settle_band);
   EXPECT_EQ(number(scenario_keys::object(), "damping"), ContactParams{}.damping);
-  EXPECT_EQ(number(scenario_keys::robot_planar(), "tip_radius"), PlanarArmParams{}.tip_radius);
-  EXPECT_EQ(number(scenario_keys::robot_urdf(), "tip_radius"), UrdfArmParams{}.tip_radius);
+  EXPECT_EQ(number(scenario_keys::robot("planar_2link"), "tip_radius"), PlanarArmParams{}.tip_radius);
+  EXPECT_EQ(number(scenario_keys::robot("urdf"), "tip_radius"), UrdfArmParams{}.tip_radius);
   EXPECT_EQ(number(scenario_keys::top_level(), "physics_substeps"), ScenarioCase{}.physics_substeps);
 }
 

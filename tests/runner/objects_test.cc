@@ -1,11 +1,14 @@
 // The scenario's environment objects (environment.objects): every shape's keys reach the
 // simulator, a box's `orientation` follows the task frame's convention in both forms, friction
 // defaults, and the closed loop builds the shapes the file describes (the first step's force on a
-// rotated box is K x depth along the rotated face normal).
+// rotated box is K x depth along the rotated face normal); each shape's own outline, face edges
+// and name in the stability analysis's refusal.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -15,6 +18,7 @@
 
 #include "sim/runner/closed_loop.h"
 #include "sim/runner/scenario.h"
+#include "sim/runner/shapes/shape_type.h"
 
 namespace mvdc::sim {
 namespace {
@@ -90,22 +94,24 @@ TEST(Objects, EveryShapeAndItsKeysReachTheSpec) {
   const std::vector<ObjectSpec>& o = cases.front().objects;
   ASSERT_EQ(o.size(), 4u);
   const Eigen::Matrix3d ry = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  EXPECT_EQ(o[0].kind, ObjectSpec::Kind::kBox);
-  EXPECT_LT((o[0].rotation - ry).norm(), 1e-15);
-  EXPECT_LT((o[1].rotation - ry).norm(), 1e-15);
+  ASSERT_TRUE(std::holds_alternative<BoxGeometry>(o[0].geometry));
+  ASSERT_TRUE(std::holds_alternative<BoxGeometry>(o[1].geometry));
+  EXPECT_LT((std::get<BoxGeometry>(o[0].geometry).rotation - ry).norm(), 1e-15);
+  EXPECT_LT((std::get<BoxGeometry>(o[1].geometry).rotation - ry).norm(), 1e-15);
   EXPECT_EQ(o[0].contact.friction, 0.3);
   EXPECT_EQ(o[0].contact.static_coefficient(), 0.3);  // static_friction defaults to friction
   EXPECT_EQ(o[1].contact.friction, 0.0);
   EXPECT_TRUE(o[1].contact.frictionless());
   EXPECT_FALSE(o[1].present);
-  EXPECT_EQ(o[2].kind, ObjectSpec::Kind::kSphere);
-  EXPECT_EQ(o[2].radius, 0.1);
+  ASSERT_TRUE(std::holds_alternative<SphereGeometry>(o[2].geometry));
+  EXPECT_EQ(std::get<SphereGeometry>(o[2].geometry).radius, 0.1);
   EXPECT_EQ(o[2].contact.stiffness, 40000.0);
   EXPECT_EQ(o[2].contact.static_coefficient(), 0.25);
-  EXPECT_EQ(o[3].kind, ObjectSpec::Kind::kCylinder);
-  EXPECT_EQ(o[3].radius, 0.3);
-  EXPECT_EQ(o[3].length, 0.4);
-  EXPECT_LT((o[3].axis - Eigen::Vector3d(0, 0.6, 0.8)).norm(), 1e-15);
+  ASSERT_TRUE(std::holds_alternative<CylinderGeometry>(o[3].geometry));
+  const CylinderGeometry& crest = std::get<CylinderGeometry>(o[3].geometry);
+  EXPECT_EQ(crest.radius, 0.3);
+  EXPECT_EQ(crest.length, 0.4);
+  EXPECT_LT((crest.axis - Eigen::Vector3d(0, 0.6, 0.8)).norm(), 1e-15);
   EXPECT_EQ(o[3].contact.damping, 5.0);
 }
 
@@ -170,6 +176,83 @@ TEST(Objects, ChecksKnowEveryShape) {
     const bool meets = std::string(direction) == "[0, 0, -1]";
     EXPECT_EQ(messages(w).find("meets no object") == std::string::npos, meets) << direction << ": " << messages(w);
   }
+}
+
+ObjectSpec object_of(ShapeGeometry geometry) {
+  ObjectSpec o;
+  o.name = "o";
+  o.geometry = std::move(geometry);
+  return o;
+}
+
+void expect_outline(const Outline& got, const Outline& want, const char* what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_NEAR(got[i].first, want[i].first, 1e-15) << what << " point " << i;
+    EXPECT_NEAR(got[i].second, want[i].second, 1e-15) << what << " point " << i;
+  }
+}
+
+// Each shape's entry is found by its geometry; its outline in the x-z plane (world axes 0 and 2),
+// whether a point lies within the face the analysis models, and how the analysis names it when it
+// refuses it.
+TEST(Objects, EachShapeHasItsOutlineFaceEdgesAndAnalysisName) {
+  std::vector<std::string> names;
+  for (const ShapeType* t : shape_types()) names.push_back(t->name);
+  EXPECT_EQ(names, (std::vector<std::string>{"box", "plane", "sphere", "cylinder"}));
+
+  // the paper's workpiece: the hull of its corners, counter-clockwise from the lowest x
+  const ObjectSpec box = object_of(BoxGeometry{Eigen::Vector3d(0.5, 0.0, -0.55), Eigen::Vector3d(0.2, 0.1, 0.05)});
+  const ShapeType& box_type = shape_type(box);
+  EXPECT_STREQ(box_type.name, "box");
+  expect_outline(box_type.outline(box, 0, 2), {{0.3, -0.6}, {0.7, -0.6}, {0.7, -0.5}, {0.3, -0.5}}, "box");
+  EXPECT_TRUE(box_type.within_face(box, 2, Eigen::Vector3d(0.69, 0.09, -0.5)));
+  EXPECT_FALSE(box_type.within_face(box, 2, Eigen::Vector3d(0.71, 0.0, -0.5)));   // beyond the x edge
+  EXPECT_FALSE(box_type.within_face(box, 2, Eigen::Vector3d(0.5, -0.11, -0.5)));  // beyond the y edge
+  EXPECT_TRUE(box_type.within_face(box, 0, Eigen::Vector3d(0.9, 0.0, -0.55)));    // the x face: x is free
+  EXPECT_EQ(box_type.unmodelled(box), nullptr);
+  // a cube turned 45 deg about y: a diamond of half-diagonal 0.1 sqrt(2)
+  const double d = 0.1 * std::sqrt(2.0);
+  const Eigen::Matrix3d ry45 = Eigen::AngleAxisd(45.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const ObjectSpec turned = object_of(BoxGeometry{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1), ry45});
+  const Outline diamond = shape_type(turned).outline(turned, 0, 2);
+  ASSERT_EQ(diamond.size(), 4u);
+  const Outline want{{-d, 0.0}, {0.0, -d}, {d, 0.0}, {0.0, d}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(diamond[i].first, want[i].first, 1e-15) << i;
+    EXPECT_NEAR(diamond[i].second, want[i].second, 1e-15) << i;
+  }
+  EXPECT_STREQ(shape_type(turned).unmodelled(turned), "a rotated box");
+
+  // a plane: a strip 10 m along its section and 5 m deep on its inside; none across the section
+  const ObjectSpec floor = object_of(PlaneGeometry{Eigen::Vector3d::UnitZ(), -0.5});
+  const ShapeType& plane_type = shape_type(floor);
+  EXPECT_STREQ(plane_type.name, "plane");
+  expect_outline(plane_type.outline(floor, 0, 2), {{5.0, -0.5}, {-5.0, -0.5}, {-5.0, -5.5}, {5.0, -5.5}}, "plane");
+  const ObjectSpec wall = object_of(PlaneGeometry{Eigen::Vector3d::UnitY(), 0.2});
+  EXPECT_TRUE(plane_type.outline(wall, 0, 2).empty());
+  EXPECT_TRUE(plane_type.within_face(floor, -1, Eigen::Vector3d(100.0, 0.0, -0.6)));
+  EXPECT_EQ(plane_type.unmodelled(floor), nullptr);
+
+  // a sphere: 48 points of its great circle, from +x counter-clockwise
+  const ObjectSpec ball = object_of(SphereGeometry{Eigen::Vector3d(0.8, 0.0, -0.6), 0.1});
+  const ShapeType& sphere_type = shape_type(ball);
+  EXPECT_STREQ(sphere_type.name, "sphere");
+  const Outline circle = sphere_type.outline(ball, 0, 2);
+  ASSERT_EQ(circle.size(), 48u);
+  EXPECT_NEAR(circle[0].first, 0.9, 1e-15);
+  EXPECT_NEAR(circle[0].second, -0.6, 1e-15);
+  EXPECT_NEAR(circle[12].first, 0.8, 1e-15);
+  EXPECT_NEAR(circle[12].second, -0.5, 1e-15);
+  for (const auto& [x, z] : circle) EXPECT_NEAR(std::hypot(x - 0.8, z + 0.6), 0.1, 1e-15);
+  EXPECT_STREQ(sphere_type.unmodelled(ball), "a sphere");
+
+  // a cylinder: not drawn, and refused
+  const ObjectSpec crest =
+      object_of(CylinderGeometry{Eigen::Vector3d(0.5, 0.0, -0.8), 0.3, 0.4, Eigen::Vector3d::UnitY()});
+  EXPECT_STREQ(shape_type(crest).name, "cylinder");
+  EXPECT_TRUE(shape_type(crest).outline(crest, 0, 2).empty());
+  EXPECT_STREQ(shape_type(crest).unmodelled(crest), "a cylinder");
 }
 
 }  // namespace

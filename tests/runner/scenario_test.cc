@@ -42,7 +42,8 @@ TEST(Scenario, PaperScenarioHasTheDesignNumbers) {
   ASSERT_EQ(c.objects.size(), 1u);
   EXPECT_EQ(c.objects[0].name, "workpiece");
   EXPECT_DOUBLE_EQ(c.objects[0].contact.stiffness, 50000.0);
-  EXPECT_DOUBLE_EQ(c.objects[0].center.z() + c.objects[0].half_extents.z(), -0.5);  // top face
+  const BoxGeometry& box = std::get<BoxGeometry>(c.objects[0].geometry);
+  EXPECT_DOUBLE_EQ(box.center.z() + box.half_extents.z(), -0.5);  // top face
   EXPECT_EQ(c.graph->axis_names(), (std::vector<std::string>{"x", "z"}));
   EXPECT_EQ(c.metrics.axis, 1);
   EXPECT_DOUBLE_EQ(c.metrics.desired_force, 10.0);

@@ -3,8 +3,8 @@
 
 #include <fmt/format.h>
 
-#include "layers/trajectory.h"
 #include "sim/runner/config_path.h"
+#include "sim/runner/robots/planar_2link.h"
 #include "sim/runner/robots/robot_read.h"
 #include "sim/runner/robots/robot_type.h"
 #include "sim/runner/scenario.h"
@@ -75,8 +75,8 @@ std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
 void check_trajectory_reach(const ScenarioCase& c, const ConfigNode& graph_root, Diagnostics& d) {
   const Graph& graph = *c.graph;
   for (const GraphNode& node : graph.nodes()) {
-    const auto* trajectory = dynamic_cast<const Trajectory*>(node.impl.get());
-    if (!trajectory || node.axes() != graph.axes()) continue;
+    const std::vector<PathWaypoint>* waypoints = node.impl->waypoints();
+    if (!waypoints || node.axes() != graph.axes()) continue;
     const std::optional<ConfigNode> yaml = find_path(graph_root, {"nodes", node.name.c_str()});
     if (!yaml) continue;
     auto check = [&](const AxisVector& on_node_axes, const SourceMark& mark, const std::string& path) {
@@ -93,10 +93,9 @@ void check_trajectory_reach(const ScenarioCase& c, const ConfigNode& graph_root,
       check(node.params.vector("start"), node.params.mark("start"), node.params.path("start"));
     const std::optional<ConfigNode> list = yaml->find("waypoints");
     if (!list || !list->is_sequence()) continue;
-    const auto& waypoints = trajectory->waypoints();
-    for (std::size_t k = 0; k < waypoints.size() && k < list->size(); ++k) {
+    for (std::size_t k = 0; k < waypoints->size() && k < list->size(); ++k) {
       const std::optional<ConfigNode> position = list->at(k).find("position");
-      if (position) check(waypoints[k].position, position->mark(), position->path());
+      if (position) check((*waypoints)[k].position, position->mark(), position->path());
     }
   }
 }
@@ -128,9 +127,9 @@ Simulation::RobotFactory factory(const RobotSpec& robot) {
 
 }  // namespace
 
-const RobotType& planar_2link_robot() {
-  static const RobotType type{"planar_2link",
-                              scenario_keys::robot_planar,
+const RobotType& Planar2LinkRobot::type() {
+  static const RobotType type{keys().name,
+                              scenario_keys::robot(keys().name),
                               read,
                               joints,
                               task_axes,

@@ -1,6 +1,6 @@
 // One robot type of a scenario's `robot:` (planar_2link, urdf): its keys, reader, joints, task
 // axes, checks and how it is built for the world, in one table, one file per type
-// (sim/runner/robots/<type>.cc), registered in robot_types.cc.
+// (sim/runner/robots/<type>.cc, its keys in <type>.h), registered in RobotTypeList (robot_list.h).
 #pragma once
 
 #include <optional>
@@ -20,8 +20,8 @@ struct ScenarioCase;
 
 struct RobotType {
   const char* name;  ///< its `type:` under robot
-  /// Its keys (declared in scenario_keys.cc, with the docs reference).
-  const KeySection& (*keys)();
+  /// Its `robot:` section (scenario_keys::robot(): its keys, in <type>.h, after `type`).
+  const KeySection& keys;
   /// Reads its keys from the `robot:` mapping (files relative to base_dir) into robot, every error to d.
   void (*read)(MappingReader& r, const ConfigNode& node, const std::string& base_dir, RobotSpec& robot, Diagnostics& d);
   /// Its joint count (-1 when unknown because of an earlier error).

@@ -1,15 +1,16 @@
 #include "sim/runner/robots/robot_type.h"
 
 #include <stdexcept>
+#include <tuple>
+
+#include "sim/runner/robots/robot_list.h"
 
 namespace mvdc::sim {
 
-// one line per robot type: its table, in its own file
-const RobotType& planar_2link_robot();
-const RobotType& urdf_robot();
-
 const std::vector<const RobotType*>& robot_types() {
-  static const std::vector<const RobotType*> all{&planar_2link_robot(), &urdf_robot()};
+  // each type's table, in its own file
+  static const std::vector<const RobotType*> all =
+      std::apply([](auto... t) { return std::vector<const RobotType*>{&decltype(t)::type()...}; }, RobotTypeList{});
   return all;
 }
 

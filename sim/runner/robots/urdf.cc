@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "sim/runner/robots/robot_read.h"
+#include "sim/runner/robots/urdf.h"
 #include "sim/runner/robots/robot_type.h"
 #include "sim/runner/scenario_keys.h"
 
@@ -166,9 +167,9 @@ Simulation::RobotFactory factory(const RobotSpec& robot) {
 
 }  // namespace
 
-const RobotType& urdf_robot() {
+const RobotType& UrdfRobot::type() {
   static const RobotType type{
-      "urdf", scenario_keys::robot_urdf, read, joints, task_axes, initial_tool_point, check, mass_matrix, factory, true,
+      keys().name, scenario_keys::robot(keys().name), read, joints, task_axes, initial_tool_point, check, mass_matrix, factory, true,
       false};
   return type;
 }

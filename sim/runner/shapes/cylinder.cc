@@ -1,5 +1,5 @@
 // A finite cylinder: `center`, `radius`, `length` (end cap to end cap), `axis` (world); its own
-// frame takes local z to the axis, as Environment::add_cylinder does.
+// frame takes local z to the axis, as Environment::add_cylinder does (cylinder.h).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,34 +16,39 @@ namespace {
 
 using scenario_sections::read_fixed;
 
+const CylinderGeometry& cylinder(const ObjectSpec& o) { return geometry<CylinderGeometry>(o); }
+
 void read(MappingReader& r, ObjectSpec& o, Diagnostics& d) {
+  CylinderGeometry& g = o.geometry.emplace<CylinderGeometry>();
   if (auto n = r.require("center")) {
-    if (auto v = read_fixed<3>(*n, d)) o.center = *v;
+    if (auto v = read_fixed<3>(*n, d)) g.center = *v;
   }
   if (auto n = r.require("radius", "in m")) {
-    if (auto v = read_positive(*n, d)) o.radius = *v;
+    if (auto v = read_positive(*n, d)) g.radius = *v;
   }
   if (auto n = r.require("length", "end cap to end cap, in m")) {
     if (auto v = read_positive(*n, d)) {
       // the simulator works with half the length
-      if (0.5 * *v > 0.0) o.length = *v;
+      if (0.5 * *v > 0.0) g.length = *v;
       else d.error(n->mark(), n->path(), fmt::format("half of {:g} m is 0 in double precision", *v));
     }
   }
   if (auto n = r.require("axis", "the world direction of the cylinder's axis")) {
     if (auto v = read_fixed<3>(*n, d)) {
-      if (v->norm() > 0.0) o.axis = v->normalized();
+      if (v->norm() > 0.0) g.axis = v->normalized();
       else d.error(n->mark(), n->path(), "must not be zero");
     }
   }
 }
 
+Eigen::Vector3d origin(const ObjectSpec& o) { return cylinder(o).center; }
+
 Eigen::Matrix3d frame(const ObjectSpec& o) {
-  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.axis).toRotationMatrix();
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cylinder(o).axis).toRotationMatrix();
 }
 
 std::optional<PointInside> inside(const ObjectSpec& o, const Eigen::Vector3d& local) {
-  return inside_cylinder(local, o.radius, 0.5 * o.length);
+  return inside_cylinder(local, cylinder(o).radius, 0.5 * cylinder(o).length);
 }
 
 // The parameter interval where |q + t e|^2 <= r^2, for 2-vectors q and e (t0 > t1: none).
@@ -58,9 +63,10 @@ std::pair<double, double> disc(const Eigen::Vector2d& q, const Eigen::Vector2d& 
 }
 
 bool ray_meets(const ObjectSpec& o, const Eigen::Vector3d& q, const Eigen::Vector3d& e) {
+  const CylinderGeometry& g = cylinder(o);
   double t_near = 0.0, t_far = std::numeric_limits<double>::infinity();
   for (const auto& [t0, t1] :
-       {slab(q.z(), e.z(), -0.5 * o.length, 0.5 * o.length), disc(q.head<2>(), e.head<2>(), o.radius)}) {
+       {slab(q.z(), e.z(), -0.5 * g.length, 0.5 * g.length), disc(q.head<2>(), e.head<2>(), g.radius)}) {
     t_near = std::max(t_near, t0);
     t_far = std::min(t_far, t1);
   }
@@ -77,11 +83,12 @@ bool arc_faces(const Eigen::Vector2d& q, double r, const Eigen::Vector2d& e) {
 
 // along a normal of the part of its surface (caps, side) the tool starts in front of
 bool can_push(const ObjectSpec& o, const PushQuery& s) {
+  const CylinderGeometry& g = cylinder(o);
   if (s.in && s.in->depth > 0.0) return s.in->normal.dot(s.push) > kShapeFacing;
-  const double h = 0.5 * o.length;
+  const double h = 0.5 * g.length;
   if (s.q.z() >= h && s.e.z() > kShapeFacing) return true;
   if (s.q.z() <= -h && s.e.z() < -kShapeFacing) return true;
-  return s.q.head<2>().norm() >= o.radius && arc_faces(s.q.head<2>(), o.radius, s.e.head<2>());
+  return s.q.head<2>().norm() >= g.radius && arc_faces(s.q.head<2>(), g.radius, s.e.head<2>());
 }
 
 std::optional<double> face_alignment(const ObjectSpec&, const Eigen::Vector3d&) { return std::nullopt; }
@@ -90,25 +97,23 @@ std::optional<AlignedFace> aligned_face(const ObjectSpec&, const Eigen::Vector3d
   return std::nullopt;
 }
 
+bool within_face(const ObjectSpec&, int, const Eigen::Vector3d&) { return false; }  // no face it offers
+
+const char* unmodelled(const ObjectSpec&) { return "a cylinder"; }
+
+Outline outline(const ObjectSpec&, int, int) { return {}; }  // not drawn
+
 Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
-  return env.add_cylinder(o.center, o.radius, o.length, o.axis, o.contact);
+  const CylinderGeometry& g = cylinder(o);
+  return env.add_cylinder(g.center, g.radius, g.length, g.axis, o.contact);
 }
 
 }  // namespace
 
-const ShapeType& cylinder_shape() {
-  static const ShapeType type{"cylinder",
-                              ObjectSpec::Kind::kCylinder,
-                              {"center", "radius", "length", "axis"},
-                              true,
-                              read,
-                              frame,
-                              inside,
-                              ray_meets,
-                              can_push,
-                              face_alignment,
-                              aligned_face,
-                              add};
+const ShapeType& CylinderGeometry::type() {
+  static const ShapeType type{keys().name, keys().names(), true,         read,         origin,
+                              frame,       inside,         ray_meets,    can_push,     face_alignment,
+                              aligned_face, within_face,   unmodelled,   outline,      add};
   return type;
 }
 

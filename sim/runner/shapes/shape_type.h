@@ -1,11 +1,13 @@
 // One shape of a scenario's environment objects (box, plane, sphere, cylinder): everything the
-// runner knows of it in one table, one file per shape (sim/runner/shapes/<shape>.cc), registered
-// in shape_types.cc. The geometry itself is sim/point_inside.h's, shared with the simulator.
+// runner and the analysis know of it in one table, one file per shape (sim/runner/shapes/<shape>.cc,
+// its geometry and keys in <shape>.h), registered by its place in ShapeGeometry
+// (shape_geometry.h). The closed forms themselves are sim/point_inside.h's, shared with the simulator.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,16 +39,20 @@ struct AlignedFace {
   int axis = -1;                                      ///< the face's world axis (-1: a plane)
 };
 
+/// Points (m) in a plane of two world axes, in order around an outline.
+using Outline = std::vector<std::pair<double, double>>;
+
+/// Each function is handed an object of this shape (ObjectSpec::geometry holds its geometry).
 struct ShapeType {
-  const char* name;  ///< its `type:` under environment.objects
-  ObjectSpec::Kind kind;
+  const char* name;               ///< its `type:` under environment.objects
   std::vector<std::string> keys;  ///< its own shape keys (the common ones: scenario_keys::object())
   /// Whether it has a pose (center, frame); false: its keys are world coordinates (a plane), and
   /// its own frame is the world's.
   bool placed;
   /// Reads its shape keys from the object's mapping into o, every error to d.
   void (*read)(MappingReader& r, ObjectSpec& o, Diagnostics& d);
-  /// Its own frame: p_world = center + frame * p_local.
+  /// Its own frame: p_world = origin + frame * p_local (placed shapes).
+  Eigen::Vector3d (*origin)(const ObjectSpec& o);
   Eigen::Matrix3d (*frame)(const ObjectSpec& o);
   /// Depth (m) and outward normal (own frame) of the point `local` (own frame); nullopt outside.
   std::optional<PointInside> (*inside)(const ObjectSpec& o, const Eigen::Vector3d& local);
@@ -63,14 +69,29 @@ struct ShapeType {
   /// analysis does not model this way.
   std::optional<AlignedFace> (*aligned_face)(const ObjectSpec& o, const Eigen::Vector3d& p,
                                              const std::vector<bool>& world_in_task);
+  /// Whether the point p (world, m) lies within the edges of the face aligned_face() gave on
+  /// world axis `axis` (a plane's face has none).
+  bool (*within_face)(const ObjectSpec& o, int axis, const Eigen::Vector3d& p);
+  /// How the stability analysis's refusal names it ("a sphere", "a rotated box"): it models only
+  /// the faces aligned_face() gives; nullptr for an object it models.
+  const char* (*unmodelled)(const ObjectSpec& o);
+  /// Its outline in the plane of world axes h (horizontal) and v, for the path plot and the view;
+  /// empty for none.
+  Outline (*outline)(const ObjectSpec& o, int h, int v);
   /// Puts it into the simulated environment.
   Environment::ObjectId (*add)(Environment& env, const ObjectSpec& o);
 };
 
-/// Every shape, in the order the messages list them.
+/// Every shape, in ShapeGeometry's order (the order the messages list them).
 const std::vector<const ShapeType*>& shape_types();
-/// The shape of a kind.
-const ShapeType& shape_type(ObjectSpec::Kind kind);
+/// The shape of an object: the entry at its geometry's index.
+const ShapeType& shape_type(const ObjectSpec& o);
+
+/// The geometry of an object of shape G (the shape's own functions; std::bad_variant_access otherwise).
+template <class G>
+const G& geometry(const ObjectSpec& o) {
+  return std::get<G>(o.geometry);
+}
 
 /// Depth (m) and outward normal (world) of the world point p under the object's nearest surface; nullopt outside.
 std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vector3d& p);

@@ -1,32 +1,25 @@
 #include "sim/runner/shapes/shape_type.h"
 
+#include <cstddef>
 #include <limits>
-#include <stdexcept>
 
 namespace mvdc::sim {
 
-// one line per shape: its table, in its own file
-const ShapeType& box_shape();
-const ShapeType& plane_shape();
-const ShapeType& sphere_shape();
-const ShapeType& cylinder_shape();
-
 const std::vector<const ShapeType*>& shape_types() {
-  static const std::vector<const ShapeType*> all{&box_shape(), &plane_shape(), &sphere_shape(), &cylinder_shape()};
+  // each alternative's table, in its own file
+  static const std::vector<const ShapeType*> all = []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::vector<const ShapeType*>{&std::variant_alternative_t<I, ShapeGeometry>::type()...};
+  }(std::make_index_sequence<std::variant_size_v<ShapeGeometry>>{});
   return all;
 }
 
-const ShapeType& shape_type(ObjectSpec::Kind kind) {
-  for (const ShapeType* t : shape_types())
-    if (t->kind == kind) return *t;
-  throw std::logic_error("shape_type: an object kind without a registered shape");
-}
+const ShapeType& shape_type(const ObjectSpec& o) { return *shape_types()[o.geometry.index()]; }
 
 std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
-  const ShapeType& type = shape_type(o.kind);
+  const ShapeType& type = shape_type(o);
   if (!type.placed) return type.inside(o, p);
   const Eigen::Matrix3d frame = type.frame(o);
-  std::optional<PointInside> in = type.inside(o, frame.transpose() * (p - o.center));
+  std::optional<PointInside> in = type.inside(o, frame.transpose() * (p - type.origin(o)));
   if (in) in->normal = frame * in->normal;
   return in;
 }
