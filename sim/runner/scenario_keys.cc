@@ -19,7 +19,8 @@ const std::vector<KeySection>& robot_sections() {
     for (const RobotKeys* k : robot_keys()) types.push_back(k->name);
     std::vector<KeySection> out;
     for (const RobotKeys* k : robot_keys()) {
-      KeySection s{std::string("robot (type: ") + k->name + ")", k->description,
+      KeySection s{std::string("robot (type: ") + k->name + ")",
+                   k->description,
                    {required(choice_param("type", types, "the arm"))}};
       s.keys.insert(s.keys.end(), k->keys.begin(), k->keys.end());
       out.push_back(std::move(s));
@@ -136,7 +137,8 @@ const KeySection& object() {
         if (std::any_of(out.keys.begin(), out.keys.end(), same)) continue;
         std::string owners;
         for (const ShapeKeys* t : shapes)
-          if (std::any_of(t->keys.begin(), t->keys.end(), same)) owners += (owners.empty() ? "" : ", ") + std::string(t->name);
+          if (std::any_of(t->keys.begin(), t->keys.end(), same))
+            owners += (owners.empty() ? "" : ", ") + std::string(t->name);
         ParamDecl decl = k;
         decl.description = owners + ": " + k.description;
         out.keys.push_back(std::move(decl));
@@ -327,9 +329,9 @@ const KeySection& metrics() {
 std::vector<const KeySection*> all() {
   std::vector<const KeySection*> out{&top_level()};
   for (const KeySection& s : robot_sections()) out.push_back(&s);
-  for (const KeySection* s : {&joint_friction(), &position_servo(), &environment(), &object(), &sensors(),
-                              &force_sensor(), &proximity_sensor(), &wrist_sensor(), &wrist_sensor_frame(), &event(),
-                              &outputs(), &metrics()})
+  for (const KeySection* s :
+       {&joint_friction(), &position_servo(), &environment(), &object(), &sensors(), &force_sensor(),
+        &proximity_sensor(), &wrist_sensor(), &wrist_sensor_frame(), &event(), &outputs(), &metrics()})
     out.push_back(s);
   return out;
 }

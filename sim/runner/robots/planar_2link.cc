@@ -128,16 +128,11 @@ Simulation::RobotFactory factory(const RobotSpec& robot) {
 }  // namespace
 
 const RobotType& Planar2LinkRobot::type() {
-  static const RobotType type{keys().name,
-                              scenario_keys::robot(keys().name),
-                              read,
-                              joints,
-                              task_axes,
-                              initial_tool_point,
-                              check,
-                              mass_matrix,
-                              factory,
-                              false,
+  static const RobotType type{keys().name, scenario_keys::robot(keys().name),
+                              read,        joints,
+                              task_axes,   initial_tool_point,
+                              check,       mass_matrix,
+                              factory,     false,
                               true};
   return type;
 }

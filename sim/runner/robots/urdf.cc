@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "sim/runner/robots/robot_read.h"
-#include "sim/runner/robots/urdf.h"
 #include "sim/runner/robots/robot_type.h"
+#include "sim/runner/robots/urdf.h"
 #include "sim/runner/scenario_keys.h"
 
 namespace mvdc::sim {
@@ -168,9 +168,12 @@ Simulation::RobotFactory factory(const RobotSpec& robot) {
 }  // namespace
 
 const RobotType& UrdfRobot::type() {
-  static const RobotType type{
-      keys().name, scenario_keys::robot(keys().name), read, joints, task_axes, initial_tool_point, check, mass_matrix, factory, true,
-      false};
+  static const RobotType type{keys().name, scenario_keys::robot(keys().name),
+                              read,        joints,
+                              task_axes,   initial_tool_point,
+                              check,       mass_matrix,
+                              factory,     true,
+                              false};
   return type;
 }
 

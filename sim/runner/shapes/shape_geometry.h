@@ -21,7 +21,8 @@ using ShapeGeometry = std::variant<BoxGeometry, PlaneGeometry, SphereGeometry, C
 inline const std::vector<const ShapeKeys*>& shape_keys() {
   static const std::vector<const ShapeKeys*> all = []<std::size_t... I>(std::index_sequence<I...>) {
     return std::vector<const ShapeKeys*>{&std::variant_alternative_t<I, ShapeGeometry>::keys()...};
-  }(std::make_index_sequence<std::variant_size_v<ShapeGeometry>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<ShapeGeometry>>{});
   return all;
 }
 

@@ -25,9 +25,7 @@ struct ShapeKeys {
 };
 
 // The keys several shapes take, declared once.
-inline ParamDecl shape_center_key() {
-  return fixed_list_param("center", 3, "m", "centre, world (required for these)");
-}
+inline ParamDecl shape_center_key() { return fixed_list_param("center", 3, "m", "centre, world (required for these)"); }
 inline ParamDecl shape_radius_key() { return custom_param("radius", "number", "m", "positive (required for these)"); }
 
 }  // namespace mvdc::sim

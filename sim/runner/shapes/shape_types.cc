@@ -9,7 +9,8 @@ const std::vector<const ShapeType*>& shape_types() {
   // each alternative's table, in its own file
   static const std::vector<const ShapeType*> all = []<std::size_t... I>(std::index_sequence<I...>) {
     return std::vector<const ShapeType*>{&std::variant_alternative_t<I, ShapeGeometry>::type()...};
-  }(std::make_index_sequence<std::variant_size_v<ShapeGeometry>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<ShapeGeometry>>{});
   return all;
 }
 

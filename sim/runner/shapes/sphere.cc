@@ -79,9 +79,9 @@ Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
 }  // namespace
 
 const ShapeType& SphereGeometry::type() {
-  static const ShapeType type{keys().name, keys().names(), true,         read,         origin,
-                              frame,       inside,         ray_meets,    can_push,     face_alignment,
-                              aligned_face, within_face,   unmodelled,   outline,      add};
+  static const ShapeType type{keys().name,  keys().names(), true,       read,     origin,
+                              frame,        inside,         ray_meets,  can_push, face_alignment,
+                              aligned_face, within_face,    unmodelled, outline,  add};
   return type;
 }
 
