@@ -18,6 +18,10 @@ if(NOT MVDC_SIMULATOR)
   return()
 endif()
 
+# every robot type and shape of its folder (each one file, registered in robots/robot_list.h and
+# shapes/shape_geometry.h)
+file(GLOB _mvdc_robot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.cc)
+file(GLOB _mvdc_shape_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*.cc)
 # mvdc_runner: scenario files, the closed loop of graph + simulation, traces, metrics, plots, sweeps.
 add_library(mvdc_runner STATIC
   closed_loop.cc
@@ -28,6 +32,8 @@ add_library(mvdc_runner STATIC
   run_outputs.cc
   runner.cc
   view_page.cc
+  ${_mvdc_robot_sources}
+  ${_mvdc_shape_sources}
 )
 target_link_libraries(mvdc_runner PUBLIC mvdc_runner_base mvdc_sim mvdc_builtins mvdc_studies)
 target_include_directories(mvdc_runner PUBLIC ${PROJECT_SOURCE_DIR})

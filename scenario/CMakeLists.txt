@@ -8,20 +8,18 @@ target_sources(mvdc_runner_base PRIVATE
 if(NOT MVDC_SIMULATOR)
   return()
 endif()
+# every robot type and shape of its folder (each one file, registered in robots/robot_list.h and
+# shapes/shape_geometry.h)
+file(GLOB _mvdc_robot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.cc)
+file(GLOB _mvdc_shape_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*.cc)
 target_sources(mvdc_runner PRIVATE
   expectations.cc
   robot_spec.cc
-  robots/planar_2link.cc
-  robots/robot_types.cc
-  robots/urdf.cc
   scenario.cc
   scenario_checks.cc
   scenario_events.cc
   scenario_objects.cc
   scenario_sensors.cc
-  shapes/box.cc
-  shapes/cylinder.cc
-  shapes/plane.cc
-  shapes/shape_types.cc
-  shapes/sphere.cc
+  ${_mvdc_robot_sources}
+  ${_mvdc_shape_sources}
 )

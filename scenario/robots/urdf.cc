@@ -5,6 +5,7 @@
 
 #include "scenario/robots/robot_read.h"
 #include "scenario/robots/robot_type.h"
+#include "scenario/robots/urdf.h"
 #include "scenario/scenario_keys.h"
 
 namespace mvdc::sim {
@@ -166,10 +167,13 @@ Simulation::RobotFactory factory(const RobotSpec& robot) {
 
 }  // namespace
 
-const RobotType& urdf_robot() {
-  static const RobotType type{
-      "urdf", scenario_keys::robot_urdf, read, joints, task_axes, initial_tool_point, check, mass_matrix, factory, true,
-      false};
+const RobotType& UrdfRobot::type() {
+  static const RobotType type{keys().name, scenario_keys::robot(keys().name),
+                              read,        joints,
+                              task_axes,   initial_tool_point,
+                              check,       mass_matrix,
+                              factory,     true,
+                              false};
   return type;
 }
 
