@@ -22,5 +22,6 @@ if(MVDC_SIMULATOR)
     shard_file.cc
     study_kind.cc
     sweep.cc
+    sweep_plan.cc
   )
 endif()
