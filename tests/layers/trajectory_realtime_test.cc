@@ -40,7 +40,9 @@ nodes:
   const double g[3] = {0.6, -0.42, 0.25};
   const test::AllocationCount count;
   for (int k = 0; k < 3000; ++k) {
-    if (k == 1700) ASSERT_TRUE(controller.set_input(goal, g));
+    if (k == 1700) {
+      ASSERT_TRUE(controller.set_input(goal, g));
+    }
     ASSERT_TRUE(controller.step(robot, sensors, 0.001).ok());
   }
   EXPECT_EQ(count.news(), 0u);

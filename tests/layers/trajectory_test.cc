@@ -41,7 +41,7 @@ nodes:
 
 // Steps `controller` until n periods have passed since the reset (it has done `done` of them).
 void step_to(Controller& c, const RobotState& robot, long& done, long n) {
-  const SensorSignals sensors(robot.x.size());
+  const SensorSignals sensors(static_cast<int>(robot.x.size()));
   for (; done < n; ++done) ASSERT_TRUE(c.step(robot, sensors, kT).ok());
 }
 
@@ -79,7 +79,9 @@ TEST(Trajectory, MinJerkMatchesTheClosedFormThenHolds) {
     EXPECT_NEAR(m.x[1], -0.45 + z.x, 1e-12) << t;
     EXPECT_NEAR(m.dx[1], z.dx, 1e-12) << t;
     EXPECT_NEAR(m.ddx[1], z.ddx, 1e-12) << t;
-    if (n == 500) EXPECT_NEAR(m.dx[0], 1.875 * 0.2, 1e-12);  // the peak speed 1.875 h / d at mid-path
+    if (n == 500) {
+      EXPECT_NEAR(m.dx[0], 1.875 * 0.2, 1e-12);
+    }  // the peak speed 1.875 h / d at mid-path
   }
   // hold: exactly the waypoint, at rest, from t = 1 s on
   for (long n : {1000L, 1001L, 3000L}) {

@@ -358,7 +358,9 @@ TEST(Cli, StabilityMapGivesTheSameCellsForAnyJobCount) {
     SCOPED_TRACE(k);
     const std::string line = fmt::format("simulated {}/10 cells", k);
     EXPECT_NE(parallel.output.find(line), std::string::npos) << parallel.output;
-    if (k > 1) EXPECT_LT(parallel.output.find(fmt::format("simulated {}/10 cells", k - 1)), parallel.output.find(line));
+    if (k > 1) {
+      EXPECT_LT(parallel.output.find(fmt::format("simulated {}/10 cells", k - 1)), parallel.output.find(line));
+    }
   }
 }
 

@@ -59,7 +59,9 @@ TEST(OrderedJobs, RethrowsTheLowestNumberedFailureAndSkipsTheFailedJobs) {
     for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(finished[i], i);
     for (std::size_t i : finished) EXPECT_TRUE(i != 5 && i != 6) << i;
     EXPECT_LE(started.load(), 6 + jobs);
-    if (jobs == 1) EXPECT_EQ(started.load(), 6);
+    if (jobs == 1) {
+      EXPECT_EQ(started.load(), 6);
+    }
   }
 }
 

@@ -83,7 +83,9 @@ TEST(StudyExecutor, CancelStartsNoNewJobAndFinishesTheStartedOnes) {
           if (i != 10) std::this_thread::sleep_for(std::chrono::milliseconds(2));
         },
         [&](std::size_t i) { finished.push_back(i); }, &cancel);
-    if (jobs == 1) EXPECT_EQ(ran.load(), 11);
+    if (jobs == 1) {
+      EXPECT_EQ(ran.load(), 11);
+    }
     EXPECT_GE(ran.load(), 11);
     EXPECT_LT(ran.load(), 100);
     // every job that started is finished, in order
