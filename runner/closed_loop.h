@@ -136,14 +136,6 @@ class ClosedLoop {
   bool in_contact_ = false;
 };
 
-/// The index of the observable NODE.FORCE.active.AXIS of the metrics axis (the first such), -1 if
-/// the graph has none.
-int active_observable_index(const Graph& graph, const ScenarioCase& scenario);
-
-/// The index of the observable NODE.FORCE.desired.AXIS (a force_error_integral's commanded force)
-/// of the metrics axis (given, or the last axis; the first such), -1 if the graph has none.
-int desired_observable_index(const Graph& graph, const ScenarioCase& scenario);
-
 /// The graph's first source node (target or trajectory) in evaluation order, -1 if none: the
 /// reference of the tracking-error metrics (docs/scenarios.md).
 int first_source_node(const Graph& graph);

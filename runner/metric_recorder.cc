@@ -31,8 +31,7 @@ int active_observable_index(const Graph& graph, const ScenarioCase& c) {
 }
 
 int desired_observable_index(const Graph& graph, const ScenarioCase& c) {
-  const int axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
-  return observable_ending_in(graph, ".desired." + graph.axis_names()[static_cast<std::size_t>(axis)]);
+  return observable_ending_in(graph, ".desired." + graph.axis_names()[static_cast<std::size_t>(metrics_axis(c))]);
 }
 
 MetricRecorder::MetricRecorder(const ClosedLoop& loop) : loop_(loop) {

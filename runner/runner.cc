@@ -228,7 +228,7 @@ std::optional<PathPlotRequest> path_plot(const ScenarioCase& c) {
   if (source < 0) return std::nullopt;
   const GraphNode& node = graph.nodes()[static_cast<std::size_t>(source)];
   if (!node.impl->waypoints()) return std::nullopt;  // a path: a node that declares its waypoints
-  const int metrics_axis = c.metrics.axis >= 0 ? c.metrics.axis : graph.axes() - 1;
+  const int metrics_axis = sim::metrics_axis(c);
   // the node's translation axes; with three or more, those off the metrics axis
   std::vector<int> plane;
   for (int a : node.axis_index) {

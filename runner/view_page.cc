@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "runner/closed_loop.h"
+#include "runner/metric_recorder.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/shapes/shape_type.h"
 #include "sim/planar_arm.h"
@@ -371,7 +372,7 @@ std::string view_page(const std::vector<ScenarioCase>& cases, const std::string&
     if (plots.empty()) {
       // the force on the metrics axis and the tool on the first other axis
       const auto& axes = c.graph->axis_names();
-      const int m = c.metrics.axis >= 0 ? c.metrics.axis : c.graph->axes() - 1;
+      const int m = metrics_axis(c);
       plots = json_string("f_ext." + axes[static_cast<std::size_t>(m)]);
       for (std::size_t a = 0; a < axes.size(); ++a) {
         if (static_cast<int>(a) == m || world_index(axes[a]) < 0) continue;
