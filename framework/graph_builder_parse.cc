@@ -148,6 +148,18 @@ void warn_hardware_graph_without_safety(const ConfigNode& sensor_node, Diagnosti
                       "torque-rate or force-age limit acts; add one (docs/hardware.md, \"Safety values\")");
 }
 
+// The name of the node a node follows; an empty one names no node (it would leave the node
+// without a reference).
+void read_reference(const ConfigNode& node, NodeDraft& draft, Diagnostics& diagnostics) {
+  auto name = read_string(node, diagnostics);
+  if (!name) return;
+  if (name->empty()) {
+    diagnostics.error(node.mark(), node.path(), "an empty reference; name the node or target this node follows");
+    return;
+  }
+  draft.reference_name = *name;
+}
+
 // Phase 1b, one node: its type, axes, reference name, virtual forces and parameters; nothing
 // when its value is not a mapping.
 std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& value, GraphDraft& graph,
@@ -171,7 +183,7 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
         // its reference still resolves; its own keys are the plugin's to check
         if (auto r = reader.take("reference")) {
           draft.reference_node = r;
-          if (auto ref = read_string(*r, diagnostics)) draft.reference_name = *ref;
+          read_reference(*r, draft, diagnostics);
         }
         return draft;
       } else if (!draft.type) {
@@ -218,9 +230,7 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
     }
   } else {
     draft.reference_node = reader.require("reference", "the node or target this node follows");
-    if (draft.reference_node) {
-      if (auto ref = read_string(*draft.reference_node, diagnostics)) draft.reference_name = *ref;
-    }
+    if (draft.reference_node) read_reference(*draft.reference_node, draft, diagnostics);
   }
   if (draft.type->role == NodeRole::kVirtual) {
     if (auto forces = reader.take("virtual_forces"))

@@ -92,6 +92,15 @@ TEST_F(FuzzRegressions, SensorGravityOfTheWrongSizeIsAConfigError) {
   EXPECT_EQ(r.outcome, Outcome::kRejected) << r.what;
 }
 
+// Finding 7 (fuzz_graph, found by the fuzz stage of a CI check): `reference: ''` named no node,
+// was accepted, and left the command node without a reference; its first step indexed the motions
+// at -1 (UBSan: pointer overflow in ExecutionPlan::command). Now an empty reference is a ConfigError
+// (its exact message: tests/bad_yaml/empty_reference.expected).
+TEST_F(FuzzRegressions, EmptyReferenceIsAConfigError) {
+  const Result r = check_graph(read(fs::path(MVDC_FUZZ_REGRESSIONS) / "graph/command_node_empty_reference.yaml"));
+  EXPECT_EQ(r.outcome, Outcome::kRejected) << r.what;
+}
+
 #ifdef MVDC_FUZZ_WITH_SIM
 
 fs::path regression(const std::string& name) { return fs::path(MVDC_FUZZ_REGRESSIONS) / name; }

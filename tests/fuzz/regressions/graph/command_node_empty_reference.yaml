@@ -1,0 +1,3 @@
+axes: [x]
+nodes:
+  i: {type: impedance, reference: '', stiffness: 1}
