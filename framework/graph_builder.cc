@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -161,6 +162,9 @@ std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& or
     node.type = d.type->name;
     node.role = d.type->role;
     node.reference = d.reference >= 0 ? position[static_cast<std::size_t>(d.reference)] : -1;
+    // the parse reported every node without a reference; the step reads the reference's motion
+    if (node.role != NodeRole::kSource && node.reference < 0)
+      throw std::logic_error("graph builder: node '" + d.name + "' has no reference and no error was reported");
     node.axis_index = d.axis_index;
     node.axis_names = d.axis_names;
     node.mark = d.config.mark();
