@@ -5,6 +5,10 @@
 # tests/**/bad_*/*.yaml, tests/fuzz/arguments.seeds, tests/fuzz/regressions/) and the dictionary
 # tests/fuzz/yaml.dict. Exits non-zero on a finding and prints the reproducer's path.
 #   FUZZ_SECONDS          seconds per harness (default: 30); the long run: FUZZ_SECONDS=3600
+#   FUZZ_RUNS             the reproducible run (CI's): each harness executes this many inputs from
+#                         seed 1 with a fresh corpus and no corpus reload, so a tree that passes here
+#                         passes in CI; FUZZ_SECONDS is then only a cap (a slower machine stops early,
+#                         on a prefix of the same inputs)
 #   MVDC_FUZZ_TARGETS     harnesses to run (default: "graph scenario arguments")
 #   MVDC_FUZZ_BUILD_DIR   build tree (default: <repo>/build-fuzz); scripts/sanitize.sh's tree
 #                         (build-asan/) has the same configuration, so pointing here reuses it
@@ -16,6 +20,11 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/sanitize_env.sh"
 build=${MVDC_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-30}
+runs=${FUZZ_RUNS:-}
+if [[ -n $runs && ! $runs =~ ^[1-9][0-9]*$ ]]; then
+  echo "fuzz: error: FUZZ_RUNS must be a positive count of inputs, not '$runs'" >&2
+  exit 2
+fi
 read -r -a targets <<<"${MVDC_FUZZ_TARGETS:-graph scenario arguments}"
 
 if [[ $sanitize_fuzz != ON ]]; then
@@ -49,6 +58,19 @@ seeds_for() {  # seeds_for TARGET DIR: a fresh seed directory (copies, nothing c
   fi
 }
 
+# a reproducible run also turns address-space randomisation off and puts the harness's files at a
+# path without a pid: with either, the inputs libFuzzer keeps differ from run to run (addresses and
+# paths reach the coverage and the comparisons libFuzzer mutates from)
+launch=()
+if [[ -n $runs ]]; then
+  launch=(env MVDC_FUZZ_FIXTURE=/tmp/mvdc-fuzz-reproducible)
+  if setarch "$(uname -m)" -R true 2>/dev/null; then
+    launch+=(setarch "$(uname -m)" -R)
+  else
+    echo "fuzz: warning: setarch -R is refused here: with address randomisation on, this run's inputs differ from another run's" >&2
+  fi
+fi
+
 status=0
 found=()
 for target in "${targets[@]}"; do
@@ -58,16 +80,22 @@ for target in "${targets[@]}"; do
     status=1
     continue
   fi
-  corpus=$work/$target/corpus    # grows across runs of the same tree
+  corpus=$work/$target/corpus    # grows across runs of the same tree, except a reproducible run's
+  reproducible=()
+  if [[ -n $runs ]]; then
+    corpus=$work/$target/corpus-reproducible
+    rm -rf "$corpus"
+    reproducible=(-seed=1 -runs="$runs" -reload=0)
+  fi
   artifacts=$work/$target/findings/
   mkdir -p "$corpus" "$artifacts"
   seeds_for "$target" "$work/$target/seeds"
-  echo "==> fuzz $target for ${seconds} s ($(ls "$work/$target/seeds" | wc -l) seeds, $(ls "$corpus" | wc -l) in the corpus)"
+  echo "==> fuzz $target ${runs:+$runs inputs from seed 1, at most }${seconds} s ($(ls "$work/$target/seeds" | wc -l) seeds, $(ls "$corpus" | wc -l) in the corpus)"
   before=$(find "$artifacts" -type f | sort)
   rc=0
-  "$bin" "$corpus" "$work/$target/seeds" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+  "${launch[@]}" "$bin" "$corpus" "$work/$target/seeds" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
     -rss_limit_mb=2048 -dict="$root/tests/fuzz/yaml.dict" -artifact_prefix="$artifacts" \
-    -print_final_stats=1 "$@" >"$work/$target/log.txt" 2>&1 || rc=$?
+    -print_final_stats=1 "${reproducible[@]}" "$@" >"$work/$target/log.txt" 2>&1 || rc=$?
   grep -E '^(Done [0-9]+ runs|stat::number_of_executed_units|stat::new_units_added|==mvdc-fuzz==|SUMMARY)' \
     "$work/$target/log.txt" || true
   new=$(comm -13 <(echo "$before") <(find "$artifacts" -type f | sort) | sed '/^$/d')
@@ -83,5 +111,5 @@ for target in "${targets[@]}"; do
   fi
 done
 
-echo "fuzz: ${#targets[@]} harness(es), ${seconds} s each, $((SECONDS - start)) s in all; ${#found[@]} finding(s)"
+echo "fuzz: ${#targets[@]} harness(es), ${runs:+$runs inputs or }${seconds} s each, $((SECONDS - start)) s in all; ${#found[@]} finding(s)"
 exit "$status"

@@ -113,7 +113,10 @@ void setup_fixture(const std::string& source_dir) {
   set_default_plugin_policy(no_plugins());
   const char* env = std::getenv("MVDC_FUZZ_TMPDIR");
   const fs::path base = env && *env ? fs::path(env) : fs::temp_directory_path();
-  const fs::path dir = base / fmt::format("mvdc-fuzz-{}", ::getpid());
+  // MVDC_FUZZ_FIXTURE: the directory itself, for a reproducible run (scripts/fuzz.sh FUZZ_RUNS),
+  // whose inputs must not depend on a pid in the paths the loaders compare
+  const char* fixed = std::getenv("MVDC_FUZZ_FIXTURE");
+  const fs::path dir = fixed && *fixed ? fs::path(fixed) : base / fmt::format("mvdc-fuzz-{}", ::getpid());
   const fs::path src(source_dir);
   // <dir>/r/graphs/paper/scenario.yaml is the scenario: "../mvdfc.yaml" (graphs/paper/*),
   // "../../../graphs/mvdfc.yaml" (tests/runner/bad_scenarios/*), "mvdfc.yaml" and
