@@ -77,7 +77,9 @@ int stability_map_command(const std::string& scenario, const std::vector<std::st
   o.cancel = cancel;
   std::string note;
   auto cells = stability_map(scenario, o, note);
-  if (cancel && cancel->load()) {
+  // a cancelled map returns no cell and wrote nothing; an interrupt after the map was written
+  // (or during a prediction-only map, which never stops) finds the cells and their files complete
+  if (cells.empty() && cancel && cancel->load()) {
     std::cerr << "mvdc: interrupted; no map written\n";
     return 130;
   }

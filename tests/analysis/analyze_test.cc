@@ -3,9 +3,11 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <numbers>
@@ -16,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/analyze.h"
+#include "analysis/commands.h"
 #include "framework/diagnostics.h"
 #include "scenario/scenario.h"
 #include "tests/runner/load_case.h"
@@ -504,6 +507,26 @@ TEST(StabilityMapCli, PredictionOnlyWritesCsv) {
                         " --param x=1 --delay 0:-1:1 --out " + (dir / "m2"),
                     out, err, dir),
             2);
+}
+
+// An interrupt that finds the map written (here: before a prediction-only map, which never
+// stops) reports the map, not "no map written"; one that stops the simulated cells writes nothing.
+TEST(StabilityMapCli, AnInterruptReportsOnlyAMapThatWasNotWritten) {
+  test::TempDir dir;
+  const std::atomic<bool> cancel{true};
+  StabilityMapCommand predicted;
+  predicted.param = "controller.nodes.admittance.damping_ratio=1,3";
+  predicted.delay = "0:0.03:0.01";
+  predicted.out_dir = dir / "predicted";
+  const std::string scenario = source_path("graphs/paper/damping_sweep.yaml");
+  EXPECT_EQ(stability_map_command(scenario, {}, {"zeta_1"}, predicted, &cancel), 0);
+  const std::string csv = test::read_text(dir / "predicted/stability_map.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4) << csv;
+  StabilityMapCommand simulated = predicted;
+  simulated.simulate = true;
+  simulated.out_dir = dir / "simulated";
+  EXPECT_EQ(stability_map_command(scenario, {}, {"zeta_1"}, simulated, &cancel), 130);
+  EXPECT_FALSE(std::filesystem::exists(dir / "simulated/stability_map.csv"));
 }
 
 // --at reaches the map: the path scenario of AtChoosesWhereTheTrajectoryIsHeld has the paper's
