@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include "framework/linear_model.h"
 #include "scenario/config_path.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/shapes/shape_type.h"
@@ -239,10 +240,13 @@ void check_unit_slips(const ScenarioCase& c, const ConfigNode& root, Diagnostics
   }
 }
 
-// An impedance with zero stiffness on an axis does not pull the tool toward its reference there.
+// A command node that is a task impedance (its linear model says so: the built-in impedance or a
+// plugin's) with zero stiffness on an axis does not pull the tool toward its reference there.
 void check_zero_stiffness(const ScenarioCase& c, const GraphNode& node, Diagnostics& d) {
-  if (node.type != "impedance" || !node.params.has("stiffness")) return;
-  const AxisMatrix& k = node.params.matrix("stiffness");
+  if (node.role != NodeRole::kCommand || !node.params.has("stiffness")) return;
+  const std::optional<NodeLinearModel> model = node.impl->linear_model();
+  if (!model || model->kind != NodeLinearModel::Kind::kTaskImpedance) return;
+  const AxisMatrix& k = model->stiffness;
   std::vector<std::string> zero;
   for (int a = 0; a < k.rows(); ++a)
     if (k(a, a) == 0.0) zero.push_back(node.axis_names[static_cast<std::size_t>(a)]);
