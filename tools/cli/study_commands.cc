@@ -9,6 +9,7 @@
 
 #include "analysis/commands.h"
 #include "design/design_command.h"
+#include "design/study_kinds.h"
 #include "expect/test_command.h"
 #include "studies/pass_rate.h"
 #include "studies/sweep.h"
@@ -115,10 +116,11 @@ class Sweep : public Command {
 class Merge : public Command {
  public:
   CLI::App* add(CLI::App& app, PluginFlags&) override {
+    // the kinds as the table of study kinds names them (design/study_kinds.cc)
+    const std::string kinds = sim::study_kind_choices(design::study_kinds());
     auto* cmd = app.add_subcommand(
-        "merge",
-        "join the shard folders of one sweep, stability map or design: the whole table (map PNG, finished design)");
-    cmd->add_option("dirs", dirs_, "shard folders (DIR/shard.yaml of mvdc sweep / stability-map / design)")->required();
+        "merge", fmt::format("join the shard folders of one {}: the whole table (map PNG, finished design)", kinds));
+    cmd->add_option("dirs", dirs_, fmt::format("shard folders (DIR/shard.yaml of mvdc {})", kinds))->required();
     cmd->add_option("--out", out_dir_, "output directory")->required();
     cmd->add_option("--jobs,-j", jobs_, "threads (a design's comparison runs)")->check(CLI::Range(1, 256));
     return cmd;
