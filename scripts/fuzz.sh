@@ -6,9 +6,9 @@
 # tests/fuzz/yaml.dict. Exits non-zero on a finding and prints the reproducer's path.
 #   FUZZ_SECONDS          seconds per harness (default: 30); the long run: FUZZ_SECONDS=3600
 #   FUZZ_RUNS             the reproducible run (CI's): each harness executes this many inputs from
-#                         seed 1 with a fresh corpus and no corpus reload, so a tree that passes here
-#                         passes in CI; FUZZ_SECONDS is then only a cap (a slower machine stops early,
-#                         on a prefix of the same inputs)
+#                         seed 1 with a fresh corpus and no corpus reload, the same inputs on every
+#                         run of one build tree (another build or commit takes others); FUZZ_SECONDS
+#                         is then only a cap (a slower machine stops early, on a prefix of them)
 #   MVDC_FUZZ_TARGETS     harnesses to run (default: "graph scenario arguments")
 #   MVDC_FUZZ_BUILD_DIR   build tree (default: <repo>/build-fuzz); scripts/sanitize.sh's tree
 #                         (build-asan/) has the same configuration, so pointing here reuses it
