@@ -21,6 +21,7 @@ add_library(mvdc_sim STATIC
   force_sensor.cc
   wrist_sensor.cc
   point_inside.cc
+  tool_shape.cc
   proximity_sensor.cc
   simulation.cc
   joint_friction.cc

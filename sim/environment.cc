@@ -108,6 +108,7 @@ Environment::ObjectId Environment::add_object(std::unique_ptr<btCollisionShape> 
   o.body->setUserPointer(this);
   o.body->setUserIndex(static_cast<int>(objects_.size()));
   o.contact = contact;
+  o.points.resize(tool_points_.size());
   objects_.push_back(std::move(o));
   const ObjectId id = static_cast<ObjectId>(objects_.size()) - 1;
   insert(id);
@@ -129,8 +130,7 @@ void Environment::remove(ObjectId id) {
   // Destroys the pair's manifold immediately (docs/simulator.md, contact loss).
   world_.bullet().removeCollisionObject(o.body.get());
   o.inserted = false;
-  o.anchor = FrictionAnchor{};
-  o.face = -1;
+  for (PointContact& pc : o.points) pc = PointContact{};
 }
 
 void Environment::insert(ObjectId id) {
@@ -147,7 +147,9 @@ void Environment::set_pose(ObjectId id, const Eigen::Vector3d& position, const E
   Object& o = object(id);
   const btTransform old_pose = o.body->getWorldTransform();
   const btTransform pose = make_pose(position, orientation);
-  if (o.anchor.active) o.anchor.point = to_eigen(pose * old_pose.invXform(to_bt(o.anchor.point)));
+  for (PointContact& pc : o.points) {
+    if (pc.anchor.active) pc.anchor.point = to_eigen(pose * old_pose.invXform(to_bt(pc.anchor.point)));
+  }
   o.body->setWorldTransform(pose);
   if (o.inserted) world_.bullet().updateSingleAabb(o.body.get());
 }
@@ -160,23 +162,80 @@ double Environment::penetration(ObjectId id) const { return object(id).penetrati
 
 bool Environment::sliding(ObjectId id) const {
   const Object& o = object(id);
-  return o.anchor.active && o.anchor.sliding;
+  return std::any_of(o.points.begin(), o.points.end(),
+                     [](const PointContact& pc) { return pc.anchor.active && pc.anchor.sliding; });
 }
 
-const FrictionAnchor& Environment::friction_anchor(ObjectId id) const { return object(id).anchor; }
+const FrictionAnchor& Environment::friction_anchor(ObjectId id) const { return object(id).points.front().anchor; }
 
-Eigen::Vector3d Environment::contact_force_now() const {
-  const Eigen::Vector3d p_tool = robot_.tool_point_world();
-  const Eigen::Vector3d v_tool = robot_.tool_jacobian_world() * robot_.joint_velocities();
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+void Environment::set_tool(const ToolShape& tool) {
+  std::vector<ToolContactPoint> points = tool_contact_points(tool);
+  if (!tool.point()) {
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d angular_velocity;
+    try {
+      robot_.tool_frame_world(rotation, angular_velocity);
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument(
+          "Environment::set_tool: a tool with extent needs a robot that reports its tool "
+          "orientation (a URDF arm)");
+    }
+  }
+  tool_ = tool;
+  tool_points_ = std::move(points);
+  for (Object& o : objects_) o.points.assign(tool_points_.size(), PointContact{});
+}
+
+Environment::ToolMotion Environment::tool_motion() const {
+  ToolMotion m;
+  m.point = robot_.tool_point_world();
+  m.velocity = robot_.tool_jacobian_world() * robot_.joint_velocities();
+  if (!tool_.point()) robot_.tool_frame_world(m.rotation, m.angular_velocity);
+  return m;
+}
+
+double Environment::point_contact(const Object& o, const ToolMotion& m, std::size_t k, const PointContact& from,
+                                  PointContact& next, ContactForce& force, Eigen::Vector3d& moment) const {
+  // a point tool's one point is the tool point; a disc's are turned with the tool frame
+  Eigen::Vector3d p = m.point, v = m.velocity, arm = Eigen::Vector3d::Zero();
+  ContactParams c = o.contact;
+  if (!tool_.point()) {
+    const ToolContactPoint& t = tool_points_[k];
+    arm = m.rotation * t.offset;
+    p += arm;
+    v += m.angular_velocity.cross(arm);
+    c.stiffness *= t.weight;
+    c.damping *= t.weight;
+  }
+  // The point's depth under the nearest surface of the true geometry, in closed form; on a box,
+  // under the face it entered through for as long as it stays inside (no sideways push from a side
+  // face near an edge). (The narrow phase of Bullet's sphere-box pair gives the nearest face for
+  // boxes; for cylinders its GJK/EPA depth is not exact, and its manifolds keep stale points near
+  // edges.)
+  const std::optional<PointInside> in = point_inside(*o.body, p, from.face);
+  if (!in || !(in->depth > 0.0)) {
+    next = PointContact{};  // contact ended: the next contact starts a new anchor and face
+    return 0.0;
+  }
+  next.face = in->face;
+  force = contact_law(c, *in, p, v, from.anchor, next.anchor);
+  if (!tool_.point()) moment += arm.cross(force.total());
+  return in->depth;
+}
+
+Environment::Wrench3 Environment::contact_wrench_now() const {
+  const ToolMotion m = tool_motion();
+  Wrench3 w;
   for (const Object& o : objects_) {
     if (!o.inserted) continue;
-    const std::optional<PointInside> in = point_inside(*o.body, p_tool, o.face);
-    if (!in || !(in->depth > 0.0)) continue;  // as in the step: a spring only while the tool point is inside
-    FrictionAnchor unused;                    // the step advances the anchor; this evaluation does not
-    force += contact_law(o.contact, *in, p_tool, v_tool, o.anchor, unused).total();
+    for (std::size_t k = 0; k < o.points.size(); ++k) {
+      PointContact unused;  // the step advances the pair's state; this evaluation does not
+      ContactForce f;
+      // as in the step: a spring only while the point is inside
+      if (point_contact(o, m, k, o.points[k], unused, f, w.moment) > 0.0) w.force += f.total();
+    }
   }
-  return force;
+  return w;
 }
 
 void Environment::before_physics_step(double h) {
@@ -189,45 +248,48 @@ void Environment::before_physics_step(double h) {
 void Environment::during_physics_step(double h) {
   (void)h;
   force_.setZero();
+  moment_.setZero();
   friction_force_.setZero();
   penetration_ = 0.0;
   in_contact_ = false;
 
-  const Eigen::Vector3d p_tool = robot_.tool_point_world();
-  const Eigen::Vector3d v_tool = robot_.tool_jacobian_world() * robot_.joint_velocities();
+  const ToolMotion m = tool_motion();
   for (Object& o : objects_) {
     o.force.setZero();
     o.friction.setZero();
     o.penetration = 0.0;
     if (!o.inserted) continue;
-    // The tool point's depth under the nearest surface of the true geometry, in closed form; on a
-    // box, under the face it entered through for as long as it stays inside (no sideways push
-    // from a side face near an edge). (The narrow phase of Bullet's sphere-box pair gives the
-    // nearest face for boxes; for cylinders its GJK/EPA depth is not exact, and its manifolds keep
-    // stale points near edges.)
-    const std::optional<PointInside> in = point_inside(*o.body, p_tool, o.face);
-    if (!in || !(in->depth > 0.0)) {
-      o.anchor = FrictionAnchor{};  // contact ended: the next contact starts a new anchor and face
-      o.face = -1;
-      continue;
+    bool touched = false;
+    for (std::size_t k = 0; k < o.points.size(); ++k) {
+      ContactForce f;
+      const double depth = point_contact(o, m, k, o.points[k], o.points[k], f, moment_);
+      if (!(depth > 0.0)) continue;
+      // the first point's force as it is (a point tool's sums stay its one force, bit for bit)
+      if (touched) {
+        o.force += f.total();
+        o.friction += f.friction;
+      } else {
+        o.force = f.total();
+        o.friction = f.friction;
+      }
+      o.penetration = std::max(o.penetration, depth);
+      touched = true;
     }
-    o.face = in->face;
-    const ContactForce f = contact_law(o.contact, *in, p_tool, v_tool, o.anchor, o.anchor);
-    o.force = f.total();
-    o.friction = f.friction;
-    o.penetration = in->depth;
+    if (!touched) continue;
     force_ += o.force;
-    friction_force_ += f.friction;
-    penetration_ = std::max(penetration_, in->depth);
+    friction_force_ += o.friction;
+    penetration_ = std::max(penetration_, o.penetration);
     in_contact_ = true;
   }
 
   // Apply at the tool point: link force plus the torque about the link COM (Bullet link frames are
-  // COM frames). Only the change relative to what this stepSimulation call already added.
+  // COM frames), with a disc's moment about the tool point. Only the change relative to what this
+  // stepSimulation call already added.
   btMultiBody* mb = robot_.multibody();
   const int link = robot_.tool_link();
   const Eigen::Vector3d com = to_eigen(mb->localPosToWorld(link, btVector3(0, 0, 0)));
-  const Eigen::Vector3d torque = (p_tool - com).cross(force_);
+  Eigen::Vector3d torque = (m.point - com).cross(force_);
+  if (!tool_.point()) torque += moment_;
   mb->addLinkForce(link, to_bt(force_ - applied_force_));
   mb->addLinkTorque(link, to_bt(torque - applied_torque_));
   applied_force_ = force_;

@@ -60,6 +60,14 @@ class RobotModel : public StepParticipant {
   virtual PointJacobian tool_jacobian_world() const = 0;
   /// A world-frame force at the tool point (N) expressed on the task axes.
   virtual AxisVector task_force(const Eigen::Vector3d& f_world) const = 0;
+  /// The tool frame (the tool-link frame's rotation) in the world and its angular velocity, rad/s,
+  /// world: what a tool with extent (sim/tool_shape.h) turns with. A robot that reports no
+  /// orientation throws std::logic_error.
+  virtual void tool_frame_world(Eigen::Matrix3d& rotation, Eigen::Vector3d& angular_velocity) const {
+    (void)rotation;
+    (void)angular_velocity;
+    throw std::logic_error("this robot reports no tool orientation");
+  }
 
   /// Bullet side, for the environment's contact model and the sensors.
   virtual btMultiBody* multibody() = 0;

@@ -18,6 +18,7 @@ Simulation::Simulation(const SimulationConfig& config, const RobotFactory& make_
   robot_ = make_robot(*world_);
   if (!robot_) throw std::invalid_argument("Simulation: the robot factory returned no robot");
   environment_ = std::make_unique<Environment>(*world_, *robot_);
+  environment_->set_tool(config.tool);
   force_sensor_ = std::make_unique<ForceSensor>(config.force_sensor, config.control_dt, robot_->task_axes());
   if (config.wrist) {
     wrist_arm_ = dynamic_cast<const UrdfArm*>(robot_.get());
@@ -45,13 +46,14 @@ void Simulation::set_joint_state(const JointVector& q, const JointVector& dq) {
     sensed_.force = force_sensor_->update(contact_force_now());
   }
   if (wrist_) {
-    update_wrist_kinematics(environment_->contact_force_now(), true);
+    const Environment::Wrench3 now = environment_->contact_wrench_now();
+    update_wrist_kinematics(now.force, now.moment, true);
     sensed_.wrench = wrist_->reset(wrist_kinematics_);
   }
   measure_proximity();
 }
 
-void Simulation::update_wrist_kinematics(const Eigen::Vector3d& f_world, bool first) {
+void Simulation::update_wrist_kinematics(const Eigen::Vector3d& f_world, const Eigen::Vector3d& m_world, bool first) {
   Eigen::Isometry3d pose;
   Eigen::Vector3d v_origin, omega;
   wrist_arm_->tool_link_motion(pose, v_origin, omega);
@@ -60,6 +62,7 @@ void Simulation::update_wrist_kinematics(const Eigen::Vector3d& f_world, bool fi
   k.tool_origin = pose.translation();
   k.contact_force = f_world;
   k.contact_point = robot_->tool_point_world();
+  k.contact_moment = m_world;
   // the CoM's velocity now; its difference over the period is the mean acceleration of the
   // period, the one Bullet's step integrated (exact for one physics substep); 0 at a new state
   const Eigen::Vector3d v_com = v_origin + omega.cross(wrist_->tool_center_of_mass_world(k) - k.tool_origin);
@@ -95,15 +98,18 @@ void Simulation::advance(const JointVector& tau) {
   world_->step(config_.control_dt, config_.substeps);
   ++steps_;
   true_force_world_ = environment_->contact_force();
+  true_moment_world_ = environment_->contact_moment();
   true_force_ = robot_->task_force(true_force_world_);
   sensed_.force = force_sensor_->update(
       config_.force_sensor.sample == ForceSampling::kControlInstant ? contact_force_now() : true_force_);
   ++sensed_.force_sample;  // one new sample per control period
   if (wrist_) {
-    update_wrist_kinematics(config_.force_sensor.sample == ForceSampling::kControlInstant
-                                ? environment_->contact_force_now()
-                                : true_force_world_,
-                            false);
+    if (config_.force_sensor.sample == ForceSampling::kControlInstant) {
+      const Environment::Wrench3 now = environment_->contact_wrench_now();
+      update_wrist_kinematics(now.force, now.moment, false);
+    } else {
+      update_wrist_kinematics(true_force_world_, true_moment_world_, false);
+    }
     sensed_.wrench = wrist_->update(wrist_kinematics_);
   }
   measure_proximity();

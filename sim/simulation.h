@@ -17,6 +17,7 @@
 #include "sim/planar_arm.h"
 #include "sim/proximity_sensor.h"
 #include "sim/robot_model.h"
+#include "sim/tool_shape.h"
 #include "sim/world.h"
 #include "sim/wrist_sensor.h"
 
@@ -33,6 +34,8 @@ struct SimulationConfig {
   /// mass is the caller's to put into the arm's model (UrdfChain::with_payload). The contact force
   /// it feels is the one force_sensor.sample selects.
   std::optional<WristSensorParams> wrist;
+  /// The tool's shape (sim/tool_shape.h): a point unless a disc is given (it needs a URDF arm).
+  ToolShape tool;
 };
 
 class Simulation {
@@ -41,7 +44,7 @@ class Simulation {
   using RobotFactory = std::function<std::unique_ptr<RobotModel>(World&)>;
 
   /// Throws std::invalid_argument on a bad config (control_dt <= 0, substeps < 1, force sensor,
-  /// wrist sensor, a wrist sensor on a robot that is not a URDF arm).
+  /// wrist sensor, a wrist sensor on a robot that is not a URDF arm, a tool shape: Environment::set_tool).
   Simulation(const SimulationConfig& config, const RobotFactory& make_robot);
   /// Convenience: the planar arm.
   Simulation(const SimulationConfig& config, const PlanarArmParams& arm);
@@ -72,6 +75,8 @@ class Simulation {
   /// True contact force of the environment ON the tool during the last physics step: task axes / world.
   const AxisVector& true_force() const { return true_force_; }
   const Eigen::Vector3d& true_force_world() const { return true_force_world_; }
+  /// Its moment about the tool point, N*m, world (0 for a point tool: sim/tool_shape.h).
+  const Eigen::Vector3d& true_moment_world() const { return true_moment_world_; }
   /// The tangential (friction) part of true_force_world(), N, world.
   const Eigen::Vector3d& true_friction_force_world() const { return environment_->friction_force(); }
 
@@ -94,8 +99,9 @@ class Simulation {
  private:
   void measure_proximity();
   /// The wrist sensor's input now: the tool link's pose, the contact force `f_world` at the tool
-  /// point, and the tool CoM's acceleration over the last period (its velocity difference / dt).
-  void update_wrist_kinematics(const Eigen::Vector3d& f_world, bool first);
+  /// point and its moment `m_world` about it, and the tool CoM's acceleration over the last period
+  /// (its velocity difference / dt).
+  void update_wrist_kinematics(const Eigen::Vector3d& f_world, const Eigen::Vector3d& m_world, bool first);
   /// The contact force at the current state on the task axes, N (ForceSampling::kControlInstant).
   AxisVector contact_force_now() const;
 
@@ -113,6 +119,7 @@ class Simulation {
   SensorSignals sensed_;
   AxisVector true_force_;
   Eigen::Vector3d true_force_world_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d true_moment_world_ = Eigen::Vector3d::Zero();
   long steps_ = 0;
 };
 

@@ -269,6 +269,13 @@ void UrdfArm::tool_link_motion(Eigen::Isometry3d& pose, Eigen::Vector3d& velocit
   angular_velocity.noalias() = J.bottomRows<3>() * dq;
 }
 
+void UrdfArm::tool_frame_world(Eigen::Matrix3d& rotation, Eigen::Vector3d& angular_velocity) const {
+  Eigen::Isometry3d pose;
+  Eigen::Vector3d velocity;
+  tool_link_motion(pose, velocity, angular_velocity);
+  rotation = pose.linear();
+}
+
 PointJacobian UrdfArm::tool_jacobian_world() const {
   const JointVector q = joint_positions();
   const Eigen::Vector3d p = chain().tool_link_pose(q) * params_.tool_offset;

@@ -90,6 +90,7 @@ class UrdfArm final : public RobotModel {
   Eigen::Vector3d tool_point_world() const override;
   PointJacobian tool_jacobian_world() const override;
   AxisVector task_force(const Eigen::Vector3d& f_world) const override;
+  void tool_frame_world(Eigen::Matrix3d& rotation, Eigen::Vector3d& angular_velocity) const override;
   btMultiBody* multibody() override { return mb_.get(); }
   int tool_link() const override { return dof() - 1; }
   const btCollisionObject* tool_collider() const override { return tip_.get(); }

@@ -66,6 +66,8 @@ Wrench WristSensor::true_wrench(const WristKinematics& k) const {
   Wrench w;
   w.head<3>() = f_contact + f_tool;
   w.tail<3>() = r_p.cross(f_contact) + params_.tool_center_of_mass.cross(f_tool);
+  // a disc's contact moment about the contact point (a point tool has none: its sum is skipped)
+  if (!k.contact_moment.isZero(0.0)) w.tail<3>() += R_ws.transpose() * k.contact_moment;
   return w;
 }
 

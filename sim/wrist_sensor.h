@@ -4,8 +4,9 @@
 // environment on the tool, world) acting at the contact point p, and the tool CoM's acceleration
 // a_c (world), Newton's law for the tool gives (sensor frame, R_ws the sensor frame in the world)
 //   F = R_ws^T (F_c + m g - m a_c)
-//   M = r_p x R_ws^T F_c + c x R_ws^T (m g - m a_c)      (about the sensor origin; r_p = p in the
-//                                                        sensor frame; a point mass: no I alpha)
+//   M = r_p x R_ws^T F_c + R_ws^T M_c + c x R_ws^T (m g - m a_c)
+//                              (about the sensor origin; r_p = p in the sensor frame; M_c the contact's
+//                              moment about p, a disc tool's; a point mass: no I alpha)
 // That wrench goes through the dead time and the first-order low-pass of ForceSensor (on 6 axes),
 // then the electronics add a constant bias, a drift growing linearly with time and Gaussian noise:
 //   reading_k = lowpass(delay(w))_k + bias + drift t_k + noise_k,  t_k = k dt (k = 0 at reset()).
@@ -43,6 +44,7 @@ struct WristKinematics {
   Eigen::Vector3d tool_origin = Eigen::Vector3d::Zero();        ///< the tool-link origin, m
   Eigen::Vector3d contact_force = Eigen::Vector3d::Zero();      ///< N, of the environment on the tool
   Eigen::Vector3d contact_point = Eigen::Vector3d::Zero();      ///< m, where it acts (the tool point)
+  Eigen::Vector3d contact_moment = Eigen::Vector3d::Zero();     ///< N*m, its moment about contact_point (a disc's)
   Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();   ///< m/s^2, of the tool's CoM
 };
 
