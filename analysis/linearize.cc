@@ -168,6 +168,13 @@ LinearizedCase case_header(const sim::ScenarioCase& c) {
     fail(file_mark(c.source), "robot.type",
          fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
   }
+  // a disc tool: its contact is modelled at the tool point (docs/analysis.md, "What is modelled")
+  if (!c.robot.tool.point()) {
+    out.notes.push_back(
+        "the disc tool is modelled as its tool point: the contact's stiffness K along the normal, as a pad "
+        "pressed flat feels it; its tilt stiffness and moment are not in the model (its axes are translational), "
+        "and a pad touching with its rim only is softer than K");
+  }
   // a rotated task frame: the loop model is on the task axes (positions, the contact normal, the
   // arm's inertia and damping); the objects and the arm's pose are found in the world
   const TaskFrame& frame = graph.task_frame();

@@ -10,6 +10,7 @@ namespace {
 constexpr std::array<std::string_view, 6> kWrenchParts = {"fx", "fy", "fz", "tx", "ty", "tz"};
 constexpr std::array<std::string_view, 4> kQuaternion = {"w", "x", "y", "z"};
 constexpr std::array<std::string_view, 3> kXyz = {"x", "y", "z"};
+constexpr std::array<std::string_view, 3> kRotationAxes = {"rx", "ry", "rz"};
 constexpr std::string_view kRotated = "a graph with a rotated `task_frame`";
 
 }  // namespace
@@ -22,6 +23,9 @@ const Family kEeVelocity{"ee_velocity", Index::kAxis, {}, "m/s", "",
     "tool velocity at `t`, what the controller read"};
 const Family kFExt{"f_ext", Index::kAxis, {}, "N", "",
     "**true** contact force of the environment on the tool, during the physics step that ended at `t`"};
+const Family kFExtMoment{"f_ext", Index::kComponent, kRotationAxes, "N·m", "a disc tool (`robot.tool`)",
+    "the **true** contact moment about the tool point during the same physics step, about the task frame's x, y, z "
+    "axes (the world's without a rotated `task_frame`)"};
 const Family kFSensed{"f_sensed", Index::kAxis, {}, "N", "",
     "the force sensor's output the controller read at `t` (delayed, filtered, noisy); for a graph with a "
     "`sensor:` section, the force the controller derived from the wrist sensor's reading (`Controller::force()`: "
@@ -103,6 +107,7 @@ std::span<const Family* const> families() {
                                        &kEe,
                                        &kEeVelocity,
                                        &kFExt,
+                                       &kFExtMoment,
                                        &kFSensed,
                                        &kFFriction,
                                        &kEeWorld,

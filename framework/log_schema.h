@@ -45,7 +45,7 @@ struct Shape {
 };
 
 // clang-format off
-extern const Family kT, kEe, kEeVelocity, kFExt, kFSensed, kFFriction, kEeWorld, kFExtWorld, kWrench,
+extern const Family kT, kEe, kEeVelocity, kFExt, kFExtMoment, kFSensed, kFFriction, kEeWorld, kFExtWorld, kWrench,
     kNodePosition, kForceValue, kObservable, kFCmd, kTau, kQCmd, kDqCmd, kProximity, kContact, kFaults,
     kLimits, kPhase, kManipulability,
     kQ, kDq, kJ, kEeVelocityWorld, kFSensedWorld, kOrientation, kAngularVelocity, kJAngular, kForceSample;

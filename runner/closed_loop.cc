@@ -22,6 +22,7 @@ SimulationConfig simulation_config(const ScenarioCase& c) {
   config.gravity = c.gravity;
   config.force_sensor = c.force_sensor;
   config.wrist = c.wrist;
+  config.tool = c.robot.tool;
   return config;
 }
 

@@ -73,6 +73,8 @@ class ClosedLoop {
   const AxisVector& sensed_force() const { return case_.graph->has_sensor() ? controller_.force() : seen_.force; }
   const ControlOutput& output() const { return *out_; }
   const AxisVector& true_force() const { return sim_.true_force(); }  ///< N, environment on the tool
+  /// N*m, its moment about the tool point, world frame (0 for a point tool)
+  const Eigen::Vector3d& true_moment_world() const { return sim_.true_moment_world(); }
   /// N, its tangential (friction) part on the task axes, world frame like true_force() (no allocation)
   AxisVector true_friction_force() const { return sim_.robot().task_force(sim_.true_friction_force_world()); }
   /// N, that friction force as the 3-D world vector (0 without friction)

@@ -28,6 +28,7 @@ struct TraceLayout {
   std::vector<std::string> columns;
   std::vector<int> motion_nodes;       // node indices whose positions are traced
   bool world_columns = false;          // ee_world.*, f_ext_world.* (a graph with a task frame)
+  bool moment_columns = false;         // f_ext.rx, .ry, .rz (a disc tool)
   bool friction_columns = false;       // f_friction.* (some object has friction)
   bool robot_state = false;            // q.*, dq.*, J.*.*, ... (outputs.robot_state: what mvdc replay reads)
   bool orientation = false;            // with robot_state: orientation.*, angular_velocity.*, J_angular.*.*
@@ -76,7 +77,12 @@ TraceLayout make_layout(const Graph& graph, const ScenarioCase& c, int joints) {
   const ls::Shape shape{
       .axes = &graph.axis_names(), .joints = joints, .channels = static_cast<int>(c.proximity.size())};
   const auto add = [&](const ls::Family& f) { ls::append(l.columns, f, shape); };
-  for (const ls::Family* f : {&ls::kT, &ls::kEe, &ls::kEeVelocity, &ls::kFExt, &ls::kFSensed}) add(*f);
+  for (const ls::Family* f : {&ls::kT, &ls::kEe, &ls::kEeVelocity, &ls::kFExt}) add(*f);
+  // only with a disc, so that every point tool's trace keeps its columns (a graph's axes are
+  // translational, robot.task_axes: these never repeat an f_ext.<axis> column)
+  l.moment_columns = !c.robot.tool.point();
+  if (l.moment_columns) add(ls::kFExtMoment);
+  add(ls::kFSensed);
   // only with friction, so that every frictionless trace keeps its columns
   l.friction_columns = has_friction(c);
   if (l.friction_columns) add(ls::kFFriction);
@@ -137,6 +143,11 @@ class TraceRecorder : public StepObserver {
     for (int a = 0; a < axes; ++a) row_[col++] = x[a];
     for (int a = 0; a < axes; ++a) row_[col++] = dx[a];
     for (int a = 0; a < axes; ++a) row_[col++] = f_ext[a];
+    if (layout_.moment_columns) {
+      const Eigen::Vector3d& m = loop.true_moment_world();
+      const Eigen::Vector3d m_task = frame.rotated ? Eigen::Vector3d(frame.rotation.transpose() * m) : m;
+      for (int k = 0; k < 3; ++k) row_[col++] = m_task[k];
+    }
     for (int a = 0; a < axes; ++a) row_[col++] = f_sensed[a];
     if (layout_.friction_columns) {
       const AxisVector f_friction = frame.to_task(loop.true_friction_force());

@@ -45,6 +45,37 @@ void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnost
   robot.position_servo = servo;
 }
 
+// `tool: {shape: point | disc, radius, ring_points}` (sim/tool_shape.h).
+void read_tool(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d) {
+  auto node = robot_reader.take("tool");
+  if (!node) return;
+  MappingReader r(*node, d);
+  if (!r.ok()) return;
+  const KeySection& keys = scenario_keys::tool();
+  r.declare_keys(keys.names());
+  const std::size_t errors = d.size();
+  const ParamValues values = read_params(keys.keys, r, 0, d);
+  r.finish();
+  if (d.size() != errors) return;
+  const bool disc = values.choice("shape") == "disc";
+  if (disc && !values.given("radius")) {
+    d.error(node->mark(), node->path(), "a disc tool needs its `radius` (m)");
+    return;
+  }
+  for (const char* key : {"radius", "ring_points"}) {
+    if (!disc && values.given(key)) {
+      d.error(values.mark(key), values.path(key), fmt::format("`{}` is a disc's; a point tool has none", key));
+      return;
+    }
+  }
+  ToolShape tool;
+  if (disc) {
+    tool.radius = values.number("radius");
+    tool.ring_points = static_cast<int>(values.integer("ring_points"));
+  }
+  robot.tool = tool;
+}
+
 std::optional<JointVector> read_joint_list(const ConfigNode& node, int n, Diagnostics& d) {
   if (!node.is_sequence() || static_cast<int>(node.size()) != n) {
     d.error(node.mark(), node.path(),

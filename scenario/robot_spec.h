@@ -26,6 +26,8 @@ struct RobotSpec {
   /// `position_servo:` the arm takes joint position commands through this servo (a graph whose
   /// command node commands joint positions needs it; a torque graph must not have it).
   std::optional<PositionServoParams> position_servo;
+  /// `tool:` the shape that touches the environment (sim/tool_shape.h; a URDF arm's): a point by default.
+  ToolShape tool;
 };
 
 /// Reads `robot:` strictly; files it names are relative to `base_dir`.

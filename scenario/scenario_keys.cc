@@ -98,6 +98,23 @@ const KeySection& position_servo() {
   return s;
 }
 
+const KeySection& tool() {
+  static const KeySection s{
+      "robot.tool",
+      "The shape that touches the environment (sim/tool_shape.h, docs/simulator.md §3): a point (the tool point) "
+      "or a flat disc, a polishing pad, whose face is centred on the tool point in the tool frame's x-y plane (the "
+      "tool-link frame, its axis the frame's z axis). The disc's face is sampled by its centre (half the contact's "
+      "stiffness and damping) and `ring_points` rim points (the other half), so that it feels the force and the "
+      "tilt stiffness K r^2 / 4 of a uniform pressure over the face; its moment about the tool point is in the "
+      "trace (`f_ext.rx`..`rz`) and in the wrist sensor's reading.",
+      {
+          required(choice_param("shape", {"point", "disc"}, "the tool's shape")),
+          positive(number_param("radius", "m", "the disc's radius (a disc needs it)")),
+          with_default(in_range(integer_param("ring_points", "penalty points on the disc's rim"), 3, 360), 16.0),
+      }};
+  return s;
+}
+
 const KeySection& environment() {
   static const KeySection s{
       "environment",
@@ -330,7 +347,7 @@ std::vector<const KeySection*> all() {
   std::vector<const KeySection*> out{&top_level()};
   for (const KeySection& s : robot_sections()) out.push_back(&s);
   for (const KeySection* s :
-       {&joint_friction(), &position_servo(), &environment(), &object(), &sensors(), &force_sensor(),
+       {&joint_friction(), &position_servo(), &tool(), &environment(), &object(), &sensors(), &force_sensor(),
         &proximity_sensor(), &wrist_sensor(), &wrist_sensor_frame(), &event(), &outputs(), &metrics()})
     out.push_back(s);
   return out;

@@ -16,6 +16,7 @@ const KeySection& top_level();
 const KeySection& robot(std::string_view type);
 const KeySection& joint_friction();
 const KeySection& position_servo();  ///< robot.position_servo (either type)
+const KeySection& tool();            ///< robot.tool (type: urdf)
 const KeySection& environment();
 const KeySection& object();
 const KeySection& sensors();

@@ -42,6 +42,10 @@ void read(MappingReader& r, const ConfigNode& node, const std::string&, RobotSpe
     if (auto v = read_bool(*n, d)) robot.arm.gravity_compensation = *v;
   }
   read_position_servo(r, robot, d);
+  if (auto n = r.take("tool")) {
+    d.error(n->mark(), n->path(),
+            "the planar arm reports no tool orientation, so its tool is a point; a disc needs a `type: urdf` arm");
+  }
   auto tool = r.take("initial_tool_position");
   auto joints = r.take("initial_joint_positions");
   if (tool && joints)

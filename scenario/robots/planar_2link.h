@@ -26,6 +26,7 @@ struct Planar2LinkRobot {
             custom_param("position_servo", "mapping", "",
                          "the arm takes joint position commands through a servo of its own (below); for a graph "
                          "whose command node commands joint positions"),
+            custom_param("tool", "-", "", "an error: the planar arm's tool is a point (a disc needs `type: urdf`)"),
         }};
     return k;
   }

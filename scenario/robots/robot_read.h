@@ -19,5 +19,7 @@ std::optional<JointVector> read_joint_list(const ConfigNode& node, int n, Diagno
 std::optional<Eigen::Vector3d> read_vec3(const ConfigNode& node, Diagnostics& d);
 /// `position_servo: {bandwidth, damping_ratio, dead_time}` (sim/position_servo.h), when given.
 void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d);
+/// `tool: {shape, radius, ring_points}` (sim/tool_shape.h), when given.
+void read_tool(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d);
 
 }  // namespace mvdc::sim::robot_read

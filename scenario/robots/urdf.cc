@@ -14,6 +14,7 @@ namespace {
 
 using robot_read::read_joint_list;
 using robot_read::read_position_servo;
+using robot_read::read_tool;
 using robot_read::read_vec3;
 
 // `joint_friction:` true (the Panda's) or per-joint {phi1, phi2, phi3} for a chain of dof joints (-1: unknown).
@@ -112,6 +113,7 @@ void read(MappingReader& r, const ConfigNode& node, const std::string& base_dir,
     if (auto v = read_bool(*n, d)) arm.joint_limits = *v;
   }
   read_position_servo(r, robot, d);
+  read_tool(r, robot, d);
   const int dof = arm.chain ? arm.chain->dof() : -1;
   read_joint_friction(r, dof, arm, d);
   if (auto n = r.take("initial_tool_position")) {

@@ -33,6 +33,8 @@ struct UrdfRobot {
             custom_param("initial_tool_position", "-", "", "an error: a urdf robot has no inverse kinematics"),
             required(custom_param("initial_joint_positions", "list (one per joint)", "rad or m",
                                   "joint positions at t = 0, within the URDF limits")),
+            custom_param("tool", "mapping", "",
+                         "the shape that touches the environment: a point (default) or a disc (below)"),
             custom_param("position_servo", "mapping", "",
                          "the arm takes joint position commands through a servo of its own (below); for a graph "
                          "whose command node commands joint positions"),

@@ -30,12 +30,17 @@ TEST(LogSchema, FamiliesFormTheTraceNames) {
 }
 
 TEST(LogSchema, EachFamilyIsDeclaredOnceWithADescription) {
-  std::set<std::string_view> seen;
+  // once per name and components: `f_ext.<axis>` (the force) and `f_ext.<rx|ry|rz>` (a disc's
+  // moment) share their name, as the two halves of the contact wrench
+  std::set<std::string> seen;
   for (const Family* f : families()) {
-    EXPECT_TRUE(seen.insert(f->name).second) << f->name;
+    std::string key(f->name);
+    for (std::string_view c : f->components) key += "|" + std::string(c);
+    EXPECT_TRUE(seen.insert(key).second) << key;
     EXPECT_FALSE(f->description.empty()) << f->name;
   }
-  EXPECT_EQ(seen.size(), 31u);
+  EXPECT_EQ(seen.size(), 32u);
+  EXPECT_EQ(names(kFExtMoment, {}), (std::vector<std::string>{"f_ext.rx", "f_ext.ry", "f_ext.rz"}));
 }
 
 TEST(LogSchema, ScenariosDocTablesAreGeneratedFromTheDeclaration) {
