@@ -7,6 +7,11 @@ mvdc_add_test(panda_claims_test SOURCES panda_claims_test.cc LIBS mvdc_runner)
 mvdc_add_test(panda_wiping_test SOURCES panda_wiping_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(panda_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_wiping.yaml)
 
+# graphs/tasks/panda_pad.yaml: a disc tool pressed onto a tilted workpiece, its moment balanced by
+# the orientation hold; and the scenario's expect: lines.
+mvdc_add_test(panda_pad_test SOURCES panda_pad_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(panda_pad_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_pad.yaml)
+
 # graphs/tasks/approach_press_wipe_lift_panda.yaml: the Panda twin of the planar task, phases ended by
 # conditions at three workpiece heights.
 mvdc_add_scenario_test(tasks_approach_press_wipe_lift_panda_scenario

@@ -2,8 +2,8 @@
 // Jacobians, the mass matrix and the task inertia), its gravity compensation, friction and torque
 // limits, Bullet's multibody step, the force sensor, the controller and the metrics' recorder (an
 // observer of the loop), over whole control periods of graphs/tasks/panda_wiping.yaml (pressing
-// and sliding along the circle) and of graphs/tasks/panda_position_interface.yaml (the joint
-// position servo). Its own executable: it
+// and sliding along the circle), of graphs/tasks/panda_position_interface.yaml (the joint
+// position servo) and of graphs/tasks/panda_pad.yaml (a disc tool's penalty points). Its own executable: it
 // links the counting allocator. And UrdfArm::fill_state alone: allocation-free, with the task
 // inertia bit for bit the damped inverse of J M^-1 J^T evaluated as one MatrixXd expression, both
 // away from a singular pose and within the damping (a stretched-out 2-link URDF arm).
@@ -68,6 +68,11 @@ TEST(PandaRealtime, WipingStepsAllocateNothingAfterWarmUp) {
 // the position interface: the joint position servo's mass matrix each step (1.5 s to 3 s)
 TEST(PandaRealtime, PositionInterfaceStepsAllocateNothingAfterWarmUp) {
   expect_steps_allocate_nothing("graphs/tasks/panda_position_interface.yaml", 1500, 1500);
+}
+
+// a pad instead of a tool point: its 17 penalty points turn with the tool frame (1.5 s to 2.5 s)
+TEST(PandaRealtime, PadStepsAllocateNothingAfterWarmUp) {
+  expect_steps_allocate_nothing("graphs/tasks/panda_pad.yaml", 1500, 1000);
 }
 
 // fill_state at (q, 0) twice (the first sizes the state): the second call allocates nothing, and its
