@@ -1,7 +1,8 @@
 // A disc tool (sim/tool_shape.h) against closed forms: its penalty points; the force and the moment
 // of a tilted pad pressed into a plane, fully and partly in contact (the moment of the penalty
 // distribution, to 1e-9), in the physics step and applied to the arm; the contact moment in the
-// wrist sensor's reading; a point tool without moment; the refusals.
+// wrist sensor's reading; a point tool without moment; a spinning pad's friction moment; the
+// refusals.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,6 +178,42 @@ TEST_F(DiscOnPlane, TheWristSensorReadsTheContactMoment) {
   EXPECT_LT((sim->sensed().wrench.head<3>() - f).norm(), 1e-9);
   EXPECT_LT((sim->sensed().wrench.tail<3>() - m).norm(), 1e-9);
   EXPECT_GT((R_ws.transpose() * now.moment).norm(), 0.3);  // the pad's own moment is part of it
+}
+
+// Pressed flat at "ready" (the TCP's z axis straight down, on joint 7's axis) and spun about its
+// axis by joint 7 alone: each rim point slides on its first contact (its damped trial force
+// D w |v| beyond mu K w d), so it feels mu K w d against its own velocity omega x arm; the centre
+// does not move and feels none. The friction moment about the axis is -mu (K d / 2) r: the rim's
+// half of the force at the rim (a uniform pressure over a continuous face would give 2/3 mu F r).
+TEST(DiscTool, ASpinningPadFeelsTheRimsFrictionMoment) {
+  SimulationConfig config;
+  config.tool = ToolShape{.radius = kRadius};
+  UrdfArmParams arm;
+  arm.chain = UrdfChain::load(kPanda, "panda_tcp");
+  Simulation sim(config,
+                 [&](World& world) -> std::unique_ptr<RobotModel> { return std::make_unique<UrdfArm>(world, arm); });
+  JointVector ready(7), spin = JointVector::Zero(7);
+  ready << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  spin[6] = 1.0;  // rad/s
+  sim.set_joint_state(ready, spin);
+  ContactParams contact;
+  contact.stiffness = 1.0e4;  // N/m
+  contact.damping = 50.0;     // N*s/m: rim trial 50 * 0.03 = 1.5 N per unit weight, mu K d = 0.3 N
+  contact.friction = 0.3;
+  const double depth = 1.0e-4;  // m
+  sim.environment().add_plane(Eigen::Vector3d::UnitZ(), sim.robot().tool_point_world().z() + depth, contact);
+  Eigen::Matrix3d R;
+  Eigen::Vector3d omega;
+  sim.robot().tool_frame_world(R, omega);
+  ASSERT_NEAR(std::abs(R.col(2).z()), 1.0, 1e-9);  // the pad lies flat
+  ASSERT_NEAR(omega.norm(), 1.0, 1e-9);            // spun about its own axis
+  ASSERT_LT((sim.robot().tool_jacobian_world() * spin).norm(), 1e-9);  // its centre at rest
+  const Environment::Wrench3 now = sim.environment().contact_wrench_now();
+  const double normal = contact.stiffness * depth;  // N
+  EXPECT_NEAR(now.force.z(), normal, 1e-9);
+  EXPECT_LT(now.force.head<2>().norm(), 1e-12);  // the rim's frictions cancel
+  const Eigen::Vector3d moment = -contact.friction * normal / 2 * kRadius * omega.normalized();
+  EXPECT_LT((now.moment - moment).norm(), 1e-12) << now.moment.transpose() << " vs " << moment.transpose();
 }
 
 TEST(DiscTool, ADiscNeedsAnArmThatReportsItsOrientation) {
