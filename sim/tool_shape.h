@@ -18,7 +18,7 @@
 namespace mvdc::sim {
 
 struct ToolShape {
-  double radius = 0.0;  ///< m: the disc's radius; 0 = a point tool
+  double radius = 0.0;   ///< m: the disc's radius; 0 = a point tool
   int ring_points = 16;  ///< penalty points on the disc's rim (>= 3)
 
   bool point() const { return radius == 0.0; }

@@ -18,9 +18,9 @@ namespace mvdc::sim {
 namespace {
 
 const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/tasks/panda_pad.yaml";
-constexpr double kSlope = 3.0 * M_PI / 180.0;               // rad, the workpiece's tilt about x
+constexpr double kSlope = 3.0 * M_PI / 180.0;                // rad, the workpiece's tilt about x
 constexpr double kPadStiffness = 1.0e4 * 0.03 * 0.03 / 4.0;  // N*m/rad: K r^2 / 4, K = 10^4 N/m, r = 3 cm
-constexpr double kFrom = 2.5;                               // s: the steady press, to the end (3 s)
+constexpr double kFrom = 2.5;                                // s: the steady press, to the end (3 s)
 
 const std::map<std::string, TraceColumns>& traces() {
   static const std::map<std::string, TraceColumns> all = [] {

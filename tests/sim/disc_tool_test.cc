@@ -205,8 +205,8 @@ TEST(DiscTool, ASpinningPadFeelsTheRimsFrictionMoment) {
   Eigen::Matrix3d R;
   Eigen::Vector3d omega;
   sim.robot().tool_frame_world(R, omega);
-  ASSERT_NEAR(std::abs(R.col(2).z()), 1.0, 1e-9);  // the pad lies flat
-  ASSERT_NEAR(omega.norm(), 1.0, 1e-9);            // spun about its own axis
+  ASSERT_NEAR(std::abs(R.col(2).z()), 1.0, 1e-9);                      // the pad lies flat
+  ASSERT_NEAR(omega.norm(), 1.0, 1e-9);                                // spun about its own axis
   ASSERT_LT((sim.robot().tool_jacobian_world() * spin).norm(), 1e-9);  // its centre at rest
   const Environment::Wrench3 now = sim.environment().contact_wrench_now();
   const double normal = contact.stiffness * depth;  // N
