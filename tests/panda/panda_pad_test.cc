@@ -10,9 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "runner/runner.h"
-#include "runner/trace_sink.h"
-#include "scenario/scenario.h"
+#include "tests/support/scenario_run.h"
 
 namespace mvdc::sim {
 namespace {
@@ -22,19 +20,12 @@ constexpr double kSlope = 3.0 * M_PI / 180.0;                // rad, the workpie
 constexpr double kPadStiffness = 1.0e4 * 0.03 * 0.03 / 4.0;  // N*m/rad: K r^2 / 4, K = 10^4 N/m, r = 3 cm
 constexpr double kFrom = 2.5;                                // s: the steady press, to the end (3 s)
 
-const std::map<std::string, TraceColumns>& traces() {
-  static const std::map<std::string, TraceColumns> all = [] {
-    std::map<std::string, TraceColumns> out;
-    for (const ScenarioCase& c : load_scenario(kScenario, ScenarioOptions{})) {
-      RunOptions options;
-      options.trace_sink = &out[c.name];
-      const RunResult r = run_case(c, options);
-      EXPECT_TRUE(r.completed) << c.name;
-      EXPECT_EQ(r.fault_steps, 0) << c.name;
-    }
-    return out;
-  }();
-  return all;
+// each case run once, in memory
+const TraceColumns& trace(const std::string& name) {
+  static std::map<std::string, test::CaseRun> runs;
+  auto it = runs.find(name);
+  if (it == runs.end()) it = runs.emplace(name, test::run_scenario_case(kScenario, name)).first;
+  return it->second.trace;
 }
 
 struct Steady {
@@ -43,9 +34,9 @@ struct Steady {
 };
 
 Steady steady(const std::string& name) {
-  const TraceColumns& trace = traces().at(name);
-  const auto t = trace.column("t"), w = trace.column("orientation.w"), x = trace.column("orientation.x"),
-             y = trace.column("orientation.y"), z = trace.column("orientation.z"), rx = trace.column("f_ext.rx");
+  const TraceColumns& columns = trace(name);
+  const auto t = columns.column("t"), w = columns.column("orientation.w"), x = columns.column("orientation.x"),
+             y = columns.column("orientation.y"), z = columns.column("orientation.z"), rx = columns.column("f_ext.rx");
   Steady s;
   int n = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
