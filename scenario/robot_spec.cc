@@ -26,18 +26,36 @@ std::optional<AxisVector> read_list(const ConfigNode& node, int n, Diagnostics& 
   return out;
 }
 
-// `position_servo: {bandwidth, damping_ratio, dead_time}` (sim/position_servo.h).
-void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d) {
-  auto node = robot_reader.take("position_servo");
-  if (!node) return;
+namespace {
+
+// A mapping of the robot section read strictly by its key section.
+struct RobotSubsection {
+  ConfigNode node;
+  ParamValues values;
+};
+
+// The mapping under `key`, when given and read without an error (its errors reported).
+std::optional<RobotSubsection> read_subsection(MappingReader& robot_reader, std::string_view key,
+                                               const KeySection& keys, Diagnostics& d) {
+  auto node = robot_reader.take(key);
+  if (!node) return std::nullopt;
   MappingReader r(*node, d);
-  if (!r.ok()) return;
-  const KeySection& keys = scenario_keys::position_servo();
+  if (!r.ok()) return std::nullopt;
   r.declare_keys(keys.names());
   const std::size_t errors = d.size();
-  const ParamValues values = read_params(keys.keys, r, 0, d);
+  ParamValues values = read_params(keys.keys, r, 0, d);
   r.finish();
-  if (d.size() != errors) return;
+  if (d.size() != errors) return std::nullopt;
+  return RobotSubsection{*node, std::move(values)};
+}
+
+}  // namespace
+
+// `position_servo: {bandwidth, damping_ratio, dead_time}` (sim/position_servo.h).
+void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d) {
+  const auto section = read_subsection(robot_reader, "position_servo", scenario_keys::position_servo(), d);
+  if (!section) return;
+  const ParamValues& values = section->values;
   PositionServoParams servo;
   servo.bandwidth = values.number("bandwidth");
   servo.damping_ratio = values.number("damping_ratio");
@@ -47,19 +65,12 @@ void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnost
 
 // `tool: {shape: point | disc, radius, ring_points}` (sim/tool_shape.h).
 void read_tool(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d) {
-  auto node = robot_reader.take("tool");
-  if (!node) return;
-  MappingReader r(*node, d);
-  if (!r.ok()) return;
-  const KeySection& keys = scenario_keys::tool();
-  r.declare_keys(keys.names());
-  const std::size_t errors = d.size();
-  const ParamValues values = read_params(keys.keys, r, 0, d);
-  r.finish();
-  if (d.size() != errors) return;
+  const auto section = read_subsection(robot_reader, "tool", scenario_keys::tool(), d);
+  if (!section) return;
+  const ParamValues& values = section->values;
   const bool disc = values.choice("shape") == "disc";
   if (disc && !values.given("radius")) {
-    d.error(node->mark(), node->path(), "a disc tool needs its `radius` (m)");
+    d.error(section->node.mark(), section->node.path(), "a disc tool needs its `radius` (m)");
     return;
   }
   for (const char* key : {"radius", "ring_points"}) {
