@@ -74,7 +74,6 @@ class Environment final : public StepParticipant {
   /// std::invalid_argument on a bad shape, or for a tool with extent on a robot that reports no
   /// orientation (RobotModel::tool_frame_world).
   void set_tool(const ToolShape& tool);
-  const ToolShape& tool() const { return tool_; }
 
   /// Of the LAST physics step (computed from the penetration at its start):
   /// total force of the environment ON the tool, N, world frame;
@@ -139,9 +138,10 @@ class Environment final : public StepParticipant {
   Object& object(ObjectId id);
   const Object& object(ObjectId id) const;
   ToolMotion tool_motion() const;
-  /// The contact of the tool's point k with object o at the tool's motion `m`: its force and its
-  /// moment about the tool point added to `sum`, the pair's state after it into `next` (it may
-  /// be `from`). Returns the point's depth, m (0 outside: `next` is then reset, `sum` untouched).
+  /// The contact of the tool's point k with object o at the tool's motion `m`: its force into
+  /// `force`, a disc's moment about the tool point added to `moment`, the pair's state after it
+  /// into `next` (it may be `from`). Returns the point's depth, m (0 outside: `next` is then reset,
+  /// `force` and `moment` untouched).
   double point_contact(const Object& o, const ToolMotion& m, std::size_t k, const PointContact& from,
                        PointContact& next, ContactForce& force, Eigen::Vector3d& moment) const;
 

@@ -9,8 +9,8 @@
 #   held       graphs/panda_mvdfc.yaml as it is (orientation_stiffness 60 N*m/rad): the pad stays
 #              nearly level and rides on its uphill rim, 3 deg off the surface
 #   compliant  a soft orientation hold (2 N*m/rad, 0.5 N*m*s/rad, a compliant wrist): the
-#              contact's tilt stiffness, K r^2 / 4 = 11.25 N*m/rad fully in contact
-#              (docs/simulator.md), turns the pad most of the way onto the slope
+#              contact's tilt stiffness, K r^2 / 4 = 2.25 N*m/rad fully in contact
+#              (docs/simulator.md), turns the pad about half way onto the slope (1.57 of 3 deg)
 # The moment the workpiece feels from a tilted pad is what a moment-controlled graph would drive
 # to 0; this scenario shows the contact model it would act on.
 description: Panda-like arm presses a 3 cm pad 10 N onto a workpiece tilted by 3 deg (held vs compliant wrist)

@@ -77,7 +77,6 @@ class DiscOnPlane : public ::testing::Test {
     config.wrist = wrist;
     UrdfArmParams arm;
     arm.chain = UrdfChain::load(kPanda, "panda_tcp");
-    arm.joint_limits = false;
     auto sim = std::make_unique<Simulation>(
         config, [&](World& world) -> std::unique_ptr<RobotModel> { return std::make_unique<UrdfArm>(world, arm); });
     sim->set_joint_state(tilted(), JointVector::Zero(7));
