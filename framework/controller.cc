@@ -147,6 +147,7 @@ void Controller::reset(const RobotState& robot) {
         node.reference >= 0 ? &state_.motion[static_cast<std::size_t>(node.reference)] : nullptr;
     ResetContext context{task_robot, tool_position(i, task_robot), reference};
     node.impl->reset(context, state_.motion[i], slice(state_.pool, node.state_offset, node.state_size));
+    if (reference) state_.motion[i].follow_orientation(*reference);  // as ExecutionPlan::advance carries it
     state_.force_sum[i].setZero();
     for (const GraphForce& force : node.forces) {
       force.impl->reset(slice(state_.pool, force.state_offset, force.state_size));

@@ -174,6 +174,8 @@ void ExecutionPlan::advance_n(GraphState& state, const RobotState& robot, const 
     }
     if (acted & kNodeLimitSpeed) out.limits |= kLimitVirtualSpeed;
     if (acted & kNodeLimitOffset) out.limits |= kLimitVirtualOffset;
+    // a virtual object on translational axes carries its reference's tool orientation unchanged
+    if (reference && reference->has_orientation) m.follow_orientation(*reference);
   }
 }
 
@@ -265,6 +267,9 @@ const NodeMotion& ExecutionPlan::held(GraphState& state, const NodeMotion& refer
   state.held_reference.x = reference.x;
   state.held_reference.dx.setZero(reference.x.size());
   state.held_reference.ddx.setZero(reference.x.size());
+  state.held_reference.follow_orientation(reference);  // held too: at rest
+  state.held_reference.angular_velocity.setZero();
+  state.held_reference.angular_acceleration.setZero();
   return state.held_reference;
 }
 

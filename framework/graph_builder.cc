@@ -120,7 +120,7 @@ void check_types_only(GraphDraft& graph, Diagnostics& diagnostics) {
   for (NodeDraft& d : graph.nodes) {
     if (!d.type || d.axis_names.empty()) continue;
     if (d.clean) {
-      BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name};
+      BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name, &graph.task_frame};
       const std::size_t errors = diagnostics.size();
       if (!d.type->make(ctx)) report_silent_factory(d.config, "node", d.type->name, errors, diagnostics);
     }
@@ -168,7 +168,7 @@ std::vector<GraphNode> build_nodes(GraphDraft& graph, const std::vector<int>& or
     node.axis_index = d.axis_index;
     node.axis_names = d.axis_names;
     node.mark = d.config.mark();
-    BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name};
+    BuildContext ctx{d.params, d.axis_names, graph.control_period, diagnostics, d.config, d.name, &graph.task_frame};
     std::size_t errors = diagnostics.size();
     node.impl = d.type->make(ctx);
     if (!node.impl) report_silent_factory(d.config, "node", node.type, errors, diagnostics);
@@ -203,6 +203,22 @@ void check_position_command(const std::vector<GraphNode>& nodes, Diagnostics& di
   }
 }
 
+// After phase 5: a source that turns the tool (Node::turns_tool) needs every command node it leads
+// to to follow the orientation, or the tool would not turn and nothing would say why.
+void check_orientation_followed(const std::vector<GraphNode>& nodes, Diagnostics& diagnostics) {
+  for (const GraphNode& node : nodes) {
+    if (node.role != NodeRole::kCommand || node.impl->follows_orientation()) continue;
+    int root = node.reference;
+    while (root >= 0 && nodes[static_cast<std::size_t>(root)].reference >= 0)
+      root = nodes[static_cast<std::size_t>(root)].reference;
+    if (root < 0 || !nodes[static_cast<std::size_t>(root)].impl->turns_tool()) continue;
+    diagnostics.error(node.mark, "nodes." + node.name,
+                      fmt::format("follows '{}', whose waypoints give orientations, but does not turn the tool: "
+                                  "give it orientation_stiffness > 0 (an impedance) or drop the orientations",
+                                  nodes[static_cast<std::size_t>(root)].name));
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::string& base_dir, const Registry& types,
@@ -221,6 +237,7 @@ std::shared_ptr<const Graph> build_graph(const ConfigNode& root, const std::stri
   }
   std::vector<GraphNode> nodes = build_nodes(graph, evaluation_order(graph.nodes), diagnostics);
   if (diagnostics.size() == errors_before) check_position_command(nodes, diagnostics);
+  if (diagnostics.size() == errors_before) check_orientation_followed(nodes, diagnostics);
   if (diagnostics.size() != errors_before) return nullptr;
   auto built =
       std::make_shared<Graph>(std::move(graph.plugins), std::move(graph.registry), graph.axis_names,

@@ -137,6 +137,25 @@ const KeySection& sensor_keys() {
   return section;
 }
 
+const KeySection& waypoint_orientation_keys() {
+  static const KeySection section{
+      "nodes.<trajectory>.waypoints[k].orientation",
+      "The tool orientation a trajectory's waypoint reaches: the tool frame (the frame of the trace's "
+      "`orientation.*` columns) in the task frame (the world without `task_frame:`), as the rotation R whose "
+      "columns are the tool's x, y, z. A waypoint without one keeps the orientation before it (the tool's at "
+      "the reset for the first); each segment turns along the shortest rotation between its ends, with the "
+      "segment's interpolation. The impedance node that follows the trajectory must hold the orientation "
+      "(`orientation_stiffness` > 0); it then follows this orientation instead of the one at reset. Give "
+      "`rotation_axis` with `rotation_angle`, or `rpy` (docs/conventions.md, Rotations).",
+      {
+          fixed_list_param("rotation_axis", 3, "",
+                           "the rotation axis in task-frame coordinates (any length but zero), with rotation_angle"),
+          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
+          fixed_list_param("rpy", 3, "deg", "roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), about the task axes"),
+      }};
+  return section;
+}
+
 const KeySection& sensor_frame_keys() {
   static const KeySection section{
       "sensor.frame",

@@ -21,6 +21,8 @@ const KeySection& sensor_tare_keys();
 const KeySection& sensor_tool_keys();
 const KeySection& sensor_low_pass_keys();
 const KeySection& sensor_deadband_keys();
+/// A trajectory waypoint's `orientation` (layers/trajectory.h): the tool frame in the task frame
+const KeySection& waypoint_orientation_keys();
 /// One entry of `phases:` (framework/phases.h).
 const KeySection& phase_keys();
 

@@ -128,6 +128,13 @@ class Node {
   /// Whether it has reached its end and holds there (real-time: no allocation). Default: no.
   virtual bool reached_end(std::span<const double> /*state*/) const { return false; }
 
+  /// Capability: a source that turns the tool (its motion carries NodeMotion::has_orientation).
+  /// Default: no.
+  virtual bool turns_tool() const { return false; }
+  /// Capability: a command node that makes the tool follow its reference's orientation when the
+  /// reference carries one (an impedance with an orientation hold). Default: no.
+  virtual bool follows_orientation() const { return false; }
+
   /// Capability: a source whose path runs through fixed points (a trajectory), for the scenario
   /// checks and the stability analysis. Its waypoints in order; default: nullptr (no such path).
   virtual const std::vector<PathWaypoint>* waypoints() const { return nullptr; }

@@ -38,7 +38,7 @@ std::string yaml_reference_markdown(const Registry& registry) {
   out += key_section_markdown(contact_force_cap_keys());
   out += key_section_markdown(task_frame_keys());
   for (const KeySection* section : {&sensor_keys(), &sensor_frame_keys(), &sensor_tare_keys(), &sensor_tool_keys(),
-                                    &sensor_low_pass_keys(), &sensor_deadband_keys()})
+                                    &sensor_low_pass_keys(), &sensor_deadband_keys(), &waypoint_orientation_keys()})
     out += key_section_markdown(*section);
   out += key_section_markdown(phase_keys());
   out +=

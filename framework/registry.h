@@ -16,6 +16,8 @@
 
 namespace mvdc {
 
+struct TaskFrame;
+
 /// What a factory gets to build one node or virtual force.
 struct BuildContext {
   const ParamValues& params;                   ///< resolved, validated against the declaration
@@ -24,6 +26,7 @@ struct BuildContext {
   Diagnostics& diagnostics;                    ///< report type-specific errors here
   const ConfigNode& config;                    ///< the YAML mapping, for marks and paths
   const std::string& name;                     ///< node name, or "node.force" for a force
+  const TaskFrame* task_frame = nullptr;       ///< the graph's task frame (nodes only; null: not rotated)
 
   int axes() const { return static_cast<int>(axis_names.size()); }
   /// Reports an error at parameter `param` (or at the mapping when it was not given).

@@ -112,13 +112,20 @@ template <int N>
   const bool hold_orientation = (gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0) &&
                                 robot.has_orientation && robot.J_angular.cols() == robot.q.size();
   if (hold_orientation) {
-    const Eigen::Quaterniond held(state[kMaxJoints + 0], state[kMaxJoints + 1], state[kMaxJoints + 2],
-                                  state[kMaxJoints + 3]);
+    // the reference's orientation when it carries one, else the one held since reset
+    const Eigen::Quaterniond held = ref.has_orientation
+                                        ? ref.orientation
+                                        : Eigen::Quaterniond(state[kMaxJoints + 0], state[kMaxJoints + 1],
+                                                             state[kMaxJoints + 2], state[kMaxJoints + 3]);
     Eigen::Quaterniond error = robot.orientation * held.conjugate();
     if (error.w() < 0.0) error.coeffs() = -error.coeffs();
     const Eigen::Vector3d e_o = 2.0 * error.vec();
     const Eigen::Vector3d moment =
-        -gains_.orientation_stiffness * e_o - gains_.orientation_damping * robot.angular_velocity;
+        ref.has_orientation
+            ? Eigen::Vector3d(-gains_.orientation_stiffness * e_o -
+                              gains_.orientation_damping * (robot.angular_velocity - ref.angular_velocity))
+            : Eigen::Vector3d(-gains_.orientation_stiffness * e_o -
+                              gains_.orientation_damping * robot.angular_velocity);
     torque.noalias() += robot.J_angular.transpose() * moment;
   }
 
@@ -217,10 +224,11 @@ NodeType impedance_type() {
       0.0));
   t.params.push_back(
       with_default(non_negative(number_param("posture_damping", "N*m*s/rad", "null-space joint damping")), 0.0));
-  t.params.push_back(
-      with_default(non_negative(number_param("orientation_stiffness", "N*m/rad",
-                                             "holds the tool orientation at reset (spatial arms; 0 = off)")),
-                   0.0));
+  t.params.push_back(with_default(
+      non_negative(number_param(
+          "orientation_stiffness", "N*m/rad",
+          "holds the tool orientation at reset, or the orientation of a trajectory that turns the tool (spatial arms; 0 = off)")),
+      0.0));
   t.params.push_back(with_default(
       non_negative(number_param("orientation_damping", "N*m*s/rad", "angular damping of the orientation hold")), 0.0));
   t.params.push_back(

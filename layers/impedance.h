@@ -5,8 +5,12 @@
 //             + J_w^T (-K_o e_o - D_o w)           (orientation hold, spatial arms)
 //
 // N = I - J^+ J with the damped pseudo-inverse J^+ = J^T (J J^T + lambda^2 I)^-1 of the held
-// task (the node's axes, plus rotation when the orientation is held). q0 and the held orientation
-// are the robot's at reset; e_o = 2 vec(q q0^-1) (world frame, small-angle rotation vector).
+// task (the node's axes, plus rotation when the orientation is held). q0 is the robot's at reset.
+// The held orientation q_h is the robot's at reset, or, when the reference carries an orientation
+// (a trajectory that turns the tool, NodeMotion::has_orientation), the reference's q_ref at each
+// step, with its angular velocity: the hold's moment is then -K_o e_o - D_o (w - w_ref).
+// e_o = 2 vec(q q_h^-1), its sign taken so that w >= 0 (q and -q alike): world frame, the rotation
+// vector of the error to second order (2 sin(theta/2) along its axis).
 //
 // acceleration_feedforward: true adds F += Lambda x_ref'' with the robot's task-space inertia
 // Lambda = (J M^-1 J^T)^-1 (RobotState::task_inertia; reset throws when the robot offers none).
@@ -46,6 +50,10 @@ class Impedance final : public Node, public DirectNode {
   CommandKernel command_kernel(int axes) const override;
   /// The YAML gains (the state holds the current ones).
   const Gains& gains() const { return gains_; }
+  /// With an orientation hold, the tool follows a reference's orientation.
+  bool follows_orientation() const override {
+    return gains_.orientation_stiffness > 0.0 || gains_.orientation_damping > 0.0;
+  }
   std::vector<std::pair<std::string, std::string>> derived_values() const override {
     return {{"damping", format_matrix(gains_.damping) + " N*s/m"}};
   }

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "framework/graph_keys.h"
+#include "framework/task_frame.h"
 
 namespace mvdc {
 
@@ -12,7 +16,8 @@ namespace {
 // State layout (doubles): the period count n since the reset, the plan (0: the waypoints, 1: a
 // goal), the goal's first period and duration (s), the start position, the goal quintic's
 // coefficients c0..c5 (axes each; x(t) = sum c_k t^k, t from the goal's first period) and the
-// goal position (what read_input returns).
+// goal position (what read_input returns); then, for a path that turns the tool, the orientation
+// part (Trajectory::orientation_offset).
 constexpr std::size_t kPeriods = 0, kPlan = 1, kGoalStart = 2, kGoalDuration = 3, kStart = 4;
 std::size_t coefficient_offset(int axes) { return kStart + static_cast<std::size_t>(axes); }
 std::size_t goal_offset(int axes) { return kStart + 7 * static_cast<std::size_t>(axes); }
@@ -28,37 +33,90 @@ Profile min_jerk(double tau) {
           60.0 * tau * u * (1.0 - 2.0 * tau)};
 }
 
+// A unit quaternion stored as w, x, y, z.
+Eigen::Quaterniond quaternion_at(const double* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+void store_quaternion(const Eigen::Quaterniond& q, double* out) {
+  out[0] = q.w();
+  out[1] = q.x();
+  out[2] = q.y();
+  out[3] = q.z();
+}
+
+// exp of a rotation vector (rad): the rotation by |v| about v.
+Eigen::Quaterniond rotation_exp(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (!(angle > 0.0)) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+// log of a rotation: its rotation vector (rad), the shorter way (angle in [0, pi]: q and -q alike).
+Eigen::Vector3d rotation_log(const Eigen::Quaterniond& q) {
+  const Eigen::AngleAxisd a(q);
+  return a.angle() * a.axis();
+}
+
 }  // namespace
 
 Trajectory::Trajectory(std::vector<Waypoint> waypoints, AxisVector start, Interpolation interpolation, bool loop,
-                       int axes, double period)
+                       int axes, double period, std::vector<std::optional<Eigen::Quaterniond>> orientations)
     : waypoints_(std::move(waypoints)), start_(std::move(start)), interpolation_(interpolation), loop_(loop),
-      axes_(axes), period_(period) {}
+      axes_(axes), period_(period), orientations_(std::move(orientations)) {
+  if (!orientations_.empty() && orientations_.size() != waypoints_.size())
+    throw std::invalid_argument("a trajectory's orientations must be one per waypoint (or none)");
+}
 
-std::size_t Trajectory::state_size() const { return goal_offset(axes_) + static_cast<std::size_t>(axes_); }
+std::size_t Trajectory::orientation_offset() const { return goal_offset(axes_) + static_cast<std::size_t>(axes_); }
 
-void Trajectory::path_at(double t, const double* start, NodeMotion& m) const {
+std::size_t Trajectory::state_size() const {
+  if (!turns_tool()) return orientation_offset();
+  return segment_rotation_offset() + 3 * (waypoints_.size() + 1);
+}
+
+// The segment of the path at `t` s after the reset: the waypoint it runs to (k), where it starts
+// (time t0, position `from`), its duration and tau in [0, 1); or the end (`done`, without loop).
+// `wrapped`: the loop's pass runs the first segment from the last waypoint.
+struct Trajectory::Segment {
+  bool done = false, wrapped = false;
+  std::size_t k = 0;
+  double t0 = 0.0, d = 0.0, tau = 0.0;
+  const double* from = nullptr;
+};
+
+Trajectory::Segment Trajectory::segment_at(double t, const double* start) const {
+  Segment g;
   const double end = waypoints_.back().time;
   const double* from = start;
   if (t >= end) {
     if (!loop_) {
-      m.x = waypoints_.back().position;
-      m.dx.setZero();
-      m.ddx.setZero();
-      return;
+      g.done = true;
+      return g;
     }
     // the loop: the waypoints again, the first segment now from the last waypoint
     t = std::fmod(t - end, end);
     from = waypoints_.back().position.data();
+    g.wrapped = true;
   }
   const auto next = std::upper_bound(waypoints_.begin(), waypoints_.end(), t,
                                      [](double time, const Waypoint& w) { return time < w.time; });
-  const std::size_t k = static_cast<std::size_t>(next - waypoints_.begin());
-  const double t0 = k == 0 ? 0.0 : waypoints_[k - 1].time;
-  const double* p0 = k == 0 ? from : waypoints_[k - 1].position.data();
-  const AxisVector& p1 = waypoints_[k].position;
-  const double d = waypoints_[k].time - t0;
-  const double tau = (t - t0) / d;
+  g.k = static_cast<std::size_t>(next - waypoints_.begin());
+  g.t0 = g.k == 0 ? 0.0 : waypoints_[g.k - 1].time;
+  g.from = g.k == 0 ? from : waypoints_[g.k - 1].position.data();
+  g.d = waypoints_[g.k].time - g.t0;
+  g.tau = (t - g.t0) / g.d;
+  g.wrapped = g.wrapped && g.k == 0;
+  return g;
+}
+
+void Trajectory::path_at(const Segment& g, NodeMotion& m) const {
+  if (g.done) {
+    m.x = waypoints_.back().position;
+    m.dx.setZero();
+    m.ddx.setZero();
+    return;
+  }
+  const double* p0 = g.from;
+  const AxisVector& p1 = waypoints_[g.k].position;
+  const double d = g.d, tau = g.tau;
   for (int a = 0; a < axes_; ++a) {
     const double h = p1[a] - p0[a];
     if (interpolation_ == Interpolation::kLinear) {
@@ -72,6 +130,32 @@ void Trajectory::path_at(double t, const double* start, NodeMotion& m) const {
       m.ddx[a] = h * p.dds / (d * d);
     }
   }
+}
+
+void Trajectory::orientation_at(const Segment& g, std::span<const double> state, NodeMotion& m) const {
+  const std::size_t n = waypoints_.size();
+  const double* resolved = state.data() + resolved_offset();  // q_0 (the start), q_1 .. q_n
+  if (g.done) {
+    m.orientation = quaternion_at(resolved + 4 * n);
+    m.angular_velocity.setZero();
+    m.angular_acceleration.setZero();
+    return;
+  }
+  // from q_{k} (the waypoint before, or the start) along phi_{k+1}; the loop's pass from q_n along phi_loop
+  const double* from = g.wrapped ? resolved + 4 * n : resolved + 4 * g.k;
+  const double* phi_data = state.data() + segment_rotation_offset() + 3 * (g.wrapped ? n : g.k);
+  const Eigen::Vector3d phi(phi_data[0], phi_data[1], phi_data[2]);
+  double s = g.tau, ds = 1.0 / g.d, dds = 0.0;
+  if (interpolation_ == Interpolation::kMinJerk) {
+    const Profile p = min_jerk(g.tau);
+    s = p.s;
+    ds = p.ds / g.d;
+    dds = p.dds / (g.d * g.d);
+  }
+  const Eigen::Quaterniond q0 = quaternion_at(from);
+  m.orientation = q0 * rotation_exp(s * phi);
+  m.angular_velocity = q0 * (phi * ds);
+  m.angular_acceleration = q0 * (phi * dds);
 }
 
 void Trajectory::goal_at(double t, std::span<const double> state, NodeMotion& m) const {
@@ -94,8 +178,19 @@ void Trajectory::goal_at(double t, std::span<const double> state, NodeMotion& m)
 
 void Trajectory::evaluate(std::span<const double> state, NodeMotion& m) const {
   const double n = state[kPeriods];
-  if (state[kPlan] == 0.0) path_at(n * period_, state.data() + kStart, m);
+  const bool path = state[kPlan] == 0.0;
+  const Segment g = path ? segment_at(n * period_, state.data() + kStart) : Segment{};
+  if (path) path_at(g, m);
   else goal_at((n - state[kGoalStart]) * period_, state, m);
+  if (!turns_tool()) return;
+  m.has_orientation = true;
+  if (path) {
+    orientation_at(g, state, m);
+  } else {  // a goal holds the orientation it began at
+    m.orientation = quaternion_at(state.data() + orientation_offset());
+    m.angular_velocity.setZero();
+    m.angular_acceleration.setZero();
+  }
 }
 
 bool Trajectory::reached_end(std::span<const double> state) const {
@@ -111,6 +206,26 @@ void Trajectory::reset(const ResetContext& context, NodeMotion& self, std::span<
   std::copy(start.data(), start.data() + axes_, state.begin() + static_cast<std::ptrdiff_t>(kStart));
   const AxisVector& last = waypoints_.back().position;
   std::copy(last.data(), last.data() + axes_, state.begin() + static_cast<std::ptrdiff_t>(goal_offset(axes_)));
+  if (turns_tool()) {
+    if (!context.robot.has_orientation) {
+      throw std::invalid_argument(
+          "the trajectory's waypoints give orientations, but the robot state has no orientation");
+    }
+    // q_0 = the tool's, each waypoint's own or the one before; phi_k = log(q_{k-1}^-1 q_k)
+    double* resolved = state.data() + resolved_offset();
+    double* phi = state.data() + segment_rotation_offset();
+    Eigen::Quaterniond previous = context.robot.orientation.normalized();
+    store_quaternion(previous, resolved);
+    store_quaternion(previous, state.data() + orientation_offset());
+    for (std::size_t k = 0; k < waypoints_.size(); ++k) {
+      const Eigen::Quaterniond q = orientations_[k] ? *orientations_[k] : previous;
+      store_quaternion(q, resolved + 4 * (k + 1));
+      Eigen::Map<Eigen::Vector3d>(phi + 3 * k) = rotation_log(previous.conjugate() * q);
+      previous = q;
+    }
+    const Eigen::Quaterniond first = quaternion_at(resolved + 4);
+    Eigen::Map<Eigen::Vector3d>(phi + 3 * waypoints_.size()) = rotation_log(previous.conjugate() * first);
+  }
   evaluate(state, self);
 }
 
@@ -155,6 +270,7 @@ void Trajectory::write_input(int, std::span<const double> values, NodeMotion& se
   state[kPlan] = 1.0;
   state[kGoalStart] = state[kPeriods];
   state[kGoalDuration] = d;
+  if (turns_tool()) store_quaternion(self.orientation, state.data() + orientation_offset());
 }
 
 std::vector<std::pair<std::string, std::string>> Trajectory::derived_values() const {
@@ -163,8 +279,17 @@ std::vector<std::pair<std::string, std::string>> Trajectory::derived_values() co
     if (!points.empty()) points += ", ";
     points += fmt::format("{} at {:g} s", format_vector(w.position), w.time);
   }
-  return {{"start", start_.size() > 0 ? format_vector(start_) : std::string("the tool at reset")},
-          {"waypoints", points}};
+  std::vector<std::pair<std::string, std::string>> out = {
+      {"start", start_.size() > 0 ? format_vector(start_) : std::string("the tool at reset")}, {"waypoints", points}};
+  if (turns_tool()) {
+    std::string turns;
+    for (const auto& q : orientations_) {
+      if (!turns.empty()) turns += ", ";
+      turns += q ? fmt::format("[{:.6g}, {:.6g}, {:.6g}, {:.6g}]", q->w(), q->x(), q->y(), q->z()) : "kept";
+    }
+    out.emplace_back("orientations (world, w x y z)", turns);
+  }
+  return out;
 }
 
 std::optional<NodeLinearModel> Trajectory::linear_model() const {
@@ -183,12 +308,22 @@ const std::vector<ParamDecl>& waypoint_keys() {
       required(axis_vector_param("position", "m", "the waypoint")),
       positive(number_param("time", "s", "when the path reaches it, after the reset")),
       positive(number_param("duration", "s", "how long the segment to it takes")),
+      custom_param("orientation", "mapping", "",
+                   "the tool orientation it reaches, in the task frame: `{rpy: [...]}` or `{rotation_axis: [...], "
+                   "rotation_angle: deg}` (nodes.<trajectory>.waypoints[k].orientation); absent: the one before"),
   };
   return keys;
 }
 
-// The waypoints of `ctx` as (position, arrival time), reporting every error; nullopt when any.
-std::optional<std::vector<Trajectory::Waypoint>> read_waypoints(const BuildContext& ctx) {
+// A path's waypoints and their orientations (world frame; empty when no waypoint gives one).
+struct WaypointList {
+  std::vector<Trajectory::Waypoint> points;
+  std::vector<std::optional<Eigen::Quaterniond>> orientations;
+};
+
+// The waypoints of `ctx` as (position, arrival time) and orientation, reporting every error; nullopt
+// when any.
+std::optional<WaypointList> read_waypoints(const BuildContext& ctx) {
   const std::size_t errors = ctx.diagnostics.size();
   const auto list = ctx.config.find("waypoints");
   if (!list) {
@@ -206,7 +341,11 @@ std::optional<std::vector<Trajectory::Waypoint>> read_waypoints(const BuildConte
     ctx.diagnostics.error(list->mark(), list->path(), "expected at least one waypoint, found an empty list");
     return std::nullopt;
   }
-  std::vector<Trajectory::Waypoint> out;
+  WaypointList out;
+  bool any_orientation = false;
+  // a waypoint's orientation in the world: R_frame R (the task frame's rotation; none: the world)
+  const Eigen::Matrix3d frame =
+      ctx.task_frame && ctx.task_frame->rotated ? ctx.task_frame->rotation : Eigen::Matrix3d::Identity();
   enum class Scheme { kUnknown, kTime, kDuration };
   Scheme scheme = Scheme::kUnknown;
   std::size_t scheme_from = 0;
@@ -217,6 +356,13 @@ std::optional<std::vector<Trajectory::Waypoint>> read_waypoints(const BuildConte
     if (!reader.ok()) continue;
     const std::size_t before = ctx.diagnostics.size();
     const ParamValues v = read_params(waypoint_keys(), reader, ctx.axes(), ctx.diagnostics);
+    std::optional<Eigen::Quaterniond> orientation;
+    if (const auto node = reader.take("orientation")) {
+      if (const std::optional<Rotation> r = read_rotation(*node, waypoint_orientation_keys(), ctx.diagnostics)) {
+        orientation = Eigen::Quaterniond(Eigen::Matrix3d(frame * r->matrix)).normalized();
+        any_orientation = true;
+      }
+    }
     reader.finish();
     if (ctx.diagnostics.size() != before) continue;
     const bool has_time = v.given("time"), has_duration = v.given("duration");
@@ -252,9 +398,11 @@ std::optional<std::vector<Trajectory::Waypoint>> read_waypoints(const BuildConte
       time = previous + v.number("duration");
     }
     previous = time;
-    out.push_back({v.vector("position"), time});
+    out.points.push_back({v.vector("position"), time});
+    out.orientations.push_back(orientation);
   }
   if (ctx.diagnostics.size() != errors) return std::nullopt;
+  if (!any_orientation) out.orientations.clear();
   return out;
 }
 
@@ -269,7 +417,9 @@ NodeType trajectory_type() {
       required(custom_param("waypoints", "list of mappings", "",
                             "each `{position: [...], time: s}` (reached at that time after the reset) or "
                             "`{position: [...], duration: s}` (the segment to it takes that long); one scheme for "
-                            "the whole list; times increase, durations are positive")),
+                            "the whole list; times increase, durations are positive. A waypoint may add "
+                            "`orientation:` (the tool orientation it reaches: "
+                            "nodes.<trajectory>.waypoints[k].orientation)")),
       axis_vector_param("start", "m", "where the path starts at the reset (absent: the tool position at reset)"),
       with_default(choice_param("interpolation", {"linear", "min_jerk"},
                                 "constant-velocity segments, or quintic rest-to-rest segments (continuous velocity "
@@ -285,8 +435,8 @@ NodeType trajectory_type() {
                                                                               : Trajectory::Interpolation::kMinJerk;
     AxisVector start;
     if (ctx.params.has("start")) start = ctx.params.vector("start");
-    return std::make_unique<Trajectory>(std::move(*waypoints), start, interpolation, ctx.params.boolean("loop"),
-                                        ctx.axes(), ctx.control_period);
+    return std::make_unique<Trajectory>(std::move(waypoints->points), start, interpolation, ctx.params.boolean("loop"),
+                                        ctx.axes(), ctx.control_period, std::move(waypoints->orientations));
   };
   return t;
 }

@@ -12,9 +12,25 @@
 // no accumulated rounding). The input `goal` = [position..., duration] replaces the path by one
 // quintic from the current x, dx, ddx to rest at `position` over `duration` (> 0; a goal with
 // duration <= 0 is ignored and the input keeps its previous value).
+//
+// Orientation (optional): waypoints may give the tool orientation they reach (`orientation:`, in
+// the task frame; composed with it into the world at build). Then the node's motion carries a
+// world-frame orientation q(t), angular velocity and acceleration (NodeMotion::has_orientation),
+// which the impedance node at the end of the chain follows. The orientation starts at the tool's at
+// the reset; a waypoint without one keeps the previous one. Segment k turns along the shortest
+// rotation phi_k = log(q_{k-1}^-1 q_k) (a rotation vector in the frame of q_{k-1}, |phi_k| <= pi):
+//
+//   q(t) = q_{k-1} exp(s(tau) phi_k),  omega = R_{k-1} phi_k s'(t),  alpha = R_{k-1} phi_k s''(t)
+//
+// with the segment's profile s (tau for linear, the min-jerk quintic otherwise: omega and alpha
+// continuous and zero at each waypoint), the same timing as the position. A `goal` holds the
+// orientation the path had when it began (at rest: no goal orientation yet).
 #pragma once
 
+#include <optional>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "framework/registry.h"
 
@@ -25,9 +41,14 @@ class Trajectory final : public Node {
   enum class Interpolation { kLinear, kMinJerk };
   using Waypoint = PathWaypoint;
 
-  /// `start`: empty for "the tool at reset". `period`: the control period, s.
+  /// `start`: empty for "the tool at reset". `period`: the control period, s. `orientations`:
+  /// empty (the path does not turn the tool), or one per waypoint, world frame (nullopt: keep the
+  /// previous one).
   Trajectory(std::vector<Waypoint> waypoints, AxisVector start, Interpolation interpolation, bool loop, int axes,
-             double period);
+             double period, std::vector<std::optional<Eigen::Quaterniond>> orientations = {});
+
+  /// Whether the path turns the tool (its waypoints carry orientations).
+  bool turns_tool() const override { return !orientations_.empty(); }
 
   std::size_t state_size() const override;
   void reset(const ResetContext& context, NodeMotion& self, std::span<double> state) const override;
@@ -48,11 +69,22 @@ class Trajectory final : public Node {
   const std::vector<Waypoint>* waypoints() const override { return &waypoints_; }
 
  private:
-  /// The waypoint path at `t` s after the reset, from `start` (node axes).
-  void path_at(double t, const double* start, NodeMotion& m) const;
+  struct Segment;
+  /// The segment of the waypoint path at `t` s after the reset, from `start` (node axes).
+  Segment segment_at(double t, const double* start) const;
+  /// The waypoint path's position, velocity and acceleration on segment `g`.
+  void path_at(const Segment& g, NodeMotion& m) const;
   /// The goal segment (coefficients in the state) at `t` s after it began.
   void goal_at(double t, std::span<const double> state, NodeMotion& m) const;
-  /// x, dx, ddx at period `n` of the state's plan.
+  /// The path's orientation on segment `g` (the orientations resolved at reset, in the state).
+  void orientation_at(const Segment& g, std::span<const double> state, NodeMotion& m) const;
+  // State offsets of the orientation part (turns_tool() only): the goal's held orientation (4),
+  // the resolved orientations q_0 (the start) .. q_n (4 each, w x y z), the segment rotations
+  // phi_1 .. phi_n and the loop's phi (3 each).
+  std::size_t orientation_offset() const;
+  std::size_t resolved_offset() const { return orientation_offset() + 4; }
+  std::size_t segment_rotation_offset() const { return resolved_offset() + 4 * (waypoints_.size() + 1); }
+  /// x, dx, ddx (and the orientation, when the path turns the tool) at period `n` of the state's plan.
   void evaluate(std::span<const double> state, NodeMotion& m) const;
 
   std::vector<Waypoint> waypoints_;
@@ -60,7 +92,8 @@ class Trajectory final : public Node {
   Interpolation interpolation_;
   bool loop_;
   int axes_;
-  double period_;  ///< s
+  double period_;                                                ///< s
+  std::vector<std::optional<Eigen::Quaterniond>> orientations_;  ///< world frame; empty: no orientation
 };
 
 NodeType trajectory_type();

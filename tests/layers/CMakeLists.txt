@@ -1,5 +1,6 @@
 # Built-in node types (layers/): closed-form virtual dynamics, impedance, target, trajectory.
 mvdc_add_test(layers_tests SOURCES virtual_dynamics_test.cc impedance_test.cc retune_test.cc trajectory_test.cc
+              trajectory_orientation_test.cc
               joint_position_command_test.cc LIBS mvdc_builtins)
 # In real time (allocation counts): their own executables, because the counting allocator replaces the global
 # allocation functions.

@@ -50,5 +50,50 @@ nodes:
   EXPECT_EQ(controller.motion(0).x, test::vec({0.6, -0.42}));
 }
 
+TEST(Realtime, ATrajectoryThatTurnsTheToolStepsWithoutAllocating) {
+  // a looping path through two orientations and a goal (which holds the orientation it began at)
+  auto graph = test::graph_from(R"(
+axes: [x, y, z]
+control_period: 0.001
+nodes:
+  path:
+    type: trajectory
+    loop: true
+    waypoints:
+      - {position: [0.6, 0.0, 0.3], duration: 0.3, orientation: {rpy: [0, 90, 0]}}
+      - {position: [0.5, 0.1, 0.3], duration: 0.2, orientation: {rotation_axis: [1, 1, 0], rotation_angle: 170}}
+  vd:
+    type: virtual_dynamics
+    reference: path
+    stiffness: 500
+    damping_ratio: 1
+  impedance:
+    type: impedance
+    reference: vd
+    stiffness: 1000
+    orientation_stiffness: 20
+    orientation_damping: 1
+)");
+  Controller controller(graph, 6);
+  RobotState robot = test::fake_robot(test::vec({0.5, 0.0, 0.3}), 6);
+  robot.has_orientation = true;
+  robot.J_angular.rightCols(3).setIdentity();
+  const SensorSignals sensors(3);
+  controller.reset(robot);
+  const InputId goal = controller.input_id("path.goal");
+  const double g[4] = {0.55, 0.05, 0.3, 0.25};
+  const test::AllocationCount count;
+  for (int k = 0; k < 3000; ++k) {
+    if (k == 1700) {
+      ASSERT_TRUE(controller.set_input(goal, g));
+    }
+    ASSERT_TRUE(controller.step(robot, sensors, 0.001).ok());
+  }
+  EXPECT_EQ(count.news(), 0u);
+  EXPECT_EQ(count.mallocs(), 0u);
+  EXPECT_TRUE(controller.motion(0).has_orientation);
+  EXPECT_EQ(controller.motion(0).angular_velocity, Eigen::Vector3d::Zero());  // the goal holds it
+}
+
 }  // namespace
 }  // namespace mvdc
