@@ -172,6 +172,8 @@ void ClosedLoop::step() {
       reference_offset_[a] = x_task_[node.axis_index[static_cast<std::size_t>(a)]] - ref.x[a];
       reference_velocity_[a] = ref.dx[a];
     }
+    if (ref.has_orientation && robot_.has_orientation)
+      reference_orientation_error_ = Eigen::AngleAxisd(ref.orientation.conjugate() * robot_.orientation).angle();
   }
   apply_faults(sim_.sensed());
   out_ = &controller_.step(robot_, seen_, c.control_period);

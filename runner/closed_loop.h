@@ -14,6 +14,7 @@
 
 #include <array>
 #include <atomic>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -96,6 +97,9 @@ class ClosedLoop {
   const AxisVector& reference_offset() const { return reference_offset_; }
   /// m/s, the tracked node's velocity on its axes at time() (same instant and order); empty: none.
   const AxisVector& reference_velocity() const { return reference_velocity_; }
+  /// rad, the angle between the tool orientation and the tracked node's (a trajectory that turns
+  /// the tool: NodeMotion::has_orientation), at the same instant; NaN: the node carries none.
+  double reference_orientation_error() const { return reference_orientation_error_; }
 
  private:
   // what the controller sees: the sensors' output with the active injected faults applied
@@ -129,6 +133,7 @@ class ClosedLoop {
   AxisVector x_task_;
   int tracked_node_ = -1;
   AxisVector reference_offset_;
+  double reference_orientation_error_ = std::numeric_limits<double>::quiet_NaN();
   AxisVector reference_velocity_;
   long steps_ = 0;
   long step_ = 0;

@@ -63,6 +63,10 @@ constexpr std::array<Metric, kSummaryCount> kSummary = {{
      "the mean magnitude of the true friction force (the contact force's part "
      "tangential to the surfaces, `f_friction.*` in the trace) over the steps where the reference moves and the "
      "tool is in contact; 0 on frictionless objects (null: no such step)"},
+    {"orientation_tracking_error_max", "deg",
+     "the largest angle between the tool orientation and the orientation of that node (a trajectory whose "
+     "waypoints give orientations), over the whole run, at the same instants as `tracking_error_max` (null: "
+     "the node does not turn the tool)"},
 }};
 
 constexpr std::array<Metric, 7> kAnalysis = {{

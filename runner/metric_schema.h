@@ -41,6 +41,7 @@ enum Summary : std::size_t {
   kForceMaxErrorMotion,
   kPathErrorRms,
   kFrictionForceMean,
+  kOrientationTrackingErrorMax,
   kSummaryCount,
 };
 

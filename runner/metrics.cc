@@ -261,6 +261,8 @@ Metrics compute_metrics(const MetricSeries& s, const MetricsInput& input) {
   v[ms::kForceMaxErrorMotion] = motion.force_max;
   v[ms::kPathErrorRms] = motion.path_rms;
   v[ms::kFrictionForceMean] = motion.friction_mean;
+  if (!s.orientation_error.empty())
+    v[ms::kOrientationTrackingErrorMax] = *std::max_element(s.orientation_error.begin(), s.orientation_error.end());
   Metrics out;
   out.reserve(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(std::string(ms::summary_metrics()[i].name), v[i]);

@@ -28,6 +28,9 @@ struct MetricSeries {
   /// the commanded force on the metrics axis at each step (a force_error_integral's desired.<axis>,
   /// its schedule and set: ramps applied), N; empty: the constant MetricsInput::desired_force
   std::vector<double> desired_force;
+  /// the angle between the tool orientation and that node's orientation, deg (empty: the node does
+  /// not turn the tool)
+  std::vector<double> orientation_error;
 };
 
 /// A step where the reference moves: its speed exceeds this, m/s.

@@ -120,12 +120,14 @@ TEST(Metrics, MotionMetricsAreNullWhenTheyDoNotApply) {
 
 TEST(Metrics, NewMetricsFollowTheExistingOnesInOrder) {
   const Metrics m = compute_metrics(MetricSeries{}, MetricsInput{});
-  ASSERT_EQ(m.size(), 21u);
+  ASSERT_EQ(m.size(), 22u);
   EXPECT_EQ(m[16].first, "tracking_error_rms");
   EXPECT_EQ(m[17].first, "force_rms_error_motion");
   EXPECT_EQ(m[18].first, "force_max_error_motion");
   EXPECT_EQ(m[19].first, "path_error_rms");
   EXPECT_EQ(m[20].first, "friction_force_mean");
+  EXPECT_EQ(m[21].first, "orientation_tracking_error_max");
+  EXPECT_TRUE(std::isnan(m[21].second));  // no orientation series: the path does not turn the tool
 }
 
 // 1 s of 1 ms steps pressing 10 N: contact from the start, a bounce at t = 0.1 s (10 steps of no

@@ -35,6 +35,7 @@ std::vector<std::string> split(const std::string& line) {
   std::stringstream in(line);
   std::string field;
   while (std::getline(in, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();  // an empty last field
   return out;
 }
 
@@ -93,16 +94,19 @@ TEST(MotionMetrics, AppearInSummaryJsonAndSummaryCsvAfterTheExistingOnes) {
   const std::vector<std::string> names = split(header), values = split(row);
   ASSERT_EQ(names.size(), values.size());
   ASSERT_GE(names.size(), 6u);
-  // the existing columns first, unchanged, the four new ones last
+  // the existing columns first, unchanged, then the four new ones, then orientation_tracking_error_max
   const auto tracking = std::find(names.begin(), names.end(), "tracking_error_rms");
-  ASSERT_EQ(names.end() - tracking, 5);
-  EXPECT_EQ(std::vector<std::string>(tracking + 1, names.end()), kMotionMetrics);
-  EXPECT_NEAR(std::stod(values[names.size() - 4]), 0.9089, 1e-3);  // force_rms_error_motion, as above
-  EXPECT_EQ(values.back(), "0");                                   // friction_force_mean
+  ASSERT_EQ(names.end() - tracking, 6);
+  EXPECT_EQ(std::vector<std::string>(tracking + 1, names.end() - 1), kMotionMetrics);
+  EXPECT_EQ(names.back(), "orientation_tracking_error_max");
+  EXPECT_NEAR(std::stod(values[names.size() - 5]), 0.9089, 1e-3);  // force_rms_error_motion, as above
+  EXPECT_EQ(values[names.size() - 2], "0");                        // friction_force_mean
+  EXPECT_EQ(values.back(), "");                                    // the path does not turn the tool
   const std::string json = test::read_text(dir / "out/default/summary.json");
   for (const auto& name : kMotionMetrics) EXPECT_NE(json.find("\"" + name + "\": "), std::string::npos) << name;
   EXPECT_LT(json.find("\"tracking_error_rms\""), json.find("\"force_rms_error_motion\""));
-  EXPECT_NE(json.find("\"friction_force_mean\": 0\n"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"friction_force_mean\": 0,\n"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"orientation_tracking_error_max\": null\n}"), std::string::npos) << json;
   EXPECT_NE(json.find("\"loss_excursion_away\": null"), std::string::npos) << json;
 }
 
