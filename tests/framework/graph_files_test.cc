@@ -114,8 +114,8 @@ TEST_F(InSourceDir, EveryPandaGraphHasSafeDefaults) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 4);  // panda_mvdfc.yaml and the inline controllers of panda_wiping, panda_position_interface,
-                          // panda_wrist_sensor
+  EXPECT_EQ(checked, 5);  // panda_mvdfc.yaml and the inline controllers of panda_wiping, panda_position_interface,
+                          // panda_wrist_sensor, panda_orientation_track
 }
 
 // A graph with sensor: (meant for hardware) without safety: warns, located at its sensor: value.

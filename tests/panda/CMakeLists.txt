@@ -12,6 +12,11 @@ mvdc_add_scenario_test(panda_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/
 mvdc_add_test(panda_pad_test SOURCES panda_pad_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(panda_pad_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_pad.yaml)
 
+# graphs/tasks/panda_orientation_track.yaml: the tool turned by a trajectory's orientations in mid-air,
+# followed without a torque step through the hemisphere crossing; and the scenario's expect: lines.
+mvdc_add_test(panda_orientation_track_test SOURCES panda_orientation_track_test.cc LIBS mvdc_runner)
+mvdc_add_scenario_test(panda_orientation_track_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_orientation_track.yaml)
+
 # graphs/tasks/approach_press_wipe_lift_panda.yaml: the Panda twin of the planar task, phases ended by
 # conditions at three workpiece heights.
 mvdc_add_scenario_test(tasks_approach_press_wipe_lift_panda_scenario

@@ -3,7 +3,8 @@
 // limits, Bullet's multibody step, the force sensor, the controller and the metrics' recorder (an
 // observer of the loop), over whole control periods of graphs/tasks/panda_wiping.yaml (pressing
 // and sliding along the circle), of graphs/tasks/panda_position_interface.yaml (the joint
-// position servo) and of graphs/tasks/panda_pad.yaml (a disc tool's penalty points). Its own executable: it
+// position servo), of graphs/tasks/panda_pad.yaml (a disc tool's penalty points) and of
+// graphs/tasks/panda_orientation_track.yaml (a trajectory that turns the tool). Its own executable: it
 // links the counting allocator. And UrdfArm::fill_state alone: allocation-free, with the task
 // inertia bit for bit the damped inverse of J M^-1 J^T evaluated as one MatrixXd expression, both
 // away from a singular pose and within the damping (a stretched-out 2-link URDF arm).
@@ -32,8 +33,8 @@ namespace mvdc::sim {
 namespace {
 
 // Steps [warm_up, warm_up + counted) of every case of a scenario: no allocation, no fault, and the
-// tool pressing on the workpiece's top face (z = 0.42 m).
-void expect_steps_allocate_nothing(const std::string& scenario, int warm_up, int counted) {
+// tool pressing on the workpiece's top face (z = 0.42 m), or with `in_air` touching nothing.
+void expect_steps_allocate_nothing(const std::string& scenario, int warm_up, int counted, bool in_air = false) {
   const std::vector<ScenarioCase> cases =
       load_scenario(std::string(MVDC_SOURCE_DIR) + "/" + scenario, ScenarioOptions{});
   ASSERT_FALSE(cases.empty());
@@ -53,10 +54,12 @@ void expect_steps_allocate_nothing(const std::string& scenario, int warm_up, int
     EXPECT_EQ(count.news(), 0u) << scenario << " " << c.name;
     EXPECT_EQ(count.mallocs(), 0u) << scenario << " " << c.name;
     EXPECT_EQ(loop.fault_steps(), 0) << c.name;
-    EXPECT_TRUE(loop.in_contact()) << c.name;
-    EXPECT_NEAR(z / counted, 0.42, 0.005) << c.name;  // m: the tool point at the face (pressed in)
     EXPECT_EQ(metrics.series().t.size(), static_cast<std::size_t>(warm_up + counted)) << c.name;
     EXPECT_EQ(metrics.series().position.back(), loop.tool_position()[metrics.axis()]) << c.name;
+    EXPECT_EQ(loop.in_contact(), !in_air) << c.name;
+    if (!in_air) {
+      EXPECT_NEAR(z / counted, 0.42, 0.005) << c.name;  // m: the tool point at the face (pressed in)
+    }
   }
 }
 
@@ -73,6 +76,11 @@ TEST(PandaRealtime, PositionInterfaceStepsAllocateNothingAfterWarmUp) {
 // a pad instead of a tool point: its 17 penalty points turn with the tool frame (1.5 s to 2.5 s)
 TEST(PandaRealtime, PadStepsAllocateNothingAfterWarmUp) {
   expect_steps_allocate_nothing("graphs/tasks/panda_pad.yaml", 1500, 1000);
+}
+
+// a trajectory's orientations followed by the impedance, through the hemisphere crossing (2 s to 4.5 s)
+TEST(PandaRealtime, OrientationTrackStepsAllocateNothingAfterWarmUp) {
+  expect_steps_allocate_nothing("graphs/tasks/panda_orientation_track.yaml", 2000, 2500, /*in_air=*/true);
 }
 
 // fill_state at (q, 0) twice (the first sizes the state): the second call allocates nothing, and its
