@@ -1,5 +1,7 @@
 #include "framework/graph_keys.h"
 
+#include "framework/task_frame.h"
+
 namespace mvdc {
 
 const KeySection& graph_top_level_keys() {
@@ -89,12 +91,7 @@ const KeySection& task_frame_keys() {
       "to the world. R must map the graph's axes onto themselves (a graph on [x, z] can only be rotated "
       "about y); rotational axes rx, ry, rz rotate with the same R. Give `rotation_axis` with "
       "`rotation_angle`, or `rpy` (docs/tasks.md, Task frames).",
-      {
-          fixed_list_param("rotation_axis", 3, "",
-                           "the rotation axis in world coordinates (any length but zero), with rotation_angle"),
-          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
-          fixed_list_param("rpy", 3, "deg", "roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), about the world axes"),
-      }};
+      rotation_params("world", "R")};
   return section;
 }
 
@@ -147,12 +144,7 @@ const KeySection& waypoint_orientation_keys() {
       "segment's interpolation. The impedance node that follows the trajectory must hold the orientation "
       "(`orientation_stiffness` > 0); it then follows this orientation instead of the one at reset. Give "
       "`rotation_axis` with `rotation_angle`, or `rpy` (docs/conventions.md, Rotations).",
-      {
-          fixed_list_param("rotation_axis", 3, "",
-                           "the rotation axis in task-frame coordinates (any length but zero), with rotation_angle"),
-          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
-          fixed_list_param("rpy", 3, "deg", "roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), about the task axes"),
-      }};
+      rotation_params("task-frame", "R")};
   return section;
 }
 
@@ -162,12 +154,7 @@ const KeySection& sensor_frame_keys() {
       "The sensor frame in the tool frame (the frame of `RobotState::orientation`): a fixed rotation R_ts "
       "whose columns are the sensor's x, y, z in tool coordinates. Give `rotation_axis` with "
       "`rotation_angle`, or `rpy`.",
-      {
-          fixed_list_param("rotation_axis", 3, "",
-                           "the rotation axis in tool coordinates (any length but zero), with rotation_angle"),
-          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
-          fixed_list_param("rpy", 3, "deg", "roll, pitch, yaw: R_ts = Rz(yaw) Ry(pitch) Rx(roll), about the tool axes"),
-      }};
+      rotation_params("tool", "R_ts")};
   return section;
 }
 

@@ -46,6 +46,18 @@ const std::vector<std::string>& task_frame_axis_names() {
   return names;
 }
 
+std::vector<ParamDecl> rotation_params(std::string_view frame, std::string_view matrix) {
+  return {
+      fixed_list_param(
+          "rotation_axis", 3, "",
+          fmt::format("the rotation axis in {} coordinates (any length but zero), with rotation_angle", frame)),
+      number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
+      fixed_list_param(
+          "rpy", 3, "deg",
+          fmt::format("roll, pitch, yaw: {} = Rz(yaw) Ry(pitch) Rx(roll), about the {} axes", matrix, frame)),
+  };
+}
+
 std::optional<Rotation> read_rotation(const ConfigNode& node, const KeySection& keys, Diagnostics& diagnostics) {
   MappingReader reader(node, diagnostics);
   if (!reader.ok()) return std::nullopt;

@@ -11,6 +11,8 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -42,6 +44,10 @@ struct Rotation {
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();
   std::string description;  ///< as given, for listings: "20 deg about [0, 1, 0]", "rpy [180, 0, 0] deg"
 };
+
+/// The keys of a rotation mapping (what read_rotation reads): rotation_axis and rotation_angle, or
+/// rpy, described for a rotation `matrix` (e.g. "R_ts") in `frame` coordinates (e.g. "tool").
+std::vector<ParamDecl> rotation_params(std::string_view frame, std::string_view matrix);
 
 /// Reads a rotation mapping whose keys `keys` declares (rotation_axis, rotation_angle, rpy; each
 /// section has its own descriptions). Reports unknown keys, wrong shapes, non-finite values, a zero

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/task_frame.h"
 #include "scenario/robots/robot_list.h"
 #include "scenario/shapes/shape_geometry.h"
 
@@ -267,13 +268,7 @@ const KeySection& wrist_sensor_frame() {
       "sensors.wrist.frame",
       "The sensor frame in the tool-link frame: a fixed rotation R_ts whose columns are the sensor's x, y, z in "
       "tool-link coordinates. Give `rotation_axis` with `rotation_angle`, or `rpy`.",
-      {
-          fixed_list_param("rotation_axis", 3, "",
-                           "the rotation axis in tool-link coordinates (any length but zero), with rotation_angle"),
-          number_param("rotation_angle", "deg", "the rotation about rotation_axis, right-handed"),
-          fixed_list_param("rpy", 3, "deg",
-                           "roll, pitch, yaw: R_ts = Rz(yaw) Ry(pitch) Rx(roll), about the tool-link axes"),
-      }};
+      rotation_params("tool-link", "R_ts")};
   return s;
 }
 

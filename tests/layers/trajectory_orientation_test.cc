@@ -17,6 +17,7 @@ namespace {
 
 using test::fake_robot;
 using test::graph_from;
+using test::spatial_robot;
 using test::vec;
 
 constexpr double kT = 0.001;  // control period, s
@@ -46,16 +47,6 @@ nodes:
     orientation_damping: 2
 )",
                      top, trajectory);
-}
-
-// A 3-axis, 6-joint robot with an orientation: J = [I 0], J_w = [0 I], at rest.
-RobotState spatial_robot(const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
-  RobotState r = fake_robot(vec({0.5, 0.0, 0.3}), 6);
-  r.has_orientation = true;
-  r.orientation = orientation;
-  r.J_angular.setZero(3, 6);
-  r.J_angular.rightCols(3).setIdentity();
-  return r;
 }
 
 void step_to(Controller& c, const RobotState& robot, long& done, long n) {
@@ -102,7 +93,8 @@ TEST(TrajectoryOrientation, MinJerkTurnMatchesTheClosedFormDownTheChain) {
     step_to(c, robot, done, n);
     const double t = static_cast<double>(n) * kT;
     const Profile p = min_jerk(t, 1.0);
-    const Eigen::Quaterniond expected = start * Eigen::Quaterniond(Eigen::AngleAxisd(p.s * phi.norm(), phi.normalized()));
+    const Eigen::Quaterniond expected =
+        start * Eigen::Quaterniond(Eigen::AngleAxisd(p.s * phi.norm(), phi.normalized()));
     EXPECT_LT(angle_between(path.orientation, expected), 1e-12) << t;
     EXPECT_LT((path.angular_velocity - start * (phi * p.ds)).norm(), 1e-12) << t;
     EXPECT_LT((path.angular_acceleration - start * (phi * p.dds)).norm(), 1e-11) << t;
@@ -135,11 +127,13 @@ TEST(TrajectoryOrientation, TurnsTheShortWayAndKeepsAWaypointWithoutOrientation)
   // linear: constant angular velocity -pi/2 rad/s about z, no acceleration
   EXPECT_LT((path.angular_velocity - Eigen::Vector3d(0, 0, -M_PI / 2)).norm(), 1e-12);
   EXPECT_EQ(path.angular_acceleration, Eigen::Vector3d::Zero());
-  EXPECT_LT(angle_between(path.orientation, Eigen::Quaterniond(Eigen::AngleAxisd(-45 * kDeg, Eigen::Vector3d::UnitZ()))),
-            1e-12);
+  EXPECT_LT(
+      angle_between(path.orientation, Eigen::Quaterniond(Eigen::AngleAxisd(-45 * kDeg, Eigen::Vector3d::UnitZ()))),
+      1e-12);
   step_to(c, robot, done, 1500);
-  EXPECT_LT(angle_between(path.orientation, Eigen::Quaterniond(Eigen::AngleAxisd(-90 * kDeg, Eigen::Vector3d::UnitZ()))),
-            1e-12);
+  EXPECT_LT(
+      angle_between(path.orientation, Eigen::Quaterniond(Eigen::AngleAxisd(-90 * kDeg, Eigen::Vector3d::UnitZ()))),
+      1e-12);
   EXPECT_LT(path.angular_velocity.norm(), 1e-12);
 }
 
@@ -164,7 +158,7 @@ TEST(TrajectoryOrientation, APathThroughPiIsContinuous) {
     largest_turn = std::max(largest_turn, angle_between(previous, path.orientation));
     largest_omega_step = std::max(largest_omega_step, (path.angular_velocity - previous_omega).norm());
     angle_x += (previous.conjugate() * path.orientation).vec().x() > 0 ? angle_between(previous, path.orientation)
-                                                                      : -angle_between(previous, path.orientation);
+                                                                       : -angle_between(previous, path.orientation);
     previous = path.orientation;
     previous_omega = path.angular_velocity;
   }
@@ -172,8 +166,9 @@ TEST(TrajectoryOrientation, APathThroughPiIsContinuous) {
   // alpha's peak is 5.77 * 100 deg / s^2: the angular velocity never steps by more than it allows
   EXPECT_LE(largest_omega_step, 5.78 * 100 * kDeg * kT);
   EXPECT_NEAR(angle_x, 200 * kDeg, 1e-9);
-  EXPECT_LT(angle_between(path.orientation, Eigen::Quaterniond(Eigen::AngleAxisd(200 * kDeg, Eigen::Vector3d::UnitX()))),
-            1e-12);
+  EXPECT_LT(
+      angle_between(path.orientation, Eigen::Quaterniond(Eigen::AngleAxisd(200 * kDeg, Eigen::Vector3d::UnitX()))),
+      1e-12);
 }
 
 TEST(TrajectoryOrientation, WaypointOrientationsAreInTheTaskFrame) {

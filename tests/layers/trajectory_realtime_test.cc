@@ -9,6 +9,23 @@
 namespace mvdc {
 namespace {
 
+// 3000 steps of `controller` (reset at `robot`), the goal `values` set at step 1700: no allocation.
+template <std::size_t N>
+void expect_steps_allocate_nothing(Controller& controller, const RobotState& robot, const char* goal_input,
+                                   const double (&values)[N]) {
+  const SensorSignals sensors(static_cast<int>(robot.x.size()));
+  const InputId goal = controller.input_id(goal_input);
+  const test::AllocationCount count;
+  for (int k = 0; k < 3000; ++k) {
+    if (k == 1700) {
+      ASSERT_TRUE(controller.set_input(goal, values));
+    }
+    ASSERT_TRUE(controller.step(robot, sensors, 0.001).ok());
+  }
+  EXPECT_EQ(count.news(), 0u);
+  EXPECT_EQ(count.mallocs(), 0u);
+}
+
 TEST(Realtime, TrajectoryStepsAndGoalsAllocateNothing) {
   auto graph = test::graph_from(R"(
 axes: [x, z]
@@ -34,19 +51,9 @@ nodes:
 )");
   Controller controller(graph, 2);
   const RobotState robot = test::fake_robot(test::vec({0.5, -0.45}));
-  const SensorSignals sensors(2);
   controller.reset(robot);
-  const InputId goal = controller.input_id("target.goal");
   const double g[3] = {0.6, -0.42, 0.25};
-  const test::AllocationCount count;
-  for (int k = 0; k < 3000; ++k) {
-    if (k == 1700) {
-      ASSERT_TRUE(controller.set_input(goal, g));
-    }
-    ASSERT_TRUE(controller.step(robot, sensors, 0.001).ok());
-  }
-  EXPECT_EQ(count.news(), 0u);
-  EXPECT_EQ(count.mallocs(), 0u);
+  expect_steps_allocate_nothing(controller, robot, "target.goal", g);
   EXPECT_EQ(controller.motion(0).x, test::vec({0.6, -0.42}));
 }
 
@@ -75,22 +82,10 @@ nodes:
     orientation_damping: 1
 )");
   Controller controller(graph, 6);
-  RobotState robot = test::fake_robot(test::vec({0.5, 0.0, 0.3}), 6);
-  robot.has_orientation = true;
-  robot.J_angular.rightCols(3).setIdentity();
-  const SensorSignals sensors(3);
+  const RobotState robot = test::spatial_robot();
   controller.reset(robot);
-  const InputId goal = controller.input_id("path.goal");
   const double g[4] = {0.55, 0.05, 0.3, 0.25};
-  const test::AllocationCount count;
-  for (int k = 0; k < 3000; ++k) {
-    if (k == 1700) {
-      ASSERT_TRUE(controller.set_input(goal, g));
-    }
-    ASSERT_TRUE(controller.step(robot, sensors, 0.001).ok());
-  }
-  EXPECT_EQ(count.news(), 0u);
-  EXPECT_EQ(count.mallocs(), 0u);
+  expect_steps_allocate_nothing(controller, robot, "path.goal", g);
   EXPECT_TRUE(controller.motion(0).has_orientation);
   EXPECT_EQ(controller.motion(0).angular_velocity, Eigen::Vector3d::Zero());  // the goal holds it
 }

@@ -36,6 +36,17 @@ inline RobotState fake_robot(const AxisVector& x, int joints = -1) {
   return r;
 }
 
+/// A robot on the axes [x, y, z] with 6 joints that reports its orientation: J = [I 0] (the first
+/// three joints move the tool point), J_w = [0 I] (the last three turn it), at (0.5, 0, 0.3) m, at rest.
+inline RobotState spatial_robot(const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
+  RobotState r = fake_robot(vec({0.5, 0.0, 0.3}), 6);
+  r.has_orientation = true;
+  r.orientation = orientation;
+  r.J_angular.setZero(3, 6);
+  r.J_angular.rightCols(3).setIdentity();
+  return r;
+}
+
 inline SensorSignals sensors_with_force(const AxisVector& force) {
   SensorSignals s(static_cast<int>(force.size()));
   s.force = force;
