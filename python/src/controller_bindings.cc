@@ -346,11 +346,19 @@ void def_phases_and_motion(py::class_<PyController>& cls) {
             d["x"] = vector_to_numpy(motion.x);
             d["dx"] = vector_to_numpy(motion.dx);
             d["ddx"] = vector_to_numpy(motion.ddx);
+            if (motion.has_orientation) {  // a trajectory that turns the tool, and the nodes that follow it
+              const Eigen::Quaterniond& q = motion.orientation;
+              d["orientation"] = vector_to_numpy(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
+              d["angular_velocity"] = vector_to_numpy(motion.angular_velocity);
+              d["angular_acceleration"] = vector_to_numpy(motion.angular_acceleration);
+            }
             return d;
           },
           py::arg("node"),
           "Motion of a node (name or index in graph order) after the last step: dict of x (m), dx (m/s), ddx (m/s^2) "
-          "on the node's axes, world frame.")
+          "on the node's axes (task frame); and, when the node carries a tool orientation (a trajectory whose "
+          "waypoints give orientations, and the nodes that follow it), orientation (w, x, y, z: tool frame in "
+          "world), angular_velocity (rad/s) and angular_acceleration (rad/s^2), world frame.")
       .def("__repr__", [](const PyController& c) {
         return fmt::format("<mvdc.Controller '{}': {} joints, {} steps>", c.controller().graph().source(), c.joints(),
                            c.controller().state().steps);

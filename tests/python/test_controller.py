@@ -370,3 +370,41 @@ def test_a_singular_pose_faults_with_zero_torque_until_reset(graph_file):
     ctl.reset(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)))
     assert ctl.step(np.zeros(1), np.zeros(1), x, np.zeros(1), np.ones((1, 1)), np.zeros(1))[0] != 0.0
     assert ctl.faults == 0
+
+
+TURNING_GRAPH = """
+axes: [x, y, z]
+control_period: 0.001
+nodes:
+  path:
+    type: trajectory
+    interpolation: linear
+    waypoints:
+      - {position: [0.5, 0.0, 0.3], time: 1.0, orientation: {rotation_axis: [0, 0, 1], rotation_angle: 90}}
+  impedance:
+    type: impedance
+    reference: path
+    stiffness: 1000
+    orientation_stiffness: 20
+"""
+
+
+def test_motion_reads_a_turning_trajectorys_orientation(graph_file):
+    # a linear 90 deg turn about z in 1 s: after 500 periods 45 deg, at pi/2 rad/s; the hold pulls
+    # the tool (held at the identity, J_w = [0 I]) back with -K_o 2 vec(q q_ref^-1)
+    ctl = mvdc.Controller(graph_file(TURNING_GRAPH), joints=6)
+    J = np.hstack([np.eye(3), np.zeros((3, 3))])
+    J_angular = np.hstack([np.zeros((3, 3)), np.eye(3)])
+    x = np.array([0.5, 0.0, 0.3])
+    tool = {"orientation": [1.0, 0.0, 0.0, 0.0], "angular_velocity": np.zeros(3), "J_angular": J_angular}
+    ctl.reset(np.zeros(6), np.zeros(6), x, np.zeros(3), J, **tool)
+    for _ in range(500):
+        tau = ctl.step(np.zeros(6), np.zeros(6), x, np.zeros(3), J, np.zeros(3), **tool)
+    m = ctl.motion("path")
+    half = math.radians(22.5)
+    np.testing.assert_allclose(m["orientation"], [math.cos(half), 0.0, 0.0, math.sin(half)], atol=1e-12)
+    np.testing.assert_allclose(m["angular_velocity"], [0.0, 0.0, math.pi / 2], atol=1e-12)
+    np.testing.assert_array_equal(m["angular_acceleration"], np.zeros(3))
+    # the error q q_ref^-1 is -22.5 deg about z (half angle): moment 20 * 2 sin(22.5 deg); damping 0
+    np.testing.assert_allclose(tau[3:], [0.0, 0.0, 40.0 * math.sin(half)], atol=1e-9)
+    assert "orientation" not in mvdc.Controller(graph_file(IMPEDANCE_GRAPH), joints=2).motion("target")
