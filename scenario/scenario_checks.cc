@@ -103,7 +103,20 @@ void check_errors(const ScenarioCase& c, const ConfigNode& root, const ConfigNod
     check_delay(c.robot.position_servo->dead_time, {"robot", "position_servo", "dead_time"},
                 "robot.position_servo.dead_time");
   // the robot type's own checks (the initial pose, the reach of trajectories)
-  if (const RobotType* type = find_robot_type(c.robot.type)) type->check(c, root, graph_root, d);
+  const RobotType* type = find_robot_type(c.robot.type);
+  if (type) type->check(c, root, graph_root, d);
+  // a graph that turns or holds the tool orientation on a robot that reports none
+  if (type && !type->orientation) {
+    for (const GraphNode& node : c.graph->nodes()) {
+      const bool turns = node.impl->turns_tool();
+      if (!turns && !node.impl->follows_orientation()) continue;
+      const std::optional<ConfigNode> yaml =
+          find_path(graph_root, {"nodes", node.name.c_str(), turns ? "waypoints" : "orientation_stiffness"});
+      d.error(yaml ? yaml->mark() : node.mark, yaml ? yaml->path() : "nodes." + node.name,
+              fmt::format("{} the tool orientation, but a {} robot reports none (a URDF arm does)",
+                          turns ? "the waypoints turn" : "the node holds", c.robot.type));
+    }
+  }
   // joint counts: the controller's fixed-capacity vectors, and the graph's per-joint limits
   const int joints = robot_joints(c.robot);
   if (joints > kMaxJoints) {
