@@ -97,14 +97,28 @@ std::optional<Rotation> read_rotation(const ConfigNode& node, const KeySection& 
                                        number_text(u[1]), number_text(u[2]));
   } else {
     const AxisVector& rpy = values.vector("rpy");
-    rotation.matrix = (Eigen::AngleAxisd(rpy[2] * kDegree, Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(rpy[1] * kDegree, Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(rpy[0] * kDegree, Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
+    rotation.matrix = rpy_matrix(rpy[0], rpy[1], rpy[2]);
     rotation.description =
         fmt::format("rpy [{}, {}, {}] deg", number_text(rpy[0]), number_text(rpy[1]), number_text(rpy[2]));
   }
   return rotation;
+}
+
+Eigen::Matrix3d rpy_matrix(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw * kDegree, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch * kDegree, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll * kDegree, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d matrix_rpy(const Eigen::Matrix3d& r) {
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin p, R(2,1) = cos p sin r, R(2,2) = cos p cos r,
+  // R(1,0) = cos p sin y, R(0,0) = cos p cos y
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(2, 1), r(2, 2)));
+  if (std::hypot(r(0, 0), r(1, 0)) < 1e-12) {  // pitch +-90 deg: only yaw -+ roll is defined; roll = 0
+    return Eigen::Vector3d(0.0, pitch, std::atan2(-r(0, 1), r(1, 1))) / kDegree;
+  }
+  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))) / kDegree;
 }
 
 TaskFrame read_task_frame(const ConfigNode& node, const std::vector<std::string>& axis_names,

@@ -45,6 +45,12 @@ struct Rotation {
   std::string description;  ///< as given, for listings: "20 deg about [0, 1, 0]", "rpy [180, 0, 0] deg"
 };
 
+/// The `rpy` form's rotation: R = Rz(yaw) Ry(pitch) Rx(roll), angles in deg. No allocation.
+Eigen::Matrix3d rpy_matrix(double roll, double pitch, double yaw);
+/// Its inverse: [roll, pitch, yaw] deg of a rotation matrix, pitch in [-90, 90] and roll, yaw in
+/// (-180, 180]; at pitch +-90 deg (where only yaw - roll or yaw + roll is defined) roll = 0. No allocation.
+Eigen::Vector3d matrix_rpy(const Eigen::Matrix3d& rotation);
+
 /// The keys of a rotation mapping (what read_rotation reads): rotation_axis and rotation_angle, or
 /// rpy, described for a rotation `matrix` (e.g. "R_ts") in `frame` coordinates (e.g. "tool").
 std::vector<ParamDecl> rotation_params(std::string_view frame, std::string_view matrix);

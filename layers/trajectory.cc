@@ -21,6 +21,10 @@ namespace {
 constexpr std::size_t kPeriods = 0, kPlan = 1, kGoalStart = 2, kGoalDuration = 3, kStart = 4;
 std::size_t coefficient_offset(int axes) { return kStart + static_cast<std::size_t>(axes); }
 std::size_t goal_offset(int axes) { return kStart + 7 * static_cast<std::size_t>(axes); }
+// The goal's turn, at the start of the orientation part: where it starts q0 (w x y z), where it
+// ends (w x y z), its rpy as given (deg, task frame; what read_input returns) and the coefficients
+// c0..c5 of theta(t) (3 each, in q0's frame).
+constexpr std::size_t kGoalFrom = 0, kGoalTarget = 4, kGoalRpy = 8, kGoalTurnCoefficients = 11, kGoalTurnSize = 29;
 
 // The rest-to-rest min-jerk profile s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 and its derivatives
 // in tau, tau in [0, 1].
@@ -31,6 +35,59 @@ Profile min_jerk(double tau) {
   const double u = 1.0 - tau;
   return {tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau), 30.0 * tau * tau * u * u,
           60.0 * tau * u * (1.0 - 2.0 * tau)};
+}
+
+// The quintic from (x0, v0, a0) at t = 0 to (x0 + h, 0, 0) at t = d: its coefficients c0..c5
+// (x(t) = sum c_k t^k), written to c[k * stride].
+void quintic(double x0, double v0, double a0, double h, double d, double* c, std::size_t stride) {
+  const double d2 = d * d, d3 = d2 * d, d4 = d3 * d, d5 = d4 * d;
+  c[0] = x0;
+  c[stride] = v0;
+  c[2 * stride] = 0.5 * a0;
+  c[3 * stride] = (20.0 * h - 12.0 * v0 * d - 3.0 * a0 * d2) / (2.0 * d3);
+  c[4 * stride] = (-30.0 * h + 16.0 * v0 * d + 3.0 * a0 * d2) / (2.0 * d4);
+  c[5 * stride] = (12.0 * h - 6.0 * v0 * d - a0 * d2) / (2.0 * d5);
+}
+
+// A quintic's value and first two derivatives at t (its coefficients at c[k * stride]).
+Profile quintic_at(const double* c, std::size_t stride, double t) {
+  const auto k = [&](int i) { return c[static_cast<std::size_t>(i) * stride]; };
+  return {k(0) + t * (k(1) + t * (k(2) + t * (k(3) + t * (k(4) + t * k(5))))),
+          k(1) + t * (2.0 * k(2) + t * (3.0 * k(3) + t * (4.0 * k(4) + t * 5.0 * k(5)))),
+          2.0 * k(2) + t * (6.0 * k(3) + t * (12.0 * k(4) + t * 20.0 * k(5)))};
+}
+
+// The angular velocity and acceleration of R(t) = R0 Exp(theta(t)) in R0's frame, from theta and its
+// first two derivatives: omega = J_l(theta) theta', alpha = J_l(theta) theta'' + (d/dt J_l) theta',
+// with the left Jacobian J_l = I + a [theta]x + b [theta]x^2, a = (1 - cos n) / n^2,
+// b = (n - sin n) / n^3, n = |theta| (docs/conventions.md, "Rotations"). Below n = 0.05 their
+// series (truncation below 1e-14).
+struct Rates {
+  Eigen::Vector3d omega, alpha;
+};
+Rates rotation_rates(const Eigen::Vector3d& theta, const Eigen::Vector3d& dtheta, const Eigen::Vector3d& ddtheta) {
+  const double n2 = theta.squaredNorm(), n = std::sqrt(n2);
+  double a, b, da, db;  // a, b and a'(n) / n, b'(n) / n
+  if (n < 0.05) {
+    a = 0.5 - n2 / 24.0 + n2 * n2 / 720.0 - n2 * n2 * n2 / 40320.0;
+    b = 1.0 / 6.0 - n2 / 120.0 + n2 * n2 / 5040.0 - n2 * n2 * n2 / 362880.0;
+    da = -1.0 / 12.0 + n2 / 180.0 - n2 * n2 / 6720.0;
+    db = -1.0 / 60.0 + n2 / 1260.0 - n2 * n2 / 60480.0;
+  } else {
+    const double c = std::cos(n), si = std::sin(n), n4 = n2 * n2;
+    a = (1.0 - c) / n2;
+    b = (n - si) / (n2 * n);
+    da = (n * si - 2.0 * (1.0 - c)) / n4;
+    db = (1.0 - c) / n4 - 3.0 * (n - si) / (n4 * n);
+  }
+  const auto jl = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+    const Eigen::Vector3d tv = theta.cross(v);
+    return v + a * tv + b * theta.cross(tv);
+  };
+  const Eigen::Vector3d tv = theta.cross(dtheta);
+  const double p = theta.dot(dtheta);  // n n'
+  const Eigen::Vector3d djl = da * p * tv + db * p * theta.cross(tv) + b * dtheta.cross(tv);
+  return {jl(dtheta), jl(ddtheta) + djl};
 }
 
 // A unit quaternion stored as w, x, y, z.
@@ -58,14 +115,16 @@ Eigen::Vector3d rotation_log(const Eigen::Quaterniond& q) {
 }  // namespace
 
 Trajectory::Trajectory(std::vector<Waypoint> waypoints, AxisVector start, Interpolation interpolation, bool loop,
-                       int axes, double period, std::vector<std::optional<Eigen::Quaterniond>> orientations)
+                       int axes, double period, std::vector<std::optional<Eigen::Quaterniond>> orientations,
+                       const Eigen::Matrix3d& task_frame)
     : waypoints_(std::move(waypoints)), start_(std::move(start)), interpolation_(interpolation), loop_(loop),
-      axes_(axes), period_(period), orientations_(std::move(orientations)) {
+      axes_(axes), period_(period), orientations_(std::move(orientations)), task_frame_(task_frame) {
   if (!orientations_.empty() && orientations_.size() != waypoints_.size())
     throw std::invalid_argument("a trajectory's orientations must be one per waypoint (or none)");
 }
 
 std::size_t Trajectory::orientation_offset() const { return goal_offset(axes_) + static_cast<std::size_t>(axes_); }
+std::size_t Trajectory::resolved_offset() const { return orientation_offset() + kGoalTurnSize; }
 
 std::size_t Trajectory::state_size() const {
   if (!turns_tool()) return orientation_offset();
@@ -169,11 +228,34 @@ void Trajectory::goal_at(double t, std::span<const double> state, NodeMotion& m)
   }
   const double* c = state.data() + coefficient_offset(axes_);
   for (int a = 0; a < axes_; ++a) {
-    const auto k = [&](int i) { return c[static_cast<std::size_t>(i * axes_ + a)]; };
-    m.x[a] = k(0) + t * (k(1) + t * (k(2) + t * (k(3) + t * (k(4) + t * k(5)))));
-    m.dx[a] = k(1) + t * (2.0 * k(2) + t * (3.0 * k(3) + t * (4.0 * k(4) + t * 5.0 * k(5))));
-    m.ddx[a] = 2.0 * k(2) + t * (6.0 * k(3) + t * (12.0 * k(4) + t * 20.0 * k(5)));
+    const Profile p = quintic_at(c + a, static_cast<std::size_t>(axes_), t);
+    m.x[a] = p.s;
+    m.dx[a] = p.ds;
+    m.ddx[a] = p.dds;
   }
+}
+
+void Trajectory::goal_orientation_at(double t, std::span<const double> state, NodeMotion& m) const {
+  const double* turn = state.data() + orientation_offset();
+  if (t >= state[kGoalDuration]) {
+    m.orientation = quaternion_at(turn + kGoalTarget);
+    m.angular_velocity.setZero();
+    m.angular_acceleration.setZero();
+    return;
+  }
+  // theta(t): a quintic per component from 0 (q0) to phi (the goal), in q0's frame
+  Eigen::Vector3d theta, dtheta, ddtheta;
+  for (int i = 0; i < 3; ++i) {
+    const Profile p = quintic_at(turn + kGoalTurnCoefficients + i, 3, t);
+    theta[i] = p.s;
+    dtheta[i] = p.ds;
+    ddtheta[i] = p.dds;
+  }
+  const Eigen::Quaterniond q0 = quaternion_at(turn + kGoalFrom);
+  const Rates rates = rotation_rates(theta, dtheta, ddtheta);
+  m.orientation = q0 * rotation_exp(theta);
+  m.angular_velocity = q0 * rates.omega;
+  m.angular_acceleration = q0 * rates.alpha;
 }
 
 void Trajectory::evaluate(std::span<const double> state, NodeMotion& m) const {
@@ -186,10 +268,8 @@ void Trajectory::evaluate(std::span<const double> state, NodeMotion& m) const {
   m.has_orientation = true;
   if (path) {
     orientation_at(g, state, m);
-  } else {  // a goal holds the orientation it began at
-    m.orientation = quaternion_at(state.data() + orientation_offset());
-    m.angular_velocity.setZero();
-    m.angular_acceleration.setZero();
+  } else {
+    goal_orientation_at((n - state[kGoalStart]) * period_, state, m);
   }
 }
 
@@ -216,7 +296,6 @@ void Trajectory::reset(const ResetContext& context, NodeMotion& self, std::span<
     double* phi = state.data() + segment_rotation_offset();
     Eigen::Quaterniond previous = context.robot.orientation.normalized();
     store_quaternion(previous, resolved);
-    store_quaternion(previous, state.data() + orientation_offset());
     for (std::size_t k = 0; k < waypoints_.size(); ++k) {
       const Eigen::Quaterniond q = orientations_[k] ? *orientations_[k] : previous;
       store_quaternion(q, resolved + 4 * (k + 1));
@@ -225,6 +304,10 @@ void Trajectory::reset(const ResetContext& context, NodeMotion& self, std::span<
     }
     const Eigen::Quaterniond first = quaternion_at(resolved + 4);
     Eigen::Map<Eigen::Vector3d>(phi + 3 * waypoints_.size()) = rotation_log(previous.conjugate() * first);
+    // the goal input reads back the last waypoint's orientation, in the task frame
+    double* turn = state.data() + orientation_offset();
+    store_quaternion(previous, turn + kGoalTarget);
+    Eigen::Map<Eigen::Vector3d>(turn + kGoalRpy) = matrix_rpy(task_frame_.transpose() * previous.toRotationMatrix());
   }
   evaluate(state, self);
 }
@@ -236,6 +319,13 @@ void Trajectory::advance(const NodeMotion*, const AxisVector&, double, NodeMotio
 }
 
 std::vector<InputDecl> Trajectory::inputs() const {
+  if (turns_tool()) {
+    return {{"goal", axes_ + 4, "m, deg, s",
+             "[position..., roll, pitch, yaw, duration]: a min-jerk segment from the current motion to rest at "
+             "position and at the orientation rpy (deg, task frame) over duration (> 0, else ignored); replaces the "
+             "path",
+             false}};
+  }
   return {{"goal", axes_ + 1, "m, s",
            "[position..., duration]: a min-jerk segment from the current motion to rest at position over duration "
            "(> 0, else ignored); replaces the path",
@@ -245,32 +335,44 @@ std::vector<InputDecl> Trajectory::inputs() const {
 void Trajectory::read_input(int, std::span<const double> state, std::span<double> out) const {
   const double* goal = state.data() + goal_offset(axes_);
   std::copy(goal, goal + axes_, out.begin());
-  out[static_cast<std::size_t>(axes_)] = state[kGoalDuration];
+  std::size_t next = static_cast<std::size_t>(axes_);
+  if (turns_tool()) {
+    const double* rpy = state.data() + orientation_offset() + kGoalRpy;
+    for (int i = 0; i < 3; ++i) out[next++] = rpy[i];
+  }
+  out[next] = state[kGoalDuration];
 }
 
 void Trajectory::write_input(int, std::span<const double> values, NodeMotion& self, std::span<double> state) const {
-  const double d = values[static_cast<std::size_t>(axes_)];
+  const std::size_t axes = static_cast<std::size_t>(axes_);
+  const double d = values[turns_tool() ? axes + 3 : axes];
   if (!(d > 0.0)) return;  // no segment of zero length: the goal is ignored (docs/tasks.md)
   // the quintic from (x0, v0, a0) at t = 0 to (g, 0, 0) at t = d
   double* c = state.data() + coefficient_offset(axes_);
   double* goal = state.data() + goal_offset(axes_);
-  const double d2 = d * d, d3 = d2 * d, d4 = d3 * d, d5 = d4 * d;
-  for (int a = 0; a < axes_; ++a) {
-    const double x0 = self.x[a], v0 = self.dx[a], a0 = self.ddx[a];
-    const double h = values[static_cast<std::size_t>(a)] - x0;
-    const auto at = [&](int i) -> double& { return c[static_cast<std::size_t>(i * axes_ + a)]; };
-    at(0) = x0;
-    at(1) = v0;
-    at(2) = 0.5 * a0;
-    at(3) = (20.0 * h - 12.0 * v0 * d - 3.0 * a0 * d2) / (2.0 * d3);
-    at(4) = (-30.0 * h + 16.0 * v0 * d + 3.0 * a0 * d2) / (2.0 * d4);
-    at(5) = (12.0 * h - 6.0 * v0 * d - a0 * d2) / (2.0 * d5);
-    goal[a] = values[static_cast<std::size_t>(a)];
+  for (std::size_t a = 0; a < axes; ++a) {
+    const auto i = static_cast<Eigen::Index>(a);
+    quintic(self.x[i], self.dx[i], self.ddx[i], values[a] - self.x[i], d, c + a, axes);
+    goal[a] = values[a];
   }
   state[kPlan] = 1.0;
   state[kGoalStart] = state[kPeriods];
   state[kGoalDuration] = d;
-  if (turns_tool()) store_quaternion(self.orientation, state.data() + orientation_offset());
+  if (!turns_tool()) return;
+  // the turn: theta from 0 at q0 (the current orientation, with its omega and alpha in q0's frame)
+  // to phi = log(q0^-1 q_goal) (the short way) at rest
+  double* turn = state.data() + orientation_offset();
+  const Eigen::Quaterniond q0 = self.orientation.normalized();
+  const Eigen::Quaterniond target(task_frame_ * rpy_matrix(values[axes], values[axes + 1], values[axes + 2]));
+  const Eigen::Vector3d phi = rotation_log(q0.conjugate() * target);
+  const Eigen::Vector3d w0 = q0.conjugate() * self.angular_velocity, a0 = q0.conjugate() * self.angular_acceleration;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto j = static_cast<Eigen::Index>(i);
+    quintic(0.0, w0[j], a0[j], phi[j], d, turn + kGoalTurnCoefficients + i, 3);
+    turn[kGoalRpy + i] = values[axes + i];
+  }
+  store_quaternion(q0, turn + kGoalFrom);
+  store_quaternion(q0 * rotation_exp(phi), turn + kGoalTarget);
 }
 
 std::vector<std::pair<std::string, std::string>> Trajectory::derived_values() const {
@@ -321,6 +423,11 @@ struct WaypointList {
   std::vector<std::optional<Eigen::Quaterniond>> orientations;
 };
 
+// The task frame's rotation in the world (the identity without one).
+Eigen::Matrix3d task_frame_rotation(const BuildContext& ctx) {
+  return ctx.task_frame && ctx.task_frame->rotated ? ctx.task_frame->rotation : Eigen::Matrix3d::Identity();
+}
+
 // The waypoints of `ctx` as (position, arrival time) and orientation, reporting every error; nullopt
 // when any.
 std::optional<WaypointList> read_waypoints(const BuildContext& ctx) {
@@ -343,9 +450,8 @@ std::optional<WaypointList> read_waypoints(const BuildContext& ctx) {
   }
   WaypointList out;
   bool any_orientation = false;
-  // a waypoint's orientation in the world: R_frame R (the task frame's rotation; none: the world)
-  const Eigen::Matrix3d frame =
-      ctx.task_frame && ctx.task_frame->rotated ? ctx.task_frame->rotation : Eigen::Matrix3d::Identity();
+  // a waypoint's orientation in the world: R_frame R
+  const Eigen::Matrix3d frame = task_frame_rotation(ctx);
   enum class Scheme { kUnknown, kTime, kDuration };
   Scheme scheme = Scheme::kUnknown;
   std::size_t scheme_from = 0;
@@ -436,7 +542,8 @@ NodeType trajectory_type() {
     AxisVector start;
     if (ctx.params.has("start")) start = ctx.params.vector("start");
     return std::make_unique<Trajectory>(std::move(waypoints->points), start, interpolation, ctx.params.boolean("loop"),
-                                        ctx.axes(), ctx.control_period, std::move(waypoints->orientations));
+                                        ctx.axes(), ctx.control_period, std::move(waypoints->orientations),
+                                        task_frame_rotation(ctx));
   };
   return t;
 }

@@ -23,8 +23,11 @@
 //   q(t) = q_{k-1} exp(s(tau) phi_k),  omega = R_{k-1} phi_k s'(t),  alpha = R_{k-1} phi_k s''(t)
 //
 // with the segment's profile s (tau for linear, the min-jerk quintic otherwise: omega and alpha
-// continuous and zero at each waypoint), the same timing as the position. A `goal` holds the
-// orientation the path had when it began (at rest: no goal orientation yet).
+// continuous and zero at each waypoint), the same timing as the position. Then `goal` takes an
+// orientation too, [position..., roll, pitch, yaw (deg, task frame), duration]: the turn is
+// q(t) = q0 exp(theta(t)) with a quintic theta from 0 (q0 the orientation at the switch, with its
+// angular velocity and acceleration) to phi = log(q0^-1 q_goal) at rest, so omega and alpha stay
+// continuous at the switch (omega = R0 J_l(theta) theta', docs/conventions.md).
 #pragma once
 
 #include <optional>
@@ -43,9 +46,10 @@ class Trajectory final : public Node {
 
   /// `start`: empty for "the tool at reset". `period`: the control period, s. `orientations`:
   /// empty (the path does not turn the tool), or one per waypoint, world frame (nullopt: keep the
-  /// previous one).
+  /// previous one). `task_frame`: the graph's task frame in the world, for a goal's orientation.
   Trajectory(std::vector<Waypoint> waypoints, AxisVector start, Interpolation interpolation, bool loop, int axes,
-             double period, std::vector<std::optional<Eigen::Quaterniond>> orientations = {});
+             double period, std::vector<std::optional<Eigen::Quaterniond>> orientations = {},
+             const Eigen::Matrix3d& task_frame = Eigen::Matrix3d::Identity());
 
   /// Whether the path turns the tool (its waypoints carry orientations).
   bool turns_tool() const override { return !orientations_.empty(); }
@@ -76,13 +80,15 @@ class Trajectory final : public Node {
   void path_at(const Segment& g, NodeMotion& m) const;
   /// The goal segment (coefficients in the state) at `t` s after it began.
   void goal_at(double t, std::span<const double> state, NodeMotion& m) const;
+  /// The goal's turn (turns_tool() only) at `t` s after it began.
+  void goal_orientation_at(double t, std::span<const double> state, NodeMotion& m) const;
   /// The path's orientation on segment `g` (the orientations resolved at reset, in the state).
   void orientation_at(const Segment& g, std::span<const double> state, NodeMotion& m) const;
-  // State offsets of the orientation part (turns_tool() only): the goal's held orientation (4),
+  // State offsets of the orientation part (turns_tool() only): the goal's turn (trajectory.cc),
   // the resolved orientations q_0 (the start) .. q_n (4 each, w x y z), the segment rotations
   // phi_1 .. phi_n and the loop's phi (3 each).
   std::size_t orientation_offset() const;
-  std::size_t resolved_offset() const { return orientation_offset() + 4; }
+  std::size_t resolved_offset() const;
   std::size_t segment_rotation_offset() const { return resolved_offset() + 4 * (waypoints_.size() + 1); }
   /// x, dx, ddx (and the orientation, when the path turns the tool) at period `n` of the state's plan.
   void evaluate(std::span<const double> state, NodeMotion& m) const;
@@ -94,6 +100,7 @@ class Trajectory final : public Node {
   int axes_;
   double period_;                                                ///< s
   std::vector<std::optional<Eigen::Quaterniond>> orientations_;  ///< world frame; empty: no orientation
+  Eigen::Matrix3d task_frame_;                                   ///< the task frame in the world
 };
 
 NodeType trajectory_type();

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/graph_printer.h"
+#include "framework/task_frame.h"
 #include "tests/support/controller_fixtures.h"
 
 namespace mvdc {
@@ -304,6 +306,28 @@ nodes:
   EXPECT_LT((Eigen::Matrix3d(s6.topLeftCorner(3, 3)) - r).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT((Eigen::Matrix3d(s6.bottomRightCorner(3, 3)) - r).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_EQ(s6.topRightCorner(3, 3).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(TaskFrame, RpyMatrixAndItsInverseRoundTrip) {
+  // rpy_matrix is Rz(yaw) Ry(pitch) Rx(roll); matrix_rpy gives the angles back, pitch in [-90, 90]
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> angle(-179.0, 179.0), pitch(-89.0, 89.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double r = angle(random), p = pitch(random), y = angle(random);
+    const Eigen::Matrix3d m = rpy_matrix(r, p, y);
+    EXPECT_LT((m - rpy(r, p, y)).cwiseAbs().maxCoeff(), 1e-15);
+    const Eigen::Vector3d back = matrix_rpy(m);
+    EXPECT_NEAR(back[0], r, 1e-9);
+    EXPECT_NEAR(back[1], p, 1e-9);
+    EXPECT_NEAR(back[2], y, 1e-9);
+  }
+  // at pitch 90 only yaw - roll is defined: roll 0 and the same matrix
+  const Eigen::Vector3d gimbal = matrix_rpy(rpy(20, 90, 50));
+  EXPECT_EQ(gimbal[0], 0.0);
+  EXPECT_NEAR(gimbal[1], 90.0, 1e-12);
+  EXPECT_LT((rpy(gimbal[0], gimbal[1], gimbal[2]) - rpy(20, 90, 50)).cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::Vector3d down = matrix_rpy(rpy(20, -90, 50));
+  EXPECT_LT((rpy(down[0], down[1], down[2]) - rpy(20, -90, 50)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // A trajectory that turns the tool: waypoint orientations interpolated on SO(3) (the closed form
 // of a min-jerk turn, the shortest way, continuity through pi), carried down the chain, composed
-// with a fixed task frame, and followed by the impedance's orientation hold (q and -q alike).
+// with a fixed task frame, and followed by the impedance's orientation hold (q and -q alike); a
+// goal with an orientation (its closed form from rest, continuity mid-turn, the short way).
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -225,6 +227,137 @@ TEST(TrajectoryOrientation, ImpedanceFollowsTheReferenceAndTreatsQAndMinusQAlike
     const Eigen::Vector3d moment = -20.0 * 2.0 * error.vec() - 2.0 * Eigen::Vector3d(0.1, -0.2, 0.3);
     EXPECT_LT((tau.tail(3) - moment).norm(), 1e-9) << trial;
   }
+}
+
+// The goal input of node "path", as the node holds it now (read_input).
+std::vector<double> goal_input(const Controller& c) {
+  const GraphNode& node = c.graph().nodes()[static_cast<std::size_t>(test::node_index(c.graph(), "path"))];
+  std::vector<double> out(static_cast<std::size_t>(node.impl->inputs()[0].size));
+  node.impl->read_input(0, test::node_state(c, "path"), out);
+  return out;
+}
+
+Eigen::Quaterniond about_z(double degrees) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * kDeg, Eigen::Vector3d::UnitZ()));
+}
+
+TEST(TrajectoryOrientation, AGoalFromRestTurnsToItsOrientationAlongTheMinJerkClosedForm) {
+  auto graph = graph_from(turning_graph(R"(    waypoints:
+      - {position: [0.5, 0.0, 0.3], time: 0.5, orientation: {rpy: [0, 0, 90]}}
+)"));
+  Controller c(graph, 6);
+  const RobotState robot = spatial_robot();
+  c.reset(robot);
+  const InputId goal = c.input_id("path.goal");
+  // on a path that turns the tool the goal is [x, y, z, roll, pitch, yaw, duration]; before any it
+  // reads back the last waypoint, its rpy and duration 0
+  ASSERT_EQ(graph->inputs()[static_cast<std::size_t>(goal.index)].decl.size, 7);
+  const std::vector<double> initial = goal_input(c);
+  ASSERT_EQ(initial.size(), 7u);
+  EXPECT_EQ(initial[0], 0.5);
+  EXPECT_NEAR(initial[3], 0.0, 1e-12);
+  EXPECT_NEAR(initial[4], 0.0, 1e-12);
+  EXPECT_NEAR(initial[5], 90.0, 1e-12);
+  EXPECT_EQ(initial[6], 0.0);
+  long done = 0;
+  step_to(c, robot, done, 1000);  // at rest at the waypoint
+  const double values[7] = {0.55, 0.0, 0.3, 30.0, 0.0, 120.0, 1.0};
+  const double* bad = values;
+  EXPECT_FALSE(c.set_input(goal, std::span<const double>(bad, 4))) << "the old size is refused";
+  ASSERT_TRUE(c.set_input(goal, values));
+  const Eigen::Quaterniond q0 = about_z(90);
+  const Eigen::Quaterniond target(Eigen::Matrix3d(Eigen::AngleAxisd(120 * kDeg, Eigen::Vector3d::UnitZ()) *
+                                                  Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitX())));
+  const Eigen::AngleAxisd turn(q0.conjugate() * target);
+  const Eigen::Vector3d phi = turn.angle() * turn.axis();
+  const NodeMotion& path = c.motion(test::node_index(*graph, "path"));
+  // from rest theta(t) = phi s(t / d): q = q0 exp(s phi), omega = R0 phi s', alpha = R0 phi s''
+  for (long n : {1001L, 1250L, 1500L, 1999L}) {
+    step_to(c, robot, done, n);
+    const Profile p = min_jerk(static_cast<double>(n - 1000) * kT, 1.0);
+    EXPECT_LT(
+        angle_between(path.orientation, q0 * Eigen::Quaterniond(Eigen::AngleAxisd(p.s * phi.norm(), turn.axis()))),
+        1e-12)
+        << n;
+    EXPECT_LT((path.angular_velocity - q0 * (phi * p.ds)).norm(), 1e-12) << n;
+    EXPECT_LT((path.angular_acceleration - q0 * (phi * p.dds)).norm(), 1e-11) << n;
+  }
+  step_to(c, robot, done, 2000);
+  EXPECT_LT(angle_between(path.orientation, target), 1e-12);
+  EXPECT_EQ(path.angular_velocity, Eigen::Vector3d::Zero());
+  EXPECT_EQ(path.angular_acceleration, Eigen::Vector3d::Zero());
+  const GraphNode& node = graph->nodes()[static_cast<std::size_t>(test::node_index(*graph, "path"))];
+  EXPECT_TRUE(node.impl->reached_end(test::node_state(c, "path")));
+  const std::vector<double> read = goal_input(c);
+  EXPECT_EQ(read, std::vector<double>(values, values + 7));
+}
+
+TEST(TrajectoryOrientation, AGoalMidTurnKeepsTheAngularVelocityAndAccelerationContinuous) {
+  // a 90 deg min-jerk turn about z; at 0.3 s, mid-turn, a goal about y over 0.8 s: the rates of the
+  // orientation (finite differences of q and of omega) match omega and alpha across the switch
+  auto graph = graph_from(turning_graph(R"(    waypoints:
+      - {position: [0.5, 0.0, 0.3], time: 1.0, orientation: {rpy: [0, 0, 90]}}
+)"));
+  Controller c(graph, 6);
+  const RobotState robot = spatial_robot();
+  c.reset(robot);
+  const NodeMotion& path = c.motion(test::node_index(*graph, "path"));
+  long done = 0;
+  step_to(c, robot, done, 300);
+  const Eigen::Vector3d omega_before = path.angular_velocity, alpha_before = path.angular_acceleration;
+  ASSERT_GT(omega_before.norm(), 1.0);  // turning at 1.0 rad/s or more
+  const double values[7] = {0.5, 0.0, 0.3, 0.0, 60.0, 0.0, 0.8};
+  ASSERT_TRUE(c.set_input(c.input_id("path.goal"), values));
+  Eigen::Quaterniond previous = path.orientation;
+  Eigen::Vector3d previous_omega = path.angular_velocity, previous_alpha = path.angular_acceleration;
+  double worst_omega = 0.0, worst_alpha = 0.0;
+  for (long n = 301; n <= 1100; ++n) {
+    step_to(c, robot, done, n);
+    // the world rotation over one period, log(q_k q_{k-1}^-1) / T, against the mean omega
+    const Eigen::AngleAxisd step(path.orientation * previous.conjugate());
+    const Eigen::Vector3d rate = step.angle() * step.axis() / kT;
+    worst_omega = std::max(worst_omega, (rate - 0.5 * (path.angular_velocity + previous_omega)).norm());
+    const Eigen::Vector3d acceleration = (path.angular_velocity - previous_omega) / kT;
+    worst_alpha = std::max(worst_alpha, (acceleration - 0.5 * (path.angular_acceleration + previous_alpha)).norm());
+    if (n == 301) {  // the first goal period: the rates went on from where the path left them
+      EXPECT_LT((path.angular_velocity - omega_before).norm(), 1.01 * alpha_before.norm() * kT + 1e-4);
+    }
+    previous = path.orientation;
+    previous_omega = path.angular_velocity;
+    previous_alpha = path.angular_acceleration;
+  }
+  // the midpoint rule's error is O(T^2): measured 2.2e-5 rad/s and 1.4e-4 rad/s^2, where a step in
+  // omega or alpha, or a wrong Jacobian term (a sign of a, a dropped b term of dJ_l/dt), gives
+  // 1.5 rad/s and 0.4-0.7 rad/s^2
+  EXPECT_LT(worst_omega, 5e-5);
+  EXPECT_LT(worst_alpha, 5e-4);
+  const Eigen::Quaterniond target(Eigen::AngleAxisd(60 * kDeg, Eigen::Vector3d::UnitY()));
+  EXPECT_LT(angle_between(path.orientation, target), 1e-12);
+  EXPECT_EQ(path.angular_velocity, Eigen::Vector3d::Zero());
+}
+
+TEST(TrajectoryOrientation, AGoalTurnsTheShortWayInTheTaskFrame) {
+  // a task frame turned 90 deg about z; the path holds the tool's orientation (the identity); the
+  // goal's yaw 180 in the task frame is 270 deg about the world z: -90 deg the short way
+  auto graph = graph_from(turning_graph(R"(    waypoints:
+      - {position: [0.0, -0.5, 0.3], time: 0.1, orientation: {rpy: [0, 0, -90]}}
+)",
+                                        "task_frame: {rotation_axis: [0, 0, 1], rotation_angle: 90}"));
+  Controller c(graph, 6);
+  const RobotState robot = spatial_robot();
+  c.reset(robot);
+  EXPECT_NEAR(goal_input(c)[5], -90.0, 1e-12);  // read back in the task frame
+  const NodeMotion& path = c.motion(test::node_index(*graph, "path"));
+  long done = 0;
+  step_to(c, robot, done, 200);
+  EXPECT_LT(angle_between(path.orientation, Eigen::Quaterniond::Identity()), 1e-12);
+  const double values[7] = {0.0, -0.5, 0.3, 0.0, 0.0, 180.0, 1.0};
+  ASSERT_TRUE(c.set_input(c.input_id("path.goal"), values));
+  step_to(c, robot, done, 700);  // half way: s = 1/2
+  EXPECT_LT(angle_between(path.orientation, about_z(-45)), 1e-12);
+  EXPECT_LT(path.angular_velocity.z(), 0.0);
+  step_to(c, robot, done, 1200);
+  EXPECT_LT(angle_between(path.orientation, about_z(-90)), 1e-12);
 }
 
 TEST(TrajectoryOrientation, ARobotWithoutOrientationIsRefusedAtReset) {

@@ -58,7 +58,7 @@ nodes:
 }
 
 TEST(Realtime, ATrajectoryThatTurnsTheToolStepsWithoutAllocating) {
-  // a looping path through two orientations and a goal (which holds the orientation it began at)
+  // a looping path through two orientations and a goal mid-turn with an orientation of its own
   auto graph = test::graph_from(R"(
 axes: [x, y, z]
 control_period: 0.001
@@ -84,10 +84,10 @@ nodes:
   Controller controller(graph, 6);
   const RobotState robot = test::spatial_robot();
   controller.reset(robot);
-  const double g[4] = {0.55, 0.05, 0.3, 0.25};
+  const double g[7] = {0.55, 0.05, 0.3, 10.0, -20.0, 30.0, 0.25};
   expect_steps_allocate_nothing(controller, robot, "path.goal", g);
   EXPECT_TRUE(controller.motion(0).has_orientation);
-  EXPECT_EQ(controller.motion(0).angular_velocity, Eigen::Vector3d::Zero());  // the goal holds it
+  EXPECT_EQ(controller.motion(0).angular_velocity, Eigen::Vector3d::Zero());  // at rest at the goal
 }
 
 }  // namespace
