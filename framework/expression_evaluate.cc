@@ -93,6 +93,11 @@ class Evaluator {
         for (double v : values) sum += v * v;
         return std::sqrt(sum / static_cast<double>(values.size()));
       }
+      case Node::Function::kMaxStep: {  // between consecutive samples; 0 for a window of one
+        double step = 0.0;
+        for (std::size_t k = 1; k < values.size(); ++k) step = std::max(step, std::abs(values[k] - values[k - 1]));
+        return step;
+      }
     }
     return 0.0;
   }

@@ -16,7 +16,7 @@ namespace mvdc {
 // immutable once parsed; offsets index the expression text
 struct Expression::Node {
   enum class Kind { kNumber, kName, kNegate, kNot, kArithmetic, kCompare, kAnd, kOr, kCall, kWindowCall };
-  enum class Function { kAbs, kMin, kMax, kMean, kRms };
+  enum class Function { kAbs, kMin, kMax, kMean, kRms, kMaxStep };
 
   Kind kind = Kind::kNumber;
   double number = 0.0;                 // kNumber

@@ -22,11 +22,9 @@ struct FunctionName {
   const char* name;
   Node::Function function;
 };
-constexpr FunctionName kFunctions[] = {{"abs", Node::Function::kAbs},
-                                       {"max", Node::Function::kMax},
-                                       {"mean", Node::Function::kMean},
-                                       {"min", Node::Function::kMin},
-                                       {"rms", Node::Function::kRms}};
+constexpr FunctionName kFunctions[] = {{"abs", Node::Function::kAbs},          {"max", Node::Function::kMax},
+                                       {"max_step", Node::Function::kMaxStep}, {"mean", Node::Function::kMean},
+                                       {"min", Node::Function::kMin},          {"rms", Node::Function::kRms}};
 
 std::vector<std::string> function_names() {
   std::vector<std::string> out;
@@ -386,6 +384,8 @@ class ExpressionParser {
       n->kind = Node::Kind::kWindowCall;
       n->window = out_.windows_.size();
       out_.windows_.push_back(*window);
+    } else if (entry->function == Node::Function::kMaxStep) {
+      fail(name.begin, "max_step() reads a trace window: max_step(EXPR, t=A..B)");
     } else if (entry->function == Node::Function::kAbs && args.size() != 1) {
       fail(name.begin, fmt::format("abs() takes one argument, found {}", args.size()));
     }

@@ -100,3 +100,6 @@ expect:
   - contact_losses == 0
   - tracking_error_max < 0.002                          # 0.00082 / 0.00084 m: the tool point stays put
   - abs(mean(2 * (orientation.x * orientation.y + orientation.w * orientation.z), t=5..5.5) + 0.5735764) < 0.002  # 3e-6 / 1.5e-5: the tool x axis's world y at yaw -145 deg, -sin 35 deg
+  # no joint torque steps by more than 5 % of the largest torque between two periods, also at the
+  # hemisphere crossing (a sign flip of the hold's error there would be a step of twice its torque)
+  - max(max_step(tau.1, t=0..5.5), max_step(tau.2, t=0..5.5), max_step(tau.3, t=0..5.5), max_step(tau.4, t=0..5.5), max_step(tau.5, t=0..5.5), max_step(tau.6, t=0..5.5), max_step(tau.7, t=0..5.5)) < 0.05 * max(max(abs(tau.1), t=0..5.5), max(abs(tau.2), t=0..5.5), max(abs(tau.3), t=0..5.5), max(abs(tau.4), t=0..5.5), max(abs(tau.5), t=0..5.5), max(abs(tau.6), t=0..5.5), max(abs(tau.7), t=0..5.5))  # 1.7 % / 1.6 %

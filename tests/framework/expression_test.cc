@@ -122,6 +122,10 @@ TEST(Expression, WindowsReduceATraceColumnOverInclusiveTimes) {
   EXPECT_DOUBLE_EQ(eval("max(abs(f - 4), t=0.2..0.5)"), 2.0);
   EXPECT_DOUBLE_EQ(eval("mean(f * g.z, t=0..1)"), 5.0);
   EXPECT_DOUBLE_EQ(eval("max(f, t=0.25..0.35)"), 3.0);
+  // max_step: the largest change between consecutive samples, f^2 = 4, 9, 16, 25; one sample: 0
+  EXPECT_DOUBLE_EQ(eval("max_step(f * f, t=0.2..0.5)"), 9.0);
+  EXPECT_DOUBLE_EQ(eval("max_step(25 - f * f, t=0.2..0.5)"), 9.0);
+  EXPECT_EQ(eval("max_step(f, t=0.25..0.35)"), 0.0);
   // a window inside a scalar call, names outside the window stay values
   const auto e = Expression::parse("max(settling_time, max(f, t=0..0.1)) == 1", plain());
   EXPECT_EQ(e.evaluate(TestContext()), 1.0);
@@ -264,9 +268,9 @@ TEST(Expression, FunctionAndWindowErrors) {
   };
   std::string t = "maxx(a) < 1";
   EXPECT_EQ(criterion_error(t),
-            at(t, 1, "unknown function 'maxx' (did you mean 'max'?); functions: abs, max, mean, min, rms"));
+            at(t, 1, "unknown function 'maxx' (did you mean 'max'?); functions: abs, max, max_step, mean, min, rms"));
   t = "sqrt(a) < 1";
-  EXPECT_EQ(criterion_error(t), at(t, 1, "unknown function 'sqrt'; functions: abs, max, mean, min, rms"));
+  EXPECT_EQ(criterion_error(t), at(t, 1, "unknown function 'sqrt'; functions: abs, max, max_step, mean, min, rms"));
   t = "abs(a, b) < 1";
   EXPECT_EQ(criterion_error(t), at(t, 1, "abs() takes one argument, found 2"));
   t = "max() < 1";
@@ -275,6 +279,8 @@ TEST(Expression, FunctionAndWindowErrors) {
   EXPECT_EQ(criterion_error(t), at(t, 7, "expected ',' or ')' in the arguments of max(), found 'b'"));
   t = "abs(f, t=1..2) < 1";
   EXPECT_EQ(criterion_error(t), at(t, 8, "abs() has no window form; write e.g. max(abs(EXPR), t=A..B)"));
+  t = "max_step(f) < 1";
+  EXPECT_EQ(criterion_error(t), at(t, 1, "max_step() reads a trace window: max_step(EXPR, t=A..B)"));
   t = "max(f, g, t=1..2) < 1";
   EXPECT_EQ(criterion_error(t), at(t, 11,
                                    "a window function reads one expression: max(EXPR, t=A..B), found 2 "
