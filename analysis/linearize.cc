@@ -168,8 +168,13 @@ LinearizedCase case_header(const sim::ScenarioCase& c) {
     fail(file_mark(c.source), "robot.type",
          fmt::format("the stability analysis models the planar_2link and urdf robots, found '{}'", c.robot.type));
   }
-  // a disc tool: its contact is modelled at the tool point (docs/analysis.md, "What is modelled")
-  if (!c.robot.tool.point()) {
+  // a disc tool: its contact is modelled at the tool point; a ball: its centre against the grown
+  // objects, as simulated (docs/analysis.md, "What is modelled")
+  if (c.robot.tool.kind == sim::ToolKind::kSphere) {
+    out.notes.push_back(
+        "the ball tool is modelled as the simulator has it, its centre against the objects grown by its radius; "
+        "the moment of its friction about the centre is not in the model (its axes are translational)");
+  } else if (!c.robot.tool.point()) {
     out.notes.push_back(
         "the disc tool is modelled as its tool point: the contact's stiffness K along the normal, as a pad "
         "pressed flat feels it; its tilt stiffness and moment are not in the model (its axes are translational), "
@@ -406,9 +411,11 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
         "the controller has no unique static equilibrium (a virtual layer or the impedance has zero stiffness on some axis)");
   }
   const TaskFrame& frame = graph.task_frame();
-  const auto face = face_containing(c.objects, world_point(frame, free_eq->x, axes), world_in_task);
+  // the objects as the tool's contact point meets them (a ball's centre: grown by its radius)
+  const std::vector<sim::ObjectSpec> objects = sim::objects_for_tool(c.objects, c.robot.tool);
+  const auto face = face_containing(objects, world_point(frame, free_eq->x, axes), world_in_task);
   if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
-  const sim::ObjectSpec& object = c.objects[static_cast<std::size_t>(face->object)];
+  const sim::ObjectSpec& object = objects[static_cast<std::size_t>(face->object)];
   const ContactSetup s{*face,
                        object,
                        frame.to_task(normal_on_axes(*face, axes)),

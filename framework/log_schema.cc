@@ -23,7 +23,7 @@ const Family kEeVelocity{"ee_velocity", Index::kAxis, {}, "m/s", "",
     "tool velocity at `t`, what the controller read"};
 const Family kFExt{"f_ext", Index::kAxis, {}, "N", "",
     "**true** contact force of the environment on the tool, during the physics step that ended at `t`"};
-const Family kFExtMoment{"f_ext", Index::kComponent, kRotationAxes, "N·m", "a disc tool (`robot.tool`)",
+const Family kFExtMoment{"f_ext", Index::kComponent, kRotationAxes, "N·m", "a disc or sphere tool (`robot.tool`)",
     "the **true** contact moment about the tool point during the same physics step, about the task frame's x, y, z "
     "axes (the world's without a rotated `task_frame`)"};
 const Family kFSensed{"f_sensed", Index::kAxis, {}, "N", "",

@@ -311,6 +311,10 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
     if (i) arm_data += ',';
     arm_data += std::isfinite(arm.xyz[i]) ? fmt::format("{:.7g}", arm.xyz[i]) : "null";  // 0.1 um: drawing only
   }
+  // the tool's ball as drawn, m: the planar arm's tip, a sphere tool's own, else 5 mm
+  const double tool_radius = planar                                   ? c.robot.arm.tip_radius
+                             : c.robot.tool.kind == ToolKind::kSphere ? c.robot.tool.radius
+                                                                      : 0.005;
   std::string nodes, objects, events;
   for (const GraphNode& n : graph.nodes()) {
     if (n.role == NodeRole::kCommand) continue;
@@ -323,8 +327,8 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
       R"("tool_offset":{},"tool_radius":{},"nodes":[{}],"objects":[{}],"events":[{}],)"
       R"("arm":{{"points_per_row":{},"note":{},"data":[{}]}},"urdf":{},"csv":{}}})",
       json_string(c.name), axis_names, world_axis, task_to_world, frame.rotated ? "true" : "false", tool_prefix,
-      json_vector(tool_offset), json_number(planar ? c.robot.arm.tip_radius : 0.005), nodes, objects, events,
-      arm.per_row, json_string(arm.note), arm_data, urdf, json_string(csv));
+      json_vector(tool_offset), json_number(tool_radius), nodes, objects, events, arm.per_row, json_string(arm.note),
+      arm_data, urdf, json_string(csv));
 }
 
 // Replaces the one placeholder in the page template.

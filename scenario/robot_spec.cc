@@ -63,27 +63,32 @@ void read_position_servo(MappingReader& robot_reader, RobotSpec& robot, Diagnost
   robot.position_servo = servo;
 }
 
-// `tool: {shape: point | disc, radius, ring_points}` (sim/tool_shape.h).
+// `tool: {shape: point | disc | sphere, radius, ring_points}` (sim/tool_shape.h).
 void read_tool(MappingReader& robot_reader, RobotSpec& robot, Diagnostics& d) {
   const auto section = read_subsection(robot_reader, "tool", scenario_keys::tool(), d);
   if (!section) return;
   const ParamValues& values = section->values;
-  const bool disc = values.choice("shape") == "disc";
-  if (disc && !values.given("radius")) {
-    d.error(section->node.mark(), section->node.path(), "a disc tool needs its `radius` (m)");
+  const std::string shape = values.choice("shape");
+  const bool disc = shape == "disc", ball = shape == "sphere";
+  if ((disc || ball) && !values.given("radius")) {
+    d.error(section->node.mark(), section->node.path(), fmt::format("a {} tool needs its `radius` (m)", shape));
     return;
   }
-  for (const char* key : {"radius", "ring_points"}) {
-    if (!disc && values.given(key)) {
-      d.error(values.mark(key), values.path(key), fmt::format("`{}` is a disc's; a point tool has none", key));
-      return;
-    }
+  if (!disc && !ball && values.given("radius")) {
+    d.error(values.mark("radius"), values.path("radius"), "`radius` is a disc's or a sphere's; a point tool has none");
+    return;
+  }
+  if (!disc && values.given("ring_points")) {
+    d.error(values.mark("ring_points"), values.path("ring_points"),
+            fmt::format("`ring_points` is a disc's; a {} tool has none", shape));
+    return;
   }
   ToolShape tool;
-  if (disc) {
+  if (disc || ball) {
+    tool.kind = disc ? ToolKind::kDisc : ToolKind::kSphere;
     tool.radius = values.number("radius");
-    tool.ring_points = static_cast<int>(values.integer("ring_points"));
   }
+  if (disc) tool.ring_points = static_cast<int>(values.integer("ring_points"));
   robot.tool = tool;
 }
 

@@ -102,15 +102,17 @@ const KeySection& position_servo() {
 const KeySection& tool() {
   static const KeySection s{
       "robot.tool",
-      "The shape that touches the environment (sim/tool_shape.h, docs/simulator.md §3): a point (the tool point) "
-      "or a flat disc, a polishing pad, whose face is centred on the tool point in the tool frame's x-y plane (the "
-      "tool-link frame, its axis the frame's z axis). The disc's face is sampled by its centre (half the contact's "
-      "stiffness and damping) and `ring_points` rim points (the other half), so that it feels the force and the "
-      "tilt stiffness K r^2 / 4 of a uniform pressure over the face; its moment about the tool point is in the "
-      "trace (`f_ext.rx`..`rz`) and in the wrist sensor's reading.",
+      "The shape that touches the environment (sim/tool_shape.h, docs/simulator.md §3): a point (the tool point), "
+      "a flat disc, a polishing pad, whose face is centred on the tool point in the tool frame's x-y plane (the "
+      "tool-link frame, its axis the frame's z axis), or a sphere, a ball tip centred on the tool point. The disc's "
+      "face is sampled by its centre (half the contact's stiffness and damping) and `ring_points` rim points (the "
+      "other half), so that it feels the force and the tilt stiffness K r^2 / 4 of a uniform pressure over the "
+      "face. The ball touches when its surface reaches the object's, along the normal through its centre, and its "
+      "friction acts at its contact point. A disc's or a ball's moment about the tool point is in the trace "
+      "(`f_ext.rx`..`rz`) and in the wrist sensor's reading.",
       {
-          required(choice_param("shape", {"point", "disc"}, "the tool's shape")),
-          positive(number_param("radius", "m", "the disc's radius (a disc needs it)")),
+          required(choice_param("shape", {"point", "disc", "sphere"}, "the tool's shape")),
+          positive(number_param("radius", "m", "the disc's or the ball's radius (a disc and a sphere need it)")),
           with_default(in_range(integer_param("ring_points", "penalty points on the disc's rim"), 3, 360), 16.0),
       }};
   return s;

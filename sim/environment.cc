@@ -196,10 +196,12 @@ Environment::ToolMotion Environment::tool_motion() const {
 
 double Environment::point_contact(const Object& o, const ToolMotion& m, std::size_t k, const PointContact& from,
                                   PointContact& next, ContactForce& force, Eigen::Vector3d& moment) const {
-  // a point tool's one point is the tool point; a disc's are turned with the tool frame
+  // a point tool's one point is the tool point; a disc's are turned with the tool frame; a ball's
+  // centre meets the object grown by its radius
   Eigen::Vector3d p = m.point, v = m.velocity, arm = Eigen::Vector3d::Zero();
   ContactParams c = o.contact;
-  if (!tool_.point()) {
+  const bool ball = tool_.kind == ToolKind::kSphere;
+  if (tool_.kind == ToolKind::kDisc) {
     const ToolContactPoint& t = tool_points_[k];
     arm = m.rotation * t.offset;
     p += arm;
@@ -212,10 +214,15 @@ double Environment::point_contact(const Object& o, const ToolMotion& m, std::siz
   // face near an edge). (The narrow phase of Bullet's sphere-box pair gives the nearest face for
   // boxes; for cylinders its GJK/EPA depth is not exact, and its manifolds keep stale points near
   // edges.)
-  const std::optional<PointInside> in = point_inside(*o.body, p, from.face);
+  const std::optional<PointInside> in = point_inside(*o.body, p, from.face, ball ? tool_.radius : 0.0);
   if (!in || !(in->depth > 0.0)) {
     next = PointContact{};  // contact ended: the next contact starts a new anchor and face
     return 0.0;
+  }
+  if (ball) {  // the contact point: r under the centre along the normal, moving with the ball
+    arm = -tool_.radius * in->normal;
+    p += arm;
+    v += m.angular_velocity.cross(arm);
   }
   next.face = in->face;
   force = contact_law(c, *in, p, v, from.anchor, next.anchor);

@@ -11,12 +11,13 @@
 //
 // The force is computed inside World's solveConstraints() hook from the state at the start of the
 // physics step, one spring per (tool point, object) pair, and applied to the tool link as link force
-// + torque. A tool with extent (set_tool, sim/tool_shape.h: a disc) is sampled by several penalty
+// + torque. A tool with extent (set_tool, sim/tool_shape.h) is a disc, sampled by several penalty
 // points, each a pair of its own with its share of the stiffness and damping and its own friction
-// anchor; their forces sum to the contact force and their moments about the tool point to the
-// contact moment. Bullet's collision detection plays no part in it: the objects are Bullet collision
+// anchor, or a ball, whose centre meets the objects grown by its radius; their forces sum to the
+// contact force and their moments about the tool point (the ball's friction at its contact point)
+// to the contact moment. Bullet's collision detection plays no part in it: the objects are Bullet collision
 // objects only for the proximity sensor's ray casts, and carry CF_NO_CONTACT_RESPONSE so Bullet's
-// solver never acts on them. Only the tool (its point or its disc's face) makes contact; robot links
+// solver never acts on them. Only the tool (its point, its disc's face, its ball) makes contact; robot links
 // pass through.
 #pragma once
 
@@ -91,8 +92,8 @@ class Environment final : public StepParticipant {
   const Eigen::Vector3d& friction_force(ObjectId id) const;
   double penetration(ObjectId id) const;
   bool sliding(ObjectId id) const;
-  /// The friction state after the last physics step at the tool point (a disc's centre; inactive
-  /// without contact there).
+  /// The friction state after the last physics step at the tool point (a disc's centre, a ball's
+  /// contact point; inactive without contact there).
   const FrictionAnchor& friction_anchor(ObjectId id) const;
 
   /// The force (N, world) and its moment about the tool point (N*m, world) of the environment ON
@@ -139,7 +140,7 @@ class Environment final : public StepParticipant {
   const Object& object(ObjectId id) const;
   ToolMotion tool_motion() const;
   /// The contact of the tool's point k with object o at the tool's motion `m`: its force into
-  /// `force`, a disc's moment about the tool point added to `moment`, the pair's state after it
+  /// `force`, a disc's or ball's moment about the tool point added to `moment`, the pair's state after it
   /// into `next` (it may be `from`). Returns the point's depth, m (0 outside: `next` is then reset,
   /// `force` and `moment` untouched).
   double point_contact(const Object& o, const ToolMotion& m, std::size_t k, const PointContact& from,

@@ -51,22 +51,26 @@ std::optional<PointInside> inside_half_space(const Eigen::Vector3d& p, const Eig
   return PointInside{depth, n};
 }
 
-std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p, int box_face) {
+std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p, int box_face,
+                                        double grown) {
   const btTransform& pose = object.getWorldTransform();
   const Eigen::Vector3d local = to_eigen(pose.invXform(to_bt(p)));
   const btCollisionShape* shape = object.getCollisionShape();
   std::optional<PointInside> in;
   switch (shape->getShapeType()) {
     case BOX_SHAPE_PROXYTYPE:
-      in = inside_box(local, to_eigen(static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin()), box_face);
+      in = inside_box(local,
+                      to_eigen(static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin()) +
+                          Eigen::Vector3d::Constant(grown),
+                      box_face);
       break;
     case STATIC_PLANE_PROXYTYPE: {
       const auto* plane = static_cast<const btStaticPlaneShape*>(shape);
-      in = inside_half_space(local, to_eigen(plane->getPlaneNormal()), plane->getPlaneConstant());
+      in = inside_half_space(local, to_eigen(plane->getPlaneNormal()), plane->getPlaneConstant() + grown);
       break;
     }
     case SPHERE_SHAPE_PROXYTYPE:
-      in = inside_sphere(local, static_cast<const btSphereShape*>(shape)->getRadius());
+      in = inside_sphere(local, static_cast<const btSphereShape*>(shape)->getRadius() + grown);
       break;
     case CYLINDER_SHAPE_PROXYTYPE: {
       const auto* cylinder = static_cast<const btCylinderShape*>(shape);
@@ -74,7 +78,7 @@ std::optional<PointInside> point_inside(const btCollisionObject& object, const E
       const Eigen::Vector3d half = to_eigen(cylinder->getHalfExtentsWithMargin());
       // the cylinder's own frame with its axis as z: (a, b, up) is a cyclic permutation of (x, y, z)
       const int a = (up + 1) % 3, b = (up + 2) % 3;
-      in = inside_cylinder(Eigen::Vector3d(local[a], local[b], local[up]), half[a], half[up]);
+      in = inside_cylinder(Eigen::Vector3d(local[a], local[b], local[up]), half[a] + grown, half[up] + grown);
       if (in) {
         Eigen::Vector3d n;
         n[a] = in->normal.x();

@@ -40,6 +40,10 @@ std::optional<PointInside> inside_half_space(const Eigen::Vector3d& p, const Eig
 /// btCylinderShape (any up axis) placed by the object's world transform; nullopt outside, or for
 /// any other shape (the robot's compound tip, for instance). `box_face`: a box's face to stay
 /// under (inside_box), -1 for the nearest.
-std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p, int box_face = -1);
+/// `grown` (m, >= 0): the object grown by it, for the centre of a ball of that radius (a box and a
+/// cylinder grown as a box and a cylinder: exact on their faces and curved sides, with square edges
+/// where the ball's sum with them is rounded, within `grown` of an edge).
+std::optional<PointInside> point_inside(const btCollisionObject& object, const Eigen::Vector3d& p, int box_face = -1,
+                                        double grown = 0.0);
 
 }  // namespace mvdc::sim

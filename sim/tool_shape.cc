@@ -11,7 +11,12 @@ std::vector<ToolContactPoint> tool_contact_points(const ToolShape& tool) {
   if (!(tool.radius >= 0.0) || !std::isfinite(tool.radius)) {
     throw std::invalid_argument("ToolShape: the radius must be >= 0 m, got " + std::to_string(tool.radius));
   }
-  if (tool.point()) return {ToolContactPoint{}};
+  if (tool.point() != (tool.radius == 0.0)) {
+    throw std::invalid_argument(tool.point()
+                                    ? "ToolShape: a point tool has no radius, got " + std::to_string(tool.radius)
+                                    : std::string("ToolShape: a disc or a ball needs a radius > 0 m"));
+  }
+  if (tool.kind != ToolKind::kDisc) return {ToolContactPoint{}};
   if (tool.ring_points < 3) {
     throw std::invalid_argument("ToolShape: a disc needs at least 3 rim points, got " +
                                 std::to_string(tool.ring_points));

@@ -153,12 +153,14 @@ Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
   return env.add_box(g.center, g.half_extents, o.contact, Eigen::Quaterniond(g.rotation));
 }
 
+void grow(ObjectSpec& o, double by) { std::get<BoxGeometry>(o.geometry).half_extents.array() += by; }
+
 }  // namespace
 
 const ShapeType& BoxGeometry::type() {
-  static const ShapeType type{keys().name,  keys().names(), true,       read,     origin,
-                              frame,        inside,         ray_meets,  can_push, face_alignment,
-                              aligned_face, within_face,    unmodelled, outline,  add};
+  static const ShapeType type{
+      keys().name, keys().names(), true,         read,        origin,     frame,   inside, ray_meets,
+      can_push,    face_alignment, aligned_face, within_face, unmodelled, outline, add,    grow};
   return type;
 }
 

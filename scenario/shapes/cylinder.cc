@@ -108,12 +108,18 @@ Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
   return env.add_cylinder(g.center, g.radius, g.length, g.axis, o.contact);
 }
 
+void grow(ObjectSpec& o, double by) {
+  CylinderGeometry& g = std::get<CylinderGeometry>(o.geometry);
+  g.radius += by;
+  g.length += 2.0 * by;
+}
+
 }  // namespace
 
 const ShapeType& CylinderGeometry::type() {
-  static const ShapeType type{keys().name,  keys().names(), true,       read,     origin,
-                              frame,        inside,         ray_meets,  can_push, face_alignment,
-                              aligned_face, within_face,    unmodelled, outline,  add};
+  static const ShapeType type{
+      keys().name, keys().names(), true,         read,        origin,     frame,   inside, ray_meets,
+      can_push,    face_alignment, aligned_face, within_face, unmodelled, outline, add,    grow};
   return type;
 }
 

@@ -73,12 +73,14 @@ Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
   return env.add_plane(plane(o).normal, plane(o).offset, o.contact);
 }
 
+void grow(ObjectSpec& o, double by) { std::get<PlaneGeometry>(o.geometry).offset += by; }
+
 }  // namespace
 
 const ShapeType& PlaneGeometry::type() {
-  static const ShapeType type{keys().name,  keys().names(), false,      read,     origin,
-                              frame,        inside,         ray_meets,  can_push, face_alignment,
-                              aligned_face, within_face,    unmodelled, outline,  add};
+  static const ShapeType type{
+      keys().name, keys().names(), false,        read,        origin,     frame,   inside, ray_meets,
+      can_push,    face_alignment, aligned_face, within_face, unmodelled, outline, add,    grow};
   return type;
 }
 

@@ -80,6 +80,9 @@ struct ShapeType {
   Outline (*outline)(const ObjectSpec& o, int h, int v);
   /// Puts it into the simulated environment.
   Environment::ObjectId (*add)(Environment& env, const ObjectSpec& o);
+  /// Grows it by `by` m (>= 0) as sim/point_inside.h does for a ball tool's centre: its faces and
+  /// curved sides moved out by `by` (a box's and a cylinder's edges stay square).
+  void (*grow)(ObjectSpec& o, double by);
 };
 
 /// Every shape, in ShapeGeometry's order (the order the messages list them).
@@ -92,6 +95,10 @@ template <class G>
 const G& geometry(const ObjectSpec& o) {
   return std::get<G>(o.geometry);
 }
+
+/// The objects as the tool's contact point meets them: grown by a ball tool's radius (ShapeType::grow),
+/// as they are for a point or a disc.
+std::vector<ObjectSpec> objects_for_tool(const std::vector<ObjectSpec>& objects, const ToolShape& tool);
 
 /// Depth (m) and outward normal (world) of the world point p under the object's nearest surface; nullopt outside.
 std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vector3d& p);

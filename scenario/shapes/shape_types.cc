@@ -16,6 +16,13 @@ const std::vector<const ShapeType*>& shape_types() {
 
 const ShapeType& shape_type(const ObjectSpec& o) { return *shape_types()[o.geometry.index()]; }
 
+std::vector<ObjectSpec> objects_for_tool(const std::vector<ObjectSpec>& objects, const ToolShape& tool) {
+  std::vector<ObjectSpec> out = objects;
+  if (tool.kind == ToolKind::kSphere)
+    for (ObjectSpec& o : out) shape_type(o).grow(o, tool.radius);
+  return out;
+}
+
 std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vector3d& p) {
   const ShapeType& type = shape_type(o);
   if (!type.placed) return type.inside(o, p);

@@ -76,12 +76,14 @@ Environment::ObjectId add(Environment& env, const ObjectSpec& o) {
   return env.add_sphere(sphere(o).center, sphere(o).radius, o.contact);
 }
 
+void grow(ObjectSpec& o, double by) { std::get<SphereGeometry>(o.geometry).radius += by; }
+
 }  // namespace
 
 const ShapeType& SphereGeometry::type() {
-  static const ShapeType type{keys().name,  keys().names(), true,       read,     origin,
-                              frame,        inside,         ray_meets,  can_push, face_alignment,
-                              aligned_face, within_face,    unmodelled, outline,  add};
+  static const ShapeType type{
+      keys().name, keys().names(), true,         read,        origin,     frame,   inside, ray_meets,
+      can_push,    face_alignment, aligned_face, within_face, unmodelled, outline, add,    grow};
   return type;
 }
 

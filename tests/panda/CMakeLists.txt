@@ -12,6 +12,10 @@ mvdc_add_scenario_test(panda_wiping_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/
 mvdc_add_test(panda_pad_test SOURCES panda_pad_test.cc LIBS mvdc_runner)
 mvdc_add_scenario_test(panda_pad_scenario ${PROJECT_SOURCE_DIR}/graphs/tasks/panda_pad.yaml)
 
+# A ball tip (robot.tool shape sphere): the point tool against the workpiece grown by its radius, in
+# the simulation and in the stability analysis.
+mvdc_add_test(panda_ball_tip_test SOURCES ball_tip_test.cc LIBS mvdc_runner mvdc_analysis)
+
 # graphs/tasks/panda_orientation_track.yaml: the tool turned by a trajectory's orientations in mid-air,
 # followed without a torque step through the hemisphere crossing; and the scenario's expect: lines.
 mvdc_add_test(panda_orientation_track_test SOURCES panda_orientation_track_test.cc LIBS mvdc_runner)

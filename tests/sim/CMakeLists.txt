@@ -17,6 +17,7 @@ mvdc_add_test(sim_urdf_arm_test SOURCES urdf_arm_test.cc LIBS mvdc_sim)
 mvdc_add_test(sim_urdf_scenario_test SOURCES urdf_scenario_test.cc LIBS mvdc_runner)
 # A tool with extent (sim/tool_shape.h): the disc's penalty points, force and moment.
 mvdc_add_test(sim_disc_tool_test SOURCES disc_tool_test.cc LIBS mvdc_sim)
+mvdc_add_test(sim_sphere_tool_test SOURCES sphere_tool_test.cc LIBS mvdc_sim)
 
 # The simulated wrist force/torque sensor (sim/wrist_sensor.h), its tool as the arm's payload, and
 # its step without allocation (an executable of its own: it links the counting allocator).

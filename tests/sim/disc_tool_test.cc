@@ -29,7 +29,8 @@ TEST(ToolShape, APointToolIsOnePointOfWeightOne) {
 }
 
 TEST(ToolShape, ADiscIsItsCentreAndAnEvenRimWithTheMomentsOfAUniformFace) {
-  const std::vector<ToolContactPoint> points = tool_contact_points(ToolShape{.radius = kRadius, .ring_points = 12});
+  const std::vector<ToolContactPoint> points =
+      tool_contact_points(ToolShape{.kind = ToolKind::kDisc, .radius = kRadius, .ring_points = 12});
   ASSERT_EQ(points.size(), 13u);
   EXPECT_EQ(points[0].offset, Eigen::Vector3d::Zero());
   EXPECT_EQ(points[0].weight, 0.5);
@@ -54,13 +55,13 @@ TEST(ToolShape, ADiscIsItsCentreAndAnEvenRimWithTheMomentsOfAUniformFace) {
 
 TEST(ToolShape, BadShapesAreRefused) {
   try {
-    tool_contact_points(ToolShape{.radius = 0.02, .ring_points = 2});
+    tool_contact_points(ToolShape{.kind = ToolKind::kDisc, .radius = 0.02, .ring_points = 2});
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "ToolShape: a disc needs at least 3 rim points, got 2");
   }
   EXPECT_THROW(tool_contact_points(ToolShape{.radius = -0.01}), std::invalid_argument);
-  EXPECT_THROW(tool_contact_points(ToolShape{.radius = std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(tool_contact_points(ToolShape{.kind = ToolKind::kDisc, .radius = std::nan("")}), std::invalid_argument);
 }
 
 // The Panda with a pad on its TCP, at a pose whose tool axis is tilted from the vertical.
@@ -98,7 +99,7 @@ class DiscOnPlane : public ::testing::Test {
 };
 
 TEST_F(DiscOnPlane, APadFullyInContactFeelsTheForceAndTiltMomentOfAUniformFace) {
-  auto sim = make(ToolShape{.radius = kRadius});
+  auto sim = make(ToolShape{.kind = ToolKind::kDisc, .radius = kRadius});
   const double depth = 0.004;  // m, the tool point's
   add_plane(*sim, depth);
   const Eigen::Matrix3d R = tool_rotation(*sim);
@@ -120,7 +121,7 @@ TEST_F(DiscOnPlane, APadFullyInContactFeelsTheForceAndTiltMomentOfAUniformFace) 
 
   // the physics step applies what the state at its start gives (one substep: exactly that state)
   double deepest = 0.0;  // m, of the lowest point
-  for (const ToolContactPoint& c : tool_contact_points(ToolShape{.radius = kRadius}))
+  for (const ToolContactPoint& c : tool_contact_points(ToolShape{.kind = ToolKind::kDisc, .radius = kRadius}))
     deepest = std::max(deepest, depth - n.dot(R * c.offset));
   sim->advance(JointVector::Zero(7));
   EXPECT_LT((sim->environment().contact_force() - force).norm(), 1e-9);
@@ -129,7 +130,7 @@ TEST_F(DiscOnPlane, APadFullyInContactFeelsTheForceAndTiltMomentOfAUniformFace) 
 }
 
 TEST_F(DiscOnPlane, APadTouchingAtItsRimFeelsOnlyThePointsUnderTheSurface) {
-  const ToolShape tool{.radius = kRadius, .ring_points = 16};
+  const ToolShape tool{.kind = ToolKind::kDisc, .radius = kRadius, .ring_points = 16};
   auto sim = make(tool);
   add_plane(*sim, -0.001);  // the centre 1 mm above the surface, the lower rim below it
   const Eigen::Matrix3d R = tool_rotation(*sim);
@@ -166,7 +167,7 @@ TEST_F(DiscOnPlane, APointToolHasNoMoment) {
 
 TEST_F(DiscOnPlane, TheWristSensorReadsTheContactMoment) {
   WristSensorParams wrist;  // at the tool-link origin, no tool mass, no filter: the contact alone
-  auto sim = make(ToolShape{.radius = kRadius}, wrist);
+  auto sim = make(ToolShape{.kind = ToolKind::kDisc, .radius = kRadius}, wrist);
   add_plane(*sim, 0.004);
   const Environment::Wrench3 now = sim->environment().contact_wrench_now();
   const WristKinematics& k = sim->wrist_kinematics();
@@ -186,7 +187,7 @@ TEST_F(DiscOnPlane, TheWristSensorReadsTheContactMoment) {
 // half of the force at the rim (a uniform pressure over a continuous face would give 2/3 mu F r).
 TEST(DiscTool, ASpinningPadFeelsTheRimsFrictionMoment) {
   SimulationConfig config;
-  config.tool = ToolShape{.radius = kRadius};
+  config.tool = ToolShape{.kind = ToolKind::kDisc, .radius = kRadius};
   UrdfArmParams arm;
   arm.chain = UrdfChain::load(kPanda, "panda_tcp");
   Simulation sim(config,
@@ -217,7 +218,7 @@ TEST(DiscTool, ASpinningPadFeelsTheRimsFrictionMoment) {
 
 TEST(DiscTool, ADiscNeedsAnArmThatReportsItsOrientation) {
   SimulationConfig config;
-  config.tool = ToolShape{.radius = kRadius};
+  config.tool = ToolShape{.kind = ToolKind::kDisc, .radius = kRadius};
   try {
     Simulation sim(config, PlanarArmParams());
     ADD_FAILURE() << "no exception";

@@ -5,7 +5,7 @@ robot:
   tool_link: panda_tcp
   initial_joint_positions: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
   tool:
-    shape: sphere
+    shape: cube
     radius: -0.03
     ring_points: 2
 controller:
