@@ -160,18 +160,21 @@ void check_task_frame_faces(const ScenarioCase& c, const ConfigNode& graph_root,
                         axis_name, vec3(pressing), std::acos(std::min(1.0, best)) * 180.0 / M_PI));
 }
 
-// The tool starts inside an object that is present at t = 0.
+// The tool starts inside an object that is present at t = 0 (a ball tool: its ball, the objects
+// grown by its radius as the contact meets them).
 void check_tool_inside(const ScenarioCase& c, const ConfigNode& root, const Eigen::Vector3d& tool, Diagnostics& d) {
   const Where robot_pose = c.robot.initial_tool_position
                                ? where(root, {"robot", "initial_tool_position"}, "robot.initial_tool_position")
                                : where(root, {"robot", "initial_joint_positions"}, "robot.initial_joint_positions");
-  for (const ObjectSpec& o : c.objects) {
+  const bool ball = c.robot.tool.kind == ToolKind::kSphere;
+  for (const ObjectSpec& o : objects_for_tool(c.objects, c.robot.tool)) {
     const double depth = depth_inside(o, tool);
     if (!o.present || depth <= 0.0) continue;
-    d.warning(
-        robot_pose.mark, robot_pose.path,
-        fmt::format("the tool starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N at t = 0",
-                    depth, o.name, vec3(tool), o.contact.stiffness * depth));
+    d.warning(robot_pose.mark, robot_pose.path,
+              fmt::format("the tool{} starts {:g} m inside object '{}' (tool point {} m): a contact force of {:g} N "
+                          "at t = 0",
+                          ball ? fmt::format(" (a ball of radius {:g} m)", c.robot.tool.radius) : "", depth, o.name,
+                          vec3(tool), o.contact.stiffness * depth));
   }
 }
 

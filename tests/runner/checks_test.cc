@@ -53,7 +53,7 @@ TEST(Checks, WarningCorpus) {
     EXPECT_EQ(joined(warnings), expected);
     ++count;
   }
-  EXPECT_EQ(count, 10);
+  EXPECT_EQ(count, 11);
 }
 
 TEST(Checks, ShippedScenariosHaveNoWarnings) {
