@@ -315,6 +315,10 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
   const double tool_radius = planar                                   ? c.robot.arm.tip_radius
                              : c.robot.tool.kind == ToolKind::kSphere ? c.robot.tool.radius
                                                                       : 0.005;
+  // a disc tool's radius, m (the key only for a disc: the pages of other tools stay as they were)
+  const std::string disc = c.robot.tool.kind == ToolKind::kDisc
+                               ? fmt::format(R"("tool_disc":{},)", json_number(c.robot.tool.radius))
+                               : std::string();
   std::string nodes, objects, events;
   for (const GraphNode& n : graph.nodes()) {
     if (n.role == NodeRole::kCommand) continue;
@@ -324,10 +328,11 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
   for (const EventSpec& e : c.events) events += (events.empty() ? "" : ",") + event_json(e);
   return fmt::format(
       R"({{"name":{},"axes":[{}],"world_axis":[{}],"task_to_world":[{}],"rotated":{},"tool_prefix":"{}",)"
-      R"("tool_offset":{},"tool_radius":{},"nodes":[{}],"objects":[{}],"events":[{}],)"
+      R"("tool_offset":{},"tool_radius":{},{}"nodes":[{}],"objects":[{}],"events":[{}],)"
       R"("arm":{{"points_per_row":{},"note":{},"data":[{}]}},"urdf":{},"csv":{}}})",
       json_string(c.name), axis_names, world_axis, task_to_world, frame.rotated ? "true" : "false", tool_prefix,
-      json_vector(tool_offset), json_number(tool_radius), nodes, objects, events, arm.per_row, json_string(arm.note),
+      json_vector(tool_offset), json_number(tool_radius),
+      disc, nodes, objects, events, arm.per_row, json_string(arm.note),
       arm_data, urdf, json_string(csv));
 }
 

@@ -10,7 +10,8 @@ takes one screenshot (--dump-dom and --screenshot in the same start). Per page:
     the trace's rows, and at least three samples per case whose drawn tool position equals the
     trace's world tool columns (ee_world.* with a rotated task frame, else ee.*) at that row to
     1e-9 m, at the row's time; for a URDF arm every drawn link frame of the chain at the position
-    the mvdc command's forward kinematics of that row's q gives (the page's data, urdf.fk) to 1e-9 m.
+    the mvdc command's forward kinematics of that row's q gives (the page's data, urdf.fk) to 1e-9 m;
+    for a disc tool the drawn pad's axis along the tool frame's z of the row's orientation.* to 1e-9.
 (b) Its part of the screenshot is not blank and shows the arm: enough pixels of the arm's hue.
 WORK_DIR/NAME.png is that part. Exit status 0 when everything holds; every failure is printed.
 """
@@ -110,7 +111,7 @@ def check_page(page, run_dir, check):
     samples = {}
     for s in check["samples"]:
         samples.setdefault(s["case"], []).append(s)
-    links_checked = 0
+    links_checked = discs_checked = 0
     for name in sorted(samples):
         header, rows = trace_rows(os.path.join(run_dir, name, "trace.csv"))
         prefix = "ee_world" if "ee_world.x" in header or "ee_world.z" in header else "ee"
@@ -128,6 +129,14 @@ def check_page(page, run_dir, check):
                 if not abs(s["tool"][w] - expected) <= TOLERANCE:
                     failures.append(f"{name}: t = {s['t']}: the tool is drawn at {axis} = {s['tool'][w]!r}, "
                                     f"the trace has {column} = {expected!r}")
+            if "disc_axis" in s:
+                q = [row[header.index(f"orientation.{c}")] for c in "wxyz"]
+                w, x, y, z = q
+                axis = [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]  # R(q) e_z
+                discs_checked += 1
+                if not all(abs(s["disc_axis"][k] - axis[k]) <= TOLERANCE for k in range(3)):
+                    failures.append(f"{name}: t = {s['t']}: the pad's axis is drawn along {s['disc_axis']}, "
+                                    f"the tool frame's z is {axis}")
             if name not in fk:
                 continue
             expected_links = fk[name].get(s["row"])
@@ -141,6 +150,9 @@ def check_page(page, run_dir, check):
                 if not all(abs(drawn[link][k] - p[k]) <= TOLERANCE for k in range(3)):
                     failures.append(f"{name}: row {s['row']}: {link} drawn at {drawn[link]}, "
                                     f"forward kinematics of q puts it at {p}")
+    for c in page_data(page)["cases"]:
+        if c.get("tool_disc", 0) > 0 and not any("disc_axis" in s for s in samples.get(c["name"], [])):
+            failures.append(f"{c['name']}: a disc tool, and no sample gives the drawn pad's axis")
     order = list(dict.fromkeys(s["case"] for s in check["samples"]))  # the page's case order
     frames = dict(zip(order, check["frames"]))
     for name in order:
@@ -148,7 +160,7 @@ def check_page(page, run_dir, check):
         if frames.get(name) != len(rows):
             failures.append(f"{name}: {frames[name]} frames on the page, {len(rows)} rows in the trace")
     print(f"{page}: {check['cases']} cases, frames {check['frames']}, {len(check['samples'])} samples, "
-          f"{links_checked} link frames checked")
+          f"{links_checked} link frames checked, {discs_checked} disc axes")
     return failures
 
 

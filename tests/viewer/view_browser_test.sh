@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# mvdc view in a real browser: the pages of three shipped runs (wiping, panda_wiping with its joints
-# traced, the damping sweep) loaded by one start of headless Chromium, each page's self-check held
-# against the run's traces and forward kinematics to 1e-9 m and its screenshot checked for the arm
-# (check_view.py).
+# mvdc view in a real browser: the pages of four shipped runs (wiping, panda_wiping with its joints
+# traced, the damping sweep, panda_pad's disc tool) loaded by one start of headless Chromium, each
+# page's self-check held against the run's traces and forward kinematics to 1e-9 m (the pad's axis
+# against the traced orientation) and its screenshot checked for the arm (check_view.py).
 #   view_browser_test.sh MVDC SOURCE_DIR
 #   view_browser_test.sh --skip   (the viewer bundle was not built: exit status 77, ctest's SKIPPED)
 set -euo pipefail
@@ -24,12 +24,15 @@ cd "$source_dir"
 # mvdc run --view, a URDF arm drawn from its URDF at the traced joints
 "$mvdc" run graphs/tasks/panda_wiping.yaml --out "$work/panda_wiping" --no-plot -j 2 --set duration=0.5 \
   --set outputs.robot_state=true --view >/dev/null
+# a disc tool, its pad turned by the traced orientation (panda_pad traces the robot state)
+"$mvdc" run graphs/tasks/panda_pad.yaml --out "$work/panda_pad" --no-plot -j 2 --set duration=0.5 --view >/dev/null
 "$mvdc" run graphs/paper/damping_sweep.yaml --out "$work/damping_sweep" --no-plot -j 2 --set duration=0.5 >/dev/null
 "$mvdc" view "$work/damping_sweep"
 
 status=0
 python3 "$here/check_view.py" "$work" "viewer_wiping=$work/wiping.html=$work/wiping" \
   "viewer_panda_wiping=$work/panda_wiping/view.html=$work/panda_wiping" \
-  "viewer_damping_sweep=$work/damping_sweep/view.html=$work/damping_sweep" || status=1
+  "viewer_damping_sweep=$work/damping_sweep/view.html=$work/damping_sweep" \
+  "viewer_panda_pad=$work/panda_pad/view.html=$work/panda_pad" || status=1
 if [[ -n ${MVDC_VIEW_SCREENSHOTS:-} ]]; then cp "$work"/viewer_*.png "$MVDC_VIEW_SCREENSHOTS"/; fi
 exit "$status"

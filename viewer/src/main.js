@@ -162,6 +162,18 @@ const cases = data.cases.map((c, k) => {
   const tool = new THREE.Mesh(new THREE.SphereGeometry(Math.max(c.tool_radius, 0.004), 24, 12),
                               new THREE.MeshBasicMaterial({ color }));
   group.add(tool);
+  // a disc tool (robot.tool): a pad of its radius at the tool point, its axis the tool frame's z,
+  // turned by the traced orientation.* (level, axis up, without them)
+  const orientation = ['w', 'x', 'y', 'z'].map((q) => column(`orientation.${q}`));
+  const disc = c.tool_disc > 0
+    ? new THREE.Mesh(new THREE.CylinderGeometry(c.tool_disc, c.tool_disc, 0.004, 48),
+                     new THREE.MeshLambertMaterial({ color, emissive: color, emissiveIntensity: 0.3 }))
+    : null;
+  const padAxis = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), Math.PI / 2);  // y to z
+  if (disc) {
+    disc.quaternion.copy(padAxis);
+    group.add(disc);
+  }
   // the tool path and the path of the source node (the reference)
   const path = [];
   for (let r = 0; r < trace.rows; ++r) {
@@ -218,6 +230,13 @@ const cases = data.cases.map((c, k) => {
   function show(t) {
     const r = rowAt(trace.columns[0], t);
     tool.position.set(...toolColumns.map((col, w) => (col ? col[r] : c.tool_offset[w])));
+    if (disc) {
+      disc.position.copy(tool.position);
+      if (orientation.every((col) => col)) {
+        const [w, x, y, z] = orientation.map((col) => col[r]);
+        disc.quaternion.set(x, y, z, w).multiply(padAxis);
+      }
+    }
     for (let i = 0; i + 1 < points; ++i) {
       const a = armPoint(r, i), b = armPoint(r, i + 1);
       const d = b.clone().sub(a);
@@ -254,7 +273,7 @@ const cases = data.cases.map((c, k) => {
     }
     return r;
   }
-  return { spec: c, trace, color: CASE_COLORS[k % CASE_COLORS.length], group, tool, show, column, urdf };
+  return { spec: c, trace, color: CASE_COLORS[k % CASE_COLORS.length], group, tool, disc, show, column, urdf };
 });
 
 // camera: looking along +y at the scene (the planar arm's plane is x-z)
@@ -445,6 +464,11 @@ for (const c of cases) {
     c.show(t);
     const p = c.tool.position;
     const sample = { case: c.spec.name, t, row: r, tool: [p.x, p.y, p.z] };
+    // a disc tool: the world direction of its axis as drawn
+    if (c.disc) {
+      const a = new THREE.Vector3(0, 1, 0).applyQuaternion(c.disc.quaternion);
+      sample.disc_axis = [a.x, a.y, a.z];
+    }
     // a URDF arm: the world position of each link frame of the chain as drawn (the mvdc command's
     // forward kinematics of the same row is c.urdf.fk)
     const fk = c.urdf && c.spec.urdf.fk.find((f) => f.row === r);
