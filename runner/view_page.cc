@@ -331,9 +331,8 @@ std::string case_json(const ScenarioCase& c, const std::string& csv, const std::
       R"("tool_offset":{},"tool_radius":{},{}"nodes":[{}],"objects":[{}],"events":[{}],)"
       R"("arm":{{"points_per_row":{},"note":{},"data":[{}]}},"urdf":{},"csv":{}}})",
       json_string(c.name), axis_names, world_axis, task_to_world, frame.rotated ? "true" : "false", tool_prefix,
-      json_vector(tool_offset), json_number(tool_radius),
-      disc, nodes, objects, events, arm.per_row, json_string(arm.note),
-      arm_data, urdf, json_string(csv));
+      json_vector(tool_offset), json_number(tool_radius), disc, nodes, objects, events, arm.per_row,
+      json_string(arm.note), arm_data, urdf, json_string(csv));
 }
 
 // Replaces the one placeholder in the page template.
