@@ -237,14 +237,20 @@ std::vector<double> goal_input(const Controller& c) {
   return out;
 }
 
+// A path of one waypoint at (0.5, 0, 0.3) m reached at `time` s, turned to yaw `yaw` deg.
+std::string one_turn(double time, double yaw) {
+  return fmt::format(R"(    waypoints:
+      - {{position: [0.5, 0.0, 0.3], time: {}, orientation: {{rpy: [0, 0, {}]}}}}
+)",
+                     time, yaw);
+}
+
 Eigen::Quaterniond about_z(double degrees) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * kDeg, Eigen::Vector3d::UnitZ()));
 }
 
 TEST(TrajectoryOrientation, AGoalFromRestTurnsToItsOrientationAlongTheMinJerkClosedForm) {
-  auto graph = graph_from(turning_graph(R"(    waypoints:
-      - {position: [0.5, 0.0, 0.3], time: 0.5, orientation: {rpy: [0, 0, 90]}}
-)"));
+  auto graph = graph_from(turning_graph(one_turn(0.5, 90)));
   Controller c(graph, 6);
   const RobotState robot = spatial_robot();
   c.reset(robot);
@@ -295,9 +301,7 @@ TEST(TrajectoryOrientation, AGoalFromRestTurnsToItsOrientationAlongTheMinJerkClo
 TEST(TrajectoryOrientation, AGoalMidTurnKeepsTheAngularVelocityAndAccelerationContinuous) {
   // a 90 deg min-jerk turn about z; at 0.3 s, mid-turn, a goal about y over 0.8 s: the rates of the
   // orientation (finite differences of q and of omega) match omega and alpha across the switch
-  auto graph = graph_from(turning_graph(R"(    waypoints:
-      - {position: [0.5, 0.0, 0.3], time: 1.0, orientation: {rpy: [0, 0, 90]}}
-)"));
+  auto graph = graph_from(turning_graph(one_turn(1.0, 90)));
   Controller c(graph, 6);
   const RobotState robot = spatial_robot();
   c.reset(robot);
