@@ -8,6 +8,8 @@
 
 #include "framework/graph_keys.h"
 #include "framework/task_frame.h"
+#include "layers/path_profile.h"
+#include "layers/rotation_path.h"
 
 namespace mvdc {
 
@@ -26,70 +28,6 @@ std::size_t goal_offset(int axes) { return kStart + 7 * static_cast<std::size_t>
 // c0..c5 of theta(t) (3 each, in q0's frame).
 constexpr std::size_t kGoalFrom = 0, kGoalTarget = 4, kGoalRpy = 8, kGoalTurnCoefficients = 11, kGoalTurnSize = 29;
 
-// The rest-to-rest min-jerk profile s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 and its derivatives
-// in tau, tau in [0, 1].
-struct Profile {
-  double s, ds, dds;
-};
-Profile min_jerk(double tau) {
-  const double u = 1.0 - tau;
-  return {tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau), 30.0 * tau * tau * u * u,
-          60.0 * tau * u * (1.0 - 2.0 * tau)};
-}
-
-// The quintic from (x0, v0, a0) at t = 0 to (x0 + h, 0, 0) at t = d: its coefficients c0..c5
-// (x(t) = sum c_k t^k), written to c[k * stride].
-void quintic(double x0, double v0, double a0, double h, double d, double* c, std::size_t stride) {
-  const double d2 = d * d, d3 = d2 * d, d4 = d3 * d, d5 = d4 * d;
-  c[0] = x0;
-  c[stride] = v0;
-  c[2 * stride] = 0.5 * a0;
-  c[3 * stride] = (20.0 * h - 12.0 * v0 * d - 3.0 * a0 * d2) / (2.0 * d3);
-  c[4 * stride] = (-30.0 * h + 16.0 * v0 * d + 3.0 * a0 * d2) / (2.0 * d4);
-  c[5 * stride] = (12.0 * h - 6.0 * v0 * d - a0 * d2) / (2.0 * d5);
-}
-
-// A quintic's value and first two derivatives at t (its coefficients at c[k * stride]).
-Profile quintic_at(const double* c, std::size_t stride, double t) {
-  const auto k = [&](int i) { return c[static_cast<std::size_t>(i) * stride]; };
-  return {k(0) + t * (k(1) + t * (k(2) + t * (k(3) + t * (k(4) + t * k(5))))),
-          k(1) + t * (2.0 * k(2) + t * (3.0 * k(3) + t * (4.0 * k(4) + t * 5.0 * k(5)))),
-          2.0 * k(2) + t * (6.0 * k(3) + t * (12.0 * k(4) + t * 20.0 * k(5)))};
-}
-
-// The angular velocity and acceleration of R(t) = R0 Exp(theta(t)) in R0's frame, from theta and its
-// first two derivatives: omega = J_l(theta) theta', alpha = J_l(theta) theta'' + (d/dt J_l) theta',
-// with the left Jacobian J_l = I + a [theta]x + b [theta]x^2, a = (1 - cos n) / n^2,
-// b = (n - sin n) / n^3, n = |theta| (docs/conventions.md, "Rotations"). Below n = 0.05 their
-// series (truncation below 1e-14).
-struct Rates {
-  Eigen::Vector3d omega, alpha;
-};
-Rates rotation_rates(const Eigen::Vector3d& theta, const Eigen::Vector3d& dtheta, const Eigen::Vector3d& ddtheta) {
-  const double n2 = theta.squaredNorm(), n = std::sqrt(n2);
-  double a, b, da, db;  // a, b and a'(n) / n, b'(n) / n
-  if (n < 0.05) {
-    a = 0.5 - n2 / 24.0 + n2 * n2 / 720.0 - n2 * n2 * n2 / 40320.0;
-    b = 1.0 / 6.0 - n2 / 120.0 + n2 * n2 / 5040.0 - n2 * n2 * n2 / 362880.0;
-    da = -1.0 / 12.0 + n2 / 180.0 - n2 * n2 / 6720.0;
-    db = -1.0 / 60.0 + n2 / 1260.0 - n2 * n2 / 60480.0;
-  } else {
-    const double c = std::cos(n), si = std::sin(n), n4 = n2 * n2;
-    a = (1.0 - c) / n2;
-    b = (n - si) / (n2 * n);
-    da = (n * si - 2.0 * (1.0 - c)) / n4;
-    db = (1.0 - c) / n4 - 3.0 * (n - si) / (n4 * n);
-  }
-  const auto jl = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
-    const Eigen::Vector3d tv = theta.cross(v);
-    return v + a * tv + b * theta.cross(tv);
-  };
-  const Eigen::Vector3d tv = theta.cross(dtheta);
-  const double p = theta.dot(dtheta);  // n n'
-  const Eigen::Vector3d djl = da * p * tv + db * p * theta.cross(tv) + b * dtheta.cross(tv);
-  return {jl(dtheta), jl(ddtheta) + djl};
-}
-
 // A unit quaternion stored as w, x, y, z.
 Eigen::Quaterniond quaternion_at(const double* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
 void store_quaternion(const Eigen::Quaterniond& q, double* out) {
@@ -97,19 +35,6 @@ void store_quaternion(const Eigen::Quaterniond& q, double* out) {
   out[1] = q.x();
   out[2] = q.y();
   out[3] = q.z();
-}
-
-// exp of a rotation vector (rad): the rotation by |v| about v.
-Eigen::Quaterniond rotation_exp(const Eigen::Vector3d& v) {
-  const double angle = v.norm();
-  if (!(angle > 0.0)) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
-}
-
-// log of a rotation: its rotation vector (rad), the shorter way (angle in [0, pi]: q and -q alike).
-Eigen::Vector3d rotation_log(const Eigen::Quaterniond& q) {
-  const Eigen::AngleAxisd a(q);
-  return a.angle() * a.axis();
 }
 
 }  // namespace
@@ -183,7 +108,7 @@ void Trajectory::path_at(const Segment& g, NodeMotion& m) const {
       m.dx[a] = h / d;
       m.ddx[a] = 0.0;
     } else {
-      const Profile p = min_jerk(tau);
+      const PathProfile p = min_jerk(tau);
       m.x[a] = p0[a] + h * p.s;
       m.dx[a] = h * p.ds / d;
       m.ddx[a] = h * p.dds / (d * d);
@@ -206,7 +131,7 @@ void Trajectory::orientation_at(const Segment& g, std::span<const double> state,
   const Eigen::Vector3d phi(phi_data[0], phi_data[1], phi_data[2]);
   double s = g.tau, ds = 1.0 / g.d, dds = 0.0;
   if (interpolation_ == Interpolation::kMinJerk) {
-    const Profile p = min_jerk(g.tau);
+    const PathProfile p = min_jerk(g.tau);
     s = p.s;
     ds = p.ds / g.d;
     dds = p.dds / (g.d * g.d);
@@ -228,7 +153,7 @@ void Trajectory::goal_at(double t, std::span<const double> state, NodeMotion& m)
   }
   const double* c = state.data() + coefficient_offset(axes_);
   for (int a = 0; a < axes_; ++a) {
-    const Profile p = quintic_at(c + a, static_cast<std::size_t>(axes_), t);
+    const PathProfile p = quintic_at(c + a, static_cast<std::size_t>(axes_), t);
     m.x[a] = p.s;
     m.dx[a] = p.ds;
     m.ddx[a] = p.dds;
@@ -246,13 +171,13 @@ void Trajectory::goal_orientation_at(double t, std::span<const double> state, No
   // theta(t): a quintic per component from 0 (q0) to phi (the goal), in q0's frame
   Eigen::Vector3d theta, dtheta, ddtheta;
   for (int i = 0; i < 3; ++i) {
-    const Profile p = quintic_at(turn + kGoalTurnCoefficients + i, 3, t);
+    const PathProfile p = quintic_at(turn + kGoalTurnCoefficients + i, 3, t);
     theta[i] = p.s;
     dtheta[i] = p.ds;
     ddtheta[i] = p.dds;
   }
   const Eigen::Quaterniond q0 = quaternion_at(turn + kGoalFrom);
-  const Rates rates = rotation_rates(theta, dtheta, ddtheta);
+  const RotationRates rates = rotation_rates(theta, dtheta, ddtheta);
   m.orientation = q0 * rotation_exp(theta);
   m.angular_velocity = q0 * rates.omega;
   m.angular_acceleration = q0 * rates.alpha;
