@@ -42,6 +42,14 @@ std::string margin_json(const DelayMargin& m) {
                      json_number(m.frequency / (2.0 * M_PI)));
 }
 
+std::string free_modes_note(int count) {
+  return fmt::format(
+      "{} free mode{} (root{} at s = 0, where no dead time moves {}): motion that no stiffness holds, e.g. a "
+      "7-joint arm's null-space self-motion without posture_stiffness; it drifts under a disturbance instead of "
+      "oscillating, and the margin and the verdict are those of the rest of the loop",
+      count, count == 1 ? "" : "s", count == 1 ? "" : "s", count == 1 ? "it" : "them");
+}
+
 }  // namespace
 
 AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoint& at) {
@@ -53,7 +61,7 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
   const int n_samples = static_cast<int>(std::lround(r.lin.dead_time / r.lin.control_period));
   const Eigen::Index states = shift_register_states(L.Phi, L.Cd, n_samples);
   if (states <= kMaxDirectCheckStates) {
-    const cd root = discrete_dominant_root(L.Phi, L.Gamma, L.Cd, n_samples);
+    const cd root = discrete_dominant_root(L.Phi, L.Gamma, L.Cd, n_samples, r.sampled.roots_at_rest);
     r.configured_spectral_radius = std::abs(root);
     r.configured_stable = r.configured_spectral_radius < 1.0;
     r.configured_frequency_hz = std::abs(std::arg(root)) / (2.0 * M_PI * r.lin.control_period);
@@ -93,8 +101,14 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
     ax.force_loop = r.lin.force_loop_axis[static_cast<std::size_t>(a)];
     ax.task_inertia = 1.0 / r.lin.op.inverse_task_inertia(a, a);
   }
+  // the roots at rest are the free modes: the note lists them, not an axis
+  const double rest = rest_tolerance(es.eigenvalues());
   for (Eigen::Index i = 0; i < Acl.rows(); ++i) {
     cd pole = es.eigenvalues()[i];
+    if (std::abs(pole) <= rest) {
+      ++r.free_modes;
+      continue;
+    }
     if (std::abs(pole.imag()) < 1e-6 * std::abs(pole)) pole = cd(pole.real(), 0.0);  // a numerically split double root
     std::vector<double> part(static_cast<std::size_t>(n), 0.0);
     for (Eigen::Index j = 0; j < Acl.rows(); ++j) {
@@ -110,6 +124,7 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
     const int best = static_cast<int>(std::max_element(part.begin(), part.end()) - part.begin());
     r.axes[static_cast<std::size_t>(best)].poles.push_back(pole);
   }
+  if (r.free_modes > 0) r.lin.notes.push_back(free_modes_note(r.free_modes));
   for (AxisReport& ax : r.axes) {
     std::sort(ax.poles.begin(), ax.poles.end(),
               [](cd x, cd y) { return x.real() > y.real() || (x.real() == y.real() && x.imag() > y.imag()); });

@@ -23,9 +23,10 @@ struct AxisReport {
 
 struct AnalysisReport {
   LinearizedCase lin;
-  DelayMargin sampled;     ///< the 1-period sampled loop as implemented (the verdict)
-  DelayMargin continuous;  ///< the ideal continuous-time loop (quasi-polynomial)
-  std::vector<AxisReport> axes;
+  DelayMargin sampled;           ///< the 1-period sampled loop as implemented (the verdict)
+  DelayMargin continuous;        ///< the ideal continuous-time loop (quasi-polynomial)
+  std::vector<AxisReport> axes;  ///< without the free modes' roots
+  int free_modes = 0;            ///< roots at rest of the loop at T = 0 (analysis/delay_margin.h), not in `axes`
   double configured_spectral_radius =
       0.0;  ///< sampled loop at the configured dead time; NaN: not computed (kMaxDirectCheckStates)
   bool configured_stable = false;

@@ -91,7 +91,22 @@ void frequency_range(const Eigen::VectorXcd& s_poles, double& lo, double& hi) {
   hi = mx * 1e3;
 }
 
+// s = log(z) / dt of sampled roots, 1/s (z = 0: infinite, as far from rest as a root can be)
+Eigen::VectorXcd equivalent_s(const Eigen::VectorXcd& z, double dt) {
+  Eigen::VectorXcd s(z.size());
+  for (Eigen::Index i = 0; i < z.size(); ++i)
+    s[i] = std::abs(z[i]) > 1e-300 ? std::log(z[i]) / dt : cd(-std::numeric_limits<double>::infinity());
+  return s;
+}
+
 }  // namespace
+
+double rest_tolerance(const Eigen::VectorXcd& s) {
+  double scale = 1.0;
+  for (const cd& p : s)
+    if (std::isfinite(std::abs(p))) scale = std::max(scale, std::abs(p));
+  return 1e-7 * scale;
+}
 
 std::string kind_name(DelayMargin::Kind kind) {
   switch (kind) {
@@ -111,10 +126,15 @@ DelayMargin continuous_delay_margin(const Eigen::MatrixXd& A, const Eigen::Matri
   DelayMargin r;
   const Eigen::Index n = A.rows();
   const Eigen::VectorXcd cl = closed_loop_poles(A, B, C);
+  const double rest = rest_tolerance(cl);
   double scale = 1.0, worst = -std::numeric_limits<double>::infinity();
   for (const cd& p : cl) {
     scale = std::max(scale, std::abs(p));
-    worst = std::max(worst, p.real());
+    if (std::abs(p) <= rest) {
+      ++r.roots_at_rest;
+    } else {
+      worst = std::max(worst, p.real());
+    }
   }
   Eigen::VectorXcd all(2 * n);
   all << Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues(), cl;
@@ -150,13 +170,20 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
   DelayMargin r;
   const Eigen::Index n = Phi.rows();
   const Eigen::VectorXcd cl = closed_loop_poles(Phi, Gamma, C);
+  const Eigen::VectorXcd cl_s = equivalent_s(cl, dt);
+  const double rest = rest_tolerance(cl_s);
   double worst = 0.0;
-  for (const cd& z : cl) worst = std::max(worst, std::abs(z));
+  for (Eigen::Index i = 0; i < cl.size(); ++i) {
+    if (std::abs(cl_s[i]) <= rest) {
+      ++r.roots_at_rest;
+    } else {
+      worst = std::max(worst, std::abs(cl[i]));
+    }
+  }
   // theta range from the poles' equivalent s = log(z) / dt
   Eigen::VectorXcd all(2 * n);
   all << Eigen::EigenSolver<Eigen::MatrixXd>(Phi, false).eigenvalues(), cl;
-  Eigen::VectorXcd s(all.size());
-  for (Eigen::Index i = 0; i < all.size(); ++i) s[i] = std::abs(all[i]) > 1e-300 ? std::log(all[i]) : cd(0.0);
+  const Eigen::VectorXcd s = equivalent_s(all, 1.0);
   double lo = 0.0, hi = 0.0;
   frequency_range(s, lo, hi);
   lo = std::clamp(lo, 1e-12, 1e-2);
@@ -191,7 +218,7 @@ Eigen::Index shift_register_states(const Eigen::MatrixXd& Phi, const Eigen::Matr
 }
 
 std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                                            const Eigen::MatrixXd& C, int n) {
+                                            const Eigen::MatrixXd& C, int n, int at_rest) {
   const Eigen::Index N = Phi.rows(), m = C.rows();
   Eigen::VectorXcd z;
   if (n <= 0) {
@@ -207,16 +234,27 @@ std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Ei
     Eigen::EigenSolver<Eigen::MatrixXd> es(F, false);
     z = es.eigenvalues();
   }
-  Eigen::Index best = 0;
-  for (Eigen::Index i = 1; i < z.size(); ++i)
-    if (std::abs(z[i]) > std::abs(z[best]) || (std::abs(z[i]) == std::abs(z[best]) && z[i].imag() > z[best].imag()))
+  // the roots at rest stay at z = 1 for every delay: leave out the `at_rest` nearest it
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(z.size()));
+  for (Eigen::Index i = 0; i < z.size(); ++i) order[static_cast<std::size_t>(i)] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return std::abs(z[a] - 1.0) < std::abs(z[b] - 1.0); });
+  const std::size_t skip = std::min(order.size() - 1, static_cast<std::size_t>(std::max(at_rest, 0)));
+  std::vector<bool> left_out(order.size(), false);
+  for (std::size_t k = 0; k < skip; ++k) left_out[static_cast<std::size_t>(order[k])] = true;
+  Eigen::Index best = -1;
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    if (left_out[static_cast<std::size_t>(i)]) continue;
+    if (best < 0 || std::abs(z[i]) > std::abs(z[best]) ||
+        (std::abs(z[i]) == std::abs(z[best]) && z[i].imag() > z[best].imag()))
       best = i;
+  }
   return z[best];
 }
 
 double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
-                                int n) {
-  return std::abs(discrete_dominant_root(Phi, Gamma, C, n));
+                                int n, int at_rest) {
+  return std::abs(discrete_dominant_root(Phi, Gamma, C, n, at_rest));
 }
 
 }  // namespace mvdc::analysis

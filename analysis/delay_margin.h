@@ -8,6 +8,10 @@
 //   loop that is stable at T = 0 first loses stability.
 // Discrete time:  x[k+1] = Phi x[k] + Gamma u[k],  y[k] = C x[k],  u[k] = y[k - n]
 //   the same on the unit circle z = e^{j theta}: |lambda(H(e^{j theta}))| = 1, n = arg lambda / theta.
+// Roots at rest: a root of the loop at s = 0 (z = 1) stays there for every dead time (e^{-sT} = 1
+// there, z^{-n} = 1). They are the loop's free modes — motion that no stiffness holds, such as a
+// 7-joint arm's null-space self-motion without posture_stiffness: neutral (it drifts, it does not
+// oscillate), so the stability checks leave them out and count them (docs/analysis.md).
 #pragma once
 
 #include <complex>
@@ -34,9 +38,14 @@ struct DelayMargin {
   double margin = std::numeric_limits<double>::infinity();      ///< s
   double frequency = std::numeric_limits<double>::quiet_NaN();  ///< rad/s of the destabilizing root
   std::vector<Crossing> crossings;                              ///< every imaginary-axis crossing found, by frequency
+  int roots_at_rest = 0;  ///< roots of the loop at T = 0 at rest (s = 0, z = 1): left out of the checks
 };
 
 std::string kind_name(DelayMargin::Kind kind);
+
+/// The tolerance within which a root s (1/s) of a loop is at rest: 1e-7 max(1, max |s_i|) over the
+/// loop's roots `s` (a double root at rest splits by about sqrt(machine epsilon) of the largest).
+double rest_tolerance(const Eigen::VectorXcd& s);
 
 /// Eigenvalues of A + B C (the loop at T = 0).
 Eigen::VectorXcd closed_loop_poles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C);
@@ -51,9 +60,10 @@ DelayMargin discrete_delay_margin(const Eigen::MatrixXd& Phi, const Eigen::Matri
                                   double dt);
 
 /// Largest |z| of the sampled loop closed through exactly n samples of delay (augmented
-/// shift-register model): < 1 means stable.
+/// shift-register model), without its `at_rest` roots nearest z = 1 (DelayMargin::roots_at_rest):
+/// < 1 means stable.
 double discrete_spectral_radius(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& C,
-                                int n);
+                                int n, int at_rest = 0);
 
 /// The states of discrete_spectral_radius's model, N + n m: its eigenvalue problem costs O(states^3).
 Eigen::Index shift_register_states(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& C, int n);
@@ -65,6 +75,6 @@ inline constexpr Eigen::Index kMaxDirectCheckStates = 600;
 /// The root of largest |z| of that loop (its angle / (2 pi dt) is the frequency of the mode that
 /// grows when the radius is above 1, Hz).
 std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                                            const Eigen::MatrixXd& C, int n);
+                                            const Eigen::MatrixXd& C, int n, int at_rest = 0);
 
 }  // namespace mvdc::analysis

@@ -32,6 +32,10 @@ mvdc_add_test(analysis_arm_model_tests SOURCES arm_model_test.cc LIBS mvdc_analy
 # The Panda damping scenario's predicted margins against its simulated boundaries (7 runs of 12 s).
 mvdc_add_test(analysis_panda_margin_tests SOURCES panda_margin_test.cc LIBS mvdc_analysis)
 
+# Free modes (roots at rest): closed forms beside a first-order loop, and the Panda without posture
+# or orientation terms against its simulation (3 runs of 12 s).
+mvdc_add_test(analysis_free_modes_tests SOURCES free_modes_test.cc LIBS mvdc_analysis)
+
 # The position interface: the joint position command and the arm's servo in joint space, statics
 # and free-space poles in closed form, margins against the simulated boundaries (9 runs of 3 s).
 mvdc_add_test(analysis_position_servo_tests SOURCES position_servo_test.cc LIBS mvdc_analysis)
