@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "framework/graph_builder.h"
+#include "framework/plugin_policy.h"
 #include "framework/task_frame.h"
 #include "layers/builtins.h"
 #include "runner/runner.h"
@@ -235,15 +236,46 @@ void check_wrist_sensor(const ScenarioCase& c, const LoadedTrees& t, Diagnostics
 
 // keep_cases false: one case's configuration, which names the case (`name:`) so that running
 // the file again gives the same case name.
-std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::string& case_name) {
+// FilePaths::kAbsolute: the files the trees name relative to their own file (robot.urdf, a graph's
+// plugin paths) as absolute paths, so that the YAML loads from any folder (a run's, a design's).
+std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::string& case_name, FilePaths files) {
+  const bool absolute = files == FilePaths::kAbsolute;
+  // a relative path in `dir` as an absolute one
+  auto in = [](const std::string& dir, const YAML::Node& text) {
+    const fs::path p(text.Scalar());
+    return p.is_absolute() ? text.Scalar() : fs::absolute(fs::path(dir) / p).lexically_normal().string();
+  };
+  // a graph with its plugin paths (not names) absolute; a copy, the trees stay as parsed
+  auto graph_with_absolute_plugins = [&](const YAML::Node& graph, const std::string& dir) {
+    if (!absolute || !graph.IsMap() || !graph["plugins"] || !graph["plugins"].IsSequence()) return graph;
+    YAML::Node copy = YAML::Clone(graph);
+    for (std::size_t i = 0; i < copy["plugins"].size(); ++i) {
+      YAML::Node entry = copy["plugins"][i];
+      if (entry.IsScalar() && !is_plugin_name(entry.Scalar())) entry = in(dir, entry);
+    }
+    return copy;
+  };
+  const std::string scenario_dir = t.root.file() ? base_dir_of(*t.root.file()) : std::string(".");
   YAML::Node out(YAML::NodeType::Map);
   if (!keep_cases && !case_name.empty()) out["name"] = case_name;
   for (auto it = t.root.yaml().begin(); it != t.root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (key == "cases" && !keep_cases) continue;
     if (key == "name" && !keep_cases && !case_name.empty()) continue;
-    if (key == "controller" && t.controller_file) out[key] = t.controller_file->yaml();
-    else out[key] = it->second;
+    if (key == "controller" && t.controller_file) {
+      out[key] = graph_with_absolute_plugins(t.controller_file->yaml(), t.controller_file->file()
+                                                                            ? base_dir_of(*t.controller_file->file())
+                                                                            : scenario_dir);
+    } else if (key == "controller") {
+      out[key] = graph_with_absolute_plugins(it->second, scenario_dir);
+    } else if (const YAML::Node given = it->second;
+               key == "robot" && absolute && given.IsMap() && given["urdf"] && given["urdf"].IsScalar()) {
+      YAML::Node robot = YAML::Clone(given);
+      robot["urdf"] = in(scenario_dir, given["urdf"]);
+      out[key] = robot;
+    } else {
+      out[key] = it->second;
+    }
   }
   YAML::Emitter e;
   e << out;
@@ -352,7 +384,8 @@ ScenarioCase read_case(const std::string& path, const std::string& name, const L
     const ConfigNode& graph_root = t.controller_file ? *t.controller_file : *t.root.find("controller");
     check_scenario_case(c, t.root, graph_root, d);
   }
-  c.effective_yaml = emit_effective(t, false, name.empty() ? (c.name == "default" ? std::string() : c.name) : name);
+  c.effective_yaml = emit_effective(t, false, name.empty() ? (c.name == "default" ? std::string() : c.name) : name,
+                                    FilePaths::kAbsolute);
   return c;
 }
 
@@ -439,26 +472,26 @@ std::vector<ScenarioCase> ScenarioSource::load(const ScenarioOptions& options) {
   }
   if (options.effective_yaml) {
     LoadedTrees trees = load_trees(parsed, std::string(), options.sets, {}, d);
-    *options.effective_yaml = emit_effective(trees, true, std::string());
+    *options.effective_yaml = emit_effective(trees, true, std::string(), FilePaths::kAbsolute);
   }
   dedupe_and_throw(d);
   collect_warnings(d, options.warnings);
   return out;
 }
 
-std::string ScenarioSource::effective_yaml(const std::vector<Override>& sets) {
+std::string ScenarioSource::effective_yaml(const std::vector<Override>& sets, FilePaths files) {
   Diagnostics d;
   LoadedTrees trees = load_trees(*parsed_, std::string(), sets, {}, d);
   dedupe_and_throw(d);
-  return emit_effective(trees, true, std::string());
+  return emit_effective(trees, true, std::string(), files);
 }
 
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
   return ScenarioSource(path).load(options);
 }
 
-std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets) {
-  return ScenarioSource(path).effective_yaml(sets);
+std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets, FilePaths files) {
+  return ScenarioSource(path).effective_yaml(sets, files);
 }
 
 }  // namespace mvdc::sim

@@ -95,9 +95,15 @@ struct ScenarioCase {
   OutputSpec outputs;
   MetricsSpec metrics;
   std::shared_ptr<const Graph> graph;
-  std::string effective_yaml;             ///< the configuration that ran (controller inlined, overrides applied)
+  std::string effective_yaml;  ///< the configuration that ran (controller inlined, overrides applied, files absolute)
   std::vector<Expectation> expectations;  ///< `expect:` of every case, then this case's own
 };
+
+/// How an effective YAML names the files its scenario names relative to its own folder
+/// (robot.urdf, a graph's plugin paths): as written (a study's hash: the same on every machine
+/// that has the files in the same place relative to the scenario), or absolute (what a run or a
+/// design writes: it loads from the folder it is written to).
+enum class FilePaths { kAsWritten, kAbsolute };
 
 struct ScenarioOptions {
   /// --set overrides (parse_set_arguments: parsed by the front end, once), applied after the case's
@@ -108,7 +114,8 @@ struct ScenarioOptions {
   std::vector<Override> params = {};
   /// When set, every warning of the load (docs/reliability.md) is appended here, each once.
   std::vector<Diagnostic>* warnings = nullptr;
-  /// When set, receives effective_scenario_yaml(path, sets) from the same parse of the file.
+  /// When set, receives effective_scenario_yaml(path, sets, FilePaths::kAbsolute) from the same parse
+  /// of the file (what a run writes as its effective.yaml).
   std::string* effective_yaml = nullptr;
 };
 // Every load writes a copy of each override's value into its own copy of the trees, so options
@@ -134,7 +141,7 @@ class ScenarioSource {
   /// As load_scenario().
   std::vector<ScenarioCase> load(const ScenarioOptions& options);
   /// As effective_scenario_yaml().
-  std::string effective_yaml(const std::vector<Override>& sets);
+  std::string effective_yaml(const std::vector<Override>& sets, FilePaths files = FilePaths::kAsWritten);
 
  private:
   std::unique_ptr<ParsedScenario> parsed_;
@@ -146,7 +153,8 @@ class ScenarioSource {
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options);
 
 /// The scenario with only the --set overrides applied and the controller inlined (cases kept).
-std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets);
+std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets,
+                                    FilePaths files = FilePaths::kAsWritten);
 
 /// The case names of a scenario file, in file order ({"default"} without `cases:`).
 std::vector<std::string> scenario_case_names(const std::string& path);

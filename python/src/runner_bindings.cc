@@ -54,7 +54,7 @@ std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<st
   auto loaded = sim::load_scenario(scenario, options);  // every error before any run
   const bool write = !out.empty();
   if (write) {
-    const std::string effective = sim::effective_scenario_yaml(scenario, options.sets);
+    const std::string effective = sim::effective_scenario_yaml(scenario, options.sets, sim::FilePaths::kAbsolute);
     fs::create_directories(out);
     sim::write_file_atomically((fs::path(out) / "effective.yaml").string(), effective);
   }

@@ -96,6 +96,31 @@ TEST(Checks, CaseNameSurvivesItsEffectiveYaml) {
   EXPECT_EQ(load_scenario(kPaper, {})[0].effective_yaml.find("name:"), std::string::npos);
 }
 
+// robot.urdf is relative to the scenario's folder: the effective YAML names it absolute, so that
+// it loads from the folder a run writes it to; a study's hash (kAsWritten) keeps it as written.
+TEST(Checks, AUrdfCasesEffectiveYamlLoadsFromAnotherFolder) {
+  const std::string file = source_path("graphs/paper/panda_damping.yaml");
+  auto cases = load_scenario(file, {{}, {"zeta_3"}});
+  ASSERT_EQ(cases.size(), 1u);
+  const std::string urdf = (std::filesystem::absolute(source_path("models/panda/panda.urdf"))).lexically_normal();
+  EXPECT_NE(cases[0].effective_yaml.find("\n  urdf: " + urdf + "\n"), std::string::npos) << cases[0].effective_yaml;
+  test::TempDir dir;
+  std::ofstream(dir / "effective.yaml") << cases[0].effective_yaml;
+  auto again = load_scenario(dir / "effective.yaml", {});
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].effective_yaml, cases[0].effective_yaml);
+  EXPECT_EQ(std::filesystem::absolute(again[0].robot.urdf_path).lexically_normal(),
+            std::filesystem::absolute(cases[0].robot.urdf_path).lexically_normal());
+  // the run's file (cases kept) the same way; the hash's text as the scenario writes it
+  std::string run_file;
+  ScenarioOptions o;
+  o.effective_yaml = &run_file;
+  load_scenario(file, o);
+  EXPECT_NE(run_file.find("\n  urdf: " + urdf + "\n"), std::string::npos);
+  EXPECT_EQ(run_file, effective_scenario_yaml(file, {}, FilePaths::kAbsolute));
+  EXPECT_NE(effective_scenario_yaml(file, {}).find("\n  urdf: ../../models/panda/panda.urdf\n"), std::string::npos);
+}
+
 TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
   const std::string file = source_path("graphs/paper/contact_loss.yaml");
   ASSERT_EQ(test::read_text(file).find("outputs:"), std::string::npos);

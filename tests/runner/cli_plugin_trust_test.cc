@@ -140,3 +140,44 @@ TEST_F(CliPluginTrust, GraphPrintsTheFileOfEachPlugin) {
 }
 
 }  // namespace
+
+// A run's effective.yaml names the plugin a graph gives by a relative path (relative to the graph
+// file) by its absolute path, so that it loads from the run's folder: the same trust is needed, and
+// the case runs again bit for bit.
+TEST_F(CliPluginTrust, ARunsEffectiveYamlLoadsThePluginFromItsOwnFolder) {
+  mvdc::test::TempDir dir;
+  fs::create_directories(dir.path / "graph" / "lib");
+  fs::copy_file(kPlugin, dir.path / "graph" / "lib" / "deadband_external_force.so");
+  {
+    mvdc::test::TempDir scratch;
+    fs::copy_file(copy_of_the_example(scratch, "lib/deadband_external_force.so"), dir.path / "graph" / "deadband.yaml");
+  }
+  std::ifstream paper(mvdc::test::source_path("graphs/paper/paper_scenario.yaml"));
+  std::ofstream scenario(dir / "scenario.yaml");
+  for (std::string line; std::getline(paper, line);) {
+    if (line.starts_with("controller:")) line = "controller: graph/deadband.yaml";
+    if (line.starts_with("duration:")) line = "duration: 0.3";
+    if (line.starts_with("expect:")) break;
+    scenario << line << '\n';
+  }
+  scenario.close();
+  const std::string trust = " --trust " + (dir.path / "graph" / "lib").string();
+  const std::string out = (dir.path / "out").string(), again = (dir.path / "again").string();
+  const Result first = run("run --no-plot " + (dir / "scenario.yaml") + " --out " + out + trust);
+  ASSERT_EQ(first.status, 0) << first.output;
+  const std::string effective = mvdc::test::read_text(fs::path(out) / "effective.yaml");
+  const std::string absolute = (fs::canonical(dir.path) / "graph" / "lib" / "deadband_external_force.so").string();
+  EXPECT_NE(effective.find("\n  plugins: [" + absolute + "]\n"), std::string::npos) << effective;
+  // from the run's folder: refused without the trust, the same trace with it
+  EXPECT_EQ(run("run --no-plot " + (fs::path(out) / "effective.yaml").string() + " --out " + again).status, 2);
+  const Result rerun = run("run --no-plot " + (fs::path(out) / "effective.yaml").string() + " --out " + again + trust);
+  ASSERT_EQ(rerun.status, 0) << rerun.output;
+  const std::string trace = mvdc::test::read_text(fs::path(out) / "default" / "trace.csv");
+  EXPECT_GT(trace.size(), 10000u);  // 300 rows
+  EXPECT_EQ(mvdc::test::read_text(fs::path(again) / "default" / "trace.csv"), trace);
+  // and the case's own effective.yaml, from a third folder
+  const Result case_rerun = run("run --no-plot " + (fs::path(out) / "default" / "effective.yaml").string() + " --out " +
+                                (dir.path / "third").string() + trust);
+  ASSERT_EQ(case_rerun.status, 0) << case_rerun.output;
+  EXPECT_EQ(mvdc::test::read_text(dir.path / "third" / "default" / "trace.csv"), trace);
+}

@@ -291,8 +291,9 @@ class View : public Command {
       cases = sim::load_scenario(scenario_, options);
     } catch (const ConfigError&) {
       if (from_run) {
-        std::cerr << "mvdc view: the run's effective.yaml names its files relative to the scenario's folder: give "
-                     "the scenario with --scenario FILE\n";
+        std::cerr << "mvdc view: the run's effective.yaml does not load (below; a run made before mvdc wrote its "
+                     "files' absolute paths names them relative to the scenario's folder): give the scenario with "
+                     "--scenario FILE\n";
       }
       throw;
     }
