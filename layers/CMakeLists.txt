@@ -13,4 +13,9 @@ add_library(mvdc_builtins SHARED $<TARGET_OBJECTS:mvdc_builtins_objects>)
 add_library(mvdc::builtins ALIAS mvdc_builtins)
 set_target_properties(mvdc_builtins PROPERTIES OUTPUT_NAME mvdc_builtins VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME builtins)
+# Beside libmvdc in the build tree as installed, so that one RUNPATH, $ORIGIN, finds it in both and
+# nothing is rewritten at install: CMake pads a RUNPATH it rewrites with an empty entry, which the
+# loader reads as the current directory (docs/dependencies.md, "RUNPATH").
+set_target_properties(mvdc_builtins PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/framework
+                                               BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN")
 target_link_libraries(mvdc_builtins PUBLIC mvdc_core)

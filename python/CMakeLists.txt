@@ -51,6 +51,10 @@ foreach(f IN LISTS _mvdc_py_files)
   install(FILES mvdc/${f} DESTINATION ${MVDC_PYTHON_INSTALL_DIR}/mvdc)
 endforeach()
 install(TARGETS mvdc_python LIBRARY DESTINATION ${MVDC_PYTHON_INSTALL_DIR}/mvdc)
-# the installed extension finds the installed libmvdc.so relative to itself
+# The extension finds libmvdc and libmvdc_builtins relative to itself: in the build tree at
+# <build>/framework, installed at the prefix's lib directory. One RUNPATH for both, so that nothing
+# is rewritten at install (a rewritten one is padded with an empty entry, the current directory,
+# docs/dependencies.md "RUNPATH"); each entry stays inside the build tree or the prefix.
 file(RELATIVE_PATH _mvdc_py_to_lib "/${MVDC_PYTHON_INSTALL_DIR}/mvdc" "/${CMAKE_INSTALL_LIBDIR}")
-set_target_properties(mvdc_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_mvdc_py_to_lib}")
+set_target_properties(mvdc_python PROPERTIES BUILD_WITH_INSTALL_RPATH ON
+                                             INSTALL_RPATH "$ORIGIN/../../framework;$ORIGIN/${_mvdc_py_to_lib}")

@@ -26,6 +26,24 @@ if(TARGET mvdc AND TARGET deadband_external_force)
                        ENVIRONMENT MVDC_TRUSTED_DIRS=${PROJECT_BINARY_DIR})
 endif()
 
+# No RUNPATH of the build tree reaches the current directory, and `import mvdc` from a folder with
+# a planted libfmt does not load it (docs/dependencies.md, "RUNPATH").
+set(_mvdc_runpath_python - -)
+if(TARGET mvdc_python)
+  set(_mvdc_runpath_python ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}/python)
+endif()
+set(_mvdc_runpath_files $<TARGET_FILE:mvdc_core> $<TARGET_FILE:mvdc_builtins>)
+if(TARGET mvdc)
+  list(APPEND _mvdc_runpath_files $<TARGET_FILE:mvdc>)
+endif()
+if(TARGET mvdc_python)
+  list(APPEND _mvdc_runpath_files $<TARGET_FILE:mvdc_python>)
+endif()
+add_test(NAME runpath_has_no_current_directory
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runpath_has_no_current_directory_test.sh ${CMAKE_CXX_COMPILER}
+                 ${_mvdc_runpath_python} ${_mvdc_runpath_files})
+set_tests_properties(runpath_has_no_current_directory PROPERTIES LABELS scripts TIMEOUT 60)
+
 # The tree follows .clang-format (scripts/format.sh rewrites what differs).
 add_test(NAME sources_follow_clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 set_tests_properties(sources_follow_clang_format PROPERTIES LABELS scripts TIMEOUT 120)
