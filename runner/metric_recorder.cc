@@ -61,8 +61,8 @@ MetricRecorder::MetricRecorder(const ClosedLoop& loop) : loop_(loop) {
     for (int a : graph.nodes()[static_cast<std::size_t>(loop.tracked_node())].axis_index)
       if (a != axis_) path_axes_ = true;
     series_.tracking_error.reserve(n);
-    if (graph.nodes()[static_cast<std::size_t>(loop.tracked_node())].impl->turns_tool())
-      series_.orientation_error.reserve(n);
+    tracked_turns_tool_ = graph.nodes()[static_cast<std::size_t>(loop.tracked_node())].impl->turns_tool();
+    if (tracked_turns_tool_) series_.orientation_error.reserve(n);
     series_.reference_speed.reserve(n);
     if (path_axes_) series_.path_error.reserve(n);
   }
@@ -96,8 +96,7 @@ void MetricRecorder::on_step(const ClosedLoop& loop) {
     series_.tracking_error.push_back(std::sqrt(tracking));
     series_.reference_speed.push_back(std::sqrt(speed));
     if (path_axes_) series_.path_error.push_back(std::sqrt(path));
-    if (node.impl->turns_tool())
-      series_.orientation_error.push_back(loop.reference_orientation_error() * (180.0 / M_PI));
+    if (tracked_turns_tool_) series_.orientation_error.push_back(loop.reference_orientation_error() * (180.0 / M_PI));
   }
   series_.friction_force.push_back(loop.true_friction_force_world().norm());
 }

@@ -66,6 +66,7 @@ class MetricRecorder : public StepObserver {
   int active_observable_ = -1;
   int desired_observable_ = -1;  // NODE.FORCE.desired.AXIS: the commanded force on the metrics axis
   bool path_axes_ = false;
+  bool tracked_turns_tool_ = false;  ///< the tracked node turns the tool: its orientation error is recorded
   MetricSeries series_;
 };
 

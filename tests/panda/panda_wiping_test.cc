@@ -7,14 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "runner/runner.h"
-#include "runner/trace_sink.h"
-#include "scenario/scenario.h"
+#include "tests/support/scenario_run.h"
 
 namespace mvdc::sim {
 namespace {
@@ -23,21 +20,16 @@ const std::string kScenario = std::string(MVDC_SOURCE_DIR) + "/graphs/tasks/pand
 constexpr double kCx = 0.281891, kCy = 0.0, kR = 0.025, kMu = 0.3;  // m, m, m, -
 constexpr double kLapStart = 2.0, kLapEnd = 5.0;                    // s
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
+using test::number_text;
 
+// every case of the scenario, run once for all the tests
 const std::map<std::string, TraceColumns>& traces() {
   static const std::map<std::string, TraceColumns> all = [] {
     std::map<std::string, TraceColumns> out;
     for (const ScenarioCase& c : load_scenario(kScenario, ScenarioOptions{})) {
-      RunOptions options;
-      options.trace_sink = &out[c.name];
-      const RunResult r = run_case(c, options);
-      EXPECT_TRUE(r.completed) << c.name;
-      EXPECT_EQ(r.fault_steps, 0) << c.name;
+      test::CaseRun run;
+      test::run_loaded_case(c, run);
+      out[c.name] = std::move(run.trace);
     }
     return out;
   }();
