@@ -101,14 +101,11 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
     ax.force_loop = r.lin.force_loop_axis[static_cast<std::size_t>(a)];
     ax.task_inertia = 1.0 / r.lin.op.inverse_task_inertia(a, a);
   }
-  // the roots at rest are the free modes: the note lists them, not an axis
+  // the roots at rest are the free modes: the note counts them, no axis lists them
   const double rest = rest_tolerance(es.eigenvalues());
   for (Eigen::Index i = 0; i < Acl.rows(); ++i) {
     cd pole = es.eigenvalues()[i];
-    if (std::abs(pole) <= rest) {
-      ++r.free_modes;
-      continue;
-    }
+    if (std::abs(pole) <= rest) continue;
     if (std::abs(pole.imag()) < 1e-6 * std::abs(pole)) pole = cd(pole.real(), 0.0);  // a numerically split double root
     std::vector<double> part(static_cast<std::size_t>(n), 0.0);
     for (Eigen::Index j = 0; j < Acl.rows(); ++j) {
@@ -124,7 +121,7 @@ AnalysisReport analyze_case(const sim::ScenarioCase& scenario, const AnalysisPoi
     const int best = static_cast<int>(std::max_element(part.begin(), part.end()) - part.begin());
     r.axes[static_cast<std::size_t>(best)].poles.push_back(pole);
   }
-  if (r.free_modes > 0) r.lin.notes.push_back(free_modes_note(r.free_modes));
+  if (r.continuous.roots_at_rest > 0) r.lin.notes.push_back(free_modes_note(r.continuous.roots_at_rest));
   for (AxisReport& ax : r.axes) {
     std::sort(ax.poles.begin(), ax.poles.end(),
               [](cd x, cd y) { return x.real() > y.real() || (x.real() == y.real() && x.imag() > y.imag()); });

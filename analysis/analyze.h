@@ -25,8 +25,7 @@ struct AnalysisReport {
   LinearizedCase lin;
   DelayMargin sampled;           ///< the 1-period sampled loop as implemented (the verdict)
   DelayMargin continuous;        ///< the ideal continuous-time loop (quasi-polynomial)
-  std::vector<AxisReport> axes;  ///< without the free modes' roots
-  int free_modes = 0;            ///< roots at rest of the loop at T = 0 (analysis/delay_margin.h), not in `axes`
+  std::vector<AxisReport> axes;  ///< without the roots at rest (continuous.roots_at_rest, the free modes)
   double configured_spectral_radius =
       0.0;  ///< sampled loop at the configured dead time; NaN: not computed (kMaxDirectCheckStates)
   bool configured_stable = false;

@@ -240,13 +240,10 @@ std::complex<double> discrete_dominant_root(const Eigen::MatrixXd& Phi, const Ei
   std::stable_sort(order.begin(), order.end(),
                    [&](Eigen::Index a, Eigen::Index b) { return std::abs(z[a] - 1.0) < std::abs(z[b] - 1.0); });
   const std::size_t skip = std::min(order.size() - 1, static_cast<std::size_t>(std::max(at_rest, 0)));
-  std::vector<bool> left_out(order.size(), false);
-  for (std::size_t k = 0; k < skip; ++k) left_out[static_cast<std::size_t>(order[k])] = true;
-  Eigen::Index best = -1;
-  for (Eigen::Index i = 0; i < z.size(); ++i) {
-    if (left_out[static_cast<std::size_t>(i)]) continue;
-    if (best < 0 || std::abs(z[i]) > std::abs(z[best]) ||
-        (std::abs(z[i]) == std::abs(z[best]) && z[i].imag() > z[best].imag()))
+  Eigen::Index best = order[skip];
+  for (std::size_t k = skip + 1; k < order.size(); ++k) {
+    const Eigen::Index i = order[k];
+    if (std::abs(z[i]) > std::abs(z[best]) || (std::abs(z[i]) == std::abs(z[best]) && z[i].imag() > z[best].imag()))
       best = i;
   }
   return z[best];

@@ -234,14 +234,17 @@ void check_wrist_sensor(const ScenarioCase& c, const LoadedTrees& t, Diagnostics
   }
 }
 
+// How an effective YAML names the files the trees name relative to their own file (robot.urdf, a
+// graph's plugin paths): as written (a study's hash), or absolute (what a run or a design writes:
+// it loads from any folder).
+enum class FilePaths { kAsWritten, kAbsolute };
+
 // keep_cases false: one case's configuration, which names the case (`name:`) so that running
 // the file again gives the same case name.
-// FilePaths::kAbsolute: the files the trees name relative to their own file (robot.urdf, a graph's
-// plugin paths) as absolute paths, so that the YAML loads from any folder (a run's, a design's).
 std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::string& case_name, FilePaths files) {
   const bool absolute = files == FilePaths::kAbsolute;
   // a relative path in `dir` as an absolute one
-  auto in = [](const std::string& dir, const YAML::Node& text) {
+  auto absolute_in = [](const std::string& dir, const YAML::Node& text) {
     const fs::path p(text.Scalar());
     return p.is_absolute() ? text.Scalar() : fs::absolute(fs::path(dir) / p).lexically_normal().string();
   };
@@ -251,7 +254,7 @@ std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::str
     YAML::Node copy = YAML::Clone(graph);
     for (std::size_t i = 0; i < copy["plugins"].size(); ++i) {
       YAML::Node entry = copy["plugins"][i];
-      if (entry.IsScalar() && !is_plugin_name(entry.Scalar())) entry = in(dir, entry);
+      if (entry.IsScalar() && !is_plugin_name(entry.Scalar())) entry = absolute_in(dir, entry);
     }
     return copy;
   };
@@ -271,7 +274,7 @@ std::string emit_effective(const LoadedTrees& t, bool keep_cases, const std::str
     } else if (const YAML::Node given = it->second;
                key == "robot" && absolute && given.IsMap() && given["urdf"] && given["urdf"].IsScalar()) {
       YAML::Node robot = YAML::Clone(given);
-      robot["urdf"] = in(scenario_dir, given["urdf"]);
+      robot["urdf"] = absolute_in(scenario_dir, given["urdf"]);
       out[key] = robot;
     } else {
       out[key] = it->second;
@@ -479,19 +482,19 @@ std::vector<ScenarioCase> ScenarioSource::load(const ScenarioOptions& options) {
   return out;
 }
 
-std::string ScenarioSource::effective_yaml(const std::vector<Override>& sets, FilePaths files) {
+std::string ScenarioSource::effective_yaml(const std::vector<Override>& sets) {
   Diagnostics d;
   LoadedTrees trees = load_trees(*parsed_, std::string(), sets, {}, d);
   dedupe_and_throw(d);
-  return emit_effective(trees, true, std::string(), files);
+  return emit_effective(trees, true, std::string(), FilePaths::kAsWritten);
 }
 
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options) {
   return ScenarioSource(path).load(options);
 }
 
-std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets, FilePaths files) {
-  return ScenarioSource(path).effective_yaml(sets, files);
+std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets) {
+  return ScenarioSource(path).effective_yaml(sets);
 }
 
 }  // namespace mvdc::sim

@@ -99,12 +99,6 @@ struct ScenarioCase {
   std::vector<Expectation> expectations;  ///< `expect:` of every case, then this case's own
 };
 
-/// How an effective YAML names the files its scenario names relative to its own folder
-/// (robot.urdf, a graph's plugin paths): as written (a study's hash: the same on every machine
-/// that has the files in the same place relative to the scenario), or absolute (what a run or a
-/// design writes: it loads from the folder it is written to).
-enum class FilePaths { kAsWritten, kAbsolute };
-
 struct ScenarioOptions {
   /// --set overrides (parse_set_arguments: parsed by the front end, once), applied after the case's
   std::vector<Override> sets;
@@ -114,8 +108,9 @@ struct ScenarioOptions {
   std::vector<Override> params = {};
   /// When set, every warning of the load (docs/reliability.md) is appended here, each once.
   std::vector<Diagnostic>* warnings = nullptr;
-  /// When set, receives effective_scenario_yaml(path, sets, FilePaths::kAbsolute) from the same parse
-  /// of the file (what a run writes as its effective.yaml).
+  /// When set, receives what a run writes as its effective.yaml, from the same parse of the file:
+  /// effective_scenario_yaml(path, sets) with the files it names relative to the scenario's folder
+  /// (robot.urdf, a graph's plugin paths) absolute, so that it loads from any folder.
   std::string* effective_yaml = nullptr;
 };
 // Every load writes a copy of each override's value into its own copy of the trees, so options
@@ -141,7 +136,7 @@ class ScenarioSource {
   /// As load_scenario().
   std::vector<ScenarioCase> load(const ScenarioOptions& options);
   /// As effective_scenario_yaml().
-  std::string effective_yaml(const std::vector<Override>& sets, FilePaths files = FilePaths::kAsWritten);
+  std::string effective_yaml(const std::vector<Override>& sets);
 
  private:
   std::unique_ptr<ParsedScenario> parsed_;
@@ -152,9 +147,9 @@ class ScenarioSource {
 /// once (and each controller file it names once); every case with overrides works on a copy.
 std::vector<ScenarioCase> load_scenario(const std::string& path, const ScenarioOptions& options);
 
-/// The scenario with only the --set overrides applied and the controller inlined (cases kept).
-std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets,
-                                    FilePaths files = FilePaths::kAsWritten);
+/// The scenario with only the --set overrides applied and the controller inlined (cases kept), its
+/// files named as the scenario writes them: a study hashes it, the same wherever the checkout is.
+std::string effective_scenario_yaml(const std::string& path, const std::vector<Override>& sets);
 
 /// The case names of a scenario file, in file order ({"default"} without `cases:`).
 std::vector<std::string> scenario_case_names(const std::string& path);

@@ -50,11 +50,12 @@ py::array_t<double> trace_array(const sim::TraceColumns& t) {
 std::vector<CaseRun> run_cases(const std::string& scenario, const std::vector<std::string>& cases,
                                const std::vector<std::string>& sets, const std::string& out, bool plot,
                                const std::atomic<bool>* cancel) {
-  const sim::ScenarioOptions options{parse_set_arguments(sets), cases};
-  auto loaded = sim::load_scenario(scenario, options);  // every error before any run
+  sim::ScenarioOptions options{parse_set_arguments(sets), cases};
   const bool write = !out.empty();
+  std::string effective;  // from the same parse as the cases
+  if (write) options.effective_yaml = &effective;
+  auto loaded = sim::load_scenario(scenario, options);  // every error before any run
   if (write) {
-    const std::string effective = sim::effective_scenario_yaml(scenario, options.sets, sim::FilePaths::kAbsolute);
     fs::create_directories(out);
     sim::write_file_atomically((fs::path(out) / "effective.yaml").string(), effective);
   }

@@ -103,7 +103,6 @@ sim::ScenarioCase panda_without_posture(double dead_time, double duration) {
 
 TEST(FreeModes, APandaWithoutPostureIsJudgedOnItsForceLoopAsSimulated) {
   const AnalysisReport r = analyze_case(panda_without_posture(0.005, 3.0));
-  EXPECT_EQ(r.free_modes, 4);
   EXPECT_EQ(r.sampled.roots_at_rest, 4);
   EXPECT_EQ(r.continuous.roots_at_rest, 4);
   for (const AxisReport& ax : r.axes)

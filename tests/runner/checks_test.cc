@@ -116,9 +116,14 @@ TEST(Checks, AUrdfCasesEffectiveYamlLoadsFromAnotherFolder) {
   ScenarioOptions o;
   o.effective_yaml = &run_file;
   load_scenario(file, o);
-  EXPECT_NE(run_file.find("\n  urdf: " + urdf + "\n"), std::string::npos);
-  EXPECT_EQ(run_file, effective_scenario_yaml(file, {}, FilePaths::kAbsolute));
-  EXPECT_NE(effective_scenario_yaml(file, {}).find("\n  urdf: ../../models/panda/panda.urdf\n"), std::string::npos);
+  EXPECT_NE(run_file.find("\n  urdf: " + urdf + "\n"), std::string::npos) << run_file;
+  const std::string hashed = effective_scenario_yaml(file, {});
+  EXPECT_NE(hashed.find("\n  urdf: ../../models/panda/panda.urdf\n"), std::string::npos) << hashed;
+  // otherwise the same text
+  const std::string relative = "../../models/panda/panda.urdf";
+  std::string as_written = run_file;
+  as_written.replace(as_written.find(urdf), urdf.size(), relative);
+  EXPECT_EQ(as_written, hashed);
 }
 
 TEST(Checks, SetCreatesAnOptionalSectionTheFileLacks) {
