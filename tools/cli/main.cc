@@ -1,10 +1,9 @@
-// mvdc: validate, list, run, sweep, analyze and test controller graphs and scenarios.
+// mvdc's commands: validate, list, run, sweep, analyze and test controller graphs and scenarios.
 // Exit status: 0 success, 2 bad input (every error as FILE:LINE:COL: error: KEY.PATH: message),
 // 1 any other failure (for `mvdc test`: an unmet expectation), 130 interrupted (SIGINT; finished
 // cases are kept whole). Built with MVDC_SIMULATOR=OFF, it has the commands that need no
 // simulator only (validate, graph, reference, replay, identify-tool, check-signs, rt-check).
 #include <csignal>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,14 +14,13 @@
 #include <malloc.h>
 #endif
 
-#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include "framework/plugin_api.h"
 #include "framework/tool_identification.h"
 #include "tools/cli/cli_common.h"
 #include "tools/cli/graph_commands.h"
 #include "tools/cli/log_commands.h"
+#include "tools/cli/version_line.h"
 #include "tools/replay_log.h"
 #include "tools/rt_check.h"
 
@@ -107,10 +105,8 @@ bool refuse_simulator_command(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // `mvdc --version` alone answers before the command line is set up (docs/performance.md)
-  const std::string version = fmt::format("mvdc {} (plugin ABI {})", MVDC_VERSION, mvdc::kPluginAbiVersion);
-  if (argc == 2 && std::string_view(argv[1]) == "--version") return std::puts(version.c_str()) < 0 ? 1 : 0;
+// The commands' main, called by the `mvdc` program (launcher.cc, which answers `mvdc --version` alone).
+extern "C" __attribute__((visibility("default"))) int mvdc_cli_main(int argc, char** argv) {
 #if defined(__GLIBC__)
   // Every case builds and frees a Bullet world and a few MB of buffers: keep freed memory in the
   // process for the next case (and the other worker threads) rather than unmapping it and faulting
@@ -123,7 +119,7 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"mvdc: force control with multiple virtual dynamics"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", version, "print the version and the plugin ABI version, and exit");
+  app.set_version_flag("--version", std::string(mvdc::cli::version_line().text), "print the version and the plugin ABI version, and exit");
   mvdc::cli::PluginFlags plugin_flags;
   const auto commands = all_commands();
   std::vector<std::pair<CLI::App*, mvdc::cli::Command*>> added;
