@@ -18,9 +18,14 @@ cxx=$(command -v "$cxx")
 sanitize_flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 sanitize_link="-fsanitize=address,undefined"
 sanitize_fuzz=OFF
+# Debug information: line tables only, what a report's stack needs (function, file:line); full
+# variable information would make the objects twice as large and the build slower (the largest
+# sources compile about 10 % faster), for a debugger this tree is not built for.
+sanitize_debug="-g1"
 if "$cxx" --version 2>/dev/null | grep -q clang; then
   sanitize_flags+=" -fsanitize=fuzzer-no-link"
   sanitize_fuzz=ON
+  sanitize_debug="-gline-tables-only"
 fi
 
 sanitize_configure() {  # sanitize_configure BUILD_DIR
@@ -38,7 +43,7 @@ sanitize_configure() {  # sanitize_configure BUILD_DIR
   # Debug (assertions on) at -O1: about 2-3x slower than the release build instead of 10x.
   # No Python module: an ASan-instrumented extension cannot be loaded into an uninstrumented python3.
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER="$cxx" \
-    -DCMAKE_CXX_FLAGS="$sanitize_flags" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+    -DCMAKE_CXX_FLAGS="$sanitize_flags" -DCMAKE_CXX_FLAGS_DEBUG="-O1 $sanitize_debug" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitize_link" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize_link" \
     -DCMAKE_MODULE_LINKER_FLAGS="$sanitize_link" \
     -DMVDC_BUILD_TESTS=ON -DMVDC_BUILD_BENCHMARKS=OFF -DMVDC_FUZZ="$sanitize_fuzz" -DMVDC_PYTHON=OFF >/dev/null
