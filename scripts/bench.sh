@@ -135,6 +135,22 @@ whole_runs() {
     }
     [[ -n $before_bin ]] && echo "mvdc --version before: $(start_counts "$before_bin")"
     echo "mvdc --version: $(start_counts "$after_bin")"
+    # the process start in milliseconds: this harness's floor (a subshell, date) is ~10 ms, so the
+    # start is timed again from one Python process (spawn, wait), median of 61, interleaved
+    if command -v python3 >/dev/null; then
+      python3 - /bin/true ${before_bin:+"$before_bin"} "$after_bin" <<'PY'
+import statistics, subprocess, sys, time
+programs = sys.argv[1:]
+times = {p: [] for p in programs}
+for _ in range(61):
+    for p in programs:
+        start = time.perf_counter()
+        subprocess.run([p, "--version"], stdout=subprocess.DEVNULL, check=True)
+        times[p].append(time.perf_counter() - start)
+for p in programs:
+    print(f"{p} --version: {statistics.median(times[p]) * 1e3:.2f} ms (median of 61, spawned from Python)")
+PY
+    fi
     echo
     echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
   } | tee "$logs/whole.txt"
