@@ -9,8 +9,9 @@
 #                                            mvdc::core's include dir is include/mvdc, so
 #                                            `#include "framework/controller.h"` works as in-tree
 #   lib/cmake/mvdc/mvdc{Config,ConfigVersion,Targets,ScenarioTest}.cmake
-#   bin/mvdc                                 the command line tool, mvdc::mvdc (MVDC_SIMULATOR=OFF: its graph commands only);
-#                                            libmvdc and libmvdc_builtins are linked into it
+#   bin/mvdc                                 the command line tool, mvdc::mvdc (MVDC_SIMULATOR=OFF: its graph commands only):
+#                                            links the C library only, answers --version, loads lib/mvdc/mvdc_cli.so
+#   lib/mvdc/mvdc_cli.so                     the tool's commands; libmvdc and libmvdc_builtins are linked into it
 # The build tree exports the same targets (build/mvdcTargets.cmake), so a plugin can also be built
 # against an uninstalled build with -Dmvdc_DIR=<build>.
 include(CMakePackageConfigHelpers)
@@ -26,7 +27,7 @@ foreach(dir framework layers virtual_forces)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mvdc/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
-# The installed tool needs no RUNPATH: mvdc's own libraries are linked into it (tools/cli/CMakeLists.txt).
+# The installed tool needs no RUNPATH: mvdc's own libraries are linked into its command module (tools/cli/CMakeLists.txt).
 
 install(EXPORT mvdcTargets NAMESPACE mvdc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mvdc)
 export(EXPORT mvdcTargets NAMESPACE mvdc:: FILE ${PROJECT_BINARY_DIR}/mvdcTargets.cmake)

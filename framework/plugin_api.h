@@ -12,16 +12,8 @@
 
 #include <cstdint>
 
+#include "framework/plugin_abi_version.h"
 #include "framework/registry.h"
-
-namespace mvdc {
-
-/// Bumped whenever a type crossing the plugin boundary changes layout or meaning.
-inline constexpr std::uint32_t kPluginAbiVersion =
-    5;  // 2: linear_model, regulation; 3: run-time inputs, RobotState::task_inertia;
-        // 4: SensorSignals::wrench, joint position commands (ControlOutput, Node); 5: Node::waypoints
-
-}  // namespace mvdc
 
 /// Exports `mvdc_plugin_abi_version()`, returning the version the plugin was compiled against.
 #define MVDC_PLUGIN_ABI_EXPORT                                                                \

@@ -15,12 +15,13 @@ add_test(NAME core_includes_nothing_above_it
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/core_layering_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mvdc_core>)
 set_tests_properties(core_includes_nothing_above_it PROPERTIES LABELS scripts TIMEOUT 60)
 
-# The mvdc tool carries libmvdc and libmvdc_builtins (no RUNPATH, neither library loaded), exports
-# what they export under libmvdc's soname, and a plugin loaded by it binds to that one copy.
+# The mvdc program links the C library only; its command module carries libmvdc and libmvdc_builtins
+# (no RUNPATH, neither library loaded), exports what they export under libmvdc's soname, and a
+# plugin loaded by it binds to that one copy.
 if(TARGET mvdc AND TARGET deadband_external_force)
   add_test(NAME cli_carries_its_libraries
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_carries_its_libraries_test.sh $<TARGET_FILE:mvdc>
-                   $<TARGET_FILE:mvdc_core> $<TARGET_FILE:mvdc_builtins> $<TARGET_FILE:deadband_external_force>
+                   $<TARGET_FILE:mvdc_cli> $<TARGET_FILE:mvdc_core> $<TARGET_FILE:mvdc_builtins> $<TARGET_FILE:deadband_external_force>
                    ${PROJECT_SOURCE_DIR}/examples/plugins/deadband_admittance.yaml)
   set_tests_properties(cli_carries_its_libraries PROPERTIES LABELS scripts TIMEOUT 60
                        ENVIRONMENT MVDC_TRUSTED_DIRS=${PROJECT_BINARY_DIR})
@@ -34,7 +35,7 @@ if(TARGET mvdc_python)
 endif()
 set(_mvdc_runpath_files $<TARGET_FILE:mvdc_core> $<TARGET_FILE:mvdc_builtins>)
 if(TARGET mvdc)
-  list(APPEND _mvdc_runpath_files $<TARGET_FILE:mvdc>)
+  list(APPEND _mvdc_runpath_files $<TARGET_FILE:mvdc> $<TARGET_FILE:mvdc_cli>)
 endif()
 if(TARGET mvdc_python)
   list(APPEND _mvdc_runpath_files $<TARGET_FILE:mvdc_python>)

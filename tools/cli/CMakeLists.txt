@@ -16,7 +16,8 @@ add_library(mvdc_cli MODULE ${_mvdc_cli_sources})
 # the two shared libraries are not needed (--as-needed drops them) and not searched for at start.
 # The module exports its symbols and answers to libmvdc's soname, so that a plugin, linked against
 # libmvdc.so.0, binds to the module's copy and the loader maps no second one (docs/plugins.md);
-# -Bsymbolic-functions binds the module's calls to its own functions at link time, as in a program.
+# -Bsymbolic binds the module's references to its own functions and data at link time, as in a
+# program (no symbol lookup at load for its vtables and typeinfo; a plugin still binds to them).
 # Nothing of the build tree is loaded at run time: no RUNPATH (CMake's would end in an empty entry,
 # the current directory, room it keeps to rewrite the path at install).
 if(MVDC_SIMULATOR)
@@ -27,7 +28,7 @@ else()
                                          mvdc_builtins CLI11::CLI11)
 endif()
 target_link_options(mvdc_cli PRIVATE LINKER:--as-needed LINKER:-soname,$<TARGET_SONAME_FILE_NAME:mvdc_core>
-                                     LINKER:-Bsymbolic-functions)
+                                     LINKER:-Bsymbolic)
 # every symbol defined at link time (a sanitizer's runtime comes with the program, so not there)
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   target_link_options(mvdc_cli PRIVATE LINKER:--no-undefined)

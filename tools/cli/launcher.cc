@@ -9,8 +9,8 @@
 
 #include <cerrno>
 #include <climits>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "tools/cli/version_line.h"
@@ -26,7 +26,8 @@ bool module_path(char (&relative)[PATH_MAX], char (&path)[PATH_MAX]) {
   char* slash = std::strrchr(relative, '/');
   if (slash == nullptr) return false;
   const std::size_t dir = static_cast<std::size_t>(slash - relative) + 1;
-  if (std::snprintf(relative + dir, sizeof relative - dir, "%s", MVDC_CLI_MODULE) >= static_cast<int>(sizeof relative - dir))
+  if (std::snprintf(relative + dir, sizeof relative - dir, "%s", MVDC_CLI_MODULE) >=
+      static_cast<int>(sizeof relative - dir))
     return false;
   return realpath(relative, path) != nullptr;
 }
@@ -34,8 +35,7 @@ bool module_path(char (&relative)[PATH_MAX], char (&path)[PATH_MAX]) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && std::strcmp(argv[1], "--version") == 0)
-    return std::puts(mvdc::cli::version_line().text) < 0 ? 1 : 0;
+  if (argc == 2 && std::strcmp(argv[1], "--version") == 0) return std::puts(mvdc::cli::version_line().text) < 0 ? 1 : 0;
   char relative[PATH_MAX] = "", path[PATH_MAX];
   if (!module_path(relative, path)) {
     std::fprintf(stderr, "mvdc: error: cannot find the command module %s: %s\n",

@@ -119,7 +119,8 @@ extern "C" __attribute__((visibility("default"))) int mvdc_cli_main(int argc, ch
 #endif
   CLI::App app{"mvdc: force control with multiple virtual dynamics"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(mvdc::cli::version_line().text), "print the version and the plugin ABI version, and exit");
+  app.set_version_flag("--version", std::string(mvdc::cli::version_line().text),
+                       "print the version and the plugin ABI version, and exit");
   mvdc::cli::PluginFlags plugin_flags;
   const auto commands = all_commands();
   std::vector<std::pair<CLI::App*, mvdc::cli::Command*>> added;
