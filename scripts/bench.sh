@@ -135,20 +135,31 @@ whole_runs() {
     }
     [[ -n $before_bin ]] && echo "mvdc --version before: $(start_counts "$before_bin")"
     echo "mvdc --version: $(start_counts "$after_bin")"
-    # the process start in milliseconds: this harness's floor (a subshell, date) is ~10 ms, so the
-    # start is timed again from one Python process (spawn, wait), median of 61, interleaved
+    # The process start and the sweep once more, from one Python process (spawn, wait; interleaved):
+    # this harness's own floor (a subshell, date) is ~10 ms, which would count in every row and
+    # lower the sweep's speed-up. The start: median of 61; the sweeps: median of 15.
     if command -v python3 >/dev/null; then
-      python3 - /bin/true ${before_bin:+"$before_bin"} "$after_bin" <<'PY'
-import statistics, subprocess, sys, time
-programs = sys.argv[1:]
-times = {p: [] for p in programs}
+      python3 - "$scratch" "$paper" "$sweep_param" /bin/true ${before_bin:+"$before_bin"} "$after_bin" <<'PY'
+import shutil, statistics, subprocess, sys, time
+scratch, paper, param, floor, *programs = sys.argv[1:]
+def timed(command):
+    shutil.rmtree(f"{scratch}/o", ignore_errors=True)
+    start = time.perf_counter()
+    subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    return time.perf_counter() - start
+start = {p: [] for p in [floor] + programs}
 for _ in range(61):
-    for p in programs:
-        start = time.perf_counter()
-        subprocess.run([p, "--version"], stdout=subprocess.DEVNULL, check=True)
-        times[p].append(time.perf_counter() - start)
+    for p in start:
+        start[p].append(timed([p, "--version"]))
+for p, t in start.items():
+    print(f"{p} --version: {statistics.median(t) * 1e3:.2f} ms (median of 61, spawned from Python)")
+sweep = {(p, j): [] for p in programs for j in (1, 2)}
+for _ in range(15):
+    for p, j in sweep:
+        sweep[(p, j)].append(timed([p, "sweep", paper, "--param", param, "--jobs", str(j), "--out", f"{scratch}/o"]))
 for p in programs:
-    print(f"{p} --version: {statistics.median(times[p]) * 1e3:.2f} ms (median of 61, spawned from Python)")
+    one, two = (statistics.median(sweep[(p, j)]) * 1e3 for j in (1, 2))
+    print(f"{p} sweep 8 runs: --jobs 1 {one:.1f} ms, --jobs 2 {two:.1f} ms, {one / two:.2f}x (median of 15, spawned from Python)")
 PY
     fi
     echo
