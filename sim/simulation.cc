@@ -41,12 +41,14 @@ Simulation::~Simulation() = default;
 
 void Simulation::set_joint_state(const JointVector& q, const JointVector& dq) {
   robot_->set_joint_state(q, dq);
-  if (config_.force_sensor.sample == ForceSampling::kControlInstant) {
+  const bool instant = config_.force_sensor.sample == ForceSampling::kControlInstant;
+  // the contact at this state, computed once for the force sensor and the wrist sensor
+  const Environment::Wrench3 now = instant || wrist_ ? environment_->contact_wrench_now() : Environment::Wrench3{};
+  if (instant) {
     force_sensor_->reset(AxisVector::Zero(robot_->task_axes()));
-    sensed_.force = force_sensor_->update(contact_force_now());
+    sensed_.force = force_sensor_->update(robot_->task_force(now.force));
   }
   if (wrist_) {
-    const Environment::Wrench3 now = environment_->contact_wrench_now();
     update_wrist_kinematics(now.force, now.moment, true);
     sensed_.wrench = wrist_->reset(wrist_kinematics_);
   }
@@ -69,8 +71,6 @@ void Simulation::update_wrist_kinematics(const Eigen::Vector3d& f_world, const E
   k.com_acceleration = first ? Eigen::Vector3d::Zero() : Eigen::Vector3d((v_com - com_velocity_) / config_.control_dt);
   com_velocity_ = v_com;
 }
-
-AxisVector Simulation::contact_force_now() const { return robot_->task_force(environment_->contact_force_now()); }
 
 int Simulation::add_proximity_sensor(const Eigen::Vector3d& direction, double max_range) {
   if (proximity_channels() >= kMaxProximityChannels) {
@@ -100,16 +100,15 @@ void Simulation::advance(const JointVector& tau) {
   true_force_world_ = environment_->contact_force();
   true_moment_world_ = environment_->contact_moment();
   true_force_ = robot_->task_force(true_force_world_);
-  sensed_.force = force_sensor_->update(
-      config_.force_sensor.sample == ForceSampling::kControlInstant ? contact_force_now() : true_force_);
+  // sampled at the control instant: the contact at the new state, computed once for both sensors
+  // (the tool's kinematics and every penalty point of a disc); else the last physics step's
+  const bool instant = config_.force_sensor.sample == ForceSampling::kControlInstant;
+  const Environment::Wrench3 now =
+      instant ? environment_->contact_wrench_now() : Environment::Wrench3{true_force_world_, true_moment_world_};
+  sensed_.force = force_sensor_->update(instant ? robot_->task_force(now.force) : true_force_);
   ++sensed_.force_sample;  // one new sample per control period
   if (wrist_) {
-    if (config_.force_sensor.sample == ForceSampling::kControlInstant) {
-      const Environment::Wrench3 now = environment_->contact_wrench_now();
-      update_wrist_kinematics(now.force, now.moment, false);
-    } else {
-      update_wrist_kinematics(true_force_world_, true_moment_world_, false);
-    }
+    update_wrist_kinematics(now.force, now.moment, false);
     sensed_.wrench = wrist_->update(wrist_kinematics_);
   }
   measure_proximity();

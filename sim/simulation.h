@@ -102,8 +102,6 @@ class Simulation {
   /// point and its moment `m_world` about it, and the tool CoM's acceleration over the last period
   /// (its velocity difference / dt).
   void update_wrist_kinematics(const Eigen::Vector3d& f_world, const Eigen::Vector3d& m_world, bool first);
-  /// The contact force at the current state on the task axes, N (ForceSampling::kControlInstant).
-  AxisVector contact_force_now() const;
 
   SimulationConfig config_;
   // Declaration order = construction order; destruction runs backwards (world last).
