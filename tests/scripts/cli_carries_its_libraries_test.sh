@@ -34,6 +34,16 @@ code=0
 "$dir/bin/mvdc" validate "$graph" >"$log" 2>&1 || code=$?
 [[ $code == 1 && $(cat "$log") =~ ^"mvdc: error: cannot find the command module $dir/bin/"[^\ ]*"/mvdc_cli.so: No such file or directory"$ ]] ||
   fail "a program without its module exited $code with: $(cat "$log")"
+# a program so deep that its module's path would pass PATH_MAX (4096) says so, not "Success"
+deep="$dir"
+while ((${#deep} < 3800)); do deep+="/$(printf 'd%.0s' {1..200})"; done
+deep+="/$(printf 'd%.0s' $(seq $((4080 - ${#deep}))))"  # the program's path fits, its module's does not
+mkdir -p "$deep"
+cp "$mvdc" "$deep/mvdc"
+code=0
+"$deep/mvdc" validate "$graph" >"$log" 2>&1 || code=$?
+[[ $code == 1 && $(cat "$log") =~ ^"mvdc: error: cannot find the command module ".*": File name too long"$ ]] ||
+  fail "a program whose module path is too long exited $code with: $(cat "$log" | cut -c1-200)...$(tail -c 80 "$log")"
 
 dynamic=$(readelf -d "$module")
 grep -qE '\((RUNPATH|RPATH)\)' <<<"$dynamic" && fail "the module has a run path: $(grep -E 'R(UN)?PATH' <<<"$dynamic")"

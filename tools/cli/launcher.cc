@@ -21,14 +21,24 @@ namespace {
 // (no `..`, no links) in `path`; false with errno when either cannot be formed.
 bool module_path(char (&relative)[PATH_MAX], char (&path)[PATH_MAX]) {
   const ssize_t n = readlink("/proc/self/exe", relative, sizeof relative - 1);
-  if (n <= 0) return false;
+  if (n < 0) return false;
+  if (n == 0 || static_cast<std::size_t>(n) >= sizeof relative - 1) {  // empty, or possibly cut short
+    relative[0] = '\0';
+    errno = n == 0 ? ENOENT : ENAMETOOLONG;
+    return false;
+  }
   relative[n] = '\0';
   char* slash = std::strrchr(relative, '/');
-  if (slash == nullptr) return false;
+  if (slash == nullptr) {
+    errno = ENOENT;
+    return false;
+  }
   const std::size_t dir = static_cast<std::size_t>(slash - relative) + 1;
   if (std::snprintf(relative + dir, sizeof relative - dir, "%s", MVDC_CLI_MODULE) >=
-      static_cast<int>(sizeof relative - dir))
+      static_cast<int>(sizeof relative - dir)) {
+    errno = ENAMETOOLONG;
     return false;
+  }
   return realpath(relative, path) != nullptr;
 }
 
