@@ -14,6 +14,7 @@
 #include "framework/csv_format.h"
 #include "framework/param_decl.h"
 #include "scenario/expectations.h"
+#include "scenario/scenario_root.h"
 
 namespace mvdc::design {
 
@@ -327,6 +328,19 @@ DesignSpec load_design_spec(const std::string& path, std::vector<Diagnostic>* wa
     spec.text = text.str();
   }
   Diagnostics d;
+  // a scenario or a graph given where a spec belongs: one error, not one per key the spec misses
+  if (root.is_map() && !root.find("requirements")) {
+    const bool scenario = sim::is_scenario_root(root);
+    if (scenario || root.find("nodes")) {
+      const auto first = root.entries();
+      d.error(first.empty() ? root.mark() : first.front().first.mark(), "",
+              scenario ? "a scenario, not a design spec: a spec names its scenario as `scenario:` beside its "
+                         "`parameters:`, `requirements:` and `objective:` (docs/design.md)"
+                       : "a controller graph, not a design spec: a spec names a scenario as `scenario:` beside its "
+                         "`parameters:`, `requirements:` and `objective:` (docs/design.md)");
+      d.throw_if_any();
+    }
+  }
   detail::SpecMarks marks;
   detail::read_spec_keys(root, spec, marks, d);
   detail::check_against_scenario(spec, marks, d);

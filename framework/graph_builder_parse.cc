@@ -252,6 +252,25 @@ std::optional<NodeDraft> parse_node(const ConfigNode& key, const ConfigNode& val
 // root is not a mapping.
 bool parse_top_level(const ConfigNode& root, const std::string& base_dir, const PluginPolicy& policy, GraphDraft& graph,
                      Diagnostics& diagnostics) {
+  // a scenario given where a graph file belongs: one error, not one per key the graph misses
+  if (root.is_map() && !root.find("nodes")) {
+    for (const std::string name : {"controller", "robot"}) {  // the hint of the controller first
+      const auto entries = root.entries();
+      const auto it =
+          std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.first.text() == name; });
+      if (it == entries.end()) continue;
+      const auto& [key, value] = *it;
+      diagnostics.error(key.mark(), "",
+                        name == "controller" && value.is_scalar()
+                            ? fmt::format("a scenario, not a controller graph: its controller is {} (relative to "
+                                          "the scenario's folder); give that graph file here",
+                                          value.text())
+                            : fmt::format("a scenario, not a controller graph (it has `{}:` and no `nodes:`); give "
+                                          "a graph file here",
+                                          name));
+      return false;
+    }
+  }
   MappingReader top(root, diagnostics);
   if (!top.ok()) return false;
   top.declare_keys(graph_top_level_keys().names());  // framework/graph_keys.cc

@@ -197,10 +197,47 @@ TEST(Cli, AHugeStabilityMapIsRefusedUpFront) {
 TEST(Cli, GraphOnAScenarioSaysSo) {
   const Result r = run("graph graphs/paper/paper_scenario.yaml");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(
-      r.output,
-      "graphs/paper/paper_scenario.yaml: error: a scenario, not a controller graph; mvdc graph prints a graph file: "
-      "its controller is ../mvdfc.yaml (relative to the scenario's folder)\n");
+  EXPECT_EQ(r.output,
+            "graphs/paper/paper_scenario.yaml:31:1: error: a scenario, not a controller graph: its controller is "
+            "../mvdfc.yaml (relative to the scenario's folder); give that graph file here\n");
+}
+
+// a file of the wrong kind gets one error naming what it is, not one per key the other kind misses
+TEST(Cli, ACommandGivenTheWrongKindOfFileSaysWhichKindItIs) {
+  const std::string graph_as_scenario =
+      "graphs/mvdfc.yaml:11:1: error: a controller graph, not a scenario: a scenario names this graph as its "
+      "`controller:` beside a `robot:` and an `environment:` (docs/scenarios.md); mvdc validate and mvdc graph read "
+      "a graph file\n";
+  const std::string out = (std::filesystem::temp_directory_path() / "mvdc_wrong_kind_run").string();
+  const Result r = run("run graphs/mvdfc.yaml --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, graph_as_scenario);
+  EXPECT_FALSE(std::filesystem::exists(out));  // nothing written
+  for (const char* command : {"test", "analyze"}) {
+    const Result other = run(std::string(command) + " graphs/mvdfc.yaml");
+    EXPECT_EQ(other.status, 2) << command;
+    EXPECT_EQ(other.output, graph_as_scenario) << command;
+  }
+  const Result sweep = run("sweep graphs/mvdfc.yaml --param nodes.force_control.stiffness=1,2 --out /nonexistent/x");
+  EXPECT_EQ(sweep.status, 2);
+  EXPECT_EQ(sweep.output, graph_as_scenario);
+
+  const Result rt = run("rt-check graphs/paper/paper_scenario.yaml --seconds 0.1");
+  EXPECT_EQ(rt.status, 2);
+  EXPECT_EQ(rt.output,
+            "graphs/paper/paper_scenario.yaml:31:1: error: a scenario, not a controller graph: its controller is "
+            "../mvdfc.yaml (relative to the scenario's folder); give that graph file here\n");
+
+  const Result design_graph = run("design graphs/mvdfc.yaml");
+  EXPECT_EQ(design_graph.status, 2);
+  EXPECT_EQ(design_graph.output,
+            "graphs/mvdfc.yaml:8:1: error: a controller graph, not a design spec: a spec names a scenario as "
+            "`scenario:` beside its `parameters:`, `requirements:` and `objective:` (docs/design.md)\n");
+  const Result design_scenario = run("design graphs/paper/paper_scenario.yaml");
+  EXPECT_EQ(design_scenario.status, 2);
+  EXPECT_EQ(design_scenario.output,
+            "graphs/paper/paper_scenario.yaml:4:1: error: a scenario, not a design spec: a spec names its scenario "
+            "as `scenario:` beside its `parameters:`, `requirements:` and `objective:` (docs/design.md)\n");
 }
 
 TEST(Cli, VersionPrintsTheVersionAndThePluginAbi) {

@@ -122,15 +122,6 @@ class PrintGraph : public Command {
     return cmd;
   }
   int run() override {
-    if (is_scenario(file_)) {
-      const ConfigNode root = load_yaml_file(file_);
-      const auto controller = root.find("controller");
-      const std::string hint =
-          controller && controller->is_scalar()
-              ? fmt::format(": its controller is {} (relative to the scenario's folder)", controller->text())
-              : std::string(" (mvdc validate checks a scenario)");
-      throw_file_error(file_, "a scenario, not a controller graph; mvdc graph prints a graph file" + hint);
-    }
     std::vector<Diagnostic> warnings;
     auto graph = load_graph_with_sets(file_, sets_, &warnings);
     if (!graph) {
