@@ -53,7 +53,7 @@ TEST(Checks, WarningCorpus) {
     EXPECT_EQ(joined(warnings), expected);
     ++count;
   }
-  EXPECT_EQ(count, 11);
+  EXPECT_EQ(count, 12);
 }
 
 TEST(Checks, ShippedScenariosHaveNoWarnings) {
