@@ -20,6 +20,7 @@ target_sources(mvdc_runner PRIVATE
   scenario_events.cc
   scenario_objects.cc
   scenario_sensors.cc
+  source_points.cc
   ${_mvdc_robot_sources}
   ${_mvdc_shape_sources}
 )

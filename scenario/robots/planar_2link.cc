@@ -3,13 +3,13 @@
 
 #include <fmt/format.h>
 
-#include "layers/trajectory.h"
 #include "scenario/config_path.h"
 #include "scenario/robots/planar_2link.h"
 #include "scenario/robots/robot_read.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_keys.h"
+#include "scenario/source_points.h"
 
 namespace mvdc::sim {
 
@@ -75,44 +75,13 @@ std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
   return Eigen::Vector3d(xz[0], robot.arm.base_position.y(), xz[1]);
 }
 
-// Every point of the arm's trajectories and targets (node axes, the graph's task frame) within its
-// reach, by its inverse kinematics; each error or warning at the point's position in the file.
+// Every point of the arm's targets and trajectories within its reach, by its inverse kinematics.
 void check_reach(const ScenarioCase& c, const ConfigNode& graph_root, Diagnostics& d) {
-  const Graph& graph = *c.graph;
-  for (const GraphNode& node : graph.nodes()) {
-    if (node.axes() != graph.axes()) continue;
-    // an unreachable point: an error on a path, a warning on a target (a spring that pulls the arm
-    // to full stretch and trips the undelivered command, fault 512; e.g. a position written in mm)
-    auto check = [&](const AxisVector& on_node_axes, const SourceMark& mark, const std::string& path, bool error) {
-      AxisVector task(graph.axes());
-      for (int a = 0; a < node.axes(); ++a) task[node.axis_index[static_cast<std::size_t>(a)]] = on_node_axes[a];
-      const AxisVector world = graph.task_frame().to_world(task);
-      try {
-        PlanarArm::inverse_kinematics(c.robot.arm, Eigen::Vector2d(world[0], world[1]), Elbow::kDown);
-      } catch (const std::invalid_argument& e) {
-        if (error) d.error(mark, path, e.what());
-        else
-          d.warning(mark, path,
-                    std::string(e.what()) +
-                        ": the virtual objects pull the tool toward it and the arm to full "
-                        "stretch (positions are in m)");
-      }
-    };
-    if (node.type == "target" && node.params.has("position")) {
-      check(node.params.vector("position"), node.params.mark("position"), node.params.path("position"), false);
-      continue;
-    }
-    const std::vector<PathWaypoint>* waypoints = node.impl->waypoints();
-    if (!waypoints) continue;
-    const std::optional<ConfigNode> yaml = find_path(graph_root, {"nodes", node.name.c_str()});
-    if (!yaml) continue;
-    if (node.params.has("start"))
-      check(node.params.vector("start"), node.params.mark("start"), node.params.path("start"), true);
-    const std::optional<ConfigNode> list = yaml->find("waypoints");
-    if (!list || !list->is_sequence()) continue;
-    for (std::size_t k = 0; k < waypoints->size() && k < list->size(); ++k) {
-      const std::optional<ConfigNode> position = list->at(k).find("position");
-      if (position) check((*waypoints)[k].position, position->mark(), position->path(), true);
+  for (const SourcePoint& point : source_points(c, graph_root)) {
+    try {
+      PlanarArm::inverse_kinematics(c.robot.arm, Eigen::Vector2d(point.world[0], point.world[1]), Elbow::kDown);
+    } catch (const std::invalid_argument& e) {
+      report_unreachable(point, e.what(), d);
     }
   }
 }

@@ -1,4 +1,6 @@
 // `type: urdf`: a serial chain from a URDF file (sim/urdf_arm.h, docs/robots.md).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -6,7 +8,9 @@
 #include "scenario/robots/robot_read.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/robots/urdf.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_keys.h"
+#include "scenario/source_points.h"
 
 namespace mvdc::sim {
 
@@ -153,7 +157,54 @@ std::optional<Eigen::Vector3d> initial_tool_point(const RobotSpec& robot) {
   return std::nullopt;
 }
 
-void check(const ScenarioCase&, const ConfigNode&, const ConfigNode&, Diagnostics&) {}
+// The farthest the tool point can be from the first joint's origin, m: the lengths between
+// consecutive joint origins and from the last one to the tool point (a revolute joint keeps them),
+// plus each prismatic joint's longest travel; nullopt with a prismatic joint without limits.
+std::optional<double> reach_bound(const UrdfArmParams& arm) {
+  const auto& joints = arm.chain->joints();
+  double reach = (arm.chain->tool_link_in_last() * arm.tool_offset).norm();
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    if (k > 0) reach += joints[k].origin.translation().norm();
+    if (!joints[k].prismatic) continue;
+    if (joints[k].continuous || !(joints[k].upper >= joints[k].lower)) return std::nullopt;
+    reach += std::max(std::abs(joints[k].lower), std::abs(joints[k].upper));
+  }
+  return reach;
+}
+
+// Every point of the arm's targets and trajectories within that bound of its first joint (on the
+// graph's axes: a point beyond it there is beyond it in space). A bound, not the inverse
+// kinematics: a point inside it may still be out of reach.
+void check(const ScenarioCase& c, const ConfigNode&, const ConfigNode& graph_root, Diagnostics& d) {
+  const UrdfArmParams& arm = c.robot.urdf;
+  if (!arm.chain || arm.chain->dof() == 0) return;
+  const std::optional<double> reach = reach_bound(arm);
+  if (!reach) return;
+  const Eigen::Vector3d first = arm.base_position + arm.chain->joints().front().origin.translation();
+  const std::vector<std::string>& axes = arm.task_axes;
+  for (const SourcePoint& point : source_points(c, graph_root)) {
+    if (point.world.size() != static_cast<Eigen::Index>(axes.size())) continue;
+    double distance = 0.0;
+    std::vector<std::string> names, values, origin;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const int w = axes[a] == "x" ? 0 : (axes[a] == "y" ? 1 : 2);
+      const double v = point.world[static_cast<Eigen::Index>(a)];
+      distance = std::hypot(distance, v - first[w]);
+      names.push_back(axes[a]);
+      values.push_back(fmt::format("{:g}", v));
+      origin.push_back(fmt::format("{:g}", first[w]));
+    }
+    if (distance <= *reach) continue;
+    const bool one = axes.size() == 1;
+    report_unreachable(
+        point,
+        fmt::format("{}{}{} = {}{}{} m is out of reach: it is {:g} m from the first joint at {}{}{}, "
+                    "the arm reaches at most {:g} m",
+                    one ? "" : "(", join_names(names), one ? "" : ")", one ? "" : "(", fmt::join(values, ", "),
+                    one ? "" : ")", distance, one ? "" : "(", fmt::join(origin, ", "), one ? "" : ")", *reach),
+        d);
+  }
+}
 
 PositionServo::MassMatrix mass_matrix(const RobotSpec& robot) {
   const std::shared_ptr<const UrdfChain> chain = robot.urdf.chain;
