@@ -24,6 +24,8 @@ namespace {
 
 // Dry friction coefficients beyond this are taken for a slip of units (rubber on concrete is ~1).
 constexpr double kMaxPlausibleFriction = 2.0;
+// m: a tool radius beyond this is taken for mm written as m (a large polishing pad is 0.1 m).
+constexpr double kMaxPlausibleToolRadius = 0.25;
 // rad: a rotated task frame's pressing axis within this of a face normal lines up with that face.
 constexpr double kFaceAlignment = 1.0 * M_PI / 180.0;
 
@@ -228,8 +230,16 @@ void check_loss_after_unused(const ScenarioCase& c, const ConfigNode& root, Diag
 }
 
 // Plausible unit slips: a dead time beyond the run (ms written as s), a friction coefficient beyond
-// any dry contact (a percentage).
+// any dry contact (a percentage), a tool wider than any pad (mm written as m; the robot types check
+// their own lengths).
 void check_unit_slips(const ScenarioCase& c, const ConfigNode& root, Diagnostics& d) {
+  if (c.robot.tool.radius > kMaxPlausibleToolRadius) {
+    const Where w = where(root, {"robot", "tool", "radius"}, "robot.tool.radius");
+    d.warning(w.mark, w.path,
+              fmt::format("a tool {:g} m across (the radius is {:g} m): wider than any pad or ball tip (in mm? lengths "
+                          "are in m)",
+                          2.0 * c.robot.tool.radius, c.robot.tool.radius));
+  }
   const auto dead_time_beyond_run = [&](double dead_time, std::initializer_list<const char*> keys,
                                         const std::string& path) {
     if (!(dead_time >= c.duration)) return;

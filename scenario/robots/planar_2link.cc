@@ -18,6 +18,8 @@ namespace {
 using robot_read::read_list;
 using robot_read::read_position_servo;
 
+constexpr double kMaxPlausibleLinkLength = 5.0;  ///< m: beyond this, taken for mm written as m
+
 void read(MappingReader& r, const ConfigNode& node, const std::string&, RobotSpec& robot, Diagnostics& d) {
   if (auto n = r.take("link_lengths")) {
     if (auto v = read_list(*n, 2, d)) {
@@ -89,6 +91,14 @@ void check_reach(const ScenarioCase& c, const ConfigNode& graph_root, Diagnostic
 // The initial pose, with the arm's own inverse kinematics; a trajectory's start and waypoints
 // likewise: an arm driven toward a point it cannot reach runs to full stretch, with an ever larger command.
 void check(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
+  // a link beyond any arm's: mm written as m
+  for (const double length : {c.robot.arm.l1, c.robot.arm.l2}) {
+    if (!(length > kMaxPlausibleLinkLength)) continue;
+    const Where w = where(root, {"robot", "link_lengths"}, "robot.link_lengths");
+    d.warning(w.mark, w.path,
+              fmt::format("a link {:g} m long: longer than any arm's (in mm? lengths are in m)", length));
+    break;
+  }
   if (c.robot.initial_tool_position) {
     const AxisVector& x = *c.robot.initial_tool_position;
     try {

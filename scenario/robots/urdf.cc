@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "scenario/config_path.h"
 #include "scenario/robots/robot_read.h"
 #include "scenario/robots/robot_type.h"
 #include "scenario/robots/urdf.h"
@@ -20,6 +21,8 @@ using robot_read::read_joint_list;
 using robot_read::read_position_servo;
 using robot_read::read_tool;
 using robot_read::read_vec3;
+
+constexpr double kMaxPlausibleToolOffset = 1.0;  ///< m: beyond this, taken for mm written as m
 
 // `joint_friction:` true (the Panda's) or per-joint {phi1, phi2, phi3} for a chain of dof joints (-1: unknown).
 void read_joint_friction(MappingReader& r, int dof, UrdfArmParams& arm, Diagnostics& d) {
@@ -175,8 +178,15 @@ std::optional<double> reach_bound(const UrdfArmParams& arm) {
 // Every point of the arm's targets and trajectories within that bound of its first joint (on the
 // graph's axes: a point beyond it there is beyond it in space). A bound, not the inverse
 // kinematics: a point inside it may still be out of reach.
-void check(const ScenarioCase& c, const ConfigNode&, const ConfigNode& graph_root, Diagnostics& d) {
+void check(const ScenarioCase& c, const ConfigNode& root, const ConfigNode& graph_root, Diagnostics& d) {
   const UrdfArmParams& arm = c.robot.urdf;
+  if (arm.tool_offset.norm() > kMaxPlausibleToolOffset) {
+    const Where w = where(root, {"robot", "tool_offset"}, "robot.tool_offset");
+    d.warning(
+        w.mark, w.path,
+        fmt::format("the tool point {:g} m from its link: farther than any tool reaches (in mm? lengths are in m)",
+                    arm.tool_offset.norm()));
+  }
   if (!arm.chain || arm.chain->dof() == 0) return;
   const std::optional<double> reach = reach_bound(arm);
   if (!reach) return;

@@ -53,7 +53,7 @@ TEST(Checks, WarningCorpus) {
     EXPECT_EQ(joined(warnings), expected);
     ++count;
   }
-  EXPECT_EQ(count, 13);
+  EXPECT_EQ(count, 15);
 }
 
 TEST(Checks, ShippedScenariosHaveNoWarnings) {
