@@ -29,7 +29,7 @@ std::string vec_text(const AxisVector& v, const std::vector<std::string>& names,
   std::string s = "(";
   for (Eigen::Index i = 0; i < v.size(); ++i)
     s += fmt::format("{}{} = {:.6g}", i ? ", " : "", names[static_cast<std::size_t>(i)], v[i]);
-  return s + ") " + unit;
+  return s + ")" + (*unit ? std::string(" ") + unit : std::string());  // a unit-free vector: none
 }
 
 void add_note(std::vector<std::string>& notes, const std::string& note) {
@@ -426,6 +426,13 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
 
   // 3. in contact: the equilibrium on the normal spring, then with friction
   Equilibrium eq = settle_normal(c, m, s, free_eq->x);
+  if (!sim::shape_type(object).face_alignment(object, face->normal)) {  // round: its tangent plane
+    add_note(out.notes,
+             fmt::format("'{}' is round: its contact is the plane tangent to it where the tool presses (normal {}); "
+                         "the surface's curvature, which turns the contact force as the tool slides (a tangential "
+                         "stiffness of about -|F|/R for radius R), is not in the model",
+                         object.name, vec_text(nt, axes, "")));
+  }
   const sim::ContactParams& law = object.contact;
   const AxisMatrix tangent = tangent_projector(nt, axes);
   const RegimeDecision regime = settle_friction(c, m, s, free_eq->x, tangent, has_position, eq, out.notes);

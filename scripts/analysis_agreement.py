@@ -55,6 +55,7 @@ NO_MARGIN_TO = 0.1  # s, the grid's end for a loop the analysis finds delay-inde
 # before the contact (its noise floor), so their runs start 2 cm above it. The analysis does not
 # depend on the start (the planar arm's elbow is the same), the approach is longer.
 START_ABOVE = {
+    "graphs/tasks/curved.yaml": "robot.initial_tool_position=[0.4, -0.497157]",
     "graphs/tasks/step_down.yaml": "robot.initial_tool_position=[0.4, -0.48]",
     "graphs/tasks/wiping.yaml": "robot.initial_tool_position=[0.4, -0.48]",
 }

@@ -93,13 +93,14 @@ bool can_push(const ObjectSpec& o, const PushQuery& s) {
 
 std::optional<double> face_alignment(const ObjectSpec&, const Eigen::Vector3d&) { return std::nullopt; }
 
-std::optional<AlignedFace> aligned_face(const ObjectSpec&, const Eigen::Vector3d&, const std::vector<bool>&) {
-  return std::nullopt;
+// its tangent plane at the nearest surface (the analysis notes the curvature it leaves out)
+std::optional<AlignedFace> aligned_face(const ObjectSpec& o, const Eigen::Vector3d& p, const std::vector<bool>&) {
+  return tangent_face(o, p);
 }
 
-bool within_face(const ObjectSpec&, int, const Eigen::Vector3d&) { return false; }  // no face it offers
+bool within_face(const ObjectSpec& o, int, const Eigen::Vector3d& p) { return object_inside(o, p).has_value(); }
 
-const char* unmodelled(const ObjectSpec&) { return "a cylinder"; }
+const char* unmodelled(const ObjectSpec&) { return nullptr; }
 
 Outline outline(const ObjectSpec&, int, int) { return {}; }  // not drawn
 

@@ -103,6 +103,10 @@ std::vector<ObjectSpec> objects_for_tool(const std::vector<ObjectSpec>& objects,
 /// Depth (m) and outward normal (world) of the world point p under the object's nearest surface; nullopt outside.
 std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vector3d& p);
 
+/// The face a round shape (sphere, cylinder) offers the linear analysis at the world point p (m):
+/// the plane tangent to the surface nearest to p, with its outward normal (world); nullopt outside.
+std::optional<AlignedFace> tangent_face(const ObjectSpec& o, const Eigen::Vector3d& p);
+
 /// The parameter interval [t0, t1] where lo <= p + t d <= hi along one coordinate (t0 > t1: none).
 std::pair<double, double> slab(double p, double d, double lo, double hi);
 

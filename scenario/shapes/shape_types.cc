@@ -32,6 +32,12 @@ std::optional<PointInside> object_inside(const ObjectSpec& o, const Eigen::Vecto
   return in;
 }
 
+std::optional<AlignedFace> tangent_face(const ObjectSpec& o, const Eigen::Vector3d& p) {
+  const std::optional<PointInside> in = object_inside(o, p);
+  if (!in) return std::nullopt;
+  return AlignedFace{in->normal, in->normal.dot(p) + in->depth, -1};  // through p + depth n, on the surface
+}
+
 std::pair<double, double> slab(double p, double d, double lo, double hi) {
   const double inf = std::numeric_limits<double>::infinity();
   if (d == 0.0) return p < lo || p > hi ? std::pair(inf, -inf) : std::pair(-inf, inf);

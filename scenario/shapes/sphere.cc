@@ -53,13 +53,14 @@ bool can_push(const ObjectSpec& o, const PushQuery& s) {
 
 std::optional<double> face_alignment(const ObjectSpec&, const Eigen::Vector3d&) { return std::nullopt; }
 
-std::optional<AlignedFace> aligned_face(const ObjectSpec&, const Eigen::Vector3d&, const std::vector<bool>&) {
-  return std::nullopt;
+// its tangent plane at the nearest surface (the analysis notes the curvature it leaves out)
+std::optional<AlignedFace> aligned_face(const ObjectSpec& o, const Eigen::Vector3d& p, const std::vector<bool>&) {
+  return tangent_face(o, p);
 }
 
-bool within_face(const ObjectSpec&, int, const Eigen::Vector3d&) { return false; }  // it has no flat face
+bool within_face(const ObjectSpec& o, int, const Eigen::Vector3d& p) { return object_inside(o, p).has_value(); }
 
-const char* unmodelled(const ObjectSpec&) { return "a sphere"; }
+const char* unmodelled(const ObjectSpec&) { return nullptr; }
 
 // its great circle in the plane of the axes, 48 points
 Outline outline(const ObjectSpec& o, int h, int v) {

@@ -19,8 +19,10 @@
 
 #include "analysis/analyze.h"
 #include "analysis/commands.h"
+#include "analysis/stability_map.h"
 #include "framework/diagnostics.h"
 #include "scenario/scenario.h"
+#include "studies/sweep.h"
 #include "tests/runner/load_case.h"
 #include "tests/runner/test_paths.h"
 
@@ -330,6 +332,71 @@ std::string single_admittance_with(const test::TempDir& dir, const std::string& 
                  std::string("  control_period: 0.001\n  plugins: [\"") + plugin + "\"]");
   }
   return write_file(dir, name, text);
+}
+
+// A round object is its tangent plane where the tool presses: on the crest of a cylinder (axis y
+// through (0.5, 0, -0.8), R = 0.3 m: the crest at z = -0.5 m) the paper scenario is the flat
+// workpiece's model exactly; 0.1 m off the crest the plane is tilted by asin(0.1 / 0.3), and the
+// prediction agrees with `stability-map --simulate` there (measured: margin 21.03 ms, the first
+// simulated-unstable dead time 21 ms).
+TEST(Analyze, ARoundObjectIsItsTangentPlaneWhereTheToolPresses) {
+  std::ifstream in(source_path("graphs/paper/paper_scenario.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t objects = text.find("    workpiece:"), sensors = text.find("sensors:");
+  ASSERT_NE(objects, std::string::npos);
+  text.replace(objects, sensors - objects,
+               "    drum: {type: cylinder, center: [0.5, 0.0, -0.8], radius: 0.3, length: 0.2, axis: [0, 1, 0], "
+               "stiffness: 50000, damping: 0}\n\n");
+  text.erase(text.find("expect:"));
+  test::TempDir dir;
+  std::ifstream graph_in(source_path("graphs/mvdfc.yaml"));
+  std::string graph((std::istreambuf_iterator<char>(graph_in)), std::istreambuf_iterator<char>());
+  write_file(dir, "crest_graph.yaml", graph);
+  const std::string target = "position: [0.5, -0.505]";
+  graph.replace(graph.find(target), target.size(), "position: [0.4, -0.52216]");  // 5 mm below the surface
+  write_file(dir, "off_graph.yaml", graph);
+  const std::string controller = "controller: ../mvdfc.yaml";
+  text.replace(text.find(controller), controller.size(), "controller: crest_graph.yaml");
+  const std::string crest = write_file(dir, "crest.yaml", text);
+  text.replace(text.find("controller: crest_graph.yaml"), std::string("controller: crest_graph.yaml").size(),
+               "controller: off_graph.yaml");
+  const std::string start = "initial_tool_position: [0.5, -0.45]";
+  text.replace(text.find(start), start.size(), "initial_tool_position: [0.4, -0.47]");
+  const std::string off = write_file(dir, "off.yaml", text);
+
+  const AnalysisReport flat = analyze_case(test::load_case(source_path("graphs/paper/paper_scenario.yaml")));
+  const AnalysisReport top = analyze_case(test::load_case(crest));
+  EXPECT_EQ(top.lin.op.object, "drum");
+  EXPECT_NEAR(top.lin.op.normal[0], 0.0, 1e-15);
+  EXPECT_NEAR(top.lin.op.normal[1], 1.0, 1e-15);
+  EXPECT_NEAR(top.lin.op.penetration, flat.lin.op.penetration, 1e-12);
+  EXPECT_NEAR(top.sampled.margin, flat.sampled.margin, 1e-9);
+  EXPECT_NEAR(top.continuous.margin, flat.continuous.margin, 1e-9);
+  bool noted = false;
+  for (const auto& note : top.lin.notes) noted = noted || note.starts_with("'drum' is round: its contact is the plane");
+  EXPECT_TRUE(noted);
+
+  const AnalysisReport side = analyze_case(test::load_case(off));
+  // the radial normal through the target X0 = (0.4, -0.52216), where the controller rests in free
+  // space: (x - 0.5, z + 0.8) / |.|
+  const double rho = std::hypot(-0.1, -0.52216 + 0.8);
+  EXPECT_NEAR(side.lin.op.normal[0], -0.1 / rho, 1e-12);
+  EXPECT_NEAR(side.lin.op.normal[1], (-0.52216 + 0.8) / rho, 1e-12);
+  EXPECT_NEAR(side.sampled.margin, 0.02103, 5e-5);  // measured
+  StabilityMapOptions o;
+  o.param = sim::parse_sweep_param("sensors.force.noise_std=0");
+  o.delay_argument = "0.018:0.024:0.001";
+  o.delays = parse_delay_range(o.delay_argument);
+  o.simulate = true;
+  o.jobs = 2;
+  o.progress = false;
+  std::string note;
+  double first_unstable = INFINITY;
+  for (const MapCell& c : stability_map(off, o, note)) {
+    EXPECT_EQ(c.predicted_stable, c.dead_time < side.sampled.margin) << c.dead_time;
+    if (c.verdict.unstable() && !std::isfinite(first_unstable)) first_unstable = c.dead_time;
+  }
+  EXPECT_NEAR(first_unstable, 0.021, 1e-9);  // simulated: within 0.2 % of the margin's 21.03 ms, below it
 }
 
 TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {

@@ -245,14 +245,31 @@ TEST(Objects, EachShapeHasItsOutlineFaceEdgesAndAnalysisName) {
   EXPECT_NEAR(circle[12].first, 0.8, 1e-15);
   EXPECT_NEAR(circle[12].second, -0.5, 1e-15);
   for (const auto& [x, z] : circle) EXPECT_NEAR(std::hypot(x - 0.8, z + 0.6), 0.1, 1e-15);
-  EXPECT_STREQ(sphere_type.unmodelled(ball), "a sphere");
+  // the analysis's face: the tangent plane at the nearest surface, through p + depth n
+  EXPECT_EQ(sphere_type.unmodelled(ball), nullptr);
+  EXPECT_FALSE(sphere_type.aligned_face(ball, Eigen::Vector3d(0.9, 0.0, -0.45), {true, false, true}));  // outside
+  const Eigen::Vector3d p(0.83, 0.0, -0.56);  // 0.05 m from the centre: 0.05 m deep, normal (0.6, 0, 0.8)
+  const auto face = sphere_type.aligned_face(ball, p, {true, false, true});
+  ASSERT_TRUE(face);
+  EXPECT_NEAR(face->normal.x(), 0.6, 1e-15);
+  EXPECT_NEAR(face->normal.z(), 0.8, 1e-15);
+  EXPECT_NEAR(face->offset, face->normal.dot(Eigen::Vector3d(0.8, 0.0, -0.6)) + 0.1, 1e-15);  // n.c + r
+  EXPECT_TRUE(sphere_type.within_face(ball, -1, p));
+  EXPECT_FALSE(sphere_type.within_face(ball, -1, Eigen::Vector3d(0.9, 0.0, -0.45)));
 
-  // a cylinder: not drawn, and refused
+  // a cylinder: not drawn; its face the tangent plane along its side (normal radial, across the axis)
   const ObjectSpec crest =
       object_of(CylinderGeometry{Eigen::Vector3d(0.5, 0.0, -0.8), 0.3, 0.4, Eigen::Vector3d::UnitY()});
   EXPECT_STREQ(shape_type(crest).name, "cylinder");
   EXPECT_TRUE(shape_type(crest).outline(crest, 0, 2).empty());
-  EXPECT_STREQ(shape_type(crest).unmodelled(crest), "a cylinder");
+  EXPECT_EQ(shape_type(crest).unmodelled(crest), nullptr);
+  const Eigen::Vector3d q(0.5 + 0.6 * 0.25, 0.05, -0.8 + 0.8 * 0.25);  // 0.25 m from the axis: 0.05 m deep
+  const auto side = shape_type(crest).aligned_face(crest, q, {true, false, true});
+  ASSERT_TRUE(side);
+  EXPECT_NEAR(side->normal.x(), 0.6, 1e-15);
+  EXPECT_NEAR(side->normal.y(), 0.0, 1e-15);
+  EXPECT_NEAR(side->normal.z(), 0.8, 1e-15);
+  EXPECT_NEAR(side->offset, side->normal.dot(Eigen::Vector3d(0.5, 0.0, -0.8)) + 0.3, 1e-15);  // n.axis + R
 }
 
 }  // namespace
