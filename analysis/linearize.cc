@@ -25,6 +25,11 @@ namespace {
 
 SourceMark file_mark(const std::string& file) { return SourceMark{std::make_shared<const std::string>(file), 0, 0}; }
 
+// A round object's tangent plane: at most this many re-settlings, done when its normal turns less
+// than this (rad) between two.
+constexpr int kMaxTangentTurns = 20;
+constexpr double kTangentTurned = 1e-12;
+
 std::string vec_text(const AxisVector& v, const std::vector<std::string>& names, const char* unit) {
   std::string s = "(";
   for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -413,20 +418,33 @@ LinearizedCase linearize(const sim::ScenarioCase& c, const AnalysisPoint& at) {
   const TaskFrame& frame = graph.task_frame();
   // the objects as the tool's contact point meets them (a ball's centre: grown by its radius)
   const std::vector<sim::ObjectSpec> objects = sim::objects_for_tool(c.objects, c.robot.tool);
-  const auto face = face_containing(objects, world_point(frame, free_eq->x, axes), world_in_task);
+  std::optional<Face> face = face_containing(objects, world_point(frame, free_eq->x, axes), world_in_task);
   if (!face) return linearize_free_space(c, std::move(m), *free_eq, std::move(out));
   const sim::ObjectSpec& object = objects[static_cast<std::size_t>(face->object)];
-  const ContactSetup s{*face,
-                       object,
-                       frame.to_task(normal_on_axes(*face, axes)),
-                       proximity_in_contact(c.proximity, *face),
-                       has_position ? target.params.mark("position") : target.mark,
-                       has_position ? target.params.path("position") : node_path(target)};
-  const AxisVector& nt = s.nt;
+  const sim::ShapeType& shape = sim::shape_type(object);
+  const bool round = !shape.face_alignment(object, face->normal);  // a sphere's or a cylinder's tangent plane
+  const auto setup = [&] {
+    return ContactSetup{*face,
+                        object,
+                        frame.to_task(normal_on_axes(*face, axes)),
+                        proximity_in_contact(c.proximity, *face),
+                        has_position ? target.params.mark("position") : target.mark,
+                        has_position ? target.params.path("position") : node_path(target)};
+  };
 
-  // 3. in contact: the equilibrium on the normal spring, then with friction
-  Equilibrium eq = settle_normal(c, m, s, free_eq->x);
-  if (!sim::shape_type(object).face_alignment(object, face->normal)) {  // round: its tangent plane
+  // 3. in contact: the equilibrium on the normal spring (a round object's plane: the one tangent
+  // where the tool comes to rest, settled again on each until it stops turning), then with friction
+  Equilibrium eq = settle_normal(c, m, setup(), free_eq->x);
+  for (int turn = 0; round && turn < kMaxTangentTurns; ++turn) {
+    const auto there = shape.aligned_face(object, world_point(frame, eq.x, axes), world_in_task);
+    if (!there || (there->normal - face->normal).norm() < kTangentTurned) break;
+    face->normal = there->normal;
+    face->offset = there->offset;
+    eq = settle_normal(c, m, setup(), free_eq->x);
+  }
+  const ContactSetup s = setup();
+  const AxisVector& nt = s.nt;
+  if (round) {
     add_note(out.notes,
              fmt::format("'{}' is round: its contact is the plane tangent to it where the tool presses (normal {}); "
                          "the surface's curvature, which turns the contact force as the tool slides (a tangential "

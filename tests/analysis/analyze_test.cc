@@ -337,7 +337,7 @@ std::string single_admittance_with(const test::TempDir& dir, const std::string& 
 // A round object is its tangent plane where the tool presses: on the crest of a cylinder (axis y
 // through (0.5, 0, -0.8), R = 0.3 m: the crest at z = -0.5 m) the paper scenario is the flat
 // workpiece's model exactly; 0.1 m off the crest the plane is tilted by asin(0.1 / 0.3), and the
-// prediction agrees with `stability-map --simulate` there (measured: margin 21.03 ms, the first
+// prediction agrees with `stability-map --simulate` there (measured: margin 20.87 ms, the first
 // simulated-unstable dead time 21 ms).
 TEST(Analyze, ARoundObjectIsItsTangentPlaneWhereTheToolPresses) {
   std::ifstream in(source_path("graphs/paper/paper_scenario.yaml"));
@@ -377,12 +377,16 @@ TEST(Analyze, ARoundObjectIsItsTangentPlaneWhereTheToolPresses) {
   EXPECT_TRUE(noted);
 
   const AnalysisReport side = analyze_case(test::load_case(off));
-  // the radial normal through the target X0 = (0.4, -0.52216), where the controller rests in free
-  // space: (x - 0.5, z + 0.8) / |.|
-  const double rho = std::hypot(-0.1, -0.52216 + 0.8);
-  EXPECT_NEAR(side.lin.op.normal[0], -0.1 / rho, 1e-12);
-  EXPECT_NEAR(side.lin.op.normal[1], (-0.52216 + 0.8) / rho, 1e-12);
-  EXPECT_NEAR(side.sampled.margin, 0.02103, 5e-5);  // measured
+  // the plane tangent where the tool rests: the radial normal through the operating point
+  // (x - 0.5, z + 0.8) / |.|, which the simulation reaches to 0.01 mm (measured: x 0.391457 m,
+  // F_x -3.8842 N after 3 s; the rest point's plane gave 0.39208 m and -3.599 N)
+  const AxisVector& x = side.lin.op.tool_position;
+  const double rho = std::hypot(x[0] - 0.5, x[1] + 0.8);
+  EXPECT_NEAR(side.lin.op.normal[0], (x[0] - 0.5) / rho, 1e-12);
+  EXPECT_NEAR(side.lin.op.normal[1], (x[1] + 0.8) / rho, 1e-12);
+  EXPECT_NEAR(x[0], 0.391457, 1e-5);
+  EXPECT_NEAR(side.lin.op.contact_force[0], -3.8842, 1e-3);
+  EXPECT_NEAR(side.sampled.margin, 0.02087, 5e-5);  // measured
   StabilityMapOptions o;
   o.param = sim::parse_sweep_param("sensors.force.noise_std=0");
   o.delay_argument = "0.018:0.024:0.001";
@@ -396,7 +400,7 @@ TEST(Analyze, ARoundObjectIsItsTangentPlaneWhereTheToolPresses) {
     EXPECT_EQ(c.predicted_stable, c.dead_time < side.sampled.margin) << c.dead_time;
     if (c.verdict.unstable() && !std::isfinite(first_unstable)) first_unstable = c.dead_time;
   }
-  EXPECT_NEAR(first_unstable, 0.021, 1e-9);  // simulated: within 0.2 % of the margin's 21.03 ms, below it
+  EXPECT_NEAR(first_unstable, 0.021, 1e-9);  // simulated: the first dead time beyond the margin's 20.87 ms
 }
 
 TEST(Analyze, TypeWithoutLinearModelCannotBeLinearised) {
