@@ -254,8 +254,8 @@ bool parse_top_level(const ConfigNode& root, const std::string& base_dir, const 
                      Diagnostics& diagnostics) {
   // a scenario given where a graph file belongs: one error, not one per key the graph misses
   if (root.is_map() && !root.find("nodes")) {
+    const auto entries = root.entries();
     for (const std::string name : {"controller", "robot"}) {  // the hint of the controller first
-      const auto entries = root.entries();
       const auto it =
           std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.first.text() == name; });
       if (it == entries.end()) continue;

@@ -441,17 +441,7 @@ std::vector<std::string> case_names_of(const ConfigNode& root) {
 
 ScenarioSource::ScenarioSource(const std::string& path)
     : parsed_(std::make_unique<ParsedScenario>(ParsedScenario{path, load_yaml_file(path), {}})) {
-  // a graph file given where a scenario belongs: one error, not one per key the scenario misses
-  const ConfigNode& root = parsed_->root;
-  if (!root.is_map() || is_scenario_root(root)) return;
-  for (const auto& [key, value] : root.entries()) {
-    if (key.text() != "nodes") continue;
-    Diagnostics d;
-    d.error(key.mark(), "",
-            "a controller graph, not a scenario: a scenario names this graph as its `controller:` beside a "
-            "`robot:` and an `environment:` (docs/scenarios.md); mvdc validate and mvdc graph read a graph file");
-    d.throw_if_any();
-  }
+  refuse_graph_root(parsed_->root);
 }
 
 ScenarioSource::~ScenarioSource() = default;

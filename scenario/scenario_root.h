@@ -10,4 +10,8 @@ namespace mvdc::sim {
 /// controller graph (which has `nodes:`).
 bool is_scenario_root(const ConfigNode& root);
 
+/// Throws ConfigError, located at its `nodes:` key, when a file read as a scenario is a graph file:
+/// one error that says so, not one per scenario key the graph lacks.
+void refuse_graph_root(const ConfigNode& root);
+
 }  // namespace mvdc::sim
